@@ -1,0 +1,224 @@
+"""BehaviorTree.CPP v4 XML: strict reading and canonical writing (DESIGN.md section 4).
+
+The writer emits ``BTCPP_format="4"``, ``main_tree_to_execute``, one ``BehaviorTree`` and a
+``TreeNodesModel`` declaring every port of every non-builtin node, so the file loads in
+BehaviorTree.CPP 4.x and opens in Groot2. The reader accepts ``target_pose_i`` for
+``target-pose_i``. Tolerant reading of broken documents is in :mod:`replan.bt.repair`.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable
+from pathlib import Path
+
+from lxml import etree
+
+from replan.errors import PlanError
+
+from .model import NODE_TYPES, BehaviorTree, ControlNode, ExecTrajectory, Grasp, Node, Sequence
+from .payload import NumericPose, SemanticLabel, TargetPose, Waypoint
+from .safexml import MAX_XML_BYTES, parse_element
+
+TP_ATTR = re.compile(r"^target[-_]pose_(\d+)$")
+DURATION_ATTR = re.compile(r"^duration_(\d+)$")
+PORT_DESCRIPTIONS = {
+    "object": "name of the manipulated object o_m",
+    "action": "close or open",
+    "reference": "name of the background object o_bkg",
+    "stiffness": "low, medium or high (1000, 1500, 2000 N/m)",
+}
+
+
+# ----------------------------------------------------------------------------- reading
+
+
+def loads(text: str, max_bytes: int = MAX_XML_BYTES) -> BehaviorTree:
+    """Read a BT.CPP v4 document strictly; any problem is a :class:`PlanError`."""
+    try:
+        root = parse_element(text, max_bytes=max_bytes)
+    except etree.XMLSyntaxError as exc:
+        raise PlanError(f"not well-formed XML: {exc}") from exc
+    return tree_from_root(root)
+
+
+def load(path: str | Path, max_bytes: int = MAX_XML_BYTES) -> BehaviorTree:
+    p = Path(path)
+    try:
+        size = p.stat().st_size
+        if size > max_bytes:
+            raise PlanError(f"{p}: {size} bytes, above the limit of {max_bytes} bytes")
+        text = p.read_text("utf-8")
+    except OSError as exc:
+        raise PlanError(f"cannot read {p}: {exc.strerror}") from exc
+    except UnicodeDecodeError as exc:
+        raise PlanError(f"{p} is not UTF-8 text") from exc
+    return loads(text, max_bytes)
+
+
+def main_tree_element(root: etree._Element) -> etree._Element:
+    """The ``BehaviorTree`` element to execute."""
+    if root.tag == "BehaviorTree":
+        return root
+    if root.tag != "root":
+        raise PlanError(f"the document element is <{root.tag}>, expected <root>")
+    trees = [el for el in root if el.tag == "BehaviorTree"]
+    if not trees:
+        raise PlanError("no <BehaviorTree> element inside <root>")
+    main = root.get("main_tree_to_execute")
+    if main is None:
+        if len(trees) > 1:
+            raise PlanError("several <BehaviorTree> elements and no main_tree_to_execute")
+        return trees[0]
+    for el in trees:
+        if el.get("ID") == main:
+            return el
+    ids = ", ".join(str(el.get("ID")) for el in trees)
+    raise PlanError(f"main_tree_to_execute='{main}' names no tree; trees: {ids}")
+
+
+def tree_from_root(root: etree._Element) -> BehaviorTree:
+    tree_el = main_tree_element(root)
+    kids = [el for el in tree_el if isinstance(el.tag, str)]
+    if len(kids) != 1:
+        raise PlanError(f"<BehaviorTree> must have exactly one child node, has {len(kids)}")
+    return BehaviorTree(node_from_element(kids[0]), tree_id=tree_el.get("ID") or "MainTree")
+
+
+def node_from_element(el: etree._Element) -> Node:
+    reader = _READERS.get(str(el.tag))
+    if reader is None:
+        raise PlanError(f"unknown node <{el.tag}>; known nodes: {', '.join(NODE_TYPES)}")
+    return reader(el)
+
+
+def _require(el: etree._Element, name: str) -> str:
+    value = el.get(name)
+    if value is None or not value.strip():
+        raise PlanError(f"<{el.tag}> lacks the attribute '{name}'")
+    return value.strip()
+
+
+def _read_sequence(el: etree._Element) -> Node:
+    kids = tuple(node_from_element(c) for c in el if isinstance(c.tag, str))
+    if not kids:
+        raise PlanError("<Sequence> has no children")
+    return Sequence(children=kids, name=el.get("name"))
+
+
+def _read_grasp(el: etree._Element) -> Node:
+    action = _require(el, "action")
+    if action not in ("close", "open"):
+        raise PlanError(f"<Grasp> action must be close or open, got '{action}'")
+    return Grasp(object=_require(el, "object"), action=action)  # type: ignore[arg-type]
+
+
+def parse_target(text: str) -> TargetPose:
+    """A target pose from its attribute text: 16 numbers or a semantic label."""
+    if re.fullmatch(r"[\s0-9eE+\-.;,]+", text):
+        return NumericPose.parse(text)
+    return SemanticLabel.parse(text)
+
+
+def indexed_ports(el: etree._Element) -> tuple[dict[int, str], dict[int, str]]:
+    """The ``target-pose_i`` and ``duration_i`` attributes of an element, by index."""
+    tps: dict[int, str] = {}
+    durs: dict[int, str] = {}
+    for name, value in el.attrib.items():
+        if m := TP_ATTR.match(str(name)):
+            tps[int(m.group(1))] = str(value)
+        elif m := DURATION_ATTR.match(str(name)):
+            durs[int(m.group(1))] = str(value)
+    return tps, durs
+
+
+def _read_exec(el: etree._Element) -> Node:
+    tps, durs = indexed_ports(el)
+    expected = list(range(1, len(tps) + 1))
+    if sorted(tps) != expected:
+        raise PlanError(f"<ExecTrajectory> target poses are numbered {sorted(tps)}, expected {expected}")
+    waypoints = []
+    for i in expected:
+        if i not in durs:
+            raise PlanError(f"<ExecTrajectory> lacks duration_{i}")
+        try:
+            duration = float(durs[i])
+        except ValueError:
+            raise PlanError(f"duration_{i}='{durs[i]}' is not a number of seconds") from None
+        waypoints.append(Waypoint(parse_target(tps[i]), duration))
+    extra = sorted(set(durs) - set(tps))
+    if extra:
+        raise PlanError(f"<ExecTrajectory> has duration_{extra[0]} but no target-pose_{extra[0]}")
+    return ExecTrajectory(
+        object=_require(el, "object"),
+        reference=_require(el, "reference"),
+        stiffness=el.get("stiffness", "medium").strip(),  # type: ignore[arg-type]
+        waypoints=tuple(waypoints),
+    )
+
+
+_READERS: dict[str, Callable[[etree._Element], Node]] = {
+    "Sequence": _read_sequence,
+    "Grasp": _read_grasp,
+    "ExecTrajectory": _read_exec,
+}
+
+
+# ----------------------------------------------------------------------------- writing
+
+
+def to_element(tree: BehaviorTree) -> etree._Element:
+    root = etree.Element("root", BTCPP_format="4", main_tree_to_execute=tree.tree_id)
+    bt = etree.SubElement(root, "BehaviorTree", ID=tree.tree_id)
+    bt.append(_node_element(tree.root))
+    root.append(tree_nodes_model(tree))
+    return root
+
+
+def dumps(tree: BehaviorTree) -> str:
+    """Canonical BT.CPP v4 XML of a tree (UTF-8 text, trailing newline)."""
+    body = etree.tostring(to_element(tree), pretty_print=True, encoding="unicode")
+    return '<?xml version="1.0" encoding="UTF-8"?>\n' + body
+
+
+def dump(tree: BehaviorTree, path: str | Path) -> None:
+    Path(path).write_text(dumps(tree), encoding="utf-8")
+
+
+def _node_element(node: Node) -> etree._Element:
+    el = etree.Element(node.tag)
+    if isinstance(node, ControlNode) and node.name:
+        el.set("name", node.name)
+    for k, v in node.ports().items():
+        el.set(k, v)
+    for child in node.children:
+        el.append(_node_element(child))
+    return el
+
+
+def tree_nodes_model(tree: BehaviorTree) -> etree._Element:
+    """``<TreeNodesModel>`` declaring every port of the non-builtin nodes of ``tree``."""
+    model = etree.Element("TreeNodesModel")
+    max_index: dict[str, int] = {}
+    for _, node in tree.walk():
+        if node.kind == "Control":
+            continue  # BT.CPP's own control nodes are built in
+        n = len(node.waypoints) if isinstance(node, ExecTrajectory) else 0
+        max_index[node.tag] = max(max_index.get(node.tag, 0), n)
+    for tag in sorted(max_index):
+        cls = NODE_TYPES[tag]
+        decl = etree.SubElement(model, cls.kind, ID=tag)
+        for port in cls.port_names(max_index[tag]):
+            p = etree.SubElement(decl, "input_port", name=port, type="std::string")
+            p.text = _describe(port)
+    return model
+
+
+def _describe(port: str) -> str:
+    if port in PORT_DESCRIPTIONS:
+        return PORT_DESCRIPTIONS[port]
+    if m := TP_ATTR.match(port):
+        return f"target pose {m.group(1)}: 16 numbers of T_bkg_m row-major, or a semantic label"
+    if m := DURATION_ATTR.match(port):
+        return f"seconds to reach target pose {m.group(1)} from the previous one"
+    return port

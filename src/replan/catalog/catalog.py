@@ -1,0 +1,121 @@
+"""The object catalog: built-in objects plus user YAML files, looked up by name."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Iterator, Mapping
+from dataclasses import dataclass
+from importlib import resources
+from pathlib import Path
+
+import numpy as np
+import yaml
+from pydantic import ValidationError
+
+from replan.errors import CatalogError, UnknownInteractionPointError, UnknownObjectError
+from replan.geometry import Array, pose_from_euler
+
+from .schema import CatalogFile, MarkerSpec, ObjectSpec
+
+MAX_CATALOG_BYTES = 1_000_000
+
+
+@dataclass(frozen=True)
+class Catalog:
+    """An immutable mapping from object name to :class:`ObjectSpec`."""
+
+    objects: Mapping[str, ObjectSpec]
+
+    @classmethod
+    def builtin(cls) -> Catalog:
+        """The objects shipped with replan (hand, table, tray, sponge, glass, jug)."""
+        text = resources.files("replan.catalog").joinpath("builtin.yaml").read_text("utf-8")
+        return cls.from_yaml_text(text, source="built-in catalog")
+
+    @classmethod
+    def from_yaml_text(cls, text: str, source: str = "<string>") -> Catalog:
+        """Parse catalog YAML; every schema violation is a :class:`CatalogError`."""
+        if len(text) > MAX_CATALOG_BYTES:
+            raise CatalogError(f"{source}: catalog larger than {MAX_CATALOG_BYTES} bytes")
+        try:
+            data = yaml.safe_load(text)
+        except yaml.YAMLError as exc:
+            raise CatalogError(f"{source}: not valid YAML: {exc}") from exc
+        try:
+            parsed = CatalogFile.model_validate(data)
+        except ValidationError as exc:
+            problems = "; ".join(
+                f"{'.'.join(str(p) for p in e['loc'])}: {e['msg']}" for e in exc.errors()
+            )
+            raise CatalogError(f"{source}: invalid catalog: {problems}") from exc
+        return cls._from_specs(parsed.objects, source)
+
+    @classmethod
+    def load(cls, paths: Iterable[str | Path] = (), with_builtin: bool = True) -> Catalog:
+        """The built-ins (optionally) overlaid with user catalog files; later files win."""
+        merged: dict[str, ObjectSpec] = dict(cls.builtin().objects) if with_builtin else {}
+        for path in paths:
+            p = Path(path)
+            try:
+                text = p.read_text("utf-8")
+            except OSError as exc:
+                raise CatalogError(f"cannot read catalog {p}: {exc.strerror}") from exc
+            merged.update(cls.from_yaml_text(text, source=str(p)).objects)
+        return cls._from_specs(merged.values(), "merged catalog")
+
+    @classmethod
+    def _from_specs(cls, specs: Iterable[ObjectSpec], source: str) -> Catalog:
+        objects: dict[str, ObjectSpec] = {}
+        marker_owner: dict[int, str] = {}
+        for spec in specs:
+            if spec.name in objects:
+                raise CatalogError(f"{source}: object '{spec.name}' defined twice")
+            for m in spec.markers:
+                if m.id in marker_owner:
+                    raise CatalogError(
+                        f"{source}: marker id {m.id} used by both '{marker_owner[m.id]}'"
+                        f" and '{spec.name}'"
+                    )
+                marker_owner[m.id] = spec.name
+            objects[spec.name] = spec
+        return cls(objects)
+
+    def __contains__(self, name: object) -> bool:
+        return name in self.objects
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self.objects)
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        return tuple(self.objects)
+
+    def get(self, name: str) -> ObjectSpec:
+        """The object called ``name``; an unknown name lists the known ones."""
+        try:
+            return self.objects[name]
+        except KeyError:
+            raise UnknownObjectError(name, self.objects) from None
+
+    def ip_names(self, obj: str) -> tuple[str, ...]:
+        """The interaction point names of ``obj``, in catalog order."""
+        return tuple(self.get(obj).interaction_points)
+
+    def ip_position(self, obj: str, ip: str) -> Array:
+        """The position [m] of interaction point ``ip`` in ``obj``'s body frame."""
+        spec = self.get(obj)
+        try:
+            return np.asarray(spec.interaction_points[ip], dtype=float)
+        except KeyError:
+            raise UnknownInteractionPointError(ip, obj, spec.interaction_points) from None
+
+    def marker_owner(self, marker_id: int) -> str | None:
+        """The object a marker id is glued to, or None."""
+        for spec in self.objects.values():
+            if any(m.id == marker_id for m in spec.markers):
+                return spec.name
+        return None
+
+
+def T_body_marker(marker: MarkerSpec) -> Array:
+    """The pose of a marker in its object's body frame."""
+    return pose_from_euler(np.radians(marker.rpy_deg), marker.xyz_m)
