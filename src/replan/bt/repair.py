@@ -1,0 +1,326 @@
+"""Structural validation and repair of behavior trees (DESIGN.md section 7).
+
+Reads an untrusted document tolerantly (lxml recover mode, no entities, no network), then
+repairs what can be repaired without knowing any object: prose or code fences around the XML,
+unclosed tags, a missing ``root`` / ``BehaviorTree`` / ``TreeNodesModel``, misspelled node
+names, missing attributes (taken from the same node of the previous plan, or defaults),
+target-pose numbering and durations. Every repair is recorded in words. What cannot be
+repaired raises :class:`RepairError`; the caller keeps its previous plan.
+
+Reading a target-pose text is delegated to ``read_target`` so that the semantic layer can match
+labels against the catalog while this module stays object-agnostic.
+"""
+
+from __future__ import annotations
+
+import difflib
+import re
+from collections import defaultdict
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from typing import NamedTuple
+
+from lxml import etree
+
+from replan.errors import LabelError, PlanError
+
+from .model import NODE_TYPES, BehaviorTree, ExecTrajectory, Grasp, Node, Sequence
+from .payload import TargetPose, Waypoint
+from .safexml import MAX_XML_BYTES, check_untrusted, parse_element
+from .xmlio import parse_target
+
+DEFAULT_DURATION_S = 2.0
+DEFAULT_STIFFNESS = "medium"
+LEAF_TAGS = frozenset(t for t, c in NODE_TYPES.items() if c.kind != "Control")
+
+TargetReader = Callable[[str, Mapping[str, str]], tuple[TargetPose, list[str]]]
+"""(label text, node attributes) -> (target pose, repairs made reading it)."""
+
+_TP_NAME = re.compile(r"^target[-_ ]?pose[-_ ]?(\d+)$", re.IGNORECASE)
+_DUR_NAME = re.compile(r"^duration[-_ ]?(\d+)$", re.IGNORECASE)
+_START = re.compile(r"<(\?xml|root\b|BehaviorTree\b|" + "|".join(NODE_TYPES) + r")", re.IGNORECASE)
+_FENCE = re.compile(r"```[a-zA-Z]*\s*\n?(.*?)```", re.DOTALL)
+_CTRL = re.compile(r"[\x00-\x08\x0b\x0c\x0e-\x1f]")
+_GRASP_ACTIONS = {"close": "close", "closed": "close", "grasp": "close", "grab": "close",
+                  "pick": "close", "open": "open", "opened": "open", "release": "open",
+                  "drop": "open", "place": "open"}
+_STIFFNESS = {"low": "low", "soft": "low", "compliant": "low", "medium": "medium",
+              "normal": "medium", "default": "medium", "high": "high", "stiff": "high",
+              "hard": "high", "rigid": "high"}
+
+
+class RepairError(PlanError):
+    """A document that cannot be turned into a valid plan; ``repairs`` were tried before."""
+
+    def __init__(self, message: str, repairs: tuple[str, ...] = ()) -> None:
+        self.repairs = repairs
+        super().__init__(message)
+
+
+class RepairResult(NamedTuple):
+    tree: BehaviorTree
+    repairs: tuple[str, ...]
+
+
+@dataclass
+class _Ctx:
+    previous: BehaviorTree | None
+    read_target: TargetReader
+    repairs: list[str]
+    counts: dict[str, int]
+
+    def fix(self, message: str) -> None:
+        if message not in self.repairs:
+            self.repairs.append(message)
+
+    def previous_node(self, tag: str) -> Node | None:
+        """The node of the previous plan that corresponds to the current one (same tag, same rank)."""
+        if self.previous is None:
+            return None
+        k = self.counts[tag] - 1
+        same = [n for _, n in self.previous.walk() if n.tag == tag]
+        return same[k] if k < len(same) else None
+
+
+def _default_reader(text: str, attrs: Mapping[str, str]) -> tuple[TargetPose, list[str]]:
+    return parse_target(text), []
+
+
+def repair_text(
+    text: str | bytes,
+    *,
+    previous: BehaviorTree | None = None,
+    read_target: TargetReader | None = None,
+    max_bytes: int = MAX_XML_BYTES,
+) -> RepairResult:
+    """Parse, check and repair a plan document; raise :class:`RepairError` if it cannot be."""
+    text = check_untrusted(text, max_bytes)
+    ctx = _Ctx(previous, read_target or _default_reader, [], defaultdict(int))
+    xml = _extract_xml(text, ctx)
+    root = _parse(xml, ctx)
+    tree_el = _find_tree(root, ctx)
+    kids = [el for el in tree_el if isinstance(el.tag, str)]
+    if not kids:
+        raise RepairError("the behavior tree is empty: no node inside <BehaviorTree>", tuple(ctx.repairs))
+    nodes = [n for el in kids for n in _node(el, ctx)]
+    if not nodes:
+        raise RepairError("the behavior tree has no usable node", tuple(ctx.repairs))
+    if len(nodes) == 1:
+        top = nodes[0]
+    else:
+        ctx.fix(f"wrapped the {len(nodes)} top-level nodes in a Sequence")
+        top = Sequence(children=tuple(nodes))
+    tree_id = tree_el.get("ID") or "MainTree"
+    if not re.fullmatch(r"[A-Za-z][A-Za-z0-9_\-]*", tree_id):
+        ctx.fix(f"renamed the tree '{tree_id[:40]}' to 'MainTree'")
+        tree_id = "MainTree"
+    return RepairResult(BehaviorTree(top, tree_id), tuple(ctx.repairs))
+
+
+def _extract_xml(text: str, ctx: _Ctx) -> str:
+    if _CTRL.search(text):
+        text = _CTRL.sub("", text)
+        ctx.fix("removed control characters")
+    fenced = _FENCE.search(text)
+    if fenced and _START.search(fenced.group(1)):
+        if text.strip() != fenced.group(0).strip():
+            ctx.fix("removed the text around the XML")
+        text = fenced.group(1)
+    m = _START.search(text)
+    if m is None:
+        raise RepairError("no behavior-tree XML found in the text (expected <root>, <BehaviorTree> or a node)")
+    end = text.rfind(">")
+    if end < m.start():
+        raise RepairError("the XML is cut off right after its first tag")
+    inner = text[m.start(): end + 1]
+    if text[: m.start()].strip() or text[end + 1:].strip():
+        ctx.fix("removed the text around the XML")
+    return inner
+
+
+def _parse(xml: str, ctx: _Ctx) -> etree._Element:
+    try:
+        return parse_element(xml)
+    except etree.XMLSyntaxError:
+        pass
+    try:
+        root = parse_element(xml, recover=True)
+    except etree.XMLSyntaxError as exc:
+        raise RepairError(f"the XML is too broken to repair: {exc}", tuple(ctx.repairs)) from exc
+    if root is None:
+        raise RepairError("the XML is too broken to repair", tuple(ctx.repairs))
+    ctx.fix("closed unclosed or mismatched XML tags")
+    return root
+
+
+def _canonical_tag(tag: str, ctx: _Ctx) -> str | None:
+    if tag in NODE_TYPES or tag in ("root", "BehaviorTree", "TreeNodesModel"):
+        return tag
+    lowered = {t.lower(): t for t in (*NODE_TYPES, "root", "BehaviorTree", "TreeNodesModel")}
+    if tag.lower() in lowered:
+        return lowered[tag.lower()]
+    close = difflib.get_close_matches(tag.lower(), list(lowered), n=1, cutoff=0.75)
+    return lowered[close[0]] if close else None
+
+
+def _find_tree(root: etree._Element, ctx: _Ctx) -> etree._Element:
+    tag = _canonical_tag(str(root.tag), ctx)
+    if tag == "root":
+        if root.tag != "root":
+            ctx.fix(f"'{root.tag}' read as 'root'")
+        if next(root.iter("TreeNodesModel"), None) is None:
+            ctx.fix("added the missing TreeNodesModel")
+        trees = [el for el in root if isinstance(el.tag, str) and _canonical_tag(str(el.tag), ctx) == "BehaviorTree"]
+        if not trees:
+            nodes = [el for el in root if isinstance(el.tag, str) and el.tag != "TreeNodesModel"]
+            if not nodes:
+                raise RepairError("<root> holds no <BehaviorTree> and no node", tuple(ctx.repairs))
+            ctx.fix("added the missing <BehaviorTree ID=\"MainTree\">")
+            holder = etree.Element("BehaviorTree", ID="MainTree")
+            holder.extend(nodes)
+            return holder
+        main = root.get("main_tree_to_execute")
+        chosen = next((t for t in trees if t.get("ID") == main), None)
+        if chosen is None:
+            if len(trees) > 1:
+                raise RepairError(
+                    f"{len(trees)} trees and main_tree_to_execute names none of them", tuple(ctx.repairs))
+            chosen = trees[0]
+        return chosen
+    if tag == "BehaviorTree":
+        ctx.fix("added the missing <root> and TreeNodesModel")
+        return root
+    ctx.fix("added the missing <root>, <BehaviorTree> and TreeNodesModel")
+    holder = etree.Element("BehaviorTree", ID="MainTree")
+    holder.append(root)
+    return holder
+
+
+def _node(el: etree._Element, ctx: _Ctx) -> list[Node]:
+    """The node(s) an element stands for: a leaf that wrongly holds children yields them after it."""
+    raw = str(el.tag)
+    tag = _canonical_tag(raw, ctx)
+    if tag == "TreeNodesModel":
+        return []
+    if tag is None or tag not in NODE_TYPES:
+        raise RepairError(
+            f"unknown node <{raw[:40]}>; known nodes: {', '.join(NODE_TYPES)}", tuple(ctx.repairs))
+    if tag != raw:
+        ctx.fix(f"node '{raw}' read as '{tag}'")
+    ctx.counts[tag] += 1
+    kids = [c for c in el if isinstance(c.tag, str)]
+    if tag in LEAF_TAGS:
+        node = _grasp(el, ctx) if tag == "Grasp" else _exec(el, ctx)
+        if not kids:
+            return [node]
+        ctx.fix(f"moved {len(kids)} node(s) out of {tag}, which cannot have children")
+        return [node, *[n for c in kids for n in _node(c, ctx)]]
+    children = tuple(n for c in kids for n in _node(c, ctx))
+    _drop_unknown_attrs(el, tag, {"name"}, ctx)
+    if not children:
+        ctx.fix(f"removed an empty {tag}")
+        return []
+    return [Sequence(children=children, name=el.get("name"))]
+
+
+def _drop_unknown_attrs(el: etree._Element, tag: str, allowed: set[str], ctx: _Ctx) -> None:
+    for a in el.attrib:
+        name = str(a)
+        if name not in allowed and not _TP_NAME.match(name) and not _DUR_NAME.match(name):
+            ctx.fix(f"dropped the unknown attribute '{name[:40]}' of {tag}")
+
+
+def _attr(el: etree._Element, name: str) -> str | None:
+    for k, v in el.attrib.items():
+        if str(k).lower() == name:
+            value = str(v).strip()
+            return value or None
+    return None
+
+
+def _from_previous(el: etree._Element, tag: str, name: str, ctx: _Ctx) -> str:
+    value = _attr(el, name)
+    if value is not None:
+        return value
+    prev = ctx.previous_node(tag)
+    if prev is not None and name in prev.ports():
+        value = prev.ports()[name]
+        ctx.fix(f"filled the missing {name}='{value}' of {tag} from the previous plan")
+        return value
+    raise RepairError(f"<{tag}> lacks '{name}' and no previous plan has it", tuple(ctx.repairs))
+
+
+def _grasp(el: etree._Element, ctx: _Ctx) -> Grasp:
+    _drop_unknown_attrs(el, "Grasp", {"object", "action"}, ctx)
+    obj = _from_previous(el, "Grasp", "object", ctx)
+    raw = _from_previous(el, "Grasp", "action", ctx)
+    action = _GRASP_ACTIONS.get(raw.lower())
+    if action is None:
+        raise RepairError(f"Grasp action '{raw[:40]}' is neither close nor open", tuple(ctx.repairs))
+    if action != raw:
+        ctx.fix(f"Grasp action '{raw}' read as '{action}'")
+    return Grasp(obj, action)  # type: ignore[arg-type]
+
+
+def _exec(el: etree._Element, ctx: _Ctx) -> ExecTrajectory:
+    _drop_unknown_attrs(el, "ExecTrajectory", {"object", "reference", "stiffness"}, ctx)
+    obj = _from_previous(el, "ExecTrajectory", "object", ctx)
+    ref = _from_previous(el, "ExecTrajectory", "reference", ctx)
+    raw_stiff = _attr(el, "stiffness")
+    if raw_stiff is None:
+        stiffness = DEFAULT_STIFFNESS
+        ctx.fix(f"filled the missing stiffness = {DEFAULT_STIFFNESS}")
+    else:
+        stiffness = _STIFFNESS.get(raw_stiff.lower(), "")
+        if not stiffness:
+            raise RepairError(f"stiffness '{raw_stiff[:40]}' is not one of low, medium, high", tuple(ctx.repairs))
+        if stiffness != raw_stiff:
+            ctx.fix(f"stiffness '{raw_stiff}' read as '{stiffness}'")
+    tps: dict[int, str] = {}
+    durs: dict[int, str] = {}
+    for k, v in el.attrib.items():
+        name = str(k)
+        if m := _TP_NAME.match(name):
+            idx = int(m.group(1))
+            if name not in (f"target-pose_{idx}", f"target_pose_{idx}"):
+                ctx.fix(f"attribute '{name}' read as 'target-pose_{idx}'")
+            if idx in tps:
+                raise RepairError(f"target pose {idx} is given twice", tuple(ctx.repairs))
+            tps[idx] = str(v)
+        elif m := _DUR_NAME.match(name):
+            durs[int(m.group(1))] = str(v)
+    if not tps:
+        raise RepairError(f"ExecTrajectory of {obj} has no target poses", tuple(ctx.repairs))
+    order = sorted(tps)
+    if order != list(range(1, len(order) + 1)):
+        ctx.fix(f"renumbered target poses 1..{len(order)} (were {', '.join(map(str, order))})")
+    for extra in sorted(set(durs) - set(tps)):
+        ctx.fix(f"dropped duration_{extra}, which has no target pose")
+    waypoints = []
+    for new_i, old_i in enumerate(order, start=1):
+        attrs = {str(k): str(v) for k, v in el.attrib.items()}
+        try:
+            target, label_fixes = ctx.read_target(tps[old_i].strip(), attrs)
+        except (LabelError, PlanError) as exc:
+            raise RepairError(f"target-pose_{new_i}: {exc}", tuple(ctx.repairs)) from exc
+        for f in label_fixes:
+            ctx.fix(f"target-pose_{new_i}: {f}")
+        waypoints.append(Waypoint(target, _duration(durs.get(old_i), new_i, ctx)))
+    kinds = {type(w.target) for w in waypoints}
+    if len(kinds) > 1:
+        raise RepairError("an ExecTrajectory mixes numeric poses and semantic labels", tuple(ctx.repairs))
+    return ExecTrajectory(obj, ref, stiffness, tuple(waypoints))  # type: ignore[arg-type]
+
+
+def _duration(raw: str | None, i: int, ctx: _Ctx) -> float:
+    if raw is None:
+        ctx.fix(f"filled duration_{i} = {DEFAULT_DURATION_S} s")
+        return DEFAULT_DURATION_S
+    m = re.fullmatch(r"\s*([0-9]*\.?[0-9]+(?:[eE][-+]?\d+)?)\s*(s|sec|secs|seconds?)?\s*", raw)
+    value = float(m.group(1)) if m else float("nan")
+    if not (0.0 < value < 3600.0):
+        ctx.fix(f"duration_{i}='{raw[:20]}' is not a positive number of seconds; set {DEFAULT_DURATION_S} s")
+        return DEFAULT_DURATION_S
+    if m and m.group(2):
+        ctx.fix(f"duration_{i}='{raw}' read as {value:g} s")
+    return value

@@ -1,0 +1,5 @@
+"""The ``replan`` command-line interface."""
+
+from .main import build_parser, main
+
+__all__ = ["build_parser", "main"]

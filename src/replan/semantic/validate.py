@@ -1,0 +1,79 @@
+"""Validation and repair of whole plans: structure (``replan.bt.repair``) plus labels and names
+against the catalog. The result is a valid tree and the repairs in words, or an error that says
+what failed, so the caller always keeps its previous plan."""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Mapping
+from dataclasses import replace
+
+from replan.bt import BehaviorTree, ExecTrajectory, Grasp, NumericPose, TargetPose
+from replan.bt.repair import RepairError, RepairResult, repair_text
+from replan.bt.xmlio import parse_target
+from replan.catalog import Catalog
+from replan.errors import CatalogError, LabelError, PlanError
+from replan.geometry import is_rigid
+
+from .labels import read_label
+
+__all__ = ["RepairError", "RepairResult", "validate_plan"]
+
+
+def validate_plan(
+    text: str | bytes,
+    catalog: Catalog,
+    previous: BehaviorTree | None = None,
+) -> RepairResult:
+    """Parse, check and repair a plan (exeBT or SemBT) against the catalog.
+
+    ``previous`` is the plan this one replaces: missing object or reference attributes are
+    taken from it. Raises :class:`RepairError` (a :class:`PlanError`) when it cannot be repaired.
+    """
+    name_fixes: list[str] = []
+
+    def resolve(name: str, what: str) -> str:
+        if name in catalog:
+            return name
+        close = difflib.get_close_matches(name.lower(), list(catalog.names), n=1, cutoff=0.75)
+        if close:
+            name_fixes.append(f"{what} '{name}' read as '{close[0]}'")
+            return close[0]
+        raise RepairError(f"unknown {what} '{name}'; known: {', '.join(catalog.names)}")
+
+    def read_target(text: str, attrs: Mapping[str, str]) -> tuple[TargetPose, list[str]]:
+        try:
+            target = parse_target(text)
+        except LabelError:
+            target = None
+        if isinstance(target, NumericPose):
+            if not is_rigid(target.matrix, atol=1e-4):
+                raise PlanError("the 16 numbers are not a rigid transform (rotation and last row 0 0 0 1)")
+            return target, []
+        ref_raw = next((v for k, v in attrs.items() if k.lower() == "reference"), None)
+        if ref_raw is None:
+            if previous is not None:
+                ref_raw = next((t.reference for _, t in previous.trajectories()), None)
+            if ref_raw is None:
+                raise PlanError("the label needs the ExecTrajectory's reference object")
+        ref = resolve(ref_raw.strip(), "reference object")
+        try:
+            return read_label(text, catalog.ip_names(ref), ref)
+        except CatalogError as exc:
+            raise PlanError(str(exc)) from exc
+
+    result = repair_text(text, previous=previous, read_target=read_target)
+    tree = result.tree
+    for path, node in list(tree.walk()):
+        if isinstance(node, ExecTrajectory):
+            new: ExecTrajectory | Grasp = replace(
+                node, object=resolve(node.object, "object"), reference=resolve(node.reference, "reference object")
+            )
+        elif isinstance(node, Grasp):
+            new = replace(node, object=resolve(node.object, "object"))
+        else:
+            continue
+        if new != node:
+            tree = tree.replace_at(path, new)
+    repairs = tuple(dict.fromkeys((*result.repairs, *name_fixes)))
+    return RepairResult(tree, repairs)
