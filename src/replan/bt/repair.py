@@ -34,7 +34,7 @@ DEFAULT_STIFFNESS = "medium"
 LEAF_TAGS = frozenset(t for t, c in NODE_TYPES.items() if c.kind != "Control")
 
 TargetReader = Callable[[str, Mapping[str, str]], tuple[TargetPose, list[str]]]
-"""(label text, node attributes) -> (target pose, repairs made reading it)."""
+"""(label text, the node's object/reference/stiffness) -> (target pose, repairs made reading it)."""
 
 _TP_NAME = re.compile(r"^target[-_ ]?pose[-_ ]?(\d+)$", re.IGNORECASE)
 _DUR_NAME = re.compile(r"^duration[-_ ]?(\d+)$", re.IGNORECASE)
@@ -297,8 +297,8 @@ def _exec(el: etree._Element, ctx: _Ctx) -> ExecTrajectory:
     for extra in sorted(set(durs) - set(tps)):
         ctx.fix(f"dropped duration_{extra}, which has no target pose")
     waypoints = []
+    attrs = {"object": obj, "reference": ref, "stiffness": stiffness}
     for new_i, old_i in enumerate(order, start=1):
-        attrs = {str(k): str(v) for k, v in el.attrib.items()}
         try:
             target, label_fixes = ctx.read_target(tps[old_i].strip(), attrs)
         except (LabelError, PlanError) as exc:

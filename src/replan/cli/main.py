@@ -14,7 +14,7 @@ from collections.abc import Sequence
 
 from replan.errors import ReplanError
 
-COMMAND_MODULES = ("replan.cli.core",)
+COMMAND_MODULES = ("replan.cli.core", "replan.cli.demo")
 """Modules that add subcommands, in the order ``replan --help`` lists them."""
 
 

@@ -12,12 +12,13 @@ from collections.abc import Mapping
 from dataclasses import dataclass, replace
 
 import numpy as np
+from scipy.spatial.transform import Rotation
 
 from replan.bt import AXES, BehaviorTree, ExecTrajectory, NumericPose, SemanticLabel, Waypoint
 from replan.bt.payload import Axis, Vertical
 from replan.catalog import Catalog
 from replan.errors import PlanError
-from replan.geometry import Array, euler_of, wrap_deg
+from replan.geometry import EULER_SEQ, Array, euler_of, wrap_deg
 
 DEFAULT_GRID_DEG: tuple[int, ...] = (0, 45, 90, 135, 180, -135, -90, -45)
 
@@ -86,28 +87,36 @@ def encode_pose(
     params: EncoderParams = EncoderParams(),
 ) -> SemanticLabel:
     """The label of one target pose given the previous one of the same trajectory."""
-    p = np.asarray(T_bkg_m)[:3, 3]
-    ip = nearest_ip(p, ips)
-    vertical = vertical_label(float(p[2] - ips[ip][2]), params.z_th_m)
     e = np.degrees(euler_of(T_bkg_m))
     e_prev = None if prev_T_bkg_m is None else np.degrees(euler_of(prev_T_bkg_m))
-    k = main_axis(e, e_prev, prev_axis, params.min_axis_change_deg)
-    return SemanticLabel(ip, vertical, AXES[k], snap_angle(float(e[k]), params.angle_grid_deg))
+    return _label(np.asarray(T_bkg_m)[:3, 3], e, e_prev, prev_axis, ips, params)
+
+
+def _label(p: Array, e_deg: Array, e_prev_deg: Array | None, prev_axis: Axis | None,
+           ips: Mapping[str, tuple[float, float, float]], params: EncoderParams) -> SemanticLabel:
+    ip = nearest_ip(p, ips)
+    vertical = vertical_label(float(p[2] - ips[ip][2]), params.z_th_m)
+    k = main_axis(e_deg, e_prev_deg, prev_axis, params.min_axis_change_deg)
+    return SemanticLabel(ip, vertical, AXES[k], snap_angle(float(e_deg[k]), params.angle_grid_deg))
 
 
 def encode_trajectory(node: ExecTrajectory, catalog: Catalog,
                       params: EncoderParams = EncoderParams()) -> ExecTrajectory:
     ips = catalog.get(node.reference).interaction_points
-    out: list[Waypoint] = []
-    prev_T: Array | None = None
     prev_axis: Axis = catalog.get(node.object).label_axis
     for i, w in enumerate(node.waypoints, start=1):
         if not isinstance(w.target, NumericPose):
             raise PlanError(f"target-pose_{i} of {node.object} is already semantic; expected numbers")
-        T = w.target.matrix
-        label = encode_pose(T, ips, prev_T, prev_axis, params)
+    if not node.waypoints:
+        return node
+    Ts = np.array([w.target.values for w in node.waypoints], dtype=float).reshape(-1, 4, 4)
+    eulers = np.degrees(Rotation.from_matrix(Ts[:, :3, :3]).as_euler(EULER_SEQ))
+    out: list[Waypoint] = []
+    e_prev: Array | None = None
+    for T, e, w in zip(Ts, eulers, node.waypoints, strict=True):
+        label = _label(T[:3, 3], e, e_prev, prev_axis, ips, params)
         out.append(Waypoint(label, w.duration_s))
-        prev_T, prev_axis = T, label.axis
+        e_prev, prev_axis = e, label.axis
     return node.with_waypoints(tuple(out))
 
 

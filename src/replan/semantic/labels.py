@@ -35,7 +35,8 @@ AXIS_WORDS: dict[str, Axis] = {
     "rotation": "turning", "rotate": "turning", "rotated": "turning", "heading": "turning",
 }
 _TOKEN_SYNONYMS = {"middle": "mid", "midpoint": "mid", "centre": "center", "centred": "center",
-                   "centered": "center", "corners": "corner", "edges": "edge"}
+                   "centered": "center", "central": "center", "corners": "corner", "edges": "edge",
+                   "upper": "top", "lower": "bottom", "rims": "rim"}
 _FILLER = {"the", "of", "at", "point", "a", "s", "to", "on", "side"}
 _NUMBER = re.compile(r"(?<![\w.])([+\-−–]?\s*\d+(?:\.\d+)?)")
 
@@ -53,27 +54,37 @@ def ip_tokens(name: str, drop: Sequence[str] = ()) -> frozenset[str]:
 
 
 def match_ip(text: str, ips: Sequence[str], obj: str = "object") -> str:
-    """The catalog IP that ``text`` names; unknown or ambiguous names list the choices."""
+    """The catalog IP that ``text`` names; unknown or ambiguous names list the choices.
+
+    Words are compared as a bag (order, hyphens and synonyms ignored); a misspelled word is
+    corrected only towards a word of the catalog's IP vocabulary, so a typo can never turn
+    "bottom" into "top". A partial name ("bottom left") is accepted when exactly one IP has
+    all its words."""
     if text in ips:
         return text
     drop = tuple(re.findall(r"[a-z]+", obj.lower()))
-    want = ip_tokens(text, drop)
-    exact = [ip for ip in ips if ip_tokens(ip, drop) == want]
+    bags = {ip: ip_tokens(ip, drop) for ip in ips}
+    vocab = sorted(set().union(*bags.values())) if bags else []
+    want = set()
+    for token in ip_tokens(text, drop):
+        if token in vocab:
+            want.add(token)
+            continue
+        close = difflib.get_close_matches(token, vocab, n=2, cutoff=0.75)
+        if not close or (len(close) == 2 and _ratio(token, close[0]) - _ratio(token, close[1]) < 0.1):
+            raise UnknownInteractionPointError(text.strip(), obj, ips)
+        want.add(close[0])
+    exact = [ip for ip, bag in bags.items() if bag == want]
     if len(exact) == 1:
         return exact[0]
-    if want:
-        supersets = [ip for ip in ips if want <= ip_tokens(ip, drop)]
-        if len(supersets) == 1:
-            return supersets[0]
-    canon = {" ".join(sorted(ip_tokens(ip, drop))): ip for ip in ips}
-    close = difflib.get_close_matches(" ".join(sorted(want)), list(canon), n=2, cutoff=0.8)
-    if len(close) == 1 or (len(close) == 2 and _ratio(want, close[0]) - _ratio(want, close[1]) > 0.1):
-        return canon[close[0]]
+    supersets = [ip for ip, bag in bags.items() if want and want <= bag]
+    if len(supersets) == 1:
+        return supersets[0]
     raise UnknownInteractionPointError(text.strip(), obj, ips)
 
 
-def _ratio(want: frozenset[str], candidate: str) -> float:
-    return difflib.SequenceMatcher(None, " ".join(sorted(want)), candidate).ratio()
+def _ratio(a: str, b: str) -> float:
+    return difflib.SequenceMatcher(None, a, b).ratio()
 
 
 def _find_word(text: str, table: dict[str, str]) -> tuple[str | None, str]:

@@ -50,13 +50,7 @@ def validate_plan(
             if not is_rigid(target.matrix, atol=1e-4):
                 raise PlanError("the 16 numbers are not a rigid transform (rotation and last row 0 0 0 1)")
             return target, []
-        ref_raw = next((v for k, v in attrs.items() if k.lower() == "reference"), None)
-        if ref_raw is None:
-            if previous is not None:
-                ref_raw = next((t.reference for _, t in previous.trajectories()), None)
-            if ref_raw is None:
-                raise PlanError("the label needs the ExecTrajectory's reference object")
-        ref = resolve(ref_raw.strip(), "reference object")
+        ref = resolve(attrs["reference"].strip(), "reference object")
         try:
             return read_label(text, catalog.ip_names(ref), ref)
         except CatalogError as exc:

@@ -1,0 +1,119 @@
+"""The demonstration scripts: what the hand does in the cleaning and pouring demos.
+
+A script moves the manipulated object o_m through scripted key poses ``T_bkg_m`` (the pose of
+o_m's reference point frame in o_bkg's frame) with minimum-jerk moves and pauses; the hand
+reaches, grasps, carries o_m (rigidly, plus tremor) and releases it or keeps holding it.
+Each key pose carries the vertical error [m] that the perception-error model gives its
+perceived height (the paper's wrong labels).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from replan.catalog import Catalog
+from replan.geometry import Array, make_pose, pose_from_euler
+
+TASKS = ("cleaning", "pouring")
+
+
+@dataclass(frozen=True)
+class KeyPose:
+    """A scripted key pose of o_m's reference point in o_bkg's frame and how it is reached."""
+
+    T_bkg_m: Array
+    move_s: float
+    pause_s: float
+    scrub: bool = False
+    dz_error_m: float = 0.0
+
+
+@dataclass(frozen=True)
+class TaskScript:
+    """Everything that defines one task's demonstration (world = the table's body frame)."""
+
+    task: str
+    o_m: str
+    o_bkg: str
+    T_world_bkg: Array
+    T_world_m_start: Array
+    T_m_hand: Array
+    T_world_hand_rest: Array
+    lift_T_bkg_m: Array
+    """Where o_m is carried after the grasp, high above o_bkg, before the descent."""
+    lift_s: float
+    descent_s: float
+    approach_pause_s: float
+    approach_T_bkg_m: Array
+    keys: tuple[KeyPose, ...]
+    leave_T_world_body: Array
+    """Where o_m's body is carried after the last key pose (put down, or held away)."""
+    leave_s: float
+    release: bool
+    end_hold_s: float
+    eye_world: Array
+    target_world: Array
+
+
+def _hand_grip(offset_m: tuple[float, float, float]) -> Array:
+    """A hand whose back (its marker, +z) faces the camera in front (-y), slightly upward."""
+    return pose_from_euler(np.radians([80.0, 0.0, 0.0]), offset_m)
+
+
+def cleaning_script(catalog: Catalog) -> TaskScript:
+    """Approach above the right-edge mid point, then a zig-zag over the left part of the tray."""
+    del catalog
+    T_world_tray = make_pose(t=[-0.02, 0.22, 0.04])
+    deg = np.radians
+
+    def on_tray(x: float, y: float, z: float, turn_deg: float) -> Array:
+        return pose_from_euler(deg([0.0, 0.0, turn_deg]), [x, y, z])
+
+    keys = (
+        KeyPose(on_tray(-0.20, -0.15, 0.0, 3.0), 1.8, 0.8, scrub=True, dz_error_m=0.024),
+        KeyPose(on_tray(0.0, 0.0, 0.0, -4.0), 1.3, 0.7, scrub=True, dz_error_m=-0.026),
+        KeyPose(on_tray(-0.20, 0.0, 0.0, 2.0), 1.3, 0.7, scrub=True, dz_error_m=0.026),
+        KeyPose(on_tray(0.0, 0.15, 0.0, -2.0), 1.4, 0.7, scrub=True, dz_error_m=-0.048),
+    )
+    return TaskScript(
+        task="cleaning", o_m="sponge", o_bkg="tray", T_world_bkg=T_world_tray,
+        T_world_m_start=make_pose(t=[0.40, 0.03, 0.0]),
+        T_m_hand=_hand_grip((0.0, 0.055, 0.06)),
+        T_world_hand_rest=_hand_grip((0.47, -0.12, 0.12)),
+        lift_T_bkg_m=on_tray(0.21, 0.0, 0.25, 0.0), lift_s=1.4, descent_s=1.0,
+        approach_pause_s=0.5, approach_T_bkg_m=on_tray(0.20, 0.0, 0.06, 0.0),
+        keys=keys, leave_T_world_body=make_pose(t=[0.40, 0.03, 0.0]), leave_s=1.8, release=True,
+        end_hold_s=0.6, eye_world=np.array([0.06, -0.40, 0.74]),
+        target_world=np.array([0.06, 0.17, 0.03]),
+    )
+
+
+def pouring_script(catalog: Catalog) -> TaskScript:
+    """Approach with the spout above the left rim, upright; pour in two tilting steps."""
+    ips = catalog.get("glass").interaction_points
+    left, right = np.array(ips["left rim"]), np.array(ips["right rim"])
+    deg = np.radians
+
+    def spout(p: Array, dz: float, tilt_deg: float) -> Array:
+        return pose_from_euler(deg([0.0, tilt_deg, 0.0]), p + [0.0, 0.0, dz])
+
+    keys = (
+        KeyPose(spout(right, 0.025, -45.0), 1.6, 0.6, dz_error_m=-0.055),
+        KeyPose(spout(right, 0.06, -84.0), 1.4, 0.7, dz_error_m=0.0),
+    )
+    return TaskScript(
+        task="pouring", o_m="jug", o_bkg="glass", T_world_bkg=make_pose(t=[0.0, 0.24, 0.0]),
+        T_world_m_start=make_pose(t=[-0.32, 0.16, 0.0]),
+        T_m_hand=_hand_grip((0.095, 0.0, 0.10)),
+        T_world_hand_rest=_hand_grip((-0.10, -0.14, 0.14)),
+        lift_T_bkg_m=spout(left, 0.36, 0.0), lift_s=1.6, descent_s=1.0,
+        approach_pause_s=0.5, approach_T_bkg_m=spout(left, 0.22, 0.0),
+        keys=keys, leave_T_world_body=make_pose(t=[-0.22, 0.10, 0.22]), leave_s=1.8,
+        release=False, end_hold_s=1.0, eye_world=np.array([-0.02, -0.40, 0.76]),
+        target_world=np.array([-0.02, 0.18, 0.12]),
+    )
+
+
+SCRIPTS = {"cleaning": cleaning_script, "pouring": pouring_script}

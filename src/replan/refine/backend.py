@@ -1,0 +1,190 @@
+"""The refinement backend interface and the registry the application owns (DESIGN.md section 8).
+
+A backend turns (SemBT_j, request) into a :class:`Proposal`: the proposed tree plus everything
+worth keeping (raw model outputs, repairs, what it did in words, what it did not understand).
+Backends are found by name in a :class:`BackendRegistry` object created by the application;
+there is no module-level registry. Built-ins register through :func:`register_builtins`, exactly
+as a plugin does through the ``replan.backends`` entry-point group: a ``register(registry)``
+function.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterator, Mapping, Sequence
+from dataclasses import dataclass, field
+from importlib import metadata
+from pathlib import Path
+from typing import Literal, Protocol, runtime_checkable
+
+from replan.bt import BehaviorTree
+from replan.catalog import Catalog
+from replan.errors import ReplanError
+
+Mode = Literal["xml", "edits"]
+MODES: tuple[Mode, ...] = ("xml", "edits")
+ENTRY_POINT_GROUP = "replan.backends"
+
+
+class RefineError(ReplanError):
+    """A backend could not produce a valid plan; the previous plan stays.
+
+    ``raw_outputs`` keeps what the model answered on each attempt (stored in the session),
+    ``repairs`` what was repaired before the failure.
+    """
+
+    def __init__(self, message: str, raw_outputs: Sequence[str] = (), repairs: Sequence[str] = ()) -> None:
+        self.raw_outputs = tuple(raw_outputs)
+        self.repairs = tuple(repairs)
+        super().__init__(message)
+
+
+class BackendError(ReplanError):
+    """A backend cannot be created (unknown name, bad configuration)."""
+
+
+@dataclass(frozen=True)
+class Proposal:
+    """What a backend proposes for one request.
+
+    ``tree`` is a valid SemBT (already validated and repaired by the backend);
+    ``raw_outputs`` the model's answers, one per attempt (empty for the interpreter);
+    ``repairs`` the fixes made while reading them; ``messages`` what was done, in words;
+    ``not_understood`` the parts of the request that were not acted upon.
+    """
+
+    tree: BehaviorTree
+    raw_outputs: tuple[str, ...] = ()
+    repairs: tuple[str, ...] = ()
+    messages: tuple[str, ...] = ()
+    not_understood: tuple[str, ...] = ()
+
+
+@runtime_checkable
+class Backend(Protocol):
+    """Anything that refines a semantic plan from one request."""
+
+    @property
+    def name(self) -> str:
+        """A short name stored with every request (``interpreter``, ``openai:gpt-4o``)."""
+        ...
+
+    def refine(
+        self, sem: BehaviorTree, request: str, catalog: Catalog, history: Sequence[str] = ()
+    ) -> Proposal:
+        """Propose SemBT_{j+1}; raise :class:`RefineError` (or another ReplanError) on failure.
+
+        ``history`` holds the earlier requests of the session, oldest first; backends may ignore it.
+        """
+        ...
+
+
+@dataclass(frozen=True)
+class BackendOptions:
+    """What the CLI or the web UI passes to a backend factory.
+
+    ``extra`` carries backend-specific settings as text (``--backend-option key=value``).
+    """
+
+    mode: Mode = "xml"
+    llm_config: Path | None = None
+    extra: Mapping[str, str] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        if self.mode not in MODES:
+            raise BackendError(f"unknown mode '{self.mode}'; valid modes: {', '.join(MODES)}")
+
+
+BackendFactory = Callable[[BackendOptions], Backend]
+
+
+@dataclass(frozen=True)
+class BackendInfo:
+    name: str
+    factory: BackendFactory
+    description: str
+
+
+class BackendRegistry:
+    """Backends by name. Create one per application; :func:`default_registry` fills one."""
+
+    def __init__(self) -> None:
+        self._backends: dict[str, BackendInfo] = {}
+
+    def register(self, name: str, factory: BackendFactory, description: str = "") -> None:
+        if not name or not name.replace("-", "").replace("_", "").isalnum():
+            raise BackendError(f"backend name '{name}' must be letters, digits, '-' or '_'")
+        if name in self._backends:
+            raise BackendError(f"backend '{name}' is already registered")
+        self._backends[name] = BackendInfo(name, factory, description)
+
+    def create(self, name: str, options: BackendOptions | None = None) -> Backend:
+        try:
+            info = self._backends[name]
+        except KeyError:
+            raise BackendError(f"unknown backend '{name}'; known: {', '.join(self.names) or 'none'}") from None
+        return info.factory(options or BackendOptions())
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        return tuple(self._backends)
+
+    def __contains__(self, name: object) -> bool:
+        return name in self._backends
+
+    def __iter__(self) -> Iterator[BackendInfo]:
+        return iter(self._backends.values())
+
+
+def register_builtins(registry: BackendRegistry) -> None:
+    """The built-in backends, registered the way a plugin registers its own."""
+    registry.register("interpreter", _interpreter, "offline deterministic interpreter (default, no network)")
+    registry.register("openai", _openai, "any OpenAI-compatible chat endpoint (OpenAI, Ollama, vLLM, ...)")
+    registry.register("scripted", _scripted, "replays recorded answers (tests, demos): answers=FILE.json")
+
+
+def load_plugins(registry: BackendRegistry, group: str = ENTRY_POINT_GROUP) -> list[str]:
+    """Call ``register(registry)`` of every installed plugin; return the plugin names loaded."""
+    loaded = []
+    for ep in metadata.entry_points(group=group):
+        register = ep.load()
+        register(registry)
+        loaded.append(ep.name)
+    return loaded
+
+
+def default_registry(plugins: bool = True) -> BackendRegistry:
+    """A fresh registry with the built-ins and (optionally) installed plugins."""
+    registry = BackendRegistry()
+    register_builtins(registry)
+    if plugins:
+        load_plugins(registry)
+    return registry
+
+
+# ----------------------------------------------------------------------------- built-in factories
+
+
+def _interpreter(options: BackendOptions) -> Backend:
+    from .interpreter_backend import InterpreterAdapter
+
+    return InterpreterAdapter()
+
+
+def _openai(options: BackendOptions) -> Backend:
+    from .llm_config import load_llm_config
+    from .openai_backend import OpenAIBackend
+
+    return OpenAIBackend(load_llm_config(options.llm_config), mode=options.mode)
+
+
+def _scripted(options: BackendOptions) -> Backend:
+    from .chat_backend import scripted_from_options
+
+    return scripted_from_options(options)
+
+
+__all__ = [
+    "ENTRY_POINT_GROUP", "MODES", "Backend", "BackendError", "BackendFactory", "BackendInfo",
+    "BackendOptions", "BackendRegistry", "Mode", "Proposal", "RefineError", "default_registry",
+    "load_plugins", "register_builtins",
+]

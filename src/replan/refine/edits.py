@@ -1,0 +1,556 @@
+"""Typed edit operations on a SemBT, shared by the LLM ``edits`` mode and the offline interpreter.
+
+The schema (see the ``edits`` notes of issue 4) is a discriminated union on ``op``; pydantic with
+``extra="forbid"`` because it parses untrusted model output. Indices are 1-based as people say
+them: ``node`` is the ExecTrajectory's rank among the plan's ExecTrajectory nodes in document
+order, ``step`` a target-pose index inside it, ``position`` (add/remove node) a child index of
+the root Sequence. Edits apply in order, each to the tree left by the previous one; trees are
+immutable, so the input tree is never modified. Every invalid edit is an :class:`EditError`
+naming the edit, its index and the valid choices.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import re
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import replace
+from typing import Annotated, Any, Literal, NamedTuple
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
+
+from replan.bt import (
+    STIFFNESS_LEVELS,
+    BehaviorTree,
+    ControlNode,
+    ExecTrajectory,
+    Grasp,
+    Node,
+    SemanticLabel,
+    Waypoint,
+)
+from replan.bt.payload import AXES, VERTICALS
+from replan.catalog import Catalog
+from replan.errors import ReplanError
+from replan.geometry import wrap_deg
+from replan.semantic import match_ip, read_label
+from replan.semantic.labels import AXIS_WORDS, VERTICAL_WORDS
+
+DEFAULT_DURATION_S = 2.0
+MAX_TARGET_POSES = 500
+"""No edit may grow one trajectory beyond this many target poses (untrusted input)."""
+MAX_EDIT_TEXT_CHARS = 200_000
+
+_STIFFNESS_WORDS = {"low": "low", "soft": "low", "compliant": "low", "medium": "medium",
+                    "normal": "medium", "default": "medium", "high": "high", "stiff": "high",
+                    "rigid": "high", "hard": "high"}
+
+
+class EditError(ReplanError):
+    """An edit that cannot be parsed or applied; ``index`` is its 1-based rank (None: the list)."""
+
+    def __init__(self, message: str, index: int | None = None, op: str | None = None) -> None:
+        self.index = index
+        self.op = op
+        self.reason = message
+        where = f"edit {index} ({op}): " if index is not None else ""
+        super().__init__(where + message)
+
+
+def _normalise(value: Any, table: Mapping[str, str]) -> Any:
+    """A synonym ("in contact", "soft", "Tilt") read as its canonical word; others unchanged."""
+    if isinstance(value, str):
+        key = re.sub(r"\s+", " ", value.strip().lower().replace("_", " "))
+        return table.get(key, key)
+    return value
+
+
+class _Op(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class _NodeOp(_Op):
+    node: int = 1
+
+
+class SetLabel(_NodeOp):
+    """Set any subset of the label components of some target poses."""
+
+    op: Literal["set_label"] = "set_label"
+    steps: list[int]
+    ip: str | None = None
+    vertical: Literal["above", "touching", "below"] | None = None
+    axis: Literal["side bending", "tilting", "turning"] | None = None
+    angle_deg: int | None = None
+
+    @field_validator("vertical", mode="before")
+    @classmethod
+    def _vertical_word(cls, v: Any) -> Any:
+        return _normalise(v, VERTICAL_WORDS)
+
+    @field_validator("axis", mode="before")
+    @classmethod
+    def _axis_word(cls, v: Any) -> Any:
+        return _normalise(v, AXIS_WORDS)
+
+
+class Insert(_NodeOp):
+    """Insert target poses; the first gets index ``position`` (1..N+1)."""
+
+    op: Literal["insert"] = "insert"
+    position: int
+    labels: list[str]
+    durations_s: list[float] | None = None
+
+
+class Delete(_NodeOp):
+    op: Literal["delete"] = "delete"
+    steps: list[int]
+
+
+class Move(_NodeOp):
+    """Move target pose ``step`` so that it ends up with index ``to``."""
+
+    op: Literal["move"] = "move"
+    step: int
+    to: int
+
+
+class Swap(_NodeOp):
+    op: Literal["swap"] = "swap"
+    a: int
+    b: int
+
+
+class ReplaceRange(_NodeOp):
+    """Replace target poses start..end (inclusive) by ``labels``."""
+
+    op: Literal["replace_range"] = "replace_range"
+    start: int
+    end: int
+    labels: list[str]
+    durations_s: list[float] | None = None
+
+
+class RepeatRange(_NodeOp):
+    """Copy target poses start..end ``times`` times, inserted at ``position`` (default end+1)."""
+
+    op: Literal["repeat_range"] = "repeat_range"
+    start: int
+    end: int
+    times: int = 1
+    position: int | None = None
+
+
+class SetStiffness(_NodeOp):
+    op: Literal["set_stiffness"] = "set_stiffness"
+    stiffness: Literal["low", "medium", "high"]
+
+    @field_validator("stiffness", mode="before")
+    @classmethod
+    def _stiffness_word(cls, v: Any) -> Any:
+        return _normalise(v, _STIFFNESS_WORDS)
+
+
+class SetDuration(_NodeOp):
+    """Set (``duration_s``) or scale (``scale``) the durations of ``steps`` (empty: all)."""
+
+    op: Literal["set_duration"] = "set_duration"
+    steps: list[int] = Field(default_factory=list)
+    duration_s: float | None = None
+    scale: float | None = None
+
+
+class AddNode(_Op):
+    """Add a Grasp or an ExecTrajectory as child ``position`` of the root Sequence."""
+
+    op: Literal["add_node"] = "add_node"
+    position: int
+    node_type: Literal["Grasp", "ExecTrajectory"]
+    object: str
+    action: Literal["close", "open"] | None = None
+    reference: str | None = None
+    stiffness: Literal["low", "medium", "high"] | None = None
+    labels: list[str] | None = None
+    durations_s: list[float] | None = None
+
+    @field_validator("stiffness", mode="before")
+    @classmethod
+    def _stiffness_word(cls, v: Any) -> Any:
+        return _normalise(v, _STIFFNESS_WORDS)
+
+
+class RemoveNode(_Op):
+    op: Literal["remove_node"] = "remove_node"
+    position: int
+
+
+EditOp = Annotated[
+    SetLabel | Insert | Delete | Move | Swap | ReplaceRange | RepeatRange | SetStiffness
+    | SetDuration | AddNode | RemoveNode,
+    Field(discriminator="op"),
+]
+OP_NAMES = ("set_label", "insert", "delete", "move", "swap", "replace_range", "repeat_range",
+            "set_stiffness", "set_duration", "add_node", "remove_node")
+
+
+class EditList(BaseModel):
+    """What a model returns in ``edits`` mode: the edits, and optionally a message to the user."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+    edits: list[EditOp]
+    message: str | None = None
+
+
+class AppliedEdits(NamedTuple):
+    tree: BehaviorTree
+    descriptions: tuple[str, ...]
+
+
+# ----------------------------------------------------------------------------- parsing
+
+_FENCE = re.compile(r"```[a-zA-Z]*\s*\n?(.*?)```", re.DOTALL)
+
+
+def parse_edits(text: str) -> EditList:
+    """An :class:`EditList` from raw model output (JSON, possibly inside prose or code fences).
+
+    A bare list of edits or a single edit object is accepted too.
+    """
+    if not isinstance(text, str) or not text.strip():
+        raise EditError('empty answer; expected a JSON object {"edits": [...]}')
+    if len(text) > MAX_EDIT_TEXT_CHARS:
+        raise EditError(f"answer longer than {MAX_EDIT_TEXT_CHARS} characters")
+    data = _find_json(text)
+    if isinstance(data, list):
+        data = {"edits": data}
+    elif isinstance(data, dict) and "op" in data:
+        data = {"edits": [data]}
+    if not isinstance(data, dict):
+        raise EditError('the JSON is not an object; expected {"edits": [...]}')
+    try:
+        return EditList.model_validate(data)
+    except ValidationError as exc:
+        raise EditError(f"the edits do not follow the schema: {_problems(exc)}") from None
+
+
+def _find_json(text: str) -> Any:
+    candidates = [m.group(1) for m in _FENCE.finditer(text)] + [text]
+    decoder = json.JSONDecoder()
+    for chunk in candidates:
+        chunk = chunk.strip()
+        try:
+            return json.loads(chunk)
+        except ValueError:
+            pass
+        for m in re.finditer(r"[\[{]", chunk):
+            try:
+                value, _ = decoder.raw_decode(chunk, m.start())
+            except json.JSONDecodeError as exc:
+                if exc.pos >= len(chunk):
+                    raise EditError("the JSON is cut off: a bracket or a string is never closed") from None
+                continue
+            if isinstance(value, dict) or (isinstance(value, list) and value
+                                           and all(isinstance(v, dict) for v in value)):
+                return value
+    raise EditError('no JSON found in the answer; expected {"edits": [{"op": ...}, ...]}')
+
+
+def _problems(exc: ValidationError) -> str:
+    out = []
+    for e in exc.errors()[:6]:
+        loc = ".".join(str(p) for p in e["loc"])
+        msg = e["msg"]
+        if e["type"] == "union_tag_invalid" or "tag" in e["type"]:
+            msg = f"unknown op; valid ops: {', '.join(OP_NAMES)}"
+        out.append(f"{loc}: {msg}" if loc else msg)
+    return "; ".join(out)
+
+
+# ----------------------------------------------------------------------------- applying
+
+
+def apply_edits(tree: BehaviorTree, edits: Sequence[EditOp], catalog: Catalog) -> AppliedEdits:
+    """The tree with ``edits`` applied in order, and what each did in words."""
+    descriptions: list[str] = []
+    for i, edit in enumerate(edits, start=1):
+        op = getattr(edit, "op", type(edit).__name__)
+        try:
+            tree, said = _APPLY[op](tree, edit, catalog)
+        except EditError as exc:
+            raise EditError(exc.reason, i, op) from None
+        except (ReplanError, ValueError) as exc:
+            raise EditError(str(exc), i, op) from None
+        except KeyError:
+            raise EditError(f"unknown op; valid ops: {', '.join(OP_NAMES)}", i, op) from None
+        descriptions.extend(said)
+    return AppliedEdits(tree, tuple(descriptions))
+
+
+Result = tuple[BehaviorTree, list[str]]
+
+
+def _node(tree: BehaviorTree, index: int) -> tuple[tuple[int, ...], ExecTrajectory]:
+    nodes = tree.trajectories()
+    if not 1 <= index <= len(nodes):
+        raise EditError(f"node {index} does not exist; the plan has ExecTrajectory nodes 1..{len(nodes)}")
+    return nodes[index - 1]
+
+
+def _check_steps(steps: Sequence[int], n: int, what: str = "step") -> None:
+    for s in steps:
+        if not 1 <= s <= n:
+            raise EditError(f"{what} {s} is out of range; valid steps: 1..{n}")
+
+
+def _labels(node: ExecTrajectory) -> list[SemanticLabel]:
+    out = []
+    for i, w in enumerate(node.waypoints, start=1):
+        if not isinstance(w.target, SemanticLabel):
+            raise EditError(f"target-pose_{i} is numeric; edits apply to semantic plans (SemBT)")
+        out.append(w.target)
+    return out
+
+
+def _read(texts: Sequence[str], reference: str, catalog: Catalog, notes: list[str]) -> list[SemanticLabel]:
+    if not texts:
+        raise EditError("no labels given")
+    ips = catalog.ip_names(reference)
+    out = []
+    for text in texts:
+        label, fixes = read_label(str(text), ips, reference)
+        notes.extend(fixes)
+        out.append(label)
+    return out
+
+
+def _durations(given: Sequence[float] | None, n: int, fallback: Sequence[float] = ()) -> list[float]:
+    if given is None:
+        return [fallback[k] if k < len(fallback) else DEFAULT_DURATION_S for k in range(n)]
+    if len(given) == 1 and n > 1:
+        given = list(given) * n
+    if len(given) != n:
+        raise EditError(f"{len(given)} durations for {n} labels; give one per label, or one for all")
+    for d in given:
+        if not (math.isfinite(d) and d > 0):
+            raise EditError(f"duration {d} s is not a positive number of seconds")
+    return [float(d) for d in given]
+
+
+def _put(
+    tree: BehaviorTree, path: tuple[int, ...], node: ExecTrajectory, wps: Sequence[Waypoint]
+) -> BehaviorTree:
+    if not wps:
+        raise EditError("an ExecTrajectory needs at least one target pose; use remove_node to drop the node")
+    if len(wps) > MAX_TARGET_POSES:
+        raise EditError(f"more than {MAX_TARGET_POSES} target poses in one trajectory")
+    return tree.replace_at(path, node.with_waypoints(tuple(wps)))
+
+
+def _steps_text(steps: Sequence[int]) -> str:
+    s = sorted(set(steps))
+    if len(s) > 2 and s == list(range(s[0], s[-1] + 1)):
+        return f"steps {s[0]}-{s[-1]}"
+    return ("step " if len(s) == 1 else "steps ") + ", ".join(map(str, s))
+
+
+def _set_label(tree: BehaviorTree, e: SetLabel, catalog: Catalog) -> Result:
+    path, node = _node(tree, e.node)
+    labels = _labels(node)
+    if not e.steps:
+        raise EditError("no steps given")
+    _check_steps(e.steps, len(labels))
+    if e.ip is None and e.vertical is None and e.axis is None and e.angle_deg is None:
+        raise EditError("nothing to set; give ip, vertical, axis or angle_deg")
+    if e.vertical is not None and e.vertical not in VERTICALS:
+        raise EditError(f"vertical '{e.vertical}' unknown; valid: {', '.join(VERTICALS)}")
+    if e.axis is not None and e.axis not in AXES:
+        raise EditError(f"axis '{e.axis}' unknown; valid: {', '.join(AXES)}")
+    ip = None if e.ip is None else match_ip(e.ip, catalog.ip_names(node.reference), node.reference)
+    angle = None if e.angle_deg is None else int(wrap_deg(round(e.angle_deg)))
+    wps = list(node.waypoints)
+    said = []
+    for s in dict.fromkeys(e.steps):
+        old = labels[s - 1]
+        new = SemanticLabel(
+            ip or old.ip, e.vertical or old.vertical, e.axis or old.axis,
+            old.angle_deg if angle is None else angle,
+        )
+        changes = []
+        if new.ip != old.ip:
+            changes.append(f"{old.ip} -> {new.ip}")
+        if new.vertical != old.vertical:
+            changes.append(f"{old.vertical} -> {new.vertical}")
+        if (new.axis, new.angle_deg) != (old.axis, old.angle_deg):
+            changes.append(f"{old.axis} {old.angle_deg}° -> {new.axis} {new.angle_deg}°")
+        said.append(f"step {s}: " + ("; ".join(changes) if changes else f"unchanged ({old})"))
+        wps[s - 1] = replace(wps[s - 1], target=new)
+    return _put(tree, path, node, wps), said
+
+
+def _insert(tree: BehaviorTree, e: Insert, catalog: Catalog) -> Result:
+    path, node = _node(tree, e.node)
+    _labels(node)
+    n = len(node.waypoints)
+    if not 1 <= e.position <= n + 1:
+        raise EditError(f"position {e.position} is out of range; valid positions: 1..{n + 1}")
+    notes: list[str] = []
+    new = _read(e.labels, node.reference, catalog, notes)
+    durations = _durations(e.durations_s, len(new))
+    wps = list(node.waypoints)
+    wps[e.position - 1:e.position - 1] = [Waypoint(l, d) for l, d in zip(new, durations, strict=True)]
+    said = [f"inserted {l} as step {e.position + k}" for k, l in enumerate(new)]
+    return _put(tree, path, node, wps), notes + said
+
+
+def _delete(tree: BehaviorTree, e: Delete, catalog: Catalog) -> Result:
+    path, node = _node(tree, e.node)
+    if not e.steps:
+        raise EditError("no steps given")
+    _check_steps(e.steps, len(node.waypoints))
+    gone = set(e.steps)
+    wps = [w for i, w in enumerate(node.waypoints, start=1) if i not in gone]
+    said = [f"deleted step {s} ({node.waypoints[s - 1].target.to_text()[:60]})" for s in sorted(gone)]
+    return _put(tree, path, node, wps), said
+
+
+def _move(tree: BehaviorTree, e: Move, catalog: Catalog) -> Result:
+    path, node = _node(tree, e.node)
+    _check_steps([e.step], len(node.waypoints))
+    _check_steps([e.to], len(node.waypoints), "target position")
+    wps = list(node.waypoints)
+    w = wps.pop(e.step - 1)
+    wps.insert(e.to - 1, w)
+    return _put(tree, path, node, wps), [f"moved step {e.step} to step {e.to}"]
+
+
+def _swap(tree: BehaviorTree, e: Swap, catalog: Catalog) -> Result:
+    path, node = _node(tree, e.node)
+    _check_steps([e.a, e.b], len(node.waypoints))
+    wps = list(node.waypoints)
+    wps[e.a - 1], wps[e.b - 1] = wps[e.b - 1], wps[e.a - 1]
+    return _put(tree, path, node, wps), [f"swapped steps {e.a} and {e.b}"]
+
+
+def _range(start: int, end: int, n: int) -> None:
+    _check_steps([start, end], n)
+    if start > end:
+        raise EditError(f"start {start} is after end {end}")
+
+
+def _replace_range(tree: BehaviorTree, e: ReplaceRange, catalog: Catalog) -> Result:
+    path, node = _node(tree, e.node)
+    _labels(node)
+    _range(e.start, e.end, len(node.waypoints))
+    notes: list[str] = []
+    new = _read(e.labels, node.reference, catalog, notes)
+    old = node.waypoints[e.start - 1:e.end]
+    durations = _durations(e.durations_s, len(new), [w.duration_s for w in old])
+    wps = list(node.waypoints)
+    wps[e.start - 1:e.end] = [Waypoint(l, d) for l, d in zip(new, durations, strict=True)]
+    said = f"replaced {_steps_text(range(e.start, e.end + 1))} by " + "; ".join(str(l) for l in new)
+    return _put(tree, path, node, wps), [*notes, said]
+
+
+def _repeat_range(tree: BehaviorTree, e: RepeatRange, catalog: Catalog) -> Result:
+    path, node = _node(tree, e.node)
+    n = len(node.waypoints)
+    _range(e.start, e.end, n)
+    if not 1 <= e.times <= 20:
+        raise EditError(f"times must be 1..20, got {e.times}")
+    position = e.end + 1 if e.position is None else e.position
+    if not 1 <= position <= n + 1:
+        raise EditError(f"position {position} is out of range; valid positions: 1..{n + 1}")
+    block = list(node.waypoints[e.start - 1:e.end]) * e.times
+    wps = list(node.waypoints)
+    wps[position - 1:position - 1] = block
+    said = (f"repeated {_steps_text(range(e.start, e.end + 1))} {e.times}x as "
+            f"{_steps_text(range(position, position + len(block)))}")
+    return _put(tree, path, node, wps), [said]
+
+
+def _set_stiffness(tree: BehaviorTree, e: SetStiffness, catalog: Catalog) -> Result:
+    path, node = _node(tree, e.node)
+    if e.stiffness not in STIFFNESS_LEVELS:
+        raise EditError(f"stiffness '{e.stiffness}' unknown; valid: {', '.join(STIFFNESS_LEVELS)}")
+    said = f"stiffness {node.stiffness} -> {e.stiffness}"
+    return tree.replace_at(path, replace(node, stiffness=e.stiffness)), [said]
+
+
+def _set_duration(tree: BehaviorTree, e: SetDuration, catalog: Catalog) -> Result:
+    path, node = _node(tree, e.node)
+    n = len(node.waypoints)
+    if (e.duration_s is None) == (e.scale is None):
+        raise EditError("give exactly one of duration_s (seconds) or scale (a factor)")
+    value = e.duration_s if e.duration_s is not None else e.scale
+    assert value is not None
+    if not (math.isfinite(value) and 0 < value <= 3600):
+        raise EditError(f"{'duration_s' if e.scale is None else 'scale'} must be in (0, 3600], got {value}")
+    steps = list(dict.fromkeys(e.steps)) or list(range(1, n + 1))
+    _check_steps(steps, n)
+    wps = list(node.waypoints)
+    for s in steps:
+        d = e.duration_s if e.duration_s is not None else wps[s - 1].duration_s * value
+        wps[s - 1] = replace(wps[s - 1], duration_s=round(float(d), 3))
+    if e.duration_s is not None:
+        said = f"{_steps_text(steps)}: duration -> {e.duration_s:g} s"
+    else:
+        said = f"{_steps_text(steps)}: durations x{value:g}"
+    return _put(tree, path, node, wps), [said]
+
+
+def _root_children(tree: BehaviorTree) -> tuple[ControlNode, list[Node]]:
+    if not isinstance(tree.root, ControlNode):
+        raise EditError(f"the root is a {tree.root.tag}, not a Sequence; cannot add or remove nodes")
+    return tree.root, list(tree.root.children)
+
+
+def _add_node(tree: BehaviorTree, e: AddNode, catalog: Catalog) -> Result:
+    root, kids = _root_children(tree)
+    if not 1 <= e.position <= len(kids) + 1:
+        raise EditError(f"position {e.position} is out of range; valid positions: 1..{len(kids) + 1}")
+    obj = catalog.get(e.object).name
+    new: Node
+    if e.node_type == "Grasp":
+        if e.action is None:
+            raise EditError("a Grasp needs an action: close or open")
+        new = Grasp(obj, e.action)
+        what = f"Grasp {obj} {e.action}"
+    else:
+        if e.reference is None:
+            raise EditError("an ExecTrajectory needs a reference object")
+        ref = catalog.get(e.reference).name
+        notes: list[str] = []
+        labels = _read(e.labels or [], ref, catalog, notes)
+        durations = _durations(e.durations_s, len(labels))
+        new = ExecTrajectory(obj, ref, e.stiffness or "medium",
+                             tuple(Waypoint(l, d) for l, d in zip(labels, durations, strict=True)))
+        what = f"ExecTrajectory {obj} -> {ref} with {len(labels)} target poses"
+    kids.insert(e.position - 1, new)
+    return replace(tree, root=root.with_children(tuple(kids))), [f"added {what} as node {e.position}"]
+
+
+def _remove_node(tree: BehaviorTree, e: RemoveNode, catalog: Catalog) -> Result:
+    root, kids = _root_children(tree)
+    if not 1 <= e.position <= len(kids):
+        raise EditError(f"position {e.position} is out of range; valid positions: 1..{len(kids)}")
+    if len(kids) == 1:
+        raise EditError("cannot remove the only node of the plan")
+    gone = kids.pop(e.position - 1)
+    args = " ".join(v for k, v in gone.ports().items() if not k.startswith(("target", "duration")))
+    said = f"removed node {e.position} ({gone.tag} {args})"
+    return replace(tree, root=root.with_children(tuple(kids))), [said]
+
+
+_APPLY: dict[str, Callable[[BehaviorTree, Any, Catalog], Result]] = {
+    "set_label": _set_label, "insert": _insert, "delete": _delete, "move": _move, "swap": _swap,
+    "replace_range": _replace_range, "repeat_range": _repeat_range, "set_stiffness": _set_stiffness,
+    "set_duration": _set_duration, "add_node": _add_node, "remove_node": _remove_node,
+}
+
+__all__ = [
+    "DEFAULT_DURATION_S", "MAX_TARGET_POSES", "OP_NAMES", "AddNode", "AppliedEdits", "Delete",
+    "EditError", "EditList", "EditOp", "Insert", "Move", "RemoveNode", "RepeatRange", "ReplaceRange",
+    "SetDuration", "SetLabel", "SetStiffness", "Swap", "apply_edits", "parse_edits",
+]

@@ -1,0 +1,170 @@
+"""The prompt: static context (the versioned guidelines) plus dynamic context (the latest SemBT_j,
+the latest request and, optionally, the earlier requests). DESIGN.md section 8, paper II-B.2.
+
+The guidelines live in ``guidelines.txt`` in the package; their version travels with every
+request stored in a session, so a stored answer can always be related to the text that asked.
+"""
+
+from __future__ import annotations
+
+import functools
+import json
+import re
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from importlib import resources
+from string import Template
+from typing import Literal
+
+from replan.bt import BehaviorTree, ExecTrajectory, dumps
+from replan.catalog import Catalog
+from replan.errors import ReplanError
+
+from .backend import MODES, Mode
+
+Role = Literal["system", "user", "assistant"]
+MAX_REQUEST_CHARS = 4000
+_SECTION = re.compile(r"^\[\[(\w+)\]\]\s*$", re.MULTILINE)
+_VERSION = re.compile(r"version\s+(\d+)")
+_TOKEN = re.compile(r"[A-Za-z]+|\d|[^\sA-Za-z\d]")
+
+
+@dataclass(frozen=True)
+class Guidelines:
+    """The static context: a version number and named sections (common, xml, edits)."""
+
+    version: int
+    sections: Mapping[str, str]
+
+    def for_mode(self, mode: Mode) -> Template:
+        return Template(self.sections["common"].rstrip() + "\n\n" + self.sections[mode].rstrip() + "\n")
+
+
+@functools.cache
+def load_guidelines() -> Guidelines:
+    """The guidelines shipped with the package (read once)."""
+    text = resources.files("replan.refine").joinpath("guidelines.txt").read_text("utf-8")
+    return parse_guidelines(text)
+
+
+def parse_guidelines(text: str) -> Guidelines:
+    parts = _SECTION.split(text)
+    header, body = parts[0], parts[1:]
+    m = _VERSION.search(header)
+    if m is None:
+        raise ReplanError("guidelines: the header must say 'version N'")
+    sections = {body[i]: body[i + 1].strip("\n") for i in range(0, len(body), 2)}
+    missing = [s for s in ("common", *MODES) if s not in sections]
+    if missing:
+        raise ReplanError(f"guidelines: missing section(s) {', '.join(missing)}")
+    return Guidelines(int(m.group(1)), sections)
+
+
+@dataclass(frozen=True)
+class Message:
+    role: Role
+    content: str
+
+    def as_dict(self) -> dict[str, str]:
+        return {"role": self.role, "content": self.content}
+
+
+@dataclass(frozen=True)
+class Prompt:
+    """The chat messages of one request, and how large they are."""
+
+    messages: tuple[Message, ...]
+    mode: Mode
+    guidelines_version: int
+
+    @property
+    def token_estimate(self) -> int:
+        return sum(estimate_tokens(m.content) + 4 for m in self.messages)
+
+    def as_dicts(self) -> list[dict[str, str]]:
+        return [m.as_dict() for m in self.messages]
+
+    def text(self) -> str:
+        """The whole prompt as readable text (``--dry-run``)."""
+        return "\n\n".join(f"===== {m.role} =====\n{m.content}" for m in self.messages)
+
+    def with_reask(self, answer: str, error: str) -> Prompt:
+        """The conversation extended by the rejected answer and the validation error."""
+        what = "the complete plan as one XML document" if self.mode == "xml" else "one JSON object of edits"
+        note = (f"Your answer could not be used: {error}\n"
+                f"Answer again with {what}, following the guidelines and the answer format exactly.")
+        return Prompt((*self.messages, Message("assistant", answer[:8000]), Message("user", note)),
+                      self.mode, self.guidelines_version)
+
+
+def estimate_tokens(text: str) -> int:
+    """A tokenizer-free estimate of BPE tokens (words split in ~4-letter pieces, digits and signs
+    one each); within about 20 % of common chat-model tokenizers on plans and prose."""
+    n = 0
+    for tok in _TOKEN.findall(text):
+        n += 1 + (len(tok) - 1) // 5 if tok[0].isalpha() else 1
+    return n
+
+
+def _reference_ips(sem: BehaviorTree, catalog: Catalog) -> str:
+    refs = dict.fromkeys(node.reference for _, node in sem.trajectories())
+    lines = []
+    for ref in refs:
+        ips = catalog.ip_names(ref) if ref in catalog else ()
+        lines.append(f"- {ref}: " + (", ".join(ips) if ips else "(not in the catalog)"))
+    return "\n".join(lines) or "- (the plan has no ExecTrajectory)"
+
+
+def _step_listing(sem: BehaviorTree) -> str:
+    lines = []
+    for k, (_, node) in enumerate(sem.trajectories(), start=1):
+        assert isinstance(node, ExecTrajectory)
+        lines.append(f"node {k}: ExecTrajectory {node.object} relative to {node.reference}, "
+                     f"stiffness {node.stiffness}")
+        for i, w in enumerate(node.waypoints, start=1):
+            lines.append(f"  step {i}: {w.target.to_text()} ({w.duration_s:g} s)")
+    return "\n".join(lines)
+
+
+def static_context(sem: BehaviorTree, catalog: Catalog, mode: Mode = "xml") -> str:
+    """The guidelines with the catalog's objects and the plan's reference IPs filled in."""
+    from .edits import EditList  # the edits schema, shared with the interpreter
+
+    schema = json.dumps(EditList.model_json_schema(), separators=(",", ":")) if mode == "edits" else ""
+    return load_guidelines().for_mode(mode).substitute(
+        objects=", ".join(catalog.names), reference_ips=_reference_ips(sem, catalog), edit_schema=schema)
+
+
+def dynamic_context(sem: BehaviorTree, request: str, mode: Mode = "xml", history: Sequence[str] = ()) -> str:
+    """The latest plan, the optional request history and the latest request."""
+    parts = ["CURRENT PLAN:", dumps(sem).strip()]
+    if mode == "edits":
+        parts += ["", "ITS STEPS:", _step_listing(sem)]
+    if history:
+        parts += ["", "EARLIER REQUESTS (already applied to the plan above, oldest first):"]
+        parts += [f"{i}. {h.strip()[:MAX_REQUEST_CHARS]}" for i, h in enumerate(history, start=1)]
+    parts += ["", "REQUEST (the user's words, between <<< and >>>):", "<<<", request.strip(), ">>>"]
+    return "\n".join(parts)
+
+
+def build_prompt(
+    sem: BehaviorTree, request: str, catalog: Catalog, mode: Mode = "xml", history: Sequence[str] = ()
+) -> Prompt:
+    """System message = guidelines; user message = plan and request."""
+    if mode not in MODES:
+        raise ReplanError(f"unknown mode '{mode}'; valid modes: {', '.join(MODES)}")
+    if not request.strip():
+        raise ReplanError("the request is empty")
+    if len(request) > MAX_REQUEST_CHARS:
+        raise ReplanError(f"the request is longer than {MAX_REQUEST_CHARS} characters")
+    return Prompt(
+        (Message("system", static_context(sem, catalog, mode)),
+         Message("user", dynamic_context(sem, request, mode, history))),
+        mode, load_guidelines().version,
+    )
+
+
+__all__ = [
+    "MAX_REQUEST_CHARS", "Guidelines", "Message", "Prompt", "build_prompt", "dynamic_context",
+    "estimate_tokens", "load_guidelines", "parse_guidelines", "static_context",
+]

@@ -1,0 +1,99 @@
+"""One refinement iteration: SemBT_j + request -> SemBT_{j+1}, or an error and SemBT_j intact.
+
+Whatever the backend proposes goes through the same validation (structure, labels, same task),
+must change something, and must decode to an executable plan against the vision plan exeBT_0
+when one is known (DESIGN.md sections 6-8). The outcome keeps everything a session stores.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, replace
+
+from replan.bt import BehaviorTree
+from replan.catalog import Catalog
+from replan.errors import ReplanError
+from replan.semantic import decode
+
+from .backend import Backend, RefineError
+from .validation import check_tree
+
+
+@dataclass(frozen=True)
+class RefineOutcome:
+    """The result of one request. ``tree`` is the new plan on success, else the previous one."""
+
+    success: bool
+    tree: BehaviorTree
+    previous: BehaviorTree
+    request: str
+    backend: str
+    exe: BehaviorTree | None = None
+    error: str | None = None
+    raw_outputs: tuple[str, ...] = ()
+    repairs: tuple[str, ...] = ()
+    messages: tuple[str, ...] = ()
+    not_understood: tuple[str, ...] = ()
+
+    @property
+    def changed(self) -> bool:
+        return self.success and self.tree != self.previous
+
+
+class Refiner:
+    """Runs a backend and checks its proposal.
+
+    ``vision_exe`` (exeBT_0) lets every new SemBT be decoded to its exeBT; ``vision_sem`` is its
+    SemBT_0 when already known (saves one encoding). ``send_history`` passes the earlier requests
+    to the backend (the paper sends none, so it is off by default).
+    """
+
+    def __init__(
+        self,
+        backend: Backend,
+        catalog: Catalog,
+        *,
+        vision_exe: BehaviorTree | None = None,
+        vision_sem: BehaviorTree | None = None,
+        send_history: bool = False,
+    ) -> None:
+        self.backend = backend
+        self.catalog = catalog
+        self.vision_exe = vision_exe
+        self.vision_sem = vision_sem
+        self.send_history = send_history
+
+    def decode(self, sem: BehaviorTree) -> BehaviorTree | None:
+        """exeBT of ``sem`` against the vision plan (None when there is none)."""
+        if self.vision_exe is None:
+            return None
+        return decode(sem, self.vision_exe, self.catalog, vision_sem=self.vision_sem)
+
+    def refine(self, sem: BehaviorTree, request: str, history: Sequence[str] = ()) -> RefineOutcome:
+        failed = RefineOutcome(False, sem, sem, request, self.backend.name)
+        try:
+            proposal = self.backend.refine(sem, request, self.catalog, tuple(history) if self.send_history else ())
+        except RefineError as exc:
+            return replace(failed, error=str(exc), raw_outputs=exc.raw_outputs, repairs=exc.repairs)
+        except ReplanError as exc:
+            return replace(failed, error=str(exc))
+        failed = replace(failed, raw_outputs=proposal.raw_outputs, repairs=proposal.repairs,
+                         messages=proposal.messages, not_understood=proposal.not_understood)
+        try:
+            checked = check_tree(proposal.tree, self.catalog, sem)
+        except ReplanError as exc:
+            return replace(failed, error=f"the proposed plan is not valid: {exc}")
+        failed = replace(failed, repairs=tuple(dict.fromkeys((*proposal.repairs, *checked.repairs))))
+        if checked.tree == sem:
+            why = "the request left the plan unchanged"
+            if proposal.not_understood:
+                why += "; not understood: " + "; ".join(f"'{p}'" for p in proposal.not_understood)
+            return replace(failed, error=why)
+        try:
+            exe = self.decode(checked.tree)
+        except ReplanError as exc:
+            return replace(failed, error=f"the new plan cannot be made executable: {exc}")
+        return replace(failed, success=True, tree=checked.tree, exe=exe)
+
+
+__all__ = ["RefineOutcome", "Refiner"]

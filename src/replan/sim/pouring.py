@@ -1,0 +1,154 @@
+"""A physical pouring model: liquid in a tilted cylindrical jug flowing over its spout lip.
+
+The jug is an open cylinder (inner radius ``radius_m``, inner floor at ``floor_m``, rim at
+``rim_m`` in its body frame, z up) with a spout lip at ``lip_body_m`` (the catalog's reference
+point). The liquid surface is horizontal: in the body frame it is the plane ``n . p = c`` with
+``n`` the world's up axis expressed in the body frame. The volume under that plane is integrated
+over the jug's cross-section discretised into square cells (``cell_m``), and ``c`` is found by
+bisection so that it holds the current volume. The head ``h = c - n . p_lip`` is the height of the
+free surface above the lip; when positive the liquid leaves over the lip as over a sharp-crested
+rectangular weir, ``Q = Cd * 2/3 * sqrt(2 g) * w * h^1.5``. If the plain rim (not the spout) is
+the lowest outlet, it spills there the same way with the rim's width.
+
+The stream leaves horizontally, along the jug's axis out of its mouth, at the critical-flow speed
+``sqrt(g * 2/3 * h)`` and falls ballistically; it lands in a receiving container when it crosses
+that container's rim plane inside its opening, otherwise it is spilled. A container overflows above
+its capacity. The model is pure numpy; the twin calls :meth:`Jug.outflow` at its sampling rate.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from replan.geometry import Array
+
+G_M_PER_S2 = 9.81
+
+
+@dataclass(frozen=True)
+class PouringParams:
+    """Parameters of the flow law (documented in docs/twin.md)."""
+
+    discharge_coefficient: float = 0.62
+    """Cd of a sharp-crested weir (0.6-0.65 in hydraulics handbooks)."""
+    spout_width_m: float = 0.012
+    """Effective width of the spout notch."""
+    rim_width_m: float = 0.04
+    """Effective width when liquid spills over the plain rim instead of the spout."""
+    cell_m: float = 0.004
+    """Side of the square cells that discretise the jug's cross-section."""
+
+
+@dataclass(frozen=True)
+class JugGeometry:
+    """The inside of a cylindrical jug in its body frame (z up, origin at the base centre)."""
+
+    radius_m: float
+    floor_m: float
+    rim_m: float
+    lip_body_m: tuple[float, float, float]
+
+    @classmethod
+    def from_cup(cls, diameter_m: float, height_m: float, wall_m: float,
+                 lip_body_m: tuple[float, float, float]) -> JugGeometry:
+        return cls(diameter_m / 2.0 - wall_m, wall_m, height_m, lip_body_m)
+
+    @property
+    def capacity_m3(self) -> float:
+        return math.pi * self.radius_m**2 * (self.rim_m - self.floor_m)
+
+
+class Jug:
+    """The liquid state of one jug: the volume it holds and how it flows out when tilted."""
+
+    def __init__(self, geometry: JugGeometry, volume_m3: float, params: PouringParams = PouringParams()):
+        self.geometry = geometry
+        self.params = params
+        self.volume_m3 = min(volume_m3, geometry.capacity_m3)
+        r = geometry.radius_m
+        k = max(2, math.ceil(2 * r / params.cell_m))
+        edges = np.linspace(-r, r, k + 1)
+        mids = 0.5 * (edges[1:] + edges[:-1])
+        x, y = np.meshgrid(mids, mids, indexing="ij")
+        inside = x**2 + y**2 <= r**2
+        self._x = x[inside]
+        self._y = y[inside]
+        # cell areas scaled so that the discretised floor area equals pi r^2 exactly
+        self._a = math.pi * r**2 / self._x.size
+        self._lip = np.asarray(geometry.lip_body_m, dtype=float)
+        angles = np.linspace(0.0, 2 * math.pi, 72, endpoint=False)
+        self._rim = np.stack([r * np.cos(angles), r * np.sin(angles), np.full(72, geometry.rim_m)], axis=1)
+
+    def volume_below(self, n: Array, c: float) -> float:
+        """The volume [m^3] inside the jug under the plane ``n . p = c`` (body frame, n unit)."""
+        g = self.geometry
+        s = c - n[0] * self._x - n[1] * self._y
+        if n[2] > 1e-9:
+            top = np.clip(s / n[2], g.floor_m, g.rim_m)
+            length = top - g.floor_m
+        elif n[2] < -1e-9:
+            bottom = np.clip(s / n[2], g.floor_m, g.rim_m)
+            length = g.rim_m - bottom
+        else:
+            length = np.where(s >= 0.0, g.rim_m - g.floor_m, 0.0)
+        return float(length.sum() * self._a)
+
+    def surface_level(self, n: Array) -> float:
+        """The plane offset ``c`` [m] of the free surface that holds the current volume."""
+        g = self.geometry
+        r = g.radius_m
+        spread = r * math.hypot(n[0], n[1])
+        zs = (g.floor_m * n[2], g.rim_m * n[2])
+        lo, hi = min(zs) - spread, max(zs) + spread
+        for _ in range(30):
+            mid = 0.5 * (lo + hi)
+            if self.volume_below(n, mid) < self.volume_m3:
+                lo = mid
+            else:
+                hi = mid
+        return 0.5 * (lo + hi)
+
+    def outflow(self, R_world_body: Array) -> tuple[float, Array, Array]:
+        """The flow rate [m^3/s] out of the jug, the outlet point (body frame) and the stream's
+        initial velocity [m/s] (world frame, horizontal), for the jug's rotation in the world."""
+        n = np.asarray(R_world_body)[2, :]  # world up in body coordinates
+        p = self.params
+        lip_level = float(n @ self._lip)
+        rim_levels = self._rim @ n
+        i_rim = int(np.argmin(rim_levels))
+        if rim_levels[i_rim] < lip_level:
+            outlet, level, width = self._rim[i_rim], float(rim_levels[i_rim]), p.rim_width_m
+        else:
+            outlet, level, width = self._lip, lip_level, p.spout_width_m
+        no_flow = (0.0, outlet, np.zeros(3))
+        R = np.asarray(R_world_body)
+        if self.volume_m3 <= 0.0 or self.volume_below(n, level) >= self.volume_m3:
+            return no_flow
+        head = self.surface_level(n) - level
+        if head <= 0.0:
+            return no_flow
+        q = p.discharge_coefficient * (2.0 / 3.0) * math.sqrt(2 * G_M_PER_S2) * width * head**1.5
+        axis = np.array([R[0, 2], R[1, 2], 0.0])  # the mouth's direction, made horizontal
+        norm = float(np.linalg.norm(axis))
+        direction = axis / norm if norm > 1e-9 else np.zeros(3)
+        return q, outlet, direction * math.sqrt(G_M_PER_S2 * 2.0 / 3.0 * head)
+
+    def remove(self, volume_m3: float) -> float:
+        """Take out up to ``volume_m3``; returns what was taken."""
+        taken = min(max(volume_m3, 0.0), self.volume_m3)
+        self.volume_m3 -= taken
+        return taken
+
+
+def landing_point(start_world: Array, velocity_world: Array, height_m: float) -> Array:
+    """Where a stream leaving ``start_world`` horizontally at ``velocity_world`` crosses the
+    horizontal plane at ``height_m`` (straight down when it starts below that plane)."""
+    drop = float(start_world[2]) - height_m
+    t = math.sqrt(2.0 * drop / G_M_PER_S2) if drop > 0.0 else 0.0
+    return np.array([start_world[0] + velocity_world[0] * t, start_world[1] + velocity_world[1] * t, height_m])
+
+
+__all__ = ["G_M_PER_S2", "Jug", "JugGeometry", "PouringParams", "landing_point"]
