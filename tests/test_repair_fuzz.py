@@ -60,7 +60,8 @@ def shuffle_attributes(text, rng):
 
 
 def delete_attribute(text, rng):
-    attrs = list(re.finditer(r'\s(object|reference|stiffness|action|duration_\d+)="[^"]*"', text.split("<TreeNodesModel>")[0]))
+    body = text.split("<TreeNodesModel>")[0]
+    attrs = list(re.finditer(r'\s(object|reference|stiffness|action|duration_\d+)="[^"]*"', body))
     m = rng.choice(attrs)
     return text[: m.start()] + text[m.end():]
 

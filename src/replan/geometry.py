@@ -35,7 +35,7 @@ def make_pose(R: Array | None = None, t: Sequence[float] | Array | None = None) 
     return T
 
 
-def pose_from_euler(euler_rad: Sequence[float], t: Sequence[float]) -> Array:
+def pose_from_euler(euler_rad: Sequence[float] | Array, t: Sequence[float] | Array) -> Array:
     """A 4x4 pose from extrinsic xyz Euler angles [rad] and a translation [m]."""
     R = Rotation.from_euler(EULER_SEQ, np.asarray(euler_rad, dtype=float)).as_matrix()
     return make_pose(R, t)

@@ -52,5 +52,5 @@ def parse_element(text: str, *, recover: bool = False, max_bytes: int = MAX_XML_
     )
     root = etree.fromstring(text.encode("utf-8"), parser=parser)
     if root is None:
-        raise etree.XMLSyntaxError("no XML element found", None, 0, 0)  # type: ignore[call-arg]
+        raise etree.XMLSyntaxError("no XML element found", None, 0, 0)  # type: ignore[call-arg, arg-type]
     return root

@@ -104,13 +104,15 @@ def encode_trajectory(node: ExecTrajectory, catalog: Catalog,
                       params: EncoderParams = EncoderParams()) -> ExecTrajectory:
     ips = catalog.get(node.reference).interaction_points
     prev_axis: Axis = catalog.get(node.object).label_axis
+    values: list[tuple[float, ...]] = []
     for i, w in enumerate(node.waypoints, start=1):
         if not isinstance(w.target, NumericPose):
             raise PlanError(f"target-pose_{i} of {node.object} is already semantic; expected numbers")
-    if not node.waypoints:
+        values.append(w.target.values)
+    if not values:
         return node
-    Ts = np.array([w.target.values for w in node.waypoints], dtype=float).reshape(-1, 4, 4)
-    eulers = np.degrees(Rotation.from_matrix(Ts[:, :3, :3]).as_euler(EULER_SEQ))
+    Ts = np.array(values, dtype=np.float64).reshape(-1, 4, 4)
+    eulers: Array = np.degrees(Rotation.from_matrix(Ts[:, :3, :3]).as_euler(EULER_SEQ))
     out: list[Waypoint] = []
     e_prev: Array | None = None
     for T, e, w in zip(Ts, eulers, node.waypoints, strict=True):
