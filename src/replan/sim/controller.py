@@ -75,8 +75,8 @@ class ImpedanceGains:
 
 def quat_mul(a: Array, b: Array) -> Array:
     """The Hamilton product a b of (w, x, y, z) quaternions."""
-    aw, ax, ay, az = a
-    bw, bx, by, bz = b
+    aw, ax, ay, az = a.tolist()
+    bw, bx, by, bz = b.tolist()
     return np.array([
         aw * bw - ax * bx - ay * by - az * bz,
         aw * bx + ax * bw + ay * bz - az * by,
@@ -91,13 +91,17 @@ def quat_conj(q: Array) -> Array:
 
 def rotation_error(q_desired: Array, q: Array) -> Array:
     """The world-frame rotation vector [rad] that turns ``q`` into ``q_desired`` (shortest way)."""
-    e = quat_mul(q_desired, quat_conj(q))
-    if e[0] < 0.0:
-        e = -e
-    s = math.sqrt(e[1] * e[1] + e[2] * e[2] + e[3] * e[3])
-    if s < 1e-12:
-        return 2.0 * e[1:4]
-    return (2.0 * math.atan2(s, e[0]) / s) * e[1:4]
+    aw, ax, ay, az = q_desired.tolist()
+    bw, bx, by, bz = q.tolist()  # e = q_desired * conj(q)
+    ew = aw * bw + ax * bx + ay * by + az * bz
+    ex = -aw * bx + ax * bw - ay * bz + az * by
+    ey = -aw * by + ax * bz + ay * bw - az * bx
+    ez = -aw * bz - ax * by + ay * bx + az * bw
+    if ew < 0.0:
+        ew, ex, ey, ez = -ew, -ex, -ey, -ez
+    s = math.sqrt(ex * ex + ey * ey + ez * ez)
+    scale = 2.0 if s < 1e-12 else 2.0 * math.atan2(s, ew) / s
+    return np.array([scale * ex, scale * ey, scale * ez])
 
 
 def impedance_wrench(state: CartesianState, p_desired: Array, q_desired: Array,
@@ -119,7 +123,9 @@ def wrench_at_com(force: Array, torque_at_tcp: Array, tcp: Array, com: Array) ->
 
 
 def _cross(a: Array, b: Array) -> Array:
-    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
+    ax, ay, az = a.tolist()
+    bx, by, bz = b.tolist()
+    return np.array([ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx])
 
 
 __all__ = [

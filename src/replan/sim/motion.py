@@ -8,14 +8,14 @@ optionally followed by a hold. Quaternions are (w, x, y, z).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.spatial.transform import Rotation
 
 from replan.geometry import Array
 
-from .controller import quat_conj, quat_mul, rotation_error
+from .controller import quat_mul, rotation_error
 
 
 def min_jerk(tau: float) -> float:
@@ -38,11 +38,12 @@ def matrix_from_quat(q: Array) -> Array:
 
 def quat_exp(rotvec: Array) -> Array:
     """The unit quaternion of a rotation vector [rad]."""
-    angle = math.sqrt(float(rotvec @ rotvec))
+    x, y, z = rotvec.tolist()
+    angle = math.sqrt(x * x + y * y + z * z)
     if angle < 1e-12:
-        return np.array([1.0, 0.5 * rotvec[0], 0.5 * rotvec[1], 0.5 * rotvec[2]])
+        return np.array([1.0, 0.5 * x, 0.5 * y, 0.5 * z])
     s = math.sin(0.5 * angle) / angle
-    return np.array([math.cos(0.5 * angle), s * rotvec[0], s * rotvec[1], s * rotvec[2]])
+    return np.array([math.cos(0.5 * angle), s * x, s * y, s * z])
 
 
 @dataclass(frozen=True)
@@ -60,17 +61,23 @@ class Segment:
     q1: Array
     tp_index: int
     node_index: int
+    _dp: Array = field(init=False, repr=False, compare=False)
+    _dr: Array = field(init=False, repr=False, compare=False)
 
     @property
     def t1_s(self) -> float:
         return self.t0_s + self.duration_s
 
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "_dp", self.p1 - self.p0)
+        object.__setattr__(self, "_dr", rotation_error(self.q1, self.q0))
+
     def pose_at(self, t_s: float) -> tuple[Array, Array]:
         s = min_jerk((t_s - self.t0_s) / self.duration_s) if self.duration_s > 0 else 1.0
-        p = self.p0 + s * (self.p1 - self.p0)
+        if s >= 1.0:
+            return self.p1, self.q1
         # slerp: q0 rotated by a fraction of the world-frame relative rotation
-        q = quat_mul(quat_exp(s * rotation_error(self.q1, self.q0)), self.q0)
-        return p, q
+        return self.p0 + s * self._dp, quat_mul(quat_exp(s * self._dr), self.q0)
 
 
 class Motion:

@@ -4,8 +4,9 @@ The jug is an open cylinder (inner radius ``radius_m``, inner floor at ``floor_m
 ``rim_m`` in its body frame, z up) with a spout lip at ``lip_body_m`` (the catalog's reference
 point). The liquid surface is horizontal: in the body frame it is the plane ``n . p = c`` with
 ``n`` the world's up axis expressed in the body frame. The volume under that plane is integrated
-over the jug's cross-section discretised into square cells (``cell_m``), and ``c`` is found by
-bisection so that it holds the current volume. The head ``h = c - n . p_lip`` is the height of the
+over the jug discretised into columns (square cells of side ``cell_m``) or, when the jug lies
+more than 45 degrees over, into slices (circular segments), and ``c`` is found by bisection so that
+it holds the current volume. The head ``h = c - n . p_lip`` is the height of the
 free surface above the lip; when positive the liquid leaves over the lip as over a sharp-crested
 rectangular weir, ``Q = Cd * 2/3 * sqrt(2 g) * w * h^1.5``. If the plain rim (not the spout) is
 the lowest outlet, it spills there the same way with the rim's width.
@@ -34,8 +35,9 @@ class PouringParams:
 
     discharge_coefficient: float = 0.62
     """Cd of a sharp-crested weir (0.6-0.65 in hydraulics handbooks)."""
-    spout_width_m: float = 0.012
-    """Effective width of the spout notch."""
+    spout_width_m: float = 0.009
+    """Effective width of the spout notch (chosen so that the corrected pouring plan fills about half
+    the glass; docs/twin.md)."""
     rim_width_m: float = 0.04
     """Effective width when liquid spills over the plain rim instead of the spout."""
     cell_m: float = 0.004
@@ -78,32 +80,45 @@ class Jug:
         self._y = y[inside]
         # cell areas scaled so that the discretised floor area equals pi r^2 exactly
         self._a = math.pi * r**2 / self._x.size
+        n_slices = max(2, math.ceil((geometry.rim_m - geometry.floor_m) / (params.cell_m / 2)))
+        self._dz = (geometry.rim_m - geometry.floor_m) / n_slices
+        self._z = geometry.floor_m + self._dz * (np.arange(n_slices) + 0.5)
         self._lip = np.asarray(geometry.lip_body_m, dtype=float)
         angles = np.linspace(0.0, 2 * math.pi, 72, endpoint=False)
         self._rim = np.stack([r * np.cos(angles), r * np.sin(angles), np.full(72, geometry.rim_m)], axis=1)
 
     def volume_below(self, n: Array, c: float) -> float:
-        """The volume [m^3] inside the jug under the plane ``n . p = c`` (body frame, n unit)."""
-        g = self.geometry
-        s = c - n[0] * self._x - n[1] * self._y
-        if n[2] > 1e-9:
-            top = np.clip(s / n[2], g.floor_m, g.rim_m)
-            length = top - g.floor_m
-        elif n[2] < -1e-9:
-            bottom = np.clip(s / n[2], g.floor_m, g.rim_m)
-            length = g.rim_m - bottom
-        else:
-            length = np.where(s >= 0.0, g.rim_m - g.floor_m, 0.0)
-        return float(length.sum() * self._a)
+        """The volume [m^3] inside the jug under the plane ``n . p = c`` (body frame, n unit).
 
-    def surface_level(self, n: Array) -> float:
-        """The plane offset ``c`` [m] of the free surface that holds the current volume."""
+        Near upright (|n_z| >= |n_xy|) the cross-section is cut into columns along the axis, each
+        holding liquid up to the plane; nearer horizontal the height is cut into slices, each a
+        disk whose wet part is a circular segment. Both are exact for a plane up to the cells'
+        midpoint rule."""
+        g = self.geometry
+        n_xy = math.hypot(n[0], n[1])
+        if abs(n[2]) >= n_xy:
+            s = c - n[0] * self._x - n[1] * self._y
+            if n[2] > 0.0:
+                length = np.clip(s / n[2], g.floor_m, g.rim_m) - g.floor_m
+            else:
+                length = g.rim_m - np.clip(s / n[2], g.floor_m, g.rim_m)
+            return float(length.sum() * self._a)
+        r = g.radius_m
+        d = np.clip((c - n[2] * self._z) / n_xy, -r, r)  # signed distance of the surface line
+        area = r * r * (np.pi - np.arccos(d / r)) + d * np.sqrt(r * r - d * d)
+        return float(area.sum() * self._dz)
+
+    def surface_level(self, n: Array, above: float | None = None) -> float:
+        """The plane offset ``c`` [m] of the free surface that holds the current volume (to 0.1 um;
+        ``above``: a level known to lie below the surface, which narrows the search)."""
         g = self.geometry
         r = g.radius_m
         spread = r * math.hypot(n[0], n[1])
         zs = (g.floor_m * n[2], g.rim_m * n[2])
         lo, hi = min(zs) - spread, max(zs) + spread
-        for _ in range(30):
+        if above is not None:
+            lo = max(lo, above)
+        while hi - lo > 1e-7:
             mid = 0.5 * (lo + hi)
             if self.volume_below(n, mid) < self.volume_m3:
                 lo = mid
@@ -127,7 +142,7 @@ class Jug:
         R = np.asarray(R_world_body)
         if self.volume_m3 <= 0.0 or self.volume_below(n, level) >= self.volume_m3:
             return no_flow
-        head = self.surface_level(n) - level
+        head = self.surface_level(n, above=level) - level
         if head <= 0.0:
             return no_flow
         q = p.discharge_coefficient * (2.0 / 3.0) * math.sqrt(2 * G_M_PER_S2) * width * head**1.5

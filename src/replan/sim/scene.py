@@ -10,7 +10,8 @@ any of these poses. Body frames are the catalog's (DESIGN.md section 3).
 Contacts are stiff (``solref`` time constant 2 timesteps, ``solimp`` 0.95..0.99) so that a
 rigid sponge pressed into the rigid tray penetrates well under a millimetre and the contact force
 is set by the impedance, not by the contact model. Held-object geoms also report contacts within
-2 mm (``margin`` = ``gap``) without acting on them: that is how the twin measures the gap.
+2 mm (``gap``) without acting on them, and one MuJoCo contact sensor per (held, static) pair gives
+the net contact force and the smallest distance: that is how the twin measures force and gap.
 """
 
 from __future__ import annotations
@@ -113,6 +114,11 @@ def build_scene(plan: BehaviorTree, catalog: Catalog, layout: Layout = Layout(),
     return Scene(xml, tuple(static), tuple(held), timestep_s)
 
 
+def sensor_name(held: str, static: str, kind: str) -> str:
+    """The contact sensor between a held and a static object (``kind``: force or dist)."""
+    return f"{held}__{static}__{kind}"
+
+
 def _with_body(catalog: Catalog, name: str) -> ObjectSpec:
     spec = catalog.get(name)
     if spec.body is None:
@@ -187,10 +193,10 @@ def _mjcf(static: list[SceneObject], held: list[SceneObject], timestep_s: float)
         f'  <option timestep="{timestep_s:.6g}" gravity="0 0 -9.81" cone="elliptic"/>',
         '  <visual><global offwidth="800" offheight="600"/></visual>',
         "  <default>",
-        f'    <default class="static"><geom solref="{solref}" solimp="0.95 0.99 0.001" friction="0.4 0.005 0.0001" '
+        f'    <default class="static"><geom solref="{solref}" solimp="0.99 0.999 0.001" friction="0.4 0.005 0.0001" '
         'rgba="0.75 0.75 0.8 1"/></default>',
-        f'    <default class="held"><geom solref="{solref}" solimp="0.95 0.99 0.001" friction="0.4 0.005 0.0001" '
-        f'margin="{PROXIMITY_M}" gap="{PROXIMITY_M}" rgba="0.95 0.75 0.2 1"/></default>',
+        f'    <default class="held"><geom solref="{solref}" solimp="0.99 0.999 0.001" friction="0.4 0.005 0.0001" '
+        f'margin="0" gap="{PROXIMITY_M}" rgba="0.95 0.75 0.2 1"/></default>',
         '    <default class="visual"><geom contype="0" conaffinity="0" rgba="0.3 0.3 0.35 0.6"/></default>',
         "  </default>",
         "  <worldbody>",
@@ -214,8 +220,17 @@ def _mjcf(static: list[SceneObject], held: list[SceneObject], timestep_s: float)
     lines.append('      <geom class="visual" type="box" size="0.015 0.006 0.03" pos="0 0.035 0"/>')
     lines.append('      <geom class="visual" type="box" size="0.015 0.006 0.03" pos="0 -0.035 0"/>')
     lines.append("    </body>")
-    lines += ["  </worldbody>", "</mujoco>"]
+    lines.append("  </worldbody>")
+    lines.append("  <sensor>")
+    for h in held:
+        for o in static:
+            pair = f'body1="{h.name}" body2="{o.name}"'
+            lines.append(f'    <contact name="{sensor_name(h.name, o.name, "force")}" {pair} '
+                         'data="found force" reduce="netforce" num="1"/>')
+            lines.append(f'    <contact name="{sensor_name(h.name, o.name, "dist")}" {pair} '
+                         'data="found dist" reduce="mindist" num="1"/>')
+    lines += ["  </sensor>", "</mujoco>"]
     return "\n".join(lines)
 
 
-__all__ = ["PROXIMITY_M", "Layout", "Scene", "SceneObject", "build_scene", "plan_objects"]
+__all__ = ["PROXIMITY_M", "Layout", "Scene", "SceneObject", "build_scene", "plan_objects", "sensor_name"]

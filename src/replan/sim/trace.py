@@ -13,10 +13,14 @@ from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 
 import numpy as np
+from numpy.typing import NDArray
 
 from replan.geometry import Array
 
 from .errors import SimError
+
+BoolArray = NDArray[np.bool_]
+IntArray = NDArray[np.int_]
 
 
 @dataclass(frozen=True)
@@ -69,9 +73,9 @@ class ExecutionTrace:
     """
 
     t_s: Array
-    node: Array
-    tp: Array
-    grasped: Array
+    node: IntArray
+    tp: IntArray
+    grasped: BoolArray
     p_des: Array
     q_des: Array
     p_act: Array
@@ -138,4 +142,4 @@ class ExecutionTrace:
 
 TRACE_FIELDS = tuple(f.name for f in fields(ExecutionTrace))
 
-__all__ = ["TRACE_FIELDS", "ExecutionTrace", "PlanStep", "TargetRecord"]
+__all__ = ["TRACE_FIELDS", "BoolArray", "ExecutionTrace", "IntArray", "PlanStep", "TargetRecord"]

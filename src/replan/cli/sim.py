@@ -1,0 +1,55 @@
+"""The twin's subcommand: ``replan simulate EXE.xml`` verifies a plan before execution."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from replan import bt
+from replan.sim import Limits, SimParams, evaluate, simulate, write_plots
+
+from .common import catalog_from, write_text
+
+
+def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    p = sub.add_parser("simulate", help="verify an exeBT in the digital twin (PASS/FAIL with reasons)")
+    p.add_argument("exe", type=Path, help="executable plan (BT.CPP XML with numeric poses)")
+    p.add_argument("--plots", type=Path, metavar="DIR", help="write trajectory, height/force and pouring PNGs here")
+    p.add_argument("--json", type=Path, metavar="FILE", help="write the report as JSON here")
+    p.add_argument("--trace", type=Path, metavar="FILE", help="write the measurements as .npz here")
+    p.add_argument("--viewer", action="store_true", help="show the simulation in MuJoCo's viewer")
+    p.add_argument("--force-limit", type=float, default=Limits.force_limit_n, metavar="N",
+                   help=f"contact force limit in newtons (default {Limits.force_limit_n:g})")
+    p.add_argument("--require-contact", action="store_true",
+                   help="every pose after the approach must touch (a wiping task)")
+    p.set_defaults(func=cmd_simulate)
+
+
+def cmd_simulate(args: argparse.Namespace) -> int:
+    catalog = catalog_from(args)
+    plan = bt.load(args.exe)
+    limits = Limits(force_limit_n=args.force_limit, require_contact=True if args.require_contact else None)
+    if args.viewer:
+        from replan.sim.viewer import simulate_with_viewer
+
+        trace = simulate_with_viewer(plan, catalog, SimParams())
+    else:
+        trace = simulate(plan, catalog, SimParams())
+    report = evaluate(trace, limits)
+    print(report.summary())
+    m = report.metrics
+    print(f"peak force {m.peak_force_n:.1f} N, in contact {m.time_in_contact_s:.1f} s, "
+          f"wiped {100 * m.wiped_fraction:.0f} % ({len(m.cells_wiped)} of 9 cells), "
+          f"poured {m.poured_ml:.0f} ml (glass {m.glass_ml:.0f} ml, spilled {m.spilled_ml + m.overflow_ml:.0f} ml)")
+    if args.json:
+        write_text(args.json, report.to_json())
+        print(f"wrote {args.json}", file=sys.stderr)
+    if args.trace:
+        args.trace.parent.mkdir(parents=True, exist_ok=True)
+        trace.save(args.trace)
+        print(f"wrote {args.trace}", file=sys.stderr)
+    if args.plots:
+        for path in write_plots(trace, report, args.plots):
+            print(f"wrote {path}", file=sys.stderr)
+    return 0 if report.passed else 1

@@ -1,0 +1,218 @@
+"""Tick an exeBT with py_trees on any :class:`~replan.sim.robot.Robot`.
+
+Each node type of :mod:`replan.bt` maps to a py_trees behaviour through :data:`BEHAVIOURS`
+(tag -> factory); pass an extended mapping to :func:`execute` to run new node types. Behaviours:
+
+- ``Sequence``: ``py_trees.composites.Sequence(memory=True)``.
+- ``Grasp close``: the gripper takes the object, then lifts it to TP0 (``lift_height_m`` above
+  the centre of the next trajectory's o_bkg, upright in o_bkg's frame) over ``lift_s``.
+- ``Grasp open``: the gripper lets go and waits ``release_s`` for the object to settle.
+- ``ExecTrajectory``: from the pose commanded now through every target pose T_bkg_m (the TCP =
+  o_m's reference point, in o_bkg's frame), each reached over its duration_i (minimum-jerk
+  position, slerp rotation), at the node's stiffness, holding the last one for ``hold_s``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from types import MappingProxyType
+
+import numpy as np
+import py_trees
+from py_trees.common import Status
+
+from replan.bt import STIFFNESS_N_PER_M, BehaviorTree, ExecTrajectory, Grasp, Node, NumericPose, Sequence
+from replan.catalog import Catalog
+from replan.geometry import Array, invert, make_pose
+
+from .errors import SimError
+from .motion import Motion, quat_from_matrix
+from .robot import Robot
+from .trace import PlanStep, TargetRecord
+from .twin import SimParams
+
+
+@dataclass
+class ExecContext:
+    """What behaviours share: the robot, the catalog, the parameters and the log of steps."""
+
+    robot: Robot
+    catalog: Catalog
+    params: SimParams
+    lift_reference: dict[int, str] = field(default_factory=dict)
+    log: list[PlanStep] = field(default_factory=list)
+
+
+BehaviourFactory = Callable[[Node, int, list[py_trees.behaviour.Behaviour], ExecContext],
+                            py_trees.behaviour.Behaviour]
+
+
+def surface_height(catalog: Catalog, reference: str, T_bkg_m: Array) -> float:
+    """Height [m] of a TCP pose above o_bkg's surface: above the nearest IP (in x, y), or above
+    z = 0 of o_bkg's frame when it has no IPs."""
+    ips = [np.asarray(v, float) for v in catalog.get(reference).interaction_points.values()]
+    p = np.asarray(T_bkg_m)[:3, 3]
+    if not ips:
+        return float(p[2])
+    nearest = min(ips, key=lambda ip: float(np.hypot(*(p[:2] - ip[:2]))))
+    return float(p[2] - nearest[2])
+
+
+class _Timed(py_trees.behaviour.Behaviour):
+    """A behaviour that starts something on the robot and succeeds once its end time passes."""
+
+    def __init__(self, name: str, node: Node, index: int, ctx: ExecContext) -> None:
+        super().__init__(name)
+        self.node, self.index, self.ctx = node, index, ctx
+        self.t_start = self.t_end = 0.0
+        self.targets: tuple[TargetRecord, ...] = ()
+        self.error: str | None = None
+
+    def update(self) -> Status:
+        if self.error is not None:
+            self.feedback_message = self.error
+            return Status.FAILURE
+        return Status.SUCCESS if self.ctx.robot.time_s >= self.t_end - 1e-9 else Status.RUNNING
+
+    def terminate(self, new_status: Status) -> None:
+        if new_status == Status.INVALID:
+            return
+        node = self.node
+        self.ctx.log.append(PlanStep(
+            self.index, node.tag, getattr(node, "object", ""), getattr(node, "reference", None),
+            getattr(node, "stiffness", None), self.t_start, self.ctx.robot.time_s, new_status.value,
+            self.targets))
+
+    def _record(self, tp: int, t: float, T_world: Array, reference: str) -> TargetRecord:
+        T_bkg = invert(self.ctx.robot.world_pose(reference)) @ T_world
+        return TargetRecord(tp, t, tuple(T_world.reshape(-1).tolist()), tuple(T_bkg.reshape(-1).tolist()),
+                            surface_height(self.ctx.catalog, reference, T_bkg))
+
+
+class GraspBehaviour(_Timed):
+    def initialise(self) -> None:
+        robot, params, node = self.ctx.robot, self.ctx.params, self.node
+        assert isinstance(node, Grasp)
+        self.t_start = robot.time_s
+        self.error = None
+        if node.action == "open":
+            if robot.holding() != node.object:
+                self.error = f"Grasp open on {node.object}, but the gripper holds {robot.holding() or 'nothing'}"
+            robot.release()
+            self.t_end = self.t_start + params.release_s
+            return
+        robot.grasp(node.object)
+        reference = self.ctx.lift_reference.get(self.index)
+        if reference is None:
+            self.t_end = self.t_start
+            return
+        T_world_bkg = robot.world_pose(reference)
+        spec = self.ctx.catalog.get(reference)
+        centre = np.asarray(spec.interaction_points.get("center", (0.0, 0.0, 0.0)), float)
+        T_world_tp0 = T_world_bkg @ make_pose(t=centre + (0.0, 0.0, params.lift_height_m))
+        p0, q0 = robot.commanded_pose()
+        target = (T_world_tp0[:3, 3], quat_from_matrix(T_world_tp0), params.lift_s)
+        motion = Motion.through(self.t_start, p0, q0, [target], [0], self.index)
+        robot.command(motion, params.grasp_stiffness_n_per_m)
+        self.t_end = motion.t_end_s
+        self.targets = (self._record(0, self.t_end, T_world_tp0, reference),)
+
+
+class ExecTrajectoryBehaviour(_Timed):
+    def initialise(self) -> None:
+        robot, params, node = self.ctx.robot, self.ctx.params, self.node
+        assert isinstance(node, ExecTrajectory)
+        self.t_start = self.t_end = robot.time_s
+        self.error = None
+        if robot.holding() != node.object:
+            self.error = f"ExecTrajectory moves {node.object}, but the gripper holds {robot.holding() or 'nothing'}"
+            return
+        T_world_bkg = robot.world_pose(node.reference)
+        targets, records, t = [], [], self.t_start
+        for i, w in enumerate(node.waypoints, start=1):
+            assert isinstance(w.target, NumericPose)
+            T_world = T_world_bkg @ w.target.matrix
+            targets.append((T_world[:3, 3], quat_from_matrix(T_world), w.duration_s))
+            t += w.duration_s
+            records.append(self._record(i, t, T_world, node.reference))
+            t += params.dwell_s
+        p0, q0 = robot.commanded_pose()
+        motion = Motion.through(self.t_start, p0, q0, targets, list(range(1, len(targets) + 1)), self.index,
+                                params.dwell_s, params.hold_s)
+        robot.command(motion, STIFFNESS_N_PER_M[node.stiffness])
+        self.t_end = motion.t_end_s
+        self.targets = tuple(records)
+
+
+def _sequence(node: Node, index: int, children: list[py_trees.behaviour.Behaviour],
+              ctx: ExecContext) -> py_trees.behaviour.Behaviour:
+    assert isinstance(node, Sequence)
+    return py_trees.composites.Sequence(node.name or f"{index}:Sequence", memory=True, children=children)
+
+
+def _grasp(node: Node, index: int, children: list[py_trees.behaviour.Behaviour],
+           ctx: ExecContext) -> py_trees.behaviour.Behaviour:
+    assert isinstance(node, Grasp)
+    return GraspBehaviour(f"{index}:Grasp {node.action} {node.object}", node, index, ctx)
+
+
+def _trajectory(node: Node, index: int, children: list[py_trees.behaviour.Behaviour],
+                ctx: ExecContext) -> py_trees.behaviour.Behaviour:
+    assert isinstance(node, ExecTrajectory)
+    if node.is_semantic:
+        raise SimError(f"ExecTrajectory of {node.object} has semantic target poses; decode the plan first")
+    return ExecTrajectoryBehaviour(f"{index}:ExecTrajectory {node.object} -> {node.reference}", node, index, ctx)
+
+
+BEHAVIOURS: Mapping[str, BehaviourFactory] = MappingProxyType(
+    {"Sequence": _sequence, "Grasp": _grasp, "ExecTrajectory": _trajectory})
+"""The behaviour factory of each node tag."""
+
+
+def build_tree(plan: BehaviorTree, ctx: ExecContext,
+               behaviours: Mapping[str, BehaviourFactory] = BEHAVIOURS) -> py_trees.behaviour.Behaviour:
+    """The py_trees tree of ``plan``; node indices are depth-first positions (``plan.walk()``)."""
+    order = [path for path, _ in plan.walk()]
+    index = {path: i for i, path in enumerate(order)}
+    nodes = [n for _, n in plan.walk()]
+    for i, n in enumerate(nodes):  # TP0 of a grasp: above the next trajectory's o_bkg
+        if isinstance(n, Grasp) and n.action == "close":
+            nxt = next((m for m in nodes[i + 1:] if isinstance(m, ExecTrajectory) and m.object == n.object), None)
+            if nxt is not None:
+                ctx.lift_reference[i] = nxt.reference
+
+    def build(path: tuple[int, ...], node: Node) -> py_trees.behaviour.Behaviour:
+        children = [build((*path, k), c) for k, c in enumerate(node.children)]
+        factory = behaviours.get(node.tag)
+        if factory is None:
+            raise SimError(f"the twin cannot execute node type '{node.tag}'; known: {', '.join(behaviours)}")
+        return factory(node, index[path], children, ctx)
+
+    return build((), plan.root)
+
+
+def execute(plan: BehaviorTree, robot: Robot, catalog: Catalog, params: SimParams = SimParams(),
+            behaviours: Mapping[str, BehaviourFactory] = BEHAVIOURS) -> tuple[tuple[PlanStep, ...], bool, str | None]:
+    """Tick ``plan`` until it succeeds or fails; returns the executed steps, success, and why not."""
+    ctx = ExecContext(robot, catalog, params)
+    root = build_tree(plan, ctx, behaviours)
+    root.setup_with_descendants()
+    failure: str | None = None
+    while True:
+        root.tick_once()
+        if root.status == Status.SUCCESS:
+            break
+        if root.status == Status.FAILURE:
+            failed = [b for b in root.iterate() if b.status == Status.FAILURE and not b.children]
+            failure = failed[0].feedback_message if failed else "the plan failed"
+            break
+        if robot.time_s > params.max_duration_s:
+            failure = f"the plan did not finish within {params.max_duration_s:g} s"
+            root.stop(Status.INVALID)
+            break
+        robot.step(params.tick_s)
+    return tuple(sorted(ctx.log, key=lambda s: s.t_start_s)), failure is None, failure
+
+
+__all__ = ["BEHAVIOURS", "BehaviourFactory", "ExecContext", "build_tree", "execute", "surface_height"]

@@ -1,0 +1,172 @@
+"""Measurements derived from an :class:`ExecutionTrace`: contact, force, wiping, pouring, collisions.
+
+Rules (docs/twin.md):
+
+- o_m is *in contact* with o_bkg when their distance is at most ``contact_tol_m``.
+- A trajectory is *meant to touch* o_bkg at its TPs whose height above o_bkg's surface is at most
+  ``contact_height_m`` (touching or below). Its *contact window* runs from reaching the first such
+  TP to reaching the last one (to the end of the hold when that is the last TP). With
+  ``require_contact`` every TP after the approach (TP2 on) is meant to touch.
+- A pouring o_m (a jug) must touch nothing; another o_m must touch nothing but the o_bkg of a
+  trajectory that is meant to touch it. Contacts with the table while grasping and releasing are
+  part of picking up and putting down.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from replan.geometry import invert
+
+from .motion import matrix_from_quat
+from .trace import BoolArray, ExecutionTrace, PlanStep
+
+GRID_M = 0.005
+
+
+@dataclass(frozen=True)
+class ContactRule:
+    contact_tol_m: float = 0.001
+    contact_height_m: float = 0.01
+    require_contact: bool | None = None
+
+
+@dataclass(frozen=True)
+class Collision:
+    """o_m touched ``object`` from ``t_start_s`` to ``t_end_s`` (on the way to ``tp_index``)."""
+
+    object: str
+    t_start_s: float
+    t_end_s: float
+    peak_force_n: float
+    tp_index: int | None
+
+
+@dataclass(frozen=True)
+class ContactWindow:
+    """When a trajectory is meant to touch ``reference``: between TP ``tp_first`` and ``tp_last``."""
+
+    node_index: int
+    reference: str
+    tp_first: int
+    tp_last: int
+    t_start_s: float
+    t_end_s: float
+
+
+def sample_dt(trace: ExecutionTrace) -> float:
+    return float(np.median(np.diff(trace.t_s))) if len(trace.t_s) > 1 else 0.0
+
+
+def runs(mask: BoolArray) -> list[tuple[int, int]]:
+    """Index ranges [start, stop) where ``mask`` is true."""
+    m = np.concatenate([[False], np.asarray(mask, bool), [False]])
+    d = np.diff(m.astype(int))
+    return list(zip(np.flatnonzero(d == 1).tolist(), np.flatnonzero(d == -1).tolist(), strict=True))
+
+
+def in_step(trace: ExecutionTrace, step: PlanStep) -> BoolArray:
+    return np.asarray((trace.t_s >= step.t_start_s) & (trace.t_s <= step.t_end_s))
+
+
+def trajectory_steps(trace: ExecutionTrace) -> list[PlanStep]:
+    return [s for s in trace.steps if s.tag == "ExecTrajectory" and s.reference in trace.objects]
+
+
+def contact_windows(trace: ExecutionTrace, rule: ContactRule) -> list[ContactWindow]:
+    """The contact windows of the trace's trajectories (none for a pouring o_m)."""
+    if trace.pours:
+        return []
+    out = []
+    for step in trajectory_steps(trace):
+        targets = step.targets
+        if rule.require_contact:
+            touching = [t for t in targets if t.tp_index >= 2] or list(targets[-1:])
+        elif rule.require_contact is None:
+            touching = [t for t in targets if t.height_m <= rule.contact_height_m]
+        else:
+            touching = []
+        if not touching:
+            continue
+        first, last = touching[0], touching[-1]
+        end = step.t_end_s if last is targets[-1] else last.t_reach_s
+        assert step.reference is not None
+        out.append(ContactWindow(step.node_index, step.reference, first.tp_index, last.tp_index,
+                                 first.t_reach_s, end))
+    return out
+
+
+def contact_mask(trace: ExecutionTrace, reference: str, rule: ContactRule) -> BoolArray:
+    return np.asarray(trace.gap_m[:, trace.index_of(reference)] <= rule.contact_tol_m)
+
+
+def tp_reach_times(trace: ExecutionTrace, node_index: int) -> list[tuple[int, float]]:
+    for s in trace.steps:
+        if s.node_index == node_index:
+            return [(t.tp_index, t.t_reach_s) for t in s.targets]
+    return []
+
+
+def collisions(trace: ExecutionTrace, rule: ContactRule, merge_s: float = 0.1) -> list[Collision]:
+    """Every unintended contact of o_m with a static object while it is held."""
+    windows = contact_windows(trace, rule)
+    allowed_by_step = {w.node_index: w.reference for w in windows}
+    out: list[Collision] = []
+    for k, name in enumerate(trace.objects):
+        touching = trace.grasped & (trace.gap_m[:, k] <= 0.0)
+        for step in trace.steps:
+            mask = in_step(trace, step)
+            grasp_table = step.tag == "Grasp" and name == "table"
+            if grasp_table or allowed_by_step.get(step.node_index) == name:
+                touching = touching & ~mask
+        merged: list[list[int]] = []
+        for a, b in runs(touching):
+            if merged and trace.t_s[a] - trace.t_s[merged[-1][1] - 1] <= merge_s:
+                merged[-1][1] = b
+            else:
+                merged.append([a, b])
+        for a, b in merged:
+            tp = int(trace.tp[a])
+            out.append(Collision(name, float(trace.t_s[a]), float(trace.t_s[b - 1]),
+                                 float(trace.force_n[a:b, k].max()), tp if tp >= 0 else None))
+    return sorted(out, key=lambda c: c.t_start_s)
+
+
+def wiped(trace: ExecutionTrace, reference: str, rule: ContactRule) -> tuple[float, tuple[tuple[int, int], ...]]:
+    """The fraction of ``reference``'s top face swept by o_m's footprint while in contact, and the
+    cells (row, col) of its 3x3 grid (row 0 = the top edge, +y; col 0 = the left edge, -x) that
+    the footprint's centre crossed while in contact. Zero for a non-box reference."""
+    k = trace.index_of(reference)
+    sx, sy, _ = trace.static_sizes_m[k]
+    mask = contact_mask(trace, reference, rule) & trace.grasped
+    if not mask.any() or trace.pours:
+        return 0.0, ()
+    T_bkg_world = invert(trace.T_world(reference))
+    gx, gy = np.meshgrid(np.arange(-sx / 2 + GRID_M / 2, sx / 2, GRID_M),
+                         np.arange(-sy / 2 + GRID_M / 2, sy / 2, GRID_M), indexing="ij")
+    grid = np.stack([gx.ravel(), gy.ravel()], axis=1)
+    covered = np.zeros(len(grid), bool)
+    x0, x1, y0, y1 = trace.om_footprint_m
+    centre_local = np.array([(x0 + x1) / 2, (y0 + y1) / 2, 0.0])
+    cells: set[tuple[int, int]] = set()
+    for i in np.flatnonzero(mask):
+        R_bkg_m = T_bkg_world[:3, :3] @ matrix_from_quat(trace.q_act[i])
+        p = T_bkg_world[:3, :3] @ trace.p_act[i] + T_bkg_world[:3, 3]
+        rel = grid - p[:2]
+        u = rel @ R_bkg_m[:2, 0]
+        v = rel @ R_bkg_m[:2, 1]
+        covered |= (u >= x0) & (u <= x1) & (v >= y0) & (v <= y1)
+        c = p + R_bkg_m @ centre_local
+        if abs(c[0]) <= sx / 2 and abs(c[1]) <= sy / 2:
+            col = min(int((c[0] + sx / 2) / (sx / 3)), 2)
+            row = min(int((sy / 2 - c[1]) / (sy / 3)), 2)
+            cells.add((row, col))
+    return float(covered.mean()), tuple(sorted(cells))
+
+
+__all__ = [
+    "Collision", "ContactRule", "ContactWindow", "collisions", "contact_mask", "contact_windows", "runs",
+    "sample_dt", "tp_reach_times", "trajectory_steps", "wiped",
+]

@@ -1,0 +1,86 @@
+"""The pouring model: geometry of the tilted liquid and the weir law over the spout lip."""
+
+from __future__ import annotations
+
+import itertools
+import math
+
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation
+
+from replan.catalog import Catalog
+from replan.sim import Jug, JugGeometry, PouringParams
+from replan.sim.pouring import landing_point
+
+
+def _geometry() -> JugGeometry:
+    jug = Catalog.builtin().get("jug")
+    assert jug.body is not None
+    return JugGeometry.from_cup(jug.body.size_m[0], jug.body.size_m[2], jug.body.wall_m, jug.reference_point_m)
+
+
+def _tilt(deg: float) -> np.ndarray:
+    """The jug tilted towards its spout (a negative rotation about y, as in the plans)."""
+    return np.asarray(Rotation.from_euler("xyz", [0.0, -math.radians(deg), 0.0]).as_matrix())
+
+
+def test_discretised_volume_matches_the_cylinder() -> None:
+    g = _geometry()
+    jug = Jug(g, 0.0)
+    up = np.array([0.0, 0.0, 1.0])
+    assert jug.volume_below(up, g.rim_m) == pytest.approx(g.capacity_m3, rel=1e-9)
+    assert jug.volume_below(up, g.floor_m + 0.05) == pytest.approx(math.pi * g.radius_m**2 * 0.05, rel=1e-9)
+
+
+@pytest.mark.parametrize("deg", [0.0, 20.0, 45.0, 70.0, 85.0, 90.0, 120.0])
+def test_surface_level_holds_the_volume_at_any_tilt(deg: float) -> None:
+    jug = Jug(_geometry(), 0.6e-3)
+    n = _tilt(deg)[2, :]
+    c = jug.surface_level(n)
+    assert jug.volume_below(n, c) == pytest.approx(0.6e-3, rel=2e-3)
+
+
+def test_no_flow_upright_or_at_45_degrees_with_0_6_litres() -> None:
+    jug = Jug(_geometry(), 0.6e-3)
+    for deg in (0.0, 30.0, 45.0, 55.0):
+        assert jug.outflow(_tilt(deg))[0] == 0.0
+
+
+def test_flow_grows_with_tilt_and_with_the_volume() -> None:
+    g = _geometry()
+    rates = [Jug(g, 0.6e-3).outflow(_tilt(d))[0] for d in (62, 66, 70, 75, 80, 85, 90)]
+    assert all(b > a for a, b in itertools.pairwise(rates))
+    assert rates[0] > 0.0
+    assert Jug(g, 0.8e-3).outflow(_tilt(75))[0] > Jug(g, 0.6e-3).outflow(_tilt(75))[0]
+
+
+def test_weir_law_exponent() -> None:
+    """Q ~ w h^1.5: doubling the spout width doubles the flow; the head is geometric."""
+    g = _geometry()
+    narrow = Jug(g, 0.6e-3, PouringParams(spout_width_m=0.01)).outflow(_tilt(80))[0]
+    wide = Jug(g, 0.6e-3, PouringParams(spout_width_m=0.02)).outflow(_tilt(80))[0]
+    assert wide == pytest.approx(2 * narrow)
+    jug = Jug(g, 0.6e-3)
+    n = _tilt(80)[2, :]
+    head = jug.surface_level(n) - float(n @ np.asarray(g.lip_body_m))
+    p = jug.params
+    expected = p.discharge_coefficient * 2 / 3 * math.sqrt(2 * 9.81) * p.spout_width_m * head**1.5
+    assert jug.outflow(_tilt(80))[0] == pytest.approx(expected)
+
+
+def test_stream_leaves_towards_the_spout_side_and_falls() -> None:
+    q, outlet, v = Jug(_geometry(), 0.6e-3).outflow(_tilt(80))
+    assert q > 0 and np.allclose(outlet, _geometry().lip_body_m)
+    assert v[0] < 0 and v[2] == 0.0  # the jug's mouth faces -x when tilted towards its spout
+    land = landing_point(np.array([0.0, 0.0, 0.2]), v, 0.1)
+    t = math.sqrt(2 * 0.1 / 9.81)
+    assert np.allclose(land, [v[0] * t, 0.0, 0.1])
+    assert np.allclose(landing_point(np.array([0.0, 0.0, 0.05]), v, 0.1)[:2], 0.0)  # below the rim: in place
+
+
+def test_remove_never_takes_more_than_there_is() -> None:
+    jug = Jug(_geometry(), 1e-4)
+    assert jug.remove(5e-4) == pytest.approx(1e-4)
+    assert jug.volume_m3 == 0.0
+    assert jug.outflow(_tilt(90))[0] == 0.0
