@@ -61,7 +61,7 @@ def test_pouring_correct_passes_and_fills_40_to_70_percent_of_the_glass() -> Non
     assert 0.4 * 300 <= m.glass_ml <= 0.7 * 300
     assert m.spilled_ml == 0.0 and m.overflow_ml == 0.0 and not m.collisions
     assert m.poured_ml == pytest.approx(m.glass_ml)
-    assert m.jug_ml == pytest.approx(600.0 - m.poured_ml)
+    assert m.jug_ml == pytest.approx(1000.0 * CATALOG.get("jug").fill_l - m.poured_ml)
 
 
 def test_less_tilt_at_tp3_pours_less() -> None:

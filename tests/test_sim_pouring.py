@@ -69,8 +69,15 @@ def test_weir_law_exponent() -> None:
     assert jug.outflow(_tilt(80))[0] == pytest.approx(expected)
 
 
-def test_stream_leaves_towards_the_spout_side_and_falls() -> None:
+def test_stream_falls_under_the_spout_by_default() -> None:
     q, outlet, v = Jug(_geometry(), 0.6e-3).outflow(_tilt(80))
+    assert q > 0 and np.allclose(outlet, _geometry().lip_body_m)
+    assert np.array_equal(v, np.zeros(3))
+    assert np.allclose(landing_point(np.array([0.03, 0.01, 0.2]), v, 0.1), [0.03, 0.01, 0.1])
+
+
+def test_a_thrown_stream_leaves_towards_the_spout_side_and_falls() -> None:
+    q, outlet, v = Jug(_geometry(), 0.6e-3, PouringParams(throw_factor=1.0)).outflow(_tilt(80))
     assert q > 0 and np.allclose(outlet, _geometry().lip_body_m)
     assert v[0] < 0 and v[2] == 0.0  # the jug's mouth faces -x when tilted towards its spout
     land = landing_point(np.array([0.0, 0.0, 0.2]), v, 0.1)

@@ -43,5 +43,5 @@ objects:
     reference_point_m: [-0.06, 0.0, 0.18]
     label_axis: tilting
     capacity_l: 1.0
-    fill_l: 0.6
+    fill_l: 0.8
     spout_lip_m: 0.18

@@ -11,8 +11,9 @@ free surface above the lip; when positive the liquid leaves over the lip as over
 rectangular weir, ``Q = Cd * 2/3 * sqrt(2 g) * w * h^1.5``. If the plain rim (not the spout) is
 the lowest outlet, it spills there the same way with the rim's width.
 
-The stream leaves horizontally, along the jug's axis out of its mouth, at the critical-flow speed
-``sqrt(g * 2/3 * h)`` and falls ballistically; it lands in a receiving container when it crosses
+The stream leaves horizontally, along the jug's axis out of its mouth, at ``throw_factor`` times
+the critical-flow speed ``sqrt(g * 2/3 * h)`` (0 by default: straight down under the spout) and
+falls ballistically; it lands in a receiving container when it crosses
 that container's rim plane inside its opening, otherwise it is spilled. A container overflows above
 its capacity. The model is pure numpy; the twin calls :meth:`Jug.outflow` at its sampling rate.
 """
@@ -35,13 +36,18 @@ class PouringParams:
 
     discharge_coefficient: float = 0.62
     """Cd of a sharp-crested weir (0.6-0.65 in hydraulics handbooks)."""
-    spout_width_m: float = 0.009
+    spout_width_m: float = 0.006
     """Effective width of the spout notch (chosen so that the corrected pouring plan fills about half
     the glass; docs/twin.md)."""
     rim_width_m: float = 0.04
     """Effective width when liquid spills over the plain rim instead of the spout."""
     cell_m: float = 0.004
     """Side of the square cells that discretise the jug's cross-section."""
+    throw_factor: float = 0.0
+    """Horizontal speed of the stream as a fraction of the weir's critical-flow speed
+    ``sqrt(g * 2/3 * h)``: 0 (default) lets the stream fall straight down under the spout, as the
+    design states; 1 throws it along the jug's mouth, which makes the landing point depend on the
+    head (a 3 cm head throws the stream about 5 cm over a 6 cm fall)."""
 
 
 @dataclass(frozen=True)
@@ -149,7 +155,7 @@ class Jug:
         axis = np.array([R[0, 2], R[1, 2], 0.0])  # the mouth's direction, made horizontal
         norm = float(np.linalg.norm(axis))
         direction = axis / norm if norm > 1e-9 else np.zeros(3)
-        return q, outlet, direction * math.sqrt(G_M_PER_S2 * 2.0 / 3.0 * head)
+        return q, outlet, direction * p.throw_factor * math.sqrt(G_M_PER_S2 * 2.0 / 3.0 * head)
 
     def remove(self, volume_m3: float) -> float:
         """Take out up to ``volume_m3``; returns what was taken."""
