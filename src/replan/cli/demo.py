@@ -1,53 +1,99 @@
-"""``replan demo``: the paper's story on bundled data with the offline defaults."""
+"""``replan demo``: the paper's whole story on the bundled demonstrations, offline.
+
+For the cleaning and then the pouring task: extract exeBT_0 from the demonstration video, explain
+it, verify it in the twin (FAIL), apply the paper's pilot requests with the offline interpreter,
+print each diff, synthesize, verify again (PASS), and write a report folder.
+"""
 
 from __future__ import annotations
 
 import argparse
-from dataclasses import replace
+import sys
+import time
+from collections.abc import Callable
+from pathlib import Path
 
-import numpy as np
+from tqdm import tqdm
 
 from replan import bt
-from replan.bt import ExecTrajectory, SemanticLabel, Waypoint
-from replan.examples import example
-from replan.semantic import decode
+from replan.pipeline import TASKS, Step, run_task, to_html, to_markdown, write_task
+from replan.refine.session import SessionStore
+from replan.sim import Report
 
 from .common import catalog_from
 
 
 def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
-    p = sub.add_parser("demo", help="run the paper's story on the bundled examples, offline")
+    p = sub.add_parser("demo", help="the whole pipeline on the bundled demonstrations, offline")
+    p.add_argument("-o", "--out", type=Path, default=Path("report"), help="report folder (default ./report)")
+    p.add_argument("--task", choices=TASKS, action="append", help="run only this task (repeatable)")
     p.set_defaults(func=cmd_demo)
+
+
+def _progress(title: str) -> Callable[[str, float], None]:
+    bar = tqdm(total=100, desc=title, unit="%", file=sys.stderr, leave=False,
+               bar_format="{desc}: {percentage:3.0f}%|{bar}| {postfix}")
+    stages = {"track": (0, 90), "segment": (90, 97), "plan": (97, 100)}
+
+    def update(stage: str, fraction: float) -> None:
+        lo, hi = stages.get(stage, (0, 100))
+        bar.n = int(lo + (hi - lo) * max(0.0, min(1.0, fraction)))
+        bar.set_postfix_str(stage)
+        bar.refresh()
+        if stage == "plan" and fraction >= 1.0:
+            bar.close()
+
+    return update
+
+
+def _print_step(what: str, value: object) -> None:
+    if what == "exe0":
+        print(f"\n== exeBT_0, extracted from the video ==\n{bt.render(value.exe)}")  # type: ignore[attr-defined]
+        for w in value.warnings:  # type: ignore[attr-defined]
+            print(f"  warning: {w}")
+    elif what == "sem0":
+        print(f"\n== SemBT_0, the plan explained ==\n{bt.render(value)}")  # type: ignore[arg-type]
+    elif what in ("before", "after"):
+        title = "the vision plan" if what == "before" else "the refined plan"
+        assert isinstance(value, Report)
+        print(f"\n== {title} in the digital twin ==\n{value.summary()}")
+    elif what == "step":
+        assert isinstance(value, Step)
+        o = value.outcome
+        print(f"\n>> request: \u201c{value.request}\u201d")
+        if not o.success:
+            print(f"   not applied: {o.error}")
+            return
+        for m in o.messages:
+            print(f"   {m}")
+        for r in o.repairs:
+            print(f"   repair: {r}")
+        for n in o.not_understood:
+            print(f"   not understood: {n}")
+        print("   diff:\n" + "\n".join("     " + line for line in value.diff_text.splitlines()))
 
 
 def cmd_demo(args: argparse.Namespace) -> int:
     catalog = catalog_from(args)
-    ex = example("cleaning-vision", catalog)
-    print("== exeBT_0: the cleaning plan extracted from vision ==")
-    print(bt.render(ex.exe))
-    print("\n== SemBT_0: the same plan explained ==")
-    print(bt.render(ex.sem))
-    path, node = ex.sem.trajectories()[0]
-    corrected = [node.waypoints[0]] + [
-        Waypoint(SemanticLabel(w.target.ip, "touching", w.target.axis, w.target.angle_deg), w.duration_s)
-        for w in node.waypoints[1:]
-        if isinstance(w.target, SemanticLabel)
-    ]
-    sem_n = ex.sem.replace_at(path, replace(node, stiffness="low", waypoints=tuple(corrected)))
-    print("\n== SemBT_1: every pose after the approach touching, stiffness low ==")
-    print(bt.render(sem_n))
-    exe_n = decode(sem_n, ex.exe, catalog)
-    print("\n== exeBT_1 synthesized against the vision plan: the numbers that changed ==")
-    before = ex.exe.trajectories()[0][1]
-    after = exe_n.trajectories()[0][1]
-    assert isinstance(after, ExecTrajectory)
-    for i, (a, b) in enumerate(zip(before.waypoints, after.waypoints, strict=True), start=1):
-        Ta, Tb = a.target.matrix, b.target.matrix  # type: ignore[union-attr]
-        changed = [(r, c) for r, c in np.argwhere(Ta != Tb)]
-        if not changed:
-            print(f"  TP{i}: unchanged")
-        for r, c in changed:
-            name = "xyz"[r] if c == 3 else f"R[{r},{c}]"
-            print(f"  TP{i}: {name} {Ta[r, c]:+.4f} -> {Tb[r, c]:+.4f} m")
-    print(f"  stiffness: {before.stiffness} -> {after.stiffness}")
-    return 0
+    out: Path = args.out
+    ui_dir = out / "ui"
+    ui_dir.mkdir(parents=True, exist_ok=True)
+    blocks = []
+    ok = True
+    t0 = time.perf_counter()
+    with SessionStore(ui_dir / "sessions.db") as store:
+        for task in args.task or TASKS:
+            print(f"\n################ {task} ################")
+            run = run_task(task, catalog, progress=_progress, on_step=_print_step)
+            blocks += write_task(run, out / task, store)
+            verdict = "as in the paper" if run.as_in_the_paper else "NOT as expected"
+            print(f"\n{task}: vision plan {'PASS' if run.before[0].passed else 'FAIL'}, "
+                  f"refined plan {'PASS' if run.after[0].passed else 'FAIL'} ({verdict})")
+            ok &= run.as_in_the_paper
+    title = "replan demo: from one video to a verified plan"
+    (out / "summary.md").write_text(to_markdown(title, blocks), encoding="utf-8")
+    (out / "summary.html").write_text(to_html(title, blocks), encoding="utf-8")
+    print(f"\nreport: {out / 'summary.html'} (and summary.md, plans, diffs, plots) "
+          f"in {time.perf_counter() - t0:.0f} s")
+    print(f"open the web UI on these sessions: replan ui --session-dir {ui_dir}")
+    return 0 if ok else 1

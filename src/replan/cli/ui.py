@@ -46,7 +46,8 @@ def cmd_ui(args: argparse.Namespace) -> int:
         max_video_bytes=int(args.max_upload_mb * 1_000_000), llm_timeout_s=args.llm_timeout,
         voice=VoiceConfig(model=args.whisper_model), **kwargs,
     )
-    app = create_app(config)
+    wildcard = args.host in ("0.0.0.0", "::", "")
+    app = create_app(config, allowed_hosts=("*",) if wildcard else (args.host,))
     print(f"replan: serving http://{args.host}:{args.port}/ (sessions in {config.session_dir})", file=sys.stderr)
     uvicorn.run(app, host=args.host, port=args.port, log_level="warning")
     return 0

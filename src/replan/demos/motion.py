@@ -18,7 +18,7 @@ from replan.geometry import Array
 def min_jerk(tau: Array) -> Array:
     """The minimum-jerk profile s(tau) = 10 tau^3 - 15 tau^4 + 6 tau^5 on [0, 1]."""
     tau = np.clip(tau, 0.0, 1.0)
-    return np.asarray(tau**3 * (10.0 - 15.0 * tau + 6.0 * tau**2), dtype=float)
+    return np.asarray(np.clip(tau**3 * (10.0 - 15.0 * tau + 6.0 * tau**2), 0.0, 1.0), dtype=float)
 
 
 @dataclass

@@ -65,12 +65,12 @@ def prism_shape(diameter_m: float, height_m: float, color_bgr: tuple[int, int, i
     return Shape(v, (*sides, bottom, top), color_bgr)
 
 
-def marker_texture(marker_id: int, cell_px: int = 12) -> np.ndarray:
+def marker_texture(marker_id: int, cell_px: int = 6) -> np.ndarray:
     """The marker on white paper (grayscale), ``PAPER_MARGIN`` of its side around it."""
     dictionary = cv2.aruco.getPredefinedDictionary(ARUCO_DICT)
     side = 6 * cell_px
     img = cv2.aruco.generateImageMarker(dictionary, marker_id, side)
-    m = int(round(PAPER_MARGIN * side))
+    m = round(PAPER_MARGIN * side)
     return np.asarray(cv2.copyMakeBorder(img, m, m, m, m, cv2.BORDER_CONSTANT, value=255))
 
 

@@ -41,9 +41,8 @@ class TaskScript:
     T_world_m_start: Array
     T_m_hand: Array
     T_world_hand_rest: Array
-    lift_T_bkg_m: Array
-    """Where o_m is carried after the grasp, high above o_bkg, before the descent."""
-    lift_s: float
+    carry: tuple[tuple[Array, float], ...]
+    """Via poses ``T_bkg_m`` and move durations [s] after the grasp, before the descent."""
     descent_s: float
     approach_pause_s: float
     approach_T_bkg_m: Array
@@ -79,12 +78,12 @@ def cleaning_script(catalog: Catalog) -> TaskScript:
     )
     return TaskScript(
         task="cleaning", o_m="sponge", o_bkg="tray", T_world_bkg=T_world_tray,
-        T_world_m_start=make_pose(t=[0.40, 0.03, 0.0]),
+        T_world_m_start=make_pose(t=[0.37, 0.03, 0.0]),
         T_m_hand=_hand_grip((0.0, 0.055, 0.06)),
-        T_world_hand_rest=_hand_grip((0.47, -0.12, 0.12)),
-        lift_T_bkg_m=on_tray(0.21, 0.0, 0.25, 0.0), lift_s=1.4, descent_s=1.0,
+        T_world_hand_rest=_hand_grip((0.42, -0.10, 0.12)),
+        carry=((on_tray(0.24, 0.0, 0.19, 0.0), 1.4),), descent_s=1.0,
         approach_pause_s=0.5, approach_T_bkg_m=on_tray(0.20, 0.0, 0.06, 0.0),
-        keys=keys, leave_T_world_body=make_pose(t=[0.40, 0.03, 0.0]), leave_s=1.8, release=True,
+        keys=keys, leave_T_world_body=make_pose(t=[0.37, 0.03, 0.0]), leave_s=1.8, release=True,
         end_hold_s=0.6, eye_world=np.array([0.06, -0.40, 0.74]),
         target_world=np.array([0.06, 0.17, 0.03]),
     )
@@ -104,15 +103,16 @@ def pouring_script(catalog: Catalog) -> TaskScript:
         KeyPose(spout(right, 0.06, -84.0), 1.4, 0.7, dz_error_m=0.0),
     )
     return TaskScript(
-        task="pouring", o_m="jug", o_bkg="glass", T_world_bkg=make_pose(t=[0.0, 0.24, 0.0]),
-        T_world_m_start=make_pose(t=[-0.32, 0.16, 0.0]),
+        task="pouring", o_m="jug", o_bkg="glass", T_world_bkg=make_pose(t=[0.0, 0.20, 0.0]),
+        T_world_m_start=make_pose(t=[-0.32, 0.12, 0.0]),
         T_m_hand=_hand_grip((0.095, 0.0, 0.10)),
-        T_world_hand_rest=_hand_grip((-0.10, -0.14, 0.14)),
-        lift_T_bkg_m=spout(left, 0.36, 0.0), lift_s=1.6, descent_s=1.0,
+        T_world_hand_rest=_hand_grip((0.16, -0.06, 0.16)),
+        carry=((spout(np.array([-0.38, -0.08, 0.12]), 0.34, 0.0), 0.8), (spout(left, 0.34, 0.0), 1.2)),
+        descent_s=1.0,
         approach_pause_s=0.5, approach_T_bkg_m=spout(left, 0.22, 0.0),
-        keys=keys, leave_T_world_body=make_pose(t=[-0.22, 0.10, 0.22]), leave_s=1.8,
-        release=False, end_hold_s=1.0, eye_world=np.array([-0.02, -0.40, 0.76]),
-        target_world=np.array([-0.02, 0.18, 0.12]),
+        keys=keys, leave_T_world_body=make_pose(t=[-0.22, 0.06, 0.22]), leave_s=1.8,
+        release=False, end_hold_s=1.0, eye_world=np.array([-0.02, -0.44, 0.78]),
+        target_world=np.array([-0.02, 0.13, 0.13]),
     )
 
 

@@ -50,7 +50,8 @@ def build_motion(script: TaskScript, catalog: Catalog, fps: float, seed: int) ->
 
     obj = PoseTimeline(script.T_world_m_start @ T_body_ref, t0_s=0.0)
     obj.move(obj.last, t_grasp + 0.4)  # rests until lifted
-    obj.move(W @ script.lift_T_bkg_m, script.lift_s)
+    for T_via, duration_s in script.carry:
+        obj.move(W @ T_via, duration_s)
     obj.move(W @ script.approach_T_bkg_m, script.descent_s)
     approach_start = obj.end_s
     approach_end = obj.hold(script.approach_pause_s)
@@ -87,7 +88,7 @@ def build_motion(script: TaskScript, catalog: Catalog, fps: float, seed: int) ->
     T_world_m[held, :3, 3] += shake[held]
 
     def frame(ts: float) -> int:
-        return int(round(ts * fps))
+        return round(ts * fps)
 
     err = _error_profile(t, approach_end, pauses_s, [k.dz_error_m for k in script.keys], t_leave)
     poses = {"hand": T_world_hand, script.o_m: T_world_m,

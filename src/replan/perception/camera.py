@@ -130,5 +130,5 @@ def _from_opencv(p: Path) -> CameraModel:
     if not w or not h:
         w, h = 2.0 * K[0, 2], 2.0 * K[1, 2]
     dist = tuple(float(v) for v in (D.reshape(-1) if D is not None else np.zeros(5)))
-    return CameraModel(int(round(w)), int(round(h)), float(K[0, 0]), float(K[1, 1]),
+    return CameraModel(round(w), round(h), float(K[0, 0]), float(K[1, 1]),
                        float(K[0, 2]), float(K[1, 2]), dist)

@@ -19,6 +19,7 @@ from .edits import (
     apply_edits,
     parse_edits,
 )
+from .interpreter import Interpretation, InterpreterBackend
 
 __all__ = [
     "AddNode",
@@ -28,6 +29,8 @@ __all__ = [
     "EditList",
     "EditOp",
     "Insert",
+    "Interpretation",
+    "InterpreterBackend",
     "Move",
     "RemoveNode",
     "RepeatRange",

@@ -121,7 +121,8 @@ class BackendRegistry:
         try:
             info = self._backends[name]
         except KeyError:
-            raise BackendError(f"unknown backend '{name}'; known: {', '.join(self.names) or 'none'}") from None
+            known = ", ".join(self.names) or "none"
+            raise BackendError(f"unknown backend '{name}'; known: {known}") from None
         return info.factory(options or BackendOptions())
 
     @property
@@ -164,9 +165,29 @@ def default_registry(plugins: bool = True) -> BackendRegistry:
 # ----------------------------------------------------------------------------- built-in factories
 
 
-def _interpreter(options: BackendOptions) -> Backend:
-    from .interpreter_backend import InterpreterAdapter
+class InterpreterAdapter:
+    """The offline interpreter behind the common interface.
 
+    Its edit list (JSON in the ``edits`` schema) is kept as the raw output, so a session shows
+    exactly what the interpreter did, like a model's answer."""
+
+    name = "interpreter"
+
+    def __init__(self) -> None:
+        from .interpreter import InterpreterBackend
+
+        self._inner = InterpreterBackend()
+
+    def refine(self, sem: BehaviorTree, request: str, catalog: Catalog, history: Sequence[str] = ()) -> Proposal:
+        from .edits import EditList
+
+        result = self._inner.refine(sem, request, catalog, history)
+        raw = (EditList(edits=list(result.edits)).model_dump_json(),) if result.edits else ()
+        return Proposal(result.tree, raw, tuple(result.repairs), tuple(result.descriptions),
+                        tuple(result.not_understood))
+
+
+def _interpreter(options: BackendOptions) -> Backend:
     return InterpreterAdapter()
 
 
@@ -185,6 +206,6 @@ def _scripted(options: BackendOptions) -> Backend:
 
 __all__ = [
     "ENTRY_POINT_GROUP", "MODES", "Backend", "BackendError", "BackendFactory", "BackendInfo",
-    "BackendOptions", "BackendRegistry", "Mode", "Proposal", "RefineError", "default_registry",
+    "BackendOptions", "BackendRegistry", "InterpreterAdapter", "Mode", "Proposal", "RefineError", "default_registry",
     "load_plugins", "register_builtins",
 ]

@@ -83,7 +83,9 @@ class ScriptedBackend(ChatBackend):
     The offline stand-in for a model in tests and demos (like llm's ``MockModel``).
     """
 
-    def __init__(self, answers: Sequence[str], mode: Mode = "xml", max_reasks: int = DEFAULT_MAX_REASKS) -> None:
+    def __init__(
+        self, answers: Sequence[str], mode: Mode = "xml", max_reasks: int = DEFAULT_MAX_REASKS
+    ) -> None:
         super().__init__(mode, max_reasks)
         self._answers = list(answers)
         self.prompts: list[Prompt] = []

@@ -2,7 +2,8 @@
 
 Sources, later ones winning: the default file ``$XDG_CONFIG_HOME/replan/llm.yaml`` (else
 ``~/.config/replan/llm.yaml``), the environment (``REPLAN_LLM_BASE_URL``, ``REPLAN_LLM_MODEL``,
-``REPLAN_LLM_API_KEY``, falling back to ``OPENAI_API_KEY``), then a file named explicitly
+``REPLAN_LLM_API_KEY``, falling back to the SDK's ``OPENAI_BASE_URL`` and ``OPENAI_API_KEY``),
+then a file named explicitly
 (``--llm-config``). A file may name the variable holding the key (``api_key_env``) instead of the
 key itself. The key is never printed, logged or stored: :class:`LLMConfig` hides it from ``repr``
 and :meth:`LLMConfig.describe` leaves it out.
@@ -115,8 +116,9 @@ def _read_file(path: Path, env: Mapping[str, str]) -> dict[str, Any]:
 
 def _from_env(env: Mapping[str, str]) -> dict[str, Any]:
     values: dict[str, Any] = {}
-    if env.get("REPLAN_LLM_BASE_URL"):
-        values["base_url"] = env["REPLAN_LLM_BASE_URL"]
+    url = env.get("REPLAN_LLM_BASE_URL") or env.get("OPENAI_BASE_URL")
+    if url:
+        values["base_url"] = url
     if env.get("REPLAN_LLM_MODEL"):
         values["model"] = env["REPLAN_LLM_MODEL"]
     key = env.get("REPLAN_LLM_API_KEY") or env.get("OPENAI_API_KEY")

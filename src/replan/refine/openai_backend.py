@@ -26,14 +26,16 @@ FORMATS = ("json_schema", "json_object", "none")
 RETRYABLE_STATUS = frozenset({408, 409, 429, 500, 502, 503, 504})
 
 
-class _FormatRefused(Exception):
+class _FormatRefusedError(Exception):
     """The server rejected the requested response_format."""
 
 
 class OpenAIBackend(ChatBackend):
     """Chat completions against ``config.base_url`` with ``config.model``."""
 
-    def __init__(self, config: LLMConfig, mode: Mode = "xml", sleep: Callable[[float], None] = time.sleep) -> None:
+    def __init__(
+        self, config: LLMConfig, mode: Mode = "xml", sleep: Callable[[float], None] = time.sleep
+    ) -> None:
         super().__init__(mode, config.max_reasks)
         self.config = config
         self._sleep = sleep
@@ -63,7 +65,7 @@ class OpenAIBackend(ChatBackend):
             fmt = self.response_format
             try:
                 return self._with_retries(prompt, fmt)
-            except _FormatRefused:
+            except _FormatRefusedError:
                 self._format += 1  # json_schema -> json_object -> none; "none" never raises this
 
     def _request_format(self, fmt: str) -> dict[str, Any] | None:
@@ -72,8 +74,9 @@ class OpenAIBackend(ChatBackend):
         if fmt == "json_schema":
             from .edits import EditList
 
-            return {"type": "json_schema",
-                    "json_schema": {"name": "EditList", "schema": EditList.model_json_schema(), "strict": False}}
+            schema = EditList.model_json_schema()
+            spec = {"name": "EditList", "schema": schema, "strict": False}
+            return {"type": "json_schema", "json_schema": spec}
         return None
 
     def _with_retries(self, prompt: Prompt, fmt: str) -> str:
@@ -95,8 +98,9 @@ class OpenAIBackend(ChatBackend):
                 problem = f"cannot reach the endpoint ({self._scrub(str(exc))})"
             except openai.APIStatusError as exc:
                 detail = self._scrub(_error_text(exc))
-                if exc.status_code in (400, 415, 422) and response_format is not None and _about_format(detail):
-                    raise _FormatRefused() from None
+                refused = exc.status_code in (400, 415, 422) and _about_format(detail)
+                if refused and response_format is not None:
+                    raise _FormatRefusedError() from None
                 if exc.status_code not in RETRYABLE_STATUS:
                     raise RefineError(f"{self.config.describe()} refused the request "
                                       f"(HTTP {exc.status_code}): {detail}") from None

@@ -26,7 +26,7 @@ Role = Literal["system", "user", "assistant"]
 MAX_REQUEST_CHARS = 4000
 _SECTION = re.compile(r"^\[\[(\w+)\]\]\s*$", re.MULTILINE)
 _VERSION = re.compile(r"version\s+(\d+)")
-_TOKEN = re.compile(r"[A-Za-z]+|\d|[^\sA-Za-z\d]")
+_TOKEN = re.compile(r"[A-Za-z]+|\d{1,3}|[^\sA-Za-z\d]+")
 
 
 @dataclass(frozen=True)
@@ -98,11 +98,17 @@ class Prompt:
 
 
 def estimate_tokens(text: str) -> int:
-    """A tokenizer-free estimate of BPE tokens (words split in ~4-letter pieces, digits and signs
-    one each); within about 20 % of common chat-model tokenizers on plans and prose."""
+    """A tokenizer-free estimate of BPE tokens: a word of up to 6 letters is one token (longer
+    ones one per 6 letters), digits go in groups of three, runs of signs one token per two.
+    Roughly what cl100k/o200k-style tokenizers give on XML plans and English prose (+-25 %)."""
     n = 0
     for tok in _TOKEN.findall(text):
-        n += 1 + (len(tok) - 1) // 5 if tok[0].isalpha() else 1
+        if tok[0].isalpha():
+            n += 1 + (len(tok) - 1) // 6
+        elif tok[0].isdigit():
+            n += 1
+        else:
+            n += (len(tok) + 1) // 2
     return n
 
 

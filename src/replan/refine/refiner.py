@@ -72,11 +72,14 @@ class Refiner:
     def refine(self, sem: BehaviorTree, request: str, history: Sequence[str] = ()) -> RefineOutcome:
         failed = RefineOutcome(False, sem, sem, request, self.backend.name)
         try:
-            proposal = self.backend.refine(sem, request, self.catalog, tuple(history) if self.send_history else ())
+            sent = tuple(history) if self.send_history else ()
+            proposal = self.backend.refine(sem, request, self.catalog, sent)
         except RefineError as exc:
             return replace(failed, error=str(exc), raw_outputs=exc.raw_outputs, repairs=exc.repairs)
         except ReplanError as exc:
             return replace(failed, error=str(exc))
+        except Exception as exc:  # a backend's bug must not cost the person their session
+            return replace(failed, error=f"the {self.backend.name} backend failed: {type(exc).__name__}: {exc}")
         failed = replace(failed, raw_outputs=proposal.raw_outputs, repairs=proposal.repairs,
                          messages=proposal.messages, not_understood=proposal.not_understood)
         try:
@@ -87,7 +90,7 @@ class Refiner:
         if checked.tree == sem:
             why = "the request left the plan unchanged"
             if proposal.not_understood:
-                why += "; not understood: " + "; ".join(f"'{p}'" for p in proposal.not_understood)
+                why += "; not understood: " + "; ".join(proposal.not_understood)
             return replace(failed, error=why)
         try:
             exe = self.decode(checked.tree)

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from typing import NamedTuple
 
-from replan.bt import BehaviorTree, ExecTrajectory, NumericPose, dumps
+from replan.bt import BehaviorTree, NumericPose, dumps
 from replan.catalog import Catalog
 from replan.errors import PlanError
 from replan.semantic import RepairError, validate_plan

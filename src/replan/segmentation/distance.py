@@ -38,9 +38,9 @@ def object_points(spec: ObjectSpec) -> Array:
 def oo_distance(T_world_m: Array, T_world_bkg: Array, spec_m: ObjectSpec, spec_bkg: ObjectSpec) -> Array:
     """(N,) distance [m] between o_m and o_bkg per frame (NaN where a pose is NaN)."""
     P = object_points(spec_m)
-    pts_world = np.einsum("nij,pj->npi", T_world_m[:, :3, :3], P) + T_world_m[:, None, :3, 3]
-    R = T_world_bkg[:, :3, :3]
-    pts_bkg = np.einsum("nji,npj->npi", R, pts_world - T_world_bkg[:, None, :3, 3])
+    pts_world = np.matmul(T_world_m[:, None, :3, :3], P[None, :, :, None])[..., 0] + T_world_m[:, None, :3, 3]
+    R_t = np.swapaxes(T_world_bkg[:, :3, :3], 1, 2)
+    pts_bkg = np.matmul(R_t[:, None], (pts_world - T_world_bkg[:, None, :3, 3])[..., None])[..., 0]
     box = body_box(spec_bkg)
     if box is not None:
         lo, hi = box

@@ -9,6 +9,7 @@ across short gaps. Poses of invalid frames are NaN.
 from __future__ import annotations
 
 import json
+import zipfile
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -146,5 +147,5 @@ class TrackSet:
                 )
         except OSError as exc:
             raise TrackError(f"cannot read tracks {p}: {exc.strerror or exc}") from exc
-        except (KeyError, ValueError, json.JSONDecodeError) as exc:
-            raise TrackError(f"{p} is not a replan track file (.npz): {exc}") from exc
+        except (KeyError, ValueError, EOFError, zipfile.BadZipFile, json.JSONDecodeError) as exc:
+            raise TrackError(f"{p} is not a replan track file (.npz written by 'replan track')") from exc

@@ -15,8 +15,10 @@ API_KEY_ENV = "OPENAI_API_KEY"
 
 
 def default_session_dir() -> Path:
+    """``$XDG_DATA_HOME/replan`` (``~/.local/share/replan``): its ``sessions.db`` is the store that
+    ``replan refine`` uses by default, so sessions made on the command line open in the page."""
     base = os.environ.get("XDG_DATA_HOME") or str(Path.home() / ".local" / "share")
-    return Path(base) / "replan" / "sessions"
+    return Path(base) / "replan"
 
 
 @dataclass(frozen=True)

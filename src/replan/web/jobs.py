@@ -2,8 +2,8 @@
 
 Jobs run on a small thread pool owned by the app. A job function receives a ``report(fraction,
 message)`` callback; what it returns is kept as the job's result. Jobs live in memory: their
-results are written to the session store by the job itself, so a restart loses only the
-progress bar of a job that was running (the session then says the job was interrupted).
+results are written to the session store and folder by the job itself, so a restart loses only
+a job that was still running (its work folder is left in ``uploads/``; start it again).
 """
 
 from __future__ import annotations
@@ -27,15 +27,16 @@ Report = Callable[[float, str], None]
 class Job:
     id: str
     kind: str
-    session: str
+    key: str
+    """What the job works for (a session id, an upload); one unfinished job per kind and key."""
     state: JobState = "queued"
     progress: float = 0.0
     message: str = ""
     result: Any = field(default=None, repr=False)
 
     def public(self) -> dict[str, Any]:
-        return {"id": self.id, "kind": self.kind, "session": self.session, "state": self.state,
-                "progress": round(self.progress, 3), "message": self.message}
+        return {"id": self.id, "kind": self.kind, "state": self.state, "progress": round(self.progress, 3),
+                "message": self.message, "result": self.result if isinstance(self.result, dict) else None}
 
     @property
     def finished(self) -> bool:
@@ -43,19 +44,19 @@ class Job:
 
 
 class JobRunner:
-    """Runs jobs in threads; one unfinished job per (session, kind)."""
+    """Runs jobs in threads; one unfinished job per (kind, key)."""
 
     def __init__(self, workers: int = 2) -> None:
         self._pool = ThreadPoolExecutor(max_workers=workers, thread_name_prefix="replan-job")
         self._jobs: dict[str, Job] = {}
         self._lock = threading.Lock()
 
-    def submit(self, kind: str, session: str, fn: Callable[[Report], Any]) -> Job:
+    def submit(self, kind: str, key: str, fn: Callable[[Report], Any]) -> Job:
         with self._lock:
             for job in self._jobs.values():
-                if job.session == session and job.kind == kind and not job.finished:
+                if job.key == key and job.kind == kind and not job.finished:
                     raise BusyError(f"a {kind} job is already running for this session")
-            job = Job(uuid.uuid4().hex, kind, session)
+            job = Job(uuid.uuid4().hex, kind, key)
             self._jobs[job.id] = job
         self._pool.submit(self._run, job.id, fn)
         return job
@@ -85,10 +86,10 @@ class JobRunner:
             raise NotFoundError(f"no job '{job_id}'")
         return job
 
-    def latest(self, session: str) -> Job | None:
-        """The most recent job of a session (dicts keep insertion order)."""
+    def latest(self, key: str) -> Job | None:
+        """The most recent job for ``key`` (dicts keep insertion order)."""
         with self._lock:
-            jobs = [j for j in self._jobs.values() if j.session == session]
+            jobs = [j for j in self._jobs.values() if j.key == key]
         return jobs[-1] if jobs else None
 
     def shutdown(self) -> None:

@@ -77,12 +77,12 @@ async function loadInfo() {
 
 async function loadSessionList() {
   const list = await api("GET", "/api/sessions");
-  $("session-select").replaceChildren(...list.map((s) => option(s.id, `${s.name} (${s.created_at})`, s.id === sid())));
+  $("session-select").replaceChildren(...list.map((s) => option(s.id, `#${s.id} ${s.name} · ${s.created_at.slice(0, 16).replace("T", " ")} · v${s.head}`, s.id === sid())));
 }
 
 async function createFrom(url, body) {
   const res = await api("POST", url, body);
-  await openSession(res.session.id);
+  if (res.session) await openSession(res.session.id);
   if (res.job) await followJob(res.job);
   await loadSessionList();
 }
@@ -101,7 +101,8 @@ async function followJob(job) {
     if (job.state === "failed") throw new Error(`${job.kind} failed: ${job.message}`);
   } finally {
     box.hidden = true;
-    if (job.session) await openSession(job.session);
+    const target = job.result?.session ?? sid();
+    if (target) await openSession(target);
   }
   return job;
 }
@@ -134,7 +135,7 @@ function render() {
   renderPoses(cur.poses, s.catalog);
   renderResult(cur);
   renderVersions(s);
-  renderVerify(s.verify, cur.id);
+  renderVerify(s.verify);
   $("dl-exe").href = `/api/sessions/${s.id}/export/exe.xml`;
   $("dl-sem").href = `/api/sessions/${s.id}/export/sem.xml`;
   $("xml-preview").textContent = cur.sem_xml;
@@ -243,7 +244,7 @@ function setupMic() {
     try {
       recording = await startRecording();
       mic.classList.add("recording");
-      mic.textContent = "● Recording… release to send";
+      mic.textContent = "Recording… release to send";
     } catch (err) { recording = null; toast(`microphone: ${err.message}`); }
   };
   const stop = async () => {
@@ -251,7 +252,7 @@ function setupMic() {
     const rec = recording;
     recording = null;
     mic.classList.remove("recording");
-    mic.textContent = "🎤 Hold to talk";
+    mic.textContent = "Hold to talk";
     const blob = await rec.stop();
     await guarded(mic, async () => {
       $("transcript").textContent = "transcribing…";

@@ -16,7 +16,7 @@ function fmt(v) {
   return String(v);
 }
 
-export function renderVerify(report, currentVersion) {
+export function renderVerify(report) {
   const verdict = $("verdict");
   const plot = $("traj3d");
   if (!report) {
@@ -28,10 +28,10 @@ export function renderVerify(report, currentVersion) {
     if (window.Plotly) window.Plotly.purge(plot);
     return;
   }
-  const stale = report.version !== currentVersion ? ` (version ${report.version_n}, not the current one)` : "";
-  verdict.textContent = (report.passed ? "PASS" : "FAIL") + stale;
+  verdict.textContent = `${report.passed ? "PASS" : "FAIL"} (version ${report.version})`;
   verdict.className = `verdict ${report.passed ? "pass" : "fail"}`;
-  $("reasons").replaceChildren(...report.reasons.map((r) => text("li", r)));
+  const reasons = report.reasons.length ? report.reasons : ["the twin found no problem"];
+  $("reasons").replaceChildren(...reasons.map((r) => text("li", r)));
   $("metrics").replaceChildren(...Object.entries(report.metrics).map(([k, v]) => {
     const tr = document.createElement("tr");
     tr.append(text("th", k), text("td", fmt(v)));
@@ -50,6 +50,9 @@ export function renderVerify(report, currentVersion) {
     x: pts.map((p) => p[0]), y: pts.map((p) => p[1]), z: pts.map((p) => p[2]), line: { width: 5, dash },
   });
   const data = [line(traj.desired, "desired"), line(traj.actual, "actual")];
+  if (traj.outline?.length) {
+    data.unshift({ ...line(traj.outline, "reference object"), line: { width: 2, color: "#9ca3af" } });
+  }
   if (traj.targets?.length) {
     data.push({ type: "scatter3d", mode: "markers+text", name: "target poses",
       x: traj.targets.map((p) => p[0]), y: traj.targets.map((p) => p[1]), z: traj.targets.map((p) => p[2]),

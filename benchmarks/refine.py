@@ -1,0 +1,143 @@
+"""Refinement benchmarks (issue 4).
+
+Run: ``python -m benchmarks.refine``.
+
+- ``bench_interpreter``: one interpreter refinement iteration on a 50-pose SemBT: everything but a
+  model call (normalise and parse the request, plan and apply the edits, validate the plan);
+  target under 10 ms. The baseline of the ratio column is the validation alone
+  (``validate_plan(dumps(plan))``), which every backend pays, measured in the same run.
+- ``bench_answer_size``: the size of the model's answer in ``edits`` mode against ``xml`` mode on the
+  example plans for typical edits (the baseline: the whole edited SemBT, ``dumps``); target: edits at
+  most a quarter of xml.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+
+from replan.bt import BehaviorTree, ExecTrajectory, Grasp, SemanticLabel, Sequence, Waypoint, dumps
+from replan.catalog import Catalog
+from replan.refine.interpreter import InterpreterBackend
+from replan.semantic import validate_plan
+
+REQUESTS = (
+    "from step 2 to step 50 the sponge must touch the tray, add the center after step 10 and be softer",
+    "I want to clean the whole tray",
+    "swap steps 3 and 4, then remove the last step and make step 7 take 3 seconds",
+)
+
+
+def cleaning_plan(n: int) -> BehaviorTree:
+    """A SemBT with one ExecTrajectory of ``n`` labels cycling over the tray's IPs."""
+    catalog = Catalog.builtin()
+    ips = catalog.ip_names("tray")
+    wps = tuple(
+        Waypoint(SemanticLabel(ips[k % len(ips)], "above" if k % 3 else "below", "turning", 45 * (k % 4)), 1.5)
+        for k in range(n)
+    )
+    node = ExecTrajectory("sponge", "tray", "medium", wps)
+    return BehaviorTree(Sequence(children=(Grasp("sponge", "close"), node, Grasp("sponge", "open"))))
+
+
+def best_of(fn: Callable[[], object], repeat: int) -> float:
+    best = float("inf")
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - t0)
+    return best
+
+
+def bench_interpreter(n_poses: int = 50, repeat: int = 30) -> list[tuple[str, float, float]]:
+    """(request, seconds per iteration, seconds of validation alone) for each benchmark request."""
+    catalog = Catalog.builtin()
+    backend = InterpreterBackend()
+    plan = cleaning_plan(n_poses)
+    out = []
+    for request in REQUESTS:
+        backend.refine(plan, request, catalog)  # warm caches (regex compilation)
+        t = best_of(lambda request=request: backend.refine(plan, request, catalog), repeat)
+        b = best_of(lambda: validate_plan(dumps(plan), catalog, previous=plan), repeat)
+        out.append((request, t, b))
+    return out
+
+
+# ----------------------------------------------------------------------------- answer size, edits vs xml
+
+Ops = list[dict[str, object]]
+ANSWER_SIZE_CASES: dict[str, list[tuple[str, Callable[[int], Ops]]]] = {
+    "cleaning": [
+        ("touch from step 2, low stiffness", lambda n: [
+            {"op": "set_label", "steps": list(range(2, n + 1)), "vertical": "touching"},
+            {"op": "set_stiffness", "stiffness": "low"}]),
+        ("add the two bottom corners", lambda n: [
+            {"op": "insert", "position": n + 1, "labels": ["bottom-left corner, touching, turning 0°",
+                                                           "bottom-right corner, touching, turning 0°"]}]),
+        ("step 4 should be the center", lambda n: [{"op": "set_label", "steps": [4], "ip": "center"}]),
+        ("slower", lambda n: [{"op": "set_duration", "steps": [], "scale": 1.5}]),
+    ],
+    "pouring": [
+        ("pour without touching the glass", lambda n: [{"op": "set_label", "steps": [2], "vertical": "above"}]),
+        ("tilt back at the end", lambda n: [
+            {"op": "insert", "position": n + 1, "labels": ["left rim, above, tilting 0°"]}]),
+        ("pour a bit less", lambda n: [{"op": "set_label", "steps": [3], "angle_deg": -60}]),
+        ("pour the same again", lambda n: [{"op": "repeat_range", "start": 2, "end": 3}]),
+    ],
+}
+
+
+def bench_answer_size() -> float:
+    """Size of the model's answer in ``edits`` mode against ``xml`` mode, for typical edits on the
+    bundled example plans: the xml answer is the whole edited SemBT (``dumps``), the edits answer
+    the JSON object of edits under the shared schema. Target: edits <= 1/4 of xml, in characters
+    and in estimated tokens. Also shown: against a terse xml answer without TreeNodesModel.
+    Returns the largest ratio against ``dumps``."""
+    import json
+
+    from lxml import etree
+
+    from replan.bt.xmlio import to_element
+    from replan.examples import EXAMPLE_NAMES, example
+    from replan.refine.edits import EditList, apply_edits
+    from replan.refine.prompt import estimate_tokens
+
+    def terse(tree: BehaviorTree) -> str:
+        el = to_element(tree)
+        model = el.find("TreeNodesModel")
+        if model is not None:
+            el.remove(model)
+        return etree.tostring(el, encoding="unicode")
+
+    catalog = Catalog.builtin()
+    print(f"\n{'answer size':22} {'edit':34} {'xml chars':>9} {'edits chars':>11} {'ratio':>6} {'tokens':>7}"
+          f" {'vs terse xml':>12}")
+    worst = worst_terse = 0.0
+    for name in EXAMPLE_NAMES:
+        sem = example(name, catalog).sem
+        node = sem.trajectories()[0][1]
+        assert isinstance(node, ExecTrajectory)
+        for what, make in ANSWER_SIZE_CASES["pouring" if node.reference == "glass" else "cleaning"]:
+            answer = json.dumps({"edits": make(len(node.waypoints))}, ensure_ascii=False)
+            edited = apply_edits(sem, EditList.model_validate_json(answer).edits, catalog).tree
+            xml = dumps(edited)
+            ratio, tokens = len(answer) / len(xml), estimate_tokens(answer) / estimate_tokens(xml)
+            short = len(answer) / len(terse(edited))
+            worst, worst_terse = max(worst, ratio, tokens), max(worst_terse, short)
+            print(f"{name:22} {what:34} {len(xml):9d} {len(answer):11d} {ratio:6.3f} {tokens:7.3f} {short:12.3f}")
+    verdict = "PASS" if worst <= 0.25 else "FAIL"
+    print(f"largest edits/xml ratio: {worst:.3f} (target <= 0.25: {verdict}); against terse xml: {worst_terse:.3f}")
+    return worst
+
+
+def main() -> None:
+    print("interpreter: one refinement iteration on a 50-pose plan (parse, edit, validate)")
+    print(f"{'iteration':>10} {'validation alone':>17} {'ratio':>6}  request")
+    for request, t, b in bench_interpreter():
+        print(f"{t * 1e3:>7.2f} ms {b * 1e3:>14.2f} ms {t / b:>6.1f}  {request[:60]}")
+    print("target: under 10 ms per iteration")
+    bench_answer_size()
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,40 @@
+"""``replan eval``: run an evaluation file with a backend and report next to the paper."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from replan.eval import PHYSICS_CHOICES, load_suite, physics_judge, run_suite, to_json, to_markdown
+from replan.refine.backend import default_registry
+
+from .common import catalog_from, write_text
+from .refine import add_backend_args, backend_options
+
+
+def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    p = sub.add_parser("eval", help="run an evaluation file (shared/eval/*.yaml) and judge the plans")
+    p.add_argument("file", type=Path, help="evaluation YAML: a user study (subjects) or cases (requests)")
+    add_backend_args(p)
+    p.add_argument("--physics", choices=PHYSICS_CHOICES, default="auto",
+                   help="judge force, contact and volume in the digital twin (auto: when installed)")
+    p.add_argument("--out", type=Path, help="folder for NAME.md and NAME.json")
+    p.add_argument("--progress", action=argparse.BooleanOptionalAction, default=None,
+                   help="progress bar on stderr (default: on a terminal)")
+    p.set_defaults(func=cmd_eval)
+
+
+def cmd_eval(args: argparse.Namespace) -> int:
+    catalog = catalog_from(args)
+    suite = load_suite(args.file)
+    backend = default_registry().create(args.backend, backend_options(args))
+    result = run_suite(suite, backend, catalog, physics_judge(args.physics), send_history=args.history,
+                       progress=args.progress)
+    markdown = to_markdown(result)
+    sys.stdout.write(markdown)
+    if args.out:
+        md = write_text(args.out / f"{suite.name}.md", markdown)
+        js = write_text(args.out / f"{suite.name}.json", to_json(result))
+        print(f"wrote {md} and {js}", file=sys.stderr)
+    return 0

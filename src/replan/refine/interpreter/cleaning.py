@@ -1,0 +1,138 @@
+"""Task knowledge for wiping a surface: contact, and covering a region with a zig-zag.
+
+The surface's grid comes from the catalog: its IPs grouped in rows (same y) and columns (same x);
+the cells are the rows x columns of the bounding box of the IPs (3 x 3 on the tray). The contact
+path is the polyline through consecutive touching target poses. Covering a region means: find the
+cells of the region the path does not cross yet, then add strokes along the rows (or columns) of
+IPs holding those cells, each stroke starting at the end nearer to where the sponge is.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from replan.bt import SemanticLabel
+
+from .lexicon import DIRECTIONS, Lexicon
+
+Cell = tuple[int, int]
+"""(row, column); row 0 is the row of smallest y, column 0 the column of smallest x."""
+_MIDDLE = {"mid", "middle", "midpoint", "center", "centre", "central"}
+
+
+@dataclass(frozen=True)
+class Region:
+    cells: frozenset[Cell]
+    orientation: str | None
+    """'rows' or 'columns' when the region is a band of rows or columns; None: either."""
+    name: str
+
+
+def grid_shape(lex: Lexicon) -> tuple[int, int]:
+    return len(lex.lines["rows"]), len(lex.lines["columns"])
+
+
+def region_of(words: Iterable[str], lex: Lexicon, whole: bool = False, name: str = "") -> Region | None:
+    """The cells named by region words ("bottom part", "right half", "middle"); None if none."""
+    nr, nc = grid_shape(lex)
+    all_cells = frozenset((r, c) for r in range(nr) for c in range(nc))
+    ws = set(words)
+    if whole:
+        return Region(all_cells, None, "the whole surface")
+    half = bool(ws & {"half", "halves"})
+    rows: set[int] = set()
+    cols: set[int] = set()
+    for w in ws:
+        if w in DIRECTIONS:
+            axis, sign = DIRECTIONS[w]
+            n = nr if axis == 1 else nc
+            if half:
+                band = set(range(n // 2, n)) if sign > 0 else set(range(0, (n + 1) // 2))
+            else:
+                band = {n - 1} if sign > 0 else {0}
+            (rows if axis == 1 else cols).update(band)
+    if ws & _MIDDLE:
+        if ws & {"column", "columns", "vertical"}:
+            cols.add(nc // 2)
+        else:
+            rows.add(nr // 2)
+    if not rows and not cols:
+        return None
+    if rows and cols:
+        cells = frozenset((r, c) for r in rows for c in cols)
+        return Region(cells, None, name or " ".join(sorted(ws)))
+    if rows:
+        return Region(frozenset((r, c) for r in rows for c in range(nc)), "rows", name or " ".join(sorted(ws)))
+    return Region(frozenset((r, c) for r in range(nr) for c in cols), "columns", name or " ".join(sorted(ws)))
+
+
+def covered_cells(labels: Sequence[SemanticLabel], lex: Lexicon, samples: int = 60) -> set[Cell]:
+    """The cells crossed by the straight segments between consecutive touching target poses.
+
+    A point on a line between cells counts for both (the sponge has a width), so a stroke along
+    the tray's edge covers the cells of that edge."""
+    pairs = [(a.ip, b.ip) for a, b in itertools.pairwise(labels)
+             if a.vertical == "touching" and b.vertical == "touching"]
+    if not pairs:
+        return set()
+    a = np.array([lex.positions[p][:2] for p, _ in pairs])
+    b = np.array([lex.positions[q][:2] for _, q in pairs])
+    t = np.linspace(0.0, 1.0, samples)[None, :, None]
+    pts = (a[:, None, :] + t * (b - a)[:, None, :]).reshape(-1, 2)
+    x0, x1, y0, y1 = lex.bounds
+    nr, nc = grid_shape(lex)
+    fx = (pts[:, 0] - x0) / max(x1 - x0, 1e-12) * nc
+    fy = (pts[:, 1] - y0) / max(y1 - y0, 1e-12) * nr
+    out: set[Cell] = set()
+    eps = 1e-9
+    for dx in (-eps, eps):
+        for dy in (-eps, eps):
+            cols = np.clip(np.floor(fx + dx), 0, nc - 1).astype(int)
+            rows = np.clip(np.floor(fy + dy), 0, nr - 1).astype(int)
+            out.update(zip(rows.tolist(), cols.tolist(), strict=True))
+    return out
+
+
+def zigzag(region: Region, covered: set[Cell], lex: Lexicon, start_ip: str | None) -> list[str]:
+    """The IPs of strokes that cover the region's missing cells, starting near ``start_ip``."""
+    missing = set(region.cells) - covered
+    if not missing:
+        return []
+    options = []
+    for orientation in ("rows", "columns"):
+        if region.orientation not in (None, orientation):
+            continue
+        idx = 0 if orientation == "rows" else 1
+        needed = sorted({cell[idx] for cell in missing})
+        options.append((len(needed), 0 if orientation == "rows" else 1, orientation, needed))
+    _, _, orientation, needed = min(options)
+    lines = lex.lines[orientation]
+    here = lex.positions[start_ip][:2] if start_ip is not None else None
+    path: list[str] = []
+    todo = list(needed)
+    while todo:
+        at = here
+        k = min(todo, key=lambda j: _distance(lex, lines[j], at, j))
+        todo.remove(k)
+        ends = [lines[k][0], lines[k][-1]]
+        if here is not None and np.linalg.norm(lex.positions[ends[1]][:2] - here) < np.linalg.norm(
+                lex.positions[ends[0]][:2] - here):
+            ends.reverse()
+        for ip in ends:
+            if (path[-1] if path else start_ip) != ip:
+                path.append(ip)
+        here = lex.positions[path[-1]][:2] if path else here
+    return path
+
+
+def _distance(lex: Lexicon, line: list[str], here: np.ndarray | None, k: int) -> float:
+    if here is None:
+        return float(k)
+    return min(float(np.linalg.norm(lex.positions[ip][:2] - here)) for ip in (line[0], line[-1]))
+
+
+__all__ = ["Region", "covered_cells", "grid_shape", "region_of", "zigzag"]

@@ -1,0 +1,257 @@
+"""Explicit edits of a clause: swap, reverse, move, delete, repeat, relabel ("step 5 should be X",
+"instead of X go to Y", "steps 2-5 touching"), insert (positions, sequences of points, narration
+of the plan's own steps) and rotations or vertical words that hold for the whole plan."""
+
+from __future__ import annotations
+
+import re
+
+from replan.bt import SemanticLabel
+
+from ..edits import Delete, Insert, Move, RepeatRange, ReplaceRange, SetLabel, Swap
+from .grammar import Angle, Clause, IPRef
+from .state import PlanState, UnresolvedError
+
+ADD_VERB = r"\b(?:add|adding|insert|inserting|include|append)\b"
+
+
+class ExplicitEdits:
+    """The explicit-edit handlers, shared state in ``self.s``."""
+
+    def __init__(self, state: PlanState) -> None:
+        self.s = state
+        self.pending_angle: Angle | None = None
+        self.contact = False
+
+    def _ip_step(self, ref: IPRef) -> int:
+        if ref.ip is None:
+            raise UnresolvedError(f"'{ref.text}' is not an interaction point of the {self.s.traj.reference}")
+        hits = self.s.ip_steps(ref.ip)
+        if not hits:
+            raise UnresolvedError(f"the plan does not visit the {ref.ip}")
+        after = [h for h in hits if self.s.cursor is None or h > self.s.cursor]
+        return after[0] if after else hits[-1]
+
+    def _structural(self, c: Clause) -> bool:
+        s = self.s
+        steps = s.steps(c.steps) if c.steps else []
+        refs = [r for r in c.ips if r.ip is not None]
+        if c.has("swap") and (len(steps) == 2 or (not steps and len(refs) == 2)):
+            a, b = steps if len(steps) == 2 else [self._ip_step(r) for r in refs]
+            return s.apply(Swap(node=s.node, a=a, b=b))
+        if c.has("reverse") and len(steps) >= 2:
+            lo, hi = min(steps), max(steps)
+            block = [l.to_text() for l in s.labels[lo - 1:hi]][::-1]
+            return s.apply(ReplaceRange(node=s.node, start=lo, end=hi, labels=block))
+        moved = self._move(c, steps)
+        if moved is not None:
+            return moved
+        if c.has("delete") and not c.has("tilt_back"):
+            gone = steps or [i for r in refs for i in s.ip_steps(r.ip or "")]
+            if not gone and refs:
+                raise UnresolvedError(f"the plan does not visit the {refs[0].ip}")
+            if gone:
+                return s.apply(Delete(node=s.node, steps=sorted(set(gone))))
+        explicit = re.search(r"\b(?:repeat\w*|redo)\b", c.text) is not None
+        if explicit or (not c.targets and (c.has("repeat") or c.extra_times or c.times)):
+            return self._repeat(c, steps)  # "again" next to a point ("go to X again") is no repetition
+        return False
+
+    def _move(self, c: Clause, steps: list[int]) -> bool | None:
+        s = self.s
+        m = re.search(r"\b(?:move|put|place|shift|bring|do|execute|perform|make) (?:the )?step (\d+)\b", c.text)
+        m2 = re.search(r"\bstep (\d+) (?:should |must |has to |will |needs to |to )?(?:come|go|happen|be done|be "
+                       r"executed|be performed|be|move) (?:right |just )?(?:after|before|first|last|at the end|at "
+                       r"the beginning)", c.text)
+        if not (m or m2) or c.targets or c.position is None or len(steps) != 1:
+            return None
+        step = steps[0]
+        pos = c.position
+        if pos.kind in ("after", "before"):
+            k = s.step(pos.step)
+            to = (k + (1 if step > k else 0)) if pos.kind == "after" else (k if step > k else k - 1)
+        elif pos.kind == "end":
+            to = s.n
+        elif pos.kind == "begin":
+            to = 1
+        elif pos.kind == "at":
+            to = pos.step
+        else:
+            return None
+        return s.apply(Move(node=s.node, step=step, to=max(1, min(to, s.n))))
+
+    def _repeat(self, c: Clause, steps: list[int]) -> bool:
+        s = self.s
+        copies = c.extra_times or (c.times - 1 if c.times and c.times > 1 else 1)
+        if steps:
+            lo, hi = min(steps), max(steps)
+        else:
+            lo, hi = s.after_approach()[0], s.n
+        pos = s.position(c.position) if c.position else None
+        return s.apply(RepeatRange(node=s.node, start=lo, end=hi, times=copies, position=pos))
+
+    def _components(self, c: Clause, old: SemanticLabel | None) -> dict[str, object]:
+        out: dict[str, object] = {}
+        if c.vertical is not None:
+            out["vertical"] = c.vertical
+        if c.angle is not None:
+            value = c.angle.value_deg + (old.angle_deg if c.angle.relative and old else 0)
+            out["angle_deg"] = value
+            if c.angle.axis:
+                out["axis"] = c.angle.axis
+        return out
+
+    def _relabel(self, c: Clause) -> bool:
+        """Change existing steps: 'step 5 should be X', 'instead of X go to Y', 'steps 2-5 touching'."""
+        s = self.s
+        olds = [r for r in c.ips if r.role == "old" and r.ip]
+        targets = [r for r in c.targets if r.ip]
+        steps = s.steps(c.steps) if c.steps else []
+        adding = re.search(ADD_VERB, c.text) is not None
+        if olds and targets:
+            at_old = [i for r in olds for i in s.ip_steps(r.ip or "")]
+            chosen = [i for i in steps if i in at_old] or steps or \
+                [i for i in at_old if i in s.after_approach()] or at_old
+            if not chosen:
+                raise UnresolvedError(f"the plan does not visit the {olds[0].ip}")
+            for i in chosen:
+                s.apply(SetLabel(node=s.node, steps=[i], ip=targets[0].ip,
+                                 **self._components(c, s.labels[i - 1])))  # type: ignore[arg-type]
+            s.cursor = max(chosen)
+            if len(targets) > 1:
+                self._insert_ips(c, targets[1:], s.cursor + 1)
+            return True
+        if not steps or (c.position is not None and adding):
+            if c.old_vertical and c.vertical and not targets:
+                chosen = [i for i, l in enumerate(s.labels, start=1) if l.vertical == c.old_vertical]
+                if chosen:
+                    return s.apply(SetLabel(node=s.node, steps=chosen, vertical=c.vertical))
+            return False
+        if adding and targets and c.position is None:
+            return False
+        if c.old_vertical:
+            steps = [i for i in steps if s.labels[i - 1].vertical == c.old_vertical] or steps
+        comps = self._components(c, None)
+        if not targets and not comps:
+            return False
+        if targets and len(targets) > len(steps) and steps == list(range(min(steps), max(steps) + 1)):
+            labels = [self._new_label(r.ip or "", min(steps) + k, c) for k, r in enumerate(targets)]
+            s.apply(ReplaceRange(node=s.node, start=min(steps), end=max(steps), labels=labels))
+            s.cursor = min(steps) + len(targets) - 1
+            return True
+        pairs = list(zip(steps, targets, strict=False)) if len(targets) == len(steps) else \
+            [(i, targets[0] if targets else None) for i in steps]
+        relative = c.angle is not None and c.angle.relative
+        if relative or len(targets) > 1:
+            for i, r in pairs:
+                s.apply(SetLabel(node=s.node, steps=[i], ip=r.ip if r else None,
+                                 **self._components(c, s.labels[i - 1])))  # type: ignore[arg-type]
+        else:
+            s.apply(SetLabel(node=s.node, steps=steps, ip=targets[0].ip if targets else None,
+                             **comps))  # type: ignore[arg-type]
+        s.cursor = max(steps)
+        if c.angle is not None and self.pending_angle is not None:
+            self.pending_angle = None
+        return True
+
+    def _insert(self, c: Clause) -> bool:
+        s = self.s
+        targets = [r for r in c.targets if r.ip]
+        anchor_refs = [r for r in c.ips if r.role in ("after", "before") and r.ip]
+        position = c.position
+        if not targets and anchor_refs and c.position is not None and c.position.kind == "after_ip":
+            targets, position = anchor_refs, None  # "and after the bottom-right corner": then go there
+        if not targets:
+            return False
+        if c.has("start") and not c.steps and position is None and re.search(
+                r"\b(?:start|starts|starting|begin|begins|beginning) (?:from|at|with|in|on|by)\b", c.text):
+            first = 2 if s.has_approach else 1
+            labels = [self._new_label(r.ip or "", first + k, c) for k, r in enumerate(targets)]
+            if s.apply(ReplaceRange(node=s.node, start=first, end=s.n, labels=labels)):
+                s.descriptions.append("the listed points replace the path after the approach")
+                s.cursor = first + len(labels) - 1
+            return True
+        for r in c.ips:
+            if r.role == "when" and r.ip:
+                s.cursor = self._ip_step(r)
+        if position is None and s.cursor is None and not c.has("insert") and targets[0].ip in s.labels_ips():
+            hits = s.ip_steps(targets[0].ip or "")
+            later = [h for h in hits if h in s.after_approach()] or hits
+            s.cursor = later[0] - 1  # "touch the top-left corner": the person names a step of the plan
+        pos = s.position(position) if position else None
+        if pos is None and position is not None and position.kind in ("after_ip", "before_ip"):
+            raise UnresolvedError(f"the plan does not visit the {position.ip}")
+        if pos is None and c.steps and re.search(ADD_VERB, c.text):
+            pos = s.steps(c.steps)[0]
+        self._insert_ips(c, targets, pos)
+        return True
+
+    def _insert_ips(self, c: Clause, targets: list[IPRef], pos: int | None) -> None:
+        s = self.s
+        explicit = pos is not None
+        batch: list[str] = []
+        at = pos if pos is not None else (s.cursor + 1 if s.cursor is not None else s.n + 1)
+
+        def flush() -> None:
+            nonlocal batch
+            if batch:
+                durations = [c.duration_s] * len(batch) if c.duration_s else None
+                start = at - len(batch)
+                if s.apply(Insert(node=s.node, position=start, labels=batch, durations_s=durations)):
+                    s.cursor = start + len(batch) - 1
+                batch = []
+
+        for r in targets:
+            nxt = at if not batch else None
+            if not explicit and nxt is not None and s.cursor is not None and nxt <= s.n and \
+                    s.labels[nxt - 1].ip == r.ip:
+                s.cursor = nxt  # the person narrates the plan: this is the next step already
+                comps = self._components(c, s.labels[nxt - 1])
+                if comps and any(getattr(s.labels[nxt - 1], k) != v for k, v in comps.items()):
+                    s.apply(SetLabel(node=s.node, steps=[nxt], **comps))  # type: ignore[arg-type]
+                else:
+                    s.descriptions.append(f"step {nxt} already goes to the {r.ip}")
+                at = nxt + 1
+                continue
+            batch.append(self._new_label(r.ip or "", at, c, offset=len(batch)))
+            at += 1
+        flush()
+        self.pending_angle = None
+
+    def _new_label(self, ip: str, at: int, c: Clause, offset: int = 0, contact: bool = False) -> str:
+        s = self.s
+        prev = s.labels[at - 2 - offset] if at - 1 - offset >= 1 and at - 2 - offset < s.n else None
+        if c.vertical is not None:
+            vertical = c.vertical
+        elif self.contact or contact or (prev is not None and prev.vertical == "touching"):
+            vertical = "touching"
+        else:
+            vertical = prev.vertical if prev is not None else "above"
+        angle = c.angle or self.pending_angle
+        axis = (angle.axis if angle and angle.axis else None) or c.axis or \
+            (prev.axis if prev else s.catalog.get(s.traj.object).label_axis)
+        value = 0
+        if angle is not None:
+            value = angle.value_deg + (prev.angle_deg if angle.relative and prev else 0)
+        return f"{ip}, {vertical}, {axis} {value}°"
+
+    def _global_label(self, c: Clause) -> bool:
+        s = self.s
+        if c.steps or c.targets:
+            return False
+        if c.vertical == "above" or c.avoid_contact:
+            fix = [i for i, l in enumerate(s.labels, start=1) if l.vertical != "above"]
+            if not fix:
+                s.descriptions.append("every step is already above")
+                return True
+            return s.apply(SetLabel(node=s.node, steps=fix, vertical="above"))
+        if c.angle is not None:
+            if c.always or c.angle.none:
+                return True  # applied to every step by the modifiers
+            self.pending_angle = c.angle
+            s.descriptions.append(f"rotation {c.angle.value_deg}° kept for the next new step")
+            return True
+        return False
+
+
+__all__ = ["ADD_VERB", "ExplicitEdits"]

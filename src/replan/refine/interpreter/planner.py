@@ -1,0 +1,261 @@
+"""From the slots of a clause to edit operations: task knowledge first (pouring amount, tilting
+back, contact and coverage), then explicit edits (``explicit.py``), then modifiers (stiffness,
+durations). Each handler returns True when it understood its part."""
+
+from __future__ import annotations
+
+import dataclasses
+import re
+from dataclasses import replace
+
+from replan.bt import STIFFNESS_LEVELS
+
+from ..edits import (
+    EditOp,
+    Insert,
+    SetDuration,
+    SetLabel,
+    SetStiffness,
+)
+from . import cleaning, pouring
+from .explicit import ADD_VERB, ExplicitEdits
+from .grammar import Clause, Position, StepRef
+from .lexicon import RegionMention
+from .state import PlanState, UnresolvedError
+
+_DISCOURSE = frozenset(
+    """
+    a an the and or so that this it it's that's is are was were be will would should can could i we you me my
+    our your please thanks thank ok okay yes no well now hello hi hey sorry think order sequence finished done
+    fine good great perfect first of all wrong correct again then also too just like want to robot path plan
+    have has do does did in on at for with as there here which what right
+""".split())  # noqa: SIM905 (a word list reads best as text)
+_PRONOUN = r"\b(?:it|that 1|this 1|the same (?:step|1|pose|point)|this step|that step|there)\b"
+
+
+class ClausePlanner(ExplicitEdits):
+    """Turns clauses into edits on a :class:`PlanState`."""
+
+    def __init__(self, state: PlanState) -> None:
+        super().__init__(state)
+        self.explicit_stiffness = False
+        self._start = 0
+        self._timing_used = False
+        self.coverage: list[tuple[cleaning.Region, Position | None]] = []
+
+    # ------------------------------------------------------------------ entry
+
+    def clause(self, c: Clause) -> None:
+        s = self.s
+        before = (len(s.edits), len(s.descriptions), len(s.not_understood), len(self.coverage))
+        self._start = len(s.edits)
+        self._timing_used = False
+        self._select_node(c)
+        try:
+            self._main(c)
+            self._modifiers(c)
+        except UnresolvedError as exc:
+            s.not_understood.append(f"'{c.text}': {exc}")
+        after = (len(s.edits), len(s.descriptions), len(s.not_understood), len(self.coverage))
+        if after == before and not self._idle(c):
+            s.not_understood.append(f"'{c.text}'")
+
+    def finish(self, touching_before: int) -> None:
+        s = self.s
+        for region, position in self.coverage:
+            self._cover(region, position)
+        if self.pending_angle is not None:
+            s.not_understood.append(
+                f"a rotation to {self.pending_angle.value_deg}° without a step to apply it to "
+                "(say e.g. 'rotate step 3 to 0 degrees')")
+        touching = sum(l.vertical == "touching" for l in s.labels)
+        if touching > touching_before:
+            self.contact = True
+        if touching and self.contact and not self.explicit_stiffness and s.traj.stiffness != "low":
+            s.apply(SetStiffness(node=s.node, stiffness="low"))
+            s.descriptions[-1] += " (contact task: compliant arm)"
+
+    def _idle(self, c: Clause) -> bool:
+        """A clause with no instruction in it ("that should be the order")."""
+        if c.ips or c.regions or c.steps or c.position or c.vertical or c.angle or c.stiffness or \
+                c.stiffness_delta or c.duration_s or c.scale or c.total_s or c.whole:
+            return False
+        words = set(re.findall(r"[a-z']+", c.text))
+        return words <= _DISCOURSE
+
+    def _select_node(self, c: Clause) -> None:
+        s = self.s
+        trajs = s.tree.trajectories()
+        if len(trajs) < 2:
+            return
+        said = set(re.findall(r"[a-z]+", c.text))
+        for k, (_, t) in enumerate(trajs, start=1):
+            if {t.object, t.reference} & said and k != s.node:
+                s.node, s.cursor = k, None
+                return
+
+    # ------------------------------------------------------------------ main action
+
+    def _main(self, c: Clause) -> None:
+        s = self.s
+        for r in c.ips:
+            if r.ip is None and r.role != "relation":
+                choices = f": could be {' or '.join(r.candidates)}" if r.candidates else ""
+                s.not_understood.append(f"'{r.text}' names no single interaction point of the "
+                                        f"{s.traj.reference}{choices}")
+        labels = s.labels
+        if pouring.is_pouring(labels) and (c.has("pour") or not (c.targets or c.steps)):
+            req = pouring.read_amount(c.text, s.traj.object)
+            if req is not None:
+                self._timing_used = req.mode == "time" or c.duration_s is not None
+                if c.duration_s and req.mode == "time":
+                    req = dataclasses.replace(req, hold_s=c.duration_s)
+                jug, glass = s.catalog.get(s.traj.object), s.catalog.get(s.traj.reference)
+                ops, why = pouring.plan_amount(req, labels, s.node, jug, glass)
+                if ops and s.apply(*ops):
+                    s.descriptions.append(why)
+                elif not ops:
+                    s.not_understood.append(f"'{c.text}': {why}")
+                if c.avoid_contact or c.vertical:
+                    self._global_label(c)
+                return
+        if c.has("tilt_back") and not c.targets and not c.steps:
+            self._back_to_start(c)
+            return
+        if c.position is not None and c.position.kind == "at" and not re.search(ADD_VERB, c.text):
+            c = replace(c, steps=(*c.steps, StepRef("index", c.position.step)), position=None)  # "at step 2"
+        if not c.steps and not c.targets and s.cursor and re.search(_PRONOUN, c.text) and (
+                c.angle or c.vertical or c.scale or c.duration_s):
+            c = replace(c, steps=(StepRef("current", s.cursor),))  # "... and rotate it to 0 degrees"
+        if self._task_contact(c):
+            return
+        if self._structural(c):
+            return
+        if self._relabel(c):
+            return
+        if self._insert(c):
+            return
+        self._global_label(c)
+
+    def _back_to_start(self, c: Clause) -> None:
+        s = self.s
+        first = s.labels[0]
+        where = c.position if c.position and c.position.kind != "begin" else None  # "back to the start"
+        pos = s.position(where) if where else s.n + 1
+        pos = s.n + 1 if pos is None else pos
+        if pos == s.n + 1 and s.labels[-1] == first:
+            s.descriptions.append(f"the plan already ends at the start pose ({first}); nothing added")
+            if c.scale or c.duration_s:  # "tilt back slower": the last move
+                self._timing_used = True
+                s.apply(SetDuration(node=s.node, steps=[s.n], duration_s=c.duration_s, scale=c.scale)
+                        if not (c.scale and c.duration_s) else SetDuration(node=s.node, steps=[s.n], scale=c.scale))
+            return
+        s.apply(Insert(node=s.node, position=pos, labels=[first.to_text()],
+                       durations_s=[c.duration_s or s.traj.waypoints[0].duration_s]))
+        s.cursor = pos
+
+    # ------------------------------------------------------------------ task knowledge: contact
+
+    def _task_contact(self, c: Clause) -> bool:
+        s = self.s
+        lex = s.lex
+        if c.has("clean"):  # "the bottom edge has not been cleaned": an edge to wipe, not its mid point
+            edges = [r for r in c.targets if not r.exact and re.search(r"\b(?:edge|edges|side)\b", r.text)]
+            if edges:
+                regions = tuple(RegionMention(0, 0, r.text, frozenset(r.text.split())) for r in edges)
+                c = replace(c, ips=tuple(r for r in c.ips if r not in edges), regions=c.regions + regions)
+        region = None
+        named = [r for r in c.regions if r.candidates is None or c.has("clean")]
+        if c.whole or named:
+            words = set().union(*(r.words for r in named)) if named else set()
+            region = cleaning.region_of(words, lex, whole=c.whole and not named,
+                                        name=" and ".join(f"the {r.text}" for r in named))
+        wants_contact = c.has("clean") or (
+            c.vertical == "touching" and not c.steps and not c.targets and not c.old_vertical
+            and c.position is None and c.has("touch_task"))
+        if region is not None and lex.is_surface and not c.targets:
+            wants_contact = True
+        if not wants_contact:
+            return False
+        self.contact = True
+        steps = s.steps(c.steps) if c.steps else s.after_approach()
+        fix = [i for i in steps if s.labels[i - 1].vertical != "touching"]
+        if fix:
+            s.apply(SetLabel(node=s.node, steps=fix, vertical="touching"))
+        if c.steps:
+            s.cursor = max(steps)
+        if c.targets or (c.position and not region):
+            return self._insert(c) or bool(fix)
+        if region is not None:
+            self.coverage.append((region, c.position))
+        elif not fix:
+            s.descriptions.append("the plan already keeps contact after the approach")
+        return True
+
+    def _cover(self, region: cleaning.Region, position: Position | None) -> None:
+        """Add a zig-zag over the cells of ``region`` the contact path does not cross yet (run after
+        every explicit edit of the request, so named points count first)."""
+        s = self.s
+        labels = s.labels
+        covered = cleaning.covered_cells(labels, s.lex)
+        touching = [i for i, l in enumerate(labels, start=1) if l.vertical == "touching"]
+        pos = s.position(position) if position else None
+        if pos is None:
+            pos = (touching[-1] + 1) if touching else s.n + 1
+        start_ip = labels[pos - 2].ip if pos >= 2 else None
+        path = cleaning.zigzag(region, covered, s.lex, start_ip)
+        if not path:
+            s.descriptions.append(f"the contact path already covers {region.name}")
+            return
+        prev = labels[pos - 2] if pos >= 2 else None
+        axis = prev.axis if prev else s.catalog.get(s.traj.object).label_axis
+        new = [f"{ip}, touching, {axis} 0°" for ip in path]
+        if s.apply(Insert(node=s.node, position=pos, labels=new)):
+            s.descriptions.append(f"zig-zag over {region.name}: {len(path)} target poses added")
+            s.cursor = pos + len(path) - 1
+
+    # ------------------------------------------------------------------ modifiers
+
+    def _modifiers(self, c: Clause) -> None:
+        s = self.s
+        level = s.traj.stiffness
+        if c.stiffness is not None:
+            self.explicit_stiffness = True
+            if c.stiffness != level:
+                s.apply(SetStiffness(node=s.node, stiffness=c.stiffness))  # type: ignore[arg-type]
+            else:
+                s.descriptions.append(f"stiffness is already {level}")
+        elif c.stiffness_delta:
+            self.explicit_stiffness = True
+            k = STIFFNESS_LEVELS.index(level) + c.stiffness_delta
+            if 0 <= k < len(STIFFNESS_LEVELS):
+                s.apply(SetStiffness(node=s.node, stiffness=STIFFNESS_LEVELS[k]))
+            else:
+                s.descriptions.append(f"stiffness is already {level}, the {'lowest' if k < 0 else 'highest'}")
+        angled = any(isinstance(e, SetLabel) and e.angle_deg is not None for e in s.edits[self._start:])
+        rule = c.angle is not None and (c.always or (c.angle.none and not (c.steps or c.targets)))
+        if c.angle is not None and rule and (c.always or not angled):
+            differ = [i for i, l in enumerate(s.labels, start=1) if l.angle_deg != c.angle.value_deg]
+            if differ:  # "always with 0°", "keep it straight": a rule for every step
+                s.apply(SetLabel(node=s.node, steps=differ, angle_deg=c.angle.value_deg))
+        new_inserts = [e for e in s.edits[self._start:] if isinstance(e, Insert)]
+        inserted = bool(new_inserts)
+        if self._timing_used:
+            return
+        wants = c.total_s is not None or c.scale is not None or (c.duration_s is not None and not inserted)
+        steps = s.steps(c.steps) if c.steps and wants else []
+        ops: list[EditOp] = []
+        if c.total_s is not None:
+            total = sum(w.duration_s for w in s.traj.waypoints)
+            ops.append(SetDuration(node=s.node, steps=[], scale=c.total_s / total))
+        elif c.duration_s is not None and not inserted and not c.has("tilt_back"):
+            ops.append(SetDuration(node=s.node, steps=steps, duration_s=c.duration_s))
+        if c.scale is not None:
+            scope = steps
+            if inserted and not steps:
+                scope = [new_inserts[-1].position + k for k in range(len(new_inserts[-1].labels))]
+            ops.append(SetDuration(node=s.node, steps=scope, scale=c.scale))
+        s.apply(*ops)
+
+
+__all__ = ["ClausePlanner"]

@@ -1,0 +1,269 @@
+"""Task knowledge for pouring: how much the person wants, and how the plan gives it.
+
+Amount. Each cue of a clause has a sign (+1 more water, -1 less): comparatives ("more", "less",
+"smaller", "extra") take the sign of what they qualify, and the words for the empty part of the
+glass ("room", "space", "gap") count backwards, so "less space" is more water and "leave some
+room" is less. A negation ("not", "without", "do not") flips the cues after it up to a contrast
+("but", "rather"); complaints ("too much", "too full", "overflow", "not enough") carry their own
+sign and do not flip, so "not too full" is still less. "Empty the jug" / "all the water" is a
+mode of its own.
+
+Plan. The pouring poses are the target poses tilted by at least ``MIN_POUR_DEG``; the deepest one
+has the greatest inclination. The water only leaves the jug beyond its *onset* tilt, computed from
+the catalog (the jug's inner cylinder, its fill and its spout lip). The demonstrated deepest tilt is
+the one known to land the stream in the glass: tilting further makes the stream faster and longer,
+so more water is poured by pouring *longer* there, not by tilting further.
+
+- Less: if the pouring was repeated, drop the last repetition; with time words ("shorter", "stop
+  sooner"), shorten the moves into and out of the deepest pose; else cap every inclination between
+  the onset and the deepest tilt (halfway; 60% of the way for "a bit less", 30% for "much less").
+- More: with "again" / "twice" / "repeat", repeat the pouring poses and the tilt back; when the
+  person asks to tilt further ("tilt more"), add a pose 30° deeper (at most 135°) after the deepest;
+  else hold the deepest pose (0.5 s a bit more, 0.8 s more, 1.25 s much more or a full glass).
+- Empty: if the jug holds more than the glass can take (catalog volumes), pour until the glass is
+  full (hold 1.25 s) and say so; else tilt to 135° and hold it 3 s.
+
+The hold times were chosen by running the plans in the digital twin (docs/interpreter.md).
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass
+from functools import lru_cache
+from typing import Literal
+
+import numpy as np
+
+from replan.bt import SemanticLabel
+from replan.catalog import ObjectSpec
+
+from ..edits import Delete, EditOp, Insert, RepeatRange, SetDuration, SetLabel
+from . import words
+
+MIN_POUR_DEG = 30
+MAX_TILT_DEG = 135
+STEP_DEG = {"slight": 15, "normal": 30, "strong": 45}
+LESS_FRACTION = {"slight": 0.6, "normal": 0.5, "strong": 0.3}
+"""Less: the new greatest tilt, as a fraction of the way from the onset tilt to the old one."""
+HOLD_S = {"slight": 0.5, "normal": 0.8, "strong": 1.25}
+FILL_HOLD_S = 1.25
+DEFAULT_ONSET_DEG = 45.0
+
+Amount = Literal["less", "more", "empty"]
+
+_INVERSE = r"(?:room|space|gap|air|margin|headroom|empty space)"
+_NOT_AMOUNT = (r"(?:slowly|quickly|gently|carefully|softly|smoothly|precisely|compliant|stiff|rigid|firmly|"
+               r"steadily|accurately|to the (?:left|right)|left|right|often|frequently)")
+_FLIPPABLE: list[tuple[str, int]] = [
+    (rf"\b(?:more|extra|additional|bigger|larger|greater|increased?|a lot of|lots of|plenty of|"
+     rf"a larger|a bigger|double)\b(?! {_NOT_AMOUNT})(?P<inv>(?: \w+){{0,2}} {_INVERSE})?", +1),
+    (rf"\b(?:less|fewer|smaller|reduced?|decreased?|limit(?:ed)?|cut down|minimal|minimum)\b"
+     rf"(?! {_NOT_AMOUNT})(?P<inv>(?: \w+){{0,2}} {_INVERSE})?", -1),
+    (r"\b(?:thirsty|parched|dying of thirst|need(?:s)? (?:a )?(?:drink|water)|keep pouring|continue pouring|"
+     r"pour(?:ing)? (?:for )?longer|longer|more time|pour (?:\w+ )?(?:again|a second time|a 2nd time|twice))\b", +1),
+    (rf"\b(?:leave|keep|save|need|want|with)(?: \w+){{0,3}} {_INVERSE}\b|\bhalf(?:way| full| a glass)?\b|"
+     r"\bpartially\b|\bpartly\b|\bstop (?:\w+ ){0,2}?(?:before|earlier|sooner|early)\b|\bshorter\b|\bless time\b"
+     r"|\bstop (?:\w+ ){0,3}?(?:when|once|as soon as)\b", -1),
+]
+_WEAK: list[tuple[str, int]] = [
+    (r"\b(?:fill|fills|filled|filling|fuller|full|top (?:it |the glass )?up|to the brim|to the top|brim|"
+     r"all the way(?: up)?|up to the top|to the max|completely|generous(?:ly)?)\b", +1),
+]
+"""Fill words name the action ("fill the glass with less water"): they decide only when no
+comparative or complaint does."""
+_FIXED: list[tuple[str, int]] = [
+    (r"\b(?:too much|too full|so much|that much|overflow\w*|overfill\w*|spill\w*|flood\w*|over the top)\b", -1),
+    (r"\b(?:too little|too empty|not enough|barely|almost empty|half empty|still empty|is empty|"
+     r"nearly empty|insufficient)\b", +1),
+]
+_SMALL = r"\b(?:a little|a bit|a splash|a drop|a sip|a small amount|just a little|only a little|a dash)\b"
+_EMPTY = (r"\bempty (?:the |your |this |that |my )?(?:{obj}|whole|entire|it|container|pitcher|bottle)\b|"
+          r"\b(?:all|every drop|everything|the whole|the entire|the rest|whatever is left) (?:of )?(?:the |your )?"
+          r"(?:water|liquid|content|contents|{obj}|it)\b|\bpour (?:it |out )?(?:all|everything|every drop)\b|"
+          r"\buntil (?:the {obj}|it) is empty\b|\bfinish (?:the |all the )?(?:water|{obj})\b|\bempty it\b")
+_NEGATOR = r"\b(?:not|no|never|without|nor|hardly)\b"
+_CONTRAST = r"\b(?:but|rather|instead|however|although|though|yet|while)\b|,"
+_TIME = (r"\b(?:longer|shorter|keep pouring|continue pouring|more time|less time|stop|sooner|earlier|hold|"
+         r"holding|wait|seconds?|secs?)\b")
+_REPEAT = (r"\b(?:again|1 more time|another|a 2nd|a second|twice|2 times|repeat\w*|1 more pour|second pour|"
+           r"1 more round)\b")
+_TILT_MORE = (r"\b(?:tilt\w*|incline\w*|inclination|tip\w*|angle)(?: \w+){0,3} (?:more|further|deeper|lower|"
+              r"steeper|higher)\b|\b(?:more|further|deeper|steeper|bigger|larger) (?:tilt\w*|inclin\w*|angle)\b")
+_FULL = r"\b(?:full|fill it up|fill up|filled up|to the brim|to the top|brim|top it up|top up|completely)\b"
+
+
+@dataclass(frozen=True)
+class AmountRequest:
+    amount: Amount
+    strength: str
+    mode: Literal["angle", "time", "repeat", "tilt"]
+    hold_s: float | None = None
+    """A hold time the person said ("hold it 2 more seconds")."""
+
+
+def read_amount(text: str, manipulated: str) -> AmountRequest | None:
+    """What a clause asks of the poured amount, or None when it says nothing about it."""
+    s = f" {text} "
+    obj = re.escape(manipulated)
+    if re.search(_EMPTY.format(obj=obj), s):
+        return AmountRequest("empty", "normal", "angle")
+    negations = [m.start() for m in re.finditer(_NEGATOR, s)]
+    contrasts = [m.start() for m in re.finditer(_CONTRAST, s)]
+
+    def negated(at: int) -> bool:
+        last = max((n for n in negations if n < at), default=None)
+        return last is not None and not any(last < c < at for c in contrasts)
+
+    total, strong_at = 0, None
+    consumed: list[tuple[int, int]] = []
+    for pattern, sign in _FIXED:
+        for m in re.finditer(pattern, s):
+            total += sign
+            consumed.append(m.span())
+    for cues in (_FLIPPABLE, _WEAK):
+        if cues is _WEAK and total != 0:
+            break
+        for pattern, sign in cues:
+            for m in re.finditer(pattern, s):
+                if any(a < m.end() and m.start() < b for a, b in consumed):
+                    continue
+                consumed.append(m.span())
+                value = sign * (-1 if "inv" in m.groupdict() and m.group("inv") else 1)
+                total += -value if negated(m.start()) else value
+                strong_at = m.start() if strong_at is None else strong_at
+    if total == 0 and re.search(_SMALL, s) and not negations:
+        total = -1
+    if total == 0:
+        return None
+    strength = words.strength(s, strong_at) if strong_at is not None else "normal"
+    mode: Literal["angle", "time", "repeat", "tilt"] = "angle"
+    if total > 0 and re.search(_REPEAT, s):
+        mode = "repeat"
+    elif re.search(_TIME, s):
+        mode = "time"
+    elif total > 0 and re.search(_TILT_MORE, s):
+        mode = "tilt"
+    if total > 0 and re.search(_FULL, s) and not negations:
+        strength = "strong"
+    return AmountRequest("more" if total > 0 else "less", strength, mode)
+
+
+# ----------------------------------------------------------------------------- plan
+
+
+def pour_onset_deg(jug: ObjectSpec) -> float:
+    """The tilt at which the jug's water reaches its spout lip (quasi-static, from the catalog):
+    the inner cylinder of the jug's body, its fill and its reference point (the spout)."""
+    if jug.body is None or jug.fill_l is None or jug.body.shape not in ("cup", "cylinder"):
+        return DEFAULT_ONSET_DEG
+    lip_z = jug.spout_lip_m if jug.spout_lip_m is not None else jug.reference_point_m[2]
+    return _onset_deg(jug.body.size_m[0] / 2 - jug.body.wall_m, jug.body.wall_m, jug.body.size_m[2],
+                      float(jug.reference_point_m[0]), float(lip_z), jug.fill_l / 1000.0)
+
+
+@lru_cache(maxsize=32)
+def _onset_deg(r: float, floor: float, top: float, lip_x: float, lip_z: float, fill_m3: float) -> float:
+    g = np.linspace(-r, r, 41)
+    x, y = np.meshgrid(g, g, indexing="ij")
+    inside = x**2 + y**2 <= r**2
+    cell = (g[1] - g[0]) ** 2
+    toward = -1.0 if lip_x < 0 else 1.0
+    xs = toward * x[inside]
+
+    def volume_below_lip(theta: float) -> float:
+        # body frame tilted by theta towards the spout: the water surface through the lip
+        s_, c_ = math.sin(theta), math.cos(theta)
+        level = (-s_ * abs(lip_x) + c_ * lip_z + s_ * xs) / max(c_, 1e-9)
+        return float(np.clip(level - floor, 0.0, top - floor).sum() * cell)
+
+    lo, hi = 0.0, math.radians(89.0)
+    if volume_below_lip(lo) <= fill_m3:
+        return 0.0
+    for _ in range(40):
+        mid = 0.5 * (lo + hi)
+        if volume_below_lip(mid) > fill_m3:
+            lo = mid
+        else:
+            hi = mid
+    return math.degrees(hi)
+
+
+def pour_sign(labels: list[SemanticLabel]) -> int:
+    tilts = [l.angle_deg for l in labels if l.axis == "tilting" and abs(l.angle_deg) >= MIN_POUR_DEG]
+    return -1 if sum(tilts) < 0 else 1
+
+
+def phases(labels: list[SemanticLabel]) -> list[list[int]]:
+    """Runs of consecutive pouring poses (1-based indices)."""
+    out: list[list[int]] = []
+    for i, l in enumerate(labels, start=1):
+        if l.axis == "tilting" and abs(l.angle_deg) >= MIN_POUR_DEG:
+            if out and out[-1][-1] == i - 1:
+                out[-1].append(i)
+            else:
+                out.append([i])
+    return out
+
+
+def is_pouring(labels: list[SemanticLabel]) -> bool:
+    return bool(phases(labels))
+
+
+def plan_amount(req: AmountRequest, labels: list[SemanticLabel], node: int, jug: ObjectSpec,
+                glass: ObjectSpec) -> tuple[list[EditOp], str]:
+    """The edits for an amount request and the strategy in words (empty edits: say why)."""
+    ph = phases(labels)
+    if not ph:
+        return [], "the plan has no pouring (tilted) target pose"
+    sign = pour_sign(labels)
+    last = ph[-1]
+    deepest = max(last, key=lambda i: (abs(labels[i - 1].angle_deg), i))
+    top = abs(labels[deepest - 1].angle_deg)
+    d = labels[deepest - 1]
+    n = len(labels)
+
+    def hold(seconds: float, why: str) -> tuple[list[EditOp], str]:
+        return [Insert(node=node, position=deepest + 1, labels=[d.to_text()], durations_s=[seconds])], why
+
+    if req.amount == "empty":
+        if jug.fill_l is not None and glass.capacity_l is not None and jug.fill_l > glass.capacity_l:
+            return hold(FILL_HOLD_S, f"the {jug.name} holds {jug.fill_l:g} l but the {glass.name} only "
+                                     f"{glass.capacity_l:g} l: pour until the {glass.name} is full (hold the "
+                                     f"{top}° tilt {FILL_HOLD_S:g} s) instead of emptying the {jug.name}")
+        ops: list[EditOp] = []
+        if top < MAX_TILT_DEG:
+            ops.append(SetLabel(node=node, steps=[deepest], angle_deg=sign * MAX_TILT_DEG))
+        label = f"{d.ip}, {d.vertical}, tilting {sign * MAX_TILT_DEG}°"
+        ops.append(Insert(node=node, position=deepest + 1, labels=[label], durations_s=[3.0]))
+        return ops, f"pour everything: tilt step {deepest} to {sign * MAX_TILT_DEG}° and hold it 3 s"
+    if req.amount == "less":
+        if len(ph) >= 2:
+            returns = last[-1] < n and last[0] >= 2 and labels[last[0] - 2] == labels[last[-1]]
+            steps = last + ([last[-1] + 1] if returns else [])
+            return [Delete(node=node, steps=steps)], "pour less: drop the last repetition of the pouring"
+        onset = pour_onset_deg(jug)
+        if req.mode == "time" or top <= onset + 2:
+            steps = [deepest] + ([deepest + 1] if deepest < n else [])
+            return [SetDuration(node=node, steps=steps, scale=0.6)], \
+                "pour less: move into and out of the deepest tilt faster (durations x0.6)"
+        cap = round(onset + (top - onset) * LESS_FRACTION[req.strength])
+        steps = sorted(i for p in ph for i in p if abs(labels[i - 1].angle_deg) > cap)
+        return [SetLabel(node=node, steps=steps, angle_deg=sign * cap)], \
+            f"pour less: tilt at most {cap}° instead of {top}° (the water starts to flow at about {onset:.0f}°)"
+    if req.mode == "repeat":
+        end = last[-1] + 1 if last[-1] < n and labels[last[-1]].axis == "tilting" and \
+            abs(labels[last[-1]].angle_deg) < MIN_POUR_DEG else last[-1]
+        return [RepeatRange(node=node, start=last[0], end=end, times=1)], \
+            "pour more: repeat the pouring sequence"
+    if req.mode == "tilt" and top < MAX_TILT_DEG:
+        deeper = min(top + STEP_DEG[req.strength], MAX_TILT_DEG)
+        label = f"{d.ip}, {d.vertical}, tilting {sign * deeper}°"
+        return [Insert(node=node, position=deepest + 1, labels=[label], durations_s=[2.0])], \
+            f"pour more: tilt further, to {deeper}°, before tilting back"
+    seconds = req.hold_s or HOLD_S[req.strength]
+    return hold(seconds, f"pour more: hold the deepest tilt ({top}°) {seconds:g} s longer")
+
+
+__all__ = ["AmountRequest", "is_pouring", "phases", "plan_amount", "pour_onset_deg", "read_amount"]

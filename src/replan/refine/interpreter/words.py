@@ -1,0 +1,165 @@
+"""Word classes of the grammar (regular expressions over the normal form of ``text.py``).
+
+These are general English words for actions, positions, vertical relations, rotations,
+stiffness and timing. Names of interaction points and objects are never listed here: they
+come from the catalog through the :class:`~replan.refine.interpreter.lexicon.Lexicon`.
+"""
+
+from __future__ import annotations
+
+import re
+
+from replan.bt.payload import Axis, Vertical
+from replan.semantic.labels import AXIS_WORDS
+
+_STEP_NOUN = r"(?:steps?|poses?|points?|target poses?|moves?|movements?|positions?|ones?|motions?)"
+
+AT_END = (
+    r"\b(?:at|in|to|towards) the (?:very )?end\b(?: of (?:the |this |my )?(?:plan|sequence|trajectory|list|path"
+    r"|motion|movement|task|tree))?|\bas (?:the |a |an |my )?(?:very |new )?(?:last|final|ending|closing)"
+    rf"(?: {_STEP_NOUN}| target| stop| action| thing)?\b|\b(?:a|an|one|1) (?:new |additional |extra |more )?"
+    rf"(?:final|last|closing) {_STEP_NOUN}(?= to| reaching| that| which| where| at| in| going| for| ip\d|\s*$)"
+    r"|\bfinally\b|\blastly\b|\bat last\b|\bin the end\b|\bafterwards?\b|\bat the finish\b"
+    r"|\bonce (?:everything|all|it) is (?:done|finished|complete)\b|\bwhen (?:it is |you are )?(?:done|finished)\b"
+)
+AFTER_LAST = (
+    r"\b(?:right |just |directly |immediately )?after (?:this|that|these|those|the|all the|all|everything|the whole)"
+    r"(?: (?:last|final|current|previous|existing|other|actual))?(?: (?:movement|motion|moves?|movements|steps|"
+    r"poses|wiping|cleaning|pouring|trajectory|plan|else|sequence|path|step|pose|one))\b"
+    r"|\bafter (?:everything|all of (?:them|it|that))\b|\bafter (?:it|that|this)(?= is (?:done|over|finished))"
+)
+AT_BEGIN = (
+    r"\b(?:at|in|to) the (?:very )?(?:beginning|start)\b(?: of (?:the |this )?(?:plan|sequence|trajectory|path|"
+    r"motion|movement|task))?|\bas (?:the |a |my )?(?:very )?(?:step 1|1nd step|starting (?:step|point|pose))\b"
+    r"|\bbefore (?:everything|anything else|all the (?:other )?steps)\b|\bfirst thing\b"
+)
+ALL_STEPS = (
+    rf"\b(?:all|every|each|any)(?: of)?(?: the)?(?: (?:other|remaining|target))? {_STEP_NOUN}\b|\beverywhere\b"
+    r"|\ball of them\b|\bthe (?:whole|entire|full) (?:plan|trajectory|path|motion|movement|sequence|task)\b"
+    r"|\bthe (?:whole|entire) thing\b"
+)
+ALWAYS = r"\b(?:always|throughout|all the time|the (?:whole|entire) (?:time|way)|every time|at all times|constantly)\b"
+_SURFACE = r"(?:surface|area|top|face|top face|object|thing|{ref})"
+WHOLE = (
+    rf"\b(?:the )?(?:whole|entire|full|complete|total)(?: top)? {_SURFACE}\b|\bthe (?:whole|entire) of (?:it|the \w+)\b"
+    rf"|\ball (?:of )?(?:the |its |this )?(?:{_SURFACE}|parts?|sides|corners|regions)\b"
+    r"|\beverything\b|\beverywhere\b|\bthe rest\b|\bremaining\b|\bevery (?:part|corner|spot|area|inch|bit)\b"
+    r"|\ball over\b|\bfully\b|\btotally\b|\bthoroughly\b|\bcompletely\b"
+    r"|\bcomplete (?:the |my |this )?(?:clean|wip|job|task)"
+    r"|\bfinish (?:the |my |this )?(?:clean|wip|job|task)|\bentirely\b|\bcompletion\b"
+)
+
+ACTIONS: dict[str, str] = {
+    "delete": r"\b(?:remove|removing|delete|deleting|skip|skipping|drop|dropping|omit|eliminate|get rid of|"
+              r"take out|take away|leave out|erase|discard|cancel|no need to go|do not (?:go|visit|pass|include|"
+              r"stop|need)|not needed|unnecessary|useless|without (?:the )?step)\b",
+    "swap": r"\b(?:swap|swapped|swapping|switch|switched|switching|exchange|exchanged|interchange\w*|invert|"
+            r"inverted|inverting|trade)\b",
+    "reverse": r"\b(?:reverse|reversed|backwards order|opposite order|inverse order)\b",
+    "move": r"\b(?:move|put|place|shift|bring|relocate|reorder)\b",
+    "repeat": r"\b(?:repeat|repeated|repeating|redo|again|1 more time|another time|a 2nd time|a second time|"
+              r"\d+ (?:more )?times|"
+              r"loop|1 times more|once more|\d+ times more)\b",
+    "insert": r"\b(?:add|adding|added|insert|inserting|include|including|append|go|goes|going|went|move|moves|"
+              r"moving|pass|passes|passing|continue|continues|continuing|reach|reaches|reaching|visit|visits|"
+              r"visiting|travel|head|come|comes|proceed|extend|extending|also|arrive|stop by|stop at|end at|"
+              r"end on|end in|finish at|finish on|finish in|next|cover|covering|followed by|plus|then)\b",
+    "replace": r"\b(?:instead|should (?:be|become|go|have been)|must be|has to be|have to be|needs to be|need to be|"
+               r"ought to be|replace|replacing|substitut\w*|change|changing|modify|modifying|correct|set|make|"
+               r"turn into|rather than|is wrong|are wrong|fix|adjust|update|not (?:the )?ip\d|put|use|want)\b",
+    "clean": r"\b(?:clean|cleans|cleaning|cleaned|cleaner|wipe|wipes|wiping|wiped|scrub|scrubs|scrubbing|wash|"
+             r"washing|dust|dusting|polish|polishing|mop|mopping|rub|rubbing|sweep|sweeping|scour|tidy)\b",
+    "start": r"\b(?:start|starts|starting|begin|begins|beginning) (?:from|at|with|in|on|by)\b|\b(?:in this order|"
+             r"that is the order|this order|the order|in that order|following order|this sequence|in sequence)\b",
+    "tilt_back": r"\b(?:tilt|tilts|tilting|turn|turns|turning|bring|put|rotate|rotating|return|returning|go|goes|"
+                 r"going|move|moving|come|coming|set|get|getting|place|straighten)(?: \w+){0,3}? back\b"
+                 r"|\b(?:return|go back|come back|get back|back|move back) to (?:the |its |his |her )?(?:start|"
+                 r"starting|initial|original|approach|beginning|upright|home|rest|vertical|neutral|step 1)\b"
+                 r"|\bstraighten\w*|\bupright again\b|\bback (?:up ?right|upright|to vertical)\b"
+                 r"|\bput (?:it|the \w+) (?:back )?upright\b|\breturn(?:s|ing)? (?:it |the \w+ )?upright\b"
+                 r"|\b(?:un ?tilt|level it)\b",
+    "pour": r"\b(?:pour\w*|water|fill\w*|full\w*|empty\w*|drink\w*|thirsty|liquid|spill\w*|overflow\w*|"
+            r"room|space|brim|sip|dispense|serve|splash|drop|level|amount|quantity|volume|top it up|top up)\b",
+    "touch_task": r"\b(?:touch|touches|touching|contact|press|pressing)\b",
+}
+
+SLOWER = (r"\b(?:(?:2 times|twice) as slow(?:ly)?|half (?:the )?speed|slower|slowly|more slowly|slow(?: it)? down|"
+          r"less fast|less quickly|take (?:your|more|its) time|more time|longer|leisurely|less speed|reduce (?:the )?"
+          r"speed|lower (?:the )?speed|too fast|too quick(?:ly)?|slow)\b")
+FASTER = (r"\b(?:(?:2 times|twice) as fast|double (?:the )?speed|faster|quicker|quickly|more quickly|speed(?: it)? up|"
+          r"hurry(?: up)?|less time|more speed|rapidly|fast|increase (?:the )?speed|too slow(?:ly)?|shorter|sooner)\b")
+TOTAL = r"\b(?:in total|total|overall|altogether|all together|the whole (?:motion|movement|thing|trajectory|plan))\b"
+
+STIFFNESS_WORDS = {"low": "low", "medium": "medium", "high": "high", "normal": "medium", "default": "medium",
+                   "standard": "medium", "average": "medium", "intermediate": "medium", "moderate": "medium",
+                   "middle": "medium", "mid": "medium", "minimum": "low", "minimal": "low", "maximum": "high",
+                   "maximal": "high"}
+_LEVEL = "|".join(STIFFNESS_WORDS)
+STIFFNESS_LEVEL = (rf"\b({_LEVEL})(?: level(?: of)?)? (?:arm |robot )?(?:stiffness|compliance|impedance|rigidity)\b"
+                   rf"|\b(?:stiffness|compliance|impedance|rigidity)(?: level)? (?:to |of |at |=|: |as |is )?(?:be )?"
+                   rf"(?:a |the )?({_LEVEL})\b")
+SOFTER = (r"\b(?:softer|more compliant|less stiff|less rigid|gentler|more gently|more softly|more gentle|lighter|"
+          r"less force|less pressure|not so hard|too hard|too stiff|too rigid|too much (?:force|pressure)|"
+          r"press(?:ing)? (?:less|more lightly|more softly))\b")
+STIFFER = (r"\b(?:stiffer|more rigid|less compliant|firmer|more firmly|harder|more force|more pressure|too soft|"
+           r"too compliant|too loose|press(?:ing)? (?:more|harder))\b")
+SOFT = r"\b(?:soft|softly|compliant|compliance|gentle|gently|delicate|delicately|lightly)\b"
+PRECISE = (r"\b(?:precise|precisely|precision|accurate|accurately|accuracy|rigid|rigidly|stiff|firm|firmly|"
+           r"exact|exactly)\b")
+
+AXIS = (r"\b(?:side bending|side bend|bending|bend|roll|rolling|tilt|tilts|tilting|tilted|tip|tipping|pitch|"
+        r"incline|inclined|inclination|turn|turns|turning|turned|yaw|heading)\b")
+ROTATION_WORD = (r"(?:rotate|rotated|rotating|rotation|angle|angles|orientation|orient|tilt|tilted|tilting|turn|"
+                 r"turned|turning|bend|bending|roll|yaw|pitch|incline|inclination|heading)")
+NO_ROTATION = (r"\b(?:no|without|zero|any) (?:rotation|rotating|turning|tilting|tilt|angle)\b|\b(?:do not|never) "
+               r"(?:rotate|turn|tilt)\b|\bkeep(?:ing)? (?:it |the \w+ )?(?:straight|aligned|flat|level|upright|"
+               r"unrotated)\b|\b(?:straight|aligned|unrotated|not rotated)\b")
+
+_TOUCH = (r"touch|touches|touching|touched|in contact|contact|contacting|pressing|press|pressed|"
+          r"on the surface|grazing")
+_ABOVE = (r"above|(?<!all )over(?! again| and over)|higher|hover|hovering|lifted|lift|lifting|raised|raise|raising|"
+          r"in the air|off the surface")
+_BELOW = r"below|under|beneath|underneath|lower than|deeper"
+VERTICAL_ANY = f"(?:{_TOUCH}|{_ABOVE}|{_BELOW})"
+VERTICAL_ANY_RE = rf"\b(?:{_TOUCH}|{_ABOVE}|{_BELOW})\b"
+COLLISION = (r"\b(?:hit|hits|hitting|bump|bumps|bumping|bumped|collide|collides|colliding|collision|collisions|"
+             r"crash|crashes|crashing|knock|knocks|knocking|smash|smashing|strike|strikes|striking)\b")
+
+_STRONG = r"(?:much|a lot|way|far|very|really|significantly|considerably|substantially|lots)"
+_SLIGHT = r"(?:a bit|a little|slightly|somewhat|a tad|just a bit|a little bit|little)"
+
+
+def whole(reference: str) -> str:
+    """The pattern of "the whole surface" for a reference object ("the entire tray")."""
+    return WHOLE.replace("{ref}", re.escape(reference))
+
+
+def strength(text: str, at: int) -> str:
+    """How strong a comparative at offset ``at`` is: 'strong', 'slight' or 'normal'."""
+    before = text[max(0, at - 24):at]
+    if re.search(rf"{_STRONG}\s*$", before):
+        return "strong"
+    if re.search(rf"{_SLIGHT}\s*$", before):
+        return "slight"
+    return "normal"
+
+
+def vertical_of(word: str) -> Vertical:
+    w = word.strip()
+    if re.fullmatch(_TOUCH, w):
+        return "touching"
+    if re.fullmatch(_BELOW, w):
+        return "below"
+    return "above"
+
+
+def axis_of(word: str) -> Axis | None:
+    w = word.strip()
+    if w in ("side bend", "bend", "bending", "roll", "rolling"):
+        return "side bending"
+    if re.fullmatch(r"tilt\w*|tip\w*|pitch|incline\w*|inclination", w):
+        return "tilting"
+    return AXIS_WORDS.get(w) or ("turning" if w.startswith("turn") else None)
+
+
+__all__ = ["ACTIONS", "axis_of", "strength", "vertical_of"]

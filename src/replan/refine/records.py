@@ -1,0 +1,80 @@
+"""The rows of the session store as immutable records (read side of ``session.py``)."""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+from typing import Any
+
+from replan.bt import BehaviorTree, loads
+
+
+@dataclass(frozen=True)
+class Version:
+    """One plan version. ``kind``: start, refine, undo or restore. ``source``: the version it was
+    refined from (refine) or copies (undo, restore); ``prev``: the version an undo goes back to."""
+
+    session_id: int
+    number: int
+    kind: str
+    sem_xml: str
+    exe_xml: str | None
+    request_id: int | None
+    source: int | None
+    prev: int | None
+    created_at: str
+
+    @property
+    def sem(self) -> BehaviorTree:
+        return loads(self.sem_xml)
+
+    @property
+    def exe(self) -> BehaviorTree | None:
+        return None if self.exe_xml is None else loads(self.exe_xml)
+
+    def as_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+
+@dataclass(frozen=True)
+class RequestRecord:
+    """One request and everything that came back; ``version`` is the version it made (or None)."""
+
+    id: int
+    session_id: int
+    base_version: int
+    text: str
+    backend: str
+    mode: str | None
+    guidelines_version: int | None
+    status: str
+    error: str | None
+    messages: tuple[str, ...]
+    not_understood: tuple[str, ...]
+    raw_outputs: tuple[str, ...]
+    repairs: tuple[str, ...]
+    version: int | None
+    ratings: tuple[str, ...]
+    created_at: str
+
+    def as_dict(self) -> dict[str, Any]:
+        d = asdict(self)
+        for k in ("messages", "not_understood", "raw_outputs", "repairs", "ratings"):
+            d[k] = list(d[k])
+        return d
+
+
+@dataclass(frozen=True)
+class SessionInfo:
+    id: int
+    name: str
+    source: str | None
+    created_at: str
+    head: int
+    versions: int
+    requests: int
+
+    def as_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+
+__all__ = ["RequestRecord", "SessionInfo", "Version"]

@@ -1,0 +1,68 @@
+"""Interaction Units: the stretches where the hand moves an object, and whether it lets go."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from replan.geometry import Array
+
+from .params import SegmentationParams
+from .signals import runs
+
+
+@dataclass(frozen=True)
+class InteractionUnit:
+    """The hand moves ``obj`` in frames ``first..last``; ``released``: it lets go afterwards."""
+
+    obj: str
+    first: int
+    last: int
+    released: bool
+    mean_mi_bits: float
+
+
+def released_between(p_hand: Array, p_obj: Array, a: int, b: int, params: SegmentationParams) -> bool:
+    """Whether the hand let go of the object in frames ``a..b``: the hand moved away by
+    ``release_distance_m`` while the object stayed within ``min_motion_m`` of where it was at
+    ``a``. (A distance test alone would be fooled by a marker's depth error on the object.)"""
+    if b <= a:
+        return False
+    dh = np.linalg.norm(p_hand[a:b + 1] - p_hand[a], axis=1)
+    do = np.linalg.norm(p_obj[a:b + 1] - p_obj[a], axis=1)
+    return bool(np.any((dh > params.release_distance_m) & (do < params.min_motion_m)))
+
+
+def find_units(obj: str, mi: Array, p_hand: Array, p_obj: Array, fps: float,
+               params: SegmentationParams) -> list[InteractionUnit]:
+    """The units of one object: runs of MI > ``mi_on_bits`` long enough, merged while the hand
+    keeps holding the object, in which the object moved."""
+    on = np.nan_to_num(mi) > params.mi_on_bits
+    min_len = max(1, round(params.min_interaction_s * fps))
+    cand = [(a, b) for a, b in runs(on) if b - a + 1 >= min_len]
+    merged: list[list[int]] = []
+    for a, b in cand:
+        if merged and not released_between(p_hand, p_obj, merged[-1][1], a, params):
+            merged[-1][1] = b
+            continue
+        merged.append([a, b])
+    out = []
+    n = len(p_obj)
+    for i, (a, b) in enumerate(merged):
+        seg = p_obj[a:b + 1]
+        if np.nanmax(np.linalg.norm(seg - seg[0], axis=1)) < params.min_motion_m:
+            continue
+        stop = merged[i + 1][0] if i + 1 < len(merged) else n - 1
+        released = released_between(p_hand, p_obj, b, stop, params)
+        out.append(InteractionUnit(obj, int(a), int(b), released, float(np.nanmean(mi[a:b + 1]))))
+    return out
+
+
+def resolve_overlaps(units: list[InteractionUnit]) -> list[InteractionUnit]:
+    """One object at a time: of overlapping units, the one with the higher mean MI wins."""
+    kept: list[InteractionUnit] = []
+    for u in sorted(units, key=lambda u: -u.mean_mi_bits):
+        if all(u.last < k.first or u.first > k.last for k in kept):
+            kept.append(u)
+    return sorted(kept, key=lambda u: u.first)

@@ -1,0 +1,110 @@
+"""What the app owns: configuration, catalog, backend registry, jobs, speech model, settings, and
+the way to the session store and the session folders.
+
+Layout of ``session_dir`` (nothing else is ever written, and no request names a path in it):
+
+    sessions.db                       the SQLite session store (replan.refine.session); by default
+                                      the same file ``replan refine`` uses, so its sessions show
+    settings.json                     the refinement backend chosen in the page (never a key)
+    files/<session id>/vision.json    what extraction found (video file, key instants, MI plot)
+    files/<session id>/video.<ext>    the demonstration video
+    files/<session id>/mi.png         the mutual-information plot
+    files/<session id>/verify/v<N>/   the twin's report.json, trajectory.json and plots of version N
+    uploads/<hex>/                    a video being extracted, before its session exists
+"""
+
+from __future__ import annotations
+
+import json
+import re
+import threading
+from collections.abc import Iterator
+from contextlib import contextmanager
+from pathlib import Path
+
+from pydantic import ValidationError
+
+from replan.catalog import Catalog
+from replan.refine.backend import BackendRegistry, default_registry
+from replan.refine.session import SessionStore
+
+from .config import RefineSettings, WebConfig
+from .errors import NotFoundError, WebError
+from .jobs import JobRunner
+from .voice import Transcriber
+
+FILE_NAME = re.compile(r"^[a-z][a-z0-9_]{0,40}\.(png|json|mp4|webm|avi)$")
+
+
+class AppContext:
+    """One per app; shared by every request (thread safe where it matters)."""
+
+    def __init__(self, config: WebConfig, registry: BackendRegistry | None = None,
+                 transcriber: Transcriber | None = None) -> None:
+        self.config = config
+        self.root = config.session_dir.resolve()
+        self.root.mkdir(parents=True, exist_ok=True)
+        self.catalog = Catalog.load(config.catalog_paths)
+        self.registry = registry if registry is not None else default_registry()
+        self.jobs = JobRunner(config.job_workers)
+        self.transcriber = transcriber if transcriber is not None else Transcriber(config.voice)
+        self._settings_lock = threading.Lock()
+        self.session_locks: dict[int, threading.Lock] = {}
+        self._locks_lock = threading.Lock()
+        with self.store():
+            pass  # create the database now, so a broken session folder fails at start
+
+    # ------------------------------------------------------------------ store and folders
+
+    @contextmanager
+    def store(self) -> Iterator[SessionStore]:
+        """A connection to the session store for the current thread (SQLite objects are per thread)."""
+        store = SessionStore(self.root / "sessions.db")
+        try:
+            yield store
+        finally:
+            store.close()
+
+    def lock(self, session_id: int) -> threading.Lock:
+        """Serialises the writes of one session (refinements, edits, undo)."""
+        with self._locks_lock:
+            return self.session_locks.setdefault(session_id, threading.Lock())
+
+    def session_folder(self, session_id: int, create: bool = False) -> Path:
+        folder = self.root / "files" / str(int(session_id))
+        if create:
+            folder.mkdir(parents=True, exist_ok=True)
+        return folder
+
+    def session_file(self, session_id: int, *parts: str) -> Path:
+        """A file inside a session's folder; every part is checked, the result must stay inside."""
+        for part in parts[:-1]:
+            if not re.fullmatch(r"[a-z0-9_]{1,24}", part):
+                raise NotFoundError("no such file")
+        if not parts or not FILE_NAME.fullmatch(parts[-1]):
+            raise NotFoundError("no such file")
+        folder = self.session_folder(session_id)
+        path = folder.joinpath(*parts).resolve()
+        if not path.is_relative_to(folder.resolve()) or not path.is_file():
+            raise NotFoundError("no such file")
+        return path
+
+    # ------------------------------------------------------------------ settings
+
+    def settings(self) -> RefineSettings:
+        path = self.root / "settings.json"
+        with self._settings_lock:
+            try:
+                return RefineSettings.model_validate_json(path.read_text("utf-8"))
+            except (OSError, ValidationError, ValueError):
+                return RefineSettings(backend=self.config.backend, timeout_s=self.config.llm_timeout_s)
+
+    def save_settings(self, settings: RefineSettings) -> RefineSettings:
+        if settings.backend not in self.registry:
+            raise WebError(f"unknown backend '{settings.backend}'; known: {', '.join(self.registry.names)}")
+        path = self.root / "settings.json"
+        with self._settings_lock:
+            tmp = path.with_suffix(".tmp")
+            tmp.write_text(json.dumps(settings.model_dump(), indent=2), encoding="utf-8")
+            tmp.replace(path)
+        return settings

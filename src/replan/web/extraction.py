@@ -1,0 +1,125 @@
+"""Video -> plan from the page: a bundled demonstration or an uploaded video, extracted in a
+background job (``replan.planning.extract``: tracking, segmentation, planning), then a new
+session whose version 0 is the vision plan exeBT_0.
+
+The job also draws the MI plot (``replan.segmentation.plot.plot_mi``) and re-encodes the video
+for the browser. It works in ``uploads/<hex>/`` and moves the files into the session's folder
+only once the session exists, so a failed extraction leaves no half session behind.
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+import threading
+import uuid
+from pathlib import Path
+from typing import Any
+
+from fastapi import UploadFile
+
+from replan.errors import ReplanError
+from replan.perception import CameraModel, load_camera
+
+from .context import AppContext
+from .errors import WebError
+from .jobs import Job, Report
+from .media import browser_video
+from .sessions import create_from_vision, safe_name
+from .uploads import save_video
+
+DEMO_DESCRIPTIONS = {
+    "cleaning": "synthetic video: a hand wipes a tray with a sponge",
+    "pouring": "synthetic video: a hand pours water from a jug into a glass",
+}
+_PYPLOT = threading.Lock()
+"""``plot_mi`` draws with pyplot, which is not thread safe; one plot at a time."""
+
+
+def demos() -> list[dict[str, str]]:
+    from replan.demos import TASKS
+
+    return [{"name": t, "description": DEMO_DESCRIPTIONS.get(t, "synthetic demonstration")} for t in TASKS]
+
+
+def _stage_progress(report: Report) -> Any:
+    spans = {"track": (0.05, 0.7), "segment": (0.7, 0.75), "plan": (0.75, 0.8)}
+    words = {"track": "tracking the markers", "segment": "finding the key instants", "plan": "building the plan"}
+
+    def progress(stage: str, fraction: float) -> None:
+        a, b = spans.get(stage, (0.0, 0.8))
+        report(a + (b - a) * fraction, words.get(stage, stage))
+
+    return progress
+
+
+def _extract(ctx: AppContext, work: Path, video: Path, camera: CameraModel | None, name: str, source: str,
+             report: Report) -> dict[str, Any]:
+    try:
+        return _extract_in(ctx, work, video, camera, name, source, report)
+    except ReplanError as exc:  # say which video, never where the server keeps it
+        raise WebError(str(exc).replace(str(video), f"'{name}'").replace(str(work), "")) from exc
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+def _extract_in(ctx: AppContext, work: Path, video: Path, camera: CameraModel | None, name: str, source: str,
+                report: Report) -> dict[str, Any]:
+    from replan.planning import extract
+    from replan.segmentation.plot import plot_mi
+
+    result = extract(video, ctx.catalog, camera=camera, progress=_stage_progress(report))
+    report(0.8, "drawing the mutual information")
+    with _PYPLOT:
+        plot_mi(result.segmentation, work / "mi.png")
+    report(0.85, "preparing the video for the browser")
+    shown, duration_s = browser_video(video, work, "shown", lambda f: report(0.85 + 0.13 * f, "encoding video"))
+    keys = result.keyposes.key_instants
+    vision = {
+        "video": f"video{shown.suffix}", "mi_plot": "mi.png", "duration_s": duration_s,
+        "key_instants": [{"t_s": round(k.time_s, 3), "label": f"TP{i}", "kind": k.kind}
+                         for i, k in enumerate(keys, start=1)],
+        "warnings": list(result.warnings), "source": source,
+    }
+    sid = create_from_vision(ctx, name, source, result.exe)
+    folder = ctx.session_folder(sid, create=True)
+    shown.replace(folder / vision["video"])
+    (work / "mi.png").replace(folder / "mi.png")
+    (folder / "vision.json").write_text(json.dumps(vision, indent=1), encoding="utf-8")
+    return {"session": sid, "warnings": list(result.warnings)}
+
+
+def _work_folder(ctx: AppContext) -> tuple[str, Path]:
+    token = uuid.uuid4().hex
+    folder = ctx.root / "uploads" / token
+    folder.mkdir(parents=True, exist_ok=True)
+    return token, folder
+
+
+def start_demo(ctx: AppContext, name: str) -> Job:
+    from replan.demos import TASKS, default_demo
+
+    if name not in TASKS:
+        raise WebError(f"unknown demonstration '{name}'; known: {', '.join(TASKS)}")
+    token, work = _work_folder(ctx)
+
+    def run(report: Report) -> dict[str, Any]:
+        report(0.0, "rendering the demonstration video (first time only)")
+        files = default_demo(name)
+        return _extract(ctx, work, files.video, load_camera(files.camera_yaml), f"{name} demo", f"demo:{name}",
+                        report)
+
+    return ctx.jobs.submit("extract", f"upload:{token}", run)
+
+
+async def start_upload(ctx: AppContext, file: UploadFile) -> Job:
+    """Check and store the upload (size, magic bytes, a video stream), then extract in a job."""
+    token, work = _work_folder(ctx)
+    try:
+        video = await save_video(file, work, ctx.config.max_video_bytes)
+    except BaseException:
+        shutil.rmtree(work, ignore_errors=True)
+        raise
+    name = safe_name(file.filename or "video", "video")
+    return ctx.jobs.submit("extract", f"upload:{token}",
+                           lambda report: _extract(ctx, work, video, None, name, f"video:{name}", report))

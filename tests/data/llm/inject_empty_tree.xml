@@ -1,0 +1,4 @@
+<root BTCPP_format="4" main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+  </BehaviorTree>
+</root>
