@@ -170,6 +170,6 @@ def test_an_edge_to_clean_is_a_region_not_its_mid_point():
 
 
 def test_a_rotation_rule_next_to_cleaning_words_holds_for_every_step():
-    ex, tree, _ = _run("cleaning-user-study", "keep the sponge straight during the whole wipe")
+    _, tree, _ = _run("cleaning-user-study", "keep the sponge straight during the whole wipe")
     assert {l.angle_deg for l in _labels(tree)} == {0}
     assert _contact_after_approach(tree)

@@ -229,7 +229,7 @@ POOL = ("add remove swap repeat step 2 3 the last first between and after before
         "degrees 0° touching above below instead of top left bottom right corner edge mid point center "
         "clean wipe whole half part side more less pour water tilt back slower faster softer 3 seconds "
         "twice again not don't without it then , . ; jug glass sponge tray always from on end beginning "
-        "empty full room space steps 2-4 TP5 should be").split()
+        "empty full room space steps 2-4 TP5 should be")
 
 
 @pytest.mark.parametrize("name", ["cleaning-vision", "cleaning-user-study", "pouring-vision", "pouring-correct"])
@@ -239,7 +239,7 @@ def test_random_word_salad_never_crashes_and_always_gives_a_valid_plan(name):
     rng = np.random.default_rng(4)
     sem = example(name, CATALOG).sem
     for _ in range(150):
-        request = " ".join(rng.choice(POOL, size=int(rng.integers(1, 14))))
+        request = " ".join(rng.choice(POOL.split(), size=int(rng.integers(1, 14))))
         r = BACKEND.refine(sem, request, CATALOG)
         assert r.edits or r.not_understood or r.descriptions, request
         if r.edits:

@@ -57,11 +57,14 @@ def test_uploaded_video_becomes_a_session_with_its_demonstration(client, demo_vi
     sid = job["result"]["session"]
     s = client.get(f"/api/sessions/{sid}").json()
     assert s["source"] == {"kind": "video", "name": "my demo"}
-    assert s["current"]["poses"][0]["reference"] == "tray" and len(s["current"]["poses"][0]["waypoints"]) >= 3
+    poses = s["current"]["poses"]
+    assert poses[0]["reference"] == "tray" and sum(len(p["waypoints"]) for p in poses) >= 3
     vision = s["vision"]
     assert 15 < vision["duration_s"] < 20
     labels = [k["label"] for k in vision["key_instants"]]
-    assert labels == [f"TP{i}" for i in range(1, len(s["current"]["poses"][0]["waypoints"]) + 1)]
+    expected = [f"TP{i}" if n == 1 else f"{n}:TP{i}" for n, p in enumerate(poses, start=1)
+                for i in range(1, len(p["waypoints"]) + 1)]
+    assert labels == expected
     assert all(0 < k["t_s"] < vision["duration_s"] for k in vision["key_instants"])
     video = client.get(vision["video_url"], headers={"range": "bytes=0-99"})
     assert video.status_code == 206 and video.content[4:8] == b"ftyp" and len(video.content) == 100

@@ -3,6 +3,7 @@ a request outside the session folder, upload limits, XML bombs and non-video fil
 backends that fail or hang leave the page usable and the plan unchanged."""
 
 import argparse
+import socket
 import threading
 from importlib import resources
 
@@ -120,9 +121,7 @@ def test_no_request_path_leaves_the_session_folder(client, tmp_path):
 
 def test_upload_limits_and_type_checks(client):
     junk = client.post("/api/sessions/video", files={"file": ("clip.mp4", b"#!/bin/sh\nrm -rf /\n" * 10, "video/mp4")})
-    assert junk.status_code in (415, 503)
-    if junk.status_code == 415:
-        assert "not a video" in junk.json()["detail"]
+    assert junk.status_code == 415 and "not a video" in junk.json()["detail"]
     big = client.post("/api/sessions/video", files={"file": ("big.mp4", b"\0" * 1_300_000, "video/mp4")})
     assert big.status_code == 413
     plan = bt.dumps(example("cleaning-vision").sem).encode()
@@ -183,3 +182,47 @@ def test_static_files_reference_nothing_remote():
     for name in ("index.html", "app.js", "graph.js", "mic.js", "verify.js", "style.css"):
         text = static.joinpath(name).read_text("utf-8").replace("http://www.w3.org/2000/svg", "")
         assert "https://" not in text and "http://" not in text.replace("http://127.0.0.1", ""), name
+
+
+@pytest.fixture()
+def silent_endpoint():
+    """A local TCP server that accepts connections and never answers (a hung LLM server)."""
+    server = socket.socket()
+    server.bind(("127.0.0.1", 0))
+    server.listen(8)
+    held = []
+    stop = threading.Event()
+
+    def accept():
+        server.settimeout(0.1)
+        while not stop.is_set():
+            try:
+                held.append(server.accept()[0])
+            except OSError:
+                continue
+
+    thread = threading.Thread(target=accept, daemon=True)
+    thread.start()
+    yield f"http://127.0.0.1:{server.getsockname()[1]}/v1"
+    stop.set()
+    thread.join(2)
+    for conn in held:
+        conn.close()
+    server.close()
+
+
+def test_openai_endpoint_that_is_down_or_silent_leaves_the_plan(tmp_path, silent_endpoint, monkeypatch):
+    monkeypatch.delenv("OPENAI_API_KEY", raising=False)
+    monkeypatch.delenv("REPLAN_LLM_API_KEY", raising=False)
+    monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path / "config"))
+    with TestClient(create_app(WebConfig(session_dir=tmp_path)), base_url="http://127.0.0.1") as c:
+        sid = new_session(c)
+        with socket.socket() as s:
+            s.bind(("127.0.0.1", 0))
+            closed_port = s.getsockname()[1]
+        for url, timeout_s in ((f"http://127.0.0.1:{closed_port}/v1", 5), (silent_endpoint, 0.5)):
+            assert c.put("/api/settings", json={"backend": "openai", "base_url": url, "model": "m",
+                                                "timeout_s": timeout_s}).status_code == 200
+            r = c.post(f"/api/sessions/{sid}/refine", json={"request": "clean the tray"}).json()
+            assert r["ok"] is False and r["version"] is None and r["error"], r
+            assert c.get(f"/api/sessions/{sid}").json()["head"] == 0

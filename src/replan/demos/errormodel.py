@@ -1,8 +1,7 @@
 """The perception-error model of the synthetic demos: what makes a marker lie.
 
-* ``depth bias`` of o_m's marker: the marker is rendered moved along its camera ray (it looks
-  smaller or larger, as with a mis-estimated scale), by the amount that shifts o_m's perceived
-  height by the script's vertical error at each key pose (the paper's wrong labels);
+* ``height bias`` of o_m's marker: the marker is rendered moved up or down by the script's
+  vertical error at each key pose (the paper's wrong labels: right positions, wrong heights);
 * ``jitter``: random depth noise of every marker, per frame;
 * ``dropped frames``: short random runs where a marker is not detected (not drawn);
 * ``occlusions``: a named body's marker hidden for a time span (or for the whole video);

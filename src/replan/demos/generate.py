@@ -26,7 +26,7 @@ from .script import SCRIPTS, TASKS
 from .trajectory import build_motion
 from .truth import GroundTruth, ground_truth
 
-GENERATOR_VERSION = 1
+GENERATOR_VERSION = 3
 """Bumped whenever the generated videos change, so that caches are regenerated."""
 DEFAULT_SEED = 0
 

@@ -75,6 +75,7 @@ def render_video(motion: DemoMotion, catalog: Catalog, camera: CameraModel, erro
                                    disable=None)):
             img = renderer.background.copy()
             T_cam = {n: renderer.T_cam_world @ motion.poses[n][k] for n in moving}
+            late: list[tuple[int, float, Array]] = []
             for name in sorted(moving, key=lambda n: _draw_key(shapes[n], motion.poses[n][k], T_cam[n])):
                 shape = shapes[name]
                 if shape is not None:
@@ -85,10 +86,15 @@ def render_video(motion: DemoMotion, catalog: Catalog, camera: CameraModel, erro
                     continue
                 for m in specs[name].markers:
                     T_cam_marker = T_cam[name] @ T_body_marker(m)
+                    dz = motion.dz_error_m[k] if name == script.o_m else 0.0
                     if errors.enabled:
-                        T_cam_marker = _biased(T_cam_marker, R_world_cam, rng, errors,
-                                               motion.dz_error_m[k] if name == script.o_m else 0.0)
-                    renderer.draw_marker(img, m.id, m.size_m, T_cam_marker)
+                        T_cam_marker = _biased(T_cam_marker, R_world_cam, rng, errors, dz)
+                    if errors.enabled and dz != 0.0:
+                        late.append((m.id, m.size_m, T_cam_marker))  # a lying marker is drawn on top
+                    else:
+                        renderer.draw_marker(img, m.id, m.size_m, T_cam_marker)
+            for marker_id, size_m, T_cam_marker in late:
+                renderer.draw_marker(img, marker_id, size_m, T_cam_marker)
             if errors.enabled and errors.blur_sigma_px > 0:
                 img = cv2.GaussianBlur(img, (0, 0), errors.blur_sigma_px)
             writer.write(img)
@@ -109,15 +115,18 @@ def _draw_key(shape: Shape | None, T_world_body: Array, T_cam_body: Array) -> tu
 
 def _biased(T_cam_marker: Array, R_world_cam: Array, rng: np.random.Generator, errors: ErrorModel,
             dz_m: float) -> Array:
-    """The marker moved along its camera ray so that its world height changes by ``dz_m``,
-    plus depth jitter."""
+    """The marker moved so that its world height changes by ``dz_m``, plus depth jitter along its ray.
+
+    The height bias is applied straight up or down: a depth error along the oblique camera ray
+    would also move the pose sideways (by 0.8 x dz with this camera), which would push the
+    perceived key poses off the tray, whereas the paper's plans had right positions and wrong
+    heights. The moved marker is drawn after every body, so that the hand cannot hide it."""
     p = T_cam_marker[:3, 3]
     ray = p / np.linalg.norm(p)
-    ray_z_world = float((R_world_cam @ ray)[2])
-    bias = errors.vertical_error_scale * dz_m / ray_z_world if abs(ray_z_world) > 0.2 else 0.0
-    bias += rng.normal(0.0, errors.jitter_m) if errors.jitter_m > 0 else 0.0
+    shift = R_world_cam.T @ np.array([0.0, 0.0, errors.vertical_error_scale * dz_m])
+    jitter = rng.normal(0.0, errors.jitter_m) if errors.jitter_m > 0 else 0.0
     out = T_cam_marker.copy()
-    out[:3, 3] = p + bias * ray
+    out[:3, 3] = p + shift + jitter * ray
     return out
 
 

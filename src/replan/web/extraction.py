@@ -74,11 +74,9 @@ def _extract_in(ctx: AppContext, work: Path, video: Path, camera: CameraModel | 
         plot_mi(result.segmentation, work / "mi.png")
     report(0.85, "preparing the video for the browser")
     shown, duration_s = browser_video(video, work, "shown", lambda f: report(0.85 + 0.13 * f, "encoding video"))
-    keys = result.keyposes.key_instants
     vision = {
         "video": f"video{shown.suffix}", "mi_plot": "mi.png", "duration_s": duration_s,
-        "key_instants": [{"t_s": round(k.time_s, 3), "label": f"TP{i}", "kind": k.kind}
-                         for i, k in enumerate(keys, start=1)],
+        "key_instants": key_instants(result.keyposes),
         "warnings": list(result.warnings), "source": source,
     }
     sid = create_from_vision(ctx, name, source, result.exe)
@@ -87,6 +85,19 @@ def _extract_in(ctx: AppContext, work: Path, video: Path, camera: CameraModel | 
     (work / "mi.png").replace(folder / "mi.png")
     (folder / "vision.json").write_text(json.dumps(vision, indent=1), encoding="utf-8")
     return {"session": sid, "warnings": list(result.warnings)}
+
+
+def key_instants(keyposes: Any) -> list[dict[str, Any]]:
+    """The key instants for the timeline, labelled like the plan: ``TP3`` in the first trajectory,
+    ``2:TP1`` for the first target pose of the second one."""
+    out = []
+    segments = [s for u in keyposes.units for s in u.segments]
+    for n, seg in enumerate(segments, start=1):
+        for i, k in enumerate(seg.key_instants, start=1):
+            label = f"TP{i}" if n == 1 else f"{n}:TP{i}"
+            out.append({"t_s": round(float(k.time_s), 3), "label": label, "kind": k.kind,
+                        "trajectory": n, "index": i})
+    return out
 
 
 def _work_folder(ctx: AppContext) -> tuple[str, Path]:

@@ -139,6 +139,7 @@ def vision_state(ctx: AppContext, session_id: int) -> dict[str, Any] | None:
         "duration_s": float(info.get("duration_s") or 0.0),
         "key_instants": info.get("key_instants", []),
         "mi_plot_url": file_url(session_id, mi) if mi else None,
+        "warnings": [str(w) for w in info.get("warnings", [])],
     }
 
 

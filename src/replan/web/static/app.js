@@ -150,11 +150,12 @@ function renderDemo(vision) {
   const tl = $("timeline");
   const marks = vision.key_instants.map((k) => {
     const pct = vision.duration_s ? (100 * k.t_s) / vision.duration_s : 0;
-    const m = node("div", { class: "mark", style: `left:${pct}%`, title: `${k.label} at ${k.t_s.toFixed(2)} s`,
+    const m = node("div", { class: "mark", style: `left:${pct}%`, "data-t": k.t_s, title: `${k.label} at ${k.t_s.toFixed(2)} s`,
       onclick: () => { video.currentTime = k.t_s; } }, node("span", {}, k.label));
     return m;
   });
   tl.replaceChildren(...marks);
+  $("vision-warnings").replaceChildren(...vision.warnings.map((w) => node("li", {}, `warning: ${w}`)));
   $("mi-figure").hidden = !vision.mi_plot_url;
   if (vision.mi_plot_url) $("mi-plot").src = vision.mi_plot_url;
 }
