@@ -31,7 +31,7 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
 
 
 def _progress(title: str) -> Callable[[str, float], None]:
-    bar = tqdm(total=100, desc=title, unit="%", file=sys.stderr, leave=False,
+    bar = tqdm(total=100, desc=title, unit="%", file=sys.stderr, leave=False, mininterval=0.5,
                bar_format="{desc}: {percentage:3.0f}%|{bar}| {postfix}")
     stages = {"track": (0, 90), "segment": (90, 97), "plan": (97, 100)}
 

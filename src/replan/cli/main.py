@@ -14,8 +14,10 @@ from collections.abc import Sequence
 
 from replan.errors import ReplanError
 
-COMMAND_MODULES = ("replan.cli.core", "replan.cli.vision", "replan.cli.demo", "replan.cli.refine", "replan.cli.eval", "replan.cli.sim",
-                   "replan.cli.ui")
+COMMAND_MODULES = (
+    "replan.cli.core", "replan.cli.vision", "replan.cli.demo", "replan.cli.refine", "replan.cli.eval",
+    "replan.cli.sim", "replan.cli.ui",
+)
 """Modules that add subcommands, in the order ``replan --help`` lists them."""
 
 

@@ -121,8 +121,8 @@ def to_html(title: str, blocks: list[Block]) -> str:
         elif b.kind == "li":
             body.append(f"<li>{t}</li>")
         else:
-            body.append("<p>" + t.replace("**PASS**", "<b class=pass>PASS</b>").replace("**FAIL**", "<b class=fail>FAIL</b>")
-                        + "</p>")
+            t = t.replace("**PASS**", "<b class=pass>PASS</b>").replace("**FAIL**", "<b class=fail>FAIL</b>")
+            body.append(f"<p>{t}</p>")
     if in_list:
         body.append("</ul>")
     style = ("body{font-family:sans-serif;max-width:60em;margin:2em auto;padding:0 1em}"
