@@ -162,3 +162,16 @@ def test_restart_restores_the_session_exactly(tmp_path):
         assert [s["id"] for s in c.get("/api/sessions").json()] == [sid]
     before.pop("job"), after.pop("job")
     assert after == before
+
+
+def test_sessions_stored_by_the_command_line_open_in_the_page(tmp_path):
+    from replan.refine.session import SessionStore
+
+    ex = example("pouring-correct")
+    with SessionStore(tmp_path / "sessions.db") as store:
+        sid = store.create_session("from the CLI", ex.sem, exe=ex.exe, vision_exe=ex.exe,
+                                   source="/home/me/plans/pour.exe.xml")
+    with TestClient(make_app(tmp_path), base_url="http://127.0.0.1") as c:
+        s = c.get(f"/api/sessions/{sid}").json()
+    assert s["name"] == "from the CLI" and s["source"] == {"kind": "file", "name": "pour.exe.xml"}
+    assert bt.loads(s["current"]["sem_xml"]) == ex.sem

@@ -175,6 +175,8 @@ def test_requests_are_bounded(client):
     assert client.post(f"/api/sessions/{sid}/refine", json={"request": "a", "path": "/etc"}).status_code == 422
     r = client.post("/api/sessions/video", content=b"x", headers={"content-length": "999999999999"})
     assert r.status_code == 413
+    r = client.post(f"/api/sessions/{sid}/refine", content=b"x", headers={"content-length": "12000000"})
+    assert r.status_code == 413 and "limit" in r.json()["detail"]
 
 
 def test_static_files_reference_nothing_remote():

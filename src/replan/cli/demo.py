@@ -85,7 +85,7 @@ def cmd_demo(args: argparse.Namespace) -> int:
         for task in args.task or TASKS:
             print(f"\n################ {task} ################")
             run = run_task(task, catalog, progress=_progress, on_step=_print_step)
-            blocks += write_task(run, out / task, store)
+            blocks += write_task(run, out / task, store, ui_dir)
             verdict = "as in the paper" if run.as_in_the_paper else "NOT as expected"
             print(f"\n{task}: vision plan {'PASS' if run.before[0].passed else 'FAIL'}, "
                   f"refined plan {'PASS' if run.after[0].passed else 'FAIL'} ({verdict})")

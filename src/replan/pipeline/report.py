@@ -29,8 +29,12 @@ def _verdict(report: Report) -> list[Block]:
     return out
 
 
-def write_task(run: TaskRun, folder: Path, store: SessionStore | None = None) -> list[Block]:
-    """Write one task's artifacts into ``folder`` and return its part of the summary."""
+def write_task(run: TaskRun, folder: Path, store: SessionStore | None = None,
+               ui_dir: Path | None = None) -> list[Block]:
+    """Write one task's artifacts into ``folder`` and return its part of the summary.
+
+    With a session ``store`` the story is also stored as a session (its versions, requests and
+    repairs); with ``ui_dir`` (the store's folder) the web page also gets its video and MI plot."""
     folder.mkdir(parents=True, exist_ok=True)
     plans = folder / "plans"
     plans.mkdir(exist_ok=True)
@@ -58,6 +62,10 @@ def write_task(run: TaskRun, folder: Path, store: SessionStore | None = None) ->
         for step in run.steps:
             store.record(sid, head, step.outcome)
             head += int(step.outcome.success)
+        if ui_dir is not None:
+            from replan.web.extraction import write_vision
+
+            write_vision(ui_dir / "files" / str(sid), ex, run.demo.video, f"demo:{run.task}")
 
     def rel(p: Path) -> str:
         return str(Path(p).relative_to(folder.parent))

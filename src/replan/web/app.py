@@ -73,7 +73,8 @@ def create_app(config: WebConfig | None = None, *, registry: BackendRegistry | N
     app = FastAPI(title="replan", docs_url=None, redoc_url=None, openapi_url=None, lifespan=lifespan)
     app.state.ctx = ctx
     hosts = {h.lower() for h in (*LOOPBACK_HOSTS, *allowed_hosts)}
-    body_limit = ctx.config.max_video_bytes + 1_000_000
+    video_limit = ctx.config.max_video_bytes + 1_000_000
+    other_limit = max(ctx.config.max_plan_bytes, ctx.config.voice.max_audio_bytes) + 1_000_000
 
     @app.middleware("http")
     async def guard(request: Request, call_next: Callable[[Request], Awaitable[Response]]) -> Response:
@@ -86,6 +87,7 @@ def create_app(config: WebConfig | None = None, *, registry: BackendRegistry | N
         if writes and origin is not None and urlsplit(origin).netloc.lower() != netloc:
             return JSONResponse({"detail": "cross-site request refused"}, status_code=403)
         length = request.headers.get("content-length")
+        body_limit = video_limit if request.url.path == "/api/sessions/video" else other_limit
         if length is not None and (not length.isdigit() or int(length) > body_limit):
             return JSONResponse({"detail": f"request body above the limit of {body_limit} bytes"},
                                 status_code=413)

@@ -14,7 +14,7 @@ import shutil
 import threading
 import uuid
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from fastapi import UploadFile
 
@@ -27,6 +27,10 @@ from .jobs import Job, Report
 from .media import browser_video
 from .sessions import create_from_vision, safe_name
 from .uploads import save_video
+
+if TYPE_CHECKING:
+    from replan.planning import ExtractionResult
+    from replan.segmentation import KeyPoses
 
 DEMO_DESCRIPTIONS = {
     "cleaning": "synthetic video: a hand wipes a tray with a sponge",
@@ -63,31 +67,45 @@ def _extract(ctx: AppContext, work: Path, video: Path, camera: CameraModel | Non
         shutil.rmtree(work, ignore_errors=True)
 
 
+def write_vision(folder: Path, result: ExtractionResult, video: Path, source: str,
+                 report: Report | None = None) -> None:
+    """The demonstration view's files in ``folder``: ``vision.json``, ``mi.png`` and the video
+    re-encoded for the browser. ``folder`` is a session's, ``<session_dir>/files/<id>/`` (so the
+    CLI's pipeline can attach its extraction to a session it stores), or a work folder."""
+    from replan.segmentation.plot import plot_mi
+
+    def say(fraction: float, message: str) -> None:
+        if report is not None:
+            report(fraction, message)
+
+    folder.mkdir(parents=True, exist_ok=True)
+    say(0.8, "drawing the mutual information")
+    with _PYPLOT:
+        plot_mi(result.segmentation, folder / "mi.png")
+    say(0.85, "preparing the video for the browser")
+    shown, duration_s = browser_video(video, folder, "video", lambda f: say(0.85 + 0.13 * f, "encoding video"))
+    vision = {
+        "video": shown.name, "mi_plot": "mi.png", "duration_s": duration_s,
+        "key_instants": key_instants(result.keyposes), "warnings": list(result.warnings), "source": source,
+    }
+    (folder / "vision.json").write_text(json.dumps(vision, indent=1), encoding="utf-8")
+
+
 def _extract_in(ctx: AppContext, work: Path, video: Path, camera: CameraModel | None, name: str, source: str,
                 report: Report) -> dict[str, Any]:
     from replan.planning import extract
-    from replan.segmentation.plot import plot_mi
 
     result = extract(video, ctx.catalog, camera=camera, progress=_stage_progress(report))
-    report(0.8, "drawing the mutual information")
-    with _PYPLOT:
-        plot_mi(result.segmentation, work / "mi.png")
-    report(0.85, "preparing the video for the browser")
-    shown, duration_s = browser_video(video, work, "shown", lambda f: report(0.85 + 0.13 * f, "encoding video"))
-    vision = {
-        "video": f"video{shown.suffix}", "mi_plot": "mi.png", "duration_s": duration_s,
-        "key_instants": key_instants(result.keyposes),
-        "warnings": list(result.warnings), "source": source,
-    }
+    shown = work / "shown"
+    write_vision(shown, result, video, source, report)
     sid = create_from_vision(ctx, name, source, result.exe)
-    folder = ctx.session_folder(sid, create=True)
-    shown.replace(folder / vision["video"])
-    (work / "mi.png").replace(folder / "mi.png")
-    (folder / "vision.json").write_text(json.dumps(vision, indent=1), encoding="utf-8")
+    folder = ctx.session_folder(sid)
+    folder.parent.mkdir(parents=True, exist_ok=True)
+    shown.replace(folder)
     return {"session": sid, "warnings": list(result.warnings)}
 
 
-def key_instants(keyposes: Any) -> list[dict[str, Any]]:
+def key_instants(keyposes: KeyPoses) -> list[dict[str, Any]]:
     """The key instants for the timeline, labelled like the plan: ``TP3`` in the first trajectory,
     ``2:TP1`` for the first target pose of the second one."""
     out = []

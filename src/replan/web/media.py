@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 from .errors import UploadError
 
@@ -49,9 +50,9 @@ def browser_video(src: Path, folder: Path, stem: str = "video",
             total = vin.frames or 0
             container_options = {"movflags": "+faststart"} if fmt == "mp4" else {}
             with av.open(str(part), "w", format=fmt, options=container_options) as out:
-                vout = out.add_stream(codec, rate=rate)
+                vout: Any = out.add_stream(codec, rate=rate)
                 vout.width, vout.height, vout.pix_fmt = width, height, "yuv420p"
-                vout.options = options
+                vout.options = dict(options)
                 n = 0
                 for frame in inp.decode(vin):
                     for packet in vout.encode(frame.reformat(width=width, height=height, format="yuv420p")):

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import re
+from pathlib import Path
 from typing import Any
 
 from replan.bt import BehaviorTree
@@ -22,10 +23,15 @@ from .context import AppContext
 from .errors import NotFoundError, WebError
 from .views import Marks, poses_json, tree_json
 
+SOURCE_KINDS = ("example", "plan", "video", "demo")
+
 
 def source_of(text: str | None) -> dict[str, str]:
-    kind, _, name = (text or "unknown:").partition(":")
-    return {"kind": kind, "name": name}
+    """``example:cleaning-vision`` -> kind and name; a session made by the CLI stores a file path."""
+    kind, _, name = (text or "").partition(":")
+    if kind in SOURCE_KINDS:
+        return {"kind": kind, "name": name}
+    return {"kind": "file", "name": Path(text).name} if text else {"kind": "unknown", "name": ""}
 
 
 def safe_name(text: str, default: str = "session") -> str:

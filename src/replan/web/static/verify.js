@@ -32,7 +32,10 @@ export function renderVerify(report) {
   verdict.className = `verdict ${report.passed ? "pass" : "fail"}`;
   const reasons = report.reasons.length ? report.reasons : ["the twin found no problem"];
   $("reasons").replaceChildren(...reasons.map((r) => text("li", r)));
-  $("metrics").replaceChildren(...Object.entries(report.metrics).map(([k, v]) => {
+  const liquid = ["poured_ml", "spilled_ml", "overflow_ml", "glass_ml", "jug_ml"];
+  const pours = liquid.some((k) => report.metrics[k]);
+  const shown = Object.entries(report.metrics).filter(([k]) => pours || !liquid.includes(k));
+  $("metrics").replaceChildren(...shown.map(([k, v]) => {
     const tr = document.createElement("tr");
     tr.append(text("th", k), text("td", fmt(v)));
     return tr;
