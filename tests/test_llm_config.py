@@ -69,3 +69,17 @@ def test_registry_builds_the_openai_backend_from_a_config_file(tmp_path: Path) -
     backend = default_registry(plugins=False).create("openai", BackendOptions(mode="edits", llm_config=cfg))
     assert isinstance(backend, OpenAIBackend)
     assert backend.name == "openai:tiny" and backend.mode == "edits" and backend.response_format == "json_schema"
+
+
+def test_backend_options_override_the_file_and_refuse_keys():
+    from replan.refine.backend import BackendError, BackendOptions, default_registry
+    from replan.refine.llm_config import LLMConfig
+
+    cfg = LLMConfig(model="gpt-4o").with_options({"model": "llama3.1", "timeout_s": "5", "structured_outputs": "no"})
+    assert (cfg.model, cfg.timeout_s, cfg.structured_outputs) == ("llama3.1", 5.0, False)
+    with pytest.raises(BackendError, match="unknown openai option 'api_key'"):
+        LLMConfig().with_options({"api_key": "sk-x"})
+    with pytest.raises(BackendError, match="timeout_s='soon' is not a valid value"):
+        LLMConfig().with_options({"timeout_s": "soon"})
+    backend = default_registry().create("openai", BackendOptions(extra={"base_url": "http://127.0.0.1:9/v1"}))
+    assert "openai" in backend.name

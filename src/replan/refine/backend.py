@@ -195,7 +195,7 @@ def _openai(options: BackendOptions) -> Backend:
     from .llm_config import load_llm_config
     from .openai_backend import OpenAIBackend
 
-    return OpenAIBackend(load_llm_config(options.llm_config), mode=options.mode)
+    return OpenAIBackend(load_llm_config(options.llm_config).with_options(options.extra), mode=options.mode)
 
 
 def _scripted(options: BackendOptions) -> Backend:

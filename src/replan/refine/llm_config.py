@@ -12,7 +12,7 @@ and :meth:`LLMConfig.describe` leaves it out.
 from __future__ import annotations
 
 import os
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
@@ -54,6 +54,24 @@ class LLMConfig:
             raise BackendError(f"backoff_s must be >= 0, got {self.backoff_s}")
         if not self.model:
             raise BackendError("no model configured; set REPLAN_LLM_MODEL or 'model:' in llm.yaml")
+
+    def with_options(self, options: Mapping[str, str]) -> LLMConfig:
+        """A copy with settings given as text (``--backend-option model=llama3.1``); the key is
+        refused here so that it never lands in a shell history or a settings file."""
+        kinds: dict[str, Callable[[str], Any]] = {
+            "base_url": str, "model": str, "timeout_s": float, "max_retries": int, "backoff_s": float,
+            "max_reasks": int, "temperature": float,
+            "structured_outputs": lambda v: v.strip().lower() in ("1", "true", "yes", "on"),
+        }
+        changes: dict[str, Any] = {}
+        for key, value in options.items():
+            if key not in kinds:
+                raise BackendError(f"unknown openai option '{key}'; valid: {', '.join(kinds)}")
+            try:
+                changes[key] = kinds[key](value)
+            except ValueError:
+                raise BackendError(f"openai option {key}='{value}' is not a valid value") from None
+        return replace(self, **changes)
 
     def key_or_placeholder(self) -> str:
         """The key to hand to the SDK; a placeholder for keyless local servers."""

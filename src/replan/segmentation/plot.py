@@ -11,17 +11,17 @@ from .segment import SegmentationResult
 
 def plot_mi(result: SegmentationResult, path: str | Path, dpi: int = 90) -> Path:
     """MI(hand, o_m)(t) raw and smoothed, the o_m to o_bkg window-mean distance on a second
-    axis with the threshold d_th_oo, and the key instants; one panel per Interaction Unit's object."""
-    import matplotlib
+    axis with the threshold d_th_oo, and the key instants; one panel per Interaction Unit's object.
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    Uses matplotlib's object API (no pyplot state), so it is safe in a server's worker threads."""
+    from matplotlib.figure import Figure
 
     kp = result.keyposes
     t = result.timestamps_s
     sigs = {s.o_m: s for s in result.signals} or {}
     n = max(len(sigs), 1)
-    fig, axes = plt.subplots(n, 1, figsize=(9, 3.2 * n), squeeze=False)
+    fig = Figure(figsize=(9, 3.2 * n))
+    axes = fig.subplots(n, 1, squeeze=False)
     for ax, (obj, sig) in zip(axes[:, 0], sigs.items(), strict=False):
         ax.plot(t, sig.mi_bits, color="#f5a142", lw=1.0, label=f"MI(hand, {obj})")
         ax.plot(t, sig.mi_smooth_bits, color="#d62728", lw=1.8, label="MI filtered")
@@ -53,5 +53,4 @@ def plot_mi(result: SegmentationResult, path: str | Path, dpi: int = 90) -> Path
     p = Path(path)
     p.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(p, dpi=dpi)
-    plt.close(fig)
     return p

@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import json
 import shutil
-import threading
 import uuid
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -36,8 +35,6 @@ DEMO_DESCRIPTIONS = {
     "cleaning": "synthetic video: a hand wipes a tray with a sponge",
     "pouring": "synthetic video: a hand pours water from a jug into a glass",
 }
-_PYPLOT = threading.Lock()
-"""``plot_mi`` draws with pyplot, which is not thread safe; one plot at a time."""
 
 
 def demos() -> list[dict[str, str]]:
@@ -80,8 +77,7 @@ def write_vision(folder: Path, result: ExtractionResult, video: Path, source: st
 
     folder.mkdir(parents=True, exist_ok=True)
     say(0.8, "drawing the mutual information")
-    with _PYPLOT:
-        plot_mi(result.segmentation, folder / "mi.png")
+    plot_mi(result.segmentation, folder / "mi.png")
     say(0.85, "preparing the video for the browser")
     shown, duration_s = browser_video(video, folder, "video", lambda f: say(0.85 + 0.13 * f, "encoding video"))
     vision = {

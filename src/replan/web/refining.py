@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import threading
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from typing import Any, TypeVar
 
 from lxml import etree
@@ -56,18 +56,14 @@ class PoseEditBody(BaseModel):
 def make_backend(ctx: AppContext, settings: RefineSettings) -> Backend:
     """The backend chosen in the settings. ``openai`` gets the page's base URL, model and timeout
     on top of the usual configuration (file and environment, where the key comes from)."""
+    extra: dict[str, str] = {}
     if settings.backend == "openai":
-        from replan.refine.llm_config import load_llm_config
-        from replan.refine.openai_backend import OpenAIBackend
-
-        config = load_llm_config()
-        overrides: dict[str, Any] = {"timeout_s": settings.timeout_s, "max_retries": 0}
+        extra = {"timeout_s": str(settings.timeout_s), "max_retries": "0"}
         if settings.base_url:
-            overrides["base_url"] = settings.base_url
+            extra["base_url"] = settings.base_url
         if settings.model:
-            overrides["model"] = settings.model
-        return OpenAIBackend(replace(config, **overrides), mode=settings.mode)  # type: ignore[arg-type]
-    return ctx.registry.create(settings.backend, BackendOptions(mode=settings.mode))  # type: ignore[arg-type]
+            extra["model"] = settings.model
+    return ctx.registry.create(settings.backend, BackendOptions(mode=settings.mode, extra=extra))  # type: ignore[arg-type]
 
 
 def call_with_timeout(fn: Callable[[], T], timeout_s: float) -> T:
