@@ -88,8 +88,8 @@ def grid_cells(points_xy: list[np.ndarray], size_xy: tuple[float, float], step_m
 ALL_CELLS = {f"{r}-{c}" for r in GRID_ROWS for c in GRID_COLS}
 
 
-class CleaningJudge:
-    """Does a SemBT clean the entire tray? ``vision_exe`` is the start plan's exeBT_0."""
+class _StartPlanJudge:
+    """What every judge keeps of the start plan: its exeBT_0, SemBT_0 and first trajectory."""
 
     def __init__(self, catalog: Catalog, vision_exe: BehaviorTree, physics: PhysicsJudge) -> None:
         self.catalog = catalog
@@ -97,6 +97,10 @@ class CleaningJudge:
         self.vision_sem = encode(vision_exe, catalog)
         self.physics = physics
         self._like = vision_exe.trajectories()[0][1]
+
+
+class CleaningJudge(_StartPlanJudge):
+    """Does a SemBT clean the entire tray? ``vision_exe`` is the start plan's exeBT_0."""
 
     def judge(self, sem: BehaviorTree, with_physics: bool = True) -> Verdict:
         found = _main_trajectory(sem, self._like)
@@ -187,15 +191,11 @@ def pour_index(node: ExecTrajectory, onset_deg: float = POUR_ONSET_DEG) -> float
     return float(np.sum((excess[1:] + excess[:-1]) / 2 * np.diff(fine_t)))
 
 
-class PouringJudge:
+class PouringJudge(_StartPlanJudge):
     """Did a SemBT pour less / more / everything compared with the start plan?"""
 
     def __init__(self, catalog: Catalog, vision_exe: BehaviorTree, physics: PhysicsJudge) -> None:
-        self.catalog = catalog
-        self.vision_exe = vision_exe
-        self.vision_sem = encode(vision_exe, catalog)
-        self.physics = physics
-        self._like = vision_exe.trajectories()[0][1]
+        super().__init__(catalog, vision_exe, physics)
         self.onset_deg = pour_onset_deg(catalog, self._like.object)
         self.base_index = pour_index(self._like, self.onset_deg)
         self.base = physics.measure(vision_exe, catalog, "pouring")
