@@ -1,24 +1,11 @@
-"""Typed edit operations on a SemBT, shared by the LLM ``edits`` mode and the offline interpreter.
-
-The schema (see the ``edits`` notes of issue 4) is a discriminated union on ``op``; pydantic with
-``extra="forbid"`` because it parses untrusted model output. Indices are 1-based as people say
-them: ``node`` is the ExecTrajectory's rank among the plan's ExecTrajectory nodes in document
-order, ``step`` a target-pose index inside it, ``position`` (add/remove node) a child index of
-the root Sequence. Edits apply in order, each to the tree left by the previous one; trees are
-immutable, so the input tree is never modified. Every invalid edit is an :class:`EditError`
-naming the edit, its index and the valid choices.
-"""
+"""Applying edit operations to a SemBT, each validated against the catalog and the tree."""
 
 from __future__ import annotations
 
-import json
 import math
-import re
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import replace
-from typing import Annotated, Any, Literal, NamedTuple
-
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
+from typing import Any
 
 from replan.bt import (
     STIFFNESS_LEVELS,
@@ -35,240 +22,26 @@ from replan.catalog import Catalog
 from replan.errors import ReplanError
 from replan.geometry import wrap_deg
 from replan.semantic import match_ip, read_label
-from replan.semantic.labels import AXIS_WORDS, VERTICAL_WORDS
 
-DEFAULT_DURATION_S = 2.0
-MAX_TARGET_POSES = 500
-"""No edit may grow one trajectory beyond this many target poses (untrusted input)."""
-MAX_EDIT_TEXT_CHARS = 200_000
-
-_STIFFNESS_WORDS = {"low": "low", "soft": "low", "compliant": "low", "medium": "medium",
-                    "normal": "medium", "default": "medium", "high": "high", "stiff": "high",
-                    "rigid": "high", "hard": "high"}
-
-
-class EditError(ReplanError):
-    """An edit that cannot be parsed or applied; ``index`` is its 1-based rank (None: the list)."""
-
-    def __init__(self, message: str, index: int | None = None, op: str | None = None) -> None:
-        self.index = index
-        self.op = op
-        self.reason = message
-        where = f"edit {index} ({op}): " if index is not None else ""
-        super().__init__(where + message)
-
-
-def _normalise(value: Any, table: Mapping[str, str]) -> Any:
-    """A synonym ("in contact", "soft", "Tilt") read as its canonical word; others unchanged."""
-    if isinstance(value, str):
-        key = re.sub(r"\s+", " ", value.strip().lower().replace("_", " "))
-        return table.get(key, key)
-    return value
-
-
-class _Op(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
-
-
-class _NodeOp(_Op):
-    node: int = 1
-
-
-class SetLabel(_NodeOp):
-    """Set any subset of the label components of some target poses."""
-
-    op: Literal["set_label"] = "set_label"
-    steps: list[int]
-    ip: str | None = None
-    vertical: Literal["above", "touching", "below"] | None = None
-    axis: Literal["side bending", "tilting", "turning"] | None = None
-    angle_deg: int | None = None
-
-    @field_validator("vertical", mode="before")
-    @classmethod
-    def _vertical_word(cls, v: Any) -> Any:
-        return _normalise(v, VERTICAL_WORDS)
-
-    @field_validator("axis", mode="before")
-    @classmethod
-    def _axis_word(cls, v: Any) -> Any:
-        return _normalise(v, AXIS_WORDS)
-
-
-class Insert(_NodeOp):
-    """Insert target poses; the first gets index ``position`` (1..N+1)."""
-
-    op: Literal["insert"] = "insert"
-    position: int
-    labels: list[str]
-    durations_s: list[float] | None = None
-
-
-class Delete(_NodeOp):
-    op: Literal["delete"] = "delete"
-    steps: list[int]
-
-
-class Move(_NodeOp):
-    """Move target pose ``step`` so that it ends up with index ``to``."""
-
-    op: Literal["move"] = "move"
-    step: int
-    to: int
-
-
-class Swap(_NodeOp):
-    op: Literal["swap"] = "swap"
-    a: int
-    b: int
-
-
-class ReplaceRange(_NodeOp):
-    """Replace target poses start..end (inclusive) by ``labels``."""
-
-    op: Literal["replace_range"] = "replace_range"
-    start: int
-    end: int
-    labels: list[str]
-    durations_s: list[float] | None = None
-
-
-class RepeatRange(_NodeOp):
-    """Copy target poses start..end ``times`` times, inserted at ``position`` (default end+1)."""
-
-    op: Literal["repeat_range"] = "repeat_range"
-    start: int
-    end: int
-    times: int = 1
-    position: int | None = None
-
-
-class SetStiffness(_NodeOp):
-    op: Literal["set_stiffness"] = "set_stiffness"
-    stiffness: Literal["low", "medium", "high"]
-
-    @field_validator("stiffness", mode="before")
-    @classmethod
-    def _stiffness_word(cls, v: Any) -> Any:
-        return _normalise(v, _STIFFNESS_WORDS)
-
-
-class SetDuration(_NodeOp):
-    """Set (``duration_s``) or scale (``scale``) the durations of ``steps`` (empty: all)."""
-
-    op: Literal["set_duration"] = "set_duration"
-    steps: list[int] = Field(default_factory=list)
-    duration_s: float | None = None
-    scale: float | None = None
-
-
-class AddNode(_Op):
-    """Add a Grasp or an ExecTrajectory as child ``position`` of the root Sequence."""
-
-    op: Literal["add_node"] = "add_node"
-    position: int
-    node_type: Literal["Grasp", "ExecTrajectory"]
-    object: str
-    action: Literal["close", "open"] | None = None
-    reference: str | None = None
-    stiffness: Literal["low", "medium", "high"] | None = None
-    labels: list[str] | None = None
-    durations_s: list[float] | None = None
-
-    @field_validator("stiffness", mode="before")
-    @classmethod
-    def _stiffness_word(cls, v: Any) -> Any:
-        return _normalise(v, _STIFFNESS_WORDS)
-
-
-class RemoveNode(_Op):
-    op: Literal["remove_node"] = "remove_node"
-    position: int
-
-
-EditOp = Annotated[
-    SetLabel | Insert | Delete | Move | Swap | ReplaceRange | RepeatRange | SetStiffness
-    | SetDuration | AddNode | RemoveNode,
-    Field(discriminator="op"),
-]
-OP_NAMES = ("set_label", "insert", "delete", "move", "swap", "replace_range", "repeat_range",
-            "set_stiffness", "set_duration", "add_node", "remove_node")
-
-
-class EditList(BaseModel):
-    """What a model returns in ``edits`` mode: the edits, and optionally a message to the user."""
-
-    model_config = ConfigDict(extra="forbid", frozen=True)
-    edits: list[EditOp]
-    message: str | None = None
-
-
-class AppliedEdits(NamedTuple):
-    tree: BehaviorTree
-    descriptions: tuple[str, ...]
-
-
-# ----------------------------------------------------------------------------- parsing
-
-_FENCE = re.compile(r"```[a-zA-Z]*\s*\n?(.*?)```", re.DOTALL)
-
-
-def parse_edits(text: str) -> EditList:
-    """An :class:`EditList` from raw model output (JSON, possibly inside prose or code fences).
-
-    A bare list of edits or a single edit object is accepted too.
-    """
-    if not isinstance(text, str) or not text.strip():
-        raise EditError('empty answer; expected a JSON object {"edits": [...]}')
-    if len(text) > MAX_EDIT_TEXT_CHARS:
-        raise EditError(f"answer longer than {MAX_EDIT_TEXT_CHARS} characters")
-    data = _find_json(text)
-    if isinstance(data, list):
-        data = {"edits": data}
-    elif isinstance(data, dict) and "op" in data:
-        data = {"edits": [data]}
-    if not isinstance(data, dict):
-        raise EditError('the JSON is not an object; expected {"edits": [...]}')
-    try:
-        return EditList.model_validate(data)
-    except ValidationError as exc:
-        raise EditError(f"the edits do not follow the schema: {_problems(exc)}") from None
-
-
-def _find_json(text: str) -> Any:
-    candidates = [m.group(1) for m in _FENCE.finditer(text)] + [text]
-    decoder = json.JSONDecoder()
-    for chunk in candidates:
-        chunk = chunk.strip()
-        try:
-            return json.loads(chunk)
-        except ValueError:
-            pass
-        for m in re.finditer(r"[\[{]", chunk):
-            try:
-                value, _ = decoder.raw_decode(chunk, m.start())
-            except json.JSONDecodeError as exc:
-                if exc.pos >= len(chunk):
-                    raise EditError("the JSON is cut off: a bracket or a string is never closed") from None
-                continue
-            if isinstance(value, dict) or (isinstance(value, list) and value
-                                           and all(isinstance(v, dict) for v in value)):
-                return value
-    raise EditError('no JSON found in the answer; expected {"edits": [{"op": ...}, ...]}')
-
-
-def _problems(exc: ValidationError) -> str:
-    out = []
-    for e in exc.errors()[:6]:
-        loc = ".".join(str(p) for p in e["loc"])
-        msg = e["msg"]
-        if e["type"] == "union_tag_invalid" or "tag" in e["type"]:
-            msg = f"unknown op; valid ops: {', '.join(OP_NAMES)}"
-        out.append(f"{loc}: {msg}" if loc else msg)
-    return "; ".join(out)
-
-
-# ----------------------------------------------------------------------------- applying
+from .schema import (
+    DEFAULT_DURATION_S,
+    MAX_TARGET_POSES,
+    OP_NAMES,
+    AddNode,
+    AppliedEdits,
+    Delete,
+    EditError,
+    EditOp,
+    Insert,
+    Move,
+    RemoveNode,
+    RepeatRange,
+    ReplaceRange,
+    SetDuration,
+    SetLabel,
+    SetStiffness,
+    Swap,
+)
 
 
 def apply_edits(tree: BehaviorTree, edits: Sequence[EditOp], catalog: Catalog) -> AppliedEdits:
@@ -548,9 +321,3 @@ _APPLY: dict[str, Callable[[BehaviorTree, Any, Catalog], Result]] = {
     "replace_range": _replace_range, "repeat_range": _repeat_range, "set_stiffness": _set_stiffness,
     "set_duration": _set_duration, "add_node": _add_node, "remove_node": _remove_node,
 }
-
-__all__ = [
-    "DEFAULT_DURATION_S", "MAX_TARGET_POSES", "OP_NAMES", "AddNode", "AppliedEdits", "Delete",
-    "EditError", "EditList", "EditOp", "Insert", "Move", "RemoveNode", "RepeatRange", "ReplaceRange",
-    "SetDuration", "SetLabel", "SetStiffness", "Swap", "apply_edits", "parse_edits",
-]
