@@ -16,7 +16,7 @@ from pathlib import Path
 from tqdm import tqdm
 
 from replan import bt
-from replan.pipeline import TASKS, Step, run_task, to_html, to_markdown, write_task
+from replan.pipeline import TASKS, Step, numeric_changes, run_task, to_html, to_markdown, write_task
 from replan.refine.session import SessionStore
 from replan.sim import Report
 
@@ -85,6 +85,9 @@ def cmd_demo(args: argparse.Namespace) -> int:
         for task in args.task or TASKS:
             print(f"\n################ {task} ################")
             run = run_task(task, catalog, progress=_progress, on_step=_print_step)
+            print("\n== exeBT_N synthesized against exeBT_0: the numbers that changed ==")
+            for line in numeric_changes(run.extraction.exe, run.exe_n):
+                print(f"  {line}")
             blocks += write_task(run, out / task, store, ui_dir)
             verdict = "as in the paper" if run.as_in_the_paper else "NOT as expected"
             print(f"\n{task}: vision plan {'PASS' if run.before[0].passed else 'FAIL'}, "

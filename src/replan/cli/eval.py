@@ -7,6 +7,7 @@ import sys
 from pathlib import Path
 
 from replan.eval import PHYSICS_CHOICES, load_suite, physics_judge, run_suite, to_json, to_markdown
+from replan.eval.plot import plot_suite
 from replan.refine.backend import default_registry
 
 from .common import catalog_from, write_text
@@ -38,6 +39,10 @@ def cmd_eval(args: argparse.Namespace) -> int:
         result = run_suite(suite, backend, catalog, judge, send_history=args.history, progress=args.progress)
         markdown = to_markdown(result)
         sys.stdout.write(markdown)
+        if args.report:
+            figure = plot_suite(result, args.report.parent / "img" / f"eval-{suite.name}.png")
+            title, _, rest = markdown.partition("\n")
+            markdown = f"{title}\n\n![{suite.name}](img/{figure.name})\n{rest}"
         parts.append(markdown)
         if args.out:
             md = write_text(args.out / f"{suite.name}.md", markdown)

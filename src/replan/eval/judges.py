@@ -221,6 +221,7 @@ class PouringJudge(_StartPlanJudge):
         if result is not None and self.base is not None:
             checks += self._physics(result, self.base, intent)
             facts["glass_ml"] = result.metrics.get("glass_ml", 0.0)
+            facts["start_glass_ml"] = self.base.metrics.get("glass_ml", 0.0)
         return Verdict.of(checks, **facts)
 
     def _physics(self, result: PhysicsResult, base: PhysicsResult, intent: str) -> list[Check]:

@@ -23,6 +23,26 @@ class Block:
     text: str
 
 
+def numeric_changes(exe0: bt.BehaviorTree, exe_n: bt.BehaviorTree) -> list[str]:
+    """Which numbers of each target pose changed from the vision plan to the synthesized one
+    (matched by node and index), in words: ``TP3: z -0.0270 -> +0.0000 m``."""
+    out: list[str] = []
+    for (_, a), (_, b) in zip(exe0.trajectories(), exe_n.trajectories(), strict=False):
+        for i, wb in enumerate(b.waypoints, start=1):
+            if i > len(a.waypoints):
+                same = [k for k, wa in enumerate(a.waypoints, start=1) if wa.target == wb.target]
+                origin = f"the numbers of vision TP{same[0]}" if same else "computed from its label"
+                out.append(f"TP{i}: new, {origin}")
+                continue
+            Ta = a.waypoints[i - 1].target.matrix  # type: ignore[union-attr]
+            Tb = wb.target.matrix  # type: ignore[union-attr]
+            moved = [f"{'xyz'[r]} {Ta[r, 3]:+.4f} -> {Tb[r, 3]:+.4f} m" for r in range(3) if Ta[r, 3] != Tb[r, 3]]
+            if (Ta[:3, :3] != Tb[:3, :3]).any():
+                moved.append("rotation")
+            out.append(f"TP{i}: " + (", ".join(moved) if moved else "unchanged (the vision numbers)"))
+    return out
+
+
 def _verdict(report: Report) -> list[Block]:
     out = [Block("p", f"**{'PASS' if report.passed else 'FAIL'}**")]
     out += [Block("li", r.message) for r in report.reasons]
@@ -87,6 +107,8 @@ def write_task(run: TaskRun, folder: Path, store: SessionStore | None = None,
         blocks += [Block("li", f"not understood: {n}") for n in o.not_understood]
         blocks.append(Block("pre", step.diff_text))
     blocks += [Block("h3", "SemBT_N, the refined plan"), Block("pre", bt.render(run.sem_n)),
+               Block("h3", "exeBT_N against exeBT_0: the numbers that changed"),
+               Block("pre", "\n".join(numeric_changes(ex.exe, run.exe_n))),
                Block("h3", "The refined plan in the twin")]
     blocks += _verdict(run.after[0]) + [Block("p", run.after[0].summary().splitlines()[0])]
     blocks += [Block("img", rel(p)) for p in after]
