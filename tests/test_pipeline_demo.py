@@ -5,9 +5,11 @@ import sqlite3
 import pytest
 
 from replan import bt
+from replan.catalog import Catalog
 from replan.cli import main
 from replan.examples import example
 from replan.pipeline import numeric_changes
+from replan.semantic import decode
 
 
 @pytest.fixture(scope="module")
@@ -40,11 +42,9 @@ def test_demo_sessions_open_in_the_web_ui(cleaning_report):
 
 def test_only_z_changes_for_the_corrected_heights():
     ex = example("cleaning-vision")
-    text = bt.dumps(ex.sem).replace("above, turning", "touching, turning").replace("below, turning", "touching, turning")
+    text = bt.dumps(ex.sem).replace("above, turning", "touching, turning")
+    text = text.replace("below, turning", "touching, turning")
     text = text.replace('target-pose_1="right-edge mid point, touching', 'target-pose_1="right-edge mid point, above')
-    from replan.catalog import Catalog
-    from replan.semantic import decode
-
     exe_n = decode(bt.loads(text), ex.exe, Catalog.builtin())
     lines = numeric_changes(ex.exe, exe_n)
     assert lines[0] == "TP1: unchanged (the vision numbers)"
