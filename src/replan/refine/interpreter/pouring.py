@@ -66,6 +66,10 @@ _FLIPPABLE: list[tuple[str, int]] = [
     (rf"\b(?:leave|keep|save|need|want|with)(?: \w+){{0,3}} {_INVERSE}\b|\bhalf(?:way| full| a glass)?\b|"
      r"\bpartially\b|\bpartly\b|\bstop (?:\w+ ){0,2}?(?:before|earlier|sooner|early)\b|\bshorter\b|\bless time\b"
      r"|\bstop (?:\w+ ){0,3}?(?:when|once|as soon as)\b", -1),
+    (r"\b(?:short|brief|quick|small|little|tiny|light|modest)(?: \w+)? (?:pour|pouring|amount|serving|portion|"
+     r"helping|splash)\b", -1),
+    (r"\b(?:long|big|large|generous|huge|hearty|proper)(?: \w+)? (?:pour|pouring|amount|serving|portion|"
+     r"helping)\b", +1),
 ]
 _WEAK: list[tuple[str, int]] = [
     (r"\b(?:fill|fills|filled|filling|fuller|full|top (?:it |the glass )?up|to the brim|to the top|brim|"

@@ -34,7 +34,7 @@ AT_BEGIN = (
     r"|\bbefore (?:everything|anything else|all the (?:other )?steps)\b|\bfirst thing\b"
 )
 ALL_STEPS = (
-    rf"\b(?:all|every|each|any)(?: of)?(?: the)?(?: (?:other|remaining|target))? {_STEP_NOUN}\b|\beverywhere\b"
+    rf"\b(?:all|every|each|any)(?: of)?(?: the)?(?: (?:other|remaining|target))? {_STEP_NOUN}\b"
     r"|\ball of them\b|\bthe (?:whole|entire|full) (?:plan|trajectory|path|motion|movement|sequence|task)\b"
     r"|\bthe (?:whole|entire) thing\b"
 )
