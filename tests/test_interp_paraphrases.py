@@ -41,3 +41,34 @@ def test_clean_everywhere_keeps_the_approach_above():
     labels = [w.target for w in out.tree.trajectories()[0][1].waypoints]
     assert labels[0].vertical == "above"
     assert all(label.vertical == "touching" for label in labels[1:])
+
+
+def _labels(tree):
+    return [w.target for w in tree.trajectories()[0][1].waypoints]
+
+
+@pytest.mark.parametrize("request_text", ["Put the sponge on the tray for every step after the first.",
+                                          "Touch the tray in all steps except the first one."])
+def test_every_step_after_the_first_keeps_the_approach(request_text):
+    out = BACKEND.refine(example("cleaning-user-study").sem, request_text, CAT)
+    labels = _labels(out.tree)
+    assert labels[0].vertical == "above" and all(lab.vertical == "touching" for lab in labels[1:])
+
+
+def test_plural_corners_name_each_corner_of_the_row():
+    out = BACKEND.refine(example("cleaning-user-study").sem, "Add the bottom corners at the end.", CAT)
+    assert [lab.ip for lab in _labels(out.tree)[-2:]] == ["bottom-left corner", "bottom-right corner"]
+    assert not out.not_understood
+
+
+def test_all_the_angles_to_zero_without_a_unit():
+    out = BACKEND.refine(example("cleaning-user-study").sem, "Set all the angles to zero.", CAT)
+    assert {lab.angle_deg for lab in _labels(out.tree)} == {0}
+
+
+def test_extending_the_zig_zag_to_a_region_wipes_it():
+    request_text = "Please extend the zig-zag to the bottom of the tray."
+    out = BACKEND.refine(example("cleaning-user-study").sem, request_text, CAT)
+    ips = [lab.ip for lab in _labels(out.tree)]
+    assert "bottom-left corner" in ips and "bottom-right corner" in ips
+    assert out.tree.trajectories()[0][1].stiffness == "low"

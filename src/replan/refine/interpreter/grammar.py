@@ -224,6 +224,11 @@ def _ranges(t: _Text) -> list[StepRef]:
         out.append(StepRef("range", k + 1 if m.group(1) in ("after", "following") else k, None))
     for m in t.take(rf"{every} (?:except|but|apart from|other than|besides) (?:for )?(?:the )?step (\d+)\b"):
         out.append(StepRef("except", int(m.group(1))))
+    first = r"(?:the )?(?:first|1st|step 1)(?: one| step| pose| point)?\b"
+    for _ in t.take(rf"{every} (?:after|following) {first}"):
+        out.append(StepRef("range", 2, None))
+    for _ in t.take(rf"{every} (?:except|but|apart from|other than|besides) (?:for )?{first}"):
+        out.append(StepRef("except", 1))
     rotation = re.search(rf"\b{words.ROTATION_WORD}\b", t.s) is not None
     spans: list[tuple[int, int]] = []
     pattern = (r"\b(?:from |between )?(?:the )?steps? (\d+) (?:to|through|thru|till|until|up to|-) "

@@ -34,6 +34,7 @@ LINE_TOL_M = 0.01
 _NOT_DIRECTION_AFTER = {"after", "before", "away", "now", "there", "here", "next", "then", "back", "into",
                         "behind", "once"}
 _MIDDLE = {"mid", "middle", "midpoint", "center", "centre", "central"}
+_PLURALS = {"corners", "points", "midpoints", "rims", "edges"}
 
 
 @dataclass(frozen=True)
@@ -127,6 +128,8 @@ class Lexicon:
         whole = self.match(" ".join(toks))
         if whole.ip is not None:
             return [IPMention(start, end, whole.ip, text[start:end], exact=whole.exact)]
+        if whole.candidates and any(t in _PLURALS for t in toks):  # "the bottom corners": each of them
+            return [IPMention(start, end, ip, text[start:end]) for ip in whole.candidates]
         split = self._split(run)
         if split:
             return [IPMention(a[0][0], a[-1][1], self.match(" ".join(w for _, _, w in a)).ip,

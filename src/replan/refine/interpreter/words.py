@@ -35,6 +35,7 @@ AT_BEGIN = (
 )
 ALL_STEPS = (
     rf"\b(?:all|every|each|any)(?: of)?(?: the)?(?: (?:other|remaining|target))? {_STEP_NOUN}\b"
+    r"|\b(?:all|every|each)(?: of)?(?: the)? (?=(?:angles?|rotations?|orientations?|headings?)\b)"
     r"|\ball of them\b|\bthe (?:whole|entire|full) (?:plan|trajectory|path|motion|movement|sequence|task)\b"
     r"|\bthe (?:whole|entire) thing\b"
 )
@@ -68,7 +69,8 @@ ACTIONS: dict[str, str] = {
                r"ought to be|replace|replacing|substitut\w*|change|changing|modify|modifying|correct|set|make|"
                r"turn into|rather than|is wrong|are wrong|fix|adjust|update|not (?:the )?ip\d|put|use|want)\b",
     "clean": r"\b(?:clean|cleans|cleaning|cleaned|cleaner|wipe|wipes|wiping|wiped|scrub|scrubs|scrubbing|wash|"
-             r"washing|dust|dusting|polish|polishing|mop|mopping|rub|rubbing|sweep|sweeping|scour|tidy)\b",
+             r"washing|dust|dusting|polish|polishing|mop|mopping|rub|rubbing|sweep|sweeping|scour|tidy|cover|covers|"
+             r"covering|zig zag|zigzag|zig-zag)\b",
     "start": r"\b(?:start|starts|starting|begin|begins|beginning) (?:from|at|with|in|on|by)\b|\b(?:in this order|"
              r"that is the order|this order|the order|in that order|following order|this sequence|in sequence)\b",
     "tilt_back": r"\b(?:tilt|tilts|tilting|turn|turns|turning|bring|put|rotate|rotating|return|returning|go|goes|"
