@@ -72,3 +72,24 @@ def test_extending_the_zig_zag_to_a_region_wipes_it():
     ips = [lab.ip for lab in _labels(out.tree)]
     assert "bottom-left corner" in ips and "bottom-right corner" in ips
     assert out.tree.trajectories()[0][1].stiffness == "low"
+
+
+def test_tilt_only_to_an_angle_caps_the_pouring_tilt():
+    out = BACKEND.refine(example("pouring-correct").sem, "Tilt the jug only to 60 degrees.", CAT)
+    tilts = [lab.angle_deg for lab in _labels(out.tree) if lab.axis == "tilting"]
+    assert min(tilts) == -60 and -45 in tilts
+
+
+def test_ordinals_joined_by_and_share_their_noun():
+    out = BACKEND.refine(example("cleaning-vision").sem, "Swap the second and the third step.", CAT)
+    before = [lab.ip for lab in _labels(example("cleaning-vision").sem)]
+    after = [lab.ip for lab in _labels(out.tree)]
+    assert after[1:3] == [before[2], before[1]]
+
+
+def test_everything_faster_is_a_speed_not_a_region():
+    start = example("cleaning-vision").sem
+    out = BACKEND.refine(start, "Make everything twice as fast.", CAT)
+    assert _labels(out.tree) == _labels(start)
+    durations = [w.duration_s for w in out.tree.trajectories()[0][1].waypoints]
+    assert durations == pytest.approx([w.duration_s / 2 for w in start.trajectories()[0][1].waypoints])

@@ -9,6 +9,7 @@ import re
 from replan.bt import SemanticLabel
 
 from ..edits import Delete, Insert, Move, RepeatRange, ReplaceRange, SetLabel, Swap
+from . import pouring
 from .grammar import Angle, Clause, IPRef
 from .state import PlanState, UnresolvedError
 
@@ -248,10 +249,29 @@ class ExplicitEdits:
         if c.angle is not None:
             if c.always or c.angle.none:
                 return True  # applied to every step by the modifiers
+            if self._pouring_tilt(c.angle):
+                return True
             self.pending_angle = c.angle
             s.descriptions.append(f"rotation {c.angle.value_deg}° kept for the next new step")
             return True
         return False
+
+    def _pouring_tilt(self, angle: Angle) -> bool:
+        """"Tilt the jug only to 60 degrees" in a pouring plan: the deepest tilt becomes that angle
+        and no tilt goes beyond it (the sign follows the plan's pouring direction)."""
+        s = self.s
+        if angle.relative or (angle.axis not in (None, "tilting")) or not pouring.is_pouring(s.labels):
+            return False
+        tilts = [(i, lab) for i, lab in enumerate(s.labels, start=1) if lab.axis == "tilting" and lab.angle_deg]
+        if not tilts:
+            return False
+        sign = -1 if any(lab.angle_deg < 0 for _, lab in tilts) else 1
+        target = sign * abs(angle.value_deg)
+        deepest = max(abs(lab.angle_deg) for _, lab in tilts)
+        steps = [i for i, lab in tilts if abs(lab.angle_deg) > abs(target)]
+        if not steps:
+            steps = [i for i, lab in tilts if abs(lab.angle_deg) == deepest]
+        return s.apply(SetLabel(node=s.node, steps=steps, axis="tilting", angle_deg=target))
 
 
 __all__ = ["ADD_VERB", "ExplicitEdits"]

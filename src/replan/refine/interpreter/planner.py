@@ -166,9 +166,12 @@ class ClausePlanner(ExplicitEdits):
                 c = replace(c, ips=tuple(r for r in c.ips if r not in edges), regions=c.regions + regions)
         region = None
         named = [r for r in c.regions if r.candidates is None or c.has("clean")]
-        if c.whole or named:
+        # "the whole tray", "clean everything": the surface; "make everything faster": not a region
+        whole = c.whole and (c.has("clean") or re.search(rf"\b(?:{re.escape(s.traj.reference)}|surface|area)\b",
+                                                         c.text) is not None)
+        if whole or named:
             words = set().union(*(r.words for r in named)) if named else set()
-            region = cleaning.region_of(words, lex, whole=c.whole and not named,
+            region = cleaning.region_of(words, lex, whole=whole and not named,
                                         name=" and ".join(f"the {r.text}" for r in named))
         wants_contact = c.has("clean") or (
             c.vertical == "touching" and not c.steps and not c.targets and not c.old_vertical

@@ -54,6 +54,9 @@ def _numbers(text: str) -> str:
         value = _number_value(m.group(0))
         return m.group(0) if value is None else str(value)
     ords = "|".join(ORDINALS)
+    # "the second and the third step": the noun belongs to both ordinals
+    text = re.sub(rf"\b({ords})\s+(and|or|&)\s+(?:the\s+)?({ords})\s+({STEP_NOUNS})\b",
+                  r"\1 \4 \2 \3 \4", text)
     # an ordinal is a step index only before a step noun ("the second step", "the third one")
     text = re.sub(rf"\b({ords})(?=(?:\s+(?:to\s+last|last))?\s+{STEP_NOUNS}\b)",
                   lambda m: f"{ORDINALS[m.group(1)]}nd", text)
