@@ -5,6 +5,7 @@ from .model import (
     NODE_TYPES,
     STIFFNESS_LEVELS,
     STIFFNESS_N_PER_M,
+    STIFFNESS_WORDS,
     BehaviorTree,
     ControlNode,
     ExecTrajectory,
@@ -19,7 +20,7 @@ from .render import render
 from .xmlio import dump, dumps, load, loads
 
 __all__ = [
-    "AXES", "NODE_TYPES", "STIFFNESS_LEVELS", "STIFFNESS_N_PER_M", "VERTICALS", "BehaviorTree",
+    "AXES", "NODE_TYPES", "STIFFNESS_LEVELS", "STIFFNESS_N_PER_M", "STIFFNESS_WORDS", "VERTICALS", "BehaviorTree",
     "ControlNode", "ExecTrajectory", "Grasp", "Node", "NumericPose", "Path", "SemanticLabel",
     "Sequence", "Stiffness", "TargetPose", "Waypoint", "check_btcpp_rules", "dump", "dumps",
     "load", "loads", "render",

@@ -22,6 +22,11 @@ Stiffness = Literal["low", "medium", "high"]
 STIFFNESS_LEVELS: tuple[Stiffness, ...] = ("low", "medium", "high")
 STIFFNESS_N_PER_M: Mapping[str, float] = {"low": 1000.0, "medium": 1500.0, "high": 2000.0}
 """Translational stiffness [N/m] of each level (the paper's values)."""
+STIFFNESS_WORDS: Mapping[str, str] = {
+    "low": "low", "soft": "low", "compliant": "low", "medium": "medium", "normal": "medium",
+    "default": "medium", "high": "high", "stiff": "high", "hard": "high", "rigid": "high",
+}
+"""Words read as a stiffness level when plans or edits come from people or models."""
 GRASP_ACTIONS = ("close", "open")
 
 Path = tuple[int, ...]

@@ -24,7 +24,7 @@ from lxml import etree
 
 from replan.errors import LabelError, PlanError
 
-from .model import NODE_TYPES, BehaviorTree, ExecTrajectory, Grasp, Node, Sequence
+from .model import NODE_TYPES, STIFFNESS_WORDS, BehaviorTree, ExecTrajectory, Grasp, Node, Sequence
 from .payload import TargetPose, Waypoint
 from .safexml import MAX_XML_BYTES, check_untrusted, parse_element
 from .xmlio import parse_target
@@ -44,9 +44,6 @@ _CTRL = re.compile(r"[\x00-\x08\x0b\x0c\x0e-\x1f]")
 _GRASP_ACTIONS = {"close": "close", "closed": "close", "grasp": "close", "grab": "close",
                   "pick": "close", "open": "open", "opened": "open", "release": "open",
                   "drop": "open", "place": "open"}
-_STIFFNESS = {"low": "low", "soft": "low", "compliant": "low", "medium": "medium",
-              "normal": "medium", "default": "medium", "high": "high", "stiff": "high",
-              "hard": "high", "rigid": "high"}
 
 
 class RepairError(PlanError):
@@ -271,7 +268,7 @@ def _exec(el: etree._Element, ctx: _Ctx) -> ExecTrajectory:
         stiffness = DEFAULT_STIFFNESS
         ctx.fix(f"filled the missing stiffness = {DEFAULT_STIFFNESS}")
     else:
-        stiffness = _STIFFNESS.get(raw_stiff.lower(), "")
+        stiffness = STIFFNESS_WORDS.get(raw_stiff.lower(), "")
         if not stiffness:
             raise RepairError(f"stiffness '{raw_stiff[:40]}' is not one of low, medium, high", tuple(ctx.repairs))
         if stiffness != raw_stiff:

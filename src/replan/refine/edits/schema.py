@@ -8,9 +8,7 @@ from typing import Annotated, Any, Literal, NamedTuple
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator
 
-from replan.bt import (
-    BehaviorTree,
-)
+from replan.bt import STIFFNESS_WORDS, BehaviorTree
 from replan.errors import ReplanError
 from replan.semantic.labels import AXIS_WORDS, VERTICAL_WORDS
 
@@ -19,9 +17,6 @@ MAX_TARGET_POSES = 500
 """No edit may grow one trajectory beyond this many target poses (untrusted input)."""
 MAX_EDIT_TEXT_CHARS = 200_000
 
-_STIFFNESS_WORDS = {"low": "low", "soft": "low", "compliant": "low", "medium": "medium",
-                    "normal": "medium", "default": "medium", "high": "high", "stiff": "high",
-                    "rigid": "high", "hard": "high"}
 
 
 class EditError(ReplanError):
@@ -127,7 +122,7 @@ class SetStiffness(_NodeOp):
     @field_validator("stiffness", mode="before")
     @classmethod
     def _stiffness_word(cls, v: Any) -> Any:
-        return _normalise(v, _STIFFNESS_WORDS)
+        return _normalise(v, STIFFNESS_WORDS)
 
 
 class SetDuration(_NodeOp):
@@ -155,7 +150,7 @@ class AddNode(_Op):
     @field_validator("stiffness", mode="before")
     @classmethod
     def _stiffness_word(cls, v: Any) -> Any:
-        return _normalise(v, _STIFFNESS_WORDS)
+        return _normalise(v, STIFFNESS_WORDS)
 
 
 class RemoveNode(_Op):
