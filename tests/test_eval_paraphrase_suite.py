@@ -13,7 +13,7 @@ from replan.eval.paraphrase import ParaphraseSuite
 from replan.examples import example
 
 ROOT = Path(__file__).resolve().parents[1] / "eval" / "paraphrase"
-FILES = sorted(ROOT.glob("*/*.yaml"))
+FILES = sorted(p for p in ROOT.glob("*/*.yaml") if p.parent.name in ("dev", "heldout"))  # round 1 (round2/ apart)
 CATALOG = Catalog.builtin()
 MIN_PER_TASK, MIN_PER_CATEGORY_HALF = 110, 4
 REFERENCE = {"cleaning": "tray", "pouring": "glass"}
