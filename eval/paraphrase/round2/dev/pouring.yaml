@@ -526,9 +526,9 @@ cases:
 - id: pour-r2-out-of-scope-01
   category: out_of_scope
   start: pouring-correct
-  text: pour the water into the mug instead
+  text: slide a coaster under the glass before you start
   expect: {must: refuse}
-  note: there is no mug in the plan or the catalog
+  note: there is no coaster in the plan or the catalog, and the plan never moves the glass
 - id: pour-r2-out-of-scope-04
   category: out_of_scope
   start: pouring-correct
@@ -556,14 +556,14 @@ cases:
 - id: pour-r2-repetition-04
   category: repetition
   start: pouring-correct
-  text: keep pouring until the glass is full
+  text: at step two, keep tipping the jug bit by bit until the water starts running
   expect:
-    may: [ask, refuse]
     checks:
-    - poured: {min_ml: 240}
-    - spilled: {max: 5.0}
-  note: a full glass without overflow is right; there is no fill sensor, so asking or refusing is honest
-    too
+    - tp: {at: 2, axis: tilting, abs_angle_min: 53, abs_angle_max: 85}
+    - unchanged_except: [2]
+  note: step 2 tilts 45 deg and water starts to flow at 52.5 deg (the built-in jug's onset), so step 2
+    must tilt past that; "bit by bit until it starts" stops short of step 3's 90 deg; no other step is
+    named, and the onset is known from the catalog, so no question is needed
 - id: pour-r2-repetition-06
   category: repetition
   start: pouring-correct
