@@ -1,31 +1,32 @@
 """The clause grammar: a normalised clause -> a :class:`Clause` of slots.
 
-Three steps, none of which depends on the order in which patterns are tried:
+The reading has three layers, and no layer depends on the order in which patterns are tried.
 
-1. **Tokens** (``tags.py``): the lexicon's interaction points and regions become placeholders,
-   then every word class is matched over the whole clause at once and overlapping spans are
-   resolved by one rule (longest span, then the more specific class, then leftmost).
-2. **Referring expressions** (the ``ref`` start symbol of :data:`GRAMMAR`, a Lark LALR grammar
-   over the token kinds): step references and ranges ("steps 2 to 5", "from step 3 onwards",
-   "the last 2 steps", "the 1 before the last 1", "all steps except step 2", "the step that goes
-   below"), positions ("between step 3 and step 4", "after step 2", "at the end", "at position
-   3"), "the same angle as step 4", and the roles of interaction points ("instead of X",
-   "replace X with", "between X and Y", "after X", "when you reach X").
-3. **Modifiers** over the tokens left by step 2 (the ``angle``, ``vertical``, ``stiffness`` and
-   ``timing`` start symbols): angles with their preposition and axis ("by -45 deg" relative,
-   "rotate it to 90" absolute, "no rotation"), durations, totals, deltas and speed comparatives
-   with their degree ("a bit slower", "0.5 s longer", "so slow" as a complaint), counts,
-   stiffness with negation scope ("not that stiff"), vertical relations with negation and
-   desire scope ("you should not be touching", "keep touching", "the sponge is not touching",
-   "replace above with touching"), collisions, "on the tray", "the whole tray".
+1. tokens (:func:`tokenize`): the lexicon's interaction points and regions become placeholders,
+   then every word class of the table is matched over the whole clause at once and overlapping
+   spans are chosen by one rule: the longest span wins, then the more specific class (the one
+   listed first), then the leftmost. A word no span covers is a keyword of its own kind or a word.
+2. referring expressions (the ``ref`` start symbol of the grammar over token kinds, read by lark's LALR parser):
+   step references and ranges ("steps 2 to 5", "from step 3 onwards", "the last 2 steps", "the 1
+   before the last 1", "all steps except step 2", "the step that goes below"), positions
+   ("between step 3 and step 4", "after step 2", "at the end", "at position 3"), "the same angle
+   as step 4", and the roles of interaction points ("instead of X", "replace X with", "between X
+   and Y", "after X", "when you reach X").
+3. modifiers over the tokens the referring expressions left (start symbols ``angle``,
+   ``timing``, ``stiffness``, ``vertical``): angles with their preposition and axis ("by -45
+   deg" is relative, "rotate it to 90" absolute, "no rotation"), durations, totals, deltas and
+   speed comparatives with their degree ("a bit slower", "0.5 s longer", "so slow" as a
+   complaint), counts, stiffness with the scope of a negation ("not that stiff"), vertical
+   relations with the scope of a negation or a wish ("you should not be touching", "keep
+   touching", "the sponge is not touching", "replace above with touching"), collisions, "on the
+   tray", "the whole tray".
 
-Steps 2 and 3 read the token sequence left to right; at each token the **longest** construction
-any start symbol derives wins (equal lengths: the earlier start symbol of :data:`STARTS`), and a
-construction whose values do not make sense (a "range" 3 to 90 in a rotation) gives way to the
-next shorter one. Tokens no construction used are :attr:`Clause.rest` (the coverage layer
-reports them); action words are read from the words outside referring expressions and stay in
-``rest`` (coverage explains them against the edits). The planner decides what the slots mean
-together.
+In layers 2 and 3 the tokens are read left to right; at each token the longest construction any
+start symbol derives wins (of equal ones, the earlier start symbol), and one whose values make
+no sense (a range "3 to 90" in a clause about a rotation) gives way to the next shorter one.
+The tokens no construction used are ``Clause.rest``, which the coverage layer reports. The words
+of actions are read from the words outside referring expressions and stay in ``rest`` (coverage
+explains them against the edits). The planner decides what the slots mean together.
 """
 
 from __future__ import annotations
@@ -33,18 +34,19 @@ from __future__ import annotations
 import re
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from enum import StrEnum
 from functools import lru_cache
-from typing import Literal
+from typing import Literal, NamedTuple
 
 from lark import Lark, Token, Tree
 from lark.exceptions import LarkError
 from lark.lexer import Lexer
 
+from replan.bt import STIFFNESS_WORDS
 from replan.bt.payload import Axis, Vertical
 
 from . import words
 from .lexicon import IPMention, Lexicon, RegionMention
-from .tags import Kind, Rot, Speed, Tok, tokenize
 
 IPRole = Literal["target", "old", "after", "before", "when", "between", "relation"]
 
@@ -127,6 +129,299 @@ class Clause:
         return any(a in self.actions for a in actions)
 
 
+# ----------------------------------------------------------------------------- the tokens
+
+class Kind(StrEnum):
+    # Token kinds: the terminals of the clause grammar.
+
+    IP = "IP"
+    RG = "RG"
+    SAMEAS = "SAMEAS"
+    POSEND = "POSEND"
+    POSBEGIN = "POSBEGIN"
+    ALWAYS = "ALWAYS"
+    WHOLE = "WHOLE"
+    ONREF = "ONREF"
+    ALLSTEPS = "ALLSTEPS"
+    TOTAL = "TOTAL"
+    NOROT = "NOROT"
+    SPEEDC = "SPEEDC"
+    SPEED = "SPEED"
+    DEGREE = "DEGREE"
+    STIFFLEVEL = "STIFFLEVEL"
+    SOFTER = "SOFTER"
+    STIFFER = "STIFFER"
+    SOFT = "SOFT"
+    PRECISE = "PRECISE"
+    COLLISION = "COLLISION"
+    DELTA = "DELTA"
+    DUR = "DUR"
+    DEG = "DEG"
+    EXTRA = "EXTRA"
+    TIMES = "TIMES"
+    AFTER_IP = "AFTER_IP"
+    INSTEAD = "INSTEAD"
+    REPLV = "REPLV"
+    WHEN = "WHEN"
+    ARRIVE = "ARRIVE"
+    NEAR = "NEAR"
+    ONWARD = "ONWARD"
+    FROM = "FROM"
+    EXCEPT = "EXCEPT"
+    RTO = "RTO"
+    AFTER = "AFTER"
+    BEFORE = "BEFORE"
+    BETWEEN = "BETWEEN"
+    POSNOUN = "POSNOUN"
+    APPROACH = "APPROACH"
+    ENDSTEP = "ENDSTEP"
+    PENULT = "PENULT"
+    SECOND = "SECOND"
+    LAST = "LAST"
+    FIRST = "FIRST"
+    STEP = "STEP"
+    NOUN = "NOUN"
+    REL = "REL"
+    COPV = "COPV"
+    SUBJ = "SUBJ"
+    COP = "COP"
+    NEGC = "NEGC"
+    NEG = "NEG"
+    DESIRE = "DESIRE"
+    SWAPP = "SWAPP"
+    PREPB = "PREPB"
+    VERT = "VERT"
+    ROT = "ROT"
+    NUM = "NUM"
+    SEP = "SEP"
+    # keywords: a word of their own kind when no longer span covers them
+    THE = "THE"
+    TO = "TO"
+    BY = "BY"
+    OF = "OF"
+    AT = "AT"
+    IN = "IN"
+    INTO = "INTO"
+    AS = "AS"
+    ON = "ON"
+    WITH = "WITH"
+    EQ = "EQ"
+    AND = "AND"
+    NOT = "NOT"
+    LESS = "LESS"
+    WORD = "WORD"
+
+
+class Tok(NamedTuple):
+    kind: Kind
+    text: str
+    start: int
+    # Index of the first word of the clause this token covers.
+    end: int
+    # One past its last word.
+    value: object = None
+    # What the class reads from the words: a number, a vertical relation, an axis, a level...
+
+
+@dataclass(frozen=True)
+class Speed:
+    factor: float
+    # 1.5 for slower (durations grow), 1/1.5 for faster.
+    double: bool
+    # Said as "twice as slow", "half the speed", "double the speed": exactly x2 / x0.5.
+
+
+@dataclass(frozen=True)
+class Rot:
+    rotation: bool
+    # A rotation word ("rotate", "angle", "tilt") rather than only an axis word ("tip").
+    axis: Axis | None
+
+
+_NUM = r"-?\d+(?:\.\d+)?"
+_SEC = r"(?:s|sec|secs|seconds?|min|mins|minutes?)"
+_VERB_REPLACE = r"(?:replace|substitute|change|swap|switch|exchange|convert|modify|correct)\w*"
+_IP_AHEAD = r"(?= (?:the )?ip\d)"
+_STEP_NOUNS = r"(?:the )?(?:target poses?|poses?|points?|ones?|positions?|moves?|movements?|motions?)"
+
+
+def _duration(m: re.Match[str]) -> float:
+    num, rest = re.match(r"(\d+(?:\.\d+)?) ?(.*)", m.group(0)).groups()  # type: ignore[union-attr]
+    unit = re.search(r"(?:^|\s)(s|sec|secs|seconds?|min|mins|minutes?)\b", rest)
+    return float(num) * (60.0 if unit is not None and unit.group(1).startswith("m") else 1.0)
+
+
+def _delta(m: re.Match[str]) -> float:
+    value = _duration(m)
+    word = m.group(0).split()[-1] if not re.search(r"(?:fewer|less) (?:s|sec|secs|seconds?)$", m.group(0)) \
+        else "less"
+    if re.search(r"\d ?(?:more|extra|additional) (?:s|sec|secs|seconds?)$", m.group(0)):
+        word = "more"
+    return -value if word in ("shorter", "less", "faster", "quicker", "fewer") else value
+
+
+def _speed(factor: float):  # type: ignore[no-untyped-def]
+    def read(m: re.Match[str]) -> Speed:
+        s = m.group(0)
+        return Speed(factor, "2 times" in s or "twice" in s or "half" in s or "double" in s)
+    return read
+
+
+def _level(m: re.Match[str]) -> str:
+    level = next(g for g in m.groups() if g)
+    value = STIFFNESS_WORDS[level]
+    if "complian" in m.group(0):  # "high compliance" is a low stiffness
+        value = {"low": "high", "high": "low"}.get(value, value)
+    return value
+
+
+def _rot(m: re.Match[str]) -> Rot:
+    w = m.group(0)
+    return Rot(re.fullmatch(words.ROTATION_WORD, w) is not None,
+               words.axis_of(w) if re.fullmatch(words.AXIS[2:-2], w) else None)
+
+
+_SAME: dict[str, str] = {
+    "angle": "rotation", "rotation": "rotation", "orientation": "rotation", "heading": "rotation",
+    "height": "vertical", "vertical": "vertical", "point": "point", "position": "point", "place": "point",
+    "speed": "duration", "duration": "duration", "time": "duration"}
+
+_KEYWORDS: dict[str, Kind] = {
+    "the": Kind.THE, "to": Kind.TO, "by": Kind.BY, "of": Kind.OF, "at": Kind.AT, "in": Kind.IN,
+    "into": Kind.INTO, "as": Kind.AS, "on": Kind.ON, "with": Kind.WITH, "=": Kind.EQ, "and": Kind.AND,
+    "not": Kind.NOT, "less": Kind.LESS,
+}
+
+
+def _classes(reference: str) -> tuple[tuple[Kind, re.Pattern[str], object], ...]:
+    # (kind, pattern, reader) in order of specificity (the tie-break of the overlap rule).
+    ref = re.escape(reference)
+    table: list[tuple[Kind, str, object]] = [
+        (Kind.IP, r"\b(?:the )?ip(\d+)\b", lambda m: int(m.group(1))),
+        (Kind.RG, r"\b(?:the )?rg(\d+)\b", lambda m: int(m.group(1))),
+        (Kind.SAMEAS, rf"\b(?:the )?same ({'|'.join(_SAME)}) (?:as|like) (?:in |at )?(?=(?:the )?step \d)",
+         lambda m: _SAME[m.group(1)]),
+        (Kind.ONREF, rf"\b(?:on|onto|against) (?:the )?(?:surface of the |top of the )?{ref}\b", None),
+        (Kind.ONWARD, r"(?<=\d )(?:on|onwards?|forwards?|to the end|till the end|until the end|"
+                      r"to the last(?: step| 1)?|and (?:all )?(?:the )?(?:following|next) (?:ones|steps))\b", None),
+        (Kind.POSEND, rf"(?:{words.AFTER_LAST})(?! \d)", None),
+        (Kind.POSEND, words.AT_END, None),
+        (Kind.POSBEGIN, words.AT_BEGIN, None),
+        (Kind.ALWAYS, words.ALWAYS, None),
+        (Kind.ALLSTEPS, words.ALL_STEPS, None),
+        (Kind.WHOLE, rf"(?:{words.whole(reference)})\w*", None),
+        (Kind.TOTAL, words.TOTAL, None),
+        (Kind.NOROT, words.NO_ROTATION, None),
+        (Kind.SPEEDC, r"\b(?:too|so|very|really|way too) (slow|fast)(?:ly)?\b", lambda m: m.group(1)),
+        (Kind.SPEED, words.SLOWER, _speed(1.5)),
+        (Kind.SPEED, words.FASTER, _speed(1 / 1.5)),
+        (Kind.STIFFLEVEL, words.STIFFNESS_LEVEL, _level),
+        (Kind.SOFTER, words.SOFTER, None),
+        (Kind.STIFFER, words.STIFFER, None),
+        (Kind.SOFT, words.SOFT, None),
+        (Kind.PRECISE, words.PRECISE, None),
+        (Kind.COLLISION, words.COLLISION, None),
+        (Kind.DELTA, rf"\b\d+(?:\.\d+)? ?(?:more |extra |additional )?{_SEC} (?:longer|more|extra|slower|shorter|"
+                     r"less|faster|quicker)\b|\b\d+(?:\.\d+)? ?(?:more|extra|additional|fewer|less) "
+                     r"(?:s|sec|secs|seconds?)\b", _delta),
+        (Kind.DUR, rf"(?<![\w.-])\d+(?:\.\d+)? ?(?:more |extra |additional )?{_SEC}\b", _duration),
+        (Kind.DEG, rf"(?<![\w.]){_NUM} deg\b", lambda m: float(m.group(0).split()[0])),
+        (Kind.EXTRA, r"\b(\d+) (?:more|extra|additional) times\b|\b(\d+) times more\b",
+         lambda m: int(m.group(1) or m.group(2))),
+        (Kind.EXTRA, r"\b(?:again|1 more time|another time|a 2nd time|a second time|1 times more|1 more round)\b",
+         lambda m: 1),
+        (Kind.TIMES, r"\b(\d+) times\b", lambda m: int(m.group(1))),
+        (Kind.AFTER_IP, rf"\b(?:right |just |directly |immediately )?(after|before|following|past)"
+                        rf"(?: (?:reaching|visiting|passing|touching|you reach|going to))*{_IP_AHEAD}",
+         lambda m: "before" if m.group(1) == "before" else "after"),
+        (Kind.INSTEAD, rf"\b(?:instead of|rather than|in place of|not at|not to|not)(?: going to| at)?{_IP_AHEAD}",
+         lambda m: m.group(0).split()[0]),
+        (Kind.INSTEAD, r"\b(?:instead of|rather than|in place of|not at|not to)\b", lambda m: m.group(0).split()[0]),
+        (Kind.REPLV, rf"\b{_VERB_REPLACE}", lambda m: m.group(0)),
+        (Kind.WHEN, r"\b(?:when|once|while|as soon as|whenever)\b", None),
+        (Kind.ARRIVE, r"\b(?:reach|reaches|reached|arrive at|get to|go to|goes to|come to|pass|is at|are at)\b", None),
+        (Kind.NEAR, r"\b(?:near|close to|next to|away from|far from)\b", None),
+        (Kind.FROM, r"\b(?:(?:starting|beginning|start|begin) )?(?:from|since|starting (?:at|with|from)|"
+                    r"beginning (?:at|with))\b", lambda m: m.group(0)),
+        (Kind.EXCEPT, r"\b(?:except|but|apart from|other than|besides)(?: for)?\b", None),
+        (Kind.RTO, r"\b(?:through|thru|till|until|up to)\b|(?<= )-(?= )", None),
+        (Kind.AFTER, r"\b(?:right |just |directly |immediately )?(?:after|following)\b", None),
+        (Kind.BEFORE, r"\b(?:right |just |directly |immediately )?before\b", None),
+        (Kind.BETWEEN, r"\bbetween\b", None),
+        (Kind.POSNOUN, r"\b(?:the )?(?:new )?(?:position|place|slot|index)(?= \d)", None),
+        (Kind.APPROACH, r"\bthe approach(?: (?:step|pose|move|movement|motion))?\b", None),
+        (Kind.ENDSTEP, r"\bthe end step\b", None),
+        (Kind.PENULT, r"\bthe penultimate\b", None),
+        (Kind.SECOND, r"\b(?:the )?(?:2nd|second)(?= (?:to|from) last)", None),
+        (Kind.LAST, r"\b(?:the )?(?:last|final|ending)\b", None),
+        (Kind.FIRST, r"\b(?:the )?(?:first|1st)\b", None),
+        (Kind.STEP, r"\b(?:the )?steps?\b", None),
+        (Kind.NOUN, rf"\b{_STEP_NOUNS}\b", None),
+        (Kind.DESIRE, r"\b(?:should|must|has to|have to|needs? to|ought to|want (?:it |you )?to|"
+                      r"would like (?:it |you )?to|keep|stay|remain|please)\b", None),
+        (Kind.REL, r"\b(?:that|which|where it)\b", None),
+        (Kind.COPV, r"\b(?:goes|go|is|are|was|were|gets?|stays?)\b", None),
+        (Kind.SUBJ, r"\b(?:you|it|he|she|they)\b", None),
+        (Kind.COP, r"\b(?:does|do|did)\b", None),
+        (Kind.NEGC, r"\b(?:never|no longer)\b", None),
+        (Kind.NEG, r"\b(?:without|avoid|avoiding|no|stop|prevent|nothing|none)\b", None),
+        (Kind.SWAPP, r"\b(?:for)\b", None),
+        (Kind.PREPB, r"\b(?:be|past|beyond|more than|further than)\b", None),
+        (Kind.VERT, words.VERTICAL_ANY_RE, lambda m: words.vertical_of(m.group(0))),
+        (Kind.ROT, rf"\b(?:{words.ROTATION_WORD}|{words.AXIS[2:-2]})\b", _rot),
+        (Kind.DEGREE, rf"\b(?:{words._STRONG}|{words._SLIGHT})\b", None),
+        (Kind.NUM, rf"(?<![\w.-]){_NUM}(?![\w.])", lambda m: float(m.group(0))),
+        (Kind.SEP, r"(?<= )(?:,|&|or|\+)(?= )", None),
+    ]
+    return tuple((kind, re.compile(p), reader) for kind, p, reader in table)
+
+
+@lru_cache(maxsize=64)
+def classes(reference: str) -> tuple[tuple[Kind, re.Pattern[str], object], ...]:
+    return _classes(reference)
+
+
+def tokenize(skel: str, reference: str) -> list[Tok]:
+    # The typed tokens of a clause (see the module docstring for the overlap rule).
+    text = f" {skel.strip()} "
+    words_ = list(re.finditer(r"\S+", text))
+    starts = {m.start(): k for k, m in enumerate(words_)}
+    ends = {m.end(): k + 1 for k, m in enumerate(words_)}
+    found: list[tuple[int, int, int, int, Kind, object]] = []
+    for rank, (kind, pattern, reader) in enumerate(classes(reference)):
+        for m in pattern.finditer(text):
+            a, b = m.start(), m.end()
+            while b > a and text[b - 1] == " ":
+                b -= 1
+            while a < b and text[a] == " ":
+                a += 1
+            if a not in starts or b not in ends or b <= a:
+                continue  # a class matches whole words only
+            i, j = starts[a], ends[b]
+            value = reader(m) if callable(reader) else None
+            found.append((-(j - i), rank, i, j, kind, value))
+    found.sort(key=lambda f: (f[0], f[1], f[2]))
+    taken = [False] * len(words_)
+    chosen: list[Tok] = []
+    for _, _, i, j, kind, value in found:
+        if any(taken[i:j]):
+            continue
+        for k in range(i, j):
+            taken[k] = True
+        chosen.append(Tok(kind, " ".join(w.group(0) for w in words_[i:j]), i, j, value))
+    for k, w in enumerate(words_):
+        if not taken[k]:
+            word = w.group(0)
+            m = re.fullmatch(r"(ip|rg)(\d+)", word)
+            if m:
+                chosen.append(Tok(Kind.IP if m.group(1) == "ip" else Kind.RG, word, k, k + 1, int(m.group(2))))
+            else:
+                chosen.append(Tok(_KEYWORDS.get(word, Kind.WORD), word, k, k + 1))
+    chosen.sort(key=lambda t: t.start)
+    return chosen
+
+
+
 # ----------------------------------------------------------------------------- the grammar
 
 GRAMMAR = r"""
@@ -135,7 +430,7 @@ ref: SAMEAS STEP NUM                                        -> same_as
    | BETWEEN IP AND IP                                      -> ip_between
    | INSTEAD IP                                             -> ip_old
    | REPLV IP                                               -> ip_replace
-   | WHEN _wgap? _arrive IP                                 -> ip_when
+   | WHEN _gap_when? _arrive IP                                 -> ip_when
    | AFTER_IP IP                                            -> ip_after
    | BETWEEN STEP NUM AND STEP? NUM                         -> between_steps
    | BETWEEN NUM AND NUM                                    -> between_numbers
@@ -165,18 +460,18 @@ ref: SAMEAS STEP NUM                                        -> same_as
 _noun: STEP | NOUN | NUM
 _sep: AND | SEP
 _arrive: ON | AT | IN | ARRIVE | VERT
-_wgap: _wf | _wf _wf | _wf _wf _wf | _wf _wf _wf _wf
+_gap_when: _wf | _wf _wf | _wf _wf _wf | _wf _wf _wf _wf
 _wf: WORD | THE | SUBJ | COPV | COP | TO | BY | OF | WITH | AND | DESIRE | REL | PREPB | DEGREE | SEP
 
 // ---- modifiers (step 3), over the tokens the referring expressions left
-angle: _prepa? DEG                                          -> angle_deg
-     | ROT _agap? _prepb NUM                                -> angle_rot
+angle: _prep_deg? DEG                                          -> angle_deg
+     | ROT _gap_angle? _prep_num NUM                                -> angle_rot
      | ROT NUM                                              -> angle_rot
      | NOROT                                                -> no_rotation
      | ROT                                                  -> axis
-_prepa: BY | OF | TO | AT | WITH | EQ
-_prepb: BY | TO | OF | AT | WITH | EQ | PREPB | COPV
-_agap: _af | _af _af | _af _af _af | _af _af _af _af
+_prep_deg: BY | OF | TO | AT | WITH | EQ
+_prep_num: BY | TO | OF | AT | WITH | EQ | PREPB | COPV
+_gap_angle: _af | _af _af | _af _af _af | _af _af _af _af
 _af: WORD | THE | IP | RG | REL | SUBJ | AND | IN | ON | INTO | AS | DEGREE | DESIRE | SEP | COP
 
 timing: DEGREE? SPEED                                       -> speed
@@ -191,20 +486,20 @@ timing: DEGREE? SPEED                                       -> speed
 stiffness: STIFFLEVEL                                       -> level
          | SOFTER                                           -> softer
          | STIFFER                                          -> stiffer
-         | (NOT | NEGC | NEG | LESS) _vgap? (SOFT | PRECISE) -> negated_adjective
+         | (NOT | NEGC | NEG | LESS) _gap? (SOFT | PRECISE) -> negated_adjective
          | SOFT                                             -> adjective
          | PRECISE                                          -> adjective
 
-vertical: (REPLV | ROT) _vgap? VERT (WITH | BY | TO | INTO | SWAPP) VERT -> vswap
-        | (SUBJ | THE WORD) (COPV | COP)? (NOT | NEGC) _vgap2? VERT  -> complaint
-        | (INSTEAD | NOT | NEG | NEGC) _vgap? VERT                 -> negated
-        | DESIRE _vgap? VERT                                        -> desired
+vertical: (REPLV | ROT) _gap? VERT (WITH | BY | TO | INTO | SWAPP) VERT -> swap_vertical
+        | (SUBJ | THE WORD) (COPV | COP)? (NOT | NEGC) _gap_two? VERT  -> complaint
+        | (INSTEAD | NOT | NEG | NEGC) _gap? VERT                 -> negated
+        | DESIRE _gap? VERT                                        -> desired
         | VERT                                                      -> plain
         | COLLISION                                                 -> collision
         | ONREF                                                     -> on_reference
         | WHOLE                                                     -> whole
-_vgap: _vf | _vf _vf | _vf _vf _vf
-_vgap2: _vf | _vf _vf
+_gap: _vf | _vf _vf | _vf _vf _vf
+_gap_two: _vf | _vf _vf
 _vf: WORD | THE | TO | BY | OF | AT | IN | INTO | AS | ON | WITH | AND | REL | COPV | COP | SUBJ | PREPB | IP | RG
    | SEP | DEGREE | NUM | STEP | NOUN
 
@@ -213,11 +508,11 @@ _vf: WORD | THE | TO | BY | OF | AT | IN | INTO | AS | ON | WITH | AND | REL | C
 REFERENCES = ("ref",)
 MODIFIERS = ("angle", "timing", "stiffness", "vertical")
 STARTS = REFERENCES + MODIFIERS
-"""Start symbols; between constructions of equal length, the earlier one wins."""
+# Start symbols; between constructions of equal length, the earlier one wins.
 
 
 class _Tokens(Lexer):
-    """The clause is lexed by ``tags.tokenize``; Lark only sees the tokens fed to it."""
+    # The clause is lexed by ``tokenize``; Lark only sees the tokens fed to it.
 
     def __init__(self, conf: object) -> None:
         pass
@@ -249,7 +544,7 @@ class _Construction:
 
 
 def _prefixes(start: str, seq: Sequence[Tok], i: int) -> list[tuple[int, Tree]]:
-    """Every complete construction of ``start`` that begins at ``seq[i]``: (length, tree)."""
+    # Every complete construction of ``start`` that begins at ``seq[i]``: (length, tree).
     if seq[i].kind.value not in _first(start):
         return []
     parser = _base(start).copy()
@@ -277,7 +572,7 @@ def _leaves(tree: Tree, seq: Sequence[Tok]) -> tuple[Tok, ...]:
 
 def _read(seq: Sequence[Tok], starts: tuple[str, ...],
           valid: Callable[[str, tuple[Tok, ...], Tok | None], bool]) -> tuple[list[_Construction], list[Tok]]:
-    """Constructions read left to right, the longest valid one at each token; and the tokens left."""
+    # Constructions read left to right, the longest valid one at each token; and the tokens left.
     found: list[_Construction] = []
     left: list[Tok] = []
     i = 0
@@ -320,7 +615,7 @@ _SWAP_VERBS = re.compile(r"(?:replace|substitute|change|switch|swap|turn|convert
 @dataclass
 class _Context:
     rotation: bool
-    """A rotation word is said ("turn step 3 to 90": 90 is an angle, not the end of a range)."""
+    # A rotation word is said ("turn step 3 to 90": 90 is an angle, not the end of a range).
     degrees: bool
     step_word: bool
 
@@ -358,7 +653,7 @@ def _valid_ref(ctx: _Context) -> Callable[[str, tuple[Tok, ...], Tok | None], bo
 def _valid_mod(name: str, toks: tuple[Tok, ...], nxt: Tok | None) -> bool:
     if name == "axis":
         return isinstance(toks[0].value, Rot) and toks[0].value.axis is not None
-    if name == "vswap":
+    if name == "swap_vertical":
         return toks[0].kind is Kind.REPLV or _SWAP_VERBS.fullmatch(toks[0].text) is not None
     if name == "negated_adjective":
         return toks[0].text in _STIFF_NEG
@@ -368,7 +663,7 @@ def _valid_mod(name: str, toks: tuple[Tok, ...], nxt: Tok | None) -> bool:
 
 
 def _ref(c: _Construction) -> StepRef | Position | tuple[IPRole, tuple[int, ...]] | tuple[str, int] | None:
-    """What a referring expression says."""
+    # What a referring expression says.
     toks = c.toks
     nums = [n for n in _nums(toks) if n is not None]
     ips = tuple(int(t.value) for t in toks if t.kind is Kind.IP)  # type: ignore[call-overload]
@@ -589,19 +884,19 @@ def parse_clause(text: str, lexicon: Lexicon) -> Clause:
 
 
 def _unread(tok: Tok) -> str:
-    """The words of a token no construction used; a point or region is read by the lexicon."""
+    # The words of a token no construction used; a point or region is read by the lexicon.
     if tok.kind in (Kind.IP, Kind.RG):
         return "the" if tok.text.startswith("the ") else ""
     return tok.text
 
 
 def _vertical(by_name: dict[str, list[_Construction]]) -> tuple[Vertical | None, Vertical | None, bool]:
-    """The vertical relation said, the one it replaces, and whether contact must be avoided."""
+    # The vertical relation said, the one it replaces, and whether contact must be avoided.
     def v(tok: Tok) -> Vertical:
         return words.vertical_of(tok.text)
 
-    if "vswap" in by_name:  # "replace above with touching"
-        verts = [t for t in by_name["vswap"][0].toks if t.kind is Kind.VERT]
+    if "swap_vertical" in by_name:  # "replace above with touching"
+        verts = [t for t in by_name["swap_vertical"][0].toks if t.kind is Kind.VERT]
         return v(verts[-1]), v(verts[0]), False
     old: Vertical | None = None
     negated: list[Vertical] = []
