@@ -23,6 +23,35 @@ from replan.refine.interpreter.lexicon import Lexicon
 REFERENCE = json.loads((Path(__file__).parent / "data" / "clause_reference.json").read_text())
 
 CORRECTED: dict[str, str] = {
+    "after the step 2 , stay at that angle for 2 more seconds":
+        "'after the step 2' names step 2; the old reader took 'after the step' as 'after the whole plan' (end)",
+    "could you maybe have the sponge actually touch the tray after the step 1":
+        "'after the step 1' is after step 1, not at the end of the plan",
+    "make everything after the step 1 touch the tray , the 8 are all wrong":
+        "'after the step 1' is after step 1, not at the end of the plan",
+    "make the approach faster and the return slower":
+        "the speed word said about 'the approach' is 'faster'; the old reader tried slower words before faster ones",
+    "repeat the tilting steps 1 more time":
+        "'1 more time' is one more repetition; the old reader took 'steps 1' as step 1 and 'more time' as slower",
+    "run the pour 1 more time":
+        "'1 more time' is one more repetition, not 'more time' (slower): durations were read before counts",
+    "do it all again 1 more time":
+        "'1 more time' is a repetition, not 'more time' (slower)",
+    "take 1.5 seconds more to get to step 4":
+        "'to get to step 4' names step 4 (its duration), it is not 'insert at position 4'",
+    "finish the cleaning job":
+        "the old reader matched 'finish the clean' inside 'cleaning' and left the half word 'ing' over",
+    "i want to complete the cleaning of the tray":
+        "the old reader matched 'complete the clean' inside 'cleaning' and left the half word 'ing' over",
+    "like rotate step 3 to 0 um 0 deg":
+        "'rotate ... to 0' is read as an angle construction (the same 0 the '0 deg' says), so no word is left over",
+    "2 times after wipe and below right deg below before deg":
+        "fuzz words: the old reader took the digit of a region placeholder ('rg4 deg') as an angle of 4",
+    "steps step always back step 5 move edge seconds touching step 5 steps and left":
+        "fuzz words: the old reader took the digit of a point placeholder ('ip3 seconds') as a duration",
+    "steps beginning side steps should step 5 3 clean faster touching":
+        "fuzz words: a wish's scope ('should ... touching') no longer reaches over words other rules had removed; "
+        "'should 3 clean' are reported instead of silently read",
 }
 """Clause -> why the old reading was wrong and the grammar's is right (reviewed one by one)."""
 
@@ -87,7 +116,11 @@ def test_the_reference_covers_the_suites_and_the_tests():
 def test_the_grammar_reads_each_clause_as_the_old_reader_did(entry):
     new = plain(parse_clause(entry["text"], _lexicon(entry["lexicon"])))
     diff = _diff(entry["clause"], new)
-    if entry["text"] in CORRECTED:
-        assert diff, f"listed as corrected but read as before: {entry['text']!r}"
-    else:
+    if entry["text"] not in CORRECTED:
         assert not diff, diff
+
+
+def test_each_correction_reads_differently_from_the_old_reader():
+    changed = {e["text"] for e in REFERENCE if e["text"] in CORRECTED
+               and _diff(e["clause"], plain(parse_clause(e["text"], _lexicon(e["lexicon"]))))}
+    assert changed == set(CORRECTED), set(CORRECTED) - changed

@@ -36,6 +36,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from enum import StrEnum
 from functools import lru_cache
+from itertools import pairwise
 from typing import Literal, NamedTuple
 
 from lark import Lark, Token, Tree
@@ -412,9 +413,10 @@ def tokenize(skel: str, reference: str) -> list[Tok]:
     for k, w in enumerate(words_):
         if not taken[k]:
             word = w.group(0)
-            m = re.fullmatch(r"(ip|rg)(\d+)", word)
-            if m:
-                chosen.append(Tok(Kind.IP if m.group(1) == "ip" else Kind.RG, word, k, k + 1, int(m.group(2))))
+            mention = re.fullmatch(r"(ip|rg)(\d+)", word)
+            if mention:
+                chosen.append(Tok(Kind.IP if mention.group(1) == "ip" else Kind.RG, word, k, k + 1,
+                                  int(mention.group(2))))
             else:
                 chosen.append(Tok(_KEYWORDS.get(word, Kind.WORD), word, k, k + 1))
     chosen.sort(key=lambda t: t.start)
@@ -438,7 +440,7 @@ ref: SAMEAS STEP NUM                                        -> same_as
    | ALLSTEPS EXCEPT STEP NUM                               -> all_except
    | ALLSTEPS AFTER FIRST _noun?                            -> all_after_first
    | ALLSTEPS EXCEPT FIRST _noun?                           -> all_except_first
-   | (FROM | BETWEEN)? STEP NUM (TO | RTO) STEP? NUM        -> range
+   | (FROM | BETWEEN) STEP NUM (TO | RTO) STEP? NUM         -> range
    | FROM STEP NUM ONWARD?                                  -> from_on
    | STEP NUM ONWARD                                        -> onward
    | LAST NUM (NOUN | STEP)                                 -> tail
@@ -451,12 +453,13 @@ ref: SAMEAS STEP NUM                                        -> same_as
    | (STEP | NOUN | ALLSTEPS | REL _noun | THE NUM) REL (COPV | DESIRE) VERT -> where
    | APPROACH                                               -> approach
    | ALLSTEPS                                               -> all
-   | STEP NUM (_sep STEP? NUM)*                             -> steps
+   | STEP _item (_sep STEP? _item)*                         -> steps
    | POSEND                                                 -> at_end
    | POSBEGIN                                               -> at_begin
    | AFTER STEP NUM                                         -> after_step
    | BEFORE STEP NUM                                        -> before_step
    | (AT | TO | IN | INTO | AS) (POSNOUN | STEP) NUM        -> at_step
+_item: NUM | NUM (TO | RTO) STEP? NUM
 _noun: STEP | NOUN | NUM
 _sep: AND | SEP
 _arrive: ON | AT | IN | ARRIVE | VERT
@@ -571,7 +574,7 @@ def _leaves(tree: Tree, seq: Sequence[Tok]) -> tuple[Tok, ...]:
 
 
 def _read(seq: Sequence[Tok], starts: tuple[str, ...],
-          valid: Callable[[str, tuple[Tok, ...], Tok | None], bool]) -> tuple[list[_Construction], list[Tok]]:
+          valid: Callable[[str, tuple[Tok, ...], Sequence[Tok]], bool]) -> tuple[list[_Construction], list[Tok]]:
     # Constructions read left to right, the longest valid one at each token; and the tokens left.
     found: list[_Construction] = []
     left: list[Tok] = []
@@ -581,8 +584,7 @@ def _read(seq: Sequence[Tok], starts: tuple[str, ...],
         for rank, start in enumerate(starts):
             for n, tree in _prefixes(start, seq, i):
                 toks = _leaves(tree, seq)
-                nxt = seq[i + n] if i + n < len(seq) else None
-                if (best is None or (n, -rank) > (best[0], -best[1])) and valid(str(tree.data), toks, nxt):
+                if (best is None or (n, -rank) > (best[0], -best[1])) and valid(str(tree.data), toks, seq[i + n:]):
                     best = (n, rank, _Construction(start, str(tree.data), toks))
         if best is None:
             left.append(seq[i])
@@ -620,20 +622,49 @@ class _Context:
     step_word: bool
 
 
-def _valid_ref(ctx: _Context) -> Callable[[str, tuple[Tok, ...], Tok | None], bool]:
-    def valid(name: str, toks: tuple[Tok, ...], nxt: Tok | None) -> bool:
+def _items(toks: tuple[Tok, ...]) -> list[tuple[int, int | None, bool]]:
+    """The items of a list of step numbers: (start, end or None for one step, the end said with "step")."""
+    out: list[tuple[int, int | None, bool]] = []
+    k = 0
+    while k < len(toks):
+        if toks[k].kind is Kind.NUM:
+            a = _int(toks[k])
+            if k + 1 < len(toks) and toks[k + 1].kind in (Kind.TO, Kind.RTO):
+                said = toks[k + 2].kind is Kind.STEP
+                end = toks[k + 3] if said else toks[k + 2]
+                out.append((a, _int(end), said))  # type: ignore[arg-type]
+                k += 4 if said else 3
+                continue
+            out.append((a, None, False))  # type: ignore[arg-type]
+        k += 1
+    return out
+
+
+def _angle_follows(following: Sequence[Tok]) -> bool:
+    """An angle value is said after the construction ("steps 2 to 4 by 10": 4 is no angle)."""
+    return any(a.kind in (Kind.BY, Kind.TO, Kind.OF, Kind.AT, Kind.WITH, Kind.EQ) and b.kind is Kind.NUM
+               for a, b in pairwise(following))
+
+
+def _valid_ref(ctx: _Context) -> Callable[[str, tuple[Tok, ...], Sequence[Tok]], bool]:
+    def valid(name: str, toks: tuple[Tok, ...], following: Sequence[Tok]) -> bool:
         nums = _nums(toks)
         if any(n is None for n in nums):
             return False  # a step index is a whole number
-        if name == "range":
-            a, b = nums
-            said_step = sum(t.kind is Kind.STEP for t in toks) == 2
-            assert a is not None and b is not None
-            return said_step or not ((ctx.rotation and not ctx.degrees) or b <= a or b > 40)
+        if name in ("range", "steps"):
+            plural = next(t for t in toks if t.kind is Kind.STEP).text.endswith("steps")
+            for a, b, said_step in _items(toks[1:] if name == "range" else toks):
+                if b is None or said_step:
+                    continue  # "step 2 to step 5": a range
+                if b <= a or b > 40:
+                    return False  # "step 3 to 90": not a range
+                if not plural and ctx.rotation and not ctx.degrees and not _angle_follows(following):
+                    return False  # "turn step 3 to 60": an angle ("rotate steps 2 to 4 by 10": a range)
+            return True
         if name == "between_numbers":
             return ctx.step_word
         if name == "ip_replace":
-            return nxt is not None and nxt.text in ("with", "by", "to", "for", "into", "and")
+            return bool(following) and following[0].text in ("with", "by", "to", "for", "into", "and")
         if name == "ip_when":
             arrive = toks[-2]
             return arrive.kind is not Kind.VERT or arrive.text == "over"
@@ -650,7 +681,7 @@ def _valid_ref(ctx: _Context) -> Callable[[str, tuple[Tok, ...], Tok | None], bo
     return valid
 
 
-def _valid_mod(name: str, toks: tuple[Tok, ...], nxt: Tok | None) -> bool:
+def _valid_mod(name: str, toks: tuple[Tok, ...], following: Sequence[Tok]) -> bool:
     if name == "axis":
         return isinstance(toks[0].value, Rot) and toks[0].value.axis is not None
     if name == "swap_vertical":
@@ -662,22 +693,33 @@ def _valid_mod(name: str, toks: tuple[Tok, ...], nxt: Tok | None) -> bool:
     return True
 
 
-def _ref(c: _Construction) -> StepRef | Position | tuple[IPRole, tuple[int, ...]] | tuple[str, int] | None:
+class _Role(NamedTuple):
+    role: IPRole
+    keys: tuple[int, ...]
+    # the interaction points (placeholder numbers) that have this role
+
+
+class _Same(NamedTuple):
+    component: Literal["rotation", "vertical", "point", "duration"]
+    step: int
+
+
+def _ref(c: _Construction) -> StepRef | Position | _Role | _Same | None:
     # What a referring expression says.
     toks = c.toks
     nums = [n for n in _nums(toks) if n is not None]
     ips = tuple(int(t.value) for t in toks if t.kind is Kind.IP)  # type: ignore[call-overload]
     match c.name:
         case "same_as":
-            return (str(toks[0].value), nums[0])
+            return _Same(_SAME_COMPONENT[str(toks[0].value)], nums[0])
         case "ip_between":
-            return ("between", ips)
+            return _Role("between", ips)
         case "ip_old" | "ip_replace":
-            return ("old", ips)
+            return _Role("old", ips)
         case "ip_when":
-            return ("when", ips)
+            return _Role("when", ips)
         case "ip_after":
-            return (str(toks[0].value), ips)  # type: ignore[return-value]
+            return _Role("before" if toks[0].value == "before" else "after", ips)
         case "between_steps" | "between_numbers":
             return Position("after", min(nums))
         case "all_after":
@@ -751,27 +793,26 @@ def parse_clause(text: str, lexicon: Lexicon) -> Clause:
     for k, t in enumerate(seq):  # "below the rim": where, not (if vague) a point to visit
         if t.kind is Kind.IP and k and seq[k - 1].kind in (Kind.VERT, Kind.NEAR):
             roles[int(t.value)] = "relation"  # type: ignore[call-overload]
-    for m in re.finditer(r"\bip(\d+) (?:should|must|has to|needs to|ought to) (?:be|become)"
-                         r"(?: (?:at|on|in|to))? (?:the )?ip\d+", skel):
-        roles[int(m.group(1))] = "old"  # "the corner should be the center": the corner is replaced
+    for said in re.finditer(r"\bip(\d+) (?:should|must|has to|needs to|ought to) (?:be|become)"
+                            r"(?: (?:at|on|in|to))? (?:the )?ip\d+", skel):
+        roles[int(said.group(1))] = "old"  # "the corner should be the center": the corner is replaced
     steps: list[StepRef] = []
     position: Position | None = None
     same_as: tuple[Literal["rotation", "vertical", "point", "duration"], int] | None = None
     for c in refs:
         if c.name == "steps":
-            steps.extend(StepRef("index", n) for n in _nums(c.toks) if n is not None)
+            steps.extend(StepRef("index", a) if b is None else StepRef("range", a, b) for a, b, _ in _items(c.toks))
             continue
         r = _ref(c)
         if isinstance(r, StepRef):
             steps.append(r)
         elif isinstance(r, Position):
             position = position or r
-        elif c.name == "same_as" and same_as is None:
-            same_as = (_SAME_COMPONENT[str(r[0])], int(r[1]))  # type: ignore[index, arg-type]
-        elif r is not None and c.name != "same_as":
-            role, keys = r  # type: ignore[misc]
-            for key in keys:
-                roles[key] = role
+        elif isinstance(r, _Same):
+            same_as = same_as or (r.component, r.step)
+        elif isinstance(r, _Role):
+            for key in r.keys:
+                roles[key] = r.role
     if position is None:
         between = sorted(k for k, role in roles.items() if role == "between")
         names = {k: m.ip for k, m in ips}
