@@ -23,6 +23,7 @@ from dataclasses import dataclass, field
 
 import mujoco
 import numpy as np
+from mujoco import rollout
 
 from replan.catalog.schema import ObjectSpec
 from replan.geometry import Array
@@ -64,20 +65,24 @@ class SimParams:
     """Wall-clock budget of one run [s]: the twin ends it after this long, whatever the plan."""
 
 
+_STATE = mujoco.mjtState
+_CONTROLS = int(_STATE.mjSTATE_XFRC_APPLIED | _STATE.mjSTATE_MOCAP_POS | _STATE.mjSTATE_MOCAP_QUAT)
+"""What the twin sets before each physics step (``mj_setState``'s layout: every body's applied
+wrench, then every mocap body's position, then its quaternion)."""
+
+
 class TwinHaltedError(SimError):
     """The twin ended a run early: its step or wall-clock budget is spent, or the physics diverged.
 
     Raised by :meth:`TwinRobot.step`; the executor ends the run with this message as its reason."""
 
 
-@dataclass(frozen=True)
-class _Block:
-    """The physics steps of one :meth:`TwinRobot.step` call: every step's sensor readings."""
+@dataclass
+class _Run:
+    """Consecutive physics steps with the same object measured, held or not, and the same motion
+    (their sensor readings are rows of :attr:`TwinRobot._readings`)."""
 
-    step0: int
-    """Global index of the first step (the steps before it: ``step0``)."""
-    sensors: Array
-    """(n, nsensordata): ``data.sensordata`` after each step (computed at its start)."""
+    n: int
     measured: str | None
     held: bool
     motion: Motion | None
@@ -90,9 +95,11 @@ class TwinRobot:
     actuators per manipulated object, with a site transmission from its TCP to a mocap target
     (the desired pose), produce ``K (p_d - p) - D v`` and ``K_r log(R_d R^T) - D_r w`` at the TCP,
     their gains set per stiffness when a motion is commanded; gravity compensation is a constant
-    upward force at the centre of mass. Python only moves the target along the motion, sampled
-    at the physics rate once per command, and copies each step's sensor readings; the trace is
-    made afterwards by slicing them, and the pouring model is stepped at the sampling rate.
+    upward force at the centre of mass. The target along the motion is sampled at the physics
+    rate once per command, as rows of ``mj_setState`` inputs; each :meth:`step` hands its rows to
+    ``mujoco.rollout``, which sets them and steps in C, recording every step's sensor readings.
+    No Python runs per physics step: the trace is made afterwards by slicing the readings, and
+    the pouring model is stepped at the sampling rate.
     """
 
     def __init__(self, scene: Scene, params: SimParams = SimParams()) -> None:
@@ -120,21 +127,35 @@ class TwinRobot:
                            for name in self._held_names}
         self._mocap = m.body("gripper").mocapid[0]
         self._target = m.body("twin__target").mocapid[0]
+        # columns of the targets' and the visual gripper's poses in a row of _CONTROLS
+        pos0 = mujoco.mj_stateSize(m, _STATE.mjSTATE_XFRC_APPLIED)
+        quat0 = pos0 + mujoco.mj_stateSize(m, _STATE.mjSTATE_MOCAP_POS)
+        self._target_cols = (slice(pos0 + 3 * self._target, pos0 + 3 * self._target + 3),
+                             slice(quat0 + 4 * self._target, quat0 + 4 * self._target + 4))
+        self._gripper_cols = (slice(pos0 + 3 * self._mocap, pos0 + 3 * self._mocap + 3),
+                              slice(quat0 + 4 * self._mocap, quat0 + 4 * self._mocap + 4))
+        self._rollout = rollout.Rollout(nthread=0)
+        self._state0 = np.empty((1, mujoco.mj_stateSize(m, _STATE.mjSTATE_FULLPHYSICS)))
+        self._warmstart0 = np.empty((1, m.nv))
+        self._controls = np.zeros((0, mujoco.mj_stateSize(m, _CONTROLS)))
         self._held: str | None = None
         self._measured = self._held_names[0] if self._held_names else None
         self._motion: Motion | None = None
         self._gains: ImpedanceGains | None = None
-        self._P = self._Q = np.zeros((0, 0))
         self._k = 0
         self._vel = np.zeros(6)
         self._steps = 0
         self._max_steps = math.ceil(params.max_duration_s / params.timestep_s) + 1
         self._wall0: float | None = None
-        self._blocks: list[_Block] = []
+        self._readings = np.empty((4096, m.nsensordata))
+        """Row j: ``data.sensordata`` after physics step j (computed at its start); the first
+        ``_steps`` rows are filled."""
+        self._runs: list[_Run] = []
         self._containers = [_container(o) for o in scene.static]
         self._height = {o.name: o.spec.body.size_m[2] for o in scene.held}  # type: ignore[union-attr]
         mujoco.mj_forward(self.model, self.data)
-        self._first = _Block(-1, self.data.sensordata[None].copy(), self._measured, False, None)
+        self._first = self.data.sensordata[None].copy()
+        self._first_measured = self._measured
 
     # --- the Robot protocol -------------------------------------------------------------
     @property
@@ -159,12 +180,16 @@ class TwinRobot:
             bias[a, :3] = ((0.0, -gains.stiffness_n_per_m, -gains.damping_n_s_per_m) if k < 3 else
                            (0.0, -gains.rot_stiffness_nm_per_rad, -gains.rot_damping_nm_s_per_rad))
         self.data.xfrc_applied[self._body[name]] = (0.0, 0.0, gains.mass_kg * G_M_PER_S2, 0.0, 0.0, 0.0)
-        # the target at every physics step from now to the motion's end (held there afterwards)
+        # the target at every physics step from now to the motion's end (held there afterwards),
+        # as rows of the inputs set before each step
         dt = self.params.timestep_s
         n = max(1, math.ceil((motion.t_end_s - self.time_s) / dt) + 2)
-        self._P, self._Q = motion.poses_at(self.time_s + dt * np.arange(n, dtype=np.float64))
-        if not (np.isfinite(self._P).all() and np.isfinite(self._Q).all()):
+        P, Q = motion.poses_at(self.time_s + dt * np.arange(n, dtype=np.float64))
+        if not (np.isfinite(P).all() and np.isfinite(Q).all()):
             raise TwinHaltedError(f"the commanded motion of {name} is not finite at t = {self.time_s:.2f} s")
+        self._controls = np.tile(self._inputs(), (n, 1))
+        self._controls[:, self._target_cols[0]] = P
+        self._controls[:, self._target_cols[1]] = Q
         self._k = 0
 
     def commanded_pose(self) -> tuple[Array, Array]:
@@ -220,11 +245,19 @@ class TwinRobot:
         n = max(1, round(duration_s / self.params.timestep_s))
         self._check_budget(n)
         data = self.data
-        block = np.empty((n, self.model.nsensordata))
+        if self._steps + n > len(self._readings):
+            grown = np.empty((max(2 * len(self._readings), self._steps + n), self.model.nsensordata))
+            grown[:self._steps] = self._readings[:self._steps]
+            self._readings = grown
         t_expected = data.time + n * self.params.timestep_s
-        self._advance(n, block)
+        self._advance(n, self._readings[self._steps:self._steps + n])
         self._check_state(t_expected)
-        self._blocks.append(_Block(self._steps, block, self._measured, self._held is not None, self._motion))
+        held = self._held is not None
+        last = self._runs[-1] if self._runs else None
+        if last is not None and (last.measured, last.held, last.motion) == (self._measured, held, self._motion):
+            last.n += n
+        else:
+            self._runs.append(_Run(n, self._measured, held, self._motion))
         self._steps += n
         if self._held is not None and self._held == self._measured:  # the visual gripper on top
             b = self._body[self._held]
@@ -238,28 +271,29 @@ class TwinRobot:
 
     def _advance(self, n: int, block: Array) -> None:
         """Take ``n`` physics steps, ``data.sensordata`` after each into ``block[j]``: the floating
-        gripper's target moved along the motion, the impedance law inside MuJoCo. A subclass
-        with its own control law (the arm) replaces this loop."""
+        gripper's target moved along the motion, the impedance law inside MuJoCo, all of it in
+        ``mujoco.rollout`` (the state and the solver's warm start carried over, so the steps are
+        those ``mj_step`` would take one by one). A subclass with its own control law (the arm)
+        replaces this loop."""
         model, data = self.model, self.data
-        sensordata = data.sensordata
         if self._motion is not None and self._held is not None:
-            k = self._k
-            if k + n <= len(self._P):
-                P, Q = self._P[k:k + n], self._Q[k:k + n]
-            else:  # past the motion's end: held at its last pose
-                i = np.minimum(np.arange(k, k + n), len(self._P) - 1)
-                P, Q = self._P[i], self._Q[i]
-            target_p, target_q = data.mocap_pos[self._target], data.mocap_quat[self._target]
-            for j, p, q in zip(range(n), P, Q, strict=True):
-                target_p[:] = p
-                target_q[:] = q
-                mujoco.mj_step(model, data)
-                block[j] = sensordata
+            k, rows = self._k, self._controls
+            controls = rows[k:k + n] if k + n <= len(rows) else rows[np.minimum(np.arange(k, k + n), len(rows) - 1)]
+            controls[:, self._gripper_cols[0]] = data.mocap_pos[self._mocap]  # the visual gripper stays
+            controls[:, self._gripper_cols[1]] = data.mocap_quat[self._mocap]
             self._k += n
         else:
-            for j in range(n):
-                mujoco.mj_step(model, data)
-                block[j] = sensordata
+            controls = np.tile(self._inputs(), (n, 1))
+        mujoco.mj_getState(model, data, self._state0[0], _STATE.mjSTATE_FULLPHYSICS)
+        self._warmstart0[0] = data.qacc_warmstart
+        self._rollout.rollout([model], [data], self._state0, controls[None], control_spec=_CONTROLS, skip_checks=True,
+                              nstep=n, initial_warmstart=self._warmstart0, sensordata=block[None])
+
+    def _inputs(self) -> Array:
+        """The inputs set now (applied wrenches, mocap poses), as one row of ``_CONTROLS``."""
+        row = np.empty(self._controls.shape[1])
+        mujoco.mj_getState(self.model, self.data, row, _CONTROLS)
+        return row
 
     def _require_held(self) -> str:
         if self._held is None:
@@ -299,19 +333,19 @@ class TwinRobot:
         se, dt = self.params.sample_every, self.params.timestep_s
         k = len(self._static)
         names = self._held_names
-        blocks = self._blocks
-        sizes = np.array([len(b.sensors) for b in blocks], int)
-        steps = np.concatenate([b.sensors for b in blocks]) if blocks else np.zeros((0, self.model.nsensordata))
+        runs = self._runs
+        sizes = np.array([r.n for r in runs], int)
+        steps = self._readings[:self._steps]
         n_steps = len(steps)
         # per step: which object is measured (-1: none), whether one is held, which motion runs
-        # (explicit dtypes: with no block yet, e.g. a plan stopped at its first condition, np.repeat
+        # (explicit dtypes: with no run yet, e.g. a plan stopped at its first condition, np.repeat
         # of an empty list gives floats, which cannot index)
-        measured = np.repeat(np.array([names.index(b.measured) if b.measured is not None else -1
-                                       for b in blocks], int), sizes)
-        held = np.repeat(np.array([b.held for b in blocks], bool), sizes)
+        measured = np.repeat(np.array([names.index(r.measured) if r.measured is not None else -1
+                                       for r in runs], int), sizes)
+        held = np.repeat(np.array([r.held for r in runs], bool), sizes)
         motions: list[Motion] = []
         motion_ids: list[int] = []
-        for b in blocks:
+        for b in runs:
             if b.motion is None:
                 motion_ids.append(-1)
             else:
@@ -332,13 +366,13 @@ class TwinRobot:
             n_acc = np.concatenate([[0], counts])[ends] - np.concatenate([[0], counts])[starts]
             mean = (csum[ends] - csum[starts]) / np.maximum(n_acc, 1)[:, None]
             force = np.linalg.norm(mean.reshape(-1, k, 3), axis=2)
-            first = self._first.sensors[0, force_cols[names.index(self._measured)]] if self._measured else None
+            first = self._first[0, force_cols[names.index(self._measured)]] if self._measured else None
             first_force = np.linalg.norm(first.reshape(k, 3), axis=1) if first is not None else np.zeros(k)
         else:
             force, first_force = np.zeros((len(at), k)), np.zeros(k)
-        S = np.concatenate([self._first.sensors, steps[at]])
-        t = np.concatenate([[float(self._first.sensors[0, self._clock])], steps[at, self._clock] + dt])
-        who = np.concatenate([[names.index(self._first.measured) if self._first.measured else -1], measured[at]])
+        S = np.concatenate([self._first, steps[at]])
+        t = np.concatenate([[float(self._first[0, self._clock])], steps[at, self._clock] + dt])
+        who = np.concatenate([[names.index(self._first_measured) if self._first_measured else -1], measured[at]])
         out: dict[str, Array] = {"t_s": t, "force_n": np.concatenate([first_force[None], force])}
         out["grasped"] = np.concatenate([[False], held[at]]).astype(bool)
         which = np.concatenate([[-1], motion[at]])
@@ -369,39 +403,49 @@ class TwinRobot:
 
     def _pour_samples(self, S: Array, dt: float) -> dict[str, Array]:
         """Jug, received, spilled and overflow volumes [ml] at each sample: the pouring model
-        stepped at the sampling rate, skipping at once the samples where no jug can flow."""
+        stepped at the sampling rate, only at the samples where some jug may flow (the others
+        change nothing), what does not depend on the volume computed for all of them at once."""
         N, k = len(S), len(self._static)
-        received, spilled, overflow = np.zeros(k), 0.0, 0.0
-        jug_ml, rec, spill, over = np.zeros(N), np.zeros((N, k)), np.zeros(N), np.zeros(N)
-        jugs = [(name, _jug(o.spec, self.params.pouring)) for name, o in
-                ((o.name, o) for o in self.scene.held) if o.spec.fill_l]
-        poses = {}
+        jugs = [(o.name, _jug(o.spec, self.params.pouring)) for o in self.scene.held if o.spec.fill_l]
+        zero = {"jug_ml": np.zeros(N), "received_ml": np.zeros((N, k)), "spilled_ml": np.zeros(N),
+                "overflow_ml": np.zeros(N)}
+        if not jugs:
+            return zero
+        full = sum(jug.volume_m3 for _, jug in jugs)
+        pours = []  # per jug: the samples where it may flow, its outlets there, the outlets' world positions
         for name, jug in jugs:
             fr = self._frame[name]
             R = _matrices(S[:, fr["body_quat"]:fr["body_quat"] + 4])
-            poses[name] = (R, S[:, fr["body_pos"]:fr["body_pos"] + 3], jug.may_flow(R))
-        if not jugs:
-            return {"jug_ml": jug_ml, "received_ml": rec, "spilled_ml": spill, "overflow_ml": over}
-        for i in range(N):
-            total = 0.0
-            for name, jug in jugs:
-                R, pos, may = poses[name]
-                if may[i]:
-                    q, outlet_body, v = jug.outflow(R[i])
-                    if q > 0.0:
-                        volume = jug.remove(q * dt)
-                        where = self._landing(pos[i] + R[i] @ outlet_body, v)
-                        if where is None:
-                            spilled += volume
-                        else:
-                            capacity = self._containers[where]
-                            assert capacity is not None
-                            room = max(capacity[3] - received[where], 0.0)
-                            received[where] += min(volume, room)
-                            overflow += max(volume - room, 0.0)
-                total += jug.volume_m3 * 1e6
-            jug_ml[i], rec[i], spill[i], over[i] = total, received * 1e6, spilled * 1e6, overflow * 1e6
-        return {"jug_ml": jug_ml, "received_ml": rec, "spilled_ml": spill, "overflow_ml": over}
+            at = np.flatnonzero(jug.may_flow(R))
+            outlets = jug.outlets(R[at])
+            world = S[at, fr["body_pos"]:fr["body_pos"] + 3] + np.einsum("nij,nj->ni", R[at], outlets.point_body)
+            pours.append((jug, dict(zip(at.tolist(), range(len(at)), strict=True)), outlets, world))
+        samples = sorted({i for _, where, _, _ in pours for i in where})
+        # the volume each sample moves: out of the jugs, into each container, spilled, overflowing
+        out, into, spill, over = np.zeros(N), np.zeros((N, k)), np.zeros(N), np.zeros(N)
+        received = np.zeros(k)
+        for i in samples:
+            for jug, where, outlets, world in pours:
+                j = where.get(i)
+                if j is None:
+                    continue
+                q, _, v = jug.flow(outlets, j)
+                if q <= 0.0:
+                    continue
+                volume = jug.remove(q * dt)
+                out[i] += volume
+                c = self._landing(world[j], v)
+                if c is None:
+                    spill[i] += volume
+                    continue
+                capacity = self._containers[c]
+                assert capacity is not None
+                room = max(capacity[3] - received[c], 0.0)
+                received[c] += min(volume, room)
+                into[i, c] += min(volume, room)
+                over[i] += max(volume - room, 0.0)
+        return {"jug_ml": (full - np.cumsum(out)) * 1e6, "received_ml": np.cumsum(into, axis=0) * 1e6,
+                "spilled_ml": np.cumsum(spill) * 1e6, "overflow_ml": np.cumsum(over) * 1e6}
 
     def _landing(self, outlet: Array, v: Array) -> int | None:
         """The container the stream from ``outlet`` falls into, or None (spilled)."""
