@@ -153,6 +153,11 @@ class TwinRobot:
         self._runs: list[_Run] = []
         self._containers = [_container(o) for o in scene.static]
         self._height = {o.name: o.spec.body.size_m[2] for o in scene.held}  # type: ignore[union-attr]
+        d = self.data  # views into it, read and written once per step() call (MjData's arrays stay put)
+        self._gripper_pos, self._gripper_quat = d.mocap_pos[self._mocap], d.mocap_quat[self._mocap]
+        self._body_views = {o.name: (d.xpos[self._body[o.name]], d.xmat[self._body[o.name], 2::3],
+                                     d.xquat[self._body[o.name]]) for o in scene.held}
+        self._offset = np.empty(3)
         mujoco.mj_forward(self.model, self.data)
         self._first = self.data.sensordata[None].copy()
         self._first_measured = self._measured
@@ -260,9 +265,10 @@ class TwinRobot:
             self._runs.append(_Run(n, self._measured, held, self._motion))
         self._steps += n
         if self._held is not None and self._held == self._measured:  # the visual gripper on top
-            b = self._body[self._held]
-            data.mocap_pos[self._mocap] = data.xpos[b] + data.xmat[b, 2::3] * self._height[self._held]
-            data.mocap_quat[self._mocap] = data.xquat[b]
+            pos, z_axis, quat = self._body_views[self._held]
+            np.multiply(z_axis, self._height[self._held], out=self._offset)
+            np.add(pos, self._offset, out=self._gripper_pos)
+            np.copyto(self._gripper_quat, quat)
 
     # --- internals ---------------------------------------------------------------------
     def _scene_spec(self, scene: Scene) -> mujoco.MjSpec:
@@ -276,18 +282,24 @@ class TwinRobot:
         those ``mj_step`` would take one by one). A subclass with its own control law (the arm)
         replaces this loop."""
         model, data = self.model, self.data
-        if self._motion is not None and self._held is not None:
-            k, rows = self._k, self._controls
-            controls = rows[k:k + n] if k + n <= len(rows) else rows[np.minimum(np.arange(k, k + n), len(rows) - 1)]
-            controls[:, self._gripper_cols[0]] = data.mocap_pos[self._mocap]  # the visual gripper stays
-            controls[:, self._gripper_cols[1]] = data.mocap_quat[self._mocap]
-            self._k += n
-        else:
-            controls = np.tile(self._inputs(), (n, 1))
+        inputs = self._next_inputs(n)
         mujoco.mj_getState(model, data, self._state0[0], _STATE.mjSTATE_FULLPHYSICS)
         self._warmstart0[0] = data.qacc_warmstart
-        self._rollout.rollout([model], [data], self._state0, controls[None], control_spec=_CONTROLS, skip_checks=True,
+        self._rollout.rollout([model], [data], self._state0, inputs[None], control_spec=_CONTROLS, skip_checks=True,
                               nstep=n, initial_warmstart=self._warmstart0, sensordata=block[None])
+
+    def _next_inputs(self, n: int) -> Array:
+        """(n, size of ``_CONTROLS``): the inputs set before each of the next ``n`` physics steps:
+        the target along the motion (held at its end), the visual gripper where it is, the
+        gravity compensation."""
+        if self._motion is None or self._held is None:
+            return np.tile(self._inputs(), (n, 1))
+        k, rows = self._k, self._controls
+        inputs = rows[k:k + n] if k + n <= len(rows) else rows[np.minimum(np.arange(k, k + n), len(rows) - 1)]
+        inputs[:, self._gripper_cols[0]] = self._gripper_pos
+        inputs[:, self._gripper_cols[1]] = self._gripper_quat
+        self._k += n
+        return inputs
 
     def _inputs(self) -> Array:
         """The inputs set now (applied wrenches, mocap poses), as one row of ``_CONTROLS``."""
