@@ -19,7 +19,7 @@ Two baselines, both measured in the same run, both bare MuJoCo with no Python pe
 
 Times are the best of ``--repeat`` runs of the process's CPU time, on one core.
 
-    python -m benchmarks.twin [--repeat 3]
+    python -m benchmarks.twin [--repeat 5]
 """
 
 from __future__ import annotations
@@ -64,6 +64,8 @@ class Recording(NamedTuple):
     stretches: list[Stretch]
     final_qpos: Array
     """Where the twin ended."""
+    duration_s: float
+    """The simulated time of the run."""
 
 
 class _RecordingTwin(TwinRobot):
@@ -92,7 +94,7 @@ def record(name: str, catalog: Catalog, params: SimParams) -> Recording:
     plan = example(name, catalog).exe
     robot = _RecordingTwin(build_scene(plan, catalog, timestep_s=params.timestep_s), params)
     execute(plan, robot, catalog, params)
-    return Recording(robot.model0, robot.data0, robot.stretches, robot.data.qpos.copy())
+    return Recording(robot.model0, robot.data0, robot.stretches, robot.data.qpos.copy(), robot.time_s)
 
 
 def replay_s(rec: Recording) -> float:
@@ -128,7 +130,7 @@ def at_rest_s(name: str, catalog: Catalog, sim_s: float, params: SimParams) -> f
 
 def main(argv: list[str] | None = None) -> list[Figure]:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--repeat", type=int, default=3, help="runs per example; the best is reported")
+    parser.add_argument("--repeat", type=int, default=5, help="runs per example; the best is reported")
     args = parser.parse_args(argv)
     if hasattr(os, "sched_setaffinity"):
         os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})  # one core
@@ -141,25 +143,25 @@ def main(argv: list[str] | None = None) -> list[Figure]:
     figures = []
     for name in EXAMPLE_NAMES:
         plan = example(name, catalog).exe
-        best = float("inf")
-        for _ in range(args.repeat):
+        rec = record(name, catalog, params)
+        sim_s = rec.duration_s
+        best = replayed = rest = float("inf")
+        for _ in range(args.repeat):  # interleaved, so that a change in the machine's load hits all three
             t0 = time.process_time()
             trace = simulate(plan, catalog, params)
             best = min(best, time.process_time() - t0)
-        sim_s = trace.duration_s
-        rec = record(name, catalog, params)
-        replayed = min(replay_s(rec) for _ in range(args.repeat))
-        rest = min(at_rest_s(name, catalog, sim_s, params) for _ in range(args.repeat))
+            replayed = min(replayed, replay_s(rec))
+            rest = min(rest, at_rest_s(name, catalog, sim_s, params))
         ratio, ratio_rest = best / replayed, best / rest
         worst, worst_ratio, worst_rest = min(worst, sim_s / best), max(worst_ratio, ratio), max(worst_rest, ratio_rest)
         figures.append(Figure(f"twin: {name} / the same motion replayed", ratio, LIMIT_RATIO, "at most"))
         figures.append(Figure(f"twin: {name} / the scene at rest (not judged)", ratio_rest, LIMIT_RATIO, "at most"))
         print(f"{name:20s} {sim_s:7.1f} {best:8.3f} {sim_s / best:5.0f} {sim_s / replayed:12.0f} {ratio:13.2f} "
               f"{sim_s / rest:11.0f} {ratio_rest:12.2f}  {evaluate(trace).verdict}")
-    verdict = "meets" if worst_ratio <= LIMIT_RATIO else "MISSES"
-    print(f"twin/replayed at worst {worst_ratio:.2f} = {worst_ratio / LIMIT_RATIO:.2f} of the {LIMIT_RATIO:g}x "
-          f"limit ({verdict} it on every plan); twin/at rest at worst {worst_rest:.2f}; "
-          f"slowest real-time factor {worst:.0f}x")
+    missed = [f.name.split(":")[1].split("/")[0].strip() for f in figures[::2] if not f.meets]
+    print(f"twin/replayed at worst {worst_ratio:.2f} = {worst_ratio / LIMIT_RATIO:.2f} of the {LIMIT_RATIO:g}x limit: "
+          + (f"MISSES it on {', '.join(missed)}" if missed else "meets it on every plan")
+          + f"; twin/at rest at worst {worst_rest:.2f}; slowest real-time factor {worst:.0f}x")
     return figures
 
 

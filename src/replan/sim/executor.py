@@ -31,6 +31,7 @@ Each node type of :mod:`replan.bt` maps to a py_trees behaviour through :data:`B
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass, field
 from types import MappingProxyType
@@ -98,6 +99,15 @@ def object_present(robot: Robot, obj: str) -> bool:
     except (ReplanError, LookupError):  # a robot that does not know the object
         return False
     return True
+
+
+@runtime_checkable
+class IdleTicksAtOnce(Protocol):
+    """A robot whose time is simulated and that no one watches tick by tick (the twin): while
+    the plan only waits, the executor lets the ticks until the next one that can change anything
+    pass in one :meth:`~replan.sim.robot.Robot.step` when ``idle_ticks_at_once`` is True."""
+
+    idle_ticks_at_once: bool
 
 
 @runtime_checkable
@@ -420,6 +430,7 @@ def execute(plan: BehaviorTree, robot: Robot, catalog: Catalog, params: SimParam
     timed_only = all(type(b) in _TIMED or (type(b) is py_trees.composites.Sequence and b.memory)
                      for b in root.iterate())
     wait_until = -np.inf
+    at_once = isinstance(robot, IdleTicksAtOnce) and robot.idle_ticks_at_once
     while True:
         if robot.time_s >= wait_until:
             root.tick_once()
@@ -434,8 +445,12 @@ def execute(plan: BehaviorTree, robot: Robot, catalog: Catalog, params: SimParam
             failure = f"the plan did not finish within {params.max_duration_s:g} s"
             root.stop(Status.INVALID)
             break
+        ticks = 1
+        if at_once and wait_until > robot.time_s:  # the ticks before wait_until change nothing
+            until = min(wait_until, params.max_duration_s)
+            ticks = max(1, math.floor((until - robot.time_s) / params.tick_s))
         try:
-            robot.step(params.tick_s)
+            robot.step(ticks * params.tick_s)
         except TwinHaltedError as exc:  # a budget spent or diverged physics: the run ends, with why
             failure = str(exc)
             root.stop(Status.INVALID)
@@ -456,5 +471,5 @@ def _idle_until(root: py_trees.behaviour.Behaviour) -> float:
 
 
 __all__ = ["BEHAVIOURS", "PLACE_CLEARANCE_M", "PLACE_TOLERANCE_XY_M", "PLACE_TOLERANCE_Z_M", "BehaviourFactory",
-           "ExecContext", "ObjectPoses", "Presence", "RepeatBehaviour", "build_tree", "execute",
+           "ExecContext", "IdleTicksAtOnce", "ObjectPoses", "Presence", "RepeatBehaviour", "build_tree", "execute",
            "object_present", "surface_height"]

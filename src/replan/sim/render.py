@@ -30,6 +30,7 @@ def snapshots(plan: BehaviorTree, catalog: Catalog, times_s: Sequence[float], pa
     """RGB frames (height x width x 3) of the simulation at ``times_s``, and the trace."""
     scene = build_scene(plan, catalog, layout, params.timestep_s)
     robot = TwinRobot(scene, params)
+    robot.idle_ticks_at_once = False  # a frame may be asked for at any tick
     try:
         renderer = mujoco.Renderer(robot.model, size[0], size[1])
     except Exception as exc:  # pragma: no cover - depends on the GL stack

@@ -102,6 +102,10 @@ class TwinRobot:
     the pouring model is stepped at the sampling rate.
     """
 
+    idle_ticks_at_once = True
+    """Let the executor step through the ticks in which the plan only waits in one :meth:`step`
+    (the physics is the same; set it False on a twin watched tick by tick, as the viewer does)."""
+
     def __init__(self, scene: Scene, params: SimParams = SimParams()) -> None:
         self.scene = scene
         self.params = params
@@ -254,9 +258,9 @@ class TwinRobot:
             grown = np.empty((max(2 * len(self._readings), self._steps + n), self.model.nsensordata))
             grown[:self._steps] = self._readings[:self._steps]
             self._readings = grown
-        t_expected = data.time + n * self.params.timestep_s
+        t0 = float(data.time)
         self._advance(n, self._readings[self._steps:self._steps + n])
-        self._check_state(t_expected)
+        self._check_state(t0, self._readings[self._steps:self._steps + n])
         held = self._held is not None
         last = self._runs[-1] if self._runs else None
         if last is not None and (last.measured, last.held, last.motion) == (self._measured, held, self._motion):
@@ -328,16 +332,20 @@ class TwinRobot:
             raise TwinHaltedError(f"the twin ran out of its step budget ({self._max_steps} steps, "
                              f"{self.params.max_duration_s:g} s of simulated time)")
 
-    def _check_state(self, t_expected_s: float) -> None:
-        """End the run when MuJoCo met a non-finite or huge state: it then warns and resets the
-        simulation (its time goes back to 0), so the time not advancing as expected tells."""
-        if self.data.time >= t_expected_s - 0.5 * self.params.timestep_s:
+    def _check_state(self, t0_s: float, block: Array) -> None:
+        """End the run when MuJoCo met a non-finite or huge state in the steps just taken (from
+        ``t0_s``, their readings ``block``): it then warns and resets the simulation (its time
+        goes back to 0), so the clock not advancing as expected tells, and where."""
+        dt, n = self.params.timestep_s, len(block)
+        if self.data.time >= t0_s + (n - 0.5) * dt:
             return
+        late = np.flatnonzero(block[:, self._clock] < t0_s + dt * (np.arange(n) - 0.5))
+        t_bad = t0_s + dt * (int(late[0]) if len(late) else n)
         where = ""
         if self._motion is not None:
-            seg = self._motion.segment_at(t_expected_s)
+            seg = self._motion.segment_at(t_bad)
             where = f" while moving {self._held} to TP{seg.tp_index}" if seg.tp_index >= 0 else ""
-        raise TwinHaltedError(f"the simulation diverged at t = {t_expected_s:.2f} s{where} (the state became "
+        raise TwinHaltedError(f"the simulation diverged at t = {t_bad:.2f} s{where} (the state became "
                               "infinite or not a number): a target pose, duration or stiffness is out of range")
 
     def _samples(self) -> dict[str, Array]:

@@ -23,6 +23,7 @@ def simulate_with_viewer(plan: BehaviorTree, catalog: Catalog, params: SimParams
         raise SimError(f"the MuJoCo viewer is not available: {exc}") from exc
     scene = build_scene(plan, catalog, layout, params.timestep_s)
     robot = TwinRobot(scene, params)
+    robot.idle_ticks_at_once = False  # the viewer shows every tick
     try:
         handle = mujoco.viewer.launch_passive(robot.model, robot.data)
     except Exception as exc:  # pragma: no cover - needs a display
