@@ -91,3 +91,53 @@ def test_remove_never_takes_more_than_there_is() -> None:
     assert jug.remove(5e-4) == pytest.approx(1e-4)
     assert jug.volume_m3 == 0.0
     assert jug.outflow(_tilt(90))[0] == 0.0
+
+
+def _fresh_level(jug: Jug, n: np.ndarray) -> float:
+    """The free surface solved from scratch (no guess: the bracketed regula falsi)."""
+    return jug.surface_level(n)
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_a_pour_stepped_sample_by_sample_keeps_the_level_of_a_fresh_solve(seed: int) -> None:
+    """Jug.flow starts each solve from the levels found before (one or two integrals per sample);
+    along a random tilting pour its head and rate equal a solve from scratch at every sample."""
+    rng = np.random.default_rng(seed)
+    g = _geometry()
+    # a pour: tilting from 50 to 95 degrees with some wobble and a random turn about the axis
+    degs = np.linspace(50.0, 95.0, 150) + rng.normal(0.0, 0.3, 150)
+    yaw = rng.uniform(-0.3, 0.3)
+    Rs = np.stack([Rotation.from_euler("zy", [yaw, -math.radians(d)]).as_matrix() for d in degs])
+    fast, fresh = Jug(g, 0.8e-3), Jug(g, 0.8e-3)
+    outlets = fast.outlets(Rs)
+    flowed = 0
+    for i, R in enumerate(Rs):
+        q, outlet, _ = fast.flow(outlets, i)
+        n = R[2, :]
+        level = float(outlets.level[i])
+        head = max(_fresh_level(fresh, n) - level, 0.0)
+        p = fresh.params
+        width = p.spout_width_m if np.allclose(outlet, g.lip_body_m) else p.rim_width_m
+        expected = p.discharge_coefficient * 2 / 3 * math.sqrt(2 * 9.81) * width * head**1.5
+        assert q == pytest.approx(expected, rel=1e-4, abs=1e-12)
+        flowed += q > 0.0
+        dv = q * 0.01
+        fast.remove(dv)
+        fresh.remove(dv)
+    assert flowed > 50  # the sweep does pour
+
+
+def test_vectorised_outlets_match_one_rotation_at_a_time() -> None:
+    rng = np.random.default_rng(3)
+    Rs = Rotation.random(200, random_state=rng).as_matrix()
+    jug = Jug(_geometry(), 0.6e-3)
+    many = jug.outlets(Rs)
+    for i, R in enumerate(Rs):
+        one = jug.outlets(R[None])
+        for field in ("up", "point_body", "level", "width_m", "mouth"):
+            np.testing.assert_allclose(getattr(one, field)[0], getattr(many, field)[i], rtol=1e-12, atol=1e-15)
+        n = R[2, :]
+        rim = (n @ np.stack([[math.cos(a), math.sin(a), 0.0] for a in np.linspace(0, 2 * math.pi, 72, endpoint=False)])
+               .T * jug.geometry.radius_m).min() + n[2] * jug.geometry.rim_m
+        lip = float(n @ np.asarray(jug.geometry.lip_body_m))
+        assert many.level[i] == pytest.approx(min(rim, lip))  # the lowest outlet
