@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -69,6 +70,19 @@ class JugGeometry:
     @property
     def capacity_m3(self) -> float:
         return math.pi * self.radius_m**2 * (self.rim_m - self.floor_m)
+
+
+class _Section(NamedTuple):
+    """What the volume under the planes ``n . p = c`` needs of ``n`` (see :meth:`Jug._section`)."""
+
+    columns: bool
+    """Near upright: cut into columns (else into slices across the axis)."""
+    offsets: Array
+    """Per column ``(n_x x + n_y y) / n_z``, or per slice ``n_z z k``."""
+    scale: float
+    """``1 / n_z`` for columns, ``k = 1 / (n_xy r)`` for slices."""
+    n_c: float
+    """``n_z`` for columns, ``n_xy`` for slices."""
 
 
 @dataclass(frozen=True)
@@ -122,18 +136,17 @@ class Jug:
         midpoint rule."""
         return self._volume_and_slope(self._section(n), c)[0]
 
-    def _section(self, n: Array) -> tuple[bool, Array, float, float]:
-        """What the volume under the planes ``n . p = c`` needs of ``n``, computed once for all
-        ``c``: (columns?, per-cell offsets, and two scale factors; see :meth:`_volume_and_slope`)."""
+    def _section(self, n: Array) -> _Section:
+        """What the volume under the planes ``n . p = c`` needs of ``n``, computed once for all ``c``."""
         n0, n1, n2 = float(n[0]), float(n[1]), float(n[2])
         n_xy = math.hypot(n0, n1)
         if abs(n2) >= n_xy:  # columns: the liquid height of cell i is c / n2 - w_i
-            return True, (n0 * self._x + n1 * self._y) / n2, 1.0 / n2, n2
+            return _Section(True, np.divide(n0 * self._x + n1 * self._y, n2), 1.0 / n2, n2)
         # slices: the surface line of slice j lies at x_j = c k - e_j radii from its centre
         k = 1.0 / (n_xy * self.geometry.radius_m)
-        return False, n2 * self._z * k, k, n_xy
+        return _Section(False, np.multiply(self._z, n2 * k), k, n_xy)
 
-    def _volume_and_slope(self, section: tuple[bool, Array, float, float], c: float) -> tuple[float, float]:
+    def _volume_and_slope(self, section: _Section, c: float) -> tuple[float, float]:
         """:meth:`volume_below` and its derivative in ``c`` [m^2] (the wet free-surface area) for
         the plane's :meth:`_section`. (Ufuncs and reductions rather than np.clip and friends: this
         runs once or twice per sample.)"""
@@ -160,7 +173,7 @@ class Jug:
         level near the answer, such as the last one, from which Newton's method starts)."""
         return self._level(self._section(n), n, above, guess)
 
-    def _level(self, section: tuple[bool, Array, float, float], n: Array, above: float | None,
+    def _level(self, section: _Section, n: Array, above: float | None,
                guess: float | None) -> float:
         g = self.geometry
         spread = g.radius_m * math.hypot(n[0], n[1])
