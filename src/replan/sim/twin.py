@@ -439,13 +439,15 @@ class TwinRobot:
             at = np.flatnonzero(jug.may_flow(R))
             outlets = jug.outlets(R[at])
             world = S[at, fr["body_pos"]:fr["body_pos"] + 3] + np.einsum("nij,nj->ni", R[at], outlets.point_body)
-            pours.append((jug, dict(zip(at.tolist(), range(len(at)), strict=True)), outlets, world))
-        samples = sorted({i for _, where, _, _ in pours for i in where})
+            # with no throw the stream falls straight down: where it lands does not depend on the head
+            lands = self._landings_straight_down(world) if jug.params.throw_factor == 0.0 else None
+            pours.append((jug, dict(zip(at.tolist(), range(len(at)), strict=True)), outlets, world, lands))
+        samples = sorted({i for _, where, _, _, _ in pours for i in where})
         # the volume each sample moves: out of the jugs, into each container, spilled, overflowing
         out, into, spill, over = np.zeros(N), np.zeros((N, k)), np.zeros(N), np.zeros(N)
         received = np.zeros(k)
         for i in samples:
-            for jug, where, outlets, world in pours:
+            for jug, where, outlets, world, lands in pours:
                 j = where.get(i)
                 if j is None:
                     continue
@@ -454,7 +456,7 @@ class TwinRobot:
                     continue
                 volume = jug.remove(q * dt)
                 out[i] += volume
-                c = self._landing(world[j], v)
+                c = self._landing(world[j], v) if lands is None else (int(lands[j]) if lands[j] >= 0 else None)
                 if c is None:
                     spill[i] += volume
                     continue
@@ -466,6 +468,18 @@ class TwinRobot:
                 over[i] += max(volume - room, 0.0)
         return {"jug_ml": (full - np.cumsum(out)) * 1e6, "received_ml": np.cumsum(into, axis=0) * 1e6,
                 "spilled_ml": np.cumsum(spill) * 1e6, "overflow_ml": np.cumsum(over) * 1e6}
+
+    def _landings_straight_down(self, outlets: Array) -> Array:
+        """:meth:`_landing` of a stream falling straight down from each of ``outlets`` (m, 3):
+        the container's index, -1 where it is spilled."""
+        where = np.full(len(outlets), -1)
+        for k, cont in enumerate(self._containers):
+            if cont is None:
+                continue
+            centre, _, radius, _ = cont
+            inside = np.hypot(outlets[:, 0] - centre[0], outlets[:, 1] - centre[1]) < radius
+            where[(where < 0) & inside] = k
+        return where
 
     def _landing(self, outlet: Array, v: Array) -> int | None:
         """The container the stream from ``outlet`` falls into, or None (spilled)."""
