@@ -420,7 +420,10 @@ def build_tree(plan: BehaviorTree, ctx: ExecContext,
 
 def execute(plan: BehaviorTree, robot: Robot, catalog: Catalog, params: SimParams = SimParams(),
             behaviours: Mapping[str, BehaviourFactory] = BEHAVIOURS) -> tuple[tuple[PlanStep, ...], bool, str | None]:
-    """Tick ``plan`` until it succeeds or fails; returns the executed steps, success, and why not."""
+    """Tick ``plan`` every ``params.tick_s`` until it succeeds or fails; returns the executed steps,
+    success, and why not. Ticks that cannot change anything (every running leaf only waits for its
+    end time) are skipped; a robot that is :class:`IdleTicksAtOnce` is stepped through them in
+    one call, any other robot tick by tick."""
     ctx = ExecContext(robot, catalog, params)
     root = build_tree(plan, ctx, behaviours)
     root.setup_with_descendants()
