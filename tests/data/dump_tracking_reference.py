@@ -17,7 +17,7 @@ import numpy as np
 from replan.catalog import Catalog
 from replan.demos import default_demo
 from replan.demos.generate import GENERATOR_VERSION
-from replan.perception import tracker
+from replan.perception import track_markers, track_video
 
 TASKS = ("cleaning", "pouring")
 OUT = Path(__file__).with_name("tracking_reference.npz")
@@ -26,20 +26,10 @@ OUT = Path(__file__).with_name("tracking_reference.npz")
 def reference(task: str) -> dict[str, np.ndarray]:
     """The arrays of one demo, keys prefixed with the task."""
     video = default_demo(task).video
-    captured: dict[str, object] = {}
-    choose = tracker._choose_marker_poses
-
-    def spy(logs, n, deg_per_px):  # noqa: ANN001, ANN202 - the tracker's own signature
-        out = choose(logs, n, deg_per_px)
-        captured["logs"], captured["chosen"] = logs, out
-        return out
-
-    tracker._choose_marker_poses = spy
-    try:
-        tracks = tracker.track_video(video, Catalog.builtin())
-    finally:
-        tracker._choose_marker_poses = choose
-    logs, chosen = captured["logs"], captured["chosen"]
+    catalog = Catalog.builtin()
+    markers = track_markers(video, catalog)
+    logs, chosen = markers.logs, markers.T_cam_marker
+    tracks = track_video(video, catalog)
     p = f"{task}/"
     arrays: dict[str, np.ndarray] = {
         p + "video_sha256": np.array(hashlib.sha256(video.read_bytes()).hexdigest()),

@@ -3,10 +3,11 @@
 from .aruco import Detection, MarkerDetector
 from .camera import DEFAULT_CAMERA, CameraModel, load_camera
 from .errors import PerceptionError
-from .tracker import TrackerParams, track_video
+from .tracker import MarkerLog, MarkerTracks, TrackerParams, track_markers, track_video
 from .video import VideoInfo, open_video
 
 __all__ = [
-    "DEFAULT_CAMERA", "CameraModel", "Detection", "MarkerDetector", "PerceptionError",
-    "TrackerParams", "VideoInfo", "load_camera", "open_video", "track_video",
+    "DEFAULT_CAMERA", "CameraModel", "Detection", "MarkerDetector", "MarkerLog", "MarkerTracks",
+    "PerceptionError", "TrackerParams", "VideoInfo", "load_camera", "open_video", "track_markers",
+    "track_video",
 ]

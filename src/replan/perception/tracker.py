@@ -55,16 +55,44 @@ class TrackerParams:
 
 
 @dataclass
-class _MarkerLog:
+class MarkerLog:
+    """Where one marker was detected: frame indices, both IPPE candidates ``T_cam_marker`` (best
+    first), their reprojection errors [px] and the marker's image area [px^2], per detection."""
+
     frames: list[int]
     poses: list[tuple[Array, Array]]
     errors: list[tuple[float, float]]
     areas: list[float]
 
 
+@dataclass(frozen=True)
+class MarkerTracks:
+    """The per-marker result of a video, before bodies and the world frame (:func:`track_markers`)."""
+
+    logs: dict[int, MarkerLog]
+    T_cam_marker: dict[int, Array]
+    """Per marker, (n_frames, 4, 4): the candidate chosen consistently over time; NaN where the
+    marker was not seen or its pose was rejected as a spike."""
+    n_frames: int
+    fps: float
+    camera: CameraModel
+    """The intrinsics used (scaled to the video's size where needed)."""
+    warnings: tuple[str, ...]
+    video_meta: dict[str, object]
+
+
 def track_video(video: str | Path, catalog: Catalog, camera: CameraModel | None = None,
                 params: TrackerParams = TrackerParams(), progress: Progress | None = None) -> TrackSet:
     """The TrackSet of a video; see the module docstring. Never loads the whole video."""
+    m = track_markers(video, catalog, camera, params, progress)
+    return _assemble(m.T_cam_marker, m.logs, catalog, m.n_frames, m.fps, m.camera, params,
+                     list(m.warnings), m.video_meta)
+
+
+def track_markers(video: str | Path, catalog: Catalog, camera: CameraModel | None = None,
+                  params: TrackerParams = TrackerParams(), progress: Progress | None = None) -> MarkerTracks:
+    """Every catalog marker's poses in the camera frame, frame by frame (the first half of
+    :func:`track_video`)."""
     cap, info = open_video(video)
     warnings: list[str] = []
     cam = camera or DEFAULT_CAMERA
@@ -79,7 +107,7 @@ def track_video(video: str | Path, catalog: Catalog, camera: CameraModel | None 
         cam = cam.scaled_to(info.width, info.height)
     sizes = {m.id: m.size_m for spec in catalog.objects.values() for m in spec.markers}
     detector = MarkerDetector(cam, params.dictionary, params.corner_refinement)
-    logs: dict[int, _MarkerLog] = {}
+    logs: dict[int, MarkerLog] = {}
     unknown: dict[int, list[int]] = {}
     n = 0
     total = info.n_frames if info.n_frames > 0 else None
@@ -94,7 +122,7 @@ def track_video(video: str | Path, catalog: Catalog, camera: CameraModel | None 
                     dets, unk = detector.detect(gray, sizes)
                 search.update(dets)
             for d in dets:
-                log = logs.setdefault(d.marker_id, _MarkerLog([], [], [], []))
+                log = logs.setdefault(d.marker_id, MarkerLog([], [], [], []))
                 log.frames.append(n)
                 log.poses.append(d.poses)
                 log.errors.append(d.errors_px)
@@ -122,15 +150,15 @@ def track_video(video: str | Path, catalog: Catalog, camera: CameraModel | None 
         warnings.append(f"marker id {u} seen in {len(seen_in)} frames ({seen_in[0]}-{seen_in[-1]}) "
                         f"belongs to no catalog object; ignored")
     T_cam_marker = _choose_marker_poses(logs, n, params.deg_per_px)
-    return _assemble(T_cam_marker, logs, catalog, n, info.fps, cam, params, warnings,
-                     {"source": str(video), "width": info.width, "height": info.height})
+    return MarkerTracks(logs, T_cam_marker, n, info.fps, cam, tuple(warnings),
+                        {"source": str(video), "width": info.width, "height": info.height})
 
 
 def _catalog_markers(catalog: Catalog) -> str:
     return ", ".join(f"{m.id} ({s.name})" for s in catalog.objects.values() for m in s.markers)
 
 
-def _choose_marker_poses(logs: dict[int, _MarkerLog], n: int, deg_per_px: float) -> dict[int, Array]:
+def _choose_marker_poses(logs: dict[int, MarkerLog], n: int, deg_per_px: float) -> dict[int, Array]:
     out: dict[int, Array] = {}
     for mid, log in logs.items():
         cands = np.array(log.poses)
@@ -159,7 +187,7 @@ def _robust_mean_pose(T: Array) -> Array:
     return out
 
 
-def _assemble(T_cam_marker: dict[int, Array], logs: dict[int, _MarkerLog], catalog: Catalog, n: int,
+def _assemble(T_cam_marker: dict[int, Array], logs: dict[int, MarkerLog], catalog: Catalog, n: int,
               fps: float, cam: CameraModel, params: TrackerParams, warnings: list[str],
               video_meta: dict[str, object]) -> TrackSet:
     # per body: the poses T_cam_body from its biggest visible marker in each frame
