@@ -3,8 +3,8 @@
 A square marker seen small has two nearly equally good poses (the IPPE ambiguity); both are
 kept and the choice is made later over time (:mod:`replan.perception.cleanup`).
 
-Detection can run on regions of the frame only (:class:`MarkerSearch` chooses them around each
-marker's last corners); the detector's size limits are scaled so that a region finds exactly the
+Detection can run on regions of the frame only (:class:`MarkerSearch` chooses a window per
+marker, ahead of its motion); the detector's size limits are scaled so that a region finds the
 markers, and the corners, that the whole frame would.
 """
 
@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 import cv2
 import numpy as np
@@ -20,6 +21,7 @@ from replan.geometry import Array
 
 from .camera import CameraModel
 from .errors import PerceptionError
+from .video import Frame
 
 DICTIONARIES = {n: getattr(cv2.aruco, n) for n in dir(cv2.aruco) if n.startswith("DICT_")}
 CORNER_REFINEMENTS = {
@@ -48,6 +50,13 @@ class Detection:
 
 Region = tuple[int, int, int, int]
 """A rectangle of the frame: x0, y0, x1, y1 [px], end exclusive."""
+
+
+class SearchWindow(NamedTuple):
+    """A region searched for one marker (``marker_id``), or for any (None)."""
+
+    region: Region
+    marker_id: int | None
 
 
 def marker_object_points(size_m: float) -> np.ndarray:
@@ -96,31 +105,46 @@ class MarkerDetector:
             self._region_detectors[key] = cv2.aruco.ArucoDetector(self._dictionary, params)
         return self._region_detectors[key]
 
-    def _corners(self, gray: np.ndarray, regions: Sequence[Region] | None) -> list[tuple[int, np.ndarray]]:
+    def _corners(self, image: np.ndarray | Frame,
+                 regions: Sequence[Region | SearchWindow] | None) -> list[tuple[int, np.ndarray]]:
         if regions is None:
+            gray = image.gray() if isinstance(image, Frame) else image
             corners, ids, _ = self._detector.detectMarkers(gray)
             if ids is None:
                 return []
-            return [(int(i), c) for i, c in zip(np.asarray(ids, dtype=int).reshape(-1), corners, strict=True)]
-        frame_dim = max(gray.shape[:2])
+            return [(int(i), c) for i, c in zip(ids.reshape(-1).tolist(), corners, strict=True)]
+        height, width = image.shape[:2]
+        frame_dim = max(width, height)
         found: dict[int, np.ndarray] = {}
-        for x0, y0, x1, y1 in regions:
-            offset = np.array([x0, y0], dtype=np.float32)
-            crop = gray[y0:y1, x0:x1]
-            corners, ids, _ = self._region_detector(frame_dim, max(crop.shape[:2])).detectMarkers(crop)
+        own: set[int] = set()
+        for window in regions:
+            if isinstance(window, SearchWindow):
+                (x0, y0, x1, y1), owner = window.region, window.marker_id
+            else:
+                (x0, y0, x1, y1), owner = window, None
+            if owner is not None and owner in own:
+                continue
+            crop = image.gray_region(x0, y0, x1, y1) if isinstance(image, Frame) else image[y0:y1, x0:x1]
+            corners, ids, _ = self._region_detector(frame_dim, max(x1 - x0, y1 - y0)).detectMarkers(crop)
             if ids is None:
                 continue
-            for i, c in zip(np.asarray(ids, dtype=int).reshape(-1).tolist(), corners, strict=True):
-                found.setdefault(int(i), np.asarray(c, dtype=np.float32) + offset)
+            for i, c in zip(ids.reshape(-1).tolist(), corners, strict=True):
+                if i == owner:  # a marker's own window decides its corners
+                    own.add(i)
+                    found[i] = c + np.array([x0, y0], dtype=np.float32)
+                elif i not in found:
+                    found[i] = c + np.array([x0, y0], dtype=np.float32)
         return list(found.items())
 
-    def detect(self, gray: np.ndarray, sizes_m: dict[int, float],
-               regions: Sequence[Region] | None = None) -> tuple[list[Detection], list[int]]:
+    def detect(self, image: np.ndarray | Frame, sizes_m: dict[int, float],
+               regions: Sequence[Region | SearchWindow] | None = None) -> tuple[list[Detection], list[int]]:
         """Detections of the markers whose size is known, and the ids of the unknown ones, in the
-        whole frame or (``regions``) in those rectangles of it only."""
+        whole frame (a grayscale image or a decoded :class:`Frame`) or (``regions``) in those
+        rectangles of it only. A marker found in several regions takes its corners from its own
+        window (:class:`SearchWindow`), else from the first region that holds it."""
         out: list[Detection] = []
         unknown: list[int] = []
-        for mid, c in self._corners(gray, regions):
+        for mid, c in self._corners(image, regions):
             size = sizes_m.get(mid)
             if size is None:
                 unknown.append(mid)
@@ -143,53 +167,63 @@ class MarkerDetector:
 
 @dataclass
 class MarkerSearch:
-    """Where to look for the markers in the next frame: around each one's last corners.
+    """Where to look for the markers in the next frame: one window per marker, around where its
+    last two detections say it goes (constant velocity).
 
-    The whole frame is searched on the first frame, when a marker seen in the previous frame is
-    not found in its region (then again in that frame), for ``lost_frames`` frames after a marker
-    went missing, and every ``full_every`` frames. A missing marker is also looked for where it
-    was last seen, in a region that grows by half its size per frame missing (an occluded object
-    reappears there, a hand near there); one that comes back farther away is found by the next
-    whole-frame search, at most ``full_every`` frames late.
+    A window reaches ``margin`` marker sizes plus ``pad_px`` beyond the predicted corners (and the
+    last ones): enough that ArUco, which groups every square candidate whose corners lie within
+    about half a marker side of another's, sees in the window the candidates it sees in the whole
+    frame, so a window finds the corners the whole frame would. A marker missing from its window
+    is looked for in a window ``retry_scale`` times as wide, then in the whole frame (the caller
+    does that, in the same frame). A marker that stays missing is looked for where it was last
+    seen, in a window that grows by ``gone_growth`` sizes per frame up to ``gone_max`` sizes; the
+    whole frame is searched on the first frame, whenever no marker is in view, and every
+    ``full_every`` frames, which finds new markers and ones that come back far from where they
+    went missing (at most ``full_every`` frames late).
     """
 
     width: int
     height: int
-    margin: float = 0.7
-    """Region margin around a marker's corners (and their last motion), in units of its size
-    (plus 8 px)."""
+    margin: float = 0.5
+    pad_px: float = 24.0
+    retry_scale: float = 2.0
+    gone_growth: float = 0.5
+    gone_max: float = 1.5
     full_every: int = 30
-    lost_frames: int = 2
     _last: dict[int, np.ndarray] = field(default_factory=dict)
     _gone: dict[int, np.ndarray] = field(default_factory=dict)
     _prev: dict[int, np.ndarray] = field(default_factory=dict)
     _missing: dict[int, int] = field(default_factory=dict)
     _frame: int = 0
 
-    def regions(self) -> list[Region] | None:
-        """The regions to search in this frame, or None for the whole frame."""
-        if not self._last or self._frame % self.full_every == 0 or any(
-                0 < k <= self.lost_frames for k in self._missing.values()):
+    def regions(self) -> list[SearchWindow] | None:
+        """The windows to search in this frame, or None for the whole frame."""
+        if not self._last or self._frame % self.full_every == 0:
             return None
-        boxes = []
-        for mid, c in self._last.items():
-            prev = self._prev.get(mid)
-            moved = c + (c - prev) if prev is not None else c  # where it goes at its last speed
-            lo, hi = np.minimum(c, moved).min(axis=0), np.maximum(c, moved).max(axis=0)
-            pad = self.margin * float(np.max(hi - lo)) + 8.0
-            boxes.append([lo[0] - pad, lo[1] - pad, hi[0] + pad, hi[1] + pad])
+        windows = [SearchWindow(self._window(mid, self.margin, self.pad_px), mid) for mid in self._last]
         for mid, c in self._gone.items():
-            lo, hi = c.min(axis=0), c.max(axis=0)  # a region that grows while it stays missing
-            pad = (2 * self.margin + 0.5 * self._missing.get(mid, 0)) * float(np.max(hi - lo)) + 8.0
-            boxes.append([lo[0] - pad, lo[1] - pad, hi[0] + pad, hi[1] + pad])
-        return _merge(boxes, self.width, self.height)
+            lo, hi = c.min(axis=0), c.max(axis=0)
+            grow = min(self.gone_max, self.margin + self.gone_growth * self._missing.get(mid, 0))
+            pad = grow * float(np.max(hi - lo)) + self.pad_px
+            windows.append(SearchWindow(self._clip(lo - pad, hi + pad), mid))
+        return windows
 
-    def complete(self, detections: Sequence[Detection], searched: Sequence[Region] | None) -> bool:
-        """Whether a region search found every marker of the previous frame (else: search again)."""
-        return searched is None or set(self._last) <= {d.marker_id for d in detections}
+    def missing(self, detections: Sequence[Detection]) -> list[int]:
+        """The markers of the previous frame that these detections lack."""
+        seen = {d.marker_id for d in detections}
+        return [mid for mid in self._last if mid not in seen]
+
+    def retry_regions(self, marker_ids: Sequence[int]) -> list[SearchWindow]:
+        """Wider windows for markers their first window did not find."""
+        return [SearchWindow(self._window(mid, self.retry_scale * self.margin, self.retry_scale * self.pad_px), mid)
+                for mid in marker_ids if mid in self._last]
+
+    def complete(self, detections: Sequence[Detection], searched: Sequence[object] | None) -> bool:
+        """Whether a search found every marker of the previous frame (else: search the whole frame)."""
+        return searched is None or not self.missing(detections)
 
     def update(self, detections: Sequence[Detection]) -> None:
-        """Record this frame's detections (from the whole frame or the regions)."""
+        """Record this frame's detections (from the whole frame or the windows)."""
         seen = {d.marker_id: d.corners_px for d in detections if d.corners_px is not None}
         for mid in list(self._last) + list(self._missing):
             if mid not in seen:
@@ -203,25 +237,18 @@ class MarkerSearch:
             self._gone.pop(mid, None)
         self._frame += 1
 
+    def _window(self, mid: int, margin: float, pad_px: float) -> Region:
+        c = self._last[mid]
+        prev = self._prev.get(mid)
+        ahead = c + (c - prev) if prev is not None else c  # where it goes at its last speed
+        lo = np.minimum(c.min(axis=0), ahead.min(axis=0))
+        hi = np.maximum(c.max(axis=0), ahead.max(axis=0))
+        pad = margin * float(np.max(c.max(axis=0) - c.min(axis=0))) + pad_px
+        return self._clip(lo - pad, hi + pad)
 
-def _merge(boxes: list[list[float]], width: int, height: int) -> list[Region]:
-    """Integer rectangles clipped to the frame, overlapping ones merged into their union."""
-    rects = [[max(0, int(b[0])), max(0, int(b[1])), min(width, int(np.ceil(b[2])) + 1),
-              min(height, int(np.ceil(b[3])) + 1)] for b in boxes]
-    merged = True
-    while merged:
-        merged = False
-        for i in range(len(rects)):
-            for j in range(i + 1, len(rects)):
-                a, b = rects[i], rects[j]
-                if a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]:
-                    rects[i] = [min(a[0], b[0]), min(a[1], b[1]), max(a[2], b[2]), max(a[3], b[3])]
-                    del rects[j]
-                    merged = True
-                    break
-            if merged:
-                break
-    return [(r[0], r[1], r[2], r[3]) for r in rects]
+    def _clip(self, lo: np.ndarray, hi: np.ndarray) -> Region:
+        return (max(0, int(lo[0])), max(0, int(lo[1])), min(self.width, int(np.ceil(hi[0])) + 1),
+                min(self.height, int(np.ceil(hi[1])) + 1))
 
 
 def _pose(rvec: np.ndarray, tvec: np.ndarray) -> Array:

@@ -25,7 +25,7 @@ from .aruco import MarkerDetector, MarkerSearch
 from .camera import DEFAULT_CAMERA, CameraModel
 from .cleanup import choose_consistent, fill_gaps, reject_outliers
 from .errors import PerceptionError
-from .video import decoded_gray, gray_frames, open_video
+from .video import Frame, decoded_frames, frames_of, open_video
 
 Progress = Callable[[float], None]
 
@@ -44,8 +44,8 @@ class TrackerParams:
     deg_per_px: float = 10.0
     """IPPE choice: degrees of rotation jump worth one pixel of reprojection error."""
     search_regions: bool = True
-    """Detect each marker in a region around its last position, the whole frame when one is lost
-    and every second (see ``perception.aruco.MarkerSearch``); False: the whole frame every frame."""
+    """Detect each marker in a window ahead of its last motion, the whole frame when one is lost
+    and every 30 frames (see ``perception.aruco.MarkerSearch``); False: the whole frame every frame."""
     decode_ahead: bool = True
     """Decode the next frames in a thread while detecting in this one."""
 
@@ -112,14 +112,20 @@ def track_markers(video: str | Path, catalog: Catalog, camera: CameraModel | Non
     n = 0
     total = info.n_frames if info.n_frames > 0 else None
     search = MarkerSearch(info.width, info.height) if params.search_regions else None
-    frames: Iterator[np.ndarray] = decoded_gray(cap) if params.decode_ahead else gray_frames(cap)
+    frames: Iterator[Frame] = decoded_frames(cap) if params.decode_ahead else frames_of(cap)
     try:
-        for gray in tqdm(frames, total=total, desc="track", unit="frame", leave=False, disable=None):
+        for frame in tqdm(frames, total=total, desc="track", unit="frame", leave=False, disable=None):
             regions = search.regions() if search is not None else None
-            dets, unk = detector.detect(gray, sizes, regions)
+            dets, unk = detector.detect(frame, sizes, regions)
+            if search is not None and regions is not None:
+                missing = search.missing(dets)
+                if missing:  # a marker left its window: a wider one, then the whole frame
+                    more, more_unk = detector.detect(frame, sizes, search.retry_regions(missing))
+                    dets += [d for d in more if d.marker_id in missing]
+                    unk += [u for u in more_unk if u not in unk]
+                    if not search.complete(dets, regions):
+                        dets, unk = detector.detect(frame, sizes)
             if search is not None:
-                if not search.complete(dets, regions):  # a marker left its region: look everywhere
-                    dets, unk = detector.detect(gray, sizes)
                 search.update(dets)
             for d in dets:
                 log = logs.setdefault(d.marker_id, MarkerLog([], [], [], []))

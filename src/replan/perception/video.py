@@ -1,9 +1,9 @@
 """Reading a video as a stream of frames (memory does not grow with its length).
 
-:func:`decoded_gray` decodes in a background thread into a small ring of reused buffers, so that
-decoding the next frame overlaps the work on this one (OpenCV releases the GIL while it decodes
-and while it detects) and no frame is allocated or copied beyond the decoder's own output and
-its conversion to grayscale.
+:func:`decoded_frames` decodes in a background thread into a small ring of reused buffers, so
+that decoding the next frame overlaps the work on this one (OpenCV releases the GIL while it
+decodes and while it detects). A :class:`Frame` keeps the decoder's own output and turns into
+grayscale only what is asked for: the whole frame, or just the regions a tracker searches.
 """
 
 from __future__ import annotations
@@ -61,40 +61,90 @@ def gray_frames(cap: cv2.VideoCapture) -> Iterator[np.ndarray]:
         yield img if img.ndim == 2 else cv2.cvtColor(img, cv2.COLOR_BGR2GRAY)
 
 
+class Frame:
+    """One decoded frame as the decoder gave it (BGR, or grayscale where the stream is), turned
+    into grayscale on demand: whole (once per frame, into a reused buffer) or one region at a time
+    (only those pixels, giving exactly the whole conversion's values there)."""
+
+    __slots__ = ("_buf", "_gray", "_image", "_whole")
+
+    def __init__(self, image: np.ndarray, gray_buf: np.ndarray | None = None) -> None:
+        self._image = image
+        self._buf = gray_buf
+        self._gray: np.ndarray | None = image if image.ndim == 2 else None
+        self._whole = image.ndim == 2
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        """Height and width [px]."""
+        return int(self._image.shape[0]), int(self._image.shape[1])
+
+    def gray(self) -> np.ndarray:
+        """The whole frame in grayscale (valid as long as the frame)."""
+        if not self._whole:
+            buf = self._buf if self._buf is not None and self._buf.shape == self.shape else None
+            self._gray = cv2.cvtColor(self._image, cv2.COLOR_BGR2GRAY, dst=buf)
+            self._buf = self._gray
+            self._whole = True
+        assert self._gray is not None
+        return self._gray
+
+    def gray_region(self, x0: int, y0: int, x1: int, y1: int) -> np.ndarray:
+        """The rectangle x0 <= x < x1, y0 <= y < y1 in grayscale."""
+        if self._whole:
+            assert self._gray is not None
+            return self._gray[y0:y1, x0:x1]
+        return cv2.cvtColor(self._image[y0:y1, x0:x1], cv2.COLOR_BGR2GRAY)
+
+    @property
+    def image(self) -> np.ndarray:
+        """The decoder's output (BGR, or grayscale)."""
+        return self._image
+
+    @property
+    def gray_buffer(self) -> np.ndarray | None:
+        """The grayscale buffer this frame owns (handed on to the next frame of its slot)."""
+        return self._buf
+
+
+def frames_of(cap: cv2.VideoCapture) -> Iterator[Frame]:
+    """Frames one at a time until the stream ends, into reused buffers (each valid until the next
+    one is asked for)."""
+    img: np.ndarray | None = None
+    gray: np.ndarray | None = None
+    while True:
+        ok, img = cap.read(img) if img is not None else cap.read()
+        if not ok or img is None:
+            return
+        frame = Frame(img, gray)
+        yield frame
+        gray = frame.gray_buffer
+
+
 _END = object()
 
 
-def decoded_gray(cap: cv2.VideoCapture, depth: int = 4) -> Iterator[np.ndarray]:
-    """Grayscale frames decoded ahead in a thread, ``depth`` frames at most.
+def decoded_frames(cap: cv2.VideoCapture, depth: int = 4) -> Iterator[Frame]:
+    """Frames decoded ahead in a thread, ``depth`` frames at most, into a ring of reused buffers.
 
-    Each frame yielded is a buffer that is reused: it stays valid until the next one is asked for
-    (copy it to keep it). Stopping the iteration early stops the thread."""
-    free: queue.Queue[np.ndarray | None] = queue.Queue()
+    Each frame yielded stays valid until the next one is asked for (copy what you keep).
+    Stopping the iteration early stops the thread."""
+    free: queue.Queue[tuple[np.ndarray | None, np.ndarray | None]] = queue.Queue()
     ready: queue.Queue[object] = queue.Queue(maxsize=depth)
     stop = threading.Event()
     for _ in range(depth + 2):
-        free.put(None)  # a slot; its buffer is allocated at the first frame
+        free.put((None, None))  # a slot: decoder buffer, grayscale buffer (allocated on first use)
 
     def decode() -> None:
-        bgr: np.ndarray | None = None
         try:
             while not stop.is_set():
-                buf = free.get()
+                img, gray = free.get()
                 if stop.is_set():
                     break
-                ok, img = cap.read(bgr) if bgr is not None else cap.read()
+                ok, img = cap.read(img) if img is not None else cap.read()
                 if not ok or img is None:
                     break
-                if img.ndim == 2:  # the decoder gives grayscale already
-                    gray = img.copy() if buf is None or buf.shape != img.shape else buf
-                    if gray is not img:
-                        np.copyto(gray, img)
-                else:
-                    bgr = img
-                    shape = img.shape[:2]
-                    gray = cv2.cvtColor(img, cv2.COLOR_BGR2GRAY, dst=buf if buf is not None and buf.shape == shape
-                                        else None)
-                ready.put(gray)
+                ready.put(Frame(img, gray))
         except Exception as exc:  # handed to the reader, raised there
             ready.put(exc)
             return
@@ -102,24 +152,35 @@ def decoded_gray(cap: cv2.VideoCapture, depth: int = 4) -> Iterator[np.ndarray]:
 
     thread = threading.Thread(target=decode, name="replan-decode", daemon=True)
     thread.start()
-    previous: np.ndarray | None = None
+    previous: Frame | None = None
     try:
         while True:
             item = ready.get()
             if previous is not None:
-                free.put(previous)
+                free.put((previous.image, previous.gray_buffer))
                 previous = None
             if item is _END:
                 return
             if isinstance(item, Exception):
                 raise PerceptionError(f"decoding the video failed: {item}") from item
-            assert isinstance(item, np.ndarray)
+            assert isinstance(item, Frame)
             previous = item
             yield item
     finally:
         stop.set()
-        free.put(None)
+        free.put((None, None))
         while thread.is_alive():
             with contextlib.suppress(queue.Empty):
                 ready.get(timeout=0.05)
             thread.join(timeout=0.05)
+
+
+def decoded_gray(cap: cv2.VideoCapture, depth: int = 4) -> Iterator[np.ndarray]:
+    """Grayscale frames decoded ahead in a thread (:func:`decoded_frames`, each converted whole);
+    each stays valid until the next one is asked for."""
+    frames = decoded_frames(cap, depth)
+    try:
+        for frame in frames:
+            yield frame.gray()
+    finally:
+        frames.close()
