@@ -93,42 +93,87 @@ def test_region_search_tracks_the_demo_as_the_whole_frame_does():
     np.testing.assert_allclose(fast.poses[v][:, :3, :3], whole.poses[v][:, :3, :3], rtol=0, atol=1e-3)
 
 
-def test_marker_search_regions_follow_the_markers_and_fall_back_to_the_frame():
-    from replan.perception.aruco import Detection, MarkerSearch
+def test_marker_search_windows_follow_each_marker_and_fall_back_to_the_frame():
+    from replan.perception.aruco import Detection, MarkerSearch, SearchWindow
 
     def det(mid, x, y, side=40.0):
         c = np.array([[x, y], [x + side, y], [x + side, y + side], [x, y + side]], np.float32)
         return Detection(mid, (np.eye(4), np.eye(4)), (0.1, 0.2), side * side, c)
 
-    search = MarkerSearch(1280, 720, margin=0.5, full_every=10, lost_frames=2)
+    def inside(region, x, y, side=40.0):
+        x0, y0, x1, y1 = region
+        return x0 < x and y0 < y and x1 > x + side and y1 > y + side
+
+    search = MarkerSearch(1280, 720, margin=0.5, pad_px=10, full_every=10)
     assert search.regions() is None  # nothing known yet: the whole frame
     search.update([det(1, 100, 100), det(2, 1000, 600)])
-    regions = search.regions()
-    assert regions is not None and len(regions) == 2
-    for (x0, y0, x1, y1), (x, y) in zip(sorted(regions), [(100, 100), (1000, 600)], strict=True):
-        assert x0 < x and y0 < y and x1 > x + 40 and y1 > y + 40 and (x1 - x0) < 120
-    assert not search.complete([det(1, 100, 100)], regions)  # marker 2 left its region
-    assert search.complete([det(1, 100, 100)], None)
-    search.update([det(1, 110, 100)])  # marker 2 is missing: the whole frame for lost_frames
-    assert search.regions() is None
-    search.update([det(1, 120, 100)])
-    assert search.regions() is None
-    search.update([det(1, 130, 100)])
-    regions = search.regions()  # then marker 1 ahead of its motion, and where 2 was last seen
-    assert regions is not None and any(x0 <= 1000 <= x1 and y0 <= 600 <= y1 for x0, y0, x1, y1 in regions)
-    assert any(x1 > 130 + 40 + 10 for _, _, x1, _ in regions)
+    windows = search.regions()
+    assert windows is not None and [w.marker_id for w in windows] == [1, 2]
+    assert all(isinstance(w, SearchWindow) for w in windows)
+    assert inside(windows[0].region, 100, 100) and inside(windows[1].region, 1000, 600)
+    x0, _, x1, _ = windows[0].region
+    assert x1 - x0 < 40 + 2 * (20 + 10) + 3  # the marker, half its size and 10 px on each side
+    search.update([det(1, 120, 100), det(2, 1000, 600)])  # marker 1 moves 20 px to the right
+    x0, _, x1, _ = search.regions()[0].region
+    assert x1 > 120 + 40 + 20 + 30 - 1 and x0 < 120 - 30 + 1  # ahead of its motion, and where it is
+    assert search.missing([det(2, 1000, 600)]) == [1]
+    assert not search.complete([det(2, 1000, 600)], windows) and search.complete([det(2, 1000, 600)], None)
+    wide = search.retry_regions([1])[0].region
+    assert wide[2] - wide[0] > x1 - x0  # a missed marker: a wider window
+    search.update([det(2, 1000, 600)])  # marker 1 went missing: looked for where it was last seen
+    windows = search.regions()
+    assert [w.marker_id for w in windows] == [2, 1]
+    assert inside(windows[1].region, 120, 100)
+    widths = []
+    for _ in range(5):  # its window grows while it stays missing, up to a limit
+        widths.append(windows[1].region[2] - windows[1].region[0])
+        search.update([det(2, 1000, 600)])
+        windows = search.regions() or windows
+    assert widths[1] > widths[0] and widths[-1] == widths[-2]
     search = MarkerSearch(1280, 720, full_every=10)
     whole = []
     for _ in range(25):  # with every marker in view, the whole frame every full_every frames
         whole.append(search.regions() is None)
         search.update([det(1, 130, 100)])
     assert [f for f, w in enumerate(whole) if w] == [0, 10, 20]
+    search.update([])
+    assert search.regions() is None  # no marker in view: the whole frame
+
+
+def test_unchanged_windows_reuse_their_detections_exactly():
+    """A window whose pixels equal the last frame's gives the same detections without detecting
+    again; one pixel changed, and it detects again."""
+    import cv2
+
+    from replan.perception.aruco import MarkerDetector, SearchWindow
+    from replan.perception.camera import DEFAULT_CAMERA
+
+    marker = cv2.aruco.generateImageMarker(cv2.aruco.getPredefinedDictionary(cv2.aruco.DICT_4X4_50), 2, 60)
+    gray = np.full((720, 1280), 230, np.uint8)
+    gray[300:360, 400:460] = marker
+    detector = MarkerDetector(DEFAULT_CAMERA)
+    window = [SearchWindow((350, 250, 510, 410), 2)]
+    first, _ = detector.detect(gray, {2: 0.05}, window)
+    calls = []
+    real = detector._region_detector
+
+    def counting(*args):
+        calls.append(args)
+        return real(*args)
+
+    detector._region_detector = counting
+    again, _ = detector.detect(gray.copy(), {2: 0.05}, window)
+    assert calls == [] and again[0] is first[0]
+    gray[255, 355] = 0  # one pixel in the window, far from the marker
+    changed, _ = detector.detect(gray, {2: 0.05}, window)
+    assert len(calls) == 1 and changed[0].marker_id == 2
+    np.testing.assert_array_equal(changed[0].corners_px, first[0].corners_px)
 
 
 def test_decoding_ahead_gives_the_frames_of_plain_decoding(tmp_path):
     import cv2
 
-    from replan.perception.video import decoded_gray, gray_frames, open_video
+    from replan.perception.video import decoded_frames, decoded_gray, gray_frames, open_video
 
     path = tmp_path / "v.avi"
     writer = cv2.VideoWriter(str(path), cv2.VideoWriter_fourcc(*"MJPG"), 30.0, (64, 48))
@@ -145,6 +190,11 @@ def test_decoding_ahead_gives_the_frames_of_plain_decoding(tmp_path):
     assert len(plain) == len(ahead) == 25
     for a, b in zip(plain, ahead, strict=True):
         np.testing.assert_array_equal(a, b)
+    cap, _ = open_video(path)
+    for frame, gray in zip(decoded_frames(cap, depth=2), plain, strict=True):
+        np.testing.assert_array_equal(frame.gray_region(5, 7, 40, 30), gray[7:30, 5:40])  # a region alone
+        np.testing.assert_array_equal(frame.gray(), gray)
+    cap.release()
     cap, _ = open_video(path)
     frames = decoded_gray(cap)
     next(frames)

@@ -10,6 +10,7 @@ markers, and the corners, that the whole frame would.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import NamedTuple
@@ -48,6 +49,10 @@ class Detection:
     """The four image corners (4, 2) [px], in ArUco order."""
 
 
+UNCHANGED_REGIONS_KEPT = 32
+"""How many searched regions (pixels and detections) are kept, to reuse when a region's pixels
+are the same in the next frame (a static object in a compressed video often is, bit for bit)."""
+
 Region = tuple[int, int, int, int]
 """A rectangle of the frame: x0, y0, x1, y1 [px], end exclusive."""
 
@@ -82,6 +87,9 @@ class MarkerDetector:
         self._dictionary = cv2.aruco.getPredefinedDictionary(DICTIONARIES[dictionary])
         self._detector = cv2.aruco.ArucoDetector(self._dictionary, params)
         self._region_detectors: dict[tuple[int, int], cv2.aruco.ArucoDetector] = {}
+        self._unchanged: dict[Region, tuple[np.ndarray, list[tuple[int, np.ndarray]]]] = {}
+        self._solved: dict[int, tuple[bytes, float, Detection]] = {}
+        self._object_points: dict[float, np.ndarray] = {}
         self.camera = camera
         self._K = camera.K
         self._dist = camera.dist
@@ -119,21 +127,31 @@ class MarkerDetector:
         own: set[int] = set()
         for window in regions:
             if isinstance(window, SearchWindow):
-                (x0, y0, x1, y1), owner = window.region, window.marker_id
+                region, owner = window.region, window.marker_id
             else:
-                (x0, y0, x1, y1), owner = window, None
+                region, owner = window, None
             if owner is not None and owner in own:
                 continue
+            x0, y0, x1, y1 = region
             crop = image.gray_region(x0, y0, x1, y1) if isinstance(image, Frame) else image[y0:y1, x0:x1]
-            corners, ids, _ = self._region_detector(frame_dim, max(x1 - x0, y1 - y0)).detectMarkers(crop)
-            if ids is None:
-                continue
-            for i, c in zip(ids.reshape(-1).tolist(), corners, strict=True):
+            last = self._unchanged.pop(region, None)
+            if last is not None and np.array_equal(last[0], crop):
+                markers = last[1]  # the same pixels as last time: the same detections
+            else:
+                corners, ids, _ = self._region_detector(frame_dim, max(x1 - x0, y1 - y0)).detectMarkers(crop)
+                offset = np.array([x0, y0], dtype=np.float32)
+                markers = [] if ids is None else [
+                    (i, c + offset) for i, c in zip(ids.reshape(-1).tolist(), corners, strict=True)]
+                last = (crop.copy(), markers)
+            self._unchanged[region] = last  # (last used last: the oldest go first)
+            for i, c in markers:
                 if i == owner:  # a marker's own window decides its corners
                     own.add(i)
-                    found[i] = c + np.array([x0, y0], dtype=np.float32)
+                    found[i] = c
                 elif i not in found:
-                    found[i] = c + np.array([x0, y0], dtype=np.float32)
+                    found[i] = c
+        while len(self._unchanged) > UNCHANGED_REGIONS_KEPT:
+            del self._unchanged[next(iter(self._unchanged))]
         return list(found.items())
 
     def detect(self, image: np.ndarray | Frame, sizes_m: dict[int, float],
@@ -149,10 +167,17 @@ class MarkerDetector:
             if size is None:
                 unknown.append(mid)
                 continue
+            key = c.tobytes()
+            solved = self._solved.get(mid)
+            if solved is not None and solved[0] == key and solved[1] == size:
+                out.append(solved[2])  # the same corners as in the last frame: the same poses
+                continue
             img_pts = np.asarray(c, dtype=np.float64).reshape(4, 2)
-            n, rvecs, tvecs, errs = cv2.solvePnPGeneric(
-                marker_object_points(size), img_pts, self._K, self._dist,
-                flags=cv2.SOLVEPNP_IPPE_SQUARE)
+            obj_pts = self._object_points.get(size)
+            if obj_pts is None:
+                obj_pts = self._object_points[size] = marker_object_points(size)
+            n, rvecs, tvecs, errs = cv2.solvePnPGeneric(obj_pts, img_pts, self._K, self._dist,
+                                                        flags=cv2.SOLVEPNP_IPPE_SQUARE)
             if n < 1:
                 continue
             poses = [_pose(rvecs[j], tvecs[j]) for j in range(n)]
@@ -160,8 +185,10 @@ class MarkerDetector:
             if n == 1:
                 poses.append(poses[0])
                 e.append(e[0])
-            out.append(Detection(mid, (poses[0], poses[1]), (e[0], e[1]),
-                                 float(abs(cv2.contourArea(img_pts.astype(np.float32)))), img_pts))
+            det = Detection(mid, (poses[0], poses[1]), (e[0], e[1]),
+                            float(abs(cv2.contourArea(img_pts.astype(np.float32)))), img_pts)
+            self._solved[mid] = (key, size, det)
+            out.append(det)
         return out, unknown
 
 
@@ -190,33 +217,34 @@ class MarkerSearch:
     gone_growth: float = 0.5
     gone_max: float = 1.5
     full_every: int = 30
-    _last: dict[int, np.ndarray] = field(default_factory=dict)
-    _gone: dict[int, np.ndarray] = field(default_factory=dict)
-    _prev: dict[int, np.ndarray] = field(default_factory=dict)
+    _bounds: dict[int, tuple[list[float], list[float]]] = field(default_factory=dict)
+    """Per marker in view, the x and the y of its last corners [px]."""
+    _gone: dict[int, tuple[list[float], list[float]]] = field(default_factory=dict)
+    _prev_bounds: dict[int, tuple[list[float], list[float]]] = field(default_factory=dict)
     _missing: dict[int, int] = field(default_factory=dict)
     _frame: int = 0
 
     def regions(self) -> list[SearchWindow] | None:
         """The windows to search in this frame, or None for the whole frame."""
-        if not self._last or self._frame % self.full_every == 0:
+        if not self._bounds or self._frame % self.full_every == 0:
             return None
-        windows = [SearchWindow(self._window(mid, self.margin, self.pad_px), mid) for mid in self._last]
-        for mid, c in self._gone.items():
-            lo, hi = c.min(axis=0), c.max(axis=0)
+        windows = [SearchWindow(self._window(mid, self.margin, self.pad_px), mid) for mid in self._bounds]
+        for mid, (xs, ys) in self._gone.items():
+            x0, x1, y0, y1 = min(xs), max(xs), min(ys), max(ys)
             grow = min(self.gone_max, self.margin + self.gone_growth * self._missing.get(mid, 0))
-            pad = grow * float(np.max(hi - lo)) + self.pad_px
-            windows.append(SearchWindow(self._clip(lo - pad, hi + pad), mid))
+            pad = grow * max(x1 - x0, y1 - y0) + self.pad_px
+            windows.append(SearchWindow(self._clip(x0 - pad, y0 - pad, x1 + pad, y1 + pad), mid))
         return windows
 
     def missing(self, detections: Sequence[Detection]) -> list[int]:
         """The markers of the previous frame that these detections lack."""
         seen = {d.marker_id for d in detections}
-        return [mid for mid in self._last if mid not in seen]
+        return [mid for mid in self._bounds if mid not in seen]
 
     def retry_regions(self, marker_ids: Sequence[int]) -> list[SearchWindow]:
         """Wider windows for markers their first window did not find."""
         return [SearchWindow(self._window(mid, self.retry_scale * self.margin, self.retry_scale * self.pad_px), mid)
-                for mid in marker_ids if mid in self._last]
+                for mid in marker_ids if mid in self._bounds]
 
     def complete(self, detections: Sequence[Detection], searched: Sequence[object] | None) -> bool:
         """Whether a search found every marker of the previous frame (else: search the whole frame)."""
@@ -224,35 +252,42 @@ class MarkerSearch:
 
     def update(self, detections: Sequence[Detection]) -> None:
         """Record this frame's detections (from the whole frame or the windows)."""
-        seen = {d.marker_id: d.corners_px for d in detections if d.corners_px is not None}
-        for mid in list(self._last) + list(self._missing):
+        seen: dict[int, tuple[list[float], list[float]]] = {}
+        for d in detections:
+            if d.corners_px is not None:
+                c = np.asarray(d.corners_px).reshape(4, 2)
+                seen[d.marker_id] = (c[:, 0].tolist(), c[:, 1].tolist())
+        for mid in list(self._bounds) + list(self._missing):
             if mid not in seen:
                 self._missing[mid] = self._missing.get(mid, 0) + 1
-                if mid in self._last:
-                    self._gone[mid] = self._last.pop(mid)
-        self._prev = {mid: self._last[mid] for mid in seen if mid in self._last}
+                if mid in self._bounds:
+                    self._gone[mid] = self._bounds.pop(mid)
+        self._prev_bounds = {mid: self._bounds[mid] for mid in seen if mid in self._bounds}
         for mid, c in seen.items():
-            self._last[mid] = c
+            self._bounds[mid] = c
             self._missing.pop(mid, None)
             self._gone.pop(mid, None)
         self._frame += 1
 
     def _window(self, mid: int, margin: float, pad_px: float) -> Region:
-        c = self._last[mid]
-        prev = self._prev.get(mid)
-        ahead = c + (c - prev) if prev is not None else c  # where it goes at its last speed
-        lo = np.minimum(c.min(axis=0), ahead.min(axis=0))
-        hi = np.maximum(c.max(axis=0), ahead.max(axis=0))
-        pad = margin * float(np.max(c.max(axis=0) - c.min(axis=0))) + pad_px
-        return self._clip(lo - pad, hi + pad)
+        xs, ys = self._bounds[mid]
+        prev = self._prev_bounds.get(mid)
+        x0, x1, y0, y1 = min(xs), max(xs), min(ys), max(ys)
+        pad = margin * max(x1 - x0, y1 - y0) + pad_px
+        if prev is not None:  # where it goes at its last speed
+            ax = [2 * x - p for x, p in zip(xs, prev[0], strict=True)]
+            ay = [2 * y - p for y, p in zip(ys, prev[1], strict=True)]
+            x0, x1, y0, y1 = min(x0, *ax), max(x1, *ax), min(y0, *ay), max(y1, *ay)
+        return self._clip(x0 - pad, y0 - pad, x1 + pad, y1 + pad)
 
-    def _clip(self, lo: np.ndarray, hi: np.ndarray) -> Region:
-        return (max(0, int(lo[0])), max(0, int(lo[1])), min(self.width, int(np.ceil(hi[0])) + 1),
-                min(self.height, int(np.ceil(hi[1])) + 1))
+    def _clip(self, x0: float, y0: float, x1: float, y1: float) -> Region:
+        return (max(0, int(x0)), max(0, int(y0)), min(self.width, math.ceil(x1) + 1),
+                min(self.height, math.ceil(y1) + 1))
 
 
 def _pose(rvec: np.ndarray, tvec: np.ndarray) -> Array:
-    T = np.eye(4)
-    T[:3, :3] = cv2.Rodrigues(np.asarray(rvec, dtype=np.float64))[0]
-    T[:3, 3] = np.asarray(tvec, dtype=np.float64).reshape(3)
+    T = np.zeros((4, 4))
+    T[:3, :3] = cv2.Rodrigues(rvec)[0]
+    T[:3, 3] = tvec.reshape(3)
+    T[3, 3] = 1.0
     return T

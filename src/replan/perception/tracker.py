@@ -8,6 +8,7 @@ fill short gaps (and gaps of bodies that did not move) and flag the rest.
 
 from __future__ import annotations
 
+import os
 from collections.abc import Callable, Iterator
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -47,7 +48,8 @@ class TrackerParams:
     """Detect each marker in a window ahead of its last motion, the whole frame when one is lost
     and every 30 frames (see ``perception.aruco.MarkerSearch``); False: the whole frame every frame."""
     decode_ahead: bool = True
-    """Decode the next frames in a thread while detecting in this one."""
+    """Decode the next frames in a thread while detecting in this one, where the process may run
+    on more than one CPU (on one, the thread would only cost: about 10 % more CPU time)."""
 
     def __post_init__(self) -> None:
         if self.max_gap_s < 0:
@@ -112,19 +114,18 @@ def track_markers(video: str | Path, catalog: Catalog, camera: CameraModel | Non
     n = 0
     total = info.n_frames if info.n_frames > 0 else None
     search = MarkerSearch(info.width, info.height) if params.search_regions else None
-    frames: Iterator[Frame] = decoded_frames(cap) if params.decode_ahead else frames_of(cap)
+    ahead = params.decode_ahead and _usable_cpus() > 1
+    frames: Iterator[Frame] = decoded_frames(cap) if ahead else frames_of(cap)
     try:
         for frame in tqdm(frames, total=total, desc="track", unit="frame", leave=False, disable=None):
             regions = search.regions() if search is not None else None
             dets, unk = detector.detect(frame, sizes, regions)
             if search is not None and regions is not None:
                 missing = search.missing(dets)
-                if missing:  # a marker left its window: a wider one, then the whole frame
+                if missing:  # a marker left its window, or is hidden: look in a wider one
                     more, more_unk = detector.detect(frame, sizes, search.retry_regions(missing))
                     dets += [d for d in more if d.marker_id in missing]
                     unk += [u for u in more_unk if u not in unk]
-                    if not search.complete(dets, regions):
-                        dets, unk = detector.detect(frame, sizes)
             if search is not None:
                 search.update(dets)
             for d in dets:
@@ -158,6 +159,13 @@ def track_markers(video: str | Path, catalog: Catalog, camera: CameraModel | Non
     T_cam_marker = _choose_marker_poses(logs, n, params.deg_per_px)
     return MarkerTracks(logs, T_cam_marker, n, info.fps, cam, tuple(warnings),
                         {"source": str(video), "width": info.width, "height": info.height})
+
+
+def _usable_cpus() -> int:
+    """The CPUs this process may run on."""
+    if hasattr(os, "sched_getaffinity"):
+        return len(os.sched_getaffinity(0))
+    return os.cpu_count() or 1
 
 
 def _catalog_markers(catalog: Catalog) -> str:
