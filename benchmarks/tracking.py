@@ -2,12 +2,16 @@
 
 Run: ``python -m benchmarks.tracking [--repeat 3]``. Measured in the same run, on one core
 (``cv2.setNumThreads(1)`` and the process pinned to one CPU), as the process's CPU time (so the
-figures hold on a busy machine; on one core the decode thread and the detector share it):
+figures hold on a busy machine), in ``--repeat`` rounds that each run every figure once, the best
+round of each reported (a neighbour's burst of load then hits all figures alike):
 
-- decode only: ``cv2.VideoCapture.read`` + grayscale of every frame (the decoder's rate);
+- decode only: ``cv2.VideoCapture.read`` + grayscale of every frame (the decoder's rate, the
+  issue's baseline); and, for reference, the decoder's BGR output alone (no grayscale: the floor
+  of any tracker that needs OpenCV's BGR-to-gray values);
 - detection only: whole-frame ArUco detection and pose solving on decoded frames held in memory
-  (what tracking cost per frame before it searched regions);
-- ``track_video`` with its defaults, and with the whole frame searched every frame.
+  (what tracking cost per frame before it searched windows);
+- ``track_video`` with its defaults (on one CPU it decodes in the same thread), and with the
+  whole frame searched every frame.
 
 Target: tracking at least 0.6x the decode-only rate on one core. Then the wall-clock rate with
 every core (the decode thread overlapping detection), which depends on the machine's load.
@@ -28,7 +32,7 @@ from replan.demos import default_demo
 from replan.perception import TrackerParams, track_video
 from replan.perception.aruco import MarkerDetector
 from replan.perception.camera import DEFAULT_CAMERA
-from replan.perception.video import gray_frames, open_video
+from replan.perception.video import frames_of, gray_frames, open_video
 
 LIMIT = 0.6
 """Tracking must run at least this fraction of the decode-only rate on one core."""
@@ -58,6 +62,12 @@ def main(argv: list[str] | None = None) -> list[Figure]:
         cap.release()
         return n
 
+    def decode_bgr() -> int:
+        cap, _ = open_video(files.video)
+        n = sum(1 for _ in frames_of(cap))
+        cap.release()
+        return n
+
     cap, info = open_video(files.video)
     held = [g.copy() for g, _ in zip(gray_frames(cap), range(120), strict=False)]
     cap.release()
@@ -76,21 +86,28 @@ def main(argv: list[str] | None = None) -> list[Figure]:
     if cpus is not None:
         os.sched_setaffinity(0, {min(cpus)})
     try:
-        rates = {}
-        for label, fn in (("decode only", decode), ("detection only (whole frame)", detect),
-                          ("track_video", track(TrackerParams())),
-                          ("track_video, whole frame every frame",
-                           track(TrackerParams(search_regions=False, decode_ahead=False)))):
-            t, n = _best(fn, args.repeat, time.process_time)
-            rates[label] = n / t
-            print(f"[1 core, CPU time] {label:38s} {n / t:7.0f} fps")
+        runs: dict[str, Callable[[], int]] = {
+            "decode only": decode, "decoder's BGR alone": decode_bgr,
+            "detection only (whole frame)": detect, "track_video": track(TrackerParams()),
+            "track_video, whole frame every frame": track(TrackerParams(search_regions=False))}
+        best = dict.fromkeys(runs, float("inf"))
+        frames = dict.fromkeys(runs, 0)
+        for _ in range(args.repeat):
+            for label, fn in runs.items():
+                t0 = time.process_time()
+                frames[label] = fn()
+                best[label] = min(best[label], time.process_time() - t0)
+        rates = {label: frames[label] / best[label] for label in runs}
+        for label, rate in rates.items():
+            print(f"[1 core, CPU time] {label:38s} {rate:7.0f} fps")
     finally:
         if cpus is not None:
             os.sched_setaffinity(0, cpus)
         cv2.setNumThreads(cv2.getNumberOfCPUs())
     dec, det, trk = rates["decode only"], rates["detection only (whole frame)"], rates["track_video"]
+    bgr = rates["decoder's BGR alone"]
     print(f"tracking = {trk / dec:.2f}x decode only (limit: at least {LIMIT:g}x), "
-          f"{trk / det:.2f}x detection only")
+          f"{trk / bgr:.2f}x the decoder's BGR alone, {trk / det:.2f}x detection only")
     t, n = _best(track(TrackerParams()), args.repeat, time.perf_counter)
     t_dec, _ = _best(decode, args.repeat, time.perf_counter)
     print(f"[{len(cpus) if cpus else '?'} cores, wall] track_video {n / t:.0f} fps, decode only {n / t_dec:.0f} fps "

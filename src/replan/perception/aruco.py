@@ -133,16 +133,17 @@ class MarkerDetector:
             if owner is not None and owner in own:
                 continue
             x0, y0, x1, y1 = region
-            crop = image.gray_region(x0, y0, x1, y1) if isinstance(image, Frame) else image[y0:y1, x0:x1]
+            pixels = (image.image if isinstance(image, Frame) else image)[y0:y1, x0:x1]  # as decoded
             last = self._unchanged.pop(region, None)
-            if last is not None and np.array_equal(last[0], crop):
+            if last is not None and cv2.norm(last[0], pixels, cv2.NORM_INF) == 0:
                 markers = last[1]  # the same pixels as last time: the same detections
             else:
+                crop = image.gray_region(x0, y0, x1, y1) if isinstance(image, Frame) else pixels
                 corners, ids, _ = self._region_detector(frame_dim, max(x1 - x0, y1 - y0)).detectMarkers(crop)
                 offset = np.array([x0, y0], dtype=np.float32)
                 markers = [] if ids is None else [
                     (i, c + offset) for i, c in zip(ids.reshape(-1).tolist(), corners, strict=True)]
-                last = (crop.copy(), markers)
+                last = (pixels.copy(), markers)
             self._unchanged[region] = last  # (last used last: the oldest go first)
             for i, c in markers:
                 if i == owner:  # a marker's own window decides its corners
