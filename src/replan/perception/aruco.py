@@ -201,13 +201,14 @@ class MarkerSearch:
     A window reaches ``margin`` marker sizes plus ``pad_px`` beyond the predicted corners (and the
     last ones): enough that ArUco, which groups every square candidate whose corners lie within
     about half a marker side of another's, sees in the window the candidates it sees in the whole
-    frame, so a window finds the corners the whole frame would. A marker missing from its window
-    is looked for in a window ``retry_scale`` times as wide, then in the whole frame (the caller
-    does that, in the same frame). A marker that stays missing is looked for where it was last
-    seen, in a window that grows by ``gone_growth`` sizes per frame up to ``gone_max`` sizes; the
-    whole frame is searched on the first frame, whenever no marker is in view, and every
-    ``full_every`` frames, which finds new markers and ones that come back far from where they
-    went missing (at most ``full_every`` frames late).
+    frame, so a window finds the corners the whole frame would (measured on the demos: smaller
+    windows find the hand marker in frames where the whole frame does not). A marker missing from
+    its window is looked for, in the same frame, in a window ``retry_scale`` times as wide
+    (:meth:`retry_regions`). A marker that stays missing is looked for where it was last seen, in
+    a window that grows by ``gone_growth`` sizes per frame up to ``gone_max`` sizes; the whole
+    frame is searched on the first frame, whenever no marker is in view, and every ``full_every``
+    frames, which finds new markers and ones that come back far from where they went missing (at
+    most ``full_every`` frames late).
     """
 
     width: int
