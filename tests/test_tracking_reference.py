@@ -93,10 +93,13 @@ def test_the_comparison_fails_when_poses_drift(reference):
         _assert_close("turned", turned, A)
 
 
-def test_whole_frame_tracking_matches_the_reference_too(reference):
-    """The whole-frame fallback (no region search, no decode thread) gives the same TrackSet."""
-    tracks = track_video(default_demo("pouring").video, Catalog.builtin(),
-                         params=TrackerParams(search_regions=False, decode_ahead=False))
+@pytest.mark.parametrize("params", [TrackerParams(search_regions=False, decode_ahead=False),
+                                    TrackerParams(decode_ahead=False)], ids=["whole frame", "one thread"])
+def test_whole_frame_and_single_thread_tracking_match_the_reference_too(reference, params):
+    """The whole-frame fallback (no window search, no decode thread), and the window search
+    without the decode thread (what one CPU gets), give the same TrackSet."""
+    tracks = track_video(default_demo("pouring").video, Catalog.builtin(), params=params)
     np.testing.assert_array_equal(tracks.valid, reference["pouring/valid"])
+    np.testing.assert_array_equal(tracks.observed, reference["pouring/observed"])
     v = tracks.valid
-    _assert_close("TrackSet, whole frame", tracks.poses[v], reference["pouring/poses"][v].astype(float))
+    _assert_close("TrackSet", tracks.poses[v], reference["pouring/poses"][v].astype(float))
