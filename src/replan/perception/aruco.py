@@ -135,6 +135,7 @@ class MarkerDetector:
             x0, y0, x1, y1 = region
             pixels = (image.image if isinstance(image, Frame) else image)[y0:y1, x0:x1]  # as decoded
             last = self._unchanged.pop(region, None)
+            markers: list[tuple[int, np.ndarray]]
             if last is not None and cv2.norm(last[0], pixels, cv2.NORM_INF) == 0:
                 markers = last[1]  # the same pixels as last time: the same detections
             else:
@@ -142,7 +143,7 @@ class MarkerDetector:
                 corners, ids, _ = self._region_detector(frame_dim, max(x1 - x0, y1 - y0)).detectMarkers(crop)
                 offset = np.array([x0, y0], dtype=np.float32)
                 markers = [] if ids is None else [
-                    (i, c + offset) for i, c in zip(ids.reshape(-1).tolist(), corners, strict=True)]
+                    (int(i), c + offset) for i, c in zip(ids.reshape(-1).tolist(), corners, strict=True)]
                 last = (pixels.copy(), markers)
             self._unchanged[region] = last  # (last used last: the oldest go first)
             for i, c in markers:
@@ -257,16 +258,16 @@ class MarkerSearch:
         seen: dict[int, tuple[list[float], list[float]]] = {}
         for d in detections:
             if d.corners_px is not None:
-                c = np.asarray(d.corners_px).reshape(4, 2)
-                seen[d.marker_id] = (c[:, 0].tolist(), c[:, 1].tolist())
+                xy = np.asarray(d.corners_px).reshape(4, 2)
+                seen[d.marker_id] = (xy[:, 0].tolist(), xy[:, 1].tolist())
         for mid in list(self._bounds) + list(self._missing):
             if mid not in seen:
                 self._missing[mid] = self._missing.get(mid, 0) + 1
                 if mid in self._bounds:
                     self._gone[mid] = self._bounds.pop(mid)
         self._prev_bounds = {mid: self._bounds[mid] for mid in seen if mid in self._bounds}
-        for mid, c in seen.items():
-            self._bounds[mid] = c
+        for mid, bounds in seen.items():
+            self._bounds[mid] = bounds
             self._missing.pop(mid, None)
             self._gone.pop(mid, None)
         self._frame += 1

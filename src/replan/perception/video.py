@@ -11,7 +11,7 @@ from __future__ import annotations
 import contextlib
 import queue
 import threading
-from collections.abc import Iterator
+from collections.abc import Generator, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -124,7 +124,7 @@ def frames_of(cap: cv2.VideoCapture) -> Iterator[Frame]:
 _END = object()
 
 
-def decoded_frames(cap: cv2.VideoCapture, depth: int = 4) -> Iterator[Frame]:
+def decoded_frames(cap: cv2.VideoCapture, depth: int = 4) -> Generator[Frame, None, None]:
     """Frames decoded ahead in a thread, ``depth`` frames at most, into a ring of reused buffers.
 
     Each frame yielded stays valid until the next one is asked for (copy what you keep).
