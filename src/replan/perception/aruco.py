@@ -3,15 +3,17 @@
 A square marker seen small has two nearly equally good poses (the IPPE ambiguity); both are
 kept and the choice is made later over time (:mod:`replan.perception.cleanup`).
 
-Detection can run on regions of the frame only (:class:`MarkerSearch` chooses them around each
-marker's last corners); the detector's size limits are scaled so that a region finds exactly the
+Detection can run on regions of the frame only (:class:`MarkerSearch` chooses a window per
+marker, ahead of its motion); the detector's size limits are scaled so that a region finds the
 markers, and the corners, that the whole frame would.
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 import cv2
 import numpy as np
@@ -20,6 +22,7 @@ from replan.geometry import Array
 
 from .camera import CameraModel
 from .errors import PerceptionError
+from .video import Frame
 
 DICTIONARIES = {n: getattr(cv2.aruco, n) for n in dir(cv2.aruco) if n.startswith("DICT_")}
 CORNER_REFINEMENTS = {
@@ -46,8 +49,19 @@ class Detection:
     """The four image corners (4, 2) [px], in ArUco order."""
 
 
+UNCHANGED_REGIONS_KEPT = 32
+"""How many searched regions (pixels and detections) are kept, to reuse when a region's pixels
+are the same in the next frame (a static object in a compressed video often is, bit for bit)."""
+
 Region = tuple[int, int, int, int]
 """A rectangle of the frame: x0, y0, x1, y1 [px], end exclusive."""
+
+
+class SearchWindow(NamedTuple):
+    """A region searched for one marker (``marker_id``), or for any (None)."""
+
+    region: Region
+    marker_id: int | None
 
 
 def marker_object_points(size_m: float) -> np.ndarray:
@@ -73,6 +87,9 @@ class MarkerDetector:
         self._dictionary = cv2.aruco.getPredefinedDictionary(DICTIONARIES[dictionary])
         self._detector = cv2.aruco.ArucoDetector(self._dictionary, params)
         self._region_detectors: dict[tuple[int, int], cv2.aruco.ArucoDetector] = {}
+        self._unchanged: dict[Region, tuple[np.ndarray, list[tuple[int, np.ndarray]]]] = {}
+        self._solved: dict[int, tuple[bytes, float, Detection]] = {}
+        self._object_points: dict[float, np.ndarray] = {}
         self.camera = camera
         self._K = camera.K
         self._dist = camera.dist
@@ -96,39 +113,73 @@ class MarkerDetector:
             self._region_detectors[key] = cv2.aruco.ArucoDetector(self._dictionary, params)
         return self._region_detectors[key]
 
-    def _corners(self, gray: np.ndarray, regions: Sequence[Region] | None) -> list[tuple[int, np.ndarray]]:
+    def _corners(self, image: np.ndarray | Frame,
+                 regions: Sequence[Region | SearchWindow] | None) -> list[tuple[int, np.ndarray]]:
         if regions is None:
+            gray = image.gray() if isinstance(image, Frame) else image
             corners, ids, _ = self._detector.detectMarkers(gray)
             if ids is None:
                 return []
-            return [(int(i), c) for i, c in zip(np.asarray(ids, dtype=int).reshape(-1), corners, strict=True)]
-        frame_dim = max(gray.shape[:2])
+            return [(int(i), c) for i, c in zip(ids.reshape(-1).tolist(), corners, strict=True)]
+        height, width = image.shape[:2]
+        frame_dim = max(width, height)
         found: dict[int, np.ndarray] = {}
-        for x0, y0, x1, y1 in regions:
-            offset = np.array([x0, y0], dtype=np.float32)
-            crop = gray[y0:y1, x0:x1]
-            corners, ids, _ = self._region_detector(frame_dim, max(crop.shape[:2])).detectMarkers(crop)
-            if ids is None:
+        own: set[int] = set()
+        for window in regions:
+            if isinstance(window, SearchWindow):
+                region, owner = window.region, window.marker_id
+            else:
+                region, owner = window, None
+            if owner is not None and owner in own:
                 continue
-            for i, c in zip(np.asarray(ids, dtype=int).reshape(-1).tolist(), corners, strict=True):
-                found.setdefault(int(i), np.asarray(c, dtype=np.float32) + offset)
+            x0, y0, x1, y1 = region
+            pixels = (image.image if isinstance(image, Frame) else image)[y0:y1, x0:x1]  # as decoded
+            last = self._unchanged.pop(region, None)
+            markers: list[tuple[int, np.ndarray]]
+            if last is not None and cv2.norm(last[0], pixels, cv2.NORM_INF) == 0:
+                markers = last[1]  # the same pixels as last time: the same detections
+            else:
+                crop = image.gray_region(x0, y0, x1, y1) if isinstance(image, Frame) else pixels
+                corners, ids, _ = self._region_detector(frame_dim, max(x1 - x0, y1 - y0)).detectMarkers(crop)
+                offset = np.array([x0, y0], dtype=np.float32)
+                markers = [] if ids is None else [
+                    (int(i), c + offset) for i, c in zip(ids.reshape(-1).tolist(), corners, strict=True)]
+                last = (pixels.copy(), markers)
+            self._unchanged[region] = last  # (last used last: the oldest go first)
+            for i, c in markers:
+                if i == owner:  # a marker's own window decides its corners
+                    own.add(i)
+                    found[i] = c
+                elif i not in found:
+                    found[i] = c
+        while len(self._unchanged) > UNCHANGED_REGIONS_KEPT:
+            del self._unchanged[next(iter(self._unchanged))]
         return list(found.items())
 
-    def detect(self, gray: np.ndarray, sizes_m: dict[int, float],
-               regions: Sequence[Region] | None = None) -> tuple[list[Detection], list[int]]:
+    def detect(self, image: np.ndarray | Frame, sizes_m: dict[int, float],
+               regions: Sequence[Region | SearchWindow] | None = None) -> tuple[list[Detection], list[int]]:
         """Detections of the markers whose size is known, and the ids of the unknown ones, in the
-        whole frame or (``regions``) in those rectangles of it only."""
+        whole frame (a grayscale image or a decoded :class:`Frame`) or (``regions``) in those
+        rectangles of it only. A marker found in several regions takes its corners from its own
+        window (:class:`SearchWindow`), else from the first region that holds it."""
         out: list[Detection] = []
         unknown: list[int] = []
-        for mid, c in self._corners(gray, regions):
+        for mid, c in self._corners(image, regions):
             size = sizes_m.get(mid)
             if size is None:
                 unknown.append(mid)
                 continue
+            key = c.tobytes()
+            solved = self._solved.get(mid)
+            if solved is not None and solved[0] == key and solved[1] == size:
+                out.append(solved[2])  # the same corners as in the last frame: the same poses
+                continue
             img_pts = np.asarray(c, dtype=np.float64).reshape(4, 2)
-            n, rvecs, tvecs, errs = cv2.solvePnPGeneric(
-                marker_object_points(size), img_pts, self._K, self._dist,
-                flags=cv2.SOLVEPNP_IPPE_SQUARE)
+            obj_pts = self._object_points.get(size)
+            if obj_pts is None:
+                obj_pts = self._object_points[size] = marker_object_points(size)
+            n, rvecs, tvecs, errs = cv2.solvePnPGeneric(obj_pts, img_pts, self._K, self._dist,
+                                                        flags=cv2.SOLVEPNP_IPPE_SQUARE)
             if n < 1:
                 continue
             poses = [_pose(rvecs[j], tvecs[j]) for j in range(n)]
@@ -136,96 +187,110 @@ class MarkerDetector:
             if n == 1:
                 poses.append(poses[0])
                 e.append(e[0])
-            out.append(Detection(mid, (poses[0], poses[1]), (e[0], e[1]),
-                                 float(abs(cv2.contourArea(img_pts.astype(np.float32)))), img_pts))
+            det = Detection(mid, (poses[0], poses[1]), (e[0], e[1]),
+                            float(abs(cv2.contourArea(img_pts.astype(np.float32)))), img_pts)
+            self._solved[mid] = (key, size, det)
+            out.append(det)
         return out, unknown
 
 
 @dataclass
 class MarkerSearch:
-    """Where to look for the markers in the next frame: around each one's last corners.
+    """Where to look for the markers in the next frame: one window per marker, around where its
+    last two detections say it goes (constant velocity).
 
-    The whole frame is searched on the first frame, when a marker seen in the previous frame is
-    not found in its region (then again in that frame), for ``lost_frames`` frames after a marker
-    went missing, and every ``full_every`` frames. A missing marker is also looked for where it
-    was last seen, in a region that grows by half its size per frame missing (an occluded object
-    reappears there, a hand near there); one that comes back farther away is found by the next
-    whole-frame search, at most ``full_every`` frames late.
+    A window reaches ``margin`` marker sizes plus ``pad_px`` beyond the predicted corners (and the
+    last ones): enough that ArUco, which groups every square candidate whose corners lie within
+    about half a marker side of another's, sees in the window the candidates it sees in the whole
+    frame, so a window finds the corners the whole frame would (measured on the demos: smaller
+    windows find the hand marker in frames where the whole frame does not). A marker missing from
+    its window is looked for, in the same frame, in a window ``retry_scale`` times as wide
+    (:meth:`retry_regions`). A marker that stays missing is looked for where it was last seen, in
+    a window that grows by ``gone_growth`` sizes per frame up to ``gone_max`` sizes; the whole
+    frame is searched on the first frame, whenever no marker is in view, and every ``full_every``
+    frames, which finds new markers and ones that come back far from where they went missing (at
+    most ``full_every`` frames late).
     """
 
     width: int
     height: int
-    margin: float = 0.7
-    """Region margin around a marker's corners (and their last motion), in units of its size
-    (plus 8 px)."""
+    margin: float = 0.5
+    pad_px: float = 24.0
+    retry_scale: float = 2.0
+    gone_growth: float = 0.5
+    gone_max: float = 1.5
     full_every: int = 30
-    lost_frames: int = 2
-    _last: dict[int, np.ndarray] = field(default_factory=dict)
-    _gone: dict[int, np.ndarray] = field(default_factory=dict)
-    _prev: dict[int, np.ndarray] = field(default_factory=dict)
+    _bounds: dict[int, tuple[list[float], list[float]]] = field(default_factory=dict)
+    """Per marker in view, the x and the y of its last corners [px]."""
+    _gone: dict[int, tuple[list[float], list[float]]] = field(default_factory=dict)
+    _prev_bounds: dict[int, tuple[list[float], list[float]]] = field(default_factory=dict)
     _missing: dict[int, int] = field(default_factory=dict)
     _frame: int = 0
 
-    def regions(self) -> list[Region] | None:
-        """The regions to search in this frame, or None for the whole frame."""
-        if not self._last or self._frame % self.full_every == 0 or any(
-                0 < k <= self.lost_frames for k in self._missing.values()):
+    def regions(self) -> list[SearchWindow] | None:
+        """The windows to search in this frame, or None for the whole frame."""
+        if not self._bounds or self._frame % self.full_every == 0:
             return None
-        boxes = []
-        for mid, c in self._last.items():
-            prev = self._prev.get(mid)
-            moved = c + (c - prev) if prev is not None else c  # where it goes at its last speed
-            lo, hi = np.minimum(c, moved).min(axis=0), np.maximum(c, moved).max(axis=0)
-            pad = self.margin * float(np.max(hi - lo)) + 8.0
-            boxes.append([lo[0] - pad, lo[1] - pad, hi[0] + pad, hi[1] + pad])
-        for mid, c in self._gone.items():
-            lo, hi = c.min(axis=0), c.max(axis=0)  # a region that grows while it stays missing
-            pad = (2 * self.margin + 0.5 * self._missing.get(mid, 0)) * float(np.max(hi - lo)) + 8.0
-            boxes.append([lo[0] - pad, lo[1] - pad, hi[0] + pad, hi[1] + pad])
-        return _merge(boxes, self.width, self.height)
+        windows = [SearchWindow(self._window(mid, self.margin, self.pad_px), mid) for mid in self._bounds]
+        for mid, (xs, ys) in self._gone.items():
+            x0, x1, y0, y1 = min(xs), max(xs), min(ys), max(ys)
+            grow = min(self.gone_max, self.margin + self.gone_growth * self._missing.get(mid, 0))
+            pad = grow * max(x1 - x0, y1 - y0) + self.pad_px
+            windows.append(SearchWindow(self._clip(x0 - pad, y0 - pad, x1 + pad, y1 + pad), mid))
+        return windows
 
-    def complete(self, detections: Sequence[Detection], searched: Sequence[Region] | None) -> bool:
-        """Whether a region search found every marker of the previous frame (else: search again)."""
-        return searched is None or set(self._last) <= {d.marker_id for d in detections}
+    def missing(self, detections: Sequence[Detection]) -> list[int]:
+        """The markers of the previous frame that these detections lack."""
+        seen = {d.marker_id for d in detections}
+        return [mid for mid in self._bounds if mid not in seen]
+
+    def retry_regions(self, marker_ids: Sequence[int]) -> list[SearchWindow]:
+        """Wider windows for markers their first window did not find."""
+        return [SearchWindow(self._window(mid, self.retry_scale * self.margin, self.retry_scale * self.pad_px), mid)
+                for mid in marker_ids if mid in self._bounds]
+
+    def complete(self, detections: Sequence[Detection], searched: Sequence[object] | None) -> bool:
+        """Whether a search found every marker of the previous frame (else: search the whole frame)."""
+        return searched is None or not self.missing(detections)
 
     def update(self, detections: Sequence[Detection]) -> None:
-        """Record this frame's detections (from the whole frame or the regions)."""
-        seen = {d.marker_id: d.corners_px for d in detections if d.corners_px is not None}
-        for mid in list(self._last) + list(self._missing):
+        """Record this frame's detections (from the whole frame or the windows)."""
+        seen: dict[int, tuple[list[float], list[float]]] = {}
+        for d in detections:
+            if d.corners_px is not None:
+                xy = np.asarray(d.corners_px).reshape(4, 2)
+                seen[d.marker_id] = (xy[:, 0].tolist(), xy[:, 1].tolist())
+        for mid in list(self._bounds) + list(self._missing):
             if mid not in seen:
                 self._missing[mid] = self._missing.get(mid, 0) + 1
-                if mid in self._last:
-                    self._gone[mid] = self._last.pop(mid)
-        self._prev = {mid: self._last[mid] for mid in seen if mid in self._last}
-        for mid, c in seen.items():
-            self._last[mid] = c
+                if mid in self._bounds:
+                    self._gone[mid] = self._bounds.pop(mid)
+        self._prev_bounds = {mid: self._bounds[mid] for mid in seen if mid in self._bounds}
+        for mid, bounds in seen.items():
+            self._bounds[mid] = bounds
             self._missing.pop(mid, None)
             self._gone.pop(mid, None)
         self._frame += 1
 
+    def _window(self, mid: int, margin: float, pad_px: float) -> Region:
+        xs, ys = self._bounds[mid]
+        prev = self._prev_bounds.get(mid)
+        x0, x1, y0, y1 = min(xs), max(xs), min(ys), max(ys)
+        pad = margin * max(x1 - x0, y1 - y0) + pad_px
+        if prev is not None:  # where it goes at its last speed
+            ax = [2 * x - p for x, p in zip(xs, prev[0], strict=True)]
+            ay = [2 * y - p for y, p in zip(ys, prev[1], strict=True)]
+            x0, x1, y0, y1 = min(x0, *ax), max(x1, *ax), min(y0, *ay), max(y1, *ay)
+        return self._clip(x0 - pad, y0 - pad, x1 + pad, y1 + pad)
 
-def _merge(boxes: list[list[float]], width: int, height: int) -> list[Region]:
-    """Integer rectangles clipped to the frame, overlapping ones merged into their union."""
-    rects = [[max(0, int(b[0])), max(0, int(b[1])), min(width, int(np.ceil(b[2])) + 1),
-              min(height, int(np.ceil(b[3])) + 1)] for b in boxes]
-    merged = True
-    while merged:
-        merged = False
-        for i in range(len(rects)):
-            for j in range(i + 1, len(rects)):
-                a, b = rects[i], rects[j]
-                if a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]:
-                    rects[i] = [min(a[0], b[0]), min(a[1], b[1]), max(a[2], b[2]), max(a[3], b[3])]
-                    del rects[j]
-                    merged = True
-                    break
-            if merged:
-                break
-    return [(r[0], r[1], r[2], r[3]) for r in rects]
+    def _clip(self, x0: float, y0: float, x1: float, y1: float) -> Region:
+        return (max(0, int(x0)), max(0, int(y0)), min(self.width, math.ceil(x1) + 1),
+                min(self.height, math.ceil(y1) + 1))
 
 
 def _pose(rvec: np.ndarray, tvec: np.ndarray) -> Array:
-    T = np.eye(4)
-    T[:3, :3] = cv2.Rodrigues(np.asarray(rvec, dtype=np.float64))[0]
-    T[:3, 3] = np.asarray(tvec, dtype=np.float64).reshape(3)
+    T = np.zeros((4, 4))
+    T[:3, :3] = cv2.Rodrigues(rvec)[0]
+    T[:3, 3] = tvec.reshape(3)
+    T[3, 3] = 1.0
     return T

@@ -8,6 +8,7 @@ fill short gaps (and gaps of bodies that did not move) and flag the rest.
 
 from __future__ import annotations
 
+import os
 from collections.abc import Callable, Iterator
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -25,7 +26,7 @@ from .aruco import MarkerDetector, MarkerSearch
 from .camera import DEFAULT_CAMERA, CameraModel
 from .cleanup import choose_consistent, fill_gaps, reject_outliers
 from .errors import PerceptionError
-from .video import decoded_gray, gray_frames, open_video
+from .video import Frame, decoded_frames, frames_of, open_video
 
 Progress = Callable[[float], None]
 
@@ -44,10 +45,11 @@ class TrackerParams:
     deg_per_px: float = 10.0
     """IPPE choice: degrees of rotation jump worth one pixel of reprojection error."""
     search_regions: bool = True
-    """Detect each marker in a region around its last position, the whole frame when one is lost
-    and every second (see ``perception.aruco.MarkerSearch``); False: the whole frame every frame."""
+    """Detect each marker in a window ahead of its last motion, the whole frame when one is lost
+    and every 30 frames (see ``perception.aruco.MarkerSearch``); False: the whole frame every frame."""
     decode_ahead: bool = True
-    """Decode the next frames in a thread while detecting in this one."""
+    """Decode the next frames in a thread while detecting in this one, where the process may run
+    on more than one CPU (on one, the thread would only cost: about 10 % more CPU time)."""
 
     def __post_init__(self) -> None:
         if self.max_gap_s < 0:
@@ -55,16 +57,44 @@ class TrackerParams:
 
 
 @dataclass
-class _MarkerLog:
+class MarkerLog:
+    """Where one marker was detected: frame indices, both IPPE candidates ``T_cam_marker`` (best
+    first), their reprojection errors [px] and the marker's image area [px^2], per detection."""
+
     frames: list[int]
     poses: list[tuple[Array, Array]]
     errors: list[tuple[float, float]]
     areas: list[float]
 
 
+@dataclass(frozen=True)
+class MarkerTracks:
+    """The per-marker result of a video, before bodies and the world frame (:func:`track_markers`)."""
+
+    logs: dict[int, MarkerLog]
+    T_cam_marker: dict[int, Array]
+    """Per marker, (n_frames, 4, 4): the candidate chosen consistently over time; NaN where the
+    marker was not seen or its pose was rejected as a spike."""
+    n_frames: int
+    fps: float
+    camera: CameraModel
+    """The intrinsics used (scaled to the video's size where needed)."""
+    warnings: tuple[str, ...]
+    video_meta: dict[str, object]
+
+
 def track_video(video: str | Path, catalog: Catalog, camera: CameraModel | None = None,
                 params: TrackerParams = TrackerParams(), progress: Progress | None = None) -> TrackSet:
     """The TrackSet of a video; see the module docstring. Never loads the whole video."""
+    m = track_markers(video, catalog, camera, params, progress)
+    return _assemble(m.T_cam_marker, m.logs, catalog, m.n_frames, m.fps, m.camera, params,
+                     list(m.warnings), m.video_meta)
+
+
+def track_markers(video: str | Path, catalog: Catalog, camera: CameraModel | None = None,
+                  params: TrackerParams = TrackerParams(), progress: Progress | None = None) -> MarkerTracks:
+    """Every catalog marker's poses in the camera frame, frame by frame (the first half of
+    :func:`track_video`)."""
     cap, info = open_video(video)
     warnings: list[str] = []
     cam = camera or DEFAULT_CAMERA
@@ -79,22 +109,27 @@ def track_video(video: str | Path, catalog: Catalog, camera: CameraModel | None 
         cam = cam.scaled_to(info.width, info.height)
     sizes = {m.id: m.size_m for spec in catalog.objects.values() for m in spec.markers}
     detector = MarkerDetector(cam, params.dictionary, params.corner_refinement)
-    logs: dict[int, _MarkerLog] = {}
+    logs: dict[int, MarkerLog] = {}
     unknown: dict[int, list[int]] = {}
     n = 0
     total = info.n_frames if info.n_frames > 0 else None
     search = MarkerSearch(info.width, info.height) if params.search_regions else None
-    frames: Iterator[np.ndarray] = decoded_gray(cap) if params.decode_ahead else gray_frames(cap)
+    ahead = params.decode_ahead and _usable_cpus() > 1
+    frames: Iterator[Frame] = decoded_frames(cap) if ahead else frames_of(cap)
     try:
-        for gray in tqdm(frames, total=total, desc="track", unit="frame", leave=False, disable=None):
+        for frame in tqdm(frames, total=total, desc="track", unit="frame", leave=False, disable=None):
             regions = search.regions() if search is not None else None
-            dets, unk = detector.detect(gray, sizes, regions)
+            dets, unk = detector.detect(frame, sizes, regions)
+            if search is not None and regions is not None:
+                missing = search.missing(dets)
+                if missing:  # a marker left its window, or is hidden: look in a wider one
+                    more, more_unk = detector.detect(frame, sizes, search.retry_regions(missing))
+                    dets += [d for d in more if d.marker_id in missing]
+                    unk += [u for u in more_unk if u not in unk]
             if search is not None:
-                if not search.complete(dets, regions):  # a marker left its region: look everywhere
-                    dets, unk = detector.detect(gray, sizes)
                 search.update(dets)
             for d in dets:
-                log = logs.setdefault(d.marker_id, _MarkerLog([], [], [], []))
+                log = logs.setdefault(d.marker_id, MarkerLog([], [], [], []))
                 log.frames.append(n)
                 log.poses.append(d.poses)
                 log.errors.append(d.errors_px)
@@ -122,15 +157,22 @@ def track_video(video: str | Path, catalog: Catalog, camera: CameraModel | None 
         warnings.append(f"marker id {u} seen in {len(seen_in)} frames ({seen_in[0]}-{seen_in[-1]}) "
                         f"belongs to no catalog object; ignored")
     T_cam_marker = _choose_marker_poses(logs, n, params.deg_per_px)
-    return _assemble(T_cam_marker, logs, catalog, n, info.fps, cam, params, warnings,
-                     {"source": str(video), "width": info.width, "height": info.height})
+    return MarkerTracks(logs, T_cam_marker, n, info.fps, cam, tuple(warnings),
+                        {"source": str(video), "width": info.width, "height": info.height})
+
+
+def _usable_cpus() -> int:
+    """The CPUs this process may run on."""
+    if hasattr(os, "sched_getaffinity"):
+        return len(os.sched_getaffinity(0))
+    return os.cpu_count() or 1
 
 
 def _catalog_markers(catalog: Catalog) -> str:
     return ", ".join(f"{m.id} ({s.name})" for s in catalog.objects.values() for m in s.markers)
 
 
-def _choose_marker_poses(logs: dict[int, _MarkerLog], n: int, deg_per_px: float) -> dict[int, Array]:
+def _choose_marker_poses(logs: dict[int, MarkerLog], n: int, deg_per_px: float) -> dict[int, Array]:
     out: dict[int, Array] = {}
     for mid, log in logs.items():
         cands = np.array(log.poses)
@@ -159,7 +201,7 @@ def _robust_mean_pose(T: Array) -> Array:
     return out
 
 
-def _assemble(T_cam_marker: dict[int, Array], logs: dict[int, _MarkerLog], catalog: Catalog, n: int,
+def _assemble(T_cam_marker: dict[int, Array], logs: dict[int, MarkerLog], catalog: Catalog, n: int,
               fps: float, cam: CameraModel, params: TrackerParams, warnings: list[str],
               video_meta: dict[str, object]) -> TrackSet:
     # per body: the poses T_cam_body from its biggest visible marker in each frame
