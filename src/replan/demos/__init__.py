@@ -12,18 +12,20 @@ from typing import TYPE_CHECKING, Any
 if TYPE_CHECKING:
     from .errormodel import ErrorModel, Occlusion
     from .generate import DEFAULT_SEED, DemoFiles, cache_dir, default_demo, generate_demo
-    from .script import MULTI_STEP_TASKS, TASKS
+    from .script import MULTI_STEP_TASKS, MULTI_UNIT_TASKS, TASK_SUMMARIES, TASKS
     from .truth import GroundTruth, TrueKeyInstant, TruePlace, TrueUnit
 
 _WHERE = {
     "ErrorModel": "errormodel", "Occlusion": "errormodel",
     "DEFAULT_SEED": "generate", "DemoFiles": "generate", "cache_dir": "generate", "default_demo": "generate",
-    "generate_demo": "generate", "MULTI_STEP_TASKS": "script", "TASKS": "script",
+    "generate_demo": "generate", "MULTI_STEP_TASKS": "script", "MULTI_UNIT_TASKS": "script",
+    "TASK_SUMMARIES": "script", "TASKS": "script",
     "GroundTruth": "truth", "TrueKeyInstant": "truth", "TruePlace": "truth", "TrueUnit": "truth",
 }
 
 __all__ = [
-    "DEFAULT_SEED", "MULTI_STEP_TASKS", "TASKS", "DemoFiles", "ErrorModel", "GroundTruth", "Occlusion",
+    "DEFAULT_SEED", "MULTI_STEP_TASKS", "MULTI_UNIT_TASKS", "TASKS", "TASK_SUMMARIES",
+    "DemoFiles", "ErrorModel", "GroundTruth", "Occlusion",
     "TrueKeyInstant", "TruePlace", "TrueUnit", "cache_dir", "default_demo", "generate_demo",
 ]
 

@@ -86,7 +86,7 @@ def render_video(motion: DemoMotion, catalog: Catalog, camera: CameraModel, erro
                     continue
                 for m in specs[name].markers:
                     T_cam_marker = T_cam[name] @ T_body_marker(m)
-                    dz = motion.dz_error_m[k] if name == script.o_m else 0.0
+                    dz = float(motion.dz_error_m[name][k]) if name in motion.dz_error_m else 0.0
                     if errors.enabled:
                         T_cam_marker = _biased(T_cam_marker, R_world_cam, rng, errors, dz)
                     if errors.enabled and dz != 0.0:

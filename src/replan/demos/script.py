@@ -1,4 +1,5 @@
-"""The demonstration scripts: what the hand does in the cleaning and pouring demos.
+"""The demonstration scripts: what the hand does in the cleaning and pouring demos, and in the
+multi-unit demos (:class:`TaskSequence`: several grasp-move-release units one after the other).
 
 A script moves the manipulated object o_m through scripted key poses ``T_bkg_m`` (the pose of
 o_m's reference point frame in o_bkg's frame) with minimum-jerk moves and pauses; the hand
@@ -21,9 +22,21 @@ from replan.bt.payload import Vertical
 from replan.catalog import Catalog
 from replan.geometry import Array, make_pose, pose_from_euler
 
-TASKS = ("cleaning", "pouring", "sponge-wipe-return", "jug-pour-place")
+TASKS = ("cleaning", "pouring", "sponge-wipe-return", "jug-pour-place", "wipe-then-pour", "wipe-twice")
 MULTI_STEP_TASKS = ("sponge-wipe-return", "jug-pour-place")
 """The demos whose Interaction Unit ends by setting the object down (a Place step)."""
+MULTI_UNIT_TASKS = ("wipe-then-pour", "wipe-twice")
+"""The demos with several Interaction Units, one after the other (:class:`TaskSequence`)."""
+TASK_SUMMARIES = {
+    "cleaning": "one unit: wipe the tray with the sponge, let go (the paper's cleaning task)",
+    "pouring": "one unit: pour from the jug into the glass, keep holding it (the paper's pouring task)",
+    "sponge-wipe-return": "one unit: wipe the tray, set the sponge back where it was",
+    "jug-pour-place": "one unit: pour, set the jug down on the table's center mark",
+    "wipe-then-pour": "two units: wipe the tray and set the sponge back; pour and set the jug down beside the glass",
+    "wipe-twice": "two units: wipe the tray's bottom and set the sponge back; grasp it again, wipe its right "
+                  "part, set it back",
+}
+"""One line per task, for the CLI's help and the web page's list of demos."""
 
 
 @dataclass(frozen=True)
@@ -71,6 +84,32 @@ class TaskScript:
     place: tuple[str, str | None] | None = None
     """The scripted place step (``reference``, ``ip``): ``("start", None)`` = back where it was
     taken from, or an interaction point of an object; None: the unit ends without a place step."""
+    reach_s: float = 1.0
+    """How long the hand takes to reach o_m from where it rests [s]."""
+
+    @property
+    def units(self) -> tuple[TaskScript, ...]:
+        """A single-unit script is a sequence of one unit."""
+        return (self,)
+
+
+@dataclass(frozen=True)
+class TaskSequence:
+    """A demonstration of several Interaction Units, one after the other, in one scene.
+
+    Each unit is a :class:`TaskScript` (its o_m, o_bkg and the scene poses it uses); the hand
+    goes back to the unit's rest pose, stays there ``end_hold_s``, then reaches for the next
+    unit's o_m. An object used again starts where the previous unit left it, so a later unit's
+    ``T_world_m_start`` must be that pose; only the last unit may keep holding its object.
+    The camera is the sequence's own (``eye_world``, ``target_world``), not the units'."""
+
+    task: str
+    units: tuple[TaskScript, ...]
+    eye_world: Array
+    target_world: Array
+
+
+Script = TaskScript | TaskSequence
 
 
 def _hand_grip(offset_m: tuple[float, float, float]) -> Array:
@@ -213,5 +252,103 @@ def jug_pour_place_script(catalog: Catalog) -> TaskScript:
     )
 
 
+def _on(x: float, y: float, z: float, turn_deg: float) -> Array:
+    """A pose on a surface: at (x, y, z), turned about z by ``turn_deg``."""
+    return pose_from_euler(np.radians([0.0, 0.0, turn_deg]), [x, y, z])
+
+
+def _touching(ip: str) -> SemanticLabel:
+    return SemanticLabel(ip, "touching", "turning", 0)
+
+
+def _sponge_unit(task: str, T_world_tray: Array, start: Array, keys: tuple[KeyPose, ...],
+                 rest_xyz: tuple[float, float, float], reach_s: float = 1.0) -> TaskScript:
+    """Pick the sponge at ``start``, go above the tray's right-edge mid point, wipe through
+    ``keys`` in contact, carry it back to ``start``, hold it there still for 1.5 s, let go."""
+    return TaskScript(
+        task=task, o_m="sponge", o_bkg="tray", T_world_bkg=T_world_tray,
+        T_world_m_start=start, T_m_hand=_hand_grip((0.0, 0.055, 0.06)), T_world_hand_rest=_hand_grip(rest_xyz),
+        carry=((_on(0.24, 0.0, 0.19, 0.0), 1.3),), descent_s=1.0,
+        approach_pause_s=0.5, approach_T_bkg_m=_on(0.20, 0.0, 0.06, 0.0),
+        approach_label=SemanticLabel("right-edge mid point", "above", "turning", 0),
+        keys=keys, leave_T_world_body=start, leave_s=2.0, release=True, set_down_hold_s=1.5, end_hold_s=0.4,
+        place=(PLACE_START, None), eye_world=np.array([0.06, -0.40, 0.74]),
+        target_world=np.array([0.06, 0.17, 0.03]), reach_s=reach_s,
+    )
+
+
+def wipe_then_pour_script(catalog: Catalog) -> TaskSequence:
+    """Two units on one table. 1: pick the sponge, wipe the tray in contact (its center,
+    bottom-edge mid point, bottom-right corner), set it back where it was. 2: pick the jug, pour
+    into the glass (tilting -45 deg 5 cm above the right rim, which the error model shows below
+    it, then -84 deg), tilt it back upright high above the rim, set it down on the table beside
+    the glass (its spout over the glass's ``beside`` point), let go. The tray stands to the
+    right, the glass to the left."""
+    glass = catalog.get("glass").interaction_points
+    left, right, beside = (np.array(glass[ip]) for ip in ("left rim", "right rim", "beside"))
+    spout_m = np.array(catalog.get("jug").reference_point_m)
+    T_world_tray = make_pose(t=[0.17, 0.22, 0.04])
+    T_world_glass = make_pose(t=[-0.30, 0.22, 0.0])
+    sponge_start, jug_start = make_pose(t=[0.50, -0.08, 0.0]), make_pose(t=[-0.12, -0.07, 0.0])
+    wipe = (
+        KeyPose(_on(0.0, 0.0, 0.0, -3.0), 1.5, 0.8, _touching("center"), scrub=True),
+        KeyPose(_on(0.0, -0.15, 0.0, 2.0), 1.2, 0.7, _touching("bottom-edge mid point"), scrub=True),
+        KeyPose(_on(0.20, -0.15, 0.0, -2.0), 1.3, 0.7, _touching("bottom-right corner"), scrub=True),
+    )
+    sponge = _sponge_unit("wipe-then-pour", T_world_tray, sponge_start, wipe, (0.46, -0.20, 0.14))
+
+    def spout(p: Array, dz: float, tilt_deg: float) -> Array:
+        return pose_from_euler(np.radians([0.0, tilt_deg, 0.0]), p + [0.0, 0.0, dz])
+
+    pour = (  # the first pour pose looks 1.5 cm below the rim (the paper's wrong label)
+        KeyPose(spout(right, 0.05, -45.0), 1.5, 0.6, SemanticLabel("right rim", "above", "tilting", -45),
+                dz_error_m=-0.065, perceived_vertical="below"),
+        KeyPose(spout(right, 0.06, -84.0), 1.3, 0.7, SemanticLabel("right rim", "above", "tilting", -90)),
+        # upright again with the jug's base above the glass's rim
+        KeyPose(spout(right, 0.22, 0.0), 1.5, 0.6, SemanticLabel("right rim", "above", "tilting", 0)),
+    )
+    spout_at_start = np.linalg.solve(T_world_glass, jug_start @ np.append(spout_m, 1.0))[:3]
+    jug = TaskScript(
+        task="wipe-then-pour", o_m="jug", o_bkg="glass", T_world_bkg=T_world_glass,
+        T_world_m_start=jug_start, T_m_hand=_hand_grip((0.095, 0.0, 0.10)),
+        T_world_hand_rest=_hand_grip((-0.12, -0.12, 0.18)),
+        carry=((spout(spout_at_start, 0.28, 0.0), 0.8), (spout(left, 0.38, 0.0), 1.1)),
+        descent_s=1.0, approach_pause_s=0.5, approach_T_bkg_m=spout(left, 0.26, 0.0),
+        approach_label=SemanticLabel("left rim", "above", "tilting", 0),
+        keys=pour, leave_T_world_body=T_world_glass @ make_pose(t=beside - [spout_m[0], spout_m[1], 0.0]),
+        leave_s=2.0, release=True, set_down_hold_s=1.5, end_hold_s=0.4, place=("glass", "beside"),
+        eye_world=np.array([-0.02, -0.44, 0.78]), target_world=np.array([-0.02, 0.13, 0.13]), reach_s=1.6,
+    )
+    return TaskSequence("wipe-then-pour", (sponge, jug), eye_world=np.array([0.02, -0.62, 0.90]),
+                        target_world=np.array([0.02, 0.16, 0.08]))
+
+
+def wipe_twice_script(catalog: Catalog) -> TaskSequence:
+    """The same sponge in two units. 1: wipe the tray's bottom (center, bottom-edge mid point,
+    bottom-right corner), set the sponge back where it was, let go, rest. 2: grasp it again there,
+    wipe the tray's right part (top-right corner, center, right-edge mid point; the error model
+    shows the sponge 2.6 cm above the center), set it back, let go."""
+    del catalog
+    T_world_tray = make_pose(t=[-0.02, 0.22, 0.04])
+    start = make_pose(t=[0.37, 0.03, 0.0])
+    bottom = (
+        KeyPose(_on(0.0, 0.0, 0.0, -3.0), 1.5, 0.8, _touching("center"), scrub=True),
+        KeyPose(_on(0.0, -0.15, 0.0, 2.0), 1.2, 0.7, _touching("bottom-edge mid point"), scrub=True),
+        KeyPose(_on(0.20, -0.15, 0.0, -2.0), 1.3, 0.7, _touching("bottom-right corner"), scrub=True),
+    )
+    right = (  # the sponge's body stays off the tray's marker (near the top-edge mid point)
+        KeyPose(_on(0.20, 0.15, 0.0, 2.0), 1.5, 0.8, _touching("top-right corner"), scrub=True),
+        KeyPose(_on(0.0, 0.0, 0.0, -2.0), 1.3, 0.7, _touching("center"), scrub=True,
+                dz_error_m=0.026, perceived_vertical="above"),  # looks lifted off the tray
+        KeyPose(_on(0.20, 0.0, 0.0, 3.0), 1.2, 0.7, _touching("right-edge mid point"), scrub=True),
+    )
+    rest = (0.42, -0.10, 0.12)
+    units = (_sponge_unit("wipe-twice", T_world_tray, start, bottom, rest),
+             _sponge_unit("wipe-twice", T_world_tray, start, right, rest))
+    return TaskSequence("wipe-twice", units, eye_world=np.array([0.06, -0.40, 0.74]),
+                        target_world=np.array([0.06, 0.17, 0.03]))
+
+
 SCRIPTS = {"cleaning": cleaning_script, "pouring": pouring_script,
-           "sponge-wipe-return": sponge_wipe_return_script, "jug-pour-place": jug_pour_place_script}
+           "sponge-wipe-return": sponge_wipe_return_script, "jug-pour-place": jug_pour_place_script,
+           "wipe-then-pour": wipe_then_pour_script, "wipe-twice": wipe_twice_script}

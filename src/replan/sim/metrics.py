@@ -78,10 +78,10 @@ def trajectory_steps(trace: ExecutionTrace) -> list[PlanStep]:
 
 def contact_windows(trace: ExecutionTrace, rule: ContactRule) -> list[ContactWindow]:
     """The contact windows of the trace's trajectories (none for a pouring o_m)."""
-    if trace.pours:
-        return []
     out = []
     for step in trajectory_steps(trace):
+        if trace.object_pours(step.object):
+            continue
         targets = step.targets
         if rule.require_contact:
             touching = [t for t in targets if t.tp_index >= 2] or list(targets[-1:])
@@ -149,10 +149,11 @@ def wiped(trace: ExecutionTrace, reference: str, rule: ContactRule) -> tuple[flo
 
 
 def wiped_grid(trace: ExecutionTrace, reference: str, rule: ContactRule,
-               during: BoolArray | None = None) -> tuple[BoolArray, set[tuple[int, int]]]:
+               during: BoolArray | None = None, obj: str | None = None) -> tuple[BoolArray, set[tuple[int, int]]]:
     """What :func:`wiped` measures, as the covered points of ``reference``'s top-face grid (one
     per GRID_M square) and the set of 3x3 cells, over the samples in ``during`` (all: None), so
-    that several trajectories' coverage can be joined."""
+    that several trajectories' coverage can be joined; ``obj`` is the manipulated object that
+    wipes then (None: the trace's ``om``)."""
     k = trace.index_of(reference)
     sx, sy, _ = trace.static_sizes_m[k]
     mask = contact_mask(trace, reference, rule) & trace.grasped
@@ -160,12 +161,12 @@ def wiped_grid(trace: ExecutionTrace, reference: str, rule: ContactRule,
         mask = mask & during
     gx, gy = np.meshgrid(np.arange(-sx / 2 + GRID_M / 2, sx / 2, GRID_M),
                          np.arange(-sy / 2 + GRID_M / 2, sy / 2, GRID_M), indexing="ij")
-    if not mask.any() or trace.pours:
+    if not mask.any() or trace.object_pours(obj):
         return np.zeros(gx.size, bool), set()
     T_bkg_world = invert(trace.T_world(reference))
     grid = np.stack([gx.ravel(), gy.ravel()], axis=1)
     covered = np.zeros(len(grid), bool)
-    x0, x1, y0, y1 = trace.om_footprint_m
+    x0, x1, y0, y1 = trace.footprint_of(obj)
     centre_local = np.array([(x0 + x1) / 2, (y0 + y1) / 2, 0.0])
     cells: set[tuple[int, int]] = set()
     surface = SurfaceGrid(float(sx), float(sy))

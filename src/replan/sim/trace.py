@@ -39,6 +39,17 @@ class TargetRecord:
 
 
 @dataclass(frozen=True)
+class HeldObject:
+    """A manipulated object of the run: its bottom face relative to its TCP, in its own axes
+    (x_min, x_max, y_min, y_max) [m], and whether it carries liquid (a jug: any contact of it is
+    a collision, and it wipes nothing)."""
+
+    name: str
+    footprint_m: tuple[float, float, float, float]
+    pours: bool
+
+
+@dataclass(frozen=True)
 class PlanStep:
     """One executed node of the plan (depth-first index ``node_index``)."""
 
@@ -98,6 +109,23 @@ class ExecutionTrace:
     steps: tuple[PlanStep, ...]
     completed: bool
     failure: str | None = None
+    held_objects: tuple[HeldObject, ...] = ()
+    """Every manipulated object of the run (a plan with several Interaction Units moves several);
+    empty in a trace that only knows ``om``, whose footprint and ``pours`` then stand for all."""
+
+    def _held(self, obj: str | None) -> HeldObject | None:
+        name = obj or self.om
+        return next((h for h in self.held_objects if h.name == name), None)
+
+    def footprint_of(self, obj: str | None = None) -> tuple[float, float, float, float]:
+        """The footprint of manipulated object ``obj`` (None: ``om``), see :class:`HeldObject`."""
+        h = self._held(obj)
+        return self.om_footprint_m if h is None else h.footprint_m
+
+    def object_pours(self, obj: str | None = None) -> bool:
+        """Whether manipulated object ``obj`` (None: ``om``) carries liquid."""
+        h = self._held(obj)
+        return self.pours if h is None else h.pours
 
     @property
     def duration_s(self) -> float:
@@ -117,6 +145,7 @@ class ExecutionTrace:
             "objects": list(self.objects), "om": self.om, "om_footprint_m": list(self.om_footprint_m),
             "pours": self.pours, "completed": self.completed, "failure": self.failure,
             "steps": [asdict(s) for s in self.steps],
+            "held_objects": [asdict(h) for h in self.held_objects],
         }
         arrays = {name: getattr(self, name) for name in _ARRAYS}
         p = Path(path)
@@ -135,11 +164,13 @@ class ExecutionTrace:
                 for t in s["targets"])})
             for s in meta["steps"]
         )
+        held = tuple(HeldObject(h["name"], tuple(h["footprint_m"]), bool(h["pours"]))
+                     for h in meta.get("held_objects", ()))
         return cls(objects=tuple(meta["objects"]), om=meta["om"], om_footprint_m=tuple(meta["om_footprint_m"]),
                    pours=meta["pours"], steps=steps, completed=meta["completed"], failure=meta["failure"],
-                   **arrays)
+                   held_objects=held, **arrays)
 
 
 TRACE_FIELDS = tuple(f.name for f in fields(ExecutionTrace))
 
-__all__ = ["TRACE_FIELDS", "BoolArray", "ExecutionTrace", "IntArray", "PlanStep", "TargetRecord"]
+__all__ = ["TRACE_FIELDS", "BoolArray", "ExecutionTrace", "HeldObject", "IntArray", "PlanStep", "TargetRecord"]

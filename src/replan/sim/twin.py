@@ -32,7 +32,7 @@ from .errors import SimError
 from .motion import Motion, hold
 from .pouring import Jug, JugGeometry, PouringParams, landing_point
 from .scene import Scene, SceneObject, sensor_name
-from .trace import ExecutionTrace, PlanStep
+from .trace import ExecutionTrace, HeldObject, PlanStep
 
 
 @dataclass(frozen=True)
@@ -421,11 +421,9 @@ class TwinRobot:
         om = self._measured or ""
         footprint = (0.0, 0.0, 0.0, 0.0)
         if om:
-            spec = self.scene.held[self._held_names.index(om)].spec
-            sx, sy, _ = spec.body.size_m  # type: ignore[union-attr]
-            rx, ry, _ = spec.reference_point_m
-            footprint = (-sx / 2 - rx, sx / 2 - rx, -sy / 2 - ry, sy / 2 - ry)
+            footprint = _footprint(self.scene.held[self._held_names.index(om)].spec)
         caps = np.array([c[3] * 1e6 if c is not None else np.nan for c in self._containers])
+        held = tuple(HeldObject(o.name, _footprint(o.spec), bool(o.spec.fill_l)) for o in self.scene.held)
         return ExecutionTrace(
             t_s=s["t_s"], node=s["node"].astype(int), tp=s["tp"].astype(int), grasped=s["grasped"].astype(bool),
             p_des=s["p_des"], q_des=s["q_des"], p_act=s["p_act"], q_act=s["q_act"],
@@ -435,8 +433,15 @@ class TwinRobot:
             objects=tuple(self._static), T_world_static=np.stack([o.T_world_obj for o in self.scene.static]),
             static_sizes_m=np.array([o.spec.body.size_m for o in self.scene.static]),  # type: ignore[union-attr]
             capacity_ml=caps, om=om, om_footprint_m=footprint, pours=any(o.spec.fill_l for o in self.scene.held),
-            steps=steps, completed=completed, failure=failure,
+            steps=steps, completed=completed, failure=failure, held_objects=held,
         )
+
+
+def _footprint(spec: ObjectSpec) -> tuple[float, float, float, float]:
+    """A held object's bottom face relative to its TCP, in its axes (x_min, x_max, y_min, y_max) [m]."""
+    sx, sy, _ = spec.body.size_m  # type: ignore[union-attr]
+    rx, ry, _ = spec.reference_point_m
+    return (-sx / 2 - rx, sx / 2 - rx, -sy / 2 - ry, sy / 2 - ry)
 
 
 def _matrices(q: Array) -> Array:

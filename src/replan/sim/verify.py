@@ -63,7 +63,8 @@ def _wiped(trace: ExecutionTrace, windows: list[ContactWindow],
     cells: set[tuple[int, int]] = set()
     steps = {s.node_index: s for s in trace.steps}
     for w in windows:
-        grid, crossed = wiped_grid(trace, w.reference, rule, in_step(trace, steps[w.node_index]))
+        step = steps[w.node_index]
+        grid, crossed = wiped_grid(trace, w.reference, rule, in_step(trace, step), step.object)
         covered[w.reference] = covered[w.reference] | grid if w.reference in covered else grid
         cells |= crossed
     area = sum(g.size for g in covered.values())
@@ -71,12 +72,23 @@ def _wiped(trace: ExecutionTrace, windows: list[ContactWindow],
     return float(fraction), tuple(sorted(cells))
 
 
+def _held_at(trace: ExecutionTrace, t_s: float) -> str:
+    """The manipulated object of the plan step running at ``t_s`` (a plan with several units
+    moves several), else the trace's ``om``."""
+    for step in trace.steps:
+        if step.object and step.t_start_s - 1e-9 <= t_s <= step.t_end_s + 1e-9 and step.tag in _MOVING:
+            return step.object
+    return trace.om or "the object"
+
+
+_MOVING = ("Grasp", "ExecTrajectory", "Place")
+
+
 def evaluate(trace: ExecutionTrace, limits: Limits = Limits()) -> Report:
     """PASS or FAIL with reasons, and the metrics, from a trace."""
     rule = ContactRule(limits.contact_tol_m, limits.contact_height_m, limits.require_contact)
     reasons: list[Reason] = []
     dt = sample_dt(trace)
-    om = trace.om or "the object"
     if not trace.completed:
         reasons.append(Reason("execution", f"the plan did not run to the end: {trace.failure}", trace.duration_s))
 
@@ -97,13 +109,15 @@ def evaluate(trace: ExecutionTrace, limits: Limits = Limits()) -> Report:
         first = mine[0]
         total_s = sum(c.t_end_s - c.t_start_s for c in mine)
         more = f"; {len(mine)} contacts, {total_s:.1f} s in all" if len(mine) > 1 else ""
-        reasons.append(Reason("collision", f"the {om} hits the {obj} at t = {first.t_start_s:.1f} s (on the way to "
+        reasons.append(Reason("collision", f"the {_held_at(trace, first.t_start_s)} hits the {obj} at t = "
+                              f"{first.t_start_s:.1f} s (on the way to "
                               f"{_tp_text(first.tp_index)}), up to {max(c.peak_force_n for c in mine):.0f} N{more}",
                               first.t_start_s, first.tp_index))
 
     # contact with the o_bkg of each trajectory
     losses: list[tuple[float, float]] = []
     in_contact_s, peak, peak_t = 0.0, 0.0, None
+    pressed, pressed_t = 0.0, None  # the peak of the objects that may press (not a jug: its contacts are collisions)
     windows = contact_windows(trace, rule)
     for step in trace.steps:
         if step.tag != "ExecTrajectory" or step.reference not in trace.objects:
@@ -116,10 +130,13 @@ def evaluate(trace: ExecutionTrace, limits: Limits = Limits()) -> Report:
             i = int(np.argmax(np.where(mask, trace.force_n[:, k], -np.inf)))
             if trace.force_n[i, k] > peak:
                 peak, peak_t = float(trace.force_n[i, k]), float(trace.t_s[i])
+            if trace.force_n[i, k] > pressed and not trace.object_pours(step.object):
+                pressed, pressed_t = float(trace.force_n[i, k]), float(trace.t_s[i])
     for w in windows:
         inside = (trace.t_s >= w.t_start_s) & (trace.t_s <= w.t_end_s)
         off = inside & ~contact_mask(trace, w.reference, rule)
         reach = tp_reach_times(trace, w.node_index)
+        om = _held_at(trace, w.t_start_s)
         if not (inside & ~off).any():
             reasons.append(Reason("no_contact", f"the {om} never touches the {w.reference} between "
                                   f"TP{w.tp_first} and TP{w.tp_last}", w.t_start_s, w.tp_first))
@@ -133,10 +150,10 @@ def evaluate(trace: ExecutionTrace, limits: Limits = Limits()) -> Report:
                 reasons.append(Reason("contact_loss", f"the {om} loses contact with the {w.reference} for "
                                       f"{t1 - t0:.1f} s between TP{tp_a} and TP{tp_b} (t = {t0:.1f}-{t1:.1f} s)",
                                       t0, tp_a))
-    if peak > limits.force_limit_n and not trace.pours:  # a jug's contacts are collisions
-        tp = int(trace.tp[int(np.searchsorted(trace.t_s, peak_t))]) if peak_t is not None else None
-        reasons.append(Reason("force", f"peak force {peak:.0f} N at t = {peak_t:.1f} s ({_tp_text(tp)}) is above "
-                              f"the {limits.force_limit_n:.0f} N limit", peak_t, tp))
+    if pressed > limits.force_limit_n:  # a jug's contacts are collisions
+        tp = int(trace.tp[int(np.searchsorted(trace.t_s, pressed_t))]) if pressed_t is not None else None
+        reasons.append(Reason("force", f"peak force {pressed:.0f} N at t = {pressed_t:.1f} s ({_tp_text(tp)}) is "
+                              f"above the {limits.force_limit_n:.0f} N limit", pressed_t, tp))
 
     wiped_fraction, cells = _wiped(trace, windows, rule)
 
