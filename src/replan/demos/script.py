@@ -289,20 +289,20 @@ def wipe_then_pour_script(catalog: Catalog) -> TaskSequence:
     spout_m = np.array(catalog.get("jug").reference_point_m)
     T_world_tray = make_pose(t=[0.17, 0.22, 0.04])
     T_world_glass = make_pose(t=[-0.30, 0.22, 0.0])
-    sponge_start, jug_start = make_pose(t=[0.50, -0.08, 0.0]), make_pose(t=[-0.12, -0.07, 0.0])
+    sponge_start, jug_start = make_pose(t=[0.45, -0.10, 0.0]), make_pose(t=[-0.12, -0.07, 0.0])
     wipe = (
         KeyPose(_on(0.0, 0.0, 0.0, -3.0), 1.5, 0.8, _touching("center"), scrub=True),
         KeyPose(_on(0.0, -0.15, 0.0, 2.0), 1.2, 0.7, _touching("bottom-edge mid point"), scrub=True),
         KeyPose(_on(0.20, -0.15, 0.0, -2.0), 1.3, 0.7, _touching("bottom-right corner"), scrub=True),
     )
-    sponge = _sponge_unit("wipe-then-pour", T_world_tray, sponge_start, wipe, (0.46, -0.20, 0.14))
+    sponge = _sponge_unit("wipe-then-pour", T_world_tray, sponge_start, wipe, (0.40, -0.22, 0.14))
 
     def spout(p: Array, dz: float, tilt_deg: float) -> Array:
         return pose_from_euler(np.radians([0.0, tilt_deg, 0.0]), p + [0.0, 0.0, dz])
 
-    pour = (  # the first pour pose looks 1.5 cm below the rim (the paper's wrong label)
+    pour = (  # the first pour pose looks 2.5 cm below the rim (the paper's wrong label)
         KeyPose(spout(right, 0.05, -45.0), 1.5, 0.6, SemanticLabel("right rim", "above", "tilting", -45),
-                dz_error_m=-0.065, perceived_vertical="below"),
+                dz_error_m=-0.075, perceived_vertical="below"),
         KeyPose(spout(right, 0.06, -84.0), 1.3, 0.7, SemanticLabel("right rim", "above", "tilting", -90)),
         # upright again with the jug's base above the glass's rim
         KeyPose(spout(right, 0.22, 0.0), 1.5, 0.6, SemanticLabel("right rim", "above", "tilting", 0)),
@@ -319,8 +319,8 @@ def wipe_then_pour_script(catalog: Catalog) -> TaskSequence:
         leave_s=2.0, release=True, set_down_hold_s=1.5, end_hold_s=0.4, place=("glass", "beside"),
         eye_world=np.array([-0.02, -0.44, 0.78]), target_world=np.array([-0.02, 0.13, 0.13]), reach_s=1.6,
     )
-    return TaskSequence("wipe-then-pour", (sponge, jug), eye_world=np.array([0.02, -0.62, 0.90]),
-                        target_world=np.array([0.02, 0.16, 0.08]))
+    return TaskSequence("wipe-then-pour", (sponge, jug), eye_world=np.array([0.04, -0.62, 0.80]),
+                        target_world=np.array([0.04, 0.10, 0.10]))
 
 
 def wipe_twice_script(catalog: Catalog) -> TaskSequence:

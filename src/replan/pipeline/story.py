@@ -41,6 +41,10 @@ MULTI_STEP_REQUESTS: dict[str, tuple[str, ...]] = {
     # passes as extracted and is made a contact wipe; the pouring one overflows, as the paper's.
     "sponge-wipe-return": ("The task is to clean the tray with the sponge.",),
     "jug-pour-place": ("Tilt the jug back when you have finished pouring.", "Please pour less water."),
+    # The multi-unit demos: the vision plan fails where the error model lies (the jug's pour
+    # pose looks below the rim; the sponge looks lifted off the tray once), one request fixes it.
+    "wipe-then-pour": ("Pour the water without touching the glass.",),
+    "wipe-twice": ("The task is to clean the tray with the sponge.",),
 }
 STORY_TASKS = TASKS + tuple(MULTI_STEP_REQUESTS)
 """Every task ``run_task`` can tell; ``replan demo`` runs :data:`TASKS` unless told otherwise."""
@@ -87,10 +91,16 @@ def _verify(plan: BehaviorTree, catalog: Catalog, layout: Layout) -> tuple[Repor
 
 
 def demo_layout(demo: DemoFiles) -> Layout:
-    """The twin's layout with the demo's background object where the demo had it (a multi-step
-    demo sets the jug down on the table's centre, where the twin's default stands the glass)."""
+    """The twin's layout with the demo's background objects where the demo had them (a multi-step
+    demo sets the jug down on the table's centre, where the twin's default stands the glass); a
+    demo of several Interaction Units also starts each manipulated object where the demo did
+    (several objects share its table, so the twin's default spots would put one in another's way)."""
     truth = demo.truth()
-    return Layout(poses={truth.o_bkg: demo.true_tracks().pose(truth.o_bkg)[0]})
+    names = [u.o_bkg for u in truth.units]
+    if len(truth.units) > 1:
+        names += [u.o_m for u in truth.units]
+    tracks = demo.true_tracks()
+    return Layout(poses={name: tracks.pose(name)[0] for name in dict.fromkeys(names)})
 
 
 def run_task(

@@ -31,6 +31,8 @@ class SegmentationParams:
     """An object that never moves this far during an interaction was not moved by the hand [m]."""
     release_distance_m: float = 0.05
     """The hand released o_m when their distance changes this much after the interaction [m]."""
+    release_turn_deg: float = 20.0
+    """... while o_m stays put: it moves less than ``min_motion_m`` and turns less than this [deg]."""
     smooth_frames: int = 15
     """Moving-average length of the smoothed MI(t) whose minima are key instants [frames]."""
     min_prominence_bits: float = 1.0

@@ -82,7 +82,7 @@ def segment_with_signals(tracks: TrackSet, catalog: Catalog,
     for obj in objects:
         p_obj = fill_nan(tracks.position(obj))
         mi[obj] = hand_object_mi(p_hand, p_obj, params.window, params.bin_m)
-        found += find_units(obj, mi[obj], p_hand, p_obj, fps, params)
+        found += find_units(obj, mi[obj], p_hand, p_obj, fps, params, tracks.pose(obj)[:, :3, :3])
     units = resolve_overlaps(found)
     if not units:
         peaks = ", ".join(f"{o} (max {np.nanmax(np.nan_to_num(mi[o])):.1f} bits)" for o in objects)

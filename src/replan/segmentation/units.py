@@ -24,27 +24,44 @@ class InteractionUnit:
     mean_mi_bits: float
 
 
-def released_between(p_hand: Array, p_obj: Array, a: int, b: int, params: SegmentationParams) -> bool:
+def released_between(p_hand: Array, p_obj: Array, a: int, b: int, params: SegmentationParams,
+                     R_obj: Array | None = None) -> bool:
     """Whether the hand let go of the object in frames ``a..b``: the hand moved away by
     ``release_distance_m`` while the object stayed within ``min_motion_m`` of where it was at
-    ``a``. (A distance test alone would be fooled by a marker's depth error on the object.)"""
+    ``a`` and, given its (N, 3, 3) rotations ``R_obj``, turned less than ``release_turn_deg``
+    from how it was at ``a``. (A distance test alone would be fooled by a marker's depth error on
+    the object; a position test alone by a held object turned about a point near its origin, a
+    jug tilted back upright about its spout. Frames whose rotation is unknown (NaN) count as
+    unturned.)"""
     if b <= a:
         return False
     dh = np.linalg.norm(p_hand[a:b + 1] - p_hand[a], axis=1)
     do = np.linalg.norm(p_obj[a:b + 1] - p_obj[a], axis=1)
-    return bool(np.any((dh > params.release_distance_m) & (do < params.min_motion_m)))
+    still = do < params.min_motion_m
+    if R_obj is not None:
+        turn = turned_deg(R_obj[a:b + 1], R_obj[a])
+        still &= ~(turn >= params.release_turn_deg)  # NaN: unknown, not turned
+    return bool(np.any((dh > params.release_distance_m) & still))
+
+
+def turned_deg(R: Array, R_ref: Array) -> Array:
+    """(N,) angle [deg] of each rotation in ``R`` (N, 3, 3) relative to ``R_ref`` (NaN stays NaN)."""
+    cos = (np.einsum("nij,ij->n", R, R_ref) - 1.0) / 2.0  # trace(R_ref^T R) = 1 + 2 cos(angle)
+    with np.errstate(invalid="ignore"):
+        return np.asarray(np.degrees(np.arccos(np.clip(cos, -1.0, 1.0))), dtype=float)
 
 
 def find_units(obj: str, mi: Array, p_hand: Array, p_obj: Array, fps: float,
-               params: SegmentationParams) -> list[InteractionUnit]:
+               params: SegmentationParams, R_obj: Array | None = None) -> list[InteractionUnit]:
     """The units of one object: runs of MI > ``mi_on_bits`` long enough, merged while the hand
-    keeps holding the object, in which the object moved."""
+    keeps holding the object (:func:`released_between`, with the object's rotations ``R_obj``
+    when known), in which the object moved."""
     on = np.nan_to_num(mi) > params.mi_on_bits
     min_len = max(1, round(params.min_interaction_s * fps))
     cand = [(a, b) for a, b in runs(on) if b - a + 1 >= min_len]
     merged: list[list[int]] = []
     for a, b in cand:
-        if merged and not released_between(p_hand, p_obj, merged[-1][1], a, params):
+        if merged and not released_between(p_hand, p_obj, merged[-1][1], a, params, R_obj):
             merged[-1][1] = b
             continue
         merged.append([a, b])
@@ -55,7 +72,7 @@ def find_units(obj: str, mi: Array, p_hand: Array, p_obj: Array, fps: float,
         if np.nanmax(np.linalg.norm(seg - seg[0], axis=1)) < params.min_motion_m:
             continue
         stop = merged[i + 1][0] if i + 1 < len(merged) else n - 1
-        released = released_between(p_hand, p_obj, b, stop, params)
+        released = released_between(p_hand, p_obj, b, stop, params, R_obj)
         out.append(InteractionUnit(obj, int(a), int(b), released, float(np.nanmean(mi[a:b + 1]))))
     return out
 
