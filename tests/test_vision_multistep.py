@@ -194,7 +194,8 @@ def test_demos_generate_options_are_checked(tmp_path, capsys):
 
     out = str(tmp_path / "d")
     for args, why in ((["--task", "sponge-wipe"], "invalid choice: 'sponge-wipe' (choose from 'cleaning', "
-                                                  "'pouring', 'sponge-wipe-return', 'jug-pour-place')"),
+                                                  "'pouring', 'sponge-wipe-return', 'jug-pour-place', "
+                                                  "'wipe-then-pour', 'wipe-twice')"),
                       (["--task", "jug-pour-place", "--width", "100"], "must be between 320 and 3840")):
         with pytest.raises(SystemExit) as exc:
             main(["demos", "generate", *args, "-o", out])

@@ -157,11 +157,12 @@ def cmd_extract(args: argparse.Namespace) -> int:
 def register(sub: Any) -> None:
     demos = sub.add_parser("demos", help="synthetic demonstration videos with ground truth")
     dsub = demos.add_subparsers(dest="demos_command", metavar="ACTION", required=True)
-    tasks = Deferred("replan.demos.script", "TASKS")
+    tasks = Deferred("replan.demos.tasks", "TASKS")
+    from replan.demos.tasks import TASK_SUMMARIES  # names and one line each, no heavy import
+
     g = dsub.add_parser("generate", help="render a demo video, its ground truth and camera")
     g.add_argument("--task", required=True, choices=tasks, metavar="TASK",
-                   help="cleaning, pouring (one grasp-move-release each, as in the paper); "
-                        "sponge-wipe-return, jug-pour-place (multi-step: pick, act, set down)")
+                   help="; ".join(f"{name}: {what}" for name, what in TASK_SUMMARIES.items()).replace("%", "%%"))
     g.add_argument("--seed", type=seed, default=0, help="random seed (0 to 2^32 - 1)")
     g.add_argument("-o", "--output", required=True, metavar="DIR")
     g.add_argument("--no-errors", action="store_true", help="turn the perception-error model off")

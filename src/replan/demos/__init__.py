@@ -12,14 +12,14 @@ from typing import TYPE_CHECKING, Any
 if TYPE_CHECKING:
     from .errormodel import ErrorModel, Occlusion
     from .generate import DEFAULT_SEED, DemoFiles, cache_dir, default_demo, generate_demo
-    from .script import MULTI_STEP_TASKS, MULTI_UNIT_TASKS, TASK_SUMMARIES, TASKS
+    from .tasks import MULTI_STEP_TASKS, MULTI_UNIT_TASKS, TASK_SUMMARIES, TASKS
     from .truth import GroundTruth, TrueKeyInstant, TruePlace, TrueUnit
 
 _WHERE = {
     "ErrorModel": "errormodel", "Occlusion": "errormodel",
     "DEFAULT_SEED": "generate", "DemoFiles": "generate", "cache_dir": "generate", "default_demo": "generate",
-    "generate_demo": "generate", "MULTI_STEP_TASKS": "script", "MULTI_UNIT_TASKS": "script",
-    "TASK_SUMMARIES": "script", "TASKS": "script",
+    "generate_demo": "generate", "MULTI_STEP_TASKS": "tasks", "MULTI_UNIT_TASKS": "tasks",
+    "TASK_SUMMARIES": "tasks", "TASKS": "tasks",
     "GroundTruth": "truth", "TrueKeyInstant": "truth", "TruePlace": "truth", "TrueUnit": "truth",
 }
 

@@ -22,21 +22,7 @@ from replan.bt.payload import Vertical
 from replan.catalog import Catalog
 from replan.geometry import Array, make_pose, pose_from_euler
 
-TASKS = ("cleaning", "pouring", "sponge-wipe-return", "jug-pour-place", "wipe-then-pour", "wipe-twice")
-MULTI_STEP_TASKS = ("sponge-wipe-return", "jug-pour-place")
-"""The demos whose Interaction Unit ends by setting the object down (a Place step)."""
-MULTI_UNIT_TASKS = ("wipe-then-pour", "wipe-twice")
-"""The demos with several Interaction Units, one after the other (:class:`TaskSequence`)."""
-TASK_SUMMARIES = {
-    "cleaning": "one unit: wipe the tray with the sponge, let go (the paper's cleaning task)",
-    "pouring": "one unit: pour from the jug into the glass, keep holding it (the paper's pouring task)",
-    "sponge-wipe-return": "one unit: wipe the tray, set the sponge back where it was",
-    "jug-pour-place": "one unit: pour, set the jug down on the table's center mark",
-    "wipe-then-pour": "two units: wipe the tray and set the sponge back; pour and set the jug down beside the glass",
-    "wipe-twice": "two units: wipe the tray's bottom and set the sponge back; grasp it again, wipe its right "
-                  "part, set it back",
-}
-"""One line per task, for the CLI's help and the web page's list of demos."""
+from .tasks import MULTI_STEP_TASKS, MULTI_UNIT_TASKS, TASK_SUMMARIES, TASKS
 
 
 @dataclass(frozen=True)
@@ -348,6 +334,9 @@ def wipe_twice_script(catalog: Catalog) -> TaskSequence:
     return TaskSequence("wipe-twice", units, eye_world=np.array([0.06, -0.40, 0.74]),
                         target_world=np.array([0.06, 0.17, 0.03]))
 
+
+__all__ = ["MULTI_STEP_TASKS", "MULTI_UNIT_TASKS", "SCRIPTS", "TASKS", "TASK_SUMMARIES", "KeyPose", "Script",
+           "TaskScript", "TaskSequence"]
 
 SCRIPTS = {"cleaning": cleaning_script, "pouring": pouring_script,
            "sponge-wipe-return": sponge_wipe_return_script, "jug-pour-place": jug_pour_place_script,

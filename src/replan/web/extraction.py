@@ -39,9 +39,10 @@ DEMO_DESCRIPTIONS = {
 
 
 def demos() -> list[dict[str, str]]:
-    from replan.demos import TASKS
+    from replan.demos import TASK_SUMMARIES, TASKS
 
-    return [{"name": t, "description": DEMO_DESCRIPTIONS.get(t, "synthetic demonstration")} for t in TASKS]
+    return [{"name": t, "description": DEMO_DESCRIPTIONS.get(t, f"synthetic video, {TASK_SUMMARIES[t]}")}
+            for t in TASKS]
 
 
 def _stage_progress(report: Report) -> Any:
