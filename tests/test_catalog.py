@@ -13,7 +13,7 @@ def test_builtin_objects_have_the_papers_ip_names():
     c = Catalog.builtin()
     assert {"hand", "table", "tray", "sponge", "glass", "jug"} <= set(c.names)
     assert set(c.ip_names("tray")) == PAPER_TRAY_IPS
-    assert set(c.ip_names("glass")) == {"left rim", "right rim", "center"}
+    assert set(c.ip_names("glass")) == {"left rim", "right rim", "center", "beside"}  # the paper's, and a place
 
 
 def test_tray_ips_lie_on_the_top_face_and_match_its_size():

@@ -54,6 +54,21 @@ class DemoMotion:
     units: tuple[UnitMotion, ...]
     dz_error_m: dict[str, Array]
 
+    @property
+    def key_frames(self) -> tuple[int, ...]:
+        """Every unit's key frames, in order."""
+        return tuple(f for u in self.units for f in u.key_frames)
+
+    @property
+    def grasp_frame(self) -> int:
+        """The first unit's grasp (a single-unit demo's own)."""
+        return self.units[0].grasp_frame
+
+    @property
+    def release_frame(self) -> int | None:
+        """The first unit's release (a single-unit demo's own)."""
+        return self.units[0].release_frame
+
 
 @dataclass(frozen=True)
 class _UnitTimes:
