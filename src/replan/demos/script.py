@@ -275,13 +275,13 @@ def wipe_then_pour_script(catalog: Catalog) -> TaskSequence:
     spout_m = np.array(catalog.get("jug").reference_point_m)
     T_world_tray = make_pose(t=[0.17, 0.22, 0.04])
     T_world_glass = make_pose(t=[-0.30, 0.22, 0.0])
-    sponge_start, jug_start = make_pose(t=[0.45, -0.10, 0.0]), make_pose(t=[-0.12, -0.07, 0.0])
+    sponge_start, jug_start = make_pose(t=[0.30, -0.12, 0.0]), make_pose(t=[-0.12, -0.07, 0.0])
     wipe = (
         KeyPose(_on(0.0, 0.0, 0.0, -3.0), 1.5, 0.8, _touching("center"), scrub=True),
         KeyPose(_on(0.0, -0.15, 0.0, 2.0), 1.2, 0.7, _touching("bottom-edge mid point"), scrub=True),
         KeyPose(_on(0.20, -0.15, 0.0, -2.0), 1.3, 0.7, _touching("bottom-right corner"), scrub=True),
     )
-    sponge = _sponge_unit("wipe-then-pour", T_world_tray, sponge_start, wipe, (0.40, -0.22, 0.14))
+    sponge = _sponge_unit("wipe-then-pour", T_world_tray, sponge_start, wipe, (0.30, -0.20, 0.16))
 
     def spout(p: Array, dz: float, tilt_deg: float) -> Array:
         return pose_from_euler(np.radians([0.0, tilt_deg, 0.0]), p + [0.0, 0.0, dz])

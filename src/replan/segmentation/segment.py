@@ -181,7 +181,9 @@ def _with_place(unit: Unit, tracks: TrackSet, catalog: Catalog, p_hand: Array, s
                 params: SegmentationParams) -> tuple[Unit, list[str]]:
     """The unit with its place step, if the hand set the object down before letting go."""
     p_ref = _ref_points(tracks, catalog, unit.obj)
-    a = unit.segments[-1].last if unit.segments else unit.first
+    # from the last key instant on: the object phase may last past the set-down (a jug set down
+    # beside the glass stays near it), which would cut short how long the hand was seen holding it
+    a = unit.segments[-1].key_instants[-1].frame if unit.segments else unit.first
     down = set_down(p_hand, p_ref, a, stop, tracks.fps, params)
     if down is None:
         return unit, []

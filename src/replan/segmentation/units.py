@@ -90,6 +90,8 @@ BLIP_S = 0.3
 """Shorter excursions of a resting object's track are tracking blips, not motion [s]."""
 STILL_WINDOW_S = 0.2
 """The window over which the hand must stay put to be still [s]."""
+HAND_BLIP_S = 0.15
+"""Shorter breaks in the hand's stillness are its marker's noise, not motion [s]."""
 
 
 @dataclass(frozen=True)
@@ -107,7 +109,8 @@ def set_down(p_hand: Array, p_obj: Array, a: int, stop: int, fps: float,
     least ``place_hold_s`` before moving away. None for a quicker let-go, or an object still
     moving at ``stop``. Blips of the object's track shorter than :data:`BLIP_S` (the hand
     covering its marker as it lets go) do not count as motion; the hand is still where it stays
-    within half of ``place_still_m`` of its mean over :data:`STILL_WINDOW_S`."""
+    within half of ``place_still_m`` of its mean over :data:`STILL_WINDOW_S`, breaks in that
+    shorter than :data:`HAND_BLIP_S` being its marker's noise."""
     if stop - a < 2:
         return None
     tail = max(a, stop - max(2, round(0.2 * fps)))
@@ -126,6 +129,10 @@ def set_down(p_hand: Array, p_obj: Array, a: int, stop: int, fps: float,
     for i, f in enumerate(range(f_obj, stop + 1)):
         w = p_hand[max(a, f - h):f + h + 1]
         hand_still[i] = float(np.max(np.linalg.norm(w - w.mean(axis=0), axis=1))) < params.place_still_m / 2
+    hand_blip = max(1, round(HAND_BLIP_S * fps))
+    for g0, g1 in runs(~hand_still):
+        if g0 > 0 and g1 < len(hand_still) - 1 and g1 - g0 + 1 <= hand_blip:
+            hand_still[g0:g1 + 1] = True
     held = [(g0, g1) for g0, g1 in runs(hand_still) if g0 <= blip]  # still when the object came to rest
     if not held or held[0][1] == len(hand_still) - 1:
         return None  # the hand never left: not a release
