@@ -42,7 +42,7 @@ from replan.refine.refiner import Refiner
 from replan.segmentation import SegmentationParams, segment
 from replan.segmentation.units import released_between
 from replan.semantic import encode
-from replan.sim import verify
+from replan.sim import simulate, verify
 from replan.tracks import TrackSet
 
 CATALOG = Catalog.builtin()
@@ -257,3 +257,22 @@ def test_the_web_page_lists_the_multi_unit_demos():
 
     listed = {d["name"]: d["description"] for d in demos()}
     assert all(task in listed and "two units" in listed[task] for task in MULTI_UNIT_TASKS)
+
+
+def test_the_jug_is_put_down_beside_the_glass_and_rests_there():
+    """The catalog's ``beside`` point of the glass makes "beside the glass" a place: the pouring
+    plan, told to put the jug down there, ends with that Place and PASSes in the twin (whose Place
+    fails unless the jug rests within 2 cm of its place), the jug's spout 10 cm from the glass's
+    axis as the catalog states it."""
+    from replan.examples import example
+
+    ex = example("pouring-correct")
+    refiner = Refiner(default_registry().create("interpreter"), CATALOG, vision_exe=ex.exe, vision_sem=ex.sem)
+    outcome = refiner.refine(ex.sem, "put the jug down on the table beside the glass", [])
+    assert outcome.success and outcome.tree.root.children[-1] == Place("jug", "glass", "beside")
+    assert np.allclose(CATALOG.ip_position("glass", "beside"), (0.10, 0.0, 0.0))
+    exe = outcome.exe if outcome.exe is not None else refiner.decode(outcome.tree)
+    report = verify(exe, CATALOG)
+    assert report.passed, [r.message for r in report.reasons]
+    placed = next(s for s in simulate(exe, CATALOG).steps if s.tag == "Place")
+    assert placed.status == "SUCCESS"
