@@ -12,6 +12,7 @@ truth of the demo never comes from replan's own segmentation or Plan Explainer.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -338,6 +339,7 @@ def wipe_twice_script(catalog: Catalog) -> TaskSequence:
 __all__ = ["MULTI_STEP_TASKS", "MULTI_UNIT_TASKS", "SCRIPTS", "TASKS", "TASK_SUMMARIES", "KeyPose", "Script",
            "TaskScript", "TaskSequence"]
 
-SCRIPTS = {"cleaning": cleaning_script, "pouring": pouring_script,
-           "sponge-wipe-return": sponge_wipe_return_script, "jug-pour-place": jug_pour_place_script,
-           "wipe-then-pour": wipe_then_pour_script, "wipe-twice": wipe_twice_script}
+SCRIPTS: dict[str, Callable[[Catalog], Script]] = {
+    "cleaning": cleaning_script, "pouring": pouring_script,
+    "sponge-wipe-return": sponge_wipe_return_script, "jug-pour-place": jug_pour_place_script,
+    "wipe-then-pour": wipe_then_pour_script, "wipe-twice": wipe_twice_script}
