@@ -249,7 +249,7 @@ def _touching(ip: str) -> SemanticLabel:
 
 
 def _sponge_unit(task: str, T_world_tray: Array, start: Array, keys: tuple[KeyPose, ...],
-                 rest_xyz: tuple[float, float, float], reach_s: float = 1.0) -> TaskScript:
+                 rest_xyz: tuple[float, float, float]) -> TaskScript:
     """Pick the sponge at ``start``, go above the tray's right-edge mid point, wipe through
     ``keys`` in contact, carry it back to ``start``, hold it there still for 1.5 s, let go."""
     return TaskScript(
@@ -260,7 +260,7 @@ def _sponge_unit(task: str, T_world_tray: Array, start: Array, keys: tuple[KeyPo
         approach_label=SemanticLabel("right-edge mid point", "above", "turning", 0),
         keys=keys, leave_T_world_body=start, leave_s=2.0, release=True, set_down_hold_s=1.5, end_hold_s=0.4,
         place=(PLACE_START, None), eye_world=np.array([0.06, -0.40, 0.74]),
-        target_world=np.array([0.06, 0.17, 0.03]), reach_s=reach_s,
+        target_world=np.array([0.06, 0.17, 0.03]),
     )
 
 
