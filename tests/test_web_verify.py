@@ -1,6 +1,7 @@
 """Verification from the page: a background job runs the twin on the current version; the report,
 plots and 3D trajectory are served from the session folder and survive a restart."""
 
+import json
 import time
 
 import pytest
@@ -124,3 +125,32 @@ def test_verify_with_the_fr3_arm_names_a_pose_out_of_reach(tmp_path, monkeypatch
     assert report["robot"] == "fr3" and report["robot_label"] == "FR3 arm"
     assert report["passed"] is False
     assert any("TP3 is out of reach" in reason for reason in report["reasons"]), report["reasons"]
+
+
+def test_a_demo_session_is_verified_in_its_demo_layout(tmp_path, monkeypatch):
+    """A session extracted from a bundled demo (source ``demo:NAME``) runs in that demo's layout
+    (``replan.pipeline.task_layout``, the story's), any other session in the twin's default layout.
+    Here the demo's layout is replaced by one without the glass: the pour then fails at the glass."""
+    from replan.catalog import Catalog
+    from replan.examples import example
+    from replan.sim import Layout
+    from replan.web import verifying
+
+    assert verifying.demo_of("demo:wipe-then-pour") == "wipe-then-pour"
+    assert verifying.demo_of("example:pouring-correct") is None and verifying.demo_of(None) is None
+    monkeypatch.setenv("MUJOCO_GL", "egl")
+    asked: list[str] = []
+
+    def layout(task: str) -> Layout:
+        asked.append(task)
+        return Layout(absent=frozenset({"glass"}))
+
+    monkeypatch.setattr("replan.pipeline.task_layout", layout)
+    catalog = Catalog.builtin()
+    exe = example("pouring-correct", catalog).exe
+    plain = verifying.run_twin(catalog, exe, tmp_path / "plain", 1, 0, lambda f, m: None)
+    assert plain["passed"] and asked == []
+    demo = verifying.run_twin(catalog, exe, tmp_path / "demo", 1, 0, lambda f, m: None, demo="jug-pour-place")
+    assert asked == ["jug-pour-place"] and not demo["passed"]
+    reasons = json.loads((tmp_path / "demo" / "report.json").read_text())["reasons"]
+    assert any("glass" in r for r in reasons), reasons

@@ -103,6 +103,13 @@ def demo_layout(demo: DemoFiles) -> Layout:
     return Layout(poses={name: tracks.pose(name)[0] for name in dict.fromkeys(names)})
 
 
+def task_layout(task: str) -> Layout:
+    """The twin's layout for the plan of the bundled demo ``task`` (one source for the story, the
+    web page's Verify and the tests): the paper's tasks in the twin's default layout, every other
+    demo in :func:`demo_layout`."""
+    return Layout() if task in PILOT_REQUESTS else demo_layout(default_demo(task))
+
+
 def run_task(
     task: str,
     catalog: Catalog,
@@ -127,7 +134,7 @@ def run_task(
     say("exe0", extraction)
     sem0 = encode(exe0, catalog)
     say("sem0", sem0)
-    layout = Layout() if task in PILOT_REQUESTS else demo_layout(demo)
+    layout = task_layout(task)
     before = _verify(exe0, catalog, layout)
     say("before", before[0])
     refiner = Refiner(default_registry().create(backend), catalog, vision_exe=exe0, vision_sem=sem0)
@@ -149,4 +156,4 @@ def run_task(
 
 
 __all__ = ["MULTI_STEP_REQUESTS", "PILOT_REQUESTS", "STORY_TASKS", "TASKS", "Step", "TaskRun", "demo_layout",
-           "run_task"]
+           "run_task", "task_layout"]

@@ -165,10 +165,18 @@ def trajectory_json(trace: Any) -> dict[str, Any]:
     }
 
 
+def demo_of(source: str | None) -> str | None:
+    """The bundled demo a session was extracted from (its source ``demo:NAME``), None otherwise."""
+    kind, _, name = (source or "").partition(":")
+    return name if kind == "demo" and name else None
+
+
 def run_twin(catalog: Any, exe: BehaviorTree, folder: Path, session_id: int, number: int,
-             report: Report, robot: Robot = Robot.GRIPPER) -> dict[str, Any]:
-    """Simulate, judge and draw ``exe`` into ``folder`` (in the calling process)."""
-    from replan.sim import Limits, evaluate, simulate, write_plots
+             report: Report, robot: Robot = Robot.GRIPPER, demo: str | None = None) -> dict[str, Any]:
+    """Simulate, judge and draw ``exe`` into ``folder`` (in the calling process). The plan of a
+    bundled demo runs in that demo's layout (``replan demo``'s, :func:`replan.pipeline.task_layout`),
+    any other plan in the twin's default layout."""
+    from replan.sim import Layout, Limits, evaluate, simulate, write_plots
 
     if robot is Robot.FR3:
         from replan.cli.robot import arm_report  # the twin of `replan simulate --robot fr3`
@@ -176,8 +184,13 @@ def run_twin(catalog: Any, exe: BehaviorTree, folder: Path, session_id: int, num
         report(0.05, "simulating the plan with the FR3 arm")
         trace, result = arm_report(exe, catalog, Limits(), None)
     else:
+        layout = Layout()
+        if demo is not None:
+            from replan.pipeline import task_layout  # the demo's own layout (its objects where it had them)
+
+            layout = task_layout(demo)
         report(0.05, "simulating the plan in the twin")
-        trace = simulate(exe, catalog)
+        trace = simulate(exe, catalog, layout=layout)
         report(0.75, "judging what the twin measured")
         result = evaluate(trace, Limits())
     report(0.85, "drawing the plots")
@@ -198,7 +211,7 @@ def run_twin(catalog: Any, exe: BehaviorTree, folder: Path, session_id: int, num
 
 
 def _child(exe_xml: str, catalog_paths: tuple[str, ...], folder: str, session_id: int, number: int,
-           messages: Any, robot: str = Robot.GRIPPER.value) -> None:
+           messages: Any, robot: str = Robot.GRIPPER.value, demo: str | None = None) -> None:
     """The child process: work in the version's folder, report progress and the result by queue."""
     from replan.bt import loads
     from replan.catalog import Catalog
@@ -206,7 +219,8 @@ def _child(exe_xml: str, catalog_paths: tuple[str, ...], folder: str, session_id
     os.chdir(folder)
     try:
         result = run_twin(Catalog.load(tuple(Path(p) for p in catalog_paths)), loads(exe_xml), Path(folder),
-                          session_id, number, lambda f, m: messages.put(("progress", f, m)), Robot(robot))
+                          session_id, number, lambda f, m: messages.put(("progress", f, m)), Robot(robot),
+                          demo)
     except Exception as exc:  # sent to the server, which reports it as the job's failure
         messages.put(("error", type(exc).__name__, str(exc)))
     else:
@@ -214,7 +228,7 @@ def _child(exe_xml: str, catalog_paths: tuple[str, ...], folder: str, session_id
 
 
 def run_twin_bounded(ctx: AppContext, exe: BehaviorTree, folder: Path, session_id: int, number: int,
-                     report: Report, robot: Robot = Robot.GRIPPER) -> dict[str, Any]:
+                     report: Report, robot: Robot = Robot.GRIPPER, demo: str | None = None) -> dict[str, Any]:
     """:func:`run_twin` in a child process, stopped after ``ctx.config.verify_timeout_s``."""
     limit_s = ctx.config.verify_timeout_s
     folder.mkdir(parents=True, exist_ok=True)
@@ -222,7 +236,8 @@ def run_twin_bounded(ctx: AppContext, exe: BehaviorTree, folder: Path, session_i
     messages = mp.Queue()
     report(0.01, "starting the twin")
     child = mp.Process(target=_child, args=(dumps(exe), tuple(str(p) for p in ctx.config.catalog_paths),
-                                            str(folder), session_id, number, messages, robot.value), daemon=True)
+                                            str(folder), session_id, number, messages, robot.value, demo),
+                        daemon=True)
     child.start()
     deadline = time.monotonic() + limit_s
     try:
@@ -260,6 +275,8 @@ def start_verify(ctx: AppContext, session_id: int, base: int | None = None, robo
         if base is not None and head.number != base:
             raise stale(head.number, base)
         exe = exe_of(ctx, store, session_id, head)
+        demo = demo_of(next(s for s in store.sessions() if s.id == session_id).source)
     folder = ctx.session_folder(session_id, create=True) / "verify" / f"v{head.number}"
     return ctx.jobs.submit("verify", str(session_id),
-                           lambda report: run_twin_bounded(ctx, exe, folder, session_id, head.number, report, robot))
+                           lambda report: run_twin_bounded(ctx, exe, folder, session_id, head.number, report, robot,
+                                                                    demo))
