@@ -29,7 +29,7 @@ from replan.semantic import validate_tree
 
 from ..backend import Question, Refusal
 from ..edits import EditOp, Insert, ReplaceRange
-from . import canonical, cleaning, conditions, explicit, placing, pouring, spelling
+from . import canonical, cleaning, conditions, explicit, placing, pouring, references, spelling
 from .coverage import Coverage, coverage
 from .families import TaskFamily, family_of
 from .grammar import parse_clause
@@ -99,6 +99,8 @@ class InterpreterBackend:
         names = tuple(sorted({*catalog.names, *(ip for n in catalog.names for ip in catalog.ip_names(n))}))
         text, fixes = spelling.correct(text, spelling.vocabulary(names))
         state.descriptions.extend(f"read '{f.said}' as '{f.read}'" for f in fixes)
+        text, resolved = references.resolve(text.lower(), state.labels)
+        state.descriptions.extend(r.describe() for r in resolved)
         normal = normalize(text)
         main = condition(normal)
         frame = conditions.read(normal, sem, conditional=main is not None)

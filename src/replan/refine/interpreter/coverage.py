@@ -145,6 +145,35 @@ _COUNT = re.compile(r"\b(?:\d+|a|an|another|new|more|extra|additional) (?:new |m
                     r"points?|waypoints?)\b")
 
 
+_STEP_NUMBERS = re.compile(r"\b(?:steps?|between|after|before) -?\d+(?: ?(?:to|through|-) ?\d+)?"
+                           r"(?: ?(?:,|and|or|&) ?(?:step )?\d+)*")
+_NOT_ANGLE = re.compile(r"^ ?(?:s|sec|secs|seconds?|min|mins|minutes?|times|ml|cl|l|%|percent)\b")
+
+
+def competing(c: Clause) -> tuple[str, ...]:
+    """Values of one kind said twice, differently, in one clause that has one slot for that kind
+    ("tilt steps 2 and 3 to -30 and -80": two angles; "make it slower and faster"). One slot cannot
+    explain both: the second value is returned as missed, so the reading asks instead of giving
+    both steps the first value."""
+    out: list[str] = []
+    text = f" {c.text} "
+    if c.scale is not None:
+        slower = list(re.finditer(words.SLOWER, text))
+        rest = text
+        for m in reversed(slower):
+            rest = rest[:m.start()] + " " * (m.end() - m.start()) + rest[m.end():]
+        faster = list(re.finditer(words.FASTER, rest))
+        if slower and faster and not re.search(r"\b(?:not|no|never|instead|rather|than)\b", text):
+            out.append(faster[0].group(0).strip())
+    if c.angle is not None and not c.angle.none:
+        bare = _STEP_NUMBERS.sub(" ", text)
+        values = [m.group(1) for m in re.finditer(r"(?<![\w.])(-?\d+(?:\.\d+)?)(?![\w.])", bare)
+                  if not _NOT_ANGLE.match(bare[m.end():])]
+        if len(set(values)) > 1 and not re.search(r"\bfrom -?\d", bare):
+            out.extend(v for v in dict.fromkeys(values) if int(float(v)) != c.angle.value_deg)
+    return tuple(out)
+
+
 def coverage(c: Clause, lex: Lexicon, plan_objects: frozenset[str], amount: bool,
              inserted: bool = False) -> Coverage:
     """The words of ``c`` its reading did not explain. ``inserted``: the clause added target poses
@@ -163,7 +192,8 @@ def coverage(c: Clause, lex: Lexicon, plan_objects: frozenset[str], amount: bool
         if kind in ok or w in kept:
             continue
         (unknown if kind is WordClass.UNKNOWN else missed).append(w)
+    missed.extend(competing(c))
     return Coverage(c.text, tuple(dict.fromkeys(missed)), tuple(dict.fromkeys(unknown)))
 
 
-__all__ = ["CONTEXT_WORDS", "FUNCTION_WORDS", "Coverage", "WordClass", "coverage", "filled", "word_class"]
+__all__ = ["CONTEXT_WORDS", "FUNCTION_WORDS", "Coverage", "WordClass", "competing", "coverage", "filled", "word_class"]

@@ -11,13 +11,14 @@ from dataclasses import replace
 from replan.bt import STIFFNESS_LEVELS, SemanticLabel
 
 from ..edits import (
+    Delete,
     EditOp,
     Insert,
     SetDuration,
     SetLabel,
     SetStiffness,
 )
-from . import cleaning, pouring, repetition
+from . import cleaning, pouring, readings, references, repetition, words
 from .explicit import ADD_VERB, ExplicitEdits
 from .grammar import Clause, Position, StepRef
 from .lexicon import RegionMention
@@ -30,6 +31,8 @@ _DISCOURSE = frozenset(
     fine good great perfect first of all wrong correct again then also too just like want to robot path plan
     have has do does did in on at for with as there here which what right
 """.split())  # noqa: SIM905 (a word list reads best as text)
+_NEGATED = r"\b(?:not|never|no|without|nor)\b(?: \w+){0,2}\s*$"
+"""A negation in scope of what follows it (at most two words between: "do not ever tilt back")."""
 _PRONOUN = r"\b(?:it|that 1|this 1|the same (?:step|1|pose|point)|this step|that step|there)\b"
 
 
@@ -54,6 +57,7 @@ class ClausePlanner(ExplicitEdits):
         self._timing_used = False
         self._select_node(c)
         try:
+            c = readings.adjust(c, s)
             self._main(c)
             self._modifiers(c)
         except UnresolvedError as exc:
@@ -82,8 +86,8 @@ class ClausePlanner(ExplicitEdits):
         if c.ips or c.regions or c.steps or c.position or c.vertical or c.angle or c.stiffness or \
                 c.stiffness_delta or c.duration_s or c.scale or c.total_s or c.whole or c.delta_s:
             return False
-        words = set(re.findall(r"[a-z']+", c.text))
-        return words <= _DISCOURSE
+        said = set(re.findall(r"[a-z']+", c.text))
+        return said <= _DISCOURSE
 
     def _select_node(self, c: Clause) -> None:
         s = self.s
@@ -170,6 +174,15 @@ class ClausePlanner(ExplicitEdits):
     def _back_to_start(self, c: Clause) -> None:
         s = self.s
         first = s.labels[0]
+        m = re.search(words.ACTIONS["tilt_back"], c.text)
+        said_before = c.text[:m.start()] if m else c.text
+        if c.has("delete") or re.search(_NEGATED, said_before):  # "do not tilt back": the return is not wanted
+            back = references.return_step(s.labels)
+            if back is None:
+                s.descriptions.append("the plan does not tilt back to the start at the end; nothing removed")
+            else:
+                s.apply(Delete(node=s.node, steps=[back]))
+            return
         where = c.position if c.position and c.position.kind != "begin" else None  # "back to the start"
         pos = s.position(where) if where else s.n + 1
         pos = s.n + 1 if pos is None else pos
@@ -200,8 +213,8 @@ class ClausePlanner(ExplicitEdits):
         whole = c.whole and (c.has("clean") or re.search(rf"\b(?:{re.escape(s.traj.reference)}|surface|area)\b",
                                                          c.text) is not None)
         if whole or named:
-            words = set().union(*(r.words for r in named)) if named else set()
-            region = cleaning.region_of(words, lex, whole=whole and not named,
+            region_words = set().union(*(r.words for r in named)) if named else set()
+            region = cleaning.region_of(region_words, lex, whole=whole and not named,
                                         name=" and ".join(f"the {r.text}" for r in named))
         wants_contact = c.has("clean") or (
             c.vertical == "touching" and not c.steps and not c.targets and not c.old_vertical

@@ -58,7 +58,8 @@ _FLIPPABLE: list[tuple[str, int]] = [
     (rf"\b(?:less|fewer|smaller|reduced?|decreased?|limit(?:ed)?|cut down|minimal|minimum)\b"
      rf"(?! {_NOT_AMOUNT})(?P<inv>(?: \w+){{0,2}} {_INVERSE})?", -1),
     (r"\b(?:thirsty|parched|dying of thirst|need(?:s)? (?:a )?(?:drink|water)|keep pouring|continue pouring|"
-     r"pour(?:ing)? (?:for )?longer|longer|more time|pour (?:\w+ )?(?:again|a second time|a 2nd time|twice))\b", +1),
+     r"pour(?:ing)? (?:for )?longer|longer|(?<!\d )more time(?!s)|"
+     r"pour (?:\w+ )?(?:again|a second time|a 2nd time|twice))\b", +1),
     (rf"\b(?:leave|keep|save|need|want|with)(?: \w+){{0,3}} {_INVERSE}\b|\bhalf(?:way| full| a glass)?\b|"
      r"\bpartially\b|\bpartly\b|\bstop (?:\w+ ){0,2}?(?:before|earlier|sooner|early)\b|\bshorter\b|\bless time\b"
      r"|\bstop (?:\w+ ){0,3}?(?:when|once|as soon as)\b", -1),
@@ -81,14 +82,19 @@ _FIXED: list[tuple[str, int]] = [
     (r"\b(?:never|not|does not|do not|did not) (?:\w+ ){0,3}?(?:far|deep|long|much) enough\b"
      r"|\b(?:still|some|lots of|a lot of|too much) water (?:is )?(?:left|remaining|in the \w+)\b", +1),
 ]
-_SMALL = r"\b(?:a little|a bit|a splash|a drop|a sip|a small amount|just a little|only a little|a dash)\b"
+_SMALL = (r"\b(?:a little|a bit|a splash|a drop|a sip|a small amount|just a little|only a little|a dash)\b"
+          r"(?! (?:more|less|slower|faster|quicker|gentler|softer|harder|further|farther|longer|shorter|higher|"
+          r"lower|deeper|steeper|\w+ly|slow|fast|quick|too)\b)")
+"""A small amount of water; "a bit" before a comparative or an adverb is its degree ("a bit slower",
+"a bit more gently"), not an amount."""
 _EMPTY = (r"\bempty (?:the |your |this |that |my )?(?:{obj}|whole|entire|it|container|pitcher|bottle)\b|"
           r"\b(?:all|every drop|everything|the whole|the entire|the rest|whatever is left) (?:of )?(?:the |your )?"
           r"(?:water|liquid|content|contents|{obj}|it)\b|\bpour (?:it |out )?(?:all|everything|every drop)\b|"
           r"\buntil (?:the {obj}|it) is empty\b|\bfinish (?:the |all the )?(?:water|{obj})\b|\bempty it\b")
 _NEGATOR = r"\b(?:not|no|never|without|nor|hardly)\b"
 _CONTRAST = r"\b(?:but|rather|instead|however|although|though|yet|while)\b|,"
-_TIME = (r"\b(?:longer|shorter|keep pouring|continue pouring|more time|less time|stop|sooner|earlier|hold|"
+_TIME = (r"\b(?:longer|shorter|keep pouring|continue pouring|(?<!\d )more time(?!s)|less time|stop|sooner|"
+         r"earlier|hold|"
          r"holding|wait|seconds?|secs?)\b")
 _REPEAT = (r"\b(?:again|1 more time|another|a 2nd|a second|twice|2 times|repeat\w*|1 more pour|second pour|"
            r"1 more round)\b")

@@ -37,6 +37,7 @@ class Tag(StrEnum):
     STEP = "STEP"
     MOD = "MOD"
     EVAL = "EVAL"
+    VALUE = "VALUE"
     WORD = "WORD"
 
 
@@ -44,12 +45,13 @@ GRAMMAR = r"""
 start: part (_BUT part)*
 part: conjunct (_AND conjunct)*
 conjunct: tok+
-?tok: STEP | MOD | EVAL | WORD
+?tok: STEP | MOD | EVAL | VALUE | WORD
 _BUT: "<BUT>"
 _AND: "<AND>"
 STEP: "<STEP>"
 MOD: "<MOD>"
 EVAL: "<EVAL>"
+VALUE: "<VALUE>"
 WORD: "<WORD>"
 %ignore " "
 """
@@ -60,6 +62,9 @@ _DEGREE = {"quite", "really", "very", "totally", "perfectly", "absolutely", "all
 _EVAL = {"fine", "good", "ok", "okay", "perfect", "correct", "right", "great", "alright", "nice"}
 _MOD = re.compile(rf"^(?:{words.SLOWER}|{words.FASTER}|{words.VERTICAL_ANY}|{words.ROTATION_WORD}|deg|"
                   r"stiffer|softer|higher|lower|touching|above|below)$".replace(r"\b", ""))
+_VALUE = re.compile(r"^-?\d+(?:\.\d+)?$")
+_VERB_MOD = re.compile(rf"^{words.ROTATION_WORD}$")
+"""A rotation verb ("tilt", "rotate") is tagged MOD but names the kind of change, not its value."""
 _CHANGE = re.compile(r"\b(?:change|move|make|set|should|must|needs?|has to|have to|want|instead|not|no|delete|"
                      r"remove|add)\b")
 _PLACE_VERB = re.compile(r"^(?:touch|touches|touching|press|go|goes|come|reach|visit|stay|wipe|clean|lower|"
@@ -92,6 +97,8 @@ def _tag(words_: list[str]) -> list[_Tok]:
             out.append(_Tok(w, Tag.EVAL))
         elif _MOD.match(w):
             out.append(_Tok(w, Tag.MOD))
+        elif _VALUE.match(w):
+            out.append(_Tok(w, Tag.VALUE))
         else:
             out.append(_Tok(w, Tag.WORD))
     return out
@@ -127,13 +134,35 @@ def _judges_only(toks: list[_Tok]) -> bool:
     return _has(toks, Tag.EVAL) and not _has(toks, Tag.MOD) and not _CHANGE.search(text)
 
 
+def _valued(toks: list[_Tok]) -> bool:
+    """A conjunct that says a value of its own: a number, or a modifier other than a rotation verb."""
+    in_ref, plural, prev = False, False, ""  # the numbers of a step reference ("step 2", "steps 2 to 5")
+    for t in toks:
+        if t.tag is Tag.STEP:
+            in_ref, plural = True, t.word == "steps"
+        elif t.tag is Tag.VALUE:
+            ranged = prev in ("to", "through", "-")
+            if not in_ref or t.word.startswith("-") or (ranged and not plural):
+                return True  # "step 2 to -30": a value; "steps 2 to 5": a range
+        elif t.tag is Tag.MOD and not _VERB_MOD.match(t.word):
+            return True
+        elif t.word not in ("to", "through", "-", ",", "or", "and"):
+            in_ref = False
+        prev = t.word
+    return False
+
+
 def _resolve(conjuncts: list[list[_Tok]]) -> list[str]:
-    """Conjuncts -> clauses: elliptical predicates become clauses sharing the first verb."""
+    """Conjuncts -> clauses: elliptical predicates become clauses sharing the first verb.
+
+    A conjunct that starts with a step reference and says its own value, after a conjunct that
+    said one ("tilt step 2 to -30 and step 3 to -80", "make step 3 slower and step 4 faster"), is
+    a predicate of its own (gapping): each step gets its own value, never the first one's."""
     clauses: list[list[_Tok]] = [conjuncts[0]]
     for conj in conjuncts[1:]:
         lead = next((t for t in conj if t.word not in ("the", ",")), None)
         first = clauses[-1]
-        if lead is not None and lead.tag is Tag.STEP and _has(conj, Tag.MOD) and _has(first, Tag.MOD):
+        if lead is not None and lead.tag is Tag.STEP and _valued(conj) and _valued(first):
             k = next(i for i, t in enumerate(first) if t.tag is Tag.STEP) if _has(first, Tag.STEP) else 0
             head = first[:k]
             if head and head[-1].word == "the" and conj[0].word == "the":

@@ -87,8 +87,8 @@ ACTIONS: dict[str, str] = {
 }
 
 SLOWER = (r"\b(?:(?:2 times|twice) as slow(?:ly)?|half (?:the )?speed|slower|slowly|more slowly|slow(?: it)? down|"
-          r"less fast|less quickly|take (?:your|more|its) time|more time|longer|leisurely|less speed|reduce (?:the )?"
-          r"speed|lower (?:the )?speed|too fast|too quick(?:ly)?|slow)\b")
+          r"less fast|less quickly|take (?:your|more|its) time|(?<!\d )more time(?!s)|longer|leisurely|less speed|"
+          r"reduce (?:the )?speed|lower (?:the )?speed|too fast|too quick(?:ly)?|slow)\b")
 FASTER = (r"\b(?:(?:2 times|twice) as fast|double (?:the )?speed|faster|quicker|quickly|more quickly|speed(?: it)? up|"
           r"hurry(?: up)?|less time|more speed|rapidly|fast|increase (?:the )?speed|too slow(?:ly)?|shorter|sooner)\b")
 TOTAL = r"\b(?:in total|total|overall|altogether|all together|the whole (?:motion|movement|thing|trajectory|plan))\b"

@@ -1,0 +1,117 @@
+"""Readings of a clause's slots that depend on the plan or on how the slots combine.
+
+The clause grammar fills slots one by one; what they mean together is decided here, before the
+planner turns them into edits, by rules a grammar of English states:
+
+- Scope of a position. A position with no insertion verb and no point to go to is the scope of
+  a modifier, not a place for a new step: "too fast between step 4 and step 5" is the move into
+  step 5, "slower after step 3" the moves after it, "at step 2" and "to get to step 4" that step,
+  "at the end" the last move, "at the beginning" the first.
+- Measure phrases before a comparative are differences: "45 degrees steeper" adds 45 degrees of
+  inclination to what the step has, it does not set 45 degrees.
+- Inclination is said as a magnitude: in a pouring plan "tilt to 120 degrees" means 120 degrees of
+  pouring, in the plan's pouring direction (a negative tilt when the spout is on -x); a sign the
+  person says ("minus 80") is kept.
+- Gentleness qualifies its verb: "press gently" asks for less force (stiffness), "tilt back
+  gently" for a slower motion (no contact, so no force to lower).
+- Negation scopes over a phrasal verb as a whole: "do not tilt back" does not want the tilt back,
+  it is no rule against tilting.
+- A step pronoun ("that one", "the next one", "the step after that") needs an antecedent in the
+  request: without one it refers to a step of an earlier request, which the reader does not see,
+  so it is reported instead of being applied to every step.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import replace
+
+from . import pouring
+from .explicit import ADD_VERB
+from .grammar import Angle, Clause, StepRef
+from .state import PlanState, UnresolvedError
+
+_DIFFERENCE = re.compile(r"(?<![\w.-])(\d+(?:\.\d+)?) deg (?:(more|further|farther|steeper|deeper|extra|lower)|"
+                         r"(less|flatter|shallower|higher))\b")
+_GENTLE = re.compile(r"\b(?:gentle|gently|gentler|softly|smoothly|carefully)\b")
+_CONTACT = re.compile(r"\b(?:press\w*|touch\w*|contact|wip\w*|clean\w*|scrub\w*|force|pressure|stiff\w*|"
+                      r"hard\w*|compliant|push\w*)\b")
+_MOTION = re.compile(r"\b(?:tilt\w*|tip\w*|mov\w*|go|goes|going|come|comes|coming|return\w*|bring|turn\w*|"
+                     r"rotat\w*|back|approach\w*|jerk\w*|swing\w*|pour\w*)\b")
+_PHRASAL_BACK = re.compile(r"\b(?:do not|does not|never|no|without) (?:\w+ )?(?:tilt|tip|turn|rotat)\w* back\b")
+_STEP_PRONOUN = re.compile(r"\b(?:that 1|this 1|the same (?:step|1)|that step|this step|the next (?:1|step)|"
+                           r"the (?:step|1) after (?:that|it|this)|the previous (?:1|step)|the (?:step|1) before "
+                           r"(?:that|it|this))\b")
+
+
+def adjust(c: Clause, s: PlanState) -> Clause:
+    """``c`` with the readings above applied (for the plan being edited in ``s``)."""
+    c = _position_scope(c, s)
+    c = _difference(c, s)
+    c = _pour_direction(c, s)
+    c = _gentle_motion(c)
+    if c.angle is not None and c.angle.none and _PHRASAL_BACK.search(c.text):
+        c = replace(c, angle=None)  # "do not tilt back": the negation is of "tilt back", not of tilting
+    if not c.steps and not c.targets and s.cursor is None:
+        m = _STEP_PRONOUN.search(c.text)
+        if m is not None:
+            raise UnresolvedError(f"'{m.group(0)}' refers to a step this request does not name; say its number")
+    return c
+
+
+def _modified(c: Clause) -> bool:
+    return c.scale is not None or c.duration_s is not None or c.delta_s is not None
+
+
+def _position_scope(c: Clause, s: PlanState) -> Clause:
+    pos = c.position
+    if pos is None or c.targets or c.steps or re.search(ADD_VERB, c.text):
+        return c
+    if pos.kind == "at":
+        return replace(c, steps=(StepRef("index", pos.step),), position=None)
+    if not _modified(c) or c.has("tilt_back"):
+        return c
+    if pos.kind == "after" and re.search(r"\bbetween\b", c.text):
+        return replace(c, steps=(StepRef("index", pos.step + 1),), position=None)
+    if pos.kind == "after":
+        return replace(c, steps=(StepRef("range", pos.step + 1, None),), position=None)
+    if pos.kind == "before":
+        return replace(c, steps=(StepRef("range", 1, pos.step),), position=None)
+    if pos.kind == "end":
+        return replace(c, steps=(StepRef("last", 1),), position=None)
+    if pos.kind == "begin":
+        return replace(c, steps=(StepRef("index", 1),), position=None)
+    return c
+
+
+def _tilting(c: Clause, s: PlanState) -> bool:
+    return pouring.is_pouring(s.labels) and c.angle is not None and c.angle.axis in (None, "tilting") and (
+        c.angle.axis == "tilting" or c.axis in (None, "tilting"))
+
+
+def _difference(c: Clause, s: PlanState) -> Clause:
+    m = _DIFFERENCE.search(f" {c.text} ")
+    if m is None or c.angle is None:
+        return c
+    value = float(m.group(1))
+    more = m.group(2) is not None
+    sign = pouring.pour_sign(s.labels) if _tilting(c, s) else 1
+    delta = round(value) * sign * (1 if more else -1)
+    return replace(c, angle=Angle(delta, True, c.angle.axis))
+
+
+def _pour_direction(c: Clause, s: PlanState) -> Clause:
+    if c.angle is None or c.angle.relative or c.angle.none or c.angle.value_deg <= 0 or not _tilting(c, s):
+        return c
+    sign = pouring.pour_sign(s.labels)
+    return replace(c, angle=Angle(sign * c.angle.value_deg, False, c.angle.axis or "tilting"))
+
+
+def _gentle_motion(c: Clause) -> Clause:
+    softer = c.stiffness == "low" or c.stiffness_delta < 0
+    if not softer or not _GENTLE.search(c.text) or _CONTACT.search(c.text) or not _MOTION.search(c.text):
+        return c
+    return replace(c, stiffness=None, stiffness_delta=0, scale=c.scale if c.scale is not None else 1.5)
+
+
+__all__ = ["adjust"]

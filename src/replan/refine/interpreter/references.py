@@ -1,0 +1,126 @@
+"""Definite descriptions of steps, resolved against the plan ("the first tilt", "the return").
+
+People name a step by what it does rather than by its number: "the first tilt", "the deepest
+tilt", "the tilting steps", "the return", "the way back". A definite description refers to the
+steps of the plan (the discourse model) that have the property it names, so it is resolved here,
+before the clause grammar reads the request, into the step numbers it denotes ("step 2",
+"steps 2 to 3", "the last step"). A description is resolved only when exactly the plan's steps
+make it true; one the plan does not satisfy (no tilted step, a last step that does not return) is
+left as said, and the coverage of the clause then asks about it.
+
+- An ordinal or superlative with a tilt noun ("the first tilt", "the second pour", "the deepest
+  tilt") picks among the pouring poses (tilted by at least ``pouring.MIN_POUR_DEG``) in order.
+- A bare ordinal with "one" after such a description ("the first tilt is fine but the second one
+  ...") takes its head noun from it (nominal ellipsis), so it names the second tilt, not step 2.
+- A plural with a tilt adjective ("the tilting steps") names all the pouring poses.
+- "The return" names the last step when it goes back to the start (the first pose's point,
+  untilted): the tilt back of a pouring plan.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from replan.bt import SemanticLabel
+
+from . import pouring
+
+_ORDINAL = {"first": 1, "1st": 1, "second": 2, "2nd": 2, "third": 3, "3rd": 3, "fourth": 4, "4th": 4,
+            "last": -1, "final": -1}
+_SUPERLATIVE = ("deepest", "steepest", "biggest", "largest", "strongest", "greatest", "furthest", "farthest")
+_RANK = "|".join([*_ORDINAL, *_SUPERLATIVE])
+_DET = r"(?:the|that|this|your|its)"
+_TILT_NOUN = r"(?:tilts?|tilting|tilted|pours?|pouring|inclinations?)"
+_DESCRIPTION = re.compile(rf"\b{_DET} ({_RANK}) {_TILT_NOUN}(?: (?:steps?|poses?|moves?|movements?|ones?|"
+                          rf"positions?))?\b(?! back)")
+_ELLIPSIS = re.compile(rf"\b{_DET} ({_RANK}) (?:one|1)\b")
+_PLURAL = re.compile(r"\b(?:the|all the|all|those|these) (?:tilting|tilted|pouring|inclined) (?:steps|poses|moves|"
+                     r"movements|ones|positions)\b")
+_RETURN = re.compile(rf"\b{_DET} (?:return|way back|tilt back|tilting back|move back|movement back|trip back|"
+                     r"going back|coming back)(?: (?:step|move|movement|motion|pose|part))?\b")
+
+
+@dataclass(frozen=True)
+class Resolved:
+    """A description and the steps it was read as."""
+
+    said: str
+    steps: tuple[int, ...]
+
+    def describe(self) -> str:
+        which = f"step {self.steps[0]}" if len(self.steps) == 1 else \
+            f"steps {', '.join(str(s) for s in self.steps)}"
+        return f"read '{self.said}' as {which}"
+
+
+def return_step(labels: list[SemanticLabel]) -> int | None:
+    """The last step when it goes back to the start (the first pose's point and height, untilted
+    in a pouring plan), else None."""
+    if len(labels) < 3:
+        return None
+    first, last = labels[0], labels[-1]
+    if (last.ip, last.vertical) != (first.ip, first.vertical):
+        return None
+    if pouring.is_pouring(labels) and abs(last.angle_deg) >= pouring.MIN_POUR_DEG:
+        return None
+    return len(labels)
+
+
+def _tilts(labels: list[SemanticLabel]) -> list[int]:
+    return [i for phase in pouring.phases(labels) for i in phase]
+
+
+def _pick(rank: str, tilts: list[int], labels: list[SemanticLabel]) -> int | None:
+    if rank in _SUPERLATIVE:
+        return max(tilts, key=lambda i: (abs(labels[i - 1].angle_deg), -i)) if tilts else None
+    k = _ORDINAL[rank]
+    if k == -1:
+        return tilts[-1] if tilts else None
+    return tilts[k - 1] if 1 <= k <= len(tilts) else None
+
+
+def _steps_text(steps: list[int]) -> str:
+    if len(steps) == 1:
+        return f"step {steps[0]}"
+    if steps == list(range(steps[0], steps[-1] + 1)):
+        return f"steps {steps[0]} to {steps[-1]}"
+    return "steps " + " and ".join(str(s) for s in steps)
+
+
+def resolve(text: str, labels: list[SemanticLabel]) -> tuple[str, tuple[Resolved, ...]]:
+    """``text`` (lower case) with the step descriptions the plan satisfies replaced by step numbers."""
+    found: list[Resolved] = []
+    tilts = _tilts(labels)
+    out = text
+    head_seen = False
+    if tilts:
+        def one(m: re.Match[str]) -> str:
+            nonlocal head_seen
+            step = _pick(m.group(1), tilts, labels)
+            if step is None:
+                return m.group(0)
+            head_seen = True
+            found.append(Resolved(m.group(0), (step,)))
+            return f"step {step}"
+
+        out = _DESCRIPTION.sub(one, out)
+        if head_seen:  # "the second one" after "the first tilt": the same head noun
+            out = _ELLIPSIS.sub(one, out)
+
+        def plural(m: re.Match[str]) -> str:
+            found.append(Resolved(m.group(0), tuple(tilts)))
+            return _steps_text(tilts)
+
+        out = _PLURAL.sub(plural, out)
+    back = return_step(labels)
+    if back is not None:
+        def ret(m: re.Match[str]) -> str:
+            found.append(Resolved(m.group(0), (back,)))
+            return "the last step"
+
+        out = _RETURN.sub(ret, out)
+    return out, tuple(found)
+
+
+__all__ = ["Resolved", "resolve", "return_step"]

@@ -1,0 +1,179 @@
+"""Readings that come from how a clause's parts combine: gapping, definite descriptions of steps,
+the scope of positions and negation, measure phrases, the verb that gentleness qualifies, step
+pronouns without an antecedent. Sentences of our own (not in the paraphrase suite); expectations
+from the start plan's labels and durations, never from the interpreter."""
+
+from __future__ import annotations
+
+import pytest
+
+from replan.bt import BehaviorTree, SemanticLabel
+from replan.catalog import Catalog
+from replan.examples import example
+from replan.refine.edits import RepeatRange
+from replan.refine.interpreter import InterpreterBackend
+
+CAT = Catalog.builtin()
+BACKEND = InterpreterBackend()
+
+
+def _traj(tree: BehaviorTree):  # type: ignore[no-untyped-def]
+    return tree.trajectories()[0][1]
+
+
+def _labels(tree: BehaviorTree) -> list[SemanticLabel]:
+    return [w.target for w in _traj(tree).waypoints]  # type: ignore[misc]
+
+
+def _durations(tree: BehaviorTree) -> list[float]:
+    return [w.duration_s for w in _traj(tree).waypoints]
+
+
+def _applied(plan: str, text: str) -> tuple[BehaviorTree, BehaviorTree]:
+    start = example(plan, CAT).sem
+    r = BACKEND.refine(start, text, CAT)
+    assert r.question is None and r.refusal is None and r.edits, (r.question, r.refusal, r.not_understood)
+    return start, r.tree
+
+
+def _asked(plan: str, text: str) -> None:
+    start = example(plan, CAT).sem
+    r = BACKEND.refine(start, text, CAT)
+    assert r.question is not None and r.edits == () and r.tree == start
+
+
+def _only(start: BehaviorTree, out: BehaviorTree, changed: set[int]) -> None:
+    """Steps outside ``changed`` (1-based) keep label and duration."""
+    a, b = _labels(start), _labels(out)
+    assert len(a) == len(b)
+    for k in range(len(a)):
+        if k + 1 not in changed:
+            assert (a[k], _durations(start)[k]) == (b[k], _durations(out)[k]), k + 1
+
+
+# ----------------------------------------------------------------------------- gapping
+
+
+def test_each_step_of_a_gapped_coordination_gets_its_own_angle() -> None:
+    start, out = _applied("cleaning-user-study", "turn step 2 to 30 degrees and step 4 to minus 20 degrees")
+    b = _labels(out)
+    assert (b[1].angle_deg, b[3].angle_deg) == (30, -20)
+    _only(start, out, {2, 4})
+
+
+def test_numbers_of_a_step_list_are_not_values() -> None:
+    start, out = _applied("cleaning-user-study", "make step 2 and step 4 slower")
+    a, b = _durations(start), _durations(out)
+    assert b[1] > a[1] and b[3] > a[3]
+    _only(start, out, {2, 4})
+
+
+def test_two_angles_for_one_slot_ask() -> None:
+    _asked("cleaning-user-study", "rotate steps 2 and 4 to 10 and 20 degrees")
+
+
+# ----------------------------------------------------------------------------- descriptions
+
+
+def test_the_deepest_tilt_is_the_most_inclined_pouring_pose() -> None:
+    start, out = _applied("pouring-correct", "make the deepest tilt slower")
+    a = _labels(start)
+    deepest = max(range(len(a)), key=lambda k: abs(a[k].angle_deg))
+    assert _durations(out)[deepest] > _durations(start)[deepest]
+    _only(start, out, {deepest + 1})
+
+
+def test_the_way_back_is_the_last_step_when_it_returns_to_the_start() -> None:
+    start, out = _applied("pouring-correct", "delete the way back")
+    a = _labels(start)
+    assert a[-1] == a[0] and _labels(out) == a[:-1]
+
+
+def test_the_tilted_steps_are_repeated_as_a_block() -> None:
+    start = example("pouring-correct", CAT).sem
+    r = BACKEND.refine(start, "repeat the tilted steps one more time", CAT)
+    tilted = [k + 1 for k, l in enumerate(_labels(start)) if abs(l.angle_deg) >= 30]
+    (op,) = r.edits
+    assert isinstance(op, RepeatRange) and (op.start, op.end, op.times) == (tilted[0], tilted[-1], 1)
+
+
+def test_one_more_time_is_a_count_not_a_duration() -> None:
+    start, out = _applied("cleaning-user-study", "repeat step 3 one more time")
+    assert _durations(out)[:3] == _durations(start)[:3]
+    assert _labels(out)[3] == _labels(start)[2]
+
+
+# ----------------------------------------------------------------------------- negation of a phrasal verb
+
+
+@pytest.mark.parametrize("text", ["never tilt back", "please leave out tilting back"])
+def test_a_negated_tilt_back_removes_the_return(text: str) -> None:
+    start, out = _applied("pouring-correct", text)
+    assert _labels(out) == _labels(start)[:-1]
+
+
+# ----------------------------------------------------------------------------- scope of a position
+
+
+def test_speed_between_two_steps_is_the_move_into_the_second() -> None:
+    start, out = _applied("cleaning-user-study", "go slower between step 2 and step 3")
+    assert _durations(out)[2] > _durations(start)[2]
+    _only(start, out, {3})
+
+
+def test_a_duration_to_get_to_a_step_is_that_step_s() -> None:
+    start, out = _applied("cleaning-user-study", "it should take 4 seconds to get to step 2")
+    assert _durations(out)[1] == pytest.approx(4.0)
+    _only(start, out, {2})
+
+
+def test_a_speed_at_the_end_is_the_last_move() -> None:
+    start, out = _applied("cleaning-user-study", "it goes too quickly at the end")
+    assert _durations(out)[-1] > _durations(start)[-1]
+    _only(start, out, {len(_labels(start))})
+
+
+# ----------------------------------------------------------------------------- measures and signs
+
+
+def test_a_measure_before_a_comparative_is_a_difference_of_inclination() -> None:
+    start, out = _applied("pouring-correct", "make step 3 ten degrees deeper")
+    a = _labels(start)[2].angle_deg
+    assert _labels(out)[2].angle_deg == (abs(a) + 10) * (1 if a > 0 else -1)
+    _only(start, out, {3})
+
+
+def test_an_unsigned_tilt_is_pouring_in_the_plan_s_direction() -> None:
+    start, out = _applied("pouring-correct", "tilt step 3 to 100 degrees")
+    sign = -1 if _labels(start)[2].angle_deg < 0 else 1
+    assert _labels(out)[2].angle_deg == sign * 100
+    _only(start, out, {3})
+
+
+# ----------------------------------------------------------------------------- gentleness
+
+
+def test_gently_qualifies_a_free_motion_as_slower() -> None:
+    start, out = _applied("pouring-correct", "bring it back more gently at the end")
+    assert _traj(out).stiffness == _traj(start).stiffness
+    assert _durations(out)[-1] > _durations(start)[-1]
+    _only(start, out, {len(_labels(start))})
+
+
+def test_gently_qualifies_contact_as_softer() -> None:
+    start, out = _applied("cleaning-user-study", "press more gently")
+    assert (_traj(start).stiffness, _traj(out).stiffness) == ("medium", "low")
+
+
+def test_a_bit_before_an_adverb_is_a_degree_not_an_amount() -> None:
+    start, out = _applied("pouring-correct", "pour a bit more slowly")
+    assert _labels(out) == _labels(start)  # the amount is not changed
+    assert all(b > a for a, b in zip(_durations(start), _durations(out), strict=True))
+
+
+# ----------------------------------------------------------------------------- step pronouns
+
+
+@pytest.mark.parametrize("text", ["make the next one faster", "rotate that step by 10 degrees"])
+def test_a_step_pronoun_without_antecedent_asks(text: str) -> None:
+    _asked("cleaning-user-study", text)
