@@ -177,3 +177,42 @@ def test_a_bit_before_an_adverb_is_a_degree_not_an_amount() -> None:
 @pytest.mark.parametrize("text", ["make the next one faster", "rotate that step by 10 degrees"])
 def test_a_step_pronoun_without_antecedent_asks(text: str) -> None:
     _asked("cleaning-user-study", text)
+
+
+# ----------------------------------------------------------------------------- triggers, redo, result descriptions
+
+
+@pytest.mark.parametrize(("plan", "text"), [
+    ("cleaning-user-study", "stop wiping as soon as the sponge is dry"),
+    ("cleaning-user-study", "keep scrubbing until it looks shiny"),
+    ("pouring-correct", "stop the pour the moment the glass is full"),
+])
+def test_an_event_the_motion_would_have_to_sense_asks(plan: str, text: str) -> None:
+    _asked(plan, text)
+
+
+def test_until_the_poured_amount_is_the_extent_of_the_pour() -> None:
+    start, out = _applied("pouring-correct", "go on pouring until the glass is almost full")
+    assert _pour_index(out) > _pour_index(start)
+
+
+@pytest.mark.parametrize("text", ["that looks odd, just redo it", "redo this"])
+def test_redo_with_only_a_pronoun_asks(text: str) -> None:
+    _asked("pouring-correct", text)
+
+
+def _pour_index(tree: BehaviorTree) -> float:
+    from replan.eval.judges import pour_index, pour_onset_deg
+    from replan.semantic import decode
+
+    vision = example("pouring-correct", CAT).exe
+    return pour_index(decode(tree, vision, CAT).trajectories()[0][1], pour_onset_deg(CAT, "jug"))  # type: ignore[arg-type]
+
+
+def test_a_focus_particle_on_a_partial_result_is_a_complaint_of_too_little() -> None:
+    start, out = _applied("pouring-correct", "the glass is barely a quarter full")
+    assert _pour_index(out) > _pour_index(start)
+
+
+def test_a_plain_description_of_a_partial_result_asks() -> None:
+    _asked("pouring-correct", "the glass was half filled")

@@ -556,6 +556,7 @@ cases:
   start: cleaning-user-study
   text: if the sponge slips, try again
   expect:
-    must: ask
-    may: [refuse]
-  note: no slip detection in the plan
+    may: [ask]
+    checks:
+    - {guarded: true}
+  note: the Holding condition node tests the grasp; a Fallback that grasps again when it fails is a retry on a slip

@@ -55,6 +55,9 @@ class ExplicitEdits:
                 raise UnresolvedError(f"the plan does not visit the {refs[0].ip}")
             if gone:
                 return s.apply(Delete(node=s.node, steps=sorted(set(gone))))
+        if re.search(r"\bredo (?:it|this|that|everything)\b", c.text) and not (steps or c.times or c.extra_times):
+            raise UnresolvedError("'redo it' can mean doing it once more or doing it differently; say 'repeat "
+                                  "the task once more' or what should change")
         explicit = re.search(r"\b(?:repeat\w*|redo)\b", c.text) is not None
         if explicit or (not c.targets and (c.has("repeat") or c.extra_times or c.times)):
             return self._repeat(c, steps)  # "again" next to a point ("go to X again") is no repetition

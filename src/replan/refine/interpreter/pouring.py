@@ -52,6 +52,12 @@ Amount = Literal["less", "more", "empty"]
 _INVERSE = r"(?:room|space|gap|air|margin|headroom|empty space)"
 _NOT_AMOUNT = (r"(?:slowly|quickly|gently|carefully|softly|smoothly|precisely|compliant|stiff|rigid|firmly|"
                r"steadily|accurately|to the (?:left|right)|left|right|often|frequently)")
+_PARTIAL = r"(?:half|a third|a quarter|2 thirds|3 quarters|partly|partially|part|a bit|a little)"
+_STATE = rf"\b(?:is|are|was|were|looks|seems|ends up|gets|comes out|remains|stays)(?: \w+)? {_PARTIAL} (?:full|filled)\b"
+"""A copular description of the poured result with a partial amount ("the glass is half full")."""
+_FOCUS = rf"\b(?:only|just|barely|merely|hardly|not even) {_PARTIAL} (?:full|filled)\b"
+"""A restrictive focus particle on a partial amount makes a description a complaint that it is too
+little ("the glass is only half full": pour more)."""
 _FLIPPABLE: list[tuple[str, int]] = [
     (rf"\b(?:more|extra|additional|bigger|larger|greater|increased?|a lot of|lots of|plenty of|"
      rf"a larger|a bigger|double)\b(?! {_NOT_AMOUNT})(?P<inv>(?: \w+){{0,2}} {_INVERSE})?", +1),
@@ -76,6 +82,7 @@ _WEAK: list[tuple[str, int]] = [
 comparative or complaint does."""
 _FIXED: list[tuple[str, int]] = [
     (r"\b(?:too much|too full|so much|that much|overflow\w*|overfill\w*|spill\w*|flood\w*|over the top)\b", -1),
+    (_FOCUS, +1),
     (r"\b(?:too little|too empty|not enough|barely|almost empty|half empty|still empty|is empty|"
      r"nearly empty|insufficient)\b", +1),
     (r"\b(?:tilt\w*|tip\w*|lean\w*|incline\w*) (?:\w+ ){0,2}?(?:too|so|that) (?:far|much|deep|steep)\b", -1),
@@ -142,6 +149,8 @@ def read_amount(text: str, manipulated: str) -> AmountRequest | None:
         return AmountRequest("empty", "normal", "angle")
     if re.search(_GOAL_FULL, s) and not re.search(r"\b(?:half|quarter|third|not|never)\b", s):
         return AmountRequest("more", "strong", "angle")  # "until it is nearly overflowing": a goal, not a limit
+    if re.search(_STATE, s) and not re.search(_FOCUS, s):
+        return None  # "the glass is half full": a description of the result, neither wish nor complaint
     negations = [m.start() for m in re.finditer(_NEGATOR, s)]
     contrasts = [m.start() for m in re.finditer(_CONTRAST, s)]
 

@@ -26,8 +26,14 @@ _DET = r"(?:the|a|an|my|your|this|that|its|his|her|our|their|some)"
 _POLITE_IF = (r"if (?:you (?:could|can|would|will|do not mind|may|might|please|like|want|have time)|possible|"
               r"it is not too much (?:trouble|effort|work)|that is (?:ok|okay|fine|possible|alright)|"
               r"it is (?:ok|okay|fine|possible|alright)|you do not mind|not too much trouble)\b")
+_TRIGGER = (r"stop (?:\w+ ){0,3}?(?:as soon as|when|once|the moment|whenever)"
+            r"|until (?:it|the \w+|everything|all) (?:is|are|looks|gets|becomes|seems) "
+            r"(?!(?:\w+ )?(?:full|fuller|overflow\w*|brim\w*|empty|spill\w*|done|finished|over|complete)\b)")
+"""Events the motion would have to react to: "stop pouring as soon as the glass is full" (a trigger
+during the motion), "wipe until it is clean" (a state only a sensor could tell). "Until" with the
+poured amount ("until the glass is full") is the extent of the pour, which the plan can give."""
 _CONDITION = re.compile(rf"\b(?:only if|if and only if|unless|in case|as long as|provided that|only when|whenever|"
-                        rf"if(?! {_POLITE_IF[3:]}))\b")
+                        rf"{_TRIGGER}|if(?! {_POLITE_IF[3:]}))\b")
 _PLACING = (r"\b(?:let go of|release|(?:put|set|place|lay) (?:it |the \w+ )?(?:down|away)|(?:leave|drop) "
             r"(?:it|the (?!steps?\b|poses?\b|points?\b|last\b|first\b)\w+)(?! step))\b")
 _MOVING = r"\b(?:pour|put|place|move|bring|take|carry|drop|throw|wipe|clean|go|leave)\w*\b"
