@@ -216,3 +216,54 @@ def test_a_focus_particle_on_a_partial_result_is_a_complaint_of_too_little() -> 
 
 def test_a_plain_description_of_a_partial_result_asks() -> None:
     _asked("pouring-correct", "the glass was half filled")
+
+
+# ----------------------------------------------------------------------------- quantifiers, contrast, scope of "only"
+
+
+def test_the_spelling_vocabulary_has_every_word_class_of_the_reader() -> None:
+    from replan.refine.interpreter import spelling
+
+    names = tuple(sorted({*CAT.names, *(ip for n in CAT.names for ip in CAT.ip_names(n))}))
+    fixed, _ = spelling.correct("the hieghts are off", spelling.vocabulary(names))
+    assert fixed == "the heights are off"
+
+
+def test_everything_after_a_step_ranges_over_steps_not_the_surface() -> None:
+    start, out = _applied("cleaning-user-study", "everything after step 2 should be touching")
+    a, b = _labels(start), _labels(out)
+    assert len(b) == len(a) and b[:2] == a[:2] and all(l.vertical == "touching" for l in b[2:])
+    assert [l.ip for l in b] == [l.ip for l in a]
+
+
+def test_both_distributes_a_modifier_over_a_sequence() -> None:
+    text = "add the center at the end and then the bottom left corner, both touching"
+    start, out = _applied("cleaning-user-study", text)
+    new = _labels(out)[len(_labels(start)):]
+    assert [(l.ip, l.vertical) for l in new] == [("center", "touching"), ("bottom-left corner", "touching")]
+
+
+def test_the_complement_of_instead_of_is_the_rejected_alternative() -> None:
+    start, out = _applied("cleaning-vision", "keep the sponge on the tray rather than hovering above it")
+    b = _labels(out)
+    assert b[0] == _labels(start)[0] and all(l.vertical == "touching" for l in b[1:])
+
+
+def test_a_point_in_the_scope_of_a_negation_is_the_one_replaced() -> None:
+    start, out = _applied("cleaning-user-study", "the sponge should not go to the top right corner, use the center")
+    a, b = _labels(start), _labels(out)
+    k = [l.ip for l in a].index("top-right corner")
+    assert b[k].ip == "center" and len(b) == len(a)
+    _only(start, out, {k + 1})
+
+
+def test_the_rest_is_the_complement_of_the_judged_steps() -> None:
+    start, out = _applied("cleaning-user-study", "step 1 and step 2 are ok but the remaining steps should be touching")
+    a, b = _labels(start), _labels(out)
+    assert b[:2] == a[:2] and all(l.vertical == "touching" for l in b[2:]) and len(b) == len(a)
+
+
+def test_only_a_region_means_no_contact_outside_it() -> None:
+    _, out = _applied("cleaning-user-study", "only the right half needs cleaning")
+    touching = [l.ip for l in _labels(out) if l.vertical == "touching"]
+    assert touching and not [ip for ip in touching if "left" in ip]

@@ -35,7 +35,7 @@ from .families import TaskFamily, family_of
 from .grammar import parse_clause
 from .planner import ClausePlanner
 from .scope import condition, refusal, scope_of, unknown_action
-from .state import PlanState
+from .state import PlanState, UnresolvedError
 from .structure import clauses_of, only_judges
 from .text import normalize
 
@@ -130,7 +130,7 @@ class InterpreterBackend:
         gaps: list[Coverage] = []
         ambiguous: list[tuple[str, tuple[str, ...]]] = []
         points = [normalize(ip) for ip in state.lex.ips]
-        for clause_text in clauses_of(normal, points):
+        for clause_text in clauses_of(normal, points, lambda judged: self._complement(judged, state)):
             clause = parse_clause(clause_text, state.lex)
             before = len(state.edits)
             planner.clause(clause)
@@ -155,6 +155,17 @@ class InterpreterBackend:
         if question is not None:
             return Interpretation((), sem, result.descriptions, result.not_understood, (), question=question)
         return result
+
+    @staticmethod
+    def _complement(judged: str, state: PlanState) -> str | None:
+        """The steps a judging clause ("the first two steps are fine") does not name, as text."""
+        refs = parse_clause(judged, state.lex).steps
+        try:
+            named = set(state.steps(refs)) if refs else set()
+        except UnresolvedError:
+            return None
+        rest = [i for i in range(1, state.n + 1) if i not in named]
+        return references.steps_text(rest) if named and rest else None
 
     def _conditioned(self, sem: BehaviorTree, frame: conditions.ConditionFrame, catalog: Catalog) -> Interpretation:
         """A condition the plan's condition nodes can test: the rest of the request (read on its

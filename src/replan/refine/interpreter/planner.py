@@ -226,6 +226,13 @@ class ClausePlanner(ExplicitEdits):
             return False
         self.contact = True
         steps = s.steps(c.steps) if c.steps else s.after_approach()
+        if region is not None and not c.steps and re.search(rf"\b(?:only|just|nothing but)\b(?: \w+){{0,2}} "
+                                                            rf"{re.escape(named[0].text if named else '')}", c.text):
+            inside = [i for i in steps if self._in_region(s.labels[i - 1].ip, region)]
+            lift = [i for i in steps if i not in inside and s.labels[i - 1].vertical == "touching"]
+            if lift:  # "only the top third needs wiping": no contact outside it
+                s.apply(SetLabel(node=s.node, steps=lift, vertical="above"))
+            steps = inside
         fix = [i for i in steps if s.labels[i - 1].vertical != "touching"]
         if fix:
             s.apply(SetLabel(node=s.node, steps=fix, vertical="touching"))
@@ -238,6 +245,10 @@ class ClausePlanner(ExplicitEdits):
         elif not fix:
             s.descriptions.append("the plan already keeps contact after the approach")
         return True
+
+    def _in_region(self, ip: str, region: cleaning.Region) -> bool:
+        pos = self.s.lex.positions.get(ip)
+        return pos is not None and bool(self.s.lex.grid.cells_of(pos[None, :2]) & region.cells)
 
     def _cover(self, region: cleaning.Region, position: Position | None) -> None:
         """Add a zig-zag over the cells of ``region`` the contact path does not cross yet (run after

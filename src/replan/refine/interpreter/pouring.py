@@ -53,7 +53,8 @@ _INVERSE = r"(?:room|space|gap|air|margin|headroom|empty space)"
 _NOT_AMOUNT = (r"(?:slowly|quickly|gently|carefully|softly|smoothly|precisely|compliant|stiff|rigid|firmly|"
                r"steadily|accurately|to the (?:left|right)|left|right|often|frequently)")
 _PARTIAL = r"(?:half|a third|a quarter|2 thirds|3 quarters|partly|partially|part|a bit|a little)"
-_STATE = rf"\b(?:is|are|was|were|looks|seems|ends up|gets|comes out|remains|stays)(?: \w+)? {_PARTIAL} (?:full|filled)\b"
+_STATE = (rf"\b(?:is|are|was|were|looks|seems|ends up|gets|comes out|remains|stays)(?: \w+)? {_PARTIAL} "
+          r"(?:full|filled)\b")
 """A copular description of the poured result with a partial amount ("the glass is half full")."""
 _FOCUS = rf"\b(?:only|just|barely|merely|hardly|not even) {_PARTIAL} (?:full|filled)\b"
 """A restrictive focus particle on a partial amount makes a description a complaint that it is too

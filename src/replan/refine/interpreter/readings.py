@@ -16,6 +16,9 @@ planner turns them into edits, by rules a grammar of English states:
   gently" for a slower motion (no contact, so no force to lower).
 - Negation scopes over a phrasal verb as a whole: "do not tilt back" does not want the tilt back,
   it is no rule against tilting.
+- The complement of "instead of" is the rejected alternative, whatever it says ("on the tray
+  instead of floating above it": touching), and a point in the scope of a negation is the point
+  to leave ("should not be over the right rim, keep it over the center": the center replaces it).
 - A step pronoun ("that one", "the next one", "the step after that") needs an antecedent in the
   request: without one it refers to a step of an earlier request, which the reader does not see,
   so it is reported instead of being applied to every step.
@@ -26,7 +29,7 @@ from __future__ import annotations
 import re
 from dataclasses import replace
 
-from . import pouring
+from . import pouring, words
 from .explicit import ADD_VERB
 from .grammar import Angle, Clause, StepRef
 from .state import PlanState, UnresolvedError
@@ -50,6 +53,8 @@ def adjust(c: Clause, s: PlanState) -> Clause:
     c = _difference(c, s)
     c = _pour_direction(c, s)
     c = _gentle_motion(c)
+    c = _rejected_alternative(c, s)
+    c = _negated_places(c)
     if c.angle is not None and c.angle.none and _PHRASAL_BACK.search(c.text):
         c = replace(c, angle=None)  # "do not tilt back": the negation is of "tilt back", not of tilting
     if not c.steps and not c.targets and s.cursor is None:
@@ -112,6 +117,47 @@ def _gentle_motion(c: Clause) -> Clause:
     if not softer or not _GENTLE.search(c.text) or _CONTACT.search(c.text) or not _MOTION.search(c.text):
         return c
     return replace(c, stiffness=None, stiffness_delta=0, scale=c.scale if c.scale is not None else 1.5)
+
+
+_INSTEAD = re.compile(rf"\b(?:instead of|rather than)(?: \w+ing)?(?: \w+)?? ({words.VERTICAL_ANY})\b[^,]*")
+
+
+def _rejected_alternative(c: Clause, s: PlanState) -> Clause:
+    """'keep the sponge on the tray instead of floating above it': everything in the complement of
+    "instead of" is the rejected alternative, so its vertical word is not the wish; the wish is
+    the vertical said outside it ('on the tray': touching, the contact of the task)."""
+    m = _INSTEAD.search(c.text)
+    if m is None or c.steps or c.targets:
+        return c
+    outside = c.text[:m.start()] + " " + c.text[m.end():]
+    on_ref = re.search(rf"\b(?:on|onto|against) (?:the )?{re.escape(s.traj.reference)}\b", outside)
+    said = [words.vertical_of(v.group(0)) for v in re.finditer(words.VERTICAL_ANY_RE, outside)]
+    wish = said[0] if said else ("touching" if on_ref else None)
+    if wish is None:
+        return replace(c, vertical=None)  # only the rejected one was said: the coverage asks
+    actions = c.actions | ({"touch_task"} if wish == "touching" else set())
+    return replace(c, vertical=wish, old_vertical=None, actions=frozenset(actions))
+
+
+_NEGATION_BEFORE = re.compile(r"\b(?:not|never|no longer)\b(?: \w+){0,4} $")
+
+
+def _negated_places(c: Clause) -> Clause:
+    """A point in the scope of a negation ('the jug should not be over the right rim') is the one to
+    leave: its role is 'old' (replaced by the point said without negation), never a target."""
+    changed = False
+    refs = []
+    for r in c.ips:
+        m = re.search(rf"\b{re.escape(r.text)}\b", c.text) if r.role == "target" else None
+        before = re.split(r",|\bbut\b|\binstead\b", c.text[:m.start()])[-1] if m else ""
+        if m is not None and _NEGATION_BEFORE.search(before):
+            refs.append(replace(r, role="old"))
+            changed = True
+        else:
+            refs.append(r)
+    if not changed or not any(r.role == "target" for r in refs):
+        return c
+    return replace(c, ips=tuple(refs))
 
 
 __all__ = ["adjust"]

@@ -80,7 +80,7 @@ def _pick(rank: str, tilts: list[int], labels: list[SemanticLabel]) -> int | Non
     return tilts[k - 1] if 1 <= k <= len(tilts) else None
 
 
-def _steps_text(steps: list[int]) -> str:
+def steps_text(steps: list[int]) -> str:
     if len(steps) == 1:
         return f"step {steps[0]}"
     if steps == list(range(steps[0], steps[-1] + 1)):
@@ -110,7 +110,7 @@ def resolve(text: str, labels: list[SemanticLabel]) -> tuple[str, tuple[Resolved
 
         def plural(m: re.Match[str]) -> str:
             found.append(Resolved(m.group(0), tuple(tilts)))
-            return _steps_text(tilts)
+            return steps_text(tilts)
 
         out = _PLURAL.sub(plural, out)
     back = return_step(labels)
@@ -123,4 +123,4 @@ def resolve(text: str, labels: list[SemanticLabel]) -> tuple[str, tuple[Resolved
     return out, tuple(found)
 
 
-__all__ = ["Resolved", "resolve", "return_step"]
+__all__ = ["Resolved", "resolve", "return_step", "steps_text"]

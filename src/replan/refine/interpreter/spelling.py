@@ -21,7 +21,7 @@ from importlib import resources
 from rapidfuzz import fuzz, process
 from rapidfuzz.distance import OSA
 
-from . import cleaning, coverage, explicit, grammar, lexicon, pouring, structure, text, words
+from . import cleaning, coverage, explicit, grammar, lexicon, pouring, readings, references, structure, text, words
 
 NUMBER_WORDS = frozenset("""
 zero one two three four five six seven eight nine ten eleven twelve thirteen fourteen fifteen sixteen
@@ -68,7 +68,8 @@ def grammar_words() -> frozenset[str]:
     """Every word written in the string literals of the reader's modules (its word classes and
     patterns), plus the coverage classes and the number words."""
     found: set[str] = set(coverage.FUNCTION_WORDS | coverage.CONTEXT_WORDS | NUMBER_WORDS)
-    for module in (words, pouring, grammar, text, structure, lexicon, explicit, cleaning):
+    for module in (words, pouring, grammar, text, structure, lexicon, explicit, cleaning, coverage, references,
+                   readings):
         for node in ast.walk(ast.parse(inspect.getsource(module))):
             if isinstance(node, ast.Constant) and isinstance(node.value, str):
                 found.update(re.findall(r"[a-z]{3,}", re.sub(r"\\[a-zA-Z]", " ", node.value)))

@@ -20,6 +20,7 @@ tags of each part, never by phrase lists:
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
 from dataclasses import dataclass
 from enum import StrEnum
 from functools import lru_cache
@@ -189,22 +190,51 @@ def only_judges(normal: str) -> bool:
     return bool(parts) and all(_judges_only([t for c in p for t in c]) for p in parts if p and p[0])
 
 
-def clauses_of(normal: str, points: list[str] | None = None) -> list[str]:
+_DISTRIBUTIVE = re.compile(r"\s*,?\s*\b(both|all|each)(?: of them)? (\w+(?: \w+)?)$")
+
+
+def _distribute(pieces: list[str]) -> list[str]:
+    """A distributive quantifier with a modifier after a sequence ("A, then B, both touching") says
+    the modifier of each member: "both" of the last two pieces, "all" / "each" of every piece."""
+    if len(pieces) < 2:
+        return pieces
+    m = _DISTRIBUTIVE.search(pieces[-1])
+    if m is None or not _MOD.match(m.group(2).split()[0]):
+        return pieces
+    members = 2 if m.group(1) == "both" else len(pieces)
+    last = pieces[-1][:m.start()].strip(" ,")
+    head = pieces[:-members]
+    body = [*pieces[len(head):-1], last]
+    return head + [f"{p} {m.group(2)}" for p in body]
+
+
+_REST = re.compile(r"\b(?:the rest|the others|the other (?:steps|ones|poses)|the remaining (?:steps|ones|poses)|"
+                   r"everything else|all the others|all the other (?:steps|ones|poses))\b")
+
+
+def clauses_of(normal: str, points: list[str] | None = None,
+               complement: Callable[[str], str | None] | None = None) -> list[str]:
     """The clauses of a normalised request in order (``points``: the reference's IP names, in the
-    normal form of ``text.normalize``, to resolve place pronouns)."""
+    normal form of ``text.normalize``, to resolve place pronouns; ``complement``: the steps not
+    named by a clause, said as text ("steps 3 to 5"), or None; "the rest" in a contrast with a
+    side that only judges named steps is those steps' complement: "the first two steps are fine
+    but the rest should touch the tray")."""
     out: list[str] = []
-    for piece in split_clauses(normal):
+    for piece in _distribute(split_clauses(normal)):
         toks = _tag(piece.split())
         if not toks:
             continue
-        for part in _parse(toks):
-            if not part or not part[0]:
-                continue
+        parts = [p for p in _parse(toks) if p and p[0]]
+        judged = [_text([t for c in p for t in c]) for p in parts if _judges_only([t for c in p for t in c])]
+        rest = next((r for r in map(complement, judged) if r), None) if complement else None
+        for part in parts:
             flat = [t for c in part for t in c]
             if _judges_only(flat):
                 continue
             for clause in _resolve(part):
                 clause = re.sub(r"^(?:,|so|then|also|please)\s+", "", clause).strip()
+                if rest is not None:
+                    clause = _REST.sub(rest, clause)
                 if clause:
                     out.append(_pronoun_point(clause, out[-1], points or []) if out else clause)
     return out
