@@ -267,3 +267,97 @@ def test_only_a_region_means_no_contact_outside_it() -> None:
     _, out = _applied("cleaning-user-study", "only the right half needs cleaning")
     touching = [l.ip for l in _labels(out) if l.vertical == "touching"]
     assert touching and not [ip for ip in touching if "left" in ip]
+
+
+# ----------------------------------------------------------------------------- factors, increments, differences
+
+
+@pytest.mark.parametrize(("text", "step", "factor"), [
+    ("make step 2 three times as long", 2, 3.0),
+    ("step 4 should be half as fast", 4, 2.0),
+    ("step 3 should take 10 percent less time", 3, 0.9),
+])
+def test_an_equative_or_a_percentage_is_a_factor_on_the_duration(text: str, step: int, factor: float) -> None:
+    start, out = _applied("cleaning-user-study", text)
+    assert _durations(out)[step - 1] == pytest.approx(_durations(start)[step - 1] * factor, abs=0.01)
+    assert len(_labels(out)) == len(_labels(start))  # no repetition
+    _only(start, out, {step})
+
+
+@pytest.mark.parametrize(("text", "step", "delta"), [
+    ("add 1 second to step 3", 3, 1.0),
+    ("take half a second off step 5", 5, -0.5),
+])
+def test_adding_or_taking_off_time_is_an_increment(text: str, step: int, delta: float) -> None:
+    start, out = _applied("cleaning-user-study", text)
+    assert _durations(out)[step - 1] == pytest.approx(_durations(start)[step - 1] + delta)
+    _only(start, out, {step})
+
+
+@pytest.mark.parametrize(("text", "step", "delta_abs"), [
+    ("rotate step 4 a further 30 degrees", 4, 30),
+    ("remove 15 degrees from the rotation of step 5", 5, -15),
+    ("turn step 3 by another 20 degrees", 3, 20),
+])
+def test_a_difference_of_rotation_keeps_the_step_s_direction(text: str, step: int, delta_abs: int) -> None:
+    start, out = _applied("cleaning-user-study", text)
+    a = _labels(start)[step - 1].angle_deg
+    sign = 1 if a > 0 else -1
+    assert _labels(out)[step - 1].angle_deg == sign * (abs(a) + delta_abs)
+    _only(start, out, {step})
+
+
+def test_the_purpose_clause_says_the_vertical_wanted() -> None:
+    start, out = _applied("cleaning-vision", "raise step 3 until it touches")
+    assert _labels(out)[2].vertical == "touching" and _labels(out)[2].ip == _labels(start)[2].ip
+
+
+# ----------------------------------------------------------------------------- relative references, sequences
+
+
+def test_the_step_just_before_a_point_is_resolved_in_the_plan() -> None:
+    start, out = _applied("cleaning-user-study", "the step just before the right edge mid point should be faster")
+    k = [l.ip for l in _labels(start)].index("right-edge mid point")  # 0-based index of that step
+    assert _durations(out)[k - 1] < _durations(start)[k - 1]
+    _only(start, out, {k})
+
+
+def test_while_approaching_is_the_approach() -> None:
+    start, out = _applied("cleaning-user-study", "slow down while approaching the tray")
+    assert _durations(out)[0] > _durations(start)[0]
+    _only(start, out, {1})
+
+
+def test_a_range_written_tp_dash_tp() -> None:
+    start, out = _applied("cleaning-user-study", "TP3-TP4 touching")
+    assert [l.vertical for l in _labels(out)[2:4]] == ["touching", "touching"]
+    assert [l.ip for l in _labels(out)] == [l.ip for l in _labels(start)]
+
+
+def test_again_at_a_position_is_a_copy_not_a_move() -> None:
+    start, out = _applied("cleaning-user-study", "do the last step again at the beginning")
+    a, b = _labels(start), _labels(out)
+    assert b == [a[-1], *a]
+
+
+def test_a_motion_then_a_touch_of_the_same_point_is_one_pose() -> None:
+    start, out = _applied("cleaning-user-study", "go back to the center and press there")
+    new = _labels(out)[len(_labels(start)):]
+    assert [(l.ip, l.vertical) for l in new] == [("center", "touching")]
+
+
+# ----------------------------------------------------------------------------- out of scope, vague
+
+
+@pytest.mark.parametrize(("plan", "text", "named"), [
+    ("pouring-correct", "do the same pour for another glass", "another glass"),
+    ("pouring-correct", "put the jug back in the cupboard", "cupboard"),
+])
+def test_another_instance_or_an_unknown_place_is_refused(plan: str, text: str, named: str) -> None:
+    start = example(plan, CAT).sem
+    r = BACKEND.refine(start, text, CAT)
+    assert r.refusal is not None and named in r.refusal.out_of_scope and r.tree == start
+
+
+def test_more_before_an_adjective_is_its_degree_not_more_water() -> None:
+    _asked("pouring-correct", "make it more elegant")

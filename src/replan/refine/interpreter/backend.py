@@ -34,7 +34,7 @@ from .coverage import Coverage, coverage
 from .families import TaskFamily, family_of
 from .grammar import parse_clause
 from .planner import ClausePlanner
-from .scope import condition, refusal, scope_of, unknown_action
+from .scope import PLACING, condition, refusal, scope_of, unknown_action
 from .state import PlanState, UnresolvedError
 from .structure import clauses_of, only_judges
 from .text import normalize
@@ -111,12 +111,13 @@ class InterpreterBackend:
         placed = placing.read(normal, sem, catalog)
         if isinstance(placed, Refusal):
             return Interpretation((), sem, (), (), (), refusal=placed)
+        refused = refusal(normal, scope_of(sem, catalog, family, can_do), catalog, state.lex)
+        if refused is not None and (placed is None or (refused.out_of_scope != PLACING and not set(
+                refused.out_of_scope) <= set(catalog.names))):
+            return Interpretation((), sem, (), (), (), refusal=refused)  # "put it back in the bucket": no bucket
         if placed is not None:
             state.apply(placed)
             return self._result(sem, state, catalog)
-        refused = refusal(normal, scope_of(sem, catalog, family, can_do), catalog, state.lex)
-        if refused is not None:
-            return Interpretation((), sem, (), (), (), refusal=refused)
         measured = pouring.measured_amount(normal) if fam is pouring.FAMILY else None
         if measured is not None:
             return Interpretation((), sem, (), (), (), question=Question(
@@ -130,6 +131,8 @@ class InterpreterBackend:
         gaps: list[Coverage] = []
         ambiguous: list[tuple[str, tuple[str, ...]]] = []
         points = [normalize(ip) for ip in state.lex.ips]
+        normal, relative = references.resolve_normal(normal, state.labels, points, objects)
+        state.descriptions.extend(r.describe() for r in relative)
         for clause_text in clauses_of(normal, points, lambda judged: self._complement(judged, state)):
             clause = parse_clause(clause_text, state.lex)
             before = len(state.edits)

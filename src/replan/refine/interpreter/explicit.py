@@ -72,6 +72,8 @@ class ExplicitEdits:
         m3 = re.search(r"\b(?:move|shift|bring|put)\b", c.text) if c.steps and c.steps[0].kind == "last" else None
         if not (m or m2 or m3) or c.targets or c.position is None or len(steps) != 1:
             return None
+        if c.has("repeat") or c.extra_times or c.times:
+            return None  # "do step 2 again at the end": a copy there, the step stays where it is
         step = steps[0]
         pos = c.position
         if pos.kind in ("after", "before"):

@@ -59,8 +59,14 @@ _STATE = (rf"\b(?:is|are|was|were|looks|seems|ends up|gets|comes out|remains|sta
 _FOCUS = rf"\b(?:only|just|barely|merely|hardly|not even) {_PARTIAL} (?:full|filled)\b"
 """A restrictive focus particle on a partial amount makes a description a complaint that it is too
 little ("the glass is only half full": pour more)."""
+_DEGREE_OF = (r"(?!(?:water|liquid|drink|juice|please|of|into|in|than|for|to|now|and|but|then|so|this|that|it|"
+              r"time|times|full|fuller|filled|pour|pouring|poured|comes|come|flows?|out|room|space|gap|air|margin|"
+              r"headroom|empty|sips?|splash|drops?|amount|quantity|volume|portion|serving|helping|glassful|bit|lot|"
+              r"seconds?|secs?|minutes?|mins?)\b)"
+              r"[a-z]{3,}\b")
+"""'More' before an adjective or adverb is its degree ("more natural", "more elegant"), not more water."""
 _FLIPPABLE: list[tuple[str, int]] = [
-    (rf"\b(?:more|extra|additional|bigger|larger|greater|increased?|a lot of|lots of|plenty of|"
+    (rf"\b(?:more(?! {_DEGREE_OF})|extra|additional|bigger|larger|greater|increased?|a lot of|lots of|plenty of|"
      rf"a larger|a bigger|double)\b(?! {_NOT_AMOUNT})(?P<inv>(?: \w+){{0,2}} {_INVERSE})?", +1),
     (rf"\b(?:less|fewer|smaller|reduced?|decreased?|limit(?:ed)?|cut down|minimal|minimum)\b"
      rf"(?! {_NOT_AMOUNT})(?P<inv>(?: \w+){{0,2}} {_INVERSE})?", -1),

@@ -49,7 +49,10 @@ _STEP_PRONOUN = re.compile(r"\b(?:that 1|this 1|the same (?:step|1)|that step|th
 
 def adjust(c: Clause, s: PlanState) -> Clause:
     """``c`` with the readings above applied (for the plan being edited in ``s``)."""
+    c = _increment(c)
     c = _position_scope(c, s)
+    c = _multiplier(c)
+    c = _goal_vertical(c)
     c = _difference(c, s)
     c = _pour_direction(c, s)
     c = _gentle_motion(c)
@@ -70,8 +73,8 @@ def _modified(c: Clause) -> bool:
 
 def _position_scope(c: Clause, s: PlanState) -> Clause:
     pos = c.position
-    if pos is None or c.targets or c.steps or re.search(ADD_VERB, c.text):
-        return c
+    if pos is None or c.targets or c.steps or (re.search(ADD_VERB, c.text) and c.delta_s is None):
+        return c  # "add 1 second to step 3": an increment, nothing to insert
     if pos.kind == "at":
         return replace(c, steps=(StepRef("index", pos.step),), position=None)
     if not _modified(c) or c.has("tilt_back"):
@@ -95,14 +98,89 @@ def _tilting(c: Clause, s: PlanState) -> bool:
 
 
 def _difference(c: Clause, s: PlanState) -> Clause:
-    m = _DIFFERENCE.search(f" {c.text} ")
+    """'45 degrees steeper', 'another 45 degrees', 'take 30 degrees off': a change of the
+    magnitude of the rotation, away from or towards 0, in the direction the steps already have."""
+    text = f" {c.text} "
+    m = _DIFFERENCE.search(text)
+    more = m is not None and m.group(2) is not None
+    if m is None:
+        m = re.search(r"\b(?:another|an extra|an additional|a further) (\d+(?:\.\d+)?) deg\b", text)
+        more = m is not None
+    if m is None:
+        m = re.search(r"\b(?:take|takes|taking|remove|subtract) (?:away )?(\d+(?:\.\d+)?) deg (?:off|away|from)\b",
+                      text)
+        more = False
+        if m is not None:  # "remove 15 degrees from step 5": the degrees go, not the step
+            c = replace(c, actions=c.actions - {"delete"})
     if m is None or c.angle is None:
         return c
-    value = float(m.group(1))
-    more = m.group(2) is not None
-    sign = pouring.pour_sign(s.labels) if _tilting(c, s) else 1
-    delta = round(value) * sign * (1 if more else -1)
-    return replace(c, angle=Angle(delta, True, c.angle.axis))
+    value = round(float(m.group(1)))
+    if _tilting(c, s):
+        sign = pouring.pour_sign(s.labels)
+    else:
+        steps = s.steps(c.steps) if c.steps else []
+        signs = {(s.labels[i - 1].angle_deg > 0) - (s.labels[i - 1].angle_deg < 0) for i in steps}
+        if len(signs) != 1 or 0 in signs:
+            raise UnresolvedError(f"'{m.group(0).strip()}': which way? the steps have no common direction "
+                                  "of rotation; say the angle (e.g. 'rotate step 3 to -90 degrees')")
+        sign = signs.pop()
+    return replace(c, angle=Angle(value * sign * (1 if more else -1), True, c.angle.axis))
+
+
+_TIMES_AS = re.compile(r"\b(\d+(?:\.\d+)?|half) (?:times )?as (long|slow|slowly|much time|fast|quick|quickly)\b"
+                       r"|\b(\d+(?:\.\d+)?) times (longer|slower|faster|quicker)\b")
+_PERCENT = re.compile(r"\b(\d+(?:\.\d+)?) ?(?:%|percent|per cent) (longer|slower|more time|more slowly|shorter|"
+                      r"faster|quicker|less time|more quickly)\b")
+
+
+def _multiplier(c: Clause) -> Clause:
+    """'twice as long', '3 times slower', 'half as fast', '20 % longer': a factor on the durations
+    (an equative or a ratio), never a count of repetitions."""
+    m = _TIMES_AS.search(c.text)
+    if m is not None:
+        said = m.group(1) or m.group(3)
+        k = 0.5 if said == "half" else float(said)
+        word = m.group(2) or m.group(4)
+        longer = word in ("long", "slow", "slowly", "much time", "longer", "slower")
+        factor = k if longer else 1 / k
+        return replace(c, scale=round(factor, 3), times=None, extra_times=None, duration_s=None,
+                       actions=c.actions - {"repeat"})
+    m = _PERCENT.search(c.text)
+    if m is not None:
+        p = float(m.group(1)) / 100
+        longer = m.group(2) in ("longer", "slower", "more time", "more slowly")
+        return replace(c, scale=round(1 + p if longer else 1 - p, 3), duration_s=None)
+    return c
+
+
+_ADD_TIME = re.compile(r"\b(?:add|adding|put|give|giving)\b(?: \w+){0,3}? (\d+(?:\.\d+)?) ?(?:s|sec|secs|seconds?)\b"
+                       r"(?: more| extra)? (?:to|onto|on|for)\b")
+_TAKE_TIME = re.compile(r"\b(?:take|taking|remove|cut|shave)\b (\d+(?:\.\d+)?) ?(?:s|sec|secs|seconds?)\b "
+                        r"(?:off|away|from)\b")
+
+
+def _increment(c: Clause) -> Clause:
+    """'add half a second to each step': an increment of each duration, not a new duration."""
+    m = _ADD_TIME.search(c.text)
+    if m is not None and c.duration_s is not None:
+        return replace(c, delta_s=c.duration_s, duration_s=None)
+    m = _TAKE_TIME.search(c.text)
+    if m is not None and c.duration_s is not None:
+        return replace(c, delta_s=-c.duration_s, duration_s=None, actions=c.actions - {"delete"})
+    return c
+
+
+_GOAL = re.compile(rf"\b(?:so that|so|until|till|such that) (?:it|the \w+|they) (?:is |are |just |barely |really |"
+                   rf"gets |get )*({words.VERTICAL_ANY})\b")
+
+
+def _goal_vertical(c: Clause) -> Clause:
+    """'raise step 3 so it touches', 'lower it until it touches': the purpose clause says the
+    vertical relation wanted; the verb only says the way there."""
+    m = _GOAL.search(c.text)
+    if m is None:
+        return c
+    return replace(c, vertical=words.vertical_of(m.group(1)))
 
 
 def _pour_direction(c: Clause, s: PlanState) -> Clause:

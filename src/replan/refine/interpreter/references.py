@@ -25,6 +25,7 @@ from dataclasses import dataclass
 from replan.bt import SemanticLabel
 
 from . import pouring
+from .text import normalize
 
 _ORDINAL = {"first": 1, "1st": 1, "second": 2, "2nd": 2, "third": 3, "3rd": 3, "fourth": 4, "4th": 4,
             "last": -1, "final": -1}
@@ -123,4 +124,46 @@ def resolve(text: str, labels: list[SemanticLabel]) -> tuple[str, tuple[Resolved
     return out, tuple(found)
 
 
-__all__ = ["Resolved", "resolve", "return_step", "steps_text"]
+_NEIGHBOUR = r"\bthe (?:step|1|pose|move|movement) (?:right |just |immediately |directly )?(after|before) (?:the )?"
+_APPROACHING = (r"\b(?:(?:when|while|as)(?: it is| you are)? approaching|during the approach)"
+                r"(?: (?:to |of )?{obj})?\b")
+
+
+def resolve_normal(normal: str, labels: list[SemanticLabel], points: list[str],
+                   objects: frozenset[str]) -> tuple[str, tuple[Resolved, ...]]:
+    """The relative descriptions of a normalised request: "the step after the top right corner"
+    (the step after the one that visits it, when exactly one does), "the step right before step 4"
+    / "before the last step", "when approaching the glass" (the approach, step 1)."""
+    found: list[Resolved] = []
+    n = len(labels)
+
+    def shifted(m: re.Match[str], at: int) -> str:
+        k = at + (1 if m.group(1) == "after" else -1)
+        if not 1 <= k <= n:
+            return m.group(0)
+        found.append(Resolved(m.group(0), (k,)))
+        return f"step {k}"
+
+    out = re.sub(_NEIGHBOUR + r"step (\d+)\b", lambda m: shifted(m, int(m.group(2))), normal)
+    out = re.sub(_NEIGHBOUR + r"(?:last|final) (?:step|1|pose)\b", lambda m: shifted(m, n), out)
+    for ip in sorted(points, key=len, reverse=True):
+        visits = [i for i, l in enumerate(labels, start=1) if normalize(l.ip) == ip]
+        if len(visits) == 1:
+            out = re.sub(_NEIGHBOUR + re.escape(ip) + r"\b", lambda m, at=visits[0]: shifted(m, at), out)
+    if n >= 2 and labels[0].vertical == "above":
+        obj = "(?:the )?(?:" + "|".join(re.escape(o) for o in sorted(objects)) + ")" if objects else "(?!)"
+        def approach(m: re.Match[str]) -> str:
+            found.append(Resolved(m.group(0), (1,)))
+            return "at step 1"
+
+        out = re.sub(_APPROACHING.format(obj=obj), approach, out)
+
+        def first(m: re.Match[str]) -> str:
+            found.append(Resolved(m.group(0), (1,)))
+            return "step 1"
+
+        out = re.sub(r"\bthe approach(?: (?:step|pose|move|movement|motion))?\b", first, out)
+    return out, tuple(found)
+
+
+__all__ = ["Resolved", "resolve", "resolve_normal", "return_step", "steps_text"]

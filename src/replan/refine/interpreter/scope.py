@@ -32,7 +32,8 @@ _TRIGGER = (r"stop (?:\w+ ){0,3}?(?:as soon as|when|once|the moment|whenever)"
 """Events the motion would have to react to: "stop pouring as soon as the glass is full" (a trigger
 during the motion), "wipe until it is clean" (a state only a sensor could tell). "Until" with the
 poured amount ("until the glass is full") is the extent of the pour, which the plan can give."""
-_CONDITION = re.compile(rf"\b(?:only if|if and only if|unless|in case|as long as|provided that|only when|whenever|"
+_CONDITION = re.compile(rf"\b(?:only if|if and only if|unless|in case|as long as|provided that|"
+                        rf"only (?:\w+ ){{0,3}}?(?:when|once)|whenever|"
                         rf"{_TRIGGER}|if(?! {_POLITE_IF[3:]}))\b")
 _PLACING = (r"\b(?:let go of|release|(?:put|set|place|lay) (?:it |the \w+ )?(?:down|away)|(?:leave|drop) "
             r"(?:it|the (?!steps?\b|poses?\b|points?\b|last\b|first\b)\w+)(?! step))\b")
@@ -41,6 +42,10 @@ _POSITION_NOUNS = frozenset({"end", "beginning", "start", "finish", "middle", "b
                              "max", "maximum", "air", "surface", "way", "place", "room", "space", "time",
                              "first", "last", "same", "right", "left", "front", "back", "position",
                              "rest", "edge", "corner", "rim", "side", "level"})
+
+
+PLACING = ("placing an object",)
+"""What a refusal of a placing request names when no placing frame read it."""
 
 
 @dataclass(frozen=True)
@@ -126,6 +131,11 @@ def refusal(normal: str, scope: Scope, catalog: Catalog, lex: Lexicon) -> Refusa
             unknown.append(noun)
     what = ", ".join(f"the {n}" for n in scope.objects if n != "hand")
     can = scope.can_do
+    other = re.search(r"\b(?:a second|a 2nd|another|a new|a different|an other|1 more|the other) (\w+)\b", normal)
+    if other is not None and other.group(1) in plan_words and other.group(1) in catalog.names:
+        thing = other.group(1)  # "for a second glass": another object than the plan's one
+        return Refusal(f"{other.group(0)} is not part of this plan: it uses one {thing} ({what}); nothing was "
+                       "changed", (other.group(0),), can)
     if foreign:
         names = " and ".join(f"the {n}" for n in foreign)
         return Refusal(f"{names} {'is' if len(foreign) == 1 else 'are'} not part of this plan (it uses {what}); "
@@ -150,8 +160,8 @@ def refusal(normal: str, scope: Scope, catalog: Catalog, lex: Lexicon) -> Refusa
                        tuple(dict.fromkeys(strange)), can)
     if re.search(_PLACING, normal):
         return Refusal("placing an object somewhere is not supported yet: this plan moves "
-                       f"{what} only; nothing was changed", ("placing an object",), can)
+                       f"{what} only; nothing was changed", PLACING, can)
     return None
 
 
-__all__ = ["Scope", "condition", "refusal", "scope_of", "unknown_action"]
+__all__ = ["PLACING", "Scope", "condition", "refusal", "scope_of", "unknown_action"]

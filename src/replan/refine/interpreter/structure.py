@@ -174,6 +174,18 @@ def _resolve(conjuncts: list[list[_Tok]]) -> list[str]:
     return [_text(c).strip(" ,") for c in clauses]
 
 
+def _arrival(clause: str, previous: str) -> str | None:
+    """'come back to the top left corner and touch there': a motion to a point that says no
+    vertical relation of its own, then only a touch (or hover) of the same point by a pronoun, is
+    one pose, the motion's arrival in that manner; None when the two are two poses ("go above the
+    center and then touch it")."""
+    m = re.fullmatch(r"(?:and |then |also )*(touch|touches|touching|press|hover|hovers|hovering)"
+                     r"(?: it| there| that point| the same point)?(?: too| as well)?", clause.strip())
+    if m is None or re.search(words.VERTICAL_ANY_RE, previous):
+        return None
+    return f"{previous} {words.vertical_of(m.group(1))}"
+
+
 def _pronoun_point(clause: str, previous: str, points: list[str]) -> str:
     """'touch it' after 'go above the center': 'touch the center'."""
     if not points or not _PLACE_VERB.match(clause) or re.search(r"\bstep\b", clause):
@@ -235,7 +247,10 @@ def clauses_of(normal: str, points: list[str] | None = None,
                 clause = re.sub(r"^(?:,|so|then|also|please)\s+", "", clause).strip()
                 if rest is not None:
                     clause = _REST.sub(rest, clause)
-                if clause:
+                merged = _arrival(clause, out[-1]) if out and points and any(p in out[-1] for p in points) else None
+                if merged is not None:
+                    out[-1] = merged
+                elif clause:
                     out.append(_pronoun_point(clause, out[-1], points or []) if out else clause)
     return out
 

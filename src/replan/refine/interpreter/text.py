@@ -105,6 +105,7 @@ def normalize(text: str) -> str:
                r"all the steps\1", t)
     t = re.sub(r"\bsteps?(\d+)\b", r"step \1", t)
     t = re.sub(r"(\d)\s*-\s*(\d)", r"\1 - \2", t)
+    t = re.sub(r"\b(step \d+)\s*-\s*(?=step \d)", r"\1 - ", t)  # "tp2-tp5": a range
     t = re.sub(r"(?<!\d)\.(?!\d)|[,;:!?()\"]", lambda m: f" {m.group(0)} ", t)
     t = re.sub(r"(?<=\d)\.(?=\s|$)", " . ", t)
     return re.sub(r"\s+", " ", t).strip()
