@@ -361,3 +361,83 @@ def test_another_instance_or_an_unknown_place_is_refused(plan: str, text: str, n
 
 def test_more_before_an_adjective_is_its_degree_not_more_water() -> None:
     _asked("pouring-correct", "make it more elegant")
+
+
+# ----------------------------------------------------------------------------- speech, complaints, equatives, ellipsis
+
+
+def test_a_disfluent_repetition_is_read_once() -> None:
+    start, out = _applied("cleaning-user-study", "make make step 2 slower")
+    assert _durations(out)[1] > _durations(start)[1] and len(_labels(out)) == len(_labels(start))
+    _only(start, out, {2})
+
+
+def test_a_spelling_tie_goes_to_the_commoner_word() -> None:
+    from replan.refine.interpreter import spelling
+
+    names = tuple(sorted({*CAT.names, *(ip for n in CAT.names for ip in CAT.ip_names(n))}))
+    assert spelling.correct("wipe teh tray", spelling.vocabulary(names))[0] == "wipe the tray"
+
+
+@pytest.mark.parametrize(("text", "step", "slower"), [
+    ("step 4 feels rushed", 4, True),
+    ("step 1 is painfully slow", 1, False),
+])
+def test_a_speed_complaint_asks_for_the_other_way(text: str, step: int, slower: bool) -> None:
+    start, out = _applied("cleaning-user-study", text)
+    assert (_durations(out)[step - 1] > _durations(start)[step - 1]) is slower
+    _only(start, out, {step})
+
+
+def test_takes_forever_is_a_complaint_about_the_whole_motion() -> None:
+    start, out = _applied("cleaning-user-study", "the whole wiping takes forever")
+    assert all(b < a for a, b in zip(_durations(start), _durations(out), strict=True))
+
+
+def test_as_long_as_before_a_noun_phrase_is_an_equative() -> None:
+    start, out = _applied("cleaning-user-study", "step 3 should last as long as step 1")
+    assert _durations(out)[2] == _durations(start)[0]
+    _only(start, out, {3})
+
+
+def test_as_much_as_copies_the_rotation() -> None:
+    start, out = _applied("cleaning-user-study", "step 3 should turn as much as step 5")
+    assert _labels(out)[2].angle_deg == _labels(start)[4].angle_deg
+    _only(start, out, {3})
+
+
+def test_leave_the_others_is_no_placing() -> None:
+    _, out = _applied("cleaning-user-study", "set step 3 to touching and leave the others")
+    assert _labels(out)[2].vertical == "touching"
+
+
+def test_a_negated_force_adverb_keeps_the_contact_and_lowers_the_force() -> None:
+    _, out = _applied("cleaning-user-study", "wipe everything but do not scrub so hard")
+    assert _traj(out).stiffness == "low" and any(l.vertical == "touching" for l in _labels(out))
+
+
+def test_a_comma_coordinates_gapped_predicates() -> None:
+    start, out = _applied("cleaning-user-study", "step 2 slower, step 5 faster")
+    a, b = _durations(start), _durations(out)
+    assert b[1] > a[1] and b[4] < a[4]
+    _only(start, out, {2, 5})
+
+
+def test_a_bare_ordinal_after_a_tilt_description_is_another_tilt() -> None:
+    start, out = _applied("pouring-correct", "second tilt to minus 70, first to minus 40")
+    tilts = [k for k, l in enumerate(_labels(start)) if abs(l.angle_deg) >= 30]
+    b = _labels(out)
+    assert (b[tilts[1]].angle_deg, b[tilts[0]].angle_deg) == (-70, -40)
+
+
+def test_tilting_a_named_step_further_deepens_it() -> None:
+    start, out = _applied("pouring-correct", "step 3 should tilt a little further")
+    assert abs(_labels(out)[2].angle_deg) > abs(_labels(start)[2].angle_deg)
+    _only(start, out, {3})
+
+
+def test_the_rest_after_an_edit_is_the_complement_of_its_steps() -> None:
+    start, out = _applied("cleaning-user-study", "remove step 2; rotate the rest to 0 degrees")
+    a, b = _labels(start), _labels(out)
+    assert [l.ip for l in b] == [l.ip for k, l in enumerate(a) if k != 1]
+    assert all(l.angle_deg == 0 for l in b)

@@ -35,7 +35,7 @@ from .families import TaskFamily, family_of
 from .grammar import parse_clause
 from .planner import ClausePlanner
 from .scope import PLACING, condition, refusal, scope_of, unknown_action
-from .state import PlanState, UnresolvedError
+from .state import PlanState
 from .structure import clauses_of, only_judges
 from .text import normalize
 
@@ -131,12 +131,13 @@ class InterpreterBackend:
         gaps: list[Coverage] = []
         ambiguous: list[tuple[str, tuple[str, ...]]] = []
         points = [normalize(ip) for ip in state.lex.ips]
+        n0 = state.n
         normal, relative = references.resolve_normal(normal, state.labels, points, objects)
         state.descriptions.extend(r.describe() for r in relative)
-        for clause_text in clauses_of(normal, points, lambda judged: self._complement(judged, state)):
+        for clause_text in clauses_of(normal, points, lambda said: self._complement(said, state, n0)):
             clause = parse_clause(clause_text, state.lex)
             before = len(state.edits)
-            planner.clause(clause)
+            clause = planner.clause(clause)
             amount = pouring.is_pouring(state.labels) and pouring.read_amount(clause.text, state.traj.object) \
                 is not None
             inserted = any(isinstance(e, Insert | ReplaceRange) for e in state.edits[before:])
@@ -160,14 +161,23 @@ class InterpreterBackend:
         return result
 
     @staticmethod
-    def _complement(judged: str, state: PlanState) -> str | None:
-        """The steps a judging clause ("the first two steps are fine") does not name, as text."""
-        refs = parse_clause(judged, state.lex).steps
-        try:
-            named = set(state.steps(refs)) if refs else set()
-        except UnresolvedError:
-            return None
-        rest = [i for i in range(1, state.n + 1) if i not in named]
+    def _complement(said: list[str], state: PlanState, n0: int) -> str | None:
+        """The steps of the plan before the request (``n0`` of them) that none of the clauses
+        ``said`` names, as text."""
+        named: set[int] = set()
+        for text in said:
+            for r in parse_clause(text, state.lex).steps:
+                if r.kind == "index":
+                    named.add(r.start)
+                elif r.kind == "range":
+                    named.update(range(r.start, (r.end or n0) + 1))
+                elif r.kind == "last":
+                    named.add(n0 - r.start + 1)
+                elif r.kind == "tail":
+                    named.update(range(max(1, n0 - r.start + 1), n0 + 1))
+                else:
+                    return None  # "all", "except", "where": no complement to take
+        rest = [i for i in range(1, n0 + 1) if i not in named]
         return references.steps_text(rest) if named and rest else None
 
     def _conditioned(self, sem: BehaviorTree, frame: conditions.ConditionFrame, catalog: Catalog) -> Interpretation:

@@ -158,6 +158,9 @@ def competing(c: Clause) -> tuple[str, ...]:
     out: list[str] = []
     text = f" {c.text} "
     if c.scale is not None:
+        complaint = r"\b(?:super|extremely|incredibly|painfully|terribly|awfully|pretty|quite|way|so|really|very|too) "
+        text = re.sub(complaint + r"slow(?:ly)?\b(?! down)", "faster", text)  # complaints ask for the other way
+        text = re.sub(complaint + r"(?:fast|quick)(?:ly)?\b(?! up)", "slower", text)
         slower = list(re.finditer(words.SLOWER, text))
         rest = text
         for m in reversed(slower):

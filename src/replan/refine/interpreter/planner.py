@@ -50,7 +50,9 @@ class ClausePlanner(ExplicitEdits):
 
     # ------------------------------------------------------------------ entry
 
-    def clause(self, c: Clause) -> None:
+    def clause(self, c: Clause) -> Clause:
+        """Apply the edits of one clause; returns the clause as read (``readings.adjust``), for its
+        coverage."""
         s = self.s
         before = (len(s.edits), len(s.descriptions), len(s.not_understood), len(self.coverage))
         self._start = len(s.edits)
@@ -65,6 +67,7 @@ class ClausePlanner(ExplicitEdits):
         after = (len(s.edits), len(s.descriptions), len(s.not_understood), len(self.coverage))
         if after == before and not self._idle(c):
             s.not_understood.append(f"'{c.text}'")
+        return c
 
     def finish(self, touching_before: int) -> None:
         s = self.s

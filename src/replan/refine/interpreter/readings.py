@@ -50,10 +50,14 @@ _STEP_PRONOUN = re.compile(r"\b(?:that 1|this 1|the same (?:step|1)|that step|th
 def adjust(c: Clause, s: PlanState) -> Clause:
     """``c`` with the readings above applied (for the plan being edited in ``s``)."""
     c = _increment(c)
+    c = _equative(c)
+    c = _manner_negation(c)
+    c = _intensified_complaint(c)
     c = _position_scope(c, s)
     c = _multiplier(c)
     c = _goal_vertical(c)
     c = _difference(c, s)
+    c = _deeper(c, s)
     c = _pour_direction(c, s)
     c = _gentle_motion(c)
     c = _rejected_alternative(c, s)
@@ -181,6 +185,64 @@ def _goal_vertical(c: Clause) -> Clause:
     if m is None:
         return c
     return replace(c, vertical=words.vertical_of(m.group(1)))
+
+
+_EQUATIVE = re.compile(r"\bas (long|slow|slowly|fast|quick|quickly|much|far) as (?:the )?step (\d+)\b")
+
+
+def _equative(c: Clause) -> Clause:
+    """'take as long as step 2', 'tilt as much as step 3': the component of that step, copied."""
+    m = _EQUATIVE.search(c.text)
+    if m is None or c.same_as is not None:
+        return c
+    said = int(m.group(2))
+    what = "rotation" if m.group(1) in ("much", "far") and re.search(words.ROTATION_WORD, c.text) else "duration"
+    if what == "duration" and m.group(1) in ("much", "far"):
+        return c
+    steps = tuple(r for r in c.steps if not (r.kind == "index" and r.start == said))
+    return replace(c, same_as=(what, said), steps=steps, angle=None, scale=None, duration_s=None)
+
+
+_FORCE_ADVERB = re.compile(r"\b(?:do not|does not|never|not|no need to) (?:\w+ )?(?:press|push|scrub|rub|wipe)\w* "
+                           r"(?:so |too |that |very )?(hard|firmly|strongly|heavily|much)\b")
+
+
+def _manner_negation(c: Clause) -> Clause:
+    """'do not press hard': the negation is of the manner adverb (focus), so the contact stays and
+    the force goes down; it is no wish to leave the surface."""
+    if _FORCE_ADVERB.search(c.text) is None:
+        return c
+    return replace(c, vertical=None, avoid_contact=False, stiffness=None, stiffness_delta=-1)
+
+
+_INTENSIFIED = re.compile(r"\b(?:super|extremely|incredibly|painfully|terribly|awfully|pretty|quite|way|so|too|"
+                          r"really|very) (slow|fast|quick)(?:ly)?\b(?! down| up)")
+
+
+def _intensified_complaint(c: Clause) -> Clause:
+    """'the approach is super slow': an intensified speed said as a state of the plan is a complaint
+    and asks for the other way (faster), like 'too slow'."""
+    m = _INTENSIFIED.search(c.text)
+    if m is None or re.search(r"\b(?:make|go|move|do|should|be|more|less)\b[^,]*$", c.text[:m.start()]):
+        return c
+    return replace(c, scale=round(1 / 1.5, 3) if m.group(1) == "slow" else 1.5, speed_complaint=True)
+
+
+_DEEPER = re.compile(r"\b(?:tilt\w*|tip\w*|lean\w*|incline\w*|go|goes|pour\w*)(?: \w+){0,3}? (?:further|farther|more|"
+                     r"deeper|steeper)\b|\b(?:further|farther|deeper|steeper|more) (?:tilt\w*|inclin\w*)\b")
+
+
+def _deeper(c: Clause, s: PlanState) -> Clause:
+    """'tilt step 3 further', 'the second tilt should go further': a named pouring pose tilted by
+    the pouring module's default step more, in the plan's pouring direction."""
+    if not c.steps or c.angle is not None or not pouring.is_pouring(s.labels):
+        return c
+    m = _DEEPER.search(c.text)
+    if m is None:
+        return c
+    strength = words.strength(f" {c.text} ", m.start() + len(m.group(0)) - len(m.group(0).split()[-1]) + 1)
+    step = pouring.STEP_DEG[strength] if strength != "normal" else pouring.STEP_DEG["slight"]
+    return replace(c, angle=Angle(step * pouring.pour_sign(s.labels), True, "tilting"))
 
 
 def _pour_direction(c: Clause, s: PlanState) -> Clause:

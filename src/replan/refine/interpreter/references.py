@@ -33,9 +33,9 @@ _SUPERLATIVE = ("deepest", "steepest", "biggest", "largest", "strongest", "great
 _RANK = "|".join([*_ORDINAL, *_SUPERLATIVE])
 _DET = r"(?:the|that|this|your|its)"
 _TILT_NOUN = r"(?:tilts?|tilting|tilted|pours?|pouring|inclinations?)"
-_DESCRIPTION = re.compile(rf"\b{_DET} ({_RANK}) {_TILT_NOUN}(?: (?:steps?|poses?|moves?|movements?|ones?|"
+_DESCRIPTION = re.compile(rf"(?:\b{_DET} |^)({_RANK}) {_TILT_NOUN}(?: (?:steps?|poses?|moves?|movements?|ones?|"
                           rf"positions?))?\b(?! back)")
-_ELLIPSIS = re.compile(rf"\b{_DET} ({_RANK}) (?:one|1)\b")
+_ELLIPSIS = re.compile(rf"(?:\b{_DET} |(?<=, )|(?<=\band ))({_RANK})(?: (?:one|1))?\b(?! (?:step|pose|time)s?\b)")
 _PLURAL = re.compile(r"\b(?:the|all the|all|those|these) (?:tilting|tilted|pouring|inclined) (?:steps|poses|moves|"
                      r"movements|ones|positions)\b")
 _RETURN = re.compile(rf"\b{_DET} (?:return|way back|tilt back|tilting back|move back|movement back|trip back|"
@@ -102,8 +102,9 @@ def resolve(text: str, labels: list[SemanticLabel]) -> tuple[str, tuple[Resolved
             if step is None:
                 return m.group(0)
             head_seen = True
-            found.append(Resolved(m.group(0), (step,)))
-            return f"step {step}"
+            found.append(Resolved(m.group(0).strip(), (step,)))
+            lead = m.group(0)[:len(m.group(0)) - len(m.group(0).lstrip())]
+            return f"{lead}the tilt of step {step}"  # the head noun still says what changes: the tilt
 
         out = _DESCRIPTION.sub(one, out)
         if head_seen:  # "the second one" after "the first tilt": the same head noun
@@ -144,7 +145,7 @@ def resolve_normal(normal: str, labels: list[SemanticLabel], points: list[str],
         found.append(Resolved(m.group(0), (k,)))
         return f"step {k}"
 
-    out = re.sub(_NEIGHBOUR + r"step (\d+)\b", lambda m: shifted(m, int(m.group(2))), normal)
+    out = re.sub(_NEIGHBOUR + r"(?:tilt of )?step (\d+)\b", lambda m: shifted(m, int(m.group(2))), normal)
     out = re.sub(_NEIGHBOUR + r"(?:last|final) (?:step|1|pose)\b", lambda m: shifted(m, n), out)
     for ip in sorted(points, key=len, reverse=True):
         visits = [i for i, l in enumerate(labels, start=1) if normalize(l.ip) == ip]

@@ -32,11 +32,15 @@ _TRIGGER = (r"stop (?:\w+ ){0,3}?(?:as soon as|when|once|the moment|whenever)"
 """Events the motion would have to react to: "stop pouring as soon as the glass is full" (a trigger
 during the motion), "wipe until it is clean" (a state only a sensor could tell). "Until" with the
 poured amount ("until the glass is full") is the extent of the pour, which the plan can give."""
-_CONDITION = re.compile(rf"\b(?:only if|if and only if|unless|in case|as long as|provided that|"
+_AS_LONG_AS = r"as long as(?= (?:\w+ ){1,3}(?:is|are|was|were|has|have|does|do|can|stays?|remains?)\b)"
+"""The conditional "as long as" takes a clause ("as long as the glass is there"); before a noun phrase
+("take as long as step 2") it is an equative of duration."""
+_CONDITION = re.compile(rf"\b(?:only if|if and only if|unless|in case|{_AS_LONG_AS}|provided that|"
                         rf"only (?:\w+ ){{0,3}}?(?:when|once)|whenever|"
                         rf"{_TRIGGER}|if(?! {_POLITE_IF[3:]}))\b")
 _PLACING = (r"\b(?:let go of|release|(?:put|set|place|lay) (?:it |the \w+ )?(?:down|away)|(?:leave|drop) "
-            r"(?:it|the (?!steps?\b|poses?\b|points?\b|last\b|first\b)\w+)(?! step))\b")
+            r"(?:it|the (?!steps?\b|poses?\b|points?\b|last\b|first\b|rest\b|others?\b|remaining\b)\w+)"
+            r"(?! step)(?! \w+ing\b))\b")
 _MOVING = r"\b(?:pour|put|place|move|bring|take|carry|drop|throw|wipe|clean|go|leave)\w*\b"
 _POSITION_NOUNS = frozenset({"end", "beginning", "start", "finish", "middle", "brim", "top", "bottom",
                              "max", "maximum", "air", "surface", "way", "place", "room", "space", "time",

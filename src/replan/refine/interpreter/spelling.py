@@ -108,10 +108,10 @@ def correct(text: str, vocab: frozenset[str]) -> tuple[str, tuple[Correction, ..
         best = min(h[1] for h in hits)
         top = [h[0] for h in hits if h[1] == best]
         if len(top) > 1:  # a tie: the one sharing the most letters in order ("whipe": wipe, not while)
-            scored = sorted(((fuzz.ratio(low, t), t) for t in top), reverse=True)
-            if scored[0][0] == scored[1][0]:
+            scored = sorted(((fuzz.ratio(low, t), english().get(t, 0), t) for t in top), reverse=True)
+            if scored[0][:2] == scored[1][:2]:
                 return word
-            top = [scored[0][1]]
+            top = [scored[0][2]]  # the same letters: the commoner word ("teh": the), as a noisy channel would
         fixes.append(Correction(word, top[0]))
         return top[0]
 

@@ -83,14 +83,27 @@ class _Tok:
     tag: Tag
 
 
+def _noun_of_step(ws: list[str]) -> bool:
+    """'the tilt of step 3': a step reference said with its noun."""
+    return len(ws) == 4 and ws[0] == "the" and ws[2] == "of" and ws[3] == "step"
+
+
+def _step_next(words_: list[str], k: int) -> bool:
+    """The word after position ``k`` starts a step reference ("step 4", "the last step")."""
+    nxt = words_[k + 1:k + 3]
+    return bool(nxt) and (nxt[0] in ("step", "steps") or (nxt[0] == "the" and len(nxt) > 1 and
+                                                            nxt[1] in ("step", "steps", "last", "first", "final"))
+                          or _noun_of_step(words_[k + 1:k + 5]))
+
+
 def _tag(words_: list[str]) -> list[_Tok]:
     out: list[_Tok] = []
     for k, w in enumerate(words_):
         prev = words_[k - 1] if k else ""
         if w in _CONTRAST and k > 0:
             out.append(_Tok(w, Tag.BUT))
-        elif w == "and":
-            out.append(_Tok(w, Tag.AND))
+        elif w == "and" or (w == "," and _step_next(words_, k)):
+            out.append(_Tok(w, Tag.AND))  # "step 1 faster, step 4 slower": a comma coordinates too
         elif w in ("step", "steps") or (w in ("last", "final", "first") and prev == "the"):
             out.append(_Tok(w, Tag.STEP))
         elif w in _EVAL and (prev in _COPULA or (prev in _DEGREE and k > 1 and words_[k - 2] in _COPULA)
@@ -132,7 +145,8 @@ def _has(toks: list[_Tok], tag: Tag) -> bool:
 def _judges_only(toks: list[_Tok]) -> bool:
     """A side of a contrast that only judges the plan ("step 2 is fine", "the rest is ok")."""
     text = _text(toks).strip(" ,")
-    return _has(toks, Tag.EVAL) and not _has(toks, Tag.MOD) and not _CHANGE.search(text)
+    valued = any(t.tag is Tag.MOD and not _VERB_MOD.match(t.word) for t in toks)  # "the tilt of step 2 is fine"
+    return _has(toks, Tag.EVAL) and not valued and not _CHANGE.search(text)
 
 
 def _valued(toks: list[_Tok]) -> bool:
@@ -162,6 +176,8 @@ def _resolve(conjuncts: list[list[_Tok]]) -> list[str]:
     clauses: list[list[_Tok]] = [conjuncts[0]]
     for conj in conjuncts[1:]:
         lead = next((t for t in conj if t.word not in ("the", ",")), None)
+        if _noun_of_step([t.word for t in conj[:4]]):
+            lead = conj[3]  # "the tilt of step 3 to -95": a step reference with its noun
         first = clauses[-1]
         if lead is not None and lead.tag is Tag.STEP and _valued(conj) and _valued(first):
             k = next(i for i, t in enumerate(first) if t.tag is Tag.STEP) if _has(first, Tag.STEP) else 0
@@ -170,7 +186,7 @@ def _resolve(conjuncts: list[list[_Tok]]) -> list[str]:
                 head = head[:-1]
             clauses.append(head + conj)  # "make step 3 slower and step 4 faster"
         else:
-            clauses[-1] = first + [_Tok("and", Tag.AND)] + conj
+            clauses[-1] = first + [_Tok("and", Tag.AND)] + conj  # a list ("steps 2, 3 and 4" reads alike)
     return [_text(c).strip(" ,") for c in clauses]
 
 
@@ -225,28 +241,31 @@ _REST = re.compile(r"\b(?:the rest|the others|the other (?:steps|ones|poses)|the
 
 
 def clauses_of(normal: str, points: list[str] | None = None,
-               complement: Callable[[str], str | None] | None = None) -> list[str]:
+               complement: Callable[[list[str]], str | None] | None = None) -> list[str]:
     """The clauses of a normalised request in order (``points``: the reference's IP names, in the
     normal form of ``text.normalize``, to resolve place pronouns; ``complement``: the steps not
-    named by a clause, said as text ("steps 3 to 5"), or None; "the rest" in a contrast with a
-    side that only judges named steps is those steps' complement: "the first two steps are fine
-    but the rest should touch the tray")."""
+    named by any of some clauses, said as text ("steps 3 to 5"), or None). "The rest" / "the
+    others" are the complement of the steps named before them, by a side that only judges ("the
+    first two steps are fine but the rest should touch the tray") or by an edit ("get rid of step
+    3; the others all at 45 degrees")."""
     out: list[str] = []
+    said: list[str] = []  # the clauses so far, judged ones included: what "the rest" is the rest of
     for piece in _distribute(split_clauses(normal)):
         toks = _tag(piece.split())
         if not toks:
             continue
         parts = [p for p in _parse(toks) if p and p[0]]
-        judged = [_text([t for c in p for t in c]) for p in parts if _judges_only([t for c in p for t in c])]
-        rest = next((r for r in map(complement, judged) if r), None) if complement else None
+        said += [_text([t for c in p for t in c]) for p in parts if _judges_only([t for c in p for t in c])]
         for part in parts:
             flat = [t for c in part for t in c]
             if _judges_only(flat):
                 continue
             for clause in _resolve(part):
                 clause = re.sub(r"^(?:,|so|then|also|please)\s+", "", clause).strip()
+                rest = complement(said) if complement and said and _REST.search(clause) else None
                 if rest is not None:
                     clause = _REST.sub(rest, clause)
+                said.append(clause)
                 merged = _arrival(clause, out[-1]) if out and points and any(p in out[-1] for p in points) else None
                 if merged is not None:
                     out[-1] = merged
