@@ -441,3 +441,28 @@ def test_the_rest_after_an_edit_is_the_complement_of_its_steps() -> None:
     a, b = _labels(start), _labels(out)
     assert [l.ip for l in b] == [l.ip for k, l in enumerate(a) if k != 1]
     assert all(l.angle_deg == 0 for l in b)
+
+
+# ----------------------------------------------------------------------------- keeping, permission, halving
+
+
+def test_keeping_a_step_as_it_is_asks_no_change() -> None:
+    start, out = _applied("cleaning-user-study", "keep step 3 as it is and make step 4 touch the tray")
+    assert _labels(out)[2] == _labels(start)[2] and _labels(out)[3].vertical == "touching"
+
+
+def test_okay_to_is_a_polite_request_not_a_judgement() -> None:
+    _, out = _applied("pouring-correct", "would it be fine to tilt step 2 to minus 60?")
+    assert _labels(out)[1].angle_deg == -60
+
+
+def test_halving_is_a_factor_of_one_half() -> None:
+    start, out = _applied("cleaning-user-study", "halve the duration of step 4")
+    assert _durations(out)[3] == pytest.approx(_durations(start)[3] / 2)
+    _only(start, out, {4})
+
+
+def test_a_pronoun_across_a_contrast_is_the_kept_step() -> None:
+    start, out = _applied("cleaning-user-study", "leave step 2 where it is, but rotate it to 10 degrees")
+    assert _labels(out)[1].angle_deg == 10 and _labels(out)[1].ip == _labels(start)[1].ip
+    _only(start, out, {2})

@@ -140,6 +140,10 @@ _PERCENT = re.compile(r"\b(\d+(?:\.\d+)?) ?(?:%|percent|per cent) (longer|slower
 def _multiplier(c: Clause) -> Clause:
     """'twice as long', '3 times slower', 'half as fast', '20 % longer': a factor on the durations
     (an equative or a ratio), never a count of repetitions."""
+    if re.search(r"\b(?:halve|halves|in half the time|half the (?:time|duration))\b", c.text):
+        return replace(c, scale=0.5, duration_s=None)
+    if re.search(r"\b(?:double|2 times) the (?:time|duration)\b|\bin double the time\b", c.text):
+        return replace(c, scale=2.0, duration_s=None, times=None, actions=c.actions - {"repeat"})
     m = _TIMES_AS.search(c.text)
     if m is not None:
         said = m.group(1) or m.group(3)

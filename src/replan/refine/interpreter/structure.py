@@ -142,11 +142,23 @@ def _has(toks: list[_Tok], tag: Tag) -> bool:
     return any(t.tag is tag for t in toks)
 
 
+_KEEP = re.compile(r"^(?:please |just |but )*(?:leave|keep|let)\b(?! (?:it|the \w+) (?:on|touching|above|in contact|"
+                   r"straight|level|upright|tilted|low|high))(?: \w+){1,4} (?:as it is|as is|as they are|where it is|"
+                   r"where they are|alone|unchanged|untouched|the same|like it is|like that|like this)$")
+"""A clause that asks for no change ("leave step 2 as it is", "keep the stiffness where it is")."""
+
+
 def _judges_only(toks: list[_Tok]) -> bool:
-    """A side of a contrast that only judges the plan ("step 2 is fine", "the rest is ok")."""
+    """A side of a contrast that only judges the plan ("step 2 is fine", "the rest is ok") or asks
+    to keep part of it as it is ("leave step 2 as it is")."""
     text = _text(toks).strip(" ,")
-    valued = any(t.tag is Tag.MOD and not _VERB_MOD.match(t.word) for t in toks)  # "the tilt of step 2 is fine"
-    return _has(toks, Tag.EVAL) and not valued and not _CHANGE.search(text)
+    if _KEEP.search(text):
+        return True
+    if re.search(rf"\b(?:{'|'.join(_EVAL)}) (?:to|if)\b", text):
+        return False  # "would it be okay to tilt ...": a polite request, not a judgement of the plan
+    verb = any(t.tag is Tag.MOD and _VERB_MOD.match(t.word) and (k == 0 or toks[k - 1].word != "the")
+               for k, t in enumerate(toks))  # "tilt" is a change, "the tilt of step 2" a noun
+    return _has(toks, Tag.EVAL) and not _valued(toks) and not verb and not _CHANGE.search(text)
 
 
 def _valued(toks: list[_Tok]) -> bool:
@@ -255,13 +267,17 @@ def clauses_of(normal: str, points: list[str] | None = None,
         if not toks:
             continue
         parts = [p for p in _parse(toks) if p and p[0]]
-        said += [_text([t for c in p for t in c]) for p in parts if _judges_only([t for c in p for t in c])]
+        judged = [_text([t for c in p for t in c]) for p in parts if _judges_only([t for c in p for t in c])]
+        said += judged
+        named = {m for j in judged for m in re.findall(r"\bstep \d+\b", j)}
         for part in parts:
             flat = [t for c in part for t in c]
             if _judges_only(flat):
                 continue
             for clause in _resolve(part):
                 clause = re.sub(r"^(?:,|so|then|also|please)\s+", "", clause).strip()
+                if len(named) == 1 and not re.search(r"\bsteps?\b", clause):  # "keep step 4 where it is, but turn
+                    clause = re.sub(r"\bit\b", next(iter(named)), clause, count=1)  # it to 0": it is step 4
                 rest = complement(said) if complement and said and _REST.search(clause) else None
                 if rest is not None:
                     clause = _REST.sub(rest, clause)
