@@ -466,3 +466,22 @@ def test_a_pronoun_across_a_contrast_is_the_kept_step() -> None:
     start, out = _applied("cleaning-user-study", "leave step 2 where it is, but rotate it to 10 degrees")
     assert _labels(out)[1].angle_deg == 10 and _labels(out)[1].ip == _labels(start)[1].ip
     _only(start, out, {2})
+
+
+def test_a_simile_names_no_object() -> None:
+    start, out = _applied("cleaning-user-study", "the arm feels like a rock, way too stiff")
+    assert (_traj(start).stiffness, _traj(out).stiffness) == ("medium", "low")
+
+
+def test_a_real_word_is_corrected_only_inside_a_known_name() -> None:
+    from replan.refine.interpreter import spelling
+
+    ips = tuple(CAT.ip_names("tray"))
+    fixed, fixes = spelling.correct_phrases("touch the buttom left corner, then press the button", ips)
+    assert fixed == "touch the bottom left corner, then press the button" and len(fixes) == 1
+
+
+def test_over_to_is_a_path_not_a_height() -> None:
+    _, out = _applied("cleaning-user-study", "wipe the tray and slide over to the center at the end")
+    new = _labels(out)[-1]
+    assert (new.ip, new.vertical) == ("center", "touching")

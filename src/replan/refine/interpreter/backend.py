@@ -98,6 +98,8 @@ class InterpreterBackend:
         family, can_do, suggestions = fam.name, fam.can_do, fam.suggestions
         names = tuple(sorted({*catalog.names, *(ip for n in catalog.names for ip in catalog.ip_names(n))}))
         text, fixes = spelling.correct(text, spelling.vocabulary(names))
+        text, more_fixes = spelling.correct_phrases(text, tuple(state.lex.ips))
+        fixes = (*fixes, *more_fixes)
         state.descriptions.extend(f"read '{f.said}' as '{f.read}'" for f in fixes)
         text, resolved = references.resolve(text.lower(), state.labels)
         state.descriptions.extend(r.describe() for r in resolved)

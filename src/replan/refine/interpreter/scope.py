@@ -154,6 +154,8 @@ def refusal(normal: str, scope: Scope, catalog: Catalog, lex: Lexicon) -> Refusa
                        f"{' into the '.join(sorted(scope.objects))}); nothing was changed", ("wiping",), can)
     det_nouns = []
     for m in re.finditer(rf"\b{_DET} (\w+)(?: (\w+))?", normal):
+        if re.search(r"\b(?:like|as)\s*$", normal[:m.start()]):
+            continue  # "the arm is like a brick": a comparison, no object to act on
         det_nouns.append(m.group(1))
         if m.group(2) and m.group(1) in FUNCTION_WORDS:  # "a little towel"
             det_nouns.append(m.group(2))

@@ -85,6 +85,33 @@ def vocabulary(names: tuple[str, ...]) -> frozenset[str]:
     return frozenset(out)
 
 
+def correct_phrases(text: str, phrases: tuple[str, ...]) -> tuple[str, tuple[Correction, ...]]:
+    """Words one or two edits from a word of a known multi-word name, where the rest of the name is
+    said exactly ("the button right corner": bottom, since "right corner" follows). A real English
+    word is corrected only in such a context, never alone."""
+    fixes: list[Correction] = []
+    for phrase in sorted(phrases, key=len, reverse=True):
+        ws = phrase.lower().replace("-", " ").split()
+        if len(ws) < 2:
+            continue
+        for k, w in enumerate(ws):
+            if len(w) < 4:
+                continue
+            before, after = r"\s+".join(map(re.escape, ws[:k])), r"\s+".join(map(re.escape, ws[k + 1:]))
+            ahead = rf"(?=\s+{after}\b)" if after else r"\b"
+            pattern = (rf"(?<![a-z]){before}\s+" if before else r"(?<![a-z])") + r"([a-z]+)" + ahead
+
+            def fix(m: re.Match[str], w: str = w) -> str:
+                said = m.group(1)
+                if said.lower() == w or OSA.distance(said.lower(), w) > (1 if len(w) <= 5 else 2):
+                    return m.group(0)
+                fixes.append(Correction(said, w))
+                return m.group(0)[:m.start(1) - m.start()] + w + m.group(0)[m.end(1) - m.start():]
+
+            text = re.sub(pattern, fix, text, flags=re.IGNORECASE)
+    return text, tuple(fixes)
+
+
 def correct(text: str, vocab: frozenset[str]) -> tuple[str, tuple[Correction, ...]]:
     """``text`` with misspelled words replaced, and the corrections made."""
     fixes: list[Correction] = []
@@ -118,4 +145,4 @@ def correct(text: str, vocab: frozenset[str]) -> tuple[str, tuple[Correction, ..
     return re.sub(r"[A-Za-z]+(?:['’][A-Za-z]+)?", fix, text), tuple(fixes)
 
 
-__all__ = ["Correction", "correct", "english", "vocabulary"]
+__all__ = ["Correction", "correct", "correct_phrases", "english", "vocabulary"]

@@ -119,7 +119,8 @@ NO_ROTATION = (r"\b(?:no|without|zero|any) (?:rotation|rotating|turning|tilting|
 
 _TOUCH = (r"touch|touches|touching|touched|in contact|contact|contacting|pressing|press|pressed|"
           r"on the surface|grazing")
-_ABOVE = (r"above|(?<!all )over(?! again| and over)|higher|hover|hovering|lifted|lift|lifting|raised|raise|raising|"
+_ABOVE = (r"above|(?<!all )over(?! again| and over| to\b| towards\b| there\b| here\b)|higher|hover|hovering|"
+          r"lifted|lift|lifting|raised|raise|raising|"
           r"in the air|off the surface")
 _BELOW = r"below|under|beneath|underneath|lower than|deeper"
 VERTICAL_ANY = f"(?:{_TOUCH}|{_ABOVE}|{_BELOW})"
