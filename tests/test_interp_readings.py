@@ -485,3 +485,12 @@ def test_over_to_is_a_path_not_a_height() -> None:
     _, out = _applied("cleaning-user-study", "wipe the tray and slide over to the center at the end")
     new = _labels(out)[-1]
     assert (new.ip, new.vertical) == ("center", "touching")
+
+
+def test_a_self_repair_about_an_unseen_request_asks() -> None:
+    _asked("cleaning-user-study", "oops, I meant to make that slower")
+
+
+def test_every_corner_is_no_ambiguity() -> None:
+    _, out = _applied("cleaning-user-study", "clean the tray, each corner too")
+    assert sum(l.vertical == "touching" for l in _labels(out)) >= 4

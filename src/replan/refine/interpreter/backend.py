@@ -40,6 +40,9 @@ from .structure import clauses_of, only_judges
 from .text import normalize
 
 MAX_REQUEST_CHARS = 4000
+_REPAIR = re.compile(r"^(?:actually|oops|no wait|wait no|no no|sorry i meant|i meant|i mean|correction)\b")
+"""A self-repair marker: the request revises an earlier one, whose pronouns it keeps ("actually,
+lower it so it touches")."""
 _VAGUE = re.compile(r"\b(?:better|nicer|improve\w*|optimi[sz]e\w*|fix (?:it|this|that)|properly|correctly|"
                     r"good|right|well|wrong|bad|weird|strange|off|do (?:it|something)|something)\b")
 
@@ -126,6 +129,11 @@ class InterpreterBackend:
                 f"I cannot pour a measured amount ('{measured}') yet: the plan knows how far and how long the "
                 "jug tilts, not how much flows. Pour less or more than now?", (), (measured,),
                 ("pour less water", "pour more water")))
+        if _REPAIR.match(normal) and not re.search(r"\bstep \d|\bsteps \d", normal) and re.search(
+                r"\b(?:it|that|this|that 1|this 1|the same)\b", normal):
+            return Interpretation((), sem, (), (), (), question=Question(
+                f"'{request.strip()[:120]}' corrects an earlier request, which I do not see: which step should "
+                "change, and how? (say e.g. 'make step 4 touch the tray')", (), (request.strip(),), suggestions))
         planner = ClausePlanner(state)
         touching_before = sum(l.vertical == "touching" for l in state.labels)
         objects = frozenset(w for _, t in sem.trajectories() for n in (t.object, t.reference)

@@ -61,6 +61,7 @@ def adjust(c: Clause, s: PlanState) -> Clause:
     c = _pour_direction(c, s)
     c = _gentle_motion(c)
     c = _rejected_alternative(c, s)
+    c = _universal_places(c)
     c = _negated_places(c)
     if c.angle is not None and c.angle.none and _PHRASAL_BACK.search(c.text):
         c = replace(c, angle=None)  # "do not tilt back": the negation is of "tilt back", not of tilting
@@ -281,6 +282,16 @@ def _rejected_alternative(c: Clause, s: PlanState) -> Clause:
         return replace(c, vertical=None)  # only the rejected one was said: the coverage asks
     actions = c.actions | ({"touch_task"} if wish == "touching" else set())
     return replace(c, vertical=wish, old_vertical=None, actions=frozenset(actions))
+
+
+def _universal_places(c: Clause) -> Clause:
+    """'every single corner', 'all the edges': a universally quantified kind of point names all of
+    them, so it is no ambiguity; with wiping it is the whole surface."""
+    every = [r for r in c.ips if r.ip is None and len(r.candidates) > 1 and re.search(
+        rf"\b(?:every|each|all)(?: single| of the| the)? {re.escape(r.text)}", c.text)]
+    if not every:
+        return c
+    return replace(c, ips=tuple(r for r in c.ips if r not in every), whole=c.whole or c.has("clean"))
 
 
 _NEGATION_BEFORE = re.compile(r"\b(?:not|never|no longer)\b(?: \w+){0,4} $")
