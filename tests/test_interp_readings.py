@@ -494,3 +494,26 @@ def test_a_self_repair_about_an_unseen_request_asks() -> None:
 def test_every_corner_is_no_ambiguity() -> None:
     _, out = _applied("cleaning-user-study", "clean the tray, each corner too")
     assert sum(l.vertical == "touching" for l in _labels(out)) >= 4
+
+
+def test_no_trouble_is_a_politeness_formula_not_a_condition() -> None:
+    start, out = _applied("cleaning-user-study", "if that is no bother, rotate step 3 to 0 degrees")
+    assert _labels(out)[2].angle_deg == 0
+    _only(start, out, {3})
+
+
+def test_touching_a_step_means_altering_it() -> None:
+    start, out = _applied("pouring-correct", "never touch step 3, just tilt step 2 to minus 50")
+    assert _labels(out)[1].angle_deg == -50
+    _only(start, out, {2})
+
+
+def test_what_was_hit_is_no_point_to_go_to() -> None:
+    start, out = _applied("pouring-vision", "it banged against the rim at step 2")
+    b = _labels(out)
+    assert b[1].vertical == "above" and b[1].ip == _labels(start)[1].ip and len(b) == len(_labels(start))
+
+
+def test_keeping_clear_of_the_reference_is_no_contact() -> None:
+    _, out = _applied("pouring-vision", "keep the jug away from the glass")
+    assert all(l.vertical == "above" for l in _labels(out))

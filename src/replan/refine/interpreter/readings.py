@@ -62,6 +62,8 @@ def adjust(c: Clause, s: PlanState) -> Clause:
     c = _gentle_motion(c)
     c = _rejected_alternative(c, s)
     c = _universal_places(c)
+    c = _collision(c)
+    c = _untouched_steps(c)
     c = _negated_places(c)
     if c.angle is not None and c.angle.none and _PHRASAL_BACK.search(c.text):
         c = replace(c, angle=None)  # "do not tilt back": the negation is of "tilt back", not of tilting
@@ -282,6 +284,38 @@ def _rejected_alternative(c: Clause, s: PlanState) -> Clause:
         return replace(c, vertical=None)  # only the rejected one was said: the coverage asks
     actions = c.actions | ({"touch_task"} if wish == "touching" else set())
     return replace(c, vertical=wish, old_vertical=None, actions=frozenset(actions))
+
+
+_HIT = re.compile(rf"{words.COLLISION}(?: \w+){{0,2}}? (?:into|against|on|onto|with) (?:the )?")
+_CLEAR = re.compile(r"\b(?:stays?|keeps?|remains?) (?:\w+ ){0,2}?(?:clear of|away from|off)\b")
+
+
+def _collision(c: Clause) -> Clause:
+    """'it smashed into the rim on the first tilt': what was hit is no point to go to, so an IP
+    after a collision verb is dropped from the targets (and from any ambiguity); the complaint asks
+    to stay above ('stays clear of the glass' too)."""
+    hit = _HIT.search(c.text)
+    clear = _CLEAR.search(c.text)
+    if hit is None and clear is None:
+        return c
+    ips = tuple(r for r in c.ips if not (hit and re.search(rf"{re.escape(hit.group(0))}{re.escape(r.text)}\b",
+                                                            c.text)))
+    return replace(c, ips=ips, avoid_contact=True, vertical=c.vertical if c.vertical != "touching" else "above")
+
+
+_UNTOUCHED = re.compile(r"\b(?:do not|never|no need to) (?:touch|change|modify|alter) (?:the )?step (\d+)\b")
+
+
+def _untouched_steps(c: Clause) -> Clause:
+    """'do not touch step 2': with a step as its object, 'touch' is the sense 'alter' (a step is
+    no surface), so the step is kept as it is and no vertical relation is read from it."""
+    m = _UNTOUCHED.search(c.text)
+    if m is None:
+        return c
+    kept = int(m.group(1))
+    steps = tuple(r for r in c.steps if not (r.kind == "index" and r.start == kept))
+    return replace(c, steps=steps, vertical=None if c.vertical in ("above", "touching") else c.vertical,
+                   avoid_contact=False)
 
 
 def _universal_places(c: Clause) -> Clause:

@@ -25,7 +25,8 @@ _PLACE_PREP = r"(?:in|into|inside|onto|on|on top of|to|at|under|next to|beside|n
 _DET = r"(?:the|a|an|my|your|this|that|its|his|her|our|their|some)"
 _POLITE_IF = (r"if (?:you (?:could|can|would|will|do not mind|may|might|please|like|want|have time)|possible|"
               r"it is not too much (?:trouble|effort|work)|that is (?:ok|okay|fine|possible|alright)|"
-              r"it is (?:ok|okay|fine|possible|alright)|you do not mind|not too much trouble)\b")
+              r"it is (?:ok|okay|fine|possible|alright)|you do not mind|not too much trouble|"
+              r"(?:it|that) is no (?:trouble|bother|problem))\b")
 _TRIGGER = (r"stop (?:\w+ ){0,3}?(?:as soon as|when|once|the moment|whenever)"
             r"|until (?:it|the \w+|everything|all) (?:is|are|looks|gets|becomes|seems) "
             r"(?!(?:\w+ )?(?:full|fuller|overflow\w*|brim\w*|empty|spill\w*|done|finished|over|complete)\b)")

@@ -142,9 +142,10 @@ def _has(toks: list[_Tok], tag: Tag) -> bool:
     return any(t.tag is tag for t in toks)
 
 
-_KEEP = re.compile(r"^(?:please |just |but )*(?:leave|keep|let)\b(?! (?:it|the \w+) (?:on|touching|above|in contact|"
+_KEEP = re.compile(r"^(?:please |just |but )*(?:(?:do not|never) (?:touch|change|modify|alter) (?:the )?step \d+$|"
+                   r"(?:leave|keep|let)\b(?! (?:it|the \w+) (?:on|touching|above|in contact|"
                    r"straight|level|upright|tilted|low|high))(?: \w+){1,4} (?:as it is|as is|as they are|where it is|"
-                   r"where they are|alone|unchanged|untouched|the same|like it is|like that|like this)$")
+                   r"where they are|alone|unchanged|untouched|the same|like it is|like that|like this)$)")
 """A clause that asks for no change ("leave step 2 as it is", "keep the stiffness where it is")."""
 
 

@@ -127,7 +127,8 @@ VERTICAL_ANY = f"(?:{_TOUCH}|{_ABOVE}|{_BELOW})"
 VERTICAL_ANY_RE = rf"\b(?:{_TOUCH}|{_ABOVE}|{_BELOW})\b"
 COLLISION = (r"\b(?:hit|hits|hitting|bang|bangs|banging|banged|"
              r"bump|bumps|bumping|bumped|collide|collides|colliding|collision|collisions|"
-             r"crash|crashes|crashing|knock|knocks|knocking|smash|smashing|strike|strikes|striking)\b")
+             r"crash|crashes|crashed|crashing|knock|knocks|knocked|knocking|smash|smashes|smashed|smashing|strike|strikes|"
+             r"striking|struck|collided)\b")
 
 _STRONG = r"(?:much|a lot|way|far|very|really|significantly|considerably|substantially|lots)"
 _SLIGHT = r"(?:a bit|a little|slightly|somewhat|a tad|just a bit|a little bit|little)"
