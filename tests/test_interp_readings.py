@@ -517,3 +517,7 @@ def test_what_was_hit_is_no_point_to_go_to() -> None:
 def test_keeping_clear_of_the_reference_is_no_contact() -> None:
     _, out = _applied("pouring-vision", "keep the jug away from the glass")
     assert all(l.vertical == "above" for l in _labels(out))
+
+
+def test_a_means_said_for_an_amount_goal_asks() -> None:
+    _asked("pouring-correct", "tip the jug further so that more water comes out")

@@ -118,6 +118,11 @@ class ClausePlanner(ExplicitEdits):
             if req is not None and req.limit and self.amount_done:
                 s.descriptions.append(f"'{c.text}': kept as a bound on the amount (the twin checks overflow)")
                 return
+            if req is not None and req.mode == "tilt" and re.search(
+                    r"\bso(?: that)? (?:more|much|a lot|enough|it|the \w+)\b|\bto (?:get|pour) more\b", c.text):
+                raise UnresolvedError(  # the means said ("tilt further") and the goal ("so more comes out")
+                    "tilting further is said as the way to pour more, but a deeper tilt pours faster and can "
+                    "overflow the glass; say 'tilt step 3 further' for the tilt or 'pour more water' for the amount")
             if req is not None:
                 self.amount_done = True
                 self._timing_used = req.mode == "time" or c.duration_s is not None or c.delta_s is not None
