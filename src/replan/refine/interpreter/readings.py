@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import replace
+from typing import Literal
 
 from . import pouring, words
 from .explicit import ADD_VERB
@@ -203,8 +204,8 @@ def _equative(c: Clause) -> Clause:
     if m is None or c.same_as is not None:
         return c
     said = int(m.group(2))
-    what = "rotation" if m.group(1) in ("much", "far") and re.search(words.ROTATION_WORD, c.text) else "duration"
-    if what == "duration" and m.group(1) in ("much", "far"):
+    what: Literal["rotation", "duration"] = "rotation" if m.group(1) in ("much", "far") else "duration"
+    if what == "rotation" and not re.search(words.ROTATION_WORD, c.text):
         return c
     steps = tuple(r for r in c.steps if not (r.kind == "index" and r.start == said))
     return replace(c, same_as=(what, said), steps=steps, angle=None, scale=None, duration_s=None)

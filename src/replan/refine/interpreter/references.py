@@ -150,7 +150,8 @@ def resolve_normal(normal: str, labels: list[SemanticLabel], points: list[str],
     for ip in sorted(points, key=len, reverse=True):
         visits = [i for i, l in enumerate(labels, start=1) if normalize(l.ip) == ip]
         if len(visits) == 1:
-            out = re.sub(_NEIGHBOUR + re.escape(ip) + r"\b", lambda m, at=visits[0]: shifted(m, at), out)
+            at = visits[0]
+            out = re.sub(_NEIGHBOUR + re.escape(ip) + r"\b", lambda m: shifted(m, at), out)  # noqa: B023
     if n >= 2 and labels[0].vertical == "above":
         obj = "(?:the )?(?:" + "|".join(re.escape(o) for o in sorted(objects)) + ")" if objects else "(?!)"
         def approach(m: re.Match[str]) -> str:
