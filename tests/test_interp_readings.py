@@ -521,3 +521,14 @@ def test_keeping_clear_of_the_reference_is_no_contact() -> None:
 
 def test_a_means_said_for_an_amount_goal_asks() -> None:
     _asked("pouring-correct", "tip the jug further so that more water comes out")
+
+
+def test_an_unknown_liquid_is_refused() -> None:
+    start = example("pouring-correct", CAT).sem
+    r = BACKEND.refine(start, "serve some lemonade instead", CAT)
+    assert r.refusal is not None and "lemonade" in r.refusal.out_of_scope
+
+
+@pytest.mark.parametrize("text", ["tweak the wiping a bit", "enhance it"])
+def test_a_verb_of_unspecified_change_asks(text: str) -> None:
+    _asked("cleaning-user-study", text)

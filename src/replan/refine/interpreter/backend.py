@@ -44,7 +44,9 @@ _REPAIR = re.compile(r"^(?:actually|oops|no wait|wait no|no no|sorry i meant|i m
 """A self-repair marker: the request revises an earlier one, whose pronouns it keeps ("actually,
 lower it so it touches")."""
 _VAGUE = re.compile(r"\b(?:better|nicer|improve\w*|optimi[sz]e\w*|fix (?:it|this|that)|properly|correctly|"
-                    r"good|right|well|wrong|bad|weird|strange|off|do (?:it|something)|something)\b")
+                    r"good|right|well|wrong|bad|weird|strange|off|do (?:it|something)|something|tweak\w*|tune|tuning|"
+                    r"enhance\w*|refine|polish (?:it|this|that|the \w+ing))\b")
+"""Words of an unspecified change: such a request asks what to change (it is vague, not out of scope)."""
 
 
 @dataclass(frozen=True)
@@ -160,7 +162,7 @@ class InterpreterBackend:
         if not state.edits and only_judges(normal):
             state.descriptions.append("the request only judges the plan: nothing to change")
         result = self._result(sem, state, catalog)
-        if not result.edits and not result.descriptions:
+        if not result.edits and not result.descriptions and not _VAGUE.search(normal):
             refused = unknown_action(normal, state.lex, frozenset(
                 n for _, t in sem.trajectories() for n in (t.object, t.reference)))
             if refused is not None:

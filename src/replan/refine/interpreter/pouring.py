@@ -59,7 +59,7 @@ _STATE = (rf"\b(?:is|are|was|were|looks|seems|ends up|gets|comes out|remains|sta
 _FOCUS = rf"\b(?:only|just|barely|merely|hardly|not even) {_PARTIAL} (?:full|filled)\b"
 """A restrictive focus particle on a partial amount makes a description a complaint that it is too
 little ("the glass is only half full": pour more)."""
-_DEGREE_OF = (r"(?!(?:water|liquid|drink|juice|please|of|into|in|than|for|to|now|and|but|then|so|this|that|it|"
+_DEGREE_OF = (r"(?!(?:water|liquid|drink|please|of|into|in|than|for|to|now|and|but|then|so|this|that|it|"
               r"time|times|full|fuller|filled|pour|pouring|poured|comes|come|flows?|out|room|space|gap|air|margin|"
               r"headroom|empty|sips?|splash|drops?|amount|quantity|volume|portion|serving|helping|glassful|bit|lot|"
               r"seconds?|secs?|minutes?|mins?)\b)"

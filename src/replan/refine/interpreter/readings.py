@@ -12,6 +12,8 @@ planner turns them into edits, by rules a grammar of English states:
 - Inclination is said as a magnitude: in a pouring plan "tilt to 120 degrees" means 120 degrees of
   pouring, in the plan's pouring direction (a negative tilt when the spout is on -x); a sign the
   person says ("minus 80") is kept.
+- A verb of unspecified change with the task as its object ("tweak the wiping") names the task,
+  it does not ask for it: without a modifier it asks what to change.
 - Gentleness qualifies its verb: "press gently" asks for less force (stiffness), "tilt back
   gently" for a slower motion (no contact, so no force to lower).
 - Negation scopes over a phrasal verb as a whole: "do not tilt back" does not want the tilt back,
@@ -48,8 +50,16 @@ _STEP_PRONOUN = re.compile(r"\b(?:that 1|this 1|the same (?:step|1)|that step|th
                            r"(?:that|it|this))\b")
 
 
+_UNSPECIFIED = re.compile(r"\b(?:tweak|improve|enhance|tune|refine|optimi[sz]e|fix|adjust|better)\w* (?:the |my |this |"
+                          r"your )?(?:wiping|cleaning|scrubbing|pouring|pour|motion|movement|task|plan|path|thing)\b")
+
+
 def adjust(c: Clause, s: PlanState) -> Clause:
     """``c`` with the readings above applied (for the plan being edited in ``s``)."""
+    m = _UNSPECIFIED.search(c.text)
+    if m is not None and not (c.steps or c.targets or c.scale or c.vertical or c.angle or c.stiffness
+                              or c.stiffness_delta or c.duration_s or c.delta_s):
+        raise UnresolvedError(f"'{m.group(0)}' says what to change but not how")  # the task named, not wished
     c = _increment(c)
     c = _equative(c)
     c = _manner_negation(c)
