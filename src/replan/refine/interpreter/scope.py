@@ -155,11 +155,11 @@ def refusal(normal: str, scope: Scope, catalog: Catalog, lex: Lexicon) -> Refusa
                        f"{' into the '.join(sorted(scope.objects))}); nothing was changed", ("wiping",), can)
     for m in re.finditer(r"\b(?:pour|serve|fill (?:it |the \w+ )?with|use) (?:me |us )?(?:some |the |a |an )?"
                          r"([a-z]+)(?: ([a-z]+))?", normal):
-        said = [w for w in m.groups() if w and _unknown(w, lex, plan_words)]
-        if said:  # "pour orange juice instead": a liquid or tool the plan does not have
-            names = " and ".join(f"'{n}'" for n in dict.fromkeys(said))
+        strange_said = [w for w in m.groups() if w and _unknown(w, lex, plan_words)]
+        if strange_said:  # "pour orange juice instead": a liquid or tool the plan does not have
+            names = " and ".join(f"'{n}'" for n in dict.fromkeys(strange_said))
             return Refusal(f"{names}: not something this plan has (it uses {what}); nothing was changed",
-                           tuple(dict.fromkeys(said)), can)
+                           tuple(dict.fromkeys(strange_said)), can)
     det_nouns = []
     for m in re.finditer(rf"\b{_DET} (\w+)(?: (\w+))?", normal):
         if re.search(r"\b(?:like|as)\s*$", normal[:m.start()]):
