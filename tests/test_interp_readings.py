@@ -532,3 +532,18 @@ def test_an_unknown_liquid_is_refused() -> None:
 @pytest.mark.parametrize("text", ["tweak the wiping a bit", "enhance it"])
 def test_a_verb_of_unspecified_change_asks(text: str) -> None:
     _asked("cleaning-user-study", text)
+
+
+def test_a_step_number_misheard_in_a_transcript() -> None:
+    from replan.refine.interpreter import spelling
+
+    assert spelling.correct_step_numbers("make step sevn slower")[0] == "make step seven slower"
+    assert spelling.correct_step_numbers("slow the steps for the approach")[0] == "slow the steps for the approach"
+    assert spelling.correct_step_numbers("stop two, then wait")[0] == "step two, then wait"
+    assert spelling.correct_step_numbers("stop 3 seconds earlier")[0] == "stop 3 seconds earlier"
+
+
+def test_the_hedge_like_before_a_number_is_dropped() -> None:
+    start, out = _applied("pouring-correct", "um set step 2 to like minus 50 degrees")
+    assert _labels(out)[1].angle_deg == -50
+    _only(start, out, {2})

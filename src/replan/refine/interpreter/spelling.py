@@ -112,6 +112,38 @@ def correct_phrases(text: str, phrases: tuple[str, ...]) -> tuple[str, tuple[Cor
     return text, tuple(fixes)
 
 
+_CARDINALS = tuple(sorted(w for w in NUMBER_WORDS if w not in ("minus", "plus", "half", "quarter", "twice",
+                                                                 "thrice", "once", "hundred")))
+_UNIT_AFTER = r"(?!\s+(?:s|sec|secs|seconds?|minutes?|mins?|times|deg|degrees?)\b)"
+
+
+def correct_step_numbers(text: str) -> tuple[str, tuple[Correction, ...]]:
+    """The number after a step noun, in context: "step tree" is step three, "stop three" (no unit
+    after it) is step three. A word is read as a number word only right after "step", and "step"
+    only right before a number, where a speech transcript confuses them."""
+    fixes: list[Correction] = []
+
+    def number(m: re.Match[str]) -> str:
+        said = m.group(2)
+        if said.lower() in NUMBER_WORDS or said.lower() in coverage.FUNCTION_WORDS or len(said) < 3:
+            return m.group(0)  # "the steps for the approach": a function word is never a misheard number
+        near = [w for w in _CARDINALS if OSA.distance(said.lower(), w) == 1]
+        if len(near) != 1:
+            return m.group(0)
+        fixes.append(Correction(said, near[0]))
+        return f"{m.group(1)} {near[0]}"
+
+    text = re.sub(r"\b(steps?)\s+([a-z]+)\b", number, text, flags=re.IGNORECASE)
+
+    def noun(m: re.Match[str]) -> str:
+        fixes.append(Correction(m.group(1), "step"))
+        return f"step {m.group(2)}"
+
+    numbers = "|".join(_CARDINALS)
+    text = re.sub(rf"\b(stop|stap|setp|stpe|sep)\s+({numbers}|\d+)\b{_UNIT_AFTER}", noun, text, flags=re.IGNORECASE)
+    return text, tuple(fixes)
+
+
 def correct(text: str, vocab: frozenset[str]) -> tuple[str, tuple[Correction, ...]]:
     """``text`` with misspelled words replaced, and the corrections made."""
     fixes: list[Correction] = []
@@ -145,4 +177,4 @@ def correct(text: str, vocab: frozenset[str]) -> tuple[str, tuple[Correction, ..
     return re.sub(r"[A-Za-z]+(?:['’][A-Za-z]+)?", fix, text), tuple(fixes)
 
 
-__all__ = ["Correction", "correct", "correct_phrases", "english", "vocabulary"]
+__all__ = ["Correction", "correct", "correct_phrases", "correct_step_numbers", "english", "vocabulary"]
