@@ -547,3 +547,21 @@ def test_the_hedge_like_before_a_number_is_dropped() -> None:
     start, out = _applied("pouring-correct", "um set step 2 to like minus 50 degrees")
     assert _labels(out)[1].angle_deg == -50
     _only(start, out, {2})
+
+
+def test_a_rejected_level_with_a_comparative_is_the_next_level() -> None:
+    start, out = _applied("cleaning-user-study", "not the medium stiffness, something higher")
+    assert (_traj(start).stiffness, _traj(out).stiffness) == ("medium", "high")
+    assert _labels(out) == _labels(start)
+
+
+def test_a_rejected_level_alone_asks() -> None:
+    _asked("cleaning-user-study", "I do not want high stiffness")
+
+
+def test_going_under_the_surface_is_a_complaint_about_those_steps() -> None:
+    start, out = _applied("cleaning-vision", "the sponge dips below the tray")
+    a, b = _labels(start), _labels(out)
+    below = [k for k, l in enumerate(a) if l.vertical == "below"]
+    assert below and all(b[k].vertical == "touching" for k in below)
+    assert [l.ip for l in b] == [l.ip for l in a]

@@ -32,7 +32,10 @@ import re
 from dataclasses import replace
 from typing import Literal
 
-from . import pouring, words
+from replan.bt import STIFFNESS_LEVELS, STIFFNESS_WORDS
+from replan.bt.payload import Vertical
+
+from . import cleaning, pouring, words
 from .explicit import ADD_VERB
 from .grammar import Angle, Clause, StepRef
 from .state import PlanState, UnresolvedError
@@ -75,6 +78,8 @@ def adjust(c: Clause, s: PlanState) -> Clause:
     c = _universal_places(c)
     c = _collision(c)
     c = _untouched_steps(c)
+    c = _negated_level(c)
+    c = _fault(c, s)
     c = _negated_places(c)
     if c.angle is not None and c.angle.none and _PHRASAL_BACK.search(c.text):
         c = replace(c, angle=None)  # "do not tilt back": the negation is of "tilt back", not of tilting
@@ -327,6 +332,49 @@ def _untouched_steps(c: Clause) -> Clause:
     steps = tuple(r for r in c.steps if not (r.kind == "index" and r.start == kept))
     return replace(c, steps=steps, vertical=None if c.vertical in ("above", "touching") else c.vertical,
                    avoid_contact=False)
+
+
+_LEVEL_WORDS = "|".join(sorted(STIFFNESS_WORDS, key=len, reverse=True))
+_NOT_LEVEL = re.compile(rf"\b(?:not|no|never|do not want|do not like|without)(?: \w+){{0,2}}? ({_LEVEL_WORDS})"
+                        rf"(?: level)? (?:stiffness|compliance|impedance)\b")
+
+
+def _negated_level(c: Clause) -> Clause:
+    """'I do not want medium stiffness, go lower': the level said is the one rejected; a comparative
+    beside it says which way (lower than medium: low); without one it asks."""
+    m = _NOT_LEVEL.search(c.text)
+    if m is None or c.stiffness is None:
+        return c
+    k = STIFFNESS_LEVELS.index(STIFFNESS_WORDS[m.group(1)])
+    tail = c.text[m.end():]
+    if re.search(r"\b(?:lower|softer|less|down|more compliant|more gently)\b", tail):
+        k -= 1
+    elif re.search(r"\b(?:higher|stiffer|more|up|firmer|harder)\b", tail):
+        k += 1
+    else:
+        raise UnresolvedError(f"'{m.group(0)}': which stiffness instead? say low, medium or high")
+    if not 0 <= k < len(STIFFNESS_LEVELS):
+        raise UnresolvedError(f"there is no stiffness beyond {m.group(1)}")
+    return replace(c, stiffness=STIFFNESS_LEVELS[k], stiffness_delta=0, vertical=None, old_vertical=None)
+
+
+_FAULT = re.compile(r"^(?:it|the \w+) (?:goes|go|went|is|gets|dips|ends up|moves) (?:\w+ )?(?:under|below|beneath|"
+                    r"into|through)\b")
+
+
+def _fault(c: Clause, s: PlanState) -> Clause:
+    """'it goes under the tray at the end': a description of the plan going below the surface is a
+    complaint about a collision; the steps concerned (where it says, else the ones below) get the
+    task's relation instead (touching on a surface that is wiped, else above)."""
+    if _FAULT.search(c.text) is None or c.vertical != "below":
+        return c
+    wish: Vertical = "touching" if cleaning.FAMILY.applies(s.labels, s.lex) else "above"
+    steps = c.steps
+    if not steps and c.position is not None and c.position.kind == "end":
+        steps = (StepRef("last", 1),)
+    if not steps:
+        steps = (StepRef("where", vertical="below"),)
+    return replace(c, vertical=wish, steps=steps, position=None, actions=c.actions - {"insert"})
 
 
 def _universal_places(c: Clause) -> Clause:
