@@ -29,19 +29,24 @@ from replan.semantic import validate_tree
 
 from ..backend import Question, Refusal
 from ..edits import EditOp, Insert, ReplaceRange
-from . import canonical, cleaning, conditions, explicit, placing, pouring, spelling
+from . import canonical, cleaning, conditions, explicit, placing, pouring, references, spelling
 from .coverage import Coverage, coverage
 from .families import TaskFamily, family_of
 from .grammar import parse_clause
 from .planner import ClausePlanner
-from .scope import condition, refusal, scope_of, unknown_action
+from .scope import PLACING, condition, refusal, scope_of, unknown_action
 from .state import PlanState
 from .structure import clauses_of, only_judges
 from .text import normalize
 
 MAX_REQUEST_CHARS = 4000
+_REPAIR = re.compile(r"^(?:actually|oops|no wait|wait no|no no|sorry i meant|i meant|i mean|correction)\b")
+"""A self-repair marker: the request revises an earlier one, whose pronouns it keeps ("actually,
+lower it so it touches")."""
 _VAGUE = re.compile(r"\b(?:better|nicer|improve\w*|optimi[sz]e\w*|fix (?:it|this|that)|properly|correctly|"
-                    r"good|right|well|wrong|bad|weird|strange|off|do (?:it|something)|something)\b")
+                    r"good|right|well|wrong|bad|weird|strange|off|do (?:it|something)|something|tweak\w*|tune|tuning|"
+                    r"enhance\w*|refine|polish (?:it|this|that|the \w+ing))\b")
+"""Words of an unspecified change: such a request asks what to change (it is vague, not out of scope)."""
 
 
 @dataclass(frozen=True)
@@ -98,7 +103,12 @@ class InterpreterBackend:
         family, can_do, suggestions = fam.name, fam.can_do, fam.suggestions
         names = tuple(sorted({*catalog.names, *(ip for n in catalog.names for ip in catalog.ip_names(n))}))
         text, fixes = spelling.correct(text, spelling.vocabulary(names))
+        text, more_fixes = spelling.correct_phrases(text, tuple(state.lex.ips))
+        text, step_fixes = spelling.correct_step_numbers(text)
+        fixes = (*fixes, *more_fixes, *step_fixes)
         state.descriptions.extend(f"read '{f.said}' as '{f.read}'" for f in fixes)
+        text, resolved = references.resolve(text.lower(), state.labels)
+        state.descriptions.extend(r.describe() for r in resolved)
         normal = normalize(text)
         main = condition(normal)
         frame = conditions.read(normal, sem, conditional=main is not None)
@@ -109,18 +119,24 @@ class InterpreterBackend:
         placed = placing.read(normal, sem, catalog)
         if isinstance(placed, Refusal):
             return Interpretation((), sem, (), (), (), refusal=placed)
+        refused = refusal(normal, scope_of(sem, catalog, family, can_do), catalog, state.lex)
+        if refused is not None and (placed is None or (refused.out_of_scope != PLACING and not set(
+                refused.out_of_scope) <= set(catalog.names))):
+            return Interpretation((), sem, (), (), (), refusal=refused)  # "put it back in the bucket": no bucket
         if placed is not None:
             state.apply(placed)
             return self._result(sem, state, catalog)
-        refused = refusal(normal, scope_of(sem, catalog, family, can_do), catalog, state.lex)
-        if refused is not None:
-            return Interpretation((), sem, (), (), (), refusal=refused)
         measured = pouring.measured_amount(normal) if fam is pouring.FAMILY else None
         if measured is not None:
             return Interpretation((), sem, (), (), (), question=Question(
                 f"I cannot pour a measured amount ('{measured}') yet: the plan knows how far and how long the "
                 "jug tilts, not how much flows. Pour less or more than now?", (), (measured,),
                 ("pour less water", "pour more water")))
+        if _REPAIR.match(normal) and not re.search(r"\bstep \d|\bsteps \d", normal) and re.search(
+                r"\b(?:it|that|this|that 1|this 1|the same)\b", normal):
+            return Interpretation((), sem, (), (), (), question=Question(
+                f"'{request.strip()[:120]}' corrects an earlier request, which I do not see: which step should "
+                "change, and how? (say e.g. 'make step 4 touch the tray')", (), (request.strip(),), suggestions))
         planner = ClausePlanner(state)
         touching_before = sum(l.vertical == "touching" for l in state.labels)
         objects = frozenset(w for _, t in sem.trajectories() for n in (t.object, t.reference)
@@ -128,10 +144,13 @@ class InterpreterBackend:
         gaps: list[Coverage] = []
         ambiguous: list[tuple[str, tuple[str, ...]]] = []
         points = [normalize(ip) for ip in state.lex.ips]
-        for clause_text in clauses_of(normal, points):
+        n0 = state.n
+        normal, relative = references.resolve_normal(normal, state.labels, points, objects)
+        state.descriptions.extend(r.describe() for r in relative)
+        for clause_text in clauses_of(normal, points, lambda said: self._complement(said, state, n0)):
             clause = parse_clause(clause_text, state.lex)
             before = len(state.edits)
-            planner.clause(clause)
+            clause = planner.clause(clause)
             amount = pouring.is_pouring(state.labels) and pouring.read_amount(clause.text, state.traj.object) \
                 is not None
             inserted = any(isinstance(e, Insert | ReplaceRange) for e in state.edits[before:])
@@ -144,7 +163,7 @@ class InterpreterBackend:
         if not state.edits and only_judges(normal):
             state.descriptions.append("the request only judges the plan: nothing to change")
         result = self._result(sem, state, catalog)
-        if not result.edits and not result.descriptions:
+        if not result.edits and not result.descriptions and not _VAGUE.search(normal):
             refused = unknown_action(normal, state.lex, frozenset(
                 n for _, t in sem.trajectories() for n in (t.object, t.reference)))
             if refused is not None:
@@ -153,6 +172,26 @@ class InterpreterBackend:
         if question is not None:
             return Interpretation((), sem, result.descriptions, result.not_understood, (), question=question)
         return result
+
+    @staticmethod
+    def _complement(said: list[str], state: PlanState, n0: int) -> str | None:
+        """The steps of the plan before the request (``n0`` of them) that none of the clauses
+        ``said`` names, as text."""
+        named: set[int] = set()
+        for text in said:
+            for r in parse_clause(text, state.lex).steps:
+                if r.kind == "index":
+                    named.add(r.start)
+                elif r.kind == "range":
+                    named.update(range(r.start, (r.end or n0) + 1))
+                elif r.kind == "last":
+                    named.add(n0 - r.start + 1)
+                elif r.kind == "tail":
+                    named.update(range(max(1, n0 - r.start + 1), n0 + 1))
+                else:
+                    return None  # "all", "except", "where": no complement to take
+        rest = [i for i in range(1, n0 + 1) if i not in named]
+        return references.steps_text(rest) if named and rest else None
 
     def _conditioned(self, sem: BehaviorTree, frame: conditions.ConditionFrame, catalog: Catalog) -> Interpretation:
         """A condition the plan's condition nodes can test: the rest of the request (read on its

@@ -11,13 +11,14 @@ from dataclasses import replace
 from replan.bt import STIFFNESS_LEVELS, SemanticLabel
 
 from ..edits import (
+    Delete,
     EditOp,
     Insert,
     SetDuration,
     SetLabel,
     SetStiffness,
 )
-from . import cleaning, pouring, repetition
+from . import cleaning, pouring, readings, references, repetition, words
 from .explicit import ADD_VERB, ExplicitEdits
 from .grammar import Clause, Position, StepRef
 from .lexicon import RegionMention
@@ -30,6 +31,8 @@ _DISCOURSE = frozenset(
     fine good great perfect first of all wrong correct again then also too just like want to robot path plan
     have has do does did in on at for with as there here which what right
 """.split())  # noqa: SIM905 (a word list reads best as text)
+_NEGATED = r"\b(?:not|never|no|without|nor)\b(?: \w+){0,2}\s*$"
+"""A negation in scope of what follows it (at most two words between: "do not ever tilt back")."""
 _PRONOUN = r"\b(?:it|that 1|this 1|the same (?:step|1|pose|point)|this step|that step|there)\b"
 
 
@@ -47,13 +50,16 @@ class ClausePlanner(ExplicitEdits):
 
     # ------------------------------------------------------------------ entry
 
-    def clause(self, c: Clause) -> None:
+    def clause(self, c: Clause) -> Clause:
+        """Apply the edits of one clause; returns the clause as read (``readings.adjust``), for its
+        coverage."""
         s = self.s
         before = (len(s.edits), len(s.descriptions), len(s.not_understood), len(self.coverage))
         self._start = len(s.edits)
         self._timing_used = False
         self._select_node(c)
         try:
+            c = readings.adjust(c, s)
             self._main(c)
             self._modifiers(c)
         except UnresolvedError as exc:
@@ -61,6 +67,7 @@ class ClausePlanner(ExplicitEdits):
         after = (len(s.edits), len(s.descriptions), len(s.not_understood), len(self.coverage))
         if after == before and not self._idle(c):
             s.not_understood.append(f"'{c.text}'")
+        return c
 
     def finish(self, touching_before: int) -> None:
         s = self.s
@@ -82,8 +89,8 @@ class ClausePlanner(ExplicitEdits):
         if c.ips or c.regions or c.steps or c.position or c.vertical or c.angle or c.stiffness or \
                 c.stiffness_delta or c.duration_s or c.scale or c.total_s or c.whole or c.delta_s:
             return False
-        words = set(re.findall(r"[a-z']+", c.text))
-        return words <= _DISCOURSE
+        said = set(re.findall(r"[a-z']+", c.text))
+        return said <= _DISCOURSE
 
     def _select_node(self, c: Clause) -> None:
         s = self.s
@@ -111,6 +118,11 @@ class ClausePlanner(ExplicitEdits):
             if req is not None and req.limit and self.amount_done:
                 s.descriptions.append(f"'{c.text}': kept as a bound on the amount (the twin checks overflow)")
                 return
+            if req is not None and req.mode == "tilt" and re.search(
+                    r"\bso(?: that)? (?:more|much|a lot|enough|it|the \w+)\b|\bto (?:get|pour) more\b", c.text):
+                raise UnresolvedError(  # the means said ("tilt further") and the goal ("so more comes out")
+                    "tilting further is said as the way to pour more, but a deeper tilt pours faster and can "
+                    "overflow the glass; say 'tilt step 3 further' for the tilt or 'pour more water' for the amount")
             if req is not None:
                 self.amount_done = True
                 self._timing_used = req.mode == "time" or c.duration_s is not None or c.delta_s is not None
@@ -170,6 +182,15 @@ class ClausePlanner(ExplicitEdits):
     def _back_to_start(self, c: Clause) -> None:
         s = self.s
         first = s.labels[0]
+        m = re.search(words.ACTIONS["tilt_back"], c.text)
+        said_before = c.text[:m.start()] if m else c.text
+        if c.has("delete") or re.search(_NEGATED, said_before):  # "do not tilt back": the return is not wanted
+            back = references.return_step(s.labels)
+            if back is None:
+                s.descriptions.append("the plan does not tilt back to the start at the end; nothing removed")
+            else:
+                s.apply(Delete(node=s.node, steps=[back]))
+            return
         where = c.position if c.position and c.position.kind != "begin" else None  # "back to the start"
         pos = s.position(where) if where else s.n + 1
         pos = s.n + 1 if pos is None else pos
@@ -200,8 +221,8 @@ class ClausePlanner(ExplicitEdits):
         whole = c.whole and (c.has("clean") or re.search(rf"\b(?:{re.escape(s.traj.reference)}|surface|area)\b",
                                                          c.text) is not None)
         if whole or named:
-            words = set().union(*(r.words for r in named)) if named else set()
-            region = cleaning.region_of(words, lex, whole=whole and not named,
+            region_words = set().union(*(r.words for r in named)) if named else set()
+            region = cleaning.region_of(region_words, lex, whole=whole and not named,
                                         name=" and ".join(f"the {r.text}" for r in named))
         wants_contact = c.has("clean") or (
             c.vertical == "touching" and not c.steps and not c.targets and not c.old_vertical
@@ -213,6 +234,13 @@ class ClausePlanner(ExplicitEdits):
             return False
         self.contact = True
         steps = s.steps(c.steps) if c.steps else s.after_approach()
+        if region is not None and not c.steps and re.search(rf"\b(?:only|just|nothing but)\b(?: \w+){{0,2}} "
+                                                            rf"{re.escape(named[0].text if named else '')}", c.text):
+            inside = [i for i in steps if self._in_region(s.labels[i - 1].ip, region)]
+            lift = [i for i in steps if i not in inside and s.labels[i - 1].vertical == "touching"]
+            if lift:  # "only the top third needs wiping": no contact outside it
+                s.apply(SetLabel(node=s.node, steps=lift, vertical="above"))
+            steps = inside
         fix = [i for i in steps if s.labels[i - 1].vertical != "touching"]
         if fix:
             s.apply(SetLabel(node=s.node, steps=fix, vertical="touching"))
@@ -225,6 +253,10 @@ class ClausePlanner(ExplicitEdits):
         elif not fix:
             s.descriptions.append("the plan already keeps contact after the approach")
         return True
+
+    def _in_region(self, ip: str, region: cleaning.Region) -> bool:
+        pos = self.s.lex.positions.get(ip)
+        return pos is not None and bool(self.s.lex.grid.cells_of(pos[None, :2]) & region.cells)
 
     def _cover(self, region: cleaning.Region, position: Position | None) -> None:
         """Add a zig-zag over the cells of ``region`` the contact path does not cross yet (run after

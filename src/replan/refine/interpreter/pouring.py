@@ -52,13 +52,27 @@ Amount = Literal["less", "more", "empty"]
 _INVERSE = r"(?:room|space|gap|air|margin|headroom|empty space)"
 _NOT_AMOUNT = (r"(?:slowly|quickly|gently|carefully|softly|smoothly|precisely|compliant|stiff|rigid|firmly|"
                r"steadily|accurately|to the (?:left|right)|left|right|often|frequently)")
+_PARTIAL = r"(?:half|a third|a quarter|2 thirds|3 quarters|partly|partially|part|a bit|a little)"
+_STATE = (rf"\b(?:is|are|was|were|looks|seems|ends up|gets|comes out|remains|stays)(?: \w+)? {_PARTIAL} "
+          r"(?:full|filled)\b")
+"""A copular description of the poured result with a partial amount ("the glass is half full")."""
+_FOCUS = rf"\b(?:only|just|barely|merely|hardly|not even) {_PARTIAL} (?:full|filled)\b"
+"""A restrictive focus particle on a partial amount makes a description a complaint that it is too
+little ("the glass is only half full": pour more)."""
+_DEGREE_OF = (r"(?!(?:water|liquid|drink|please|of|into|in|than|for|to|now|and|but|then|so|this|that|it|"
+              r"time|times|full|fuller|filled|pour|pouring|poured|comes|come|flows?|out|room|space|gap|air|margin|"
+              r"headroom|empty|sips?|splash|drops?|amount|quantity|volume|portion|serving|helping|glassful|bit|lot|"
+              r"seconds?|secs?|minutes?|mins?)\b)"
+              r"[a-z]{3,}\b")
+"""'More' before an adjective or adverb is its degree ("more natural", "more elegant"), not more water."""
 _FLIPPABLE: list[tuple[str, int]] = [
-    (rf"\b(?:more|extra|additional|bigger|larger|greater|increased?|a lot of|lots of|plenty of|"
+    (rf"\b(?:more(?! {_DEGREE_OF})|extra|additional|bigger|larger|greater|increased?|a lot of|lots of|plenty of|"
      rf"a larger|a bigger|double)\b(?! {_NOT_AMOUNT})(?P<inv>(?: \w+){{0,2}} {_INVERSE})?", +1),
     (rf"\b(?:less|fewer|smaller|reduced?|decreased?|limit(?:ed)?|cut down|minimal|minimum)\b"
      rf"(?! {_NOT_AMOUNT})(?P<inv>(?: \w+){{0,2}} {_INVERSE})?", -1),
     (r"\b(?:thirsty|parched|dying of thirst|need(?:s)? (?:a )?(?:drink|water)|keep pouring|continue pouring|"
-     r"pour(?:ing)? (?:for )?longer|longer|more time|pour (?:\w+ )?(?:again|a second time|a 2nd time|twice))\b", +1),
+     r"pour(?:ing)? (?:for )?longer|longer|(?<!\d )more time(?!s)|"
+     r"pour (?:\w+ )?(?:again|a second time|a 2nd time|twice))\b", +1),
     (rf"\b(?:leave|keep|save|need|want|with)(?: \w+){{0,3}} {_INVERSE}\b|\bhalf(?:way| full| a glass)?\b|"
      r"\bpartially\b|\bpartly\b|\bstop (?:\w+ ){0,2}?(?:before|earlier|sooner|early)\b|\bshorter\b|\bless time\b"
      r"|\bstop (?:\w+ ){0,3}?(?:when|once|as soon as)\b", -1),
@@ -75,20 +89,26 @@ _WEAK: list[tuple[str, int]] = [
 comparative or complaint does."""
 _FIXED: list[tuple[str, int]] = [
     (r"\b(?:too much|too full|so much|that much|overflow\w*|overfill\w*|spill\w*|flood\w*|over the top)\b", -1),
+    (_FOCUS, +1),
     (r"\b(?:too little|too empty|not enough|barely|almost empty|half empty|still empty|is empty|"
      r"nearly empty|insufficient)\b", +1),
     (r"\b(?:tilt\w*|tip\w*|lean\w*|incline\w*) (?:\w+ ){0,2}?(?:too|so|that) (?:far|much|deep|steep)\b", -1),
     (r"\b(?:never|not|does not|do not|did not) (?:\w+ ){0,3}?(?:far|deep|long|much) enough\b"
      r"|\b(?:still|some|lots of|a lot of|too much) water (?:is )?(?:left|remaining|in the \w+)\b", +1),
 ]
-_SMALL = r"\b(?:a little|a bit|a splash|a drop|a sip|a small amount|just a little|only a little|a dash)\b"
+_SMALL = (r"\b(?:a little|a bit|a splash|a drop|a sip|a small amount|just a little|only a little|a dash)\b"
+          r"(?! (?:more|less|slower|faster|quicker|gentler|softer|harder|further|farther|longer|shorter|higher|"
+          r"lower|deeper|steeper|\w+ly|slow|fast|quick|too)\b)")
+"""A small amount of water; "a bit" before a comparative or an adverb is its degree ("a bit slower",
+"a bit more gently"), not an amount."""
 _EMPTY = (r"\bempty (?:the |your |this |that |my )?(?:{obj}|whole|entire|it|container|pitcher|bottle)\b|"
           r"\b(?:all|every drop|everything|the whole|the entire|the rest|whatever is left) (?:of )?(?:the |your )?"
           r"(?:water|liquid|content|contents|{obj}|it)\b|\bpour (?:it |out )?(?:all|everything|every drop)\b|"
           r"\buntil (?:the {obj}|it) is empty\b|\bfinish (?:the |all the )?(?:water|{obj})\b|\bempty it\b")
 _NEGATOR = r"\b(?:not|no|never|without|nor|hardly)\b"
 _CONTRAST = r"\b(?:but|rather|instead|however|although|though|yet|while)\b|,"
-_TIME = (r"\b(?:longer|shorter|keep pouring|continue pouring|more time|less time|stop|sooner|earlier|hold|"
+_TIME = (r"\b(?:longer|shorter|keep pouring|continue pouring|(?<!\d )more time(?!s)|less time|stop|sooner|"
+         r"earlier|hold|"
          r"holding|wait|seconds?|secs?)\b")
 _REPEAT = (r"\b(?:again|1 more time|another|a 2nd|a second|twice|2 times|repeat\w*|1 more pour|second pour|"
            r"1 more round)\b")
@@ -136,6 +156,8 @@ def read_amount(text: str, manipulated: str) -> AmountRequest | None:
         return AmountRequest("empty", "normal", "angle")
     if re.search(_GOAL_FULL, s) and not re.search(r"\b(?:half|quarter|third|not|never)\b", s):
         return AmountRequest("more", "strong", "angle")  # "until it is nearly overflowing": a goal, not a limit
+    if re.search(_STATE, s) and not re.search(_FOCUS, s):
+        return None  # "the glass is half full": a description of the result, neither wish nor complaint
     negations = [m.start() for m in re.finditer(_NEGATOR, s)]
     contrasts = [m.start() for m in re.finditer(_CONTRAST, s)]
 

@@ -25,16 +25,32 @@ _PLACE_PREP = r"(?:in|into|inside|onto|on|on top of|to|at|under|next to|beside|n
 _DET = r"(?:the|a|an|my|your|this|that|its|his|her|our|their|some)"
 _POLITE_IF = (r"if (?:you (?:could|can|would|will|do not mind|may|might|please|like|want|have time)|possible|"
               r"it is not too much (?:trouble|effort|work)|that is (?:ok|okay|fine|possible|alright)|"
-              r"it is (?:ok|okay|fine|possible|alright)|you do not mind|not too much trouble)\b")
-_CONDITION = re.compile(rf"\b(?:only if|if and only if|unless|in case|as long as|provided that|only when|whenever|"
-                        rf"if(?! {_POLITE_IF[3:]}))\b")
+              r"it is (?:ok|okay|fine|possible|alright)|you do not mind|not too much trouble|"
+              r"(?:it|that) is no (?:trouble|bother|problem))\b")
+_TRIGGER = (r"stop (?:\w+ ){0,3}?(?:as soon as|when|once|the moment|whenever)"
+            r"|until (?:it|the \w+|everything|all) (?:is|are|looks|gets|becomes|seems) "
+            r"(?!(?:\w+ )?(?:full|fuller|overflow\w*|brim\w*|empty|spill\w*|done|finished|over|complete)\b)")
+"""Events the motion would have to react to: "stop pouring as soon as the glass is full" (a trigger
+during the motion), "wipe until it is clean" (a state only a sensor could tell). "Until" with the
+poured amount ("until the glass is full") is the extent of the pour, which the plan can give."""
+_AS_LONG_AS = r"as long as(?= (?:\w+ ){1,3}(?:is|are|was|were|has|have|does|do|can|stays?|remains?)\b)"
+"""The conditional "as long as" takes a clause ("as long as the glass is there"); before a noun phrase
+("take as long as step 2") it is an equative of duration."""
+_CONDITION = re.compile(rf"\b(?:only if|if and only if|unless|in case|{_AS_LONG_AS}|provided that|"
+                        rf"only (?:\w+ ){{0,3}}?(?:when|once)|whenever|"
+                        rf"{_TRIGGER}|if(?! {_POLITE_IF[3:]}))\b")
 _PLACING = (r"\b(?:let go of|release|(?:put|set|place|lay) (?:it |the \w+ )?(?:down|away)|(?:leave|drop) "
-            r"(?:it|the (?!steps?\b|poses?\b|points?\b|last\b|first\b)\w+)(?! step))\b")
+            r"(?:it|the (?!steps?\b|poses?\b|points?\b|last\b|first\b|rest\b|others?\b|remaining\b)\w+)"
+            r"(?! step)(?! \w+ing\b))\b")
 _MOVING = r"\b(?:pour|put|place|move|bring|take|carry|drop|throw|wipe|clean|go|leave)\w*\b"
 _POSITION_NOUNS = frozenset({"end", "beginning", "start", "finish", "middle", "brim", "top", "bottom",
                              "max", "maximum", "air", "surface", "way", "place", "room", "space", "time",
                              "first", "last", "same", "right", "left", "front", "back", "position",
                              "rest", "edge", "corner", "rim", "side", "level"})
+
+
+PLACING = ("placing an object",)
+"""What a refusal of a placing request names when no placing frame read it."""
 
 
 @dataclass(frozen=True)
@@ -120,6 +136,11 @@ def refusal(normal: str, scope: Scope, catalog: Catalog, lex: Lexicon) -> Refusa
             unknown.append(noun)
     what = ", ".join(f"the {n}" for n in scope.objects if n != "hand")
     can = scope.can_do
+    other = re.search(r"\b(?:a second|a 2nd|another|a new|a different|an other|1 more|the other) (\w+)\b", normal)
+    if other is not None and other.group(1) in plan_words and other.group(1) in catalog.names:
+        thing = other.group(1)  # "for a second glass": another object than the plan's one
+        return Refusal(f"{other.group(0)} is not part of this plan: it uses one {thing} ({what}); nothing was "
+                       "changed", (other.group(0),), can)
     if foreign:
         names = " and ".join(f"the {n}" for n in foreign)
         return Refusal(f"{names} {'is' if len(foreign) == 1 else 'are'} not part of this plan (it uses {what}); "
@@ -132,8 +153,17 @@ def refusal(normal: str, scope: Scope, catalog: Catalog, lex: Lexicon) -> Refusa
             words.ACTIONS["pour"], normal.replace("pour", "")):
         return Refusal("wiping or washing is not part of this pouring plan (it pours from the "
                        f"{' into the '.join(sorted(scope.objects))}); nothing was changed", ("wiping",), can)
+    for m in re.finditer(r"\b(?:pour|serve|fill (?:it |the \w+ )?with|use) (?:me |us )?(?:some |the |a |an )?"
+                         r"([a-z]+)(?: ([a-z]+))?", normal):
+        strange_said = [w for w in m.groups() if w and _unknown(w, lex, plan_words)]
+        if strange_said:  # "pour orange juice instead": a liquid or tool the plan does not have
+            names = " and ".join(f"'{n}'" for n in dict.fromkeys(strange_said))
+            return Refusal(f"{names}: not something this plan has (it uses {what}); nothing was changed",
+                           tuple(dict.fromkeys(strange_said)), can)
     det_nouns = []
     for m in re.finditer(rf"\b{_DET} (\w+)(?: (\w+))?", normal):
+        if re.search(r"\b(?:like|as)\s*$", normal[:m.start()]):
+            continue  # "the arm is like a brick": a comparison, no object to act on
         det_nouns.append(m.group(1))
         if m.group(2) and m.group(1) in FUNCTION_WORDS:  # "a little towel"
             det_nouns.append(m.group(2))
@@ -144,8 +174,8 @@ def refusal(normal: str, scope: Scope, catalog: Catalog, lex: Lexicon) -> Refusa
                        tuple(dict.fromkeys(strange)), can)
     if re.search(_PLACING, normal):
         return Refusal("placing an object somewhere is not supported yet: this plan moves "
-                       f"{what} only; nothing was changed", ("placing an object",), can)
+                       f"{what} only; nothing was changed", PLACING, can)
     return None
 
 
-__all__ = ["Scope", "condition", "refusal", "scope_of", "unknown_action"]
+__all__ = ["PLACING", "Scope", "condition", "refusal", "scope_of", "unknown_action"]

@@ -21,7 +21,7 @@ from importlib import resources
 from rapidfuzz import fuzz, process
 from rapidfuzz.distance import OSA
 
-from . import cleaning, coverage, explicit, grammar, lexicon, pouring, structure, text, words
+from . import cleaning, coverage, explicit, grammar, lexicon, pouring, readings, references, structure, text, words
 
 NUMBER_WORDS = frozenset("""
 zero one two three four five six seven eight nine ten eleven twelve thirteen fourteen fifteen sixteen
@@ -68,7 +68,8 @@ def grammar_words() -> frozenset[str]:
     """Every word written in the string literals of the reader's modules (its word classes and
     patterns), plus the coverage classes and the number words."""
     found: set[str] = set(coverage.FUNCTION_WORDS | coverage.CONTEXT_WORDS | NUMBER_WORDS)
-    for module in (words, pouring, grammar, text, structure, lexicon, explicit, cleaning):
+    for module in (words, pouring, grammar, text, structure, lexicon, explicit, cleaning, coverage, references,
+                   readings):
         for node in ast.walk(ast.parse(inspect.getsource(module))):
             if isinstance(node, ast.Constant) and isinstance(node.value, str):
                 found.update(re.findall(r"[a-z]{3,}", re.sub(r"\\[a-zA-Z]", " ", node.value)))
@@ -82,6 +83,65 @@ def vocabulary(names: tuple[str, ...]) -> frozenset[str]:
     for name in names:
         out.update(re.findall(r"[a-z]+", name.lower()))
     return frozenset(out)
+
+
+def correct_phrases(text: str, phrases: tuple[str, ...]) -> tuple[str, tuple[Correction, ...]]:
+    """Words one or two edits from a word of a known multi-word name, where the rest of the name is
+    said exactly ("the button right corner": bottom, since "right corner" follows). A real English
+    word is corrected only in such a context, never alone."""
+    fixes: list[Correction] = []
+    for phrase in sorted(phrases, key=len, reverse=True):
+        ws = phrase.lower().replace("-", " ").split()
+        if len(ws) < 2:
+            continue
+        for k, w in enumerate(ws):
+            if len(w) < 4:
+                continue
+            before, after = r"\s+".join(map(re.escape, ws[:k])), r"\s+".join(map(re.escape, ws[k + 1:]))
+            ahead = rf"(?=\s+{after}\b)" if after else r"\b"
+            pattern = (rf"(?<![a-z]){before}\s+" if before else r"(?<![a-z])") + r"([a-z]+)" + ahead
+
+            def fix(m: re.Match[str], w: str = w) -> str:
+                said = m.group(1)
+                if said.lower() == w or OSA.distance(said.lower(), w) > (1 if len(w) <= 5 else 2):
+                    return m.group(0)
+                fixes.append(Correction(said, w))
+                return m.group(0)[:m.start(1) - m.start()] + w + m.group(0)[m.end(1) - m.start():]
+
+            text = re.sub(pattern, fix, text, flags=re.IGNORECASE)
+    return text, tuple(fixes)
+
+
+_CARDINALS = tuple(sorted(w for w in NUMBER_WORDS if w not in ("minus", "plus", "half", "quarter", "twice",
+                                                                 "thrice", "once", "hundred")))
+_UNIT_AFTER = r"(?!\s+(?:s|sec|secs|seconds?|minutes?|mins?|times|deg|degrees?)\b)"
+
+
+def correct_step_numbers(text: str) -> tuple[str, tuple[Correction, ...]]:
+    """The number after a step noun, in context: "step tree" is step three, "stop three" (no unit
+    after it) is step three. A word is read as a number word only right after "step", and "step"
+    only right before a number, where a speech transcript confuses them."""
+    fixes: list[Correction] = []
+
+    def number(m: re.Match[str]) -> str:
+        said = m.group(2)
+        if said.lower() in NUMBER_WORDS or said.lower() in coverage.FUNCTION_WORDS or len(said) < 3:
+            return m.group(0)  # "the steps for the approach": a function word is never a misheard number
+        near = [w for w in _CARDINALS if OSA.distance(said.lower(), w) == 1]
+        if len(near) != 1:
+            return m.group(0)
+        fixes.append(Correction(said, near[0]))
+        return f"{m.group(1)} {near[0]}"
+
+    text = re.sub(r"\b(steps?)\s+([a-z]+)\b", number, text, flags=re.IGNORECASE)
+
+    def noun(m: re.Match[str]) -> str:
+        fixes.append(Correction(m.group(1), "step"))
+        return f"step {m.group(2)}"
+
+    numbers = "|".join(_CARDINALS)
+    text = re.sub(rf"\b(stop|stap|setp|stpe|sep)\s+({numbers}|\d+)\b{_UNIT_AFTER}", noun, text, flags=re.IGNORECASE)
+    return text, tuple(fixes)
 
 
 def correct(text: str, vocab: frozenset[str]) -> tuple[str, tuple[Correction, ...]]:
@@ -107,14 +167,14 @@ def correct(text: str, vocab: frozenset[str]) -> tuple[str, tuple[Correction, ..
         best = min(h[1] for h in hits)
         top = [h[0] for h in hits if h[1] == best]
         if len(top) > 1:  # a tie: the one sharing the most letters in order ("whipe": wipe, not while)
-            scored = sorted(((fuzz.ratio(low, t), t) for t in top), reverse=True)
-            if scored[0][0] == scored[1][0]:
+            scored = sorted(((fuzz.ratio(low, t), english().get(t, 0), t) for t in top), reverse=True)
+            if scored[0][:2] == scored[1][:2]:
                 return word
-            top = [scored[0][1]]
+            top = [scored[0][2]]  # the same letters: the commoner word ("teh": the), as a noisy channel would
         fixes.append(Correction(word, top[0]))
         return top[0]
 
     return re.sub(r"[A-Za-z]+(?:['’][A-Za-z]+)?", fix, text), tuple(fixes)
 
 
-__all__ = ["Correction", "correct", "english", "vocabulary"]
+__all__ = ["Correction", "correct", "correct_phrases", "correct_step_numbers", "english", "vocabulary"]

@@ -20,6 +20,7 @@ tags of each part, never by phrase lists:
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
 from dataclasses import dataclass
 from enum import StrEnum
 from functools import lru_cache
@@ -37,6 +38,7 @@ class Tag(StrEnum):
     STEP = "STEP"
     MOD = "MOD"
     EVAL = "EVAL"
+    VALUE = "VALUE"
     WORD = "WORD"
 
 
@@ -44,12 +46,13 @@ GRAMMAR = r"""
 start: part (_BUT part)*
 part: conjunct (_AND conjunct)*
 conjunct: tok+
-?tok: STEP | MOD | EVAL | WORD
+?tok: STEP | MOD | EVAL | VALUE | WORD
 _BUT: "<BUT>"
 _AND: "<AND>"
 STEP: "<STEP>"
 MOD: "<MOD>"
 EVAL: "<EVAL>"
+VALUE: "<VALUE>"
 WORD: "<WORD>"
 %ignore " "
 """
@@ -60,6 +63,9 @@ _DEGREE = {"quite", "really", "very", "totally", "perfectly", "absolutely", "all
 _EVAL = {"fine", "good", "ok", "okay", "perfect", "correct", "right", "great", "alright", "nice"}
 _MOD = re.compile(rf"^(?:{words.SLOWER}|{words.FASTER}|{words.VERTICAL_ANY}|{words.ROTATION_WORD}|deg|"
                   r"stiffer|softer|higher|lower|touching|above|below)$".replace(r"\b", ""))
+_VALUE = re.compile(r"^-?\d+(?:\.\d+)?$")
+_VERB_MOD = re.compile(rf"^{words.ROTATION_WORD}$")
+"""A rotation verb ("tilt", "rotate") is tagged MOD but names the kind of change, not its value."""
 _CHANGE = re.compile(r"\b(?:change|move|make|set|should|must|needs?|has to|have to|want|instead|not|no|delete|"
                      r"remove|add)\b")
 _PLACE_VERB = re.compile(r"^(?:touch|touches|touching|press|go|goes|come|reach|visit|stay|wipe|clean|lower|"
@@ -77,14 +83,27 @@ class _Tok:
     tag: Tag
 
 
+def _noun_of_step(ws: list[str]) -> bool:
+    """'the tilt of step 3': a step reference said with its noun."""
+    return len(ws) == 4 and ws[0] == "the" and ws[2] == "of" and ws[3] == "step"
+
+
+def _step_next(words_: list[str], k: int) -> bool:
+    """The word after position ``k`` starts a step reference ("step 4", "the last step")."""
+    nxt = words_[k + 1:k + 3]
+    return bool(nxt) and (nxt[0] in ("step", "steps") or (nxt[0] == "the" and len(nxt) > 1 and
+                                                            nxt[1] in ("step", "steps", "last", "first", "final"))
+                          or _noun_of_step(words_[k + 1:k + 5]))
+
+
 def _tag(words_: list[str]) -> list[_Tok]:
     out: list[_Tok] = []
     for k, w in enumerate(words_):
         prev = words_[k - 1] if k else ""
         if w in _CONTRAST and k > 0:
             out.append(_Tok(w, Tag.BUT))
-        elif w == "and":
-            out.append(_Tok(w, Tag.AND))
+        elif w == "and" or (w == "," and _step_next(words_, k)):
+            out.append(_Tok(w, Tag.AND))  # "step 1 faster, step 4 slower": a comma coordinates too
         elif w in ("step", "steps") or (w in ("last", "final", "first") and prev == "the"):
             out.append(_Tok(w, Tag.STEP))
         elif w in _EVAL and (prev in _COPULA or (prev in _DEGREE and k > 1 and words_[k - 2] in _COPULA)
@@ -92,6 +111,8 @@ def _tag(words_: list[str]) -> list[_Tok]:
             out.append(_Tok(w, Tag.EVAL))
         elif _MOD.match(w):
             out.append(_Tok(w, Tag.MOD))
+        elif _VALUE.match(w):
+            out.append(_Tok(w, Tag.VALUE))
         else:
             out.append(_Tok(w, Tag.WORD))
     return out
@@ -121,27 +142,77 @@ def _has(toks: list[_Tok], tag: Tag) -> bool:
     return any(t.tag is tag for t in toks)
 
 
+_KEEP = re.compile(r"^(?:please |just |but )*(?:(?:do not|never) (?:touch|change|modify|alter) (?:the )?step \d+$|"
+                   r"(?:leave|keep|let)\b(?! (?:it|the \w+) (?:on|touching|above|in contact|"
+                   r"straight|level|upright|tilted|low|high))(?: \w+){1,4} (?:as it is|as is|as they are|where it is|"
+                   r"where they are|alone|unchanged|untouched|the same|like it is|like that|like this)$)")
+"""A clause that asks for no change ("leave step 2 as it is", "keep the stiffness where it is")."""
+
+
 def _judges_only(toks: list[_Tok]) -> bool:
-    """A side of a contrast that only judges the plan ("step 2 is fine", "the rest is ok")."""
+    """A side of a contrast that only judges the plan ("step 2 is fine", "the rest is ok") or asks
+    to keep part of it as it is ("leave step 2 as it is")."""
     text = _text(toks).strip(" ,")
-    return _has(toks, Tag.EVAL) and not _has(toks, Tag.MOD) and not _CHANGE.search(text)
+    if _KEEP.search(text):
+        return True
+    if re.search(rf"\b(?:{'|'.join(_EVAL)}) (?:to|if)\b", text):
+        return False  # "would it be okay to tilt ...": a polite request, not a judgement of the plan
+    verb = any(t.tag is Tag.MOD and _VERB_MOD.match(t.word) and (k == 0 or toks[k - 1].word != "the")
+               for k, t in enumerate(toks))  # "tilt" is a change, "the tilt of step 2" a noun
+    return _has(toks, Tag.EVAL) and not _valued(toks) and not verb and not _CHANGE.search(text)
+
+
+def _valued(toks: list[_Tok]) -> bool:
+    """A conjunct that says a value of its own: a number, or a modifier other than a rotation verb."""
+    in_ref, plural, prev = False, False, ""  # the numbers of a step reference ("step 2", "steps 2 to 5")
+    for t in toks:
+        if t.tag is Tag.STEP:
+            in_ref, plural = True, t.word == "steps"
+        elif t.tag is Tag.VALUE:
+            ranged = prev in ("to", "through", "-")
+            if not in_ref or t.word.startswith("-") or (ranged and not plural):
+                return True  # "step 2 to -30": a value; "steps 2 to 5": a range
+        elif t.tag is Tag.MOD and not _VERB_MOD.match(t.word):
+            return True
+        elif t.word not in ("to", "through", "-", ",", "or", "and"):
+            in_ref = False
+        prev = t.word
+    return False
 
 
 def _resolve(conjuncts: list[list[_Tok]]) -> list[str]:
-    """Conjuncts -> clauses: elliptical predicates become clauses sharing the first verb."""
+    """Conjuncts -> clauses: elliptical predicates become clauses sharing the first verb.
+
+    A conjunct that starts with a step reference and says its own value, after a conjunct that
+    said one ("tilt step 2 to -30 and step 3 to -80", "make step 3 slower and step 4 faster"), is
+    a predicate of its own (gapping): each step gets its own value, never the first one's."""
     clauses: list[list[_Tok]] = [conjuncts[0]]
     for conj in conjuncts[1:]:
         lead = next((t for t in conj if t.word not in ("the", ",")), None)
+        if _noun_of_step([t.word for t in conj[:4]]):
+            lead = conj[3]  # "the tilt of step 3 to -95": a step reference with its noun
         first = clauses[-1]
-        if lead is not None and lead.tag is Tag.STEP and _has(conj, Tag.MOD) and _has(first, Tag.MOD):
+        if lead is not None and lead.tag is Tag.STEP and _valued(conj) and _valued(first):
             k = next(i for i, t in enumerate(first) if t.tag is Tag.STEP) if _has(first, Tag.STEP) else 0
             head = first[:k]
             if head and head[-1].word == "the" and conj[0].word == "the":
                 head = head[:-1]
             clauses.append(head + conj)  # "make step 3 slower and step 4 faster"
         else:
-            clauses[-1] = first + [_Tok("and", Tag.AND)] + conj
+            clauses[-1] = first + [_Tok("and", Tag.AND)] + conj  # a list ("steps 2, 3 and 4" reads alike)
     return [_text(c).strip(" ,") for c in clauses]
+
+
+def _arrival(clause: str, previous: str) -> str | None:
+    """'come back to the top left corner and touch there': a motion to a point that says no
+    vertical relation of its own, then only a touch (or hover) of the same point by a pronoun, is
+    one pose, the motion's arrival in that manner; None when the two are two poses ("go above the
+    center and then touch it")."""
+    m = re.fullmatch(r"(?:and |then |also )*(touch|touches|touching|press|hover|hovers|hovering)"
+                     r"(?: it| there| that point| the same point)?(?: too| as well)?", clause.strip())
+    if m is None or re.search(words.VERTICAL_ANY_RE, previous):
+        return None
+    return f"{previous} {words.vertical_of(m.group(1))}"
 
 
 def _pronoun_point(clause: str, previous: str, points: list[str]) -> str:
@@ -160,23 +231,62 @@ def only_judges(normal: str) -> bool:
     return bool(parts) and all(_judges_only([t for c in p for t in c]) for p in parts if p and p[0])
 
 
-def clauses_of(normal: str, points: list[str] | None = None) -> list[str]:
+_DISTRIBUTIVE = re.compile(r"\s*,?\s*\b(both|all|each)(?: of them)? (\w+(?: \w+)?)$")
+
+
+def _distribute(pieces: list[str]) -> list[str]:
+    """A distributive quantifier with a modifier after a sequence ("A, then B, both touching") says
+    the modifier of each member: "both" of the last two pieces, "all" / "each" of every piece."""
+    if len(pieces) < 2:
+        return pieces
+    m = _DISTRIBUTIVE.search(pieces[-1])
+    if m is None or not _MOD.match(m.group(2).split()[0]):
+        return pieces
+    members = 2 if m.group(1) == "both" else len(pieces)
+    last = pieces[-1][:m.start()].strip(" ,")
+    head = pieces[:-members]
+    body = [*pieces[len(head):-1], last]
+    return head + [f"{p} {m.group(2)}" for p in body]
+
+
+_REST = re.compile(r"\b(?:the rest|the others|the other (?:steps|ones|poses)|the remaining (?:steps|ones|poses)|"
+                   r"everything else|all the others|all the other (?:steps|ones|poses))\b")
+
+
+def clauses_of(normal: str, points: list[str] | None = None,
+               complement: Callable[[list[str]], str | None] | None = None) -> list[str]:
     """The clauses of a normalised request in order (``points``: the reference's IP names, in the
-    normal form of ``text.normalize``, to resolve place pronouns)."""
+    normal form of ``text.normalize``, to resolve place pronouns; ``complement``: the steps not
+    named by any of some clauses, said as text ("steps 3 to 5"), or None). "The rest" / "the
+    others" are the complement of the steps named before them, by a side that only judges ("the
+    first two steps are fine but the rest should touch the tray") or by an edit ("get rid of step
+    3; the others all at 45 degrees")."""
     out: list[str] = []
-    for piece in split_clauses(normal):
+    said: list[str] = []  # the clauses so far, judged ones included: what "the rest" is the rest of
+    for piece in _distribute(split_clauses(normal)):
         toks = _tag(piece.split())
         if not toks:
             continue
-        for part in _parse(toks):
-            if not part or not part[0]:
-                continue
+        parts = [p for p in _parse(toks) if p and p[0]]
+        judged = [_text([t for c in p for t in c]) for p in parts if _judges_only([t for c in p for t in c])]
+        said += judged
+        named = {m for j in judged for m in re.findall(r"\bstep \d+\b", j)}
+        for part in parts:
             flat = [t for c in part for t in c]
             if _judges_only(flat):
                 continue
             for clause in _resolve(part):
                 clause = re.sub(r"^(?:,|so|then|also|please)\s+", "", clause).strip()
-                if clause:
+                if len(named) == 1 and not re.search(r"\bsteps?\b", clause):  # "keep step 4 where it is, but turn
+                    clause = re.sub(r"\bit\b", next(iter(named)), clause, count=1)  # it to 0": it is step 4
+                rest = complement(said) if complement and said and _REST.search(clause) else None
+                if rest is not None:
+                    clause = _REST.sub(rest, clause)
+                said.append(clause)
+                merged = _arrival(clause, out[-1]) if out and points and any(p in out[-1] for p in points) else None
+                if merged is not None:
+                    out[-1] = merged
+                elif clause:
                     out.append(_pronoun_point(clause, out[-1], points or []) if out else clause)
     return out
 

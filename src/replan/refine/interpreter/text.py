@@ -95,13 +95,19 @@ def normalize(text: str) -> str:
     t = t.replace("mid-point", "midpoint").replace("mid point", "midpoint")
     t = re.sub(r"(?<=[a-z])-(?=[a-z])", " ", t)
     t = re.sub(r"(?<=[a-z])_(?=\d)", " ", t)
+    t = re.sub(r"\b((?:[a-z]+ ){1,3})\1", r"\1", t)  # speech repetitions: "to to low", "can we can we"
     t = _numbers(t)
+    t = re.sub(r"\blike (?=-?\d)", "", t)  # the hedge "like" before a number ("to like -85") says nothing
     t = re.sub(r"\b(?:target\s*pose|tp|waypoint|way\s+point|pose|keypose|key\s+pose)\s*"
                r"(?:number\s*|#\s*|no\.?\s*)?(\d+)\b", r"step \1", t)
     t = re.sub(r"\b(?:target\s*poses|tps|waypoints|poses)\s+(\d+)", r"steps \1", t)
     t = re.sub(r"\bstep\s*(?:number\s*|#\s*|no\.?\s*)(\d+)", r"step \1", t)
+    # "everything after step 1": a quantifier restricted by a step position ranges over steps, not the surface
+    t = re.sub(r"\b(?:everything|anything|all)( (?:after|following|from|since|except|but) (?:the )?step \d+)\b",
+               r"all the steps\1", t)
     t = re.sub(r"\bsteps?(\d+)\b", r"step \1", t)
     t = re.sub(r"(\d)\s*-\s*(\d)", r"\1 - \2", t)
+    t = re.sub(r"\b(step \d+)\s*-\s*(?=step \d)", r"\1 - ", t)  # "tp2-tp5": a range
     t = re.sub(r"(?<!\d)\.(?!\d)|[,;:!?()\"]", lambda m: f" {m.group(0)} ", t)
     t = re.sub(r"(?<=\d)\.(?=\s|$)", " . ", t)
     return re.sub(r"\s+", " ", t).strip()

@@ -87,10 +87,12 @@ ACTIONS: dict[str, str] = {
 }
 
 SLOWER = (r"\b(?:(?:2 times|twice) as slow(?:ly)?|half (?:the )?speed|slower|slowly|more slowly|slow(?: it)? down|"
-          r"less fast|less quickly|take (?:your|more|its) time|more time|longer|leisurely|less speed|reduce (?:the )?"
-          r"speed|lower (?:the )?speed|too fast|too quick(?:ly)?|slow)\b")
+          r"less fast|less quickly|take (?:your|more|its) time|(?<!\d )more time(?!s)|longer|leisurely|less speed|"
+          r"reduce (?:the )?speed|lower (?:the )?speed|too fast|too quick(?:ly)?|slow|rushed|hurried|"
+          r"too hasty)\b")
 FASTER = (r"\b(?:(?:2 times|twice) as fast|double (?:the )?speed|faster|quicker|quickly|more quickly|speed(?: it)? up|"
-          r"hurry(?: up)?|less time|more speed|rapidly|fast|increase (?:the )?speed|too slow(?:ly)?|shorter|sooner)\b")
+          r"hurry(?: up)?|less time|more speed|rapidly|fast|increase (?:the )?speed|too slow(?:ly)?|shorter|sooner|"
+          r"takes? ages|takes? forever|takes? too long)\b")
 TOTAL = r"\b(?:in total|total|overall|altogether|all together|the whole (?:motion|movement|thing|trajectory|plan))\b"
 
 _LEVEL = "|".join(STIFFNESS_WORDS)
@@ -117,14 +119,16 @@ NO_ROTATION = (r"\b(?:no|without|zero|any) (?:rotation|rotating|turning|tilting|
 
 _TOUCH = (r"touch|touches|touching|touched|in contact|contact|contacting|pressing|press|pressed|"
           r"on the surface|grazing")
-_ABOVE = (r"above|(?<!all )over(?! again| and over)|higher|hover|hovering|lifted|lift|lifting|raised|raise|raising|"
+_ABOVE = (r"above|(?<!all )over(?! again| and over| to\b| towards\b| there\b| here\b)|higher|hover|hovering|"
+          r"lifted|lift|lifting|raised|raise|raising|"
           r"in the air|off the surface")
 _BELOW = r"below|under|beneath|underneath|lower than|deeper"
 VERTICAL_ANY = f"(?:{_TOUCH}|{_ABOVE}|{_BELOW})"
 VERTICAL_ANY_RE = rf"\b(?:{_TOUCH}|{_ABOVE}|{_BELOW})\b"
 COLLISION = (r"\b(?:hit|hits|hitting|bang|bangs|banging|banged|"
              r"bump|bumps|bumping|bumped|collide|collides|colliding|collision|collisions|"
-             r"crash|crashes|crashing|knock|knocks|knocking|smash|smashing|strike|strikes|striking)\b")
+             r"crash|crashes|crashed|crashing|knock|knocks|knocked|knocking|smash|smashes|smashed|smashing|strike|strikes|"
+             r"striking|struck|collided)\b")
 
 _STRONG = r"(?:much|a lot|way|far|very|really|significantly|considerably|substantially|lots)"
 _SLIGHT = r"(?:a bit|a little|slightly|somewhat|a tad|just a bit|a little bit|little)"

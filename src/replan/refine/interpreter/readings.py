@@ -1,0 +1,411 @@
+"""Readings of a clause's slots that depend on the plan or on how the slots combine.
+
+The clause grammar fills slots one by one; what they mean together is decided here, before the
+planner turns them into edits, by rules a grammar of English states:
+
+- Scope of a position. A position with no insertion verb and no point to go to is the scope of
+  a modifier, not a place for a new step: "too fast between step 4 and step 5" is the move into
+  step 5, "slower after step 3" the moves after it, "at step 2" and "to get to step 4" that step,
+  "at the end" the last move, "at the beginning" the first.
+- Measure phrases before a comparative are differences: "45 degrees steeper" adds 45 degrees of
+  inclination to what the step has, it does not set 45 degrees.
+- Inclination is said as a magnitude: in a pouring plan "tilt to 120 degrees" means 120 degrees of
+  pouring, in the plan's pouring direction (a negative tilt when the spout is on -x); a sign the
+  person says ("minus 80") is kept.
+- A verb of unspecified change with the task as its object ("tweak the wiping") names the task,
+  it does not ask for it: without a modifier it asks what to change.
+- Gentleness qualifies its verb: "press gently" asks for less force (stiffness), "tilt back
+  gently" for a slower motion (no contact, so no force to lower).
+- Negation scopes over a phrasal verb as a whole: "do not tilt back" does not want the tilt back,
+  it is no rule against tilting.
+- The complement of "instead of" is the rejected alternative, whatever it says ("on the tray
+  instead of floating above it": touching), and a point in the scope of a negation is the point
+  to leave ("should not be over the right rim, keep it over the center": the center replaces it).
+- A step pronoun ("that one", "the next one", "the step after that") needs an antecedent in the
+  request: without one it refers to a step of an earlier request, which the reader does not see,
+  so it is reported instead of being applied to every step.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import replace
+from typing import Literal
+
+from replan.bt import STIFFNESS_LEVELS, STIFFNESS_WORDS
+from replan.bt.payload import Vertical
+
+from . import cleaning, pouring, words
+from .explicit import ADD_VERB
+from .grammar import Angle, Clause, StepRef
+from .state import PlanState, UnresolvedError
+
+_DIFFERENCE = re.compile(r"(?<![\w.-])(\d+(?:\.\d+)?) deg (?:(more|further|farther|steeper|deeper|extra|lower)|"
+                         r"(less|flatter|shallower|higher))\b")
+_GENTLE = re.compile(r"\b(?:gentle|gently|gentler|softly|smoothly|carefully)\b")
+_CONTACT = re.compile(r"\b(?:press\w*|touch\w*|contact|wip\w*|clean\w*|scrub\w*|force|pressure|stiff\w*|"
+                      r"hard\w*|compliant|push\w*)\b")
+_MOTION = re.compile(r"\b(?:tilt\w*|tip\w*|mov\w*|go|goes|going|come|comes|coming|return\w*|bring|turn\w*|"
+                     r"rotat\w*|back|approach\w*|jerk\w*|swing\w*|pour\w*)\b")
+_PHRASAL_BACK = re.compile(r"\b(?:do not|does not|never|no|without) (?:\w+ )?(?:tilt|tip|turn|rotat)\w* back\b")
+_STEP_PRONOUN = re.compile(r"\b(?:that 1|this 1|the same (?:step|1)|that step|this step|the next (?:1|step)|"
+                           r"the (?:step|1) after (?:that|it|this)|the previous (?:1|step)|the (?:step|1) before "
+                           r"(?:that|it|this))\b")
+
+
+_UNSPECIFIED = re.compile(r"\b(?:tweak|improve|enhance|tune|refine|optimi[sz]e|fix|adjust|better)\w* (?:the |my |this |"
+                          r"your )?(?:wiping|cleaning|scrubbing|pouring|pour|motion|movement|task|plan|path|thing)\b")
+
+
+def adjust(c: Clause, s: PlanState) -> Clause:
+    """``c`` with the readings above applied (for the plan being edited in ``s``)."""
+    m = _UNSPECIFIED.search(c.text)
+    if m is not None and not (c.steps or c.targets or c.scale or c.vertical or c.angle or c.stiffness
+                              or c.stiffness_delta or c.duration_s or c.delta_s):
+        raise UnresolvedError(f"'{m.group(0)}' says what to change but not how")  # the task named, not wished
+    c = _increment(c)
+    c = _equative(c)
+    c = _manner_negation(c)
+    c = _intensified_complaint(c)
+    c = _position_scope(c, s)
+    c = _multiplier(c)
+    c = _goal_vertical(c)
+    c = _difference(c, s)
+    c = _deeper(c, s)
+    c = _pour_direction(c, s)
+    c = _gentle_motion(c)
+    c = _rejected_alternative(c, s)
+    c = _universal_places(c)
+    c = _collision(c)
+    c = _untouched_steps(c)
+    c = _negated_level(c)
+    c = _fault(c, s)
+    c = _negated_places(c)
+    if c.angle is not None and c.angle.none and _PHRASAL_BACK.search(c.text):
+        c = replace(c, angle=None)  # "do not tilt back": the negation is of "tilt back", not of tilting
+    if not c.steps and not c.targets and s.cursor is None:
+        m = _STEP_PRONOUN.search(c.text)
+        if m is not None:
+            raise UnresolvedError(f"'{m.group(0)}' refers to a step this request does not name; say its number")
+    return c
+
+
+def _modified(c: Clause) -> bool:
+    return c.scale is not None or c.duration_s is not None or c.delta_s is not None
+
+
+def _position_scope(c: Clause, s: PlanState) -> Clause:
+    pos = c.position
+    if pos is None or c.targets or c.steps or (re.search(ADD_VERB, c.text) and c.delta_s is None):
+        return c  # "add 1 second to step 3": an increment, nothing to insert
+    if pos.kind == "at":
+        return replace(c, steps=(StepRef("index", pos.step),), position=None)
+    if not _modified(c) or c.has("tilt_back"):
+        return c
+    if pos.kind == "after" and re.search(r"\bbetween\b", c.text):
+        return replace(c, steps=(StepRef("index", pos.step + 1),), position=None)
+    if pos.kind == "after":
+        return replace(c, steps=(StepRef("range", pos.step + 1, None),), position=None)
+    if pos.kind == "before":
+        return replace(c, steps=(StepRef("range", 1, pos.step),), position=None)
+    if pos.kind == "end":
+        return replace(c, steps=(StepRef("last", 1),), position=None)
+    if pos.kind == "begin":
+        return replace(c, steps=(StepRef("index", 1),), position=None)
+    return c
+
+
+def _tilting(c: Clause, s: PlanState) -> bool:
+    return pouring.is_pouring(s.labels) and c.angle is not None and c.angle.axis in (None, "tilting") and (
+        c.angle.axis == "tilting" or c.axis in (None, "tilting"))
+
+
+def _difference(c: Clause, s: PlanState) -> Clause:
+    """'45 degrees steeper', 'another 45 degrees', 'take 30 degrees off': a change of the
+    magnitude of the rotation, away from or towards 0, in the direction the steps already have."""
+    text = f" {c.text} "
+    m = _DIFFERENCE.search(text)
+    more = m is not None and m.group(2) is not None
+    if m is None:
+        m = re.search(r"\b(?:another|an extra|an additional|a further) (\d+(?:\.\d+)?) deg\b", text)
+        more = m is not None
+    if m is None:
+        m = re.search(r"\b(?:take|takes|taking|remove|subtract) (?:away )?(\d+(?:\.\d+)?) deg (?:off|away|from)\b",
+                      text)
+        more = False
+        if m is not None:  # "remove 15 degrees from step 5": the degrees go, not the step
+            c = replace(c, actions=c.actions - {"delete"})
+    if m is None or c.angle is None:
+        return c
+    value = round(float(m.group(1)))
+    if _tilting(c, s):
+        sign = pouring.pour_sign(s.labels)
+    else:
+        steps = s.steps(c.steps) if c.steps else []
+        signs = {(s.labels[i - 1].angle_deg > 0) - (s.labels[i - 1].angle_deg < 0) for i in steps}
+        if len(signs) != 1 or 0 in signs:
+            raise UnresolvedError(f"'{m.group(0).strip()}': which way? the steps have no common direction "
+                                  "of rotation; say the angle (e.g. 'rotate step 3 to -90 degrees')")
+        sign = signs.pop()
+    return replace(c, angle=Angle(value * sign * (1 if more else -1), True, c.angle.axis))
+
+
+_TIMES_AS = re.compile(r"\b(\d+(?:\.\d+)?|half) (?:times )?as (long|slow|slowly|much time|fast|quick|quickly)\b"
+                       r"|\b(\d+(?:\.\d+)?) times (longer|slower|faster|quicker)\b")
+_PERCENT = re.compile(r"\b(\d+(?:\.\d+)?) ?(?:%|percent|per cent) (longer|slower|more time|more slowly|shorter|"
+                      r"faster|quicker|less time|more quickly)\b")
+
+
+def _multiplier(c: Clause) -> Clause:
+    """'twice as long', '3 times slower', 'half as fast', '20 % longer': a factor on the durations
+    (an equative or a ratio), never a count of repetitions."""
+    if re.search(r"\b(?:halve|halves|in half the time|half the (?:time|duration))\b", c.text):
+        return replace(c, scale=0.5, duration_s=None)
+    if re.search(r"\b(?:double|2 times) the (?:time|duration)\b|\bin double the time\b", c.text):
+        return replace(c, scale=2.0, duration_s=None, times=None, actions=c.actions - {"repeat"})
+    m = _TIMES_AS.search(c.text)
+    if m is not None:
+        said = m.group(1) or m.group(3)
+        k = 0.5 if said == "half" else float(said)
+        word = m.group(2) or m.group(4)
+        longer = word in ("long", "slow", "slowly", "much time", "longer", "slower")
+        factor = k if longer else 1 / k
+        return replace(c, scale=round(factor, 3), times=None, extra_times=None, duration_s=None,
+                       actions=c.actions - {"repeat"})
+    m = _PERCENT.search(c.text)
+    if m is not None:
+        p = float(m.group(1)) / 100
+        longer = m.group(2) in ("longer", "slower", "more time", "more slowly")
+        return replace(c, scale=round(1 + p if longer else 1 - p, 3), duration_s=None)
+    return c
+
+
+_ADD_TIME = re.compile(r"\b(?:add|adding|put|give|giving)\b(?: \w+){0,3}? (\d+(?:\.\d+)?) ?(?:s|sec|secs|seconds?)\b"
+                       r"(?: more| extra)? (?:to|onto|on|for)\b")
+_TAKE_TIME = re.compile(r"\b(?:take|taking|remove|cut|shave)\b (\d+(?:\.\d+)?) ?(?:s|sec|secs|seconds?)\b "
+                        r"(?:off|away|from)\b")
+
+
+def _increment(c: Clause) -> Clause:
+    """'add half a second to each step': an increment of each duration, not a new duration."""
+    m = _ADD_TIME.search(c.text)
+    if m is not None and c.duration_s is not None:
+        return replace(c, delta_s=c.duration_s, duration_s=None)
+    m = _TAKE_TIME.search(c.text)
+    if m is not None and c.duration_s is not None:
+        return replace(c, delta_s=-c.duration_s, duration_s=None, actions=c.actions - {"delete"})
+    return c
+
+
+_GOAL = re.compile(rf"\b(?:so that|so|until|till|such that) (?:it|the \w+|they) (?:is |are |just |barely |really |"
+                   rf"gets |get )*({words.VERTICAL_ANY})\b")
+
+
+def _goal_vertical(c: Clause) -> Clause:
+    """'raise step 3 so it touches', 'lower it until it touches': the purpose clause says the
+    vertical relation wanted; the verb only says the way there."""
+    m = _GOAL.search(c.text)
+    if m is None:
+        return c
+    return replace(c, vertical=words.vertical_of(m.group(1)))
+
+
+_EQUATIVE = re.compile(r"\bas (long|slow|slowly|fast|quick|quickly|much|far) as (?:the )?step (\d+)\b")
+
+
+def _equative(c: Clause) -> Clause:
+    """'take as long as step 2', 'tilt as much as step 3': the component of that step, copied."""
+    m = _EQUATIVE.search(c.text)
+    if m is None or c.same_as is not None:
+        return c
+    said = int(m.group(2))
+    what: Literal["rotation", "duration"] = "rotation" if m.group(1) in ("much", "far") else "duration"
+    if what == "rotation" and not re.search(words.ROTATION_WORD, c.text):
+        return c
+    steps = tuple(r for r in c.steps if not (r.kind == "index" and r.start == said))
+    return replace(c, same_as=(what, said), steps=steps, angle=None, scale=None, duration_s=None)
+
+
+_FORCE_ADVERB = re.compile(r"\b(?:do not|does not|never|not|no need to) (?:\w+ )?(?:press|push|scrub|rub|wipe)\w* "
+                           r"(?:so |too |that |very )?(hard|firmly|strongly|heavily|much)\b")
+
+
+def _manner_negation(c: Clause) -> Clause:
+    """'do not press hard': the negation is of the manner adverb (focus), so the contact stays and
+    the force goes down; it is no wish to leave the surface."""
+    if _FORCE_ADVERB.search(c.text) is None:
+        return c
+    return replace(c, vertical=None, avoid_contact=False, stiffness=None, stiffness_delta=-1)
+
+
+_INTENSIFIED = re.compile(r"\b(?:super|extremely|incredibly|painfully|terribly|awfully|pretty|quite|way|so|too|"
+                          r"really|very) (slow|fast|quick)(?:ly)?\b(?! down| up)")
+
+
+def _intensified_complaint(c: Clause) -> Clause:
+    """'the approach is super slow': an intensified speed said as a state of the plan is a complaint
+    and asks for the other way (faster), like 'too slow'."""
+    m = _INTENSIFIED.search(c.text)
+    if m is None or re.search(r"\b(?:make|go|move|do|should|be|more|less)\b[^,]*$", c.text[:m.start()]):
+        return c
+    return replace(c, scale=round(1 / 1.5, 3) if m.group(1) == "slow" else 1.5, speed_complaint=True)
+
+
+_DEEPER = re.compile(r"\b(?:tilt\w*|tip\w*|lean\w*|incline\w*|go|goes|pour\w*)(?: \w+){0,3}? (?:further|farther|more|"
+                     r"deeper|steeper)\b|\b(?:further|farther|deeper|steeper|more) (?:tilt\w*|inclin\w*)\b")
+
+
+def _deeper(c: Clause, s: PlanState) -> Clause:
+    """'tilt step 3 further', 'the second tilt should go further': a named pouring pose tilted by
+    the pouring module's default step more, in the plan's pouring direction."""
+    if not c.steps or c.angle is not None or not pouring.is_pouring(s.labels):
+        return c
+    m = _DEEPER.search(c.text)
+    if m is None:
+        return c
+    strength = words.strength(f" {c.text} ", m.start() + len(m.group(0)) - len(m.group(0).split()[-1]) + 1)
+    step = pouring.STEP_DEG[strength] if strength != "normal" else pouring.STEP_DEG["slight"]
+    return replace(c, angle=Angle(step * pouring.pour_sign(s.labels), True, "tilting"))
+
+
+def _pour_direction(c: Clause, s: PlanState) -> Clause:
+    if c.angle is None or c.angle.relative or c.angle.none or c.angle.value_deg <= 0 or not _tilting(c, s):
+        return c
+    sign = pouring.pour_sign(s.labels)
+    return replace(c, angle=Angle(sign * c.angle.value_deg, False, c.angle.axis or "tilting"))
+
+
+def _gentle_motion(c: Clause) -> Clause:
+    softer = c.stiffness == "low" or c.stiffness_delta < 0
+    if not softer or not _GENTLE.search(c.text) or _CONTACT.search(c.text) or not _MOTION.search(c.text):
+        return c
+    return replace(c, stiffness=None, stiffness_delta=0, scale=c.scale if c.scale is not None else 1.5)
+
+
+_INSTEAD = re.compile(rf"\b(?:instead of|rather than)(?: \w+ing)?(?: \w+)?? ({words.VERTICAL_ANY})\b[^,]*")
+
+
+def _rejected_alternative(c: Clause, s: PlanState) -> Clause:
+    """'keep the sponge on the tray instead of floating above it': everything in the complement of
+    "instead of" is the rejected alternative, so its vertical word is not the wish; the wish is
+    the vertical said outside it ('on the tray': touching, the contact of the task)."""
+    m = _INSTEAD.search(c.text)
+    if m is None or c.steps or c.targets:
+        return c
+    outside = c.text[:m.start()] + " " + c.text[m.end():]
+    on_ref = re.search(rf"\b(?:on|onto|against) (?:the )?{re.escape(s.traj.reference)}\b", outside)
+    said = [words.vertical_of(v.group(0)) for v in re.finditer(words.VERTICAL_ANY_RE, outside)]
+    wish = said[0] if said else ("touching" if on_ref else None)
+    if wish is None:
+        return replace(c, vertical=None)  # only the rejected one was said: the coverage asks
+    actions = c.actions | ({"touch_task"} if wish == "touching" else set())
+    return replace(c, vertical=wish, old_vertical=None, actions=frozenset(actions))
+
+
+_HIT = re.compile(rf"{words.COLLISION}(?: \w+){{0,2}}? (?:into|against|on|onto|with) (?:the )?")
+_CLEAR = re.compile(r"\b(?:stays?|keeps?|remains?) (?:\w+ ){0,2}?(?:clear of|away from|off)\b")
+
+
+def _collision(c: Clause) -> Clause:
+    """'it smashed into the rim on the first tilt': what was hit is no point to go to, so an IP
+    after a collision verb is dropped from the targets (and from any ambiguity); the complaint asks
+    to stay above ('stays clear of the glass' too)."""
+    hit = _HIT.search(c.text)
+    clear = _CLEAR.search(c.text)
+    if hit is None and clear is None:
+        return c
+    ips = tuple(r for r in c.ips if not (hit and re.search(rf"{re.escape(hit.group(0))}{re.escape(r.text)}\b",
+                                                            c.text)))
+    return replace(c, ips=ips, avoid_contact=True, vertical=c.vertical if c.vertical != "touching" else "above")
+
+
+_UNTOUCHED = re.compile(r"\b(?:do not|never|no need to) (?:touch|change|modify|alter) (?:the )?step (\d+)\b")
+
+
+def _untouched_steps(c: Clause) -> Clause:
+    """'do not touch step 2': with a step as its object, 'touch' is the sense 'alter' (a step is
+    no surface), so the step is kept as it is and no vertical relation is read from it."""
+    m = _UNTOUCHED.search(c.text)
+    if m is None:
+        return c
+    kept = int(m.group(1))
+    steps = tuple(r for r in c.steps if not (r.kind == "index" and r.start == kept))
+    return replace(c, steps=steps, vertical=None if c.vertical in ("above", "touching") else c.vertical,
+                   avoid_contact=False)
+
+
+_LEVEL_WORDS = "|".join(sorted(STIFFNESS_WORDS, key=len, reverse=True))
+_NOT_LEVEL = re.compile(rf"\b(?:not|no|never|do not want|do not like|without)(?: \w+){{0,2}}? ({_LEVEL_WORDS})"
+                        rf"(?: level)? (?:stiffness|compliance|impedance)\b")
+
+
+def _negated_level(c: Clause) -> Clause:
+    """'I do not want medium stiffness, go lower': the level said is the one rejected; a comparative
+    beside it says which way (lower than medium: low); without one it asks."""
+    m = _NOT_LEVEL.search(c.text)
+    if m is None or c.stiffness is None:
+        return c
+    k = STIFFNESS_LEVELS.index(STIFFNESS_WORDS[m.group(1)])
+    tail = c.text[m.end():]
+    if re.search(r"\b(?:lower|softer|less|down|more compliant|more gently)\b", tail):
+        k -= 1
+    elif re.search(r"\b(?:higher|stiffer|more|up|firmer|harder)\b", tail):
+        k += 1
+    else:
+        raise UnresolvedError(f"'{m.group(0)}': which stiffness instead? say low, medium or high")
+    if not 0 <= k < len(STIFFNESS_LEVELS):
+        raise UnresolvedError(f"there is no stiffness beyond {m.group(1)}")
+    return replace(c, stiffness=STIFFNESS_LEVELS[k], stiffness_delta=0, vertical=None, old_vertical=None)
+
+
+_FAULT = re.compile(r"^(?:it|the \w+) (?:goes|go|went|is|gets|dips|ends up|moves) (?:\w+ )?(?:under|below|beneath|"
+                    r"into|through)\b")
+
+
+def _fault(c: Clause, s: PlanState) -> Clause:
+    """'it goes under the tray at the end': a description of the plan going below the surface is a
+    complaint about a collision; the steps concerned (where it says, else the ones below) get the
+    task's relation instead (touching on a surface that is wiped, else above)."""
+    if _FAULT.search(c.text) is None or c.vertical != "below":
+        return c
+    wish: Vertical = "touching" if cleaning.FAMILY.applies(s.labels, s.lex) else "above"
+    steps = c.steps
+    if not steps and c.position is not None and c.position.kind == "end":
+        steps = (StepRef("last", 1),)
+    if not steps:
+        steps = (StepRef("where", vertical="below"),)
+    return replace(c, vertical=wish, steps=steps, position=None, actions=c.actions - {"insert"})
+
+
+def _universal_places(c: Clause) -> Clause:
+    """'every single corner', 'all the edges': a universally quantified kind of point names all of
+    them, so it is no ambiguity; with wiping it is the whole surface."""
+    every = [r for r in c.ips if r.ip is None and len(r.candidates) > 1 and re.search(
+        rf"\b(?:every|each|all)(?: single| of the| the)? {re.escape(r.text)}", c.text)]
+    if not every:
+        return c
+    return replace(c, ips=tuple(r for r in c.ips if r not in every), whole=c.whole or c.has("clean"))
+
+
+_NEGATION_BEFORE = re.compile(r"\b(?:not|never|no longer)\b(?: \w+){0,4} $")
+
+
+def _negated_places(c: Clause) -> Clause:
+    """A point in the scope of a negation ('the jug should not be over the right rim') is the one to
+    leave: its role is 'old' (replaced by the point said without negation), never a target."""
+    changed = False
+    refs = []
+    for r in c.ips:
+        m = re.search(rf"\b{re.escape(r.text)}\b", c.text) if r.role == "target" else None
+        before = re.split(r",|\bbut\b|\binstead\b", c.text[:m.start()])[-1] if m else ""
+        if m is not None and _NEGATION_BEFORE.search(before):
+            refs.append(replace(r, role="old"))
+            changed = True
+        else:
+            refs.append(r)
+    if not changed or not any(r.role == "target" for r in refs):
+        return c
+    return replace(c, ips=tuple(refs))
+
+
+__all__ = ["adjust"]
