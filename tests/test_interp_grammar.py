@@ -129,3 +129,30 @@ def test_a_placeholder_digit_is_never_a_number():
     # "the center seconds": the point's placeholder ("ip0") must not lend its digit to "seconds"
     c = read("stay at the center seconds")
     assert c.duration_s is None
+
+
+def test_a_number_right_after_step_is_that_steps():
+    # "step 1 more time": step 1, slower (not "1 more time", a count); "step 2's": step 2, not "2 s"
+    c = parse_clause(normalize("give step 1 more time"), TRAY)
+    assert c.steps == (StepRef("index", 1),) and c.scale == 1.5 and c.extra_times is None
+    c = parse_clause(normalize("step 2's height should be above"), TRAY)
+    assert c.steps == (StepRef("index", 2),) and c.duration_s is None and c.vertical == "above"
+    # a quantifier makes "step" a class, and after the plural the number is not a step's
+    c = parse_clause(normalize("give each step 1 second"), TRAY)
+    assert c.steps == (StepRef("all"),) and c.duration_s == 1.0
+    c = parse_clause(normalize("repeat the tilting steps 1 more time"), GLASS)
+    assert c.extra_times == 1 and c.scale is None
+
+
+def test_a_rotation_noun_with_of_takes_its_value_after_the_step():
+    for said, value in (("set the tilt of step 2 to -40 degrees", -40), ("change the angle of step 3 to -70", -70),
+                        ("the tilt of step 2 should be -40", -40)):
+        c = parse_clause(normalize(said), GLASS)
+        assert c.angle is not None and c.angle.value_deg == value and not c.angle.relative, said
+
+
+def test_from_one_vertical_relation_to_another_is_a_change():
+    c = parse_clause(normalize("change step 2's vertical relation from below to above"), GLASS)
+    assert (c.vertical, c.old_vertical) == ("above", "below")
+    c = parse_clause(normalize("step 3 should go from touching to above"), TRAY)
+    assert (c.vertical, c.old_vertical) == ("above", "touching")

@@ -23,6 +23,9 @@ from replan.refine.interpreter.lexicon import Lexicon
 REFERENCE = json.loads((Path(__file__).parent / "data" / "clause_reference.json").read_text())
 
 CORRECTED: dict[str, str] = {
+    "it takes forever":
+        "a complaint that the motion is too slow (the reader's complaint words gained 'takes forever'): "
+        "speed up, as for 'it is too slow'",
     "after the step 2 , stay at that angle for 2 more seconds":
         "'after the step 2' names step 2; the old reader took 'after the step' as 'after the whole plan' (end)",
     "could you maybe have the sponge actually touch the tray after the step 1":

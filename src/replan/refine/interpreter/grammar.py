@@ -5,7 +5,11 @@ The reading has three layers, and no layer depends on the order in which pattern
 1. tokens (:func:`tokenize`): the lexicon's interaction points and regions become placeholders,
    then every word class of the table is matched over the whole clause at once and overlapping
    spans are chosen by one rule: the longest span wins, then the more specific class (the one
-   listed first), then the leftmost. A word no span covers is a keyword of its own kind or a word.
+   listed first), then the leftmost. A number right after the noun "step" is that step's ("give
+   step 1 more time", "step 2's height": not "1 more time", "2 s"), so no longer span starts at
+   it, unless a quantifier makes the noun a class ("each step 1 second"); after the plural it is
+   not ("the tilting steps 1 more time" is a count). A word no span covers is a keyword of its
+   own kind or a word.
 2. referring expressions (the ``ref`` start symbol of the grammar over token kinds, read by lark's LALR parser):
    step references and ranges ("steps 2 to 5", "from step 3 onwards", "the last 2 steps", "the 1
    before the last 1", "all steps except step 2", "the step that goes below"), positions
@@ -314,7 +318,7 @@ def _classes(reference: str) -> tuple[tuple[Kind, re.Pattern[str], object], ...]
         (Kind.TOTAL, words.TOTAL, None),
         (Kind.NOROT, words.NO_ROTATION, None),
         (Kind.SPEEDC, r"\b(?:too|so|very|really|way too) (slow|fast)(?:ly)?\b", lambda m: m.group(1)),
-        (Kind.SPEED, words.SLOWER, _speed(1.5)),
+        (Kind.SPEED, _SLOWER_SPAN, _speed(1.5)),
         (Kind.SPEED, words.FASTER, _speed(1 / 1.5)),
         (Kind.STIFFLEVEL, words.STIFFNESS_LEVEL, _level),
         (Kind.SOFTER, words.SOFTER, None),
@@ -382,12 +386,23 @@ def classes(reference: str) -> tuple[tuple[Kind, re.Pattern[str], object], ...]:
     return _classes(reference)
 
 
+_SLOWER_SPAN = words.SLOWER.replace(r"(?<!\d )", "")
+"""The slower words as a token class: the overlap rule, not a look-behind, keeps "1 more time"
+(a count, the longer span) from being "more time" (slower); "step 1 more time" is step 1, slower."""
+
+
 def tokenize(skel: str, reference: str) -> list[Tok]:
     # The typed tokens of a clause (see the module docstring for the overlap rule).
     text = f" {skel.strip()} "
     words_ = list(re.finditer(r"\S+", text))
     starts = {m.start(): k for k, m in enumerate(words_)}
     ends = {m.end(): k + 1 for k, m in enumerate(words_)}
+    step_noun = re.compile(r"step")  # singular: "the tilting steps 1 more time" is a count
+    number = re.compile(r"-?\d+(?:\.\d+)?")
+    quantifier = re.compile(r"each|every|per|all|both")
+    bound = {k for k in range(1, len(words_))  # the number of "step N" belongs to the step
+             if step_noun.fullmatch(words_[k - 1].group(0)) and number.fullmatch(words_[k].group(0))
+             and not (k >= 2 and quantifier.fullmatch(words_[k - 2].group(0)))}
     found: list[tuple[int, int, int, int, Kind, object]] = []
     for rank, (kind, pattern, reader) in enumerate(classes(reference)):
         for m in pattern.finditer(text):
@@ -399,6 +414,8 @@ def tokenize(skel: str, reference: str) -> list[Tok]:
             if a not in starts or b not in ends or b <= a:
                 continue  # a class matches whole words only
             i, j = starts[a], ends[b]
+            if i in bound and j - i > 1:
+                continue
             value = reader(m) if callable(reader) else None
             found.append((-(j - i), rank, i, j, kind, value))
     found.sort(key=lambda f: (f[0], f[1], f[2]))
@@ -475,7 +492,7 @@ angle: _prep_deg? DEG                                          -> angle_deg
 _prep_deg: BY | OF | TO | AT | WITH | EQ
 _prep_num: BY | TO | OF | AT | WITH | EQ | PREPB | COPV
 _gap_angle: _af | _af _af | _af _af _af | _af _af _af _af
-_af: WORD | THE | IP | RG | REL | SUBJ | AND | IN | ON | INTO | AS | DEGREE | DESIRE | SEP | COP
+_af: WORD | THE | IP | RG | REL | SUBJ | AND | IN | ON | INTO | AS | DEGREE | DESIRE | SEP | COP | OF
 
 timing: DEGREE? SPEED                                       -> speed
       | SPEEDC                                              -> speed_complaint
@@ -494,6 +511,7 @@ stiffness: STIFFLEVEL                                       -> level
          | PRECISE                                          -> adjective
 
 vertical: (REPLV | ROT) _gap? VERT (WITH | BY | TO | INTO | SWAPP) VERT -> swap_vertical
+        | FROM VERT (TO | INTO) VERT                               -> swap_vertical
         | (SUBJ | THE WORD) (COPV | COP)? (NOT | NEGC) _gap_two? VERT  -> complaint
         | (INSTEAD | NOT | NEG | NEGC) _gap? VERT                 -> negated
         | DESIRE _gap? VERT                                        -> desired
@@ -685,7 +703,7 @@ def _valid_mod(name: str, toks: tuple[Tok, ...], following: Sequence[Tok]) -> bo
     if name == "axis":
         return isinstance(toks[0].value, Rot) and toks[0].value.axis is not None
     if name == "swap_vertical":
-        return toks[0].kind is Kind.REPLV or _SWAP_VERBS.fullmatch(toks[0].text) is not None
+        return toks[0].kind in (Kind.REPLV, Kind.FROM) or _SWAP_VERBS.fullmatch(toks[0].text) is not None
     if name == "negated_adjective":
         return toks[0].text in _STIFF_NEG
     if name == "negated" and toks[0].kind is Kind.INSTEAD:
