@@ -151,3 +151,26 @@ def test_replan_eval_runs_a_paraphrase_file_with_the_scripted_backend(tmp_path: 
     assert all(f"- `{c.value}`:" in doc for c in Category)
     assert "![suite-dev](img/eval-suite-dev.png)" in doc
     assert (report.parent / "img" / "eval-suite-dev.png").stat().st_size > 0
+
+
+def test_each_round_of_the_suite_gets_its_own_combined_table(tmp_path: Path,
+                                                             capsys: pytest.CaptureFixture[str]) -> None:
+    """Round 1 and round 2 files of the same half are summed per round, never together: a used-up
+    held-out half must not dilute a blind one (names tell the rounds apart too)."""
+    files = []
+    for rnd, task, folder in ((1, "cleaning", "r1"), (1, "pouring", "r1"), (2, "cleaning", "r2"), (2, "pouring", "r2")):
+        start = "cleaning-user-study" if task == "cleaning" else "pouring-correct"
+        path = tmp_path / folder / f"{task}.yaml"
+        path.parent.mkdir(exist_ok=True)
+        path.write_text(
+            f"task: {task}\nhalf: heldout\nseed: 7\n" + (f"round: {rnd}\n" if rnd > 1 else "") + "cases:\n"
+            f"  - {{id: v{rnd}, category: vague, start: {start}, text: make it better, expect: {{must: ask}}}}\n",
+            "utf-8")
+        files.append(str(path))
+    assert load_paraphrase(files[2]).name == "cleaning-r2-heldout"
+    assert load_paraphrase(files[0]).name == "cleaning-heldout"
+    code = main(["eval", *files, "--backend", "interpreter", "--physics", "none", "--no-progress"])
+    assert code == 0
+    text = capsys.readouterr().out
+    assert "## Paraphrase suite, heldout half: all of cleaning-heldout, pouring-heldout" in text
+    assert "## Paraphrase suite, round 2, heldout half: all of cleaning-r2-heldout, pouring-r2-heldout" in text

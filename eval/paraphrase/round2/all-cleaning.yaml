@@ -15,6 +15,7 @@
 task: cleaning
 half: dev   # required by the loader; this source file is NOT a half (it holds the held-out cases too): run dev/ or heldout/, never this file
 seed: 20261217
+round: 2
 cases:
 # ---------------------------------------------------------------- typos
 - id: clean-r2-typos-01

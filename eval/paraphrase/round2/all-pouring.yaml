@@ -13,6 +13,7 @@
 # The `note` of each case says why its expectation is the right one.
 task: pouring
 seed: 20261217
+round: 2
 cases:
 # ---------------------------------------------------------------- typos
 - id: pour-r2-typos-01

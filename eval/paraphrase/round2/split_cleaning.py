@@ -46,6 +46,7 @@ HEADER = """\
 task: cleaning
 half: {half}
 seed: {seed}
+round: 2
 cases:
 """
 RULES = {

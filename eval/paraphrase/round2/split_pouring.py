@@ -77,7 +77,7 @@ def main() -> int:
     for half, chosen in split(cases).items():
         out = HERE / half / f"{TASK}.yaml"
         out.parent.mkdir(parents=True, exist_ok=True)
-        body = yaml.safe_dump({"task": TASK, "half": half, "seed": SEED, "cases": chosen},
+        body = yaml.safe_dump({"task": TASK, "half": half, "seed": SEED, "round": 2, "cases": chosen},
                               sort_keys=False, default_flow_style=None, allow_unicode=True, width=100)
         out.write_text(HEADER.format(half=half, role=ROLES[half], seed=SEED) + body, encoding="utf-8")
         suite = load_paraphrase(out)

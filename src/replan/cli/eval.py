@@ -50,13 +50,15 @@ def cmd_eval(args: argparse.Namespace) -> int:
     judge = physics_judge(args.physics)
     parts: list[str] = []
     runs: list[ParaphraseRun] = []
-    last_of_half: dict[str, int] = {}
+    rounds: list[int] = []
+    last_of_half: dict[tuple[int, str], int] = {}
     for suite in suites:
         draw: Callable[[Path], Path]
         if isinstance(suite, ParaphraseSuite):
             run = run_paraphrase(suite, backend, catalog, judge, send_history=args.history, progress=args.progress)
             runs.append(run)
-            last_of_half[run.half] = len(parts)
+            rounds.append(suite.round)
+            last_of_half[(suite.round, run.half)] = len(parts)
             markdown, js = para_markdown(run), para_json(run)
             draw = partial(plot_paraphrase, run)
         else:
@@ -73,10 +75,10 @@ def cmd_eval(args: argparse.Namespace) -> int:
             md = write_text(args.out / f"{suite.name}.md", markdown)
             jf = write_text(args.out / f"{suite.name}.json", js)
             print(f"wrote {md} and {jf}", file=sys.stderr)
-    for half, last in sorted(last_of_half.items(), key=lambda item: -item[1]):  # later ones first
-        same = [r for r in runs if r.half == half]
+    for (rnd, half), last in sorted(last_of_half.items(), key=lambda item: -item[1]):  # later ones first
+        same = [r for r, n in zip(runs, rounds, strict=True) if r.half == half and n == rnd]
         if len(same) > 1:
-            combined = combined_markdown(same)
+            combined = combined_markdown(same, rnd)
             sys.stdout.write("\n" + combined)
             parts.insert(last + 1, combined)
     if args.report:

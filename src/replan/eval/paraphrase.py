@@ -372,6 +372,9 @@ class ParaphraseSuite(_Strict):
     task: Literal["cleaning", "pouring"]
     half: Half
     seed: int
+    round: int = Field(1, ge=1, le=99)
+    """Which round of the suite (``eval/paraphrase/round2/``: 2): a held-out half is blind once;
+    after it has been run and read, a new round measures again."""
     cases: tuple[ParaphraseCase, ...] = Field(min_length=1)
     name: str = ""
 
@@ -416,7 +419,9 @@ def load_paraphrase(path: str | Path) -> ParaphraseSuite:
     p, data = _read(path)
     if not is_paraphrase_file(data):
         raise EvalError(f"{p}: expected a mapping with task, half, seed and cases")
-    data.setdefault("name", f"{p.stem}-{data.get('half', p.parent.name)}")
+    rnd = data.get("round", 1)
+    tag = f"r{rnd}-" if isinstance(rnd, int) and rnd > 1 else ""
+    data.setdefault("name", f"{p.stem}-{tag}{data.get('half', p.parent.name)}")
     return parse_paraphrase(data, p)
 
 

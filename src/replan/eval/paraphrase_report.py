@@ -160,12 +160,13 @@ def to_markdown(run: ParaphraseRun) -> str:
     return "\n".join(lines) + "\n"
 
 
-def combined_markdown(runs: Sequence[ParaphraseRun]) -> str:
-    """One per-category table over several runs (e.g. both tasks of one half)."""
+def combined_markdown(runs: Sequence[ParaphraseRun], round_: int = 1) -> str:
+    """One per-category table over several runs (e.g. both tasks of one half of one round)."""
     cases = tuple(c for r in runs for c in r.cases)
     s = summarize_cases(cases)
     names = ", ".join(r.name for r in runs)
-    return "\n".join([f"## Paraphrase suite, {runs[0].half} half: all of {names}", "",
+    which = f"round {round_}, " if round_ > 1 else ""
+    return "\n".join([f"## Paraphrase suite, {which}{runs[0].half} half: all of {names}", "",
                       f"{s['overall']['cases']} cases: **{s['correct_pct']} % correct, "
                       f"{s['silently_wrong_pct']} % silently wrong**.", "", *category_table(s)]) + "\n"
 

@@ -19,6 +19,7 @@
 task: cleaning
 half: dev
 seed: 20261217
+round: 2
 cases:
 - id: clean-r2-typos-04
   category: typos

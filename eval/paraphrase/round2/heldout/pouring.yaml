@@ -15,6 +15,7 @@
 task: pouring
 half: heldout
 seed: 20261217
+round: 2
 cases:
 - id: pour-r2-typos-01
   category: typos
