@@ -50,8 +50,9 @@ class Detection:
 
 
 UNCHANGED_REGIONS_KEPT = 32
-"""How many searched regions (pixels and detections) are kept, to reuse when a region's pixels
-are the same in the next frame (a static object in a compressed video often is, bit for bit)."""
+"""How many searched regions (grayscale pixels and detections) are kept, to reuse when a region's
+pixels are the same in the next frame (a static object in a compressed video often is, bit for
+bit)."""
 
 Region = tuple[int, int, int, int]
 """A rectangle of the frame: x0, y0, x1, y1 [px], end exclusive."""
@@ -88,6 +89,7 @@ class MarkerDetector:
         self._detector = cv2.aruco.ArucoDetector(self._dictionary, params)
         self._region_detectors: dict[tuple[int, int], cv2.aruco.ArucoDetector] = {}
         self._unchanged: dict[Region, tuple[np.ndarray, list[tuple[int, np.ndarray]]]] = {}
+        """Per region searched lately: its grayscale pixels and what they held."""
         self._solved: dict[int, tuple[bytes, float, Detection]] = {}
         self._object_points: dict[float, np.ndarray] = {}
         self.camera = camera
@@ -125,27 +127,33 @@ class MarkerDetector:
         frame_dim = max(width, height)
         found: dict[int, np.ndarray] = {}
         own: set[int] = set()
+        unchanged = self._unchanged
         for window in regions:
             if isinstance(window, SearchWindow):
-                region, owner = window.region, window.marker_id
+                region, owner = window
             else:
                 region, owner = window, None
             if owner is not None and owner in own:
                 continue
             x0, y0, x1, y1 = region
-            pixels = (image.image if isinstance(image, Frame) else image)[y0:y1, x0:x1]  # as decoded
-            last = self._unchanged.pop(region, None)
+            # the detector sees only the grayscale pixels: equal ones give equal detections
+            if isinstance(image, Frame):
+                crop, owned = image.gray_region(x0, y0, x1, y1), not image.is_gray
+            else:
+                crop, owned = image[y0:y1, x0:x1], False
+            last = unchanged.pop(region, None)
             markers: list[tuple[int, np.ndarray]]
-            if last is not None and cv2.norm(last[0], pixels, cv2.NORM_INF) == 0:
+            if last is not None and cv2.norm(last[0], crop, cv2.NORM_INF) == 0:
                 markers = last[1]  # the same pixels as last time: the same detections
             else:
-                crop = image.gray_region(x0, y0, x1, y1) if isinstance(image, Frame) else pixels
                 corners, ids, _ = self._region_detector(frame_dim, max(x1 - x0, y1 - y0)).detectMarkers(crop)
-                offset = np.array([x0, y0], dtype=np.float32)
-                markers = [] if ids is None else [
-                    (int(i), c + offset) for i, c in zip(ids.reshape(-1).tolist(), corners, strict=True)]
-                last = (pixels.copy(), markers)
-            self._unchanged[region] = last  # (last used last: the oldest go first)
+                if ids is None:
+                    markers = []
+                else:
+                    offset = np.array([x0, y0], dtype=np.float32)
+                    markers = [(int(i), c + offset) for i, c in zip(ids.reshape(-1).tolist(), corners, strict=True)]
+                last = (crop if owned else crop.copy(), markers)
+            unchanged[region] = last  # (last used last: the oldest go first)
             for i, c in markers:
                 if i == owner:  # a marker's own window decides its corners
                     own.add(i)

@@ -89,8 +89,15 @@ class Frame:
         assert self._gray is not None
         return self._gray
 
+    @property
+    def is_gray(self) -> bool:
+        """Whether the whole frame is in grayscale already (then :meth:`gray_region` gives views
+        into it; else each region is a new array)."""
+        return self._whole
+
     def gray_region(self, x0: int, y0: int, x1: int, y1: int) -> np.ndarray:
-        """The rectangle x0 <= x < x1, y0 <= y < y1 in grayscale."""
+        """The rectangle x0 <= x < x1, y0 <= y < y1 in grayscale: a view into the whole frame's
+        grayscale where it is converted already (:attr:`is_gray`), else a new array."""
         if self._whole:
             assert self._gray is not None
             return self._gray[y0:y1, x0:x1]
