@@ -170,6 +170,50 @@ def test_unchanged_windows_reuse_their_detections_exactly():
     np.testing.assert_array_equal(changed[0].corners_px, first[0].corners_px)
 
 
+def test_unchanged_windows_of_decoded_frames_compare_what_the_detector_sees():
+    """Decoded (BGR) frames: a window is the same when its grayscale is (a BGR change that leaves
+    the gray value alone is reused); a window cut from a whole-frame grayscale buffer is kept as a
+    copy, so the next frame writing that buffer is seen as a change."""
+    import cv2
+
+    from replan.perception.aruco import MarkerDetector, SearchWindow
+    from replan.perception.camera import DEFAULT_CAMERA
+    from replan.perception.video import Frame
+
+    marker = cv2.aruco.generateImageMarker(cv2.aruco.getPredefinedDictionary(cv2.aruco.DICT_4X4_50), 2, 60)
+    bgr = np.full((720, 1280, 3), 230, np.uint8)
+    bgr[300:360, 400:460] = marker[..., None]
+    detector = MarkerDetector(DEFAULT_CAMERA)
+    window = [SearchWindow((350, 250, 510, 410), 2)]
+    first, _ = detector.detect(Frame(bgr), {2: 0.05}, window)
+    calls = []
+    real = detector._region_detector
+
+    def counting(*args):
+        calls.append(args)
+        return real(*args)
+
+    detector._region_detector = counting
+    bgr[255, 355] = (231, 230, 230)  # blue + 1: 0.114 of a gray level, the same gray
+    assert cv2.cvtColor(bgr[255:256, 355:356], cv2.COLOR_BGR2GRAY)[0, 0] == 230
+    again, _ = detector.detect(Frame(bgr), {2: 0.05}, window)
+    assert calls == [] and again[0] is first[0]
+    bgr[255, 355] = 0  # black: another gray value
+    detector.detect(Frame(bgr), {2: 0.05}, window)
+    assert len(calls) == 1
+
+    buf = np.empty((720, 1280), np.uint8)
+    bgr[256, 356] = 0
+    whole = Frame(bgr, buf)
+    whole.gray()  # the whole frame in grayscale, into buf: its windows are views into buf
+    detector.detect(whole, {2: 0.05}, window)
+    assert len(calls) == 2
+    bgr[257, 357] = 0
+    after = Frame(bgr, buf)
+    after.gray()  # the next frame writes its grayscale into the same buffer
+    detector.detect(after, {2: 0.05}, window)
+    assert len(calls) == 3
+
 def test_decoding_ahead_gives_the_frames_of_plain_decoding(tmp_path):
     import cv2
 
