@@ -40,6 +40,8 @@ objects:
       # on the table, 10 cm to the right of the glass's axis: a place to set an object down
       # beside the glass (a jug set down with its spout there stands clear of the glass)
       beside: [0.10, 0.0, 0.0]
+    ip_aliases:
+      beside: [next to, by the side of, alongside, by]
   - name: jug
     markers: [{id: 5, size_m: 0.04, xyz_m: [0.0, -0.056, 0.09], rpy_deg: [90.0, 0.0, 0.0]}]
     body: {shape: cup, size_m: [0.11, 0.11, 0.18], wall_m: 0.004, mass_kg: 0.3}

@@ -96,6 +96,10 @@ class Catalog:
         """The interaction point names of ``obj``, in catalog order."""
         return tuple(self.get(obj).interaction_points)
 
+    def ip_aliases(self, obj: str) -> dict[str, tuple[str, ...]]:
+        """The other words said for ``obj``'s interaction points, per IP name (catalog ``ip_aliases``)."""
+        return dict(self.get(obj).ip_aliases)
+
     def ip_position(self, obj: str, ip: str) -> Array:
         """The position [m] of interaction point ``ip`` in ``obj``'s body frame."""
         spec = self.get(obj)

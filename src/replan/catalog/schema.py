@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pydantic import BaseModel, ConfigDict, Field, field_validator
+from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
 Vec3 = tuple[float, float, float]
 
@@ -62,6 +62,9 @@ class ObjectSpec(_Strict):
     """The point tracked when this is the manipulated object o_m (sponge: bottom front edge)."""
     interaction_points: dict[str, Vec3] = Field(default_factory=dict)
     """Named IPs in the body frame, used when this is the background object o_bkg."""
+    ip_aliases: dict[str, tuple[str, ...]] = Field(default_factory=dict)
+    """Other words people say for an IP, per IP name (``beside``: "next to"): the interpreter's
+    lexicon reads a point by its name or one of these."""
     label_axis: Literal["side bending", "tilting", "turning"] = "turning"
     """The rotation axis a label names when no rotation stands out (the first target pose).
 
@@ -72,6 +75,20 @@ class ObjectSpec(_Strict):
     """Initial liquid volume for a container that is poured from (the jug)."""
     spout_lip_m: float | None = Field(default=None, gt=0.0)
     """Height of the spout lip above the base for a pouring container."""
+
+
+    @model_validator(mode="after")
+    def _aliases_name_points(self) -> ObjectSpec:
+        for ip, aliases in self.ip_aliases.items():
+            if ip not in self.interaction_points:
+                raise ValueError(f"ip_aliases names '{ip}', which is no interaction point of '{self.name}' "
+                                 f"(its points: {', '.join(self.interaction_points) or 'none'})")
+            for alias in aliases:
+                if not alias.strip() or alias != alias.strip().lower():
+                    raise ValueError(f"alias {alias!r} of '{ip}' must be lower-case words")
+                if alias in self.interaction_points:
+                    raise ValueError(f"alias '{alias}' of '{ip}' is itself an interaction point of '{self.name}'")
+        return self
 
 
 class CatalogFile(_Strict):

@@ -31,7 +31,7 @@ from ..backend import Question, Refusal
 from ..edits import EditOp, Insert, ReplaceRange
 from . import canonical, cleaning, conditions, explicit, placing, pouring, references, spelling
 from .coverage import Coverage, coverage
-from .families import TaskFamily, family_of
+from .families import Route, TaskFamily, family_of, route
 from .grammar import parse_clause
 from .planner import ClausePlanner
 from .scope import PLACING, condition, refusal, scope_of, unknown_action
@@ -88,6 +88,11 @@ class InterpreterBackend:
     ) -> Interpretation:
         """Interpret ``request`` on the semantic plan ``sem``. ``history`` is accepted for the
         common backend interface and not used: each request is read on its own, as in the paper."""
+        return self._read(sem, request, catalog)
+
+    def _read(self, sem: BehaviorTree, request: str, catalog: Catalog, node: int | None = None) -> Interpretation:
+        """``refine``, on trajectory ``node`` when given (the alternatives of a question about
+        which trajectory), else on the trajectory the request's words choose (``families.route``)."""
         if not sem.trajectories():
             return Interpretation((), sem, (), (f"'{request[:80]}': the plan has no ExecTrajectory to edit",), ())
         if not sem.is_semantic:
@@ -99,6 +104,7 @@ class InterpreterBackend:
         if exact is not None:
             state.apply(*exact)
             return self._result(sem, state, catalog)
+        which = self._route(state, text, node)
         fam = family_of(state.labels, state.lex, FAMILIES)
         family, can_do, suggestions = fam.name, fam.can_do, fam.suggestions
         names = tuple(sorted({*catalog.names, *(ip for n in catalog.names for ip in catalog.ip_names(n))}))
@@ -137,6 +143,8 @@ class InterpreterBackend:
             return Interpretation((), sem, (), (), (), question=Question(
                 f"'{request.strip()[:120]}' corrects an earlier request, which I do not see: which step should "
                 "change, and how? (say e.g. 'make step 4 touch the tray')", (), (request.strip(),), suggestions))
+        if which:
+            return self._which(sem, request, catalog, state, which)
         planner = ClausePlanner(state)
         touching_before = sum(l.vertical == "touching" for l in state.labels)
         objects = frozenset(w for _, t in sem.trajectories() for n in (t.object, t.reference)
@@ -172,6 +180,54 @@ class InterpreterBackend:
         if question is not None:
             return Interpretation((), sem, result.descriptions, result.not_understood, (), question=question)
         return result
+
+    @staticmethod
+    def _route(state: PlanState, text: str, node: int | None) -> tuple[int, ...]:
+        """Put ``state`` on the trajectory the request edits; returns the candidates to ask
+        between when its words choose none or several of a plan's trajectories (else empty).
+
+        The rule (``families.route``): the objects named, else the words of a task family; a
+        request that names no family, or fits several trajectories, is asked about, never
+        given to the first trajectory silently."""
+        trajectories = state.tree.trajectories()
+        if len(trajectories) < 2:
+            return ()
+        routes = []
+        for k in range(1, len(trajectories) + 1):
+            state.node = k
+            t = state.traj
+            routes.append(Route(k, t.object, t.reference, family_of(state.labels, state.lex, FAMILIES)))
+        state.routes = tuple(routes)
+        if node is not None:
+            state.node = node
+            return ()
+        names = tuple(sorted({*state.catalog.names,
+                              *(ip for n in state.catalog.names for ip in state.catalog.ip_names(n))}))
+        said = normalize(spelling.correct(text, spelling.vocabulary(names))[0].lower())
+        hits = route(said, state.routes)
+        state.node = hits[0] if hits else 1
+        return hits if len(hits) > 1 else () if hits else tuple(range(1, len(trajectories) + 1))
+
+    def _which(self, sem: BehaviorTree, request: str, catalog: Catalog, state: PlanState,
+               candidates: tuple[int, ...]) -> Interpretation:
+        """Ask which trajectory a request edits; each alternative is the request read on one of
+        ``candidates``, in the canonical language (it applies without asking)."""
+        alternatives: list[str] = []
+        for k in candidates:
+            reading = self._read(sem, request, catalog, node=k)
+            said = canonical.render(list(reading.edits)) if reading.understood and reading.edits else None
+            if said:
+                alternatives.append(said)
+            elif reading.question is not None:  # offered requests that themselves choose one trajectory
+                alternatives += [a for a in reading.question.alternatives if len(route(a, state.routes)) == 1]
+        routes = {r.node: r for r in state.routes}
+        listed = "; ".join(f"{k}: the {routes[k].object} over the {routes[k].reference} ({routes[k].family.name})"
+                           for k in candidates)
+        return Interpretation((), sem, (), (), (), question=Question(
+            f"The plan has {len(routes)} trajectories and '{request.strip()[:120]}' could change "
+            f"{'any' if len(candidates) > 2 else 'either'} of these: {listed}. Which one? (name its object or task, "
+            "e.g. 'the " + routes[candidates[0]].reference + "')", (), (request.strip(),),
+            tuple(dict.fromkeys(alternatives))))
 
     @staticmethod
     def _complement(said: list[str], state: PlanState, n0: int) -> str | None:

@@ -130,5 +130,7 @@ CAN_DO = ("wipe a region (the bottom part, the right half, ...) or the whole sur
           "add, remove, move, swap or repeat steps", "go slower or faster")
 SUGGESTIONS = ("clean the whole tray", "make the wiping slower", "press more softly")
 """Requests offered when a wiping request is too vague to apply ("make it better")."""
-FAMILY = TaskFamily("wiping", CAN_DO, SUGGESTIONS, lambda labels, lex: lex.is_surface)
+FAMILY = TaskFamily("wiping", CAN_DO, SUGGESTIONS, lambda labels, lex: lex.is_surface, frozenset(
+    "wipe wipes wiped wiping clean cleans cleaned cleaning scrub scrubs scrubbed scrubbing press presses "
+    "pressed pressing dirt dirty".split()))
 """A trajectory over a surface whose IPs form a 2-D grid (the tray)."""

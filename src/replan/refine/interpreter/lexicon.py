@@ -7,6 +7,9 @@ names' own vocabulary (plus the label layer's synonyms: "middle"/"midpoint" for 
 so "left bottom corner", "the bottom left" and "bottom-left corner" name the same point. A run
 that holds several names ("top left corner top right corner") is split where each part is a name.
 A run followed by a region noun ("the bottom part", "the right side") is a region, not a point.
+
+A point can also be said by one of its catalog aliases (``ip_aliases``: "next to" for the
+glass's ``beside``), as a preposition of its object: "next to the glass" (:func:`aliased_points`).
 """
 
 from __future__ import annotations
@@ -35,6 +38,14 @@ _NOT_DIRECTION_AFTER = {"after", "before", "away", "now", "there", "here", "next
                         "behind", "once"}
 _MIDDLE = {"mid", "middle", "midpoint", "center", "centre", "central"}
 _PLURALS = {"corners", "points", "midpoints", "rims", "edges"}
+
+
+def aliased_points(text: str, catalog: Catalog, reference: str) -> tuple[str, ...]:
+    """The interaction points of ``reference`` that ``text`` (normalised, lower case) says by a
+    catalog alias put before the object's name ("next to the glass", "by the side of a glass")."""
+    name = r"\s+".join(re.escape(w) for w in re.findall(r"[a-z]+", reference.lower()))
+    return tuple(ip for ip, aliases in catalog.ip_aliases(reference).items()
+                 if any(re.search(rf"\b{re.escape(a)}\s+(?:the\s+|a\s+|that\s+)?{name}\b", text) for a in aliases))
 
 
 @dataclass(frozen=True)
@@ -206,4 +217,4 @@ class Lexicon:
         return len(self.lines["rows"]) >= 2 and len(self.lines["columns"]) >= 2
 
 
-__all__ = ["DIRECTIONS", "REGION_NOUNS", "IPMention", "Lexicon", "RegionMention"]
+__all__ = ["DIRECTIONS", "REGION_NOUNS", "IPMention", "Lexicon", "RegionMention", "aliased_points"]

@@ -24,6 +24,7 @@ from replan.catalog import Catalog
 from ..backend import Refusal
 from ..edits import AddPlace
 from .families import TaskFamily
+from .lexicon import aliased_points
 from .text import normalize
 
 CAN_DO = ("move the object to another point of the table before releasing it", "go above or touch a point",
@@ -83,6 +84,7 @@ def read(normal: str, tree: BehaviorTree, catalog: Catalog) -> AddPlace | Refusa
         hits = [ip for ip in catalog.ip_names(ref) if _words(normalize(ip)) <= rest]
         # the longest names only ("center" inside "top-edge center" would not count)
         hits = [ip for ip in hits if not any(_words(normalize(ip)) < _words(normalize(h)) for h in hits)]
+        hits = hits or list(aliased_points(normal, catalog, ref))  # "next to the glass": its alias
         if len(hits) == 1:
             return AddPlace(object=obj, reference=ref, ip=hits[0])
     if refs or (down and re.search(r"\bdown\b", normal)):

@@ -57,7 +57,7 @@ class ClausePlanner(ExplicitEdits):
         before = (len(s.edits), len(s.descriptions), len(s.not_understood), len(self.coverage))
         self._start = len(s.edits)
         self._timing_used = False
-        self._select_node(c)
+        s.follow(c.text)
         try:
             c = readings.adjust(c, s)
             self._main(c)
@@ -91,17 +91,6 @@ class ClausePlanner(ExplicitEdits):
             return False
         said = set(re.findall(r"[a-z']+", c.text))
         return said <= _DISCOURSE
-
-    def _select_node(self, c: Clause) -> None:
-        s = self.s
-        trajs = s.tree.trajectories()
-        if len(trajs) < 2:
-            return
-        said = set(re.findall(r"[a-z]+", c.text))
-        for k, (_, t) in enumerate(trajs, start=1):
-            if {t.object, t.reference} & said and k != s.node:
-                s.node, s.cursor = k, None
-                return
 
     # ------------------------------------------------------------------ main action
 

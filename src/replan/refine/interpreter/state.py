@@ -26,6 +26,7 @@ from ..edits import (
     Swap,
     apply_edits,
 )
+from .families import Route, route
 from .grammar import Position, StepRef
 from .lexicon import Lexicon
 
@@ -44,6 +45,8 @@ class PlanState:
     edits: list[EditOp] = field(default_factory=list)
     descriptions: list[str] = field(default_factory=list)
     not_understood: list[str] = field(default_factory=list)
+    routes: tuple[Route, ...] = ()
+    """The trajectories as the router sees them (set by the backend on a plan with several)."""
     _lexicons: dict[int, Lexicon] = field(default_factory=dict)
     _labels: list[SemanticLabel] = field(default_factory=list)
     _labels_of: BehaviorTree | None = None
@@ -86,6 +89,13 @@ class PlanState:
 
     def after_approach(self) -> list[int]:
         return list(range(2 if self.has_approach else 1, self.n + 1))
+
+    def follow(self, text: str) -> None:
+        """Move to the trajectory that the words of ``text`` (one clause) point to, when they
+        point to exactly one (``families.route``); otherwise stay where the request is."""
+        hits = route(text, self.routes) if len(self.routes) > 1 else ()
+        if len(hits) == 1 and hits[0] != self.node:
+            self.node, self.cursor = hits[0], None
 
     # ------------------------------------------------------------------ references
 
