@@ -33,7 +33,7 @@ def _wipe_twice() -> BehaviorTree:
 
 
 def _node_of(tree: BehaviorTree, reference: str) -> int:
-    return [k for k, (_, t) in enumerate(tree.trajectories(), start=1) if t.reference == reference][0]
+    return next(k for k, (_, t) in enumerate(tree.trajectories(), start=1) if t.reference == reference)
 
 
 def _read(tree: BehaviorTree, request: str):

@@ -131,6 +131,6 @@ CAN_DO = ("wipe a region (the bottom part, the right half, ...) or the whole sur
 SUGGESTIONS = ("clean the whole tray", "make the wiping slower", "press more softly")
 """Requests offered when a wiping request is too vague to apply ("make it better")."""
 FAMILY = TaskFamily("wiping", CAN_DO, SUGGESTIONS, lambda labels, lex: lex.is_surface, frozenset(
-    "wipe wipes wiped wiping clean cleans cleaned cleaning scrub scrubs scrubbed scrubbing press presses "
+    "wipe wipes wiped wiping clean cleans cleaned cleaning scrub scrubs scrubbed scrubbing press presses "  # noqa: SIM905
     "pressed pressing dirt dirty".split()))
 """A trajectory over a surface whose IPs form a 2-D grid (the tray)."""

@@ -296,6 +296,6 @@ CAN_DO = ("pour more or less water", "empty the jug (as far as the glass holds)"
 SUGGESTIONS = ("pour more water", "pour less water", "pour more slowly")
 """Requests offered when a pouring request is too vague to apply ("make it better")."""
 FAMILY = TaskFamily("pouring", CAN_DO, SUGGESTIONS, lambda labels, lex: is_pouring(list(labels)), frozenset(
-    "pour pours poured pouring water fill fills filled filling overflow overflows overflowing spill spills "
+    "pour pours poured pouring water fill fills filled filling overflow overflows overflowing spill spills "  # noqa: SIM905
     "spilled spilling tilt tilts tilted tilting flow flows".split()))
 """A trajectory with target poses tilted by at least ``MIN_POUR_DEG``."""
