@@ -132,3 +132,13 @@ def test_catalog_rejects_aliases_of_unknown_points():
     with pytest.raises(ValidationError, match="itself an interaction point"):
         ObjectSpec(name="cup", interaction_points={"rim": (0.0, 0.0, 0.1), "top": (0.0, 0.0, 0.2)},
                    ip_aliases={"rim": ("top",)})
+
+
+def test_it_is_the_held_object_that_works_at_the_named_place():
+    r = _read(_wipe_then_pour(), "put it next to the glass")  # the jug pours into the glass
+    assert r.edits == (AddPlace(object="jug", reference="glass", ip="beside"),)
+
+
+def test_it_with_two_held_objects_and_no_hint_asks():
+    r = _read(_wipe_then_pour(), "put it on the table")
+    assert r.question is not None and not r.edits

@@ -70,6 +70,11 @@ def read(normal: str, tree: BehaviorTree, catalog: Catalog) -> AddPlace | Refusa
         return None
     if not named and _BACK.search(normal):
         return None  # "put it back (where it was)": maybe the last change, not the object; the reader asks
+    if not named and len(held) > 1:  # "put it next to the glass": the object that works at the glass
+        near = [o for o in held if any(t.object == o and _words(t.reference) <= said for _, t in tree.trajectories())]
+        if len(near) != 1:
+            return None  # which object "it" is: the reader asks
+        named = near
     obj = named[0] if named else held[0]
     rest = said - _words(obj)
     refs = [n for n in catalog.names if n != obj and catalog.ip_names(n) and _words(n) <= rest]
