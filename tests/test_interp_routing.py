@@ -90,11 +90,22 @@ def test_a_vague_request_on_two_trajectories_offers_requests_of_both_families():
     assert any("pour" in a for a in r.question.alternatives) and any("tray" in a for a in r.question.alternatives)
 
 
-def test_two_trajectories_of_one_family_ask_which():
-    r = _read(_wipe_twice(), "clean the whole tray")
+def test_words_that_fit_two_trajectories_alike_apply_to_both():
+    tree = _wipe_twice()
+    r = _read(tree, "clean the whole tray")
+    assert r.question is None
+    alone = _read(example("cleaning-vision", CATALOG).sem, "clean the whole tray")
+    for k in (1, 2):  # each wiping gets what the wiping alone would get
+        mine = [e.model_dump(exclude={"node"}) for e in r.edits if e.node == k]
+        assert mine == [e.model_dump(exclude={"node"}) for e in alone.edits]
+
+
+def test_steps_of_two_trajectories_of_one_family_ask_which():
+    tree = _wipe_twice()
+    r = _read(tree, "make step 3 touch the tray")
     assert r.question is not None and not r.edits
     rendered = r.question.alternatives
-    assert len(rendered) == 2 and any(a.startswith("in trajectory 2:") for a in rendered)
+    assert len(rendered) == 2 and rendered[1].startswith("in trajectory 2:")
     assert canonical.parse(rendered[1], {1: CATALOG.ip_names("tray"), 2: CATALOG.ip_names("tray")})
 
 

@@ -47,6 +47,9 @@ _VAGUE = re.compile(r"\b(?:better|nicer|improve\w*|optimi[sz]e\w*|fix (?:it|this
                     r"good|right|well|wrong|bad|weird|strange|off|do (?:it|something)|something|tweak\w*|tune|tuning|"
                     r"enhance\w*|refine|polish (?:it|this|that|the \w+ing))\b")
 """Words of an unspecified change: such a request asks what to change (it is vague, not out of scope)."""
+_NAMES_STEP = re.compile(r"\b(?:steps?|poses?|tp|points?) ?\d|\bthe (?:first|second|third|last|next|previous|"
+                         r"final) (?:step|pose|one)s?\b")
+"""A request that names steps: on several trajectories it asks which one's steps."""
 
 
 @dataclass(frozen=True)
@@ -144,7 +147,8 @@ class InterpreterBackend:
                 f"'{request.strip()[:120]}' corrects an earlier request, which I do not see: which step should "
                 "change, and how? (say e.g. 'make step 4 touch the tray')", (), (request.strip(),), suggestions))
         if which:
-            return self._which(sem, request, catalog, state, which)
+            return self._each(sem, request, catalog, state, which, normal) or \
+                self._which(sem, request, catalog, state, which)
         planner = ClausePlanner(state)
         touching_before = sum(l.vertical == "touching" for l in state.labels)
         objects = frozenset(w for _, t in sem.trajectories() for n in (t.object, t.reference)
@@ -207,6 +211,29 @@ class InterpreterBackend:
         hits = route(said, state.routes)
         state.node = hits[0] if hits else 1
         return hits if len(hits) > 1 else () if hits else tuple(range(1, len(trajectories) + 1))
+
+    def _each(self, sem: BehaviorTree, request: str, catalog: Catalog, state: PlanState,
+              candidates: tuple[int, ...], normal: str) -> Interpretation | None:
+        """A request whose words fit several trajectories alike ("press more softly" on a plan
+        that wipes the tray twice) and that names no step: what it says holds for each of them,
+        so it is read on each and applied to all. None (ask which) when the words name no
+        trajectory, when it names steps (step 3 of which?), or when a reading is not sure."""
+        if len(route(normal, state.routes)) < 2 or _NAMES_STEP.search(normal):
+            return None
+        edits: list[EditOp] = []
+        descriptions: list[str] = []
+        for k in candidates:
+            reading = self._read(sem, request, catalog, node=k)
+            if not reading.understood or not reading.edits or reading.not_understood or any(
+                    getattr(e, "node", None) != k for e in reading.edits):
+                return None
+            edits += reading.edits
+            descriptions += [f"trajectory {k}: {d}" for d in reading.descriptions]
+        combined = PlanState(sem, catalog)
+        if not combined.apply(*edits):
+            return None
+        combined.descriptions[:] = descriptions
+        return self._result(sem, combined, catalog)
 
     def _which(self, sem: BehaviorTree, request: str, catalog: Catalog, state: PlanState,
                candidates: tuple[int, ...]) -> Interpretation:

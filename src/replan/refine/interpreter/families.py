@@ -11,7 +11,8 @@ trajectory it edits. A request that names the moved or the reference object of s
 trajectories edits those; otherwise one that uses the words of a task family (``words``:
 "pour", "water", "tilt" for pouring; "wipe", "clean", "press" for wiping) edits the
 trajectories of that family. Exactly one candidate is the trajectory; several (two wipings of the
-same tray) or none (a request such as "make step 2 slower" that names no family) is not guessed:
+same tray) that name no step are read on each and applied to all; several with a step named, or
+none (a request such as "make step 2 slower" that names no family), is not guessed:
 the interpreter asks which trajectory, never silently the first.
 """
 
