@@ -24,6 +24,7 @@ from replan.catalog import Catalog
 from ..backend import Refusal
 from ..edits import AddPlace
 from .families import TaskFamily
+from .lexicon import aliased_points
 from .text import normalize
 
 CAN_DO = ("move the object to another point of the table before releasing it", "go above or touch a point",
@@ -69,6 +70,11 @@ def read(normal: str, tree: BehaviorTree, catalog: Catalog) -> AddPlace | Refusa
         return None
     if not named and _BACK.search(normal):
         return None  # "put it back (where it was)": maybe the last change, not the object; the reader asks
+    if not named and len(held) > 1:  # "put it next to the glass": the object that works at the glass
+        near = [o for o in held if any(t.object == o and _words(t.reference) <= said for _, t in tree.trajectories())]
+        if len(near) != 1:
+            return None  # which object "it" is: the reader asks
+        named = near
     obj = named[0] if named else held[0]
     rest = said - _words(obj)
     refs = [n for n in catalog.names if n != obj and catalog.ip_names(n) and _words(n) <= rest]
@@ -83,6 +89,7 @@ def read(normal: str, tree: BehaviorTree, catalog: Catalog) -> AddPlace | Refusa
         hits = [ip for ip in catalog.ip_names(ref) if _words(normalize(ip)) <= rest]
         # the longest names only ("center" inside "top-edge center" would not count)
         hits = [ip for ip in hits if not any(_words(normalize(ip)) < _words(normalize(h)) for h in hits)]
+        hits = hits or list(aliased_points(normal, catalog, ref))  # "next to the glass": its alias
         if len(hits) == 1:
             return AddPlace(object=obj, reference=ref, ip=hits[0])
     if refs or (down and re.search(r"\bdown\b", normal)):
