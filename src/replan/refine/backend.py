@@ -85,6 +85,20 @@ class Refusal:
 
 
 @dataclass(frozen=True)
+class Focus:
+    """The steps the last applied request touched or added, as they are numbered in the plan
+    after it: what "it", "that one", "the new step" refer to in the next request.
+
+    ``trajectory`` is the 1-based index of the ExecTrajectory (``BehaviorTree.trajectories``),
+    ``steps`` its 1-based steps. The refiner computes it from the plans before and after the
+    applied request and passes it to the next request of the same session (never a global).
+    """
+
+    trajectory: int
+    steps: tuple[int, ...]
+
+
+@dataclass(frozen=True)
 class Proposal:
     """What a backend proposes for one request.
 
@@ -219,16 +233,19 @@ class InterpreterAdapter:
     interpreter is passed on as the proposal's, with the unchanged plan."""
 
     name = "interpreter"
+    reads_focus = True
+    """The refiner passes it the :class:`Focus` of the previous applied request."""
 
     def __init__(self) -> None:
         from .interpreter import InterpreterBackend
 
         self._inner = InterpreterBackend()
 
-    def refine(self, sem: BehaviorTree, request: str, catalog: Catalog, history: Sequence[str] = ()) -> Proposal:
+    def refine(self, sem: BehaviorTree, request: str, catalog: Catalog, history: Sequence[str] = (),
+               focus: Focus | None = None) -> Proposal:
         from .edits import EditList
 
-        result = self._inner.refine(sem, request, catalog, history)
+        result = self._inner.refine(sem, request, catalog, history, focus=focus)
         raw = (EditList(edits=list(result.edits)).model_dump_json(),) if result.edits else ()
         return Proposal(result.tree, raw, tuple(result.repairs), tuple(result.descriptions),
                         tuple(result.not_understood), question=result.question, refusal=result.refusal)
@@ -253,7 +270,7 @@ def _scripted(options: BackendOptions) -> Backend:
 
 __all__ = [
     "ENTRY_POINT_GROUP", "MODES", "Backend", "BackendError", "BackendFactory", "BackendInfo",
-    "BackendOptions", "BackendRegistry", "InterpreterAdapter", "Mode", "OutcomeKind", "Proposal", "Question",
+    "BackendOptions", "BackendRegistry", "Focus", "InterpreterAdapter", "Mode", "OutcomeKind", "Proposal", "Question",
     "RefineError", "Refusal", "default_registry",
     "load_plugins", "register_builtins",
 ]

@@ -9,13 +9,14 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
+from difflib import SequenceMatcher
 
 from replan.bt import BehaviorTree
 from replan.catalog import Catalog
 from replan.errors import ReplanError
 from replan.semantic import decode
 
-from .backend import Backend, OutcomeKind, Question, RefineError, Refusal
+from .backend import Backend, Focus, OutcomeKind, Question, RefineError, Refusal
 from .validation import check_tree
 
 
@@ -52,12 +53,35 @@ class RefineOutcome:
         return self.success and self.tree != self.previous
 
 
+def touched(before: BehaviorTree, after: BehaviorTree) -> Focus | None:
+    """The steps of ``after`` that an applied request changed or added (aligned with ``before``
+    step by step), when they lie in one ExecTrajectory; None when none did (a structural edit
+    only: a repetition, a condition, deleted steps), when several trajectories changed, or when
+    the trajectories themselves were added or removed."""
+    old, new = before.trajectories(), after.trajectories()
+    if len(old) != len(new):
+        return None
+    found: list[Focus] = []
+    for k, ((_, a), (_, b)) in enumerate(zip(old, new, strict=True), start=1):
+        ops = SequenceMatcher(None, list(a.waypoints), list(b.waypoints), autojunk=False).get_opcodes()
+        steps = tuple(j + 1 for tag, _, _, j1, j2 in ops if tag in ("replace", "insert") for j in range(j1, j2))
+        if steps:
+            found.append(Focus(k, steps))
+    return found[0] if len(found) == 1 else None
+
+
 class Refiner:
     """Runs a backend and checks its proposal.
 
     ``vision_exe`` (exeBT_0) lets every new SemBT be decoded to its exeBT; ``vision_sem`` is its
     SemBT_0 when already known (saves one encoding). ``send_history`` passes the earlier requests
     to the backend (the paper sends none, so it is off by default).
+
+    A Refiner lives for one session: it keeps the :class:`Focus` of the last applied request (the
+    steps it touched or added, numbered in the plan it made) and passes it with the next request
+    to a backend that reads it (``reads_focus``), so "make it slower" after "add a step after
+    step 2" means the new step. A request that is not applied keeps the focus (the plan did not
+    change); ``focus`` may be set by the owner (the web page derives it from its store).
     """
 
     def __init__(
@@ -74,6 +98,18 @@ class Refiner:
         self.vision_exe = vision_exe
         self.vision_sem = vision_sem
         self.send_history = send_history
+        self._focus: tuple[BehaviorTree, Focus] | None = None
+        """The plan the last applied request made, and the steps it touched or added there."""
+
+    def remember(self, plan: BehaviorTree, focus: Focus | None) -> None:
+        """Set the focus: ``focus`` are steps of ``plan``."""
+        self._focus = (plan, focus) if focus is not None else None
+
+    def focus_for(self, sem: BehaviorTree) -> Focus | None:
+        """The focus when it refers to ``sem`` (the plan about to be refined), else None."""
+        if self._focus is None or self._focus[0] != sem:
+            return None
+        return self._focus[1]
 
     def decode(self, sem: BehaviorTree) -> BehaviorTree | None:
         """exeBT of ``sem`` against the vision plan (None when there is none)."""
@@ -82,10 +118,20 @@ class Refiner:
         return decode(sem, self.vision_exe, self.catalog, vision_sem=self.vision_sem)
 
     def refine(self, sem: BehaviorTree, request: str, history: Sequence[str] = ()) -> RefineOutcome:
+        outcome = self._refine(sem, request, history)
+        if outcome.success:
+            self.remember(outcome.tree, touched(outcome.previous, outcome.tree))
+        return outcome
+
+    def _refine(self, sem: BehaviorTree, request: str, history: Sequence[str]) -> RefineOutcome:
         failed = RefineOutcome(False, sem, sem, request, self.backend.name)
         try:
             sent = tuple(history) if self.send_history else ()
-            proposal = self.backend.refine(sem, request, self.catalog, sent)
+            if getattr(self.backend, "reads_focus", False):
+                proposal = self.backend.refine(sem, request, self.catalog, sent,  # type: ignore[call-arg]
+                                               focus=self.focus_for(sem))
+            else:
+                proposal = self.backend.refine(sem, request, self.catalog, sent)
         except RefineError as exc:
             return replace(failed, error=str(exc), raw_outputs=exc.raw_outputs, repairs=exc.repairs)
         except ReplanError as exc:
@@ -115,4 +161,4 @@ class Refiner:
         return replace(failed, success=True, tree=checked.tree, exe=exe)
 
 
-__all__ = ["RefineOutcome", "Refiner"]
+__all__ = ["RefineOutcome", "Refiner", "touched"]

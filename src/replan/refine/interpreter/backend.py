@@ -27,7 +27,7 @@ from replan.bt import BehaviorTree
 from replan.catalog import Catalog
 from replan.semantic import validate_tree
 
-from ..backend import Question, Refusal
+from ..backend import Focus, Question, Refusal
 from ..edits import EditOp, Insert, ReplaceRange
 from . import canonical, cleaning, conditions, explicit, placing, pouring, references, spelling
 from .coverage import Coverage, coverage
@@ -85,9 +85,12 @@ class InterpreterBackend:
         request: str,
         catalog: Catalog,
         history: Sequence[str] = (),
+        focus: Focus | None = None,
     ) -> Interpretation:
         """Interpret ``request`` on the semantic plan ``sem``. ``history`` is accepted for the
-        common backend interface and not used: each request is read on its own, as in the paper."""
+        common backend interface and not used: each request is read on its own, as in the paper,
+        except for its references to the steps the previous applied request touched ("make it
+        slower", "that one", "the new step"), read against ``focus`` (the refiner's) when given."""
         if not sem.trajectories():
             return Interpretation((), sem, (), (f"'{request[:80]}': the plan has no ExecTrajectory to edit",), ())
         if not sem.is_semantic:
@@ -110,6 +113,12 @@ class InterpreterBackend:
         text, resolved = references.resolve(text.lower(), state.labels)
         state.descriptions.extend(r.describe() for r in resolved)
         normal = normalize(text)
+        single = len(sem.trajectories()) == 1 or (focus is not None and focus.trajectory == 1)
+        focused = references.resolve_focus(normal, focus if single else None, state.n)
+        if focused.question is not None:
+            return Interpretation((), sem, (), (), (), question=focused.question)
+        normal = focused.text
+        state.descriptions.extend(r.describe() for r in focused.resolved)
         main = condition(normal)
         frame = conditions.read(normal, sem, conditional=main is not None)
         if frame is not None:

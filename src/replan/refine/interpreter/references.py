@@ -15,6 +15,14 @@ left as said, and the coverage of the clause then asks about it.
 - A plural with a tilt adjective ("the tilting steps") names all the pouring poses.
 - "The return" names the last step when it goes back to the start (the first pose's point,
   untilted): the tilt back of a pouring plan.
+
+A reference to what the previous request did ("make it slower", "that one should touch too",
+"the new step", "the step you just added", "that corner", "those steps") is resolved by
+:func:`resolve_focus` against the :class:`~replan.refine.backend.Focus` the refiner passes: the
+steps the last applied request touched or added, numbered as they are now. Without a focus the
+words stay as said (and the request asks, as before); a singular reference to a focus of several
+steps asks which one. "It" is read as the focus only when the focus is one step and the request
+names no step itself; otherwise "it" keeps its old reading (the whole motion).
 """
 
 from __future__ import annotations
@@ -24,6 +32,7 @@ from dataclasses import dataclass
 
 from replan.bt import SemanticLabel
 
+from ..backend import Focus, Question
 from . import pouring
 from .text import normalize
 
@@ -168,4 +177,53 @@ def resolve_normal(normal: str, labels: list[SemanticLabel], points: list[str],
     return out, tuple(found)
 
 
-__all__ = ["Resolved", "resolve", "resolve_normal", "return_step", "steps_text"]
+_NOUN = r"(?:1|step|pose|point|corner|position|move|movement|waypoint|spot|edge)"
+_NOUNS = r"(?:1s|ones|steps|poses|points|corners|positions|moves|movements|waypoints|spots|edges)"
+_DID = (r"(?:you|we|i) (?:just |have just |just now )?(?:added|changed|moved|made|inserted|rotated|turned|edited|"
+        r"slowed(?: down)?|sped up|modified|put in|touched|lowered|raised|tilted)")
+_SINGULAR = re.compile(rf"\b(?:(?:that|this) {_NOUN}|the new {_NOUN}|the (?:new )?{_NOUN} (?:that )?{_DID}"
+                       rf"|the same {_NOUN}|the {_NOUN} from before)\b")
+_PLURAL_REF = re.compile(rf"\b(?:(?:those|these) (?:{_NOUNS}|2|two|3|three)|the new {_NOUNS}|the (?:new )?"
+                         rf"{_NOUNS} (?:that )?{_DID}|the same {_NOUNS}|both of them)\b")
+_IT = re.compile(r"\bit\b(?!'s| is| was| does| did)")
+_NAMES_STEP = re.compile(r"\b(?:step|steps|pose|poses) \d|\b(?:all|every|each) (?:step|pose)")
+
+
+@dataclass(frozen=True)
+class FocusReading:
+    """A request with its references to the previous request's steps resolved (``text``), what
+    was read (``resolved``), or the question to ask when a reference is ambiguous."""
+
+    text: str
+    resolved: tuple[Resolved, ...] = ()
+    question: Question | None = None
+
+
+def resolve_focus(normal: str, focus: Focus | None, n_steps: int) -> FocusReading:
+    """``normal`` (a normalised request) with "it", "that one", "the new step", "those steps"
+    replaced by the steps of ``focus`` (of a plan with ``n_steps`` steps in the trajectory the
+    step numbers address); unchanged without a focus."""
+    if focus is None or not focus.steps or max(focus.steps) > n_steps:
+        return FocusReading(normal)
+    steps = list(focus.steps)
+    said = [m.group(0) for m in _SINGULAR.finditer(normal)]
+    if said and len(steps) > 1:
+        word = said[0]
+        alternatives = tuple(_SINGULAR.sub(f"step {s}", normal, count=1) for s in steps)
+        return FocusReading(normal, question=Question(
+            f"'{word}' could be {' or '.join(f'step {s}' for s in steps)} (the last change touched "
+            f"{steps_text(steps)}): which one?", (), (word,), alternatives))
+    found: list[Resolved] = []
+
+    def sub(m: re.Match[str]) -> str:
+        found.append(Resolved(m.group(0), tuple(steps)))
+        return steps_text(steps)
+
+    out = _SINGULAR.sub(sub, normal)
+    out = _PLURAL_REF.sub(sub, out)
+    if len(steps) == 1 and not found and not _NAMES_STEP.search(out):
+        out = _IT.sub(sub, out)
+    return FocusReading(out, tuple(found))
+
+
+__all__ = ["FocusReading", "Resolved", "resolve", "resolve_focus", "resolve_normal", "return_step", "steps_text"]
