@@ -27,8 +27,8 @@ from replan.bt.safexml import parse_element
 from replan.bt.xmlio import main_tree_element
 from replan.catalog import Catalog
 from replan.errors import ReplanError
-from replan.refine.backend import Backend, BackendOptions, OutcomeKind, Proposal
-from replan.refine.refiner import RefineOutcome, Refiner
+from replan.refine.backend import Backend, BackendOptions, Focus, OutcomeKind, Proposal
+from replan.refine.refiner import RefineOutcome, Refiner, touched
 from replan.refine.session import SessionError
 from replan.semantic import validate_plan
 
@@ -86,9 +86,12 @@ def make_backend(ctx: AppContext, settings: RefineSettings) -> Backend:
 
 
 def _read(ctx: AppContext, session_id: int, base: int | None,
-          answers: int | None = None) -> tuple[Any, BehaviorTree | None, list[str]]:
+          answers: int | None = None) -> tuple[Any, BehaviorTree | None, list[str], Focus | None]:
     with ctx.store() as store:
         head = store.head(session_id)
+        focus = None  # the steps the request that made the head touched: "make it slower" next
+        if head.kind == "refine" and head.prev is not None:
+            focus = touched(store.version(session_id, head.prev).sem, head.sem)
         if base is not None and head.number != base:
             raise stale(head.number, base)
         requests = store.requests(session_id)
@@ -98,7 +101,7 @@ def _read(ctx: AppContext, session_id: int, base: int | None,
                 raise WebError(f"request {answers} of session {session_id} is not a question; "
                                "answers must name a request that was answered with a question", status=422,
                                fields={"answers": "not a question of this session"})
-        return head, store.vision_exe(session_id), [r.text for r in requests]
+        return head, store.vision_exe(session_id), [r.text for r in requests], focus
 
 
 def _record(ctx: AppContext, session_id: int, base: int, outcome: RefineOutcome, mode: str | None,
@@ -123,9 +126,10 @@ async def run_request(ctx: AppContext, session_id: int, request: str, backend: B
                       answers: int | None = None) -> dict[str, Any]:
     """One request through the refiner, bounded in time, recorded whatever happens; ``answers``:
     the id of the question it answers (an alternative picked, or words typed after a question)."""
-    head, vision, history = await run_in_threadpool(_read, ctx, session_id, base, answers)
+    head, vision, history, focus = await run_in_threadpool(_read, ctx, session_id, base, answers)
     refiner = Refiner(backend, ctx.catalog, vision_exe=vision)
     sem = head.sem
+    refiner.remember(sem, focus)
     cancel = ctx.cancellations.open(ticket) if ticket else None
     try:
         outcome = await run_bounded(lambda: refiner.refine(sem, request, history), timeout_s, cancel)

@@ -177,11 +177,12 @@ def resolve_normal(normal: str, labels: list[SemanticLabel], points: list[str],
     return out, tuple(found)
 
 
-_NOUN = r"(?:1|step|pose|point|corner|position|move|movement|waypoint|spot|edge)"
-_NOUNS = r"(?:1s|ones|steps|poses|points|corners|positions|moves|movements|waypoints|spots|edges)"
+_NOUN = r"(?:1|step|pose|point|corner|position|waypoint|spot|edge)"
+"""What a reference to one step says (not "this movement": the whole motion, "after this movement")."""
+_NOUNS = r"(?:1s|ones|steps|poses|points|corners|positions|waypoints|spots|edges)"
 _DID = (r"(?:you|we|i) (?:just |have just |just now )?(?:added|changed|moved|made|inserted|rotated|turned|edited|"
         r"slowed(?: down)?|sped up|modified|put in|touched|lowered|raised|tilted)")
-_SINGULAR = re.compile(rf"\b(?:(?:that|this) {_NOUN}|the new {_NOUN}|the (?:new )?{_NOUN} (?:that )?{_DID}"
+_SINGULAR = re.compile(rf"\b(?:(?<!\bat )(?:that|this) {_NOUN}|the new {_NOUN}|the (?:new )?{_NOUN} (?:that )?{_DID}"
                        rf"|the same {_NOUN}|the {_NOUN} from before)\b")
 _PLURAL_REF = re.compile(rf"\b(?:(?:those|these) (?:{_NOUNS}|2|two|3|three)|the new {_NOUNS}|the (?:new )?"
                          rf"{_NOUNS} (?:that )?{_DID}|the same {_NOUNS}|both of them)\b")
