@@ -27,7 +27,7 @@ from replan.bt import BehaviorTree
 from replan.catalog import Catalog
 from replan.semantic import validate_tree
 
-from ..backend import Question, Refusal
+from ..backend import Focus, Question, Refusal
 from ..edits import EditOp, Insert, ReplaceRange
 from . import canonical, cleaning, conditions, explicit, placing, pouring, references, spelling
 from .coverage import Coverage, coverage
@@ -88,14 +88,19 @@ class InterpreterBackend:
         request: str,
         catalog: Catalog,
         history: Sequence[str] = (),
+        focus: Focus | None = None,
     ) -> Interpretation:
         """Interpret ``request`` on the semantic plan ``sem``. ``history`` is accepted for the
-        common backend interface and not used: each request is read on its own, as in the paper."""
-        return self._read(sem, request, catalog)
+        common backend interface and not used: each request is read on its own, as in the paper,
+        except for its references to the steps the previous applied request touched ("make it
+        slower", "that one", "the new step"), read against ``focus`` (the refiner's) when given."""
+        return self._read(sem, request, catalog, focus=focus)
 
-    def _read(self, sem: BehaviorTree, request: str, catalog: Catalog, node: int | None = None) -> Interpretation:
+    def _read(self, sem: BehaviorTree, request: str, catalog: Catalog, node: int | None = None,
+              focus: Focus | None = None) -> Interpretation:
         """``refine``, on trajectory ``node`` when given (the alternatives of a question about
-        which trajectory), else on the trajectory the request's words choose (``families.route``)."""
+        which trajectory), else on the trajectory the request's words choose (``families.route``);
+        a request whose words choose no trajectory of several refers to the focus's, if any."""
         if not sem.trajectories():
             return Interpretation((), sem, (), (f"'{request[:80]}': the plan has no ExecTrajectory to edit",), ())
         if not sem.is_semantic:
@@ -119,6 +124,17 @@ class InterpreterBackend:
         text, resolved = references.resolve(text.lower(), state.labels)
         state.descriptions.extend(r.describe() for r in resolved)
         normal = normalize(text)
+        if which and focus is not None and node is None and len(which) == len(sem.trajectories()) and \
+                references.resolve_focus(normal, focus, len(state.tree.trajectories()[focus.trajectory - 1][1]
+                                                            .waypoints)).resolved:
+            state.node, which = focus.trajectory, ()  # "make it slower": the trajectory the last change touched
+        on_focus = focus if focus is not None and (len(sem.trajectories()) == 1 or focus.trajectory == state.node) \
+            else None
+        focused = references.resolve_focus(normal, on_focus, state.n)
+        if focused.question is not None:
+            return Interpretation((), sem, (), (), (), question=focused.question)
+        normal = focused.text
+        state.descriptions.extend(r.describe() for r in focused.resolved)
         main = condition(normal)
         frame = conditions.read(normal, sem, conditional=main is not None)
         if frame is not None:
