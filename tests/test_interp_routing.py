@@ -153,3 +153,16 @@ def test_it_is_the_held_object_that_works_at_the_named_place():
 def test_it_with_two_held_objects_and_no_hint_asks():
     r = _read(_wipe_then_pour(), "put it on the table")
     assert r.question is not None and not r.edits
+
+
+def test_a_reference_to_the_last_change_goes_to_the_trajectory_it_touched():
+    """"make it slower" names no task: on a plan of several trajectories it would ask which one;
+    right after a change to the pouring it is that change's step, on the pouring trajectory."""
+    from replan.refine.backend import Focus
+
+    tree = _wipe_then_pour()
+    pour = _node_of(tree, "glass")
+    assert _read(tree, "make it slower").question is not None  # no focus: which trajectory?
+    r = InterpreterBackend().refine(tree, "make it slower", CATALOG, focus=Focus(pour, (2,)))
+    assert r.question is None and r.refusal is None and r.edits
+    assert {(getattr(e, "node", None), tuple(getattr(e, "steps", ()))) for e in r.edits} == {(pour, (2,))}
