@@ -565,3 +565,16 @@ def test_going_under_the_surface_is_a_complaint_about_those_steps() -> None:
     below = [k for k, l in enumerate(a) if l.vertical == "below"]
     assert below and all(b[k].vertical == "touching" for k in below)
     assert [l.ip for l in b] == [l.ip for l in a]
+
+
+def test_the_other_steps_in_the_same_clause_are_the_steps_it_did_not_name() -> None:
+    # "step 2 slower and the other steps too": all four; the others after a named step in one clause
+    start, out = _applied("pouring-correct", "slow down step 2 and the remaining steps too")
+    a = [w.duration_s for _, t in start.trajectories() for w in t.waypoints]
+    b = [w.duration_s for _, t in out.trajectories() for w in t.waypoints]
+    assert all(y > x for x, y in zip(a, b, strict=True)), (a, b)
+
+
+def test_the_other_one_with_nothing_to_contrast_asks() -> None:
+    # "the other one" in a plan of four steps names no step: never dropped silently
+    _asked("pouring-correct", "speed up step 3 and the other one as well")

@@ -36,7 +36,7 @@ from .grammar import parse_clause
 from .planner import ClausePlanner
 from .scope import PLACING, condition, refusal, scope_of, unknown_action
 from .state import PlanState
-from .structure import clauses_of, only_judges
+from .structure import OTHERS, clauses_of, only_judges
 from .text import normalize
 
 MAX_REQUEST_CHARS = 4000
@@ -183,6 +183,9 @@ class InterpreterBackend:
                 is not None
             inserted = any(isinstance(e, Insert | ReplaceRange) for e in state.edits[before:])
             gap = coverage(clause, state.lex, objects, amount, inserted)
+            other = OTHERS.search(clause_text)
+            if other is not None:  # "and the other one too": which steps are "the other"? (not a function word)
+                gap = replace(gap, missed=(*gap.missed, other.group(0)))
             if gap.missed or (gap.unknown and len(state.edits) == before):
                 gaps.append(gap)
             ambiguous += [(r.text, r.candidates) for r in clause.ips

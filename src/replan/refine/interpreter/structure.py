@@ -279,7 +279,13 @@ def clauses_of(normal: str, points: list[str] | None = None,
                 clause = re.sub(r"^(?:,|so|then|also|please)\s+", "", clause).strip()
                 if len(named) == 1 and not re.search(r"\bsteps?\b", clause):  # "keep step 4 where it is, but turn
                     clause = re.sub(r"\bit\b", next(iter(named)), clause, count=1)  # it to 0": it is step 4
-                rest = complement(said) if complement and said and _REST.search(clause) else None
+                found = _REST.search(clause)
+                rest = None
+                if complement and found:  # the rest of what was named before: earlier clauses, else
+                    rest = complement(said) if said else None  # this clause's own words before it
+                    if rest is None and re.search(r"\bsteps? \d", clause[:found.start()]) and re.search(
+                            r"^\s*(?:too|as well|also)\b", clause[found.end():]):
+                        rest = complement([clause[:found.start()]])  # "step 3 faster and the other steps too"
                 if rest is not None:
                     clause = _REST.sub(rest, clause)
                 said.append(clause)
@@ -291,4 +297,9 @@ def clauses_of(normal: str, points: list[str] | None = None,
     return out
 
 
-__all__ = ["GRAMMAR", "Tag", "clauses_of", "only_judges"]
+OTHERS = re.compile(r"\b(?:the other|the remaining) (?:1|one|step|pose)\b")
+"""A reference to the one step not named ("the other one"): no complement resolves a singular
+(in a plan of more than two steps it names no step), so the reader must ask what it names."""
+
+
+__all__ = ["GRAMMAR", "OTHERS", "Tag", "clauses_of", "only_judges"]
