@@ -175,34 +175,15 @@ def sponge_wipe_return_script(catalog: Catalog) -> TaskScript:
     point, bottom-right corner), carry it back and set it down where it was taken from, hold it
     there still for 1.5 s, let go."""
     del catalog
-    T_world_tray = make_pose(t=[-0.02, 0.22, 0.04])
-    start = make_pose(t=[0.37, 0.03, 0.0])
-    deg = np.radians
-
-    def on_tray(x: float, y: float, z: float, turn_deg: float) -> Array:
-        return pose_from_euler(deg([0.0, 0.0, turn_deg]), [x, y, z])
-
-    def touching(ip: str) -> SemanticLabel:
-        return SemanticLabel(ip, "touching", "turning", 0)
-
     keys = (
         # the sponge's reference point is its front edge: at these IPs its body stays on the tray,
         # and off the tray's marker (which the top edge would cover)
-        KeyPose(on_tray(0.0, 0.0, 0.0, -3.0), 1.5, 0.8, touching("center"), scrub=True),
-        KeyPose(on_tray(0.0, -0.15, 0.0, 2.0), 1.2, 0.7, touching("bottom-edge mid point"), scrub=True),
-        KeyPose(on_tray(0.20, -0.15, 0.0, -2.0), 1.3, 0.7, touching("bottom-right corner"), scrub=True),
+        KeyPose(_on(0.0, 0.0, 0.0, -3.0), 1.5, 0.8, _touching("center"), scrub=True),
+        KeyPose(_on(0.0, -0.15, 0.0, 2.0), 1.2, 0.7, _touching("bottom-edge mid point"), scrub=True),
+        KeyPose(_on(0.20, -0.15, 0.0, -2.0), 1.3, 0.7, _touching("bottom-right corner"), scrub=True),
     )
-    return TaskScript(
-        task="sponge-wipe-return", o_m="sponge", o_bkg="tray", T_world_bkg=T_world_tray,
-        T_world_m_start=start, T_m_hand=_hand_grip((0.0, 0.055, 0.06)),
-        T_world_hand_rest=_hand_grip((0.42, -0.10, 0.12)),
-        carry=((on_tray(0.24, 0.0, 0.19, 0.0), 1.3),), descent_s=1.0,
-        approach_pause_s=0.5, approach_T_bkg_m=on_tray(0.20, 0.0, 0.06, 0.0),
-        approach_label=SemanticLabel("right-edge mid point", "above", "turning", 0),
-        keys=keys, leave_T_world_body=start, leave_s=2.0, release=True, set_down_hold_s=1.5, end_hold_s=0.4,
-        place=(PLACE_START, None), eye_world=np.array([0.06, -0.40, 0.74]),
-        target_world=np.array([0.06, 0.17, 0.03]),
-    )
+    return _sponge_unit("sponge-wipe-return", make_pose(t=[-0.02, 0.22, 0.04]), make_pose(t=[0.37, 0.03, 0.0]),
+                        keys, (0.42, -0.10, 0.12))
 
 
 def jug_pour_place_script(catalog: Catalog) -> TaskScript:
