@@ -271,12 +271,12 @@ cases:
 - id: clean-r3-relative-07
   category: relative
   start: cleaning-user-study
-  text: whatever step is at the left edge, make it touch
+  text: whichever step sits halfway along the left edge, make it touch
   expect:
     checks:
     - tp: {at: 4, ip: left-edge mid point, vertical: touching}
     - unchanged_except: [4]
-  note: step 4 is the only step at the left-edge mid point (step 1 and 2 are at the corner)
+  note: halfway along the left edge is the left-edge mid point, step 4 only (steps 1 and 2 are at the corner)
 - id: clean-r3-two-intents-01
   category: two_intents
   start: cleaning-user-study
@@ -529,7 +529,7 @@ cases:
 - id: clean-r3-path-edits-10
   category: path_edits
   start: cleaning-vision
-  text: 'new TP1: above the top-left corner, rest unchanged'
+  text: 'insert before TP1: top-left corner, above'
   expect:
     checks:
     - count: {eq: 6}
@@ -537,7 +537,7 @@ cases:
     - ips:
         eq: [top-left corner, right-edge mid point, bottom-left corner, center, left-edge mid point,
              top-edge mid point]
-  note: prepend = a new first TP; the five others follow unchanged
+  note: a new first TP before the old TP1; the five others follow unchanged
 - id: clean-r3-vague-02
   category: vague
   start: cleaning-user-study
