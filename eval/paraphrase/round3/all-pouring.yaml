@@ -906,6 +906,7 @@ cases:
   expect:
     checks:
     - count: {eq: 5}
+    - tp: {at: 1, same_as_start: true}
     - tp: {at: 2, same_as_start: true}
     - tp: {at: 3, same_as_start: true}
     - tp: {at: 4, ip: right rim, vertical: above, axis: tilting, angle: -60}
