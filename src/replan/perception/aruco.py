@@ -65,6 +65,35 @@ class SearchWindow(NamedTuple):
     marker_id: int | None
 
 
+def merge_windows(windows: Sequence[tuple[int, Region, frozenset[int]]]) -> list[tuple[int, Region, frozenset[int]]]:
+    """Windows (each with its place in the search and its owners) where every two that overlap
+    so much that their bounding rectangle has fewer pixels than the two together are replaced by
+    that rectangle, owned by both and in the place of the first: one detection over fewer pixels.
+    A rectangle holds each window it replaces, so a marker finds there the context its own window
+    gives it (and at least as much)."""
+    out = list(windows)
+    merged = True
+    while merged:
+        merged = False
+        for a in range(len(out)):
+            for b in range(a + 1, len(out)):
+                ka, ra, oa = out[a]
+                kb, rb, ob = out[b]
+                u = (min(ra[0], rb[0]), min(ra[1], rb[1]), max(ra[2], rb[2]), max(ra[3], rb[3]))
+                if _area(u) < _area(ra) + _area(rb):
+                    out[a] = (min(ka, kb), u, oa | ob)
+                    del out[b]
+                    merged = True
+                    break
+            if merged:
+                break
+    return out
+
+
+def _area(r: Region) -> int:
+    return (r[2] - r[0]) * (r[3] - r[1])
+
+
 def marker_object_points(size_m: float) -> np.ndarray:
     """Corners in the marker frame in ArUco order (top-left, top-right, bottom-right, bottom-left)."""
     h = size_m / 2
@@ -125,44 +154,55 @@ class MarkerDetector:
             return [(int(i), c) for i, c in zip(ids.reshape(-1).tolist(), corners, strict=True)]
         height, width = image.shape[:2]
         frame_dim = max(width, height)
+        unchanged = self._unchanged
+        results: list[tuple[int, frozenset[int], list[tuple[int, np.ndarray]]]] = []
+        """Per window searched or reused: its place in ``regions``, its owners, what it holds."""
+        pending: list[tuple[int, Region, frozenset[int]]] = []
+        for k, window in enumerate(regions):
+            region, owner = window if isinstance(window, SearchWindow) else (window, None)
+            owners = frozenset() if owner is None else frozenset((owner,))
+            last = unchanged.get(region)
+            if last is not None:  # searched last frame: the same pixels give the same detections
+                crop, _ = self._gray_crop(image, region)
+                if cv2.norm(last[0], crop, cv2.NORM_INF) == 0:
+                    del unchanged[region]
+                    unchanged[region] = last  # (last used last: the oldest go first)
+                    results.append((k, owners, last[1]))
+                    continue
+            pending.append((k, region, owners))
+        for k, region, owners in merge_windows(pending):
+            x0, y0, x1, y1 = region
+            crop, owned = self._gray_crop(image, region)
+            corners, ids, _ = self._region_detector(frame_dim, max(x1 - x0, y1 - y0)).detectMarkers(crop)
+            markers: list[tuple[int, np.ndarray]] = []
+            if ids is not None:
+                offset = np.array([x0, y0], dtype=np.float32)
+                markers = [(int(i), c + offset) for i, c in zip(ids.reshape(-1).tolist(), corners, strict=True)]
+            unchanged.pop(region, None)
+            unchanged[region] = (crop if owned else crop.copy(), markers)
+            results.append((k, owners, markers))
         found: dict[int, np.ndarray] = {}
         own: set[int] = set()
-        unchanged = self._unchanged
-        for window in regions:
-            if isinstance(window, SearchWindow):
-                region, owner = window
-            else:
-                region, owner = window, None
-            if owner is not None and owner in own:
-                continue
-            x0, y0, x1, y1 = region
-            # the detector sees only the grayscale pixels: equal ones give equal detections
-            if isinstance(image, Frame):
-                crop, owned = image.gray_region(x0, y0, x1, y1), not image.is_gray
-            else:
-                crop, owned = image[y0:y1, x0:x1], False
-            last = unchanged.pop(region, None)
-            markers: list[tuple[int, np.ndarray]]
-            if last is not None and cv2.norm(last[0], crop, cv2.NORM_INF) == 0:
-                markers = last[1]  # the same pixels as last time: the same detections
-            else:
-                corners, ids, _ = self._region_detector(frame_dim, max(x1 - x0, y1 - y0)).detectMarkers(crop)
-                if ids is None:
-                    markers = []
-                else:
-                    offset = np.array([x0, y0], dtype=np.float32)
-                    markers = [(int(i), c + offset) for i, c in zip(ids.reshape(-1).tolist(), corners, strict=True)]
-                last = (crop if owned else crop.copy(), markers)
-            unchanged[region] = last  # (last used last: the oldest go first)
+        for _, owners, markers in sorted(results, key=lambda r: r[0]):
             for i, c in markers:
-                if i == owner:  # a marker's own window decides its corners
-                    own.add(i)
-                    found[i] = c
+                if i in owners:  # a marker's own window decides its corners
+                    if i not in own:
+                        own.add(i)
+                        found[i] = c
                 elif i not in found:
                     found[i] = c
-        while len(self._unchanged) > UNCHANGED_REGIONS_KEPT:
-            del self._unchanged[next(iter(self._unchanged))]
+        while len(unchanged) > UNCHANGED_REGIONS_KEPT:
+            del unchanged[next(iter(unchanged))]
         return list(found.items())
+
+    @staticmethod
+    def _gray_crop(image: np.ndarray | Frame, region: Region) -> tuple[np.ndarray, bool]:
+        """A region in grayscale (what the detector sees), and whether it is an array of its own
+        (else a view into a buffer the next frame overwrites)."""
+        x0, y0, x1, y1 = region
+        if isinstance(image, Frame):
+            return image.gray_region(x0, y0, x1, y1), not image.is_gray
+        return image[y0:y1, x0:x1], False
 
     def detect(self, image: np.ndarray | Frame, sizes_m: dict[int, float],
                regions: Sequence[Region | SearchWindow] | None = None) -> tuple[list[Detection], list[int]]:
