@@ -58,6 +58,16 @@ Region = tuple[int, int, int, int]
 """A rectangle of the frame: x0, y0, x1, y1 [px], end exclusive."""
 
 
+class _Searched(NamedTuple):
+    """A region as searched lately: its grayscale (what the detector saw), the markers found
+    there, and (once the region was found unchanged) a copy of the decoder's pixels there, which
+    compare without a grayscale conversion (equal decoded pixels give equal grayscale)."""
+
+    gray: np.ndarray
+    markers: list[tuple[int, np.ndarray]]
+    decoded: np.ndarray | None = None
+
+
 class SearchWindow(NamedTuple):
     """A region searched for one marker (``marker_id``), or for any (None)."""
 
@@ -117,8 +127,8 @@ class MarkerDetector:
         self._dictionary = cv2.aruco.getPredefinedDictionary(DICTIONARIES[dictionary])
         self._detector = cv2.aruco.ArucoDetector(self._dictionary, params)
         self._region_detectors: dict[tuple[int, int], cv2.aruco.ArucoDetector] = {}
-        self._unchanged: dict[Region, tuple[np.ndarray, list[tuple[int, np.ndarray]]]] = {}
-        """Per region searched lately: its grayscale pixels and what they held."""
+        self._unchanged: dict[Region, _Searched] = {}
+        """Per region searched lately: its pixels and what they held."""
         self._solved: dict[int, tuple[bytes, float, Detection]] = {}
         self._object_points: dict[float, np.ndarray] = {}
         self.camera = camera
@@ -158,28 +168,39 @@ class MarkerDetector:
         results: list[tuple[int, frozenset[int], list[tuple[int, np.ndarray]]]] = []
         """Per window searched or reused: its place in ``regions``, its owners, what it holds."""
         pending: list[tuple[int, Region, frozenset[int]]] = []
+        crops: dict[Region, tuple[np.ndarray, bool]] = {}
+        """Grayscale crops made for a comparison, for the detection to reuse."""
         for k, window in enumerate(regions):
             region, owner = window if isinstance(window, SearchWindow) else (window, None)
             owners = frozenset() if owner is None else frozenset((owner,))
             last = unchanged.get(region)
             if last is not None:  # searched last frame: the same pixels give the same detections
-                crop, _ = self._gray_crop(image, region)
-                if cv2.norm(last[0], crop, cv2.NORM_INF) == 0:
+                same = False
+                x0, y0, x1, y1 = region
+                decoded = image.image[y0:y1, x0:x1] if isinstance(image, Frame) and not image.is_gray else None
+                if last.decoded is not None and decoded is not None:
+                    same = cv2.norm(last.decoded, decoded, cv2.NORM_INF) == 0
+                if not same:
+                    crop = crops[region] = self._gray_crop(image, region)
+                    same = cv2.norm(last.gray, crop[0], cv2.NORM_INF) == 0
+                    if same and decoded is not None:  # a window that stays the same: next time
+                        last = last._replace(decoded=decoded.copy())  # compare the decoder's pixels
+                if same:
                     del unchanged[region]
                     unchanged[region] = last  # (last used last: the oldest go first)
-                    results.append((k, owners, last[1]))
+                    results.append((k, owners, last.markers))
                     continue
             pending.append((k, region, owners))
         for k, region, owners in merge_windows(pending):
             x0, y0, x1, y1 = region
-            crop, owned = self._gray_crop(image, region)
+            crop, owned = crops.get(region) or self._gray_crop(image, region)
             corners, ids, _ = self._region_detector(frame_dim, max(x1 - x0, y1 - y0)).detectMarkers(crop)
             markers: list[tuple[int, np.ndarray]] = []
             if ids is not None:
                 offset = np.array([x0, y0], dtype=np.float32)
                 markers = [(int(i), c + offset) for i, c in zip(ids.reshape(-1).tolist(), corners, strict=True)]
             unchanged.pop(region, None)
-            unchanged[region] = (crop if owned else crop.copy(), markers)
+            unchanged[region] = _Searched(crop if owned else crop.copy(), markers)
             results.append((k, owners, markers))
         found: dict[int, np.ndarray] = {}
         own: set[int] = set()
