@@ -247,3 +247,86 @@ def test_decoding_ahead_gives_the_frames_of_plain_decoding(tmp_path):
     import threading
 
     assert not any(t.name == "replan-decode" and t.is_alive() for t in threading.enumerate())
+
+
+def test_overlapping_windows_are_searched_once_as_their_bounding_rectangle():
+    from replan.perception.aruco import merge_windows
+
+    a, b = (100, 100, 200, 200), (150, 120, 260, 210)  # overlapping: the rectangle has fewer pixels
+    far = (600, 100, 700, 200)
+    touching = (200, 100, 300, 200)  # shares an edge with a: the rectangle has as many pixels
+    out = merge_windows([(0, a, frozenset({1})), (1, far, frozenset({2})), (2, b, frozenset({3}))])
+    assert out == [(0, (100, 100, 260, 210), frozenset({1, 3})), (1, far, frozenset({2}))]
+    assert merge_windows([(0, a, frozenset({1})), (1, touching, frozenset({2}))]) == [
+        (0, a, frozenset({1})), (1, touching, frozenset({2}))]
+    chain = merge_windows([(0, (0, 0, 100, 100), frozenset({1})), (1, (300, 0, 400, 100), frozenset({2})),
+                           (2, (80, 0, 320, 100), frozenset({3}))])  # the third joins the other two
+    assert chain == [(0, (0, 0, 400, 100), frozenset({1, 2, 3}))]
+
+
+def test_markers_in_overlapping_windows_get_the_corners_the_whole_frame_gives():
+    """Two markers side by side: their windows overlap, one detection covers both, and each gets
+    the corners a whole-frame detection of the same image gives."""
+    import cv2
+
+    from replan.perception.aruco import MarkerDetector, SearchWindow
+    from replan.perception.camera import DEFAULT_CAMERA
+
+    dictionary = cv2.aruco.getPredefinedDictionary(cv2.aruco.DICT_4X4_50)
+    gray = np.full((720, 1280), 225, np.uint8)
+    for mid, x in ((2, 400), (3, 490)):
+        gray[300:360, x:x + 60] = cv2.aruco.generateImageMarker(dictionary, mid, 60)
+    gray = cv2.GaussianBlur(gray, (3, 3), 0.8)  # sub-pixel corners, not a pixel grid
+    sizes = {2: 0.05, 3: 0.05}
+    whole, _ = MarkerDetector(DEFAULT_CAMERA).detect(gray, sizes)
+    detector = MarkerDetector(DEFAULT_CAMERA)
+    calls = []
+    real = detector._region_detector
+
+    def counting(*args):
+        calls.append(args)
+        return real(*args)
+
+    detector._region_detector = counting
+    windows = [SearchWindow((350, 250, 510, 410), 2), SearchWindow((440, 250, 600, 410), 3)]
+    found, _ = detector.detect(gray, sizes, windows)
+    assert len(calls) == 1  # one rectangle for both
+    assert sorted(d.marker_id for d in found) == [2, 3]
+    by_id = {d.marker_id: d for d in whole}
+    for d in found:  # (float32 corners moved by the window's offset: equal to 1e-4 px)
+        np.testing.assert_allclose(d.corners_px, by_id[d.marker_id].corners_px, rtol=0, atol=1e-3)
+
+
+def test_a_window_that_stays_unchanged_is_compared_on_its_decoded_pixels_kept_as_a_copy():
+    """Once a window is found unchanged its decoded (BGR) pixels are kept and compared: equal ones
+    reuse the detections, a BGR change with the same gray is still reused (gray compared then), and
+    the decoder writing a change into its reused buffer is seen (the pixels kept are a copy)."""
+    import cv2
+
+    from replan.perception.aruco import MarkerDetector, SearchWindow
+    from replan.perception.camera import DEFAULT_CAMERA
+    from replan.perception.video import Frame
+
+    marker = cv2.aruco.generateImageMarker(cv2.aruco.getPredefinedDictionary(cv2.aruco.DICT_4X4_50), 2, 60)
+    bgr = np.full((720, 1280, 3), 230, np.uint8)
+    bgr[300:360, 400:460] = marker[..., None]
+    detector = MarkerDetector(DEFAULT_CAMERA)
+    window = [SearchWindow((350, 250, 510, 410), 2)]
+    first, _ = detector.detect(Frame(bgr), {2: 0.05}, window)
+    calls = []
+    real = detector._region_detector
+
+    def counting(*args):
+        calls.append(args)
+        return real(*args)
+
+    detector._region_detector = counting
+    for _ in range(3):  # unchanged: first compared in gray, then on the decoded pixels kept
+        again, _ = detector.detect(Frame(bgr), {2: 0.05}, window)
+        assert calls == [] and again[0] is first[0]
+    bgr[255, 355] = (231, 230, 230)  # the same gray value
+    again, _ = detector.detect(Frame(bgr), {2: 0.05}, window)
+    assert calls == [] and again[0] is first[0]
+    bgr[256, 356] = 0  # written into the same buffer, as the decoder does
+    detector.detect(Frame(bgr), {2: 0.05}, window)
+    assert len(calls) == 1
