@@ -330,3 +330,32 @@ def test_a_window_that_stays_unchanged_is_compared_on_its_decoded_pixels_kept_as
     bgr[256, 356] = 0  # written into the same buffer, as the decoder does
     detector.detect(Frame(bgr), {2: 0.05}, window)
     assert len(calls) == 1
+
+
+def test_poses_are_solved_with_the_cameras_distortion_and_without_it_when_there_is_none():
+    """No distortion: the poses OpenCV gives for zero coefficients, to the bit (solved without
+    them, which is faster); a distorted camera's poses use its coefficients."""
+    from dataclasses import replace
+
+    import cv2
+
+    from replan.perception.aruco import MarkerDetector, marker_object_points
+    from replan.perception.camera import DEFAULT_CAMERA
+
+    dictionary = cv2.aruco.getPredefinedDictionary(cv2.aruco.DICT_4X4_50)
+    gray = np.full((720, 1280), 225, np.uint8)
+    gray[200:260, 900:960] = cv2.aruco.generateImageMarker(dictionary, 2, 60)
+    gray = cv2.GaussianBlur(gray, (3, 3), 0.8)
+    distorted = replace(DEFAULT_CAMERA, dist_coeffs=(0.12, -0.05, 0.001, 0.0, 0.0))
+    for camera in (DEFAULT_CAMERA, distorted):
+        (det,), _ = MarkerDetector(camera).detect(gray, {2: 0.05})
+        _, rvecs, tvecs, errs = cv2.solvePnPGeneric(
+            marker_object_points(0.05), det.corners_px, camera.K, np.asarray(camera.dist_coeffs, float),
+            flags=cv2.SOLVEPNP_IPPE_SQUARE)
+        for j in range(2):
+            np.testing.assert_array_equal(det.poses[j][:3, 3], tvecs[j].reshape(3))
+            np.testing.assert_array_equal(det.poses[j][:3, :3], cv2.Rodrigues(rvecs[j])[0])
+            assert det.errors_px[j] == float(np.asarray(errs).reshape(-1)[j])
+    (plain,), _ = MarkerDetector(DEFAULT_CAMERA).detect(gray, {2: 0.05})
+    (bent,), _ = MarkerDetector(distorted).detect(gray, {2: 0.05})
+    assert np.linalg.norm(plain.poses[0][:3, 3] - bent.poses[0][:3, 3]) > 1e-3  # the distortion counts

@@ -133,7 +133,9 @@ class MarkerDetector:
         self._object_points: dict[float, np.ndarray] = {}
         self.camera = camera
         self._K = camera.K
-        self._dist = camera.dist
+        self._dist: np.ndarray | None = camera.dist if any(camera.dist_coeffs) else None
+        """None without distortion: OpenCV then skips undistorting the corners and distorting the
+        reprojections (the same poses and errors to the bit, in half the time of ``solvePnPGeneric``)."""
 
     def _detector_params(self, perimeter_scale: float) -> cv2.aruco.DetectorParameters:
         """The detector's parameters, its marker perimeter limits (relative to the image's larger
