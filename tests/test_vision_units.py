@@ -113,3 +113,34 @@ def test_plan_from_keyposes_and_json_round_trip(tmp_path):
     np.testing.assert_array_equal(kids[1].waypoints[1].target.matrix, kp.key_instants[1].T_bkg_m)
     assert len(plan_from_keyposes(_keyposes(False)).root.children) == 2
     assert bt.check_btcpp_rules(bt.dumps(exe)) == []
+
+
+
+def _path_cost(path, cands, emit):
+    """A path's cost computed on its own: emissions plus the rotation angles [deg] between the
+    chosen candidates of consecutive detections (scipy's rotation magnitude)."""
+    from scipy.spatial.transform import Rotation
+
+    c = sum(emit[j, s] for j, s in enumerate(path))
+    for j in range(1, len(path)):
+        R = cands[j - 1, path[j - 1], :3, :3].T @ cands[j, path[j], :3, :3]
+        c += np.degrees(Rotation.from_matrix(R).magnitude())
+    return c
+
+
+def test_consistent_choice_is_the_cheapest_path_of_all():
+    """The two-state Viterbi path against every path of short random sequences (exhaustive)."""
+    from itertools import product
+
+    from scipy.spatial.transform import Rotation
+
+    rng = np.random.default_rng(7)
+    for m in (1, 2, 5, 9):
+        for _ in range(20):
+            cands = np.tile(np.eye(4), (m, 2, 1, 1))
+            rot = Rotation.random(2 * m, random_state=int(rng.integers(1 << 31)))
+            cands[:, :, :3, :3] = rot.as_matrix().reshape(m, 2, 3, 3)
+            errs = rng.random((m, 2))
+            emit = 10.0 * (errs - errs.min(axis=1, keepdims=True))
+            best = min(product((0, 1), repeat=m), key=lambda p, c=cands, e=emit: _path_cost(p, c, e))
+            assert list(choose_consistent(cands, errs, 10.0)) == list(best)

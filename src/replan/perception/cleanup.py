@@ -32,17 +32,37 @@ def choose_consistent(candidates: Array, errors_px: Array, deg_per_px: float = 1
     for a in range(2):
         for b in range(2):
             trans[:, a, b] = rotation_angles_deg(R[:-1, a], R[1:, b])
-    cost = emit[0].copy()
-    back = np.zeros((m, 2), dtype=int)
+    # two states: the recursion in Python floats (the same float64 sums as arrays, ties to the
+    # first state as np.argmin; a tenth of the time of numpy calls per step)
+    e = emit.tolist()
+    t = trans.tolist()
+    c0, c1 = e[0]
+    back: list[tuple[int, int]] = [(0, 0)] * m
     for j in range(1, m):
-        total = cost[:, None] + trans[j - 1]
-        back[j] = np.argmin(total, axis=0)
-        cost = total[back[j], [0, 1]] + emit[j]
+        (t00, t01), (t10, t11) = t[j - 1]
+        a0, b0 = c0 + t00, c1 + t10  # into state 0 from state 0, from state 1
+        a1, b1 = c0 + t01, c1 + t11
+        p0, p1 = _first_min(a0, b0), _first_min(a1, b1)
+        e0, e1 = e[j]
+        c0 = (b0 if p0 else a0) + e0
+        c1 = (b1 if p1 else a1) + e1
+        back[j] = (p0, p1)
     path = np.zeros(m, dtype=int)
-    path[-1] = int(np.argmin(cost))
+    state = _first_min(c0, c1)
+    path[-1] = state
     for j in range(m - 1, 0, -1):
-        path[j - 1] = back[j, path[j]]
+        state = back[j][state]
+        path[j - 1] = state
     return path
+
+
+def _first_min(a: float, b: float) -> int:
+    """np.argmin of (a, b): the first of equal ones, the first NaN if any."""
+    if a != a:  # NaN
+        return 0
+    if b != b:
+        return 1
+    return 0 if a <= b else 1
 
 
 def reject_outliers(poses: Array, valid: np.ndarray, window: int = 9, max_dev_m: float = 0.02,
