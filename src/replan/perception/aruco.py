@@ -183,8 +183,8 @@ class MarkerDetector:
                 if last.decoded is not None and decoded is not None:
                     same = cv2.norm(last.decoded, decoded, cv2.NORM_INF) == 0
                 if not same:
-                    crop = crops[region] = self._gray_crop(image, region)
-                    same = cv2.norm(last.gray, crop[0], cv2.NORM_INF) == 0
+                    kept = crops[region] = self._gray_crop(image, region)
+                    same = cv2.norm(last.gray, kept[0], cv2.NORM_INF) == 0
                     if same and decoded is not None:  # a window that stays the same: next time
                         last = last._replace(decoded=decoded.copy())  # compare the decoder's pixels
                 if same:
@@ -195,7 +195,8 @@ class MarkerDetector:
             pending.append((k, region, owners))
         for k, region, owners in merge_windows(pending):
             x0, y0, x1, y1 = region
-            crop, owned = crops.get(region) or self._gray_crop(image, region)
+            made = crops.get(region)
+            crop, owned = made if made is not None else self._gray_crop(image, region)
             corners, ids, _ = self._region_detector(frame_dim, max(x1 - x0, y1 - y0)).detectMarkers(crop)
             markers: list[tuple[int, np.ndarray]] = []
             if ids is not None:
@@ -232,7 +233,9 @@ class MarkerDetector:
         """Detections of the markers whose size is known, and the ids of the unknown ones, in the
         whole frame (a grayscale image or a decoded :class:`Frame`) or (``regions``) in those
         rectangles of it only. A marker found in several regions takes its corners from its own
-        window (:class:`SearchWindow`), else from the first region that holds it."""
+        window (:class:`SearchWindow`), else from the first region that holds it. Regions that
+        overlap are searched as one rectangle (:func:`merge_windows`); a region whose pixels are
+        the ones it had when last searched reuses what was found there."""
         out: list[Detection] = []
         unknown: list[int] = []
         for mid, c in self._corners(image, regions):
