@@ -89,6 +89,8 @@ def merge_windows(windows: Sequence[tuple[int, Region, frozenset[int]]]) -> list
             for b in range(a + 1, len(out)):
                 ka, ra, oa = out[a]
                 kb, rb, ob = out[b]
+                if ra[0] >= rb[2] or rb[0] >= ra[2] or ra[1] >= rb[3] or rb[1] >= ra[3]:
+                    continue  # apart: their rectangle has at least as many pixels as the two
                 u = (min(ra[0], rb[0]), min(ra[1], rb[1]), max(ra[2], rb[2]), max(ra[3], rb[3]))
                 if _area(u) < _area(ra) + _area(rb):
                     out[a] = (min(ka, kb), u, oa | ob)
