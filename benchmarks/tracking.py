@@ -10,7 +10,7 @@ round of each reported (a neighbour's burst of load then hits all figures alike)
   alone (no grayscale: the floor of any tracker that needs OpenCV's BGR-to-gray values) and the
   decoder's native format alone (``CAP_PROP_CONVERT_RGB`` off: the Y plane of a yuv420p stream,
   no colour conversion). The tracker reads BGR: the Y plane, even mapped to full range, moves the
-  poses by 0.2-6 mm (docs/perception.md), so native reading is a reference here, not its input;
+  poses by up to 1-6 mm (docs/perception.md), so native reading is a reference here, not its input;
 - detection only: whole-frame ArUco detection and pose solving on decoded frames held in memory
   (what tracking cost per frame before it searched windows);
 - ``track_video`` with its defaults (on one CPU it decodes in the same thread), and with the
