@@ -127,13 +127,16 @@ def _load_plans(args: argparse.Namespace, catalog: Catalog) -> tuple[bt.Behavior
 
 
 def _refiner(args: argparse.Namespace, catalog: Catalog, vision: bt.BehaviorTree | None) -> Refiner:
+    from replan.pipeline.plan_check import plan_check_for
     from replan.refine.backend import default_registry
     from replan.refine.refiner import Refiner
     from replan.semantic import encode
 
     backend = default_registry().create(args.backend, backend_options(args))
     vision_sem = encode(vision, catalog) if vision is not None else None
-    return Refiner(backend, catalog, vision_exe=vision, vision_sem=vision_sem, send_history=args.history)
+    check = plan_check_for(vision, catalog) if vision is not None else None  # the twin predicts spills
+    return Refiner(backend, catalog, vision_exe=vision, vision_sem=vision_sem, send_history=args.history,
+                   check=check)
 
 
 def _start(store: SessionStore, args: argparse.Namespace, refiner: Refiner, plan: bt.BehaviorTree,

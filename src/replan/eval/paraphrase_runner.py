@@ -23,6 +23,7 @@ from replan.bt import BehaviorTree, dumps
 from replan.catalog import Catalog
 from replan.errors import ReplanError
 from replan.examples import Example, example
+from replan.pipeline.plan_check import plan_check_for
 from replan.refine.backend import Backend, OutcomeKind
 from replan.refine.refiner import RefineOutcome, Refiner
 from replan.semantic import decode
@@ -137,7 +138,8 @@ def run_case(case: ParaphraseCase, backend: Backend, catalog: Catalog, physics: 
         ex = example(case.start, catalog)
         starts[case.start] = (ex, TwinCache(physics, ex, catalog, task))
     start, twin = starts[case.start]
-    refiner = Refiner(backend, catalog, vision_exe=start.exe, vision_sem=start.sem, send_history=send_history)
+    refiner = Refiner(backend, catalog, vision_exe=start.exe, vision_sem=start.sem, send_history=send_history,
+                      check=plan_check_for(start.exe, catalog))  # the check users get (replan refine, chat, web)
     t0 = time.perf_counter()
     sem, done = start.sem, list[str]()
     for text in case.before:

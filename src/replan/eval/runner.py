@@ -20,6 +20,7 @@ from tqdm import tqdm
 from replan.bt import BehaviorTree, dumps
 from replan.catalog import Catalog
 from replan.examples import example
+from replan.pipeline.plan_check import plan_check_for
 from replan.refine.backend import Backend
 from replan.refine.refiner import RefineOutcome, Refiner
 
@@ -103,7 +104,8 @@ def run_suite(
 
     ``progress``: a tqdm bar on stderr (None: only on a terminal)."""
     start = example(suite.example_name, catalog)
-    refiner = Refiner(backend, catalog, vision_exe=start.exe, vision_sem=start.sem, send_history=send_history)
+    refiner = Refiner(backend, catalog, vision_exe=start.exe, vision_sem=start.sem, send_history=send_history,
+                      check=plan_check_for(start.exe, catalog))  # the check users get (replan refine, chat, web)
     total = sum(len(s.requests) for s in suite.subjects) + len(suite.requests)
     bar = tqdm(total=total, desc=suite.name, unit="request", disable=None if progress is None else not progress,
                leave=False)

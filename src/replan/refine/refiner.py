@@ -17,6 +17,7 @@ from replan.errors import ReplanError
 from replan.semantic import decode
 
 from .backend import Backend, Focus, OutcomeKind, Question, RefineError, Refusal
+from .check import ANYWAY, PlanCheck, Prediction, Problem, fitting_ml, new_problems, split_anyway
 from .validation import check_tree
 
 
@@ -82,6 +83,13 @@ class Refiner:
     to a backend that reads it (``reads_focus``), so "make it slower" after "add a step after
     step 2" means the new step. A request that is not applied keeps the focus (the plan did not
     change); ``focus`` may be set by the owner (the web page derives it from its store).
+
+    ``check`` (a :class:`~replan.refine.check.PlanCheck`, injected by whoever can run the twin)
+    predicts the physical outcome of every candidate before it is applied: a problem the edit
+    makes worse (a spill) becomes a question naming it, with "apply anyway" (the request followed
+    by :data:`~replan.refine.check.ANYWAY`) among the alternatives. A backend that reads amounts
+    (``reads_check``) is also given the prediction (``predict``), so "pour 90 ml" can be turned into
+    the hold time the twin predicts gives it.
     """
 
     def __init__(
@@ -92,8 +100,10 @@ class Refiner:
         vision_exe: BehaviorTree | None = None,
         vision_sem: BehaviorTree | None = None,
         send_history: bool = False,
+        check: PlanCheck | None = None,
     ) -> None:
         self.backend = backend
+        self.check = check
         self.catalog = catalog
         self.vision_exe = vision_exe
         self.vision_sem = vision_sem
@@ -117,6 +127,17 @@ class Refiner:
             return None
         return decode(sem, self.vision_exe, self.catalog, vision_sem=self.vision_sem)
 
+    def predict(self, sem: BehaviorTree) -> Prediction | None:
+        """What the check predicts of the semantic plan ``sem`` (None without a check, without a
+        vision plan, or when the plan cannot be decoded)."""
+        if self.check is None or self.vision_exe is None:
+            return None
+        try:
+            exe = self.decode(sem)
+        except ReplanError:
+            return None
+        return self.check.predict(exe) if exe is not None else None
+
     def refine(self, sem: BehaviorTree, request: str, history: Sequence[str] = ()) -> RefineOutcome:
         outcome = self._refine(sem, request, history)
         if outcome.success:
@@ -125,13 +146,15 @@ class Refiner:
 
     def _refine(self, sem: BehaviorTree, request: str, history: Sequence[str]) -> RefineOutcome:
         failed = RefineOutcome(False, sem, sem, request, self.backend.name)
+        said, anyway = split_anyway(request) if self.check is not None else (request, False)
         try:
             sent = tuple(history) if self.send_history else ()
+            extra: dict[str, object] = {}
             if getattr(self.backend, "reads_focus", False):
-                proposal = self.backend.refine(sem, request, self.catalog, sent,  # type: ignore[call-arg]
-                                               focus=self.focus_for(sem))
-            else:
-                proposal = self.backend.refine(sem, request, self.catalog, sent)
+                extra["focus"] = self.focus_for(sem)
+            if getattr(self.backend, "reads_check", False) and self.check is not None:
+                extra["predict"] = self.predict
+            proposal = self.backend.refine(sem, said, self.catalog, sent, **extra)  # type: ignore[call-arg]
         except RefineError as exc:
             return replace(failed, error=str(exc), raw_outputs=exc.raw_outputs, repairs=exc.repairs)
         except ReplanError as exc:
@@ -158,7 +181,23 @@ class Refiner:
             exe = self.decode(checked.tree)
         except ReplanError as exc:
             return replace(failed, error=f"the new plan cannot be made executable: {exc}")
+        if self.check is not None and exe is not None and not anyway:
+            after = self.check.predict(exe)
+            problems = new_problems(self.predict(sem), after)
+            if problems and after is not None:
+                question = problem_question(said, problems, after, proposal.messages)
+                return replace(failed, question=question, error=question.text)
         return replace(failed, success=True, tree=checked.tree, exe=exe)
 
 
-__all__ = ["RefineOutcome", "Refiner", "touched"]
+def problem_question(request: str, problems: tuple[Problem, ...], after: Prediction,
+                     understood: tuple[str, ...] = ()) -> Question:
+    """The question for a candidate with predicted problems: apply it anyway, or pour what the
+    container holds with a margin (:func:`~replan.refine.check.fitting_ml`)."""
+    named = "; ".join(p.text for p in problems)
+    return Question(f"{named[:1].upper()}{named[1:]}. Apply anyway, or pour less?", understood,
+                    tuple(p.text for p in problems),
+                    (f"{request} {ANYWAY}", f"pour about {fitting_ml(after.capacity_ml):.0f} ml"))
+
+
+__all__ = ["RefineOutcome", "Refiner", "problem_question", "touched"]

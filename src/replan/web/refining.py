@@ -27,6 +27,7 @@ from replan.bt.safexml import parse_element
 from replan.bt.xmlio import main_tree_element
 from replan.catalog import Catalog
 from replan.errors import ReplanError
+from replan.pipeline.plan_check import plan_check_for
 from replan.refine.backend import Backend, BackendOptions, Focus, OutcomeKind, Proposal
 from replan.refine.refiner import RefineOutcome, Refiner, touched
 from replan.refine.session import SessionError
@@ -127,7 +128,8 @@ async def run_request(ctx: AppContext, session_id: int, request: str, backend: B
     """One request through the refiner, bounded in time, recorded whatever happens; ``answers``:
     the id of the question it answers (an alternative picked, or words typed after a question)."""
     head, vision, history, focus = await run_in_threadpool(_read, ctx, session_id, base, answers)
-    refiner = Refiner(backend, ctx.catalog, vision_exe=vision)
+    refiner = Refiner(backend, ctx.catalog, vision_exe=vision,
+                      check=plan_check_for(vision, ctx.catalog) if vision is not None else None)
     sem = head.sem
     refiner.remember(sem, focus)
     cancel = ctx.cancellations.open(ticket) if ticket else None
