@@ -21,6 +21,8 @@ from replan.bt import BehaviorTree
 from replan.catalog import Catalog
 from replan.errors import ReplanError
 
+from .check import Predictor
+
 Mode = Literal["xml", "edits"]
 MODES: tuple[Mode, ...] = ("xml", "edits")
 ENTRY_POINT_GROUP = "replan.backends"
@@ -117,6 +119,9 @@ class Proposal:
     not_understood: tuple[str, ...] = ()
     question: Question | None = None
     refusal: Refusal | None = None
+    as_said: bool = False
+    """The values a plan check could object to were all stated by the person (an angle in degrees):
+    the refiner applies the plan and reports a predicted problem instead of asking about it."""
 
 
 @runtime_checkable
@@ -235,6 +240,8 @@ class InterpreterAdapter:
     name = "interpreter"
     reads_focus = True
     """The refiner passes it the :class:`Focus` of the previous applied request."""
+    reads_check = True
+    """The refiner passes it the plan check's prediction (``predict``), for measured amounts."""
 
     def __init__(self) -> None:
         from .interpreter import InterpreterBackend
@@ -242,13 +249,14 @@ class InterpreterAdapter:
         self._inner = InterpreterBackend()
 
     def refine(self, sem: BehaviorTree, request: str, catalog: Catalog, history: Sequence[str] = (),
-               focus: Focus | None = None) -> Proposal:
+               focus: Focus | None = None, predict: Predictor | None = None) -> Proposal:
         from .edits import EditList
 
-        result = self._inner.refine(sem, request, catalog, history, focus=focus)
+        result = self._inner.refine(sem, request, catalog, history, focus=focus, predict=predict)
         raw = (EditList(edits=list(result.edits)).model_dump_json(),) if result.edits else ()
         return Proposal(result.tree, raw, tuple(result.repairs), tuple(result.descriptions),
-                        tuple(result.not_understood), question=result.question, refusal=result.refusal)
+                        tuple(result.not_understood), question=result.question, refusal=result.refusal,
+                        as_said=result.as_said)
 
 
 def _interpreter(options: BackendOptions) -> Backend:

@@ -37,7 +37,9 @@ _ANYWAY = re.compile(r"\s*[,;]?\s*\(?\s*(?:apply (?:it )?)?anyway\s*\)?\s*[.!]*\
 
 class ProblemKind(StrEnum):
     SPILL = "spill"
-    """Water lands outside the container or overflows it."""
+    """Water lands outside the container or overflows it, where the current plan does not spill."""
+    MORE_SPILL = "more spill"
+    """A plan that already spills (the person applied it knowing) spills more: reported, not asked."""
 
 
 @dataclass(frozen=True)
@@ -80,14 +82,20 @@ what a backend that reads amounts ("pour 90 ml") is given."""
 
 def new_problems(before: Prediction | None, after: Prediction | None,
                  tolerance_ml: float = SPILL_TOLERANCE_ML) -> tuple[Problem, ...]:
-    """The problems ``after`` (the candidate) has that ``before`` (the current plan) has not."""
+    """The problems ``after`` (the candidate) has that ``before`` (the current plan) has not: a spill
+    (:attr:`ProblemKind.SPILL`), or more of the spill the current plan already has
+    (:attr:`ProblemKind.MORE_SPILL`)."""
     if after is None:
         return ()
     was = before.spilled_ml if before is not None else 0.0
-    if after.spilled_ml > was + tolerance_ml:
-        return (Problem(ProblemKind.SPILL, f"this would spill about {after.spilled_ml:.0f} ml (the "
-                        f"{after.container} holds {after.capacity_ml:.0f} ml)", after.spilled_ml),)
-    return ()
+    if after.spilled_ml <= was + tolerance_ml:
+        return ()
+    if was > tolerance_ml:
+        return (Problem(ProblemKind.MORE_SPILL, f"the spill grows from about {was:.0f} ml to about "
+                        f"{after.spilled_ml:.0f} ml (the {after.container} holds {after.capacity_ml:.0f} ml)",
+                        after.spilled_ml),)
+    return (Problem(ProblemKind.SPILL, f"this would spill about {after.spilled_ml:.0f} ml (the "
+                    f"{after.container} holds {after.capacity_ml:.0f} ml)", after.spilled_ml),)
 
 
 def fitting_ml(capacity_ml: float) -> float:

@@ -17,7 +17,7 @@ from replan.errors import ReplanError
 from replan.semantic import decode
 
 from .backend import Backend, Focus, OutcomeKind, Question, RefineError, Refusal
-from .check import ANYWAY, PlanCheck, Prediction, Problem, fitting_ml, new_problems, split_anyway
+from .check import ANYWAY, PlanCheck, Prediction, Problem, ProblemKind, fitting_ml, new_problems, split_anyway
 from .validation import check_tree
 
 
@@ -184,9 +184,13 @@ class Refiner:
         if self.check is not None and exe is not None and not anyway:
             after = self.check.predict(exe)
             problems = new_problems(self.predict(sem), after)
-            if problems and after is not None:
-                question = problem_question(said, problems, after, proposal.messages)
+            asked = tuple(p for p in problems if p.kind is ProblemKind.SPILL)
+            if asked and after is not None and not proposal.as_said:
+                question = problem_question(said, asked, after, proposal.messages)
                 return replace(failed, question=question, error=question.text)
+            if problems:  # values the person stated, or a spill already accepted: applied, with a warning
+                failed = replace(failed, messages=(*failed.messages, *(
+                    f"warning: the twin predicts {p.text}" for p in problems)))
         return replace(failed, success=True, tree=checked.tree, exe=exe)
 
 

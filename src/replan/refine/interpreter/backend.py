@@ -28,8 +28,9 @@ from replan.catalog import Catalog
 from replan.semantic import validate_tree
 
 from ..backend import Focus, Question, Refusal
+from ..check import Predictor
 from ..edits import EditOp, Insert, ReplaceRange
-from . import canonical, cleaning, conditions, explicit, placing, pouring, references, spelling
+from . import amounts, canonical, cleaning, conditions, explicit, placing, pouring, references, spelling
 from .coverage import Coverage, coverage
 from .families import Route, TaskFamily, family_of, route
 from .grammar import parse_clause
@@ -50,6 +51,10 @@ _VAGUE = re.compile(r"\b(?:better|nicer|improve\w*|optimi[sz]e\w*|fix (?:it|this
 _NAMES_STEP = re.compile(r"\b(?:steps?|poses?|tp|points?) ?\d|\bthe (?:first|second|third|last|next|previous|"
                          r"final) (?:step|pose|one)s?\b")
 """A request that names steps: on several trajectories it asks which one's steps."""
+_STATED_ANGLE = re.compile(r"-?\d+(?:\.\d+)? ?(?:deg|degrees?|°)\b|\b(?:to|at|be|of) -\d+\b|"
+                           r"\b(?:as (?:much|far|deep|steep|steeply) as|same (?:tilt|angle) as)\b")
+"""A request that states the pouring angle it wants: in degrees, a negative angle alone ("tilt it to
+-100"), or as another step's ("as much as step 3")."""
 
 
 @dataclass(frozen=True)
@@ -66,6 +71,9 @@ class Interpretation:
     """Set when the reading is not sure enough to apply: ``tree`` is then the unchanged plan."""
     refusal: Refusal | None = None
     """Set when the request is out of scope: ``tree`` is then the unchanged plan."""
+    as_said: bool = False
+    """Every pouring angle the edits set was stated by the person (in degrees, or as another step's):
+    a plan check reports its predicted problems instead of asking (``Proposal.as_said``)."""
 
     @property
     def understood(self) -> bool:
@@ -89,15 +97,31 @@ class InterpreterBackend:
         catalog: Catalog,
         history: Sequence[str] = (),
         focus: Focus | None = None,
+        predict: Predictor | None = None,
     ) -> Interpretation:
         """Interpret ``request`` on the semantic plan ``sem``. ``history`` is accepted for the
         common backend interface and not used: each request is read on its own, as in the paper,
         except for its references to the steps the previous applied request touched ("make it
-        slower", "that one", "the new step"), read against ``focus`` (the refiner's) when given."""
-        return self._read(sem, request, catalog, focus=focus)
+        slower", "that one", "the new step"), read against ``focus`` (the refiner's) when given.
+
+        ``predict`` (the refiner's plan check, on SemBTs) turns measured amounts into the plan
+        change the twin predicts gives them, and scales back a magnitude the reader chose that
+        would overflow the container (``amounts.py``)."""
+        result = self._read(sem, request, catalog, focus=focus, predict=predict)
+        if predict is None or not result.edits or result.question is not None or result.refusal is not None:
+            return result
+        stated = _STATED_ANGLE.search(normalize(request.lower())) is not None
+        fitted = None if stated else amounts.fit(result.edits, sem, catalog, predict)
+        if fitted is None:
+            return replace(result, as_said=stated)
+        checked = validate_tree(fitted.tree, catalog, previous=sem)
+        said = [d for d in result.descriptions if d not in fitted.first]  # spelling, references, strategy
+        return replace(result, edits=fitted.edits, tree=checked.tree,
+                       descriptions=(*said, *fitted.applied, fitted.description),
+                       repairs=tuple(dict.fromkeys((*result.repairs, *checked.repairs))))
 
     def _read(self, sem: BehaviorTree, request: str, catalog: Catalog, node: int | None = None,
-              focus: Focus | None = None) -> Interpretation:
+              focus: Focus | None = None, predict: Predictor | None = None) -> Interpretation:
         """``refine``, on trajectory ``node`` when given (the alternatives of a question about
         which trajectory), else on the trajectory the request's words choose (``families.route``);
         a request whose words choose no trajectory of several refers to the focus's, if any."""
@@ -150,6 +174,14 @@ class InterpreterBackend:
             return Interpretation((), sem, (), (), (), refusal=refused)  # "put it back in the bucket": no bucket
         if placed is not None:
             state.apply(placed)
+            return self._result(sem, state, catalog)
+        wanted = amounts.read_measured(normal) if fam is pouring.FAMILY and predict is not None else None
+        if wanted is not None and predict is not None:
+            reached = amounts.reach(wanted, state.tree, catalog, state.node, predict)
+            if isinstance(reached, Question):
+                return Interpretation((), sem, tuple(state.descriptions), (), (), question=reached)
+            state.apply(*reached.edits)
+            state.descriptions.append(reached.description)
             return self._result(sem, state, catalog)
         measured = pouring.measured_amount(normal) if fam is pouring.FAMILY else None
         if measured is not None:
