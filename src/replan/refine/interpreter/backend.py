@@ -30,10 +30,10 @@ from replan.semantic import validate_tree
 from ..backend import Focus, Question, Refusal
 from ..check import Predictor
 from ..edits import EditOp, Insert, ReplaceRange
-from . import amounts, canonical, cleaning, conditions, explicit, placing, pouring, references, spelling
+from . import amounts, canonical, cleaning, conditions, explicit, phases, placing, pouring, references, spelling
 from .coverage import Coverage, coverage
 from .families import Route, TaskFamily, family_of, route
-from .grammar import parse_clause
+from .grammar import StepRef, parse_clause
 from .planner import ClausePlanner
 from .scope import PLACING, condition, refusal, scope_of, unknown_action
 from .state import PlanState
@@ -55,6 +55,17 @@ _STATED_ANGLE = re.compile(r"-?\d+(?:\.\d+)? ?(?:deg|degrees?|°)\b|\b(?:to|at|b
                            r"\b(?:as (?:much|far|deep|steep|steeply) as|same (?:tilt|angle) as)\b")
 """A request that states the pouring angle it wants: in degrees, a negative angle alone ("tilt it to
 -100"), or as another step's ("as much as step 3")."""
+_IT_OBJECT = re.compile(r"\b(make|makes|tilt|tip|move|set|turn|rotate|slow|speed|lower|raise|put|have|get|let) it\b"
+                        r"(?! (?:is|was|does|did)\b)")
+"""'it' as the object of a verb, in a clause that names no step of its own: the steps the clause
+before it named ("tilt step 3 further and make it quicker": step 3 quicker)."""
+
+
+def _steps_said(refs: tuple[StepRef, ...]) -> str:
+    """Step references said again in words (index and range references only)."""
+    return " and ".join(f"step {r.start}" if r.kind == "index" else
+                        f"steps {r.start} to {r.end}" if r.end is not None else f"steps {r.start} to the last step"
+                        for r in refs)
 
 
 @dataclass(frozen=True)
@@ -207,8 +218,15 @@ class InterpreterBackend:
         n0 = state.n
         normal, relative = references.resolve_normal(normal, state.labels, points, objects)
         state.descriptions.extend(r.describe() for r in relative)
+        normal, phased = phases.resolve(normal, state.labels, normalize(state.traj.reference))  # "the way back"
+        state.descriptions.extend(r.describe() for r in phased)
+        named: tuple[StepRef, ...] = ()
         for clause_text in clauses_of(normal, points, lambda said: self._complement(said, state, n0)):
             clause = parse_clause(clause_text, state.lex)
+            if named and not clause.steps and not clause.targets and _IT_OBJECT.search(clause_text):
+                clause_text = _IT_OBJECT.sub(rf"\1 {_steps_said(named)}", clause_text)
+                clause = parse_clause(clause_text, state.lex)  # "tilt step 3 further and make it quicker"
+            named = tuple(r for r in clause.steps if r.kind in ("index", "range")) or named
             before = len(state.edits)
             clause = planner.clause(clause)
             amount = pouring.is_pouring(state.labels) and pouring.read_amount(clause.text, state.traj.object) \

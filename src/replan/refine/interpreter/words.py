@@ -92,7 +92,8 @@ SLOWER = (r"\b(?:(?:2 times|twice) as slow(?:ly)?|half (?:the )?speed|slower|slo
           r"too hasty)\b")
 FASTER = (r"\b(?:(?:2 times|twice) as fast|double (?:the )?speed|faster|quicker|quickly|more quickly|speed(?: it)? up|"
           r"hurry(?: up)?|less time|more speed|rapidly|fast|increase (?:the )?speed|too slow(?:ly)?|shorter|sooner|"
-          r"takes? ages|takes? forever|takes? too long)\b")
+          r"takes? ages|takes? forever|takes? too long|drag(?:s|ging)?(?: on)?(?: forever)?|"
+          r"(?:lasts|goes on) forever)\b")
 TOTAL = r"\b(?:in total|total|overall|altogether|all together|the whole (?:motion|movement|thing|trajectory|plan))\b"
 
 _LEVEL = "|".join(STIFFNESS_WORDS)

@@ -1,0 +1,106 @@
+"""Descriptions of a motion's phases and positions, resolved to the steps they name.
+
+People complain about a part of the motion by what it does, not by its number: "it takes forever
+to get to the glass", "the last move back to the start should take four seconds", "the tilting
+part is too fast", "the middle two steps should be faster". A duration or speed said about such a
+phase applies to its steps only, so the description is replaced by those steps before the clause
+grammar reads the request (like the definite descriptions of ``references.py``):
+
+- the *approach* ("getting to the glass", "going over to the glass", "the way to the glass",
+  "reaching the glass"): the steps before the first pouring pose of a pouring plan, when the plan
+  starts untilted above its reference object; the object named must be the plan's reference;
+- the *way back* ("the last move back to the start", "the trip back", "the swing back"): the steps
+  after the last pouring pose, when the plan ends untilted (the tilt back);
+- the *tilting* ("the tilting part", "the tipping"): the pouring poses ("the pouring part" is left to
+  the pouring module: repeated, it is the whole pour with its tilt back);
+- the *middle* ("the middle step", "the middle two steps", "the 2 middle steps"): the centred run
+  of that many steps, when it is unique (4 steps have middle two, no middle one; that asks).
+
+A phase the plan does not have is left as said (the coverage of the clause then asks about it).
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable
+
+from replan.bt import SemanticLabel
+
+from . import pouring
+from .references import Resolved, steps_text
+
+_TO_VERB = (r"(?:get|gets|getting|go|goes|going|reach|reaches|reaching|come|comes|coming|travel\w*|head|heads|"
+            r"heading|make it|makes it|making it)")
+_MOTION_NOUN = r"(?:way|trip|move|movement|motion|path|journey|ride|travel|swing|transfer)"
+_BACK_NOUN = r"(?:move|movement|motion|trip|way|swing|ride|journey|return|tilt|travel)"
+_START = r"(?: to (?:the )?(?:start|beginning|starting (?:point|position|pose)|start (?:position|pose)|rest|upright))?"
+_MIDDLE_COUNT = {"2": 2, "two": 2, "3": 3, "three": 3, "1": 1, "one": 1}
+_MIDDLE = re.compile(r"\bthe (?:(?P<n1>2|two|3|three|1|one) )?middle (?:(?P<n2>2|two|3|three|1|one) )?"
+                     r"(?P<noun>steps|step|poses|pose|ones|one|moves|move|points|point)\b")
+
+
+def _approach(labels: list[SemanticLabel]) -> list[int]:
+    """The steps before the first pouring pose, when the plan starts untilted above."""
+    ph = pouring.phases(labels)
+    if not ph or ph[0][0] < 2 or labels[0].vertical != "above" or abs(labels[0].angle_deg) >= pouring.MIN_POUR_DEG:
+        return []
+    return list(range(1, ph[0][0]))
+
+
+def _way_back(labels: list[SemanticLabel]) -> list[int]:
+    """The steps after the last pouring pose, when the last step is untilted."""
+    ph = pouring.phases(labels)
+    if not ph or ph[-1][-1] >= len(labels) or abs(labels[-1].angle_deg) >= pouring.MIN_POUR_DEG:
+        return []
+    return list(range(ph[-1][-1] + 1, len(labels) + 1))
+
+
+def _middle(n: int, count: int) -> list[int]:
+    if count >= n or (n - count) % 2:
+        return []
+    first = (n - count) // 2 + 1
+    return list(range(first, first + count))
+
+
+def resolve(normal: str, labels: list[SemanticLabel], reference: str) -> tuple[str, tuple[Resolved, ...]]:
+    """``normal`` (a normalised request) with the phase descriptions that the plan ``labels`` (a
+    trajectory over ``reference``) has replaced by their steps."""
+    found: list[Resolved] = []
+    out = normal
+
+    def named(steps: list[int], lead: str = "") -> Callable[[re.Match[str]], str]:
+        def sub(m: re.Match[str]) -> str:
+            found.append(Resolved(m.group(0).strip(), tuple(steps)))
+            return f"{lead}{steps_text(steps)}"
+        return sub
+
+    if pouring.is_pouring(labels):
+        obj = rf"(?:the |your |that |this )?{re.escape(reference)}\b"
+        approach = _approach(labels)
+        if approach:
+            out = re.sub(rf"\b(?:the )?{_MOTION_NOUN} (?:over |up )?(?:to|towards?) {obj}", named(approach), out)
+            out = re.sub(rf"\b(?:to |when |while |on the way to )?{_TO_VERB}(?: it| the \w+)?(?: over| up| there)?"
+                         rf" (?:to|towards?) {obj}|\b(?:to |when |while )?(?:reach|reaches|reaching) {obj}",
+                         named(approach, " at "), out)
+        back = _way_back(labels)
+        if back:
+            out = re.sub(rf"\bthe (?:last |final )?{_BACK_NOUN} back{_START}\b", named(back), out)
+        tilts = [i for p in pouring.phases(labels) for i in p]
+        out = re.sub(r"\bthe (?:tilting|tipping) (?:part|phase|bit|motion|movement|section)\b|"
+                     r"\bthe (?:tilting|tipping)\b(?! (?:steps?|poses?|back|of|\d))", named(tilts), out)
+
+    def middle(m: re.Match[str]) -> str:
+        said = m.group("n1") or m.group("n2")
+        plural = m.group("noun").endswith("s")
+        count = _MIDDLE_COUNT[said] if said else (1 if not plural else 0)
+        steps = _middle(len(labels), count) if count else []
+        if not steps:
+            return m.group(0)
+        found.append(Resolved(m.group(0), tuple(steps)))
+        return steps_text(steps)
+
+    out = _MIDDLE.sub(middle, out)
+    return re.sub(r"\s+", " ", out).strip(), tuple(found)
+
+
+__all__ = ["resolve"]
