@@ -71,6 +71,34 @@ def bench_interpreter(n_poses: int = 50, repeat: int = 30) -> list[tuple[str, fl
     return out
 
 
+PLAN_CHECK_REQUESTS = ("pour a bit more", "tilt step 3 further", "pour 100 ml", "make step 2 slower")
+
+
+def bench_plan_check(repeat: int = 3) -> list[tuple[str, str, float, float]]:
+    """(plan, request, seconds with the twin's plan check, seconds without) of one refinement through
+    the :class:`~replan.refine.refiner.Refiner` on the two pouring plans. The check starts cold each
+    time (a fresh ``TwinCheck``: the current plan and every candidate are simulated); in a session
+    the current plan's run is cached from the request before. Not part of the 20 ms target, which
+    is the interpreter's iteration without a check (``bench_interpreter``)."""
+    from replan.examples import Example, example
+    from replan.pipeline.plan_check import TwinCheck
+    from replan.refine.backend import InterpreterAdapter
+    from replan.refine.refiner import Refiner
+
+    catalog = Catalog.builtin()
+    out = []
+    for name in ("pouring-correct", "pouring-vision"):
+        start = example(name, catalog)
+        for request in PLAN_CHECK_REQUESTS:
+            def run(check: bool, request: str = request, start: Example = start) -> None:
+                Refiner(InterpreterAdapter(), catalog, vision_exe=start.exe, vision_sem=start.sem,
+                        check=TwinCheck(catalog) if check else None).refine(start.sem, request)
+
+            run(True)  # warm the twin's model compilation
+            out.append((name, request, best_of(lambda: run(True), repeat), best_of(lambda: run(False), repeat)))
+    return out
+
+
 # ----------------------------------------------------------------------------- answer size, edits vs xml
 
 Ops = list[dict[str, object]]
@@ -148,6 +176,10 @@ def main() -> list[Figure]:
     verdict = "PASS" if slowest < TARGET_S else "FAIL"
     print(f"slowest iteration {slowest * 1e3:.2f} ms (target under {TARGET_S * 1e3:.0f} ms: {verdict})")
     worst = bench_answer_size()
+    print("\nplan check: one refinement with the twin's prediction (cold: every plan simulated) vs without")
+    for name, request, with_check, without in bench_plan_check():
+        print(f"{name:16} {request:22} {with_check * 1e3:8.1f} ms with the check {without * 1e3:7.1f} ms without"
+              f" {with_check / without:6.1f} x")
     return [Figure("refine: slowest interpreter iteration, 50 poses", slowest * 1e3, TARGET_S * 1e3, "at most", "ms"),
             Figure("refine: edits-mode answer / XML answer", worst, 0.25, "at most")]
 
