@@ -141,7 +141,7 @@ class InterpreterBackend:
         if not sem.is_semantic:
             return Interpretation((), sem, (), ("the plan is numeric (an exeBT); encode it first",), ())
         text = request[:MAX_REQUEST_CHARS]
-        state = PlanState(sem, catalog)
+        state = PlanState(sem, catalog, checked=predict is not None)
         ips_of = {k: catalog.ip_names(t.reference) for k, (_, t) in enumerate(sem.trajectories(), start=1)}
         exact = canonical.parse(text, ips_of)
         if exact is not None:
@@ -411,6 +411,10 @@ class InterpreterBackend:
         if result.edits or (understood and not result.not_understood):
             return None
         unknown = tuple(dict.fromkeys(w for g in gaps for w in (*g.missed, *g.unknown)))
+        reasons = [n.split("': ", 1)[1] for n in result.not_understood if n.startswith("'") and "': " in n]
+        if reasons and not unknown:  # a clause that was read but cannot be done as said: say why
+            return Question(f"'{request.strip()[:200]}': {reasons[0]}. Did you mean one of these?", understood,
+                            tuple(result.not_understood), suggestions)
         vague = _VAGUE.search(normal) is not None
         what = "what should change" if vague or not unknown else f"what {', '.join(repr(w) for w in unknown)} means"
         return Question(f"I do not know {what} in '{request.strip()[:200]}'. Did you mean one of these?",

@@ -107,7 +107,7 @@ class ClausePlanner(ExplicitEdits):
             if req is not None and req.limit and self.amount_done:
                 s.descriptions.append(f"'{c.text}': kept as a bound on the amount (the twin checks overflow)")
                 return
-            if req is not None and req.mode == "tilt" and re.search(
+            if req is not None and req.mode == "tilt" and not s.checked and re.search(
                     r"\bso(?: that)? (?:more|much|a lot|enough|it|the \w+)\b|\bto (?:get|pour) more\b", c.text):
                 raise UnresolvedError(  # the means said ("tilt further") and the goal ("so more comes out")
                     "tilting further is said as the way to pour more, but a deeper tilt pours faster and can "

@@ -88,15 +88,18 @@ _WEAK: list[tuple[str, int]] = [
 """Fill words name the action ("fill the glass with less water"): they decide only when no
 comparative or complaint does."""
 _FIXED: list[tuple[str, int]] = [
-    (r"\b(?:too much|too full|so much|that much|overflow\w*|overfill\w*|spill\w*|flood\w*|over the top)\b", -1),
+    (r"\b(?:too much|too full|so much|that much|overflow\w*|overfill\w*|spill\w*|flood\w*|over the top|"
+     r"all over (?:the |my |your )?(?:table|place))\b", -1),
     (_FOCUS, +1),
-    (r"\b(?:too little|too empty|not enough|barely|almost empty|half empty|still empty|is empty|"
+    (r"\b(?:too little|too empty|not enough|barely|(?:hardly|scarcely) (?:a|any)|almost empty|half empty|"
+     r"still empty|is empty|"
      r"nearly empty|insufficient)\b", +1),
     (r"\b(?:tilt\w*|tip\w*|lean\w*|incline\w*) (?:\w+ ){0,2}?(?:too|so|that) (?:far|much|deep|steep)\b", -1),
     (r"\b(?:never|not|does not|do not|did not) (?:\w+ ){0,3}?(?:far|deep|long|much) enough\b"
      r"|\b(?:still|some|lots of|a lot of|too much) water (?:is )?(?:left|remaining|in the \w+)\b", +1),
 ]
-_SMALL = (r"\b(?:a little|a bit|a splash|a drop|a sip|a small amount|just a little|only a little|a dash)\b"
+_SMALL = (r"\b(?:a little|a bit|a splash|a drop|a sip|a small amount|just a little|only a little|a dash|a mouthful|"
+          r"a gulp|a swallow|a dribble|a trickle)\b"
           r"(?! (?:more|less|slower|faster|quicker|gentler|softer|harder|further|farther|longer|shorter|higher|"
           r"lower|deeper|steeper|\w+ly|slow|fast|quick|too)\b)")
 """A small amount of water; "a bit" before a comparative or an adverb is its degree ("a bit slower",
@@ -133,6 +136,9 @@ class AmountRequest:
     limit: bool = False
     """Only a negated full/overflow word ("but do not overflow it"): a bound on an amount asked
     elsewhere in the request, not an amount of its own."""
+    until: bool = False
+    """Emptying said as an event to pour until ("keep tilting until the jug is empty"): the plan
+    cannot sense it, so it is asked about when the jug holds more than the glass."""
 
 
 _VOLUME = (r"\b\d+(?:\.\d+)? ?(?:ml|millilit\w*|cl|centilit\w*|dl|l|lit(?:er|re)s?|oz|ounces?|cups?)\b"
@@ -152,8 +158,9 @@ def read_amount(text: str, manipulated: str) -> AmountRequest | None:
     """What a clause asks of the poured amount, or None when it says nothing about it."""
     s = f" {text} "
     obj = re.escape(manipulated)
-    if re.search(_EMPTY.format(obj=obj), s):
-        return AmountRequest("empty", "normal", "angle")
+    empty = re.search(_EMPTY.format(obj=obj), s)
+    if empty:
+        return AmountRequest("empty", "normal", "angle", until=empty.group(0).startswith("until"))
     if re.search(_GOAL_FULL, s) and not re.search(r"\b(?:half|quarter|third|not|never)\b", s):
         return AmountRequest("more", "strong", "angle")  # "until it is nearly overflowing": a goal, not a limit
     if re.search(_STATE, s) and not re.search(_FOCUS, s):
@@ -199,7 +206,8 @@ def read_amount(text: str, manipulated: str) -> AmountRequest | None:
     if total > 0 and re.search(_FULL, s) and not negations:
         strength = "strong"
     limit = bool(negations) and total < 0 and re.search(
-        r"\b(?:overflow\w*|overfill\w*|spill\w*|brim|the top|full|flood\w*)\b", s) is not None and not re.search(
+        r"\b(?:overflow\w*|overfill\w*|spill\w*|brim|the top|full|flood\w*|all over)\b", s) is not None and \
+        not re.search(
         r"\b(?:less|fewer|smaller|more|lower)\b", s)
     return AmountRequest("more" if total > 0 else "less", strength, mode, limit=limit)
 
@@ -246,6 +254,10 @@ def plan_amount(req: AmountRequest, labels: list[SemanticLabel], node: int, jug:
         return [Insert(node=node, position=deepest + 1, labels=[d.to_text()], durations_s=[seconds])], why
 
     if req.amount == "empty":
+        if req.until and jug.fill_l is not None and glass.capacity_l is not None and jug.fill_l > glass.capacity_l:
+            return [], (f"the {jug.name} holds {jug.fill_l:g} l but the {glass.name} only {glass.capacity_l:g} l, and "
+                        f"the plan cannot sense when the {jug.name} is empty: say how much to pour (e.g. 'fill the "
+                        f"{glass.name}' or 'pour about 250 ml')")
         if jug.fill_l is not None and glass.capacity_l is not None and jug.fill_l > glass.capacity_l:
             return hold(FILL_HOLD_S, f"the {jug.name} holds {jug.fill_l:g} l but the {glass.name} only "
                                      f"{glass.capacity_l:g} l: pour until the {glass.name} is full (hold the "

@@ -47,6 +47,9 @@ class PlanState:
     not_understood: list[str] = field(default_factory=list)
     routes: tuple[Route, ...] = ()
     """The trajectories as the router sees them (set by the backend on a plan with several)."""
+    checked: bool = False
+    """A plan check (the twin) will see the result: a magnitude the reader chooses is then kept
+    within the glass (``amounts.fit``), so a deeper tilt asked as the way to pour more is safe."""
     _lexicons: dict[int, Lexicon] = field(default_factory=dict)
     _labels: list[SemanticLabel] = field(default_factory=list)
     _labels_of: BehaviorTree | None = None

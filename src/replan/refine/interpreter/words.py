@@ -82,7 +82,8 @@ ACTIONS: dict[str, str] = {
                  r"|\bput (?:it|the \w+) (?:back )?upright\b|\breturn(?:s|ing)? (?:it |the \w+ )?upright\b"
                  r"|\b(?:un ?tilt|level it)\b",
     "pour": r"\b(?:pour\w*|water|fill\w*|full\w*|empty\w*|drink\w*|thirsty|liquid|spill\w*|overflow\w*|"
-            r"room|space|brim|sip|dispense|serve|splash|drop|level|amount|quantity|volume|top it up|top up)\b",
+            r"room|space|brim|sip|dispense|serve|splash|drop|level|amount|quantity|volume|top it up|top up|"
+            r"mouthfuls?|gulps?|swallows?|dribble|trickle|dash|drizzle)\b",
     "touch_task": r"\b(?:touch|touches|touching|contact|press|pressing)\b",
 }
 
