@@ -39,7 +39,7 @@ from replan.catalog import Catalog, pour_onset_deg
 from ..backend import Question
 from ..check import Prediction, Predictor, fitting_ml, new_problems
 from ..edits import EditOp, Insert, SetLabel
-from .pouring import MIN_POUR_DEG, phases, pour_sign
+from .pouring import MIN_POUR_DEG, VOLUME_UNITS_ML, phases, pour_sign
 from .state import PlanState
 
 MAX_HOLD_S = 8.0
@@ -55,9 +55,9 @@ FIT_SPILL_ML = 1.0
 """:func:`fit` keeps what it scales back within this much more spill than the plan had [ml] (a margin
 below the refiner's question threshold, ``SPILL_TOLERANCE_ML``)."""
 
-_UNIT_ML = {"ml": 1.0, "cl": 10.0, "dl": 100.0, "l": 1000.0, "oz": 29.5735}
-_UNITS = (r"(?P<unit>ml|millilit\w*|mls|cl|centilit\w*|dl|decilit\w*|l|lit(?:er|re)s?|oz|ounces?|fl oz)")
-_FRACTIONS = {"half": 0.5, "a half": 0.5, "1/2": 0.5, "a third": 1 / 3, "1/3": 1 / 3, "a 3nd": 1 / 3,
+_UNITS = "(?P<unit>" + "|".join(re.escape(u) for u in sorted(VOLUME_UNITS_ML, key=len, reverse=True)) + ")"
+_FRACTIONS = {"half": 0.5, "a half": 0.5, "1/2": 0.5, "a third": 1 / 3, "1/3": 1 / 3, "a 3nd": 1 / 3, "a 3rd": 1 / 3,
+              "2 3rds": 2 / 3, "a 4th": 0.25, "3 4ths": 0.75, "a 5th": 0.2,
               "a quarter": 0.25, "1/4": 0.25, "a 4nd": 0.25, "2 thirds": 2 / 3, "two thirds": 2 / 3,
               "3 quarters": 0.75, "three quarters": 0.75, "a fifth": 0.2, "a tenth": 0.1}
 _FRACTION = r"(?P<frac>" + "|".join(re.escape(k) for k in sorted(_FRACTIONS, key=len, reverse=True)) + ")"
@@ -85,10 +85,7 @@ class Measured:
 
 
 def _volume(m: re.Match[str]) -> float:
-    unit = m.group("unit")
-    key = "ml" if unit.startswith(("ml", "milli")) else "cl" if unit.startswith(("cl", "centi")) else \
-        "dl" if unit.startswith(("dl", "deci")) else "oz" if unit.startswith(("oz", "ounce", "fl")) else "l"
-    return float(m.group("n")) * _UNIT_ML[key]
+    return float(m.group("n")) * VOLUME_UNITS_ML[m.group("unit")]
 
 
 def read_measured(text: str) -> Measured | None:
@@ -103,6 +100,10 @@ def read_measured(text: str) -> Measured | None:
         sign = 0 if not direction else (1 if direction in ("more", "extra") else -1)
         ml = _volume(m)
         return Measured(m.group(0).strip(), "ml", sign * ml if sign else ml, delta=bool(sign), at_most=bound)
+    m = re.search(rf"\b{_FRACTION}(?: of)? (?:a |an )?{_UNITS}\b", s)
+    if m:  # "half a litre"
+        ml = _FRACTIONS[m.group("frac")] * VOLUME_UNITS_ML[m.group("unit")]
+        return Measured(m.group(0).strip(), "ml", ml, at_most=bound)
     m = re.search(rf"\b{_FRACTION}(?: of)? {_CONTAINER}", s)
     if m:
         return Measured(m.group(0).strip(), "capacity", _FRACTIONS[m.group("frac")], at_most=bound)

@@ -48,6 +48,13 @@ HOLD_S = {"slight": 0.5, "normal": 0.8, "strong": 1.25}
 FILL_HOLD_S = 1.25
 
 Amount = Literal["less", "more", "empty"]
+VOLUME_UNITS_ML = {"ml": 1.0, "mls": 1.0, "millilitre": 1.0, "millilitres": 1.0, "milliliter": 1.0, "milliliters": 1.0,
+                   "cl": 10.0, "centilitre": 10.0, "centilitres": 10.0, "centiliter": 10.0, "centiliters": 10.0,
+                   "dl": 100.0, "decilitre": 100.0, "decilitres": 100.0, "deciliter": 100.0, "deciliters": 100.0,
+                   "l": 1000.0, "litre": 1000.0, "litres": 1000.0, "liter": 1000.0, "liters": 1000.0,
+                   "oz": 29.5735, "ounce": 29.5735, "ounces": 29.5735, "fl oz": 29.5735}
+"""Volume units a measured amount may be said in, with their size in millilitres (the reader's
+vocabulary: a request that names one is not refused as naming an unknown thing)."""
 
 _INVERSE = r"(?:room|space|gap|air|margin|headroom|empty space)"
 _NOT_AMOUNT = (r"(?:slowly|quickly|gently|carefully|softly|smoothly|precisely|compliant|stiff|rigid|firmly|"
@@ -114,7 +121,7 @@ _TIME = (r"\b(?:longer|shorter|keep pouring|continue pouring|(?<!\d )more time(?
          r"earlier|hold|"
          r"holding|wait|seconds?|secs?)\b")
 _REPEAT = (r"\b(?:again|1 more time|another|a 2nd|a second|twice|2 times|repeat\w*|1 more pour|second pour|"
-           r"1 more round)\b")
+           r"1 more round|\d+ more (?:times|pours|rounds)|[3-9] times|thrice)\b")
 _TILT_MORE = (r"\b(?:tilt\w*|incline\w*|inclination|tip\w*|angle)(?: \w+){0,3} (?:more|further|deeper|lower|"
               r"steeper|higher)\b|\b(?:more|further|deeper|steeper|bigger|larger) (?:tilt\w*|inclin\w*|angle)\b")
 _HOLD = (r"\b(?:hold|holding|keep (?:it |the \w+ )?(?:tilted|there|pouring there)|stay (?:tilted|there)|"
@@ -136,6 +143,8 @@ class AmountRequest:
     limit: bool = False
     """Only a negated full/overflow word ("but do not overflow it"): a bound on an amount asked
     elsewhere in the request, not an amount of its own."""
+    again: int = 1
+    """For ``repeat``: how many more times the pour runs ("2 more times": 2, "3 times": 2)."""
     until: bool = False
     """Emptying said as an event to pour until ("keep tilting until the jug is empty"): the plan
     cannot sense it, so it is asked about when the jug holds more than the glass."""
@@ -197,8 +206,13 @@ def read_amount(text: str, manipulated: str) -> AmountRequest | None:
         return None
     strength = words.strength(s, strong_at) if strong_at is not None else "normal"
     mode: Literal["angle", "time", "repeat", "tilt"] = "angle"
+    again = 1
     if total > 0 and re.search(_REPEAT, s):
         mode = "repeat"
+        more = re.search(r"\b(\d+) more (?:times|pours|rounds)\b", s)
+        total_runs = re.search(r"\b([3-9]) times\b", s)
+        again = int(more.group(1)) if more else int(total_runs.group(1)) - 1 if total_runs else \
+            2 if "thrice" in s else 1
     elif re.search(_TIME, s):
         mode = "time"
     elif total > 0 and re.search(_TILT_MORE, s):
@@ -209,7 +223,7 @@ def read_amount(text: str, manipulated: str) -> AmountRequest | None:
         r"\b(?:overflow\w*|overfill\w*|spill\w*|brim|the top|full|flood\w*|all over)\b", s) is not None and \
         not re.search(
         r"\b(?:less|fewer|smaller|more|lower)\b", s)
-    return AmountRequest("more" if total > 0 else "less", strength, mode, limit=limit)
+    return AmountRequest("more" if total > 0 else "less", strength, mode, limit=limit, again=again)
 
 
 # ----------------------------------------------------------------------------- plan
@@ -289,8 +303,8 @@ def plan_amount(req: AmountRequest, labels: list[SemanticLabel], node: int, jug:
         end = last[-1] + 1 if last[-1] < n and labels[last[-1]].axis == "tilting" and \
             abs(labels[last[-1]].angle_deg) < MIN_POUR_DEG else last[-1]
         whole = last[0] <= 2 and end == n  # the pour is the whole trajectory: a Repeat around it
-        return [repetition.repeat(node, last[0], end, 1, tree=tree, whole=whole)], \
-            "pour more: repeat the pouring sequence"
+        return [repetition.repeat(node, last[0], end, req.again, tree=tree, whole=whole)], \
+            f"pour more: repeat the pouring sequence{f' {req.again} more times' if req.again > 1 else ''}"
     if req.mode == "tilt" and top < MAX_TILT_DEG:
         deeper = min(top + STEP_DEG[req.strength], MAX_TILT_DEG)
         label = replace(d, axis="tilting", angle_deg=sign * deeper).to_text()

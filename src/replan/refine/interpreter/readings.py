@@ -251,18 +251,28 @@ def _intensified_complaint(c: Clause) -> Clause:
     return replace(c, scale=round(1 / 1.5, 3) if m.group(1) == "slow" else 1.5, speed_complaint=True)
 
 
-_DEEPER = re.compile(r"\b(?:tilt\w*|tip\w*|lean\w*|incline\w*|go|goes|pour\w*)(?: \w+){0,3}? (?:further|farther|more|"
+_DEEPER = re.compile(r"\b(?:tilt\w*|tip\w*|lean\w*|incline\w*|go|goes|pour\w*)(?: \w+){0,4}? (?:further|farther|more|"
                      r"deeper|steeper)\b|\b(?:further|farther|deeper|steeper|more) (?:tilt\w*|inclin\w*)\b")
+
+
+_SHALLOWER = re.compile(r"\b(?:tilt\w*|tip\w*|lean\w*|incline\w*)(?: \w+){0,4}? (?:less|not as (?:far|much)|"
+                        r"shallower)\b(?! water| liquid)")
 
 
 def _deeper(c: Clause, s: PlanState) -> Clause:
     """'tilt step 3 further', 'the second tilt should go further': a named pouring pose tilted by
-    the pouring module's default step more, in the plan's pouring direction."""
+    the pouring module's default step more, in the plan's pouring direction; 'tilt step 3 a bit
+    less' by that step less (towards upright)."""
     if not c.steps or c.angle is not None or not pouring.is_pouring(s.labels):
         return c
     m = _DEEPER.search(c.text)
     if m is None:
-        return c
+        m = _SHALLOWER.search(c.text)
+        if m is None:
+            return c
+        strength = words.strength(f" {c.text} ", m.start() + len(m.group(0)) - len(m.group(0).split()[-1]) + 1)
+        step = pouring.STEP_DEG[strength] if strength != "normal" else pouring.STEP_DEG["slight"]
+        return replace(c, angle=Angle(-step * pouring.pour_sign(s.labels), True, "tilting"))
     strength = words.strength(f" {c.text} ", m.start() + len(m.group(0)) - len(m.group(0).split()[-1]) + 1)
     step = pouring.STEP_DEG[strength] if strength != "normal" else pouring.STEP_DEG["slight"]
     return replace(c, angle=Angle(step * pouring.pour_sign(s.labels), True, "tilting"))

@@ -1,0 +1,217 @@
+"""Pouring, round-3 preparation: physical consequences checked before applying, measured amounts,
+and the timing scope of motion phases, on sentences of our own (not the eval's).
+
+Ground truth: the amount or step the sentence names, and the twin's own measurement of the plan
+that was applied (``replan.sim.verify``), as the evaluation judges it.
+"""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from replan.bt import BehaviorTree, SemanticLabel
+from replan.catalog import Catalog
+from replan.examples import example
+from replan.pipeline.plan_check import TwinCheck, plan_check_for
+from replan.refine.backend import InterpreterAdapter, OutcomeKind
+from replan.refine.chat_backend import ScriptedBackend
+from replan.refine.check import ANYWAY, Prediction, ProblemKind, new_problems, split_anyway
+from replan.refine.refiner import Refiner
+from replan.semantic import decode
+from replan.sim import verify
+
+CATALOG = Catalog.builtin()
+START = example("pouring-correct", CATALOG)
+GLASS_ML = 1000 * CATALOG.get("glass").capacity_l
+
+
+def _refiner(check: bool = True, backend=None) -> Refiner:
+    return Refiner(backend or InterpreterAdapter(), CATALOG, vision_exe=START.exe, vision_sem=START.sem,
+                   check=plan_check_for(START.exe, CATALOG) if check else None)
+
+
+def _measure(sem: BehaviorTree):
+    return verify(decode(sem, START.exe, CATALOG, vision_sem=START.sem), CATALOG).metrics
+
+
+def _labels(tree: BehaviorTree) -> list[SemanticLabel]:
+    return [w.target for w in tree.trajectories()[0][1].waypoints]
+
+
+def _durations(tree: BehaviorTree) -> list[float]:
+    return [w.duration_s for w in tree.trajectories()[0][1].waypoints]
+
+
+START_ML = _measure(START.sem).poured_ml
+
+
+# ----------------------------------------------------------------------------- the check's surface
+
+
+def _p(poured: float, spilled: float) -> Prediction:
+    return Prediction(poured, spilled, 300.0, "glass")
+
+
+def test_a_new_spill_is_a_problem_and_a_spill_already_there_only_grows():
+    assert new_problems(_p(175, 0), _p(200, 3)) == ()  # within the tolerance
+    (spill,) = new_problems(_p(175, 0), _p(300, 70))
+    assert spill.kind is ProblemKind.SPILL and "70 ml" in spill.text and "300 ml" in spill.text
+    (more,) = new_problems(_p(300, 60), _p(300, 120))
+    assert more.kind is ProblemKind.MORE_SPILL
+    assert new_problems(None, None) == ()
+
+
+@pytest.mark.parametrize(("said", "kept", "anyway"), [
+    (f"pour it again {ANYWAY}", "pour it again", True),
+    ("repeat the pour, anyway", "repeat the pour", True),
+    ("pour more", "pour more", False),
+    ("anyway", "anyway", False),
+])
+def test_apply_anyway_is_read_off_the_request(said, kept, anyway):
+    assert split_anyway(said) == (kept, anyway)
+
+
+# ----------------------------------------------------------------------------- spills become questions
+
+
+@pytest.mark.parametrize("request_text", ["run the whole pour two more times", "pour it three times in a row"])
+def test_a_repetition_that_would_overflow_asks_and_apply_anyway_applies(request_text):
+    refiner = _refiner()
+    asked = refiner.refine(START.sem, request_text)
+    assert asked.kind is OutcomeKind.QUESTION and asked.tree == START.sem
+    assert "spill" in asked.question.text and f"{GLASS_ML:.0f} ml" in asked.question.text
+    anyway, safe = asked.question.alternatives
+    assert anyway.endswith(ANYWAY)
+    applied = refiner.refine(START.sem, anyway)
+    assert applied.success
+    m = _measure(applied.tree)
+    assert m.spilled_ml + m.overflow_ml > 5  # what was asked about is what the twin measures
+    fitted = refiner.refine(START.sem, safe)  # "pour about 270 ml": what the glass holds with a margin
+    assert fitted.success
+    m = _measure(fitted.tree)
+    assert m.spilled_ml + m.overflow_ml <= 5 and m.poured_ml > START_ML
+
+
+def test_without_a_check_the_same_request_applies_as_before():
+    assert _refiner(check=False).refine(START.sem, "run the whole pour two more times").success
+
+
+def test_a_model_backend_goes_through_the_same_check():
+    edits = json.dumps({"edits": [{"op": "repeat_nodes", "node": 1, "times": 3}]})
+    backend = ScriptedBackend([edits], mode="edits")
+    out = _refiner(backend=backend).refine(START.sem, "three times please")
+    assert out.kind is OutcomeKind.QUESTION and "spill" in out.question.text
+
+
+def test_an_angle_the_person_states_is_applied_with_the_twins_warning():
+    out = _refiner().refine(START.sem, "set the third step to minus 125 degrees")
+    assert out.success and _labels(out.tree)[2].angle_deg == -125
+    assert any(m.startswith("warning:") and "spill" in m for m in out.messages)
+
+
+@pytest.mark.parametrize("request_text", ["tip step 3 a bit further", "lean the deepest tilt further", "tilt it further so more water comes out"])
+def test_a_deeper_tilt_the_reader_chooses_is_kept_within_the_glass(request_text):
+    out = _refiner().refine(START.sem, request_text)
+    assert out.success, out.error
+    m = _measure(out.tree)
+    assert m.spilled_ml + m.overflow_ml <= 5
+    assert max(abs(l.angle_deg) for l in _labels(out.tree)) > 90
+    assert any("kept within what the glass holds" in d for d in out.messages)
+
+
+# ----------------------------------------------------------------------------- measured amounts
+
+
+@pytest.mark.parametrize(("request_text", "target_ml"), [
+    ("I'd like 130 ml", 130), ("pour roughly 60 millilitres", 60), ("make it a quarter of a glass", GLASS_ML / 4),
+    ("fill the glass two thirds of the way", 2 * GLASS_ML / 3), ("pour 25 ml more", START_ML + 25),
+    ("pour a fifth less", 0.8 * START_ML), ("reduce the water to half", START_ML / 2),
+    ("could I get 2.4 dl", 240),
+])
+def test_a_measured_amount_is_poured_within_ten_percent(request_text, target_ml):
+    out = _refiner().refine(START.sem, request_text)
+    assert out.success, out.error
+    m = _measure(out.tree)
+    assert abs(m.poured_ml - target_ml) <= max(10.0, 0.1 * target_ml) + 3.0  # the search's tolerance, judged anew
+    assert m.spilled_ml + m.overflow_ml <= 5
+    assert any("the twin predicts about" in d for d in out.messages)
+
+
+def test_more_than_the_glass_holds_asks_with_the_catalogs_capacity():
+    out = _refiner().refine(START.sem, "pour half a litre")
+    assert out.kind is OutcomeKind.QUESTION and f"{GLASS_ML:.0f} ml" in out.question.text
+    assert out.question.alternatives and "ml" in out.question.alternatives[0]
+
+
+def test_a_bound_already_met_changes_nothing_silently():
+    out = _refiner().refine(START.sem, "never pour more than 250 ml")
+    assert out.kind is OutcomeKind.QUESTION and "already pours" in out.question.text
+
+
+def test_without_the_twin_a_measured_amount_still_asks():
+    out = _refiner(check=False).refine(START.sem, "I'd like 130 ml")
+    assert out.kind is OutcomeKind.QUESTION and "130 ml" in out.question.text
+
+
+def test_the_check_is_not_made_for_a_plan_without_a_container():
+    assert plan_check_for(example("cleaning-user-study", CATALOG).exe, CATALOG) is None
+    assert isinstance(plan_check_for(START.exe, CATALOG), TwinCheck)
+
+
+# ----------------------------------------------------------------------------- emptying, complaints
+
+
+def test_pouring_until_the_jug_is_empty_asks_when_the_glass_is_smaller():
+    out = _refiner().refine(START.sem, "continue pouring until the jug is empty")
+    assert out.kind is OutcomeKind.QUESTION and "sense" in out.question.text
+
+
+@pytest.mark.parametrize("request_text", ["that's barely a gulp", "that was barely a mouthful of water"])
+def test_barely_a_mouthful_is_too_little(request_text):
+    out = _refiner().refine(START.sem, request_text)
+    assert out.success, out.error
+    assert _measure(out.tree).poured_ml > START_ML
+
+
+def test_do_not_spill_said_as_all_over_the_table_is_a_bound():
+    out = _refiner().refine(START.sem, "more water please, but not all over the table")
+    assert out.success, out.error
+    m = _measure(out.tree)
+    assert m.poured_ml > START_ML and m.spilled_ml + m.overflow_ml <= 5
+
+
+# ----------------------------------------------------------------------------- timing scope
+
+
+def _changed(before: BehaviorTree, after: BehaviorTree) -> list[int]:
+    a, b = before.trajectories()[0][1].waypoints, after.trajectories()[0][1].waypoints
+    return [i for i, (x, y) in enumerate(zip(a, b, strict=True), start=1) if x != y]
+
+
+@pytest.mark.parametrize(("request_text", "steps", "faster"), [
+    ("reaching the glass takes ages", [1], True),
+    ("going over to the glass is far too slow", [1], True),
+    ("the trip to the glass should be quicker", [1], True),
+    ("the swing back to the start should be slower", [4], False),
+    ("the final movement back is too quick", [4], False),
+    ("the 2 middle steps are too slow", [2, 3], True),
+    ("make the middle two poses slower", [2, 3], False),
+    ("the tilting part should be quicker", [2, 3], True),
+    ("the last step drags on", [4], True),
+    ("move step 3 to minus 80 degrees and make it quicker", [3], True),
+])
+def test_a_duration_said_about_a_phase_changes_that_phase_only(request_text, steps, faster):
+    out = _refiner(check=False).refine(START.sem, request_text)
+    assert out.success, out.error
+    assert _changed(START.sem, out.tree) == steps
+    old, new = _durations(START.sem), _durations(out.tree)
+    for k in steps:
+        if k != 3 or "80" not in request_text:
+            assert (new[k - 1] < old[k - 1]) == faster
+
+
+def test_the_middle_step_of_an_even_plan_is_not_guessed():
+    out = _refiner(check=False).refine(START.sem, "the middle step is too slow")
+    assert out.kind is not OutcomeKind.APPLIED or len(_changed(START.sem, out.tree)) != 1
