@@ -16,6 +16,8 @@ grammar reads the request (like the definite descriptions of ``references.py``):
 - the *middle* ("the middle step", "the middle two steps", "the 2 middle steps"): the centred run
   of that many steps, when it is unique (4 steps have middle two, no middle one; that asks).
 
+- a *new last step* ("add a fifth step" to a plan of four): a step added at the end.
+
 A phase the plan does not have is left as said (the coverage of the clause then asks about it).
 """
 
@@ -100,6 +102,13 @@ def resolve(normal: str, labels: list[SemanticLabel], reference: str) -> tuple[s
         return steps_text(steps)
 
     out = _MIDDLE.sub(middle, out)
+
+    def new_last(m: re.Match[str]) -> str:
+        if int(m.group(2)) != len(labels) + 1:
+            return m.group(0)
+        return f"{m.group(1)} a step" + ("" if re.search(r"\bat the end\b", out) else " at the end")
+
+    out = re.sub(r"\b((?:add|insert|append)\w*) an? (?:new |extra )?(?:step|pose|point) (\d+)\b", new_last, out)
     return re.sub(r"\s+", " ", out).strip(), tuple(found)
 
 

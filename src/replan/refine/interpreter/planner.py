@@ -129,6 +129,12 @@ class ClausePlanner(ExplicitEdits):
         if c.has("tilt_back") and not c.targets and not c.steps and pouring.is_pouring(labels):
             self._back_to_start(c)
             return
+        back = references.return_step(labels) if pouring.is_pouring(labels) else None
+        if c.has("tilt_back") and len(c.targets) == 1 and c.targets[0].ip and not c.steps and back is not None \
+                and c.targets[0].ip != labels[back - 1].ip and c.position is None:
+            s.apply(SetLabel(node=s.node, steps=[back], ip=c.targets[0].ip))  # "bring it back over the center"
+            s.descriptions.append(f"the way back (step {back}) ends over the {c.targets[0].ip}")
+            return
         if c.position is not None and c.position.kind == "at" and not re.search(ADD_VERB, c.text):
             c = replace(c, steps=(*c.steps, StepRef("index", c.position.step)), position=None)  # "at step 2"
         if not c.steps and not c.targets and s.cursor and re.search(_PRONOUN, c.text) and (
