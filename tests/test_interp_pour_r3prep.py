@@ -215,3 +215,47 @@ def test_a_duration_said_about_a_phase_changes_that_phase_only(request_text, ste
 def test_the_middle_step_of_an_even_plan_is_not_guessed():
     out = _refiner(check=False).refine(START.sem, "the middle step is too slow")
     assert out.kind is not OutcomeKind.APPLIED or len(_changed(START.sem, out.tree)) != 1
+
+
+# ----------------------------------------------------------------------------- more pouring constructions
+
+
+@pytest.mark.parametrize(("request_text", "deeper"), [
+    ("tilt step 3 a little less", False), ("tip the jug a bit less at the third step", False),
+    ("lean step 2 a bit further", True),
+])
+def test_a_bit_further_or_less_on_a_named_tilt_changes_that_tilt(request_text, deeper):
+    out = _refiner().refine(START.sem, request_text)
+    assert out.success, out.error
+    (k,) = _changed(START.sem, out.tree)
+    old, new = abs(_labels(START.sem)[k - 1].angle_deg), abs(_labels(out.tree)[k - 1].angle_deg)
+    assert (new > old) == deeper and new != old
+
+
+@pytest.mark.parametrize(("request_text", "runs"), [("pour it 2 more times", 3), ("do the pour 4 times", 4)])
+def test_a_repeated_pour_is_counted(request_text, runs):
+    out = _refiner(check=False).refine(START.sem, request_text)
+    assert out.success, out.error
+    assert any(f"repeat {runs} times" in m for m in out.messages)
+
+
+def test_the_way_back_over_another_point_changes_the_return_step():
+    out = _refiner().refine(START.sem, "when it has poured, take it back over the right rim instead of the left")
+    assert out.success, out.error
+    assert len(_labels(out.tree)) == 4 and _labels(out.tree)[3].ip == "right rim"
+    assert _changed(START.sem, out.tree) == [4]
+
+
+def test_adding_the_next_numbered_step_appends_it():
+    out = _refiner(check=False).refine(START.sem, "add a fifth pose above the center")
+    assert out.success, out.error
+    assert len(_labels(out.tree)) == 5 and _labels(out.tree)[4].ip == "center"
+
+
+@pytest.mark.parametrize("request_text", ["keep the tilts as they are and pour a little less",
+                                          "pour less, without changing the angles"])
+def test_less_with_the_angles_kept_pours_less_by_time(request_text):
+    out = _refiner().refine(START.sem, request_text)
+    assert out.success, out.error
+    assert [l.angle_deg for l in _labels(out.tree)] == [l.angle_deg for l in _labels(START.sem)]
+    assert _measure(out.tree).poured_ml < START_ML

@@ -159,6 +159,10 @@ class InterpreterBackend:
         text, resolved = references.resolve(text.lower(), state.labels)
         state.descriptions.extend(r.describe() for r in resolved)
         normal = normalize(text)
+        if fam is pouring.FAMILY:  # "leave the angles alone, just pour less": the amount by time only
+            normal, state.keep_angles = pouring.angles_kept(normal)
+            if state.keep_angles:
+                state.descriptions.append("the angles stay as they are")
         if which and focus is not None and node is None and len(which) == len(sem.trajectories()) and \
                 references.resolve_focus(normal, focus, len(state.tree.trajectories()[focus.trajectory - 1][1]
                                                             .waypoints)).resolved:

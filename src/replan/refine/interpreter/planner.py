@@ -115,6 +115,8 @@ class ClausePlanner(ExplicitEdits):
             if req is not None:
                 self.amount_done = True
                 self._timing_used = req.mode == "time" or c.duration_s is not None or c.delta_s is not None
+                if s.keep_angles and req.mode in ("angle", "tilt"):
+                    req = dataclasses.replace(req, mode="time")
                 if (c.duration_s or c.delta_s) and req.mode == "time":
                     req = dataclasses.replace(req, hold_s=c.duration_s or c.delta_s)
                 jug, glass = s.catalog.get(s.traj.object), s.catalog.get(s.traj.reference)

@@ -163,6 +163,19 @@ def measured_amount(text: str) -> str | None:
     return m.group(0).strip() if m else None
 
 
+_KEEP_ANGLES = re.compile(r"(?:^|,? ?(?:and |but )?)\b(?:(?:leave|keep) (?:the |all the |its |your )?(?:angles?|tilts?|"
+                         r"tilting|inclinations?)(?: \w+){0,2}? (?:alone|as (?:they are|it is|is)|unchanged|the same)|"
+                         r"(?:do not|never|without) (?:change|changing|touch|touching) (?:the |any )?(?:angles?|tilts?|"
+                         r"tilting|inclinations?))\b,?")
+
+
+def angles_kept(normal: str) -> tuple[str, bool]:
+    """``normal`` without a wish to keep the angles as they are ("leave the angles alone", "do not
+    change the tilt"), and whether it was there: the amount is then changed by time only."""
+    out, n = _KEEP_ANGLES.subn(" ", normal)
+    return (re.sub(r"\s+", " ", out).strip(" ,"), True) if n else (normal, False)
+
+
 def read_amount(text: str, manipulated: str) -> AmountRequest | None:
     """What a clause asks of the poured amount, or None when it says nothing about it."""
     s = f" {text} "
@@ -314,7 +327,7 @@ def plan_amount(req: AmountRequest, labels: list[SemanticLabel], node: int, jug:
     return hold(seconds, f"pour more: hold the deepest tilt ({top}°) {seconds:g} s longer")
 
 
-__all__ = ["CAN_DO", "FAMILY", "SUGGESTIONS", "AmountRequest", "is_pouring", "measured_amount", "phases",
+__all__ = ["CAN_DO", "FAMILY", "SUGGESTIONS", "AmountRequest", "angles_kept", "is_pouring", "measured_amount", "phases",
            "plan_amount", "read_amount"]
 
 CAN_DO = ("pour more or less water", "empty the jug (as far as the glass holds)", "tilt further or less",

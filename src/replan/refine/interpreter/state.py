@@ -47,6 +47,9 @@ class PlanState:
     not_understood: list[str] = field(default_factory=list)
     routes: tuple[Route, ...] = ()
     """The trajectories as the router sees them (set by the backend on a plan with several)."""
+    keep_angles: bool = False
+    """The request keeps the angles as they are ("leave the angles alone"): an amount is changed
+    by time only."""
     checked: bool = False
     """A plan check (the twin) will see the result: a magnitude the reader chooses is then kept
     within the glass (``amounts.fit``), so a deeper tilt asked as the way to pour more is safe."""
