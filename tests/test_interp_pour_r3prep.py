@@ -111,7 +111,8 @@ def test_an_angle_the_person_states_is_applied_with_the_twins_warning():
     assert any(m.startswith("warning:") and "spill" in m for m in out.messages)
 
 
-@pytest.mark.parametrize("request_text", ["tip step 3 a bit further", "lean the deepest tilt further", "tilt it further so more water comes out"])
+@pytest.mark.parametrize("request_text", ["tip step 3 a bit further", "lean the deepest tilt further",
+                                          "tilt it further so more water comes out"])
 def test_a_deeper_tilt_the_reader_chooses_is_kept_within_the_glass(request_text):
     out = _refiner().refine(START.sem, request_text)
     assert out.success, out.error

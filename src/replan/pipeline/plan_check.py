@@ -18,6 +18,10 @@ from replan.catalog import Catalog
 from replan.errors import ReplanError
 from replan.refine.check import Prediction
 
+TYPE_CHECKING = False  # the twin is imported when a plan is first checked
+if TYPE_CHECKING:
+    from replan.sim import Layout
+
 CACHE_PLANS = 256
 """Plans whose prediction is kept (a session revisits its versions; the evaluation its start plans)."""
 
@@ -35,10 +39,12 @@ def pouring_pair(plan: BehaviorTree, catalog: Catalog) -> tuple[str, str] | None
 
 
 class TwinCheck:
-    """:class:`~replan.refine.check.PlanCheck` by simulation in the twin (default limits and layout)."""
+    """:class:`~replan.refine.check.PlanCheck` by simulation in the twin (default limits; ``layout``
+    the twin's placement of the objects, default ``replan.sim.Layout()``, as ``replan verify``)."""
 
-    def __init__(self, catalog: Catalog) -> None:
+    def __init__(self, catalog: Catalog, layout: Layout | None = None) -> None:
         self.catalog = catalog
+        self.layout = layout
         self._cache: OrderedDict[str, Prediction | None] = OrderedDict()
 
     def predict(self, exe: BehaviorTree) -> Prediction | None:
@@ -51,10 +57,10 @@ class TwinCheck:
         if key in self._cache:
             self._cache.move_to_end(key)
             return self._cache[key]
-        from replan.sim import verify
+        from replan.sim import Layout, Limits, verify
 
         try:
-            m = verify(exe, self.catalog).metrics
+            m = verify(exe, self.catalog, Limits(), layout=self.layout or Layout()).metrics
         except ReplanError:
             found = None
         else:
@@ -67,10 +73,10 @@ class TwinCheck:
         return found
 
 
-def plan_check_for(plan: BehaviorTree, catalog: Catalog) -> TwinCheck | None:
+def plan_check_for(plan: BehaviorTree, catalog: Catalog, layout: Layout | None = None) -> TwinCheck | None:
     """The check for a refiner of ``plan``: the twin when the plan pours (a jug over a container of
     the catalog), else None (nothing the twin predicts would change a question)."""
-    return TwinCheck(catalog) if pouring_pair(plan, catalog) is not None else None
+    return TwinCheck(catalog, layout) if pouring_pair(plan, catalog) is not None else None
 
 
 __all__ = ["CACHE_PLANS", "TwinCheck", "plan_check_for", "pouring_pair"]

@@ -20,6 +20,8 @@ from replan.refine.refiner import RefineOutcome, Refiner
 from replan.semantic import encode
 from replan.sim import ExecutionTrace, Layout, Report, evaluate, simulate
 
+from .plan_check import plan_check_for
+
 ProgressFactory = Callable[[str], Callable[[str, float], None]]
 """Given a title, a callback (stage, fraction done) for a progress display."""
 
@@ -137,7 +139,8 @@ def run_task(
     layout = task_layout(task)
     before = _verify(exe0, catalog, layout)
     say("before", before[0])
-    refiner = Refiner(default_registry().create(backend), catalog, vision_exe=exe0, vision_sem=sem0)
+    refiner = Refiner(default_registry().create(backend), catalog, vision_exe=exe0, vision_sem=sem0,
+                      check=plan_check_for(exe0, catalog, layout))  # the check users get
     sem = sem0
     exe_n = exe0
     steps: list[Step] = []
