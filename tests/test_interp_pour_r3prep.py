@@ -260,3 +260,41 @@ def test_less_with_the_angles_kept_pours_less_by_time(request_text):
     assert out.success, out.error
     assert [l.angle_deg for l in _labels(out.tree)] == [l.angle_deg for l in _labels(START.sem)]
     assert _measure(out.tree).poured_ml < START_ML
+
+
+# ----------------------------------------------------------------------------- the CLI wiring
+
+
+@pytest.fixture
+def pour_dir(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setenv("REPLAN_SESSION_DB", str(tmp_path / "sessions.db"))
+    monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path / "config"))
+    from replan import bt
+
+    bt.dump(START.exe, tmp_path / "pour.exe.xml")
+    return tmp_path
+
+
+def test_replan_refine_asks_about_a_spill_and_writes_nothing(pour_dir, capsys):
+    from replan.cli.main import main
+
+    code = main(["refine", "pour.exe.xml", "-r", "pour it 2 more times", "-o", "out.xml"])
+    out = capsys.readouterr().out
+    assert code == 3 and "spill" in out and not (pour_dir / "out.xml").exists()
+    code = main(["refine", "pour.exe.xml", "-r", f"pour it 2 more times {ANYWAY}", "-o", "out.xml"])
+    assert code == 0 and (pour_dir / "out.xml").exists()
+
+
+def test_replan_chat_applies_the_answer_apply_anyway(pour_dir, capsys, monkeypatch):
+    import io
+
+    from replan.cli.main import main
+
+    monkeypatch.setattr("sys.stdin", io.StringIO("\n".join(["pour it 2 more times", "1", "quit"]) + "\n"))
+    assert main(["chat", "pour.exe.xml"]) == 0
+    out = capsys.readouterr().out
+    assert "spill" in out and f"applying: pour it 2 more times {ANYWAY}" in out
+    assert main(["session", "export", "1"]) == 0
+    reqs = json.loads(capsys.readouterr().out)["requests"]
+    assert [r["kind"] for r in reqs] == ["question", "applied"] and reqs[1]["answers"] == reqs[0]["id"]
