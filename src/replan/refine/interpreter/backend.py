@@ -199,10 +199,15 @@ class InterpreterBackend:
             state.descriptions.append(reached.description)
             return self._result(sem, state, catalog)
         measured = pouring.measured_amount(normal) if fam is pouring.FAMILY else None
+        if measured is not None and predict is not None:  # a cup of unknown size
+            return Interpretation((), sem, (), (), (), question=Question(
+                f"I do not know how much '{measured}' is: say it in ml or as a part of the glass ('half a "
+                "glass'). Pour less or more than now?", (), (measured,), ("pour less water", "pour more water")))
         if measured is not None:
             return Interpretation((), sem, (), (), (), question=Question(
-                f"I cannot pour a measured amount ('{measured}') yet: the plan knows how far and how long the "
-                "jug tilts, not how much flows. Pour less or more than now?", (), (measured,),
+                f"I cannot pour a measured amount ('{measured}') without the digital twin's prediction (it needs "
+                "the vision plan): the plan knows how far and how long the jug tilts, not how much flows. Pour "
+                "less or more than now?", (), (measured,),
                 ("pour less water", "pour more water")))
         if _REPAIR.match(normal) and not re.search(r"\bstep \d|\bsteps \d", normal) and re.search(
                 r"\b(?:it|that|this|that 1|this 1|the same)\b", normal):
