@@ -298,3 +298,23 @@ def test_replan_chat_applies_the_answer_apply_anyway(pour_dir, capsys, monkeypat
     assert main(["session", "export", "1"]) == 0
     reqs = json.loads(capsys.readouterr().out)["requests"]
     assert [r["kind"] for r in reqs] == ["question", "applied"] and reqs[1]["answers"] == reqs[0]["id"]
+
+
+def test_the_web_page_asks_about_a_spill_and_applies_apply_anyway(tmp_path):
+    from fastapi.testclient import TestClient
+
+    from replan.web import WebConfig, create_app
+
+    app = create_app(WebConfig(session_dir=tmp_path, backend="interpreter"))
+    with TestClient(app, base_url="http://127.0.0.1", client=("127.0.0.1", 50000),
+                    headers={"origin": "http://127.0.0.1"}) as c:
+        c.headers["x-replan-token"] = c.get("/api/info").json()["token"]
+        r = c.post("/api/sessions", json={"source": "example", "name": "pouring-correct"})
+        sid = r.json()["session"]["id"]
+        asked = c.post(f"/api/sessions/{sid}/refine", json={"request": "pour it 2 more times", "base_version": 0})
+        assert asked.status_code == 200, asked.text
+        assert asked.json()["kind"] == "question" and "spill" in asked.json()["question"]["text"]
+        anyway = asked.json()["question"]["alternatives"][0]
+        r = c.post(f"/api/sessions/{sid}/refine",
+                   json={"request": anyway, "base_version": 0, "answers": asked.json()["request_id"]})
+        assert r.status_code == 200 and r.json()["kind"] == "applied", r.text
