@@ -318,3 +318,32 @@ def test_the_web_page_asks_about_a_spill_and_applies_apply_anyway(tmp_path):
         r = c.post(f"/api/sessions/{sid}/refine",
                    json={"request": anyway, "base_version": 0, "answers": asked.json()["request_id"]})
         assert r.status_code == 200 and r.json()["kind"] == "applied", r.text
+
+
+@pytest.mark.parametrize(("request_text", "step", "angle"), [
+    ("step 2 should just be minus 70", 2, -70), ("put the third one at minus 85", 3, -85),
+    ("change step 2 to - 50", 2, -50),
+])
+def test_a_negative_number_alone_is_a_tilt_on_a_pouring_plan(request_text, step, angle):
+    out = _refiner(check=False).refine(START.sem, request_text)
+    assert out.success, out.error
+    assert _changed(START.sem, out.tree) == [step] and _labels(out.tree)[step - 1].angle_deg == angle
+
+
+def test_a_range_with_a_dash_is_still_a_range():
+    out = _refiner(check=False).refine(START.sem, "make steps 2 - 3 slower")
+    assert out.success, out.error
+    assert _changed(START.sem, out.tree) == [2, 3]
+
+
+@pytest.mark.parametrize("request_text", ["tip step 2 slowly until the water begins to flow",
+                                          "at the second step, lean it until it starts to drip"])
+def test_tilting_until_the_water_starts_is_tilting_just_past_the_onset(request_text):
+    from replan.catalog import pour_onset_deg
+
+    out = _refiner(check=False).refine(START.sem, request_text)
+    assert out.success, out.error
+    tilt = abs(_labels(out.tree)[1].angle_deg)
+    assert _changed(START.sem, out.tree) == [2]
+    assert pour_onset_deg(CATALOG.get("jug")) < tilt < abs(_labels(START.sem)[2].angle_deg)
+    assert _measure(out.tree).poured_ml > START_ML  # the water does start to flow there

@@ -163,6 +163,8 @@ class InterpreterBackend:
             normal, state.keep_angles = pouring.angles_kept(normal)
             if state.keep_angles:
                 state.descriptions.append("the angles stay as they are")
+            normal, read = pouring.angle_words(normal, state.labels, catalog.get(state.traj.object))
+            state.descriptions.extend(read)
         if which and focus is not None and node is None and len(which) == len(sem.trajectories()) and \
                 references.resolve_focus(normal, focus, len(state.tree.trajectories()[focus.trajectory - 1][1]
                                                             .waypoints)).resolved:

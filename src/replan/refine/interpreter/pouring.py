@@ -28,6 +28,7 @@ The hold times were chosen by running the plans in the digital twin (docs/interp
 
 from __future__ import annotations
 
+import math
 import re
 from dataclasses import dataclass, replace
 from typing import Literal
@@ -174,6 +175,40 @@ def angles_kept(normal: str) -> tuple[str, bool]:
     change the tilt"), and whether it was there: the amount is then changed by time only."""
     out, n = _KEEP_ANGLES.subn(" ", normal)
     return (re.sub(r"\s+", " ", out).strip(" ,"), True) if n else (normal, False)
+
+
+_BARE_ANGLE = re.compile(r"(?:(?<=\d )|(?<![\w.-]))- ?(\d+)\b(?!\.\d| ?(?:deg|degrees?|°|s|secs?|seconds?|ml|"
+                         r"millilit\w*|cl|dl|l|%|percent|times?|steps?|mm|cm|m)\b)")
+_ONSET_GOAL = re.compile(r"\b(?:keep |continue |go on )?(?:tilt|tip|lean|inclin)\w*(?P<obj> (?:the|your|my) \w+| it|"
+                         r" step \d+)?"
+                         r"(?: (?:bit by bit|little by little|slowly|gradually|gently|carefully))? until (?:the )?"
+                         r"(?:water|liquid|it|stream)(?: just)? (?:starts?|begins?)(?: to)? (?:run|flow|pour|come|"
+                         r"drip|trickle)\w*(?: out)?\b")
+
+
+def angle_words(normal: str, labels: list[SemanticLabel], jug: ObjectSpec) -> tuple[str, tuple[str, ...]]:
+    """``normal`` with the tilts a pouring request names without degrees said in degrees, and what
+    was read: a negative number alone is a tilt ("make step 3 minus 80": the pouring direction is a
+    negative tilt, and no duration or count is negative); tilting "until the water starts to run"
+    is tilting just past the jug's pour onset (the catalog's, ``pour_onset_deg`` + 2.5°)."""
+    read: list[str] = []
+    out = normal
+    if is_pouring(labels) and not re.search(r"\b(?:deg|degrees?)\b|°", out):
+        def bare(m: re.Match[str]) -> str:
+            if out[:m.start()].rstrip()[-1:].isdigit() and int(m.group(1)) <= len(labels):
+                return m.group(0)  # "steps 2 - 4": a range
+            read.append(f"read '{m.group(0).strip()}' as -{m.group(1)}°")
+            return f"-{m.group(1)} deg"
+
+        out = _BARE_ANGLE.sub(bare, out)
+    goal = _ONSET_GOAL.search(out)
+    if goal and is_pouring(labels):
+        angle = pour_sign(labels) * math.ceil(pour_onset_deg(jug) + 2.5)
+        read.append(f"read '{goal.group(0)}' as tilting to {angle}° (the water starts to flow at about "
+                    f"{pour_onset_deg(jug):.0f}°)")
+        step = goal.group("obj") if (goal.group("obj") or "").startswith(" step") else ""
+        out = out[:goal.start()] + f"tilt{step} to {angle} deg" + out[goal.end():]
+    return out, tuple(read)
 
 
 def read_amount(text: str, manipulated: str) -> AmountRequest | None:
@@ -327,8 +362,8 @@ def plan_amount(req: AmountRequest, labels: list[SemanticLabel], node: int, jug:
     return hold(seconds, f"pour more: hold the deepest tilt ({top}°) {seconds:g} s longer")
 
 
-__all__ = ["CAN_DO", "FAMILY", "SUGGESTIONS", "AmountRequest", "angles_kept", "is_pouring", "measured_amount", "phases",
-           "plan_amount", "read_amount"]
+__all__ = ["CAN_DO", "FAMILY", "SUGGESTIONS", "VOLUME_UNITS_ML", "AmountRequest", "angle_words", "angles_kept",
+           "is_pouring", "measured_amount", "phases", "plan_amount", "read_amount"]
 
 CAN_DO = ("pour more or less water", "empty the jug (as far as the glass holds)", "tilt further or less",
           "tilt back to the start", "pour slower or faster", "add, remove, move or repeat steps")
