@@ -347,3 +347,14 @@ def test_tilting_until_the_water_starts_is_tilting_just_past_the_onset(request_t
     assert _changed(START.sem, out.tree) == [2]
     assert pour_onset_deg(CATALOG.get("jug")) < tilt < abs(_labels(START.sem)[2].angle_deg)
     assert _measure(out.tree).poured_ml > START_ML  # the water does start to flow there
+
+
+@pytest.mark.parametrize(("request_text", "step", "deeper"), [
+    ("the last tilt is too steep", 3, False), ("step 3 leans too far", 3, False),
+    ("the first tilt is not steep enough", 2, True),
+])
+def test_a_complaint_about_a_named_tilt_changes_it_the_other_way(request_text, step, deeper):
+    out = _refiner(check=False).refine(START.sem, request_text)
+    assert out.success, out.error
+    assert _changed(START.sem, out.tree) == [step]
+    assert (abs(_labels(out.tree)[step - 1].angle_deg) > abs(_labels(START.sem)[step - 1].angle_deg)) == deeper
