@@ -358,3 +358,32 @@ def test_a_complaint_about_a_named_tilt_changes_it_the_other_way(request_text, s
     assert out.success, out.error
     assert _changed(START.sem, out.tree) == [step]
     assert (abs(_labels(out.tree)[step - 1].angle_deg) > abs(_labels(START.sem)[step - 1].angle_deg)) == deeper
+
+
+class _CountingCheck:
+    """A stand-in check, independent of the twin: each target pose pours 60 ml into a 300 ml glass."""
+
+    def predict(self, exe):
+        n = sum(len(t.waypoints) for _, t in exe.trajectories())
+        return Prediction(60.0 * n, max(0.0, 60.0 * n - 300.0), 300.0, "glass")
+
+
+class _BrokenCheck:
+    def predict(self, exe):
+        raise RuntimeError("no twin today")
+
+
+def test_the_refiner_asks_whatever_check_it_is_given():
+    refiner = Refiner(InterpreterAdapter(), CATALOG, vision_exe=START.exe, vision_sem=START.sem,
+                      check=_CountingCheck())
+    out = refiner.refine(START.sem, "add a step at the end over the center")  # 5 poses: 300 ml, no spill
+    assert out.success
+    out = refiner.refine(out.tree, "add a step at the end over the right rim")  # 6 poses: 60 ml spill
+    assert out.kind is OutcomeKind.QUESTION and "about 60 ml" in out.question.text
+
+
+def test_a_failing_check_does_not_lose_the_request_and_says_so():
+    refiner = Refiner(InterpreterAdapter(), CATALOG, vision_exe=START.exe, vision_sem=START.sem,
+                      check=_BrokenCheck())
+    out = refiner.refine(START.sem, "make step 2 slower")
+    assert out.success and any("plan check failed" in m and "no twin today" in m for m in out.messages)

@@ -104,6 +104,8 @@ class Refiner:
     ) -> None:
         self.backend = backend
         self.check = check
+        self.check_error: str | None = None
+        """Why the check last failed (None when it answered)."""
         self.catalog = catalog
         self.vision_exe = vision_exe
         self.vision_sem = vision_sem
@@ -136,7 +138,18 @@ class Refiner:
             exe = self.decode(sem)
         except ReplanError:
             return None
-        return self.check.predict(exe) if exe is not None else None
+        return self._predict_exe(exe) if exe is not None else None
+
+    def _predict_exe(self, exe: BehaviorTree) -> Prediction | None:
+        """The check's prediction; a check that fails says nothing about the plan (the twin's own
+        verification still runs before anything moves), and the failure is kept in ``check_error``."""
+        if self.check is None:
+            return None
+        try:
+            return self.check.predict(exe)
+        except Exception as exc:  # a bug in a check must not cost the person their session
+            self.check_error = f"{type(exc).__name__}: {exc}"
+            return None
 
     def refine(self, sem: BehaviorTree, request: str, history: Sequence[str] = ()) -> RefineOutcome:
         outcome = self._refine(sem, request, history)
@@ -182,8 +195,12 @@ class Refiner:
         except ReplanError as exc:
             return replace(failed, error=f"the new plan cannot be made executable: {exc}")
         if self.check is not None and exe is not None and not anyway:
-            after = self.check.predict(exe)
+            self.check_error = None
+            after = self._predict_exe(exe)
             problems = new_problems(self.predict(sem), after)
+            if self.check_error is not None:
+                failed = replace(failed, messages=(*failed.messages,
+                                                   f"warning: the plan check failed ({self.check_error})"))
             asked = tuple(p for p in problems if p.kind is ProblemKind.SPILL)
             if asked and after is not None and not proposal.as_said:
                 question = problem_question(said, asked, after, proposal.messages)
