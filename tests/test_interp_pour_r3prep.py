@@ -129,7 +129,9 @@ def test_a_deeper_tilt_the_reader_chooses_is_kept_within_the_glass(request_text)
     ("I'd like 130 ml", 130), ("pour roughly 60 millilitres", 60), ("make it a quarter of a glass", GLASS_ML / 4),
     ("fill the glass two thirds of the way", 2 * GLASS_ML / 3), ("pour 25 ml more", START_ML + 25),
     ("pour a fifth less", 0.8 * START_ML), ("reduce the water to half", START_ML / 2),
-    ("could I get 2.4 dl", 240),
+    ("could I get 2.4 dl", 240), ("fill it up to about a third", GLASS_ML / 3),
+    ("I'd want it 3/4 full", 0.75 * GLASS_ML),
+    ("halfway full, please", GLASS_ML / 2), ("just half as much as now", START_ML / 2),
 ])
 def test_a_measured_amount_is_poured_within_ten_percent(request_text, target_ml):
     out = _refiner().refine(START.sem, request_text)
@@ -387,3 +389,16 @@ def test_a_failing_check_does_not_lose_the_request_and_says_so():
                       check=_BrokenCheck())
     out = refiner.refine(START.sem, "make step 2 slower")
     assert out.success and any("plan check failed" in m and "no twin today" in m for m in out.messages)
+
+
+@pytest.mark.parametrize("request_text", ["the glass is half full", "it looks three quarters full"])
+def test_a_glass_described_as_it_is_is_not_a_measured_wish(request_text):
+    from replan.refine.interpreter.amounts import read_measured
+    from replan.refine.interpreter.text import normalize
+
+    assert read_measured(normalize(request_text)) is None
+
+
+def test_double_the_water_more_than_the_glass_holds_asks():
+    out = _refiner().refine(START.sem, "double the water")
+    assert out.kind is OutcomeKind.QUESTION and f"{GLASS_ML:.0f} ml" in out.question.text

@@ -57,12 +57,15 @@ below the refiner's question threshold, ``SPILL_TOLERANCE_ML``)."""
 
 _UNITS = "(?P<unit>" + "|".join(re.escape(u) for u in sorted(VOLUME_UNITS_ML, key=len, reverse=True)) + ")"
 _FRACTIONS = {"half": 0.5, "a half": 0.5, "1/2": 0.5, "a third": 1 / 3, "1/3": 1 / 3, "a 3nd": 1 / 3, "a 3rd": 1 / 3,
-              "2 3rds": 2 / 3, "a 4th": 0.25, "3 4ths": 0.75, "a 5th": 0.2,
+              "2 3rds": 2 / 3, "a 4th": 0.25, "3 4ths": 0.75, "a 5th": 0.2, "3/4": 0.75, "2/3": 2 / 3,
               "a quarter": 0.25, "1/4": 0.25, "a 4nd": 0.25, "2 thirds": 2 / 3, "two thirds": 2 / 3,
               "3 quarters": 0.75, "three quarters": 0.75, "a fifth": 0.2, "a tenth": 0.1}
 _FRACTION = r"(?P<frac>" + "|".join(re.escape(k) for k in sorted(_FRACTIONS, key=len, reverse=True)) + ")"
 _CONTAINER = r"(?:a |the |my |your |this |that )?(?:glass|glassful|cup)\b"
-_VERB = r"\b(?:fill\w*|pour\w*|make|get|bring|top)\b"
+_VERB = r"\b(?:fill\w*|pour\w*|make|get|top)\b"
+_COPULA = r"\b(?:is|are|was|were|looks?|seems?|gets?|got|ends? up|stays?|remains?|only|just|barely|hardly|not even)$"
+"""Before "half full": a description of the glass as it is ("it is only half full"), not a wish."""
+_TIMES = {"twice": 2.0, "2 times": 2.0, "double": 2.0, "3 times": 3.0, "triple": 3.0, "thrice": 3.0}
 
 Basis = Literal["ml", "capacity", "current"]
 
@@ -92,7 +95,7 @@ def read_measured(text: str) -> Measured | None:
     """The measured amount of a (normalised) request, or None when it states none that this module
     reads (a cup of unknown size, a description of the glass as it is: "it is only half full")."""
     s = f" {text} "
-    bound = re.search(r"\b(?:not|never|no|without)\b(?: \w+){0,3}? more than\b|\b(?:at most|no more than|up to|"
+    bound = re.search(r"\b(?:not|never|no|without)\b(?: \w+){0,3}? more than\b|\b(?:at most|no more than|"
                       r"max(?:imum)?(?: of)?)\b", s) is not None
     m = re.search(rf"\b(?P<n>\d+(?:\.\d+)?) ?{_UNITS}(?P<dir> (?:more|less|fewer|extra))?\b", s)
     if m:
@@ -107,19 +110,30 @@ def read_measured(text: str) -> Measured | None:
     m = re.search(rf"\b{_FRACTION}(?: of)? {_CONTAINER}", s)
     if m:
         return Measured(m.group(0).strip(), "capacity", _FRACTIONS[m.group("frac")], at_most=bound)
-    m = re.search(rf"{_VERB}(?: \w+){{0,3}}? (?:(?P<half>halfway|half way|half full)|{_FRACTION} "
-                  r"(?:full|of the way(?: up)?))\b", s)
-    if m:
-        return Measured(m.group(0).strip(), "capacity", 0.5 if m.group("half") else _FRACTIONS[m.group("frac")],
-                        at_most=bound)
-    m = re.search(rf"\b(?:about |around |roughly |some )?{_FRACTION} (?P<dir>less|more|fewer|extra)\b", s)
-    if m:
-        f = _FRACTIONS[m.group("frac")]
-        return Measured(m.group(0).strip(), "current", f if m.group("dir") in ("more", "extra") else -f, delta=True)
     m = re.search(rf"\b(?:cut|reduce|bring|take|lower|drop|trim)\w*(?: \w+){{0,3}}? (?:down )?to {_FRACTION}\b"
                   rf"(?! {_CONTAINER})", s)
     if m:
         return Measured(m.group(0).strip(), "current", _FRACTIONS[m.group("frac")])
+    m = re.search(rf"{_VERB}(?: \w+){{0,3}}? (?:(?P<half>halfway|half way|half full)|(?:to )?(?:about |around |roughly "
+                  rf"|maybe )?{_FRACTION} (?:full|of the way(?: up)?)|to (?:about |around |roughly |maybe )?"
+                  rf"{_FRACTION.replace('?P<frac>', '?P<frac2>')}(?! (?:less|more|fewer)))\b", s)
+    if m:
+        return Measured(m.group(0).strip(), "capacity",
+                        0.5 if m.group("half") else _FRACTIONS[m.group("frac") or m.group("frac2")], at_most=bound)
+    for m in re.finditer(rf"\b(?:{_FRACTION}|(?P<halfway>halfway|half way)) full\b", s):
+        if not re.search(_COPULA, s[:m.start()].rstrip()):  # "I want it 3/4 full", "half full please"
+            return Measured(m.group(0).strip(), "capacity",
+                            0.5 if m.group("halfway") else _FRACTIONS[m.group("frac")], at_most=bound)
+    m = re.search(rf"\b(?:(?P<times>{'|'.join(_TIMES)})|{_FRACTION}) as much\b|\b(?P<verb>double|triple) (?:the |my )?"
+                  r"(?:water|amount|pour|it)\b", s)
+    if m:
+        factor = _TIMES[m.group("times") or m.group("verb")] if (m.group("times") or m.group("verb")) else \
+            _FRACTIONS[m.group("frac")]
+        return Measured(m.group(0).strip(), "current", factor)
+    m = re.search(rf"\b(?:about |around |roughly |some )?{_FRACTION} (?P<dir>less|more|fewer|extra)\b", s)
+    if m:
+        f = _FRACTIONS[m.group("frac")]
+        return Measured(m.group(0).strip(), "current", f if m.group("dir") in ("more", "extra") else -f, delta=True)
     return None
 
 
