@@ -402,3 +402,14 @@ def test_a_glass_described_as_it_is_is_not_a_measured_wish(request_text):
 def test_double_the_water_more_than_the_glass_holds_asks():
     out = _refiner().refine(START.sem, "double the water")
     assert out.kind is OutcomeKind.QUESTION and f"{GLASS_ML:.0f} ml" in out.question.text
+
+
+def test_a_tilt_said_as_a_bare_number_is_applied_as_said_not_scaled_back():
+    out = _refiner().refine(START.sem, "make step 3 minus 120")
+    assert out.success and _labels(out.tree)[2].angle_deg == -120
+    assert any(m.startswith("warning:") for m in out.messages)
+
+
+def test_until_the_water_starts_on_a_step_that_already_pours_is_not_guessed():
+    out = _refiner(check=False).refine(START.sem, "tilt step 3 until the water starts running")
+    assert not out.success

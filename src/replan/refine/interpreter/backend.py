@@ -121,7 +121,7 @@ class InterpreterBackend:
         result = self._read(sem, request, catalog, focus=focus, predict=predict)
         if predict is None or not result.edits or result.question is not None or result.refusal is not None:
             return result
-        stated = _STATED_ANGLE.search(normalize(request.lower())) is not None
+        stated = result.as_said or _STATED_ANGLE.search(normalize(request.lower())) is not None
         fitted = None if stated else amounts.fit(result.edits, sem, catalog, predict)
         if fitted is None:
             return replace(result, as_said=stated)
@@ -165,6 +165,7 @@ class InterpreterBackend:
                 state.descriptions.append("the angles stay as they are")
             normal, read = pouring.angle_words(normal, state.labels, catalog.get(state.traj.object))
             state.descriptions.extend(read)
+            state.stated_angles = bool(read)
         if which and focus is not None and node is None and len(which) == len(sem.trajectories()) and \
                 references.resolve_focus(normal, focus, len(state.tree.trajectories()[focus.trajectory - 1][1]
                                                             .waypoints)).resolved:
@@ -397,7 +398,7 @@ class InterpreterBackend:
             checked = validate_tree(state.tree, catalog, previous=sem)
             tree, repairs = checked.tree, checked.repairs
         return Interpretation(tuple(state.edits), tree, tuple(state.descriptions), tuple(state.not_understood),
-                              repairs)
+                              repairs, as_said=state.stated_angles)
 
     @staticmethod
     def _question(request: str, normal: str, result: Interpretation, gaps: list[Coverage],

@@ -202,6 +202,10 @@ def angle_words(normal: str, labels: list[SemanticLabel], jug: ObjectSpec) -> tu
 
         out = _BARE_ANGLE.sub(bare, out)
     goal = _ONSET_GOAL.search(out)
+    named = {int(k) for k in re.findall(r"\bstep (\d+)\b", out)}
+    if goal and len(named) == 1 and 1 <= min(named) <= len(labels) and \
+            abs(labels[min(named) - 1].angle_deg) >= pour_onset_deg(jug):
+        goal = None  # the step already pours: "until the water starts" does not say what to change
     if goal and is_pouring(labels):
         angle = pour_sign(labels) * math.ceil(pour_onset_deg(jug) + 2.5)
         read.append(f"read '{goal.group(0)}' as tilting to {angle}° (the water starts to flow at about "

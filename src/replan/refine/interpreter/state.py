@@ -50,6 +50,8 @@ class PlanState:
     keep_angles: bool = False
     """The request keeps the angles as they are ("leave the angles alone"): an amount is changed
     by time only."""
+    stated_angles: bool = False
+    """The request states its tilts in degrees, said without the unit ("make step 3 minus 120")."""
     checked: bool = False
     """A plan check (the twin) will see the result: a magnitude the reader chooses is then kept
     within the glass (``amounts.fit``), so a deeper tilt asked as the way to pour more is safe."""
