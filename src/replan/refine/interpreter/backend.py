@@ -28,11 +28,12 @@ from replan.catalog import Catalog
 from replan.semantic import validate_tree
 
 from ..backend import Focus, Question, Refusal
+from ..check import Predictor
 from ..edits import EditOp, Insert, ReplaceRange
-from . import canonical, cleaning, conditions, explicit, placing, pouring, references, spelling
+from . import amounts, canonical, cleaning, conditions, explicit, phases, placing, pouring, references, spelling
 from .coverage import Coverage, coverage
 from .families import Route, TaskFamily, family_of, route
-from .grammar import parse_clause
+from .grammar import StepRef, parse_clause
 from .planner import ClausePlanner
 from .scope import PLACING, condition, refusal, scope_of, unknown_action
 from .state import PlanState
@@ -50,6 +51,21 @@ _VAGUE = re.compile(r"\b(?:better|nicer|improve\w*|optimi[sz]e\w*|fix (?:it|this
 _NAMES_STEP = re.compile(r"\b(?:steps?|poses?|tp|points?) ?\d|\bthe (?:first|second|third|last|next|previous|"
                          r"final) (?:step|pose|one)s?\b")
 """A request that names steps: on several trajectories it asks which one's steps."""
+_STATED_ANGLE = re.compile(r"-?\d+(?:\.\d+)? ?(?:deg|degrees?|°)\b|\b(?:to|at|be|of) -\d+\b|"
+                           r"\b(?:as (?:much|far|deep|steep|steeply) as|same (?:tilt|angle) as)\b")
+"""A request that states the pouring angle it wants: in degrees, a negative angle alone ("tilt it to
+-100"), or as another step's ("as much as step 3")."""
+_IT_OBJECT = re.compile(r"\b(make|makes|tilt|tip|move|set|turn|rotate|slow|speed|lower|raise|put|have|get|let) it\b"
+                        r"(?! (?:is|was|does|did)\b)")
+"""'it' as the object of a verb, in a clause that names no step of its own: the steps the clause
+before it named ("tilt step 3 further and make it quicker": step 3 quicker)."""
+
+
+def _steps_said(refs: tuple[StepRef, ...]) -> str:
+    """Step references said again in words (index and range references only)."""
+    return " and ".join(f"step {r.start}" if r.kind == "index" else
+                        f"steps {r.start} to {r.end}" if r.end is not None else f"steps {r.start} to the last step"
+                        for r in refs)
 
 
 @dataclass(frozen=True)
@@ -66,6 +82,9 @@ class Interpretation:
     """Set when the reading is not sure enough to apply: ``tree`` is then the unchanged plan."""
     refusal: Refusal | None = None
     """Set when the request is out of scope: ``tree`` is then the unchanged plan."""
+    as_said: bool = False
+    """Every pouring angle the edits set was stated by the person (in degrees, or as another step's):
+    a plan check reports its predicted problems instead of asking (``Proposal.as_said``)."""
 
     @property
     def understood(self) -> bool:
@@ -89,15 +108,31 @@ class InterpreterBackend:
         catalog: Catalog,
         history: Sequence[str] = (),
         focus: Focus | None = None,
+        predict: Predictor | None = None,
     ) -> Interpretation:
         """Interpret ``request`` on the semantic plan ``sem``. ``history`` is accepted for the
         common backend interface and not used: each request is read on its own, as in the paper,
         except for its references to the steps the previous applied request touched ("make it
-        slower", "that one", "the new step"), read against ``focus`` (the refiner's) when given."""
-        return self._read(sem, request, catalog, focus=focus)
+        slower", "that one", "the new step"), read against ``focus`` (the refiner's) when given.
+
+        ``predict`` (the refiner's plan check, on SemBTs) turns measured amounts into the plan
+        change the twin predicts gives them, and scales back a magnitude the reader chose that
+        would overflow the container (``amounts.py``)."""
+        result = self._read(sem, request, catalog, focus=focus, predict=predict)
+        if predict is None or not result.edits or result.question is not None or result.refusal is not None:
+            return result
+        stated = result.as_said or _STATED_ANGLE.search(normalize(request.lower())) is not None
+        fitted = None if stated else amounts.fit(result.edits, sem, catalog, predict)
+        if fitted is None:
+            return replace(result, as_said=stated)
+        checked = validate_tree(fitted.tree, catalog, previous=sem)
+        said = [d for d in result.descriptions if d not in fitted.first]  # spelling, references, strategy
+        return replace(result, edits=fitted.edits, tree=checked.tree,
+                       descriptions=(*said, *fitted.applied, fitted.description),
+                       repairs=tuple(dict.fromkeys((*result.repairs, *checked.repairs))))
 
     def _read(self, sem: BehaviorTree, request: str, catalog: Catalog, node: int | None = None,
-              focus: Focus | None = None) -> Interpretation:
+              focus: Focus | None = None, predict: Predictor | None = None) -> Interpretation:
         """``refine``, on trajectory ``node`` when given (the alternatives of a question about
         which trajectory), else on the trajectory the request's words choose (``families.route``);
         a request whose words choose no trajectory of several refers to the focus's, if any."""
@@ -106,7 +141,7 @@ class InterpreterBackend:
         if not sem.is_semantic:
             return Interpretation((), sem, (), ("the plan is numeric (an exeBT); encode it first",), ())
         text = request[:MAX_REQUEST_CHARS]
-        state = PlanState(sem, catalog)
+        state = PlanState(sem, catalog, checked=predict is not None)
         ips_of = {k: catalog.ip_names(t.reference) for k, (_, t) in enumerate(sem.trajectories(), start=1)}
         exact = canonical.parse(text, ips_of)
         if exact is not None:
@@ -124,6 +159,13 @@ class InterpreterBackend:
         text, resolved = references.resolve(text.lower(), state.labels)
         state.descriptions.extend(r.describe() for r in resolved)
         normal = normalize(text)
+        if fam is pouring.FAMILY:  # "leave the angles alone, just pour less": the amount by time only
+            normal, state.keep_angles = pouring.angles_kept(normal)
+            if state.keep_angles:
+                state.descriptions.append("the angles stay as they are")
+            normal, read = pouring.angle_words(normal, state.labels, catalog.get(state.traj.object))
+            state.descriptions.extend(read)
+            state.stated_angles = bool(read)
         if which and focus is not None and node is None and len(which) == len(sem.trajectories()) and \
                 references.resolve_focus(normal, focus, len(state.tree.trajectories()[focus.trajectory - 1][1]
                                                             .waypoints)).resolved:
@@ -151,11 +193,24 @@ class InterpreterBackend:
         if placed is not None:
             state.apply(placed)
             return self._result(sem, state, catalog)
+        wanted = amounts.read_measured(normal) if fam is pouring.FAMILY and predict is not None else None
+        if wanted is not None and predict is not None:
+            reached = amounts.reach(wanted, state.tree, catalog, state.node, predict)
+            if isinstance(reached, Question):
+                return Interpretation((), sem, tuple(state.descriptions), (), (), question=reached)
+            state.apply(*reached.edits)
+            state.descriptions.append(reached.description)
+            return self._result(sem, state, catalog)
         measured = pouring.measured_amount(normal) if fam is pouring.FAMILY else None
+        if measured is not None and predict is not None:  # a cup of unknown size
+            return Interpretation((), sem, (), (), (), question=Question(
+                f"I do not know how much '{measured}' is: say it in ml or as a part of the glass ('half a "
+                "glass'). Pour less or more than now?", (), (measured,), ("pour less water", "pour more water")))
         if measured is not None:
             return Interpretation((), sem, (), (), (), question=Question(
-                f"I cannot pour a measured amount ('{measured}') yet: the plan knows how far and how long the "
-                "jug tilts, not how much flows. Pour less or more than now?", (), (measured,),
+                f"I cannot pour a measured amount ('{measured}') without the digital twin's prediction (it needs "
+                "the vision plan): the plan knows how far and how long the jug tilts, not how much flows. Pour "
+                "less or more than now?", (), (measured,),
                 ("pour less water", "pour more water")))
         if _REPAIR.match(normal) and not re.search(r"\bstep \d|\bsteps \d", normal) and re.search(
                 r"\b(?:it|that|this|that 1|this 1|the same)\b", normal):
@@ -175,8 +230,15 @@ class InterpreterBackend:
         n0 = state.n
         normal, relative = references.resolve_normal(normal, state.labels, points, objects)
         state.descriptions.extend(r.describe() for r in relative)
+        normal, phased = phases.resolve(normal, state.labels, normalize(state.traj.reference))  # "the way back"
+        state.descriptions.extend(r.describe() for r in phased)
+        named: tuple[StepRef, ...] = ()
         for clause_text in clauses_of(normal, points, lambda said: self._complement(said, state, n0)):
             clause = parse_clause(clause_text, state.lex)
+            if named and not clause.steps and not clause.targets and _IT_OBJECT.search(clause_text):
+                clause_text = _IT_OBJECT.sub(rf"\1 {_steps_said(named)}", clause_text)
+                clause = parse_clause(clause_text, state.lex)  # "tilt step 3 further and make it quicker"
+            named = tuple(r for r in clause.steps if r.kind in ("index", "range")) or named
             before = len(state.edits)
             clause = planner.clause(clause)
             amount = pouring.is_pouring(state.labels) and pouring.read_amount(clause.text, state.traj.object) \
@@ -336,7 +398,7 @@ class InterpreterBackend:
             checked = validate_tree(state.tree, catalog, previous=sem)
             tree, repairs = checked.tree, checked.repairs
         return Interpretation(tuple(state.edits), tree, tuple(state.descriptions), tuple(state.not_understood),
-                              repairs)
+                              repairs, as_said=state.stated_angles)
 
     @staticmethod
     def _question(request: str, normal: str, result: Interpretation, gaps: list[Coverage],
@@ -361,6 +423,10 @@ class InterpreterBackend:
         if result.edits or (understood and not result.not_understood):
             return None
         unknown = tuple(dict.fromkeys(w for g in gaps for w in (*g.missed, *g.unknown)))
+        reasons = [n.split("': ", 1)[1] for n in result.not_understood if n.startswith("'") and "': " in n]
+        if reasons and not unknown:  # a clause that was read but cannot be done as said: say why
+            return Question(f"'{request.strip()[:200]}': {reasons[0]}. Did you mean one of these?", understood,
+                            tuple(result.not_understood), suggestions)
         vague = _VAGUE.search(normal) is not None
         what = "what should change" if vague or not unknown else f"what {', '.join(repr(w) for w in unknown)} means"
         return Question(f"I do not know {what} in '{request.strip()[:200]}'. Did you mean one of these?",

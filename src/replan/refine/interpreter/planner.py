@@ -107,7 +107,7 @@ class ClausePlanner(ExplicitEdits):
             if req is not None and req.limit and self.amount_done:
                 s.descriptions.append(f"'{c.text}': kept as a bound on the amount (the twin checks overflow)")
                 return
-            if req is not None and req.mode == "tilt" and re.search(
+            if req is not None and req.mode == "tilt" and not s.checked and re.search(
                     r"\bso(?: that)? (?:more|much|a lot|enough|it|the \w+)\b|\bto (?:get|pour) more\b", c.text):
                 raise UnresolvedError(  # the means said ("tilt further") and the goal ("so more comes out")
                     "tilting further is said as the way to pour more, but a deeper tilt pours faster and can "
@@ -115,6 +115,8 @@ class ClausePlanner(ExplicitEdits):
             if req is not None:
                 self.amount_done = True
                 self._timing_used = req.mode == "time" or c.duration_s is not None or c.delta_s is not None
+                if s.keep_angles and req.mode in ("angle", "tilt"):
+                    req = dataclasses.replace(req, mode="time")
                 if (c.duration_s or c.delta_s) and req.mode == "time":
                     req = dataclasses.replace(req, hold_s=c.duration_s or c.delta_s)
                 jug, glass = s.catalog.get(s.traj.object), s.catalog.get(s.traj.reference)
@@ -128,6 +130,12 @@ class ClausePlanner(ExplicitEdits):
                 return
         if c.has("tilt_back") and not c.targets and not c.steps and pouring.is_pouring(labels):
             self._back_to_start(c)
+            return
+        back = references.return_step(labels) if pouring.is_pouring(labels) else None
+        if c.has("tilt_back") and len(c.targets) == 1 and c.targets[0].ip and not c.steps and back is not None \
+                and c.targets[0].ip != labels[back - 1].ip and c.position is None:
+            s.apply(SetLabel(node=s.node, steps=[back], ip=c.targets[0].ip))  # "bring it back over the center"
+            s.descriptions.append(f"the way back (step {back}) ends over the {c.targets[0].ip}")
             return
         if c.position is not None and c.position.kind == "at" and not re.search(ADD_VERB, c.text):
             c = replace(c, steps=(*c.steps, StepRef("index", c.position.step)), position=None)  # "at step 2"

@@ -28,6 +28,7 @@ The hold times were chosen by running the plans in the digital twin (docs/interp
 
 from __future__ import annotations
 
+import math
 import re
 from dataclasses import dataclass, replace
 from typing import Literal
@@ -48,6 +49,13 @@ HOLD_S = {"slight": 0.5, "normal": 0.8, "strong": 1.25}
 FILL_HOLD_S = 1.25
 
 Amount = Literal["less", "more", "empty"]
+VOLUME_UNITS_ML = {"ml": 1.0, "mls": 1.0, "millilitre": 1.0, "millilitres": 1.0, "milliliter": 1.0, "milliliters": 1.0,
+                   "cl": 10.0, "centilitre": 10.0, "centilitres": 10.0, "centiliter": 10.0, "centiliters": 10.0,
+                   "dl": 100.0, "decilitre": 100.0, "decilitres": 100.0, "deciliter": 100.0, "deciliters": 100.0,
+                   "l": 1000.0, "litre": 1000.0, "litres": 1000.0, "liter": 1000.0, "liters": 1000.0,
+                   "oz": 29.5735, "ounce": 29.5735, "ounces": 29.5735, "fl oz": 29.5735}
+"""Volume units a measured amount may be said in, with their size in millilitres (the reader's
+vocabulary: a request that names one is not refused as naming an unknown thing)."""
 
 _INVERSE = r"(?:room|space|gap|air|margin|headroom|empty space)"
 _NOT_AMOUNT = (r"(?:slowly|quickly|gently|carefully|softly|smoothly|precisely|compliant|stiff|rigid|firmly|"
@@ -88,15 +96,18 @@ _WEAK: list[tuple[str, int]] = [
 """Fill words name the action ("fill the glass with less water"): they decide only when no
 comparative or complaint does."""
 _FIXED: list[tuple[str, int]] = [
-    (r"\b(?:too much|too full|so much|that much|overflow\w*|overfill\w*|spill\w*|flood\w*|over the top)\b", -1),
+    (r"\b(?:too much|too full|so much|that much|overflow\w*|overfill\w*|spill\w*|flood\w*|over the top|"
+     r"all over (?:the |my |your )?(?:table|place))\b", -1),
     (_FOCUS, +1),
-    (r"\b(?:too little|too empty|not enough|barely|almost empty|half empty|still empty|is empty|"
+    (r"\b(?:too little|too empty|not enough|barely|(?:hardly|scarcely) (?:a|any)|almost empty|half empty|"
+     r"still empty|is empty|"
      r"nearly empty|insufficient)\b", +1),
     (r"\b(?:tilt\w*|tip\w*|lean\w*|incline\w*) (?:\w+ ){0,2}?(?:too|so|that) (?:far|much|deep|steep)\b", -1),
     (r"\b(?:never|not|does not|do not|did not) (?:\w+ ){0,3}?(?:far|deep|long|much) enough\b"
      r"|\b(?:still|some|lots of|a lot of|too much) water (?:is )?(?:left|remaining|in the \w+)\b", +1),
 ]
-_SMALL = (r"\b(?:a little|a bit|a splash|a drop|a sip|a small amount|just a little|only a little|a dash)\b"
+_SMALL = (r"\b(?:a little|a bit|a splash|a drop|a sip|a small amount|just a little|only a little|a dash|a mouthful|"
+          r"a gulp|a swallow|a dribble|a trickle)\b"
           r"(?! (?:more|less|slower|faster|quicker|gentler|softer|harder|further|farther|longer|shorter|higher|"
           r"lower|deeper|steeper|\w+ly|slow|fast|quick|too)\b)")
 """A small amount of water; "a bit" before a comparative or an adverb is its degree ("a bit slower",
@@ -111,7 +122,7 @@ _TIME = (r"\b(?:longer|shorter|keep pouring|continue pouring|(?<!\d )more time(?
          r"earlier|hold|"
          r"holding|wait|seconds?|secs?)\b")
 _REPEAT = (r"\b(?:again|1 more time|another|a 2nd|a second|twice|2 times|repeat\w*|1 more pour|second pour|"
-           r"1 more round)\b")
+           r"1 more round|\d+ more (?:times|pours|rounds)|[3-9] times|thrice)\b")
 _TILT_MORE = (r"\b(?:tilt\w*|incline\w*|inclination|tip\w*|angle)(?: \w+){0,3} (?:more|further|deeper|lower|"
               r"steeper|higher)\b|\b(?:more|further|deeper|steeper|bigger|larger) (?:tilt\w*|inclin\w*|angle)\b")
 _HOLD = (r"\b(?:hold|holding|keep (?:it |the \w+ )?(?:tilted|there|pouring there)|stay (?:tilted|there)|"
@@ -133,6 +144,11 @@ class AmountRequest:
     limit: bool = False
     """Only a negated full/overflow word ("but do not overflow it"): a bound on an amount asked
     elsewhere in the request, not an amount of its own."""
+    again: int = 1
+    """For ``repeat``: how many more times the pour runs ("2 more times": 2, "3 times": 2)."""
+    until: bool = False
+    """Emptying said as an event to pour until ("keep tilting until the jug is empty"): the plan
+    cannot sense it, so it is asked about when the jug holds more than the glass."""
 
 
 _VOLUME = (r"\b\d+(?:\.\d+)? ?(?:ml|millilit\w*|cl|centilit\w*|dl|l|lit(?:er|re)s?|oz|ounces?|cups?)\b"
@@ -148,12 +164,64 @@ def measured_amount(text: str) -> str | None:
     return m.group(0).strip() if m else None
 
 
+_KEEP_ANGLES = re.compile(r"(?:^|,? ?(?:and |but )?)\b(?:(?:leave|keep) (?:the |all the |its |your )?(?:angles?|tilts?|"
+                         r"tilting|inclinations?)(?: \w+){0,2}? (?:alone|as (?:they are|it is|is)|unchanged|the same)|"
+                         r"(?:do not|never|without) (?:change|changing|touch|touching) (?:the |any )?(?:angles?|tilts?|"
+                         r"tilting|inclinations?))\b,?")
+
+
+def angles_kept(normal: str) -> tuple[str, bool]:
+    """``normal`` without a wish to keep the angles as they are ("leave the angles alone", "do not
+    change the tilt"), and whether it was there: the amount is then changed by time only."""
+    out, n = _KEEP_ANGLES.subn(" ", normal)
+    return (re.sub(r"\s+", " ", out).strip(" ,"), True) if n else (normal, False)
+
+
+_BARE_ANGLE = re.compile(r"(?:(?<=\d )|(?<![\w.-]))- ?(\d+)\b(?!\.\d| ?(?:deg|degrees?|°|s|secs?|seconds?|ml|"
+                         r"millilit\w*|cl|dl|l|%|percent|times?|steps?|mm|cm|m)\b)")
+_ONSET_GOAL = re.compile(r"\b(?:keep |continue |go on )?(?:tilt|tip|lean|inclin)\w*(?P<obj> (?:the|your|my) \w+| it|"
+                         r" step \d+)?"
+                         r"(?: (?:bit by bit|little by little|slowly|gradually|gently|carefully))? until (?:the )?"
+                         r"(?:water|liquid|it|stream)(?: just)? (?:starts?|begins?)(?: to)? (?:run|flow|pour|come|"
+                         r"drip|trickle)\w*(?: out)?\b")
+
+
+def angle_words(normal: str, labels: list[SemanticLabel], jug: ObjectSpec) -> tuple[str, tuple[str, ...]]:
+    """``normal`` with the tilts a pouring request names without degrees said in degrees, and what
+    was read: a negative number alone is a tilt ("make step 3 minus 80": the pouring direction is a
+    negative tilt, and no duration or count is negative); tilting "until the water starts to run"
+    is tilting just past the jug's pour onset (the catalog's, ``pour_onset_deg`` + 2.5°)."""
+    read: list[str] = []
+    out = normal
+    if is_pouring(labels) and not re.search(r"\b(?:deg|degrees?)\b|°", out):
+        def bare(m: re.Match[str]) -> str:
+            if out[:m.start()].rstrip()[-1:].isdigit() and int(m.group(1)) <= len(labels):
+                return m.group(0)  # "steps 2 - 4": a range
+            read.append(f"read '{m.group(0).strip()}' as -{m.group(1)}°")
+            return f"-{m.group(1)} deg"
+
+        out = _BARE_ANGLE.sub(bare, out)
+    goal = _ONSET_GOAL.search(out)
+    named = {int(k) for k in re.findall(r"\bstep (\d+)\b", out)}
+    if goal and len(named) == 1 and 1 <= min(named) <= len(labels) and \
+            abs(labels[min(named) - 1].angle_deg) >= pour_onset_deg(jug):
+        goal = None  # the step already pours: "until the water starts" does not say what to change
+    if goal and is_pouring(labels):
+        angle = pour_sign(labels) * math.ceil(pour_onset_deg(jug) + 2.5)
+        read.append(f"read '{goal.group(0)}' as tilting to {angle}° (the water starts to flow at about "
+                    f"{pour_onset_deg(jug):.0f}°)")
+        step = goal.group("obj") if (goal.group("obj") or "").startswith(" step") else ""
+        out = out[:goal.start()] + f"tilt{step} to {angle} deg" + out[goal.end():]
+    return out, tuple(read)
+
+
 def read_amount(text: str, manipulated: str) -> AmountRequest | None:
     """What a clause asks of the poured amount, or None when it says nothing about it."""
     s = f" {text} "
     obj = re.escape(manipulated)
-    if re.search(_EMPTY.format(obj=obj), s):
-        return AmountRequest("empty", "normal", "angle")
+    empty = re.search(_EMPTY.format(obj=obj), s)
+    if empty:
+        return AmountRequest("empty", "normal", "angle", until=empty.group(0).startswith("until"))
     if re.search(_GOAL_FULL, s) and not re.search(r"\b(?:half|quarter|third|not|never)\b", s):
         return AmountRequest("more", "strong", "angle")  # "until it is nearly overflowing": a goal, not a limit
     if re.search(_STATE, s) and not re.search(_FOCUS, s):
@@ -190,8 +258,13 @@ def read_amount(text: str, manipulated: str) -> AmountRequest | None:
         return None
     strength = words.strength(s, strong_at) if strong_at is not None else "normal"
     mode: Literal["angle", "time", "repeat", "tilt"] = "angle"
+    again = 1
     if total > 0 and re.search(_REPEAT, s):
         mode = "repeat"
+        more = re.search(r"\b(\d+) more (?:times|pours|rounds)\b", s)
+        total_runs = re.search(r"\b([3-9]) times\b", s)
+        again = int(more.group(1)) if more else int(total_runs.group(1)) - 1 if total_runs else \
+            2 if "thrice" in s else 1
     elif re.search(_TIME, s):
         mode = "time"
     elif total > 0 and re.search(_TILT_MORE, s):
@@ -199,9 +272,10 @@ def read_amount(text: str, manipulated: str) -> AmountRequest | None:
     if total > 0 and re.search(_FULL, s) and not negations:
         strength = "strong"
     limit = bool(negations) and total < 0 and re.search(
-        r"\b(?:overflow\w*|overfill\w*|spill\w*|brim|the top|full|flood\w*)\b", s) is not None and not re.search(
+        r"\b(?:overflow\w*|overfill\w*|spill\w*|brim|the top|full|flood\w*|all over)\b", s) is not None and \
+        not re.search(
         r"\b(?:less|fewer|smaller|more|lower)\b", s)
-    return AmountRequest("more" if total > 0 else "less", strength, mode, limit=limit)
+    return AmountRequest("more" if total > 0 else "less", strength, mode, limit=limit, again=again)
 
 
 # ----------------------------------------------------------------------------- plan
@@ -246,6 +320,10 @@ def plan_amount(req: AmountRequest, labels: list[SemanticLabel], node: int, jug:
         return [Insert(node=node, position=deepest + 1, labels=[d.to_text()], durations_s=[seconds])], why
 
     if req.amount == "empty":
+        if req.until and jug.fill_l is not None and glass.capacity_l is not None and jug.fill_l > glass.capacity_l:
+            return [], (f"the {jug.name} holds {jug.fill_l:g} l but the {glass.name} only {glass.capacity_l:g} l, and "
+                        f"the plan cannot sense when the {jug.name} is empty: say how much to pour (e.g. 'fill the "
+                        f"{glass.name}' or 'pour about 250 ml')")
         if jug.fill_l is not None and glass.capacity_l is not None and jug.fill_l > glass.capacity_l:
             return hold(FILL_HOLD_S, f"the {jug.name} holds {jug.fill_l:g} l but the {glass.name} only "
                                      f"{glass.capacity_l:g} l: pour until the {glass.name} is full (hold the "
@@ -277,8 +355,8 @@ def plan_amount(req: AmountRequest, labels: list[SemanticLabel], node: int, jug:
         end = last[-1] + 1 if last[-1] < n and labels[last[-1]].axis == "tilting" and \
             abs(labels[last[-1]].angle_deg) < MIN_POUR_DEG else last[-1]
         whole = last[0] <= 2 and end == n  # the pour is the whole trajectory: a Repeat around it
-        return [repetition.repeat(node, last[0], end, 1, tree=tree, whole=whole)], \
-            "pour more: repeat the pouring sequence"
+        return [repetition.repeat(node, last[0], end, req.again, tree=tree, whole=whole)], \
+            f"pour more: repeat the pouring sequence{f' {req.again} more times' if req.again > 1 else ''}"
     if req.mode == "tilt" and top < MAX_TILT_DEG:
         deeper = min(top + STEP_DEG[req.strength], MAX_TILT_DEG)
         label = replace(d, axis="tilting", angle_deg=sign * deeper).to_text()
@@ -288,8 +366,8 @@ def plan_amount(req: AmountRequest, labels: list[SemanticLabel], node: int, jug:
     return hold(seconds, f"pour more: hold the deepest tilt ({top}°) {seconds:g} s longer")
 
 
-__all__ = ["CAN_DO", "FAMILY", "SUGGESTIONS", "AmountRequest", "is_pouring", "measured_amount", "phases",
-           "plan_amount", "read_amount"]
+__all__ = ["CAN_DO", "FAMILY", "SUGGESTIONS", "VOLUME_UNITS_ML", "AmountRequest", "angle_words", "angles_kept",
+           "is_pouring", "measured_amount", "phases", "plan_amount", "read_amount"]
 
 CAN_DO = ("pour more or less water", "empty the jug (as far as the glass holds)", "tilt further or less",
           "tilt back to the start", "pour slower or faster", "add, remove, move or repeat steps")

@@ -82,7 +82,8 @@ ACTIONS: dict[str, str] = {
                  r"|\bput (?:it|the \w+) (?:back )?upright\b|\breturn(?:s|ing)? (?:it |the \w+ )?upright\b"
                  r"|\b(?:un ?tilt|level it)\b",
     "pour": r"\b(?:pour\w*|water|fill\w*|full\w*|empty\w*|drink\w*|thirsty|liquid|spill\w*|overflow\w*|"
-            r"room|space|brim|sip|dispense|serve|splash|drop|level|amount|quantity|volume|top it up|top up)\b",
+            r"room|space|brim|sip|dispense|serve|splash|drop|level|amount|quantity|volume|top it up|top up|"
+            r"mouthfuls?|gulps?|swallows?|dribble|trickle|dash|drizzle)\b",
     "touch_task": r"\b(?:touch|touches|touching|contact|press|pressing)\b",
 }
 
@@ -92,7 +93,8 @@ SLOWER = (r"\b(?:(?:2 times|twice) as slow(?:ly)?|half (?:the )?speed|slower|slo
           r"too hasty)\b")
 FASTER = (r"\b(?:(?:2 times|twice) as fast|double (?:the )?speed|faster|quicker|quickly|more quickly|speed(?: it)? up|"
           r"hurry(?: up)?|less time|more speed|rapidly|fast|increase (?:the )?speed|too slow(?:ly)?|shorter|sooner|"
-          r"takes? ages|takes? forever|takes? too long)\b")
+          r"takes? ages|takes? forever|takes? too long|drag(?:s|ging)?(?: on)?(?: forever)?|"
+          r"(?:lasts|goes on) forever)\b")
 TOTAL = r"\b(?:in total|total|overall|altogether|all together|the whole (?:motion|movement|thing|trajectory|plan))\b"
 
 _LEVEL = "|".join(STIFFNESS_WORDS)
