@@ -438,7 +438,7 @@ cases:
 - id: pour-r2-relative-05
   category: relative
   start: pouring-correct
-  before: [add a step at the end over the center of the glass, upright]
+  before: ["add a step at the end over the center of the glass, upright"]
   text: move that new one to the right rim
   expect:
     checks:
