@@ -48,6 +48,7 @@ let lets make makes made get gets got keep keeps kept go goes went going come co
 um uh er erm hmm like you know mean basically so yeah right alright first second wrong correct fine
 good great perfect same other another something anything everything nothing thing things time
 after before behind between past next beyond through until till once onwards forward forwards back
+whatever whichever whoever somewhere anywhere
 """.split())  # noqa: SIM905 (a word list reads best as text)
 """Words that carry no instruction by themselves (articles, pronouns, auxiliaries, fillers)."""
 
@@ -70,8 +71,10 @@ _AMOUNT = re.compile(r"^(?:fill\w*|full\w*|empty\w*|overflow\w*|spill\w*|brim|am
                      r"quantity|glassful|drink\w*)$")
 
 
-def word_class(word: str, lex: Lexicon, plan_objects: frozenset[str]) -> WordClass:
-    """The class of one normalised word of a clause."""
+def word_class(word: str, lex: Lexicon, plan_objects: frozenset[str], everything: bool = True) -> WordClass:
+    """The class of one normalised word of a clause. ``everything``: a word written anywhere in the
+    reader's patterns counts as known (an action); without it only the word classes above count (the
+    scope check asks whether a noun names something the plan has, not whether a pattern mentions it)."""
     if word in FUNCTION_WORDS or len(word) <= 1 or not re.search(r"[a-z0-9]", word) or re.fullmatch(r"\d+nd", word):
         return WordClass.FUNCTION
     if word in plan_objects:
@@ -96,6 +99,10 @@ def word_class(word: str, lex: Lexicon, plan_objects: frozenset[str]) -> WordCla
         return WordClass.AMOUNT
     if any(re.fullmatch(p.replace(r"\b", ""), word) for p in words.ACTIONS.values()):
         return WordClass.ACTION
+    if not everything:
+        from .spelling import class_words
+
+        return WordClass.ACTION if word in class_words() else WordClass.UNKNOWN
     from .spelling import grammar_words  # the reader's whole vocabulary (spelling imports this module)
 
     if word in grammar_words():

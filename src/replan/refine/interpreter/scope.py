@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
+from functools import lru_cache
 
 from replan.bt import BehaviorTree
 from replan.catalog import Catalog
@@ -42,7 +43,10 @@ _CONDITION = re.compile(rf"\b(?:only if|if and only if|unless|in case|{_AS_LONG_
 _PLACING = (r"\b(?:let go of|release|(?:put|set|place|lay) (?:it |the \w+ )?(?:down|away)|(?:leave|drop) "
             r"(?:it|the (?!steps?\b|poses?\b|points?\b|last\b|first\b|rest\b|others?\b|remaining\b)\w+)"
             r"(?! step)(?! \w+ing\b))\b")
-_MOVING = r"\b(?:pour|put|place|move|bring|take|carry|drop|throw|wipe|clean|go|leave)\w*\b"
+_MOVING = (r"\b(?:pour|put|place|move|bring|take|carry|drop|throw|wipe|clean|go|leave|fly|flies|flew|travel|drive|"
+           r"walk|run|jump|climb|swim|ride|send|head|empty|empties|emptied)\w*\b")
+"""Verbs of putting and of motion: with them a place phrase ("to the moon", "in the dishwasher") is a
+goal or a place the plan would have to know."""
 _POSITION_NOUNS = frozenset({"end", "beginning", "start", "finish", "middle", "brim", "top", "bottom",
                              "max", "maximum", "air", "surface", "way", "place", "room", "space", "time",
                              "first", "last", "same", "right", "left", "front", "back", "position",
@@ -120,20 +124,139 @@ def condition(normal: str) -> str | None:
     return main
 
 
+_HANDLE = (r"(?:make (?:me|us)|turn (?:on|off)|switch (?:on|off)|add|adding|"
+           r"put|puts|putting|place|places|placing|lay|bring|brings|bringing|carry|carrying|fetch|grab|"
+           r"hold|holding|pick up|pick|use|uses|using|pour|pours|pouring|serve|fill (?:it |the \w+ )?with|"
+           r"wipe|wipes|wiping|clean|cleans|cleaning|polish|polishing|wash|washing|scrub|scrubbing|dust|mop|rub|"
+           r"touch|touching|push|pushing|lift|lifting|drop|throw|move|moving|swap (?:it |the \w+ )?for|"
+           r"replace (?:it |the \w+ )?with|with|using)")
+"""Where a noun phrase names a physical thing: the object of a verb of handling ("put a drop of
+detergent", "bring the bottle", "wipe the window"), of "use", or an instrument ("with a brush"). The
+light verbs (take, make, have, give, do, get) are not here: their objects are events or amounts
+("take a break", "make a pause", "do it a couple more times")."""
+_NP_DET = frozenset({"the", "a", "an", "this", "that", "these", "those", "some", "any", "another", "more",
+                     "my", "our", "their", "his", "her", "its", "me", "us", "it", "up", "out", "over", "down",
+                     "in", "back", "of"})
+"""Words between the verb and the head of its object: determiners, an indirect object ("pour me
+some"), a particle ("pick up the"). Second-person possessives ("in your grip", "your hand") are not
+here: they name the robot's own parts and abilities, never an object to handle."""
+_NOUN_CLASSES = frozenset({WordClass.OBJECT, WordClass.CONTEXT, WordClass.POINT, WordClass.STEP,
+                           WordClass.ROTATION, WordClass.STIFFNESS, WordClass.AMOUNT, WordClass.SPEED,
+                           WordClass.VERTICAL})
+"""The reader's word classes that are nouns of the plan (a point, an angle, the stiffness...): such a
+word heads a noun phrase ("use a different angle": the head is 'angle', 'different' modifies it)."""
+
+
+@lru_cache(maxsize=8192)
+def parts_of_speech(word: str) -> frozenset[str]:
+    """The parts of speech English gives ``word`` (Universal POS tags: NOUN, VERB, ADJ, ADV), from
+    the dictionary that ships with ``lemminflect``; an English word it does not list (in symspellpy's
+    dictionary) is taken for a noun, the open class; empty for a word that is not English."""
+    from lemminflect import getAllLemmas  # (loads its dictionary on first use)
+
+    from .spelling import english
+
+    found = frozenset(getAllLemmas(word))
+    return found or (frozenset({"NOUN"}) if word in english() else found)  # "fridge": an open-class word
+
+
+_CLAUSE_START = re.compile(r"(?:^|[.,;!?] |\b(?:and|then|also|but|so) )"
+                           r"(?:(?:please|can you|could you|would you|will you|you should|you can|i want you to|i would like you to|now|just|also|okay|ok|yeah|um|uh)"
+                           r" )*(?=[a-z])")
+"""Where a clause's first word, its verb when it is an imperative, can stand."""
+_NOT_HANDLING = frozenset({"be", "is", "are", "was", "were", "been", "am", "do", "does", "did", "have", "has", "had",
+                           "can", "could", "will", "would", "should", "shall", "may", "might", "must", "let", "need",
+                           "want", "like", "think", "mean", "meant", "said", "say", "see", "look", "wait", "try",
+                           "sorry", "thanks", "thank", "okay", "ok", "yes", "no", "not", "right", "well", "just",
+                           "still", "only", "even", "also", "then", "now", "so", "that", "this", "it", "there",
+                           "take", "takes", "make", "give", "get", "go"})
+"""Clause-initial words that are no verb of handling (auxiliaries, verbs of saying and thinking, the
+light verbs, whose objects are events or amounts: "take longer", "take a break")."""
+_PRONOUN = frozenset({"it", "them"})
+_FUNCTION_NOUNS = frozenset({"time", "times", "thing", "things", "way", "lot", "lots", "bit", "one", "ones"})
+"""The function words that are nouns: they head a phrase ("the whole time") and name nothing."""
+_DEFINITE = re.compile(r"\b(?:the|this|that|these|those) ((?:[a-z]+ ){0,2}[a-z]+)\b")
+
+
+def _phrase_head(toks: list[str], k: int) -> tuple[str | None, int]:
+    """The head of the noun phrase starting at ``toks[k]`` (past its determiners) and where it ends."""
+    while True:
+        while k < len(toks) and toks[k] in _NP_DET:
+            k += 1
+        phrase: list[str] = []
+        while k < len(toks) and len(phrase) < 3 and re.fullmatch(r"[a-z]+", toks[k]):
+            pos = parts_of_speech(toks[k])
+            if toks[k] in FUNCTION_WORDS:
+                if toks[k] in _FUNCTION_NOUNS and phrase:  # "the whole time": the function noun heads it
+                    phrase.append(toks[k])
+                    k += 1
+                break
+            if not pos & {"NOUN", "ADJ"} and not (toks[k].endswith("ing") and "VERB" in pos):
+                break
+            phrase.append(toks[k])
+            k += 1
+        if phrase and k < len(toks) and toks[k] == "of":
+            k += 1
+            continue  # "a drop of detergent", "a piece of cloth": the thing is after "of"
+        nouns = [w for w in phrase if "NOUN" in parts_of_speech(w)
+                 and not (w.endswith("ing") and "VERB" in parts_of_speech(w))]  # "scrubbing" modifies
+        return (nouns[-1] if nouns else None), k
+
+
+def _antecedent(normal: str, before: int) -> str | None:
+    """The head of the nearest definite noun phrase before offset ``before`` ("the floor is sticky,
+    mop it": 'floor'), the referent of a pronoun object."""
+    heads = [_phrase_head(m.group(0).split(), 1)[0] for m in _DEFINITE.finditer(normal[:before])]
+    heads = [h for h in heads if h is not None]
+    return heads[-1] if heads else None
+
+
+def object_nouns(normal: str, lex: Lexicon, plan_words: set[str]) -> list[str]:
+    """The heads of the noun phrases of ``normal`` that name a physical thing by their role in the
+    clause and that the plan does not have. The roles: the object of a verb of handling or of "use",
+    an instrument (``_HANDLE``), the object of a clause-initial verb ("sing a song", "water the
+    plant"), and, with a verb of handling, putting or motion (``_MOVING``), the noun after a
+    preposition of place ("into the mug", "under the tap"). A noun phrase is the words after the verb, past its determiners, while
+    they can be nouns or adjectives ("a scrubbing brush", "a different angle"); its head is its last
+    word that can be a noun, and for "a drop of X" (a measure of a thing) the head of the phrase after
+    "of". A pronoun object ("mop it") stands for the nearest definite noun phrase before it. A head
+    that is a noun of the reader (a point, an angle, the stiffness) or of the plan is no stranger."""
+    toks = normal.split()
+    plan = frozenset(plan_words)
+    starts: list[int] = [m.end() for m in re.finditer(rf"(?<![\w-]){_HANDLE}\b", normal)]
+    for m in _CLAUSE_START.finditer(normal):
+        verb = re.match(r"[a-z]+", normal[m.end():])
+        if verb is not None and verb.group(0) not in _NOT_HANDLING and verb.group(0) not in FUNCTION_WORDS \
+                and "VERB" in parts_of_speech(verb.group(0)):
+            starts.append(m.end() + verb.end())
+    if re.search(_MOVING, normal) or re.search(rf"(?<![\w-]){_HANDLE}\b", normal):
+        starts += [m.end() for m in re.finditer(rf"\b{_PLACE_PREP}\b(?! your\b)", normal)]
+    out: list[str] = []
+    for at in sorted(set(starts)):
+        k = len(normal[:at].split())
+        if k < len(toks) and toks[k] in _PRONOUN:
+            head = _antecedent(normal, at)
+        else:
+            head = _phrase_head(toks, k)[0]
+        if head is not None:
+            out.append(head)
+    return [w for w in out if _stranger(w, lex, plan)]
+
+
+def _stranger(word: str, lex: Lexicon, plan_words: frozenset[str]) -> bool:
+    """A noun that names nothing the plan or the reader has."""
+    if word in plan_words or word in FUNCTION_WORDS or word in CONTEXT_WORDS or word in REGION_NOUNS \
+            or word in _POSITION_NOUNS or word in lex.vocab or word in lex.object_words or len(word) < 3:
+        return False
+    return word_class(word, lex, plan_words, everything=False) is WordClass.UNKNOWN
+
+
 def refusal(normal: str, scope: Scope, catalog: Catalog, lex: Lexicon) -> Refusal | None:
     """A refusal for a normalised request that asks for something out of scope, else None."""
     plan_words = set().union(*(_words(n) for n in scope.objects)) if scope.objects else set()
     said = set(re.findall(r"[a-z]+", normal))
     foreign = sorted(n for n in catalog.names if _words(n) <= said and not _words(n) & plan_words
                      and catalog.get(n).kind != "hand" and n != "table")
-    unknown: list[str] = []
-    for m in re.finditer(rf"\b{_PLACE_PREP} (?:{_DET} )?(?:\w+ )?(\w+)\b", normal):
-        noun = m.group(1)
-        if noun in plan_words or noun in FUNCTION_WORDS or noun in CONTEXT_WORDS or noun in REGION_NOUNS \
-                or noun in _POSITION_NOUNS or noun in lex.vocab:
-            continue
-        if word_class(noun, lex, frozenset(plan_words)) is WordClass.UNKNOWN and not noun.endswith(("ly", "ing")):
-            unknown.append(noun)
     what = ", ".join(f"the {n}" for n in scope.objects if n != "hand")
     can = scope.can_do
     other = re.search(r"\b(?:a second|a 2nd|another|a new|a different|an other|1 more|the other) (\w+)\b", normal)
@@ -145,32 +268,14 @@ def refusal(normal: str, scope: Scope, catalog: Catalog, lex: Lexicon) -> Refusa
         names = " and ".join(f"the {n}" for n in foreign)
         return Refusal(f"{names} {'is' if len(foreign) == 1 else 'are'} not part of this plan (it uses {what}); "
                        "nothing was changed", tuple(foreign), can)
-    if unknown and re.search(_MOVING, normal):
-        names = " and ".join(f"'{n}'" for n in dict.fromkeys(unknown))
-        return Refusal(f"{names} is not an object of this plan or of the catalog (the plan uses {what}); "
-                       "nothing was changed", tuple(dict.fromkeys(unknown)), can)
     if scope.family == "pouring" and re.search(words.ACTIONS["clean"], normal) and not re.search(
             words.ACTIONS["pour"], normal.replace("pour", "")):
         return Refusal("wiping or washing is not part of this pouring plan (it pours from the "
                        f"{' into the '.join(sorted(scope.objects))}); nothing was changed", ("wiping",), can)
-    for m in re.finditer(r"\b(?:pour|serve|fill (?:it |the \w+ )?with|use) (?:me |us )?(?:some |the |a |an )?"
-                         r"([a-z]+)(?: ([a-z]+))?", normal):
-        strange_said = [w for w in m.groups() if w and _unknown(w, lex, plan_words)]
-        if strange_said:  # "pour orange juice instead": a liquid or tool the plan does not have
-            names = " and ".join(f"'{n}'" for n in dict.fromkeys(strange_said))
-            return Refusal(f"{names}: not something this plan has (it uses {what}); nothing was changed",
-                           tuple(dict.fromkeys(strange_said)), can)
-    det_nouns = []
-    for m in re.finditer(rf"\b{_DET} (\w+)(?: (\w+))?", normal):
-        if re.search(r"\b(?:like|as)\s*$", normal[:m.start()]):
-            continue  # "the arm is like a brick": a comparison, no object to act on
-        det_nouns.append(m.group(1))
-        if m.group(2) and m.group(1) in FUNCTION_WORDS:  # "a little towel"
-            det_nouns.append(m.group(2))
-    strange = [w for w in det_nouns if _unknown(w, lex, plan_words)]
-    if strange:
+    strange = object_nouns(normal, lex, plan_words)
+    if strange:  # "pour orange juice", "use a scrubbing brush", "bring the bottle": a thing the plan lacks
         names = " and ".join(f"'{n}'" for n in dict.fromkeys(strange))
-        return Refusal(f"{names}: not something this plan knows (it uses {what}); nothing was changed",
+        return Refusal(f"{names}: not something this plan has (it uses {what}); nothing was changed",
                        tuple(dict.fromkeys(strange)), can)
     if re.search(_PLACING, normal):
         return Refusal("placing an object somewhere is not supported yet: this plan moves "
@@ -178,4 +283,4 @@ def refusal(normal: str, scope: Scope, catalog: Catalog, lex: Lexicon) -> Refusa
     return None
 
 
-__all__ = ["PLACING", "Scope", "condition", "refusal", "scope_of", "unknown_action"]
+__all__ = ["PLACING", "Scope", "condition", "object_nouns", "refusal", "scope_of", "unknown_action"]

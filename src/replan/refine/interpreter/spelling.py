@@ -76,6 +76,22 @@ def grammar_words() -> frozenset[str]:
     return frozenset(found)
 
 
+@lru_cache(maxsize=1)
+def class_words() -> frozenset[str]:
+    """The words of the reader's word classes only (``words``, the clause grammar's token classes,
+    the normal form, the coverage classes, the stiffness levels): not the task modules' patterns,
+    which also name what a task word may refer to."""
+    from replan.bt import STIFFNESS_WORDS
+
+    found: set[str] = set(coverage.FUNCTION_WORDS | coverage.CONTEXT_WORDS | NUMBER_WORDS | set(STIFFNESS_WORDS))
+    for module in (words, grammar, text, coverage):
+        for node in ast.walk(ast.parse(inspect.getsource(module))):
+            if isinstance(node, ast.Constant) and isinstance(node.value, str) and not node.value.startswith(" ") \
+                    and "\n" not in node.value:  # patterns, not docstrings
+                found.update(re.findall(r"[a-z]{3,}", re.sub(r"\\[a-zA-Z]", " ", node.value)))
+    return frozenset(found)
+
+
 @lru_cache(maxsize=16)
 def vocabulary(names: tuple[str, ...]) -> frozenset[str]:
     """The grammar's words and the words of ``names`` (the catalog's objects and IPs)."""
@@ -177,4 +193,4 @@ def correct(text: str, vocab: frozenset[str]) -> tuple[str, tuple[Correction, ..
     return re.sub(r"[A-Za-z]+(?:['’][A-Za-z]+)?", fix, text), tuple(fixes)
 
 
-__all__ = ["Correction", "correct", "correct_phrases", "correct_step_numbers", "english", "vocabulary"]
+__all__ = ["Correction", "class_words", "correct", "correct_phrases", "correct_step_numbers", "english", "vocabulary"]
