@@ -161,8 +161,8 @@ def parts_of_speech(word: str) -> frozenset[str]:
 
 
 _CLAUSE_START = re.compile(r"(?:^|[.,;!?] |\b(?:and|then|also|but|so) )"
-                           r"(?:(?:please|can you|could you|would you|will you|you should|you can|i want you to|i would like you to|now|just|also|okay|ok|yeah|um|uh)"
-                           r" )*(?=[a-z])")
+                           r"(?:(?:please|can you|could you|would you|will you|you should|you can|i want you to|"
+                           r"i would like you to|now|just|also|okay|ok|yeah|um|uh) )*(?=[a-z])")
 """Where a clause's first word, its verb when it is an imperative, can stand."""
 _NOT_HANDLING = frozenset({"be", "is", "are", "was", "were", "been", "am", "do", "does", "did", "have", "has", "had",
                            "can", "could", "will", "would", "should", "shall", "may", "might", "must", "let", "need",
@@ -216,10 +216,10 @@ def object_nouns(normal: str, lex: Lexicon, plan_words: set[str]) -> list[str]:
     clause and that the plan does not have. The roles: the object of a verb of handling or of "use",
     an instrument (``_HANDLE``), the object of a clause-initial verb ("sing a song", "water the
     plant"), and, with a verb of handling, putting or motion (``_MOVING``), the noun after a
-    preposition of place ("into the mug", "under the tap"). A noun phrase is the words after the verb, past its determiners, while
-    they can be nouns or adjectives ("a scrubbing brush", "a different angle"); its head is its last
-    word that can be a noun, and for "a drop of X" (a measure of a thing) the head of the phrase after
-    "of". A pronoun object ("mop it") stands for the nearest definite noun phrase before it. A head
+    preposition of place ("into the mug", "under the tap"). A noun phrase is the words after the
+    verb, past its determiners, while they can be nouns or adjectives ("a scrubbing brush", "a
+    different angle"); its head is its last word that can be a noun, and for "a drop of X" (a
+    measure of a thing) the head of the phrase after "of". A pronoun object ("mop it") stands for the nearest definite noun phrase before it. A head
     that is a noun of the reader (a point, an angle, the stiffness) or of the plan is no stranger."""
     toks = normal.split()
     plan = frozenset(plan_words)
@@ -234,10 +234,8 @@ def object_nouns(normal: str, lex: Lexicon, plan_words: set[str]) -> list[str]:
     out: list[str] = []
     for at in sorted(set(starts)):
         k = len(normal[:at].split())
-        if k < len(toks) and toks[k] in _PRONOUN:
-            head = _antecedent(normal, at)
-        else:
-            head = _phrase_head(toks, k)[0]
+        pronoun = k < len(toks) and toks[k] in _PRONOUN
+        head = _antecedent(normal, at) if pronoun else _phrase_head(toks, k)[0]
         if head is not None:
             out.append(head)
     return [w for w in out if _stranger(w, lex, plan)]
