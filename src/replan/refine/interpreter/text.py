@@ -81,6 +81,32 @@ def _numbers(text: str) -> str:
     return text
 
 
+_FILLERS = r"(?:um+|uh+|uhm+|erm*|hmm+|mm+|ah+)"
+"""Hesitation sounds of a speech transcript: they say nothing and are dropped."""
+_DISCOURSE = r"(?:yeah|yep|yup|yes|okay|ok|alright|right|so|and|well|oh|now)"
+_APOLOGY = (r"(?:sorry|excuse me|pardon(?: me)?|apologies|forgive me)(?: (?:to|for) (?:be|being|bother|bothering|"
+            r"trouble|troubling|interrupt|interrupting|ask|asking|nag|nagging|the|a|this|that|you|again|such|so)"
+            r"(?: [a-z']+){0,4}?)?\s*(?:,|\.|!)\s*(?:but\s+)?")
+"""An apology that prefaces a request ("sorry to be a pain, but ...", "sorry to bother you, ...",
+"excuse me, ..."): politeness up to its comma, no instruction."""
+
+
+def _speech(t: str) -> str:
+    """What a speech transcript adds and says nothing: hesitations ("um", "uh"), the filler "like"
+    after a discourse marker or a hesitation ("so like that last one", "um like steps 2 3") or
+    before a comparative or a degree ("tilt it like further"), an
+    apology before the request; and "yeah" / "yep" inside a request, which ends one sentence and
+    starts the next ("put it on low yeah low is good": an instruction, then a confirmation)."""
+    t = re.sub(rf"(?:^|(?<=[\s,]))(?:{_FILLERS})(?=[\s,.!?]|$)", " ", t)
+    t = re.sub(rf"(?:^|(?<=\s)|(?<=,))((?:{_DISCOURSE} )*)like(?= )", lambda m: m.group(1) if m.group(1) or
+               m.start() == 0 else m.group(0), t)
+    t = re.sub(r"\blike (?=(?:[a-z]+er|more|less|further|much|way|a bit|a little|really|super|so)\b)", "", t)
+    t = re.sub(rf"^\s*{_APOLOGY}", "", t)
+    t = re.sub(rf"(?<=[,.!?;])\s*{_APOLOGY}", " ", t)
+    t = re.sub(r"(?<=[a-z0-9]) (?:yeah|yep|yup)(?: ,)? (?=[a-z0-9])", " . ", t)
+    return re.sub(r"\s+", " ", t).strip()
+
+
 @lru_cache(maxsize=4096)
 def normalize(text: str) -> str:
     """The normal form of a request (see the module docstring)."""
@@ -95,6 +121,7 @@ def normalize(text: str) -> str:
     t = t.replace("mid-point", "midpoint").replace("mid point", "midpoint")
     t = re.sub(r"(?<=[a-z])-(?=[a-z])", " ", t)
     t = re.sub(r"(?<=[a-z])_(?=\d)", " ", t)
+    t = _speech(t)
     t = re.sub(r"\b((?:[a-z]+ ){1,3})\1", r"\1", t)  # speech repetitions: "to to low", "can we can we"
     t = _numbers(t)
     t = re.sub(r"\blike (?=-?\d)", "", t)  # the hedge "like" before a number ("to like -85") says nothing
@@ -106,6 +133,9 @@ def normalize(text: str) -> str:
     t = re.sub(r"\b(?:everything|anything|all)( (?:after|following|from|since|except|but) (?:the )?step \d+)\b",
                r"all the steps\1", t)
     t = re.sub(r"\bsteps?(\d+)\b", r"step \1", t)
+    # a list said without commas, as a transcript writes it: "steps 2 3 4 5" -> "steps 2 , 3 , 4 , 5"
+    t = re.sub(r"\b(steps (?:\d+ ){1,10}\d+)\b(?! ?(?:s|sec|secs|seconds?|deg|times)\b)",
+               lambda m: re.sub(r"(?<=\d) (?=\d)", " , ", m.group(1)), t)
     t = re.sub(r"(\d)\s*-\s*(\d)", r"\1 - \2", t)
     t = re.sub(r"\b(step \d+)\s*-\s*(?=step \d)", r"\1 - ", t)  # "tp2-tp5": a range
     t = re.sub(r"(?<!\d)\.(?!\d)|[,;:!?()\"]", lambda m: f" {m.group(0)} ", t)

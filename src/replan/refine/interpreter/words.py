@@ -86,34 +86,48 @@ ACTIONS: dict[str, str] = {
     "touch_task": r"\b(?:touch|touches|touching|contact|press|pressing)\b",
 }
 
-SLOWER = (r"\b(?:(?:2 times|twice) as slow(?:ly)?|half (?:the )?speed|slower|slowly|more slowly|slow(?: it)? down|"
+SLOWER = (r"\b(?:(?:2 times|twice) as slow(?:ly)?|(?:turn|dial|bring|tone) down (?:the )?(?:speed|pace)|"
+          r"(?:turn|dial|bring|tone) (?:the )?(?:speed|pace) down|half (?:the )?speed|slower|slowly|more slowly|slow(?: it)? down|"
           r"less fast|less quickly|take (?:your|more|its) time|(?<!\d )more time(?!s)|longer|leisurely|less speed|"
           r"reduce (?:the )?speed|lower (?:the )?speed|too fast|too quick(?:ly)?|slow|rushed|hurried|"
           r"too hasty)\b")
-FASTER = (r"\b(?:(?:2 times|twice) as fast|double (?:the )?speed|faster|quicker|quickly|more quickly|speed(?: it)? up|"
+FASTER = (r"\b(?:(?:2 times|twice) as fast|(?:crank|turn|bump|ramp|pick) up (?:the )?(?:speed|pace)|"
+          r"(?:crank|turn|bump|ramp|pick) (?:the )?(?:speed|pace) up|drags?(?: on)?|dragging(?: on)?|double (?:the )?speed|faster|quicker|quickly|more quickly|speed(?: it)? up|"
           r"hurry(?: up)?|less time|more speed|rapidly|fast|increase (?:the )?speed|too slow(?:ly)?|shorter|sooner|"
           r"takes? ages|takes? forever|takes? too long)\b")
 TOTAL = r"\b(?:in total|total|overall|altogether|all together|the whole (?:motion|movement|thing|trajectory|plan))\b"
 
 _LEVEL = "|".join(STIFFNESS_WORDS)
-STIFFNESS_LEVEL = (rf"\b({_LEVEL})(?: level(?: of)?)? (?:arm |robot )?(?:stiffness|compliance|impedance|rigidity)\b"
-                   rf"|\b(?:stiffness|compliance|impedance|rigidity)(?: level)? (?:to |of |at |=|: |as |is )?(?:be )?"
-                   rf"(?:a |the )?({_LEVEL})\b")
-SOFTER = (r"\b(?:softer|more compliant|less stiff|less rigid|gentler|more gently|more softly|more gentle|lighter|"
+_STIFF_NOUN = r"(?:stiffness|compliance|impedance|rigidity)"
+_GAP = r"(?:(?!and |but |then |not |or )[a-z]+ ){0,3}?"
+"""Up to three words between a noun and its value ("the stiffness, put it on low"), never across a
+coordination or a negation."""
+STIFFNESS_LEVEL = (rf"\b({_LEVEL})(?: level(?: of)?)? (?:arm |robot )?{_STIFF_NOUN}\b"
+                   rf"|\b{_STIFF_NOUN}(?: level)? (?:to |of |at |on |=|: |as |is )?(?:be )?(?:a |the )?({_LEVEL})\b"
+                   rf"|\b{_STIFF_NOUN}(?: level)? {_GAP}(?:up |down |back )?(?:to|at|on|into) (?:a |the )?({_LEVEL})\b")
+"""A stiffness level said with its noun: "high stiffness", "stiffness to low", "could the stiffness
+go up to high", "the stiffness, put it on low" (the value of a verb of setting after the noun)."""
+_RAISE = r"(?:crank|cranks|turn|turns|bump|bumps|ramp|ramps|dial|dials|jack|pump|push|pushes|kick|kicks)"
+"""Verbs that raise or lower a setting with a particle ("crank it up", "dial the speed down")."""
+SOFTER = (rf"\b(?:(?:decrease|decreasing|reduce|reducing|lower|lowering|lessen|drop|cut) (?:the )?(?:arm |robot )?"
+          rf"{_STIFF_NOUN}|{_RAISE} down (?:the )?{_STIFF_NOUN}|{_RAISE} (?:the )?{_STIFF_NOUN} down|"
+          r"softer|more compliant|less stiff|less rigid|gentler|more gently|more softly|more gentle|lighter|"
           r"less force|less pressure|not so hard|too hard|too stiff|too rigid|too much (?:force|pressure)|"
           r"press(?:ing)? (?:less|more lightly|more softly))\b")
-STIFFER = (r"\b(?:stiffer|more rigid|less compliant|firmer|more firmly|harder|more force|more pressure|too soft|"
+STIFFER = (rf"\b(?:(?:increase|increasing|raise|raising|boost|boosting) (?:the )?(?:arm |robot )?{_STIFF_NOUN}|"
+           rf"{_RAISE} up (?:the )?{_STIFF_NOUN}|{_RAISE} (?:the )?{_STIFF_NOUN} up|"
+           r"stiffer|more rigid|less compliant|firmer|more firmly|harder|more force|more pressure|too soft|"
            r"too compliant|too loose|press(?:ing)? (?:more|harder))\b")
 SOFT = r"\b(?:soft|softly|compliant|compliance|gentle|gently|delicate|delicately|lightly)\b"
 PRECISE = (r"\b(?:precise|precisely|precision|accurate|accurately|accuracy|rigid|rigidly|stiff|firm|firmly|"
            r"exact|exactly)\b")
 
 AXIS = (r"\b(?:side bending|side bend|bending|bend|roll|rolling|tilt|tilts|tilting|tilted|tip|tipping|pitch|"
-        r"incline|inclined|inclination|turn|turns|turning|turned|yaw|heading)\b")
+        r"incline|inclined|inclination|turn|turns|turning|turned|twist|twists|twisting|twisted|yaw|heading)\b")
 ROTATION_WORD = (r"(?:rotate|rotated|rotating|rotation|angle|angles|orientation|orient|tilt|tilted|tilting|turn|"
-                 r"turned|turning|bend|bending|roll|yaw|pitch|incline|inclination|heading)")
-NO_ROTATION = (r"\b(?:no|without|zero|any) (?:rotation|rotating|turning|tilting|tilt|angle)\b|\b(?:do not|never) "
-               r"(?:rotate|turn|tilt)\b|\bkeep(?:ing)? (?:it |the \w+ )?(?:straight|aligned|flat|level|upright|"
+                 r"turned|turning|twist|twisted|twisting|bend|bending|roll|yaw|pitch|incline|inclination|heading)")
+NO_ROTATION = (r"\b(?:no|without|zero|any) (?:rotation|rotating|turning|twisting|tilting|tilt|angle)\b|\b(?:do not|never) "
+               r"(?:rotate|turn|twist|tilt)\b|\bkeep(?:ing)? (?:it |the \w+ )?(?:straight|aligned|flat|level|upright|"
                r"unrotated)\b|\b(?:straight|aligned|unrotated|not rotated)\b"
                r"|\bnot (?:be |being )?(?:rotated|turned|tilted)\b")
 
@@ -164,7 +178,7 @@ def axis_of(word: str) -> Axis | None:
         return "side bending"
     if re.fullmatch(r"tilt\w*|tip\w*|pitch|incline\w*|inclination", w):
         return "tilting"
-    return AXIS_WORDS.get(w) or ("turning" if w.startswith("turn") else None)
+    return AXIS_WORDS.get(w) or ("turning" if w.startswith(("turn", "twist")) else None)
 
 
 __all__ = ["ACTIONS", "axis_of", "strength", "vertical_of"]
