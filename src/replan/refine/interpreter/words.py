@@ -87,12 +87,14 @@ ACTIONS: dict[str, str] = {
 }
 
 SLOWER = (r"\b(?:(?:2 times|twice) as slow(?:ly)?|(?:turn|dial|bring|tone) down (?:the )?(?:speed|pace)|"
-          r"(?:turn|dial|bring|tone) (?:the )?(?:speed|pace) down|half (?:the )?speed|slower|slowly|more slowly|slow(?: it)? down|"
+          r"(?:turn|dial|bring|tone) (?:the )?(?:speed|pace) down|half (?:the )?speed|slower|slowly|more slowly|"
+          r"slow(?: it)? down|"
           r"less fast|less quickly|take (?:your|more|its) time|(?<!\d )more time(?!s)|longer|leisurely|less speed|"
           r"reduce (?:the )?speed|lower (?:the )?speed|too fast|too quick(?:ly)?|slow|rushed|hurried|"
           r"too hasty)\b")
 FASTER = (r"\b(?:(?:2 times|twice) as fast|(?:crank|turn|bump|ramp|pick) up (?:the )?(?:speed|pace)|"
-          r"(?:crank|turn|bump|ramp|pick) (?:the )?(?:speed|pace) up|drags?(?: on)?|dragging(?: on)?|double (?:the )?speed|faster|quicker|quickly|more quickly|speed(?: it)? up|"
+          r"(?:crank|turn|bump|ramp|pick) (?:the )?(?:speed|pace) up|drags?(?: on)?|dragging(?: on)?|"
+          r"double (?:the )?speed|faster|quicker|quickly|more quickly|speed(?: it)? up|"
           r"hurry(?: up)?|less time|more speed|rapidly|fast|increase (?:the )?speed|too slow(?:ly)?|shorter|sooner|"
           r"takes? ages|takes? forever|takes? too long)\b")
 TOTAL = r"\b(?:in total|total|overall|altogether|all together|the whole (?:motion|movement|thing|trajectory|plan))\b"
@@ -126,8 +128,8 @@ AXIS = (r"\b(?:side bending|side bend|bending|bend|roll|rolling|tilt|tilts|tilti
         r"incline|inclined|inclination|turn|turns|turning|turned|twist|twists|twisting|twisted|yaw|heading)\b")
 ROTATION_WORD = (r"(?:rotate|rotated|rotating|rotation|angle|angles|orientation|orient|tilt|tilted|tilting|turn|"
                  r"turned|turning|twist|twisted|twisting|bend|bending|roll|yaw|pitch|incline|inclination|heading)")
-NO_ROTATION = (r"\b(?:no|without|zero|any) (?:rotation|rotating|turning|twisting|tilting|tilt|angle)\b|\b(?:do not|never) "
-               r"(?:rotate|turn|twist|tilt)\b|\bkeep(?:ing)? (?:it |the \w+ )?(?:straight|aligned|flat|level|upright|"
+NO_ROTATION = (r"\b(?:no|without|zero|any) (?:rotation|rotating|turning|twisting|tilting|tilt|angle)\b"
+               r"|\b(?:do not|never) (?:rotate|turn|twist|tilt)\b|\bkeep(?:ing)? (?:it |the \w+ )?(?:straight|aligned|flat|level|upright|"
                r"unrotated)\b|\b(?:straight|aligned|unrotated|not rotated)\b"
                r"|\bnot (?:be |being )?(?:rotated|turned|tilted)\b")
 
