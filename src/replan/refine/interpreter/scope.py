@@ -220,7 +220,8 @@ def object_nouns(normal: str, lex: Lexicon, plan_words: set[str]) -> list[str]:
     verb, past its determiners, while they can be nouns or adjectives ("a scrubbing brush", "a
     different angle"); its head is its last word that can be a noun, and for "a drop of X" (a
     measure of a thing) the head of the phrase after "of". A pronoun object ("mop it") stands for
-    the nearest definite noun phrase before it. A head that is a noun of the reader (a point, an angle, the stiffness) or of the plan is no stranger."""
+    the nearest definite noun phrase before it. A head that is a noun of the reader (a point, an
+    angle, the stiffness) or of the plan is no stranger."""
     toks = normal.split()
     plan = frozenset(plan_words)
     starts: list[int] = [m.end() for m in re.finditer(rf"(?<![\w-]){_HANDLE}\b", normal)]

@@ -129,7 +129,8 @@ AXIS = (r"\b(?:side bending|side bend|bending|bend|roll|rolling|tilt|tilts|tilti
 ROTATION_WORD = (r"(?:rotate|rotated|rotating|rotation|angle|angles|orientation|orient|tilt|tilted|tilting|turn|"
                  r"turned|turning|twist|twisted|twisting|bend|bending|roll|yaw|pitch|incline|inclination|heading)")
 NO_ROTATION = (r"\b(?:no|without|zero|any) (?:rotation|rotating|turning|twisting|tilting|tilt|angle)\b"
-               r"|\b(?:do not|never) (?:rotate|turn|twist|tilt)\b|\bkeep(?:ing)? (?:it |the \w+ )?(?:straight|aligned|flat|level|upright|"
+               r"|\b(?:do not|never) (?:rotate|turn|twist|tilt)\b"
+               r"|\bkeep(?:ing)? (?:it |the \w+ )?(?:straight|aligned|flat|level|upright|"
                r"unrotated)\b|\b(?:straight|aligned|unrotated|not rotated)\b"
                r"|\bnot (?:be |being )?(?:rotated|turned|tilted)\b")
 
