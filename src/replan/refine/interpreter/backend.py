@@ -116,7 +116,7 @@ class InterpreterBackend:
         fam = family_of(state.labels, state.lex, FAMILIES)
         family, can_do, suggestions = fam.name, fam.can_do, fam.suggestions
         names = tuple(sorted({*catalog.names, *(ip for n in catalog.names for ip in catalog.ip_names(n))}))
-        text, fixes = spelling.correct(text, spelling.vocabulary(names))
+        text, fixes = spelling.correct(text, spelling.vocabulary(names), spelling.name_words(names))
         text, more_fixes = spelling.correct_phrases(text, tuple(state.lex.ips))
         text, step_fixes = spelling.correct_step_numbers(text)
         fixes = (*fixes, *more_fixes, *step_fixes)

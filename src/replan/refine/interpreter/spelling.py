@@ -93,6 +93,13 @@ def class_words() -> frozenset[str]:
 
 
 @lru_cache(maxsize=16)
+def name_words(names: tuple[str, ...]) -> frozenset[str]:
+    """The words of ``names`` (the catalog's objects and interaction points): the nouns a request
+    about this plan names."""
+    return frozenset(w for name in names for w in re.findall(r"[a-z]+", name.lower()))
+
+
+@lru_cache(maxsize=16)
 def vocabulary(names: tuple[str, ...]) -> frozenset[str]:
     """The grammar's words and the words of ``names`` (the catalog's objects and IPs)."""
     out = set(grammar_words())
@@ -160,37 +167,105 @@ def correct_step_numbers(text: str) -> tuple[str, tuple[Correction, ...]]:
     return text, tuple(fixes)
 
 
-def correct(text: str, vocab: frozenset[str]) -> tuple[str, tuple[Correction, ...]]:
-    """``text`` with misspelled words replaced, and the corrections made."""
+_BEFORE_NUMBER = frozenset({"minus", "plus", "step", "steps", "about", "around", "roughly", "approximately", "by",
+                            "to", "at", "from", "than", "negative"})
+"""Words that stand before a number: of two corrections as close, one of these fits "minsu 60"."""
+_AFTER_NUMBER = frozenset({"s", "sec", "secs", "second", "seconds", "min", "mins", "minute", "minutes", "deg",
+                           "degree", "degrees", "times", "ml", "percent", "more", "less", "steps", "step"})
+"""Words that stand after a number (its unit or a count's noun)."""
+_DEGREE = re.compile(r"(?:a bit|a little|a tad|bit|little|much|slightly|somewhat|way|far|a lot|lot|even|just)$")
+"""A degree modifier: the word after it is a comparative ("a bit les" is "a bit less")."""
+_DETERMINER = frozenset({"the", "a", "an", "this", "that", "my", "your", "its", "our", "their"})
+_NUMBER_TOKEN = re.compile(r"-?\d+(?:\.\d+)?|" + "|".join(sorted(NUMBER_WORDS - {"minus", "plus"})))
+
+
+def _comparative(word: str) -> bool:
+    return word in ("more", "less", "further", "farther") or (word.endswith("er") and len(word) > 4)
+
+
+def _fits(candidate: str, before: str, after: str) -> bool:
+    """Whether ``candidate`` fits between the words ``before`` and ``after`` by its class."""
+    if _NUMBER_TOKEN.fullmatch(after):
+        return candidate in _BEFORE_NUMBER
+    if _NUMBER_TOKEN.fullmatch(before.rsplit(" ", 1)[-1]):
+        return candidate in _AFTER_NUMBER
+    if _DEGREE.search(before):
+        return _comparative(candidate)
+    return False
+
+
+def correct(text: str, vocab: frozenset[str],
+            nouns: frozenset[str] = frozenset()) -> tuple[str, tuple[Correction, ...]]:
+    """``text`` with misspelled words replaced, and the corrections made.
+
+    ``nouns``: the catalog's object and interaction-point words. A word that is English but not a
+    word of the reader is read as one of them when it stands where a noun stands (after a
+    determiner), is one edit from it and is rarer in English than it ("the trey": tray; "the mug"
+    stays, as the commoner word), and as a comparative after a degree modifier when it is not one
+    itself ("a bit les": less). Of two corrections as close, the one whose class fits the words
+    around it wins ("minsu 60": minus, a word before a number; "60 mins")."""
     fixes: list[Correction] = []
     choices = sorted(vocab)
+    noun_choices = sorted(nouns)
+    out: list[str] = []
+    last = 0
+    said = list(re.finditer(r"[A-Za-z]+(?:['’][A-Za-z]+)?|-?\d+(?:\.\d+)?", text))
+    for k, m in enumerate(said):
+        before = " ".join(x.group(0).lower() for x in said[max(0, k - 2):k])
+        after = said[k + 1].group(0).lower() if k + 1 < len(said) else ""
+        out.append(text[last:m.start()])
+        out.append(_fix(m.group(0), vocab, choices, noun_choices, before, after, fixes))
+        last = m.end()
+    out.append(text[last:])
+    return "".join(out), tuple(fixes)
 
-    def fix(m: re.Match[str]) -> str:
-        word = m.group(0)
-        low = word.lower()
-        if low in vocab or low.isdigit():
+
+def _fix(word: str, vocab: frozenset[str], choices: list[str], nouns: list[str], before: str, after: str,
+         fixes: list[Correction]) -> str:
+    low = word.lower()
+    if low in vocab or (not low.isalpha() and "'" not in low and "’" not in low):
+        return word
+    if low in _CONTRACTED or low in _SPLITS or low in HOMOPHONES:
+        read = _CONTRACTED.get(low) or _SPLITS.get(low) or HOMOPHONES[low]
+        fixes.append(Correction(word, read))
+        return read
+    if "'" in low or "’" in low or len(low) < 3:
+        return word
+    count = english().get(low, 0)
+    if count >= COMMON_COUNT:
+        context: list[str] = []
+        if before.rsplit(" ", 1)[-1] in _DETERMINER and len(low) >= 4:
+            context = [n for n in nouns if OSA.distance(low, n) == 1 and english().get(n, 0) > count]
+        elif _DEGREE.search(before) and not parts_of_speech_adj(low):
+            context = [c for c in choices if _comparative(c) and OSA.distance(low, c) == 1]
+        if len(context) == 1:
+            fixes.append(Correction(word, context[0]))
+            return context[0]
+        return word
+    limit = 1 if len(low) <= 5 or low in english() else 2
+    hits = process.extract(low, choices, scorer=OSA.distance, score_cutoff=limit, limit=5)
+    if not hits:
+        return word
+    best = min(h[1] for h in hits)
+    top = [h[0] for h in hits if h[1] == best]
+    if len(top) > 1:
+        fitting = [t for t in top if _fits(t, before, after)]
+        if len(fitting) == 1:  # the grammar around it chooses ("minsu 60": minus)
+            top = fitting
+    if len(top) > 1:  # a tie: the one sharing the most letters in order ("whipe": wipe, not while)
+        scored = sorted(((fuzz.ratio(low, t), english().get(t, 0), t) for t in top), reverse=True)
+        if scored[0][:2] == scored[1][:2]:
             return word
-        if low in _CONTRACTED or low in _SPLITS or low in HOMOPHONES:
-            read = _CONTRACTED.get(low) or _SPLITS.get(low) or HOMOPHONES[low]
-            fixes.append(Correction(word, read))
-            return read
-        if "'" in low or len(low) < 3 or english().get(low, 0) >= COMMON_COUNT:
-            return word
-        limit = 1 if len(low) <= 5 or low in english() else 2
-        hits = process.extract(low, choices, scorer=OSA.distance, score_cutoff=limit, limit=3)
-        if not hits:
-            return word
-        best = min(h[1] for h in hits)
-        top = [h[0] for h in hits if h[1] == best]
-        if len(top) > 1:  # a tie: the one sharing the most letters in order ("whipe": wipe, not while)
-            scored = sorted(((fuzz.ratio(low, t), english().get(t, 0), t) for t in top), reverse=True)
-            if scored[0][:2] == scored[1][:2]:
-                return word
-            top = [scored[0][2]]  # the same letters: the commoner word ("teh": the), as a noisy channel would
-        fixes.append(Correction(word, top[0]))
-        return top[0]
-
-    return re.sub(r"[A-Za-z]+(?:['’][A-Za-z]+)?", fix, text), tuple(fixes)
+        top = [scored[0][2]]  # the same letters: the commoner word ("teh": the), as a noisy channel would
+    fixes.append(Correction(word, top[0]))
+    return top[0]
 
 
-__all__ = ["Correction", "class_words", "correct", "correct_phrases", "correct_step_numbers", "english", "vocabulary"]
+def parts_of_speech_adj(word: str) -> bool:
+    """Whether English has ``word`` as an adjective or adverb (``lemminflect``'s dictionary)."""
+    from lemminflect import getAllLemmas
+
+    return bool(set(getAllLemmas(word)) & {"ADJ", "ADV"})
+
+
+__all__ = ["Correction", "class_words", "correct", "name_words", "correct_phrases", "correct_step_numbers", "english", "vocabulary"]
