@@ -55,6 +55,9 @@ CORRECTED: dict[str, str] = {
     "steps beginning side steps should step 5 3 clean faster touching":
         "fuzz words: a wish's scope ('should ... touching') no longer reaches over words other rules had removed; "
         "'should 3 clean' are reported instead of silently read",
+    "uh set the stiffness to to low":
+        "the level after its noun and a verb of setting ('the stiffness ... to low') is the stiffness level (i10-lang: "
+        "a speech repetition no longer hides it)",
 }
 """Clause -> why the old reading was wrong and the grammar's is right (reviewed one by one)."""
 

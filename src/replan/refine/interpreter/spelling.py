@@ -268,4 +268,4 @@ def parts_of_speech_adj(word: str) -> bool:
     return bool(set(getAllLemmas(word)) & {"ADJ", "ADV"})
 
 
-__all__ = ["Correction", "class_words", "correct", "name_words", "correct_phrases", "correct_step_numbers", "english", "vocabulary"]
+__all__ = ["Correction", "class_words", "correct", "correct_phrases", "correct_step_numbers", "english", "name_words", "vocabulary"]
