@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
-from functools import lru_cache
 
 from replan.bt import BehaviorTree
 from replan.catalog import Catalog
@@ -21,6 +20,7 @@ from ..backend import Refusal
 from . import words
 from .coverage import CONTEXT_WORDS, FUNCTION_WORDS, WordClass, word_class
 from .lexicon import REGION_NOUNS, Lexicon
+from .spelling import english, parts_of_speech
 
 _PLACE_PREP = r"(?:in|into|inside|onto|on|on top of|to|at|under|next to|beside|near|from|over)"
 _DET = r"(?:the|a|an|my|your|this|that|its|his|her|our|their|some)"
@@ -98,8 +98,6 @@ def unknown_action(normal: str, lex: Lexicon, plan: frozenset[str]) -> Refusal |
     (it is asked about)."""
     head = normal.split(" ", 1)[0] if normal else ""
     plan_words = set().union(*(_words(n) for n in plan)) if plan else set()
-    from .spelling import english  # (spelling reads this package's word lists)
-
     if head.isalpha() and head in english() and _unknown(head, lex, plan_words) and head not in _POLITE_START:
         return Refusal(f"'{head}' is not something this plan can do; nothing was changed", (head,))
     return None
@@ -145,19 +143,6 @@ _NOUN_CLASSES = frozenset({WordClass.OBJECT, WordClass.CONTEXT, WordClass.POINT,
                            WordClass.VERTICAL})
 """The reader's word classes that are nouns of the plan (a point, an angle, the stiffness...): such a
 word heads a noun phrase ("use a different angle": the head is 'angle', 'different' modifies it)."""
-
-
-@lru_cache(maxsize=8192)
-def parts_of_speech(word: str) -> frozenset[str]:
-    """The parts of speech English gives ``word`` (Universal POS tags: NOUN, VERB, ADJ, ADV), from
-    the dictionary that ships with ``lemminflect``; an English word it does not list (in symspellpy's
-    dictionary) is taken for a noun, the open class; empty for a word that is not English."""
-    from lemminflect import getAllLemmas  # (loads its dictionary on first use)
-
-    from .spelling import english
-
-    found = frozenset(getAllLemmas(word))
-    return found or (frozenset({"NOUN"}) if word in english() else found)  # "fridge": an open-class word
 
 
 _CLAUSE_START = re.compile(r"(?:^|[.,;!?] |\b(?:and|then|also|but|so) )"

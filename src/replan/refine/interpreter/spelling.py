@@ -236,7 +236,7 @@ def _fix(word: str, vocab: frozenset[str], choices: list[str], nouns: list[str],
         context: list[str] = []
         if before.rsplit(" ", 1)[-1] in _DETERMINER and len(low) >= 4:
             context = [n for n in nouns if OSA.distance(low, n) == 1 and english().get(n, 0) > count]
-        elif _DEGREE.search(before) and not parts_of_speech_adj(low):
+        elif _DEGREE.search(before) and not parts_of_speech(low) & {"ADJ", "ADV"}:
             context = [c for c in choices if _comparative(c) and OSA.distance(low, c) == 1]
         if len(context) == 1:
             fixes.append(Correction(word, context[0]))
@@ -261,11 +261,16 @@ def _fix(word: str, vocab: frozenset[str], choices: list[str], nouns: list[str],
     return top[0]
 
 
-def parts_of_speech_adj(word: str) -> bool:
-    """Whether English has ``word`` as an adjective or adverb (``lemminflect``'s dictionary)."""
-    from lemminflect import getAllLemmas
+@lru_cache(maxsize=8192)
+def parts_of_speech(word: str) -> frozenset[str]:
+    """The parts of speech English gives ``word`` (Universal POS tags: NOUN, VERB, ADJ, ADV), from
+    the dictionary that ships with ``lemminflect``; an English word it does not list (in symspellpy's
+    dictionary) is taken for a noun, the open class; empty for a word that is not English."""
+    from lemminflect import getAllLemmas  # (loads its dictionary on first use)
 
-    return bool(set(getAllLemmas(word)) & {"ADJ", "ADV"})
+    found = frozenset(getAllLemmas(word))
+    return found or (frozenset({"NOUN"}) if word in english() else found)  # "fridge": an open-class word
 
 
-__all__ = ["Correction", "class_words", "correct", "correct_phrases", "correct_step_numbers", "english", "name_words", "vocabulary"]
+__all__ = ["Correction", "class_words", "correct", "correct_phrases", "correct_step_numbers", "english", "name_words",
+           "parts_of_speech", "vocabulary"]
