@@ -154,6 +154,9 @@ _COUNT = re.compile(r"\b(?:\d+|a|an|another|new|more|extra|additional) (?:new |m
 
 _STEP_NUMBERS = re.compile(r"\b(?:steps?|between|after|before) -?\d+(?: ?(?:to|through|-) ?\d+)?"
                            r"(?: ?(?:,|and|or|&) ?(?:step )?\d+)*")
+_OLD_VALUE = re.compile(r"(?:\bnot|\binstead of|\brather than|\bfrom|\bno longer|\bnot at|\bnot to)\s*$")
+"""Before a value: the value said is the old one ("90 deg on step 2, not 45"), which the new one
+replaces; it competes with nothing."""
 _NOT_ANGLE = re.compile(r"^ ?(?:s|sec|secs|seconds?|min|mins|minutes?|times|ml|cl|l|%|percent)\b")
 
 
@@ -178,9 +181,9 @@ def competing(c: Clause) -> tuple[str, ...]:
     if c.angle is not None and not c.angle.none:
         bare = _STEP_NUMBERS.sub(" ", text)
         values = [m.group(1) for m in re.finditer(r"(?<![\w.])(-?\d+(?:\.\d+)?)(?![\w.])", bare)
-                  if not _NOT_ANGLE.match(bare[m.end():])]
+                  if not _NOT_ANGLE.match(bare[m.end():]) and not _OLD_VALUE.search(bare[:m.start()])]
         if len(set(values)) > 1 and not re.search(r"\bfrom -?\d", bare):
-            out.extend(v for v in dict.fromkeys(values) if int(float(v)) != c.angle.value_deg)
+            out.extend(v for v in dict.fromkeys(values) if abs(int(float(v))) != abs(c.angle.value_deg))
     return tuple(out)
 
 

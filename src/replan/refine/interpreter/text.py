@@ -44,6 +44,7 @@ def _fractions(text: str) -> str:
     return text
 
 
+_NO_UNIT = r"(?!\s*(?:deg|degrees?|s|sec|secs|seconds?|min|mins|minutes?|%|percent|ml|cl|l|times)\b)"
 _ORDINAL_WORD = re.compile(rf"\b({'|'.join(ORDINALS)})\b")
 
 
@@ -71,10 +72,21 @@ def _numbers(text: str) -> str:
     text = _cardinals(text)
     text = re.sub(r"\b(\d+(?:\.\d+)?) 2nd\b", r"\1 second", text)  # "one second": a duration, not an ordinal
     text = _fractions(text)
+    # a value said with "minus" and no unit is an angle: durations, counts and steps are never negative
+    text = re.sub(rf"\b(?:minus|negative)\s+(\d+(?:\.\d+)?)(?![\d.]){_NO_UNIT}", r"-\1 deg", text)
     text = re.sub(r"\b(?:minus|negative)\s+(\d)", r"-\1", text)
+    text = re.sub(rf"\b(be|to|at|is|are|becomes?|=|(?:make|set|put) (?:step \d+|it|that|this))\s+-(\d+(?:\.\d+)?)"
+                  rf"(?![\d.]){_NO_UNIT}", r"\1 -\2 deg", text)  # typed: "step 3 should be -80"
     text = re.sub(r"\bplus\s+(\d)", r"\1", text)
     text = re.sub(r"(?<![\w.])\+(\d)", r"\1", text)
     text = re.sub(r"\b(\d+)(?:st|nd|rd|th)\b", r"\1nd", text)
+    text = re.sub(r"\ba couple (?:of )?(?=(?:more |extra |other )?[a-z])", "2 ", text)  # "a couple more times"
+    text = re.sub(r"\b(\d+(?:\.\d+)?) (?:whole|full|entire|complete|long|solid|good) "
+                  r"(?=(?:s|sec|secs|seconds?|minutes?|mins?)\b)", r"\1 ", text)  # "4 whole seconds": an intensifier
+    text = re.sub(r"\b(?:to |in )?half (?:its|the|their|his|her|of (?:its|the|their)) "
+                  r"(?:time|duration|durations|times)\b", "2 times as fast", text)  # "cut every step to half its time"
+    text = re.sub(r"\b(?:to |in )?(?:double|twice) (?:its|the|their) (?:time|duration|durations)\b",
+                  "2 times as slow", text)
     text = re.sub(r"\btwice\b", "2 times", text)
     text = re.sub(r"\bthrice\b", "3 times", text)
     text = re.sub(r"\bonce (?:more|again)\b", "1 more time", text)
@@ -136,7 +148,7 @@ def normalize(text: str) -> str:
     # a list said without commas, as a transcript writes it: "steps 2 3 4 5" -> "steps 2 , 3 , 4 , 5"
     t = re.sub(r"\b(steps (?:\d+ ){1,10}\d+)\b(?! ?(?:s|sec|secs|seconds?|deg|times)\b)",
                lambda m: re.sub(r"(?<=\d) (?=\d)", " , ", m.group(1)), t)
-    t = re.sub(r"(\d)\s*-\s*(\d)", r"\1 - \2", t)
+    t = re.sub(r"(\d)(?:-\s*|\s+-\s+)(\d)", r"\1 - \2", t)  # a range; "step 3 -80" is a sign, said "minus 80"
     t = re.sub(r"\b(step \d+)\s*-\s*(?=step \d)", r"\1 - ", t)  # "tp2-tp5": a range
     t = re.sub(r"(?<!\d)\.(?!\d)|[,;:!?()\"]", lambda m: f" {m.group(0)} ", t)
     t = re.sub(r"(?<=\d)\.(?=\s|$)", " . ", t)
