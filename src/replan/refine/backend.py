@@ -85,6 +85,19 @@ class Refusal:
 
 
 @dataclass(frozen=True)
+class Revision:
+    """A request that corrects the last applied one instead of changing the plan further ("no no,
+    not faster, I meant slower", "oops, not that one, I meant step 2", "put that back how it was").
+
+    The refiner undoes the last applied request (the plan before it, which it kept) and applies
+    ``instead`` there; an empty ``instead`` is the undo alone. The backend never guesses the
+    inverse of the earlier change."""
+
+    instead: str
+    """The corrected request, complete ("slower", "slow down step 2"), or "" for undo only."""
+
+
+@dataclass(frozen=True)
 class Focus:
     """The steps the last applied request touched or added, as they are numbered in the plan
     after it: what "it", "that one", "the new step" refer to in the next request.
@@ -117,6 +130,8 @@ class Proposal:
     not_understood: tuple[str, ...] = ()
     question: Question | None = None
     refusal: Refusal | None = None
+    revision: Revision | None = None
+    """Set when the request corrects the last applied one (``tree`` is then the unchanged plan)."""
 
 
 @runtime_checkable
@@ -242,13 +257,14 @@ class InterpreterAdapter:
         self._inner = InterpreterBackend()
 
     def refine(self, sem: BehaviorTree, request: str, catalog: Catalog, history: Sequence[str] = (),
-               focus: Focus | None = None) -> Proposal:
+               focus: Focus | None = None, last_request: str | None = None) -> Proposal:
         from .edits import EditList
 
-        result = self._inner.refine(sem, request, catalog, history, focus=focus)
+        result = self._inner.refine(sem, request, catalog, history, focus=focus, last_request=last_request)
         raw = (EditList(edits=list(result.edits)).model_dump_json(),) if result.edits else ()
         return Proposal(result.tree, raw, tuple(result.repairs), tuple(result.descriptions),
-                        tuple(result.not_understood), question=result.question, refusal=result.refusal)
+                        tuple(result.not_understood), question=result.question, refusal=result.refusal,
+                        revision=result.revision)
 
 
 def _interpreter(options: BackendOptions) -> Backend:
@@ -271,6 +287,6 @@ def _scripted(options: BackendOptions) -> Backend:
 __all__ = [
     "ENTRY_POINT_GROUP", "MODES", "Backend", "BackendError", "BackendFactory", "BackendInfo",
     "BackendOptions", "BackendRegistry", "Focus", "InterpreterAdapter", "Mode", "OutcomeKind", "Proposal", "Question",
-    "RefineError", "Refusal", "default_registry",
+    "RefineError", "Refusal", "Revision", "default_registry",
     "load_plugins", "register_builtins",
 ]

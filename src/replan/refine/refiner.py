@@ -16,7 +16,7 @@ from replan.catalog import Catalog
 from replan.errors import ReplanError
 from replan.semantic import decode
 
-from .backend import Backend, Focus, OutcomeKind, Question, RefineError, Refusal
+from .backend import Backend, Focus, OutcomeKind, Question, RefineError, Refusal, Revision
 from .validation import check_tree
 
 
@@ -37,6 +37,11 @@ class RefineOutcome:
     not_understood: tuple[str, ...] = ()
     question: Question | None = None
     refusal: Refusal | None = None
+    undone: BehaviorTree | None = None
+    """For a correction of the last applied request: the plan before that request, which the
+    correction was applied to (the last request undone)."""
+    applied: str | None = None
+    """For a correction: the request that was applied in the end (the corrected one)."""
 
     @property
     def kind(self) -> OutcomeKind:
@@ -100,6 +105,9 @@ class Refiner:
         self.send_history = send_history
         self._focus: tuple[BehaviorTree, Focus] | None = None
         """The plan the last applied request made, and the steps it touched or added there."""
+        self._last: tuple[BehaviorTree, BehaviorTree, str] | None = None
+        """The plan before the last applied request, the plan it made, and its text: what a
+        correction of it ("no, I meant slower") undoes."""
 
     def remember(self, plan: BehaviorTree, focus: Focus | None) -> None:
         """Set the focus: ``focus`` are steps of ``plan``."""
@@ -120,16 +128,46 @@ class Refiner:
     def refine(self, sem: BehaviorTree, request: str, history: Sequence[str] = ()) -> RefineOutcome:
         outcome = self._refine(sem, request, history)
         if outcome.success:
-            self.remember(outcome.tree, touched(outcome.previous, outcome.tree))
+            base = outcome.undone if outcome.undone is not None else outcome.previous
+            self.remember(outcome.tree, touched(base, outcome.tree))
+            undo_only = outcome.undone is not None and not outcome.applied
+            self._last = None if undo_only else (base, outcome.tree, outcome.applied or request)
         return outcome
 
-    def _refine(self, sem: BehaviorTree, request: str, history: Sequence[str]) -> RefineOutcome:
+    def _revise(self, sem: BehaviorTree, request: str, revision: Revision, history: Sequence[str],
+                failed: RefineOutcome) -> RefineOutcome:
+        """A correction of the last applied request: undo it (back to the plan before it, kept by
+        this refiner) and apply the corrected request there; the result is a new version after
+        ``sem``, so nothing is lost."""
+        if self._last is None or self._last[1] != sem:
+            question = Question(f"'{request.strip()[:120]}' corrects an earlier request, but there is no change of "
+                                "this session to correct: what should change? (say e.g. 'make step 4 touch the tray')",
+                                (), (request.strip(),))
+            return replace(failed, question=question, error=question.text)
+        before, _, earlier = self._last
+        undid = f"undid '{earlier}'"
+        if not revision.instead:
+            if before == sem:
+                return replace(failed, error="the request left the plan unchanged")
+            return replace(failed, success=True, tree=before, exe=self.decode(before), messages=(undid,),
+                           undone=before, applied="")
+        again = self._refine(before, revision.instead, history, revising=False)
+        if not again.success:
+            return replace(again, tree=sem, previous=sem, request=request,
+                           messages=(undid + " (not applied: the correction was not understood)", *again.messages))
+        return replace(again, previous=sem, request=request, messages=(f"{undid} and read '{revision.instead}' instead",
+                                                                          *again.messages),
+                       undone=before, applied=revision.instead)
+
+    def _refine(self, sem: BehaviorTree, request: str, history: Sequence[str],
+                revising: bool = True) -> RefineOutcome:
         failed = RefineOutcome(False, sem, sem, request, self.backend.name)
         try:
             sent = tuple(history) if self.send_history else ()
             if getattr(self.backend, "reads_focus", False):
+                last = self._last[2] if self._last is not None and self._last[1] == sem else None
                 proposal = self.backend.refine(sem, request, self.catalog, sent,  # type: ignore[call-arg]
-                                               focus=self.focus_for(sem))
+                                               focus=self.focus_for(sem), last_request=last)
             else:
                 proposal = self.backend.refine(sem, request, self.catalog, sent)
         except RefineError as exc:
@@ -140,6 +178,8 @@ class Refiner:
             return replace(failed, error=f"the {self.backend.name} backend failed: {type(exc).__name__}: {exc}")
         failed = replace(failed, raw_outputs=proposal.raw_outputs, repairs=proposal.repairs,
                          messages=proposal.messages, not_understood=proposal.not_understood)
+        if proposal.revision is not None and revising:
+            return self._revise(sem, request, proposal.revision, history, failed)
         if proposal.question is not None:
             return replace(failed, question=proposal.question, error=proposal.question.text)
         if proposal.refusal is not None:

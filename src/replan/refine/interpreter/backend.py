@@ -27,7 +27,7 @@ from replan.bt import BehaviorTree
 from replan.catalog import Catalog
 from replan.semantic import validate_tree
 
-from ..backend import Focus, Question, Refusal
+from ..backend import Focus, Question, Refusal, Revision
 from ..edits import EditOp, Insert, ReplaceRange
 from . import canonical, cleaning, conditions, explicit, placing, pouring, references, spelling
 from .coverage import Coverage, coverage
@@ -52,6 +52,52 @@ _NAMES_STEP = re.compile(r"\b(?:steps?|poses?|tp|points?) ?\d|\bthe (?:first|sec
 """A request that names steps: on several trajectories it asks which one's steps."""
 
 
+_UNDO = re.compile(r"\b(?:undo|revert|cancel) (?:that|it|this|the last (?:change|edit|one|request))\b"
+                   r"|\b(?:put|set|bring|change|make|turn) (?:it|that|this|that 1|this 1|them|those|these|everything) "
+                   r"back (?:to )?(?:how|the way|as|like|what) (?:it|they|that|this) (?:was|were)\b"
+                   r"|\b(?:go|change it) back to (?:how|the way|what) (?:it|that) was\b|\bas it was before\b")
+"""An undo said in words: "undo that", "put that one back how it was"."""
+_MEANT = re.compile(r"\bi (?:meant|mean|wanted|said)\b(?: to say)?(?: it)?(?: ,)?\s*(?P<instead>.+)$")
+_CORRECTING = re.compile(r"^(?:(?:no|nope|oops|sorry|wait|actually|wrong|correction|hang on|hold on)\b[\s,.!]*)+")
+_NOT_THAT = re.compile(r"^(?:not (?P<old>[^,]+?)|that is wrong|that is not (?:it|right|what i (?:meant|wanted)))\s*,\s*"
+                       r"(?:but |i meant |rather |instead )?(?P<instead>.+)$")
+_STEP_REF = re.compile(r"^(?:(?:the|on|for|at|to|with) )?(?:steps? \d+(?: ?(?:,|and|to|-) ?(?:step )?\d+)*|"
+                       r"the (?:first|last|next|previous|other|middle|2nd|penultimate) (?:1|one|step|move|pose)s?)$")
+_SAID_STEPS = re.compile(r"\bsteps? \d+(?: ?(?:,|and|to|-) ?(?:step )?\d+)*|\bthe (?:first|last|next|previous|other|"
+                         r"middle) (?:1|one|step|move|pose)s?\b|\b(?:it|that 1|that|this 1|this)\b")
+
+
+def revision_of(request: str, last_request: str | None) -> Revision | None:
+    """The correction of the last applied request that ``request`` says, else None.
+
+    A correction is marked: it starts with a repair word ("no", "oops", "actually", "sorry") and
+    says what was meant ("I meant slower", "not faster, slower"), or it undoes in words ("put that
+    one back how it was"). What it meant is a complete request ("slower"), or only other steps
+    ("not that one, I meant step 2"): then it is the last request with its steps replaced by those.
+    Without a last request (none applied in this session) nothing is corrected (None)."""
+    if not last_request:
+        return None
+    normal = normalize(request)
+    marked = _CORRECTING.match(normal)
+    if _UNDO.search(normal) and (marked or re.match(r"^(?:please )?(?:undo|revert|put|set|bring|go|change)\b", normal)):
+        return Revision("")
+    rest = normal[marked.end():].strip(" ,.") if marked else normal
+    meant = _MEANT.search(rest)
+    if marked is None and (meant is None or meant.start() > 0):
+        return None  # "I meant step 2" alone is a correction; "no" without what was meant is not
+    contrast = _NOT_THAT.match(rest)
+    instead = (meant.group("instead") if meant else contrast.group("instead") if contrast else "").strip(" ,.")
+    if not instead:
+        return None
+    if _STEP_REF.match(instead):
+        earlier = normalize(last_request)
+        if _SAID_STEPS.search(earlier) is None:
+            return None
+        return Revision(_SAID_STEPS.sub(instead.removeprefix("the ") if instead.startswith("the step") else instead,
+                                        earlier, count=1))
+    return Revision(instead)
+
+
 @dataclass(frozen=True)
 class Interpretation:
     """What the interpreter made of one request."""
@@ -66,6 +112,9 @@ class Interpretation:
     """Set when the reading is not sure enough to apply: ``tree`` is then the unchanged plan."""
     refusal: Refusal | None = None
     """Set when the request is out of scope: ``tree`` is then the unchanged plan."""
+    revision: Revision | None = None
+    """Set when the request corrects the last applied one: ``tree`` is then the unchanged plan and
+    the refiner undoes that request and applies ``revision.instead``."""
 
     @property
     def understood(self) -> bool:
@@ -89,11 +138,16 @@ class InterpreterBackend:
         catalog: Catalog,
         history: Sequence[str] = (),
         focus: Focus | None = None,
+        last_request: str | None = None,
     ) -> Interpretation:
         """Interpret ``request`` on the semantic plan ``sem``. ``history`` is accepted for the
         common backend interface and not used: each request is read on its own, as in the paper,
         except for its references to the steps the previous applied request touched ("make it
-        slower", "that one", "the new step"), read against ``focus`` (the refiner's) when given."""
+        slower", "that one", "the new step"), read against ``focus`` (the refiner's) when given, and
+        a correction of the last applied request (``last_request``, see :func:`revision_of`)."""
+        revision = revision_of(request, last_request)
+        if revision is not None:
+            return Interpretation((), sem, (), (), (), revision=revision)
         return self._read(sem, request, catalog, focus=focus)
 
     def _read(self, sem: BehaviorTree, request: str, catalog: Catalog, node: int | None = None,
