@@ -58,6 +58,11 @@ def _cardinals(text: str) -> str:
 
 def _numbers(text: str) -> str:
     ords = "|".join(ORDINALS)
+    # "add a sixth step": an indefinite ordinal is a new step at that position, not the step there now
+    # ("a second step" is also "another step": left to the ordinal reading)
+    text = re.sub(rf"\b(?:a|an|1) (?:new |additional |extra )?((?!second\b){ords}|\d+(?:st|rd|th)|[4-9]nd) (?:new )?"
+                  rf"{STEP_NOUNS}\b",
+                  lambda m: f"a new step at position {ORDINALS.get(m.group(1)) or int(m.group(1)[:-2])}", text)
     # "the second and the third step": the noun belongs to both ordinals
     text = re.sub(rf"\b({ords})\s+(and|or|&)\s+(?:the\s+)?({ords})\s+({STEP_NOUNS})\b",
                   r"\1 \4 \2 \3 \4", text)
