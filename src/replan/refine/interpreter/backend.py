@@ -57,7 +57,7 @@ _UNDO = re.compile(r"\b(?:undo|revert|cancel) (?:that|it|this|the last (?:change
                    r"back (?:to )?(?:how|the way|as|like|what) (?:it|they|that|this) (?:was|were)\b"
                    r"|\b(?:go|change it) back to (?:how|the way|what) (?:it|that) was\b|\bas it was before\b")
 """An undo said in words: "undo that", "put that one back how it was"."""
-_MEANT = re.compile(r"\bi (?:meant|mean|wanted|said)\b(?: to say)?(?: it)?(?: ,)?\s*(?P<instead>.+)$")
+_MEANT = re.compile(r"\bi (?:meant|mean)\b(?: to say)?(?: it)?(?: ,)?\s*(?P<instead>.+)$")
 _CORRECTING = re.compile(r"^(?:(?:no|nope|oops|sorry|wait|actually|wrong|correction|hang on|hold on)\b[\s,.!]*)+")
 _NOT_THAT = re.compile(r"^(?:not (?P<old>[^,]+?)|that is wrong|that is not (?:it|right|what i (?:meant|wanted)))\s*,\s*"
                        r"(?:but |i meant |rather |instead )?(?P<instead>.+)$")
@@ -73,14 +73,15 @@ def revision_of(request: str, last_request: str | None) -> Revision | None:
     A correction is marked: it starts with a repair word ("no", "oops", "actually", "sorry") and
     says what was meant ("I meant slower", "not faster, slower"), or it undoes in words ("put that
     one back how it was"). What it meant is a complete request ("slower"), or only other steps
-    ("not that one, I meant step 2"): then it is the last request with its steps replaced by those.
-    Without a last request (none applied in this session) nothing is corrected (None)."""
-    if not last_request:
-        return None
+    ("not that one, I meant step 2"): then it is the last request with its steps replaced by those;
+    "not X, (I meant) Y" where the last request said X is that request with Y for X ("make step 2
+    faster", then "no, not faster, I meant slower": "make step 2 slower").
+    Without a last request (none applied in this session) the revision is returned all the same:
+    the caller asks what it corrects."""
     normal = normalize(request)
     marked = _CORRECTING.match(normal)
     if _UNDO.search(normal) and (marked or re.match(r"^(?:please )?(?:undo|revert|put|set|bring|go|change)\b", normal)):
-        return Revision("")
+        return Revision("") if last_request else Revision("?")
     rest = normal[marked.end():].strip(" ,.") if marked else normal
     meant = _MEANT.search(rest)
     if marked is None and (meant is None or meant.start() > 0):
@@ -89,8 +90,17 @@ def revision_of(request: str, last_request: str | None) -> Revision | None:
     instead = (meant.group("instead") if meant else contrast.group("instead") if contrast else "").strip(" ,.")
     if not instead:
         return None
+    old = contrast.group("old").strip() if contrast and contrast.group("old") else ""
+    earlier = normalize(last_request) if last_request else ""
+    said_before = bool(old) and re.search(rf"\b{re.escape(old)}\b", earlier) is not None
+    if meant is None and not said_before and not re.fullmatch(r"(?:that|this|it|the same)(?: 1| one| step)?", old):
+        return None  # "no, not the top right corner in step 3, the bottom one": a correction of the plan
+    if not last_request:
+        return Revision(instead)  # a correction of nothing this session applied: the refiner asks
+    if said_before and not _STEP_REF.match(instead):
+        # "not faster, I meant slower" after "make step 2 faster": the earlier request with the word replaced
+        return Revision(re.sub(rf"\b{re.escape(old)}\b", instead, earlier, count=1))
     if _STEP_REF.match(instead):
-        earlier = normalize(last_request)
         if _SAID_STEPS.search(earlier) is None:
             return None
         return Revision(_SAID_STEPS.sub(instead.removeprefix("the ") if instead.startswith("the step") else instead,
@@ -146,6 +156,11 @@ class InterpreterBackend:
         slower", "that one", "the new step"), read against ``focus`` (the refiner's) when given, and
         a correction of the last applied request (``last_request``, see :func:`revision_of`)."""
         revision = revision_of(request, last_request)
+        if revision is not None and last_request is None:
+            return Interpretation((), sem, (), (), (), question=Question(
+                f"'{request.strip()[:120]}' corrects an earlier request, but no change of this session is there to "
+                "correct: what should change, and how? (say e.g. 'make step 4 touch the tray')", (),
+                (request.strip(),)))
         if revision is not None:
             return Interpretation((), sem, (), (), (), revision=revision)
         return self._read(sem, request, catalog, focus=focus)

@@ -103,7 +103,9 @@ def unknown_action(normal: str, lex: Lexicon, plan: frozenset[str]) -> Refusal |
     return None
 
 
-_POLITE_START = frozenset({"careful", "hey", "hello", "sorry", "wait", "listen", "look", "actually", "oops"})
+_POLITE_START = frozenset({"careful", "hey", "hello", "sorry", "wait", "listen", "look", "actually", "oops", "try",
+                           "attempt"})
+"""Request openers that are no action of their own ("try a steeper angle": the action follows)."""
 
 
 def condition(normal: str) -> str | None:

@@ -121,6 +121,7 @@ def _speech(t: str) -> str:
     t = re.sub(rf"^\s*{_APOLOGY}", "", t)
     t = re.sub(rf"(?<=[,.!?;])\s*{_APOLOGY}", " ", t)
     t = re.sub(r"(?<=[a-z0-9]) (?:yeah|yep|yup)(?: ,)? (?=[a-z0-9])", " . ", t)
+    t = re.sub(r"(?:\s*,)+", ",", re.sub(r",(?:\s*,)+", ",", t))  # "the stiffness, um, set it": one comma left
     return re.sub(r"\s+", " ", t).strip()
 
 

@@ -101,9 +101,9 @@ TOTAL = r"\b(?:in total|total|overall|altogether|all together|the whole (?:motio
 
 _LEVEL = "|".join(STIFFNESS_WORDS)
 _STIFF_NOUN = r"(?:stiffness|compliance|impedance|rigidity)"
-_GAP = r"(?:(?!and |but |then |not |or )[a-z]+ ){0,3}?"
-"""Up to three words between a noun and its value ("the stiffness, put it on low"), never across a
-coordination or a negation."""
+_GAP = r"(?:(?!and |but |then |not |or )(?:[a-z]+|,) ){0,4}?"
+"""Up to three words (and a comma) between a noun and its value ("the stiffness, put it on low"),
+never across a coordination or a negation."""
 STIFFNESS_LEVEL = (rf"\b({_LEVEL})(?: level(?: of)?)? (?:arm |robot )?{_STIFF_NOUN}\b"
                    rf"|\b{_STIFF_NOUN}(?: level)? (?:to |of |at |on |=|: |as |is )?(?:be )?(?:a |the )?({_LEVEL})\b"
                    rf"|\b{_STIFF_NOUN}(?: level)? {_GAP}(?:up |down |back )?(?:to|at|on|into) (?:a |the )?({_LEVEL})\b")
