@@ -59,7 +59,7 @@ ACTIONS: dict[str, str] = {
             r"inverted|inverting|trade)\b",
     "reverse": r"\b(?:reverse|reversed|backwards order|opposite order|inverse order)\b",
     "move": r"\b(?:move|put|place|shift|bring|relocate|reorder)\b",
-    "repeat": r"\b(?:repeat|repeated|repeating|redo|again|1 more time|another time|a 2nd time|a second time|"
+    "repeat": r"\b(?:repeat|repeated|repeating|redo|again|duplicate|duplicated|duplicating|1 more time|another time|a 2nd time|a second time|"
               r"\d+ (?:more )?times|"
               r"loop|1 times more|once more|\d+ times more)\b",
     "insert": r"\b(?:add|adding|added|insert|inserting|include|including|append|go|goes|going|went|move|moves|"
