@@ -260,3 +260,17 @@ def test_a_correction_without_an_earlier_change_asks() -> None:
 def test_a_word_of_a_refusal_is_named_as_said() -> None:
     r = BACKEND.refine(_start("cleaning-user-study"), "wipe the counter too", CAT)
     assert r.refusal is not None and re.search(r"'counter'", r.refusal.text)
+
+
+def test_duplicate_is_a_repetition_word() -> None:
+    from replan.refine.edits import RepeatRange
+
+    start = _start("pouring-correct")
+    r = BACKEND.refine(start, "duplicate the first two steps", CAT)
+    assert r.question is None and r.refusal is None
+    assert [(e.start, e.end) for e in r.edits if isinstance(e, RepeatRange)] == [(1, 2)]
+
+
+def test_keeping_the_object_at_an_angle_holds_for_every_step() -> None:
+    _, out = _applied("cleaning-vision", "keep the sponge at 45 degrees")
+    assert {l.angle_deg for l in _labels(out)} == {45}

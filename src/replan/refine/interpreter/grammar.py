@@ -333,7 +333,8 @@ def _classes(reference: str) -> tuple[tuple[Kind, re.Pattern[str], object], ...]
         (Kind.DEG, rf"(?<![\w.]){_NUM} deg\b", lambda m: float(m.group(0).split()[0])),
         (Kind.EXTRA, r"\b(\d+) (?:more|extra|additional) times\b|\b(\d+) times more\b",
          lambda m: int(m.group(1) or m.group(2))),
-        (Kind.EXTRA, r"\b(?:again|duplicate|duplicated|duplicating|1 more time|another time|a 2nd time|a second time|1 times more|1 more round)\b",
+        (Kind.EXTRA, r"\b(?:again|duplicate|duplicated|duplicating|1 more time|another time|a 2nd time|"
+                     r"a second time|1 times more|1 more round)\b",
          lambda m: 1),
         (Kind.TIMES, r"\b(\d+) times\b", lambda m: int(m.group(1))),
         (Kind.AFTER_IP, rf"\b(?:right |just |directly |immediately )?(after|before|following|past)"

@@ -40,7 +40,10 @@ ALL_STEPS = (
     r"|\ball of them\b|\bthe (?:whole|entire|full) (?:plan|trajectory|path|motion|movement|sequence|task)\b"
     r"|\bthe (?:whole|entire) thing\b"
 )
-ALWAYS = r"\b(?:always|throughout|all the time|the (?:whole|entire) (?:time|way)|every time|at all times|constantly)\b"
+ALWAYS = (r"\b(?:always|throughout|all the time|the (?:whole|entire) (?:time|way)|every time|at all times|constantly|"
+          r"anywhere)\b|\bkeep(?:ing)? (?:it|them|the \w+) (?=(?:at|to) -?\d+(?:\.\d+)? deg\b)")
+"""A modifier for every step: "always", "throughout"; "keep the sponge at 0 deg" (a verb of keeping
+a state, with no step named, keeps it the whole motion)."""
 _SURFACE = r"(?:surface|area|top|face|top face|object|thing|{ref})"
 WHOLE = (
     rf"\b(?:the )?(?:whole|entire|full|complete|total)(?: top)? {_SURFACE}\b|\bthe (?:whole|entire) of (?:it|the \w+)\b"
@@ -59,7 +62,8 @@ ACTIONS: dict[str, str] = {
             r"inverted|inverting|trade)\b",
     "reverse": r"\b(?:reverse|reversed|backwards order|opposite order|inverse order)\b",
     "move": r"\b(?:move|put|place|shift|bring|relocate|reorder)\b",
-    "repeat": r"\b(?:repeat|repeated|repeating|redo|again|duplicate|duplicated|duplicating|1 more time|another time|a 2nd time|a second time|"
+    "repeat": r"\b(?:repeat|repeated|repeating|redo|again|duplicate|duplicated|duplicating|1 more time|"
+              r"another time|a 2nd time|a second time|"
               r"\d+ (?:more )?times|"
               r"loop|1 times more|once more|\d+ times more)\b",
     "insert": r"\b(?:add|adding|added|insert|inserting|include|including|append|go|goes|going|went|move|moves|"
