@@ -274,3 +274,19 @@ def test_duplicate_is_a_repetition_word() -> None:
 def test_keeping_the_object_at_an_angle_holds_for_every_step() -> None:
     _, out = _applied("cleaning-vision", "keep the sponge at 45 degrees")
     assert {l.angle_deg for l in _labels(out)} == {45}
+
+
+@pytest.mark.parametrize(("plan", "text", "step", "angle"), [
+    ("cleaning-user-study", "step 3 turns too far, 20 is plenty", 3, 20),
+    ("pouring-correct", "do not rotate step 2 that hard, minus 30 would be fine", 2, -30),
+])
+def test_a_bare_value_said_to_be_enough_for_a_rotation_is_its_angle(plan: str, text: str, step: int,
+                                                                     angle: int) -> None:
+    start, out = _applied(plan, text)
+    assert _labels(out)[step - 1].angle_deg == angle
+    assert [l for k, l in enumerate(_labels(out)) if k != step - 1] == \
+        [l for k, l in enumerate(_labels(start)) if k != step - 1]
+
+
+def test_a_step_said_to_be_fine_is_no_angle() -> None:
+    assert "deg" not in normalize("step 2 is fine, but tilt step 3 more")

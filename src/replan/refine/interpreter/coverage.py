@@ -148,6 +148,9 @@ def filled(c: Clause, amount: bool) -> set[WordClass]:
 _KEPT = re.compile(r"\b(?:do not|never|without|no need to) (?:change|changing|touch|touching|alter|altering|"
                    r"modify|modifying|move|moving|rotate|rotating|tilt|tilting|turn|turning)\w* (?:the |any |its )?"
                    r"(\w+)")
+_ROTATION_DEGREE = re.compile(rf"\b{words.ROTATION_WORD}\w* (?:it |the \w+ |step \d+ )?"
+                              r"(?:so |too |that |very |as |quite )?(hard|far|much)\b")
+"""'hard' / 'far' after a rotation verb ("do not tilt so hard") is how far it turns, not a stiffness."""
 _COUNT = re.compile(r"\b(?:\d+|a|an|another|new|more|extra|additional) (?:new |more |extra )?(?:steps?|poses?|"
                     r"points?|waypoints?)\b")
 
@@ -193,6 +196,8 @@ def coverage(c: Clause, lex: Lexicon, plan_objects: frozenset[str], amount: bool
     (which explains a count of new steps: "add 2 steps reaching ...")."""
     ok = filled(c, amount)
     kept = {m.group(1) for m in _KEPT.finditer(c.text)}  # "do not change the angles": kept, explained
+    if c.angle is not None:  # "do not tilt so hard": the degree of the rotation, not a stiffness
+        kept |= {m.group(1) for m in _ROTATION_DEGREE.finditer(c.text)}
     if inserted and _COUNT.search(c.text):
         ok |= {WordClass.STEP, WordClass.NUMBER}
     missed: list[str] = []

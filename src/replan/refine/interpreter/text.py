@@ -44,6 +44,8 @@ def _fractions(text: str) -> str:
     return text
 
 
+_ROTATION = r"(?:rotat|turn|tilt|twist|angle|tip|incline)"
+"""The stems of the rotation words (``words.ROTATION_WORD``), for a bare value said about a rotation."""
 _NO_UNIT = r"(?!\s*(?:deg|degrees?|s|sec|secs|seconds?|min|mins|minutes?|%|percent|ml|cl|l|times)\b)"
 _ORDINAL_WORD = re.compile(rf"\b({'|'.join(ORDINALS)})\b")
 
@@ -143,6 +145,9 @@ def normalize(text: str) -> str:
     t = re.sub(r"\b((?:[a-z]+ ){1,3})\1", r"\1", t)  # speech repetitions: "to to low", "can we can we"
     t = _numbers(t)
     t = re.sub(r"\blike (?=-?\d)", "", t)  # the hedge "like" before a number ("to like -85") says nothing
+    if re.search(rf"\b{_ROTATION}", t):  # "turn it less, 45 is enough": the bare value of a rotation is its angle
+        t = re.sub(r"(?<![\w.-])(?<!step )(?<!steps )(-?\d+(?:\.\d+)?)(?= (?:is|would be|will be|should be|"
+                   r"would do|will do|should do) (?:enough|plenty|fine|sufficient|ok|okay)\b)", r"\1 deg", t)
     t = re.sub(r"\b(?:target\s*pose|tp|waypoint|way\s+point|pose|keypose|key\s+pose)\s*"
                r"(?:number\s*|#\s*|no\.?\s*)?(\d+)\b", r"step \1", t)
     t = re.sub(r"\b(?:target\s*poses|tps|waypoints|poses)\s+(\d+)", r"steps \1", t)
