@@ -290,3 +290,13 @@ def test_a_bare_value_said_to_be_enough_for_a_rotation_is_its_angle(plan: str, t
 
 def test_a_step_said_to_be_fine_is_no_angle() -> None:
     assert "deg" not in normalize("step 2 is fine, but tilt step 3 more")
+
+
+def test_the_noun_move_is_a_step_and_no_verb_of_moving() -> None:
+    start, out = _applied("cleaning-user-study", "the last move over to the left, give it three seconds")
+    assert _labels(out) == _labels(start) and _durations(out)[-1] == pytest.approx(3.0)
+
+
+def test_after_a_verb_of_placing_to_the_end_is_the_destination() -> None:
+    start, out = _applied("cleaning-user-study", "shift step 1 to the very end")
+    assert _labels(out) == [*_labels(start)[1:], _labels(start)[0]]

@@ -69,7 +69,8 @@ class ExplicitEdits:
         m2 = re.search(r"\bstep (\d+) (?:should |must |has to |will |needs to |to )?(?:come|go|happen|be done|be "
                        r"executed|be performed|be|move) (?:right |just )?(?:after|before|first|last|at the end|at "
                        r"the beginning)", c.text)
-        m3 = re.search(r"\b(?:move|shift|bring|put)\b", c.text) if c.steps and c.steps[0].kind == "last" else None
+        m3 = re.search(r"(?<!the )(?<!last )(?<!final )(?<!first )(?<!that )(?<!this )\b(?:move|shift|bring|put)\b",
+                       c.text) if c.steps and c.steps[0].kind == "last" else None  # "the last move": a noun
         if not (m or m2 or m3) or c.targets or c.position is None or len(steps) != 1:
             return None
         if c.has("repeat") or c.extra_times or c.times:

@@ -156,6 +156,9 @@ def normalize(text: str) -> str:
     t = re.sub(r"\b(?:everything|anything|all)( (?:after|following|from|since|except|but) (?:the )?step \d+)\b",
                r"all the steps\1", t)
     t = re.sub(r"\bsteps?(\d+)\b", r"step \1", t)
+    # after a verb of placing, "to the end" is where the step goes, not the end of a range ("step 2 to the end")
+    t = re.sub(r"\b((?:move|moving|shift|put|bring|place|relocate) (?:the )?step \d+) to the (very )?end\b",
+               r"\1 at the \2end", t)
     # a list said without commas, as a transcript writes it: "steps 2 3 4 5" -> "steps 2 , 3 , 4 , 5"
     t = re.sub(r"\b(steps (?:\d+ ){1,10}\d+)\b(?! ?(?:s|sec|secs|seconds?|deg|times)\b)",
                lambda m: re.sub(r"(?<=\d) (?=\d)", " , ", m.group(1)), t)
