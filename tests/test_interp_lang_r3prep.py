@@ -300,3 +300,9 @@ def test_the_noun_move_is_a_step_and_no_verb_of_moving() -> None:
 def test_after_a_verb_of_placing_to_the_end_is_the_destination() -> None:
     start, out = _applied("cleaning-user-study", "shift step 1 to the very end")
     assert _labels(out) == [*_labels(start)[1:], _labels(start)[0]]
+
+
+def test_after_the_last_one_said_as_a_number_word_is_a_position() -> None:
+    start, out = _applied("cleaning-vision", "after the last one go to the center and press it there")
+    a, b = _labels(start), _labels(out)
+    assert b[:len(a)] == a and [(l.ip, l.vertical) for l in b[len(a):]] == [("center", "touching")]

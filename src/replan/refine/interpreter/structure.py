@@ -209,7 +209,7 @@ def _arrival(clause: str, previous: str) -> str | None:
     one pose, the motion's arrival in that manner; None when the two are two poses ("go above the
     center and then touch it")."""
     m = re.fullmatch(r"(?:and |then |also )*(touch|touches|touching|press|hover|hovers|hovering)"
-                     r"(?: it| there| that point| the same point)?(?: too| as well)?", clause.strip())
+                     r"(?: it there| it| there| that point| the same point)?(?: too| as well)?", clause.strip())
     if m is None or re.search(words.VERTICAL_ANY_RE, previous):
         return None
     return f"{previous} {words.vertical_of(m.group(1))}"

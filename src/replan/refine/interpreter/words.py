@@ -26,7 +26,7 @@ AT_END = (
 AFTER_LAST = (
     r"\b(?:right |just |directly |immediately )?after (?:this|that|these|those|the|all the|all|everything|the whole)"
     r"(?: (?:last|final|current|previous|existing|other|actual))?(?: (?:movement|motion|moves?|movements|steps|"
-    r"poses|wiping|cleaning|pouring|trajectory|plan|else|sequence|path|step|pose|one))\b"
+    r"poses|wiping|cleaning|pouring|trajectory|plan|else|sequence|path|step|pose|one|1))\b"
     r"|\bafter (?:everything|all of (?:them|it|that))\b|\bafter (?:it|that|this)(?= is (?:done|over|finished))"
 )
 AT_BEGIN = (
