@@ -306,3 +306,11 @@ def test_after_the_last_one_said_as_a_number_word_is_a_position() -> None:
     start, out = _applied("cleaning-vision", "after the last one go to the center and press it there")
     a, b = _labels(start), _labels(out)
     assert b[:len(a)] == a and [(l.ip, l.vertical) for l in b[len(a):]] == [("center", "touching")]
+
+
+def test_the_middle_steps_are_counted_from_both_ends() -> None:
+    start, out = _applied("cleaning-user-study", "the middle three steps should be slower")
+    a, b = _durations(start), _durations(out)
+    assert [b[i] > a[i] for i in range(5)] == [False, True, True, True, False]
+    r = BACKEND.refine(_start("pouring-correct"), "make the middle step slower", CAT)  # 4 steps: no middle one
+    assert r.question is not None and r.edits == ()

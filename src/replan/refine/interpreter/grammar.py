@@ -60,9 +60,10 @@ IPRole = Literal["target", "old", "after", "before", "when", "between", "relatio
 class StepRef:
     """A step reference as said: an index (1-based, of the plan before the request), a range
     (``end`` None: to the last step), ``last``: the k-th from the end, ``tail``: the last k,
-    ``except``: all but one, ``current``: a current index (a pronoun for the step just named), or all."""
+    ``except``: all but one, ``current``: a current index (a pronoun for the step just named),
+    ``middle``: the middle ``start`` steps ("the middle two steps"), or all."""
 
-    kind: Literal["index", "range", "last", "tail", "all", "except", "current", "where"]
+    kind: Literal["index", "range", "last", "tail", "all", "except", "current", "where", "middle"]
     start: int = 0
     end: int | None = None
     vertical: Vertical | None = None
@@ -183,6 +184,7 @@ class Kind(StrEnum):
     PENULT = "PENULT"
     SECOND = "SECOND"
     LAST = "LAST"
+    MIDDLE = "MIDDLE"
     FIRST = "FIRST"
     STEP = "STEP"
     NOUN = "NOUN"
@@ -359,6 +361,7 @@ def _classes(reference: str) -> tuple[tuple[Kind, re.Pattern[str], object], ...]
         (Kind.ENDSTEP, r"\bthe end step\b", None),
         (Kind.PENULT, r"\bthe penultimate\b", None),
         (Kind.SECOND, r"\b(?:the )?(?:2nd|second)(?= (?:to|from) last)", None),
+        (Kind.MIDDLE, r"\bthe middle\b(?= (?:\d+ )?(?:steps?|ones?|1|moves?|poses?|motions?)\b)", None),
         (Kind.LAST, r"\b(?:the )?(?:last|final|ending)\b", None),
         (Kind.FIRST, r"\b(?:the )?(?:first|1st)\b", None),
         (Kind.STEP, r"\b(?:the )?steps?\b", None),
@@ -466,6 +469,8 @@ ref: SAMEAS STEP NUM                                        -> same_as
    | SECOND (TO | FROM) LAST _noun                          -> second_last
    | PENULT _noun                                           -> second_last
    | (THE NUM | NUM | STEP | NOUN) BEFORE LAST _noun?       -> before_last
+   | MIDDLE NUM (NOUN | STEP)                               -> middle
+   | MIDDLE (NOUN | STEP)                                   -> middle
    | LAST _noun                                             -> last
    | ENDSTEP                                                -> last
    | (STEP | NOUN | ALLSTEPS | REL _noun | THE NUM) REL (COPV | DESIRE) VERT -> where
@@ -756,6 +761,8 @@ def _ref(c: _Construction) -> StepRef | Position | _Role | _Same | None:
             return StepRef("range", nums[0], None)
         case "tail":
             return StepRef("tail", nums[0])
+        case "middle":
+            return StepRef("middle", int(nums[0]) if nums else 1)
         case "head":
             return StepRef("range", 1, nums[0])
         case "second_last" | "before_last":

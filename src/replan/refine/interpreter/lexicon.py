@@ -37,6 +37,7 @@ LINE_TOL_M = 0.01
 _NOT_DIRECTION_AFTER = {"after", "before", "away", "now", "there", "here", "next", "then", "back", "into",
                         "behind", "once"}
 _MIDDLE = {"mid", "middle", "midpoint", "center", "centre", "central"}
+_STEP_WORDS = {"step", "steps", "1", "one", "ones", "move", "moves", "pose", "poses", "motion", "motions"}
 _PLURALS = {"corners", "points", "midpoints", "rims", "edges"}
 
 
@@ -98,6 +99,10 @@ class Lexicon:
             prev = words[k - 1][2] if k > 0 else ""
             if words[k][2] == "right" and (nxt in _NOT_DIRECTION_AFTER or prev in ("all", "is", "that", "alright")):
                 words[k] = (words[k][0], words[k][1], "_right")
+            after = words[k + 2][2] if k + 2 < len(words) else ""
+            if words[k][2] == "middle" and (nxt in _STEP_WORDS or (nxt.isdigit() and after in _STEP_WORDS)):
+                words[k] = (words[k][0], words[k][1], "_middle")  # "the middle 2 steps": steps, not a point
+                # ("the center step" stays the step at the center)
         out: list[IPMention | RegionMention] = []
         i = 0
         while i < len(words):

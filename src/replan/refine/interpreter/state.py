@@ -132,6 +132,11 @@ class PlanState:
                 out.append(self.n - r.start + 1)
             elif r.kind == "tail":
                 out.extend(range(max(1, self.n - r.start + 1), self.n + 1))
+            elif r.kind == "middle":  # "the middle 2 steps" of 4: steps 2-3; of 5 there are no middle 2
+                if r.start >= self.n or (self.n - r.start) % 2:
+                    raise UnresolvedError(f"the plan has {self.n} steps: which are the middle {r.start}?")
+                first = (self.n - r.start) // 2 + 1
+                out.extend(range(first, first + r.start))
             elif r.kind == "range":
                 a = self.step(r.start)
                 b = self.n if r.end is None else self.step(r.end)
