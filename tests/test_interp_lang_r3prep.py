@@ -314,3 +314,20 @@ def test_the_middle_steps_are_counted_from_both_ends() -> None:
     assert [b[i] > a[i] for i in range(5)] == [False, True, True, True, False]
     r = BACKEND.refine(_start("pouring-correct"), "make the middle step slower", CAT)  # 4 steps: no middle one
     assert r.question is not None and r.edits == ()
+
+
+def test_the_same_for_other_steps_repeats_the_last_request_there() -> None:
+    start, end, outcomes = _session("cleaning-vision", "tilt step 1 to 30 degrees",
+                                    "and the one before step 3 the same way")
+    assert not outcomes[1].success  # "the one before step 3" is no reference this reads: it asks, never guesses
+    start, end, outcomes = _session("cleaning-vision", "make step 2 take 3 seconds", "apply that to step 5 too")
+    assert all(o.success for o in outcomes)
+    assert _durations(end)[1] == pytest.approx(3.0) and _durations(end)[4] == pytest.approx(3.0)
+    assert _durations(end)[2:4] == _durations(start)[2:4]
+
+
+def test_the_next_one_counts_from_the_steps_the_last_request_touched() -> None:
+    start, end, outcomes = _session("cleaning-vision", "make step 2 touch the tray", "the next step as well")
+    assert all(o.success for o in outcomes)
+    assert [l.vertical for l in _labels(end)[1:3]] == ["touching", "touching"]
+    assert _labels(end)[3:] == _labels(start)[3:]

@@ -63,7 +63,8 @@ _NOT_THAT = re.compile(r"^(?:not (?P<old>[^,]+?)|that is wrong|that is not (?:it
                        r"(?:but |i meant |rather |instead )?(?P<instead>.+)$")
 _STEP_REF = re.compile(r"^(?:(?:the|on|for|at|to|with) )?(?:steps? \d+(?: ?(?:,|and|to|-) ?(?:step )?\d+)*|"
                        r"the (?:first|last|next|previous|other|middle|2nd|penultimate) (?:1|one|step|move|pose)s?)$")
-_SAID_STEPS = re.compile(r"\bsteps? \d+(?: ?(?:,|and|to|-) ?(?:step )?\d+)*|\bthe (?:first|last|next|previous|other|"
+_SAID_STEPS = re.compile(r"\bsteps? \d+(?: ?(?:,|and|to|-) ?(?:step )?\d+(?![\d.])(?! ?(?:deg|s|sec|secs|seconds?|"
+                         r"min|mins|minutes?|times|%)\b))*|\bthe (?:first|last|next|previous|other|"
                          r"middle) (?:1|one|step|move|pose)s?\b|\b(?:it|that 1|that|this 1|this)\b")
 
 
@@ -106,6 +107,41 @@ def revision_of(request: str, last_request: str | None) -> Revision | None:
         return Revision(_SAID_STEPS.sub(instead.removeprefix("the ") if instead.startswith("the step") else instead,
                                         earlier, count=1))
     return Revision(instead)
+
+
+_REF = (r"(?:steps? \d+(?: ?(?:,|and|to|-) ?(?:step )?\d+)*|the next (?:1|one|step|move)|the (?:1|one|step|move) "
+        r"(?:after|before) (?:it|that|this|that 1|this 1)|the previous (?:1|one|step|move)|the step before)")
+_LEAD = r"^(?:(?:and|now|then|also|ok|okay|so|please) )*"
+_SAME_FOR = re.compile(rf"{_LEAD}(?:do |apply |make )?(?:the same|the same thing|that|this|it)(?: change)? "
+                       rf"(?:for|to|with|on|at) (?P<ref>{_REF})(?: too| as well| also)?$")
+_REF_TOO = re.compile(rf"{_LEAD}(?:(?:for|to|with|on|at) )?(?P<ref>{_REF})"
+                      r"(?: (?:the same way|the same|likewise|in the same way|too|as well|also))+$")
+"""The last request said again for other steps: "do the same for step 4", "and the next one too"."""
+
+
+def again_of(request: str, last_request: str | None, focus: Focus | None) -> str | None:
+    """The last applied request said again for other steps ("do the same for the next step",
+    "now step 3 the same way", "and the one after it as well"): that request with its steps
+    replaced by the ones named, else None. "The next one" / "the one after it" count from the
+    steps the last request touched (``focus``, numbered in the current plan)."""
+    if not last_request:
+        return None
+    normal = normalize(request)
+    m = _SAME_FOR.match(normal) or _REF_TOO.match(normal)
+    if m is None:
+        return None
+    ref = m.group("ref")
+    if not ref.startswith("step"):
+        if focus is None or not focus.steps:
+            return None
+        k = max(focus.steps) + 1 if re.search(r"\bnext\b|\bafter\b", ref) else min(focus.steps) - 1
+        if k < 1:
+            return None
+        ref = f"step {k}"
+    earlier = normalize(last_request)
+    if _SAID_STEPS.search(earlier) is None:
+        return None
+    return _SAID_STEPS.sub(ref, earlier, count=1)
 
 
 @dataclass(frozen=True)
@@ -163,6 +199,10 @@ class InterpreterBackend:
                 (request.strip(),)))
         if revision is not None:
             return Interpretation((), sem, (), (), (), revision=revision)
+        again = again_of(request, last_request, focus)
+        if again is not None:  # "do the same for the next step": the last request, on that step
+            result = self._read(sem, again, catalog, focus=None)
+            return replace(result, descriptions=(f"read as '{again}'", *result.descriptions))
         return self._read(sem, request, catalog, focus=focus)
 
     def _read(self, sem: BehaviorTree, request: str, catalog: Catalog, node: int | None = None,
