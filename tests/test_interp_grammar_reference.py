@@ -58,6 +58,10 @@ CORRECTED: dict[str, str] = {
     "uh set the stiffness to to low":
         "the level after its noun and a verb of setting ('the stiffness ... to low') is the stiffness level (i10-lang: "
         "a speech repetition no longer hides it)",
+    "do not move 3 without last add of":
+        "fuzz words: a verb of an edit right after a negation ('do not move') is no wish for that edit (i10-lang)",
+    "rotate slower top not again empty 3 swap to be":
+        "fuzz words: 'not again' is no wish to repeat (a negated verb of an edit, i10-lang)",
 }
 """Clause -> why the old reading was wrong and the grammar's is right (reviewed one by one)."""
 

@@ -331,3 +331,10 @@ def test_the_next_one_counts_from_the_steps_the_last_request_touched() -> None:
     assert all(o.success for o in outcomes)
     assert [l.vertical for l in _labels(end)[1:3]] == ["touching", "touching"]
     assert _labels(end)[3:] == _labels(start)[3:]
+
+
+@pytest.mark.parametrize("text", ["never delete anything, only make step 2 slower",
+                                  "do not swap or drop steps, just make step 2 slower"])
+def test_a_negated_verb_of_an_edit_asks_for_no_such_edit(text: str) -> None:
+    start, out = _applied("cleaning-vision", text)
+    assert _labels(out) == _labels(start) and _durations(out)[1] > _durations(start)[1]

@@ -390,6 +390,12 @@ def classes(reference: str) -> tuple[tuple[Kind, re.Pattern[str], object], ...]:
     return _classes(reference)
 
 
+_NEGATED_VERB = re.compile(r"\b(?:do not|does not|did not|never|no need to|not|without|nor)(?: (?:need to|have to|"
+                           r"want to|try to|ever|even|just))?(?: [a-z]+ (?:or|nor|and))*\s*$")
+"""A negation right before an action word, or before a coordination of them: "do not remove anything",
+"do not swap or drop steps" ask for no such edit."""
+_NEGATABLE = frozenset({"delete", "swap", "reverse", "move", "repeat"})
+"""The edits a negation before their verb cancels (the task words read negation themselves)."""
 _SLOWER_SPAN = words.SLOWER.replace(r"(?<!\d )", "")
 """The slower words as a token class: the overlap rule, not a look-behind, keeps "1 more time"
 (a count, the longer span) from being "more time" (slower); "step 1 more time" is step 1, slower."""
@@ -850,7 +856,11 @@ def parse_clause(text: str, lexicon: Lexicon) -> Clause:
 
     # actions: read from the words outside referring expressions
     residual = " ".join(t.text for t in left)
-    found = {name for name, pattern in words.ACTIONS.items() if re.search(pattern, f" {residual} ")}
+    found = {name for name, pattern in words.ACTIONS.items()
+             if any(name not in _NEGATABLE or not _NEGATED_VERB.search(f" {residual} "[:m.start()])
+                    or m.group(0).startswith(("do not", "no ")) for m in re.finditer(pattern, f" {residual} "))}
+    # "do not remove anything, just ...": a negated verb of an edit is no wish for that edit (a negated
+    # task verb keeps its own reading: "it does not clean anything" is a complaint, a wish to clean)
     if "clean" in found and re.search(r"\b(?:for|during) the (?:wiping|cleaning|scrubbing|washing)\b", residual) \
             and len(re.findall(words.ACTIONS["clean"], residual)) == 1:
         found.discard("clean")  # "use low stiffness for the wiping": the task named, not a wish to wipe
