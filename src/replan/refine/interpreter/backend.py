@@ -27,7 +27,7 @@ from replan.bt import BehaviorTree
 from replan.catalog import Catalog
 from replan.semantic import validate_tree
 
-from ..backend import Focus, Question, Refusal
+from ..backend import Focus, Question, Refusal, Revision
 from ..check import Predictor
 from ..edits import EditOp, Insert, ReplaceRange
 from . import amounts, canonical, cleaning, conditions, explicit, phases, placing, pouring, references, spelling
@@ -68,6 +68,98 @@ def _steps_said(refs: tuple[StepRef, ...]) -> str:
                         for r in refs)
 
 
+_UNDO = re.compile(r"\b(?:undo|revert|cancel) (?:that|it|this|the last (?:change|edit|one|request))\b"
+                   r"|\b(?:put|set|bring|change|make|turn) (?:it|that|this|that 1|this 1|them|those|these|everything) "
+                   r"back (?:to )?(?:how|the way|as|like|what) (?:it|they|that|this) (?:was|were)\b"
+                   r"|\b(?:go|change it) back to (?:how|the way|what) (?:it|that) was\b|\bas it was before\b")
+"""An undo said in words: "undo that", "put that one back how it was"."""
+_MEANT = re.compile(r"\bi (?:meant|mean)\b(?: to say)?(?: it)?(?: ,)?\s*(?P<instead>.+)$")
+_CORRECTING = re.compile(r"^(?:(?:no|nope|oops|sorry|wait|actually|wrong|correction|hang on|hold on)\b[\s,.!]*)+")
+_NOT_THAT = re.compile(r"^(?:not (?P<old>[^,]+?)|that is wrong|that is not (?:it|right|what i (?:meant|wanted)))\s*,\s*"
+                       r"(?:but |i meant |rather |instead )?(?P<instead>.+)$")
+_STEP_REF = re.compile(r"^(?:(?:the|on|for|at|to|with) )?(?:steps? \d+(?: ?(?:,|and|to|-) ?(?:step )?\d+)*|"
+                       r"the (?:first|last|next|previous|other|middle|2nd|penultimate) (?:1|one|step|move|pose)s?)$")
+_SAID_STEPS = re.compile(r"\bsteps? \d+(?: ?(?:,|and|to|-) ?(?:step )?\d+(?![\d.])(?! ?(?:deg|s|sec|secs|seconds?|"
+                         r"min|mins|minutes?|times|%)\b))*|\bthe (?:first|last|next|previous|other|"
+                         r"middle) (?:1|one|step|move|pose)s?\b|\b(?:it|that 1|that|this 1|this)\b")
+
+
+def revision_of(request: str, last_request: str | None) -> Revision | None:
+    """The correction of the last applied request that ``request`` says, else None.
+
+    A correction is marked: it starts with a repair word ("no", "oops", "actually", "sorry") and
+    says what was meant ("I meant slower", "not faster, slower"), or it undoes in words ("put that
+    one back how it was"). What it meant is a complete request ("slower"), or only other steps
+    ("not that one, I meant step 2"): then it is the last request with its steps replaced by those;
+    "not X, (I meant) Y" where the last request said X is that request with Y for X ("make step 2
+    faster", then "no, not faster, I meant slower": "make step 2 slower").
+    Without a last request (none applied in this session) the revision is returned all the same:
+    the caller asks what it corrects."""
+    normal = normalize(request)
+    marked = _CORRECTING.match(normal)
+    if _UNDO.search(normal) and (marked or re.match(r"^(?:please )?(?:undo|revert|put|set|bring|go|change)\b", normal)):
+        return Revision("") if last_request else Revision("?")
+    rest = normal[marked.end():].strip(" ,.") if marked else normal
+    meant = _MEANT.search(rest)
+    if marked is None and (meant is None or meant.start() > 0):
+        return None  # "I meant step 2" alone is a correction; "no" without what was meant is not
+    contrast = _NOT_THAT.match(rest)
+    instead = (meant.group("instead") if meant else contrast.group("instead") if contrast else "").strip(" ,.")
+    if not instead:
+        return None
+    old = contrast.group("old").strip() if contrast and contrast.group("old") else ""
+    earlier = normalize(last_request) if last_request else ""
+    said_before = bool(old) and re.search(rf"\b{re.escape(old)}\b", earlier) is not None
+    if meant is None and not said_before and not re.fullmatch(r"(?:that|this|it|the same)(?: 1| one| step)?", old):
+        return None  # "no, not the top right corner in step 3, the bottom one": a correction of the plan
+    if not last_request:
+        return Revision(instead)  # a correction of nothing this session applied: the refiner asks
+    if said_before and not _STEP_REF.match(instead):
+        # "not faster, I meant slower" after "make step 2 faster": the earlier request with the word replaced
+        return Revision(re.sub(rf"\b{re.escape(old)}\b", instead, earlier, count=1))
+    if _STEP_REF.match(instead):
+        if _SAID_STEPS.search(earlier) is None:
+            return None
+        return Revision(_SAID_STEPS.sub(instead.removeprefix("the ") if instead.startswith("the step") else instead,
+                                        earlier, count=1))
+    return Revision(instead)
+
+
+_REF = (r"(?:steps? \d+(?: ?(?:,|and|to|-) ?(?:step )?\d+)*|the next (?:1|one|step|move)|the (?:1|one|step|move) "
+        r"(?:after|before) (?:it|that|this|that 1|this 1)|the previous (?:1|one|step|move)|the step before)")
+_LEAD = r"^(?:(?:and|now|then|also|ok|okay|so|please) )*"
+_SAME_FOR = re.compile(rf"{_LEAD}(?:do |apply |make )?(?:the same|the same thing|that|this|it)(?: change)? "
+                       rf"(?:for|to|with|on|at) (?P<ref>{_REF})(?: too| as well| also)?$")
+_REF_TOO = re.compile(rf"{_LEAD}(?:(?:for|to|with|on|at) )?(?P<ref>{_REF})"
+                      r"(?: (?:the same way|the same|likewise|in the same way|too|as well|also))+$")
+"""The last request said again for other steps: "do the same for step 4", "and the next one too"."""
+
+
+def again_of(request: str, last_request: str | None, focus: Focus | None) -> str | None:
+    """The last applied request said again for other steps ("do the same for the next step",
+    "now step 3 the same way", "and the one after it as well"): that request with its steps
+    replaced by the ones named, else None. "The next one" / "the one after it" count from the
+    steps the last request touched (``focus``, numbered in the current plan)."""
+    if not last_request:
+        return None
+    normal = normalize(request)
+    m = _SAME_FOR.match(normal) or _REF_TOO.match(normal)
+    if m is None:
+        return None
+    ref = m.group("ref")
+    if not ref.startswith("step"):
+        if focus is None or not focus.steps:
+            return None
+        k = max(focus.steps) + 1 if re.search(r"\bnext\b|\bafter\b", ref) else min(focus.steps) - 1
+        if k < 1:
+            return None
+        ref = f"step {k}"
+    earlier = normalize(last_request)
+    if _SAID_STEPS.search(earlier) is None:
+        return None
+    return _SAID_STEPS.sub(ref, earlier, count=1)
+
+
 @dataclass(frozen=True)
 class Interpretation:
     """What the interpreter made of one request."""
@@ -85,6 +177,9 @@ class Interpretation:
     as_said: bool = False
     """Every pouring angle the edits set was stated by the person (in degrees, or as another step's):
     a plan check reports its predicted problems instead of asking (``Proposal.as_said``)."""
+    revision: Revision | None = None
+    """Set when the request corrects the last applied one: ``tree`` is then the unchanged plan and
+    the refiner undoes that request and applies ``revision.instead``."""
 
     @property
     def understood(self) -> bool:
@@ -109,26 +204,43 @@ class InterpreterBackend:
         history: Sequence[str] = (),
         focus: Focus | None = None,
         predict: Predictor | None = None,
+        last_request: str | None = None,
     ) -> Interpretation:
         """Interpret ``request`` on the semantic plan ``sem``. ``history`` is accepted for the
         common backend interface and not used: each request is read on its own, as in the paper,
         except for its references to the steps the previous applied request touched ("make it
-        slower", "that one", "the new step"), read against ``focus`` (the refiner's) when given.
+        slower", "that one", "the new step"), read against ``focus`` (the refiner's) when given, and
+        a correction of the last applied request (``last_request``, see :func:`revision_of`).
 
         ``predict`` (the refiner's plan check, on SemBTs) turns measured amounts into the plan
         change the twin predicts gives them, and scales back a magnitude the reader chose that
         would overflow the container (``amounts.py``)."""
-        result = self._read(sem, request, catalog, focus=focus, predict=predict)
+        revision = revision_of(request, last_request)
+        if revision is not None and last_request is None:
+            return Interpretation((), sem, (), (), (), question=Question(
+                f"'{request.strip()[:120]}' corrects an earlier request, but no change of this session is there to "
+                "correct: what should change, and how? (say e.g. 'make step 4 touch the tray')", (),
+                (request.strip(),)))
+        if revision is not None:
+            return Interpretation((), sem, (), (), (), revision=revision)
+        again = again_of(request, last_request, focus)
+        if again is not None:  # "do the same for the next step": the last request, on that step
+            result = self._read(sem, again, catalog, focus=None, predict=predict)
+            result = replace(result, descriptions=(f"read as '{again}'", *result.descriptions))
+            said = again
+        else:
+            result = self._read(sem, request, catalog, focus=focus, predict=predict)
+            said = request
         if predict is None or not result.edits or result.question is not None or result.refusal is not None:
             return result
-        stated = result.as_said or _STATED_ANGLE.search(normalize(request.lower())) is not None
+        stated = result.as_said or _STATED_ANGLE.search(normalize(said.lower())) is not None
         fitted = None if stated else amounts.fit(result.edits, sem, catalog, predict)
         if fitted is None:
             return replace(result, as_said=stated)
         checked = validate_tree(fitted.tree, catalog, previous=sem)
-        said = [d for d in result.descriptions if d not in fitted.first]  # spelling, references, strategy
+        kept = [d for d in result.descriptions if d not in fitted.first]  # spelling, references, strategy
         return replace(result, edits=fitted.edits, tree=checked.tree,
-                       descriptions=(*said, *fitted.applied, fitted.description),
+                       descriptions=(*kept, *fitted.applied, fitted.description),
                        repairs=tuple(dict.fromkeys((*result.repairs, *checked.repairs))))
 
     def _read(self, sem: BehaviorTree, request: str, catalog: Catalog, node: int | None = None,
@@ -151,7 +263,7 @@ class InterpreterBackend:
         fam = family_of(state.labels, state.lex, FAMILIES)
         family, can_do, suggestions = fam.name, fam.can_do, fam.suggestions
         names = tuple(sorted({*catalog.names, *(ip for n in catalog.names for ip in catalog.ip_names(n))}))
-        text, fixes = spelling.correct(text, spelling.vocabulary(names))
+        text, fixes = spelling.correct(text, spelling.vocabulary(names), spelling.name_words(names))
         text, more_fixes = spelling.correct_phrases(text, tuple(state.lex.ips))
         text, step_fixes = spelling.correct_step_numbers(text)
         fixes = (*fixes, *more_fixes, *step_fixes)

@@ -48,6 +48,7 @@ let lets make makes made get gets got keep keeps kept go goes went going come co
 um uh er erm hmm like you know mean basically so yeah right alright first second wrong correct fine
 good great perfect same other another something anything everything nothing thing things time
 after before behind between past next beyond through until till once onwards forward forwards back
+whatever whichever whoever somewhere anywhere others
 """.split())  # noqa: SIM905 (a word list reads best as text)
 """Words that carry no instruction by themselves (articles, pronouns, auxiliaries, fillers)."""
 
@@ -70,8 +71,10 @@ _AMOUNT = re.compile(r"^(?:fill\w*|full\w*|empty\w*|overflow\w*|spill\w*|brim|am
                      r"quantity|glassful|drink\w*)$")
 
 
-def word_class(word: str, lex: Lexicon, plan_objects: frozenset[str]) -> WordClass:
-    """The class of one normalised word of a clause."""
+def word_class(word: str, lex: Lexicon, plan_objects: frozenset[str], everything: bool = True) -> WordClass:
+    """The class of one normalised word of a clause. ``everything``: a word written anywhere in the
+    reader's patterns counts as known (an action); without it only the word classes above count (the
+    scope check asks whether a noun names something the plan has, not whether a pattern mentions it)."""
     if word in FUNCTION_WORDS or len(word) <= 1 or not re.search(r"[a-z0-9]", word) or re.fullmatch(r"\d+nd", word):
         return WordClass.FUNCTION
     if word in plan_objects:
@@ -96,6 +99,10 @@ def word_class(word: str, lex: Lexicon, plan_objects: frozenset[str]) -> WordCla
         return WordClass.AMOUNT
     if any(re.fullmatch(p.replace(r"\b", ""), word) for p in words.ACTIONS.values()):
         return WordClass.ACTION
+    if not everything:
+        from .spelling import class_words
+
+        return WordClass.ACTION if word in class_words() else WordClass.UNKNOWN
     from .spelling import grammar_words  # the reader's whole vocabulary (spelling imports this module)
 
     if word in grammar_words():
@@ -141,12 +148,18 @@ def filled(c: Clause, amount: bool) -> set[WordClass]:
 _KEPT = re.compile(r"\b(?:do not|never|without|no need to) (?:change|changing|touch|touching|alter|altering|"
                    r"modify|modifying|move|moving|rotate|rotating|tilt|tilting|turn|turning)\w* (?:the |any |its )?"
                    r"(\w+)")
+_ROTATION_DEGREE = re.compile(rf"\b{words.ROTATION_WORD}\w* (?:it |the \w+ |step \d+ )?"
+                              r"(?:so |too |that |very |as |quite )?(hard|far|much)\b")
+"""'hard' / 'far' after a rotation verb ("do not tilt so hard") is how far it turns, not a stiffness."""
 _COUNT = re.compile(r"\b(?:\d+|a|an|another|new|more|extra|additional) (?:new |more |extra )?(?:steps?|poses?|"
                     r"points?|waypoints?)\b")
 
 
 _STEP_NUMBERS = re.compile(r"\b(?:steps?|between|after|before) -?\d+(?: ?(?:to|through|-) ?\d+)?"
                            r"(?: ?(?:,|and|or|&) ?(?:step )?\d+)*")
+_OLD_VALUE = re.compile(r"(?:\bnot|\binstead of|\brather than|\bfrom|\bno longer|\bnot at|\bnot to)\s*$")
+"""Before a value: the value said is the old one ("90 deg on step 2, not 45"), which the new one
+replaces; it competes with nothing."""
 _NOT_ANGLE = re.compile(r"^ ?(?:s|sec|secs|seconds?|min|mins|minutes?|times|ml|cl|l|%|percent)\b")
 
 
@@ -171,9 +184,9 @@ def competing(c: Clause) -> tuple[str, ...]:
     if c.angle is not None and not c.angle.none:
         bare = _STEP_NUMBERS.sub(" ", text)
         values = [m.group(1) for m in re.finditer(r"(?<![\w.])(-?\d+(?:\.\d+)?)(?![\w.])", bare)
-                  if not _NOT_ANGLE.match(bare[m.end():])]
+                  if not _NOT_ANGLE.match(bare[m.end():]) and not _OLD_VALUE.search(bare[:m.start()])]
         if len(set(values)) > 1 and not re.search(r"\bfrom -?\d", bare):
-            out.extend(v for v in dict.fromkeys(values) if int(float(v)) != c.angle.value_deg)
+            out.extend(v for v in dict.fromkeys(values) if abs(int(float(v))) != abs(c.angle.value_deg))
     return tuple(out)
 
 
@@ -183,6 +196,8 @@ def coverage(c: Clause, lex: Lexicon, plan_objects: frozenset[str], amount: bool
     (which explains a count of new steps: "add 2 steps reaching ...")."""
     ok = filled(c, amount)
     kept = {m.group(1) for m in _KEPT.finditer(c.text)}  # "do not change the angles": kept, explained
+    if c.angle is not None:  # "do not tilt so hard": the degree of the rotation, not a stiffness
+        kept |= {m.group(1) for m in _ROTATION_DEGREE.finditer(c.text)}
     if inserted and _COUNT.search(c.text):
         ok |= {WordClass.STEP, WordClass.NUMBER}
     missed: list[str] = []

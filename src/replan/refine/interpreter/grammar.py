@@ -60,9 +60,10 @@ IPRole = Literal["target", "old", "after", "before", "when", "between", "relatio
 class StepRef:
     """A step reference as said: an index (1-based, of the plan before the request), a range
     (``end`` None: to the last step), ``last``: the k-th from the end, ``tail``: the last k,
-    ``except``: all but one, ``current``: a current index (a pronoun for the step just named), or all."""
+    ``except``: all but one, ``current``: a current index (a pronoun for the step just named),
+    ``middle``: the middle ``start`` steps ("the middle two steps"), or all."""
 
-    kind: Literal["index", "range", "last", "tail", "all", "except", "current", "where"]
+    kind: Literal["index", "range", "last", "tail", "all", "except", "current", "where", "middle"]
     start: int = 0
     end: int | None = None
     vertical: Vertical | None = None
@@ -183,6 +184,7 @@ class Kind(StrEnum):
     PENULT = "PENULT"
     SECOND = "SECOND"
     LAST = "LAST"
+    MIDDLE = "MIDDLE"
     FIRST = "FIRST"
     STEP = "STEP"
     NOUN = "NOUN"
@@ -333,7 +335,8 @@ def _classes(reference: str) -> tuple[tuple[Kind, re.Pattern[str], object], ...]
         (Kind.DEG, rf"(?<![\w.]){_NUM} deg\b", lambda m: float(m.group(0).split()[0])),
         (Kind.EXTRA, r"\b(\d+) (?:more|extra|additional) times\b|\b(\d+) times more\b",
          lambda m: int(m.group(1) or m.group(2))),
-        (Kind.EXTRA, r"\b(?:again|1 more time|another time|a 2nd time|a second time|1 times more|1 more round)\b",
+        (Kind.EXTRA, r"\b(?:again|duplicate|duplicated|duplicating|1 more time|another time|a 2nd time|"
+                     r"a second time|1 times more|1 more round)\b",
          lambda m: 1),
         (Kind.TIMES, r"\b(\d+) times\b", lambda m: int(m.group(1))),
         (Kind.AFTER_IP, rf"\b(?:right |just |directly |immediately )?(after|before|following|past)"
@@ -358,6 +361,7 @@ def _classes(reference: str) -> tuple[tuple[Kind, re.Pattern[str], object], ...]
         (Kind.ENDSTEP, r"\bthe end step\b", None),
         (Kind.PENULT, r"\bthe penultimate\b", None),
         (Kind.SECOND, r"\b(?:the )?(?:2nd|second)(?= (?:to|from) last)", None),
+        (Kind.MIDDLE, r"\bthe middle\b(?= (?:\d+ )?(?:steps?|ones?|1|moves?|poses?|motions?)\b)", None),
         (Kind.LAST, r"\b(?:the )?(?:last|final|ending)\b", None),
         (Kind.FIRST, r"\b(?:the )?(?:first|1st)\b", None),
         (Kind.STEP, r"\b(?:the )?steps?\b", None),
@@ -386,6 +390,12 @@ def classes(reference: str) -> tuple[tuple[Kind, re.Pattern[str], object], ...]:
     return _classes(reference)
 
 
+_NEGATED_VERB = re.compile(r"\b(?:do not|does not|did not|never|no need to|not|without|nor)(?: (?:need to|have to|"
+                           r"want to|try to|ever|even|just))?(?: [a-z]+ (?:or|nor|and))*\s*$")
+"""A negation right before an action word, or before a coordination of them: "do not remove anything",
+"do not swap or drop steps" ask for no such edit."""
+_NEGATABLE = frozenset({"delete", "swap", "reverse", "move", "repeat"})
+"""The edits a negation before their verb cancels (the task words read negation themselves)."""
 _SLOWER_SPAN = words.SLOWER.replace(r"(?<!\d )", "")
 """The slower words as a token class: the overlap rule, not a look-behind, keeps "1 more time"
 (a count, the longer span) from being "more time" (slower); "step 1 more time" is step 1, slower."""
@@ -465,6 +475,8 @@ ref: SAMEAS STEP NUM                                        -> same_as
    | SECOND (TO | FROM) LAST _noun                          -> second_last
    | PENULT _noun                                           -> second_last
    | (THE NUM | NUM | STEP | NOUN) BEFORE LAST _noun?       -> before_last
+   | MIDDLE NUM (NOUN | STEP)                               -> middle
+   | MIDDLE (NOUN | STEP)                                   -> middle
    | LAST _noun                                             -> last
    | ENDSTEP                                                -> last
    | (STEP | NOUN | ALLSTEPS | REL _noun | THE NUM) REL (COPV | DESIRE) VERT -> where
@@ -755,6 +767,8 @@ def _ref(c: _Construction) -> StepRef | Position | _Role | _Same | None:
             return StepRef("range", nums[0], None)
         case "tail":
             return StepRef("tail", nums[0])
+        case "middle":
+            return StepRef("middle", int(nums[0]) if nums else 1)
         case "head":
             return StepRef("range", 1, nums[0])
         case "second_last" | "before_last":
@@ -842,7 +856,11 @@ def parse_clause(text: str, lexicon: Lexicon) -> Clause:
 
     # actions: read from the words outside referring expressions
     residual = " ".join(t.text for t in left)
-    found = {name for name, pattern in words.ACTIONS.items() if re.search(pattern, f" {residual} ")}
+    found = {name for name, pattern in words.ACTIONS.items()
+             if any(name not in _NEGATABLE or not _NEGATED_VERB.search(f" {residual} "[:m.start()])
+                    or m.group(0).startswith(("do not", "no ")) for m in re.finditer(pattern, f" {residual} "))}
+    # "do not remove anything, just ...": a negated verb of an edit is no wish for that edit (a negated
+    # task verb keeps its own reading: "it does not clean anything" is a complaint, a wish to clean)
     if "clean" in found and re.search(r"\b(?:for|during) the (?:wiping|cleaning|scrubbing|washing)\b", residual) \
             and len(re.findall(words.ACTIONS["clean"], residual)) == 1:
         found.discard("clean")  # "use low stiffness for the wiping": the task named, not a wish to wipe

@@ -44,6 +44,9 @@ def _fractions(text: str) -> str:
     return text
 
 
+_ROTATION = r"(?:rotat|turn|tilt|twist|angle|tip|incline)"
+"""The stems of the rotation words (``words.ROTATION_WORD``), for a bare value said about a rotation."""
+_NO_UNIT = r"(?!\s*(?:deg|degrees?|s|sec|secs|seconds?|min|mins|minutes?|%|percent|ml|cl|l|times)\b)"
 _ORDINAL_WORD = re.compile(rf"\b({'|'.join(ORDINALS)})\b")
 
 
@@ -57,6 +60,11 @@ def _cardinals(text: str) -> str:
 
 def _numbers(text: str) -> str:
     ords = "|".join(ORDINALS)
+    # "add a sixth step": an indefinite ordinal is a new step at that position, not the step there now
+    # ("a second step" is also "another step": left to the ordinal reading)
+    text = re.sub(rf"\b(?:a|an|1) (?:new |additional |extra )?((?!second\b){ords}|\d+(?:st|rd|th)|[4-9]nd) (?:new )?"
+                  rf"{STEP_NOUNS}\b",
+                  lambda m: f"a new step at position {ORDINALS.get(m.group(1)) or int(m.group(1)[:-2])}", text)
     # "the second and the third step": the noun belongs to both ordinals
     text = re.sub(rf"\b({ords})\s+(and|or|&)\s+(?:the\s+)?({ords})\s+({STEP_NOUNS})\b",
                   r"\1 \4 \2 \3 \4", text)
@@ -71,14 +79,52 @@ def _numbers(text: str) -> str:
     text = _cardinals(text)
     text = re.sub(r"\b(\d+(?:\.\d+)?) 2nd\b", r"\1 second", text)  # "one second": a duration, not an ordinal
     text = _fractions(text)
+    # a value said with "minus" and no unit is an angle: durations, counts and steps are never negative
+    text = re.sub(rf"\b(?:minus|negative)\s+(\d+(?:\.\d+)?)(?![\d.]){_NO_UNIT}", r"-\1 deg", text)
     text = re.sub(r"\b(?:minus|negative)\s+(\d)", r"-\1", text)
+    text = re.sub(rf"\b(be|to|at|is|are|becomes?|=|(?:make|set|put) (?:step \d+|it|that|this))\s+-(\d+(?:\.\d+)?)"
+                  rf"(?![\d.]){_NO_UNIT}", r"\1 -\2 deg", text)  # typed: "step 3 should be -80"
     text = re.sub(r"\bplus\s+(\d)", r"\1", text)
     text = re.sub(r"(?<![\w.])\+(\d)", r"\1", text)
     text = re.sub(r"\b(\d+)(?:st|nd|rd|th)\b", r"\1nd", text)
+    text = re.sub(r"\ba couple (?:of )?(?=(?:more |extra |other )?[a-z])", "2 ", text)  # "a couple more times"
+    text = re.sub(r"\b(\d+(?:\.\d+)?) (?:whole|full|entire|complete|long|solid|good) "
+                  r"(?=(?:s|sec|secs|seconds?|minutes?|mins?)\b)", r"\1 ", text)  # "4 whole seconds": an intensifier
+    text = re.sub(r"\b(?:to |in )?half (?:its|the|their|his|her|of (?:its|the|their)) "
+                  r"(?:time|duration|durations|times)\b", "2 times as fast", text)  # "cut every step to half its time"
+    text = re.sub(r"\b(?:to |in )?(?:double|twice) (?:its|the|their) (?:time|duration|durations)\b",
+                  "2 times as slow", text)
     text = re.sub(r"\btwice\b", "2 times", text)
     text = re.sub(r"\bthrice\b", "3 times", text)
     text = re.sub(r"\bonce (?:more|again)\b", "1 more time", text)
     return text
+
+
+_FILLERS = r"(?:um+|uh+|uhm+|erm*|hmm+|mm+|ah+)"
+"""Hesitation sounds of a speech transcript: they say nothing and are dropped."""
+_DISCOURSE = r"(?:yeah|yep|yup|yes|okay|ok|alright|right|so|and|well|oh|now)"
+_APOLOGY = (r"(?:sorry|excuse me|pardon(?: me)?|apologies|forgive me)(?: (?:to|for) (?:be|being|bother|bothering|"
+            r"trouble|troubling|interrupt|interrupting|ask|asking|nag|nagging|the|a|this|that|you|again|such|so)"
+            r"(?: [a-z']+){0,4}?)?\s*(?:,|\.|!)\s*(?:but\s+)?")
+"""An apology that prefaces a request ("sorry to be a pain, but ...", "sorry to bother you, ...",
+"excuse me, ..."): politeness up to its comma, no instruction."""
+
+
+def _speech(t: str) -> str:
+    """What a speech transcript adds and says nothing: hesitations ("um", "uh"), the filler "like"
+    after a discourse marker or a hesitation ("so like that last one", "um like steps 2 3") or
+    before a comparative or a degree ("tilt it like further"), an
+    apology before the request; and "yeah" / "yep" inside a request, which ends one sentence and
+    starts the next ("put it on low yeah low is good": an instruction, then a confirmation)."""
+    t = re.sub(rf"(?:^|(?<=[\s,]))(?:{_FILLERS})(?=[\s,.!?]|$)", " ", t)
+    t = re.sub(rf"(?:^|(?<=\s)|(?<=,))((?:{_DISCOURSE} )*)like(?= )", lambda m: m.group(1) if m.group(1) or
+               m.start() == 0 else m.group(0), t)
+    t = re.sub(r"\blike (?=(?:[a-z]+er|more|less|further|much|way|a bit|a little|really|super|so)\b)", "", t)
+    t = re.sub(rf"^\s*{_APOLOGY}", "", t)
+    t = re.sub(rf"(?<=[,.!?;])\s*{_APOLOGY}", " ", t)
+    t = re.sub(r"(?<=[a-z0-9]) (?:yeah|yep|yup)(?: ,)? (?=[a-z0-9])", " . ", t)
+    t = re.sub(r"(?:\s*,)+", ",", re.sub(r",(?:\s*,)+", ",", t))  # "the stiffness, um, set it": one comma left
+    return re.sub(r"\s+", " ", t).strip()
 
 
 @lru_cache(maxsize=4096)
@@ -95,9 +141,13 @@ def normalize(text: str) -> str:
     t = t.replace("mid-point", "midpoint").replace("mid point", "midpoint")
     t = re.sub(r"(?<=[a-z])-(?=[a-z])", " ", t)
     t = re.sub(r"(?<=[a-z])_(?=\d)", " ", t)
+    t = _speech(t)
     t = re.sub(r"\b((?:[a-z]+ ){1,3})\1", r"\1", t)  # speech repetitions: "to to low", "can we can we"
     t = _numbers(t)
     t = re.sub(r"\blike (?=-?\d)", "", t)  # the hedge "like" before a number ("to like -85") says nothing
+    if re.search(rf"\b{_ROTATION}", t):  # "turn it less, 45 is enough": the bare value of a rotation is its angle
+        t = re.sub(r"(?<![\w.-])(?<!step )(?<!steps )(-?\d+(?:\.\d+)?)(?= (?:is|would be|will be|should be|"
+                   r"would do|will do|should do) (?:enough|plenty|fine|sufficient|ok|okay)\b)", r"\1 deg", t)
     t = re.sub(r"\b(?:target\s*pose|tp|waypoint|way\s+point|pose|keypose|key\s+pose)\s*"
                r"(?:number\s*|#\s*|no\.?\s*)?(\d+)\b", r"step \1", t)
     t = re.sub(r"\b(?:target\s*poses|tps|waypoints|poses)\s+(\d+)", r"steps \1", t)
@@ -106,7 +156,13 @@ def normalize(text: str) -> str:
     t = re.sub(r"\b(?:everything|anything|all)( (?:after|following|from|since|except|but) (?:the )?step \d+)\b",
                r"all the steps\1", t)
     t = re.sub(r"\bsteps?(\d+)\b", r"step \1", t)
-    t = re.sub(r"(\d)\s*-\s*(\d)", r"\1 - \2", t)
+    # after a verb of placing, "to the end" is where the step goes, not the end of a range ("step 2 to the end")
+    t = re.sub(r"\b((?:move|moving|shift|put|bring|place|relocate) (?:the )?step \d+) to the (very )?end\b",
+               r"\1 at the \2end", t)
+    # a list said without commas, as a transcript writes it: "steps 2 3 4 5" -> "steps 2 , 3 , 4 , 5"
+    t = re.sub(r"\b(steps (?:\d+ ){1,10}\d+)\b(?! ?(?:s|sec|secs|seconds?|deg|times)\b)",
+               lambda m: re.sub(r"(?<=\d) (?=\d)", " , ", m.group(1)), t)
+    t = re.sub(r"(\d)(?:-\s*|\s+-\s+)(\d)", r"\1 - \2", t)  # a range; "step 3 -80" is a sign, said "minus 80"
     t = re.sub(r"\b(step \d+)\s*-\s*(?=step \d)", r"\1 - ", t)  # "tp2-tp5": a range
     t = re.sub(r"(?<!\d)\.(?!\d)|[,;:!?()\"]", lambda m: f" {m.group(0)} ", t)
     t = re.sub(r"(?<=\d)\.(?=\s|$)", " . ", t)

@@ -26,7 +26,7 @@ AT_END = (
 AFTER_LAST = (
     r"\b(?:right |just |directly |immediately )?after (?:this|that|these|those|the|all the|all|everything|the whole)"
     r"(?: (?:last|final|current|previous|existing|other|actual))?(?: (?:movement|motion|moves?|movements|steps|"
-    r"poses|wiping|cleaning|pouring|trajectory|plan|else|sequence|path|step|pose|one))\b"
+    r"poses|wiping|cleaning|pouring|trajectory|plan|else|sequence|path|step|pose|one|1))\b"
     r"|\bafter (?:everything|all of (?:them|it|that))\b|\bafter (?:it|that|this)(?= is (?:done|over|finished))"
 )
 AT_BEGIN = (
@@ -40,7 +40,10 @@ ALL_STEPS = (
     r"|\ball of them\b|\bthe (?:whole|entire|full) (?:plan|trajectory|path|motion|movement|sequence|task)\b"
     r"|\bthe (?:whole|entire) thing\b"
 )
-ALWAYS = r"\b(?:always|throughout|all the time|the (?:whole|entire) (?:time|way)|every time|at all times|constantly)\b"
+ALWAYS = (r"\b(?:always|throughout|all the time|the (?:whole|entire) (?:time|way)|every time|at all times|constantly|"
+          r"anywhere)\b|\bkeep(?:ing)? (?:it|them|the \w+) (?=(?:at|to) -?\d+(?:\.\d+)? deg\b)")
+"""A modifier for every step: "always", "throughout"; "keep the sponge at 0 deg" (a verb of keeping
+a state, with no step named, keeps it the whole motion)."""
 _SURFACE = r"(?:surface|area|top|face|top face|object|thing|{ref})"
 WHOLE = (
     rf"\b(?:the )?(?:whole|entire|full|complete|total)(?: top)? {_SURFACE}\b|\bthe (?:whole|entire) of (?:it|the \w+)\b"
@@ -59,7 +62,8 @@ ACTIONS: dict[str, str] = {
             r"inverted|inverting|trade)\b",
     "reverse": r"\b(?:reverse|reversed|backwards order|opposite order|inverse order)\b",
     "move": r"\b(?:move|put|place|shift|bring|relocate|reorder)\b",
-    "repeat": r"\b(?:repeat|repeated|repeating|redo|again|1 more time|another time|a 2nd time|a second time|"
+    "repeat": r"\b(?:repeat|repeated|repeating|redo|again|duplicate|duplicated|duplicating|1 more time|"
+              r"another time|a 2nd time|a second time|"
               r"\d+ (?:more )?times|"
               r"loop|1 times more|once more|\d+ times more)\b",
     "insert": r"\b(?:add|adding|added|insert|inserting|include|including|append|go|goes|going|went|move|moves|"
@@ -87,35 +91,52 @@ ACTIONS: dict[str, str] = {
     "touch_task": r"\b(?:touch|touches|touching|contact|press|pressing)\b",
 }
 
-SLOWER = (r"\b(?:(?:2 times|twice) as slow(?:ly)?|half (?:the )?speed|slower|slowly|more slowly|slow(?: it)? down|"
+SLOWER = (r"\b(?:(?:2 times|twice) as slow(?:ly)?|(?:turn|dial|bring|tone) down (?:the )?(?:speed|pace)|"
+          r"(?:turn|dial|bring|tone) (?:the )?(?:speed|pace) down|half (?:the )?speed|slower|slowly|more slowly|"
+          r"slow(?: it)? down|"
           r"less fast|less quickly|take (?:your|more|its) time|(?<!\d )more time(?!s)|longer|leisurely|less speed|"
           r"reduce (?:the )?speed|lower (?:the )?speed|too fast|too quick(?:ly)?|slow|rushed|hurried|"
           r"too hasty)\b")
-FASTER = (r"\b(?:(?:2 times|twice) as fast|double (?:the )?speed|faster|quicker|quickly|more quickly|speed(?: it)? up|"
+FASTER = (r"\b(?:(?:2 times|twice) as fast|(?:crank|turn|bump|ramp|pick) up (?:the )?(?:speed|pace)|"
+          r"(?:crank|turn|bump|ramp|pick) (?:the )?(?:speed|pace) up|drags?(?: on)?|dragging(?: on)?|"
+          r"double (?:the )?speed|faster|quicker|quickly|more quickly|speed(?: it)? up|"
           r"hurry(?: up)?|less time|more speed|rapidly|fast|increase (?:the )?speed|too slow(?:ly)?|shorter|sooner|"
           r"takes? ages|takes? forever|takes? too long|drag(?:s|ging)?(?: on)?(?: forever)?|"
           r"(?:lasts|goes on) forever)\b")
 TOTAL = r"\b(?:in total|total|overall|altogether|all together|the whole (?:motion|movement|thing|trajectory|plan))\b"
 
 _LEVEL = "|".join(STIFFNESS_WORDS)
-STIFFNESS_LEVEL = (rf"\b({_LEVEL})(?: level(?: of)?)? (?:arm |robot )?(?:stiffness|compliance|impedance|rigidity)\b"
-                   rf"|\b(?:stiffness|compliance|impedance|rigidity)(?: level)? (?:to |of |at |=|: |as |is )?(?:be )?"
-                   rf"(?:a |the )?({_LEVEL})\b")
-SOFTER = (r"\b(?:softer|more compliant|less stiff|less rigid|gentler|more gently|more softly|more gentle|lighter|"
+_STIFF_NOUN = r"(?:stiffness|compliance|impedance|rigidity)"
+_GAP = r"(?:(?!and |but |then |not |or )(?:[a-z]+|,) ){0,4}?"
+"""Up to three words (and a comma) between a noun and its value ("the stiffness, put it on low"),
+never across a coordination or a negation."""
+STIFFNESS_LEVEL = (rf"\b({_LEVEL})(?: level(?: of)?)? (?:arm |robot )?{_STIFF_NOUN}\b"
+                   rf"|\b{_STIFF_NOUN}(?: level)? (?:to |of |at |on |=|: |as |is )?(?:be )?(?:a |the )?({_LEVEL})\b"
+                   rf"|\b{_STIFF_NOUN}(?: level)? {_GAP}(?:up |down |back )?(?:to|at|on|into) (?:a |the )?({_LEVEL})\b")
+"""A stiffness level said with its noun: "high stiffness", "stiffness to low", "could the stiffness
+go up to high", "the stiffness, put it on low" (the value of a verb of setting after the noun)."""
+_RAISE = r"(?:crank|cranks|turn|turns|bump|bumps|ramp|ramps|dial|dials|jack|pump|push|pushes|kick|kicks)"
+"""Verbs that raise or lower a setting with a particle ("crank it up", "dial the speed down")."""
+SOFTER = (rf"\b(?:(?:decrease|decreasing|reduce|reducing|lower|lowering|lessen|drop|cut) (?:the )?(?:arm |robot )?"
+          rf"{_STIFF_NOUN}|{_RAISE} down (?:the )?{_STIFF_NOUN}|{_RAISE} (?:the )?{_STIFF_NOUN} down|"
+          r"softer|more compliant|less stiff|less rigid|gentler|more gently|more softly|more gentle|lighter|"
           r"less force|less pressure|not so hard|too hard|too stiff|too rigid|too much (?:force|pressure)|"
           r"press(?:ing)? (?:less|more lightly|more softly))\b")
-STIFFER = (r"\b(?:stiffer|more rigid|less compliant|firmer|more firmly|harder|more force|more pressure|too soft|"
+STIFFER = (rf"\b(?:(?:increase|increasing|raise|raising|boost|boosting) (?:the )?(?:arm |robot )?{_STIFF_NOUN}|"
+           rf"{_RAISE} up (?:the )?{_STIFF_NOUN}|{_RAISE} (?:the )?{_STIFF_NOUN} up|"
+           r"stiffer|more rigid|less compliant|firmer|more firmly|harder|more force|more pressure|too soft|"
            r"too compliant|too loose|press(?:ing)? (?:more|harder))\b")
 SOFT = r"\b(?:soft|softly|compliant|compliance|gentle|gently|delicate|delicately|lightly)\b"
 PRECISE = (r"\b(?:precise|precisely|precision|accurate|accurately|accuracy|rigid|rigidly|stiff|firm|firmly|"
            r"exact|exactly)\b")
 
 AXIS = (r"\b(?:side bending|side bend|bending|bend|roll|rolling|tilt|tilts|tilting|tilted|tip|tipping|pitch|"
-        r"incline|inclined|inclination|turn|turns|turning|turned|yaw|heading)\b")
+        r"incline|inclined|inclination|turn|turns|turning|turned|twist|twists|twisting|twisted|yaw|heading)\b")
 ROTATION_WORD = (r"(?:rotate|rotated|rotating|rotation|angle|angles|orientation|orient|tilt|tilted|tilting|turn|"
-                 r"turned|turning|bend|bending|roll|yaw|pitch|incline|inclination|heading)")
-NO_ROTATION = (r"\b(?:no|without|zero|any) (?:rotation|rotating|turning|tilting|tilt|angle)\b|\b(?:do not|never) "
-               r"(?:rotate|turn|tilt)\b|\bkeep(?:ing)? (?:it |the \w+ )?(?:straight|aligned|flat|level|upright|"
+                 r"turned|turning|twist|twisted|twisting|bend|bending|roll|yaw|pitch|incline|inclination|heading)")
+NO_ROTATION = (r"\b(?:no|without|zero|any) (?:rotation|rotating|turning|twisting|tilting|tilt|angle)\b"
+               r"|\b(?:do not|never) (?:rotate|turn|twist|tilt)\b"
+               r"|\bkeep(?:ing)? (?:it |the \w+ )?(?:straight|aligned|flat|level|upright|"
                r"unrotated)\b|\b(?:straight|aligned|unrotated|not rotated)\b"
                r"|\bnot (?:be |being )?(?:rotated|turned|tilted)\b")
 
@@ -166,7 +187,7 @@ def axis_of(word: str) -> Axis | None:
         return "side bending"
     if re.fullmatch(r"tilt\w*|tip\w*|pitch|incline\w*|inclination", w):
         return "tilting"
-    return AXIS_WORDS.get(w) or ("turning" if w.startswith("turn") else None)
+    return AXIS_WORDS.get(w) or ("turning" if w.startswith(("turn", "twist")) else None)
 
 
 __all__ = ["ACTIONS", "axis_of", "strength", "vertical_of"]
