@@ -113,3 +113,35 @@ def test_cancelled_and_old_answers_file_are_shown_without_writing_it(client, tmp
     assert turns[0]["question"] == {"text": "Which one?", "alternatives": ["this"]}
     client.post(f"/api/sessions/{sid}/refine", json={"request": "more wobbly", "base_version": 0})
     assert json.loads(path.read_text("utf-8")) == legacy
+
+
+@pytest.fixture()
+def interpreter_client(tmp_path):
+    app = create_app(WebConfig(session_dir=tmp_path, backend="interpreter"))
+    with TestClient(app, base_url="http://127.0.0.1", client=("127.0.0.1", 50000),
+                    headers={"origin": "http://127.0.0.1"}) as c:
+        c.headers["x-replan-token"] = c.get("/api/info").json()["token"]
+        yield c
+
+
+def _durations(tmp_path, sid, version):
+    with SessionStore(tmp_path / "sessions.db") as store:
+        node = store.version(sid, version).sem.trajectories()[0][1]
+    return [w.duration_s for w in node.waypoints]
+
+
+def test_a_correction_typed_in_the_page_undoes_the_last_request_as_in_chat(interpreter_client, tmp_path):
+    """The page builds a refiner per request: the last applied request comes from the store, so
+    "no, not faster, I meant slower" undoes it and applies the corrected one, as `replan chat` does."""
+    client = interpreter_client
+    sid = new_session(client)
+    start = _durations(tmp_path, sid, 0)
+    r = client.post(f"/api/sessions/{sid}/refine", json={"request": "make step 2 faster", "base_version": 0})
+    assert r.json()["kind"] == "applied", r.text
+    assert _durations(tmp_path, sid, 1)[1] < start[1]
+    r = client.post(f"/api/sessions/{sid}/refine",
+                    json={"request": "no, not faster, I meant slower", "base_version": 1})
+    assert r.json()["kind"] == "applied", r.text
+    after = _durations(tmp_path, sid, 2)
+    assert after[1] > start[1]  # slower than the start, not than the sped-up plan only
+    assert [d for i, d in enumerate(after) if i != 1] == [d for i, d in enumerate(start) if i != 1]

@@ -10,6 +10,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from difflib import SequenceMatcher
+from typing import NamedTuple
 
 from replan.bt import BehaviorTree
 from replan.catalog import Catalog
@@ -76,6 +77,14 @@ def touched(before: BehaviorTree, after: BehaviorTree) -> Focus | None:
     return found[0] if len(found) == 1 else None
 
 
+class LastChange(NamedTuple):
+    """The last applied request of a session: the plan before it, the plan it made, and its text."""
+
+    before: BehaviorTree
+    after: BehaviorTree
+    request: str
+
+
 class Refiner:
     """Runs a backend and checks its proposal.
 
@@ -117,9 +126,14 @@ class Refiner:
         self.send_history = send_history
         self._focus: tuple[BehaviorTree, Focus] | None = None
         """The plan the last applied request made, and the steps it touched or added there."""
-        self._last: tuple[BehaviorTree, BehaviorTree, str] | None = None
+        self._last: LastChange | None = None
         """The plan before the last applied request, the plan it made, and its text: what a
         correction of it ("no, I meant slower") undoes."""
+
+    def recall(self, last: LastChange | None) -> None:
+        """Set the last applied change (what a correction such as "no, I meant slower" undoes), for a
+        refiner built afresh for a session that already has one (the web page)."""
+        self._last = last
 
     def remember(self, plan: BehaviorTree, focus: Focus | None) -> None:
         """Set the focus: ``focus`` are steps of ``plan``."""
@@ -165,7 +179,7 @@ class Refiner:
             base = outcome.undone if outcome.undone is not None else outcome.previous
             self.remember(outcome.tree, touched(base, outcome.tree))
             undo_only = outcome.undone is not None and not outcome.applied
-            self._last = None if undo_only else (base, outcome.tree, outcome.applied or request)
+            self._last = None if undo_only else LastChange(base, outcome.tree, outcome.applied or request)
         return outcome
 
     def _revise(self, sem: BehaviorTree, request: str, revision: Revision, history: Sequence[str],
@@ -173,7 +187,7 @@ class Refiner:
         """A correction of the last applied request: undo it (back to the plan before it, kept by
         this refiner) and apply the corrected request there; the result is a new version after
         ``sem``, so nothing is lost."""
-        if self._last is None or self._last[1] != sem:
+        if self._last is None or self._last.after != sem:
             question = Question(f"'{request.strip()[:120]}' corrects an earlier request, but there is no change of "
                                 "this session to correct: what should change? (say e.g. 'make step 4 touch the tray')",
                                 (), (request.strip(),))
@@ -202,7 +216,8 @@ class Refiner:
             extra: dict[str, object] = {}
             if getattr(self.backend, "reads_focus", False):
                 extra["focus"] = self.focus_for(sem)
-                extra["last_request"] = self._last[2] if self._last is not None and self._last[1] == sem else None
+                last = self._last
+                extra["last_request"] = last.request if last is not None and last.after == sem else None
             if getattr(self.backend, "reads_check", False) and self.check is not None:
                 extra["predict"] = self.predict
             proposal = self.backend.refine(sem, said, self.catalog, sent, **extra)  # type: ignore[call-arg]
@@ -261,4 +276,4 @@ def problem_question(request: str, problems: tuple[Problem, ...], after: Predict
                     (f"{request} {ANYWAY}", f"pour about {fitting_ml(after.capacity_ml):.0f} ml"))
 
 
-__all__ = ["RefineOutcome", "Refiner", "problem_question", "touched"]
+__all__ = ["LastChange", "RefineOutcome", "Refiner", "problem_question", "touched"]

@@ -16,7 +16,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 from lxml import etree
 from pydantic import BaseModel, ConfigDict, Field
@@ -29,7 +29,9 @@ from replan.catalog import Catalog
 from replan.errors import ReplanError
 from replan.pipeline.plan_check import plan_check_for
 from replan.refine.backend import Backend, BackendOptions, Focus, OutcomeKind, Proposal
-from replan.refine.refiner import RefineOutcome, Refiner, touched
+from replan.refine.interpreter.backend import revision_of
+from replan.refine.records import Version
+from replan.refine.refiner import LastChange, RefineOutcome, Refiner, touched
 from replan.refine.session import SessionError
 from replan.semantic import validate_plan
 
@@ -86,13 +88,31 @@ def make_backend(ctx: AppContext, settings: RefineSettings) -> Backend:
     return ctx.registry.create(settings.backend, BackendOptions(mode=settings.mode, extra=extra))  # type: ignore[arg-type]
 
 
-def _read(ctx: AppContext, session_id: int, base: int | None,
-          answers: int | None = None) -> tuple[Any, BehaviorTree | None, list[str], Focus | None]:
+class SessionState(NamedTuple):
+    """What a refiner built for one request needs of its session."""
+
+    head: Version
+    vision: BehaviorTree | None
+    history: list[str]
+    focus: Focus | None
+    """The steps the request that made the head touched: "make it slower" next."""
+    last: LastChange | None
+    """That request, to be corrected by "no, I meant ..." (None when it was itself a correction,
+    whose undone plan the store does not keep, or when the head was not made by a request)."""
+
+
+def _read(ctx: AppContext, session_id: int, base: int | None, answers: int | None = None) -> SessionState:
     with ctx.store() as store:
         head = store.head(session_id)
-        focus = None  # the steps the request that made the head touched: "make it slower" next
+        focus = None
+        last = None
         if head.kind == "refine" and head.prev is not None:
-            focus = touched(store.version(session_id, head.prev).sem, head.sem)
+            before = store.version(session_id, head.prev).sem
+            focus = touched(before, head.sem)
+            if head.request_id is not None:
+                text = store.request(head.request_id).text
+                if revision_of(text, text) is None:
+                    last = LastChange(before, head.sem, text)
         if base is not None and head.number != base:
             raise stale(head.number, base)
         requests = store.requests(session_id)
@@ -102,7 +122,7 @@ def _read(ctx: AppContext, session_id: int, base: int | None,
                 raise WebError(f"request {answers} of session {session_id} is not a question; "
                                "answers must name a request that was answered with a question", status=422,
                                fields={"answers": "not a question of this session"})
-        return head, store.vision_exe(session_id), [r.text for r in requests], focus
+        return SessionState(head, store.vision_exe(session_id), [r.text for r in requests], focus, last)
 
 
 def _record(ctx: AppContext, session_id: int, base: int, outcome: RefineOutcome, mode: str | None,
@@ -127,11 +147,12 @@ async def run_request(ctx: AppContext, session_id: int, request: str, backend: B
                       answers: int | None = None) -> dict[str, Any]:
     """One request through the refiner, bounded in time, recorded whatever happens; ``answers``:
     the id of the question it answers (an alternative picked, or words typed after a question)."""
-    head, vision, history, focus = await run_in_threadpool(_read, ctx, session_id, base, answers)
+    head, vision, history, focus, last = await run_in_threadpool(_read, ctx, session_id, base, answers)
     refiner = Refiner(backend, ctx.catalog, vision_exe=vision,
                       check=plan_check_for(vision, ctx.catalog) if vision is not None else None)
     sem = head.sem
     refiner.remember(sem, focus)
+    refiner.recall(last)
     cancel = ctx.cancellations.open(ticket) if ticket else None
     try:
         outcome = await run_bounded(lambda: refiner.refine(sem, request, history), timeout_s, cancel)
