@@ -173,7 +173,7 @@ class InterpreterBackend:
         ambiguous: list[tuple[str, tuple[str, ...]]] = []
         points = [normalize(ip) for ip in state.lex.ips]
         n0 = state.n
-        normal, relative = references.resolve_normal(normal, state.labels, points, objects)
+        normal, relative = references.resolve_normal(normal, state.labels, points, objects, state.lex)
         state.descriptions.extend(r.describe() for r in relative)
         for clause_text in clauses_of(normal, points, lambda said: self._complement(said, state, n0)):
             clause = parse_clause(clause_text, state.lex)

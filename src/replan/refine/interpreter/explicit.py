@@ -16,6 +16,7 @@ from .grammar import Angle, Clause, IPRef
 from .state import PlanState, UnresolvedError
 
 ADD_VERB = r"\b(?:add|adding|insert|inserting|include|append)\b"
+_DUPLICATE = re.compile(r"\b(?:duplicate|duplicated|duplicating|copy|copied|clone|cloned|a copy of|double up)\b")
 
 
 class ExplicitEdits:
@@ -46,6 +47,8 @@ class ExplicitEdits:
             lo, hi = min(steps), max(steps)
             block = [l.to_text() for l in s.labels[lo - 1:hi]][::-1]
             return s.apply(ReplaceRange(node=s.node, start=lo, end=hi, labels=block))
+        if steps and _DUPLICATE.search(c.text) and not c.targets:
+            return self._duplicate(steps)
         moved = self._move(c, steps)
         if moved is not None:
             return moved
@@ -61,6 +64,19 @@ class ExplicitEdits:
         explicit = re.search(r"\b(?:repeat\w*|redo)\b", c.text) is not None
         if explicit or (not c.targets and (c.has("repeat") or c.extra_times or c.times)):
             return self._repeat(c, steps)  # "again" next to a point ("go to X again") is no repetition
+        return False
+
+    def _duplicate(self, steps: list[int]) -> bool:
+        """'duplicate step 4', 'copy steps 2 to 3': a copy of the steps (labels and durations), in
+        their order, right after the last of them."""
+        s = self.s
+        chosen = sorted(steps)
+        at = chosen[-1] + 1
+        labels = [s.labels[i - 1].to_text() for i in chosen]
+        durations = [s.traj.waypoints[i - 1].duration_s for i in chosen]
+        if s.apply(Insert(node=s.node, position=at, labels=labels, durations_s=durations)):
+            s.cursor = at + len(labels) - 1
+            return True
         return False
 
     def _move(self, c: Clause, steps: list[int]) -> bool | None:

@@ -37,7 +37,7 @@ from replan.bt.payload import Vertical
 
 from . import cleaning, pouring, words
 from .explicit import ADD_VERB
-from .grammar import Angle, Clause, StepRef
+from .grammar import Angle, Clause, Position, StepRef
 from .state import PlanState, UnresolvedError
 
 _DIFFERENCE = re.compile(r"(?<![\w.-])(\d+(?:\.\d+)?) deg (?:(more|further|farther|steeper|deeper|extra|lower)|"
@@ -63,6 +63,11 @@ def adjust(c: Clause, s: PlanState) -> Clause:
     if m is not None and not (c.steps or c.targets or c.scale or c.vertical or c.angle or c.stiffness
                               or c.stiffness_delta or c.duration_s or c.delta_s):
         raise UnresolvedError(f"'{m.group(0)}' says what to change but not how")  # the task named, not wished
+    c = _negated_actions(c)
+    c = _reorder(c, s)
+    c = _approach_point(c, s)
+    c = _after_the_last(c, s)
+    c = _ordinal_new_step(c, s)
     c = _increment(c)
     c = _equative(c)
     c = _manner_negation(c)
@@ -88,6 +93,108 @@ def adjust(c: Clause, s: PlanState) -> Clause:
         if m is not None:
             raise UnresolvedError(f"'{m.group(0)}' refers to a step this request does not name; say its number")
     return c
+
+
+_MOVE_VERB = r"(?:move|put|shift|bring|place|send|push|take|make|do|run|execute|perform)"
+_END_WORD = r"(?:the (?:very )?(?:end|back|bottom of the list|last (?:step|1|pose|place|position))|last|at the end)"
+_BEGIN_WORD = r"(?:the (?:very )?(?:start|beginning|front|first (?:step|1|pose|place|position))|first|at the start" \
+              r"|at the beginning)"
+_MOVE_TO = re.compile(rf"\b{_MOVE_VERB} (?:the )?step (\d+) (?:to |at |towards |into |as )?(?:the )?"
+                      rf"(?:very )?(?:({_END_WORD})|({_BEGIN_WORD}))\b")
+_COME = re.compile(rf"\bstep (\d+) (?:should|must|has to|needs to|will|can|could|to|is to)? ?(?:\w+ )?"
+                   rf"(?:come|go|be|happen|run|move|become|get done|be done)(?: done| executed| performed)? "
+                   rf"(?:the )?(?:very )?(?:({_END_WORD})|({_BEGIN_WORD}))\b")
+
+
+def _reorder(c: Clause, s: PlanState) -> Clause:
+    """'move step 2 to the end', 'step 3 should come last', 'make step 5 the first one': one
+    existing step moved to the end or the start of the trajectory (a reordering, no new step);
+    "to the end" here is the goal of the move, not the end of a range "step 2 to the end"."""
+    m = _MOVE_TO.search(c.text) or _COME.search(c.text)
+    if m is None or c.targets:
+        return c
+    step = int(m.group(1))
+    kind: Literal["end", "begin"] = "end" if m.group(2) else "begin"
+    return replace(c, steps=(StepRef("index", step),), position=Position(kind, 0),
+                   actions=(c.actions - {"insert", "replace"}) | {"move"})
+
+
+_NEG = r"(?:do not|does not|did not|never|no need to|not|without|you do not have to|there is no need to)"
+_NEGATED_ACTION = {
+    "delete": re.compile(rf"\b{_NEG} (?:\w+ )?{words.ACTIONS['delete'][2:]}"),
+    "insert": re.compile(rf"\b{_NEG} (?:\w+ )?(?:add|adding|insert|inserting|include|append)\b"),
+    "swap": re.compile(rf"\b{_NEG} (?:\w+ )?{words.ACTIONS['swap'][2:]}"),
+    "repeat": re.compile(rf"\b{_NEG} (?:\w+ )?(?:repeat|redo)\w*\b"),
+    "reverse": re.compile(rf"\b{_NEG} (?:\w+ )?(?:reverse|invert)\w*\b"),
+    "move": re.compile(rf"\b{_NEG} (?:\w+ )?(?:move|reorder|shift|relocate)\w*(?! (?:to|over|onto|into|towards|"
+                       rf"down|up|above|below)\b)"),
+}
+
+
+def _negated_actions(c: Clause) -> Clause:
+    """A negated action verb ('do not remove anything', 'no need to add a step') is never applied:
+    its action is dropped from the clause; a step it names as its object ('do not delete step 3')
+    is kept out of the clause's steps (the other verbs of the clause still apply to theirs)."""
+    dropped = {name for name, pattern in _NEGATED_ACTION.items() if name in c.actions and pattern.search(c.text)}
+    if not dropped:
+        return c
+    kept: set[int] = set()
+    for name in dropped:
+        for m in _NEGATED_ACTION[name].finditer(c.text):
+            obj = re.match(r" (?:the )?step (\d+)\b", c.text[m.end():])
+            if obj is not None:
+                kept.add(int(obj.group(1)))
+            else:
+                mentioned = re.match(r"(?: \w+){0,3} step (\d+)\b", c.text[m.end():])
+                if mentioned is not None and not re.search(r",|\bbut\b|\bjust\b|\bonly\b", mentioned.group(0)):
+                    kept.add(int(mentioned.group(1)))
+    still = {name for name in dropped if any(
+        re.search(words.ACTIONS[name], part) and not _NEGATED_ACTION[name].search(part)
+        for part in re.split(r",|\bbut\b|\bjust\b|\binstead\b", c.text))}  # "do not delete 3, delete 4"
+    steps = tuple(r for r in c.steps if not (r.kind == "index" and r.start in kept))
+    return replace(c, actions=c.actions - (dropped - still), steps=steps)
+
+
+_APPROACH = re.compile(r"^(?:please |so |and |then |also |now )*(?:approach|come in|come down|arrive)(?:es|ing)? "
+                       r"(?:from |via |through |over |at )")
+
+
+def _approach_point(c: Clause, s: PlanState) -> Clause:
+    """'approach from above the center (instead of the corner)': the approach is the first pose, so a
+    clause led by the verb 'approach' with no step of its own is about step 1 (of a plan that has
+    an approach), never about a later step at the old point."""
+    if c.steps or not s.has_approach or not _APPROACH.search(c.text) or not c.targets:
+        return c
+    return replace(c, steps=(StepRef("index", 1),), position=None, actions=c.actions - {"insert"})
+
+
+_AFTER_LAST = re.compile(r"\b(?:right |just )?after the (?:last|final) (?:1|step|pose|move|point|position)\b")
+
+
+def _after_the_last(c: Clause, s: PlanState) -> Clause:
+    """'after the last one go to X': the place after the last step (a new step there), not the last
+    step itself: the step reference is the anchor of a position."""
+    m = _AFTER_LAST.search(c.text)
+    if m is None or not c.targets or c.position is not None:
+        return c
+    steps = tuple(r for r in c.steps if r.kind != "last")
+    return replace(c, steps=steps, position=Position("end", 0), actions=c.actions | {"insert"})
+
+
+_ORDINAL_NEW = re.compile(rf"{ADD_VERB} (?:a |an |one )?(?:new |more |extra |additional )?step (\d+)\b")
+
+
+def _ordinal_new_step(c: Clause, s: PlanState) -> Clause:
+    """'add a sixth step over X' on a plan of five: the new step's ordinal says where it goes
+    (step 6: at the end; step 3: it becomes step 3, the old one after it)."""
+    m = _ORDINAL_NEW.search(c.text)
+    if m is None or not c.targets or c.position is not None:
+        return c
+    k = int(m.group(1))
+    if not 1 <= k <= s.n + 1:
+        raise UnresolvedError(f"a new step {k} cannot be placed: the plan has steps 1..{s.n}")
+    steps = tuple(r for r in c.steps if not (r.kind == "index" and r.start == k))
+    return replace(c, steps=steps, position=Position("end", 0) if k == s.n + 1 else Position("at", k))
 
 
 def _modified(c: Clause) -> bool:

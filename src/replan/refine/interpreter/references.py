@@ -34,6 +34,7 @@ from replan.bt import SemanticLabel
 
 from ..backend import Focus, Question
 from . import pouring
+from .lexicon import IPMention, Lexicon
 from .text import normalize
 
 _ORDINAL = {"first": 1, "1st": 1, "second": 2, "2nd": 2, "third": 3, "3rd": 3, "fourth": 4, "4th": 4,
@@ -140,7 +141,7 @@ _APPROACHING = (r"\b(?:(?:when|while|as)(?: it is| you are)? approaching|during 
 
 
 def resolve_normal(normal: str, labels: list[SemanticLabel], points: list[str],
-                   objects: frozenset[str]) -> tuple[str, tuple[Resolved, ...]]:
+                   objects: frozenset[str], lexicon: Lexicon | None = None) -> tuple[str, tuple[Resolved, ...]]:
     """The relative descriptions of a normalised request: "the step after the top right corner"
     (the step after the one that visits it, when exactly one does), "the step right before step 4"
     / "before the last step", "when approaching the glass" (the approach, step 1)."""
@@ -154,7 +155,11 @@ def resolve_normal(normal: str, labels: list[SemanticLabel], points: list[str],
         found.append(Resolved(m.group(0), (k,)))
         return f"step {k}"
 
-    out = re.sub(_NEIGHBOUR + r"(?:tilt of )?step (\d+)\b", lambda m: shifted(m, int(m.group(2))), normal)
+    out = _step_list(normal)
+    out = _ellipsis_point(out, lexicon)
+    out = _described_step(out, labels, lexicon, found)
+    out = _on_the_way(out, labels, lexicon, found)
+    out = re.sub(_NEIGHBOUR + r"(?:tilt of )?step (\d+)\b", lambda m: shifted(m, int(m.group(2))), out)
     out = re.sub(_NEIGHBOUR + r"(?:last|final) (?:step|1|pose)\b", lambda m: shifted(m, n), out)
     for ip in sorted(points, key=len, reverse=True):
         visits = [i for i, l in enumerate(labels, start=1) if normalize(l.ip) == ip]
@@ -175,6 +180,105 @@ def resolve_normal(normal: str, labels: list[SemanticLabel], points: list[str],
 
         out = re.sub(r"\bthe approach(?: (?:step|pose|move|movement|motion))?\b", first, out)
     return out, tuple(found)
+
+
+_BARE_LIST = re.compile(r"\bsteps (\d+)((?: \d+)+)\b(?! (?:s|sec|secs|seconds?|deg|degrees|times|mm|cm|m)\b)")
+
+
+def _step_list(normal: str) -> str:
+    """'steps 2 3 4 5' (numbers said one after another, as speech transcribes them): a list of
+    steps, written as one ("steps 2 , 3 , 4 and 5", the normal form of commas); a number followed by a unit is no step."""
+    def listed(m: re.Match[str]) -> str:
+        nums = [m.group(1), *m.group(2).split()]
+        return "steps " + " , ".join(nums[:-1]) + " and " + nums[-1]
+
+    return _BARE_LIST.sub(listed, normal)
+
+
+_SIDE = ("left", "right", "top", "bottom", "upper", "lower")
+
+
+def _mentions(normal: str, lexicon: Lexicon | None) -> list[IPMention]:
+    if lexicon is None:
+        return []
+    return [m for m in lexicon.find(normal) if isinstance(m, IPMention) and m.ip is not None]
+
+
+def _ellipsis_point(normal: str, lexicon: Lexicon | None) -> str:
+    """Nominal ellipsis of a point's head noun: 'from the left midpoint to the right 1' is the right
+    midpoint; the head is taken from the nearest point said before, and only a point name the
+    reference has is made (else the words stay as said, and the coverage asks)."""
+    if lexicon is None:
+        return normal
+    out = normal
+    for m in reversed(list(re.finditer(rf"\bthe ({'|'.join(_SIDE)}) (?:1|one)\b", normal))):
+        said = [r for r in _mentions(normal[:m.start()], lexicon)]
+        if not said:
+            continue
+        prev = said[-1].ip or ""
+        parts = re.split(r"([ -])", prev)
+        sides = [k for k, w in enumerate(parts) if w in _SIDE]
+        if len(sides) != 1:
+            continue
+        parts[sides[0]] = m.group(1)
+        made = "".join(parts)
+        if made in lexicon.ips and made != prev:
+            out = out[:m.start()] + f"the {normalize(made)}" + out[m.end():]
+    return out
+
+
+def _visits(labels: list[SemanticLabel], ip: str) -> list[int]:
+    return [i for i, l in enumerate(labels, start=1) if l.ip == ip]
+
+
+def _one_visit(labels: list[SemanticLabel], ip: str) -> int | None:
+    """The step that visits ``ip`` when one does (after the approach when the approach is there too)."""
+    hits = _visits(labels, ip)
+    if len(hits) > 1 and labels[0].vertical == "above" and hits[0] == 1:
+        hits = hits[1:]
+    return hits[0] if len(hits) == 1 else None
+
+
+def _described_step(normal: str, labels: list[SemanticLabel], lexicon: Lexicon | None,
+                    found: list[Resolved]) -> str:
+    """'the step at the center', 'the center step': the step that visits that point, when exactly
+    one does; otherwise left as said (the coverage asks which)."""
+    out = normal
+    for r in reversed(_mentions(normal, lexicon)):
+        at = _one_visit(labels, r.ip or "")
+        if at is None:
+            continue
+        before, after = out[:r.start], out[r.end:]
+        lead = re.search(r"\bthe (?:step|1|pose|move) (?:at|over|on|above|by|near|with) (?:the )?$", before)
+        if lead is not None:
+            found.append(Resolved(out[lead.start():r.end], (at,)))
+            out = before[:lead.start()] + f"step {at}" + after
+            continue
+        tail = re.match(r" (?:step|1|pose)\b", after)
+        head = re.search(r"\bthe $", before)
+        if tail is not None and head is not None:
+            found.append(Resolved(out[head.start():r.end + tail.end()], (at,)))
+            out = before[:head.start()] + f"step {at}" + after[tail.end():]
+    return out
+
+
+def _on_the_way(normal: str, labels: list[SemanticLabel], lexicon: Lexicon | None, found: list[Resolved]) -> str:
+    """'on the way from A to B', 'between A and B' where the plan goes from A straight to B: the
+    place after the step at A (a point to go through is inserted there)."""
+    said = _mentions(normal, lexicon)
+    for a, b in reversed(list(zip(said, said[1:], strict=False))):
+        if not re.fullmatch(r" (?:to|and|towards) (?:the )?", normal[a.end:b.start]):
+            continue
+        lead = re.search(r"(?:\b(?:on the way|on its way|when going|while going|while moving|when moving|"
+                         r"going|moving) )?\b(?:from|between) (?:the )?$", normal[:a.start])
+        if lead is None:
+            continue
+        pairs = [i for i in _visits(labels, a.ip or "") if i < len(labels) and labels[i].ip == b.ip]
+        if len(pairs) != 1:
+            continue
+        found.append(Resolved(normal[lead.start():b.end], (pairs[0], pairs[0] + 1)))
+        normal = normal[:lead.start()] + f"after step {pairs[0]}" + normal[b.end:]
+    return normal
 
 
 _NOUN = r"(?:1|step|pose|point|corner|position|waypoint|spot|edge)"
