@@ -96,9 +96,12 @@ def adjust(c: Clause, s: PlanState) -> Clause:
 
 
 _MOVE_VERB = r"(?:move|put|shift|bring|place|send|push|take|make|do|run|execute|perform)"
-_END_WORD = r"(?:the (?:very )?(?:end|back|bottom of the list|last (?:step|1|pose|place|position))|last|at the end)"
-_BEGIN_WORD = r"(?:the (?:very )?(?:start|beginning|front|first (?:step|1|pose|place|position))|first|at the start" \
-              r"|at the beginning)"
+_ALONE = r"(?=\s*(?:$|,|\b(?:and|then|please|instead|now|one|1|step|in (?:the|line|order))\b))"
+"""A bare 'last' / 'first' ends the phrase ('make step 4 last half a second longer' is a duration)."""
+_END_WORD = rf"(?:the (?:very )?(?:end|back|bottom of the list|last (?:step|1|pose|place|position))|last{_ALONE}" \
+            r"|at the end)"
+_BEGIN_WORD = rf"(?:the (?:very )?(?:start|beginning|front|first (?:step|1|pose|place|position))|first{_ALONE}" \
+              r"|at the start|at the beginning)"
 _MOVE_TO = re.compile(rf"\b{_MOVE_VERB} (?:the )?step (\d+) (?:to |at |towards |into |as )?(?:the )?"
                       rf"(?:very )?(?:({_END_WORD})|({_BEGIN_WORD}))\b")
 _COME = re.compile(rf"\bstep (\d+) (?:should|must|has to|needs to|will|can|could|to|is to)? ?(?:\w+ )?"

@@ -264,7 +264,8 @@ def _described_step(normal: str, labels: list[SemanticLabel], lexicon: Lexicon |
 
 def _on_the_way(normal: str, labels: list[SemanticLabel], lexicon: Lexicon | None, found: list[Resolved]) -> str:
     """'on the way from A to B', 'between A and B' where the plan goes from A straight to B: the
-    place after the step at A (a point to go through is inserted there)."""
+    place after the step at A (a point to go through is inserted there), when the clause names a
+    third point (the one to go through)."""
     said = _mentions(normal, lexicon)
     for a, b in reversed(list(zip(said, said[1:], strict=False))):
         if not re.fullmatch(r" (?:to|and|towards) (?:the )?", normal[a.end:b.start]):
@@ -274,8 +275,8 @@ def _on_the_way(normal: str, labels: list[SemanticLabel], lexicon: Lexicon | Non
         if lead is None:
             continue
         pairs = [i for i in _visits(labels, a.ip or "") if i < len(labels) and labels[i].ip == b.ip]
-        if len(pairs) != 1:
-            continue
+        if len(pairs) != 1 or not any(m.ip not in (a.ip, b.ip) for m in said):
+            continue  # no third point to go through ("back and forth between A and B": a wiping)
         found.append(Resolved(normal[lead.start():b.end], (pairs[0], pairs[0] + 1)))
         normal = normal[:lead.start()] + f"after step {pairs[0]}" + normal[b.end:]
     return normal
