@@ -96,6 +96,13 @@ class Focus:
 
     trajectory: int
     steps: tuple[int, ...]
+    previous: BehaviorTree | None = field(default=None, compare=False, repr=False)
+    """The plan before that request (the version undo would restore): what "do the same for the
+    next step" (the change it made) and "put it back how it was" (the values it replaced) are read
+    against. None when unknown."""
+    request: str | None = field(default=None, compare=False)
+    """The words of that request, when known: whether it said a value ("take 3 seconds") or a
+    change ("slower"), which the two plans alone do not tell."""
 
 
 @dataclass(frozen=True)

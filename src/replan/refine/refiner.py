@@ -66,7 +66,7 @@ def touched(before: BehaviorTree, after: BehaviorTree) -> Focus | None:
         ops = SequenceMatcher(None, list(a.waypoints), list(b.waypoints), autojunk=False).get_opcodes()
         steps = tuple(j + 1 for tag, _, _, j1, j2 in ops if tag in ("replace", "insert") for j in range(j1, j2))
         if steps:
-            found.append(Focus(k, steps))
+            found.append(Focus(k, steps, before))
     return found[0] if len(found) == 1 else None
 
 
@@ -120,7 +120,8 @@ class Refiner:
     def refine(self, sem: BehaviorTree, request: str, history: Sequence[str] = ()) -> RefineOutcome:
         outcome = self._refine(sem, request, history)
         if outcome.success:
-            self.remember(outcome.tree, touched(outcome.previous, outcome.tree))
+            focus = touched(outcome.previous, outcome.tree)
+            self.remember(outcome.tree, replace(focus, request=request) if focus is not None else None)
         return outcome
 
     def _refine(self, sem: BehaviorTree, request: str, history: Sequence[str]) -> RefineOutcome:

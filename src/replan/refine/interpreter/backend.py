@@ -130,6 +130,13 @@ class InterpreterBackend:
             state.node, which = focus.trajectory, ()  # "make it slower": the trajectory the last change touched
         on_focus = focus if focus is not None and (len(sem.trajectories()) == 1 or focus.trajectory == state.node) \
             else None
+        again = references.read_change(normal, on_focus, state.tree)
+        if again is not None:  # "do the same for the next step", "put it back how it was"
+            if again.question is not None:
+                return Interpretation((), sem, (), (), (), question=again.question)
+            state.apply(*again.ops)
+            state.descriptions.extend(again.descriptions)
+            return self._result(sem, state, catalog)
         focused = references.resolve_focus(normal, on_focus, state.n)
         if focused.question is not None:
             return Interpretation((), sem, (), (), (), question=focused.question)

@@ -29,10 +29,13 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
+from difflib import SequenceMatcher
 
-from replan.bt import SemanticLabel
+from replan.bt import BehaviorTree, SemanticLabel
+from replan.geometry import wrap_deg
 
 from ..backend import Focus, Question
+from ..edits import EditOp, SetDuration, SetLabel
 from . import pouring
 from .lexicon import IPMention, Lexicon
 from .text import normalize
@@ -332,4 +335,180 @@ def resolve_focus(normal: str, focus: Focus | None, n_steps: int) -> FocusReadin
     return FocusReading(out, tuple(found))
 
 
-__all__ = ["FocusReading", "Resolved", "resolve", "resolve_focus", "resolve_normal", "return_step", "steps_text"]
+# ----------------------------------------------------------------------------- the last change, again or undone
+
+_FILL = r"(?:(?:ok|okay|now|and|also|then|please|actually|oh|oops|no|wait|yes|yeah|so|um|uh|great|good|nice|" \
+        r"thanks|cool|hmm|sorry|,)\s+)*"
+_TGT = (r"(?:step (?P<n>\d+)|(?P<next>the next (?:1|step|pose)|the (?:1|step|pose) after (?:it|that|this))|"
+        r"(?P<prev>the previous (?:1|step|pose)|the (?:1|step|pose) before (?:it|that|this)))")
+_END = r"(?:\s+(?:too|as well|also|please|instead))*\s*$"
+_FOCUS_WORDS = r"(?:it|that|that 1|this 1|that step|this step|the same step|them|those|those steps)"
+_SAME = (
+    re.compile(rf"^{_FILL}(?:(?:do|make|apply|repeat)(?: exactly)? (?:the same|that|this|it)(?: thing| change| again)?|"
+               rf"(?:the )?same(?: thing| change)?) (?:for|to|with|on|at) {_TGT}{_END}"),
+    re.compile(rf"^{_FILL}(?:do |and )?{_TGT}(?: (?:the same(?: way)?|in the same way|like that|that way|the same "
+               rf"thing))?{_END}"))
+_CORRECTION = (re.compile(rf"^{_FILL}not (?:{_FOCUS_WORDS}|step \d+)\s*,?\s*(?:i meant|i mean|meant|but|rather|"
+                          rf"it should be|it was)? ?{_TGT}{_END}"),)
+_RESTORE = (
+    re.compile(rf"^{_FILL}(?:put|set|make|turn|bring|change|get|return|have)(?: {_FOCUS_WORDS}| {_TGT})? (?:back )?"
+               rf"(?:to )?(?:how|the way|what|as|like) (?:it|they) (?:was|were|used to be)(?: before)?{_END}"),
+    re.compile(rf"^{_FILL}(?:revert|restore|undo)(?: the change (?:to|of|on))?(?: {_FOCUS_WORDS}| {_TGT})?(?: back)?"
+               rf"(?: to (?:how|what) (?:it|they) (?:was|were)(?: before)?)?{_END}"))
+
+
+def _first(patterns: tuple[re.Pattern[str], ...], text: str) -> re.Match[str] | None:
+    return next((m for p in patterns if (m := p.search(text)) is not None), None)
+
+
+@dataclass(frozen=True)
+class ChangeReading:
+    """A request that refers to the last applied change: ``ops`` redo it on other steps or undo
+    it on the steps it touched; ``question`` when that cannot be read from the plans."""
+
+    said: str
+    ops: tuple[EditOp, ...] = ()
+    descriptions: tuple[str, ...] = ()
+    question: Question | None = None
+
+
+def _aligned(before: list[object], after: list[object]) -> dict[int, int]:
+    """Steps of ``after`` (1-based) -> the step of ``before`` they were (kept or changed in place)."""
+    out: dict[int, int] = {}
+    for tag, i1, i2, j1, j2 in SequenceMatcher(None, before, after, autojunk=False).get_opcodes():
+        if tag == "equal" or (tag == "replace" and i2 - i1 == j2 - j1):
+            out.update({j1 + k + 1: i1 + k + 1 for k in range(j2 - j1)})
+    return out
+
+
+def _target(m: re.Match[str], focus: Focus, n: int) -> int | None:
+    if m.group("n"):
+        k = int(m.group("n"))
+    elif m.group("next"):
+        k = max(focus.steps) + 1
+    else:
+        k = min(focus.steps) - 1
+    return k if 1 <= k <= n else None
+
+
+def read_change(normal: str, focus: Focus | None, tree: BehaviorTree) -> ChangeReading | None:
+    """'do the same for the next step', 'now step 3 the same way', 'not that one, I meant step 2',
+    'put that one back how it was': the change the last applied request made (``focus.previous``
+    against ``tree``, step by step), repeated on the named step, moved to it, or undone on the steps
+    it touched. None when the request says none of these (or there is no earlier plan to read)."""
+    same, corr, back = _first(_SAME, normal), _first(_CORRECTION, normal), _first(_RESTORE, normal)
+    m = corr or same or back
+    if m is None or focus is None or focus.previous is None or not focus.steps:
+        return None
+    said = m.group(0).strip()
+    trajs, olds = tree.trajectories(), focus.previous.trajectories()
+    if len(trajs) != len(olds) or not 1 <= focus.trajectory <= len(trajs):
+        return None
+    node = focus.trajectory
+    cur, old = trajs[node - 1][1].waypoints, olds[node - 1][1].waypoints
+    was = _aligned(list(old), list(cur))
+    changed = [j for j in focus.steps if j in was]
+    if not changed:
+        return ChangeReading(said, question=Question(
+            f"'{said}': the last change added steps, it did not change one, so there is no earlier value to "
+            "copy or restore; say what the step should be", (), (said,)))
+    named = any(m.groupdict().get(k) for k in ("n", "next", "prev"))
+    target = _target(m, focus, len(cur)) if named else None
+    if back is not None and not (same or corr):
+        steps = [target] if target is not None else changed
+        ops: list[EditOp] = []
+        for j in steps:
+            if j not in was or cur[j - 1] == old[was[j] - 1]:
+                return ChangeReading(said, question=Question(
+                    f"'{said}': the last change did not change step {j}; which step should go back, and to what?",
+                    (), (said,)))
+            ops.extend(_set_to(node, j, old[was[j] - 1], cur[j - 1]))
+        return ChangeReading(said, tuple(ops), (f"step {', '.join(map(str, steps))} back as it was before the last "
+                                                "change",))
+    if target is None:
+        return ChangeReading(said, question=Question(
+            f"'{said}': which step? the plan has steps 1..{len(cur)}", (), (said,)))
+    deltas = {_delta(old[was[j] - 1], cur[j - 1]) for j in changed}
+    deltas.discard(())
+    if len(deltas) != 1:
+        return ChangeReading(said, question=Question(
+            f"'{said}': the last change did different things to {steps_text(changed)}; say what step {target} "
+            "should be", (), (said,)))
+    delta = deltas.pop()
+    valued = focus.request is not None and re.search(r"\d ?(?:s|sec|secs|seconds?)\b", normalize(focus.request))
+    if valued and any(k == "duration" for k, _ in delta):  # "take 3 seconds": the value said, not a ratio
+        seconds = cur[changed[0] - 1].duration_s
+        delta = tuple(("seconds", seconds) if k == "duration" else (k, v) for k, v in delta)
+    relative = focus.request is not None and re.search(r"\bby -?\d|\b(?:more|less|further|farther|another|extra)\b",
+                                                        normalize(focus.request))
+    if relative and any(k == "rotation" for k, _ in delta):  # "rotate step 2 by 45": the turn, not the angle
+        j = changed[0]
+        la, lb = old[was[j] - 1].target, cur[j - 1].target
+        if isinstance(la, SemanticLabel) and isinstance(lb, SemanticLabel) and la.axis == lb.axis:
+            delta = tuple(("turn", (lb.axis, lb.angle_deg - la.angle_deg)) if k == "rotation" else (k, v)
+                          for k, v in delta)
+    ops = []
+    if corr is not None:  # "not that one, I meant step 2": the change goes from the focus to the step named
+        for j in changed:
+            if j != target:
+                ops.extend(_set_to(node, j, old[was[j] - 1], cur[j - 1]))
+    ops.extend(_apply_delta(node, target, cur[target - 1], delta))
+    what = "moved" if corr is not None else "repeated"
+    return ChangeReading(said, tuple(ops), (f"the last change {what} to step {target}",))
+
+
+def _delta(a: object, b: object) -> tuple[tuple[str, object], ...]:
+    """The components of a waypoint that changed from ``a`` to ``b`` (label parts and duration)."""
+    out: list[tuple[str, object]] = []
+    la, lb = getattr(a, "target", None), getattr(b, "target", None)
+    if isinstance(la, SemanticLabel) and isinstance(lb, SemanticLabel):
+        if la.ip != lb.ip:
+            out.append(("ip", lb.ip))
+        if la.vertical != lb.vertical:
+            out.append(("vertical", lb.vertical))
+        if (la.axis, la.angle_deg) != (lb.axis, lb.angle_deg):
+            out.append(("rotation", (lb.axis, lb.angle_deg)))
+    da, db = getattr(a, "duration_s", None), getattr(b, "duration_s", None)
+    if da != db and da and db:
+        out.append(("duration", round(db / da, 6)))
+    return tuple(out)
+
+
+def _apply_delta(node: int, step: int, wp: object, delta: tuple[tuple[str, object], ...]) -> list[EditOp]:
+    comps: dict[str, object] = {}
+    ops: list[EditOp] = []
+    for key, value in delta:
+        if key == "rotation":
+            axis, angle = value  # type: ignore[misc]
+            comps.update(axis=axis, angle_deg=angle)
+        elif key == "duration":
+            ops.append(SetDuration(node=node, steps=[step], scale=float(value)))  # type: ignore[arg-type]
+        elif key == "turn":
+            axis, by = value  # type: ignore[misc]
+            label = getattr(wp, "target", None)
+            if isinstance(label, SemanticLabel):
+                comps.update(axis=axis, angle_deg=int(wrap_deg(label.angle_deg + by)))
+        elif key == "seconds":
+            ops.append(SetDuration(node=node, steps=[step], duration_s=float(value)))  # type: ignore[arg-type]
+        else:
+            comps[key] = value
+    if comps:
+        ops.insert(0, SetLabel(node=node, steps=[step], **comps))  # type: ignore[arg-type]
+    return ops
+
+
+def _set_to(node: int, step: int, wp: object, now: object) -> list[EditOp]:
+    """Edits that give step ``step`` (now waypoint ``now``) the label and duration of waypoint ``wp``."""
+    label = getattr(wp, "target", None)
+    ops: list[EditOp] = []
+    if isinstance(label, SemanticLabel) and label != getattr(now, "target", None):
+        ops.append(SetLabel(node=node, steps=[step], ip=label.ip, vertical=label.vertical, axis=label.axis,
+                            angle_deg=label.angle_deg))
+    duration = getattr(wp, "duration_s", None)
+    if duration is not None and duration != getattr(now, "duration_s", None):
+        ops.append(SetDuration(node=node, steps=[step], duration_s=duration))
+    return ops
+
+
+__all__ = ["ChangeReading", "FocusReading", "Resolved", "read_change", "resolve", "resolve_focus", "resolve_normal",
+           "return_step", "steps_text"]
