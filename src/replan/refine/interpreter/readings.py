@@ -68,6 +68,9 @@ def adjust(c: Clause, s: PlanState) -> Clause:
     c = _approach_point(c, s)
     c = _after_the_last(c, s)
     c = _ordinal_new_step(c, s)
+    c = _negated_universal(c, s)
+    c = _region_complaint(c, s)
+    c = _no_rotation_anywhere(c)
     c = _increment(c)
     c = _equative(c)
     c = _manner_negation(c)
@@ -198,6 +201,78 @@ def _ordinal_new_step(c: Clause, s: PlanState) -> Clause:
         raise UnresolvedError(f"a new step {k} cannot be placed: the plan has steps 1..{s.n}")
     steps = tuple(r for r in c.steps if not (r.kind == "index" and r.start == k))
     return replace(c, steps=steps, position=Position("end", 0) if k == s.n + 1 else Position("at", k))
+
+
+_NO_STEP = re.compile(rf"\b(?:not a single|not 1|not any|no|none of the|none of its|not 1 of the) (?:single )?"
+                      rf"(?:step|pose|point|1|move|waypoint)s?\b(?: \w+){{0,5}}? ({words.VERTICAL_ANY})\b")
+_OPPOSITE: dict[str, Vertical] = {"above": "touching", "touching": "above"}
+
+
+def _negated_universal(c: Clause, s: PlanState) -> Clause:
+    """'not a single step should be in the air', 'none of the steps may touch': a negated universal
+    over the steps is the opposite relation for every step in its scope ("after step 1": the steps
+    after it); without a scope it would include the approach, so it asks."""
+    m = _NO_STEP.search(c.text)
+    if m is None or c.vertical is None:
+        return c
+    wish = _OPPOSITE.get(words.vertical_of(m.group(1)))
+    if wish is None:
+        return c
+    after = re.search(r"\bafter step (\d+)\b", c.text)
+    before = re.search(r"\bbefore step (\d+)\b", c.text)
+    if after is not None:
+        steps: tuple[StepRef, ...] = (StepRef("range", int(after.group(1)) + 1, None),)
+    elif before is not None:
+        steps = (StepRef("range", 1, int(before.group(1)) - 1),)
+    elif c.steps and c.position is None:
+        steps = c.steps
+    elif wish == "above" or not s.has_approach:
+        steps = (StepRef("all"),)
+    else:
+        raise UnresolvedError(f"'{m.group(0)}': the approach (step 1) too? say 'every step after the approach "
+                              "should touch' or 'every step should touch'")
+    actions = c.actions | ({"touch_task"} if wish == "touching" else set())
+    return replace(c, vertical=wish, old_vertical=None, steps=steps, position=None,
+                   actions=frozenset(actions - {"insert", "replace"}))
+
+
+_NO_TURN = re.compile(r"\b(?:no|without|not any|never|do not|no more) (?:\w+ )?(?:twist|spin|swivel|rotat|turn|roll)\w*"
+                      r"(?: (?:anywhere|at all|ever|whatsoever|throughout|on any step|on any of the steps))?\b")
+_ANYWHERE = re.compile(r"\b(?:anywhere|at all|whatsoever|throughout|on any step|on any of the steps|everywhere)\b")
+
+
+def _no_rotation_anywhere(c: Clause) -> Clause:
+    """'no twisting anywhere, keep the sponge at 0 degrees': a negated rotation verb with a
+    universal of place ('anywhere', 'at all') is a rule for every step: the angle said, or 0."""
+    m = _NO_TURN.search(c.text)
+    if m is None or c.steps or c.targets or not _ANYWHERE.search(c.text):
+        return c
+    if c.angle is not None and (c.angle.relative or c.angle.value_deg != 0):
+        return c
+    return replace(c, angle=Angle(0, False, c.angle.axis if c.angle else None), always=True)
+
+
+_DIRTY = re.compile(r"\b(?:is|are|was|were|stays?|remains?|looks?|left|gets?|still|got)(?: still| left| all)? "
+                    r"(?:dirty|filthy|grimy|messy|unwiped|uncleaned|untouched|missed|skipped|not (?:clean|cleaned|wiped|"
+                    r"touched|done|covered)|not getting (?:cleaned|wiped))\b"
+                    r"|\b(?:missed|misses|skipped|skips|forgot|forgets|never (?:cleans|wipes|touches|reaches|gets)|"
+                    r"(?:does|did) not (?:clean|wipe|touch|reach|get|cover))\b")
+_ONLY = re.compile(r"\b(?:it|the sponge|this|that|the robot|the wiping|the cleaning|the plan|you) (?:only|just) "
+                   r"(?:cleans?|wipes?|covers?|reach(?:es)?|does|gets?|touch(?:es)?|goes? over|scrubs?)\b")
+
+
+def _region_complaint(c: Clause, s: PlanState) -> Clause:
+    """Complaints about a region of the surface: 'the bottom edge is still dirty', 'it misses the
+    left side' ask to wipe that region; 'it only cleans the upper half' says what is covered, so
+    what is asked is the rest of the surface (the whole surface is covered, the cells already
+    wiped count). Only for a wiping plan on a surface."""
+    if not cleaning.FAMILY.applies(s.labels, s.lex) or c.steps:
+        return c
+    if _ONLY.search(c.text) and (c.regions or c.ips):
+        return replace(c, regions=(), ips=(), whole=True, actions=c.actions | {"clean"})
+    if _DIRTY.search(c.text) and (c.regions or c.ips or c.whole) and not c.has("clean"):
+        return replace(c, actions=c.actions | {"clean"})
+    return c
 
 
 def _modified(c: Clause) -> bool:

@@ -41,7 +41,7 @@ _CONDITION = re.compile(rf"\b(?:only if|if and only if|unless|in case|{_AS_LONG_
                         rf"{_TRIGGER}|if(?! {_POLITE_IF[3:]}))\b")
 _PLACING = (r"\b(?:let go of|release|(?:put|set|place|lay) (?:it |the \w+ )?(?:down|away)|(?:leave|drop) "
             r"(?:it|the (?!steps?\b|poses?\b|points?\b|last\b|first\b|rest\b|others?\b|remaining\b)\w+)"
-            r"(?! step)(?! \w+ing\b))\b")
+            r"(?! step)(?! \w+ing\b)(?! (?:alone|as (?:it|they) (?:is|are)|untouched|unchanged|be)\b))\b")
 _MOVING = r"\b(?:pour|put|place|move|bring|take|carry|drop|throw|wipe|clean|go|leave)\w*\b"
 _POSITION_NOUNS = frozenset({"end", "beginning", "start", "finish", "middle", "brim", "top", "bottom",
                              "max", "maximum", "air", "surface", "way", "place", "room", "space", "time",

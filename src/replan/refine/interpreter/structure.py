@@ -275,6 +275,10 @@ def clauses_of(normal: str, points: list[str] | None = None,
             flat = [t for c in part for t in c]
             if _judges_only(flat):
                 continue
+            kept = [c for c in part if _KEEP.search(_text(c).strip(" ,"))] if len(part) > 1 else []
+            if kept:  # "leave the corners alone and send step 4 to X": the kept conjunct asks for no change
+                said += [_text(c) for c in kept]
+                part = [c for c in part if c not in kept]
             for clause in _resolve(part):
                 clause = re.sub(r"^(?:,|so|then|also|please)\s+", "", clause).strip()
                 if len(named) == 1 and not re.search(r"\bsteps?\b", clause):  # "keep step 4 where it is, but turn
