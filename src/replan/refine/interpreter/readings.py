@@ -145,9 +145,12 @@ def _negated_actions(c: Clause) -> Clause:
     if not dropped:
         return c
     kept: set[int] = set()
+    every = False
     for name in dropped:
         for m in _NEGATED_ACTION[name].finditer(c.text):
             obj = re.match(r" (?:the )?step (\d+)\b", c.text[m.end():])
+            every = every or re.match(r" (?:any|all|every|each)(?: of the| single| 1 of the)? (?:steps?|poses?|points?|"
+                                      r"1s?|moves?)\b", c.text[m.end():]) is not None
             if obj is not None:
                 kept.add(int(obj.group(1)))
             else:
@@ -157,7 +160,7 @@ def _negated_actions(c: Clause) -> Clause:
     still = {name for name in dropped if any(
         re.search(words.ACTIONS[name], part) and not _NEGATED_ACTION[name].search(part)
         for part in re.split(r",|\bbut\b|\bjust\b|\binstead\b", c.text))}  # "do not delete 3, delete 4"
-    steps = tuple(r for r in c.steps if not (r.kind == "index" and r.start in kept))
+    steps = tuple(r for r in c.steps if not (r.kind == "index" and r.start in kept) and not (every and r.kind == "all"))
     return replace(c, actions=c.actions - (dropped - still), steps=steps)
 
 

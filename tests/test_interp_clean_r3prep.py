@@ -1,0 +1,267 @@
+"""Cleaning, generic path edits, structure and references to earlier states (round-3 preparation).
+
+Each test uses sentences of its own (not the eval suites') for one construction. Expected plans
+are computed from the start plan's labels by list operations written here (the start plan is the
+independent source), never read back from the interpreter.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from replan.bt import BehaviorTree, SemanticLabel
+from replan.catalog import Catalog
+from replan.examples import example
+from replan.refine.backend import InterpreterAdapter, OutcomeKind
+from replan.refine.interpreter import InterpreterBackend
+from replan.refine.refiner import Refiner
+
+CAT = Catalog.builtin()
+STUDY = example("cleaning-user-study", CAT)
+VISION = example("cleaning-vision", CAT)
+POUR = example("pouring-correct", CAT)
+
+
+def _labels(tree: BehaviorTree) -> list[SemanticLabel]:
+    return [w.target for w in tree.trajectories()[0][1].waypoints]  # type: ignore[misc]
+
+
+def _durations(tree: BehaviorTree) -> list[float]:
+    return [w.duration_s for w in tree.trajectories()[0][1].waypoints]
+
+
+def _apply(tree: BehaviorTree, request: str) -> BehaviorTree:
+    r = InterpreterBackend().refine(tree, request, CAT)
+    assert r.question is None and r.refusal is None, (r.question, r.refusal)
+    assert r.edits, r.not_understood
+    return r.tree
+
+
+def _session(start: BehaviorTree, *requests: str) -> tuple[BehaviorTree, BehaviorTree]:
+    """Apply ``requests`` in one refiner session; returns (plan before the last one, plan after)."""
+    r = Refiner(InterpreterAdapter(), CAT)
+    sem = before = start
+    for text in requests:
+        out = r.refine(sem, text)
+        assert out.kind is OutcomeKind.APPLIED, out.error
+        before, sem = sem, out.tree
+    return before, sem
+
+
+# ----------------------------------------------------------------------------- reordering and copies
+
+
+@pytest.mark.parametrize(("request_", "step", "to_end"), [
+    ("shift step 3 to the very end", 3, True),
+    ("please put step 4 at the back", 4, True),
+    ("step 2 has to be done last", 2, True),
+    ("bring step 5 to the front", 5, False),
+    ("step 4 should go first", 4, False),
+])
+def test_a_step_moved_to_the_end_or_the_start(request_: str, step: int, to_end: bool) -> None:
+    a = _labels(STUDY.sem)
+    moved = a[step - 1]
+    rest = [x for k, x in enumerate(a) if k != step - 1]
+    expected = [*rest, moved] if to_end else [moved, *rest]
+    assert _labels(_apply(STUDY.sem, request_)) == expected
+
+
+def test_a_duration_said_after_last_is_no_reordering() -> None:
+    out = _apply(STUDY.sem, "make step three last two seconds")
+    assert _labels(out) == _labels(STUDY.sem)
+    assert _durations(out)[2] == 2.0
+
+
+@pytest.mark.parametrize("request_", ["duplicate step 3", "make a copy of step 3", "clone step 3"])
+def test_a_duplicated_step_is_copied_right_after_it(request_: str) -> None:
+    a, d = _labels(STUDY.sem), _durations(STUDY.sem)
+    out = _apply(STUDY.sem, request_)
+    assert _labels(out) == [*a[:3], a[2], *a[3:]]
+    assert _durations(out) == [*d[:3], d[2], *d[3:]]
+
+
+def test_a_duplicated_range_keeps_its_order() -> None:
+    a = _labels(STUDY.sem)
+    assert _labels(_apply(STUDY.sem, "duplicate steps 2 to 3")) == [*a[:3], a[1], a[2], *a[3:]]
+
+
+# ----------------------------------------------------------------------------- places named by points
+
+
+def test_a_point_to_pass_between_two_named_points_goes_between_their_steps() -> None:
+    a = _labels(STUDY.sem)  # TP3 top-right corner, TP4 left-edge mid point
+    out = _labels(_apply(STUDY.sem, "on the way from the top right corner to the left mid point pass over the center"))
+    assert [l.ip for l in out] == [*(l.ip for l in a[:3]), "center", *(l.ip for l in a[3:])]
+
+
+def test_the_other_side_said_by_ellipsis() -> None:
+    a = _labels(STUDY.sem)  # TP4 left-edge mid point -> TP5 right-edge mid point
+    out = _labels(_apply(STUDY.sem, "between the left edge mid point and the right one, visit the bottom edge mid point"))
+    assert [l.ip for l in out] == [*(l.ip for l in a[:4]), "bottom-edge mid point", a[4].ip]
+
+
+def test_back_and_forth_between_two_points_is_no_place() -> None:
+    r = InterpreterBackend().refine(STUDY.sem, "go back and forth between the left mid point and the right one", CAT)
+    added = [l.ip for l in _labels(r.tree)[len(_labels(STUDY.sem)):]]
+    assert "center" not in added  # no third point was said: nothing is inserted "between" them
+
+
+def test_the_step_at_a_point_names_that_step() -> None:
+    a = _labels(VISION.sem)  # the center is visited once, at step 3
+    out = _apply(VISION.sem, "the step over the center has to come last")
+    assert _labels(out) == [*a[:2], *a[3:], a[2]]
+
+
+def test_the_point_step_names_that_step() -> None:
+    out = _labels(_apply(VISION.sem, "lower the bottom left corner step onto the tray"))
+    a = _labels(VISION.sem)
+    assert out[1].vertical == "touching" and out[1].ip == a[1].ip
+    assert [x for k, x in enumerate(out) if k != 1] == [x for k, x in enumerate(a) if k != 1]
+
+
+def test_the_approach_point_is_step_1() -> None:
+    a = _labels(STUDY.sem)
+    out = _labels(_apply(STUDY.sem, "approach via the top edge mid point rather than the top left corner"))
+    assert out[0].ip == "top-edge mid point" and out[1:] == a[1:]
+
+
+def test_after_the_last_one_is_a_new_step_at_the_end() -> None:
+    a = _labels(STUDY.sem)
+    out = _labels(_apply(STUDY.sem, "after the last one head to the center and press it onto the tray"))
+    assert out[:-1] == a and (out[-1].ip, out[-1].vertical) == ("center", "touching")
+
+
+def test_a_new_step_said_by_its_ordinal() -> None:
+    a = _labels(STUDY.sem)
+    out = _labels(_apply(STUDY.sem, "add a sixth step above the bottom edge mid point"))
+    assert out[:-1] == a and out[-1].ip == "bottom-edge mid point"
+    out = _labels(_apply(STUDY.sem, "add a third step above the center"))
+    assert out[:2] == a[:2] and out[2].ip == "center" and out[3:] == a[2:]
+
+
+# ----------------------------------------------------------------------------- negation
+
+
+@pytest.mark.parametrize("request_", [
+    "don't delete any steps, only put step 4 on the tray",
+    "no need to remove anything, just have step 4 touch",
+])
+def test_a_negated_verb_is_never_applied(request_: str) -> None:
+    a = _labels(STUDY.sem)
+    out = _labels(_apply(STUDY.sem, request_))
+    assert len(out) == len(a) and out[3].vertical == "touching"
+    assert [x for k, x in enumerate(out) if k != 3] == [x for k, x in enumerate(a) if k != 3]
+
+
+def test_a_negated_verb_with_a_step_object_keeps_that_step() -> None:
+    a = _labels(STUDY.sem)
+    out = _labels(_apply(STUDY.sem, "never remove step 3, make it touch the tray"))
+    assert len(out) == len(a) and out[2].ip == a[2].ip
+
+
+@pytest.mark.parametrize("request_", [
+    "after step 1 no pose should hover",
+    "none of the steps after step 1 may stay in the air",
+])
+def test_a_negated_universal_is_the_opposite_for_every_step_in_scope(request_: str) -> None:
+    out = _labels(_apply(STUDY.sem, request_))
+    assert out[0] == _labels(STUDY.sem)[0]
+    assert [l.vertical for l in out[1:]] == ["touching"] * (len(out) - 1)
+
+
+def test_a_negated_universal_without_scope_asks_about_the_approach() -> None:
+    r = InterpreterBackend().refine(STUDY.sem, "not a single step should float", CAT)
+    assert r.question is not None and r.tree == STUDY.sem
+
+
+def test_no_rotation_anywhere_is_a_rule_for_every_step() -> None:
+    out = _labels(_apply(STUDY.sem, "no spinning at all"))
+    assert [l.angle_deg for l in out] == [0] * len(out)
+    assert [l.ip for l in out] == [l.ip for l in _labels(STUDY.sem)]
+
+
+def test_a_kept_conjunct_asks_for_no_change() -> None:
+    a = _labels(STUDY.sem)
+    out = _labels(_apply(STUDY.sem, "leave the mid points as they are and move step 2 over the center"))
+    assert out[1].ip == "center" and [x for k, x in enumerate(out) if k != 1] == [x for k, x in enumerate(a) if k != 1]
+
+
+# ----------------------------------------------------------------------------- the last change, again or undone
+
+
+def test_the_same_change_on_the_step_after_the_focus() -> None:
+    before, out = _session(STUDY.sem, "lower step 2 onto the tray", "same thing for the one after that")
+    a, b = _labels(before), _labels(out)
+    assert b[2].vertical == "touching" and b[2].ip == a[2].ip
+    assert [x for k, x in enumerate(b) if k != 2] == [x for k, x in enumerate(a) if k != 2]
+
+
+def test_the_same_change_on_a_named_step() -> None:
+    before, out = _session(STUDY.sem, "rotate step 4 to minus 90 degrees", "ok and step 2 the same way")
+    assert _labels(out)[1].angle_deg == -90 and _labels(out)[3].angle_deg == -90
+    assert [x for k, x in enumerate(_labels(out)) if k != 1] == [x for k, x in enumerate(_labels(before)) if k != 1]
+
+
+def test_a_relative_change_is_repeated_as_a_change() -> None:
+    start = _labels(STUDY.sem)
+    _, out = _session(STUDY.sem, "rotate step 2 by 30 degrees", "do the same to step 3")
+    assert _labels(out)[2].angle_deg == start[2].angle_deg + 30
+
+
+def test_a_said_duration_is_repeated_as_that_duration() -> None:
+    _, out = _session(POUR.sem, "step 2 should take 4 seconds", "the next one too")
+    assert _durations(out)[1:3] == [4.0, 4.0]
+
+
+def test_a_speed_change_is_repeated_as_a_ratio() -> None:
+    start = _durations(STUDY.sem)
+    _, out = _session(STUDY.sem, "make step 2 slower", "and step 4 too")
+    assert _durations(out)[3] == pytest.approx(start[3] * _durations(out)[1] / start[1])
+
+
+def test_a_correction_moves_the_change_to_the_step_meant() -> None:
+    start = _labels(STUDY.sem)
+    _, out = _session(STUDY.sem, "make step 4 touch the tray", "no not that one, I meant step 5")
+    b = _labels(out)
+    assert b[3] == start[3] and b[4].vertical == "touching" and b[:3] == start[:3]
+
+
+def test_put_back_how_it_was_restores_the_value_before_the_last_change() -> None:
+    start = _labels(POUR.sem)
+    _, out = _session(POUR.sem, "tilt step 3 to minus 70 degrees", "hmm put it back the way it was")
+    assert _labels(out) == start
+
+
+def test_without_an_earlier_change_same_asks() -> None:
+    r = Refiner(InterpreterAdapter(), CAT)
+    out = r.refine(STUDY.sem, "do the same for the next step")
+    assert out.kind is OutcomeKind.QUESTION
+
+
+# ----------------------------------------------------------------------------- complaints about regions
+
+
+def test_a_dirty_edge_is_wiped() -> None:
+    start = _labels(STUDY.sem)
+    out = _labels(_apply(STUDY.sem, "the left edge still looks dirty"))
+    assert out[:len(start)] != start  # the path now touches
+    new = {l.ip for l in out[len(start):]}
+    assert "bottom-left corner" in new  # the one cell of the left column the start path does not cross
+    assert not new & {"top-right corner", "bottom-right corner", "right-edge mid point"}
+    assert all(l.vertical == "touching" for l in out[1:])
+
+
+def test_only_cleans_part_asks_for_the_rest() -> None:
+    _, touching = _session(STUDY.sem, "every step after the first should touch the tray")
+    out = _labels(_apply(touching, "it just wipes the top half"))
+    new = {l.ip for l in out[len(_labels(touching)):]}
+    assert new & {"bottom-left corner", "bottom-right corner", "bottom-edge mid point"}
+    assert all(l.vertical == "touching" for l in out[1:])
+
+
+# ----------------------------------------------------------------------------- lists of steps said in speech
+
+
+def test_a_bare_list_of_step_numbers_is_a_list() -> None:
+    out = _labels(_apply(STUDY.sem, "um steps three four five need to touch"))
+    assert [l.vertical for l in out] == ["above", "above", "touching", "touching", "touching"]
