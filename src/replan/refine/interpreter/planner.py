@@ -60,6 +60,7 @@ class ClausePlanner(ExplicitEdits):
         s.follow(c.text)
         try:
             c = readings.adjust(c, s)
+            c = self._pronoun_step(c)
             self._main(c)
             self._modifiers(c)
         except UnresolvedError as exc:
@@ -131,9 +132,6 @@ class ClausePlanner(ExplicitEdits):
             return
         if c.position is not None and c.position.kind == "at" and not re.search(ADD_VERB, c.text):
             c = replace(c, steps=(*c.steps, StepRef("index", c.position.step)), position=None)  # "at step 2"
-        if not c.steps and not c.targets and s.cursor and re.search(_PRONOUN, c.text) and (
-                c.angle or c.vertical or c.scale or c.duration_s):
-            c = replace(c, steps=(StepRef("current", s.cursor),))  # "... and rotate it to 0 degrees"
         if c.same_as is not None and c.steps:
             self._copy_component(c)
             return
@@ -149,6 +147,16 @@ class ClausePlanner(ExplicitEdits):
         if self._insert(c):
             return
         self._global_label(c)
+
+    def _pronoun_step(self, c: Clause) -> Clause:
+        """'... and rotate it to 0 degrees', 'tilt step 3 further and make it quicker': a pronoun in a
+        clause with a modifier and no step of its own is the step the request is at (the cursor),
+        for the clause's main edit and its modifiers alike."""
+        s = self.s
+        if not c.steps and not c.targets and s.cursor and re.search(_PRONOUN, c.text) and (
+                c.angle or c.vertical or c.scale or c.duration_s):
+            return replace(c, steps=(StepRef("current", s.cursor),))
+        return c
 
     def _copy_component(self, c: Clause) -> None:
         """'step 5 should have the same angle as step 4': that component, copied."""

@@ -51,8 +51,9 @@ _DESCRIPTION = re.compile(rf"(?:\b{_DET} |^)({_RANK}) {_TILT_NOUN}(?: (?:steps?|
 _ELLIPSIS = re.compile(rf"(?:\b{_DET} |(?<=, )|(?<=\band ))({_RANK})(?: (?:one|1))?\b(?! (?:step|pose|time)s?\b)")
 _PLURAL = re.compile(r"\b(?:the|all the|all|those|these) (?:tilting|tilted|pouring|inclined) (?:steps|poses|moves|"
                      r"movements|ones|positions)\b")
-_RETURN = re.compile(rf"\b{_DET} (?:return|way back|tilt back|tilting back|move back|movement back|trip back|"
-                     r"going back|coming back)(?: (?:step|move|movement|motion|pose|part))?\b")
+_RETURN = re.compile(rf"\b{_DET} (?:(?:last|final) )?(?:return|way back|tilt back|tilting back|move back|movement "
+                     r"back|trip back|going back|coming back|step back|motion back)(?: (?:step|move|movement|motion|"
+                     r"pose|part))?(?: (?:to (?:the )?(?:start|beginning|starting (?:point|pose)|rest)|home))?\b")
 
 
 @dataclass(frozen=True)
@@ -141,6 +142,9 @@ def resolve(text: str, labels: list[SemanticLabel]) -> tuple[str, tuple[Resolved
 _NEIGHBOUR = r"\bthe (?:step|1|pose|move|movement) (?:right |just |immediately |directly )?(after|before) (?:the )?"
 _APPROACHING = (r"\b(?:(?:when|while|as)(?: it is| you are)? approaching|during the approach)"
                 r"(?: (?:to |of )?{obj})?\b")
+_GETTING_THERE = (r"\b(?P<lead>takes|take|took|taking|forever|ages|long|slow|slowly|time) (?:to get|getting|to reach|"
+                  r"reaching|to go|going|to move|moving|to come|coming) (?:over )?(?:to )?{obj}\b")
+"""The time it takes to get to the background object ("it takes forever to get to the glass"): the approach."""
 
 
 def resolve_normal(normal: str, labels: list[SemanticLabel], points: list[str],
@@ -176,6 +180,11 @@ def resolve_normal(normal: str, labels: list[SemanticLabel], points: list[str],
             return "at step 1"
 
         out = re.sub(_APPROACHING.format(obj=obj), approach, out)
+        def getting(m: re.Match[str]) -> str:
+            found.append(Resolved(m.group(0)[len(m.group("lead")) + 1:], (1,)))
+            return f"{m.group('lead')} at step 1"
+
+        out = re.sub(_GETTING_THERE.format(obj=obj), getting, out)
 
         def first(m: re.Match[str]) -> str:
             found.append(Resolved(m.group(0), (1,)))
