@@ -265,3 +265,17 @@ def test_only_cleans_part_asks_for_the_rest() -> None:
 def test_a_bare_list_of_step_numbers_is_a_list() -> None:
     out = _labels(_apply(STUDY.sem, "um steps three four five need to touch"))
     assert [l.vertical for l in out] == ["above", "above", "touching", "touching", "touching"]
+
+
+def test_a_revision_undoes_the_last_change_and_reads_the_one_meant() -> None:
+    start = _durations(POUR.sem)
+    _, out = _session(POUR.sem, "speed up every step", "no, not quicker, I meant slower")
+    assert all(b > a for a, b in zip(start, _durations(out), strict=True))
+    assert _labels(out) == _labels(POUR.sem)
+
+
+def test_undoing_a_contact_change_restores_the_stiffness_it_set() -> None:
+    start = STUDY.sem.trajectories()[0][1].stiffness
+    _, out = _session(STUDY.sem, "press step 3 onto the tray", "undo that")
+    assert _labels(out) == _labels(STUDY.sem)
+    assert out.trajectories()[0][1].stiffness == start

@@ -136,7 +136,9 @@ class InterpreterBackend:
                 return Interpretation((), sem, (), (), (), question=again.question)
             state.apply(*again.ops)
             state.descriptions.extend(again.descriptions)
-            return self._result(sem, state, catalog)
+            if again.then is None:
+                return self._result(sem, state, catalog)
+            normal = again.then  # "not faster, I meant slower": the revision, read on the restored steps
         focused = references.resolve_focus(normal, on_focus, state.n)
         if focused.question is not None:
             return Interpretation((), sem, (), (), (), question=focused.question)

@@ -35,7 +35,7 @@ from replan.bt import BehaviorTree, SemanticLabel
 from replan.geometry import wrap_deg
 
 from ..backend import Focus, Question
-from ..edits import EditOp, SetDuration, SetLabel
+from ..edits import EditOp, SetDuration, SetLabel, SetStiffness
 from . import pouring
 from .lexicon import IPMention, Lexicon
 from .text import normalize
@@ -373,15 +373,23 @@ def _first(patterns: tuple[re.Pattern[str], ...], text: str) -> re.Match[str] | 
     return next((m for p in patterns if (m := p.search(text)) is not None), None)
 
 
+_REVISED = re.compile(rf"^{_FILL}not (?P<wrong>(?:\w+ ){{0,3}}?\w+)\s*,?\s*(?:i meant|i mean|i wanted|i said|rather|"
+                      rf"but|it should be|make it|i want(?: it)?)\s+(?P<right>(?:\w+ ){{0,5}}?\w+)(?: instead)?\s*$")
+"""'not faster, I meant slower': the last change was the wrong one; it is undone and the words
+after the repair marker are read on the steps it touched."""
+
+
 @dataclass(frozen=True)
 class ChangeReading:
     """A request that refers to the last applied change: ``ops`` redo it on other steps or undo
-    it on the steps it touched; ``question`` when that cannot be read from the plans."""
+    it on the steps it touched; ``question`` when that cannot be read from the plans; ``then``:
+    a request to read after ``ops`` (a revision: "not faster, I meant slower")."""
 
     said: str
     ops: tuple[EditOp, ...] = ()
     descriptions: tuple[str, ...] = ()
     question: Question | None = None
+    then: str | None = None
 
 
 def _aligned(before: list[object], after: list[object]) -> dict[int, int]:
@@ -409,7 +417,8 @@ def read_change(normal: str, focus: Focus | None, tree: BehaviorTree) -> ChangeR
     against ``tree``, step by step), repeated on the named step, moved to it, or undone on the steps
     it touched. None when the request says none of these (or there is no earlier plan to read)."""
     same, corr, back = _first(_SAME, normal), _first(_CORRECTION, normal), _first(_RESTORE, normal)
-    m = corr or same or back
+    revised = _REVISED.search(normal) if not (same or corr or back) else None
+    m = corr or same or back or revised
     if m is None or focus is None or focus.previous is None or not focus.steps:
         return None
     said = m.group(0).strip()
@@ -424,6 +433,15 @@ def read_change(normal: str, focus: Focus | None, tree: BehaviorTree) -> ChangeR
         return ChangeReading(said, question=Question(
             f"'{said}': the last change added steps, it did not change one, so there is no earlier value to "
             "copy or restore; say what the step should be", (), (said,)))
+    if revised is not None:
+        if len(changed) != len(focus.steps):
+            return ChangeReading(said, question=Question(
+                f"'{said}': the last change added steps, which I cannot take back here; undo it, then say what "
+                "you meant", (), (said,)))
+        ops_back = [op for j in changed for op in _set_to(node, j, old[was[j] - 1], cur[j - 1])]
+        ops_back += _stiffness_back(node, olds[node - 1][1].stiffness, trajs[node - 1][1].stiffness)
+        return ChangeReading(said, tuple(ops_back), (f"{steps_text(changed)} back as before the last change",),
+                             then=f"make {steps_text(changed)} {revised.group('right')}")
     named = any(m.groupdict().get(k) for k in ("n", "next", "prev"))
     target = _target(m, focus, len(cur)) if named else None
     if back is not None and not (same or corr):
@@ -435,6 +453,8 @@ def read_change(normal: str, focus: Focus | None, tree: BehaviorTree) -> ChangeR
                     f"'{said}': the last change did not change step {j}; which step should go back, and to what?",
                     (), (said,)))
             ops.extend(_set_to(node, j, old[was[j] - 1], cur[j - 1]))
+        if set(steps) == set(changed):  # the whole change undone: the stiffness it set too
+            ops += _stiffness_back(node, olds[node - 1][1].stiffness, trajs[node - 1][1].stiffness)
         return ChangeReading(said, tuple(ops), (f"step {', '.join(map(str, steps))} back as it was before the last "
                                                 "change",))
     if target is None:
@@ -507,6 +527,10 @@ def _apply_delta(node: int, step: int, wp: object, delta: tuple[tuple[str, objec
     if comps:
         ops.insert(0, SetLabel(node=node, steps=[step], **comps))  # type: ignore[arg-type]
     return ops
+
+
+def _stiffness_back(node: int, was: str, now: str) -> list[EditOp]:
+    return [SetStiffness(node=node, stiffness=was)] if was != now else []  # type: ignore[arg-type]
 
 
 def _set_to(node: int, step: int, wp: object, now: object) -> list[EditOp]:
