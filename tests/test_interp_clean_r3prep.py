@@ -96,7 +96,8 @@ def test_a_point_to_pass_between_two_named_points_goes_between_their_steps() -> 
 
 def test_the_other_side_said_by_ellipsis() -> None:
     a = _labels(STUDY.sem)  # TP4 left-edge mid point -> TP5 right-edge mid point
-    out = _labels(_apply(STUDY.sem, "between the left edge mid point and the right one, visit the bottom edge mid point"))
+    said = "between the left edge mid point and the right one, visit the bottom edge mid point"
+    out = _labels(_apply(STUDY.sem, said))
     assert [l.ip for l in out] == [*(l.ip for l in a[:4]), "bottom-edge mid point", a[4].ip]
 
 

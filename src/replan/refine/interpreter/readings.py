@@ -256,8 +256,8 @@ def _no_rotation_anywhere(c: Clause) -> Clause:
 
 
 _DIRTY = re.compile(r"\b(?:is|are|was|were|stays?|remains?|looks?|left|gets?|still|got)(?: still| left| all)? "
-                    r"(?:dirty|filthy|grimy|messy|unwiped|uncleaned|untouched|missed|skipped|not (?:clean|cleaned|wiped|"
-                    r"touched|done|covered)|not getting (?:cleaned|wiped))\b"
+                    r"(?:dirty|filthy|grimy|messy|unwiped|uncleaned|untouched|missed|skipped|"
+                    r"not (?:clean|cleaned|wiped|touched|done|covered)|not getting (?:cleaned|wiped))\b"
                     r"|\b(?:missed|misses|skipped|skips|forgot|forgets|never (?:cleans|wipes|touches|reaches|gets)|"
                     r"(?:does|did) not (?:clean|wipe|touch|reach|get|cover))\b")
 _ONLY = re.compile(r"\b(?:it|the sponge|this|that|the robot|the wiping|the cleaning|the plan|you) (?:only|just) "

@@ -30,6 +30,8 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 from difflib import SequenceMatcher
+from itertools import pairwise
+from typing import cast
 
 from replan.bt import BehaviorTree, SemanticLabel
 from replan.geometry import wrap_deg
@@ -194,12 +196,14 @@ def resolve_normal(normal: str, labels: list[SemanticLabel], points: list[str],
     return out, tuple(found)
 
 
-_BARE_LIST = re.compile(r"\bsteps (\d+)((?: \d+)+)\b(?! (?:s|sec|secs|seconds?|deg|degrees|times|mm|cm|m)\b)")
+_BARE_LIST = re.compile(r"\bsteps (\d+)((?: \d+)+)\b"
+                        r"(?! (?:s|sec|secs|seconds?|deg|degrees|times|mm|cm|m)\b)")
 
 
 def _step_list(normal: str) -> str:
     """'steps 2 3 4 5' (numbers said one after another, as speech transcribes them): a list of
-    steps, written as one ("steps 2 , 3 , 4 and 5", the normal form of commas); a number followed by a unit is no step."""
+    steps, written as one ("steps 2 , 3 , 4 and 5", the normal form of commas); a number followed
+    by a unit is no step."""
     def listed(m: re.Match[str]) -> str:
         nums = [m.group(1), *m.group(2).split()]
         return "steps " + " , ".join(nums[:-1]) + " and " + nums[-1]
@@ -282,7 +286,7 @@ def _on_the_way(normal: str, labels: list[SemanticLabel], lexicon: Lexicon | Non
     place after the step at A (a point to go through is inserted there), when the clause names a
     third point (the one to go through)."""
     said = _mentions(normal, lexicon)
-    for a, b in reversed(list(zip(said, said[1:], strict=False))):
+    for a, b in reversed(list(pairwise(said))):
         if not re.fullmatch(r" (?:to|and|towards) (?:the )?", normal[a.end:b.start]):
             continue
         lead = re.search(r"(?:\b(?:on the way|on its way|when going|while going|while moving|when moving|"
@@ -511,12 +515,12 @@ def _apply_delta(node: int, step: int, wp: object, delta: tuple[tuple[str, objec
     ops: list[EditOp] = []
     for key, value in delta:
         if key == "rotation":
-            axis, angle = value  # type: ignore[misc]
+            axis, angle = cast(tuple[str, int], value)
             comps.update(axis=axis, angle_deg=angle)
         elif key == "duration":
             ops.append(SetDuration(node=node, steps=[step], scale=float(value)))  # type: ignore[arg-type]
         elif key == "turn":
-            axis, by = value  # type: ignore[misc]
+            axis, by = cast(tuple[str, int], value)
             label = getattr(wp, "target", None)
             if isinstance(label, SemanticLabel):
                 comps.update(axis=axis, angle_deg=int(wrap_deg(label.angle_deg + by)))
