@@ -280,3 +280,46 @@ def test_undoing_a_contact_change_restores_the_stiffness_it_set() -> None:
     _, out = _session(STUDY.sem, "press step 3 onto the tray", "undo that")
     assert _labels(out) == _labels(STUDY.sem)
     assert out.trajectories()[0][1].stiffness == start
+
+
+def test_an_imperative_negated_vertical_is_the_rejected_one() -> None:
+    a = _labels(STUDY.sem)
+    out = _labels(_apply(STUDY.sem, "at step 3 stop keeping it floating above, push it down onto the tray"))
+    assert out[2].vertical == "touching" and out[2].ip == a[2].ip
+    assert [x for k, x in enumerate(out) if k != 2] == [x for k, x in enumerate(a) if k != 2]
+
+
+def test_a_complaint_that_it_does_not_touch_asks_for_contact() -> None:
+    out = _labels(_apply(STUDY.sem, "it does not touch the tray at all, it just floats over it"))
+    assert all(l.vertical == "touching" for l in out[1:])
+
+
+def test_a_contact_wish_after_a_step_is_the_steps_after_it() -> None:
+    a = _labels(STUDY.sem)
+    out = _labels(_apply(STUDY.sem, "would you make the sponge touch the tray after the second step"))
+    assert len(out) == len(a) and out[:2] == a[:2]
+    assert [l.vertical for l in out[2:]] == ["touching"] * (len(a) - 2)
+
+
+def test_a_vague_point_of_a_named_step_is_that_step() -> None:
+    out = _labels(_apply(STUDY.sem, "the corner of step 3 should be touched"))
+    assert out[2].vertical == "touching" and out[2].ip == _labels(STUDY.sem)[2].ip
+
+
+def test_the_middle_steps_are_the_central_ones() -> None:
+    start = _durations(POUR.sem)  # four steps: the middle two are 2 and 3
+    out = _durations(_apply(POUR.sem, "make the middle two steps slower"))
+    assert out[0] == start[0] and out[3] == start[3] and out[1] > start[1] and out[2] > start[2]
+    r = InterpreterBackend().refine(POUR.sem, "make the middle step slower", CAT)  # no middle of four
+    assert r.question is not None
+
+
+def test_the_step_beside_the_focus() -> None:
+    start = _labels(STUDY.sem)
+    _, out = _session(STUDY.sem, "rotate step 3 to 0 degrees", "the step after that one should touch the tray")
+    assert _labels(out)[3].vertical == "touching" and _labels(out)[3].ip == start[3].ip
+
+
+def test_that_new_one_is_the_step_just_added() -> None:
+    _, out = _session(STUDY.sem, "add a step at the end above the center", "make that new one touch")
+    assert (_labels(out)[-1].ip, _labels(out)[-1].vertical) == ("center", "touching")

@@ -69,6 +69,9 @@ def adjust(c: Clause, s: PlanState) -> Clause:
     c = _after_the_last(c, s)
     c = _ordinal_new_step(c, s)
     c = _negated_universal(c, s)
+    c = _point_of_step(c)
+    c = _negated_vertical(c, s)
+    c = _contact_after(c)
     c = _region_complaint(c, s)
     c = _no_rotation_anywhere(c)
     c = _increment(c)
@@ -276,6 +279,55 @@ def _region_complaint(c: Clause, s: PlanState) -> Clause:
     if _DIRTY.search(c.text) and (c.regions or c.ips or c.whole) and not c.has("clean"):
         return replace(c, actions=c.actions | {"clean"})
     return c
+
+
+_NEG_VERTICAL = re.compile(rf"(?:^|, |\b(?:please|and|but|just|so|then) )(?:do not|never|stop|quit)\b(?: \w+){{0,4}}? "
+                           rf"({words.VERTICAL_ANY})\b")
+"""An imperative negation ('do not leave it hanging over ...'); 'it does not touch the tray' is a
+complaint (the wish is touching), not a rejection."""
+_PRESS = re.compile(r"\b(?:press|push|put|place|lower|bring)\w*\b(?: \w+){0,2}? (?:onto|on|down on|against)\b")
+
+
+def _negated_vertical(c: Clause, s: PlanState) -> Clause:
+    """'do not leave the sponge hanging over the edge at step 4, press it onto the tray there': the
+    vertical word in the scope of a negation is the rejected one; the wish is the one said outside
+    it (a vertical word, or pressing onto the reference: touching). Without a wish outside it the
+    clause is left as the grammar read it."""
+    m = _NEG_VERTICAL.search(c.text)
+    if m is None or c.vertical is None or words.vertical_of(m.group(1)) != c.vertical:
+        return c
+    outside = c.text[:m.start()] + " " + c.text[m.end():]
+    said = [words.vertical_of(v.group(0)) for v in re.finditer(words.VERTICAL_ANY_RE, outside)]
+    said = [v for v in said if v != c.vertical]
+    onto = _PRESS.search(outside) and re.search(rf"\b{re.escape(s.traj.reference)}\b", outside)
+    wish: Vertical | None = said[0] if said else ("touching" if onto else None)
+    if wish is None:
+        return c
+    actions = c.actions | ({"touch_task"} if wish == "touching" else set())
+    return replace(c, vertical=wish, old_vertical=None, actions=frozenset(actions))
+
+
+def _contact_after(c: Clause) -> Clause:
+    """'have the sponge touch the tray after the first step': a vertical wish with a position and no
+    point to go to is the scope of the wish (the steps after / before that step), not a new step."""
+    pos = c.position
+    if c.vertical is None or c.targets or c.steps or pos is None or re.search(ADD_VERB, c.text):
+        return c
+    if pos.kind == "after":
+        return replace(c, steps=(StepRef("range", pos.step + 1, None),), position=None, actions=c.actions - {"insert"})
+    if pos.kind == "before" and pos.step > 1:
+        return replace(c, steps=(StepRef("range", 1, pos.step - 1),), position=None, actions=c.actions - {"insert"})
+    return c
+
+
+def _point_of_step(c: Clause) -> Clause:
+    """'that corner in step two should be touched': a vague point said as the point of a named
+    step describes that step (its own point), so it is no ambiguity and no point to go to."""
+    described = [r for r in c.ips if r.ip is None and re.search(
+        rf"\b{re.escape(r.text)} (?:in|of|at|on|from) step \d+\b", c.text)]
+    if not described:
+        return c
+    return replace(c, ips=tuple(r for r in c.ips if r not in described))
 
 
 def _modified(c: Clause) -> bool:

@@ -105,6 +105,28 @@ def steps_text(steps: list[int]) -> str:
     return "steps " + " and ".join(str(s) for s in steps)
 
 
+_COUNT = {"2": 2, "two": 2, "3": 3, "three": 3, "4": 4, "four": 4}
+_MIDDLE = re.compile(r"\bthe (?:middle|central|centre|center|inner) (?:(2|two|3|three|4|four) )?"
+                     r"(steps?|ones?|poses?|moves?|movements?)\b")
+
+
+def _middle(text: str, n: int, found: list[Resolved]) -> str:
+    """'the middle two steps', 'the middle step': the central steps of the trajectory (k of n with
+    as many before as after them); a middle that does not exist (one middle step of an even
+    number) is left as said, and the coverage asks."""
+    def sub(m: re.Match[str]) -> str:
+        plural = m.group(2).endswith("s")
+        k = _COUNT[m.group(1)] if m.group(1) else (1 if not plural else 0)
+        if k == 0 or k >= n or (n - k) % 2:
+            return m.group(0)
+        first = (n - k) // 2 + 1
+        steps = list(range(first, first + k))
+        found.append(Resolved(m.group(0), tuple(steps)))
+        return steps_text(steps)
+
+    return _MIDDLE.sub(sub, text)
+
+
 def resolve(text: str, labels: list[SemanticLabel]) -> tuple[str, tuple[Resolved, ...]]:
     """``text`` (lower case) with the step descriptions the plan satisfies replaced by step numbers."""
     found: list[Resolved] = []
@@ -131,6 +153,7 @@ def resolve(text: str, labels: list[SemanticLabel]) -> tuple[str, tuple[Resolved
             return steps_text(tilts)
 
         out = _PLURAL.sub(plural, out)
+    out = _middle(out, len(labels), found)
     back = return_step(labels)
     if back is not None:
         def ret(m: re.Match[str]) -> str:
@@ -306,12 +329,16 @@ _NOUN = r"(?:1|step|pose|point|corner|position|waypoint|spot|edge)"
 _NOUNS = r"(?:1s|ones|steps|poses|points|corners|positions|waypoints|spots|edges)"
 _DID = (r"(?:you|we|i) (?:just |have just |just now )?(?:added|changed|moved|made|inserted|rotated|turned|edited|"
         r"slowed(?: down)?|sped up|modified|put in|touched|lowered|raised|tilted)")
-_SINGULAR = re.compile(rf"\b(?:(?<!\bat )(?:that|this) {_NOUN}|the new {_NOUN}|the (?:new )?{_NOUN} (?:that )?{_DID}"
-                       rf"|the same {_NOUN}|the {_NOUN} from before)\b")
+_SINGULAR = re.compile(rf"\b(?:(?<!\bat )(?:that|this) (?:new )?{_NOUN}|the new {_NOUN}|"
+                       rf"the (?:new )?{_NOUN} (?:that )?{_DID}|the same {_NOUN}|the {_NOUN} from before)\b")
 _PLURAL_REF = re.compile(rf"\b(?:(?:those|these) (?:{_NOUNS}|2|two|3|three)|the new {_NOUNS}|the (?:new )?"
                          rf"{_NOUNS} (?:that )?{_DID}|the same {_NOUNS}|both of them)\b")
 _IT = re.compile(r"\bit\b(?!'s| is| was| does| did)")
 _NAMES_STEP = re.compile(r"\b(?:step|steps|pose|poses) \d|\b(?:all|every|each) (?:step|pose)")
+
+
+_BESIDE_FOCUS = re.compile(r"\bthe (?:step|1|pose|move) (?:right |just |immediately |directly )?(before|after) "
+                           r"(?:it|that|that 1|this 1|this|that step|this step|them|those)\b")
 
 
 @dataclass(frozen=True)
@@ -339,6 +366,15 @@ def resolve_focus(normal: str, focus: Focus | None, n_steps: int) -> FocusReadin
             f"'{word}' could be {' or '.join(f'step {s}' for s in steps)} (the last change touched "
             f"{steps_text(steps)}): which one?", (), (word,), alternatives))
     found: list[Resolved] = []
+
+    def neighbour(m: re.Match[str]) -> str:
+        k = (max(steps) + 1) if m.group(1) == "after" else (min(steps) - 1)
+        if not 1 <= k <= n_steps:
+            return m.group(0)
+        found.append(Resolved(m.group(0), (k,)))
+        return f"step {k}"
+
+    normal = _BESIDE_FOCUS.sub(neighbour, normal)  # "the step before it": beside the focus
 
     def sub(m: re.Match[str]) -> str:
         found.append(Resolved(m.group(0), tuple(steps)))
