@@ -316,8 +316,9 @@ def test_the_middle_steps_are_the_central_ones() -> None:
 
 def test_the_step_beside_the_focus() -> None:
     start = _labels(STUDY.sem)
-    _, out = _session(STUDY.sem, "rotate step 3 to 0 degrees", "the step after that one should touch the tray")
-    assert _labels(out)[3].vertical == "touching" and _labels(out)[3].ip == start[3].ip
+    _, out = _session(STUDY.sem, "rotate step 3 to 0 degrees", "the step just before it should touch the tray")
+    assert _labels(out)[1].vertical == "touching" and _labels(out)[1].ip == start[1].ip
+    assert _labels(out)[3] == start[3]
 
 
 def test_that_new_one_is_the_step_just_added() -> None:
