@@ -324,3 +324,10 @@ def test_the_step_beside_the_focus() -> None:
 def test_that_new_one_is_the_step_just_added() -> None:
     _, out = _session(STUDY.sem, "add a step at the end above the center", "make that new one touch")
     assert (_labels(out)[-1].ip, _labels(out)[-1].vertical) == ("center", "touching")
+
+
+def test_a_rotation_said_too_large_with_the_value_that_would_do() -> None:
+    a = _labels(STUDY.sem)  # step 3 turns -45
+    out = _labels(_apply(STUDY.sem, "step 3 should not rotate so far, 20 would be fine"))
+    assert out[2].angle_deg == -20
+    assert [x for k, x in enumerate(out) if k != 2] == [x for k, x in enumerate(a) if k != 2]

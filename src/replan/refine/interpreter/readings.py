@@ -69,6 +69,7 @@ def adjust(c: Clause, s: PlanState) -> Clause:
     c = _after_the_last(c, s)
     c = _ordinal_new_step(c, s)
     c = _negated_universal(c, s)
+    c = _enough(c, s)
     c = _point_of_step(c)
     c = _negated_vertical(c, s)
     c = _contact_after(c)
@@ -328,6 +329,29 @@ def _point_of_step(c: Clause) -> Clause:
     if not described:
         return c
     return replace(c, ips=tuple(r for r in c.ips if r not in described))
+
+
+_ENOUGH = re.compile(r"(?:^|, |\b(?:just|only|so|and|but) )(-?\d+)(?: deg)? (?:is|would be|will be|should be|would do|"
+                     r"will do|does it)(?: (?:enough|plenty|fine|sufficient|ok|okay|good|right))?\s*$")
+_TOO_MUCH = re.compile(r"\b(?:that|so|too|as) (?:much|far|hard|steep|steeply|deep|deeply|strongly|a lot)\b")
+
+
+def _enough(c: Clause, s: PlanState) -> Clause:
+    """'the last step does not need to turn that much, 45 is enough': a complaint about the size of
+    a rotation with the value that would do is that value (in the direction the step already
+    turns), not a negated rotation."""
+    m = _ENOUGH.search(c.text)
+    if m is None or not _TOO_MUCH.search(c.text[:m.start()]) or not c.steps:
+        return c
+    value = int(m.group(1))
+    steps = s.steps(c.steps)
+    signs = {(s.labels[i - 1].angle_deg > 0) - (s.labels[i - 1].angle_deg < 0) for i in steps}
+    if value > 0 and signs == {-1}:
+        value = -value  # "45 is enough" of a step at -90: -45
+    axis = c.angle.axis if c.angle is not None else c.axis
+    said = set(_TOO_MUCH.search(c.text[:m.start()]).group(0).split())  # type: ignore[union-attr]
+    rest = " ".join(w for w in c.rest.split() if w not in said)  # the manner words are read: the size
+    return replace(c, angle=Angle(value, False, axis), always=False, rest=rest)
 
 
 def _modified(c: Clause) -> bool:
