@@ -331,3 +331,31 @@ def test_a_rotation_said_too_large_with_the_value_that_would_do() -> None:
     out = _labels(_apply(STUDY.sem, "step 3 should not rotate so far, 20 would be fine"))
     assert out[2].angle_deg == -20
     assert [x for k, x in enumerate(out) if k != 2] == [x for k, x in enumerate(a) if k != 2]
+
+
+@pytest.mark.parametrize(("request_", "kept"), [
+    ("every step but step 3 should touch", 3),
+    ("all the steps apart from the last one should touch", 5),
+    ("everything other than the first step should touch the tray", 1),
+])
+def test_but_after_a_universal_is_exceptive(request_: str, kept: int) -> None:
+    a = _labels(STUDY.sem)
+    out = _labels(_apply(STUDY.sem, request_))
+    assert out[kept - 1] == a[kept - 1]
+    assert [l.vertical for k, l in enumerate(out, start=1) if k != kept] == ["touching"] * (len(a) - 1)
+
+
+def test_two_ordinals_sharing_a_noun_name_two_steps() -> None:
+    a = _labels(STUDY.sem)
+    out = _labels(_apply(STUDY.sem, "exchange the second and the last steps"))
+    assert out == [a[0], a[4], a[2], a[3], a[1]]
+
+
+def test_the_same_change_on_a_list_of_steps() -> None:
+    _, out = _session(STUDY.sem, "make step 2 touch", "same for steps 4 and 5")
+    assert [l.vertical for l in _labels(out)] == ["above", "touching", "above", "touching", "touching"]
+
+
+def test_dirt_left_at_a_point_is_wiped_there() -> None:
+    out = _labels(_apply(STUDY.sem, "there is still some dirt on the bottom right corner"))
+    assert ("bottom-right corner", "touching") in [(l.ip, l.vertical) for l in out]

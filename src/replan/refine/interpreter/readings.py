@@ -262,6 +262,8 @@ def _no_rotation_anywhere(c: Clause) -> Clause:
 _DIRTY = re.compile(r"\b(?:is|are|was|were|stays?|remains?|looks?|left|gets?|still|got)(?: still| left| all)? "
                     r"(?:dirty|filthy|grimy|messy|unwiped|uncleaned|untouched|missed|skipped|"
                     r"not (?:clean|cleaned|wiped|touched|done|covered)|not getting (?:cleaned|wiped))\b"
+                    r"|\b(?:there is|there are|there s|still|some|left|lots of|a lot of) (?:\w+ )?"
+                    r"(?:dirt|grime|stains?|crumbs|mess|smudges?|residue|gunk|spots?|muck)\b"
                     r"|\b(?:missed|misses|skipped|skips|forgot|forgets|never (?:cleans|wipes|touches|reaches|gets)|"
                     r"(?:does|did) not (?:clean|wipe|touch|reach|get|cover))\b")
 _ONLY = re.compile(r"\b(?:it|the sponge|this|that|the robot|the wiping|the cleaning|the plan|you) (?:only|just) "
@@ -275,6 +277,10 @@ def _region_complaint(c: Clause, s: PlanState) -> Clause:
     wiped count). Only for a wiping plan on a surface."""
     if not cleaning.FAMILY.applies(s.labels, s.lex) or c.steps:
         return c
+    if re.search(r"\b(?:dirt|grime|stains?|crumbs|mess|smudges?|residue|gunk|spots?|muck|something|anything) left "
+                 r"(?:in|on|at|over|near|by|around|behind)\b", c.text):  # "crumbs left in the middle": no side
+        c = replace(c, regions=tuple(r for r in c.regions if r.text != "left"),
+                    ips=tuple(r for r in c.ips if r.text != "left"))
     if _ONLY.search(c.text) and (c.regions or c.ips):
         return replace(c, regions=(), ips=(), whole=True, actions=c.actions | {"clean"})
     if _DIRTY.search(c.text) and (c.regions or c.ips or c.whole) and not c.has("clean"):

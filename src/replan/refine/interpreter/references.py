@@ -187,7 +187,7 @@ def resolve_normal(normal: str, labels: list[SemanticLabel], points: list[str],
         found.append(Resolved(m.group(0), (k,)))
         return f"step {k}"
 
-    out = _step_list(normal)
+    out = _ordinal_pair(_exceptive(_step_list(normal), n), n)
     out = _ellipsis_point(out, lexicon)
     out = _described_step(out, labels, lexicon, found)
     out = _on_the_way(out, labels, lexicon, found)
@@ -232,6 +232,41 @@ def _step_list(normal: str) -> str:
         return "steps " + " , ".join(nums[:-1]) + " and " + nums[-1]
 
     return _BARE_LIST.sub(listed, normal)
+
+
+_UNIVERSAL_BUT = re.compile(
+    r"\b((?:all(?: of)?(?: the)? (?:steps|poses|points|moves|1s|other steps)"
+    r"|every (?:single )?(?:step|pose|point|move|1)|each (?:step|pose|1)|everything|all of them|all)) (?:but|except for|apart from|other than|besides|save for|"
+    r"except) (?:for )?(?:(?:the )?steps? (\d+)|(\d+)\b|the (first|last|final)(?: (?:step|1|pose|move))?)")
+
+
+def _exceptive(normal: str, n: int) -> str:
+    """'every step but step 2', 'all steps but the last one', 'everything apart from step 3': after a
+    universal quantifier over the steps, 'but' is exceptive (the step it names is left out), not a
+    contrast between two clauses; written as 'all steps except step N', which the clause grammar
+    reads."""
+    def sub(m: re.Match[str]) -> str:
+        k = int(m.group(2) or m.group(3) or 0) or (1 if m.group(4) == "first" else n)
+        return f"all steps except step {k}"
+
+    return _UNIVERSAL_BUT.sub(sub, normal)
+
+
+_ORD = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "last": -1, "final": -1}
+_ORDINAL_PAIR = re.compile(rf"\bthe ({'|'.join(_ORD)}) (?:and|or) (?:the )?({'|'.join(_ORD)}) "
+                           r"(?:steps|ones|1s|poses|moves|points|positions|1|step|pose|move)\b")
+
+
+def _ordinal_pair(normal: str, n: int) -> str:
+    """'the first and last steps', 'the first and the last one': two ordinals sharing one head noun
+    (coordination inside the noun phrase) name two steps."""
+    def sub(m: re.Match[str]) -> str:
+        a, b = (_ORD[g] if _ORD[g] > 0 else n for g in (m.group(1), m.group(2)))
+        if not (1 <= a <= n and 1 <= b <= n) or a == b:
+            return m.group(0)
+        return f"step {a} and step {b}"
+
+    return _ORDINAL_PAIR.sub(sub, normal)
 
 
 _SIDE = ("left", "right", "top", "bottom", "upper", "lower")
@@ -391,7 +426,8 @@ def resolve_focus(normal: str, focus: Focus | None, n_steps: int) -> FocusReadin
 
 _FILL = r"(?:(?:ok|okay|now|and|also|then|please|actually|oh|oops|no|wait|yes|yeah|so|um|uh|great|good|nice|" \
         r"thanks|cool|hmm|sorry|,)\s+)*"
-_TGT = (r"(?:step (?P<n>\d+)|(?P<next>the next (?:1|step|pose)|the (?:1|step|pose) after (?:it|that|this))|"
+_TGT = (r"(?:step (?P<n>\d+)|steps (?P<many>\d+(?: (?:,|and|to) \d+)+)|"
+        r"(?P<next>the next (?:1|step|pose)|the (?:1|step|pose) after (?:it|that|this))|"
         r"(?P<prev>the previous (?:1|step|pose)|the (?:1|step|pose) before (?:it|that|this)))")
 _END = r"(?:\s+(?:too|as well|also|please|instead))*\s*$"
 _FOCUS_WORDS = r"(?:it|that|that 1|this 1|that step|this step|the same step|them|those|those steps)"
@@ -441,14 +477,19 @@ def _aligned(before: list[object], after: list[object]) -> dict[int, int]:
     return out
 
 
-def _target(m: re.Match[str], focus: Focus, n: int) -> int | None:
+def _targets(m: re.Match[str], focus: Focus, n: int) -> list[int] | None:
+    """The steps a reference to the last change is to be applied to; None when one is not a step."""
     if m.group("n"):
-        k = int(m.group("n"))
+        ks = [int(m.group("n"))]
+    elif m.group("many"):
+        said = m.group("many")
+        ends = [int(x) for x in re.findall(r"\d+", said)]
+        ks = list(range(ends[0], ends[1] + 1)) if " to " in said and len(ends) == 2 else ends
     elif m.group("next"):
-        k = max(focus.steps) + 1
+        ks = [max(focus.steps) + 1]
     else:
-        k = min(focus.steps) - 1
-    return k if 1 <= k <= n else None
+        ks = [min(focus.steps) - 1]
+    return ks if all(1 <= k <= n for k in ks) else None
 
 
 def read_change(normal: str, focus: Focus | None, tree: BehaviorTree) -> ChangeReading | None:
@@ -482,10 +523,10 @@ def read_change(normal: str, focus: Focus | None, tree: BehaviorTree) -> ChangeR
         ops_back += _stiffness_back(node, olds[node - 1][1].stiffness, trajs[node - 1][1].stiffness)
         return ChangeReading(said, tuple(ops_back), (f"{steps_text(changed)} back as before the last change",),
                              then=f"make {steps_text(changed)} {revised.group('right')}")
-    named = any(m.groupdict().get(k) for k in ("n", "next", "prev"))
-    target = _target(m, focus, len(cur)) if named else None
+    named = any(m.groupdict().get(k) for k in ("n", "many", "next", "prev"))
+    targets = _targets(m, focus, len(cur)) if named else None
     if back is not None and not (same or corr):
-        steps = [target] if target is not None else changed
+        steps = targets if targets is not None else changed
         ops: list[EditOp] = []
         for j in steps:
             if j not in was or cur[j - 1] == old[was[j] - 1]:
@@ -497,15 +538,15 @@ def read_change(normal: str, focus: Focus | None, tree: BehaviorTree) -> ChangeR
             ops += _stiffness_back(node, olds[node - 1][1].stiffness, trajs[node - 1][1].stiffness)
         return ChangeReading(said, tuple(ops), (f"step {', '.join(map(str, steps))} back as it was before the last "
                                                 "change",))
-    if target is None:
+    if targets is None:
         return ChangeReading(said, question=Question(
             f"'{said}': which step? the plan has steps 1..{len(cur)}", (), (said,)))
     deltas = {_delta(old[was[j] - 1], cur[j - 1]) for j in changed}
     deltas.discard(())
     if len(deltas) != 1:
         return ChangeReading(said, question=Question(
-            f"'{said}': the last change did different things to {steps_text(changed)}; say what step {target} "
-            "should be", (), (said,)))
+            f"'{said}': the last change did different things to {steps_text(changed)}; say what "
+            f"{steps_text(targets)} should be", (), (said,)))
     delta = deltas.pop()
     valued = focus.request is not None and re.search(r"\d ?(?:s|sec|secs|seconds?)\b", normalize(focus.request))
     if valued and any(k == "duration" for k, _ in delta):  # "take 3 seconds": the value said, not a ratio
@@ -522,11 +563,12 @@ def read_change(normal: str, focus: Focus | None, tree: BehaviorTree) -> ChangeR
     ops = []
     if corr is not None:  # "not that one, I meant step 2": the change goes from the focus to the step named
         for j in changed:
-            if j != target:
+            if j not in targets:
                 ops.extend(_set_to(node, j, old[was[j] - 1], cur[j - 1]))
-    ops.extend(_apply_delta(node, target, cur[target - 1], delta))
+    for k in targets:
+        ops.extend(_apply_delta(node, k, cur[k - 1], delta))
     what = "moved" if corr is not None else "repeated"
-    return ChangeReading(said, tuple(ops), (f"the last change {what} to step {target}",))
+    return ChangeReading(said, tuple(ops), (f"the last change {what} to {steps_text(targets)}",))
 
 
 def _delta(a: object, b: object) -> tuple[tuple[str, object], ...]:
