@@ -237,7 +237,8 @@ def _step_list(normal: str) -> str:
 _UNIVERSAL_BUT = re.compile(
     r"\b((?:all(?: of)?(?: the)? (?:steps|poses|points|moves|1s|other steps)"
     r"|every (?:single )?(?:step|pose|point|move|1)|each (?:step|pose|1)|everything|all of them|all)) "
-    r"(?:but|except for|apart from|other than|besides|save for|except) (?:for )?(?:(?:the )?steps? (\d+)|(\d+)\b|the (first|last|final)(?: (?:step|1|pose|move))?)")
+    r"(?:but|except for|apart from|other than|besides|save for|except) (?:for )?"
+    r"(?:(?:the )?steps? (\d+)|(\d+)\b|the (first|last|final)(?: (?:step|1|pose|move))?)")
 
 
 def _exceptive(normal: str, n: int) -> str:
