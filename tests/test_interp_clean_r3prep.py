@@ -359,3 +359,33 @@ def test_the_same_change_on_a_list_of_steps() -> None:
 def test_dirt_left_at_a_point_is_wiped_there() -> None:
     out = _labels(_apply(STUDY.sem, "there is still some dirt on the bottom right corner"))
     assert ("bottom-right corner", "touching") in [(l.ip, l.vertical) for l in out]
+
+
+@pytest.mark.parametrize(("request_", "a", "b"), [
+    ("step 2 and step 3 are in the wrong order", 2, 3),
+    ("the last two steps should be the other way round", 4, 5),
+])
+def test_a_wrong_order_of_two_steps_is_a_swap(request_: str, a: int, b: int) -> None:
+    start = _labels(STUDY.sem)
+    out = _labels(_apply(STUDY.sem, request_))
+    expected = list(start)
+    expected[a - 1], expected[b - 1] = start[b - 1], start[a - 1]
+    assert out == expected
+
+
+def test_a_wrong_order_of_a_range_is_reversed() -> None:
+    start = _labels(STUDY.sem)
+    assert _labels(_apply(STUDY.sem, "steps 3 to 5 are in reverse order")) == [*start[:2], *start[2:][::-1]]
+
+
+def test_lifting_after_the_last_step_is_a_retreat() -> None:
+    _, touching = _session(STUDY.sem, "every step after the first should touch the tray")
+    a = _labels(touching)
+    out = _labels(_apply(touching, "lift the sponge up after the last step"))
+    assert out[:-1] == a
+    assert (out[-1].ip, out[-1].vertical, out[-1].angle_deg) == (a[-1].ip, "above", a[-1].angle_deg)
+
+
+def test_removing_one_of_two_different_steps_asks() -> None:
+    r = InterpreterBackend().refine(STUDY.sem, "steps 1 and 2 look the same, delete one of them", CAT)
+    assert r.question is not None and r.tree == STUDY.sem

@@ -37,7 +37,7 @@ from replan.bt.payload import Vertical
 
 from . import cleaning, pouring, words
 from .explicit import ADD_VERB
-from .grammar import Angle, Clause, Position, StepRef
+from .grammar import Angle, Clause, IPRef, Position, StepRef
 from .state import PlanState, UnresolvedError
 
 _DIFFERENCE = re.compile(r"(?<![\w.-])(\d+(?:\.\d+)?) deg (?:(more|further|farther|steeper|deeper|extra|lower)|"
@@ -69,6 +69,9 @@ def adjust(c: Clause, s: PlanState) -> Clause:
     c = _after_the_last(c, s)
     c = _ordinal_new_step(c, s)
     c = _negated_universal(c, s)
+    c = _wrong_order(c, s)
+    c = _retreat(c, s)
+    c = _one_of_them(c, s)
     c = _enough(c, s)
     c = _point_of_step(c)
     c = _negated_vertical(c, s)
@@ -358,6 +361,69 @@ def _enough(c: Clause, s: PlanState) -> Clause:
     said = set(_TOO_MUCH.search(c.text[:m.start()]).group(0).split())  # type: ignore[union-attr]
     rest = " ".join(w for w in c.rest.split() if w not in said)  # the manner words are read: the size
     return replace(c, angle=Angle(value, False, axis), always=False, rest=rest)
+
+
+_WRONG_ORDER = re.compile(r"\b(?:(?:is|are) (?:in )?(?:the )?(?:wrong|reverse|reversed|opposite|incorrect|backwards?) "
+                          r"(?:order|way round|way around|sequence)|(?:is|are) (?:the )?wrong way (?:round|around)|"
+                          r"(?:should|must|need to|needs to) be (?:the other way (?:round|around)|swapped|reversed|"
+                          r"switched|inverted)|(?:is|are) backwards?)\b")
+
+
+def _wrong_order(c: Clause, s: PlanState) -> Clause:
+    """'step 3 and step 4 are in the wrong order', 'the last two steps are the wrong way round': a
+    complaint about the order of the steps named asks for the other order (two steps swapped, more
+    reversed)."""
+    if not c.steps or _WRONG_ORDER.search(c.text) is None:
+        return c
+    steps = s.steps(c.steps)
+    if len(steps) < 2:
+        return c
+    if len(steps) == 2:
+        return replace(c, actions=(c.actions - {"reverse"}) | {"swap"})
+    if steps != list(range(min(steps), max(steps) + 1)):
+        raise UnresolvedError(f"'{c.text}': in which order should {len(steps)} steps that are not one after the "
+                              "other go? say e.g. 'swap step 2 and step 4'")
+    return replace(c, actions=(c.actions - {"swap"}) | {"reverse"})
+
+
+_LIFT = re.compile(r"\b(?:lift|lifts|lifting|raise|raises|raising|pick|picks|take|takes|retract\w*|retreat\w*|"
+                   r"pull|pulls|move|bring)\b(?: \w+){0,3}? (?:up|off|away|clear)\b"
+                   r"|\b(?:lift|raise|retract|retreat)\w*\b")
+
+
+def _retreat(c: Clause, s: PlanState) -> Clause:
+    """'raise the sponge after the last step', 'at the end lift it off the tray': lifting after the
+    last step is a new last pose above the last step's point (a retreat), not a change of every
+    step's height; when the plan already ends above, nothing is added."""
+    pos = c.position
+    if pos is None or pos.kind != "end" or c.vertical != "above" or c.targets or c.steps or not s.n:
+        return c
+    if _LIFT.search(c.text) is None:
+        return c
+    last = s.labels[-1]
+    if last.vertical == "above":
+        raise UnresolvedError(f"the plan already ends above the {last.ip} (step {s.n}); nothing to lift")
+    ref = IPRef(last.ip, "target", last.ip)
+    angle = c.angle or Angle(last.angle_deg, False, last.axis)  # straight up: the last step's rotation kept
+    return replace(c, ips=(*c.ips, ref), actions=c.actions | {"insert"}, avoid_contact=False, angle=angle)
+
+
+_ONE_OF = re.compile(r"\b(?:remove|delete|drop|skip|get rid of|take out|cut)\b (?:just |only )?(?:1|one) "
+                     r"(?:of (?:them|those|these|the 2|both)|of the (?:2|two) (?:steps|poses))\b")
+
+
+def _one_of_them(c: Clause, s: PlanState) -> Clause:
+    """'the first two steps are the same, remove one of them': one step of those named goes, not
+    all of them; when they are alike (same label) the later one goes, otherwise it asks which."""
+    if "delete" not in c.actions or _ONE_OF.search(c.text) is None or len(c.steps) == 0:
+        return c
+    steps = s.steps(c.steps)
+    if len(steps) < 2:
+        return c
+    labels = {s.labels[i - 1] for i in steps}
+    if len(labels) == 1:
+        return replace(c, steps=(StepRef("index", s.origin[s.node][steps[-1] - 1] or steps[-1]),))
+    raise UnresolvedError(f"'{c.text}': which one of {', '.join(f'step {i}' for i in steps)}?")
 
 
 def _modified(c: Clause) -> bool:
