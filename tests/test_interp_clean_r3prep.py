@@ -389,3 +389,20 @@ def test_lifting_after_the_last_step_is_a_retreat() -> None:
 def test_removing_one_of_two_different_steps_asks() -> None:
     r = InterpreterBackend().refine(STUDY.sem, "steps 1 and 2 look the same, delete one of them", CAT)
     assert r.question is not None and r.tree == STUDY.sem
+
+
+def test_a_copy_said_with_a_position_goes_there() -> None:
+    a = _labels(STUDY.sem)
+    assert _labels(_apply(STUDY.sem, "copy step 2 to the end")) == [*a, a[1]]
+
+
+def test_a_bare_step_after_a_change_repeats_nothing() -> None:
+    r = Refiner(InterpreterAdapter(), CAT)
+    first = r.refine(STUDY.sem, "make step 3 touch")
+    assert first.success
+    assert r.refine(first.tree, "step 4").kind is not OutcomeKind.APPLIED
+
+
+def test_copy_that_change_to_a_step() -> None:
+    _, out = _session(STUDY.sem, "turn step 2 to minus 90", "now copy that change to step 4")
+    assert _labels(out)[3].angle_deg == -90 and _labels(out)[1].angle_deg == -90

@@ -48,7 +48,7 @@ class ExplicitEdits:
             block = [l.to_text() for l in s.labels[lo - 1:hi]][::-1]
             return s.apply(ReplaceRange(node=s.node, start=lo, end=hi, labels=block))
         if steps and _DUPLICATE.search(c.text) and not c.targets:
-            return self._duplicate(steps)
+            return self._duplicate(steps, s.position(c.position) if c.position else None)
         moved = self._move(c, steps)
         if moved is not None:
             return moved
@@ -66,12 +66,13 @@ class ExplicitEdits:
             return self._repeat(c, steps)  # "again" next to a point ("go to X again") is no repetition
         return False
 
-    def _duplicate(self, steps: list[int]) -> bool:
+    def _duplicate(self, steps: list[int], at: int | None = None) -> bool:
         """'duplicate step 4', 'copy steps 2 to 3': a copy of the steps (labels and durations), in
-        their order, right after the last of them."""
+        their order, right after the last of them, or at the position said ("copy step 3 to the
+        end": index ``at``)."""
         s = self.s
         chosen = sorted(steps)
-        at = chosen[-1] + 1
+        at = chosen[-1] + 1 if at is None else at
         labels = [s.labels[i - 1].to_text() for i in chosen]
         durations = [s.traj.waypoints[i - 1].duration_s for i in chosen]
         if s.apply(Insert(node=s.node, position=at, labels=labels, durations_s=durations)):

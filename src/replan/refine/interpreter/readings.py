@@ -105,7 +105,7 @@ def adjust(c: Clause, s: PlanState) -> Clause:
     return c
 
 
-_MOVE_VERB = r"(?:move|put|shift|bring|place|send|push|take|make|do|run|execute|perform)"
+_MOVE_VERB = r"(?:move|put|shift|bring|place|send|push|take|make|do|run|execute|perform|copy|duplicate|clone)"
 _ALONE = r"(?=\s*(?:$|,|\b(?:and|then|please|instead|now|one|1|step|in (?:the|line|order))\b))"
 """A bare 'last' / 'first' ends the phrase ('make step 4 last half a second longer' is a duration)."""
 _END_WORD = rf"(?:the (?:very )?(?:end|back|bottom of the list|last (?:step|1|pose|place|position))|last{_ALONE}" \

@@ -433,10 +433,13 @@ _TGT = (r"(?:step (?P<n>\d+)|steps (?P<many>\d+(?: (?:,|and|to) \d+)+)|"
 _END = r"(?:\s+(?:too|as well|also|please|instead))*\s*$"
 _FOCUS_WORDS = r"(?:it|that|that 1|this 1|that step|this step|the same step|them|those|those steps)"
 _SAME = (
-    re.compile(rf"^{_FILL}(?:(?:do|make|apply|repeat)(?: exactly)? (?:the same|that|this|it)(?: thing| change| again)?|"
+    re.compile(rf"^{_FILL}(?:(?:do|make|apply|repeat|copy)(?: exactly)? (?:the same|that|this|it)"
+               rf"(?: thing| change| again)?|"
                rf"(?:the )?same(?: thing| change)?) (?:for|to|with|on|at) {_TGT}{_END}"),
-    re.compile(rf"^{_FILL}(?:do |and )?{_TGT}(?: (?:the same(?: way)?|in the same way|like that|that way|the same "
+    re.compile(rf"^(?=.*\b(?:same|like that|that way|too|as well|also)\b|(?:.*\b)?(?:and|now|then)\b)"
+               rf"{_FILL}(?:do |and )?{_TGT}(?: (?:the same(?: way)?|in the same way|like that|that way|the same "
                rf"thing))?{_END}"))
+"""A bare step reference ("step 4") repeats nothing: a marker of sameness or addition must be said."""
 _CORRECTION = (re.compile(rf"^{_FILL}not (?:{_FOCUS_WORDS}|step \d+)\s*,?\s*(?:i meant|i mean|meant|but|rather|"
                           rf"it should be|it was)? ?{_TGT}{_END}"),)
 _RESTORE = (
