@@ -406,3 +406,28 @@ def test_a_bare_step_after_a_change_repeats_nothing() -> None:
 def test_copy_that_change_to_a_step() -> None:
     _, out = _session(STUDY.sem, "turn step 2 to minus 90", "now copy that change to step 4")
     assert _labels(out)[3].angle_deg == -90 and _labels(out)[1].angle_deg == -90
+
+
+def test_a_fault_at_a_point_fixes_the_step_there() -> None:
+    a = _labels(VISION.sem)  # step 3: center, below
+    out = _labels(_apply(VISION.sem, "it dips into the tray over the center"))
+    assert len(out) == len(a) and out[2].ip == "center" and out[2].vertical == "touching"
+    assert [x for k, x in enumerate(out) if k != 2] == [x for k, x in enumerate(a) if k != 2]
+
+
+def test_a_described_state_is_not_the_wish() -> None:
+    a = _labels(VISION.sem)  # step 5: top-edge mid point, below
+    out = _labels(_apply(VISION.sem, "step 5 sits below the surface, raise it so it is just touching"))
+    assert out[4].vertical == "touching" and out[:4] == a[:4]
+
+
+def test_nothing_below_the_surface_fixes_every_step_below() -> None:
+    a = _labels(VISION.sem)
+    out = _labels(_apply(VISION.sem, "nothing may be under the tray"))
+    assert [l.vertical for l in out] == ["touching" if l.vertical == "below" else l.vertical for l in a]
+
+
+def test_an_exceptive_phrase_after_all_steps() -> None:
+    a = _labels(STUDY.sem)
+    out = _labels(_apply(STUDY.sem, "keep everything on the tray apart from step 1"))
+    assert out[0] == a[0] and all(l.vertical == "touching" for l in out[1:]) and len(out) == len(a)

@@ -69,6 +69,8 @@ def adjust(c: Clause, s: PlanState) -> Clause:
     c = _after_the_last(c, s)
     c = _ordinal_new_step(c, s)
     c = _negated_universal(c, s)
+    c = _described_state(c)
+    c = _except_after_all(c)
     c = _wrong_order(c, s)
     c = _retreat(c, s)
     c = _one_of_them(c, s)
@@ -213,8 +215,9 @@ def _ordinal_new_step(c: Clause, s: PlanState) -> Clause:
     return replace(c, steps=steps, position=Position("end", 0) if k == s.n + 1 else Position("at", k))
 
 
-_NO_STEP = re.compile(rf"\b(?:not a single|not 1|not any|no|none of the|none of its|not 1 of the) (?:single )?"
-                      rf"(?:step|pose|point|1|move|waypoint)s?\b(?: \w+){{0,5}}? ({words.VERTICAL_ANY})\b")
+_NO_STEP = re.compile(rf"(?:\b(?:not a single|not 1|not any|no|none of the|none of its|not 1 of the) (?:single )?"
+                      rf"(?:step|pose|point|1|move|waypoint)s?\b|\b(?:nothing|none of them|at no point)\b)"
+                      rf"(?: \w+){{0,5}}? ({words.VERTICAL_ANY})\b")
 _OPPOSITE: dict[str, Vertical] = {"above": "touching", "touching": "above"}
 
 
@@ -225,7 +228,14 @@ def _negated_universal(c: Clause, s: PlanState) -> Clause:
     m = _NO_STEP.search(c.text)
     if m is None or c.vertical is None:
         return c
-    wish = _OPPOSITE.get(words.vertical_of(m.group(1)))
+    said = words.vertical_of(m.group(1))
+    if said == "below":  # "nothing should go below the tray": the steps below get the task's relation
+        wish_below: Vertical = "touching" if cleaning.FAMILY.applies(s.labels, s.lex) else "above"
+        if not any(l.vertical == "below" for l in s.labels):
+            raise UnresolvedError("no step goes below the surface now; nothing to change")
+        return replace(c, vertical=wish_below, old_vertical=None, steps=(StepRef("where", vertical="below"),),
+                       position=None, actions=frozenset(c.actions - {"insert", "replace"}))
+    wish = _OPPOSITE.get(said)
     if wish is None:
         return c
     after = re.search(r"\bafter step (\d+)\b", c.text)
@@ -424,6 +434,41 @@ def _one_of_them(c: Clause, s: PlanState) -> Clause:
     if len(labels) == 1:
         return replace(c, steps=(StepRef("index", s.origin[s.node][steps[-1] - 1] or steps[-1]),))
     raise UnresolvedError(f"'{c.text}': which one of {', '.join(f'step {i}' for i in steps)}?")
+
+
+_STATE = re.compile(rf"\b(?:is|are|was|were|sits|sit|stays|stay|ends up|hangs|hang|goes|go|dips|dip)(?: still| now| "
+                    rf"currently| already| way| too| a bit)? ({words.VERTICAL_ANY})\b")
+
+
+def _described_state(c: Clause) -> Clause:
+    """'step 5 is under the surface, bring it up to touching': a vertical said as the state of the plan
+    (a copula or a verb of position) describes what is wrong; the wish is the vertical said
+    outside the description. Without another vertical the reading stays (a complaint is read
+    elsewhere)."""
+    m = _STATE.search(c.text)
+    if m is None or c.vertical is None or words.vertical_of(m.group(1)) != c.vertical:
+        return c
+    outside = c.text[:m.start()] + " " + c.text[m.end():]
+    said = [words.vertical_of(v.group(0)) for v in re.finditer(words.VERTICAL_ANY_RE, outside)]
+    said = [v for v in said if v != c.vertical]
+    if not said:
+        return c
+    actions = c.actions | ({"touch_task"} if said[0] == "touching" else set())
+    return replace(c, vertical=said[0], old_vertical=c.vertical, actions=frozenset(actions))
+
+
+_EXCEPT = re.compile(r"\b(?:except(?: for)?|apart from|other than|besides|but not|save for) (?:the )?step (\d+)\b")
+
+
+def _except_after_all(c: Clause) -> Clause:
+    """'keep all steps on the tray except step 1': an exceptive phrase anywhere in a clause over all
+    steps leaves that step out (it is no second step to edit)."""
+    m = _EXCEPT.search(c.text)
+    if m is None or not any(r.kind == "all" for r in c.steps):
+        return c
+    k = int(m.group(1))
+    rest = tuple(r for r in c.steps if r.kind != "all" and not (r.kind == "index" and r.start == k))
+    return replace(c, steps=(StepRef("except", k), *rest))
 
 
 def _modified(c: Clause) -> bool:
@@ -702,15 +747,26 @@ def _fault(c: Clause, s: PlanState) -> Clause:
     """'it goes under the tray at the end': a description of the plan going below the surface is a
     complaint about a collision; the steps concerned (where it says, else the ones below) get the
     task's relation instead (touching on a surface that is wiped, else above)."""
-    if _FAULT.search(c.text) is None or c.vertical != "below":
-        return c
+    m = _FAULT.search(c.text)
+    through = m is not None and re.search(r"\b(?:into|through)\b", m.group(0)) is not None
+    locative = any(re.search(rf"\b(?:over|above|at|on) (?:the )?{re.escape(r.text)}\b", c.text) for r in c.targets)
+    if m is None or not (c.vertical == "below" or (through and (c.vertical is None or locative))):
+        return c  # "over the center" after "dips into the tray": where, not a wish to hover
     wish: Vertical = "touching" if cleaning.FAMILY.applies(s.labels, s.lex) else "above"
     steps = c.steps
+    ips = c.ips
     if not steps and c.position is not None and c.position.kind == "end":
         steps = (StepRef("last", 1),)
+    at = [r for r in c.targets if re.search(rf"\b(?:at|over|above|on|by|near) (?:the )?{re.escape(r.text)}\b",
+                                            c.text)]
+    if not steps and at:  # "it goes through the tray at the center": the step there, not a new one
+        hits = [i for r in at for i in s.ip_steps(r.ip or "")]
+        low = [i for i in hits if s.labels[i - 1].vertical == "below"] or hits
+        if low:
+            steps, ips = tuple(StepRef("current", i) for i in low), tuple(r for r in c.ips if r not in at)
     if not steps:
         steps = (StepRef("where", vertical="below"),)
-    return replace(c, vertical=wish, steps=steps, position=None, actions=c.actions - {"insert"})
+    return replace(c, vertical=wish, steps=steps, ips=ips, position=None, actions=c.actions - {"insert"})
 
 
 def _universal_places(c: Clause) -> Clause:

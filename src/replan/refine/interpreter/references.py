@@ -250,7 +250,10 @@ def _exceptive(normal: str, n: int) -> str:
         k = int(m.group(2) or m.group(3) or 0) or (1 if m.group(4) == "first" else n)
         return f"all steps except step {k}"
 
-    return _UNIVERSAL_BUT.sub(sub, normal)
+    out = _UNIVERSAL_BUT.sub(sub, normal)
+    # "keep everything on the tray except the first step": "everything" is the steps, not the surface
+    return re.sub(r"\beverything\b(?=(?: (?!except|but|apart)\w+){1,6} (?:except(?: for)?|apart from|other than|"
+                  r"besides|save for) (?:the )?steps? \d)", "all steps", out)
 
 
 _ORD = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "last": -1, "final": -1}
