@@ -431,3 +431,10 @@ def test_an_exceptive_phrase_after_all_steps() -> None:
     a = _labels(STUDY.sem)
     out = _labels(_apply(STUDY.sem, "keep everything on the tray apart from step 1"))
     assert out[0] == a[0] and all(l.vertical == "touching" for l in out[1:]) and len(out) == len(a)
+
+
+def test_doing_a_region_in_a_wiping_plan_wipes_it() -> None:
+    out = _labels(_apply(STUDY.sem, "please do the bottom half too"))
+    new = {l.ip for l in out[len(_labels(STUDY.sem)):]}
+    assert new & {"bottom-left corner", "bottom-right corner", "bottom-edge mid point"}
+    assert all(l.vertical == "touching" for l in out[1:])

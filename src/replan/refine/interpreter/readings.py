@@ -298,7 +298,13 @@ def _region_complaint(c: Clause, s: PlanState) -> Clause:
         return replace(c, regions=(), ips=(), whole=True, actions=c.actions | {"clean"})
     if _DIRTY.search(c.text) and (c.regions or c.ips or c.whole) and not c.has("clean"):
         return replace(c, actions=c.actions | {"clean"})
+    if _DO_REGION.search(c.text) and (c.regions or c.ips) and not c.has("clean") and c.vertical is None:
+        return replace(c, actions=c.actions | {"clean"})  # "do the bottom edge too": in a wiping plan, wipe it
     return c
+
+
+_DO_REGION = re.compile(r"^(?:\w+ )?(?:please )?(?:do|get|hit|handle)(?: the| that)? (?:\w+ ){0,2}"
+                        r"(?:edges?|sides?|half|halves|corners?|row|column|part|area|middle|centre|center)\b")
 
 
 _NEG_VERTICAL = re.compile(rf"(?:^|, |\b(?:please|and|but|just|so|then) )(?:do not|never|stop|quit)\b(?: \w+){{0,4}}? "
