@@ -438,3 +438,18 @@ def test_doing_a_region_in_a_wiping_plan_wipes_it() -> None:
     new = {l.ip for l in out[len(_labels(STUDY.sem)):]}
     assert new & {"bottom-left corner", "bottom-right corner", "bottom-edge mid point"}
     assert all(l.vertical == "touching" for l in out[1:])
+
+
+def test_two_step_lists_with_their_own_values() -> None:
+    a = _labels(STUDY.sem)
+    out = _labels(_apply(STUDY.sem, "steps 2 and 3 touching, steps 4 and 5 above"))
+    assert [l.vertical for l in out] == ["above", "touching", "touching", "above", "above"]
+    assert [l.ip for l in out] == [l.ip for l in a]
+
+
+@pytest.mark.parametrize("request_", ["step 3 should be exactly like step 5", "make step 3 identical to step 5"])
+def test_a_whole_step_copied_from_another(request_: str) -> None:
+    a = _labels(STUDY.sem)
+    out = _apply(STUDY.sem, request_)
+    assert _labels(out) == [a[0], a[1], a[4], a[3], a[4]]
+    assert out.trajectories()[0][1].stiffness == STUDY.sem.trajectories()[0][1].stiffness

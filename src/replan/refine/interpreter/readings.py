@@ -69,6 +69,7 @@ def adjust(c: Clause, s: PlanState) -> Clause:
     c = _after_the_last(c, s)
     c = _ordinal_new_step(c, s)
     c = _negated_universal(c, s)
+    c = _whole_copy(c, s)
     c = _described_state(c)
     c = _except_after_all(c)
     c = _wrong_order(c, s)
@@ -475,6 +476,28 @@ def _except_after_all(c: Clause) -> Clause:
     k = int(m.group(1))
     rest = tuple(r for r in c.steps if r.kind != "all" and not (r.kind == "index" and r.start == k))
     return replace(c, steps=(StepRef("except", k), *rest))
+
+
+_LIKE = r"(?:exactly |just |precisely )?(?:like|the same as|identical to|a copy of|same as|equal to)"
+_WHOLE_COPY = (re.compile(rf"\bstep (\d+) (?:should|must|has to|needs to|ought to|could|can)? ?(?:be|look|become)? ?"
+                          rf"{_LIKE} step (\d+)\s*$"),
+               re.compile(rf"\b(?:make|set|turn|change) step (\d+) (?:into )?{_LIKE} step (\d+)\s*$"))
+
+
+def _whole_copy(c: Clause, s: PlanState) -> Clause:
+    """'step 4 should be exactly like step 2', 'make step 5 the same as step 3': the whole label of
+    the second step (point, height, rotation) copied to the first; "exactly" there is about the
+    copy, not a wish for precise tracking (no stiffness change)."""
+    m = next((p.search(c.text) for p in _WHOLE_COPY if p.search(c.text)), None)
+    if m is None or c.same_as is not None:
+        return c
+    dst, src = int(m.group(1)), int(m.group(2))
+    label = s.labels[s.step(src) - 1]
+    return replace(c, steps=(StepRef("index", dst),), ips=(IPRef(label.ip, "target", label.ip),),
+                   vertical=label.vertical, angle=Angle(label.angle_deg, False, label.axis), axis=label.axis,
+                   stiffness=None, stiffness_delta=0, position=None, actions=c.actions - {"insert"},
+                   rest=" ".join(w for w in c.rest.split() if w not in ("exactly", "precisely", "just", "like",
+                                                                       "identical", "copy", "same", "equal")))
 
 
 def _modified(c: Clause) -> bool:

@@ -186,8 +186,17 @@ def _resolve(conjuncts: list[list[_Tok]]) -> list[str]:
     A conjunct that starts with a step reference and says its own value, after a conjunct that
     said one ("tilt step 2 to -30 and step 3 to -80", "make step 3 slower and step 4 faster"), is
     a predicate of its own (gapping): each step gets its own value, never the first one's."""
-    clauses: list[list[_Tok]] = [conjuncts[0]]
-    for conj in conjuncts[1:]:
+    grouped: list[list[_Tok]] = [conjuncts[0]]
+    for conj in conjuncts[1:]:  # "steps 2 and 4 touching": a number after a step list continues the list
+        lead = next((t for t in conj if t.word not in ("the", ",")), None)
+        prev = grouped[-1]
+        if lead is not None and lead.tag is Tag.VALUE and _has(prev, Tag.STEP) and not _valued(prev) \
+                and prev[-1].tag is Tag.VALUE:
+            grouped[-1] = prev + [_Tok("and", Tag.AND)] + conj
+        else:
+            grouped.append(conj)
+    clauses: list[list[_Tok]] = [grouped[0]]
+    for conj in grouped[1:]:
         lead = next((t for t in conj if t.word not in ("the", ",")), None)
         if _noun_of_step([t.word for t in conj[:4]]):
             lead = conj[3]  # "the tilt of step 3 to -95": a step reference with its noun
