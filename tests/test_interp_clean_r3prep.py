@@ -453,3 +453,9 @@ def test_a_whole_step_copied_from_another(request_: str) -> None:
     out = _apply(STUDY.sem, request_)
     assert _labels(out) == [a[0], a[1], a[4], a[3], a[4]]
     assert out.trajectories()[0][1].stiffness == STUDY.sem.trajectories()[0][1].stiffness
+
+
+def test_the_tilts_counted() -> None:
+    a = _labels(POUR.sem)  # two pouring poses: steps 2 and 3
+    out = _labels(_apply(POUR.sem, "swap the two tilts"))
+    assert out == [a[0], a[2], a[1], a[3]]

@@ -153,6 +153,16 @@ def resolve(text: str, labels: list[SemanticLabel]) -> tuple[str, tuple[Resolved
             return steps_text(tilts)
 
         out = _PLURAL.sub(plural, out)
+        counted = re.compile(rf"\b(?:the|both|both the|both of the|those|these) (?:({'|'.join(_COUNT)}) )?"
+                             rf"(?:tilts|pours|tiltings)\b")
+
+        def counted_plural(m: re.Match[str]) -> str:  # "the two tilts", "both tilts": when there are that many
+            k = _COUNT[m.group(1)] if m.group(1) else (2 if m.group(0).startswith("both") else len(tilts))
+            if k != len(tilts):
+                return m.group(0)
+            return plural(m)
+
+        out = counted.sub(counted_plural, out)
     out = _middle(out, len(labels), found)
     back = return_step(labels)
     if back is not None:
