@@ -459,3 +459,10 @@ def test_the_tilts_counted() -> None:
     a = _labels(POUR.sem)  # two pouring poses: steps 2 and 3
     out = _labels(_apply(POUR.sem, "swap the two tilts"))
     assert out == [a[0], a[2], a[1], a[3]]
+
+
+def test_it_after_a_move_is_the_moved_step() -> None:
+    a, d = _labels(STUDY.sem), _durations(STUDY.sem)
+    out = _apply(STUDY.sem, "shift step 2 to the very end, then make it slower")
+    assert _labels(out) == [a[0], *a[2:], a[1]]
+    assert _durations(out)[:4] == [d[0], *d[2:]] and _durations(out)[4] > d[1]

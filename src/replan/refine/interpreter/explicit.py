@@ -104,7 +104,11 @@ class ExplicitEdits:
             to = pos.step
         else:
             return None
-        return s.apply(Move(node=s.node, step=step, to=max(1, min(to, s.n))))
+        to = max(1, min(to, s.n))
+        if s.apply(Move(node=s.node, step=step, to=to)):
+            s.cursor = to  # "move step 3 to the end and make it touch": "it" is the moved step
+            return True
+        return False
 
     def _repeat(self, c: Clause, steps: list[int]) -> bool:
         s = self.s
