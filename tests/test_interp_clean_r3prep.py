@@ -466,3 +466,16 @@ def test_it_after_a_move_is_the_moved_step() -> None:
     out = _apply(STUDY.sem, "shift step 2 to the very end, then make it slower")
     assert _labels(out) == [a[0], *a[2:], a[1]]
     assert _durations(out)[:4] == [d[0], *d[2:]] and _durations(out)[4] > d[1]
+
+
+def test_a_wish_until_a_step_holds_before_it() -> None:
+    _, touching = _session(STUDY.sem, "every step after the first should touch the tray")
+    out = _labels(_apply(touching, "keep the sponge above the tray until step 4"))
+    assert [l.vertical for l in out] == ["above", "above", "above", "touching", "touching"]
+
+
+def test_a_point_not_wanted_is_never_the_target() -> None:
+    r = InterpreterBackend().refine(STUDY.sem, "I do not want step 4 at the bottom edge mid point", CAT)
+    assert r.question is not None and r.tree == STUDY.sem
+    out = _labels(_apply(STUDY.sem, "I don't want step 4 at the left edge, put it over the center instead"))
+    assert out[3].ip == "center" and len(out) == len(_labels(STUDY.sem))

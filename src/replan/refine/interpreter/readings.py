@@ -69,6 +69,7 @@ def adjust(c: Clause, s: PlanState) -> Clause:
     c = _after_the_last(c, s)
     c = _ordinal_new_step(c, s)
     c = _negated_universal(c, s)
+    c = _until(c)
     c = _whole_copy(c, s)
     c = _described_state(c)
     c = _except_after_all(c)
@@ -500,6 +501,22 @@ def _whole_copy(c: Clause, s: PlanState) -> Clause:
                                                                        "identical", "copy", "same", "equal")))
 
 
+_UNTIL = re.compile(r"\b(?:until|till|before you get to|before reaching) step (\d+)\b")
+
+
+def _until(c: Clause) -> Clause:
+    """'do not touch the tray until step 4': the wish holds for the steps before step 4 (the step
+    named is where it stops holding), not for step 4 itself."""
+    m = _UNTIL.search(c.text)
+    if m is None or (c.vertical is None and not c.avoid_contact):
+        return c
+    k = int(m.group(1))
+    if k <= 1:
+        return c
+    steps = tuple(r for r in c.steps if not (r.kind == "index" and r.start == k))
+    return replace(c, steps=(*steps, StepRef("range", 1, k - 1)), position=None)
+
+
 def _modified(c: Clause) -> bool:
     return c.scale is not None or c.duration_s is not None or c.delta_s is not None
 
@@ -809,6 +826,7 @@ def _universal_places(c: Clause) -> Clause:
 
 
 _NEGATION_BEFORE = re.compile(r"\b(?:not|never|no longer)\b(?: \w+){0,4} $")
+_NOT_WANTED = re.compile(r"\b(?:do not|does not|did not|never) (?:want|like|need)\b(?: \w+){0,5} $")
 
 
 def _negated_places(c: Clause) -> Clause:
@@ -819,12 +837,19 @@ def _negated_places(c: Clause) -> Clause:
     for r in c.ips:
         m = re.search(rf"\b{re.escape(r.text)}\b", c.text) if r.role == "target" else None
         before = re.split(r",|\bbut\b|\binstead\b", c.text[:m.start()])[-1] if m else ""
-        if m is not None and _NEGATION_BEFORE.search(before):
+        if m is not None and (_NEGATION_BEFORE.search(before) or _NOT_WANTED.search(before)):
             refs.append(replace(r, role="old"))
             changed = True
         else:
             refs.append(r)
-    if not changed or not any(r.role == "target" for r in refs):
+    if not changed:
+        return c
+    if not any(r.role == "target" for r in refs):
+        unwanted = [r for r in c.ips if r.role == "target" and (m := re.search(
+            rf"\b{re.escape(r.text)}\b", c.text)) is not None and _NOT_WANTED.search(c.text[:m.start()])]
+        if unwanted and "delete" not in c.actions:  # "I do not want step 3 at the center": never the center
+            raise UnresolvedError(f"'{c.text}': the {unwanted[0].ip} is not wanted there, but what instead? say "
+                                  "the point it should go to, or delete the step")
         return c
     return replace(c, ips=tuple(refs))
 
