@@ -479,3 +479,21 @@ def test_a_point_not_wanted_is_never_the_target() -> None:
     assert r.question is not None and r.tree == STUDY.sem
     out = _labels(_apply(STUDY.sem, "I don't want step 4 at the left edge, put it over the center instead"))
     assert out[3].ip == "center" and len(out) == len(_labels(STUDY.sem))
+
+
+def test_a_bare_value_revises_the_last_change_in_its_unit() -> None:
+    _, out = _session(STUDY.sem, "turn step 4 to 10 degrees", "no wait, make it 20")
+    assert _labels(out)[3].angle_deg == 20
+    _, out = _session(POUR.sem, "step 1 should take 3 seconds", "actually make it 5")
+    assert _durations(out)[0] == 5.0
+
+
+def test_a_bare_value_after_a_change_without_a_number_asks() -> None:
+    r = Refiner(InterpreterAdapter(), CAT)
+    first = r.refine(STUDY.sem, "make step 3 touch the tray")
+    assert r.refine(first.tree, "make it 4").kind is OutcomeKind.QUESTION
+
+
+def test_that_was_wrong_revert_it() -> None:
+    _, out = _session(STUDY.sem, "move step 4 over the center", "that was wrong, revert it")
+    assert _labels(out) == _labels(STUDY.sem)

@@ -439,7 +439,7 @@ def resolve_focus(normal: str, focus: Focus | None, n_steps: int) -> FocusReadin
 # ----------------------------------------------------------------------------- the last change, again or undone
 
 _FILL = r"(?:(?:ok|okay|now|and|also|then|please|actually|oh|oops|no|wait|yes|yeah|so|um|uh|great|good|nice|" \
-        r"thanks|cool|hmm|sorry|,)\s+)*"
+        r"thanks|cool|hmm|sorry|,|(?:that|this|it) (?:was|is) (?:wrong|not right|not what i wanted|a mistake|bad))\s+)*"
 _TGT = (r"(?:step (?P<n>\d+)|steps (?P<many>\d+(?: (?:,|and|to) \d+)+)|"
         r"(?P<next>the next (?:1|step|pose)|the (?:1|step|pose) after (?:it|that|this))|"
         r"(?P<prev>the previous (?:1|step|pose)|the (?:1|step|pose) before (?:it|that|this)))")
@@ -470,6 +470,13 @@ _REVISED = re.compile(rf"^{_FILL}not (?P<wrong>(?:\w+ ){{0,3}}?\w+)\s*,?\s*(?:i 
                       rf"but|it should be|make it|i want(?: it)?)\s+(?P<right>(?:\w+ ){{0,5}}?\w+)(?: instead)?\s*$")
 """'not faster, I meant slower': the last change was the wrong one; it is undone and the words
 after the repair marker are read on the steps it touched."""
+
+
+_VALUE_REVISION = re.compile(rf"^{_FILL}(?:(?:make|set|change|turn|put) (?:it|that|that 1|this 1) (?:to |at )?|"
+                             rf"(?:it|that) should (?:be|have been) |rather |i meant |i mean |instead )+"
+                             rf"(-?\d+(?:\.\d+)?)(?: instead| then| please)?\s*$")
+"""'actually make it 60' after 'rotate step 2 to 30 degrees': a bare value revises the last change,
+in the component that change set (its unit is that component's)."""
 
 
 @dataclass(frozen=True)
@@ -516,7 +523,8 @@ def read_change(normal: str, focus: Focus | None, tree: BehaviorTree) -> ChangeR
     it touched. None when the request says none of these (or there is no earlier plan to read)."""
     same, corr, back = _first(_SAME, normal), _first(_CORRECTION, normal), _first(_RESTORE, normal)
     revised = _REVISED.search(normal) if not (same or corr or back) else None
-    m = corr or same or back or revised
+    bare = _VALUE_REVISION.search(normal) if not (same or corr or back or revised) else None
+    m = corr or same or back or revised or bare
     if m is None or focus is None or focus.previous is None or not focus.steps:
         return None
     said = m.group(0).strip()
@@ -531,6 +539,8 @@ def read_change(normal: str, focus: Focus | None, tree: BehaviorTree) -> ChangeR
         return ChangeReading(said, question=Question(
             f"'{said}': the last change added steps, it did not change one, so there is no earlier value to "
             "copy or restore; say what the step should be", (), (said,)))
+    if bare is not None:
+        return _revise_value(said, float(bare.group(1)), node, changed, was, old, cur)
     if revised is not None:
         if len(changed) != len(focus.steps):
             return ChangeReading(said, question=Question(
@@ -586,6 +596,21 @@ def read_change(normal: str, focus: Focus | None, tree: BehaviorTree) -> ChangeR
         ops.extend(_apply_delta(node, k, cur[k - 1], delta))
     what = "moved" if corr is not None else "repeated"
     return ChangeReading(said, tuple(ops), (f"the last change {what} to {steps_text(targets)}",))
+
+
+def _revise_value(said: str, value: float, node: int, changed: list[int], was: dict[int, int],
+                  old: tuple[object, ...] | list[object], cur: tuple[object, ...] | list[object]) -> ChangeReading:
+    """The last change again, with ``value`` in the one component it set (an angle or a duration)."""
+    kinds = {k for j in changed for k, _ in _delta(old[was[j] - 1], cur[j - 1])}
+    if kinds == {"rotation"}:
+        ops: list[EditOp] = [SetLabel(node=node, steps=changed, angle_deg=round(value))]
+        return ChangeReading(said, tuple(ops), (f"the last change revised: {round(value)}°",))
+    if kinds == {"duration"} and value > 0:
+        ops = [SetDuration(node=node, steps=changed, duration_s=value)]
+        return ChangeReading(said, tuple(ops), (f"the last change revised: {value:g} s",))
+    return ChangeReading(said, question=Question(
+        f"'{said}': {value:g} of what? the last change set {', '.join(sorted(kinds)) or 'nothing a number says'}; "
+        "say the unit (degrees or seconds)", (), (said,)))
 
 
 def _delta(a: object, b: object) -> tuple[tuple[str, object], ...]:
