@@ -234,7 +234,9 @@ def _negated_universal(c: Clause, s: PlanState) -> Clause:
     if said == "below":  # "nothing should go below the tray": the steps below get the task's relation
         wish_below: Vertical = "touching" if cleaning.FAMILY.applies(s.labels, s.lex) else "above"
         if not any(l.vertical == "below" for l in s.labels):
-            raise UnresolvedError("no step goes below the surface now; nothing to change")
+            s.descriptions.append(f"no step goes below the {s.traj.reference} now; nothing to change")
+            return replace(c, vertical=None, old_vertical=None, steps=(), position=None, ips=(),
+                           actions=frozenset(), rest="")
         return replace(c, vertical=wish_below, old_vertical=None, steps=(StepRef("where", vertical="below"),),
                        position=None, actions=frozenset(c.actions - {"insert", "replace"}))
     wish = _OPPOSITE.get(said)
