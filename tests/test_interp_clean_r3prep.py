@@ -497,3 +497,13 @@ def test_a_bare_value_after_a_change_without_a_number_asks() -> None:
 def test_that_was_wrong_revert_it() -> None:
     _, out = _session(STUDY.sem, "move step 4 over the center", "that was wrong, revert it")
     assert _labels(out) == _labels(STUDY.sem)
+
+
+@pytest.mark.parametrize("request_", [
+    "leave step 4 alone and make steps 3 to 5 touch",
+    "make steps 3 to 5 touch, but keep step 4 as it is",
+])
+def test_a_kept_step_is_spared_from_a_range(request_: str) -> None:
+    a = _labels(STUDY.sem)
+    out = _labels(_apply(STUDY.sem, request_))
+    assert out[3] == a[3] and out[2].vertical == "touching" and out[4].vertical == "touching"

@@ -149,6 +149,22 @@ _KEEP = re.compile(r"^(?:please |just |but )*(?:(?:do not|never) (?:touch|change
 """A clause that asks for no change ("leave step 2 as it is", "keep the stiffness where it is")."""
 
 
+def _spare(text: str, spared: set[int]) -> str:
+    """A range said next to "leave step 4 alone" ("make steps 3 to 5 touch") without the step kept:
+    its steps listed one by one ("steps 3 and 5")."""
+    if not spared:
+        return text
+
+    def listed(m: re.Match[str]) -> str:
+        a, b = int(m.group(1)), int(m.group(2))
+        left = [k for k in range(min(a, b), max(a, b) + 1) if k not in spared]
+        if len(left) == max(a, b) - min(a, b) + 1 or not left:
+            return m.group(0)
+        return f"step {left[0]}" if len(left) == 1 else "steps " + " , ".join(map(str, left[:-1])) + f" and {left[-1]}"
+
+    return re.sub(r"\bsteps (\d+) (?:to|through|-) (\d+)\b", listed, text)
+
+
 def _judges_only(toks: list[_Tok]) -> bool:
     """A side of a contrast that only judges the plan ("step 2 is fine", "the rest is ok") or asks
     to keep part of it as it is ("leave step 2 as it is")."""
@@ -301,6 +317,8 @@ def clauses_of(normal: str, points: list[str] | None = None,
                         rest = complement([clause[:found.start()]])  # "step 3 faster and the other steps too"
                 if rest is not None:
                     clause = _REST.sub(rest, clause)
+                spared = {int(n) for j in said if _KEEP.search(j.strip(" ,")) for n in re.findall(r"\bstep (\d+)\b", j)}
+                clause = _spare(clause, spared)
                 said.append(clause)
                 merged = _arrival(clause, out[-1]) if out and points and any(p in out[-1] for p in points) else None
                 if merged is not None:
