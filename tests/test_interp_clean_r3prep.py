@@ -57,6 +57,8 @@ def _session(start: BehaviorTree, *requests: str) -> tuple[BehaviorTree, Behavio
     ("step 2 has to be done last", 2, True),
     ("bring step 5 to the front", 5, False),
     ("step 4 should go first", 4, False),
+    ("uh could you um move the third step to the end", 3, True),
+    ("so like step five should uh go first", 5, False),
 ])
 def test_a_step_moved_to_the_end_or_the_start(request_: str, step: int, to_end: bool) -> None:
     a = _labels(STUDY.sem)

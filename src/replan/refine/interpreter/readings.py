@@ -123,16 +123,22 @@ _COME = re.compile(rf"\bstep (\d+) (?:should|must|has to|needs to|will|can|could
                    rf"(?:the )?(?:very )?(?:({_END_WORD})|({_BEGIN_WORD}))\b")
 
 
+def _defill(text: str) -> str:
+    """The clause without speech fillers ("move the um second step", "should like go first")."""
+    return re.sub(r"\s+", " ", re.sub(r"\b(?:um|uh|er|erm|hmm|like|kind of|sort of|you know)\b", " ", text)).strip()
+
+
 def _reorder(c: Clause, s: PlanState) -> Clause:
     """'move step 2 to the end', 'step 3 should come last', 'make step 5 the first one': one
     existing step moved to the end or the start of the trajectory (a reordering, no new step);
     "to the end" here is the goal of the move, not the end of a range "step 2 to the end"."""
-    m = _MOVE_TO.search(c.text) or _COME.search(c.text)
+    said = _defill(c.text)
+    m = _MOVE_TO.search(said) or _COME.search(said)
     if m is None or c.targets:
         return c
     step = int(m.group(1))
     kind: Literal["end", "begin"] = "end" if m.group(2) else "begin"
-    return replace(c, steps=(StepRef("index", step),), position=Position(kind, 0),
+    return replace(c, text=said, steps=(StepRef("index", step),), position=Position(kind, 0),
                    actions=(c.actions - {"insert", "replace"}) | {"move"})
 
 
