@@ -509,3 +509,11 @@ def test_a_kept_step_is_spared_from_a_range(request_: str) -> None:
     a = _labels(STUDY.sem)
     out = _labels(_apply(STUDY.sem, request_))
     assert out[3] == a[3] and out[2].vertical == "touching" and out[4].vertical == "touching"
+
+
+def test_an_ordinal_count_without_a_noun_names_steps() -> None:
+    start = _durations(STUDY.sem)
+    out = _durations(_apply(STUDY.sem, "the final two should go faster"))
+    assert out[:3] == start[:3] and out[3] < start[3] and out[4] < start[4]
+    out_l = _labels(_apply(STUDY.sem, "the last but one step should touch"))
+    assert [l.vertical for l in out_l] == ["above", "above", "above", "touching", "above"]

@@ -198,6 +198,10 @@ def resolve_normal(normal: str, labels: list[SemanticLabel], points: list[str],
         return f"step {k}"
 
     out = _ordinal_pair(_exceptive(_step_list(normal), n), n)
+    out = re.sub(r"\bthe (first|last|final) ([2-9])\b(?! (?:steps|ones|1s|poses|moves|movements|points|positions|s|sec|"
+                 r"secs|seconds?|deg|degrees|times|of)\b)", lambda m: f"the {m.group(1)} {m.group(2)} steps", out)
+    if n >= 2:  # "the last but one step": the one before the last
+        out = re.sub(r"\bthe (?:last|final) but (?:1|one)(?: (?:step|1|pose|move))?\b", f"step {n - 1}", out)
     out = _ellipsis_point(out, lexicon)
     out = _described_step(out, labels, lexicon, found)
     out = _on_the_way(out, labels, lexicon, found)
