@@ -517,3 +517,8 @@ def test_an_ordinal_count_without_a_noun_names_steps() -> None:
     assert out[:3] == start[:3] and out[3] < start[3] and out[4] < start[4]
     out_l = _labels(_apply(STUDY.sem, "the last but one step should touch"))
     assert [l.vertical for l in out_l] == ["above", "above", "above", "touching", "above"]
+
+
+def test_except_the_last_one_after_every_step() -> None:
+    out = _labels(_apply(STUDY.sem, "have every step touch the tray except the last one"))
+    assert [l.vertical for l in out] == ["touching"] * 4 + ["above"]

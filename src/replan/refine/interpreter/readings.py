@@ -72,7 +72,7 @@ def adjust(c: Clause, s: PlanState) -> Clause:
     c = _until(c)
     c = _whole_copy(c, s)
     c = _described_state(c)
-    c = _except_after_all(c)
+    c = _except_after_all(c, s)
     c = _wrong_order(c, s)
     c = _retreat(c, s)
     c = _one_of_them(c, s)
@@ -473,17 +473,19 @@ def _described_state(c: Clause) -> Clause:
     return replace(c, vertical=said[0], old_vertical=c.vertical, actions=frozenset(actions))
 
 
-_EXCEPT = re.compile(r"\b(?:except(?: for)?|apart from|other than|besides|but not|save for) (?:the )?step (\d+)\b")
+_EXCEPT = re.compile(r"\b(?:except(?: for)?|apart from|other than|besides|but not|save for) (?:the )?(?:step (\d+)\b|"
+                     r"(first|last|final)(?: (?:step|1|pose|move))?\b)")
 
 
-def _except_after_all(c: Clause) -> Clause:
-    """'keep all steps on the tray except step 1': an exceptive phrase anywhere in a clause over all
-    steps leaves that step out (it is no second step to edit)."""
+def _except_after_all(c: Clause, s: PlanState) -> Clause:
+    """'keep all steps on the tray except step 1', 'every step over the glass except the last one':
+    an exceptive phrase anywhere in a clause over all steps leaves that step out (it is no second
+    step to edit)."""
     m = _EXCEPT.search(c.text)
     if m is None or not any(r.kind == "all" for r in c.steps):
         return c
-    k = int(m.group(1))
-    rest = tuple(r for r in c.steps if r.kind != "all" and not (r.kind == "index" and r.start == k))
+    k = int(m.group(1)) if m.group(1) else (1 if m.group(2) == "first" else s.n)
+    rest = tuple(r for r in c.steps if r.kind not in ("all", "last") and not (r.kind == "index" and r.start == k))
     return replace(c, steps=(StepRef("except", k), *rest))
 
 
