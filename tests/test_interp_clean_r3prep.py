@@ -522,3 +522,20 @@ def test_an_ordinal_count_without_a_noun_names_steps() -> None:
 def test_except_the_last_one_after_every_step() -> None:
     out = _labels(_apply(STUDY.sem, "have every step touch the tray except the last one"))
     assert [l.vertical for l in out] == ["touching"] * 4 + ["above"]
+
+
+@pytest.mark.parametrize(("request_", "step", "to"), [
+    ("move step 4 one step earlier", 4, 3),
+    ("shift step 2 two places later", 2, 4),
+    ("step 5 should come one earlier", 5, 4),
+])
+def test_a_step_moved_by_a_count(request_: str, step: int, to: int) -> None:
+    a = _labels(STUDY.sem)
+    rest = [x for k, x in enumerate(a, start=1) if k != step]
+    expected = [*rest[:to - 1], a[step - 1], *rest[to - 1:]]
+    assert _labels(_apply(STUDY.sem, request_)) == expected
+
+
+def test_a_step_moved_past_the_end_asks() -> None:
+    r = InterpreterBackend().refine(STUDY.sem, "move step 5 one step later", CAT)
+    assert r.question is not None and r.tree == STUDY.sem

@@ -85,7 +85,7 @@ class ExplicitEdits:
         m = re.search(r"\b(?:move|put|place|shift|bring|do|execute|perform|make) (?:the )?step (\d+)\b", c.text)
         m2 = re.search(r"\bstep (\d+) (?:should |must |has to |will |needs to |to )?(?:come|go|happen|be done|be "
                        r"executed|be performed|be|move) (?:right |just )?(?:after|before|first|last|at the end|at "
-                       r"the beginning)", c.text)
+                       r"the beginning|(?:\d+ )?(?:steps? |places? |positions? )?(?:earlier|later|sooner))", c.text)
         m3 = re.search(r"\b(?:move|shift|bring|put)\b", c.text) if c.steps and c.steps[0].kind == "last" else None
         if not (m or m2 or m3) or c.targets or c.position is None or len(steps) != 1:
             return None

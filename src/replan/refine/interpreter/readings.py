@@ -123,6 +123,11 @@ _COME = re.compile(rf"\bstep (\d+) (?:should|must|has to|needs to|will|can|could
                    rf"(?:the )?(?:very )?(?:({_END_WORD})|({_BEGIN_WORD}))\b")
 
 
+_SHIFT = re.compile(rf"\b(?:{_MOVE_VERB} (?:the )?step (\d+)|step (\d+) (?:should|must|has to|needs to|can) "
+                    r"(?:come|go|be|move)) (?:(\d+) )?(?:steps? |places? |positions? |spots? )?"
+                    r"(earlier|sooner|later)\b")
+
+
 def _defill(text: str) -> str:
     """The clause without speech fillers ("move the um second step", "should like go first")."""
     return re.sub(r"\s+", " ", re.sub(r"\b(?:um|uh|er|erm|hmm|like|kind of|sort of|you know)\b", " ", text)).strip()
@@ -133,6 +138,16 @@ def _reorder(c: Clause, s: PlanState) -> Clause:
     existing step moved to the end or the start of the trajectory (a reordering, no new step);
     "to the end" here is the goal of the move, not the end of a range "step 2 to the end"."""
     said = _defill(c.text)
+    shift = _SHIFT.search(said)
+    if shift is not None and not c.targets:  # "move step 4 one step earlier"
+        step, k = int(shift.group(1) or shift.group(2)), int(shift.group(3) or 1)
+        to = step - k if shift.group(4) in ("earlier", "sooner") else step + k
+        if not 1 <= to <= s.n:
+            raise UnresolvedError(f"step {step} cannot move {k} {'earlier' if to < step else 'later'}: the plan has "
+                                  f"steps 1..{s.n}")
+        where = Position("before", to) if to < step else Position("after", to)  # to the place of step ``to``
+        return replace(c, text=said, steps=(StepRef("index", step),), position=where,
+                       actions=(c.actions - {"insert", "replace"}) | {"move"})
     m = _MOVE_TO.search(said) or _COME.search(said)
     if m is None or c.targets:
         return c
