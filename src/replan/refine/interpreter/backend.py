@@ -29,7 +29,7 @@ from replan.semantic import validate_tree
 
 from ..backend import Focus, Question, Refusal
 from ..edits import EditOp, Insert, ReplaceRange
-from . import canonical, cleaning, conditions, explicit, placing, pouring, references, spelling
+from . import canonical, changes, cleaning, conditions, explicit, placing, pouring, references, spelling
 from .coverage import Coverage, coverage
 from .families import Route, TaskFamily, family_of, route
 from .grammar import parse_clause
@@ -130,7 +130,7 @@ class InterpreterBackend:
             state.node, which = focus.trajectory, ()  # "make it slower": the trajectory the last change touched
         on_focus = focus if focus is not None and (len(sem.trajectories()) == 1 or focus.trajectory == state.node) \
             else None
-        again = references.read_change(normal, on_focus, state.tree)
+        again = changes.read_change(normal, on_focus, state.tree)
         if again is not None:  # "do the same for the next step", "put it back how it was"
             if again.question is not None:
                 return Interpretation((), sem, (), (), (), question=again.question)
