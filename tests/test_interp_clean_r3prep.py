@@ -539,3 +539,9 @@ def test_a_step_moved_by_a_count(request_: str, step: int, to: int) -> None:
 def test_a_step_moved_past_the_end_asks() -> None:
     r = InterpreterBackend().refine(STUDY.sem, "move step 5 one step later", CAT)
     assert r.question is not None and r.tree == STUDY.sem
+
+
+def test_bringing_it_back_over_a_point_moves_the_return() -> None:
+    a = _labels(POUR.sem)  # step 4 returns to the start pose
+    out = _labels(_apply(POUR.sem, "once it has poured, bring it back over the center instead"))
+    assert len(out) == len(a) and out[3].ip == "center" and out[:3] == a[:3]

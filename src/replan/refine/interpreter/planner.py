@@ -130,6 +130,12 @@ class ClausePlanner(ExplicitEdits):
         if c.has("tilt_back") and not c.targets and not c.steps and pouring.is_pouring(labels):
             self._back_to_start(c)
             return
+        back = references.return_step(labels) if c.has("tilt_back") and len(c.targets) == 1 and not c.steps \
+            and c.position is None and pouring.is_pouring(labels) else None
+        if back is not None and c.targets[0].ip and c.targets[0].ip != labels[back - 1].ip:
+            s.apply(SetLabel(node=s.node, steps=[back], ip=c.targets[0].ip))  # "bring it back over the center":
+            s.cursor = back  # the return goes there (no second return)
+            return
         if c.position is not None and c.position.kind == "at" and not re.search(ADD_VERB, c.text):
             c = replace(c, steps=(*c.steps, StepRef("index", c.position.step)), position=None)  # "at step 2"
         if c.same_as is not None and c.steps:
