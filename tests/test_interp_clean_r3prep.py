@@ -545,3 +545,14 @@ def test_bringing_it_back_over_a_point_moves_the_return() -> None:
     a = _labels(POUR.sem)  # step 4 returns to the start pose
     out = _labels(_apply(POUR.sem, "once it has poured, bring it back over the center instead"))
     assert len(out) == len(a) and out[3].ip == "center" and out[:3] == a[:3]
+
+
+def test_a_step_under_not_is_left_out() -> None:
+    a = _labels(STUDY.sem)
+    out = _labels(_apply(STUDY.sem, "not step 2, step 3 should touch"))
+    assert out[1] == a[1] and out[2].vertical == "touching"
+
+
+def test_a_step_and_the_next_one() -> None:
+    out = _labels(_apply(STUDY.sem, "step 3 and the next one should touch the tray"))
+    assert [l.vertical for l in out] == ["above", "above", "touching", "touching", "above"]

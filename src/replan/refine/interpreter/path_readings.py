@@ -33,6 +33,7 @@ from .state import PlanState, UnresolvedError
 def adjust(c: Clause, s: PlanState) -> Clause:
     """``c`` with the rules of this module applied, in order (for the plan being edited in ``s``)."""
     c = _negated_actions(c)
+    c = _not_that_step(c)
     c = _reorder(c, s)
     c = _approach_point(c, s)
     c = _after_the_last(c, s)
@@ -52,6 +53,22 @@ def adjust(c: Clause, s: PlanState) -> Clause:
     c = _region_complaint(c, s)
     c = _no_rotation_anywhere(c)
     return c
+
+
+_NOT_STEP = re.compile(r"^(?:no |but |and )?not (?:the )?step (\d+)\s*(?:,|and|but|rather|instead)\b")
+
+
+def _not_that_step(c: Clause) -> Clause:
+    """'not step 3, step 4 should touch': the step said under 'not' is the one rejected, the wish
+    is for the other step only."""
+    m = _NOT_STEP.search(c.text)
+    if m is None:
+        return c
+    k = int(m.group(1))
+    steps = tuple(r for r in c.steps if not (r.kind == "index" and r.start == k))
+    if not steps:
+        return c
+    return replace(c, steps=steps)
 
 
 _MOVE_VERB = r"(?:move|put|shift|bring|place|send|push|take|make|do|run|execute|perform|copy|duplicate|clone)"

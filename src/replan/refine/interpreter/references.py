@@ -196,6 +196,14 @@ def resolve_normal(normal: str, labels: list[SemanticLabel], points: list[str],
     out = _ordinal_pair(_exceptive(_step_list(normal), n), n)
     out = re.sub(r"\bthe (first|last|final) ([2-9])\b(?! (?:steps|ones|1s|poses|moves|movements|points|positions|s|sec|"
                  r"secs|seconds?|deg|degrees|times|of)\b)", lambda m: f"the {m.group(1)} {m.group(2)} steps", out)
+    def and_next(m: re.Match[str]) -> str:  # "step 2 and the next one": its neighbour in the same request
+        k = int(m.group(1))
+        j = k + 1 if m.group(2) else k - 1
+        return f"steps {min(k, j)} and {max(k, j)}" if 1 <= j <= n else m.group(0)
+
+    out = re.sub(r"\bstep (\d+) and (?:also )?(?:(the next (?:1|step|pose)|the (?:1|step|pose) (?:right |just )?"
+                 r"after (?:it|that))|the previous (?:1|step|pose)|the (?:1|step|pose) (?:right |just )?before "
+                 r"(?:it|that))\b", and_next, out)
     if n >= 2:  # "the last but one step": the one before the last
         out = re.sub(r"\bthe (?:last|final) but (?:1|one)(?: (?:step|1|pose|move))?\b", f"step {n - 1}", out)
     out = _ellipsis_point(out, lexicon)
