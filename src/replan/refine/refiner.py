@@ -73,7 +73,7 @@ def touched(before: BehaviorTree, after: BehaviorTree) -> Focus | None:
         ops = SequenceMatcher(None, list(a.waypoints), list(b.waypoints), autojunk=False).get_opcodes()
         steps = tuple(j + 1 for tag, _, _, j1, j2 in ops if tag in ("replace", "insert") for j in range(j1, j2))
         if steps:
-            found.append(Focus(k, steps))
+            found.append(Focus(k, steps, before))
     return found[0] if len(found) == 1 else None
 
 
@@ -177,7 +177,8 @@ class Refiner:
         outcome = self._refine(sem, request, history)
         if outcome.success:
             base = outcome.undone if outcome.undone is not None else outcome.previous
-            self.remember(outcome.tree, touched(base, outcome.tree))
+            focus = touched(base, outcome.tree)
+            self.remember(outcome.tree, replace(focus, request=request) if focus is not None else None)
             undo_only = outcome.undone is not None and not outcome.applied
             self._last = None if undo_only else LastChange(base, outcome.tree, outcome.applied or request)
         return outcome

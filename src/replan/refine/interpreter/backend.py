@@ -30,7 +30,19 @@ from replan.semantic import validate_tree
 from ..backend import Focus, Question, Refusal, Revision
 from ..check import Predictor
 from ..edits import EditOp, Insert, ReplaceRange
-from . import amounts, canonical, cleaning, conditions, explicit, phases, placing, pouring, references, spelling
+from . import (
+    amounts,
+    canonical,
+    changes,
+    cleaning,
+    conditions,
+    explicit,
+    phases,
+    placing,
+    pouring,
+    references,
+    spelling,
+)
 from .coverage import Coverage, coverage
 from .families import Route, TaskFamily, family_of, route
 from .grammar import StepRef, parse_clause
@@ -284,6 +296,15 @@ class InterpreterBackend:
             state.node, which = focus.trajectory, ()  # "make it slower": the trajectory the last change touched
         on_focus = focus if focus is not None and (len(sem.trajectories()) == 1 or focus.trajectory == state.node) \
             else None
+        again = changes.read_change(normal, on_focus, state.tree)
+        if again is not None:  # "do the same for the next step", "put it back how it was"
+            if again.question is not None:
+                return Interpretation((), sem, (), (), (), question=again.question)
+            state.apply(*again.ops)
+            state.descriptions.extend(again.descriptions)
+            if again.then is None:
+                return self._result(sem, state, catalog)
+            normal = again.then  # "not faster, I meant slower": the revision, read on the restored steps
         focused = references.resolve_focus(normal, on_focus, state.n)
         if focused.question is not None:
             return Interpretation((), sem, (), (), (), question=focused.question)
@@ -340,7 +361,7 @@ class InterpreterBackend:
         ambiguous: list[tuple[str, tuple[str, ...]]] = []
         points = [normalize(ip) for ip in state.lex.ips]
         n0 = state.n
-        normal, relative = references.resolve_normal(normal, state.labels, points, objects)
+        normal, relative = references.resolve_normal(normal, state.labels, points, objects, state.lex)
         state.descriptions.extend(r.describe() for r in relative)
         normal, phased = phases.resolve(normal, state.labels, normalize(state.traj.reference))  # "the way back"
         state.descriptions.extend(r.describe() for r in phased)

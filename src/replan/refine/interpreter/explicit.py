@@ -16,6 +16,7 @@ from .grammar import Angle, Clause, IPRef
 from .state import PlanState, UnresolvedError
 
 ADD_VERB = r"\b(?:add|adding|insert|inserting|include|append)\b"
+_DUPLICATE = re.compile(r"\b(?:duplicate|duplicated|duplicating|copy|copied|clone|cloned|a copy of|double up)\b")
 
 
 class ExplicitEdits:
@@ -46,6 +47,8 @@ class ExplicitEdits:
             lo, hi = min(steps), max(steps)
             block = [l.to_text() for l in s.labels[lo - 1:hi]][::-1]
             return s.apply(ReplaceRange(node=s.node, start=lo, end=hi, labels=block))
+        if steps and _DUPLICATE.search(c.text) and not c.targets:
+            return self._duplicate(steps, s.position(c.position) if c.position else None)
         moved = self._move(c, steps)
         if moved is not None:
             return moved
@@ -63,12 +66,26 @@ class ExplicitEdits:
             return self._repeat(c, steps)  # "again" next to a point ("go to X again") is no repetition
         return False
 
+    def _duplicate(self, steps: list[int], at: int | None = None) -> bool:
+        """'duplicate step 4', 'copy steps 2 to 3': a copy of the steps (labels and durations), in
+        their order, right after the last of them, or at the position said ("copy step 3 to the
+        end": index ``at``)."""
+        s = self.s
+        chosen = sorted(steps)
+        at = chosen[-1] + 1 if at is None else at
+        labels = [s.labels[i - 1].to_text() for i in chosen]
+        durations = [s.traj.waypoints[i - 1].duration_s for i in chosen]
+        if s.apply(Insert(node=s.node, position=at, labels=labels, durations_s=durations)):
+            s.cursor = at + len(labels) - 1
+            return True
+        return False
+
     def _move(self, c: Clause, steps: list[int]) -> bool | None:
         s = self.s
         m = re.search(r"\b(?:move|put|place|shift|bring|do|execute|perform|make) (?:the )?step (\d+)\b", c.text)
         m2 = re.search(r"\bstep (\d+) (?:should |must |has to |will |needs to |to )?(?:come|go|happen|be done|be "
                        r"executed|be performed|be|move) (?:right |just )?(?:after|before|first|last|at the end|at "
-                       r"the beginning)", c.text)
+                       r"the beginning|(?:\d+ )?(?:steps? |places? |positions? )?(?:earlier|later|sooner))", c.text)
         m3 = re.search(r"(?<!the )(?<!last )(?<!final )(?<!first )(?<!that )(?<!this )\b(?:move|shift|bring|put)\b",
                        c.text) if c.steps and c.steps[0].kind == "last" else None  # "the last move": a noun
         if not (m or m2 or m3) or c.targets or c.position is None or len(steps) != 1:
@@ -88,7 +105,11 @@ class ExplicitEdits:
             to = pos.step
         else:
             return None
-        return s.apply(Move(node=s.node, step=step, to=max(1, min(to, s.n))))
+        to = max(1, min(to, s.n))
+        if s.apply(Move(node=s.node, step=step, to=to)):
+            s.cursor = to  # "move step 3 to the end and make it touch": "it" is the moved step
+            return True
+        return False
 
     def _repeat(self, c: Clause, steps: list[int]) -> bool:
         s = self.s

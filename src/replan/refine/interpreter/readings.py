@@ -35,7 +35,7 @@ from typing import Literal
 from replan.bt import STIFFNESS_LEVELS, STIFFNESS_WORDS
 from replan.bt.payload import Vertical
 
-from . import cleaning, pouring, words
+from . import cleaning, path_readings, pouring, words
 from .explicit import ADD_VERB
 from .grammar import Angle, Clause, StepRef
 from .state import PlanState, UnresolvedError
@@ -63,6 +63,7 @@ def adjust(c: Clause, s: PlanState) -> Clause:
     if m is not None and not (c.steps or c.targets or c.scale or c.vertical or c.angle or c.stiffness
                               or c.stiffness_delta or c.duration_s or c.delta_s):
         raise UnresolvedError(f"'{m.group(0)}' says what to change but not how")  # the task named, not wished
+    c = path_readings.adjust(c, s)  # path edits, negation scope, complaints (path_readings.py)
     c = _increment(c)
     c = _equative(c)
     c = _manner_negation(c)
@@ -377,15 +378,26 @@ def _fault(c: Clause, s: PlanState) -> Clause:
     """'it goes under the tray at the end': a description of the plan going below the surface is a
     complaint about a collision; the steps concerned (where it says, else the ones below) get the
     task's relation instead (touching on a surface that is wiped, else above)."""
-    if _FAULT.search(c.text) is None or c.vertical != "below":
-        return c
+    m = _FAULT.search(c.text)
+    through = m is not None and re.search(r"\b(?:into|through)\b", m.group(0)) is not None
+    locative = any(re.search(rf"\b(?:over|above|at|on) (?:the )?{re.escape(r.text)}\b", c.text) for r in c.targets)
+    if m is None or not (c.vertical == "below" or (through and (c.vertical is None or locative))):
+        return c  # "over the center" after "dips into the tray": where, not a wish to hover
     wish: Vertical = "touching" if cleaning.FAMILY.applies(s.labels, s.lex) else "above"
     steps = c.steps
+    ips = c.ips
     if not steps and c.position is not None and c.position.kind == "end":
         steps = (StepRef("last", 1),)
+    at = [r for r in c.targets if re.search(rf"\b(?:at|over|above|on|by|near) (?:the )?{re.escape(r.text)}\b",
+                                            c.text)]
+    if not steps and at:  # "it goes through the tray at the center": the step there, not a new one
+        hits = [i for r in at for i in s.ip_steps(r.ip or "")]
+        low = [i for i in hits if s.labels[i - 1].vertical == "below"] or hits
+        if low:
+            steps, ips = tuple(StepRef("current", i) for i in low), tuple(r for r in c.ips if r not in at)
     if not steps:
         steps = (StepRef("where", vertical="below"),)
-    return replace(c, vertical=wish, steps=steps, position=None, actions=c.actions - {"insert"})
+    return replace(c, vertical=wish, steps=steps, ips=ips, position=None, actions=c.actions - {"insert"})
 
 
 def _universal_places(c: Clause) -> Clause:
@@ -399,6 +411,7 @@ def _universal_places(c: Clause) -> Clause:
 
 
 _NEGATION_BEFORE = re.compile(r"\b(?:not|never|no longer)\b(?: \w+){0,4} $")
+_NOT_WANTED = re.compile(r"\b(?:do not|does not|did not|never) (?:want|like|need)\b(?: \w+){0,5} $")
 
 
 def _negated_places(c: Clause) -> Clause:
@@ -409,12 +422,19 @@ def _negated_places(c: Clause) -> Clause:
     for r in c.ips:
         m = re.search(rf"\b{re.escape(r.text)}\b", c.text) if r.role == "target" else None
         before = re.split(r",|\bbut\b|\binstead\b", c.text[:m.start()])[-1] if m else ""
-        if m is not None and _NEGATION_BEFORE.search(before):
+        if m is not None and (_NEGATION_BEFORE.search(before) or _NOT_WANTED.search(before)):
             refs.append(replace(r, role="old"))
             changed = True
         else:
             refs.append(r)
-    if not changed or not any(r.role == "target" for r in refs):
+    if not changed:
+        return c
+    if not any(r.role == "target" for r in refs):
+        unwanted = [r for r in c.ips if r.role == "target" and (m := re.search(
+            rf"\b{re.escape(r.text)}\b", c.text)) is not None and _NOT_WANTED.search(c.text[:m.start()])]
+        if unwanted and "delete" not in c.actions:  # "I do not want step 3 at the center": never the center
+            raise UnresolvedError(f"'{c.text}': the {unwanted[0].ip} is not wanted there, but what instead? say "
+                                  "the point it should go to, or delete the step")
         return c
     return replace(c, ips=tuple(refs))
 

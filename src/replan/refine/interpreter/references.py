@@ -29,11 +29,13 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
+from itertools import pairwise
 
 from replan.bt import SemanticLabel
 
 from ..backend import Focus, Question
 from . import pouring
+from .lexicon import IPMention, Lexicon
 from .text import normalize
 
 _ORDINAL = {"first": 1, "1st": 1, "second": 2, "2nd": 2, "third": 3, "3rd": 3, "fourth": 4, "4th": 4,
@@ -47,8 +49,9 @@ _DESCRIPTION = re.compile(rf"(?:\b{_DET} |^)({_RANK}) {_TILT_NOUN}(?: (?:steps?|
 _ELLIPSIS = re.compile(rf"(?:\b{_DET} |(?<=, )|(?<=\band ))({_RANK})(?: (?:one|1))?\b(?! (?:step|pose|time)s?\b)")
 _PLURAL = re.compile(r"\b(?:the|all the|all|those|these) (?:tilting|tilted|pouring|inclined) (?:steps|poses|moves|"
                      r"movements|ones|positions)\b")
-_RETURN = re.compile(rf"\b{_DET} (?:return|way back|tilt back|tilting back|move back|movement back|trip back|"
-                     r"going back|coming back)(?: (?:step|move|movement|motion|pose|part))?\b")
+_RETURN = re.compile(rf"\b{_DET} (?:(?:last|final) )?(?:return|way back|tilt back|tilting back|move back|movement "
+                     r"back|trip back|going back|coming back|step back|motion back)(?: (?:step|move|movement|motion|"
+                     r"pose|part))?(?: (?:to (?:the )?(?:start|beginning|starting (?:point|pose)|rest)|home))?\b")
 
 
 @dataclass(frozen=True)
@@ -98,6 +101,28 @@ def steps_text(steps: list[int]) -> str:
     return "steps " + " and ".join(str(s) for s in steps)
 
 
+_COUNT = {"2": 2, "two": 2, "3": 3, "three": 3, "4": 4, "four": 4}
+_MIDDLE = re.compile(r"\bthe (?:middle|central|centre|center|inner) (?:(2|two|3|three|4|four) )?"
+                     r"(steps?|ones?|poses?|moves?|movements?)\b")
+
+
+def _middle(text: str, n: int, found: list[Resolved]) -> str:
+    """'the middle two steps', 'the middle step': the central steps of the trajectory (k of n with
+    as many before as after them); a middle that does not exist (one middle step of an even
+    number) is left as said, and the coverage asks."""
+    def sub(m: re.Match[str]) -> str:
+        plural = m.group(2).endswith("s")
+        k = _COUNT[m.group(1)] if m.group(1) else (1 if not plural else 0)
+        if k == 0 or k >= n or (n - k) % 2:
+            return m.group(0)
+        first = (n - k) // 2 + 1
+        steps = list(range(first, first + k))
+        found.append(Resolved(m.group(0), tuple(steps)))
+        return steps_text(steps)
+
+    return _MIDDLE.sub(sub, text)
+
+
 def resolve(text: str, labels: list[SemanticLabel]) -> tuple[str, tuple[Resolved, ...]]:
     """``text`` (lower case) with the step descriptions the plan satisfies replaced by step numbers."""
     found: list[Resolved] = []
@@ -124,6 +149,17 @@ def resolve(text: str, labels: list[SemanticLabel]) -> tuple[str, tuple[Resolved
             return steps_text(tilts)
 
         out = _PLURAL.sub(plural, out)
+        counted = re.compile(rf"\b(?:the|both|both the|both of the|those|these) (?:({'|'.join(_COUNT)}) )?"
+                             rf"(?:tilts|pours|tiltings)\b")
+
+        def counted_plural(m: re.Match[str]) -> str:  # "the two tilts", "both tilts": when there are that many
+            k = _COUNT[m.group(1)] if m.group(1) else (2 if m.group(0).startswith("both") else len(tilts))
+            if k != len(tilts):
+                return m.group(0)
+            return plural(m)
+
+        out = counted.sub(counted_plural, out)
+    out = _middle(out, len(labels), found)
     back = return_step(labels)
     if back is not None:
         def ret(m: re.Match[str]) -> str:
@@ -137,10 +173,13 @@ def resolve(text: str, labels: list[SemanticLabel]) -> tuple[str, tuple[Resolved
 _NEIGHBOUR = r"\bthe (?:step|1|pose|move|movement) (?:right |just |immediately |directly )?(after|before) (?:the )?"
 _APPROACHING = (r"\b(?:(?:when|while|as)(?: it is| you are)? approaching|during the approach)"
                 r"(?: (?:to |of )?{obj})?\b")
+_GETTING_THERE = (r"\b(?P<lead>takes|take|took|taking|forever|ages|long|slow|slowly|time) (?:to get|getting|to reach|"
+                  r"reaching|to go|going|to move|moving|to come|coming) (?:over )?(?:to )?{obj}\b")
+"""The time it takes to get to the background object ("it takes forever to get to the glass"): the approach."""
 
 
 def resolve_normal(normal: str, labels: list[SemanticLabel], points: list[str],
-                   objects: frozenset[str]) -> tuple[str, tuple[Resolved, ...]]:
+                   objects: frozenset[str], lexicon: Lexicon | None = None) -> tuple[str, tuple[Resolved, ...]]:
     """The relative descriptions of a normalised request: "the step after the top right corner"
     (the step after the one that visits it, when exactly one does), "the step right before step 4"
     / "before the last step", "when approaching the glass" (the approach, step 1)."""
@@ -154,7 +193,23 @@ def resolve_normal(normal: str, labels: list[SemanticLabel], points: list[str],
         found.append(Resolved(m.group(0), (k,)))
         return f"step {k}"
 
-    out = re.sub(_NEIGHBOUR + r"(?:tilt of )?step (\d+)\b", lambda m: shifted(m, int(m.group(2))), normal)
+    out = _ordinal_pair(_exceptive(_step_list(normal), n), n)
+    out = re.sub(r"\bthe (first|last|final) ([2-9])\b(?! (?:steps|ones|1s|poses|moves|movements|points|positions|s|sec|"
+                 r"secs|seconds?|deg|degrees|times|of)\b)", lambda m: f"the {m.group(1)} {m.group(2)} steps", out)
+    def and_next(m: re.Match[str]) -> str:  # "step 2 and the next one": its neighbour in the same request
+        k = int(m.group(1))
+        j = k + 1 if m.group(2) else k - 1
+        return f"steps {min(k, j)} and {max(k, j)}" if 1 <= j <= n else m.group(0)
+
+    out = re.sub(r"\bstep (\d+) and (?:also )?(?:(the next (?:1|step|pose)|the (?:1|step|pose) (?:right |just )?"
+                 r"after (?:it|that))|the previous (?:1|step|pose)|the (?:1|step|pose) (?:right |just )?before "
+                 r"(?:it|that))\b", and_next, out)
+    if n >= 2:  # "the last but one step": the one before the last
+        out = re.sub(r"\bthe (?:last|final) but (?:1|one)(?: (?:step|1|pose|move))?\b", f"step {n - 1}", out)
+    out = _ellipsis_point(out, lexicon)
+    out = _described_step(out, labels, lexicon, found)
+    out = _on_the_way(out, labels, lexicon, found)
+    out = re.sub(_NEIGHBOUR + r"(?:tilt of )?step (\d+)\b", lambda m: shifted(m, int(m.group(2))), out)
     out = re.sub(_NEIGHBOUR + r"(?:last|final) (?:step|1|pose)\b", lambda m: shifted(m, n), out)
     for ip in sorted(points, key=len, reverse=True):
         visits = [i for i, l in enumerate(labels, start=1) if normalize(l.ip) == ip]
@@ -168,6 +223,11 @@ def resolve_normal(normal: str, labels: list[SemanticLabel], points: list[str],
             return "at step 1"
 
         out = re.sub(_APPROACHING.format(obj=obj), approach, out)
+        def getting(m: re.Match[str]) -> str:
+            found.append(Resolved(m.group(0)[len(m.group("lead")) + 1:], (1,)))
+            return f"{m.group('lead')} at step 1"
+
+        out = re.sub(_GETTING_THERE.format(obj=obj), getting, out)
 
         def first(m: re.Match[str]) -> str:
             found.append(Resolved(m.group(0), (1,)))
@@ -177,17 +237,165 @@ def resolve_normal(normal: str, labels: list[SemanticLabel], points: list[str],
     return out, tuple(found)
 
 
+_BARE_LIST = re.compile(r"\bsteps (\d+)((?: \d+)+)\b"
+                        r"(?! (?:s|sec|secs|seconds?|deg|degrees|times|mm|cm|m)\b)")
+
+
+def _step_list(normal: str) -> str:
+    """'steps 2 3 4 5' (numbers said one after another, as speech transcribes them): a list of
+    steps, written as one ("steps 2 , 3 , 4 and 5", the normal form of commas); a number followed
+    by a unit is no step."""
+    def listed(m: re.Match[str]) -> str:
+        nums = [m.group(1), *m.group(2).split()]
+        return "steps " + " , ".join(nums[:-1]) + " and " + nums[-1]
+
+    return _BARE_LIST.sub(listed, normal)
+
+
+_UNIVERSAL_BUT = re.compile(
+    r"\b((?:all(?: of)?(?: the)? (?:steps|poses|points|moves|1s|other steps)"
+    r"|every (?:single )?(?:step|pose|point|move|1)|each (?:step|pose|1)|everything|all of them|all)) "
+    r"(?:but|except for|apart from|other than|besides|save for|except) (?:for )?"
+    r"(?:(?:the )?steps? (\d+)|(\d+)\b|the (first|last|final)(?: (?:step|1|pose|move))?)")
+
+
+def _exceptive(normal: str, n: int) -> str:
+    """'every step but step 2', 'all steps but the last one', 'everything apart from step 3': after a
+    universal quantifier over the steps, 'but' is exceptive (the step it names is left out), not a
+    contrast between two clauses; written as 'all steps except step N', which the clause grammar
+    reads."""
+    def sub(m: re.Match[str]) -> str:
+        k = int(m.group(2) or m.group(3) or 0) or (1 if m.group(4) == "first" else n)
+        return f"all steps except step {k}"
+
+    out = _UNIVERSAL_BUT.sub(sub, normal)
+    # "keep everything on the tray except the first step": "everything" is the steps, not the surface
+    return re.sub(r"\beverything\b(?=(?: (?!except|but|apart)\w+){1,6} (?:except(?: for)?|apart from|other than|"
+                  r"besides|save for) (?:the )?steps? \d)", "all steps", out)
+
+
+_ORD = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "last": -1, "final": -1}
+_ORDINAL_PAIR = re.compile(rf"\bthe ({'|'.join(_ORD)}) (?:and|or) (?:the )?({'|'.join(_ORD)}) "
+                           r"(?:steps|ones|1s|poses|moves|points|positions|1|step|pose|move)\b")
+
+
+def _ordinal_pair(normal: str, n: int) -> str:
+    """'the first and last steps', 'the first and the last one': two ordinals sharing one head noun
+    (coordination inside the noun phrase) name two steps."""
+    def sub(m: re.Match[str]) -> str:
+        a, b = (_ORD[g] if _ORD[g] > 0 else n for g in (m.group(1), m.group(2)))
+        if not (1 <= a <= n and 1 <= b <= n) or a == b:
+            return m.group(0)
+        return f"step {a} and step {b}"
+
+    return _ORDINAL_PAIR.sub(sub, normal)
+
+
+_SIDE = ("left", "right", "top", "bottom", "upper", "lower")
+
+
+def _mentions(normal: str, lexicon: Lexicon | None) -> list[IPMention]:
+    if lexicon is None:
+        return []
+    return [m for m in lexicon.find(normal) if isinstance(m, IPMention) and m.ip is not None]
+
+
+def _ellipsis_point(normal: str, lexicon: Lexicon | None) -> str:
+    """Nominal ellipsis of a point's head noun: 'from the left midpoint to the right 1' is the right
+    midpoint; the head is taken from the nearest point said before, and only a point name the
+    reference has is made (else the words stay as said, and the coverage asks)."""
+    if lexicon is None:
+        return normal
+    out = normal
+    for m in reversed(list(re.finditer(rf"\bthe ({'|'.join(_SIDE)}) (?:1|one)\b", normal))):
+        said = [r for r in _mentions(normal[:m.start()], lexicon)]
+        if not said:
+            continue
+        prev = said[-1].ip or ""
+        parts = re.split(r"([ -])", prev)
+        sides = [k for k, w in enumerate(parts) if w in _SIDE]
+        if len(sides) != 1:
+            continue
+        parts[sides[0]] = m.group(1)
+        made = "".join(parts)
+        if made in lexicon.ips and made != prev:
+            out = out[:m.start()] + f"the {normalize(made)}" + out[m.end():]
+    return out
+
+
+def _visits(labels: list[SemanticLabel], ip: str) -> list[int]:
+    return [i for i, l in enumerate(labels, start=1) if l.ip == ip]
+
+
+def _one_visit(labels: list[SemanticLabel], ip: str) -> int | None:
+    """The step that visits ``ip`` when one does (after the approach when the approach is there too)."""
+    hits = _visits(labels, ip)
+    if len(hits) > 1 and labels[0].vertical == "above" and hits[0] == 1:
+        hits = hits[1:]
+    return hits[0] if len(hits) == 1 else None
+
+
+def _described_step(normal: str, labels: list[SemanticLabel], lexicon: Lexicon | None,
+                    found: list[Resolved]) -> str:
+    """'the step at the center', 'the center step': the step that visits that point, when exactly
+    one does; otherwise left as said (the coverage asks which)."""
+    out = normal
+    for r in reversed(_mentions(normal, lexicon)):
+        at = _one_visit(labels, r.ip or "")
+        if at is None:
+            continue
+        before, after = out[:r.start], out[r.end:]
+        lead = re.search(r"\bthe (?:step|1|pose|move) (?:at|over|on|above|by|near|with) (?:the )?$", before)
+        if lead is not None:
+            found.append(Resolved(out[lead.start():r.end], (at,)))
+            out = before[:lead.start()] + f"step {at}" + after
+            continue
+        tail = re.match(r" (?:step|1|pose)\b", after)
+        head = re.search(r"\bthe $", before)
+        inside = re.search(r"(?:^|\s)the \S", out[r.start:r.end])  # a mention may start with a vocabulary
+        start = head.start() if head is not None else (r.start + inside.start() + (inside.group(0)[0] == " ")
+                                                       if inside is not None else None)  # word ("lower the ...")
+        if tail is not None and start is not None:
+            found.append(Resolved(out[start:r.end + tail.end()], (at,)))
+            out = out[:start] + f"step {at}" + after[tail.end():]
+    return out
+
+
+def _on_the_way(normal: str, labels: list[SemanticLabel], lexicon: Lexicon | None, found: list[Resolved]) -> str:
+    """'on the way from A to B', 'between A and B' where the plan goes from A straight to B: the
+    place after the step at A (a point to go through is inserted there), when the clause names a
+    third point (the one to go through)."""
+    said = _mentions(normal, lexicon)
+    for a, b in reversed(list(pairwise(said))):
+        if not re.fullmatch(r" (?:to|and|towards) (?:the )?", normal[a.end:b.start]):
+            continue
+        lead = re.search(r"(?:\b(?:on the way|on its way|when going|while going|while moving|when moving|"
+                         r"going|moving) )?\b(?:from|between) (?:the )?$", normal[:a.start])
+        if lead is None:
+            continue
+        pairs = [i for i in _visits(labels, a.ip or "") if i < len(labels) and labels[i].ip == b.ip]
+        if len(pairs) != 1 or not any(m.ip not in (a.ip, b.ip) for m in said):
+            continue  # no third point to go through ("back and forth between A and B": a wiping)
+        found.append(Resolved(normal[lead.start():b.end], (pairs[0], pairs[0] + 1)))
+        normal = normal[:lead.start()] + f"after step {pairs[0]}" + normal[b.end:]
+    return normal
+
+
 _NOUN = r"(?:1|step|pose|point|corner|position|waypoint|spot|edge)"
 """What a reference to one step says (not "this movement": the whole motion, "after this movement")."""
 _NOUNS = r"(?:1s|ones|steps|poses|points|corners|positions|waypoints|spots|edges)"
 _DID = (r"(?:you|we|i) (?:just |have just |just now )?(?:added|changed|moved|made|inserted|rotated|turned|edited|"
         r"slowed(?: down)?|sped up|modified|put in|touched|lowered|raised|tilted)")
-_SINGULAR = re.compile(rf"\b(?:(?<!\bat )(?:that|this) {_NOUN}|the new {_NOUN}|the (?:new )?{_NOUN} (?:that )?{_DID}"
-                       rf"|the same {_NOUN}|the {_NOUN} from before)\b")
+_SINGULAR = re.compile(rf"\b(?:(?<!\bat )(?:that|this) (?:new )?{_NOUN}|the new {_NOUN}|"
+                       rf"the (?:new )?{_NOUN} (?:that )?{_DID}|the same {_NOUN}|the {_NOUN} from before)\b")
 _PLURAL_REF = re.compile(rf"\b(?:(?:those|these) (?:{_NOUNS}|2|two|3|three)|the new {_NOUNS}|the (?:new )?"
                          rf"{_NOUNS} (?:that )?{_DID}|the same {_NOUNS}|both of them)\b")
 _IT = re.compile(r"\bit\b(?!'s| is| was| does| did)")
 _NAMES_STEP = re.compile(r"\b(?:step|steps|pose|poses) \d|\b(?:all|every|each) (?:step|pose)")
+
+
+_BESIDE_FOCUS = re.compile(r"\bthe (?:step|1|pose|move) (?:right |just |immediately |directly )?(before|after) "
+                           r"(?:it|that|that 1|this 1|this|that step|this step|them|those)\b")
 
 
 @dataclass(frozen=True)
@@ -215,6 +423,15 @@ def resolve_focus(normal: str, focus: Focus | None, n_steps: int) -> FocusReadin
             f"'{word}' could be {' or '.join(f'step {s}' for s in steps)} (the last change touched "
             f"{steps_text(steps)}): which one?", (), (word,), alternatives))
     found: list[Resolved] = []
+
+    def neighbour(m: re.Match[str]) -> str:
+        k = (max(steps) + 1) if m.group(1) == "after" else (min(steps) - 1)
+        if not 1 <= k <= n_steps:
+            return m.group(0)
+        found.append(Resolved(m.group(0), (k,)))
+        return f"step {k}"
+
+    normal = _BESIDE_FOCUS.sub(neighbour, normal)  # "the step before it": beside the focus
 
     def sub(m: re.Match[str]) -> str:
         found.append(Resolved(m.group(0), tuple(steps)))

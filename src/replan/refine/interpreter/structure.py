@@ -149,6 +149,22 @@ _KEEP = re.compile(r"^(?:please |just |but )*(?:(?:do not|never) (?:touch|change
 """A clause that asks for no change ("leave step 2 as it is", "keep the stiffness where it is")."""
 
 
+def _spare(text: str, spared: set[int]) -> str:
+    """A range said next to "leave step 4 alone" ("make steps 3 to 5 touch") without the step kept:
+    its steps listed one by one ("steps 3 and 5")."""
+    if not spared:
+        return text
+
+    def listed(m: re.Match[str]) -> str:
+        a, b = int(m.group(1)), int(m.group(2))
+        left = [k for k in range(min(a, b), max(a, b) + 1) if k not in spared]
+        if len(left) == max(a, b) - min(a, b) + 1 or not left:
+            return m.group(0)
+        return f"step {left[0]}" if len(left) == 1 else "steps " + " , ".join(map(str, left[:-1])) + f" and {left[-1]}"
+
+    return re.sub(r"\bsteps (\d+) (?:to|through|-) (\d+)\b", listed, text)
+
+
 def _judges_only(toks: list[_Tok]) -> bool:
     """A side of a contrast that only judges the plan ("step 2 is fine", "the rest is ok") or asks
     to keep part of it as it is ("leave step 2 as it is")."""
@@ -186,8 +202,17 @@ def _resolve(conjuncts: list[list[_Tok]]) -> list[str]:
     A conjunct that starts with a step reference and says its own value, after a conjunct that
     said one ("tilt step 2 to -30 and step 3 to -80", "make step 3 slower and step 4 faster"), is
     a predicate of its own (gapping): each step gets its own value, never the first one's."""
-    clauses: list[list[_Tok]] = [conjuncts[0]]
-    for conj in conjuncts[1:]:
+    grouped: list[list[_Tok]] = [conjuncts[0]]
+    for conj in conjuncts[1:]:  # "steps 2 and 4 touching": a number after a step list continues the list
+        lead = next((t for t in conj if t.word not in ("the", ",")), None)
+        prev = grouped[-1]
+        if lead is not None and lead.tag is Tag.VALUE and _has(prev, Tag.STEP) and not _valued(prev) \
+                and prev[-1].tag is Tag.VALUE:
+            grouped[-1] = prev + [_Tok("and", Tag.AND)] + conj
+        else:
+            grouped.append(conj)
+    clauses: list[list[_Tok]] = [grouped[0]]
+    for conj in grouped[1:]:
         lead = next((t for t in conj if t.word not in ("the", ",")), None)
         if _noun_of_step([t.word for t in conj[:4]]):
             lead = conj[3]  # "the tilt of step 3 to -95": a step reference with its noun
@@ -275,6 +300,10 @@ def clauses_of(normal: str, points: list[str] | None = None,
             flat = [t for c in part for t in c]
             if _judges_only(flat):
                 continue
+            kept = [c for c in part if _KEEP.search(_text(c).strip(" ,"))] if len(part) > 1 else []
+            if kept:  # "leave the corners alone and send step 4 to X": the kept conjunct asks for no change
+                said += [_text(c) for c in kept]
+                part = [c for c in part if c not in kept]
             for clause in _resolve(part):
                 clause = re.sub(r"^(?:,|so|then|also|please)\s+", "", clause).strip()
                 if len(named) == 1 and not re.search(r"\bsteps?\b", clause):  # "keep step 4 where it is, but turn
@@ -288,6 +317,8 @@ def clauses_of(normal: str, points: list[str] | None = None,
                         rest = complement([clause[:found.start()]])  # "step 3 faster and the other steps too"
                 if rest is not None:
                     clause = _REST.sub(rest, clause)
+                spared = {int(n) for j in said if _KEEP.search(j.strip(" ,")) for n in re.findall(r"\bstep (\d+)\b", j)}
+                clause = _spare(clause, spared)
                 said.append(clause)
                 merged = _arrival(clause, out[-1]) if out and points and any(p in out[-1] for p in points) else None
                 if merged is not None:
