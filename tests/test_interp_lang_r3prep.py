@@ -263,12 +263,12 @@ def test_a_word_of_a_refusal_is_named_as_said() -> None:
 
 
 def test_duplicate_is_a_repetition_word() -> None:
-    from replan.refine.edits import RepeatRange
-
     start = _start("pouring-correct")
     r = BACKEND.refine(start, "duplicate the first two steps", CAT)
     assert r.question is None and r.refusal is None
-    assert [(e.start, e.end) for e in r.edits if isinstance(e, RepeatRange)] == [(1, 2)]
+    before = [w.target for w in start.trajectories()[0][1].waypoints]
+    after = [w.target for w in r.tree.trajectories()[0][1].waypoints]
+    assert after == before[:2] + before[:2] + before[2:]  # a copy of steps 1-2 right after them
 
 
 def test_keeping_the_object_at_an_angle_holds_for_every_step() -> None:
@@ -277,7 +277,7 @@ def test_keeping_the_object_at_an_angle_holds_for_every_step() -> None:
 
 
 @pytest.mark.parametrize(("plan", "text", "step", "angle"), [
-    ("cleaning-user-study", "step 3 turns too far, 20 is plenty", 3, 20),
+    ("cleaning-user-study", "step 3 turns too far, 20 is plenty", 3, -20),  # (its turn, -45°, made smaller)
     ("pouring-correct", "do not rotate step 2 that hard, minus 30 would be fine", 2, -30),
 ])
 def test_a_bare_value_said_to_be_enough_for_a_rotation_is_its_angle(plan: str, text: str, step: int,

@@ -280,11 +280,12 @@ class InterpreterBackend:
         text, step_fixes = spelling.correct_step_numbers(text)
         fixes = (*fixes, *more_fixes, *step_fixes)
         state.descriptions.extend(f"read '{f.said}' as '{f.read}'" for f in fixes)
+        unresolved = normalize(text)
         text, resolved = references.resolve(text.lower(), state.labels)
         state.descriptions.extend(r.describe() for r in resolved)
         normal = normalize(text)
         if fam is pouring.FAMILY:  # "leave the angles alone, just pour less": the amount by time only
-            normal, state.keep_angles = pouring.angles_kept(normal)
+            normal, state.keep_angles = pouring.angles_kept(normal, unresolved)
             if state.keep_angles:
                 state.descriptions.append("the angles stay as they are")
             normal, read = pouring.angle_words(normal, state.labels, catalog.get(state.traj.object))

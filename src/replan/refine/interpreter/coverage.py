@@ -48,7 +48,7 @@ let lets make makes made get gets got keep keeps kept go goes went going come co
 um uh er erm hmm like you know mean basically so yeah right alright first second wrong correct fine
 good great perfect same other another something anything everything nothing thing things time
 after before behind between past next beyond through until till once onwards forward forwards back
-whatever whichever whoever somewhere anywhere others
+whatever whichever whoever somewhere anywhere others via toward towards
 """.split())  # noqa: SIM905 (a word list reads best as text)
 """Words that carry no instruction by themselves (articles, pronouns, auxiliaries, fillers)."""
 

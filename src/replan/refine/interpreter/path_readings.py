@@ -135,12 +135,13 @@ def _negated_actions(c: Clause) -> Clause:
     """A negated action verb ('do not remove anything', 'no need to add a step') is never applied:
     its action is dropped from the clause; a step it names as its object ('do not delete step 3')
     is kept out of the clause's steps (the other verbs of the clause still apply to theirs)."""
-    dropped = {name for name, pattern in _NEGATED_ACTION.items() if name in c.actions and pattern.search(c.text)}
-    if not dropped:
+    negated = {name for name, pattern in _NEGATED_ACTION.items() if pattern.search(c.text)}
+    if not negated:
         return c
+    dropped = negated & c.actions  # (the grammar may have dropped a negated edit verb already)
     kept: set[int] = set()
     every = False
-    for name in dropped:
+    for name in negated:
         for m in _NEGATED_ACTION[name].finditer(c.text):
             obj = re.match(r" (?:the )?step (\d+)\b", c.text[m.end():])
             every = every or re.match(r" (?:any|all|every|each)(?: of the| single| 1 of the)? (?:steps?|poses?|points?|"

@@ -170,10 +170,18 @@ _KEEP_ANGLES = re.compile(r"(?:^|,? ?(?:and |but )?)\b(?:(?:leave|keep) (?:the |
                          r"tilting|inclinations?))\b,?")
 
 
-def angles_kept(normal: str) -> tuple[str, bool]:
+_KEEP_STEPS = re.compile(_KEEP_ANGLES.pattern.replace("(?:angles?|tilts?|", r"(?:steps? \d+(?:(?:,| and) \d+)*|"))
+"""The same wish after the tilts were resolved to their steps ("keep the tilts as they are" read as
+"keep steps 2, 3 as they are")."""
+
+
+def angles_kept(normal: str, said: str | None = None) -> tuple[str, bool]:
     """``normal`` without a wish to keep the angles as they are ("leave the angles alone", "do not
-    change the tilt"), and whether it was there: the amount is then changed by time only."""
+    change the tilt"), and whether it was there: the amount is then changed by time only. ``said``:
+    the request before its step descriptions were resolved, where the wish names the tilts."""
     out, n = _KEEP_ANGLES.subn(" ", normal)
+    if not n and said is not None and _KEEP_ANGLES.search(said):
+        out, n = _KEEP_STEPS.subn(" ", normal)
     return (re.sub(r"\s+", " ", out).strip(" ,"), True) if n else (normal, False)
 
 

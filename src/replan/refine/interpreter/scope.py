@@ -230,7 +230,16 @@ def object_nouns(normal: str, lex: Lexicon, plan_words: set[str]) -> list[str]:
 
 
 def _stranger(word: str, lex: Lexicon, plan_words: frozenset[str]) -> bool:
-    """A noun that names nothing the plan or the reader has."""
+    """A noun that names nothing the plan or the reader has, in the plural too ("the midpoints")."""
+    from lemminflect import getAllLemmas  # (loads its dictionary on first use)
+
+    singular = {w for w in getAllLemmas(word).get("NOUN", ()) if w != word}
+    if any(not _named_nothing(w, lex, plan_words) for w in singular):
+        return False
+    return _named_nothing(word, lex, plan_words)
+
+
+def _named_nothing(word: str, lex: Lexicon, plan_words: frozenset[str]) -> bool:
     if word in plan_words or word in FUNCTION_WORDS or word in CONTEXT_WORDS or word in REGION_NOUNS \
             or word in _POSITION_NOUNS or word in lex.vocab or word in lex.object_words or len(word) < 3:
         return False
