@@ -919,8 +919,17 @@ def parse_clause(text: str, lexicon: Lexicon) -> Clause:
     # stiffness: a level said beats a comparative, which beats an adjective
     stiffness: str | None = None
     delta = 0
+    def _negated_comparative(name: str) -> bool:  # "i do not want it softer, i want it stiffer"
+        at = by_name[name][0].toks[0].start
+        near = [t for t in seq if at - 4 <= t.start < at]
+        k = max((i for i, t in enumerate(near) if t.kind is Kind.SEP), default=-1)
+        return any(t.kind in (Kind.NOT, Kind.NEG, Kind.NEGC) for t in near[k + 1:])
+
     if "level" in by_name:
         stiffness = str(by_name["level"][0].toks[0].value)
+    elif "softer" in by_name and "stiffer" in by_name and _negated_comparative("softer") != \
+            _negated_comparative("stiffer"):
+        delta = +1 if _negated_comparative("softer") else -1
     elif "softer" in by_name:
         delta = -1
     elif "stiffer" in by_name:

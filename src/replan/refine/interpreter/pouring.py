@@ -96,20 +96,24 @@ _WEAK: list[tuple[str, int]] = [
 """Fill words name the action ("fill the glass with less water"): they decide only when no
 comparative or complaint does."""
 _FIXED: list[tuple[str, int]] = [
-    (r"\b(?:too much|too full|so much|that much|overflow\w*|overfill\w*|spill\w*|flood\w*|over the top|"
+    (r"\b(?:too much(?! (?:trouble|bother|hassle|to ask))|too full|so much|that much|overflow\w*|"
+     r"overfill\w*|spill\w*|flood\w*|over the top|"
      r"all over (?:the |my |your )?(?:table|place))\b", -1),
     (_FOCUS, +1),
     (r"\b(?:too little|too empty|not enough|barely|(?:hardly|scarcely) (?:a|any)|almost empty|half empty|"
      r"still empty|is empty|"
      r"nearly empty|insufficient)\b", +1),
     (r"\b(?:tilt\w*|tip\w*|lean\w*|incline\w*) (?:\w+ ){0,2}?(?:too|so|that) (?:far|much|deep|steep)\b", -1),
-    (r"\b(?:never|not|does not|do not|did not) (?:\w+ ){0,3}?(?:far|deep|long|much) enough\b"
+    (r"\b(?:fill\w*|full|water|level) (?:\w+ ){0,2}?too high\b|\b(?:no|not (?:any|enough)) (?:more )?"
+     r"(?:room|space|headroom|gap|margin)\b", -1),
+    (r"\b(?:never|not|does not|do not|did not) (?:\w+ ){0,3}?(?:far|deep|long|much|full|high) enough\b"
      r"|\b(?:still|some|lots of|a lot of|too much) water (?:is )?(?:left|remaining|in the \w+)\b", +1),
 ]
 _SMALL = (r"\b(?:a little|a bit|a splash|a drop|a sip|a small amount|just a little|only a little|a dash|a mouthful|"
           r"a gulp|a swallow|a dribble|a trickle)\b"
           r"(?! (?:more|less|slower|faster|quicker|gentler|softer|harder|further|farther|longer|shorter|higher|"
-          r"lower|deeper|steeper|\w+ly|slow|fast|quick|too)\b)")
+          r"lower|deeper|steeper|\w+ly|slow|fast|quick|too|"
+          r"(?!(?:water|liter|pitcher|container|beer|cider|other|paper|never|over|under|after)\b)[a-z]{3,}er)\b)")
 """A small amount of water; "a bit" before a comparative or an adverb is its degree ("a bit slower",
 "a bit more gently"), not an amount."""
 _EMPTY = (r"\bempty (?:the |your |this |that |my )?(?:{obj}|whole|entire|it|container|pitcher|bottle)\b|"
@@ -249,6 +253,10 @@ def read_amount(text: str, manipulated: str) -> AmountRequest | None:
         for m in re.finditer(pattern, s):
             total += sign
             consumed.append(m.span())
+    # a negator inside a fixed construction ("not full enough", "no room") is used up by it: it does
+    # not reach on to a later cue ("not full enough, add a bit more water": more)
+    fixed = list(consumed)
+    negations = [n for n in negations if not any(a <= n < b for a, b in fixed)]
     for cues in (_FLIPPABLE, _WEAK):
         if cues is _WEAK and total != 0:
             break
@@ -277,12 +285,18 @@ def read_amount(text: str, manipulated: str) -> AmountRequest | None:
         mode = "time"
     elif total > 0 and re.search(_TILT_MORE, s):
         mode = "tilt"
-    if total > 0 and re.search(_FULL, s) and not negations:
+    if total > 0 and not negations and any(not any(a <= m.start() < b for a, b in fixed)
+                                           for m in re.finditer(_FULL, s)):
         strength = "strong"
     limit = bool(negations) and total < 0 and re.search(
         r"\b(?:overflow\w*|overfill\w*|spill\w*|brim|the top|full|flood\w*|all over)\b", s) is not None and \
         not re.search(
         r"\b(?:less|fewer|smaller|more|lower)\b", s)
+    if limit and any(not any(a < m.end() and m.start() < b for a, b in fixed)
+                     for pattern, _ in _WEAK for m in re.finditer(pattern, s)):
+        # "brim-full please, just not overflowing": the fill word is the amount, the negated
+        # overflow its bound (the twin keeps the pour within the glass)
+        return AmountRequest("more", "strong", mode if mode != "repeat" else "angle")
     return AmountRequest("more" if total > 0 else "less", strength, mode, limit=limit, again=again)
 
 
