@@ -113,7 +113,7 @@ _SMALL = (r"\b(?:a little|a bit|a splash|a drop|a sip|a small amount|just a litt
           r"a gulp|a swallow|a dribble|a trickle)\b"
           r"(?! (?:more|less|slower|faster|quicker|gentler|softer|harder|further|farther|longer|shorter|higher|"
           r"lower|deeper|steeper|\w+ly|slow|fast|quick|too|"
-          r"(?!(?:water|liter|pitcher|container|beer|cider|other|paper|never|over|under|after)\b)[a-z]{3,}er)\b)")
+          r"(?!(?:water|liter|pitcher|container|beer|cider|other|paper|never|over|under|after|earlier)\b)[a-z]{3,}er)\b)")
 """A small amount of water; "a bit" before a comparative or an adverb is its degree ("a bit slower",
 "a bit more gently"), not an amount."""
 _EMPTY = (r"\bempty (?:the |your |this |that |my )?(?:{obj}|whole|entire|it|container|pitcher|bottle)\b|"
@@ -257,6 +257,7 @@ def read_amount(text: str, manipulated: str) -> AmountRequest | None:
     # not reach on to a later cue ("not full enough, add a bit more water": more)
     fixed = list(consumed)
     negations = [n for n in negations if not any(a <= n < b for a, b in fixed)]
+    fixed_total = total
     for cues in (_FLIPPABLE, _WEAK):
         if cues is _WEAK and total != 0:
             break
@@ -292,8 +293,9 @@ def read_amount(text: str, manipulated: str) -> AmountRequest | None:
         r"\b(?:overflow\w*|overfill\w*|spill\w*|brim|the top|full|flood\w*|all over)\b", s) is not None and \
         not re.search(
         r"\b(?:less|fewer|smaller|more|lower)\b", s)
-    if limit and any(not any(a < m.end() and m.start() < b for a, b in fixed)
-                     for pattern, _ in _WEAK for m in re.finditer(pattern, s)):
+    if limit and total == fixed_total and any(
+            not negated(m.start()) and not any(a < m.end() and m.start() < b for a, b in fixed)
+            for pattern, _ in _WEAK for m in re.finditer(pattern, s)):
         # "brim-full please, just not overflowing": the fill word is the amount, the negated
         # overflow its bound (the twin keeps the pour within the glass)
         return AmountRequest("more", "strong", mode if mode != "repeat" else "angle")
