@@ -911,6 +911,13 @@ def parse_clause(text: str, lexicon: Lexicon) -> Clause:
         scale = 2.0 if speed.double and speed.factor > 1 else 0.5 if speed.double else \
             speed.factor ** {"strong": 1.71, "slight": 0.55, "normal": 1.0}[strength]
     speed_complaint = "speed_complaint" in by_name
+    if duration_s is not None and scale is not None and not speed_complaint and re.search(
+            r"\bto (?:about |around |roughly )?\d+(?:\.\d+)? ?(?:s|sec|secs|seconds?)\b", text):
+        scale = None  # "slow the final tilt to 3 seconds": the duration said is the target, not a further factor
+    if duration_s is not None and scale is not None and delta_s is None and not speed_complaint and re.search(
+            r"\bby (?:about |around |roughly )?\d+(?:\.\d+)? ?(?:s|sec|secs|seconds?)\b", text):
+        # "slow step 3 down by 1 second": the time said is the change, its sign the speed word's
+        delta_s, duration_s, scale = (duration_s if scale > 1 else -duration_s), None, None
 
     # counts
     extra = int(by_name["extra"][0].toks[0].value) if "extra" in by_name else None  # type: ignore[call-overload]
