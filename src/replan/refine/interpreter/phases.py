@@ -12,7 +12,8 @@ grammar reads the request (like the definite descriptions of ``references.py``):
 - the *way back* ("the last move back to the start", "the trip back", "the swing back"): the steps
   after the last pouring pose, when the plan ends untilted (the tilt back);
 - the *tilting* ("the tilting part", "the tipping"): the pouring poses ("the pouring part" is left to
-  the pouring module: repeated, it is the whole pour with its tilt back);
+  the pouring module: repeated, it is the whole pour with its tilt back); so are "both pouring tilts",
+  "the two tilts", "all the pouring poses", when the count said (if any) is theirs;
 - the *middle* ("the middle step", "the middle two steps", "the 2 middle steps"): the centred run
   of that many steps, when it is unique (4 steps have middle two, no middle one; that asks).
 
@@ -90,6 +91,14 @@ def resolve(normal: str, labels: list[SemanticLabel], reference: str) -> tuple[s
         tilts = [i for p in pouring.phases(labels) for i in p]
         out = re.sub(r"\bthe (?:tilting|tipping) (?:part|phase|bit|motion|movement|section)\b|"
                      r"\bthe (?:tilting|tipping)\b(?! (?:steps?|poses?|back|of|\d))", named(tilts), out)
+        # "both pouring tilts", "the two tilts", "all the pouring tilts": every pouring pose, when the count
+        # said is theirs ("both" of three pouring poses is left as said)
+        def all_tilts(m: re.Match[str]) -> str:
+            n = _MIDDLE_COUNT.get(m.group("n") or "", 2 if m.group("q") == "both" else len(tilts))
+            return named(tilts)(m) if n == len(tilts) and tilts else m.group(0)
+
+        out = re.sub(r"\b(?:(?P<q>both|all)(?: of)? (?:the )?|the (?:(?P<n>2|two|3|three) )?)(?:pouring |poured )?"
+                     r"(?:tilts|tilt steps|tilted poses|pouring poses|pouring steps)\b", all_tilts, out)
 
     def middle(m: re.Match[str]) -> str:
         said = m.group("n1") or m.group("n2")

@@ -142,11 +142,13 @@ def normalize(text: str) -> str:
     t = re.sub(r"(?<=[a-z])-(?=[a-z])", " ", t)
     t = re.sub(r"(?<=[a-z])_(?=\d)", " ", t)
     # a step reference repaired in speech: "step four no wait step three" is step three
-    t = re.sub(r"\b(?:steps?|poses?|tps?|waypoints?) [\w.-]+\s*,?\s*(?:no wait|wait no|no no|no,? sorry|sorry|no|"
-               r"i mean|i meant|or rather|rather|wait|oops)\s*,?\s*(?=(?:steps?|poses?|tps?|waypoints?) \w)", "", t)
+    t = re.sub(r"\b(?:steps?|poses?|tps?|waypoints?) [\w.-]+(?:\s*,?\s*(?:no wait|wait no|no no|no,? sorry|sorry|"
+               r"i mean|i meant|or rather|wait|oops)\b|\s*,\s*no\b|\s+no\s*,)\s*,?\s*"
+               r"(?=(?:steps?|poses?|tps?|waypoints?) \w)", "", t)
     t = _speech(t)
     t = re.sub(r"\b((?:[a-z]+ ){1,3})\1", r"\1", t)  # speech repetitions: "to to low", "can we can we"
     t = re.sub(r"\bthe (two|three|four|five|\d+) middle(?: ones\b)?", r"the middle \1 steps", t)  # "the 2 middle ones"
+    t = re.sub(r"\ba (?:touch|tad|hair) (?=(?:less|more|[a-z]{2,}er|[a-z]{2,}ly)\b)", "a bit ", t)  # a degree, no contact
     t = re.sub(r"\ba second (?=(?:faster|slower|quicker|longer|shorter|sooner|later|less|more)\b)", "1 second ", t)
     t = _numbers(t)
     t = re.sub(r"\blike (?=-?\d)", "", t)  # the hedge "like" before a number ("to like -85") says nothing
