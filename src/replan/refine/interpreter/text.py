@@ -148,8 +148,12 @@ def normalize(text: str) -> str:
     t = _speech(t)
     t = re.sub(r"\b((?:[a-z]+ ){1,3})\1", r"\1", t)  # speech repetitions: "to to low", "can we can we"
     t = re.sub(r"\bthe (two|three|four|five|\d+) middle(?: ones\b)?", r"the middle \1 steps", t)  # "the 2 middle ones"
+    # "it is way to slow": the typed "to" of a degree before an adjective is "too" (not "to slow it down")
+    t = re.sub(r"\b((?:is|are|was|were|wa+y|far|much|a bit|a little|just) )to (?=(?:slow|fast|quick|jerky|long|"
+               r"short|steep|deep|far|high|low|much|little|stiff|soft)\b(?! (?:down|up|it|the|them|this|that)\b))",
+               r"\1too ", t)
     t = re.sub(r"\ba (?:touch|tad|hair) (?=(?:less|more|[a-z]{2,}er|[a-z]{2,}ly)\b)", "a bit ", t)  # a degree, no contact
-    t = re.sub(r"\ba second (?=(?:faster|slower|quicker|longer|shorter|sooner|later|less|more)\b)", "1 second ", t)
+    t = re.sub(r"(?<!half )(?<!quarter )\ba second (?=(?:faster|slower|quicker|longer|shorter|sooner|later|less|more)\b)", "1 second ", t)
     t = _numbers(t)
     t = re.sub(r"\blike (?=-?\d)", "", t)  # the hedge "like" before a number ("to like -85") says nothing
     if re.search(rf"\b{_ROTATION}", t):  # "turn it less, 45 is enough": the bare value of a rotation is its angle
