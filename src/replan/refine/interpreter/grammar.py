@@ -914,10 +914,12 @@ def parse_clause(text: str, lexicon: Lexicon) -> Clause:
     if duration_s is not None and scale is not None and not speed_complaint and re.search(
             r"\bto (?:about |around |roughly )?\d+(?:\.\d+)? ?(?:s|sec|secs|seconds?)\b", text):
         scale = None  # "slow the final tilt to 3 seconds": the duration said is the target, not a further factor
-    if duration_s is not None and scale is not None and delta_s is None and not speed_complaint and re.search(
-            r"\bby (?:about |around |roughly )?\d+(?:\.\d+)? ?(?:s|sec|secs|seconds?)\b", text):
+    speed_verb = re.search(r"\b(?:(?P<slow>slow\w*)|speed\w*|quicken\w*|hurry)\b", text)
+    if duration_s is not None and (scale is not None or speed_verb) and delta_s is None and not speed_complaint \
+            and re.search(r"\bby (?:about |around |roughly )?\d+(?:\.\d+)? ?(?:s|sec|secs|seconds?)\b", text):
         # "slow step 3 down by 1 second": the time said is the change, its sign the speed word's
-        delta_s, duration_s, scale = (duration_s if scale > 1 else -duration_s), None, None
+        longer = scale > 1 if scale is not None else bool(speed_verb and speed_verb.group("slow"))
+        delta_s, duration_s, scale = (duration_s if longer else -duration_s), None, None
 
     # counts
     extra = int(by_name["extra"][0].toks[0].value) if "extra" in by_name else None  # type: ignore[call-overload]

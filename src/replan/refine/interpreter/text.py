@@ -153,7 +153,7 @@ def normalize(text: str) -> str:
                r"short|steep|deep|far|high|low|much|little|stiff|soft)\b(?! (?:down|up|it|the|them|this|that)\b))",
                r"\1too ", t)
     t = re.sub(r"\ba (?:touch|tad|hair) (?=(?:less|more|[a-z]{2,}er|[a-z]{2,}ly)\b)", "a bit ", t)  # a degree, no contact
-    t = re.sub(r"(?<!half )(?<!quarter )\ba second (?=(?:faster|slower|quicker|longer|shorter|sooner|later|less|more)\b)", "1 second ", t)
+    t = re.sub(r"(?<!half )(?<!quarter )\ba second (?=(?:faster|slower|quicker|longer|shorter|sooner|later|less|more|off)\b)", "1 second ", t)
     t = _numbers(t)
     t = re.sub(r"\blike (?=-?\d)", "", t)  # the hedge "like" before a number ("to like -85") says nothing
     if re.search(rf"\b{_ROTATION}", t):  # "turn it less, 45 is enough": the bare value of a rotation is its angle
