@@ -152,8 +152,10 @@ def normalize(text: str) -> str:
     t = re.sub(r"\b((?:is|are|was|were|wa+y|far|much|a bit|a little|just) )to (?=(?:slow|fast|quick|jerky|long|"
                r"short|steep|deep|far|high|low|much|little|stiff|soft)\b(?! (?:down|up|it|the|them|this|that)\b))",
                r"\1too ", t)
-    t = re.sub(r"\ba (?:touch|tad|hair) (?=(?:less|more|[a-z]{2,}er|[a-z]{2,}ly)\b)", "a bit ", t)  # a degree, no contact
-    t = re.sub(r"(?<!half )(?<!quarter )\ba second (?=(?:faster|slower|quicker|longer|shorter|sooner|later|less|more|off)\b)", "1 second ", t)
+    # "a touch less": a degree, no contact; "a second faster": 1 second
+    t = re.sub(r"\ba (?:touch|tad|hair) (?=(?:less|more|[a-z]{2,}er|[a-z]{2,}ly)\b)", "a bit ", t)
+    t = re.sub(r"(?<!half )(?<!quarter )\ba second (?=(?:faster|slower|quicker|longer|shorter|sooner|later|less|"
+               r"more|off)\b)", "1 second ", t)
     t = _numbers(t)
     t = re.sub(r"\blike (?=-?\d)", "", t)  # the hedge "like" before a number ("to like -85") says nothing
     if re.search(rf"\b{_ROTATION}", t):  # "turn it less, 45 is enough": the bare value of a rotation is its angle
