@@ -70,6 +70,7 @@ def adjust(c: Clause, s: PlanState) -> Clause:
     c = _intensified_complaint(c)
     c = _position_scope(c, s)
     c = _multiplier(c)
+    c = _negated_speed(c)
     c = _goal_vertical(c)
     c = _difference(c, s)
     c = _deeper(c, s)
@@ -153,6 +154,10 @@ def _difference(c: Clause, s: PlanState) -> Clause:
 
 _TIMES_AS = re.compile(r"\b(\d+(?:\.\d+)?|half) (?:times )?as (long|slow|slowly|much time|fast|quick|quickly)\b"
                        r"|\b(\d+(?:\.\d+)?) times (longer|slower|faster|quicker)\b")
+_TIMES_NOW = re.compile(r"\b(?:last|lasts|take|takes|run|runs)\b(?: \w+){0,2}? (\d+(?:\.\d+)?|half) (?:times )?"
+                        r"(?:what (?:it|they|that|this) (?:does|do|takes?|lasts?|did|runs?)|how long (?:it|they) "
+                        r"(?:takes?|lasts?|does|do)|(?:its|their|the) (?:current |present |old )?(?:duration|time|length))"
+                        r"(?: now| currently| at the moment| today)?\b")
 _PERCENT = re.compile(r"\b(\d+(?:\.\d+)?) ?(?:%|percent|per cent) (longer|slower|more time|more slowly|shorter|"
                       r"faster|quicker|less time|more quickly)\b")
 
@@ -164,6 +169,11 @@ def _multiplier(c: Clause) -> Clause:
         return replace(c, scale=0.5, duration_s=None)
     if re.search(r"\b(?:double|2 times) the (?:time|duration)\b|\bin double the time\b", c.text):
         return replace(c, scale=2.0, duration_s=None, times=None, actions=c.actions - {"repeat"})
+    m = _TIMES_NOW.search(c.text)
+    if m is not None:  # "last 3 times what it does now": a ratio to the step's own duration
+        k = 0.5 if m.group(1) == "half" else float(m.group(1))
+        return replace(c, scale=round(k, 3), times=None, extra_times=None, duration_s=None,
+                       actions=c.actions - {"repeat"})
     m = _TIMES_AS.search(c.text)
     if m is not None:
         said = m.group(1) or m.group(3)
@@ -179,6 +189,23 @@ def _multiplier(c: Clause) -> Clause:
         longer = m.group(2) in ("longer", "slower", "more time", "more slowly")
         return replace(c, scale=round(1 + p if longer else 1 - p, 3), duration_s=None)
     return c
+
+
+_NEGATED_SPEED = re.compile(r"\b(?:do not|does not|never|no need to|not)(?: need to| have to| want to)?(?: \w+)? "
+                            r"(?:(?:slow|speed)(?: \w+){0,2}? (?:down|up)|(?:any )?(?:slower|faster|quicker))\b")
+
+
+def _negated_speed(c: Clause) -> Clause:
+    """'do not slow anything down, just turn step 1': a negated change of speed is a constraint
+    (keep the timing), not a wish for the change its verb names; a speed said elsewhere in the
+    clause ("do not slow it down, make it faster") keeps its reading."""
+    m = _NEGATED_SPEED.search(c.text)
+    if m is None or c.scale is None:
+        return c
+    rest = c.text[:m.start()] + " " + c.text[m.end():]
+    if re.search(words.SLOWER, rest) or re.search(words.FASTER, rest):
+        return c
+    return replace(c, scale=None, speed_complaint=False)
 
 
 _ADD_TIME = re.compile(r"\b(?:add|adding|put|give|giving)\b(?: \w+){0,3}? (\d+(?:\.\d+)?) ?(?:s|sec|secs|seconds?)\b"
