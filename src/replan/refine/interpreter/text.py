@@ -84,6 +84,8 @@ def _numbers(text: str) -> str:
     text = re.sub(r"\b(?:minus|negative)\s+(\d)", r"-\1", text)
     text = re.sub(rf"\b(be|to|at|is|are|becomes?|=|(?:make|set|put) (?:step \d+|it|that|this))\s+-(\d+(?:\.\d+)?)"
                   rf"(?![\d.]){_NO_UNIT}", r"\1 -\2 deg", text)  # typed: "step 3 should be -80"
+    text = re.sub(r"(?:(?<![\w.])\+ ?|\bplus\s+)(\d+(?:\.\d+)?) ?(s|sec|secs|seconds?)\b(?! more| longer| extra)",
+                  r"\1 \2 more", text)  # a signed duration ("+0.5 s apiece") is an increment
     text = re.sub(r"\bplus\s+(\d)", r"\1", text)
     text = re.sub(r"(?<![\w.])\+(\d)", r"\1", text)
     text = re.sub(r"\b(\d+)(?:st|nd|rd|th)\b", r"\1nd", text)
