@@ -83,6 +83,7 @@ def adjust(c: Clause, s: PlanState) -> Clause:
     c = _negated_level(c)
     c = _fault(c, s)
     c = _negated_places(c)
+    c = _singular_where(c, s)
     if c.angle is not None and c.angle.none and _PHRASAL_BACK.search(c.text):
         c = replace(c, angle=None)  # "do not tilt back": the negation is of "tilt back", not of tilting
     if not c.steps and not c.targets and s.cursor is None:
@@ -90,6 +91,37 @@ def adjust(c: Clause, s: PlanState) -> Clause:
         if m is not None:
             raise UnresolvedError(f"'{m.group(0)}' refers to a step this request does not name; say its number")
     return c
+
+
+_SINGULAR_WHERE = re.compile(r"\bthe (?:step|pose|move|movement|point|position|1) (?:that|which)\b")
+_MIDDLE = frozenset({"middle", "center", "centre"})
+
+
+def _singular_where(c: Clause, s: PlanState) -> Clause:
+    """'drop the step that goes under the tray': a singular description names ONE step. When
+    several steps fit its relation, a place said with it narrows them ("... in the middle": the
+    one at the center); when it does not narrow them to one, the request asks which."""
+    wheres = [r for r in c.steps if r.kind == "where"]
+    if len(wheres) != 1 or _SINGULAR_WHERE.search(c.text) is None:
+        return c
+    hits = [i for i, l in enumerate(s.labels, start=1) if l.vertical == wheres[0].vertical]
+    if len(hits) <= 1:
+        return c
+    for t in c.targets:  # "the step that is below the tray at the center"
+        narrowed = [i for i in hits if s.labels[i - 1].ip == t.ip]
+        located = re.search(rf"\b(?:in|at|on|by|near) (?:the )?{re.escape(t.text.removeprefix('the '))}", c.text)
+        if len(narrowed) == 1 and located is not None:  # a place of the step, not one to go to
+            steps = tuple(StepRef("current", narrowed[0]) if x is wheres[0] else x for x in c.steps)
+            return replace(c, steps=steps, ips=tuple(x for x in c.ips if x is not t))
+    regions = list(c.regions)
+    for r in regions:
+        ips = {"center"} if r.words & _MIDDLE else set(r.candidates or ())
+        narrowed = [i for i in hits if s.labels[i - 1].ip in ips]
+        if len(narrowed) == 1:
+            steps = tuple(StepRef("current", narrowed[0]) if x is wheres[0] else x for x in c.steps)
+            return replace(c, steps=steps, regions=tuple(x for x in regions if x is not r))
+    raise UnresolvedError(f"'{_SINGULAR_WHERE.search(c.text).group(0)} goes {wheres[0].vertical}' could be "  # type: ignore[union-attr]
+                          f"{' or '.join(f'step {i}' for i in hits)}: which one?")
 
 
 def _modified(c: Clause) -> bool:
