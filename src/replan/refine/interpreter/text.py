@@ -184,7 +184,8 @@ _SPLIT = re.compile(
     r"\s*(?:(?<!\S)[.;!?](?!\S)|\bthen\b|,\s*and\s+after\s+that\b|\band\s+after\s+that\b|\bafter\s+that\b|"
     r"\bafterwards\s*,|\bnext\s*,|\band\s+finally\b|\bfinally\s*,"
     rf"|\band\s+(?=after\s+{_SUBJECT}{_MODAL}(?:go|move|add|continue|reach|pass|visit)\b)"
-    rf"|\band\s+(?={_SUBJECT}{_MODAL}{_VERB_AFTER_AND}\b))\s*"
+    rf"|\band\s+(?={_SUBJECT}{_MODAL}{_VERB_AFTER_AND}\b)"
+    r"|,\s*and\s+(?=step\s+\d+\s+(?:should|must|needs?\s+to|has\s+to|is\s+to|will|can|could)\b))\s*"
 )
 
 
