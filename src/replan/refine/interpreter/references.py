@@ -194,6 +194,7 @@ def resolve_normal(normal: str, labels: list[SemanticLabel], points: list[str],
         return f"step {k}"
 
     out = _ordinal_pair(_exceptive(_step_list(normal), n), n)
+    out = _bare_step_numbers(out, n)
     out = re.sub(r"\bthe (first|last|final) ([2-9])\b(?! (?:steps|ones|1s|poses|moves|movements|points|positions|s|sec|"
                  r"secs|seconds?|deg|degrees|times|of)\b)", lambda m: f"the {m.group(1)} {m.group(2)} steps", out)
     def and_next(m: re.Match[str]) -> str:  # "step 2 and the next one": its neighbour in the same request
@@ -235,6 +236,21 @@ def resolve_normal(normal: str, labels: list[SemanticLabel], points: list[str],
 
         out = re.sub(r"\bthe approach(?: (?:step|pose|move|movement|motion))?\b", first, out)
     return out, tuple(found)
+
+
+_BARE_SUBJECT = re.compile(r"(?:^|(?<=, )|(?<=; ))([1-9])(?= (?:is the 1 (?:that|which)|should (?:be|go|move|turn|touch)|"
+                           r"belongs|needs to (?:be|go|move)|must (?:be|go|move))\b)|\bleave ([1-9]) (?=alone\b|as it is\b)")
+
+
+def _bare_step_numbers(normal: str, n: int) -> str:
+    """'leave 4 alone, 5 is the one that belongs at the center': a bare number as the subject of a
+    clause about a step, or as what to leave alone, is a step number (when the plan has that step)."""
+    def sub(m: re.Match[str]) -> str:
+        k = int(m.group(1) or m.group(2))
+        if k > n:
+            return m.group(0)
+        return f"step {k}" if m.group(1) else f"leave step {k} "
+    return _BARE_SUBJECT.sub(sub, normal)
 
 
 _BARE_LIST = re.compile(r"\bsteps (\d+)((?: \d+)+)\b"
