@@ -194,6 +194,11 @@ class ExplicitEdits:
             targets, position = anchor_refs, None  # "and after the bottom-right corner": then go there
         if not targets:
             return False
+        if not (c.actions - {"replace"}) and not c.steps and position is None and re.search(
+                r"\b(?:is|are|belongs?|should be|must be|needs to be|has to be)\b(?: \w+){0,4}? (?:at|on|over|in)\b",
+                c.text):  # "9 is the one that belongs at the center": a step said, not one of this plan
+            raise UnresolvedError(f"which step should be at the {targets[0].ip}? say its number "
+                                  f"(the plan has steps 1..{s.n})")
         if c.has("start") and not c.steps and position is None and re.search(
                 r"\b(?:start|starts|starting|begin|begins|beginning) (?:from|at|with|in|on|by)\b", c.text):
             first = 2 if s.has_approach else 1
