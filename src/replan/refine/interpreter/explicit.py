@@ -18,6 +18,9 @@ from .state import PlanState, UnresolvedError
 ADD_VERB = r"\b(?:add|adding|insert|inserting|include|append)\b"
 _DUPLICATE = re.compile(r"\b(?:duplicate|duplicated|duplicating|copy|copied|clone|cloned|a copy of|double up)\b")
 
+_SINGLE = re.compile(r"\b(?:with|by|into) (?:a single|just 1|only 1|1 single|1|a|1 new|a new|a single new) "
+                     r"(?:pose|step|point|position|move|stop|target)\b|\b(?:merge|combine|collapse)\b")
+
 
 class ExplicitEdits:
     """The explicit-edit handlers, shared state in ``self.s``."""
@@ -169,6 +172,14 @@ class ExplicitEdits:
             labels = [self._new_label(r.ip or "", min(steps) + k, c) for k, r in enumerate(targets)]
             s.apply(ReplaceRange(node=s.node, start=min(steps), end=max(steps), labels=labels))
             s.cursor = min(steps) + len(targets) - 1
+            return True
+        if len(targets) == 1 and len(steps) > 1 and _SINGLE.search(c.text):  # "replace steps 4 and 5 with a
+            if steps != list(range(min(steps), max(steps) + 1)):             # single pose at ...": one step for all
+                raise UnresolvedError(f"steps {', '.join(map(str, steps))} are not one after another: which "
+                                      "of them should the single step replace?")
+            label = self._new_label(targets[0].ip or "", min(steps), c)
+            s.apply(ReplaceRange(node=s.node, start=min(steps), end=max(steps), labels=[label]))
+            s.cursor = min(steps)
             return True
         pairs = list(zip(steps, targets, strict=False)) if len(targets) == len(steps) else \
             [(i, targets[0] if targets else None) for i in steps]
