@@ -85,7 +85,8 @@ class ExplicitEdits:
 
     def _move(self, c: Clause, steps: list[int]) -> bool | None:
         s = self.s
-        m = re.search(r"\b(?:move|put|place|shift|bring|do|execute|perform|make) (?:the )?step (\d+)\b", c.text)
+        m = re.search(r"\b(?:move|put|place|shift|bring|do|execute|perform|make|reorder|relocate)(?: :)? (?:the )?"
+                      r"step (\d+)\b", c.text)  # "reorder: step 3 after step 4" (a heading verb)
         m2 = re.search(r"\bstep (\d+) (?:should |must |has to |will |needs to |to )?(?:come|go|happen|be done|be "
                        r"executed|be performed|be|move) (?:right |just )?(?:after|before|first|last|at the end|at "
                        r"the beginning|(?:\d+ )?(?:steps? |places? |positions? )?(?:earlier|later|sooner))", c.text)

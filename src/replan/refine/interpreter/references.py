@@ -368,9 +368,11 @@ def _described_step(normal: str, labels: list[SemanticLabel], lexicon: Lexicon |
             continue
         tail = re.match(r" (?:step|1|pose)\b", after)
         head = re.search(r"\bthe $", before)
+        bare = re.search(r"(?:^|[:;,] )$", before)  # telegraphic, no article: "reorder: center pose after ..."
         inside = re.search(r"(?:^|\s)the \S", out[r.start:r.end])  # a mention may start with a vocabulary
         start = head.start() if head is not None else (r.start + inside.start() + (inside.group(0)[0] == " ")
-                                                       if inside is not None else None)  # word ("lower the ...")
+                                                       if inside is not None else
+                                                       r.start if bare is not None else None)  # word ("lower the ...")
         if tail is not None and start is not None:
             found.append(Resolved(out[start:r.end + tail.end()], (at,)))
             out = out[:start] + f"step {at}" + after[tail.end():]
