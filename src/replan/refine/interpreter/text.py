@@ -87,6 +87,7 @@ def _numbers(text: str) -> str:
     text = re.sub(r"(?:(?<![\w.])\+ ?|\bplus\s+)(\d+(?:\.\d+)?) ?(s|sec|secs|seconds?)\b(?! more| longer| extra)",
                   r"\1 \2 more", text)  # a signed duration ("+0.5 s apiece") is an increment
     text = re.sub(r"\bplus\s+(\d)", r"\1", text)
+    text = re.sub(r"\b(\d+) ?x\b(?! ?\d)", r"\1 times", text)  # "do it 2x", "2x faster": a count or a ratio
     text = re.sub(r"(?<![\w.])\+(\d)", r"\1", text)
     text = re.sub(r"\b(\d+)(?:st|nd|rd|th)\b", r"\1nd", text)
     text = re.sub(r"\ba couple (?:of )?(?=(?:more |extra |other )?[a-z])", "2 ", text)  # "a couple more times"
