@@ -57,8 +57,17 @@ _UNSPECIFIED = re.compile(r"\b(?:tweak|improve|enhance|tune|refine|optimi[sz]e|f
                           r"your )?(?:wiping|cleaning|scrubbing|pouring|pour|motion|movement|task|plan|path|thing)\b")
 
 
+_HOLD_CHECK = re.compile(r"\b(?:make sure|ensure|check|verify|confirm)(?: that| whether| if)? (?:you are|you have|"
+                         r"the robot (?:is|has)|it (?:is|has)|the (?:gripper|hand|arm) (?:is|has))(?: still| really)? "
+                         r"(?:holding|gripping|grasping|carrying|got|grabbed)\b")
+
+
 def adjust(c: Clause, s: PlanState) -> Clause:
     """``c`` with the readings above applied (for the plan being edited in ``s``)."""
+    held = _HOLD_CHECK.search(c.text)
+    if held is not None:  # a condition on the held object the condition frames did not read: never an edit
+        raise UnresolvedError(f"'{held.group(0)}' is a condition on the held object: say it as 'if the "
+                              "grasp fails, stop' or 'if the grasp fails, try once more'")
     m = _UNSPECIFIED.search(c.text)
     if m is not None and not (c.steps or c.targets or c.scale or c.vertical or c.angle or c.stiffness
                               or c.stiffness_delta or c.duration_s or c.delta_s):
