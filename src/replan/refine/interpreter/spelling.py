@@ -252,6 +252,10 @@ def _fix(word: str, vocab: frozenset[str], choices: list[str], nouns: list[str],
         fitting = [t for t in top if _fits(t, before, after)]
         if len(fitting) == 1:  # the grammar around it chooses ("minsu 60": minus)
             top = fitting
+    if len(top) > 1:  # two letters swapped beats a wrong or an extra letter ("adn": and, not an or add);
+        swapped = [t for t in top if sorted(t) == sorted(low)]  # not a letter left out ("evry": every)
+        if len(swapped) == 1 and all(len(t) <= len(low) for t in top):
+            top = swapped
     if len(top) > 1:  # a tie: the one sharing the most letters in order ("whipe": wipe, not while)
         scored = sorted(((fuzz.ratio(low, t), english().get(t, 0), t) for t in top), reverse=True)
         if scored[0][:2] == scored[1][:2]:
