@@ -197,7 +197,8 @@ _TIMES_AS = re.compile(r"\b(\d+(?:\.\d+)?|half) (?:times )?as (long|slow|slowly|
                        r"|\b(\d+(?:\.\d+)?) times (longer|slower|faster|quicker)\b")
 _TIMES_NOW = re.compile(r"\b(?:last|lasts|take|takes|run|runs)\b(?: \w+){0,2}? (\d+(?:\.\d+)?|half) (?:times )?"
                         r"(?:what (?:it|they|that|this) (?:does|do|takes?|lasts?|did|runs?)|how long (?:it|they) "
-                        r"(?:takes?|lasts?|does|do)|(?:its|their|the) (?:current |present |old )?(?:duration|time|length))"
+                        r"(?:takes?|lasts?|does|do)|(?:its|their|the) (?:current |present |old )?"
+                        r"(?:duration|time|length))"
                         r"(?: now| currently| at the moment| today)?\b")
 _PERCENT = re.compile(r"\b(\d+(?:\.\d+)?) ?(?:%|percent|per cent) (longer|slower|more time|more slowly|shorter|"
                       r"faster|quicker|less time|more quickly)\b")

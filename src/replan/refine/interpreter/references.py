@@ -238,8 +238,9 @@ def resolve_normal(normal: str, labels: list[SemanticLabel], points: list[str],
     return out, tuple(found)
 
 
-_BARE_SUBJECT = re.compile(r"(?:^|(?<=, )|(?<=; ))([1-9])(?= (?:is the 1 (?:that|which)|should (?:be|go|move|turn|touch)|"
-                           r"belongs|needs to (?:be|go|move)|must (?:be|go|move))\b)|\bleave ([1-9]) (?=alone\b|as it is\b)")
+_BARE_SUBJECT = re.compile(r"(?:^|(?<=, )|(?<=; ))([1-9])(?= (?:is the 1 (?:that|which)|"
+                           r"should (?:be|go|move|turn|touch)|belongs|needs to (?:be|go|move)|must (?:be|go|move))\b)"
+                           r"|\bleave ([1-9]) (?=alone\b|as it is\b)")
 
 
 def _bare_step_numbers(normal: str, n: int) -> str:

@@ -18,7 +18,8 @@ from ..edits import EditOp, RepeatNodes, RepeatRange
 from .grammar import Clause
 
 _TASK = (r"\b(?:the )?(?:whole|entire|complete|full)? ?(?:wiping|cleaning|scrubbing|pouring|task|job|thing|"
-         r"motion|movement|sequence|plan|trajectory|routine|process|zigzag|zig zag|pattern|path|route)\b|\beverything\b|\ball of it\b")
+         r"motion|movement|sequence|plan|trajectory|routine|process|zigzag|zig zag|pattern|path|route)\b"
+         r"|\beverything\b|\ball of it\b")
 
 
 def repeats_the_task(c: Clause) -> bool:
