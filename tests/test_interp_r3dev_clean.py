@@ -163,3 +163,24 @@ def test_a_swap_of_two_letters_beats_an_extra_letter() -> None:
     start, out = _applied(VISION, "make steps 1 adn 2 take 3 s")
     assert _durations(out)[:2] == [3.0, 3.0]
     assert _durations(out)[2:] == _durations(start)[2:]
+
+
+# ----------------------------------------------------------------------------- durations said other ways
+
+
+def test_milliseconds_are_a_duration() -> None:
+    start, out = _applied(VISION, "step 3: 1200 ms")
+    assert _durations(out)[2] == pytest.approx(1.2)
+    assert _durations(out)[:2] == _durations(start)[:2]
+
+
+def test_take_a_second_is_one_second_and_a_second_time_still_repeats() -> None:
+    _, out = _applied(VISION, "the first two steps should take a second each")
+    assert _durations(out)[:2] == [1.0, 1.0]
+    _, r = _refine(VISION, "do step 4 a second time")
+    assert len(_labels(r.tree)) == 6
+
+
+def test_give_a_step_an_extra_second_adds_to_its_duration() -> None:
+    start, out = _applied(VISION, "give step 2 an extra second")
+    assert _durations(out)[1] == pytest.approx(_durations(start)[1] + 1)

@@ -256,8 +256,16 @@ _TAKE_TIME = re.compile(r"\b(?:take|taking|remove|cut|shave)\b (\d+(?:\.\d+)?) ?
                         r"(?:off|away|from)\b")
 
 
+_GIVE_EXTRA = re.compile(r"\b(?:give|gives|giving|allow|allowing)\b(?: \w+){1,3}? (?:an?|(\d+(?:\.\d+)?)) "
+                         r"(?:extra|more|additional) (?:s|sec|secs|seconds?)\b")
+
+
 def _increment(c: Clause) -> Clause:
-    """'add half a second to each step': an increment of each duration, not a new duration."""
+    """'add half a second to each step': an increment of each duration, not a new duration; 'give
+    step 4 an extra second': the same, said with a double object."""
+    g = _GIVE_EXTRA.search(c.text)
+    if g is not None and c.delta_s is None:
+        return replace(c, delta_s=float(g.group(1) or 1), duration_s=None)
     m = _ADD_TIME.search(c.text)
     if m is not None and c.duration_s is not None:
         return replace(c, delta_s=c.duration_s, duration_s=None)

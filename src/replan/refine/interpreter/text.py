@@ -86,6 +86,9 @@ def _numbers(text: str) -> str:
                   rf"(?![\d.]){_NO_UNIT}", r"\1 -\2 deg", text)  # typed: "step 3 should be -80"
     text = re.sub(r"(?:(?<![\w.])\+ ?|\bplus\s+)(\d+(?:\.\d+)?) ?(s|sec|secs|seconds?)\b(?! more| longer| extra)",
                   r"\1 \2 more", text)  # a signed duration ("+0.5 s apiece") is an increment
+    text = re.sub(r"\b(\d+(?:\.\d+)?) ?(?:ms|msec|millisec(?:ond)?s?)\b", lambda m: f"{float(m.group(1)) / 1000:g} s",
+                  text)  # "750 ms": a duration in seconds
+    text = re.sub(r"\b(take|takes|taking|last|lasts|lasting) (?:a|1) (second|minute)\b(?! time)", r"\1 1 \2", text)
     text = re.sub(r"\bplus\s+(\d)", r"\1", text)
     text = re.sub(r"\b(\d+) ?x\b(?! ?\d)", r"\1 times", text)  # "do it 2x", "2x faster": a count or a ratio
     text = re.sub(r"(?<![\w.])\+(\d)", r"\1", text)
