@@ -18,6 +18,9 @@ from .state import PlanState, UnresolvedError
 ADD_VERB = r"\b(?:add|adding|insert|inserting|include|append)\b"
 _DUPLICATE = re.compile(r"\b(?:duplicate|duplicated|duplicating|copy|copied|clone|cloned|a copy of|double up)\b")
 
+_SINGLE = re.compile(r"\b(?:with|by|into) (?:a single|just 1|only 1|1 single|1|a|1 new|a new|a single new) "
+                     r"(?:pose|step|point|position|move|stop|target)\b|\b(?:merge|combine|collapse)\b")
+
 
 class ExplicitEdits:
     """The explicit-edit handlers, shared state in ``self.s``."""
@@ -82,7 +85,8 @@ class ExplicitEdits:
 
     def _move(self, c: Clause, steps: list[int]) -> bool | None:
         s = self.s
-        m = re.search(r"\b(?:move|put|place|shift|bring|do|execute|perform|make) (?:the )?step (\d+)\b", c.text)
+        m = re.search(r"\b(?:move|put|place|shift|bring|do|execute|perform|make|reorder|relocate)(?: :)? (?:the )?"
+                      r"step (\d+)\b", c.text)  # "reorder: step 3 after step 4" (a heading verb)
         m2 = re.search(r"\bstep (\d+) (?:should |must |has to |will |needs to |to )?(?:come|go|happen|be done|be "
                        r"executed|be performed|be|move) (?:right |just )?(?:after|before|first|last|at the end|at "
                        r"the beginning|(?:\d+ )?(?:steps? |places? |positions? )?(?:earlier|later|sooner))", c.text)
@@ -170,6 +174,14 @@ class ExplicitEdits:
             s.apply(ReplaceRange(node=s.node, start=min(steps), end=max(steps), labels=labels))
             s.cursor = min(steps) + len(targets) - 1
             return True
+        if len(targets) == 1 and len(steps) > 1 and _SINGLE.search(c.text):  # "replace steps 4 and 5 with a
+            if steps != list(range(min(steps), max(steps) + 1)):             # single pose at ...": one step for all
+                raise UnresolvedError(f"steps {', '.join(map(str, steps))} are not one after another: which "
+                                      "of them should the single step replace?")
+            label = self._new_label(targets[0].ip or "", min(steps), c)
+            s.apply(ReplaceRange(node=s.node, start=min(steps), end=max(steps), labels=[label]))
+            s.cursor = min(steps)
+            return True
         pairs = list(zip(steps, targets, strict=False)) if len(targets) == len(steps) else \
             [(i, targets[0] if targets else None) for i in steps]
         relative = c.angle is not None and c.angle.relative
@@ -194,6 +206,11 @@ class ExplicitEdits:
             targets, position = anchor_refs, None  # "and after the bottom-right corner": then go there
         if not targets:
             return False
+        if not (c.actions - {"replace"}) and not c.steps and position is None and re.search(
+                r"\b(?:is|are|belongs?|should be|must be|needs to be|has to be)\b(?: \w+){0,4}? (?:at|on|over|in)\b",
+                c.text):  # "9 is the one that belongs at the center": a step said, not one of this plan
+            raise UnresolvedError(f"which step should be at the {targets[0].ip}? say its number "
+                                  f"(the plan has steps 1..{s.n})")
         if c.has("start") and not c.steps and position is None and re.search(
                 r"\b(?:start|starts|starting|begin|begins|beginning) (?:from|at|with|in|on|by)\b", c.text):
             first = 2 if s.has_approach else 1

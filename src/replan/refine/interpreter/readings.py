@@ -57,8 +57,17 @@ _UNSPECIFIED = re.compile(r"\b(?:tweak|improve|enhance|tune|refine|optimi[sz]e|f
                           r"your )?(?:wiping|cleaning|scrubbing|pouring|pour|motion|movement|task|plan|path|thing)\b")
 
 
+_HOLD_CHECK = re.compile(r"\b(?:make sure|ensure|check|verify|confirm)(?: that| whether| if)? (?:you are|you have|"
+                         r"the robot (?:is|has)|it (?:is|has)|the (?:gripper|hand|arm) (?:is|has))(?: still| really)? "
+                         r"(?:holding|gripping|grasping|carrying|got|grabbed)\b")
+
+
 def adjust(c: Clause, s: PlanState) -> Clause:
     """``c`` with the readings above applied (for the plan being edited in ``s``)."""
+    held = _HOLD_CHECK.search(c.text)
+    if held is not None:  # a condition on the held object the condition frames did not read: never an edit
+        raise UnresolvedError(f"'{held.group(0)}' is a condition on the held object: say it as 'if the "
+                              "grasp fails, stop' or 'if the grasp fails, try once more'")
     m = _UNSPECIFIED.search(c.text)
     if m is not None and not (c.steps or c.targets or c.scale or c.vertical or c.angle or c.stiffness
                               or c.stiffness_delta or c.duration_s or c.delta_s):
@@ -70,6 +79,7 @@ def adjust(c: Clause, s: PlanState) -> Clause:
     c = _intensified_complaint(c)
     c = _position_scope(c, s)
     c = _multiplier(c)
+    c = _negated_speed(c)
     c = _goal_vertical(c)
     c = _difference(c, s)
     c = _deeper(c, s)
@@ -82,6 +92,7 @@ def adjust(c: Clause, s: PlanState) -> Clause:
     c = _negated_level(c)
     c = _fault(c, s)
     c = _negated_places(c)
+    c = _singular_where(c, s)
     if c.angle is not None and c.angle.none and _PHRASAL_BACK.search(c.text):
         c = replace(c, angle=None)  # "do not tilt back": the negation is of "tilt back", not of tilting
     if not c.steps and not c.targets and s.cursor is None:
@@ -89,6 +100,37 @@ def adjust(c: Clause, s: PlanState) -> Clause:
         if m is not None:
             raise UnresolvedError(f"'{m.group(0)}' refers to a step this request does not name; say its number")
     return c
+
+
+_SINGULAR_WHERE = re.compile(r"\bthe (?:step|pose|move|movement|point|position|1) (?:that|which)\b")
+_MIDDLE = frozenset({"middle", "center", "centre"})
+
+
+def _singular_where(c: Clause, s: PlanState) -> Clause:
+    """'drop the step that goes under the tray': a singular description names ONE step. When
+    several steps fit its relation, a place said with it narrows them ("... in the middle": the
+    one at the center); when it does not narrow them to one, the request asks which."""
+    wheres = [r for r in c.steps if r.kind == "where"]
+    if len(wheres) != 1 or _SINGULAR_WHERE.search(c.text) is None:
+        return c
+    hits = [i for i, l in enumerate(s.labels, start=1) if l.vertical == wheres[0].vertical]
+    if len(hits) <= 1:
+        return c
+    for t in c.targets:  # "the step that is below the tray at the center"
+        narrowed = [i for i in hits if s.labels[i - 1].ip == t.ip]
+        located = re.search(rf"\b(?:in|at|on|by|near) (?:the )?{re.escape(t.text.removeprefix('the '))}", c.text)
+        if len(narrowed) == 1 and located is not None:  # a place of the step, not one to go to
+            steps = tuple(StepRef("current", narrowed[0]) if x is wheres[0] else x for x in c.steps)
+            return replace(c, steps=steps, ips=tuple(x for x in c.ips if x is not t))
+    regions = list(c.regions)
+    for r in regions:
+        ips = {"center"} if r.words & _MIDDLE else set(r.candidates or ())
+        narrowed = [i for i in hits if s.labels[i - 1].ip in ips]
+        if len(narrowed) == 1:
+            steps = tuple(StepRef("current", narrowed[0]) if x is wheres[0] else x for x in c.steps)
+            return replace(c, steps=steps, regions=tuple(x for x in regions if x is not r))
+    raise UnresolvedError(f"'{_SINGULAR_WHERE.search(c.text).group(0)} goes {wheres[0].vertical}' could be "  # type: ignore[union-attr]
+                          f"{' or '.join(f'step {i}' for i in hits)}: which one?")
 
 
 def _modified(c: Clause) -> bool:
@@ -153,6 +195,11 @@ def _difference(c: Clause, s: PlanState) -> Clause:
 
 _TIMES_AS = re.compile(r"\b(\d+(?:\.\d+)?|half) (?:times )?as (long|slow|slowly|much time|fast|quick|quickly)\b"
                        r"|\b(\d+(?:\.\d+)?) times (longer|slower|faster|quicker)\b")
+_TIMES_NOW = re.compile(r"\b(?:last|lasts|take|takes|run|runs)\b(?: \w+){0,2}? (\d+(?:\.\d+)?|half) (?:times )?"
+                        r"(?:what (?:it|they|that|this) (?:does|do|takes?|lasts?|did|runs?)|how long (?:it|they) "
+                        r"(?:takes?|lasts?|does|do)|(?:its|their|the) (?:current |present |old )?"
+                        r"(?:duration|time|length))"
+                        r"(?: now| currently| at the moment| today)?\b")
 _PERCENT = re.compile(r"\b(\d+(?:\.\d+)?) ?(?:%|percent|per cent) (longer|slower|more time|more slowly|shorter|"
                       r"faster|quicker|less time|more quickly)\b")
 
@@ -164,6 +211,11 @@ def _multiplier(c: Clause) -> Clause:
         return replace(c, scale=0.5, duration_s=None)
     if re.search(r"\b(?:double|2 times) the (?:time|duration)\b|\bin double the time\b", c.text):
         return replace(c, scale=2.0, duration_s=None, times=None, actions=c.actions - {"repeat"})
+    m = _TIMES_NOW.search(c.text)
+    if m is not None:  # "last 3 times what it does now": a ratio to the step's own duration
+        k = 0.5 if m.group(1) == "half" else float(m.group(1))
+        return replace(c, scale=round(k, 3), times=None, extra_times=None, duration_s=None,
+                       actions=c.actions - {"repeat"})
     m = _TIMES_AS.search(c.text)
     if m is not None:
         said = m.group(1) or m.group(3)
@@ -181,14 +233,39 @@ def _multiplier(c: Clause) -> Clause:
     return c
 
 
+_NEGATED_SPEED = re.compile(r"\b(?:do not|does not|never|no need to|not)(?: need to| have to| want to)?(?: \w+)? "
+                            r"(?:(?:slow|speed)(?: \w+){0,2}? (?:down|up)|(?:any )?(?:slower|faster|quicker))\b")
+
+
+def _negated_speed(c: Clause) -> Clause:
+    """'do not slow anything down, just turn step 1': a negated change of speed is a constraint
+    (keep the timing), not a wish for the change its verb names; a speed said elsewhere in the
+    clause ("do not slow it down, make it faster") keeps its reading."""
+    m = _NEGATED_SPEED.search(c.text)
+    if m is None or c.scale is None:
+        return c
+    rest = c.text[:m.start()] + " " + c.text[m.end():]
+    if re.search(words.SLOWER, rest) or re.search(words.FASTER, rest):
+        return c
+    return replace(c, scale=None, speed_complaint=False)
+
+
 _ADD_TIME = re.compile(r"\b(?:add|adding|put|give|giving)\b(?: \w+){0,3}? (\d+(?:\.\d+)?) ?(?:s|sec|secs|seconds?)\b"
                        r"(?: more| extra)? (?:to|onto|on|for)\b")
 _TAKE_TIME = re.compile(r"\b(?:take|taking|remove|cut|shave)\b (\d+(?:\.\d+)?) ?(?:s|sec|secs|seconds?)\b "
                         r"(?:off|away|from)\b")
 
 
+_GIVE_EXTRA = re.compile(r"\b(?:give|gives|giving|allow|allowing)\b(?: \w+){1,3}? (?:an?|(\d+(?:\.\d+)?)) "
+                         r"(?:extra|more|additional) (?:s|sec|secs|seconds?)\b")
+
+
 def _increment(c: Clause) -> Clause:
-    """'add half a second to each step': an increment of each duration, not a new duration."""
+    """'add half a second to each step': an increment of each duration, not a new duration; 'give
+    step 4 an extra second': the same, said with a double object."""
+    g = _GIVE_EXTRA.search(c.text)
+    if g is not None and c.delta_s is None:
+        return replace(c, delta_s=float(g.group(1) or 1), duration_s=None)
     m = _ADD_TIME.search(c.text)
     if m is not None and c.duration_s is not None:
         return replace(c, delta_s=c.duration_s, duration_s=None)

@@ -84,7 +84,13 @@ def _numbers(text: str) -> str:
     text = re.sub(r"\b(?:minus|negative)\s+(\d)", r"-\1", text)
     text = re.sub(rf"\b(be|to|at|is|are|becomes?|=|(?:make|set|put) (?:step \d+|it|that|this))\s+-(\d+(?:\.\d+)?)"
                   rf"(?![\d.]){_NO_UNIT}", r"\1 -\2 deg", text)  # typed: "step 3 should be -80"
+    text = re.sub(r"(?:(?<![\w.])\+ ?|\bplus\s+)(\d+(?:\.\d+)?) ?(s|sec|secs|seconds?)\b(?! more| longer| extra)",
+                  r"\1 \2 more", text)  # a signed duration ("+0.5 s apiece") is an increment
+    text = re.sub(r"\b(\d+(?:\.\d+)?) ?(?:ms|msec|millisec(?:ond)?s?)\b", lambda m: f"{float(m.group(1)) / 1000:g} s",
+                  text)  # "750 ms": a duration in seconds
+    text = re.sub(r"\b(take|takes|taking|last|lasts|lasting) (?:a|1) (second|minute)\b(?! time)", r"\1 1 \2", text)
     text = re.sub(r"\bplus\s+(\d)", r"\1", text)
+    text = re.sub(r"\b(\d+) ?x\b(?! ?\d)", r"\1 times", text)  # "do it 2x", "2x faster": a count or a ratio
     text = re.sub(r"(?<![\w.])\+(\d)", r"\1", text)
     text = re.sub(r"\b(\d+)(?:st|nd|rd|th)\b", r"\1nd", text)
     text = re.sub(r"\ba couple (?:of )?(?=(?:more |extra |other )?[a-z])", "2 ", text)  # "a couple more times"
@@ -195,7 +201,8 @@ _SPLIT = re.compile(
     r"\s*(?:(?<!\S)[.;!?](?!\S)|\bthen\b|,\s*and\s+after\s+that\b|\band\s+after\s+that\b|\bafter\s+that\b|"
     r"\bafterwards\s*,|\bnext\s*,|\band\s+finally\b|\bfinally\s*,"
     rf"|\band\s+(?=after\s+{_SUBJECT}{_MODAL}(?:go|move|add|continue|reach|pass|visit)\b)"
-    rf"|\band\s+(?={_SUBJECT}{_MODAL}{_VERB_AFTER_AND}\b))\s*"
+    rf"|\band\s+(?={_SUBJECT}{_MODAL}{_VERB_AFTER_AND}\b)"
+    r"|,\s*and\s+(?=step\s+\d+\s+(?:should|must|needs?\s+to|has\s+to|is\s+to|will|can|could)\b))\s*"
 )
 
 
