@@ -29,7 +29,7 @@ from replan.semantic import validate_tree
 
 from ..backend import Focus, Question, Refusal, Revision
 from ..check import Predictor
-from ..edits import EditOp, Insert, ReplaceRange
+from ..edits import Delete, EditOp, Insert, Move, RepeatRange, ReplaceRange, SetDuration, SetLabel, Swap
 from . import (
     amounts,
     canonical,
@@ -43,7 +43,7 @@ from . import (
     references,
     spelling,
 )
-from .coverage import Coverage, coverage
+from .coverage import Coverage, coverage, unmet
 from .families import Route, TaskFamily, family_of, route
 from .grammar import StepRef, parse_clause
 from .planner import ClausePlanner
@@ -198,6 +198,9 @@ class Interpretation:
         return self.question is None and self.refusal is None and (
             bool(self.edits) or (bool(self.descriptions) and not self.not_understood))
 
+
+_STEP_EDITS = (SetLabel, SetDuration, Insert, Delete, Move, Swap, ReplaceRange, RepeatRange)
+"""Edits of single steps of one trajectory: the guard (``coverage.unmet``) checks what they touch."""
 
 FAMILIES: tuple[TaskFamily, ...] = (pouring.FAMILY, placing.FAMILY, cleaning.FAMILY, explicit.FAMILY)
 """The task families, most specific first (a task module adds its family here)."""
@@ -362,6 +365,8 @@ class InterpreterBackend:
         ambiguous: list[tuple[str, tuple[str, ...]]] = []
         points = [normalize(ip) for ip in state.lex.ips]
         n0 = state.n
+        node0 = state.node
+        steps_before = [(w.target, w.duration_s) for w in state.traj.waypoints]
         normal, relative = references.resolve_normal(normal, state.labels, points, objects, state.lex)
         state.descriptions.extend(r.describe() for r in relative)
         normal, phased = phases.resolve(normal, state.labels, normalize(state.traj.reference))  # "the way back"
@@ -387,6 +392,14 @@ class InterpreterBackend:
             ambiguous += [(r.text, r.candidates) for r in clause.ips
                           if r.ip is None and len(r.candidates) > 1 and r.role != "relation"]
         planner.finish(touching_before)
+        if state.edits and state.node == node0:  # the guard: nothing said explicitly is left out silently
+            whole = any(not isinstance(e, _STEP_EDITS) or getattr(e, "node", node0) != node0 for e in state.edits)
+            after = [(w.target, w.duration_s) for w in state.traj.waypoints]
+            addressed = frozenset(k for e in state.edits if isinstance(e, SetLabel | SetDuration)
+                                  for k in (e.steps or range(1, len(after) + 1)))
+            left = unmet(normal, steps_before, after, state.origin[node0], whole, addressed)
+            if left.missed:
+                gaps.append(Coverage(normal, left.missed, ()))
         if not state.edits and only_judges(normal):
             state.descriptions.append("the request only judges the plan: nothing to change")
         result = self._result(sem, state, catalog)

@@ -214,4 +214,129 @@ def coverage(c: Clause, lex: Lexicon, plan_objects: frozenset[str], amount: bool
     return Coverage(c.text, tuple(dict.fromkeys(missed)), tuple(dict.fromkeys(unknown)))
 
 
-__all__ = ["CONTEXT_WORDS", "FUNCTION_WORDS", "Coverage", "WordClass", "competing", "coverage", "filled", "word_class"]
+
+
+# --------------------------------------------------------------------------- the request-level guard
+
+_SAID_STEP_LIST = re.compile(r"\b(?:steps?|poses?) (\d+(?:(?: ?, ?| and | & | or |, and )(?:step )?\d+)*)"
+                             r"(?! ?(?:to|through|-) ?\d)(?! (?:s|sec|secs|seconds?|deg|ml|times)\b)")
+_SAID_STEP_RANGE = re.compile(r"\b(?:steps?|poses?) (\d+) ?(?:to|through|-) ?(\d+)\b"
+                              r"(?! ?(?:s|sec|secs|seconds?|deg|ml|times|x)\b)(?!\.\d)")
+_SPARED = re.compile(r"\b(?:not|never|leave|leaving|left|keep|keeping|kept|alone|fine|ok|okay|good|right|"
+                     r"correct|perfect|except|but not|unchanged|untouched|as (?:it is|they are)|stay|stays|"
+                     r"instead of|rather than|same as|like|copy|copies|duplicate|duplicates|as|from|"
+                     r"between|after|before|until|till|no wait|i mean|sorry|wait)\b")
+"""A part of a request that spares the steps it names ("leave 4 alone", "step 2 is fine", "not
+step 3"), uses them as a source or a place ("the same as step 2", "after step 3") or takes them
+back ("step 4 no wait step 3"): its steps need no edit of their own."""
+_PARTS = re.compile(r"[,;.!?]| \b(?:but|and then|then|while|whereas)\b ")
+_UNIT_VALUE = re.compile(r"(?<![\w.])(-?\d+(?:\.\d+)?) ?(s|sec|secs|seconds?|deg|ml)\b")
+_EACH = re.compile(r"\b(?:each|apiece|a piece|per step|every one)\b")
+_COUNTED = re.compile(r"\b(?:(?:last|first|final|middle|next) )?(\d+|two|three|four|both) (?:(?:last|first|final|"
+                      r"middle|other|remaining) )?(?:steps|poses|moves|ones|tilts|turns|points)\b")
+_COUNT_WORDS = {"two": 2, "three": 3, "four": 4, "both": 2}
+
+
+@dataclass(frozen=True)
+class Unmet:
+    """What a request said explicitly that its edits leave out (:func:`unmet`)."""
+
+    steps: tuple[int, ...]
+    """Steps named outside every sparing part that no edit touched."""
+    values: tuple[str, ...]
+    """Numbers with a unit ("3 s", "30 deg") that no edit uses."""
+    each: str | None = None
+    """An amount said "each" that reached fewer steps than the part names."""
+
+    @property
+    def missed(self) -> tuple[str, ...]:
+        out = [f"step {k}" for k in self.steps] + list(self.values)
+        if self.each is not None:
+            out.append(self.each)
+        return tuple(out)
+
+
+def named_steps(text: str) -> tuple[int, ...]:
+    """The step numbers a normalised request names explicitly outside its sparing parts."""
+    out: list[int] = []
+    for part in _PARTS.split(text):
+        if _SPARED.search(part):
+            continue
+        for m in _SAID_STEP_RANGE.finditer(part):
+            a, b = int(m.group(1)), int(m.group(2))
+            if 0 < a <= b <= a + 20:
+                out.extend(range(a, b + 1))
+        for m in _SAID_STEP_LIST.finditer(part):
+            out.extend(int(x) for x in re.findall(r"\d+", m.group(1)))
+    return tuple(dict.fromkeys(out))
+
+
+def unmet(text: str, before: list[tuple[object, float]], after: list[tuple[object, float]],
+          origin: list[int | None], whole: bool, addressed: frozenset[int] = frozenset()) -> Unmet:
+    """The guard against a silent partial reading: what the normalised request ``text`` says
+    explicitly that the edits leave out. ``before``/``after``: the edited trajectory's (label,
+    duration) per step before and after the edits; ``origin``: the step of the plan before the
+    request that each step after it comes from (None: inserted). ``whole``: an edit changed the
+    trajectory as a whole (stiffness, a condition, a node): every step counts as touched.
+    ``addressed``: steps (after the edits) an edit names though it may leave them as they were
+    ("steps 1 to 3 should all be above the glass" where steps 1 and 3 already are)."""
+    if whole:
+        return Unmet((), ())
+    new_labels = {str(lab) for lab, _ in after}
+    touched: set[int] = {o for i, o in enumerate(origin, start=1) if i in addressed and o is not None}
+    for k, (lab, dur) in enumerate(before, start=1):
+        if k not in origin:
+            touched.add(k)  # deleted
+            continue
+        i = origin.index(k)
+        nxt, prev = origin[i + 1] if i + 1 < len(origin) else k + 1, origin[i - 1] if i > 0 else k - 1
+        if i + 1 != k or nxt is None or prev is None or after[i] != (lab, dur) or (
+                any(o is None for o in origin) and str(lab) in new_labels and origin.count(k) == 1
+                and sum(str(a) == str(lab) for a, _ in after) > 1):
+            touched.add(k)  # moved, next to an inserted step, changed, or copied
+        elif any(str(a) == str(lab) for j, (a, _) in enumerate(after) if origin[j] != k and
+                 (origin[j] is None or before[origin[j] - 1][0] != a)):
+            touched.add(k)  # the source of another step's new label ("the same as step 2")
+    steps = tuple(k for k in named_steps(text) if 1 <= k <= len(before) and k not in touched)
+    # values with a unit
+    changed = [(before[o - 1] if o is not None else None, a) for o, a in zip(origin, after, strict=True)
+               if o is None or before[o - 1] != a]
+    angles: set[float] = set()
+    seconds: set[float] = set()
+    for old, (lab, dur) in changed:
+        angles.add(float(abs(lab.angle_deg)))
+        seconds.add(round(dur, 3))
+        if old is not None:
+            angles.add(float(abs(lab.angle_deg - old[0].angle_deg)))
+            seconds.add(round(abs(dur - old[1]), 3))
+    total_b, total_a = sum(d for _, d in before), sum(d for _, d in after)
+    seconds |= {round(total_a, 3), round(abs(total_a - total_b), 3)}
+    values: list[str] = []
+    for m in _UNIT_VALUE.finditer(text):
+        v, unit = abs(float(m.group(1))), m.group(2)
+        head = text[:m.start()]
+        if _SPARED.search(_PARTS.split(head)[-1] if head else "") and re.search(
+                r"\b(?:not|instead of|rather than|from|leave|keep)\b[^,;.]*$", head):
+            continue  # "not 45 deg", "from 2 s": the old value
+        used = any(abs(v - a) < 0.51 for a in angles) if unit == "deg" else \
+            any(abs(v - s) < 0.051 for s in seconds) if unit.startswith("s") else True
+        if changed and not used:
+            values.append(m.group(0))
+    each = None
+    for part in _PARTS.split(text):
+        e = _EACH.search(part)
+        if e is None:
+            continue
+        said = [int(x) for x in re.findall(r"\d+", " ".join(m.group(1) for m in _SAID_STEP_LIST.finditer(part)))]
+        counted = _COUNTED.search(part)
+        want = len(said) if len(said) > 1 else (
+            int(counted.group(1)) if counted and counted.group(1).isdigit() else
+            _COUNT_WORDS.get(counted.group(1), 0) if counted else 0)
+        got = sum(1 for o, a in zip(origin, after, strict=True) if o is not None and before[o - 1][1] != a[1])
+        if want > 1 and 0 < got < want:
+            each = f"{e.group(0)} ({want} steps)"
+    return Unmet(steps, tuple(dict.fromkeys(values)), each)
+
+
+__all__ = ["CONTEXT_WORDS", "FUNCTION_WORDS", "Coverage", "Unmet", "WordClass", "competing", "coverage", "filled",
+           "named_steps", "unmet", "word_class"]
