@@ -49,6 +49,7 @@ um uh er erm hmm like you know mean basically so yeah right alright first second
 good great perfect same other another something anything everything nothing thing things time
 after before behind between past next beyond through until till once onwards forward forwards back
 whatever whichever whoever somewhere anywhere others via toward towards
+ugh meh argh sigh welp geez jeez gosh oh honestly frankly seriously literally
 """.split())  # noqa: SIM905 (a word list reads best as text)
 """Words that carry no instruction by themselves (articles, pronouns, auxiliaries, fillers)."""
 
@@ -319,7 +320,7 @@ def unmet(text: str, before: list[tuple[object, float]], after: list[tuple[objec
                 r"\b(?:not|instead of|rather than|from|leave|keep)\b[^,;.]*$", head):
             continue  # "not 45 deg", "from 2 s": the old value
         used = any(abs(v - a) < 0.51 for a in angles) if unit == "deg" else \
-            any(abs(v - s) < 0.051 for s in seconds) if unit.startswith("s") else True
+            any(abs(v - s) < 0.051 for s in seconds) if unit.startswith("s") else False  # ml: no edit says ml
         if changed and not used:
             values.append(m.group(0))
     each = None

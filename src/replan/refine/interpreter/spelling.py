@@ -28,6 +28,9 @@ zero one two three four five six seven eight nine ten eleven twelve thirteen fou
 seventeen eighteen nineteen twenty thirty forty fifty sixty seventy eighty ninety hundred minus plus
 first second third fourth fifth sixth seventh eighth ninth tenth half quarter twice thrice once
 """.split())  # noqa: SIM905 (a word list reads best as text)
+_SHORT = {"pls": "please", "plz": "please", "plees": "please", "thx": "thanks", "thnx": "thanks", "u": "you",
+          "ur": "your", "r": "are", "b4": "before", "w/": "with", "w/o": "without", "abt": "about"}
+"""Shorthand of typed chat ("rasie it pls"): read as the word it stands for."""
 _SPLITS = {"aswell": "as well", "alot": "a lot", "abit": "a bit", "infront": "in front", "ontop": "on top"}
 HOMOPHONES = {"hole": "whole", "forth": "fourth", "rite": "right", "write": "right", "wright": "right",
               "fore": "four", "won": "one", "threw": "through", "thru": "through", "site": "side",
@@ -223,8 +226,15 @@ def correct(text: str, vocab: frozenset[str],
 def _fix(word: str, vocab: frozenset[str], choices: list[str], nouns: list[str], before: str, after: str,
          fixes: list[Correction]) -> str:
     low = word.lower()
+    if low in _SHORT:
+        fixes.append(Correction(word, _SHORT[low]))
+        return _SHORT[low]
     if low in vocab or (not low.isalpha() and "'" not in low and "’" not in low):
         return word
+    if re.search(r"([a-z])\1\1", low):  # letters stretched for emphasis ("sooo slooow"): collapse first
+        read = unstretch(low, vocab)
+        fixes.append(Correction(word, read))
+        return read if read in vocab or read in english() else _fix(read, vocab, choices, nouns, before, after, fixes)
     if low in _CONTRACTED or low in _SPLITS or low in HOMOPHONES:
         read = _CONTRACTED.get(low) or _SPLITS.get(low) or HOMOPHONES[low]
         fixes.append(Correction(word, read))
@@ -252,6 +262,10 @@ def _fix(word: str, vocab: frozenset[str], choices: list[str], nouns: list[str],
         fitting = [t for t in top if _fits(t, before, after)]
         if len(fitting) == 1:  # the grammar around it chooses ("minsu 60": minus)
             top = fitting
+    if len(top) > 1:  # a tie: the same letters swapped, before a letter dropped or changed ("adn": and, not an)
+        same = [t for t in top if sorted(t) == sorted(low)]
+        if len(same) == 1 and all(len(t) <= len(low) for t in top if t != same[0]):
+            top = same
     if len(top) > 1:  # a tie: the one sharing the most letters in order ("whipe": wipe, not while)
         scored = sorted(((fuzz.ratio(low, t), english().get(t, 0), t) for t in top), reverse=True)
         if scored[0][:2] == scored[1][:2]:
@@ -259,6 +273,19 @@ def _fix(word: str, vocab: frozenset[str], choices: list[str], nouns: list[str],
         top = [scored[0][2]]  # the same letters: the commoner word ("teh": the), as a noisy channel would
     fixes.append(Correction(word, top[0]))
     return top[0]
+
+
+def unstretch(word: str, vocab: frozenset[str]) -> str:
+    """``word`` with its letters stretched for emphasis collapsed: a run of three or more of one
+    letter is read as two where that makes a word of the reader ("tooo": too), else as one ("sooo":
+    so, "slooow": slow, "waaay": way)."""
+    double = re.sub(r"([a-z])\1{2,}", r"\1\1", word)
+    single = re.sub(r"([a-z])\1{2,}", r"\1", word)
+    if double in vocab and single not in vocab:
+        return double
+    if double in coverage.FUNCTION_WORDS:  # "tooo slow": too, not to
+        return double
+    return single
 
 
 @lru_cache(maxsize=8192)
@@ -273,4 +300,4 @@ def parts_of_speech(word: str) -> frozenset[str]:
 
 
 __all__ = ["Correction", "class_words", "correct", "correct_phrases", "correct_step_numbers", "english", "name_words",
-           "parts_of_speech", "vocabulary"]
+           "parts_of_speech", "unstretch", "vocabulary"]

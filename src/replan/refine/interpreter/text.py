@@ -17,6 +17,8 @@ from functools import lru_cache
 
 from text_to_num import alpha2digit
 
+from .words import MANNER_TOO_FAST, MANNER_TOO_SLOW
+
 ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6,
             "seventh": 7, "eighth": 8, "ninth": 9, "tenth": 10, "eleventh": 11, "twelfth": 12}
 STEP_NOUNS = r"(?:steps?|poses?|target poses?|tps?|waypoints?|points?|positions?|moves?|movements?|ones?)"
@@ -110,6 +112,42 @@ _APOLOGY = (r"(?:sorry|excuse me|pardon(?: me)?|apologies|forgive me)(?: (?:to|f
 "excuse me, ..."): politeness up to its comma, no instruction."""
 
 
+_INTERJECTIONS = r"(?:ugh+|meh+|argh+|sigh|welp|geez|jeez|gosh|oh|oh yeah|honestly|frankly|seriously|literally)"
+"""Interjections and hedges that carry no request ("ugh, it keeps stabbing", "honestly i could have
+poured it myself"): dropped where they stand alone (at the start or set off by commas)."""
+_RECALL = r"(?:what was it|what(?:'s| is) it called|how do i put (?:it|this)|let me think|let me see)\s*,?\s*" \
+          r"(?:oh\s*,?\s*)?(?:yeah|yes|right|ok|okay)?\s*,?"
+"""A speaker searching for the words ("what was it oh yeah the first tilt"): says nothing."""
+_THANKS = r"(?:thank you|thanks|thx|ty|cheers)(?: (?:so|very|a lot|so very) much| a lot| again)?" \
+          r"(?: for (?:the|your|all the|all your) (?:help|patience|work|time|effort)(?: so far| until now)?)?"
+"""Thanks: politeness, not a request ("thank you so much for the help so far.")."""
+
+
+def _manner(t: str) -> str:
+    """Adjectives of manner of the documented word classes (``words.MANNER_TOO_FAST`` /
+    ``MANNER_TOO_SLOW``) as the speed complaints they are: "jerky" -> "too fast", "way too
+    abrupt" -> "way too fast", "that's sluggish" -> "that's too slow"."""
+    for adjectives, said in ((MANNER_TOO_FAST, "fast"), (MANNER_TOO_SLOW, "slow")):
+        words_ = "|".join(adjectives)
+        t = re.sub(rf"\btoo (?:{words_})\b", f"too {said}", t)
+        t = re.sub(rf"\b(?:so |very |really |quite |pretty |rather |kind of |kinda |a bit |a little )?(?:{words_})\b",
+                   f"too {said}", t)
+    return t
+
+
+def _shorthand(t: str) -> str:
+    """Shorthand of typed requests: milliseconds ("750 ms" -> "0.75 s"), "sped it up" as the
+    imperative "speed it up", and "to" for "too" before an adjective of a complaint ("take to
+    long", "is way to slow"): "to" cannot stand there as a preposition or an infinitive."""
+    t = re.sub(r"(?<![\w.])(\d+(?:\.\d+)?) ?(?:ms|msec|msecs|millisecs?|milliseconds?)\b",
+               lambda m: f"{float(m.group(1)) / 1000:g} s", t)
+    t = re.sub(r"\bsped(?= (?:it |this |that |things |everything |them |the \w+ )?up\b)", "speed", t)
+    t = re.sub(r"\bto (?=(?:long|much|many|far|steep|abrupt|jerky|sluggish|quickly|slowly)\b)", "too ", t)
+    t = re.sub(r"\b(is|are|was|were|it's|its|way|far|much|just|all|seems?|looks?|feels?|bit|so) to "
+               r"(?=(?:slow|fast|quick|high|low|soft|stiff|hard|deep|shallow|short)\b(?! down\b))", r"\1 too ", t)
+    return t
+
+
 def _speech(t: str) -> str:
     """What a speech transcript adds and says nothing: hesitations ("um", "uh"), the filler "like"
     after a discourse marker or a hesitation ("so like that last one", "um like steps 2 3") or
@@ -117,6 +155,9 @@ def _speech(t: str) -> str:
     apology before the request; and "yeah" / "yep" inside a request, which ends one sentence and
     starts the next ("put it on low yeah low is good": an instruction, then a confirmation)."""
     t = re.sub(rf"(?:^|(?<=[\s,]))(?:{_FILLERS})(?=[\s,.!?]|$)", " ", t)
+    t = re.sub(rf"(?:^|(?<=[,.!?;]))\s*{_INTERJECTIONS}\s*(?:[,.!?]+|$|(?=\s))", " ", t)
+    t = re.sub(rf"(?:^|(?<=\s)){_RECALL}(?=\s)", " ", t)
+    t = re.sub(rf"(?:^|(?<=[,.!?;]))\s*{_THANKS}\s*(?:[,.!?]+|$)", " . ", t)
     t = re.sub(rf"(?:^|(?<=\s)|(?<=,))((?:{_DISCOURSE} )*)like(?= )", lambda m: m.group(1) if m.group(1) or
                m.start() == 0 else m.group(0), t)
     t = re.sub(r"\blike (?=(?:[a-z]+er|more|less|further|much|way|a bit|a little|really|super|so)\b)", "", t)
@@ -141,6 +182,7 @@ def normalize(text: str) -> str:
     t = t.replace("mid-point", "midpoint").replace("mid point", "midpoint")
     t = re.sub(r"(?<=[a-z])-(?=[a-z])", " ", t)
     t = re.sub(r"(?<=[a-z])_(?=\d)", " ", t)
+    t = _shorthand(_manner(t))
     t = _speech(t)
     t = re.sub(r"\b((?:[a-z]+ ){1,3})\1", r"\1", t)  # speech repetitions: "to to low", "can we can we"
     t = _numbers(t)

@@ -191,3 +191,11 @@ def axis_of(word: str) -> Axis | None:
 
 
 __all__ = ["ACTIONS", "axis_of", "strength", "vertical_of"]
+
+
+MANNER_TOO_FAST = ("jerky", "abrupt", "rushed", "hasty", "hurried", "snappy", "twitchy", "violent", "frantic")
+"""Adjectives of manner that complain of too much speed ("the first move is jerky"): the normal
+form reads each as "too fast" (``text.normalize``), so the move becomes slower. Only the words
+listed here are read so; another adjective of manner is not guessed at."""
+MANNER_TOO_SLOW = ("sluggish", "laggy", "plodding", "lethargic", "glacial", "draggy", "poky", "pokey")
+"""Adjectives of manner that complain of too little speed ("that's sluggish"): read as "too slow"."""
