@@ -202,6 +202,20 @@ class Interpretation:
 _STEP_EDITS = (SetLabel, SetDuration, Insert, Delete, Move, Swap, ReplaceRange, RepeatRange)
 """Edits of single steps of one trajectory: the guard (``coverage.unmet``) checks what they touch."""
 
+def _addressed(e: EditOp, n: int) -> tuple[int, ...]:
+    """The steps an edit names, though it may leave some as they were (the middle of a reversed
+    range, a step already above)."""
+    if isinstance(e, SetLabel | SetDuration):
+        return tuple(e.steps) or tuple(range(1, n + 1))
+    if isinstance(e, ReplaceRange | RepeatRange):
+        return tuple(range(e.start, e.end + 1))
+    if isinstance(e, Swap):
+        return e.a, e.b
+    if isinstance(e, Move):
+        return e.step, e.to
+    return tuple(e.steps) if isinstance(e, Delete) else ()
+
+
 FAMILIES: tuple[TaskFamily, ...] = (pouring.FAMILY, placing.FAMILY, cleaning.FAMILY, explicit.FAMILY)
 """The task families, most specific first (a task module adds its family here)."""
 
@@ -395,8 +409,7 @@ class InterpreterBackend:
         if state.edits and state.node == node0:  # the guard: nothing said explicitly is left out silently
             whole = any(not isinstance(e, _STEP_EDITS) or getattr(e, "node", node0) != node0 for e in state.edits)
             after = [(w.target, w.duration_s) for w in state.traj.waypoints]
-            addressed = frozenset(k for e in state.edits if isinstance(e, SetLabel | SetDuration)
-                                  for k in (e.steps or range(1, len(after) + 1)))
+            addressed = frozenset(k for e in state.edits for k in _addressed(e, len(after)))
             left = unmet(normal, steps_before, after, state.origin[node0], whole, addressed)
             if left.missed:
                 gaps.append(Coverage(normal, left.missed, ()))
