@@ -230,6 +230,12 @@ _SPARED = re.compile(r"\b(?:not|never|leave|leaving|left|keep|keeping|kept|alone
 """A part of a request that spares the steps it names ("leave 4 alone", "step 2 is fine", "not
 step 3"), uses them as a source or a place ("the same as step 2", "after step 3") or takes them
 back ("step 4 no wait step 3"): its steps need no edit of their own."""
+_KEEP = re.compile(r"\b(?:alone|(?:is|are|seems?|looks?) (?:fine|good|ok|okay|perfect)|unchanged|untouched|"
+                   r"as (?:it is|they are)|do not (?:change|touch|alter|modify)|no wait)\b")
+"""A part that keeps the steps it names ("leave 4 alone", "step 2 is fine", "do not touch step 3",
+"step 4 no wait step 3"): an edit that changes one of them is a reading to ask about. ("Keep step
+4 where it is" keeps a place, not the step, and "not so fast on step 2" asks for a change: neither
+counts.)"""
 _PARTS = re.compile(r"[,;.!?]| \b(?:but|and then|then|while|whereas)\b ")
 _UNIT_VALUE = re.compile(r"(?<![\w.])(-?\d+(?:\.\d+)?) ?(s|sec|secs|seconds?|deg|ml)\b")
 _EACH = re.compile(r"\b(?:each|apiece|a piece|per step|every one)\b")
@@ -248,12 +254,15 @@ class Unmet:
     """Numbers with a unit ("3 s", "30 deg") that no edit uses."""
     each: str | None = None
     """An amount said "each" that reached fewer steps than the part names."""
+    kept: tuple[int, ...] = ()
+    """Steps the request keeps ("step 2 is fine", "leave 4 alone") that an edit changed."""
 
     @property
     def missed(self) -> tuple[str, ...]:
         out = [f"step {k}" for k in self.steps] + list(self.values)
         if self.each is not None:
             out.append(self.each)
+        out += [f"step {k} (kept, yet changed)" for k in self.kept]
         return tuple(out)
 
 
@@ -269,6 +278,20 @@ def named_steps(text: str) -> tuple[int, ...]:
                 out.extend(range(a, b + 1))
         for m in _SAID_STEP_LIST.finditer(part):
             out.extend(int(x) for x in re.findall(r"\d+", m.group(1)))
+    return tuple(dict.fromkeys(out))
+
+
+def kept_steps(text: str) -> tuple[int, ...]:
+    """The step numbers a normalised request names in a part that keeps them (``_KEEP``); in "step 4
+    no wait step 3" only the steps before the take-back."""
+    out: list[int] = []
+    for part in _PARTS.split(text):
+        if not _KEEP.search(part) or re.search(r"\b(?:except|but|only|just|instead)\b", part):
+            continue
+        back = re.search(r"\bno wait\b", part)
+        if back is not None:
+            part = part[:back.start()]  # "step 4 no wait step 3": step 4 is taken back
+        out.extend(int(x) for m in _SAID_STEP_LIST.finditer(part) for x in re.findall(r"\d+", m.group(1)))
     return tuple(dict.fromkeys(out))
 
 
@@ -299,6 +322,8 @@ def unmet(text: str, before: list[tuple[object, float]], after: list[tuple[objec
                  (origin[j] is None or before[origin[j] - 1][0] != a)):
             touched.add(k)  # the source of another step's new label ("the same as step 2")
     steps = tuple(k for k in named_steps(text) if 1 <= k <= len(before) and k not in touched)
+    changed_kept = tuple(k for k in kept_steps(text) if 1 <= k <= len(before) and k in touched and
+                         (k not in origin or after[origin.index(k)] != before[k - 1]))
     # values with a unit
     changed = [(before[o - 1] if o is not None else None, a) for o, a in zip(origin, after, strict=True)
                if o is None or before[o - 1] != a]
@@ -336,8 +361,8 @@ def unmet(text: str, before: list[tuple[object, float]], after: list[tuple[objec
         got = sum(1 for o, a in zip(origin, after, strict=True) if o is not None and before[o - 1][1] != a[1])
         if want > 1 and 0 < got < want:
             each = f"{e.group(0)} ({want} steps)"
-    return Unmet(steps, tuple(dict.fromkeys(values)), each)
+    return Unmet(steps, tuple(dict.fromkeys(values)), each, changed_kept)
 
 
 __all__ = ["CONTEXT_WORDS", "FUNCTION_WORDS", "Coverage", "Unmet", "WordClass", "competing", "coverage", "filled",
-           "named_steps", "unmet", "word_class"]
+           "kept_steps", "named_steps", "unmet", "word_class"]
