@@ -220,7 +220,8 @@ def coverage(c: Clause, lex: Lexicon, plan_objects: frozenset[str], amount: bool
 # --------------------------------------------------------------------------- the request-level guard
 
 _SAID_STEP_LIST = re.compile(r"\b(?:steps?|poses?) (\d+(?:(?: ?, ?| and | & | or |, and )(?:step )?\d+)*)"
-                             r"(?! ?(?:to|through|-) ?\d)(?! (?:s|sec|secs|seconds?|deg|ml|times)\b)")
+                             r"(?! ?(?:to|through|-) ?\d+\b(?! ?(?:s|sec|secs|seconds?|deg|ml|times|x)\b)(?!\.\d))"
+                             r"(?! (?:s|sec|secs|seconds?|deg|ml|times)\b)")
 _SAID_STEP_RANGE = re.compile(r"\b(?:steps?|poses?) (\d+) ?(?:to|through|-) ?(\d+)\b"
                               r"(?! ?(?:s|sec|secs|seconds?|deg|ml|times|x)\b)(?!\.\d)")
 _SPARED = re.compile(r"\b(?:not|never|leave|leaving|left|keep|keeping|kept|alone|fine|ok|okay|good|right|"
@@ -358,7 +359,8 @@ def unmet(text: str, before: list[tuple[object, float]], after: list[tuple[objec
         want = len(said) if len(said) > 1 else (
             int(counted.group(1)) if counted and counted.group(1).isdigit() else
             _COUNT_WORDS.get(counted.group(1), 0) if counted else 0)
-        got = sum(1 for o, a in zip(origin, after, strict=True) if o is not None and before[o - 1][1] != a[1])
+        got = len({i for i, (o, a) in enumerate(zip(origin, after, strict=True), start=1)
+                   if i in addressed or (o is not None and before[o - 1][1] != a[1])})
         if want > 1 and 0 < got < want:
             each = f"{e.group(0)} ({want} steps)"
     return Unmet(steps, tuple(dict.fromkeys(values)), each, changed_kept)

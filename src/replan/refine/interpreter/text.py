@@ -118,7 +118,7 @@ poured it myself"): dropped where they stand alone (at the start or set off by c
 _RECALL = r"(?:what was it|what(?:'s| is) it called|how do i put (?:it|this)|let me think|let me see)\s*,?\s*" \
           r"(?:oh\s*,?\s*)?(?:yeah|yes|right|ok|okay)?\s*,?"
 """A speaker searching for the words ("what was it oh yeah the first tilt"): says nothing."""
-_THANKS = r"(?:thank you|thanks|thx|ty|cheers)(?: (?:so|very|a lot|so very) much| a lot| again)?" \
+_THANKS = r"(?:(?:many |big )?thanks|thank you|thx|ty|cheers)(?: (?:so|very|a lot|so very) much| a lot| again)?" \
           r"(?: for (?:the|your|all the|all your) (?:help|patience|work|time|effort)(?: so far| until now)?)?"
 """Thanks: politeness, not a request ("thank you so much for the help so far.")."""
 
