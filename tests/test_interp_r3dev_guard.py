@@ -56,6 +56,8 @@ def test_kept_steps() -> None:
     assert kept_steps("step 4 no wait step 3 slower") == (4,)
     assert kept_steps("keep step 4 where it is") == ()
     assert kept_steps("not so fast on step 2") == ()
+    assert kept_steps("leave the corners as they are and make step 2 slower") == ()
+    assert kept_steps("steps 2 and 3 are fine") == (2, 3)
 
 
 def _plan(*angles: int) -> list[tuple[SemanticLabel, float]]:

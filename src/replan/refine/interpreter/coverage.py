@@ -286,7 +286,7 @@ def kept_steps(text: str) -> tuple[int, ...]:
     """The step numbers a normalised request names in a part that keeps them (``_KEEP``); in "step 4
     no wait step 3" only the steps before the take-back."""
     out: list[int] = []
-    for part in _PARTS.split(text):
+    for part in (p for big in _PARTS.split(text) for p in re.split(r" \band (?!(?:steps? )?\d)", big)):
         if not _KEEP.search(part) or re.search(r"\b(?:except|but|only|just|instead)\b", part):
             continue
         back = re.search(r"\bno wait\b", part)
