@@ -194,3 +194,27 @@ def test_manner_adjectives_are_speed_complaints(request_: str, slower: bool) -> 
 def test_an_unlisted_manner_adjective_is_not_guessed() -> None:
     r = _read(STUDY, "step 3 is wobbly")
     assert not r.understood or not r.edits
+
+
+# ----------------------------------------------------------------------------- two constructions of the normal form
+
+
+@pytest.mark.parametrize(("request_", "step", "extra"), [
+    ("give step 3 an extra second", 3, 1.0),
+    ("give step two 2 more seconds", 2, 2.0),
+    ("give step 4 2 additional s", 4, 2.0),
+    ("add 0.5 s to step 5", 5, 0.5),
+])
+def test_time_given_to_a_step(request_: str, step: int, extra: float) -> None:
+    r = _read(STUDY, request_)
+    assert r.question is None, r.question
+    d0, d1 = _durations(STUDY), _durations(r.tree)
+    assert d1[step - 1] == pytest.approx(d0[step - 1] + extra)
+    assert [d for k, d in enumerate(d1) if k != step - 1] == [d for k, d in enumerate(d0) if k != step - 1]
+
+
+def test_a_list_of_ordinals_before_a_plural_step_noun() -> None:
+    r = _read(STUDY, "exchange the 1st and 4th steps")
+    assert r.question is None, r.question
+    a, b = _labels(STUDY), _labels(r.tree)
+    assert b[0] == a[3] and b[3] == a[0]

@@ -198,6 +198,15 @@ def normalize(text: str) -> str:
     t = re.sub(r"\b(?:everything|anything|all)( (?:after|following|from|since|except|but) (?:the )?step \d+)\b",
                r"all the steps\1", t)
     t = re.sub(r"\bsteps?(\d+)\b", r"step \1", t)
+    # "the 2nd and 3rd steps": the first ordinal of the list is a step too
+    t = re.sub(r"\b(?:the )?(\d+)(?:st|nd|rd|th)( ?,? (?:and|or|&) )step (\d+)", r"step \1\2step \3", t)
+    # time given to a step: "give step 4 an extra second", "add 2 s to step 3" -> "make step 4 1 s longer"
+    # ("give step 1 3 seconds", without extra / more, sets the time)
+    t = re.sub(r"\b(?:give|add) (step \d+) (?:(?:an? |another )?(?:extra |more |additional )(?:(\d+(?:\.\d+)?) ?)?|"
+               r"(\d+(?:\.\d+)?) (?:extra |more |additional ))(?:s|sec|secs|seconds?)\b",
+               lambda m: f"make {m.group(1)} {m.group(2) or m.group(3) or 1} s longer", t)
+    t = re.sub(r"\badd (?:an? |(\d+(?:\.\d+)?) ?)?(?:extra |more )?(?:s|sec|secs|seconds?) (?:to|onto|on) (step \d+)\b",
+               lambda m: f"make {m.group(2)} {m.group(1) or 1} s longer", t)
     # after a verb of placing, "to the end" is where the step goes, not the end of a range ("step 2 to the end")
     t = re.sub(r"\b((?:move|moving|shift|put|bring|place|relocate) (?:the )?step \d+) to the (very )?end\b",
                r"\1 at the \2end", t)
