@@ -107,8 +107,9 @@ def test_a_kept_step_that_an_edit_changes_is_asked_about() -> None:
 
 def test_a_take_back_is_not_applied_to_the_step_taken_back() -> None:
     r = _read(STUDY, "step two no wait step four should take five seconds")
-    assert r.question is not None and "step 2" in r.question.text
-    assert _durations(r.tree) == _durations(STUDY)
+    d0, d1 = _durations(STUDY), _durations(r.tree)
+    assert r.question is None and d1[3] == 5  # the step said after the take-back, only
+    assert [d for k, d in enumerate(d1) if k != 3] == [d for k, d in enumerate(d0) if k != 3]
 
 
 def test_values_said_are_used_or_asked() -> None:

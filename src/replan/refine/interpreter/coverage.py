@@ -237,7 +237,7 @@ _KEEP = re.compile(r"\b(?:alone|(?:is|are|seems?|looks?) (?:fine|good|ok|okay|pe
 "step 4 no wait step 3"): an edit that changes one of them is a reading to ask about. ("Keep step
 4 where it is" keeps a place, not the step, and "not so fast on step 2" asks for a change: neither
 counts.)"""
-_PARTS = re.compile(r"[,;.!?]| \b(?:but|and then|then|while|whereas)\b ")
+_PARTS = re.compile(r"[,;!?]|\.(?!\d)| \b(?:but|and then|then|while|whereas)\b ")
 _UNIT_VALUE = re.compile(r"(?<![\w.])(-?\d+(?:\.\d+)?) ?(s|sec|secs|seconds?|deg|ml)\b")
 _EACH = re.compile(r"\b(?:each|apiece|a piece|per step|every one)\b")
 _COUNTED = re.compile(r"\b(?:(?:last|first|final|middle|next) )?(\d+|two|three|four|both) (?:(?:last|first|final|"

@@ -144,13 +144,12 @@ def _manner(t: str) -> str:
 def _shorthand(t: str) -> str:
     """Shorthand of typed requests: milliseconds ("750 ms" -> "0.75 s"), "sped it up" as the
     imperative "speed it up", and "to" for "too" before an adjective of a complaint ("take to
-    long", "is way to slow"): "to" cannot stand there as a preposition or an infinitive."""
+    long"): "to" cannot stand there as a preposition or an infinitive (after a copula or a degree
+    word, "is way to slow", see :func:`normalize`)."""
     t = re.sub(r"(?<![\w.])(\d+(?:\.\d+)?) ?(?:ms|msec|msecs|millisecs?|milliseconds?)\b",
                lambda m: f"{float(m.group(1)) / 1000:g} s", t)
     t = re.sub(r"\bsped(?= (?:it |this |that |things |everything |them |the \w+ )?up\b)", "speed", t)
     t = re.sub(r"\bto (?=(?:long|much|many|far|steep|abrupt|jerky|sluggish|quickly|slowly)\b)", "too ", t)
-    t = re.sub(r"\b(is|are|was|were|it's|its|way|far|much|just|all|seems?|looks?|feels?|bit|so) to "
-               r"(?=(?:slow|fast|quick|high|low|soft|stiff|hard|deep|shallow|short)\b(?! down\b))", r"\1 too ", t)
     return t
 
 
@@ -197,8 +196,9 @@ def normalize(text: str) -> str:
     t = re.sub(r"\b((?:[a-z]+ ){1,3})\1", r"\1", t)  # speech repetitions: "to to low", "can we can we"
     t = re.sub(r"\bthe (two|three|four|five|\d+) middle(?: ones\b)?", r"the middle \1 steps", t)  # "the 2 middle ones"
     # "it is way to slow": the typed "to" of a degree before an adjective is "too" (not "to slow it down")
-    t = re.sub(r"\b((?:is|are|was|were|wa+y|far|much|a bit|a little|just) )to (?=(?:slow|fast|quick|jerky|long|"
-               r"short|steep|deep|far|high|low|much|little|stiff|soft)\b(?! (?:down|up|it|the|them|this|that)\b))",
+    t = re.sub(r"\b((?:is|are|was|were|it's|its|wa+y|far|much|a bit|a little|just|all|seems?|looks?|feels?|so) )"
+               r"to (?=(?:slow|fast|quick|jerky|long|short|steep|deep|shallow|far|high|low|much|little|stiff|soft|"
+               r"hard)\b(?! (?:down|up|it|the|them|this|that)\b))",
                r"\1too ", t)
     # "a touch less": a degree, no contact; "a second faster": 1 second
     t = re.sub(r"\ba (?:touch|tad|hair) (?=(?:less|more|[a-z]{2,}er|[a-z]{2,}ly)\b)", "a bit ", t)
