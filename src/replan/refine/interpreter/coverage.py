@@ -12,12 +12,18 @@ carry no instruction the plan could follow.
 from __future__ import annotations
 
 import re
+from collections.abc import Sequence
 from dataclasses import dataclass
 from enum import StrEnum
+
+from replan.bt.payload import NumericPose, SemanticLabel
 
 from . import words
 from .grammar import Clause
 from .lexicon import DIRECTIONS, Lexicon
+
+Target = SemanticLabel | NumericPose
+"""A step's target, as a trajectory holds it."""
 
 
 class WordClass(StrEnum):
@@ -296,7 +302,7 @@ def kept_steps(text: str) -> tuple[int, ...]:
     return tuple(dict.fromkeys(out))
 
 
-def unmet(text: str, before: list[tuple[object, float]], after: list[tuple[object, float]],
+def unmet(text: str, before: Sequence[tuple[Target, float]], after: Sequence[tuple[Target, float]],
           origin: list[int | None], whole: bool, addressed: frozenset[int] = frozenset()) -> Unmet:
     """The guard against a silent partial reading: what the normalised request ``text`` says
     explicitly that the edits leave out. ``before``/``after``: the edited trajectory's (label,
@@ -319,8 +325,8 @@ def unmet(text: str, before: list[tuple[object, float]], after: list[tuple[objec
                 any(o is None for o in origin) and str(lab) in new_labels and origin.count(k) == 1
                 and sum(str(a) == str(lab) for a, _ in after) > 1):
             touched.add(k)  # moved, next to an inserted step, changed, or copied
-        elif any(str(a) == str(lab) for j, (a, _) in enumerate(after) if origin[j] != k and
-                 (origin[j] is None or before[origin[j] - 1][0] != a)):
+        elif any(str(a) == str(lab) for a, o in zip((a for a, _ in after), origin, strict=True) if o != k and
+                 (o is None or before[o - 1][0] != a)):
             touched.add(k)  # the source of another step's new label ("the same as step 2")
     steps = tuple(k for k in named_steps(text) if 1 <= k <= len(before) and k not in touched)
     changed_kept = tuple(k for k in kept_steps(text) if 1 <= k <= len(before) and k in touched and
@@ -331,11 +337,14 @@ def unmet(text: str, before: list[tuple[object, float]], after: list[tuple[objec
     angles: set[float] = set()
     seconds: set[float] = set()
     for old, (lab, dur) in changed:
-        angles.add(float(abs(lab.angle_deg)))
         seconds.add(round(dur, 3))
         if old is not None:
-            angles.add(float(abs(lab.angle_deg - old[0].angle_deg)))
             seconds.add(round(abs(dur - old[1]), 3))
+        if not isinstance(lab, SemanticLabel):
+            continue
+        angles.add(float(abs(lab.angle_deg)))
+        if old is not None and isinstance(old[0], SemanticLabel):
+            angles.add(float(abs(lab.angle_deg - old[0].angle_deg)))
     total_b, total_a = sum(d for _, d in before), sum(d for _, d in after)
     seconds |= {round(total_a, 3), round(abs(total_a - total_b), 3)}
     values: list[str] = []
