@@ -13,16 +13,12 @@ against the source.
 
 from __future__ import annotations
 
-import random
-import re
-import sys
 from pathlib import Path
 
-from replan.eval.paraphrase import Category, load_paraphrase
+from replan.eval.paraphrase_split import split_blocks
 
 SEED = 20261217
-HERE = Path(__file__).resolve().parent
-SOURCE = HERE / "all-cleaning.yaml"
+SOURCE = Path(__file__).resolve().parent / "all-cleaning.yaml"
 
 HEADER = """\
 # replan paraphrase suite, round 2: cleaning a tray with a sponge ({half} half).
@@ -55,68 +51,5 @@ RULES = {
 }
 
 
-def case_blocks(text: str) -> dict[str, str]:
-    """The text of each case (from its ``- id:`` line to the next case or comment line), by id."""
-    body = text.split("\ncases:\n", 1)[1]
-    blocks: dict[str, str] = {}
-    current: list[str] = []
-    for line in body.splitlines():
-        if line.startswith("- id:") or line.startswith("#"):
-            if current:
-                blocks[_id(current[0])] = "\n".join(current) + "\n"
-            current = [line] if line.startswith("- id:") else []
-        elif current:
-            current.append(line)
-    if current:
-        blocks[_id(current[0])] = "\n".join(current) + "\n"
-    return blocks
-
-
-def _id(line: str) -> str:
-    m = re.fullmatch(r"- id: (\S+)\s*", line)
-    if m is None:
-        sys.exit(f"{SOURCE}: cannot read the case id in '{line}'")
-    return m[1]
-
-
-def split(cases_by_category: dict[Category, list[str]], seed: int = SEED) -> dict[str, list[str]]:
-    """Ids per half: each category's ids shuffled with one generator, the first half to dev."""
-    rng = random.Random(seed)
-    halves: dict[str, list[str]] = {"dev": [], "heldout": []}
-    for category in Category:
-        ids = list(cases_by_category.get(category, []))
-        rng.shuffle(ids)
-        halves["dev"] += ids[: len(ids) // 2]
-        halves["heldout"] += ids[len(ids) // 2:]
-    return halves
-
-
-def main() -> None:
-    suite = load_paraphrase(SOURCE)
-    text = SOURCE.read_text(encoding="utf-8")
-    blocks = case_blocks(text)
-    order = [c.id for c in suite.cases]
-    if list(blocks) != order:
-        sys.exit(f"{SOURCE}: the case blocks do not match the parsed cases")
-    by_category: dict[Category, list[str]] = {}
-    for c in suite.cases:
-        by_category.setdefault(c.category, []).append(c.id)
-    halves = split(by_category)
-    parsed = {c.id: c for c in suite.cases}
-    for half, ids in halves.items():
-        chosen = set(ids)
-        # categories in Category order, the source's order inside each category
-        keep = [i for cat in Category for i in by_category.get(cat, []) if i in chosen]
-        out = HERE / half / "cleaning.yaml"
-        out.parent.mkdir(exist_ok=True)
-        out.write_text(HEADER.format(half=half, seed=SEED, rule=RULES[half])
-                       + "".join(blocks[i] for i in keep), encoding="utf-8")
-        written = load_paraphrase(out)
-        if [c.id for c in written.cases] != keep or any(c != parsed[c.id] for c in written.cases):
-            sys.exit(f"{out}: does not read back as the source's cases")
-        counts = ", ".join(f"{cat.value} {sum(1 for i in keep if parsed[i].category == cat)}" for cat in Category)
-        print(f"wrote {out.relative_to(HERE.parent.parent.parent)}: {len(keep)} cases ({counts})")
-
-
 if __name__ == "__main__":
-    main()
+    split_blocks(SOURCE, "cleaning", SEED, HEADER, RULES)

@@ -12,20 +12,13 @@ Run from the repository root::
 
 from __future__ import annotations
 
-import random
-import sys
 from pathlib import Path
-from typing import Any
 
-import yaml
+from replan.eval.paraphrase_split import split_dump
 
-from replan.eval.paraphrase import Category, ParaphraseCase, load_paraphrase
-
-HERE = Path(__file__).resolve().parent
-SOURCE = HERE / "all-pouring.yaml"
-TASK = "pouring"
 SEED = 20261218
-PER_CATEGORY = 10
+ROUND = 3
+SOURCE = Path(__file__).resolve().parent / "all-pouring.yaml"
 
 HEADER = """\
 # replan paraphrase suite, round 3: pouring from a jug into a glass ({half} half).
@@ -49,41 +42,5 @@ ROLES = {
 }
 
 
-def split(cases: list[dict[str, Any]], seed: int = SEED) -> dict[str, list[dict[str, Any]]]:
-    """The two halves: per category (in Category order) a shuffle with one generator, first half to dev."""
-    rng = random.Random(seed)
-    halves: dict[str, list[dict[str, Any]]] = {"dev": [], "heldout": []}
-    for category in Category:
-        group = [c for c in cases if c["category"] == category.value]
-        if len(group) != PER_CATEGORY:
-            raise SystemExit(f"{SOURCE.name}: {len(group)} cases of category '{category}', expected {PER_CATEGORY}")
-        rng.shuffle(group)
-        half = len(group) // 2
-        halves["dev"] += sorted(group[:half], key=lambda c: c["id"])
-        halves["heldout"] += sorted(group[half:], key=lambda c: c["id"])
-    return halves
-
-
-def main() -> int:
-    data = yaml.safe_load(SOURCE.read_text(encoding="utf-8"))
-    if data.get("task") != TASK or data.get("seed") != SEED:
-        raise SystemExit(f"{SOURCE.name}: expected task {TASK} and seed {SEED}")
-    cases = data["cases"]
-    for c in cases:
-        ParaphraseCase.model_validate(c)  # one clear error per bad case before anything is written
-    known = {c.value for c in Category}
-    if stray := sorted({c["category"] for c in cases} - known):
-        raise SystemExit(f"{SOURCE.name}: unknown categories {stray}")
-    for half, chosen in split(cases).items():
-        out = HERE / half / f"{TASK}.yaml"
-        out.parent.mkdir(parents=True, exist_ok=True)
-        body = yaml.safe_dump({"task": TASK, "half": half, "seed": SEED, "round": 3, "cases": chosen},
-                              sort_keys=False, default_flow_style=None, allow_unicode=True, width=100)
-        out.write_text(HEADER.format(half=half, role=ROLES[half], seed=SEED) + body, encoding="utf-8")
-        suite = load_paraphrase(out)
-        print(f"{out.relative_to(HERE.parent.parent.parent)}: {len(suite.cases)} cases")
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main())
+    split_dump(SOURCE, "pouring", SEED, ROUND, HEADER, ROLES)
