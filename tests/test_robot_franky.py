@@ -1,4 +1,4 @@
-"""``replan execute`` against a real franky-sim on 127.0.0.1 (one simulator for the module).
+"""``replan execute`` against a real franky-sim on a free loopback address (one simulator for the module).
 
 Ground truth: the target poses come from the plan file (the demo's refined pouring exeBT, built
 here from the bundled vision example and the paper's requests); the measured poses come from the
@@ -9,10 +9,13 @@ from __future__ import annotations
 
 import json
 import os
+import random
 import signal
+import socket
 import subprocess
 import sys
 import time
+from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
@@ -28,7 +31,8 @@ from replan.pipeline.story import PILOT_REQUESTS
 from replan.refine.backend import default_registry
 from replan.refine.refiner import Refiner
 
-HOST = "127.0.0.1"
+LIBFRANKA_PORTS = (1337, 1338)  # the arm's command port and the gripper's, fixed by libfranka
+MAX_TRIES = 20
 CLI = [sys.executable, "-c", "import sys; from replan.cli.main import main; sys.exit(main(sys.argv[1:]))"]
 SRC = Path(__file__).resolve().parents[1] / "src"
 SHUTDOWN_TIMEOUT_S = 10.0
@@ -63,20 +67,39 @@ def plans(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
     return {"refined": folder / "pouring_n.exe.xml", "vision": folder / "pouring_0.exe.xml"}
 
 
-@pytest.fixture(scope="session")
-def simulator():
-    """``replan robot-sim`` on 127.0.0.1, killed within a bounded time at the end."""
-    proc = subprocess.Popen([*CLI, "robot-sim", "--host", HOST],
+def _bindable(host: str) -> bool:
+    """Whether libfranka's fixed ports (1337 arm, 1338 gripper) are free on ``host`` right now."""
+    for port in LIBFRANKA_PORTS:
+        with socket.socket() as s:
+            s.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)  # as franky-sim binds
+            try:
+                s.bind((host, port))
+            except OSError:
+                return False
+    return True
+
+
+def _start_simulator(host: str) -> subprocess.Popen[str] | None:
+    """``replan robot-sim --host host``, once it listens; None if it could not bind there."""
+    proc = subprocess.Popen([*CLI, "robot-sim", "--host", host],
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=_env())
     assert proc.stdout is not None
     deadline = time.monotonic() + 60
-    line = ""
+    seen = []
     while time.monotonic() < deadline:
         line = proc.stdout.readline()
-        if "listens on" in line or not line:
+        if not line:
             break
-    assert "listens on" in line, f"franky-sim did not start: {line!r}"
-    yield proc
+        seen.append(line)
+        if "listens on" in line:
+            return proc
+    proc.wait(timeout=SHUTDOWN_TIMEOUT_S)
+    output = "".join(seen)
+    assert "cannot serve a simulated Franka" in output, f"franky-sim did not start on {host}: {output!r}"
+    return None
+
+
+def _stop(proc: subprocess.Popen[str]) -> None:
     t0 = time.monotonic()
     proc.send_signal(signal.SIGINT)
     try:
@@ -88,9 +111,31 @@ def simulator():
     assert time.monotonic() - t0 < SHUTDOWN_TIMEOUT_S + 6
 
 
+@pytest.fixture(scope="session")
+def simulator() -> Iterator[str]:
+    """``replan robot-sim`` on a loopback address no one else serves on; yields that address.
+
+    libfranka's ports are fixed, so a free simulator is a free address, not a free port: 127.0.0.x
+    in a random order (never 127.0.0.1, the default of a simulator a person runs by hand), skipping
+    those where the ports are taken and retrying where another suite took them between probe and
+    start. The simulator is stopped within a bounded time at the end.
+    """
+    candidates = [f"127.0.0.{x}" for x in random.sample(range(2, 255), 253)]
+    for host in candidates[:MAX_TRIES]:
+        if not _bindable(host):
+            continue
+        proc = _start_simulator(host)
+        if proc is not None:
+            break
+    else:
+        pytest.fail(f"no free loopback address for franky-sim among {candidates[:MAX_TRIES]}")
+    yield host
+    _stop(proc)
+
+
 def test_refined_pouring_plan_reaches_every_tp(simulator, plans, tmp_path):
     out = tmp_path / "r.json"
-    result = _replan("execute", str(plans["refined"]), "--robot", "franky", "--host", HOST, "--json", str(out))
+    result = _replan("execute", str(plans["refined"]), "--robot", "franky", "--host", simulator, "--json", str(out))
     assert result.returncode == 0, result.stderr
     report = json.loads(out.read_text())
     assert report["completed"] and report["failure"] is None
@@ -116,10 +161,10 @@ def test_refined_pouring_plan_reaches_every_tp(simulator, plans, tmp_path):
 def test_dry_run_moves_nothing(simulator, plans, tmp_path):
     import franky
 
-    robot = franky.Robot(HOST, realtime_config=franky.RealtimeConfig.Ignore)
+    robot = franky.Robot(simulator, realtime_config=franky.RealtimeConfig.Ignore)
     before = np.asarray(robot.current_joint_positions)
     out = tmp_path / "dry.json"
-    result = _replan("execute", str(plans["refined"]), "--host", HOST, "--dry-run", "--json", str(out))
+    result = _replan("execute", str(plans["refined"]), "--host", simulator, "--dry-run", "--json", str(out))
     assert result.returncode == 0, result.stderr
     assert "joint solution" in result.stdout and result.stdout.count(" q = [") == 5
     time.sleep(0.5)
@@ -132,7 +177,7 @@ def test_dry_run_moves_nothing(simulator, plans, tmp_path):
 
 
 def test_failing_plan_is_refused(simulator, plans):
-    result = _replan("execute", str(plans["vision"]), "--host", HOST)
+    result = _replan("execute", str(plans["vision"]), "--host", simulator)
     assert result.returncode == 2
     assert "twin FAILs" in result.stderr and "jug hits the glass" in result.stderr
     assert "Traceback" not in result.stderr
@@ -141,7 +186,7 @@ def test_failing_plan_is_refused(simulator, plans):
 def test_sigint_stops_the_arm(simulator, plans, tmp_path):
     out = tmp_path / "int.json"
     proc = subprocess.Popen([*CLI, "execute", str(plans["refined"]),
-                             "--host", HOST, "--force", "--json", str(out)],
+                             "--host", simulator, "--force", "--json", str(out)],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=_env())
     assert proc.stdout is not None
     line = ""
@@ -158,5 +203,5 @@ def test_sigint_stops_the_arm(simulator, plans, tmp_path):
     assert not report["completed"]
     import franky
 
-    robot = franky.Robot(HOST, realtime_config=franky.RealtimeConfig.Ignore)
+    robot = franky.Robot(simulator, realtime_config=franky.RealtimeConfig.Ignore)
     assert not robot.is_in_control
