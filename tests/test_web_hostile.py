@@ -289,38 +289,62 @@ def big_plan(poses):
     return bt.dumps(bt.BehaviorTree(root, ex.tree_id)).encode()
 
 
-def test_a_large_plan_upload_does_not_freeze_the_server(tmp_path):
+HELD_S = 60.0  # how long a held stage waits for its probe; a probe that cannot get through fails first
+PROBE_TIMEOUT_S = 30.0
+
+
+def test_a_large_plan_upload_does_not_freeze_the_server(tmp_path, monkeypatch):
+    """Each heavy stage of a large plan upload (the XML checks, then parsing and storing the plan)
+    is held open until another request has been answered: an ordering of events, not a clock.
+    Were a stage run on the event loop, the held stage would block the loop, the probe could not
+    be answered and would time out. The real large plan then goes through the real stages."""
+    import httpx
+
+    import replan.web.routes as routes
+    import replan.web.sessions as sessions
+
     data = big_plan(4_000)
+    stages = {"check_xml_upload": (routes, routes.check_xml_upload),
+              "create_from_plan": (sessions, sessions.create_from_plan)}
+    entered = {name: threading.Event() for name in stages}
+    answered = {name: threading.Event() for name in stages}
+    order: list[str] = []
+
+    def held(name, fn):
+        def run(*args, **kwargs):
+            order.append(f"enter {name}")
+            entered[name].set()
+            got_through = answered[name].wait(HELD_S)
+            order.append(f"leave {name}" if got_through else f"timeout {name}")
+            return fn(*args, **kwargs)
+        return run
+
+    for name, (module, fn) in stages.items():
+        monkeypatch.setattr(module, name, held(name, fn))
     config = WebConfig(session_dir=tmp_path, max_plan_bytes=len(data) + 1000)
     with LiveServer(tmp_path, config=config) as server:
-        import httpx
-
-        done = threading.Event()
         result = {}
 
         def upload():
-            t0 = time.monotonic()
             with httpx.Client(base_url=server.url, timeout=300) as h:
                 result["r"] = h.post("/api/sessions/plan", files={"file": ("big.xml", data, "text/xml")})
-            result["s"] = time.monotonic() - t0
-            done.set()
 
-        threading.Thread(target=upload, daemon=True).start()
-        time.sleep(0.1)
-        latencies = []
-        with httpx.Client(base_url=server.url, timeout=30) as h:
-            while not done.is_set() and len(latencies) < 20:
-                t0 = time.monotonic()
+        thread = threading.Thread(target=upload, daemon=True)
+        thread.start()
+        with httpx.Client(base_url=server.url, timeout=PROBE_TIMEOUT_S) as h:
+            for name in stages:
+                assert entered[name].wait(HELD_S), (f"the upload never reached {name}", order, result)
                 assert h.get("/api/sessions").status_code == 200
-                latencies.append(time.monotonic() - t0)
-                time.sleep(0.05)
-        done.wait(300)
-    # the event loop stays free: probes are answered all along (a single GIL-holding C call inside
-    # validation can delay one of them, never the whole upload as when it ran on the loop)
-    assert len(latencies) >= 3 or result["s"] < 1.0, "no probe got through while the upload was handled"
-    assert sorted(latencies)[len(latencies) // 2] < 0.5, latencies
-    assert max(latencies, default=0.0) < 0.6 * result["s"], (latencies, result["s"])
-    assert result["r"].status_code in (200, 400, 413), result["r"].text
+                order.append(f"probe answered in {name}")
+                answered[name].set()
+            thread.join(300)
+            assert not thread.is_alive(), "the upload did not finish"
+            r = result["r"]
+            assert r.status_code == 200, r.text
+            sid = r.json()["session"]["id"]
+            assert h.get(f"/api/sessions/{sid}").status_code == 200  # the large plan was stored
+    assert order == [step for name in stages
+                     for step in (f"enter {name}", f"probe answered in {name}", f"leave {name}")], order
 
 
 def test_parallel_refines_on_a_hanging_llm_do_not_serialise(tmp_path, release):
