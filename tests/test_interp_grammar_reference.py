@@ -9,9 +9,10 @@ the reviewed corrections in :data:`CORRECTED` (the old reading was wrong, the ne
 
 from __future__ import annotations
 
+import importlib.util
 import json
-from dataclasses import fields
 from pathlib import Path
+from types import ModuleType
 from typing import Any
 
 import pytest
@@ -20,6 +21,17 @@ from replan.refine.interpreter.coverage import WordClass, word_class
 from replan.refine.interpreter.grammar import parse_clause
 from replan.refine.interpreter.lexicon import Lexicon
 
+
+def _tool(name: str) -> ModuleType:
+    """A script of tools/ (not a package) as a module."""
+    spec = importlib.util.spec_from_file_location(name, Path(__file__).parents[1] / "tools" / f"{name}.py")
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+plain = _tool("clause_reference").clause_to_json  # the JSON form the tool wrote: one source
 REFERENCE = json.loads((Path(__file__).parent / "data" / "clause_reference.json").read_text())
 
 CORRECTED: dict[str, str] = {
@@ -90,17 +102,6 @@ def _lexicon(key: dict[str, Any]) -> Lexicon:
     if ident not in _LEXICONS:
         _LEXICONS[ident] = Lexicon(_Names(key), key["reference"], key["manipulated"])  # type: ignore[arg-type]
     return _LEXICONS[ident]
-
-
-def plain(v: Any) -> Any:
-    """The JSON form ``tools/clause_reference.py`` wrote."""
-    if hasattr(v, "__dataclass_fields__"):
-        return {f.name: plain(getattr(v, f.name)) for f in fields(v)}
-    if isinstance(v, frozenset | set):
-        return sorted(plain(x) for x in v)
-    if isinstance(v, tuple | list):
-        return [plain(x) for x in v]
-    return v
 
 
 def _content(rest: str) -> list[str]:
