@@ -1,5 +1,7 @@
 """TrackSet: construction, .npz round trip, CSV import."""
 
+from typing import NamedTuple
+
 import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
@@ -140,20 +142,52 @@ def test_marker_search_windows_follow_each_marker_and_fall_back_to_the_frame():
     assert search.regions() is None  # no marker in view: the whole frame
 
 
-def test_unchanged_windows_reuse_their_detections_exactly():
-    """A window whose pixels equal the last frame's gives the same detections without detecting
-    again; one pixel changed, and it detects again."""
+class MarkerScene(NamedTuple):
+    """Marker 2 (60 px) with its top-left corner at (400, 300) px on a light 1280x720 frame, in
+    grayscale and BGR (read-only: a test that changes pixels changes a copy), and the one search
+    window around it."""
+
+    gray: np.ndarray
+    bgr: np.ndarray
+    windows: list
+
+
+SIZES = {2: 0.05, 3: 0.05}  # marker id -> side [m]
+
+
+def marker_frame(placements, background, blur=False):
+    """A grayscale 1280x720 frame of ``background`` with 60 px markers of DICT_4X4_50 at
+    ``placements`` ((id, x, y) of their top-left corners [px]); ``blur`` makes the corners sub-pixel."""
     import cv2
 
-    from replan.perception.aruco import MarkerDetector, SearchWindow
+    dictionary = cv2.aruco.getPredefinedDictionary(cv2.aruco.DICT_4X4_50)
+    gray = np.full((720, 1280), background, np.uint8)
+    for mid, x, y in placements:
+        gray[y:y + 60, x:x + 60] = cv2.aruco.generateImageMarker(dictionary, mid, 60)
+    return cv2.GaussianBlur(gray, (3, 3), 0.8) if blur else gray
+
+
+@pytest.fixture(scope="module")
+def scene() -> MarkerScene:
+    from replan.perception.aruco import SearchWindow
+
+    gray = marker_frame([(2, 400, 300)], background=230)
+    bgr = np.repeat(gray[..., None], 3, axis=2)
+    gray.setflags(write=False)
+    bgr.setflags(write=False)
+    return MarkerScene(gray, bgr, [SearchWindow((350, 250, 510, 410), 2)])
+
+
+@pytest.fixture()
+def detector():
+    from replan.perception.aruco import MarkerDetector
     from replan.perception.camera import DEFAULT_CAMERA
 
-    marker = cv2.aruco.generateImageMarker(cv2.aruco.getPredefinedDictionary(cv2.aruco.DICT_4X4_50), 2, 60)
-    gray = np.full((720, 1280), 230, np.uint8)
-    gray[300:360, 400:460] = marker
-    detector = MarkerDetector(DEFAULT_CAMERA)
-    window = [SearchWindow((350, 250, 510, 410), 2)]
-    first, _ = detector.detect(gray, {2: 0.05}, window)
+    return MarkerDetector(DEFAULT_CAMERA)
+
+
+def count_region_detections(detector) -> list:
+    """From now on, each call of the detector's region detection is appended to the list returned."""
     calls = []
     real = detector._region_detector
 
@@ -162,56 +196,52 @@ def test_unchanged_windows_reuse_their_detections_exactly():
         return real(*args)
 
     detector._region_detector = counting
-    again, _ = detector.detect(gray.copy(), {2: 0.05}, window)
+    return calls
+
+
+def test_unchanged_windows_reuse_their_detections_exactly(scene, detector):
+    """A window whose pixels equal the last frame's gives the same detections without detecting
+    again; one pixel changed, and it detects again."""
+    gray = scene.gray.copy()
+    first, _ = detector.detect(gray, SIZES, scene.windows)
+    calls = count_region_detections(detector)
+    again, _ = detector.detect(gray.copy(), SIZES, scene.windows)
     assert calls == [] and again[0] is first[0]
     gray[255, 355] = 0  # one pixel in the window, far from the marker
-    changed, _ = detector.detect(gray, {2: 0.05}, window)
+    changed, _ = detector.detect(gray, SIZES, scene.windows)
     assert len(calls) == 1 and changed[0].marker_id == 2
     np.testing.assert_array_equal(changed[0].corners_px, first[0].corners_px)
 
 
-def test_unchanged_windows_of_decoded_frames_compare_what_the_detector_sees():
+def test_unchanged_windows_of_decoded_frames_compare_what_the_detector_sees(scene, detector):
     """Decoded (BGR) frames: a window is the same when its grayscale is (a BGR change that leaves
     the gray value alone is reused); a window cut from a whole-frame grayscale buffer is kept as a
     copy, so the next frame writing that buffer is seen as a change."""
     import cv2
 
-    from replan.perception.aruco import MarkerDetector, SearchWindow
-    from replan.perception.camera import DEFAULT_CAMERA
     from replan.perception.video import Frame
 
-    marker = cv2.aruco.generateImageMarker(cv2.aruco.getPredefinedDictionary(cv2.aruco.DICT_4X4_50), 2, 60)
-    bgr = np.full((720, 1280, 3), 230, np.uint8)
-    bgr[300:360, 400:460] = marker[..., None]
-    detector = MarkerDetector(DEFAULT_CAMERA)
-    window = [SearchWindow((350, 250, 510, 410), 2)]
-    first, _ = detector.detect(Frame(bgr), {2: 0.05}, window)
-    calls = []
-    real = detector._region_detector
-
-    def counting(*args):
-        calls.append(args)
-        return real(*args)
-
-    detector._region_detector = counting
+    bgr = scene.bgr.copy()
+    first, _ = detector.detect(Frame(bgr), SIZES, scene.windows)
+    calls = count_region_detections(detector)
     bgr[255, 355] = (231, 230, 230)  # blue + 1: 0.114 of a gray level, the same gray
     assert cv2.cvtColor(bgr[255:256, 355:356], cv2.COLOR_BGR2GRAY)[0, 0] == 230
-    again, _ = detector.detect(Frame(bgr), {2: 0.05}, window)
+    again, _ = detector.detect(Frame(bgr), SIZES, scene.windows)
     assert calls == [] and again[0] is first[0]
     bgr[255, 355] = 0  # black: another gray value
-    detector.detect(Frame(bgr), {2: 0.05}, window)
+    detector.detect(Frame(bgr), SIZES, scene.windows)
     assert len(calls) == 1
 
     buf = np.empty((720, 1280), np.uint8)
     bgr[256, 356] = 0
     whole = Frame(bgr, buf)
     whole.gray()  # the whole frame in grayscale, into buf: its windows are views into buf
-    detector.detect(whole, {2: 0.05}, window)
+    detector.detect(whole, SIZES, scene.windows)
     assert len(calls) == 2
     bgr[257, 357] = 0
     after = Frame(bgr, buf)
     after.gray()  # the next frame writes its grayscale into the same buffer
-    detector.detect(after, {2: 0.05}, window)
+    detector.detect(after, SIZES, scene.windows)
     assert len(calls) == 3
 
 def test_decoding_ahead_gives_the_frames_of_plain_decoding(tmp_path):
@@ -264,32 +294,17 @@ def test_overlapping_windows_are_searched_once_as_their_bounding_rectangle():
     assert chain == [(0, (0, 0, 400, 100), frozenset({1, 2, 3}))]
 
 
-def test_markers_in_overlapping_windows_get_the_corners_the_whole_frame_gives():
+def test_markers_in_overlapping_windows_get_the_corners_the_whole_frame_gives(detector):
     """Two markers side by side: their windows overlap, one detection covers both, and each gets
     the corners a whole-frame detection of the same image gives."""
-    import cv2
-
     from replan.perception.aruco import MarkerDetector, SearchWindow
     from replan.perception.camera import DEFAULT_CAMERA
 
-    dictionary = cv2.aruco.getPredefinedDictionary(cv2.aruco.DICT_4X4_50)
-    gray = np.full((720, 1280), 225, np.uint8)
-    for mid, x in ((2, 400), (3, 490)):
-        gray[300:360, x:x + 60] = cv2.aruco.generateImageMarker(dictionary, mid, 60)
-    gray = cv2.GaussianBlur(gray, (3, 3), 0.8)  # sub-pixel corners, not a pixel grid
-    sizes = {2: 0.05, 3: 0.05}
-    whole, _ = MarkerDetector(DEFAULT_CAMERA).detect(gray, sizes)
-    detector = MarkerDetector(DEFAULT_CAMERA)
-    calls = []
-    real = detector._region_detector
-
-    def counting(*args):
-        calls.append(args)
-        return real(*args)
-
-    detector._region_detector = counting
+    gray = marker_frame([(2, 400, 300), (3, 490, 300)], background=225, blur=True)
+    whole, _ = MarkerDetector(DEFAULT_CAMERA).detect(gray, SIZES)
+    calls = count_region_detections(detector)
     windows = [SearchWindow((350, 250, 510, 410), 2), SearchWindow((440, 250, 600, 410), 3)]
-    found, _ = detector.detect(gray, sizes, windows)
+    found, _ = detector.detect(gray, SIZES, windows)
     assert len(calls) == 1  # one rectangle for both
     assert sorted(d.marker_id for d in found) == [2, 3]
     by_id = {d.marker_id: d for d in whole}
@@ -297,38 +312,23 @@ def test_markers_in_overlapping_windows_get_the_corners_the_whole_frame_gives():
         np.testing.assert_allclose(d.corners_px, by_id[d.marker_id].corners_px, rtol=0, atol=1e-3)
 
 
-def test_a_window_that_stays_unchanged_is_compared_on_its_decoded_pixels_kept_as_a_copy():
+def test_a_window_that_stays_unchanged_is_compared_on_its_decoded_pixels_kept_as_a_copy(scene, detector):
     """Once a window is found unchanged its decoded (BGR) pixels are kept and compared: equal ones
     reuse the detections, a BGR change with the same gray is still reused (gray compared then), and
     the decoder writing a change into its reused buffer is seen (the pixels kept are a copy)."""
-    import cv2
-
-    from replan.perception.aruco import MarkerDetector, SearchWindow
-    from replan.perception.camera import DEFAULT_CAMERA
     from replan.perception.video import Frame
 
-    marker = cv2.aruco.generateImageMarker(cv2.aruco.getPredefinedDictionary(cv2.aruco.DICT_4X4_50), 2, 60)
-    bgr = np.full((720, 1280, 3), 230, np.uint8)
-    bgr[300:360, 400:460] = marker[..., None]
-    detector = MarkerDetector(DEFAULT_CAMERA)
-    window = [SearchWindow((350, 250, 510, 410), 2)]
-    first, _ = detector.detect(Frame(bgr), {2: 0.05}, window)
-    calls = []
-    real = detector._region_detector
-
-    def counting(*args):
-        calls.append(args)
-        return real(*args)
-
-    detector._region_detector = counting
+    bgr = scene.bgr.copy()
+    first, _ = detector.detect(Frame(bgr), SIZES, scene.windows)
+    calls = count_region_detections(detector)
     for _ in range(3):  # unchanged: first compared in gray, then on the decoded pixels kept
-        again, _ = detector.detect(Frame(bgr), {2: 0.05}, window)
+        again, _ = detector.detect(Frame(bgr), SIZES, scene.windows)
         assert calls == [] and again[0] is first[0]
     bgr[255, 355] = (231, 230, 230)  # the same gray value
-    again, _ = detector.detect(Frame(bgr), {2: 0.05}, window)
+    again, _ = detector.detect(Frame(bgr), SIZES, scene.windows)
     assert calls == [] and again[0] is first[0]
     bgr[256, 356] = 0  # written into the same buffer, as the decoder does
-    detector.detect(Frame(bgr), {2: 0.05}, window)
+    detector.detect(Frame(bgr), SIZES, scene.windows)
     assert len(calls) == 1
 
 
@@ -342,13 +342,10 @@ def test_poses_are_solved_with_the_cameras_distortion_and_without_it_when_there_
     from replan.perception.aruco import MarkerDetector, marker_object_points
     from replan.perception.camera import DEFAULT_CAMERA
 
-    dictionary = cv2.aruco.getPredefinedDictionary(cv2.aruco.DICT_4X4_50)
-    gray = np.full((720, 1280), 225, np.uint8)
-    gray[200:260, 900:960] = cv2.aruco.generateImageMarker(dictionary, 2, 60)
-    gray = cv2.GaussianBlur(gray, (3, 3), 0.8)
+    gray = marker_frame([(2, 900, 200)], background=225, blur=True)
     distorted = replace(DEFAULT_CAMERA, dist_coeffs=(0.12, -0.05, 0.001, 0.0, 0.0))
     for camera in (DEFAULT_CAMERA, distorted):
-        (det,), _ = MarkerDetector(camera).detect(gray, {2: 0.05})
+        (det,), _ = MarkerDetector(camera).detect(gray, SIZES)
         _, rvecs, tvecs, errs = cv2.solvePnPGeneric(
             marker_object_points(0.05), det.corners_px, camera.K, np.asarray(camera.dist_coeffs, float),
             flags=cv2.SOLVEPNP_IPPE_SQUARE)
@@ -356,6 +353,6 @@ def test_poses_are_solved_with_the_cameras_distortion_and_without_it_when_there_
             np.testing.assert_array_equal(det.poses[j][:3, 3], tvecs[j].reshape(3))
             np.testing.assert_array_equal(det.poses[j][:3, :3], cv2.Rodrigues(rvecs[j])[0])
             assert det.errors_px[j] == float(np.asarray(errs).reshape(-1)[j])
-    (plain,), _ = MarkerDetector(DEFAULT_CAMERA).detect(gray, {2: 0.05})
-    (bent,), _ = MarkerDetector(distorted).detect(gray, {2: 0.05})
+    (plain,), _ = MarkerDetector(DEFAULT_CAMERA).detect(gray, SIZES)
+    (bent,), _ = MarkerDetector(distorted).detect(gray, SIZES)
     assert np.linalg.norm(plain.poses[0][:3, 3] - bent.poses[0][:3, 3]) > 1e-3  # the distortion counts
