@@ -5,22 +5,12 @@ import re
 from dataclasses import replace
 
 import pytest
-from fastapi.testclient import TestClient
 
 from replan import bt
 from replan.examples import example
 from replan.refine.backend import BackendRegistry, Proposal
 from replan.web import WebConfig, create_app
-
-
-def page_client(app):
-    """A TestClient that talks like the page on this machine: loopback address, the page's
-    origin and the settings token it reads from /api/info."""
-    client = TestClient(app, base_url="http://127.0.0.1", client=("127.0.0.1", 50000),
-                        headers={"origin": "http://127.0.0.1"})
-    client.headers["x-replan-token"] = client.get("/api/info").json()["token"]
-    return client
-
+from web_client import page_client
 
 
 class TouchBackend:

@@ -6,13 +6,13 @@ import json
 from dataclasses import replace
 
 import pytest
-from fastapi.testclient import TestClient
 
 from replan.cli.main import main
 from replan.refine.backend import BackendRegistry, Proposal, Question
 from replan.refine.refiner import RefineOutcome
 from replan.refine.session import SessionStore
 from replan.web import WebConfig, create_app
+from web_client import page_client
 
 ALTERNATIVES = ("make steps 2 to 5 touching the tray", "make only step 2 touching the tray")
 
@@ -37,9 +37,7 @@ def client(tmp_path):
     registry = BackendRegistry()
     registry.register("asker", lambda options: AskingBackend())
     app = create_app(WebConfig(session_dir=tmp_path, backend="asker"), registry=registry)
-    with TestClient(app, base_url="http://127.0.0.1", client=("127.0.0.1", 50000),
-                    headers={"origin": "http://127.0.0.1"}) as c:
-        c.headers["x-replan-token"] = c.get("/api/info").json()["token"]
+    with page_client(app) as c:
         yield c
 
 
@@ -118,9 +116,7 @@ def test_cancelled_and_old_answers_file_are_shown_without_writing_it(client, tmp
 @pytest.fixture()
 def interpreter_client(tmp_path):
     app = create_app(WebConfig(session_dir=tmp_path, backend="interpreter"))
-    with TestClient(app, base_url="http://127.0.0.1", client=("127.0.0.1", 50000),
-                    headers={"origin": "http://127.0.0.1"}) as c:
-        c.headers["x-replan-token"] = c.get("/api/info").json()["token"]
+    with page_client(app) as c:
         yield c
 
 

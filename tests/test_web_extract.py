@@ -3,7 +3,6 @@ version 0 is the vision plan, with the video (re-encoded for the browser), the k
 the MI plot; bad uploads are refused before anything runs."""
 
 import io
-import time
 
 import av
 import numpy as np
@@ -13,15 +12,7 @@ from fastapi.testclient import TestClient
 from mi_dots import dot_centres, image_width
 from replan.demos import default_demo
 from replan.web import WebConfig, create_app
-
-
-def wait_job(client, job, timeout_s=120.0):
-    deadline = time.monotonic() + timeout_s
-    while job["state"] not in ("done", "failed"):
-        assert time.monotonic() < deadline, job
-        time.sleep(0.05)  # polling a background thread, as the page does
-        job = client.get(f"/api/jobs/{job['id']}").json()
-    return job
+from web_client import wait_job
 
 
 def blank_video(frames=12) -> bytes:

@@ -28,13 +28,7 @@ from replan.web import WebConfig, create_app
 from replan.web.errors import VoiceError, scrub_paths
 from replan.web.limits import BodyLimit, BodyLimitMiddleware
 from replan.web.voice import decode_audio_bytes
-
-
-def page_client(app, client_host="127.0.0.1"):
-    client = TestClient(app, base_url="http://127.0.0.1", client=(client_host, 50000),
-                        headers={"origin": "http://127.0.0.1"})
-    client.headers["x-replan-token"] = client.get("/api/info").json()["token"]
-    return client
+from web_client import page_client
 
 
 class HangingBackend:
@@ -103,9 +97,7 @@ def test_settings_need_the_page_origin_and_token(tmp_path):
 
 def test_the_llm_url_changes_only_from_this_machine(tmp_path):
     app = create_app(WebConfig(session_dir=tmp_path), allowed_hosts=("192.168.7.7",))
-    remote = TestClient(app, base_url="http://192.168.7.7", client=("192.168.7.20", 5),
-                        headers={"origin": "http://192.168.7.7"})
-    remote.headers["x-replan-token"] = remote.get("/api/info").json()["token"]
+    remote = page_client(app, client_host="192.168.7.20", site="192.168.7.7")
     evil = {"backend": "openai", "base_url": "http://evil.example/v1", "model": "m", "timeout_s": 10}
     r = remote.put("/api/settings", json=evil)
     assert r.status_code == 403 and "only on the machine" in r.json()["detail"]
@@ -115,9 +107,7 @@ def test_the_llm_url_changes_only_from_this_machine(tmp_path):
     assert local.put("/api/settings", json=evil).status_code == 200
     assert local.get("/api/settings").json()["base_url"] == "http://evil.example/v1"
     allowed = create_app(WebConfig(session_dir=tmp_path / "b", allow_remote_llm_settings=True))
-    far = TestClient(allowed, base_url="http://127.0.0.1", client=("192.168.7.20", 5),
-                     headers={"origin": "http://127.0.0.1"})
-    far.headers["x-replan-token"] = far.get("/api/info").json()["token"]
+    far = page_client(allowed, client_host="192.168.7.20")
     assert far.put("/api/settings", json=evil).status_code == 200
 
 

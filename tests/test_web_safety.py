@@ -8,13 +8,13 @@ import threading
 from importlib import resources
 
 import pytest
-from fastapi.testclient import TestClient
 
 from replan import bt
 from replan.cli import ui
 from replan.examples import example
 from replan.refine.backend import BackendRegistry, RefineError
 from replan.web import WebConfig, create_app, is_loopback
+from web_client import page_client
 
 BILLION_LAUGHS = """<?xml version="1.0"?>
 <!DOCTYPE lolz [<!ENTITY lol "lol"><!ENTITY lol2 "&lol;&lol;&lol;&lol;&lol;&lol;&lol;&lol;&lol;&lol;">
@@ -22,15 +22,6 @@ BILLION_LAUGHS = """<?xml version="1.0"?>
 <root BTCPP_format="4"><BehaviorTree ID="MainTree"><Grasp object="&lol3;" action="close"/></BehaviorTree></root>"""
 XXE = """<?xml version="1.0"?><!DOCTYPE r [<!ENTITY x SYSTEM "file:///etc/passwd">]>
 <root><BehaviorTree ID="MainTree"><Grasp object="&x;" action="close"/></BehaviorTree></root>"""
-
-def page_client(app):
-    """A TestClient that talks like the page on this machine: loopback address, the page's
-    origin and the settings token it reads from /api/info."""
-    client = TestClient(app, base_url="http://127.0.0.1", client=("127.0.0.1", 50000),
-                        headers={"origin": "http://127.0.0.1"})
-    client.headers["x-replan-token"] = client.get("/api/info").json()["token"]
-    return client
-
 
 
 class FailingBackend:

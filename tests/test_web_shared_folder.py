@@ -6,7 +6,8 @@ request; a write based on an old version is the stale-tab 409, never a 404."""
 import threading
 import time
 
-from test_web_api import make_app, new_example, page_client
+from test_web_api import make_app, new_example
+from web_client import page_client
 
 
 def head(client, sid):

@@ -2,21 +2,12 @@
 plots and 3D trajectory are served from the session folder and survive a restart."""
 
 import json
-import time
 
 import pytest
 from fastapi.testclient import TestClient
 
 from replan.web import WebConfig, create_app
-
-
-def wait_job(client, job, timeout_s=60.0):
-    deadline = time.monotonic() + timeout_s
-    while job["state"] not in ("done", "failed"):
-        assert time.monotonic() < deadline, job
-        time.sleep(0.05)  # polling a background thread, as the page does
-        job = client.get(f"/api/jobs/{job['id']}").json()
-    return job
+from web_client import wait_job
 
 
 def test_verify_job_reports_fail_with_reasons_plots_and_trajectory(tmp_path, monkeypatch):
