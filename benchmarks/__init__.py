@@ -2,7 +2,15 @@
 
 from __future__ import annotations
 
+import os
 from typing import Literal, NamedTuple
+
+
+def on_one_core() -> None:
+    """Pin this process to one CPU core (where the platform can), so that timings of one thread
+    are not spread over cores."""
+    if hasattr(os, "sched_setaffinity"):
+        os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
 
 
 class Figure(NamedTuple):

@@ -9,10 +9,9 @@ it is held against is real time (1x: fast enough to check a plan before it is ru
 from __future__ import annotations
 
 import argparse
-import os
 import time
 
-from benchmarks import Figure
+from benchmarks import Figure, on_one_core
 from replan.catalog import Catalog
 from replan.examples import EXAMPLE_NAMES, example
 from replan.sim import SimParams, evaluate, simulate
@@ -23,8 +22,7 @@ def main(argv: list[str] | None = None) -> list[Figure]:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=1, help="runs per example; the best is reported")
     args = parser.parse_args(argv)
-    if hasattr(os, "sched_setaffinity"):
-        os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})  # one core
+    on_one_core()
     catalog = Catalog.builtin()
     params = SimParams()
     print(f"{'example':22s} {'sim [s]':>8s} {'gripper RTF':>12s} {'arm RTF':>8s} {'arm/gripper':>12s}  "

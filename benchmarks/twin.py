@@ -26,7 +26,6 @@ from __future__ import annotations
 
 import argparse
 import copy
-import os
 import time
 from typing import NamedTuple
 
@@ -34,7 +33,7 @@ import mujoco
 import numpy as np
 from mujoco import rollout
 
-from benchmarks import Figure
+from benchmarks import Figure, on_one_core
 from replan.catalog import Catalog
 from replan.examples import EXAMPLE_NAMES, example
 from replan.geometry import Array
@@ -132,8 +131,7 @@ def main(argv: list[str] | None = None) -> list[Figure]:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=5, help="runs per example; the best is reported")
     args = parser.parse_args(argv)
-    if hasattr(os, "sched_setaffinity"):
-        os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})  # one core
+    on_one_core()
     catalog = Catalog.builtin()
     params = SimParams()
     print(f"timestep {params.timestep_s * 1e3:g} ms, sampling every {params.sample_every} steps, one core")
