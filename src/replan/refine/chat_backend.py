@@ -6,7 +6,14 @@ backend calls an HTTP endpoint; the scripted backend replays recorded answers.
 
 In ``edits`` mode the answer may carry the model's assumptions (shown with the result), a
 question (the model is not sure: the person is asked, nothing is applied) or an out-of-scope
-statement (a refusal when it comes with no edits). Everything a model wrote that reaches a
+statement (a refusal when it comes with no edits).
+
+In a conversation the refiner passes the last applied request and its :class:`Focus` (the
+backend ``reads_focus``); they go into the prompt. A model that reads the request as a correction
+of that last one ("no, I meant slower", "undo that") answers with a revision (edits mode: a
+``revision`` object; xml mode: ``<Revision instead="..."/>``), which becomes the proposal's
+:class:`Revision`: the refiner undoes the last request and applies the corrected one, exactly as
+for the offline interpreter. Everything a model wrote that reaches a
 terminal or a page goes through :func:`printable` first: control characters (terminal escape
 codes included) are shown as ``\\xNN`` escapes, never sent raw.
 """
@@ -19,17 +26,32 @@ import time
 from abc import ABC, abstractmethod
 from collections.abc import Sequence
 from pathlib import Path
+from xml.sax.saxutils import unescape
 
 from replan.bt import BehaviorTree
 from replan.catalog import Catalog
 from replan.errors import ReplanError
 
-from .backend import MODES, BackendError, BackendOptions, Mode, Proposal, Question, RefineError, Refusal
-from .edits import EditList, parse_edits
+from .backend import (
+    MODES,
+    BackendError,
+    BackendOptions,
+    Focus,
+    Mode,
+    Proposal,
+    Question,
+    RefineError,
+    Refusal,
+    Revision,
+)
+from .edits import EditError, EditList, parse_edits
 from .prompt import Prompt, build_prompt
 from .validation import CheckedPlan, check_edits_answer, check_xml_answer
 
 DEFAULT_MAX_REASKS = 2
+_XML_REVISION = re.compile(r"""^\s*(?:```\w*\s*)?<Revision\s+instead\s*=\s*(?:"(?P<dq>[^"]*)"|'(?P<sq>[^']*)')\s*/?>"""
+                           r"""(?:\s*</Revision>)?\s*(?:```)?\s*$""")
+"""The xml-mode answer to a correction: this one element, nothing else."""
 _CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f-\x9f\u200e\u200f\u202a-\u202e\u2066-\u2069]")
 
 
@@ -42,6 +64,9 @@ def printable(text: str) -> str:
 class ChatBackend(ABC):
     """A backend that asks a chat model; ``max_reasks`` bounds the re-asks after a bad answer and
     ``budget_s`` (None: unbounded) the time of one refinement, all answers together."""
+
+    reads_focus = True
+    """The refiner passes the last applied request and its :class:`Focus` (put into the prompt)."""
 
     def __init__(self, mode: Mode = "xml", max_reasks: int = DEFAULT_MAX_REASKS,
                  budget_s: float | None = None) -> None:
@@ -64,13 +89,20 @@ class ChatBackend(ABC):
 
     def check(self, answer: str, catalog: Catalog, previous: BehaviorTree) -> CheckedPlan:
         if self.mode == "edits":
+            parsed = self._edit_list(answer)
+            if parsed is not None and parsed.revision is not None and parsed.edits:
+                raise EditError("the answer has both edits and a revision: a correction of the last request "
+                                'has no edits ({"edits": [], "revision": {...}}), a new change no revision')
             return check_edits_answer(answer, catalog, previous)
         return check_xml_answer(answer, catalog, previous)
 
     def refine(
-        self, sem: BehaviorTree, request: str, catalog: Catalog, history: Sequence[str] = ()
+        self, sem: BehaviorTree, request: str, catalog: Catalog, history: Sequence[str] = (),
+        focus: Focus | None = None, last_request: str | None = None,
     ) -> Proposal:
-        prompt = build_prompt(sem, request, catalog, self.mode, history)
+        """Ask the model; ``last_request`` and ``focus`` (the refiner's: the last applied request
+        of the session and the steps of ``sem`` it touched) go into the prompt when given."""
+        prompt = build_prompt(sem, request, catalog, self.mode, history, last_request=last_request, focus=focus)
         deadline = None if self.budget_s is None else time.monotonic() + self.budget_s
         raws: list[str] = []
         rejected: list[str] = []
@@ -110,11 +142,20 @@ class ChatBackend(ABC):
             return None
 
     def _question_or_refusal(self, answer: str, sem: BehaviorTree, raws: list[str]) -> Proposal | None:
-        """A Proposal that asks or refuses when the model said it is unsure or out of scope."""
+        """A Proposal that asks, refuses or revises the last request when the model said it is
+        unsure, out of scope, or correcting the last request."""
+        if self.mode == "xml":
+            m = _XML_REVISION.match(answer)
+            if m is None:
+                return None
+            return _revision(unescape(m.group("dq") if m.group("dq") is not None else m.group("sq"),
+                                      {"&quot;": '"', "&apos;": "'"}), sem, raws)
         parsed = self._edit_list(answer)
         if parsed is None:
             return None
         assumed = tuple(printable(_one_line(a)) for a in parsed.assumptions if a.strip())
+        if parsed.revision is not None and not parsed.edits and not (parsed.question and parsed.question.strip()):
+            return _revision(parsed.revision.instead, sem, raws, assumed)
         if parsed.question and parsed.question.strip():
             question = Question(printable(_one_line(parsed.question)), understood=assumed,
                                 alternatives=tuple(printable(_one_line(a)) for a in parsed.alternatives if a.strip()))
@@ -132,6 +173,14 @@ class ChatBackend(ABC):
         if parsed.out_of_scope and parsed.out_of_scope.strip():
             notes.append(f"model: not done, out of scope: {_one_line(parsed.out_of_scope)}")
         return tuple(notes)
+
+
+def _revision(instead: str, sem: BehaviorTree, raws: list[str], assumed: tuple[str, ...] = ()) -> Proposal:
+    """The model read the request as a correction of the last applied one: the refiner undoes that
+    and applies ``instead`` (one line, control characters shown escaped)."""
+    said = printable(_one_line(instead))
+    return Proposal(sem, tuple(raws), messages=tuple(f"model assumed: {a}" for a in assumed),
+                    revision=Revision(said))
 
 
 def _one_line(text: str, limit: int = 600) -> str:

@@ -1,6 +1,11 @@
 """The prompt: static context (the versioned guidelines) plus dynamic context (the latest SemBT_j,
 the latest request and, optionally, the earlier requests). DESIGN.md section 8, paper II-B.2.
 
+In a conversation the dynamic context also carries the last applied request and the steps it
+changed or added (the refiner's :class:`~replan.refine.backend.Focus`), in a delimited
+``LAST APPLIED REQUEST`` section, so that "make it slower", "do the same for step 4" and "no, I
+meant slower" are read against it; the guidelines' CONVERSATION part says how (docs/llm.md).
+
 The guidelines live in ``guidelines.txt`` in the package; their version travels with every
 request stored in a session, so a stored answer can always be related to the text that asked.
 """
@@ -12,15 +17,16 @@ import json
 import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from difflib import SequenceMatcher
 from importlib import resources
 from string import Template
 from typing import Literal
 
-from replan.bt import BehaviorTree, ExecTrajectory, dumps
+from replan.bt import BehaviorTree, ExecTrajectory, Waypoint, dumps
 from replan.catalog import Catalog
 from replan.errors import ReplanError
 
-from .backend import MODES, Mode
+from .backend import MODES, Focus, Mode
 
 Role = Literal["system", "user", "assistant"]
 MAX_REQUEST_CHARS = 4000
@@ -148,6 +154,59 @@ def _step_listing(sem: BehaviorTree) -> str:
     return "\n".join(lines)
 
 
+def _step_text(w: Waypoint) -> str:
+    return f"{w.target.to_text()} ({w.duration_s:g} s)"
+
+
+def _replaced(before: ExecTrajectory, after: ExecTrajectory) -> dict[int, Waypoint]:
+    """The earlier waypoint of each step of ``after`` (1-based) that took the place of one of
+    ``before`` one for one (a changed step); steps added or replaced by a different number of
+    steps have none."""
+    was: dict[int, Waypoint] = {}
+    ops = SequenceMatcher(None, list(before.waypoints), list(after.waypoints), autojunk=False).get_opcodes()
+    for tag, i1, i2, j1, j2 in ops:
+        if tag == "replace" and i2 - i1 == j2 - j1:
+            was.update({j + 1: before.waypoints[i1 + j - j1] for j in range(j1, j2)})
+    return was
+
+
+def _focus_listing(sem: BehaviorTree, focus: Focus | None) -> list[str]:
+    """The steps of ``sem`` that the last applied request changed or added, as the plan labels them,
+    with what each was before when it replaced one step."""
+    if focus is None:
+        return ["(no single step: it changed the structure, several nodes or several trajectories; "
+                "if the request says \"it\" or \"that step\", ask which steps it means)"]
+    trajectories = sem.trajectories()
+    if not 1 <= focus.trajectory <= len(trajectories):
+        return ["(unknown: the plan changed since)"]
+    node = trajectories[focus.trajectory - 1][1]
+    assert isinstance(node, ExecTrajectory)
+    was: dict[int, Waypoint] = {}
+    if focus.previous is not None and len(focus.previous.trajectories()) == len(trajectories):
+        old = focus.previous.trajectories()[focus.trajectory - 1][1]
+        assert isinstance(old, ExecTrajectory)
+        was = _replaced(old, node)
+    lines = [f"node {focus.trajectory}: ExecTrajectory {node.object} relative to {node.reference}"]
+    for i in focus.steps:
+        if 1 <= i <= len(node.waypoints):
+            before = f"changed, was {_step_text(was[i])}" if i in was else "new"
+            lines.append(f"  step {i}: {_step_text(node.waypoints[i - 1])}  [{before}]")
+    return lines
+
+
+def conversation_context(sem: BehaviorTree, last_request: str | None, focus: Focus | None) -> list[str]:
+    """The ``LAST APPLIED REQUEST`` section (empty when nothing was applied before in the session):
+    that request's words and the steps of ``sem`` it changed or added."""
+    said = last_request if last_request is not None else focus.request if focus is not None else None
+    if said is None and focus is None:
+        return []
+    parts = ["LAST APPLIED REQUEST (applied just before this one: the plan above already has its change):"]
+    parts += ["<<<", said.strip()[:MAX_REQUEST_CHARS], ">>>"] if said else ["(its words are not known)"]
+    parts += ["WHAT IT CHANGED OR ADDED (numbered as in the plan above):", *_focus_listing(sem, focus),
+              "END OF LAST APPLIED REQUEST"]
+    return parts
+
+
 def static_context(sem: BehaviorTree, catalog: Catalog, mode: Mode = "xml") -> str:
     """The guidelines with the catalog's objects and the plan's reference IPs filled in."""
     from .edits import EditList  # the edits schema, shared with the interpreter
@@ -157,22 +216,29 @@ def static_context(sem: BehaviorTree, catalog: Catalog, mode: Mode = "xml") -> s
         objects=", ".join(catalog.names), reference_ips=_reference_ips(sem, catalog), edit_schema=schema)
 
 
-def dynamic_context(sem: BehaviorTree, request: str, mode: Mode = "xml", history: Sequence[str] = ()) -> str:
-    """The latest plan, the optional request history and the latest request."""
+def dynamic_context(sem: BehaviorTree, request: str, mode: Mode = "xml", history: Sequence[str] = (),
+                    last_request: str | None = None, focus: Focus | None = None) -> str:
+    """The latest plan, the optional request history, the last applied request and what it changed
+    (:func:`conversation_context`), and the latest request."""
     parts = ["CURRENT PLAN:", dumps(sem, nodes_model=False).strip()]  # the fixed node library costs only tokens
     if mode == "edits":
         parts += ["", "ITS STEPS:", _step_listing(sem)]
     if history:
         parts += ["", "EARLIER REQUESTS (already applied to the plan above, oldest first):"]
         parts += [f"{i}. {h.strip()[:MAX_REQUEST_CHARS]}" for i, h in enumerate(history, start=1)]
+    context = conversation_context(sem, last_request, focus)
+    if context:
+        parts += ["", *context]
     parts += ["", "REQUEST (the user's words, between <<< and >>>):", "<<<", request.strip(), ">>>"]
     return "\n".join(parts)
 
 
 def build_prompt(
-    sem: BehaviorTree, request: str, catalog: Catalog, mode: Mode = "xml", history: Sequence[str] = ()
+    sem: BehaviorTree, request: str, catalog: Catalog, mode: Mode = "xml", history: Sequence[str] = (),
+    *, last_request: str | None = None, focus: Focus | None = None,
 ) -> Prompt:
-    """System message = guidelines; user message = plan and request."""
+    """System message = guidelines; user message = plan and request, after the last applied request
+    of the session and the steps of ``sem`` it changed (``focus``) when there is one."""
     if mode not in MODES:
         raise ReplanError(f"unknown mode '{mode}'; valid modes: {', '.join(MODES)}")
     if not request.strip():
@@ -181,7 +247,7 @@ def build_prompt(
         raise ReplanError(f"the request is longer than {MAX_REQUEST_CHARS} characters")
     return Prompt(
         (Message("system", static_context(sem, catalog, mode)),
-         Message("user", dynamic_context(sem, request, mode, history))),
+         Message("user", dynamic_context(sem, request, mode, history, last_request, focus))),
         mode, load_guidelines().version, answer_budget(sem, mode),
     )
 
@@ -195,6 +261,7 @@ __all__ = [
     "Prompt",
     "answer_budget",
     "build_prompt",
+    "conversation_context",
     "dynamic_context",
     "estimate_tokens",
     "load_guidelines",

@@ -13,6 +13,8 @@ from replan.errors import ReplanError
 from replan.numbers import ANGLE_LIMIT_DEG
 from replan.semantic.labels import AXIS_WORDS, VERTICAL_WORDS
 
+from ..backend import Revision
+
 DEFAULT_DURATION_S = 2.0
 # MAX_TARGET_POSES: no edit may grow one trajectory beyond the node library's maximum.
 MAX_EDIT_TEXT_CHARS = 200_000
@@ -233,6 +235,9 @@ class EditList(BaseModel):
     means; the answer is then a question to the person, never applied (``alternatives``: the
     readings to choose from, each phrased as a request). ``out_of_scope``: what the request asks
     that the plan cannot do (an object or action it lacks); with no edits it is a refusal.
+    ``revision``: the request corrects the last applied one ("no, I meant slower", "undo that"):
+    no edits; the refiner undoes that request and applies ``revision.instead`` (the same
+    :class:`~replan.refine.backend.Revision` the interpreter returns).
     """
 
     model_config = ConfigDict(extra="forbid", frozen=True)
@@ -242,6 +247,7 @@ class EditList(BaseModel):
     question: str | None = None
     alternatives: list[str] = Field(default_factory=list, max_length=10)
     out_of_scope: str | None = None
+    revision: Revision | None = None
 
 
 class AppliedEdits(NamedTuple):
