@@ -79,7 +79,7 @@ def test_dry_run_prints_the_prompt_and_its_size(work: Path, capsys: pytest.Captu
     code, out, _ = run(capsys, "refine", "plan.sem.xml", "-r", "clean the tray", "--dry-run", "--backend", "openai")
     assert code == 0
     assert "===== system =====" in out and "<<<\nclean the tray\n>>>" in out
-    assert "about" in out and "tokens, guidelines v2, mode xml]" in out
+    assert "about" in out and "tokens, guidelines v3, mode xml]" in out
     assert not (work / "sessions.db").exists()
 
 
