@@ -305,3 +305,22 @@ def test_the_web_page_passes_the_focus_and_the_last_request_to_the_llm(web, serv
     assert r.json()["kind"] == "applied", r.text
     assert "<<<\nmake it slower\n>>>" in context_of(server.bodies[2])
     assert head_durations() == [2.0, 2.2, 1.0, 1.6, 1.6, 1.8]
+
+
+def test_a_step_added_before_a_changed_step_is_new_and_the_changed_one_says_what_it_was() -> None:
+    from replan.refine.edits import EditList, apply_edits
+    from replan.refine.prompt import build_prompt
+    from replan.refine.refiner import touched
+
+    ops = EditList.model_validate({"edits": [
+        {"op": "insert", "position": 3, "labels": ["center, above, turning 0°"]},
+        {"op": "set_duration", "steps": [4], "duration_s": 4}]}).edits
+    after = apply_edits(START.sem, ops, CATALOG).tree
+    for mode in ("xml", "edits"):
+        text = build_prompt(after, "make it slower", CATALOG, mode, last_request="add a step after step 2 above the "  # type: ignore[arg-type]
+                            "center and slow down the old step 3", focus=touched(START.sem, after)).messages[1].content
+        context = text[text.index(SECTION):]
+        assert "  step 3: center, above, turning 0° (2 s)  [new]\n" in context
+        assert "  step 4: top-right corner, above, turning -45° (4 s)  [changed, was top-right corner, above, " \
+               "turning -45° (2 s)]\n" in context
+        assert context.index("END OF LAST APPLIED REQUEST") < context.index("REQUEST (the user's words")

@@ -158,15 +158,20 @@ def _step_text(w: Waypoint) -> str:
     return f"{w.target.to_text()} ({w.duration_s:g} s)"
 
 
-def _replaced(before: ExecTrajectory, after: ExecTrajectory) -> dict[int, Waypoint]:
-    """The earlier waypoint of each step of ``after`` (1-based) that took the place of one of
-    ``before`` one for one (a changed step); steps added or replaced by a different number of
-    steps have none."""
+def _replaced(before: Sequence[Waypoint], after: Sequence[Waypoint], offset: int = 0,
+              by_target: bool = False) -> dict[int, Waypoint]:
+    """The earlier waypoint of each step of ``after`` (numbered from ``offset + 1``) that took the
+    place of one of ``before`` (a changed step); an added step has none. Steps are aligned whole,
+    then, where a run of steps was replaced by a run of another length, by their labels (a step
+    added before a step whose duration changed)."""
     was: dict[int, Waypoint] = {}
-    ops = SequenceMatcher(None, list(before.waypoints), list(after.waypoints), autojunk=False).get_opcodes()
+    key = (lambda w: w.target) if by_target else (lambda w: w)
+    ops = SequenceMatcher(None, [key(w) for w in before], [key(w) for w in after], autojunk=False).get_opcodes()
     for tag, i1, i2, j1, j2 in ops:
-        if tag == "replace" and i2 - i1 == j2 - j1:
-            was.update({j + 1: before.waypoints[i1 + j - j1] for j in range(j1, j2)})
+        if (tag == "replace" and i2 - i1 == j2 - j1) or (tag == "equal" and by_target):
+            was.update({offset + j + 1: before[i1 + j - j1] for j in range(j1, j2)})
+        elif tag == "replace" and not by_target:
+            was.update(_replaced(before[i1:i2], after[j1:j2], offset + j1, by_target=True))
     return was
 
 
@@ -185,7 +190,7 @@ def _focus_listing(sem: BehaviorTree, focus: Focus | None) -> list[str]:
     if focus.previous is not None and len(focus.previous.trajectories()) == len(trajectories):
         old = focus.previous.trajectories()[focus.trajectory - 1][1]
         assert isinstance(old, ExecTrajectory)
-        was = _replaced(old, node)
+        was = _replaced(old.waypoints, node.waypoints)
     lines = [f"node {focus.trajectory}: ExecTrajectory {node.object} relative to {node.reference}"]
     for i in focus.steps:
         if 1 <= i <= len(node.waypoints):
