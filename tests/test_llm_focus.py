@@ -324,3 +324,28 @@ def test_a_step_added_before_a_changed_step_is_new_and_the_changed_one_says_what
         assert "  step 4: top-right corner, above, turning -45° (4 s)  [changed, was top-right corner, above, " \
                "turning -45° (2 s)]\n" in context
         assert context.index("END OF LAST APPLIED REQUEST") < context.index("REQUEST (the user's words")
+
+
+@pytest.mark.parametrize(("text", "instead"), [
+    ('<Revision instead="make step 3 touch the tray"/>', "make step 3 touch the tray"),
+    ("Sure, this corrects it:\n```xml\n<Revision instead='make step 3 touch the tray'></Revision>\n```",
+     "make step 3 touch the tray"),
+    ('<Revision instead="make step 3 &quot;touch&quot; the tray"/>', 'make step 3 "touch" the tray'),
+    ('<Revision instead=""/>', ""),
+])
+def test_xml_mode_reads_a_revision_element(text: str, instead: str) -> None:
+    from replan.refine.chat_backend import ScriptedBackend
+
+    proposal = ScriptedBackend([text], mode="xml").refine(START.sem, "no, step 3", CATALOG,
+                                                          last_request="make step 2 touch the tray")
+    assert proposal.revision is not None and proposal.revision.instead == instead
+    assert proposal.tree is START.sem
+
+
+def test_a_plan_in_xml_mode_is_a_plan_even_with_a_revision_element_in_it() -> None:
+    from replan.refine.chat_backend import ScriptedBackend
+
+    text = dumps(_touching(START.sem, 3)).replace("<Sequence>", '<Sequence>\n<!-- <Revision instead="x"/> -->', 1)
+    proposal = ScriptedBackend([text], mode="xml").refine(START.sem, "make step 3 touch the tray", CATALOG)
+    assert proposal.revision is None
+    assert label_texts(proposal.tree)[2] == "top-right corner, touching, turning -45°"

@@ -49,9 +49,10 @@ from .prompt import Prompt, build_prompt
 from .validation import CheckedPlan, check_edits_answer, check_xml_answer
 
 DEFAULT_MAX_REASKS = 2
-_XML_REVISION = re.compile(r"""^\s*(?:```\w*\s*)?<Revision\s+instead\s*=\s*(?:"(?P<dq>[^"]*)"|'(?P<sq>[^']*)')\s*/?>"""
-                           r"""(?:\s*</Revision>)?\s*(?:```)?\s*$""")
-"""The xml-mode answer to a correction: this one element, nothing else."""
+_XML_REVISION = re.compile(r"""<Revision\s+instead\s*=\s*(?:"(?P<dq>[^"]*)"|'(?P<sq>[^']*)')\s*/?>""")
+"""The xml-mode answer to a correction: this one element (text around it is ignored, as around a
+plan), in an answer that holds no plan."""
+_XML_PLAN = re.compile(r"<(?:root|BehaviorTree|Sequence)\b")
 _CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f-\x9f\u200e\u200f\u202a-\u202e\u2066-\u2069]")
 
 
@@ -145,8 +146,8 @@ class ChatBackend(ABC):
         """A Proposal that asks, refuses or revises the last request when the model said it is
         unsure, out of scope, or correcting the last request."""
         if self.mode == "xml":
-            m = _XML_REVISION.match(answer)
-            if m is None:
+            m = _XML_REVISION.search(answer)
+            if m is None or _XML_PLAN.search(answer):
                 return None
             return _revision(unescape(m.group("dq") if m.group("dq") is not None else m.group("sq"),
                                       {"&quot;": '"', "&apos;": "'"}), sem, raws)
