@@ -349,3 +349,17 @@ def test_a_plan_in_xml_mode_is_a_plan_even_with_a_revision_element_in_it() -> No
     proposal = ScriptedBackend([text], mode="xml").refine(START.sem, "make step 3 touch the tray", CATALOG)
     assert proposal.revision is None
     assert label_texts(proposal.tree)[2] == "top-right corner, touching, turning -45°"
+
+
+@pytest.mark.parametrize("refused", [set(), {"json_schema"}])
+def test_the_answer_schema_sent_has_the_revision_in_every_format(server: FakeLLMServer, refused: set[str]) -> None:
+    server.refuse_formats = refused
+    server.script(edits({"op": "set_duration", "steps": [2], "duration_s": 3}))
+    Refiner(backend(server), CATALOG).refine(START.sem, "make step 2 take 3 seconds")
+    fmt = server.bodies[-1]["response_format"]
+    schema = fmt["json_schema"]["schema"] if fmt["type"] == "json_schema" else fmt["schema"]
+    assert fmt["type"] == ("json_object" if refused else "json_schema")
+    ref = next(s["$ref"] for s in schema["properties"]["revision"]["anyOf"] if "$ref" in s)
+    revision = schema["$defs"][ref.rsplit("/", 1)[1]]
+    assert revision["required"] == ["instead"] and revision["additionalProperties"] is False
+    assert "revision" in server.bodies[-1]["messages"][0]["content"]  # the schema in the prompt too
