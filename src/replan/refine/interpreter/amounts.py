@@ -56,11 +56,38 @@ FIT_SPILL_ML = 1.0
 below the refiner's question threshold, ``SPILL_TOLERANCE_ML``)."""
 
 _UNITS = "(?P<unit>" + "|".join(re.escape(u) for u in sorted(VOLUME_UNITS_ML, key=len, reverse=True)) + ")"
-_FRACTIONS = {"half": 0.5, "a half": 0.5, "1/2": 0.5, "a third": 1 / 3, "1/3": 1 / 3, "a 3nd": 1 / 3, "a 3rd": 1 / 3,
-              "2 3rds": 2 / 3, "a 4th": 0.25, "3 4ths": 0.75, "a 5th": 0.2, "3/4": 0.75, "2/3": 2 / 3,
-              "a quarter": 0.25, "1/4": 0.25, "a 4nd": 0.25, "2 thirds": 2 / 3, "two thirds": 2 / 3,
-              "3 quarters": 0.75, "three quarters": 0.75, "a fifth": 0.2, "a tenth": 0.1}
-_FRACTION = r"(?P<frac>" + "|".join(re.escape(k) for k in sorted(_FRACTIONS, key=len, reverse=True)) + ")"
+_DENOMINATORS = {"half": 2, "halves": 2, "third": 3, "thirds": 3, "3rd": 3, "3rds": 3, "3nd": 3, "quarter": 4,
+                 "quarters": 4, "fourth": 4, "fourths": 4, "4th": 4, "4ths": 4, "4nd": 4, "fifth": 5, "fifths": 5,
+                 "5th": 5, "5ths": 5, "sixth": 6, "sixths": 6, "6th": 6, "6ths": 6, "eighth": 8, "eighths": 8,
+                 "8th": 8, "8ths": 8, "tenth": 10, "tenths": 10, "10th": 10, "10ths": 10}
+"""The parts a fraction is said in ("a quarter", "1 quarter", "3 4ths", "2 thirds"): one table for
+every numerator, so "1 quarter" (the normaliser's "one quarter") reads as "a quarter" does."""
+_DENOMINATOR = "(?:" + "|".join(re.escape(d) for d in sorted(_DENOMINATORS, key=len, reverse=True)) + ")"
+_PERCENT = r"\d+(?:\.\d+)? ?(?:%|percent|per cent|pct)"
+"""A percentage: of the glass when it says how full ("80 percent full"), else of what is poured now."""
+_FRACTION = (rf"(?P<frac>(?:a|an|1|2|3|4|5|6|7|8|9) {_DENOMINATOR}|\d+ ?/ ?\d+|{_PERCENT}|(?:a )?half)"
+             rf"(?![\w/])")
+
+
+_NOT_WATER = (r"\b(?:fast\w*|slow\w*|quick\w*|speed\w*|time|times|seconds?|secs?|duration\w*|long\w*|short\w*|"
+              r"tilt\w*|angle\w*|inclin\w*|deg|degrees?|steep\w*|deeper|stiff\w*|soft\w*|force)\b")
+"""Words that make a percentage a change of a time, a tilt or a stiffness, not of the water."""
+
+
+def fraction(said: str) -> float:
+    """The value of a fraction matched by ``_FRACTION`` ("a quarter" 0.25, "3 4ths" 0.75, "1/3",
+    "10 percent" 0.1, "half" 0.5)."""
+    said = said.strip()
+    if m := re.fullmatch(r"(\d+(?:\.\d+)?) ?(?:%|percent|per cent|pct)", said):
+        return float(m.group(1)) / 100
+    if m := re.fullmatch(r"(\d+) ?/ ?(\d+)", said):
+        return int(m.group(1)) / max(int(m.group(2)), 1)
+    if re.fullmatch(r"(?:a )?half", said):
+        return 0.5
+    num, den = said.split(" ", 1)
+    return (1 if num in ("a", "an") else int(num)) / _DENOMINATORS[den]
+
+
 _CONTAINER = r"(?:a |the |my |your |this |that )?(?:glass|glassful|cup)\b"
 _VERB = r"\b(?:fill\w*|pour\w*|make|get|top)\b"
 _COPULA = r"\b(?:is|are|was|were|looks?|seems?|gets?|got|ends? up|stays?|remains?|only|just|barely|hardly|not even)$"
@@ -95,6 +122,8 @@ def read_measured(text: str) -> Measured | None:
     """The measured amount of a (normalised) request, or None when it states none that this module
     reads (a cup of unknown size, a description of the glass as it is: "it is only half full")."""
     s = f" {text} "
+    if re.search(_NOT_WATER, s):  # "20 percent faster", "tilt 10 % less": a percentage of a time or a tilt
+        s = re.sub(_PERCENT, " ", s)
     bound = re.search(r"\b(?:not|never|no|without)\b(?: \w+){0,3}? more than\b|\b(?:at most|no more than|"
                       r"max(?:imum)?(?: of)?)\b", s) is not None
     m = re.search(rf"\b(?P<n>\d+(?:\.\d+)?) ?{_UNITS}(?P<dir> (?:more|less|fewer|extra))?\b", s)
@@ -105,35 +134,42 @@ def read_measured(text: str) -> Measured | None:
         return Measured(m.group(0).strip(), "ml", sign * ml if sign else ml, delta=bool(sign), at_most=bound)
     m = re.search(rf"\b{_FRACTION}(?: of)? (?:a |an )?{_UNITS}\b", s)
     if m:  # "half a litre"
-        ml = _FRACTIONS[m.group("frac")] * VOLUME_UNITS_ML[m.group("unit")]
+        ml = fraction(m.group("frac")) * VOLUME_UNITS_ML[m.group("unit")]
         return Measured(m.group(0).strip(), "ml", ml, at_most=bound)
     m = re.search(rf"\b{_FRACTION}(?: of)? {_CONTAINER}", s)
     if m:
-        return Measured(m.group(0).strip(), "capacity", _FRACTIONS[m.group("frac")], at_most=bound)
+        return Measured(m.group(0).strip(), "capacity", fraction(m.group("frac")), at_most=bound)
     m = re.search(rf"\b(?:cut|reduce|bring|take|lower|drop|trim)\w*(?: \w+){{0,3}}? (?:down )?to {_FRACTION}\b"
                   rf"(?! {_CONTAINER})", s)
     if m:
-        return Measured(m.group(0).strip(), "current", _FRACTIONS[m.group("frac")])
+        return Measured(m.group(0).strip(), "current", fraction(m.group("frac")))
     m = re.search(rf"{_VERB}(?: \w+){{0,3}}? (?:(?P<half>halfway|half way|half full)|(?:to )?(?:about |around |roughly "
                   rf"|maybe )?{_FRACTION} (?:full|of the way(?: up)?)|to (?:about |around |roughly |maybe )?"
                   rf"{_FRACTION.replace('?P<frac>', '?P<frac2>')}(?! (?:less|more|fewer)))\b", s)
     if m:
         return Measured(m.group(0).strip(), "capacity",
-                        0.5 if m.group("half") else _FRACTIONS[m.group("frac") or m.group("frac2")], at_most=bound)
+                        0.5 if m.group("half") else fraction(m.group("frac") or m.group("frac2")), at_most=bound)
     for m in re.finditer(rf"\b(?:{_FRACTION}|(?P<halfway>halfway|half way)) full\b", s):
         if not re.search(_COPULA, s[:m.start()].rstrip()):  # "I want it 3/4 full", "half full please"
             return Measured(m.group(0).strip(), "capacity",
-                            0.5 if m.group("halfway") else _FRACTIONS[m.group("frac")], at_most=bound)
+                            0.5 if m.group("halfway") else fraction(m.group("frac")), at_most=bound)
     m = re.search(rf"\b(?:(?P<times>{'|'.join(_TIMES)})|{_FRACTION}) as much\b|\b(?P<verb>double|triple) (?:the |my )?"
                   r"(?:water|amount|pour|it)\b", s)
     if m:
         factor = _TIMES[m.group("times") or m.group("verb")] if (m.group("times") or m.group("verb")) else \
-            _FRACTIONS[m.group("frac")]
+            fraction(m.group("frac"))
         return Measured(m.group(0).strip(), "current", factor)
     m = re.search(rf"\b(?:about |around |roughly |some )?{_FRACTION} (?P<dir>less|more|fewer|extra)\b", s)
     if m:
-        f = _FRACTIONS[m.group("frac")]
+        f = fraction(m.group("frac"))
         return Measured(m.group(0).strip(), "current", f if m.group("dir") in ("more", "extra") else -f, delta=True)
+    m = re.search(rf"\b(?P<dir>less|fewer|more|extra|reduc\w*|cut\w*|lower\w*|decreas\w*|trim\w*|increas\w*|"
+                  rf"rais\w*)\b(?: \w+){{0,3}}?(?: ,)? (?:by |about |around |roughly |maybe |say |so |some )*"
+                  rf"{_FRACTION}(?! (?:of|full)\b)", s)
+    if m:  # "a bit less, 10 percent", "reduce it by a quarter", "more by 20 %": a change of what is poured now
+        f = fraction(m.group("frac"))
+        grows = re.match(r"more|extra|increas|rais", m.group("dir")) is not None
+        return Measured(m.group(0).strip(), "current", f if grows else -f, delta=True)
     return None
 
 

@@ -133,8 +133,11 @@ _HOLD = (r"\b(?:hold|holding|keep (?:it |the \w+ )?(?:tilted|there|pouring there
          r"pause|linger)\b(?: \w+){0,4}? \d+(?:\.\d+)? ?(?:s|sec|secs|seconds?)\b")
 """A hold said with its time: the deepest tilt is held that long."""
 _GOAL_FULL = (r"\buntil (?:\w+ ){0,4}?(?:(?:nearly|almost|just about|close to|about to|just before) )?"
-              r"(?:full|fuller|overflow\w*|brim\w*|the top|the brim|spill\w*|flood\w*)\b")
-"""Pouring *until* the glass is (nearly) full or overflowing: the goal of more water, not a complaint."""
+              r"(?:full|fuller|overflow\w*|brim\w*|the top|the brim|spill\w*|flood\w*)\b"
+              r"|\buntil (?:\w+ ){0,3}?(?:no (?:more )?(?:room|space)|(?:can not|cannot|will not) (?:hold|take|fit) "
+              r"(?:any )?more)\b")
+"""Pouring *until* the glass is (nearly) full or overflowing, or until there is no more room in it:
+the goal of more water, not a complaint ("no room" alone is one: less)."""
 _FULL = r"\b(?:full|fill it up|fill up|filled up|to the brim|to the top|brim|top it up|top up|completely)\b"
 
 
@@ -158,7 +161,8 @@ class AmountRequest:
 _VOLUME = (r"\b\d+(?:\.\d+)? ?(?:ml|millilit\w*|cl|centilit\w*|dl|l|lit(?:er|re)s?|oz|ounces?|cups?)\b"
            r"|\b(?:half|a third|a quarter|a 3nd|a 4nd|2 thirds|two thirds|3 quarters|1/2|1/3|1/4)(?: of)? "
            r"(?:a |the |my |your )?(?:glass|cup|glassful|jug)\b"
-           r"|\b(?:a |about a |around a |roughly a |some )?(?:third|quarter|3nd|4nd|1/3|1/4) (?:less|more)\b")
+           r"|\b(?:a |about a |around a |roughly a |some )?(?:third|quarter|3nd|4nd|1/3|1/4) (?:less|more)\b"
+           r"|\b\d+(?:\.\d+)? ?(?:%|percent|per cent)(?= (?:less|more|fewer|full|of (?:a |the )?(?:glass|cup|jug))\b)")
 
 
 def measured_amount(text: str) -> str | None:
@@ -234,7 +238,9 @@ def read_amount(text: str, manipulated: str) -> AmountRequest | None:
     empty = re.search(_EMPTY.format(obj=obj), s)
     if empty:
         return AmountRequest("empty", "normal", "angle", until=empty.group(0).startswith("until"))
-    if re.search(_GOAL_FULL, s) and not re.search(r"\b(?:half|quarter|third|not|never)\b", s):
+    goal = re.search(_GOAL_FULL, s)
+    if goal and not re.search(r"\b(?:half|quarter|third)\b", s) and \
+            not re.search(r"\b(?:not|never)\b", s[:goal.start()]):  # a negator after the goal is its bound
         return AmountRequest("more", "strong", "angle")  # "until it is nearly overflowing": a goal, not a limit
     if re.search(_STATE, s) and not re.search(_FOCUS, s):
         return None  # "the glass is half full": a description of the result, neither wish nor complaint
