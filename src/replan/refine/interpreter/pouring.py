@@ -31,7 +31,7 @@ from __future__ import annotations
 import math
 import re
 from dataclasses import dataclass, replace
-from typing import Literal
+from typing import TYPE_CHECKING, Literal
 
 from replan.bt import BehaviorTree, SemanticLabel
 from replan.catalog import ObjectSpec, pour_onset_deg
@@ -39,6 +39,9 @@ from replan.catalog import ObjectSpec, pour_onset_deg
 from ..edits import Delete, EditOp, Insert, RepeatNodes, SetDuration, SetLabel
 from . import repetition, words
 from .families import TaskFamily
+
+if TYPE_CHECKING:
+    from .grammar import Clause
 
 MIN_POUR_DEG = 30
 MAX_TILT_DEG = 135
@@ -308,6 +311,21 @@ def read_amount(text: str, manipulated: str) -> AmountRequest | None:
     return AmountRequest("more" if total > 0 else "less", strength, mode, limit=limit, again=again)
 
 
+_TILT_SUBJECT = re.compile(r"\b(?:tilt\w*|tip\w*|lean\w*|inclin\w*|angle\w*|pour\w*)\b|-?\d+(?:\.\d+)? deg\b")
+_OTHER_BELOW = re.compile(r"\b(?:below|under|beneath|underneath|lower than|down into|inside)\b")
+
+
+def deeper_tilt(c: Clause, labels: list[SemanticLabel]) -> Clause:
+    """'the first tilt a bit deeper, say -50 deg': in a pouring plan, "deeper" said of a tilt (a tilt
+    word or an angle in the clause, no other word for below) is the tilt's depth, not the height:
+    the vertical it was read as is dropped, and the tilt reading (an angle said, or a step further)
+    decides."""
+    if c.vertical != "below" or not is_pouring(labels) or not re.search(r"\bdeeper\b", c.text) or \
+            _OTHER_BELOW.search(c.text) or not _TILT_SUBJECT.search(c.text):
+        return c
+    return replace(c, vertical=None)
+
+
 # ----------------------------------------------------------------------------- plan
 
 
@@ -396,7 +414,7 @@ def plan_amount(req: AmountRequest, labels: list[SemanticLabel], node: int, jug:
     return hold(seconds, f"pour more: hold the deepest tilt ({top}°) {seconds:g} s longer")
 
 
-__all__ = ["CAN_DO", "FAMILY", "SUGGESTIONS", "VOLUME_UNITS_ML", "AmountRequest", "angle_words", "angles_kept",
+__all__ = ["CAN_DO", "FAMILY", "SUGGESTIONS", "VOLUME_UNITS_ML", "AmountRequest", "angle_words", "deeper_tilt", "angles_kept",
            "is_pouring", "measured_amount", "phases", "plan_amount", "read_amount"]
 
 CAN_DO = ("pour more or less water", "empty the jug (as far as the glass holds)", "tilt further or less",

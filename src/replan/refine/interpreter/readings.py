@@ -81,6 +81,7 @@ def adjust(c: Clause, s: PlanState) -> Clause:
     c = _multiplier(c)
     c = _negated_speed(c)
     c = _goal_vertical(c)
+    c = pouring.deeper_tilt(c, s.labels)  # "the first tilt a bit deeper": the tilt's depth (pouring.py)
     c = _difference(c, s)
     c = _deeper(c, s)
     c = _pour_direction(c, s)
