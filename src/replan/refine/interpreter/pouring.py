@@ -234,9 +234,14 @@ def angle_words(normal: str, labels: list[SemanticLabel], jug: ObjectSpec) -> tu
     return out, tuple(read)
 
 
+_TAKE_TIME = (r"\b(?:take|takes|taking|took|spend|spends|spending|spent)\b(?: (?:a little|a bit|a lot|much|some|"
+              r"your|its|slightly|way|even))? (?:more|less) time\b")
+"""Taking (or spending) more or less time over a motion says its speed, not the amount poured."""
+
+
 def read_amount(text: str, manipulated: str) -> AmountRequest | None:
     """What a clause asks of the poured amount, or None when it says nothing about it."""
-    s = f" {text} "
+    s = re.sub(_TAKE_TIME, " ", f" {text} ")  # "take more time over the pour": the manner (slower), not water
     obj = re.escape(manipulated)
     empty = re.search(_EMPTY.format(obj=obj), s)
     if empty:

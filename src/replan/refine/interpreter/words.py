@@ -96,11 +96,11 @@ SLOWER = (r"\b(?:(?:2 times|twice) as slow(?:ly)?|(?:turn|dial|bring|tone) down 
           r"slow(?: it)? down|"
           r"less fast|less quickly|take (?:your|more|its) time|(?<!\d )more time(?!s)|longer|leisurely|less speed|"
           r"reduce (?:the )?speed|lower (?:the )?speed|too fast|too quick(?:ly)?|slow|rushed|hurried|"
-          r"too hasty)\b")
+          r"too hasty|no (?:hurry|rush)|(?:do not|never) (?:hurry|rush))\b")
 FASTER = (r"\b(?:(?:2 times|twice) as fast|(?:crank|turn|bump|ramp|pick) up (?:the )?(?:speed|pace)|"
           r"(?:crank|turn|bump|ramp|pick) (?:the )?(?:speed|pace) up|drags?(?: on)?|dragging(?: on)?|"
           r"double (?:the )?speed|faster|quicker|quickly|more quickly|speed(?: it)? up|"
-          r"hurry(?: up)?|less time|more speed|rapidly|fast|increase (?:the )?speed|too slow(?:ly)?|shorter|sooner|"
+          r"(?<!no )(?<!not )(?<!never )hurry(?: up)?|less time|more speed|rapidly|fast|increase (?:the )?speed|too slow(?:ly)?|shorter|sooner|"
           r"takes? ages|takes? forever|takes? too long|drag(?:s|ging)?(?: on)?(?: forever)?|"
           r"(?:lasts|goes on) forever)\b")
 TOTAL = r"\b(?:in total|total|overall|altogether|all together|the whole (?:motion|movement|thing|trajectory|plan))\b"
