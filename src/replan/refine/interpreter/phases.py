@@ -65,6 +65,30 @@ def _middle(n: int, count: int) -> list[int]:
     return list(range(first, first + count))
 
 
+_PLACE = r"(?:the |that |this )?(?:[a-z]+ ){0,2}?(?:rim|edge|side|center|centre|middle|spout|lip)\b(?: of (?:the |your |my )?[a-z]+)?"
+_END_AT = re.compile(rf"\b(?:finish|finishes|finishing|end|ends|ending|stop|stops|come to rest|end up|ends up)"
+                     rf"(?: up)?(?: it| the motion| the pour)? (?:on|over|at|above|by) (?P<to>{_PLACE})"
+                     rf"(?: at the end| instead)?")
+_NOT_BACK = re.compile(rf"\b(?:do not|never|no need to|you do not have to|there is no need to) (?:bring|go|come|"
+                       rf"move|return|take|swing|head)\w*(?: it| the \w+)?(?: back)? (?:to|over|onto|towards?) "
+                       rf"(?P<from>{_PLACE})(?: at the end| in the end| afterwards| after)?(?: ,| but| and| ;)* "
+                       rf"(?:(?:instead|rather) )?(?=(?:finish|end|stop|come to rest|bring it back|go back|return)\b)")
+
+
+def _end_point(out: str, labels: list[SemanticLabel], found: list[Resolved]) -> str:
+    """'finish on the right rim', 'do not bring it back to the left rim at the end, end over the
+    center': where the motion ends is the place of its last step (the tilt back, already there),
+    not a step added after it; a rejected end place said before the wished one is dropped."""
+    last = len(labels)
+    out = _NOT_BACK.sub("", out)
+
+    def sub(m: re.Match[str]) -> str:
+        found.append(Resolved(m.group(0).strip(), (last,)))
+        return f"move step {last} over {m.group('to')}"
+
+    return _END_AT.sub(sub, out)
+
+
 def resolve(normal: str, labels: list[SemanticLabel], reference: str) -> tuple[str, tuple[Resolved, ...]]:
     """``normal`` (a normalised request) with the phase descriptions that the plan ``labels`` (a
     trajectory over ``reference``) has replaced by their steps."""
@@ -88,6 +112,8 @@ def resolve(normal: str, labels: list[SemanticLabel], reference: str) -> tuple[s
         back = _way_back(labels)
         if back:
             out = re.sub(rf"\bthe (?:last |final )?{_BACK_NOUN} back{_START}\b", named(back), out)
+        if back:
+            out = _end_point(out, labels, found)
         tilts = [i for p in pouring.phases(labels) for i in p]
         out = re.sub(r"\bthe (?:tilting|tipping) (?:part|phase|bit|motion|movement|section)\b|"
                      r"\bthe (?:tilting|tipping)\b(?! (?:steps?|poses?|back|of|\d))", named(tilts), out)
