@@ -156,6 +156,9 @@ class AmountRequest:
     elsewhere in the request, not an amount of its own."""
     again: int = 1
     """For ``repeat``: how many more times the pour runs ("2 more times": 2, "3 times": 2)."""
+    open_ended: bool = False
+    """Pouring on until a signal the plan cannot sense ("until I tell you to stop", "forever"):
+    nothing is changed and the person is asked for an amount."""
     until: bool = False
     """Emptying said as an event to pour until ("keep tilting until the jug is empty"): the plan
     cannot sense it, so it is asked about when the jug holds more than the glass."""
@@ -234,6 +237,11 @@ def angle_words(normal: str, labels: list[SemanticLabel], jug: ObjectSpec) -> tu
     return out, tuple(read)
 
 
+_OPEN_ENDED = (r"\b(?:until|till|til) (?:i|we|you|someone|somebody|the user) (?:\w+ )?(?:tell|tells|say|says|signal|shout|ask|call|"
+               r"give|press|stop|interrupt)\w*\b|\buntil (?:told|further notice|i say so)\b|\b(?:forever|"
+               r"indefinitely|endlessly|non ?stop|without (?:ever )?stopping|without end|over and over)\b")
+"""An open-ended repetition: until a signal nobody gives the plan (it cannot listen while it runs),
+or without an end."""
 _TAKE_TIME = (r"\b(?:take|takes|taking|took|spend|spends|spending|spent)\b(?: (?:a little|a bit|a lot|much|some|"
               r"your|its|slightly|way|even))? (?:more|less) time\b")
 """Taking (or spending) more or less time over a motion says its speed, not the amount poured."""
@@ -243,6 +251,8 @@ def read_amount(text: str, manipulated: str) -> AmountRequest | None:
     """What a clause asks of the poured amount, or None when it says nothing about it."""
     s = re.sub(_TAKE_TIME, " ", f" {text} ")  # "take more time over the pour": the manner (slower), not water
     obj = re.escape(manipulated)
+    if re.search(_OPEN_ENDED, s):
+        return AmountRequest("more", "normal", "repeat", open_ended=True)
     empty = re.search(_EMPTY.format(obj=obj), s)
     if empty:
         return AmountRequest("empty", "normal", "angle", until=empty.group(0).startswith("until"))
@@ -372,6 +382,10 @@ def plan_amount(req: AmountRequest, labels: list[SemanticLabel], node: int, jug:
     def hold(seconds: float, why: str) -> tuple[list[EditOp], str]:
         return [Insert(node=node, position=deepest + 1, labels=[d.to_text()], durations_s=[seconds])], why
 
+    if req.open_ended:
+        return [], (f"the plan cannot listen for a signal while it runs, and pouring on and on would overflow the "
+                    f"{glass.name}: say how much to pour (e.g. 'fill the {glass.name}', 'pour twice' or 'pour about "
+                    "250 ml')")
     if req.amount == "empty":
         if req.until and jug.fill_l is not None and glass.capacity_l is not None and jug.fill_l > glass.capacity_l:
             return [], (f"the {jug.name} holds {jug.fill_l:g} l but the {glass.name} only {glass.capacity_l:g} l, and "
