@@ -44,7 +44,12 @@ _RESTORE = (
     re.compile(rf"^{_FILL}(?:put|set|make|turn|bring|change|get|return|have)(?: {_FOCUS_WORDS}| {_TGT})? (?:back )?"
                rf"(?:to )?(?:how|the way|what|as|like) (?:it|they) (?:was|were|used to be)(?: before)?{_END}"),
     re.compile(rf"^{_FILL}(?:revert|restore|undo)(?: the change (?:to|of|on))?(?: {_FOCUS_WORDS}| {_TGT})?(?: back)?"
-               rf"(?: to (?:how|what) (?:it|they) (?:was|were)(?: before)?)?{_END}"))
+               rf"(?: to (?:how|what) (?:it|they) (?:was|were)(?: before)?)?{_END}"),
+    # "no, I did not want step 2 faster, put it back": the change rejected, then taken back
+    re.compile(rf"^{_FILL}i (?:did not|do not|never) (?:want|ask for|mean|say)\w*(?: (?:it|that|this|{_TGT}))?"
+               rf"(?: \w+){{0,3}}?\s*,?\s*(?:(?:so|just|please|and) )*(?:put|set|change|turn|bring|make) "
+               rf"(?:it|that|them|this) back(?: (?:to (?:how|what|the way) (?:it|they) (?:was|were)(?: before)?|"
+               rf"as (?:it|they) (?:was|were)|to normal))?{_END}"))
 
 
 def _first(patterns: tuple[re.Pattern[str], ...], text: str) -> re.Match[str] | None:
