@@ -73,7 +73,7 @@ _SPEED = re.compile(rf"^(?:{words.SLOWER}|{words.FASTER}|s|sec|secs|seconds?|min
                     r"quick|quickly|slow|slowly|fast|faster|slower)$".replace(r"\b", ""))
 _ROTATION = re.compile(rf"^(?:{words.ROTATION_WORD}|deg|degrees?|rotations?|angles?)$")
 _STIFF = re.compile(r"^(?:stiff\w*|soft\w*|complian\w*|rigid\w*|firm\w*|gentl\w*|impedance|force|pressure|"
-                    r"press\w*|hard\w*)$")
+                    r"press\w*|hard(?!ly\b)\w*)$")  # "hardly" is a degree, not a hardness
 _AMOUNT = re.compile(r"^(?:fill\w*|full\w*|empty\w*|overflow\w*|spill\w*|brim|amount|volume|"
                      r"quantity|glassful|drink\w*)$")
 

@@ -52,7 +52,7 @@ HOLD_S = {"slight": 0.5, "normal": 0.8, "strong": 1.25}
 FILL_HOLD_S = 1.25
 
 Amount = Literal["less", "more", "empty"]
-VOLUME_UNITS_ML = {"ml": 1.0, "mls": 1.0, "millilitre": 1.0, "millilitres": 1.0, "milliliter": 1.0, "milliliters": 1.0,
+VOLUME_UNITS_ML = {"ml": 1.0, "mls": 1.0, "mil": 1.0, "mils": 1.0, "mills": 1.0, "millilitre": 1.0, "millilitres": 1.0, "milliliter": 1.0, "milliliters": 1.0,
                    "cl": 10.0, "centilitre": 10.0, "centilitres": 10.0, "centiliter": 10.0, "centiliters": 10.0,
                    "dl": 100.0, "decilitre": 100.0, "decilitres": 100.0, "deciliter": 100.0, "deciliters": 100.0,
                    "l": 1000.0, "litre": 1000.0, "litres": 1000.0, "liter": 1000.0, "liters": 1000.0,
@@ -92,8 +92,11 @@ _FLIPPABLE: list[tuple[str, int]] = [
     (r"\b(?:long|big|large|generous|huge|hearty|proper)(?: \w+)? (?:pour|pouring|amount|serving|portion|"
      r"helping)\b", +1),
 ]
+_WHOLE_NOT = (r"(?! (?:cycle|motion|movement|pour|pouring|sequence|thing|trajectory|run|process|routine|program|"
+              r"plan|task|time|duration|length|speed|tilt|turn|rotation|circle|round)\b)")
+"""'The full cycle', 'the full motion': "full" of a motion is its whole, not a full glass."""
 _WEAK: list[tuple[str, int]] = [
-    (r"\b(?:fill|fills|filled|filling|fuller|full|top (?:it |the glass )?up|to the brim|to the top|brim|"
+    (rf"\b(?:fill|fills|filled|filling|fuller|full{_WHOLE_NOT}|top (?:it |the glass )?up|to the brim|to the top|brim|"
      r"all the way(?: up)?|up to the top|to the max|completely|generous(?:ly)?)\b", +1),
 ]
 """Fill words name the action ("fill the glass with less water"): they decide only when no
@@ -103,7 +106,8 @@ _FIXED: list[tuple[str, int]] = [
      r"overfill\w*|spill\w*|flood\w*|over the top|"
      r"all over (?:the |my |your )?(?:table|place))\b", -1),
     (_FOCUS, +1),
-    (r"\b(?:too little|too empty|not enough|barely|(?:hardly|scarcely) (?:a|any)|almost empty|half empty|"
+    (r"\b(?:too little|too empty|not enough|barely|(?:hardly|scarcely|barely) (?:a|any|anything)|almost nothing|"
+     r"next to nothing|(?:only|just) a (?:drop|splash|sip|dribble|trickle) in (?:the|my|your) \w+|almost empty|half empty|"
      r"still empty|is empty|"
      r"nearly empty|insufficient)\b", +1),
     (r"\b(?:tilt\w*|tip\w*|lean\w*|incline\w*) (?:\w+ ){0,2}?(?:too|so|that) (?:far|much|deep|steep)\b", -1),
@@ -141,7 +145,7 @@ _GOAL_FULL = (r"\buntil (?:\w+ ){0,4}?(?:(?:nearly|almost|just about|close to|ab
               r"(?:any )?more)\b")
 """Pouring *until* the glass is (nearly) full or overflowing, or until there is no more room in it:
 the goal of more water, not a complaint ("no room" alone is one: less)."""
-_FULL = r"\b(?:full|fill it up|fill up|filled up|to the brim|to the top|brim|top it up|top up|completely)\b"
+_FULL = rf"\b(?:full{_WHOLE_NOT}|fill it up|fill up|filled up|to the brim|to the top|brim|top it up|top up|completely)\b"
 
 
 @dataclass(frozen=True)

@@ -103,7 +103,8 @@ FASTER = (r"\b(?:(?:2 times|twice) as fast|(?:crank|turn|bump|ramp|pick) up (?:t
           r"(?<!no )(?<!not )(?<!never )hurry(?: up)?|less time|more speed|rapidly|fast|increase (?:the )?speed|too slow(?:ly)?|shorter|sooner|"
           r"takes? ages|takes? forever|takes? too long|drag(?:s|ging)?(?: on)?(?: forever)?|"
           r"(?:lasts|goes on) forever)\b")
-TOTAL = r"\b(?:in total|total|overall|altogether|all together|the whole (?:motion|movement|thing|trajectory|plan))\b"
+TOTAL = (r"\b(?:in total|total|overall|altogether|all together|the whole (?:motion|movement|thing|trajectory|plan)|"
+         r"the (?:full|whole|entire|complete) (?:cycle|sequence|run|routine|pour|motion|movement|trajectory))\b")
 
 _LEVEL = "|".join(STIFFNESS_WORDS)
 _STIFF_NOUN = r"(?:stiffness|compliance|impedance|rigidity)"
