@@ -114,6 +114,11 @@ def resolve(normal: str, labels: list[SemanticLabel], reference: str) -> tuple[s
             out = re.sub(rf"\bthe (?:last |final )?{_BACK_NOUN} back{_START}\b", named(back), out)
         if back:
             out = _end_point(out, labels, found)
+        tilted = [abs(l.angle_deg) if l.axis == "tilting" else 0 for l in labels]
+        deepest = [i for i, a in enumerate(tilted, start=1) if a == max(tilted)]
+        if len(deepest) == 1:  # "the deepest pose": the one pose tilted most (a tie is left as said)
+            out = re.sub(r"\bthe (?:deepest|steepest|most tilted|most inclined|lowest tilted) (?:pose|step|position|"
+                         r"point|1|move)\b", named(deepest), out)
         tilts = [i for p in pouring.phases(labels) for i in p]
         out = re.sub(r"\bthe (?:tilting|tipping) (?:part|phase|bit|motion|movement|section)\b|"
                      r"\bthe (?:tilting|tipping)\b(?! (?:steps?|poses?|back|of|\d))", named(tilts), out)

@@ -77,9 +77,9 @@ _DEGREE_OF = (r"(?!(?:water|liquid|drink|please|of|into|in|than|for|to|now|and|b
               r"[a-z]{3,}\b")
 """'More' before an adjective or adverb is its degree ("more natural", "more elegant"), not more water."""
 _FLIPPABLE: list[tuple[str, int]] = [
-    (rf"\b(?:more(?! {_DEGREE_OF})|extra|additional|bigger|larger|greater|increased?|a lot of|lots of|plenty of|"
+    (rf"(?<!deg )(?<!degrees )(?<!°)(?<!° )\b(?:more(?! {_DEGREE_OF})|extra|additional|bigger|larger|greater|increased?|a lot of|lots of|plenty of|"
      rf"a larger|a bigger|double)\b(?! {_NOT_AMOUNT})(?P<inv>(?: \w+){{0,2}} {_INVERSE})?", +1),
-    (rf"\b(?:less|fewer|smaller|reduced?|decreased?|limit(?:ed)?|cut down|minimal|minimum)\b"
+    (rf"(?<!deg )(?<!degrees )(?<!°)(?<!° )\b(?:less|fewer|smaller|reduced?|decreased?|limit(?:ed)?|cut down|minimal|minimum)\b"
      rf"(?! {_NOT_AMOUNT})(?P<inv>(?: \w+){{0,2}} {_INVERSE})?", -1),
     (r"\b(?:thirsty|parched|dying of thirst|need(?:s)? (?:a )?(?:drink|water)|keep pouring|continue pouring|"
      r"pour(?:ing)? (?:for )?longer|longer|(?<!\d )more time(?!s)|"
