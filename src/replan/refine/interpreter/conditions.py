@@ -27,7 +27,7 @@ from replan.bt import BehaviorTree, Grasp
 from ..edits import AddCondition, AddFallback, EditOp
 
 _GATE = r"only if|if and only if|as long as|provided that|only when"
-_IF = r"if|in case|whenever"
+_IF = r"if|in case|whenever|once|as soon as|when"
 _UNLESS = r"unless"
 _PRESENT = (r"(?:is|are) (?:(?:still |really )?(?:there|here|present|in place|in its place|on the table|in the scene|"
             r"available|in front of you|where it should be))|(?:exists|can be (?:found|seen))")
@@ -37,7 +37,8 @@ _STOP = (r"\b(?:stop|abort|halt|cancel|give up|do nothing|do not (?:pour|wipe|cl
          r"(?:do not|never) do anything|skip (?:it|the \w+)|stay|wait)\b")
 _GRASP_FAILS = (r"(?:the )?(?:grasp|grasping|grip|gripping|pick|picking)(?: of the \w+)? (?:fails|failed|"
                 r"does not work|is not (?:good|successful)|misses|slips)|(?:the )?(?P<obj>\w+) (?:slips|slipped|"
-                r"drops|dropped|falls|fell|is dropped|is not held|is lost|falls out)|you (?:drop|lose|miss) "
+                r"drops|dropped|falls|fell|is dropped|is not held|is lost|falls out)|you (?:drop|lose|miss|"
+                r"(?:have |had )?(?:dropped|lost|missed)) "
                 r"(?:it|the (?P<obj2>\w+))|it (?:slips|drops|falls)")
 _RETRY = (r"\b(?:try (?:1 more time|again|once more|1 more)|retry|re ?grasp|grasp (?:it |the \w+ )?again|"
           r"pick (?:it |the \w+ )?up again|grab (?:it |the \w+ )?again|(?:do|try) it again|try to grasp (?:it )?again|"
@@ -47,6 +48,7 @@ _CHECK = re.compile(r"\b(?:first )?(?:check|make sure|verify|ensure|confirm|see)
                     r"(?: (?:before|first|prior to) (?:(?:you )?(?:pour|wipe|clean|start|move|do)\w*(?: it| anything)?|"
                     r"the \w+|anything))?(?: first)?")
 _TASK_ONLY = re.compile(r"^(?:(?:and|then|please|only|just|you|can|should|must|do|the|it|go|on|continue|start|"
+                        r"go ahead|ahead|with|proceed|carry on|at all|water|the water|"
                         r"pour|pouring|the pour|wipe|wiping|clean|cleaning|move|moving|do it|otherwise|else|"
                         r"not|stop|abort|halt|cancel|nothing|anything|plan|task|to|a|in that case|that case)"
                         r"\s*,?\s*)*$")
@@ -101,8 +103,8 @@ def read(normal: str, tree: BehaviorTree, conditional: bool) -> ConditionFrame |
             return None
         rest = _rest(normal[:m.start()], normal[m.end():])
         return ConditionFrame(AddCondition(condition="ObjectPresent", object=obj), rest, m.group(0))
-    if not conditional:
-        return None
+    if not conditional and not re.search(r"\bonly\b.*\b(?:once|when|as soon as)\b|^(?:when|once|as soon as)\b", normal):
+        return None  # "only go ahead with the pour once you can see the glass", "when there is no glass, stop"
     for kind, words in (("gate", _GATE), ("unless", _UNLESS), ("if", _IF)):
         c = re.search(rf"\b(?:{words})\b", normal)
         if c is None:
@@ -120,8 +122,29 @@ def read(normal: str, tree: BehaviorTree, conditional: bool) -> ConditionFrame |
     return None
 
 
+_THERE = (re.compile(r"^there (?:is|are) (?:no|not any|not an?|not the) (?P<obj>.+)$"),
+          re.compile(r"^there (?:is|are) (?:an?|the|some) (?P<obj>.+)$"))
+_SEEN = re.compile(r"^(?:you|i|we|the (?:robot|camera|vision)) (?P<neg>can not |cannot |do not |does not )?(?:can )?"
+                   r"(?:see|sees|spot|spots|find|finds|detect|detects) (?P<obj>.+)$")
+_GIVE_UP = re.compile(r"\b(?:do not|never) (?:keep|carry on|go on|continue)(?: on)? \w+ing\b[^,]*")
+"""'Stop, do not keep waving your empty hand around': stopping said again, not a request of its own."""
+
+
+def _existence(cond: str) -> str:
+    """``cond`` with existence or sight said as presence: "there is no glass" -> "glass is missing",
+    "you can see the glass" -> "glass is there" (the presence predicates this module reads)."""
+    if m := _THERE[0].match(cond):
+        return f"{m.group('obj')} is missing"
+    if m := _THERE[1].match(cond):
+        return f"{m.group('obj')} is there"
+    if m := _SEEN.match(cond):
+        return f"{m.group('obj')} {'is missing' if m.group('neg') else 'is there'}"
+    return cond
+
+
 def _frame(kind: str, cond: str, action: str, tree: BehaviorTree) -> ConditionFrame | None:
     stop = re.search(_STOP, action) is not None
+    cond = _existence(cond)
     grasp = re.search(_GRASP_FAILS, cond)
     if grasp is not None:
         named = grasp.group("obj") or grasp.group("obj2")
@@ -137,7 +160,7 @@ def _frame(kind: str, cond: str, action: str, tree: BehaviorTree) -> ConditionFr
             rest = _rest(re.sub(_RETRY, "", action))
         elif stop:
             op = AddCondition(condition="Holding", object=held, position=position + 1)
-            rest = _rest(re.sub(_STOP, "", action))
+            rest = _rest(_GIVE_UP.sub("", re.sub(_STOP, "", action)))
         else:
             return None
         return ConditionFrame(op, rest, cond)
