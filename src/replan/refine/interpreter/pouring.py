@@ -266,6 +266,7 @@ def read_amount(text: str, manipulated: str) -> AmountRequest | None:
         return AmountRequest("more", "strong", "angle")  # "until it is nearly overflowing": a goal, not a limit
     if re.search(_STATE, s) and not re.search(_FOCUS, s):
         return None  # "the glass is half full": a description of the result, neither wish nor complaint
+    s = re.sub(r"\bany ?more(?= *(?:[,.;!?]|$))", " ", s)  # "no room any more": a time adverb, not more water
     negations = [m.start() for m in re.finditer(_NEGATOR, s)]
     contrasts = [m.start() for m in re.finditer(_CONTRAST, s)]
 
