@@ -166,7 +166,8 @@ def read_measured(text: str) -> Measured | None:
     m = re.search(rf"\b(?P<dir>less|fewer|more|extra|reduc\w*|cut\w*|lower\w*|decreas\w*|trim\w*|increas\w*|"
                   rf"rais\w*)\b(?: \w+){{0,3}}?(?: ,)? (?:by |about |around |roughly |maybe |say |so |some )*"
                   rf"{_FRACTION}(?! (?:of|full)\b)", s)
-    if m and not re.search(_NOT_WATER, s):  # "a bit less, 10 percent", "reduce it by a quarter", "more by 20 %": a change of what is poured now
+    if m and not re.search(_NOT_WATER, s):
+        # "a bit less, 10 percent", "reduce it by a quarter", "more by 20 %": a change of what is poured now
         f = fraction(m.group("frac"))
         grows = re.match(r"more|extra|increas|rais", m.group("dir")) is not None
         return Measured(m.group(0).strip(), "current", f if grows else -f, delta=True)

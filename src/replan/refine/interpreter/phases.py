@@ -65,8 +65,10 @@ def _middle(n: int, count: int) -> list[int]:
     return list(range(first, first + count))
 
 
-_PLACE = r"(?:the |that |this )?(?:[a-z]+ ){0,2}?(?:rim|edge|side|center|centre|middle|spout|lip)\b(?: of (?:the |your |my )?[a-z]+)?"
-_END_AT = re.compile(rf"(?<!the )(?<!an )(?<!that )\b(?:finish|finishes|finishing|end|ends|ending|stop|stops|come to rest|end up|ends up)"
+_PLACE = (r"(?:the |that |this )?(?:[a-z]+ ){0,2}?(?:rim|edge|side|center|centre|middle|spout|lip)\b"
+          r"(?: of (?:the |your |my )?[a-z]+)?")
+_END_AT = re.compile(rf"(?<!the )(?<!an )(?<!that )\b(?:finish|finishes|finishing|end|ends|ending|stop|stops|"
+                     rf"come to rest|end up|ends up)"
                      rf"(?: up)?(?: it| the motion| the pour)? (?:on|over|at|above|by) (?P<to>{_PLACE})"
                      rf"(?: at the end| instead)?")
 _NOT_BACK = re.compile(rf"\b(?:do not|never|no need to|you do not have to|there is no need to) (?:bring|go|come|"

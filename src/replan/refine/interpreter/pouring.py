@@ -52,7 +52,8 @@ HOLD_S = {"slight": 0.5, "normal": 0.8, "strong": 1.25}
 FILL_HOLD_S = 1.25
 
 Amount = Literal["less", "more", "empty"]
-VOLUME_UNITS_ML = {"ml": 1.0, "mls": 1.0, "mil": 1.0, "mils": 1.0, "mills": 1.0, "millilitre": 1.0, "millilitres": 1.0, "milliliter": 1.0, "milliliters": 1.0,
+VOLUME_UNITS_ML = {"ml": 1.0, "mls": 1.0, "mil": 1.0, "mils": 1.0, "mills": 1.0, "millilitre": 1.0, "millilitres": 1.0,
+                   "milliliter": 1.0, "milliliters": 1.0,
                    "cl": 10.0, "centilitre": 10.0, "centilitres": 10.0, "centiliter": 10.0, "centiliters": 10.0,
                    "dl": 100.0, "decilitre": 100.0, "decilitres": 100.0, "deciliter": 100.0, "deciliters": 100.0,
                    "l": 1000.0, "litre": 1000.0, "litres": 1000.0, "liter": 1000.0, "liters": 1000.0,
@@ -76,10 +77,13 @@ _DEGREE_OF = (r"(?!(?:water|liquid|drink|please|of|into|in|than|for|to|now|and|b
               r"seconds?|secs?|minutes?|mins?)\b)"
               r"[a-z]{3,}\b")
 """'More' before an adjective or adverb is its degree ("more natural", "more elegant"), not more water."""
+_NOT_DEG = r"(?<!deg )(?<!degrees )(?<!°)(?<!° )"
+"""'25 deg less', '10 degrees more': a tilt difference, not an amount of water."""
 _FLIPPABLE: list[tuple[str, int]] = [
-    (rf"(?<!deg )(?<!degrees )(?<!°)(?<!° )\b(?:more(?! {_DEGREE_OF})|extra|additional|bigger|larger|greater|increased?|a lot of|lots of|plenty of|"
+    (rf"{_NOT_DEG}\b(?:more(?! {_DEGREE_OF})|extra|additional|bigger|larger|greater|increased?|a lot of|lots of|"
+     rf"plenty of|"
      rf"a larger|a bigger|double)\b(?! {_NOT_AMOUNT})(?P<inv>(?: \w+){{0,2}} {_INVERSE})?", +1),
-    (rf"(?<!deg )(?<!degrees )(?<!°)(?<!° )\b(?:less|fewer|smaller|reduced?|decreased?|limit(?:ed)?|cut down|minimal|minimum)\b"
+    (rf"{_NOT_DEG}\b(?:less|fewer|smaller|reduced?|decreased?|limit(?:ed)?|cut down|minimal|minimum)\b"
      rf"(?! {_NOT_AMOUNT})(?P<inv>(?: \w+){{0,2}} {_INVERSE})?", -1),
     (r"\b(?:thirsty|parched|dying of thirst|need(?:s)? (?:a )?(?:drink|water)|keep pouring|continue pouring|"
      r"pour(?:ing)? (?:for )?longer|longer|(?<!\d )more time(?!s)|"
@@ -107,7 +111,8 @@ _FIXED: list[tuple[str, int]] = [
      r"all over (?:the |my |your )?(?:table|place))\b", -1),
     (_FOCUS, +1),
     (r"\b(?:too little|too empty|not enough|barely|(?:hardly|scarcely|barely) (?:a|any|anything)|almost nothing|"
-     r"next to nothing|(?:only|just) a (?:drop|splash|sip|dribble|trickle) in (?:the|my|your) \w+|almost empty|half empty|"
+     r"next to nothing|(?:only|just) a (?:drop|splash|sip|dribble|trickle) in (?:the|my|your) \w+|almost empty|"
+     r"half empty|"
      r"still empty|is empty|"
      r"nearly empty|insufficient)\b", +1),
     (r"\b(?:tilt\w*|tip\w*|lean\w*|incline\w*) (?:\w+ ){0,2}?(?:too|so|that) (?:far|much|deep|steep)\b", -1),
@@ -145,7 +150,8 @@ _GOAL_FULL = (r"\buntil (?:\w+ ){0,4}?(?:(?:nearly|almost|just about|close to|ab
               r"(?:any )?more)\b")
 """Pouring *until* the glass is (nearly) full or overflowing, or until there is no more room in it:
 the goal of more water, not a complaint ("no room" alone is one: less)."""
-_FULL = rf"\b(?:full{_WHOLE_NOT}|fill it up|fill up|filled up|to the brim|to the top|brim|top it up|top up|completely)\b"
+_FULL = (rf"\b(?:full{_WHOLE_NOT}|fill it up|fill up|filled up|to the brim|to the top|brim|top it up|top up|"
+         r"completely)\b")
 
 
 @dataclass(frozen=True)
@@ -241,7 +247,8 @@ def angle_words(normal: str, labels: list[SemanticLabel], jug: ObjectSpec) -> tu
     return out, tuple(read)
 
 
-_OPEN_ENDED = (r"\b(?:until|till|til) (?:i|we|you|someone|somebody|the user) (?:\w+ )?(?:tell|tells|say|says|signal|shout|ask|call|"
+_OPEN_ENDED = (r"\b(?:until|till|til) (?:i|we|you|someone|somebody|the user) (?:\w+ )?(?:tell|tells|say|says|signal|"
+               r"shout|ask|call|"
                r"give|press|stop|interrupt)\w*\b|\buntil (?:told|further notice|i say so)\b|\b(?:forever|"
                r"indefinitely|endlessly|non ?stop|without (?:ever )?stopping|without end|over and over)\b")
 """An open-ended repetition: until a signal nobody gives the plan (it cannot listen while it runs),
@@ -438,7 +445,8 @@ def plan_amount(req: AmountRequest, labels: list[SemanticLabel], node: int, jug:
     return hold(seconds, f"pour more: hold the deepest tilt ({top}°) {seconds:g} s longer")
 
 
-__all__ = ["CAN_DO", "FAMILY", "SUGGESTIONS", "VOLUME_UNITS_ML", "AmountRequest", "angle_words", "deeper_tilt", "angles_kept",
+__all__ = ["CAN_DO", "FAMILY", "SUGGESTIONS", "VOLUME_UNITS_ML", "AmountRequest", "angle_words", "angles_kept",
+           "deeper_tilt",
            "is_pouring", "measured_amount", "phases", "plan_amount", "read_amount"]
 
 CAN_DO = ("pour more or less water", "empty the jug (as far as the glass holds)", "tilt further or less",

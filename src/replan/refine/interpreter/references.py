@@ -170,7 +170,8 @@ def resolve(text: str, labels: list[SemanticLabel]) -> tuple[str, tuple[Resolved
     return out, tuple(found)
 
 
-_NEIGHBOUR = r"\bthe (?:step|1|pose|move|movement) (?:right |just |immediately |directly )?(after|before) (?:of )?(?:the )?"
+_NEIGHBOUR = (r"\bthe (?:step|1|pose|move|movement) (?:right |just |immediately |directly )?(after|before) "
+              r"(?:of )?(?:the )?")
 _APPROACHING = (r"\b(?:(?:when|while|as)(?: it is| you are)? approaching|during the approach)"
                 r"(?: (?:to |of )?{obj})?\b")
 _GETTING_THERE = (r"\b(?P<lead>takes|take|took|taking|forever|ages|long|slow|slowly|time) (?:to get|getting|to reach|"
