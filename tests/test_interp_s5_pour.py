@@ -274,3 +274,20 @@ def test_existence_and_sight_are_presence_conditions(text, kind):
     _applied(out)
     assert any(isinstance(n, kind) for n in out.tree.root.children)
     assert _labels(out.tree) == START_LABELS
+
+
+@pytest.mark.parametrize(("text", "ip"), [
+    ("begin over the center instead", "center"),
+    ("it should start over the middle of the glass", "center"),
+    ("why does it start at the left rim? it should start on the right rim", "right rim"),
+])
+def test_where_the_motion_starts_is_its_first_step(text, ip):
+    out = _refine(text)
+    _applied(out)
+    labels = _labels(out.tree)
+    assert labels[0] == f"{ip}, above, tilting 0°" and labels[1:] == START_LABELS[1:]
+
+
+def test_a_description_of_the_start_alone_changes_nothing():
+    out = _refine("it starts over the left rim")
+    assert out.tree is None or _labels(out.tree) == START_LABELS

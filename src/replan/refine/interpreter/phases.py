@@ -67,14 +67,29 @@ def _middle(n: int, count: int) -> list[int]:
 
 _PLACE = (r"(?:the |that |this )?(?:[a-z]+ ){0,2}?(?:rim|edge|side|center|centre|middle|spout|lip)\b"
           r"(?: of (?:the |your |my )?[a-z]+)?")
-_END_AT = re.compile(rf"(?<!the )(?<!an )(?<!that )\b(?:finish|finishes|finishing|end|ends|ending|stop|stops|"
+_WISHED = (r"(?:^|(?<=should )|(?<=must )|(?<=to )|(?<=please )|(?<=and )|(?<=, )|(?<=instead )|(?<=rather )|"
+           r"(?<=just )|(?<=then )|(?<=could )|(?<=can )|(?<=better )|(?<=; ))")
+"""Before a verb of starting or finishing: a wish or an order, not a description of the plan ("why
+does it start over the left edge" names where it starts now)."""
+_END_AT = re.compile(_WISHED + rf"\b(?:finish|finishes|finishing|end|ends|ending|stop|stops|"
                      rf"come to rest|end up|ends up)"
                      rf"(?: up)?(?: it| the motion| the pour)? (?:on|over|at|above|by) (?P<to>{_PLACE})"
                      rf"(?: at the end| instead)?")
+_DESCRIBED = re.compile(r"(?:\bwhy )?(?:\b(?:does|do|did) it|^it|(?<=, )it) (?:start|begin|end|finish|stop)s? "
+                        r"(?:on|over|at|from|above) " + _PLACE + r"(?: now| currently)?(?: ,| ;| and| but)* ")
+"""A description of where the motion starts or ends now, said beside the wished place."""
+_START_AT = re.compile(_WISHED + r"\b(?:start|starts|starting|begin|begins|beginning)(?: it| the motion| the pour"
+                       r"| off| out)?(?= (?:on|over|at|above|from) " + _PLACE + ")")
+"""'start over the center': where the motion starts is the place of its first step (not a new step)."""
 _NOT_BACK = re.compile(rf"\b(?:do not|never|no need to|you do not have to|there is no need to) (?:bring|go|come|"
                        rf"move|return|take|swing|head)\w*(?: it| the \w+)?(?: back)? (?:to|over|onto|towards?) "
                        rf"(?P<from>{_PLACE})(?: at the end| in the end| afterwards| after)?(?: ,| but| and| ;)* "
                        rf"(?:(?:instead|rather) )?(?=(?:finish|end|stop|come to rest|bring it back|go back|return)\b)")
+
+
+def _place(said: str) -> str:
+    """A place said for the start or the end: "the middle (of the glass)" is its center."""
+    return re.sub(r"^(?:the )?(?:very )?(?:middle|centre)(?: of (?:the |your |my )?[a-z]+)?$", "the center", said)
 
 
 def _end_point(out: str, labels: list[SemanticLabel], found: list[Resolved]) -> str:
@@ -86,7 +101,7 @@ def _end_point(out: str, labels: list[SemanticLabel], found: list[Resolved]) -> 
 
     def sub(m: re.Match[str]) -> str:
         found.append(Resolved(m.group(0).strip(), (last,)))
-        return f"move step {last} over {m.group('to')}"
+        return f"move step {last} over {_place(m.group('to'))}"
 
     return _END_AT.sub(sub, out)
 
@@ -116,6 +131,12 @@ def resolve(normal: str, labels: list[SemanticLabel], reference: str) -> tuple[s
             out = re.sub(rf"\bthe (?:last |final )?{_BACK_NOUN} back{_START}\b", named(back), out)
         if back:
             out = _end_point(out, labels, found)
+        if approach:
+            out = _START_AT.sub(named([1], "move "), out)
+        if re.search(r"\bmove step (?:1|%d) " % len(labels), out):  # the place wished: a description of the
+            out = _DESCRIBED.sub("", out)  # current one ("why does it start over the left edge") is no edit
+            out = re.sub(r"\bmove (step 1) (?:over |on |at |from |above )?(?P<to>" + _PLACE + ")",
+                         lambda m: f"move {m.group(1)} over {_place(m.group('to'))}", out)
         tilted = [abs(l.angle_deg) if l.axis == "tilting" else 0 for l in labels]
         deepest = [i for i, a in enumerate(tilted, start=1) if a == max(tilted)]
         if len(deepest) == 1:  # "the deepest pose": the one pose tilted most (a tie is left as said)
