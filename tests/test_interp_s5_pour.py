@@ -291,3 +291,34 @@ def test_where_the_motion_starts_is_its_first_step(text, ip):
 def test_a_description_of_the_start_alone_changes_nothing():
     out = _refine("it starts over the left rim")
     assert out.tree is None or _labels(out.tree) == START_LABELS
+
+
+@pytest.mark.parametrize(("first", "text", "step", "angle", "seconds"), [
+    ("tilt step 2 to -65", "that was too much, meet me halfway", 2, -55, 2.0),
+    ("make step 3 take 5 seconds", "hmm, split the difference", 3, -90, 3.5),
+    ("tilt step 3 to -110", "ok go halfway back please", 3, -100, 2.0),
+])
+def test_meet_me_halfway_takes_each_number_of_the_last_change_halfway_back(first, text, step, angle, seconds):
+    out = _refine(first, text)
+    _applied(out)
+    assert _labels(out.tree)[step - 1] == f"right rim, above, tilting {angle}°"
+    assert _durations(out.tree)[step - 1] == pytest.approx(seconds)
+    assert [l for i, l in enumerate(_labels(out.tree)) if i != step - 1] == \
+        [l for i, l in enumerate(START_LABELS) if i != step - 1]
+
+
+def test_a_place_has_no_halfway():
+    out = _refine("move step 4 over the center", "meet me halfway")
+    assert out.question is not None and not out.success
+
+
+@pytest.mark.parametrize(("text", "step"), [("the big tilt, the second one, should be slower", 3),
+                                            ("that tilt the first one, make it slower", 2),
+                                            ("the deep tilt, uh, the last one, slower please", 3)])
+def test_a_tilt_named_then_counted_is_that_tilt(text, step):
+    out = _refine(text)
+    _applied(out)
+    durations = _durations(out.tree)
+    assert durations[step - 1] > START_DURATIONS[step - 1]
+    assert [d for i, d in enumerate(durations) if i != step - 1] == \
+        [d for i, d in enumerate(START_DURATIONS) if i != step - 1]

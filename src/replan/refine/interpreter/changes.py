@@ -114,7 +114,8 @@ def read_change(normal: str, focus: Focus | None, tree: BehaviorTree) -> ChangeR
     same, corr, back = _first(_SAME, normal), _first(_CORRECTION, normal), _first(_RESTORE, normal)
     revised = _REVISED.search(normal) if not (same or corr or back) else None
     bare = _VALUE_REVISION.search(normal) if not (same or corr or back or revised) else None
-    m = corr or same or back or revised or bare
+    half = _HALFWAY.search(normal) if not (same or corr or back or revised or bare) else None
+    m = corr or same or back or revised or bare or half
     if m is None or focus is None or focus.previous is None or not focus.steps:
         return None
     said = m.group(0).strip()
@@ -129,6 +130,8 @@ def read_change(normal: str, focus: Focus | None, tree: BehaviorTree) -> ChangeR
         return ChangeReading(said, question=Question(
             f"'{said}': the last change added steps, it did not change one, so there is no earlier value to "
             "copy or restore; say what the step should be", (), (said,)))
+    if half is not None:
+        return _halfway(said, node, changed, was, old, cur)
     if bare is not None:
         return _revise_value(said, float(bare.group(1)), node, changed, was, old, cur)
     if revised is not None:
@@ -245,6 +248,41 @@ def _apply_delta(node: int, step: int, wp: object, delta: tuple[tuple[str, objec
 
 def _stiffness_back(node: int, was: str, now: str) -> list[EditOp]:
     return [SetStiffness(node=node, stiffness=was)] if was != now else []  # type: ignore[arg-type]
+
+
+_HALFWAY = re.compile(rf"^{_FILL}(?:(?:that|it|this) (?:is|was) (?:too much|too far|a bit much|overdone|a lot)"
+                      rf"\s*,?\s*)?(?:(?:let us|just|so|ok|maybe) )*(?:meet (?:me )?(?:in the middle|halfway|half way)|"
+                      rf"split the difference|(?:go |come |bring it |take it )?(?:back )?(?:halfway|half way)"
+                      rf"(?: back)?|"
+                      rf"somewhere in between|in between(?: the 2)?)(?: please| then)?{_END}")
+"""'That's too much, meet me halfway': the last change was too big; each number it changed goes
+halfway back (a tilt angle, a duration). A change of place or height has no halfway: it asks."""
+
+
+def _halfway(said: str, node: int, changed: list[int], was: dict[int, int], old: list[object],
+             cur: list[object]) -> ChangeReading:
+    ops: list[EditOp] = []
+    notes: list[str] = []
+    for j in changed:
+        a, b = old[was[j] - 1], cur[j - 1]
+        la, lb = getattr(a, "target", None), getattr(b, "target", None)
+        if isinstance(la, SemanticLabel) and isinstance(lb, SemanticLabel) and la != lb:
+            if (la.ip, la.vertical, la.axis) != (lb.ip, lb.vertical, lb.axis):
+                return ChangeReading(said, question=Question(
+                    f"'{said}': the last change moved step {j} from {la.to_text()} to {lb.to_text()}; a place or a "
+                    f"height has no halfway: say what step {j} should be", (), (said,)))
+            angle = round((la.angle_deg + lb.angle_deg) / 2)
+            ops.append(SetLabel(node=node, steps=[j], angle_deg=angle))
+            notes.append(f"step {j}: {lb.axis} {lb.angle_deg}° -> {angle}° (halfway back from {la.angle_deg}°)")
+        da, db = getattr(a, "duration_s", None), getattr(b, "duration_s", None)
+        if da is not None and db is not None and da != db:
+            seconds = round((da + db) / 2, 3)
+            ops.append(SetDuration(node=node, steps=[j], duration_s=seconds))
+            notes.append(f"step {j}: {db:g} s -> {seconds:g} s (halfway back from {da:g} s)")
+    if not ops:
+        return ChangeReading(said, question=Question(
+            f"'{said}': the last change set no number I can take halfway back; say what it should be", (), (said,)))
+    return ChangeReading(said, tuple(ops), tuple(notes))
 
 
 def _set_to(node: int, step: int, wp: object, now: object) -> list[EditOp]:

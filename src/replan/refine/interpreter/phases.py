@@ -133,7 +133,7 @@ def resolve(normal: str, labels: list[SemanticLabel], reference: str) -> tuple[s
             out = _end_point(out, labels, found)
         if approach:
             out = _START_AT.sub(named([1], "move "), out)
-        if re.search(r"\bmove step (?:1|%d) " % len(labels), out):  # the place wished: a description of the
+        if re.search(rf"\bmove step (?:1|{len(labels)}) ", out):  # the place wished: a description of the
             out = _DESCRIBED.sub("", out)  # current one ("why does it start over the left edge") is no edit
             out = re.sub(r"\bmove (step 1) (?:over |on |at |from |above )?(?P<to>" + _PLACE + ")",
                          lambda m: f"move {m.group(1)} over {_place(m.group('to'))}", out)

@@ -140,6 +140,9 @@ def resolve(text: str, labels: list[SemanticLabel]) -> tuple[str, tuple[Resolved
             lead = m.group(0)[:len(m.group(0)) - len(m.group(0).lstrip())]
             return f"{lead}the tilt of step {step}"  # the head noun still says what changes: the tilt
 
+        # "the big tilt, the second one": an apposition counts tilts, like "the second tilt"
+        out = re.sub(rf"\b{_DET} (?:[a-z]+ )?{_TILT_NOUN}(?:,? (?:uh|um|er|i mean|like))*,? (?:the|that) ({_RANK}) "
+                     r"(?:one|1)\b", r"the \1 tilt", out)
         out = _DESCRIPTION.sub(one, out)
         if head_seen:  # "the second one" after "the first tilt": the same head noun
             out = _ELLIPSIS.sub(one, out)
