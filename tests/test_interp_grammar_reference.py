@@ -23,6 +23,9 @@ from replan.refine.interpreter.lexicon import Lexicon
 REFERENCE = json.loads((Path(__file__).parent / "data" / "clause_reference.json").read_text())
 
 CORRECTED: dict[str, str] = {
+    "i wonder if you could make the whole pour a bit quicker":
+        "'the whole pour' is the whole motion, a total (the reader's total words gained 'the whole/full/entire "
+        "cycle, pour, sequence'); the old reader left it unexplained (the same steps change)",
     "it takes forever":
         "a complaint that the motion is too slow (the reader's complaint words gained 'takes forever'): "
         "speed up, as for 'it is too slow'",
