@@ -322,3 +322,34 @@ def test_a_tilt_named_then_counted_is_that_tilt(text, step):
     assert durations[step - 1] > START_DURATIONS[step - 1]
     assert [d for i, d in enumerate(durations) if i != step - 1] == \
         [d for i, d in enumerate(START_DURATIONS) if i != step - 1]
+
+
+@pytest.mark.parametrize("text", ["no water flows at step 2", "nothing at all comes out during step 2, it hardly tilts",
+                                  "not a drop pours out at step 2"])
+def test_a_pose_that_pours_nothing_tilts_past_the_onset(text):
+    from replan.catalog import pour_onset_deg
+    out = _refine(text)
+    _applied(out)
+    labels = _labels(out.tree)
+    angle = -int(labels[1].split("tilting ")[1].rstrip("°"))
+    assert pour_onset_deg(CATALOG.get("jug")) < angle < 90
+    assert labels[:1] + labels[2:] == START_LABELS[:1] + START_LABELS[2:]
+
+
+def test_a_pose_that_already_pours_is_asked_about():
+    out = _refine("nothing pours out at step 3")
+    assert out.question is not None and not out.success
+
+
+@pytest.mark.parametrize(("text", "step"), [
+    ("the pose just before the jug comes back upright: make it slower", 3),
+    ("slow down the step right before it tilts back", 3),
+    ("the move immediately before you bring it back, slower please", 3),
+])
+def test_the_pose_before_the_tilt_back(text, step):
+    out = _refine(text)
+    _applied(out)
+    durations = _durations(out.tree)
+    assert durations[step - 1] > START_DURATIONS[step - 1]
+    assert [d for i, d in enumerate(durations) if i != step - 1] == \
+        [d for i, d in enumerate(START_DURATIONS) if i != step - 1]

@@ -218,6 +218,14 @@ _ONSET_GOAL = re.compile(r"\b(?:keep |continue |go on )?(?:tilt|tip|lean|inclin)
                          r"drip|trickle)\w*(?: out)?\b")
 
 
+_NO_FLOW = re.compile(r"\b(?:nothing|no water|no liquid|hardly anything|barely anything|not a drop|not much)"
+                      r"(?: at all)? (?:comes?|flows?|pours?|runs?|gets|is coming|is pouring|drips?)(?: out)?"
+                      r"(?: at all)? (?:at|in|during|on|with|from) step (?P<step>\d+)\b")
+"""A pose that pours nothing ("nothing comes out at step 2"): it is tilted less than the pour onset."""
+_BARELY = re.compile(r",? ?\b(?:it|the (?:robot|arm)|you) (?:barely|hardly|only just|only slightly|does not|do not) "
+                     r"(?:tips?|tilts?|leans?|inclines?)(?: (?:the \w+|it))?(?: (?:at all|enough|there))?\b")
+
+
 def angle_words(normal: str, labels: list[SemanticLabel], jug: ObjectSpec) -> tuple[str, tuple[str, ...]]:
     """``normal`` with the tilts a pouring request names without degrees said in degrees, and what
     was read: a negative number alone is a tilt ("make step 3 minus 80": the pouring direction is a
@@ -233,6 +241,14 @@ def angle_words(normal: str, labels: list[SemanticLabel], jug: ObjectSpec) -> tu
             return f"-{m.group(1)} deg"
 
         out = _BARE_ANGLE.sub(bare, out)
+    dry = _NO_FLOW.search(out)
+    if dry and is_pouring(labels) and 1 <= int(dry.group("step")) <= len(labels) and \
+            abs(labels[int(dry.group("step")) - 1].angle_deg) < pour_onset_deg(jug):
+        # "nothing comes out at step 2 (, it barely tips the jug)": step 2 should tilt until the water flows
+        read.append(f"read '{dry.group(0)}' as: step {dry.group('step')} tilts less than the water's onset")
+        out = _BARELY.sub(" ", out[:dry.start()] + f"tilt step {dry.group('step')} until the water starts to flow"
+                          + out[dry.end():])
+        out = re.sub(r"\s+", " ", out).strip(" ,")
     goal = _ONSET_GOAL.search(out)
     named = {int(k) for k in re.findall(r"\bstep (\d+)\b", out)}
     if goal and len(named) == 1 and 1 <= min(named) <= len(labels) and \
