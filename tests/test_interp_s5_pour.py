@@ -353,3 +353,22 @@ def test_the_pose_before_the_tilt_back(text, step):
     assert durations[step - 1] > START_DURATIONS[step - 1]
     assert [d for i, d in enumerate(durations) if i != step - 1] == \
         [d for i, d in enumerate(START_DURATIONS) if i != step - 1]
+
+
+@pytest.mark.parametrize("text", ["make sure you are still holding the jug, otherwise stop",
+                                  "first check that the gripper is holding it",
+                                  "verify that you have got the jug before you pour, and if not, do nothing"])
+def test_a_check_of_the_held_object_is_a_holding_condition(text):
+    out = _refine(text)
+    _applied(out)
+    assert any(isinstance(n, Holding) for n in out.tree.root.children)
+    assert _labels(out.tree) == START_LABELS
+
+
+@pytest.mark.parametrize("text", ["don't leave the glass this empty", "why is my glass so empty",
+                                  "never leave it that empty again"])
+def test_this_empty_is_too_little_water_not_a_placement(text):
+    out = _refine(text)
+    _applied(out)
+    assert _poured(out.tree) > START_ML
+    assert len(out.tree.trajectories()) == 1 and "Repeat" not in [type(n).__name__ for n in out.tree.root.children]

@@ -92,10 +92,44 @@ def _rest(*parts: str) -> str:
     return " , ".join(kept)
 
 
+_HELD_CHECK = re.compile(r"\b(?:first )?(?:check|make sure|verify|ensure|confirm|see)(?: first)?(?: that| whether| if)? "
+                         r"(?:you are|you have|the robot (?:is|has)|it (?:is|has)|the (?:gripper|hand|arm) (?:is|has))"
+                         r"(?: still| really| actually)? (?:holding|gripping|grasping|carrying|got|grabbed) "
+                         r"(?:the (?P<obj>\w+)|it)(?: (?:before|first|prior to) (?:(?:you )?(?:pour|move|start|do|lift)"
+                         r"\w*(?: it| anything| the \w+)?|the \w+|anything))?(?: first)?")
+"""'Check that you are holding the jug before you move it': a held-object check after its grasp."""
+_OTHERWISE = re.compile(r"^\s*,?\s*(?:and )?(?:if not|otherwise|else|if you are not|if it is not)\s*,?\s*"
+                        r"(?P<what>.*)$")
+
+
+def _held_check(normal: str, tree: BehaviorTree) -> ConditionFrame | None:
+    m = _HELD_CHECK.search(normal)
+    if m is None:
+        return None
+    obj = _plan_object(m.group("obj"), tree) if m.group("obj") else None
+    if m.group("obj") and obj is None:
+        return None
+    found = _held_grasp(tree, obj)
+    if found is None:
+        return None
+    after = normal[m.end():]
+    otherwise = _OTHERWISE.match(after)
+    if otherwise is not None:
+        if not re.search(_STOP, otherwise.group("what")):
+            return None  # "if not, grasp it again" is a retry (the if-frames read it), not a stop
+        after = _GIVE_UP.sub("", re.sub(_STOP, "", otherwise.group("what")))
+    position, held = found
+    return ConditionFrame(AddCondition(condition="Holding", object=held, position=position + 1),
+                          _rest(normal[:m.start()], after), m.group(0))
+
+
 def read(normal: str, tree: BehaviorTree, conditional: bool) -> ConditionFrame | None:
     """The condition frame of a normalised request, or None when it states no condition the plan's
     condition nodes can test. ``conditional``: the scope check found a condition word in it (not
     a polite "if you could")."""
+    held = _held_check(normal, tree)
+    if held is not None:
+        return held
     m = _CHECK.search(normal)
     if m is not None:
         obj = _plan_object(m.group("obj"), tree)

@@ -113,7 +113,7 @@ _FIXED: list[tuple[str, int]] = [
     (r"\b(?:too little|too empty|not enough|barely|(?:hardly|scarcely|barely) (?:a|any|anything)|almost nothing|"
      r"next to nothing|(?:only|just) a (?:drop|splash|sip|dribble|trickle) in (?:the|my|your) \w+|almost empty|"
      r"half empty|"
-     r"still empty|is empty|"
+     r"still empty|is empty|(?:this|so|that) empty|(?:this|so|that) little|"
      r"nearly empty|insufficient)\b", +1),
     (r"\b(?:tilt\w*|tip\w*|lean\w*|incline\w*) (?:\w+ ){0,2}?(?:too|so|that) (?:far|much|deep|steep)\b", -1),
     (r"\b(?:fill\w*|full|water|level) (?:\w+ ){0,2}?too high\b|\b(?:no|not (?:any|enough)) (?:more )?"
@@ -328,7 +328,10 @@ def read_amount(text: str, manipulated: str) -> AmountRequest | None:
     strength = words.strength(s, strong_at) if strong_at is not None else "normal"
     mode: Literal["angle", "time", "repeat", "tilt"] = "angle"
     again = 1
-    if total > 0 and re.search(_REPEAT, s):
+    repeat = re.search(_REPEAT, s)
+    if repeat and repeat.group(0) == "again" and re.search(r"\b(?:never|not|no)\b[^,]*\bagain\b", s):
+        repeat = None  # "never leave it that empty again": not again in the future, no second pour
+    if total > 0 and repeat:
         mode = "repeat"
         more = re.search(r"\b(\d+) more (?:times|pours|rounds)\b", s)
         total_runs = re.search(r"\b([3-9]) times\b", s)

@@ -42,7 +42,8 @@ _CONDITION = re.compile(rf"\b(?:only if|if and only if|unless|in case|{_AS_LONG_
                         rf"{_TRIGGER}|if(?! {_POLITE_IF[3:]}))\b")
 _PLACING = (r"\b(?:let go of|release|(?:put|set|place|lay) (?:it |the \w+ )?(?:down|away)|(?:leave|drop) "
             r"(?:it|the (?!steps?\b|poses?\b|points?\b|last\b|first\b|rest\b|others?\b|remaining\b)\w+)"
-            r"(?! step)(?! \w+ing\b)(?! (?:alone|as (?:it|they) (?:is|are)|untouched|unchanged|be)\b))\b")
+            r"(?! step)(?! \w+ing\b)(?! (?:alone|as (?:it|they) (?:is|are)|untouched|unchanged|be)\b)"
+            r"(?! (?:this|so|that|too|half|almost|nearly|completely|empty|full|emptier|fuller)\b))\b")
 _MOVING = (r"\b(?:pour|put|place|move|bring|take|carry|drop|throw|wipe|clean|go|leave|fly|flies|flew|travel|drive|"
            r"walk|run|jump|climb|swim|ride|send|head|empty|empties|emptied)\w*\b")
 """Verbs of putting and of motion: with them a place phrase ("to the moon", "in the dishwasher") is a
