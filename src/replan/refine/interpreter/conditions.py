@@ -92,7 +92,8 @@ def _rest(*parts: str) -> str:
     return " , ".join(kept)
 
 
-_HELD_CHECK = re.compile(r"\b(?:first )?(?:check|make sure|verify|ensure|confirm|see)(?: first)?(?: that| whether| if)? "
+_HELD_CHECK = re.compile(r"\b(?:first )?(?:check|make sure|verify|ensure|confirm|see)(?: first)?"
+                         r"(?: that| whether| if)? "
                          r"(?:you are|you have|the robot (?:is|has)|it (?:is|has)|the (?:gripper|hand|arm) (?:is|has))"
                          r"(?: still| really| actually)? (?:holding|gripping|grasping|carrying|got|grabbed) "
                          r"(?:the (?P<obj>\w+)|it)(?: (?:before|first|prior to) (?:(?:you )?(?:pour|move|start|do|lift)"
