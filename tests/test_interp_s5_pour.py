@@ -372,3 +372,11 @@ def test_this_empty_is_too_little_water_not_a_placement(text):
     _applied(out)
     assert _poured(out.tree) > START_ML
     assert len(out.tree.trajectories()) == 1 and "Repeat" not in [type(n).__name__ for n in out.tree.root.children]
+
+
+@pytest.mark.parametrize(("text", "gone"), [("take step 2 out", 2), ("could you take the third step out", 3),
+                                            ("take step 3 out again please", 3)])
+def test_take_a_step_out_deletes_it(text, gone):
+    out = _refine(text)
+    _applied(out)
+    assert _labels(out.tree) == [l for i, l in enumerate(START_LABELS, start=1) if i != gone]

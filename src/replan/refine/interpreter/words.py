@@ -56,13 +56,13 @@ WHOLE = (
 
 ACTIONS: dict[str, str] = {
     "delete": r"\b(?:remove|removing|delete|deleting|skip|skipping|drop|dropping|omit|eliminate|get rid of|"
-              r"take out|take away|leave out|erase|discard|cancel|no need to go|do not (?:go|visit|pass|include|"
+              r"take out|take away|take (?:(?!of\b)\w+ ){1,3}?out(?! of\b)|leave out|erase|discard|cancel|no need to go|do not (?:go|visit|pass|include|"
               r"stop|need)|not needed|unnecessary|useless|without (?:the )?step)\b",
     "swap": r"\b(?:swap|swapped|swapping|switch|switched|switching|exchange|exchanged|interchange\w*|invert|"
             r"inverted|inverting|trade)\b",
     "reverse": r"\b(?:reverse|reversed|backwards order|opposite order|inverse order)\b",
     "move": r"\b(?:move|put|place|shift|bring|relocate|reorder)\b",
-    "repeat": r"\b(?:repeat|repeated|repeating|redo|again|duplicate|duplicated|duplicating|1 more time|"
+    "repeat": r"\b(?:repeat|repeated|repeating|redo|(?<!out )again|duplicate|duplicated|duplicating|1 more time|"
               r"another time|a 2nd time|a second time|"
               r"\d+ (?:more )?times|"
               r"loop|1 times more|once more|\d+ times more)\b",
