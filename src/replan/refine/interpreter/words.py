@@ -56,7 +56,8 @@ WHOLE = (
 
 ACTIONS: dict[str, str] = {
     "delete": r"\b(?:remove|removing|delete|deleting|skip|skipping|drop|dropping|omit|eliminate|get rid of|"
-              r"take out|take away|take (?:(?!of\b)\w+ ){1,3}?out(?! of\b)|leave out|erase|discard|cancel|no need to go|do not (?:go|visit|pass|include|"
+              r"take out|take away|take (?:(?!of\b)\w+ ){1,3}?out(?! of\b)|leave out|"
+              r"erase|discard|cancel|no need to go|do not (?:go|visit|pass|include|"
               r"stop|need)|not needed|unnecessary|useless|without (?:the )?step)\b",
     "swap": r"\b(?:swap|swapped|swapping|switch|switched|switching|exchange|exchanged|interchange\w*|invert|"
             r"inverted|inverting|trade)\b",
