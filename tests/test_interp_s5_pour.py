@@ -380,3 +380,13 @@ def test_take_a_step_out_deletes_it(text, gone):
     out = _refine(text)
     _applied(out)
     assert _labels(out.tree) == [l for i, l in enumerate(START_LABELS, start=1) if i != gone]
+
+
+@pytest.mark.parametrize("text", ["add a new last step above the center",
+                                  "insert a final pose over the right rim, upright",
+                                  "append an extra last point over the center"])
+def test_a_new_last_step_comes_after_the_last_one(text):
+    out = _refine(text)
+    _applied(out)
+    labels = _labels(out.tree)
+    assert labels[:4] == START_LABELS and len(labels) == 5

@@ -177,6 +177,9 @@ def resolve(normal: str, labels: list[SemanticLabel], reference: str) -> tuple[s
         return f"{m.group(1)} a step" + ("" if re.search(r"\bat the end\b", out) else " at the end")
 
     out = re.sub(r"\b((?:add|insert|append)\w*) an? (?:new |extra )?(?:step|pose|point) (\d+)\b", new_last, out)
+    # "add a new last step above the center": a step added after the last one, not one put in its place
+    out = re.sub(r"\b((?:add|insert|append)\w*) an? (?:new |extra |additional )?(?:final|last) (?:step|pose|point|1)\b"
+                 r"(?!.*\bat the end\b)", r"\1 a step at the end", out)
     return re.sub(r"\s+", " ", out).strip(), tuple(found)
 
 
