@@ -259,8 +259,8 @@ _HALFWAY = re.compile(rf"^{_FILL}(?:(?:that|it|this) (?:is|was) (?:too much|too 
 halfway back (a tilt angle, a duration). A change of place or height has no halfway: it asks."""
 
 
-def _halfway(said: str, node: int, changed: list[int], was: dict[int, int], old: list[object],
-             cur: list[object]) -> ChangeReading:
+def _halfway(said: str, node: int, changed: list[int], was: dict[int, int], old: tuple[object, ...] | list[object],
+             cur: tuple[object, ...] | list[object]) -> ChangeReading:
     ops: list[EditOp] = []
     notes: list[str] = []
     for j in changed:
