@@ -31,7 +31,7 @@ from __future__ import annotations
 import math
 import re
 from dataclasses import dataclass, replace
-from typing import Literal
+from typing import TYPE_CHECKING, Literal
 
 from replan.bt import BehaviorTree, SemanticLabel
 from replan.catalog import ObjectSpec, pour_onset_deg
@@ -39,6 +39,9 @@ from replan.catalog import ObjectSpec, pour_onset_deg
 from ..edits import Delete, EditOp, Insert, RepeatNodes, SetDuration, SetLabel
 from . import repetition, words
 from .families import TaskFamily
+
+if TYPE_CHECKING:
+    from .grammar import Clause
 
 MIN_POUR_DEG = 30
 MAX_TILT_DEG = 135
@@ -49,7 +52,8 @@ HOLD_S = {"slight": 0.5, "normal": 0.8, "strong": 1.25}
 FILL_HOLD_S = 1.25
 
 Amount = Literal["less", "more", "empty"]
-VOLUME_UNITS_ML = {"ml": 1.0, "mls": 1.0, "millilitre": 1.0, "millilitres": 1.0, "milliliter": 1.0, "milliliters": 1.0,
+VOLUME_UNITS_ML = {"ml": 1.0, "mls": 1.0, "mil": 1.0, "mils": 1.0, "mills": 1.0, "millilitre": 1.0, "millilitres": 1.0,
+                   "milliliter": 1.0, "milliliters": 1.0,
                    "cl": 10.0, "centilitre": 10.0, "centilitres": 10.0, "centiliter": 10.0, "centiliters": 10.0,
                    "dl": 100.0, "decilitre": 100.0, "decilitres": 100.0, "deciliter": 100.0, "deciliters": 100.0,
                    "l": 1000.0, "litre": 1000.0, "litres": 1000.0, "liter": 1000.0, "liters": 1000.0,
@@ -73,10 +77,13 @@ _DEGREE_OF = (r"(?!(?:water|liquid|drink|please|of|into|in|than|for|to|now|and|b
               r"seconds?|secs?|minutes?|mins?)\b)"
               r"[a-z]{3,}\b")
 """'More' before an adjective or adverb is its degree ("more natural", "more elegant"), not more water."""
+_NOT_DEG = r"(?<!deg )(?<!degrees )(?<!°)(?<!° )"
+"""'25 deg less', '10 degrees more': a tilt difference, not an amount of water."""
 _FLIPPABLE: list[tuple[str, int]] = [
-    (rf"\b(?:more(?! {_DEGREE_OF})|extra|additional|bigger|larger|greater|increased?|a lot of|lots of|plenty of|"
+    (rf"{_NOT_DEG}\b(?:more(?! {_DEGREE_OF})|extra|additional|bigger|larger|greater|increased?|a lot of|lots of|"
+     rf"plenty of|"
      rf"a larger|a bigger|double)\b(?! {_NOT_AMOUNT})(?P<inv>(?: \w+){{0,2}} {_INVERSE})?", +1),
-    (rf"\b(?:less|fewer|smaller|reduced?|decreased?|limit(?:ed)?|cut down|minimal|minimum)\b"
+    (rf"{_NOT_DEG}\b(?:less|fewer|smaller|reduced?|decreased?|limit(?:ed)?|cut down|minimal|minimum)\b"
      rf"(?! {_NOT_AMOUNT})(?P<inv>(?: \w+){{0,2}} {_INVERSE})?", -1),
     (r"\b(?:thirsty|parched|dying of thirst|need(?:s)? (?:a )?(?:drink|water)|keep pouring|continue pouring|"
      r"pour(?:ing)? (?:for )?longer|longer|(?<!\d )more time(?!s)|"
@@ -89,8 +96,11 @@ _FLIPPABLE: list[tuple[str, int]] = [
     (r"\b(?:long|big|large|generous|huge|hearty|proper)(?: \w+)? (?:pour|pouring|amount|serving|portion|"
      r"helping)\b", +1),
 ]
+_WHOLE_NOT = (r"(?! (?:cycle|motion|movement|pour|pouring|sequence|thing|trajectory|run|process|routine|program|"
+              r"plan|task|time|duration|length|speed|tilt|turn|rotation|circle|round)\b)")
+"""'The full cycle', 'the full motion': "full" of a motion is its whole, not a full glass."""
 _WEAK: list[tuple[str, int]] = [
-    (r"\b(?:fill|fills|filled|filling|fuller|full|top (?:it |the glass )?up|to the brim|to the top|brim|"
+    (rf"\b(?:fill|fills|filled|filling|fuller|full{_WHOLE_NOT}|top (?:it |the glass )?up|to the brim|to the top|brim|"
      r"all the way(?: up)?|up to the top|to the max|completely|generous(?:ly)?)\b", +1),
 ]
 """Fill words name the action ("fill the glass with less water"): they decide only when no
@@ -100,8 +110,10 @@ _FIXED: list[tuple[str, int]] = [
      r"overfill\w*|spill\w*|flood\w*|over the top|"
      r"all over (?:the |my |your )?(?:table|place))\b", -1),
     (_FOCUS, +1),
-    (r"\b(?:too little|too empty|not enough|barely|(?:hardly|scarcely) (?:a|any)|almost empty|half empty|"
-     r"still empty|is empty|"
+    (r"\b(?:too little|too empty|not enough|barely|(?:hardly|scarcely|barely) (?:a|any|anything)|almost nothing|"
+     r"next to nothing|(?:only|just) a (?:drop|splash|sip|dribble|trickle) in (?:the|my|your) \w+|almost empty|"
+     r"half empty|"
+     r"still empty|is empty|(?:this|so|that) empty|(?:this|so|that) little|"
      r"nearly empty|insufficient)\b", +1),
     (r"\b(?:tilt\w*|tip\w*|lean\w*|incline\w*) (?:\w+ ){0,2}?(?:too|so|that) (?:far|much|deep|steep)\b", -1),
     (r"\b(?:fill\w*|full|water|level) (?:\w+ ){0,2}?too high\b|\b(?:no|not (?:any|enough)) (?:more )?"
@@ -133,9 +145,13 @@ _HOLD = (r"\b(?:hold|holding|keep (?:it |the \w+ )?(?:tilted|there|pouring there
          r"pause|linger)\b(?: \w+){0,4}? \d+(?:\.\d+)? ?(?:s|sec|secs|seconds?)\b")
 """A hold said with its time: the deepest tilt is held that long."""
 _GOAL_FULL = (r"\buntil (?:\w+ ){0,4}?(?:(?:nearly|almost|just about|close to|about to|just before) )?"
-              r"(?:full|fuller|overflow\w*|brim\w*|the top|the brim|spill\w*|flood\w*)\b")
-"""Pouring *until* the glass is (nearly) full or overflowing: the goal of more water, not a complaint."""
-_FULL = r"\b(?:full|fill it up|fill up|filled up|to the brim|to the top|brim|top it up|top up|completely)\b"
+              r"(?:full|fuller|overflow\w*|brim\w*|the top|the brim|spill\w*|flood\w*)\b"
+              r"|\buntil (?:\w+ ){0,3}?(?:no (?:more )?(?:room|space)|(?:can not|cannot|will not) (?:hold|take|fit) "
+              r"(?:any )?more)\b")
+"""Pouring *until* the glass is (nearly) full or overflowing, or until there is no more room in it:
+the goal of more water, not a complaint ("no room" alone is one: less)."""
+_FULL = (rf"\b(?:full{_WHOLE_NOT}|fill it up|fill up|filled up|to the brim|to the top|brim|top it up|top up|"
+         r"completely)\b")
 
 
 @dataclass(frozen=True)
@@ -150,6 +166,9 @@ class AmountRequest:
     elsewhere in the request, not an amount of its own."""
     again: int = 1
     """For ``repeat``: how many more times the pour runs ("2 more times": 2, "3 times": 2)."""
+    open_ended: bool = False
+    """Pouring on until a signal the plan cannot sense ("until I tell you to stop", "forever"):
+    nothing is changed and the person is asked for an amount."""
     until: bool = False
     """Emptying said as an event to pour until ("keep tilting until the jug is empty"): the plan
     cannot sense it, so it is asked about when the jug holds more than the glass."""
@@ -158,7 +177,8 @@ class AmountRequest:
 _VOLUME = (r"\b\d+(?:\.\d+)? ?(?:ml|millilit\w*|cl|centilit\w*|dl|l|lit(?:er|re)s?|oz|ounces?|cups?)\b"
            r"|\b(?:half|a third|a quarter|a 3nd|a 4nd|2 thirds|two thirds|3 quarters|1/2|1/3|1/4)(?: of)? "
            r"(?:a |the |my |your )?(?:glass|cup|glassful|jug)\b"
-           r"|\b(?:a |about a |around a |roughly a |some )?(?:third|quarter|3nd|4nd|1/3|1/4) (?:less|more)\b")
+           r"|\b(?:a |about a |around a |roughly a |some )?(?:third|quarter|3nd|4nd|1/3|1/4) (?:less|more)\b"
+           r"|\b\d+(?:\.\d+)? ?(?:%|percent|per cent)(?= (?:less|more|fewer|full|of (?:a |the )?(?:glass|cup|jug))\b)")
 
 
 def measured_amount(text: str) -> str | None:
@@ -198,6 +218,14 @@ _ONSET_GOAL = re.compile(r"\b(?:keep |continue |go on )?(?:tilt|tip|lean|inclin)
                          r"drip|trickle)\w*(?: out)?\b")
 
 
+_NO_FLOW = re.compile(r"\b(?:nothing|no water|no liquid|hardly anything|barely anything|not a drop|not much)"
+                      r"(?: at all)? (?:comes?|flows?|pours?|runs?|gets|is coming|is pouring|drips?)(?: out)?"
+                      r"(?: at all)? (?:at|in|during|on|with|from) step (?P<step>\d+)\b")
+"""A pose that pours nothing ("nothing comes out at step 2"): it is tilted less than the pour onset."""
+_BARELY = re.compile(r",? ?\b(?:it|the (?:robot|arm)|you) (?:barely|hardly|only just|only slightly|does not|do not) "
+                     r"(?:tips?|tilts?|leans?|inclines?)(?: (?:the \w+|it))?(?: (?:at all|enough|there))?\b")
+
+
 def angle_words(normal: str, labels: list[SemanticLabel], jug: ObjectSpec) -> tuple[str, tuple[str, ...]]:
     """``normal`` with the tilts a pouring request names without degrees said in degrees, and what
     was read: a negative number alone is a tilt ("make step 3 minus 80": the pouring direction is a
@@ -213,6 +241,14 @@ def angle_words(normal: str, labels: list[SemanticLabel], jug: ObjectSpec) -> tu
             return f"-{m.group(1)} deg"
 
         out = _BARE_ANGLE.sub(bare, out)
+    dry = _NO_FLOW.search(out)
+    if dry and is_pouring(labels) and 1 <= int(dry.group("step")) <= len(labels) and \
+            abs(labels[int(dry.group("step")) - 1].angle_deg) < pour_onset_deg(jug):
+        # "nothing comes out at step 2 (, it barely tips the jug)": step 2 should tilt until the water flows
+        read.append(f"read '{dry.group(0)}' as: step {dry.group('step')} tilts less than the water's onset")
+        out = _BARELY.sub(" ", out[:dry.start()] + f"tilt step {dry.group('step')} until the water starts to flow"
+                          + out[dry.end():])
+        out = re.sub(r"\s+", " ", out).strip(" ,")
     goal = _ONSET_GOAL.search(out)
     named = {int(k) for k in re.findall(r"\bstep (\d+)\b", out)}
     if goal and len(named) == 1 and 1 <= min(named) <= len(labels) and \
@@ -227,17 +263,33 @@ def angle_words(normal: str, labels: list[SemanticLabel], jug: ObjectSpec) -> tu
     return out, tuple(read)
 
 
+_OPEN_ENDED = (r"\b(?:until|till|til) (?:i|we|you|someone|somebody|the user) (?:\w+ )?(?:tell|tells|say|says|signal|"
+               r"shout|ask|call|"
+               r"give|press|stop|interrupt)\w*\b|\buntil (?:told|further notice|i say so)\b|\b(?:forever|"
+               r"indefinitely|endlessly|non ?stop|without (?:ever )?stopping|without end|over and over)\b")
+"""An open-ended repetition: until a signal nobody gives the plan (it cannot listen while it runs),
+or without an end."""
+_TAKE_TIME = (r"\b(?:take|takes|taking|took|spend|spends|spending|spent)\b(?: (?:a little|a bit|a lot|much|some|"
+              r"your|its|slightly|way|even))? (?:more|less) time\b")
+"""Taking (or spending) more or less time over a motion says its speed, not the amount poured."""
+
+
 def read_amount(text: str, manipulated: str) -> AmountRequest | None:
     """What a clause asks of the poured amount, or None when it says nothing about it."""
-    s = f" {text} "
+    s = re.sub(_TAKE_TIME, " ", f" {text} ")  # "take more time over the pour": the manner (slower), not water
     obj = re.escape(manipulated)
+    if re.search(_OPEN_ENDED, s):
+        return AmountRequest("more", "normal", "repeat", open_ended=True)
     empty = re.search(_EMPTY.format(obj=obj), s)
     if empty:
         return AmountRequest("empty", "normal", "angle", until=empty.group(0).startswith("until"))
-    if re.search(_GOAL_FULL, s) and not re.search(r"\b(?:half|quarter|third|not|never)\b", s):
+    goal = re.search(_GOAL_FULL, s)
+    if goal and not re.search(r"\b(?:half|quarter|third)\b", s) and \
+            not re.search(r"\b(?:not|never)\b", s[:goal.start()]):  # a negator after the goal is its bound
         return AmountRequest("more", "strong", "angle")  # "until it is nearly overflowing": a goal, not a limit
     if re.search(_STATE, s) and not re.search(_FOCUS, s):
         return None  # "the glass is half full": a description of the result, neither wish nor complaint
+    s = re.sub(r"\bany ?more(?= *(?:[,.;!?]|$))", " ", s)  # "no room any more": a time adverb, not more water
     negations = [m.start() for m in re.finditer(_NEGATOR, s)]
     contrasts = [m.start() for m in re.finditer(_CONTRAST, s)]
 
@@ -276,7 +328,10 @@ def read_amount(text: str, manipulated: str) -> AmountRequest | None:
     strength = words.strength(s, strong_at) if strong_at is not None else "normal"
     mode: Literal["angle", "time", "repeat", "tilt"] = "angle"
     again = 1
-    if total > 0 and re.search(_REPEAT, s):
+    repeat = re.search(_REPEAT, s)
+    if repeat and repeat.group(0) == "again" and re.search(r"\b(?:never|not|no)\b[^,]*\bagain\b", s):
+        repeat = None  # "never leave it that empty again": not again in the future, no second pour
+    if total > 0 and repeat:
         mode = "repeat"
         more = re.search(r"\b(\d+) more (?:times|pours|rounds)\b", s)
         total_runs = re.search(r"\b([3-9]) times\b", s)
@@ -300,6 +355,21 @@ def read_amount(text: str, manipulated: str) -> AmountRequest | None:
         # overflow its bound (the twin keeps the pour within the glass)
         return AmountRequest("more", "strong", mode if mode != "repeat" else "angle")
     return AmountRequest("more" if total > 0 else "less", strength, mode, limit=limit, again=again)
+
+
+_TILT_SUBJECT = re.compile(r"\b(?:tilt\w*|tip\w*|lean\w*|inclin\w*|angle\w*|pour\w*)\b|-?\d+(?:\.\d+)? deg\b")
+_OTHER_BELOW = re.compile(r"\b(?:below|under|beneath|underneath|lower than|down into|inside)\b")
+
+
+def deeper_tilt(c: Clause, labels: list[SemanticLabel]) -> Clause:
+    """'the first tilt a bit deeper, say -50 deg': in a pouring plan, "deeper" said of a tilt (a tilt
+    word or an angle in the clause, no other word for below) is the tilt's depth, not the height:
+    the vertical it was read as is dropped, and the tilt reading (an angle said, or a step further)
+    decides."""
+    if c.vertical != "below" or not is_pouring(labels) or not re.search(r"\bdeeper\b", c.text) or \
+            _OTHER_BELOW.search(c.text) or not _TILT_SUBJECT.search(c.text):
+        return c
+    return replace(c, vertical=None)
 
 
 # ----------------------------------------------------------------------------- plan
@@ -343,6 +413,10 @@ def plan_amount(req: AmountRequest, labels: list[SemanticLabel], node: int, jug:
     def hold(seconds: float, why: str) -> tuple[list[EditOp], str]:
         return [Insert(node=node, position=deepest + 1, labels=[d.to_text()], durations_s=[seconds])], why
 
+    if req.open_ended:
+        return [], (f"the plan cannot listen for a signal while it runs, and pouring on and on would overflow the "
+                    f"{glass.name}: say how much to pour (e.g. 'fill the {glass.name}', 'pour twice' or 'pour about "
+                    "250 ml')")
     if req.amount == "empty":
         if req.until and jug.fill_l is not None and glass.capacity_l is not None and jug.fill_l > glass.capacity_l:
             return [], (f"the {jug.name} holds {jug.fill_l:g} l but the {glass.name} only {glass.capacity_l:g} l, and "
@@ -391,6 +465,7 @@ def plan_amount(req: AmountRequest, labels: list[SemanticLabel], node: int, jug:
 
 
 __all__ = ["CAN_DO", "FAMILY", "SUGGESTIONS", "VOLUME_UNITS_ML", "AmountRequest", "angle_words", "angles_kept",
+           "deeper_tilt",
            "is_pouring", "measured_amount", "phases", "plan_amount", "read_amount"]
 
 CAN_DO = ("pour more or less water", "empty the jug (as far as the glass holds)", "tilt further or less",

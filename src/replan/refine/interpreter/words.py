@@ -56,13 +56,14 @@ WHOLE = (
 
 ACTIONS: dict[str, str] = {
     "delete": r"\b(?:remove|removing|delete|deleting|skip|skipping|drop|dropping|omit|eliminate|get rid of|"
-              r"take out|take away|leave out|erase|discard|cancel|no need to go|do not (?:go|visit|pass|include|"
+              r"take out|take away|take (?:(?!of\b)\w+ ){1,3}?out(?! of\b)|leave out|"
+              r"erase|discard|cancel|no need to go|do not (?:go|visit|pass|include|"
               r"stop|need)|not needed|unnecessary|useless|without (?:the )?step)\b",
     "swap": r"\b(?:swap|swapped|swapping|switch|switched|switching|exchange|exchanged|interchange\w*|invert|"
             r"inverted|inverting|trade)\b",
     "reverse": r"\b(?:reverse|reversed|backwards order|opposite order|inverse order)\b",
     "move": r"\b(?:move|put|place|shift|bring|relocate|reorder)\b",
-    "repeat": r"\b(?:repeat|repeated|repeating|redo|again|duplicate|duplicated|duplicating|1 more time|"
+    "repeat": r"\b(?:repeat|repeated|repeating|redo|(?<!out )again|duplicate|duplicated|duplicating|1 more time|"
               r"another time|a 2nd time|a second time|"
               r"\d+ (?:more )?times|"
               r"loop|1 times more|once more|\d+ times more)\b",
@@ -96,14 +97,16 @@ SLOWER = (r"\b(?:(?:2 times|twice) as slow(?:ly)?|(?:turn|dial|bring|tone) down 
           r"slow(?: it)? down|"
           r"less fast|less quickly|take (?:your|more|its) time|(?<!\d )more time(?!s)|longer|leisurely|less speed|"
           r"reduce (?:the )?speed|lower (?:the )?speed|too fast|too quick(?:ly)?|slow|rushed|hurried|"
-          r"too hasty)\b")
+          r"too hasty|no (?:hurry|rush)|(?:do not|never) (?:hurry|rush))\b")
 FASTER = (r"\b(?:(?:2 times|twice) as fast|(?:crank|turn|bump|ramp|pick) up (?:the )?(?:speed|pace)|"
           r"(?:crank|turn|bump|ramp|pick) (?:the )?(?:speed|pace) up|drags?(?: on)?|dragging(?: on)?|"
           r"double (?:the )?speed|faster|quicker|quickly|more quickly|speed(?: it)? up|"
-          r"hurry(?: up)?|less time|more speed|rapidly|fast|increase (?:the )?speed|too slow(?:ly)?|shorter|sooner|"
+          r"(?<!no )(?<!not )(?<!never )hurry(?: up)?|less time|more speed|rapidly|fast|increase (?:the )?speed|"
+          r"too slow(?:ly)?|shorter|sooner|"
           r"takes? ages|takes? forever|takes? too long|drag(?:s|ging)?(?: on)?(?: forever)?|"
           r"(?:lasts|goes on) forever)\b")
-TOTAL = r"\b(?:in total|total|overall|altogether|all together|the whole (?:motion|movement|thing|trajectory|plan))\b"
+TOTAL = (r"\b(?:in total|total|overall|altogether|all together|the whole (?:motion|movement|thing|trajectory|plan)|"
+         r"the (?:full|whole|entire|complete) (?:cycle|sequence|run|routine|pour|motion|movement|trajectory))\b")
 
 _LEVEL = "|".join(STIFFNESS_WORDS)
 _STIFF_NOUN = r"(?:stiffness|compliance|impedance|rigidity)"
