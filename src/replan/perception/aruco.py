@@ -49,6 +49,11 @@ class Detection:
     """The four image corners (4, 2) [px], in ArUco order."""
 
 
+FIND_THRESHOLD_WINDOW_PX = 13
+"""The one adaptive-threshold window size [px] of :meth:`MarkerDetector.find` (the middle of the
+detector's three, 3, 13 and 23 px): it finds every marker the three find on the demos' frames, in a
+third of the time."""
+
 UNCHANGED_REGIONS_KEPT = 32
 """How many searched regions (grayscale pixels and detections) are kept, to reuse when a region's
 pixels are the same in the next frame (a static object in a compressed video often is, bit for
@@ -129,6 +134,10 @@ class MarkerDetector:
         self._dictionary = cv2.aruco.getPredefinedDictionary(DICTIONARIES[dictionary])
         self._detector = cv2.aruco.ArucoDetector(self._dictionary, params)
         self._region_detectors: dict[tuple[int, int], cv2.aruco.ArucoDetector] = {}
+        finder = self._detector_params(1.0)
+        finder.adaptiveThreshWinSizeMin = finder.adaptiveThreshWinSizeMax = FIND_THRESHOLD_WINDOW_PX
+        finder.cornerRefinementMethod = cv2.aruco.CORNER_REFINE_NONE
+        self._finder = cv2.aruco.ArucoDetector(self._dictionary, finder)
         self._unchanged: dict[Region, _Searched] = {}
         """Per region searched lately: its pixels and what they held."""
         self._solved: dict[int, tuple[bytes, float, Detection]] = {}
@@ -221,6 +230,17 @@ class MarkerDetector:
             del unchanged[next(iter(unchanged))]
         return list(found.items())
 
+    def find(self, image: np.ndarray | Frame) -> list[tuple[int, np.ndarray]]:
+        """Where the markers are in the whole frame, roughly: each id with its unrefined corners
+        (4, 2) [px], found with one adaptive threshold (:data:`FIND_THRESHOLD_WINDOW_PX`) instead of
+        three. Only to know where to search: the corners that give poses come from a window there
+        (:meth:`detect`), which finds what the whole frame would."""
+        gray = image.gray() if isinstance(image, Frame) else image
+        corners, ids, _ = self._finder.detectMarkers(gray)
+        if ids is None:
+            return []
+        return [(int(i), c.reshape(4, 2)) for i, c in zip(ids.reshape(-1).tolist(), corners, strict=True)]
+
     @staticmethod
     def _gray_crop(image: np.ndarray | Frame, region: Region) -> tuple[np.ndarray, bool]:
         """A region in grayscale (what the detector sees), and whether it is an array of its own
@@ -304,9 +324,28 @@ class MarkerSearch:
     _frame: int = 0
 
     def regions(self) -> list[SearchWindow] | None:
-        """The windows to search in this frame, or None for the whole frame."""
+        """The windows to search in this frame, or None for the whole frame (the tracker then
+        searches the windows too where :meth:`in_view` says markers are, and looks for new markers
+        with :meth:`MarkerDetector.find`)."""
         if not self._bounds or self._frame % self.full_every == 0:
             return None
+        return self.windows()
+
+    def in_view(self) -> bool:
+        """Whether a marker was seen in the last frame (else there is no window to search)."""
+        return bool(self._bounds)
+
+    def window_at(self, marker_id: int, corners: np.ndarray) -> SearchWindow:
+        """The window of a marker found at ``corners`` (4, 2) [px] (by :meth:`MarkerDetector.find`)
+        but not in a window of its own: as wide as a window around its last corners."""
+        xy = np.asarray(corners, dtype=np.float64).reshape(4, 2)
+        x0, y0 = float(xy[:, 0].min()), float(xy[:, 1].min())
+        x1, y1 = float(xy[:, 0].max()), float(xy[:, 1].max())
+        pad = self.margin * max(x1 - x0, y1 - y0) + self.pad_px
+        return SearchWindow(self._clip(x0 - pad, y0 - pad, x1 + pad, y1 + pad), marker_id)
+
+    def windows(self) -> list[SearchWindow]:
+        """One window per marker in view, and one where each missing marker was last seen."""
         windows = [SearchWindow(self._window(mid, self.margin, self.pad_px), mid) for mid in self._bounds]
         for mid, (xs, ys) in self._gone.items():
             x0, x1, y0, y1 = min(xs), max(xs), min(ys), max(ys)

@@ -22,7 +22,7 @@ from replan.catalog.catalog import T_body_marker
 from replan.geometry import Array, invert
 from replan.tracks import TrackSet
 
-from .aruco import MarkerDetector, MarkerSearch
+from .aruco import Detection, MarkerDetector, MarkerSearch
 from .camera import DEFAULT_CAMERA, CameraModel
 from .cleanup import choose_consistent, fill_gaps, reject_outliers
 from .errors import PerceptionError
@@ -119,6 +119,10 @@ def track_markers(video: str | Path, catalog: Catalog, camera: CameraModel | Non
     try:
         for frame in tqdm(frames, total=total, desc="track", unit="frame", leave=False, disable=None):
             regions = search.regions() if search is not None else None
+            finding = search is not None and regions is None and search.in_view()
+            if finding:  # the periodic look for new markers: the known ones in their windows
+                assert search is not None
+                regions = search.windows()
             dets, unk = detector.detect(frame, sizes, regions)
             if search is not None and regions is not None:
                 missing = search.missing(dets)
@@ -126,6 +130,9 @@ def track_markers(video: str | Path, catalog: Catalog, camera: CameraModel | Non
                     more, more_unk = detector.detect(frame, sizes, search.retry_regions(missing))
                     dets += [d for d in more if d.marker_id in missing]
                     unk += [u for u in more_unk if u not in unk]
+            if finding:
+                assert search is not None
+                dets, unk = _find_new(detector, search, frame, sizes, dets, unk)
             if search is not None:
                 search.update(dets)
             for d in dets:
@@ -159,6 +166,25 @@ def track_markers(video: str | Path, catalog: Catalog, camera: CameraModel | Non
     T_cam_marker = _choose_marker_poses(logs, n, params.deg_per_px)
     return MarkerTracks(logs, T_cam_marker, n, info.fps, cam, tuple(warnings),
                         {"source": str(video), "width": info.width, "height": info.height})
+
+
+def _find_new(detector: MarkerDetector, search: MarkerSearch, frame: Frame, sizes: dict[int, float],
+              dets: list[Detection], unk: list[int]) -> tuple[list[Detection], list[int]]:
+    """This frame's detections in the windows of the known markers (``dets``, ``unk``) completed
+    by the markers :meth:`MarkerDetector.find` sees elsewhere in the whole frame: each detected in
+    a window of its own there (so its corners are the ones the whole frame gives); one that its
+    window does not confirm makes the whole frame searched as before, with all three thresholds."""
+    seen = {d.marker_id for d in dets}
+    new = [(mid, c) for mid, c in detector.find(frame) if mid not in seen]
+    unk = unk + [mid for mid, _ in new if mid not in sizes and mid not in unk]
+    windows = [search.window_at(mid, c) for mid, c in new if mid in sizes]
+    if not windows:
+        return dets, unk
+    more, more_unk = detector.detect(frame, sizes, windows)
+    wanted = {w.marker_id for w in windows}
+    if not wanted <= {d.marker_id for d in more}:
+        return detector.detect(frame, sizes, None)
+    return dets + [d for d in more if d.marker_id in wanted], unk + [u for u in more_unk if u not in unk]
 
 
 def _usable_cpus() -> int:
