@@ -107,6 +107,12 @@ def merge_windows(windows: Sequence[tuple[int, Region, frozenset[int]]]) -> list
     return out
 
 
+def _same_pixels(a: np.ndarray, b: np.ndarray) -> bool:
+    """Whether two images of one shape are equal: every 8th row first (a window that changed
+    mostly differs there already, at an eighth of the cost), then all of them."""
+    return bool(cv2.norm(a[::8], b[::8], cv2.NORM_INF) == 0 and cv2.norm(a, b, cv2.NORM_INF) == 0)
+
+
 def _area(r: Region) -> int:
     return (r[2] - r[0]) * (r[3] - r[1])
 
@@ -192,10 +198,10 @@ class MarkerDetector:
                 x0, y0, x1, y1 = region
                 decoded = image.image[y0:y1, x0:x1] if isinstance(image, Frame) and not image.is_gray else None
                 if last.decoded is not None and decoded is not None:
-                    same = cv2.norm(last.decoded, decoded, cv2.NORM_INF) == 0
+                    same = _same_pixels(last.decoded, decoded)
                 if not same:
                     kept = crops[region] = self._gray_crop(image, region)
-                    same = cv2.norm(last.gray, kept[0], cv2.NORM_INF) == 0
+                    same = _same_pixels(last.gray, kept[0])
                     if same and decoded is not None:  # a window that stays the same: next time
                         last = last._replace(decoded=decoded.copy())  # compare the decoder's pixels
                 if same:
@@ -270,7 +276,8 @@ class MarkerDetector:
             if solved is not None and solved[0] == key and solved[1] == size:
                 out.append(solved[2])  # the same corners as in the last frame: the same poses
                 continue
-            img_pts = np.asarray(c, dtype=np.float64).reshape(4, 2)
+            corners = c.reshape(4, 2)  # ArUco's float32 corners
+            img_pts = corners.astype(np.float64)
             obj_pts = self._object_points.get(size)
             if obj_pts is None:
                 obj_pts = self._object_points[size] = marker_object_points(size)
@@ -278,13 +285,11 @@ class MarkerDetector:
                                                         flags=cv2.SOLVEPNP_IPPE_SQUARE)
             if n < 1:
                 continue
-            poses = [_pose(rvecs[j], tvecs[j]) for j in range(n)]
-            e = [float(v) for v in np.asarray(errs).reshape(-1)[:n]]
-            if n == 1:
-                poses.append(poses[0])
-                e.append(e[0])
-            det = Detection(mid, (poses[0], poses[1]), (e[0], e[1]),
-                            float(abs(cv2.contourArea(img_pts.astype(np.float32)))), img_pts)
+            first = _pose(rvecs[0], tvecs[0])
+            e = errs.reshape(-1).tolist()
+            poses = (first, _pose(rvecs[1], tvecs[1])) if n > 1 else (first, first)
+            det = Detection(mid, poses, (e[0], e[1] if n > 1 else e[0]),
+                            abs(cv2.contourArea(corners)), img_pts)
             self._solved[mid] = (key, size, det)
             out.append(det)
         return out, unknown
@@ -403,9 +408,12 @@ class MarkerSearch:
                 min(self.height, math.ceil(y1) + 1))
 
 
+_LAST_ROW = np.array([0.0, 0.0, 0.0, 1.0])
+
+
 def _pose(rvec: np.ndarray, tvec: np.ndarray) -> Array:
-    T = np.zeros((4, 4))
+    T = np.empty((4, 4))
     T[:3, :3] = cv2.Rodrigues(rvec)[0]
-    T[:3, 3] = tvec.reshape(3)
-    T[3, 3] = 1.0
+    T[:3, 3:] = tvec
+    T[3] = _LAST_ROW
     return T
