@@ -378,8 +378,8 @@ class MarkerSearch:
         seen: dict[int, tuple[list[float], list[float]]] = {}
         for d in detections:
             if d.corners_px is not None:
-                xy = np.asarray(d.corners_px).reshape(4, 2)
-                seen[d.marker_id] = (xy[:, 0].tolist(), xy[:, 1].tolist())
+                xy = np.asarray(d.corners_px).ravel().tolist()  # x0, y0, x1, y1, ...
+                seen[d.marker_id] = (xy[0::2], xy[1::2])
         for mid in list(self._bounds) + list(self._missing):
             if mid not in seen:
                 self._missing[mid] = self._missing.get(mid, 0) + 1
@@ -398,8 +398,9 @@ class MarkerSearch:
         x0, x1, y0, y1 = min(xs), max(xs), min(ys), max(ys)
         pad = margin * max(x1 - x0, y1 - y0) + pad_px
         if prev is not None:  # where it goes at its last speed
-            ax = [2 * x - p for x, p in zip(xs, prev[0], strict=True)]
-            ay = [2 * y - p for y, p in zip(ys, prev[1], strict=True)]
+            px, py = prev
+            ax = (2 * xs[0] - px[0], 2 * xs[1] - px[1], 2 * xs[2] - px[2], 2 * xs[3] - px[3])
+            ay = (2 * ys[0] - py[0], 2 * ys[1] - py[1], 2 * ys[2] - py[2], 2 * ys[3] - py[3])
             x0, x1, y0, y1 = min(x0, *ax), max(x1, *ax), min(y0, *ay), max(y1, *ay)
         return self._clip(x0 - pad, y0 - pad, x1 + pad, y1 + pad)
 
