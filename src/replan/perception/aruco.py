@@ -108,9 +108,9 @@ def merge_windows(windows: Sequence[tuple[int, Region, frozenset[int]]]) -> list
 
 
 def _same_pixels(a: np.ndarray, b: np.ndarray) -> bool:
-    """Whether two images of one shape are equal: every 8th row first (a window that changed
-    mostly differs there already, at an eighth of the cost), then all of them."""
-    return bool(cv2.norm(a[::8], b[::8], cv2.NORM_INF) == 0 and cv2.norm(a, b, cv2.NORM_INF) == 0)
+    """Whether two images of one shape are equal (comparing every 8th row first was measured:
+    more calls, no less time, 0.050-0.064 ms per frame against 0.041-0.048 ms)."""
+    return bool(cv2.norm(a, b, cv2.NORM_INF) == 0)
 
 
 def _area(r: Region) -> int:
