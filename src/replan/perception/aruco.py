@@ -54,6 +54,10 @@ FIND_THRESHOLD_WINDOW_PX = 13
 detector's three, 3, 13 and 23 px): it finds every marker the three find on the demos' frames, in a
 third of the time."""
 
+PRUNE_PERIMETER = (0.6, 3.0)
+"""A window searches only for candidates whose perimeter lies within these factors of its
+owners' last perimeters (the smallest and the largest of them)."""
+
 UNCHANGED_REGIONS_KEPT = 32
 """How many searched regions (grayscale pixels and detections) are kept, to reuse when a region's
 pixels are the same in the next frame (a static object in a compressed video often is, bit for
@@ -147,6 +151,8 @@ class MarkerDetector:
         self._unchanged: dict[Region, _Searched] = {}
         """Per region searched lately: its pixels and what they held."""
         self._solved: dict[int, tuple[bytes, float, Detection]] = {}
+        self._perimeters: dict[int, float] = {}
+        """Per marker, the perimeter [px] of its last corners."""
         self._object_points: dict[float, np.ndarray] = {}
         self.camera = camera
         self._K = camera.K
@@ -214,7 +220,7 @@ class MarkerDetector:
             x0, y0, x1, y1 = region
             made = crops.get(region)
             crop, owned = made if made is not None else self._gray_crop(image, region)
-            corners, ids, _ = self._region_detector(frame_dim, max(x1 - x0, y1 - y0)).detectMarkers(crop)
+            corners, ids, _ = self._window_detector(frame_dim, max(x1 - x0, y1 - y0), owners).detectMarkers(crop)
             markers: list[tuple[int, np.ndarray]] = []
             if ids is not None:
                 offset = np.array([x0, y0], dtype=np.float32)
@@ -234,7 +240,22 @@ class MarkerDetector:
                     found[i] = c
         while len(unchanged) > UNCHANGED_REGIONS_KEPT:
             del unchanged[next(iter(unchanged))]
+        for i, c in found.items():
+            self._perimeters[i] = cv2.arcLength(c.reshape(4, 1, 2), True)
         return list(found.items())
+
+    def _window_detector(self, frame_dim: int, region_dim: int, owners: frozenset[int]) -> cv2.aruco.ArucoDetector:
+        """A detector for a window whose owners' last perimeters are known: its perimeter limits
+        narrowed to PRUNE_PERIMETER around them (within the frame's own limits), else the frame's."""
+        known = [self._perimeters[m] for m in owners if m in self._perimeters]
+        if not known or len(known) != len(owners):
+            return self._region_detector(frame_dim, region_dim)
+        base = self._detector_params(1.0)
+        lo = max(base.minMarkerPerimeterRate * frame_dim, PRUNE_PERIMETER[0] * min(known))
+        hi = min(base.maxMarkerPerimeterRate * frame_dim, PRUNE_PERIMETER[1] * max(known))
+        base.minMarkerPerimeterRate = lo / region_dim
+        base.maxMarkerPerimeterRate = hi / region_dim
+        return cv2.aruco.ArucoDetector(self._dictionary, base)
 
     def find(self, image: np.ndarray | Frame) -> list[tuple[int, np.ndarray]]:
         """Where the markers are in the whole frame, roughly: each id with its unrefined corners
