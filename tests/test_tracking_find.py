@@ -73,3 +73,25 @@ def test_a_marker_that_appears_mid_video_is_found_on_the_next_periodic_search(la
         a = np.array([p[0] for p in fast.logs[mid].poses])
         b = np.array([p[0] for p in log.poses])
         assert np.abs(a[:, :3, 3] - b[:, :3, 3]).max() <= 1e-4
+
+
+def test_a_window_of_known_markers_prunes_other_sizes_and_keeps_the_corners():
+    """Once its owner's perimeter is known, a window looks only at candidates of about that size:
+    the owner keeps its corners to the bit; a marker a fifth of its size there is not looked at."""
+    from replan.perception.aruco import SearchWindow
+
+    dictionary = cv2.aruco.getPredefinedDictionary(cv2.aruco.DICT_4X4_50)
+    gray = np.full((720, 1280), 225, np.uint8)
+    gray[300:400, 400:500] = cv2.aruco.generateImageMarker(dictionary, 2, 100)
+    gray[420:444, 520:544] = cv2.aruco.generateImageMarker(dictionary, 6, 24)  # a small one nearby
+    gray = cv2.GaussianBlur(gray, (3, 3), 0.8)
+    sizes = {2: 0.05, 6: 0.01}
+    window = [SearchWindow((330, 230, 580, 470), 2)]
+    plain, _ = MarkerDetector(DEFAULT_CAMERA).detect(gray, sizes, window)  # owner's size unknown yet
+    assert sorted(d.marker_id for d in plain) == [2, 6]
+    detector = MarkerDetector(DEFAULT_CAMERA)
+    detector.detect(gray, sizes, window)
+    gray[231, 331] = 0  # one pixel changed: detected again, now with the owner's perimeter known
+    pruned, _ = detector.detect(gray, sizes, window)
+    assert [d.marker_id for d in pruned] == [2]
+    np.testing.assert_array_equal(pruned[0].corners_px, plain[0].corners_px)

@@ -54,9 +54,12 @@ FIND_THRESHOLD_WINDOW_PX = 13
 detector's three, 3, 13 and 23 px): it finds every marker the three find on the demos' frames, in a
 third of the time."""
 
-PRUNE_PERIMETER = (0.6, 3.0)
-"""A window searches only for candidates whose perimeter lies within these factors of its
-owners' last perimeters (the smallest and the largest of them)."""
+PRUNE_PERIMETER = (0.5, 4.0)
+"""A window whose owners' last perimeters are known looks only at contours whose perimeter lies
+within these factors of them (of the smallest, of the largest): ArUco drops the others before
+fitting polygons to them, which saves about a tenth of a window's time; an accepted marker's
+corners do not change (the same frames and bit-identical poses on 9 demo videos). 0.6-1.6 lost
+detections, 0.6-3.0 lost the one detection of a blurred glass found in the hand's window."""
 
 UNCHANGED_REGIONS_KEPT = 32
 """How many searched regions (grayscale pixels and detections) are kept, to reuse when a region's
