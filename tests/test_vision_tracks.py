@@ -155,13 +155,13 @@ def test_unchanged_windows_reuse_their_detections_exactly():
     window = [SearchWindow((350, 250, 510, 410), 2)]
     first, _ = detector.detect(gray, {2: 0.05}, window)
     calls = []
-    real = detector._region_detector
+    real = detector._window_detector
 
     def counting(*args):
         calls.append(args)
         return real(*args)
 
-    detector._region_detector = counting
+    detector._window_detector = counting
     again, _ = detector.detect(gray.copy(), {2: 0.05}, window)
     assert calls == [] and again[0] is first[0]
     gray[255, 355] = 0  # one pixel in the window, far from the marker
@@ -187,13 +187,13 @@ def test_unchanged_windows_of_decoded_frames_compare_what_the_detector_sees():
     window = [SearchWindow((350, 250, 510, 410), 2)]
     first, _ = detector.detect(Frame(bgr), {2: 0.05}, window)
     calls = []
-    real = detector._region_detector
+    real = detector._window_detector
 
     def counting(*args):
         calls.append(args)
         return real(*args)
 
-    detector._region_detector = counting
+    detector._window_detector = counting
     bgr[255, 355] = (231, 230, 230)  # blue + 1: 0.114 of a gray level, the same gray
     assert cv2.cvtColor(bgr[255:256, 355:356], cv2.COLOR_BGR2GRAY)[0, 0] == 230
     again, _ = detector.detect(Frame(bgr), {2: 0.05}, window)
@@ -281,13 +281,13 @@ def test_markers_in_overlapping_windows_get_the_corners_the_whole_frame_gives():
     whole, _ = MarkerDetector(DEFAULT_CAMERA).detect(gray, sizes)
     detector = MarkerDetector(DEFAULT_CAMERA)
     calls = []
-    real = detector._region_detector
+    real = detector._window_detector
 
     def counting(*args):
         calls.append(args)
         return real(*args)
 
-    detector._region_detector = counting
+    detector._window_detector = counting
     windows = [SearchWindow((350, 250, 510, 410), 2), SearchWindow((440, 250, 600, 410), 3)]
     found, _ = detector.detect(gray, sizes, windows)
     assert len(calls) == 1  # one rectangle for both
@@ -314,13 +314,13 @@ def test_a_window_that_stays_unchanged_is_compared_on_its_decoded_pixels_kept_as
     window = [SearchWindow((350, 250, 510, 410), 2)]
     first, _ = detector.detect(Frame(bgr), {2: 0.05}, window)
     calls = []
-    real = detector._region_detector
+    real = detector._window_detector
 
     def counting(*args):
         calls.append(args)
         return real(*args)
 
-    detector._region_detector = counting
+    detector._window_detector = counting
     for _ in range(3):  # unchanged: first compared in gray, then on the decoded pixels kept
         again, _ = detector.detect(Frame(bgr), {2: 0.05}, window)
         assert calls == [] and again[0] is first[0]
