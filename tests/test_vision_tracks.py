@@ -189,13 +189,13 @@ def detector():
 def count_region_detections(detector) -> list:
     """From now on, each call of the detector's region detection is appended to the list returned."""
     calls = []
-    real = detector._region_detector
+    real = detector._window_detector
 
     def counting(*args):
         calls.append(args)
         return real(*args)
 
-    detector._region_detector = counting
+    detector._window_detector = counting
     return calls
 
 

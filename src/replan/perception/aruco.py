@@ -49,6 +49,18 @@ class Detection:
     """The four image corners (4, 2) [px], in ArUco order."""
 
 
+FIND_THRESHOLD_WINDOW_PX = 13
+"""The one adaptive-threshold window size [px] of :meth:`MarkerDetector.find` (the middle of the
+detector's three, 3, 13 and 23 px): it finds every marker the three find on the demos' frames, in a
+third of the time."""
+
+PRUNE_PERIMETER = (0.5, 4.0)
+"""A window whose owners' last perimeters are known looks only at contours whose perimeter lies
+within these factors of them (of the smallest, of the largest): ArUco drops the others before
+fitting polygons to them, which saves about a tenth of a window's time; an accepted marker's
+corners do not change (the same frames and bit-identical poses on 9 demo videos). 0.6-1.6 lost
+detections, 0.6-3.0 lost the one detection of a blurred glass found in the hand's window."""
+
 UNCHANGED_REGIONS_KEPT = 32
 """How many searched regions (grayscale pixels and detections) are kept, to reuse when a region's
 pixels are the same in the next frame (a static object in a compressed video often is, bit for
@@ -102,6 +114,12 @@ def merge_windows(windows: Sequence[tuple[int, Region, frozenset[int]]]) -> list
     return out
 
 
+def _same_pixels(a: np.ndarray, b: np.ndarray) -> bool:
+    """Whether two images of one shape are equal (comparing every 8th row first was measured:
+    more calls, no less time, 0.050-0.064 ms per frame against 0.041-0.048 ms)."""
+    return bool(cv2.norm(a, b, cv2.NORM_INF) == 0)
+
+
 def _area(r: Region) -> int:
     return (r[2] - r[0]) * (r[3] - r[1])
 
@@ -129,9 +147,15 @@ class MarkerDetector:
         self._dictionary = cv2.aruco.getPredefinedDictionary(DICTIONARIES[dictionary])
         self._detector = cv2.aruco.ArucoDetector(self._dictionary, params)
         self._region_detectors: dict[tuple[int, int], cv2.aruco.ArucoDetector] = {}
+        finder = self._detector_params(1.0)
+        finder.adaptiveThreshWinSizeMin = finder.adaptiveThreshWinSizeMax = FIND_THRESHOLD_WINDOW_PX
+        finder.cornerRefinementMethod = cv2.aruco.CORNER_REFINE_NONE
+        self._finder = cv2.aruco.ArucoDetector(self._dictionary, finder)
         self._unchanged: dict[Region, _Searched] = {}
         """Per region searched lately: its pixels and what they held."""
         self._solved: dict[int, tuple[bytes, float, Detection]] = {}
+        self._perimeters: dict[int, float] = {}
+        """Per marker, the perimeter [px] of its last corners."""
         self._object_points: dict[float, np.ndarray] = {}
         self.camera = camera
         self._K = camera.K
@@ -183,10 +207,10 @@ class MarkerDetector:
                 x0, y0, x1, y1 = region
                 decoded = image.image[y0:y1, x0:x1] if isinstance(image, Frame) and not image.is_gray else None
                 if last.decoded is not None and decoded is not None:
-                    same = cv2.norm(last.decoded, decoded, cv2.NORM_INF) == 0
+                    same = _same_pixels(last.decoded, decoded)
                 if not same:
                     kept = crops[region] = self._gray_crop(image, region)
-                    same = cv2.norm(last.gray, kept[0], cv2.NORM_INF) == 0
+                    same = _same_pixels(last.gray, kept[0])
                     if same and decoded is not None:  # a window that stays the same: next time
                         last = last._replace(decoded=decoded.copy())  # compare the decoder's pixels
                 if same:
@@ -199,7 +223,7 @@ class MarkerDetector:
             x0, y0, x1, y1 = region
             made = crops.get(region)
             crop, owned = made if made is not None else self._gray_crop(image, region)
-            corners, ids, _ = self._region_detector(frame_dim, max(x1 - x0, y1 - y0)).detectMarkers(crop)
+            corners, ids, _ = self._window_detector(frame_dim, max(x1 - x0, y1 - y0), owners).detectMarkers(crop)
             markers: list[tuple[int, np.ndarray]] = []
             if ids is not None:
                 offset = np.array([x0, y0], dtype=np.float32)
@@ -219,7 +243,33 @@ class MarkerDetector:
                     found[i] = c
         while len(unchanged) > UNCHANGED_REGIONS_KEPT:
             del unchanged[next(iter(unchanged))]
+        for i, c in found.items():
+            self._perimeters[i] = cv2.arcLength(c.reshape(4, 1, 2), True)
         return list(found.items())
+
+    def _window_detector(self, frame_dim: int, region_dim: int, owners: frozenset[int]) -> cv2.aruco.ArucoDetector:
+        """A detector for a window whose owners' last perimeters are known: its perimeter limits
+        narrowed to PRUNE_PERIMETER around them (within the frame's own limits), else the frame's."""
+        known = [self._perimeters[m] for m in owners if m in self._perimeters]
+        if not known or len(known) != len(owners):
+            return self._region_detector(frame_dim, region_dim)
+        base = self._detector_params(1.0)
+        lo = max(base.minMarkerPerimeterRate * frame_dim, PRUNE_PERIMETER[0] * min(known))
+        hi = min(base.maxMarkerPerimeterRate * frame_dim, PRUNE_PERIMETER[1] * max(known))
+        base.minMarkerPerimeterRate = lo / region_dim
+        base.maxMarkerPerimeterRate = hi / region_dim
+        return cv2.aruco.ArucoDetector(self._dictionary, base)
+
+    def find(self, image: np.ndarray | Frame) -> list[tuple[int, np.ndarray]]:
+        """Where the markers are in the whole frame, roughly: each id with its unrefined corners
+        (4, 2) [px], found with one adaptive threshold (:data:`FIND_THRESHOLD_WINDOW_PX`) instead of
+        three. Only to know where to search: the corners that give poses come from a window there
+        (:meth:`detect`), which finds what the whole frame would."""
+        gray = image.gray() if isinstance(image, Frame) else image
+        corners, ids, _ = self._finder.detectMarkers(gray)
+        if ids is None:
+            return []
+        return [(int(i), c.reshape(4, 2)) for i, c in zip(ids.reshape(-1).tolist(), corners, strict=True)]
 
     @staticmethod
     def _gray_crop(image: np.ndarray | Frame, region: Region) -> tuple[np.ndarray, bool]:
@@ -250,7 +300,8 @@ class MarkerDetector:
             if solved is not None and solved[0] == key and solved[1] == size:
                 out.append(solved[2])  # the same corners as in the last frame: the same poses
                 continue
-            img_pts = np.asarray(c, dtype=np.float64).reshape(4, 2)
+            corners = c.reshape(4, 2)  # ArUco's float32 corners
+            img_pts = corners.astype(np.float64)
             obj_pts = self._object_points.get(size)
             if obj_pts is None:
                 obj_pts = self._object_points[size] = marker_object_points(size)
@@ -258,13 +309,11 @@ class MarkerDetector:
                                                         flags=cv2.SOLVEPNP_IPPE_SQUARE)
             if n < 1:
                 continue
-            poses = [_pose(rvecs[j], tvecs[j]) for j in range(n)]
-            e = [float(v) for v in np.asarray(errs).reshape(-1)[:n]]
-            if n == 1:
-                poses.append(poses[0])
-                e.append(e[0])
-            det = Detection(mid, (poses[0], poses[1]), (e[0], e[1]),
-                            float(abs(cv2.contourArea(img_pts.astype(np.float32)))), img_pts)
+            first = _pose(rvecs[0], tvecs[0])
+            e = errs.reshape(-1).tolist()
+            poses = (first, _pose(rvecs[1], tvecs[1])) if n > 1 else (first, first)
+            det = Detection(mid, poses, (e[0], e[1] if n > 1 else e[0]),
+                            abs(cv2.contourArea(corners)), img_pts)
             self._solved[mid] = (key, size, det)
             out.append(det)
         return out, unknown
@@ -304,9 +353,28 @@ class MarkerSearch:
     _frame: int = 0
 
     def regions(self) -> list[SearchWindow] | None:
-        """The windows to search in this frame, or None for the whole frame."""
+        """The windows to search in this frame, or None for the whole frame (the tracker then
+        searches the windows too where :meth:`in_view` says markers are, and looks for new markers
+        with :meth:`MarkerDetector.find`)."""
         if not self._bounds or self._frame % self.full_every == 0:
             return None
+        return self.windows()
+
+    def in_view(self) -> bool:
+        """Whether a marker was seen in the last frame (else there is no window to search)."""
+        return bool(self._bounds)
+
+    def window_at(self, marker_id: int, corners: np.ndarray) -> SearchWindow:
+        """The window of a marker found at ``corners`` (4, 2) [px] (by :meth:`MarkerDetector.find`)
+        but not in a window of its own: as wide as a window around its last corners."""
+        xy = np.asarray(corners, dtype=np.float64).reshape(4, 2)
+        x0, y0 = float(xy[:, 0].min()), float(xy[:, 1].min())
+        x1, y1 = float(xy[:, 0].max()), float(xy[:, 1].max())
+        pad = self.margin * max(x1 - x0, y1 - y0) + self.pad_px
+        return SearchWindow(self._clip(x0 - pad, y0 - pad, x1 + pad, y1 + pad), marker_id)
+
+    def windows(self) -> list[SearchWindow]:
+        """One window per marker in view, and one where each missing marker was last seen."""
         windows = [SearchWindow(self._window(mid, self.margin, self.pad_px), mid) for mid in self._bounds]
         for mid, (xs, ys) in self._gone.items():
             x0, x1, y0, y1 = min(xs), max(xs), min(ys), max(ys)
@@ -334,8 +402,8 @@ class MarkerSearch:
         seen: dict[int, tuple[list[float], list[float]]] = {}
         for d in detections:
             if d.corners_px is not None:
-                xy = np.asarray(d.corners_px).reshape(4, 2)
-                seen[d.marker_id] = (xy[:, 0].tolist(), xy[:, 1].tolist())
+                xy = np.asarray(d.corners_px).ravel().tolist()  # x0, y0, x1, y1, ...
+                seen[d.marker_id] = (xy[0::2], xy[1::2])
         for mid in list(self._bounds) + list(self._missing):
             if mid not in seen:
                 self._missing[mid] = self._missing.get(mid, 0) + 1
@@ -354,8 +422,9 @@ class MarkerSearch:
         x0, x1, y0, y1 = min(xs), max(xs), min(ys), max(ys)
         pad = margin * max(x1 - x0, y1 - y0) + pad_px
         if prev is not None:  # where it goes at its last speed
-            ax = [2 * x - p for x, p in zip(xs, prev[0], strict=True)]
-            ay = [2 * y - p for y, p in zip(ys, prev[1], strict=True)]
+            px, py = prev
+            ax = (2 * xs[0] - px[0], 2 * xs[1] - px[1], 2 * xs[2] - px[2], 2 * xs[3] - px[3])
+            ay = (2 * ys[0] - py[0], 2 * ys[1] - py[1], 2 * ys[2] - py[2], 2 * ys[3] - py[3])
             x0, x1, y0, y1 = min(x0, *ax), max(x1, *ax), min(y0, *ay), max(y1, *ay)
         return self._clip(x0 - pad, y0 - pad, x1 + pad, y1 + pad)
 
@@ -364,9 +433,12 @@ class MarkerSearch:
                 min(self.height, math.ceil(y1) + 1))
 
 
+_LAST_ROW = np.array([0.0, 0.0, 0.0, 1.0])
+
+
 def _pose(rvec: np.ndarray, tvec: np.ndarray) -> Array:
-    T = np.zeros((4, 4))
+    T = np.empty((4, 4))
     T[:3, :3] = cv2.Rodrigues(rvec)[0]
-    T[:3, 3] = tvec.reshape(3)
-    T[3, 3] = 1.0
+    T[:3, 3:] = tvec
+    T[3] = _LAST_ROW
     return T
