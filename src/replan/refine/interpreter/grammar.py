@@ -115,6 +115,9 @@ class Clause:
     scale: float | None = None
     delta_s: float | None = None
     """"half a second longer", "2 s shorter": added to each step's duration."""
+    total_change: bool = False
+    """``delta_s`` is a change of the whole motion's time ("cut the total time by 2 s"), spread over its
+    steps in proportion, not added to each step."""
     same_as: tuple[Literal["rotation", "vertical", "point", "duration"], int] | None = None
     """"the same angle as step 4": copy that component from that step (of the plan before the request)."""
     speed_complaint: bool = False
@@ -915,11 +918,22 @@ def parse_clause(text: str, lexicon: Lexicon) -> Clause:
             r"\bto (?:about |around |roughly )?\d+(?:\.\d+)? ?(?:s|sec|secs|seconds?)\b", text):
         scale = None  # "slow the final tilt to 3 seconds": the duration said is the target, not a further factor
     speed_verb = re.search(r"\b(?:(?P<slow>slow\w*)|speed\w*|quicken\w*|hurry)\b", text)
-    if duration_s is not None and (scale is not None or speed_verb) and delta_s is None and not speed_complaint \
-            and re.search(r"\bby (?:about |around |roughly )?\d+(?:\.\d+)? ?(?:s|sec|secs|seconds?)\b", text):
-        # "slow step 3 down by 1 second": the time said is the change, its sign the speed word's
-        longer = scale > 1 if scale is not None else bool(speed_verb and speed_verb.group("slow"))
-        delta_s, duration_s, scale = (duration_s if longer else -duration_s), None, None
+    said = duration_s if duration_s is not None else total_s
+    total_change = False
+    if said is not None and delta_s is None and not speed_complaint and re.search(
+            r"\bby (?:about |around |roughly |another |an extra |a further )?\d+(?:\.\d+)? ?(?:s|sec|secs|seconds?)\b",
+            text):
+        # "cut the total time by 2 s", "slow step 3 down by 1 second": a time said after "by" is the
+        # change, its sign the verb's (a change whose sign nothing gives is left unread: asked)
+        sign = _change_sign(text, scale, speed_verb)
+        total_change = total_s is not None
+        delta_s = None if sign is None else sign * said
+        duration_s, total_s, scale = None, None, None
+        if delta_s is None:
+            total_change = False
+    elif delta_s is not None and overall and all(r.kind == "all" for r in steps) and re.search(
+            r"\b(?:in total|total|overall|altogether|all together)\b", text):
+        total_change = True  # "make the whole thing 3 s shorter": the time of the whole motion
 
     # counts
     extra = int(by_name["extra"][0].toks[0].value) if "extra" in by_name else None  # type: ignore[call-overload]
@@ -971,11 +985,30 @@ def parse_clause(text: str, lexicon: Lexicon) -> Clause:
         text=text, ips=ip_refs, regions=tuple(regions), whole="whole" in by_name, steps=tuple(steps),
         position=position, vertical=vertical, old_vertical=old_vertical, avoid_contact=avoid,
         angle=angle, axis=axis, stiffness=stiffness, stiffness_delta=delta, duration_s=duration_s,
-        total_s=total_s, scale=None if scale is None else round(scale, 3), delta_s=delta_s,
+        total_s=total_s, scale=None if scale is None else round(scale, 3), delta_s=delta_s, total_change=total_change,
         speed_complaint=speed_complaint, same_as=same_as, always="always" in by_name,
         times=times, extra_times=extra, actions=frozenset(found),
         rest=" ".join(_unread(t) for t in rest if _unread(t)),
     )
+
+
+_SHORTER = (r"\b(?:cut|cuts|cutting|reduce[sd]?|reducing|shorten\w*|trim\w*|shave[sd]?|shaving|decrease[sd]?|"
+            r"decreasing|lower\w*|drop\w*|less|fewer|faster|quicker|sooner|speed\w*|quicken\w*|hurry|take off|"
+            r"taking off|knock\w* off|off)\b")
+_LONGER = (r"\b(?:add|adds|added|adding|extend\w*|lengthen\w*|increase[sd]?|increasing|raise[sd]?|raising|"
+           r"longer|more|extra|slower|slow\w*|stretch\w*|prolong\w*|delay\w*|later)\b")
+
+
+def _change_sign(text: str, scale: float | None, speed_verb: re.Match[str] | None) -> int | None:
+    # The sign of a change of time said with "by": +1 longer, -1 shorter, None when nothing (or both) says.
+    if scale is not None:
+        return 1 if scale > 1 else -1
+    if speed_verb:
+        return 1 if speed_verb.group("slow") else -1
+    shorter, longer = re.search(_SHORTER, text), re.search(_LONGER, text)
+    if bool(shorter) == bool(longer):
+        return None
+    return -1 if shorter else 1
 
 
 def _unread(tok: Tok) -> str:

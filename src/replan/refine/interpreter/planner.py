@@ -314,6 +314,13 @@ class ClausePlanner(ExplicitEdits):
         inserted = bool(new_inserts)
         if self._timing_used:
             return
+        if c.delta_s is not None and c.total_change:  # "cut the total time by 2 s": each step in proportion
+            total = sum(w.duration_s for w in s.traj.waypoints)
+            if total + c.delta_s <= 0.1 * s.n:
+                s.descriptions.append(f"the whole motion takes {total:g} s: it can not be {-c.delta_s:g} s shorter")
+                return
+            s.apply(SetDuration(node=s.node, steps=[], scale=(total + c.delta_s) / total))
+            return
         if c.delta_s is not None:
             scope_steps = s.steps(c.steps) if c.steps else list(range(1, s.n + 1))
             for i in scope_steps:
