@@ -15,6 +15,7 @@ from .families import TaskFamily
 from .grammar import Angle, Clause, IPRef
 from .state import PlanState, UnresolvedError
 
+_APPEND = re.compile(r"\b(?:append|appends|appended|appending|tack\w* on)\b")
 ADD_VERB = r"\b(?:add|adding|insert|inserting|include|append)\b"
 _DUPLICATE = re.compile(r"\b(?:duplicate|duplicated|duplicating|copy|copied|clone|cloned|a copy of|double up)\b")
 
@@ -51,7 +52,8 @@ class ExplicitEdits:
             block = [l.to_text() for l in s.labels[lo - 1:hi]][::-1]
             return s.apply(ReplaceRange(node=s.node, start=lo, end=hi, labels=block))
         if steps and _DUPLICATE.search(c.text) and not c.targets:
-            return self._duplicate(steps, s.position(c.position) if c.position else None)
+            at = s.position(c.position) if c.position else s.n + 1 if _APPEND.search(c.text) else None
+            return self._duplicate(steps, at)  # "append a copy of step 3": appending is adding at the end
         moved = self._move(c, steps)
         if moved is not None:
             return moved

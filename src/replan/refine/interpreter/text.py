@@ -102,6 +102,9 @@ def _numbers(text: str) -> str:
                   r"(?:time|duration|durations|times)\b", "2 times as fast", text)  # "cut every step to half its time"
     text = re.sub(r"\b(?:to |in )?(?:double|twice) (?:its|the|their) (?:time|duration|durations)\b",
                   "2 times as slow", text)
+    # a count said with a noun of runs: "4 cycles", "2 more rounds", "three passes" -> "4 times"
+    text = re.sub(r"\b(\d+) ((?:more |extra |additional )?)(?:cycles?|rounds?|passes|pass|loops?|repetitions?|reps?|"
+                  r"iterations?|laps?|runs?)\b(?! (?:of|per|each|apiece)\b)", r"\1 \2times", text)
     text = re.sub(r"\btwice\b", "2 times", text)
     text = re.sub(r"\bthrice\b", "3 times", text)
     text = re.sub(r"\bonce (?:more|again)\b", "1 more time", text)
@@ -214,7 +217,8 @@ def normalize(text: str) -> str:
     t = re.sub(r"\b(?:target\s*poses|tps|waypoints|poses)\s+(\d+)", r"steps \1", t)
     t = re.sub(r"\bstep\s*(?:number\s*|#\s*|no\.?\s*)(\d+)", r"step \1", t)
     # "everything after step 1": a quantifier restricted by a step position ranges over steps, not the surface
-    t = re.sub(r"\b(?:everything|anything|all)( (?:after|following|from|since|except|but) (?:the )?step \d+)\b",
+    t = re.sub(r"\b(?:everything|anything|all)( (?:after|following|from|since|except|but|apart from|other than|"
+               r"besides) (?:the )?(?:step \d+|approach(?= (?:step|pose|move|movement|motion)\b| |$)))",
                r"all the steps\1", t)
     t = re.sub(r"\bsteps?(\d+)\b", r"step \1", t)
     # "the 2nd and 3rd steps": the first ordinal of the list is a step too
