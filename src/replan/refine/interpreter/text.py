@@ -176,6 +176,50 @@ def _speech(t: str) -> str:
     return re.sub(r"\s+", " ", t).strip()
 
 
+_REPAIR_STRONG = r"(?:no wait|wait no|no no|no sorry|no,? sorry|sorry|i mean|i meant|or rather|oops|actually no|wait)"
+_REPAIR_NO = r"no"
+_ONSET_FUNCTION = {"the", "a", "an", "at", "to", "on", "in", "into", "over", "above", "by", "for", "from", "after",
+                   "before", "with", "step", "steps", "and", "of", "it", "make", "be"}
+_REPAIR = re.compile(rf"(?:\s*,\s*|\s+)(?P<marker>{_REPAIR_STRONG}|{_REPAIR_NO})\s*,?\s+(?P<repair>\S.*)$")
+
+
+def _self_repairs(t: str) -> str:
+    """A self-repair of speech: "add a step at the end no wait at the beginning" is "add a step at
+    the beginning". The repair replaces the stretch before the marker that begins the way the repair
+    begins (its onset: the first word, with the next one where the first is a function word), at
+    most eight words back; a bare "no" needs an onset of two words. Without such a stretch the words
+    stay as said (and a marker left unread is reported, so the request is asked about)."""
+    for _ in range(3):
+        changed = False
+        for m in _REPAIR.finditer(t):
+            head, repair = t[:m.start()], m.group("repair").split()
+            bare = m.group("marker") == "no" and not re.match(r"\s*,", m.group(0))
+            words_ = head.split()
+            onsets = [repair[:2]] if repair[0] in _ONSET_FUNCTION and len(repair) > 1 else []
+            if not bare:
+                onsets.append(repair[:1])
+            number = re.fullmatch(r"-?\d+(?:\.\d+)?", repair[0])
+            at = None
+            for onset in onsets:
+                n = len(onset)
+                hits = [k for k in range(max(0, len(words_) - 8), len(words_) - n + 1) if words_[k:k + n] == onset]
+                if hits:
+                    at = hits[-1]
+                    break
+            if at is None and number and not bare:  # "3 seconds sorry 4 seconds": a number repairs a number
+                hits = [k for k in range(max(0, len(words_) - 4), len(words_))
+                        if re.fullmatch(r"-?\d+(?:\.\d+)?", words_[k])]
+                at = hits[-1] if hits else None
+            if at is None:
+                continue
+            t = " ".join(words_[:at] + repair)
+            changed = True
+            break
+        if not changed:
+            break
+    return t
+
+
 @lru_cache(maxsize=4096)
 def normalize(text: str) -> str:
     """The normal form of a request (see the module docstring)."""
@@ -207,7 +251,7 @@ def normalize(text: str) -> str:
     t = re.sub(r"\ba (?:touch|tad|hair) (?=(?:less|more|[a-z]{2,}er|[a-z]{2,}ly)\b)", "a bit ", t)
     t = re.sub(r"(?<!half )(?<!quarter )\ba second (?=(?:faster|slower|quicker|longer|shorter|sooner|later|less|"
                r"more|off)\b)", "1 second ", t)
-    t = _numbers(t)
+    t = _self_repairs(_numbers(t))
     t = re.sub(r"\blike (?=-?\d)", "", t)  # the hedge "like" before a number ("to like -85") says nothing
     if re.search(rf"\b{_ROTATION}", t):  # "turn it less, 45 is enough": the bare value of a rotation is its angle
         t = re.sub(r"(?<![\w.-])(?<!step )(?<!steps )(-?\d+(?:\.\d+)?)(?= (?:is|would be|will be|should be|"

@@ -35,7 +35,7 @@ AT_BEGIN = (
     r"|\bbefore (?:everything|anything else|all the (?:other )?steps)\b|\bfirst thing\b"
 )
 ALL_STEPS = (
-    rf"\b(?:all|every|each|any)(?: of)?(?: the)?(?: (?:other|remaining|target))? {_STEP_NOUN}\b(?! \d+\b(?!\.\d| ?(?:s|sec|secs|seconds?|deg|times|%)\b))"
+    rf"\b(?:all|every|each|any)(?: of)?(?: the)?(?: (?:other|remaining|target))? {_STEP_NOUN}\b(?! \d+\b(?!\.\d| ?(?:(?:s|sec|secs|seconds?|deg|times|percent|ml|cl|l)\b|%)))"
     r"|\b(?:all|every|each)(?: of)?(?: the)? (?=(?:angles?|rotations?|orientations?|headings?)\b)"
     r"|\ball of them\b|\bthe (?:whole|entire|full) (?:plan|trajectory|path|motion|movement|sequence|task)\b"
     r"|\bthe (?:whole|entire) thing\b"
