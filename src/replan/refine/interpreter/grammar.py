@@ -867,6 +867,9 @@ def parse_clause(text: str, lexicon: Lexicon) -> Clause:
     if "clean" in found and re.search(r"\b(?:for|during) the (?:wiping|cleaning|scrubbing|washing)\b", residual) \
             and len(re.findall(words.ACTIONS["clean"], residual)) == 1:
         found.discard("clean")  # "use low stiffness for the wiping": the task named, not a wish to wipe
+    if "clean" in found and all(_TASK_AS_TIME.search(residual[:m.start()]) for m in re.finditer(
+            words.ACTIONS["clean"], residual)):
+        found.discard("clean")  # "it is too stiff when it wipes": a clause of time names the task, no wish
 
     mods, rest = _read(left, MODIFIERS, _valid_mod)
     by_name: dict[str, list[_Construction]] = {}
@@ -1009,6 +1012,13 @@ def _change_sign(text: str, scale: float | None, speed_verb: re.Match[str] | Non
     if bool(shorter) == bool(longer):
         return None
     return -1 if shorter else 1
+
+
+_TASK_AS_TIME = re.compile(r"\b(?:when|while|whenever|whilst|as|during|each time|every time|once)\s+(?:it |the robot |"
+                           r"the arm |the sponge |you |we |the |its )?(?:is |are |starts |begins |does (?:the )?|"
+                           r"gets to )?$")
+"""The words before a task verb that make it a clause of time ("when it wipes", "while wiping",
+"during the cleaning"): the task named as the time of a complaint, not a wish to do it."""
 
 
 def _unread(tok: Tok) -> str:

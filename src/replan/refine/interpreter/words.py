@@ -148,10 +148,14 @@ _ABOVE = (r"above|(?<!all )over(?! again| and over| to\b| towards\b| there\b| he
 _BELOW = r"below|under|beneath|underneath|lower than|deeper"
 VERTICAL_ANY = f"(?:{_TOUCH}|{_ABOVE}|{_BELOW})"
 VERTICAL_ANY_RE = rf"\b(?:{_TOUCH}|{_ABOVE}|{_BELOW})\b"
+_SETTING = r"(?:stiffness|compliance|speed|pace|time|duration|force|pressure|level|setting)"
 COLLISION = (r"\b(?:hit|hits|hitting|bang|bangs|banging|banged|"
              r"bump|bumps|bumping|bumped|collide|collides|colliding|collision|collisions|"
              r"crash|crashes|crashed|crashing|knock|knocks|knocked|knocking|smash|smashes|smashed|smashing|strike|strikes|"
-             r"striking|struck|collided)\b")
+             r"striking|struck|collided)\b"
+             rf"(?! (?:it|this|that|them|the {_SETTING}) (?:up|down|off)\b)(?! (?:up |down )?(?:the )?{_SETTING}\b)")
+"""A collision word; a verb of raising a setting is none ("bump the stiffness up to high", "knock
+it down a level", "bump up the speed")."""
 
 _STRONG = r"(?:much|a lot|way|far|very|really|significantly|considerably|substantially|lots)"
 _SLIGHT = r"(?:a bit|a little|slightly|somewhat|a tad|just a bit|a little bit|little)"
