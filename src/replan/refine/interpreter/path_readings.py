@@ -48,6 +48,7 @@ def adjust(c: Clause, s: PlanState) -> Clause:
     c = _one_of_them(c, s)
     c = _enough(c, s)
     c = _point_of_step(c)
+    c = _points_as_steps(c, s)
     c = _negated_vertical(c, s)
     c = _contact_after(c)
     c = _region_complaint(c, s)
@@ -342,6 +343,40 @@ def _point_of_step(c: Clause) -> Clause:
     if not described:
         return c
     return replace(c, ips=tuple(r for r in c.ips if r not in described))
+
+
+_PATH_VERB = re.compile(r"\b(?:add|adding|insert|inserting|include|append|visit|visiting|travel|head|pass|continue|"
+                        r"reach|then|start|begin|finish|end|instead|replace|swap|switch|exchange|new|extra|another|"
+                        r"more|after|before|between|from|via|through|order|first|last|next)\b"
+                        r"|\b(?:go|goes|going|move|moves|moving)\b(?! (?:down|up|lower|higher)\b)")
+
+
+def _points_as_steps(c: Clause, s: PlanState) -> Clause:
+    """'make it touch at the bottom left corner and on the left edge too': points the plan visits
+    once each, coordinated ("and") with each other or with named steps, said with a change of their
+    steps (a vertical relation or an angle) and no verb of the path (add, go, visit, then, instead,
+    ...), name those steps; none is a new step and none replaces another."""
+    targets = c.targets
+    if not targets or len(targets) + len(c.steps) < 2 or c.position is not None or (
+            c.vertical is None and c.angle is None):
+        return c
+    if any(r.ip is None for r in targets) or _PATH_VERB.search(c.text) or _RELABEL.search(c.text):
+        return c
+    if c.steps and not any(re.search(rf"\b{re.escape(r.text)}\b.*\band\b.*\bstep \d+|\bstep \d+\b.*\band\b.*"
+                                     rf"\b{re.escape(r.text)}\b", c.text) for r in targets):
+        return c
+    hits = [s.ip_steps(r.ip or "") for r in targets]
+    if any(len(h) != 1 for h in hits):
+        return c
+    steps = c.steps + tuple(StepRef("index", h[0]) for h in hits)
+    ips = tuple(replace(r, role="relation") if r in targets else r for r in c.ips)
+    return replace(c, steps=steps, ips=ips)
+
+
+_RELABEL = re.compile(r"\b(?:should|must|has to|have to|needs? to|ought to|will|would|can|could) (?:be|become|go)\b"
+                      r"(?! (?:down|lower)\b)"
+                      r"|\b(?:to|into|as|with|for) (?:the )?(?:ip\d|[a-z]+ (?:corner|edge|center|centre|point|middle))\b"
+                      r"|\bto the\b")
 
 
 _ENOUGH = re.compile(r"(?:^|, |\b(?:just|only|so|and|but) )(-?\d+)(?: deg)? (?:is|would be|will be|should be|would do|"
