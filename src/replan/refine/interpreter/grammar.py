@@ -868,7 +868,8 @@ def parse_clause(text: str, lexicon: Lexicon) -> Clause:
             and len(re.findall(words.ACTIONS["clean"], residual)) == 1:
         found.discard("clean")  # "use low stiffness for the wiping": the task named, not a wish to wipe
     if "clean" in found and all(_TASK_AS_TIME.search(residual[:m.start()]) for m in re.finditer(
-            words.ACTIONS["clean"], residual)):
+            words.ACTIONS["clean"], residual)) and not re.search(
+            rf"(?:{words.ACTIONS['clean']}) (?:the )?(?:whole|entire|full|all|every)\b", text):
         found.discard("clean")  # "it is too stiff when it wipes": a clause of time names the task, no wish
 
     mods, rest = _read(left, MODIFIERS, _valid_mod)
@@ -1018,7 +1019,8 @@ _TASK_AS_TIME = re.compile(r"\b(?:when|while|whenever|whilst|as|during|each time
                            r"the arm |the sponge |you |we |the |its )?(?:is |are |starts |begins |does (?:the )?|"
                            r"gets to )?$")
 """The words before a task verb that make it a clause of time ("when it wipes", "while wiping",
-"during the cleaning"): the task named as the time of a complaint, not a wish to do it."""
+"during the cleaning"): the task named as the time of a complaint, not a wish to do it (unless it
+says what to cover: "never lift the sponge while you wipe the whole tray")."""
 
 
 def _unread(tok: Tok) -> str:

@@ -375,7 +375,8 @@ def _points_as_steps(c: Clause, s: PlanState) -> Clause:
 
 _RELABEL = re.compile(r"\b(?:should|must|has to|have to|needs? to|ought to|will|would|can|could) (?:be|become|go)\b"
                       r"(?! (?:down|lower)\b)"
-                      r"|\b(?:to|into|as|with|for) (?:the )?(?:ip\d|[a-z]+ (?:corner|edge|center|centre|point|middle))\b"
+                      r"|\b(?:to|into|as|with|for) (?:the )?(?:ip\d|[a-z]+ "
+                      r"(?:corner|edge|center|centre|point|middle))\b"
                       r"|\bto the\b")
 
 

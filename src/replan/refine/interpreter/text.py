@@ -60,6 +60,11 @@ def _cardinals(text: str) -> str:
     return "".join(p if k % 2 else alpha2digit(p, "en", threshold=0) for k, p in enumerate(parts))
 
 
+_STEP_VERB = (r"\b(?:swap|switch|exchange|interchange|remove|delete|drop|skip|omit|cut out|get rid of|duplicate|"
+              r"copy|clone|repeat|move|reverse|flip|reorder)\b")
+"""Verbs whose object is a step (the context of an ordinal said without its noun)."""
+
+
 def _numbers(text: str) -> str:
     ords = "|".join(ORDINALS)
     # "add a sixth step": an indefinite ordinal is a new step at that position, not the step there now
@@ -70,6 +75,11 @@ def _numbers(text: str) -> str:
     # "the second and the third step": the noun belongs to both ordinals
     text = re.sub(rf"\b({ords})\s+(and|or|&)\s+(?:the\s+)?({ords})\s+({STEP_NOUNS})\b",
                   r"\1 \4 \2 \3 \4", text)
+    # an ordinal with its noun left out is a step after a verb of editing steps ("swap the second and
+    # the fourth", "delete the third"): nothing else in a plan is counted that way
+    if re.search(_STEP_VERB, text):
+        text = re.sub(rf"\bthe ({ords})(?=\s*(?:,|\.|;|$|(?:and|or|&|with|to|after|before|too|as well)\b))",
+                      lambda m: f"step {ORDINALS[m.group(1)]}", text)
     # an ordinal is a step index only before a step noun ("the second step", "the third one")
     text = re.sub(rf"\b({ords})(?=(?:\s+(?:to\s+last|last))?\s+{STEP_NOUNS}\b)",
                   lambda m: f"{ORDINALS[m.group(1)]}nd", text)
@@ -264,6 +274,8 @@ def normalize(text: str) -> str:
     t = re.sub(r"\b(?:everything|anything|all)( (?:after|following|from|since|except|but|apart from|other than|"
                r"besides) (?:the )?(?:step \d+|approach(?= (?:step|pose|move|movement|motion)\b| |$)))",
                r"all the steps\1", t)
+    t = re.sub(r"\ball the steps (?:but|apart from|other than|besides) (?=(?:the )?(?:step \d+|approach)\b)",
+               "all the steps except ", t)  # "everything but the approach": an exception, no contrast
     t = re.sub(r"\bsteps?(\d+)\b", r"step \1", t)
     # "the 2nd and 3rd steps": the first ordinal of the list is a step too
     t = re.sub(r"\b(?:the )?(\d+)(?:st|nd|rd|th)( ?,? (?:and|or|&) )step (\d+)", r"step \1\2step \3", t)

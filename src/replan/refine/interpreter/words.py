@@ -34,8 +34,10 @@ AT_BEGIN = (
     r"motion|movement|task))?|\bas (?:the |a |my )?(?:very )?(?:step 1|1nd step|starting (?:step|point|pose))\b"
     r"|\bbefore (?:everything|anything else|all the (?:other )?steps)\b|\bfirst thing\b"
 )
+_NO_LIST = r"(?! \d+\b(?!\.\d| ?(?:(?:s|sec|secs|seconds?|deg|times|percent|ml|cl|l)\b|%)))"
+"""Not before a list of step numbers: "each of steps 1 and 2" names those steps, not all."""
 ALL_STEPS = (
-    rf"\b(?:all|every|each|any)(?: of)?(?: the)?(?: (?:other|remaining|target))? {_STEP_NOUN}\b(?! \d+\b(?!\.\d| ?(?:(?:s|sec|secs|seconds?|deg|times|percent|ml|cl|l)\b|%)))"
+    rf"\b(?:all|every|each|any)(?: of)?(?: the)?(?: (?:other|remaining|target))? {_STEP_NOUN}\b{_NO_LIST}"
     r"|\b(?:all|every|each)(?: of)?(?: the)? (?=(?:angles?|rotations?|orientations?|headings?)\b)"
     r"|\ball of them\b|\bthe (?:whole|entire|full) (?:plan|trajectory|path|motion|movement|sequence|task)\b"
     r"|\bthe (?:whole|entire) thing\b"

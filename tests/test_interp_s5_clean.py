@@ -1,0 +1,239 @@
+"""Session 5, cleaning and the language layer: the general causes behind round 3's silently wrong
+cleaning answers, each tested on sentences of our own (not in the paraphrase suite). Expectations
+come from the start plans' labels and durations (replan examples, listed below), never from the
+interpreter."""
+
+from __future__ import annotations
+
+import pytest
+
+from replan.bt import BehaviorTree, SemanticLabel
+from replan.catalog import Catalog
+from replan.examples import example
+from replan.refine.interpreter import InterpreterBackend
+from replan.refine.interpreter.text import normalize
+
+CAT = Catalog.builtin()
+BACKEND = InterpreterBackend()
+VISION = "cleaning-vision"  # right-edge above 2 s; bottom-left above 2.2; center below 1.6; left-edge above 1.6;
+#                             top-edge below 1.8; all turning 0; stiffness medium
+STUDY = "cleaning-user-study"  # top-left 0° 2 s; top-left 45° 1.5 s; top-right -45°; left-edge 45°; right-edge 90°
+#                                (2 s each); stiffness medium; 9.5 s in all
+
+
+def _traj(tree: BehaviorTree):  # type: ignore[no-untyped-def]
+    return tree.trajectories()[0][1]
+
+
+def _labels(tree: BehaviorTree) -> list[SemanticLabel]:
+    return [w.target for w in _traj(tree).waypoints]  # type: ignore[misc]
+
+
+def _ips(tree: BehaviorTree) -> list[str]:
+    return [lab.ip for lab in _labels(tree)]
+
+
+def _durations(tree: BehaviorTree) -> list[float]:
+    return [w.duration_s for w in _traj(tree).waypoints]
+
+
+def _refine(plan: str, text: str):  # type: ignore[no-untyped-def]
+    start = example(plan, CAT).sem
+    return start, BACKEND.refine(start, text, CAT)
+
+
+def _applied(plan: str, text: str) -> tuple[BehaviorTree, BehaviorTree]:
+    start, r = _refine(plan, text)
+    assert r.question is None and r.refusal is None and r.edits, (r.question, r.refusal, r.not_understood)
+    return start, r.tree
+
+
+def _not_applied(plan: str, text: str) -> None:
+    start, r = _refine(plan, text)
+    assert r.edits == () and r.tree == start and (r.question is not None or r.refusal is not None)
+
+
+# ----------------------------------------------------------------------------- a change said with "by"
+
+
+@pytest.mark.parametrize(("text", "total"), [
+    ("shorten the overall duration by 1.5 s", 8.0),
+    ("reduce the total time by 3 seconds", 6.5),
+    ("extend the whole motion by 1 second in total", 10.5),
+    ("make the whole thing 2 seconds longer overall", 11.5),
+])
+def test_a_change_of_the_total_time_is_a_difference_spread_over_the_steps(text: str, total: float) -> None:
+    start, out = _applied(STUDY, text)
+    assert sum(_durations(out)) == pytest.approx(total, abs=0.02)
+    ratios = [b / a for a, b in zip(_durations(start), _durations(out), strict=True)]
+    assert max(ratios) == pytest.approx(min(ratios), abs=0.01)  # in proportion
+    assert _ips(out) == _ips(start)
+
+
+@pytest.mark.parametrize(("text", "step", "seconds"), [
+    ("cut step 4 by half a second", 4, 1.5),
+    ("lengthen step 2 by 1 s", 2, 2.5),
+    ("reduce the time of step 5 by 0.5 seconds", 5, 1.5),
+])
+def test_a_change_of_a_step_time_said_with_by_is_added(text: str, step: int, seconds: float) -> None:
+    start, out = _applied(STUDY, text)
+    durations = _durations(out)
+    assert durations[step - 1] == pytest.approx(seconds)
+    assert [d for i, d in enumerate(durations, 1) if i != step] == \
+        [d for i, d in enumerate(_durations(start), 1) if i != step]
+
+
+@pytest.mark.parametrize("text", ["change the total time by 2 s", "alter step 3 by 1 second",
+                                  "adjust the duration of step 2 by 0.5 s"])
+def test_a_change_said_with_by_and_no_sign_is_asked(text: str) -> None:
+    _not_applied(STUDY, text)
+
+
+# ----------------------------------------------------------------------------- a quantifier over a list
+
+
+@pytest.mark.parametrize(("text", "steps"), [
+    ("2.5 s for each of steps 3 and 4", [3, 4]),
+    ("every one of steps 2 to 4 should last 1 second", [2, 3, 4]),
+    ("all of steps 1, 5 should take 3 seconds", [1, 5]),
+])
+def test_a_quantifier_over_a_step_list_names_the_list(text: str, steps: list[int]) -> None:
+    start, out = _applied(VISION, text)
+    for i, (a, b) in enumerate(zip(_durations(start), _durations(out), strict=True), start=1):
+        assert (b != a) == (i in steps)
+
+
+def test_a_quantifier_before_a_duration_is_still_every_step() -> None:
+    start, out = _applied(STUDY, "make each step 0.5 seconds longer")
+    assert _durations(out) == [pytest.approx(d + 0.5) for d in _durations(start)]
+
+
+# ----------------------------------------------------------------------------- appending a copy
+
+
+@pytest.mark.parametrize(("text", "step"), [("append a copy of step 2", 2), ("append a clone of TP4", 4),
+                                            ("append a duplicate of pose 1", 1)])
+def test_appending_a_copy_puts_it_at_the_end(text: str, step: int) -> None:
+    start, out = _applied(STUDY, text)
+    assert _labels(out)[:-1] == _labels(start)
+    assert _labels(out)[-1] == _labels(start)[step - 1]
+
+
+def test_a_copy_without_append_stays_next_to_its_step() -> None:
+    start, out = _applied(STUDY, "duplicate step 2")
+    assert _labels(out)[2] == _labels(start)[1] and len(_labels(out)) == 6
+
+
+# ----------------------------------------------------------------------------- counts said as runs
+
+
+@pytest.mark.parametrize(("text", "runs"), [
+    ("run steps 2 to 3 for 3 cycles", 3),
+    ("steps 2 through 4, five rounds please", 5),
+    ("do two more passes over steps 3 to 5", 3),
+])
+def test_a_count_of_cycles_rounds_or_passes_is_the_number_of_runs(text: str, runs: int) -> None:
+    start, out = _applied(VISION, text)
+    ips = _ips(out)
+    lo, hi = {"run steps 2 to 3 for 3 cycles": (2, 3), "steps 2 through 4, five rounds please": (2, 4)}.get(
+        text, (3, 5))
+    block = _ips(start)[lo - 1:hi]
+    assert len(ips) == len(_ips(start)) + (runs - 1) * len(block)
+    assert ips[lo - 1:lo - 1 + runs * len(block)] == block * runs
+
+
+# ----------------------------------------------------------------------------- "everything except the approach"
+
+
+@pytest.mark.parametrize("text", ["everything apart from the approach has to touch the tray",
+                                  "I'd like everything after the approach to be touching",
+                                  "make everything other than the approach touch"])
+def test_everything_except_the_approach_is_steps_2_on(text: str) -> None:
+    start, out = _applied(VISION, text)
+    assert _ips(out) == _ips(start)
+    assert _labels(out)[0] == _labels(start)[0]
+    assert all(lab.vertical == "touching" for lab in _labels(out)[1:])
+
+
+def test_repeating_everything_but_the_approach_repeats_steps_2_on() -> None:
+    start, out = _applied(VISION, "repeat everything but the approach twice")
+    assert _ips(out) == _ips(start) + _ips(start)[1:]
+
+
+# ----------------------------------------------------------------------------- self-repairs of speech
+
+
+@pytest.mark.parametrize(("said", "meant"), [
+    ("put a new step at the start no wait at the end", "put a new step at the end"),
+    ("turn it to the left no to the right", "turn it to the right"),
+    ("go to the top left corner i mean the bottom right corner", "go to the bottom right corner"),
+    ("make step 2 take three seconds sorry four seconds", "make step 2 take 4 seconds"),
+    ("set the angle to 30 or rather 40 degrees", "set the angle to 40 deg"),
+])
+def test_a_self_repair_replaces_what_it_repairs(said: str, meant: str) -> None:
+    assert normalize(said) == meant
+
+
+@pytest.mark.parametrize("text", ["no rotation on step 3", "there is no step at the center",
+                                  "put it on low no high"])
+def test_a_no_that_repairs_nothing_stays(text: str) -> None:
+    assert normalize(text) == text  # a bare "no" repairs only a stretch that begins as the repair does
+
+
+def test_a_repaired_position_is_applied_where_repaired() -> None:
+    start, out = _applied(STUDY, "add a step over the center at the beginning, no wait, at the end")
+    assert _ips(out) == [*_ips(start), "center"]
+
+
+# ----------------------------------------------------------------------------- a verb of raising a setting
+
+
+@pytest.mark.parametrize(("text", "level"), [("bump the stiffness up to high", "high"),
+                                             ("knock the stiffness down to low", "low"),
+                                             ("bump up the stiffness", "high")])
+def test_a_verb_of_raising_a_setting_is_no_collision(text: str, level: str) -> None:
+    start, out = _applied(VISION, text)
+    assert _labels(out) == _labels(start) and _traj(out).stiffness == level
+
+
+def test_a_collision_is_still_one() -> None:
+    _start, out = _applied(VISION, "it bumps into the tray at step 3")
+    assert _labels(out)[2].vertical == "above"
+
+
+def test_an_added_touching_step_and_a_stiffness_raise_in_one_sentence() -> None:
+    start, out = _applied(VISION, "add a step at the top right corner, on the tray, and crank the stiffness up "
+                                  "to high")
+    assert _ips(out) == [*_ips(start), "top-right corner"]
+    assert _labels(out)[-1].vertical == "touching" and _traj(out).stiffness == "high"
+
+
+# ----------------------------------------------------------------------------- the task named as a time
+
+
+@pytest.mark.parametrize(("text", "level"), [("it is way too stiff while wiping", "low"),
+                                             ("during the scrubbing the arm is too soft", "high"),
+                                             ("it feels too rigid when it cleans, make it softer", "low")])
+def test_a_task_verb_in_a_clause_of_time_is_no_wish_to_wipe(text: str, level: str) -> None:
+    start, out = _applied(VISION, text)
+    assert _labels(out) == _labels(start) and _traj(out).stiffness == level
+
+
+# ----------------------------------------------------------------------------- points coordinated
+
+
+@pytest.mark.parametrize(("text", "steps"), [
+    ("press on the bottom left corner and on the top edge as well", [2, 5]),
+    ("touch the right edge and the left edge", [1, 4]),
+    ("the left edge should touch, and step 2 too", [2, 4]),
+])
+def test_coordinated_points_of_the_plan_name_their_steps(text: str, steps: list[int]) -> None:
+    start, out = _applied(VISION, text)
+    assert _ips(out) == _ips(start)  # no step added, none moved
+    for i, (a, b) in enumerate(zip(_labels(start), _labels(out), strict=True), start=1):
+        assert b.vertical == ("touching" if i in steps else a.vertical)
+
+
+def test_coordinated_points_with_a_verb_of_the_path_are_still_visited() -> None:
+    start, out = _applied(VISION, "then go to the bottom left corner and the left edge")
+    assert len(_ips(out)) == len(_ips(start)) + 2
