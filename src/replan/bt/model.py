@@ -27,7 +27,7 @@ STIFFNESS_WORDS: Mapping[str, str] = {
     "default": "medium", "high": "high", "stiff": "high", "hard": "high", "rigid": "high",
     "standard": "medium", "average": "medium", "intermediate": "medium", "moderate": "medium",
     "middle": "medium", "mid": "medium", "minimum": "low", "minimal": "low", "maximum": "high",
-    "maximal": "high",
+    "maximal": "high", "lowest": "low", "softest": "low", "highest": "high", "stiffest": "high",
 }
 """Words read as a stiffness level when plans or edits come from people or models."""
 GRASP_ACTIONS = ("close", "open")

@@ -217,7 +217,8 @@ def correct(text: str, vocab: frozenset[str],
         before = " ".join(x.group(0).lower() for x in said[max(0, k - 2):k])
         after = said[k + 1].group(0).lower() if k + 1 < len(said) else ""
         out.append(text[last:m.start()])
-        out.append(_fix(m.group(0), vocab, choices, noun_choices, before, after, fixes))
+        glued = m.start() > 0 and text[m.start() - 1].isdigit() and len(m.group(0)) <= 2  # "3rd", "2x"
+        out.append(m.group(0) if glued else _fix(m.group(0), vocab, choices, noun_choices, before, after, fixes))
         last = m.end()
     out.append(text[last:])
     return "".join(out), tuple(fixes)
@@ -239,6 +240,11 @@ def _fix(word: str, vocab: frozenset[str], choices: list[str], nouns: list[str],
         read = _CONTRACTED.get(low) or _SPLITS.get(low) or HOMOPHONES[low]
         fixes.append(Correction(word, read))
         return read
+    if len(low) == 2 and low.isalpha() and not re.search(r"[aeiouy]", low) and low not in english():
+        dropped = [c for c in choices if len(c) == 3 and c[0] == low[0] and c[2] == low[1] and c[1] in "aeiou"]
+        if len(dropped) == 1:  # typed without its vowel ("cn u", "get rd of"): the one word it can be
+            fixes.append(Correction(word, dropped[0]))
+            return dropped[0]
     if "'" in low or "’" in low or len(low) < 3:
         return word
     count = english().get(low, 0)

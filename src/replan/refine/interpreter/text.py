@@ -304,7 +304,7 @@ _VERB_AFTER_AND = (
     r"return|remove|delete|skip|drop|omit|swap|switch|exchange|repeat|do|make|change|modify|set|put|"
     r"substitute|replace|rotate|turn|tilt|clean|wipe|scrub|wash|touch|keep|start|finish|end|stop|"
     r"lift|raise|lower|pour|fill|use|take|slow|speed|it|then|after|afterwards|finally|also|"
-    r"bump|increase|decrease|reduce|crank|dial|shorten|lengthen|extend|loosen|tighten|soften|stiffen)"
+    r"bump|increase|decrease|reduce|crank|dial|shorten|lengthen|extend|loosen|tighten|soften)"
 )
 _SUBJECT = r"(?:(?:you|it|the robot|robot|we|i|he|she|then|also|please|please also)\s+)*"
 _MODAL = r"(?:(?:should|will|must|can|could|would|shall|have to|has to|need to|needs to|want to|"\

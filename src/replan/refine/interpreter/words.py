@@ -114,7 +114,8 @@ _GAP = r"(?:(?!and |but |then |not |or )(?:[a-z]+|,) ){0,4}?"
 never across a coordination or a negation."""
 STIFFNESS_LEVEL = (rf"\b({_LEVEL})(?: level(?: of)?)? (?:arm |robot )?{_STIFF_NOUN}\b"
                    rf"|\b{_STIFF_NOUN}(?: level)? (?:to |of |at |on |=|: |as |is )?(?:be )?(?:a |the )?({_LEVEL})\b"
-                   rf"|\b{_STIFF_NOUN}(?: level)? {_GAP}(?:up |down |back )?(?:to|at|on|into) (?:a |the )?({_LEVEL})\b")
+                   rf"|\b{_STIFF_NOUN}(?: level)? {_GAP}(?:up |down |back )?(?:to|at|on|into) (?:a |the |its |it is )?"
+                   rf"({_LEVEL})\b")
 """A stiffness level said with its noun: "high stiffness", "stiffness to low", "could the stiffness
 go up to high", "the stiffness, put it on low" (the value of a verb of setting after the noun)."""
 _RAISE = r"(?:crank|cranks|turn|turns|bump|bumps|ramp|ramps|dial|dials|jack|pump|push|pushes|kick|kicks)"
