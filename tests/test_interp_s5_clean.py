@@ -237,3 +237,78 @@ def test_coordinated_points_of_the_plan_name_their_steps(text: str, steps: list[
 def test_coordinated_points_with_a_verb_of_the_path_are_still_visited() -> None:
     start, out = _applied(VISION, "then go to the bottom left corner and the left edge")
     assert len(_ips(out)) == len(_ips(start)) + 2
+
+
+# ----------------------------------------------------------------------------- an ordinal without its noun
+
+
+@pytest.mark.parametrize(("text", "a", "b"), [("swap the first and the third", 1, 3),
+                                              ("could you exchange the fifth with the second", 5, 2),
+                                              ("switch the fourth and the first please", 4, 1)])
+def test_an_ordinal_after_a_verb_of_editing_steps_is_a_step(text: str, a: int, b: int) -> None:
+    start, out = _applied(STUDY, text)
+    want = list(_labels(start))
+    want[a - 1], want[b - 1] = want[b - 1], want[a - 1]
+    assert _labels(out) == want
+
+
+def test_an_ordinal_before_another_noun_stays_a_word() -> None:
+    assert "the second corner" in normalize("swap the second corner with the first")
+
+
+# ----------------------------------------------------------------------------- stiffness words
+
+
+@pytest.mark.parametrize(("text", "level"), [("put the stiffness on its highest", "high"),
+                                             ("set the stiffness to the softest", "low"),
+                                             ("please lower the stiffness", "low")])
+def test_superlatives_and_verbs_of_a_setting_give_the_stiffness(text: str, level: str) -> None:
+    start, out = _applied(VISION, text)
+    assert _labels(out) == _labels(start) and _traj(out).stiffness == level
+
+
+@pytest.mark.parametrize(("said", "read"), [("cn you delete step 2", "can you delete step 2"),
+                                            ("get rd of step 2", "get rid of step 2"),
+                                            ("swap the 2nd and 3rd steps", "swap the 2nd and 3rd steps")])
+def test_a_two_consonant_typo_is_read_as_the_one_word_it_can_be(said: str, read: str) -> None:
+    from replan.refine.interpreter import spelling
+
+    vocab = spelling.vocabulary(("tray", "sponge"))
+    assert spelling.correct(said, vocab)[0] == read
+
+
+# ----------------------------------------------------------------------------- deleting and keeping
+
+
+@pytest.mark.parametrize(("text", "gone"), [("step 2 has to go", [2]), ("steps 3 and 4 can both go", [3, 4]),
+                                            ("the last two steps can go now", [4, 5])])
+def test_go_with_no_place_after_a_modal_deletes(text: str, gone: list[int]) -> None:
+    start, out = _applied(STUDY, text)
+    assert _labels(out) == [lab for i, lab in enumerate(_labels(start), 1) if i not in gone]
+
+
+@pytest.mark.parametrize(("text", "kept"), [("keep only steps 1 and 2", [1, 2]),
+                                            ("only keep steps 2 to 4", [2, 3, 4]),
+                                            ("leave just step 5", [5])])
+def test_keeping_only_some_steps_deletes_the_others(text: str, kept: list[int]) -> None:
+    start, out = _applied(STUDY, text)
+    assert _labels(out) == [lab for i, lab in enumerate(_labels(start), 1) if i in kept]
+
+
+def test_a_step_that_should_go_somewhere_is_moved_not_deleted() -> None:
+    start, out = _applied(VISION, "step 2 should go to the top edge")
+    assert len(_labels(out)) == len(_labels(start)) and _ips(out)[1] == "top-edge mid point"
+
+
+# ----------------------------------------------------------------------------- a value with a complaint
+
+
+@pytest.mark.parametrize(("text", "steps", "seconds"), [
+    ("steps 2 and 3 drag on, make them 1 s each", [2, 3], 1.0),
+    ("step 1 takes too long, make it 0.8 seconds", [1], 0.8),
+    ("step 5 is quite slow, make it take 1.2 s", [5], 1.2),
+])
+def test_a_duration_said_with_a_speed_word_is_the_target(text: str, steps: list[int], seconds: float) -> None:
+    start, out = _applied(VISION, text)
+    for i, (a, b) in enumerate(zip(_durations(start), _durations(out), strict=True), start=1):
+        assert b == (pytest.approx(seconds) if i in steps else a)

@@ -16,6 +16,9 @@ from .grammar import Angle, Clause, IPRef
 from .state import PlanState, UnresolvedError
 
 _APPEND = re.compile(r"\b(?:append|appends|appended|appending|tack\w* on)\b")
+_ONLY_KEEP = re.compile(r"\b(?:keep|leave|retain|use|do|run) only (?:the )?steps? \d"
+                        r"|\bonly (?:keep|leave|retain|use|do|run) (?:the )?steps? \d"
+                        r"|\b(?:keep|leave) (?:just|nothing but) (?:the )?steps? \d")
 ADD_VERB = r"\b(?:add|adding|insert|inserting|include|append)\b"
 _DUPLICATE = re.compile(r"\b(?:duplicate|duplicated|duplicating|copy|copied|clone|cloned|a copy of|double up)\b")
 
@@ -57,6 +60,9 @@ class ExplicitEdits:
         moved = self._move(c, steps)
         if moved is not None:
             return moved
+        if steps and _ONLY_KEEP.search(c.text) and not c.targets and not c.has("delete"):
+            gone = [i for i in range(1, s.n + 1) if i not in steps]  # "keep only steps 2 to 4": the rest go
+            return s.apply(Delete(node=s.node, steps=gone)) if gone else False
         if c.has("delete") and not c.has("tilt_back"):
             gone = steps or [i for r in refs for i in s.ip_steps(r.ip or "")]
             if not gone and refs:

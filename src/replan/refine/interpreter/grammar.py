@@ -804,7 +804,9 @@ def _ref(c: _Construction) -> StepRef | Position | _Role | _Same | None:
 
 def parse_clause(text: str, lexicon: Lexicon) -> Clause:
     """The slots of one normalised clause."""
-    mentions = lexicon.find(text)
+    mentions = [m for m in lexicon.find(text) if not (  # "lower the stiffness": a verb of a setting, no region
+        isinstance(m, RegionMention) and " " not in m.text and re.match(
+            rf"\s+(?:the |its |it |that )?(?:arm |robot )?{words._SETTING}\b", text[m.end:]))]
     ips: list[tuple[int, IPMention]] = []
     regions: list[RegionMention] = []
     skel = text
@@ -872,6 +874,9 @@ def parse_clause(text: str, lexicon: Lexicon) -> Clause:
             rf"(?:{words.ACTIONS['clean']}) (?:the )?(?:whole|entire|full|all|every)\b", text):
         found.discard("clean")  # "it is too stiff when it wipes": a clause of time names the task, no wish
 
+    if "delete" in found and re.search(words.GO_AWAY, f" {residual} ") and not re.search(
+            r"\b(?:add|insert|include|append|new|extra|another)\b", residual):
+        found.discard("insert")  # "step 4 has to go": no place to go to, a deletion
     mods, rest = _read(left, MODIFIERS, _valid_mod)
     by_name: dict[str, list[_Construction]] = {}
     for c in mods:
@@ -918,9 +923,11 @@ def parse_clause(text: str, lexicon: Lexicon) -> Clause:
         scale = 2.0 if speed.double and speed.factor > 1 else 0.5 if speed.double else \
             speed.factor ** {"strong": 1.71, "slight": 0.55, "normal": 1.0}[strength]
     speed_complaint = "speed_complaint" in by_name
-    if duration_s is not None and scale is not None and not speed_complaint and re.search(
-            r"\bto (?:about |around |roughly )?\d+(?:\.\d+)? ?(?:s|sec|secs|seconds?)\b", text):
-        scale = None  # "slow the final tilt to 3 seconds": the duration said is the target, not a further factor
+    if duration_s is not None and scale is not None and (not speed_complaint or steps) and not re.search(
+            r"\bby (?:about |around |roughly )?\d+(?:\.\d+)? ?(?:s|sec|secs|seconds?)\b", text):
+        # "slow the final tilt to 3 seconds", "they take too long, make them 1 s each": the duration said
+        # is the target, not a further factor (a time said with "by" is a change, below)
+        scale = None
     speed_verb = re.search(r"\b(?:(?P<slow>slow\w*)|speed\w*|quicken\w*|hurry)\b", text)
     said = duration_s if duration_s is not None else total_s
     total_change = False

@@ -322,9 +322,11 @@ _INTENSIFIED = re.compile(r"\b(?:super|extremely|incredibly|painfully|terribly|a
 
 def _intensified_complaint(c: Clause) -> Clause:
     """'the approach is super slow': an intensified speed said as a state of the plan is a complaint
-    and asks for the other way (faster), like 'too slow'."""
+    and asks for the other way (faster), like 'too slow' (where no duration is said for the steps
+    named: "step 5 is quite slow, make it 1.2 s" sets 1.2 s)."""
     m = _INTENSIFIED.search(c.text)
-    if m is None or re.search(r"\b(?:make|go|move|do|should|be|more|less)\b[^,]*$", c.text[:m.start()]):
+    if m is None or (c.duration_s is not None and c.steps) or re.search(
+            r"\b(?:make|go|move|do|should|be|more|less)\b[^,]*$", c.text[:m.start()]):
         return c
     return replace(c, scale=round(1 / 1.5, 3) if m.group(1) == "slow" else 1.5, speed_complaint=True)
 

@@ -78,7 +78,8 @@ def _numbers(text: str) -> str:
     # an ordinal with its noun left out is a step after a verb of editing steps ("swap the second and
     # the fourth", "delete the third"): nothing else in a plan is counted that way
     if re.search(_STEP_VERB, text):
-        text = re.sub(rf"\bthe ({ords})(?=\s*(?:,|\.|;|$|(?:and|or|&|with|to|after|before|too|as well)\b))",
+        text = re.sub(rf"\bthe ({ords})(?=\s*(?:,|\.|;|$|(?:and|or|&|with|to|after|before|too|as well|please|now|"
+                      rf"for me)\b))",
                       lambda m: f"step {ORDINALS[m.group(1)]}", text)
     # an ordinal is a step index only before a step noun ("the second step", "the third one")
     text = re.sub(rf"\b({ords})(?=(?:\s+(?:to\s+last|last))?\s+{STEP_NOUNS}\b)",

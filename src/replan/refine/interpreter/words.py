@@ -56,10 +56,13 @@ WHOLE = (
     r"|\bfinish (?:the |my |this )?(?:clean|wip|job|task)|\bentirely\b|\bcompletion\b"
 )
 
+GO_AWAY = (r"\b(?:can|could|should|must|may|might|has to|have to|needs? to|got to|gotta) (?:all |both |just )?go"
+           r"(?: away)?\s*(?:[,.;!?]|$|\b(?:too|as well|please|now)\b)")
+"""'go' with no place to go to, after a modal: 'steps 2 and 3 can go', 'step 4 has to go' (deleted)."""
 ACTIONS: dict[str, str] = {
-    "delete": r"\b(?:remove|removing|delete|deleting|skip|skipping|drop|dropping|omit|eliminate|get rid of|"
+    "delete": r"\b(?:(?:remove|removing|delete|deleting|skip|skipping|drop|dropping|omit|eliminate|get rid of|"
               r"take out|take away|leave out|erase|discard|cancel|no need to go|do not (?:go|visit|pass|include|"
-              r"stop|need)|not needed|unnecessary|useless|without (?:the )?step)\b",
+              rf"stop|need)|not needed|unnecessary|useless|without (?:the )?step)\b|{GO_AWAY[2:]})",
     "swap": r"\b(?:swap|swapped|swapping|switch|switched|switching|exchange|exchanged|interchange\w*|invert|"
             r"inverted|inverting|trade)\b",
     "reverse": r"\b(?:reverse|reversed|backwards order|opposite order|inverse order)\b",
