@@ -929,16 +929,16 @@ def parse_clause(text: str, lexicon: Lexicon) -> Clause:
         # is the target, not a further factor (a time said with "by" is a change, below)
         scale = None
     speed_verb = re.search(r"\b(?:(?P<slow>slow\w*)|speed\w*|quicken\w*|hurry)\b", text)
-    said = duration_s if duration_s is not None else total_s
+    said_s = duration_s if duration_s is not None else total_s
     total_change = False
-    if said is not None and delta_s is None and not speed_complaint and re.search(
+    if said_s is not None and delta_s is None and not speed_complaint and re.search(
             r"\bby (?:about |around |roughly |another |an extra |a further )?\d+(?:\.\d+)? ?(?:s|sec|secs|seconds?)\b",
             text):
         # "cut the total time by 2 s", "slow step 3 down by 1 second": a time said after "by" is the
         # change, its sign the verb's (a change whose sign nothing gives is left unread: asked)
         sign = _change_sign(text, scale, speed_verb)
         total_change = total_s is not None
-        delta_s = None if sign is None else sign * said
+        delta_s = None if sign is None else sign * said_s
         duration_s, total_s, scale = None, None, None
         if delta_s is None:
             total_change = False
