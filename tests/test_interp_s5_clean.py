@@ -312,3 +312,17 @@ def test_a_duration_said_with_a_speed_word_is_the_target(text: str, steps: list[
     start, out = _applied(VISION, text)
     for i, (a, b) in enumerate(zip(_durations(start), _durations(out), strict=True), start=1):
         assert b == (pytest.approx(seconds) if i in steps else a)
+
+
+# ----------------------------------------------------------------------------- a complete clause before a comma
+
+
+@pytest.mark.parametrize(("text", "changed"), [
+    ("keep steps 1 and 2 as they are, make step 3 touch", [3]),
+    ("leave step 4 alone, put step 5 on the tray", [5]),
+    ("steps 2 and 3 are fine, make step 1 touch the tray", [1]),
+])
+def test_a_kept_scope_before_a_comma_is_not_the_next_wish_s(text: str, changed: list[int]) -> None:
+    start, out = _applied(STUDY, text)
+    for i, (a, b) in enumerate(zip(_labels(start), _labels(out), strict=True), start=1):
+        assert (b.vertical == "touching") if i in changed else (b == a)

@@ -307,6 +307,8 @@ _VERB_AFTER_AND = (
     r"lift|raise|lower|pour|fill|use|take|slow|speed|it|then|after|afterwards|finally|also|"
     r"bump|increase|decrease|reduce|crank|dial|shorten|lengthen|extend|loosen|tighten|soften)"
 )
+_IMPERATIVE = (r"(?:add|insert|include|append|go|move|remove|delete|skip|drop|swap|switch|repeat|make|change|set|put|"
+               r"replace|rotate|turn|tilt|touch|lift|raise|lower|slow|speed|bump|increase|decrease|reduce|give|let)")
 _SUBJECT = r"(?:(?:you|it|the robot|robot|we|i|he|she|then|also|please|please also)\s+)*"
 _MODAL = r"(?:(?:should|will|must|can|could|would|shall|have to|has to|need to|needs to|want to|"\
          r"wants to|are going to|is going to|also|then|please)\s+)*"
@@ -317,12 +319,26 @@ _SPLIT = re.compile(
     rf"|\band\s+(?={_SUBJECT}{_MODAL}{_VERB_AFTER_AND}\b)"
     r"|,\s*and\s+(?=step\s+\d+\s+(?:should|must|needs?\s+to|has\s+to|is\s+to|will|can|could)\b))\s*"
 )
+_COMPLETE_COMMA = re.compile(r"(?<=\S) , (?=(?:please |just |only |now )?(?:" + _IMPERATIVE[3:] + r"\b)")
+_COMPLETE_END = re.compile(r"\b(?:as (?:it is|they are)|alone|fine|good|ok|okay|unchanged|untouched|the same|"
+                           r"right|perfect|correct)$")
+"""A comma after a clause that is complete ("keep steps 2 and 3 as they are, make step 4 touch",
+"leave step 2 alone, ...", "step 3 is fine, rotate step 4") before an imperative verb: two wishes,
+two scopes."""
 
 
 def split_clauses(normal: str) -> list[str]:
     """The clauses of a normalised request, in order, without empty ones."""
     out = []
-    for part in _SPLIT.split(normal):
+    parts: list[str] = []
+    for piece in _SPLIT.split(normal):
+        start = 0
+        for m in _COMPLETE_COMMA.finditer(piece):
+            if _COMPLETE_END.search(piece[start:m.start()].strip()):
+                parts.append(piece[start:m.start()])
+                start = m.end()
+        parts.append(piece[start:])
+    for part in parts:
         part = re.sub(r"^(?:\s*(?:,|and|then|so|but|also|please|ok|okay)\b\s*)+", "", part)
         part = re.sub(r"(?:\s*(?:,|and|then|please)\s*)+$", "", part).strip()
         part = re.sub(rf"^after\s+(?={_SUBJECT}{_MODAL}(?:go|move|add|continue|reach|pass|visit)\b)", "", part)
