@@ -62,6 +62,9 @@ CORRECTED: dict[str, str] = {
         "fuzz words: a verb of an edit right after a negation ('do not move') is no wish for that edit (i10-lang)",
     "rotate slower top not again empty 3 swap to be":
         "fuzz words: 'not again' is no wish to repeat (a negated verb of an edit, i10-lang)",
+    "3 - 45 between 3 seconds room , again faster":
+        "fuzz words: a duration said with a speed word is the target duration, the speed word is not applied on top "
+        "of it (session 5: 'they take too long, make them 1 s each')",
 }
 """Clause -> why the old reading was wrong and the grammar's is right (reviewed one by one)."""
 

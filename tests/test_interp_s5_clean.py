@@ -326,3 +326,19 @@ def test_a_kept_scope_before_a_comma_is_not_the_next_wish_s(text: str, changed: 
     start, out = _applied(STUDY, text)
     for i, (a, b) in enumerate(zip(_labels(start), _labels(out), strict=True), start=1):
         assert (b.vertical == "touching") if i in changed else (b == a)
+
+
+# ----------------------------------------------------------------------------- a part of the time
+
+
+@pytest.mark.parametrize(("text", "step", "factor"), [("trim step 3's time by a quarter", 3, 0.75),
+                                                      ("extend step 1 by 20 %", 1, 1.2),
+                                                      ("make step 4 longer by 10 percent", 4, 1.1)])
+def test_a_change_by_a_part_of_the_time_scales_it(text: str, step: int, factor: float) -> None:
+    start, out = _applied(STUDY, text)
+    for i, (a, b) in enumerate(zip(_durations(start), _durations(out), strict=True), start=1):
+        assert b == (pytest.approx(a * factor, abs=0.01) if i == step else a)
+
+
+def test_a_part_of_the_time_with_no_sign_is_asked() -> None:
+    _not_applied(STUDY, "alter step 2's time by a third")

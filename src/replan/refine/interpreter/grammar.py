@@ -942,6 +942,16 @@ def parse_clause(text: str, lexicon: Lexicon) -> Clause:
         duration_s, total_s, scale = None, None, None
         if delta_s is None:
             total_change = False
+    elif said_s is None and delta_s is None and (scale is None or ("speed" in by_name and not speed_complaint)) and (
+            part := _PART_CHANGE.search(text)) and re.search(
+            r"\b(?:time|times|duration|durations|total|long|longer|shorter|quicker|slower|faster|lengthen\w*|"
+            r"shorten\w*|extend\w*)\b", text):
+        # "cut step 2's time by a third", "longer by 10 %": a part of the time, signed by the verb
+        sign = _change_sign(text, scale, speed_verb)
+        scale = None
+        fraction = float(part.group(1)) / 100 if part.group(1) else _PARTS[part.group(2)]
+        if sign is not None and (0 < fraction < 1 or (sign == 1 and fraction > 0)):
+            scale = 1 + sign * fraction  # type: ignore[operator]
     elif delta_s is not None and overall and all(r.kind == "all" for r in steps) and re.search(
             r"\b(?:in total|total|overall|altogether|all together)\b", text):
         total_change = True  # "make the whole thing 3 s shorter": the time of the whole motion
@@ -1008,6 +1018,12 @@ _SHORTER = (r"\b(?:cut|cuts|cutting|reduce[sd]?|reducing|shorten\w*|trim\w*|shav
             r"taking off|knock\w* off|off)\b")
 _LONGER = (r"\b(?:add|adds|added|adding|extend\w*|lengthen\w*|increase[sd]?|increasing|raise[sd]?|raising|"
            r"longer|more|extra|slower|slow\w*|stretch\w*|prolong\w*|delay\w*|later)\b")
+
+
+_PARTS = {"half": 0.5, "third": 1 / 3, "quarter": 0.25, "fifth": 0.2, "tenth": 0.1}
+_PART_CHANGE = re.compile(r"\bby (?:about |around |roughly |another )?(?:(\d+(?:\.\d+)?) ?(?:%|percent\b)|"
+                          r"(?:a |one |1 )?(half|third|quarter|fifth|tenth)\b)")
+"""A change said as a part of the time: "by a third", "by half", "by 20 %"."""
 
 
 def _change_sign(text: str, scale: float | None, speed_verb: re.Match[str] | None) -> int | None:
