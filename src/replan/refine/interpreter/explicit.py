@@ -15,6 +15,10 @@ from .families import TaskFamily
 from .grammar import Angle, Clause, IPRef
 from .state import PlanState, UnresolvedError
 
+_APPEND = re.compile(r"\b(?:append|appends|appended|appending|tack\w* on)\b")
+_ONLY_KEEP = re.compile(r"\b(?:keep|leave|retain|use|do|run) only (?:the )?steps? \d"
+                        r"|\bonly (?:keep|leave|retain|use|do|run) (?:the )?steps? \d"
+                        r"|\b(?:keep|leave) (?:just|nothing but) (?:the )?steps? \d")
 ADD_VERB = r"\b(?:add|adding|insert|inserting|include|append)\b"
 _DUPLICATE = re.compile(r"\b(?:duplicate|duplicated|duplicating|copy|copied|clone|cloned|a copy of|double up)\b")
 
@@ -51,10 +55,14 @@ class ExplicitEdits:
             block = [l.to_text() for l in s.labels[lo - 1:hi]][::-1]
             return s.apply(ReplaceRange(node=s.node, start=lo, end=hi, labels=block))
         if steps and _DUPLICATE.search(c.text) and not c.targets:
-            return self._duplicate(steps, s.position(c.position) if c.position else None)
+            at = s.position(c.position) if c.position else s.n + 1 if _APPEND.search(c.text) else None
+            return self._duplicate(steps, at)  # "append a copy of step 3": appending is adding at the end
         moved = self._move(c, steps)
         if moved is not None:
             return moved
+        if steps and _ONLY_KEEP.search(c.text) and not c.targets and not c.has("delete"):
+            gone = [i for i in range(1, s.n + 1) if i not in steps]  # "keep only steps 2 to 4": the rest go
+            return s.apply(Delete(node=s.node, steps=gone)) if gone else False
         if c.has("delete") and not c.has("tilt_back"):
             gone = steps or [i for r in refs for i in s.ip_steps(r.ip or "")]
             if not gone and refs:

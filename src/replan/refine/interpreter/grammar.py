@@ -115,6 +115,9 @@ class Clause:
     scale: float | None = None
     delta_s: float | None = None
     """"half a second longer", "2 s shorter": added to each step's duration."""
+    total_change: bool = False
+    """``delta_s`` is a change of the whole motion's time ("cut the total time by 2 s"), spread over its
+    steps in proportion, not added to each step."""
     same_as: tuple[Literal["rotation", "vertical", "point", "duration"], int] | None = None
     """"the same angle as step 4": copy that component from that step (of the plan before the request)."""
     speed_complaint: bool = False
@@ -801,7 +804,9 @@ def _ref(c: _Construction) -> StepRef | Position | _Role | _Same | None:
 
 def parse_clause(text: str, lexicon: Lexicon) -> Clause:
     """The slots of one normalised clause."""
-    mentions = lexicon.find(text)
+    mentions = [m for m in lexicon.find(text) if not (  # "lower the stiffness": a verb of a setting, no region
+        isinstance(m, RegionMention) and " " not in m.text and re.match(
+            rf"\s+(?:the |its |it |that )?(?:arm |robot )?{words._SETTING}\b", text[m.end:]))]
     ips: list[tuple[int, IPMention]] = []
     regions: list[RegionMention] = []
     skel = text
@@ -864,7 +869,14 @@ def parse_clause(text: str, lexicon: Lexicon) -> Clause:
     if "clean" in found and re.search(r"\b(?:for|during) the (?:wiping|cleaning|scrubbing|washing)\b", residual) \
             and len(re.findall(words.ACTIONS["clean"], residual)) == 1:
         found.discard("clean")  # "use low stiffness for the wiping": the task named, not a wish to wipe
+    if "clean" in found and all(_TASK_AS_TIME.search(residual[:m.start()]) for m in re.finditer(
+            words.ACTIONS["clean"], residual)) and not re.search(
+            rf"(?:{words.ACTIONS['clean']}) (?:the )?(?:whole|entire|full|all|every)\b", text):
+        found.discard("clean")  # "it is too stiff when it wipes": a clause of time names the task, no wish
 
+    if "delete" in found and re.search(words.GO_AWAY, f" {residual} ") and not re.search(
+            r"\b(?:add|insert|include|append|new|extra|another)\b", residual):
+        found.discard("insert")  # "step 4 has to go": no place to go to, a deletion
     mods, rest = _read(left, MODIFIERS, _valid_mod)
     by_name: dict[str, list[_Construction]] = {}
     for c in mods:
@@ -911,15 +923,38 @@ def parse_clause(text: str, lexicon: Lexicon) -> Clause:
         scale = 2.0 if speed.double and speed.factor > 1 else 0.5 if speed.double else \
             speed.factor ** {"strong": 1.71, "slight": 0.55, "normal": 1.0}[strength]
     speed_complaint = "speed_complaint" in by_name
-    if duration_s is not None and scale is not None and not speed_complaint and re.search(
-            r"\bto (?:about |around |roughly )?\d+(?:\.\d+)? ?(?:s|sec|secs|seconds?)\b", text):
-        scale = None  # "slow the final tilt to 3 seconds": the duration said is the target, not a further factor
+    if duration_s is not None and scale is not None and (not speed_complaint or steps) and not re.search(
+            r"\bby (?:about |around |roughly )?\d+(?:\.\d+)? ?(?:s|sec|secs|seconds?)\b", text):
+        # "slow the final tilt to 3 seconds", "they take too long, make them 1 s each": the duration said
+        # is the target, not a further factor (a time said with "by" is a change, below)
+        scale = None
     speed_verb = re.search(r"\b(?:(?P<slow>slow\w*)|speed\w*|quicken\w*|hurry)\b", text)
-    if duration_s is not None and (scale is not None or speed_verb) and delta_s is None and not speed_complaint \
-            and re.search(r"\bby (?:about |around |roughly )?\d+(?:\.\d+)? ?(?:s|sec|secs|seconds?)\b", text):
-        # "slow step 3 down by 1 second": the time said is the change, its sign the speed word's
-        longer = scale > 1 if scale is not None else bool(speed_verb and speed_verb.group("slow"))
-        delta_s, duration_s, scale = (duration_s if longer else -duration_s), None, None
+    said_s = duration_s if duration_s is not None else total_s
+    total_change = False
+    if said_s is not None and delta_s is None and not speed_complaint and re.search(
+            r"\bby (?:about |around |roughly |another |an extra |a further )?\d+(?:\.\d+)? ?(?:s|sec|secs|seconds?)\b",
+            text):
+        # "cut the total time by 2 s", "slow step 3 down by 1 second": a time said after "by" is the
+        # change, its sign the verb's (a change whose sign nothing gives is left unread: asked)
+        sign = _change_sign(text, scale, speed_verb)
+        total_change = total_s is not None
+        delta_s = None if sign is None else sign * said_s
+        duration_s, total_s, scale = None, None, None
+        if delta_s is None:
+            total_change = False
+    elif said_s is None and delta_s is None and (scale is None or ("speed" in by_name and not speed_complaint)) and (
+            part := _PART_CHANGE.search(text)) and re.search(
+            r"\b(?:time|times|duration|durations|total|long|longer|shorter|quicker|slower|faster|lengthen\w*|"
+            r"shorten\w*|extend\w*)\b", text):
+        # "cut step 2's time by a third", "longer by 10 %": a part of the time, signed by the verb
+        sign = _change_sign(text, scale, speed_verb)
+        scale = None
+        fraction = float(part.group(1)) / 100 if part.group(1) else _PARTS[part.group(2)]
+        if sign is not None and (0 < fraction < 1 or (sign == 1 and fraction > 0)):
+            scale = 1 + sign * fraction  # type: ignore[operator]
+    elif delta_s is not None and overall and all(r.kind == "all" for r in steps) and re.search(
+            r"\b(?:in total|total|overall|altogether|all together)\b", text):
+        total_change = True  # "make the whole thing 3 s shorter": the time of the whole motion
 
     # counts
     extra = int(by_name["extra"][0].toks[0].value) if "extra" in by_name else None  # type: ignore[call-overload]
@@ -971,11 +1006,44 @@ def parse_clause(text: str, lexicon: Lexicon) -> Clause:
         text=text, ips=ip_refs, regions=tuple(regions), whole="whole" in by_name, steps=tuple(steps),
         position=position, vertical=vertical, old_vertical=old_vertical, avoid_contact=avoid,
         angle=angle, axis=axis, stiffness=stiffness, stiffness_delta=delta, duration_s=duration_s,
-        total_s=total_s, scale=None if scale is None else round(scale, 3), delta_s=delta_s,
+        total_s=total_s, scale=None if scale is None else round(scale, 3), delta_s=delta_s, total_change=total_change,
         speed_complaint=speed_complaint, same_as=same_as, always="always" in by_name,
         times=times, extra_times=extra, actions=frozenset(found),
         rest=" ".join(_unread(t) for t in rest if _unread(t)),
     )
+
+
+_SHORTER = (r"\b(?:cut|cuts|cutting|reduce[sd]?|reducing|shorten\w*|trim\w*|shave[sd]?|shaving|decrease[sd]?|"
+            r"decreasing|lower\w*|drop\w*|less|fewer|faster|quicker|sooner|speed\w*|quicken\w*|hurry|take off|"
+            r"taking off|knock\w* off|off)\b")
+_LONGER = (r"\b(?:add|adds|added|adding|extend\w*|lengthen\w*|increase[sd]?|increasing|raise[sd]?|raising|"
+           r"longer|more|extra|slower|slow\w*|stretch\w*|prolong\w*|delay\w*|later)\b")
+
+
+_PARTS = {"half": 0.5, "third": 1 / 3, "quarter": 0.25, "fifth": 0.2, "tenth": 0.1}
+_PART_CHANGE = re.compile(r"\bby (?:about |around |roughly |another )?(?:(\d+(?:\.\d+)?) ?(?:%|percent\b)|"
+                          r"(?:a |one |1 )?(half|third|quarter|fifth|tenth)\b)")
+"""A change said as a part of the time: "by a third", "by half", "by 20 %"."""
+
+
+def _change_sign(text: str, scale: float | None, speed_verb: re.Match[str] | None) -> int | None:
+    # The sign of a change of time said with "by": +1 longer, -1 shorter, None when nothing (or both) says.
+    if scale is not None:
+        return 1 if scale > 1 else -1
+    if speed_verb:
+        return 1 if speed_verb.group("slow") else -1
+    shorter, longer = re.search(_SHORTER, text), re.search(_LONGER, text)
+    if bool(shorter) == bool(longer):
+        return None
+    return -1 if shorter else 1
+
+
+_TASK_AS_TIME = re.compile(r"\b(?:when|while|whenever|whilst|as|during|each time|every time|once)\s+(?:it |the robot |"
+                           r"the arm |the sponge |you |we |the |its )?(?:is |are |starts |begins |does (?:the )?|"
+                           r"gets to )?$")
+"""The words before a task verb that make it a clause of time ("when it wipes", "while wiping",
+"during the cleaning"): the task named as the time of a complaint, not a wish to do it (unless it
+says what to cover: "never lift the sponge while you wipe the whole tray")."""
 
 
 def _unread(tok: Tok) -> str:

@@ -60,6 +60,11 @@ def _cardinals(text: str) -> str:
     return "".join(p if k % 2 else alpha2digit(p, "en", threshold=0) for k, p in enumerate(parts))
 
 
+_STEP_VERB = (r"\b(?:swap|switch|exchange|interchange|remove|delete|drop|skip|omit|cut out|get rid of|duplicate|"
+              r"copy|clone|repeat|move|reverse|flip|reorder)\b")
+"""Verbs whose object is a step (the context of an ordinal said without its noun)."""
+
+
 def _numbers(text: str) -> str:
     ords = "|".join(ORDINALS)
     # "add a sixth step": an indefinite ordinal is a new step at that position, not the step there now
@@ -70,6 +75,12 @@ def _numbers(text: str) -> str:
     # "the second and the third step": the noun belongs to both ordinals
     text = re.sub(rf"\b({ords})\s+(and|or|&)\s+(?:the\s+)?({ords})\s+({STEP_NOUNS})\b",
                   r"\1 \4 \2 \3 \4", text)
+    # an ordinal with its noun left out is a step after a verb of editing steps ("swap the second and
+    # the fourth", "delete the third"): nothing else in a plan is counted that way
+    if re.search(_STEP_VERB, text):
+        text = re.sub(rf"\bthe ({ords})(?=\s*(?:,|\.|;|$|(?:and|or|&|with|to|after|before|too|as well|please|now|"
+                      rf"for me)\b))",
+                      lambda m: f"step {ORDINALS[m.group(1)]}", text)
     # an ordinal is a step index only before a step noun ("the second step", "the third one")
     text = re.sub(rf"\b({ords})(?=(?:\s+(?:to\s+last|last))?\s+{STEP_NOUNS}\b)",
                   lambda m: f"{ORDINALS[m.group(1)]}nd", text)
@@ -102,6 +113,9 @@ def _numbers(text: str) -> str:
                   r"(?:time|duration|durations|times)\b", "2 times as fast", text)  # "cut every step to half its time"
     text = re.sub(r"\b(?:to |in )?(?:double|twice) (?:its|the|their) (?:time|duration|durations)\b",
                   "2 times as slow", text)
+    # a count said with a noun of runs: "4 cycles", "2 more rounds", "three passes" -> "4 times"
+    text = re.sub(r"\b(\d+) ((?:more |extra |additional )?)(?:cycles?|rounds?|passes|pass|loops?|repetitions?|reps?|"
+                  r"iterations?|laps?|runs?)\b(?! (?:of|per|each|apiece)\b)", r"\1 \2times", text)
     text = re.sub(r"\btwice\b", "2 times", text)
     text = re.sub(r"\bthrice\b", "3 times", text)
     text = re.sub(r"\bonce (?:more|again)\b", "1 more time", text)
@@ -173,6 +187,50 @@ def _speech(t: str) -> str:
     return re.sub(r"\s+", " ", t).strip()
 
 
+_REPAIR_STRONG = r"(?:no wait|wait no|no no|no sorry|no,? sorry|sorry|i mean|i meant|or rather|oops|actually no|wait)"
+_REPAIR_NO = r"no"
+_ONSET_FUNCTION = {"the", "a", "an", "at", "to", "on", "in", "into", "over", "above", "by", "for", "from", "after",
+                   "before", "with", "step", "steps", "and", "of", "it", "make", "be"}
+_REPAIR = re.compile(rf"(?:\s*,\s*|\s+)(?P<marker>{_REPAIR_STRONG}|{_REPAIR_NO})\s*,?\s+(?P<repair>\S.*)$")
+
+
+def _self_repairs(t: str) -> str:
+    """A self-repair of speech: "add a step at the end no wait at the beginning" is "add a step at
+    the beginning". The repair replaces the stretch before the marker that begins the way the repair
+    begins (its onset: the first word, with the next one where the first is a function word), at
+    most eight words back; a bare "no" needs an onset of two words. Without such a stretch the words
+    stay as said (and a marker left unread is reported, so the request is asked about)."""
+    for _ in range(3):
+        changed = False
+        for m in _REPAIR.finditer(t):
+            head, repair = t[:m.start()], m.group("repair").split()
+            bare = m.group("marker") == "no" and not re.match(r"\s*,", m.group(0))
+            words_ = head.split()
+            onsets = [repair[:2]] if repair[0] in _ONSET_FUNCTION and len(repair) > 1 else []
+            if not bare:
+                onsets.append(repair[:1])
+            number = re.fullmatch(r"-?\d+(?:\.\d+)?", repair[0])
+            at = None
+            for onset in onsets:
+                n = len(onset)
+                hits = [k for k in range(max(0, len(words_) - 8), len(words_) - n + 1) if words_[k:k + n] == onset]
+                if hits:
+                    at = hits[-1]
+                    break
+            if at is None and number and not bare:  # "3 seconds sorry 4 seconds": a number repairs a number
+                hits = [k for k in range(max(0, len(words_) - 4), len(words_))
+                        if re.fullmatch(r"-?\d+(?:\.\d+)?", words_[k])]
+                at = hits[-1] if hits else None
+            if at is None:
+                continue
+            t = " ".join(words_[:at] + repair)
+            changed = True
+            break
+        if not changed:
+            break
+    return t
+
+
 @lru_cache(maxsize=4096)
 def normalize(text: str) -> str:
     """The normal form of a request (see the module docstring)."""
@@ -204,7 +262,7 @@ def normalize(text: str) -> str:
     t = re.sub(r"\ba (?:touch|tad|hair) (?=(?:less|more|[a-z]{2,}er|[a-z]{2,}ly)\b)", "a bit ", t)
     t = re.sub(r"(?<!half )(?<!quarter )\ba second (?=(?:faster|slower|quicker|longer|shorter|sooner|later|less|"
                r"more|off)\b)", "1 second ", t)
-    t = _numbers(t)
+    t = _self_repairs(_numbers(t))
     t = re.sub(r"\blike (?=-?\d)", "", t)  # the hedge "like" before a number ("to like -85") says nothing
     if re.search(rf"\b{_ROTATION}", t):  # "turn it less, 45 is enough": the bare value of a rotation is its angle
         t = re.sub(r"(?<![\w.-])(?<!step )(?<!steps )(-?\d+(?:\.\d+)?)(?= (?:is|would be|will be|should be|"
@@ -214,8 +272,11 @@ def normalize(text: str) -> str:
     t = re.sub(r"\b(?:target\s*poses|tps|waypoints|poses)\s+(\d+)", r"steps \1", t)
     t = re.sub(r"\bstep\s*(?:number\s*|#\s*|no\.?\s*)(\d+)", r"step \1", t)
     # "everything after step 1": a quantifier restricted by a step position ranges over steps, not the surface
-    t = re.sub(r"\b(?:everything|anything|all)( (?:after|following|from|since|except|but) (?:the )?step \d+)\b",
+    t = re.sub(r"\b(?:everything|anything|all)( (?:after|following|from|since|except|but|apart from|other than|"
+               r"besides) (?:the )?(?:step \d+|approach(?= (?:step|pose|move|movement|motion)\b| |$)))",
                r"all the steps\1", t)
+    t = re.sub(r"\ball the steps (?:but|apart from|other than|besides) (?=(?:the )?(?:step \d+|approach)\b)",
+               "all the steps except ", t)  # "everything but the approach": an exception, no contrast
     t = re.sub(r"\bsteps?(\d+)\b", r"step \1", t)
     # "the 2nd and 3rd steps": the first ordinal of the list is a step too
     t = re.sub(r"\b(?:the )?(\d+)(?:st|nd|rd|th)( ?,? (?:and|or|&) )step (\d+)", r"step \1\2step \3", t)
@@ -243,8 +304,11 @@ _VERB_AFTER_AND = (
     r"(?:add|insert|include|append|go|goes|move|moves|pass|continue|reach|visit|travel|head|come|"
     r"return|remove|delete|skip|drop|omit|swap|switch|exchange|repeat|do|make|change|modify|set|put|"
     r"substitute|replace|rotate|turn|tilt|clean|wipe|scrub|wash|touch|keep|start|finish|end|stop|"
-    r"lift|raise|lower|pour|fill|use|take|slow|speed|it|then|after|afterwards|finally|also)"
+    r"lift|raise|lower|pour|fill|use|take|slow|speed|it|then|after|afterwards|finally|also|"
+    r"bump|increase|decrease|reduce|crank|dial|shorten|lengthen|extend|loosen|tighten|soften)"
 )
+_IMPERATIVE = (r"(?:add|insert|include|append|go|move|remove|delete|skip|drop|swap|switch|repeat|make|change|set|put|"
+               r"replace|rotate|turn|tilt|touch|lift|raise|lower|slow|speed|bump|increase|decrease|reduce|give|let)")
 _SUBJECT = r"(?:(?:you|it|the robot|robot|we|i|he|she|then|also|please|please also)\s+)*"
 _MODAL = r"(?:(?:should|will|must|can|could|would|shall|have to|has to|need to|needs to|want to|"\
          r"wants to|are going to|is going to|also|then|please)\s+)*"
@@ -255,12 +319,26 @@ _SPLIT = re.compile(
     rf"|\band\s+(?={_SUBJECT}{_MODAL}{_VERB_AFTER_AND}\b)"
     r"|,\s*and\s+(?=step\s+\d+\s+(?:should|must|needs?\s+to|has\s+to|is\s+to|will|can|could)\b))\s*"
 )
+_COMPLETE_COMMA = re.compile(r"(?<=\S) , (?=(?:please |just |only |now )?(?:" + _IMPERATIVE[3:] + r"\b)")
+_COMPLETE_END = re.compile(r"\b(?:as (?:it is|they are)|alone|fine|good|ok|okay|unchanged|untouched|the same|"
+                           r"right|perfect|correct)$")
+"""A comma after a clause that is complete ("keep steps 2 and 3 as they are, make step 4 touch",
+"leave step 2 alone, ...", "step 3 is fine, rotate step 4") before an imperative verb: two wishes,
+two scopes."""
 
 
 def split_clauses(normal: str) -> list[str]:
     """The clauses of a normalised request, in order, without empty ones."""
     out = []
-    for part in _SPLIT.split(normal):
+    parts: list[str] = []
+    for piece in _SPLIT.split(normal):
+        start = 0
+        for m in _COMPLETE_COMMA.finditer(piece):
+            if _COMPLETE_END.search(piece[start:m.start()].strip()):
+                parts.append(piece[start:m.start()])
+                start = m.end()
+        parts.append(piece[start:])
+    for part in parts:
         part = re.sub(r"^(?:\s*(?:,|and|then|so|but|also|please|ok|okay)\b\s*)+", "", part)
         part = re.sub(r"(?:\s*(?:,|and|then|please)\s*)+$", "", part).strip()
         part = re.sub(rf"^after\s+(?={_SUBJECT}{_MODAL}(?:go|move|add|continue|reach|pass|visit)\b)", "", part)

@@ -34,8 +34,10 @@ AT_BEGIN = (
     r"motion|movement|task))?|\bas (?:the |a |my )?(?:very )?(?:step 1|1nd step|starting (?:step|point|pose))\b"
     r"|\bbefore (?:everything|anything else|all the (?:other )?steps)\b|\bfirst thing\b"
 )
+_NO_LIST = r"(?! \d+\b(?!\.\d| ?(?:(?:s|sec|secs|seconds?|deg|times|percent|ml|cl|l)\b|%)))"
+"""Not before a list of step numbers: "each of steps 1 and 2" names those steps, not all."""
 ALL_STEPS = (
-    rf"\b(?:all|every|each|any)(?: of)?(?: the)?(?: (?:other|remaining|target))? {_STEP_NOUN}\b"
+    rf"\b(?:all|every|each|any)(?: of)?(?: the)?(?: (?:other|remaining|target))? {_STEP_NOUN}\b{_NO_LIST}"
     r"|\b(?:all|every|each)(?: of)?(?: the)? (?=(?:angles?|rotations?|orientations?|headings?)\b)"
     r"|\ball of them\b|\bthe (?:whole|entire|full) (?:plan|trajectory|path|motion|movement|sequence|task)\b"
     r"|\bthe (?:whole|entire) thing\b"
@@ -54,11 +56,14 @@ WHOLE = (
     r"|\bfinish (?:the |my |this )?(?:clean|wip|job|task)|\bentirely\b|\bcompletion\b"
 )
 
+GO_AWAY = (r"\b(?:can|could|should|must|may|might|has to|have to|needs? to|got to|gotta) (?:all |both |just )?go"
+           r"(?: away)?\s*(?:[,.;!?]|$|\b(?:too|as well|please|now)\b)")
+"""'go' with no place to go to, after a modal: 'steps 2 and 3 can go', 'step 4 has to go' (deleted)."""
 ACTIONS: dict[str, str] = {
-    "delete": r"\b(?:remove|removing|delete|deleting|skip|skipping|drop|dropping|omit|eliminate|get rid of|"
-              r"take out|take away|take (?:(?!of\b)\w+ ){1,3}?out(?! of\b)|leave out|"
-              r"erase|discard|cancel|no need to go|do not (?:go|visit|pass|include|"
-              r"stop|need)|not needed|unnecessary|useless|without (?:the )?step)\b",
+    "delete": r"\b(?:(?:remove|removing|delete|deleting|skip|skipping|drop|dropping|omit|eliminate|get rid of|"
+              r"take out|take away|take (?:(?!of\b)\w+ ){1,3}?out(?! of\b)|leave out|erase|discard|cancel|"
+              r"no need to go|do not (?:go|visit|pass|include|"
+              rf"stop|need)|not needed|unnecessary|useless|without (?:the )?step)\b|{GO_AWAY[2:]})",
     "swap": r"\b(?:swap|swapped|swapping|switch|switched|switching|exchange|exchanged|interchange\w*|invert|"
             r"inverted|inverting|trade)\b",
     "reverse": r"\b(?:reverse|reversed|backwards order|opposite order|inverse order)\b",
@@ -115,7 +120,8 @@ _GAP = r"(?:(?!and |but |then |not |or )(?:[a-z]+|,) ){0,4}?"
 never across a coordination or a negation."""
 STIFFNESS_LEVEL = (rf"\b({_LEVEL})(?: level(?: of)?)? (?:arm |robot )?{_STIFF_NOUN}\b"
                    rf"|\b{_STIFF_NOUN}(?: level)? (?:to |of |at |on |=|: |as |is )?(?:be )?(?:a |the )?({_LEVEL})\b"
-                   rf"|\b{_STIFF_NOUN}(?: level)? {_GAP}(?:up |down |back )?(?:to|at|on|into) (?:a |the )?({_LEVEL})\b")
+                   rf"|\b{_STIFF_NOUN}(?: level)? {_GAP}(?:up |down |back )?(?:to|at|on|into) (?:a |the |its |it is )?"
+                   rf"({_LEVEL})\b")
 """A stiffness level said with its noun: "high stiffness", "stiffness to low", "could the stiffness
 go up to high", "the stiffness, put it on low" (the value of a verb of setting after the noun)."""
 _RAISE = r"(?:crank|cranks|turn|turns|bump|bumps|ramp|ramps|dial|dials|jack|pump|push|pushes|kick|kicks)"
@@ -151,10 +157,14 @@ _ABOVE = (r"above|(?<!all )over(?! again| and over| to\b| towards\b| there\b| he
 _BELOW = r"below|under|beneath|underneath|lower than|deeper"
 VERTICAL_ANY = f"(?:{_TOUCH}|{_ABOVE}|{_BELOW})"
 VERTICAL_ANY_RE = rf"\b(?:{_TOUCH}|{_ABOVE}|{_BELOW})\b"
+_SETTING = r"(?:stiffness|compliance|speed|pace|time|duration|force|pressure|level|setting)"
 COLLISION = (r"\b(?:hit|hits|hitting|bang|bangs|banging|banged|"
              r"bump|bumps|bumping|bumped|collide|collides|colliding|collision|collisions|"
              r"crash|crashes|crashed|crashing|knock|knocks|knocked|knocking|smash|smashes|smashed|smashing|strike|strikes|"
-             r"striking|struck|collided)\b")
+             r"striking|struck|collided)\b"
+             rf"(?! (?:it|this|that|them|the {_SETTING}) (?:up|down|off)\b)(?! (?:up |down )?(?:the )?{_SETTING}\b)")
+"""A collision word; a verb of raising a setting is none ("bump the stiffness up to high", "knock
+it down a level", "bump up the speed")."""
 
 _STRONG = r"(?:much|a lot|way|far|very|really|significantly|considerably|substantially|lots)"
 _SLIGHT = r"(?:a bit|a little|slightly|somewhat|a tad|just a bit|a little bit|little)"
