@@ -19,6 +19,7 @@ from replan.semantic import decode
 
 from .backend import Backend, Focus, OutcomeKind, Question, RefineError, Refusal, Revision
 from .check import ANYWAY, PlanCheck, Prediction, Problem, ProblemKind, fitting_ml, new_problems, split_anyway
+from .effects import Contradiction, contradictions
 from .validation import check_tree
 
 
@@ -211,7 +212,7 @@ class Refiner:
     def _refine(self, sem: BehaviorTree, request: str, history: Sequence[str],
                 revising: bool = True) -> RefineOutcome:
         failed = RefineOutcome(False, sem, sem, request, self.backend.name)
-        said, anyway = split_anyway(request) if self.check is not None else (request, False)
+        said, anyway = split_anyway(request)
         try:
             sent = tuple(history) if self.send_history else ()
             extra: dict[str, object] = {}
@@ -250,10 +251,12 @@ class Refiner:
             exe = self.decode(checked.tree)
         except ReplanError as exc:
             return replace(failed, error=f"the new plan cannot be made executable: {exc}")
+        poured: tuple[Prediction | None, Prediction | None] = (None, None)
         if self.check is not None and exe is not None and not anyway:
             self.check_error = None
             after = self._predict_exe(exe)
-            problems = new_problems(self.predict(sem), after)
+            poured = (self.predict(sem), after)
+            problems = new_problems(poured[0], after)
             if self.check_error is not None:
                 failed = replace(failed, messages=(*failed.messages,
                                                    f"warning: the plan check failed ({self.check_error})"))
@@ -264,7 +267,22 @@ class Refiner:
             if problems:  # values the person stated, or a spill already accepted: applied, with a warning
                 failed = replace(failed, messages=(*failed.messages, *(
                     f"warning: the twin predicts {p.text}" for p in problems)))
+        if not anyway:
+            found = contradictions(said, sem, checked.tree, *poured)
+            if found:
+                question = effect_question(said, found, proposal.messages)
+                return replace(failed, question=question, error=question.text)
         return replace(failed, success=True, tree=checked.tree, exe=exe)
+
+
+def effect_question(request: str, found: tuple[Contradiction, ...], understood: tuple[str, ...] = ()) -> Question:
+    """The question for a candidate whose effect contradicts the request's words
+    (:func:`~replan.refine.effects.contradictions`): what was understood, what contradicts it, and
+    "apply anyway" (the request followed by :data:`~replan.refine.check.ANYWAY`) as the answer that
+    applies it; otherwise the person says it again in other words."""
+    named = "; ".join(c.text for c in found)
+    return Question(f"Not applied: {named}. Apply it anyway, or say it in other words?", understood,
+                    tuple(c.text for c in found), (f"{request} {ANYWAY}",))
 
 
 def problem_question(request: str, problems: tuple[Problem, ...], after: Prediction,
@@ -277,4 +295,4 @@ def problem_question(request: str, problems: tuple[Problem, ...], after: Predict
                     (f"{request} {ANYWAY}", f"pour about {fitting_ml(after.capacity_ml):.0f} ml"))
 
 
-__all__ = ["LastChange", "RefineOutcome", "Refiner", "problem_question", "touched"]
+__all__ = ["LastChange", "RefineOutcome", "Refiner", "effect_question", "problem_question", "touched"]
