@@ -77,6 +77,8 @@ class EffectKind(StrEnum):
     TILT = "tilt"
     STIFFNESS = "stiffness"
     STRUCTURE = "steps"
+    STEPS = "steps named"
+    VERTICAL = "vertical relation"
     COUNT = "repetitions"
     COPY = "copy"
 
@@ -106,6 +108,13 @@ class Asked:
     amount, coverage or structure word in it: "take your time", "softer please")."""
     removes_only: bool = False
     """The words ask to remove steps and to add or repeat none ("take that last one out again")."""
+    steps: tuple[int, ...] = ()
+    """The only steps the request names (1-based), when it names steps by number and refers to no
+    other step in any other way (no "all", "the rest", "the next one", "it", no step noun without a
+    number): a candidate with the same steps changes no other step."""
+    rotation_only: bool = False
+    """The request is about rotation (an angle, a tilt) and says nothing of contact, height, cleaning
+    or pouring: a candidate changes no step's vertical relation ("above", "touching", "below")."""
     cycles: tuple[int, ...] = ()
     """The runs in total a said count of repetitions allows ("3 times": 3 or 4; "2 more times": 3)."""
     copies_of: tuple[int, ...] = ()
@@ -325,6 +334,10 @@ def asked(request: str) -> Asked:
             if n < 1 or n > 100:
                 continue
             cycles |= {n + 1} if more else {n, n + 1}
+    named = _named_steps(t)
+    rotation_only = bool((angles or tilt is not None or re.search(words.ROTATION_WORD, t))
+                         and not _vertical_said(parts) and not pours and not re.search(words.ACTIONS["clean"], t)
+                         and not re.search(words.ACTIONS["touch_task"], t) and not re.search(words.COLLISION, t))
     copies: list[int] = []
     for p in parts:
         if _COPY.search(p) and not _NEGATION.search(p):
@@ -332,7 +345,47 @@ def asked(request: str) -> Asked:
     return Asked(amount=amount, slight=slight and amount is not None, percent=percent, fill=fill, time=time,
                  total_by_s=total_by, angles=tuple(dict.fromkeys(angles)), tilt=tilt, stiffness=stiffness,
                  stiffness_level=stiffness_level, keeps_steps=keeps, removes_only=removes_only,
-                 cycles=tuple(sorted(cycles)), copies_of=tuple(dict.fromkeys(copies)))
+                 steps=named, rotation_only=rotation_only, cycles=tuple(sorted(cycles)),
+                 copies_of=tuple(dict.fromkeys(copies)))
+
+
+_NUMBERED = re.compile(r"\bsteps? (\d+)(?: ?(?:to|through|until|till|-) ?(?:step )?(\d+))?"
+                       r"(?! ?(?:s|sec|secs|seconds?|deg|ml|times|percent)\b)(?! ?%)(?!\.\d)")
+_LISTED = re.compile(r"^(?: ?, ?| and | & | or |, and )(?:step )?(\d+)\b(?! ?(?:s|sec|secs|seconds?|deg|ml|times)\b)")
+_OTHER_REFERENCE = re.compile(rf"{words.ALL_STEPS}|{words.ALWAYS}|\b(?:next|previous|last|first|final|following|"
+                              r"preceding|before|after|rest|other|others|remaining|middle|it|its|them|they|their|that|"
+                              r"this|these|those|ones?|everything|everywhere|every|whole|entire|all|between|same|"
+                              r"approach|too|also|again|then|tilts?|turns?|moves?|poses?|points?|positions?|from|since|on|onwards?|"
+                              r"until|till|up to|beyond|later|end|any|each(?! of)|"
+                              r"movements?|motions?)\b")
+
+
+def _named_steps(t: str) -> tuple[int, ...]:
+    """The steps named by number when they are the only steps the request refers to (else ())."""
+    found: list[int] = []
+    rest = t
+    for m in _NUMBERED.finditer(t):
+        a, b = int(m.group(1)), int(m.group(2)) if m.group(2) else None
+        found += list(range(a, b + 1)) if b is not None and a <= b <= a + 20 else [a]
+        tail = t[m.end():]
+        while (n := _LISTED.match(tail)) is not None:
+            found.append(int(n.group(1)))
+            tail = tail[n.end():]
+        rest = rest.replace(m.group(0), " ", 1)
+    rest = re.sub(r"(?<![\w.])\d+(?:\.\d+)?\b", " ", rest)
+    if not found or _OTHER_REFERENCE.search(rest) or re.search(r"\bsteps?\b", rest):
+        return ()
+    return tuple(sorted(set(found)))
+
+
+def _vertical_said(parts: list[str]) -> bool:
+    """A word of contact or height is said; in a part about rotation, "deeper" and "lower" are the
+    tilt's ("the first tilt a bit deeper"), not the height's."""
+    for p in parts:
+        text = re.sub(r"\b(?:deeper|lower|further|farther)\b", " ", p) if _ANGLE_DIM.search(p) else p
+        if re.search(words.VERTICAL_ANY_RE, text):
+            return True
+    return False
 
 
 # ---------------------------------------------------------------------------------------------
@@ -479,6 +532,29 @@ def _angles(a: Asked, b: PlanFacts, c: PlanFacts) -> list[Contradiction]:
     return out
 
 
+def _steps(a: Asked, b: PlanFacts, c: PlanFacts) -> list[Contradiction]:
+    """Steps the request does not name that the candidate changes; vertical relations a request about
+    rotation changes."""
+    out: list[Contradiction] = []
+    if [len(x) for x in b.labels] != [len(x) for x in c.labels]:
+        return out
+    if a.steps and len(b.labels) == 1:
+        changed = [k for k, (x, y, dx, dy) in enumerate(zip(b.flat, c.flat, b.durations[0], c.durations[0],
+                                                             strict=True), start=1) if x != y or dx != dy]
+        others = [k for k in changed if k not in a.steps]
+        if others:
+            out.append(Contradiction(EffectKind.STEPS, "a change of step " + ", ".join(map(str, a.steps)),
+                                     "it also changes step " + ", ".join(map(str, others))))
+    if a.rotation_only:
+        moved = [k for k, (x, y) in enumerate(zip(b.flat, c.flat, strict=True), start=1)
+                 if isinstance(x, SemanticLabel) and isinstance(y, SemanticLabel) and x.vertical != y.vertical]
+        if moved:
+            out.append(Contradiction(EffectKind.VERTICAL, "a change of rotation only",
+                                     "it also changes whether step " + ", ".join(map(str, moved)) +
+                                     " is above, touching or below"))
+    return out
+
+
 def _stiffness(a: Asked, b: PlanFacts, c: PlanFacts) -> list[Contradiction]:
     out: list[Contradiction] = []
     if len(b.stiffness) == len(c.stiffness) and a.stiffness is not None:
@@ -529,8 +605,8 @@ def contradictions(request: str, before: BehaviorTree, after: BehaviorTree,
     to ``before`` (with the twin's predictions of both when the plan pours)."""
     a = asked(request)
     b, c = PlanFacts.of(before), PlanFacts.of(after)
-    found = [*_amount(a, poured_before, poured_after), *_time(a, b, c), *_angles(a, b, c), *_stiffness(a, b, c),
-             *_structure(a, b, c)]
+    found = [*_amount(a, poured_before, poured_after), *_time(a, b, c), *_angles(a, b, c), *_steps(a, b, c),
+             *_stiffness(a, b, c), *_structure(a, b, c)]
     return tuple(dict.fromkeys(found))
 
 
