@@ -185,6 +185,8 @@ _BARE_SPEED = re.compile(r"\b(?:(?:is|are|was|were|seems?|looks?|feels?)(?: (?:a
 _REMOVE = re.compile(rf"{words.ACTIONS['delete']}|\b(?:take|leave|cut|pull) (?:\w+ ){{0,4}}?(?:out|away|off)\b")
 _ADD_CLASSES = ("insert", "repeat", "swap", "reverse", "move", "clean", "start", "tilt_back", "touch_task")
 _ADD = re.compile("|".join(f"(?:{words.ACTIONS[k]})" for k in _ADD_CLASSES))
+_MOTION = re.compile(r"go|goes|going|move|moves|moving|travel|head|come|comes|proceed|continue|continues")
+"""Verbs of the motion itself: with a speed word ("just go slower") they add no step."""
 _KEEP_VERB = re.compile(r"(?:add|adding|insert|inserting|append|appending|include|including|remove|removing|delete|"
                         r"deleting|drop|dropping|skip|skipping|omit|get rid of|take out|take away|leave out|erase)\b")
 """Verbs that change the number of steps: negated ("don't add anything", "do not remove any step"),
@@ -310,7 +312,8 @@ def asked(request: str) -> Asked:
 
     struct_classes = [("remove", _REMOVE), ("add", _ADD), ("count", _STEP_COUNT), ("pour", _POUR)]
     struct = [(p, h) for p in parts for h in _hits(p, struct_classes)]
-    positive = [(p, h) for p, h in struct if not h.negated and h.kind != "pour"]
+    positive = [(p, h) for p, h in struct if not h.negated and h.kind != "pour"
+                and not (_MOTION.fullmatch(p[h.start:h.end]) and re.search(f"{words.SLOWER}|{words.FASTER}", p))]
     pours = any(h.kind == "pour" for _, h in struct)
     # "take that one out again": "again" repeats the removal it follows, it adds nothing
     adding = [h for p, h in positive if h.kind in ("add", "count") and p[h.start:h.end] != "again"]
@@ -329,7 +332,7 @@ def asked(request: str) -> Asked:
             if _negated(p[:m.start()]):
                 continue
             n, more, unit = int(m.group(1)), m.group(2), m.group(3)
-            if unit == "times" and not _REPEATING.search(p):
+            if unit == "times" and not _REPEATING.search(t):
                 continue
             if n < 1 or n > 100:
                 continue
@@ -378,12 +381,17 @@ def _named_steps(t: str) -> tuple[int, ...]:
     return tuple(sorted(set(found)))
 
 
+_HEIGHT = re.compile(r"\b(?:lower|lowering|raise|raising|lift|lifting|higher|hover|hovering|down|up|closer|"
+                     r"contact|height)\b")
+"""Words of height besides the vertical relations' own ("lower the jug")."""
+
+
 def _vertical_said(parts: list[str]) -> bool:
     """A word of contact or height is said; in a part about rotation, "deeper" and "lower" are the
     tilt's ("the first tilt a bit deeper"), not the height's."""
     for p in parts:
         text = re.sub(r"\b(?:deeper|lower|further|farther)\b", " ", p) if _ANGLE_DIM.search(p) else p
-        if re.search(words.VERTICAL_ANY_RE, text):
+        if re.search(words.VERTICAL_ANY_RE, text) or _HEIGHT.search(text):
             return True
     return False
 
