@@ -364,3 +364,29 @@ def test_replan_refine_exits_3_on_a_contradiction(tmp_path, capsys) -> None:  # 
     code = main(["refine", str(plan), "-r", "2 s for each of steps 3 and 4", "-o", str(out)])
     assert code == 3 and not out.exists()
     assert "also changes step" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize(("edit", "text", "applied"), [
+    (copy_step(2, at=3), "append a copy of step 2", False),   # inserted in the middle, not at the end
+    (copy_step(5), "append a copy of step 5", True),          # at the end (the same label twice in a row)
+    (copy_step(1, at=2), "add a final pose like step 1 at the very end", False),
+    (copy_step(1), "add a final pose like step 1 at the very end", True),
+    (copy_step(4, at=2), "add a step before step 2 and one at the end", True),  # two places: no check
+])
+def test_a_new_step_said_to_go_at_the_end(edit: Edit, text: str, applied: bool) -> None:
+    _, _, out = run(CLEAN, edit, text)
+    assert (out.kind is OutcomeKind.APPLIED) is applied, out.error
+
+
+@pytest.mark.parametrize("text", ["wipe it over and over until I say stop", "repeat the pour forever",
+                                  "keep doing it again and again"])
+def test_a_repetition_without_end_is_asked(text: str) -> None:
+    _, _, out = run(CLEAN, repeat(3), text)
+    assert out.kind is OutcomeKind.QUESTION
+    assert out.question is not None and "without end" in out.question.text
+
+
+def test_it_takes_forever_is_a_speed_not_an_endless_repetition() -> None:
+    assert not asked("it takes forever, faster please").endless
+    _, _, out = run(CLEAN, durations(lambda k, d: d / 2), "it takes forever, faster please")
+    assert out.kind is OutcomeKind.APPLIED

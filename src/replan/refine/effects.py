@@ -31,6 +31,7 @@ import re
 from collections import Counter
 from collections.abc import Sequence
 from dataclasses import dataclass
+from difflib import SequenceMatcher
 from enum import StrEnum
 
 from replan.bt import STIFFNESS_LEVELS, STIFFNESS_WORDS, BehaviorTree, Repeat, SemanticLabel
@@ -115,6 +116,11 @@ class Asked:
     rotation_only: bool = False
     """The request is about rotation (an angle, a tilt) and says nothing of contact, height, cleaning
     or pouring: a candidate changes no step's vertical relation ("above", "touching", "below")."""
+    at_end: bool = False
+    """New steps are to go at the end ("append ...", "add a last step ..."), and no other place is said."""
+    endless: bool = False
+    """A repetition without end is asked ("over and over", "until I tell you to stop"): no plan can
+    do it (a plan must end)."""
     cycles: tuple[int, ...] = ()
     """The runs in total a said count of repetitions allows ("3 times": 3 or 4; "2 more times": 3)."""
     copies_of: tuple[int, ...] = ()
@@ -197,6 +203,11 @@ _CYCLES = re.compile(r"(?<![\w.])(\d+) (more |extra |additional )?(times|cycles?
                      r"|runs)\b(?! (?:as|faster|slower|quicker|longer|shorter|more|less|the|bigger|smaller|higher|lower"
                      r"|deeper)\b)"
                      r"(?! ?(?:faster|slower|quicker|longer|shorter))")
+_ENDLESS = re.compile(r"\b(?:over and over(?: again)?|again and again|forever|for ever|indefinitely|endlessly|"
+                      r"non ?stop|without (?:end|stopping|a break)|(?:until|till|til) (?:i|we) (?:tell|say|stop)\w*|"
+                      r"(?:until|till|til) (?:told|stopped)|in an endless loop)\b")
+"""A repetition with no end ("over and over", "until I tell you to stop"); "it takes forever" is a
+speed word (FASTER), not one of these."""
 _REPEATING = re.compile(r"\b(?:repeat\w*|redo|again|loop\w*|cycles?|rounds?|passes|repetitions|runs?|do (?:it|that|this"
                         r"|the \w+|everything|all)|perform|go through|more times?)\b")
 _COPY = re.compile(r"\b(?:duplicate\w*|cop(?:y|ies)|clone\w*|replica\w*)\b")
@@ -337,6 +348,12 @@ def asked(request: str) -> Asked:
             if n < 1 or n > 100:
                 continue
             cycles |= {n + 1} if more else {n, n + 1}
+    placed = [p for p in parts if re.search(words.AT_END, p) or re.search(r"\bappend\w*\b", p)]
+    at_end = bool(placed) and bool(adding) and not any(_negated(p) for p in placed) and not re.search(
+        rf"{words.AT_BEGIN}|\b(?:before|after|between|in front of|behind|ahead of|instead|replace|position|place of|"
+        r"first|start|beginning|middle)\b", t)
+    endless = any(not h.negated for h in _hits(t, [("endless", _ENDLESS), *speed_classes])  # "over and over": whole
+                  if h.kind == "endless")
     named = _named_steps(t)
     rotation_only = bool((angles or tilt is not None or re.search(words.ROTATION_WORD, t))
                          and not _vertical_said(parts) and not pours and not re.search(words.ACTIONS["clean"], t)
@@ -348,7 +365,7 @@ def asked(request: str) -> Asked:
     return Asked(amount=amount, slight=slight and amount is not None, percent=percent, fill=fill, time=time,
                  total_by_s=total_by, angles=tuple(dict.fromkeys(angles)), tilt=tilt, stiffness=stiffness,
                  stiffness_level=stiffness_level, keeps_steps=keeps, removes_only=removes_only,
-                 steps=named, rotation_only=rotation_only, cycles=tuple(sorted(cycles)),
+                 steps=named, rotation_only=rotation_only, at_end=at_end, endless=endless, cycles=tuple(sorted(cycles)),
                  copies_of=tuple(dict.fromkeys(copies)))
 
 
@@ -595,6 +612,18 @@ def _structure(a: Asked, b: PlanFacts, c: PlanFacts) -> list[Contradiction]:
                                  f"{a.cycles[0]} (or {a.cycles[-1]}) runs",
                                  "nothing in the plan runs that often" + (f" (runs: {', '.join(map(str, runs))})"
                                                                           if runs else "")))
+    if a.endless and (nc != nb or c.repeats != b.repeats):
+        out.append(Contradiction(EffectKind.COUNT, "a repetition without end",
+                                 "a plan must end: this one repeats a fixed number of times; say how many"))
+    if a.at_end and nc > nb and len(b.labels) == len(c.labels):
+        for old, new in zip(b.labels, c.labels, strict=True):
+            ops = SequenceMatcher(None, list(old), list(new), autojunk=False).get_opcodes()
+            pure = all(tag in ("equal", "insert") for tag, *_ in ops)  # nothing else changed
+            inner = [j1 + 1 for tag, i1, _, j1, _ in ops if tag == "insert" and i1 < len(old)]
+            if pure and new[:len(old)] != old and inner:
+                out.append(Contradiction(EffectKind.STRUCTURE, "a new step at the end",
+                                         f"it inserts one at step {inner[0]} instead"))
+                break
     if a.copies_of and nc > nb:
         old = b.flat
         said = {old[k - 1] for k in a.copies_of if 1 <= k <= len(old)}
