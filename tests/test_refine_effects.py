@@ -390,3 +390,19 @@ def test_it_takes_forever_is_a_speed_not_an_endless_repetition() -> None:
     assert not asked("it takes forever, faster please").endless
     _, _, out = run(CLEAN, durations(lambda k, d: d / 2), "it takes forever, faster please")
     assert out.kind is OutcomeKind.APPLIED
+
+
+@pytest.mark.parametrize(("text", "fill"), [
+    ("fill it up to about a third", 1 / 3),      # "fill it up" to a level is that level, not full
+    ("fill the jug's target to roughly 40 percent", 0.4),
+    ("fill it to about half", 0.5),
+    ("fill it up", 1.0),
+])
+def test_a_fill_level_said_as_the_goal_of_filling(text: str, fill: float) -> None:
+    assert asked(text).fill == pytest.approx(fill)
+
+
+def test_an_angle_said_outside_the_label_range_is_found_on_the_circle() -> None:
+    # a table edit of 200 deg is stored as -160 deg: the same angle
+    assert not contradictions("step 2 at 200 deg", POUR.sem, label(2, angle_deg=-160)(POUR.sem))
+    assert contradictions("step 2 at 200 deg", POUR.sem, label(2, angle_deg=-150)(POUR.sem))

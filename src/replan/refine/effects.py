@@ -169,12 +169,18 @@ _FRACTION_WORDS = {"half": 0.5, "third": 1 / 3, "quarter": 0.25, "fourth": 0.25,
 _FILL = re.compile(r"\b(?:(?:a|an|1|one) )?(3 quarters|2 thirds|half|third|quarter|fourth|fifth|tenth"
                    r"|(\d+) ?(?:%|percent)) (?:full|of the (?:glass|cup|way)|of (?:its|the) capacity"
                    r"|of a (?:glass|cup)(?:ful)?)\b")
+_FILL_TO = re.compile(r"\bfill\w*(?: \w+){0,3}? (?:up )?to (?:about |around |roughly |approximately )?"
+                      r"(?:a |an |1 |one )?(3 quarters|2 thirds|half|third|quarter|fourth|fifth|tenth"
+                      r"|(\d+) ?(?:%|percent))"
+                      r"(?! (?:s|sec|secs|seconds?|deg|ml)\b)")
+"""A fill level said as the goal of filling ("fill it up to about a third", "fill it to 80 percent")."""
 _DESCRIBED = re.compile(r"\b(?:is|are|was|were|looks?|seems?|gets?|got|ends? up|stays?|remains?|only|just|barely|"
                         r"hardly|even)\s*$")
 """Before "half full": the glass as it is ("it is only half full"), not a wish."""
 _WISH = re.compile(r"\b(?:until|till|so that|so there is|leave|leaving|make|want|would like)\b")
 """Before "no more room": a wish ("until there is no more room"), not a description ("there is no room left")."""
-_FULL = re.compile(r"\b(?:fill (?:it |the \w+ |this \w+ )?(?:up|to the (?:top|brim))|to the (?:brim|top)"
+_FULL = re.compile(r"\b(?:fill (?:it |the \w+ |this \w+ )?(?:up(?! to (?!the (?:top|brim)))|to the (?:top|brim))"
+                   r"|to the (?:brim|top)"
                    r"|(?:no|not any) (?:more )?(?:room|space)(?: left)?|all the way (?:up|full)"
                    r"|(?:completely|totally|entirely) full|as full as (?:it|possible|you can))\b")
 _VALUE_DEG = re.compile(r"(?<![\w.])(-?\d+(?:\.\d+)?) deg\b")
@@ -191,6 +197,8 @@ _BARE_SPEED = re.compile(r"\b(?:(?:is|are|was|were|seems?|looks?|feels?)(?: (?:a
 _REMOVE = re.compile(rf"{words.ACTIONS['delete']}|\b(?:take|leave|cut|pull) (?:\w+ ){{0,4}}?(?:out|away|off)\b")
 _ADD_CLASSES = ("insert", "repeat", "swap", "reverse", "move", "clean", "start", "tilt_back", "touch_task")
 _ADD = re.compile("|".join(f"(?:{words.ACTIONS[k]})" for k in _ADD_CLASSES))
+_CLEAN = re.compile(words.ACTIONS["clean"])
+_WHOLE = re.compile(words.WHOLE.replace("{ref}", r"\w+"))
 _MOTION = re.compile(r"go|goes|going|move|moves|moving|travel|head|come|comes|proceed|continue|continues")
 """Verbs of the motion itself: with a speed word ("just go slower") they add no step."""
 _KEEP_VERB = re.compile(r"(?:add|adding|insert|inserting|append|appending|include|including|remove|removing|delete|"
@@ -298,6 +306,9 @@ def asked(request: str) -> Asked:
             if _DESCRIBED.search(p[:m.start()]) or _negated(p[:m.start()]):
                 continue
             fills.add(float(m.group(2)) / 100 if m.group(2) else _FRACTION_WORDS[m.group(1)])
+        for m in _FILL_TO.finditer(p):
+            if not _negated(p[:m.start()]):
+                fills.add(float(m.group(2)) / 100 if m.group(2) else _FRACTION_WORDS[m.group(1)])
         for m in _FULL.finditer(p):
             head = p[:m.start()]
             if not _negated(head) and not (_DESCRIBED.search(head) and not _WISH.search(head)):
@@ -332,10 +343,9 @@ def asked(request: str) -> Asked:
     removes_only = bool(removing) and not adding and not pours
     refused = [p[h.start:h.end] for p, h in struct if h.negated and h.kind != "pour"
                and not _POUR.fullmatch(p[h.start:h.end])]  # "don't spill a drop": no step
-    other = _STEP_DIM.search(t) or _ANGLE_DIM.search(t) or pours or re.search(words.ACTIONS["clean"], t) \
-        or re.search(words.WHOLE.replace("{ref}", r"\w+"), t) or _VALUE_DEG.search(t)
+    elsewhere = pours or any(rx.search(t) for rx in (_STEP_DIM, _ANGLE_DIM, _VALUE_DEG, _CLEAN, _WHOLE))
     keeps = not positive and (any(_KEEP_VERB.match(w) for w in refused)
-                              or (not refused and not other and (time is not None or stiffness is not None)))
+                              or (not refused and not elsewhere and (time is not None or stiffness is not None)))
 
     cycles: set[int] = set()
     for p in parts:
@@ -526,6 +536,12 @@ def _time(a: Asked, b: PlanFacts, c: PlanFacts) -> list[Contradiction]:
     return out
 
 
+def _same_angle(x: float, v: float) -> bool:
+    """Whether angle ``x`` of a plan is the said ``v``, either sign (a tilt said "95" is stored as
+    -95), on the circle (200 deg is stored as -160)."""
+    return any(abs((x - w + 180.0) % 360.0 - 180.0) <= ANGLE_TOLERANCE_DEG for w in (v, -v))
+
+
 def _angles(a: Asked, b: PlanFacts, c: PlanFacts) -> list[Contradiction]:
     out: list[Contradiction] = []
     now = [x for x in map(_angle, c.flat) if x is not None]
@@ -537,8 +553,7 @@ def _angles(a: Asked, b: PlanFacts, c: PlanFacts) -> list[Contradiction]:
             if ax is not None and ay is not None and ax != ay:
                 deltas.append(ay - ax)
     for v in a.angles:
-        if now and not any(abs(abs(x) - abs(v)) <= ANGLE_TOLERANCE_DEG for x in now) \
-                and not any(abs(abs(d) - abs(v)) <= ANGLE_TOLERANCE_DEG for d in deltas):
+        if now and not any(_same_angle(x, v) for x in (*now, *deltas)):
             out.append(Contradiction(EffectKind.ANGLE, f"an angle of {v:g}°",
                                      f"no step has it after this change (angles: "
                                      f"{', '.join(f'{x}°' for x in dict.fromkeys(now))})"))
@@ -627,8 +642,8 @@ def _structure(a: Asked, b: PlanFacts, c: PlanFacts) -> list[Contradiction]:
     if a.copies_of and nc > nb:
         old = b.flat
         said = {old[k - 1] for k in a.copies_of if 1 <= k <= len(old)}
-        new = Counter(c.flat) - Counter(old)
-        if said and any(x not in said for x in new):
+        added = Counter(c.flat) - Counter(old)
+        if said and any(x not in said for x in added):
             out.append(Contradiction(EffectKind.COPY, f"a copy of step {', '.join(map(str, a.copies_of))}",
                                      "the added step is not the same as " + (
                                          "it" if len(a.copies_of) == 1 else "them")))
