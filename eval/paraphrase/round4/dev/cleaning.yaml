@@ -321,7 +321,7 @@ cases:
 - id: clean-r4-two-intents-09
   category: two_intents
   start: cleaning-user-study
-  text: I'd like steps 1 and 2 swapped, and step 3 touching
+  text: step 1 and step 2 change the place, and step 3 must touching the tray
   expect:
     checks:
     - count: {eq: 5}
@@ -330,7 +330,7 @@ cases:
     - tp: {at: 3, ip: top-right corner, vertical: touching, angle: -45}
     - tp: {at: 4, same_as_start: true}
     - tp: {at: 5, same_as_start: true}
-  note: steps 1 and 2 (both top-left corner, turning 0 / 45) trade places; step 3 touches, its turn kept
+  note: non-native phrasing; steps 1 and 2 (both top-left corner, turning 0 / 45) trade places; step 3 touches, its turn kept
 - id: clean-r4-politeness-04
   category: politeness
   start: cleaning-vision
@@ -540,7 +540,7 @@ cases:
 - id: clean-r4-path-edits-08
   category: path_edits
   start: cleaning-user-study
-  text: go back to the top left corner at the very end
+  text: and then at the very end go back to the top left corner where you started!
   expect:
     checks:
     - count: {eq: 6}
@@ -548,7 +548,7 @@ cases:
         eq: [top-left corner, top-left corner, top-right corner, left-edge mid point, right-edge mid point,
              top-left corner]
     - tp: {at: 5, same_as_start: true}
-  note: a new last step at the top-left corner after step 5
+  note: a child's wording; the motion started at the top-left corner; a new last step there after step 5
 - id: clean-r4-vague-01
   category: vague
   start: cleaning-user-study

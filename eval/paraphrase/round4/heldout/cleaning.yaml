@@ -157,7 +157,7 @@ cases:
 - id: clean-r4-number-words-07
   category: number_words
   start: cleaning-vision
-  text: swap the first and the third steps
+  text: first and third step, exchange them
   expect:
     checks:
     - count: {eq: 5}
@@ -337,12 +337,12 @@ cases:
 - id: clean-r4-politeness-01
   category: politeness
   start: cleaning-user-study
-  text: Would you mind making step 2 a little slower, please?
+  text: Please, is possible that step 2 goes a little more slow?
   expect:
     checks:
     - duration: {at: 2, than_start: greater}
     - unchanged_except: [2]
-  note: step 2 (1.5 s) takes more time
+  note: non-native phrasing; step 2 (1.5 s) takes more time
 - id: clean-r4-politeness-02
   category: politeness
   start: cleaning-vision
