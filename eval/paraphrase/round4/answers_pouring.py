@@ -1,0 +1,256 @@
+"""Reference answers for round 4 of the pouring paraphrase suite, written by hand by the suite's
+author: HELD-OUT CONTENT, like ``heldout/pouring.yaml``; do not read it while building or tuning a
+reader.
+
+For every case whose expectation accepts an applied edit, the plan a careful person would write
+(built here node by node from the start plan's labels, not by any backend) must pass the case's
+checks, and the plan the request is applied to (the start after its ``before`` requests, also
+applied by hand here) must fail them. The twin checks (poured / spilled ml, collisions) are judged
+in the digital twin, so this script needs ``replan.sim`` (MuJoCo). A check that a right answer
+fails, or that no change at all passes, is a defect of the suite.
+
+    PYTHONPATH=src python eval/paraphrase/round4/answers_pouring.py
+"""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from replan.bt import BehaviorTree, SemanticLabel
+from replan.bt.model import ExecTrajectory, Grasp, Holding, Node, ObjectPresent, Repeat, Sequence
+from replan.bt.payload import Waypoint
+from replan.catalog import Catalog
+from replan.eval.expect import Context, ExpectationChecker
+from replan.eval.paraphrase import parse_paraphrase
+from replan.eval.paraphrase_runner import TwinCache
+from replan.eval.physics import TwinPhysics
+from replan.examples import example
+
+HERE = Path(__file__).resolve().parent
+SOURCE = HERE / "all-pouring.yaml"
+PREFIX = "pour-r4-"
+L, R, C = "left rim", "right rim", "center"
+
+TP = dict[str, Any]
+"""One target pose: ip, v (vertical), a (tilting angle, deg), d (duration, s)."""
+
+
+def T(ip: str, v: str = "above", a: int = 0, d: float = 2.0) -> TP:
+    return {"ip": ip, "v": v, "a": a, "d": d}
+
+
+def s(tp: list[TP], k: int, **kw: Any) -> list[TP]:
+    """Set components of the 1-based TP ``k``."""
+    out = [dict(t) for t in tp]
+    out[k - 1].update(kw)
+    return out
+
+
+def rm(tp: list[TP], *ks: int) -> list[TP]:
+    return [t for i, t in enumerate(tp, 1) if i not in ks]
+
+
+def ins(tp: list[TP], pos: int, t: TP) -> list[TP]:
+    out = list(tp)
+    out.insert(pos - 1, t)
+    return out
+
+
+def durations(tp: list[TP], f: Callable[[float], float]) -> list[TP]:
+    return [dict(t, d=f(t["d"])) for t in tp]
+
+
+def build(tp: list[TP], stiff: str = "medium", rep: tuple[int, int, int] | None = None,
+          guard: str | None = None) -> BehaviorTree:
+    """The plan: grasp the jug, [a condition: ``present`` (the glass) or ``holding`` (the jug)], the
+    TPs (``rep`` = (from, to, n): that block under Repeat n)."""
+    def traj(part: list[TP]) -> ExecTrajectory:
+        return ExecTrajectory("jug", "glass", stiff, tuple(  # type: ignore[arg-type]
+            Waypoint(SemanticLabel(t["ip"], t["v"], "tilting", t["a"]), t["d"]) for t in part))
+    kids: list[Node] = [Grasp("jug", "close")]
+    if guard == "present":
+        kids.append(ObjectPresent("glass"))
+    elif guard == "holding":
+        kids.append(Holding("jug"))
+    if rep:
+        a, b, n = rep
+        if tp[:a - 1]:
+            kids.append(traj(tp[:a - 1]))
+        kids.append(Repeat(children=(traj(tp[a - 1:b]),), num_cycles=n))
+        if tp[b:]:
+            kids.append(traj(tp[b:]))
+    else:
+        kids.append(traj(tp))
+    return BehaviorTree(Sequence(children=tuple(kids)))
+
+
+BEFORE: dict[str, Callable[[list[TP]], list[TP]]] = {
+    "negation-10": lambda t: s(t, 2, a=-60),
+    "relative-04": lambda t: s(t, 3, a=-80),
+    "relative-08": lambda t: [*t, T(C, a=0, d=1.0)],
+    "relative-10": lambda t: s(t, 3, d=3.0),
+    "repetition-08": lambda t: s(t, 3, a=-80),
+}
+"""The ``before`` requests, applied by hand: the plan each case starts from."""
+
+Answer = list[TP] | tuple[list[TP], dict[str, Any]]
+ANSWERS: dict[str, Callable[[list[TP]], Answer]] = {
+    "typos-01": lambda t: s(t, 3, a=-80),
+    "typos-02": lambda t: s(t, 4, d=3.0),
+    "typos-03": lambda t: s(t, 3, a=-80),
+    "typos-04": lambda t: s(t, 2, v="above"),
+    "typos-05": lambda t: (t, {"stiff": "low"}),
+    "typos-06": lambda t: s(t, 1, d=1.5),
+    "typos-07": lambda t: rm(t, 2),
+    "typos-08": lambda t: durations(t, lambda d: d * 1.2),
+    "typos-09": lambda t: s(t, 2, a=-60),
+    "typos-10": lambda t: s(t, 3, a=-95),
+    "speech-01": lambda t: s(t, 3, a=-80),
+    "speech-02": lambda t: s(t, 4, d=3.5),
+    "speech-03": lambda t: s(t, 3, a=-95),
+    "speech-04": lambda t: s(t, 2, v="above"),
+    "speech-05": lambda t: (t, {"stiff": "low"}),
+    "speech-06": lambda t: s(t, 1, d=1.0),
+    "speech-07": lambda t: rm(t, 2),
+    "speech-08": lambda t: ins(t, 4, T(R, a=-90, d=1.0)),
+    "speech-09": lambda t: durations(t, lambda d: d * 0.8),
+    "speech-10": lambda t: s(s(t, 2, ip=C), 3, ip=C),
+    "number-words-01": lambda t: s(t, 3, a=-80),
+    "number-words-02": lambda t: s(t, 1, d=3.0),
+    "number-words-03": lambda t: s(t, 3, d=1.5),
+    "number-words-04": lambda t: s(t, 3, d=4.0),
+    "number-words-05": lambda t: s(t, 2, a=-60),
+    "number-words-06": lambda t: s(t, 4, d=4.0),
+    "number-words-07": lambda t: [*t, T(R, a=0, d=1.0)],
+    "number-words-08": lambda t: s(t, 3, d=4.0),
+    "number-words-09": lambda t: s(s(t, 1, d=1.5), 4, d=1.5),
+    "number-words-10": lambda t: s(t, 2, v="above", d=1.5),
+    "negation-01": lambda t: s(t, 3, a=-75),
+    "negation-02": lambda t: rm(t, 2),
+    "negation-03": lambda t: s(t, 4, d=1.5),
+    "negation-04": lambda t: (t, {"stiff": "low"}),
+    "negation-05": lambda t: s(t, 3, a=-95),
+    "negation-06": lambda t: s(t, 3, d=3.0),
+    "negation-07": lambda t: s(s(t, 2, d=2.5), 3, d=2.5),
+    "negation-08": lambda t: s(t, 2, v="above"),
+    "negation-09": lambda t: (t, {"stiff": "high"}),
+    "negation-10": lambda t: s(s(t, 2, a=-45), 3, a=-60),
+    "relative-01": lambda t: s(t, 4, d=3.0),
+    "relative-02": lambda t: s(t, 3, a=-85),
+    "relative-03": lambda t: s(t, 2, d=3.0),
+    "relative-04": lambda t: s(t, 2, a=-80),
+    "relative-05": lambda t: s(t, 2, a=-90),
+    "relative-06": lambda t: s(t, 4, ip=C),
+    "relative-07": lambda t: s(t, 2, v="above"),
+    "relative-08": lambda t: s(t, 5, d=2.0),
+    "relative-09": lambda t: s(t, 2, a=-60),
+    "relative-10": lambda t: s(t, 4, d=3.5),
+    "two-intents-01": lambda t: s(s(t, 3, d=3.0), 4, d=3.5),
+    "two-intents-02": lambda t: s(s(t, 2, a=-50), 3, a=-85),
+    "two-intents-03": lambda t: (s(t, 1, d=2.0), {"stiff": "low"}),
+    "two-intents-04": lambda t: [*s(t, 2, v="above"), T(L, a=0, d=2.5)],
+    "two-intents-05": lambda t: s(s(t, 1, d=1.5), 4, d=3.5),
+    "two-intents-06": lambda t: s(t, 3, a=-75),
+    "two-intents-07": lambda t: durations(s(s(t, 2, ip=C), 3, ip=C), lambda d: d * 0.8),
+    "two-intents-08": lambda t: s(rm(t, 2), 2, d=3.0),
+    "two-intents-09": lambda t: s(s(t, 2, a=-30), 3, a=-95),
+    "two-intents-10": lambda t: (s(s(t, 1, d=2.0), 4, d=2.0), {"stiff": "high"}),
+    "politeness-01": lambda t: s(t, 3, a=-80),
+    "politeness-02": lambda t: s(t, 4, d=3.5),
+    "politeness-03": lambda t: s(t, 1, d=1.5),
+    "politeness-04": lambda t: s(t, 2, v="above"),
+    "politeness-05": lambda t: s(t, 3, a=-95),
+    "politeness-06": lambda t: s(t, 3, a=-85),
+    "politeness-07": lambda t: (t, {"stiff": "high"}),
+    "politeness-08": lambda t: s(t, 2, d=3.0),
+    "politeness-09": lambda t: s(t, 3, d=3.0),
+    "politeness-10": lambda t: s(t, 3, ip=C),
+    "complaints-01": lambda t: s(t, 3, a=-95),
+    "complaints-02": lambda t: rm(t, 2),
+    "complaints-03": lambda t: s(t, 4, d=1.5),
+    "complaints-04": lambda t: (t, {"stiff": "high"}),
+    "complaints-05": lambda t: s(t, 3, a=-80),
+    "complaints-06": lambda t: rm(t, 2),
+    "complaints-07": lambda t: s(t, 1, d=3.5),
+    "complaints-08": lambda t: s(t, 3, d=3.0),
+    "complaints-09": lambda t: durations(t, lambda d: d * 0.7),
+    "complaints-10": lambda t: s(t, 3, d=4.0),
+    "quantities-01": lambda t: s(t, 2, a=-60),
+    "quantities-02": lambda t: s(t, 3, d=1.0),
+    "quantities-03": lambda t: s(t, 3, a=-100),
+    "quantities-04": lambda t: s(t, 1, d=4.5),
+    "quantities-05": lambda t: s(t, 3, d=1.5),
+    "quantities-06": lambda t: s(t, 4, d=1.25),
+    "quantities-07": lambda t: s(t, 3, d=4.0),
+    "quantities-08": lambda t: s(t, 3, d=3.0),
+    "quantities-09": lambda t: s(t, 2, a=-30),
+    "quantities-10": lambda t: s(t, 3, a=-75),
+    "path-edits-01": lambda t: s(t, 3, a=-80, d=2.5),
+    "path-edits-02": lambda t: ins(t, 2, T(L, a=-20, d=1.0)),
+    "path-edits-03": lambda t: rm(t, 4),
+    "path-edits-04": lambda t: s(t, 2, ip=L),
+    "path-edits-05": lambda t: [*t, dict(t[2])],
+    "path-edits-06": lambda t: [*s(t, 2, v="above"), T(L, a=0, d=2.0)],
+    "path-edits-07": lambda t: durations(t, lambda d: 2.0),
+    "path-edits-08": lambda t: (t, {"stiff": "high"}),
+    "path-edits-09": lambda t: s(s(t, 1, ip=C), 4, ip=C),
+    "path-edits-10": lambda t: s(t, 3, a=-95),
+    "repetition-01": lambda t: (t, {"rep": (2, 4, 2)}),
+    "repetition-02": lambda t: (t, {"guard": "present"}),
+    "repetition-03": lambda t: (t, {"guard": "holding"}),
+    "repetition-04": lambda t: [*t, *t[1:]],
+    "repetition-05": lambda t: (t, {"guard": "present"}),
+    "repetition-06": lambda t: (t, {"rep": (1, 4, 2)}),
+    "repetition-07": lambda t: (t, {"rep": (2, 4, 2)}),
+    "repetition-08": lambda t: [*t, *t],
+    "repetition-09": lambda t: (t, {"rep": (2, 4, 2)}),
+    "repetition-10": lambda t: (t, {"guard": "present"}),
+}
+"""The reference answer of each case that accepts an applied edit (id without ``pour-r4-``)."""
+
+
+def problems(source: Path = SOURCE) -> list[str]:
+    """Every case whose reference answer fails its checks or whose start passes them."""
+    suite = parse_paraphrase({"half": "dev", **yaml.safe_load(source.read_text(encoding="utf-8"))}, source)
+    catalog = Catalog.builtin()
+    physics = TwinPhysics()
+    twins: dict[str, Any] = {}
+    out = []
+    for case in suite.cases:
+        key = case.id.removeprefix(PREFIX)
+        if case.expect.must is not None:
+            continue
+        if key not in ANSWERS:
+            out.append(f"{case.id}: no reference answer")
+            continue
+        ex = example(case.start, catalog)
+        twin = twins.setdefault(case.start, TwinCache(physics, ex, catalog, "pouring"))
+        node = ex.sem.trajectories()[0][1]
+        tp0 = [T(w.target.ip, w.target.vertical, w.target.angle_deg, w.duration_s) for w in node.waypoints]
+        start_tp = BEFORE.get(key, lambda t: t)(tp0)
+        start = build(start_tp, node.stiffness)
+        got = ANSWERS[key](start_tp)
+        tp, kw = got if isinstance(got, tuple) else (got, {})
+        plan = build(tp, **{"stiff": node.stiffness, **kw})
+        checker = ExpectationChecker(Context(catalog, ex.exe, ex.sem, start, "pouring", twin))
+        verdict = checker.judge(case.expect, plan)
+        if not verdict.passed or any(c.passed is None for c in verdict.checks):
+            out.append(f"{case.id}: the reference answer fails: {'; '.join(verdict.failed()) or 'not judged'}")
+        if checker.judge(case.expect, start).passed:
+            out.append(f"{case.id}: the unchanged start passes")
+    return out
+
+
+def main() -> None:
+    found = problems()
+    print("\n".join(found) or f"{len(ANSWERS)} reference answers pass their checks; no start plan does")
+    sys.exit(1 if found else 0)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,113 @@
+"""Round 4 of the paraphrase suite, pouring (eval/paraphrase/round4/): the source and its two halves
+load with the suite's loader, hold 10 new cases per category, the halves are the documented split of
+the source, no request repeats one of rounds 1, 2 or 3, and the hand-built reference answers pass
+their checks in the twin while the unchanged start plans fail them."""
+
+from __future__ import annotations
+
+import importlib.util
+import random
+import re
+from collections import Counter
+from pathlib import Path
+
+import pytest
+import yaml
+
+from replan.catalog import Catalog
+from replan.eval import Category, load_paraphrase
+from replan.eval.paraphrase import ParaphraseSuite, load_eval_file, parse_paraphrase
+from replan.examples import example
+
+PARAPHRASE = Path(__file__).resolve().parents[1] / "eval" / "paraphrase"
+ROUND4 = PARAPHRASE / "round4"
+SEED = 20261219  # the seed README.md states
+TASK, PREFIX, REFERENCE = "pouring", "pour", "glass"
+HALF_NAMES = ("dev", "heldout")
+EARLIER = (PARAPHRASE, PARAPHRASE / "round2", PARAPHRASE / "round3")  # rounds 1, 2 and 3
+
+
+def _source() -> ParaphraseSuite:
+    """The source of both halves (it says dev only because the loader requires a half)."""
+    path = ROUND4 / f"all-{TASK}.yaml"
+    return parse_paraphrase({"half": "dev", **yaml.safe_load(path.read_text(encoding="utf-8"))}, path)
+
+
+def _normalised(text: str) -> str:
+    """Lower case, punctuation dropped, whitespace collapsed: 'Pour less!' == 'pour  less'."""
+    return " ".join(re.sub(r"[^a-z0-9]+", " ", text.lower()).split())
+
+
+SOURCE = _source()
+HALVES = {h: load_paraphrase(ROUND4 / h / f"{TASK}.yaml") for h in HALF_NAMES}
+
+
+def test_source_has_ten_cases_per_category_with_round4_ids() -> None:
+    assert (SOURCE.task, SOURCE.seed, SOURCE.round) == (TASK, SEED, 4)
+    counts = Counter(c.category for c in SOURCE.cases)
+    assert {cat: counts[cat] for cat in Category} == {cat: 10 for cat in Category}
+    for c in SOURCE.cases:
+        assert re.fullmatch(rf"{PREFIX}-r4-{c.category.value.replace('_', '-')}-\d\d", c.id), c.id
+    assert len({_normalised(c.text) for c in SOURCE.cases}) == len(SOURCE.cases)
+
+
+def test_no_request_repeats_rounds_1_2_or_3() -> None:
+    earlier = [base / h / f"{TASK}.yaml" for base in EARLIER for h in HALF_NAMES]
+    seen = {_normalised(text) for path in earlier for c in load_paraphrase(path).cases for text in (c.text, *c.before)}
+    assert len(seen) > 300  # all three earlier rounds were read
+    repeats = sorted(c.id for c in SOURCE.cases if _normalised(c.text) in seen)
+    assert not repeats
+
+
+def test_halves_are_the_seeded_split_of_the_source() -> None:
+    rng = random.Random(SEED)
+    want: dict[str, set[str]] = {h: set() for h in HALF_NAMES}
+    for cat in Category:
+        ids = [c.id for c in SOURCE.cases if c.category is cat]
+        rng.shuffle(ids)
+        want["dev"] |= set(ids[:5])
+        want["heldout"] |= set(ids[5:])
+    by_id = {c.id: c for c in SOURCE.cases}
+    for half, suite in HALVES.items():
+        assert (suite.task, suite.half, suite.seed, suite.round) == (TASK, half, SEED, 4)
+        assert suite.name == f"{TASK}-r4-{half}"
+        assert {c.id for c in suite.cases} == want[half]
+        assert all(c == by_id[c.id] for c in suite.cases)
+        assert Counter(c.category for c in suite.cases) == {cat: 5 for cat in Category}
+    assert not {c.id for c in HALVES["dev"].cases} & {c.id for c in HALVES["heldout"].cases}
+
+
+def test_replan_eval_reads_both_halves_as_paraphrase_files() -> None:
+    for half in HALF_NAMES:
+        assert isinstance(load_eval_file(ROUND4 / half / f"{TASK}.yaml"), ParaphraseSuite)
+
+
+def test_expectations_fit_the_category_and_the_plans() -> None:
+    catalog = Catalog.builtin()
+    ips = set(catalog.get(REFERENCE).interaction_points)
+    for c in SOURCE.cases:
+        assert example(c.start, catalog).sem.trajectories()[0][1].reference == REFERENCE, c.id
+        if c.category is Category.VAGUE:
+            assert (c.expect.must, c.expect.may) == ("ask", ()), c.id
+        elif c.category is Category.OUT_OF_SCOPE:
+            assert (c.expect.must, c.expect.may) == ("refuse", ()), c.id
+        else:
+            assert c.expect.must is None, c.id  # every other request can be applied
+        assert c.note, c.id
+        for check in (*c.expect.checks, *(x for alt in c.expect.one_of for x in alt)):
+            spec = check.spec
+            named = ([spec.ip] if check.name in ("tp", "tps") else
+                     [*(spec.eq or ()), *spec.contains, *spec.excludes] if check.name == "ips" else [])
+            assert all(ip in ips for ip in named if ip is not None), (c.id, named)
+    speech = [c.text for c in SOURCE.cases if c.category is Category.SPEECH]
+    assert all(t == t.lower() and not re.search(r"[.,;:!?]", t) for t in speech)
+
+
+def test_hand_built_reference_answers_pass_in_the_twin_and_the_unchanged_starts_fail() -> None:
+    pytest.importorskip("mujoco")
+    spec = importlib.util.spec_from_file_location("answers_pouring_r4", ROUND4 / "answers_pouring.py")
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    assert module.problems() == []
+    assert len(module.ANSWERS) == sum(1 for c in SOURCE.cases if c.expect.must is None)
