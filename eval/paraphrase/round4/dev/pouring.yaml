@@ -189,12 +189,12 @@ cases:
 - id: pour-r4-negation-03
   category: negation
   start: pouring-correct
-  text: nothing else changes, just make step 4 quicker
+  text: only the step 4 must be more quick, other things no change
   expect:
     checks:
     - duration: {at: 4, than_start: less}
     - unchanged_except: [4]
-  note: TP4 (2.5 s) takes less time; every other TP stays
+  note: a non-native speaker; TP4 (2.5 s) takes less time; every other TP stays
 - id: pour-r4-negation-05
   category: negation
   start: pouring-correct
@@ -300,7 +300,7 @@ cases:
 - id: pour-r4-two-intents-06
   category: two_intents
   start: pouring-correct
-  text: keep step 2 as it is, but take step 3 down to -75
+  text: leave step 2 alone, but step 3 should tip only to -75
   expect:
     checks:
     - tp: {at: 3, ip: right rim, vertical: above, axis: tilting, angle: -75}
@@ -348,12 +348,12 @@ cases:
 - id: pour-r4-politeness-08
   category: politeness
   start: pouring-correct
-  text: please, if possible, add one second to step two
+  text: please, is possible to give one second more for the step two?
   expect:
     checks:
     - duration: {at: 2, seconds: 3.0}
     - unchanged_except: [2]
-  note: TP2 takes 2 s; one more is 3 s
+  note: a non-native speaker; TP2 takes 2 s, one second more is 3 s
 - id: pour-r4-politeness-10
   category: politeness
   start: pouring-correct

@@ -398,12 +398,13 @@ cases:
 - id: pour-r4-complaints-07
   category: complaints
   start: pouring-correct
-  text: the approach feels rushed
+  text: it goes to the glass in too much hurry at the start
   expect:
     checks:
     - duration: {at: 1, than_start: greater}
     - unchanged_except: [1]
-  note: the approach is TP1 (2.5 s); rushed = too fast, so it takes longer
+  note: a non-native speaker; going to the glass at the start is the approach, TP1 (2.5 s); too much hurry
+    = too fast, so it takes longer
 - id: pour-r4-complaints-08
   category: complaints
   start: pouring-correct
