@@ -119,3 +119,22 @@ def test_load_eval_file_tells_the_formats_apart(tmp_path: Path) -> None:
                    "    start: the-kitchen\n    text: hi\n    expect: {must: ask}\n", "utf-8")
     with pytest.raises(EvalError, match="unknown start plan 'the-kitchen'"):
         load_eval_file(bad)
+
+
+def test_no_before_list_of_any_round_is_split_at_a_comma() -> None:
+    """A `before:` flow list that YAML splits at a comma ("before: [add a step at the end, upright]")
+    makes two requests of one, so the case starts from a plan its writer never meant. Several
+    requests in one flow list must each be quoted; an unquoted list holds one request."""
+    import re
+
+    import yaml
+
+    halves = sorted(p for p in ROOT.rglob("*.yaml") if p.parent.name in ("dev", "heldout"))
+    assert len(halves) >= 16  # four rounds, two tasks, two halves
+    bad = []
+    for path in halves:
+        for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
+            m = re.match(r"\s*before: (\[.*\])\s*$", line)
+            if m and len(yaml.safe_load(m.group(1))) > 1 and not re.search(r"['\"]", m.group(1)):
+                bad.append(f"{path.relative_to(ROOT)}:{n}: {line.strip()}")
+    assert not bad, bad

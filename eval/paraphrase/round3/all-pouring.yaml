@@ -450,7 +450,7 @@ cases:
 - id: pour-r3-relative-05
   category: relative
   start: pouring-correct
-  before: [add a new last step above the center, tilting 0]
+  before: ["add a new last step above the center, tilting 0"]
   text: take that last one out again
   expect:
     checks:
