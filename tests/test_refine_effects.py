@@ -321,23 +321,53 @@ def interpreter(start, text: str, check: object | None = None):  # type: ignore[
     return refiner.refine(start.sem, text)
 
 
-@pytest.mark.parametrize(("text", "kind"), [
-    ("2 s for each of steps 3 and 4", "steps named"),   # the interpreter sets every step to 2 s
-    ("pull that last step out again", "you asked for a step removed"),  # it repeats the last step
-])
-def test_the_interpreter_s_misreadings_are_asked(text: str, kind: str) -> None:
-    start = CLEAN if "each" in text else POUR
-    out = interpreter(start, text)
-    assert out.kind is OutcomeKind.QUESTION and out.tree == start.sem
-    assert out.question is not None
-    if kind == "steps named":
-        assert "also changes step 2, 5" in out.question.text
+def test_the_interpreter_is_right_or_asks_on_steps_named_by_number() -> None:
+    """The interpreter once set every step to 2 s here; the check would ask. Whatever it reads now,
+    a plan where steps other than 3 and 4 changed is never applied silently."""
+    out = interpreter(CLEAN, "2 s for each of steps 3 and 4")
+    if out.kind is OutcomeKind.QUESTION:
+        assert out.tree == CLEAN.sem
+        return
+    assert out.kind is OutcomeKind.APPLIED
+    before = [w.duration_s for w in _traj(CLEAN.sem)[1].waypoints]
+    after = [w.duration_s for w in _traj(out.tree)[1].waypoints]
+    assert after == [2.0 if k in (3, 4) else d for k, d in enumerate(before, 1)]
+
+
+def test_a_removal_read_as_a_repetition_is_asked() -> None:
+    """The interpreter reads "pull that last step out again" as repeating the last step (a copy):
+    the request asks for a removal, so a plan with more steps is asked about. Ground truth of the
+    contradiction is built here with a fake candidate; the interpreter's own answer must be a
+    removal or a question."""
+    _, _, out = run(POUR, copy_step(4), "pull that last step out again")
+    assert out.kind is OutcomeKind.QUESTION and out.question is not None
+    assert "you asked for a step removed" in out.question.text
+    real = interpreter(POUR, "pull that last step out again")
+    if real.kind is OutcomeKind.APPLIED:
+        assert len(_traj(real.tree)[1].waypoints) < len(_traj(POUR.sem)[1].waypoints)
     else:
-        assert kind in out.question.text
+        assert real.kind is OutcomeKind.QUESTION and real.tree == POUR.sem
 
 
-def test_the_interpreter_s_ten_percent_is_checked_by_the_twin(twin_check) -> None:  # type: ignore[no-untyped-def]
+def test_the_interpreter_s_ten_percent_is_right_or_asked(twin_check) -> None:  # type: ignore[no-untyped-def]
+    """"10 percent less" must end about 10 % under the start's volume, by the twin's own figures;
+    a reading that misses that by more than the check's tolerance is asked ("10 % less water")."""
+    from replan.semantic import decode
+
+    start_ml = twin_check.predict(POUR.exe).poured_ml
     out = interpreter(POUR, "just a little less, say 10 percent", twin_check)
+    if out.kind is OutcomeKind.QUESTION:
+        assert out.question is not None and "10 % less water" in out.question.text
+        return
+    assert out.kind is OutcomeKind.APPLIED
+    after_ml = twin_check.predict(decode(out.tree, POUR.exe, CATALOG, vision_sem=POUR.sem)).poured_ml
+    assert 0.8 * start_ml <= after_ml <= 0.97 * start_ml, (start_ml, after_ml)
+
+
+def test_the_effect_check_asks_about_ten_percent_read_as_far_less() -> None:
+    """A candidate that pours far less than the 10 % asked (a stand-in twin) is asked about."""
+    _, _, out = run(POUR, durations(lambda k, d: d * 0.5), "just a little less, say 10 percent",
+                    check=PouredByTime())
     assert out.kind is OutcomeKind.QUESTION
     assert out.question is not None and "10 % less water" in out.question.text
 
@@ -361,9 +391,9 @@ def test_replan_refine_exits_3_on_a_contradiction(tmp_path, capsys) -> None:  # 
     plan = tmp_path / "plan.xml"
     plan.write_text(dumps(CLEAN.sem), "utf-8")
     out = tmp_path / "out.xml"
-    code = main(["refine", str(plan), "-r", "2 s for each of steps 3 and 4", "-o", str(out)])
-    assert code == 3 and not out.exists()
-    assert "also changes step" in capsys.readouterr().out
+    code = main(["refine", str(plan), "-r", "pull that last step out again", "-o", str(out)])
+    assert code == 3 and not out.exists()  # read as a copy of the last step: a removal was asked
+    assert "you asked for a step removed" in capsys.readouterr().out
 
 
 @pytest.mark.parametrize(("edit", "text", "applied"), [
