@@ -37,6 +37,9 @@ HOMOPHONES = {"hole": "whole", "forth": "fourth", "rite": "right", "write": "rig
               "sight": "side", "wipped": "wiped", "tray's": "tray"}
 """Words a speech transcript writes for the word meant ("the hole tray", "the forth step"), used only
 when the written word is not in the reader's vocabulary."""
+_IDIOMS = {"forth": ("back and", "and so", "to and"), "fore": ("to the",)}
+"""A homophone kept as written after the words of its idiom ("back and forth", "so on and so forth",
+"to the fore")."""
 _CONTRACTED = {"dont": "do not", "doesnt": "does not", "didnt": "did not", "shouldnt": "should not",
                "cant": "can not", "isnt": "is not", "arent": "are not", "wasnt": "was not",
                "wont": "will not", "couldnt": "could not", "wouldnt": "would not", "im": "i am",
@@ -236,6 +239,8 @@ def _fix(word: str, vocab: frozenset[str], choices: list[str], nouns: list[str],
         read = unstretch(low, vocab)
         fixes.append(Correction(word, read))
         return read if read in vocab or read in english() else _fix(read, vocab, choices, nouns, before, after, fixes)
+    if low in _IDIOMS and before.endswith(_IDIOMS[low]):
+        return word  # "back and forth": the homophone is the word meant in its idiom
     if low in _CONTRACTED or low in _SPLITS or low in HOMOPHONES:
         read = _CONTRACTED.get(low) or _SPLITS.get(low) or HOMOPHONES[low]
         fixes.append(Correction(word, read))

@@ -52,6 +52,10 @@ _NO_UNIT = r"(?!\s*(?:deg|degrees?|s|sec|secs|seconds?|min|mins|minutes?|%|perce
 _ORDINAL_WORD = re.compile(rf"\b({'|'.join(ORDINALS)})\b")
 
 
+_PART_OF = {"third": 0.33, "fifth": 0.2, "tenth": 0.1}
+"""The parts of a second said as fractions beyond half and quarter ("a fifth of a second")."""
+
+
 def _cardinals(text: str) -> str:
     """Cardinal number words to digits (``text2num``); ordinal words stay words: an ordinal is a
     step index only before a step noun, which ``_numbers`` has already read ("first of all",
@@ -89,6 +93,8 @@ def _numbers(text: str) -> str:
     text = re.sub(r"\b(?:a )?half an? (second|minute|sec)\b", r"0.5 \1", text)  # before "second" can be an ordinal
     text = re.sub(r"\ban? (second|minute) and a half\b", r"1.5 \1", text)
     text = re.sub(r"\b(?:a )?quarter of an? (second|minute)\b", r"0.25 \1", text)
+    text = re.sub(r"\b(?:a|1|one) (third|fifth|tenth) of an? (second|minute)\b",
+                  lambda m: f"{_PART_OF[m.group(1)]:g} {m.group(2)}", text)  # "a tenth of a second": 0.1 second
     text = _cardinals(text)
     text = re.sub(r"\b(\d+(?:\.\d+)?) 2nd\b", r"\1 second", text)  # "one second": a duration, not an ordinal
     text = _fractions(text)
@@ -260,9 +266,12 @@ def normalize(text: str) -> str:
                r"\1too ", t)
     # "a touch less": a degree, no contact; "a second faster": 1 second
     t = re.sub(r"\ba (?:touch|tad|hair) (?=(?:less|more|[a-z]{2,}er|[a-z]{2,}ly)\b)", "a bit ", t)
-    t = re.sub(r"(?<!half )(?<!quarter )\ba second (?=(?:faster|slower|quicker|longer|shorter|sooner|later|less|"
+    t = re.sub(r"(?<!half )(?<!quarter )(?<! of )\ba second (?=(?:faster|slower|quicker|longer|shorter|sooner|later|less|"
                r"more|off)\b)", "1 second ", t)
     t = _self_repairs(_numbers(t))
+    # "step 1 is 0.6 s too long": the time said is the error, a change against it ("0.6 s shorter")
+    t = re.sub(r"\b(\d+(?:\.\d+)?) ?(?:s|sec|secs|seconds?) too (long|slow|short|quick|fast)\b",
+               lambda m: f"{m.group(1)} s {'shorter' if m.group(2) in ('long', 'slow') else 'longer'}", t)
     t = re.sub(r"\blike (?=-?\d)", "", t)  # the hedge "like" before a number ("to like -85") says nothing
     if re.search(rf"\b{_ROTATION}", t):  # "turn it less, 45 is enough": the bare value of a rotation is its angle
         t = re.sub(r"(?<![\w.-])(?<!step )(?<!steps )(-?\d+(?:\.\d+)?)(?= (?:is|would be|will be|should be|"
@@ -287,6 +296,11 @@ def normalize(text: str) -> str:
                lambda m: f"make {m.group(1)} {m.group(2) or m.group(3) or 1} s longer", t)
     t = re.sub(r"\badd (?:an? |(\d+(?:\.\d+)?) ?)?(?:extra |more )?(?:s|sec|secs|seconds?) (?:to|onto|on) (step \d+)\b",
                lambda m: f"make {m.group(2)} {m.group(1) or 1} s longer", t)
+    # "go back and forth between steps 3 and 4 four times": the two steps done again in turn, not a
+    # place between them (the count says the runs in total, as "repeat steps 3 and 4 four times")
+    t = re.sub(r"\b(?:(?:go|goes|going|move|moving|wipe|wiping|run|do|travel|shuttle)\s+)?back and forth\s+"
+               r"(?:between|over|across|on)\s+(?:the\s+)?(steps? \d+\s+(?:and|to|-|&)\s+(?:step\s+)?\d+)\b",
+               r"repeat \1", t)
     # after a verb of placing, "to the end" is where the step goes, not the end of a range ("step 2 to the end")
     t = re.sub(r"\b((?:move|moving|shift|put|bring|place|relocate) (?:the )?step \d+) to the (very )?end\b",
                r"\1 at the \2end", t)
@@ -317,6 +331,7 @@ _SPLIT = re.compile(
     r"\bafterwards\s*,|\bnext\s*,|\band\s+finally\b|\bfinally\s*,"
     rf"|\band\s+(?=after\s+{_SUBJECT}{_MODAL}(?:go|move|add|continue|reach|pass|visit)\b)"
     rf"|\band\s+(?={_SUBJECT}{_MODAL}{_VERB_AFTER_AND}\b)"
+    r"|\band\s+(?=(?:have|let|get)\s+(?:step\s+\d|the\s+(?:last|first|final)\b))"  # "and have step 5 turn"
     r"|,\s*and\s+(?=step\s+\d+\s+(?:should|must|needs?\s+to|has\s+to|is\s+to|will|can|could)\b))\s*"
 )
 _COMPLETE_COMMA = re.compile(r"(?<=\S) , (?=(?:please |just |only |now )?(?:" + _IMPERATIVE[3:] + r"\b)")
