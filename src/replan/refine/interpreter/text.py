@@ -264,10 +264,14 @@ def normalize(text: str) -> str:
                r"to (?=(?:slow|fast|quick|jerky|long|short|steep|deep|shallow|far|high|low|much|little|stiff|soft|"
                r"hard)\b(?! (?:down|up|it|the|them|this|that)\b))",
                r"\1too ", t)
+    # "add a stop at the top edge": a stop said as a noun, with an article and a place, is a new step
+    # (the verb "stop" is a halt)
+    t = re.sub(r"\b(a|an|another|1 more|one more|extra|new|additional|the) (?:stop|stopover|halt)\b"
+               r"(?= (?:at|on|by|over|above|right at|just at|between|after|before|in the|,)\b)", r"\1 step", t)
     # "a touch less": a degree, no contact; "a second faster": 1 second
     t = re.sub(r"\ba (?:touch|tad|hair) (?=(?:less|more|[a-z]{2,}er|[a-z]{2,}ly)\b)", "a bit ", t)
-    t = re.sub(r"(?<!half )(?<!quarter )(?<! of )\ba second (?=(?:faster|slower|quicker|longer|shorter|sooner|later|less|"
-               r"more|off)\b)", "1 second ", t)
+    t = re.sub(r"(?<!half )(?<!quarter )(?<! of )\ba second (?=(?:faster|slower|quicker|longer|shorter|sooner|later|"
+               r"less|more|off)\b)", "1 second ", t)
     t = _self_repairs(_numbers(t))
     # "step 1 is 0.6 s too long": the time said is the error, a change against it ("0.6 s shorter")
     t = re.sub(r"\b(\d+(?:\.\d+)?) ?(?:s|sec|secs|seconds?) too (long|slow|short|quick|fast)\b",
@@ -296,6 +300,11 @@ def normalize(text: str) -> str:
                lambda m: f"make {m.group(1)} {m.group(2) or m.group(3) or 1} s longer", t)
     t = re.sub(r"\badd (?:an? |(\d+(?:\.\d+)?) ?)?(?:extra |more )?(?:s|sec|secs|seconds?) (?:to|onto|on) (step \d+)\b",
                lambda m: f"make {m.group(2)} {m.group(1) or 1} s longer", t)
+    # "the move to the bottom left corner is too jerky": the motion that arrives at a point is the step
+    # at it (its time is that motion's), not a new visit of the point
+    t = re.sub(r"\bthe (?:move|movement|motion|trip|path|way|transition|travel|ride|run|stretch|segment|bit|part) "
+               r"(?:over |down |up |across |back )?(?:to|towards|toward|into|onto) the (?=(?:[a-z-]+ ){0,3}?"
+               r"(?:corner|edge|center|centre|middle|mid point|midpoint)\b)", "the step at the ", t)
     # "go back and forth between steps 3 and 4 four times": the two steps done again in turn, not a
     # place between them (the count says the runs in total, as "repeat steps 3 and 4 four times")
     t = re.sub(r"\b(?:(?:go|goes|going|move|moving|wipe|wiping|run|do|travel|shuttle)\s+)?back and forth\s+"
@@ -311,7 +320,11 @@ def normalize(text: str) -> str:
     t = re.sub(r"\b(step \d+)\s*-\s*(?=step \d)", r"\1 - ", t)  # "tp2-tp5": a range
     t = re.sub(r"(?<!\d)\.(?!\d)|[,;:!?()\"]", lambda m: f" {m.group(0)} ", t)
     t = re.sub(r"(?<=\d)\.(?=\s|$)", " . ", t)
-    return re.sub(r"\s+", " ", t).strip()
+    t = re.sub(r"\s+", " ", t).strip()
+    # "not the left edge, the right edge, step 4 belongs at the right edge": a contrast said first and
+    # then said again as a whole clause is one request (the clause), not a second edit of its own
+    return re.sub(r"^(?:no , )?not (?:the )?((?:[a-z]+ ){0,3}[a-z]+) (?:, )?(?:but |rather |but rather )?(?:the )?"
+                  r"((?:[a-z]+ ){0,3}[a-z]+) [,:.;] (?=.*\bstep \d+\b.*\bthe \2\b)", "", t)
 
 
 _VERB_AFTER_AND = (
