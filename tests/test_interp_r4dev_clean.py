@@ -135,3 +135,43 @@ def test_a_contrast_then_the_same_request_in_full_is_one_edit(text: str, step: i
     assert len(after) == len(before)
     assert after[step - 1].ip == ip
     assert [x for k, x in enumerate(after) if k != step - 1] == [x for k, x in enumerate(before) if k != step - 1]
+
+
+# ----------------------------------------------------------------------------- stiffness said with a modal
+
+
+@pytest.mark.parametrize(("text", "level"), [
+    ("the stiffness should be high", "high"),
+    ("stiffness must be low, not medium", "low"),
+    ("the stiffness needs to be high please", "high"),
+])
+def test_a_stiffness_level_said_with_a_modal_is_set(text: str, level: str) -> None:
+    start, out = _applied(VISION, text)
+    assert _labels(out) == _labels(start) and _durations(out) == _durations(start)
+    assert _traj(start).stiffness == "medium" and _traj(out).stiffness == level
+
+
+# ----------------------------------------------------------------------------- ratios and "the first one"
+
+
+@pytest.mark.parametrize(("text", "step", "factor"), [
+    ("make step 4 take twice as long as it does now", 4, 2.0),
+    ("step 3 should take half as long as it does now", 3, 0.5),
+    ("cut the time of step 4 in half", 4, 0.5),
+    ("cut step 2's duration in half please", 2, 0.5),
+])
+def test_a_ratio_against_now_and_in_half_scale_the_step(text: str, step: int, factor: float) -> None:
+    start, out = _applied(VISION, text)
+    want = list(_durations(start))
+    want[step - 1] = round(want[step - 1] * factor, 3)
+    assert [round(d, 3) for d in _durations(out)] == want
+    assert _labels(out) == _labels(start)
+
+
+@pytest.mark.parametrize(("text", "step"), [
+    ("make step 3 the first one", 3), ("make step 5 the very first step", 5), ("let step 4 be the first", 4),
+])
+def test_make_a_step_the_first_one_moves_it_to_the_start(text: str, step: int) -> None:
+    start, out = _applied(VISION, text)
+    before = _labels(start)
+    assert _labels(out) == [before[step - 1]] + before[:step - 1] + before[step:]

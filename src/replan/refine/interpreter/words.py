@@ -119,7 +119,8 @@ _GAP = r"(?:(?!and |but |then |not |or )(?:[a-z]+|,) ){0,4}?"
 """Up to three words (and a comma) between a noun and its value ("the stiffness, put it on low"),
 never across a coordination or a negation."""
 STIFFNESS_LEVEL = (rf"\b({_LEVEL})(?: level(?: of)?)? (?:arm |robot )?{_STIFF_NOUN}\b"
-                   rf"|\b{_STIFF_NOUN}(?: level)? (?:to |of |at |on |=|: |as |is )?(?:be )?(?:a |the )?({_LEVEL})\b"
+                   rf"|\b{_STIFF_NOUN}(?: level)? (?:to |of |at |on |=|: |as |is |(?:should|must|needs? to|has to|"
+                   rf"ought to|will|would|could|can|shall) )?(?:be )?(?:a |the )?({_LEVEL})\b"
                    rf"|\b{_STIFF_NOUN}(?: level)? {_GAP}(?:up |down |back )?(?:to|at|on|into) (?:a |the |its |it is )?"
                    rf"({_LEVEL})\b")
 """A stiffness level said with its noun: "high stiffness", "stiffness to low", "could the stiffness
