@@ -175,3 +175,10 @@ def test_make_a_step_the_first_one_moves_it_to_the_start(text: str, step: int) -
     start, out = _applied(VISION, text)
     before = _labels(start)
     assert _labels(out) == [before[step - 1]] + before[:step - 1] + before[step:]
+
+
+@pytest.mark.parametrize("text", ["remove the forth step", "get rid of the forth one please"])
+def test_forth_outside_its_idiom_is_still_the_ordinal(text: str) -> None:
+    start, out = _applied(STUDY, text)
+    before = _labels(start)
+    assert _labels(out) == before[:3] + before[4:]

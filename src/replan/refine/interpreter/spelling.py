@@ -39,7 +39,8 @@ HOMOPHONES = {"hole": "whole", "forth": "fourth", "rite": "right", "write": "rig
 when the written word is not in the reader's vocabulary."""
 _IDIOMS = {"forth": ("back and", "and so", "to and"), "fore": ("to the",)}
 """A homophone kept as written after the words of its idiom ("back and forth", "so on and so forth",
-"to the fore")."""
+"to the fore"), and read as the word meant anywhere else even where the idiom makes it a word of the
+reader's vocabulary ("the forth step")."""
 _CONTRACTED = {"dont": "do not", "doesnt": "does not", "didnt": "did not", "shouldnt": "should not",
                "cant": "can not", "isnt": "is not", "arent": "are not", "wasnt": "was not",
                "wont": "will not", "couldnt": "could not", "wouldnt": "would not", "im": "i am",
@@ -233,14 +234,17 @@ def _fix(word: str, vocab: frozenset[str], choices: list[str], nouns: list[str],
     if low in _SHORT:
         fixes.append(Correction(word, _SHORT[low]))
         return _SHORT[low]
+    if low in _IDIOMS:  # "back and forth" (the reader's own idiom): the word meant there, the homophone elsewhere
+        if before.endswith(_IDIOMS[low]):
+            return word
+        fixes.append(Correction(word, HOMOPHONES[low]))
+        return HOMOPHONES[low]
     if low in vocab or (not low.isalpha() and "'" not in low and "’" not in low):
         return word
     if re.search(r"([a-z])\1\1", low):  # letters stretched for emphasis ("sooo slooow"): collapse first
         read = unstretch(low, vocab)
         fixes.append(Correction(word, read))
         return read if read in vocab or read in english() else _fix(read, vocab, choices, nouns, before, after, fixes)
-    if low in _IDIOMS and before.endswith(_IDIOMS[low]):
-        return word  # "back and forth": the homophone is the word meant in its idiom
     if low in _CONTRACTED or low in _SPLITS or low in HOMOPHONES:
         read = _CONTRACTED.get(low) or _SPLITS.get(low) or HOMOPHONES[low]
         fixes.append(Correction(word, read))

@@ -279,7 +279,8 @@ def normalize(text: str) -> str:
     # "cut step 2's time in half": by half; "twice as long as it does now": the ratio, "now" its base
     t = re.sub(r"\b((?:cut|cuts|cutting|split|chop|slice)\b(?: \w+){0,6}?) in half\b", r"\1 by half", t)
     t = re.sub(r"\b(as (?:long|slow|fast|quick|quickly|slowly)) as (?:it (?:does|is|takes|did|was)|"
-               r"they (?:do|are|take)|before|now|currently|at the moment)(?: (?:now|currently|at the moment|right now|today))?\b", r"\1", t)
+               r"they (?:do|are|take)|before|now|currently|at the moment)"
+               r"(?: (?:now|currently|at the moment|right now|today))?\b", r"\1", t)
     # "step 1 is 0.6 s too long": the time said is the error, a change against it ("0.6 s shorter")
     t = re.sub(r"\b(\d+(?:\.\d+)?) ?(?:s|sec|secs|seconds?) too (long|slow|short|quick|fast)\b",
                lambda m: f"{m.group(1)} s {'shorter' if m.group(2) in ('long', 'slow') else 'longer'}", t)
