@@ -182,3 +182,18 @@ def test_forth_outside_its_idiom_is_still_the_ordinal(text: str) -> None:
     start, out = _applied(STUDY, text)
     before = _labels(start)
     assert _labels(out) == before[:3] + before[4:]
+
+
+@pytest.mark.parametrize(("text", "step"), [
+    ("scrap step 3", 3), ("ditch the third step please", 3), ("could you scrap the fifth step", 5),
+])
+def test_scrap_and_ditch_delete_a_step(text: str, step: int) -> None:
+    start, out = _applied(VISION, text)
+    before = _labels(start)
+    assert _labels(out) == before[:step - 1] + before[step:]
+
+
+def test_scrap_with_no_step_is_asked() -> None:
+    start = example(VISION, CAT).sem
+    r = BACKEND.refine(start, "scrap that", CAT)
+    assert r.question is not None and r.edits == () and r.tree == start

@@ -62,6 +62,7 @@ GO_AWAY = (r"\b(?:can|could|should|must|may|might|has to|have to|needs? to|got t
 ACTIONS: dict[str, str] = {
     "delete": r"\b(?:(?:remove|removing|delete|deleting|skip|skipping|drop|dropping|omit|eliminate|get rid of|"
               r"take out|take away|take (?:(?!of\b)\w+ ){1,3}?out(?! of\b)|leave out|erase|discard|cancel|"
+              r"scrap|scrapping|ditch|ditching|"
               r"no need to go|do not (?:go|visit|pass|include|"
               rf"stop|need)|not needed|unnecessary|useless|without (?:the )?step)\b|{GO_AWAY[2:]})",
     "swap": r"\b(?:swap|swapped|swapping|switch|switched|switching|exchange|exchanged|interchange\w*|invert|"
