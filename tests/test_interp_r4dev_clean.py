@@ -197,3 +197,21 @@ def test_scrap_with_no_step_is_asked() -> None:
     start = example(VISION, CAT).sem
     r = BACKEND.refine(start, "scrap that", CAT)
     assert r.question is not None and r.edits == () and r.tree == start
+
+
+@pytest.mark.parametrize(("text", "step", "other"), [
+    ("put step 4 where step 2 is", 4, 2), ("send step 5 wherever step 1 is", 5, 1),
+    ("place step 3 over to where step 5 sits", 3, 5),
+])
+def test_put_a_step_where_another_is_takes_its_place(text: str, step: int, other: int) -> None:
+    start, out = _applied(VISION, text)
+    before, after = _labels(start), _labels(out)
+    assert after[step - 1].ip == before[other - 1].ip
+    assert after[step - 1].vertical == before[step - 1].vertical
+    assert [x for k, x in enumerate(after) if k != step - 1] == [x for k, x in enumerate(before) if k != step - 1]
+
+
+def test_move_a_step_where_another_is_is_asked() -> None:  # a place, or a position in the order
+    start = example(VISION, CAT).sem
+    r = BACKEND.refine(start, "move step 4 where step 2 is", CAT)
+    assert r.question is not None and r.edits == () and r.tree == start

@@ -281,6 +281,9 @@ def normalize(text: str) -> str:
     t = re.sub(r"\b(as (?:long|slow|fast|quick|quickly|slowly)) as (?:it (?:does|is|takes|did|was)|"
                r"they (?:do|are|take)|before|now|currently|at the moment)"
                r"(?: (?:now|currently|at the moment|right now|today))?\b", r"\1", t)
+    # "put step 4 wherever step 2 is": the same place as step 2 (not with "move", which also reorders)
+    t = re.sub(r"\b(?:put|place|send|bring|take) (step \d+) (?:to |over to )?(?:wherever|where) (step \d+) "
+               r"(?:is|was|goes|sits|is now|currently is)\b", r"put \1 at the same place as \2", t)
     # "step 1 is 0.6 s too long": the time said is the error, a change against it ("0.6 s shorter")
     t = re.sub(r"\b(\d+(?:\.\d+)?) ?(?:s|sec|secs|seconds?) too (long|slow|short|quick|fast)\b",
                lambda m: f"{m.group(1)} s {'shorter' if m.group(2) in ('long', 'slow') else 'longer'}", t)
