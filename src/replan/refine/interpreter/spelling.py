@@ -37,6 +37,10 @@ HOMOPHONES = {"hole": "whole", "forth": "fourth", "rite": "right", "write": "rig
               "sight": "side", "wipped": "wiped", "tray's": "tray"}
 """Words a speech transcript writes for the word meant ("the hole tray", "the forth step"), used only
 when the written word is not in the reader's vocabulary."""
+_IDIOMS = {"forth": ("back and", "and so", "to and"), "fore": ("to the",)}
+"""A homophone kept as written after the words of its idiom ("back and forth", "so on and so forth",
+"to the fore"), and read as the word meant anywhere else even where the idiom makes it a word of the
+reader's vocabulary ("the forth step")."""
 _CONTRACTED = {"dont": "do not", "doesnt": "does not", "didnt": "did not", "shouldnt": "should not",
                "cant": "can not", "isnt": "is not", "arent": "are not", "wasnt": "was not",
                "wont": "will not", "couldnt": "could not", "wouldnt": "would not", "im": "i am",
@@ -230,6 +234,11 @@ def _fix(word: str, vocab: frozenset[str], choices: list[str], nouns: list[str],
     if low in _SHORT:
         fixes.append(Correction(word, _SHORT[low]))
         return _SHORT[low]
+    if low in _IDIOMS:  # "back and forth" (the reader's own idiom): the word meant there, the homophone elsewhere
+        if before.endswith(_IDIOMS[low]):
+            return word
+        fixes.append(Correction(word, HOMOPHONES[low]))
+        return HOMOPHONES[low]
     if low in vocab or (not low.isalpha() and "'" not in low and "’" not in low):
         return word
     if re.search(r"([a-z])\1\1", low):  # letters stretched for emphasis ("sooo slooow"): collapse first

@@ -52,6 +52,10 @@ _NO_UNIT = r"(?!\s*(?:deg|degrees?|s|sec|secs|seconds?|min|mins|minutes?|%|perce
 _ORDINAL_WORD = re.compile(rf"\b({'|'.join(ORDINALS)})\b")
 
 
+_PART_OF = {"third": 0.33, "fifth": 0.2, "tenth": 0.1}
+"""The parts of a second said as fractions beyond half and quarter ("a fifth of a second")."""
+
+
 def _cardinals(text: str) -> str:
     """Cardinal number words to digits (``text2num``); ordinal words stay words: an ordinal is a
     step index only before a step noun, which ``_numbers`` has already read ("first of all",
@@ -89,6 +93,8 @@ def _numbers(text: str) -> str:
     text = re.sub(r"\b(?:a )?half an? (second|minute|sec)\b", r"0.5 \1", text)  # before "second" can be an ordinal
     text = re.sub(r"\ban? (second|minute) and a half\b", r"1.5 \1", text)
     text = re.sub(r"\b(?:a )?quarter of an? (second|minute)\b", r"0.25 \1", text)
+    text = re.sub(r"\b(?:a|1|one) (third|fifth|tenth) of an? (second|minute)\b",
+                  lambda m: f"{_PART_OF[m.group(1)]:g} {m.group(2)}", text)  # "a tenth of a second": 0.1 second
     text = _cardinals(text)
     text = re.sub(r"\b(\d+(?:\.\d+)?) 2nd\b", r"\1 second", text)  # "one second": a duration, not an ordinal
     text = _fractions(text)
@@ -258,11 +264,29 @@ def normalize(text: str) -> str:
                r"to (?=(?:slow|fast|quick|jerky|long|short|steep|deep|shallow|far|high|low|much|little|stiff|soft|"
                r"hard)\b(?! (?:down|up|it|the|them|this|that)\b))",
                r"\1too ", t)
+    # "add a stop at the top edge": a stop said as a noun, with an article and a place, is a new step
+    # (the verb "stop" is a halt)
+    t = re.sub(r"\b(a|an|another|1 more|one more|extra|new|additional|the) (?:stop|stopover|halt)\b"
+               r"(?= (?:at|on|by|over|above|right at|just at|between|after|before|in the|,)\b)", r"\1 step", t)
     # "a touch less": a degree, no contact; "a second faster": 1 second
     t = re.sub(r"\ba (?:touch|tad|hair) (?=(?:less|more|[a-z]{2,}er|[a-z]{2,}ly)\b)", "a bit ", t)
-    t = re.sub(r"(?<!half )(?<!quarter )\ba second (?=(?:faster|slower|quicker|longer|shorter|sooner|later|less|"
-               r"more|off)\b)", "1 second ", t)
+    t = re.sub(r"(?<!half )(?<!quarter )(?<! of )\ba second (?=(?:faster|slower|quicker|longer|shorter|sooner|later|"
+               r"less|more|off)\b)", "1 second ", t)
     t = _self_repairs(_numbers(t))
+    # "make step 3 the first one" (read "the step 1"): the step moved to the start
+    t = re.sub(r"\b(?:make|let) (step \d+) (?:be )?the (?:very )?(?:step 1|first)\b(?! (?:and|,) step\b)",
+               r"move \1 to the start", t)
+    # "cut step 2's time in half": by half; "twice as long as it does now": the ratio, "now" its base
+    t = re.sub(r"\b((?:cut|cuts|cutting|split|chop|slice)\b(?: \w+){0,6}?) in half\b", r"\1 by half", t)
+    t = re.sub(r"\b(as (?:long|slow|fast|quick|quickly|slowly)) as (?:it (?:does|is|takes|did|was)|"
+               r"they (?:do|are|take)|before|now|currently|at the moment)"
+               r"(?: (?:now|currently|at the moment|right now|today))?\b", r"\1", t)
+    # "put step 4 wherever step 2 is": the same place as step 2 (not with "move", which also reorders)
+    t = re.sub(r"\b(?:put|place|send|bring|take) (step \d+) (?:to |over to )?(?:wherever|where) (step \d+) "
+               r"(?:is|was|goes|sits|is now|currently is)\b", r"put \1 at the same place as \2", t)
+    # "step 1 is 0.6 s too long": the time said is the error, a change against it ("0.6 s shorter")
+    t = re.sub(r"\b(\d+(?:\.\d+)?) ?(?:s|sec|secs|seconds?) too (long|slow|short|quick|fast)\b",
+               lambda m: f"{m.group(1)} s {'shorter' if m.group(2) in ('long', 'slow') else 'longer'}", t)
     t = re.sub(r"\blike (?=-?\d)", "", t)  # the hedge "like" before a number ("to like -85") says nothing
     if re.search(rf"\b{_ROTATION}", t):  # "turn it less, 45 is enough": the bare value of a rotation is its angle
         t = re.sub(r"(?<![\w.-])(?<!step )(?<!steps )(-?\d+(?:\.\d+)?)(?= (?:is|would be|will be|should be|"
@@ -287,6 +311,16 @@ def normalize(text: str) -> str:
                lambda m: f"make {m.group(1)} {m.group(2) or m.group(3) or 1} s longer", t)
     t = re.sub(r"\badd (?:an? |(\d+(?:\.\d+)?) ?)?(?:extra |more )?(?:s|sec|secs|seconds?) (?:to|onto|on) (step \d+)\b",
                lambda m: f"make {m.group(2)} {m.group(1) or 1} s longer", t)
+    # "the move to the bottom left corner is too jerky": the motion that arrives at a point is the step
+    # at it (its time is that motion's), not a new visit of the point
+    t = re.sub(r"\bthe (?:move|movement|motion|trip|path|way|transition|travel|ride|run|stretch|segment|bit|part) "
+               r"(?:over |down |up |across |back )?(?:to|towards|toward|into|onto) the (?=(?:[a-z-]+ ){0,3}?"
+               r"(?:corner|edge|center|centre|middle|mid point|midpoint)\b)", "the step at the ", t)
+    # "go back and forth between steps 3 and 4 four times": the two steps done again in turn, not a
+    # place between them (the count says the runs in total, as "repeat steps 3 and 4 four times")
+    t = re.sub(r"\b(?:(?:go|goes|going|move|moving|wipe|wiping|run|do|travel|shuttle)\s+)?back and forth\s+"
+               r"(?:between|over|across|on)\s+(?:the\s+)?(steps? \d+\s+(?:and|to|-|&)\s+(?:step\s+)?\d+)\b",
+               r"repeat \1", t)
     # after a verb of placing, "to the end" is where the step goes, not the end of a range ("step 2 to the end")
     t = re.sub(r"\b((?:move|moving|shift|put|bring|place|relocate) (?:the )?step \d+) to the (very )?end\b",
                r"\1 at the \2end", t)
@@ -297,7 +331,11 @@ def normalize(text: str) -> str:
     t = re.sub(r"\b(step \d+)\s*-\s*(?=step \d)", r"\1 - ", t)  # "tp2-tp5": a range
     t = re.sub(r"(?<!\d)\.(?!\d)|[,;:!?()\"]", lambda m: f" {m.group(0)} ", t)
     t = re.sub(r"(?<=\d)\.(?=\s|$)", " . ", t)
-    return re.sub(r"\s+", " ", t).strip()
+    t = re.sub(r"\s+", " ", t).strip()
+    # "not the left edge, the right edge, step 4 belongs at the right edge": a contrast said first and
+    # then said again as a whole clause is one request (the clause), not a second edit of its own
+    return re.sub(r"^(?:no , )?not (?:the )?((?:[a-z]+ ){0,3}[a-z]+) (?:, )?(?:but |rather |but rather )?(?:the )?"
+                  r"((?:[a-z]+ ){0,3}[a-z]+) [,:.;] (?=.*\bstep \d+\b.*\bthe \2\b)", "", t)
 
 
 _VERB_AFTER_AND = (
@@ -317,6 +355,7 @@ _SPLIT = re.compile(
     r"\bafterwards\s*,|\bnext\s*,|\band\s+finally\b|\bfinally\s*,"
     rf"|\band\s+(?=after\s+{_SUBJECT}{_MODAL}(?:go|move|add|continue|reach|pass|visit)\b)"
     rf"|\band\s+(?={_SUBJECT}{_MODAL}{_VERB_AFTER_AND}\b)"
+    r"|\band\s+(?=(?:have|let|get)\s+(?:step\s+\d|the\s+(?:last|first|final)\b))"  # "and have step 5 turn"
     r"|,\s*and\s+(?=step\s+\d+\s+(?:should|must|needs?\s+to|has\s+to|is\s+to|will|can|could)\b))\s*"
 )
 _COMPLETE_COMMA = re.compile(r"(?<=\S) , (?=(?:please |just |only |now )?(?:" + _IMPERATIVE[3:] + r"\b)")
