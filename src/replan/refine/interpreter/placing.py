@@ -39,6 +39,8 @@ _BACK = re.compile(r"\bback\b|\bwhere (?:it|you) (?:was|were|found it|took it|go
                    r"\bwhere it (?:came|comes) from\b|\bwhere it belongs\b")
 _STEP_NOUNS = re.compile(r"\b(?:steps?|poses?|target poses?|tp\d*)\b")
 _STEPS = re.compile(r"\b(?:the )?(?:last|first|end|beginning)\b")
+_ORIENTATION = re.compile(r"\b(?:back )?(?:up ?right|to (?:upright|vertical|level)|level again|straight again)\b")
+"""'Put the jug back upright': an orientation (the way back of a pour), not a place to put it down."""
 
 
 def _words(name: str) -> frozenset[str]:
@@ -60,7 +62,8 @@ def _options(obj: str, catalog: Catalog) -> tuple[str, ...]:
 def read(normal: str, tree: BehaviorTree, catalog: Catalog) -> AddPlace | Refusal | None:
     """The ``place`` edit a normalised request asks for, a refusal for a place no catalog object
     has, or None when the request is not about putting the held object down."""
-    if not re.search(_VERB, normal) or re.search(r"\b(?:if|unless)\b", normal) or _STEP_NOUNS.search(normal):
+    if not re.search(_VERB, normal) or re.search(r"\b(?:if|unless)\b", normal) or _STEP_NOUNS.search(normal) \
+            or _ORIENTATION.search(normal):
         return None
     said = _words(normal)
     held = _held(tree)

@@ -152,6 +152,10 @@ def _manner(t: str) -> str:
         t = re.sub(rf"\btoo (?:{words_})\b", f"too {said}", t)
         t = re.sub(rf"\b(?:so |very |really |quite |pretty |rather |kind of |kinda |a bit |a little )?(?:{words_})\b",
                    f"too {said}", t)
+    # "the whole thing is slow (as molasses)": a bare "slow" after a copula describes, so complains
+    t = re.sub(r"\b(is|are|was|were|feels?|felt|seems?|seemed|looks?|looked) (?:so |very |really |quite |pretty |"
+               r"rather |kind of |kinda |a bit |a little |way |super |painfully |incredibly )?slow(?! enough)\b"
+               r"(?: as (?:molasses|a snail|a turtle|treacle|hell|anything))?", r"\1 too slow", t)
     return t
 
 
