@@ -130,6 +130,15 @@ def read_measured(text: str) -> Measured | None:
     if m:
         direction = (m.group("dir") or "").strip()
         sign = 0 if not direction else (1 if direction in ("more", "extra") else -1)
+        if not sign:  # "knock 50 ml off", "reduce it by 50 ml", "up it by 30 ml": a change, said by its verb
+            after, before = s[m.end():], s[:m.start()]
+            if re.match(r" *(?:off|away)\b", after) or re.search(
+                    r"\b(?:reduc\w*|cut\w*|lower\w*|decreas\w*|trim\w*|drop\w*)\b(?: \w+){0,4}? by $", before) or \
+                    re.search(r"\b(?:minus|subtract)\w* $", before):
+                sign = -1
+            elif re.search(r"\b(?:increas\w*|rais\w*|up|boost\w*|bump\w*)\b(?: \w+){0,4}? by $", before) or \
+                    re.search(r"\bplus $", before):
+                sign = 1
         ml = _volume(m)
         return Measured(m.group(0).strip(), "ml", sign * ml if sign else ml, delta=bool(sign), at_most=bound)
     m = re.search(rf"\b{_FRACTION}(?: of)? (?:a |an )?{_UNITS}\b", s)
