@@ -188,6 +188,11 @@ def competing(c: Clause) -> tuple[str, ...]:
         faster = list(re.finditer(words.FASTER, rest))
         if slower and faster and not re.search(r"\b(?:not|no|never|instead|rather|than)\b", text):
             out.append(faster[0].group(0).strip())
+    # "first tilt shallower, second one deeper": two tilt directions, one slot for a direction
+    deeper = re.search(r"\b(?:deeper|steeper|further|farther)\b", text)
+    shallower = re.search(r"\b(?:shallower|flatter|less (?:deep|steep|far))\b", text)
+    if deeper and shallower and not re.search(r"\b(?:not|no|never|instead|rather|than)\b", text):
+        out.append(max(deeper, shallower, key=lambda m: m.start()).group(0))
     if c.angle is not None and not c.angle.none:
         bare = _STEP_NUMBERS.sub(" ", text)
         values = [m.group(1) for m in re.finditer(r"(?<![\w.])(-?\d+(?:\.\d+)?)(?![\w.])", bare)
