@@ -125,9 +125,11 @@ _SMALL = (r"\b(?:a little|a bit|a splash|a drop|a sip|a small amount|just a litt
           r"a gulp|a swallow|a dribble|a trickle)\b"
           r"(?! (?:more|less|slower|faster|quicker|gentler|softer|harder|further|farther|longer|shorter|higher|"
           r"lower|deeper|steeper|\w+ly|slow|fast|quick|too|"
+          r"(?!(?:water|liquid|please|pls|only|now|then|extra|of)\b)[a-z]+(?= *(?:[,.;!?]|$))|"
           r"(?!(?:water|liter|pitcher|container|beer|cider|other|paper|never|over|under|after|earlier)\b)[a-z]{3,}er)\b)")
 """A small amount of water; "a bit" before a comparative or an adverb is its degree ("a bit slower",
-"a bit more gently"), not an amount."""
+"a bit more gently"), not an amount, and so before a last word of its clause ("the timing is a bit
+meh, ..."), which it grades."""
 _EMPTY = (r"\bempty (?:the |your |this |that |my )?(?:{obj}|whole|entire|it|container|pitcher|bottle)\b|"
           r"\b(?:all|every drop|everything|the whole|the entire|the rest|whatever is left) (?:of )?(?:the |your )?"
           r"(?:water|liquid|content|contents|{obj}|it)\b|\bpour (?:it |out )?(?:all|everything|every drop)\b|"

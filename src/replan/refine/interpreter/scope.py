@@ -53,6 +53,14 @@ _POSITION_NOUNS = frozenset({"end", "beginning", "start", "finish", "middle", "b
                              "first", "last", "same", "right", "left", "front", "back", "position",
                              "rest", "edge", "corner", "rim", "side", "level"})
 
+_TEMPERATURE = (r"\b(?:warm|heat|chill|cool|boil)(?:s|ed|ing)? (?:(?:it|them|the \w+) )?(?:up|down)\b"
+                r"|\b(?:warm|heat|chill|cool|boil)(?:s|ed|ing)? (?:the |my |your |this |that )?"
+                r"(?:water|liquid|drink|contents?)\b"
+                r"|\b(?:warmer|hotter|colder|cooler|hot|cold|warm|iced|boiling|lukewarm|chilled) (?:water|liquid|drink)\b"
+                r"|\b(?:water|liquid|drink) (?:\w+ ){0,2}?(?:warmer|hotter|colder|cooler|hot|cold|warm)\b"
+                r"|\btemperature\b")
+"""The temperature of what is poured ("warm the water up a little", "I want colder water"): a motion
+plan cannot change it."""
 
 PLACING = ("placing an object",)
 """What a refusal of a placing request names when no placing frame read it."""
@@ -268,6 +276,10 @@ def refusal(normal: str, scope: Scope, catalog: Catalog, lex: Lexicon) -> Refusa
             words.ACTIONS["pour"], normal.replace("pour", "")):
         return Refusal("wiping or washing is not part of this pouring plan (it pours from the "
                        f"{' into the '.join(sorted(scope.objects))}); nothing was changed", ("wiping",), can)
+    temperature = re.search(_TEMPERATURE, normal)
+    if temperature:
+        return Refusal(f"'{temperature.group(0)}': the temperature of what is poured is not something this plan "
+                       f"can change (it uses {what}); nothing was changed", (temperature.group(0),), can)
     strange = object_nouns(normal, lex, plan_words)
     if strange:  # "pour orange juice", "use a scrubbing brush", "bring the bottle": a thing the plan lacks
         names = " and ".join(f"'{n}'" for n in dict.fromkeys(strange))
