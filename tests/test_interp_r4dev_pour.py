@@ -1,0 +1,156 @@
+"""Pouring, round-4 development half: the general causes of its silently wrong answers, tested on
+sentences of our own (not the eval's).
+
+Ground truth: what the sentence asks (faster or slower, the step it names, a change of the amount
+by a volume, a refusal or a question where the plan cannot do it or the reading is unsure), judged
+on the applied plan, and for amounts by the twin's own measurement (``replan.sim.verify``).
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from replan.bt import BehaviorTree
+from replan.catalog import Catalog
+from replan.examples import example
+from replan.pipeline.plan_check import plan_check_for
+from replan.refine.backend import InterpreterAdapter
+from replan.refine.refiner import Refiner
+from replan.semantic import decode
+from replan.sim import verify
+
+CATALOG = Catalog.builtin()
+START = example("pouring-correct", CATALOG)
+# the start plan: 2.5 s, 2 s, 2 s, 2.5 s; tilts 0, -45, -90, 0; stiffness medium
+START_DURATIONS = [2.5, 2.0, 2.0, 2.5]
+START_TILTS = [0.0, -45.0, -90.0, 0.0]
+
+
+def _refine(text: str):
+    refiner = Refiner(InterpreterAdapter(), CATALOG, vision_exe=START.exe, vision_sem=START.sem,
+                      check=plan_check_for(START.exe, CATALOG))
+    return refiner.refine(START.sem, text)
+
+
+def _durations(tree: BehaviorTree) -> list[float]:
+    return [w.duration_s for w in tree.trajectories()[0][1].waypoints]
+
+
+def _tilts(tree: BehaviorTree) -> list[float]:
+    return [w.target.angle_deg for w in tree.trajectories()[0][1].waypoints]  # type: ignore[union-attr]
+
+
+def _measure(tree: BehaviorTree):
+    return verify(decode(tree, START.exe, CATALOG, vision_sem=START.sem), CATALOG).metrics
+
+
+START_ML = _measure(START.sem).poured_ml
+
+
+# ----------------------------------------------------------------------------- speed complaints
+
+
+@pytest.mark.parametrize("text", [
+    "putting the jug back upright takes ages",
+    "putting the jug back upright is way too slow",
+    "it takes ages to return the jug upright",
+])
+def test_putting_the_jug_back_upright_is_the_way_back_not_a_place(text):
+    out = _refine(text)
+    assert out.success, out.error or out.question
+    durations = _durations(out.tree)
+    assert len(durations) == 4  # no Place, no new step
+    assert durations[3] < START_DURATIONS[3]
+    assert durations[:3] == START_DURATIONS[:3]
+
+
+def test_putting_the_jug_back_where_it_was_is_still_a_place():
+    out = _refine("put the jug back where it was")
+    assert out.success
+    assert any("Place" in m for m in out.messages)
+
+
+@pytest.mark.parametrize("text", [
+    "honestly the pour feels really slow",
+    "the entire motion is slow as a snail",
+    "everything was painfully slow",
+])
+def test_a_bare_slow_after_a_copula_is_a_complaint(text):
+    out = _refine(text)
+    assert out.success, out.error or out.question
+    assert sum(_durations(out.tree)) < sum(START_DURATIONS)
+
+
+def test_make_it_slow_still_slows_down():
+    out = _refine("make the return slow")
+    assert out.success
+    assert _durations(out.tree)[3] > START_DURATIONS[3]
+
+
+# ----------------------------------------------------------------------------- amounts
+
+
+@pytest.mark.parametrize("text, change_ml", [
+    ("shave 40 ml off please", -40.0),
+    ("reduce the water by 60 ml", -60.0),
+    ("cut it by 50 ml", -50.0),
+])
+def test_a_volume_with_a_change_verb_changes_the_amount_by_it(text, change_ml):
+    out = _refine(text)
+    assert out.success, out.error or out.question
+    poured = _measure(out.tree).poured_ml
+    target = START_ML + change_ml
+    assert abs(poured - target) < 20.0, (poured, target)
+
+
+# ----------------------------------------------------------------------------- unsure readings ask
+
+
+@pytest.mark.parametrize("text", [
+    "make the first tilt flatter and the last tilt steeper",
+    "the first tilt deeper, the second one shallower",
+    "tilt step 2 steeper and step 3 shallower",
+])
+def test_two_tilt_directions_in_one_clause_ask(text):
+    out = _refine(text)
+    assert not out.success and out.question is not None
+    assert _tilts(out.tree) == START_TILTS
+
+
+def test_one_tilt_direction_still_applies():
+    out = _refine("tilt the second pose deeper")
+    assert out.success
+    assert abs(_tilts(out.tree)[1]) > 45
+
+
+@pytest.mark.parametrize("text", [
+    "the pacing is a little off, tweak it",
+    "the speed feels a bit weird",
+    "the timing is a bit strange, change it",
+])
+def test_a_bit_grading_the_last_word_of_a_clause_is_no_amount(text):
+    out = _refine(text)
+    assert not out.success and out.question is not None
+    assert _tilts(out.tree) == START_TILTS
+
+
+@pytest.mark.parametrize("text", ["pour a little", "a little, please", "just a little water please"])
+def test_a_small_amount_alone_is_still_less_water(text):
+    out = _refine(text)
+    assert out.success, out.error or out.question
+    assert _measure(out.tree).poured_ml < START_ML
+
+
+# ----------------------------------------------------------------------------- out of scope
+
+
+@pytest.mark.parametrize("text", [
+    "could you heat the water first",
+    "I'd like the water a bit colder",
+    "chill the drink before pouring it",
+])
+def test_the_temperature_of_the_water_is_refused(text):
+    out = _refine(text)
+    assert not out.success and out.question is None
+    assert "temperature" in (out.error or "")
+    assert _tilts(out.tree) == START_TILTS
