@@ -154,3 +154,46 @@ def test_the_temperature_of_the_water_is_refused(text):
     assert not out.success and out.question is None
     assert "temperature" in (out.error or "")
     assert _tilts(out.tree) == START_TILTS
+
+
+# ----------------------------------------------------------------------------- steps named by a neighbour
+
+
+@pytest.mark.parametrize("text, step", [
+    ("give the pose after the approach 1 s", 2),
+    ("the move right after the approach should take 1 s", 2),
+    ("the pose right before the deepest pose, 1 s", 2),
+])
+def test_the_step_beside_a_phase_is_one_step(text, step):
+    out = _refine(text)
+    assert out.success, out.error or out.question
+    expected = list(START_DURATIONS)
+    expected[step - 1] = 1.0
+    assert _durations(out.tree) == expected
+
+
+def test_every_step_after_the_approach_is_still_a_range():
+    out = _refine("every step after the approach 3 s")
+    assert out.success
+    assert _durations(out.tree) == [2.5, 3.0, 3.0, 3.0]
+
+
+VISION = example("pouring-vision", CATALOG)  # three target poses
+
+
+@pytest.mark.parametrize("text, seconds", [
+    ("new step 4: left rim, above, tilting 0 deg, 1.5 s", 1.5),
+    ("TP2: vertical above; new pose 4: left rim, above, tilting 0°, 3 s", 3.0),
+    ("extra TP4: left rim, above, tilting 0°, 2 s", 2.0),
+])
+def test_a_new_step_numbered_as_the_next_one_is_added_at_the_end(text, seconds):
+    refiner = Refiner(InterpreterAdapter(), CATALOG, vision_exe=VISION.exe, vision_sem=VISION.sem,
+                      check=plan_check_for(VISION.exe, CATALOG))
+    out = refiner.refine(VISION.sem, text)
+    assert out.success, out.error or out.question
+    assert not out.not_understood
+    wps = out.tree.trajectories()[0][1].waypoints
+    assert len(wps) == 4
+    last = wps[3].target
+    assert (last.ip, last.vertical, last.angle_deg) == ("left rim", "above", 0)  # type: ignore[union-attr]
+    assert wps[3].duration_s == seconds

@@ -177,6 +177,18 @@ def resolve(normal: str, labels: list[SemanticLabel], reference: str) -> tuple[s
         return f"{m.group(1)} a step" + ("" if re.search(r"\bat the end\b", out) else " at the end")
 
     out = re.sub(r"\b((?:add|insert|append)\w*) an? (?:new |extra )?(?:step|pose|point) (\d+)\b", new_last, out)
+    # "TP2: ...; new TP4: left rim, above, ...": a new step said by the number it will have, as the
+    # plan's next one, is a step added at the end (another number is left to the reader, which asks)
+    out = re.sub(rf"(^|[;.] )(?:a |an )?(?:new|extra|additional) (?:step|pose|point) {len(labels) + 1} ?:",
+                 r"\1add a step at the end :", out)
+    # "the step after the approach": the phase's single step, then its neighbour
+    def beside(m: re.Match[str]) -> str:
+        k = int(m.group(2)) + (1 if m.group(1) == "after" else -1)
+        return f"step {k}" if 1 <= k <= len(labels) else m.group(0)
+
+    if found:
+        out = re.sub(r"\bthe (?:step|pose|1|move|movement) (?:right |just |immediately |directly )?(after|before) "
+                     r"step (\d+)\b(?! (?:and|to|-)\b)", beside, out)
     # "add a new last step above the center": a step added after the last one, not one put in its place
     out = re.sub(r"\b((?:add|insert|append)\w*) an? (?:new |extra |additional )?(?:final|last) (?:step|pose|point|1)\b"
                  r"(?!.*\bat the end\b)", r"\1 a step at the end", out)

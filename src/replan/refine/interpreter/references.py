@@ -239,6 +239,8 @@ def resolve_normal(normal: str, labels: list[SemanticLabel], points: list[str],
             return "step 1"
 
         out = re.sub(r"\bthe approach(?: (?:step|pose|move|movement|motion))?\b", first, out)
+        # "the step after the approach": the approach's neighbour
+        out = re.sub(_NEIGHBOUR + r"step (1)\b(?! (?:and|to|-)\b)", lambda m: shifted(m, 1), out)
     return out, tuple(found)
 
 

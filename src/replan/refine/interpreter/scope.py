@@ -56,7 +56,8 @@ _POSITION_NOUNS = frozenset({"end", "beginning", "start", "finish", "middle", "b
 _TEMPERATURE = (r"\b(?:warm|heat|chill|cool|boil)(?:s|ed|ing)? (?:(?:it|them|the \w+) )?(?:up|down)\b"
                 r"|\b(?:warm|heat|chill|cool|boil)(?:s|ed|ing)? (?:the |my |your |this |that )?"
                 r"(?:water|liquid|drink|contents?)\b"
-                r"|\b(?:warmer|hotter|colder|cooler|hot|cold|warm|iced|boiling|lukewarm|chilled) (?:water|liquid|drink)\b"
+                r"|\b(?:warmer|hotter|colder|cooler|hot|cold|warm|iced|boiling|lukewarm|chilled) "
+                r"(?:water|liquid|drink)\b"
                 r"|\b(?:water|liquid|drink) (?:\w+ ){0,2}?(?:warmer|hotter|colder|cooler|hot|cold|warm)\b"
                 r"|\btemperature\b")
 """The temperature of what is poured ("warm the water up a little", "I want colder water"): a motion
