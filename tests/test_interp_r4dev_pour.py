@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import pytest
 
-from replan.bt import BehaviorTree
+from replan.bt import BehaviorTree, Holding, ObjectPresent
 from replan.catalog import Catalog
 from replan.examples import example
 from replan.pipeline.plan_check import plan_check_for
@@ -197,3 +197,34 @@ def test_a_new_step_numbered_as_the_next_one_is_added_at_the_end(text, seconds):
     last = wps[3].target
     assert (last.ip, last.vertical, last.angle_deg) == ("left rim", "above", 0)  # type: ignore[union-attr]
     assert wps[3].duration_s == seconds
+
+
+# ----------------------------------------------------------------------------- conditions
+
+
+def _guards(tree: BehaviorTree) -> list[tuple[str, str]]:
+    return [(c.tag, c.object) for _, c in tree.walk() if isinstance(c, (ObjectPresent, Holding))]
+
+
+@pytest.mark.parametrize("text", [
+    "check whether there is a glass at all",
+    "make sure there's a glass first",
+    "do not pour unless the glass has been placed",
+    "hold off on the pour unless the glass has been put down",
+])
+def test_presence_said_as_existence_or_as_set_out_is_a_guard(text):
+    out = _refine(text)
+    assert out.success, out.error or out.question
+    assert _guards(out.tree) == [("ObjectPresent", "glass")]
+    assert _durations(out.tree) == START_DURATIONS
+
+
+@pytest.mark.parametrize("text", [
+    "make sure the jug is held before you move",
+    "check that the jug is in the gripper first",
+    "verify the jug is securely in the hand before you pour",
+])
+def test_the_object_said_to_be_in_the_gripper_is_a_holding_check(text):
+    out = _refine(text)
+    assert out.success, out.error or out.question
+    assert _guards(out.tree) == [("Holding", "jug")]

@@ -30,10 +30,13 @@ _GATE = r"only if|if and only if|as long as|provided that|only when"
 _IF = r"if|in case|whenever|once|as soon as|when"
 _UNLESS = r"unless"
 _PRESENT = (r"(?:is|are) (?:(?:still |really )?(?:there|here|present|in place|in its place|on the table|in the scene|"
-            r"available|in front of you|where it should be))|(?:exists|can be (?:found|seen))")
+            r"available|in front of you|where it should be|set out|set up|in position))"
+            r"|(?:exists|can be (?:found|seen))"
+            r"|(?:has|have) been (?:set out|set up|put (?:out|down|there|in place)|placed|brought|provided)")
 _ABSENT = (r"(?:is|are) (?:not (?:there|here|present|in place|on the table|in the scene|available)|missing|absent|gone|"
            r"away|removed)|(?:is|are) not (?:found|seen)|(?:cannot|can not) be (?:found|seen)")
-_STOP = (r"\b(?:stop|abort|halt|cancel|give up|do nothing|do not (?:pour|wipe|clean|continue|go on|move|do it|start)|"
+_STOP = (r"\b(?:stop|abort|halt|cancel|give up|do nothing|hold off|"
+         r"do not (?:pour|wipe|clean|continue|go on|move|do it|start)|"
          r"(?:do not|never) do anything|skip (?:it|the \w+)|stay|wait)\b")
 _GRASP_FAILS = (r"(?:the )?(?:grasp|grasping|grip|gripping|pick|picking)(?: of the \w+)? (?:fails|failed|"
                 r"does not work|is not (?:good|successful)|misses|slips)|(?:the )?(?P<obj>\w+) (?:slips|slipped|"
@@ -43,8 +46,12 @@ _GRASP_FAILS = (r"(?:the )?(?:grasp|grasping|grip|gripping|pick|picking)(?: of t
 _RETRY = (r"\b(?:try (?:1 more time|again|once more|1 more)|retry|re ?grasp|grasp (?:it |the \w+ )?again|"
           r"pick (?:it |the \w+ )?up again|grab (?:it |the \w+ )?again|(?:do|try) it again|try to grasp (?:it )?again|"
           r"once more|1 more time|again)\b")
-_CHECK = re.compile(r"\b(?:first )?(?:check|make sure|verify|ensure|confirm|see)(?: first)?(?: that| whether| if)? "
-                    r"(?:the )?(?P<obj>\w+(?: \w+)?) " rf"(?P<pred>{_PRESENT}|{_ABSENT})"
+_CHECK = re.compile(r"\b(?:first )?(?:(?:check|make sure|verify|ensure|confirm|see)(?: first)?(?: that| whether| if)?|"
+                    r"look(?: first)?(?: whether| if)) "
+                    r"(?:(?:the )?(?P<obj>\w+(?: \w+)?) " rf"(?P<pred>{_PRESENT}|{_ABSENT})"
+                    r"|there (?:is|are) (?:a |an |the |some |still (?:a |an |the )?)?"
+                    r"(?P<there>\w+(?: (?!at all\b|first\b)\w+)?))"
+                    r"(?: at all)?"
                     r"(?: (?:before|first|prior to) (?:(?:you )?(?:pour|wipe|clean|start|move|do)\w*(?: it| anything)?|"
                     r"the \w+|anything))?(?: first)?")
 _TASK_ONLY = re.compile(r"^(?:(?:and|then|please|only|just|you|can|should|must|do|the|it|go|on|continue|start|"
@@ -94,9 +101,12 @@ def _rest(*parts: str) -> str:
 
 _HELD_CHECK = re.compile(r"\b(?:first )?(?:check|make sure|verify|ensure|confirm|see)(?: first)?"
                          r"(?: that| whether| if)? "
-                         r"(?:you are|you have|the robot (?:is|has)|it (?:is|has)|the (?:gripper|hand|arm) (?:is|has))"
+                         r"(?:(?:you are|you have|the robot (?:is|has)|it (?:is|has)|"
+                         r"the (?:gripper|hand|arm) (?:is|has))"
                          r"(?: still| really| actually)? (?:holding|gripping|grasping|carrying|got|grabbed) "
-                         r"(?:the (?P<obj>\w+)|it)(?: (?:before|first|prior to) (?:(?:you )?(?:pour|move|start|do|lift)"
+                         r"(?:the (?P<obj>\w+)|it)|the (?P<held>\w+) is (?:still |really |actually |securely |firmly )?"
+                         r"(?:in (?:the|your) (?:gripper|hand|grip|fingers)|held|grasped|gripped|in hand))"
+                         r"(?: (?:before|first|prior to) (?:(?:you )?(?:pour|move|start|do|lift)"
                          r"\w*(?: it| anything| the \w+)?|the \w+|anything))?(?: first)?")
 """'Check that you are holding the jug before you move it': a held-object check after its grasp."""
 _OTHERWISE = re.compile(r"^\s*,?\s*(?:and )?(?:if not|otherwise|else|if you are not|if it is not)\s*,?\s*"
@@ -107,8 +117,9 @@ def _held_check(normal: str, tree: BehaviorTree) -> ConditionFrame | None:
     m = _HELD_CHECK.search(normal)
     if m is None:
         return None
-    obj = _plan_object(m.group("obj"), tree) if m.group("obj") else None
-    if m.group("obj") and obj is None:
+    named = m.group("obj") or m.group("held")
+    obj = _plan_object(named, tree) if named else None
+    if named and obj is None:
         return None
     found = _held_grasp(tree, obj)
     if found is None:
@@ -133,8 +144,8 @@ def read(normal: str, tree: BehaviorTree, conditional: bool) -> ConditionFrame |
         return held
     m = _CHECK.search(normal)
     if m is not None:
-        obj = _plan_object(m.group("obj"), tree)
-        if obj is None or re.fullmatch(_ABSENT, m.group("pred")):
+        obj = _plan_object(m.group("obj") or m.group("there"), tree)
+        if obj is None or (m.group("pred") and re.fullmatch(_ABSENT, m.group("pred"))):
             return None
         rest = _rest(normal[:m.start()], normal[m.end():])
         return ConditionFrame(AddCondition(condition="ObjectPresent", object=obj), rest, m.group(0))
