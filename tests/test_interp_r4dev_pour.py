@@ -228,3 +228,17 @@ def test_the_object_said_to_be_in_the_gripper_is_a_holding_check(text):
     out = _refine(text)
     assert out.success, out.error or out.question
     assert _guards(out.tree) == [("Holding", "jug")]
+
+
+@pytest.mark.parametrize("text", ["pour it in the second glass", "now fill the 2nd glass as well",
+                                  "and then the third glass"])
+def test_an_ordinal_glass_of_a_one_glass_plan_is_refused(text):
+    out = _refine(text)
+    assert not out.success and out.question is None
+    assert "not part of this plan" in (out.error or "")
+
+
+def test_an_ordinal_tilt_is_still_a_step():
+    out = _refine("make the second tilt deeper")
+    assert out.success
+    assert abs(_tilts(out.tree)[2]) > 90

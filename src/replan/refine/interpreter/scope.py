@@ -264,7 +264,8 @@ def refusal(normal: str, scope: Scope, catalog: Catalog, lex: Lexicon) -> Refusa
                      and catalog.get(n).kind != "hand" and n != "table")
     what = ", ".join(f"the {n}" for n in scope.objects if n != "hand")
     can = scope.can_do
-    other = re.search(r"\b(?:a second|a 2nd|another|a new|a different|an other|1 more|the other) (\w+)\b", normal)
+    other = re.search(r"\b(?:a second|a 2nd|another|a new|a different|an other|1 more|the other|the second|the 2nd|"
+                      r"the third|the 3rd) (\w+)\b", normal)
     if other is not None and other.group(1) in plan_words and other.group(1) in catalog.names:
         thing = other.group(1)  # "for a second glass": another object than the plan's one
         return Refusal(f"{other.group(0)} is not part of this plan: it uses one {thing} ({what}); nothing was "
