@@ -242,3 +242,11 @@ def test_an_ordinal_tilt_is_still_a_step():
     out = _refine("make the second tilt deeper")
     assert out.success
     assert abs(_tilts(out.tree)[2]) > 90
+
+
+@pytest.mark.parametrize("text, level", [("stiffness = low", "low"), ("stiffness=high", "high"),
+                                         ("step 3 -95, stiffness=low", "low")])
+def test_a_stiffness_said_with_an_equals_sign(text, level):
+    out = _refine(text)
+    assert out.success, out.error or out.question
+    assert [t.stiffness for _, t in out.tree.trajectories()] == [level]

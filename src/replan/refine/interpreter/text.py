@@ -168,6 +168,7 @@ def _shorthand(t: str) -> str:
                lambda m: f"{float(m.group(1)) / 1000:g} s", t)
     t = re.sub(r"\bsped(?= (?:it |this |that |things |everything |them |the \w+ )?up\b)", "speed", t)
     t = re.sub(r"\bto (?=(?:long|much|many|far|steep|abrupt|jerky|sluggish|quickly|slowly)\b)", "too ", t)
+    t = re.sub(r"\b(stiffness|compliance|impedance) ?= ?", r"\1: ", t)  # "stiffness=high" as "stiffness: high"
     return t
 
 
