@@ -250,3 +250,26 @@ def test_a_stiffness_said_with_an_equals_sign(text, level):
     out = _refine(text)
     assert out.success, out.error or out.question
     assert [t.stiffness for _, t in out.tree.trajectories()] == [level]
+
+
+# ----------------------------------------------------------------------------- a wish said with "that would be ..."
+
+
+@pytest.mark.parametrize("text", [
+    "get it almost to the brim, that would be perfect",
+    "if you could fill it up, that would be great",
+    "could you pour a little more, that would be nice",
+])
+def test_a_request_followed_by_that_would_be_great_is_applied(text):
+    out = _refine(text)
+    assert out.success, out.error or out.question
+    m = _measure(out.tree)
+    assert m.poured_ml > START_ML + 20
+    assert m.spilled_ml + m.overflow_ml <= 5
+
+
+@pytest.mark.parametrize("text", ["thanks, that is perfect", "step 2 is fine", "the pour is good now"])
+def test_a_judgement_alone_still_changes_nothing(text):
+    out = _refine(text)
+    assert not out.success
+    assert _durations(out.tree) == START_DURATIONS

@@ -67,7 +67,9 @@ _VALUE = re.compile(r"^-?\d+(?:\.\d+)?$")
 _VERB_MOD = re.compile(rf"^{words.ROTATION_WORD}$")
 """A rotation verb ("tilt", "rotate") is tagged MOD but names the kind of change, not its value."""
 _CHANGE = re.compile(r"\b(?:change|move|make|set|should|must|needs?|has to|have to|want|instead|not|no|delete|"
-                     r"remove|add)\b")
+                     r"remove|add|if you could|could you|can you|get (?:it|the \w+))\b")
+"""Words that ask for a change: a side with one of them is no judgement ("if you could fill it up,
+that would be great" asks to fill it)."""
 _PLACE_VERB = re.compile(r"^(?:touch|touches|touching|press|go|goes|come|reach|visit|stay|wipe|clean|lower|"
                          r"rise|lift|hover)\b")
 
