@@ -273,3 +273,13 @@ def test_a_judgement_alone_still_changes_nothing(text):
     out = _refine(text)
     assert not out.success
     assert _durations(out.tree) == START_DURATIONS
+
+
+@pytest.mark.parametrize("text", ["ugh it keeps slamming into the glass", "it bashes the glass every time",
+                                  "stop ramming the glass"])
+def test_more_collision_verbs_raise_the_pose_below_the_rim(text):
+    refiner = Refiner(InterpreterAdapter(), CATALOG, vision_exe=VISION.exe, vision_sem=VISION.sem,
+                      check=plan_check_for(VISION.exe, CATALOG))
+    out = refiner.refine(VISION.sem, text)
+    assert out.success, out.error or out.question
+    assert [w.target.vertical for w in out.tree.trajectories()[0][1].waypoints] == ["above"] * 3  # type: ignore

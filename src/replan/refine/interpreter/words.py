@@ -161,7 +161,7 @@ _SETTING = r"(?:stiffness|compliance|speed|pace|time|duration|force|pressure|lev
 COLLISION = (r"\b(?:hit|hits|hitting|bang|bangs|banging|banged|"
              r"bump|bumps|bumping|bumped|collide|collides|colliding|collision|collisions|"
              r"crash|crashes|crashed|crashing|knock|knocks|knocked|knocking|smash|smashes|smashed|smashing|strike|strikes|"
-             r"striking|struck|collided)\b"
+             r"striking|struck|collided|bash|bashes|bashing|bashed|slam|slams|slamming|slammed|ram|rams|ramming|rammed)\b"
              rf"(?! (?:it|this|that|them|the {_SETTING}) (?:up|down|off)\b)(?! (?:up |down )?(?:the )?{_SETTING}\b)")
 """A collision word; a verb of raising a setting is none ("bump the stiffness up to high", "knock
 it down a level", "bump up the speed")."""
