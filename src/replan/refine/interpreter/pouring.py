@@ -125,7 +125,7 @@ _SMALL = (r"\b(?:a little|a bit|a splash|a drop|a sip|a small amount|just a litt
           r"a gulp|a swallow|a dribble|a trickle)\b"
           r"(?! (?:more|less|slower|faster|quicker|gentler|softer|harder|further|farther|longer|shorter|higher|"
           r"lower|deeper|steeper|\w+ly|slow|fast|quick|too|"
-          r"(?!(?:water|liquid|please|pls|only|now|then|extra|of)\b)[a-z]+(?= *(?:[,.;!?]|$))|"
+          r"(?!(?:water|liquid|please|pls|only|now|then|extra|of|earlier|sooner)\b)[a-z]+(?= *(?:[,.;!?]|$))|"
           r"(?!(?:water|liter|pitcher|container|beer|cider|other|paper|never|over|under|after|earlier)\b)[a-z]{3,}er)\b)")
 """A small amount of water; "a bit" before a comparative or an adverb is its degree ("a bit slower",
 "a bit more gently"), not an amount, and so before a last word of its clause ("the timing is a bit
