@@ -322,24 +322,21 @@ def interpreter(start, text: str, check: object | None = None):  # type: ignore[
 
 
 @pytest.mark.parametrize(("text", "kind"), [
-    ("2 s for each of steps 3 and 4", "steps named"),   # the interpreter sets every step to 2 s
     ("pull that last step out again", "you asked for a step removed"),  # it repeats the last step
 ])
 def test_the_interpreter_s_misreadings_are_asked(text: str, kind: str) -> None:
-    start = CLEAN if "each" in text else POUR
-    out = interpreter(start, text)
-    assert out.kind is OutcomeKind.QUESTION and out.tree == start.sem
+    out = interpreter(POUR, text)
+    assert out.kind is OutcomeKind.QUESTION and out.tree == POUR.sem
     assert out.question is not None
-    if kind == "steps named":
-        assert "also changes step 2, 5" in out.question.text
-    else:
-        assert kind in out.question.text
+    assert kind in out.question.text
 
 
 def test_the_interpreter_s_ten_percent_is_checked_by_the_twin(twin_check) -> None:  # type: ignore[no-untyped-def]
+    # the interpreter now reads "10 percent" as such (it once poured about a third less): the twin's
+    # prediction agrees with the words, so the check lets it through
     out = interpreter(POUR, "just a little less, say 10 percent", twin_check)
-    assert out.kind is OutcomeKind.QUESTION
-    assert out.question is not None and "10 % less water" in out.question.text
+    assert out.kind is OutcomeKind.APPLIED, out.question
+    assert "10 % less water" not in " ".join(out.messages)
 
 
 @pytest.mark.parametrize(("start", "text"), [
@@ -348,6 +345,7 @@ def test_the_interpreter_s_ten_percent_is_checked_by_the_twin(twin_check) -> Non
     (CLEAN, "repeat steps 2 to 4 five times"),
     (POUR, "could the second step tilt a little further, to -55?"),
     (POUR, "take more time on the last step"),
+    (CLEAN, "2 s for each of steps 3 and 4"),  # once misread as every step (the check asked then)
 ])
 def test_the_interpreter_s_right_readings_are_applied(start, text: str) -> None:  # type: ignore[no-untyped-def]
     out = interpreter(start, text)
@@ -359,11 +357,11 @@ def test_replan_refine_exits_3_on_a_contradiction(tmp_path, capsys) -> None:  # 
     from replan.cli.main import main
 
     plan = tmp_path / "plan.xml"
-    plan.write_text(dumps(CLEAN.sem), "utf-8")
+    plan.write_text(dumps(POUR.sem), "utf-8")
     out = tmp_path / "out.xml"
-    code = main(["refine", str(plan), "-r", "2 s for each of steps 3 and 4", "-o", str(out)])
+    code = main(["refine", str(plan), "-r", "pull that last step out again", "-o", str(out)])
     assert code == 3 and not out.exists()
-    assert "also changes step" in capsys.readouterr().out
+    assert "you asked for a step removed" in capsys.readouterr().out
 
 
 @pytest.mark.parametrize(("edit", "text", "applied"), [
