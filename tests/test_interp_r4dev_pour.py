@@ -54,6 +54,8 @@ START_ML = _measure(START.sem).poured_ml
     "putting the jug back upright takes ages",
     "putting the jug back upright is way too slow",
     "it takes ages to return the jug upright",
+    "it takes forever to tilt the jug back",
+    "putting the jug back upright takes forever",
 ])
 def test_putting_the_jug_back_upright_is_the_way_back_not_a_place(text):
     out = _refine(text)
@@ -283,3 +285,10 @@ def test_more_collision_verbs_raise_the_pose_below_the_rim(text):
     out = refiner.refine(VISION.sem, text)
     assert out.success, out.error or out.question
     assert [w.target.vertical for w in out.tree.trajectories()[0][1].waypoints] == ["above"] * 3  # type: ignore
+
+
+@pytest.mark.parametrize("text", ["keep pouring forever", "pour forever"])
+def test_pouring_forever_is_still_open_ended(text):
+    out = _refine(text)
+    assert not out.success and out.question is not None
+    assert "cannot listen" in out.question.text

@@ -267,10 +267,11 @@ def angle_words(normal: str, labels: list[SemanticLabel], jug: ObjectSpec) -> tu
 
 _OPEN_ENDED = (r"\b(?:until|till|til) (?:i|we|you|someone|somebody|the user) (?:\w+ )?(?:tell|tells|say|says|signal|"
                r"shout|ask|call|"
-               r"give|press|stop|interrupt)\w*\b|\buntil (?:told|further notice|i say so)\b|\b(?:forever|"
+               r"give|press|stop|interrupt)\w*\b|\buntil (?:told|further notice|i say so)\b|\b(?:"
+               r"(?<!take )(?<!takes )(?<!took )(?<!taking )(?<!lasts )(?<!last )(?<!on )forever|"
                r"indefinitely|endlessly|non ?stop|without (?:ever )?stopping|without end|over and over)\b")
 """An open-ended repetition: until a signal nobody gives the plan (it cannot listen while it runs),
-or without an end."""
+or without an end ("it takes forever", "goes on forever" complain of the time instead)."""
 _TAKE_TIME = (r"\b(?:take|takes|taking|took|spend|spends|spending|spent)\b(?: (?:a little|a bit|a lot|much|some|"
               r"your|its|slightly|way|even))? (?:more|less) time\b")
 """Taking (or spending) more or less time over a motion says its speed, not the amount poured."""
