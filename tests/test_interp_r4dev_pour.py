@@ -292,3 +292,19 @@ def test_pouring_forever_is_still_open_ended(text):
     out = _refine(text)
     assert not out.success and out.question is not None
     assert "cannot listen" in out.question.text
+
+
+@pytest.mark.parametrize("text", ["speed the whole thing up", "just speed everything up", "speed things up please"])
+def test_speed_an_object_up_is_faster(text):
+    out = _refine(text)
+    assert out.success, out.error or out.question
+    assert sum(_durations(out.tree)) < sum(START_DURATIONS)
+    assert _tilts(out.tree) == START_TILTS
+
+
+@pytest.mark.parametrize("text", ["slow it down a bit", "speed it up a little", "slow the whole thing down a little"])
+def test_a_bit_after_a_particle_grades_the_verb_not_the_water(text):
+    out = _refine(text)
+    assert out.success, out.error or out.question
+    assert _tilts(out.tree) == START_TILTS  # no "pour less" cap on the tilt
+    assert len(_durations(out.tree)) == 4 and _durations(out.tree) != START_DURATIONS  # only the speed changed

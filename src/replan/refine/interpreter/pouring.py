@@ -121,7 +121,8 @@ _FIXED: list[tuple[str, int]] = [
     (r"\b(?:never|not|does not|do not|did not) (?:\w+ ){0,3}?(?:far|deep|long|much|full|high) enough\b"
      r"|\b(?:still|some|lots of|a lot of|too much) water (?:is )?(?:left|remaining|in the \w+)\b", +1),
 ]
-_SMALL = (r"\b(?:a little|a bit|a splash|a drop|a sip|a small amount|just a little|only a little|a dash|a mouthful|"
+_SMALL = (r"(?<!down )(?<!up )(?<!back )(?<!off )"
+          r"\b(?:a little|a bit|a splash|a drop|a sip|a small amount|just a little|only a little|a dash|a mouthful|"
           r"a gulp|a swallow|a dribble|a trickle)\b"
           r"(?! (?:more|less|slower|faster|quicker|gentler|softer|harder|further|farther|longer|shorter|higher|"
           r"lower|deeper|steeper|\w+ly|slow|fast|quick|too|"
@@ -129,7 +130,7 @@ _SMALL = (r"\b(?:a little|a bit|a splash|a drop|a sip|a small amount|just a litt
           r"(?!(?:water|liter|pitcher|container|beer|cider|other|paper|never|over|under|after|earlier)\b)[a-z]{3,}er)\b)")
 """A small amount of water; "a bit" before a comparative or an adverb is its degree ("a bit slower",
 "a bit more gently"), not an amount, and so before a last word of its clause ("the timing is a bit
-meh, ..."), which it grades."""
+meh, ...") and after the particle of a phrasal verb ("slow it down a bit"), which it grades."""
 _EMPTY = (r"\bempty (?:the |your |this |that |my )?(?:{obj}|whole|entire|it|container|pitcher|bottle)\b|"
           r"\b(?:all|every drop|everything|the whole|the entire|the rest|whatever is left) (?:of )?(?:the |your )?"
           r"(?:water|liquid|content|contents|{obj}|it)\b|\bpour (?:it |out )?(?:all|everything|every drop)\b|"

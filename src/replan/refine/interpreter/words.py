@@ -106,6 +106,8 @@ SLOWER = (r"\b(?:(?:2 times|twice) as slow(?:ly)?|(?:turn|dial|bring|tone) down 
 FASTER = (r"\b(?:(?:2 times|twice) as fast|(?:crank|turn|bump|ramp|pick) up (?:the )?(?:speed|pace)|"
           r"(?:crank|turn|bump|ramp|pick) (?:the )?(?:speed|pace) up|drags?(?: on)?|dragging(?: on)?|"
           r"double (?:the )?speed|faster|quicker|quickly|more quickly|speed(?: it)? up|"
+          r"speed (?:this|that|things|everything|them|it all|"
+          r"the (?:whole|entire) (?:thing|motion|movement|plan|task|pour|sequence|run)) up|"
           r"(?<!no )(?<!not )(?<!never )hurry(?: up)?|less time|more speed|rapidly|fast|increase (?:the )?speed|"
           r"too slow(?:ly)?|shorter|sooner|"
           r"takes? ages|takes? forever|takes? too long|drag(?:s|ging)?(?: on)?(?: forever)?|"
