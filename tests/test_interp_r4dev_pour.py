@@ -308,3 +308,28 @@ def test_a_bit_after_a_particle_grades_the_verb_not_the_water(text):
     assert out.success, out.error or out.question
     assert _tilts(out.tree) == START_TILTS  # no "pour less" cap on the tilt
     assert len(_durations(out.tree)) == 4 and _durations(out.tree) != START_DURATIONS  # only the speed changed
+
+
+# ----------------------------------------------------------------------------- a step named by its angle
+
+
+@pytest.mark.parametrize("text", ["remove the step at -45 deg", "delete the -45° step",
+                                  "get rid of the step where it only goes to 45"])
+def test_a_step_named_by_its_tilt_is_that_step(text):
+    out = _refine(text)
+    assert out.success, out.error or out.question
+    assert _tilts(out.tree) == [0.0, -90.0, 0.0]
+
+
+@pytest.mark.parametrize("text", ["make the -90 pose slower", "the step with -90 should take 3 s"])
+def test_a_pose_named_by_its_tilt_gets_the_change(text):
+    out = _refine(text)
+    assert out.success, out.error or out.question
+    d = _durations(out.tree)
+    assert d[2] > START_DURATIONS[2] and d[:2] == START_DURATIONS[:2] and d[3] == START_DURATIONS[3]
+
+
+def test_an_angle_no_step_has_names_nothing():
+    out = _refine("delete the -60 step")
+    assert not out.success
+    assert _tilts(out.tree) == START_TILTS

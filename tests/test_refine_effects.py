@@ -404,3 +404,11 @@ def test_an_angle_said_outside_the_label_range_is_found_on_the_circle() -> None:
     # a table edit of 200 deg is stored as -160 deg: the same angle
     assert not contradictions("step 2 at 200 deg", POUR.sem, label(2, angle_deg=-160)(POUR.sem))
     assert contradictions("step 2 at 200 deg", POUR.sem, label(2, angle_deg=-150)(POUR.sem))
+
+
+@pytest.mark.parametrize("text", ["remove the step at -45 deg", "delete the -45 deg step",
+                                  "drop the step where it only goes to 45"])
+def test_an_angle_that_names_a_step_is_no_angle_asked_for(text: str) -> None:
+    assert asked(text).angles == ()
+    out = interpreter(POUR, text)
+    assert out.kind is OutcomeKind.APPLIED, out.question

@@ -187,6 +187,10 @@ _VALUE_DEG = re.compile(r"(?<![\w.])(-?\d+(?:\.\d+)?) deg\b")
 _CHANGE_BEFORE = re.compile(r"\b(?:by|from|not|instead of|rather than|than|no|never|between|up to|at most|at least|"
                             r"each|per|another|extra|additional|more|less)\s+(?:about |around |roughly )?$")
 _CHANGE_AFTER = re.compile(r"^\s*(?:more|less|further|extra|additional|each|apiece|per|instead|of rotation|too)\b")
+_NAMES_BEFORE = re.compile(r"\bthe (?:step|pose|tilt|1) (?:at|with|of) $|\bthe $"
+                           r"|\bwhere it (?:only )?(?:goes|tilts|gets|is|turns) (?:only )?(?:to )?$")
+_NAMES_AFTER = re.compile(r"^ (?:step|pose|tilt|1)\b")
+"""An angle that names the step it is at ("delete the step at -45 deg", "the -45 deg step"), not one asked for."""
 _DEEPER = re.compile(r"\b(?:deeper|steeper|more steeply|further|farther|more tilt|tilt (?:it )?more)\b")
 _SHALLOWER = re.compile(r"\b(?:shallower|less steep(?:ly)?|less deep|less far|not as (?:deep|far|steep)|flatter|"
                         r"less tilt|tilt (?:it )?less)\b")
@@ -327,6 +331,9 @@ def asked(request: str) -> Asked:
             if _CHANGE_BEFORE.search(p[:m.start()]) or _CHANGE_AFTER.search(p[m.end():]) \
                     or _negated(p[:m.start()]):
                 continue
+            named = _NAMES_BEFORE.search(p[:m.start()])
+            if named and (named.group(0) != "the " or _NAMES_AFTER.match(p[m.end():])):
+                continue  # "the step at -45 deg": which step, not a new angle
             angles.append(float(m.group(1)))
         if _ANGLE_DIM.search(p):
             tilt_hits += _hits(p, [("deeper", _DEEPER), ("shallower", _SHALLOWER)])

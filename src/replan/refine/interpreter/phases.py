@@ -159,6 +159,23 @@ def resolve(normal: str, labels: list[SemanticLabel], reference: str) -> tuple[s
         out = re.sub(r"\b(?:(?P<q>both|all)(?: of)? (?:the )?|the (?:(?P<n>2|two|3|three) )?)(?:pouring |poured )?"
                      r"(?:tilts|tilt steps|tilted poses|pouring poses|pouring steps)\b", all_tilts, out)
 
+    def by_angle(m: re.Match[str]) -> str:
+        said = float(m.group("a1") or m.group("a2") or m.group("a3"))
+        exact = [i for i, l in enumerate(labels, start=1) if l.axis is not None and l.angle_deg == said]
+        either = [i for i, l in enumerate(labels, start=1) if l.axis is not None and abs(l.angle_deg) == abs(said)]
+        steps = exact if len(exact) == 1 else either if len(either) == 1 and said > 0 else []
+        if not steps or said == 0:
+            return m.group(0)
+        found.append(Resolved(m.group(0), tuple(steps)))
+        return steps_text(steps)
+
+    # "the -45 step", "the pose at -45 deg", "the step where it only goes to 45": the one step at that angle
+    out = re.sub(r"\bthe (?P<a1>-?\d+(?:\.\d+)?)(?![\d.])(?: deg)? (?:step|pose|tilt|1)\b"
+                 r"|\bthe (?:step|pose|tilt|1) (?:at|with|of) (?P<a2>-?\d+(?:\.\d+)?)(?![\d.])"
+                 r"(?!(?: deg)? (?:to|instead)\b)(?: deg)?"
+                 r"|\bthe (?:step|pose|1) where it (?:only )?(?:goes|tilts|gets|is|turns) (?:only )?(?:to )?"
+                 r"(?P<a3>-?\d+(?:\.\d+)?)(?![\d.])(?: deg)?", by_angle, out)
+
     def middle(m: re.Match[str]) -> str:
         said = m.group("n1") or m.group("n2")
         plural = m.group("noun").endswith("s")
