@@ -331,8 +331,8 @@ def asked(request: str) -> Asked:
             if _CHANGE_BEFORE.search(p[:m.start()]) or _CHANGE_AFTER.search(p[m.end():]) \
                     or _negated(p[:m.start()]):
                 continue
-            named = _NAMES_BEFORE.search(p[:m.start()])
-            if named and (named.group(0) != "the " or _NAMES_AFTER.match(p[m.end():])):
+            ref = _NAMES_BEFORE.search(p[:m.start()])
+            if ref and (ref.group(0) != "the " or _NAMES_AFTER.match(p[m.end():])):
                 continue  # "the step at -45 deg": which step, not a new angle
             angles.append(float(m.group(1)))
         if _ANGLE_DIM.search(p):
