@@ -378,6 +378,7 @@ def test_the_effect_check_asks_about_ten_percent_read_as_far_less() -> None:
     (CLEAN, "repeat steps 2 to 4 five times"),
     (POUR, "could the second step tilt a little further, to -55?"),
     (POUR, "take more time on the last step"),
+    (CLEAN, "2 s for each of steps 3 and 4"),  # once misread as every step (the check asked then)
 ])
 def test_the_interpreter_s_right_readings_are_applied(start, text: str) -> None:  # type: ignore[no-untyped-def]
     out = interpreter(start, text)
@@ -389,7 +390,7 @@ def test_replan_refine_exits_3_on_a_contradiction(tmp_path, capsys) -> None:  # 
     from replan.cli.main import main
 
     plan = tmp_path / "plan.xml"
-    plan.write_text(dumps(CLEAN.sem), "utf-8")
+    plan.write_text(dumps(POUR.sem), "utf-8")
     out = tmp_path / "out.xml"
     code = main(["refine", str(plan), "-r", "pull that last step out again", "-o", str(out)])
     assert code == 3 and not out.exists()  # read as a copy of the last step: a removal was asked
@@ -436,3 +437,11 @@ def test_an_angle_said_outside_the_label_range_is_found_on_the_circle() -> None:
     # a table edit of 200 deg is stored as -160 deg: the same angle
     assert not contradictions("step 2 at 200 deg", POUR.sem, label(2, angle_deg=-160)(POUR.sem))
     assert contradictions("step 2 at 200 deg", POUR.sem, label(2, angle_deg=-150)(POUR.sem))
+
+
+@pytest.mark.parametrize("text", ["remove the step at -45 deg", "delete the -45 deg step",
+                                  "drop the step where it only goes to 45"])
+def test_an_angle_that_names_a_step_is_no_angle_asked_for(text: str) -> None:
+    assert asked(text).angles == ()
+    out = interpreter(POUR, text)
+    assert out.kind is OutcomeKind.APPLIED, out.question

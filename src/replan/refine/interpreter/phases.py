@@ -159,6 +159,23 @@ def resolve(normal: str, labels: list[SemanticLabel], reference: str) -> tuple[s
         out = re.sub(r"\b(?:(?P<q>both|all)(?: of)? (?:the )?|the (?:(?P<n>2|two|3|three) )?)(?:pouring |poured )?"
                      r"(?:tilts|tilt steps|tilted poses|pouring poses|pouring steps)\b", all_tilts, out)
 
+    def by_angle(m: re.Match[str]) -> str:
+        said = float(m.group("a1") or m.group("a2") or m.group("a3"))
+        exact = [i for i, l in enumerate(labels, start=1) if l.axis is not None and l.angle_deg == said]
+        either = [i for i, l in enumerate(labels, start=1) if l.axis is not None and abs(l.angle_deg) == abs(said)]
+        steps = exact if len(exact) == 1 else either if len(either) == 1 and said > 0 else []
+        if not steps or said == 0:
+            return m.group(0)
+        found.append(Resolved(m.group(0), tuple(steps)))
+        return steps_text(steps)
+
+    # "the -45 step", "the pose at -45 deg", "the step where it only goes to 45": the one step at that angle
+    out = re.sub(r"\bthe (?P<a1>-?\d+(?:\.\d+)?)(?![\d.])(?: deg)? (?:step|pose|tilt|1)\b"
+                 r"|\bthe (?:step|pose|tilt|1) (?:at|with|of) (?P<a2>-?\d+(?:\.\d+)?)(?![\d.])"
+                 r"(?!(?: deg)? (?:to|instead)\b)(?: deg)?"
+                 r"|\bthe (?:step|pose|1) where it (?:only )?(?:goes|tilts|gets|is|turns) (?:only )?(?:to )?"
+                 r"(?P<a3>-?\d+(?:\.\d+)?)(?![\d.])(?: deg)?", by_angle, out)
+
     def middle(m: re.Match[str]) -> str:
         said = m.group("n1") or m.group("n2")
         plural = m.group("noun").endswith("s")
@@ -177,6 +194,18 @@ def resolve(normal: str, labels: list[SemanticLabel], reference: str) -> tuple[s
         return f"{m.group(1)} a step" + ("" if re.search(r"\bat the end\b", out) else " at the end")
 
     out = re.sub(r"\b((?:add|insert|append)\w*) an? (?:new |extra )?(?:step|pose|point) (\d+)\b", new_last, out)
+    # "TP2: ...; new TP4: left rim, above, ...": a new step said by the number it will have, as the
+    # plan's next one, is a step added at the end (another number is left to the reader, which asks)
+    out = re.sub(rf"(^|[;.] )(?:a |an )?(?:new|extra|additional) (?:step|pose|point) {len(labels) + 1} ?:",
+                 r"\1add a step at the end :", out)
+    # "the step after the approach": the phase's single step, then its neighbour
+    def beside(m: re.Match[str]) -> str:
+        k = int(m.group(2)) + (1 if m.group(1) == "after" else -1)
+        return f"step {k}" if 1 <= k <= len(labels) else m.group(0)
+
+    if found:
+        out = re.sub(r"\bthe (?:step|pose|1|move|movement) (?:right |just |immediately |directly )?(after|before) "
+                     r"step (\d+)\b(?! (?:and|to|-)\b)", beside, out)
     # "add a new last step above the center": a step added after the last one, not one put in its place
     out = re.sub(r"\b((?:add|insert|append)\w*) an? (?:new |extra |additional )?(?:final|last) (?:step|pose|point|1)\b"
                  r"(?!.*\bat the end\b)", r"\1 a step at the end", out)

@@ -121,13 +121,16 @@ _FIXED: list[tuple[str, int]] = [
     (r"\b(?:never|not|does not|do not|did not) (?:\w+ ){0,3}?(?:far|deep|long|much|full|high) enough\b"
      r"|\b(?:still|some|lots of|a lot of|too much) water (?:is )?(?:left|remaining|in the \w+)\b", +1),
 ]
-_SMALL = (r"\b(?:a little|a bit|a splash|a drop|a sip|a small amount|just a little|only a little|a dash|a mouthful|"
+_SMALL = (r"(?<!down )(?<!up )(?<!back )(?<!off )"
+          r"\b(?:a little|a bit|a splash|a drop|a sip|a small amount|just a little|only a little|a dash|a mouthful|"
           r"a gulp|a swallow|a dribble|a trickle)\b"
           r"(?! (?:more|less|slower|faster|quicker|gentler|softer|harder|further|farther|longer|shorter|higher|"
           r"lower|deeper|steeper|\w+ly|slow|fast|quick|too|"
+          r"(?!(?:water|liquid|please|pls|only|now|then|extra|of|earlier|sooner)\b)[a-z]+(?= *(?:[,.;!?]|$))|"
           r"(?!(?:water|liter|pitcher|container|beer|cider|other|paper|never|over|under|after|earlier)\b)[a-z]{3,}er)\b)")
 """A small amount of water; "a bit" before a comparative or an adverb is its degree ("a bit slower",
-"a bit more gently"), not an amount."""
+"a bit more gently"), not an amount, and so before a last word of its clause ("the timing is a bit
+meh, ...") and after the particle of a phrasal verb ("slow it down a bit"), which it grades."""
 _EMPTY = (r"\bempty (?:the |your |this |that |my )?(?:{obj}|whole|entire|it|container|pitcher|bottle)\b|"
           r"\b(?:all|every drop|everything|the whole|the entire|the rest|whatever is left) (?:of )?(?:the |your )?"
           r"(?:water|liquid|content|contents|{obj}|it)\b|\bpour (?:it |out )?(?:all|everything|every drop)\b|"
@@ -265,10 +268,11 @@ def angle_words(normal: str, labels: list[SemanticLabel], jug: ObjectSpec) -> tu
 
 _OPEN_ENDED = (r"\b(?:until|till|til) (?:i|we|you|someone|somebody|the user) (?:\w+ )?(?:tell|tells|say|says|signal|"
                r"shout|ask|call|"
-               r"give|press|stop|interrupt)\w*\b|\buntil (?:told|further notice|i say so)\b|\b(?:forever|"
+               r"give|press|stop|interrupt)\w*\b|\buntil (?:told|further notice|i say so)\b|\b(?:"
+               r"(?<!take )(?<!takes )(?<!took )(?<!taking )(?<!lasts )(?<!last )(?<!on )forever|"
                r"indefinitely|endlessly|non ?stop|without (?:ever )?stopping|without end|over and over)\b")
 """An open-ended repetition: until a signal nobody gives the plan (it cannot listen while it runs),
-or without an end."""
+or without an end ("it takes forever", "goes on forever" complain of the time instead)."""
 _TAKE_TIME = (r"\b(?:take|takes|taking|took|spend|spends|spending|spent)\b(?: (?:a little|a bit|a lot|much|some|"
               r"your|its|slightly|way|even))? (?:more|less) time\b")
 """Taking (or spending) more or less time over a motion says its speed, not the amount poured."""

@@ -53,6 +53,15 @@ _POSITION_NOUNS = frozenset({"end", "beginning", "start", "finish", "middle", "b
                              "first", "last", "same", "right", "left", "front", "back", "position",
                              "rest", "edge", "corner", "rim", "side", "level"})
 
+_TEMPERATURE = (r"\b(?:warm|heat|chill|cool|boil)(?:s|ed|ing)? (?:(?:it|them|the \w+) )?(?:up|down)\b"
+                r"|\b(?:warm|heat|chill|cool|boil)(?:s|ed|ing)? (?:the |my |your |this |that )?"
+                r"(?:water|liquid|drink|contents?)\b"
+                r"|\b(?:warmer|hotter|colder|cooler|hot|cold|warm|iced|boiling|lukewarm|chilled) "
+                r"(?:water|liquid|drink)\b"
+                r"|\b(?:water|liquid|drink) (?:\w+ ){0,2}?(?:warmer|hotter|colder|cooler|hot|cold|warm)\b"
+                r"|\btemperature\b")
+"""The temperature of what is poured ("warm the water up a little", "I want colder water"): a motion
+plan cannot change it."""
 
 PLACING = ("placing an object",)
 """What a refusal of a placing request names when no placing frame read it."""
@@ -255,7 +264,8 @@ def refusal(normal: str, scope: Scope, catalog: Catalog, lex: Lexicon) -> Refusa
                      and catalog.get(n).kind != "hand" and n != "table")
     what = ", ".join(f"the {n}" for n in scope.objects if n != "hand")
     can = scope.can_do
-    other = re.search(r"\b(?:a second|a 2nd|another|a new|a different|an other|1 more|the other) (\w+)\b", normal)
+    other = re.search(r"\b(?:a second|a 2nd|another|a new|a different|an other|1 more|the other|the second|the 2nd|"
+                      r"the third|the 3rd) (\w+)\b", normal)
     if other is not None and other.group(1) in plan_words and other.group(1) in catalog.names:
         thing = other.group(1)  # "for a second glass": another object than the plan's one
         return Refusal(f"{other.group(0)} is not part of this plan: it uses one {thing} ({what}); nothing was "
@@ -268,6 +278,10 @@ def refusal(normal: str, scope: Scope, catalog: Catalog, lex: Lexicon) -> Refusa
             words.ACTIONS["pour"], normal.replace("pour", "")):
         return Refusal("wiping or washing is not part of this pouring plan (it pours from the "
                        f"{' into the '.join(sorted(scope.objects))}); nothing was changed", ("wiping",), can)
+    temperature = re.search(_TEMPERATURE, normal)
+    if temperature:
+        return Refusal(f"'{temperature.group(0)}': the temperature of what is poured is not something this plan "
+                       f"can change (it uses {what}); nothing was changed", (temperature.group(0),), can)
     strange = object_nouns(normal, lex, plan_words)
     if strange:  # "pour orange juice", "use a scrubbing brush", "bring the bottle": a thing the plan lacks
         names = " and ".join(f"'{n}'" for n in dict.fromkeys(strange))

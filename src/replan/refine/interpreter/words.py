@@ -107,6 +107,8 @@ SLOWER = (r"\b(?:(?:2 times|twice) as slow(?:ly)?|(?:turn|dial|bring|tone) down 
 FASTER = (r"\b(?:(?:2 times|twice) as fast|(?:crank|turn|bump|ramp|pick) up (?:the )?(?:speed|pace)|"
           r"(?:crank|turn|bump|ramp|pick) (?:the )?(?:speed|pace) up|drags?(?: on)?|dragging(?: on)?|"
           r"double (?:the )?speed|faster|quicker|quickly|more quickly|speed(?: it)? up|"
+          r"speed (?:this|that|things|everything|them|it all|"
+          r"the (?:whole|entire) (?:thing|motion|movement|plan|task|pour|sequence|run)) up|"
           r"(?<!no )(?<!not )(?<!never )hurry(?: up)?|less time|more speed|rapidly|fast|increase (?:the )?speed|"
           r"too slow(?:ly)?|shorter|sooner|"
           r"takes? ages|takes? forever|takes? too long|drag(?:s|ging)?(?: on)?(?: forever)?|"
@@ -163,7 +165,7 @@ _SETTING = r"(?:stiffness|compliance|speed|pace|time|duration|force|pressure|lev
 COLLISION = (r"\b(?:hit|hits|hitting|bang|bangs|banging|banged|"
              r"bump|bumps|bumping|bumped|collide|collides|colliding|collision|collisions|"
              r"crash|crashes|crashed|crashing|knock|knocks|knocked|knocking|smash|smashes|smashed|smashing|strike|strikes|"
-             r"striking|struck|collided)\b"
+             r"striking|struck|collided|bash|bashes|bashing|bashed|slam|slams|slamming|slammed|ram|rams|ramming|rammed)\b"
              rf"(?! (?:it|this|that|them|the {_SETTING}) (?:up|down|off)\b)(?! (?:up |down )?(?:the )?{_SETTING}\b)")
 """A collision word; a verb of raising a setting is none ("bump the stiffness up to high", "knock
 it down a level", "bump up the speed")."""
