@@ -13,86 +13,38 @@ right answer fails, or that no change at all passes, is a defect of the suite.
 
 from __future__ import annotations
 
-import sys
 from collections.abc import Callable
 from pathlib import Path
-from typing import Any
 
-import yaml
-
-from replan.bt import BehaviorTree, SemanticLabel
-from replan.bt.model import ExecTrajectory, Grasp, Holding, Node, Repeat, Sequence
-from replan.bt.payload import Waypoint
-from replan.catalog import Catalog
-from replan.eval.expect import Context, ExpectationChecker
-from replan.eval.paraphrase import parse_paraphrase
-from replan.examples import example
+from replan.bt import BehaviorTree
+from replan.bt.model import Holding
+from replan.eval import hand_answers
+from replan.eval.hand_answers import (
+    TP,
+    Answer,
+    T,
+    build_plan,
+    durations,
+    ins,
+    perm,
+    rm,
+    s,
+    touch,
+)
 
 HERE = Path(__file__).resolve().parent
+PREFIX = "clean-r4-"
 SOURCE = HERE / "all-cleaning.yaml"
 TL, TR, BL, BR = "top-left corner", "top-right corner", "bottom-left corner", "bottom-right corner"
 BE, C = "bottom-edge mid point", "center"
 TE, LE, RE = "top-edge mid point", "left-edge mid point", "right-edge mid point"
 
-TP = dict[str, Any]
-"""One target pose: ip, v (vertical), a (turning angle, deg), d (duration, s)."""
-
-
-def T(ip: str, v: str = "above", a: int = 0, d: float = 2.0) -> TP:
-    return {"ip": ip, "v": v, "a": a, "d": d}
-
-
-def s(tp: list[TP], k: int, **kw: Any) -> list[TP]:
-    """Set components of the 1-based TP ``k``."""
-    out = [dict(t) for t in tp]
-    out[k - 1].update(kw)
-    return out
-
-
-def rm(tp: list[TP], *ks: int) -> list[TP]:
-    return [t for i, t in enumerate(tp, 1) if i not in ks]
-
-
-def ins(tp: list[TP], pos: int, t: TP) -> list[TP]:
-    out = list(tp)
-    out.insert(pos - 1, t)
-    return out
-
-
-def touch(tp: list[TP], *ks: int) -> list[TP]:
-    for k in ks:
-        tp = s(tp, k, v="touching")
-    return tp
-
-
-def perm(tp: list[TP], order: list[int]) -> list[TP]:
-    return [dict(tp[i - 1]) for i in order]
-
-
-def durations(tp: list[TP], f: Callable[[float], float]) -> list[TP]:
-    return [dict(t, d=f(t["d"])) for t in tp]
-
 
 def build(tp: list[TP], stiff: str = "medium", rep: tuple[int, int, int] | None = None,
           guard: bool = False) -> BehaviorTree:
     """The plan: grasp, [Holding], the TPs (``rep`` = (from, to, n): that block under Repeat n), release."""
-    def traj(part: list[TP]) -> ExecTrajectory:
-        return ExecTrajectory("sponge", "tray", stiff, tuple(  # type: ignore[arg-type]
-            Waypoint(SemanticLabel(t["ip"], t["v"], "turning", t["a"]), t["d"]) for t in part))
-    kids: list[Node] = [Grasp("sponge", "close")]
-    if guard:
-        kids.append(Holding("sponge"))
-    if rep:
-        a, b, n = rep
-        if tp[:a - 1]:
-            kids.append(traj(tp[:a - 1]))
-        kids.append(Repeat(children=(traj(tp[a - 1:b]),), num_cycles=n))
-        if tp[b:]:
-            kids.append(traj(tp[b:]))
-    else:
-        kids.append(traj(tp))
-    kids.append(Grasp("sponge", "open"))
-    return BehaviorTree(Sequence(children=tuple(kids)))
+    return build_plan(tp, held="sponge", reference="tray", axis="turning", stiff=stiff, rep=rep,
+                      conditions=(Holding("sponge"),) if guard else (), release=True)
 
 
 BEFORE: dict[str, Callable[[list[TP]], list[TP]]] = {
@@ -105,7 +57,6 @@ BEFORE: dict[str, Callable[[list[TP]], list[TP]]] = {
 }
 """The ``before`` requests, applied by hand: the plan each case starts from."""
 
-Answer = list[TP] | tuple[list[TP], dict[str, Any]]
 ANSWERS: dict[str, Callable[[list[TP]], Answer]] = {
     "typos-01": lambda t: (t, {"stiff": "high"}),
     "typos-02": lambda t: perm(t, [1, 2, 3, 5, 4]),
@@ -219,40 +170,12 @@ ANSWERS: dict[str, Callable[[list[TP]], Answer]] = {
     "repetition-10": lambda t: (t, {"rep": (2, 5, 3)}),
 }
 """The reference answer of each case that accepts an applied edit (id without ``clean-r4-``)."""
-def problems(source: Path = SOURCE) -> list[str]:
+
+
+def problems() -> list[str]:
     """Every case whose reference answer fails its checks or whose start passes them."""
-    suite = parse_paraphrase(yaml.safe_load(source.read_text(encoding="utf-8")), source)
-    catalog = Catalog.builtin()
-    out = []
-    for case in suite.cases:
-        key = case.id.removeprefix("clean-r4-")
-        if case.expect.must is not None:
-            continue
-        if key not in ANSWERS:
-            out.append(f"{case.id}: no reference answer")
-            continue
-        ex = example(case.start, catalog)
-        node = ex.sem.trajectories()[0][1]
-        tp0 = [T(w.target.ip, w.target.vertical, w.target.angle_deg, w.duration_s) for w in node.waypoints]
-        start_tp = BEFORE.get(key, lambda t: t)(tp0)
-        start = build(start_tp, node.stiffness)
-        got = ANSWERS[key](start_tp)
-        tp, kw = got if isinstance(got, tuple) else (got, {})
-        plan = build(tp, **{"stiff": node.stiffness, **kw})
-        checker = ExpectationChecker(Context(catalog, ex.exe, ex.sem, start, "cleaning", lambda sem: None))
-        verdict = checker.judge(case.expect, plan)
-        if not verdict.passed:
-            out.append(f"{case.id}: the reference answer fails: {'; '.join(verdict.failed())}")
-        if checker.judge(case.expect, start).passed:
-            out.append(f"{case.id}: the unchanged start passes")
-    return out
-
-
-def main() -> None:
-    found = problems()
-    print("\n".join(found) or f"{len(ANSWERS)} reference answers pass their checks; no start plan does")
-    sys.exit(1 if found else 0)
+    return hand_answers.problems(SOURCE, PREFIX, ANSWERS, BEFORE, build)
 
 
 if __name__ == "__main__":
-    main()
+    hand_answers.main(problems(), ANSWERS)

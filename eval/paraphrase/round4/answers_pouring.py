@@ -14,79 +14,27 @@ fails, or that no change at all passes, is a defect of the suite.
 
 from __future__ import annotations
 
-import sys
 from collections.abc import Callable
 from pathlib import Path
-from typing import Any
 
-import yaml
-
-from replan.bt import BehaviorTree, SemanticLabel
-from replan.bt.model import ExecTrajectory, Grasp, Holding, Node, ObjectPresent, Repeat, Sequence
-from replan.bt.payload import Waypoint
-from replan.catalog import Catalog
-from replan.eval.expect import Context, ExpectationChecker
-from replan.eval.paraphrase import parse_paraphrase
-from replan.eval.paraphrase_runner import TwinCache
-from replan.eval.physics import TwinPhysics
-from replan.examples import example
+from replan.bt import BehaviorTree
+from replan.bt.model import Holding, ObjectPresent
+from replan.eval import hand_answers
+from replan.eval.hand_answers import TP, Answer, T, build_plan, durations, ins, rm, s
 
 HERE = Path(__file__).resolve().parent
 SOURCE = HERE / "all-pouring.yaml"
 PREFIX = "pour-r4-"
 L, R, C = "left rim", "right rim", "center"
 
-TP = dict[str, Any]
-"""One target pose: ip, v (vertical), a (tilting angle, deg), d (duration, s)."""
-
-
-def T(ip: str, v: str = "above", a: int = 0, d: float = 2.0) -> TP:
-    return {"ip": ip, "v": v, "a": a, "d": d}
-
-
-def s(tp: list[TP], k: int, **kw: Any) -> list[TP]:
-    """Set components of the 1-based TP ``k``."""
-    out = [dict(t) for t in tp]
-    out[k - 1].update(kw)
-    return out
-
-
-def rm(tp: list[TP], *ks: int) -> list[TP]:
-    return [t for i, t in enumerate(tp, 1) if i not in ks]
-
-
-def ins(tp: list[TP], pos: int, t: TP) -> list[TP]:
-    out = list(tp)
-    out.insert(pos - 1, t)
-    return out
-
-
-def durations(tp: list[TP], f: Callable[[float], float]) -> list[TP]:
-    return [dict(t, d=f(t["d"])) for t in tp]
-
 
 def build(tp: list[TP], stiff: str = "medium", rep: tuple[int, int, int] | None = None,
           guard: str | None = None) -> BehaviorTree:
     """The plan: grasp the jug, [a condition: ``present`` (the glass) or ``holding`` (the jug)], the
     TPs (``rep`` = (from, to, n): that block under Repeat n)."""
-    def traj(part: list[TP]) -> ExecTrajectory:
-        return ExecTrajectory("jug", "glass", stiff, tuple(  # type: ignore[arg-type]
-            Waypoint(SemanticLabel(t["ip"], t["v"], "tilting", t["a"]), t["d"]) for t in part))
-    kids: list[Node] = [Grasp("jug", "close")]
-    if guard == "present":
-        kids.append(ObjectPresent("glass"))
-    elif guard == "holding":
-        kids.append(Holding("jug"))
-    if rep:
-        a, b, n = rep
-        if tp[:a - 1]:
-            kids.append(traj(tp[:a - 1]))
-        kids.append(Repeat(children=(traj(tp[a - 1:b]),), num_cycles=n))
-        if tp[b:]:
-            kids.append(traj(tp[b:]))
-    else:
-        kids.append(traj(tp))
-    return BehaviorTree(Sequence(children=tuple(kids)))
+    conditions = {"present": (ObjectPresent("glass"),), "holding": (Holding("jug"),)}.get(guard or "", ())
+    return build_plan(tp, held="jug", reference="glass", axis="tilting", stiff=stiff, rep=rep,
+                      conditions=conditions)
 
 
 BEFORE: dict[str, Callable[[list[TP]], list[TP]]] = {
@@ -98,7 +46,6 @@ BEFORE: dict[str, Callable[[list[TP]], list[TP]]] = {
 }
 """The ``before`` requests, applied by hand: the plan each case starts from."""
 
-Answer = list[TP] | tuple[list[TP], dict[str, Any]]
 ANSWERS: dict[str, Callable[[list[TP]], Answer]] = {
     "typos-01": lambda t: s(t, 3, a=-80),
     "typos-02": lambda t: s(t, 4, d=3.0),
@@ -214,43 +161,10 @@ ANSWERS: dict[str, Callable[[list[TP]], Answer]] = {
 """The reference answer of each case that accepts an applied edit (id without ``pour-r4-``)."""
 
 
-def problems(source: Path = SOURCE) -> list[str]:
+def problems() -> list[str]:
     """Every case whose reference answer fails its checks or whose start passes them."""
-    suite = parse_paraphrase({"half": "dev", **yaml.safe_load(source.read_text(encoding="utf-8"))}, source)
-    catalog = Catalog.builtin()
-    physics = TwinPhysics()
-    twins: dict[str, Any] = {}
-    out = []
-    for case in suite.cases:
-        key = case.id.removeprefix(PREFIX)
-        if case.expect.must is not None:
-            continue
-        if key not in ANSWERS:
-            out.append(f"{case.id}: no reference answer")
-            continue
-        ex = example(case.start, catalog)
-        twin = twins.setdefault(case.start, TwinCache(physics, ex, catalog, "pouring"))
-        node = ex.sem.trajectories()[0][1]
-        tp0 = [T(w.target.ip, w.target.vertical, w.target.angle_deg, w.duration_s) for w in node.waypoints]
-        start_tp = BEFORE.get(key, lambda t: t)(tp0)
-        start = build(start_tp, node.stiffness)
-        got = ANSWERS[key](start_tp)
-        tp, kw = got if isinstance(got, tuple) else (got, {})
-        plan = build(tp, **{"stiff": node.stiffness, **kw})
-        checker = ExpectationChecker(Context(catalog, ex.exe, ex.sem, start, "pouring", twin))
-        verdict = checker.judge(case.expect, plan)
-        if not verdict.passed or any(c.passed is None for c in verdict.checks):
-            out.append(f"{case.id}: the reference answer fails: {'; '.join(verdict.failed()) or 'not judged'}")
-        if checker.judge(case.expect, start).passed:
-            out.append(f"{case.id}: the unchanged start passes")
-    return out
-
-
-def main() -> None:
-    found = problems()
-    print("\n".join(found) or f"{len(ANSWERS)} reference answers pass their checks; no start plan does")
-    sys.exit(1 if found else 0)
+    return hand_answers.problems(SOURCE, PREFIX, ANSWERS, BEFORE, build, twin=True)
 
 
 if __name__ == "__main__":
-    main()
+    hand_answers.main(problems(), ANSWERS)
