@@ -5,8 +5,6 @@ them byte for byte), and the expectations fit their categories and the catalog."
 
 from __future__ import annotations
 
-import importlib.util
-import random
 import re
 import shutil
 import subprocess
@@ -14,11 +12,10 @@ import sys
 from collections import Counter
 from pathlib import Path
 
-import yaml
-
+from paraphrase_rounds import load_script, normalised, read_source, seeded_split
 from replan.catalog import Catalog
 from replan.eval import Category, load_paraphrase
-from replan.eval.paraphrase import ParaphraseSuite, load_eval_file, parse_paraphrase
+from replan.eval.paraphrase import ParaphraseSuite, load_eval_file
 from replan.examples import example
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -27,17 +24,7 @@ ROUND3 = PARAPHRASE / "round3"
 SEED = 20261218  # the seed README.md states
 HALVES = ("dev", "heldout")
 
-
-def _source() -> ParaphraseSuite:
-    path = ROUND3 / "all-cleaning.yaml"
-    return parse_paraphrase(yaml.safe_load(path.read_text(encoding="utf-8")), path)
-
-
-SOURCE = _source()
-
-
-def _normalised(text: str) -> str:
-    return " ".join(re.sub(r"[^a-z0-9]+", " ", text.lower()).split())
+SOURCE = read_source(ROUND3 / "all-cleaning.yaml")
 
 
 def test_source_has_ten_cases_per_category_with_round_3_ids() -> None:
@@ -52,21 +39,15 @@ def test_source_has_ten_cases_per_category_with_round_3_ids() -> None:
 def test_no_request_repeats_an_earlier_round_or_another_case() -> None:
     earlier = [p for p in PARAPHRASE.rglob("*.yaml") if ROUND3 not in p.parents and "all-" not in p.name]
     assert len(earlier) >= 8  # rounds 1 and 2, both tasks, both halves
-    seen = {_normalised(c.text) for p in earlier for c in load_paraphrase(p).cases}
+    seen = {normalised(c.text) for p in earlier for c in load_paraphrase(p).cases}
     assert len(seen) > 400
-    texts = [_normalised(c.text) for c in SOURCE.cases]
+    texts = [normalised(c.text) for c in SOURCE.cases]
     assert len(set(texts)) == len(texts)
     assert not set(texts) & seen
 
 
 def test_halves_are_the_seeded_split_of_the_source() -> None:
-    rng = random.Random(SEED)
-    want: dict[str, list[str]] = {"dev": [], "heldout": []}
-    for cat in Category:
-        ids = [c.id for c in SOURCE.cases if c.category is cat]
-        rng.shuffle(ids)
-        want["dev"] += sorted(ids[:5])
-        want["heldout"] += sorted(ids[5:])
+    want = seeded_split(SOURCE.cases, SEED)
     by_id = {c.id: c for c in SOURCE.cases}
     for half in HALVES:
         suite = load_eval_file(ROUND3 / half / "cleaning.yaml")  # what `replan eval` reads
@@ -119,9 +100,6 @@ def test_expectations_fit_the_category_and_the_catalog() -> None:
 
 
 def test_hand_built_reference_answers_pass_and_the_unchanged_starts_fail() -> None:
-    spec = importlib.util.spec_from_file_location("answers_cleaning_r3", ROUND3 / "answers_cleaning.py")
-    assert spec is not None and spec.loader is not None
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
+    module = load_script(ROUND3 / "answers_cleaning.py")
     assert module.problems() == []
     assert len(module.ANSWERS) == sum(1 for c in SOURCE.cases if c.expect.must is None)

@@ -4,16 +4,14 @@ the source, and no request repeats one of rounds 1 or 2."""
 
 from __future__ import annotations
 
-import random
 import re
 from collections import Counter
 from pathlib import Path
 
-import yaml
-
+from paraphrase_rounds import normalised, read_source, seeded_split
 from replan.catalog import Catalog
 from replan.eval import Category, load_paraphrase
-from replan.eval.paraphrase import ParaphraseSuite, load_eval_file, parse_paraphrase
+from replan.eval.paraphrase import ParaphraseSuite, load_eval_file
 from replan.examples import example
 
 PARAPHRASE = Path(__file__).resolve().parents[1] / "eval" / "paraphrase"
@@ -23,18 +21,7 @@ TASK, PREFIX, REFERENCE = "pouring", "pour", "glass"
 HALF_NAMES = ("dev", "heldout")
 
 
-def _source() -> ParaphraseSuite:
-    """The source of both halves (it says dev only because the loader requires a half)."""
-    path = ROUND3 / f"all-{TASK}.yaml"
-    return parse_paraphrase({"half": "dev", **yaml.safe_load(path.read_text(encoding="utf-8"))}, path)
-
-
-def _normalised(text: str) -> str:
-    """Lower case, punctuation dropped, whitespace collapsed: 'Pour less!' == 'pour  less'."""
-    return " ".join(re.sub(r"[^a-z0-9]+", " ", text.lower()).split())
-
-
-SOURCE = _source()
+SOURCE = read_source(ROUND3 / f"all-{TASK}.yaml")
 HALVES = {h: load_paraphrase(ROUND3 / h / f"{TASK}.yaml") for h in HALF_NAMES}
 
 
@@ -44,26 +31,20 @@ def test_source_has_ten_cases_per_category_with_round3_ids() -> None:
     assert {cat: counts[cat] for cat in Category} == {cat: 10 for cat in Category}
     for c in SOURCE.cases:
         assert re.fullmatch(rf"{PREFIX}-r3-{c.category.value.replace('_', '-')}-\d\d", c.id), c.id
-    assert len({_normalised(c.text) for c in SOURCE.cases}) == len(SOURCE.cases)
+    assert len({normalised(c.text) for c in SOURCE.cases}) == len(SOURCE.cases)
 
 
 def test_no_request_repeats_rounds_1_or_2() -> None:
     earlier = [PARAPHRASE / h / f"{TASK}.yaml" for h in HALF_NAMES]
     earlier += [PARAPHRASE / "round2" / h / f"{TASK}.yaml" for h in HALF_NAMES]
-    seen = {_normalised(text) for path in earlier for c in load_paraphrase(path).cases for text in (c.text, *c.before)}
+    seen = {normalised(text) for path in earlier for c in load_paraphrase(path).cases for text in (c.text, *c.before)}
     assert len(seen) > 200  # both earlier rounds were read
-    repeats = sorted(c.id for c in SOURCE.cases if _normalised(c.text) in seen)
+    repeats = sorted(c.id for c in SOURCE.cases if normalised(c.text) in seen)
     assert not repeats
 
 
 def test_halves_are_the_seeded_split_of_the_source() -> None:
-    rng = random.Random(SEED)
-    want: dict[str, set[str]] = {h: set() for h in HALF_NAMES}
-    for cat in Category:
-        ids = [c.id for c in SOURCE.cases if c.category is cat]
-        rng.shuffle(ids)
-        want["dev"] |= set(ids[:5])
-        want["heldout"] |= set(ids[5:])
+    want = {h: set(ids) for h, ids in seeded_split(SOURCE.cases, SEED).items()}
     by_id = {c.id: c for c in SOURCE.cases}
     for half, suite in HALVES.items():
         assert (suite.task, suite.half, suite.seed, suite.round) == (TASK, half, SEED, 3)

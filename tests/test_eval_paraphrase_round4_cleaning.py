@@ -5,8 +5,6 @@ them byte for byte), and the expectations fit their categories and the catalog."
 
 from __future__ import annotations
 
-import importlib.util
-import random
 import re
 import shutil
 import subprocess
@@ -14,11 +12,10 @@ import sys
 from collections import Counter
 from pathlib import Path
 
-import yaml
-
+from paraphrase_rounds import load_script, normalised, read_source, seeded_split
 from replan.catalog import Catalog
 from replan.eval import Category, load_paraphrase
-from replan.eval.paraphrase import ParaphraseSuite, load_eval_file, parse_paraphrase
+from replan.eval.paraphrase import ParaphraseSuite, load_eval_file
 from replan.examples import example
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -27,17 +24,7 @@ ROUND4 = PARAPHRASE / "round4"
 SEED = 20261219  # the seed README.md states
 HALVES = ("dev", "heldout")
 
-
-def _source() -> ParaphraseSuite:
-    path = ROUND4 / "all-cleaning.yaml"
-    return parse_paraphrase(yaml.safe_load(path.read_text(encoding="utf-8")), path)
-
-
-SOURCE = _source()
-
-
-def _normalised(text: str) -> str:
-    return " ".join(re.sub(r"[^a-z0-9]+", " ", text.lower()).split())
+SOURCE = read_source(ROUND4 / "all-cleaning.yaml")
 
 
 def test_source_has_ten_cases_per_category_with_round_4_ids() -> None:
@@ -53,21 +40,15 @@ def test_no_request_repeats_an_earlier_round_or_another_case() -> None:
     earlier = [p for p in PARAPHRASE.rglob("*.yaml") if ROUND4 not in p.parents and "all-" not in p.name]
     assert len(earlier) >= 12  # rounds 1, 2 and 3, both tasks, both halves
     assert {PARAPHRASE / r / h / "cleaning.yaml" for r in ("round2", "round3") for h in HALVES} <= set(earlier)
-    seen = {_normalised(c.text) for p in earlier for c in load_paraphrase(p).cases}
+    seen = {normalised(c.text) for p in earlier for c in load_paraphrase(p).cases}
     assert len(seen) > 700
-    texts = [_normalised(c.text) for c in SOURCE.cases]
+    texts = [normalised(c.text) for c in SOURCE.cases]
     assert len(set(texts)) == len(texts)
     assert not set(texts) & seen
 
 
 def test_halves_are_the_seeded_split_of_the_source() -> None:
-    rng = random.Random(SEED)
-    want: dict[str, list[str]] = {"dev": [], "heldout": []}
-    for cat in Category:
-        ids = [c.id for c in SOURCE.cases if c.category is cat]
-        rng.shuffle(ids)
-        want["dev"] += sorted(ids[:5])
-        want["heldout"] += sorted(ids[5:])
+    want = seeded_split(SOURCE.cases, SEED)
     by_id = {c.id: c for c in SOURCE.cases}
     for half in HALVES:
         suite = load_eval_file(ROUND4 / half / "cleaning.yaml")  # what `replan eval` reads
@@ -120,9 +101,6 @@ def test_expectations_fit_the_category_and_the_catalog() -> None:
 
 
 def test_hand_built_reference_answers_pass_and_the_unchanged_starts_fail() -> None:
-    spec = importlib.util.spec_from_file_location("answers_cleaning_r4", ROUND4 / "answers_cleaning.py")
-    assert spec is not None and spec.loader is not None
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
+    module = load_script(ROUND4 / "answers_cleaning.py")
     assert module.problems() == []
     assert len(module.ANSWERS) == sum(1 for c in SOURCE.cases if c.expect.must is None)

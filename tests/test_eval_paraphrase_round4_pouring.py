@@ -5,18 +5,16 @@ their checks in the twin while the unchanged start plans fail them."""
 
 from __future__ import annotations
 
-import importlib.util
-import random
 import re
 from collections import Counter
 from pathlib import Path
 
 import pytest
-import yaml
 
+from paraphrase_rounds import load_script, normalised, read_source, seeded_split
 from replan.catalog import Catalog
 from replan.eval import Category, load_paraphrase
-from replan.eval.paraphrase import ParaphraseSuite, load_eval_file, parse_paraphrase
+from replan.eval.paraphrase import ParaphraseSuite, load_eval_file
 from replan.examples import example
 
 PARAPHRASE = Path(__file__).resolve().parents[1] / "eval" / "paraphrase"
@@ -27,18 +25,7 @@ HALF_NAMES = ("dev", "heldout")
 EARLIER = (PARAPHRASE, PARAPHRASE / "round2", PARAPHRASE / "round3")  # rounds 1, 2 and 3
 
 
-def _source() -> ParaphraseSuite:
-    """The source of both halves (it says dev only because the loader requires a half)."""
-    path = ROUND4 / f"all-{TASK}.yaml"
-    return parse_paraphrase({"half": "dev", **yaml.safe_load(path.read_text(encoding="utf-8"))}, path)
-
-
-def _normalised(text: str) -> str:
-    """Lower case, punctuation dropped, whitespace collapsed: 'Pour less!' == 'pour  less'."""
-    return " ".join(re.sub(r"[^a-z0-9]+", " ", text.lower()).split())
-
-
-SOURCE = _source()
+SOURCE = read_source(ROUND4 / f"all-{TASK}.yaml")
 HALVES = {h: load_paraphrase(ROUND4 / h / f"{TASK}.yaml") for h in HALF_NAMES}
 
 
@@ -48,25 +35,19 @@ def test_source_has_ten_cases_per_category_with_round4_ids() -> None:
     assert {cat: counts[cat] for cat in Category} == {cat: 10 for cat in Category}
     for c in SOURCE.cases:
         assert re.fullmatch(rf"{PREFIX}-r4-{c.category.value.replace('_', '-')}-\d\d", c.id), c.id
-    assert len({_normalised(c.text) for c in SOURCE.cases}) == len(SOURCE.cases)
+    assert len({normalised(c.text) for c in SOURCE.cases}) == len(SOURCE.cases)
 
 
 def test_no_request_repeats_rounds_1_2_or_3() -> None:
     earlier = [base / h / f"{TASK}.yaml" for base in EARLIER for h in HALF_NAMES]
-    seen = {_normalised(text) for path in earlier for c in load_paraphrase(path).cases for text in (c.text, *c.before)}
+    seen = {normalised(text) for path in earlier for c in load_paraphrase(path).cases for text in (c.text, *c.before)}
     assert len(seen) > 300  # all three earlier rounds were read
-    repeats = sorted(c.id for c in SOURCE.cases if _normalised(c.text) in seen)
+    repeats = sorted(c.id for c in SOURCE.cases if normalised(c.text) in seen)
     assert not repeats
 
 
 def test_halves_are_the_seeded_split_of_the_source() -> None:
-    rng = random.Random(SEED)
-    want: dict[str, set[str]] = {h: set() for h in HALF_NAMES}
-    for cat in Category:
-        ids = [c.id for c in SOURCE.cases if c.category is cat]
-        rng.shuffle(ids)
-        want["dev"] |= set(ids[:5])
-        want["heldout"] |= set(ids[5:])
+    want = {h: set(ids) for h, ids in seeded_split(SOURCE.cases, SEED).items()}
     by_id = {c.id: c for c in SOURCE.cases}
     for half, suite in HALVES.items():
         assert (suite.task, suite.half, suite.seed, suite.round) == (TASK, half, SEED, 4)
@@ -105,9 +86,6 @@ def test_expectations_fit_the_category_and_the_plans() -> None:
 
 def test_hand_built_reference_answers_pass_in_the_twin_and_the_unchanged_starts_fail() -> None:
     pytest.importorskip("mujoco")
-    spec = importlib.util.spec_from_file_location("answers_pouring_r4", ROUND4 / "answers_pouring.py")
-    assert spec is not None and spec.loader is not None
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
+    module = load_script(ROUND4 / "answers_pouring.py")
     assert module.problems() == []
     assert len(module.ANSWERS) == sum(1 for c in SOURCE.cases if c.expect.must is None)
