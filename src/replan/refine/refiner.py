@@ -251,12 +251,13 @@ class Refiner:
             exe = self.decode(checked.tree)
         except ReplanError as exc:
             return replace(failed, error=f"the new plan cannot be made executable: {exc}")
-        poured: tuple[Prediction | None, Prediction | None] = (None, None)
+        predicted_before: Prediction | None = None  # the twin's, when there is a plan check
+        after: Prediction | None = None
         if self.check is not None and exe is not None and not anyway:
             self.check_error = None
             after = self._predict_exe(exe)
-            poured = (self.predict(sem), after)
-            problems = new_problems(poured[0], after)
+            predicted_before = self.predict(sem)
+            problems = new_problems(predicted_before, after)
             if self.check_error is not None:
                 failed = replace(failed, messages=(*failed.messages,
                                                    f"warning: the plan check failed ({self.check_error})"))
@@ -268,7 +269,7 @@ class Refiner:
                 failed = replace(failed, messages=(*failed.messages, *(
                     f"warning: the twin predicts {p.text}" for p in problems)))
         if not anyway:
-            found = contradictions(said, sem, checked.tree, *poured)
+            found = contradictions(said, sem, checked.tree, predicted_before, after)
             if found:
                 question = effect_question(said, found, proposal.messages)
                 return replace(failed, question=question, error=question.text)
