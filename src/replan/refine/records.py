@@ -43,7 +43,10 @@ class RequestRecord:
 
     ``kind`` is what the request led to (applied, question, refused, failed); ``question`` and
     ``refusal`` what the person was told; ``answers`` the id of the question this request answers
-    (None when it was not an answer)."""
+    (None when it was not an answer). For an applied request, ``applied`` is what was applied in
+    the end (the words themselves, or for a correction the corrected request, "" for an undo
+    alone) and ``applied_to`` the version it was applied to (for a correction: the plan before the
+    request it corrected, ``revises``); None for a request not applied or stored before schema 3."""
 
     id: int
     session_id: int
@@ -65,6 +68,9 @@ class RequestRecord:
     question: Question | None = None
     refusal: Refusal | None = None
     answers: int | None = None
+    applied: str | None = None
+    applied_to: int | None = None
+    revises: int | None = None
 
     def as_dict(self) -> dict[str, Any]:
         d = asdict(self)

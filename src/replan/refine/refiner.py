@@ -86,6 +86,25 @@ class LastChange(NamedTuple):
     request: str
 
 
+class AppliedChange(NamedTuple):
+    """An applied request as a session store keeps it: what :meth:`Refiner.recall` restores, so a
+    refiner built afresh (the web page, one per request) is in the state the session's own
+    refiner (``replan chat``) is in after that request.
+
+    ``base``: the plan the request was applied to; for a correction, the plan before the request
+    it corrected (the one it undid). ``after``: the plan it made. ``request``: the words said.
+    ``applied``: what was applied in the end: the words themselves for a plain request, the
+    corrected request for a correction ("make step 2 slower" for "no, I meant slower"), "" for a
+    correction that only undid; None when it is not known whether the request was a correction
+    (a store written before corrections were kept): the steps it touched are recalled, but it
+    cannot be corrected or said again."""
+
+    base: BehaviorTree
+    after: BehaviorTree
+    request: str
+    applied: str | None
+
+
 class Refiner:
     """Runs a backend and checks its proposal.
 
@@ -131,10 +150,21 @@ class Refiner:
         """The plan before the last applied request, the plan it made, and its text: what a
         correction of it ("no, I meant slower") undoes."""
 
-    def recall(self, last: LastChange | None) -> None:
-        """Set the last applied change (what a correction such as "no, I meant slower" undoes), for a
-        refiner built afresh for a session that already has one (the web page)."""
-        self._last = last
+    def recall(self, change: AppliedChange | None) -> None:
+        """Restore what the last applied request of a session left (its focus, and what a correction
+        such as "no, I meant slower" undoes), for a refiner built afresh for a session that
+        already has one (the web page): the same state :meth:`refine` leaves after applying it."""
+        if change is None:
+            self._focus, self._last = None, None
+            return
+        self._learn(change.base, change.after, change.request, change.applied)
+
+    def _learn(self, base: BehaviorTree, after: BehaviorTree, request: str, applied: str | None) -> None:
+        """The focus and the last change after ``request`` (applied to ``base``, it made ``after``;
+        ``applied``: what was applied in the end, see :class:`AppliedChange`)."""
+        focus = touched(base, after)
+        self.remember(after, replace(focus, request=request) if focus is not None else None)
+        self._last = LastChange(base, after, applied) if applied else None
 
     def remember(self, plan: BehaviorTree, focus: Focus | None) -> None:
         """Set the focus: ``focus`` are steps of ``plan``."""
@@ -177,11 +207,7 @@ class Refiner:
     def refine(self, sem: BehaviorTree, request: str, history: Sequence[str] = ()) -> RefineOutcome:
         outcome = self._refine(sem, request, history)
         if outcome.success:
-            base = outcome.undone if outcome.undone is not None else outcome.previous
-            focus = touched(base, outcome.tree)
-            self.remember(outcome.tree, replace(focus, request=request) if focus is not None else None)
-            undo_only = outcome.undone is not None and not outcome.applied
-            self._last = None if undo_only else LastChange(base, outcome.tree, outcome.applied or request)
+            self._learn(*applied_change(outcome))
         return outcome
 
     def _revise(self, sem: BehaviorTree, request: str, revision: Revision, history: Sequence[str],
@@ -276,6 +302,13 @@ class Refiner:
         return replace(failed, success=True, tree=checked.tree, exe=exe)
 
 
+def applied_change(outcome: RefineOutcome) -> AppliedChange:
+    """What an applied ``outcome`` leaves for the next request (what a store keeps of it)."""
+    if outcome.undone is None:
+        return AppliedChange(outcome.previous, outcome.tree, outcome.request, outcome.request)
+    return AppliedChange(outcome.undone, outcome.tree, outcome.request, outcome.applied or "")
+
+
 def effect_question(request: str, found: tuple[Contradiction, ...], understood: tuple[str, ...] = ()) -> Question:
     """The question for a candidate whose effect contradicts the request's words
     (:func:`~replan.refine.effects.contradictions`): what was understood, what contradicts it, and
@@ -296,4 +329,5 @@ def problem_question(request: str, problems: tuple[Problem, ...], after: Predict
                     (f"{request} {ANYWAY}", f"pour about {fitting_ml(after.capacity_ml):.0f} ml"))
 
 
-__all__ = ["LastChange", "RefineOutcome", "Refiner", "effect_question", "problem_question", "touched"]
+__all__ = ["AppliedChange", "LastChange", "RefineOutcome", "Refiner", "applied_change", "effect_question",
+           "problem_question", "touched"]

@@ -7,6 +7,14 @@ keeps walking back. The database runs in WAL mode and every write is one ``BEGIN
 transaction: a process killed in the middle of a refinement leaves the store exactly as it was
 after the last completed one (the request, its raw outputs, its repairs and its version are
 written together or not at all).
+
+A correction ("no, I meant slower") is recorded as one: which request it corrected (``revises``),
+what was applied in the end (``applied``: the corrected request) and the version it was applied
+to (``applied_to``: the plan before the corrected request). :meth:`SessionStore.last_change`
+gives that back, so a refiner built afresh for every request (the web page) recalls the state
+the session's own refiner has in ``replan chat``, and a second correction in a row corrects the
+corrected request, not the first correction. Undo is not affected: a correction's version still
+goes back to the version it was made on.
 """
 
 from __future__ import annotations
@@ -25,11 +33,13 @@ from replan.errors import ReplanError
 
 from .backend import OutcomeKind, Question, Refusal
 from .records import RequestRecord, SessionInfo, Version
-from .refiner import RefineOutcome
+from .refiner import AppliedChange, RefineOutcome, applied_change
 
-SCHEMA_VERSION = 2
+SCHEMA_VERSION = 3
 """2: requests keep what they led to (kind), the question or refusal shown, and which question a
-request answers. A version-1 store is migrated in place when opened (old rows: applied or failed)."""
+request answers. 3: an applied request keeps what was applied in the end and the version it was
+applied to, and a correction the request it corrected. An older store is migrated in place when
+opened (version-1 rows: applied or failed; rows written before 3: not known to be corrections)."""
 Rating = Literal["satisfied", "partly", "not"]
 RATINGS: tuple[Rating, ...] = ("satisfied", "partly", "not")
 
@@ -43,7 +53,8 @@ CREATE TABLE IF NOT EXISTS requests (
     base_version INTEGER NOT NULL, text TEXT NOT NULL, backend TEXT NOT NULL, mode TEXT,
     guidelines_version INTEGER, status TEXT NOT NULL CHECK (status IN ('ok', 'error')),
     error TEXT, messages TEXT NOT NULL, not_understood TEXT NOT NULL, created_at TEXT NOT NULL,
-    kind TEXT, question TEXT, refusal TEXT, answers INTEGER REFERENCES requests(id));
+    kind TEXT, question TEXT, refusal TEXT, answers INTEGER REFERENCES requests(id),
+    applied TEXT, applied_to INTEGER, revises INTEGER REFERENCES requests(id));
 CREATE TABLE IF NOT EXISTS raw_outputs (
     id INTEGER PRIMARY KEY, request_id INTEGER NOT NULL REFERENCES requests(id),
     attempt INTEGER NOT NULL, text TEXT NOT NULL);
@@ -101,11 +112,8 @@ class SessionStore:
                 row = self._db.execute("SELECT value FROM meta WHERE key = 'schema_version'").fetchone()
                 if row is None:
                     self._db.execute("INSERT INTO meta VALUES ('schema_version', ?)", (str(SCHEMA_VERSION),))
-                elif str(row[0]) == "1":
-                    _migrate_1_to_2(self._db)
-                elif str(row[0]) != str(SCHEMA_VERSION):
-                    raise SessionError(
-                        f"{self.path}: session schema {row[0]}, this replan reads {SCHEMA_VERSION}")
+                else:
+                    _migrate(self._db, row[0], self.path)
         except sqlite3.DatabaseError as exc:
             raise SessionError(f"cannot open the session store {self.path}: {exc}") from exc
 
@@ -173,12 +181,13 @@ class SessionStore:
                                    f"while refining version {base_version}; nothing stored")
             cur = db.execute(
                 "INSERT INTO requests (session_id, base_version, text, backend, mode, guidelines_version, "
-                "status, error, messages, not_understood, created_at, kind, question, refusal, answers) "
-                "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+                "status, error, messages, not_understood, created_at, kind, question, refusal, answers, applied, "
+                "applied_to, revises) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
                 (session_id, base_version, outcome.request, outcome.backend, mode, guidelines_version,
                  "ok" if outcome.success else "error", outcome.error, json.dumps(list(outcome.messages)),
                  json.dumps(list(outcome.not_understood)), now, outcome.kind.value,
-                 _to_json(outcome.question), _to_json(outcome.refusal), answers))
+                 _to_json(outcome.question), _to_json(outcome.refusal), answers,
+                 *self._correction(session_id, base_version, outcome)))
             rid = int(cur.lastrowid or 0)
             db.executemany("INSERT INTO raw_outputs (request_id, attempt, text) VALUES (?, ?, ?)",
                            [(rid, k, t) for k, t in enumerate(outcome.raw_outputs, start=1)])
@@ -188,6 +197,42 @@ class SessionStore:
                 self._add_version(session_id, head + 1, "refine", outcome.tree, outcome.exe, rid,
                                   base_version, base_version, now)
         return self.request(rid)
+
+    def _correction(self, session_id: int, base_version: int,
+                    outcome: RefineOutcome) -> tuple[str | None, int | None, int | None]:
+        """``applied``, ``applied_to`` and ``revises`` of a request (None for one not applied).
+
+        A correction revises the request of the last version a request made (the one
+        :meth:`last_change` gives back) and was applied to the plan before that request: the
+        version holding the plan the refiner undid (``outcome.undone``), that request's own
+        ``applied_to`` first. None there when no version holds it (a refiner that was not fed
+        from this store): that correction cannot be corrected again (a correction then asks)."""
+        if not outcome.success:
+            return None, None, None
+        change = applied_change(outcome)
+        if outcome.undone is None:
+            return change.applied, base_version, None
+        last = self._last_refine(session_id)
+        if last is None or last["request_id"] is None:
+            return change.applied, self._holding(session_id, change.base, None), None
+        revised = self._db.execute("SELECT applied, applied_to FROM requests WHERE id = ?",
+                                   (last["request_id"],)).fetchone()
+        expected = last["source"] if revised["applied"] is None else revised["applied_to"]
+        return change.applied, self._holding(session_id, change.base, expected), int(last["request_id"])
+
+    def _holding(self, session_id: int, plan: BehaviorTree, expected: int | None) -> int | None:
+        """The number of a version whose plan is ``plan``: ``expected`` when it does, else the newest."""
+        if expected is not None and loads(self._version_row(session_id, int(expected))["sem_xml"]) == plan:
+            return int(expected)
+        rows = self._db.execute("SELECT number, sem_xml FROM versions WHERE session_id = ? ORDER BY number DESC",
+                                (session_id,))
+        return next((int(r["number"]) for r in rows if loads(r["sem_xml"]) == plan), None)
+
+    def _last_refine(self, session_id: int) -> sqlite3.Row | None:
+        """The newest version a request made (kind refine), or None."""
+        return self._db.execute(  # type: ignore[no-any-return]
+            "SELECT * FROM versions WHERE session_id = ? AND kind = 'refine' ORDER BY number DESC LIMIT 1",
+            (session_id,)).fetchone()
 
     def undo(self, session_id: int) -> Version:
         """A new head equal to the version before the current one."""
@@ -260,6 +305,25 @@ class SessionStore:
         rows = self._db.execute("SELECT * FROM versions WHERE session_id = ? ORDER BY number", (session_id,))
         return [_version(r) for r in rows]
 
+    def last_change(self, session_id: int) -> AppliedChange | None:
+        """The last request of the session that made a version (whatever came after it: an undo,
+        a restore, a question), as :meth:`Refiner.recall <replan.refine.refiner.Refiner.recall>`
+        takes it; None when no request made one, or for a correction whose undone plan no version
+        holds. The refiner uses it only while the plan it made is the plan being refined (as the
+        session's own refiner does in ``replan chat``). A request written before schema 3 comes
+        back with ``applied`` None (it is not known whether it was a correction)."""
+        self._head_number(session_id)
+        last = self._last_refine(session_id)
+        if last is None or last["request_id"] is None:
+            return None
+        req = self._db.execute("SELECT text, applied, applied_to FROM requests WHERE id = ?",
+                               (last["request_id"],)).fetchone()
+        base = last["source"] if req["applied"] is None else req["applied_to"]
+        if base is None:
+            return None
+        return AppliedChange(self.version(session_id, int(base)).sem, loads(last["sem_xml"]), req["text"],
+                             req["applied"])
+
     def vision_exe(self, session_id: int) -> BehaviorTree | None:
         _check_number(session_id, "session")
         row = self._db.execute("SELECT vision_exe FROM sessions WHERE id = ?", (session_id,)).fetchone()
@@ -286,7 +350,8 @@ class SessionStore:
             not_understood=tuple(json.loads(row["not_understood"])), raw_outputs=tuple(raws),
             repairs=tuple(fixes), version=None if made is None else int(made[0]), ratings=tuple(ratings),
             created_at=row["created_at"], kind=_kind(row), question=_question(row["question"]),
-            refusal=_refusal(row["refusal"]), answers=row["answers"])
+            refusal=_refusal(row["refusal"]), answers=row["answers"], applied=row["applied"],
+            applied_to=row["applied_to"], revises=row["revises"])
 
     def requests(self, session_id: int) -> list[RequestRecord]:
         self._head_number(session_id)
@@ -325,13 +390,40 @@ def _check_number(value: int, what: str) -> None:
         raise SessionError(f"no {what} {value}: {what} numbers lie between 0 and {_SQL_INT_MAX}")
 
 
-def _migrate_1_to_2(db: sqlite3.Connection) -> None:
-    """Version 1 -> 2: the request columns of questions and refusals (old rows keep NULL there)."""
+def _add_request_columns(db: sqlite3.Connection, columns: tuple[tuple[str, str], ...]) -> None:
     have = {r[1] for r in db.execute("PRAGMA table_info(requests)")}
-    for column, decl in (("kind", "TEXT"), ("question", "TEXT"), ("refusal", "TEXT"),
-                         ("answers", "INTEGER REFERENCES requests(id)")):
+    for column, decl in columns:
         if column not in have:
             db.execute(f"ALTER TABLE requests ADD COLUMN {column} {decl}")
+
+
+def _migrate_1_to_2(db: sqlite3.Connection) -> None:
+    """Version 1 -> 2: the request columns of questions and refusals (old rows keep NULL there)."""
+    _add_request_columns(db, (("kind", "TEXT"), ("question", "TEXT"), ("refusal", "TEXT"),
+                              ("answers", "INTEGER REFERENCES requests(id)")))
+
+
+def _migrate_2_to_3(db: sqlite3.Connection) -> None:
+    """Version 2 -> 3: what an applied request applied, to which version, and what a correction
+    corrected. Old rows keep NULL there: not known to be corrections (the store did not say)."""
+    _add_request_columns(db, (("applied", "TEXT"), ("applied_to", "INTEGER"),
+                              ("revises", "INTEGER REFERENCES requests(id)")))
+
+
+_MIGRATIONS = (_migrate_1_to_2, _migrate_2_to_3)
+"""``_MIGRATIONS[k]`` takes a store of schema k + 1 to schema k + 2."""
+
+
+def _migrate(db: sqlite3.Connection, stored: object, path: Path) -> None:
+    """Bring a store of an older schema to :data:`SCHEMA_VERSION` (inside the opening transaction)."""
+    text = str(stored)
+    found = int(text) if text.isdigit() else None
+    if found is None or not 1 <= found <= SCHEMA_VERSION:
+        raise SessionError(f"{path}: session schema {text}, this replan reads 1..{SCHEMA_VERSION}")
+    if found == SCHEMA_VERSION:
+        return
+    for step in _MIGRATIONS[found - 1:]:
+        step(db)
     db.execute("UPDATE meta SET value = ? WHERE key = 'schema_version'", (str(SCHEMA_VERSION),))
 
 

@@ -28,10 +28,10 @@ from replan.bt.xmlio import main_tree_element
 from replan.catalog import Catalog
 from replan.errors import ReplanError
 from replan.pipeline.plan_check import plan_check_for
-from replan.refine.backend import Backend, BackendOptions, Focus, OutcomeKind, Proposal
+from replan.refine.backend import Backend, BackendOptions, OutcomeKind, Proposal
 from replan.refine.interpreter.backend import revision_of
 from replan.refine.records import Version
-from replan.refine.refiner import LastChange, RefineOutcome, Refiner, touched
+from replan.refine.refiner import AppliedChange, RefineOutcome, Refiner
 from replan.refine.session import SessionError
 from replan.semantic import validate_plan
 
@@ -94,25 +94,25 @@ class SessionState(NamedTuple):
     head: Version
     vision: BehaviorTree | None
     history: list[str]
-    focus: Focus | None
-    """The steps the request that made the head touched: "make it slower" next."""
-    last: LastChange | None
-    """That request, to be corrected by "no, I meant ..." (None when it was itself a correction,
-    whose undone plan the store does not keep, or when the head was not made by a request)."""
+    last: AppliedChange | None
+    """The last request that made a version, as the store keeps it (a correction with the plan
+    it undid): the refiner recalls from it what ``replan chat``'s refiner keeps, the steps it
+    touched ("make it slower" next) and what "no, I meant ..." corrects."""
+
+
+def _legacy(change: AppliedChange | None) -> AppliedChange | None:
+    """A request stored before the store kept corrections (``applied`` None): read as a plain
+    request, as the page did then, unless the interpreter reads it as a correction (whose undone
+    plan is not known: its steps are recalled, and a correction of it asks)."""
+    if change is None or change.applied is not None or revision_of(change.request, change.request) is not None:
+        return change
+    return change._replace(applied=change.request)
 
 
 def _read(ctx: AppContext, session_id: int, base: int | None, answers: int | None = None) -> SessionState:
     with ctx.store() as store:
         head = store.head(session_id)
-        focus = None
-        last = None
-        if head.kind == "refine" and head.prev is not None:
-            before = store.version(session_id, head.prev).sem
-            focus = touched(before, head.sem)
-            if head.request_id is not None:
-                text = store.request(head.request_id).text
-                if revision_of(text, text) is None:
-                    last = LastChange(before, head.sem, text)
+        last = _legacy(store.last_change(session_id))
         if base is not None and head.number != base:
             raise stale(head.number, base)
         requests = store.requests(session_id)
@@ -122,7 +122,7 @@ def _read(ctx: AppContext, session_id: int, base: int | None, answers: int | Non
                 raise WebError(f"request {answers} of session {session_id} is not a question; "
                                "answers must name a request that was answered with a question", status=422,
                                fields={"answers": "not a question of this session"})
-        return SessionState(head, store.vision_exe(session_id), [r.text for r in requests], focus, last)
+        return SessionState(head, store.vision_exe(session_id), [r.text for r in requests], last)
 
 
 def _record(ctx: AppContext, session_id: int, base: int, outcome: RefineOutcome, mode: str | None,
@@ -147,11 +147,10 @@ async def run_request(ctx: AppContext, session_id: int, request: str, backend: B
                       answers: int | None = None) -> dict[str, Any]:
     """One request through the refiner, bounded in time, recorded whatever happens; ``answers``:
     the id of the question it answers (an alternative picked, or words typed after a question)."""
-    head, vision, history, focus, last = await run_in_threadpool(_read, ctx, session_id, base, answers)
+    head, vision, history, last = await run_in_threadpool(_read, ctx, session_id, base, answers)
     refiner = Refiner(backend, ctx.catalog, vision_exe=vision,
                       check=plan_check_for(vision, ctx.catalog) if vision is not None else None)
     sem = head.sem
-    refiner.remember(sem, focus)
     refiner.recall(last)
     cancel = ctx.cancellations.open(ticket) if ticket else None
     try:
