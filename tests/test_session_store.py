@@ -16,7 +16,7 @@ from replan.bt import BehaviorTree, dumps
 from replan.catalog import Catalog
 from replan.examples import example
 from replan.refine.refiner import RefineOutcome
-from replan.refine.session import SessionError, SessionStore, default_store_path
+from replan.refine.session import SCHEMA_VERSION, SessionError, SessionStore, default_store_path
 
 CATALOG = Catalog.builtin()
 START = example("cleaning-user-study", CATALOG)
@@ -281,6 +281,6 @@ def test_a_version_1_store_is_migrated_and_stays_readable(tmp_path: Path) -> Non
         rq = store.record(1, 1, asked)
         answer = store.record(1, 1, ok(store.head(1).sem, variant(START.sem, "above")), answers=rq.id)
         assert rq.kind is OutcomeKind.QUESTION and rq.question == q and answer.answers == rq.id
-    with SessionStore(path) as store:  # reopened: schema 2 now
+    with SessionStore(path) as store:  # reopened: the current schema now
         assert store.request(rq.id).question == q
-        assert sqlite3.connect(path).execute("SELECT value FROM meta").fetchone()[0] == "2"
+        assert sqlite3.connect(path).execute("SELECT value FROM meta").fetchone()[0] == str(SCHEMA_VERSION)

@@ -294,3 +294,20 @@ def test_a_schema_2_store_is_migrated_and_its_sessions_stay_readable(tmp_path: P
         assert durations(store.version(plain, 2).sem) == pytest.approx(INTERPRETER_PLANS[2], abs=1e-3)
         assert durations(store.head(corrected).sem) == pytest.approx([3.0, 3.3, 1.6, 1.6, 1.8], abs=1e-3)
         assert store.undo(corrected).number == 6 and store.head(corrected).sem == store.version(corrected, 4).sem
+
+
+@pytest.mark.parametrize("stored", ["4", "two"])
+def test_a_store_of_an_unknown_schema_is_refused_and_left_alone(tmp_path: Path, stored: str) -> None:
+    from replan.refine.session import SessionError
+
+    db = tmp_path / "new.db"
+    conversation(db, INTERPRETER_TALK[:1])
+    con = sqlite3.connect(db)
+    con.execute("UPDATE meta SET value = ? WHERE key = 'schema_version'", (stored,))
+    con.commit()
+    con.close()
+    with pytest.raises(SessionError, match=rf"session schema {stored}, this replan reads 1\.\.{SCHEMA_VERSION}"):
+        SessionStore(db)
+    con = sqlite3.connect(db)
+    assert con.execute("SELECT value FROM meta WHERE key = 'schema_version'").fetchone()[0] == stored
+    con.close()
