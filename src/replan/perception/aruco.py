@@ -151,6 +151,11 @@ class MarkerDetector:
         finder.adaptiveThreshWinSizeMin = finder.adaptiveThreshWinSizeMax = FIND_THRESHOLD_WINDOW_PX
         finder.cornerRefinementMethod = cv2.aruco.CORNER_REFINE_NONE
         self._finder = cv2.aruco.ArucoDetector(self._dictionary, finder)
+        self._min_rate, self._max_rate = params.minMarkerPerimeterRate, params.maxMarkerPerimeterRate
+        self._pruned_params = self._detector_params(1.0)
+        self._pruned = cv2.aruco.ArucoDetector(self._dictionary, self._pruned_params)
+        """The detector of windows whose owners' perimeters are known, its limits set per window."""
+        self._owner_sets: dict[int | None, frozenset[int]] = {None: frozenset()}
         self._unchanged: dict[Region, _Searched] = {}
         """Per region searched lately: its pixels and what they held."""
         self._solved: dict[int, tuple[bytes, float, Detection]] = {}
@@ -198,14 +203,18 @@ class MarkerDetector:
         pending: list[tuple[int, Region, frozenset[int]]] = []
         crops: dict[Region, tuple[np.ndarray, bool]] = {}
         """Grayscale crops made for a comparison, for the detection to reuse."""
+        owner_sets = self._owner_sets
+        bgr = image.image if isinstance(image, Frame) and not image.is_gray else None
         for k, window in enumerate(regions):
             region, owner = window if isinstance(window, SearchWindow) else (window, None)
-            owners = frozenset() if owner is None else frozenset((owner,))
+            owners = owner_sets.get(owner)
+            if owners is None:
+                owners = owner_sets[owner] = frozenset((owner,))
             last = unchanged.get(region)
             if last is not None:  # searched last frame: the same pixels give the same detections
                 same = False
                 x0, y0, x1, y1 = region
-                decoded = image.image[y0:y1, x0:x1] if isinstance(image, Frame) and not image.is_gray else None
+                decoded = bgr[y0:y1, x0:x1] if bgr is not None else None
                 if last.decoded is not None and decoded is not None:
                     same = _same_pixels(last.decoded, decoded)
                 if not same:
@@ -227,7 +236,9 @@ class MarkerDetector:
             markers: list[tuple[int, np.ndarray]] = []
             if ids is not None:
                 offset = np.array([x0, y0], dtype=np.float32)
-                markers = [(int(i), c + offset) for i, c in zip(ids.reshape(-1).tolist(), corners, strict=True)]
+                for c in corners:
+                    c += offset  # ArUco's own arrays, moved into the frame
+                markers = list(zip(ids.reshape(-1).tolist(), corners, strict=True))
             unchanged.pop(region, None)
             unchanged[region] = _Searched(crop if owned else crop.copy(), markers)
             results.append((k, owners, markers))
@@ -243,22 +254,25 @@ class MarkerDetector:
                     found[i] = c
         while len(unchanged) > UNCHANGED_REGIONS_KEPT:
             del unchanged[next(iter(unchanged))]
+        perimeters = self._perimeters
         for i, c in found.items():
-            self._perimeters[i] = cv2.arcLength(c.reshape(4, 1, 2), True)
+            perimeters[i] = cv2.arcLength(c, True)
         return list(found.items())
 
     def _window_detector(self, frame_dim: int, region_dim: int, owners: frozenset[int]) -> cv2.aruco.ArucoDetector:
         """A detector for a window whose owners' last perimeters are known: its perimeter limits
         narrowed to PRUNE_PERIMETER around them (within the frame's own limits), else the frame's."""
-        known = [self._perimeters[m] for m in owners if m in self._perimeters]
+        perimeters = self._perimeters
+        known = [perimeters[m] for m in owners if m in perimeters]
         if not known or len(known) != len(owners):
             return self._region_detector(frame_dim, region_dim)
-        base = self._detector_params(1.0)
-        lo = max(base.minMarkerPerimeterRate * frame_dim, PRUNE_PERIMETER[0] * min(known))
-        hi = min(base.maxMarkerPerimeterRate * frame_dim, PRUNE_PERIMETER[1] * max(known))
-        base.minMarkerPerimeterRate = lo / region_dim
-        base.maxMarkerPerimeterRate = hi / region_dim
-        return cv2.aruco.ArucoDetector(self._dictionary, base)
+        lo = max(self._min_rate * frame_dim, PRUNE_PERIMETER[0] * min(known))
+        hi = min(self._max_rate * frame_dim, PRUNE_PERIMETER[1] * max(known))
+        params = self._pruned_params  # one detector, its limits set per window (as a new one would be)
+        params.minMarkerPerimeterRate = lo / region_dim
+        params.maxMarkerPerimeterRate = hi / region_dim
+        self._pruned.setDetectorParameters(params)
+        return self._pruned
 
     def find(self, image: np.ndarray | Frame) -> list[tuple[int, np.ndarray]]:
         """Where the markers are in the whole frame, roughly: each id with its unrefined corners
@@ -290,13 +304,14 @@ class MarkerDetector:
         the ones it had when last searched reuses what was found there."""
         out: list[Detection] = []
         unknown: list[int] = []
+        all_solved = self._solved
         for mid, c in self._corners(image, regions):
             size = sizes_m.get(mid)
             if size is None:
                 unknown.append(mid)
                 continue
             key = c.tobytes()
-            solved = self._solved.get(mid)
+            solved = all_solved.get(mid)
             if solved is not None and solved[0] == key and solved[1] == size:
                 out.append(solved[2])  # the same corners as in the last frame: the same poses
                 continue
@@ -306,15 +321,18 @@ class MarkerDetector:
             if obj_pts is None:
                 obj_pts = self._object_points[size] = marker_object_points(size)
             n, rvecs, tvecs, errs = cv2.solvePnPGeneric(obj_pts, img_pts, self._K, self._dist,
-                                                        flags=cv2.SOLVEPNP_IPPE_SQUARE)
+                                                        flags=_IPPE_SQUARE)
             if n < 1:
                 continue
             first = _pose(rvecs[0], tvecs[0])
-            e = errs.reshape(-1).tolist()
-            poses = (first, _pose(rvecs[1], tvecs[1])) if n > 1 else (first, first)
-            det = Detection(mid, poses, (e[0], e[1] if n > 1 else e[0]),
-                            abs(cv2.contourArea(corners)), img_pts)
-            self._solved[mid] = (key, size, det)
+            if n > 1:
+                e0, e1 = errs.ravel().tolist()[:2]
+                det = Detection(mid, (first, _pose(rvecs[1], tvecs[1])), (e0, e1),
+                                abs(cv2.contourArea(corners)), img_pts)
+            else:
+                e0 = float(errs.flat[0])
+                det = Detection(mid, (first, first), (e0, e0), abs(cv2.contourArea(corners)), img_pts)
+            all_solved[mid] = (key, size, det)
             out.append(det)
         return out, unknown
 
@@ -350,6 +368,10 @@ class MarkerSearch:
     _gone: dict[int, tuple[list[float], list[float]]] = field(default_factory=dict)
     _prev_bounds: dict[int, tuple[list[float], list[float]]] = field(default_factory=dict)
     _missing: dict[int, int] = field(default_factory=dict)
+    _boxes: dict[int, tuple[float, float, float, float, float]] = field(default_factory=dict)
+    """Per marker in view, the rectangle x0, y0, x1, y1 [px] of its last corners and where they go
+    at their last speed, and the larger side of its last corners' rectangle [px] (what a window
+    pads by), computed once per detection."""
     _frame: int = 0
 
     def regions(self) -> list[SearchWindow] | None:
@@ -410,22 +432,28 @@ class MarkerSearch:
                 if mid in self._bounds:
                     self._gone[mid] = self._bounds.pop(mid)
         self._prev_bounds = {mid: self._bounds[mid] for mid in seen if mid in self._bounds}
+        boxes = self._boxes
+        for mid in [m for m in boxes if m not in seen]:
+            del boxes[mid]
         for mid, bounds in seen.items():
             self._bounds[mid] = bounds
             self._missing.pop(mid, None)
             self._gone.pop(mid, None)
+            xs, ys = bounds
+            x0, x1, y0, y1 = min(xs), max(xs), min(ys), max(ys)
+            side = max(x1 - x0, y1 - y0)
+            prev = self._prev_bounds.get(mid)
+            if prev is not None:  # where it goes at its last speed
+                px, py = prev
+                ax = (2 * xs[0] - px[0], 2 * xs[1] - px[1], 2 * xs[2] - px[2], 2 * xs[3] - px[3])
+                ay = (2 * ys[0] - py[0], 2 * ys[1] - py[1], 2 * ys[2] - py[2], 2 * ys[3] - py[3])
+                x0, x1, y0, y1 = min(x0, *ax), max(x1, *ax), min(y0, *ay), max(y1, *ay)
+            boxes[mid] = (x0, y0, x1, y1, side)
         self._frame += 1
 
     def _window(self, mid: int, margin: float, pad_px: float) -> Region:
-        xs, ys = self._bounds[mid]
-        prev = self._prev_bounds.get(mid)
-        x0, x1, y0, y1 = min(xs), max(xs), min(ys), max(ys)
-        pad = margin * max(x1 - x0, y1 - y0) + pad_px
-        if prev is not None:  # where it goes at its last speed
-            px, py = prev
-            ax = (2 * xs[0] - px[0], 2 * xs[1] - px[1], 2 * xs[2] - px[2], 2 * xs[3] - px[3])
-            ay = (2 * ys[0] - py[0], 2 * ys[1] - py[1], 2 * ys[2] - py[2], 2 * ys[3] - py[3])
-            x0, x1, y0, y1 = min(x0, *ax), max(x1, *ax), min(y0, *ay), max(y1, *ay)
+        x0, y0, x1, y1, side = self._boxes[mid]
+        pad = margin * side + pad_px
         return self._clip(x0 - pad, y0 - pad, x1 + pad, y1 + pad)
 
     def _clip(self, x0: float, y0: float, x1: float, y1: float) -> Region:
@@ -433,12 +461,13 @@ class MarkerSearch:
                 min(self.height, math.ceil(y1) + 1))
 
 
+_IPPE_SQUARE = cv2.SOLVEPNP_IPPE_SQUARE
 _LAST_ROW = np.array([0.0, 0.0, 0.0, 1.0])
 
 
 def _pose(rvec: np.ndarray, tvec: np.ndarray) -> Array:
     T = np.empty((4, 4))
-    T[:3, :3] = cv2.Rodrigues(rvec)[0]
+    cv2.Rodrigues(rvec, T[:3, :3])  # written in place
     T[:3, 3:] = tvec
     T[3] = _LAST_ROW
     return T
