@@ -136,7 +136,9 @@ def track_markers(video: str | Path, catalog: Catalog, camera: CameraModel | Non
             if search is not None:
                 search.update(dets)
             for d in dets:
-                log = logs.setdefault(d.marker_id, MarkerLog([], [], [], []))
+                log = logs.get(d.marker_id)
+                if log is None:
+                    log = logs[d.marker_id] = MarkerLog([], [], [], [])
                 log.frames.append(n)
                 log.poses.append(d.poses)
                 log.errors.append(d.errors_px)
