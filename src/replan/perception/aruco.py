@@ -209,7 +209,7 @@ class MarkerDetector:
             region, owner = window if isinstance(window, SearchWindow) else (window, None)
             owners = owner_sets.get(owner)
             if owners is None:
-                owners = owner_sets[owner] = frozenset((owner,))
+                owners = owner_sets[owner] = frozenset() if owner is None else frozenset((owner,))
             last = unchanged.get(region)
             if last is not None:  # searched last frame: the same pixels give the same detections
                 same = False
@@ -238,7 +238,7 @@ class MarkerDetector:
                 offset = np.array([x0, y0], dtype=np.float32)
                 for c in corners:
                     c += offset  # ArUco's own arrays, moved into the frame
-                markers = list(zip(ids.reshape(-1).tolist(), corners, strict=True))
+                markers = [(int(i), c) for i, c in zip(ids.reshape(-1).tolist(), corners, strict=True)]
             unchanged.pop(region, None)
             unchanged[region] = _Searched(crop if owned else crop.copy(), markers)
             results.append((k, owners, markers))
