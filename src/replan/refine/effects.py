@@ -38,6 +38,7 @@ from replan.bt import STIFFNESS_LEVELS, STIFFNESS_WORDS, BehaviorTree, Repeat, S
 
 from .check import Prediction
 from .interpreter import words
+from .interpreter.stepnames import named_numbers, step_mentions
 from .interpreter.text import normalize
 
 AMOUNT_TOLERANCE_ML = 10.0
@@ -223,7 +224,6 @@ speed word (FASTER), not one of these."""
 _REPEATING = re.compile(r"\b(?:repeat\w*|redo|again|loop\w*|cycles?|rounds?|passes|repetitions|runs?|do (?:it|that|this"
                         r"|the \w+|everything|all)|perform|go through|more times?)\b")
 _COPY = re.compile(r"\b(?:duplicate\w*|cop(?:y|ies)|clone\w*|replica\w*)\b")
-_SAID_STEPS = re.compile(r"\bsteps? (\d+(?:(?: ?, ?| and | & )(?:step )?\d+)*)\b(?! ?(?:s|sec|secs|seconds?|deg|ml)\b)")
 
 
 @dataclass(frozen=True)
@@ -378,7 +378,7 @@ def asked(request: str) -> Asked:
     copies: list[int] = []
     for p in parts:
         if _COPY.search(p) and not _NEGATION.search(p):
-            copies += [int(x) for m in _SAID_STEPS.finditer(p) for x in re.findall(r"\d+", m.group(1))]
+            copies += named_numbers(p)
     return Asked(amount=amount, slight=slight and amount is not None, percent=percent, fill=fill, time=time,
                  total_by_s=total_by, angles=tuple(dict.fromkeys(angles)), tilt=tilt, stiffness=stiffness,
                  stiffness_level=stiffness_level, keeps_steps=keeps, removes_only=removes_only,
@@ -386,9 +386,6 @@ def asked(request: str) -> Asked:
                  copies_of=tuple(dict.fromkeys(copies)))
 
 
-_NUMBERED = re.compile(r"\bsteps? (\d+)(?: ?(?:to|through|until|till|-) ?(?:step )?(\d+))?"
-                       r"(?! ?(?:s|sec|secs|seconds?|deg|ml|times|percent)\b)(?! ?%)(?!\.\d)")
-_LISTED = re.compile(r"^(?: ?, ?| and | & | or |, and )(?:step )?(\d+)\b(?! ?(?:s|sec|secs|seconds?|deg|ml|times)\b)")
 _OTHER_REFERENCE = re.compile(rf"{words.ALL_STEPS}|{words.ALWAYS}|\b(?:next|previous|last|first|final|following|"
                               r"preceding|before|after|rest|other|others|remaining|middle|it|its|them|they|their|that|"
                               r"this|these|those|ones?|everything|everywhere|every|whole|entire|all|between|same|"
@@ -399,16 +396,11 @@ _OTHER_REFERENCE = re.compile(rf"{words.ALL_STEPS}|{words.ALWAYS}|\b(?:next|prev
 
 def _named_steps(t: str) -> tuple[int, ...]:
     """The steps named by number when they are the only steps the request refers to (else ())."""
-    found: list[int] = []
+    mentions = step_mentions(t)
+    found = [k for m in mentions for k in m.steps]
     rest = t
-    for m in _NUMBERED.finditer(t):
-        a, b = int(m.group(1)), int(m.group(2)) if m.group(2) else None
-        found += list(range(a, b + 1)) if b is not None and a <= b <= a + 20 else [a]
-        tail = t[m.end():]
-        while (n := _LISTED.match(tail)) is not None:
-            found.append(int(n.group(1)))
-            tail = tail[n.end():]
-        rest = rest.replace(m.group(0), " ", 1)
+    for m in reversed(mentions):
+        rest = rest[:m.start] + " " + rest[m.end:]
     rest = re.sub(r"(?<![\w.])\d+(?:\.\d+)?\b", " ", rest)
     if not found or _OTHER_REFERENCE.search(rest) or re.search(r"\bsteps?\b", rest):
         return ()

@@ -49,6 +49,7 @@ from .grammar import StepRef, parse_clause
 from .planner import ClausePlanner
 from .scope import PLACING, condition, refusal, scope_of, unknown_action
 from .state import PlanState
+from .stepnames import STEP_LIST
 from .structure import OTHERS, clauses_of, only_judges
 from .text import normalize
 
@@ -89,10 +90,9 @@ _MEANT = re.compile(r"\bi (?:meant|mean)\b(?: to say)?(?: it)?(?: ,)?\s*(?P<inst
 _CORRECTING = re.compile(r"^(?:(?:no|nope|oops|sorry|wait|actually|wrong|correction|hang on|hold on)\b[\s,.!]*)+")
 _NOT_THAT = re.compile(r"^(?:not (?P<old>[^,]+?)|that is wrong|that is not (?:it|right|what i (?:meant|wanted)))\s*,\s*"
                        r"(?:but |i meant |rather |instead )?(?P<instead>.+)$")
-_STEP_REF = re.compile(r"^(?:(?:the|on|for|at|to|with) )?(?:steps? \d+(?: ?(?:,|and|to|-) ?(?:step )?\d+)*|"
+_STEP_REF = re.compile(rf"^(?:(?:the|on|for|at|to|with) )?(?:{STEP_LIST}|"
                        r"the (?:first|last|next|previous|other|middle|2nd|penultimate) (?:1|one|step|move|pose)s?)$")
-_SAID_STEPS = re.compile(r"\bsteps? \d+(?: ?(?:,|and|to|-) ?(?:step )?\d+(?![\d.])(?! ?(?:deg|s|sec|secs|seconds?|"
-                         r"min|mins|minutes?|times|%)\b))*|\bthe (?:first|last|next|previous|other|"
+_SAID_STEPS = re.compile(rf"{STEP_LIST}|\bthe (?:first|last|next|previous|other|"
                          r"middle) (?:1|one|step|move|pose)s?\b|\b(?:it|that 1|that|this 1|this)\b")
 
 
@@ -137,7 +137,7 @@ def revision_of(request: str, last_request: str | None) -> Revision | None:
     return Revision(instead)
 
 
-_REF = (r"(?:steps? \d+(?: ?(?:,|and|to|-) ?(?:step )?\d+)*|the next (?:1|one|step|move)|the (?:1|one|step|move) "
+_REF = (rf"(?:{STEP_LIST}|the next (?:1|one|step|move)|the (?:1|one|step|move) "
         r"(?:after|before) (?:it|that|this|that 1|this 1)|the previous (?:1|one|step|move)|the step before)")
 _LEAD = r"^(?:(?:and|now|then|also|ok|okay|so|please) )*"
 _SAME_FOR = re.compile(rf"{_LEAD}(?:do |apply |make )?(?:the same|the same thing|that|this|it)(?: change)? "

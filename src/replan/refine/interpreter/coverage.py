@@ -21,6 +21,7 @@ from replan.bt.payload import NumericPose, SemanticLabel
 from . import words
 from .grammar import Clause
 from .lexicon import DIRECTIONS, Lexicon
+from .stepnames import STEP_HEADS, named_numbers, step_mentions
 
 Target = SemanticLabel | NumericPose
 """A step's target, as a trajectory holds it."""
@@ -162,8 +163,17 @@ _COUNT = re.compile(r"\b(?:\d+|a|an|another|new|more|extra|additional) (?:new |m
                     r"points?|waypoints?)\b")
 
 
-_STEP_NUMBERS = re.compile(r"\b(?:steps?|between|after|before) -?\d+(?: ?(?:to|through|-) ?\d+)?"
-                           r"(?: ?(?:,|and|or|&) ?(?:step )?\d+)*")
+_PLACE_HEADS = (*STEP_HEADS, "between", "after", "before")
+"""Words before numbers that name steps, not values: "step 2", and "between 2 and 3", "after 2"."""
+
+
+def _without_step_numbers(text: str) -> str:
+    """``text`` with the step numbers it says blanked out: the numbers left are values."""
+    for m in reversed(step_mentions(text, _PLACE_HEADS)):
+        text = text[:m.start] + " " + text[m.end:]
+    return text
+
+
 _OLD_VALUE = re.compile(r"(?:\bnot|\binstead of|\brather than|\bfrom|\bno longer|\bnot at|\bnot to)\s*$")
 """Before a value: the value said is the old one ("90 deg on step 2, not 45"), which the new one
 replaces; it competes with nothing."""
@@ -194,7 +204,7 @@ def competing(c: Clause) -> tuple[str, ...]:
     if deeper and shallower and not re.search(r"\b(?:not|no|never|instead|rather|than)\b", text):
         out.append(max(deeper, shallower, key=lambda m: m.start()).group(0))
     if c.angle is not None and not c.angle.none:
-        bare = _STEP_NUMBERS.sub(" ", text)
+        bare = _without_step_numbers(text)
         values = [m.group(1) for m in re.finditer(r"(?<![\w.])(-?\d+(?:\.\d+)?)(?![\w.])", bare)
                   if not _NOT_ANGLE.match(bare[m.end():]) and not _OLD_VALUE.search(bare[:m.start()])]
         if len(set(values)) > 1 and not re.search(r"\bfrom -?\d", bare):
@@ -230,11 +240,6 @@ def coverage(c: Clause, lex: Lexicon, plan_objects: frozenset[str], amount: bool
 
 # --------------------------------------------------------------------------- the request-level guard
 
-_SAID_STEP_LIST = re.compile(r"\b(?:steps?|poses?) (\d+(?:(?: ?, ?| and | & | or |, and )(?:step )?\d+)*)"
-                             r"(?! ?(?:to|through|-) ?\d+\b(?! ?(?:s|sec|secs|seconds?|deg|ml|times|x)\b)(?!\.\d))"
-                             r"(?! (?:s|sec|secs|seconds?|deg|ml|times)\b)")
-_SAID_STEP_RANGE = re.compile(r"\b(?:steps?|poses?) (\d+) ?(?:to|through|-) ?(\d+)\b"
-                              r"(?! ?(?:s|sec|secs|seconds?|deg|ml|times|x)\b)(?!\.\d)")
 _SPARED = re.compile(r"\b(?:not|never|leave|leaving|left|keep|keeping|kept|alone|fine|ok|okay|good|right|"
                      r"correct|perfect|except|but not|unchanged|untouched|as (?:it is|they are)|stay|stays|"
                      r"instead of|rather than|same as|like|copy|copies|duplicate|duplicates|as|from|"
@@ -284,12 +289,7 @@ def named_steps(text: str) -> tuple[int, ...]:
     for part in _PARTS.split(text):
         if _SPARED.search(part):
             continue
-        for m in _SAID_STEP_RANGE.finditer(part):
-            a, b = int(m.group(1)), int(m.group(2))
-            if 0 < a <= b <= a + 20:
-                out.extend(range(a, b + 1))
-        for m in _SAID_STEP_LIST.finditer(part):
-            out.extend(int(x) for x in re.findall(r"\d+", m.group(1)))
+        out.extend(named_numbers(part))
     return tuple(dict.fromkeys(out))
 
 
@@ -303,7 +303,7 @@ def kept_steps(text: str) -> tuple[int, ...]:
         back = re.search(r"\bno wait\b", part)
         if back is not None:
             part = part[:back.start()]  # "step 4 no wait step 3": step 4 is taken back
-        out.extend(int(x) for m in _SAID_STEP_LIST.finditer(part) for x in re.findall(r"\d+", m.group(1)))
+        out.extend(named_numbers(part))
     return tuple(dict.fromkeys(out))
 
 
@@ -368,7 +368,7 @@ def unmet(text: str, before: Sequence[tuple[Target, float]], after: Sequence[tup
         e = _EACH.search(part)
         if e is None:
             continue
-        said = [int(x) for x in re.findall(r"\d+", " ".join(m.group(1) for m in _SAID_STEP_LIST.finditer(part)))]
+        said = named_numbers(part)
         counted = _COUNTED.search(part)
         want = len(said) if len(said) > 1 else (
             int(counted.group(1)) if counted and counted.group(1).isdigit() else

@@ -13,6 +13,8 @@ from replan.bt import STIFFNESS_WORDS
 from replan.bt.payload import Axis, Vertical
 from replan.semantic.labels import AXIS_WORDS
 
+from .stepnames import UNIT_AFTER
+
 _STEP_NOUN = r"(?:steps?|poses?|points?|target poses?|moves?|movements?|positions?|ones?|motions?)"
 
 AT_END = (
@@ -34,7 +36,7 @@ AT_BEGIN = (
     r"motion|movement|task))?|\bas (?:the |a |my )?(?:very )?(?:step 1|1nd step|starting (?:step|point|pose))\b"
     r"|\bbefore (?:everything|anything else|all the (?:other )?steps)\b|\bfirst thing\b"
 )
-_NO_LIST = r"(?! \d+\b(?!\.\d| ?(?:(?:s|sec|secs|seconds?|deg|times|percent|ml|cl|l)\b|%)))"
+_NO_LIST = rf"(?! \d+(?!\w)(?!{UNIT_AFTER}))"
 """Not before a list of step numbers: "each of steps 1 and 2" names those steps, not all."""
 ALL_STEPS = (
     rf"\b(?:all|every|each|any)(?: of)?(?: the)?(?: (?:other|remaining|target))? {_STEP_NOUN}\b{_NO_LIST}"

@@ -1,0 +1,103 @@
+"""The one reader of steps named by number (replan.refine.interpreter.stepnames), on sentences
+written for this test (normal form: numbers as digits, spaces around commas, as text.py writes)."""
+
+from __future__ import annotations
+
+import re
+
+import pytest
+
+from replan.refine.interpreter.stepnames import (
+    STEP_LIST,
+    StepItem,
+    StepMention,
+    named_numbers,
+    step_mentions,
+)
+from replan.refine.interpreter.text import normalize
+
+# (sentence, expected mentions as (span, steps, has_range))
+CASES = [
+    ("slow down step 4", [("step 4", (4,), False)]),
+    ("make steps 1 , 3 and 5 a bit softer", [("steps 1 , 3 and 5", (1, 3, 5), False)]),
+    ("tilt steps 2 , and 6 further", [("steps 2 , and 6", (2, 6), False)]),
+    ("either step 2 or 3 can go", [("step 2 or 3", (2, 3), False)]),
+    ("steps 1 & 2 touch the tray", [("steps 1 & 2", (1, 2), False)]),
+    ("step 2 and step 5 above the glass", [("step 2 and step 5", (2, 5), False)]),
+    ("rotate steps 3 to 6 by 20 deg", [("steps 3 to 6", (3, 4, 5, 6), True)]),
+    ("steps 2 through 4 faster", [("steps 2 through 4", (2, 3, 4), True)]),
+    ("steps 1 - 3 should be above", [("steps 1 - 3", (1, 2, 3), True)]),
+    ("from step 2 until step 4 slower", [("step 2 until step 4", (2, 3, 4), True)]),
+    ("steps 1 to 2 and 7 lower", [("steps 1 to 2 and 7", (1, 2, 7), True)]),
+    ("pose 3 higher", [("pose 3", (3,), False)]),
+    # numbers with a unit are values, not steps
+    ("give step 3 2 s more", [("step 3", (3,), False)]),
+    ("step 3 and 2 s for the rest", [("step 3", (3,), False)]),
+    ("set step 2 to 30 deg", [("step 2", (2,), False)]),
+    ("step 1 to 4 times as slow", [("step 1", (1,), False)]),
+    ("step 4 and 50 percent more water", [("step 4", (4,), False)]),
+    ("step 4 , 10 % less", [("step 4", (4,), False)]),
+    ("step 2 and 3x faster", [("step 2", (2,), False)]),
+    ("step 5 to 2.5 s", [("step 5", (5,), False)]),
+    ("step 2 , 200 ml please", [("step 2", (2,), False)]),
+    ("step 2 to 5s", [("step 2", (2,), False)]),
+    ("step 12 s", []),
+    ("step 2.5 is odd", []),
+    # a range out of order or too long is its first step
+    ("move step 5 to 2", [("step 5", (5,), False)]),
+    ("steps 2 to 40 slower", [("steps 2", (2,), False)]),
+    ("steps 1 and 6 to 3", [("steps 1 and 6", (1, 6), False)]),
+    # several mentions
+    ("step 2 is fine but step 3 should touch", [("step 2", (2,), False), ("step 3", (3,), False)]),
+    ("no steps here", []),
+    ("a 3 step plan", []),
+    ("end of step 4.", [("step 4", (4,), False)]),
+]
+
+
+@pytest.mark.parametrize(("text", "expected"), CASES, ids=[c[0] for c in CASES])
+def test_mentions(text: str, expected: list[tuple[str, tuple[int, ...], bool]]) -> None:
+    got = step_mentions(text)
+    assert [(m.span, m.steps, m.has_range) for m in got] == expected
+    for m in got:
+        assert text[m.start:m.end] == m.span
+
+
+def test_named_numbers_in_order_once() -> None:
+    assert named_numbers("steps 4 and 2 , then step 4 again and steps 6 to 7") == (4, 2, 6, 7)
+
+
+def test_items_keep_lists_and_ranges_apart() -> None:
+    (m,) = step_mentions("steps 2 to 4 and 6")
+    assert m.items == (StepItem(2, 4), StepItem(6, 6))
+    assert isinstance(m, StepMention) and m.items[0].is_range and not m.items[1].is_range
+
+
+def test_wider_heads() -> None:
+    """A caller may let "between", "after" introduce step numbers; by default they do not."""
+    text = "insert one between 2 and 3 , after 4"
+    assert step_mentions(text) == ()
+    got = step_mentions(text, ("step", "steps", "between", "after"))
+    assert [m.steps for m in got] == [(2, 3), (4,)]
+
+
+@pytest.mark.parametrize("raw, steps", [
+    ("Make steps two to four slower", (2, 3, 4)),
+    ("TP3 and TP5 a bit lower", (3, 5)),
+    ("the 3rd and 4th step should touch", (3, 4)),
+    ("step #2, 3, and 6", (2, 3, 6)),
+    ("give step 3 two seconds more", (3,)),
+])
+def test_after_normalisation(raw: str, steps: tuple[int, ...]) -> None:
+    assert named_numbers(normalize(raw)) == steps
+
+
+@pytest.mark.parametrize("text", [c[0] for c in CASES])
+def test_pattern_agrees_with_the_reader(text: str) -> None:
+    """STEP_LIST (the shape embedded in other rules) starts where a mention starts; it is never
+    narrower than the reader (it does not check a range's order)."""
+    starts = [m.start() for m in re.finditer(STEP_LIST, text)]
+    mentions = step_mentions(text)
+    assert starts == [m.start for m in mentions]
+    for m, p in zip(mentions, re.finditer(STEP_LIST, text), strict=True):
+        assert p.end() >= m.end
