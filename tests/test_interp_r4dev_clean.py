@@ -177,25 +177,28 @@ def test_make_a_step_the_first_one_moves_it_to_the_start(text: str, step: int) -
     assert _labels(out) == [before[step - 1]] + before[:step - 1] + before[step:]
 
 
-@pytest.mark.parametrize("text", ["remove the forth step", "get rid of the forth one please"])
-def test_forth_outside_its_idiom_is_still_the_ordinal(text: str) -> None:
-    start, out = _applied(STUDY, text)
-    before = _labels(start)
-    assert _labels(out) == before[:3] + before[4:]
-
-
-@pytest.mark.parametrize(("text", "step"), [
-    ("scrap step 3", 3), ("ditch the third step please", 3), ("could you scrap the fifth step", 5),
+@pytest.mark.parametrize(("plan", "text", "step"), [
+    # "forth" outside its idiom is still the ordinal
+    pytest.param(STUDY, "remove the forth step", 4, id="remove-the-forth-step"),
+    pytest.param(STUDY, "get rid of the forth one please", 4, id="rid-of-the-forth-one"),
+    # "scrap" and "ditch" delete a step
+    pytest.param(VISION, "scrap step 3", 3, id="scrap-step-3"),
+    pytest.param(VISION, "ditch the third step please", 3, id="ditch-the-third"),
+    pytest.param(VISION, "could you scrap the fifth step", 5, id="scrap-the-fifth"),
 ])
-def test_scrap_and_ditch_delete_a_step(text: str, step: int) -> None:
-    start, out = _applied(VISION, text)
+def test_a_step_named_with_a_verb_of_removing_is_deleted(plan: str, text: str, step: int) -> None:
+    start, out = _applied(plan, text)
     before = _labels(start)
     assert _labels(out) == before[:step - 1] + before[step:]
 
 
-def test_scrap_with_no_step_is_asked() -> None:
+@pytest.mark.parametrize("text", [
+    pytest.param("scrap that", id="scrap-with-no-step"),
+    pytest.param("move step 4 where step 2 is", id="move-where-another-is"),  # a place, or a position in the order
+])
+def test_an_unsure_edit_of_a_step_is_asked(text: str) -> None:
     start = example(VISION, CAT).sem
-    r = BACKEND.refine(start, "scrap that", CAT)
+    r = BACKEND.refine(start, text, CAT)
     assert r.question is not None and r.edits == () and r.tree == start
 
 
@@ -209,9 +212,3 @@ def test_put_a_step_where_another_is_takes_its_place(text: str, step: int, other
     assert after[step - 1].ip == before[other - 1].ip
     assert after[step - 1].vertical == before[step - 1].vertical
     assert [x for k, x in enumerate(after) if k != step - 1] == [x for k, x in enumerate(before) if k != step - 1]
-
-
-def test_move_a_step_where_another_is_is_asked() -> None:  # a place, or a position in the order
-    start = example(VISION, CAT).sem
-    r = BACKEND.refine(start, "move step 4 where step 2 is", CAT)
-    assert r.question is not None and r.edits == () and r.tree == start

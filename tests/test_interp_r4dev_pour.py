@@ -73,14 +73,20 @@ def test_putting_the_jug_back_where_it_was_is_still_a_place():
 
 
 @pytest.mark.parametrize("text", [
-    "honestly the pour feels really slow",
-    "the entire motion is slow as a snail",
-    "everything was painfully slow",
+    # a bare "slow" after a copula is a complaint
+    pytest.param("honestly the pour feels really slow", id="feels-really-slow"),
+    pytest.param("the entire motion is slow as a snail", id="slow-as-a-snail"),
+    pytest.param("everything was painfully slow", id="painfully-slow"),
+    # "speed <object> up" is faster
+    pytest.param("speed the whole thing up", id="speed-the-whole-thing-up"),
+    pytest.param("just speed everything up", id="speed-everything-up"),
+    pytest.param("speed things up please", id="speed-things-up"),
 ])
-def test_a_bare_slow_after_a_copula_is_a_complaint(text):
+def test_a_complaint_of_slowness_or_speed_up_is_faster(text):
     out = _refine(text)
     assert out.success, out.error or out.question
     assert sum(_durations(out.tree)) < sum(START_DURATIONS)
+    assert _tilts(out.tree) == START_TILTS
 
 
 def test_make_it_slow_still_slows_down():
@@ -109,11 +115,16 @@ def test_a_volume_with_a_change_verb_changes_the_amount_by_it(text, change_ml):
 
 
 @pytest.mark.parametrize("text", [
-    "make the first tilt flatter and the last tilt steeper",
-    "the first tilt deeper, the second one shallower",
-    "tilt step 2 steeper and step 3 shallower",
+    # two tilt directions in one clause
+    pytest.param("make the first tilt flatter and the last tilt steeper", id="flatter-and-steeper"),
+    pytest.param("the first tilt deeper, the second one shallower", id="deeper-then-shallower"),
+    pytest.param("tilt step 2 steeper and step 3 shallower", id="steps-steeper-and-shallower"),
+    # "a bit" grading the last word of a clause is no amount
+    pytest.param("the pacing is a little off, tweak it", id="pacing-a-little-off"),
+    pytest.param("the speed feels a bit weird", id="speed-a-bit-weird"),
+    pytest.param("the timing is a bit strange, change it", id="timing-a-bit-strange"),
 ])
-def test_two_tilt_directions_in_one_clause_ask(text):
+def test_an_unsure_reading_asks(text):
     out = _refine(text)
     assert not out.success and out.question is not None
     assert _tilts(out.tree) == START_TILTS
@@ -123,17 +134,6 @@ def test_one_tilt_direction_still_applies():
     out = _refine("tilt the second pose deeper")
     assert out.success
     assert abs(_tilts(out.tree)[1]) > 45
-
-
-@pytest.mark.parametrize("text", [
-    "the pacing is a little off, tweak it",
-    "the speed feels a bit weird",
-    "the timing is a bit strange, change it",
-])
-def test_a_bit_grading_the_last_word_of_a_clause_is_no_amount(text):
-    out = _refine(text)
-    assert not out.success and out.question is not None
-    assert _tilts(out.tree) == START_TILTS
 
 
 @pytest.mark.parametrize("text", ["pour a little", "a little, please", "just a little water please"])
@@ -146,38 +146,38 @@ def test_a_small_amount_alone_is_still_less_water(text):
 # ----------------------------------------------------------------------------- out of scope
 
 
-@pytest.mark.parametrize("text", [
-    "could you heat the water first",
-    "I'd like the water a bit colder",
-    "chill the drink before pouring it",
+@pytest.mark.parametrize(("text", "said"), [
+    # the temperature of the water
+    pytest.param("could you heat the water first", "temperature", id="heat"),
+    pytest.param("I'd like the water a bit colder", "temperature", id="colder"),
+    pytest.param("chill the drink before pouring it", "temperature", id="chill"),
+    # an ordinal glass of a one-glass plan
+    pytest.param("pour it in the second glass", "not part of this plan", id="second-glass"),
+    pytest.param("now fill the 2nd glass as well", "not part of this plan", id="2nd-glass"),
+    pytest.param("and then the third glass", "not part of this plan", id="third-glass"),
 ])
-def test_the_temperature_of_the_water_is_refused(text):
+def test_what_the_plan_cannot_do_is_refused(text, said):
     out = _refine(text)
     assert not out.success and out.question is None
-    assert "temperature" in (out.error or "")
+    assert said in (out.error or "")
     assert _tilts(out.tree) == START_TILTS
 
 
 # ----------------------------------------------------------------------------- steps named by a neighbour
 
 
-@pytest.mark.parametrize("text, step", [
-    ("give the pose after the approach 1 s", 2),
-    ("the move right after the approach should take 1 s", 2),
-    ("the pose right before the deepest pose, 1 s", 2),
+@pytest.mark.parametrize("text, durations", [
+    # the step beside a phase is one step
+    pytest.param("give the pose after the approach 1 s", [2.5, 1.0, 2.0, 2.5], id="after-the-approach"),
+    pytest.param("the move right after the approach should take 1 s", [2.5, 1.0, 2.0, 2.5], id="right-after"),
+    pytest.param("the pose right before the deepest pose, 1 s", [2.5, 1.0, 2.0, 2.5], id="before-the-deepest"),
+    # every step after the approach is still a range
+    pytest.param("every step after the approach 3 s", [2.5, 3.0, 3.0, 3.0], id="every-step-after"),
 ])
-def test_the_step_beside_a_phase_is_one_step(text, step):
+def test_a_step_beside_a_phase(text, durations):
     out = _refine(text)
     assert out.success, out.error or out.question
-    expected = list(START_DURATIONS)
-    expected[step - 1] = 1.0
-    assert _durations(out.tree) == expected
-
-
-def test_every_step_after_the_approach_is_still_a_range():
-    out = _refine("every step after the approach 3 s")
-    assert out.success
-    assert _durations(out.tree) == [2.5, 3.0, 3.0, 3.0]
+    assert _durations(out.tree) == durations
 
 
 VISION = example("pouring-vision", CATALOG)  # three target poses
@@ -208,36 +208,23 @@ def _guards(tree: BehaviorTree) -> list[tuple[str, str]]:
     return [(c.tag, c.object) for _, c in tree.walk() if isinstance(c, (ObjectPresent, Holding))]
 
 
-@pytest.mark.parametrize("text", [
-    "check whether there is a glass at all",
-    "make sure there's a glass first",
-    "do not pour unless the glass has been placed",
-    "hold off on the pour unless the glass has been put down",
+@pytest.mark.parametrize(("text", "guard"), [
+    # presence said as existence or as set out
+    pytest.param("check whether there is a glass at all", ("ObjectPresent", "glass"), id="a-glass-at-all"),
+    pytest.param("make sure there's a glass first", ("ObjectPresent", "glass"), id="there-is-a-glass"),
+    pytest.param("do not pour unless the glass has been placed", ("ObjectPresent", "glass"), id="placed"),
+    pytest.param("hold off on the pour unless the glass has been put down", ("ObjectPresent", "glass"),
+                 id="put-down"),
+    # the object said to be in the gripper
+    pytest.param("make sure the jug is held before you move", ("Holding", "jug"), id="held"),
+    pytest.param("check that the jug is in the gripper first", ("Holding", "jug"), id="in-the-gripper"),
+    pytest.param("verify the jug is securely in the hand before you pour", ("Holding", "jug"), id="in-the-hand"),
 ])
-def test_presence_said_as_existence_or_as_set_out_is_a_guard(text):
+def test_presence_and_holding_said_in_other_words_are_guards(text, guard):
     out = _refine(text)
     assert out.success, out.error or out.question
-    assert _guards(out.tree) == [("ObjectPresent", "glass")]
+    assert _guards(out.tree) == [guard]
     assert _durations(out.tree) == START_DURATIONS
-
-
-@pytest.mark.parametrize("text", [
-    "make sure the jug is held before you move",
-    "check that the jug is in the gripper first",
-    "verify the jug is securely in the hand before you pour",
-])
-def test_the_object_said_to_be_in_the_gripper_is_a_holding_check(text):
-    out = _refine(text)
-    assert out.success, out.error or out.question
-    assert _guards(out.tree) == [("Holding", "jug")]
-
-
-@pytest.mark.parametrize("text", ["pour it in the second glass", "now fill the 2nd glass as well",
-                                  "and then the third glass"])
-def test_an_ordinal_glass_of_a_one_glass_plan_is_refused(text):
-    out = _refine(text)
-    assert not out.success and out.question is None
-    assert "not part of this plan" in (out.error or "")
 
 
 def test_an_ordinal_tilt_is_still_a_step():
@@ -292,14 +279,6 @@ def test_pouring_forever_is_still_open_ended(text):
     out = _refine(text)
     assert not out.success and out.question is not None
     assert "cannot listen" in out.question.text
-
-
-@pytest.mark.parametrize("text", ["speed the whole thing up", "just speed everything up", "speed things up please"])
-def test_speed_an_object_up_is_faster(text):
-    out = _refine(text)
-    assert out.success, out.error or out.question
-    assert sum(_durations(out.tree)) < sum(START_DURATIONS)
-    assert _tilts(out.tree) == START_TILTS
 
 
 @pytest.mark.parametrize("text", ["slow it down a bit", "speed it up a little", "slow the whole thing down a little"])

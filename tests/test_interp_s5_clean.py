@@ -188,10 +188,21 @@ def test_a_repaired_position_is_applied_where_repaired() -> None:
 # ----------------------------------------------------------------------------- a verb of raising a setting
 
 
-@pytest.mark.parametrize(("text", "level"), [("bump the stiffness up to high", "high"),
-                                             ("knock the stiffness down to low", "low"),
-                                             ("bump up the stiffness", "high")])
-def test_a_verb_of_raising_a_setting_is_no_collision(text: str, level: str) -> None:
+@pytest.mark.parametrize(("text", "level"), [
+    # a verb of raising a setting is no collision
+    pytest.param("bump the stiffness up to high", "high", id="bump-up-to-high"),
+    pytest.param("knock the stiffness down to low", "low", id="knock-down-to-low"),
+    pytest.param("bump up the stiffness", "high", id="bump-up"),
+    # a task verb in a clause of time is no wish to wipe
+    pytest.param("it is way too stiff while wiping", "low", id="too-stiff-while-wiping"),
+    pytest.param("during the scrubbing the arm is too soft", "high", id="too-soft-during-scrubbing"),
+    pytest.param("it feels too rigid when it cleans, make it softer", "low", id="too-rigid-when-it-cleans"),
+    # superlatives and verbs of a setting
+    pytest.param("put the stiffness on its highest", "high", id="its-highest"),
+    pytest.param("set the stiffness to the softest", "low", id="the-softest"),
+    pytest.param("please lower the stiffness", "low", id="lower-the-stiffness"),
+])
+def test_a_stiffness_said_in_other_words_sets_only_the_stiffness(text: str, level: str) -> None:
     start, out = _applied(VISION, text)
     assert _labels(out) == _labels(start) and _traj(out).stiffness == level
 
@@ -209,14 +220,6 @@ def test_an_added_touching_step_and_a_stiffness_raise_in_one_sentence() -> None:
 
 
 # ----------------------------------------------------------------------------- the task named as a time
-
-
-@pytest.mark.parametrize(("text", "level"), [("it is way too stiff while wiping", "low"),
-                                             ("during the scrubbing the arm is too soft", "high"),
-                                             ("it feels too rigid when it cleans, make it softer", "low")])
-def test_a_task_verb_in_a_clause_of_time_is_no_wish_to_wipe(text: str, level: str) -> None:
-    start, out = _applied(VISION, text)
-    assert _labels(out) == _labels(start) and _traj(out).stiffness == level
 
 
 # ----------------------------------------------------------------------------- points coordinated
@@ -259,14 +262,6 @@ def test_an_ordinal_before_another_noun_stays_a_word() -> None:
 # ----------------------------------------------------------------------------- stiffness words
 
 
-@pytest.mark.parametrize(("text", "level"), [("put the stiffness on its highest", "high"),
-                                             ("set the stiffness to the softest", "low"),
-                                             ("please lower the stiffness", "low")])
-def test_superlatives_and_verbs_of_a_setting_give_the_stiffness(text: str, level: str) -> None:
-    start, out = _applied(VISION, text)
-    assert _labels(out) == _labels(start) and _traj(out).stiffness == level
-
-
 @pytest.mark.parametrize(("said", "read"), [("cn you delete step 2", "can you delete step 2"),
                                             ("get rd of step 2", "get rid of step 2"),
                                             ("swap the 2nd and 3rd steps", "swap the 2nd and 3rd steps")])
@@ -280,17 +275,17 @@ def test_a_two_consonant_typo_is_read_as_the_one_word_it_can_be(said: str, read:
 # ----------------------------------------------------------------------------- deleting and keeping
 
 
-@pytest.mark.parametrize(("text", "gone"), [("step 2 has to go", [2]), ("steps 3 and 4 can both go", [3, 4]),
-                                            ("the last two steps can go now", [4, 5])])
-def test_go_with_no_place_after_a_modal_deletes(text: str, gone: list[int]) -> None:
-    start, out = _applied(STUDY, text)
-    assert _labels(out) == [lab for i, lab in enumerate(_labels(start), 1) if i not in gone]
-
-
-@pytest.mark.parametrize(("text", "kept"), [("keep only steps 1 and 2", [1, 2]),
-                                            ("only keep steps 2 to 4", [2, 3, 4]),
-                                            ("leave just step 5", [5])])
-def test_keeping_only_some_steps_deletes_the_others(text: str, kept: list[int]) -> None:
+@pytest.mark.parametrize(("text", "kept"), [
+    # "go" with no place after a modal deletes
+    pytest.param("step 2 has to go", [1, 3, 4, 5], id="step-2-has-to-go"),
+    pytest.param("steps 3 and 4 can both go", [1, 2, 5], id="steps-3-and-4-can-go"),
+    pytest.param("the last two steps can go now", [1, 2, 3], id="last-two-can-go"),
+    # keeping only some steps deletes the others
+    pytest.param("keep only steps 1 and 2", [1, 2], id="keep-only-1-and-2"),
+    pytest.param("only keep steps 2 to 4", [2, 3, 4], id="only-keep-2-to-4"),
+    pytest.param("leave just step 5", [5], id="leave-just-5"),
+])
+def test_a_step_that_can_go_or_is_not_kept_is_deleted(text: str, kept: list[int]) -> None:
     start, out = _applied(STUDY, text)
     assert _labels(out) == [lab for i, lab in enumerate(_labels(start), 1) if i in kept]
 

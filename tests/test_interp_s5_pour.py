@@ -218,16 +218,27 @@ def test_no_hurry_is_not_hurry(text):
     assert not out.success or sum(_durations(out.tree)) >= sum(START_DURATIONS)
 
 
-@pytest.mark.parametrize(("text", "ip"), [
-    ("finish over the center", "center"),
-    ("never go back to the left rim, but end up at the right rim", "right rim"),
-    ("do not return to the left rim at the end; end over the centre of the glass", "center"),
+@pytest.mark.parametrize(("text", "step", "ip"), [
+    # where the motion finishes is its last step
+    pytest.param("finish over the center", 4, "center", id="finish-center"),
+    pytest.param("never go back to the left rim, but end up at the right rim", 4, "right rim", id="end-up-right"),
+    pytest.param("do not return to the left rim at the end; end over the centre of the glass", 4, "center",
+                 id="end-over-centre"),
+    # where it starts is its first step
+    pytest.param("begin over the center instead", 1, "center", id="begin-center"),
+    pytest.param("it should start over the middle of the glass", 1, "center", id="start-middle"),
+    pytest.param("why does it start at the left rim? it should start on the right rim", 1, "right rim",
+                 id="start-right"),
 ])
-def test_where_the_motion_finishes_is_its_last_step(text, ip):
+def test_where_the_motion_starts_or_finishes_is_its_first_or_last_step(text, step, ip):
     out = _refine(text)
     _applied(out)
-    labels = _labels(out.tree)
-    assert labels[:3] == START_LABELS[:3] and labels[3] == f"{ip}, above, tilting 0°" and len(labels) == 4
+    assert _labels(out.tree) == [*START_LABELS[:step - 1], f"{ip}, above, tilting 0°", *START_LABELS[step:]]
+
+
+def test_a_description_of_the_start_alone_changes_nothing():
+    out = _refine("it starts over the left rim")
+    assert out.tree is None or _labels(out.tree) == START_LABELS
 
 
 def test_a_new_pose_at_the_end_is_still_added():
@@ -247,10 +258,24 @@ def test_a_rejected_change_is_taken_back(first, text, step):
     assert _durations(out.tree) == START_DURATIONS and _labels(out.tree) == START_LABELS
 
 
-@pytest.mark.parametrize(("text", "step"), [("the step before of the last one should go slower", 3),
-                                            ("the pose after of the first one, make it slower", 2),
-                                            ("make the step before of the last 1 slower", 3)])
-def test_before_of_is_before(text, step):
+SLOWER_AT_ONE_STEP = [
+    # "before of" is before
+    pytest.param("the step before of the last one should go slower", 3, id="before-of-the-last"),
+    pytest.param("the pose after of the first one, make it slower", 2, id="after-of-the-first"),
+    pytest.param("make the step before of the last 1 slower", 3, id="before-of-the-last-1"),
+    # a tilt named, then counted, is that tilt
+    pytest.param("the big tilt, the second one, should be slower", 3, id="tilt-counted-second"),
+    pytest.param("that tilt the first one, make it slower", 2, id="tilt-counted-first"),
+    pytest.param("the deep tilt, uh, the last one, slower please", 3, id="tilt-counted-last"),
+    # the pose before the tilt back
+    pytest.param("the pose just before the jug comes back upright: make it slower", 3, id="before-upright"),
+    pytest.param("slow down the step right before it tilts back", 3, id="before-tilt-back"),
+    pytest.param("the move immediately before you bring it back, slower please", 3, id="before-bring-back"),
+]
+
+
+@pytest.mark.parametrize(("text", "step"), SLOWER_AT_ONE_STEP)
+def test_a_step_named_by_a_neighbour_or_a_count_is_the_one_slowed(text, step):
     out = _refine(text)
     _applied(out)
     durations = _durations(out.tree)
@@ -263,34 +288,25 @@ def test_before_of_is_before(text, step):
 
 
 @pytest.mark.parametrize(("text", "kind"), [
-    ("when there is no glass, stop", ObjectPresent),
-    ("if you cannot see the glass, do nothing", ObjectPresent),
-    ("only start the pour once you can see the glass", ObjectPresent),
-    ("pour only once the glass is there", ObjectPresent),
-    ("if you have lost the jug, stop, do not keep moving around", Holding),
+    # existence and sight are presence conditions
+    pytest.param("when there is no glass, stop", ObjectPresent, id="no-glass-stop"),
+    pytest.param("if you cannot see the glass, do nothing", ObjectPresent, id="cannot-see"),
+    pytest.param("only start the pour once you can see the glass", ObjectPresent, id="once-you-can-see"),
+    pytest.param("pour only once the glass is there", ObjectPresent, id="once-it-is-there"),
+    pytest.param("if you have lost the jug, stop, do not keep moving around", Holding, id="lost-the-jug"),
+    # a check of the held object is a holding condition
+    pytest.param("make sure you are still holding the jug, otherwise stop", Holding, id="still-holding"),
+    pytest.param("first check that the gripper is holding it", Holding, id="gripper-holding"),
+    pytest.param("verify that you have got the jug before you pour, and if not, do nothing", Holding,
+                 id="got-the-jug"),
 ])
-def test_existence_and_sight_are_presence_conditions(text, kind):
+def test_presence_sight_and_holding_are_conditions(text, kind):
     out = _refine(text)
     _applied(out)
     assert any(isinstance(n, kind) for n in out.tree.root.children)
     assert _labels(out.tree) == START_LABELS
 
 
-@pytest.mark.parametrize(("text", "ip"), [
-    ("begin over the center instead", "center"),
-    ("it should start over the middle of the glass", "center"),
-    ("why does it start at the left rim? it should start on the right rim", "right rim"),
-])
-def test_where_the_motion_starts_is_its_first_step(text, ip):
-    out = _refine(text)
-    _applied(out)
-    labels = _labels(out.tree)
-    assert labels[0] == f"{ip}, above, tilting 0°" and labels[1:] == START_LABELS[1:]
-
-
-def test_a_description_of_the_start_alone_changes_nothing():
-    out = _refine("it starts over the left rim")
-    assert out.tree is None or _labels(out.tree) == START_LABELS
 
 
 @pytest.mark.parametrize(("first", "text", "step", "angle", "seconds"), [
@@ -312,18 +328,6 @@ def test_a_place_has_no_halfway():
     assert out.question is not None and not out.success
 
 
-@pytest.mark.parametrize(("text", "step"), [("the big tilt, the second one, should be slower", 3),
-                                            ("that tilt the first one, make it slower", 2),
-                                            ("the deep tilt, uh, the last one, slower please", 3)])
-def test_a_tilt_named_then_counted_is_that_tilt(text, step):
-    out = _refine(text)
-    _applied(out)
-    durations = _durations(out.tree)
-    assert durations[step - 1] > START_DURATIONS[step - 1]
-    assert [d for i, d in enumerate(durations) if i != step - 1] == \
-        [d for i, d in enumerate(START_DURATIONS) if i != step - 1]
-
-
 @pytest.mark.parametrize("text", ["no water flows at step 2", "nothing at all comes out during step 2, it hardly tilts",
                                   "not a drop pours out at step 2"])
 def test_a_pose_that_pours_nothing_tilts_past_the_onset(text):
@@ -339,30 +343,6 @@ def test_a_pose_that_pours_nothing_tilts_past_the_onset(text):
 def test_a_pose_that_already_pours_is_asked_about():
     out = _refine("nothing pours out at step 3")
     assert out.question is not None and not out.success
-
-
-@pytest.mark.parametrize(("text", "step"), [
-    ("the pose just before the jug comes back upright: make it slower", 3),
-    ("slow down the step right before it tilts back", 3),
-    ("the move immediately before you bring it back, slower please", 3),
-])
-def test_the_pose_before_the_tilt_back(text, step):
-    out = _refine(text)
-    _applied(out)
-    durations = _durations(out.tree)
-    assert durations[step - 1] > START_DURATIONS[step - 1]
-    assert [d for i, d in enumerate(durations) if i != step - 1] == \
-        [d for i, d in enumerate(START_DURATIONS) if i != step - 1]
-
-
-@pytest.mark.parametrize("text", ["make sure you are still holding the jug, otherwise stop",
-                                  "first check that the gripper is holding it",
-                                  "verify that you have got the jug before you pour, and if not, do nothing"])
-def test_a_check_of_the_held_object_is_a_holding_condition(text):
-    out = _refine(text)
-    _applied(out)
-    assert any(isinstance(n, Holding) for n in out.tree.root.children)
-    assert _labels(out.tree) == START_LABELS
 
 
 @pytest.mark.parametrize("text", ["don't leave the glass this empty", "why is my glass so empty",
