@@ -172,6 +172,13 @@ def again_of(request: str, last_request: str | None, focus: Focus | None) -> str
     return _SAID_STEPS.sub(ref, earlier, count=1)
 
 
+def _where_said(word: str, request: str) -> int:
+    """Where ``word`` stands in ``request`` (lower case), for reporting corrections in the order
+    said; a word the request does not contain (a correction of a correction) comes last."""
+    at = request.find(word.lower())
+    return at if at >= 0 else len(request)
+
+
 @dataclass(frozen=True)
 class Interpretation:
     """What the interpreter made of one request."""
@@ -292,10 +299,11 @@ class InterpreterBackend:
         fam = family_of(state.labels, state.lex, FAMILIES)
         family, can_do, suggestions = fam.name, fam.can_do, fam.suggestions
         names = tuple(sorted({*catalog.names, *(ip for n in catalog.names for ip in catalog.ip_names(n))}))
+        original = text.lower()
+        text, step_fixes = spelling.correct_step_numbers(text)  # numbers where numbers stand, before the rest
         text, fixes = spelling.correct(text, spelling.vocabulary(names), spelling.name_words(names))
         text, more_fixes = spelling.correct_phrases(text, tuple(state.lex.ips))
-        text, step_fixes = spelling.correct_step_numbers(text)
-        fixes = (*fixes, *more_fixes, *step_fixes)
+        fixes = tuple(sorted((*fixes, *more_fixes, *step_fixes), key=lambda f: _where_said(f.said, original)))
         state.descriptions.extend(f"read '{f.said}' as '{f.read}'" for f in fixes)
         unresolved = normalize(text)
         text, resolved = references.resolve(text.lower(), state.labels)

@@ -23,20 +23,33 @@ from rapidfuzz.distance import OSA
 
 from . import cleaning, coverage, explicit, grammar, lexicon, pouring, readings, references, structure, text, words
 
-NUMBER_WORDS = frozenset("""
+CARDINAL_WORDS = tuple("""
 zero one two three four five six seven eight nine ten eleven twelve thirteen fourteen fifteen sixteen
-seventeen eighteen nineteen twenty thirty forty fifty sixty seventy eighty ninety hundred minus plus
-first second third fourth fifth sixth seventh eighth ninth tenth half quarter twice thrice once
+seventeen eighteen nineteen twenty thirty forty fifty sixty seventy eighty ninety hundred
 """.split())  # noqa: SIM905 (a word list reads best as text)
+"""The cardinal number words (``text2num`` reads them as digits)."""
+ORDINAL_WORDS = tuple(text.ORDINALS)
+"""The ordinal words the normal form reads as step indices (one table: ``text.ORDINALS``)."""
+NUMBER_WORDS = frozenset({*CARDINAL_WORDS, *ORDINAL_WORDS, "minus", "plus", "half", "quarter", "twice", "thrice",
+                          "once"})
 _SHORT = {"pls": "please", "plz": "please", "plees": "please", "thx": "thanks", "thnx": "thanks", "u": "you",
           "ur": "your", "r": "are", "b4": "before", "w/": "with", "w/o": "without", "abt": "about"}
 """Shorthand of typed chat ("rasie it pls"): read as the word it stands for."""
 _SPLITS = {"aswell": "as well", "alot": "a lot", "abit": "a bit", "infront": "in front", "ontop": "on top"}
-HOMOPHONES = {"hole": "whole", "forth": "fourth", "rite": "right", "write": "right", "wright": "right",
-              "fore": "four", "won": "one", "threw": "through", "thru": "through", "site": "side",
-              "sight": "side", "wipped": "wiped", "tray's": "tray"}
-"""Words a speech transcript writes for the word meant ("the hole tray", "the forth step"), used only
-when the written word is not in the reader's vocabulary."""
+NUMBER_HOMOPHONES = {"won": "one", "to": "two", "too": "two", "tu": "two", "tree": "three", "for": "four",
+                     "fore": "four", "ate": "eight", "sicks": "six", "forth": "fourth", "fort": "fourth"}
+"""Words a speech transcript writes for a number word that are no misspelling of it (a word of
+their own, often of the reader's vocabulary: "for", "too", "won" from "won't", "forth" from "back and
+forth"). Read as the number where a number stands (:func:`correct_step_numbers`): a cardinal after a
+bare step noun ("delete step won"), an ordinal between a determiner and a step noun ("the forth
+step"). "to", "too" and "for" are function words: read as numbers only where nothing follows them in
+their clause ("delete step to", but "add a step to the center", "that step too")."""
+HOMOPHONES = {"hole": "whole", "rite": "right", "write": "right", "wright": "right", "threw": "through",
+              "thru": "through", "site": "side", "sight": "side", "wipped": "wiped", "tray's": "tray",
+              **{w: NUMBER_HOMOPHONES[w] for w in ("forth", "fore", "won")}}
+"""Words a speech transcript writes for the word meant ("the hole tray", "the forth step"), used
+anywhere when the written word is not in the reader's vocabulary; of the number homophones, those
+that are no word of a request's own."""
 _IDIOMS = {"forth": ("back and", "and so", "to and"), "fore": ("to the",)}
 """A homophone kept as written after the words of its idiom ("back and forth", "so on and so forth",
 "to the fore"), and read as the word meant anywhere else even where the idiom makes it a word of the
@@ -142,28 +155,91 @@ def correct_phrases(text: str, phrases: tuple[str, ...]) -> tuple[str, tuple[Cor
     return text, tuple(fixes)
 
 
-_CARDINALS = tuple(sorted(w for w in NUMBER_WORDS if w not in ("minus", "plus", "half", "quarter", "twice",
-                                                                 "thrice", "once", "hundred")))
+_CARDINALS = tuple(sorted(w for w in CARDINAL_WORDS if w != "hundred"))
+_FUNCTION_HOMOPHONES = frozenset({"to", "too", "for", "tu"})
+_NUMBER_FOLLOWS = re.compile(r"\s*(?:$|[,.;!?]|(?:and|or|then|but|please|now|thanks|thank|should|must|will|would|can|"
+                             r"could|needs?|has|have|is|was|shall|may|might|ought|over)\b)", re.IGNORECASE)
+"""What may follow a function word read as a number ("delete step to", "step too should be at 0",
+"put step for over the rim"); a preposition has its object after it ("a step to the center", "step
+to 2 s"), an infinitive its verb ("the last step to go")."""
+_DETERMINERS = frozenset("""the a an this that these those each every any all same next last previous new one another
+other my your its our their which what whole remaining""".split())  # noqa: SIM905 (a word list reads best as text)
+
+
+def _noun_phrase_step(before: str) -> bool:
+    """Whether a step noun after ``before`` heads a noun phrase ("the step", "that final step", "the
+    remaining step"), where no index follows it, rather than standing bare before its number
+    ("delete step 2", "okay step 2")."""
+    words = re.findall(r"[a-z]+|[,.;!?]", before.lower())[-2:]
+    if not words:
+        return False
+    last = words[-1]
+    if last in _DETERMINERS or last in ORDINAL_WORDS:
+        return True
+    pos = parts_of_speech(last)
+    return ("ADJ" in pos and "VERB" not in pos) or (len(words) == 2 and words[0] in _DETERMINERS)
+
+
+_STEP_NOUN_AFTER = r"(?:step|pose|one|move|movement|point|position|waypoint|motion|stop)\b"
+"""Singular step nouns: "the forth step", "the fith one" ("the eight steps" is a count, not an ordinal)."""
 _UNIT_AFTER = r"(?!\s+(?:s|sec|secs|seconds?|minutes?|mins?|times|deg|degrees?)\b)"
 
 
+def _one_within(said: str, words: tuple[str, ...]) -> str | None:
+    """The one word of ``words`` within an edit of ``said`` (two for a word of more than five
+    letters), else None (none, or two as close: "tne" is one edit from both one and ten)."""
+    limit = 1 if len(said) <= 5 else 2
+    near = [w for w in words if OSA.distance(said, w) <= limit]
+    return near[0] if len(near) == 1 else None
+
+
 def correct_step_numbers(text: str) -> tuple[str, tuple[Correction, ...]]:
-    """The number after a step noun, in context: "step tree" is step three, "stop three" (no unit
-    after it) is step three. A word is read as a number word only right after "step", and "step"
-    only right before a number, where a speech transcript confuses them."""
+    """Number words where a number stands, before any other correction: the index after a step noun
+    ("step tree", "step fiev", "delete step won"), the ordinal before a step noun ("the forth step",
+    "the secnd one"), and "step" misheard before a number ("stop three", no unit after it). The
+    context decides, so a word the reader also knows elsewhere ("for", "forth", "too") is read as the
+    number here; a word as close to two numbers ("step tne": one or ten) is left for the reader to
+    ask about.
+
+    Runs before :func:`correct`, whose nearest vocabulary word may be no number ("nineht": ninety,
+    "sicks": picks)."""
     fixes: list[Correction] = []
 
     def number(m: re.Match[str]) -> str:
-        said = m.group(2)
-        if said.lower() in NUMBER_WORDS or said.lower() in coverage.FUNCTION_WORDS or len(said) < 3:
-            return m.group(0)  # "the steps for the approach": a function word is never a misheard number
-        near = [w for w in _CARDINALS if OSA.distance(said.lower(), w) == 1]
-        if len(near) != 1:
+        said = m.group(2).lower()
+        if said in NUMBER_WORDS:
             return m.group(0)
-        fixes.append(Correction(said, near[0]))
-        return f"{m.group(1)} {near[0]}"
+        read = NUMBER_HOMOPHONES.get(said)
+        if read is not None and read in _CARDINALS:  # "delete step won": only after a bare step noun
+            if _noun_phrase_step(text[:m.start()]) or (said in _FUNCTION_HOMOPHONES and (
+                    m.group(1).lower() != "step" or not _NUMBER_FOLLOWS.match(text, m.end()))):
+                return m.group(0)
+        elif said in coverage.FUNCTION_WORDS or len(said) < 3:
+            return m.group(0)  # "the steps for the approach": a function word is never a misheard number
+        else:
+            near = [w for w in _CARDINALS if OSA.distance(said, w) == 1]
+            if len(near) != 1:
+                return m.group(0)
+            read = near[0]
+        fixes.append(Correction(m.group(2), read))
+        return f"{m.group(1)} {read}"
 
     text = re.sub(r"\b(steps?)\s+([a-z]+)\b", number, text, flags=re.IGNORECASE)
+
+    def ordinal(m: re.Match[str]) -> str:
+        said = m.group(2).lower()
+        if said in NUMBER_WORDS and said not in CARDINAL_WORDS:
+            return m.group(0)
+        read = NUMBER_HOMOPHONES.get(said)
+        if read not in ORDINAL_WORDS:
+            read = _one_within(said, ORDINAL_WORDS) if len(said) >= 3 else None
+        if read is None:
+            return m.group(0)
+        fixes.append(Correction(m.group(2), read))
+        return f"{m.group(1)}{read}"
+
+    text = re.sub(rf"\b((?:the|a|an|this|that|your|my|its)\s+)([a-z]+)(?=\s+{_STEP_NOUN_AFTER})", ordinal, text,
+                  flags=re.IGNORECASE)
 
     def noun(m: re.Match[str]) -> str:
         fixes.append(Correction(m.group(1), "step"))
