@@ -262,7 +262,7 @@ def refusal(normal: str, scope: Scope, catalog: Catalog, lex: Lexicon) -> Refusa
     said = set(re.findall(r"[a-z]+", normal))
     foreign = sorted(n for n in catalog.names if _words(n) <= said and not _words(n) & plan_words
                      and catalog.get(n).kind != "hand" and n != "table")
-    what = ", ".join(f"the {n}" for n in scope.objects if n != "hand")
+    what = ", ".join(f"the {n}" for n in sorted(scope.objects) if n != "hand")
     can = scope.can_do
     other = re.search(r"\b(?:a second|a 2nd|another|a new|a different|an other|1 more|the other|the second|the 2nd|"
                       r"the third|the 3rd) (\w+)\b", normal)
