@@ -18,7 +18,17 @@ from replan.errors import ReplanError
 from replan.semantic import decode
 
 from .backend import Backend, Focus, OutcomeKind, Question, RefineError, Refusal, Revision
-from .check import ANYWAY, PlanCheck, Prediction, Problem, ProblemKind, fitting_ml, new_problems, split_anyway
+from .check import (
+    ANYWAY,
+    PlanCheck,
+    Prediction,
+    Problem,
+    ProblemKind,
+    collision_problems,
+    fitting_ml,
+    new_problems,
+    split_anyway,
+)
 from .effects import Contradiction, contradictions
 from .validation import check_tree
 
@@ -102,7 +112,12 @@ class Refiner:
     ``check`` (a :class:`~replan.refine.check.PlanCheck`, injected by whoever can run the twin)
     predicts the physical outcome of every candidate before it is applied: a problem the edit
     makes worse (a spill) becomes a question naming it, with "apply anyway" (the request followed
-    by :data:`~replan.refine.check.ANYWAY`) among the alternatives. A backend that reads amounts
+    by :data:`~replan.refine.check.ANYWAY`) among the alternatives. A candidate that hits something
+    in the twin where the current plan does not (or more often: a new collision, named by
+    :func:`~replan.refine.check.collision_problems`) is asked about too, even when the person stated
+    the values ("Not applied: in the twin the jug hits the glass at step 5 (...). Apply it anyway,
+    or say it in other words?"); a collision the current plan already has is not asked again. A
+    backend that reads amounts
     (``reads_check``) is also given the prediction (``predict``), so "pour 90 ml" can be turned into
     the hold time the twin predicts gives it.
     """
@@ -253,6 +268,7 @@ class Refiner:
             return replace(failed, error=f"the new plan cannot be made executable: {exc}")
         predicted_before: Prediction | None = None  # the twin's, when there is a plan check
         after: Prediction | None = None
+        hits: tuple[Problem, ...] = ()  # the twin's new collisions
         if self.check is not None and exe is not None and not anyway:
             self.check_error = None
             after = self._predict_exe(exe)
@@ -261,29 +277,33 @@ class Refiner:
             if self.check_error is not None:
                 failed = replace(failed, messages=(*failed.messages,
                                                    f"warning: the plan check failed ({self.check_error})"))
+            hits = collision_problems(predicted_before, after, checked.tree)  # asked even for stated values
             asked = tuple(p for p in problems if p.kind is ProblemKind.SPILL)
             if asked and after is not None and not proposal.as_said:
-                question = problem_question(said, asked, after, proposal.messages)
+                question = problem_question(said, (*hits, *asked), after, proposal.messages)
                 return replace(failed, question=question, error=question.text)
             if problems:  # values the person stated, or a spill already accepted: applied, with a warning
                 failed = replace(failed, messages=(*failed.messages, *(
                     f"warning: the twin predicts {p.text}" for p in problems)))
         if not anyway:
             found = contradictions(said, sem, checked.tree, predicted_before, after)
-            if found:
-                question = effect_question(said, found, proposal.messages)
+            if found or hits:
+                question = effect_question(said, found, proposal.messages, hits)
                 return replace(failed, question=question, error=question.text)
         return replace(failed, success=True, tree=checked.tree, exe=exe)
 
 
-def effect_question(request: str, found: tuple[Contradiction, ...], understood: tuple[str, ...] = ()) -> Question:
+def effect_question(request: str, found: tuple[Contradiction, ...], understood: tuple[str, ...] = (),
+                    collisions: tuple[Problem, ...] = ()) -> Question:
     """The question for a candidate whose effect contradicts the request's words
-    (:func:`~replan.refine.effects.contradictions`): what was understood, what contradicts it, and
-    "apply anyway" (the request followed by :data:`~replan.refine.check.ANYWAY`) as the answer that
-    applies it; otherwise the person says it again in other words."""
-    named = "; ".join(c.text for c in found)
-    return Question(f"Not applied: {named}. Apply it anyway, or say it in other words?", understood,
-                    tuple(c.text for c in found), (f"{request} {ANYWAY}",))
+    (:func:`~replan.refine.effects.contradictions`) or that hits something in the twin where the
+    current plan does not (``collisions``, :func:`~replan.refine.check.collision_problems`): what
+    was understood, what is wrong with it, and "apply anyway" (the request followed by
+    :data:`~replan.refine.check.ANYWAY`) as the answer that applies it; otherwise the person says it
+    again in other words."""
+    wrong = (*(p.text for p in collisions), *(c.text for c in found))
+    return Question(f"Not applied: {'; '.join(wrong)}. Apply it anyway, or say it in other words?", understood,
+                    wrong, (f"{request} {ANYWAY}",))
 
 
 def problem_question(request: str, problems: tuple[Problem, ...], after: Prediction,
