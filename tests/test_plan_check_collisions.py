@@ -36,9 +36,10 @@ CORRECT = example("pouring-correct", CATALOG)
 VISION = example("pouring-vision", CATALOG)
 
 
-def _append(start, label: SemanticLabel, duration_s: float = 1.0) -> BehaviorTree:
-    (path, node), = start.sem.trajectories()
-    return start.sem.replace_at(path, node.with_waypoints((*node.waypoints, Waypoint(label, duration_s))))
+def _append(start, label: SemanticLabel, duration_s: float = 1.0, sem: BehaviorTree | None = None) -> BehaviorTree:
+    tree = start.sem if sem is None else sem
+    (path, node), = tree.trajectories()
+    return tree.replace_at(path, node.with_waypoints((*node.waypoints, Waypoint(label, duration_s))))
 
 
 def _slower(start, step: int, factor: float = 1.5) -> BehaviorTree:
@@ -272,3 +273,41 @@ def test_a_collision_problem_names_the_step_and_its_pose_in_plain_words():
     lift = PredictedCollision("jug", "table", CollisionPhase.LIFT, None, None, 1.0, 3.0)
     assert lift.text() == "the jug hits the table while lifting it after the grasp"
 
+
+
+class StandIn:
+    """A plan check that predicts a collision at step 5 for a plan of five steps and a spill for a
+    plan that takes longer than 12 s, 25 ml a second (a stand-in for the twin, to combine the two)."""
+
+    def predict(self, exe: BehaviorTree) -> Prediction:
+        (_, node), = exe.trajectories()
+        total = sum(w.duration_s for w in node.waypoints)
+        hits = (_c("glass", 5, 0.05),) if len(node.waypoints) == 5 else ()
+        return Prediction(min(300.0, 25.0 * total), max(0.0, 25.0 * total - 300.0), 300.0, "glass", hits)
+
+
+def test_a_candidate_that_spills_and_collides_gets_one_question_naming_both():
+    slow = _slower(CORRECT, 3, factor=3.0)
+    candidate = _append(CORRECT, UPRIGHT_OVER_RIGHT_RIM, sem=slow)
+    refiner = Refiner(FixedBackend(candidate), CATALOG, vision_exe=CORRECT.exe, vision_sem=CORRECT.sem,
+                      check=StandIn())
+    out = refiner.refine(CORRECT.sem, "add an upright pose at the end")
+    assert out.kind is OutcomeKind.QUESTION and out.question is not None
+    assert out.question.text.startswith("In the twin the jug hits the glass at step 5 (right rim, above, tilting 0°);")
+    assert "spill" in out.question.text
+    assert out.question.alternatives[0] == f"add an upright pose at the end {ANYWAY}"
+
+
+def test_a_collision_and_a_contradiction_are_one_question():
+    """'slower' read as faster, in a candidate that also collides: both named, one answer applies it."""
+    (path, node), = CORRECT.sem.trajectories()
+    faster = tuple(Waypoint(w.target, w.duration_s / 2) for w in node.waypoints)
+    candidate = CORRECT.sem.replace_at(path, node.with_waypoints((*faster, Waypoint(UPRIGHT_OVER_RIGHT_RIM, 0.5))))
+    refiner = Refiner(FixedBackend(candidate), CATALOG, vision_exe=CORRECT.exe, vision_sem=CORRECT.sem,
+                      check=StandIn())
+    out = refiner.refine(CORRECT.sem, "make it slower")
+    assert out.kind is OutcomeKind.QUESTION and out.question is not None
+    assert out.question.text.startswith("Not applied: in the twin the jug hits the glass at step 5")
+    assert "you asked for" in out.question.text
+    again = refiner.refine(CORRECT.sem, out.question.alternatives[0])
+    assert again.kind is OutcomeKind.APPLIED and again.tree == candidate
