@@ -576,9 +576,14 @@ class InterpreterBackend:
         if missed and result.edits:
             applied = canonical.render(list(result.edits))
             alternatives = (applied,) if applied else ()
+            operators = {op.text: op for g in gaps for op in g.operators}
+            words_ = [w for w in missed if w not in operators]
+            said = (f"not what {', '.join(repr(w) for w in words_)} should change" if words_ else "") + (
+                " and " if words_ and operators else "") + (
+                f"my reading leaves out {', '.join(op.describe() for op in operators.values())}, which may change "
+                "what you meant" if operators else "")
             return Question(
-                f"I understood {'; '.join(understood) or 'part of it'}, but not what "
-                f"{', '.join(repr(w) for w in missed)} should change. Apply only what I understood?",
+                f"I understood {'; '.join(understood) or 'part of it'}, but {said}. Apply only what I understood?",
                 understood, missed, alternatives)
         if result.edits or (understood and not result.not_understood):
             return None

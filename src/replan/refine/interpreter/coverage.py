@@ -39,6 +39,8 @@ class WordClass(StrEnum):
     STIFFNESS = "stiffness"
     AMOUNT = "amount"
     ACTION = "action"
+    OPERATOR = "operator"
+    """A scope operator (:data:`OPERATORS`): explained only by a rule that read it."""
     UNKNOWN = "unknown"
 
 
@@ -82,6 +84,8 @@ def word_class(word: str, lex: Lexicon, plan_objects: frozenset[str], everything
     """The class of one normalised word of a clause. ``everything``: a word written anywhere in the
     reader's patterns counts as known (an action); without it only the word classes above count (the
     scope check asks whether a noun names something the plan has, not whether a pattern mentions it)."""
+    if word in OPERATORS:
+        return WordClass.OPERATOR
     if word in FUNCTION_WORDS or len(word) <= 1 or not re.search(r"[a-z0-9]", word) or re.fullmatch(r"\d+nd", word):
         return WordClass.FUNCTION
     if word in plan_objects:
@@ -126,6 +130,8 @@ class Coverage:
     """Words of the reader's vocabulary that no filled slot explains: the reading missed them."""
     unknown: tuple[str, ...]
     """Words outside every vocabulary: reported, never acted upon."""
+    operators: tuple[OperatorWord, ...] = ()
+    """The scope operators no rule read (:func:`unread_operators`); their words are in ``missed``."""
 
 
 def filled(c: Clause, amount: bool) -> set[WordClass]:
@@ -219,13 +225,135 @@ def coverage(c: Clause, lex: Lexicon, plan_objects: frozenset[str], amount: bool
         if not w:
             continue
         kind = word_class(w, lex, plan_objects)
-        if kind in ok or w in kept:
+        if kind in ok or w in kept or kind is WordClass.OPERATOR:  # operators: read as phrases, below
             continue
         (unknown if kind is WordClass.UNKNOWN else missed).append(w)
     missed.extend(competing(c))
-    return Coverage(c.text, tuple(dict.fromkeys(missed)), tuple(dict.fromkeys(unknown)))
+    operators = unread_operators(c, inserted)
+    missed.extend(op.text for op in operators)
+    return Coverage(c.text, tuple(dict.fromkeys(missed)), tuple(dict.fromkeys(unknown)), operators)
 
 
+# --------------------------------------------------------------------------- scope operators
+
+class Operator(StrEnum):
+    """Words that change the meaning of the words around them (their scope). Left unread by the
+    clause reader, they make a reading unsure: the rest of the clause may say the opposite of
+    what it seems to ("not that stiff", "stiffer no wait softer", "an extra 750 ms")."""
+
+    NEGATION = "negation"
+    CONTRAST = "contrast"
+    REPAIR = "self-repair"
+    INCREMENT = "increment"
+    COMPARISON = "comparison"
+
+    @property
+    def means(self) -> str:
+        """What the word does, in words a person understands (for the question)."""
+        return _OPERATOR_MEANS[self]
+
+
+_OPERATOR_MEANS = {
+    Operator.NEGATION: "a negation, which can turn the wish around",
+    Operator.CONTRAST: "a contrast or an exception, which can take something back",
+    Operator.REPAIR: "a correction of what was said before it",
+    Operator.INCREMENT: "an addition to what is there, not a new value",
+    Operator.COMPARISON: "a comparison, which can ask for less of what it names",
+}
+
+OPERATORS: dict[str, Operator] = {
+    # negation ("n't" is "not" once normalised: "isn't" -> "is not")
+    "not": Operator.NEGATION, "never": Operator.NEGATION, "no": Operator.NEGATION, "nor": Operator.NEGATION,
+    "no longer": Operator.NEGATION,
+    # contrast and exception
+    "but": Operator.CONTRAST, "instead": Operator.CONTRAST, "instead of": Operator.CONTRAST,
+    "rather": Operator.CONTRAST, "rather than": Operator.CONTRAST, "except": Operator.CONTRAST,
+    "only": Operator.CONTRAST,
+    # self-repair
+    "no wait": Operator.REPAIR, "wait no": Operator.REPAIR, "i mean": Operator.REPAIR, "i meant": Operator.REPAIR,
+    "or rather": Operator.REPAIR, "sorry": Operator.REPAIR, "actually": Operator.REPAIR,
+    "scratch that": Operator.REPAIR,
+    # increments and operators
+    "extra": Operator.INCREMENT, "another": Operator.INCREMENT, "additional": Operator.INCREMENT,
+    "-=": Operator.INCREMENT, "+=": Operator.INCREMENT,
+    # comparison
+    "too": Operator.COMPARISON, "than": Operator.COMPARISON,
+}
+"""The closed vocabulary of scope operators (the one list: the coverage check, its tests and
+docs/interpreter.md read it), in the normal form of ``text.normalize``. A phrase beats the words
+in it ("no wait" is a repair, not a negation)."""
+
+_OPERATOR = re.compile(r"(?<![\w=+-])(?:" + "|".join(
+    re.escape(p) for p in sorted(OPERATORS, key=len, reverse=True)) + r")(?![\w=])")
+_ALSO_TOO = re.compile(r"^\s*(?:$|[,;.!?]|(?:and|as well|also|please|thanks|then|but|so|if|when|while|i|it|we)\b)")
+"""After "too": nothing, or a new part: the "too" of "also" ("clean the bottom too"), no comparison."""
+
+
+@dataclass(frozen=True)
+class OperatorWord:
+    """One scope operator said in a clause."""
+
+    text: str
+    operator: Operator
+
+    def describe(self) -> str:
+        return f"'{self.text}' ({self.operator.means})"
+
+
+def operator_class(word: str) -> Operator | None:
+    """The operator family of one normalised word or phrase, None for any other word."""
+    return OPERATORS.get(word)
+
+
+def operators_in(text: str) -> tuple[OperatorWord, ...]:
+    """The scope operators of a normalised text, in order ("too" only as a degree: "too stiff",
+    not "the bottom too")."""
+    out: list[OperatorWord] = []
+    for m in _OPERATOR.finditer(text):
+        if m.group(0) == "too" and _ALSO_TOO.match(text[m.end():]):
+            continue
+        out.append(OperatorWord(m.group(0), OPERATORS[m.group(0)]))
+    return tuple(out)
+
+
+def operator_applied(op: OperatorWord, c: Clause, inserted: bool = False) -> bool:
+    """Whether the filled slots of a clause's reading show that an operator it left unread was
+    applied all the same (a rule that reads the operator from the clause's text, not from its
+    tokens): a negation as an old value, a value to avoid or a rotation said as none; a contrast
+    as a replaced point or vertical, or all steps but one; an increment as a change of time, of
+    a count or of stiffness, or as a step inserted. A repair or a comparison left in a clause was
+    never applied: the reader resolves a repair before it reads ("4 no wait 3" is 3) and reads a
+    comparison as one token with its adjective ("too slow")."""
+    match op.operator:
+        case Operator.NEGATION:
+            return c.old_vertical is not None or c.avoid_contact or (c.angle is not None and c.angle.none) or \
+                any(r.role == "old" for r in c.ips)
+        case Operator.CONTRAST:
+            return c.old_vertical is not None or any(r.role == "old" for r in c.ips) or \
+                any(r.kind == "except" for r in c.steps)
+        case Operator.INCREMENT:
+            return c.delta_s is not None or c.extra_times is not None or c.stiffness_delta != 0 or inserted or \
+                (c.angle is not None and c.angle.relative)
+        case Operator.REPAIR | Operator.COMPARISON:
+            return False
+    raise AssertionError(op)
+
+
+def unread_operators(c: Clause, inserted: bool = False) -> tuple[OperatorWord, ...]:
+    """The scope operators of a clause that no rule read (they are in ``c.rest``) and that its
+    filled slots do not show applied: the reading may say the opposite of the request."""
+    return tuple(op for op in operators_in(c.rest) if not operator_applied(op, c, inserted))
+
+
+def dropped_operators(normal: str, clauses: Sequence[str]) -> tuple[OperatorWord, ...]:
+    """The scope operators of a normalised request that no clause kept: the split into clauses
+    used them (or left them out) ("speed up step 1 but slow down the last": the "but")."""
+    said = [op.text for op in operators_in(normal)]
+    kept = [op.text for cl in clauses for op in operators_in(cl)]
+    for t in kept:
+        if t in said:
+            said.remove(t)
+    return tuple(OperatorWord(t, OPERATORS[t]) for t in said)
 
 
 # --------------------------------------------------------------------------- the request-level guard
@@ -380,5 +508,6 @@ def unmet(text: str, before: Sequence[tuple[Target, float]], after: Sequence[tup
     return Unmet(steps, tuple(dict.fromkeys(values)), each, changed_kept)
 
 
-__all__ = ["CONTEXT_WORDS", "FUNCTION_WORDS", "Coverage", "Unmet", "WordClass", "competing", "coverage", "filled",
-           "kept_steps", "named_steps", "unmet", "word_class"]
+__all__ = ["CONTEXT_WORDS", "FUNCTION_WORDS", "OPERATORS", "Coverage", "Operator", "OperatorWord", "Unmet", "WordClass", "competing", "coverage", "filled",
+           "dropped_operators", "kept_steps", "named_steps", "operator_applied", "operator_class", "operators_in", "unmet",
+           "unread_operators", "word_class"]
