@@ -397,7 +397,7 @@ class InterpreterBackend:
             amount = pouring.is_pouring(state.labels) and pouring.read_amount(clause.text, state.traj.object) \
                 is not None
             inserted = any(isinstance(e, Insert | ReplaceRange) for e in state.edits[before:])
-            gap = coverage(clause, state.lex, objects, amount, inserted)
+            gap = coverage(clause, state.lex, objects, amount, inserted, clause.text in planner.amounts_read)
             other = OTHERS.search(clause_text)
             if other is not None:  # "and the other one too": which steps are "the other"? (not a function word)
                 gap = replace(gap, missed=(*gap.missed, other.group(0)))

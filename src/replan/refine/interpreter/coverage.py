@@ -209,9 +209,11 @@ def competing(c: Clause) -> tuple[str, ...]:
 
 
 def coverage(c: Clause, lex: Lexicon, plan_objects: frozenset[str], amount: bool,
-             inserted: bool = False) -> Coverage:
+             inserted: bool = False, amount_read: bool | None = None) -> Coverage:
     """The words of ``c`` its reading did not explain. ``inserted``: the clause added target poses
-    (which explains a count of new steps: "add 2 steps reaching ...")."""
+    (which explains a count of new steps: "add 2 steps reaching ..."). ``amount``: the clause says
+    a poured amount; ``amount_read``: the planner read it (default: ``amount``), and with it the
+    clause's negations, contrasts and complaints."""
     ok = filled(c, amount)
     kept = {m.group(1) for m in _KEPT.finditer(c.text)}  # "do not change the angles": kept, explained
     if c.angle is not None:  # "do not tilt so hard": the degree of the rotation, not a stiffness
@@ -229,7 +231,7 @@ def coverage(c: Clause, lex: Lexicon, plan_objects: frozenset[str], amount: bool
             continue
         (unknown if kind is WordClass.UNKNOWN else missed).append(w)
     missed.extend(competing(c))
-    operators = unread_operators(c, inserted)
+    operators = unread_operators(c, lex, plan_objects, amount if amount_read is None else amount_read, inserted)
     missed.extend(op.text for op in operators)
     return Coverage(c.text, tuple(dict.fromkeys(missed)), tuple(dict.fromkeys(unknown)), operators)
 
@@ -316,33 +318,134 @@ def operators_in(text: str) -> tuple[OperatorWord, ...]:
     return tuple(out)
 
 
-def operator_applied(op: OperatorWord, c: Clause, inserted: bool = False) -> bool:
-    """Whether the filled slots of a clause's reading show that an operator it left unread was
-    applied all the same (a rule that reads the operator from the clause's text, not from its
-    tokens): a negation as an old value, a value to avoid or a rotation said as none; a contrast
-    as a replaced point or vertical, or all steps but one; an increment as a change of time, of
-    a count or of stiffness, or as a step inserted. A repair or a comparison left in a clause was
-    never applied: the reader resolves a repair before it reads ("4 no wait 3" is 3) and reads a
-    comparison as one token with its adjective ("too slow")."""
+_SLOTS = frozenset({WordClass.STEP, WordClass.POINT, WordClass.VERTICAL, WordClass.ROTATION, WordClass.SPEED,
+                    WordClass.STIFFNESS, WordClass.AMOUNT})
+"""The word classes that feed a slot of the reading (numbers feed the slot of the word they count)."""
+_SCOPE_END = re.compile(r"[,;.!?]|\b(?:but|just|only|instead|and then|then|so|because|since|as long as)\b")
+"""Where the scope of a negation ends: a new part of the request ("do not slow it down, just ...")."""
+_POLITE_IF = re.compile(r"\bif (?:it is|that is|this is) (?:not|no) (?:too much |a |any )?(?:trouble|bother|problem|"
+                        r"hassle)\b|\bif you do not mind\b|\bif that is not (?:too much|asking too much)\b")
+"""A conditional formula of politeness ("if it is not too much trouble", "if you do not mind"): its
+negation and comparison have no scope over the request."""
+_TOO_SKIP = frozenset({"much", "many", "way", "so", "very", "really", "a", "bit", "little"})
+
+
+def _spans(c: Clause) -> list[tuple[int, int]]:
+    """The parts of a clause's text that a reader read with the operators in them: the action
+    patterns of the actions the clause was read to have ("no need to go", "do not need", "rather
+    than", "instead" are how a deletion or a replacement is said), the settings it keeps ("do not
+    change the angles") and politeness formulas."""
+    text = f" {c.text} "
+    out = [m.span() for name in c.actions if name in words.ACTIONS for m in re.finditer(words.ACTIONS[name], text)]
+    out += [m.span() for m in _KEPT.finditer(text)]
+    out += [m.span() for m in _POLITE_IF.finditer(text)]
+    return out
+
+
+def _slot_words(text: str, c: Clause, lex: Lexicon, plan_objects: frozenset[str], amount: bool) -> list[str]:
+    """The words of ``text`` that feed a slot the reading of ``c`` filled."""
+    ok = filled(c, amount)
+    return [w for w in re.findall(r"[a-z]+", text)
+            if (k := word_class(w, lex, plan_objects)) in _SLOTS and k in ok]
+
+
+def operator_applied(op: OperatorWord, at: int, c: Clause, lex: Lexicon, plan_objects: frozenset[str],
+                     amount: bool = False, inserted: bool = False) -> bool:
+    """Whether the reading of ``c`` applied the operator ``op`` that it left unread at character
+    ``at`` of ``c.text`` (the clause reader did not consume it, yet a reader that works on the
+    clause's text may have, or the filled slots show it):
+
+    - inside a part a reader read as a whole (:func:`_spans`), or in a clause whose poured amount was
+      read (the amount reader reads negation, contrast and complaints itself: "not that much",
+      "too full", "a little less than now");
+    - a negation: an old value or a value to avoid (a vertical, a point, "no rotation"), a
+      complaint about the speed ("not so fast": the complaint is read as the opposite wish, which
+      is what the negation says), or a scope (up to the next part of the request) in which no word
+      feeds a filled slot ("do not slow it down, just turn step 1 to 30": nothing slowed);
+    - a contrast: a replaced point or vertical, all steps but one; "instead of" / "rather than"
+      before the old value (a number, a vertical word: "one second instead of two"); a bare
+      "instead" of a replacement ("go to the center instead"); "only" in a clause that fills a
+      slot (the reading changes only what it names);
+    - a self-repair with nothing of the clause before it: it revises an earlier request as a whole
+      (an "actually" before a verb is emphasis: "actually touch the tray");
+    - an increment: a change of time, of a count, of stiffness or of an angle ("by"), or a step
+      inserted ("add another step");
+    - a comparison: "too" before a word that feeds no filled slot ("too long", "too far": the wish
+      is said by other words, "speed it up", "do -80"); "too hurried" read as a wish to hurry is
+      the complaint read the wrong way round, and asks.
+    """
+    text = c.text
+    end = at + len(op.text)
+    if any(a <= at + 1 and end + 1 <= b for a, b in _spans(c)):  # (the spans are of " text ")
+        return True
+    if amount and op.operator in (Operator.NEGATION, Operator.CONTRAST, Operator.COMPARISON):
+        return True
+    after = text[end:]
     match op.operator:
         case Operator.NEGATION:
-            return c.old_vertical is not None or c.avoid_contact or (c.angle is not None and c.angle.none) or \
-                any(r.role == "old" for r in c.ips)
+            if c.old_vertical is not None or c.avoid_contact or (c.angle is not None and c.angle.none) or \
+                    any(r.role == "old" for r in c.ips) or c.speed_complaint:
+                return True
+            stop = _SCOPE_END.search(after)
+            return not _slot_words(after[:stop.start()] if stop else after, c, lex, plan_objects, amount)
         case Operator.CONTRAST:
-            return c.old_vertical is not None or any(r.role == "old" for r in c.ips) or \
-                any(r.kind == "except" for r in c.steps)
+            if c.old_vertical is not None or any(r.role == "old" for r in c.ips) or \
+                    any(r.kind == "except" for r in c.steps):
+                return True
+            if op.text in ("instead of", "rather than"):
+                old = re.match(r"\s*(?:(?:being|going|staying|the|its|it|that|a)\s+)*([a-z]+|-?\d[\d.]*)", after)
+                if old is None:
+                    return False
+                value = _NUMBER.match(old.group(1)) is not None and (
+                    c.angle is not None or c.duration_s is not None or c.total_s is not None)
+                vertical = (re.fullmatch(words.VERTICAL_ANY, old.group(1)) is not None or
+                            old.group(1) == "floating") and c.vertical is not None
+                return value or vertical
+            if op.text == "instead":
+                return bool(_slot_words(text, c, lex, plan_objects, amount)) or inserted
+            if op.text == "only":
+                return bool(_slot_words(text, c, lex, plan_objects, amount)) or bool(
+                    c.angle or c.duration_s is not None or c.scale is not None)
+            return False
+        case Operator.REPAIR:
+            before = re.findall(r"[a-z0-9]+", text[:at])
+            if all(word_class(w, lex, plan_objects) in (WordClass.FUNCTION, WordClass.CONTEXT) for w in before):
+                return True
+            nxt = re.match(r"\s*([a-z]+)", after)
+            return op.text == "actually" and nxt is not None and "VERB" in _pos(nxt.group(1))
         case Operator.INCREMENT:
             return c.delta_s is not None or c.extra_times is not None or c.stiffness_delta != 0 or inserted or \
                 (c.angle is not None and c.angle.relative)
-        case Operator.REPAIR | Operator.COMPARISON:
-            return False
+        case Operator.COMPARISON:
+            if op.text != "too":
+                return False
+            head = next((w for w in re.findall(r"[a-z]+", after) if w not in _TOO_SKIP), None)
+            return head is None or not _slot_words(head, c, lex, plan_objects, amount)
     raise AssertionError(op)
 
 
-def unread_operators(c: Clause, inserted: bool = False) -> tuple[OperatorWord, ...]:
-    """The scope operators of a clause that no rule read (they are in ``c.rest``) and that its
-    filled slots do not show applied: the reading may say the opposite of the request."""
-    return tuple(op for op in operators_in(c.rest) if not operator_applied(op, c, inserted))
+def _pos(word: str) -> frozenset[str]:
+    from .spelling import parts_of_speech  # (spelling imports this module)
+
+    return parts_of_speech(word)
+
+
+def unread_operators(c: Clause, lex: Lexicon, plan_objects: frozenset[str], amount: bool = False,
+                     inserted: bool = False) -> tuple[OperatorWord, ...]:
+    """The scope operators of a clause that no rule read and that its reading does not show
+    applied (:func:`operator_applied`): the reading may say the opposite of the request. An
+    operator the clause reader consumed is not in ``c.rest``; one it left there is looked up in
+    the clause's text, where its scope is."""
+    unread = [op.text for op in operators_in(c.rest)]
+    out: list[OperatorWord] = []
+    for m in _OPERATOR.finditer(c.text):
+        op = OperatorWord(m.group(0), OPERATORS[m.group(0)])
+        if op.text not in unread or (op.text == "too" and _ALSO_TOO.match(c.text[m.end():])):
+            continue
+        unread.remove(op.text)
+        if not operator_applied(op, m.start(), c, lex, plan_objects, amount, inserted):
+            out.append(op)
+    return tuple(out)
 
 
 def dropped_operators(normal: str, clauses: Sequence[str]) -> tuple[OperatorWord, ...]:
@@ -508,6 +611,6 @@ def unmet(text: str, before: Sequence[tuple[Target, float]], after: Sequence[tup
     return Unmet(steps, tuple(dict.fromkeys(values)), each, changed_kept)
 
 
-__all__ = ["CONTEXT_WORDS", "FUNCTION_WORDS", "OPERATORS", "Coverage", "Operator", "OperatorWord", "Unmet", "WordClass", "competing", "coverage", "filled",
-           "dropped_operators", "kept_steps", "named_steps", "operator_applied", "operator_class", "operators_in", "unmet",
-           "unread_operators", "word_class"]
+__all__ = ["CONTEXT_WORDS", "FUNCTION_WORDS", "OPERATORS", "Coverage", "Operator", "OperatorWord", "Unmet",
+           "WordClass", "competing", "coverage", "dropped_operators", "filled", "kept_steps", "named_steps",
+           "operator_applied", "operator_class", "operators_in", "unmet", "unread_operators", "word_class"]

@@ -46,6 +46,9 @@ class ClausePlanner(ExplicitEdits):
         self._timing_used = False
         self.coverage: list[tuple[cleaning.Region, Position | None]] = []
         self.amount_done = False
+        self.amounts_read: set[str] = set()
+        """The clauses (their text) whose poured amount was read: their negations, contrasts and
+        complaints were read with it (the coverage check's operators)."""
         """An earlier clause of the request already changed the poured amount."""
 
     # ------------------------------------------------------------------ entry
@@ -105,6 +108,8 @@ class ClausePlanner(ExplicitEdits):
         labels = s.labels
         if pouring.is_pouring(labels) and (c.has("pour") or not (c.targets or c.steps)):
             req = pouring.read_amount(c.text, s.traj.object)
+            if req is not None:
+                self.amounts_read.add(c.text)
             if req is not None and req.limit and self.amount_done:
                 s.descriptions.append(f"'{c.text}': kept as a bound on the amount (the twin checks overflow)")
                 return
