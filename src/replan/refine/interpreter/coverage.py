@@ -436,7 +436,7 @@ def unread_operators(c: Clause, lex: Lexicon, plan_objects: frozenset[str], amou
     applied (:func:`operator_applied`): the reading may say the opposite of the request. An
     operator the clause reader consumed is not in ``c.rest``; one it left there is looked up in
     the clause's text, where its scope is."""
-    unread = [op.text for op in operators_in(c.rest)]
+    unread = [m.group(0) for m in _OPERATOR.finditer(c.rest)]  # ("too" is told apart in the text)
     out: list[OperatorWord] = []
     for m in _OPERATOR.finditer(c.text):
         op = OperatorWord(m.group(0), OPERATORS[m.group(0)])
