@@ -327,7 +327,6 @@ _POLITE_IF = re.compile(r"\bif (?:it is|that is|this is) (?:not|no) (?:too much 
                         r"hassle)\b|\bif you do not mind\b|\bif that is not (?:too much|asking too much)\b")
 """A conditional formula of politeness ("if it is not too much trouble", "if you do not mind"): its
 negation and comparison have no scope over the request."""
-_TOO_SKIP = frozenset({"much", "many", "way", "so", "very", "really", "a", "bit", "little"})
 
 
 def _spans(c: Clause) -> list[tuple[int, int]]:
@@ -370,9 +369,9 @@ def operator_applied(op: OperatorWord, at: int, c: Clause, lex: Lexicon, plan_ob
       (an "actually" before a verb is emphasis: "actually touch the tray");
     - an increment: a change of time, of a count, of stiffness or of an angle ("by"), or a step
       inserted ("add another step");
-    - a comparison: "too" before a word that feeds no filled slot ("too long", "too far": the wish
-      is said by other words, "speed it up", "do -80"); "too hurried" read as a wish to hurry is
-      the complaint read the wrong way round, and asks.
+    - a comparison: "too" with no word that feeds a filled slot in the three words after it ("too
+      long", "too far": the wish is said by other words, "speed it up", "do -80"); "in too much of a
+      hurry" read as a wish to hurry is the complaint read the wrong way round, and asks.
     """
     text = c.text
     end = at + len(op.text)
@@ -419,8 +418,9 @@ def operator_applied(op: OperatorWord, at: int, c: Clause, lex: Lexicon, plan_ob
         case Operator.COMPARISON:
             if op.text != "too":
                 return False
-            head = next((w for w in re.findall(r"[a-z]+", after) if w not in _TOO_SKIP), None)
-            return head is None or not _slot_words(head, c, lex, plan_objects, amount)
+            stop = _SCOPE_END.search(after)
+            near = re.findall(r"[a-z]+", after[:stop.start()] if stop else after)[:3]  # "too big a hurry"
+            return not _slot_words(" ".join(near), c, lex, plan_objects, amount)
     raise AssertionError(op)
 
 
