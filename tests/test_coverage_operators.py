@@ -16,6 +16,7 @@ from replan.bt import BehaviorTree, SemanticLabel
 from replan.catalog import Catalog
 from replan.cli.main import main
 from replan.examples import example
+from replan.refine.backend import BackendRegistry, OutcomeKind, register_builtins
 from replan.refine.interpreter.coverage import (
     OPERATORS,
     Operator,
@@ -25,7 +26,6 @@ from replan.refine.interpreter.coverage import (
     word_class,
 )
 from replan.refine.interpreter.lexicon import Lexicon
-from replan.refine.backend import BackendRegistry, OutcomeKind, register_builtins
 from replan.refine.refiner import Refiner
 
 CAT = Catalog.builtin()
@@ -99,7 +99,7 @@ UNREAD = [
     # (family, start plan, request, the operator the question must name)
     (Operator.NEGATION, STUDY, "the arm is not meant to feel this stiff", "not"),
     (Operator.NEGATION, STUDY, "I would rather the sponge never reaches the center", "never"),
-    (Operator.CONTRAST, STUDY, "move step 4 to the center instead of the other one", "instead of"),
+    (Operator.CONTRAST, STUDY, "put step 4 at the center instead of the previous one", "instead of"),
     (Operator.REPAIR, STUDY, "make the arm softer no wait stiffer", "no wait"),
     (Operator.REPAIR, STUDY, "press harder sorry softer", "sorry"),
     (Operator.INCREMENT, STUDY, "step 2 needs an additional 2 seconds", "additional"),

@@ -43,7 +43,7 @@ from . import (
     references,
     spelling,
 )
-from .coverage import Coverage, coverage, unmet
+from .coverage import Coverage, Operator, coverage, dropped_operators, unmet
 from .families import Route, TaskFamily, family_of, route
 from .grammar import StepRef, parse_clause
 from .planner import ClausePlanner
@@ -220,6 +220,20 @@ FAMILIES: tuple[TaskFamily, ...] = (pouring.FAMILY, placing.FAMILY, cleaning.FAM
 """The task families, most specific first (a task module adds its family here)."""
 
 
+def _contrast_gap(normal: str, clauses: Sequence[str], result: Interpretation) -> list[Coverage]:
+    """A contrast the split into clauses used ("X but Y": each side a clause) while one side was
+    not understood and another applied: "but" relates the sides, so the applied side alone may be
+    the opposite of the wish ("it keeps going to the top right corner but the dirt is at the
+    bottom": the first side is a complaint, not a wish to go there). Measured on the paraphrase
+    suites: a "but" the split dropped goes with a right answer 20 times in 26, so a dropped "but"
+    alone is no reason to ask; next to a side not understood it is (no right answer had both)."""
+    contrast = [op for op in dropped_operators(normal, clauses) if op.operator is Operator.CONTRAST]
+    sides = [n.split("': ", 1)[0].strip("'") for n in result.not_understood if n.startswith("'")]
+    if not contrast or not result.edits or not sides:
+        return []
+    return [Coverage(normal, (*sides, contrast[0].text), (), (contrast[0],))]
+
+
 class InterpreterBackend:
     """The ``interpreter`` backend: grammar and lexicon over the catalog's names."""
 
@@ -386,7 +400,8 @@ class InterpreterBackend:
         normal, phased = phases.resolve(normal, state.labels, normalize(state.traj.reference))  # "the way back"
         state.descriptions.extend(r.describe() for r in phased)
         named: tuple[StepRef, ...] = ()
-        for clause_text in clauses_of(normal, points, lambda said: self._complement(said, state, n0)):
+        said_clauses = clauses_of(normal, points, lambda said: self._complement(said, state, n0))
+        for clause_text in said_clauses:
             clause = parse_clause(clause_text, state.lex)
             if named and not clause.steps and not clause.targets and _IT_OBJECT.search(clause_text):
                 clause_text = _IT_OBJECT.sub(rf"\1 {_steps_said(named)}", clause_text)
@@ -416,6 +431,7 @@ class InterpreterBackend:
         if not state.edits and only_judges(normal):
             state.descriptions.append("the request only judges the plan: nothing to change")
         result = self._result(sem, state, catalog)
+        gaps += _contrast_gap(normal, said_clauses, result)
         if not result.edits and not result.descriptions and not _VAGUE.search(normal):
             refused = unknown_action(normal, state.lex, frozenset(
                 n for _, t in sem.trajectories() for n in (t.object, t.reference)))

@@ -321,7 +321,7 @@ def operators_in(text: str) -> tuple[OperatorWord, ...]:
 _SLOTS = frozenset({WordClass.STEP, WordClass.POINT, WordClass.VERTICAL, WordClass.ROTATION, WordClass.SPEED,
                     WordClass.STIFFNESS, WordClass.AMOUNT})
 """The word classes that feed a slot of the reading (numbers feed the slot of the word they count)."""
-_SCOPE_END = re.compile(r"[,;.!?]|\b(?:but|just|only|instead|and then|then|so|because|since|as long as)\b")
+_SCOPE_END = re.compile(r"[,;.!?]|\b(?:but|just|only|instead|and|then|so|because|since|as long as)\b")
 """Where the scope of a negation ends: a new part of the request ("do not slow it down, just ...")."""
 _POLITE_IF = re.compile(r"\bif (?:it is|that is|this is) (?:not|no) (?:too much |a |any )?(?:trouble|bother|problem|"
                         r"hassle)\b|\bif you do not mind\b|\bif that is not (?:too much|asking too much)\b")
@@ -348,6 +348,32 @@ def _slot_words(text: str, c: Clause, lex: Lexicon, plan_objects: frozenset[str]
             if (k := word_class(w, lex, plan_objects)) in _SLOTS and k in ok]
 
 
+def _classes(text: str, c: Clause, lex: Lexicon, plan_objects: frozenset[str], amount: bool) -> set[WordClass]:
+    """The slot classes of the words of ``text`` whose slots the reading of ``c`` filled."""
+    return {word_class(w, lex, plan_objects) for w in _slot_words(text, c, lex, plan_objects, amount)}
+
+
+_SOFT_WORD = re.compile(r"\b(?:soft\w*|complian\w*|gentl\w*|loose\w*)\b")
+_STIFF_WORD = re.compile(r"\b(?:stiff\w*|rigid\w*|firm\w*|hard\w*)\b")
+
+
+def _against(scope: str, c: Clause) -> bool:
+    """Whether the reading of ``c`` goes against a value named in a negation's scope: the negation
+    was applied ("at no point should it be under the rim": above; "not so soft": stiffer)."""
+    verticals = {words.vertical_of(m.group(0)) for m in re.finditer(words.VERTICAL_ANY_RE, scope)}
+    if verticals and c.vertical is not None and c.vertical not in verticals:
+        return True
+    stiffer = c.stiffness_delta > 0 or c.stiffness == "high"
+    softer = c.stiffness_delta < 0 or c.stiffness == "low"
+    if (_SOFT_WORD.search(scope) and stiffer and not _STIFF_WORD.search(scope)) or (
+            _STIFF_WORD.search(scope) and softer and not _SOFT_WORD.search(scope)):
+        return True
+    if c.scale is not None:
+        slow, fast = re.search(words.SLOWER, f" {scope} "), re.search(words.FASTER, f" {scope} ")
+        return bool((slow and not fast and c.scale < 1) or (fast and not slow and c.scale > 1))
+    return False
+
+
 def operator_applied(op: OperatorWord, at: int, c: Clause, lex: Lexicon, plan_objects: frozenset[str],
                      amount: bool = False, inserted: bool = False) -> bool:
     """Whether the reading of ``c`` applied the operator ``op`` that it left unread at character
@@ -359,9 +385,14 @@ def operator_applied(op: OperatorWord, at: int, c: Clause, lex: Lexicon, plan_ob
       "too full", "a little less than now");
     - a negation: an old value or a value to avoid (a vertical, a point, "no rotation"), a
       complaint about the speed ("not so fast": the complaint is read as the opposite wish, which
-      is what the negation says), or a scope (up to the next part of the request) in which no word
-      feeds a filled slot ("do not slow it down, just turn step 1 to 30": nothing slowed);
-    - a contrast: a replaced point or vertical, all steps but one; "instead of" / "rather than"
+      is what the negation says), a scope (up to the next part of the request) in which no word
+      feeds a filled slot ("do not slow it down, just turn step 1 to 30": nothing slowed), a
+      reading that goes against the value the scope names ("at no point under the rim": above), or a
+      contrastive negation, whose scope feeds only slots that words outside it feed too ("it does
+      not need to turn that much, 45 is enough", "not step 1, step 2 should be slower": the
+      negated value is the one replaced);
+    - a contrast: a replaced point or vertical, all steps but one, an exception to what is kept
+      ("do not change anything except the last step, which ..."); "instead of" / "rather than"
       before the old value (a number, a vertical word: "one second instead of two"); a bare
       "instead" of a replacement ("go to the center instead"); "only" in a clause that fills a
       slot (the reading changes only what it names);
@@ -386,11 +417,18 @@ def operator_applied(op: OperatorWord, at: int, c: Clause, lex: Lexicon, plan_ob
                     any(r.role == "old" for r in c.ips) or c.speed_complaint:
                 return True
             stop = _SCOPE_END.search(after)
-            return not _slot_words(after[:stop.start()] if stop else after, c, lex, plan_objects, amount)
+            scope_text = after[:stop.start()] if stop else after
+            scope = _classes(scope_text, c, lex, plan_objects, amount)
+            if not scope or _against(scope_text, c):
+                return True
+            outside = _classes(text[:at] + " " + (after[stop.start():] if stop else ""), c, lex, plan_objects, amount)
+            return scope <= outside  # "not X, Y" / "Y, not X": what the negation names is replaced by what is said
         case Operator.CONTRAST:
             if c.old_vertical is not None or any(r.role == "old" for r in c.ips) or \
                     any(r.kind == "except" for r in c.steps):
                 return True
+            if op.text in ("except", "but") and any(m.end() <= at + 1 for m in _KEPT.finditer(f" {text} ")):
+                return bool(_slot_words(after, c, lex, plan_objects, amount))  # "change nothing except step 5, ..."
             if op.text in ("instead of", "rather than"):
                 old = re.match(r"\s*(?:(?:being|going|staying|the|its|it|that|a)\s+)*([a-z]+|-?\d[\d.]*)", after)
                 if old is None:
