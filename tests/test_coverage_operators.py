@@ -197,3 +197,23 @@ def test_a_complaint_about_the_amount_is_read_with_its_operators() -> None:
         out = _refine(POUR.sem, said)
         assert out.kind is OutcomeKind.APPLIED, out.question
         assert abs(_labels(out.tree)[2].angle_deg) < tilt  # less: a shallower tilt
+
+
+# ----------------------------------------------------------------------------- the request level
+
+
+@pytest.mark.parametrize("said", ["it always ends up at the center but the dirt is on the bottom left",
+                                  "step 2 goes to the center but the crumbs are at the top right"])
+def test_a_contrast_between_an_applied_side_and_one_not_understood_asks(said: str) -> None:
+    out = _refine(STUDY.sem, said)
+    assert out.kind is OutcomeKind.QUESTION, out.messages
+    assert out.question is not None and "but" in out.question.not_understood
+    assert "'but' (a contrast or an exception" in out.question.text
+    assert out.tree is STUDY.sem
+
+
+def test_a_contrast_between_two_understood_sides_is_applied() -> None:
+    out = _refine(STUDY.sem, "step 2 is fine but step 3 should touch the tray")
+    assert out.kind is OutcomeKind.APPLIED, out.question
+    labels, start = _labels(out.tree), _labels(STUDY.sem)
+    assert labels[1] == start[1] and labels[2].vertical == "touching"
