@@ -225,7 +225,7 @@ def _contrast_gap(normal: str, clauses: Sequence[str], result: Interpretation) -
     not understood and another applied: "but" relates the sides, so the applied side alone may be
     the opposite of the wish ("it keeps going to the top right corner but the dirt is at the
     bottom": the first side is a complaint, not a wish to go there). Measured on the paraphrase
-    suites: a "but" the split dropped goes with a right answer 20 times in 26, so a dropped "but"
+    suites: the split used up a "but" in 26 requests, 21 of them answered right, so a used-up "but"
     alone is no reason to ask; next to a side not understood it is (no right answer had both)."""
     contrast = [op for op in dropped_operators(normal, clauses) if op.operator is Operator.CONTRAST]
     sides = [n.split("': ", 1)[0].strip("'") for n in result.not_understood if n.startswith("'")]
