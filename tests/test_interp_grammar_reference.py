@@ -111,7 +111,9 @@ def _lexicon(key: dict[str, Any]) -> Lexicon:
 
 
 def _content(rest: str) -> list[str]:
-    return [w for w in rest.split() if word_class(w, _ANY, frozenset()) is not WordClass.FUNCTION]
+    # (scope operators were function words when the reference was recorded: their check is
+    # tests/test_coverage_operators.py)
+    return [w for w in rest.split() if word_class(w, _ANY, frozenset()) not in (WordClass.FUNCTION, WordClass.OPERATOR)]
 
 
 def _diff(old: dict[str, Any], new: dict[str, Any]) -> dict[str, tuple[Any, Any]]:

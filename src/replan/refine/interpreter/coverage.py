@@ -359,7 +359,12 @@ _STIFF_WORD = re.compile(r"\b(?:stiff\w*|rigid\w*|firm\w*|hard\w*)\b")
 
 def _against(scope: str, c: Clause) -> bool:
     """Whether the reading of ``c`` goes against a value named in a negation's scope: the negation
-    was applied ("at no point should it be under the rim": above; "not so soft": stiffer)."""
+    was applied ("at no point should it be under the rim": above; "not so soft": stiffer; "not the
+    medium stiffness, something higher": high)."""
+    levels = set(re.findall(r"\b(?:low|medium|high)\b", scope))
+    if levels and re.search(r"\bstiff", scope) and (
+            (c.stiffness is not None and c.stiffness not in levels) or (c.stiffness is None and c.stiffness_delta)):
+        return True
     verticals = {words.vertical_of(m.group(0)) for m in re.finditer(words.VERTICAL_ANY_RE, scope)}
     if verticals and c.vertical is not None and c.vertical not in verticals:
         return True
@@ -438,11 +443,8 @@ def operator_applied(op: OperatorWord, at: int, c: Clause, lex: Lexicon, plan_ob
                 vertical = (re.fullmatch(words.VERTICAL_ANY, old.group(1)) is not None or
                             old.group(1) == "floating") and c.vertical is not None
                 return value or vertical
-            if op.text == "instead":
-                return bool(_slot_words(text, c, lex, plan_objects, amount)) or inserted
-            if op.text == "only":
-                return bool(_slot_words(text, c, lex, plan_objects, amount)) or bool(
-                    c.angle or c.duration_s is not None or c.scale is not None)
+            if op.text in ("instead", "only"):  # the reading fills a slot: it changes only what it names
+                return bool(filled(c, amount) & (_SLOTS | {WordClass.NUMBER})) or inserted
             return False
         case Operator.REPAIR:
             before = re.findall(r"[a-z0-9]+", text[:at])
