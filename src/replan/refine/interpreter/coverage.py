@@ -12,9 +12,10 @@ carry no instruction the plan could follow.
 from __future__ import annotations
 
 import re
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from enum import StrEnum
+from types import MappingProxyType
 
 from replan.bt.payload import NumericPose, SemanticLabel
 
@@ -263,7 +264,7 @@ _OPERATOR_MEANS = {
     Operator.COMPARISON: "a comparison, which can ask for less of what it names",
 }
 
-OPERATORS: dict[str, Operator] = {
+OPERATORS: Mapping[str, Operator] = MappingProxyType({
     # negation ("n't" is "not" once normalised: "isn't" -> "is not")
     "not": Operator.NEGATION, "never": Operator.NEGATION, "no": Operator.NEGATION, "nor": Operator.NEGATION,
     "no longer": Operator.NEGATION,
@@ -280,9 +281,9 @@ OPERATORS: dict[str, Operator] = {
     "-=": Operator.INCREMENT, "+=": Operator.INCREMENT,
     # comparison
     "too": Operator.COMPARISON, "than": Operator.COMPARISON,
-}
-"""The closed vocabulary of scope operators (the one list: the coverage check, its tests and
-docs/interpreter.md read it), in the normal form of ``text.normalize``. A phrase beats the words
+})
+"""The closed vocabulary of scope operators (the one list: the word class, the coverage check and
+its tests read it; docs/interpreter.md lists it), in the normal form of ``text.normalize``. A phrase beats the words
 in it ("no wait" is a repair, not a negation)."""
 
 _OPERATOR = re.compile(r"(?<![\w=+-])(?:" + "|".join(
