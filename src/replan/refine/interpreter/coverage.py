@@ -12,9 +12,10 @@ carry no instruction the plan could follow.
 from __future__ import annotations
 
 import re
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from enum import StrEnum
+from types import MappingProxyType
 
 from replan.bt.payload import NumericPose, SemanticLabel
 
@@ -40,6 +41,8 @@ class WordClass(StrEnum):
     STIFFNESS = "stiffness"
     AMOUNT = "amount"
     ACTION = "action"
+    OPERATOR = "operator"
+    """A scope operator (:data:`OPERATORS`): explained only by a rule that read it."""
     UNKNOWN = "unknown"
 
 
@@ -83,6 +86,8 @@ def word_class(word: str, lex: Lexicon, plan_objects: frozenset[str], everything
     """The class of one normalised word of a clause. ``everything``: a word written anywhere in the
     reader's patterns counts as known (an action); without it only the word classes above count (the
     scope check asks whether a noun names something the plan has, not whether a pattern mentions it)."""
+    if word in OPERATORS:
+        return WordClass.OPERATOR
     if word in FUNCTION_WORDS or len(word) <= 1 or not re.search(r"[a-z0-9]", word) or re.fullmatch(r"\d+nd", word):
         return WordClass.FUNCTION
     if word in plan_objects:
@@ -127,6 +132,8 @@ class Coverage:
     """Words of the reader's vocabulary that no filled slot explains: the reading missed them."""
     unknown: tuple[str, ...]
     """Words outside every vocabulary: reported, never acted upon."""
+    operators: tuple[OperatorWord, ...] = ()
+    """The scope operators no rule read (:func:`unread_operators`); their words are in ``missed``."""
 
 
 def filled(c: Clause, amount: bool) -> set[WordClass]:
@@ -213,9 +220,11 @@ def competing(c: Clause) -> tuple[str, ...]:
 
 
 def coverage(c: Clause, lex: Lexicon, plan_objects: frozenset[str], amount: bool,
-             inserted: bool = False) -> Coverage:
+             inserted: bool = False, amount_read: bool | None = None) -> Coverage:
     """The words of ``c`` its reading did not explain. ``inserted``: the clause added target poses
-    (which explains a count of new steps: "add 2 steps reaching ...")."""
+    (which explains a count of new steps: "add 2 steps reaching ..."). ``amount``: the clause says
+    a poured amount; ``amount_read``: the planner read it (default: ``amount``), and with it the
+    clause's negations, contrasts and complaints."""
     ok = filled(c, amount)
     kept = {m.group(1) for m in _KEPT.finditer(c.text)}  # "do not change the angles": kept, explained
     if c.angle is not None:  # "do not tilt so hard": the degree of the rotation, not a stiffness
@@ -229,13 +238,276 @@ def coverage(c: Clause, lex: Lexicon, plan_objects: frozenset[str], amount: bool
         if not w:
             continue
         kind = word_class(w, lex, plan_objects)
-        if kind in ok or w in kept:
+        if kind in ok or w in kept or kind is WordClass.OPERATOR:  # operators: read as phrases, below
             continue
         (unknown if kind is WordClass.UNKNOWN else missed).append(w)
     missed.extend(competing(c))
-    return Coverage(c.text, tuple(dict.fromkeys(missed)), tuple(dict.fromkeys(unknown)))
+    operators = unread_operators(c, lex, plan_objects, amount if amount_read is None else amount_read, inserted)
+    missed.extend(op.text for op in operators)
+    return Coverage(c.text, tuple(dict.fromkeys(missed)), tuple(dict.fromkeys(unknown)), operators)
 
 
+# --------------------------------------------------------------------------- scope operators
+
+class Operator(StrEnum):
+    """Words that change the meaning of the words around them (their scope). Left unread by the
+    clause reader, they make a reading unsure: the rest of the clause may say the opposite of
+    what it seems to ("not that stiff", "stiffer no wait softer", "an extra 750 ms")."""
+
+    NEGATION = "negation"
+    CONTRAST = "contrast"
+    REPAIR = "self-repair"
+    INCREMENT = "increment"
+    COMPARISON = "comparison"
+
+    @property
+    def means(self) -> str:
+        """What the word does, in words a person understands (for the question)."""
+        return _OPERATOR_MEANS[self]
+
+
+_OPERATOR_MEANS = {
+    Operator.NEGATION: "a negation, which can turn the wish around",
+    Operator.CONTRAST: "a contrast or an exception, which can take something back",
+    Operator.REPAIR: "a correction of what was said before it",
+    Operator.INCREMENT: "an addition to what is there, not a new value",
+    Operator.COMPARISON: "a comparison, which can ask for less of what it names",
+}
+
+OPERATORS: Mapping[str, Operator] = MappingProxyType({
+    # negation ("n't" is "not" once normalised: "isn't" -> "is not")
+    "not": Operator.NEGATION, "never": Operator.NEGATION, "no": Operator.NEGATION, "nor": Operator.NEGATION,
+    "no longer": Operator.NEGATION,
+    # contrast and exception
+    "but": Operator.CONTRAST, "instead": Operator.CONTRAST, "instead of": Operator.CONTRAST,
+    "rather": Operator.CONTRAST, "rather than": Operator.CONTRAST, "except": Operator.CONTRAST,
+    "only": Operator.CONTRAST,
+    # self-repair
+    "no wait": Operator.REPAIR, "wait no": Operator.REPAIR, "i mean": Operator.REPAIR, "i meant": Operator.REPAIR,
+    "or rather": Operator.REPAIR, "sorry": Operator.REPAIR, "actually": Operator.REPAIR,
+    "scratch that": Operator.REPAIR,
+    # increments and operators
+    "extra": Operator.INCREMENT, "another": Operator.INCREMENT, "additional": Operator.INCREMENT,
+    "-=": Operator.INCREMENT, "+=": Operator.INCREMENT,
+    # comparison
+    "too": Operator.COMPARISON, "than": Operator.COMPARISON,
+})
+"""The closed vocabulary of scope operators (the one list: the word class, the coverage check and
+its tests read it; docs/interpreter.md lists it), in the normal form of ``text.normalize``. A phrase beats the words
+in it ("no wait" is a repair, not a negation)."""
+
+_OPERATOR = re.compile(r"(?<![\w=+-])(?:" + "|".join(
+    re.escape(p) for p in sorted(OPERATORS, key=len, reverse=True)) + r")(?![\w=])")
+_ALSO_TOO = re.compile(r"^\s*(?:$|[,;.!?]|(?:and|as well|also|please|thanks|then|but|so|if|when|while|i|it|we)\b)")
+"""After "too": nothing, or a new part: the "too" of "also" ("clean the bottom too"), no comparison."""
+
+
+@dataclass(frozen=True)
+class OperatorWord:
+    """One scope operator said in a clause."""
+
+    text: str
+    operator: Operator
+
+    def describe(self) -> str:
+        return f"'{self.text}' ({self.operator.means})"
+
+
+def operator_class(word: str) -> Operator | None:
+    """The operator family of one normalised word or phrase, None for any other word."""
+    return OPERATORS.get(word)
+
+
+def operators_in(text: str) -> tuple[OperatorWord, ...]:
+    """The scope operators of a normalised text, in order ("too" only as a degree: "too stiff",
+    not "the bottom too")."""
+    out: list[OperatorWord] = []
+    for m in _OPERATOR.finditer(text):
+        if m.group(0) == "too" and _ALSO_TOO.match(text[m.end():]):
+            continue
+        out.append(OperatorWord(m.group(0), OPERATORS[m.group(0)]))
+    return tuple(out)
+
+
+_SLOTS = frozenset({WordClass.STEP, WordClass.POINT, WordClass.VERTICAL, WordClass.ROTATION, WordClass.SPEED,
+                    WordClass.STIFFNESS, WordClass.AMOUNT})
+"""The word classes that feed a slot of the reading (numbers feed the slot of the word they count)."""
+_SCOPE_END = re.compile(r"[,;.!?]|\b(?:but|just|only|instead|and|then|so|because|since|as long as)\b")
+"""Where the scope of a negation ends: a new part of the request ("do not slow it down, just ...")."""
+_POLITE_IF = re.compile(r"\bif (?:it is|that is|this is) (?:not|no) (?:too much |a |any )?(?:trouble|bother|problem|"
+                        r"hassle)\b|\bif you do not mind\b|\bif that is not (?:too much|asking too much)\b")
+"""A conditional formula of politeness ("if it is not too much trouble", "if you do not mind"): its
+negation and comparison have no scope over the request."""
+
+
+def _spans(c: Clause) -> list[tuple[int, int]]:
+    """The parts of a clause's text that a reader read with the operators in them: the action
+    patterns of the actions the clause was read to have ("no need to go", "do not need", "rather
+    than", "instead" are how a deletion or a replacement is said), the settings it keeps ("do not
+    change the angles") and politeness formulas."""
+    text = f" {c.text} "
+    out = [m.span() for name in c.actions if name in words.ACTIONS for m in re.finditer(words.ACTIONS[name], text)]
+    out += [m.span() for m in _KEPT.finditer(text)]
+    out += [m.span() for m in _POLITE_IF.finditer(text)]
+    return out
+
+
+def _slot_words(text: str, c: Clause, lex: Lexicon, plan_objects: frozenset[str], amount: bool) -> list[str]:
+    """The words of ``text`` that feed a slot the reading of ``c`` filled."""
+    ok = filled(c, amount)
+    return [w for w in re.findall(r"[a-z]+", text)
+            if (k := word_class(w, lex, plan_objects)) in _SLOTS and k in ok]
+
+
+def _classes(text: str, c: Clause, lex: Lexicon, plan_objects: frozenset[str], amount: bool) -> set[WordClass]:
+    """The slot classes of the words of ``text`` whose slots the reading of ``c`` filled."""
+    return {word_class(w, lex, plan_objects) for w in _slot_words(text, c, lex, plan_objects, amount)}
+
+
+_SOFT_WORD = re.compile(r"\b(?:soft\w*|complian\w*|gentl\w*|loose\w*)\b")
+_STIFF_WORD = re.compile(r"\b(?:stiff\w*|rigid\w*|firm\w*|hard\w*)\b")
+
+
+def _against(scope: str, c: Clause) -> bool:
+    """Whether the reading of ``c`` goes against a value named in a negation's scope: the negation
+    was applied ("at no point should it be under the rim": above; "not so soft": stiffer; "not the
+    medium stiffness, something higher": high)."""
+    levels = set(re.findall(r"\b(?:low|medium|high)\b", scope))
+    if levels and re.search(r"\bstiff", scope) and (
+            (c.stiffness is not None and c.stiffness not in levels) or (c.stiffness is None and c.stiffness_delta)):
+        return True
+    verticals = {words.vertical_of(m.group(0)) for m in re.finditer(words.VERTICAL_ANY_RE, scope)}
+    if verticals and c.vertical is not None and c.vertical not in verticals:
+        return True
+    stiffer = c.stiffness_delta > 0 or c.stiffness == "high"
+    softer = c.stiffness_delta < 0 or c.stiffness == "low"
+    if (_SOFT_WORD.search(scope) and stiffer and not _STIFF_WORD.search(scope)) or (
+            _STIFF_WORD.search(scope) and softer and not _SOFT_WORD.search(scope)):
+        return True
+    if c.scale is not None:
+        slow, fast = re.search(words.SLOWER, f" {scope} "), re.search(words.FASTER, f" {scope} ")
+        return bool((slow and not fast and c.scale < 1) or (fast and not slow and c.scale > 1))
+    return False
+
+
+def operator_applied(op: OperatorWord, at: int, c: Clause, lex: Lexicon, plan_objects: frozenset[str],
+                     amount: bool = False, inserted: bool = False) -> bool:
+    """Whether the reading of ``c`` applied the operator ``op`` that it left unread at character
+    ``at`` of ``c.text`` (the clause reader did not consume it, yet a reader that works on the
+    clause's text may have, or the filled slots show it):
+
+    - inside a part a reader read as a whole (:func:`_spans`), or in a clause whose poured amount was
+      read (the amount reader reads negation, contrast and complaints itself: "not that much",
+      "too full", "a little less than now");
+    - a negation: an old value or a value to avoid (a vertical, a point, "no rotation"), a
+      complaint about the speed ("not so fast": the complaint is read as the opposite wish, which
+      is what the negation says), a scope (up to the next part of the request) in which no word
+      feeds a filled slot ("do not slow it down, just turn step 1 to 30": nothing slowed), a
+      reading that goes against the value the scope names ("at no point under the rim": above), or a
+      contrastive negation, whose scope feeds only slots that words outside it feed too ("it does
+      not need to turn that much, 45 is enough", "not step 1, step 2 should be slower": the
+      negated value is the one replaced);
+    - a contrast: a replaced point or vertical, all steps but one, an exception to what is kept
+      ("do not change anything except the last step, which ..."); "instead of" / "rather than"
+      before the old value (a number, a vertical word: "one second instead of two"); a bare
+      "instead" of a replacement ("go to the center instead"); "only" in a clause that fills a
+      slot (the reading changes only what it names);
+    - a self-repair with nothing of the clause before it: it revises an earlier request as a whole
+      (an "actually" before a verb is emphasis: "actually touch the tray");
+    - an increment: a change of time, of a count, of stiffness or of an angle ("by"), or a step
+      inserted ("add another step");
+    - a comparison: "too" with no word that feeds a filled slot in the three words after it ("too
+      long", "too far": the wish is said by other words, "speed it up", "do -80"); "in too much of a
+      hurry" read as a wish to hurry is the complaint read the wrong way round, and asks.
+    """
+    text = c.text
+    end = at + len(op.text)
+    if any(a <= at + 1 and end + 1 <= b for a, b in _spans(c)):  # (the spans are of " text ")
+        return True
+    if amount and op.operator in (Operator.NEGATION, Operator.CONTRAST, Operator.COMPARISON):
+        return True
+    after = text[end:]
+    match op.operator:
+        case Operator.NEGATION:
+            if c.old_vertical is not None or c.avoid_contact or (c.angle is not None and c.angle.none) or \
+                    any(r.role == "old" for r in c.ips) or c.speed_complaint:
+                return True
+            stop = _SCOPE_END.search(after)
+            scope_text = after[:stop.start()] if stop else after
+            scope = _classes(scope_text, c, lex, plan_objects, amount)
+            if not scope or _against(scope_text, c):
+                return True
+            outside = _classes(text[:at] + " " + (after[stop.start():] if stop else ""), c, lex, plan_objects, amount)
+            return scope <= outside  # "not X, Y" / "Y, not X": what the negation names is replaced by what is said
+        case Operator.CONTRAST:
+            if c.old_vertical is not None or any(r.role == "old" for r in c.ips) or \
+                    any(r.kind == "except" for r in c.steps):
+                return True
+            if op.text in ("except", "but") and any(m.end() <= at + 1 for m in _KEPT.finditer(f" {text} ")):
+                return bool(_slot_words(after, c, lex, plan_objects, amount))  # "change nothing except step 5, ..."
+            if op.text in ("instead of", "rather than"):
+                old = re.match(r"\s*(?:(?:being|going|staying|the|its|it|that|a)\s+)*([a-z]+|-?\d[\d.]*)", after)
+                if old is None:
+                    return False
+                value = _NUMBER.match(old.group(1)) is not None and (
+                    c.angle is not None or c.duration_s is not None or c.total_s is not None)
+                vertical = (re.fullmatch(words.VERTICAL_ANY, old.group(1)) is not None or
+                            old.group(1) == "floating") and c.vertical is not None
+                return value or vertical
+            if op.text in ("instead", "only"):  # the reading fills a slot: it changes only what it names
+                return bool(filled(c, amount) & (_SLOTS | {WordClass.NUMBER})) or inserted
+            return False
+        case Operator.REPAIR:
+            before = re.findall(r"[a-z0-9]+", text[:at])
+            if all(word_class(w, lex, plan_objects) in (WordClass.FUNCTION, WordClass.CONTEXT) for w in before):
+                return True
+            nxt = re.match(r"\s*([a-z]+)", after)
+            return op.text == "actually" and nxt is not None and "VERB" in _pos(nxt.group(1))
+        case Operator.INCREMENT:
+            return c.delta_s is not None or c.extra_times is not None or c.stiffness_delta != 0 or inserted or \
+                (c.angle is not None and c.angle.relative)
+        case Operator.COMPARISON:
+            if op.text != "too":
+                return False
+            stop = _SCOPE_END.search(after)
+            near = re.findall(r"[a-z]+", after[:stop.start()] if stop else after)[:3]  # "too big a hurry"
+            return not _slot_words(" ".join(near), c, lex, plan_objects, amount)
+    raise AssertionError(op)
+
+
+def _pos(word: str) -> frozenset[str]:
+    from .spelling import parts_of_speech  # (spelling imports this module)
+
+    return parts_of_speech(word)
+
+
+def unread_operators(c: Clause, lex: Lexicon, plan_objects: frozenset[str], amount: bool = False,
+                     inserted: bool = False) -> tuple[OperatorWord, ...]:
+    """The scope operators of a clause that no rule read and that its reading does not show
+    applied (:func:`operator_applied`): the reading may say the opposite of the request. An
+    operator the clause reader consumed is not in ``c.rest``; one it left there is looked up in
+    the clause's text, where its scope is."""
+    unread = [m.group(0) for m in _OPERATOR.finditer(c.rest)]  # ("too" is told apart in the text)
+    out: list[OperatorWord] = []
+    for m in _OPERATOR.finditer(c.text):
+        op = OperatorWord(m.group(0), OPERATORS[m.group(0)])
+        if op.text not in unread or (op.text == "too" and _ALSO_TOO.match(c.text[m.end():])):
+            continue
+        unread.remove(op.text)
+        if not operator_applied(op, m.start(), c, lex, plan_objects, amount, inserted):
+            out.append(op)
+    return tuple(out)
+
+
+def dropped_operators(normal: str, clauses: Sequence[str]) -> tuple[OperatorWord, ...]:
+    """The scope operators of a normalised request that no clause kept: the split into clauses
+    used them (or left them out) ("speed up step 1 but slow down the last": the "but")."""
+    said = [op.text for op in operators_in(normal)]
+    kept = [op.text for cl in clauses for op in operators_in(cl)]
+    for t in kept:
+        if t in said:
+            said.remove(t)
+    return tuple(OperatorWord(t, OPERATORS[t]) for t in said)
 
 
 # --------------------------------------------------------------------------- the request-level guard
@@ -380,5 +652,6 @@ def unmet(text: str, before: Sequence[tuple[Target, float]], after: Sequence[tup
     return Unmet(steps, tuple(dict.fromkeys(values)), each, changed_kept)
 
 
-__all__ = ["CONTEXT_WORDS", "FUNCTION_WORDS", "Coverage", "Unmet", "WordClass", "competing", "coverage", "filled",
-           "kept_steps", "named_steps", "unmet", "word_class"]
+__all__ = ["CONTEXT_WORDS", "FUNCTION_WORDS", "OPERATORS", "Coverage", "Operator", "OperatorWord", "Unmet",
+           "WordClass", "competing", "coverage", "dropped_operators", "filled", "kept_steps", "named_steps",
+           "operator_applied", "operator_class", "operators_in", "unmet", "unread_operators", "word_class"]
