@@ -205,6 +205,27 @@ _ONSET_FUNCTION = {"the", "a", "an", "at", "to", "on", "in", "into", "over", "ab
 _REPAIR = re.compile(rf"(?:\s*,\s*|\s+)(?P<marker>{_REPAIR_STRONG}|{_REPAIR_NO})\s*,?\s+(?P<repair>\S.*)$")
 
 
+_SWAPPABLE = tuple(frozenset(group.split()) for group in (
+    "stiffer softer firmer looser tighter gentler harder faster slower quicker longer shorter higher lower deeper "
+    "shallower further closer farther nearer steeper flatter more less",  # comparatives
+    "left right top bottom upper middle centre center",  # sides of a place
+    "above below under over touching",  # heights
+    "high medium low stiff soft firm",  # levels
+))
+"""Word classes of a word-level self-repair ("make it stiffer no wait softer"): a single word said
+after a repair marker replaces the last word of the same class before it, where no stretch before
+the marker begins the way the repair does."""
+
+
+def _swap_word(words_: list[str], word: str) -> int | None:
+    """Where the word ``word`` repairs one of the same class among the last three before the marker."""
+    for group in _SWAPPABLE:
+        if word in group:
+            hits = [k for k in range(max(0, len(words_) - 3), len(words_)) if words_[k] in group]
+            return hits[-1] if hits else None
+    return None
+
+
 def _self_repairs(t: str) -> str:
     """A self-repair of speech: "add a step at the end no wait at the beginning" is "add a step at
     the beginning". The repair replaces the stretch before the marker that begins the way the repair
@@ -232,6 +253,12 @@ def _self_repairs(t: str) -> str:
                 hits = [k for k in range(max(0, len(words_) - 4), len(words_))
                         if re.fullmatch(r"-?\d+(?:\.\d+)?", words_[k])]
                 at = hits[-1] if hits else None
+            if at is None and not bare:  # "stiffer no wait softer": one word repairs one word of its class
+                swap = _swap_word(words_, repair[0])
+                if swap is not None:
+                    t = " ".join(words_[:swap] + repair[:1] + words_[swap + 1:] + repair[1:])
+                    changed = True
+                    break
             if at is None:
                 continue
             t = " ".join(words_[:at] + repair)

@@ -1,0 +1,80 @@
+"""Round 4's held-out half became development data: the general causes behind its wrong answers and
+questions, each tested on sentences of our own (never the suite's sentences nor light rewordings).
+Expectations come from the start plans' labels, durations and stiffness (replan examples) and from
+what the sentence plainly asks, never from the interpreter."""
+
+from __future__ import annotations
+
+import pytest
+
+from replan.bt import BehaviorTree, SemanticLabel
+from replan.catalog import Catalog
+from replan.examples import example
+from replan.refine.interpreter import InterpreterBackend
+from replan.refine.interpreter.backend import Interpretation
+
+CAT = Catalog.builtin()
+BACKEND = InterpreterBackend()
+VISION = "cleaning-vision"  # right-edge above 2 s; bottom-left above 2.2; center below 1.6; left-edge above 1.6;
+#                             top-edge below 1.8; all turning 0; stiffness medium
+STUDY = "cleaning-user-study"  # top-left 0° 2 s; top-left 45° 1.5 s; top-right -45° 2 s; left-edge 45° 2 s;
+#                                right-edge 90° 2 s; all above; stiffness medium
+POUR = "pouring-correct"  # left rim 0° 2.5 s; right rim -45° 2 s; right rim -90° 2 s; left rim 0° 2.5 s; all above
+
+
+def _traj(tree: BehaviorTree):  # type: ignore[no-untyped-def]
+    return tree.trajectories()[0][1]
+
+
+def _labels(tree: BehaviorTree) -> list[SemanticLabel]:
+    return [w.target for w in _traj(tree).waypoints]  # type: ignore[misc]
+
+
+def _durations(tree: BehaviorTree) -> list[float]:
+    return [round(w.duration_s, 3) for w in _traj(tree).waypoints]
+
+
+def _ips(tree: BehaviorTree) -> list[str]:
+    return [label.ip for label in _labels(tree)]
+
+
+def _refine(plan: str, text: str) -> tuple[BehaviorTree, Interpretation]:
+    start = example(plan, CAT).sem
+    return start, BACKEND.refine(start, text, CAT)
+
+
+def _applied(plan: str, text: str) -> tuple[BehaviorTree, BehaviorTree]:
+    start, r = _refine(plan, text)
+    assert r.question is None and r.refusal is None and r.edits, (r.question, r.refusal, r.not_understood)
+    return start, r.tree
+
+
+# ----------------------------------------------------------------------------- word-level self-repair
+
+
+@pytest.mark.parametrize(("plan", "text", "level"), [
+    (VISION, "set it firmer, sorry, softer", "low"),
+    (POUR, "uh make the arm softer no wait stiffer", "high"),
+    (STUDY, "it should be less stiff i mean more stiff", "high"),
+])
+def test_a_repaired_word_replaces_the_word_of_its_class(plan: str, text: str, level: str) -> None:
+    start, out = _applied(plan, text)
+    assert _traj(start).stiffness == "medium" and _traj(out).stiffness == level
+    assert _labels(out) == _labels(start)
+
+
+@pytest.mark.parametrize(("text", "step", "slower"), [
+    ("step 2 quicker oops slower", 2, True),
+    ("make step 4 slower wait no faster", 4, False),
+    ("can step 1 go faster, i mean slower", 1, True),
+])
+def test_a_repaired_comparative_of_time_is_read_as_repaired(text: str, step: int, slower: bool) -> None:
+    start, out = _applied(VISION, text)
+    before, after = _durations(start), _durations(out)
+    assert (after[step - 1] > before[step - 1]) is slower and after[step - 1] != before[step - 1]
+    assert [d for k, d in enumerate(after) if k != step - 1] == [d for k, d in enumerate(before) if k != step - 1]
+
+
+def test_a_repaired_side_of_a_place_is_the_place_said_last() -> None:
+    start, out = _applied(STUDY, "send step 4 to the top edge no wait the bottom edge")
+    assert _ips(out)[3] == "bottom-edge mid point" and _ips(out)[:3] == _ips(start)[:3]
