@@ -78,3 +78,34 @@ def test_a_repaired_comparative_of_time_is_read_as_repaired(text: str, step: int
 def test_a_repaired_side_of_a_place_is_the_place_said_last() -> None:
     start, out = _applied(STUDY, "send step 4 to the top edge no wait the bottom edge")
     assert _ips(out)[3] == "bottom-edge mid point" and _ips(out)[:3] == _ips(start)[:3]
+
+
+# ----------------------------------------------------------------------------- "not supposed to be that stiff"
+
+
+@pytest.mark.parametrize(("plan", "text", "level"), [
+    (VISION, "the arm isn't meant to be this stiff", "low"),
+    (POUR, "it was never intended to be so soft", "high"),
+    (STUDY, "the robot is not expected to be that rigid", "low"),
+])
+def test_a_negated_be_supposed_to_is_a_negated_should(plan: str, text: str, level: str) -> None:
+    start, out = _applied(plan, text)
+    assert _traj(start).stiffness == "medium" and _traj(out).stiffness == level
+
+
+@pytest.mark.parametrize(("text", "steps", "slower"), [
+    ("it is not supposed to be this slow", (1, 2, 3, 4, 5), False),
+    ("steps 2 and 5 are not meant to be that fast", (2, 5), True),
+    ("step 4 was not designed to be this quick", (4,), True),
+])
+def test_a_negated_speed_said_with_this_or_that_is_the_other_way(text: str, steps: tuple[int, ...],
+                                                                  slower: bool) -> None:
+    start, out = _applied(VISION, text)
+    for k, (b, a) in enumerate(zip(_durations(start), _durations(out), strict=True), 1):
+        assert (a == b) if k not in steps else ((a > b) is slower and a != b)
+
+
+def test_be_supposed_to_without_a_negation_is_a_wish() -> None:
+    start, out = _applied(STUDY, "step 3 was supposed to touch the tray")
+    assert _labels(out)[2].vertical == "touching" and _labels(out)[:2] == _labels(start)[:2]
+

@@ -322,7 +322,9 @@ def _classes(reference: str) -> tuple[tuple[Kind, re.Pattern[str], object], ...]
         (Kind.WHOLE, rf"(?:{words.whole(reference)})\w*", None),
         (Kind.TOTAL, words.TOTAL, None),
         (Kind.NOROT, words.NO_ROTATION, None),
-        (Kind.SPEEDC, r"\b(?:too|so|very|really|way too) (slow|fast)(?:ly)?\b", lambda m: m.group(1)),
+        (Kind.SPEEDC, r"\b(?:too|so|very|really|way too|this|that) (slow|fast|quick)(?:ly)?\b"
+                     r"(?! (?:steps?|ones?|parts?|moves?|bits?|motions?|sections?)\b)",
+         lambda m: "slow" if m.group(1) == "slow" else "fast"),
         (Kind.SPEED, _SLOWER_SPAN, _speed(1.5)),
         (Kind.SPEED, words.FASTER, _speed(1 / 1.5)),
         (Kind.STIFFLEVEL, words.STIFFNESS_LEVEL, _level),

@@ -222,7 +222,10 @@ def _swap_word(words_: list[str], word: str) -> int | None:
     for group in _SWAPPABLE:
         if word in group:
             hits = [k for k in range(max(0, len(words_) - 3), len(words_)) if words_[k] in group]
-            return hits[-1] if hits else None
+            # "not quicker, i meant slower": a contrast said with the repair, which the reader of
+            # revisions reads whole
+            negated = bool(hits) and hits[-1] > 0 and words_[hits[-1] - 1] in ("not", "no", "never")
+            return hits[-1] if hits and not negated else None
     return None
 
 
@@ -287,6 +290,11 @@ def normalize(text: str) -> str:
     t = re.sub(r"\b(?:steps?|poses?|tps?|waypoints?) [\w.-]+(?:\s*,?\s*(?:no wait|wait no|no no|no,? sorry|sorry|"
                r"i mean|i meant|or rather|wait|oops)\b|\s*,\s*no\b|\s+no\s*,)\s*,?\s*"
                r"(?=(?:steps?|poses?|tps?|waypoints?) \w)", "", t)
+    # "it is not supposed to be that stiff", "step 2 was meant to touch": the deontic "be supposed /
+    # meant / intended to" is the modal "should" (its negation included), so the negation scopes over
+    # what follows as in "it should not be that stiff"
+    t = re.sub(r"\b(?:is|are|was|were|am|be) (not |never )?(?:really |actually |even )?(?:supposed|meant|intended|"
+               r"expected|designed) to\b", lambda m: "should " + (m.group(1) or ""), t)
     t = _shorthand(_manner(t))
     t = _speech(t)
     t = re.sub(r"\b((?:[a-z]+ ){1,3})\1", r"\1", t)  # speech repetitions: "to to low", "can we can we"
