@@ -109,3 +109,31 @@ def test_be_supposed_to_without_a_negation_is_a_wish() -> None:
     start, out = _applied(STUDY, "step 3 was supposed to touch the tray")
     assert _labels(out)[2].vertical == "touching" and _labels(out)[:2] == _labels(start)[:2]
 
+
+# ----------------------------------------------------------------------------- "never visits X"
+
+
+@pytest.mark.parametrize(("text", "gone"), [
+    ("the robot should never go to the left edge", "left-edge mid point"),
+    ("i would rather you did not visit the right edge", "right-edge mid point"),
+    ("can you stop heading to the top right corner", "top-right corner"),
+    ("it must not pass by the top left corner", "top-left corner"),
+])
+def test_a_negated_verb_of_going_to_a_place_removes_its_steps(text: str, gone: str) -> None:
+    start, out = _applied(STUDY, text)
+    assert gone in _ips(start) and gone not in _ips(out)
+    assert _ips(out) == [ip for ip in _ips(start) if ip != gone]
+
+
+@pytest.mark.parametrize(("text", "step"), [("never go below the tray at step 3", 3),
+                                            ("step 5 should not go under the tray", 5)])
+def test_a_negated_going_to_a_height_is_no_deletion(text: str, step: int) -> None:
+    start, out = _applied(VISION, text)
+    assert _ips(out) == _ips(start)
+    assert _labels(start)[step - 1].vertical == "below" and _labels(out)[step - 1].vertical != "below"
+
+
+def test_a_negated_going_at_a_speed_is_no_deletion() -> None:
+    start, out = _applied(VISION, "please do not go so fast")
+    assert len(_labels(out)) == len(_labels(start)) and sum(_durations(out)) > sum(_durations(start))
+

@@ -59,12 +59,22 @@ WHOLE = (
 GO_AWAY = (r"\b(?:can|could|should|must|may|might|has to|have to|needs? to|got to|gotta) (?:all |both |just )?go"
            r"(?: away)?\s*(?:[,.;!?]|$|\b(?:too|as well|please|now)\b)")
 """'go' with no place to go to, after a modal: 'steps 2 and 3 can go', 'step 4 has to go' (deleted)."""
+_NEVER_GO = (r"(?:(?:do|does|did|should|must|would|will|can|could) not (?:ever )?|(?:should |must |will |can )?never "
+             r"|stop |quit |(?:would )?rather (?:it |you |the robot )?(?:did not |never ))"
+             r"(?:go|goes|going|went|visit|visits|visiting|visited|pass|passes|passing|stop by|stops by|head|heads|"
+             r"heading)(?! (?:below|under|beneath|underneath|above|over|lower|higher|deeper|down|up|into|too|so|as|"
+             r"faster|slower|quickly|slowly|fast|slow)\b)"
+             r"(?![^.;]*\b(?:use|instead|rather|but|replace|swap)\b)")
+"""A negated verb of going to a place: "never visits the top right corner", "it should not go to
+the left edge", "stop going to step 3" (the step at it is deleted); not "do not go below the tray"
+(a height), "do not go so fast" (a speed) nor "should not go to X, use Y" (a replacement, read
+as one)."""
 ACTIONS: dict[str, str] = {
     "delete": r"\b(?:(?:remove|removing|delete|deleting|skip|skipping|drop|dropping|omit|eliminate|get rid of|"
               r"take out|take away|take (?:(?!of\b)\w+ ){1,3}?out(?! of\b)|leave out|erase|discard|cancel|"
               r"scrap|scrapping|ditch|ditching|"
-              r"no need to go|do not (?:go|visit|pass|include|"
-              rf"stop|need)|not needed|unnecessary|useless|without (?:the )?step)\b|{GO_AWAY[2:]})",
+              r"no need to go|do not (?:include|stop|need)|"
+              rf"{_NEVER_GO}|not needed|unnecessary|useless|without (?:the )?step)\b|{GO_AWAY[2:]})",
     "swap": r"\b(?:swap|swapped|swapping|switch|switched|switching|exchange|exchanged|interchange\w*|invert|"
             r"inverted|inverting|trade)\b",
     "reverse": r"\b(?:reverse|reversed|backwards order|opposite order|inverse order)\b",
