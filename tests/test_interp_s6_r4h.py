@@ -137,3 +137,23 @@ def test_a_negated_going_at_a_speed_is_no_deletion() -> None:
     start, out = _applied(VISION, "please do not go so fast")
     assert len(_labels(out)) == len(_labels(start)) and sum(_durations(out)) > sum(_durations(start))
 
+
+# ----------------------------------------------------------------------------- "an extra N ms"
+
+
+@pytest.mark.parametrize(("text", "step", "delta"), [
+    ("step 4 needs an extra 400 ms", 4, 0.4),
+    ("step 2 could do with another 0.3 seconds", 2, 0.3),
+    ("step 1 wants 2 extra seconds", 1, 2.0),
+    ("an additional second for step 5 please", 5, 1.0),
+])
+def test_an_extra_time_is_an_increment(text: str, step: int, delta: float) -> None:
+    start, out = _applied(VISION, text)
+    want = list(_durations(start))
+    want[step - 1] = round(want[step - 1] + delta, 3)
+    assert _durations(out) == want
+
+
+def test_another_time_said_of_the_pour_never_sets_every_step_to_it() -> None:
+    start, r = _refine(POUR, "pour for another 0.5 s")
+    assert r.question is not None or (r.edits and min(_durations(r.tree)) >= min(_durations(start)))

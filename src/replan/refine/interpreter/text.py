@@ -351,6 +351,13 @@ def normalize(text: str) -> str:
                lambda m: f"make {m.group(1)} {m.group(2) or m.group(3) or 1} s longer", t)
     t = re.sub(r"\badd (?:an? |(\d+(?:\.\d+)?) ?)?(?:extra |more )?(?:s|sec|secs|seconds?) (?:to|onto|on) (step \d+)\b",
                lambda m: f"make {m.group(2)} {m.group(1) or 1} s longer", t)
+    # "step 3 needs an extra 0.75 s", "another 2 seconds on step 1", "2 extra seconds": an increment
+    # of a time, said as an amount added ("N s more"), not the time it becomes
+    t = re.sub(r"\b(?:an? |another )(?:extra |additional |more )?(\d+(?:\.\d+)?) ?(?:s|sec|secs|seconds?)\b"
+               r"(?! (?:more|longer|less|shorter|extra)\b)"
+               r"|\b(?:an? |another )(?:extra |additional )(?:s|sec|secs|seconds?)\b"
+               r"|\b(\d+(?:\.\d+)?) ?(?:extra|additional) (?:s|sec|secs|seconds?)\b",
+               lambda m: f"{m.group(1) or m.group(2) or 1} s more", t)
     # "the move to the bottom left corner is too jerky": the motion that arrives at a point is the step
     # at it (its time is that motion's), not a new visit of the point
     t = re.sub(r"\bthe (?:move|movement|motion|trip|path|way|transition|travel|ride|run|stretch|segment|bit|part) "
