@@ -157,3 +157,35 @@ def test_an_extra_time_is_an_increment(text: str, step: int, delta: float) -> No
 def test_another_time_said_of_the_pour_never_sets_every_step_to_it() -> None:
     start, r = _refine(POUR, "pour for another 0.5 s")
     assert r.question is not None or (r.edits and min(_durations(r.tree)) >= min(_durations(start)))
+
+
+# ----------------------------------------------------------------------------- "-=" and "+="
+
+
+@pytest.mark.parametrize(("plan", "text", "step", "angle"), [
+    (STUDY, "turn of TP3 -= 15", 3, -60),   # -45 - 15
+    (STUDY, "step 4 rotation += 20 deg", 4, 65),   # 45 + 20
+    (POUR, "tp2 tilt += 15°", 2, -30),   # -45 + 15
+])
+def test_a_compound_assignment_changes_the_signed_angle(plan: str, text: str, step: int, angle: int) -> None:
+    start, out = _applied(plan, text)
+    assert _labels(out)[step - 1].angle_deg == angle
+    assert [x for k, x in enumerate(_labels(out)) if k != step - 1] == \
+        [x for k, x in enumerate(_labels(start)) if k != step - 1]
+
+
+@pytest.mark.parametrize(("text", "step", "delta"), [
+    ("time of step 2 += 0.4", 2, 0.4),
+    ("waypoint 5 duration -= 0.8 s", 5, -0.8),
+    ("step 1: seconds += 1", 1, 1.0),
+])
+def test_a_compound_assignment_of_a_time_is_an_increment(text: str, step: int, delta: float) -> None:
+    start, out = _applied(VISION, text)
+    want = list(_durations(start))
+    want[step - 1] = round(want[step - 1] + delta, 3)
+    assert _durations(out) == want
+
+
+def test_a_compound_assignment_without_an_attribute_is_asked() -> None:
+    _start, r = _refine(VISION, "step 2 += 3")
+    assert r.question is not None and not r.edits

@@ -149,6 +149,28 @@ _THANKS = r"(?:(?:many |big )?thanks|thank you|thx|ty|cheers)(?: (?:so|very|a lo
 """Thanks: politeness, not a request ("thank you so much for the help so far.")."""
 
 
+_TIME_ATTR = r"(?:duration|durations|time|times|timing|length|seconds|secs)"
+_ANGLE_ATTR = r"(?:angle|angles|tilt|tilting|tilted|turn|turning|rotation|rotating|roll|pitch|yaw|orientation)"
+
+
+def _operators(t: str) -> str:
+    """Compound assignment said as a programmer types it: "tilting of TP3 -= 5 deg" is a change of
+    the signed angle by -5 ("by -5 deg": -90 becomes -95), "the duration of step 1 += 0.5" a time
+    0.5 s longer. The attribute before the operator says what changes; without one (or with both)
+    the words stay as typed and the request is asked about."""
+    def said(m: re.Match[str]) -> str:
+        head, sign, value, unit = m.group(1), m.group(2), m.group(3), m.group(4) or ""
+        time = re.search(rf"\b{_TIME_ATTR}\b", head) is not None or unit.startswith("s")
+        angle = re.search(rf"\b{_ANGLE_ATTR}\b", head) is not None or unit.startswith("deg")
+        if time == angle:
+            return m.group(0)
+        if time:
+            return f"{head} {value} s {'more' if sign == '+' else 'less'}"
+        return f"{head} by {'-' if sign == '-' else ''}{value} deg"
+    return re.sub(r"((?:^|(?<=[,;.]))[^,;=]*?)\s*([+-])=\s*(\d+(?:\.\d+)?)\s*(deg|s|sec|secs|seconds?)?\b",
+                  said, t)
+
+
 def _manner(t: str) -> str:
     """Adjectives of manner of the documented word classes (``words.MANNER_TOO_FAST`` /
     ``MANNER_TOO_SLOW``) as the speed complaints they are: "jerky" -> "too fast", "way too
@@ -281,6 +303,7 @@ def normalize(text: str) -> str:
     t = re.sub(r"\s*(?:°|º|˚)\s*", " deg ", t)
     t = re.sub(r"\b(\d+(?:\.\d+)?)\s*(?:degrees?|degs?)\b", r"\1 deg", t)
     t = re.sub(r"\bdegrees?\b", "deg", t)
+    t = _operators(t)
     for pattern, repl in _CONTRACTIONS:
         t = re.sub(pattern, repl, t)
     t = t.replace("mid-point", "midpoint").replace("mid point", "midpoint")
