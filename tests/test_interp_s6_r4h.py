@@ -189,3 +189,25 @@ def test_a_compound_assignment_of_a_time_is_an_increment(text: str, step: int, d
 def test_a_compound_assignment_without_an_attribute_is_asked() -> None:
     _start, r = _refine(VISION, "step 2 += 3")
     assert r.question is not None and not r.edits
+
+
+# ----------------------------------------------------------------------------- "step 2 on the X" is a place
+
+
+@pytest.mark.parametrize(("plan", "text", "step", "ip"), [
+    (VISION, "place step 4 on the top right corner please", 4, "top-right corner"),
+    (STUDY, "so put step 1 on the center", 1, "center"),
+    (VISION, "could you set step 3 on the bottom edge instead of the middle one", 3, "bottom-edge mid point"),
+])
+def test_a_step_put_on_a_place_changes_that_step_only(plan: str, text: str, step: int, ip: str) -> None:
+    start, out = _applied(plan, text)
+    want = _ips(start)
+    want[step - 1] = ip
+    assert _ips(out) == want
+
+
+def test_on_after_a_step_number_without_a_place_is_still_onwards() -> None:
+    start, out = _applied(VISION, "from step 4 on everything should go slower")
+    before, after = _durations(start), _durations(out)
+    assert after[:3] == before[:3] and all(a > b for a, b in zip(after[3:], before[3:], strict=True))
+
