@@ -196,7 +196,7 @@ def test_a_compound_assignment_without_an_attribute_is_asked() -> None:
 
 @pytest.mark.parametrize(("plan", "text", "step", "ip"), [
     (VISION, "place step 4 on the top right corner please", 4, "top-right corner"),
-    (STUDY, "so put step 1 on the center", 1, "center"),
+    (STUDY, "so put step 1 on the center instead of the top left one", 1, "center"),
     (VISION, "could you set step 3 on the bottom edge instead of the middle one", 3, "bottom-edge mid point"),
 ])
 def test_a_step_put_on_a_place_changes_that_step_only(plan: str, text: str, step: int, ip: str) -> None:
@@ -211,3 +211,14 @@ def test_on_after_a_step_number_without_a_place_is_still_onwards() -> None:
     before, after = _durations(start), _durations(out)
     assert after[:3] == before[:3] and all(a > b for a, b in zip(after[3:], before[3:], strict=True))
 
+
+@pytest.mark.parametrize(("text", "step", "ip"), [
+    ("set step 2 to the bottom edge, not the top left one", 2, "bottom-edge mid point"),
+    ("step 5 should be at the center rather than the right edge one", 5, "center"),
+    ("send step 3 to the bottom right corner in place of the top right one", 3, "bottom-right corner"),
+])
+def test_a_point_described_in_the_rejected_complement_is_no_second_step(text: str, step: int, ip: str) -> None:
+    start, out = _applied(STUDY, text)
+    want = _ips(start)
+    want[step - 1] = ip
+    assert _ips(out) == want

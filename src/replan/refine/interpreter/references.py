@@ -368,6 +368,9 @@ def _described_step(normal: str, labels: list[SemanticLabel], lexicon: Lexicon |
         if at is None:
             continue
         before, after = out[:r.start], out[r.end:]
+        if re.search(r"\bstep \d+\b", before) and re.search(
+                r"\b(?:instead of|rather than|in place of|not|but not|and not|no longer|away from) (?:the )?$", before):
+            continue  # "put step 2 on X instead of the left one": the place rejected, not another step
         lead = re.search(r"\bthe (?:step|1|pose|move) (?:at|over|on|above|by|near|with) (?:the )?$", before)
         if lead is not None:
             found.append(Resolved(out[lead.start():r.end], (at,)))
