@@ -222,3 +222,33 @@ def test_a_point_described_in_the_rejected_complement_is_no_second_step(text: st
     want = _ips(start)
     want[step - 1] = ip
     assert _ips(out) == want
+
+
+# ----------------------------------------------------------------------------- bare step numbers
+
+
+@pytest.mark.parametrize(("plan", "text", "moved"), [
+    (VISION, "2 to the top right corner, 3 to the bottom edge", {2: "top-right corner", 3: "bottom-edge mid point"}),
+    (STUDY, "1 goes to the center and 5 goes to the bottom left corner",
+     {1: "center", 5: "bottom-left corner"}),
+    (VISION, "4 -> top left corner; 1 -> left edge", {4: "top-left corner", 1: "left-edge mid point"}),
+])
+def test_a_bare_number_sent_to_a_place_is_a_step(plan: str, text: str, moved: dict[int, str]) -> None:
+    start, out = _applied(plan, text)
+    want = _ips(start)
+    for k, ip in moved.items():
+        want[k - 1] = ip
+    assert _ips(out) == want
+
+
+@pytest.mark.parametrize(("text", "steps"), [("3 to 5 should be slower", (3, 4, 5)),
+                                             ("1 - 2 need to be slower", (1, 2))])
+def test_a_bare_range_as_the_subject_is_those_steps(text: str, steps: tuple[int, ...]) -> None:
+    start, out = _applied(VISION, text)
+    for k, (b, a) in enumerate(zip(_durations(start), _durations(out), strict=True), 1):
+        assert (a > b) if k in steps else (a == b)
+
+
+def test_a_bare_number_past_the_plan_changes_no_step_of_it() -> None:
+    start, r = _refine(VISION, "8 to the center")
+    assert _labels(r.tree)[:5] == _labels(start)

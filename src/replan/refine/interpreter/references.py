@@ -246,18 +246,32 @@ def resolve_normal(normal: str, labels: list[SemanticLabel], points: list[str],
 
 _BARE_SUBJECT = re.compile(r"(?:^|(?<=, )|(?<=; ))([1-9])(?= (?:is the 1 (?:that|which)|"
                            r"should (?:be|go|move|turn|touch)|belongs|needs to (?:be|go|move)|must (?:be|go|move))\b)"
-                           r"|\bleave ([1-9]) (?=alone\b|as it is\b)")
+                           r"|\bleave ([1-9]) (?=alone\b|as it is\b)"
+                           r"|(?:^|(?<=, )|(?<=; )|(?<=\band ))([1-9])(?= (?:to|at|on|onto|over|goes to|go to|moves? to|"
+                           r"-> ?|=> ?)(?: the)? (?:(?:top|bottom|left|right|upper|lower|far|near|middle) |"
+                           r"(?:center|centre|middle)\b))")
 
 
 def _bare_step_numbers(normal: str, n: int) -> str:
     """'leave 4 alone, 5 is the one that belongs at the center': a bare number as the subject of a
-    clause about a step, or as what to leave alone, is a step number (when the plan has that step)."""
+    clause about a step, or as what to leave alone, is a step number (when the plan has that step);
+    so is one that starts a clause and is sent to a place: '4 to the bottom left corner, 5 to the
+    bottom right' (never a range, '2 to 5': a place word must follow)."""
     def sub(m: re.Match[str]) -> str:
-        k = int(m.group(1) or m.group(2))
+        k = int(m.group(1) or m.group(2) or m.group(3))
         if k > n:
             return m.group(0)
-        return f"step {k}" if m.group(1) else f"leave step {k} "
+        return f"leave step {k} " if m.group(2) else f"step {k}"
+
+    def span(m: re.Match[str]) -> str:  # "2 to 4 should touch": a bare range as the subject
+        a, b = int(m.group(1)), int(m.group(2))
+        return f"steps {a} to {b}" if a < b <= n else m.group(0)
+    normal = _BARE_RANGE.sub(span, normal)
     return _BARE_SUBJECT.sub(sub, normal)
+
+
+_BARE_RANGE = re.compile(r"(?:^|(?<=, )|(?<=; ))([1-9]) (?:to|-|through|thru) ([1-9])(?= (?:should|must|need|needs|"
+                         r"have to|has to|are|can|could|will|would)\b)")
 
 
 _BARE_LIST = re.compile(r"\bsteps (\d+)((?: \d+)+)\b"
