@@ -252,3 +252,18 @@ def test_a_bare_range_as_the_subject_is_those_steps(text: str, steps: tuple[int,
 def test_a_bare_number_past_the_plan_changes_no_step_of_it() -> None:
     start, r = _refine(VISION, "8 to the center")
     assert _labels(r.tree)[:5] == _labels(start)
+
+
+# ----------------------------------------------------------------------------- "the first step ... the last"
+
+
+@pytest.mark.parametrize(("plan", "text", "faster", "slower"), [
+    (VISION, "slow down the second step and speed up the last", 5, 2),
+    (STUDY, "the first step should be slower, the fourth quicker", 4, 1),
+    (POUR, "make step 1 a bit faster but the third slower", 1, 3),
+])
+def test_an_ordinal_without_its_noun_after_a_step_is_a_step(plan: str, text: str, faster: int,
+                                                            slower: int) -> None:
+    start, out = _applied(plan, text)
+    for k, (b, a) in enumerate(zip(_durations(start), _durations(out), strict=True), 1):
+        assert (a < b) if k == faster else (a > b) if k == slower else (a == b)

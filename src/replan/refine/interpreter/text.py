@@ -64,6 +64,9 @@ def _cardinals(text: str) -> str:
     return "".join(p if k % 2 else alpha2digit(p, "en", threshold=0) for k, p in enumerate(parts))
 
 
+_CARDINAL_WORDS = ("one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten")
+_COMPARATIVES = (r"(?:faster|slower|quicker|longer|shorter|higher|lower|deeper|shallower|stiffer|softer|gentler|"
+                 r"harder|further|more|less|a bit|a little|slightly|much)")
 _STEP_VERB = (r"\b(?:swap|switch|exchange|interchange|remove|delete|drop|skip|omit|cut out|get rid of|duplicate|"
               r"copy|clone|repeat|move|reverse|flip|reorder)\b")
 """Verbs whose object is a step (the context of an ordinal said without its noun)."""
@@ -85,6 +88,14 @@ def _numbers(text: str) -> str:
         text = re.sub(rf"\bthe ({ords})(?=\s*(?:,|\.|;|$|(?:and|or|&|with|to|after|before|too|as well|please|now|"
                       rf"for me)\b))",
                       lambda m: f"step {ORDINALS[m.group(1)]}", text)
+    # nominal ellipsis of the step noun where the request counts steps: "speed up the first step but
+    # slow down the last", "make step 2 faster and the third slower" (the ordinal is a step, as its
+    # parallel is)
+    if re.search(rf"\b(?:{ords}|last|final) {STEP_NOUNS}\b|\bsteps? (?:\d|{'|'.join(_CARDINAL_WORDS)})\b", text):
+        text = re.sub(rf"(?:(?<=\band )|(?<=\bbut )|(?<=\bor )|(?<=, ))((?:not |then |also )?"
+                      rf"(?:slow down |speed up |do |make |change )?the) ({ords}|last|final)(?=\s*(?:[,.;!?]|$)|\s+(?:and|or|but|too|as well|please|instead|"
+                      rf"{_COMPARATIVES})\b)",
+                      lambda m: f"{m.group(1)} {m.group(2)} step", text)
     # an ordinal is a step index only before a step noun ("the second step", "the third one")
     text = re.sub(rf"\b({ords})(?=(?:\s+(?:to\s+last|last))?\s+{STEP_NOUNS}\b)",
                   lambda m: f"{ORDINALS[m.group(1)]}nd", text)
