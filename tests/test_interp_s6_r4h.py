@@ -267,3 +267,21 @@ def test_an_ordinal_without_its_noun_after_a_step_is_a_step(plan: str, text: str
     start, out = _applied(plan, text)
     for k, (b, a) in enumerate(zip(_durations(start), _durations(out), strict=True), 1):
         assert (a < b) if k == faster else (a > b) if k == slower else (a == b)
+
+
+# ----------------------------------------------------------------------------- "and give ..." / "the big tilt"
+
+
+def _pour_poses(tree: BehaviorTree) -> list[tuple[float, float]]:
+    return [(w.target.angle_deg, round(w.duration_s, 3)) for w in _traj(tree).waypoints]  # type: ignore[union-attr]
+
+
+@pytest.mark.parametrize(("plan", "text", "want"), [
+    (VISION, "remove step 1 and give step 4 2.5 seconds", [2.2, 1.6, 2.5, 1.8]),
+    (STUDY, "skip step 5 and hold step 2 for 3 s", [2.0, 3.0, 2.0, 2.0]),
+    (VISION, "drop step 2 and give step 1 1.5 s", [1.5, 1.6, 1.6, 1.8]),
+])
+def test_a_verb_of_giving_time_after_and_starts_its_own_clause(plan: str, text: str, want: list[float]) -> None:
+    _start, out = _applied(plan, text)
+    assert _durations(out) == want
+

@@ -424,7 +424,7 @@ _VERB_AFTER_AND = (
     r"return|remove|delete|skip|drop|omit|swap|switch|exchange|repeat|do|make|change|modify|set|put|"
     r"substitute|replace|rotate|turn|tilt|clean|wipe|scrub|wash|touch|keep|start|finish|end|stop|"
     r"lift|raise|lower|pour|fill|use|take|slow|speed|it|then|after|afterwards|finally|also|"
-    r"bump|increase|decrease|reduce|crank|dial|shorten|lengthen|extend|loosen|tighten|soften)"
+    r"bump|increase|decrease|reduce|crank|dial|shorten|lengthen|extend|loosen|tighten|soften|give|hold)"
 )
 _IMPERATIVE = (r"(?:add|insert|include|append|go|move|remove|delete|skip|drop|swap|switch|repeat|make|change|set|put|"
                r"replace|rotate|turn|tilt|touch|lift|raise|lower|slow|speed|bump|increase|decrease|reduce|give|let)")
