@@ -285,3 +285,12 @@ def test_a_verb_of_giving_time_after_and_starts_its_own_clause(plan: str, text: 
     _start, out = _applied(plan, text)
     assert _durations(out) == want
 
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("give the deep tilt 2.8 seconds", [(0, 2.5), (-45, 2.0), (-90, 2.8), (0, 2.5)]),
+    ("the shallow tilt should take 1.2 s", [(0, 2.5), (-45, 1.2), (-90, 2.0), (0, 2.5)]),
+    ("remove the small tilt and give the big one 3 s", [(0, 2.5), (-90, 3.0), (0, 2.5)]),
+])
+def test_a_tilt_described_by_its_size_is_the_extreme_one(text: str, want: list[tuple[float, float]]) -> None:
+    _start, out = _applied(POUR, text)
+    assert _pour_poses(out) == want

@@ -40,8 +40,13 @@ from .text import normalize
 
 _ORDINAL = {"first": 1, "1st": 1, "second": 2, "2nd": 2, "third": 3, "3rd": 3, "fourth": 4, "4th": 4,
             "last": -1, "final": -1}
-_SUPERLATIVE = ("deepest", "steepest", "biggest", "largest", "strongest", "greatest", "furthest", "farthest")
-_RANK = "|".join([*_ORDINAL, *_SUPERLATIVE])
+_SUPERLATIVE = ("deepest", "steepest", "biggest", "largest", "strongest", "greatest", "furthest", "farthest",
+                # a definite description with the positive degree picks the extreme among the tilts as
+                # the superlative does: "the big tilt" of -45 and -90 is the -90 one
+                "big", "deep", "steep", "large", "main", "full", "max", "maximum")
+_LEAST = ("smallest", "shallowest", "slightest", "gentlest", "small", "shallow", "slight", "little", "gentle",
+          "min", "minimum")
+_RANK = "|".join([*_ORDINAL, *_SUPERLATIVE, *_LEAST])
 _DET = r"(?:the|that|this|your|its)"
 _TILT_NOUN = r"(?:tilts?|tilting|tilted|pours?|pouring|inclinations?)"
 _DESCRIPTION = re.compile(rf"(?:\b{_DET} |^)({_RANK}) {_TILT_NOUN}(?: (?:steps?|poses?|moves?|movements?|ones?|"
@@ -87,6 +92,8 @@ def _tilts(labels: list[SemanticLabel]) -> list[int]:
 def _pick(rank: str, tilts: list[int], labels: list[SemanticLabel]) -> int | None:
     if rank in _SUPERLATIVE:
         return max(tilts, key=lambda i: (abs(labels[i - 1].angle_deg), -i)) if tilts else None
+    if rank in _LEAST:
+        return min(tilts, key=lambda i: (abs(labels[i - 1].angle_deg), i)) if len(tilts) > 1 else None
     k = _ORDINAL[rank]
     if k == -1:
         return tilts[-1] if tilts else None
