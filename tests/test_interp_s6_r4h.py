@@ -294,3 +294,32 @@ def test_a_verb_of_giving_time_after_and_starts_its_own_clause(plan: str, text: 
 def test_a_tilt_described_by_its_size_is_the_extreme_one(text: str, want: list[tuple[float, float]]) -> None:
     _start, out = _applied(POUR, text)
     assert _pour_poses(out) == want
+
+
+# ----------------------------------------------------------------------------- "take a picture"
+
+
+@pytest.mark.parametrize(("plan", "text", "named"), [
+    (VISION, "take a photo of the tray when it is clean", "photo"),
+    (POUR, "please make a beep once the glass is full", "beep"),
+    (STUDY, "then make a sketch of the sponge", "sketch"),
+])
+def test_an_activity_said_with_a_light_verb_is_refused(plan: str, text: str, named: str) -> None:
+    start, r = _refine(plan, text)
+    assert r.refusal is not None and named in r.refusal.out_of_scope and not r.edits
+    assert r.tree == start
+
+
+@pytest.mark.parametrize(("plan", "text"), [
+    (VISION, "take a bit more time at step 2"),
+    (VISION, "make a copy of step 2 at the end"),
+    (POUR, "take a little more time over the pour"),
+])
+def test_a_light_verb_with_an_event_of_the_motion_is_no_refusal(plan: str, text: str) -> None:
+    start, out = _applied(plan, text)
+    assert out != start
+
+
+def test_a_pause_said_with_a_light_verb_is_not_refused() -> None:
+    _start, r = _refine(VISION, "take a break after step 2")
+    assert r.refusal is None

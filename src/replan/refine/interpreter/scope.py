@@ -175,8 +175,34 @@ _FUNCTION_NOUNS = frozenset({"time", "times", "thing", "things", "way", "lot", "
 _DEFINITE = re.compile(r"\b(?:the|this|that|these|those) ((?:[a-z]+ ){0,2}[a-z]+)\b")
 
 
-def _phrase_head(toks: list[str], k: int) -> tuple[str | None, int]:
-    """The head of the noun phrase starting at ``toks[k]`` (past its determiners) and where it ends."""
+_LIGHT = r"(?:take|takes|taking|took|make|makes|making|made|do|does|doing|have|has|get|gets|give|gives)"
+_EVENT_NOUNS = frozenset({"break", "pause", "rest", "breather", "breath", "moment", "beat", "look", "try", "go",
+                          "shot", "turn", "stop", "wait", "halt", "second", "minute", "while", "stab", "attempt",
+                          "pass", "round", "run", "lap", "loop", "change", "move", "copy", "repeat", "detour"})
+"""The objects of a light verb that are events of the motion itself ("take a break", "make a pause",
+"give it a go"): the reader asks about them or reads them; any other noun a light verb takes and
+the reader does not know is an activity the plan cannot do ("take a picture", "make a beep")."""
+
+
+def _light_objects(normal: str, lex: Lexicon, plan: frozenset[str]) -> list[str]:
+    """The nouns of activities said with a light verb and an indefinite object at a clause start:
+    "take a picture of the glass", "make a sound", "do a little dance" (the head is the first
+    phrase's: a picture *of the glass* is still a picture)."""
+    out: list[str] = []
+    for m in _CLAUSE_START.finditer(normal):
+        light = re.match(rf"{_LIGHT} (?:me |us |it |them )?(?:a|an|some) ", normal[m.end():])
+        if light is None:
+            continue
+        toks = normal[m.end() + light.end():].split()
+        head = _phrase_head(toks, 0, through_of=False)[0]
+        if head is not None and head not in _EVENT_NOUNS and _stranger(head, lex, plan):
+            out.append(head)
+    return out
+
+
+def _phrase_head(toks: list[str], k: int, through_of: bool = True) -> tuple[str | None, int]:
+    """The head of the noun phrase starting at ``toks[k]`` (past its determiners) and where it ends
+    (past "of" to the thing measured, "a drop of detergent", unless ``through_of`` is False)."""
     while True:
         while k < len(toks) and toks[k] in _NP_DET:
             k += 1
@@ -192,7 +218,7 @@ def _phrase_head(toks: list[str], k: int) -> tuple[str | None, int]:
                 break
             phrase.append(toks[k])
             k += 1
-        if phrase and k < len(toks) and toks[k] == "of":
+        if phrase and k < len(toks) and toks[k] == "of" and through_of:
             k += 1
             continue  # "a drop of detergent", "a piece of cloth": the thing is after "of"
         nouns = [w for w in phrase if "NOUN" in parts_of_speech(w)
@@ -236,7 +262,7 @@ def object_nouns(normal: str, lex: Lexicon, plan_words: set[str]) -> list[str]:
         head = _antecedent(normal, at) if pronoun else _phrase_head(toks, k)[0]
         if head is not None:
             out.append(head)
-    return [w for w in out if _stranger(w, lex, plan)]
+    return [w for w in out if _stranger(w, lex, plan)] + _light_objects(normal, lex, plan)
 
 
 def _stranger(word: str, lex: Lexicon, plan_words: frozenset[str]) -> bool:
