@@ -323,3 +323,25 @@ def test_a_light_verb_with_an_event_of_the_motion_is_no_refusal(plan: str, text:
 def test_a_pause_said_with_a_light_verb_is_not_refused() -> None:
     _start, r = _refine(VISION, "take a break after step 2")
     assert r.refusal is None
+
+
+# ----------------------------------------------------------------------------- the stream is too fast
+
+
+@pytest.mark.parametrize("text", [
+    "the stream is much too strong",
+    "ugh the water sloshes out",
+    "the jug is pouring a bit too quickly",
+])
+def test_a_complaint_about_the_stream_slows_the_move_into_the_deepest_tilt(text: str) -> None:
+    start, out = _applied(POUR, text)
+    before, after = _durations(start), _durations(out)
+    deepest = max(range(4), key=lambda i: abs(_labels(start)[i].angle_deg))
+    assert deepest == 2 and after[deepest] > before[deepest]
+    assert [d for k, d in enumerate(after) if k != deepest] == [d for k, d in enumerate(before) if k != deepest]
+    assert _labels(out) == _labels(start)
+
+
+def test_an_imperative_to_pour_slower_still_slows_the_whole_pour() -> None:
+    start, out = _applied(POUR, "pour more slowly please")
+    assert all(a > b for a, b in zip(_durations(out), _durations(start), strict=True))

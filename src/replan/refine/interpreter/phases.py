@@ -144,6 +144,11 @@ def resolve(normal: str, labels: list[SemanticLabel], reference: str) -> tuple[s
                          lambda m: f"move {m.group(1)} over {_place(m.group('to'))}", out)
         tilted = [abs(l.angle_deg) if l.axis == "tilting" else 0 for l in labels]
         deepest = [i for i, a in enumerate(tilted, start=1) if a == max(tilted)]
+        if len(deepest) == 1 and max(tilted) >= pouring.MIN_POUR_DEG and re.search(pouring.FLOW_TOO_FAST, out):
+            # "it is pouring way too fast, the water gushes out": the stream, which runs during the move into
+            # the deepest tilt; said as that step's speed
+            out = pouring.FLOW_TOO_FAST.sub(lambda m: named(deepest)(m) + " is too fast", out, count=1)
+            out = pouring.FLOW_TOO_FAST.sub("", out)
         if len(deepest) == 1:  # "the deepest pose": the one pose tilted most (a tie is left as said)
             out = re.sub(r"\bthe (?:deepest|steepest|most tilted|most inclined|lowest tilted) (?:pose|step|position|"
                          r"point|1|move)\b", named(deepest), out)

@@ -221,6 +221,15 @@ _ONSET_GOAL = re.compile(r"\b(?:keep |continue |go on )?(?:tilt|tip|lean|inclin)
                          r"drip|trickle)\w*(?: out)?\b")
 
 
+FLOW_TOO_FAST = re.compile(
+    r"\b(?:it is|it|the (?:jug|robot|arm) is) pouring (?:way |much |far |a bit |a little )?too (?:fast|quickly|quick|"
+    r"hard|much at once)\b"
+    r"|\bthe (?:water|stream|flow|liquid|pour) (?:comes out |flows |pours |runs |is coming out |is )?"
+    r"(?:way |much |far |a bit |a little )?too (?:fast|quickly|quick|strong|hard|much at once)\b"
+    r"|\bthe (?:water|stream|liquid) (?:gushes|splashes|spurts|shoots|blasts|sloshes|bursts)(?: out)?\b")
+"""A complaint about the stream ("it is pouring too fast", "the water gushes out"): the flow, which
+runs while the jug tilts into its deepest pose; it names that step, not the whole motion (a speed
+said of the approach or the way back does not change the stream)."""
 _NO_FLOW = re.compile(r"\b(?:nothing|no water|no liquid|hardly anything|barely anything|not a drop|not much)"
                       r"(?: at all)? (?:comes?|flows?|pours?|runs?|gets|is coming|is pouring|drips?)(?: out)?"
                       r"(?: at all)? (?:at|in|during|on|with|from) step (?P<step>\d+)\b")
