@@ -345,3 +345,22 @@ def test_a_complaint_about_the_stream_slows_the_move_into_the_deepest_tilt(text:
 def test_an_imperative_to_pour_slower_still_slows_the_whole_pour() -> None:
     start, out = _applied(POUR, "pour more slowly please")
     assert all(a > b for a, b in zip(_durations(out), _durations(start), strict=True))
+
+
+# ----------------------------------------------------------------------------- "in too much of a hurry"
+
+
+@pytest.mark.parametrize(("plan", "text", "step"), [
+    (POUR, "the way back is done in such a rush", 4),
+    (VISION, "step 2 moves in too much of a hurry", 2),
+    (STUDY, "step 5 happens in way too much of a rush", 5),
+])
+def test_haste_complained_of_is_too_fast(plan: str, text: str, step: int) -> None:
+    start, out = _applied(plan, text)
+    for k, (b, a) in enumerate(zip(_durations(start), _durations(out), strict=True), 1):
+        assert (a > b) if k == step else (a == b)
+
+
+def test_a_wish_to_hurry_is_still_faster() -> None:
+    start, out = _applied(VISION, "hurry up step 3")
+    assert _durations(out)[2] < _durations(start)[2]

@@ -186,6 +186,9 @@ def _manner(t: str) -> str:
     """Adjectives of manner of the documented word classes (``words.MANNER_TOO_FAST`` /
     ``MANNER_TOO_SLOW``) as the speed complaints they are: "jerky" -> "too fast", "way too
     abrupt" -> "way too fast", "that's sluggish" -> "that's too slow"."""
+    # "it goes there in too much of a hurry", "in such a rush": a manner of haste complained of
+    t = re.sub(r"\bin (?:(?:way |far |much )?too much|such|so much|too big|too great|a big|a real)(?: of)? (?:a )?"
+               r"(?:hurry|rush)\b", "too fast", t)
     for adjectives, said in ((MANNER_TOO_FAST, "fast"), (MANNER_TOO_SLOW, "slow")):
         words_ = "|".join(adjectives)
         t = re.sub(rf"\btoo (?:{words_})\b", f"too {said}", t)
