@@ -364,3 +364,22 @@ def test_haste_complained_of_is_too_fast(plan: str, text: str, step: int) -> Non
 def test_a_wish_to_hurry_is_still_faster() -> None:
     start, out = _applied(VISION, "hurry up step 3")
     assert _durations(out)[2] < _durations(start)[2]
+
+
+# ----------------------------------------------------------------------------- "no rush, but ..."
+
+
+@pytest.mark.parametrize(("plan", "text", "step"), [
+    (VISION, "no hurry, but could step 4 be a little slower", 4),
+    (STUDY, "there is no rush at all, just make step 1 faster", 1),
+    (POUR, "whenever you can, but the second step should be slower", 2),
+])
+def test_a_hedge_about_the_asking_is_no_speed(plan: str, text: str, step: int) -> None:
+    start, out = _applied(plan, text)
+    for k, (b, a) in enumerate(zip(_durations(start), _durations(out), strict=True), 1):
+        assert (a != b) if k == step else (a == b)
+
+
+def test_no_hurry_said_alone_is_still_slower() -> None:
+    start, out = _applied(VISION, "there is no hurry, take your time")
+    assert all(a > b for a, b in zip(_durations(out), _durations(start), strict=True))

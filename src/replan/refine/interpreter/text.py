@@ -149,6 +149,11 @@ _APOLOGY = (r"(?:sorry|excuse me|pardon(?: me)?|apologies|forgive me)(?: (?:to|f
 "excuse me, ..."): politeness up to its comma, no instruction."""
 
 
+_NO_HURRY = (r"(?:there is |there's )?(?:no (?:rush|hurry|pressure|stress)|not urgent|whenever you can|"
+             r"when(?:ever)? you get a chance|in your own time)(?: at all)?\s*,\s*(?:but|just)\s+")
+"""A hedge that prefaces a request ("no rush, but I would love it if ...", "no pressure, just ..."):
+said of the asking, not of the motion's speed; without "but" / "just" after it ("no rush", "there
+is no hurry, take your time") it is a wish about the speed and stays."""
 _INTERJECTIONS = r"(?:ugh+|meh+|argh+|sigh|welp|geez|jeez|gosh|oh|oh yeah|honestly|frankly|seriously|literally)"
 """Interjections and hedges that carry no request ("ugh, it keeps stabbing", "honestly i could have
 poured it myself"): dropped where they stand alone (at the start or set off by commas)."""
@@ -228,6 +233,7 @@ def _speech(t: str) -> str:
                m.start() == 0 else m.group(0), t)
     t = re.sub(r"\blike (?=(?:[a-z]+er|more|less|further|much|way|a bit|a little|really|super|so)\b)", "", t)
     t = re.sub(rf"^\s*{_APOLOGY}", "", t)
+    t = re.sub(rf"(?:^|(?<=[,.!?;]))\s*{_NO_HURRY}", " ", t)
     t = re.sub(rf"(?<=[,.!?;])\s*{_APOLOGY}", " ", t)
     t = re.sub(r"(?<=[a-z0-9]) (?:yeah|yep|yup)(?: ,)? (?=[a-z0-9])", " . ", t)
     t = re.sub(r"(?:\s*,)+", ",", re.sub(r",(?:\s*,)+", ",", t))  # "the stiffness, um, set it": one comma left
