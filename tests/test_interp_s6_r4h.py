@@ -383,3 +383,24 @@ def test_a_hedge_about_the_asking_is_no_speed(plan: str, text: str, step: int) -
 def test_no_hurry_said_alone_is_still_slower() -> None:
     start, out = _applied(VISION, "there is no hurry, take your time")
     assert all(a > b for a, b in zip(_durations(out), _durations(start), strict=True))
+
+
+# ----------------------------------------------------------------------------- "digging into the tray in the middle"
+
+
+@pytest.mark.parametrize(("text", "step"), [
+    ("it hits the tray in the middle of the tray", 3),
+    ("ugh the sponge bumps into the tray at the top edge", 5),
+    ("it crashes down into the tray around the centre", 3),
+])
+def test_a_complaint_said_with_where_it_happens_names_the_step_there(text: str, step: int) -> None:
+    start, out = _applied(VISION, text)
+    before, after = _labels(start), _labels(out)
+    assert before[step - 1].vertical == "below" and after[step - 1].vertical != "below"
+    assert [x for k, x in enumerate(after) if k != step - 1] == [x for k, x in enumerate(before) if k != step - 1]
+
+
+def test_a_speed_complaint_said_with_where_it_happens_names_the_step_there() -> None:
+    start, out = _applied(VISION, "it is way too jerky around the bottom left corner")
+    for k, (b, a) in enumerate(zip(_durations(start), _durations(out), strict=True), 1):
+        assert (a > b) if k == 2 else (a == b)

@@ -34,7 +34,7 @@ from itertools import pairwise
 from replan.bt import SemanticLabel
 
 from ..backend import Focus, Question
-from . import pouring
+from . import pouring, words
 from .lexicon import IPMention, Lexicon
 from .text import normalize
 
@@ -220,6 +220,7 @@ def resolve_normal(normal: str, labels: list[SemanticLabel], points: list[str],
         out = re.sub(r"\bthe (?:last|final) but (?:1|one)(?: (?:step|1|pose|move))?\b", f"step {n - 1}", out)
     out = _ellipsis_point(out, lexicon)
     out = _described_step(out, labels, lexicon, found)
+    out = _located_complaint(out, labels, lexicon, found)
     out = _on_the_way(out, labels, lexicon, found)
     out = re.sub(_NEIGHBOUR + r"(?:tilt of )?step (\d+)\b", lambda m: shifted(m, int(m.group(2))), out)
     out = re.sub(_NEIGHBOUR + r"(?:last|final) (?:step|1|pose)\b", lambda m: shifted(m, n), out)
@@ -407,6 +408,37 @@ def _described_step(normal: str, labels: list[SemanticLabel], lexicon: Lexicon |
         if tail is not None and start is not None:
             found.append(Resolved(out[start:r.end + tail.end()], (at,)))
             out = out[:start] + f"step {at}" + after[tail.end():]
+    return out
+
+
+_COMPLAINT = re.compile(rf"(?:{words.COLLISION})|\b(?:dig|digs|digging|dug|scrape[sd]?|scraping|scratch(?:es|ed|ing)?|"
+                        r"gouge[sd]?|gouging|grind(?:s|ing)?|drag(?:s|ged|ging)?|skid(?:s|ding)?)\b"
+                        r"|\btoo (?:fast|slow|hard|deep|low|high|stiff|soft|jerky|rough|much)\b")
+_NO_LOCATIVE = re.compile(r"\b(?:go|goes|going|went|move|moves|moving|put|place|send|bring|visit\w*|add|insert|"
+                          r"include|wipe|clean|scrub|start|starts|end|ends|finish|stop|instead|rather|not|never|"
+                          r"step \d+|steps|then|before|after|between|from|keeps?|always|mess|dirt|dirty)\b")
+_LOCATIVE = re.compile(r"\b(?:in|at|on|around|near|over|by) (?:the )?$")
+
+
+def _located_complaint(normal: str, labels: list[SemanticLabel], lexicon: Lexicon | None,
+                       found: list[Resolved]) -> str:
+    """A complaint said with where it happens, "the sponge is digging into the tray in the middle",
+    "it bangs into the tray at the left edge": the place is a locative (where the fault is), not a
+    goal, so it names the step that visits it, when exactly one does and the request names no step
+    and no verb of going (else the words stay as said)."""
+    out = normal
+    if not _COMPLAINT.search(out) or _NO_LOCATIVE.search(out):
+        return out
+    # "in the middle" as where something happens is the center (as a name, "middle" is the mid points)
+    middle = [IPMention(m.start(1), m.end(1), "center", m.group(1))
+              for m in re.finditer(r"\bin the (middle(?: of (?:the )?[a-z]+)?)\s*(?:[,;.]|$)", out)]
+    for r in sorted([*_mentions(normal, lexicon), *middle], key=lambda r: r.start, reverse=True):
+        lead = _LOCATIVE.search(out[:r.start])
+        at = _one_visit(labels, r.ip or "")
+        if lead is None or at is None:
+            continue
+        found.append(Resolved(out[lead.start():r.end], (at,)))
+        out = out[:lead.start()] + f"at step {at}" + out[r.end:]
     return out
 
 
