@@ -404,3 +404,21 @@ def test_a_speed_complaint_said_with_where_it_happens_names_the_step_there() -> 
     start, out = _applied(VISION, "it is way too jerky around the bottom left corner")
     for k, (b, a) in enumerate(zip(_durations(start), _durations(out), strict=True), 1):
         assert (a > b) if k == 2 else (a == b)
+
+
+# ----------------------------------------------------------------------------- "it keeps going to X but the mess is at Y"
+
+
+@pytest.mark.parametrize(("plan", "text", "old", "new"), [
+    (STUDY, "it always wipes the left edge, but the dirt is on the bottom edge", "left-edge mid point",
+     "bottom-edge mid point"),
+    (STUDY, "you keep going over the top right corner while the crumbs are near the center", "top-right corner",
+     "center"),
+    (VISION, "it only cleans the right edge but the stains are on the top left corner.", "right-edge mid point",
+     "top-left corner"),
+])
+def test_a_place_visited_contrasted_with_where_the_dirt_is_is_replaced(plan: str, text: str, old: str,
+                                                                       new: str) -> None:
+    start, out = _applied(plan, text)
+    want = [new if ip == old else ip for ip in _ips(start)]
+    assert _ips(start).count(old) == 1 and _ips(out) == want

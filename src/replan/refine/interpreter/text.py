@@ -149,6 +149,9 @@ _APOLOGY = (r"(?:sorry|excuse me|pardon(?: me)?|apologies|forgive me)(?: (?:to|f
 "excuse me, ..."): politeness up to its comma, no instruction."""
 
 
+_DIRT = (r"(?:mess|dirt|dirty (?:bit|part|spot|area)|stain|stains|spill|spills|crumbs|grime|gunk|muck|grease|"
+         r"sticky (?:bit|part|spot|stuff)|smudge|smudges|residue|spot that needs (?:it|cleaning))")
+"""What a person wants wiped, said as the thing on the surface."""
 _NO_HURRY = (r"(?:there is |there's )?(?:no (?:rush|hurry|pressure|stress)|not urgent|whenever you can|"
              r"when(?:ever)? you get a chance|in your own time)(?: at all)?\s*,\s*(?:but|just)\s+")
 """A hedge that prefaces a request ("no rush, but I would love it if ...", "no pressure, just ..."):
@@ -401,6 +404,14 @@ def normalize(text: str) -> str:
                r"|\b(?:an? |another )(?:extra |additional )(?:s|sec|secs|seconds?)\b"
                r"|\b(\d+(?:\.\d+)?) ?(?:extra|additional) (?:s|sec|secs|seconds?)\b",
                lambda m: f"{m.group(1) or m.group(2) or 1} s more", t)
+    # "it keeps going to the top right corner but the mess is at the bottom right": a place visited,
+    # contrasted with where the dirt is, is that place replaced ("go to Y instead of X")
+    t = re.sub(rf"\b(?:(?:it|you|the (?:robot|arm|sponge)) )?(?:keeps?|kept|always|only) (?:going|goes|moving|moves|"
+               rf"heading|heads|wiping|wipes|cleaning|cleans|visiting|visits|going over|scrubbing|scrubs) "
+               rf"(?:to |over |at |on |in )?(?:the )?(?P<x>(?:[a-z]+ ){{0,3}}?[a-z]+)\s*,? (?:but|while|when|whereas) "
+               rf"(?:all )?(?:the |my )?{_DIRT} (?:is|are|was|were|sits|sit|lies|is all|is mostly|is actually|"
+               rf"is really) (?:at|in|on|over|near|around|by) (?:the )?(?P<y>(?:[a-z]+ ){{0,3}}[a-z]+)(?=\s*(?:[,.;!?]|$))",
+               lambda m: f"go to the {m.group('y')} instead of the {m.group('x')}", t)
     # "the move to the bottom left corner is too jerky": the motion that arrives at a point is the step
     # at it (its time is that motion's), not a new visit of the point
     t = re.sub(r"\bthe (?:move|movement|motion|trip|path|way|transition|travel|ride|run|stretch|segment|bit|part) "
