@@ -422,3 +422,22 @@ def test_a_place_visited_contrasted_with_where_the_dirt_is_is_replaced(plan: str
     start, out = _applied(plan, text)
     want = [new if ip == old else ip for ip in _ips(start)]
     assert _ips(start).count(old) == 1 and _ips(out) == want
+
+
+# ----------------------------------------------------------------------------- "the whole wipe done in 8 s"
+
+
+@pytest.mark.parametrize(("plan", "text", "total"), [
+    (STUDY, "the entire cleaning job should be finished in 12 seconds", 12.0),  # 9.5 s now
+    (POUR, "I would like the full pour done within 7 s", 7.0),  # 9 s now
+    (VISION, "get it all done in 6 seconds tops", 6.0),  # 9.2 s now
+])
+def test_a_time_for_the_whole_task_is_its_total(plan: str, text: str, total: float) -> None:
+    start, out = _applied(plan, text)
+    assert abs(sum(_durations(out)) - total) < 0.02
+    assert _labels(out) == _labels(start)
+
+
+def test_a_time_for_a_named_step_stays_that_step_s() -> None:
+    start, out = _applied(VISION, "do step 4 in 3 seconds")
+    assert _durations(out) == [*_durations(start)[:3], 3.0, _durations(start)[4]]

@@ -43,7 +43,7 @@ _ORDINAL = {"first": 1, "1st": 1, "second": 2, "2nd": 2, "third": 3, "3rd": 3, "
 _SUPERLATIVE = ("deepest", "steepest", "biggest", "largest", "strongest", "greatest", "furthest", "farthest",
                 # a definite description with the positive degree picks the extreme among the tilts as
                 # the superlative does: "the big tilt" of -45 and -90 is the -90 one
-                "big", "deep", "steep", "large", "main", "full", "max", "maximum")
+                "big", "deep", "steep", "large", "main", "max", "maximum")
 _LEAST = ("smallest", "shallowest", "slightest", "gentlest", "small", "shallow", "slight", "little", "gentle",
           "min", "minimum")
 _RANK = "|".join([*_ORDINAL, *_SUPERLATIVE, *_LEAST])

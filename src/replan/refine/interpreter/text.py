@@ -412,6 +412,20 @@ def normalize(text: str) -> str:
                rf"(?:all )?(?:the |my )?{_DIRT} (?:is|are|was|were|sits|sit|lies|is all|is mostly|is actually|"
                rf"is really) (?:at|in|on|over|near|around|by) (?:the )?(?P<y>(?:[a-z]+ ){{0,3}}[a-z]+)(?=\s*(?:[,.;!?]|$))",
                lambda m: f"go to the {m.group('y')} instead of the {m.group('x')}", t)
+    # "I want the whole wipe done in 8 seconds", "make the entire pour quicker": the task said as a
+    # noun with a time or a speed is the whole motion (its total), not a wish to wipe or to pour
+    if re.search(r"\b\d+(?:\.\d+)? ?(?:s|sec|secs|seconds?|minutes?|mins?)\b|\b(?:faster|slower|quicker|longer|"
+                 r"shorter|quickly|slowly|speed|time)\b", t):
+        t = re.sub(r"\bthe (?:whole|entire|full|complete) (?:wipe|wiping|clean|cleaning|scrub|scrubbing|pour|pouring|"
+                   r"run|cycle|routine|sequence|job|task|operation)\b(?! (?:of|the|a|it)\b)", "the whole motion", t)
+    # "do it in 8 s", "finish in 8 seconds", "the whole motion done in 8 s": a time within which the
+    # whole task is done is its total, not each step's (a step named keeps its own: "make step 2 in 3 s")
+    if not re.search(r"\bsteps? \d|\b(?:first|second|third|fourth|fifth|last|final) (?:step|pose|one|move)\b", t):
+        t = re.sub(r"\b((?:do|does|done|doing|finish|finishes|finished|complete|completes|completed|run|runs|get|"
+                   r"gets|got) (?:(?:it|this|that|everything|all|it all|the whole motion|the whole thing) )?"
+                   r"|the whole motion (?:done |finished |completed )?)((?:with)?in|under) (\d+(?:\.\d+)?) ?"
+                   r"(s|sec|secs|seconds?|minutes?|mins?)\b(?! (?:in total|total|overall|altogether)\b)"
+                   r"(?: flat| tops| max| or less)?", r"\1\2 \3 \4 in total", t)
     # "the move to the bottom left corner is too jerky": the motion that arrives at a point is the step
     # at it (its time is that motion's), not a new visit of the point
     t = re.sub(r"\bthe (?:move|movement|motion|trip|path|way|transition|travel|ride|run|stretch|segment|bit|part) "
