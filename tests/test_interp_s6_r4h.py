@@ -289,7 +289,7 @@ def test_a_verb_of_giving_time_after_and_starts_its_own_clause(plan: str, text: 
 @pytest.mark.parametrize(("text", "want"), [
     ("give the deep tilt 2.8 seconds", [(0, 2.5), (-45, 2.0), (-90, 2.8), (0, 2.5)]),
     ("the shallow tilt should take 1.2 s", [(0, 2.5), (-45, 1.2), (-90, 2.0), (0, 2.5)]),
-    ("remove the small tilt and give the big one 3 s", [(0, 2.5), (-90, 3.0), (0, 2.5)]),
+    ("remove the small tilt and give the big tilt 3 s", [(0, 2.5), (-90, 3.0), (0, 2.5)]),
 ])
 def test_a_tilt_described_by_its_size_is_the_extreme_one(text: str, want: list[tuple[float, float]]) -> None:
     _start, out = _applied(POUR, text)
@@ -441,3 +441,9 @@ def test_a_time_for_the_whole_task_is_its_total(plan: str, text: str, total: flo
 def test_a_time_for_a_named_step_stays_that_step_s() -> None:
     start, out = _applied(VISION, "do step 4 in 3 seconds")
     assert _durations(out) == [*_durations(start)[:3], 3.0, _durations(start)[4]]
+
+
+def test_a_bare_number_after_between_n_and_is_no_step() -> None:
+    start, out = _applied(POUR, "put a new step between 1 and 2 at the left rim")
+    assert len(_labels(out)) == len(_labels(start)) + 1 and _labels(out)[1].ip == "left rim"
+    assert _labels(out)[2:] == _labels(start)[1:]

@@ -40,18 +40,21 @@ from .text import normalize
 
 _ORDINAL = {"first": 1, "1st": 1, "second": 2, "2nd": 2, "third": 3, "3rd": 3, "fourth": 4, "4th": 4,
             "last": -1, "final": -1}
+_POSITIVE = ("big", "deep", "steep", "large", "main", "max", "maximum")
+_POSITIVE_LEAST = ("small", "shallow", "slight", "little", "gentle", "min", "minimum")
 _SUPERLATIVE = ("deepest", "steepest", "biggest", "largest", "strongest", "greatest", "furthest", "farthest",
-                # a definite description with the positive degree picks the extreme among the tilts as
-                # the superlative does: "the big tilt" of -45 and -90 is the -90 one
-                "big", "deep", "steep", "large", "main", "max", "maximum")
-_LEAST = ("smallest", "shallowest", "slightest", "gentlest", "small", "shallow", "slight", "little", "gentle",
-          "min", "minimum")
+                *_POSITIVE)
+"""A definite description with the positive degree and the tilt noun picks the extreme among the
+tilts as the superlative does ("the big tilt" of -45 and -90 is the -90 one); without the noun
+("go straight to the big one") it is not read as a tilt (see ``_ELLIPSIS``)."""
+_LEAST = ("smallest", "shallowest", "slightest", "gentlest", *_POSITIVE_LEAST)
 _RANK = "|".join([*_ORDINAL, *_SUPERLATIVE, *_LEAST])
+_ELLIPTIC_RANK = "|".join(r for r in [*_ORDINAL, *_SUPERLATIVE, *_LEAST] if r not in (*_POSITIVE, *_POSITIVE_LEAST))
 _DET = r"(?:the|that|this|your|its)"
 _TILT_NOUN = r"(?:tilts?|tilting|tilted|pours?|pouring|inclinations?)"
 _DESCRIPTION = re.compile(rf"(?:\b{_DET} |^)({_RANK}) {_TILT_NOUN}(?: (?:steps?|poses?|moves?|movements?|ones?|"
                           rf"positions?))?\b(?! back)")
-_ELLIPSIS = re.compile(rf"(?:\b{_DET} |(?<=, )|(?<=\band ))({_RANK})(?: (?:one|1))?\b(?! (?:step|pose|time)s?\b)")
+_ELLIPSIS = re.compile(rf"(?:\b{_DET} |(?<=, )|(?<=\band ))({_ELLIPTIC_RANK})(?: (?:one|1))?\b(?! (?:step|pose|time)s?\b)")
 _PLURAL = re.compile(r"\b(?:the|all the|all|those|these) (?:tilting|tilted|pouring|inclined) (?:steps|poses|moves|"
                      r"movements|ones|positions)\b")
 _RETURN = re.compile(rf"\b{_DET} (?:(?:last|final) )?(?:return|way back|tilt back|tilting back|move back|movement "
@@ -255,7 +258,8 @@ def resolve_normal(normal: str, labels: list[SemanticLabel], points: list[str],
 _BARE_SUBJECT = re.compile(r"(?:^|(?<=, )|(?<=; ))([1-9])(?= (?:is the 1 (?:that|which)|"
                            r"should (?:be|go|move|turn|touch)|belongs|needs to (?:be|go|move)|must (?:be|go|move))\b)"
                            r"|\bleave ([1-9]) (?=alone\b|as it is\b)"
-                           r"|(?:^|(?<=, )|(?<=; )|(?<=\band ))([1-9])(?= (?:to|at|on|onto|over|goes to|go to|moves? to|"
+                           r"|(?:^|(?<=, )|(?<=; )|(?<=(?<![\d] )\band ))([1-9])(?= (?:to|at|on|onto|over|goes to|go to|"
+                           r"moves? to|"
                            r"-> ?|=> ?)(?: the)? (?:(?:top|bottom|left|right|upper|lower|far|near|middle) |"
                            r"(?:center|centre|middle)\b))")
 
