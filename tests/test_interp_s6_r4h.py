@@ -447,3 +447,23 @@ def test_a_bare_number_after_between_n_and_is_no_step() -> None:
     start, out = _applied(POUR, "put a new step between 1 and 2 at the left rim")
     assert len(_labels(out)) == len(_labels(start)) + 1 and _labels(out)[1].ip == "left rim"
     assert _labels(out)[2:] == _labels(start)[1:]
+
+
+# ----------------------------------------------------------------------------- "the step where it goes under X"
+
+
+@pytest.mark.parametrize(("text", "step"), [
+    ("the step where it goes to the left edge should be slower", 4),
+    ("the pose where the sponge hovers over the right edge needs more time", 1),
+    ("um the one that visits the bottom left corner, yeah that one, slow it down", 2),
+])
+def test_a_step_described_by_a_relative_clause_is_the_step_at_its_point(text: str, step: int) -> None:
+    start, out = _applied(VISION, text)
+    for k, (b, a) in enumerate(zip(_durations(start), _durations(out), strict=True), 1):
+        assert (a > b) if k == step else (a == b)
+    assert _labels(out) == _labels(start)
+
+
+def test_a_relative_clause_naming_a_point_no_step_visits_is_asked() -> None:
+    start, r = _refine(VISION, "the step where it goes to the bottom right corner should be slower")
+    assert r.question is not None and not r.edits and r.tree == start

@@ -224,6 +224,10 @@ def resolve_normal(normal: str, labels: list[SemanticLabel], points: list[str],
     out = _ellipsis_point(out, lexicon)
     out = _described_step(out, labels, lexicon, found)
     out = _located_complaint(out, labels, lexicon, found)
+    # "the step where it goes under the top edge, yeah that one, bring it up": a step said as a topic and
+    # taken up again by "that one" is that step
+    out = re.sub(r"\b(step \d+)\s*[.,;]?\s*(?:(?:yes|yeah|yep|right|exactly|ok|okay) )?(?:that|this) (?:1|step|pose)\b"
+                 r"\s*,?\s*", r"\1 , ", out)
     out = _on_the_way(out, labels, lexicon, found)
     out = re.sub(_NEIGHBOUR + r"(?:tilt of )?step (\d+)\b", lambda m: shifted(m, int(m.group(2))), out)
     out = re.sub(_NEIGHBOUR + r"(?:last|final) (?:step|1|pose)\b", lambda m: shifted(m, n), out)
@@ -384,6 +388,15 @@ def _one_visit(labels: list[SemanticLabel], ip: str) -> int | None:
     return hits[0] if len(hits) == 1 else None
 
 
+_WHERE_IT_GOES = re.compile(
+    r"\bthe (?:step|1|pose|move|movement|part|bit|point) (?:where|in which|when|that|which) (?:(?:it|the \w+|you|we) )?"
+    r"(?:(?:only|just|first|then) )?(?:goes|go|is|moves|visits|touches|wipes|sits|hovers|dips|stops|reaches|heads|"
+    r"passes|gets|comes)(?: (?:down|up|over|back|across))?(?: (?:to|under|over|above|below|beneath|at|on|into|by|"
+    r"near|past|through|onto|towards?|in))?(?: the)? $")
+"""A step described by a relative clause, "the step where it goes under the top edge", "the one
+that visits the center": the step at the point it names (as "the step at the center")."""
+
+
 def _described_step(normal: str, labels: list[SemanticLabel], lexicon: Lexicon | None,
                     found: list[Resolved]) -> str:
     """'the step at the center', 'the center step': the step that visits that point, when exactly
@@ -397,7 +410,8 @@ def _described_step(normal: str, labels: list[SemanticLabel], lexicon: Lexicon |
         if re.search(r"\bstep \d+\b", before) and re.search(
                 r"\b(?:instead of|rather than|in place of|not|but not|and not|no longer|away from) (?:the )?$", before):
             continue  # "put step 2 on X instead of the left one": the place rejected, not another step
-        lead = re.search(r"\bthe (?:step|1|pose|move) (?:at|over|on|above|by|near|with) (?:the )?$", before)
+        lead = re.search(r"\bthe (?:step|1|pose|move) (?:at|over|on|above|by|near|with) (?:the )?$", before) or \
+            re.search(_WHERE_IT_GOES, before)
         if lead is not None:
             found.append(Resolved(out[lead.start():r.end], (at,)))
             out = before[:lead.start()] + f"step {at}" + after
