@@ -467,3 +467,18 @@ def test_a_step_described_by_a_relative_clause_is_the_step_at_its_point(text: st
 def test_a_relative_clause_naming_a_point_no_step_visits_is_asked() -> None:
     start, r = _refine(VISION, "the step where it goes to the bottom right corner should be slower")
     assert r.question is not None and not r.edits and r.tree == start
+
+
+# ----------------------------------------------------------------------------- "before heading to the left edge"
+
+
+@pytest.mark.parametrize(("text", "ip", "at"), [
+    ("add the top left corner before it goes to the center", "top-left corner", 3),
+    ("insert a stop at the bottom edge after going to the left edge", "bottom-edge mid point", 5),
+    ("go to the top right corner after visiting the center", "top-right corner", 4),
+])
+def test_going_on_to_a_visited_point_is_a_position(text: str, ip: str, at: int) -> None:
+    start, out = _applied(VISION, text)
+    want = _ips(start)
+    want.insert(at - 1, ip)
+    assert _ips(out) == want

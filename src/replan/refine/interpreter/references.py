@@ -397,6 +397,14 @@ _WHERE_IT_GOES = re.compile(
 that visits the center": the step at the point it names (as "the step at the center")."""
 
 
+_GOING_ON = re.compile(
+    r"\b(before|after) (?:(?:it|you|we|the \w+) )?(?:heading|heads|head|going|goes|go|moving|moves|move|getting|gets|"
+    r"continuing|continues|carrying on|travel\w*|returning|returns|coming|comes|reaching|reaches|visiting|visits)"
+    r"(?: (?:on|back|over|down|up|across))?(?: (?:to|towards?|onto|into))?(?: the)? $")
+""""Before heading to the left edge", "after it goes to the center": the move to a point the plan
+already visits, as a position ("before step 4"), not a new visit of it."""
+
+
 def _described_step(normal: str, labels: list[SemanticLabel], lexicon: Lexicon | None,
                     found: list[Resolved]) -> str:
     """'the step at the center', 'the center step': the step that visits that point, when exactly
@@ -410,6 +418,11 @@ def _described_step(normal: str, labels: list[SemanticLabel], lexicon: Lexicon |
         if re.search(r"\bstep \d+\b", before) and re.search(
                 r"\b(?:instead of|rather than|in place of|not|but not|and not|no longer|away from) (?:the )?$", before):
             continue  # "put step 2 on X instead of the left one": the place rejected, not another step
+        going = _GOING_ON.search(before)
+        if going is not None:  # "visit X before heading to the left edge": before the step at the left edge
+            found.append(Resolved(out[going.start():r.end], (at,)))
+            out = before[:going.start()] + f"{going.group(1)} step {at}" + after
+            continue
         lead = re.search(r"\bthe (?:step|1|pose|move) (?:at|over|on|above|by|near|with) (?:the )?$", before) or \
             re.search(_WHERE_IT_GOES, before)
         if lead is not None:
