@@ -482,3 +482,27 @@ def test_going_on_to_a_visited_point_is_a_position(text: str, ip: str, at: int) 
     want = _ips(start)
     want.insert(at - 1, ip)
     assert _ips(out) == want
+
+
+# ----------------------------------------------------------------------------- "drop that right edge step"
+
+
+@pytest.mark.parametrize(("plan", "text", "gone"), [
+    (VISION, "we do not need that left edge step, drop it", 4),
+    (VISION, "drop the top edge step please", 5),
+    (STUDY, "leave out that right edge one", 5),
+])
+def test_a_step_named_by_its_place_and_dropped_is_deleted_not_placed(plan: str, text: str, gone: int) -> None:
+    start, out = _applied(plan, text)
+    assert _labels(out) == [x for k, x in enumerate(_labels(start), 1) if k != gone]
+
+
+def test_dropping_the_held_object_is_still_placing() -> None:
+    _start, r = _refine(VISION, "drop the sponge")
+    assert r.refusal is not None and not r.edits
+
+
+@pytest.mark.parametrize("text", ["nah, not like that", "nope, the other way", "meh, do it differently"])
+def test_a_vague_answer_opened_by_a_particle_is_asked_not_refused(text: str) -> None:
+    _start, r = _refine(VISION, text)
+    assert r.question is not None and r.refusal is None and not r.edits

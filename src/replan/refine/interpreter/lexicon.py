@@ -97,7 +97,11 @@ class Lexicon:
         for k in range(len(words)):  # "right after", "right now", "all right": not a direction
             nxt = words[k + 1][2] if k + 1 < len(words) else ""
             prev = words[k - 1][2] if k > 0 else ""
-            if words[k][2] == "right" and (nxt in _NOT_DIRECTION_AFTER or prev in ("all", "is", "that", "alright")):
+            # "that right edge step": after "that", "right" before a place or step noun is a direction
+            that_right = prev == "that" and nxt not in ("edge", "corner", "side", "rim", "half", "part", "midpoint",
+                                                       "mid", "one", "1", "step", "top", "bottom", "hand")
+            if words[k][2] == "right" and (nxt in _NOT_DIRECTION_AFTER or prev in ("all", "is", "alright") or
+                                           that_right):
                 words[k] = (words[k][0], words[k][1], "_right")
             after = words[k + 2][2] if k + 2 < len(words) else ""
             if words[k][2] == "middle" and (nxt in _STEP_WORDS or (nxt.isdigit() and after in _STEP_WORDS)):

@@ -430,7 +430,7 @@ def _described_step(normal: str, labels: list[SemanticLabel], lexicon: Lexicon |
             out = before[:lead.start()] + f"step {at}" + after
             continue
         tail = re.match(r" (?:step|1|pose)\b", after)
-        head = re.search(r"\bthe $", before)
+        head = re.search(r"\b(?:the|that|this) $", before)
         bare = re.search(r"(?:^|[:;,] )$", before)  # telegraphic, no article: "reorder: center pose after ..."
         inside = re.search(r"(?:^|\s)the \S", out[r.start:r.end])  # a mention may start with a vocabulary
         start = head.start() if head is not None else (r.start + inside.start() + (inside.group(0)[0] == " ")

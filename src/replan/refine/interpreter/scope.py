@@ -41,7 +41,8 @@ _CONDITION = re.compile(rf"\b(?:only if|if and only if|unless|in case|{_AS_LONG_
                         rf"only (?:\w+ ){{0,3}}?(?:when|once)|whenever|"
                         rf"{_TRIGGER}|if(?! {_POLITE_IF[3:]}))\b")
 _PLACING = (r"\b(?:let go of|release|(?:put|set|place|lay) (?:it |the \w+ )?(?:down|away)|(?:leave|drop) "
-            r"(?:it|the (?!steps?\b|poses?\b|points?\b|last\b|first\b|rest\b|others?\b|remaining\b)\w+)"
+            r"(?:it|the (?!steps?\b|poses?\b|points?\b|last\b|first\b|rest\b|others?\b|remaining\b)"
+            r"(?!(?:\w+ ){1,3}(?:steps?|poses?|points?|ones?|1)\b)\w+)"
             r"(?! step)(?! \w+ing\b)(?! (?:alone|as (?:it|they) (?:is|are)|untouched|unchanged|be)\b)"
             r"(?! (?:this|so|that|too|half|almost|nearly|completely|empty|full|emptier|fuller)\b))\b")
 _MOVING = (r"\b(?:pour|put|place|move|bring|take|carry|drop|throw|wipe|clean|go|leave|fly|flies|flew|travel|drive|"
@@ -114,7 +115,8 @@ def unknown_action(normal: str, lex: Lexicon, plan: frozenset[str]) -> Refusal |
 
 
 _POLITE_START = frozenset({"careful", "hey", "hello", "sorry", "wait", "listen", "look", "actually", "oops", "try",
-                           "attempt"})
+                           "attempt", "nah", "nope", "naw", "nay", "meh", "hmm", "hm", "well", "okay", "yeah", "yes",
+                           "alright", "right"})
 """Request openers that are no action of their own ("try a steeper angle": the action follows)."""
 
 
@@ -313,7 +315,11 @@ def refusal(normal: str, scope: Scope, catalog: Catalog, lex: Lexicon) -> Refusa
         names = " and ".join(f"'{n}'" for n in dict.fromkeys(strange))
         return Refusal(f"{names}: not something this plan has (it uses {what}); nothing was changed",
                        tuple(dict.fromkeys(strange)), can)
-    if re.search(_PLACING, normal):
+    placing = re.search(_PLACING, normal)
+    if placing and re.fullmatch(r"(?:drop|leave) it", placing.group(0)) and re.search(
+            r"\b(?:steps?|poses?|points?|positions?|moves?)\b", normal[:placing.start()]):
+        placing = None  # "that right edge step at the beginning, drop it": the step is dropped, not the object
+    if placing:
         return Refusal("placing an object somewhere is not supported yet: this plan moves "
                        f"{what} only; nothing was changed", PLACING, can)
     return None
