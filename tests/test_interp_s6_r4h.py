@@ -506,3 +506,10 @@ def test_dropping_the_held_object_is_still_placing() -> None:
 def test_a_vague_answer_opened_by_a_particle_is_asked_not_refused(text: str) -> None:
     _start, r = _refine(VISION, text)
     assert r.question is not None and r.refusal is None and not r.edits
+
+
+@pytest.mark.parametrize(("text", "named"), [("brush the dirt into the bin", "bin"),
+                                             ("sweep the mess off the tray into a bucket", "bucket")])
+def test_sweeping_the_dirt_into_a_container_the_plan_lacks_is_refused(text: str, named: str) -> None:
+    _start, r = _refine(VISION, text)
+    assert r.refusal is not None and named in r.refusal.out_of_scope and not r.edits

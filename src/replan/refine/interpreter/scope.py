@@ -45,7 +45,8 @@ _PLACING = (r"\b(?:let go of|release|(?:put|set|place|lay) (?:it |the \w+ )?(?:d
             r"(?!(?:\w+ ){1,3}(?:steps?|poses?|points?|ones?|1)\b)\w+)"
             r"(?! step)(?! \w+ing\b)(?! (?:alone|as (?:it|they) (?:is|are)|untouched|unchanged|be)\b)"
             r"(?! (?:this|so|that|too|half|almost|nearly|completely|empty|full|emptier|fuller)\b))\b")
-_MOVING = (r"\b(?:pour|put|place|move|bring|take|carry|drop|throw|wipe|clean|go|leave|fly|flies|flew|travel|drive|"
+_MOVING = (r"\b(?:pour|put|place|move|bring|take|carry|drop|throw|wipe|clean|sweep|brush|push|scrape|go|leave|fly|"
+           r"flies|flew|travel|drive|"
            r"walk|run|jump|climb|swim|ride|send|head|empty|empties|emptied)\w*\b")
 """Verbs of putting and of motion: with them a place phrase ("to the moon", "in the dishwasher") is a
 goal or a place the plan would have to know."""
