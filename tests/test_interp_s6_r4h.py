@@ -513,3 +513,33 @@ def test_a_vague_answer_opened_by_a_particle_is_asked_not_refused(text: str) -> 
 def test_sweeping_the_dirt_into_a_container_the_plan_lacks_is_refused(text: str, named: str) -> None:
     _start, r = _refine(VISION, text)
     assert r.refusal is not None and named in r.refusal.out_of_scope and not r.edits
+
+
+# ----------------------------------------------------------------------------- word classes: floppy, snappier, every single, nd
+
+
+@pytest.mark.parametrize(("plan", "text"), [
+    (VISION, "the arm feels kind of wobbly"),
+    (POUR, "it is a bit limp when it holds the jug"),
+    (STUDY, "way too mushy, firm it up"),
+])
+def test_an_arm_that_gives_too_much_is_too_soft(plan: str, text: str) -> None:
+    start, out = _applied(plan, text)
+    assert _traj(out).stiffness == "high" and _labels(out) == _labels(start)
+
+
+@pytest.mark.parametrize(("text", "step"), [("could step 2 be snappier", 2), ("make the last step zippier", 5),
+                                            ("step 3 should be brisker", 3)])
+def test_a_comparative_of_a_quick_manner_is_faster(text: str, step: int) -> None:
+    start, out = _applied(VISION, text)
+    for k, (b, a) in enumerate(zip(_durations(start), _durations(out), strict=True), 1):
+        assert (a < b) if k == step else (a == b)
+
+
+@pytest.mark.parametrize(("text", "seconds"), [("each and every step should take 2.5 s", 2.5),
+                                               ("give every last step 1.5 seconds", 1.5),
+                                               ("set every single step to 4 s", 4.0)])
+def test_every_single_step_is_every_step(text: str, seconds: float) -> None:
+    _start, out = _applied(STUDY, text)
+    assert _durations(out) == [seconds] * 5
+

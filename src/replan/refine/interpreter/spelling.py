@@ -29,7 +29,8 @@ seventeen eighteen nineteen twenty thirty forty fifty sixty seventy eighty ninet
 first second third fourth fifth sixth seventh eighth ninth tenth half quarter twice thrice once
 """.split())  # noqa: SIM905 (a word list reads best as text)
 _SHORT = {"pls": "please", "plz": "please", "plees": "please", "thx": "thanks", "thnx": "thanks", "u": "you",
-          "ur": "your", "r": "are", "b4": "before", "w/": "with", "w/o": "without", "abt": "about"}
+          "ur": "your", "r": "are", "b4": "before", "w/": "with", "w/o": "without", "abt": "about",
+          "nd": "and", "n": "and", "an'": "and", "bc": "because", "cuz": "because", "tho": "though"}
 """Shorthand of typed chat ("rasie it pls"): read as the word it stands for."""
 _SPLITS = {"aswell": "as well", "alot": "a lot", "abit": "a bit", "infront": "in front", "ontop": "on top"}
 HOMOPHONES = {"hole": "whole", "forth": "fourth", "rite": "right", "write": "right", "wright": "right",

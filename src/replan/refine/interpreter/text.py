@@ -197,6 +197,11 @@ def _manner(t: str) -> str:
     # "it goes there in too much of a hurry", "in such a rush": a manner of haste complained of
     t = re.sub(r"\bin (?:(?:way |far |much )?too much|such|so much|too big|too great|a big|a real)(?: of)? (?:a )?"
                r"(?:hurry|rush)\b", "too fast", t)
+    # "snappier", "zippier": comparatives of a quick manner are "faster"; "floppy", "wobbly": an arm
+    # that gives too much is too soft
+    t = re.sub(r"\b(?:snappier|zippier|brisker|speedier|nippier|swifter|livelier)\b", "faster", t)
+    t = re.sub(r"\b(?:(?:too|so|very|really|way too|far too|much too|a bit|a little|kind of|kinda|pretty) )?"
+               r"(?:floppy|wobbly|limp|saggy|mushy|wishy washy|flimsy|jelly like|noodly|spongy)\b", "too soft", t)
     for adjectives, said in ((MANNER_TOO_FAST, "fast"), (MANNER_TOO_SLOW, "slow")):
         words_ = "|".join(adjectives)
         t = re.sub(rf"\btoo (?:{words_})\b", f"too {said}", t)
@@ -341,6 +346,7 @@ def normalize(text: str) -> str:
     # what follows as in "it should not be that stiff"
     t = re.sub(r"\b(?:is|are|was|were|am|be) (not |never )?(?:really |actually |even )?(?:supposed|meant|intended|"
                r"expected|designed) to\b", lambda m: "should " + (m.group(1) or ""), t)
+    t = re.sub(r"\b(?:every single|each and every|every last|each single)\b", "every", t)
     t = _shorthand(_manner(t))
     t = _speech(t)
     t = re.sub(r"\b((?:[a-z]+ ){1,3})\1", r"\1", t)  # speech repetitions: "to to low", "can we can we"
