@@ -543,3 +543,24 @@ def test_every_single_step_is_every_step(text: str, seconds: float) -> None:
     _start, out = _applied(STUDY, text)
     assert _durations(out) == [seconds] * 5
 
+
+@pytest.mark.parametrize(("text", "a", "b"), [("swap steps 1 nd 3", 1, 3), ("switch step 2 n step 5", 2, 5),
+                                              ("exchange 3 nd 4", 3, 4)])
+def test_a_typed_and_shorthand_is_and(text: str, a: int, b: int) -> None:
+    start, out = _applied(STUDY, text)
+    want = list(_labels(start))
+    want[a - 1], want[b - 1] = want[b - 1], want[a - 1]
+    assert _labels(out) == want
+
+
+@pytest.mark.parametrize(("text", "a", "b"), [("swap 1 and 2", 1, 2), ("switch 2 with 5", 2, 5)])
+def test_bare_numbers_as_the_objects_of_a_verb_of_steps_are_steps(text: str, a: int, b: int) -> None:
+    start, out = _applied(VISION, text)
+    want = list(_labels(start))
+    want[a - 1], want[b - 1] = want[b - 1], want[a - 1]
+    assert _labels(out) == want
+
+
+def test_a_bare_number_deleted_is_that_step() -> None:
+    start, out = _applied(VISION, "ok delete 3")
+    assert _labels(out) == [x for k, x in enumerate(_labels(start), 1) if k != 3]

@@ -283,7 +283,24 @@ def _bare_step_numbers(normal: str, n: int) -> str:
         a, b = int(m.group(1)), int(m.group(2))
         return f"steps {a} to {b}" if a < b <= n else m.group(0)
     normal = _BARE_RANGE.sub(span, normal)
+
+    def objects(m: re.Match[str]) -> str:  # "swap 3 and 4", "delete 2": the objects of a verb of steps
+        a, b = int(m.group(2)), int(m.group(4)) if m.group(4) else None
+        if a > n or (b is not None and b > n):
+            return m.group(0)
+        if b is None:
+            return f"{m.group(1)} step {a}"
+        joint = m.group(3).strip()
+        return f"{m.group(1)} step {a} with step {b}" if joint == "with" else f"{m.group(1)} steps {a} {joint} {b}"
+    normal = _BARE_OBJECTS.sub(objects, normal)
     return _BARE_SUBJECT.sub(sub, normal)
+
+
+_BARE_OBJECTS = re.compile(r"\b(swap|switch|exchange|interchange|trade|delete|remove|skip|drop|omit|duplicate)"
+                           r" ([1-9])(?:( and | & | with | , | or )([1-9]))?\b"
+                           r"(?! ?(?:s|sec|secs|seconds?|deg|degrees|times|more|x|steps|poses|points|ones|%|percent)\b)"
+                           r"(?! ?(?:-|to|through)\b)")
+"""Bare numbers as the objects of a verb whose objects are steps ("swap 3 and 4", "delete 2")."""
 
 
 _BARE_RANGE = re.compile(r"(?:^|(?<=, )|(?<=; ))([1-9]) (?:to|-|through|thru) ([1-9])(?= (?:should|must|need|needs|"
