@@ -564,3 +564,20 @@ def test_bare_numbers_as_the_objects_of_a_verb_of_steps_are_steps(text: str, a: 
 def test_a_bare_number_deleted_is_that_step() -> None:
     start, out = _applied(VISION, "ok delete 3")
     assert _labels(out) == [x for k, x in enumerate(_labels(start), 1) if k != 3]
+
+
+# ----------------------------------------------------------------------------- "both tilting steps"
+
+
+@pytest.mark.parametrize("text", ["both tilted poses should be a little slower", "slow down the two pouring steps",
+                                  "the 2 tilting moves need more time"])
+def test_the_counted_tilting_steps_are_the_plan_s_tilts(text: str) -> None:
+    start, out = _applied(POUR, text)
+    before, after = _durations(start), _durations(out)
+    assert after[1] > before[1] and after[2] > before[2] and after[0] == before[0] and after[3] == before[3]
+
+
+def test_a_count_that_is_not_the_plan_s_tilts_is_not_read_as_them() -> None:
+    start, r = _refine(POUR, "the three tilted poses should be slower")
+    assert r.question is not None and not r.edits and r.tree == start
+

@@ -163,7 +163,8 @@ def resolve(text: str, labels: list[SemanticLabel]) -> tuple[str, tuple[Resolved
 
         out = _PLURAL.sub(plural, out)
         counted = re.compile(rf"\b(?:the|both|both the|both of the|those|these) (?:({'|'.join(_COUNT)}) )?"
-                             rf"(?:tilts|pours|tiltings)\b")
+                             rf"(?:tilts|pours|tiltings|(?:tilting|tilted|pouring|inclined) (?:steps|poses|moves|"
+                             rf"movements|ones|1s|positions))\b")
 
         def counted_plural(m: re.Match[str]) -> str:  # "the two tilts", "both tilts": when there are that many
             k = _COUNT[m.group(1)] if m.group(1) else (2 if m.group(0).startswith("both") else len(tilts))
