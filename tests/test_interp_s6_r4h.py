@@ -581,3 +581,18 @@ def test_a_count_that_is_not_the_plan_s_tilts_is_not_read_as_them() -> None:
     start, r = _refine(POUR, "the three tilted poses should be slower")
     assert r.question is not None and not r.edits and r.tree == start
 
+
+# ----------------------------------------------------------------------------- "the right rim no the center"
+
+
+@pytest.mark.parametrize(("plan", "text", "step", "ip"), [
+    (VISION, "send step 4 to the top left corner no the bottom right corner", 4, "bottom-right corner"),
+    (STUDY, "put step 2 at the center no the bottom edge", 2, "bottom-edge mid point"),
+    (VISION, "move step 1 over the left edge no the top edge please", 1, "top-edge mid point"),
+])
+def test_a_noun_phrase_repaired_after_a_bare_no_is_the_one_said_last(plan: str, text: str, step: int,
+                                                                      ip: str) -> None:
+    start, out = _applied(plan, text)
+    want = _ips(start)
+    want[step - 1] = ip
+    assert _ips(out) == want

@@ -292,8 +292,8 @@ def _self_repairs(t: str) -> str:
             bare = m.group("marker") == "no" and not re.match(r"\s*,", m.group(0))
             words_ = head.split()
             onsets = [repair[:2]] if repair[0] in _ONSET_FUNCTION and len(repair) > 1 else []
-            if not bare:
-                onsets.append(repair[:1])
+            if not bare or (repair[0] in ("the", "a", "an") and len(repair) > 1):
+                onsets.append(repair[:1])  # "put the right rim no the center": a noun phrase for a noun phrase
             number = re.fullmatch(r"-?\d+(?:\.\d+)?", repair[0])
             at = None
             for onset in onsets:
