@@ -596,3 +596,41 @@ def test_a_noun_phrase_repaired_after_a_bare_no_is_the_one_said_last(plan: str, 
     want = _ips(start)
     want[step - 1] = ip
     assert _ips(out) == want
+
+
+# ----------------------------------------------------------------------------- "duration 2.5", "run 3 s"
+
+
+@pytest.mark.parametrize(("text", "step", "seconds"), [
+    ("step 2: duration 1.2", 2, 1.2),
+    ("tp4 time = 3", 4, 3.0),
+    ("make the last step last 2.4 s", 5, 2.4),
+    ("let step 1 run for 1.5 seconds", 1, 1.5),
+])
+def test_a_bare_time_after_a_word_of_time_or_a_time_run_is_a_duration(text: str, step: int, seconds: float) -> None:
+    start, out = _applied(VISION, text)
+    want = list(_durations(start))
+    want[step - 1] = seconds
+    assert _durations(out) == want and len(out.root.children) == len(start.root.children)
+
+
+# ----------------------------------------------------------------------------- order and deletion words
+
+
+@pytest.mark.parametrize("text", ["please do everything backwards", "reverse the order of the steps",
+                                  "could you go through the points in the opposite order"])
+def test_the_order_said_reversed_reverses_the_steps(text: str) -> None:
+    start, out = _applied(VISION, text)
+    assert _labels(out) == list(reversed(_labels(start)))
+
+
+@pytest.mark.parametrize(("text", "kept"), [("keep only the first 2 steps", 2), ("i just want the first 4", 4),
+                                            ("we only need the first 3 poses, lose the rest", 3)])
+def test_a_wish_to_keep_the_first_steps_deletes_the_rest(text: str, kept: int) -> None:
+    start, out = _applied(VISION, text)
+    assert _labels(out) == _labels(start)[:kept]
+
+
+def test_lose_is_a_verb_of_deleting() -> None:
+    start, out = _applied(STUDY, "lose step 2 and step 4")
+    assert _labels(out) == [x for k, x in enumerate(_labels(start), 1) if k not in (2, 4)]

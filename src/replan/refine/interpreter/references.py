@@ -297,7 +297,7 @@ def _bare_step_numbers(normal: str, n: int) -> str:
     return _BARE_SUBJECT.sub(sub, normal)
 
 
-_BARE_OBJECTS = re.compile(r"\b(swap|switch|exchange|interchange|trade|delete|remove|skip|drop|omit|duplicate)"
+_BARE_OBJECTS = re.compile(r"\b(swap|switch|exchange|interchange|trade|delete|remove|skip|drop|omit|lose|duplicate)"
                            r" ([1-9])(?:( and | & | with | , | or )([1-9]))?\b"
                            r"(?! ?(?:s|sec|secs|seconds?|deg|degrees|times|more|x|steps|poses|points|ones|%|percent)\b)"
                            r"(?! ?(?:-|to|through)\b)")

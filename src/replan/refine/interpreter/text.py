@@ -432,6 +432,26 @@ def normalize(text: str) -> str:
                    r"|the whole motion (?:done |finished |completed )?)((?:with)?in|under) (\d+(?:\.\d+)?) ?"
                    r"(s|sec|secs|seconds?|minutes?|mins?)\b(?! (?:in total|total|overall|altogether)\b)"
                    r"(?: flat| tops| max| or less)?", r"\1\2 \3 \4 in total", t)
+    # "TP3: angle -80, duration 2.5": a bare number after a word of time is seconds (after an
+    # attribute of time nothing else can be meant); "let the last one run 3 s": a time a step runs
+    # is its duration, not a count of runs
+    t = re.sub(r"\b(duration|time|timing|length)(\s*(?::|=|of|to|at|is|should be|->)?\s*)(\d+(?:\.\d+)?)\b"
+               r"(?!\s*(?:s|sec|secs|seconds?|ms|minutes?|mins?|deg|degrees?|%|percent|times|x)\b)(?!\.\d)",
+               r"\1\2\3 s", t)
+    t = re.sub(r"\b(run|runs|running|last|lasts|go|goes|going) (?:for )?(\d+(?:\.\d+)?) ?(s|sec|secs|seconds?)\b",
+               r"take \2 \3", t)
+    # "i only want the first 3 steps", "keep just the first 2": a wish to keep a head of the plan is the
+    # rest of it deleted
+    t = re.sub(r"\b(?:i )?(?:only want|only need|just want|just need|want only|need only|keep only|only keep|"
+               r"keep just|just keep)(?: to keep)? the first (\d+)(?: steps| poses| points| ones)?(?=\s*(?:[,.;!]|$))",
+               r"delete all the steps after step \1", t)
+    # "run the steps in reverse order", "do them backwards": the order reversed
+    t = re.sub(r"\b(?:run|do|execute|play|perform|go through|visit) (the steps|all the steps|the poses|them|it|"
+               r"everything|the whole thing|the points) (?:in reverse(?: order)?|backwards?|in the opposite order|"
+               r"in reversed order|the other way round|the other way around|from last to first)\b",
+               "reverse all the steps", t)
+    t = re.sub(r"\b(?:reverse|invert|flip) the (?:order|sequence)(?: of (?:the |all the )?(?:steps|poses|points|"
+               r"motion|path))?\b", "reverse all the steps", t)
     # "the move to the bottom left corner is too jerky": the motion that arrives at a point is the step
     # at it (its time is that motion's), not a new visit of the point
     t = re.sub(r"\bthe (?:move|movement|motion|trip|path|way|transition|travel|ride|run|stretch|segment|bit|part) "

@@ -72,7 +72,7 @@ as one)."""
 ACTIONS: dict[str, str] = {
     "delete": r"\b(?:(?:remove|removing|delete|deleting|skip|skipping|drop|dropping|omit|eliminate|get rid of|"
               r"take out|take away|take (?:(?!of\b)\w+ ){1,3}?out(?! of\b)|leave out|erase|discard|cancel|"
-              r"scrap|scrapping|ditch|ditching|"
+              r"scrap|scrapping|ditch|ditching|lose|nix|axe|"
               r"no need to go|do not (?:include|stop|need)|"
               rf"{_NEVER_GO}|not needed|unnecessary|useless|without (?:the )?step)\b|{GO_AWAY[2:]})",
     "swap": r"\b(?:swap|swapped|swapping|switch|switched|switching|exchange|exchanged|interchange\w*|invert|"
