@@ -634,3 +634,28 @@ def test_a_wish_to_keep_the_first_steps_deletes_the_rest(text: str, kept: int) -
 def test_lose_is_a_verb_of_deleting() -> None:
     start, out = _applied(STUDY, "lose step 2 and step 4")
     assert _labels(out) == [x for k, x in enumerate(_labels(start), 1) if k not in (2, 4)]
+
+
+# ----------------------------------------------------------------------------- "the same as the first"
+
+
+@pytest.mark.parametrize(("text", "step", "like"), [
+    ("step 4 should take the same time as the second", 4, 2),
+    ("give the fifth step the same duration as the third", 5, 3),
+])
+def test_an_ordinal_after_the_same_as_is_a_step(text: str, step: int, like: int) -> None:
+    start, out = _applied(VISION, text)
+    want = list(_durations(start))
+    want[step - 1] = want[like - 1]
+    assert _durations(out) == want
+
+
+@pytest.mark.parametrize(("text", "step", "like"), [
+    ("have step 3 rotate just like step 2", 3, 2),
+    ("the first step should be turned the same as step 5 is", 1, 5),
+])
+def test_a_verb_of_turning_the_same_as_a_step_copies_its_angle(text: str, step: int, like: int) -> None:
+    start, out = _applied(STUDY, text)
+    want = [label.angle_deg for label in _labels(start)]
+    want[step - 1] = want[like - 1]
+    assert [label.angle_deg for label in _labels(out)] == want and _ips(out) == _ips(start)

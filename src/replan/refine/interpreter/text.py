@@ -92,7 +92,7 @@ def _numbers(text: str) -> str:
     # slow down the last", "make step 2 faster and the third slower" (the ordinal is a step, as its
     # parallel is)
     if re.search(rf"\b(?:{ords}|last|final) {STEP_NOUNS}\b|\bsteps? (?:\d|{'|'.join(_CARDINAL_WORDS)})\b", text):
-        text = re.sub(rf"(?:(?<=\band )|(?<=\bbut )|(?<=\bor )|(?<=, ))((?:not |then |also )?"
+        text = re.sub(rf"(?:(?<=\band )|(?<=\bbut )|(?<=\bor )|(?<=, )|(?<=\bas ))((?:not |then |also )?"
                       rf"(?:slow down |speed up |do |make |change )?the) ({ords}|last|final)(?=\s*(?:[,.;!?]|$)|\s+(?:and|or|but|too|as well|please|instead|"
                       rf"{_COMPARATIVES})\b)",
                       lambda m: f"{m.group(1)} {m.group(2)} step", text)
@@ -445,6 +445,14 @@ def normalize(text: str) -> str:
     t = re.sub(r"\b(?:i )?(?:only want|only need|just want|just need|want only|need only|keep only|only keep|"
                r"keep just|just keep)(?: to keep)? the first (\d+)(?: steps| poses| points| ones)?(?=\s*(?:[,.;!]|$))",
                r"delete all the steps after step \1", t)
+    # "make step 5 turn the same as step 1 does": the same angle as that step (a verb of the attribute
+    # said with "the same as")
+    t = re.sub(r"\b(?:turn|turns|turned|rotate|rotates|rotated|tilt|tilts|tilted|twist|twists|be turned|be rotated|"
+               r"be tilted) (?:exactly )?(?:the same|the same way|just like|like|as) (?:as )?(?:the )?(step \d+)"
+               r"(?: (?:does|did|is|was|do))?\b", r"have the same angle as \1", t)
+    t = re.sub(r"\b(the same (?:angle|rotation|orientation|time|duration|speed|height|position|place) as (?:the )?"
+               r"step \d+) "
+               r"(?:does|did|is|was|has|had)\b", r"\1", t)
     # "run the steps in reverse order", "do them backwards": the order reversed
     t = re.sub(r"\b(?:run|do|execute|play|perform|go through|visit) (the steps|all the steps|the poses|them|it|"
                r"everything|the whole thing|the points) (?:in reverse(?: order)?|backwards?|in the opposite order|"
