@@ -659,3 +659,40 @@ def test_a_verb_of_turning_the_same_as_a_step_copies_its_angle(text: str, step: 
     want = [label.angle_deg for label in _labels(start)]
     want[step - 1] = want[like - 1]
     assert [label.angle_deg for label in _labels(out)] == want and _ips(out) == _ips(start)
+
+
+# ----------------------------------------------------------------------------- negated wishes, "tilt 2", "a measly amount"
+
+
+@pytest.mark.parametrize("text", ["we do not want it to turn at all", "i would rather not have it rotate",
+                                  "i never want the sponge to twist"])
+def test_a_negated_wish_of_rotation_is_no_rotation(text: str) -> None:
+    start, out = _applied(STUDY, text)
+    assert all(label.angle_deg == 0 for label in _labels(out)) and _ips(out) == _ips(start)
+
+
+@pytest.mark.parametrize(("text", "step", "slower"), [
+    ("do not speed it up, make step 2 slower instead", 2, True),
+    ("no need to rush things up, just give step 4 more time", 4, True),
+])
+def test_a_negated_speed_wish_before_the_wish_itself_says_nothing(text: str, step: int, slower: bool) -> None:
+    start, out = _applied(VISION, text)
+    for k, (b, a) in enumerate(zip(_durations(start), _durations(out), strict=True), 1):
+        assert ((a > b) is slower and a != b) if k == step else (a == b)
+
+
+@pytest.mark.parametrize("text", ["such a measly trickle of water", "that was a paltry amount"])
+def test_a_complaint_of_a_small_amount_pours_more(text: str) -> None:
+    start, r = _refine(POUR, text)
+    assert r.edits and r.question is None
+    start_tilt = max(abs(label.angle_deg) for label in _labels(start))
+    out_tilt = max(abs(label.angle_deg) for label in _labels(r.tree))
+    assert out_tilt >= start_tilt and sum(_durations(r.tree)) > sum(_durations(start))
+
+
+@pytest.mark.parametrize(("text", "step", "angle"), [("tilt 3 should be -70", 3, -70), ("tilt 2 is -30 now", 2, -30)])
+def test_a_tilt_counted_by_its_step_number_is_that_step(text: str, step: int, angle: int) -> None:
+    start, out = _applied(POUR, text)
+    want = [label.angle_deg for label in _labels(start)]
+    want[step - 1] = angle
+    assert [label.angle_deg for label in _labels(out)] == want

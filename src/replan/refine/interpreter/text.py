@@ -453,6 +453,20 @@ def normalize(text: str) -> str:
     t = re.sub(r"\b(the same (?:angle|rotation|orientation|time|duration|speed|height|position|place) as (?:the )?"
                r"step \d+) "
                r"(?:does|did|is|was|has|had)\b", r"\1", t)
+    # "i do not want the sponge to rotate (on any step)": a negated wish of a rotation is no rotation
+    t = re.sub(r"\b(?:i |we )?(?:(?:do not|never|would not|would rather not) (?:want|need|like)(?: (?:the \w+|it|you|"
+               r"them))? to|(?:would )?rather not (?:have|let|see) (?:the \w+|it|them))"
+               r" (?:rotate|turn|twist|spin|rotating|turning)(?: at all)?\b", "no rotation", t)
+    # "don't speed it up, i want step 3 slower": a negated speed wish before the speed wished says nothing
+    t = re.sub(r"(?:^|(?<=[,.;] ))(?:please )?(?:do not|never|no need to|you do not need to) (?:speed|hurry|rush)"
+               r"(?: it| things| anything| them| this| that| everything)? up\s*,\s*(?:but |just |instead )?"
+               r"(?=.*\b(?:slower|slowly|faster|quicker|more time|less time|longer|shorter|\d+(?:\.\d+)? ?s)\b)", "", t)
+    # "a pathetic amount of water", "a measly trickle": too little poured
+    t = re.sub(r"\b(?:a |such a |the )?(?:pathetic|measly|meagre|meager|paltry|pitiful|stingy|tiny|miserable|sad|"
+               r"laughable|ridiculous) (?:amount|bit|drop|dribble|trickle|splash|quantity|little bit)(?: of)?\b",
+               "too little", t)
+    # "tilt 2 should be -60 not -45": a tilt counted by its step's number is that step's tilt
+    t = re.sub(r"\btilt ([1-9])(?= (?:should|must|needs|has|is|was|->|:|=)\b)", r"step \1 tilt", t)
     # "run the steps in reverse order", "do them backwards": the order reversed
     t = re.sub(r"\b(?:run|do|execute|play|perform|go through|visit) (the steps|all the steps|the poses|them|it|"
                r"everything|the whole thing|the points) (?:in reverse(?: order)?|backwards?|in the opposite order|"
