@@ -696,3 +696,17 @@ def test_a_tilt_counted_by_its_step_number_is_that_step(text: str, step: int, an
     want = [label.angle_deg for label in _labels(start)]
     want[step - 1] = angle
     assert [label.angle_deg for label in _labels(out)] == want
+
+
+# ----------------------------------------------------------------------------- "the step between X and Y"
+
+
+@pytest.mark.parametrize(("text", "steps"), [
+    ("make the step between the right edge and the center slower", (2,)),
+    ("the steps between the right edge and the top edge should be slower", (2, 3, 4)),
+    ("uh the pose in between the bottom left corner and the left edge, slow it down", (3,)),
+])
+def test_the_steps_between_two_visited_points_are_those_steps(text: str, steps: tuple[int, ...]) -> None:
+    start, out = _applied(VISION, text)
+    for k, (b, a) in enumerate(zip(_durations(start), _durations(out), strict=True), 1):
+        assert (a > b) if k in steps else (a == b)

@@ -229,6 +229,7 @@ def resolve_normal(normal: str, labels: list[SemanticLabel], points: list[str],
     # taken up again by "that one" is that step
     out = re.sub(r"\b(step \d+)\s*[.,;]?\s*(?:(?:yes|yeah|yep|right|exactly|ok|okay) )?(?:that|this) (?:1|step|pose)\b"
                  r"\s*,?\s*", r"\1 , ", out)
+    out = _step_between(out, labels, lexicon, found)
     out = _on_the_way(out, labels, lexicon, found)
     out = re.sub(_NEIGHBOUR + r"(?:tilt of )?step (\d+)\b", lambda m: shifted(m, int(m.group(2))), out)
     out = re.sub(_NEIGHBOUR + r"(?:last|final) (?:step|1|pose)\b", lambda m: shifted(m, n), out)
@@ -489,6 +490,23 @@ def _located_complaint(normal: str, labels: list[SemanticLabel], lexicon: Lexico
         found.append(Resolved(out[lead.start():r.end], (at,)))
         out = out[:lead.start()] + f"at step {at}" + out[r.end:]
     return out
+
+
+def _step_between(normal: str, labels: list[SemanticLabel], lexicon: Lexicon | None, found: list[Resolved]) -> str:
+    """'the step between the bottom left corner and the left edge': the steps the plan makes between
+    its visits of the two points, when it visits each once (one step between: that step)."""
+    said = _mentions(normal, lexicon)
+    for a, b in reversed(list(pairwise(said))):
+        if not re.fullmatch(r" (?:and|to) (?:the )?", normal[a.end:b.start]):
+            continue
+        lead = re.search(r"\bthe (?:step|1|pose|point|move|position)s? (?:in )?between (?:the )?$", normal[:a.start])
+        i, j = _one_visit(labels, a.ip or ""), _one_visit(labels, b.ip or "")
+        if lead is None or i is None or j is None or abs(i - j) < 2:
+            continue
+        steps = tuple(range(min(i, j) + 1, max(i, j)))
+        found.append(Resolved(normal[lead.start():b.end], steps))
+        normal = normal[:lead.start()] + steps_text(list(steps)) + normal[b.end:]
+    return normal
 
 
 def _on_the_way(normal: str, labels: list[SemanticLabel], lexicon: Lexicon | None, found: list[Resolved]) -> str:
