@@ -519,7 +519,7 @@ def test_sweeping_the_dirt_into_a_container_the_plan_lacks_is_refused(text: str,
 
 
 @pytest.mark.parametrize(("plan", "text"), [
-    (VISION, "the arm feels kind of wobbly"),
+    (VISION, "the arm feels kind of flimsy"),
     (POUR, "it is a bit limp when it holds the jug"),
     (STUDY, "way too mushy, firm it up"),
 ])

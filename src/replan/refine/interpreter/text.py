@@ -197,11 +197,11 @@ def _manner(t: str) -> str:
     # "it goes there in too much of a hurry", "in such a rush": a manner of haste complained of
     t = re.sub(r"\bin (?:(?:way |far |much )?too much|such|so much|too big|too great|a big|a real)(?: of)? (?:a )?"
                r"(?:hurry|rush)\b", "too fast", t)
-    # "snappier", "zippier": comparatives of a quick manner are "faster"; "floppy", "wobbly": an arm
+    # "snappier", "zippier": comparatives of a quick manner are "faster"; "floppy", "limp": an arm
     # that gives too much is too soft
     t = re.sub(r"\b(?:snappier|zippier|brisker|speedier|nippier|swifter|livelier)\b", "faster", t)
     t = re.sub(r"\b(?:(?:too|so|very|really|way too|far too|much too|a bit|a little|kind of|kinda|pretty) )?"
-               r"(?:floppy|wobbly|limp|saggy|mushy|wishy washy|flimsy|jelly like|noodly|spongy)\b", "too soft", t)
+               r"(?:floppy|limp|saggy|mushy|wishy washy|flimsy|jelly like|noodly)\b", "too soft", t)
     for adjectives, said in ((MANNER_TOO_FAST, "fast"), (MANNER_TOO_SLOW, "slow")):
         words_ = "|".join(adjectives)
         t = re.sub(rf"\btoo (?:{words_})\b", f"too {said}", t)
