@@ -710,3 +710,17 @@ def test_the_steps_between_two_visited_points_are_those_steps(text: str, steps: 
     start, out = _applied(VISION, text)
     for k, (b, a) in enumerate(zip(_durations(start), _durations(out), strict=True), 1):
         assert (a > b) if k in steps else (a == b)
+
+
+# ----------------------------------------------------------------------------- "the last 2 steps 2 more times"
+
+
+@pytest.mark.parametrize(("text", "block", "copies"), [
+    ("do the first 2 steps 1 more time at the end", [1, 2], 1),
+    ("repeat the last 3 steps 2 more times", [3, 4, 5], 2),
+    ("the last 2 steps one more time please", [4, 5], 1),
+])
+def test_a_count_after_a_counted_step_noun_is_runs_not_a_step(text: str, block: list[int], copies: int) -> None:
+    start, out = _applied(VISION, text)
+    tail = [_labels(start)[k - 1] for k in block] * copies
+    assert _labels(out) == _labels(start) + tail
