@@ -406,7 +406,7 @@ def test_a_speed_complaint_said_with_where_it_happens_names_the_step_there() -> 
         assert (a > b) if k == 2 else (a == b)
 
 
-# ----------------------------------------------------------------------------- "it keeps going to X but the mess is at Y"
+# ----------------------------------------------------------------------------- "keeps going to X but the mess is at Y"
 
 
 @pytest.mark.parametrize(("plan", "text", "old", "new"), [
@@ -515,7 +515,7 @@ def test_sweeping_the_dirt_into_a_container_the_plan_lacks_is_refused(text: str,
     assert r.refusal is not None and named in r.refusal.out_of_scope and not r.edits
 
 
-# ----------------------------------------------------------------------------- word classes: floppy, snappier, every single, nd
+# ----------------------------------------------------------------------------- floppy, snappier, every single, nd
 
 
 @pytest.mark.parametrize(("plan", "text"), [
@@ -661,7 +661,7 @@ def test_a_verb_of_turning_the_same_as_a_step_copies_its_angle(text: str, step: 
     assert [label.angle_deg for label in _labels(out)] == want and _ips(out) == _ips(start)
 
 
-# ----------------------------------------------------------------------------- negated wishes, "tilt 2", "a measly amount"
+# ----------------------------------------------------------------------------- negated wishes, "tilt 2", "measly"
 
 
 @pytest.mark.parametrize("text", ["we do not want it to turn at all", "i would rather not have it rotate",

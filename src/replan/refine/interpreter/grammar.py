@@ -314,7 +314,8 @@ def _classes(reference: str) -> tuple[tuple[Kind, re.Pattern[str], object], ...]
         (Kind.ONREF, rf"\b(?:on|onto|against) (?:the )?(?:surface of the |top of the )?{ref}\b", None),
         # "from step 3 on", not "put step 2 on the bottom right corner" (a place)
         (Kind.ONWARD, r"(?<=\d )(?:on(?! (?:the|a|an|top|its|it|that|this|each|both|one|1|either|[a-z]+ "
-                      r"(?:corner|edge|rim|center|centre|middle|side)s?)\b)|onwards?|forwards?|to the end|till the end|until the end|"
+                      r"(?:corner|edge|rim|center|centre|middle|side)s?)\b)|onwards?|forwards?|to the end|till the end|"
+                      r"until the end|"
                       r"to the last(?: step| 1)?|and (?:all )?(?:the )?(?:following|next) (?:ones|steps))\b", None),
         (Kind.POSEND, rf"(?:{words.AFTER_LAST})(?! \d)", None),
         (Kind.POSEND, words.AT_END, None),

@@ -54,7 +54,8 @@ _DET = r"(?:the|that|this|your|its)"
 _TILT_NOUN = r"(?:tilts?|tilting|tilted|pours?|pouring|inclinations?)"
 _DESCRIPTION = re.compile(rf"(?:\b{_DET} |^)({_RANK}) {_TILT_NOUN}(?: (?:steps?|poses?|moves?|movements?|ones?|"
                           rf"positions?))?\b(?! back)")
-_ELLIPSIS = re.compile(rf"(?:\b{_DET} |(?<=, )|(?<=\band ))({_ELLIPTIC_RANK})(?: (?:one|1))?\b(?! (?:step|pose|time)s?\b)")
+_ELLIPSIS = re.compile(rf"(?:\b{_DET} |(?<=, )|(?<=\band ))({_ELLIPTIC_RANK})(?: (?:one|1))?\b"
+                       r"(?! (?:step|pose|time)s?\b)")
 _PLURAL = re.compile(r"\b(?:the|all the|all|those|these) (?:tilting|tilted|pouring|inclined) (?:steps|poses|moves|"
                      r"movements|ones|positions)\b")
 _RETURN = re.compile(rf"\b{_DET} (?:(?:last|final) )?(?:return|way back|tilt back|tilting back|move back|movement "
@@ -264,7 +265,8 @@ def resolve_normal(normal: str, labels: list[SemanticLabel], points: list[str],
 _BARE_SUBJECT = re.compile(r"(?:^|(?<=, )|(?<=; ))([1-9])(?= (?:is the 1 (?:that|which)|"
                            r"should (?:be|go|move|turn|touch)|belongs|needs to (?:be|go|move)|must (?:be|go|move))\b)"
                            r"|\bleave ([1-9]) (?=alone\b|as it is\b)"
-                           r"|(?:^|(?<=, )|(?<=; )|(?<=(?<![\d] )\band ))([1-9])(?= (?:to|at|on|onto|over|goes to|go to|"
+                           r"|(?:^|(?<=, )|(?<=; )|(?<=(?<![\d] )\band ))([1-9])"
+                           r"(?= (?:to|at|on|onto|over|goes to|go to|"
                            r"moves? to|"
                            r"-> ?|=> ?)(?: the)? (?:(?:top|bottom|left|right|upper|lower|far|near|middle) |"
                            r"(?:center|centre|middle)\b))")

@@ -93,7 +93,8 @@ def _numbers(text: str) -> str:
     # parallel is)
     if re.search(rf"\b(?:{ords}|last|final) {STEP_NOUNS}\b|\bsteps? (?:\d|{'|'.join(_CARDINAL_WORDS)})\b", text):
         text = re.sub(rf"(?:(?<=\band )|(?<=\bbut )|(?<=\bor )|(?<=, )|(?<=\bas ))((?:not |then |also )?"
-                      rf"(?:slow down |speed up |do |make |change )?the) ({ords}|last|final)(?=\s*(?:[,.;!?]|$)|\s+(?:and|or|but|too|as well|please|instead|"
+                      rf"(?:slow down |speed up |do |make |change )?the) ({ords}|last|final)"
+                      rf"(?=\s*(?:[,.;!?]|$)|\s+(?:and|or|but|too|as well|please|instead|"
                       rf"{_COMPARATIVES})\b)",
                       lambda m: f"{m.group(1)} {m.group(2)} step", text)
     # an ordinal is a step index only before a step noun ("the second step", "the third one")
@@ -421,7 +422,8 @@ def normalize(text: str) -> str:
                rf"heading|heads|wiping|wipes|cleaning|cleans|visiting|visits|going over|scrubbing|scrubs) "
                rf"(?:to |over |at |on |in )?(?:the )?(?P<x>(?:[a-z]+ ){{0,3}}?[a-z]+)\s*,? (?:but|while|when|whereas) "
                rf"(?:all )?(?:the |my )?{_DIRT} (?:is|are|was|were|sits|sit|lies|is all|is mostly|is actually|"
-               rf"is really) (?:at|in|on|over|near|around|by) (?:the )?(?P<y>(?:[a-z]+ ){{0,3}}[a-z]+)(?=\s*(?:[,.;!?]|$))",
+               rf"is really) (?:at|in|on|over|near|around|by) (?:the )?(?P<y>(?:[a-z]+ ){{0,3}}[a-z]+)"
+               rf"(?=\s*(?:[,.;!?]|$))",
                lambda m: f"go to the {m.group('y')} instead of the {m.group('x')}", t)
     # "I want the whole wipe done in 8 seconds", "make the entire pour quicker": the task said as a
     # noun with a time or a speed is the whole motion (its total), not a wish to wipe or to pour
