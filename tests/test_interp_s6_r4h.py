@@ -622,6 +622,7 @@ def test_a_bare_time_after_a_word_of_time_or_a_time_run_is_a_duration(text: str,
 def test_the_order_said_reversed_reverses_the_steps(text: str) -> None:
     start, out = _applied(VISION, text)
     assert _labels(out) == list(reversed(_labels(start)))
+    assert _durations(out) == list(reversed(_durations(start)))  # each step keeps its own time
 
 
 @pytest.mark.parametrize(("text", "kept"), [("keep only the first 2 steps", 2), ("i just want the first 4", 4),

@@ -53,7 +53,9 @@ class ExplicitEdits:
         if c.has("reverse") and len(steps) >= 2:
             lo, hi = min(steps), max(steps)
             block = [l.to_text() for l in s.labels[lo - 1:hi]][::-1]
-            return s.apply(ReplaceRange(node=s.node, start=lo, end=hi, labels=block))
+            # each step keeps its own time, as a swap does ("run the steps in reverse order")
+            times = [w.duration_s for w in s.traj.waypoints[lo - 1:hi]][::-1]
+            return s.apply(ReplaceRange(node=s.node, start=lo, end=hi, labels=block, durations_s=times))
         if steps and _DUPLICATE.search(c.text) and not c.targets:
             at = s.position(c.position) if c.position else s.n + 1 if _APPEND.search(c.text) else None
             return self._duplicate(steps, at)  # "append a copy of step 3": appending is adding at the end
