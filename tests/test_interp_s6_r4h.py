@@ -725,3 +725,17 @@ def test_a_count_after_a_counted_step_noun_is_runs_not_a_step(text: str, block: 
     start, out = _applied(VISION, text)
     tail = [_labels(start)[k - 1] for k in block] * copies
     assert _labels(out) == _labels(start) + tail
+
+
+@pytest.mark.parametrize(("text", "seconds"), [("make the last one run for 2 seconds", 2.0),
+                                               ("let the final one run 3.5 s", 3.5)])
+def test_one_run_for_a_time_is_a_duration_not_a_count(text: str, seconds: float) -> None:
+    start, out = _applied(POUR, text)
+    assert _durations(out) == [*_durations(start)[:3], seconds]
+    assert len(out.root.children) == len(start.root.children)
+
+
+def test_a_count_of_runs_is_still_a_repetition() -> None:
+    start, out = _applied(POUR, "do 3 runs")
+    assert len(out.root.children) == len(start.root.children) and out != start
+    assert _labels(out) == _labels(start)

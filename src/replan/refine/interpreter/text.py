@@ -133,7 +133,7 @@ def _numbers(text: str) -> str:
                   "2 times as slow", text)
     # a count said with a noun of runs: "4 cycles", "2 more rounds", "three passes" -> "4 times"
     text = re.sub(r"\b(\d+) ((?:more |extra |additional )?)(?:cycles?|rounds?|passes|pass|loops?|repetitions?|reps?|"
-                  r"iterations?|laps?|runs?)\b(?! (?:of|per|each|apiece)\b)", r"\1 \2times", text)
+                  r"iterations?|laps?|runs?)\b(?! (?:of|per|each|apiece)\b)(?! (?:for )?\d)", r"\1 \2times", text)
     text = re.sub(r"\btwice\b", "2 times", text)
     text = re.sub(r"\bthrice\b", "3 times", text)
     text = re.sub(r"\bonce (?:more|again)\b", "1 more time", text)
