@@ -366,10 +366,10 @@ def normalize(text: str) -> str:
     t = re.sub(r"(?<!half )(?<!quarter )(?<! of )\ba second (?=(?:faster|slower|quicker|longer|shorter|sooner|later|"
                r"less|more|off)\b)", "1 second ", t)
     t = _self_repairs(_numbers(t))
-    # "repeat the last 2 steps 2 more times": a count right after a step noun is the count of runs, not a
-    # step number ("steps 2"); a comma keeps them apart
+    # "repeat the last 2 steps 2 more times": a count of more runs right after a step noun is no step
+    # number ("steps 2"); a comma keeps them apart
     t = re.sub(r"\b((?:first|last|final|middle|next|previous|other) (?:\d+ )?(?:steps|poses|points|ones)|both steps|"
-               r"the steps|these steps|those steps|them all) (\d+ (?:more|extra|additional|other) times?|\d+ times)\b",
+               r"the steps|these steps|those steps|them all) (\d+ (?:more|extra|additional|other) times?)\b",
                r"\1 , \2", t)
     # "make step 3 the first one" (read "the step 1"): the step moved to the start
     t = re.sub(r"\b(?:make|let) (step \d+) (?:be )?the (?:very )?(?:step 1|first)\b(?! (?:and|,) step\b)",
