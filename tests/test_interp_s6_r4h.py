@@ -739,3 +739,10 @@ def test_a_count_of_runs_is_still_a_repetition() -> None:
     start, out = _applied(POUR, "do 3 runs")
     assert len(out.root.children) == len(start.root.children) and out != start
     assert _labels(out) == _labels(start)
+
+
+def test_a_tiny_bit_more_is_a_degree_not_a_complaint_of_too_little() -> None:
+    from replan.refine.interpreter.text import normalize
+
+    assert "too little" not in normalize("just a tiny bit more")
+    assert "too little" in normalize("such a measly trickle of water")

@@ -469,9 +469,9 @@ def normalize(text: str) -> str:
                r"(?: it| things| anything| them| this| that| everything)? up\s*,\s*(?:but |just |instead )?"
                r"(?=.*\b(?:slower|slowly|faster|quicker|more time|less time|longer|shorter|\d+(?:\.\d+)? ?s)\b)", "", t)
     # "a pathetic amount of water", "a measly trickle": too little poured
-    t = re.sub(r"\b(?:a |such a |the )?(?:pathetic|measly|meagre|meager|paltry|pitiful|stingy|tiny|miserable|sad|"
-               r"laughable|ridiculous) (?:amount|bit|drop|dribble|trickle|splash|quantity|little bit)(?: of)?\b",
-               "too little", t)
+    # (not "a tiny bit more": a degree)
+    t = re.sub(r"\b(?:a |such a |the )?(?:pathetic|measly|meagre|meager|paltry|pitiful|stingy|miserable|"
+               r"laughable) (?:amount|drop|dribble|trickle|splash|quantity)(?: of)?\b", "too little", t)
     # "tilt 2 should be -60 not -45": a tilt counted by its step's number is that step's tilt
     t = re.sub(r"\btilt ([1-9])(?= (?:should|must|needs|has|is|was|->|:|=)\b)", r"step \1 tilt", t)
     # "run the steps in reverse order", "do them backwards": the order reversed
