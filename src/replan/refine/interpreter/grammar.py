@@ -312,7 +312,10 @@ def _classes(reference: str) -> tuple[tuple[Kind, re.Pattern[str], object], ...]
         (Kind.SAMEAS, rf"\b(?:the )?same ({'|'.join(_SAME)}) (?:as|like) (?:in |at )?(?=(?:the )?step \d)",
          lambda m: _SAME[m.group(1)]),
         (Kind.ONREF, rf"\b(?:on|onto|against) (?:the )?(?:surface of the |top of the )?{ref}\b", None),
-        (Kind.ONWARD, r"(?<=\d )(?:on|onwards?|forwards?|to the end|till the end|until the end|"
+        # "from step 3 on", not "put step 2 on the bottom right corner" (a place)
+        (Kind.ONWARD, r"(?<=\d )(?:on(?! (?:the|a|an|top|its|it|that|this|each|both|one|1|either|[a-z]+ "
+                      r"(?:corner|edge|rim|center|centre|middle|side)s?)\b)|onwards?|forwards?|to the end|till the end|"
+                      r"until the end|"
                       r"to the last(?: step| 1)?|and (?:all )?(?:the )?(?:following|next) (?:ones|steps))\b", None),
         (Kind.POSEND, rf"(?:{words.AFTER_LAST})(?! \d)", None),
         (Kind.POSEND, words.AT_END, None),
@@ -322,7 +325,9 @@ def _classes(reference: str) -> tuple[tuple[Kind, re.Pattern[str], object], ...]
         (Kind.WHOLE, rf"(?:{words.whole(reference)})\w*", None),
         (Kind.TOTAL, words.TOTAL, None),
         (Kind.NOROT, words.NO_ROTATION, None),
-        (Kind.SPEEDC, r"\b(?:too|so|very|really|way too) (slow|fast)(?:ly)?\b", lambda m: m.group(1)),
+        (Kind.SPEEDC, r"\b(?:too|so|very|really|way too|this|that) (slow|fast|quick)(?:ly)?\b"
+                     r"(?! (?:steps?|ones?|parts?|moves?|bits?|motions?|sections?)\b)",
+         lambda m: "slow" if m.group(1) == "slow" else "fast"),
         (Kind.SPEED, _SLOWER_SPAN, _speed(1.5)),
         (Kind.SPEED, words.FASTER, _speed(1 / 1.5)),
         (Kind.STIFFLEVEL, words.STIFFNESS_LEVEL, _level),

@@ -34,19 +34,28 @@ from itertools import pairwise
 from replan.bt import SemanticLabel
 
 from ..backend import Focus, Question
-from . import pouring
+from . import pouring, words
 from .lexicon import IPMention, Lexicon
 from .text import normalize
 
 _ORDINAL = {"first": 1, "1st": 1, "second": 2, "2nd": 2, "third": 3, "3rd": 3, "fourth": 4, "4th": 4,
             "last": -1, "final": -1}
-_SUPERLATIVE = ("deepest", "steepest", "biggest", "largest", "strongest", "greatest", "furthest", "farthest")
-_RANK = "|".join([*_ORDINAL, *_SUPERLATIVE])
+_POSITIVE = ("big", "deep", "steep", "large", "main", "max", "maximum")
+_POSITIVE_LEAST = ("small", "shallow", "slight", "little", "gentle", "min", "minimum")
+_SUPERLATIVE = ("deepest", "steepest", "biggest", "largest", "strongest", "greatest", "furthest", "farthest",
+                *_POSITIVE)
+"""A definite description with the positive degree and the tilt noun picks the extreme among the
+tilts as the superlative does ("the big tilt" of -45 and -90 is the -90 one); without the noun
+("go straight to the big one") it is not read as a tilt (see ``_ELLIPSIS``)."""
+_LEAST = ("smallest", "shallowest", "slightest", "gentlest", *_POSITIVE_LEAST)
+_RANK = "|".join([*_ORDINAL, *_SUPERLATIVE, *_LEAST])
+_ELLIPTIC_RANK = "|".join(r for r in [*_ORDINAL, *_SUPERLATIVE, *_LEAST] if r not in (*_POSITIVE, *_POSITIVE_LEAST))
 _DET = r"(?:the|that|this|your|its)"
 _TILT_NOUN = r"(?:tilts?|tilting|tilted|pours?|pouring|inclinations?)"
 _DESCRIPTION = re.compile(rf"(?:\b{_DET} |^)({_RANK}) {_TILT_NOUN}(?: (?:steps?|poses?|moves?|movements?|ones?|"
                           rf"positions?))?\b(?! back)")
-_ELLIPSIS = re.compile(rf"(?:\b{_DET} |(?<=, )|(?<=\band ))({_RANK})(?: (?:one|1))?\b(?! (?:step|pose|time)s?\b)")
+_ELLIPSIS = re.compile(rf"(?:\b{_DET} |(?<=, )|(?<=\band ))({_ELLIPTIC_RANK})(?: (?:one|1))?\b"
+                       r"(?! (?:step|pose|time)s?\b)")
 _PLURAL = re.compile(r"\b(?:the|all the|all|those|these) (?:tilting|tilted|pouring|inclined) (?:steps|poses|moves|"
                      r"movements|ones|positions)\b")
 _RETURN = re.compile(rf"\b{_DET} (?:(?:last|final) )?(?:return|way back|tilt back|tilting back|move back|movement "
@@ -87,6 +96,8 @@ def _tilts(labels: list[SemanticLabel]) -> list[int]:
 def _pick(rank: str, tilts: list[int], labels: list[SemanticLabel]) -> int | None:
     if rank in _SUPERLATIVE:
         return max(tilts, key=lambda i: (abs(labels[i - 1].angle_deg), -i)) if tilts else None
+    if rank in _LEAST:
+        return min(tilts, key=lambda i: (abs(labels[i - 1].angle_deg), i)) if len(tilts) > 1 else None
     k = _ORDINAL[rank]
     if k == -1:
         return tilts[-1] if tilts else None
@@ -153,7 +164,8 @@ def resolve(text: str, labels: list[SemanticLabel]) -> tuple[str, tuple[Resolved
 
         out = _PLURAL.sub(plural, out)
         counted = re.compile(rf"\b(?:the|both|both the|both of the|those|these) (?:({'|'.join(_COUNT)}) )?"
-                             rf"(?:tilts|pours|tiltings)\b")
+                             rf"(?:tilts|pours|tiltings|(?:tilting|tilted|pouring|inclined) (?:steps|poses|moves|"
+                             rf"movements|ones|1s|positions))\b")
 
         def counted_plural(m: re.Match[str]) -> str:  # "the two tilts", "both tilts": when there are that many
             k = _COUNT[m.group(1)] if m.group(1) else (2 if m.group(0).startswith("both") else len(tilts))
@@ -213,6 +225,12 @@ def resolve_normal(normal: str, labels: list[SemanticLabel], points: list[str],
         out = re.sub(r"\bthe (?:last|final) but (?:1|one)(?: (?:step|1|pose|move))?\b", f"step {n - 1}", out)
     out = _ellipsis_point(out, lexicon)
     out = _described_step(out, labels, lexicon, found)
+    out = _located_complaint(out, labels, lexicon, found)
+    # "the step where it goes under the top edge, yeah that one, bring it up": a step said as a topic and
+    # taken up again by "that one" is that step
+    out = re.sub(r"\b(step \d+)\s*[.,;]?\s*(?:(?:yes|yeah|yep|right|exactly|ok|okay) )?(?:that|this) (?:1|step|pose)\b"
+                 r"\s*,?\s*", r"\1 , ", out)
+    out = _step_between(out, labels, lexicon, found)
     out = _on_the_way(out, labels, lexicon, found)
     out = re.sub(_NEIGHBOUR + r"(?:tilt of )?step (\d+)\b", lambda m: shifted(m, int(m.group(2))), out)
     out = re.sub(_NEIGHBOUR + r"(?:last|final) (?:step|1|pose)\b", lambda m: shifted(m, n), out)
@@ -246,18 +264,51 @@ def resolve_normal(normal: str, labels: list[SemanticLabel], points: list[str],
 
 _BARE_SUBJECT = re.compile(r"(?:^|(?<=, )|(?<=; ))([1-9])(?= (?:is the 1 (?:that|which)|"
                            r"should (?:be|go|move|turn|touch)|belongs|needs to (?:be|go|move)|must (?:be|go|move))\b)"
-                           r"|\bleave ([1-9]) (?=alone\b|as it is\b)")
+                           r"|\bleave ([1-9]) (?=alone\b|as it is\b)"
+                           r"|(?:^|(?<=, )|(?<=; )|(?<=(?<![\d] )\band ))([1-9])"
+                           r"(?= (?:to|at|on|onto|over|goes to|go to|"
+                           r"moves? to|"
+                           r"-> ?|=> ?)(?: the)? (?:(?:top|bottom|left|right|upper|lower|far|near|middle) |"
+                           r"(?:center|centre|middle)\b))")
 
 
 def _bare_step_numbers(normal: str, n: int) -> str:
     """'leave 4 alone, 5 is the one that belongs at the center': a bare number as the subject of a
-    clause about a step, or as what to leave alone, is a step number (when the plan has that step)."""
+    clause about a step, or as what to leave alone, is a step number (when the plan has that step);
+    so is one that starts a clause and is sent to a place: '4 to the bottom left corner, 5 to the
+    bottom right' (never a range, '2 to 5': a place word must follow)."""
     def sub(m: re.Match[str]) -> str:
-        k = int(m.group(1) or m.group(2))
+        k = int(m.group(1) or m.group(2) or m.group(3))
         if k > n:
             return m.group(0)
-        return f"step {k}" if m.group(1) else f"leave step {k} "
+        return f"leave step {k} " if m.group(2) else f"step {k}"
+
+    def span(m: re.Match[str]) -> str:  # "2 to 4 should touch": a bare range as the subject
+        a, b = int(m.group(1)), int(m.group(2))
+        return f"steps {a} to {b}" if a < b <= n else m.group(0)
+    normal = _BARE_RANGE.sub(span, normal)
+
+    def objects(m: re.Match[str]) -> str:  # "swap 3 and 4", "delete 2": the objects of a verb of steps
+        a, b = int(m.group(2)), int(m.group(4)) if m.group(4) else None
+        if a > n or (b is not None and b > n):
+            return m.group(0)
+        if b is None:
+            return f"{m.group(1)} step {a}"
+        joint = m.group(3).strip()
+        return f"{m.group(1)} step {a} with step {b}" if joint == "with" else f"{m.group(1)} steps {a} {joint} {b}"
+    normal = _BARE_OBJECTS.sub(objects, normal)
     return _BARE_SUBJECT.sub(sub, normal)
+
+
+_BARE_OBJECTS = re.compile(r"\b(swap|switch|exchange|interchange|trade|delete|remove|skip|drop|omit|lose|duplicate)"
+                           r" ([1-9])(?:( and | & | with | , | or )([1-9]))?\b"
+                           r"(?! ?(?:s|sec|secs|seconds?|deg|degrees|times|more|x|steps|poses|points|ones|%|percent)\b)"
+                           r"(?! ?(?:-|to|through)\b)")
+"""Bare numbers as the objects of a verb whose objects are steps ("swap 3 and 4", "delete 2")."""
+
+
+_BARE_RANGE = re.compile(r"(?:^|(?<=, )|(?<=; ))([1-9]) (?:to|-|through|thru) ([1-9])(?= (?:should|must|need|needs|"
+                         r"have to|has to|are|can|could|will|would)\b)")
 
 
 _BARE_LIST = re.compile(r"\bsteps (\d+)((?: \d+)+)\b"
@@ -358,6 +409,23 @@ def _one_visit(labels: list[SemanticLabel], ip: str) -> int | None:
     return hits[0] if len(hits) == 1 else None
 
 
+_WHERE_IT_GOES = re.compile(
+    r"\bthe (?:step|1|pose|move|movement|part|bit|point) (?:where|in which|when|that|which) (?:(?:it|the \w+|you|we) )?"
+    r"(?:(?:only|just|first|then) )?(?:goes|go|is|moves|visits|touches|wipes|sits|hovers|dips|stops|reaches|heads|"
+    r"passes|gets|comes)(?: (?:down|up|over|back|across))?(?: (?:to|under|over|above|below|beneath|at|on|into|by|"
+    r"near|past|through|onto|towards?|in))?(?: the)? $")
+"""A step described by a relative clause, "the step where it goes under the top edge", "the one
+that visits the center": the step at the point it names (as "the step at the center")."""
+
+
+_GOING_ON = re.compile(
+    r"\b(before|after) (?:(?:it|you|we|the \w+) )?(?:heading|heads|head|going|goes|go|moving|moves|move|getting|gets|"
+    r"continuing|continues|carrying on|travel\w*|returning|returns|coming|comes|reaching|reaches|visiting|visits)"
+    r"(?: (?:on|back|over|down|up|across))?(?: (?:to|towards?|onto|into))?(?: the)? $")
+""""Before heading to the left edge", "after it goes to the center": the move to a point the plan
+already visits, as a position ("before step 4"), not a new visit of it."""
+
+
 def _described_step(normal: str, labels: list[SemanticLabel], lexicon: Lexicon | None,
                     found: list[Resolved]) -> str:
     """'the step at the center', 'the center step': the step that visits that point, when exactly
@@ -368,13 +436,22 @@ def _described_step(normal: str, labels: list[SemanticLabel], lexicon: Lexicon |
         if at is None:
             continue
         before, after = out[:r.start], out[r.end:]
-        lead = re.search(r"\bthe (?:step|1|pose|move) (?:at|over|on|above|by|near|with) (?:the )?$", before)
+        if re.search(r"\bstep \d+\b", before) and re.search(
+                r"\b(?:instead of|rather than|in place of|not|but not|and not|no longer|away from) (?:the )?$", before):
+            continue  # "put step 2 on X instead of the left one": the place rejected, not another step
+        going = _GOING_ON.search(before)
+        if going is not None:  # "visit X before heading to the left edge": before the step at the left edge
+            found.append(Resolved(out[going.start():r.end], (at,)))
+            out = before[:going.start()] + f"{going.group(1)} step {at}" + after
+            continue
+        lead = re.search(r"\bthe (?:step|1|pose|move) (?:at|over|on|above|by|near|with) (?:the )?$", before) or \
+            re.search(_WHERE_IT_GOES, before)
         if lead is not None:
             found.append(Resolved(out[lead.start():r.end], (at,)))
             out = before[:lead.start()] + f"step {at}" + after
             continue
         tail = re.match(r" (?:step|1|pose)\b", after)
-        head = re.search(r"\bthe $", before)
+        head = re.search(r"\b(?:the|that|this) $", before)
         bare = re.search(r"(?:^|[:;,] )$", before)  # telegraphic, no article: "reorder: center pose after ..."
         inside = re.search(r"(?:^|\s)the \S", out[r.start:r.end])  # a mention may start with a vocabulary
         start = head.start() if head is not None else (r.start + inside.start() + (inside.group(0)[0] == " ")
@@ -384,6 +461,54 @@ def _described_step(normal: str, labels: list[SemanticLabel], lexicon: Lexicon |
             found.append(Resolved(out[start:r.end + tail.end()], (at,)))
             out = out[:start] + f"step {at}" + after[tail.end():]
     return out
+
+
+_COMPLAINT = re.compile(rf"(?:{words.COLLISION})|\b(?:dig|digs|digging|dug|scrape[sd]?|scraping|scratch(?:es|ed|ing)?|"
+                        r"gouge[sd]?|gouging|grind(?:s|ing)?|drag(?:s|ged|ging)?|skid(?:s|ding)?)\b"
+                        r"|\btoo (?:fast|slow|hard|deep|low|high|stiff|soft|jerky|rough|much)\b")
+_NO_LOCATIVE = re.compile(r"\b(?:go|goes|going|went|move|moves|moving|put|place|send|bring|visit\w*|add|insert|"
+                          r"include|wipe|clean|scrub|start|starts|end|ends|finish|stop|instead|rather|not|never|"
+                          r"step \d+|steps|then|before|after|between|from|keeps?|always|mess|dirt|dirty)\b")
+_LOCATIVE = re.compile(r"\b(?:in|at|on|around|near|over|by) (?:the )?$")
+
+
+def _located_complaint(normal: str, labels: list[SemanticLabel], lexicon: Lexicon | None,
+                       found: list[Resolved]) -> str:
+    """A complaint said with where it happens, "the sponge is digging into the tray in the middle",
+    "it bangs into the tray at the left edge": the place is a locative (where the fault is), not a
+    goal, so it names the step that visits it, when exactly one does and the request names no step
+    and no verb of going (else the words stay as said)."""
+    out = normal
+    if not _COMPLAINT.search(out) or _NO_LOCATIVE.search(out):
+        return out
+    # "in the middle" as where something happens is the center (as a name, "middle" is the mid points)
+    middle = [IPMention(m.start(1), m.end(1), "center", m.group(1))
+              for m in re.finditer(r"\bin the (middle(?: of (?:the )?[a-z]+)?)\s*(?:[,;.]|$)", out)]
+    for r in sorted([*_mentions(normal, lexicon), *middle], key=lambda r: r.start, reverse=True):
+        lead = _LOCATIVE.search(out[:r.start])
+        at = _one_visit(labels, r.ip or "")
+        if lead is None or at is None:
+            continue
+        found.append(Resolved(out[lead.start():r.end], (at,)))
+        out = out[:lead.start()] + f"at step {at}" + out[r.end:]
+    return out
+
+
+def _step_between(normal: str, labels: list[SemanticLabel], lexicon: Lexicon | None, found: list[Resolved]) -> str:
+    """'the step between the bottom left corner and the left edge': the steps the plan makes between
+    its visits of the two points, when it visits each once (one step between: that step)."""
+    said = _mentions(normal, lexicon)
+    for a, b in reversed(list(pairwise(said))):
+        if not re.fullmatch(r" (?:and|to) (?:the )?", normal[a.end:b.start]):
+            continue
+        lead = re.search(r"\bthe (?:step|1|pose|point|move|position)s? (?:in )?between (?:the )?$", normal[:a.start])
+        i, j = _one_visit(labels, a.ip or ""), _one_visit(labels, b.ip or "")
+        if lead is None or i is None or j is None or abs(i - j) < 2:
+            continue
+        steps = tuple(range(min(i, j) + 1, max(i, j)))
+        found.append(Resolved(normal[lead.start():b.end], steps))
+        normal = normal[:lead.start()] + steps_text(list(steps)) + normal[b.end:]
+    return normal
 
 
 def _on_the_way(normal: str, labels: list[SemanticLabel], lexicon: Lexicon | None, found: list[Resolved]) -> str:

@@ -41,10 +41,12 @@ _CONDITION = re.compile(rf"\b(?:only if|if and only if|unless|in case|{_AS_LONG_
                         rf"only (?:\w+ ){{0,3}}?(?:when|once)|whenever|"
                         rf"{_TRIGGER}|if(?! {_POLITE_IF[3:]}))\b")
 _PLACING = (r"\b(?:let go of|release|(?:put|set|place|lay) (?:it |the \w+ )?(?:down|away)|(?:leave|drop) "
-            r"(?:it|the (?!steps?\b|poses?\b|points?\b|last\b|first\b|rest\b|others?\b|remaining\b)\w+)"
+            r"(?:it|the (?!steps?\b|poses?\b|points?\b|last\b|first\b|rest\b|others?\b|remaining\b)"
+            r"(?!(?:\w+ ){1,3}(?:steps?|poses?|points?|ones?|1)\b)\w+)"
             r"(?! step)(?! \w+ing\b)(?! (?:alone|as (?:it|they) (?:is|are)|untouched|unchanged|be)\b)"
             r"(?! (?:this|so|that|too|half|almost|nearly|completely|empty|full|emptier|fuller)\b))\b")
-_MOVING = (r"\b(?:pour|put|place|move|bring|take|carry|drop|throw|wipe|clean|go|leave|fly|flies|flew|travel|drive|"
+_MOVING = (r"\b(?:pour|put|place|move|bring|take|carry|drop|throw|wipe|clean|sweep|brush|push|scrape|go|leave|fly|"
+           r"flies|flew|travel|drive|"
            r"walk|run|jump|climb|swim|ride|send|head|empty|empties|emptied)\w*\b")
 """Verbs of putting and of motion: with them a place phrase ("to the moon", "in the dishwasher") is a
 goal or a place the plan would have to know."""
@@ -114,7 +116,8 @@ def unknown_action(normal: str, lex: Lexicon, plan: frozenset[str]) -> Refusal |
 
 
 _POLITE_START = frozenset({"careful", "hey", "hello", "sorry", "wait", "listen", "look", "actually", "oops", "try",
-                           "attempt"})
+                           "attempt", "nah", "nope", "naw", "nay", "meh", "hmm", "hm", "well", "okay", "yeah", "yes",
+                           "alright", "right"})
 """Request openers that are no action of their own ("try a steeper angle": the action follows)."""
 
 
@@ -175,8 +178,34 @@ _FUNCTION_NOUNS = frozenset({"time", "times", "thing", "things", "way", "lot", "
 _DEFINITE = re.compile(r"\b(?:the|this|that|these|those) ((?:[a-z]+ ){0,2}[a-z]+)\b")
 
 
-def _phrase_head(toks: list[str], k: int) -> tuple[str | None, int]:
-    """The head of the noun phrase starting at ``toks[k]`` (past its determiners) and where it ends."""
+_LIGHT = r"(?:take|takes|taking|took|make|makes|making|made|do|does|doing|have|has|get|gets|give|gives)"
+_EVENT_NOUNS = frozenset({"break", "pause", "rest", "breather", "breath", "moment", "beat", "look", "try", "go",
+                          "shot", "turn", "stop", "wait", "halt", "second", "minute", "while", "stab", "attempt",
+                          "pass", "round", "run", "lap", "loop", "change", "move", "copy", "repeat", "detour"})
+"""The objects of a light verb that are events of the motion itself ("take a break", "make a pause",
+"give it a go"): the reader asks about them or reads them; any other noun a light verb takes and
+the reader does not know is an activity the plan cannot do ("take a picture", "make a beep")."""
+
+
+def _light_objects(normal: str, lex: Lexicon, plan: frozenset[str]) -> list[str]:
+    """The nouns of activities said with a light verb and an indefinite object at a clause start:
+    "take a picture of the glass", "make a sound", "do a little dance" (the head is the first
+    phrase's: a picture *of the glass* is still a picture)."""
+    out: list[str] = []
+    for m in _CLAUSE_START.finditer(normal):
+        light = re.match(rf"{_LIGHT} (?:me |us |it |them )?(?:a|an|some) ", normal[m.end():])
+        if light is None:
+            continue
+        toks = normal[m.end() + light.end():].split()
+        head = _phrase_head(toks, 0, through_of=False)[0]
+        if head is not None and head not in _EVENT_NOUNS and _stranger(head, lex, plan):
+            out.append(head)
+    return out
+
+
+def _phrase_head(toks: list[str], k: int, through_of: bool = True) -> tuple[str | None, int]:
+    """The head of the noun phrase starting at ``toks[k]`` (past its determiners) and where it ends
+    (past "of" to the thing measured, "a drop of detergent", unless ``through_of`` is False)."""
     while True:
         while k < len(toks) and toks[k] in _NP_DET:
             k += 1
@@ -192,7 +221,7 @@ def _phrase_head(toks: list[str], k: int) -> tuple[str | None, int]:
                 break
             phrase.append(toks[k])
             k += 1
-        if phrase and k < len(toks) and toks[k] == "of":
+        if phrase and k < len(toks) and toks[k] == "of" and through_of:
             k += 1
             continue  # "a drop of detergent", "a piece of cloth": the thing is after "of"
         nouns = [w for w in phrase if "NOUN" in parts_of_speech(w)
@@ -236,7 +265,7 @@ def object_nouns(normal: str, lex: Lexicon, plan_words: set[str]) -> list[str]:
         head = _antecedent(normal, at) if pronoun else _phrase_head(toks, k)[0]
         if head is not None:
             out.append(head)
-    return [w for w in out if _stranger(w, lex, plan)]
+    return [w for w in out if _stranger(w, lex, plan)] + _light_objects(normal, lex, plan)
 
 
 def _stranger(word: str, lex: Lexicon, plan_words: frozenset[str]) -> bool:
@@ -287,7 +316,11 @@ def refusal(normal: str, scope: Scope, catalog: Catalog, lex: Lexicon) -> Refusa
         names = " and ".join(f"'{n}'" for n in dict.fromkeys(strange))
         return Refusal(f"{names}: not something this plan has (it uses {what}); nothing was changed",
                        tuple(dict.fromkeys(strange)), can)
-    if re.search(_PLACING, normal):
+    placing = re.search(_PLACING, normal)
+    if placing and re.fullmatch(r"(?:drop|leave) it", placing.group(0)) and re.search(
+            r"\b(?:steps?|poses?|points?|positions?|moves?)\b", normal[:placing.start()]):
+        placing = None  # "that right edge step at the beginning, drop it": the step is dropped, not the object
+    if placing:
         return Refusal("placing an object somewhere is not supported yet: this plan moves "
                        f"{what} only; nothing was changed", PLACING, can)
     return None

@@ -64,6 +64,9 @@ def _cardinals(text: str) -> str:
     return "".join(p if k % 2 else alpha2digit(p, "en", threshold=0) for k, p in enumerate(parts))
 
 
+_CARDINAL_WORDS = ("one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten")
+_COMPARATIVES = (r"(?:faster|slower|quicker|longer|shorter|higher|lower|deeper|shallower|stiffer|softer|gentler|"
+                 r"harder|further|more|less|a bit|a little|slightly|much)")
 _STEP_VERB = (r"\b(?:swap|switch|exchange|interchange|remove|delete|drop|skip|omit|cut out|get rid of|duplicate|"
               r"copy|clone|repeat|move|reverse|flip|reorder)\b")
 """Verbs whose object is a step (the context of an ordinal said without its noun)."""
@@ -85,6 +88,15 @@ def _numbers(text: str) -> str:
         text = re.sub(rf"\bthe ({ords})(?=\s*(?:,|\.|;|$|(?:and|or|&|with|to|after|before|too|as well|please|now|"
                       rf"for me)\b))",
                       lambda m: f"step {ORDINALS[m.group(1)]}", text)
+    # nominal ellipsis of the step noun where the request counts steps: "speed up the first step but
+    # slow down the last", "make step 2 faster and the third slower" (the ordinal is a step, as its
+    # parallel is)
+    if re.search(rf"\b(?:{ords}|last|final) {STEP_NOUNS}\b|\bsteps? (?:\d|{'|'.join(_CARDINAL_WORDS)})\b", text):
+        text = re.sub(rf"(?:(?<=\band )|(?<=\bbut )|(?<=\bor )|(?<=, )|(?<=\bas ))((?:not |then |also )?"
+                      rf"(?:slow down |speed up |do |make |change )?the) ({ords}|last|final)"
+                      rf"(?=\s*(?:[,.;!?]|$)|\s+(?:and|or|but|too|as well|please|instead|"
+                      rf"{_COMPARATIVES})\b)",
+                      lambda m: f"{m.group(1)} {m.group(2)} step", text)
     # an ordinal is a step index only before a step noun ("the second step", "the third one")
     text = re.sub(rf"\b({ords})(?=(?:\s+(?:to\s+last|last))?\s+{STEP_NOUNS}\b)",
                   lambda m: f"{ORDINALS[m.group(1)]}nd", text)
@@ -121,7 +133,7 @@ def _numbers(text: str) -> str:
                   "2 times as slow", text)
     # a count said with a noun of runs: "4 cycles", "2 more rounds", "three passes" -> "4 times"
     text = re.sub(r"\b(\d+) ((?:more |extra |additional )?)(?:cycles?|rounds?|passes|pass|loops?|repetitions?|reps?|"
-                  r"iterations?|laps?|runs?)\b(?! (?:of|per|each|apiece)\b)", r"\1 \2times", text)
+                  r"iterations?|laps?|runs?)\b(?! (?:of|per|each|apiece)\b)(?! (?:for )?\d)", r"\1 \2times", text)
     text = re.sub(r"\btwice\b", "2 times", text)
     text = re.sub(r"\bthrice\b", "3 times", text)
     text = re.sub(r"\bonce (?:more|again)\b", "1 more time", text)
@@ -138,6 +150,14 @@ _APOLOGY = (r"(?:sorry|excuse me|pardon(?: me)?|apologies|forgive me)(?: (?:to|f
 "excuse me, ..."): politeness up to its comma, no instruction."""
 
 
+_DIRT = (r"(?:mess|dirt|dirty (?:bit|part|spot|area)|stain|stains|spill|spills|crumbs|grime|gunk|muck|grease|"
+         r"sticky (?:bit|part|spot|stuff)|smudge|smudges|residue|spot that needs (?:it|cleaning))")
+"""What a person wants wiped, said as the thing on the surface."""
+_NO_HURRY = (r"(?:there is |there's )?(?:no (?:rush|hurry|pressure|stress)|not urgent|whenever you can|"
+             r"when(?:ever)? you get a chance|in your own time)(?: at all)?\s*,\s*(?:but|just)\s+")
+"""A hedge that prefaces a request ("no rush, but I would love it if ...", "no pressure, just ..."):
+said of the asking, not of the motion's speed; without "but" / "just" after it ("no rush", "there
+is no hurry, take your time") it is a wish about the speed and stays."""
 _INTERJECTIONS = r"(?:ugh+|meh+|argh+|sigh|welp|geez|jeez|gosh|oh|oh yeah|honestly|frankly|seriously|literally)"
 """Interjections and hedges that carry no request ("ugh, it keeps stabbing", "honestly i could have
 poured it myself"): dropped where they stand alone (at the start or set off by commas)."""
@@ -149,10 +169,40 @@ _THANKS = r"(?:(?:many |big )?thanks|thank you|thx|ty|cheers)(?: (?:so|very|a lo
 """Thanks: politeness, not a request ("thank you so much for the help so far.")."""
 
 
+_TIME_ATTR = r"(?:duration|durations|time|times|timing|length|seconds|secs)"
+_ANGLE_ATTR = r"(?:angle|angles|tilt|tilting|tilted|turn|turning|rotation|rotating|roll|pitch|yaw|orientation)"
+
+
+def _operators(t: str) -> str:
+    """Compound assignment said as a programmer types it: "tilting of TP3 -= 5 deg" is a change of
+    the signed angle by -5 ("by -5 deg": -90 becomes -95), "the duration of step 1 += 0.5" a time
+    0.5 s longer. The attribute before the operator says what changes; without one (or with both)
+    the words stay as typed and the request is asked about."""
+    def said(m: re.Match[str]) -> str:
+        head, sign, value, unit = m.group(1), m.group(2), m.group(3), m.group(4) or ""
+        time = re.search(rf"\b{_TIME_ATTR}\b", head) is not None or unit.startswith("s")
+        angle = re.search(rf"\b{_ANGLE_ATTR}\b", head) is not None or unit.startswith("deg")
+        if time == angle:
+            return m.group(0)
+        if time:
+            return f"{head} {value} s {'more' if sign == '+' else 'less'}"
+        return f"{head} by {'-' if sign == '-' else ''}{value} deg"
+    return re.sub(r"((?:^|(?<=[,;.]))[^,;=]*?)\s*([+-])=\s*(\d+(?:\.\d+)?)\s*(deg|s|sec|secs|seconds?)?\b",
+                  said, t)
+
+
 def _manner(t: str) -> str:
     """Adjectives of manner of the documented word classes (``words.MANNER_TOO_FAST`` /
     ``MANNER_TOO_SLOW``) as the speed complaints they are: "jerky" -> "too fast", "way too
     abrupt" -> "way too fast", "that's sluggish" -> "that's too slow"."""
+    # "it goes there in too much of a hurry", "in such a rush": a manner of haste complained of
+    t = re.sub(r"\bin (?:(?:way |far |much )?too much|such|so much|too big|too great|a big|a real)(?: of)? (?:a )?"
+               r"(?:hurry|rush)\b", "too fast", t)
+    # "snappier", "zippier": comparatives of a quick manner are "faster"; "floppy", "limp": an arm
+    # that gives too much is too soft
+    t = re.sub(r"\b(?:snappier|zippier|brisker|speedier|nippier|swifter|livelier)\b", "faster", t)
+    t = re.sub(r"\b(?:(?:too|so|very|really|way too|far too|much too|a bit|a little|kind of|kinda|pretty) )?"
+               r"(?:floppy|limp|saggy|mushy|wishy washy|flimsy|jelly like|noodly)\b", "too soft", t)
     for adjectives, said in ((MANNER_TOO_FAST, "fast"), (MANNER_TOO_SLOW, "slow")):
         words_ = "|".join(adjectives)
         t = re.sub(rf"\btoo (?:{words_})\b", f"too {said}", t)
@@ -192,6 +242,7 @@ def _speech(t: str) -> str:
                m.start() == 0 else m.group(0), t)
     t = re.sub(r"\blike (?=(?:[a-z]+er|more|less|further|much|way|a bit|a little|really|super|so)\b)", "", t)
     t = re.sub(rf"^\s*{_APOLOGY}", "", t)
+    t = re.sub(rf"(?:^|(?<=[,.!?;]))\s*{_NO_HURRY}", " ", t)
     t = re.sub(rf"(?<=[,.!?;])\s*{_APOLOGY}", " ", t)
     t = re.sub(r"(?<=[a-z0-9]) (?:yeah|yep|yup)(?: ,)? (?=[a-z0-9])", " . ", t)
     t = re.sub(r"(?:\s*,)+", ",", re.sub(r",(?:\s*,)+", ",", t))  # "the stiffness, um, set it": one comma left
@@ -203,6 +254,30 @@ _REPAIR_NO = r"no"
 _ONSET_FUNCTION = {"the", "a", "an", "at", "to", "on", "in", "into", "over", "above", "by", "for", "from", "after",
                    "before", "with", "step", "steps", "and", "of", "it", "make", "be"}
 _REPAIR = re.compile(rf"(?:\s*,\s*|\s+)(?P<marker>{_REPAIR_STRONG}|{_REPAIR_NO})\s*,?\s+(?P<repair>\S.*)$")
+
+
+_SWAPPABLE = tuple(frozenset(group.split()) for group in (
+    "stiffer softer firmer looser tighter gentler harder faster slower quicker longer shorter higher lower deeper "
+    "shallower further closer farther nearer steeper flatter more less",  # comparatives
+    "left right top bottom upper middle centre center",  # sides of a place
+    "above below under over touching",  # heights
+    "high medium low stiff soft firm",  # levels
+))
+"""Word classes of a word-level self-repair ("make it stiffer no wait softer"): a single word said
+after a repair marker replaces the last word of the same class before it, where no stretch before
+the marker begins the way the repair does."""
+
+
+def _swap_word(words_: list[str], word: str) -> int | None:
+    """Where the word ``word`` repairs one of the same class among the last three before the marker."""
+    for group in _SWAPPABLE:
+        if word in group:
+            hits = [k for k in range(max(0, len(words_) - 3), len(words_)) if words_[k] in group]
+            # "not quicker, i meant slower": a contrast said with the repair, which the reader of
+            # revisions reads whole
+            negated = bool(hits) and hits[-1] > 0 and words_[hits[-1] - 1] in ("not", "no", "never")
+            return hits[-1] if hits and not negated else None
+    return None
 
 
 def _self_repairs(t: str) -> str:
@@ -218,8 +293,8 @@ def _self_repairs(t: str) -> str:
             bare = m.group("marker") == "no" and not re.match(r"\s*,", m.group(0))
             words_ = head.split()
             onsets = [repair[:2]] if repair[0] in _ONSET_FUNCTION and len(repair) > 1 else []
-            if not bare:
-                onsets.append(repair[:1])
+            if not bare or (repair[0] in ("the", "a", "an") and len(repair) > 1):
+                onsets.append(repair[:1])  # "put the right rim no the center": a noun phrase for a noun phrase
             number = re.fullmatch(r"-?\d+(?:\.\d+)?", repair[0])
             at = None
             for onset in onsets:
@@ -232,6 +307,12 @@ def _self_repairs(t: str) -> str:
                 hits = [k for k in range(max(0, len(words_) - 4), len(words_))
                         if re.fullmatch(r"-?\d+(?:\.\d+)?", words_[k])]
                 at = hits[-1] if hits else None
+            if at is None and not bare:  # "stiffer no wait softer": one word repairs one word of its class
+                swap = _swap_word(words_, repair[0])
+                if swap is not None:
+                    t = " ".join(words_[:swap] + repair[:1] + words_[swap + 1:] + repair[1:])
+                    changed = True
+                    break
             if at is None:
                 continue
             t = " ".join(words_[:at] + repair)
@@ -251,6 +332,7 @@ def normalize(text: str) -> str:
     t = re.sub(r"\s*(?:°|º|˚)\s*", " deg ", t)
     t = re.sub(r"\b(\d+(?:\.\d+)?)\s*(?:degrees?|degs?)\b", r"\1 deg", t)
     t = re.sub(r"\bdegrees?\b", "deg", t)
+    t = _operators(t)
     for pattern, repl in _CONTRACTIONS:
         t = re.sub(pattern, repl, t)
     t = t.replace("mid-point", "midpoint").replace("mid point", "midpoint")
@@ -260,6 +342,12 @@ def normalize(text: str) -> str:
     t = re.sub(r"\b(?:steps?|poses?|tps?|waypoints?) [\w.-]+(?:\s*,?\s*(?:no wait|wait no|no no|no,? sorry|sorry|"
                r"i mean|i meant|or rather|wait|oops)\b|\s*,\s*no\b|\s+no\s*,)\s*,?\s*"
                r"(?=(?:steps?|poses?|tps?|waypoints?) \w)", "", t)
+    # "it is not supposed to be that stiff", "step 2 was meant to touch": the deontic "be supposed /
+    # meant / intended to" is the modal "should" (its negation included), so the negation scopes over
+    # what follows as in "it should not be that stiff"
+    t = re.sub(r"\b(?:is|are|was|were|am|be) (not |never )?(?:really |actually |even )?(?:supposed|meant|intended|"
+               r"expected|designed) to\b", lambda m: "should " + (m.group(1) or ""), t)
+    t = re.sub(r"\b(?:every single|each and every|every last|each single)\b", "every", t)
     t = _shorthand(_manner(t))
     t = _speech(t)
     t = re.sub(r"\b((?:[a-z]+ ){1,3})\1", r"\1", t)  # speech repetitions: "to to low", "can we can we"
@@ -278,6 +366,11 @@ def normalize(text: str) -> str:
     t = re.sub(r"(?<!half )(?<!quarter )(?<! of )\ba second (?=(?:faster|slower|quicker|longer|shorter|sooner|later|"
                r"less|more|off)\b)", "1 second ", t)
     t = _self_repairs(_numbers(t))
+    # "repeat the last 2 steps 2 more times": a count of more runs right after a step noun is no step
+    # number ("steps 2"); a comma keeps them apart
+    t = re.sub(r"\b((?:first|last|final|middle|next|previous|other) (?:\d+ )?(?:steps|poses|points|ones)|both steps|"
+               r"the steps|these steps|those steps|them all) (\d+ (?:more|extra|additional|other) times?)\b",
+               r"\1 , \2", t)
     # "make step 3 the first one" (read "the step 1"): the step moved to the start
     t = re.sub(r"\b(?:make|let) (step \d+) (?:be )?the (?:very )?(?:step 1|first)\b(?! (?:and|,) step\b)",
                r"move \1 to the start", t)
@@ -316,6 +409,78 @@ def normalize(text: str) -> str:
                lambda m: f"make {m.group(1)} {m.group(2) or m.group(3) or 1} s longer", t)
     t = re.sub(r"\badd (?:an? |(\d+(?:\.\d+)?) ?)?(?:extra |more )?(?:s|sec|secs|seconds?) (?:to|onto|on) (step \d+)\b",
                lambda m: f"make {m.group(2)} {m.group(1) or 1} s longer", t)
+    # "step 3 needs an extra 0.75 s", "another 2 seconds on step 1", "2 extra seconds": an increment
+    # of a time, said as an amount added ("N s more"), not the time it becomes
+    t = re.sub(r"\b(?:an? |another )(?:extra |additional |more )?(\d+(?:\.\d+)?) ?(?:s|sec|secs|seconds?)\b"
+               r"(?! (?:more|longer|less|shorter|extra)\b)"
+               r"|\b(?:an? |another )(?:extra |additional )(?:s|sec|secs|seconds?)\b"
+               r"|\b(\d+(?:\.\d+)?) ?(?:extra|additional) (?:s|sec|secs|seconds?)\b",
+               lambda m: f"{m.group(1) or m.group(2) or 1} s more", t)
+    # "it keeps going to the top right corner but the mess is at the bottom right": a place visited,
+    # contrasted with where the dirt is, is that place replaced ("go to Y instead of X")
+    t = re.sub(rf"\b(?:(?:it|you|the (?:robot|arm|sponge)) )?(?:keeps?|kept|always|only) (?:going|goes|moving|moves|"
+               rf"heading|heads|wiping|wipes|cleaning|cleans|visiting|visits|going over|scrubbing|scrubs) "
+               rf"(?:to |over |at |on |in )?(?:the )?(?P<x>(?:[a-z]+ ){{0,3}}?[a-z]+)\s*,? (?:but|while|when|whereas) "
+               rf"(?:all )?(?:the |my )?{_DIRT} (?:is|are|was|were|sits|sit|lies|is all|is mostly|is actually|"
+               rf"is really) (?:at|in|on|over|near|around|by) (?:the )?(?P<y>(?:[a-z]+ ){{0,3}}[a-z]+)"
+               rf"(?=\s*(?:[,.;!?]|$))",
+               lambda m: f"go to the {m.group('y')} instead of the {m.group('x')}", t)
+    # "I want the whole wipe done in 8 seconds", "make the entire pour quicker": the task said as a
+    # noun with a time or a speed is the whole motion (its total), not a wish to wipe or to pour
+    if re.search(r"\b\d+(?:\.\d+)? ?(?:s|sec|secs|seconds?|minutes?|mins?)\b|\b(?:faster|slower|quicker|longer|"
+                 r"shorter|quickly|slowly|speed|time)\b", t):
+        t = re.sub(r"\bthe (?:whole|entire|full|complete) (?:wipe|wiping|clean|cleaning|scrub|scrubbing|pour|pouring|"
+                   r"run|cycle|routine|sequence|job|task|operation)\b(?! (?:of|the|a|it)\b)", "the whole motion", t)
+    # "do it in 8 s", "finish in 8 seconds", "the whole motion done in 8 s": a time within which the
+    # whole task is done is its total, not each step's (a step named keeps its own: "make step 2 in 3 s")
+    if not re.search(r"\bsteps? \d|\b(?:first|second|third|fourth|fifth|last|final) (?:step|pose|one|move)\b", t):
+        t = re.sub(r"\b((?:do|does|done|doing|finish|finishes|finished|complete|completes|completed|run|runs|get|"
+                   r"gets|got) (?:(?:it|this|that|everything|all|it all|the whole motion|the whole thing) )?"
+                   r"|the whole motion (?:done |finished |completed )?)((?:with)?in|under) (\d+(?:\.\d+)?) ?"
+                   r"(s|sec|secs|seconds?|minutes?|mins?)\b(?! (?:in total|total|overall|altogether)\b)"
+                   r"(?: flat| tops| max| or less)?", r"\1\2 \3 \4 in total", t)
+    # "TP3: angle -80, duration 2.5": a bare number after a word of time is seconds (after an
+    # attribute of time nothing else can be meant); "let the last one run 3 s": a time a step runs
+    # is its duration, not a count of runs
+    t = re.sub(r"\b(duration|time|timing|length)(\s*(?::|=|of|to|at|is|should be|->)?\s*)(\d+(?:\.\d+)?)\b"
+               r"(?!\s*(?:s|sec|secs|seconds?|ms|minutes?|mins?|deg|degrees?|%|percent|times|x)\b)(?!\.\d)",
+               r"\1\2\3 s", t)
+    t = re.sub(r"\b(run|runs|running|last|lasts|go|goes|going) (?:for )?(\d+(?:\.\d+)?) ?(s|sec|secs|seconds?)\b",
+               r"take \2 \3", t)
+    # "i only want the first 3 steps", "keep just the first 2": a wish to keep a head of the plan is the
+    # rest of it deleted
+    t = re.sub(r"\b(?:i )?(?:only want|only need|just want|just need|want only|need only|keep only|only keep|"
+               r"keep just|just keep)(?: to keep)? the first (\d+)(?: steps| poses| points| ones)?(?=\s*(?:[,.;!]|$))",
+               r"delete all the steps after step \1", t)
+    # "make step 5 turn the same as step 1 does": the same angle as that step (a verb of the attribute
+    # said with "the same as")
+    t = re.sub(r"\b(?:turn|turns|turned|rotate|rotates|rotated|tilt|tilts|tilted|twist|twists|be turned|be rotated|"
+               r"be tilted) (?:exactly )?(?:the same|the same way|just like|like|as) (?:as )?(?:the )?(step \d+)"
+               r"(?: (?:does|did|is|was|do))?\b", r"have the same angle as \1", t)
+    t = re.sub(r"\b(the same (?:angle|rotation|orientation|time|duration|speed|height|position|place) as (?:the )?"
+               r"step \d+) "
+               r"(?:does|did|is|was|has|had)\b", r"\1", t)
+    # "i do not want the sponge to rotate (on any step)": a negated wish of a rotation is no rotation
+    t = re.sub(r"\b(?:i |we )?(?:(?:do not|never|would not|would rather not) (?:want|need|like)(?: (?:the \w+|it|you|"
+               r"them))? to|(?:would )?rather not (?:have|let|see) (?:the \w+|it|them))"
+               r" (?:rotate|turn|twist|spin|rotating|turning)(?: at all)?\b", "no rotation", t)
+    # "don't speed it up, i want step 3 slower": a negated speed wish before the speed wished says nothing
+    t = re.sub(r"(?:^|(?<=[,.;] ))(?:please )?(?:do not|never|no need to|you do not need to) (?:speed|hurry|rush)"
+               r"(?: it| things| anything| them| this| that| everything)? up\s*,\s*(?:but |just |instead )?"
+               r"(?=.*\b(?:slower|slowly|faster|quicker|more time|less time|longer|shorter|\d+(?:\.\d+)? ?s)\b)", "", t)
+    # "a pathetic amount of water", "a measly trickle": too little poured
+    # (not "a tiny bit more": a degree)
+    t = re.sub(r"\b(?:a |such a |the )?(?:pathetic|measly|meagre|meager|paltry|pitiful|stingy|miserable|"
+               r"laughable) (?:amount|drop|dribble|trickle|splash|quantity)(?: of)?\b", "too little", t)
+    # "tilt 2 should be -60 not -45": a tilt counted by its step's number is that step's tilt
+    t = re.sub(r"\btilt ([1-9])(?= (?:should|must|needs|has|is|was|->|:|=)\b)", r"step \1 tilt", t)
+    # "run the steps in reverse order", "do them backwards": the order reversed
+    t = re.sub(r"\b(?:run|do|execute|play|perform|go through|visit) (the steps|all the steps|the poses|them|it|"
+               r"everything|the whole thing|the points) (?:in reverse(?: order)?|backwards?|in the opposite order|"
+               r"in reversed order|the other way round|the other way around|from last to first)\b",
+               "reverse all the steps", t)
+    t = re.sub(r"\b(?:reverse|invert|flip) the (?:order|sequence)(?: of (?:the |all the )?(?:steps|poses|points|"
+               r"motion|path))?\b", "reverse all the steps", t)
     # "the move to the bottom left corner is too jerky": the motion that arrives at a point is the step
     # at it (its time is that motion's), not a new visit of the point
     t = re.sub(r"\bthe (?:move|movement|motion|trip|path|way|transition|travel|ride|run|stretch|segment|bit|part) "
@@ -348,7 +513,7 @@ _VERB_AFTER_AND = (
     r"return|remove|delete|skip|drop|omit|swap|switch|exchange|repeat|do|make|change|modify|set|put|"
     r"substitute|replace|rotate|turn|tilt|clean|wipe|scrub|wash|touch|keep|start|finish|end|stop|"
     r"lift|raise|lower|pour|fill|use|take|slow|speed|it|then|after|afterwards|finally|also|"
-    r"bump|increase|decrease|reduce|crank|dial|shorten|lengthen|extend|loosen|tighten|soften)"
+    r"bump|increase|decrease|reduce|crank|dial|shorten|lengthen|extend|loosen|tighten|soften|give|hold)"
 )
 _IMPERATIVE = (r"(?:add|insert|include|append|go|move|remove|delete|skip|drop|swap|switch|repeat|make|change|set|put|"
                r"replace|rotate|turn|tilt|touch|lift|raise|lower|slow|speed|bump|increase|decrease|reduce|give|let)")
