@@ -97,16 +97,27 @@ def test_operators_in_a_text(text: str, found: list[tuple[str, Operator]]) -> No
 
 UNREAD = [
     # (family, start plan, request, the operator the question must name)
-    (Operator.NEGATION, STUDY, "the arm is not meant to feel this stiff", "not"),
     (Operator.NEGATION, STUDY, "I would rather the sponge never reaches the center", "never"),
     (Operator.CONTRAST, STUDY, "put step 4 at the center instead of the previous one", "instead of"),
-    (Operator.REPAIR, STUDY, "make the arm softer no wait stiffer", "no wait"),
-    (Operator.REPAIR, STUDY, "press harder sorry softer", "sorry"),
-    (Operator.INCREMENT, STUDY, "step 2 needs an additional 2 seconds", "additional"),
-    (Operator.INCREMENT, STUDY, "turning of step 4 += 10°", "+="),
-    (Operator.COMPARISON, STUDY, "step 3 is in too big a hurry", "too"),
+    (Operator.REPAIR, STUDY, "make the arm softer scratch that stiffer", "scratch that"),
+    (Operator.INCREMENT, STUDY, "make step 2 slower by an extra bit", "extra"),
+    (Operator.INCREMENT, STUDY, "move step 3 to the center and another one", "another"),
     (Operator.COMPARISON, STUDY, "the arm is softer than I would like", "than"),
+    (Operator.COMPARISON, STUDY, "the arm is stiffer than it should be", "than"),
 ]
+"""Operators no rule reads (yet): each must ask. Sentences a rule learnt to read since moved to
+:data:`READ_NOW`, where the reading itself is checked."""
+
+READ_NOW = [
+    # (request, the stiffness after it, or the step and duration / turning after it), all on STUDY
+    ("the arm is not meant to feel this stiff", ("stiffness", "low")),
+    ("make the arm softer no wait stiffer", ("stiffness", "high")),
+    ("press harder sorry softer", ("stiffness", "low")),
+    ("step 2 needs an additional 2 seconds", ("duration", 2, +2.0)),
+    ("turning of step 4 += 10°", ("turning", 4, +10)),
+    ("step 3 is in too big a hurry", ("slower", 3, None)),
+]
+"""Operators a rule of the interpreter reads: the net stays quiet and the reading is right."""
 
 
 @pytest.mark.parametrize(("family", "start", "said", "word"), UNREAD, ids=[u[2] for u in UNREAD])
@@ -124,11 +135,29 @@ def test_refine_cli_exits_3_and_writes_nothing(tmp_path: Path, monkeypatch: pyte
     monkeypatch.setenv("REPLAN_SESSION_DB", str(tmp_path / "sessions.db"))
     monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path / "config"))
     bt.dump(STUDY.sem, tmp_path / "plan.sem.xml")
-    code = main(["refine", "plan.sem.xml", "-r", "step 2 needs an additional 2 seconds", "-o", "out.sem.xml"])
+    code = main(["refine", "plan.sem.xml", "-r", "make step 2 slower by an extra bit", "-o", "out.sem.xml"])
     out, err = capsys.readouterr()
     assert code == 3, err
-    assert "question:" in out and "'additional' (an addition to what is there, not a new value)" in out
+    assert "question:" in out and "'extra' (an addition to what is there, not a new value)" in out
     assert not (tmp_path / "out.sem.xml").exists()
+
+
+@pytest.mark.parametrize(("said", "want"), READ_NOW, ids=[r[0] for r in READ_NOW])
+def test_an_operator_a_rule_reads_is_applied_right(said: str, want: tuple) -> None:
+    out = _refine(STUDY.sem, said)
+    assert out.kind is OutcomeKind.APPLIED, out.question
+    start_d, d = _durations(STUDY.sem), _durations(out.tree)
+    if want[0] == "stiffness":
+        assert out.tree.trajectories()[0][1].stiffness == want[1]
+    elif want[0] == "duration":
+        assert d[want[1] - 1] == pytest.approx(start_d[want[1] - 1] + want[2])
+    elif want[0] == "turning":
+        k = want[1] - 1
+        assert _labels(out.tree)[k].angle_deg == _labels(STUDY.sem)[k].angle_deg + want[2]
+    else:
+        k = want[1] - 1
+        assert d[k] > start_d[k]
+        assert d[:k] + d[k + 1:] == start_d[:k] + start_d[k + 1:]
 
 
 # ----------------------------------------------------------------------------- applied -> applied
