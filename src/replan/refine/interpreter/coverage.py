@@ -453,7 +453,11 @@ def operator_applied(op: OperatorWord, at: int, c: Clause, lex: Lexicon, plan_ob
                     c.angle is not None or c.duration_s is not None or c.total_s is not None)
                 vertical = (re.fullmatch(words.VERTICAL_ANY, old.group(1)) is not None or
                             old.group(1) == "floating") and c.vertical is not None
-                return value or vertical
+                place = bool(c.ips) and word_class(old.group(1), lex, plan_objects) is WordClass.POINT
+                same = re.match(r"\s*step (\d+)\b", after)  # "the middle one" read as the step being moved
+                own = bool(c.ips) and same is not None and \
+                    re.search(rf"\bstep {same.group(1)}\b", text[:at]) is not None
+                return value or vertical or place or own  # "step 3 on the bottom edge instead of the middle one"
             if op.text in ("instead", "only"):  # the reading fills a slot: it changes only what it names
                 return bool(filled(c, amount) & (_SLOTS | {WordClass.NUMBER})) or inserted
             return False
