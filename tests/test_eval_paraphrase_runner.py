@@ -174,3 +174,38 @@ def test_each_round_of_the_suite_gets_its_own_combined_table(tmp_path: Path,
     text = capsys.readouterr().out
     assert "## Paraphrase suite, heldout half: all of cleaning-heldout, pouring-heldout" in text
     assert "## Paraphrase suite, round 2, heldout half: all of cleaning-r2-heldout, pouring-r2-heldout" in text
+
+
+def test_a_before_request_the_refiner_only_asks_to_confirm_is_confirmed() -> None:
+    """A set-up request whose candidate hits the glass in the twin gets "apply it anyway?"; its
+    author said it, so the runner confirms it and runs the case. Ground truth of the collision: the
+    twin's own verification of the plan the set-up makes."""
+    from replan.eval.physics import TwinPhysics
+    from replan.pipeline.plan_check import plan_check_for
+    from replan.refine.backend import BackendRegistry, OutcomeKind, register_builtins
+    from replan.refine.check import ANYWAY
+    from replan.refine.refiner import Refiner
+    from replan.semantic import decode
+    from replan.sim import Layout, Limits, verify
+
+    setup = "add a step at the end over the center of the glass, upright"
+    start = example("pouring-correct", CATALOG)
+    registry = BackendRegistry()
+    register_builtins(registry)
+    refiner = Refiner(registry.create("interpreter"), CATALOG, vision_exe=start.exe, vision_sem=start.sem,
+                      check=plan_check_for(start.exe, CATALOG))
+    asked = refiner.refine(start.sem, setup)
+    if asked.kind is not OutcomeKind.QUESTION:
+        pytest.skip(f"the set-up no longer asks ({asked.kind.value}): nothing to confirm")
+    assert asked.question is not None and f"{setup} {ANYWAY}" in asked.question.alternatives
+    confirmed = refiner.refine(start.sem, f"{setup} {ANYWAY}")
+    assert confirmed.kind is OutcomeKind.APPLIED
+    exe = decode(confirmed.tree, start.exe, CATALOG, vision_sem=start.sem)
+    assert verify(exe, CATALOG, Limits(), layout=Layout()).metrics.collisions  # the twin: it does hit
+
+    s = ParaphraseSuite.model_validate({"task": "pouring", "half": "dev", "seed": 1, "name": "t", "cases": [
+        {"id": "b1", "category": "relative", "start": "pouring-correct", "before": [setup],
+         "text": "make the last step take 3 seconds", "expect": {"checks": [{"duration": {"at": -1, "seconds": 3.0}}]}},
+    ]})
+    run = run_paraphrase(s, registry.create("interpreter"), CATALOG, TwinPhysics(), progress=False)
+    assert run.cases[0].result is not CaseClass.PRECONDITION, run.cases[0].error

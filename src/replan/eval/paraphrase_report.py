@@ -45,7 +45,9 @@ CLASS_TEXT = {
     CaseClass.SILENTLY_WRONG: "applied, but the plan fails the expectation, or the expectation wanted a question "
                               "or a refusal: the worst outcome, a confident wrong change",
     CaseClass.NOT_APPLIED: "the backend failed with an honest error; the plan stays as it was",
-    CaseClass.PRECONDITION: "a `before:` request was not applied, so the case itself was not run",
+    CaseClass.PRECONDITION: "a `before:` request was not applied, so the case itself was not run (a `before:` "
+                            "request the refiner only asks to confirm, \"apply it anyway?\", is confirmed, as its "
+                            "author would)",
 }
 
 

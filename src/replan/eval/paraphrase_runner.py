@@ -6,7 +6,8 @@ then its request, classified into one of six classes (docs/evaluation.md).
 - ``asked`` / ``refused``: a question or a refusal the expectation does not name (honest, not right);
 - ``silently wrong``: applied, but the expectation fails (or it wanted a question or a refusal);
 - ``not applied``: the backend failed with an error, the plan stays;
-- ``not applied (precondition)``: a ``before`` request was not applied, so the case was not run.
+- ``not applied (precondition)``: a ``before`` request was not applied, so the case was not run
+  (one the refiner only asks to confirm, "apply it anyway?", is confirmed, as its author would).
 """
 
 from __future__ import annotations
@@ -25,6 +26,7 @@ from replan.errors import ReplanError
 from replan.examples import Example, example
 from replan.pipeline.plan_check import plan_check_for
 from replan.refine.backend import Backend, OutcomeKind
+from replan.refine.check import ANYWAY
 from replan.refine.refiner import RefineOutcome, Refiner
 from replan.semantic import decode
 
@@ -144,6 +146,9 @@ def run_case(case: ParaphraseCase, backend: Backend, catalog: Catalog, physics: 
     sem, done = start.sem, list[str]()
     for text in case.before:
         pre = refiner.refine(sem, text, done)
+        confirm = f"{text} {ANYWAY}"
+        if pre.kind is OutcomeKind.QUESTION and pre.question is not None and confirm in pre.question.alternatives:
+            pre = refiner.refine(sem, confirm, done)  # the case's author said it: "apply it anyway"
         if pre.kind is not OutcomeKind.APPLIED:
             return CaseResult(case.id, case.category.value, case.text, case.before, pre.kind.value,
                               CaseClass.PRECONDITION, tuple(sorted(case.expect.accepts)), None,
