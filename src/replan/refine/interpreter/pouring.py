@@ -39,6 +39,7 @@ from replan.catalog import ObjectSpec, pour_onset_deg
 from ..edits import Delete, EditOp, Insert, RepeatNodes, SetDuration, SetLabel
 from . import repetition, words
 from .families import TaskFamily
+from .stepnames import STEP_LIST
 
 if TYPE_CHECKING:
     from .grammar import Clause
@@ -197,7 +198,7 @@ _KEEP_ANGLES = re.compile(r"(?:^|,? ?(?:and |but )?)\b(?:(?:leave|keep) (?:the |
                          r"tilting|inclinations?))\b,?")
 
 
-_KEEP_STEPS = re.compile(_KEEP_ANGLES.pattern.replace("(?:angles?|tilts?|", r"(?:steps? \d+(?:(?:,| and) \d+)*|"))
+_KEEP_STEPS = re.compile(_KEEP_ANGLES.pattern.replace("(?:angles?|tilts?|", f"(?:{STEP_LIST}|"))
 """The same wish after the tilts were resolved to their steps ("keep the tilts as they are" read as
 "keep steps 2, 3 as they are")."""
 
