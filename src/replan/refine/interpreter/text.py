@@ -17,6 +17,7 @@ from functools import lru_cache
 
 from text_to_num import alpha2digit
 
+from .stepnames import STEP_LIST, step_mentions
 from .words import MANNER_TOO_FAST, MANNER_TOO_SLOW
 
 ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6,
@@ -489,8 +490,8 @@ def normalize(text: str) -> str:
     # "go back and forth between steps 3 and 4 four times": the two steps done again in turn, not a
     # place between them (the count says the runs in total, as "repeat steps 3 and 4 four times")
     t = re.sub(r"\b(?:(?:go|goes|going|move|moving|wipe|wiping|run|do|travel|shuttle)\s+)?back and forth\s+"
-               r"(?:between|over|across|on)\s+(?:the\s+)?(steps? \d+\s+(?:and|to|-|&)\s+(?:step\s+)?\d+)\b",
-               r"repeat \1", t)
+               rf"(?:between|over|across|on)\s+(?:the\s+)?({STEP_LIST})",
+               lambda m: f"repeat {m.group(1)}" if len(step_mentions(m.group(1))[0].steps) > 1 else m.group(0), t)
     # after a verb of placing, "to the end" is where the step goes, not the end of a range ("step 2 to the end")
     t = re.sub(r"\b((?:move|moving|shift|put|bring|place|relocate) (?:the )?step \d+) to the (very )?end\b",
                r"\1 at the \2end", t)
