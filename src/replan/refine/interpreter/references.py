@@ -36,6 +36,7 @@ from replan.bt import SemanticLabel
 from ..backend import Focus, Question
 from . import pouring, words
 from .lexicon import IPMention, Lexicon
+from .stepnames import STEP_LIST, step_mentions
 from .text import normalize
 
 _ORDINAL = {"first": 1, "1st": 1, "second": 2, "2nd": 2, "third": 3, "3rd": 3, "fourth": 4, "4th": 4,
@@ -330,7 +331,7 @@ _UNIVERSAL_BUT = re.compile(
     r"\b((?:all(?: of)?(?: the)? (?:steps|poses|points|moves|1s|other steps)"
     r"|every (?:single )?(?:step|pose|point|move|1)|each (?:step|pose|1)|everything|all of them|all)) "
     r"(?:but|except for|apart from|other than|besides|save for|except) (?:for )?"
-    r"(?:(?:the )?steps? (\d+)|(\d+)\b|the (first|last|final)(?: (?:step|1|pose|move))?)")
+    rf"(?:(?:the )?({STEP_LIST})|(\d+)\b|the (first|last|final)(?: (?:step|1|pose|move))?)")
 
 
 def _exceptive(normal: str, n: int) -> str:
@@ -339,7 +340,10 @@ def _exceptive(normal: str, n: int) -> str:
     contrast between two clauses; written as 'all steps except step N', which the clause grammar
     reads."""
     def sub(m: re.Match[str]) -> str:
-        k = int(m.group(2) or m.group(3) or 0) or (1 if m.group(4) == "first" else n)
+        said = step_mentions(m.group(2))[0] if m.group(2) else None
+        if said is not None and len(said.steps) > 1:  # "all steps but steps 2 and 3": the steps as said
+            return f"all steps except {said.span}"
+        k = (said.steps[0] if said else int(m.group(3) or 0)) or (1 if m.group(4) == "first" else n)
         return f"all steps except step {k}"
 
     out = _UNIVERSAL_BUT.sub(sub, normal)
