@@ -29,6 +29,7 @@ from lark import Lark, Tree
 from lark.exceptions import LarkError
 
 from . import words
+from .stepnames import named_numbers, step_mentions
 from .text import split_clauses
 
 
@@ -314,12 +315,12 @@ def clauses_of(normal: str, points: list[str] | None = None,
                 rest = None
                 if complement and found:  # the rest of what was named before: earlier clauses, else
                     rest = complement(said) if said else None  # this clause's own words before it
-                    if rest is None and re.search(r"\bsteps? \d", clause[:found.start()]) and re.search(
+                    if rest is None and step_mentions(clause[:found.start()]) and re.search(
                             r"^\s*(?:too|as well|also)\b", clause[found.end():]):
                         rest = complement([clause[:found.start()]])  # "step 3 faster and the other steps too"
                 if rest is not None:
                     clause = _REST.sub(rest, clause)
-                spared = {int(n) for j in said if _KEEP.search(j.strip(" ,")) for n in re.findall(r"\bstep (\d+)\b", j)}
+                spared = {n for j in said if _KEEP.search(j.strip(" ,")) for n in named_numbers(j)}
                 clause = _spare(clause, spared)
                 said.append(clause)
                 merged = _arrival(clause, out[-1]) if out and points and any(p in out[-1] for p in points) else None
