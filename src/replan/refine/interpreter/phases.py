@@ -31,6 +31,7 @@ from replan.bt import SemanticLabel
 
 from . import pouring
 from .references import Resolved, steps_text
+from .stepnames import STEP_LIST, step_mentions
 
 _TO_VERB = (r"(?:get|gets|getting|go|goes|going|reach|reaches|reaching|come|comes|coming|travel\w*|head|heads|"
             r"heading|make it|makes it|making it)")
@@ -205,12 +206,15 @@ def resolve(normal: str, labels: list[SemanticLabel], reference: str) -> tuple[s
                  r"\1add a step at the end :", out)
     # "the step after the approach": the phase's single step, then its neighbour
     def beside(m: re.Match[str]) -> str:
-        k = int(m.group(2)) + (1 if m.group(1) == "after" else -1)
+        said = step_mentions(m.group(2))[0]
+        if len(said.steps) != 1:  # "the step after steps 3 and 4": not one step's neighbour
+            return m.group(0)
+        k = said.steps[0] + (1 if m.group(1) == "after" else -1)
         return f"step {k}" if 1 <= k <= len(labels) else m.group(0)
 
     if found:
         out = re.sub(r"\bthe (?:step|pose|1|move|movement) (?:right |just |immediately |directly )?(after|before) "
-                     r"step (\d+)\b(?! (?:and|to|-)\b)", beside, out)
+                     rf"({STEP_LIST})", beside, out)
     # "add a new last step above the center": a step added after the last one, not one put in its place
     out = re.sub(r"\b((?:add|insert|append)\w*) an? (?:new |extra |additional )?(?:final|last) (?:step|pose|point|1)\b"
                  r"(?!.*\bat the end\b)", r"\1 a step at the end", out)
