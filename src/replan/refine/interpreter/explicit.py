@@ -14,11 +14,12 @@ from . import pouring, repetition
 from .families import TaskFamily
 from .grammar import Angle, Clause, IPRef
 from .state import PlanState, UnresolvedError
+from .stepnames import STEP_LIST
 
 _APPEND = re.compile(r"\b(?:append|appends|appended|appending|tack\w* on)\b")
-_ONLY_KEEP = re.compile(r"\b(?:keep|leave|retain|use|do|run) only (?:the )?steps? \d"
-                        r"|\bonly (?:keep|leave|retain|use|do|run) (?:the )?steps? \d"
-                        r"|\b(?:keep|leave) (?:just|nothing but) (?:the )?steps? \d")
+_ONLY_KEEP = re.compile(rf"\b(?:keep|leave|retain|use|do|run) only (?:the )?{STEP_LIST}"
+                        rf"|\bonly (?:keep|leave|retain|use|do|run) (?:the )?{STEP_LIST}"
+                        rf"|\b(?:keep|leave) (?:just|nothing but) (?:the )?{STEP_LIST}")
 ADD_VERB = r"\b(?:add|adding|insert|inserting|include|append)\b"
 _DUPLICATE = re.compile(r"\b(?:duplicate|duplicated|duplicating|copy|copied|clone|cloned|a copy of|double up)\b")
 
