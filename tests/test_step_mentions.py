@@ -101,3 +101,53 @@ def test_pattern_agrees_with_the_reader(text: str) -> None:
     assert starts == [m.start for m in mentions]
     for m, p in zip(mentions, re.finditer(STEP_LIST, text), strict=True):
         assert p.end() >= m.end
+
+
+# Rules elsewhere that embed STEP_LIST or read step_mentions: the shape is read as here, lists,
+# ranges and the normal form's spaced commas included.
+
+def test_kept_tilts_resolved_to_a_range_or_a_list() -> None:
+    """'keep the tilts as they are' with the tilts resolved to their steps (as references.steps_text
+    writes them: a range or an 'and' list) is still the wish to keep the angles."""
+    from replan.refine.interpreter.pouring import angles_kept
+
+    said = "keep the tilts as they are and pour 50 ml more"
+    for steps in ("steps 2 to 4", "steps 2 and 4 and 6", "steps 2 , 3"):
+        assert angles_kept(f"keep {steps} as they are and pour 50 ml more", said) == ("and pour 50 ml more", True)
+    # without the wish in what was said, a step kept is not the angles kept
+    assert angles_kept("keep steps 2 to 4 as they are", "keep steps 2 to 4 as they are")[1] is False
+
+
+@pytest.mark.parametrize(("raw", "normal"), [
+    ("go back and forth between steps 3 and 4 four times", "repeat steps 3 and 4 4 times"),
+    ("go back and forth between steps 2, 3 and 4 twice", "repeat steps 2 , 3 and 4 2 times"),
+    ("go back and forth between steps 3-4 three times", "repeat steps 3 - 4 3 times"),
+    ("wipe back and forth over step 3", "wipe back and forth over step 3"),  # one step: a scrubbing motion
+])
+def test_back_and_forth_between_steps(raw: str, normal: str) -> None:
+    assert normalize(raw) == normal
+
+
+@pytest.mark.parametrize(("raw", "written"), [
+    ("every step but step 3 should touch", "all steps except step 3 should touch"),
+    ("every step but steps 2 and 3 should touch", "all steps except steps 2 and 3 should touch"),
+    ("every step but 2 should touch", "all steps except step 2 should touch"),
+    ("all steps but the last one should touch", "all steps except step 5 should touch"),
+])
+def test_exceptive_reads_the_steps_said(raw: str, written: str) -> None:
+    from replan.refine.interpreter.references import _exceptive
+
+    assert _exceptive(normalize(raw), 5) == written
+
+
+@pytest.mark.parametrize(("text", "only"), [
+    ("keep only steps 2 , 4", True),
+    ("only keep step 3", True),
+    ("keep just steps 1 to 3", True),
+    ("keep only the steps that touch", False),
+    ("keep only 2 s between them", False),
+])
+def test_only_keep_names_steps(text: str, only: bool) -> None:
+    from replan.refine.interpreter.explicit import _ONLY_KEEP
+
+    assert bool(_ONLY_KEEP.search(text)) is only
