@@ -151,3 +151,24 @@ def test_only_keep_names_steps(text: str, only: bool) -> None:
     from replan.refine.interpreter.explicit import _ONLY_KEEP
 
     assert bool(_ONLY_KEEP.search(text)) is only
+
+
+@pytest.mark.parametrize(("raw", "resolved"), [
+    ("the tilting is fine , the step after step 1 to the left", "steps 2 to 3 is fine , step 2 to the left"),
+    ("the tilting is fine , the step before step 3 slower", "steps 2 to 3 is fine , step 2 slower"),
+    # a list or a range is no one step's neighbour
+    ("the tilting is fine , the step after step 1 and 3 slower",
+     "steps 2 to 3 is fine , the step after step 1 and 3 slower"),
+    ("the tilting is fine , the step after steps 1 to 2 slower",
+     "steps 2 to 3 is fine , the step after steps 1 to 2 slower"),
+])
+def test_the_step_beside_a_numbered_step(raw: str, resolved: str) -> None:
+    """In the pouring example (left rim 0, right rim -45, right rim -90, left rim 0: the tilting is
+    steps 2 and 3), 'the step after step N' is step N + 1 when one step is named."""
+    from replan.catalog import Catalog
+    from replan.examples import example
+    from replan.refine.interpreter.phases import resolve
+
+    ex = example("pouring-correct", Catalog.builtin())
+    traj = next(c for c in ex.sem.root.children if hasattr(c, "waypoints"))
+    assert resolve(normalize(raw), [w.target for w in traj.waypoints], traj.reference)[0] == resolved
