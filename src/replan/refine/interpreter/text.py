@@ -249,7 +249,8 @@ def _speech(t: str) -> str:
     return re.sub(r"\s+", " ", t).strip()
 
 
-_REPAIR_STRONG = r"(?:no wait|wait no|no no|no sorry|no,? sorry|sorry|i mean|i meant|or rather|oops|actually no|wait)"
+_REPAIR_STRONG = (r"(?:no wait|wait no|no no|no sorry|no,? sorry|sorry|i mean|i meant|or rather|oops|actually no|wait|"
+                  r"no,? actually|no,? make (?:it|that)|no,? scratch that|scratch that)")
 _REPAIR_NO = r"no"
 _ONSET_FUNCTION = {"the", "a", "an", "at", "to", "on", "in", "into", "over", "above", "by", "for", "from", "after",
                    "before", "with", "step", "steps", "and", "of", "it", "make", "be"}

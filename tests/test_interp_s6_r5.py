@@ -1,0 +1,73 @@
+"""Round 5 (both halves) became development data: the general causes behind its wrong answers and
+questions, each tested on sentences of our own (never the suite's sentences nor light rewordings).
+Expectations come from the start plans' labels, durations and stiffness (replan examples) and from
+what the sentence plainly asks, never from the interpreter."""
+
+from __future__ import annotations
+
+import pytest
+
+from replan.bt import BehaviorTree, SemanticLabel
+from replan.catalog import Catalog
+from replan.examples import example
+from replan.refine.interpreter import InterpreterBackend
+from replan.refine.interpreter.backend import Interpretation
+
+CAT = Catalog.builtin()
+BACKEND = InterpreterBackend()
+VISION = "cleaning-vision"  # right-edge above 2 s; bottom-left above 2.2; center below 1.6; left-edge above 1.6;
+#                             top-edge below 1.8; all turning 0; stiffness medium
+STUDY = "cleaning-user-study"  # top-left 0° 2 s; top-left 45° 1.5 s; top-right -45° 2 s; left-edge 45° 2 s;
+#                                right-edge 90° 2 s; all above; stiffness medium
+POUR = "pouring-correct"  # left rim 0° 2.5 s; right rim -45° 2 s; right rim -90° 2 s; left rim 0° 2.5 s; all above
+
+
+def _traj(tree: BehaviorTree):  # type: ignore[no-untyped-def]
+    return tree.trajectories()[0][1]
+
+
+def _labels(tree: BehaviorTree) -> list[SemanticLabel]:
+    return [w.target for w in _traj(tree).waypoints]  # type: ignore[misc]
+
+
+def _durations(tree: BehaviorTree) -> list[float]:
+    return [round(w.duration_s, 3) for w in _traj(tree).waypoints]
+
+
+def _ips(tree: BehaviorTree) -> list[str]:
+    return [label.ip for label in _labels(tree)]
+
+
+def _refine(plan: str, text: str) -> tuple[BehaviorTree, Interpretation]:
+    start = example(plan, CAT).sem
+    return start, BACKEND.refine(start, text, CAT)
+
+
+def _applied(plan: str, text: str) -> tuple[BehaviorTree, BehaviorTree]:
+    start, r = _refine(plan, text)
+    assert r.question is None and r.refusal is None and r.edits, (r.question, r.refusal, r.not_understood)
+    return start, r.tree
+
+
+def _asked(plan: str, text: str) -> Interpretation:
+    _, r = _refine(plan, text)
+    assert r.question is not None and not r.edits, (r.edits, r.refusal)
+    return r
+
+
+# ----------------------------------------------------------------------------- "no actually" repairs a word
+
+
+@pytest.mark.parametrize(("plan", "text", "level"), [
+    (VISION, "put the stiffness on medium no actually high", "high"),
+    (POUR, "stiffness low, no, make it high", "high"),
+    (STUDY, "go with high stiffness no actually low", "low"),
+])
+def test_no_actually_and_no_make_it_repair_the_word_before(plan: str, text: str, level: str) -> None:
+    start, out = _applied(plan, text)
+    assert _traj(out).stiffness == level and _labels(out) == _labels(start)
+
+
+def test_scratch_that_repairs_a_number() -> None:
+    start, out = _applied(STUDY, "step 2 should take 3 seconds scratch that 4 seconds")
+    assert _durations(out) == [2.0, 4.0, 2.0, 2.0, 2.0] and _durations(start)[1] == 1.5
