@@ -71,3 +71,19 @@ def test_no_actually_and_no_make_it_repair_the_word_before(plan: str, text: str,
 def test_scratch_that_repairs_a_number() -> None:
     start, out = _applied(STUDY, "step 2 should take 3 seconds scratch that 4 seconds")
     assert _durations(out) == [2.0, 4.0, 2.0, 2.0, 2.0] and _durations(start)[1] == 1.5
+
+
+# ----------------------------------------------------------------------------- a degree word under negation
+
+
+@pytest.mark.parametrize(("plan", "text", "level"), [
+    (POUR, "i don't like how tightly it grips the jug, not so tight", "low"),
+    (STUDY, "the arm should not be that rigid", "low"),
+    (STUDY, "the grip on the sponge should not be this tight", "low"),
+    (POUR, "don't let it hold the jug so loosely", "high"),
+    (VISION, "it should never be this floppy", "high"),
+])
+def test_so_or_too_with_a_manner_word_under_negation_asks_for_less_of_it(plan: str, text: str, level: str) -> None:
+    start, out = _applied(plan, text)
+    assert _traj(start).stiffness == "medium" and _traj(out).stiffness == level
+    assert _labels(out) == _labels(start) and _durations(out) == _durations(start)

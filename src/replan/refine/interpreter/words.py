@@ -146,11 +146,14 @@ SOFTER = (rf"\b(?:(?:decrease|decreasing|reduce|reducing|lower|lowering|lessen|d
           rf"{_STIFF_NOUN}|{_RAISE} down (?:the )?{_STIFF_NOUN}|{_RAISE} (?:the )?{_STIFF_NOUN} down|"
           r"softer|more compliant|less stiff|less rigid|gentler|more gently|more softly|more gentle|lighter|"
           r"less force|less pressure|not so hard|too hard|too stiff|too rigid|too much (?:force|pressure)|"
-          r"press(?:ing)? (?:less|more lightly|more softly))\b")
+          r"press(?:ing)? (?:less|more lightly|more softly)|"
+          r"(?:so|that|this|too|overly) (?:rigid|rigidly|stiff|stiffly|firm|firmly|hard|tight|tightly|forcefully|rough|"
+          r"roughly))\b")
 STIFFER = (rf"\b(?:(?:increase|increasing|raise|raising|boost|boosting) (?:the )?(?:arm |robot )?{_STIFF_NOUN}|"
            rf"{_RAISE} up (?:the )?{_STIFF_NOUN}|{_RAISE} (?:the )?{_STIFF_NOUN} up|"
            r"stiffer|more rigid|less compliant|firmer|more firmly|harder|more force|more pressure|too soft|"
-           r"too compliant|too loose|press(?:ing)? (?:more|harder))\b")
+           r"too compliant|too loose|press(?:ing)? (?:more|harder)|"
+           r"(?:so|that|this|too|overly) (?:loose|loosely|limp|limply|floppy|wobbly|slack|softly|weakly))\b")
 SOFT = r"\b(?:soft|softly|compliant|compliance|gentle|gently|delicate|delicately|lightly)\b"
 PRECISE = (r"\b(?:precise|precisely|precision|accurate|accurately|accuracy|rigid|rigidly|stiff|firm|firmly|"
            r"exact|exactly)\b")
