@@ -87,3 +87,44 @@ def test_so_or_too_with_a_manner_word_under_negation_asks_for_less_of_it(plan: s
     start, out = _applied(plan, text)
     assert _traj(start).stiffness == "medium" and _traj(out).stiffness == level
     assert _labels(out) == _labels(start) and _durations(out) == _durations(start)
+
+
+# ----------------------------------------------------------------------------- a quantity named with no direction
+
+
+@pytest.mark.parametrize(("plan", "text"), [
+    (VISION, "could you adjust the speed a little"),
+    (POUR, "mess around with the angles a bit"),
+    (POUR, "can you rework the timing of the moves"),
+    (STUDY, "tweak the stiffness slightly please"),
+    (VISION, "fiddle with the positions"),
+    (VISION, "could you alter the angle of step 2 a bit"),
+])
+def test_a_quantity_to_change_with_no_direction_or_amount_is_asked(plan: str, text: str) -> None:
+    r = _asked(plan, text)
+    assert r.question is not None and "which way" in r.question.text
+
+
+@pytest.mark.parametrize(("plan", "text", "expect"), [
+    (VISION, "adjust the speed a little", "faster"),
+    (POUR, "mess around with the angles a bit", "deeper"),
+    (STUDY, "tweak the stiffness slightly", "stiffer"),
+])
+def test_the_question_s_first_alternative_applies_as_said(plan: str, text: str, expect: str) -> None:
+    r = _asked(plan, text)
+    start, out = _applied(plan, r.question.alternatives[0])  # type: ignore[union-attr]
+    if expect == "faster":
+        assert all(a < b for a, b in zip(_durations(out), _durations(start), strict=True))
+    elif expect == "stiffer":
+        assert _traj(out).stiffness == "high"
+    else:  # pour more: the jug tilts as deep and pours longer
+        assert sum(_durations(out)) > sum(_durations(start))
+
+
+@pytest.mark.parametrize(("plan", "text"), [
+    (VISION, "adjust the speed of step 2 to 3 seconds"),
+    (STUDY, "change the angle of step 2 to 45 degrees"),
+    (STUDY, "tweak the stiffness up to high"),
+])
+def test_a_direction_or_a_value_makes_it_an_ordinary_request(plan: str, text: str) -> None:
+    _applied(plan, text)

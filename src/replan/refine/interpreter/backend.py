@@ -52,6 +52,7 @@ from .state import PlanState
 from .stepnames import STEP_LIST
 from .structure import OTHERS, clauses_of, only_judges
 from .text import normalize
+from .unspecified import unspecified_change
 
 MAX_REQUEST_CHARS = 4000
 _REPAIR = re.compile(r"^(?:actually|oops|no wait|wait no|no no|sorry i meant|i meant|i mean|correction)\b")
@@ -330,6 +331,9 @@ class InterpreterBackend:
             normal, read = pouring.angle_words(normal, state.labels, catalog.get(state.traj.object))
             state.descriptions.extend(read)
             state.stated_angles = bool(read)
+        unsaid = unspecified_change(normal, fam is pouring.FAMILY)
+        if unsaid is not None:  # "adjust the speed a little": which way, and how much?
+            return Interpretation((), sem, tuple(state.descriptions), (), (), question=unsaid)
         if which and focus is not None and node is None and len(which) == len(sem.trajectories()) and \
                 references.resolve_focus(normal, focus, len(state.tree.trajectories()[focus.trajectory - 1][1]
                                                             .waypoints)).resolved:
