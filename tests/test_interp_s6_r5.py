@@ -128,3 +128,19 @@ def test_the_question_s_first_alternative_applies_as_said(plan: str, text: str, 
 ])
 def test_a_direction_or_a_value_makes_it_an_ordinary_request(plan: str, text: str) -> None:
     _applied(plan, text)
+
+
+# ----------------------------------------------------------------------------- a proportion of the durations
+
+
+@pytest.mark.parametrize(("plan", "text", "factor"), [
+    (POUR, "double every duration", 2.0),
+    (POUR, "the times should be cut by half", 0.5),
+    (POUR, "chop all the durations in half", 0.5),
+    (VISION, "please double the timings", 2.0),
+    (POUR, "double the durations of all the moves", 2.0),
+])
+def test_halving_or_doubling_the_durations_scales_time_and_nothing_else(plan: str, text: str, factor: float) -> None:
+    start, out = _applied(plan, text)
+    assert _durations(out) == [round(d * factor, 3) for d in _durations(start)]
+    assert _labels(out) == _labels(start)  # the tilt (the amount poured) stays as it was

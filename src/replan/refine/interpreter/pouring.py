@@ -290,6 +290,7 @@ _TAKE_TIME = (r"\b(?:take|takes|taking|took|spend|spends|spending|spent)\b(?: (?
 def read_amount(text: str, manipulated: str) -> AmountRequest | None:
     """What a clause asks of the poured amount, or None when it says nothing about it."""
     s = re.sub(_TAKE_TIME, " ", f" {text} ")  # "take more time over the pour": the manner (slower), not water
+    s = re.sub(rf"\b(?:{words.TIME_HALVED}|{words.TIME_DOUBLED})\b", " ", s)  # "cut every duration in half": speed
     obj = re.escape(manipulated)
     if re.search(_OPEN_ENDED, s):
         return AmountRequest("more", "normal", "repeat", open_ended=True)

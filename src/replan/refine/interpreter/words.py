@@ -110,13 +110,23 @@ ACTIONS: dict[str, str] = {
     "touch_task": r"\b(?:touch|touches|touching|contact|press|pressing)\b",
 }
 
-SLOWER = (r"\b(?:(?:2 times|twice) as slow(?:ly)?|(?:turn|dial|bring|tone) down (?:the )?(?:speed|pace)|"
+_TIME_NOUN = (r"(?:(?:the|every|each|all(?: of)?(?: the)?|its|their|all its|step|move) )*(?:durations?|times?|timings?|"
+              r"lengths?)(?: (?:of|for) (?:the |each |every |all (?:the )?)?(?:\w+ )?(?:steps?|moves?|poses?|motions?))?")
+TIME_HALVED = (rf"(?:halve|halving|halved) {_TIME_NOUN}|(?:cut|cuts|cutting|reduce|reducing|chop|divide|split) "
+               rf"{_TIME_NOUN} (?:in|by) (?:half|2)|{_TIME_NOUN} (?:should be |must be |are |is )?(?:cut|reduced|"
+               rf"chopped|divided|halved) (?:in|by) (?:half|2)|half (?:the|its|their) (?:durations?|times?|timings?)")
+TIME_DOUBLED = (rf"(?:double|doubling|doubled) {_TIME_NOUN}|{_TIME_NOUN} (?:should be |must be |are |is )?doubled")
+"""A proportion of the durations ("cut every duration in half", "double the timings"): a speed, read
+as exactly x0.5 / x2, never an amount of water."""
+SLOWER = (rf"\b(?:{TIME_DOUBLED}|"
+          r"(?:2 times|twice) as slow(?:ly)?|(?:turn|dial|bring|tone) down (?:the )?(?:speed|pace)|"
           r"(?:turn|dial|bring|tone) (?:the )?(?:speed|pace) down|half (?:the )?speed|slower|slowly|more slowly|"
           r"slow(?: it)? down|"
           r"less fast|less quickly|take (?:your|more|its) time|(?<!\d )more time(?!s)|longer|leisurely|less speed|"
           r"reduce (?:the )?speed|lower (?:the )?speed|too fast|too quick(?:ly)?|slow|rushed|hurried|"
           r"too hasty|no (?:hurry|rush)|(?:do not|never) (?:hurry|rush))\b")
-FASTER = (r"\b(?:(?:2 times|twice) as fast|(?:crank|turn|bump|ramp|pick) up (?:the )?(?:speed|pace)|"
+FASTER = (rf"\b(?:{TIME_HALVED}|"
+          r"(?:2 times|twice) as fast|(?:crank|turn|bump|ramp|pick) up (?:the )?(?:speed|pace)|"
           r"(?:crank|turn|bump|ramp|pick) (?:the )?(?:speed|pace) up|drags?(?: on)?|dragging(?: on)?|"
           r"double (?:the )?speed|faster|quicker|quickly|more quickly|speed(?: it)? up|"
           r"speed (?:this|that|things|everything|them|it all|"
