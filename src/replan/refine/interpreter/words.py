@@ -111,7 +111,8 @@ ACTIONS: dict[str, str] = {
 }
 
 _TIME_NOUN = (r"(?:(?:the|every|each|all(?: of)?(?: the)?|its|their|all its|step|move) )*(?:durations?|times?|timings?|"
-              r"lengths?)(?: (?:of|for) (?:the |each |every |all (?:the )?)?(?:\w+ )?(?:steps?|moves?|poses?|motions?))?")
+              r"lengths?)(?: (?:of|for) (?:the |each |every |all (?:the )?)?(?:\w+ )?"
+              r"(?:steps?|moves?|poses?|motions?))?")
 TIME_HALVED = (rf"(?:halve|halving|halved) {_TIME_NOUN}|(?:cut|cuts|cutting|reduce|reducing|chop|divide|split) "
                rf"{_TIME_NOUN} (?:in|by) (?:half|2)|{_TIME_NOUN} (?:should be |must be |are |is )?(?:cut|reduced|"
                rf"chopped|divided|halved) (?:in|by) (?:half|2)|half (?:the|its|their) (?:durations?|times?|timings?)")
