@@ -144,3 +144,24 @@ def test_halving_or_doubling_the_durations_scales_time_and_nothing_else(plan: st
     start, out = _applied(plan, text)
     assert _durations(out) == [round(d * factor, 3) for d in _durations(start)]
     assert _labels(out) == _labels(start)  # the tilt (the amount poured) stays as it was
+
+
+# ----------------------------------------------------------------------------- a change of the whole motion's time
+
+
+@pytest.mark.parametrize(("plan", "text", "delta"), [
+    (POUR, "make it softer and the whole motion 2 seconds longer", 2.0),
+    (VISION, "the entire sequence should be 1.5 s shorter", -1.5),
+    (STUDY, "can the whole thing take 3 seconds more", 3.0),
+])
+def test_seconds_more_or_less_for_the_whole_motion_change_its_total(plan: str, text: str, delta: float) -> None:
+    start, out = _applied(plan, text)
+    before, after = _durations(start), _durations(out)
+    assert sum(after) == pytest.approx(sum(before) + delta, abs=0.05)
+    ratios = [a / b for a, b in zip(after, before, strict=True)]
+    assert max(ratios) - min(ratios) < 0.02  # every step in proportion, none cut to a fixed time
+
+
+def test_each_step_of_the_whole_motion_is_each_step_s_own_change() -> None:
+    start, out = _applied(VISION, "make every step of the whole motion 0.5 seconds shorter")
+    assert _durations(out) == [round(d - 0.5, 3) for d in _durations(start)]

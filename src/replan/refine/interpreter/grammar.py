@@ -957,9 +957,12 @@ def parse_clause(text: str, lexicon: Lexicon) -> Clause:
         fraction = float(part.group(1)) / 100 if part.group(1) else _PARTS[part.group(2)]
         if sign is not None and (0 < fraction < 1 or (sign == 1 and fraction > 0)):
             scale = 1 + sign * fraction  # type: ignore[operator]
-    elif delta_s is not None and overall and all(r.kind == "all" for r in steps) and re.search(
-            r"\b(?:in total|total|overall|altogether|all together)\b", text):
-        total_change = True  # "make the whole thing 3 s shorter": the time of the whole motion
+    elif delta_s is not None and overall and all(r.kind == "all" for r in steps) and (re.search(
+            r"\b(?:in total|total|overall|altogether|all together)\b", text) or not re.search(
+            r"\b(?:each|every|per|apiece|all (?:the |of the )?(?:steps|moves|poses|points))\b", text)):
+        # "make the whole thing 3 s shorter": the time of the whole motion ("each step of the whole
+        # thing 1 s shorter" is each step's)
+        total_change = True
 
     # counts
     extra = int(by_name["extra"][0].toks[0].value) if "extra" in by_name else None  # type: ignore[call-overload]
