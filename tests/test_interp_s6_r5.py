@@ -165,3 +165,23 @@ def test_seconds_more_or_less_for_the_whole_motion_change_its_total(plan: str, t
 def test_each_step_of_the_whole_motion_is_each_step_s_own_change() -> None:
     start, out = _applied(VISION, "make every step of the whole motion 0.5 seconds shorter")
     assert _durations(out) == [round(d - 0.5, 3) for d in _durations(start)]
+
+
+# ----------------------------------------------------------------------------- 'it all' after a one-step change
+
+
+@pytest.mark.parametrize(("plan", "text"), [
+    (POUR, "run it all once more"),
+    (VISION, "go through it all a second time"),
+    (STUDY, "repeat it all from the start"),
+])
+def test_it_all_is_the_whole_motion_even_after_a_one_step_change(plan: str, text: str) -> None:
+    from replan.refine.backend import Focus
+    start = example(plan, CAT).sem
+    r = BACKEND.refine(start, text, CAT, focus=Focus(1, (2,)))
+    assert r.question is None and r.refusal is None and r.edits, (r.question, r.not_understood)
+    # the whole motion runs twice (a repeat of the trajectory or a copy of all its steps), not step 2 alone
+    traj_steps = len(_traj(r.tree).waypoints)
+    repeated_node = any(getattr(e, "op", "") == "repeat_nodes" for e in r.edits)
+    assert repeated_node or traj_steps == 2 * len(_traj(start).waypoints), r.edits
+    assert not any(getattr(e, "start", None) == 2 and getattr(e, "end", None) == 2 for e in r.edits)
