@@ -185,3 +185,28 @@ def test_it_all_is_the_whole_motion_even_after_a_one_step_change(plan: str, text
     repeated_node = any(getattr(e, "op", "") == "repeat_nodes" for e in r.edits)
     assert repeated_node or traj_steps == 2 * len(_traj(start).waypoints), r.edits
     assert not any(getattr(e, "start", None) == 2 and getattr(e, "end", None) == 2 for e in r.edits)
+
+
+# ----------------------------------------------------------------------------- an exception that carries the change
+
+
+@pytest.mark.parametrize(("plan", "text", "step", "ip", "vertical"), [
+    (POUR, "leave everything as it is except step 2, which should go to the center", 2, "center", None),
+    (VISION, "keep all the steps apart from the last one, which should be touching", 5, None, "touching"),
+    (STUDY, "everything stays the same except the second pose, which needs to be at the center", 2, "center", None),
+    (STUDY, "keep everything except step 3: that one should be at the center", 3, "center", None),
+])
+def test_the_exception_to_what_is_kept_is_the_step_that_changes(
+        plan: str, text: str, step: int, ip: str | None, vertical: str | None) -> None:
+    start, out = _applied(plan, text)
+    before, after = _labels(start), _labels(out)
+    assert [k for k in range(len(before)) if before[k] != after[k]] == [step - 1]
+    if ip is not None:
+        assert after[step - 1].ip == ip
+    if vertical is not None:
+        assert after[step - 1].vertical == vertical
+
+
+def test_an_exception_with_no_change_said_changes_nothing_silently() -> None:
+    _, r = _refine(STUDY, "keep everything except step 3")
+    assert not r.edits

@@ -44,6 +44,7 @@ from . import (
     spelling,
 )
 from .coverage import Coverage, Operator, coverage, dropped_operators, unmet
+from .exception import exception_changed
 from .families import Route, TaskFamily, family_of, route
 from .grammar import StepRef, parse_clause
 from .planner import ClausePlanner
@@ -331,6 +332,10 @@ class InterpreterBackend:
             normal, read = pouring.angle_words(normal, state.labels, catalog.get(state.traj.object))
             state.descriptions.extend(read)
             state.stated_angles = bool(read)
+        excepted = exception_changed(normal)
+        if excepted is not None:  # "keep everything except step 2, which should ...": step 2 should ...
+            state.descriptions.append(f"read '{normal}' as '{excepted}'")
+            normal = excepted
         unsaid = unspecified_change(normal, fam is pouring.FAMILY)
         if unsaid is not None:  # "adjust the speed a little": which way, and how much?
             return Interpretation((), sem, tuple(state.descriptions), (), (), question=unsaid)
