@@ -210,3 +210,21 @@ def test_the_exception_to_what_is_kept_is_the_step_that_changes(
 def test_an_exception_with_no_change_said_changes_nothing_silently() -> None:
     _, r = _refine(STUDY, "keep everything except step 3")
     assert not r.edits
+
+
+# ----------------------------------------------------------------------------- the time of the move from A to B
+
+
+@pytest.mark.parametrize(("plan", "text", "step", "faster"), [
+    (STUDY, "it takes forever to go from the left edge to the right edge", 5, True),
+    (STUDY, "getting from the top right corner over to the left edge is way too slow", 4, True),
+    (POUR, "the move from the left rim to the right rim drags", 2, True),
+    (VISION, "moving from the right edge to the bottom left corner should take 4 seconds", 2, False),
+])
+def test_the_time_of_the_move_from_one_point_to_the_next_is_that_step_s(
+        plan: str, text: str, step: int, faster: bool) -> None:
+    start, out = _applied(plan, text)
+    before, after = _durations(start), _durations(out)
+    assert len(after) == len(before) and _labels(out) == _labels(start)  # no pose added
+    assert [k + 1 for k in range(len(before)) if before[k] != after[k]] == [step]
+    assert (after[step - 1] < before[step - 1]) is faster

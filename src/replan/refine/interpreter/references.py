@@ -231,6 +231,7 @@ def resolve_normal(normal: str, labels: list[SemanticLabel], points: list[str],
     out = re.sub(r"\b(step \d+)\s*[.,;]?\s*(?:(?:yes|yeah|yep|right|exactly|ok|okay) )?(?:that|this) (?:1|step|pose)\b"
                  r"\s*,?\s*", r"\1 , ", out)
     out = _step_between(out, labels, lexicon, found)
+    out = _timed_move(out, labels, lexicon, found)
     out = _on_the_way(out, labels, lexicon, found)
     out = re.sub(_NEIGHBOUR + r"(?:tilt of )?step (\d+)\b", lambda m: shifted(m, int(m.group(2))), out)
     out = re.sub(_NEIGHBOUR + r"(?:last|final) (?:step|1|pose)\b", lambda m: shifted(m, n), out)
@@ -508,6 +509,37 @@ def _step_between(normal: str, labels: list[SemanticLabel], lexicon: Lexicon | N
         steps = tuple(range(min(i, j) + 1, max(i, j)))
         found.append(Resolved(normal[lead.start():b.end], steps))
         normal = normal[:lead.start()] + steps_text(list(steps)) + normal[b.end:]
+    return normal
+
+
+_TIMED = re.compile(r"\b(?:slow\w*|fast\w*|quick\w*|speed\w*|hurr\w*|ages|forever|long\w*|short\w*|drag\w*|"
+                    r"rush\w*|time|times|seconds?|secs?|s|takes?|taking|took|sluggish|snappy|zippy|leisurely)\b")
+"""Words of the time a move takes: with one, 'from A to B' is the move that arrives at B."""
+
+
+def _timed_move(normal: str, labels: list[SemanticLabel], lexicon: Lexicon | None, found: list[Resolved]) -> str:
+    """'it takes ages to get from A to B', 'the move from A over to B drags': where the plan goes from
+    A straight to B once, the time said is that of the step that arrives at B (a step's duration is
+    the time to reach its pose), never of every step, and no new pose is added."""
+    if _TIMED.search(normal) is None:
+        return normal
+    said = _mentions(normal, lexicon)
+    for a, b in reversed(list(pairwise(said))):
+        if not re.fullmatch(r" (?:(?:over|across|back|all the way|right) )?(?:to|towards|into) (?:the )?",
+                            normal[a.end:b.start]):
+            continue
+        lead = re.search(r"(?:\b(?:the (?:move|motion|movement|way|trip|transition|stroke|travel|path|bit|part|"
+                         r"journey)|(?:to )?(?:get|go|move|travel|come|slide|wipe|getting|going|moving|travelling|"
+                         r"traveling|coming|sliding|wiping|gets|goes|moves)) )?"
+                         r"\bfrom (?:the )?$", normal[:a.start])
+        if lead is None:
+            continue
+        pairs = [i for i in _visits(labels, a.ip or "") if i < len(labels) and labels[i].ip == b.ip]
+        if len(pairs) != 1:
+            continue
+        step = pairs[0] + 1
+        found.append(Resolved(normal[lead.start():b.end], (step,)))
+        normal = normal[:lead.start()] + f"on step {step}" + normal[b.end:]
     return normal
 
 
