@@ -110,12 +110,15 @@ ACTIONS: dict[str, str] = {
     "touch_task": r"\b(?:touch|touches|touching|contact|press|pressing)\b",
 }
 
-_TIME_NOUN = (r"(?:(?:the|every|each|all(?: of)?(?: the)?|its|their|all its|step|move) )*(?:durations?|times?|timings?|"
-              r"lengths?)(?: (?:of|for) (?:the |each |every |all (?:the )?)?(?:\w+ )?"
-              r"(?:steps?|moves?|poses?|motions?))?")
+_TIME_NOUN = (r"(?:(?:every|each) (?:step s |move s )?(?:duration|timing|time|length)|"
+              r"(?:all(?: of)? the|all|the|its|their|all its|the step s|the steps) (?:durations|timings|times|lengths)|"
+              r"(?:the )?(?:durations?|times?|timings?|lengths?) (?:of|for) (?:all|each|every) (?:of )?(?:the )?"
+              r"(?:\w+ )?(?:steps?|moves?|poses?|motions?))")
+"""The time of every step (a time noun over all of them: "every duration", "the timings", "the time
+of each move"); a time of one thing ("the time of step 3") is not one."""
 TIME_HALVED = (rf"(?:halve|halving|halved) {_TIME_NOUN}|(?:cut|cuts|cutting|reduce|reducing|chop|divide|split) "
                rf"{_TIME_NOUN} (?:in|by) (?:half|2)|{_TIME_NOUN} (?:should be |must be |are |is )?(?:cut|reduced|"
-               rf"chopped|divided|halved) (?:in|by) (?:half|2)|half (?:the|its|their) (?:durations?|times?|timings?)")
+               rf"chopped|divided|halved) (?:in|by) (?:half|2)|half (?:the|its|their) (?:durations|times|timings)")
 TIME_DOUBLED = (rf"(?:double|doubling|doubled) {_TIME_NOUN}|{_TIME_NOUN} (?:should be |must be |are |is )?doubled")
 """A proportion of the durations ("cut every duration in half", "double the timings"): a speed, read
 as exactly x0.5 / x2, never an amount of water."""
@@ -158,7 +161,7 @@ SOFTER = (rf"\b(?:(?:decrease|decreasing|reduce|reducing|lower|lowering|lessen|d
           r"softer|more compliant|less stiff|less rigid|gentler|more gently|more softly|more gentle|lighter|"
           r"less force|less pressure|not so hard|too hard|too stiff|too rigid|too much (?:force|pressure)|"
           r"press(?:ing)? (?:less|more lightly|more softly)|"
-          r"(?:so|that|this|too|overly) (?:rigid|rigidly|stiff|stiffly|firm|firmly|hard|tight|tightly|forcefully|rough|"
+          r"(?:so|that|this|too|overly) (?:rigid|rigidly|stiff|stiffly|firm|firmly|tight|tightly|forcefully|rough|"
           r"roughly))\b")
 STIFFER = (rf"\b(?:(?:increase|increasing|raise|raising|boost|boosting) (?:the )?(?:arm |robot )?{_STIFF_NOUN}|"
            rf"{_RAISE} up (?:the )?{_STIFF_NOUN}|{_RAISE} (?:the )?{_STIFF_NOUN} up|"
