@@ -228,3 +228,24 @@ def test_the_time_of_the_move_from_one_point_to_the_next_is_that_step_s(
     assert len(after) == len(before) and _labels(out) == _labels(start)  # no pose added
     assert [k + 1 for k in range(len(before)) if before[k] != after[k]] == [step]
     assert (after[step - 1] < before[step - 1]) is faster
+
+
+# ----------------------------------------------------------------------------- an amount said as a sentence of its own
+
+
+@pytest.mark.parametrize(("plan", "text", "step", "seconds"), [
+    (VISION, "could step 2 go a bit slower? say 4 seconds.", 2, 4.0),
+    (POUR, "the last move should be slower. maybe 3.5 seconds", 4, 3.5),
+    (STUDY, "I'd like step 3 to be quicker. about 1 second would be nice.", 3, 1.0),
+])
+def test_an_amount_after_a_full_stop_is_the_amount_of_the_wish_before_it(
+        plan: str, text: str, step: int, seconds: float) -> None:
+    start, out = _applied(plan, text)
+    before, after = _durations(start), _durations(out)
+    assert after[step - 1] == seconds
+    assert [d for k, d in enumerate(after) if k != step - 1] == [d for k, d in enumerate(before) if k != step - 1]
+
+
+def test_a_sentence_with_a_step_of_its_own_is_not_joined() -> None:
+    start, out = _applied(VISION, "make step 2 slower. step 4 should take 3 seconds")
+    assert _durations(out)[3] == 3.0 and _durations(out)[1] > _durations(start)[1]

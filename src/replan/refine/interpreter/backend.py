@@ -46,6 +46,7 @@ from . import (
 from .coverage import Coverage, Operator, coverage, dropped_operators, unmet
 from .exception import exception_changed
 from .families import Route, TaskFamily, family_of, route
+from .fragments import join_amount
 from .grammar import StepRef, parse_clause
 from .planner import ClausePlanner
 from .scope import PLACING, condition, refusal, scope_of, unknown_action
@@ -332,6 +333,7 @@ class InterpreterBackend:
             normal, read = pouring.angle_words(normal, state.labels, catalog.get(state.traj.object))
             state.descriptions.extend(read)
             state.stated_angles = bool(read)
+        normal = join_amount(normal)  # "make step 2 slower. say 4 seconds": the amount of that wish
         excepted = exception_changed(normal)
         if excepted is not None:  # "keep everything except step 2, which should ...": step 2 should ...
             state.descriptions.append(f"read '{normal}' as '{excepted}'")
