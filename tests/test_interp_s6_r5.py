@@ -249,3 +249,20 @@ def test_an_amount_after_a_full_stop_is_the_amount_of_the_wish_before_it(
 def test_a_sentence_with_a_step_of_its_own_is_not_joined() -> None:
     start, out = _applied(VISION, "make step 2 slower. step 4 should take 3 seconds")
     assert _durations(out)[3] == 3.0 and _durations(out)[1] > _durations(start)[1]
+
+
+# ----------------------------------------------------------------------------- 'two times' grading a comparative
+
+
+@pytest.mark.parametrize(("plan", "text", "step", "factor"), [
+    (VISION, "make step 3 two times more slow", 3, 2.0),
+    (POUR, "step 2 twice faster please", 2, 0.5),
+    (STUDY, "the fourth move should be 2 times quicker", 4, 0.5),
+])
+def test_two_times_before_a_comparative_of_speed_is_its_factor_not_a_repetition(
+        plan: str, text: str, step: int, factor: float) -> None:
+    start, out = _applied(plan, text)
+    assert _labels(out) == _labels(start)  # nothing repeated
+    before, after = _durations(start), _durations(out)
+    assert after[step - 1] == pytest.approx(before[step - 1] * factor, abs=0.01)
+    assert [d for k, d in enumerate(after) if k != step - 1] == [d for k, d in enumerate(before) if k != step - 1]

@@ -123,14 +123,16 @@ TIME_DOUBLED = (rf"(?:double|doubling|doubled) {_TIME_NOUN}|{_TIME_NOUN} (?:shou
 """A proportion of the durations ("cut every duration in half", "double the timings"): a speed, read
 as exactly x0.5 / x2, never an amount of water."""
 SLOWER = (rf"\b(?:{TIME_DOUBLED}|"
-          r"(?:2 times|twice) as slow(?:ly)?|(?:turn|dial|bring|tone) down (?:the )?(?:speed|pace)|"
+          r"(?:2 times|twice) (?:as slow(?:ly)?|more slow(?:ly)?|slower|as long|longer)|"
+          r"(?:turn|dial|bring|tone) down (?:the )?(?:speed|pace)|"
           r"(?:turn|dial|bring|tone) (?:the )?(?:speed|pace) down|half (?:the )?speed|slower|slowly|more slowly|"
           r"slow(?: it)? down|"
           r"less fast|less quickly|take (?:your|more|its) time|(?<!\d )more time(?!s)|longer|leisurely|less speed|"
           r"reduce (?:the )?speed|lower (?:the )?speed|too fast|too quick(?:ly)?|slow|rushed|hurried|"
           r"too hasty|no (?:hurry|rush)|(?:do not|never) (?:hurry|rush))\b")
 FASTER = (rf"\b(?:{TIME_HALVED}|"
-          r"(?:2 times|twice) as fast|(?:crank|turn|bump|ramp|pick) up (?:the )?(?:speed|pace)|"
+          r"(?:2 times|twice) (?:as fast|more fast|faster|quicker|as quick(?:ly)?|more quick(?:ly)?|"
+          r"more rapid(?:ly)?|as rapid(?:ly)?)|(?:crank|turn|bump|ramp|pick) up (?:the )?(?:speed|pace)|"
           r"(?:crank|turn|bump|ramp|pick) (?:the )?(?:speed|pace) up|drags?(?: on)?|dragging(?: on)?|"
           r"double (?:the )?speed|faster|quicker|quickly|more quickly|speed(?: it)? up|"
           r"speed (?:this|that|things|everything|them|it all|"
