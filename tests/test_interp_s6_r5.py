@@ -266,3 +266,20 @@ def test_two_times_before_a_comparative_of_speed_is_its_factor_not_a_repetition(
     before, after = _durations(start), _durations(out)
     assert after[step - 1] == pytest.approx(before[step - 1] * factor, abs=0.01)
     assert [d for k, d in enumerate(after) if k != step - 1] == [d for k, d in enumerate(before) if k != step - 1]
+
+
+# ----------------------------------------------------------------------------- a stroke between two steps, N times
+
+
+@pytest.mark.parametrize(("plan", "text", "first", "last", "runs"), [
+    (VISION, "keep scrubbing between steps 2 and 3, say 4 times", 2, 3, 4),
+    (STUDY, "keep wiping between steps 2 and 3 three times", 2, 3, 3),
+    (STUDY, "wipe between steps 3 and 4 repeatedly, like 3 times", 3, 4, 3),
+])
+def test_wiping_between_two_steps_with_a_count_repeats_those_two_steps(
+        plan: str, text: str, first: int, last: int, runs: int) -> None:
+    start, out = _applied(plan, text)
+    before, after = _ips(start), _ips(out)
+    stroke = before[first - 1:last]
+    expected = before[:first - 1] + stroke * runs + before[last:]
+    assert after == expected

@@ -492,6 +492,14 @@ def normalize(text: str) -> str:
     t = re.sub(r"\b(?:(?:go|goes|going|move|moving|wipe|wiping|run|do|travel|shuttle)\s+)?back and forth\s+"
                r"(?:between|over|across|on)\s+(?:the\s+)?(steps? \d+\s+(?:and|to|-|&)\s+(?:step\s+)?\d+)\b",
                r"repeat \1", t)
+    # "keep wiping between steps 4 and 5, say five times": with a count, the task's stroke between two
+    # steps is those two steps done again (as "back and forth between"), not a place between them
+    t = re.sub(r"\b(?:(?:keep|keeps|kept|continue|continues) (?:on )?)?(?:wip(?:e|es|ing|ed)|scrub(?:s|bing|bed)?|"
+               r"rub(?:s|bing|bed)?|clean(?:s|ing|ed)?|polish(?:es|ing|ed)?|sweep(?:s|ing)?|scour(?:s|ing|ed)?|mop(?:s|ping|ped)?|"
+               r"wash(?:es|ing|ed)?) (?:\w+ ){0,2}?(?:between|across|over)\s+(?:the\s+)?"
+               r"(steps? \d+\s+(?:and|to|-|&)\s+(?:step\s+)?\d+)\b"
+               r"(?=[^.;?!]*?\b(?:\d+ times|twice|thrice|over and over|again and again|repeatedly)\b)",
+               r"repeat \1", t)
     # after a verb of placing, "to the end" is where the step goes, not the end of a range ("step 2 to the end")
     t = re.sub(r"\b((?:move|moving|shift|put|bring|place|relocate) (?:the )?step \d+) to the (very )?end\b",
                r"\1 at the \2end", t)
