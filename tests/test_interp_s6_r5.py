@@ -283,3 +283,30 @@ def test_wiping_between_two_steps_with_a_count_repeats_those_two_steps(
     stroke = before[first - 1:last]
     expected = before[:first - 1] + stroke * runs + before[last:]
     assert after == expected
+
+
+# ----------------------------------------------------------------------------- 'what is left' after a deletion
+
+
+@pytest.mark.parametrize(("plan", "text", "deleted"), [
+    (VISION, "delete the first step, then lower all that is left onto the tray", 1),
+    (STUDY, "remove the approach, then make the ones that are left touch the tray", 1),
+    (VISION, "remove step 5, then bring whatever remains down onto the tray", 5),
+])
+def test_what_is_left_after_a_deletion_is_the_remaining_steps_not_the_left_side(
+        plan: str, text: str, deleted: int) -> None:
+    start, out = _applied(plan, text)
+    expected_ips = [ip for k, ip in enumerate(_ips(start)) if k != deleted - 1]
+    assert _ips(out) == expected_ips  # no pose added, none moved to the left
+    assert all(label.vertical == "touching" for label in _labels(out))
+
+
+def test_what_remains_after_a_deletion_is_sped_up_alone() -> None:
+    start, out = _applied(POUR, "delete step 2 and make what remains faster")
+    kept = [d for k, d in enumerate(_durations(start)) if k != 1]
+    assert len(_durations(out)) == 3 and all(a < b for a, b in zip(_durations(out), kept, strict=True))
+
+
+def test_what_is_left_of_the_tray_is_not_read_as_steps() -> None:
+    _, r = _refine(VISION, "move step 2 to what is left of the tray")
+    assert "remaining steps" not in " ".join(r.not_understood) + (r.question.text if r.question else "")

@@ -500,6 +500,12 @@ def normalize(text: str) -> str:
                r"(steps? \d+\s+(?:and|to|-|&)\s+(?:step\s+)?\d+)\b"
                r"(?=[^.;?!]*?\b(?:\d+ times|twice|thrice|over and over|again and again|repeatedly)\b)",
                r"repeat \1", t)
+    # "everything that is left", "whatever remains", "the ones that are left": the steps that remain (after
+    # a deletion said before), never the left side nor the whole surface
+    t = re.sub(r"\b(?:everything|all|whatever|what|anything|the (?:ones|1s|1|steps|poses|points|moves)|those)"
+               r"(?: of them)? "
+               r"(?:that |which |who )?(?:is |are |remains? |is still |are still )?(?:left|remaining|remains?)"
+               r"(?: over)?(?! (?:side|edge|corner|half|part|rim|mid ?point|of)\b)", "all the remaining steps", t)
     # after a verb of placing, "to the end" is where the step goes, not the end of a range ("step 2 to the end")
     t = re.sub(r"\b((?:move|moving|shift|put|bring|place|relocate) (?:the )?step \d+) to the (very )?end\b",
                r"\1 at the \2end", t)
