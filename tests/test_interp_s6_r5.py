@@ -310,3 +310,25 @@ def test_what_remains_after_a_deletion_is_sped_up_alone() -> None:
 def test_what_is_left_of_the_tray_is_not_read_as_steps() -> None:
     _, r = _refine(VISION, "move step 2 to what is left of the tray")
     assert "remaining steps" not in " ".join(r.not_understood) + (r.question.text if r.question else "")
+
+
+# ----------------------------------------------------------------------------- 'whatever comes after X'
+
+
+def test_whatever_follows_a_point_is_the_step_after_it() -> None:
+    start, out = _applied(STUDY, "whatever follows the top right corner should touch the tray")
+    assert _ips(out) == _ips(start)  # no new visit of the corner
+    assert [label.vertical for label in _labels(out)] == ["above", "above", "above", "touching", "above"]
+
+
+@pytest.mark.parametrize(("plan", "text", "step", "slower"), [
+    (VISION, "what comes just after the center needs to be slower", 4, True),
+    (POUR, "the one that precedes the last step should be quicker", 3, False),
+    (STUDY, "whatever comes after step 2 should take longer", 3, True),
+])
+def test_what_comes_after_or_precedes_a_step_is_its_neighbour(plan: str, text: str, step: int, slower: bool) -> None:
+    start, out = _applied(plan, text)
+    before, after = _durations(start), _durations(out)
+    assert len(after) == len(before) and _ips(out) == _ips(start)
+    assert [k + 1 for k in range(len(before)) if before[k] != after[k]] == [step]
+    assert (after[step - 1] > before[step - 1]) is slower

@@ -500,6 +500,13 @@ def normalize(text: str) -> str:
                r"(steps? \d+\s+(?:and|to|-|&)\s+(?:step\s+)?\d+)\b"
                r"(?=[^.;?!]*?\b(?:\d+ times|twice|thrice|over and over|again and again|repeatedly)\b)",
                r"repeat \1", t)
+    # "whatever comes right after the center", "what follows step 2", "the one that precedes the last step":
+    # the step next to it, as "the step after the center" (never a new visit of the point)
+    t = re.sub(r"\b(?:whatever|what|the (?:step|pose|move|1|thing)(?: that| which)?) (?:comes?|goes|is|happens|is done)"
+               r" ((?:right |just |immediately |directly )?(?:after|before)) ", r"the step \1 ", t)
+    t = re.sub(r"\b(?:whatever|what|the (?:step|pose|move|1|thing)(?: that| which)?) (?:follows|comes next after) ",
+               "the step after ", t)
+    t = re.sub(r"\b(?:whatever|what|the (?:step|pose|move|1|thing)(?: that| which)?) precedes ", "the step before ", t)
     # "everything that is left", "whatever remains", "the ones that are left": the steps that remain (after
     # a deletion said before), never the left side nor the whole surface
     t = re.sub(r"\b(?:everything|all|whatever|what|anything|the (?:ones|1s|1|steps|poses|points|moves)|those)"
