@@ -332,3 +332,20 @@ def test_what_comes_after_or_precedes_a_step_is_its_neighbour(plan: str, text: s
     assert len(after) == len(before) and _ips(out) == _ips(start)
     assert [k + 1 for k in range(len(before)) if before[k] != after[k]] == [step]
     assert (after[step - 1] > before[step - 1]) is slower
+
+
+# ----------------------------------------------------------------------------- 'a full N seconds'
+
+
+@pytest.mark.parametrize(("plan", "text", "step", "seconds"), [
+    (POUR, "could the first move take a full 4 seconds", 1, 4.0),
+    (POUR, "step 2 should last a full three seconds please", 2, 3.0),
+    (VISION, "give step 2 a good 3 seconds", 2, 3.0),
+])
+def test_a_full_or_good_before_a_time_is_an_intensifier_not_a_full_glass(
+        plan: str, text: str, step: int, seconds: float) -> None:
+    start, out = _applied(plan, text)
+    before, after = _durations(start), _durations(out)
+    assert _labels(out) == _labels(start)  # nothing poured more
+    assert after[step - 1] == seconds
+    assert [d for k, d in enumerate(after) if k != step - 1] == [d for k, d in enumerate(before) if k != step - 1]

@@ -500,6 +500,10 @@ def normalize(text: str) -> str:
                r"(steps? \d+\s+(?:and|to|-|&)\s+(?:step\s+)?\d+)\b"
                r"(?=[^.;?!]*?\b(?:\d+ times|twice|thrice|over and over|again and again|repeatedly)\b)",
                r"repeat \1", t)
+    # "a full 3 seconds", "a good 2 s", "a whole second": the intensifier of a quantity says no more than it
+    t = re.sub(r"\b(?:a |an )?(?:full|whole|good|solid|entire) (?=\d+(?:\.\d+)? ?(?:s|sec|secs|seconds?|min|mins|"
+               r"minutes?)\b)", "", t)
+    t = re.sub(r"\ba (?:full|whole|good|solid|entire) (second|minute)\b", r"1 \1", t)
     # "whatever comes right after the center", "what follows step 2", "the one that precedes the last step":
     # the step next to it, as "the step after the center" (never a new visit of the point)
     t = re.sub(r"\b(?:whatever|what|the (?:step|pose|move|1|thing)(?: that| which)?) (?:comes?|goes|is|happens|is done)"
