@@ -349,3 +349,19 @@ def test_a_full_or_good_before_a_time_is_an_intensifier_not_a_full_glass(
     assert _labels(out) == _labels(start)  # nothing poured more
     assert after[step - 1] == seconds
     assert [d for k, d in enumerate(after) if k != step - 1] == [d for k, d in enumerate(before) if k != step - 1]
+
+
+# ----------------------------------------------------------------------------- a verb of pouring said too fast
+
+
+@pytest.mark.parametrize("text", [
+    "it pours way too fast",
+    "it tips the water out too quickly",
+    "the robot empties everything out much too fast",
+])
+def test_the_jug_pouring_too_fast_slows_the_move_into_the_deepest_tilt(text: str) -> None:
+    start, out = _applied(POUR, text)
+    before, after = _durations(start), _durations(out)
+    assert _labels(out) == _labels(start)
+    assert [k + 1 for k in range(len(before)) if before[k] != after[k]] == [3]  # -90°: where the water flows
+    assert after[2] > before[2]

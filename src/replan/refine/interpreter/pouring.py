@@ -226,7 +226,10 @@ FLOW_TOO_FAST = re.compile(
     r"hard|much at once)\b"
     r"|\bthe (?:water|stream|flow|liquid|pour) (?:comes out |flows |pours |runs |is coming out |is )?"
     r"(?:way |much |far |a bit |a little )?too (?:fast|quickly|quick|strong|hard|much at once)\b"
-    r"|\bthe (?:water|stream|liquid) (?:gushes|splashes|spurts|shoots|blasts|sloshes|bursts)(?: out)?\b")
+    r"|\bthe (?:water|stream|liquid) (?:gushes|splashes|spurts|shoots|blasts|sloshes|bursts)(?: out)?\b"
+    r"|\b(?:it|the (?:jug|robot|arm)) (?:pours|dumps|tips|empties|throws|chucks|tosses|sloshes|spills|lets)"
+    r"(?: (?:the (?:water|liquid|drink|contents?)|it|everything|all of it|the lot))?(?: out| go)? (?:way |much |far |"
+    r"a bit |a little )?too (?:fast|quickly|quick|hard|much at once|suddenly|abruptly)\b")
 """A complaint about the stream ("it is pouring too fast", "the water gushes out"): the flow, which
 runs while the jug tilts into its deepest pose; it names that step, not the whole motion (a speed
 said of the approach or the way back does not change the stream)."""
