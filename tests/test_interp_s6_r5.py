@@ -365,3 +365,22 @@ def test_the_jug_pouring_too_fast_slows_the_move_into_the_deepest_tilt(text: str
     assert _labels(out) == _labels(start)
     assert [k + 1 for k in range(len(before)) if before[k] != after[k]] == [3]  # -90°: where the water flows
     assert after[2] > before[2]
+
+
+# ----------------------------------------------------------------------------- 'not right, try again'
+
+
+@pytest.mark.parametrize(("plan", "text"), [
+    (VISION, "nope, that's not it, give it another go"),
+    (STUDY, "meh not great, try once more"),
+    (POUR, "that's not what i wanted, have another try"),
+])
+def test_a_judgement_with_a_retry_and_nothing_named_is_asked(plan: str, text: str) -> None:
+    r = _asked(plan, text)
+    assert r.question is not None and "what is not right" in r.question.text
+
+
+def test_the_retry_question_offers_running_it_again_which_applies() -> None:
+    r = _asked(POUR, "that's not what i wanted, have another try")
+    start, out = _applied(POUR, r.question.alternatives[0])  # type: ignore[union-attr]
+    assert len(_traj(out).waypoints) == 2 * len(_traj(start).waypoints)

@@ -90,4 +90,26 @@ def unspecified_change(normal: str, pouring: bool) -> Question | None:
     return None
 
 
-__all__ = ["Quantity", "unspecified_change"]
+_JUDGED = re.compile(r"\b(?:not (?:quite |exactly |really |at all )?(?:right|it|good|great|there|"
+                     r"what i (?:wanted|meant))|wrong|off|bad|meh|nope|no good|not good enough|not happy|not it|"
+                     r"nah|rubbish|terrible|awful)\b")
+"""A judgement that the plan is not right, which says nothing of what is wrong with it."""
+_RETRY = re.compile(r"^(?:(?:\w+|,) ){0,8}?(?:try (?:it |that )?(?:again|once more|one more time|1 more time)|"
+                    r"give it another (?:go|try|shot)|have another (?:go|try|shot)|another (?:go|try|shot)|"
+                    r"one more try|take another (?:go|shot|stab)(?: at it)?|redo (?:it|that|this))"
+                    r"(?: please)?[ ,.!?]*$")
+"""A wish to try again: after a judgement it asks for a different plan, not the same motion once more."""
+
+
+def retry_after_judgement(normal: str) -> Question | None:
+    """The question to ask where ``normal`` judges the plan wrong and asks to try again, naming
+    nothing to change ("hmm not quite right, try again"); None otherwise."""
+    text = normal.strip()
+    if not _RETRY.match(text) or not _JUDGED.search(text) or re.search(r"\d(?! more time)|\bsteps?\b", text):
+        return None
+    return Question(f"'{text}': what is not right? Say what should change (e.g. 'make it slower' or "
+                    "'step 2 takes 3 seconds'), or 'repeat the whole motion once more' to run it again.",
+                    (), (text,), ("repeat the whole motion once more",))
+
+
+__all__ = ["Quantity", "retry_after_judgement", "unspecified_change"]
