@@ -99,7 +99,7 @@ UNREAD = [
     # (family, start plan, request, the operator the question must name)
     (Operator.NEGATION, STUDY, "I would rather the sponge never reaches the center", "never"),
     (Operator.CONTRAST, STUDY, "put step 4 at the center instead of the previous one", "instead of"),
-    (Operator.REPAIR, STUDY, "make the arm softer scratch that stiffer", "scratch that"),
+    (Operator.REPAIR, STUDY, "make the arm softer actually stiffer", "actually"),
     (Operator.INCREMENT, STUDY, "make step 2 slower by an extra bit", "extra"),
     (Operator.INCREMENT, STUDY, "move step 3 to the center and another one", "another"),
     (Operator.COMPARISON, STUDY, "the arm is softer than I would like", "than"),
@@ -112,6 +112,7 @@ READ_NOW = [
     # (request, the stiffness after it, or the step and duration / turning after it), all on STUDY
     ("the arm is not meant to feel this stiff", ("stiffness", "low")),
     ("make the arm softer no wait stiffer", ("stiffness", "high")),
+    ("make the arm softer scratch that stiffer", ("stiffness", "high")),  # read since round 5 (text.py)
     ("press harder sorry softer", ("stiffness", "low")),
     ("step 2 needs an additional 2 seconds", ("duration", 2, +2.0)),
     ("turning of step 4 += 10°", ("turning", 4, +10)),

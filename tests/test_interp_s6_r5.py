@@ -398,3 +398,16 @@ def test_a_setting_for_the_whole_task_changes_the_setting_alone(plan: str, text:
     start, out = _applied(plan, text)
     assert _traj(out).stiffness == level
     assert _labels(out) == _labels(start) and _durations(out) == _durations(start)  # no contact added
+
+
+# ----------------------------------------------------------------------------- the task again on a plan that does it
+
+
+@pytest.mark.parametrize("text", ["scrub it all once more", "wipe the tray again", "clean the tray another time"])
+def test_the_task_again_on_a_plan_that_already_does_it_repeats_the_wiping(text: str) -> None:
+    start = BACKEND.refine(example(STUDY, CAT).sem, "make steps 2 to 5 touch the tray", CAT).tree
+    r = BACKEND.refine(start, text, CAT)
+    assert r.question is None and r.edits, (r.question, r.not_understood)
+    before, after = _ips(start), _ips(r.tree)
+    assert after == before + before[1:]  # steps 2-5 (the contact) once more, the approach once
+    assert all(label.vertical == "touching" for label in _labels(r.tree)[1:])

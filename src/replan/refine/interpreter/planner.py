@@ -14,6 +14,7 @@ from ..edits import (
     Delete,
     EditOp,
     Insert,
+    RepeatRange,
     SetDuration,
     SetLabel,
     SetStiffness,
@@ -261,6 +262,11 @@ class ClausePlanner(ExplicitEdits):
             return self._insert(c) or bool(fix)
         if region is not None:
             self.coverage.append((region, c.position))
+        elif not fix and steps and not c.steps and re.search(
+                r"\b(?:again|a (?:second|2nd) time|once more|1 more time|another time)\b", c.text):
+            # "wipe it all again a second time" on a plan that already wipes: the wiping once more
+            s.apply(RepeatRange(node=s.node, start=min(steps), end=max(steps), times=1))
+            s.descriptions.append(f"the wiping (steps {min(steps)}-{max(steps)}) runs once more")
         elif not fix:
             s.descriptions.append("the plan already keeps contact after the approach")
         return True
