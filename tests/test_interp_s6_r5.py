@@ -386,20 +386,6 @@ def test_the_retry_question_offers_running_it_again_which_applies() -> None:
     assert len(_traj(out).waypoints) == 2 * len(_traj(start).waypoints)
 
 
-# ----------------------------------------------------------------------------- the task's name as a span
-
-
-@pytest.mark.parametrize(("plan", "text", "level"), [
-    (VISION, "use low stiffness throughout the whole wiping", "low"),
-    (STUDY, "set the stiffness to high during the entire scrubbing", "high"),
-    (STUDY, "stay soft over the complete cleaning", "low"),
-])
-def test_a_setting_for_the_whole_task_changes_the_setting_alone(plan: str, text: str, level: str) -> None:
-    start, out = _applied(plan, text)
-    assert _traj(out).stiffness == level
-    assert _labels(out) == _labels(start) and _durations(out) == _durations(start)  # no contact added
-
-
 # ----------------------------------------------------------------------------- the task again on a plan that does it
 
 

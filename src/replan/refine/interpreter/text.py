@@ -500,10 +500,6 @@ def normalize(text: str) -> str:
                r"(steps? \d+\s+(?:and|to|-|&)\s+(?:step\s+)?\d+)\b"
                r"(?=[^.;?!]*?\b(?:\d+ times|twice|thrice|over and over|again and again|repeatedly)\b)",
                r"repeat \1", t)
-    # "low stiffness thru the entire wipe", "keep it slow during the whole pour": the task's name as the
-    # span of a setting is the whole motion, not a wish to do the task (to wipe, to touch)
-    t = re.sub(r"\b(?:through|thru|throughout|during|for|over|across|in) (?:the |this )?(?:entire|whole|full|complete) "
-               r"(?:wipe|wiping|clean|cleaning|scrub|scrubbing|pour|pouring|task|job)\b", "for the whole motion", t)
     # "a full 3 seconds", "a good 2 s", "a whole second": the intensifier of a quantity says no more than it
     t = re.sub(r"\b(?:a |an )?(?:full|whole|good|solid|entire) (?=\d+(?:\.\d+)? ?(?:s|sec|secs|seconds?|min|mins|"
                r"minutes?)\b)", "", t)
