@@ -397,3 +397,21 @@ def test_the_task_again_on_a_plan_that_already_does_it_repeats_the_wiping(text: 
     before, after = _ips(start), _ips(r.tree)
     assert after == before + before[1:]  # steps 2-5 (the contact) once more, the approach once
     assert all(label.vertical == "touching" for label in _labels(r.tree)[1:])
+
+
+# ----------------------------------------------------------------------------- places to see to, nothing said of how
+
+
+@pytest.mark.parametrize(("plan", "text"), [
+    (VISION, "the edges, can you deal with them?"),
+    (STUDY, "could you sort out the corners"),
+    (POUR, "those poses, please fix them"),
+])
+def test_places_to_see_to_with_no_change_said_are_asked_about(plan: str, text: str) -> None:
+    r = _asked(plan, text)
+    assert r.question is not None and "what should change there" in r.question.text
+
+
+def test_places_with_the_change_said_are_applied() -> None:
+    start, out = _applied(VISION, "fix step 2 so it touches")
+    assert _labels(out)[1].vertical == "touching" and _ips(out) == _ips(start)

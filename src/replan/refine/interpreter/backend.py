@@ -54,7 +54,7 @@ from .state import PlanState
 from .stepnames import STEP_LIST
 from .structure import OTHERS, clauses_of, only_judges
 from .text import normalize
-from .unspecified import retry_after_judgement, unspecified_change
+from .unspecified import retry_after_judgement, unspecified_change, unspecified_place
 
 MAX_REQUEST_CHARS = 4000
 _REPAIR = re.compile(r"^(?:actually|oops|no wait|wait no|no no|sorry i meant|i meant|i mean|correction)\b")
@@ -338,7 +338,8 @@ class InterpreterBackend:
         if excepted is not None:  # "keep everything except step 2, which should ...": step 2 should ...
             state.descriptions.append(f"read '{normal}' as '{excepted}'")
             normal = excepted
-        unsaid = unspecified_change(normal, fam is pouring.FAMILY) or retry_after_judgement(normal)
+        unsaid = unspecified_change(normal, fam is pouring.FAMILY) or retry_after_judgement(normal) or \
+            unspecified_place(normal)
         if unsaid is not None:  # "adjust the speed a little": which way, and how much?
             return Interpretation((), sem, tuple(state.descriptions), (), (), question=unsaid)
         if which and focus is not None and node is None and len(which) == len(sem.trajectories()) and \

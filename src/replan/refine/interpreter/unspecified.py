@@ -101,6 +101,29 @@ _RETRY = re.compile(r"^(?:(?:\w+|,) ){0,8}?(?:try (?:it |that )?(?:again|once mo
 """A wish to try again: after a judgement it asks for a different plan, not the same motion once more."""
 
 
+_PLACES = (r"(?:(?:those|these|the|that|this|all the|all those) )?(?:\w+ )?"
+           r"(?:corners?|edges?|sides?|steps?|poses?|points?|spots?)")
+_SEE_TO = (r"(?:sort|sorts|sorting) (?:{o} )?out(?: {o})?|(?:fix|fixes|fixing|redo|sort out|fix up|deal with|"
+           r"take care of|do something (?:about|with)|look at|have a look at|work on)(?: {o})?(?: up)?")
+_FILL = (r"(?:(?:please|pls|could you|can you|would you|will you|maybe|perhaps|just|um|uh|so|ok|okay|now|and|"
+         r"i (?:would like|want|need) you to) )*")
+_PLACE_REQUEST = re.compile(
+    rf"^(?:{_PLACES}\s*,?\s*{_FILL}(?:{_SEE_TO.format(o='(?:them|those|these|it|that|this)')})"
+    rf"|{_FILL}(?:{_SEE_TO.format(o=_PLACES)}))(?: (?:please|for me|a bit|a little))*[ ?.!]*$")
+"""Places named with a verb of seeing to them and nothing else ("those corners, could you sort them
+out?", "could you fix the edges"): what should change there is not said."""
+
+
+def unspecified_place(normal: str) -> Question | None:
+    """The question to ask where ``normal`` names steps or places to see to and says nothing of
+    how they should change; None otherwise."""
+    text = normal.strip()
+    if _DIRECTION.search(re.sub(r"\b(?:corners?|edges?|sides?)\b", "", text)) or not _PLACE_REQUEST.match(text):
+        return None
+    return Question(f"'{text}': what should change there? Say how (e.g. 'make those steps slower' or 'move step 2 "
+                    "to another point').", (), (text,), ())
+
+
 def retry_after_judgement(normal: str) -> Question | None:
     """The question to ask where ``normal`` judges the plan wrong and asks to try again, naming
     nothing to change ("hmm not quite right, try again"); None otherwise."""
@@ -112,4 +135,4 @@ def retry_after_judgement(normal: str) -> Question | None:
                     (), (text,), ("repeat the whole motion once more",))
 
 
-__all__ = ["Quantity", "retry_after_judgement", "unspecified_change"]
+__all__ = ["Quantity", "retry_after_judgement", "unspecified_change", "unspecified_place"]
