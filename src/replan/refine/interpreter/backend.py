@@ -44,7 +44,9 @@ from . import (
     spelling,
 )
 from .coverage import Coverage, Operator, coverage, dropped_operators, unmet
+from .exception import exception_changed
 from .families import Route, TaskFamily, family_of, route
+from .fragments import join_amount
 from .grammar import StepRef, parse_clause
 from .planner import ClausePlanner
 from .scope import PLACING, condition, refusal, scope_of, unknown_action
@@ -52,6 +54,7 @@ from .state import PlanState
 from .stepnames import STEP_LIST
 from .structure import OTHERS, clauses_of, only_judges
 from .text import normalize
+from .unspecified import retry_after_judgement, unspecified_change, unspecified_place
 
 MAX_REQUEST_CHARS = 4000
 _REPAIR = re.compile(r"^(?:actually|oops|no wait|wait no|no no|sorry i meant|i meant|i mean|correction)\b")
@@ -330,6 +333,15 @@ class InterpreterBackend:
             normal, read = pouring.angle_words(normal, state.labels, catalog.get(state.traj.object))
             state.descriptions.extend(read)
             state.stated_angles = bool(read)
+        normal = join_amount(normal)  # "make step 2 slower. say 4 seconds": the amount of that wish
+        excepted = exception_changed(normal)
+        if excepted is not None:  # "keep everything except step 2, which should ...": step 2 should ...
+            state.descriptions.append(f"read '{normal}' as '{excepted}'")
+            normal = excepted
+        unsaid = unspecified_change(normal, fam is pouring.FAMILY) or retry_after_judgement(normal) or \
+            unspecified_place(normal)
+        if unsaid is not None:  # "adjust the speed a little": which way, and how much?
+            return Interpretation((), sem, tuple(state.descriptions), (), (), question=unsaid)
         if which and focus is not None and node is None and len(which) == len(sem.trajectories()) and \
                 references.resolve_focus(normal, focus, len(state.tree.trajectories()[focus.trajectory - 1][1]
                                                             .waypoints)).resolved:

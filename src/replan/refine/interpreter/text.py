@@ -250,7 +250,8 @@ def _speech(t: str) -> str:
     return re.sub(r"\s+", " ", t).strip()
 
 
-_REPAIR_STRONG = r"(?:no wait|wait no|no no|no sorry|no,? sorry|sorry|i mean|i meant|or rather|oops|actually no|wait)"
+_REPAIR_STRONG = (r"(?:no wait|wait no|no no|no sorry|no,? sorry|sorry|i mean|i meant|or rather|oops|actually no|wait|"
+                  r"no,? actually|no,? make (?:it|that)|no,? scratch that|scratch that)")
 _REPAIR_NO = r"no"
 _ONSET_FUNCTION = {"the", "a", "an", "at", "to", "on", "in", "into", "over", "above", "by", "for", "from", "after",
                    "before", "with", "step", "steps", "and", "of", "it", "make", "be"}
@@ -492,6 +493,31 @@ def normalize(text: str) -> str:
     t = re.sub(r"\b(?:(?:go|goes|going|move|moving|wipe|wiping|run|do|travel|shuttle)\s+)?back and forth\s+"
                rf"(?:between|over|across|on)\s+(?:the\s+)?({STEP_LIST})",
                lambda m: f"repeat {m.group(1)}" if len(step_mentions(m.group(1))[0].steps) > 1 else m.group(0), t)
+    # "keep wiping between steps 4 and 5, say five times": with a count, the task's stroke between two
+    # steps is those two steps done again (as "back and forth between"), not a place between them
+    t = re.sub(r"\b(?:(?:keep|keeps|kept|continue|continues) (?:on )?)?(?:wip(?:e|es|ing|ed)|scrub(?:s|bing|bed)?|"
+               r"rub(?:s|bing|bed)?|clean(?:s|ing|ed)?|polish(?:es|ing|ed)?|sweep(?:s|ing)?|scour(?:s|ing|ed)?|mop(?:s|ping|ped)?|"
+               r"wash(?:es|ing|ed)?) (?:\w+ ){0,2}?(?:between|across|over)\s+(?:the\s+)?"
+               r"(steps? \d+\s+(?:and|to|-|&)\s+(?:step\s+)?\d+)\b"
+               r"(?=[^.;?!]*?\b(?:\d+ times|twice|thrice|over and over|again and again|repeatedly)\b)",
+               r"repeat \1", t)
+    # "a full 3 seconds", "a good 2 s", "a whole second": the intensifier of a quantity says no more than it
+    t = re.sub(r"\b(?:a |an )?(?:full|whole|good|solid|entire) (?=\d+(?:\.\d+)? ?(?:s|sec|secs|seconds?|min|mins|"
+               r"minutes?)\b)", "", t)
+    t = re.sub(r"\ba (?:full|whole|good|solid|entire) (second|minute)\b", r"1 \1", t)
+    # "whatever comes right after the center", "what follows step 2", "the one that precedes the last step":
+    # the step next to it, as "the step after the center" (never a new visit of the point)
+    t = re.sub(r"\b(?:whatever|what|the (?:step|pose|move|1|thing)(?: that| which)?) (?:comes?|goes|is|happens|is done)"
+               r" ((?:right |just |immediately |directly )?(?:after|before)) ", r"the step \1 ", t)
+    t = re.sub(r"\b(?:whatever|what|the (?:step|pose|move|1|thing)(?: that| which)?) (?:follows|comes next after) ",
+               "the step after ", t)
+    t = re.sub(r"\b(?:whatever|what|the (?:step|pose|move|1|thing)(?: that| which)?) precedes ", "the step before ", t)
+    # "everything that is left", "whatever remains", "the ones that are left": the steps that remain (after
+    # a deletion said before), never the left side nor the whole surface
+    t = re.sub(r"\b(?:everything|all|whatever|what|anything|the (?:ones|1s|1|steps|poses|points|moves)|those)"
+               r"(?: of them)? "
+               r"(?:that |which |who )?(?:is |are |remains? |is still |are still )?(?:left|remaining|remains?)"
+               r"(?: over)?(?! (?:side|edge|corner|half|part|rim|mid ?point|of)\b)", "all the remaining steps", t)
     # after a verb of placing, "to the end" is where the step goes, not the end of a range ("step 2 to the end")
     t = re.sub(r"\b((?:move|moving|shift|put|bring|place|relocate) (?:the )?step \d+) to the (very )?end\b",
                r"\1 at the \2end", t)

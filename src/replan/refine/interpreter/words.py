@@ -110,13 +110,29 @@ ACTIONS: dict[str, str] = {
     "touch_task": r"\b(?:touch|touches|touching|contact|press|pressing)\b",
 }
 
-SLOWER = (r"\b(?:(?:2 times|twice) as slow(?:ly)?|(?:turn|dial|bring|tone) down (?:the )?(?:speed|pace)|"
+_TIME_NOUN = (r"(?:(?:every|each) (?:step s |move s )?(?:duration|timing|time|length)|"
+              r"(?:all(?: of)? the|all|the|its|their|all its|the step s|the steps) (?:durations|timings|times|lengths)|"
+              r"(?:the )?(?:durations?|times?|timings?|lengths?) (?:of|for) (?:all|each|every) (?:of )?(?:the )?"
+              r"(?:\w+ )?(?:steps?|moves?|poses?|motions?))")
+"""The time of every step (a time noun over all of them: "every duration", "the timings", "the time
+of each move"); a time of one thing ("the time of step 3") is not one."""
+TIME_HALVED = (rf"(?:halve|halving|halved) {_TIME_NOUN}|(?:cut|cuts|cutting|reduce|reducing|chop|divide|split) "
+               rf"{_TIME_NOUN} (?:in|by) (?:half|2)|{_TIME_NOUN} (?:should be |must be |are |is )?(?:cut|reduced|"
+               rf"chopped|divided|halved) (?:in|by) (?:half|2)|half (?:the|its|their) (?:durations|times|timings)")
+TIME_DOUBLED = (rf"(?:double|doubling|doubled) {_TIME_NOUN}|{_TIME_NOUN} (?:should be |must be |are |is )?doubled")
+"""A proportion of the durations ("cut every duration in half", "double the timings"): a speed, read
+as exactly x0.5 / x2, never an amount of water."""
+SLOWER = (rf"\b(?:{TIME_DOUBLED}|"
+          r"(?:2 times|twice) (?:as slow(?:ly)?|more slow(?:ly)?|slower|as long|longer)|"
+          r"(?:turn|dial|bring|tone) down (?:the )?(?:speed|pace)|"
           r"(?:turn|dial|bring|tone) (?:the )?(?:speed|pace) down|half (?:the )?speed|slower|slowly|more slowly|"
           r"slow(?: it)? down|"
           r"less fast|less quickly|take (?:your|more|its) time|(?<!\d )more time(?!s)|longer|leisurely|less speed|"
           r"reduce (?:the )?speed|lower (?:the )?speed|too fast|too quick(?:ly)?|slow|rushed|hurried|"
           r"too hasty|no (?:hurry|rush)|(?:do not|never) (?:hurry|rush))\b")
-FASTER = (r"\b(?:(?:2 times|twice) as fast|(?:crank|turn|bump|ramp|pick) up (?:the )?(?:speed|pace)|"
+FASTER = (rf"\b(?:{TIME_HALVED}|"
+          r"(?:2 times|twice) (?:as fast|more fast|faster|quicker|as quick(?:ly)?|more quick(?:ly)?|"
+          r"more rapid(?:ly)?|as rapid(?:ly)?)|(?:crank|turn|bump|ramp|pick) up (?:the )?(?:speed|pace)|"
           r"(?:crank|turn|bump|ramp|pick) (?:the )?(?:speed|pace) up|drags?(?: on)?|dragging(?: on)?|"
           r"double (?:the )?speed|faster|quicker|quickly|more quickly|speed(?: it)? up|"
           r"speed (?:this|that|things|everything|them|it all|"
@@ -146,11 +162,14 @@ SOFTER = (rf"\b(?:(?:decrease|decreasing|reduce|reducing|lower|lowering|lessen|d
           rf"{_STIFF_NOUN}|{_RAISE} down (?:the )?{_STIFF_NOUN}|{_RAISE} (?:the )?{_STIFF_NOUN} down|"
           r"softer|more compliant|less stiff|less rigid|gentler|more gently|more softly|more gentle|lighter|"
           r"less force|less pressure|not so hard|too hard|too stiff|too rigid|too much (?:force|pressure)|"
-          r"press(?:ing)? (?:less|more lightly|more softly))\b")
+          r"press(?:ing)? (?:less|more lightly|more softly)|"
+          r"(?:so|that|this|too|overly) (?:rigid|rigidly|stiff|stiffly|firm|firmly|tight|tightly|forcefully|rough|"
+          r"roughly))\b")
 STIFFER = (rf"\b(?:(?:increase|increasing|raise|raising|boost|boosting) (?:the )?(?:arm |robot )?{_STIFF_NOUN}|"
            rf"{_RAISE} up (?:the )?{_STIFF_NOUN}|{_RAISE} (?:the )?{_STIFF_NOUN} up|"
            r"stiffer|more rigid|less compliant|firmer|more firmly|harder|more force|more pressure|too soft|"
-           r"too compliant|too loose|press(?:ing)? (?:more|harder))\b")
+           r"too compliant|too loose|press(?:ing)? (?:more|harder)|"
+           r"(?:so|that|this|too|overly) (?:loose|loosely|limp|limply|floppy|wobbly|slack|softly|weakly))\b")
 SOFT = r"\b(?:soft|softly|compliant|compliance|gentle|gently|delicate|delicately|lightly)\b"
 PRECISE = (r"\b(?:precise|precisely|precision|accurate|accurately|accuracy|rigid|rigidly|stiff|firm|firmly|"
            r"exact|exactly)\b")
