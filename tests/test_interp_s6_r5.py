@@ -415,3 +415,25 @@ def test_places_to_see_to_with_no_change_said_are_asked_about(plan: str, text: s
 def test_places_with_the_change_said_are_applied() -> None:
     start, out = _applied(VISION, "fix step 2 so it touches")
     assert _labels(out)[1].vertical == "touching" and _ips(out) == _ips(start)
+
+
+# ----------------------------------------------------------------------------- every excepted step
+
+
+@pytest.mark.parametrize(("said", "spared"), [
+    ("every step but steps 2 and 3 should touch the tray", {2, 3}),
+    ("all steps except steps 2, 3 and 5 should touch the tray", {2, 3, 5}),
+    ("every step except step 1 and step 4 should touch the tray", {1, 4}),
+    ("all steps except step 2 should touch the tray", {2}),
+])
+def test_all_steps_except_a_list_spares_every_step_of_the_list(said: str, spared: set[int]) -> None:
+    """An exception names each step it spares; reading only the first of them ("except steps 2 and
+    3" sparing step 2 only) changed a step the person had excluded, with no question."""
+    start = example("cleaning-user-study", CAT).sem
+    r = BACKEND.refine(start, said, CAT)
+    assert r.question is None and r.refusal is None, (r.question, r.refusal)
+    before = [w.target.vertical for w in _traj(start).waypoints]  # type: ignore[union-attr]
+    after = [w.target.vertical for w in _traj(r.tree).waypoints]  # type: ignore[union-attr]
+    assert len(after) == len(before)
+    for k, (b, a) in enumerate(zip(before, after, strict=True), start=1):
+        assert a == (b if k in spared else "touching"), (k, b, a)

@@ -31,8 +31,9 @@ def clause_to_json(clause: Any) -> dict[str, Any]:
     dicts of their fields; mention offsets are kept (they are part of the reading)."""
 
     def plain(v: Any) -> Any:
-        if hasattr(v, "__dataclass_fields__"):
-            return {f.name: plain(getattr(v, f.name)) for f in fields(v)}
+        if hasattr(v, "__dataclass_fields__"):  # a field added after the reference was recorded
+            return {f.name: plain(getattr(v, f.name)) for f in fields(v)  # is written only when set
+                    if not (f.metadata.get("after_reference") and getattr(v, f.name) == f.default)}
         if isinstance(v, frozenset | set):
             return sorted(plain(x) for x in v)
         if isinstance(v, tuple | list):

@@ -60,7 +60,7 @@ IPRole = Literal["target", "old", "after", "before", "when", "between", "relatio
 class StepRef:
     """A step reference as said: an index (1-based, of the plan before the request), a range
     (``end`` None: to the last step), ``last``: the k-th from the end, ``tail``: the last k,
-    ``except``: all but one, ``current``: a current index (a pronoun for the step just named),
+    ``except``: all but ``start`` (and ``excluded``), ``current``: a current index (a pronoun for the step just named),
     ``middle``: the middle ``start`` steps ("the middle two steps"), or all."""
 
     kind: Literal["index", "range", "last", "tail", "all", "except", "current", "where", "middle"]
@@ -68,6 +68,8 @@ class StepRef:
     end: int | None = None
     vertical: Vertical | None = None
     """For ``where``: the steps whose vertical relation is this one ("the step that goes below")."""
+    excluded: tuple[int, ...] = field(default=(), metadata={"after_reference": True})
+    """For ``except``: the steps excepted besides ``start`` ("all steps except steps 2 and 3")."""
 
 
 @dataclass(frozen=True)
@@ -472,7 +474,7 @@ ref: SAMEAS STEP NUM                                        -> same_as
    | BETWEEN STEP NUM AND STEP? NUM                         -> between_steps
    | BETWEEN NUM AND NUM                                    -> between_numbers
    | ALLSTEPS (AFTER | FROM) STEP NUM                       -> all_after
-   | ALLSTEPS EXCEPT STEP NUM                               -> all_except
+   | ALLSTEPS EXCEPT STEP NUM (_sep STEP? NUM)*             -> all_except
    | ALLSTEPS AFTER FIRST _noun?                            -> all_after_first
    | ALLSTEPS EXCEPT FIRST _noun?                           -> all_except_first
    | (FROM | BETWEEN) STEP NUM (TO | RTO) STEP? NUM         -> range
@@ -763,8 +765,8 @@ def _ref(c: _Construction) -> StepRef | Position | _Role | _Same | None:
         case "all_after":
             after = next(t for t in toks if t.kind in (Kind.AFTER, Kind.FROM))
             return StepRef("range", nums[0] + 1 if after.kind is Kind.AFTER else nums[0], None)
-        case "all_except":
-            return StepRef("except", nums[0])
+        case "all_except":  # "all steps except steps 2 and 3": every excepted step, not the first only
+            return StepRef("except", nums[0], excluded=tuple(nums[1:]))
         case "all_after_first":
             return StepRef("range", 2, None)
         case "all_except_first":

@@ -132,8 +132,8 @@ class PlanState:
             elif r.kind == "current":
                 out.append(r.start)
             elif r.kind == "except":
-                k = self.step(r.start)
-                out.extend(i for i in range(1, self.n + 1) if i != k)
+                kept = {self.step(k) for k in (r.start, *r.excluded)}
+                out.extend(i for i in range(1, self.n + 1) if i not in kept)
             elif r.kind == "last":
                 if r.start > self.n:
                     raise UnresolvedError(f"the plan has only {self.n} steps")
