@@ -49,3 +49,31 @@ def load_script(path: Path) -> ModuleType:
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
+
+
+def named_ips(case: ParaphraseCase) -> list[str]:
+    """The interaction points a case's checks name (``tp``/``tps`` and ``ips`` checks, alternatives included)."""
+    out: list[str] = []
+    for check in (*case.expect.checks, *(x for alt in case.expect.one_of for x in alt)):
+        spec = check.spec
+        named = ([spec.ip] if check.name in ("tp", "tps") else
+                 [*(spec.eq or ()), *spec.contains, *spec.excludes] if check.name == "ips" else [])
+        out.extend(ip for ip in named if ip is not None)
+    return out
+
+
+def assert_fits_its_category(case: ParaphraseCase) -> None:
+    """Vague requests must ask, out-of-scope ones must refuse (neither also accepting something else),
+    and every other request can be applied."""
+    if case.category is Category.VAGUE:
+        assert (case.expect.must, case.expect.may) == ("ask", ()), case.id
+    elif case.category is Category.OUT_OF_SCOPE:
+        assert (case.expect.must, case.expect.may) == ("refuse", ()), case.id
+    else:
+        assert case.expect.must is None, case.id
+
+
+def speech_is_unpunctuated(cases: tuple[ParaphraseCase, ...] | list[ParaphraseCase]) -> bool:
+    """Speech transcripts are lower case, without punctuation."""
+    speech = [c.text for c in cases if c.category is Category.SPEECH]
+    return all(t == t.lower() and not re.search(r"[.,;:!?]", t) for t in speech)

@@ -8,7 +8,7 @@ import re
 from collections import Counter
 from pathlib import Path
 
-from paraphrase_rounds import normalised, read_source, seeded_split
+from paraphrase_rounds import named_ips, normalised, read_source, seeded_split
 from replan.catalog import Catalog
 from replan.eval import Category, load_paraphrase
 from replan.eval.paraphrase import ParaphraseSuite, load_eval_file
@@ -72,8 +72,4 @@ def test_expectations_fit_the_category_and_the_plans() -> None:
         if c.category is Category.RELATIVE:
             assert c.expect.must is None, c.id  # a reference that can be resolved is applied
         assert c.note, c.id
-        for check in (*c.expect.checks, *(x for alt in c.expect.one_of for x in alt)):
-            spec = check.spec
-            named = ([spec.ip] if check.name in ("tp", "tps") else
-                     [*(spec.eq or ()), *spec.contains, *spec.excludes] if check.name == "ips" else [])
-            assert all(ip in ips for ip in named if ip is not None), (c.id, named)
+        assert set(named_ips(c)) <= ips, (c.id, named_ips(c))

@@ -11,7 +11,15 @@ from pathlib import Path
 
 import pytest
 
-from paraphrase_rounds import load_script, normalised, read_source, seeded_split
+from paraphrase_rounds import (
+    assert_fits_its_category,
+    load_script,
+    named_ips,
+    normalised,
+    read_source,
+    seeded_split,
+    speech_is_unpunctuated,
+)
 from replan.catalog import Catalog
 from replan.eval import Category, load_paraphrase
 from replan.eval.paraphrase import ParaphraseSuite, load_eval_file
@@ -68,20 +76,10 @@ def test_expectations_fit_the_category_and_the_plans() -> None:
     ips = set(catalog.get(REFERENCE).interaction_points)
     for c in SOURCE.cases:
         assert example(c.start, catalog).sem.trajectories()[0][1].reference == REFERENCE, c.id
-        if c.category is Category.VAGUE:
-            assert (c.expect.must, c.expect.may) == ("ask", ()), c.id
-        elif c.category is Category.OUT_OF_SCOPE:
-            assert (c.expect.must, c.expect.may) == ("refuse", ()), c.id
-        else:
-            assert c.expect.must is None, c.id  # every other request can be applied
+        assert_fits_its_category(c)
         assert c.note, c.id
-        for check in (*c.expect.checks, *(x for alt in c.expect.one_of for x in alt)):
-            spec = check.spec
-            named = ([spec.ip] if check.name in ("tp", "tps") else
-                     [*(spec.eq or ()), *spec.contains, *spec.excludes] if check.name == "ips" else [])
-            assert all(ip in ips for ip in named if ip is not None), (c.id, named)
-    speech = [c.text for c in SOURCE.cases if c.category is Category.SPEECH]
-    assert all(t == t.lower() and not re.search(r"[.,;:!?]", t) for t in speech)
+        assert set(named_ips(c)) <= ips, (c.id, named_ips(c))
+    assert speech_is_unpunctuated(SOURCE.cases)
 
 
 def test_hand_built_reference_answers_pass_in_the_twin_and_the_unchanged_starts_fail() -> None:
