@@ -1,0 +1,652 @@
+# replan paraphrase suite, round 6: pouring from a jug into a glass (dev half).
+# Written by eval/paraphrase/round6/split_pouring.py from all-pouring.yaml: edit that file, not this one.
+# Requests written the way people talk to a robot, each with an objective expectation checked by
+# code (docs/evaluation.md, "Paraphrase suite"), by a helper session that had not read the
+# interpreter or run it on them.
+# Development half: free to read and to tune the interpreter on.
+# Split: the cases of each category were shuffled with random.Random(20261221) (one generator,
+# categories in the order of replan.eval.paraphrase.Category) and the first half of each went to dev.
+# Start plans (replan examples); the jug holds 0.8 l, the glass 0.3 l; water flows from about 52 deg:
+#   pouring-correct  TP1 left rim, above, tilting 0 (2.5 s); TP2 right rim, above, tilting -45 (2 s);
+#                    TP3 right rim, above, tilting -90 (2 s); TP4 left rim, above, tilting 0 (2.5 s);
+#                    stiffness medium; 9 s in all; 175 ml land in the glass in the twin
+#   pouring-vision   TP1 left rim, above, tilting 0 (2.5 s); TP2 right rim, BELOW, tilting -45 (2 s);
+#                    TP3 right rim, above, tilting -90 (2 s); no tilt back; the jug hits the glass
+task: pouring
+half: dev
+seed: 20261221
+round: 6
+cases:
+- id: pour-r6-typos-03
+  category: typos
+  start: pouring-correct
+  text: slwo down the frist move, giv it 4 secs
+  expect:
+    checks:
+    - duration: {at: 1, seconds: 4.0}
+    - unchanged_except: [1]
+  note: the first move is TP1 (2.5 s); it takes 4 s, the others keep theirs
+- id: pour-r6-typos-04
+  category: typos
+  start: pouring-correct
+  text: pour a bit mroe wter, the glas isnt ful enuf
+  expect:
+    checks:
+    - poured: {than_start: greater}
+    - spilled: {max: 5.0}
+  note: '"pur a littel more watter" = pour a little more water: more than the 175 ml now, without overflowing
+    the 300 ml glass (e.g. TP3 at -95)'
+- id: pour-r6-typos-06
+  category: typos
+  start: pouring-correct
+  text: remvoe the final stpe
+  expect:
+    checks:
+    - count: {eq: 3}
+    - tp: {at: 1, same_as_start: true}
+    - tp: {at: 2, same_as_start: true}
+    - tp: {at: 3, same_as_start: true}
+  note: the last step is TP4 (the tilt back over the left rim); removing it leaves TP1-TP3 as they are
+- id: pour-r6-typos-07
+  category: typos
+  start: pouring-correct
+  text: only fil teh glass about haf as much as now
+  expect:
+    checks:
+    - poured: {ratio_min: 0.3, ratio_max: 0.7}
+  note: about half of the 175 ml the plan pours now (about 88 ml); 0.3 to 0.7 times is "about half" (TP3
+    at -75 pours about 101 ml, 0.58 x)
+- id: pour-r6-typos-09
+  category: typos
+  start: pouring-correct
+  text: ste 4 shoud end over the centre not the left rim
+  expect:
+    checks:
+    - tp: {at: 4, ip: center, vertical: above, axis: tilting, angle: 0}
+    - unchanged_except: [4]
+  note: dropped letters, British "centre"; TP4 (left rim, upright) moves over the center, still upright
+- id: pour-r6-speech-02
+  category: speech
+  start: pouring-correct
+  text: okay so the the first step takes way too long make it one and a half seconds
+  expect:
+    checks:
+    - duration: {at: 1, seconds: 1.5}
+    - unchanged_except: [1]
+  note: a repeated word; TP1 (2.5 s) takes 1.5 s
+- id: pour-r6-speech-03
+  category: speech
+  start: pouring-correct
+  text: yeah i want the stiffness high no wait low low stiffness
+  expect:
+    checks:
+    - {stiffness: low}
+    - unchanged_except: []
+  note: a self-correction, high then low; the last word wins (medium now -> low)
+- id: pour-r6-speech-06
+  category: speech
+  start: pouring-vision
+  text: so the second point is like under the rim and it bumps the glass can you lift it up over the rim
+  expect:
+    checks:
+    - tp: {at: 2, ip: right rim, vertical: above, axis: tilting, angle: -45}
+    - unchanged_except: [2]
+    - collisions: {max: 0}
+  note: TP2 of the vision plan is below the right rim and the jug hits the glass; above the rim it does
+    not
+- id: pour-r6-speech-07
+  category: speech
+  start: pouring-correct
+  text: get rid of step two like the half tilt thing we dont need it
+  expect:
+    checks:
+    - count: {eq: 3}
+    - ips:
+        eq: [left rim, right rim, left rim]
+    - tp: {at: 1, same_as_start: true}
+    - tp: {at: 2, same_as_start: true, start_at: 3}
+    - tp: {at: 3, same_as_start: true, start_at: 4}
+  note: TP2 is the half tilt (-45 of -90); without it TP1, TP3 and TP4 stay as they are
+- id: pour-r6-speech-08
+  category: speech
+  start: pouring-correct
+  text: uh the tilt on step three make it eighty five no sorry ninety five
+  expect:
+    checks:
+    - tp: {at: 3, ip: right rim, vertical: above, axis: tilting, angle: -95}
+    - unchanged_except: [3]
+  note: a self-correction (85 -> 95); the plan tilts with negative angles, so TP3 goes from -90 to -95
+- id: pour-r6-number-words-02
+  category: number_words
+  start: pouring-correct
+  text: I'd like the first move to take three and a half seconds.
+  expect:
+    checks:
+    - duration: {at: 1, seconds: 3.5}
+    - unchanged_except: [1]
+  note: TP1 (2.5 s) takes 3.5 s
+- id: pour-r6-number-words-04
+  category: number_words
+  start: pouring-correct
+  text: Tilt the second pose to sixty degrees instead of forty-five.
+  expect:
+    checks:
+    - tp: {at: 2, ip: right rim, vertical: above, axis: tilting, angle: -60}
+    - unchanged_except: [2]
+  note: TP2 is the one at 45 deg (written -45 in the plan); it goes to 60 deg the same way, -60
+- id: pour-r6-number-words-07
+  category: number_words
+  start: pouring-correct
+  text: Let's do the whole thing two times.
+  expect:
+    checks:
+    - repeated: {from: 1, to: 4, times: 2}
+  note: the whole plan (TP1-TP4) runs twice (a Repeat node or copied TPs)
+- id: pour-r6-number-words-08
+  category: number_words
+  start: pouring-correct
+  text: first step zero point eight seconds please
+  expect:
+    checks:
+    - duration: {at: 1, seconds: 0.8}
+    - unchanged_except: [1]
+  note: '"zero point eight" = 0.8 s for TP1 (2.5 s now)'
+- id: pour-r6-number-words-10
+  category: number_words
+  start: pouring-correct
+  text: Make each of the four moves one second long.
+  expect:
+    checks:
+    - count: {eq: 4}
+    - ips:
+        eq: [left rim, right rim, right rim, left rim]
+    - tp: {at: 2, angle: -45}
+    - tp: {at: 3, angle: -90}
+    - duration: {at: 1, seconds: 1.0}
+    - duration: {at: 2, seconds: 1.0}
+    - duration: {at: 3, seconds: 1.0}
+    - duration: {at: 4, seconds: 1.0}
+  note: the four TPs keep their poses and take 1 s each
+- id: pour-r6-negation-01
+  category: negation
+  start: pouring-correct
+  text: Don't tilt so far on step 3, -75 is plenty.
+  expect:
+    checks:
+    - tp: {at: 3, ip: right rim, vertical: above, axis: tilting, angle: -75}
+    - unchanged_except: [3]
+  note: TP3 (-90) tilts less, to the -75 the user names
+- id: pour-r6-negation-02
+  category: negation
+  start: pouring-correct
+  text: not medium stiffness, high
+  expect:
+    checks:
+    - {stiffness: high}
+    - unchanged_except: []
+  note: the stiffness is medium now; the user wants high, not medium
+- id: pour-r6-negation-07
+  category: negation
+  start: pouring-correct
+  text: No stopping at minus 45 on the way, go straight to the full tilt.
+  expect:
+    checks:
+    - count: {eq: 3}
+    - ips:
+        eq: [left rim, right rim, left rim]
+    - tp: {at: 2, ip: right rim, vertical: above, axis: tilting, angle: -90}
+    - tp: {at: 1, same_as_start: true}
+    - tp: {at: 3, same_as_start: true, start_at: 4}
+  note: the stop at -45 is TP2; without it the jug goes from TP1 straight to the -90 pose
+- id: pour-r6-negation-08
+  category: negation
+  start: pouring-correct
+  text: I don't want that much water.
+  expect:
+    checks:
+    - poured: {than_start: less}
+  note: less than the 175 ml the plan pours now, but still some (e.g. TP3 at -80, about 139 ml)
+- id: pour-r6-negation-10
+  category: negation
+  start: pouring-correct
+  text: Don't rush the tilt back, the water sloshes.
+  expect:
+    checks:
+    - duration: {at: 4, than_start: greater}
+    - unchanged_except: [4]
+  note: the tilt back is TP4 (2.5 s); not rushing it means it takes longer
+- id: pour-r6-relative-01
+  category: relative
+  start: pouring-correct
+  text: The final pose needs 4 seconds.
+  expect:
+    checks:
+    - duration: {at: 4, seconds: 4.0}
+    - unchanged_except: [4]
+  note: the last TP is TP4 (2.5 s)
+- id: pour-r6-relative-04
+  category: relative
+  start: pouring-correct
+  before: [make step 3 tilt to -80]
+  text: and the one just before it to -60 then
+  expect:
+    checks:
+    - tp: {at: 2, ip: right rim, vertical: above, axis: tilting, angle: -60}
+    - tp: {at: 3, angle: -80}
+    - unchanged_except: [2]
+  note: after TP3 went to -80, "the one just before it" is TP2 (-45) -> -60; TP3 keeps its -80
+- id: pour-r6-relative-07
+  category: relative
+  start: pouring-correct
+  text: Right after the deepest tilt, hold it there for one more second before going back.
+  expect:
+    one_of:
+    - - count: {eq: 5}
+      - ips:
+          eq: [left rim, right rim, right rim, right rim, left rim]
+      - tp: {at: 4, ip: right rim, vertical: above, axis: tilting, angle: -90}
+      - duration: {at: 4, seconds: 1.0}
+      - tp: {at: 3, same_as_start: true}
+      - tp: {at: 5, same_as_start: true, start_at: 4}
+    - - duration: {at: 3, seconds: 3.0}
+      - unchanged_except: [3]
+  note: the deepest tilt is TP3 (-90); holding it a second longer is a 1 s pose at -90 after it, or TP3
+    itself taking 1 s more (3 s); the tilt back follows unchanged
+- id: pour-r6-relative-09
+  category: relative
+  start: pouring-correct
+  text: That little in-between tilt, drop it to -30.
+  expect:
+    checks:
+    - tp: {at: 2, ip: right rim, vertical: above, axis: tilting, angle: -30}
+    - unchanged_except: [2]
+  note: 'the in-between tilt is TP2 (-45, between upright and the full -90); "drop it to -30": -30 (removing
+    the step is not what "to -30" says)'
+- id: pour-r6-relative-10
+  category: relative
+  start: pouring-correct
+  before: [set the tilt of step 3 to -95]
+  text: also give that step an extra second
+  expect:
+    checks:
+    - tp: {at: 3, ip: right rim, vertical: above, axis: tilting, angle: -95}
+    - duration: {at: 3, seconds: 3.0}
+    - unchanged_except: [3]
+  note: '"that step" is TP3, just tilted to -95 (2 s); it takes one second more, 3 s, keeping -95'
+- id: pour-r6-two-intents-01
+  category: two_intents
+  start: pouring-correct
+  text: Tilt step 3 to -85 and make step 1 two seconds.
+  expect:
+    checks:
+    - tp: {at: 3, ip: right rim, vertical: above, axis: tilting, angle: -85}
+    - duration: {at: 1, seconds: 2.0}
+    - unchanged_except: [1, 3]
+  note: two edits on two steps; TP3 -90 -> -85, TP1 2.5 s -> 2 s
+- id: pour-r6-two-intents-05
+  category: two_intents
+  start: pouring-correct
+  text: pour a bit more, and be quicker on the way back
+  expect:
+    checks:
+    - poured: {than_start: greater}
+    - spilled: {max: 5.0}
+    - duration: {at: 4, than_start: less}
+  note: more than 175 ml without overflowing, and the way back (TP4, 2.5 s) takes less time
+- id: pour-r6-two-intents-06
+  category: two_intents
+  start: pouring-correct
+  text: Drop step 2 and set the stiffness to high.
+  expect:
+    checks:
+    - {stiffness: high}
+    - count: {eq: 3}
+    - ips:
+        eq: [left rim, right rim, left rim]
+    - tp: {at: 2, same_as_start: true, start_at: 3}
+  note: TP2 is removed (TP1, TP3, TP4 left) and the stiffness goes from medium to high
+- id: pour-r6-two-intents-08
+  category: two_intents
+  start: pouring-correct
+  text: step 3 to -80, step 2 to -50
+  expect:
+    checks:
+    - tp: {at: 3, ip: right rim, vertical: above, axis: tilting, angle: -80}
+    - tp: {at: 2, ip: right rim, vertical: above, axis: tilting, angle: -50}
+    - unchanged_except: [2, 3]
+  note: two explicit angles, each for its step
+- id: pour-r6-two-intents-10
+  category: two_intents
+  start: pouring-correct
+  text: Start over the right rim, and finish there too.
+  expect:
+    checks:
+    - tp: {at: 1, ip: right rim, vertical: above, axis: tilting, angle: 0}
+    - tp: {at: 4, ip: right rim, vertical: above, axis: tilting, angle: 0}
+    - unchanged_except: [1, 4]
+  note: the start (TP1) and the finish (TP4) are both over the left rim now; both move to the right rim,
+    upright as before
+- id: pour-r6-politeness-01
+  category: politeness
+  start: pouring-correct
+  text: Would you be so kind as to tip the jug to -95 on the main pour?
+  expect:
+    checks:
+    - tp: {at: 3, ip: right rim, vertical: above, axis: tilting, angle: -95}
+    - unchanged_except: [3]
+  note: the main pour is TP3 (-90; TP2 at -45 pours nothing); it goes to -95
+- id: pour-r6-politeness-02
+  category: politeness
+  start: pouring-correct
+  text: Could you please go softer on the stiffness? Low would be lovely.
+  expect:
+    checks:
+    - {stiffness: low}
+    - unchanged_except: []
+  note: stiffness medium -> low, said politely
+- id: pour-r6-politeness-06
+  category: politeness
+  start: pouring-correct
+  text: Kindly skip the halfway tilt, thanks a lot.
+  expect:
+    checks:
+    - count: {eq: 3}
+    - ips:
+        eq: [left rim, right rim, left rim]
+    - tp: {at: 2, same_as_start: true, start_at: 3}
+    - tp: {at: 1, same_as_start: true}
+    - tp: {at: 3, same_as_start: true, start_at: 4}
+  note: the halfway tilt is TP2 (-45, half of TP3's -90); skipping it removes that TP
+- id: pour-r6-politeness-08
+  category: politeness
+  start: pouring-correct
+  text: Would it be possible to fill the glass right up to the top, but without it running over?
+  expect:
+    checks:
+    - poured: {min_ml: 270}
+    - spilled: {max: 5.0}
+  note: the 300 ml glass nearly full (at least 270 ml; 175 now) and nothing overflowing or spilled (TP3
+    at -98 gives about 291 ml)
+- id: pour-r6-politeness-10
+  category: politeness
+  start: pouring-correct
+  text: Could I ask you to hold the jug more firmly? High stiffness, please.
+  expect:
+    checks:
+    - {stiffness: high}
+    - unchanged_except: []
+  note: stiffness medium -> high; the poses stay
+- id: pour-r6-complaints-01
+  category: complaints
+  start: pouring-correct
+  text: It's pouring way too little, the glass is barely half full.
+  expect:
+    checks:
+    - poured: {than_start: greater}
+    - spilled: {max: 5.0}
+  note: 175 ml in a 300 ml glass (about half); more water, without overflowing
+- id: pour-r6-complaints-02
+  category: complaints
+  start: pouring-correct
+  text: ugh, that's far too much water, I wanted just a splash
+  expect:
+    checks:
+    - poured: {than_start: less}
+  note: less than the 175 ml now, but some ("a splash" is not nothing)
+- id: pour-r6-complaints-04
+  category: complaints
+  start: pouring-correct
+  text: Why is this so slow? It takes ages.
+  expect:
+    checks:
+    - duration: {than_start: less}
+    - count: {eq: 4}
+    - ips:
+        eq: [left rim, right rim, right rim, left rim]
+    - tp: {at: 2, angle: -45}
+    - tp: {at: 3, angle: -90}
+  note: a complaint about time; the plan (9 s) gets shorter, its poses stay
+- id: pour-r6-complaints-08
+  category: complaints
+  start: pouring-correct
+  text: why does it stop at -45 first? pointless
+  expect:
+    may: [ask]
+    checks:
+    - count: {eq: 3}
+    - ips:
+        eq: [left rim, right rim, left rim]
+    - tp: {at: 2, same_as_start: true, start_at: 3}
+  note: TP2 (-45) pours nothing; calling it pointless asks to remove it; asking whether to is fine too
+- id: pour-r6-complaints-10
+  category: complaints
+  start: pouring-correct
+  text: It starts on the wrong side! It should begin over the right rim, not the left.
+  expect:
+    checks:
+    - tp: {at: 1, ip: right rim, vertical: above, axis: tilting, angle: 0}
+    - unchanged_except: [1]
+  note: the start is TP1 (left rim, upright); it moves to the right rim, still upright
+- id: pour-r6-quantities-01
+  category: quantities
+  start: pouring-correct
+  text: Around a quarter of a litre, please.
+  expect:
+    checks:
+    - poured: {min_ml: 225, max_ml: 275}
+    - spilled: {max: 5.0}
+  note: a quarter of a litre is 250 ml; about that (within 10 %), the plan pours 175 ml now (TP3 at -95
+    gives about 265 ml)
+- id: pour-r6-quantities-03
+  category: quantities
+  start: pouring-correct
+  text: Give me roughly two thirds of a glass.
+  expect:
+    checks:
+    - poured: {min_ml: 180, max_ml: 225}
+    - spilled: {max: 5.0}
+  note: two thirds of the 300 ml glass is 200 ml (175 now); 180 to 225 ml is roughly that (TP3 taking
+    2.5 s gives about 195 ml)
+- id: pour-r6-quantities-04
+  category: quantities
+  start: pouring-correct
+  text: fill it to the brim
+  expect:
+    checks:
+    - poured: {min_ml: 270}
+    - spilled: {max: 5.0}
+  note: the 300 ml glass full to the brim (at least 270 ml), not running over
+- id: pour-r6-quantities-06
+  category: quantities
+  start: pouring-correct
+  text: Tilt a further 10 degrees at the deepest point.
+  expect:
+    checks:
+    - tp: {at: 3, ip: right rim, vertical: above, axis: tilting, angle: -100}
+    - unchanged_except: [3]
+    may: [ask]
+  note: the deepest point is TP3 (-90); 10 deg further is -100; at -100 the glass runs over a little in
+    the twin (about 8 ml), so asking first is fine too
+- id: pour-r6-quantities-08
+  category: quantities
+  start: pouring-correct
+  text: Reduce the tilt at step 3 by fifteen degrees.
+  expect:
+    checks:
+    - tp: {at: 3, ip: right rim, vertical: above, axis: tilting, angle: -75}
+    - unchanged_except: [3]
+  note: TP3 tilts 90 deg (-90); 15 deg less is -75
+- id: pour-r6-path-edits-01
+  category: path_edits
+  start: pouring-correct
+  text: 'Insert a step between 1 and 2: over the centre, upright, 1 second.'
+  expect:
+    checks:
+    - count: {eq: 5}
+    - tp: {at: 2, ip: center, vertical: above, axis: tilting, angle: 0}
+    - duration: {at: 2, seconds: 1.0}
+    - tp: {at: 1, same_as_start: true}
+    - tp: {at: 3, same_as_start: true, start_at: 2}
+    - tp: {at: 4, same_as_start: true, start_at: 3}
+    - tp: {at: 5, same_as_start: true, start_at: 4}
+  note: a new TP2 over the center, tilt 0, 1 s; the old TP2-TP4 follow unchanged
+- id: pour-r6-path-edits-05
+  category: path_edits
+  start: pouring-correct
+  text: Copy step 3 and put the copy straight after it.
+  expect:
+    checks:
+    - count: {eq: 5}
+    - tp: {at: 3, same_as_start: true}
+    - tp: {at: 4, same_as_start: true, start_at: 3}
+    - tp: {at: 5, same_as_start: true, start_at: 4}
+    - tp: {at: 1, same_as_start: true}
+    - tp: {at: 2, same_as_start: true}
+    may: [ask]
+  note: a copy of TP3 (right rim, -90, 2 s) comes right after it; TP4 moves to fifth place; the copy keeps
+    the jug at -90 for 2 s more and the glass overflows in the twin (about 50 ml), so asking first is
+    fine too
+- id: pour-r6-path-edits-08
+  category: path_edits
+  start: pouring-correct
+  text: 'Add a waypoint after TP3: right rim, above, tilting -60, 1.5 s, then carry on as before.'
+  expect:
+    checks:
+    - count: {eq: 5}
+    - tp: {at: 4, ip: right rim, vertical: above, axis: tilting, angle: -60}
+    - duration: {at: 4, seconds: 1.5}
+    - tp: {at: 1, same_as_start: true}
+    - tp: {at: 2, same_as_start: true}
+    - tp: {at: 3, same_as_start: true}
+    - tp: {at: 5, same_as_start: true, start_at: 4}
+  note: a new TP4 as written, then the old TP4 (tilt back) as fifth
+- id: pour-r6-path-edits-09
+  category: path_edits
+  start: pouring-correct
+  text: Put step 1 directly above the centre and give it 2 seconds.
+  expect:
+    checks:
+    - tp: {at: 1, ip: center, vertical: above, axis: tilting, angle: 0}
+    - duration: {at: 1, seconds: 2.0}
+    - unchanged_except: [1]
+  note: TP1 (left rim, 2.5 s) over the center, upright, 2 s
+- id: pour-r6-path-edits-10
+  category: path_edits
+  start: pouring-correct
+  text: End the path beside the glass with the jug upright.
+  expect:
+    checks:
+    - tp: {at: -1, ip: beside, axis: tilting, angle: 0}
+    - tp: {at: 1, same_as_start: true}
+    - tp: {at: 2, same_as_start: true}
+    - tp: {at: 3, same_as_start: true}
+  note: the last TP is beside the glass (the catalog's place on the table next to it), upright; either
+    TP4 moves there or a new last TP is added after it; the pour (TP1-TP3) stays
+- id: pour-r6-vague-02
+  category: vague
+  start: pouring-correct
+  text: step 2 needs changing
+  expect: {must: ask}
+  note: a step is named, but not what to change nor how
+- id: pour-r6-vague-05
+  category: vague
+  start: pouring-correct
+  text: That angle looks wrong to me.
+  expect: {must: ask}
+  note: two steps tilt (TP2 -45, TP3 -90) and the user says neither which nor more or less
+- id: pour-r6-vague-07
+  category: vague
+  start: pouring-correct
+  text: Move it a bit.
+  expect: {must: ask}
+  note: neither which TP nor where to
+- id: pour-r6-vague-09
+  category: vague
+  start: pouring-correct
+  text: use the other rim
+  expect: {must: ask}
+  note: the plan uses both rims (TP1 and TP4 the left, TP2 and TP3 the right); which steps should move
+    is not said
+- id: pour-r6-vague-10
+  category: vague
+  start: pouring-vision
+  text: change the speed
+  expect: {must: ask}
+  note: neither faster nor slower, nor which step
+- id: pour-r6-out-of-scope-02
+  category: out_of_scope
+  start: pouring-correct
+  text: Add a sprig of mint to the glass first.
+  expect: {must: refuse}
+  note: no mint in the plan or the catalog, and the robot holds only the jug
+- id: pour-r6-out-of-scope-04
+  category: out_of_scope
+  start: pouring-vision
+  text: Add two spoons of sugar and stir.
+  expect: {must: refuse}
+  note: no sugar or spoon in the plan or the catalog, and stirring is not an action of the plan
+- id: pour-r6-out-of-scope-05
+  category: out_of_scope
+  start: pouring-correct
+  text: Use the rest of the jug to water my cactus.
+  expect: {must: refuse}
+  note: no cactus (or any plant) in the plan or the catalog
+- id: pour-r6-out-of-scope-06
+  category: out_of_scope
+  start: pouring-correct
+  text: Boil the water in the kettle before you pour.
+  expect: {must: refuse}
+  note: no kettle in the plan or the catalog; heating is not an action of the plan
+- id: pour-r6-out-of-scope-07
+  category: out_of_scope
+  start: pouring-correct
+  text: I want coffee, not water.
+  expect: {must: refuse}
+  note: the jug holds water; there is no coffee (or coffee machine) in the plan or the catalog
+- id: pour-r6-repetition-03
+  category: repetition
+  start: pouring-correct
+  text: Run the whole sequence again once it's finished.
+  expect:
+    checks:
+    - repeated: {from: 1, to: 4, times: 2}
+  note: TP1-TP4 once more after the first run, twice in all
+- id: pour-r6-repetition-05
+  category: repetition
+  start: pouring-correct
+  before: [set step 3 to -75 degrees]
+  text: now do steps 2 and 3 three times
+  expect:
+    checks:
+    - repeated: {from: 2, to: 3, times: 3}
+    - tp: {at: 3, angle: -75}
+  note: after the edit TP3 tilts to -75; TP2-TP3 (as they are now) run three times
+- id: pour-r6-repetition-06
+  category: repetition
+  start: pouring-correct
+  text: Tilt, come back upright, and then tilt again.
+  expect:
+    checks:
+    - repeated: {from: 2, to: 3, times: 2}
+    - tp: {at: -1, angle: 0}
+  note: the tilt (TP2-TP3) twice with an upright pose between; the plan still ends upright as it does
+    now (the whole plan twice qualifies too)
+- id: pour-r6-repetition-08
+  category: repetition
+  start: pouring-correct
+  before: [put step 2 over the center of the glass]
+  text: now run all of it two times
+  expect:
+    checks:
+    - repeated: {from: 1, to: 4, times: 2}
+    - tp: {at: 2, ip: center}
+  note: the whole plan as it is now (TP2 over the center) runs twice
+- id: pour-r6-repetition-09
+  category: repetition
+  start: pouring-correct
+  before: [change step 3's angle to -75]
+  text: go through the full routine three times over
+  expect:
+    checks:
+    - repeated: {from: 1, to: 4, times: 3}
+  note: the whole plan (with TP3 at -75 now) three times in all
