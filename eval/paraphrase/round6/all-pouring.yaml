@@ -198,12 +198,13 @@ cases:
 - id: pour-r6-speech-08
   category: speech
   start: pouring-correct
-  text: uh the tilt on step three make it eighty five no sorry ninety five
+  text: uh the till on step three make it eighty five no sorry ninety five
   expect:
     checks:
     - tp: {at: 3, ip: right rim, vertical: above, axis: tilting, angle: -95}
     - unchanged_except: [3]
-  note: a self-correction (85 -> 95); the plan tilts with negative angles, so TP3 goes from -90 to -95
+  note: a misheard word ("till" for tilt) and a self-correction (85 -> 95); the plan tilts with
+    negative angles, so TP3 goes from -90 to -95
 - id: pour-r6-speech-09
   category: speech
   start: pouring-correct
@@ -310,12 +311,12 @@ cases:
 - id: pour-r6-number-words-09
   category: number_words
   start: pouring-correct
-  text: At step three only tip the jug eighty-five degrees.
+  text: In step three please tilting the jug only eighty-five degree.
   expect:
     checks:
     - tp: {at: 3, ip: right rim, vertical: above, axis: tilting, angle: -85}
     - unchanged_except: [3]
-  note: TP3 tips 90 deg (-90); "only eighty-five" makes it -85, the same direction
+  note: non-native grammar; TP3 tips 90 deg (-90); "only eighty-five" makes it -85, the same direction
 - id: pour-r6-number-words-10
   category: number_words
   start: pouring-correct
@@ -387,14 +388,17 @@ cases:
   text: The pour isn't long enough. Don't make it tilt any further though, just give it more time.
   expect:
     checks:
-    - count: {eq: 4}
     - tps: {from: 1, to: -1, abs_angle_max: 90}
     - tp: {at: 2, angle: -45}
     - tp: {at: 3, angle: -90}
-    - poured: {than_start: greater}
-    - spilled: {max: 5.0}
-  note: 'more water by time, not by tilt: no TP beyond the -90 it has, more than 175 ml (TP3 taking
-    3 s pours about 214 ml), nothing overflowing'
+    one_of:
+    - - duration: {at: 3, than_start: greater}
+      - unchanged_except: [3]
+    - - count: {eq: 5}
+      - ips: {eq: [left rim, right rim, right rim, right rim, left rim]}
+      - tp: {at: 4, angle: -90}
+  note: 'a longer pour by time, not by tilt: no TP beyond the -90 it has; the pour (TP3, 2 s) takes
+    longer, or a pose holding -90 follows it'
 - id: pour-r6-negation-07
   category: negation
   start: pouring-correct
@@ -427,12 +431,12 @@ cases:
 - id: pour-r6-negation-10
   category: negation
   start: pouring-correct
-  text: Don't rush the tilt back, the water sloshes.
+  text: Please not so hurry on the tilt back, the water is sloshing.
   expect:
     checks:
     - duration: {at: 4, than_start: greater}
     - unchanged_except: [4]
-  note: the tilt back is TP4 (2.5 s); not rushing it means it takes longer
+  note: non-native grammar; the tilt back is TP4 (2.5 s); not hurrying it means it takes longer
 # ---------------------------------------------------------------- relative
 - id: pour-r6-relative-01
   category: relative
@@ -511,7 +515,7 @@ cases:
 - id: pour-r6-relative-08
   category: relative
   start: pouring-correct
-  before: [append a step over the center, upright, 2 seconds]
+  before: ['append a step over the center, upright, 2 seconds']
   text: make that one quicker, one second
   expect:
     checks:
@@ -766,11 +770,11 @@ cases:
 - id: pour-r6-complaints-02
   category: complaints
   start: pouring-correct
-  text: ugh, that's far too much water, I wanted just a splash
+  text: robot you gave me sooo much water, I only wanted a little bit
   expect:
     checks:
     - poured: {than_start: less}
-  note: less than the 175 ml now, but some ("a splash" is not nothing)
+  note: a child's complaint; less than the 175 ml now, but some ("a little bit" is not nothing)
 - id: pour-r6-complaints-03
   category: complaints
   start: pouring-vision
@@ -842,11 +846,10 @@ cases:
   text: The big tilt happens so quickly that hardly anything comes out.
   expect:
     checks:
-    - duration: {at: 3, than_start: greater}
     - poured: {than_start: greater}
     - spilled: {max: 5.0}
-  note: the big tilt is TP3 (-90, 2 s); it takes longer and more water lands (3 s gives about 214 ml),
-    none running over
+  note: the complaint is that too little comes out; more than 175 ml must land, none running over
+    (the big tilt, TP3, taking 3 s instead of 2 gives about 214 ml; tilting further works too)
 - id: pour-r6-complaints-10
   category: complaints
   start: pouring-correct
@@ -865,7 +868,8 @@ cases:
     checks:
     - poured: {min_ml: 225, max_ml: 275}
     - spilled: {max: 5.0}
-  note: a quarter of a litre is 250 ml; about that (within 10 %), the plan pours 175 ml now (TP3 at -95 gives about 265 ml)
+  note: a quarter of a litre is 250 ml; about that (within 10 %); the plan pours 175 ml now (TP3
+    at -95 gives about 265 ml)
 - id: pour-r6-quantities-02
   category: quantities
   start: pouring-correct

@@ -7,7 +7,9 @@ For every case whose expectation accepts an applied edit, the plan a careful per
 checks, and the plan the request is applied to (the start after its ``before`` requests, also
 applied by hand here) must fail them. The twin checks (poured / spilled ml, collisions) are judged
 in the digital twin, so this script needs ``replan.sim`` (MuJoCo). A check that a right answer
-fails, or that no change at all passes, is a defect of the suite.
+fails, or that no change at all passes, is a defect of the suite. For 12 cases with two readings
+or several ways to do it (a longer TP3 or a held pose, a Repeat node or copied TPs, moving the last
+TP or adding one), ``ALTERNATIVES`` holds a second right answer, checked the same way.
 
     PYTHONPATH=src python eval/paraphrase/round6/answers_pouring.py
 """
@@ -174,8 +176,29 @@ ANSWERS: dict[str, Callable[[list[TP]], Answer]] = {
 }
 
 
+ALTERNATIVES: dict[str, Callable[[list[TP]], Answer]] = {
+    # a second right answer where a case accepts two readings or several ways to do it
+    "number-words-05": lambda t: ins(t, 4, T(R, a=-90, d=2.0)),
+    "negation-06": lambda t: ins(t, 4, T(R, a=-90, d=1.0)),
+    "relative-07": lambda t: s(t, 3, d=3.0),
+    "politeness-07": lambda t: durations(t, lambda d: d * 0.8),
+    "complaints-07": lambda t: s(t, 3, a=-95),
+    "complaints-09": lambda t: s(t, 3, a=-95),
+    "quantities-03": lambda t: s(t, 3, a=-87),
+    "quantities-07": lambda t: s(s(t, 2, d=3.0), 3, d=3.0),
+    "path-edits-10": lambda t: s(t, 4, ip="beside"),
+    "repetition-01": lambda t: (t, {"rep": (1, 4, 2)}),
+    "repetition-04": lambda t: (t, {"rep": (3, 3, 2)}),
+    "repetition-06": lambda t: (t, {"rep": (1, 4, 2)}),
+}
+
+
 def problems() -> list[str]:
-    return hand_answers.problems(SOURCE, PREFIX, ANSWERS, BEFORE, build, twin=True)
+    """Every case whose reference answer (or alternative answer) fails its checks, or whose start
+    passes them."""
+    found = hand_answers.problems(SOURCE, PREFIX, ANSWERS, BEFORE, build, twin=True)
+    others = hand_answers.problems(SOURCE, PREFIX, ALTERNATIVES, BEFORE, build, twin=True)
+    return found + [f"alternative answer: {p}" for p in others if "the reference answer fails" in p]
 
 
 if __name__ == "__main__":

@@ -110,12 +110,13 @@ cases:
 - id: pour-r6-speech-08
   category: speech
   start: pouring-correct
-  text: uh the tilt on step three make it eighty five no sorry ninety five
+  text: uh the till on step three make it eighty five no sorry ninety five
   expect:
     checks:
     - tp: {at: 3, ip: right rim, vertical: above, axis: tilting, angle: -95}
     - unchanged_except: [3]
-  note: a self-correction (85 -> 95); the plan tilts with negative angles, so TP3 goes from -90 to -95
+  note: a misheard word ("till" for tilt) and a self-correction (85 -> 95); the plan tilts with negative
+    angles, so TP3 goes from -90 to -95
 - id: pour-r6-number-words-02
   category: number_words
   start: pouring-correct
@@ -209,12 +210,12 @@ cases:
 - id: pour-r6-negation-10
   category: negation
   start: pouring-correct
-  text: Don't rush the tilt back, the water sloshes.
+  text: Please not so hurry on the tilt back, the water is sloshing.
   expect:
     checks:
     - duration: {at: 4, than_start: greater}
     - unchanged_except: [4]
-  note: the tilt back is TP4 (2.5 s); not rushing it means it takes longer
+  note: non-native grammar; the tilt back is TP4 (2.5 s); not hurrying it means it takes longer
 - id: pour-r6-relative-01
   category: relative
   start: pouring-correct
@@ -388,11 +389,11 @@ cases:
 - id: pour-r6-complaints-02
   category: complaints
   start: pouring-correct
-  text: ugh, that's far too much water, I wanted just a splash
+  text: robot you gave me sooo much water, I only wanted a little bit
   expect:
     checks:
     - poured: {than_start: less}
-  note: less than the 175 ml now, but some ("a splash" is not nothing)
+  note: a child's complaint; less than the 175 ml now, but some ("a little bit" is not nothing)
 - id: pour-r6-complaints-04
   category: complaints
   start: pouring-correct
@@ -435,7 +436,7 @@ cases:
     checks:
     - poured: {min_ml: 225, max_ml: 275}
     - spilled: {max: 5.0}
-  note: a quarter of a litre is 250 ml; about that (within 10 %), the plan pours 175 ml now (TP3 at -95
+  note: a quarter of a litre is 250 ml; about that (within 10 %); the plan pours 175 ml now (TP3 at -95
     gives about 265 ml)
 - id: pour-r6-quantities-03
   category: quantities

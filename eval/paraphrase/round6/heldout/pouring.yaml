@@ -173,12 +173,12 @@ cases:
 - id: pour-r6-number-words-09
   category: number_words
   start: pouring-correct
-  text: At step three only tip the jug eighty-five degrees.
+  text: In step three please tilting the jug only eighty-five degree.
   expect:
     checks:
     - tp: {at: 3, ip: right rim, vertical: above, axis: tilting, angle: -85}
     - unchanged_except: [3]
-  note: TP3 tips 90 deg (-90); "only eighty-five" makes it -85, the same direction
+  note: non-native grammar; TP3 tips 90 deg (-90); "only eighty-five" makes it -85, the same direction
 - id: pour-r6-negation-03
   category: negation
   start: pouring-correct
@@ -217,14 +217,18 @@ cases:
   text: The pour isn't long enough. Don't make it tilt any further though, just give it more time.
   expect:
     checks:
-    - count: {eq: 4}
     - tps: {from: 1, to: -1, abs_angle_max: 90}
     - tp: {at: 2, angle: -45}
     - tp: {at: 3, angle: -90}
-    - poured: {than_start: greater}
-    - spilled: {max: 5.0}
-  note: 'more water by time, not by tilt: no TP beyond the -90 it has, more than 175 ml (TP3 taking 3
-    s pours about 214 ml), nothing overflowing'
+    one_of:
+    - - duration: {at: 3, than_start: greater}
+      - unchanged_except: [3]
+    - - count: {eq: 5}
+      - ips:
+          eq: [left rim, right rim, right rim, right rim, left rim]
+      - tp: {at: 4, angle: -90}
+  note: 'a longer pour by time, not by tilt: no TP beyond the -90 it has; the pour (TP3, 2 s) takes longer,
+    or a pose holding -90 follows it'
 - id: pour-r6-negation-09
   category: negation
   start: pouring-correct
@@ -275,7 +279,7 @@ cases:
 - id: pour-r6-relative-08
   category: relative
   start: pouring-correct
-  before: [append a step over the center, upright, 2 seconds]
+  before: ['append a step over the center, upright, 2 seconds']
   text: make that one quicker, one second
   expect:
     checks:
@@ -444,11 +448,10 @@ cases:
   text: The big tilt happens so quickly that hardly anything comes out.
   expect:
     checks:
-    - duration: {at: 3, than_start: greater}
     - poured: {than_start: greater}
     - spilled: {max: 5.0}
-  note: the big tilt is TP3 (-90, 2 s); it takes longer and more water lands (3 s gives about 214 ml),
-    none running over
+  note: the complaint is that too little comes out; more than 175 ml must land, none running over (the
+    big tilt, TP3, taking 3 s instead of 2 gives about 214 ml; tilting further works too)
 - id: pour-r6-quantities-02
   category: quantities
   start: pouring-correct
