@@ -670,4 +670,5 @@ cases:
     - repeated: {from: 2, to: 4, times: 2}
     may: [ask]
   note: the two tilts and the upright return are TP2-TP4; "all of that once more" runs them twice; the
-    second pour overflows the glass in the twin (about 70 ml), so asking first is fine too
+    glass gets about 300 ml (written with a Repeat node the twin even overflows, about 70 ml), so asking
+    first is fine too
