@@ -262,11 +262,14 @@ class ClausePlanner(ExplicitEdits):
             return self._insert(c) or bool(fix)
         if region is not None:
             self.coverage.append((region, c.position))
-        elif not fix and steps and not c.steps and re.search(
-                r"\b(?:again|a (?:second|2nd) time|once more|1 more time|another time)\b", c.text):
+        elif not fix and steps and not c.steps and (re.search(
+                r"\b(?:again|a (?:second|2nd) time|once more|1 more time|another time)\b", c.text) or c.extra_times):
             # "wipe it all again a second time" on a plan that already wipes: the wiping once more
-            s.apply(RepeatRange(node=s.node, start=min(steps), end=max(steps), times=1))
-            s.descriptions.append(f"the wiping (steps {min(steps)}-{max(steps)}) runs once more")
+            # ("wipe that 2 more times": as many more times as said)
+            more = c.extra_times or 1
+            s.apply(RepeatRange(node=s.node, start=min(steps), end=max(steps), times=more))
+            s.descriptions.append(f"the wiping (steps {min(steps)}-{max(steps)}) runs once more" if more == 1 else
+                                  f"the wiping (steps {min(steps)}-{max(steps)}) runs {more} more times")
         elif not fix:
             s.descriptions.append("the plan already keeps contact after the approach")
         return True
