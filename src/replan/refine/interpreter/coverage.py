@@ -178,7 +178,7 @@ def _without_step_numbers(text: str) -> str:
     """``text`` with the step numbers it says blanked out: the numbers left are values."""
     for m in reversed(step_mentions(text, _PLACE_HEADS)):
         text = text[:m.start] + " " + text[m.end:]
-    return text
+    return re.sub(r"\bposition \d+\b", " ", text)  # "a new step at position 5": a place in the order
 
 
 _OLD_VALUE = re.compile(r"(?:\bnot|\binstead of|\brather than|\bfrom|\bno longer|\bnot at|\bnot to)\s*$")
