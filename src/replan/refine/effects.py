@@ -38,6 +38,7 @@ from replan.bt import STIFFNESS_LEVELS, STIFFNESS_WORDS, BehaviorTree, Repeat, S
 
 from .check import Prediction
 from .interpreter import words
+from .interpreter.path_edits import step_lists
 from .interpreter.stepnames import named_numbers, step_mentions
 from .interpreter.text import normalize
 
@@ -274,7 +275,7 @@ def _parts(normal: str) -> list[str]:
 
 def asked(request: str) -> Asked:
     """The signature of ``request`` (its own words, normalised; no backend's reading)."""
-    t = normalize(request)
+    t = step_lists(normalize(request))  # "TP2..TP4", "tp2/tp3": the steps of the range or list
     parts = _parts(t)
     speed_classes = [("slower", re.compile(words.SLOWER)), ("faster", re.compile(words.FASTER))]
     time_hits = [h for p in parts if not _BARE_SPEED.search(p) for h in _hits(p, speed_classes)]
