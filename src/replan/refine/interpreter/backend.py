@@ -37,6 +37,7 @@ from . import (
     cleaning,
     conditions,
     explicit,
+    path_edits,
     phases,
     placing,
     pouring,
@@ -287,6 +288,7 @@ class InterpreterBackend:
         if predict is None or not result.edits or result.question is not None or result.refusal is not None:
             return result
         stated = result.as_said or _STATED_ANGLE.search(normalize(said.lower())) is not None
+        stated = stated or path_edits.exact_copy(normalize(said.lower()))  # a copy is the same poses and times
         fitted = None if stated else amounts.fit(result.edits, sem, catalog, predict)
         if fitted is None:
             return replace(result, as_said=stated)
@@ -362,6 +364,10 @@ class InterpreterBackend:
             return Interpretation((), sem, (), (), (), question=focused.question)
         normal = focused.text
         state.descriptions.extend(r.describe() for r in focused.resolved)
+        normal, once = path_edits.approach_once(normal, state.n, state.after_approach()[0] if state.n else 1)
+        state.descriptions.extend(once)  # "twice through the wiping, the approach only once": no condition
+        normal, factor = path_edits.multiplied(normal)  # "give step 2 triple its time": no unknown verb
+        state.descriptions.extend(factor)
         main = condition(normal)
         frame = conditions.read(normal, sem, conditional=main is not None)
         if frame is not None:
@@ -419,6 +425,12 @@ class InterpreterBackend:
         state.descriptions.extend(r.describe() for r in relative)
         normal, phased = phases.resolve(normal, state.labels, normalize(state.traj.reference))  # "the way back"
         state.descriptions.extend(r.describe() for r in phased)
+        mismatched = path_edits.mismatched_values(normal, state.n)  # "durations 2, 3 s for steps 1 to 3"
+        if mismatched is not None:
+            return Interpretation((), sem, tuple(state.descriptions), (), (), question=mismatched)
+        normal, stretched = path_edits.rewrite(normal, state.labels, [w.duration_s for w in state.traj.waypoints],
+                                                    state.lex)  # "the A to B part twice"
+        state.descriptions.extend(stretched)
         named: tuple[StepRef, ...] = ()
         said_clauses = clauses_of(normal, points, lambda said: self._complement(said, state, n0))
         for clause_text in said_clauses:
@@ -458,6 +470,8 @@ class InterpreterBackend:
             if refused is not None:
                 return Interpretation((), sem, (), (), (), refusal=replace(refused, can_do=can_do))
         question = self._question(request, normal, result, gaps, ambiguous, suggestions)
+        if question is None and not result.edits and result.descriptions and not only_judges(normal):
+            question = path_edits.nothing_changes(request, result.descriptions, suggestions)  # not an error
         if question is not None:
             return Interpretation((), sem, result.descriptions, result.not_understood, (), question=question)
         return result
