@@ -206,21 +206,21 @@ def order_state(normal: str) -> str:
     return _ORDER_STATE.sub(lambda m: f"move {m.group(1)} {m.group(2)}", normal)
 
 
-_SWITCH_TO = re.compile(r"\b(?:switch|switches|switched|swap|swaps|swapped|change|changes|flip|flips) "
-                        r"(?:(?:the|its|their) (?:ip|point|place|location|position|target) |it |them |this |that )?"
+_SWITCH_TO = re.compile(r"\b(?:switch|switches|switched|swap|swaps|swapped|flip|flips) "
+                        r"((?:(?:the|its|their) (?:ip|point|place|location|position|target) |it |them |this |that )?)"
                         r"(?:over |across )?(?=to (?:the )?\w)")
 
 
 def switch_to(normal: str, lex: Lexicon) -> str:
     """'step 2/step 3 switch the ip over to the left rim': a change of point to a named point (one
-    interaction point said after "to"), never a swap of the steps."""
+    interaction point said after "to"), never a swap of the steps; read as 'change the ip to ...'."""
     out = normal
     for m in reversed(list(_SWITCH_TO.finditer(normal))):
         after = normal[m.end():]
         target = [x for x in _mentions(lex, after[:40]) if x.start <= 8 and x.ip is not None]
         if not target or not re.match(r"to (?:the )?$", after[:target[0].start]):
             continue
-        out = out[:m.start()] + "go " + out[m.end():]
+        out = out[:m.start()] + "change " + m.group(1) + out[m.end():]
     return out
 
 
