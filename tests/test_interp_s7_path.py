@@ -372,3 +372,23 @@ def test_going_over_the_surface_is_no_start_over() -> None:
     _, contact = _applied(VISION, "make every step after the first touch the tray")
     _, r = _refine(VISION, "go over it twice", contact)
     assert not any("whole task once more" in d for d in r.descriptions)
+
+
+# ----------------------------------------------------------------------------- third sentences of some causes
+
+
+def test_more_sentences_of_the_same_causes() -> None:
+    start, tree = _applied(STUDY, "two times in all please, step 1 just once")  # the approach once
+    assert _pairs(tree) == _repeated(start, 2, 5, 1)
+    start, tree = _applied(STUDY, "between the last step and step 4, add a stop at the center")
+    assert [lab.ip for lab in _labels(tree)][3:] == ["left-edge mid point", "center", "right-edge mid point"]
+    start, tree = _applied(STUDY, "reorder the poses so that step 1 is after step 2")
+    s = _labels(start)
+    assert _labels(tree) == [s[1], s[0], s[2], s[3], s[4]]
+    start, tree = _applied(STUDY, "clone step 5 and put the clone at the beginning")
+    assert _pairs(tree) == [_pairs(start)[4], *_pairs(start)]
+    start, tree = _applied(STUDY, "add a sixth pose: center, touching, rotation 30 deg")
+    assert (_labels(tree)[5].ip, _labels(tree)[5].vertical, _labels(tree)[5].angle_deg) == ("center", "touching", 30)
+    _, contact = _applied(STUDY, "make steps 2 to 5 touch the tray")
+    _, tree = _applied(STUDY, "wipe it 2 more times", contact)
+    assert _pairs(tree) == _repeated(contact, 2, 5, 2)
