@@ -37,6 +37,7 @@ from . import (
     cleaning,
     conditions,
     explicit,
+    negation,
     phases,
     placing,
     pouring,
@@ -122,6 +123,8 @@ def revision_of(request: str, last_request: str | None) -> Revision | None:
     instead = (meant.group("instead") if meant else contrast.group("instead") if contrast else "").strip(" ,.")
     if not instead:
         return None
+    if contrast and negation.NEIGHBOUR_OF_CHANGE.fullmatch(instead):
+        return None  # "no, not that one, the step after it": the change moved, read against the focus (changes.py)
     old = contrast.group("old").strip() if contrast and contrast.group("old") else ""
     earlier = normalize(last_request) if last_request else ""
     said_before = bool(old) and re.search(rf"\b{re.escape(old)}\b", earlier) is not None

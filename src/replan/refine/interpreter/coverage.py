@@ -19,7 +19,7 @@ from types import MappingProxyType
 
 from replan.bt.payload import NumericPose, SemanticLabel
 
-from . import words
+from . import negation, words
 from .grammar import Clause
 from .lexicon import DIRECTIONS, Lexicon
 from .stepnames import STEP_HEADS, named_numbers, step_mentions
@@ -574,13 +574,14 @@ def kept_steps(text: str) -> tuple[int, ...]:
     no wait step 3" only the steps before the take-back."""
     out: list[int] = []
     for part in (p for big in _PARTS.split(text) for p in re.split(r" \band (?!(?:steps? )?\d)", big)):
-        if not _KEEP.search(part) or re.search(r"\b(?:except|but|only|just|instead)\b", part):
+        if not (_KEEP.search(part) or negation.keeps(part)) or re.search(r"\b(?:except|but|only|just|instead)\b", part):
             continue
         back = re.search(r"\bno wait\b", part)
         if back is not None:
             part = part[:back.start()]  # "step 4 no wait step 3": step 4 is taken back
         out.extend(named_numbers(part))
-    return tuple(dict.fromkeys(out))
+    aspect = negation.aspect_kept(text)  # "step 2 is in the right place but it is too slow": not the step kept
+    return tuple(k for k in dict.fromkeys(out) if k not in aspect)
 
 
 def unmet(text: str, before: Sequence[tuple[Target, float]], after: Sequence[tuple[Target, float]],

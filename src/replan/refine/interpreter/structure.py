@@ -28,7 +28,7 @@ from functools import lru_cache
 from lark import Lark, Tree
 from lark.exceptions import LarkError
 
-from . import words
+from . import negation, words
 from .stepnames import named_numbers, step_mentions
 from .text import split_clauses
 
@@ -172,7 +172,7 @@ def _judges_only(toks: list[_Tok]) -> bool:
     """A side of a contrast that only judges the plan ("step 2 is fine", "the rest is ok") or asks
     to keep part of it as it is ("leave step 2 as it is")."""
     text = _text(toks).strip(" ,")
-    if _KEEP.search(text):
+    if _KEEP.search(text) or negation.keeps(text):
         return True
     if re.search(rf"\b(?:{'|'.join(_EVAL)}) (?:to|if)\b", text):
         return False  # "would it be okay to tilt ...": a polite request, not a judgement of the plan
@@ -303,7 +303,8 @@ def clauses_of(normal: str, points: list[str] | None = None,
             flat = [t for c in part for t in c]
             if _judges_only(flat):
                 continue
-            kept = [c for c in part if _KEEP.search(_text(c).strip(" ,"))] if len(part) > 1 else []
+            kept = [c for c in part if _KEEP.search(_text(c).strip(" ,")) or negation.keeps(_text(c))] \
+                if len(part) > 1 else []
             if kept:  # "leave the corners alone and send step 4 to X": the kept conjunct asks for no change
                 said += [_text(c) for c in kept]
                 part = [c for c in part if c not in kept]
@@ -320,7 +321,7 @@ def clauses_of(normal: str, points: list[str] | None = None,
                         rest = complement([clause[:found.start()]])  # "step 3 faster and the other steps too"
                 if rest is not None:
                     clause = _REST.sub(rest, clause)
-                spared = {n for j in said if _KEEP.search(j.strip(" ,")) for n in named_numbers(j)}
+                spared = {n for j in said if _KEEP.search(j.strip(" ,")) or negation.keeps(j) for n in named_numbers(j)}
                 clause = _spare(clause, spared)
                 said.append(clause)
                 merged = _arrival(clause, out[-1]) if out and points and any(p in out[-1] for p in points) else None

@@ -17,6 +17,7 @@ from functools import lru_cache
 
 from text_to_num import alpha2digit
 
+from . import negation
 from .stepnames import STEP_LIST, step_mentions
 from .words import MANNER_TOO_FAST, MANNER_TOO_SLOW
 
@@ -340,6 +341,7 @@ def normalize(text: str) -> str:
     t = t.replace("mid-point", "midpoint").replace("mid point", "midpoint")
     t = re.sub(r"(?<=[a-z])-(?=[a-z])", " ", t)
     t = re.sub(r"(?<=[a-z])_(?=\d)", " ", t)
+    t = negation.negated_all(t)  # "apart from step 1, no step should ...": no repair of "step 1"
     # a step reference repaired in speech: "step four no wait step three" is step three
     t = re.sub(r"\b(?:steps?|poses?|tps?|waypoints?) [\w.-]+(?:\s*,?\s*(?:no wait|wait no|no no|no,? sorry|sorry|"
                r"i mean|i meant|or rather|wait|oops)\b|\s*,\s*no\b|\s+no\s*,)\s*,?\s*"
@@ -367,7 +369,7 @@ def normalize(text: str) -> str:
     t = re.sub(r"\ba (?:touch|tad|hair) (?=(?:less|more|[a-z]{2,}er|[a-z]{2,}ly)\b)", "a bit ", t)
     t = re.sub(r"(?<!half )(?<!quarter )(?<! of )\ba second (?=(?:faster|slower|quicker|longer|shorter|sooner|later|"
                r"less|more|off)\b)", "1 second ", t)
-    t = _self_repairs(_numbers(t))
+    t = _self_repairs(negation.before_repairs(_numbers(t)))
     # "repeat the last 2 steps 2 more times": a count of more runs right after a step noun is no step
     # number ("steps 2"); a comma keeps them apart
     t = re.sub(r"\b((?:first|last|final|middle|next|previous|other) (?:\d+ )?(?:steps|poses|points|ones)|both steps|"
@@ -531,8 +533,9 @@ def normalize(text: str) -> str:
     t = re.sub(r"\s+", " ", t).strip()
     # "not the left edge, the right edge, step 4 belongs at the right edge": a contrast said first and
     # then said again as a whole clause is one request (the clause), not a second edit of its own
-    return re.sub(r"^(?:no , )?not (?:the )?((?:[a-z]+ ){0,3}[a-z]+) (?:, )?(?:but |rather |but rather )?(?:the )?"
-                  r"((?:[a-z]+ ){0,3}[a-z]+) [,:.;] (?=.*\bstep \d+\b.*\bthe \2\b)", "", t)
+    t = re.sub(r"^(?:no , )?not (?:the )?((?:[a-z]+ ){0,3}[a-z]+) (?:, )?(?:but |rather |but rather )?(?:the )?"
+               r"((?:[a-z]+ ){0,3}[a-z]+) [,:.;] (?=.*\bstep \d+\b.*\bthe \2\b)", "", t)
+    return negation.rewrite(t)  # negation, contrast and self-repair around a change (negation.py)
 
 
 _VERB_AFTER_AND = (

@@ -1,0 +1,289 @@
+"""Session 7: negation, contrast and self-repair said around a change (``interpreter/negation.py``).
+
+Every sentence here is our own (none is a paraphrase-suite sentence nor a light rewording of one).
+Expectations come from the start plans' labels, durations and stiffness (replan examples) and from
+what the sentence plainly asks, never from the interpreter."""
+
+from __future__ import annotations
+
+import pytest
+
+from replan.bt import BehaviorTree, SemanticLabel
+from replan.catalog import Catalog
+from replan.examples import example
+from replan.refine.backend import InterpreterAdapter, OutcomeKind
+from replan.refine.interpreter import InterpreterBackend
+from replan.refine.interpreter.backend import Interpretation
+from replan.refine.refiner import Refiner
+
+CAT = Catalog.builtin()
+BACKEND = InterpreterBackend()
+VISION = "cleaning-vision"  # right-edge above 2 s; bottom-left above 2.2; center below 1.6; left-edge above 1.6;
+#                             top-edge below 1.8; all turning 0; stiffness medium
+STUDY = "cleaning-user-study"  # top-left 0° 2 s; top-left 45° 1.5 s; top-right -45° 2 s; left-edge 45° 2 s;
+#                                right-edge 90° 2 s; all above; stiffness medium
+POUR = "pouring-correct"  # left rim 0° 2.5 s; right rim -45° 2 s; right rim -90° 2 s; left rim 0° 2.5 s; all above
+
+
+def _traj(tree: BehaviorTree):  # type: ignore[no-untyped-def]
+    return tree.trajectories()[0][1]
+
+
+def _labels(tree: BehaviorTree) -> list[SemanticLabel]:
+    return [w.target for w in _traj(tree).waypoints]  # type: ignore[misc]
+
+
+def _durations(tree: BehaviorTree) -> list[float]:
+    return [round(w.duration_s, 3) for w in _traj(tree).waypoints]
+
+
+def _changed(start: BehaviorTree, out: BehaviorTree) -> set[int]:
+    """Steps (1-based) whose label or duration differ; both plans must have the same steps."""
+    a, b = list(zip(_labels(start), _durations(start), strict=True)), list(zip(_labels(out), _durations(out),
+                                                                               strict=True))
+    assert len(a) == len(b)
+    return {k for k, (x, y) in enumerate(zip(a, b, strict=True), start=1) if x != y}
+
+
+def _refine(plan: str, text: str) -> tuple[BehaviorTree, Interpretation]:
+    start = example(plan, CAT).sem
+    return start, BACKEND.refine(start, text, CAT)
+
+
+def _applied(plan: str, text: str) -> tuple[BehaviorTree, BehaviorTree]:
+    start, r = _refine(plan, text)
+    assert r.question is None and r.refusal is None and r.edits, (r.question, r.refusal, r.not_understood)
+    return start, r.tree
+
+
+def _asked(plan: str, text: str) -> Interpretation:
+    _, r = _refine(plan, text)
+    assert r.question is not None and not r.edits, (r.edits, r.refusal)
+    return r
+
+
+def _session(plan: str, *requests: str) -> tuple[BehaviorTree, BehaviorTree]:
+    """``requests`` in one refiner session; returns (start plan, plan after the last one)."""
+    start = example(plan, CAT).sem
+    r = Refiner(InterpreterAdapter(), CAT)
+    sem = start
+    for text in requests:
+        out = r.refine(sem, text)
+        assert out.kind is OutcomeKind.APPLIED, out.error
+        sem = out.tree
+    return start, sem
+
+
+# ----------------------------------------------------------------------------- a number repaired in speech
+
+
+@pytest.mark.parametrize(("plan", "text", "step", "seconds"), [
+    (POUR, "give step 4 3 seconds no sorry 4 seconds", 4, 4.0),
+    (STUDY, "step 2 take 3 seconds, no wait, 2 seconds", 2, 2.0),  # the new value is the step's own number
+    (VISION, "the third step should take 1 second or rather 3 seconds", 3, 3.0),
+])
+def test_a_number_after_a_repair_marker_replaces_the_number_not_the_step(plan: str, text: str, step: int,
+                                                                         seconds: float) -> None:
+    start, out = _applied(plan, text)
+    assert _changed(start, out) == {step} and _durations(out)[step - 1] == seconds
+
+
+@pytest.mark.parametrize(("plan", "text", "step", "angle"), [
+    (POUR, "set step 3 to -80 instead of -90 no wait -85", 3, -85),
+    (STUDY, "turn step 4 to 30 degrees instead of 45 degrees i mean 20 degrees", 4, 20),
+    (STUDY, "rotate step 3 to 10 degrees rather than -45 degrees sorry 20 degrees", 3, 20),
+])
+def test_a_repair_after_instead_of_replaces_the_new_value_not_the_old_one(plan: str, text: str, step: int,
+                                                                          angle: int) -> None:
+    start, out = _applied(plan, text)
+    assert _changed(start, out) == {step} and _labels(out)[step - 1].angle_deg == angle
+    assert _labels(out)[step - 1].ip == _labels(start)[step - 1].ip
+
+
+# ----------------------------------------------------------------------------- a negated value and its replacement
+
+
+@pytest.mark.parametrize(("plan", "text", "step", "angle", "seconds"), [
+    (POUR, "not -45 for step 2, -50", 2, -50, None),
+    (POUR, "it's not 2.5 seconds I want on step 1, it's 3 seconds", 1, None, 3.0),
+    (STUDY, "not 45 degrees on step 4, 30 degrees", 4, 30, None),
+])
+def test_a_negated_value_followed_by_a_value_of_its_kind_is_replaced(plan: str, text: str, step: int,
+                                                                     angle: int | None, seconds: float | None) -> None:
+    start, out = _applied(plan, text)
+    assert _changed(start, out) == {step}
+    if angle is not None:
+        assert _labels(out)[step - 1].angle_deg == angle
+    if seconds is not None:
+        assert _durations(out)[step - 1] == seconds
+
+
+@pytest.mark.parametrize(("plan", "text"), [
+    (STUDY, "not 2 seconds on step 1, 30 degrees"),  # a time negated, an angle said: not its replacement
+    (POUR, "not -90 on step 3, and step 2 at -50"),  # the value after it belongs to another step
+])
+def test_a_negated_value_without_a_replacement_of_its_kind_is_still_asked(plan: str, text: str) -> None:
+    _asked(plan, text)
+
+
+# ----------------------------------------------------------------------------- a negated step, then the step meant
+
+
+@pytest.mark.parametrize(("plan", "text", "step"), [
+    (POUR, "not step 4 - step 1 should be faster", 1),
+    (STUDY, "not the second step - the fourth one should be slower", 4),
+    (VISION, "not step 2 - step 5 should take longer", 5),
+])
+def test_a_dash_after_a_negated_step_is_the_contrast_and_only_the_step_meant_changes(plan: str, text: str,
+                                                                                     step: int) -> None:
+    start, out = _applied(plan, text)
+    assert _changed(start, out) == {step}
+
+
+# ----------------------------------------------------------------------------- a step that is not wanted
+
+
+@pytest.mark.parametrize(("plan", "text", "gone"), [
+    (POUR, "there is no need for step 1 anymore", 1),
+    (VISION, "the fourth position, we don't need it", 4),
+    (STUDY, "no need for the third pose, it does not clean anything", 3),
+    (POUR, "I don't need step 3 anymore", 3),
+    (STUDY, "step 5, i do not want it, is useless", 5),
+])
+def test_a_step_not_wanted_is_deleted_and_the_reason_given_asks_nothing_more(plan: str, text: str, gone: int) -> None:
+    start, out = _applied(plan, text)
+    assert _labels(out) == [lab for k, lab in enumerate(_labels(start), start=1) if k != gone]
+
+
+def test_a_step_not_wanted_to_do_something_is_no_deletion() -> None:
+    _, r = _refine(STUDY, "I don't want step 2 to turn")
+    assert len(_labels(r.tree)) == 5 and not any("deleted" in d for d in r.descriptions)
+
+
+# ----------------------------------------------------------------------------- a wish denied
+
+
+@pytest.mark.parametrize(("plan", "text", "step"), [
+    (STUDY, "we never asked for it to rotate at step 4", 4),
+    (POUR, "I never asked for the jug to tilt at step 2", 2),
+    (STUDY, "i did not want the sponge to turn at step 3", 3),
+])
+def test_a_motion_never_asked_for_is_taken_away(plan: str, text: str, step: int) -> None:
+    start, out = _applied(plan, text)
+    assert _changed(start, out) == {step} and _labels(out)[step - 1].angle_deg == 0
+
+
+# ----------------------------------------------------------------------------- a negated universal with an exception
+
+
+@pytest.mark.parametrize(("plan", "text"), [
+    (VISION, "except for step 1, no step should hover above the tray"),
+    (STUDY, "no step should be in the air apart from the first one"),
+    (STUDY, "other than the approach, no pose should stay above"),
+])
+def test_no_step_but_the_first_in_the_air_is_every_other_step_touching(plan: str, text: str) -> None:
+    start, out = _applied(plan, text)
+    assert _labels(out)[0] == _labels(start)[0]
+    assert [lab.vertical for lab in _labels(out)[1:]] == ["touching"] * 4
+    assert [lab.ip for lab in _labels(out)] == [lab.ip for lab in _labels(start)]
+
+
+def test_no_step_in_the_air_without_the_exception_still_asks_about_the_approach() -> None:
+    _asked(STUDY, "no step should stay up in the air")
+
+
+# ----------------------------------------------------------------------------- never let it go under
+
+
+@pytest.mark.parametrize("text", [
+    "do not let the sponge dip below the tray",
+    "please never allow it to go beneath the tray",
+    "never let the sponge sink under the surface of the tray",
+])
+def test_never_letting_it_go_under_lifts_only_the_steps_below(text: str) -> None:
+    start, out = _applied(VISION, text)  # steps 3 and 5 are below the tray
+    assert _changed(start, out) == {3, 5}
+    assert _labels(out)[2].vertical != "below" and _labels(out)[4].vertical != "below"
+
+
+# ----------------------------------------------------------------------------- a denied finish and the finish meant
+
+
+@pytest.mark.parametrize(("plan", "text", "ip"), [
+    (POUR, "do not end at the left rim, end over the right rim", "right rim"),
+    (STUDY, "don't finish at the right edge; finish at the center", "center"),
+    (VISION, "never stop at the top edge, stop at the bottom edge", "bottom-edge mid point"),
+])
+def test_a_denied_finish_moves_the_last_step_to_the_finish_meant(plan: str, text: str, ip: str) -> None:
+    start, out = _applied(plan, text)
+    assert _changed(start, out) == {len(_labels(start))} and _labels(out)[-1].ip == ip
+
+
+# ----------------------------------------------------------------------------- nothing except one setting
+
+
+@pytest.mark.parametrize(("plan", "text", "level"), [
+    (POUR, "do not touch anything except the stiffness, set it to low", "low"),
+    (VISION, "don't alter anything apart from the stiffness: make it high", "high"),
+    (STUDY, "please don't modify anything besides the stiffness, put it on high", "high"),
+])
+def test_nothing_changed_except_a_setting_changes_that_setting_only(plan: str, text: str, level: str) -> None:
+    start, out = _applied(plan, text)
+    assert _traj(out).stiffness == level and _changed(start, out) == set()
+
+
+def test_nothing_changed_except_a_setting_with_no_value_still_asks() -> None:
+    _asked(STUDY, "don't change anything except the stiffness")
+
+
+# ----------------------------------------------------------------------------- keep-clauses in other shapes
+
+
+@pytest.mark.parametrize(("plan", "text", "step"), [
+    (POUR, "step 1 should stay as it is, step 4 should take 3 seconds", 4),
+    (VISION, "step 3 can remain unchanged, but step 4 needs to be at the center", 4),
+    (STUDY, "do not change steps 2 and 3, just turn step 5 to 0", 5),
+    (STUDY, "leave the timing alone and do not touch steps 2 and 3, just turn step 5 to 45", 5),
+    (POUR, "never touch steps 1 and 4, just make step 2 slower", 2),
+])
+def test_a_kept_step_is_not_changed_by_the_change_said_next_to_it(plan: str, text: str, step: int) -> None:
+    start, out = _applied(plan, text)
+    assert _changed(start, out) == {step}
+
+
+@pytest.mark.parametrize(("plan", "text", "slower"), [
+    (VISION, "step 4 is in the right place but it is too fast", True),
+    (POUR, "step 1 is fine but it is too slow", False),
+    (STUDY, "step 3 is where it should be but it's way too quick", True),
+])
+def test_a_step_judged_fine_then_changed_on_another_aspect_is_no_contradiction(plan: str, text: str,
+                                                                              slower: bool) -> None:
+    step = int(text.split()[1])
+    start, out = _applied(plan, text)
+    assert _changed(start, out) == {step} and _labels(out)[step - 1] == _labels(start)[step - 1]
+    assert (_durations(out)[step - 1] > _durations(start)[step - 1]) is slower
+
+
+def test_a_step_judged_fine_then_moved_is_still_asked() -> None:
+    _asked(STUDY, "step 2 is fine but move it to the center")
+
+
+# ----------------------------------------------------------------------------- the wrong step, after a change
+
+
+@pytest.mark.parametrize(("plan", "first", "fix", "meant", "was"), [
+    (POUR, "make step 2 take 3 seconds", "wrong step, it should have been step 4", 4, 2),
+    (STUDY, "turn step 2 to 0 degrees", "that was the wrong one, i meant step 3", 3, 2),
+    (POUR, "make step 1 take 4 seconds", "no, not that one, the step after it", 2, 1),
+    (VISION, "make step 3 take 3 seconds", "not that one, the one before it", 2, 3),
+])
+def test_a_wrong_step_named_moves_the_last_change_to_the_step_meant(plan: str, first: str, fix: str, meant: int,
+                                                                    was: int) -> None:
+    start, once = _session(plan, first)
+    _, out = _session(plan, first, fix)
+    assert _changed(start, out) == {meant}
+    assert _labels(out)[was - 1] == _labels(start)[was - 1] and _durations(out)[was - 1] == _durations(start)[was - 1]
+    moved = _changed(start, once).pop()
+    assert (_labels(out)[meant - 1], _durations(out)[meant - 1]) != (_labels(start)[meant - 1],
+                                                                     _durations(start)[meant - 1])
+    assert moved == was
