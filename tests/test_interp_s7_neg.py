@@ -287,3 +287,285 @@ def test_a_wrong_step_named_moves_the_last_change_to_the_step_meant(plan: str, f
     assert (_labels(out)[meant - 1], _durations(out)[meant - 1]) != (_labels(start)[meant - 1],
                                                                      _durations(start)[meant - 1])
     assert moved == was
+
+
+# ----------------------------------------------------------------------------- a wish taken back with a keep-clause
+
+
+@pytest.mark.parametrize(("plan", "text", "step", "level"), [
+    (POUR, "set the stiffness to high, actually no, leave it at medium, and make step 4 slower", 4, "medium"),
+    (STUDY, "make step 2 slower, actually no, keep it as it is, and turn step 3 to 0", 3, "medium"),
+    (VISION, "set the stiffness to low oh wait no keep it at medium, just make step 5 touch the tray", 5, "medium"),
+])
+def test_a_wish_taken_back_with_a_keep_clause_leaves_only_what_follows(plan: str, text: str, step: int,
+                                                                      level: str) -> None:
+    start, out = _applied(plan, text)
+    assert _changed(start, out) == {step} and _traj(out).stiffness == level
+
+
+def test_a_wish_taken_back_with_nothing_after_it_changes_nothing() -> None:
+    _, r = _refine(POUR, "make step 3 slower actually no leave it")
+    assert not r.edits
+
+
+# ----------------------------------------------------------------------------- a comparative said with "more"
+
+
+@pytest.mark.parametrize(("plan", "text", "step"), [
+    (POUR, "step 2 has to be more quick", 2),
+    (VISION, "the last step must be more fast", 5),
+    (STUDY, "only step 3 more quick please, other steps stay the same", 3),
+])
+def test_more_quick_is_quicker(plan: str, text: str, step: int) -> None:
+    start, out = _applied(plan, text)
+    assert _changed(start, out) == {step} and _durations(out)[step - 1] < _durations(start)[step - 1]
+
+
+def test_more_stiff_is_stiffer() -> None:
+    _, out = _applied(STUDY, "make the arm more stiff")
+    assert _traj(out).stiffness == "high"
+
+
+# ----------------------------------------------------------------------------- a negated value, "but", a value
+
+
+@pytest.mark.parametrize(("plan", "text", "step", "seconds"), [
+    (POUR, "step 4 not 2 seconds but 3", 4, 3.0),
+    (STUDY, "for step 5 not 2 seconds but rather 1 second", 5, 1.0),
+    (VISION, "step 2, not 2.2 seconds but 3 seconds", 2, 3.0),
+])
+def test_a_negated_value_said_of_a_step_then_but_and_a_value(plan: str, text: str, step: int, seconds: float) -> None:
+    start, out = _applied(plan, text)
+    assert _changed(start, out) == {step} and _durations(out)[step - 1] == seconds
+
+
+# ----------------------------------------------------------------------------- a negated rotation at a step
+
+
+@pytest.mark.parametrize(("plan", "text", "step"), [
+    (STUDY, "step 3 should not turn", 3),
+    (STUDY, "the sponge does not need to rotate at step 5", 5),
+    (POUR, "the jug must not tilt at step 2", 2),
+])
+def test_a_step_that_should_not_turn_turns_0(plan: str, text: str, step: int) -> None:
+    start, out = _applied(plan, text)
+    assert _changed(start, out) == {step} and _labels(out)[step - 1].angle_deg == 0
+
+
+def test_a_step_that_should_not_turn_so_much_is_no_zero_rotation() -> None:
+    _, r = _refine(STUDY, "step 3 should not turn so much")
+    assert _labels(r.tree)[2].angle_deg != 0
+
+
+# ----------------------------------------------------------------------------- not so much tilt on a step
+
+
+@pytest.mark.parametrize(("text", "step"), [
+    ("not so much tilt on step 3", 3),
+    ("less tipping at step 2", 2),
+    ("not that much tilting on step 3 please", 3),
+])
+def test_not_so_much_tilt_on_a_step_tilts_that_step_less(text: str, step: int) -> None:
+    start, out = _applied(POUR, text)
+    before, after = abs(_labels(start)[step - 1].angle_deg), abs(_labels(out)[step - 1].angle_deg)
+    assert _changed(start, out) == {step} and 0 < after < before
+
+
+# ----------------------------------------------------------------------------- not one place but another
+
+
+@pytest.mark.parametrize(("plan", "text", "step", "ip"), [
+    (STUDY, "not the top left corner but the center for step 2", 2, "center"),
+    (VISION, "for step 4, not the left edge but the right edge", 4, "right-edge mid point"),
+    (POUR, "step 1 should be not the left rim but rather the right rim", 1, "right rim"),
+])
+def test_not_one_place_but_another_is_the_second_place_instead(plan: str, text: str, step: int, ip: str) -> None:
+    start, out = _applied(plan, text)
+    assert _changed(start, out) == {step} and _labels(out)[step - 1].ip == ip
+
+
+# ----------------------------------------------------------------------------- a cleft naming the step
+
+
+@pytest.mark.parametrize(("plan", "text", "step"), [
+    (POUR, "it is step 4, not step 1, that needs to be faster", 4),
+    (VISION, "it's step 2 and not step 5 that should touch", 2),
+    (STUDY, "it is step 1 not step 3 which has to be slower", 1),
+])
+def test_a_cleft_with_a_negated_step_changes_only_the_step_it_names(plan: str, text: str, step: int) -> None:
+    start, out = _applied(plan, text)
+    assert _changed(start, out) == {step}
+
+
+# ----------------------------------------------------------------------------- a part dismissed
+
+
+@pytest.mark.parametrize(("plan", "text", "step"), [
+    (STUDY, "never mind the stiffness, just make step 2 faster", 2),
+    (VISION, "forget about step 2, make step 3 touch", 3),
+    (POUR, "oh never mind that, tilt step 3 to -80", 3),
+])
+def test_what_is_dismissed_with_never_mind_asks_for_nothing(plan: str, text: str, step: int) -> None:
+    start, out = _applied(plan, text)
+    assert _changed(start, out) == {step}
+    assert _traj(out).stiffness == (_traj(start).stiffness if plan != VISION else "low")  # contact: compliant
+
+
+# ----------------------------------------------------------------------------- not one comparative, the other
+
+
+@pytest.mark.parametrize(("plan", "text"), [
+    (POUR, "not faster, slower on step 2"),
+    (STUDY, "not slower, quicker on step 4"),
+])
+def test_not_one_comparative_then_the_other_is_never_the_negated_one(plan: str, text: str) -> None:
+    start, r = _refine(plan, text)
+    if r.question is None:  # applied: only in the direction said last
+        faster = "quicker" in text
+        assert all((a < b) if faster else (a > b) for a, b in zip(_durations(r.tree), _durations(start), strict=True)
+                   if a != b)
+    else:
+        assert not r.edits
+
+
+def test_not_one_comparative_then_the_other_after_a_change_revises_it() -> None:
+    start, out = _session(POUR, "make step 2 faster", "not faster, slower")
+    assert _changed(start, out) == {2} and _durations(out)[1] > _durations(start)[1]
+
+
+# ----------------------------------------------------------------------------- a dash around a repair marker
+
+
+@pytest.mark.parametrize(("plan", "text", "step", "check"), [
+    (STUDY, "make step 4 quicker - no, slower", 4, "slower"),
+    (POUR, "give step 2 3 seconds - no - 1 second", 2, 1.0),
+    (VISION, "step 5 should take 1 second - sorry - 2 seconds", 5, 2.0),
+])
+def test_a_dash_around_a_repair_marker_is_its_comma(plan: str, text: str, step: int, check: object) -> None:
+    start, out = _applied(plan, text)
+    assert _changed(start, out) == {step}
+    if check == "slower":
+        assert _durations(out)[step - 1] > _durations(start)[step - 1]
+    else:
+        assert _durations(out)[step - 1] == check
+
+
+# ----------------------------------------------------------------------------- no turning at all
+
+
+@pytest.mark.parametrize("text", [
+    "stop turning the sponge",
+    "none of the poses should rotate",
+    "please quit twisting it around",
+])
+def test_stop_turning_or_no_step_turning_is_no_rotation_anywhere(text: str) -> None:
+    start, out = _applied(STUDY, text)
+    assert [lab.angle_deg for lab in _labels(out)] == [0] * 5
+    assert [lab.ip for lab in _labels(out)] == [lab.ip for lab in _labels(start)]
+
+
+# ----------------------------------------------------------------------------- a time not needed
+
+
+@pytest.mark.parametrize(("plan", "text", "step", "seconds"), [
+    (POUR, "step 3 doesn't have to take that long", 3, None),
+    (VISION, "the second step does not need to take so long", 2, None),
+    (STUDY, "step 1 doesn't need 2 seconds, 1 is enough", 1, 1.0),
+    (POUR, "step 4 does not need 2.5 seconds, 2 would be fine", 4, 2.0),
+])
+def test_a_time_a_step_does_not_need_makes_it_quicker(plan: str, text: str, step: int, seconds: float | None) -> None:
+    start, out = _applied(plan, text)
+    assert _changed(start, out) == {step} and _durations(out)[step - 1] < _durations(start)[step - 1]
+    if seconds is not None:
+        assert _durations(out)[step - 1] == seconds
+
+
+# ----------------------------------------------------------------------------- not leaving the surface over a span
+
+
+@pytest.mark.parametrize(("text", "steps"), [
+    ("the sponge should not leave the tray between step 2 and step 5", {2, 3, 4, 5}),
+    ("it must never come off the tray from step 3 to step 4", {3, 4}),
+    ("the sponge should never lift off the tray between step 1 and step 2", {1, 2}),
+])
+def test_not_leaving_the_tray_over_a_span_keeps_those_steps_touching(text: str, steps: set[int]) -> None:
+    start, out = _applied(VISION, text)
+    assert {k for k, lab in enumerate(_labels(out), start=1) if lab.vertical == "touching"} == steps
+    assert [lab.ip for lab in _labels(out)] == [lab.ip for lab in _labels(start)]
+
+
+# ----------------------------------------------------------------------------- a negated comparative, then the wish
+
+
+@pytest.mark.parametrize(("plan", "text", "step", "slower"), [
+    (STUDY, "step 2 should not be slower, it should be faster", 2, False),
+    (POUR, "step 4 must not be faster, it has to be slower", 4, True),
+    (VISION, "step 1 should not be quicker, step 1 should be slower", 1, True),
+])
+def test_a_negated_comparative_then_the_comparative_wished(plan: str, text: str, step: int, slower: bool) -> None:
+    start, out = _applied(plan, text)
+    assert _changed(start, out) == {step}
+    assert (_durations(out)[step - 1] > _durations(start)[step - 1]) is slower
+
+
+# ----------------------------------------------------------------------------- a negated wish, then the same verb
+
+
+@pytest.mark.parametrize(("plan", "text", "step"), [
+    (VISION, "don't make step 3 touch, make step 4 touch", 4),
+    (STUDY, "do not turn step 2 to 0, turn step 3 to 0", 3),
+    (POUR, "never set step 1 to 3 seconds, just set step 4 to 3 seconds", 4),
+])
+def test_a_negated_wish_before_the_same_verb_for_another_step_says_nothing(plan: str, text: str, step: int) -> None:
+    start, out = _applied(plan, text)
+    assert _changed(start, out) == {step}
+
+
+# ----------------------------------------------------------------------------- a step excluded aside or after
+
+
+@pytest.mark.parametrize(("plan", "text", "step"), [
+    (POUR, "step 3, not step 2, should tilt to -80", 3),
+    (VISION, "step 1 should touch, not step 2", 1),
+    (STUDY, "make step 5 slower, not step 4", 5),
+])
+def test_a_step_excluded_with_not_changes_nothing(plan: str, text: str, step: int) -> None:
+    start, out = _applied(plan, text)
+    assert _changed(start, out) == {step}
+
+
+# ----------------------------------------------------------------------------- a negated verb and value, then a value
+
+
+@pytest.mark.parametrize(("plan", "text", "step", "angle"), [
+    (POUR, "step 3 should not go to -90 but to -80", 3, -80),
+    (STUDY, "step 5 shouldn't turn 90 degrees, only 45", 5, 45),
+    (POUR, "step 2 must not tilt to -45 but rather to -30", 2, -30),
+])
+def test_a_negated_verb_with_a_value_then_but_a_value(plan: str, text: str, step: int, angle: int) -> None:
+    start, out = _applied(plan, text)
+    assert _changed(start, out) == {step} and _labels(out)[step - 1].angle_deg == angle
+    assert len(_labels(out)) == len(_labels(start))
+
+
+# ----------------------------------------------------------------------------- a clause repaired by a clause
+
+
+@pytest.mark.parametrize(("plan", "text", "step", "check"), [
+    (POUR, "slow down step 2, actually no, speed it up", 2, "faster"),
+    (STUDY, "make step 3 faster no wait make it slower", 3, "slower"),
+    (VISION, "move step 2 to the center, no sorry, move it to the left edge", 2, "left-edge mid point"),
+    (STUDY, "step 4 take 2 seconds, uh, actually 3", 4, 3.0),
+])
+def test_a_clause_repaired_by_a_clause_with_its_own_verb(plan: str, text: str, step: int, check: object) -> None:
+    start, out = _applied(plan, text)
+    assert _changed(start, out) == {step}
+    d0, d1 = _durations(start)[step - 1], _durations(out)[step - 1]
+    if check == "faster":
+        assert d1 < d0
+    elif check == "slower":
+        assert d1 > d0
+    elif isinstance(check, float):
+        assert d1 == check
+    else:
+        assert _labels(out)[step - 1].ip == check

@@ -35,7 +35,7 @@ import re
 
 _NUM = r"-?\d+(?:\.\d+)?"
 _UNIT = r"(?:seconds?|secs?|s|deg|ml|percent|%)"
-_MARKER = (r"(?:no,? sorry|no,? wait|wait,? no|sorry|i mean|i meant|or rather|oops|no,? actually|actually no|"
+_MARKER = (r"(?:actually|no,? sorry|no,? wait|wait,? no|sorry|i mean|i meant|or rather|oops|no,? actually|actually no|"
            r"no,? make (?:it|that)|no,? scratch that|scratch that|wait)")
 _STEP_NOUN = r"(?:step|steps|pose|poses|point|points|tp|tps)"
 
@@ -46,6 +46,56 @@ _NUMBER_REPAIR = re.compile(
     rf"(?P<new>{_NUM})(?P<unit2> {_UNIT})?(?![\w.])")
 """A number repaired by the number said after a repair marker ("2 seconds no sorry 1 second"); the
 value rejected with "instead of" goes with the one repaired ("60 instead of 45 no sorry 70")."""
+
+
+_WITHDRAWN = re.compile(
+    r"^(?P<wish>[^,;.]*?)\s*,?\s*\b(?:actually|wait|no|sorry|oh|hmm)(?:[ ,]+(?:actually|wait|no|sorry|oh))*[ ,]+"
+    r"(?:just |better |let us )?(?:leave|keep) (?:it|that|them|the \w+)"
+    r"(?: (?:at|on) (?:the )?(?P<value>\w+)| as (?:it is|is|they are)| alone| the same| unchanged| where it is|"
+    r" how it is)?"
+    r"(?:(?:\s*,\s*|\s+)(?:and |then |but )?(?:(?:just|then|instead|only) )*(?P<rest>\S.*))?$")
+"""'set the stiffness to high actually wait no leave it at medium and just make step 1 quicker': a
+wish taken back with a keep-clause; what follows it is the request."""
+
+
+def _withdrawn(t: str) -> str:
+    m = _WITHDRAWN.match(t)
+    if m is None or not re.search(r"\b(?:make|set|do|put|turn|change|go|use|give|tilt|move|add)\b", m.group("wish")):
+        return t
+    value, rest = m.group("value"), m.group("rest")
+    if value is not None:  # "leave it at medium": the value kept is said, so no rule may change it
+        noun = re.search(r"\b(stiffness|speed|timing|duration|tilt|angle|rotation)\b", m.group("wish"))
+        if noun is None and value not in ("low", "medium", "high"):
+            return t
+        kept = f"keep the {noun.group(1) if noun else 'stiffness'} at {value}"
+        return f"{rest} , {kept}" if rest else kept
+    return rest or "leave it as it is"
+
+
+_DASHED_MARKER = re.compile(r"\s+-+\s+(?=(?:no|sorry|wait|i mean|i meant|or rather|actually|scratch that)\b)"
+                            r"|\b(no|wait|sorry|mean|meant|rather|actually)\s+-+\s+")
+"""'make step 2 faster - no, slower', 'to -70 - no wait - -75': a dash around a repair marker is its comma."""
+
+
+_CLAUSE_REPAIR = re.compile(
+    r"^(?P<wish>[^,;.]*?)\s*,?\s*\b(?:actually no|no,? actually|no,? wait|wait,? no|no,? sorry|scratch that|"
+    r"no,? scratch that)"
+    r"\s*,?\s+(?P<new>(?:make|set|put|turn|tilt|speed|slow|move|give|have|let|send|delete|remove|add)\b.*)$")
+"""'slow down step 2, actually no, speed it up': a whole clause repaired by a clause with its own verb;
+"it" in the repair is the step the repaired clause named."""
+
+
+def _clause_repair(t: str) -> str:
+    m = _CLAUSE_REPAIR.match(t)
+    if m is None or not re.search(r"\b(?:make|set|put|turn|tilt|speed|slow|move|give|have|let|send|delete|remove|add|"
+                                  r"go|use)\b", m.group("wish")):
+        return t
+    steps = re.findall(r"\bstep \d+\b", m.group("wish"))
+    new = m.group("new")
+    if len(set(steps)) == 1 and not re.search(r"\bsteps? \d", new):
+        new = re.sub(r"\b(speed|slow|turn|tilt|bring) it (up|down)\b", r"\1 \2 it", new)  # "speed step 2 up" is unread
+        new = re.sub(r"\bit\b", steps[0], new, count=1)
+    return new
 
 
 def before_repairs(t: str) -> str:
@@ -59,7 +109,8 @@ def before_repairs(t: str) -> str:
         if unit and unit2 and unit.rstrip("s") != unit2.rstrip("s"):
             return m.group(0)
         return m.group("new") + (" " + (unit2 or unit) if unit or unit2 else "")
-    return _NUMBER_REPAIR.sub(repl, t)
+    t = _DASHED_MARKER.sub(lambda m: f"{m.group(1) or ''} , ", t).replace(" , , ", " , ")
+    return _clause_repair(_withdrawn(_NUMBER_REPAIR.sub(repl, t)))
 
 
 def negated_all(t: str) -> str:
@@ -72,9 +123,11 @@ def negated_all(t: str) -> str:
 
 
 _NEGATED_VALUE = re.compile(
-    rf"(?:^|(?<=[,;.] ))(?:it is |that is |it should not be |)not (?P<old>{_NUM})(?P<unit> {_UNIT})?"
-    rf"(?P<mid>(?: (?!not\b)[a-z0-9-]+){{0,6}}?) (?:,|;|-) (?:(?:but|rather|it is|it should be|make it|i want|"
-    rf"just|instead) )*(?P<new>{_NUM})(?P<unit2> {_UNIT})?(?P<end> (?:instead|please))?(?= *(?:[,;.]|$))")
+    rf"(?:^|(?<=[,;.] ))(?P<pre>(?:for |on |at )?(?:the )?step \d+ (?:, )?)?(?:it is |that is |it should not be |)not "
+    rf"(?P<old>{_NUM})(?P<unit> {_UNIT})?"
+    rf"(?P<mid>(?: (?!not\b)[a-z0-9-]+){{0,6}}?)(?: [,;-](?: but| rather)?| but| rather) (?:(?:but|rather|it is|"
+    rf"it should be|make it|i want|just|instead) )*(?P<new>{_NUM})(?P<unit2> {_UNIT})?(?P<end> (?:instead|please))?"
+    r"(?= *(?:[,;.]|$))")
 """'not -90 on step 3 , -95', 'it is not -90 i want on step 3 , it is -80': the negated value and
 its replacement of the same kind, in one request."""
 _WANT = re.compile(r"^ (?:i|we) (?:want|need|meant|mean|asked for|said)\b")
@@ -86,10 +139,42 @@ def _negated_value(m: re.Match[str]) -> str:
         return m.group(0)
     mid = _WANT.sub("", m.group("mid"))
     u = unit2 or unit
-    return f"{mid.strip()} , {m.group('new')}{' ' + u if u else ''}".strip(" ,")
+    pre = (m.group("pre") or "").strip(" ,")
+    return f"{pre} {mid.strip()} , {m.group('new')}{' ' + u if u else ''}".strip(" ,")
 
 
 _STEP_REF = r"(?:the )?step \d+"
+_LESS_OF = re.compile(r"\b(?:not (?:so|that|as|too) much|less) (?:of (?:a |the )?)?"
+                      r"(tilt|tilting|tip|tipping|rotation|turn|"
+                      r"turning|twist|twisting)(?: (?:on|at|for|in|of) ((?:the )?step \d+))"
+                      r"(?= *(?:please *)?(?:[,;.]|$))")
+"""'not so much tilt on step 3', 'less rotation at step 4': that step tilts / turns less."""
+_PLACE_NP = r"the (?:[a-z]+ ){0,3}?(?:corner|edge|rim|center|centre|middle|midpoint)"
+_NOT_BUT_PLACE = re.compile(rf"\bnot ({_PLACE_NP}) (?:,? )?but (?:rather )?({_PLACE_NP})\b")
+"""'not the top left corner but the top right corner for step 1': the second place instead of the first."""
+_COMPARATIVE = (r"(?:faster|slower|quicker|longer|shorter|stiffer|softer|firmer|looser|higher|lower|deeper|shallower|"
+                r"further|farther|steeper|gentler|more|less)")
+_NOT_THIS_BUT_THAT = re.compile(rf"^((?:the )?step \d+ (?:, )?)?not ({_COMPARATIVE}) , (?=({_COMPARATIVE})\b)")
+"""'not faster, slower on step 2': the comparative said after the negated one is the wish. Said with
+a marker ("not faster, I meant / but slower") it revises the last change (``changes._REVISED``)."""
+_CLEFT = re.compile(r"\bit is (step \d+) (?:, )?(?:and )?not (?:step \d+) (?:, )?(?:that|which) "
+                    r"(?=should|must|needs?|has to|"
+                    r"ought to|is to)")
+"""'it is step 3 not step 2 that should be slower': the cleft names the step the change is for."""
+_DISMISSED = re.compile(r"^(?:(?:oh|ok|okay|well|and) (?:, )?)*(?:never mind|nevermind|forget about|do not worry "
+                        r"about|ignore(?: what i said about)?) (?:the \w+(?: thing| part| bit)?|step \d+|that|it) , "
+                        r"(?:(?:just|but|and) )*")
+"""'never mind the stiffness, just make step 2 faster': the part dismissed asks for nothing."""
+_NEGATED_ROTATION = re.compile(
+    r"\b(?:(?:the (?:sponge|jug|arm|robot)|it) )?(?:should|must|does|do|need|needs|will) not (?:need to |have to |be )?"
+    r"(turn|rotate|twist|tilt|turned|rotated|twisted|tilted|turning|rotating|twisting|tilting)"
+    r"(?: (?:at all|anymore))? (?:at|on|in|for|during) ((?:the )?step \d+)(?= *(?:[,;.]|$))")
+_STEP_NOT_ROTATE = re.compile(
+    r"^((?:the )?step \d+) (?:should|must|does|need|needs|will) not (?:need to |have to |be )?"
+    r"(?:turn|rotate|twist|tilt|turned|rotated|twisted|tilted|turning|rotating|twisting|tilting)"
+    r"(?: (?:at all|anymore))?"
+    r"(?= *(?:[,;.]|$))")
+"""'the sponge does not need to turn at step 4', 'step 3 should not rotate': no rotation at that step."""
 _STEP_DESC = rf"(?:{_STEP_REF}|(?:the|that|this) (?:[a-z0-9-]+ ){{1,3}}?(?:step|pose|move|tilt|turn|1))"
 """A step named by its number or described ("the -45 step", "that extra tilt")."""
 _NEGATED_STEP_DASH = re.compile(rf"\bnot ({_STEP_REF}) - (?=(?:the )?step \d+\b)")
@@ -165,8 +250,8 @@ _ONLY_SETTING = re.compile(
 """'do not change anything except the stiffness, make it low': the setting named is the object."""
 
 _WRONG_STEP = re.compile(
-    r"^(?:(?:no|oops|sorry|hmm|ah) ,? )*(?:(?:that|this) (?:is|was) |you (?:changed|edited|did|picked|used) )?"
-    r"(?:the )?wrong (?:step|1|one|pose) ?,? (?:(?:that|it|this) should (?:be|have been)|i meant|i mean|"
+    r"^(?:(?:no|oops|sorry|hmm|ah) (?:, )?)*(?:(?:that|this) (?:is|was) |you (?:changed|edited|did|picked|used) )?"
+    r"(?:the )?wrong (?:step|1|one|pose) (?:, )?(?:(?:that|it|this) should (?:be|have been)|i meant|i mean|"
     r"(?:that|it) was|should be|it is|it was) (?=step \d+ *$)")
 """'wrong step, that should be step 3' after a change: the change moved to step 3."""
 
@@ -174,6 +259,58 @@ NEIGHBOUR_OF_CHANGE = re.compile(r"(?:the )?(?:(?:1|one|step|pose|move) (?:after
                                  r"(?:it|that|this|that 1|this 1)|(?:next|previous) (?:1|one|step|pose|move))")
 """'the step after it', 'the next one' said as the step a change was meant for: counted from the steps
 the last change touched, which only the refiner's focus knows."""
+
+_ANALYTIC = {"quick": "quicker", "fast": "faster", "rapid": "faster", "swift": "faster", "speedy": "faster",
+             "stiff": "stiffer", "firm": "firmer", "deep": "deeper", "steep": "steeper", "gentle": "gentler"}
+_ANALYTIC_COMPARATIVE = re.compile(rf"\bmore ({'|'.join(_ANALYTIC)})\b(?! (?:than|as)\b)")
+"""'more quick', 'more stiff': the comparative said with "more" (as learners say it) is the word's own."""
+
+_NO_TURNING = re.compile(r"^(?:please )?(?:stop|quit) (?:turning|rotating|twisting)(?: (?:the sponge|it))?"
+                         r"(?: (?:around|all the time|so much))?(?= *(?:[,;.]|$))"
+                         r"|\b(?:none of the (?:steps|poses|moves)|no (?:step|pose|move)) "
+                         r"(?:should|must|may|can|needs? to) (?:turn|rotate|twist|be turned|be rotated)"
+                         r"(?= *(?:[,;.]|$))")
+"""'stop turning the sponge', 'none of the steps should turn': no rotation anywhere."""
+_NEEDLESSLY_LONG = re.compile(r"\b(?:does|do|did) not (?:have to|need to) take (?:that|so|this) long\b"
+                              r"|\b(?:should|need) not take (?:that|so|this) long\b")
+"""'step 3 does not have to take that long': quicker."""
+_NOT_NEEDED_VALUE = re.compile(
+    rf"\b(?:does|do) not need (?P<old>{_NUM}) (?P<unit>seconds?|s|secs?) , (?:just )?(?P<new>{_NUM})"
+    r"(?: (?:seconds?|s|secs?))? "
+    r"(?:is|would be|will be|should be) (?:enough|plenty|fine|sufficient|ok|okay)\b")
+"""'step 1 does not need 2 seconds, 1 is enough': it should take the value said to be enough."""
+_STAY_ON = re.compile(r"\b(?:the sponge|it) (?:should|must) (?:not|never) (?:leave|lift off|come off|come up from) the "
+                      r"(tray|surface|table)(?= (?:from step \d+ to step \d+|between step \d+ and step \d+)\b)")
+"""'the sponge should not leave the tray between step 2 and step 5': it stays on it there."""
+
+_NOT_THIS_THEN_THAT = re.compile(
+    rf"^(?P<subj>(?:the )?step \d+|it) (?:should|must) not be (?P<x>{_COMPARATIVE}) , (?:but )?(?:it|(?P=subj)|that 1) "
+    rf"(?:should|must|needs? to|has to) be (?P<y>{_COMPARATIVE})\b")
+"""'step 2 should not be slower, it should be faster': the wish is the one said after the negated one."""
+_NEGATED_IMPERATIVE = re.compile(r"^(?:please )?(?:do not|never) (?P<verb>make|set|move|put|turn|tilt|send|give) "
+                                 r"[^,;.]+? , (?:(?:just|but|instead|rather) )*(?=(?P=verb) )")
+"""'do not make step 3 touch, make step 4 touch': the negated wish before the same wish for another
+step says nothing."""
+_NOT_STEP_ASIDE = re.compile(r"\b(step \d+) , not (?:the )?step \d+ , ")
+_NOT_STEP_AFTER = re.compile(r"^(?P<clause>[^,;.]*\bstep \d+\b[^,;.]*?) , not (?:the )?step \d+(?= *(?:[.;]|$))")
+"""'step 3, not step 2, should tilt to -80', 'step 1 should touch, not step 2': the step excluded
+changes nothing."""
+_NEGATED_VERB_VALUE = re.compile(
+    rf"^(?P<subj>(?:the )?step \d+ )(?:should|must|does|do|will|can|is to)? ?not (?P<verb>go to|tilt to|turn to|"
+    rf"rotate to|be at|be|take|turn|tilt|rotate) (?P<old>{_NUM})(?P<unit> {_UNIT})? (?:, )?"
+    r"(?:but |rather |only |just )+"
+    rf"(?:(?:to|at|it should be|make it) )?(?P<new>{_NUM})(?P<unit2> {_UNIT})?(?= *(?:[,;.]|$))")
+"""'step 3 should not go to -90 but to -80', 'step 5 should not turn 90 deg, only 45': the value after
+the contrast, said with the verb."""
+
+
+def _negated_verb_value(m: re.Match[str]) -> str:
+    unit, unit2 = (m.group("unit") or "").strip(), (m.group("unit2") or "").strip()
+    if unit and unit2 and unit.rstrip("s") != unit2.rstrip("s"):
+        return m.group(0)
+    u = unit2 or unit
+    return f"{m.group('subj')}should {m.group('verb')} {m.group('new')}{' ' + u if u else ''}"
+
 
 _TRAILING_CLARIFIER = re.compile(r"^(.*\b(?:stiffer|softer|firmer|looser)) (the arm|the robot) i mean *$")
 """'make it softer the arm i mean': "the arm" says what "it" was; nothing is repaired."""
@@ -183,6 +320,15 @@ def rewrite(t: str) -> str:
     """The rewrites of the module docstring, on a normalised request (numbers as digits)."""
     t = _NEGATED_VALUE.sub(_negated_value, t)
     t = _NEGATED_STEP_DASH.sub(r"not \1 , ", t)
+    t = _LESS_OF.sub(lambda m: f"{'tilt' if m.group(1).startswith(('tilt', 'tip')) else 'turn'} {m.group(2)} less", t)
+    t = _NOT_BUT_PLACE.sub(r"\2 instead of \1", t)
+    t = _CLEFT.sub(r"\1 ", t)
+    # "not faster , slower": said as "not faster , but slower", the revision of a change (changes._REVISED)
+    t = _NOT_THIS_BUT_THAT.sub(lambda m: f"{m.group(1) or ''}not {m.group(2)} , but " if m.group(2) != m.group(3)
+                               else m.group(0), t)
+    t = _DISMISSED.sub("", t)
+    t = _NEGATED_ROTATION.sub(r"no rotation on \2", t)
+    t = _STEP_NOT_ROTATE.sub(r"no rotation on \1", t)
     for pattern, repl in _UNWANTED_STEP:
         t = pattern.sub(repl, t)
     t = _REASON_AFTER_DELETE.sub(r"\1", t)
@@ -196,6 +342,19 @@ def rewrite(t: str) -> str:
     t = _ONLY_SETTING.sub(lambda m: f"{m.group('verb')} {m.group('what')}", t)
     t = _WRONG_STEP.sub("not that 1 , ", t)
     t = _TRAILING_CLARIFIER.sub(r"\1", t)
+    t = _NOT_THIS_THEN_THAT.sub(lambda m: f"{m.group('subj')} should be {m.group('y')}" if m.group("x") != m.group("y")
+                                else m.group(0), t)
+    t = _NEGATED_IMPERATIVE.sub("", t)
+    t = _NOT_STEP_ASIDE.sub(r"\1 ", t)
+    t = _NOT_STEP_AFTER.sub(r"\g<clause>", t)
+    t = _NEGATED_VERB_VALUE.sub(_negated_verb_value, t)
+    t = _NO_TURNING.sub("do not rotate at all", t)
+    t = _NEEDLESSLY_LONG.sub("should be quicker", t)
+    t = _NOT_NEEDED_VALUE.sub(lambda m: f"should take {m.group('new')} {m.group('unit')}", t)
+    if _STAY_ON.search(t):
+        t = _STAY_ON.sub(r"keep the sponge on the \1", t)
+        t = re.sub(r"\bbetween (step \d+) and (step \d+)\b", r"from \1 to \2", t)
+    t = _ANALYTIC_COMPARATIVE.sub(lambda m: _ANALYTIC[m.group(1)], t)
     return re.sub(r"\s+", " ", t).strip()
 
 
