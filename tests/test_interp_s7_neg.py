@@ -402,8 +402,9 @@ def test_a_cleft_with_a_negated_step_changes_only_the_step_it_names(plan: str, t
 
 @pytest.mark.parametrize(("plan", "text", "step"), [
     (STUDY, "never mind the stiffness, just make step 2 faster", 2),
-    (VISION, "forget about step 2, make step 3 touch", 3),
+    (VISION, "don't worry about step 2, make step 3 touch", 3),
     (POUR, "oh never mind that, tilt step 3 to -80", 3),
+    (STUDY, "forget about the stiffness, just make step 4 slower", 4),
 ])
 def test_what_is_dismissed_with_never_mind_asks_for_nothing(plan: str, text: str, step: int) -> None:
     start, out = _applied(plan, text)

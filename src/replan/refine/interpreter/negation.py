@@ -161,10 +161,11 @@ _CLEFT = re.compile(r"\bit is (step \d+) (?:, )?(?:and )?not (?:step \d+) (?:, )
                     r"(?=should|must|needs?|has to|"
                     r"ought to|is to)")
 """'it is step 3 not step 2 that should be slower': the cleft names the step the change is for."""
-_DISMISSED = re.compile(r"^(?:(?:oh|ok|okay|well|and) (?:, )?)*(?:never mind|nevermind|forget about|do not worry "
-                        r"about|ignore(?: what i said about)?) (?:the \w+(?: thing| part| bit)?|step \d+|that|it) , "
-                        r"(?:(?:just|but|and) )*")
-"""'never mind the stiffness, just make step 2 faster': the part dismissed asks for nothing."""
+_DISMISSED = re.compile(r"^(?:(?:oh|ok|okay|well|and) (?:, )?)*(?:(?:never mind|nevermind|do not worry about) "
+                        r"(?:the \w+(?: thing| part| bit)?|step \d+|that|it)|(?:forget about|forget what i said about) "
+                        r"(?:the (?!step\b)\w+(?: thing| part| bit)?|that|it)) , (?:(?:just|but|and) )*")
+"""'never mind the stiffness, just make step 2 faster': the part dismissed asks for nothing. "Forget
+(about) step 2" and "ignore step 2" may mean "drop it": they are left to the other readers."""
 _NEGATED_ROTATION = re.compile(
     r"\b(?:(?:the (?:sponge|jug|arm|robot)|it) )?(?:should|must|does|do|need|needs|will) not (?:need to |have to |be )?"
     r"(turn|rotate|twist|tilt|turned|rotated|twisted|tilted|turning|rotating|twisting|tilting)"
