@@ -570,3 +570,52 @@ def test_a_clause_repaired_by_a_clause_with_its_own_verb(plan: str, text: str, s
         assert d1 == check
     else:
         assert _labels(out)[step - 1].ip == check
+
+
+# ----------------------------------------------------------------------------- not enough
+
+
+@pytest.mark.parametrize(("text", "step"), [
+    ("step 2 is not tilted enough", 2),
+    ("the jug does not tilt enough at step 3", 3),
+    ("step 3 isn't tipped enough", 3),
+])
+def test_a_step_not_tilted_enough_tilts_more_never_less(text: str, step: int) -> None:
+    start, out = _applied(POUR, text)
+    assert _changed(start, out) == {step}
+    assert abs(_labels(out)[step - 1].angle_deg) > abs(_labels(start)[step - 1].angle_deg)
+
+
+def test_a_step_not_turned_enough_never_loses_its_rotation() -> None:
+    _, r = _refine(STUDY, "step 4 is not turned enough")  # the cleaning reader has no "turn more": asked
+    assert _labels(r.tree)[3].angle_deg == 45
+
+
+@pytest.mark.parametrize(("plan", "text", "step", "faster"), [
+    (POUR, "step 2 is not fast enough", 2, True),
+    (VISION, "step 5 is not slow enough", 5, False),
+    (STUDY, "step 1 was not quick enough", 1, True),
+])
+def test_not_fast_enough_is_faster(plan: str, text: str, step: int, faster: bool) -> None:
+    start, out = _applied(plan, text)
+    assert _changed(start, out) == {step}
+    assert (_durations(out)[step - 1] < _durations(start)[step - 1]) is faster
+
+
+def test_not_stiff_enough_is_stiffer() -> None:
+    _, out = _applied(VISION, "the arm is not stiff enough")
+    assert _traj(out).stiffness == "high"
+
+
+@pytest.mark.parametrize(("plan", "text", "step"), [
+    (POUR, "step 2 not step 3 should be slower", 2),
+    (VISION, "step 2 and not step 4 should touch", 2),
+    (STUDY, "step 5 but not step 1 has to be faster", 5),
+])
+def test_a_step_and_not_another_changes_only_the_first(plan: str, text: str, step: int) -> None:
+    start, out = _applied(plan, text)
+    assert _changed(start, out) == {step}
+
+
+def test_not_going_back_at_the_end_is_asked_not_a_new_visit() -> None:
+    _asked(POUR, "do not go back to the left rim at the end")

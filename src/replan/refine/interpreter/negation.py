@@ -313,6 +313,22 @@ def _negated_verb_value(m: re.Match[str]) -> str:
     return f"{m.group('subj')}should {m.group('verb')} {m.group('new')}{' ' + u if u else ''}"
 
 
+_NOT_ENOUGH_TURN = re.compile(
+    r"^(?:(?:the (?:jug|sponge|arm)|it) )?(?:(?P<s1>(?:the )?step \d+) )?(?:is|was|does|did) not (?:get )?"
+    r"(?P<verb>tilt|tilted|tip|tipped|turn|turned|rotate|rotated|twist|twisted) enough"
+    r"(?: (?:at|on|in|for) (?P<s2>(?:the )?step \d+))?(?= *(?:[,;.]|$))")
+"""'step 2 is not tilted enough', 'the jug does not tilt enough at step 3': that step tilts / turns more
+(before, the negation flipped the tilt to 0)."""
+_NOT_ENOUGH = {"fast": "faster", "quick": "quicker", "slow": "slower", "stiff": "stiffer", "soft": "softer",
+               "firm": "firmer", "deep": "deeper", "steep": "steeper", "gentle": "gentler"}
+_NOT_ADJ_ENOUGH = re.compile(rf"\b(?:is|are|was|were|be) not ({'|'.join(_NOT_ENOUGH)}) enough\b")
+"""'step 2 is not fast enough': it should be faster."""
+_NO_RETURN_AT_END = re.compile(r"\b(?:do not|never) (?:go back|return|come back) to (the [a-z ]+?) at the end\b")
+"""'do not go back to the left rim at the end': a denied finish (asked unless the finish meant is said)."""
+_NOT_STEP_BARE = re.compile(r"\b(step \d+) (?:and |but )?not (?:the )?step \d+ (?=(?:should|must|needs?|has to|is to|"
+                            r"will|can)\b)")
+"""'step 2 not step 3 should be slower', 'step 2 and not step 4 should touch'."""
+
 _TRAILING_CLARIFIER = re.compile(r"^(.*\b(?:stiffer|softer|firmer|looser)) (the arm|the robot) i mean *$")
 """'make it softer the arm i mean': "the arm" says what "it" was; nothing is repaired."""
 
@@ -347,6 +363,11 @@ def rewrite(t: str) -> str:
                                 else m.group(0), t)
     t = _NEGATED_IMPERATIVE.sub("", t)
     t = _NOT_STEP_ASIDE.sub(r"\1 ", t)
+    t = _NOT_STEP_BARE.sub(r"\1 ", t)
+    t = _NOT_ENOUGH_TURN.sub(lambda m: f"{'tilt' if m.group('verb').startswith(('tilt', 'tip')) else 'turn'} "
+                                       f"{m.group('s1') or m.group('s2') or 'it'} more", t)
+    t = _NOT_ADJ_ENOUGH.sub(lambda m: f"should be {_NOT_ENOUGH[m.group(1)]}", t)
+    t = _NO_RETURN_AT_END.sub(r"do not finish at \1", t)
     t = _NOT_STEP_AFTER.sub(r"\g<clause>", t)
     t = _NEGATED_VERB_VALUE.sub(_negated_verb_value, t)
     t = _NO_TURNING.sub("do not rotate at all", t)
