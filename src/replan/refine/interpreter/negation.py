@@ -320,11 +320,14 @@ _NOT_ENOUGH_TURN = re.compile(
 """'step 2 is not tilted enough', 'the jug does not tilt enough at step 3': that step tilts / turns more
 (before, the negation flipped the tilt to 0)."""
 _NOT_ENOUGH = {"fast": "faster", "quick": "quicker", "slow": "slower", "stiff": "stiffer", "soft": "softer",
-               "firm": "firmer", "deep": "deeper", "steep": "steeper", "gentle": "gentler"}
+               "firm": "firmer"}
+"""(A tilt "not steep / deep enough" is the complaint reader's, ``pouring.py``.)"""
 _NOT_ADJ_ENOUGH = re.compile(rf"\b(?:is|are|was|were|be) not ({'|'.join(_NOT_ENOUGH)}) enough\b")
 """'step 2 is not fast enough': it should be faster."""
-_NO_RETURN_AT_END = re.compile(r"\b(?:do not|never) (?:go back|return|come back) to (the [a-z ]+?) at the end\b")
-"""'do not go back to the left rim at the end': a denied finish (asked unless the finish meant is said)."""
+_NO_RETURN_AT_END = re.compile(r"\b(?:do not|never) (?:go back|return|come back) to (the [a-z ]+?) at the end"
+                               r"(?= *(?:[.!]|$))")
+"""'do not go back to the left rim at the end', said alone: a denied finish with no finish said, asked
+(with the finish said after it, "...; end over the centre", the finish reader reads it)."""
 _NOT_STEP_BARE = re.compile(r"\b(step \d+) (?:and |but )?not (?:the )?step \d+ (?=(?:should|must|needs?|has to|is to|"
                             r"will|can)\b)")
 """'step 2 not step 3 should be slower', 'step 2 and not step 4 should touch'."""
