@@ -1,0 +1,412 @@
+"""Negation, contrast and self-repair said around a change (session 7).
+
+Rewrites of the normal form (``text.normalize`` calls them) for constructions whose words say what
+must NOT happen, or take back what was just said, next to what should happen instead:
+
+- a number repaired in speech ("2 seconds no sorry 1 second", "60 instead of 45 no sorry 70"): the
+  value after the marker replaces the value asserted before it, never a step number nor the old value
+  of "instead of" (:func:`repair_numbers`, before the word-level repairs of ``text._self_repairs``);
+- a negated value with its replacement ("not -90 on step 3, -95", "it is not 2 s i want, it is 3"):
+  the replacement, said where the negated value stood;
+- a negated step with the step meant ("not step 3 - step 2 should be slower"): a spaced dash after
+  the negated step is the comma of the contrast;
+- a step that is not wanted ("no need for step 2", "step 2, i do not want it"): a deletion; the reason
+  given after it ("it does not pour anything anyway", "is not useful") says nothing more;
+- a wish denied ("i never asked for the sponge to twist at step 5"): do not do it;
+- a negated universal with an exception ("apart from the first one, no step should stay in the air"):
+  every other step touches;
+- a denied way of moving to a place ("never let the sponge go under the tray"): it should never be
+  there;
+- a denied finish with the finish meant ("do not finish at the left rim; finish over the right rim"):
+  the last step goes there;
+- a change said with "nothing except" ("do not change anything except the stiffness, make it low"):
+  that setting, said as the object of the change;
+- a wrong step named after a change ("wrong step, that should be step 3"): the last change moved to
+  that step (``changes.read_change`` reads "not that 1 , step 3").
+
+:func:`keeps` recognises keep-clauses the structure reader did not ("step 2 can stay as it is", "do not
+touch steps 1 and 4"), and :func:`aspect_kept` the steps judged fine on one aspect and changed on
+another in the next clause ("step 2 is in the right place but it is too slow").
+"""
+
+from __future__ import annotations
+
+import re
+
+_NUM = r"-?\d+(?:\.\d+)?"
+_UNIT = r"(?:seconds?|secs?|s|deg|ml|percent|%)"
+_MARKER = (r"(?:actually|no,? sorry|no,? wait|wait,? no|sorry|i mean|i meant|or rather|oops|no,? actually|actually no|"
+           r"no,? make (?:it|that)|no,? scratch that|scratch that|wait)")
+_STEP_NOUN = r"(?:step|steps|pose|poses|point|points|tp|tps)"
+
+_NUMBER_REPAIR = re.compile(
+    rf"(?<![\w.-])(?P<old>{_NUM})(?P<unit> {_UNIT})?"
+    rf"(?P<rejected> (?:instead of|rather than|not) {_NUM}(?: {_UNIT})?)?"
+    rf"\s*,?\s*\b{_MARKER}\s*,?\s+(?:(?:like|uh|um|maybe|say|just|make it|it is|more like) )*"
+    rf"(?P<new>{_NUM})(?P<unit2> {_UNIT})?(?![\w.])")
+"""A number repaired by the number said after a repair marker ("2 seconds no sorry 1 second"); the
+value rejected with "instead of" goes with the one repaired ("60 instead of 45 no sorry 70")."""
+
+
+_WITHDRAWN = re.compile(
+    r"^(?P<wish>[^,;.]*?)\s*,?\s*\b(?:actually|wait|no|sorry|oh|hmm)(?:[ ,]+(?:actually|wait|no|sorry|oh))*[ ,]+"
+    r"(?:just |better |let us )?(?:leave|keep) (?:it|that|them|the \w+)"
+    r"(?: (?:at|on) (?:the )?(?P<value>\w+)| as (?:it is|is|they are)| alone| the same| unchanged| where it is|"
+    r" how it is)?"
+    r"(?:(?:\s*,\s*|\s+)(?:and |then |but )?(?:(?:just|then|instead|only) )*(?P<rest>\S.*))?$")
+"""'set the stiffness to high actually wait no leave it at medium and just make step 1 quicker': a
+wish taken back with a keep-clause; what follows it is the request."""
+
+
+def _withdrawn(t: str) -> str:
+    m = _WITHDRAWN.match(t)
+    if m is None or not re.search(r"\b(?:make|set|do|put|turn|change|go|use|give|tilt|move|add)\b", m.group("wish")):
+        return t
+    value, rest = m.group("value"), m.group("rest")
+    if value is not None:  # "leave it at medium": the value kept is said, so no rule may change it
+        noun = re.search(r"\b(stiffness|speed|timing|duration|tilt|angle|rotation)\b", m.group("wish"))
+        if noun is None and value not in ("low", "medium", "high"):
+            return t
+        kept = f"keep the {noun.group(1) if noun else 'stiffness'} at {value}"
+        return f"{rest} , {kept}" if rest else kept
+    return rest or "leave it as it is"
+
+
+_DASHED_MARKER = re.compile(r"\s+-+\s+(?=(?:no|sorry|wait|i mean|i meant|or rather|actually|scratch that)\b)"
+                            r"|\b(no|wait|sorry|mean|meant|rather|actually)\s+-+\s+")
+"""'make step 2 faster - no, slower', 'to -70 - no wait - -75': a dash around a repair marker is its comma."""
+
+
+_CLAUSE_REPAIR = re.compile(
+    r"^(?P<wish>[^,;.]*?)\s*,?\s*\b(?:actually no|no,? actually|no,? wait|wait,? no|no,? sorry|scratch that|"
+    r"no,? scratch that)"
+    r"\s*,?\s+(?P<new>(?:make|set|put|turn|tilt|speed|slow|move|give|have|let|send|delete|remove|add)\b.*)$")
+"""'slow down step 2, actually no, speed it up': a whole clause repaired by a clause with its own verb;
+"it" in the repair is the step the repaired clause named."""
+
+
+def _clause_repair(t: str) -> str:
+    m = _CLAUSE_REPAIR.match(t)
+    if m is None or not re.search(r"\b(?:make|set|put|turn|tilt|speed|slow|move|give|have|let|send|delete|remove|add|"
+                                  r"go|use)\b", m.group("wish")):
+        return t
+    steps = re.findall(r"\bstep \d+\b", m.group("wish"))
+    new = m.group("new")
+    if len(set(steps)) == 1 and not re.search(r"\bsteps? \d", new):
+        new = re.sub(r"\b(speed|slow|turn|tilt|bring) it (up|down)\b", r"\1 \2 it", new)  # "speed step 2 up" is unread
+        new = re.sub(r"\bit\b", steps[0], new, count=1)
+    return new
+
+
+def before_repairs(t: str) -> str:
+    """'step 1 take 2 seconds no sorry 1 second' -> 'step 1 take 1 second'; '60 instead of 45 no sorry
+    70' -> '70'. A step number before the marker is never the number repaired (``text`` repairs
+    "step 4 no wait step 3" itself), and units must agree where both are said."""
+    def repl(m: re.Match[str]) -> str:
+        if re.search(rf"\b{_STEP_NOUN} $", t[:m.start()]):
+            return m.group(0)
+        unit, unit2 = (m.group("unit") or "").strip(), (m.group("unit2") or "").strip()
+        if unit and unit2 and unit.rstrip("s") != unit2.rstrip("s"):
+            return m.group(0)
+        return m.group("new") + (" " + (unit2 or unit) if unit or unit2 else "")
+    t = _DASHED_MARKER.sub(lambda m: f"{m.group(1) or ''} , ", t).replace(" , , ", " , ")
+    return _clause_repair(_withdrawn(_NUMBER_REPAIR.sub(repl, t)))
+
+
+def negated_all(t: str) -> str:
+    """'apart from the first one, no step should stay up in the air' -> 'every step except step 1
+    should touch'; called before the repairs of speech, which would read "step 1, no step" as a step
+    said again."""
+    for pattern, rep in _NEGATED_ALL:
+        t = pattern.sub(rep, t)
+    return t
+
+
+_NEGATED_VALUE = re.compile(
+    rf"(?:^|(?<=[,;.] ))(?P<pre>(?:for |on |at )?(?:the )?step \d+ (?:, )?)?(?:it is |that is |it should not be |)not "
+    rf"(?P<old>{_NUM})(?P<unit> {_UNIT})?"
+    rf"(?P<mid>(?: (?!not\b)[a-z0-9-]+){{0,6}}?)(?: [,;-](?: but| rather)?| but| rather) (?:(?:but|rather|it is|"
+    rf"it should be|make it|i want|just|instead) )*(?P<new>{_NUM})(?P<unit2> {_UNIT})?(?P<end> (?:instead|please))?"
+    r"(?= *(?:[,;.]|$))")
+"""'not -90 on step 3 , -95', 'it is not -90 i want on step 3 , it is -80': the negated value and
+its replacement of the same kind, in one request."""
+_WANT = re.compile(r"^ (?:i|we) (?:want|need|meant|mean|asked for|said)\b")
+
+
+def _negated_value(m: re.Match[str]) -> str:
+    unit, unit2 = (m.group("unit") or "").strip(), (m.group("unit2") or "").strip()
+    if unit and unit2 and unit.rstrip("s") != unit2.rstrip("s"):
+        return m.group(0)
+    mid = _WANT.sub("", m.group("mid"))
+    u = unit2 or unit
+    pre = (m.group("pre") or "").strip(" ,")
+    return f"{pre} {mid.strip()} , {m.group('new')}{' ' + u if u else ''}".strip(" ,")
+
+
+_STEP_REF = r"(?:the )?step \d+"
+_LESS_OF = re.compile(r"\b(?:not (?:so|that|as|too) much|less) (?:of (?:a |the )?)?"
+                      r"(tilt|tilting|tip|tipping|rotation|turn|"
+                      r"turning|twist|twisting)(?: (?:on|at|for|in|of) ((?:the )?step \d+))"
+                      r"(?= *(?:please *)?(?:[,;.]|$))")
+"""'not so much tilt on step 3', 'less rotation at step 4': that step tilts / turns less."""
+_PLACE_NP = r"the (?:[a-z]+ ){0,3}?(?:corner|edge|rim|center|centre|middle|midpoint)"
+_NOT_BUT_PLACE = re.compile(rf"\bnot ({_PLACE_NP}) (?:,? )?but (?:rather )?({_PLACE_NP})\b")
+"""'not the top left corner but the top right corner for step 1': the second place instead of the first."""
+_COMPARATIVE = (r"(?:faster|slower|quicker|longer|shorter|stiffer|softer|firmer|looser|higher|lower|deeper|shallower|"
+                r"further|farther|steeper|gentler|more|less)")
+_NOT_THIS_BUT_THAT = re.compile(rf"^((?:the )?step \d+ (?:, )?)?not ({_COMPARATIVE}) , (?=({_COMPARATIVE})\b)")
+"""'not faster, slower on step 2': the comparative said after the negated one is the wish. Said with
+a marker ("not faster, I meant / but slower") it revises the last change (``changes._REVISED``)."""
+_CLEFT = re.compile(r"\bit is (step \d+) (?:, )?(?:and )?not (?:step \d+) (?:, )?(?:that|which) "
+                    r"(?=should|must|needs?|has to|"
+                    r"ought to|is to)")
+"""'it is step 3 not step 2 that should be slower': the cleft names the step the change is for."""
+_DISMISSED = re.compile(r"^(?:(?:oh|ok|okay|well|and) (?:, )?)*(?:(?:never mind|nevermind|do not worry about) "
+                        r"(?:the \w+(?: thing| part| bit)?|step \d+|that|it)|(?:forget about|forget what i said about) "
+                        r"(?:the (?!step\b)\w+(?: thing| part| bit)?|that|it)) , (?:(?:just|but|and) )*")
+"""'never mind the stiffness, just make step 2 faster': the part dismissed asks for nothing. "Forget
+(about) step 2" and "ignore step 2" may mean "drop it": they are left to the other readers."""
+_NEGATED_ROTATION = re.compile(
+    r"\b(?:(?:the (?:sponge|jug|arm|robot)|it) )?(?:should|must|does|do|need|needs|will) not (?:need to |have to |be )?"
+    r"(turn|rotate|twist|tilt|turned|rotated|twisted|tilted|turning|rotating|twisting|tilting)"
+    r"(?: (?:at all|anymore))? (?:at|on|in|for|during) ((?:the )?step \d+)(?= *(?:[,;.]|$))")
+_STEP_NOT_ROTATE = re.compile(
+    r"^((?:the )?step \d+) (?:should|must|does|need|needs|will) not (?:need to |have to |be )?"
+    r"(?:turn|rotate|twist|tilt|turned|rotated|twisted|tilted|turning|rotating|twisting|tilting)"
+    r"(?: (?:at all|anymore))?"
+    r"(?= *(?:[,;.]|$))")
+"""'the sponge does not need to turn at step 4', 'step 3 should not rotate': no rotation at that step."""
+_STEP_DESC = rf"(?:{_STEP_REF}|(?:the|that|this) (?:[a-z0-9-]+ ){{1,3}}?(?:step|pose|move|tilt|turn|1))"
+"""A step named by its number or described ("the -45 step", "that extra tilt")."""
+_NEGATED_STEP_DASH = re.compile(rf"\bnot ({_STEP_REF}) - (?=(?:the )?step \d+\b)")
+"""'not step 3 - step 2 should be slower': the dash of the contrast."""
+
+_UNWANTED_STEP = (
+    # "no need for step 2", "there is no need for step 2 anymore"
+    (re.compile(rf"\b(?:there is |we have |i have )?no (?:need|use) for ({_STEP_DESC})(?: (?:anymore|any more|at all))?"
+                r"(?= *(?:[,;.]|$))"), r"delete \1"),
+    # "step 2 , i do not want it", "step 2 , we do not need it"
+    (re.compile(rf"^({_STEP_DESC}) , (?:i|we) (?:do not|never|no longer) (?:want|need|like) (?:it|that 1|this 1)"
+                r"(?: (?:anymore|any more|at all))?(?= *(?:[,;.]|$))"), r"delete \1"),
+    # "i do not want step 2 anymore", "we do not need step 2"
+    (re.compile(rf"^(?:i|we) (?:do not|no longer) (?:want|need) ({_STEP_DESC})(?: (?:anymore|any more|at all))?"
+                r"(?= *(?:[,;.]|$))"), r"delete \1"),
+)
+_REASON_AFTER_DELETE = re.compile(
+    rf"^(delete {_STEP_DESC}) , (?:(?:since|because|as) )?(?:it|that 1|this 1|that|this)?\s*"
+    r"(?:(?:does|did|is|was) not (?:pour|clean|wipe|do|add|help|need|matter)\w*(?: (?:anything|any water|much|"
+    r"a thing|at all))?|(?:is|was) (?:not (?:useful|needed|necessary|doing anything)|useless|pointless|"
+    r"unnecessary|redundant))(?: (?:anyway|anyhow|at all))?(?= *(?:[.]|$))")
+"""A reason given for a deletion ("it does not pour anything anyway", "is not useful"): said about the
+step deleted, it asks for nothing more."""
+_SECOND_CLAUSE_REASON = re.compile(rf"^(delete {_STEP_DESC}) , (?:is|was) (?:not useful|useless|pointless|"
+                                   r"unnecessary|redundant|not needed)(?= *(?:[.]|$))")
+
+_DENIED_WISH = re.compile(r"\b(?:i|we) (?:never|did not|have not|have never|do not remember having) "
+                          r"(?:asked|ask|wanted|want|said|told you)(?: you| for)?"
+                          r"(?: (?:the sponge|the jug|it|the arm))? "
+                          r"to (?=(?:twist|turn|rotate|tilt|touch|press|go|stop|pause|wait|move)\b)")
+"""'i never asked for the sponge to twist at step 5': the motion was not wished: do not do it."""
+
+_NO_STEP = (r"no (?:step|pose|point|position|1|one)s? (?:should|must|may|can|is allowed to|ought to) "
+            r"(?:stay |be |remain |keep |hover )*(?:up )?"
+            r"(?:in the air|above(?: the \w+)?|hovering|off the \w+|floating)")
+_EXCEPT_FIRST = (r"(?:apart from|except(?: for)?|other than|besides|but) "
+                 r"(?:the step 1|step 1|step one|the first(?: 1| one| step| pose| position)?|the approach)")
+_NEGATED_ALL = (
+    (re.compile(rf"\b{_EXCEPT_FIRST}\s*,?\s*{_NO_STEP}"), "every step except step 1 should touch"),
+    (re.compile(rf"\b{_NO_STEP}\s*,?\s*{_EXCEPT_FIRST}\b"), "every step except step 1 should touch"),
+    (re.compile(rf"\bno (?:step|pose|point|position)s? {_EXCEPT_FIRST} (?:should|must|may|can) "
+                r"(?:stay |be |remain |hover )*(?:up )?"
+                r"(?:in the air|above(?: the \w+)?|hovering|off the \w+|floating)"),
+     "every step except step 1 should touch"),
+)
+"""'apart from the first one, no step should stay up in the air': every step but the approach
+touches (without the exception the reader asks whether the approach touches too)."""
+
+_UNTOUCHED_STEPS = re.compile(r"\b(?:do not|never|please do not) (?:touch|change|modify|alter) (?:the )?"
+                              r"(steps \d+(?: (?:,|and|, and) \d+)+)(?= *(?:[,;.]|and|but|$))")
+"""'do not touch steps 1 and 4': the steps left alone, as "leave steps 1 and 4 alone" says it."""
+
+_KEPT_AND_KEPT = re.compile(r"\b(alone|as it is|as they are|unchanged|untouched|the same) and "
+                            r"(?=(?:leave|keep|do not touch|do not change|never touch)\b)")
+"""'leave the timing alone and leave steps 1 and 4 alone': two keep-clauses, each of its own."""
+
+_NEVER_LET = re.compile(r"\b(?:never|do not|please do not) (?:let|allow) (the \w+|it) (?:to )?"
+                        r"(?:go|dip|get|move|sink|drop) (under|below|beneath|underneath)"
+                        r"(?: the surface of)?(?= the \w+)")
+"""'never let the sponge go under the tray': it should never be under it."""
+
+_DENIED_FINISH = re.compile(
+    r"\b(?:do not|never|should not|must not) (?:finish|end|stop) (?:at|on|over|above|by) (?P<old>the [a-z ]+?) ?[;,] "
+    r"(?:but |instead |rather )?(?:(?:it should |you should |please |just )?(?:finish|end|stop)) "
+    r"(?P<how>(?:(?:upright|level|straight|tilted|touching|above|over|at|on|by) )*?)(?P<prep>over|above|at|on|by) "
+    r"(?P<new>the [a-z ]+?)(?: instead)?(?= *(?:[.;,]|$))")
+"""'do not finish at the left rim; finish upright over the right rim': the last step goes there."""
+
+_ONLY_SETTING = re.compile(
+    r"\b(?:do not|please do not|never) (?:change|touch|alter|modify) anything (?:else )?(?:except|but|apart from|other "
+    r"than|besides|save)(?: for)? (?P<what>the (?:stiffness|speed|timing|duration|tilt|angle|rotation|turning))"
+    r" ?[,:;]? (?:just |only |and )?(?P<verb>make|set|put|turn|change) (?:it|that)\b")
+"""'do not change anything except the stiffness, make it low': the setting named is the object."""
+
+_WRONG_STEP = re.compile(
+    r"^(?:(?:no|oops|sorry|hmm|ah) (?:, )?)*(?:(?:that|this) (?:is|was) |you (?:changed|edited|did|picked|used) )?"
+    r"(?:the )?wrong (?:step|1|one|pose) (?:, )?(?:(?:that|it|this) should (?:be|have been)|i meant|i mean|"
+    r"(?:that|it) was|should be|it is|it was) (?=step \d+ *$)")
+"""'wrong step, that should be step 3' after a change: the change moved to step 3."""
+
+NEIGHBOUR_OF_CHANGE = re.compile(r"(?:the )?(?:(?:1|one|step|pose|move) (?:after|before) "
+                                 r"(?:it|that|this|that 1|this 1)|(?:next|previous) (?:1|one|step|pose|move))")
+"""'the step after it', 'the next one' said as the step a change was meant for: counted from the steps
+the last change touched, which only the refiner's focus knows."""
+
+_ANALYTIC = {"quick": "quicker", "fast": "faster", "rapid": "faster", "swift": "faster", "speedy": "faster",
+             "stiff": "stiffer", "firm": "firmer", "deep": "deeper", "steep": "steeper", "gentle": "gentler"}
+_ANALYTIC_COMPARATIVE = re.compile(rf"\bmore ({'|'.join(_ANALYTIC)})\b(?! (?:than|as)\b)")
+"""'more quick', 'more stiff': the comparative said with "more" (as learners say it) is the word's own."""
+
+_NO_TURNING = re.compile(r"^(?:please )?(?:stop|quit) (?:turning|rotating|twisting)(?: (?:the sponge|it))?"
+                         r"(?: (?:around|all the time|so much))?(?= *(?:[,;.]|$))"
+                         r"|\b(?:none of the (?:steps|poses|moves)|no (?:step|pose|move)) "
+                         r"(?:should|must|may|can|needs? to) (?:turn|rotate|twist|be turned|be rotated)"
+                         r"(?= *(?:[,;.]|$))")
+"""'stop turning the sponge', 'none of the steps should turn': no rotation anywhere."""
+_NEEDLESSLY_LONG = re.compile(r"\b(?:does|do|did) not (?:have to|need to) take (?:that|so|this) long\b"
+                              r"|\b(?:should|need) not take (?:that|so|this) long\b")
+"""'step 3 does not have to take that long': quicker."""
+_NOT_NEEDED_VALUE = re.compile(
+    rf"\b(?:does|do) not need (?P<old>{_NUM}) (?P<unit>seconds?|s|secs?) , (?:just )?(?P<new>{_NUM})"
+    r"(?: (?:seconds?|s|secs?))? "
+    r"(?:is|would be|will be|should be) (?:enough|plenty|fine|sufficient|ok|okay)\b")
+"""'step 1 does not need 2 seconds, 1 is enough': it should take the value said to be enough."""
+_STAY_ON = re.compile(r"\b(?:the sponge|it) (?:should|must) (?:not|never) (?:leave|lift off|come off|come up from) the "
+                      r"(tray|surface|table)(?= (?:from step \d+ to step \d+|between step \d+ and step \d+)\b)")
+"""'the sponge should not leave the tray between step 2 and step 5': it stays on it there."""
+
+_NOT_THIS_THEN_THAT = re.compile(
+    rf"^(?P<subj>(?:the )?step \d+|it) (?:should|must) not be (?P<x>{_COMPARATIVE}) , (?:but )?(?:it|(?P=subj)|that 1) "
+    rf"(?:should|must|needs? to|has to) be (?P<y>{_COMPARATIVE})\b")
+"""'step 2 should not be slower, it should be faster': the wish is the one said after the negated one."""
+_NEGATED_IMPERATIVE = re.compile(r"^(?:please )?(?:do not|never) (?P<verb>make|set|move|put|turn|tilt|send|give) "
+                                 r"[^,;.]+? , (?:(?:just|but|instead|rather) )*(?=(?P=verb) )")
+"""'do not make step 3 touch, make step 4 touch': the negated wish before the same wish for another
+step says nothing."""
+_NOT_STEP_ASIDE = re.compile(r"\b(step \d+) , not (?:the )?step \d+ , ")
+_NOT_STEP_AFTER = re.compile(r"^(?P<clause>[^,;.]*\bstep \d+\b[^,;.]*?) , not (?:the )?step \d+(?= *(?:[.;]|$))")
+"""'step 3, not step 2, should tilt to -80', 'step 1 should touch, not step 2': the step excluded
+changes nothing."""
+_NEGATED_VERB_VALUE = re.compile(
+    rf"^(?P<subj>(?:the )?step \d+ )(?:should|must|does|do|will|can|is to)? ?not (?P<verb>go to|tilt to|turn to|"
+    rf"rotate to|be at|be|take|turn|tilt|rotate) (?P<old>{_NUM})(?P<unit> {_UNIT})? (?:, )?"
+    r"(?:but |rather |only |just )+"
+    rf"(?:(?:to|at|it should be|make it) )?(?P<new>{_NUM})(?P<unit2> {_UNIT})?(?= *(?:[,;.]|$))")
+"""'step 3 should not go to -90 but to -80', 'step 5 should not turn 90 deg, only 45': the value after
+the contrast, said with the verb."""
+
+
+def _negated_verb_value(m: re.Match[str]) -> str:
+    unit, unit2 = (m.group("unit") or "").strip(), (m.group("unit2") or "").strip()
+    if unit and unit2 and unit.rstrip("s") != unit2.rstrip("s"):
+        return m.group(0)
+    u = unit2 or unit
+    return f"{m.group('subj')}should {m.group('verb')} {m.group('new')}{' ' + u if u else ''}"
+
+
+_NOT_ENOUGH_TURN = re.compile(
+    r"^(?:(?:the (?:jug|sponge|arm)|it) )?(?:(?P<s1>(?:the )?step \d+) )?(?:is|was|does|did) not (?:get )?"
+    r"(?P<verb>tilt|tilted|tip|tipped|turn|turned|rotate|rotated|twist|twisted) enough"
+    r"(?: (?:at|on|in|for) (?P<s2>(?:the )?step \d+))?(?= *(?:[,;.]|$))")
+"""'step 2 is not tilted enough', 'the jug does not tilt enough at step 3': that step tilts / turns more
+(before, the negation flipped the tilt to 0)."""
+_NOT_ENOUGH = {"fast": "faster", "quick": "quicker", "slow": "slower", "stiff": "stiffer", "soft": "softer",
+               "firm": "firmer"}
+"""(A tilt "not steep / deep enough" is the complaint reader's, ``pouring.py``.)"""
+_NOT_ADJ_ENOUGH = re.compile(rf"\b(?:is|are|was|were|be) not ({'|'.join(_NOT_ENOUGH)}) enough\b")
+"""'step 2 is not fast enough': it should be faster."""
+_NO_RETURN_AT_END = re.compile(r"\b(?:do not|never) (?:go back|return|come back) to (the [a-z ]+?) at the end"
+                               r"(?= *(?:[.!]|$))")
+"""'do not go back to the left rim at the end', said alone: a denied finish with no finish said, asked
+(with the finish said after it, "...; end over the centre", the finish reader reads it)."""
+_NOT_STEP_BARE = re.compile(r"\b(step \d+) (?:and |but )?not (?:the )?step \d+ (?=(?:should|must|needs?|has to|is to|"
+                            r"will|can)\b)")
+"""'step 2 not step 3 should be slower', 'step 2 and not step 4 should touch'."""
+
+_TRAILING_CLARIFIER = re.compile(r"^(.*\b(?:stiffer|softer|firmer|looser)) (the arm|the robot) i mean *$")
+"""'make it softer the arm i mean': "the arm" says what "it" was; nothing is repaired."""
+
+
+def rewrite(t: str) -> str:
+    """The rewrites of the module docstring, on a normalised request (numbers as digits)."""
+    t = _NEGATED_VALUE.sub(_negated_value, t)
+    t = _NEGATED_STEP_DASH.sub(r"not \1 , ", t)
+    t = _LESS_OF.sub(lambda m: f"{'tilt' if m.group(1).startswith(('tilt', 'tip')) else 'turn'} {m.group(2)} less", t)
+    t = _NOT_BUT_PLACE.sub(r"\2 instead of \1", t)
+    t = _CLEFT.sub(r"\1 ", t)
+    # "not faster , slower": said as "not faster , but slower", the revision of a change (changes._REVISED)
+    t = _NOT_THIS_BUT_THAT.sub(lambda m: f"{m.group(1) or ''}not {m.group(2)} , but " if m.group(2) != m.group(3)
+                               else m.group(0), t)
+    t = _DISMISSED.sub("", t)
+    t = _NEGATED_ROTATION.sub(r"no rotation on \2", t)
+    t = _STEP_NOT_ROTATE.sub(r"no rotation on \1", t)
+    for pattern, repl in _UNWANTED_STEP:
+        t = pattern.sub(repl, t)
+    t = _REASON_AFTER_DELETE.sub(r"\1", t)
+    t = _SECOND_CLAUSE_REASON.sub(r"\1", t)
+    t = _DENIED_WISH.sub("do not ", t)
+    t = _UNTOUCHED_STEPS.sub(r"leave \1 alone", t)
+    t = _KEPT_AND_KEPT.sub(r"\1 ; ", t)
+    t = _NEVER_LET.sub(lambda m: f"{m.group(1)} should never be {m.group(2)}", t)
+    t = _DENIED_FINISH.sub(lambda m: f"the last step should be {m.group('how')}{m.group('prep')} {m.group('new')} "
+                                     f"instead of {m.group('old')}", t)
+    t = _ONLY_SETTING.sub(lambda m: f"{m.group('verb')} {m.group('what')}", t)
+    t = _WRONG_STEP.sub("not that 1 , ", t)
+    t = _TRAILING_CLARIFIER.sub(r"\1", t)
+    t = _NOT_THIS_THEN_THAT.sub(lambda m: f"{m.group('subj')} should be {m.group('y')}" if m.group("x") != m.group("y")
+                                else m.group(0), t)
+    t = _NEGATED_IMPERATIVE.sub("", t)
+    t = _NOT_STEP_ASIDE.sub(r"\1 ", t)
+    t = _NOT_STEP_BARE.sub(r"\1 ", t)
+    t = _NOT_ENOUGH_TURN.sub(lambda m: f"{'tilt' if m.group('verb').startswith(('tilt', 'tip')) else 'turn'} "
+                                       f"{m.group('s1') or m.group('s2') or 'it'} more", t)
+    t = _NOT_ADJ_ENOUGH.sub(lambda m: f"should be {_NOT_ENOUGH[m.group(1)]}", t)
+    t = _NO_RETURN_AT_END.sub(r"do not finish at \1", t)
+    t = _NOT_STEP_AFTER.sub(r"\g<clause>", t)
+    t = _NEGATED_VERB_VALUE.sub(_negated_verb_value, t)
+    t = _NO_TURNING.sub("do not rotate at all", t)
+    t = _NEEDLESSLY_LONG.sub("should be quicker", t)
+    t = _NOT_NEEDED_VALUE.sub(lambda m: f"should take {m.group('new')} {m.group('unit')}", t)
+    if _STAY_ON.search(t):
+        t = _STAY_ON.sub(r"keep the sponge on the \1", t)
+        t = re.sub(r"\bbetween (step \d+) and (step \d+)\b", r"from \1 to \2", t)
+    t = _ANALYTIC_COMPARATIVE.sub(lambda m: _ANALYTIC[m.group(1)], t)
+    return re.sub(r"\s+", " ", t).strip()
+
+
+_KEEP_CLAUSE = re.compile(
+    rf"^(?:please |just |but |and )*(?:(?:{_STEP_REF}|steps \d+(?: (?:,|and|, and) \d+)*|it|that 1|this 1) "
+    r"(?:can|should|may|will|could|must|is to|has to) (?:just )?(?:stay|remain|be left|be kept)(?: exactly)? "
+    r"(?:as it is|as is|as they are|the same|where it is|where they are|unchanged|untouched|alone|like it is|"
+    r"like that|like this|how it is)|(?:do not|never) (?:touch|change|modify|alter) (?:the )?steps \d+"
+    r"(?: (?:,|and|, and) \d+)+|(?:the )?step \d+ is (?:in|at) (?:the|a) (?:right|correct|good) (?:place|spot|position)"
+    r"|(?:the )?step \d+ is (?:exactly )?where it should be)$")
+"""Keep-clauses of the structure reader's kind ("leave step 2 as it is") in other shapes."""
+
+
+def keeps(text: str) -> bool:
+    """Whether a clause (normal form, stripped) only keeps the steps it names."""
+    return _KEEP_CLAUSE.search(text.strip(" ,")) is not None
+
+
+_JUDGED_BUT = re.compile(r"\b(?:the )?step (\d+) is (?:fine|ok|okay|good|alright|in (?:the|a) (?:right|correct|good) "
+                         r"(?:place|spot|position)|(?:exactly )?where it should be) (?:,\s*)?but (?:it|step \1|that 1) "
+                         r"(?P<rest>[^,;.]*)")
+_PLACE_CHANGE = re.compile(r"\b(?:move|go|goes|put|send|place|corner|edge|center|centre|rim|middle|left|right|top|"
+                           r"bottom|instead|delete|remove)\b")
+
+
+def aspect_kept(text: str) -> frozenset[int]:
+    """Steps judged fine and then changed in the next clause, about themselves ("step 2 is in the right
+    place but it is too slow"): the judgement keeps the other aspects, not the step. A change of place
+    after it ("step 2 is fine but move it to the center") keeps the guard's question."""
+    return frozenset(int(m.group(1)) for m in _JUDGED_BUT.finditer(text) if not _PLACE_CHANGE.search(m.group("rest")))
