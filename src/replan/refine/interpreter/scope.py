@@ -25,6 +25,7 @@ from .spelling import english, parts_of_speech
 _PLACE_PREP = r"(?:in|into|inside|onto|on|on top of|to|at|under|next to|beside|near|from|over)"
 _DET = r"(?:the|a|an|my|your|this|that|its|his|her|our|their|some)"
 _POLITE_IF = (r"if (?:you (?:could|can|would|will|do not mind|may|might|please|like|want|have time)|possible|"
+              r"(?:that|it) is (?:ok|okay|fine|alright|all right) (?:with|by|for) (?:you|me)|"
               r"it is not too much (?:trouble|effort|work)|that is (?:ok|okay|fine|possible|alright)|"
               r"it is (?:ok|okay|fine|possible|alright)|you do not mind|not too much trouble|"
               r"(?:it|that) is no (?:trouble|bother|problem))\b")
@@ -37,7 +38,7 @@ poured amount ("until the glass is full") is the extent of the pour, which the p
 _AS_LONG_AS = r"as long as(?= (?:\w+ ){1,3}(?:is|are|was|were|has|have|does|do|can|stays?|remains?)\b)"
 """The conditional "as long as" takes a clause ("as long as the glass is there"); before a noun phrase
 ("take as long as step 2") it is an equative of duration."""
-_CONDITION = re.compile(rf"\b(?:only if|if and only if|unless|in case|{_AS_LONG_AS}|provided that|"
+_CONDITION = re.compile(rf"\b(?:only if(?! {_POLITE_IF[3:]})|if and only if|unless|in case|{_AS_LONG_AS}|provided that|"
                         rf"only (?:\w+ ){{0,3}}?(?:when|once)|whenever|"
                         rf"{_TRIGGER}|if(?! {_POLITE_IF[3:]}))\b")
 _PLACING = (r"\b(?:let go of|release|(?:put|set|place|lay) (?:it |the \w+ )?(?:down|away)|(?:leave|drop) "
