@@ -49,6 +49,7 @@ from .families import Route, TaskFamily, family_of, route
 from .fragments import join_amount
 from .grammar import StepRef, parse_clause
 from .planner import ClausePlanner
+from .removal import removed_setting
 from .scope import PLACING, condition, refusal, scope_of, unknown_action
 from .state import PlanState
 from .stepnames import STEP_LIST
@@ -338,6 +339,10 @@ class InterpreterBackend:
         if excepted is not None:  # "keep everything except step 2, which should ...": step 2 should ...
             state.descriptions.append(f"read '{normal}' as '{excepted}'")
             normal = excepted
+        unrotated = removed_setting(normal)
+        if unrotated is not None:  # "skip the rotation on step 2": the rotation goes, not the step
+            state.descriptions.append(f"read '{normal.strip()}' as '{unrotated.strip()}'")
+            normal = unrotated
         unsaid = unspecified_change(normal, fam is pouring.FAMILY) or retry_after_judgement(normal) or \
             unspecified_place(normal)
         if unsaid is not None:  # "adjust the speed a little": which way, and how much?
