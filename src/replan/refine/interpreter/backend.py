@@ -35,6 +35,7 @@ from . import (
     canonical,
     changes,
     cleaning,
+    complaints,
     conditions,
     explicit,
     phases,
@@ -343,6 +344,11 @@ class InterpreterBackend:
         if unrotated is not None:  # "skip the rotation on step 2": the rotation goes, not the step
             state.descriptions.append(f"read '{normal.strip()}' as '{unrotated.strip()}'")
             normal = unrotated
+        heard = complaints.read(normal, state.labels, [w.duration_s for w in state.traj.waypoints], state.lex,
+                                normalize(state.traj.reference), fam is pouring.FAMILY)
+        if heard is not None:  # "it keeps stabbing into the tray": the steps below it should touch it
+            state.descriptions.append(f"read '{normal.strip()}' as '{heard.request}'")
+            normal = heard.request
         unsaid = unspecified_change(normal, fam is pouring.FAMILY) or retry_after_judgement(normal) or \
             unspecified_place(normal)
         if unsaid is not None:  # "adjust the speed a little": which way, and how much?

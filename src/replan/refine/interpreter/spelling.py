@@ -88,9 +88,11 @@ def english() -> dict[str, int]:
 def grammar_words() -> frozenset[str]:
     """Every word written in the string literals of the reader's modules (its word classes and
     patterns), plus the coverage classes and the number words."""
+    from . import complaints  # (the symptom words: "clatters" is no typo of "flatter")
+
     found: set[str] = set(coverage.FUNCTION_WORDS | coverage.CONTEXT_WORDS | NUMBER_WORDS)
     for module in (words, pouring, grammar, text, structure, lexicon, explicit, cleaning, coverage, references,
-                   readings):
+                   readings, complaints):
         for node in ast.walk(ast.parse(inspect.getsource(module))):
             if isinstance(node, ast.Constant) and isinstance(node.value, str):
                 found.update(re.findall(r"[a-z]{3,}", re.sub(r"\\[a-zA-Z]", " ", node.value)))
