@@ -22,7 +22,7 @@ from .coverage import CONTEXT_WORDS, FUNCTION_WORDS, WordClass, word_class
 from .lexicon import REGION_NOUNS, Lexicon
 from .spelling import english, parts_of_speech
 
-_PLACE_PREP = r"(?:in|into|inside|onto|on|on top of|to|at|under|next to|beside|near|from|over)"
+_PLACE_PREP = r"(?:in|into|inside|onto|on|on top of|to|at|under|next to|beside|near|from|over|through|via)"
 _DET = r"(?:the|a|an|my|your|this|that|its|his|her|our|their|some)"
 _POLITE_IF = (r"if (?:you (?:could|can|would|will|do not mind|may|might|please|like|want|have time)|possible|"
               r"(?:that|it) is (?:ok|okay|fine|alright|all right) (?:with|by|for) (?:you|me)|"
@@ -51,6 +51,9 @@ _MOVING = (r"\b(?:pour|put|place|move|bring|take|carry|drop|throw|wipe|clean|swe
            r"walk|run|jump|climb|swim|ride|send|head|empty|empties|emptied)\w*\b")
 """Verbs of putting and of motion: with them a place phrase ("to the moon", "in the dishwasher") is a
 goal or a place the plan would have to know."""
+_FILLING = r"\b(?:top (?:it|them|the \w+) up|top up|refill\w*|fill (?:it|them|the \w+) (?:up|back up))\b"
+"""Filling the held object from somewhere ("top the jug up at the tap"): a place phrase after it is a
+place the plan would have to know, as after a verb of motion."""
 _POSITION_NOUNS = frozenset({"end", "beginning", "start", "finish", "middle", "brim", "top", "bottom",
                              "max", "maximum", "air", "surface", "way", "place", "room", "space", "time",
                              "first", "last", "same", "right", "left", "front", "back", "position",
@@ -113,6 +116,12 @@ def unknown_action(normal: str, lex: Lexicon, plan: frozenset[str]) -> Refusal |
     plan_words = set().union(*(_words(n) for n in plan)) if plan else set()
     if head.isalpha() and head in english() and _unknown(head, lex, plan_words) and head not in _POLITE_START:
         return Refusal(f"'{head}' is not something this plan can do; nothing was changed", (head,))
+    for m in _CLAUSE_START.finditer(normal):  # "once it is clean, towel the tray dry": the verb of a later clause
+        verb = re.match(r"([a-z]+) (?:it|them|the|a|an|this|that|my|your|some)\b", normal[m.end():])
+        if m.start() > 0 and verb is not None and verb.group(1) in english() and "VERB" in parts_of_speech(
+                verb.group(1)) and verb.group(1) not in _POLITE_START and _unknown(verb.group(1), lex, plan_words):
+            return Refusal(f"'{verb.group(1)}' is not something this plan can do; nothing was changed",
+                           (verb.group(1),))
     return None
 
 
@@ -148,6 +157,10 @@ _HANDLE = (r"(?:make (?:me|us)|turn (?:on|off)|switch (?:on|off)|add|adding|"
 detergent", "bring the bottle", "wipe the window"), of "use", or an instrument ("with a brush"). The
 light verbs (take, make, have, give, do, get) are not here: their objects are events or amounts
 ("take a break", "make a pause", "do it a couple more times")."""
+_RESULT = r"\b(?:make|makes|turn|turns) (?:it|this|that|them|the \w+) (?:into )?"
+"""What the held thing or the poured drink is to become ("make it chocolate milk", "turn it into
+juice"): a noun there names a thing the plan would have to have; an adjective ("make it better") or
+a verb ("make it touch") is a wish about the motion."""
 _NP_DET = frozenset({"the", "a", "an", "this", "that", "these", "those", "some", "any", "another", "more",
                      "my", "our", "their", "his", "her", "its", "me", "us", "it", "up", "out", "over", "down",
                      "in", "back", "of"})
@@ -194,12 +207,15 @@ def _light_objects(normal: str, lex: Lexicon, plan: frozenset[str]) -> list[str]
     phrase's: a picture *of the glass* is still a picture)."""
     out: list[str] = []
     for m in _CLAUSE_START.finditer(normal):
-        light = re.match(rf"{_LIGHT} (?:me |us |it |them )?(?:a|an|some) ", normal[m.end():])
+        light = re.match(rf"{_LIGHT} (?:me |us |it |them |the \w+ )?(?:a|an|some) ", normal[m.end():])
         if light is None:
             continue
         toks = normal[m.end() + light.end():].split()
         head = _phrase_head(toks, 0, through_of=False)[0]
-        if head is not None and head not in _EVENT_NOUNS and _stranger(head, lex, plan):
+        measured = _phrase_head(toks, 0)[0]  # "a squirt of dish soap": the thing measured, when the plan lacks it
+        if measured is not None and measured != head and _stranger(measured, lex, plan):
+            out.append(measured)
+        elif head is not None and head not in _EVENT_NOUNS and _stranger(head, lex, plan):
             out.append(head)
     return out
 
@@ -207,6 +223,13 @@ def _light_objects(normal: str, lex: Lexicon, plan: frozenset[str]) -> list[str]
 def _phrase_head(toks: list[str], k: int, through_of: bool = True) -> tuple[str | None, int]:
     """The head of the noun phrase starting at ``toks[k]`` (past its determiners) and where it ends
     (past "of" to the thing measured, "a drop of detergent", unless ``through_of`` is False)."""
+    nouns, k = _phrase_nouns(toks, k, through_of)
+    return (nouns[-1] if nouns else None), k
+
+
+def _phrase_nouns(toks: list[str], k: int, through_of: bool = True) -> tuple[list[str], int]:
+    """The words that can be nouns of the noun phrase starting at ``toks[k]``, its head last ("kitchen
+    roll": a noun modifying another names the thing too), and where the phrase ends."""
     while True:
         while k < len(toks) and toks[k] in _NP_DET:
             k += 1
@@ -227,7 +250,7 @@ def _phrase_head(toks: list[str], k: int, through_of: bool = True) -> tuple[str 
             continue  # "a drop of detergent", "a piece of cloth": the thing is after "of"
         nouns = [w for w in phrase if "NOUN" in parts_of_speech(w)
                  and not (w.endswith("ing") and "VERB" in parts_of_speech(w))]  # "scrubbing" modifies
-        return (nouns[-1] if nouns else None), k
+        return nouns, k
 
 
 def _antecedent(normal: str, before: int) -> str | None:
@@ -252,20 +275,33 @@ def object_nouns(normal: str, lex: Lexicon, plan_words: set[str]) -> list[str]:
     toks = normal.split()
     plan = frozenset(plan_words)
     starts: list[int] = [m.end() for m in re.finditer(rf"(?<![\w-]){_HANDLE}\b", normal)]
+    counted = {m.end() for m in re.finditer(r"(?<![\w-])(?:put|puts|add|adds|place|drop|throw|bring|use|fetch|grab)"
+                                             r" \d+(?= [a-z])", normal)}
+    starts += sorted(counted)  # "put 2 ice cubes in the glass": the count of the things handled
     for m in _CLAUSE_START.finditer(normal):
         verb = re.match(r"[a-z]+", normal[m.end():])
         if verb is not None and verb.group(0) not in _NOT_HANDLING and verb.group(0) not in FUNCTION_WORDS \
                 and "VERB" in parts_of_speech(verb.group(0)):
             starts.append(m.end() + verb.end())
-    if re.search(_MOVING, normal) or re.search(rf"(?<![\w-]){_HANDLE}\b", normal):
+    if re.search(_MOVING, normal) or re.search(rf"(?<![\w-]){_HANDLE}\b", normal) or re.search(_FILLING, normal):
         starts += [m.end() for m in re.finditer(rf"\b{_PLACE_PREP}\b(?! your\b)", normal)]
     out: list[str] = []
+    for m in re.finditer(_RESULT, normal):
+        k = len(normal[:m.end()].split())
+        if "into" not in m.group(0) and k < len(toks) and "VERB" in parts_of_speech(toks[k]):
+            continue  # "make it look nicer", "make it touch": a causative, the verb is the wish
+        head = _phrase_head(toks, k)[0]
+        if head is not None and not parts_of_speech(head) & {"ADJ", "ADV"}:  # a noun, or an activity ("dance")
+            out.append(head)
     for at in sorted(set(starts)):
         k = len(normal[:at].split())
         pronoun = k < len(toks) and toks[k] in _PRONOUN
         head = _antecedent(normal, at) if pronoun else _phrase_head(toks, k)[0]
         if head is not None:
             out.append(head)
+        if not pronoun and head is not None and not _stranger(head, lex, plan) and head not in plan:
+            nouns = _phrase_nouns(toks, k)[0]  # "a sheet of kitchen roll": 'roll' is the reader's, 'kitchen' not
+            out += [w for w in nouns[:-1] if "ADJ" not in parts_of_speech(w) and _stranger(w, lex, plan)]
     return [w for w in out if _stranger(w, lex, plan)] + _light_objects(normal, lex, plan)
 
 
