@@ -313,3 +313,39 @@ def test_the_effect_check_reads_a_present_fill_level_as_no_target(text: str) -> 
 
 def test_the_effect_check_still_reads_a_wished_fill_level() -> None:
     assert asked("fill it about half full please").fill == 0.5
+
+
+# --- a place no step visits: asked, with the visit added at the end or after the approach as alternatives ----------
+
+
+@pytest.mark.parametrize(("plan", "text", "ip"), [
+    (STUDY, "it never visits the bottom edge", "bottom-edge mid point"),
+    (STUDY, "the robot does not even go to the bottom right corner", "bottom-right corner"),
+    (VISION, "it never goes near the bottom right corner", "bottom-right corner"),
+])
+def test_a_place_never_visited_asks_where_to_add_it(plan: str, text: str, ip: str) -> None:
+    sem, r = _refine(plan, text)
+    assert r.question is not None and not r.edits and ip in r.question.text
+    assert len(r.question.alternatives) == 2
+    n = len(_labels(sem))
+    for alternative in r.question.alternatives:  # each alternative applies as said, without asking again
+        picked = BACKEND.refine(sem, alternative, CAT)
+        assert picked.question is None and picked.refusal is None
+        labels = _labels(picked.tree)
+        assert len(labels) == n + 1 and ip in [label.ip for label in labels]
+
+
+def test_a_place_the_plan_does_visit_said_as_never_visited_asks() -> None:
+    _, r = _refine(STUDY, "it never goes to the top left corner")  # steps 1 and 2 are there: the complaint contradicts
+    assert r.question is not None and not r.edits and "steps 1 and 2" in r.question.text
+
+
+def test_never_go_there_as_a_wish_still_deletes() -> None:
+    _, after = _applied(STUDY, "never go to the top left corner")
+    assert "top-left corner" not in [label.ip for label in _labels(after)]
+
+
+def test_a_place_never_wiped_is_a_wish_to_wipe_there_not_a_question() -> None:
+    _, r = _refine(VISION, "the top right corner never gets cleaned")  # a passive of the task: wipe there
+    assert r.question is None and r.edits
+    assert "top-right corner" in [label.ip for label in _labels(r.tree)]

@@ -346,6 +346,8 @@ class InterpreterBackend:
             normal = unrotated
         heard = complaints.read(normal, state.labels, [w.duration_s for w in state.traj.waypoints], state.lex,
                                 normalize(state.traj.reference), fam is pouring.FAMILY)
+        if heard is not None and heard.question is not None:  # "it never goes near the center": add it where?
+            return Interpretation((), sem, tuple(state.descriptions), (), (), question=heard.question)
         if heard is not None:  # "it keeps stabbing into the tray": the steps below it should touch it
             state.descriptions.append(f"read '{normal.strip()}' as '{heard.request}'")
             normal = heard.request

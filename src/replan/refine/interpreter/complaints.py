@@ -22,7 +22,9 @@ from dataclasses import dataclass
 from enum import Enum
 
 from replan.bt import SemanticLabel
+from replan.bt.payload import Vertical
 
+from ..backend import Question
 from .lexicon import IPMention, Lexicon, RegionMention
 
 
@@ -44,6 +46,8 @@ class Symptom(Enum):
     """A step's own duration said with a judgement that it is too much: that step takes less."""
     SHORT_POUR = "too little poured"
     """The amount poured now, judged not enough: pour more (the amount said is the present one)."""
+    UNVISITED = "a place never visited"
+    """A place of the surface that no step visits: where to add the visit is the person's choice (asked)."""
 
 
 _PRESSING = re.compile(
@@ -60,6 +64,12 @@ _SHORT = re.compile(
     r"\b(?:(?:does|did|is|are) not (?:even |quite |really |actually |ever )?(?:reach|reaching|get down to|"
     r"make contact with|come down to|touch|touching)|never (?:reaches|gets down to|makes contact with|touches)|"
     r"(?:stops|falls|comes up|stays) short of|misses) (?:the \w+|it)\b")
+_NEVER_THERE = re.compile(r"\b(?:never|not once|does not|did not|is not) (?:even |ever )?(?:goes|go|gets|get|comes|"
+                          r"come|visits|visit|reaches|reach|passes|pass)(?: (?:anywhere|even|"
+                          r"over|near|close to|to|into|by|through|at|in))*\b(?!(?: \w+)? \w+ed\b)")
+"""A place no step visits, said as a complaint ("it never goes anywhere near the center"). Not a
+passive ("never gets touched", "never gets cleaned": a wish to wipe there, which the task reads) nor
+a verb of the task ("it never wipes the center")."""
 _FLOATING = re.compile(r"\b(?:float\w*|hover\w*|too high|in the air|above it)\b")
 """Staying above the surface: said with a word of pressing ("either floating over it or digging into
 it") the complaint names both symptoms, and no one edit removes both."""
@@ -103,10 +113,12 @@ def _said(symptom: re.Pattern[str], normal: str) -> bool:
 
 @dataclass(frozen=True)
 class Complaint:
-    """A symptom heard in a request, and the explicit request that removes it."""
+    """A symptom heard in a request, and the explicit request that removes it (or, where the plan's
+    facts leave the edit open, the question with the edits that fit)."""
 
     symptom: Symptom
     request: str
+    question: Question | None = None
 
 
 def _steps(numbers: Sequence[int]) -> str:
@@ -126,6 +138,20 @@ def _named_ips(normal: str, lex: Lexicon) -> set[str] | None:
         elif isinstance(m, RegionMention) and m.candidates:
             found |= set(m.candidates)
     return found or None
+
+
+def _unvisited(normal: str, ip: str, labels: Sequence[SemanticLabel]) -> Complaint:
+    """The question for a place no step visits: a visit added at the end, or after the approach, in
+    the vertical relation most of the plan's steps after the approach have."""
+    verticals = [label.vertical for label in labels[1:]] or [labels[0].vertical]
+    order: tuple[Vertical, ...] = ("touching", "above", "below")
+    vertical = max(order, key=verticals.count)
+    label = SemanticLabel(ip, vertical, labels[0].axis, 0)
+    where = (len(labels) + 1, 2) if len(labels) > 1 else (len(labels) + 1,)
+    alternatives = tuple(f'insert "{label}" at step {k}' for k in where)
+    return Complaint(Symptom.UNVISITED, normal, Question(
+        f"'{normal.strip()}': no step visits the {ip}. Add a visit there: at the end (step {where[0]}) or "
+        f"after the approach? Or say where.", (), (normal.strip(),), alternatives))
 
 
 def read(normal: str, labels: Sequence[SemanticLabel], durations: Sequence[float], lex: Lexicon, reference: str,
@@ -164,6 +190,17 @@ def read(normal: str, labels: Sequence[SemanticLabel], durations: Sequence[float
     if surface and named is not None and _SHORT.search(normal):
         above = [k for k in where if labels[k - 1].vertical == "above"]
         return Complaint(Symptom.SHORT, f"make {_steps(above)} touch the {reference}") if above else None
+    if surface and named is not None and not numbers and _said(_NEVER_THERE, normal):
+        missing = sorted(ip for ip in named if all(label.ip != ip for label in labels))
+        if len(missing) == 1 and len(named) == 1:
+            return _unvisited(normal, missing[0], labels)
+        if not missing and len(named) == 1:  # "it never goes to the top left corner" where steps 1 and 2 do
+            (ip,) = named
+            at = [k for k in range(1, n + 1) if labels[k - 1].ip == ip]
+            return Complaint(Symptom.UNVISITED, normal, Question(
+                f"'{normal.strip()}': the plan does go to the {ip} ({_steps(at)}). What should change there? "
+                f"(say e.g. 'make {_steps(at)} touch the {reference}', or 'delete {_steps(at)}')",
+                (), (normal.strip(),), ()))
     if _ABRUPT.search(normal):
         last, first = bool(_LAST.search(normal)), bool(_FIRST.search(normal))
         if numbers:
