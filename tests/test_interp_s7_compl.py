@@ -349,3 +349,9 @@ def test_a_place_never_wiped_is_a_wish_to_wipe_there_not_a_question() -> None:
     _, r = _refine(VISION, "the top right corner never gets cleaned")  # a passive of the task: wipe there
     assert r.question is None and r.edits
     assert "top-right corner" in [label.ip for label in _labels(r.tree)]
+
+
+def test_a_wish_that_it_never_goes_somewhere_is_no_complaint() -> None:
+    sem, after = _applied(STUDY, "I would rather it never goes to the top right corner")  # a wish: read as before
+    assert len(_labels(after)) == len(_labels(sem)) - 1
+    assert "top-right corner" not in [label.ip for label in _labels(after)]

@@ -75,7 +75,8 @@ _FLOATING = re.compile(r"\b(?:float\w*|hover\w*|too high|in the air|above it)\b"
 it") the complaint names both symptoms, and no one edit removes both."""
 _WISH = re.compile(r"\b(?:make|makes|should|must|has to|have to|need to|needs to|set|add|delete|remove|move|put|"
                    r"slow (?:it |them )?down|speed (?:it |them )?up|raise|lift|lower|instead|please|can you|could you|"
-                   r"would you|try|i want|i would like|i would prefer|let it|let them)\b")
+                   r"would you|try|i want|i would like|i would prefer|i would rather|i prefer|i wish|let it|"
+                   r"let them)\b")
 """A remedy said in the request itself: the complaint is its reason, and the ordinary reading reads the remedy."""
 _ABRUPT = re.compile(r"\b(?:snap|snaps|snapping|snapped|jerk\w*|abrupt\w*|jolt\w*|yank\w*|lurch\w*|sudden\w*)\b")
 _TWISTING = re.compile(r"\b(?:twist\w*|wiggl\w*|swivel\w*|rotat\w*|turn|turns|turning|spin|spins|spinning)\b")
