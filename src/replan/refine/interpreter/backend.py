@@ -35,6 +35,7 @@ from . import (
     canonical,
     changes,
     cleaning,
+    complaints,
     conditions,
     explicit,
     path_edits,
@@ -51,6 +52,7 @@ from .families import Route, TaskFamily, family_of, route
 from .fragments import join_amount
 from .grammar import StepRef, parse_clause
 from .planner import ClausePlanner
+from .removal import removed_setting
 from .scope import PLACING, condition, refusal, scope_of, unknown_action
 from .state import PlanState
 from .stepnames import STEP_LIST
@@ -343,6 +345,17 @@ class InterpreterBackend:
         if excepted is not None:  # "keep everything except step 2, which should ...": step 2 should ...
             state.descriptions.append(f"read '{normal}' as '{excepted}'")
             normal = excepted
+        unrotated = removed_setting(normal)
+        if unrotated is not None:  # "skip the rotation on step 2": the rotation goes, not the step
+            state.descriptions.append(f"read '{normal.strip()}' as '{unrotated.strip()}'")
+            normal = unrotated
+        heard = complaints.read(normal, state.labels, [w.duration_s for w in state.traj.waypoints], state.lex,
+                                normalize(state.traj.reference), fam is pouring.FAMILY)
+        if heard is not None and heard.question is not None:  # "it never goes near the center": add it where?
+            return Interpretation((), sem, tuple(state.descriptions), (), (), question=heard.question)
+        if heard is not None:  # "it keeps stabbing into the tray": the steps below it should touch it
+            state.descriptions.append(f"read '{normal.strip()}' as '{heard.request}'")
+            normal = heard.request
         unsaid = unspecified_change(normal, fam is pouring.FAMILY) or retry_after_judgement(normal) or \
             unspecified_place(normal)
         if unsaid is not None:  # "adjust the speed a little": which way, and how much?
