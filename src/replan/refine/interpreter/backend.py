@@ -40,6 +40,7 @@ from . import (
     phases,
     placing,
     pouring,
+    quantities,
     references,
     spelling,
 )
@@ -419,6 +420,8 @@ class InterpreterBackend:
         state.descriptions.extend(r.describe() for r in relative)
         normal, phased = phases.resolve(normal, state.labels, normalize(state.traj.reference))  # "the way back"
         state.descriptions.extend(r.describe() for r in phased)
+        normal, amounted = quantities.resolve(normal, state.labels, [w.duration_s for w in state.traj.waypoints])
+        state.descriptions.extend(amounted)
         named: tuple[StepRef, ...] = ()
         said_clauses = clauses_of(normal, points, lambda said: self._complement(said, state, n0))
         for clause_text in said_clauses:

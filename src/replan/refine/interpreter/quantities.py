@@ -1,0 +1,296 @@
+"""Amounts said of one aspect of a step, and comparatives distributed over coordinated clauses.
+
+People say how much to change a step's time or rotation relative to what it is now, not as the
+value they want: "give step 2 triple its current time", "step 5 should only turn a third as much",
+"reduce the turn on step 5 by a third", "add 50 % to the first move's duration", "make the pour
+50 percent longer", "reduce the pouring tilt by 15 deg". Each is an *amount* (a factor of the
+current value, a part or a percentage of it added or taken away, or an absolute change in degrees
+or seconds) bound to an *aspect* (the time of the step or its rotation) and to the *steps* it
+modifies. This module computes the value from the plan and says it as the clause grammar reads it
+("step 2 should take 6 s", "turn step 5 to 30 deg"), like the definite descriptions of
+``references.py`` (each rewrite is reported).
+
+It rewrites only a stretch (between commas and conjunctions) in which every other word is a
+function word, a politeness word or a word of the construction itself; anything else is left to
+the clause reader (which asks about what it cannot read), so no word is dropped silently. An
+amount with no direction ("change step 2 by a third"), with two aspects ("turn step 2 for a third
+of its time") or a negation is left as said.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from enum import StrEnum
+
+from replan.bt import SemanticLabel
+
+from . import pouring
+from .stepnames import step_mentions
+
+
+class Aspect(StrEnum):
+    TIME = "time"
+    ROTATION = "rotation"
+
+
+class Change(StrEnum):
+    FACTOR = "factor"
+    """The new value is a multiple of the current one ("triple its time", "a third as much")."""
+    PART = "part"
+    """A part of the current value added or taken away ("by a third", "50 % longer")."""
+    ABSOLUTE = "absolute"
+    """An amount in the aspect's unit added or taken away ("reduce the tilt by 15 deg")."""
+
+
+@dataclass(frozen=True)
+class Amount:
+    """An amount phrase bound to an aspect and steps."""
+
+    change: Change
+    value: float
+    aspect: Aspect
+    sign: int
+    """+1 more, -1 less (a factor is its own direction: +1)."""
+    steps: tuple[int, ...]
+
+
+_PARTS = {"half": 0.5, "halves": 0.5, "third": 1 / 3, "thirds": 1 / 3, "quarter": 0.25, "quarters": 0.25,
+          "fifth": 0.2, "fifths": 0.2, "tenth": 0.1, "tenths": 0.1, "3rds": 1 / 3, "4ths": 0.25,
+          "5ths": 0.2, "10ths": 0.1}
+_MULTIPLES = {"double": 2.0, "twice": 2.0, "triple": 3.0, "thrice": 3.0, "treble": 3.0, "quadruple": 4.0}
+_NUMBER = r"\d+(?:\.\d+)?"
+_PERCENT = rf"(?P<pct>{_NUMBER}) ?(?:%|percent\b|per cent\b)"
+_FRACTION = (r"(?:(?<!step )(?<!steps )(?P<fn>\d+) (?=(?:halves|thirds|quarters|fifths|tenths|3rds|4ths|5ths|10ths)\b)"
+             r"|an? |one )?"
+             r"(?P<part>half|halves|thirds?|quarters?|fifths?|tenths?|3rds|4ths|5ths|10ths)\b")
+_MULTIPLE = (rf"(?P<mult>double|twice|triple|thrice|treble|quadruple)\b"
+             rf"|(?P<times>{_NUMBER})(?P<andhalf> and a half)? times\b")
+_UNIT = rf"(?P<abs>{_NUMBER}) ?(?P<unit>deg|s|sec|secs|seconds?)\b"
+
+_TIME_WORD = (r"\b(?:time|duration|durations|length|timing|long|longer|shorter|lengthen\w*|shorten\w*|stretch\w*|"
+              r"slower|faster|quicker|take|takes|taking|last|lasts|seconds?)\b")
+_ROT_WORD = (r"\b(?:turn|turns|turning|tilt|tilts|tilting|tilted|angle|angles|rotat\w*|twist\w*|inclin\w*|"
+             r"bend|bends|bending|deeper|shallower|steeper|further|farther)\b")
+_LESS = (r"\b(?:reduce[sd]?|reducing|cut|cuts|cutting|decrease[sd]?|decreasing|lower|lowers|lowered|lessen\w*|"
+         r"shrink\w*|trim\w*|shorten\w*|take|taking|remove|subtract\w*|less|shorter|smaller|fewer|shallower|"
+         r"faster|quicker|drop|off)\b")
+_MORE = (r"\b(?:add|adds|added|adding|increase[sd]?|increasing|raise[sd]?|raising|extend\w*|lengthen\w*|stretch\w*|"
+         r"more|longer|bigger|larger|further|farther|deeper|steeper|slower|grow\w*|boost\w*|extra)\b")
+_FILLER = frozenset((
+    "i", "would", "like", "want", "please", "could", "can", "you", "should", "make", "give", "let", "have", "the",
+    "its", "their", "his", "her", "current", "currently", "present", "existing", "original", "old", "now", "it",
+    "does", "do", "is", "are", "be", "to", "of", "on", "for", "at", "in", "only", "just", "so", "that", "we", "need",
+    "needs", "must", "as", "much", "far", "long", "by", "a", "an", "about", "roughly", "around", "right", "also",
+    "kindly", "maybe", "perhaps", "then", "okay", "ok", "step", "steps", "pose", "poses", "move", "moves", "'s",
+    "it's", "what", "this", "ought", "will", "may", "might"))
+_NEGATION = re.compile(r"\b(?:not|never|no|nor|without|instead|rather|except|than)\b")
+_POUR = re.compile(r"\bthe (?:pour|pouring(?: (?:tilt|step|pose|move|motion|part|angle))?)\b")
+"""'the pour', 'the pouring tilt': the pouring plan's deepest pose, when it is one."""
+_SEGMENT = re.compile(r"\s*(?:,|;|\.|\band\b|\bbut\b|\bwhile\b|\bwhereas\b|\bthen\b)\s*")
+
+
+def _construction(seg: str) -> tuple[Change, float, int | None, str] | None:
+    """The amount said in ``seg``: its kind, value, direction said by the construction (or None)
+    and the words it used."""
+    m = re.search(rf"(?:{_MULTIPLE}|{_FRACTION}|{_PERCENT})(?: of)? (?:its|the|their|his|her) "
+                  r"(?:(?:current|present|existing|original|old|usual|normal) )?(?:time|duration|length|timing|turn|"
+                  r"tilt|angle|rotation|twist|inclination)\b", seg)
+    if m is None:  # "turn a third as much", "take twice as long as it does now"
+        m = re.search(rf"(?:{_MULTIPLE}|{_FRACTION}|{_PERCENT}) as (?:much|long|far)"
+                      r"(?: as (?:it|they|this|that) (?:does|do|is|are|did|was|were|takes?|turns?|tilts?)"
+                      r"(?: (?:now|currently|at the moment|at present|right now|today))?"
+                      r"| as (?:now|before|currently))?",
+                      seg)
+    if m is not None:
+        return Change.FACTOR, _factor(m), None, m.group(0)
+    m = re.search(rf"\bby (?:about |around |roughly |another )?(?:{_PERCENT}|{_FRACTION}|{_UNIT})", seg)
+    if m is None:  # "add 50 % to ...", "take a third off ...", "50 % longer"
+        m = re.search(rf"\b(?:add|adds|adding|take|takes|taking|cut|cuts|shave|remove|subtract)"
+                      rf"(?: (?:off|away))? (?:another |an extra |a further )?(?:{_PERCENT}|{_FRACTION})"
+                      rf"(?: (?:off|away))?(?: (?:to|from|of|off|onto))?", seg)
+    if m is None:
+        m = re.search(rf"(?:{_PERCENT}|{_FRACTION}) (?:more|longer|less|shorter|further|farther|deeper|shallower|"
+                      r"bigger|smaller|slower|faster|quicker)\b", seg)
+    if m is None:
+        return None
+    said = m.group(0)
+    if m.groupdict().get("abs"):
+        return Change.ABSOLUTE, float(m.group("abs")), None, said
+    value = float(m.group("pct")) / 100 if m.groupdict().get("pct") else _fraction(m)
+    return Change.PART, value, None, said
+
+
+def _fraction(m: re.Match[str]) -> float:
+    return _PARTS[m.group("part")] * (int(m.group("fn")) if m.group("fn") else 1)
+
+
+def _factor(m: re.Match[str]) -> float:
+    d = m.groupdict()
+    if d.get("mult"):
+        return _MULTIPLES[d["mult"]]
+    if d.get("times"):
+        return float(d["times"]) + (0.5 if d.get("andhalf") else 0.0)
+    if d.get("pct"):
+        return float(d["pct"]) / 100
+    return _fraction(m)
+
+
+def _amount(seg: str, labels: list[SemanticLabel]) -> tuple[Amount, str] | None:
+    found = _construction(seg)
+    if found is None or _NEGATION.search(seg):
+        return None
+    change, value, _, said = found
+    rest = re.sub(rf"\b{_NUMBER} times\b", " ", seg)  # "3 times as long": no time noun
+    time, rot = re.search(_TIME_WORD, rest), re.search(_ROT_WORD, rest)
+    if change is Change.ABSOLUTE:
+        unit = re.search(r"\b(deg|s|sec|secs|seconds?)\b", said)
+        aspect = Aspect.ROTATION if unit is not None and unit.group(1) == "deg" else Aspect.TIME
+        if (aspect is Aspect.ROTATION and not rot) or (aspect is Aspect.TIME):
+            return None  # a time said with "by" is the grammar's own ("slow step 3 down by 1 s")
+    elif bool(time) == bool(rot):
+        return None
+    else:
+        aspect = Aspect.TIME if time else Aspect.ROTATION
+    if change is Change.FACTOR:
+        sign = 1
+    else:
+        less, more = re.search(_LESS, seg), re.search(_MORE, seg)
+        if bool(less) == bool(more):
+            return None
+        sign = -1 if less else 1
+        if change is Change.PART and sign < 0 and value >= 1:
+            return None
+    mentions = step_mentions(seg)
+    steps = tuple(k for mention in mentions for k in mention.steps)
+    left = seg
+    for mention in reversed(mentions):
+        left = left[:mention.start] + " " + left[mention.end:]
+    if not steps:
+        pour = _POUR.search(left)
+        deepest = _deepest(labels)
+        if pour is None or deepest is None:
+            return None
+        steps = (deepest,)
+        left = left[:pour.start()] + " " + left[pour.end():]
+    if any(not 1 <= k <= len(labels) for k in steps):
+        return None
+    left = left.replace(said, " ")
+    words = re.findall(r"[a-z']+|-?\d+(?:\.\d+)?|%", left)
+    pattern = _TIME_WORD if aspect is Aspect.TIME else _ROT_WORD
+    if any(w not in _FILLER and not re.fullmatch(pattern[2:-2], w) and not re.fullmatch(_LESS[2:-2], w)
+           and not re.fullmatch(_MORE[2:-2], w) and w not in ("went", "goes", "go", "currently", "stretched")
+           for w in words):
+        return None  # a word the construction does not explain: the clause reader's (it asks)
+    return Amount(change, value, aspect, sign, steps), seg
+
+
+def _deepest(labels: list[SemanticLabel]) -> int | None:
+    tilted = [abs(l.angle_deg) if l.axis == "tilting" else 0 for l in labels]
+    if not tilted or max(tilted) == 0:
+        return None
+    deepest = [i for i, a in enumerate(tilted, start=1) if a == max(tilted)]
+    return deepest[0] if len(deepest) == 1 else None
+
+
+_VERB = {"turning": "turn", "tilting": "tilt", "side bending": "bend"}
+
+
+def _said(amount: Amount, labels: list[SemanticLabel], durations: list[float]) -> str | None:
+    parts = []
+    for k in amount.steps:
+        if amount.aspect is Aspect.TIME:
+            now = durations[k - 1]
+            new = now * (amount.value if amount.change is Change.FACTOR else 1 + amount.sign * amount.value)
+            if new <= 0:
+                return None
+            parts.append(f"step {k} should take {round(new, 2):g} s")
+        else:
+            label = labels[k - 1]
+            if label.axis is None or label.angle_deg == 0:
+                return None  # no rotation to take a part of
+            size = abs(label.angle_deg)
+            if amount.change is Change.FACTOR:
+                new_size = size * amount.value
+            elif amount.change is Change.PART:
+                new_size = size * (1 + amount.sign * amount.value)
+            else:
+                new_size = size + amount.sign * amount.value
+            if not 0 <= new_size <= 180:
+                return None
+            sign = 1 if label.angle_deg > 0 else -1
+            parts.append(f"{_VERB[label.axis]} step {k} to {sign * round(new_size)} deg")
+    return " ; ".join(parts)
+
+
+def resolve(normal: str, labels: list[SemanticLabel], durations: list[float]) -> tuple[str, tuple[str, ...]]:
+    """``normal`` with each amount of a step's time or rotation said as the value it gives, and
+    what was read (``"read 'X' as 'Y'"``)."""
+    read: list[str] = []
+    out = re.sub(r"\b(\d+) and a half times\b", lambda m: f"{m.group(1)}.5 times", normal)  # not two clauses
+    normal = out
+    for seg in [s for s in _SEGMENT.split(normal) if s.strip()]:
+        found = _amount(seg.strip(), labels)
+        value = None if found is None else _said(found[0], labels, durations)
+        said = seg.strip() if found is None else found[1]
+        if value is None:
+            value = _degree(said, labels)  # "turn step 2 a bit less"
+        if value is None:
+            continue
+        out = out.replace(said, value, 1)
+        # a clause of its own: "step 2 twice as long and step 4 at the center" is two wishes, not a list
+        out = re.sub(rf"(?<={re.escape(value)}) (?:, )?(?:and|but) (?=(?:the )?steps? \d)", " ; ", out, count=1)
+        read.append(f"read '{said}' as '{value}'")
+    out = _NOW.sub("", out)
+    # "give step 1 extra time": more time ("1 extra time" after a count is a repetition, left as said)
+    out = re.sub(r"(?:(?<!\d )|(?<=step \d )|(?<=step \d\d ))\b(?:an? )?(?:extra|additional|further) "
+                 r"(?:bit of )?time\b", "more time", out)
+    return re.sub(r"\s+", " ", out).strip(), tuple(read)
+
+
+_TURN_MORE = re.compile(r"^(?:(?:please|also|and|but|could you|can you|just) )*(?:(?P<v1>turn|rotate|twist|bend)"
+                        r"(?P<mid>.*?)|(?P<subj>.*?)(?:should|must|needs? to|has to|ought to|could|can) "
+                        r"(?P<v2>turn|rotate|twist|bend)(?P<mid2>.*?))"
+                        r"(?P<deg> (?:a bit|a little|slightly|a tad|much|a lot|way|far|even))?"
+                        r" (?P<cmp>more|less|further)"
+                        r"(?P<tail>(?: on| for| at| in)? .*)?$")
+
+
+def _degree(seg: str, labels: list[SemanticLabel]) -> str | None:
+    """'turn step 2 less', 'rotate a bit more on step 5': a turn of a rotated step by the pouring
+    module's step of a comparative (15 deg, 45 deg for 'much'), its size made smaller or larger in
+    its own direction. A tilt of a pouring plan is the pouring reader's; an unrotated step has no
+    direction to turn further in, and is left as said."""
+    m = _TURN_MORE.match(seg)
+    if m is None or _NEGATION.search(seg):
+        return None
+    mentions = step_mentions(seg)
+    steps = [k for mention in mentions for k in mention.steps]
+    if len(steps) != 1 or not 1 <= steps[0] <= len(labels):
+        return None
+    left = seg
+    for mention in reversed(mentions):
+        left = left[:mention.start] + " " + left[mention.end:]
+    for word in re.findall(r"[a-z']+|\d+", left):
+        if word not in _FILLER and word not in ("turn", "rotate", "twist", "bend", "more", "less", "further", "bit",
+                                                 "little", "slightly", "tad", "much", "lot", "way", "far", "even"):
+            return None
+    k = steps[0]
+    label = labels[k - 1]
+    if label.axis is None or label.angle_deg == 0 or label.axis == "tilting":
+        return None
+    strength = "strong" if m.group("deg") and m.group("deg").strip() in ("much", "a lot", "way", "far") else "slight"
+    size = abs(label.angle_deg) + (1 if m.group("cmp") != "less" else -1) * pouring.STEP_DEG[strength]
+    if not 0 <= size <= 180:
+        return None
+    return f"{_VERB[label.axis]} step {k} to {(1 if label.angle_deg > 0 else -1) * size} deg"
+
+
+_NOW = re.compile(r"(?<=\w)\s+than (?:(?:it|they|this|that|the \w+) (?:is|are|does|do|takes?|lasts?|was|were)"
+                  r"(?: (?:now|currently|at the moment|at present|right now|today))?|now|currently|at present|"
+                  r"at the moment|right now)(?=\s*(?:[,;.!?]|$))")
+"""'2 s shorter than it is now': the comparison with the plan as it is, which every comparative
+makes; no comparison with something else ("faster than step 3" is left as said)."""
+
+
+__all__ = ["Amount", "Aspect", "Change", "resolve"]
