@@ -43,6 +43,7 @@ from . import (
     quantities,
     references,
     spelling,
+    two_intents,
 )
 from .coverage import Coverage, Operator, coverage, dropped_operators, unmet
 from .exception import exception_changed
@@ -420,8 +421,9 @@ class InterpreterBackend:
         state.descriptions.extend(r.describe() for r in relative)
         normal, phased = phases.resolve(normal, state.labels, normalize(state.traj.reference))  # "the way back"
         state.descriptions.extend(r.describe() for r in phased)
+        normal, distributed = two_intents.distribute(normal)  # "tilt less on step 2 but more on step 3"
         normal, amounted = quantities.resolve(normal, state.labels, [w.duration_s for w in state.traj.waypoints])
-        state.descriptions.extend(amounted)
+        state.descriptions.extend((*distributed, *amounted))
         named: tuple[StepRef, ...] = ()
         said_clauses = clauses_of(normal, points, lambda said: self._complement(said, state, n0))
         for clause_text in said_clauses:

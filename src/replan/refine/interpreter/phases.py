@@ -127,6 +127,7 @@ def resolve(normal: str, labels: list[SemanticLabel], reference: str) -> tuple[s
             out = re.sub(rf"\b(?:to |when |while |on the way to )?{_TO_VERB}(?: it| the \w+)?(?: over| up| there)?"
                          rf" (?:to|towards?) {obj}|\b(?:to |when |while )?(?:reach|reaches|reaching) {obj}",
                          named(approach, " at "), out)
+            out = re.sub(r"\bthe (?:way|trip|move|movement|path|journey|ride) (?:in|there)\b", named(approach), out)
         back = _way_back(labels)
         if back:
             out = re.sub(rf"\bthe (?:last |final )?{_BACK_NOUN} back{_START}\b", named(back), out)

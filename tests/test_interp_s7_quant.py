@@ -1,0 +1,216 @@
+"""Session 7: quantities and two intents. Each general cause behind the rounds' misses, tested on
+sentences of our own (never the suites' sentences nor light rewordings of them). Expected values
+come from the start plans' durations and angles (``replan examples``, listed below) and plain
+arithmetic on what the sentence says, never from the interpreter."""
+
+from __future__ import annotations
+
+import pytest
+
+from replan.bt import BehaviorTree
+from replan.catalog import Catalog
+from replan.examples import example
+from replan.refine.interpreter import InterpreterBackend
+from replan.refine.interpreter.backend import Interpretation
+
+CAT = Catalog.builtin()
+BACKEND = InterpreterBackend()
+VISION = "cleaning-vision"  # durations 2, 2.2, 1.6, 1.6, 1.8 s; all turning 0
+STUDY = "cleaning-user-study"  # durations 2, 1.5, 2, 2, 2 s; turning 0, 45, -45, 45, 90
+POUR = "pouring-correct"  # durations 2.5, 2, 2, 2.5 s; tilting 0, -45, -90, 0 (step 3 the deepest)
+
+
+def _traj(tree: BehaviorTree):  # type: ignore[no-untyped-def]
+    return tree.trajectories()[0][1]
+
+
+def _durations(tree: BehaviorTree) -> list[float]:
+    return [round(w.duration_s, 2) for w in _traj(tree).waypoints]
+
+
+def _angles(tree: BehaviorTree) -> list[int]:
+    return [w.target.angle_deg for w in _traj(tree).waypoints]
+
+
+def _points(tree: BehaviorTree) -> list[tuple[str, str]]:
+    return [(w.target.ip, w.target.vertical) for w in _traj(tree).waypoints]
+
+
+def _refine(plan: str, text: str) -> tuple[BehaviorTree, Interpretation]:
+    start = example(plan, CAT).sem
+    return start, BACKEND.refine(start, text, CAT)
+
+
+def _applied(plan: str, text: str) -> tuple[BehaviorTree, BehaviorTree]:
+    start, r = _refine(plan, text)
+    assert r.question is None and r.refusal is None and r.edits, (r.question, r.refusal, r.not_understood)
+    return start, r.tree
+
+
+def _not_applied(plan: str, text: str) -> Interpretation:
+    _, r = _refine(plan, text)
+    assert not r.edits, (r.edits, r.descriptions)
+    return r
+
+
+def _changed(before: list[float] | list[int], after: list[float] | list[int]) -> dict[int, object]:
+    assert len(before) == len(after)
+    return {k: a for k, (b, a) in enumerate(zip(before, after, strict=True), start=1) if b != a}
+
+
+# ----------------------------------------------------------------------------- a factor of the current value
+
+
+@pytest.mark.parametrize(("plan", "text", "step", "seconds"), [
+    (STUDY, "could step 4 take double its present time", 4, 4.0),
+    (VISION, "step 3 should take half of its current duration", 3, 0.8),
+    (POUR, "give the second move three times its usual length", 2, 6.0),
+    (STUDY, "step 3 should take 150% of its current time", 3, 3.0),
+    (VISION, "let step 5 take twice as long as it does now", 5, 3.6),
+])
+def test_a_factor_of_a_steps_time_sets_that_step(plan: str, text: str, step: int, seconds: float) -> None:
+    start, out = _applied(plan, text)
+    assert _changed(_durations(start), _durations(out)) == {step: seconds}
+    assert _points(out) == _points(start) and _angles(out) == _angles(start)
+
+
+@pytest.mark.parametrize(("plan", "text", "step", "angle"), [
+    (STUDY, "have step 5 twist two thirds as much", 5, 60),
+    (POUR, "the second tilt should only go two thirds as far", 3, -60),
+    (STUDY, "step 3 ought to rotate only a third as much as it does now", 3, -15),
+])
+def test_a_factor_of_a_steps_rotation_keeps_its_direction(plan: str, text: str, step: int, angle: int) -> None:
+    start, out = _applied(plan, text)
+    assert _changed(_angles(start), _angles(out)) == {step: angle}
+    assert _durations(out) == _durations(start)
+
+
+def test_a_factor_of_no_rotation_is_not_applied() -> None:
+    # step 1 of the user-study plan does not turn: half of nothing names no change
+    _not_applied(STUDY, "step 1 should turn half as much")
+
+
+# ----------------------------------------------------------------------------- a part or an amount added or taken
+
+
+@pytest.mark.parametrize(("plan", "text", "step", "seconds"), [
+    (POUR, "lengthen the first move by 20 percent", 1, 3.0),
+    (VISION, "take 25% off the time of step 2", 2, 1.65),
+    (POUR, "make the pour a tenth longer", 3, 2.2),  # the pour: the one deepest pose
+    (STUDY, "step 2 a third longer please", 2, 2.0),
+])
+def test_a_part_of_a_steps_time_changes_it_by_that_part(plan: str, text: str, step: int, seconds: float) -> None:
+    start, out = _applied(plan, text)
+    assert _changed(_durations(start), _durations(out)) == {step: seconds}
+    assert len(_points(out)) == len(_points(start))
+
+
+@pytest.mark.parametrize(("plan", "text", "step", "angle"), [
+    (STUDY, "cut the rotation of step 4 by a third", 4, 30),
+    (POUR, "increase the tilt of step 2 by 10 deg", 2, -55),
+    (STUDY, "decrease the turn of step 5 by 30 degrees", 5, 60),
+    (POUR, "could the pouring angle be lowered by twenty degrees", 3, -70),
+    (POUR, "tilt step 2 20 % further", 2, -54),
+])
+def test_a_part_or_amount_of_a_rotation_changes_its_size(plan: str, text: str, step: int, angle: int) -> None:
+    start, out = _applied(plan, text)
+    assert _changed(_angles(start), _angles(out)) == {step: angle}
+    assert _durations(out) == _durations(start)
+
+
+@pytest.mark.parametrize(("plan", "text"), [
+    (STUDY, "change step 2 by a third"),  # no direction
+    (STUDY, "turn step 2 by a third of its time"),  # two aspects
+])
+def test_an_amount_with_no_direction_or_two_aspects_is_asked(plan: str, text: str) -> None:
+    assert _not_applied(plan, text).question is not None
+
+
+def test_a_negated_multiple_is_not_applied_silently() -> None:
+    assert _not_applied(STUDY, "don't make step 2 twice as long").question is not None
+
+
+def test_an_amount_next_to_another_wish_keeps_both_apart() -> None:
+    # "and step 4 at the center" is a wish of its own, not a second step for the time
+    start, out = _applied(STUDY, "make step 2 twice as long and step 4 at the center")
+    assert _changed(_durations(start), _durations(out)) == {2: 3.0}
+    assert _points(out)[3][0] == "center" and _points(out)[1] == _points(start)[1]
+
+
+# ----------------------------------------------------------------------------- a comparative of a rotation
+
+
+@pytest.mark.parametrize(("text", "step", "angle"), [
+    ("turn step 2 less", 2, 30),
+    ("step 5 should turn much less", 5, 45),
+    ("could you rotate step 4 a bit more", 4, 60),
+])
+def test_a_comparative_of_a_turn_changes_its_size(text: str, step: int, angle: int) -> None:
+    start, out = _applied(STUDY, text)
+    assert _changed(_angles(start), _angles(out)) == {step: angle}
+
+
+def test_a_comparative_of_an_unturned_step_is_not_applied() -> None:
+    _not_applied(STUDY, "turn step 1 more")  # no direction to turn further in
+
+
+# ----------------------------------------------------------------------------- "than it is now"
+
+
+@pytest.mark.parametrize(("plan", "text", "durations"), [
+    (STUDY, "step 2 should be 0.5 s shorter than it is currently", [2.0, 1.0, 2.0, 2.0, 2.0]),
+    (POUR, "step 3 should take 1 s longer than now", [2.5, 2.0, 3.0, 2.5]),
+])
+def test_a_comparison_with_the_plan_as_it_is_adds_nothing(plan: str, text: str, durations: list[float]) -> None:
+    _, out = _applied(plan, text)
+    assert _durations(out) == durations
+
+
+def test_a_total_than_now_changes_the_whole_motion() -> None:
+    start, out = _applied(VISION, "i want the entire sequence 1 s longer than it is right now")
+    assert round(sum(_durations(out)), 1) == round(sum(_durations(start)) + 1, 1)
+
+
+def test_a_comparison_with_another_step_still_asks() -> None:
+    assert _not_applied(STUDY, "make step 2 faster than step 3").question is not None
+
+
+# ----------------------------------------------------------------------------- two intents, opposite directions
+
+
+@pytest.mark.parametrize(("plan", "text", "slower", "faster"), [
+    (VISION, "faster on step 1, slower on step 5", 5, 1),
+    (POUR, "quicker on the way in and slower on the way back", 4, 1),
+    (STUDY, "step 4 needs more time, take some off step 5", 4, 5),
+    (POUR, "slow down step 2 and take a little time away from step 3", 2, 3),
+    (VISION, "give the first step extra time and take a bit away from the last one", 1, 5),
+])
+def test_opposite_time_wishes_on_two_steps(plan: str, text: str, slower: int, faster: int) -> None:
+    start, out = _applied(plan, text)
+    before, after = _durations(start), _durations(out)
+    assert set(_changed(before, after)) == {slower, faster}
+    assert after[slower - 1] > before[slower - 1] and after[faster - 1] < before[faster - 1]
+
+
+@pytest.mark.parametrize(("plan", "text", "more", "less"), [
+    (STUDY, "turn less on step 2 and more on step 5", 5, 2),
+    (POUR, "the second tilt deeper, the first one shallower", 3, 2),
+    (STUDY, "rotate step 2 a bit more but step 4 less", 2, 4),
+    (POUR, "tilt step 2 further and step 3 less", 2, 3),
+])
+def test_opposite_rotation_wishes_on_two_steps(plan: str, text: str, more: int, less: int) -> None:
+    start, out = _applied(plan, text)
+    before, after = _angles(start), _angles(out)
+    assert set(_changed(before, after)) == {more, less}
+    assert abs(after[more - 1]) > abs(before[more - 1]) and abs(after[less - 1]) < abs(before[less - 1])
+    assert len(after) == len(before)
+
+
+def test_the_same_comparative_for_two_steps_stays_a_list() -> None:
+    start, out = _applied(STUDY, "slower on step 2 and slower on step 3")
+    assert _changed(_durations(start), _durations(out)) == {2: 2.25, 3: 3.0}
+
+
+def test_a_negated_side_of_two_intents_is_not_applied_silently() -> None:
+    _, r = _refine(STUDY, "not slower on step 2 but faster on step 3")
+    assert r.question is not None
