@@ -117,8 +117,6 @@ def test_a_volume_with_a_change_verb_changes_the_amount_by_it(text, change_ml):
 @pytest.mark.parametrize("text", [
     # two tilt directions in one clause
     pytest.param("make the first tilt flatter and the last tilt steeper", id="flatter-and-steeper"),
-    pytest.param("the first tilt deeper, the second one shallower", id="deeper-then-shallower"),
-    pytest.param("tilt step 2 steeper and step 3 shallower", id="steps-steeper-and-shallower"),
     # "a bit" grading the last word of a clause is no amount
     pytest.param("the pacing is a little off, tweak it", id="pacing-a-little-off"),
     pytest.param("the speed feels a bit weird", id="speed-a-bit-weird"),
@@ -128,6 +126,19 @@ def test_an_unsure_reading_asks(text):
     out = _refine(text)
     assert not out.success and out.question is not None
     assert _tilts(out.tree) == START_TILTS
+
+
+@pytest.mark.parametrize("text", [
+    # two tilt directions on two steps, each conjunct its own clause (session 7, two_intents.py)
+    pytest.param("the first tilt deeper, the second one shallower", id="deeper-then-shallower"),
+    pytest.param("tilt step 2 steeper and step 3 shallower", id="steps-steeper-and-shallower"),
+])
+def test_two_tilt_directions_on_two_steps_apply_each(text):
+    out = _refine(text)
+    assert out.success and out.question is None
+    tilts = _tilts(out.tree)
+    assert abs(tilts[1]) > abs(START_TILTS[1]) and abs(tilts[2]) < abs(START_TILTS[2])
+    assert (tilts[0], tilts[3]) == (START_TILTS[0], START_TILTS[3])
 
 
 def test_one_tilt_direction_still_applies():
