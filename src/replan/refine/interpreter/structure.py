@@ -148,7 +148,11 @@ def _has(toks: list[_Tok], tag: Tag) -> bool:
 _KEEP = re.compile(r"^(?:please |just |but )*(?:(?:do not|never) (?:touch|change|modify|alter) (?:the )?step \d+$|"
                    r"(?:leave|keep|let)\b(?! (?:it|the \w+) (?:on|touching|above|in contact|"
                    r"straight|level|upright|tilted|low|high))(?: \w+){1,4} (?:as it is|as is|as they are|where it is|"
-                   r"where they are|alone|unchanged|untouched|the same|like it is|like that|like this)$)")
+                   r"where they are|alone|unchanged|untouched|the same|like it is|like that|like this)$"
+                   r"|(?:the )?(?:steps? \d+(?: (?:and|,) \d+)*|the (?:first|last) (?:step|one|1))"
+                   r" (?:can|may|could|should|will) (?:stay|remain|stay put|be left)(?: (?:as it is|as is|as they are|"
+                   r"where it is|where they are|alone|"
+                   r"unchanged|untouched|the same|like it is|like that|like this))?$)")
 """A clause that asks for no change ("leave step 2 as it is", "keep the stiffness where it is")."""
 
 
