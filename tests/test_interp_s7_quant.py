@@ -214,3 +214,60 @@ def test_the_same_comparative_for_two_steps_stays_a_list() -> None:
 def test_a_negated_side_of_two_intents_is_not_applied_silently() -> None:
     _, r = _refine(STUDY, "not slower on step 2 but faster on step 3")
     assert r.question is not None
+
+
+# ----------------------------------------------------------------------------- "step N can stay" keeps it
+
+
+@pytest.mark.parametrize(("plan", "text", "step", "point"), [
+    (STUDY, "step 3 may remain as it is, but step 4 has to be at the center", 4, "center"),
+    (VISION, "step 1 can stay, but step 2 should go to the top right corner", 2, "top-right corner"),
+    (STUDY, "the first step can stay where it is, but step 5 needs to be at the center", 5, "center"),
+])
+def test_a_step_that_can_stay_is_kept_and_the_other_changes(plan: str, text: str, step: int, point: str) -> None:
+    start, out = _applied(plan, text)
+    before, after = _points(start), _points(out)
+    assert after[step - 1][0] == point
+    assert [p for k, p in enumerate(after, start=1) if k != step] == \
+        [p for k, p in enumerate(before, start=1) if k != step]
+
+
+def test_a_kept_step_with_a_time_for_another() -> None:
+    start, out = _applied(POUR, "step 3 can stay as it is, step 2 should take 4 seconds")
+    assert _changed(_durations(start), _durations(out)) == {2: 4.0}
+
+
+def test_stay_with_a_place_is_no_keep() -> None:
+    # "should stay above the center" says where: not a wish to keep it as it is
+    _, r = _refine(STUDY, "step 2 should stay above the center")
+    assert r.edits and _points(r.tree)[1] == ("center", "above")
+
+
+# ----------------------------------------------------------------------------- a new pose with no point
+
+
+@pytest.mark.parametrize(("plan", "text", "position", "points", "label_part"), [
+    (POUR, "add a pose after step 2 tilted -60", 3, ("right rim",), "tilting -60°"),
+    (STUDY, "insert one more step before step 3, touching", 3, ("top-left corner", "top-right corner"), "touching"),
+    (VISION, "could you add an extra pose between steps 3 and 4 turned 20 deg", 4,
+     ("center", "left-edge mid point"), "turning 20°"),
+])
+def test_a_new_pose_with_no_point_asks_which_neighbour(plan: str, text: str, position: int,
+                                                        points: tuple[str, ...], label_part: str) -> None:
+    r = _not_applied(plan, text)
+    assert r.question is not None and len(r.question.alternatives) == len(points)
+    for alternative, point in zip(r.question.alternatives, points, strict=True):
+        assert alternative.startswith(f'insert "{point}, ') and alternative.endswith(f"at step {position}")
+        assert label_part in alternative
+        _, picked = _refine(plan, alternative)  # every alternative applies as said
+        assert picked.question is None and len(_points(picked.tree)) == len(_points(example(plan, CAT).sem)) + 1
+
+
+def test_a_new_pose_with_its_point_is_inserted() -> None:
+    start, out = _applied(STUDY, "add one more pose after step 2 at the center tilted 10")
+    assert len(_points(out)) == len(_points(start)) + 1 and _points(out)[2] == ("center", "above")
+
+
+def test_one_more_new_pose_at_the_end_is_one_pose() -> None:
+    start, out = _applied(VISION, "insert 1 extra step at the end above the center")
+    assert _points(out) == [*_points(start), ("center", "above")]

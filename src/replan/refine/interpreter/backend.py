@@ -44,6 +44,7 @@ from . import (
     references,
     spelling,
     two_intents,
+    unplaced,
 )
 from .coverage import Coverage, Operator, coverage, dropped_operators, unmet
 from .exception import exception_changed
@@ -424,6 +425,10 @@ class InterpreterBackend:
         normal, distributed = two_intents.distribute(normal)  # "tilt less on step 2 but more on step 3"
         normal, amounted = quantities.resolve(normal, state.labels, [w.duration_s for w in state.traj.waypoints])
         state.descriptions.extend((*distributed, *amounted))
+        point_words = frozenset(w for ip in points for w in re.findall(r"[a-z]+", ip)) - {"point", "mid"}
+        unplaced_new = unplaced.ask(normal, state.labels, point_words | {"middle", "centre", "midpoint"})
+        if unplaced_new is not None:  # "add a step between steps 1 and 2, tilted -15": at which point?
+            return Interpretation((), sem, tuple(state.descriptions), (), (), question=unplaced_new)
         named: tuple[StepRef, ...] = ()
         said_clauses = clauses_of(normal, points, lambda said: self._complement(said, state, n0))
         for clause_text in said_clauses:

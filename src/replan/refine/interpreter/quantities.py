@@ -242,6 +242,9 @@ def resolve(normal: str, labels: list[SemanticLabel], durations: list[float]) ->
         out = re.sub(rf"(?<={re.escape(value)}) (?:, )?(?:and|but) (?=(?:the )?steps? \d)", " ; ", out, count=1)
         read.append(f"read '{said}' as '{value}'")
     out = _NOW.sub("", out)
+    # "add one more pose after step 2": one new pose (the number counts the poses added, no value)
+    out = re.sub(r"\b((?:add|insert|append|include)\w*) 1 (?:more|extra|additional|new|further) "
+                 r"(step|pose|point|position|waypoint)\b", r"\1 a new \2", out)
     # "give step 1 extra time": more time ("1 extra time" after a count is a repetition, left as said)
     out = re.sub(r"(?:(?<!\d )|(?<=step \d )|(?<=step \d\d ))\b(?:an? )?(?:extra|additional|further) "
                  r"(?:bit of )?time\b", "more time", out)
