@@ -394,6 +394,10 @@ def normalize(text: str) -> str:
     t = re.sub(r"\b(?:target\s*pose|tp|waypoint|way\s+point|pose|keypose|key\s+pose)\s*"
                r"(?:number\s*|#\s*|no\.?\s*)?(\d+)\b", r"step \1", t)
     t = re.sub(r"\b(?:target\s*poses|tps|waypoints|poses)\s+(\d+)", r"steps \1", t)
+    # "raise point 2": a point by its number is a step (never a point's name and a number after it: "the
+    # mid point 2 s", "the center point 90 deg")
+    t = re.sub(r"(?<!mid )(?<!middle )(?<!center )(?<!centre )(?<!end )\bpoint (\d+)\b(?! ?(?:s|sec|secs|seconds?|"
+               r"min|minutes?|deg|degrees?|%|percent|times?|mm|cm|m)\b)(?!\.\d)", r"step \1", t)
     t = re.sub(r"\bstep\s*(?:number\s*|#\s*|no\.?\s*)(\d+)", r"step \1", t)
     # "everything after step 1": a quantifier restricted by a step position ranges over steps, not the surface
     t = re.sub(r"\b(?:everything|anything|all)( (?:after|following|from|since|except|but|apart from|other than|"

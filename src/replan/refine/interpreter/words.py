@@ -24,6 +24,7 @@ AT_END = (
     rf"(?:final|last|closing) {_STEP_NOUN}(?= to| reaching| that| which| where| at| in| going| for| ip\d|\s*$)"
     r"|\bfinally\b|\blastly\b|\bat last\b|\bin the end\b|\bafterwards?\b|\bat the finish\b"
     r"|\bonce (?:everything|all|it) is (?:done|finished|complete)\b|\bwhen (?:it is |you are )?(?:done|finished)\b"
+    r"|\b(?:finish|finishes|finishing|end|ends|ending)(?: up| off)? (?:with|by)\b"
 )
 AFTER_LAST = (
     r"\b(?:right |just |directly |immediately )?after (?:this|that|these|those|the|all the|all|everything|the whole)"
