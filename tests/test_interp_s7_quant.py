@@ -271,3 +271,53 @@ def test_a_new_pose_with_its_point_is_inserted() -> None:
 def test_one_more_new_pose_at_the_end_is_one_pose() -> None:
     start, out = _applied(VISION, "insert 1 extra step at the end above the center")
     assert _points(out) == [*_points(start), ("center", "above")]
+
+
+# ----------------------------------------------------------------------------- "point 3" is a step; "finish with"
+
+
+@pytest.mark.parametrize(("plan", "text", "expected"), [
+    (STUDY, "move point three to the center", {3: ("center", "above")}),
+    (VISION, "point 2 should touch", {2: ("bottom-left corner", "touching")}),
+    (POUR, "lift point 2 so that it is above", {}),  # already above: nothing else changes
+])
+def test_a_point_by_its_number_is_that_step(plan: str, text: str, expected: dict[int, tuple[str, str]]) -> None:
+    start, r = _refine(plan, text)
+    before, after = _points(start), _points(r.tree)
+    assert len(after) == len(before)
+    assert {k: p for k, p in enumerate(after, start=1) if p != before[k - 1]} == expected
+
+
+def test_a_point_name_before_a_number_stays_a_point() -> None:
+    # "the top edge mid point 3 s": the point's name, then a time
+    start, out = _applied(VISION, "move step 1 to the top edge mid point, 3 seconds")
+    assert _points(out)[0][0] == "top-edge mid point" and _durations(out)[0] == 3.0
+
+
+@pytest.mark.parametrize(("plan", "text", "point"), [
+    (STUDY, "finish with a pose at the center", ("center", "above")),
+    (VISION, "end by touching the top left corner", ("top-left corner", "touching")),
+    (POUR, "make step 3 take 3 s, then finish up with the jug upright over the right rim", ("right rim", "above")),
+])
+def test_finish_with_adds_the_last_pose(plan: str, text: str, point: tuple[str, str]) -> None:
+    start, out = _applied(plan, text)
+    assert _points(out) == [*_points(start), point]
+
+
+# ----------------------------------------------------------------------------- a factor of another step's value
+
+
+@pytest.mark.parametrize(("plan", "text", "step", "seconds"), [
+    (VISION, "step 1 should take half as long as step 2", 1, 1.1),
+    (STUDY, "step 2 should take three times as long as the last step", 2, 6.0),
+    (STUDY, "step 2 twice as long as the time of step 4 please", 2, 4.0),
+])
+def test_a_factor_of_another_steps_time_changes_only_the_first(plan: str, text: str, step: int,
+                                                                 seconds: float) -> None:
+    start, out = _applied(plan, text)
+    assert _changed(_durations(start), _durations(out)) == {step: seconds}
+
+
+def test_a_factor_of_another_steps_rotation() -> None:
+    start, out = _applied(POUR, "tilt step 2 a third as far as the second tilt")  # a third of 90: 30
+    assert _changed(_angles(start), _angles(out)) == {2: -30}

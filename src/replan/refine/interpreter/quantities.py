@@ -53,6 +53,8 @@ class Amount:
     sign: int
     """+1 more, -1 less (a factor is its own direction: +1)."""
     steps: tuple[int, ...]
+    base: int | None = None
+    """The step whose value the factor is of, when another step ("half as much as step 5")."""
 
 
 _PARTS = {"half": 0.5, "halves": 0.5, "third": 1 / 3, "thirds": 1 / 3, "quarter": 0.25, "quarters": 0.25,
@@ -85,6 +87,13 @@ _FILLER = frozenset((
     "kindly", "maybe", "perhaps", "then", "okay", "ok", "step", "steps", "pose", "poses", "move", "moves", "'s",
     "it's", "what", "this", "ought", "will", "may", "might"))
 _NEGATION = re.compile(r"\b(?:not|never|no|nor|without|instead|rather|except|than)\b")
+_OTHER = re.compile(r"\bas (?:the \w+ (?:of|on|for|in) )?(?:(?:the )?steps? \d|"
+                    r"the (?:first|last|second|other|previous|next)\b|(?:the )?(?:approach|return))"
+                    r"|\b(?:compared|relative) to\b")
+"""A comparison with another step ("twice as long as step 3"): not an amount of the step's own value
+(a factor of one other step said by its number is read with that step's value, ``_BASE``)."""
+_BASE = re.compile(r"\bas (?:the \w+ (?:of|on|for|in) )?(?:(?:the )?step (?P<k>\d+)|"
+                   r"the (?P<end>first|last|final) (?:step|one|1|pose|move))(?: (?:please|now|thanks|thank you))?$")
 _POUR = re.compile(r"\bthe (?:pour|pouring(?: (?:tilt|step|pose|move|motion|part|angle))?)\b")
 """'the pour', 'the pouring tilt': the pouring plan's deepest pose, when it is one."""
 _SEGMENT = re.compile(r"\s*(?:,|;|\.|\band\b|\bbut\b|\bwhile\b|\bwhereas\b|\bthen\b)\s*")
@@ -137,10 +146,18 @@ def _factor(m: re.Match[str]) -> float:
 
 
 def _amount(seg: str, labels: list[SemanticLabel]) -> tuple[Amount, str] | None:
+    said_seg = seg
     found = _construction(seg)
     if found is None or _NEGATION.search(seg):
         return None
     change, value, _, said = found
+    base = _BASE.search(seg)
+    if base is not None and change is Change.FACTOR and f"{said} {base.group(0)}" in seg:
+        seg = seg[:base.start()].strip()  # "turn step 4 half as much as step 5": half of step 5's
+    elif _OTHER.search(seg):
+        return None
+    else:
+        base = None
     rest = re.sub(rf"\b{_NUMBER} times\b", " ", seg)  # "3 times as long": no time noun
     time, rot = re.search(_TIME_WORD, rest), re.search(_ROT_WORD, rest)
     if change is Change.ABSOLUTE:
@@ -182,7 +199,11 @@ def _amount(seg: str, labels: list[SemanticLabel]) -> tuple[Amount, str] | None:
            and not re.fullmatch(_MORE[2:-2], w) and w not in ("went", "goes", "go", "currently", "stretched")
            for w in words):
         return None  # a word the construction does not explain: the clause reader's (it asks)
-    return Amount(change, value, aspect, sign, steps), seg
+    of = None if base is None else int(base.group("k")) if base.group("k") else \
+        1 if base.group("end") == "first" else len(labels)
+    if of is not None and not 1 <= of <= len(labels):
+        return None
+    return Amount(change, value, aspect, sign, steps, of), said_seg
 
 
 def _deepest(labels: list[SemanticLabel]) -> int | None:
@@ -200,16 +221,18 @@ def _said(amount: Amount, labels: list[SemanticLabel], durations: list[float]) -
     parts = []
     for k in amount.steps:
         if amount.aspect is Aspect.TIME:
-            now = durations[k - 1]
+            now = durations[(amount.base or k) - 1]
             new = now * (amount.value if amount.change is Change.FACTOR else 1 + amount.sign * amount.value)
             if new <= 0:
                 return None
             parts.append(f"step {k} should take {round(new, 2):g} s")
         else:
             label = labels[k - 1]
-            if label.axis is None or label.angle_deg == 0:
+            of = labels[(amount.base or k) - 1]
+            if label.axis is None or of.angle_deg == 0 or (label.angle_deg == 0 and amount.base is None) or \
+                    of.axis != label.axis:
                 return None  # no rotation to take a part of
-            size = abs(label.angle_deg)
+            size = abs(of.angle_deg)
             if amount.change is Change.FACTOR:
                 new_size = size * amount.value
             elif amount.change is Change.PART:
@@ -218,7 +241,7 @@ def _said(amount: Amount, labels: list[SemanticLabel], durations: list[float]) -
                 new_size = size + amount.sign * amount.value
             if not 0 <= new_size <= 180:
                 return None
-            sign = 1 if label.angle_deg > 0 else -1
+            sign = 1 if (label.angle_deg or of.angle_deg) > 0 else -1
             parts.append(f"{_VERB[label.axis]} step {k} to {sign * round(new_size)} deg")
     return " ; ".join(parts)
 
