@@ -98,6 +98,8 @@ def test_a_factor_of_no_rotation_is_not_applied() -> None:
     (VISION, "take 25% off the time of step 2", 2, 1.65),
     (POUR, "make the pour a tenth longer", 3, 2.2),  # the pour: the one deepest pose
     (STUDY, "step 2 a third longer please", 2, 2.0),
+    (VISION, "speed step 2 up by a quarter", 2, 1.65),  # a part of its time, as "slower by 20 %" adds one
+    (POUR, "slow step 1 down by 40 percent", 1, 3.5),
 ])
 def test_a_part_of_a_steps_time_changes_it_by_that_part(plan: str, text: str, step: int, seconds: float) -> None:
     start, out = _applied(plan, text)

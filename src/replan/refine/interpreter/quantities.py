@@ -71,21 +71,23 @@ _MULTIPLE = (rf"(?P<mult>double|twice|triple|thrice|treble|quadruple)\b"
 _UNIT = rf"(?P<abs>{_NUMBER}) ?(?P<unit>deg|s|sec|secs|seconds?)\b"
 
 _TIME_WORD = (r"\b(?:time|duration|durations|length|timing|long|longer|shorter|lengthen\w*|shorten\w*|stretch\w*|"
-              r"slower|faster|quicker|take|takes|taking|last|lasts|seconds?)\b")
+              r"slower|faster|quicker|take|takes|taking|last|lasts|seconds?|speed|speeds|speeding|pace|slow|slows|"
+              r"slowing|quicken\w*|hurry)\b")
 _ROT_WORD = (r"\b(?:turn|turns|turning|tilt|tilts|tilting|tilted|angle|angles|rotat\w*|twist\w*|inclin\w*|"
              r"bend|bends|bending|deeper|shallower|steeper|further|farther)\b")
 _LESS = (r"\b(?:reduce[sd]?|reducing|cut|cuts|cutting|decrease[sd]?|decreasing|lower|lowers|lowered|lessen\w*|"
          r"shrink\w*|trim\w*|shorten\w*|take|taking|remove|subtract\w*|less|shorter|smaller|fewer|shallower|"
-         r"faster|quicker|drop|off)\b")
+         r"faster|quicker|drop|off|quicken\w*|hurry)\b|\bspeed\w*(?: \w+){0,4}? up\b")
 _MORE = (r"\b(?:add|adds|added|adding|increase[sd]?|increasing|raise[sd]?|raising|extend\w*|lengthen\w*|stretch\w*|"
-         r"more|longer|bigger|larger|further|farther|deeper|steeper|slower|grow\w*|boost\w*|extra)\b")
+         r"more|longer|bigger|larger|further|farther|deeper|steeper|slower|grow\w*|boost\w*|extra|slow|slows|"
+         r"slowing)\b")
 _FILLER = frozenset((
     "i", "would", "like", "want", "please", "could", "can", "you", "should", "make", "give", "let", "have", "the",
     "its", "their", "his", "her", "current", "currently", "present", "existing", "original", "old", "now", "it",
     "does", "do", "is", "are", "be", "to", "of", "on", "for", "at", "in", "only", "just", "so", "that", "we", "need",
     "needs", "must", "as", "much", "far", "long", "by", "a", "an", "about", "roughly", "around", "right", "also",
     "kindly", "maybe", "perhaps", "then", "okay", "ok", "step", "steps", "pose", "poses", "move", "moves", "'s",
-    "it's", "what", "this", "ought", "will", "may", "might"))
+    "it's", "what", "this", "ought", "will", "may", "might", "up", "down"))
 _NEGATION = re.compile(r"\b(?:not|never|no|nor|without|instead|rather|except|than)\b")
 _OTHER = re.compile(r"\bas (?:the \w+ (?:of|on|for|in) )?(?:(?:the )?steps? \d|"
                     r"the (?:first|last|second|other|previous|next)\b|(?:the )?(?:approach|return))"
@@ -195,9 +197,8 @@ def _amount(seg: str, labels: list[SemanticLabel]) -> tuple[Amount, str] | None:
     left = left.replace(said, " ")
     words = re.findall(r"[a-z']+|-?\d+(?:\.\d+)?|%", left)
     pattern = _TIME_WORD if aspect is Aspect.TIME else _ROT_WORD
-    if any(w not in _FILLER and not re.fullmatch(pattern[2:-2], w) and not re.fullmatch(_LESS[2:-2], w)
-           and not re.fullmatch(_MORE[2:-2], w) and w not in ("went", "goes", "go", "currently", "stretched")
-           for w in words):
+    if any(w not in _FILLER and not re.fullmatch(rf"{pattern}|{_LESS}|{_MORE}", w)
+           and w not in ("went", "goes", "go", "currently", "stretched") for w in words):
         return None  # a word the construction does not explain: the clause reader's (it asks)
     of = None if base is None else int(base.group("k")) if base.group("k") else \
         1 if base.group("end") == "first" else len(labels)
