@@ -60,13 +60,14 @@ class Amount:
 _PARTS = {"half": 0.5, "halves": 0.5, "third": 1 / 3, "thirds": 1 / 3, "quarter": 0.25, "quarters": 0.25,
           "fifth": 0.2, "fifths": 0.2, "tenth": 0.1, "tenths": 0.1, "3rds": 1 / 3, "4ths": 0.25,
           "5ths": 0.2, "10ths": 0.1}
-_MULTIPLES = {"double": 2.0, "twice": 2.0, "triple": 3.0, "thrice": 3.0, "treble": 3.0, "quadruple": 4.0}
+_MULTIPLES = {"double": 2.0, "twice": 2.0, "triple": 3.0, "thrice": 3.0, "treble": 3.0, "quadruple": 4.0,
+              "halve": 0.5}
 _NUMBER = r"\d+(?:\.\d+)?"
 _PERCENT = rf"(?P<pct>{_NUMBER}) ?(?:%|percent\b|per cent\b)"
 _FRACTION = (r"(?:(?<!step )(?<!steps )(?P<fn>\d+) (?=(?:halves|thirds|quarters|fifths|tenths|3rds|4ths|5ths|10ths)\b)"
              r"|an? |one )?"
              r"(?P<part>half|halves|thirds?|quarters?|fifths?|tenths?|3rds|4ths|5ths|10ths)\b")
-_MULTIPLE = (rf"(?P<mult>double|twice|triple|thrice|treble|quadruple)\b"
+_MULTIPLE = (rf"(?P<mult>double|twice|triple|thrice|treble|quadruple|halve)\b"
              rf"|(?P<times>{_NUMBER})(?P<andhalf> and a half)? times\b")
 _UNIT = rf"(?P<abs>{_NUMBER}) ?(?P<unit>deg|s|sec|secs|seconds?)\b"
 
