@@ -292,7 +292,7 @@ def test_a_point_by_its_number_is_that_step(plan: str, text: str, expected: dict
 
 def test_a_point_name_before_a_number_stays_a_point() -> None:
     # "the top edge mid point 3 s": the point's name, then a time
-    start, out = _applied(VISION, "move step 1 to the top edge mid point, 3 seconds")
+    _, out = _applied(VISION, "move step 1 to the top edge mid point, 3 seconds")
     assert _points(out)[0][0] == "top-edge mid point" and _durations(out)[0] == 3.0
 
 
