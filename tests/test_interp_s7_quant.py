@@ -313,6 +313,8 @@ def test_finish_with_adds_the_last_pose(plan: str, text: str, point: tuple[str, 
     (VISION, "step 1 should take half as long as step 2", 1, 1.1),
     (STUDY, "step 2 should take three times as long as the last step", 2, 6.0),
     (STUDY, "step 2 twice as long as the time of step 4 please", 2, 4.0),
+    (STUDY, "give step 3 double the time of step 2", 3, 3.0),
+    (STUDY, "step 4 should go three times as fast as step 5", 4, 0.67),
 ])
 def test_a_factor_of_another_steps_time_changes_only_the_first(plan: str, text: str, step: int,
                                                                  seconds: float) -> None:
@@ -323,3 +325,9 @@ def test_a_factor_of_another_steps_time_changes_only_the_first(plan: str, text: 
 def test_a_factor_of_another_steps_rotation() -> None:
     start, out = _applied(POUR, "tilt step 2 a third as far as the second tilt")  # a third of 90: 30
     assert _changed(_angles(start), _angles(out)) == {2: -30}
+
+
+def test_a_factor_of_a_list_of_steps_is_each_steps_own() -> None:
+    # "step 2 and step 4" is one list: each takes twice its own time (1.5 -> 3, 2 -> 4)
+    start, out = _applied(STUDY, "make step 2 and step 4 twice as long")
+    assert _changed(_durations(start), _durations(out)) == {2: 3.0, 4: 4.0}

@@ -26,7 +26,7 @@ from enum import StrEnum
 from replan.bt import SemanticLabel
 
 from . import pouring
-from .stepnames import step_mentions
+from .stepnames import STEP_LIST, step_mentions
 
 
 class Aspect(StrEnum):
@@ -109,13 +109,15 @@ def _construction(seg: str) -> tuple[Change, float, int | None, str] | None:
                   r"(?:(?:current|present|existing|original|old|usual|normal) )?(?:time|duration|length|timing|turn|"
                   r"tilt|angle|rotation|twist|inclination)\b", seg)
     if m is None:  # "turn a third as much", "take twice as long as it does now"
-        m = re.search(rf"(?:{_MULTIPLE}|{_FRACTION}|{_PERCENT}) as (?:much|long|far)"
+        m = re.search(rf"(?:{_MULTIPLE}|{_FRACTION}|{_PERCENT}) as "
+                      r"(?P<adj>much|long|far|slow|slowly|fast|quick|quickly)"
                       r"(?: as (?:it|they|this|that) (?:does|do|is|are|did|was|were|takes?|turns?|tilts?)"
                       r"(?: (?:now|currently|at the moment|at present|right now|today))?"
                       r"| as (?:now|before|currently))?",
                       seg)
-    if m is not None:
-        return Change.FACTOR, _factor(m), None, m.group(0)
+    if m is not None:  # "twice as fast": half the time
+        fast = m.groupdict().get("adj") in ("fast", "quick", "quickly")
+        return Change.FACTOR, 1 / _factor(m) if fast else _factor(m), None, m.group(0)
     m = re.search(rf"\bby (?:about |around |roughly |another )?(?:{_PERCENT}|{_FRACTION}|{_UNIT})", seg)
     if m is None:  # "add 50 % to ...", "take a third off ...", "50 % longer"
         m = re.search(rf"\b(?:add|adds|adding|take|takes|taking|cut|cuts|shave|remove|subtract)"
@@ -155,6 +157,10 @@ def _amount(seg: str, labels: list[SemanticLabel]) -> tuple[Amount, str] | None:
         return None
     change, value, _, said = found
     base = _BASE.search(seg)
+    if base is None and change is Change.FACTOR:  # "double the time of step 2", "the turn of the last step"
+        base = _BASE.search(seg.replace(f"{said} of ", f"{said} as ", 1)) if f"{said} of " in seg else None
+        if base is not None:
+            seg = seg.replace(f"{said} of ", f"{said} as ", 1)
     if base is not None and change is Change.FACTOR and f"{said} {base.group(0)}" in seg:
         seg = seg[:base.start()].strip()  # "turn step 4 half as much as step 5": half of step 5's
     elif _OTHER.search(seg):
@@ -163,6 +169,8 @@ def _amount(seg: str, labels: list[SemanticLabel]) -> tuple[Amount, str] | None:
         base = None
     rest = re.sub(rf"\b{_NUMBER} times\b", " ", seg)  # "3 times as long": no time noun
     time, rot = re.search(_TIME_WORD, rest), re.search(_ROT_WORD, rest)
+    if re.search(r"\bas (?:slow|slowly|fast|quick|quickly)\b", said):
+        time = time or re.search(r"\w+", said)  # a speed is the time of the step
     if change is Change.ABSOLUTE:
         unit = re.search(r"\b(deg|s|sec|secs|seconds?)\b", said)
         aspect = Aspect.ROTATION if unit is not None and unit.group(1) == "deg" else Aspect.TIME
@@ -248,13 +256,27 @@ def _said(amount: Amount, labels: list[SemanticLabel], durations: list[float]) -
     return " ; ".join(parts)
 
 
+def _segments(normal: str) -> list[str]:
+    """The stretches between commas and conjunctions, never cutting a list of steps ("step 2 and
+    step 4 twice as long" is one stretch)."""
+    lists = [(m.start(), m.end()) for m in re.finditer(STEP_LIST, normal)]
+    out, start = [], 0
+    for m in _SEGMENT.finditer(normal):
+        if any(a < m.start() < b for a, b in lists):
+            continue
+        out.append(normal[start:m.start()])
+        start = m.end()
+    out.append(normal[start:])
+    return out
+
+
 def resolve(normal: str, labels: list[SemanticLabel], durations: list[float]) -> tuple[str, tuple[str, ...]]:
     """``normal`` with each amount of a step's time or rotation said as the value it gives, and
     what was read (``"read 'X' as 'Y'"``)."""
     read: list[str] = []
     out = re.sub(r"\b(\d+) and a half times\b", lambda m: f"{m.group(1)}.5 times", normal)  # not two clauses
     normal = out
-    for seg in [s for s in _SEGMENT.split(normal) if s.strip()]:
+    for seg in [s for s in _segments(normal) if s.strip()]:
         found = _amount(seg.strip(), labels)
         value = None if found is None else _said(found[0], labels, durations)
         said = seg.strip() if found is None else found[1]
