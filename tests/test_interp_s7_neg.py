@@ -587,8 +587,10 @@ def test_a_step_not_tilted_enough_tilts_more_never_less(text: str, step: int) ->
 
 
 def test_a_step_not_turned_enough_never_loses_its_rotation() -> None:
-    _, r = _refine(STUDY, "step 4 is not turned enough")  # the cleaning reader has no "turn more": asked
-    assert _labels(r.tree)[3].angle_deg == 45
+    # "not turned enough" is "turn step 4 more": the quantities reader turns it further (never back to 0)
+    start, r = _refine(STUDY, "step 4 is not turned enough")
+    before, after = _labels(start)[3].angle_deg, _labels(r.tree)[3].angle_deg
+    assert abs(after) >= abs(before) and after * before > 0
 
 
 @pytest.mark.parametrize(("plan", "text", "step", "faster"), [
