@@ -49,6 +49,7 @@ from .families import Route, TaskFamily, family_of, route
 from .fragments import join_amount
 from .grammar import StepRef, parse_clause
 from .planner import ClausePlanner
+from .relative import positional, trajectory_steps
 from .scope import PLACING, condition, refusal, scope_of, unknown_action
 from .state import PlanState
 from .stepnames import STEP_LIST
@@ -269,6 +270,9 @@ class InterpreterBackend:
         change the twin predicts gives them, and scales back a magnitude the reader chose that
         would overflow the container (``amounts.py``)."""
         revision = revision_of(request, last_request)
+        if revision is not None and last_request is not None:  # "no, not that one, the step after it"
+            at, read = positional(normalize(request), trajectory_steps(sem, focus), focus)
+            revision = (revision_of(at, last_request) or revision) if read else revision
         if revision is not None and last_request is None:
             return Interpretation((), sem, (), (), (), question=Question(
                 f"'{request.strip()[:120]}' corrects an earlier request, but no change of this session is there to "
@@ -349,6 +353,11 @@ class InterpreterBackend:
         on_focus = focus if focus is not None and (len(sem.trajectories()) == 1 or focus.trajectory == state.node) \
             else None
         again = changes.read_change(normal, on_focus, state.tree)
+        if again is None and on_focus is not None:  # "same for the last one", "now the opening move too"
+            at, by_place = positional(normal, state.n, on_focus)
+            again = changes.read_change(at, on_focus, state.tree) if at != normal else None
+            if again is not None and again.question is None:
+                state.descriptions.extend(r.describe() for r in by_place)
         if again is not None:  # "do the same for the next step", "put it back how it was"
             if again.question is not None:
                 return Interpretation((), sem, (), (), (), question=again.question)

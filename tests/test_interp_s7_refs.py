@@ -1,0 +1,107 @@
+"""Session 7, relative references: steps named by their place in the plan, beside the last change,
+by what they have in common with another step, or by a generic place noun that the plan settles.
+Each cause is tested on sentences of our own (never the paraphrase suite's sentences nor light
+rewordings of them). Expectations come from the start plans' labels and durations (replan
+examples) and from what the sentence plainly asks, never from the interpreter."""
+
+from __future__ import annotations
+
+from replan.bt import BehaviorTree, SemanticLabel
+from replan.catalog import Catalog
+from replan.examples import example
+from replan.refine.backend import InterpreterAdapter, OutcomeKind
+from replan.refine.refiner import RefineOutcome, Refiner
+
+CAT = Catalog.builtin()
+VISION = "cleaning-vision"  # right-edge above 2 s; bottom-left above 2.2; center below 1.6; left-edge above 1.6;
+#                             top-edge below 1.8; all turning 0; stiffness medium
+STUDY = "cleaning-user-study"  # top-left 0° 2 s; top-left 45° 1.5 s; top-right -45° 2 s; left-edge 45° 2 s;
+#                                right-edge 90° 2 s; all above; stiffness medium
+POUR = "pouring-correct"  # left rim 0° 2.5 s; right rim -45° 2 s; right rim -90° 2 s; left rim 0° 2.5 s; all above
+POUR_VISION = "pouring-vision"  # left rim 0° 2.5 s; right rim below -45° 2 s; right rim -90° 2 s
+
+
+def _labels(tree: BehaviorTree) -> list[SemanticLabel]:
+    return [w.target for w in tree.trajectories()[0][1].waypoints]  # type: ignore[misc]
+
+
+def _durations(tree: BehaviorTree) -> list[float]:
+    return [round(w.duration_s, 3) for w in tree.trajectories()[0][1].waypoints]
+
+
+def _session(plan: str, *requests: str) -> tuple[BehaviorTree, BehaviorTree, RefineOutcome]:
+    """The start plan, the plan before the last request, and the last request's outcome; every
+    request before the last must apply."""
+    start = example(plan, CAT).sem
+    refiner, tree, done = Refiner(InterpreterAdapter(), CAT), start, list[str]()
+    for text in requests[:-1]:
+        out = refiner.refine(tree, text, done)
+        assert out.kind is OutcomeKind.APPLIED, (text, out.error)
+        tree = out.tree
+        done.append(text)
+    return start, tree, refiner.refine(tree, requests[-1], done)
+
+
+def _applied(plan: str, *requests: str) -> tuple[BehaviorTree, BehaviorTree]:
+    start, _, out = _session(plan, *requests)
+    assert out.kind is OutcomeKind.APPLIED, (requests[-1], out.error)
+    return start, out.tree
+
+
+def _not_applied(plan: str, *requests: str) -> RefineOutcome:
+    _, before, out = _session(plan, *requests)
+    assert out.kind is not OutcomeKind.APPLIED and out.tree == before, (requests[-1], out.messages)
+    return out
+
+
+# ------------------------------------------------- the last change again, on a step named by its position
+
+
+def test_the_same_for_the_final_one_repeats_the_last_change_on_the_last_step() -> None:
+    start, tree = _applied(VISION, "make step 2 touch the tray", "same for the final one")
+    before, after = _labels(start), _labels(tree)
+    assert after[4].vertical == "touching" and after[1].vertical == "touching"
+    assert after[4].ip == before[4].ip and [after[k] for k in (0, 2, 3)] == [before[k] for k in (0, 2, 3)]
+
+
+def test_the_closing_move_as_well_repeats_a_set_duration() -> None:
+    start, tree = _applied(POUR, "give step 2 four seconds", "and the closing move as well")
+    assert _durations(tree) == [2.5, 4.0, 2.0, 4.0]
+    assert _labels(tree) == _labels(start)
+
+
+def test_the_following_pose_too_repeats_a_turn_on_the_step_after_the_change() -> None:
+    start, tree = _applied(STUDY, "turn step 3 to 0 degrees", "now the following pose as well")
+    before, after = _labels(start), _labels(tree)
+    assert (after[2].angle_deg, after[3].angle_deg) == (0, 0)
+    assert [after[k] for k in (0, 1, 4)] == [before[k] for k in (0, 1, 4)]
+
+
+def test_the_preceding_one_repeats_a_relative_slowdown() -> None:
+    start, tree = _applied(POUR, "make step 4 slower", "do the same to the preceding one")
+    d0, d = _durations(start), _durations(tree)
+    assert d[2] > d0[2] and d[3] > d0[3] and d[:2] == d0[:2]
+
+
+def test_the_second_to_last_step_is_the_one_before_the_last() -> None:
+    _, tree = _applied(VISION, "make step 1 take 3 seconds", "same thing for the second to last step")
+    assert _durations(tree) == [3.0, 2.2, 1.6, 3.0, 1.8]
+
+
+def test_a_correction_to_the_step_before_the_changed_one_moves_the_change() -> None:
+    _, tree = _applied(STUDY, "make step 3 take 4 seconds", "no, not that one, the one before it")
+    assert _durations(tree) == [2.0, 4.0, 2.0, 2.0, 2.0]
+
+
+def test_a_position_with_no_earlier_change_is_not_applied() -> None:
+    _not_applied(VISION, "same for the final one")
+
+
+def test_the_next_one_past_the_end_of_the_plan_is_not_applied() -> None:
+    _not_applied(VISION, "make step 5 take 3 seconds", "same for the next one")
+
+
+def test_a_position_with_its_own_change_keeps_its_own_reading() -> None:
+    start, tree = _applied(POUR, "make step 2 take 3 seconds", "make the last one faster too")
+    d0, d = _durations(start), _durations(tree)
+    assert d[3] < d0[3] and d[2] == d0[2] and d[0] == d0[0]
