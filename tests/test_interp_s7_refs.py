@@ -105,3 +105,51 @@ def test_a_position_with_its_own_change_keeps_its_own_reading() -> None:
     start, tree = _applied(POUR, "make step 2 take 3 seconds", "make the last one faster too")
     d0, d = _durations(start), _durations(tree)
     assert d[3] < d0[3] and d[2] == d0[2] and d[0] == d0[0]
+
+
+# ------------------------------------------- a step compared with another step, named any way the plan allows
+
+
+def _one(plan: str, text: str) -> tuple[BehaviorTree, BehaviorTree]:
+    return _applied(plan, text)
+
+
+def test_the_same_time_another_step_has_copies_its_duration() -> None:
+    start, tree = _one(VISION, "give step 3 the same time step 1 has")
+    assert _durations(tree) == [2.0, 2.2, 2.0, 1.6, 1.8] and _labels(tree) == _labels(start)
+
+
+def test_as_long_as_the_one_before_it_is_the_neighbour_of_the_step_named() -> None:
+    _, tree = _one(VISION, "let step 3 last as long as the one before it")
+    assert _durations(tree) == [2.0, 2.2, 2.2, 1.6, 1.8]
+
+
+def test_as_long_as_the_last_step_does_is_an_equative_not_a_condition() -> None:
+    _, tree = _one(VISION, "step 1 should take as long as the last step does")
+    assert _durations(tree) == [1.8, 2.2, 1.6, 1.6, 1.8]
+
+
+def test_where_another_step_is_is_that_step_s_place() -> None:
+    start, tree = _one(VISION, "send step 2 to where the final step is")
+    before, after = _labels(start), _labels(tree)
+    assert after[1].ip == before[4].ip and after[1].vertical == before[1].vertical
+    assert [after[k] for k in (0, 2, 3, 4)] == [before[k] for k in (0, 2, 3, 4)]
+
+
+def test_moving_a_step_where_another_is_stays_a_question_of_place_or_order() -> None:
+    _not_applied(STUDY, "shift step 3 where step 1 is")
+
+
+def test_the_angle_of_another_step_is_copied() -> None:
+    start, tree = _one(POUR, "give step 2 the angle of step 3")
+    before, after = _labels(start), _labels(tree)
+    assert after[1].angle_deg == before[2].angle_deg and after[1].ip == before[1].ip
+
+
+def test_the_step_after_it_with_two_steps_named_is_not_guessed() -> None:
+    _not_applied(VISION, "make steps 2 and 4 take as long as the step after it")
+
+
+def test_as_long_as_with_a_clause_about_an_object_stays_a_condition() -> None:
+    start, _, out = _session(VISION, "keep wiping as long as the sponge is held")
+    assert _durations(out.tree) == _durations(start)  # no step's time was copied from anything

@@ -49,7 +49,7 @@ from .families import Route, TaskFamily, family_of, route
 from .fragments import join_amount
 from .grammar import StepRef, parse_clause
 from .planner import ClausePlanner
-from .relative import positional, trajectory_steps
+from .relative import equatives, positional, trajectory_steps
 from .scope import PLACING, condition, refusal, scope_of, unknown_action
 from .state import PlanState
 from .stepnames import STEP_LIST
@@ -371,6 +371,8 @@ class InterpreterBackend:
             return Interpretation((), sem, (), (), (), question=focused.question)
         normal = focused.text
         state.descriptions.extend(r.describe() for r in focused.resolved)
+        normal, compared = equatives(normal, state.n)  # "as long as the step after it", "where step 1 is"
+        state.descriptions.extend(r.describe() for r in compared)
         main = condition(normal)
         frame = conditions.read(normal, sem, conditional=main is not None)
         if frame is not None:

@@ -71,6 +71,95 @@ def positional(normal: str, n_steps: int, focus: Focus | None) -> tuple[str, tup
     return out, tuple(found)
 
 
+_WORD_OF = {"duration": "duration", "time": "time", "timing": "time", "speed": "speed", "pace": "speed",
+            "angle": "angle", "tilt": "angle", "rotation": "rotation", "turn": "angle", "orientation": "orientation",
+            "heading": "heading", "height": "height", "position": "position", "place": "place", "spot": "place",
+            "location": "place", "point": "point"}
+"""What a step has that another can copy, said as the word the equative grammar reads
+(``grammar._SAME``: "the same angle as step 4")."""
+_REF = (rf"(?:the )?step (?P<k>\d+)|the (?:very )?(?P<first>first|opening|initial|starting) {_ONE}"
+        rf"|the (?:very )?(?P<last>last|final|closing|concluding|ending) {_ONE}"
+        rf"|the (?P<pen>penultimate|(?:second|2nd) (?:to )?last|next to last) {_ONE}"
+        rf"|the {_ONE} (?:right |just |immediately |directly )?(?P<side>after|before|following) {_FOCUS}"
+        rf"|the (?P<near>next|following|subsequent|previous|preceding) {_ONE}")
+_PROVERB = (r"(?: (?:has|have|had|uses|used|does|did|takes|took|gets|got|lasts|lasted|runs|ran|is at|was at|"
+            r"is|was|goes to|goes|went to|sits at|sits|stands at|is given|currently has|has now|has right now|"
+            r"is set to|uses now))?(?: (?:now|right now|currently|already|at the moment))?")
+_COPIED = re.compile(rf"\b(?:the )?same (?P<what>{'|'.join(_WORD_OF)}) (?:(?:as|like) (?:in |at |for )?|"
+                     rf"(?:that |which )?)(?P<ref>{_REF}){_PROVERB}\b")
+_AS_AS = re.compile(rf"\bas (?P<what>long|slow|slowly|fast|quick|quickly|much|far) as (?P<ref>{_REF}){_PROVERB}\b")
+_WHERE = re.compile(rf"\b(?:to |at |over |on )?(?:exactly |just )?where (?P<ref>{_REF})"
+                    rf" (?:is|was|sits|stands|goes|went|ends up|starts|is now|is right now|currently is)\b")
+_OF = re.compile(rf"\b(?P<lead>give|giving|gives|set|use) (?P<to>step \d+) the (?P<what>{'|'.join(_WORD_OF)}) "
+                 rf"(?:of|from) (?P<ref>{_REF})\b")
+_SUBJECT = re.compile(r"\bstep (\d+)\b")
+
+
+def _step_of(m: re.Match[str], n_steps: int, subject: int | None) -> int | None:
+    """The step a complement's reference names: by number, by position, or beside ``subject``
+    (the step the clause is about, said before it)."""
+    if m.group("k"):
+        k = int(m.group("k"))
+    elif m.group("first"):
+        k = 1
+    elif m.group("last"):
+        k = n_steps
+    elif m.group("pen"):
+        k = n_steps - 1
+    elif subject is None:
+        return None
+    elif (m.group("side") or m.group("near")) in ("after", "following", "next", "subsequent"):
+        k = subject + 1
+    else:
+        k = subject - 1
+    return k if 1 <= k <= n_steps and k != subject else None
+
+
+def equatives(normal: str, n_steps: int) -> tuple[str, tuple[Resolved, ...]]:
+    """A step compared with another, said the way the equative grammar reads it: "the same
+    duration step 2 has" -> "the same duration as step 2"; "as long as the step after it" (it: the
+    step the clause names) -> "as long as step 3"; "as long as the first move does" -> "as long as
+    step 1" (a pro-verb, not a condition); "put step 5 where the first step is" -> "put step 5 at
+    the same place as step 1"; "give step 4 the angle of step 2" -> "give step 4 the same angle as
+    step 2". A reference that names no other step of the plan stays as said."""
+    found: list[Resolved] = []
+
+    def subject_before(at: int, text: str) -> int | None:
+        said = [int(k) for k in _SUBJECT.findall(text[:at])]
+        return said[-1] if len(set(said)) == 1 else None
+
+    def ref(m: re.Match[str], text: str) -> int | None:
+        k = _step_of(m, n_steps, subject_before(m.start(), text))
+        if k is not None and not m.group("k"):
+            found.append(Resolved(m.group("ref"), (k,)))
+        return k
+
+    def copied(m: re.Match[str], text: str) -> str:
+        k = ref(m, text)
+        return m.group(0) if k is None else f"the same {_WORD_OF[m.group('what')]} as step {k}"
+
+    def as_as(m: re.Match[str], text: str) -> str:
+        k = ref(m, text)
+        return m.group(0) if k is None else f"as {m.group('what')} as step {k}"
+
+    def where(m: re.Match[str], text: str) -> str:
+        if not m.group(0).startswith("to ") and re.search(r"\b(?:move|moves|moving|shift|shifts|reorder)\b",
+                                                          text[:m.start()]):
+            return m.group(0)  # "move step 4 where step 2 is": its place, or its position in the order
+        k = ref(m, text)
+        return m.group(0) if k is None else f" at the same place as step {k}"
+
+    def of(m: re.Match[str], text: str) -> str:
+        k = ref(m, text)
+        return m.group(0) if k is None else \
+            f"{m.group('lead')} {m.group('to')} the same {_WORD_OF[m.group('what')]} as step {k}"
+
+    out = normal
+    for pattern, sub in ((_COPIED, copied), (_AS_AS, as_as), (_WHERE, where), (_OF, of)):
+        out = pattern.sub(lambda m, text=out, f=sub: f(m, text), out)  # type: ignore[misc]
+    return re.sub(r"\s+", " ", out).strip(), tuple(found)
+
+
 def trajectory_steps(sem: BehaviorTree, focus: Focus | None) -> int:
     """The number of steps of the trajectory a positional reference counts in: the focus's, else
     the plan's only one (0 when neither is known: nothing is read by position)."""
@@ -80,4 +169,4 @@ def trajectory_steps(sem: BehaviorTree, focus: Focus | None) -> int:
     return len(trajs[0][1].waypoints) if len(trajs) == 1 else 0
 
 
-__all__ = ["positional", "trajectory_steps"]
+__all__ = ["equatives", "positional", "trajectory_steps"]
