@@ -153,3 +153,47 @@ def test_the_step_after_it_with_two_steps_named_is_not_guessed() -> None:
 def test_as_long_as_with_a_clause_about_an_object_stays_a_condition() -> None:
     start, _, out = _session(VISION, "keep wiping as long as the sponge is held")
     assert _durations(out.tree) == _durations(start)  # no step's time was copied from anything
+
+
+# ---------------------------------------------------------- a generic place noun that the plan settles
+
+
+def test_the_edge_where_the_motion_started_is_the_first_step_s_edge() -> None:
+    start, tree = _one(VISION, "at the end, return to the edge where you started")
+    after = _labels(tree)
+    assert len(after) == 6 and after[5].ip == _labels(start)[0].ip == "right-edge mid point"
+    assert after[:5] == _labels(start)
+
+
+def test_the_corner_a_named_step_leaves_is_the_corner_it_is_at() -> None:
+    start, tree = _one(STUDY, "step 3 should go to the center rather than the corner")
+    before, after = _labels(start), _labels(tree)
+    assert after[2].ip == "center" and [after[k] for k in (0, 1, 3, 4)] == [before[k] for k in (0, 1, 3, 4)]
+
+
+def test_the_rim_a_named_step_is_under_is_the_rim_it_is_at() -> None:
+    start, tree = _one(POUR_VISION, "step 2 sits under the rim, lift it up")
+    before, after = _labels(start), _labels(tree)
+    assert (after[1].ip, after[1].vertical, after[1].angle_deg) == (before[1].ip, "above", before[1].angle_deg)
+    assert [after[k] for k in (0, 2)] == [before[k] for k in (0, 2)]
+
+
+def test_steps_named_by_the_kind_of_their_place_are_the_steps_there() -> None:
+    start, tree = _one(VISION, "the three edge steps should turn 30 degrees")
+    assert [label.angle_deg for label in _labels(tree)] == [30, 0, 0, 30, 30]
+    start, tree = _one(STUDY, "the corner steps should be slower")
+    d0, d = _durations(start), _durations(tree)
+    assert all(d[k] > d0[k] for k in (0, 1, 2)) and d[3:] == d0[3:]
+
+
+def test_a_count_the_plan_does_not_have_is_not_guessed() -> None:
+    _not_applied(VISION, "both edge poses should be touching")  # three steps are at edges
+
+
+def test_a_generic_place_as_a_destination_still_asks_which() -> None:
+    out = _not_applied(STUDY, "move step 2 to the corner")
+    assert out.question is not None and len(out.question.alternatives) == 4
+
+
+def test_the_corner_you_started_at_when_the_start_is_no_corner_asks() -> None:
+    _not_applied(VISION, "go back to the corner you started at")  # step 1 is at an edge

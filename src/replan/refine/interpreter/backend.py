@@ -49,7 +49,7 @@ from .families import Route, TaskFamily, family_of, route
 from .fragments import join_amount
 from .grammar import StepRef, parse_clause
 from .planner import ClausePlanner
-from .relative import equatives, positional, trajectory_steps
+from .relative import equatives, generic_places, positional, trajectory_steps
 from .scope import PLACING, condition, refusal, scope_of, unknown_action
 from .state import PlanState
 from .stepnames import STEP_LIST
@@ -72,8 +72,9 @@ _STATED_ANGLE = re.compile(r"-?\d+(?:\.\d+)? ?(?:deg|degrees?|°)\b|\b(?:to|at|b
                            r"\b(?:as (?:much|far|deep|steep|steeply) as|same (?:tilt|angle) as)\b")
 """A request that states the pouring angle it wants: in degrees, a negative angle alone ("tilt it to
 -100"), or as another step's ("as much as step 3")."""
-_IT_OBJECT = re.compile(r"\b(make|makes|tilt|tip|move|set|turn|rotate|slow|speed|lower|raise|put|have|get|let) it\b"
-                        r"(?! (?:is|was|does|did)\b)")
+_IT_OBJECT = re.compile(r"\b(make|makes|tilt|tip|move|set|turn|rotate|slow|speed|lower|raise|put|have|get|let) "
+                        r"(?:it|them)\b"
+                        r"(?! (?:is|was|does|did|are|were|do)\b)")
 """'it' as the object of a verb, in a clause that names no step of its own: the steps the clause
 before it named ("tilt step 3 further and make it quicker": step 3 quicker)."""
 
@@ -373,6 +374,15 @@ class InterpreterBackend:
         state.descriptions.extend(r.describe() for r in focused.resolved)
         normal, compared = equatives(normal, state.n)  # "as long as the step after it", "where step 1 is"
         state.descriptions.extend(r.describe() for r in compared)
+        at_points, point_names = [normalize(label.ip) for label in state.labels], tuple(map(normalize, state.lex.ips))
+        for rewrite in (generic_places,):  # "instead of the corner", "the corner you started at"
+            read_in_plan = rewrite(normal, at_points, point_names)
+            if read_in_plan.unsettled:
+                return Interpretation((), sem, tuple(state.descriptions), read_in_plan.unsettled, (), question=Question(
+                    f"{'; '.join(read_in_plan.unsettled)}: which steps do you mean? (say their numbers)", (),
+                    read_in_plan.unsettled))
+            normal = read_in_plan.text
+            state.descriptions.extend(r.describe() for r in read_in_plan.resolved)
         main = condition(normal)
         frame = conditions.read(normal, sem, conditional=main is not None)
         if frame is not None:

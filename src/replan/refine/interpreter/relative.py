@@ -18,11 +18,24 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable
+from dataclasses import dataclass
 
 from replan.bt import BehaviorTree
 
 from ..backend import Focus
 from .references import Resolved
+
+
+@dataclass(frozen=True)
+class Rewrite:
+    """A request with steps said by number where the plan settles a description (``text``), what
+    was read (``resolved``), and the descriptions the plan contradicts (``unsettled``: "the two
+    center steps" where one step is at the center), which are asked about, never guessed."""
+
+    text: str
+    resolved: tuple[Resolved, ...] = ()
+    unsettled: tuple[str, ...] = ()
+
 
 _ONE = r"(?:1|one|step|pose|move|movement|position|waypoint|point)"
 """The nouns of one step (the normal form writes "one" as "1")."""
@@ -160,6 +173,100 @@ def equatives(normal: str, n_steps: int) -> tuple[str, tuple[Resolved, ...]]:
     return re.sub(r"\s+", " ", out).strip(), tuple(found)
 
 
+_QUALIFIERS = frozenset(("left", "right", "top", "bottom", "upper", "lower", "mid", "middle", "midpoint", "point",
+                         "front", "back", "near", "far"))
+"""Words of an interaction point's name that say which one, not what kind of place it is."""
+_COUNTS = {"2": 2, "two": 2, "both": 2, "3": 3, "three": 3, "4": 4, "four": 4}
+
+
+def _heads(ips: tuple[str, ...]) -> dict[str, tuple[str, ...]]:
+    """Generic place nouns -> the (normalised) points they could be: a noun shared by several
+    points' names ("corner": the four corners, "rim": both rims)."""
+    by: dict[str, list[str]] = {}
+    for ip in ips:
+        for w in dict.fromkeys(ip.split()):
+            if w not in _QUALIFIERS:
+                by.setdefault(w, []).append(ip)
+    return {w: tuple(names) for w, names in by.items() if len(names) > 1}
+
+
+def generic_places(normal: str, at: list[str], ips: tuple[str, ...]) -> Rewrite:
+    """Generic place nouns that the plan settles, said as the point they are (``at``: each
+    step's point, normalised; ``ips``: the reference object's points, normalised):
+
+    - a place rejected or described for the one step the request names by number ("step 1 should
+      go to the center instead of the corner", "step 2 is below the rim, raise it"): the point of
+      that kind that step is at now;
+    - where the motion starts or ends ("back to the corner you started at"): the first (last)
+      step's point, when it is of that kind;
+    - steps named by the kind of their place ("the two edge steps", "both rim poses"): the steps
+      at points of that kind, when as many as said.
+
+    A noun the plan does not settle (the step is at no point of that kind, two steps named, a
+    count that does not match) stays as said, and the lexicon asks which point is meant."""
+    heads = _heads(ips)
+    if not heads or not at:
+        return Rewrite(normal)
+    unsettled: list[str] = []
+    nouns = "|".join(sorted(heads, key=len, reverse=True))
+    found: list[Resolved] = []
+    out = normal
+    named = list(dict.fromkeys(int(k) for k in _SUBJECT.findall(out)))
+
+    def kind_of(step: int, noun: str) -> str | None:
+        ip = at[step - 1] if 1 <= step <= len(at) else None
+        return ip if ip in heads[noun] else None
+
+    if len(named) == 1:
+        step = named[0]
+        rejected = re.compile(rf"\b(?P<lead>(?:instead of|rather than|away from|not (?:at|on|over|in|to)|and not) )"
+                              rf"the (?P<noun>{nouns})\b(?! (?:steps?|poses?|1s?|ones?|midpoint|point)\b)")
+        described = re.compile(rf"\bstep {step} (?P<lead>(?:is|sits|stays|hangs|ends up|was|remains|dips|sinks)"
+                               rf"(?: (?!to\b|towards?\b|into\b|onto\b)\w+){{1,2}} )"
+                               rf"the (?P<noun>{nouns})\b(?! (?:steps?|poses?|1s?|ones?|midpoint|point)\b)")
+
+        def own(m: re.Match[str]) -> str:
+            ip = kind_of(step, m.group("noun"))
+            if ip is None:
+                return m.group(0)
+            found.append(Resolved(f"the {m.group('noun')}", (step,)))
+            return m.group(0)[:m.end("lead") - m.start()] + f"the {ip}"
+
+        out = rejected.sub(own, out)
+        out = described.sub(own, out)
+    ends = re.compile(rf"\bthe (?P<noun>{nouns}) (?:that |where |which )?(?:you|it|we|i|the robot|the arm) "
+                      rf"(?:(?P<start>started|start|starts|began|begin|begins|set off|came from)|"
+                      rf"(?:ended|end|ends|finished|finish|finishes|stopped|stop))(?: (?:at|from|in|on|with))?\b")
+
+    def end(m: re.Match[str]) -> str:
+        step = 1 if m.group("start") else len(at)
+        ip = kind_of(step, m.group("noun"))
+        if ip is None:
+            return m.group(0)
+        found.append(Resolved(m.group(0), (step,)))
+        return f"the {ip}"
+
+    out = ends.sub(end, out)
+    names = "|".join(re.escape(ip) for ip in sorted(ips, key=len, reverse=True))
+    kinds = re.compile(rf"\b(?:(?:all|each of|both of|all of) )?(?:the |those |these )?(?:(?P<n>{'|'.join(_COUNTS)}) )?"
+                       rf"(?P<noun>{names}|{nouns}) (?:steps|poses|ones|1s|positions|stops|visits)\b")
+
+    def steps_of_kind(m: re.Match[str]) -> str:
+        noun = m.group("noun")
+        steps = [k for k in range(1, len(at) + 1) if (at[k - 1] == noun if noun in ips else kind_of(k, noun))]
+        said = _COUNTS.get(m.group("n") or "")
+        if said is not None and said != len(steps):
+            unsettled.append(f"'{m.group(0)}': the plan has {len(steps)} step{'' if len(steps) == 1 else 's'} at "
+                             f"{'the ' + noun if noun in ips else ('an ' if noun[0] in 'aeiou' else 'a ') + noun}")
+        if len(steps) < 2 or (said is not None and said != len(steps)):
+            return m.group(0)
+        found.append(Resolved(m.group(0), tuple(steps)))
+        return "steps " + " , ".join(map(str, steps[:-1])) + f" and {steps[-1]}"
+
+    out = kinds.sub(steps_of_kind, out)
+    return Rewrite(re.sub(r"\s+", " ", out).strip(), tuple(found), tuple(unsettled))
+
+
 def trajectory_steps(sem: BehaviorTree, focus: Focus | None) -> int:
     """The number of steps of the trajectory a positional reference counts in: the focus's, else
     the plan's only one (0 when neither is known: nothing is read by position)."""
@@ -169,4 +276,4 @@ def trajectory_steps(sem: BehaviorTree, focus: Focus | None) -> int:
     return len(trajs[0][1].waypoints) if len(trajs) == 1 else 0
 
 
-__all__ = ["equatives", "positional", "trajectory_steps"]
+__all__ = ["Rewrite", "equatives", "generic_places", "positional", "trajectory_steps"]
