@@ -197,3 +197,27 @@ def test_a_generic_place_as_a_destination_still_asks_which() -> None:
 
 def test_the_corner_you_started_at_when_the_start_is_no_corner_asks() -> None:
     _not_applied(VISION, "go back to the corner you started at")  # step 1 is at an edge
+
+
+# ------------------------------------------------------------------- a step described by what happens there
+
+
+def test_whichever_step_sits_halfway_along_an_edge_is_the_step_at_its_mid_point() -> None:
+    _, tree = _one(VISION, "whichever pose sits halfway along the top edge should take 3 seconds")
+    assert _durations(tree) == [2.0, 2.2, 1.6, 1.6, 3.0]
+
+
+def test_whatever_step_is_at_a_point_is_that_step() -> None:
+    start, tree = _one(VISION, "whatever pose is at the center, make it slower")
+    d0, d = _durations(start), _durations(tree)
+    assert d[2] > d0[2] and [d[k] for k in (0, 1, 3, 4)] == [d0[k] for k in (0, 1, 3, 4)]
+
+
+def test_the_step_where_the_jug_begins_to_tilt_is_the_first_tilting_step() -> None:
+    _, tree = _one(POUR, "the move where it begins to tilt should take 3 seconds")
+    assert _durations(tree) == [2.5, 3.0, 2.0, 2.5]
+
+
+def test_where_it_starts_tilting_in_a_plan_that_never_tilts_is_not_guessed() -> None:
+    _, _, out = _session(STUDY, "the step where it starts tilting should take 3 seconds")
+    assert out.kind is not OutcomeKind.APPLIED or _durations(out.tree).count(3.0) != 1

@@ -49,7 +49,7 @@ from .families import Route, TaskFamily, family_of, route
 from .fragments import join_amount
 from .grammar import StepRef, parse_clause
 from .planner import ClausePlanner
-from .relative import equatives, generic_places, positional, trajectory_steps
+from .relative import described_steps, equatives, generic_places, positional, trajectory_steps
 from .scope import PLACING, condition, refusal, scope_of, unknown_action
 from .state import PlanState
 from .stepnames import STEP_LIST
@@ -383,6 +383,9 @@ class InterpreterBackend:
                     read_in_plan.unsettled))
             normal = read_in_plan.text
             state.descriptions.extend(r.describe() for r in read_in_plan.resolved)
+        normal, described = described_steps(normal, [label.angle_deg if label.axis == "tilting" else 0
+                                                     for label in state.labels])  # "whichever step sits at X"
+        state.descriptions.extend(r.describe() for r in described)
         main = condition(normal)
         frame = conditions.read(normal, sem, conditional=main is not None)
         if frame is not None:

@@ -267,6 +267,35 @@ def generic_places(normal: str, at: list[str], ips: tuple[str, ...]) -> Rewrite:
     return Rewrite(re.sub(r"\s+", " ", out).strip(), tuple(found), tuple(unsettled))
 
 
+_FREE_RELATIVE = re.compile(r"\b(?:whichever|whatever|which ever|what ever) (?:step|pose|1|move|position)\b")
+"""'whichever step sits at the left edge': the step there, said as the definite description the
+reader of described steps reads ("the step that sits at the left edge")."""
+_HALFWAY_ALONG = re.compile(r"\b(?:halfway|half way|midway|mid way) (?:along|down|up|on|across) (?=the \w+ edge\b)")
+"""'halfway along the left edge': the edge's mid point, which is where that edge's name points."""
+_ONSET = re.compile(rf"\bthe {_ONE} (?:where|when|in which|that) (?:it|the jug|you|we) (?:first )?"
+                    r"(?:starts|start|begins|begin|started|began) (?:to )?(?:tip|tipping|tilt|tilting|lean|leaning)"
+                    r"(?: (?:it|the jug|over|forward))?\b")
+
+
+def described_steps(normal: str, tilts: list[int]) -> tuple[str, tuple[Resolved, ...]]:
+    """Steps described by what happens there, said the way the plan's descriptions are read:
+    "whichever step sits halfway along the left edge" -> "the step that sits at the left edge";
+    "the one where it starts tipping" -> the first step whose tilt differs from the step before it
+    (``tilts``: each step's tilt in degrees, 0 for a plan that does not tilt; none: as said)."""
+    found: list[Resolved] = []
+    out = _FREE_RELATIVE.sub("the step that", normal)
+    out = _HALFWAY_ALONG.sub("at ", out)
+    starts = [k for k in range(2, len(tilts) + 1) if tilts[k - 1] != tilts[k - 2] and tilts[k - 2] == tilts[0]]
+
+    def onset(m: re.Match[str]) -> str:
+        if not starts or tilts[0] != 0:
+            return m.group(0)
+        found.append(Resolved(m.group(0), (starts[0],)))
+        return f"step {starts[0]}"
+
+    return _ONSET.sub(onset, out), tuple(found)
+
+
 def trajectory_steps(sem: BehaviorTree, focus: Focus | None) -> int:
     """The number of steps of the trajectory a positional reference counts in: the focus's, else
     the plan's only one (0 when neither is known: nothing is read by position)."""
@@ -276,4 +305,4 @@ def trajectory_steps(sem: BehaviorTree, focus: Focus | None) -> int:
     return len(trajs[0][1].waypoints) if len(trajs) == 1 else 0
 
 
-__all__ = ["Rewrite", "equatives", "generic_places", "positional", "trajectory_steps"]
+__all__ = ["Rewrite", "described_steps", "equatives", "generic_places", "positional", "trajectory_steps"]
