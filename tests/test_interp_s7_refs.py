@@ -221,3 +221,37 @@ def test_the_step_where_the_jug_begins_to_tilt_is_the_first_tilting_step() -> No
 def test_where_it_starts_tilting_in_a_plan_that_never_tilts_is_not_guessed() -> None:
     _, _, out = _session(STUDY, "the step where it starts tilting should take 3 seconds")
     assert out.kind is not OutcomeKind.APPLIED or _durations(out.tree).count(3.0) != 1
+
+
+# ----------------------------------------------------- one of several visits of a point, picked by its order
+
+
+def test_the_latter_of_the_two_steps_at_a_point_is_its_last_visit() -> None:
+    _, tree = _one(POUR, "of the two left rim poses, make the latter one take 4 seconds")
+    assert _durations(tree) == [2.5, 2.0, 2.0, 4.0]
+
+
+def test_the_first_time_a_recurring_point_comes_up_is_its_first_visit() -> None:
+    _, tree = _one(POUR, "the right rim shows up two times, the first time should take 3 seconds")
+    assert _durations(tree) == [2.5, 3.0, 2.0, 2.5]
+
+
+def test_the_second_visit_to_a_point_is_that_step() -> None:
+    _, tree = _one(STUDY, "the second visit to the top left corner should take 3 seconds")
+    assert _durations(tree) == [2.0, 3.0, 2.0, 2.0, 2.0]
+
+
+def test_of_two_steps_named_by_number_the_earlier_one_is_the_first() -> None:
+    start, tree = _one(VISION, "of steps 2 and 4, make the earlier one touch the tray")
+    before, after = _labels(start), _labels(tree)
+    assert after[1].vertical == "touching" and after[3] == before[3]
+
+
+def test_a_recurrence_the_plan_does_not_have_is_asked() -> None:
+    out = _not_applied(POUR, "the right rim comes up three times; the second time should take 3 seconds")
+    assert out.question is not None and "2 times" in out.question.text
+
+
+def test_a_count_of_steps_at_a_point_the_plan_does_not_have_is_asked() -> None:
+    out = _not_applied(VISION, "of the two center steps, make the first one touch")
+    assert out.question is not None and "1 step at the center" in out.question.text

@@ -49,7 +49,7 @@ from .families import Route, TaskFamily, family_of, route
 from .fragments import join_amount
 from .grammar import StepRef, parse_clause
 from .planner import ClausePlanner
-from .relative import described_steps, equatives, generic_places, positional, trajectory_steps
+from .relative import described_steps, equatives, generic_places, occurrences, positional, trajectory_steps
 from .scope import PLACING, condition, refusal, scope_of, unknown_action
 from .state import PlanState
 from .stepnames import STEP_LIST
@@ -375,7 +375,7 @@ class InterpreterBackend:
         normal, compared = equatives(normal, state.n)  # "as long as the step after it", "where step 1 is"
         state.descriptions.extend(r.describe() for r in compared)
         at_points, point_names = [normalize(label.ip) for label in state.labels], tuple(map(normalize, state.lex.ips))
-        for rewrite in (generic_places,):  # "instead of the corner", "the corner you started at"
+        for rewrite in (generic_places, occurrences):  # "instead of the corner"; "of the two ..., the later one"
             read_in_plan = rewrite(normal, at_points, point_names)
             if read_in_plan.unsettled:
                 return Interpretation((), sem, tuple(state.descriptions), read_in_plan.unsettled, (), question=Question(

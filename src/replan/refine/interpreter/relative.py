@@ -296,6 +296,70 @@ def described_steps(normal: str, tilts: list[int]) -> tuple[str, tuple[Resolved,
     return _ONSET.sub(onset, out), tuple(found)
 
 
+_PICK = {"first": 0, "1st": 0, "earlier": 0, "former": 0, "earliest": 0, "second": 1, "2nd": 1, "third": 2, "3rd": 2,
+         "later": -1, "latter": -1, "last": -1, "final": -1, "latest": -1}
+"""Which of a set of steps an ordinal or a comparative of time picks ("the later one": the last)."""
+_TIMES = {"twice": 2, "2 times": 2, "two times": 2, "3 times": 3, "three times": 3, "thrice": 3}
+_PICKED = rf"the (?P<pick>{'|'.join(_PICK)}) (?:1|one|step|pose|time|visit|of them)\b"
+_OF_SET = re.compile(r"\b(?:of|among|out of) (?:the |those |these )?steps (?P<set>\d+(?: , \d+)*(?: and \d+))"
+                     r"\s*[,;:]?\s*")
+_RECURS = re.compile(rf"\b(?:the )?(?P<ip>{{ips}}) (?:comes up|appears|shows up|occurs|is visited|turns up|is there|"
+                     rf"is in (?:the plan|there)) (?P<times>{'|'.join(_TIMES)})(?: in the plan)?\s*[,;:.]?\s*"
+                     rf"(?:and |but )?(?:on |at |for |in |during )?{_PICKED}\s*,?\s*")
+_NTH_VISIT = re.compile(rf"\b{_PICKED} (?:it |you |we )?(?:goes to|visits|reaches|is at|gets to|comes to|stops at|"
+                        rf"(?:to|of|at) )the (?P<ip>{{ips}})\b")
+
+
+def _pick(steps: list[int], word: str) -> int | None:
+    i = _PICK[word]
+    return steps[i] if -len(steps) <= i < len(steps) else None
+
+
+def occurrences(normal: str, at: list[str], ips: tuple[str, ...]) -> Rewrite:
+    """One of several steps picked by its order ("of steps 1 and 2, make the later one touch";
+    "the top left corner comes up twice; the second time, ..."; "the second visit to the top left
+    corner"), said as that step (``at``: each step's point, normalised; ``ips``: the points'
+    names, normalised). A count that does not match the plan's visits stays as said."""
+    found: list[Resolved] = []
+    unsettled: list[str] = []
+    out = normal
+    m = _OF_SET.search(out)
+    if m is not None:
+        steps = [int(k) for k in re.findall(r"\d+", m.group("set"))]
+        picked = re.compile(_PICKED).search(out, m.end())
+        if picked is not None and len(steps) >= 2 and (k := _pick(steps, picked.group("pick"))) is not None:
+            found.append(Resolved(f"{m.group(0).strip()} {picked.group(0)}", (k,)))
+            out = out[:m.start()] + out[m.end():picked.start()] + f"step {k}" + out[picked.end():]
+    if not ips:
+        return Rewrite(out, tuple(found))
+    names = "|".join(re.escape(ip) for ip in sorted(ips, key=len, reverse=True))
+
+    def visits(ip: str) -> list[int]:
+        return [k for k, here in enumerate(at, start=1) if here == ip]
+
+    def recurs(m: re.Match[str]) -> str:
+        steps = visits(m.group("ip"))
+        k = _pick(steps, m.group("pick")) if len(steps) == _TIMES[m.group("times")] else None
+        if k is None:
+            unsettled.append(f"'{m.group(0).strip(' ,;')}': the plan visits the {m.group('ip')} {len(steps)} "
+                             f"time{'' if len(steps) == 1 else 's'}")
+            return m.group(0)
+        found.append(Resolved(m.group(0).strip(" ,;"), (k,)))
+        return f"step {k} , "
+
+    def nth(m: re.Match[str]) -> str:
+        steps = visits(m.group("ip"))
+        k = _pick(steps, m.group("pick")) if len(steps) >= 2 else None
+        if k is None:
+            return m.group(0)
+        found.append(Resolved(m.group(0), (k,)))
+        return f"step {k}"
+
+    out = re.compile(_RECURS.pattern.replace("{ips}", names)).sub(recurs, out)
+    out = re.compile(_NTH_VISIT.pattern.replace("{ips}", names)).sub(nth, out)
+    return Rewrite(re.sub(r"\s+", " ", out).strip(), tuple(found), tuple(unsettled))
+
+
 def trajectory_steps(sem: BehaviorTree, focus: Focus | None) -> int:
     """The number of steps of the trajectory a positional reference counts in: the focus's, else
     the plan's only one (0 when neither is known: nothing is read by position)."""
@@ -305,4 +369,4 @@ def trajectory_steps(sem: BehaviorTree, focus: Focus | None) -> int:
     return len(trajs[0][1].waypoints) if len(trajs) == 1 else 0
 
 
-__all__ = ["Rewrite", "described_steps", "equatives", "generic_places", "positional", "trajectory_steps"]
+__all__ = ["Rewrite", "described_steps", "equatives", "generic_places", "occurrences", "positional", "trajectory_steps"]
