@@ -255,3 +255,31 @@ def test_a_recurrence_the_plan_does_not_have_is_asked() -> None:
 def test_a_count_of_steps_at_a_point_the_plan_does_not_have_is_asked() -> None:
     out = _not_applied(VISION, "of the two center steps, make the first one touch")
     assert out.question is not None and "1 step at the center" in out.question.text
+
+
+# ------------------------------------------ more of the last change, on its step ("a bit further than that")
+
+
+def test_a_bit_further_than_that_after_a_tilt_deepens_that_step_s_tilt() -> None:
+    start, tree = _applied(POUR, "tilt step 2 to -30", "a bit further than that")
+    before, after = _labels(start), _labels(tree)
+    assert abs(after[1].angle_deg) > 30 and [after[k] for k in (0, 2, 3)] == [before[k] for k in (0, 2, 3)]
+
+
+def test_slightly_further_than_before_after_a_shallower_pour_deepens_it_again() -> None:
+    start, tree = _applied(POUR, "make step 3 tilt to -60", "slightly further than before")
+    assert 60 < abs(_labels(tree)[2].angle_deg) <= 90 and _durations(tree) == _durations(start)
+
+
+def test_even_longer_still_after_a_slowdown_slows_that_step_again() -> None:
+    start, tree = _applied(VISION, "make step 3 take longer", "even longer still")
+    d0, d = _durations(start), _durations(tree)
+    assert d[2] > 1.5 * d0[2] and [d[k] for k in (0, 1, 3, 4)] == [d0[k] for k in (0, 1, 3, 4)]
+
+
+def test_further_after_a_change_of_place_is_not_guessed() -> None:
+    _not_applied(VISION, "move step 2 to the center", "a little further")
+
+
+def test_further_with_no_earlier_change_is_not_guessed() -> None:
+    _not_applied(VISION, "a bit further than that")

@@ -49,7 +49,15 @@ from .families import Route, TaskFamily, family_of, route
 from .fragments import join_amount
 from .grammar import StepRef, parse_clause
 from .planner import ClausePlanner
-from .relative import described_steps, equatives, generic_places, occurrences, positional, trajectory_steps
+from .relative import (
+    described_steps,
+    equatives,
+    generic_places,
+    more_of_the_change,
+    occurrences,
+    positional,
+    trajectory_steps,
+)
 from .scope import PLACING, condition, refusal, scope_of, unknown_action
 from .state import PlanState
 from .stepnames import STEP_LIST
@@ -353,6 +361,7 @@ class InterpreterBackend:
             state.node, which = focus.trajectory, ()  # "make it slower": the trajectory the last change touched
         on_focus = focus if focus is not None and (len(sem.trajectories()) == 1 or focus.trajectory == state.node) \
             else None
+        normal = more_of_the_change(normal, on_focus, state.tree)  # "go a little further than that": that step
         again = changes.read_change(normal, on_focus, state.tree)
         if again is None and on_focus is not None:  # "same for the last one", "now the opening move too"
             at, by_place = positional(normal, state.n, on_focus)

@@ -20,7 +20,7 @@ import re
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from replan.bt import BehaviorTree
+from replan.bt import BehaviorTree, SemanticLabel
 
 from ..backend import Focus
 from .references import Resolved
@@ -360,6 +360,48 @@ def occurrences(normal: str, at: list[str], ips: tuple[str, ...]) -> Rewrite:
     return Rewrite(re.sub(r"\s+", " ", out).strip(), tuple(found), tuple(unsettled))
 
 
+_MORE_OF_IT = re.compile(r"^(?:(?:hmm|um|uh|ok|okay|so|now|and|then|please|maybe|just|yes|yeah|good|nice) ,? )*"
+                         r"(?:(?:go|tilt|tip|turn|rotate|make it|take it|push it) )?"
+                         r"(?P<degree>(?:a (?:little|bit|tad|touch)(?: bit)?|slightly|even|a little bit|still) )?"
+                         r"(?P<way>further|farther|slower|faster|quicker|"
+                         r"longer|shorter)(?: (?:than that|than this|than before|than now|still))?(?: please)?$")
+_COMPONENT = {"further": "angle", "farther": "angle", "slower": "duration", "faster": "duration",
+              "quicker": "duration", "longer": "duration", "shorter": "duration"}
+
+
+def more_of_the_change(normal: str, focus: Focus | None, tree: BehaviorTree) -> str:
+    """'Go a little further than that', 'even slower' right after a change of one step: more of
+    that change, on that step ("tilt step 3 a little further"), when the change was of that kind
+    (a tilt or turn for "further", a duration for "slower") and the words refer to the value just
+    set ("than that", "than before", "still", "even"). Anything else stays as said: "slower" alone
+    could be that step or the whole motion."""
+    m = _MORE_OF_IT.match(normal)
+    if m is None or focus is None or focus.previous is None or len(focus.steps) != 1:
+        return normal
+    if not re.search(r"\b(?:than (?:that|this|before|now)|still|even)\b", normal):
+        return normal  # "slower" alone after a change of one step: that step, or the whole motion?
+    trajs, olds = tree.trajectories(), focus.previous.trajectories()
+    if len(trajs) != len(olds) or not 1 <= focus.trajectory <= len(trajs):
+        return normal
+    now, was = trajs[focus.trajectory - 1][1].waypoints, olds[focus.trajectory - 1][1].waypoints
+    k = focus.steps[0]
+    if len(now) != len(was) or not 1 <= k <= len(now):
+        return normal
+    a, b = was[k - 1], now[k - 1]
+    degree = (m.group("degree") or "").strip()
+    way = m.group("way")
+    if _COMPONENT[way] == "angle":
+        la, lb = a.target, b.target
+        if not (isinstance(la, SemanticLabel) and isinstance(lb, SemanticLabel)) or la.axis != lb.axis or \
+                la.angle_deg == lb.angle_deg or a.duration_s != b.duration_s:
+            return normal
+        verb = "tilt" if lb.axis == "tilting" else "turn"
+        return " ".join(w for w in (verb, f"step {k}", degree, way) if w)
+    if a.duration_s == b.duration_s or a.target != b.target:
+        return normal
+    return " ".join(w for w in ("make", f"step {k}", degree, way) if w)
+
+
 def trajectory_steps(sem: BehaviorTree, focus: Focus | None) -> int:
     """The number of steps of the trajectory a positional reference counts in: the focus's, else
     the plan's only one (0 when neither is known: nothing is read by position)."""
@@ -369,4 +411,5 @@ def trajectory_steps(sem: BehaviorTree, focus: Focus | None) -> int:
     return len(trajs[0][1].waypoints) if len(trajs) == 1 else 0
 
 
-__all__ = ["Rewrite", "described_steps", "equatives", "generic_places", "occurrences", "positional", "trajectory_steps"]
+__all__ = ["Rewrite", "described_steps", "equatives", "generic_places", "more_of_the_change", "occurrences",
+           "positional", "trajectory_steps"]
