@@ -6,6 +6,8 @@ examples) and from what the sentence plainly asks, never from the interpreter.""
 
 from __future__ import annotations
 
+import pytest
+
 from replan.bt import BehaviorTree, SemanticLabel
 from replan.catalog import Catalog
 from replan.examples import example
@@ -283,3 +285,16 @@ def test_further_after_a_change_of_place_is_not_guessed() -> None:
 
 def test_further_with_no_earlier_change_is_not_guessed() -> None:
     _not_applied(VISION, "a bit further than that")
+
+
+# ------------------------------------------------ one mechanism for "the same for X", however X is named
+
+
+@pytest.mark.parametrize("again", ["do the same for step 4", "and the next one too", "same for the following pose",
+                                   "now the final one as well"])
+def test_every_way_of_asking_for_the_same_again_repeats_the_change_from_the_plans(again: str) -> None:
+    _, _, out = _session(VISION, "make step 3 take 2.5 seconds", again)
+    assert out.kind is OutcomeKind.APPLIED
+    k = 5 if "final" in again else 4
+    assert _durations(out.tree)[k - 1] == 2.5 and _durations(out.tree)[2] == 2.5
+    assert any("the last change repeated" in m for m in out.messages)  # read from the two plans, not re-said

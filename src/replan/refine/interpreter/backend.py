@@ -289,7 +289,9 @@ class InterpreterBackend:
                 (request.strip(),)))
         if revision is not None:
             return Interpretation((), sem, (), (), (), revision=revision)
-        again = again_of(request, last_request, focus)
+        # "do the same for the next step": the change itself, read from the two plans (changes.read_change, in
+        # _read), whenever the plan before it is known; the last request said again only where it is not
+        again = again_of(request, last_request, focus) if focus is None or focus.previous is None else None
         if again is not None:  # "do the same for the next step": the last request, on that step
             result = self._read(sem, again, catalog, focus=None, predict=predict)
             result = replace(result, descriptions=(f"read as '{again}'", *result.descriptions))
