@@ -56,6 +56,15 @@ from .fragments import join_amount
 from .grammar import StepRef, parse_clause
 from .planner import ClausePlanner
 from .removal import removed_setting
+from .relative import (
+    described_steps,
+    equatives,
+    generic_places,
+    more_of_the_change,
+    occurrences,
+    positional,
+    trajectory_steps,
+)
 from .scope import PLACING, condition, refusal, scope_of, unknown_action
 from .state import PlanState
 from .stepnames import STEP_LIST
@@ -78,8 +87,9 @@ _STATED_ANGLE = re.compile(r"-?\d+(?:\.\d+)? ?(?:deg|degrees?|°)\b|\b(?:to|at|b
                            r"\b(?:as (?:much|far|deep|steep|steeply) as|same (?:tilt|angle) as)\b")
 """A request that states the pouring angle it wants: in degrees, a negative angle alone ("tilt it to
 -100"), or as another step's ("as much as step 3")."""
-_IT_OBJECT = re.compile(r"\b(make|makes|tilt|tip|move|set|turn|rotate|slow|speed|lower|raise|put|have|get|let) it\b"
-                        r"(?! (?:is|was|does|did)\b)")
+_IT_OBJECT = re.compile(r"\b(make|makes|tilt|tip|move|set|turn|rotate|slow|speed|lower|raise|put|have|get|let) "
+                        r"(?:it|them)\b"
+                        r"(?! (?:is|was|does|did|are|were|do)\b)")
 """'it' as the object of a verb, in a clause that names no step of its own: the steps the clause
 before it named ("tilt step 3 further and make it quicker": step 3 quicker)."""
 
@@ -278,6 +288,9 @@ class InterpreterBackend:
         change the twin predicts gives them, and scales back a magnitude the reader chose that
         would overflow the container (``amounts.py``)."""
         revision = revision_of(request, last_request)
+        if revision is not None and last_request is not None:  # "no, not that one, the step after it"
+            at, read = positional(normalize(request), trajectory_steps(sem, focus), focus)
+            revision = (revision_of(at, last_request) or revision) if read else revision
         if revision is not None and last_request is None:
             return Interpretation((), sem, (), (), (), question=Question(
                 f"'{request.strip()[:120]}' corrects an earlier request, but no change of this session is there to "
@@ -285,7 +298,9 @@ class InterpreterBackend:
                 (request.strip(),)))
         if revision is not None:
             return Interpretation((), sem, (), (), (), revision=revision)
-        again = again_of(request, last_request, focus)
+        # "do the same for the next step": the change itself, read from the two plans (changes.read_change, in
+        # _read), whenever the plan before it is known; the last request said again only where it is not
+        again = again_of(request, last_request, focus) if focus is None or focus.previous is None else None
         if again is not None:  # "do the same for the next step": the last request, on that step
             result = self._read(sem, again, catalog, focus=None, predict=predict)
             result = replace(result, descriptions=(f"read as '{again}'", *result.descriptions))
@@ -369,7 +384,13 @@ class InterpreterBackend:
             state.node, which = focus.trajectory, ()  # "make it slower": the trajectory the last change touched
         on_focus = focus if focus is not None and (len(sem.trajectories()) == 1 or focus.trajectory == state.node) \
             else None
+        normal = more_of_the_change(normal, on_focus, state.tree)  # "go a little further than that": that step
         again = changes.read_change(normal, on_focus, state.tree)
+        if again is None and on_focus is not None:  # "same for the last one", "now the opening move too"
+            at, by_place = positional(normal, state.n, on_focus)
+            again = changes.read_change(at, on_focus, state.tree) if at != normal else None
+            if again is not None and again.question is None:
+                state.descriptions.extend(r.describe() for r in by_place)
         if again is not None:  # "do the same for the next step", "put it back how it was"
             if again.question is not None:
                 return Interpretation((), sem, (), (), (), question=again.question)
@@ -387,6 +408,20 @@ class InterpreterBackend:
         state.descriptions.extend(once)  # "twice through the wiping, the approach only once": no condition
         normal, factor = path_edits.multiplied(normal)  # "give step 2 triple its time": no unknown verb
         state.descriptions.extend(factor)
+        normal, compared = equatives(normal, state.n)  # "as long as the step after it", "where step 1 is"
+        state.descriptions.extend(r.describe() for r in compared)
+        at_points, point_names = [normalize(label.ip) for label in state.labels], tuple(map(normalize, state.lex.ips))
+        for rewrite in (generic_places, occurrences):  # "instead of the corner"; "of the two ..., the later one"
+            read_in_plan = rewrite(normal, at_points, point_names)
+            if read_in_plan.unsettled:
+                return Interpretation((), sem, tuple(state.descriptions), read_in_plan.unsettled, (), question=Question(
+                    f"{'; '.join(read_in_plan.unsettled)}: which steps do you mean? (say their numbers)", (),
+                    read_in_plan.unsettled))
+            normal = read_in_plan.text
+            state.descriptions.extend(r.describe() for r in read_in_plan.resolved)
+        normal, described = described_steps(normal, [label.angle_deg if label.axis == "tilting" else 0
+                                                     for label in state.labels])  # "whichever step sits at X"
+        state.descriptions.extend(r.describe() for r in described)
         main = condition(normal)
         frame = conditions.read(normal, sem, conditional=main is not None)
         if frame is not None:
