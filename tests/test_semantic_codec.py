@@ -132,7 +132,11 @@ def test_new_and_rotated_poses_are_computed_from_the_label():
     assert np.degrees(euler_of(got[2].target.matrix))[1] == pytest.approx(-60.0)
     np.testing.assert_array_equal(got[2].target.matrix[:3, 3], vision[2].target.matrix[:3, 3])
     new = got[3].target.matrix
-    np.testing.assert_allclose(new[:3, 3], CAT.ip_position("glass", "center") + [0, 0, 0.15])
+    # an upright jug held at its spout reaches its height (18 cm, the catalog) below it: the computed
+    # "above" pose keeps its bottom DecoderParams.clearance_m over the rim (replan.semantic.clearance;
+    # the source pose's 0.5° of rotation noise tilts it a little: 2 mm)
+    jug_height = CAT.get("jug").body.size_m[2]
+    np.testing.assert_allclose(new[:3, 3], CAT.ip_position("glass", "center") + [0, 0, jug_height + 0.03], atol=2e-3)
     assert np.degrees(euler_of(new))[1] == pytest.approx(0.0, abs=1e-9)
 
 

@@ -24,6 +24,7 @@ from replan.catalog import Catalog
 from replan.errors import PlanError
 from replan.geometry import Array, euler_of, pose_from_euler
 
+from .clearance import depth_over
 from .encoder import EncoderParams, encode
 
 
@@ -34,6 +35,9 @@ class DecoderParams:
     z_above_m: float = 0.15
     z_below_m: float = -0.15
     eps_z_m: float = 0.0
+    clearance_m: float = 0.03
+    """A computed or changed "above" pose keeps the held body's lowest point this far over the IP
+    (``replan.semantic.clearance``: a jug held at its spout reaches 18 cm below it)."""
 
     def offset(self, vertical: str) -> float:
         return {"above": self.z_above_m, "below": self.z_below_m, "touching": self.eps_z_m}[vertical]
@@ -152,6 +156,8 @@ def _decode_node(
             assert isinstance(v_label, SemanticLabel)
             vision = (v_label, v_T[j], catalog.ip_position(node.reference, v_label.ip))
         T = decode_pose(label, ip_xyz, vision, prev_T, params)
+        if label.vertical == "above" and (vision is None or label != vision[0]):
+            T[2, 3] = max(T[2, 3], ip_xyz[2] + depth_over(catalog, node.object, node.reference, T) + params.clearance_m)
         decoded.append(Waypoint(NumericPose.from_matrix(T), w.duration_s))
         prev_T = T
     return node.with_waypoints(tuple(decoded))

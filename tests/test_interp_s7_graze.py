@@ -1,0 +1,104 @@
+"""Session 7: collision questions that should not be asked, and typos. Each cause is tested on plans
+and sentences of our own (never the paraphrase suites' sentences nor light rewordings).
+
+Ground truth: the catalog's bodies (the jug is 18 cm tall and held at its spout, on top of it; the
+sponge is held on its bottom face), the start plans' labels (replan examples) and the twin's own
+collision rule; never the interpreter or the decoder under test."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from replan.bt import BehaviorTree, SemanticLabel, Waypoint
+from replan.catalog import Catalog
+from replan.examples import example
+from replan.geometry import pose_from_euler
+from replan.pipeline.plan_check import TwinCheck
+from replan.semantic import decode
+from replan.semantic.clearance import depth_over
+
+CAT = Catalog.builtin()
+POUR = example("pouring-correct", CAT)  # left rim 0° 2.5 s; right rim -45° 2 s; right rim -90° 2 s; left rim 0° 2.5 s
+JUG_HEIGHT = CAT.get("jug").body.size_m[2]  # type: ignore[union-attr]
+CLEARANCE = 0.03  # DecoderParams.clearance_m, as documented in docs/interpreter.md (Session 7); the source
+# poses carry 0.5° of rotation noise (replan examples), hence the 2 mm tolerance on heights
+
+
+def _with(sem: BehaviorTree, labels: list[tuple[str, str, int]], durations: list[float] | None = None) -> BehaviorTree:
+    path, node = sem.trajectories()[0]
+    ds = durations or [2.0] * len(labels)
+    wps = tuple(Waypoint(SemanticLabel(ip, v, "tilting", a), d) for (ip, v, a), d in zip(labels, ds, strict=True))
+    return sem.replace_at(path, node.with_waypoints(wps))
+
+
+START = [("left rim", "above", 0), ("right rim", "above", -45), ("right rim", "above", -90), ("left rim", "above", 0)]
+
+
+def _z(exe: BehaviorTree, k: int) -> float:
+    return float(exe.trajectories()[0][1].waypoints[k].target.matrix[2, 3])  # type: ignore[union-attr]
+
+
+# --- cause 1: a computed "above" pose of an upright jug put its bottom on the glass's rim --------------
+
+@pytest.mark.parametrize("ip", ["left rim", "center", "right rim"])
+def test_an_upright_jug_reaches_its_height_below_the_spout_over_the_glass(ip):
+    p = CAT.ip_position("glass", ip)
+    T = pose_from_euler(np.zeros(3), (p[0], p[1], p[2] + 0.15))
+    assert depth_over(CAT, "jug", "glass", T) == pytest.approx(JUG_HEIGHT)
+
+
+def test_a_tilted_jug_and_a_sponge_reach_nothing_below_that_matters():
+    p = CAT.ip_position("glass", "right rim")
+    pouring = pose_from_euler(np.radians([0.0, -90.0, 0.0]), (p[0], p[1], p[2] + 0.06))
+    assert depth_over(CAT, "jug", "glass", pouring) == pytest.approx(0.0, abs=1e-3)  # the body is up and away
+    flat = pose_from_euler(np.radians([0.0, 0.0, 45.0]), (0.1, 0.0, 0.15))  # turning: the face stays down
+    assert depth_over(CAT, "sponge", "tray", flat) == pytest.approx(0.0, abs=1e-9)
+    far = pose_from_euler(np.zeros(3), (0.5, 0.0, 0.15))  # not over the glass at all
+    assert depth_over(CAT, "jug", "glass", far) == 0.0
+
+
+def test_new_upright_above_poses_clear_the_rim_and_the_others_keep_their_numbers():
+    labels = [START[0], ("center", "above", 0), *START[1:], ("right rim", "above", 0), ("left rim", "above", -90)]
+    exe = decode(_with(POUR.sem, labels), POUR.exe, CAT, vision_sem=POUR.sem)
+    rim = CAT.ip_position("glass", "center")[2]
+    assert _z(exe, 1) == pytest.approx(rim + JUG_HEIGHT + CLEARANCE, abs=2e-3)  # inserted centre, upright
+    assert _z(exe, 5) == pytest.approx(rim + JUG_HEIGHT + CLEARANCE, abs=2e-3)  # appended right rim, upright
+    assert _z(exe, 6) == pytest.approx(rim + 0.15)  # a computed pour pose: the paper's 15 cm
+    vision = POUR.exe.trajectories()[0][1].waypoints
+    for k, j in ((0, 0), (2, 1), (3, 2), (4, 3)):  # demonstrated poses: exactly the vision numbers
+        assert exe.trajectories()[0][1].waypoints[k].target == vision[j].target
+
+
+def test_a_cleaning_plan_decodes_as_before():
+    ex = example("cleaning-vision", CAT)
+    path, node = ex.sem.trajectories()[0]
+    wps = (*node.waypoints, Waypoint(SemanticLabel("top-right corner", "above", "turning", 30), 1.0))
+    exe = decode(ex.sem.replace_at(path, node.with_waypoints(wps)), ex.exe, CAT, vision_sem=ex.sem)
+    assert _z(exe, len(wps) - 1) == pytest.approx(CAT.ip_position("tray", "top-right corner")[2] + 0.15)
+
+
+def _hits(labels: list[tuple[str, str, int]], durations: list[float] | None = None) -> list[str]:
+    exe = decode(_with(POUR.sem, labels, durations), POUR.exe, CAT, vision_sem=POUR.sem)
+    found = TwinCheck(CAT).predict(exe)
+    assert found is not None
+    return [c.text() for c in found.collisions]
+
+
+@pytest.mark.parametrize("labels", [
+    [*START, ("center", "above", 0)],  # one more upright pose over the middle at the end
+    [START[0], START[1], ("left rim", "above", 0), START[2], START[3]],  # straighten up over the left rim mid-pour
+    [START[0], ("right rim", "above", 0), START[2], START[3]],  # no tilt at step 2: upright over the right rim
+], ids=["centre-at-end", "upright-between-tilts", "untilted-step-2"])
+def test_reasonable_upright_poses_over_the_glass_do_not_hit_it(labels):
+    assert _hits(labels) == []
+
+
+@pytest.mark.parametrize("labels", [
+    [START[0], ("right rim", "below", -45), START[2], START[3]],  # down into the glass at step 2
+    [("center", "touching", 0), *START[1:]],  # an upright jug set on the glass's middle
+    [START[0], START[1], ("left rim", "below", -90), START[3]],  # the deep tilt below the far rim
+], ids=["below-right-rim", "touching-centre", "below-left-rim"])
+def test_real_hits_still_hit(labels):
+    assert any("the jug hits the glass" in h for h in _hits(labels))
+
