@@ -242,11 +242,9 @@ def test_a_description_of_the_start_alone_changes_nothing():
 
 
 def test_a_new_pose_at_the_end_is_still_added():
-    # read as said; the upright jug over the centre comes down on the glass's rim in the twin, so
-    # the plan check asks first (tests/test_plan_check_collisions.py) and "apply anyway" adds it
+    # read as said; since session 7 the decoder keeps the upright jug's body clear of the glass
+    # (replan.semantic.clearance: it used to come down on the rim and the plan check asked)
     out = _refine("add another pose at the end above the center, upright")
-    assert out.question is not None and "the jug hits the glass at step 5" in out.question.text
-    out = _refine(out.question.alternatives[0])
     _applied(out)
     assert len(_labels(out.tree)) == 5
 
@@ -370,11 +368,9 @@ def test_take_a_step_out_deletes_it(text, gone):
                                   "insert a final pose over the right rim, upright",
                                   "append an extra last point over the center"])
 def test_a_new_last_step_comes_after_the_last_one(text):
-    # an upright jug over the centre or the right rim comes down on the glass's rim in the twin: the
-    # plan check asks first (tests/test_plan_check_collisions.py), and "apply anyway" applies the reading
+    # since session 7 the decoder keeps an upright jug over the centre or the right rim clear of the
+    # glass (replan.semantic.clearance; it used to come down on the rim and the plan check asked)
     out = _refine(text)
-    assert out.question is not None and "the jug hits the glass at step 5" in out.question.text
-    out = _refine(out.question.alternatives[0])
     _applied(out)
     labels = _labels(out.tree)
     assert labels[:4] == START_LABELS and len(labels) == 5

@@ -3,7 +3,8 @@ current plan does not is asked about, never applied silently.
 
 Ground truth is the twin itself (``replan.sim.verify`` on the candidate, run here): the hand-built
 candidate below was found with ``replan simulate`` on a hand-edited pouring-correct plan (an upright
-pose appended over the right rim: the upright jug's body comes down on the glass's rim); whether a
+pose appended touching the right rim: the upright jug's body is driven into the glass; since
+session 7 an upright pose *above* the rim clears it, replan.semantic.clearance); whether a
 plan collides, and where, is read from the twin's own report, never from the check under test.
 """
 
@@ -49,9 +50,9 @@ def _slower(start, step: int, factor: float = 1.5) -> BehaviorTree:
     return start.sem.replace_at(path, node.with_waypoints(wps))
 
 
-UPRIGHT_OVER_RIGHT_RIM = SemanticLabel("right rim", "above", "tilting", 0)
+UPRIGHT_OVER_RIGHT_RIM = SemanticLabel("right rim", "touching", "tilting", 0)  # upright, set on the rim
 UPRIGHT_OVER_LEFT_RIM = SemanticLabel("left rim", "above", "tilting", 0)
-HITS = _append(CORRECT, UPRIGHT_OVER_RIGHT_RIM)    # the upright jug's body lands on the glass's rim
+HITS = _append(CORRECT, UPRIGHT_OVER_RIGHT_RIM)    # the upright jug's body is driven into the glass
 CLEAR = _append(CORRECT, UPRIGHT_OVER_LEFT_RIM)    # where the plan already ends: nothing hit
 
 
@@ -131,7 +132,7 @@ def test_a_colliding_candidate_is_asked_about_and_apply_it_anyway_applies_it():
     out = refiner.refine(CORRECT.sem, "add an upright pose at the end")
     assert out.kind is OutcomeKind.QUESTION and not out.success and out.tree == CORRECT.sem
     assert out.question is not None
-    assert out.question.text == ("Not applied: in the twin the jug hits the glass at step 5 (right rim, above, "
+    assert out.question.text == ("Not applied: in the twin the jug hits the glass at step 5 (right rim, touching, "
                                  "tilting 0°). Apply it anyway, or say it in other words?")
     assert out.question.understood == ("added a pose at the end",)
     assert out.question.alternatives == (f"add an upright pose at the end {ANYWAY}",)
@@ -156,9 +157,9 @@ def test_a_collision_the_current_plan_already_has_is_not_asked_again():
 
 
 def test_a_new_collision_on_a_plan_that_already_collides_is_asked():
-    """On the paper's plan, an upright pose appended over the right rim adds a hit at the new step
+    """On the paper's plan, an upright pose appended on the glass's centre adds a hit at the new step
     (the twin: a glass contact at TP4 the start plan has not): asked, naming only the new one."""
-    candidate = _append(VISION, UPRIGHT_OVER_RIGHT_RIM)
+    candidate = _append(VISION, SemanticLabel("center", "touching", "tilting", 0))
     assert ("glass", 4) in hit_at(twin(VISION, candidate)) - hit_at(twin(VISION, VISION.sem))
     out = _refiner(VISION, FixedBackend(candidate)).refine(VISION.sem, "add an upright pose at the end")
     assert out.kind is OutcomeKind.QUESTION and out.question is not None
@@ -167,9 +168,9 @@ def test_a_new_collision_on_a_plan_that_already_collides_is_asked():
 
 
 def test_the_interpreter_s_reading_that_collides_asks_then_applies_when_told():
-    """The round-4 writer's finding, through the offline interpreter: a fifth pose over the right rim,
-    upright, is read as asked, and the twin's collision turns it into a question."""
-    text = "add a fifth pose at the end: right rim, above, upright, one second"
+    """Through the offline interpreter: a fifth pose touching the right rim, upright, is read as
+    asked, and the twin's collision turns it into a question."""
+    text = "add a fifth pose at the end: right rim, touching, upright, one second"
     refiner = _refiner(CORRECT, InterpreterAdapter())
     out = refiner.refine(CORRECT.sem, text)
     assert out.kind is OutcomeKind.QUESTION and out.question is not None
@@ -188,7 +189,7 @@ def test_replan_refine_exits_3_on_a_collision_and_writes_nothing(tmp_path, capsy
     plan = tmp_path / "plan.exe.xml"
     plan.write_text(dumps(CORRECT.exe), "utf-8")  # an exeBT: its own vision plan, so the twin checks
     out = tmp_path / "out.xml"
-    text = "add a fifth pose at the end: right rim, above, upright, one second"
+    text = "add a fifth pose at the end: right rim, touching, upright, one second"
     code = main(["refine", str(plan), "-r", text, "-o", str(out), "--store", str(tmp_path / "s.db")])
     assert code == 3 and not out.exists()
     assert "the jug hits the glass at step 5" in capsys.readouterr().out
@@ -227,7 +228,7 @@ def test_the_web_page_asks_about_a_collision_and_applies_the_answer(tmp_path):
         r = client.post("/api/sessions", json={"source": "example", "name": "pouring-correct"})
         assert r.status_code == 200, r.text
         sid = r.json()["session"]["id"]
-        text = "add a fifth pose at the end: right rim, above, upright, one second"
+        text = "add a fifth pose at the end: right rim, touching, upright, one second"
         r = client.post(f"/api/sessions/{sid}/refine", json={"request": text, "base_version": 0})
         asked = r.json()
         assert asked["kind"] == "question" and asked["version"] is None, r.text
@@ -267,7 +268,7 @@ def test_new_collisions_are_those_the_current_plan_has_not_by_pose_not_by_step_n
 def test_a_collision_problem_names_the_step_and_its_pose_in_plain_words():
     (p,) = collision_problems(_pred(), _pred(_c("glass", 5, 0.05)), HITS)
     assert p.kind is ProblemKind.COLLISION and p.amount == 10.0
-    assert p.text == "in the twin the jug hits the glass at step 5 (right rim, above, tilting 0°)"
+    assert p.text == "in the twin the jug hits the glass at step 5 (right rim, touching, tilting 0°)"
     (again,) = collision_problems(_pred(), _pred(_c("glass", 2, 0.05, run=3)))
     assert again.text == "in the twin the jug hits the glass at step 2 on its 3rd run"
     lift = PredictedCollision("jug", "table", CollisionPhase.LIFT, None, None, 1.0, 3.0)
@@ -293,7 +294,7 @@ def test_a_candidate_that_spills_and_collides_gets_one_question_naming_both():
                       check=StandIn())
     out = refiner.refine(CORRECT.sem, "add an upright pose at the end")
     assert out.kind is OutcomeKind.QUESTION and out.question is not None
-    assert out.question.text.startswith("In the twin the jug hits the glass at step 5 (right rim, above, tilting 0°);")
+    assert out.question.text.startswith("In the twin the jug hits the glass at step 5 (right rim, touching, tilting 0°);")
     assert "spill" in out.question.text
     assert out.question.alternatives[0] == f"add an upright pose at the end {ANYWAY}"
 
