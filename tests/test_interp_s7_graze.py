@@ -102,3 +102,22 @@ def test_reasonable_upright_poses_over_the_glass_do_not_hit_it(labels):
 def test_real_hits_still_hit(labels):
     assert any("the jug hits the glass" in h for h in _hits(labels))
 
+
+
+# --- cause 1b: the jug's base edge clipping the rim as it straightens up was called a collision ------
+
+def test_a_graze_of_the_rim_while_straightening_up_is_no_collision():
+    from replan.sim import Layout, Limits, evaluate, simulate
+    from replan.sim.metrics import GRAZE_FORCE_N, GRAZE_S
+
+    # the deep tilt first, then the shallow one, then straight back over the far rim (2 s each)
+    labels = [START[0], START[2], START[1], START[3]]
+    exe = decode(_with(POUR.sem, labels), POUR.exe, CAT, vision_sem=POUR.sem)
+    trace = simulate(exe, CAT, layout=Layout())
+    k = trace.index_of("glass")
+    touch = (trace.gap_m[:, k] <= 0.0) & trace.grasped
+    assert touch.any()  # the twin does see the touch ...
+    assert float(trace.force_n[touch, k].max()) < GRAZE_FORCE_N  # ... light ...
+    assert float(np.ptp(trace.t_s[touch])) < GRAZE_S  # ... and brief
+    assert evaluate(trace, Limits()).metrics.collisions == ()  # so it is no collision
+    assert TwinCheck(CAT).predict(exe).collisions == ()  # type: ignore[union-attr]

@@ -15,6 +15,7 @@ physical cells must still be wiped.
 
 import json
 import math
+import re
 from dataclasses import replace
 from pathlib import Path
 
@@ -29,6 +30,7 @@ from replan.errors import PoseError
 from replan.examples import EXAMPLE_NAMES, example
 from replan.sim import SimParams, simulate, verify
 from replan.sim.controller import G_M_PER_S2, CartesianState, ImpedanceGains, impedance_wrench, wrench_at_com
+from replan.sim.metrics import GRAZE_FORCE_N
 from replan.sim.motion import hold
 from replan.sim.scene import build_scene
 from replan.sim.twin import TwinHaltedError, TwinRobot
@@ -49,6 +51,15 @@ def _close(a: float, b: float, rel: float = 0.02, abs_tol: float = 0.5) -> bool:
     return math.isclose(a, b, rel_tol=rel, abs_tol=abs_tol)
 
 
+def _graze(reason: dict) -> bool:
+    """A recorded collision whose every contact is a graze by the rule added in session 7
+    (``replan.sim.metrics.GRAZE_S``, ``GRAZE_FORCE_N``): no longer a collision (pouring-vision's
+    jug brushing the table, 3 N in two one-sample touches)."""
+    m = re.search(r"up to (\d+) N; \d+ contacts, (\d+\.\d) s in all", reason.get("message", ""))
+    return reason["kind"] == "collision" and m is not None and float(m.group(1)) < GRAZE_FORCE_N and \
+        float(m.group(2)) == 0.0
+
+
 @pytest.fixture(scope="module")
 def reports():
     return {name: verify(example(name, CATALOG).exe, CATALOG) for name in EXAMPLE_NAMES}
@@ -63,8 +74,9 @@ def test_verdicts_reasons_volumes_and_contact_match_the_reference(name, reports)
     ref, report = REFERENCE["plans"][name], reports[name]
     m = report.metrics
     assert report.verdict == ref["verdict"]
-    assert [r.kind for r in report.reasons] == [r["kind"] for r in ref["reasons"]]
-    assert [r.tp_index for r in report.reasons] == [r["tp_index"] for r in ref["reasons"]]
+    reasons = [r for r in ref["reasons"] if not _graze(r)]
+    assert [r.kind for r in report.reasons] == [r["kind"] for r in reasons]
+    assert [r.tp_index for r in report.reasons] == [r["tp_index"] for r in reasons]
     for key in VOLUMES:
         assert _close(getattr(m, key), ref[key]), key
     assert _close(m.time_in_contact_s, ref["time_in_contact_s"], abs_tol=0.02)
@@ -82,9 +94,11 @@ def test_peak_forces_match_the_reference(name, reports):
     assert _close(m.peak_force_n, current["peak_force_n"])
     if _close(current["peak_force_n"], shipped["peak_force_n"]):
         assert _close(m.peak_force_n, shipped["peak_force_n"])
-    for mine, theirs in zip(m.collisions, current["collisions"], strict=False):
+    hits = [c for c in current["collisions"] if c["peak_force_n"] >= GRAZE_FORCE_N]  # the rest may be grazes
+    for mine, theirs in zip(m.collisions, hits, strict=False):
         assert mine.object == theirs["object"]
-    assert {c.object for c in m.collisions} == {c["object"] for c in shipped["collisions"]}
+    assert {c.object for c in m.collisions} == {c["object"] for c in shipped["collisions"]
+                                                if c["peak_force_n"] >= GRAZE_FORCE_N}
 
 
 def test_the_impedance_actuators_produce_the_control_law(rng=np.random.default_rng(7)):

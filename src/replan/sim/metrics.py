@@ -25,6 +25,15 @@ from .motion import matrix_from_quat
 from .trace import BoolArray, ExecutionTrace, PlanStep
 
 GRID_M = 0.005
+GRAZE_S = 0.05
+"""A touch shorter than this..."""
+GRAZE_FORCE_N = 20.0
+"""...whose force stays below this is a graze, not a collision: the edge of a jug's base clipping
+the glass's outer rim edge as the jug straightens up from a tilt over the rim (measured: 12.8-15.6
+N in one or two 10 ms samples, a few tenths of a millimetre deep). Every real hit measured (a
+pose below or touching the rim, an upright jug set on the glass) pushes harder or lasts longer:
+25-264 N, 10 ms to 2.4 s (docs/interpreter.md, "Session 7"). 20 N is what the arm's default
+stiffness (1500 N/m) presses with for a commanded pose 13 mm inside an object."""
 
 
 @dataclass(frozen=True)
@@ -133,6 +142,9 @@ def collisions(trace: ExecutionTrace, rule: ContactRule, merge_s: float = 0.1) -
             else:
                 merged.append([a, b])
         for a, b in merged:
+            peak = float(trace.force_n[a:b, k].max())
+            if trace.t_s[b - 1] - trace.t_s[a] < GRAZE_S and peak < GRAZE_FORCE_N:
+                continue  # a graze (GRAZE_S, GRAZE_FORCE_N)
             tp = int(trace.tp[a])
             out.append(Collision(name, float(trace.t_s[a]), float(trace.t_s[b - 1]),
                                  float(trace.force_n[a:b, k].max()), tp if tp >= 0 else None))
@@ -185,6 +197,7 @@ def wiped_grid(trace: ExecutionTrace, reference: str, rule: ContactRule,
 
 
 __all__ = [
-    "Collision", "ContactRule", "ContactWindow", "collisions", "contact_mask", "contact_windows", "runs",
+    "GRAZE_FORCE_N", "GRAZE_S", "Collision", "ContactRule", "ContactWindow", "collisions", "contact_mask",
+    "contact_windows", "runs",
     "sample_dt", "tp_reach_times", "trajectory_steps", "wiped", "wiped_grid",
 ]
