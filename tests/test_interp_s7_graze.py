@@ -121,3 +121,46 @@ def test_a_graze_of_the_rim_while_straightening_up_is_no_collision():
     assert float(np.ptp(trace.t_s[touch])) < GRAZE_S  # ... and brief
     assert evaluate(trace, Limits()).metrics.collisions == ()  # so it is no collision
     assert TwinCheck(CAT).predict(exe).collisions == ()  # type: ignore[union-attr]
+
+
+# --- cause 2: a point the plan does not visit, said with no verb of adding and no place -------------
+
+def _refine(start: str, text: str, check: bool = False):  # type: ignore[no-untyped-def]
+    from replan.pipeline.plan_check import plan_check_for
+    from replan.refine.backend import default_registry
+    from replan.refine.refiner import Refiner
+
+    ex = example(start, CAT)
+    refiner = Refiner(default_registry().create("interpreter"), CAT, vision_exe=ex.exe, vision_sem=ex.sem,
+                      check=plan_check_for(ex.exe, CAT) if check else None)
+    return ex, refiner.refine(ex.sem, text)
+
+
+@pytest.mark.parametrize("text", [
+    "hover upright above the centre for a moment",
+    "wait over the centre of the glass for a bit",
+    "pour over the centre",
+])
+def test_a_point_said_without_where_or_adding_is_asked_with_the_end_as_the_reading(text):
+    _, out = _refine("pouring-correct", text)
+    assert out.question is not None and "where in the plan" in out.question.text
+    assert out.question.alternatives  # the reading (the pose at the end), to say yes to
+
+
+@pytest.mark.parametrize(("text", "at"), [
+    ("add a pose over the centre at the end", 5),  # a verb of adding and a place
+    ("go over the centre after step 1", 2),  # a place in the plan
+    ("one more pose over the centre, please", 5),  # "one more": a step is added
+])
+def test_a_point_said_with_where_or_adding_is_inserted(text, at):
+    _ex, out = _refine("pouring-correct", text)
+    assert out.success, out.error
+    labels = [w.target for w in out.tree.trajectories()[0][1].waypoints]
+    assert len(labels) == 5 and labels[at - 1].ip == "center"  # type: ignore[union-attr]
+
+
+def test_a_contact_point_joins_the_wiping_path_without_a_question():
+    _ex, out = _refine("cleaning-vision", "the top right corner is never wiped")
+    assert out.success, out.error
+    labels = [w.target for w in out.tree.trajectories()[0][1].waypoints]
+    assert any(l.ip == "top-right corner" and l.vertical == "touching" for l in labels)  # type: ignore[union-attr]

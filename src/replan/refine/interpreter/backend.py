@@ -54,6 +54,7 @@ from .state import PlanState
 from .stepnames import STEP_LIST
 from .structure import OTHERS, clauses_of, only_judges
 from .text import normalize
+from .unplaced import unplaced_question
 from .unspecified import retry_after_judgement, unspecified_change, unspecified_place
 
 MAX_REQUEST_CHARS = 4000
@@ -457,7 +458,8 @@ class InterpreterBackend:
                 n for _, t in sem.trajectories() for n in (t.object, t.reference)))
             if refused is not None:
                 return Interpretation((), sem, (), (), (), refusal=replace(refused, can_do=can_do))
-        question = self._question(request, normal, result, gaps, ambiguous, suggestions)
+        question = self._question(request, normal, result, gaps, ambiguous, suggestions) or \
+            unplaced_question(state.unplaced, result)
         if question is not None:
             return Interpretation((), sem, result.descriptions, result.not_understood, (), question=question)
         return result

@@ -21,6 +21,8 @@ _ONLY_KEEP = re.compile(rf"\b(?:keep|leave|retain|use|do|run) only (?:the )?{STE
                         rf"|\bonly (?:keep|leave|retain|use|do|run) (?:the )?{STEP_LIST}"
                         rf"|\b(?:keep|leave) (?:just|nothing but) (?:the )?{STEP_LIST}")
 ADD_VERB = r"\b(?:add|adding|insert|inserting|include|append)\b"
+_MORE_STEPS = re.compile(r"\b(?:another|more|extra|additional|new|fifth|sixth|seventh|eighth)\b")
+"""Words that say a step is added ("one more step", "another pose"), as a verb of adding does."""
 _DUPLICATE = re.compile(r"\b(?:duplicate|duplicated|duplicating|copy|copied|clone|cloned|a copy of|double up)\b")
 
 _SINGLE = re.compile(r"\b(?:with|by|into) (?:a single|just 1|only 1|1 single|1|a|1 new|a new|a single new) "
@@ -242,7 +244,15 @@ class ExplicitEdits:
             raise UnresolvedError(f"the plan does not visit the {position.ip}")
         if pos is None and c.steps and re.search(ADD_VERB, c.text):
             pos = s.steps(c.steps)[0]
+        # a point the plan does not visit, said with neither a verb of adding nor a place in the plan
+        # ("pour over the centre", "pause over the middle before it tips"): added at the end, asked
+        # (a contact point joins the wiping path, whose order the task does not depend on)
+        guessed = pos is None and position is None and s.cursor is None and not c.has("insert") and \
+            not re.search(ADD_VERB, c.text) and not _MORE_STEPS.search(c.text) and \
+            targets[0].ip not in s.labels_ips()
         self._insert_ips(c, targets, pos)
+        if guessed and s.cursor is not None and s.labels[s.cursor - 1].vertical != "touching":
+            s.unplaced.append(targets[0].ip or "")
         return True
 
     def _insert_ips(self, c: Clause, targets: list[IPRef], pos: int | None) -> None:

@@ -55,6 +55,9 @@ class PlanState:
     checked: bool = False
     """A plan check (the twin) will see the result: a magnitude the reader chooses is then kept
     within the glass (``amounts.fit``), so a deeper tilt asked as the way to pour more is safe."""
+    unplaced: list[str] = field(default_factory=list)
+    """Points added at the end because the request said neither where nor that it adds one
+    ("pour over the centre"): the backend asks before applying (``interpreter.unplaced``)."""
     _lexicons: dict[int, Lexicon] = field(default_factory=dict)
     _labels: list[SemanticLabel] = field(default_factory=list)
     _labels_of: BehaviorTree | None = None
