@@ -164,3 +164,19 @@ def test_a_contact_point_joins_the_wiping_path_without_a_question():
     assert out.success, out.error
     labels = [w.target for w in out.tree.trajectories()[0][1].waypoints]
     assert any(l.ip == "top-right corner" and l.vertical == "touching" for l in labels)  # type: ignore[union-attr]
+
+
+# --- cause 7: 'again' after a pose word ("then deep again") is no repetition of the task -------------
+
+@pytest.mark.parametrize("text", ["then deep again", "now tilt it steep again please"])
+def test_again_after_a_pose_word_is_not_a_repeat_of_the_task(text):
+    _, out = _refine("pouring-correct", text)
+    assert not out.success and out.question is not None
+
+
+def test_again_alone_still_repeats():
+    _, out = _refine("pouring-correct", "do it again")
+    assert out.success, out.error
+    from replan.bt import Repeat
+
+    assert any(isinstance(n, Repeat) for _, n in out.tree.walk())

@@ -23,6 +23,10 @@ _ONLY_KEEP = re.compile(rf"\b(?:keep|leave|retain|use|do|run) only (?:the )?{STE
 ADD_VERB = r"\b(?:add|adding|insert|inserting|include|append)\b"
 _MORE_STEPS = re.compile(r"\b(?:another|more|extra|additional|new|fifth|sixth|seventh|eighth)\b")
 """Words that say a step is added ("one more step", "another pose"), as a verb of adding does."""
+_POSE_AGAIN = re.compile(r"\b(?:deep|deeper|deepest|upright|straight|level|flat|vertical|tilted|steep|steeper)"
+                         r" again\b")
+"""'Again' after a word for a pose ("then deep again", "upright again"): that pose once more, like
+"go to X again" after a point; no repetition of the task."""
 _DUPLICATE = re.compile(r"\b(?:duplicate|duplicated|duplicating|copy|copied|clone|cloned|a copy of|double up)\b")
 
 _SINGLE = re.compile(r"\b(?:with|by|into) (?:a single|just 1|only 1|1 single|1|a|1 new|a new|a single new) "
@@ -78,7 +82,8 @@ class ExplicitEdits:
             raise UnresolvedError("'redo it' can mean doing it once more or doing it differently; say 'repeat "
                                   "the task once more' or what should change")
         explicit = re.search(r"\b(?:repeat\w*|redo)\b", c.text) is not None
-        if explicit or (not c.targets and (c.has("repeat") or c.extra_times or c.times)):
+        again = _POSE_AGAIN.search(c.text) is not None and c.times is None  # "deep again": a pose, not a repeat
+        if explicit or (not c.targets and not again and (c.has("repeat") or c.extra_times or c.times)):
             return self._repeat(c, steps)  # "again" next to a point ("go to X again") is no repetition
         return False
 
