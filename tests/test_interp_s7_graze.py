@@ -166,6 +166,80 @@ def test_a_contact_point_joins_the_wiping_path_without_a_question():
     assert any(l.ip == "top-right corner" and l.vertical == "touching" for l in labels)  # type: ignore[union-attr]
 
 
+# --- cause 3: the effect check read the request as typed, so a typo hid a step from it ---------------
+
+@pytest.mark.parametrize(("text", "pair"), [
+    ("swap stpes 2 annd 5", (2, 5)),
+    ("exchange step 3 with stpe 4", (3, 4)),
+    ("trade stpes 1 n 4 around", (1, 4)),
+])
+def test_a_swap_said_with_typos_is_applied(text, pair):
+    ex, out = _refine("cleaning-vision", text)
+    assert out.success, out.error
+    before = [w.target for w in ex.sem.trajectories()[0][1].waypoints]
+    after = [w.target for w in out.tree.trajectories()[0][1].waypoints]
+    i, j = pair
+    expected = list(before)
+    expected[i - 1], expected[j - 1] = before[j - 1], before[i - 1]
+    assert after == expected
+
+
+def test_the_effect_check_reads_the_spelled_words():
+    from replan.refine.effects import Way, asked
+    from replan.refine.interpreter.spoken import spelled
+
+    assert asked("make stpe 2 and stpe 4 slowr").steps == ()  # as typed: no step said
+    a = asked(spelled("make stpe 2 and stpe 4 slowr"))
+    assert a.steps == (2, 4) and a.time is Way.UP  # more time
+    assert spelled("move the sponge to the tray") == "move the sponge to the tray"  # real words stay
+
+
+# --- cause 4: a word a transcript split in two ("the stiff ness") -----------------------------------
+
+def _labels_of(tree: BehaviorTree) -> list[SemanticLabel]:
+    return [w.target for w in tree.trajectories()[0][1].waypoints]  # type: ignore[misc]
+
+
+@pytest.mark.parametrize(("start", "text", "level"), [
+    ("cleaning-vision", "make the stiff ness high", "high"),
+    ("cleaning-vision", "um the stiff ness should be low i think", "low"),
+    ("pouring-correct", "set stiff ness to low please", "low"),
+])
+def test_a_split_word_is_joined_where_together_it_is_a_word_of_the_reader(start, text, level):
+    _, out = _refine(start, text)
+    assert out.success, out.error
+    assert out.tree.trajectories()[0][1].stiffness == level
+
+
+def test_words_that_stand_apart_are_not_joined():
+    from replan.refine.interpreter.spoken import join_split
+
+    for text in ("set the stiffness to low", "move step two to the top left", "go a bit up", "tilt it back up"):
+        assert join_split(text) == (text, ())
+
+
+# --- cause 5: 'to' for 'too' before a degree word ("it goes to fast") --------------------------------
+
+@pytest.mark.parametrize(("start", "text", "step", "slower"), [
+    ("pouring-correct", "step 2 goes to fast", 2, True),
+    ("pouring-correct", "the tilt back is to slow", 4, False),
+    ("cleaning-vision", "step 3 moves to quickly, calm it down", 3, True),
+])
+def test_to_before_a_degree_word_is_too(start, text, step, slower):
+    ex, out = _refine(start, text)
+    assert out.success, out.error
+    before = ex.sem.trajectories()[0][1].waypoints[step - 1].duration_s
+    after = out.tree.trajectories()[0][1].waypoints[step - 1].duration_s
+    assert (after > before) if slower else (after < before)
+
+
+def test_to_of_a_place_or_a_value_stays():
+    from replan.refine.interpreter.spoken import too_for_to
+
+    for text in ("set the stiffness to low", "it goes to the left rim", "it tilts to minus 45", "move it to high"):
+        assert too_for_to(text) == (text, ())
+
+
 # --- cause 7: 'again' after a pose word ("then deep again") is no repetition of the task -------------
 
 @pytest.mark.parametrize("text", ["then deep again", "now tilt it steep again please"])

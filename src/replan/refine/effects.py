@@ -38,6 +38,7 @@ from replan.bt import STIFFNESS_LEVELS, STIFFNESS_WORDS, BehaviorTree, Repeat, S
 
 from .check import Prediction
 from .interpreter import words
+from .interpreter.spoken import spelled
 from .interpreter.stepnames import named_numbers, step_mentions
 from .interpreter.text import normalize
 
@@ -654,7 +655,9 @@ def contradictions(request: str, before: BehaviorTree, after: BehaviorTree,
                    poured_after: Prediction | None = None) -> tuple[Contradiction, ...]:
     """The clear contradictions between what ``request`` asks and what the candidate ``after`` does
     to ``before`` (with the twin's predictions of both when the plan pours)."""
-    a = asked(request)
+    names = tuple(n for _, t in before.trajectories() for n in (t.object, t.reference, *(
+        w.target.ip for w in t.waypoints if isinstance(w.target, SemanticLabel))))
+    a = asked(spelled(request, names))  # its words as the speller reads them ("stpe 3": step 3)
     b, c = PlanFacts.of(before), PlanFacts.of(after)
     found = [*_amount(a, poured_before, poured_after), *_time(a, b, c), *_angles(a, b, c), *_steps(a, b, c),
              *_stiffness(a, b, c), *_structure(a, b, c)]

@@ -42,6 +42,7 @@ from . import (
     pouring,
     references,
     spelling,
+    spoken,
 )
 from .coverage import Coverage, Operator, coverage, dropped_operators, unmet
 from .exception import exception_changed
@@ -318,7 +319,10 @@ class InterpreterBackend:
         family, can_do, suggestions = fam.name, fam.can_do, fam.suggestions
         names = tuple(sorted({*catalog.names, *(ip for n in catalog.names for ip in catalog.ip_names(n))}))
         original = text.lower()
+        text, joined = spoken.join_split(text)  # "the stiff ness": a word a transcript split
+        text, toos = spoken.too_for_to(text)  # "goes to fast": too
         text, step_fixes = spelling.correct_step_numbers(text)  # numbers where numbers stand, before the rest
+        step_fixes = (*joined, *toos, *step_fixes)
         text, fixes = spelling.correct(text, spelling.vocabulary(names), spelling.name_words(names))
         text, more_fixes = spelling.correct_phrases(text, tuple(state.lex.ips))
         fixes = tuple(sorted((*fixes, *more_fixes, *step_fixes), key=lambda f: _where_said(f.said, original)))
