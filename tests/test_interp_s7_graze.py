@@ -240,6 +240,29 @@ def test_to_of_a_place_or_a_value_stays():
         assert too_for_to(text) == (text, ())
 
 
+# --- cause 6: a slip that makes another English word ("the angel", "les") ----------------------------
+
+@pytest.mark.parametrize(("start", "text", "step", "angle"), [
+    ("pouring-correct", "set the angel on step 2 to minus 30", 2, -30),
+    ("cleaning-vision", "change the angel at step 5 to 30", 5, 30),
+])
+def test_two_swapped_letters_of_a_noun_are_read_as_the_noun(start, text, step, angle):
+    _, out = _refine(start, text)
+    assert out.success, out.error
+    assert _labels_of(out.tree)[step - 1].angle_deg == angle
+
+
+def test_a_dropped_double_letter_is_read_as_the_commoner_word():
+    ex, out = _refine("pouring-correct", "use les time on step 1")
+    assert out.success, out.error
+    assert out.tree.trajectories()[0][1].waypoints[0].duration_s < ex.sem.trajectories()[0][1].waypoints[0].duration_s
+
+
+def test_a_real_word_that_is_no_slip_is_not_corrected():
+    _, out = _refine("cleaning-vision", "put the mug on step 2")  # mug: not a swap of any word of the reader
+    assert out.refusal is not None and "mug" in out.refusal.text
+
+
 # --- cause 7: 'again' after a pose word ("then deep again") is no repetition of the task -------------
 
 @pytest.mark.parametrize("text", ["then deep again", "now tilt it steep again please"])

@@ -340,6 +340,8 @@ def _fix(word: str, vocab: frozenset[str], choices: list[str], nouns: list[str],
             context = [n for n in nouns if OSA.distance(low, n) == 1 and english().get(n, 0) > count]
         elif _DEGREE.search(before) and not parts_of_speech(low) & {"ADJ", "ADV"}:
             context = [c for c in choices if _comparative(c) and OSA.distance(low, c) == 1]
+        if not context:  # a slip that makes another English word ("the angel", "les water"): the reader's word
+            context = slipped(low, count, before.rsplit(" ", 1)[-1] in _DETERMINER)
         if len(context) == 1:
             fixes.append(Correction(word, context[0]))
             return context[0]
@@ -367,6 +369,24 @@ def _fix(word: str, vocab: frozenset[str], choices: list[str], nouns: list[str],
     return top[0]
 
 
+def slipped(low: str, count: int, as_noun: bool) -> list[str]:
+    """The words of the reader's classes that ``low`` (an English word the reader does not know, seen
+    ``count`` times) is the commonest slip of a typist for: two neighbouring letters swapped, for
+    a noun where a noun stands (``as_noun``: after a determiner; "the angel": angle), or one of a
+    doubled letter dropped, for a commoner word ("les": less). Other edits of a real word are not
+    slips: "the mug" stays."""
+    out: list[str] = []
+    for c in class_words():
+        if as_noun and len(c) == len(low) and c != low and "NOUN" in parts_of_speech(c):
+            k = next(i for i in range(len(c)) if c[i] != low[i])
+            if k + 1 < len(c) and c[k] == low[k + 1] and c[k + 1] == low[k] and c[k + 2:] == low[k + 2:]:
+                out.append(c)
+        elif len(c) == len(low) + 1 and english().get(c, 0) > count and any(
+                c[i] == c[i - 1] and c[:i] + c[i + 1:] == low for i in range(1, len(c))):
+            out.append(c)
+    return out
+
+
 def unstretch(word: str, vocab: frozenset[str]) -> str:
     """``word`` with its letters stretched for emphasis collapsed: a run of three or more of one
     letter is read as two where that makes a word of the reader ("tooo": too), else as one ("sooo":
@@ -392,4 +412,4 @@ def parts_of_speech(word: str) -> frozenset[str]:
 
 
 __all__ = ["Correction", "class_words", "correct", "correct_phrases", "correct_step_numbers", "english", "name_words",
-           "parts_of_speech", "unstretch", "vocabulary"]
+           "parts_of_speech", "slipped", "unstretch", "vocabulary"]
