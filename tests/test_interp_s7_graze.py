@@ -277,3 +277,29 @@ def test_again_alone_still_repeats():
     from replan.bt import Repeat
 
     assert any(isinstance(n, Repeat) for _, n in out.tree.walk())
+
+
+# --- cause 8: a homophone number after a bare step noun, before a new clause ("step too its ...") ----
+
+@pytest.mark.parametrize(("text", "read"), [
+    ("fix step too its under the rim", "fix step two its under the rim"),
+    ("raise step too, it's below the rim", "raise step two, it's below the rim"),
+    ("lower step too because it hovers", "lower step two because it hovers"),
+])
+def test_too_after_a_bare_step_noun_before_a_clause_is_two(text, read):
+    from replan.refine.interpreter.spelling import correct_step_numbers
+
+    assert correct_step_numbers(text)[0] == read
+
+
+@pytest.mark.parametrize("text", ["fix that step too, its under the rim", "move step to its place"])
+def test_too_and_to_that_are_no_numbers_stay(text):
+    from replan.refine.interpreter.spelling import correct_step_numbers
+
+    assert correct_step_numbers(text)[0] == text
+
+
+def test_a_homophone_step_number_is_edited():
+    _, out = _refine("pouring-vision", "raise step too, it's below the rim")
+    assert out.success, out.error
+    assert _labels_of(out.tree)[1].vertical == "above"

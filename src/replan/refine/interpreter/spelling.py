@@ -159,10 +159,12 @@ def correct_phrases(text: str, phrases: tuple[str, ...]) -> tuple[str, tuple[Cor
 _CARDINALS = tuple(sorted(w for w in CARDINAL_WORDS if w != "hundred"))
 _FUNCTION_HOMOPHONES = frozenset({"to", "too", "for", "tu"})
 _NUMBER_FOLLOWS = re.compile(r"\s*(?:$|[,.;!?]|(?:and|or|then|but|please|now|thanks|thank|should|must|will|would|can|"
-                             r"could|needs?|has|have|is|was|shall|may|might|ought|over)\b)", re.IGNORECASE)
+                             r"could|needs?|has|have|is|was|shall|may|might|ought|over)\b"
+                             r"|(?<=too)\s+(?:its|it's|it\s+is|thats|that's|because|since)\b)", re.IGNORECASE)
 """What may follow a function word read as a number ("delete step to", "step too should be at 0",
-"put step for over the rim"); a preposition has its object after it ("a step to the center", "step
-to 2 s"), an infinitive its verb ("the last step to go")."""
+"put step for over the rim", "fix step too its under the rim": after "too", which is neither a
+preposition nor an infinitive's "to", a new clause); a preposition has its object after it ("a step
+to the center", "step to 2 s"), an infinitive its verb ("the last step to go")."""
 _DETERMINERS = frozenset("""the a an this that these those each every any all same next last previous new one another
 other my your its our their which what whole remaining""".split())  # noqa: SIM905 (a word list reads best as text)
 
