@@ -294,7 +294,8 @@ def test_a_candidate_that_spills_and_collides_gets_one_question_naming_both():
                       check=StandIn())
     out = refiner.refine(CORRECT.sem, "add an upright pose at the end")
     assert out.kind is OutcomeKind.QUESTION and out.question is not None
-    assert out.question.text.startswith("In the twin the jug hits the glass at step 5 (right rim, touching, tilting 0°);")
+    assert out.question.text.startswith(
+        "In the twin the jug hits the glass at step 5 (right rim, touching, tilting 0°);")
     assert "spill" in out.question.text
     assert out.question.alternatives[0] == f"add an upright pose at the end {ANYWAY}"
 
