@@ -46,6 +46,7 @@ from . import (
     quantities,
     references,
     spelling,
+    spoken,
     two_intents,
     unplaced,
 )
@@ -70,6 +71,7 @@ from .state import PlanState
 from .stepnames import STEP_LIST
 from .structure import OTHERS, clauses_of, only_judges
 from .text import normalize
+from .unplaced_end import unplaced_question
 from .unspecified import retry_after_judgement, unspecified_change, unspecified_place
 
 MAX_REQUEST_CHARS = 4000
@@ -342,7 +344,10 @@ class InterpreterBackend:
         family, can_do, suggestions = fam.name, fam.can_do, fam.suggestions
         names = tuple(sorted({*catalog.names, *(ip for n in catalog.names for ip in catalog.ip_names(n))}))
         original = text.lower()
+        text, joined = spoken.join_split(text)  # "the stiff ness": a word a transcript split
+        text, toos = spoken.too_for_to(text)  # "goes to fast": too
         text, step_fixes = spelling.correct_step_numbers(text)  # numbers where numbers stand, before the rest
+        step_fixes = (*joined, *toos, *step_fixes)
         text, fixes = spelling.correct(text, spelling.vocabulary(names), spelling.name_words(names))
         text, more_fixes = spelling.correct_phrases(text, tuple(state.lex.ips))
         fixes = tuple(sorted((*fixes, *more_fixes, *step_fixes), key=lambda f: _where_said(f.said, original)))
@@ -530,7 +535,8 @@ class InterpreterBackend:
                 n for _, t in sem.trajectories() for n in (t.object, t.reference)))
             if refused is not None:
                 return Interpretation((), sem, (), (), (), refusal=replace(refused, can_do=can_do))
-        question = self._question(request, normal, result, gaps, ambiguous, suggestions)
+        question = self._question(request, normal, result, gaps, ambiguous, suggestions) or \
+            unplaced_question(state.unplaced, result)
         if question is None and not result.edits and result.descriptions and not only_judges(normal):
             question = path_edits.nothing_changes(request, result.descriptions, suggestions)  # not an error
         if question is not None:

@@ -161,10 +161,12 @@ def correct_phrases(text: str, phrases: tuple[str, ...]) -> tuple[str, tuple[Cor
 _CARDINALS = tuple(sorted(w for w in CARDINAL_WORDS if w != "hundred"))
 _FUNCTION_HOMOPHONES = frozenset({"to", "too", "for", "tu"})
 _NUMBER_FOLLOWS = re.compile(r"\s*(?:$|[,.;!?]|(?:and|or|then|but|please|now|thanks|thank|should|must|will|would|can|"
-                             r"could|needs?|has|have|is|was|shall|may|might|ought|over)\b)", re.IGNORECASE)
+                             r"could|needs?|has|have|is|was|shall|may|might|ought|over)\b"
+                             r"|(?<=too)\s+(?:its|it's|it\s+is|thats|that's|because|since)\b)", re.IGNORECASE)
 """What may follow a function word read as a number ("delete step to", "step too should be at 0",
-"put step for over the rim"); a preposition has its object after it ("a step to the center", "step
-to 2 s"), an infinitive its verb ("the last step to go")."""
+"put step for over the rim", "fix step too its under the rim": after "too", which is neither a
+preposition nor an infinitive's "to", a new clause); a preposition has its object after it ("a step
+to the center", "step to 2 s"), an infinitive its verb ("the last step to go")."""
 _DETERMINERS = frozenset("""the a an this that these those each every any all same next last previous new one another
 other my your its our their which what whole remaining""".split())  # noqa: SIM905 (a word list reads best as text)
 
@@ -342,6 +344,8 @@ def _fix(word: str, vocab: frozenset[str], choices: list[str], nouns: list[str],
             context = [n for n in nouns if OSA.distance(low, n) == 1 and english().get(n, 0) > count]
         elif _DEGREE.search(before) and not parts_of_speech(low) & {"ADJ", "ADV"}:
             context = [c for c in choices if _comparative(c) and OSA.distance(low, c) == 1]
+        if not context:  # a slip that makes another English word ("the angel", "les water"): the reader's word
+            context = slipped(low, count, before.rsplit(" ", 1)[-1] in _DETERMINER)
         if len(context) == 1:
             fixes.append(Correction(word, context[0]))
             return context[0]
@@ -369,6 +373,24 @@ def _fix(word: str, vocab: frozenset[str], choices: list[str], nouns: list[str],
     return top[0]
 
 
+def slipped(low: str, count: int, as_noun: bool) -> list[str]:
+    """The words of the reader's classes that ``low`` (an English word the reader does not know, seen
+    ``count`` times) is the commonest slip of a typist for: two neighbouring letters swapped, for
+    a noun where a noun stands (``as_noun``: after a determiner; "the angel": angle), or one of a
+    doubled letter dropped, for a commoner word ("les": less). Other edits of a real word are not
+    slips: "the mug" stays."""
+    out: list[str] = []
+    for c in class_words():
+        if as_noun and len(c) == len(low) and c != low and "NOUN" in parts_of_speech(c):
+            k = next(i for i in range(len(c)) if c[i] != low[i])
+            if k + 1 < len(c) and c[k] == low[k + 1] and c[k + 1] == low[k] and c[k + 2:] == low[k + 2:]:
+                out.append(c)
+        elif len(c) == len(low) + 1 and english().get(c, 0) > count and any(
+                c[i] == c[i - 1] and c[:i] + c[i + 1:] == low for i in range(1, len(c))):
+            out.append(c)
+    return out
+
+
 def unstretch(word: str, vocab: frozenset[str]) -> str:
     """``word`` with its letters stretched for emphasis collapsed: a run of three or more of one
     letter is read as two where that makes a word of the reader ("tooo": too), else as one ("sooo":
@@ -394,4 +416,4 @@ def parts_of_speech(word: str) -> frozenset[str]:
 
 
 __all__ = ["Correction", "class_words", "correct", "correct_phrases", "correct_step_numbers", "english", "name_words",
-           "parts_of_speech", "unstretch", "vocabulary"]
+           "parts_of_speech", "slipped", "unstretch", "vocabulary"]
