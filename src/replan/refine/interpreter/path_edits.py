@@ -181,6 +181,29 @@ _BETWEEN_NAMED = re.compile(r"\bbetween (?:the )?(step \d+|(?:very )?(?:first|la
                             r"(step \d+|(?:very )?(?:first|last|final) step)\b")
 
 
+_BARE_RANGE = re.compile(r"\b(repeat|redo|loop|rerun|re run|run again|do again|go over|go through) (?:the )?"
+                         r"(\d+) (?:to|-|through|thru|until) (\d+)\b(?! ?(?:more |extra )?(?:times?|x)\b)")
+_EXTRA_TIMES = re.compile(r"\b(\d+) (?:extra|additional) (times?|rounds?|passes)\b")
+
+
+def bare_ranges(normal: str, n: int) -> tuple[str, tuple[str, ...]]:
+    """A repetition said over bare numbers ('redo 3 to 5', 'loop 2 through 4 twice'): the numbers
+    are steps when the first is a step of the plan and comes first (a count range, 'repeat 2 to 3
+    times', is left as said; a last step past the plan's end is then asked about); 'N extra times' after it is 'N more times'."""
+    said: list[str] = []
+
+    def steps(m: re.Match[str]) -> str:
+        lo, hi = int(m.group(2)), int(m.group(3))
+        if not 1 <= lo < hi or lo > n:  # past the plan's end: said as steps, so it is asked ("no step 7")
+            return m.group(0)
+        said.append(f"read '{m.group(0)}' as steps {lo} to {hi}")
+        return f"{m.group(1)} steps {lo} to {hi}"
+    out = _BARE_RANGE.sub(steps, normal)
+    if _REPEAT_CUE.search(out):
+        out = _EXTRA_TIMES.sub(lambda m: f"{m.group(1)} more {'time' if m.group(1) == '1' else 'times'}", out)
+    return out, tuple(said)
+
+
 def between_named(normal: str, n: int) -> str:
     """'between step 3 and the last step' -> 'between step 3 and step n' (the grammar reads numbered
     steps only there; an unread end made the new step go before the first)."""
@@ -506,6 +529,7 @@ def rewrite(normal: str, labels: list[SemanticLabel], durations: list[float],
     """Every rewrite of this module, in the order each needs (step lists first: the others read
     'steps N to M'); the descriptions say what was read."""
     out = step_lists(normal)
+    out, bare = bare_ranges(out, len(labels))
     out, spread = distributed(out, labels, durations)
     out = between_named(out, len(labels))
     out = order_state(out)
@@ -517,10 +541,10 @@ def rewrite(normal: str, labels: list[SemanticLabel], durations: list[float],
     out, again = narrated_again(out)
     out, cycles = pour_cycles(out, labels) if pouring.is_pouring(labels) else (out, ())
     out, found = stretches(out, labels, lex)
-    return out, (*spread, *placed, *said, *again, *cycles, *(r.describe() for r in found))
+    return out, (*bare, *spread, *placed, *said, *again, *cycles, *(r.describe() for r in found))
 
 
-__all__ = ["ValueList", "approach_once", "between_named", "copy_placed", "distributed", "exact_copy",
+__all__ = ["ValueList", "approach_once", "bare_ranges", "between_named", "copy_placed", "distributed", "exact_copy",
            "mismatched_values", "multiplied", "narrated_again", "nothing_changes", "one_more", "order_state",
            "pour_cycles", "rewrite", "start_over", "step_lists", "stretches", "switch_to", "unplaced_new_step",
            "value_list"]

@@ -1,0 +1,80 @@
+"""Session 7, second wave: quantities and path-edit asks (path_edits.py, quantities.py).
+
+Every sentence here is our own (not a paraphrase suite's sentence nor a light rewording of one).
+Expectations come from the start plans' labels and durations (replan examples, listed below) and
+from what each sentence plainly asks, never from the interpreter."""
+
+from __future__ import annotations
+
+from replan.bt import BehaviorTree, SemanticLabel
+from replan.catalog import Catalog
+from replan.examples import example
+from replan.refine.interpreter import InterpreterBackend
+from replan.refine.interpreter.backend import Interpretation
+
+CAT = Catalog.builtin()
+BACKEND = InterpreterBackend()
+VISION = "cleaning-vision"  # 1 right-edge above 2 s; 2 bottom-left above 2.2; 3 center below 1.6;
+#                             4 left-edge above 1.6; 5 top-edge below 1.8; all turning 0; stiffness medium
+STUDY = "cleaning-user-study"  # 1 top-left 0° 2 s; 2 top-left 45° 1.5 s; 3 top-right -45° 2 s;
+#                                4 left-edge 45° 2 s; 5 right-edge 90° 2 s; all above
+POUR = "pouring-correct"  # 1 left rim 0° 2.5 s; 2 right rim -45° 2 s; 3 right rim -90° 2 s; 4 left rim 0° 2.5 s
+
+
+def _pairs(tree: BehaviorTree) -> list[tuple[SemanticLabel, float]]:
+    return [(w.target, round(w.duration_s, 3)) for w in tree.trajectories()[0][1].waypoints]
+
+
+def _refine(plan: str, text: str) -> tuple[BehaviorTree, Interpretation]:
+    start = example(plan, CAT).sem
+    return start, BACKEND.refine(start, text, CAT)
+
+
+def _applied(plan: str, text: str) -> tuple[BehaviorTree, BehaviorTree]:
+    start, r = _refine(plan, text)
+    assert r.question is None and r.refusal is None and r.edits, (r.question, r.refusal, r.not_understood)
+    return start, r.tree
+
+
+def _asked(plan: str, text: str) -> Interpretation:
+    _, r = _refine(plan, text)
+    assert r.question is not None and not r.edits, (r.edits, r.refusal)
+    return r
+
+
+def _repeated(start: BehaviorTree, lo: int, hi: int, more: int, at: int | None = None) -> list[tuple[SemanticLabel,
+                                                                                                     float]]:
+    """The start plan with steps lo..hi copied ``more`` times, the copies at position ``at``
+    (default: right after step hi)."""
+    steps = _pairs(start)
+    at = hi + 1 if at is None else at
+    return steps[:at - 1] + steps[lo - 1:hi] * more + steps[at - 1:]
+
+
+# ----------------------------------------------------------------------------- a repetition over bare numbers
+
+
+def test_bare_number_range_after_a_repetition_verb_is_steps() -> None:
+    start, tree = _applied(STUDY, "redo 2 through 4 once more")
+    assert _pairs(tree) == _repeated(start, 2, 4, 1)
+    start, tree = _applied(VISION, "loop 1 to 2 two more times")
+    assert _pairs(tree) == _repeated(start, 1, 2, 2)
+    start, tree = _applied(POUR, "please repeat 2 to 3 again")
+    assert _pairs(tree) == _repeated(start, 2, 3, 1)
+
+
+def test_extra_times_is_more_times() -> None:
+    start, tree = _applied(STUDY, "repeat steps 1 to 2 one extra time")
+    assert _pairs(tree) == _repeated(start, 1, 2, 1)
+    start, tree = _applied(VISION, "once it is finished, redo 3 to 4 two extra times")
+    assert _pairs(tree) == _repeated(start, 3, 4, 2, at=6)  # "once it is finished": after the last step
+    start, tree = _applied(POUR, "repeat step 2 to 3 1 additional time")
+    assert _pairs(tree) == _repeated(start, 2, 3, 1)
+
+
+def test_count_range_and_range_past_the_end_are_not_steps() -> None:
+    r = _asked(STUDY, "repeat 4 to 8 once more")  # there is no step 8: asked, never the whole plan again
+    assert "step 8" in r.question.text  # type: ignore[union-attr]
+    _, r = _refine(STUDY, "repeat it 2 to 3 times")  # a count range: no steps 2 to 3 copied
+    from replan.refine.edits import RepeatRange
+    assert not any(isinstance(e, RepeatRange) for e in r.edits)
