@@ -78,3 +78,42 @@ def test_count_range_and_range_past_the_end_are_not_steps() -> None:
     _, r = _refine(STUDY, "repeat it 2 to 3 times")  # a count range: no steps 2 to 3 copied
     from replan.refine.edits import RepeatRange
     assert not any(isinstance(e, RepeatRange) for e in r.edits)
+
+
+# ----------------------------------------------------------------------------- "then carry on" after a change
+
+
+def _inserted(start: BehaviorTree, at: int, ip: str, vertical: str, angle: float) -> list[tuple[str, str, float]]:
+    """The start plan's (point, height, angle) with one new pose as step ``at``."""
+    rows = [(lab.ip, lab.vertical, lab.angle_deg) for lab, _ in _pairs(start)]
+    return rows[:at - 1] + [(ip, vertical, angle)] + rows[at - 1:]
+
+
+def _rows(tree: BehaviorTree) -> list[tuple[str, str, float]]:
+    return [(lab.ip, lab.vertical, lab.angle_deg) for lab, _ in _pairs(tree)]
+
+
+def test_then_carry_on_after_an_insertion_asks_nothing_more() -> None:
+    start, tree = _applied(POUR, "insert a pose before step 2 at the left rim, tilting -20, then continue")
+    assert _rows(tree) == _inserted(start, 2, "left rim", "above", -20)
+    start, tree = _applied(VISION, "put a touching step at the top-left corner between steps 4 and 5, then "
+                                   "continue like before")
+    assert _rows(tree) == _inserted(start, 5, "top-left corner", "touching", 0)
+    start, tree = _applied(STUDY, "after step 1 go to the center, and then keep going as usual")
+    assert _rows(tree) == _inserted(start, 2, "center", "above", 0)
+
+
+def test_then_carry_on_after_other_changes() -> None:
+    start, tree = _applied(POUR, "make step 3 last 3 seconds, then proceed as planned")
+    assert [d for _, d in _pairs(tree)] == [2.5, 2.0, 3.0, 2.5]
+    start, tree = _applied(STUDY, "add a step after step 4 at the bottom-left corner, 1 s, afterwards do the rest")
+    assert _rows(tree) == _inserted(start, 5, "bottom-left corner", "above", 0)
+    assert _pairs(tree)[4][1] == 1.0
+
+
+def test_carry_on_with_a_destination_or_alone_is_not_dropped() -> None:
+    _asked(VISION, "then continue")
+    r = _asked(STUDY, "add a pose after step 2 at the center, then continue differently")
+    assert any("differently" in said for said in r.not_understood)
+    r = _asked(POUR, "move step 3 to the left rim, then carry on with the new stuff")
+    assert any("new stuff" in said for said in r.not_understood)

@@ -524,11 +524,30 @@ def nothing_changes(request: str, descriptions: tuple[str, ...], suggestions: tu
                     (request.strip(),), suggestions)
 
 
+_CARRY_ON = re.compile(r"(?: ,| ;| -)? (?:and )?(?:then |after that |afterwards )(?:just )?(?:carry on|continue|go on|"
+                       r"keep going|resume|proceed|do the rest|finish the rest|the rest)"
+                       r"(?: (?:as|like) (?:before|usual|normal|planned|it was|now))?"
+                       r"(?: with the rest(?: of (?:it|the plan|the path|the steps))?)?(?: \.)?$")
+
+
+def carry_on(normal: str) -> tuple[str, tuple[str, ...]]:
+    """A closing 'then carry on (as before)' after a change ('add a step after step 2 at the
+    center, then carry on'): the rest of the plan goes on as it is, so the tail asks for no edit of
+    its own. Only a tail that names nothing (no point, step or verb of its own: 'then continue to the
+    rim' is left as said) and only after words that say something."""
+    m = _CARRY_ON.search(normal)
+    if m is None or len(normal[:m.start()].split()) < 3:
+        return normal, ()
+    tail = m.group(0).strip(" ,;-.")
+    return normal[:m.start()], (f"read '{tail}' as the rest of the plan as it is",)
+
+
 def rewrite(normal: str, labels: list[SemanticLabel], durations: list[float],
             lex: Lexicon) -> tuple[str, tuple[str, ...]]:
     """Every rewrite of this module, in the order each needs (step lists first: the others read
     'steps N to M'); the descriptions say what was read."""
-    out = step_lists(normal)
+    out, carried = carry_on(normal)
+    out = step_lists(out)
     out, bare = bare_ranges(out, len(labels))
     out, spread = distributed(out, labels, durations)
     out = between_named(out, len(labels))
@@ -541,10 +560,10 @@ def rewrite(normal: str, labels: list[SemanticLabel], durations: list[float],
     out, again = narrated_again(out)
     out, cycles = pour_cycles(out, labels) if pouring.is_pouring(labels) else (out, ())
     out, found = stretches(out, labels, lex)
-    return out, (*bare, *spread, *placed, *said, *again, *cycles, *(r.describe() for r in found))
+    return out, (*carried, *bare, *spread, *placed, *said, *again, *cycles, *(r.describe() for r in found))
 
 
-__all__ = ["ValueList", "approach_once", "bare_ranges", "between_named", "copy_placed", "distributed", "exact_copy",
+__all__ = ["ValueList", "approach_once", "bare_ranges", "between_named", "carry_on", "copy_placed", "distributed", "exact_copy",
            "mismatched_values", "multiplied", "narrated_again", "nothing_changes", "one_more", "order_state",
            "pour_cycles", "rewrite", "start_over", "step_lists", "stretches", "switch_to", "unplaced_new_step",
            "value_list"]
