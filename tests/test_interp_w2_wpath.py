@@ -117,3 +117,46 @@ def test_carry_on_with_a_destination_or_alone_is_not_dropped() -> None:
     assert any("differently" in said for said in r.not_understood)
     r = _asked(POUR, "move step 3 to the left rim, then carry on with the new stuff")
     assert any("new stuff" in said for said in r.not_understood)
+
+
+# ----------------------------------------------------------------------------- parts of a turn, added degrees
+
+
+def _angles(tree: BehaviorTree) -> list[float]:
+    return [lab.angle_deg for lab, _ in _pairs(tree)]
+
+
+def _axes(tree: BehaviorTree) -> list[str]:
+    return [lab.axis for lab, _ in _pairs(tree)]
+
+
+def test_part_of_a_turn_is_its_angle() -> None:
+    start, tree = _applied(VISION, "give step 2 a quarter of a turn")  # 1/4 of 360 deg
+    assert _angles(tree) == [0, 90, 0, 0, 0] and _axes(tree) == _axes(start)
+    start, tree = _applied(VISION, "rotate steps 1 and 3 half a turn")
+    assert _angles(tree) == [180, 0, 180, 0, 0]
+    start, tree = _applied(STUDY, "step 1 should make a quarter rotation")
+    assert _angles(tree) == [90, 45, -45, 45, 90]
+    start, tree = _applied(STUDY, "rotate step 3 by a quarter turn")  # "by": relative, -45 + 90
+    assert _angles(tree) == [0, 45, 45, 45, 90]
+
+
+def test_part_of_a_turn_out_of_range_is_asked() -> None:
+    r = _asked(VISION, "step 5 should twist three quarters of a turn")  # 270 deg
+    assert any("270" in said for said in r.not_understood) or "270" in r.question.text  # type: ignore[union-attr]
+
+
+def test_added_degrees_grow_the_steps_rotation() -> None:
+    _, tree = _applied(STUDY, "add 30 degrees of rotation to step 3")  # -45 deg, 30 more in its direction
+    assert _angles(tree) == [0, 45, -75, 45, 90]
+    _, tree = _applied(STUDY, "please add another 15 degrees to the turn of step 2")
+    assert _angles(tree) == [0, 60, -45, 45, 90]
+    start, tree = _applied(POUR, "add 10 degrees of tilt to step 2")  # -45, 10 deeper; step 3 untouched
+    assert _angles(tree) == [0, -55, -90, 0] and _axes(tree) == _axes(start)
+    _, tree = _applied(POUR, "add 5 deg to step 3 's tilt")
+    assert _angles(tree) == [0, -45, -95, 0]
+
+
+def test_added_degrees_without_a_direction_are_asked() -> None:
+    _asked(STUDY, "add 20 deg of twist to steps 2 and 3")  # +45 and -45: no common direction
+    _asked(VISION, "add 45 degrees to step 2")  # an unturned step: which way?

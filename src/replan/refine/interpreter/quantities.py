@@ -270,10 +270,55 @@ def _segments(normal: str) -> list[str]:
     return out
 
 
+_REVOLUTION = r"(?:turn|rotation|revolution|twist)"
+_TURN_PARTS = ((re.compile(rf"\b(?:(?:a|one) )?quarter (?:of a |of 1 )?{_REVOLUTION}\b"), 90),
+               (re.compile(rf"\b(?:(?:a|one) )?half (?:a |of a |of 1 |1 )?{_REVOLUTION}\b"), 180),
+               (re.compile(rf"\b(?:3|three) quarters? (?:of a |of 1 )?{_REVOLUTION}\b"), 270))
+
+
+def turn_parts(normal: str) -> tuple[str, tuple[str, ...]]:
+    """A part of a full turn said as the angle: 'a quarter turn' is 90 deg, 'half a rotation' 180 deg,
+    'three quarters of a turn' 270 deg (the reader's range check then asks about it). The angle
+    takes the place of the words, so 'by a quarter turn' is still relative and 'a quarter turn
+    more' still a comparative."""
+    read: list[str] = []
+    for pattern, deg in _TURN_PARTS:
+        m = pattern.search(normal)
+        if m is not None:
+            read.append(f"read '{m.group(0)}' as {deg} deg")
+            normal = pattern.sub(f"{deg} deg", normal)
+    return normal, tuple(read)
+
+
+_ADDED_ANGLE = re.compile(r"\b(?:please |just )?add (?:an? )?(?:extra |additional |further |another |more )?"
+                          r"(?P<deg>\d+(?:\.\d+)?) deg(?: (?:more|extra))?(?: (?:of|more|extra) (?P<noun>turn|turning|"
+                          r"rotation|twist|twisting|tilt|tilting|tipping|lean))? (?:to|on|onto) (?:the (?P<noun2>turn|"
+                          r"rotation|twist|tilt|angle) (?:of|on) )?(?P<steps>steps? \d+(?: (?:to|and) \d+)?)"
+                          r"(?:(?: 's| s)? (?P<noun3>turn|rotation|twist|tilt|angle))?\b")
+_TILT_NOUN = frozenset({"tilt", "tilting", "tipping", "lean"})
+
+
+def added_angle(normal: str) -> tuple[str, tuple[str, ...]]:
+    """Degrees added to a step's rotation ('add 45 deg of turn to step 4', 'add 10 deg to step
+    2's tilt') are that many more in the step's own direction: said as the comparative the reader
+    already reads ('rotate step 4 45 deg more'), so the angle is neither kept for a new step nor set
+    on the steps around it. A tilt noun says the tilt; any other noun, or none, is the step's own
+    rotation, in its own direction."""
+    m = _ADDED_ANGLE.search(normal)
+    if m is None:
+        return normal, ()
+    nouns = {m.group("noun"), m.group("noun2"), m.group("noun3")} - {None}
+    verb = "tilt" if nouns & _TILT_NOUN else "rotate"  # a turn of the step's own axis (a jug's is its tilt)
+    value = f"{verb} {m.group('steps')} {m.group('deg')} deg more"
+    return normal[:m.start()] + value + normal[m.end():], (f"read '{m.group(0)}' as '{value}'",)
+
+
 def resolve(normal: str, labels: list[SemanticLabel], durations: list[float]) -> tuple[str, tuple[str, ...]]:
     """``normal`` with each amount of a step's time or rotation said as the value it gives, and
     what was read (``"read 'X' as 'Y'"``)."""
-    read: list[str] = []
+    normal, parts = turn_parts(normal)  # "a quarter turn": 90 deg
+    normal, added = added_angle(normal)  # "add 45 deg of turn to step 4": 45 deg more
+    read: list[str] = [*parts, *added]
     out = re.sub(r"\b(\d+) and a half times\b", lambda m: f"{m.group(1)}.5 times", normal)  # not two clauses
     normal = out
     for seg in [s for s in _segments(normal) if s.strip()]:
@@ -343,4 +388,4 @@ _NOW = re.compile(r"(?<=\w)\s+than (?:(?:it|they|this|that|the \w+) (?:is|are|do
 makes; no comparison with something else ("faster than step 3" is left as said)."""
 
 
-__all__ = ["Amount", "Aspect", "Change", "resolve"]
+__all__ = ["Amount", "Aspect", "Change", "added_angle", "resolve", "turn_parts"]
