@@ -160,3 +160,32 @@ def test_added_degrees_grow_the_steps_rotation() -> None:
 def test_added_degrees_without_a_direction_are_asked() -> None:
     _asked(STUDY, "add 20 deg of twist to steps 2 and 3")  # +45 and -45: no common direction
     _asked(VISION, "add 45 degrees to step 2")  # an unturned step: which way?
+
+
+# ----------------------------------------------------------------------------- a step given its place in the order
+
+
+def _moved(start: BehaviorTree, step: int, to: int) -> list[tuple[SemanticLabel, float]]:
+    rows = _pairs(start)
+    row = rows.pop(step - 1)
+    rows.insert(to - 1, row)
+    return rows
+
+
+def test_step_given_its_place_in_the_order_moves_there() -> None:
+    start, tree = _applied(STUDY, "step 4 should come first")
+    assert _pairs(tree) == _moved(start, 4, 1)
+    start, tree = _applied(STUDY, "move step 1 back so that it is the third one")
+    assert _pairs(tree) == _moved(start, 1, 3)
+    start, tree = _applied(VISION, "do step 2 last")
+    assert _pairs(tree) == _moved(start, 2, 5)
+    start, tree = _applied(POUR, "make step 3 the 2nd step")
+    assert _pairs(tree) == _moved(start, 3, 2)
+    start, tree = _applied(VISION, "step 3 should be visited fourth in the order")
+    assert _pairs(tree) == _moved(start, 3, 4)
+
+
+def test_place_in_the_order_that_changes_nothing_or_is_missing_is_asked() -> None:
+    _asked(STUDY, "bring step 4 forward")  # how far?
+    _asked(STUDY, "have step 1 done seventh")  # the plan has 5 steps
+    _asked(POUR, "step 2 should come second")  # it already does

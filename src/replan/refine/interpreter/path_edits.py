@@ -524,6 +524,50 @@ def nothing_changes(request: str, descriptions: tuple[str, ...], suggestions: tu
                     (request.strip(),), suggestions)
 
 
+_ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7, "eighth": 8,
+             "ninth": 9, "tenth": 10, "1st": 1, "2nd": 2, "3rd": 3}
+_ORD = r"(?P<ord>first|second|third|fourth|fifth|sixth|seventh|eighth|ninth|tenth|1st|2nd|3rd|\d+th|last)"
+_DONE = (r"(?:be )?(?:done|run|made|visited|performed|carried out|executed)|comes?|go|goes|happens?|runs?|"
+         r"takes? place")
+_IN_ORDER = r"(?: in (?:the )?(?:order|line|sequence|row|run))?(?: instead)?(?: \.)?$"
+_ORDINAL_PLACE = (
+    re.compile(rf"^(?:please )?(?:bring|move|shift|pull|push|put|reorder|take) (?P<step>step \d+) (?:forward |back |"
+               rf"backwards? |earlier |later |up |down |ahead )?(?:so (?:that )?(?:it|this) (?:is |gets |will be )?"
+               rf"(?:(?:{_DONE}) )?|to be (?:done |run )?|to come |to go |as (?:the )?)(?:the )?(?:{_ORD}(?: (?:step|one|pose|"
+               rf"move))?|step (?P<k>\d+)){_IN_ORDER}"),
+    re.compile(rf"^(?:i want |i would like |i d like )?(?P<step>step \d+) (?:should |must |has to |needs to |can |"
+               rf"will |to )?(?:{_DONE}) (?:the )?{_ORD}{_IN_ORDER}"),
+    re.compile(rf"^(?:please )?(?:do|run|visit|perform|have) (?P<step>step \d+) (?:done |run )?(?:the )?{_ORD}"
+               rf"{_IN_ORDER}"),
+    re.compile(rf"^(?:please )?make (?P<step>step \d+) (?:the )?(?:{_ORD} (?:step|one|pose|move)|step (?P<k>\d+))"
+               rf"{_IN_ORDER}"),
+)
+
+
+def ordinal_place(normal: str, n: int) -> tuple[str, tuple[str, ...]]:
+    """A step given its place in the run order ('bring step 5 forward so it is done second',
+    'step 4 should come first', 'do step 2 last', 'make step 5 the second step'): that step moves
+    to that position and the others keep their order. A place past the plan's end, or the place
+    the step already has, is left as said (asked)."""
+    for pattern in _ORDINAL_PLACE:
+        m = pattern.match(normal)
+        if m is None:
+            continue
+        said = m.groupdict().get("ord")
+        if said is None:
+            k = int(m.group("k"))
+        elif said == "last":
+            k = n
+        else:
+            k = _ORDINALS.get(said) or int(said[:-2])
+        step = int(m.group("step").split()[1])
+        if not (1 <= k <= n and 1 <= step <= n) or k == step:
+            return normal, ()
+        where = f"before step {k}" if k < step else f"after step {k}"  # the reader of moves reads these
+        return f"move step {step} {where}", (f"read '{normal.rstrip(' .')}' as step {step} moved to position {k}",)
+    return normal, ()
+
+
 _CARRY_ON = re.compile(r"(?: ,| ;| -)? (?:and )?(?:then |after that |afterwards )(?:just )?(?:carry on|continue|go on|"
                        r"keep going|resume|proceed|do the rest|finish the rest|the rest)"
                        r"(?: (?:as|like) (?:before|usual|normal|planned|it was|now))?"
@@ -548,6 +592,7 @@ def rewrite(normal: str, labels: list[SemanticLabel], durations: list[float],
     'steps N to M'); the descriptions say what was read."""
     out, carried = carry_on(normal)
     out = step_lists(out)
+    out, ordered = ordinal_place(out, len(labels))
     out, bare = bare_ranges(out, len(labels))
     out, spread = distributed(out, labels, durations)
     out = between_named(out, len(labels))
@@ -560,10 +605,10 @@ def rewrite(normal: str, labels: list[SemanticLabel], durations: list[float],
     out, again = narrated_again(out)
     out, cycles = pour_cycles(out, labels) if pouring.is_pouring(labels) else (out, ())
     out, found = stretches(out, labels, lex)
-    return out, (*carried, *bare, *spread, *placed, *said, *again, *cycles, *(r.describe() for r in found))
+    return out, (*carried, *ordered, *bare, *spread, *placed, *said, *again, *cycles, *(r.describe() for r in found))
 
 
 __all__ = ["ValueList", "approach_once", "bare_ranges", "between_named", "carry_on", "copy_placed", "distributed", "exact_copy",
-           "mismatched_values", "multiplied", "narrated_again", "nothing_changes", "one_more", "order_state",
+           "mismatched_values", "multiplied", "narrated_again", "nothing_changes", "one_more", "order_state", "ordinal_place",
            "pour_cycles", "rewrite", "start_over", "step_lists", "stretches", "switch_to", "unplaced_new_step",
            "value_list"]
