@@ -189,3 +189,30 @@ def test_place_in_the_order_that_changes_nothing_or_is_missing_is_asked() -> Non
     _asked(STUDY, "bring step 4 forward")  # how far?
     _asked(STUDY, "have step 1 done seventh")  # the plan has 5 steps
     _asked(POUR, "step 2 should come second")  # it already does
+
+
+# ----------------------------------------------------------------------------- the touching part, by its steps
+
+
+def _after(plan: str, before: str, text: str) -> tuple[BehaviorTree, Interpretation]:
+    start = BACKEND.refine(example(plan, CAT).sem, before, CAT).tree
+    return start, BACKEND.refine(start, text, CAT)
+
+
+def test_touching_part_is_the_steps_that_touch() -> None:
+    start, r = _after(STUDY, "set steps 2 to 5 to touching", "repeat the part in contact twice")
+    assert r.question is None and _pairs(r.tree) == _repeated(start, 2, 5, 1)
+    start, r = _after(VISION, "set steps 3 and 4 to touching", "do the contact steps 2 more times")
+    assert r.question is None and _pairs(r.tree) == _repeated(start, 3, 4, 2)
+    start, r = _after(VISION, "set steps 3 and 4 to touching", "the part where it touches should be slower")
+    assert r.question is None
+    before, after = [d for _, d in _pairs(start)], [d for _, d in _pairs(r.tree)]
+    assert after[2] > before[2] and after[3] > before[3] and after[:2] == before[:2] and after[4] == before[4]
+    start, r = _after(STUDY, "make steps 1 to 3 touch", "loop the touching section until it has run 3 times")
+    assert r.question is None and _pairs(r.tree) == _repeated(start, 1, 3, 2)
+
+
+def test_touching_part_the_plan_does_not_have_is_not_steps() -> None:
+    from replan.refine.edits import RepeatRange
+    _, r = _refine(STUDY, "repeat the touching part twice")  # no step touches: no stretch to repeat
+    assert not any(isinstance(e, RepeatRange) for e in r.edits)

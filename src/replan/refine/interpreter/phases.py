@@ -14,6 +14,8 @@ grammar reads the request (like the definite descriptions of ``references.py``):
 - the *tilting* ("the tilting part", "the tipping"): the pouring poses ("the pouring part" is left to
   the pouring module: repeated, it is the whole pour with its tilt back); so are "both pouring tilts",
   "the two tilts", "all the pouring poses", when the count said (if any) is theirs;
+- the *touching part* ("the touching part", "the part in contact", "the contact steps"): the steps
+  that touch, when they are one run of the plan;
 - the *middle* ("the middle step", "the middle two steps", "the 2 middle steps"): the centred run
   of that many steps, when it is unique (4 steps have middle two, no middle one; that asks).
 
@@ -165,6 +167,15 @@ def resolve(normal: str, labels: list[SemanticLabel], reference: str) -> tuple[s
 
         out = re.sub(r"\b(?:(?P<q>both|all)(?: of)? (?:the )?|the (?:(?P<n>2|two|3|three) )?)(?:pouring |poured )?"
                      r"(?:tilts|tilt steps|tilted poses|pouring poses|pouring steps)\b", all_tilts, out)
+
+    # "the touching part", "the part in contact", "the contact steps": the steps that touch, when they are one
+    # run of the plan (touching steps apart from each other, or none, are left as said)
+    touching = [i for i, l in enumerate(labels, start=1) if l.vertical == "touching"]
+    if touching and touching == list(range(touching[0], touching[-1] + 1)):
+        out = re.sub(r"\bthe (?:touching|contact|in contact|on the surface|surface contact) (?:part|phase|bit|section|"
+                     r"stretch|portion|stage|steps|poses|moves)\b|\bthe (?:part|bit|section|stretch|portion|stage|steps|"
+                     r"poses) (?:in contact|that (?:touch|touches)|where it (?:touches|is touching|is in contact)|"
+                     r"touching the \w+|on the \w+ surface)\b", named(touching), out)
 
     def by_angle(m: re.Match[str]) -> str:
         said = float(m.group("a1") or m.group("a2") or m.group("a3"))
