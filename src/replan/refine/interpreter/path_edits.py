@@ -189,7 +189,8 @@ _EXTRA_TIMES = re.compile(r"\b(\d+) (?:extra|additional) (times?|rounds?|passes)
 def bare_ranges(normal: str, n: int) -> tuple[str, tuple[str, ...]]:
     """A repetition said over bare numbers ('redo 3 to 5', 'loop 2 through 4 twice'): the numbers
     are steps when the first is a step of the plan and comes first (a count range, 'repeat 2 to 3
-    times', is left as said; a last step past the plan's end is then asked about); 'N extra times' after it is 'N more times'."""
+    times', is left as said; a last step past the plan's end is then asked about); 'N extra times'
+    after it is 'N more times'."""
     said: list[str] = []
 
     def steps(m: re.Match[str]) -> str:
@@ -533,8 +534,8 @@ _IN_ORDER = r"(?: in (?:the )?(?:order|line|sequence|row|run))?(?: instead)?(?: 
 _ORDINAL_PLACE = (
     re.compile(rf"^(?:please )?(?:bring|move|shift|pull|push|put|reorder|take) (?P<step>step \d+) (?:forward |back |"
                rf"backwards? |earlier |later |up |down |ahead )?(?:so (?:that )?(?:it|this) (?:is |gets |will be )?"
-               rf"(?:(?:{_DONE}) )?|to be (?:done |run )?|to come |to go |as (?:the )?)(?:the )?(?:{_ORD}(?: (?:step|one|pose|"
-               rf"move))?|step (?P<k>\d+)){_IN_ORDER}"),
+               rf"(?:(?:{_DONE}) )?|to be (?:done |run )?|to come |to go |as (?:the )?)(?:the )?"
+               rf"(?:{_ORD}(?: (?:step|one|pose|move))?|step (?P<k>\d+)){_IN_ORDER}"),
     re.compile(rf"^(?:i want |i would like |i d like )?(?P<step>step \d+) (?:should |must |has to |needs to |can |"
                rf"will |to )?(?:{_DONE}) (?:the )?{_ORD}{_IN_ORDER}"),
     re.compile(rf"^(?:please )?(?:do|run|visit|perform|have) (?P<step>step \d+) (?:done |run )?(?:the )?{_ORD}"
@@ -608,7 +609,8 @@ def rewrite(normal: str, labels: list[SemanticLabel], durations: list[float],
     return out, (*carried, *ordered, *bare, *spread, *placed, *said, *again, *cycles, *(r.describe() for r in found))
 
 
-__all__ = ["ValueList", "approach_once", "bare_ranges", "between_named", "carry_on", "copy_placed", "distributed", "exact_copy",
-           "mismatched_values", "multiplied", "narrated_again", "nothing_changes", "one_more", "order_state", "ordinal_place",
+__all__ = ["ValueList", "approach_once", "bare_ranges", "between_named", "carry_on", "copy_placed", "distributed",
+           "exact_copy", "mismatched_values", "multiplied", "narrated_again", "nothing_changes", "one_more",
+           "order_state", "ordinal_place",
            "pour_cycles", "rewrite", "start_over", "step_lists", "stretches", "switch_to", "unplaced_new_step",
            "value_list"]

@@ -172,10 +172,10 @@ def resolve(normal: str, labels: list[SemanticLabel], reference: str) -> tuple[s
     # run of the plan (touching steps apart from each other, or none, are left as said)
     touching = [i for i, l in enumerate(labels, start=1) if l.vertical == "touching"]
     if touching and touching == list(range(touching[0], touching[-1] + 1)):
-        out = re.sub(r"\bthe (?:touching|contact|in contact|on the surface|surface contact) (?:part|phase|bit|section|"
-                     r"stretch|portion|stage|steps|poses|moves)\b|\bthe (?:part|bit|section|stretch|portion|stage|steps|"
-                     r"poses) (?:in contact|that (?:touch|touches)|where it (?:touches|is touching|is in contact)|"
-                     r"touching the \w+|on the \w+ surface)\b", named(touching), out)
+        out = re.sub(r"\bthe (?:touching|contact|in contact|on the surface|surface contact) (?:part|phase|bit|"
+                     r"section|stretch|portion|stage|steps|poses|moves)\b|"
+                     r"\bthe (?:part|bit|section|stretch|portion|stage|steps|poses) (?:in contact|that (?:touch|touches)|"
+                     r"where it (?:touches|is touching|is in contact)|touching the \w+|on the \w+ surface)\b", named(touching), out)
 
     def by_angle(m: re.Match[str]) -> str:
         said = float(m.group("a1") or m.group("a2") or m.group("a3"))
