@@ -174,8 +174,9 @@ def resolve(normal: str, labels: list[SemanticLabel], reference: str) -> tuple[s
     if touching and touching == list(range(touching[0], touching[-1] + 1)):
         out = re.sub(r"\bthe (?:touching|contact|in contact|on the surface|surface contact) (?:part|phase|bit|"
                      r"section|stretch|portion|stage|steps|poses|moves)\b|"
-                     r"\bthe (?:part|bit|section|stretch|portion|stage|steps|poses) (?:in contact|that (?:touch|touches)|"
-                     r"where it (?:touches|is touching|is in contact)|touching the \w+|on the \w+ surface)\b", named(touching), out)
+                     r"\bthe (?:part|bit|section|stretch|portion|stage|steps|poses) (?:in contact|"
+                     r"that (?:touch|touches)|where it (?:touches|is touching|is in contact)|touching the \w+|"
+                     r"on the \w+ surface)\b", named(touching), out)
 
     def by_angle(m: re.Match[str]) -> str:
         said = float(m.group("a1") or m.group("a2") or m.group("a3"))
