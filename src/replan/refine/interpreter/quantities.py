@@ -270,10 +270,38 @@ def _segments(normal: str) -> list[str]:
     return out
 
 
+_BY_INSTEAD = re.compile(r"\bby (?P<new>\d+(?:\.\d+)?)(?P<unit> ?(?:deg|degrees?)\b)? (?P<not>(?:instead of|rather than|"
+                         r"not) (?:by )?(?P<old>\d+(?:\.\d+)?)(?P<unit2> ?(?:deg|degrees?)\b)?)")
+_ONE_STEP = re.compile(r"\bstep (\d+)\b")
+
+
+def _replaced_amount(seg: str, labels: list[SemanticLabel]) -> str | None:
+    """'turn step 2 by 90 degrees instead of 45', where step 2 turns 45 now: the old value is the
+    step's angle, so 'by 90' names the angle it should have ('to 90'), not 90 more. The sign of the
+    present angle is kept ('rotate step 3 by 30 instead of 45' where it turns -45: to -30). Where the
+    old value is not the step's angle (or no one step is named) it is left as said."""
+    m = _BY_INSTEAD.search(seg)
+    steps = {int(k) for k in _ONE_STEP.findall(seg)}
+    if m is None or len(steps) != 1 or not 1 <= (k := steps.pop()) <= len(labels):
+        return None
+    label = labels[k - 1]
+    old, new = float(m.group("old")), float(m.group("new"))
+    if label.axis is None or abs(abs(label.angle_deg) - old) > 0.5:
+        return None
+    value = -new if label.angle_deg < 0 else new
+    return seg[:m.start()] + f"to {value:g}{m.group('unit') or m.group('unit2') or ''} " + m.group("not").replace(
+        m.group("old"), f"{-old if label.angle_deg < 0 else old:g}", 1) + seg[m.end():]
+
+
 def resolve(normal: str, labels: list[SemanticLabel], durations: list[float]) -> tuple[str, tuple[str, ...]]:
     """``normal`` with each amount of a step's time or rotation said as the value it gives, and
     what was read (``"read 'X' as 'Y'"``)."""
     read: list[str] = []
+    for seg in [s for s in _segments(normal) if _BY_INSTEAD.search(s)]:
+        replaced = _replaced_amount(seg.strip(), labels)  # "by 90 instead of 45": the old value is its angle
+        if replaced is not None:
+            normal = normal.replace(seg.strip(), replaced, 1)
+            read.append(f"read '{seg.strip()}' as '{replaced}'")
     out = re.sub(r"\b(\d+) and a half times\b", lambda m: f"{m.group(1)}.5 times", normal)  # not two clauses
     normal = out
     for seg in [s for s in _segments(normal) if s.strip()]:

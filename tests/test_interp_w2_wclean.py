@@ -1,0 +1,95 @@
+"""Session 7, second wave: silent errors of the cleaning (and pouring) reader, fixed at their cause.
+Every sentence is our own (never a paraphrase suite's sentence or a light rewording of one).
+Expectations come from the start plans' labels and durations (replan examples, listed below) and
+from what the sentence plainly asks, never from the interpreter."""
+
+from __future__ import annotations
+
+import pytest
+
+from replan.bt import BehaviorTree, SemanticLabel
+from replan.catalog import Catalog
+from replan.examples import example
+from replan.refine.interpreter import InterpreterBackend
+from replan.refine.interpreter.backend import Interpretation
+
+CAT = Catalog.builtin()
+BACKEND = InterpreterBackend()
+VISION = "cleaning-vision"  # right-edge above 2 s; bottom-left above 2.2; center below 1.6; left-edge above 1.6;
+#                             top-edge below 1.8; all turning 0; stiffness medium
+STUDY = "cleaning-user-study"  # top-left 0° 2 s; top-left 45° 1.5 s; top-right -45° 2 s; left-edge 45° 2 s;
+#                                right-edge 90° 2 s; all above; stiffness medium
+POUR = "pouring-correct"  # left rim 0° 2.5 s; right rim -45° 2 s; right rim -90° 2 s; left rim 0° 2.5 s; all above
+
+
+def _labels(tree: BehaviorTree) -> list[SemanticLabel]:
+    return [w.target for w in tree.trajectories()[0][1].waypoints]  # type: ignore[misc]
+
+
+def _durations(tree: BehaviorTree) -> list[float]:
+    return [round(w.duration_s, 3) for w in tree.trajectories()[0][1].waypoints]
+
+
+def _refine(plan: str, text: str) -> tuple[BehaviorTree, Interpretation]:
+    sem = example(plan, CAT).sem
+    return sem, BACKEND.refine(sem, text, CAT)
+
+
+def _applied(plan: str, text: str) -> tuple[BehaviorTree, BehaviorTree]:
+    sem, r = _refine(plan, text)
+    assert r.question is None and r.refusal is None, (r.question, r.refusal)
+    assert r.edits, r.descriptions
+    return sem, r.tree
+
+
+def _stiffness(tree: BehaviorTree) -> str:
+    return tree.trajectories()[0][1].stiffness
+
+
+# --- stiffness named as the cause of damage: a softer arm, the steps where they are --------------------------------
+
+
+@pytest.mark.parametrize("text", [
+    "the arm is way too stiff, it could damage the tray",
+    "it is too rigid, it will scratch the tray",
+    "honestly the robot is far too stiff and it is going to break the tray",
+])
+def test_stiffness_said_as_the_cause_of_damage_softens_the_arm(text: str) -> None:
+    sem, tree = _applied(VISION, text)
+    assert _stiffness(tree) == "low"
+    assert _labels(tree) == _labels(sem)  # steps 3 and 5 stay below: no depth was complained about
+    assert _durations(tree) == _durations(sem)
+
+
+def test_damage_said_with_pressing_keeps_the_pressing_reading() -> None:
+    sem, tree = _applied(VISION, "it presses so hard it will crack the tray")
+    assert [label.vertical for label in _labels(tree)] == ["above", "above", "touching", "above", "touching"]
+
+
+def test_stiffness_said_with_a_word_of_depth_keeps_the_pressing_reading() -> None:
+    sem, tree = _applied(VISION, "it is much too rigid and it keeps digging the sponge into the tray")
+    assert [label.vertical for label in _labels(tree)] == ["above", "above", "touching", "above", "touching"]
+
+
+# --- "by N instead of M" where M is the step's present angle: the angle it should have -----------------------------
+
+
+@pytest.mark.parametrize(("plan", "text", "step", "angle"), [
+    (STUDY, "rotate step 4 by 20 degrees instead of 45", 4, 20.0),
+    (STUDY, "step 5 should turn by 60 rather than 90", 5, 60.0),
+    (STUDY, "please turn step 3 by 15 not 45 degrees", 3, -15.0),  # its present angle is -45: the sign stays
+    (POUR, "tilt step 3 by 70 degrees instead of 90", 3, -70.0),
+])
+def test_by_a_value_instead_of_the_present_angle_sets_the_angle(plan: str, text: str, step: int,
+                                                                  angle: float) -> None:
+    sem, tree = _applied(plan, text)
+    before, after = _labels(sem), _labels(tree)
+    assert after[step - 1].angle_deg == angle
+    assert after[step - 1].ip == before[step - 1].ip
+    assert [a for k, a in enumerate(after, start=1) if k != step] == \
+        [b for k, b in enumerate(before, start=1) if k != step]
+
+
+def test_by_a_value_alone_still_turns_further() -> None:
+    sem, tree = _applied(STUDY, "turn step 4 by 30 degrees")
+    assert _labels(tree)[3].angle_deg == 75.0  # 45 + 30: no old value said, the amount is added
