@@ -62,12 +62,12 @@ def test_stiffness_said_as_the_cause_of_damage_softens_the_arm(text: str) -> Non
 
 
 def test_damage_said_with_pressing_keeps_the_pressing_reading() -> None:
-    sem, tree = _applied(VISION, "it presses so hard it will crack the tray")
+    _, tree = _applied(VISION, "it presses so hard it will crack the tray")
     assert [label.vertical for label in _labels(tree)] == ["above", "above", "touching", "above", "touching"]
 
 
 def test_stiffness_said_with_a_word_of_depth_keeps_the_pressing_reading() -> None:
-    sem, tree = _applied(VISION, "it is much too rigid and it keeps digging the sponge into the tray")
+    _, tree = _applied(VISION, "it is much too rigid and it keeps digging the sponge into the tray")
     assert [label.vertical for label in _labels(tree)] == ["above", "above", "touching", "above", "touching"]
 
 
@@ -91,5 +91,5 @@ def test_by_a_value_instead_of_the_present_angle_sets_the_angle(plan: str, text:
 
 
 def test_by_a_value_alone_still_turns_further() -> None:
-    sem, tree = _applied(STUDY, "turn step 4 by 30 degrees")
+    _, tree = _applied(STUDY, "turn step 4 by 30 degrees")
     assert _labels(tree)[3].angle_deg == 75.0  # 45 + 30: no old value said, the amount is added

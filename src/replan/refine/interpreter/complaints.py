@@ -57,7 +57,8 @@ _PRESSING = re.compile(
     r"|(?:so|too|way too|much too|really|very) deep(?:ly)?"
     r"|(?:crack|cracks|break|breaks|dent|dents|scratch|scratches|damage|damages|crush|crushes|crushing) "
     r"(?:it|the \w+))\b")
-_STIFF_CAUSE = re.compile(r"\b(?:so|too|way too|much too|very|really|far too|overly) (?:stiff|rigid|tense|unyielding)\b")
+_STIFF_CAUSE = re.compile(r"\b(?:so|too|way too|much too|very|really|far too|overly) "
+                          r"(?:stiff|rigid|tense|unyielding)\b")
 """Stiffness named as the cause of the damage ("the arm is so stiff it will crack the tray"): the
 remedy is a softer arm, not a change of where the steps go (the damage words alone say pressing)."""
 _DAMAGE = re.compile(r"(?:crack|break|dent|scratch|damage|crush)")
@@ -185,7 +186,8 @@ def read(normal: str, labels: Sequence[SemanticLabel], durations: Sequence[float
         named = {labels[k - 1].ip for k in where}
     surface = lex.is_surface and not pouring
     if surface and _said(_PRESSING, normal) and not _SHORT.search(normal) and not _FLOATING.search(normal):
-        if _STIFF_CAUSE.search(normal) and all(_DAMAGE.match(m.group(0)) for m in _PRESSING.finditer(normal)):  # "it is too rigid, it will break the tray": the stiffness, not the depth
+        # "it is too rigid, it will break the tray": the stiffness, not the depth
+        if _STIFF_CAUSE.search(normal) and all(_DAMAGE.match(m.group(0)) for m in _PRESSING.finditer(normal)):
             return Complaint(Symptom.PRESSING, "make the arm softer")
         below = [k for k in where if labels[k - 1].vertical == "below"]
         if below:

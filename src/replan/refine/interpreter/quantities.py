@@ -270,8 +270,9 @@ def _segments(normal: str) -> list[str]:
     return out
 
 
-_BY_INSTEAD = re.compile(r"\bby (?P<new>\d+(?:\.\d+)?)(?P<unit> ?(?:deg|degrees?)\b)? (?P<not>(?:instead of|rather than|"
-                         r"not) (?:by )?(?P<old>\d+(?:\.\d+)?)(?P<unit2> ?(?:deg|degrees?)\b)?)")
+_BY_INSTEAD = re.compile(r"\bby (?P<new>\d+(?:\.\d+)?)(?P<unit> ?(?:deg|degrees?)\b)? "
+                         r"(?P<not>(?:instead of|rather than|not) (?:by )?(?P<old>\d+(?:\.\d+)?)"
+                         r"(?P<unit2> ?(?:deg|degrees?)\b)?)")
 _ONE_STEP = re.compile(r"\bstep (\d+)\b")
 
 
