@@ -12,6 +12,7 @@ from replan.catalog import Catalog
 from replan.examples import example
 from replan.refine.interpreter import InterpreterBackend
 from replan.refine.interpreter.backend import Interpretation
+from replan.refine.interpreter.text import normalize
 
 CAT = Catalog.builtin()
 BACKEND = InterpreterBackend()
@@ -93,3 +94,32 @@ def test_by_a_value_instead_of_the_present_angle_sets_the_angle(plan: str, text:
 def test_by_a_value_alone_still_turns_further() -> None:
     _, tree = _applied(STUDY, "turn step 4 by 30 degrees")
     assert _labels(tree)[3].angle_deg == 75.0  # 45 + 30: no old value said, the amount is added
+
+
+# --- a step said by an ordinal without its noun as the topic, or by a synonym of "first" ---------------------------
+
+
+@pytest.mark.parametrize(("text", "step", "seconds"), [
+    ("the fourth: four seconds", 4, 4.0),
+    ("the second - 1.5 seconds please", 2, 1.5),
+    ("and the third: make it last 3 seconds", 3, 3.0),
+    ("the opening move should take four seconds", 1, 4.0),
+    ("I would like the initial step to last 3.5 seconds", 1, 3.5),
+    ("the starting movement must take 4 seconds", 1, 4.0),
+])
+def test_a_step_said_by_a_topic_ordinal_or_a_word_of_first_gets_the_time(text: str, step: int,
+                                                                          seconds: float) -> None:
+    sem, tree = _applied(VISION, text)
+    before, after = _durations(sem), _durations(tree)
+    assert after[step - 1] == seconds
+    assert [d for k, d in enumerate(after, start=1) if k != step] == \
+        [d for k, d in enumerate(before, start=1) if k != step]
+
+
+def test_two_topic_ordinals_each_get_their_own_value() -> None:
+    sem, tree = _applied(VISION, "the second: 3 seconds, and the fifth: 1 second")
+    assert _durations(tree) == [_durations(sem)[0], 3.0, *_durations(sem)[2:4], 1.0]
+
+
+def test_the_starting_position_is_not_the_first_step() -> None:
+    assert "step 1" not in normalize("go back to the starting position at the end")

@@ -81,6 +81,14 @@ def _numbers(text: str) -> str:
     text = re.sub(rf"\b(?:a|an|1) (?:new |additional |extra )?((?!second\b){ords}|\d+(?:st|rd|th)|[4-9]nd) (?:new )?"
                   rf"{STEP_NOUNS}\b",
                   lambda m: f"a new step at position {ORDINALS.get(m.group(1)) or int(m.group(1)[:-2])}", text)
+    # "the opening move", "the starting step": the first step (not "the starting position": the approach
+    # pose, read by the words of the start place)
+    text = re.sub(r"\b(?:opening|initial|starting)(?= (?:steps?|moves?|movements?|motions?)\b)", "first", text)
+    # "the fifth: 1.2 seconds": an ordinal said as the topic of the request, its noun left out, is a step
+    text = re.sub(rf"^(?:the |and the |now the )?({ords})(?=\s*(?::|-))",  # not ",": a list
+                  lambda m: f"step {ORDINALS[m.group(1)]}", text)
+    text = re.sub(rf"(?:(?<=\band )|(?<=, )|(?<=; ))(?:the )?({ords})(?=\s*:)",  # "..., and the third: 1 s"
+                  lambda m: f"step {ORDINALS[m.group(1)]}", text)
     # "the second and the third step": the noun belongs to both ordinals
     text = re.sub(rf"\b({ords})\s+(and|or|&)\s+(?:the\s+)?({ords})\s+({STEP_NOUNS})\b",
                   r"\1 \4 \2 \3 \4", text)
