@@ -123,3 +123,33 @@ def test_two_topic_ordinals_each_get_their_own_value() -> None:
 
 def test_the_starting_position_is_not_the_first_step() -> None:
     assert "step 1" not in normalize("go back to the starting position at the end")
+
+
+# --- "less" with an adjective: the comparative of its opposite -------------------------------------------------------
+
+
+@pytest.mark.parametrize(("text", "step", "longer"), [
+    ("step 4 should be less long", 4, False),
+    ("make the third move less slow please", 3, False),
+    ("step 5 ought to be less quick", 5, True),
+    ("I would like step 2 to go less fast", 2, True),
+])
+def test_less_with_an_adjective_of_time_is_the_opposite_comparative(text: str, step: int, longer: bool) -> None:
+    sem, tree = _applied(STUDY, text)
+    before, after = _durations(sem), _durations(tree)
+    assert (after[step - 1] > before[step - 1]) if longer else (after[step - 1] < before[step - 1])
+    assert [d for k, d in enumerate(after, start=1) if k != step] == \
+        [d for k, d in enumerate(before, start=1) if k != step]
+
+
+def test_two_steps_one_longer_one_less_long() -> None:
+    sem, tree = _applied(VISION, "step 2 needs more time but step 4 should be less long")
+    before, after = _durations(sem), _durations(tree)
+    assert after[1] > before[1] and after[3] < before[3]
+    assert [after[0], after[2], after[4]] == [before[0], before[2], before[4]]
+
+
+def test_less_stiff_softens_and_no_less_long_is_not_shorter() -> None:
+    assert _stiffness(_applied(VISION, "please make the arm less stiff")[1]) == "low"
+    sem, r = _refine(STUDY, "step 5 should take no less long than step 4")
+    assert r.question is not None or _durations(r.tree)[4] >= _durations(sem)[4]

@@ -265,6 +265,13 @@ _ANALYTIC = {"quick": "quicker", "fast": "faster", "rapid": "faster", "swift": "
              "stiff": "stiffer", "firm": "firmer", "deep": "deeper", "steep": "steeper", "gentle": "gentler"}
 _ANALYTIC_COMPARATIVE = re.compile(rf"\bmore ({'|'.join(_ANALYTIC)})\b(?! (?:than|as)\b)")
 """'more quick', 'more stiff': the comparative said with "more" (as learners say it) is the word's own."""
+_OPPOSITE_OF = {"long": "shorter", "lengthy": "shorter", "short": "longer", "slow": "faster", "slowly": "faster",
+            "sluggish": "faster", "fast": "slower", "quick": "slower", "quickly": "slower", "rapid": "slower",
+            "stiff": "softer", "rigid": "softer", "firm": "softer", "soft": "stiffer", "compliant": "stiffer"}
+_LESS_ADJECTIVE = re.compile(rf"(?<!\bno )(?<!\bnot )(?<!\bany )\bless ({'|'.join(_OPPOSITE_OF)})\b"
+                             r"(?! (?:than|as)\b)")
+"""'less long', 'less slow': "less" with an adjective of time or stiffness is the comparative of its
+opposite ('shorter', 'faster'), not the adjective's own ("less slow" is never slower)."""
 
 _NO_TURNING = re.compile(r"^(?:please )?(?:stop|quit) (?:turning|rotating|twisting)(?: (?:the sponge|it))?"
                          r"(?: (?:around|all the time|so much))?(?= *(?:[,;.]|$))"
@@ -380,6 +387,7 @@ def rewrite(t: str) -> str:
         t = _STAY_ON.sub(r"keep the sponge on the \1", t)
         t = re.sub(r"\bbetween (step \d+) and (step \d+)\b", r"from \1 to \2", t)
     t = _ANALYTIC_COMPARATIVE.sub(lambda m: _ANALYTIC[m.group(1)], t)
+    t = _LESS_ADJECTIVE.sub(lambda m: _OPPOSITE_OF[m.group(1)], t)
     return re.sub(r"\s+", " ", t).strip()
 
 
