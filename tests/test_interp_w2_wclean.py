@@ -153,3 +153,29 @@ def test_less_stiff_softens_and_no_less_long_is_not_shorter() -> None:
     assert _stiffness(_applied(VISION, "please make the arm less stiff")[1]) == "low"
     sem, r = _refine(STUDY, "step 5 should take no less long than step 4")
     assert r.question is not None or _durations(r.tree)[4] >= _durations(sem)[4]
+
+
+# --- a check of the held object "before the wiping": the task named as a time, not a wish to wipe -----------------
+
+
+@pytest.mark.parametrize(("plan", "text"), [
+    (VISION, "check that it holds the sponge before the wiping"),
+    (VISION, "before it begins to clean, verify the gripper still holds the sponge"),
+    (VISION, "make sure the sponge is in the gripper before it starts cleaning"),
+    (POUR, "before it starts pouring, make sure it is still holding the jug"),
+])
+def test_a_held_check_before_the_task_adds_only_the_check(plan: str, text: str) -> None:
+    sem, r = _refine(plan, text)
+    assert r.question is None and r.refusal is None, r.question
+    assert len(r.edits) == 1 and type(r.edits[0]).__name__ == "AddCondition", r.descriptions
+    assert _labels(r.tree) == _labels(sem) and _stiffness(r.tree) == _stiffness(sem)
+    assert len(r.tree.root.children) == len(sem.root.children) + 1
+
+
+@pytest.mark.parametrize("text", [
+    "after the wiping, check that it is holding the sponge",  # after the task: not where the check goes
+    "check that it holds the sponge before step 3",
+])
+def test_a_held_check_at_another_time_asks(text: str) -> None:
+    _, r = _refine(VISION, text)
+    assert r.question is not None and not r.edits

@@ -57,7 +57,8 @@ _CHECK = re.compile(r"\b(?:first )?(?:(?:check|make sure|verify|ensure|confirm|s
 _TASK_ONLY = re.compile(r"^(?:(?:and|then|please|only|just|you|can|should|must|do|the|it|go|on|continue|start|"
                         r"go ahead|ahead|with|proceed|carry on|at all|water|the water|"
                         r"pour|pouring|the pour|wipe|wiping|clean|cleaning|move|moving|do it|otherwise|else|"
-                        r"not|stop|abort|halt|cancel|nothing|anything|plan|task|to|a|in that case|that case)"
+                        r"not|stop|abort|halt|cancel|nothing|anything|plan|task|to|a|in that case|that case|"
+                        r"before|starts|begins|starting|beginning|any)"
                         r"\s*,?\s*)*$")
 """A rest that only names the task or stopping ("pour", "stop", "do not pour"): nothing else asked."""
 
@@ -104,9 +105,10 @@ _HELD_CHECK = re.compile(r"\b(?:first )?(?:check|make sure|verify|ensure|confirm
                          r"(?:(?:you are|you have|the robot (?:is|has)|it (?:is|has)|"
                          r"the (?:gripper|hand|arm) (?:is|has))"
                          r"(?: still| really| actually)? (?:holding|gripping|grasping|carrying|got|grabbed) "
-                         r"(?:the (?P<obj>\w+)|it)|the (?P<held>\w+) is (?:still |really |actually |securely |firmly )?"
+                         r"(?:the (?P<obj>\w+)|it)|(?:it|you|the robot|the (?:gripper|hand|arm)) (?:still |really |"
+                         r"actually )?(?:holds|grips|grasps|carries|hold|grip) the (?P<obj2>\w+)|the (?P<held>\w+) is (?:still |really |actually |securely |firmly )?"
                          r"(?:in (?:the|your) (?:gripper|hand|grip|fingers)|held|grasped|gripped|in hand))"
-                         r"(?: (?:before|first|prior to) (?:(?:you )?(?:pour|move|start|do|lift)"
+                         r"(?: (?:before|first|prior to) (?:(?:you )?(?:pour|move|start|do|lift|wip|clean)"
                          r"\w*(?: it| anything| the \w+)?|the \w+|anything))?(?: first)?")
 """'Check that you are holding the jug before you move it': a held-object check after its grasp."""
 _OTHERWISE = re.compile(r"^\s*,?\s*(?:and )?(?:if not|otherwise|else|if you are not|if it is not)\s*,?\s*"
@@ -117,7 +119,7 @@ def _held_check(normal: str, tree: BehaviorTree) -> ConditionFrame | None:
     m = _HELD_CHECK.search(normal)
     if m is None:
         return None
-    named = m.group("obj") or m.group("held")
+    named = m.group("obj") or m.group("obj2") or m.group("held")
     obj = _plan_object(named, tree) if named else None
     if named and obj is None:
         return None
