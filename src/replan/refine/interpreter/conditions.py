@@ -106,7 +106,8 @@ _HELD_CHECK = re.compile(r"\b(?:first )?(?:check|make sure|verify|ensure|confirm
                          r"the (?:gripper|hand|arm) (?:is|has))"
                          r"(?: still| really| actually)? (?:holding|gripping|grasping|carrying|got|grabbed) "
                          r"(?:the (?P<obj>\w+)|it)|(?:it|you|the robot|the (?:gripper|hand|arm)) (?:still |really |"
-                         r"actually )?(?:holds|grips|grasps|carries|hold|grip) the (?P<obj2>\w+)|the (?P<held>\w+) is (?:still |really |actually |securely |firmly )?"
+                         r"actually )?(?:holds|grips|grasps|carries|hold|grip) the (?P<obj2>\w+)|"
+                         r"the (?P<held>\w+) is (?:still |really |actually |securely |firmly )?"
                          r"(?:in (?:the|your) (?:gripper|hand|grip|fingers)|held|grasped|gripped|in hand))"
                          r"(?: (?:before|first|prior to) (?:(?:you )?(?:pour|move|start|do|lift|wip|clean)"
                          r"\w*(?: it| anything| the \w+)?|the \w+|anything))?(?: first)?")

@@ -1048,7 +1048,8 @@ def _change_sign(text: str, scale: float | None, speed_verb: re.Match[str] | Non
     return -1 if shorter else 1
 
 
-_TASK_AS_TIME = re.compile(r"\b(?:when|while|whenever|whilst|as|during|each time|every time|once|before|after)\s+(?:it |the robot |"
+_TASK_AS_TIME = re.compile(r"\b(?:when|while|whenever|whilst|as|during|each time|every time|once|before|after)\s+"
+                           r"(?:it |the robot |"
                            r"the arm |the sponge |you |we |the |its )?(?:is |are |starts |begins |does (?:the )?|"
                            r"gets to )?$")
 """The words before a task verb that make it a clause of time ("when it wipes", "while wiping",
