@@ -179,3 +179,27 @@ def test_a_held_check_before_the_task_adds_only_the_check(plan: str, text: str) 
 def test_a_held_check_at_another_time_asks(text: str) -> None:
     _, r = _refine(VISION, text)
     assert r.question is not None and not r.edits
+
+
+# --- "a multiple of what it is now" after a verb of time: the step's time, not a repetition -----------------------
+
+
+@pytest.mark.parametrize(("text", "step", "factor"), [
+    ("lengthen step 2 to three times what it is", 2, 3.0),
+    ("shorten step 4 to half what it is", 4, 0.5),
+    ("step 5 should take double what it takes now", 5, 2.0),
+    ("please stretch the third step to twice what it is at the moment", 3, 2.0),
+])
+def test_a_multiple_of_what_it_is_after_a_verb_of_time_scales_the_time(text: str, step: int,
+                                                                        factor: float) -> None:
+    sem, tree = _applied(STUDY, text)
+    before, after = _durations(sem), _durations(tree)
+    assert len(after) == len(before)  # nothing repeated
+    assert after[step - 1] == pytest.approx(before[step - 1] * factor)
+    assert [d for k, d in enumerate(after, start=1) if k != step] == \
+        [d for k, d in enumerate(before, start=1) if k != step]
+
+
+def test_run_twice_is_still_a_repetition() -> None:
+    sem, tree = _applied(STUDY, "run step 1 twice")
+    assert len(_durations(tree)) == len(_durations(sem)) + 1

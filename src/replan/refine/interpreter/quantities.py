@@ -294,10 +294,26 @@ def _replaced_amount(seg: str, labels: list[SemanticLabel]) -> str | None:
         m.group("old"), f"{-old if label.angle_deg < 0 else old:g}", 1) + seg[m.end():]
 
 
+_WHAT_IT_IS = re.compile(r"(?P<head>^|.*?\b)(?P<many>double|twice|triple|thrice|\d+(?:\.\d+)? times|half) what "
+                         r"(?:it|that|this|the step) (?:is|takes|lasts|has)"
+                         r"(?: (?:now|currently|at the moment|at present|right now))?\b")
+_TIME_VERB = re.compile(r"\b(?:stretch\w*|lengthen\w*|extend\w*|shorten\w*|cut|take|takes|last|lasts|slow\w*)\b")
+
+
+def _its_time(m: re.Match[str]) -> str:
+    """'stretch step 1 to twice what it is now' -> '... to twice its length': the multiple of the
+    present value, said of time by a verb of time before it (not a count of runs: "twice" alone
+    after "run" stays a repetition). Without such a verb it is left as said."""
+    if not _TIME_VERB.search(m.group("head")):
+        return m.group(0)
+    return f"{m.group('head')}{m.group('many')} its length"
+
+
 def resolve(normal: str, labels: list[SemanticLabel], durations: list[float]) -> tuple[str, tuple[str, ...]]:
     """``normal`` with each amount of a step's time or rotation said as the value it gives, and
     what was read (``"read 'X' as 'Y'"``)."""
     read: list[str] = []
+    normal = _WHAT_IT_IS.sub(_its_time, normal)  # "stretch step 1 to twice what it is now": its time
     for seg in [s for s in _segments(normal) if _BY_INSTEAD.search(s)]:
         replaced = _replaced_amount(seg.strip(), labels)  # "by 90 instead of 45": the old value is its angle
         if replaced is not None:
