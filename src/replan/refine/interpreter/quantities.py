@@ -311,6 +311,43 @@ def added_angle(normal: str) -> tuple[str, tuple[str, ...]]:
     verb = "tilt" if nouns & _TILT_NOUN else "rotate"  # a turn of the step's own axis (a jug's is its tilt)
     value = f"{verb} {m.group('steps')} {m.group('deg')} deg more"
     return normal[:m.start()] + value + normal[m.end():], (f"read '{m.group(0)}' as '{value}'",)
+_BY_INSTEAD = re.compile(r"\bby (?P<new>\d+(?:\.\d+)?)(?P<unit> ?(?:deg|degrees?)\b)? "
+                         r"(?P<not>(?:instead of|rather than|not) (?:by )?(?P<old>\d+(?:\.\d+)?)"
+                         r"(?P<unit2> ?(?:deg|degrees?)\b)?)")
+_ONE_STEP = re.compile(r"\bstep (\d+)\b")
+
+
+def _replaced_amount(seg: str, labels: list[SemanticLabel]) -> str | None:
+    """'turn step 2 by 90 degrees instead of 45', where step 2 turns 45 now: the old value is the
+    step's angle, so 'by 90' names the angle it should have ('to 90'), not 90 more. The sign of the
+    present angle is kept ('rotate step 3 by 30 instead of 45' where it turns -45: to -30). Where the
+    old value is not the step's angle (or no one step is named) it is left as said."""
+    m = _BY_INSTEAD.search(seg)
+    steps = {int(k) for k in _ONE_STEP.findall(seg)}
+    if m is None or len(steps) != 1 or not 1 <= (k := steps.pop()) <= len(labels):
+        return None
+    label = labels[k - 1]
+    old, new = float(m.group("old")), float(m.group("new"))
+    if label.axis is None or abs(abs(label.angle_deg) - old) > 0.5:
+        return None
+    value = -new if label.angle_deg < 0 else new
+    return seg[:m.start()] + f"to {value:g}{m.group('unit') or m.group('unit2') or ''} " + m.group("not").replace(
+        m.group("old"), f"{-old if label.angle_deg < 0 else old:g}", 1) + seg[m.end():]
+
+
+_WHAT_IT_IS = re.compile(r"(?P<head>^|.*?\b)(?P<many>double|twice|triple|thrice|\d+(?:\.\d+)? times|half) what "
+                         r"(?:it|that|this|the step) (?:is|takes|lasts|has)"
+                         r"(?: (?:now|currently|at the moment|at present|right now))?\b")
+_TIME_VERB = re.compile(r"\b(?:stretch\w*|lengthen\w*|extend\w*|shorten\w*|cut|take|takes|last|lasts|slow\w*)\b")
+
+
+def _its_time(m: re.Match[str]) -> str:
+    """'stretch step 1 to twice what it is now' -> '... to twice its length': the multiple of the
+    present value, said of time by a verb of time before it (not a count of runs: "twice" alone
+    after "run" stays a repetition). Without such a verb it is left as said."""
+    if not _TIME_VERB.search(m.group("head")):
+        return m.group(0)
+    return f"{m.group('head')}{m.group('many')} its length"
 
 
 def resolve(normal: str, labels: list[SemanticLabel], durations: list[float]) -> tuple[str, tuple[str, ...]]:
@@ -319,6 +356,13 @@ def resolve(normal: str, labels: list[SemanticLabel], durations: list[float]) ->
     normal, parts = turn_parts(normal)  # "a quarter turn": 90 deg
     normal, added = added_angle(normal)  # "add 45 deg of turn to step 4": 45 deg more
     read: list[str] = [*parts, *added]
+    read: list[str] = []
+    normal = _WHAT_IT_IS.sub(_its_time, normal)  # "stretch step 1 to twice what it is now": its time
+    for seg in [s for s in _segments(normal) if _BY_INSTEAD.search(s)]:
+        replaced = _replaced_amount(seg.strip(), labels)  # "by 90 instead of 45": the old value is its angle
+        if replaced is not None:
+            normal = normal.replace(seg.strip(), replaced, 1)
+            read.append(f"read '{seg.strip()}' as '{replaced}'")
     out = re.sub(r"\b(\d+) and a half times\b", lambda m: f"{m.group(1)}.5 times", normal)  # not two clauses
     normal = out
     for seg in [s for s in _segments(normal) if s.strip()]:
