@@ -97,6 +97,10 @@ _FLIPPABLE: list[tuple[str, int]] = [
     (r"\b(?:long|big|large|generous|huge|hearty|proper)(?: \w+)? (?:pour|pouring|amount|serving|portion|"
      r"helping)\b", +1),
 ]
+_GRADED_MOTION = (r"\b(?:move|moves|moving|shift|shifts|nudge|slide|push|pull|change|changes|adjust|tweak|alter|"
+                  r"modify|raise|lift|lower|turn|rotate|twist|correct|fix)(?: \w+){0,3} $")
+"""'Move it a bit', 'change step 2 a little': "a bit" right after a verb of change and its object grades
+that change (which the sentence leaves open), not an amount of water."""
 _WHOLE_NOT = (r"(?! (?:cycle|motion|movement|pour|pouring|sequence|thing|trajectory|run|process|routine|program|"
               r"plan|task|time|duration|length|speed|tilt|turn|rotation|circle|round)\b)")
 """'The full cycle', 'the full motion': "full" of a motion is its whole, not a full glass."""
@@ -339,7 +343,7 @@ def read_amount(text: str, manipulated: str) -> AmountRequest | None:
                 value = sign * (-1 if "inv" in m.groupdict() and m.group("inv") else 1)
                 total += -value if negated(m.start()) else value
                 strong_at = m.start() if strong_at is None else strong_at
-    if total == 0 and re.search(_SMALL, s) and not negations:
+    if total == 0 and not negations and any(not re.search(_GRADED_MOTION, s[:m.start()]) for m in re.finditer(_SMALL, s)):
         total = -1
     if total == 0:
         return None
