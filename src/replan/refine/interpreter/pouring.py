@@ -80,6 +80,8 @@ _DEGREE_OF = (r"(?!(?:water|liquid|drink|please|of|into|in|than|for|to|now|and|b
 """'More' before an adjective or adverb is its degree ("more natural", "more elegant"), not more water."""
 _NOT_DEG = r"(?<!deg )(?<!degrees )(?<!°)(?<!° )"
 """'25 deg less', '10 degrees more': a tilt difference, not an amount of water."""
+_POSE_NOUN = r"(?:tilt|tilts|pose|poses|point|points|step|steps|position|positions|waypoint|waypoints|stop|stage|one)\b"
+"""'The halfway tilt', 'the halfway point': "halfway" before a pose names that pose (a step), not half a glass."""
 _FLIPPABLE: list[tuple[str, int]] = [
     (rf"{_NOT_DEG}\b(?:more(?! {_DEGREE_OF})|extra|additional|bigger|larger|greater|increased?|a lot of|lots of|"
      rf"plenty of|"
@@ -89,7 +91,7 @@ _FLIPPABLE: list[tuple[str, int]] = [
     (r"\b(?:thirsty|parched|dying of thirst|need(?:s)? (?:a )?(?:drink|water)|keep pouring|continue pouring|"
      r"pour(?:ing)? (?:for )?longer|longer|(?<!\d )more time(?!s)|"
      r"pour (?:\w+ )?(?:again|a second time|a 2nd time|twice))\b", +1),
-    (rf"\b(?:leave|keep|save|need|want|with)(?: \w+){{0,3}} {_INVERSE}\b|\bhalf(?:way| full| a glass)?\b|"
+    (rf"\b(?:leave|keep|save|need|want|with)(?: \w+){{0,3}} {_INVERSE}\b|\bhalf(?:way(?! {_POSE_NOUN})| full| a glass)?\b|"
      r"\bpartially\b|\bpartly\b|\bstop (?:\w+ ){0,2}?(?:before|earlier|sooner|early)\b|\bshorter\b|\bless time\b"
      r"|\bstop (?:\w+ ){0,3}?(?:when|once|as soon as)\b", -1),
     (r"\b(?:short|brief|quick|small|little|tiny|light|modest)(?: \w+)? (?:pour|pouring|amount|serving|portion|"
