@@ -178,6 +178,8 @@ _CLAUSE_START = re.compile(r"(?:^|[.,;!?] |\b(?:and|then|also|but|so) )"
                            r"(?:(?:please|can you|could you|would you|will you|you should|you can|i want you to|"
                            r"i would like you to|now|just|also|okay|ok|yeah|um|uh) )*(?=[a-z])")
 """Where a clause's first word, its verb when it is an imperative, can stand."""
+_PURPOSE = re.compile(r"\b(?:use|uses|using|take|takes|taking)\b[^.,;!?]*?\bto (?P<verb>[a-z]+)\b")
+"""A purpose infinitive after "use" ("use the jug to water the roses"): its verb's object is a thing handled."""
 _NOT_HANDLING = frozenset({"be", "is", "are", "was", "were", "been", "am", "do", "does", "did", "have", "has", "had",
                            "can", "could", "will", "would", "should", "shall", "may", "might", "must", "let", "need",
                            "want", "like", "think", "mean", "meant", "said", "say", "see", "look", "wait", "try",
@@ -283,6 +285,10 @@ def object_nouns(normal: str, lex: Lexicon, plan_words: set[str]) -> list[str]:
         if verb is not None and verb.group(0) not in _NOT_HANDLING and verb.group(0) not in FUNCTION_WORDS \
                 and "VERB" in parts_of_speech(verb.group(0)):
             starts.append(m.end() + verb.end())
+    for m in _PURPOSE.finditer(normal):  # "use the rest of the jug to water my cactus": the purpose's object
+        if m.group("verb") not in _NOT_HANDLING and m.group("verb") not in FUNCTION_WORDS \
+                and "VERB" in parts_of_speech(m.group("verb")):
+            starts.append(m.end())
     if re.search(_MOVING, normal) or re.search(rf"(?<![\w-]){_HANDLE}\b", normal) or re.search(_FILLING, normal):
         starts += [m.end() for m in re.finditer(rf"\b{_PLACE_PREP}\b(?! your\b)", normal)]
     out: list[str] = []
