@@ -139,6 +139,7 @@ _SMALL = (r"(?<!down )(?<!up )(?<!back )(?<!off )"
 "a bit more gently"), not an amount, and so before a last word of its clause ("the timing is a bit
 meh, ...") and after the particle of a phrasal verb ("slow it down a bit"), which it grades."""
 _EMPTY = (r"\bempty (?:the |your |this |that |my )?(?:{obj}|whole|entire|it|container|pitcher|bottle)\b|"
+          r"(?<!run )(?<!do )(?<!redo )(?<!repeat )(?<!perform )(?<!execute )(?<!play )"
           r"\b(?:all|every drop|everything|the whole|the entire|the rest|whatever is left) (?:of )?(?:the |your )?"
           r"(?:water|liquid|content|contents|{obj}|it)\b|\bpour (?:it |out )?(?:all|everything|every drop)\b|"
           r"\buntil (?:the {obj}|it) is empty\b|\bfinish (?:the |all the )?(?:water|{obj})\b|\bempty it\b")
