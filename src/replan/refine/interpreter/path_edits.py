@@ -227,13 +227,23 @@ def switch_to(normal: str, lex: Lexicon) -> str:
 _COPY_PLACED = re.compile(r"\b((?:duplicate|copy|clone) (?:steps? \d+(?: (?:to|and) \d+)?)) (?:,? )?and "
                           r"(?:then )?(?:append|put|place|insert|add|move|paste|stick) (?:the |that |this )?"
                           r"(?:copy|duplicate|clone|new 1|new step|new pose|result)(?: of it)? "
-                          r"((?:right |just |directly )?(?:after|before) step \d+|at the end|at the start|"
-                          r"at the beginning|at position \d+)\b")
+                          r"((?:right |just |directly |straight |immediately )?(?:after|before) step \d+|at the end|"
+                          r"at the start|at the beginning|at position \d+|"
+                          r"(?P<adv>(?:right |just |directly |straight |immediately )?)(?P<side>after|before) "
+                          r"(?:it|itself|them|themselves|the original|the originals|that|that 1|this 1|those))\b")
 
 
 def copy_placed(normal: str) -> str:
-    """'duplicate step 2 and append the copy after step 4' -> 'duplicate step 2 after step 4'."""
-    return _COPY_PLACED.sub(lambda m: f"{m.group(1)} {m.group(2)}", normal)
+    """'duplicate step 2 and append the copy after step 4' -> 'duplicate step 2 after step 4'; a
+    place said by a pronoun of the copied steps ('put the copy straight after it', 'before the
+    original') is beside those steps: after the last of them, before the first."""
+    def placed(m: re.Match[str]) -> str:
+        if m.group("side") is None:
+            return f"{m.group(1)} {m.group(2)}"
+        numbers = [int(x) for x in re.findall(r"\d+", m.group(1))]
+        beside = max(numbers) if m.group("side") == "after" else min(numbers)
+        return f"{m.group(1)} {m.group('adv')}{m.group('side')} step {beside}"
+    return _COPY_PLACED.sub(placed, normal)
 
 
 _ONE_MORE = re.compile(r"^((?:right |just )?(?:after|before) step \d+(?: ,)?) (?:1|one) more(?: (?:step|pose))?"
