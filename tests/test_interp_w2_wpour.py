@@ -1,0 +1,181 @@
+"""Session 7, second wave: pouring requests that were applied the wrong way (a graded verb read as an
+amount, a pose named by "halfway" read as half a glass, a purpose's foreign object missed, "not so
+hurry" read as hurrying, "all of it" read as one step or as the jug's water, a copy placed "after it"
+copied twice). Every sentence is our own (never a paraphrase suite's sentence nor a light rewording
+of one). Expectations come from the start plan's labels and durations (replan examples, listed
+below) and from what the sentence plainly asks, never from the interpreter."""
+
+from __future__ import annotations
+
+import pytest
+
+from replan.bt import BehaviorTree, Repeat, SemanticLabel
+from replan.catalog import Catalog
+from replan.examples import example
+from replan.refine.backend import InterpreterAdapter, OutcomeKind
+from replan.refine.interpreter import InterpreterBackend
+from replan.refine.refiner import RefineOutcome, Refiner
+
+CAT = Catalog.builtin()
+BACKEND = InterpreterBackend()
+POUR = "pouring-correct"  # left rim 0° 2.5 s; right rim -45° 2 s; right rim -90° 2 s; left rim 0° 2.5 s; all above
+START_TILTS = [0.0, -45.0, -90.0, 0.0]
+
+
+def _labels(tree: BehaviorTree) -> list[SemanticLabel]:
+    return [w.target for w in tree.trajectories()[0][1].waypoints]  # type: ignore[misc]
+
+
+def _durations(tree: BehaviorTree) -> list[float]:
+    return [round(w.duration_s, 3) for w in tree.trajectories()[0][1].waypoints]
+
+
+def _tilts(tree: BehaviorTree) -> list[float]:
+    return [label.angle_deg for label in _labels(tree)]
+
+
+def _session(*requests: str) -> tuple[BehaviorTree, BehaviorTree, RefineOutcome]:
+    """The start plan, the plan before the last request, and the last request's outcome; every
+    request before the last must apply."""
+    start = example(POUR, CAT).sem
+    refiner, tree, done = Refiner(InterpreterAdapter(), CAT), start, list[str]()
+    for text in requests[:-1]:
+        out = refiner.refine(tree, text, done)
+        assert out.kind is OutcomeKind.APPLIED, (text, out.error)
+        tree = out.tree
+        done.append(text)
+    return start, tree, refiner.refine(tree, requests[-1], done)
+
+
+def _applied(*requests: str) -> tuple[BehaviorTree, BehaviorTree]:
+    start, _, out = _session(*requests)
+    assert out.kind is OutcomeKind.APPLIED, (requests[-1], out.error, out.messages)
+    return start, out.tree
+
+
+def _not_applied(*requests: str) -> RefineOutcome:
+    _, before, out = _session(*requests)
+    assert out.kind is not OutcomeKind.APPLIED and out.tree == before, (requests[-1], out.messages)
+    return out
+
+
+def _cycles(tree: BehaviorTree) -> int:
+    path = tree.trajectories()[0][0]
+    parent = tree.node_at(path[:-1]) if path else None
+    return parent.num_cycles if isinstance(parent, Repeat) else 1
+
+
+# --- "a bit" after a verb of change and its object grades that change: not an amount of water ------------------
+
+
+@pytest.mark.parametrize("text", ["shift step 2 a little", "nudge it a bit", "tweak the last step a bit",
+                                  "change it a bit please"])
+def test_a_bit_of_an_open_change_asks(text: str) -> None:
+    out = _not_applied(text)
+    assert out.kind is OutcomeKind.QUESTION
+
+
+@pytest.mark.parametrize("text", ["just a little please", "only pour a bit"])
+def test_a_bit_alone_is_still_a_small_amount(text: str) -> None:
+    start, tree = _applied(text)
+    assert abs(_tilts(tree)[2]) < abs(_tilts(start)[2])  # the deepest tilt is shallower: less water
+
+
+# --- "halfway" before a pose noun names that pose, not half a glass ------------------------------------------------
+
+
+@pytest.mark.parametrize("text", ["remove the halfway tilt", "delete the halfway point please",
+                                  "drop the halfway step"])
+def test_a_halfway_pose_is_no_amount(text: str) -> None:
+    _not_applied(text)  # which pose is "the halfway" one the reader does not settle: it asks, pours the same
+
+
+@pytest.mark.parametrize("text", ["only fill the glass halfway", "fill it halfway please"])
+def test_halfway_alone_is_still_less_water(text: str) -> None:
+    start, tree = _applied(text)
+    assert abs(_tilts(tree)[2]) < abs(_tilts(start)[2])
+
+
+# --- the object of a purpose after "use" is a thing handled: a foreign one is refused ------------------------------
+
+
+@pytest.mark.parametrize(("text", "thing"), [
+    ("use the leftover in the jug to water my orchid", "orchid"),
+    ("using what is left in the jug to fill my kettle", "kettle"),
+    ("take the jug to top up the vase over there", "vase"),
+    ("use it all to fill my thermos", "thermos"),
+])
+def test_a_purpose_with_a_foreign_object_is_refused(text: str, thing: str) -> None:
+    out = _not_applied(text)
+    assert out.kind is OutcomeKind.REFUSED and out.refusal is not None, out.messages
+    assert thing in out.refusal.out_of_scope, out.refusal
+
+
+@pytest.mark.parametrize("text", ["use the rest of the jug to fill the glass", "use the jug to pour slower"])
+def test_a_purpose_within_the_plan_still_applies(text: str) -> None:
+    start, tree = _applied(text)
+    assert tree != start
+
+
+# --- "not so hurry" / "not too much hurry": slower, not a wish to hurry --------------------------------------------
+
+
+@pytest.mark.parametrize(("text", "step"), [("not so hurry on step 4", 4), ("not too much hurry at step 2, please", 2),
+                                            ("please not so rush the first step", 1),
+                                            ("the last step not so much hurry", 4)])
+def test_not_so_hurry_is_slower(text: str, step: int) -> None:
+    start, tree = _applied(text)
+    before, after = _durations(start), _durations(tree)
+    assert after[step - 1] > before[step - 1]
+    assert [d for k, d in enumerate(after) if k != step - 1] == [d for k, d in enumerate(before) if k != step - 1]
+
+
+@pytest.mark.parametrize(("text", "step"), [("hurry on step 4", 4), ("hurry up step 2", 2)])
+def test_hurry_is_still_faster(text: str, step: int) -> None:
+    start, tree = _applied(text)
+    assert _durations(tree)[step - 1] < _durations(start)[step - 1]
+
+
+# --- "all of it" with a verb of running is the whole plan (not the step just changed, not the jug's water) --------
+
+
+@pytest.mark.parametrize(("first", "text", "runs"), [
+    ("put step 2 over the center of the glass", "do all of it again", 2),
+    ("make step 3 tilt to 80 degrees", "repeat all of it three times", 3),
+    ("slow down step 4", "redo all of it twice", 2),
+])
+def test_all_of_it_run_again_is_the_whole_plan(first: str, text: str, runs: int) -> None:
+    _, before, out = _session(first, text)
+    assert out.kind is OutcomeKind.APPLIED, out.messages
+    assert _cycles(out.tree) == runs
+    assert _labels(out.tree) == _labels(before)  # every pose as it is now, none copied or dropped
+
+
+def test_pour_all_of_it_is_still_the_jugs_water() -> None:
+    start, tree = _applied("make step 1 take 3 s", "pour all of it")
+    assert _cycles(tree) == 1
+    assert len(_labels(tree)) > len(_labels(start))  # the pour goes on (a longer hold), not a repeated plan
+
+
+# --- a copy placed by a pronoun of the copied steps: beside them, copied once --------------------------------------
+
+
+def test_copy_placed_right_before_the_original() -> None:
+    start, tree = _applied("clone step 2 and insert the duplicate right before the original")
+    assert _labels(tree) == [_labels(start)[k] for k in (0, 1, 1, 2, 3)]
+
+
+def test_copies_placed_after_them() -> None:
+    start, tree = _applied("duplicate steps 2 to 3 and paste the copy after them")
+    assert _labels(tree) == [_labels(start)[k] for k in (0, 1, 2, 1, 2, 3)]
+
+
+def test_copy_placed_straight_after_itself() -> None:
+    start, tree = _applied("copy step 1 and put the copy straight after it")
+    assert _labels(tree) == [_labels(start)[k] for k in (0, 0, 1, 2, 3)]
+    assert _durations(tree) == [_durations(start)[k] for k in (0, 0, 1, 2, 3)]
+
+
+def test_copy_placed_after_another_step_keeps_its_place() -> None:
+    start, tree = _applied("copy step 2 and put the copy straight after step 3")
+    assert _labels(tree) == [_labels(start)[k] for k in (0, 1, 2, 1, 3)]
