@@ -179,3 +179,26 @@ def test_copy_placed_straight_after_itself() -> None:
 def test_copy_placed_after_another_step_keeps_its_place() -> None:
     start, tree = _applied("copy step 2 and put the copy straight after step 3")
     assert _labels(tree) == [_labels(start)[k] for k in (0, 1, 2, 1, 3)]
+
+
+# --- the object of a wish with its subject ("i want X") is a thing wanted: a foreign one is refused --------------
+
+
+@pytest.mark.parametrize(("text", "thing"), [("we would like tea instead of water", "tea"),
+                                             ("i need lemonade in the glass", "lemonade"),
+                                             ("honestly i would prefer juice, the water is boring", "juice")])
+def test_a_wished_foreign_drink_is_refused(text: str, thing: str) -> None:
+    out = _not_applied(text)
+    assert out.kind is OutcomeKind.REFUSED and out.refusal is not None, out.messages
+    assert thing in out.refusal.out_of_scope, out.refusal
+
+
+@pytest.mark.parametrize(("text", "step"), [("i want step 3 slower", 3), ("i would prefer step 1 to be slower", 1)])
+def test_a_wish_within_the_plan_still_applies(text: str, step: int) -> None:
+    start, tree = _applied(text)
+    assert _durations(tree)[step - 1] > _durations(start)[step - 1]
+
+
+def test_a_wish_for_more_water_still_pours_more() -> None:
+    start, tree = _applied("i want more water in the glass")
+    assert len(_labels(tree)) > len(_labels(start)) or abs(_tilts(tree)[2]) > abs(_tilts(start)[2])

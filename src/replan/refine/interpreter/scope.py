@@ -178,6 +178,8 @@ _CLAUSE_START = re.compile(r"(?:^|[.,;!?] |\b(?:and|then|also|but|so) )"
                            r"(?:(?:please|can you|could you|would you|will you|you should|you can|i want you to|"
                            r"i would like you to|now|just|also|okay|ok|yeah|um|uh) )*(?=[a-z])")
 """Where a clause's first word, its verb when it is an imperative, can stand."""
+_WISHED = re.compile(r"\b(?:i|we) (?:want|would like|would prefer|prefer|need|wanted)(?= (?!to\b|you\b|it\b)[a-z])")
+"""A wish with its subject ("i want coffee"): its object is a thing wanted, which a plan may lack."""
 _PURPOSE = re.compile(r"\b(?:use|uses|using|take|takes|taking)\b[^.,;!?]*?\bto (?P<verb>[a-z]+)\b")
 """A purpose infinitive after "use" ("use the jug to water the roses"): its verb's object is a thing handled."""
 _NOT_HANDLING = frozenset({"be", "is", "are", "was", "were", "been", "am", "do", "does", "did", "have", "has", "had",
@@ -285,6 +287,7 @@ def object_nouns(normal: str, lex: Lexicon, plan_words: set[str]) -> list[str]:
         if verb is not None and verb.group(0) not in _NOT_HANDLING and verb.group(0) not in FUNCTION_WORDS \
                 and "VERB" in parts_of_speech(verb.group(0)):
             starts.append(m.end() + verb.end())
+    starts += [m.end() for m in _WISHED.finditer(normal)]  # "i want coffee, not water": the thing wished
     for m in _PURPOSE.finditer(normal):  # "use the rest of the jug to water my cactus": the purpose's object
         if m.group("verb") not in _NOT_HANDLING and m.group("verb") not in FUNCTION_WORDS \
                 and "VERB" in parts_of_speech(m.group("verb")):
