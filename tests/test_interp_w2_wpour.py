@@ -202,3 +202,29 @@ def test_a_wish_within_the_plan_still_applies(text: str, step: int) -> None:
 def test_a_wish_for_more_water_still_pours_more() -> None:
     start, tree = _applied("i want more water in the glass")
     assert len(_labels(tree)) > len(_labels(start)) or abs(_tilts(tree)[2]) > abs(_tilts(start)[2])
+
+
+# --- a value said in a sentence of its own with a warm evaluation ("low would be lovely") grades the wish before --
+
+
+@pytest.mark.parametrize(("text", "level"), [("go softer on the stiffness. low would be wonderful", "low"),
+                                             ("stiffer please. high would be fantastic", "high")])
+def test_a_lovely_value_after_a_stiffness_wish(text: str, level: str) -> None:
+    _, tree = _applied(text)
+    assert str(tree.trajectories()[0][1].stiffness) == level
+
+
+@pytest.mark.parametrize(("text", "step", "seconds"), [("step 2 slower please. 3 s would be lovely", 2, 3.0),
+                                                       ("make step 4 faster? 1.5 s would be brilliant", 4, 1.5),
+                                                       ("can the first step take longer? 4 s would be fantastic",
+                                                        1, 4.0)])
+def test_a_lovely_amount_after_a_step_wish_is_that_steps(text: str, step: int, seconds: float) -> None:
+    start, tree = _applied(text)
+    before, after = _durations(start), _durations(tree)
+    assert after[step - 1] == seconds
+    assert [d for k, d in enumerate(after) if k != step - 1] == [d for k, d in enumerate(before) if k != step - 1]
+
+
+def test_a_step_judged_wonderful_is_kept() -> None:
+    _, before, out = _session("step 3 is wonderful")
+    assert out.tree == before

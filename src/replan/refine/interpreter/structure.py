@@ -61,7 +61,8 @@ WORD: "<WORD>"
 _CONTRAST = {"but", "however", "although", "though", "yet", "whereas"}
 _COPULA = {"is", "are", "was", "were", "be", "looks", "look", "seems", "seem", "stays", "remains"}
 _DEGREE = {"quite", "really", "very", "totally", "perfectly", "absolutely", "all", "just", "already", "still"}
-_EVAL = {"fine", "good", "ok", "okay", "perfect", "correct", "right", "great", "alright", "nice"}
+_EVAL = {"fine", "good", "ok", "okay", "perfect", "correct", "right", "great", "alright", "nice",
+         "lovely", "wonderful", "brilliant", "fantastic", "awesome", "excellent", "splendid", "ideal"}
 _MOD = re.compile(rf"^(?:{words.SLOWER}|{words.FASTER}|{words.VERTICAL_ANY}|{words.ROTATION_WORD}|deg|"
                   r"stiffer|softer|higher|lower|touching|above|below)$".replace(r"\b", ""))
 _VALUE = re.compile(r"^-?\d+(?:\.\d+)?$")
