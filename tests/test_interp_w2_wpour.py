@@ -228,3 +228,24 @@ def test_a_lovely_amount_after_a_step_wish_is_that_steps(text: str, step: int, s
 def test_a_step_judged_wonderful_is_kept() -> None:
     _, before, out = _session("step 3 is wonderful")
     assert out.tree == before
+
+
+# --- "start at X ... and finish there": the end of the plan goes to the place the start names ---------------------
+
+
+@pytest.mark.parametrize(("text", "place"), [("begin at the right rim and end there as well", "right rim"),
+                                             ("please start above the center and finish there as well", "center"),
+                                             ("start over the right rim, then end up there too", "right rim")])
+def test_finish_there_is_the_place_of_the_start(text: str, place: str) -> None:
+    start, tree = _applied(text)
+    before, after = _labels(start), _labels(tree)
+    assert len(after) == len(before)
+    assert after[0].ip == place and after[-1].ip == place
+    assert after[0].angle_deg == before[0].angle_deg and after[-1].angle_deg == before[-1].angle_deg
+    assert after[1:-1] == before[1:-1]
+
+
+@pytest.mark.parametrize("text", ["put step 2 over the center and stop there too",
+                                  "start over the right rim or the center and finish there"])
+def test_there_without_one_start_place_is_not_guessed(text: str) -> None:
+    _not_applied(text)

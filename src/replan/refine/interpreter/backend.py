@@ -482,6 +482,8 @@ class InterpreterBackend:
         steps_before = [(w.target, w.duration_s) for w in state.traj.waypoints]
         normal, relative = references.resolve_normal(normal, state.labels, points, objects, state.lex)
         state.descriptions.extend(r.describe() for r in relative)
+        normal, there = two_intents.there_too(normal, points)  # "start over the right rim, finish there too"
+        state.descriptions.extend(there)
         normal, phased = phases.resolve(normal, state.labels, normalize(state.traj.reference))  # "the way back"
         state.descriptions.extend(r.describe() for r in phased)
         mismatched = path_edits.mismatched_values(normal, state.n)  # "durations 2, 3 s for steps 1 to 3"

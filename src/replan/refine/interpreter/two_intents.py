@@ -75,4 +75,27 @@ def _split(sentence: str, read: list[str]) -> str:
     return said
 
 
-__all__ = ["distribute"]
+_THERE_TOO = re.compile(r"(?P<sep>\s*,?\s*(?:and |then |but )?(?:also )?)(?P<verb>end|ends|finish|finishes|end up|ends up|"
+                        r"wind up) (?P<there>there)\b")
+_AT_PLACE = r"\b(?P<prep>over|at|above|on|by|beside|near|next to|to|from) (?:the )?(?P<place>{places})\b"
+
+
+def there_too(normal: str, places: list[str]) -> tuple[str, tuple[str, ...]]:
+    """'Start over the right rim, and finish there too': in a request that starts the plan at a place,
+    "there" of a second clause that ends it is that one place ("end over the right rim too"); with no
+    place, more than one, or an "or" before it, the sentence stays as said (and its "there" is asked
+    about). Other verbs ("stop there", "go back there") are left alone: "stop there" may end early."""
+    m = _THERE_TOO.search(normal)
+    if m is None or not places or not re.match(r"(?:please )?(?:start|begin)\b", normal) or " or " in normal[:m.start()]:
+        return normal, ()
+    named = list(re.finditer(_AT_PLACE.format(places="|".join(map(re.escape, sorted(places, key=len, reverse=True)))),
+                             normal[:m.start()]))
+    if len({x.group("place") for x in named}) != 1:
+        return normal, ()
+    at = named[-1]
+    prep = "at" if at.group("prep") in ("to", "from") else at.group("prep")
+    said = f"{normal[:m.start('verb')]}end {prep} the {at.group('place')}{normal[m.end('there'):]}"
+    return said, (f"read 'there' as {prep} the {at.group('place')}",)
+
+
+__all__ = ["distribute", "there_too"]
