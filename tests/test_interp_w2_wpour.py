@@ -249,3 +249,21 @@ def test_finish_there_is_the_place_of_the_start(text: str, place: str) -> None:
                                   "start over the right rim or the center and finish there"])
 def test_there_without_one_start_place_is_not_guessed(text: str) -> None:
     _not_applied(text)
+
+
+# --- "end / finish (the path) at a new point": the point is placed, at the end --------------------------------------
+
+
+@pytest.mark.parametrize("text", ["finish beside the glass", "end up beside the glass, upright",
+                                  "so end the pour beside the glass"])
+def test_ending_at_a_new_point_adds_it_last(text: str) -> None:
+    start, tree = _applied(text)
+    before, after = _labels(start), _labels(tree)
+    assert after[:len(before)] == before  # the pour as it was
+    assert len(after) == len(before) + 1 and after[-1].ip == "beside" and after[-1].angle_deg == 0
+
+
+@pytest.mark.parametrize("text", ["stop beside the glass", "pour over the center"])
+def test_a_new_point_without_its_place_still_asks(text: str) -> None:
+    out = _not_applied(text)
+    assert out.kind is OutcomeKind.QUESTION

@@ -21,6 +21,10 @@ _ONLY_KEEP = re.compile(rf"\b(?:keep|leave|retain|use|do|run) only (?:the )?{STE
                         rf"|\bonly (?:keep|leave|retain|use|do|run) (?:the )?{STEP_LIST}"
                         rf"|\b(?:keep|leave) (?:just|nothing but) (?:the )?{STEP_LIST}")
 ADD_VERB = r"\b(?:add|adding|insert|inserting|include|append)\b"
+_ENDS_THERE = re.compile(r"(?:(?:please|now|then|and|so|just) )*(?:end|finish|end up|wind up)\b(?: (?:the|your) "
+                         r"(?:path|plan|motion|movement|pour|pouring|trajectory|sequence|run|task))?"
+                         r"(?! (?:with|after|before|at step|on step)\b)")
+"""'End the path beside the glass', 'finish over the centre': the new point is where the plan ends, placed."""
 _MORE_STEPS = re.compile(r"\b(?:another|more|extra|additional|new|fifth|sixth|seventh|eighth)\b")
 """Words that say a step is added ("one more step", "another pose"), as a verb of adding does."""
 _POSE_AGAIN = re.compile(r"\b(?:deep|deeper|deepest|upright|straight|level|flat|vertical|tilted|steep|steeper)"
@@ -254,7 +258,7 @@ class ExplicitEdits:
         # (a contact point joins the wiping path, whose order the task does not depend on)
         guessed = pos is None and position is None and s.cursor is None and not c.has("insert") and \
             not re.search(ADD_VERB, c.text) and not _MORE_STEPS.search(c.text) and \
-            targets[0].ip not in s.labels_ips()
+            targets[0].ip not in s.labels_ips() and not _ENDS_THERE.match(c.text)
         self._insert_ips(c, targets, pos)
         if guessed and s.cursor is not None and s.labels[s.cursor - 1].vertical != "touching":
             s.unplaced.append(targets[0].ip or "")
