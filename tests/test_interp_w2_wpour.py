@@ -267,3 +267,19 @@ def test_ending_at_a_new_point_adds_it_last(text: str) -> None:
 def test_a_new_point_without_its_place_still_asks(text: str) -> None:
     out = _not_applied(text)
     assert out.kind is OutcomeKind.QUESTION
+
+
+# --- "running over" is overflowing: negated after a fill word it is the fill's bound -------------------------------
+
+
+@pytest.mark.parametrize("text", ["fill it up completely, but do not let it run over",
+                                  "top it up to the brim but without it running over",
+                                  "make it full to the top, just without the glass running over"])
+def test_a_fill_without_running_over_is_a_bounded_fill(text: str) -> None:
+    start, tree = _applied(text)
+    assert len(_labels(tree)) > len(_labels(start))  # the deepest tilt is held longer: more water
+
+
+def test_running_over_alone_is_too_much() -> None:
+    start, tree = _applied("the glass keeps running over")
+    assert abs(_tilts(tree)[2]) < abs(_tilts(start)[2])

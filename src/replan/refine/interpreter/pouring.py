@@ -114,7 +114,7 @@ _WEAK: list[tuple[str, int]] = [
 comparative or complaint does."""
 _FIXED: list[tuple[str, int]] = [
     (r"\b(?:too much(?! (?:trouble|bother|hassle|to ask))|too full|so much|that much|overflow\w*|"
-     r"overfill\w*|spill\w*|flood\w*|over the top|"
+     r"overfill\w*|spill\w*|flood\w*|over the top|(?:run|runs|running|ran) over|(?:brims|brimming) over|"
      r"all over (?:the |my |your )?(?:table|place))\b", -1),
     (_FOCUS, +1),
     (r"\b(?:too little|too empty|not enough|barely|(?:hardly|scarcely|barely) (?:a|any|anything)|almost nothing|"
@@ -370,7 +370,8 @@ def read_amount(text: str, manipulated: str) -> AmountRequest | None:
                                            for m in re.finditer(_FULL, s)):
         strength = "strong"
     limit = bool(negations) and total < 0 and re.search(
-        r"\b(?:overflow\w*|overfill\w*|spill\w*|brim|the top|full|flood\w*|all over)\b", s) is not None and \
+        r"\b(?:overflow\w*|overfill\w*|spill\w*|brim|the top|full|flood\w*|all over|(?:run|runs|running|ran) over)\b",
+        s) is not None and \
         not re.search(
         r"\b(?:less|fewer|smaller|more|lower)\b", s)
     if limit and total == fixed_total and any(
