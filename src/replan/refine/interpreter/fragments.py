@@ -17,7 +17,8 @@ _HEDGE = (r"(?:say|maybe|perhaps|like|about|around|roughly|approximately|approx|
 _QUANTITY = (r"(?:-?\d+(?:\.\d+)? ?(?:s|sec|secs|seconds?|min|mins|minutes?|deg|percent|%)|"
              r"half a (?:second|minute)|a (?:second|minute))")
 _TAIL = (r"(?:or so|each|apiece|tops|at most|max|maximum|at least|please|then|total|in total|"
-         r"would be (?:good|nice|great|fine|ideal|perfect|lovely|wonderful|brilliant|fantastic|awesome|excellent)|is (?:fine|enough|plenty)|should do(?: it)?|"
+         r"would be (?:good|nice|great|fine|ideal|perfect|lovely|wonderful|brilliant|fantastic|awesome|excellent)|"
+         r"is (?:fine|enough|plenty)|should do(?: it)?|"
          r"or something|or thereabouts)")
 _PATTERN = re.compile(rf"^(?P<head>.*\S)\s*(?<!\d)[.?!;]+\s+(?P<frag>(?:{_HEDGE} ,? ?)*{_QUANTITY}(?: ,? ?{_TAIL})*)"
                       rf"\s*[.?!]*\s*$")

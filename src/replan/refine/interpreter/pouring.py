@@ -91,7 +91,8 @@ _FLIPPABLE: list[tuple[str, int]] = [
     (r"\b(?:thirsty|parched|dying of thirst|need(?:s)? (?:a )?(?:drink|water)|keep pouring|continue pouring|"
      r"pour(?:ing)? (?:for )?longer|longer|(?<!\d )more time(?!s)|"
      r"pour (?:\w+ )?(?:again|a second time|a 2nd time|twice))\b", +1),
-    (rf"\b(?:leave|keep|save|need|want|with)(?: \w+){{0,3}} {_INVERSE}\b|\bhalf(?:way(?! {_POSE_NOUN})| full| a glass)?\b|"
+    (rf"\b(?:leave|keep|save|need|want|with)(?: \w+){{0,3}} {_INVERSE}\b|"
+     rf"\bhalf(?:way(?! {_POSE_NOUN})| full| a glass)?\b|"
      r"\bpartially\b|\bpartly\b|\bstop (?:\w+ ){0,2}?(?:before|earlier|sooner|early)\b|\bshorter\b|\bless time\b"
      r"|\bstop (?:\w+ ){0,3}?(?:when|once|as soon as)\b", -1),
     (r"\b(?:short|brief|quick|small|little|tiny|light|modest)(?: \w+)? (?:pour|pouring|amount|serving|portion|"
@@ -346,7 +347,8 @@ def read_amount(text: str, manipulated: str) -> AmountRequest | None:
                 value = sign * (-1 if "inv" in m.groupdict() and m.group("inv") else 1)
                 total += -value if negated(m.start()) else value
                 strong_at = m.start() if strong_at is None else strong_at
-    if total == 0 and not negations and any(not re.search(_GRADED_MOTION, s[:m.start()]) for m in re.finditer(_SMALL, s)):
+    if total == 0 and not negations and any(not re.search(_GRADED_MOTION, s[:m.start()])
+                                            for m in re.finditer(_SMALL, s)):
         total = -1
     if total == 0:
         return None

@@ -576,7 +576,8 @@ _SINGULAR = re.compile(rf"\b(?:(?<!\bat )(?:that|this) (?:new )?{_NOUN}|the new 
                        rf"the (?:new )?{_NOUN} (?:that )?{_DID}|the same {_NOUN}|the {_NOUN} from before)\b")
 _PLURAL_REF = re.compile(rf"\b(?:(?:those|these) (?:{_NOUNS}|2|two|3|three)|the new {_NOUNS}|the (?:new )?"
                          rf"{_NOUNS} (?:that )?{_DID}|the same {_NOUNS}|both of them)\b")
-_IT = re.compile(r"(?<!\ball of )\bit\b(?!'s| is| was| does| did| all\b| (?:right )?(?:from|through) the (?:start|beginning|top)\b)")
+_IT = re.compile(r"(?<!\ball of )\bit\b(?!'s| is| was| does| did| all\b|"
+                 r" (?:right )?(?:from|through) the (?:start|beginning|top)\b)")
 """'it' of one step, not 'it all', 'all of it' nor 'it from the start' (the whole motion)."""
 _NAMES_STEP = re.compile(r"\b(?:step|steps|pose|poses) \d|\b(?:all|every|each) (?:step|pose)")
 

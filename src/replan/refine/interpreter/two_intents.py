@@ -75,7 +75,8 @@ def _split(sentence: str, read: list[str]) -> str:
     return said
 
 
-_THERE_TOO = re.compile(r"(?P<sep>\s*,?\s*(?:and |then |but )?(?:also )?)(?P<verb>end|ends|finish|finishes|end up|ends up|"
+_THERE_TOO = re.compile(r"(?P<sep>\s*,?\s*(?:and |then |but )?(?:also )?)"
+                        r"(?P<verb>end|ends|finish|finishes|end up|ends up|"
                         r"wind up) (?P<there>there)\b")
 _AT_PLACE = r"\b(?P<prep>over|at|above|on|by|beside|near|next to|to|from) (?:the )?(?P<place>{places})\b"
 
@@ -86,7 +87,8 @@ def there_too(normal: str, places: list[str]) -> tuple[str, tuple[str, ...]]:
     place, more than one, or an "or" before it, the sentence stays as said (and its "there" is asked
     about). Other verbs ("stop there", "go back there") are left alone: "stop there" may end early."""
     m = _THERE_TOO.search(normal)
-    if m is None or not places or not re.match(r"(?:please )?(?:start|begin)\b", normal) or " or " in normal[:m.start()]:
+    if m is None or not places or not re.match(r"(?:please )?(?:start|begin)\b", normal) \
+            or " or " in normal[:m.start()]:
         return normal, ()
     named = list(re.finditer(_AT_PLACE.format(places="|".join(map(re.escape, sorted(places, key=len, reverse=True)))),
                              normal[:m.start()]))
