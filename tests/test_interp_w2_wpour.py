@@ -283,3 +283,21 @@ def test_a_fill_without_running_over_is_a_bounded_fill(text: str) -> None:
 def test_running_over_alone_is_too_much() -> None:
     start, tree = _applied("the glass keeps running over")
     assert abs(_tilts(tree)[2]) < abs(_tilts(start)[2])
+
+
+# --- "till" after a determiner is a misheard "tilt" ------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(("text", "step", "angle"), [("the till of step 3 should be 80", 3, -80.0),
+                                                     ("set the till on step 2 to 30", 2, -30.0),
+                                                     ("that till at step 2, make it minus 40", 2, -40.0)])
+def test_the_till_is_the_tilt(text: str, step: int, angle: float) -> None:
+    _, tree = _applied(text)
+    assert _tilts(tree)[step - 1] == angle
+    assert [t for k, t in enumerate(_tilts(tree)) if k != step - 1] == \
+        [t for k, t in enumerate(START_TILTS) if k != step - 1]
+
+
+def test_till_as_until_is_kept() -> None:
+    start, tree = _applied("pour more till the glass is full")
+    assert len(_labels(tree)) > len(_labels(start)) or abs(_tilts(tree)[2]) > 90  # more water, no step's tilt set

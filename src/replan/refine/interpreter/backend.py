@@ -346,6 +346,8 @@ class InterpreterBackend:
         original = text.lower()
         text, joined = spoken.join_split(text)  # "the stiff ness": a word a transcript split
         text, toos = spoken.too_for_to(text)  # "goes to fast": too
+        text, tills = spoken.till_for_tilt(text)  # "the till on step 3": tilt
+        toos = (*toos, *tills)
         text, step_fixes = spelling.correct_step_numbers(text)  # numbers where numbers stand, before the rest
         step_fixes = (*joined, *toos, *step_fixes)
         text, fixes = spelling.correct(text, spelling.vocabulary(names), spelling.name_words(names))

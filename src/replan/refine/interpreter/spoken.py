@@ -95,4 +95,25 @@ _NOT_DEGREE = frozenset({"the", "a", "an", "it", "that", "this", "there", "here"
 "go to low"): never read as 'too'."""
 
 
-__all__ = ["join_split", "spelled", "too_for_to"]
+# ---------------------------------------------------------------- "till" for "tilt" after a determiner
+
+_TILL = re.compile(r"\b(?P<det>the|that|this|its|their|each|every|step \d+ 's|step \d+s) "
+                   r"(?P<till>till)\b", re.IGNORECASE)
+"""'Till' as a conjunction or preposition ("wait till step 3", "till the end") never follows a
+determiner; after one it is a noun, and the one noun of this reader it sounds like is 'tilt' ("the
+till on step three", "its till"): a transcript's mishearing. Not after a quantifier: "pour more
+till the glass is full" is until."""
+
+
+def till_for_tilt(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
+    """``text`` with 'till' read as 'tilt' where it follows a determiner (``_TILL``)."""
+    fixes: list[spelling.Correction] = []
+
+    def fix(m: re.Match[str]) -> str:
+        fixes.append(spelling.Correction(f"{m.group('det')} till", f"{m.group('det')} tilt"))
+        return f"{m.group('det')} tilt"
+
+    return _TILL.sub(fix, text), tuple(fixes)
+
+
+__all__ = ["join_split", "spelled", "till_for_tilt", "too_for_to"]
