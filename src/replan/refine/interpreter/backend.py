@@ -346,6 +346,8 @@ class InterpreterBackend:
         original = text.lower()
         text, joined = spoken.join_split(text)  # "the stiff ness": a word a transcript split
         text, toos = spoken.too_for_to(text)  # "goes to fast": too
+        text, tills = spoken.till_for_tilt(text)  # "the till on step 3": tilt
+        toos = (*toos, *tills)
         text, step_fixes = spelling.correct_step_numbers(text)  # numbers where numbers stand, before the rest
         step_fixes = (*joined, *toos, *step_fixes)
         text, fixes = spelling.correct(text, spelling.vocabulary(names), spelling.name_words(names))
@@ -482,6 +484,8 @@ class InterpreterBackend:
         steps_before = [(w.target, w.duration_s) for w in state.traj.waypoints]
         normal, relative = references.resolve_normal(normal, state.labels, points, objects, state.lex)
         state.descriptions.extend(r.describe() for r in relative)
+        normal, there = two_intents.there_too(normal, points)  # "start over the right rim, finish there too"
+        state.descriptions.extend(there)
         normal, phased = phases.resolve(normal, state.labels, normalize(state.traj.reference))  # "the way back"
         state.descriptions.extend(r.describe() for r in phased)
         mismatched = path_edits.mismatched_values(normal, state.n)  # "durations 2, 3 s for steps 1 to 3"

@@ -80,6 +80,8 @@ _DEGREE_OF = (r"(?!(?:water|liquid|drink|please|of|into|in|than|for|to|now|and|b
 """'More' before an adjective or adverb is its degree ("more natural", "more elegant"), not more water."""
 _NOT_DEG = r"(?<!deg )(?<!degrees )(?<!°)(?<!° )"
 """'25 deg less', '10 degrees more': a tilt difference, not an amount of water."""
+_POSE_NOUN = r"(?:tilt|tilts|pose|poses|point|points|step|steps|position|positions|waypoint|waypoints|stop|stage|one)\b"
+"""'The halfway tilt', 'the halfway point': "halfway" before a pose names that pose (a step), not half a glass."""
 _FLIPPABLE: list[tuple[str, int]] = [
     (rf"{_NOT_DEG}\b(?:more(?! {_DEGREE_OF})|extra|additional|bigger|larger|greater|increased?|a lot of|lots of|"
      rf"plenty of|"
@@ -89,7 +91,8 @@ _FLIPPABLE: list[tuple[str, int]] = [
     (r"\b(?:thirsty|parched|dying of thirst|need(?:s)? (?:a )?(?:drink|water)|keep pouring|continue pouring|"
      r"pour(?:ing)? (?:for )?longer|longer|(?<!\d )more time(?!s)|"
      r"pour (?:\w+ )?(?:again|a second time|a 2nd time|twice))\b", +1),
-    (rf"\b(?:leave|keep|save|need|want|with)(?: \w+){{0,3}} {_INVERSE}\b|\bhalf(?:way| full| a glass)?\b|"
+    (rf"\b(?:leave|keep|save|need|want|with)(?: \w+){{0,3}} {_INVERSE}\b|"
+     rf"\bhalf(?:way(?! {_POSE_NOUN})| full| a glass)?\b|"
      r"\bpartially\b|\bpartly\b|\bstop (?:\w+ ){0,2}?(?:before|earlier|sooner|early)\b|\bshorter\b|\bless time\b"
      r"|\bstop (?:\w+ ){0,3}?(?:when|once|as soon as)\b", -1),
     (r"\b(?:short|brief|quick|small|little|tiny|light|modest)(?: \w+)? (?:pour|pouring|amount|serving|portion|"
@@ -97,6 +100,10 @@ _FLIPPABLE: list[tuple[str, int]] = [
     (r"\b(?:long|big|large|generous|huge|hearty|proper)(?: \w+)? (?:pour|pouring|amount|serving|portion|"
      r"helping)\b", +1),
 ]
+_GRADED_MOTION = (r"\b(?:move|moves|moving|shift|shifts|nudge|slide|push|pull|change|changes|adjust|tweak|alter|"
+                  r"modify|raise|lift|lower|turn|rotate|twist|correct|fix)(?: \w+){0,3} $")
+"""'Move it a bit', 'change step 2 a little': "a bit" right after a verb of change and its object grades
+that change (which the sentence leaves open), not an amount of water."""
 _WHOLE_NOT = (r"(?! (?:cycle|motion|movement|pour|pouring|sequence|thing|trajectory|run|process|routine|program|"
               r"plan|task|time|duration|length|speed|tilt|turn|rotation|circle|round)\b)")
 """'The full cycle', 'the full motion': "full" of a motion is its whole, not a full glass."""
@@ -108,7 +115,7 @@ _WEAK: list[tuple[str, int]] = [
 comparative or complaint does."""
 _FIXED: list[tuple[str, int]] = [
     (r"\b(?:too much(?! (?:trouble|bother|hassle|to ask))|too full|so much|that much|overflow\w*|"
-     r"overfill\w*|spill\w*|flood\w*|over the top|"
+     r"overfill\w*|spill\w*|flood\w*|over the top|(?:run|runs|running|ran) over|(?:brims|brimming) over|"
      r"all over (?:the |my |your )?(?:table|place))\b", -1),
     (_FOCUS, +1),
     (r"\b(?:too little|too empty|not enough|barely|(?:hardly|scarcely|barely) (?:a|any|anything)|almost nothing|"
@@ -133,6 +140,7 @@ _SMALL = (r"(?<!down )(?<!up )(?<!back )(?<!off )"
 "a bit more gently"), not an amount, and so before a last word of its clause ("the timing is a bit
 meh, ...") and after the particle of a phrasal verb ("slow it down a bit"), which it grades."""
 _EMPTY = (r"\bempty (?:the |your |this |that |my )?(?:{obj}|whole|entire|it|container|pitcher|bottle)\b|"
+          r"(?<!run )(?<!do )(?<!redo )(?<!repeat )(?<!perform )(?<!execute )(?<!play )"
           r"\b(?:all|every drop|everything|the whole|the entire|the rest|whatever is left) (?:of )?(?:the |your )?"
           r"(?:water|liquid|content|contents|{obj}|it)\b|\bpour (?:it |out )?(?:all|everything|every drop)\b|"
           r"\buntil (?:the {obj}|it) is empty\b|\bfinish (?:the |all the )?(?:water|{obj})\b|\bempty it\b")
@@ -339,7 +347,8 @@ def read_amount(text: str, manipulated: str) -> AmountRequest | None:
                 value = sign * (-1 if "inv" in m.groupdict() and m.group("inv") else 1)
                 total += -value if negated(m.start()) else value
                 strong_at = m.start() if strong_at is None else strong_at
-    if total == 0 and re.search(_SMALL, s) and not negations:
+    if total == 0 and not negations and any(not re.search(_GRADED_MOTION, s[:m.start()])
+                                            for m in re.finditer(_SMALL, s)):
         total = -1
     if total == 0:
         return None
@@ -363,7 +372,8 @@ def read_amount(text: str, manipulated: str) -> AmountRequest | None:
                                            for m in re.finditer(_FULL, s)):
         strength = "strong"
     limit = bool(negations) and total < 0 and re.search(
-        r"\b(?:overflow\w*|overfill\w*|spill\w*|brim|the top|full|flood\w*|all over)\b", s) is not None and \
+        r"\b(?:overflow\w*|overfill\w*|spill\w*|brim|the top|full|flood\w*|all over|(?:run|runs|running|ran) over)\b",
+        s) is not None and \
         not re.search(
         r"\b(?:less|fewer|smaller|more|lower)\b", s)
     if limit and total == fixed_total and any(
