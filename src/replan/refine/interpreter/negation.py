@@ -336,9 +336,27 @@ _TRAILING_CLARIFIER = re.compile(r"^(.*\b(?:stiffer|softer|firmer|looser)) (the 
 """'make it softer the arm i mean': "the arm" says what "it" was; nothing is repaired."""
 
 
+_LEVEL = r"(?:low|medium|high)"
+_NEGATED_LEVEL = re.compile(
+    rf"(?:^|(?<=[,;.] ))(?:(?:the )?(?:arm )?(?:stiffness|compliance) (?::|, )?(?:should |must |is to )?(?:not be |"
+    rf"is not |not )|(?:it should |it is )?not (?:be )?)(?P<old>{_LEVEL})(?P<s1> stiffness)?"
+    rf"(?: ,| , but| but| , rather| rather| ;) (?:i want |make it |set it to |it should be |just )?"
+    rf"(?P<new>{_LEVEL})(?P<s2> stiffness)?(?: (?:please|instead))*(?= *(?:[,;.]|$))")
+"""'not medium stiffness , high', 'the stiffness should not be low but high': the level said after
+the negated one (the three levels of ``Stiffness``), when the stiffness is named."""
+
+
+def _negated_level(m: re.Match[str]) -> str:
+    said = m.group(0)
+    if "stiffness" not in said and "compliance" not in said or m.group("old") == m.group("new"):
+        return said
+    return f"set the stiffness to {m.group('new')}"
+
+
 def rewrite(t: str) -> str:
     """The rewrites of the module docstring, on a normalised request (numbers as digits)."""
     t = _NEGATED_VALUE.sub(_negated_value, t)
+    t = _NEGATED_LEVEL.sub(_negated_level, t)
     t = _NEGATED_STEP_DASH.sub(r"not \1 , ", t)
     t = _LESS_OF.sub(lambda m: f"{'tilt' if m.group(1).startswith(('tilt', 'tip')) else 'turn'} {m.group(2)} less", t)
     t = _NOT_BUT_PLACE.sub(r"\2 instead of \1", t)

@@ -1,0 +1,85 @@
+"""Session 7, second wave: references, negation and scope asks. Each cause is tested on sentences of
+our own (never the paraphrase suite's sentences nor light rewordings of them). Expectations come from
+the start plans' labels, durations and stiffness (replan examples) and from what the sentence plainly
+asks, never from the interpreter."""
+
+from __future__ import annotations
+
+import pytest
+
+from replan.bt import BehaviorTree, SemanticLabel
+from replan.catalog import Catalog
+from replan.examples import example
+from replan.refine.backend import InterpreterAdapter, OutcomeKind
+from replan.refine.refiner import RefineOutcome, Refiner
+
+CAT = Catalog.builtin()
+VISION = "cleaning-vision"  # right-edge above 2 s; bottom-left above 2.2; center below 1.6; left-edge above 1.6;
+#                             top-edge below 1.8; all turning 0; stiffness medium
+STUDY = "cleaning-user-study"  # top-left 0° 2 s; top-left 45° 1.5 s; top-right -45° 2 s; left-edge 45° 2 s;
+#                                right-edge 90° 2 s; all above; stiffness medium
+POUR = "pouring-correct"  # left rim 0° 2.5 s; right rim -45° 2 s; right rim -90° 2 s; left rim 0° 2.5 s; all above
+
+
+def _traj(tree: BehaviorTree):  # type: ignore[no-untyped-def]
+    return tree.trajectories()[0][1]
+
+
+def _labels(tree: BehaviorTree) -> list[SemanticLabel]:
+    return [w.target for w in _traj(tree).waypoints]  # type: ignore[misc]
+
+
+def _durations(tree: BehaviorTree) -> list[float]:
+    return [round(w.duration_s, 3) for w in _traj(tree).waypoints]
+
+
+def _changed(start: BehaviorTree, out: BehaviorTree) -> set[int]:
+    """Steps (1-based) whose label or duration differ; both plans must have the same steps."""
+    a = list(zip(_labels(start), _durations(start), strict=True))
+    b = list(zip(_labels(out), _durations(out), strict=True))
+    assert len(a) == len(b)
+    return {k for k, (x, y) in enumerate(zip(a, b, strict=True), start=1) if x != y}
+
+
+def _session(plan: str, *requests: str) -> tuple[BehaviorTree, BehaviorTree, RefineOutcome]:
+    """The start plan, the plan before the last request, and the last request's outcome; every
+    request before the last must apply."""
+    start = example(plan, CAT).sem
+    refiner, tree, done = Refiner(InterpreterAdapter(), CAT), start, list[str]()
+    for text in requests[:-1]:
+        out = refiner.refine(tree, text, done)
+        assert out.kind is OutcomeKind.APPLIED, (text, out.error)
+        tree = out.tree
+        done.append(text)
+    return start, tree, refiner.refine(tree, requests[-1], done)
+
+
+def _applied(plan: str, *requests: str) -> tuple[BehaviorTree, BehaviorTree]:
+    start, _, out = _session(plan, *requests)
+    assert out.kind is OutcomeKind.APPLIED, (requests[-1], out.error)
+    return start, out.tree
+
+
+def _not_applied(plan: str, *requests: str) -> RefineOutcome:
+    _, before, out = _session(plan, *requests)
+    assert out.kind is not OutcomeKind.APPLIED and out.tree == before, (requests[-1], out.messages)
+    return out
+
+
+# ----------------------------------------------------------------- a negated stiffness level and the level meant
+
+
+@pytest.mark.parametrize(("plan", "text", "level"), [
+    (POUR, "not medium stiffness, high", "high"),
+    (VISION, "the stiffness should not be medium but low", "low"),
+    (STUDY, "not low, high stiffness please", "high"),
+    (POUR, "the arm stiffness is not high, rather low", "low"),
+])
+def test_a_negated_stiffness_level_sets_the_level_said_after_it(plan: str, text: str, level: str) -> None:
+    start, out = _applied(plan, text)
+    assert _traj(out).stiffness == level and _changed(start, out) == set()
+
+
+@pytest.mark.parametrize("text", ["not medium stiffness", "not medium, high"])
+def test_a_negated_level_without_a_replacement_or_without_the_stiffness_is_not_applied(text: str) -> None:
+    _not_applied(POUR, text)
