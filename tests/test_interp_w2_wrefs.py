@@ -83,3 +83,24 @@ def test_a_negated_stiffness_level_sets_the_level_said_after_it(plan: str, text:
 @pytest.mark.parametrize("text", ["not medium stiffness", "not medium, high"])
 def test_a_negated_level_without_a_replacement_or_without_the_stiffness_is_not_applied(text: str) -> None:
     _not_applied(POUR, text)
+
+
+# ------------------------------------------------- a step beside an ordinal said without its noun
+
+
+@pytest.mark.parametrize(("plan", "text", "step"), [
+    (STUDY, "the step what comes after the first should be slower", 2),
+    (POUR, "the move that comes after the first, slower please", 2),
+    (VISION, "the pose just before the third, make it slower", 2),
+    (STUDY, "the one following the fourth needs to be slower", 5),
+])
+def test_a_step_beside_a_bare_ordinal_is_its_neighbour(plan: str, text: str, step: int) -> None:
+    start, out = _applied(plan, text)
+    assert _changed(start, out) == {step}
+    assert _durations(out)[step - 1] > _durations(start)[step - 1]
+
+
+@pytest.mark.parametrize("text", ["the step before the first should be slower",
+                                  "the step before step 1 should be slower"])
+def test_the_step_before_the_first_is_no_step_and_changes_nothing(text: str) -> None:
+    _not_applied(VISION, text)

@@ -205,6 +205,8 @@ def resolve_normal(normal: str, labels: list[SemanticLabel], points: list[str],
 
     def shifted(m: re.Match[str], at: int) -> str:
         k = at + (1 if m.group(1) == "after" else -1)
+        if k == 0:  # "the step before step 1": no step of the plan, never step 1 itself
+            return "step 0"
         if not 1 <= k <= n:
             return m.group(0)
         found.append(Resolved(m.group(0), (k,)))

@@ -84,6 +84,12 @@ def _numbers(text: str) -> str:
     # "the second and the third step": the noun belongs to both ordinals
     text = re.sub(rf"\b({ords})\s+(and|or|&)\s+(?:the\s+)?({ords})\s+({STEP_NOUNS})\b",
                   r"\1 \4 \2 \3 \4", text)
+    # "the step after the first", "the one that comes just before the third": an ordinal with its noun left
+    # out next to a step said beside it is that step
+    text = re.sub(rf"\b(the (?:step|pose|move|movement|position|waypoint|one|1) (?:(?:that|which|what) (?:comes|is|goes) )?"
+                  rf"(?:right |just |immediately |directly )?(?:after|before|following)) the ({ords})\b"
+                  rf"(?!\s+(?:{STEP_NOUNS}|to last|last)\b)",
+                  lambda m: f"{re.sub(r'following$', 'after', m.group(1))} step {ORDINALS[m.group(2)]}", text)
     # an ordinal with its noun left out is a step after a verb of editing steps ("swap the second and
     # the fourth", "delete the third"): nothing else in a plan is counted that way
     if re.search(_STEP_VERB, text):
@@ -513,7 +519,7 @@ def normalize(text: str) -> str:
     t = re.sub(r"\ba (?:full|whole|good|solid|entire) (second|minute)\b", r"1 \1", t)
     # "whatever comes right after the center", "what follows step 2", "the one that precedes the last step":
     # the step next to it, as "the step after the center" (never a new visit of the point)
-    t = re.sub(r"\b(?:whatever|what|the (?:step|pose|move|1|thing)(?: that| which)?) (?:comes?|goes|is|happens|is done)"
+    t = re.sub(r"\b(?:whatever|what|the (?:step|pose|move|1|thing)(?: that| which| what)?) (?:comes?|goes|is|happens|is done)"
                r" ((?:right |just |immediately |directly )?(?:after|before)) ", r"the step \1 ", t)
     t = re.sub(r"\b(?:whatever|what|the (?:step|pose|move|1|thing)(?: that| which)?) (?:follows|comes next after) ",
                "the step after ", t)
