@@ -104,3 +104,23 @@ def test_a_step_beside_a_bare_ordinal_is_its_neighbour(plan: str, text: str, ste
                                   "the step before step 1 should be slower"])
 def test_the_step_before_the_first_is_no_step_and_changes_nothing(text: str) -> None:
     _not_applied(VISION, text)
+
+
+# ------------------------------------------------- the steps at a point, said as a subject
+
+
+@pytest.mark.parametrize(("plan", "text", "steps"), [
+    (STUDY, "both poses on the top left corner should be slower", {1, 2}),
+    (POUR, "the two steps at the right rim need more time", {2, 3}),
+    (POUR, "make all the moves over the right rim slower", {2, 3}),
+    (STUDY, "the two stops at the top-left corner, give them more time", {1, 2}),
+])
+def test_the_steps_at_a_point_are_the_steps_the_plan_has_there(plan: str, text: str, steps: set[int]) -> None:
+    start, out = _applied(plan, text)
+    assert _changed(start, out) == steps
+    assert all(_durations(out)[k - 1] > _durations(start)[k - 1] for k in steps)
+
+
+def test_the_steps_at_a_point_with_a_count_the_plan_contradicts_are_asked() -> None:
+    out = _not_applied(POUR, "the three poses at the right rim should be slower")
+    assert out.question is not None and "2 steps at the right rim" in out.question.text

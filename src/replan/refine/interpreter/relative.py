@@ -264,6 +264,14 @@ def generic_places(normal: str, at: list[str], ips: tuple[str, ...]) -> Rewrite:
         return "steps " + " , ".join(map(str, steps[:-1])) + f" and {steps[-1]}"
 
     out = kinds.sub(steps_of_kind, out)
+    # "both steps at the top left corner should touch", "make all the poses on the right rim slower": the
+    # steps at that point, said as the subject (never a destination: "move both steps to the corner")
+    located = re.compile(rf"(?:^|(?<=[,;] )|(?<=\band )|(?<=\bmake )|(?<=\blet )|(?<=\bhave ))"
+                         rf"(?:(?:all|each of|both of|all of) )?(?:the |those |these )?(?:(?P<n>{'|'.join(_COUNTS)}) )?"
+                         rf"(?:steps|poses|ones|1s|positions|stops|visits|moves) (?:that (?:are|sit|go|stop) |"
+                         rf"which (?:are|sit|go|stop) |located |sitting |placed )?(?:at|on|over|in) "
+                         rf"the (?P<noun>{names}|{nouns})\b(?! (?:steps?|poses?|1s?|ones?|midpoint|point)\b)")
+    out = located.sub(steps_of_kind, out)
     return Rewrite(re.sub(r"\s+", " ", out).strip(), tuple(found), tuple(unsettled))
 
 
