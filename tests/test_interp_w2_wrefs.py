@@ -124,3 +124,25 @@ def test_the_steps_at_a_point_are_the_steps_the_plan_has_there(plan: str, text: 
 def test_the_steps_at_a_point_with_a_count_the_plan_contradicts_are_asked() -> None:
     out = _not_applied(POUR, "the three poses at the right rim should be slower")
     assert out.question is not None and "2 steps at the right rim" in out.question.text
+
+
+# ------------------------------------------------- a point that is not wanted
+
+
+@pytest.mark.parametrize(("plan", "text", "gone"), [
+    (VISION, "we no longer need the center in the plan", "center"),
+    (STUDY, "I do not want the top right corner at all", "top-right corner"),
+    (STUDY, "I really don't want the left edge in there", "left-edge mid point"),
+    (POUR, "we don't need the left rim anymore", "left rim"),
+])
+def test_a_point_not_wanted_deletes_the_steps_there(plan: str, text: str, gone: str) -> None:
+    start, out = _applied(plan, text)
+    kept = [label for label in _labels(start) if label.ip != gone]
+    assert _labels(out) == kept and len(kept) < len(_labels(start))
+
+
+@pytest.mark.parametrize("text", ["I don't want the top right corner anymore",  # no step there
+                                  "I don't want the corner anymore",  # which corner?
+                                  "I don't want the bottom-left corner to be so slow"])
+def test_a_point_not_wanted_that_the_plan_does_not_settle_is_asked(text: str) -> None:
+    _not_applied(VISION, text)

@@ -191,6 +191,11 @@ _UNWANTED_STEP = (
     # "i do not want step 2 anymore", "we do not need step 2"
     (re.compile(rf"^(?:i|we) (?:do not|no longer) (?:want|need) ({_STEP_DESC})(?: (?:anymore|any more|at all))?"
                 r"(?= *(?:[,;.]|$))"), r"delete \1"),
+    # "i do not want the bottom left corner in there anymore", "we no longer need the center in the plan": the
+    # steps at that point, as "delete the bottom left corner" says (a point no step visits is asked there)
+    (re.compile(rf"^(?:i|we) (?:do not|no longer|really do not) (?:want|need) ({_PLACE_NP})"
+                r"(?: (?:in there|in it|in the plan|in the path|in the motion|there|at all))?"
+                r"(?: (?:anymore|any more|at all))?(?= *(?:[,;.]|$))"), r"delete \1"),
 )
 _REASON_AFTER_DELETE = re.compile(
     rf"^(delete {_STEP_DESC}) , (?:(?:since|because|as) )?(?:it|that 1|this 1|that|this)?\s*"
