@@ -146,3 +146,33 @@ def test_a_point_not_wanted_deletes_the_steps_there(plan: str, text: str, gone: 
                                   "I don't want the bottom-left corner to be so slow"])
 def test_a_point_not_wanted_that_the_plan_does_not_settle_is_asked(text: str) -> None:
     _not_applied(VISION, text)
+
+
+# ------------------------------------------------- things the plan lacks: an unlisted modifier, "do the X"
+
+
+@pytest.mark.parametrize(("plan", "text", "thing"), [
+    (STUDY, "replace the sponge with a flexiscrub pad", "pad"),
+    (POUR, "use a thermolux flask", "flask"),
+    (VISION, "swap the sponge for a microfibre towel", "towel"),
+    (STUDY, "and then do the kitchen counter too", "counter"),
+    (POUR, "now do the teapot as well", "teapot"),
+    (VISION, "do the windowsill next", "windowsill"),
+])
+def test_a_thing_the_plan_lacks_is_refused_naming_it(plan: str, text: str, thing: str) -> None:
+    _, before, out = _session(plan, text)
+    assert out.kind is OutcomeKind.REFUSED and out.tree == before and thing in (out.error or ""), out.error
+
+
+@pytest.mark.parametrize(("plan", "text"), [
+    (VISION, "do the tray again"),
+    (STUDY, "do the approach faster"),
+    (VISION, "do the wiping twice"),
+])
+def test_do_with_a_thing_of_the_plan_is_no_refusal(plan: str, text: str) -> None:
+    _applied(plan, text)
+
+
+def test_do_the_same_after_a_change_is_no_refusal() -> None:
+    start, out = _applied(VISION, "make step 2 slower", "do the same for the last one")
+    assert _changed(start, out) == {2, 5}

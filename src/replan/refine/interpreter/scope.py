@@ -207,7 +207,9 @@ def _light_objects(normal: str, lex: Lexicon, plan: frozenset[str]) -> list[str]
     phrase's: a picture *of the glass* is still a picture)."""
     out: list[str] = []
     for m in _CLAUSE_START.finditer(normal):
-        light = re.match(rf"{_LIGHT} (?:me |us |it |them |the \w+ )?(?:a|an|some) ", normal[m.end():])
+        light = re.match(rf"{_LIGHT} (?:me |us |it |them |the \w+ )?(?:a|an|some) ", normal[m.end():]) or \
+            re.match(r"(?:do|does|doing) (?:the|my|our|your|that|this|these|those) (?!same\b|other\b|rest\b)",
+                     normal[m.end():])  # "do the cutting board too": a thing to clean, when the plan lacks it
         if light is None:
             continue
         toks = normal[m.end() + light.end():].split()
@@ -241,6 +243,10 @@ def _phrase_nouns(toks: list[str], k: int, through_of: bool = True) -> tuple[lis
                     phrase.append(toks[k])
                     k += 1
                 break
+            if not pos and len(toks[k]) > 3 and k + 1 < len(toks) and toks[k + 1] not in FUNCTION_WORDS \
+                    and "NOUN" in parts_of_speech(toks[k + 1]):
+                k += 1  # "a microfibre cloth": a word the dictionary lacks, modifying the noun after it
+                continue
             if not pos & {"NOUN", "ADJ"} and not (toks[k].endswith("ing") and "VERB" in pos):
                 break
             phrase.append(toks[k])
