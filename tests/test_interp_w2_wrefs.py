@@ -176,3 +176,26 @@ def test_do_with_a_thing_of_the_plan_is_no_refusal(plan: str, text: str) -> None
 def test_do_the_same_after_a_change_is_no_refusal() -> None:
     start, out = _applied(VISION, "make step 2 slower", "do the same for the last one")
     assert _changed(start, out) == {2, 5}
+
+
+# ------------------------------------------------- a step put down onto the surface
+
+
+@pytest.mark.parametrize(("plan", "requests", "step"), [
+    (VISION, ("lower step 4 onto the surface",), 4),
+    (VISION, ("bring step 1 down to the tray",), 1),
+    (STUDY, ("set the second pose down on the surface please",), 2),
+    (STUDY, ("make step 3 slower", "now put that one down onto the surface"), 3),
+])
+def test_a_step_put_down_onto_the_surface_touches(plan: str, requests: tuple[str, ...], step: int) -> None:
+    start, out = _applied(plan, *requests)
+    assert _labels(out)[step - 1].vertical == "touching" and _labels(start)[step - 1].vertical != "touching"
+    assert {k for k, (a, b) in enumerate(zip(_labels(start), _labels(out), strict=True), 1) if a != b} == {step}
+
+
+def test_a_step_put_onto_the_surface_of_something_else_is_not_applied() -> None:
+    _not_applied(VISION, "put step 2 onto the surface of the table")
+
+
+def test_the_sponge_put_down_onto_the_surface_is_no_step_edit() -> None:
+    _not_applied(VISION, "put the sponge down onto the surface")
