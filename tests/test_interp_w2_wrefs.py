@@ -199,3 +199,25 @@ def test_a_step_put_onto_the_surface_of_something_else_is_not_applied() -> None:
 
 def test_the_sponge_put_down_onto_the_surface_is_no_step_edit() -> None:
     _not_applied(VISION, "put the sponge down onto the surface")
+
+
+# ------------------------------------------------- the last change as what other steps receive
+
+
+@pytest.mark.parametrize(("plan", "requests", "steps"), [
+    (POUR, ("make step 1 take 3 seconds", "step 4 should have the same"), {1, 4}),
+    (VISION, ("make step 2 slower", "steps 3 and 4 need that change as well"), {2, 3, 4}),
+    (STUDY, ("set step 2 to 3 seconds", "step 5 gets it too"), {2, 5}),
+])
+def test_steps_that_get_that_too_repeat_the_last_change(plan: str, requests: tuple[str, ...],
+                                                        steps: set[int]) -> None:
+    start, out = _applied(plan, *requests)
+    assert _changed(start, out) == steps
+    first = min(steps)
+    assert all(_durations(out)[k - 1] / _durations(start)[k - 1] == pytest.approx(
+        _durations(out)[first - 1] / _durations(start)[first - 1], rel=0.02) or _durations(out)[k - 1] ==
+        _durations(out)[first - 1] for k in steps)
+
+
+def test_steps_that_get_that_with_no_change_before_are_not_applied() -> None:
+    _not_applied(STUDY, "steps 4 and 5 get that too")

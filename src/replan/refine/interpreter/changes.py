@@ -36,7 +36,11 @@ _SAME = (
                rf"(?:the )?same(?: thing| change)?) (?:for|to|with|on|at) {_TGT}{_END}"),
     re.compile(rf"^(?=.*\b(?:same|like that|that way|too|as well|also)\b|(?:.*\b)?(?:and|now|then)\b)"
                rf"{_FILL}(?:do |and )?{_TGT}(?: (?:the same(?: way)?|in the same way|like that|that way|the same "
-               rf"thing))?{_END}"))
+               rf"thing))?{_END}"),
+    # "steps 4 and 5 get that too", "step 3 should have the same": the change as what the steps receive
+    re.compile(rf"^{_FILL}{_TGT} (?:should |can |could |must |will |also )?(?:get|gets|have|has|receive|receives|"
+               rf"need|needs|deserve|deserves) (?:that|this|it|that change|this change|the same(?: thing| change| "
+               rf"treatment)?)(?: (?:done|applied))?{_END}"))
 """A bare step reference ("step 4") repeats nothing: a marker of sameness or addition must be said."""
 _CORRECTION = (re.compile(rf"^{_FILL}not (?:{_FOCUS_WORDS}|step \d+)\s*,?\s*(?:i meant|i mean|meant|but|rather|"
                           rf"it should be|it was)? ?{_TGT}{_END}"),)
