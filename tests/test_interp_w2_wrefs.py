@@ -221,3 +221,42 @@ def test_steps_that_get_that_too_repeat_the_last_change(plan: str, requests: tup
 
 def test_steps_that_get_that_with_no_change_before_are_not_applied() -> None:
     _not_applied(STUDY, "steps 4 and 5 get that too")
+
+
+# ------------------------------------------------- the in-between tilt; a value after a verb of lowering
+
+
+@pytest.mark.parametrize(("plan", "text", "angle"), [
+    (POUR, "the intermediate pose should tilt to -60", -60),
+    ("pouring-vision", "the in-between tilt, make it -20", -20),
+    (POUR, "that small halfway tilt, lower it to -25 degrees", -25),
+])
+def test_the_in_between_tilt_is_the_one_step_between_upright_and_the_deepest(plan: str, text: str,
+                                                                             angle: int) -> None:
+    start, out = _applied(plan, text)
+    assert _changed(start, out) == {2} and _labels(out)[1].angle_deg == angle
+
+
+def test_the_in_between_tilt_with_no_such_step_is_asked() -> None:
+    out = _not_applied(POUR, "tilt step 3 to -45", "the intermediate tilt should be -30")
+    assert out.question is not None and "between upright" in out.question.text
+
+
+@pytest.mark.parametrize(("plan", "text", "step", "angle", "seconds"), [
+    (POUR, "drop step 3 to -80 degrees", 3, -80, None),
+    (POUR, "lower step 1 to 2 seconds", 1, None, 2.0),
+    (STUDY, "reduce step 2 to 1 second", 2, None, 1.0),
+])
+def test_a_value_after_a_verb_of_lowering_is_set_not_deleted(plan: str, text: str, step: int, angle: int | None,
+                                                               seconds: float | None) -> None:
+    start, out = _applied(plan, text)
+    assert _changed(start, out) == {step}
+    if angle is not None:
+        assert _labels(out)[step - 1].angle_deg == angle
+    if seconds is not None:
+        assert _durations(out)[step - 1] == seconds
+
+
+def test_drop_a_step_without_a_value_still_deletes_it() -> None:
+    start, out = _applied(VISION, "drop step 2")
+    assert len(_labels(out)) == len(_labels(start)) - 1

@@ -65,6 +65,7 @@ from .relative import (
     occurrences,
     positional,
     trajectory_steps,
+    unsettled_partial_tilt,
 )
 from .scope import PLACING, condition, refusal, scope_of, unknown_action
 from .state import PlanState
@@ -427,6 +428,11 @@ class InterpreterBackend:
         normal, described = described_steps(normal, [label.angle_deg if label.axis == "tilting" else 0
                                                      for label in state.labels])  # "whichever step sits at X"
         state.descriptions.extend(r.describe() for r in described)
+        partial = unsettled_partial_tilt(normal, [label.angle_deg if label.axis == "tilting" else 0
+                                                  for label in state.labels])  # "the in-between tilt": none
+        if partial is not None:
+            return Interpretation((), sem, tuple(state.descriptions), (partial,), (), question=Question(
+                f"{partial}: which step do you mean? (say its number)", (), (partial,)))
         main = condition(normal)
         frame = conditions.read(normal, sem, conditional=main is not None)
         if frame is not None:

@@ -353,7 +353,7 @@ the negated one (the three levels of ``Stiffness``), when the stiffness is named
 
 def _negated_level(m: re.Match[str]) -> str:
     said = m.group(0)
-    if "stiffness" not in said and "compliance" not in said or m.group("old") == m.group("new"):
+    if ("stiffness" not in said and "compliance" not in said) or m.group("old") == m.group("new"):
         return said
     return f"set the stiffness to {m.group('new')}"
 

@@ -301,7 +301,37 @@ def described_steps(normal: str, tilts: list[int]) -> tuple[str, tuple[Resolved,
         found.append(Resolved(m.group(0), (starts[0],)))
         return f"step {starts[0]}"
 
-    return _ONSET.sub(onset, out), tuple(found)
+    out = _ONSET.sub(onset, out)
+    deepest = max((abs(t) for t in tilts), default=0)
+    between = [k for k, t in enumerate(tilts, start=1) if 0 < abs(t) < deepest]
+
+    def partial(m: re.Match[str]) -> str:
+        if tilts[0] != 0 or len(between) != 1:
+            return m.group(0)
+        found.append(Resolved(m.group(0), (between[0],)))
+        return f"step {between[0]}"
+
+    return _PARTIAL_TILT.sub(partial, out), tuple(found)
+
+
+def unsettled_partial_tilt(normal: str, tilts: list[int]) -> str | None:
+    """What to ask when "the in-between tilt" is still said after ``described_steps``: the plan has
+    no single step between upright and its deepest tilt (``tilts`` as there); None when not said."""
+    m = _PARTIAL_TILT.search(normal)
+    if m is None:
+        return None
+    deepest = max((abs(t) for t in tilts), default=0)
+    if deepest == 0:  # a plan that does not tilt: the readers ask as before
+        return None
+    between = [k for k, t in enumerate(tilts, start=1) if 0 < abs(t) < deepest]
+    has = f"steps {', '.join(map(str, between))} tilt" if between else "no step tilts"
+    return f"'{m.group(0)}': {has} between upright and the deepest tilt ({deepest}°)"
+
+
+_PARTIAL_TILT = re.compile(r"\b(?:the|that|this) (?:(?:little|small|short|quick|brief) )?(?:in between|in-between|"
+                           r"intermediate|halfway|half-way|partial|midway) (?:tilt|tip|pose|step|1|stop|position)\b")
+"""'that little in-between tilt', 'the intermediate pose': the one step whose tilt lies strictly between
+upright and the deepest tilt, in a plan that starts upright; with none or several, as said."""
 
 
 _PICK = {"first": 0, "1st": 0, "earlier": 0, "former": 0, "earliest": 0, "second": 1, "2nd": 1, "third": 2, "3rd": 2,

@@ -86,7 +86,8 @@ def _numbers(text: str) -> str:
                   r"\1 \4 \2 \3 \4", text)
     # "the step after the first", "the one that comes just before the third": an ordinal with its noun left
     # out next to a step said beside it is that step
-    text = re.sub(rf"\b(the (?:step|pose|move|movement|position|waypoint|one|1) (?:(?:that|which|what) (?:comes|is|goes) )?"
+    text = re.sub(rf"\b(the (?:step|pose|move|movement|position|waypoint|one|1) "
+                  rf"(?:(?:that|which|what) (?:comes|is|goes) )?"
                   rf"(?:right |just |immediately |directly )?(?:after|before|following)) the ({ords})\b"
                   rf"(?!\s+(?:{STEP_NOUNS}|to last|last)\b)",
                   lambda m: f"{re.sub(r'following$', 'after', m.group(1))} step {ORDINALS[m.group(2)]}", text)
@@ -519,11 +520,18 @@ def normalize(text: str) -> str:
     t = re.sub(r"\ba (?:full|whole|good|solid|entire) (second|minute)\b", r"1 \1", t)
     # "whatever comes right after the center", "what follows step 2", "the one that precedes the last step":
     # the step next to it, as "the step after the center" (never a new visit of the point)
-    t = re.sub(r"\b(?:whatever|what|the (?:step|pose|move|1|thing)(?: that| which| what)?) (?:comes?|goes|is|happens|is done)"
+    t = re.sub(r"\b(?:whatever|what|the (?:step|pose|move|1|thing)(?: that| which| what)?) "
+               r"(?:comes?|goes|is|happens|is done)"
                r" ((?:right |just |immediately |directly )?(?:after|before)) ", r"the step \1 ", t)
     t = re.sub(r"\b(?:whatever|what|the (?:step|pose|move|1|thing)(?: that| which)?) (?:follows|comes next after) ",
                "the step after ", t)
     t = re.sub(r"\b(?:whatever|what|the (?:step|pose|move|1|thing)(?: that| which)?) precedes ", "the step before ", t)
+    # "drop it to -30", "lower step 2 to 2 seconds": a value said after a verb of lowering is the value to set,
+    # never a deletion ("drop step 2") nor the held object put down ("drop it")
+    t = re.sub(r"\b(?:drop|lower|reduce|decrease|bring down|take down|dial back|cut)( (?:it|that|this|that 1|this 1|"
+               r"step \d+|the (?:tilt|angle|rotation|duration|time) (?:of|on|at|for) step \d+))(?: down| back)? to "
+               r"(?=-?\d+(?:\.\d+)?(?: ?(?:deg|degrees?|°|s|sec|secs|seconds?))?(?: *(?:[,;.]|$|and\b|please\b)))",
+               r"set\1 to ", t)
     # "everything that is left", "whatever remains", "the ones that are left": the steps that remain (after
     # a deletion said before), never the left side nor the whole surface
     t = re.sub(r"\b(?:everything|all|whatever|what|anything|the (?:ones|1s|1|steps|poses|points|moves)|those)"
