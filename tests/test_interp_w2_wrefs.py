@@ -260,3 +260,24 @@ def test_a_value_after_a_verb_of_lowering_is_set_not_deleted(plan: str, text: st
 def test_drop_a_step_without_a_value_still_deletes_it() -> None:
     start, out = _applied(VISION, "drop step 2")
     assert len(_labels(out)) == len(_labels(start)) - 1
+
+
+# ------------------------------------------------- no stop at an angle on the way
+
+
+@pytest.mark.parametrize(("plan", "text"), [
+    (POUR, "don't pause at -45 halfway, just tilt all the way to the full tilt"),
+    ("pouring-vision", "no stop at the -45 tilt please"),
+    (POUR, "please no halting at -45, move straight to step 3"),
+])
+def test_no_stop_at_an_angle_deletes_the_step_at_that_angle(plan: str, text: str) -> None:
+    start, out = _applied(plan, text)
+    assert _labels(out) == [label for k, label in enumerate(_labels(start), 1) if k != 2]
+
+
+@pytest.mark.parametrize(("plan", "text"), [
+    (POUR, "no stopping at -60 on the way"),  # no step at -60
+    (STUDY, "never pause at 45 in between"),  # two steps turn to 45
+])
+def test_no_stop_at_an_angle_the_plan_does_not_settle_is_asked(plan: str, text: str) -> None:
+    _not_applied(plan, text)

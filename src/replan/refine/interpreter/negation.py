@@ -358,10 +358,23 @@ def _negated_level(m: re.Match[str]) -> str:
     return f"set the stiffness to {m.group('new')}"
 
 
+_NO_STOP_AT = re.compile(
+    r"^(?:please )?(?:no|do not|never|without|stop) (?:stopping|stop|pausing|pause|halting|halt|stops|pauses|waiting)"
+    r"(?: (?:at|on|by))? (?:the )?(?P<v>-?\d+)(?: deg)?(?: (?:tilt|step|pose|1))?(?: (?:on the way|in between|halfway|"
+    r"midway|along the way|first))?"
+    r"(?: *[,;]? *(?:just |and |but |instead )*(?:go|tilt|tip|pour|move) (?:it )?(?:straight|directly|right|"
+    r"all the way)(?: (?:on|down))? to (?:the (?:full|deepest|final|last|whole|complete|maximum|max) "
+    r"(?:tilt|pose|angle|pour|step)|step \d+))?"
+    r"(?= *(?:please *)?(?:[.]|$))")
+"""'no stopping at -45 on the way , go straight to the full tilt': the step at that angle is deleted (the
+rest of the motion, the full tilt, is already in the plan); an angle no step has is asked there."""
+
+
 def rewrite(t: str) -> str:
     """The rewrites of the module docstring, on a normalised request (numbers as digits)."""
     t = _NEGATED_VALUE.sub(_negated_value, t)
     t = _NEGATED_LEVEL.sub(_negated_level, t)
+    t = _NO_STOP_AT.sub(r"delete the \g<v> step", t)
     t = _NEGATED_STEP_DASH.sub(r"not \1 , ", t)
     t = _LESS_OF.sub(lambda m: f"{'tilt' if m.group(1).startswith(('tilt', 'tip')) else 'turn'} {m.group(2)} less", t)
     t = _NOT_BUT_PLACE.sub(r"\2 instead of \1", t)
