@@ -281,3 +281,10 @@ def test_no_stop_at_an_angle_deletes_the_step_at_that_angle(plan: str, text: str
 ])
 def test_no_stop_at_an_angle_the_plan_does_not_settle_is_asked(plan: str, text: str) -> None:
     _not_applied(plan, text)
+
+
+@pytest.mark.parametrize("text", ["step 3 is too low, put it on the surface",
+                                  "step 3 is too low, put it onto the surface"])
+def test_a_step_too_low_put_on_the_surface_touches(text: str) -> None:
+    start, out = _applied(VISION, text)
+    assert _changed(start, out) == {3} and _labels(out)[2].vertical == "touching"

@@ -315,7 +315,7 @@ def _classes(reference: str) -> tuple[tuple[Kind, re.Pattern[str], object], ...]
          lambda m: _SAME[m.group(1)]),
         (Kind.ONREF, rf"\b(?:on|onto|against) (?:the )?(?:surface of the |top of the )?{ref}\b", None),
         # "put step 2 down onto the surface", "lower it down to the tray": the reference's surface
-        (Kind.ONREF, rf"\b(?:(?:on|onto|against) the surface\b(?! of\b)|down to (?:the )?{ref}\b"
+        (Kind.ONREF, rf"\b(?:(?:onto|down on|down to) the surface\b(?! of\b)|down to (?:the )?{ref}\b"
                      rf"(?! (?:from|of)\b))", None),
         # "from step 3 on", not "put step 2 on the bottom right corner" (a place)
         (Kind.ONWARD, r"(?<=\d )(?:on(?! (?:the|a|an|top|its|it|that|this|each|both|one|1|either|[a-z]+ "
