@@ -288,3 +288,24 @@ def test_no_stop_at_an_angle_the_plan_does_not_settle_is_asked(plan: str, text: 
 def test_a_step_too_low_put_on_the_surface_touches(text: str) -> None:
     start, out = _applied(VISION, text)
     assert _changed(start, out) == {3} and _labels(out)[2].vertical == "touching"
+
+
+# ------------------------------------------------- no more pushing through the tray at a point
+
+
+@pytest.mark.parametrize(("text", "step"), [
+    ("stop digging into the tray at the top edge, sitting on the surface is fine", 5),
+    ("quit stabbing below the surface at the center", 3),
+    ("please no more pressing under the tray at the centre", 3),
+])
+def test_no_more_pushing_through_the_tray_at_a_point_makes_the_step_below_there_touch(text: str, step: int) -> None:
+    start, out = _applied(VISION, text)
+    assert _changed(start, out) == {step} and _labels(out)[step - 1].vertical == "touching"
+
+
+@pytest.mark.parametrize(("plan", "text"), [
+    (STUDY, "no more pushing into the tray at the top left corner"),  # no step is below there
+    (VISION, "no more pushing through the tray at the left edge"),  # the left edge step is above
+])
+def test_no_more_pushing_where_no_step_is_below_is_asked(plan: str, text: str) -> None:
+    _not_applied(plan, text)

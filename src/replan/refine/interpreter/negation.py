@@ -370,11 +370,24 @@ _NO_STOP_AT = re.compile(
 rest of the motion, the full tilt, is already in the plan); an angle no step has is asked there."""
 
 
+_NO_PUSHING = re.compile(
+    r"^(?:please )?(?:no more|stop|quit|do not keep|never) (?:pushing|pressing|digging|sinking|going|poking|stabbing)"
+    r" (?:down )?(?:through|into|below|under|beneath) the (?:tray|surface)(?: surface)? (?:at|on|in) "
+    r"(?P<place>the (?:[a-z]+ ){0,3}?(?:corner|edge|rim|center|centre|middle|midpoint|mid point))"
+    r"(?: *[,;]? *(?:just |only |but )*(?:resting|sitting|lying|staying|being) "
+    r"(?:on top|on the surface|on it|on the tray)(?: of it| of the tray)? (?:is|will be|would be) "
+    r"(?:enough|fine|plenty|sufficient))?(?= *(?:please *)?(?:[.]|$))")
+"""'no more pushing through the tray at the center , just resting on top is enough': the step at that point
+touches, said as "the step that is below the tray at the center" (no step below there, or several: asked)."""
+
+
 def rewrite(t: str) -> str:
     """The rewrites of the module docstring, on a normalised request (numbers as digits)."""
     t = _NEGATED_VALUE.sub(_negated_value, t)
     t = _NEGATED_LEVEL.sub(_negated_level, t)
     t = _NO_STOP_AT.sub(r"delete the \g<v> step", t)
+    t = _NO_PUSHING.sub(lambda m: f"the step that is below the tray at {m.group('place').replace('centre', 'center')} "
+                                  "should touch", t)
     t = _NEGATED_STEP_DASH.sub(r"not \1 , ", t)
     t = _LESS_OF.sub(lambda m: f"{'tilt' if m.group(1).startswith(('tilt', 'tip')) else 'turn'} {m.group(2)} less", t)
     t = _NOT_BUT_PLACE.sub(r"\2 instead of \1", t)
