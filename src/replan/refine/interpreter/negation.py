@@ -191,6 +191,11 @@ _UNWANTED_STEP = (
     # "i do not want step 2 anymore", "we do not need step 2"
     (re.compile(rf"^(?:i|we) (?:do not|no longer) (?:want|need) ({_STEP_DESC})(?: (?:anymore|any more|at all))?"
                 r"(?= *(?:[,;.]|$))"), r"delete \1"),
+    # "i do not want the bottom left corner in there anymore", "we no longer need the center in the plan": the
+    # steps at that point, as "delete the bottom left corner" says (a point no step visits is asked there)
+    (re.compile(rf"^(?:i|we) (?:do not|no longer|really do not) (?:want|need) ({_PLACE_NP})"
+                r"(?: (?:in there|in it|in the plan|in the path|in the motion|there|at all))?"
+                r"(?: (?:anymore|any more|at all))?(?= *(?:[,;.]|$))"), r"delete \1"),
 )
 _REASON_AFTER_DELETE = re.compile(
     rf"^(delete {_STEP_DESC}) , (?:(?:since|because|as) )?(?:it|that 1|this 1|that|this)?\s*"
@@ -343,9 +348,53 @@ _TRAILING_CLARIFIER = re.compile(r"^(.*\b(?:stiffer|softer|firmer|looser)) (the 
 """'make it softer the arm i mean': "the arm" says what "it" was; nothing is repaired."""
 
 
+_LEVEL = r"(?:low|medium|high)"
+_NEGATED_LEVEL = re.compile(
+    rf"(?:^|(?<=[,;.] ))(?:(?:the )?(?:arm )?(?:stiffness|compliance) (?::|, )?(?:should |must |is to )?(?:not be |"
+    rf"is not |not )|(?:it should |it is )?not (?:be )?)(?P<old>{_LEVEL})(?P<s1> stiffness)?"
+    rf"(?: ,| , but| but| , rather| rather| ;) (?:i want |make it |set it to |it should be |just )?"
+    rf"(?P<new>{_LEVEL})(?P<s2> stiffness)?(?: (?:please|instead))*(?= *(?:[,;.]|$))")
+"""'not medium stiffness , high', 'the stiffness should not be low but high': the level said after
+the negated one (the three levels of ``Stiffness``), when the stiffness is named."""
+
+
+def _negated_level(m: re.Match[str]) -> str:
+    said = m.group(0)
+    if ("stiffness" not in said and "compliance" not in said) or m.group("old") == m.group("new"):
+        return said
+    return f"set the stiffness to {m.group('new')}"
+
+
+_NO_STOP_AT = re.compile(
+    r"^(?:please )?(?:no|do not|never|without|stop) (?:stopping|stop|pausing|pause|halting|halt|stops|pauses|waiting)"
+    r"(?: (?:at|on|by))? (?:the )?(?P<v>-?\d+)(?: deg)?(?: (?:tilt|step|pose|1))?(?: (?:on the way|in between|halfway|"
+    r"midway|along the way|first))?"
+    r"(?: *[,;]? *(?:just |and |but |instead )*(?:go|tilt|tip|pour|move) (?:it )?(?:straight|directly|right|"
+    r"all the way)(?: (?:on|down))? to (?:the (?:full|deepest|final|last|whole|complete|maximum|max) "
+    r"(?:tilt|pose|angle|pour|step)|step \d+))?"
+    r"(?= *(?:please *)?(?:[.]|$))")
+"""'no stopping at -45 on the way , go straight to the full tilt': the step at that angle is deleted (the
+rest of the motion, the full tilt, is already in the plan); an angle no step has is asked there."""
+
+
+_NO_PUSHING = re.compile(
+    r"^(?:please )?(?:no more|stop|quit|do not keep|never) (?:pushing|pressing|digging|sinking|going|poking|stabbing)"
+    r" (?:down )?(?:through|into|below|under|beneath) the (?:tray|surface)(?: surface)? (?:at|on|in) "
+    r"(?P<place>the (?:[a-z]+ ){0,3}?(?:corner|edge|rim|center|centre|middle|midpoint|mid point))"
+    r"(?: *[,;]? *(?:just |only |but )*(?:resting|sitting|lying|staying|being) "
+    r"(?:on top|on the surface|on it|on the tray)(?: of it| of the tray)? (?:is|will be|would be) "
+    r"(?:enough|fine|plenty|sufficient))?(?= *(?:please *)?(?:[.]|$))")
+"""'no more pushing through the tray at the center , just resting on top is enough': the step at that point
+touches, said as "the step that is below the tray at the center" (no step below there, or several: asked)."""
+
+
 def rewrite(t: str) -> str:
     """The rewrites of the module docstring, on a normalised request (numbers as digits)."""
     t = _NEGATED_VALUE.sub(_negated_value, t)
+    t = _NEGATED_LEVEL.sub(_negated_level, t)
+    t = _NO_STOP_AT.sub(r"delete the \g<v> step", t)
+    t = _NO_PUSHING.sub(lambda m: f"the step that is below the tray at {m.group('place').replace('centre', 'center')} "
+                                  "should touch", t)
     t = _NEGATED_STEP_DASH.sub(r"not \1 , ", t)
     t = _LESS_OF.sub(lambda m: f"{'tilt' if m.group(1).startswith(('tilt', 'tip')) else 'turn'} {m.group(2)} less", t)
     t = _NOT_BUT_PLACE.sub(r"\2 instead of \1", t)

@@ -264,6 +264,14 @@ def generic_places(normal: str, at: list[str], ips: tuple[str, ...]) -> Rewrite:
         return "steps " + " , ".join(map(str, steps[:-1])) + f" and {steps[-1]}"
 
     out = kinds.sub(steps_of_kind, out)
+    # "both steps at the top left corner should touch", "make all the poses on the right rim slower": the
+    # steps at that point, said as the subject (never a destination: "move both steps to the corner")
+    located = re.compile(rf"(?:^|(?<=[,;] )|(?<=\band )|(?<=\bmake )|(?<=\blet )|(?<=\bhave ))"
+                         rf"(?:(?:all|each of|both of|all of) )?(?:the |those |these )?(?:(?P<n>{'|'.join(_COUNTS)}) )?"
+                         rf"(?:steps|poses|ones|1s|positions|stops|visits|moves) (?:that (?:are|sit|go|stop) |"
+                         rf"which (?:are|sit|go|stop) |located |sitting |placed )?(?:at|on|over|in) "
+                         rf"the (?P<noun>{names}|{nouns})\b(?! (?:steps?|poses?|1s?|ones?|midpoint|point)\b)")
+    out = located.sub(steps_of_kind, out)
     return Rewrite(re.sub(r"\s+", " ", out).strip(), tuple(found), tuple(unsettled))
 
 
@@ -293,7 +301,37 @@ def described_steps(normal: str, tilts: list[int]) -> tuple[str, tuple[Resolved,
         found.append(Resolved(m.group(0), (starts[0],)))
         return f"step {starts[0]}"
 
-    return _ONSET.sub(onset, out), tuple(found)
+    out = _ONSET.sub(onset, out)
+    deepest = max((abs(t) for t in tilts), default=0)
+    between = [k for k, t in enumerate(tilts, start=1) if 0 < abs(t) < deepest]
+
+    def partial(m: re.Match[str]) -> str:
+        if tilts[0] != 0 or len(between) != 1:
+            return m.group(0)
+        found.append(Resolved(m.group(0), (between[0],)))
+        return f"step {between[0]}"
+
+    return _PARTIAL_TILT.sub(partial, out), tuple(found)
+
+
+def unsettled_partial_tilt(normal: str, tilts: list[int]) -> str | None:
+    """What to ask when "the in-between tilt" is still said after ``described_steps``: the plan has
+    no single step between upright and its deepest tilt (``tilts`` as there); None when not said."""
+    m = _PARTIAL_TILT.search(normal)
+    if m is None:
+        return None
+    deepest = max((abs(t) for t in tilts), default=0)
+    if deepest == 0:  # a plan that does not tilt: the readers ask as before
+        return None
+    between = [k for k, t in enumerate(tilts, start=1) if 0 < abs(t) < deepest]
+    has = f"steps {', '.join(map(str, between))} tilt" if between else "no step tilts"
+    return f"'{m.group(0)}': {has} between upright and the deepest tilt ({deepest}°)"
+
+
+_PARTIAL_TILT = re.compile(r"\b(?:the|that|this) (?:(?:little|small|short|quick|brief) )?(?:in between|in-between|"
+                           r"intermediate|halfway|half-way|partial|midway) (?:tilt|tip|pose|step|1|stop|position)\b")
+"""'that little in-between tilt', 'the intermediate pose': the one step whose tilt lies strictly between
+upright and the deepest tilt, in a plan that starts upright; with none or several, as said."""
 
 
 _PICK = {"first": 0, "1st": 0, "earlier": 0, "former": 0, "earliest": 0, "second": 1, "2nd": 1, "third": 2, "3rd": 2,
