@@ -38,8 +38,8 @@ from . import (
     complaints,
     conditions,
     explicit,
-    path_edits,
     negation,
+    path_edits,
     phases,
     placing,
     pouring,
@@ -56,7 +56,6 @@ from .families import Route, TaskFamily, family_of, route
 from .fragments import join_amount
 from .grammar import StepRef, parse_clause
 from .planner import ClausePlanner
-from .removal import removed_setting
 from .relative import (
     described_steps,
     equatives,
@@ -67,6 +66,7 @@ from .relative import (
     trajectory_steps,
     unsettled_partial_tilt,
 )
+from .removal import removed_setting
 from .scope import PLACING, condition, refusal, scope_of, unknown_action
 from .state import PlanState
 from .stepnames import STEP_LIST
