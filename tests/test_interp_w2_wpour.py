@@ -87,7 +87,15 @@ def test_a_bit_alone_is_still_a_small_amount(text: str) -> None:
 @pytest.mark.parametrize("text", ["remove the halfway tilt", "delete the halfway point please",
                                   "drop the halfway step"])
 def test_a_halfway_pose_is_no_amount(text: str) -> None:
-    _not_applied(text)  # which pose is "the halfway" one the reader does not settle: it asks, pours the same
+    # "the halfway tilt" names a pose (relative.described_steps reads it as the one tilt between upright and
+    # the deepest), never half a glass: either that pose is removed and the deepest tilt kept, or it asks
+    start, _, out = _session(text)
+    if out.kind is OutcomeKind.APPLIED:
+        assert len(_tilts(out.tree)) == len(_tilts(start)) - 1
+        assert min(_tilts(out.tree)) == min(_tilts(start))  # the pour itself is unchanged: no amount read
+        assert _tilts(start)[1] not in _tilts(out.tree)  # the in-between tilt (step 2) is the one removed
+    else:
+        assert out.tree == start
 
 
 @pytest.mark.parametrize("text", ["only fill the glass halfway", "fill it halfway please"])

@@ -356,7 +356,6 @@ def resolve(normal: str, labels: list[SemanticLabel], durations: list[float]) ->
     normal, parts = turn_parts(normal)  # "a quarter turn": 90 deg
     normal, added = added_angle(normal)  # "add 45 deg of turn to step 4": 45 deg more
     read: list[str] = [*parts, *added]
-    read: list[str] = []
     normal = _WHAT_IT_IS.sub(_its_time, normal)  # "stretch step 1 to twice what it is now": its time
     for seg in [s for s in _segments(normal) if _BY_INSTEAD.search(s)]:
         replaced = _replaced_amount(seg.strip(), labels)  # "by 90 instead of 45": the old value is its angle
