@@ -188,15 +188,14 @@ def test_a_before_request_the_refiner_only_asks_to_confirm_is_confirmed() -> Non
     from replan.semantic import decode
     from replan.sim import Layout, Limits, verify
 
-    setup = "add a step at the end over the center of the glass, upright"
+    setup = "add a step at the end at the right rim, below, upright"  # the jug's base in the glass wall
     start = example("pouring-correct", CATALOG)
     registry = BackendRegistry()
     register_builtins(registry)
     refiner = Refiner(registry.create("interpreter"), CATALOG, vision_exe=start.exe, vision_sem=start.sem,
                       check=plan_check_for(start.exe, CATALOG))
     asked = refiner.refine(start.sem, setup)
-    if asked.kind is not OutcomeKind.QUESTION:
-        pytest.skip(f"the set-up no longer asks ({asked.kind.value}): nothing to confirm")
+    assert asked.kind is OutcomeKind.QUESTION, asked.messages  # a real hit asks (an upright pose above clears it)
     assert asked.question is not None and f"{setup} {ANYWAY}" in asked.question.alternatives
     confirmed = refiner.refine(start.sem, f"{setup} {ANYWAY}")
     assert confirmed.kind is OutcomeKind.APPLIED
