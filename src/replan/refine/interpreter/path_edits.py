@@ -32,6 +32,7 @@ from replan.bt import SemanticLabel
 from ..backend import Question
 from . import pouring
 from .lexicon import IPMention, Lexicon
+from .quantities import MULTIPLES
 from .references import Resolved, steps_text
 
 _RANGE_DOTS = re.compile(r"\bsteps? (\d+) ?(?:\. ?){2,3}(?:steps? )?(\d+)\b")
@@ -498,7 +499,6 @@ def narrated_again(normal: str) -> tuple[str, tuple[str, ...]]:
     return f"repeat {m.group(1)} 1 more time", (f"read '{normal}' as {m.group(1)} once more right after them",)
 
 
-_FACTOR = {"double": "2", "twice": "2", "triple": "3", "treble": "3", "thrice": "3", "quadruple": "4"}
 _STEPS_NAMED = r"(steps? \d+(?: (?:to|and) \d+)?|the (?:first|last|final) (?:step|pose|move))"
 _TIME_NOUN = r"(?:time|times|duration|durations|length|timing|timings)"
 _GIVE_FACTOR = re.compile(rf"\b(?:give|make|set)(?: it)? {_STEPS_NAMED} (double|twice|triple|treble|thrice|quadruple) "
@@ -515,11 +515,11 @@ def multiplied(normal: str) -> tuple[str, tuple[str, ...]]:
 
     def give(m: re.Match[str]) -> str:
         said.append(m.group(0))
-        return f"make {m.group(1)} take {_FACTOR[m.group(2)]} times as long"
+        return f"make {m.group(1)} take {MULTIPLES[m.group(2)]:g} times as long"
 
     def of(m: re.Match[str]) -> str:
         said.append(m.group(0))
-        return f"make {m.group(2)} take {_FACTOR[m.group(1)]} times as long"
+        return f"make {m.group(2)} take {MULTIPLES[m.group(1)]:g} times as long"
     out = _FACTOR_OF.sub(of, _GIVE_FACTOR.sub(give, normal))
     return out, tuple(f"read '{x}' as a factor of the time" for x in said)
 

@@ -60,7 +60,7 @@ class Amount:
 _PARTS = {"half": 0.5, "halves": 0.5, "third": 1 / 3, "thirds": 1 / 3, "quarter": 0.25, "quarters": 0.25,
           "fifth": 0.2, "fifths": 0.2, "tenth": 0.1, "tenths": 0.1, "3rds": 1 / 3, "4ths": 0.25,
           "5ths": 0.2, "10ths": 0.1}
-_MULTIPLES = {"double": 2.0, "twice": 2.0, "triple": 3.0, "thrice": 3.0, "treble": 3.0, "quadruple": 4.0,
+MULTIPLES = {"double": 2.0, "twice": 2.0, "triple": 3.0, "thrice": 3.0, "treble": 3.0, "quadruple": 4.0,
               "halve": 0.5}
 _NUMBER = r"\d+(?:\.\d+)?"
 _PERCENT = rf"(?P<pct>{_NUMBER}) ?(?:%|percent\b|per cent\b)"
@@ -142,7 +142,7 @@ def _fraction(m: re.Match[str]) -> float:
 def _factor(m: re.Match[str]) -> float:
     d = m.groupdict()
     if d.get("mult"):
-        return _MULTIPLES[d["mult"]]
+        return MULTIPLES[d["mult"]]
     if d.get("times"):
         return float(d["times"]) + (0.5 if d.get("andhalf") else 0.0)
     if d.get("pct"):
@@ -431,4 +431,4 @@ _NOW = re.compile(r"(?<=\w)\s+than (?:(?:it|they|this|that|the \w+) (?:is|are|do
 makes; no comparison with something else ("faster than step 3" is left as said)."""
 
 
-__all__ = ["Amount", "Aspect", "Change", "added_angle", "resolve", "turn_parts"]
+__all__ = ["Amount", "Aspect", "Change", "MULTIPLES", "added_angle", "resolve", "turn_parts"]
