@@ -1,0 +1,95 @@
+"""What the offline interpreter's own-sentence tests (tests/test_interp_*.py) share: the example
+plans they start from (with what each holds, from ``replan examples``), and small helpers that run
+one request, or several in one refiner session, and read steps back.
+
+Expectations in those tests come from the start plans' labels, durations and stiffness and from
+what each sentence plainly asks, never from the interpreter."""
+
+from __future__ import annotations
+
+from replan.bt import BehaviorTree, SemanticLabel
+from replan.bt.model import ExecTrajectory
+from replan.catalog import Catalog
+from replan.examples import example
+from replan.refine.backend import InterpreterAdapter, OutcomeKind
+from replan.refine.interpreter import InterpreterBackend
+from replan.refine.interpreter.backend import Interpretation
+from replan.refine.refiner import Refiner
+
+CAT = Catalog.builtin()
+BACKEND = InterpreterBackend()
+VISION = "cleaning-vision"
+"""1 right-edge above 2 s; 2 bottom-left above 2.2 s; 3 center below 1.6 s; 4 left-edge above 1.6 s;
+5 top-edge below 1.8 s; all turning 0; stiffness medium."""
+STUDY = "cleaning-user-study"
+"""1 top-left 0° 2 s; 2 top-left 45° 1.5 s; 3 top-right -45° 2 s; 4 left-edge 45° 2 s; 5 right-edge
+90° 2 s; all above; stiffness medium."""
+POUR = "pouring-correct"
+"""1 left rim 0° 2.5 s; 2 right rim -45° 2 s; 3 right rim -90° 2 s; 4 left rim 0° 2.5 s; all above."""
+
+
+def start_plan(plan: str) -> BehaviorTree:
+    return example(plan, CAT).sem
+
+
+def trajectory(tree: BehaviorTree) -> ExecTrajectory:
+    """The plan's first trajectory (the example plans have one)."""
+    return tree.trajectories()[0][1]
+
+
+def labels(tree: BehaviorTree) -> list[SemanticLabel]:
+    """The steps' labels; fails on a numeric plan."""
+    out = [w.target for w in trajectory(tree).waypoints]
+    assert all(isinstance(t, SemanticLabel) for t in out), out
+    return out  # type: ignore[return-value]
+
+
+def durations(tree: BehaviorTree) -> list[float]:
+    return [round(w.duration_s, 3) for w in trajectory(tree).waypoints]
+
+
+def changed(start: BehaviorTree, out: BehaviorTree) -> set[int]:
+    """Steps (1-based) whose label or duration differ; both plans must have the same steps."""
+    a = list(zip(labels(start), durations(start), strict=True))
+    b = list(zip(labels(out), durations(out), strict=True))
+    assert len(a) == len(b)
+    return {k for k, (x, y) in enumerate(zip(a, b, strict=True), start=1) if x != y}
+
+
+def interpret(plan: str, text: str) -> tuple[BehaviorTree, Interpretation]:
+    """The start plan and the interpreter's reading of ``text`` on it."""
+    start = start_plan(plan)
+    return start, BACKEND.refine(start, text, CAT)
+
+
+def applied(plan: str, text: str) -> tuple[BehaviorTree, BehaviorTree]:
+    """(start plan, plan after ``text``); fails unless the request was applied without a question."""
+    start, r = interpret(plan, text)
+    assert r.question is None and r.refusal is None and r.edits, (r.question, r.refusal, r.not_understood)
+    return start, r.tree
+
+
+def asked(plan: str, text: str) -> Interpretation:
+    """The reading of ``text``; fails unless it is a question with no edit."""
+    _, r = interpret(plan, text)
+    assert r.question is not None and not r.edits, (r.edits, r.refusal)
+    return r
+
+
+def refused(plan: str, text: str) -> Interpretation:
+    """The reading of ``text``; fails unless it is a refusal with no edit."""
+    _, r = interpret(plan, text)
+    assert r.refusal is not None and not r.edits, (r.edits, r.question)
+    return r
+
+
+def session(plan: str, *requests: str) -> tuple[BehaviorTree, BehaviorTree]:
+    """``requests`` in one refiner session; returns (start plan, plan after the last one)."""
+    start = start_plan(plan)
+    r = Refiner(InterpreterAdapter(), CAT)
+    sem = start
+    for text in requests:
+        out = r.refine(sem, text)
+        assert out.kind is OutcomeKind.APPLIED, out.error
+        sem = out.tree
+    return start, sem
