@@ -177,8 +177,7 @@ _FILL_TO = re.compile(r"\bfill\w*(?: \w+){0,3}? (?:up )?to (?:about |around |rou
                       r"|(\d+) ?(?:%|percent))"
                       r"(?! (?:s|sec|secs|seconds?|deg|ml)\b)")
 """A fill level said as the goal of filling ("fill it up to about a third", "fill it to 80 percent")."""
-_DESCRIBED = re.compile(r"\b(?:is|are|was|were|looks?|seems?|gets?|got|ends? up|stays?|remains?|only|just|barely|"
-                        r"hardly|even)(?: (?:about|around|roughly|nearly|almost|like))?\s*$")
+_DESCRIBED = re.compile(rf"\b(?:{words.AS_IT_IS}|even){words.HEDGE}\s*$")
 """Before "half full": the glass as it is ("it is only half full"), not a wish."""
 _WISH = re.compile(r"\b(?:until|till|so that|so there is|leave|leaving|make|want|would like)\b")
 """Before "no more room": a wish ("until there is no more room"), not a description ("there is no room left")."""

@@ -39,6 +39,7 @@ from replan.catalog import Catalog, pour_onset_deg
 from ..backend import Question
 from ..check import Prediction, Predictor, fitting_ml, new_problems
 from ..edits import EditOp, Insert, SetLabel
+from . import words
 from .pouring import MIN_POUR_DEG, VOLUME_UNITS_ML, phases, pour_sign
 from .state import PlanState
 
@@ -90,8 +91,7 @@ def fraction(said: str) -> float:
 
 _CONTAINER = r"(?:a |the |my |your |this |that )?(?:glass|glassful|cup)\b"
 _VERB = r"\b(?:fill\w*|pour\w*|make|get|top)\b"
-_COPULA = (r"\b(?:is|are|was|were|looks?|seems?|gets?|got|ends? up|stays?|remains?|only|just|barely|hardly|not even)"
-           r"(?: (?:about|around|roughly|nearly|almost|like))?$")  # "it is only about half full"
+_COPULA = rf"\b(?:{words.AS_IT_IS}|not even){words.HEDGE}$"  # "it is only about half full"
 """Before "half full": a description of the glass as it is ("it is only half full"), not a wish."""
 _TIMES = {"twice": 2.0, "2 times": 2.0, "double": 2.0, "3 times": 3.0, "triple": 3.0, "thrice": 3.0}
 

@@ -250,3 +250,12 @@ form reads each as "too fast" (``text.normalize``), so the move becomes slower. 
 listed here are read so; another adjective of manner is not guessed at."""
 MANNER_TOO_SLOW = ("sluggish", "laggy", "plodding", "lethargic", "glacial", "draggy", "poky", "pokey")
 """Adjectives of manner that complain of too little speed ("that's sluggish"): read as "too slow"."""
+
+
+AS_IT_IS = r"is|are|was|were|looks?|seems?|gets?|got|ends? up|stays?|remains?|only|just|barely|hardly"
+"""Words just before a fill level ("half full") that describe the glass as it is ("it is only half
+full", "it looks barely full"), not a wish. ``amounts._COPULA`` and ``effects._DESCRIBED`` each
+close the alternation with their own word for "even" (``not even`` in amounts, a bare ``even`` in
+effects), then :data:`HEDGE` and the end of the text before the level."""
+HEDGE = r"(?: (?:about|around|roughly|nearly|almost|like))?"
+"""An optional hedge between such a word and the level ("it is only about half full")."""
