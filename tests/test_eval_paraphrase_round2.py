@@ -3,80 +3,54 @@ load, hold 10 new cases per category, and the halves are the documented split of
 
 from __future__ import annotations
 
-import random
 from collections import Counter
-from pathlib import Path
 
 import pytest
-import yaml
 
+from paraphrase_rounds import TASKS, Round, earlier_halves, named_ips, seeded_split
 from replan.catalog import Catalog
 from replan.eval import Category, load_paraphrase
-from replan.eval.paraphrase import ParaphraseSuite, parse_paraphrase
 from replan.examples import example
 
-PARAPHRASE = Path(__file__).resolve().parents[1] / "eval" / "paraphrase"
-ROUND2 = PARAPHRASE / "round2"
 SEED = 20261217  # the seed README.md states
-TASKS = {"cleaning": ("clean", "tray"), "pouring": ("pour", "glass")}
-"""task -> (id prefix, the reference object of its start plans)"""
-
-
-def _source(name: str) -> ParaphraseSuite:
-    """The source file of a task's round 2 (both halves; it names no half, or says dev only for the loader)."""
-    path = ROUND2 / f"all-{name}.yaml"
-    return parse_paraphrase({"half": "dev", **yaml.safe_load(path.read_text(encoding="utf-8"))}, path)
-
-
-SOURCE = {t: _source(t) for t in TASKS}
-HALVES = {t: {h: load_paraphrase(ROUND2 / h / f"{t}.yaml") for h in ("dev", "heldout")} for t in TASKS}
+ROUNDS = {t: Round(2, t, SEED) for t in TASKS}
 task = pytest.mark.parametrize("name", sorted(TASKS))
 
 
 @task
 def test_source_has_ten_new_cases_per_category(name: str) -> None:
-    prefix = TASKS[name][0]
-    counts = Counter(c.category for c in SOURCE[name].cases)
+    rnd = ROUNDS[name]
+    counts = Counter(c.category for c in rnd.source.cases)
     assert {cat: counts[cat] for cat in Category} == {cat: 10 for cat in Category}
-    for c in SOURCE[name].cases:
-        assert c.id.startswith(f"{prefix}-r2-{c.category.value.replace('_', '-')}-"), c.id
-    round1 = {c.text.lower() for h in ("dev", "heldout")
-              for c in load_paraphrase(PARAPHRASE / h / f"{name}.yaml").cases}
-    assert not {c.text.lower() for c in SOURCE[name].cases} & round1
+    for c in rnd.source.cases:
+        assert c.id.startswith(f"{rnd.prefix}-r2-{c.category.value.replace('_', '-')}-"), c.id
+    round1 = {c.text.lower() for path in earlier_halves((1,), (name,)) for c in load_paraphrase(path).cases}
+    assert not {c.text.lower() for c in rnd.source.cases} & round1
 
 
 @task
 def test_halves_are_the_seeded_split_of_the_source(name: str) -> None:
-    rng = random.Random(SEED)
-    want: dict[str, set[str]] = {"dev": set(), "heldout": set()}
-    for cat in Category:
-        ids = [c.id for c in SOURCE[name].cases if c.category is cat]
-        rng.shuffle(ids)
-        want["dev"] |= set(ids[:5])
-        want["heldout"] |= set(ids[5:])
-    by_id = {c.id: c for c in SOURCE[name].cases}
-    for half, suite in HALVES[name].items():
+    rnd = ROUNDS[name]
+    want = {h: set(ids) for h, ids in seeded_split(rnd.source.cases, SEED).items()}
+    by_id = {c.id: c for c in rnd.source.cases}
+    for half, suite in rnd.halves.items():
         assert (suite.task, suite.half, suite.seed) == (name, half, SEED)
         assert {c.id for c in suite.cases} == want[half]
         assert all(c == by_id[c.id] for c in suite.cases)
         assert Counter(c.category for c in suite.cases) == {cat: 5 for cat in Category}
-    assert not {c.text for c in HALVES[name]["dev"].cases} & {c.text for c in HALVES[name]["heldout"].cases}
+    assert not {c.text for c in rnd.halves["dev"].cases} & {c.text for c in rnd.halves["heldout"].cases}
 
 
 @task
 def test_expectations_fit_the_category_and_the_reference_object(name: str) -> None:
+    rnd = ROUNDS[name]
     catalog = Catalog.builtin()
-    reference = TASKS[name][1]
-    ips = set(catalog.get(reference).interaction_points)
-    for c in SOURCE[name].cases:
-        assert example(c.start, catalog).sem.trajectories()[0][1].reference == reference, c.id
+    ips = set(catalog.get(rnd.reference).interaction_points)
+    for c in rnd.source.cases:
+        assert example(c.start, catalog).sem.trajectories()[0][1].reference == rnd.reference, c.id
         if c.category is Category.VAGUE:
             assert c.expect.must == "ask", c.id
         if c.category is Category.OUT_OF_SCOPE:
             assert c.expect.must == "refuse", c.id
         assert c.note, c.id
-        for check in (*c.expect.checks, *(x for alt in c.expect.one_of for x in alt)):
-            spec = check.spec
-            named = ([spec.ip] if check.name in ("tp", "tps") else
-                     [*(spec.eq or ()), *spec.contains, *spec.excludes] if check.name == "ips" else [])
-            assert all(ip in ips for ip in named if ip is not None), (c.id, named)
+        assert all(ip in ips for ip in named_ips(c)), (c.id, named_ips(c))
