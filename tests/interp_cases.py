@@ -14,7 +14,7 @@ from replan.examples import example
 from replan.refine.backend import InterpreterAdapter, OutcomeKind
 from replan.refine.interpreter import InterpreterBackend
 from replan.refine.interpreter.backend import Interpretation
-from replan.refine.refiner import Refiner
+from replan.refine.refiner import RefineOutcome, Refiner
 
 CAT = Catalog.builtin()
 BACKEND = InterpreterBackend()
@@ -26,6 +26,9 @@ STUDY = "cleaning-user-study"
 90° 2 s; all above; stiffness medium."""
 POUR = "pouring-correct"
 """1 left rim 0° 2.5 s; 2 right rim -45° 2 s; 3 right rim -90° 2 s; 4 left rim 0° 2.5 s; all above."""
+POUR_VISION = "pouring-vision"
+"""1 left rim above 0° 2.5 s; 2 right rim below -45° 2 s (where the jug hits the glass); 3 right rim
+above -90° 2 s; stiffness medium."""
 
 
 def start_plan(plan: str) -> BehaviorTree:
@@ -93,3 +96,45 @@ def session(plan: str, *requests: str) -> tuple[BehaviorTree, BehaviorTree]:
         assert out.kind is OutcomeKind.APPLIED, out.error
         sem = out.tree
     return start, sem
+
+
+def session_outcome(plan: str, *requests: str) -> tuple[BehaviorTree, BehaviorTree, RefineOutcome]:
+    """``requests`` in one refiner session, each told the ones before it: the start plan, the plan
+    before the last request, and the last request's outcome; every request before the last must apply."""
+    start = start_plan(plan)
+    refiner, tree, done = Refiner(InterpreterAdapter(), CAT), start, list[str]()
+    for text in requests[:-1]:
+        out = refiner.refine(tree, text, done)
+        assert out.kind is OutcomeKind.APPLIED, (text, out.error)
+        tree = out.tree
+        done.append(text)
+    return start, tree, refiner.refine(tree, requests[-1], done)
+
+
+def applied_in_session(plan: str, *requests: str) -> tuple[BehaviorTree, BehaviorTree]:
+    """(start plan, plan after the last request) of :func:`session_outcome`; fails unless the last
+    request was applied."""
+    start, _, out = session_outcome(plan, *requests)
+    assert out.kind is OutcomeKind.APPLIED, (requests[-1], out.error, out.messages)
+    return start, out.tree
+
+
+def not_applied_in_session(plan: str, *requests: str) -> RefineOutcome:
+    """The last request's outcome in :func:`session_outcome`; fails if it was applied or changed the plan."""
+    _, before, out = session_outcome(plan, *requests)
+    assert out.kind is not OutcomeKind.APPLIED and out.tree == before, (requests[-1], out.messages)
+    return out
+
+
+def steps(tree: BehaviorTree) -> list[tuple[SemanticLabel, float]]:
+    """Each step's (label, duration [s], to 1 ms)."""
+    return list(zip(labels(tree), durations(tree), strict=True))
+
+
+def repeated(start: BehaviorTree, lo: int, hi: int, more: int, at: int | None = None) -> list[
+        tuple[SemanticLabel, float]]:
+    """The :func:`steps` of ``start`` with steps lo..hi (1-based) copied ``more`` times, the copies at
+    position ``at`` (default: right after step hi)."""
+    out = steps(start)
+    at = hi + 1 if at is None else at
+    return out[:at - 1] + out[lo - 1:hi] * more + out[at - 1:]

@@ -7,46 +7,12 @@ from __future__ import annotations
 
 import pytest
 
-from replan.bt import BehaviorTree, SemanticLabel
-from replan.catalog import Catalog
-from replan.examples import example
-from replan.refine.interpreter import InterpreterBackend
-from replan.refine.interpreter.backend import Interpretation
-
-CAT = Catalog.builtin()
-BACKEND = InterpreterBackend()
-VISION = "cleaning-vision"  # right-edge above 2 s; bottom-left above 2.2; center below 1.6; left-edge above 1.6;
-#                             top-edge below 1.8; all turning 0; stiffness medium
-STUDY = "cleaning-user-study"  # top-left 0° 2 s; top-left 45° 1.5 s; top-right -45° 2 s; left-edge 45° 2 s;
-#                                right-edge 90° 2 s; all above; stiffness medium
-POUR = "pouring-correct"  # left rim 0° 2.5 s; right rim -45° 2 s; right rim -90° 2 s; left rim 0° 2.5 s; all above
-
-
-def _traj(tree: BehaviorTree):  # type: ignore[no-untyped-def]
-    return tree.trajectories()[0][1]
-
-
-def _labels(tree: BehaviorTree) -> list[SemanticLabel]:
-    return [w.target for w in _traj(tree).waypoints]  # type: ignore[misc]
-
-
-def _durations(tree: BehaviorTree) -> list[float]:
-    return [round(w.duration_s, 3) for w in _traj(tree).waypoints]
+from interp_cases import POUR, STUDY, VISION, applied, durations, interpret, labels, trajectory
+from replan.bt import BehaviorTree
 
 
 def _ips(tree: BehaviorTree) -> list[str]:
-    return [label.ip for label in _labels(tree)]
-
-
-def _refine(plan: str, text: str) -> tuple[BehaviorTree, Interpretation]:
-    start = example(plan, CAT).sem
-    return start, BACKEND.refine(start, text, CAT)
-
-
-def _applied(plan: str, text: str) -> tuple[BehaviorTree, BehaviorTree]:
-    start, r = _refine(plan, text)
-    assert r.question is None and r.refusal is None and r.edits, (r.question, r.refusal, r.not_understood)
-    return start, r.tree
+    return [label.ip for label in labels(tree)]
 
 
 # ----------------------------------------------------------------------------- word-level self-repair
@@ -58,9 +24,9 @@ def _applied(plan: str, text: str) -> tuple[BehaviorTree, BehaviorTree]:
     (STUDY, "it should be less stiff i mean more stiff", "high"),
 ])
 def test_a_repaired_word_replaces_the_word_of_its_class(plan: str, text: str, level: str) -> None:
-    start, out = _applied(plan, text)
-    assert _traj(start).stiffness == "medium" and _traj(out).stiffness == level
-    assert _labels(out) == _labels(start)
+    start, out = applied(plan, text)
+    assert trajectory(start).stiffness == "medium" and trajectory(out).stiffness == level
+    assert labels(out) == labels(start)
 
 
 @pytest.mark.parametrize(("text", "step", "slower"), [
@@ -69,14 +35,14 @@ def test_a_repaired_word_replaces_the_word_of_its_class(plan: str, text: str, le
     ("can step 1 go faster, i mean slower", 1, True),
 ])
 def test_a_repaired_comparative_of_time_is_read_as_repaired(text: str, step: int, slower: bool) -> None:
-    start, out = _applied(VISION, text)
-    before, after = _durations(start), _durations(out)
+    start, out = applied(VISION, text)
+    before, after = durations(start), durations(out)
     assert (after[step - 1] > before[step - 1]) is slower and after[step - 1] != before[step - 1]
     assert [d for k, d in enumerate(after) if k != step - 1] == [d for k, d in enumerate(before) if k != step - 1]
 
 
 def test_a_repaired_side_of_a_place_is_the_place_said_last() -> None:
-    start, out = _applied(STUDY, "send step 4 to the top edge no wait the bottom edge")
+    start, out = applied(STUDY, "send step 4 to the top edge no wait the bottom edge")
     assert _ips(out)[3] == "bottom-edge mid point" and _ips(out)[:3] == _ips(start)[:3]
 
 
@@ -89,8 +55,8 @@ def test_a_repaired_side_of_a_place_is_the_place_said_last() -> None:
     (STUDY, "the robot is not expected to be that rigid", "low"),
 ])
 def test_a_negated_be_supposed_to_is_a_negated_should(plan: str, text: str, level: str) -> None:
-    start, out = _applied(plan, text)
-    assert _traj(start).stiffness == "medium" and _traj(out).stiffness == level
+    start, out = applied(plan, text)
+    assert trajectory(start).stiffness == "medium" and trajectory(out).stiffness == level
 
 
 @pytest.mark.parametrize(("text", "steps", "slower"), [
@@ -100,14 +66,14 @@ def test_a_negated_be_supposed_to_is_a_negated_should(plan: str, text: str, leve
 ])
 def test_a_negated_speed_said_with_this_or_that_is_the_other_way(text: str, steps: tuple[int, ...],
                                                                   slower: bool) -> None:
-    start, out = _applied(VISION, text)
-    for k, (b, a) in enumerate(zip(_durations(start), _durations(out), strict=True), 1):
+    start, out = applied(VISION, text)
+    for k, (b, a) in enumerate(zip(durations(start), durations(out), strict=True), 1):
         assert (a == b) if k not in steps else ((a > b) is slower and a != b)
 
 
 def test_be_supposed_to_without_a_negation_is_a_wish() -> None:
-    start, out = _applied(STUDY, "step 3 was supposed to touch the tray")
-    assert _labels(out)[2].vertical == "touching" and _labels(out)[:2] == _labels(start)[:2]
+    start, out = applied(STUDY, "step 3 was supposed to touch the tray")
+    assert labels(out)[2].vertical == "touching" and labels(out)[:2] == labels(start)[:2]
 
 
 # ----------------------------------------------------------------------------- "never visits X"
@@ -120,7 +86,7 @@ def test_be_supposed_to_without_a_negation_is_a_wish() -> None:
     ("it must not pass by the top left corner", "top-left corner"),
 ])
 def test_a_negated_verb_of_going_to_a_place_removes_its_steps(text: str, gone: str) -> None:
-    start, out = _applied(STUDY, text)
+    start, out = applied(STUDY, text)
     assert gone in _ips(start) and gone not in _ips(out)
     assert _ips(out) == [ip for ip in _ips(start) if ip != gone]
 
@@ -128,14 +94,14 @@ def test_a_negated_verb_of_going_to_a_place_removes_its_steps(text: str, gone: s
 @pytest.mark.parametrize(("text", "step"), [("never go below the tray at step 3", 3),
                                             ("step 5 should not go under the tray", 5)])
 def test_a_negated_going_to_a_height_is_no_deletion(text: str, step: int) -> None:
-    start, out = _applied(VISION, text)
+    start, out = applied(VISION, text)
     assert _ips(out) == _ips(start)
-    assert _labels(start)[step - 1].vertical == "below" and _labels(out)[step - 1].vertical != "below"
+    assert labels(start)[step - 1].vertical == "below" and labels(out)[step - 1].vertical != "below"
 
 
 def test_a_negated_going_at_a_speed_is_no_deletion() -> None:
-    start, out = _applied(VISION, "please do not go so fast")
-    assert len(_labels(out)) == len(_labels(start)) and sum(_durations(out)) > sum(_durations(start))
+    start, out = applied(VISION, "please do not go so fast")
+    assert len(labels(out)) == len(labels(start)) and sum(durations(out)) > sum(durations(start))
 
 
 # ----------------------------------------------------------------------------- "an extra N ms"
@@ -148,15 +114,15 @@ def test_a_negated_going_at_a_speed_is_no_deletion() -> None:
     ("an additional second for step 5 please", 5, 1.0),
 ])
 def test_an_extra_time_is_an_increment(text: str, step: int, delta: float) -> None:
-    start, out = _applied(VISION, text)
-    want = list(_durations(start))
+    start, out = applied(VISION, text)
+    want = list(durations(start))
     want[step - 1] = round(want[step - 1] + delta, 3)
-    assert _durations(out) == want
+    assert durations(out) == want
 
 
 def test_another_time_said_of_the_pour_never_sets_every_step_to_it() -> None:
-    start, r = _refine(POUR, "pour for another 0.5 s")
-    assert r.question is not None or (r.edits and min(_durations(r.tree)) >= min(_durations(start)))
+    start, r = interpret(POUR, "pour for another 0.5 s")
+    assert r.question is not None or (r.edits and min(durations(r.tree)) >= min(durations(start)))
 
 
 # ----------------------------------------------------------------------------- "-=" and "+="
@@ -168,10 +134,10 @@ def test_another_time_said_of_the_pour_never_sets_every_step_to_it() -> None:
     (POUR, "tp2 tilt += 15°", 2, -30),   # -45 + 15
 ])
 def test_a_compound_assignment_changes_the_signed_angle(plan: str, text: str, step: int, angle: int) -> None:
-    start, out = _applied(plan, text)
-    assert _labels(out)[step - 1].angle_deg == angle
-    assert [x for k, x in enumerate(_labels(out)) if k != step - 1] == \
-        [x for k, x in enumerate(_labels(start)) if k != step - 1]
+    start, out = applied(plan, text)
+    assert labels(out)[step - 1].angle_deg == angle
+    assert [x for k, x in enumerate(labels(out)) if k != step - 1] == \
+        [x for k, x in enumerate(labels(start)) if k != step - 1]
 
 
 @pytest.mark.parametrize(("text", "step", "delta"), [
@@ -180,14 +146,14 @@ def test_a_compound_assignment_changes_the_signed_angle(plan: str, text: str, st
     ("step 1: seconds += 1", 1, 1.0),
 ])
 def test_a_compound_assignment_of_a_time_is_an_increment(text: str, step: int, delta: float) -> None:
-    start, out = _applied(VISION, text)
-    want = list(_durations(start))
+    start, out = applied(VISION, text)
+    want = list(durations(start))
     want[step - 1] = round(want[step - 1] + delta, 3)
-    assert _durations(out) == want
+    assert durations(out) == want
 
 
 def test_a_compound_assignment_without_an_attribute_is_asked() -> None:
-    _start, r = _refine(VISION, "step 2 += 3")
+    _start, r = interpret(VISION, "step 2 += 3")
     assert r.question is not None and not r.edits
 
 
@@ -200,15 +166,15 @@ def test_a_compound_assignment_without_an_attribute_is_asked() -> None:
     (VISION, "could you set step 3 on the bottom edge instead of the middle one", 3, "bottom-edge mid point"),
 ])
 def test_a_step_put_on_a_place_changes_that_step_only(plan: str, text: str, step: int, ip: str) -> None:
-    start, out = _applied(plan, text)
+    start, out = applied(plan, text)
     want = _ips(start)
     want[step - 1] = ip
     assert _ips(out) == want
 
 
 def test_on_after_a_step_number_without_a_place_is_still_onwards() -> None:
-    start, out = _applied(VISION, "from step 4 on everything should go slower")
-    before, after = _durations(start), _durations(out)
+    start, out = applied(VISION, "from step 4 on everything should go slower")
+    before, after = durations(start), durations(out)
     assert after[:3] == before[:3] and all(a > b for a, b in zip(after[3:], before[3:], strict=True))
 
 
@@ -218,7 +184,7 @@ def test_on_after_a_step_number_without_a_place_is_still_onwards() -> None:
     ("send step 3 to the bottom right corner in place of the top right one", 3, "bottom-right corner"),
 ])
 def test_a_point_described_in_the_rejected_complement_is_no_second_step(text: str, step: int, ip: str) -> None:
-    start, out = _applied(STUDY, text)
+    start, out = applied(STUDY, text)
     want = _ips(start)
     want[step - 1] = ip
     assert _ips(out) == want
@@ -234,7 +200,7 @@ def test_a_point_described_in_the_rejected_complement_is_no_second_step(text: st
     (VISION, "4 -> top left corner; 1 -> left edge", {4: "top-left corner", 1: "left-edge mid point"}),
 ])
 def test_a_bare_number_sent_to_a_place_is_a_step(plan: str, text: str, moved: dict[int, str]) -> None:
-    start, out = _applied(plan, text)
+    start, out = applied(plan, text)
     want = _ips(start)
     for k, ip in moved.items():
         want[k - 1] = ip
@@ -244,14 +210,14 @@ def test_a_bare_number_sent_to_a_place_is_a_step(plan: str, text: str, moved: di
 @pytest.mark.parametrize(("text", "steps"), [("3 to 5 should be slower", (3, 4, 5)),
                                              ("1 - 2 need to be slower", (1, 2))])
 def test_a_bare_range_as_the_subject_is_those_steps(text: str, steps: tuple[int, ...]) -> None:
-    start, out = _applied(VISION, text)
-    for k, (b, a) in enumerate(zip(_durations(start), _durations(out), strict=True), 1):
+    start, out = applied(VISION, text)
+    for k, (b, a) in enumerate(zip(durations(start), durations(out), strict=True), 1):
         assert (a > b) if k in steps else (a == b)
 
 
 def test_a_bare_number_past_the_plan_changes_no_step_of_it() -> None:
-    start, r = _refine(VISION, "8 to the center")
-    assert _labels(r.tree)[:5] == _labels(start)
+    start, r = interpret(VISION, "8 to the center")
+    assert labels(r.tree)[:5] == labels(start)
 
 
 # ----------------------------------------------------------------------------- "the first step ... the last"
@@ -264,8 +230,8 @@ def test_a_bare_number_past_the_plan_changes_no_step_of_it() -> None:
 ])
 def test_an_ordinal_without_its_noun_after_a_step_is_a_step(plan: str, text: str, faster: int,
                                                             slower: int) -> None:
-    start, out = _applied(plan, text)
-    for k, (b, a) in enumerate(zip(_durations(start), _durations(out), strict=True), 1):
+    start, out = applied(plan, text)
+    for k, (b, a) in enumerate(zip(durations(start), durations(out), strict=True), 1):
         assert (a < b) if k == faster else (a > b) if k == slower else (a == b)
 
 
@@ -273,7 +239,7 @@ def test_an_ordinal_without_its_noun_after_a_step_is_a_step(plan: str, text: str
 
 
 def _pour_poses(tree: BehaviorTree) -> list[tuple[float, float]]:
-    return [(w.target.angle_deg, round(w.duration_s, 3)) for w in _traj(tree).waypoints]  # type: ignore[union-attr]
+    return [(w.target.angle_deg, round(w.duration_s, 3)) for w in trajectory(tree).waypoints]  # type: ignore[union-attr]
 
 
 @pytest.mark.parametrize(("plan", "text", "want"), [
@@ -282,8 +248,8 @@ def _pour_poses(tree: BehaviorTree) -> list[tuple[float, float]]:
     (VISION, "drop step 2 and give step 1 1.5 s", [1.5, 1.6, 1.6, 1.8]),
 ])
 def test_a_verb_of_giving_time_after_and_starts_its_own_clause(plan: str, text: str, want: list[float]) -> None:
-    _start, out = _applied(plan, text)
-    assert _durations(out) == want
+    _start, out = applied(plan, text)
+    assert durations(out) == want
 
 
 @pytest.mark.parametrize(("text", "want"), [
@@ -292,7 +258,7 @@ def test_a_verb_of_giving_time_after_and_starts_its_own_clause(plan: str, text: 
     ("remove the small tilt and give the big tilt 3 s", [(0, 2.5), (-90, 3.0), (0, 2.5)]),
 ])
 def test_a_tilt_described_by_its_size_is_the_extreme_one(text: str, want: list[tuple[float, float]]) -> None:
-    _start, out = _applied(POUR, text)
+    _start, out = applied(POUR, text)
     assert _pour_poses(out) == want
 
 
@@ -305,7 +271,7 @@ def test_a_tilt_described_by_its_size_is_the_extreme_one(text: str, want: list[t
     (STUDY, "then make a sketch of the sponge", "sketch"),
 ])
 def test_an_activity_said_with_a_light_verb_is_refused(plan: str, text: str, named: str) -> None:
-    start, r = _refine(plan, text)
+    start, r = interpret(plan, text)
     assert r.refusal is not None and named in r.refusal.out_of_scope and not r.edits
     assert r.tree == start
 
@@ -316,12 +282,12 @@ def test_an_activity_said_with_a_light_verb_is_refused(plan: str, text: str, nam
     (POUR, "take a little more time over the pour"),
 ])
 def test_a_light_verb_with_an_event_of_the_motion_is_no_refusal(plan: str, text: str) -> None:
-    start, out = _applied(plan, text)
+    start, out = applied(plan, text)
     assert out != start
 
 
 def test_a_pause_said_with_a_light_verb_is_not_refused() -> None:
-    _start, r = _refine(VISION, "take a break after step 2")
+    _start, r = interpret(VISION, "take a break after step 2")
     assert r.refusal is None
 
 
@@ -334,17 +300,17 @@ def test_a_pause_said_with_a_light_verb_is_not_refused() -> None:
     "the jug is pouring a bit too quickly",
 ])
 def test_a_complaint_about_the_stream_slows_the_move_into_the_deepest_tilt(text: str) -> None:
-    start, out = _applied(POUR, text)
-    before, after = _durations(start), _durations(out)
-    deepest = max(range(4), key=lambda i: abs(_labels(start)[i].angle_deg))
+    start, out = applied(POUR, text)
+    before, after = durations(start), durations(out)
+    deepest = max(range(4), key=lambda i: abs(labels(start)[i].angle_deg))
     assert deepest == 2 and after[deepest] > before[deepest]
     assert [d for k, d in enumerate(after) if k != deepest] == [d for k, d in enumerate(before) if k != deepest]
-    assert _labels(out) == _labels(start)
+    assert labels(out) == labels(start)
 
 
 def test_an_imperative_to_pour_slower_still_slows_the_whole_pour() -> None:
-    start, out = _applied(POUR, "pour more slowly please")
-    assert all(a > b for a, b in zip(_durations(out), _durations(start), strict=True))
+    start, out = applied(POUR, "pour more slowly please")
+    assert all(a > b for a, b in zip(durations(out), durations(start), strict=True))
 
 
 # ----------------------------------------------------------------------------- "in too much of a hurry"
@@ -356,14 +322,14 @@ def test_an_imperative_to_pour_slower_still_slows_the_whole_pour() -> None:
     (STUDY, "step 5 happens in way too much of a rush", 5),
 ])
 def test_haste_complained_of_is_too_fast(plan: str, text: str, step: int) -> None:
-    start, out = _applied(plan, text)
-    for k, (b, a) in enumerate(zip(_durations(start), _durations(out), strict=True), 1):
+    start, out = applied(plan, text)
+    for k, (b, a) in enumerate(zip(durations(start), durations(out), strict=True), 1):
         assert (a > b) if k == step else (a == b)
 
 
 def test_a_wish_to_hurry_is_still_faster() -> None:
-    start, out = _applied(VISION, "hurry up step 3")
-    assert _durations(out)[2] < _durations(start)[2]
+    start, out = applied(VISION, "hurry up step 3")
+    assert durations(out)[2] < durations(start)[2]
 
 
 # ----------------------------------------------------------------------------- "no rush, but ..."
@@ -375,14 +341,14 @@ def test_a_wish_to_hurry_is_still_faster() -> None:
     (POUR, "whenever you can, but the second step should be slower", 2),
 ])
 def test_a_hedge_about_the_asking_is_no_speed(plan: str, text: str, step: int) -> None:
-    start, out = _applied(plan, text)
-    for k, (b, a) in enumerate(zip(_durations(start), _durations(out), strict=True), 1):
+    start, out = applied(plan, text)
+    for k, (b, a) in enumerate(zip(durations(start), durations(out), strict=True), 1):
         assert (a != b) if k == step else (a == b)
 
 
 def test_no_hurry_said_alone_is_still_slower() -> None:
-    start, out = _applied(VISION, "there is no hurry, take your time")
-    assert all(a > b for a, b in zip(_durations(out), _durations(start), strict=True))
+    start, out = applied(VISION, "there is no hurry, take your time")
+    assert all(a > b for a, b in zip(durations(out), durations(start), strict=True))
 
 
 # ----------------------------------------------------------------------------- "digging into the tray in the middle"
@@ -394,15 +360,15 @@ def test_no_hurry_said_alone_is_still_slower() -> None:
     ("it crashes down into the tray around the centre", 3),
 ])
 def test_a_complaint_said_with_where_it_happens_names_the_step_there(text: str, step: int) -> None:
-    start, out = _applied(VISION, text)
-    before, after = _labels(start), _labels(out)
+    start, out = applied(VISION, text)
+    before, after = labels(start), labels(out)
     assert before[step - 1].vertical == "below" and after[step - 1].vertical != "below"
     assert [x for k, x in enumerate(after) if k != step - 1] == [x for k, x in enumerate(before) if k != step - 1]
 
 
 def test_a_speed_complaint_said_with_where_it_happens_names_the_step_there() -> None:
-    start, out = _applied(VISION, "it is way too jerky around the bottom left corner")
-    for k, (b, a) in enumerate(zip(_durations(start), _durations(out), strict=True), 1):
+    start, out = applied(VISION, "it is way too jerky around the bottom left corner")
+    for k, (b, a) in enumerate(zip(durations(start), durations(out), strict=True), 1):
         assert (a > b) if k == 2 else (a == b)
 
 
@@ -419,7 +385,7 @@ def test_a_speed_complaint_said_with_where_it_happens_names_the_step_there() -> 
 ])
 def test_a_place_visited_contrasted_with_where_the_dirt_is_is_replaced(plan: str, text: str, old: str,
                                                                        new: str) -> None:
-    start, out = _applied(plan, text)
+    start, out = applied(plan, text)
     want = [new if ip == old else ip for ip in _ips(start)]
     assert _ips(start).count(old) == 1 and _ips(out) == want
 
@@ -433,20 +399,20 @@ def test_a_place_visited_contrasted_with_where_the_dirt_is_is_replaced(plan: str
     (VISION, "get it all done in 6 seconds tops", 6.0),  # 9.2 s now
 ])
 def test_a_time_for_the_whole_task_is_its_total(plan: str, text: str, total: float) -> None:
-    start, out = _applied(plan, text)
-    assert abs(sum(_durations(out)) - total) < 0.02
-    assert _labels(out) == _labels(start)
+    start, out = applied(plan, text)
+    assert abs(sum(durations(out)) - total) < 0.02
+    assert labels(out) == labels(start)
 
 
 def test_a_time_for_a_named_step_stays_that_step_s() -> None:
-    start, out = _applied(VISION, "do step 4 in 3 seconds")
-    assert _durations(out) == [*_durations(start)[:3], 3.0, _durations(start)[4]]
+    start, out = applied(VISION, "do step 4 in 3 seconds")
+    assert durations(out) == [*durations(start)[:3], 3.0, durations(start)[4]]
 
 
 def test_a_bare_number_after_between_n_and_is_no_step() -> None:
-    start, out = _applied(POUR, "put a new step between 1 and 2 at the left rim")
-    assert len(_labels(out)) == len(_labels(start)) + 1 and _labels(out)[1].ip == "left rim"
-    assert _labels(out)[2:] == _labels(start)[1:]
+    start, out = applied(POUR, "put a new step between 1 and 2 at the left rim")
+    assert len(labels(out)) == len(labels(start)) + 1 and labels(out)[1].ip == "left rim"
+    assert labels(out)[2:] == labels(start)[1:]
 
 
 # ----------------------------------------------------------------------------- "the step where it goes under X"
@@ -458,14 +424,14 @@ def test_a_bare_number_after_between_n_and_is_no_step() -> None:
     ("um the one that visits the bottom left corner, yeah that one, slow it down", 2),
 ])
 def test_a_step_described_by_a_relative_clause_is_the_step_at_its_point(text: str, step: int) -> None:
-    start, out = _applied(VISION, text)
-    for k, (b, a) in enumerate(zip(_durations(start), _durations(out), strict=True), 1):
+    start, out = applied(VISION, text)
+    for k, (b, a) in enumerate(zip(durations(start), durations(out), strict=True), 1):
         assert (a > b) if k == step else (a == b)
-    assert _labels(out) == _labels(start)
+    assert labels(out) == labels(start)
 
 
 def test_a_relative_clause_naming_a_point_no_step_visits_is_asked() -> None:
-    start, r = _refine(VISION, "the step where it goes to the bottom right corner should be slower")
+    start, r = interpret(VISION, "the step where it goes to the bottom right corner should be slower")
     assert r.question is not None and not r.edits and r.tree == start
 
 
@@ -478,7 +444,7 @@ def test_a_relative_clause_naming_a_point_no_step_visits_is_asked() -> None:
     ("go to the top right corner after visiting the center", "top-right corner", 4),
 ])
 def test_going_on_to_a_visited_point_is_a_position(text: str, ip: str, at: int) -> None:
-    start, out = _applied(VISION, text)
+    start, out = applied(VISION, text)
     want = _ips(start)
     want.insert(at - 1, ip)
     assert _ips(out) == want
@@ -493,25 +459,25 @@ def test_going_on_to_a_visited_point_is_a_position(text: str, ip: str, at: int) 
     (STUDY, "leave out that right edge one", 5),
 ])
 def test_a_step_named_by_its_place_and_dropped_is_deleted_not_placed(plan: str, text: str, gone: int) -> None:
-    start, out = _applied(plan, text)
-    assert _labels(out) == [x for k, x in enumerate(_labels(start), 1) if k != gone]
+    start, out = applied(plan, text)
+    assert labels(out) == [x for k, x in enumerate(labels(start), 1) if k != gone]
 
 
 def test_dropping_the_held_object_is_still_placing() -> None:
-    _start, r = _refine(VISION, "drop the sponge")
+    _start, r = interpret(VISION, "drop the sponge")
     assert r.refusal is not None and not r.edits
 
 
 @pytest.mark.parametrize("text", ["nah, not like that", "nope, the other way", "meh, do it differently"])
 def test_a_vague_answer_opened_by_a_particle_is_asked_not_refused(text: str) -> None:
-    _start, r = _refine(VISION, text)
+    _start, r = interpret(VISION, text)
     assert r.question is not None and r.refusal is None and not r.edits
 
 
 @pytest.mark.parametrize(("text", "named"), [("brush the dirt into the bin", "bin"),
                                              ("sweep the mess off the tray into a bucket", "bucket")])
 def test_sweeping_the_dirt_into_a_container_the_plan_lacks_is_refused(text: str, named: str) -> None:
-    _start, r = _refine(VISION, text)
+    _start, r = interpret(VISION, text)
     assert r.refusal is not None and named in r.refusal.out_of_scope and not r.edits
 
 
@@ -524,15 +490,15 @@ def test_sweeping_the_dirt_into_a_container_the_plan_lacks_is_refused(text: str,
     (STUDY, "way too mushy, firm it up"),
 ])
 def test_an_arm_that_gives_too_much_is_too_soft(plan: str, text: str) -> None:
-    start, out = _applied(plan, text)
-    assert _traj(out).stiffness == "high" and _labels(out) == _labels(start)
+    start, out = applied(plan, text)
+    assert trajectory(out).stiffness == "high" and labels(out) == labels(start)
 
 
 @pytest.mark.parametrize(("text", "step"), [("could step 2 be snappier", 2), ("make the last step zippier", 5),
                                             ("step 3 should be brisker", 3)])
 def test_a_comparative_of_a_quick_manner_is_faster(text: str, step: int) -> None:
-    start, out = _applied(VISION, text)
-    for k, (b, a) in enumerate(zip(_durations(start), _durations(out), strict=True), 1):
+    start, out = applied(VISION, text)
+    for k, (b, a) in enumerate(zip(durations(start), durations(out), strict=True), 1):
         assert (a < b) if k == step else (a == b)
 
 
@@ -540,30 +506,30 @@ def test_a_comparative_of_a_quick_manner_is_faster(text: str, step: int) -> None
                                                ("give every last step 1.5 seconds", 1.5),
                                                ("set every single step to 4 s", 4.0)])
 def test_every_single_step_is_every_step(text: str, seconds: float) -> None:
-    _start, out = _applied(STUDY, text)
-    assert _durations(out) == [seconds] * 5
+    _start, out = applied(STUDY, text)
+    assert durations(out) == [seconds] * 5
 
 
 @pytest.mark.parametrize(("text", "a", "b"), [("swap steps 1 nd 3", 1, 3), ("switch step 2 n step 5", 2, 5),
                                               ("exchange 3 nd 4", 3, 4)])
 def test_a_typed_and_shorthand_is_and(text: str, a: int, b: int) -> None:
-    start, out = _applied(STUDY, text)
-    want = list(_labels(start))
+    start, out = applied(STUDY, text)
+    want = list(labels(start))
     want[a - 1], want[b - 1] = want[b - 1], want[a - 1]
-    assert _labels(out) == want
+    assert labels(out) == want
 
 
 @pytest.mark.parametrize(("text", "a", "b"), [("swap 1 and 2", 1, 2), ("switch 2 with 5", 2, 5)])
 def test_bare_numbers_as_the_objects_of_a_verb_of_steps_are_steps(text: str, a: int, b: int) -> None:
-    start, out = _applied(VISION, text)
-    want = list(_labels(start))
+    start, out = applied(VISION, text)
+    want = list(labels(start))
     want[a - 1], want[b - 1] = want[b - 1], want[a - 1]
-    assert _labels(out) == want
+    assert labels(out) == want
 
 
 def test_a_bare_number_deleted_is_that_step() -> None:
-    start, out = _applied(VISION, "ok delete 3")
-    assert _labels(out) == [x for k, x in enumerate(_labels(start), 1) if k != 3]
+    start, out = applied(VISION, "ok delete 3")
+    assert labels(out) == [x for k, x in enumerate(labels(start), 1) if k != 3]
 
 
 # ----------------------------------------------------------------------------- "both tilting steps"
@@ -572,13 +538,13 @@ def test_a_bare_number_deleted_is_that_step() -> None:
 @pytest.mark.parametrize("text", ["both tilted poses should be a little slower", "slow down the two pouring steps",
                                   "the 2 tilting moves need more time"])
 def test_the_counted_tilting_steps_are_the_plan_s_tilts(text: str) -> None:
-    start, out = _applied(POUR, text)
-    before, after = _durations(start), _durations(out)
+    start, out = applied(POUR, text)
+    before, after = durations(start), durations(out)
     assert after[1] > before[1] and after[2] > before[2] and after[0] == before[0] and after[3] == before[3]
 
 
 def test_a_count_that_is_not_the_plan_s_tilts_is_not_read_as_them() -> None:
-    start, r = _refine(POUR, "the three tilted poses should be slower")
+    start, r = interpret(POUR, "the three tilted poses should be slower")
     assert r.question is not None and not r.edits and r.tree == start
 
 
@@ -592,7 +558,7 @@ def test_a_count_that_is_not_the_plan_s_tilts_is_not_read_as_them() -> None:
 ])
 def test_a_noun_phrase_repaired_after_a_bare_no_is_the_one_said_last(plan: str, text: str, step: int,
                                                                       ip: str) -> None:
-    start, out = _applied(plan, text)
+    start, out = applied(plan, text)
     want = _ips(start)
     want[step - 1] = ip
     assert _ips(out) == want
@@ -608,10 +574,10 @@ def test_a_noun_phrase_repaired_after_a_bare_no_is_the_one_said_last(plan: str, 
     ("let step 1 run for 1.5 seconds", 1, 1.5),
 ])
 def test_a_bare_time_after_a_word_of_time_or_a_time_run_is_a_duration(text: str, step: int, seconds: float) -> None:
-    start, out = _applied(VISION, text)
-    want = list(_durations(start))
+    start, out = applied(VISION, text)
+    want = list(durations(start))
     want[step - 1] = seconds
-    assert _durations(out) == want and len(out.root.children) == len(start.root.children)
+    assert durations(out) == want and len(out.root.children) == len(start.root.children)
 
 
 # ----------------------------------------------------------------------------- order and deletion words
@@ -620,21 +586,21 @@ def test_a_bare_time_after_a_word_of_time_or_a_time_run_is_a_duration(text: str,
 @pytest.mark.parametrize("text", ["please do everything backwards", "reverse the order of the steps",
                                   "could you go through the points in the opposite order"])
 def test_the_order_said_reversed_reverses_the_steps(text: str) -> None:
-    start, out = _applied(VISION, text)
-    assert _labels(out) == list(reversed(_labels(start)))
-    assert _durations(out) == list(reversed(_durations(start)))  # each step keeps its own time
+    start, out = applied(VISION, text)
+    assert labels(out) == list(reversed(labels(start)))
+    assert durations(out) == list(reversed(durations(start)))  # each step keeps its own time
 
 
 @pytest.mark.parametrize(("text", "kept"), [("keep only the first 2 steps", 2), ("i just want the first 4", 4),
                                             ("we only need the first 3 poses, lose the rest", 3)])
 def test_a_wish_to_keep_the_first_steps_deletes_the_rest(text: str, kept: int) -> None:
-    start, out = _applied(VISION, text)
-    assert _labels(out) == _labels(start)[:kept]
+    start, out = applied(VISION, text)
+    assert labels(out) == labels(start)[:kept]
 
 
 def test_lose_is_a_verb_of_deleting() -> None:
-    start, out = _applied(STUDY, "lose step 2 and step 4")
-    assert _labels(out) == [x for k, x in enumerate(_labels(start), 1) if k not in (2, 4)]
+    start, out = applied(STUDY, "lose step 2 and step 4")
+    assert labels(out) == [x for k, x in enumerate(labels(start), 1) if k not in (2, 4)]
 
 
 # ----------------------------------------------------------------------------- "the same as the first"
@@ -645,10 +611,10 @@ def test_lose_is_a_verb_of_deleting() -> None:
     ("give the fifth step the same duration as the third", 5, 3),
 ])
 def test_an_ordinal_after_the_same_as_is_a_step(text: str, step: int, like: int) -> None:
-    start, out = _applied(VISION, text)
-    want = list(_durations(start))
+    start, out = applied(VISION, text)
+    want = list(durations(start))
     want[step - 1] = want[like - 1]
-    assert _durations(out) == want
+    assert durations(out) == want
 
 
 @pytest.mark.parametrize(("text", "step", "like"), [
@@ -656,10 +622,10 @@ def test_an_ordinal_after_the_same_as_is_a_step(text: str, step: int, like: int)
     ("the first step should be turned the same as step 5 is", 1, 5),
 ])
 def test_a_verb_of_turning_the_same_as_a_step_copies_its_angle(text: str, step: int, like: int) -> None:
-    start, out = _applied(STUDY, text)
-    want = [label.angle_deg for label in _labels(start)]
+    start, out = applied(STUDY, text)
+    want = [label.angle_deg for label in labels(start)]
     want[step - 1] = want[like - 1]
-    assert [label.angle_deg for label in _labels(out)] == want and _ips(out) == _ips(start)
+    assert [label.angle_deg for label in labels(out)] == want and _ips(out) == _ips(start)
 
 
 # ----------------------------------------------------------------------------- negated wishes, "tilt 2", "measly"
@@ -668,8 +634,8 @@ def test_a_verb_of_turning_the_same_as_a_step_copies_its_angle(text: str, step: 
 @pytest.mark.parametrize("text", ["we do not want it to turn at all", "i would rather not have it rotate",
                                   "i never want the sponge to twist"])
 def test_a_negated_wish_of_rotation_is_no_rotation(text: str) -> None:
-    start, out = _applied(STUDY, text)
-    assert all(label.angle_deg == 0 for label in _labels(out)) and _ips(out) == _ips(start)
+    start, out = applied(STUDY, text)
+    assert all(label.angle_deg == 0 for label in labels(out)) and _ips(out) == _ips(start)
 
 
 @pytest.mark.parametrize(("text", "step", "slower"), [
@@ -677,26 +643,26 @@ def test_a_negated_wish_of_rotation_is_no_rotation(text: str) -> None:
     ("no need to rush things up, just give step 4 more time", 4, True),
 ])
 def test_a_negated_speed_wish_before_the_wish_itself_says_nothing(text: str, step: int, slower: bool) -> None:
-    start, out = _applied(VISION, text)
-    for k, (b, a) in enumerate(zip(_durations(start), _durations(out), strict=True), 1):
+    start, out = applied(VISION, text)
+    for k, (b, a) in enumerate(zip(durations(start), durations(out), strict=True), 1):
         assert ((a > b) is slower and a != b) if k == step else (a == b)
 
 
 @pytest.mark.parametrize("text", ["such a measly trickle of water", "that was a paltry amount"])
 def test_a_complaint_of_a_small_amount_pours_more(text: str) -> None:
-    start, r = _refine(POUR, text)
+    start, r = interpret(POUR, text)
     assert r.edits and r.question is None
-    start_tilt = max(abs(label.angle_deg) for label in _labels(start))
-    out_tilt = max(abs(label.angle_deg) for label in _labels(r.tree))
-    assert out_tilt >= start_tilt and sum(_durations(r.tree)) > sum(_durations(start))
+    start_tilt = max(abs(label.angle_deg) for label in labels(start))
+    out_tilt = max(abs(label.angle_deg) for label in labels(r.tree))
+    assert out_tilt >= start_tilt and sum(durations(r.tree)) > sum(durations(start))
 
 
 @pytest.mark.parametrize(("text", "step", "angle"), [("tilt 3 should be -70", 3, -70), ("tilt 2 is -30 now", 2, -30)])
 def test_a_tilt_counted_by_its_step_number_is_that_step(text: str, step: int, angle: int) -> None:
-    start, out = _applied(POUR, text)
-    want = [label.angle_deg for label in _labels(start)]
+    start, out = applied(POUR, text)
+    want = [label.angle_deg for label in labels(start)]
     want[step - 1] = angle
-    assert [label.angle_deg for label in _labels(out)] == want
+    assert [label.angle_deg for label in labels(out)] == want
 
 
 # ----------------------------------------------------------------------------- "the step between X and Y"
@@ -708,8 +674,8 @@ def test_a_tilt_counted_by_its_step_number_is_that_step(text: str, step: int, an
     ("uh the pose in between the bottom left corner and the left edge, slow it down", (3,)),
 ])
 def test_the_steps_between_two_visited_points_are_those_steps(text: str, steps: tuple[int, ...]) -> None:
-    start, out = _applied(VISION, text)
-    for k, (b, a) in enumerate(zip(_durations(start), _durations(out), strict=True), 1):
+    start, out = applied(VISION, text)
+    for k, (b, a) in enumerate(zip(durations(start), durations(out), strict=True), 1):
         assert (a > b) if k in steps else (a == b)
 
 
@@ -722,23 +688,23 @@ def test_the_steps_between_two_visited_points_are_those_steps(text: str, steps: 
     ("the last 2 steps one more time please", [4, 5], 1),
 ])
 def test_a_count_after_a_counted_step_noun_is_runs_not_a_step(text: str, block: list[int], copies: int) -> None:
-    start, out = _applied(VISION, text)
-    tail = [_labels(start)[k - 1] for k in block] * copies
-    assert _labels(out) == _labels(start) + tail
+    start, out = applied(VISION, text)
+    tail = [labels(start)[k - 1] for k in block] * copies
+    assert labels(out) == labels(start) + tail
 
 
 @pytest.mark.parametrize(("text", "seconds"), [("make the last one run for 2 seconds", 2.0),
                                                ("let the final one run 3.5 s", 3.5)])
 def test_one_run_for_a_time_is_a_duration_not_a_count(text: str, seconds: float) -> None:
-    start, out = _applied(POUR, text)
-    assert _durations(out) == [*_durations(start)[:3], seconds]
+    start, out = applied(POUR, text)
+    assert durations(out) == [*durations(start)[:3], seconds]
     assert len(out.root.children) == len(start.root.children)
 
 
 def test_a_count_of_runs_is_still_a_repetition() -> None:
-    start, out = _applied(POUR, "do 3 runs")
+    start, out = applied(POUR, "do 3 runs")
     assert len(out.root.children) == len(start.root.children) and out != start
-    assert _labels(out) == _labels(start)
+    assert labels(out) == labels(start)
 
 
 def test_a_tiny_bit_more_is_a_degree_not_a_complaint_of_too_little() -> None:

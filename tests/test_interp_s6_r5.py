@@ -7,52 +7,13 @@ from __future__ import annotations
 
 import pytest
 
-from replan.bt import BehaviorTree, SemanticLabel
-from replan.catalog import Catalog
+from interp_cases import BACKEND, CAT, POUR, STUDY, VISION, applied, asked, durations, interpret, labels, trajectory
+from replan.bt import BehaviorTree
 from replan.examples import example
-from replan.refine.interpreter import InterpreterBackend
-from replan.refine.interpreter.backend import Interpretation
-
-CAT = Catalog.builtin()
-BACKEND = InterpreterBackend()
-VISION = "cleaning-vision"  # right-edge above 2 s; bottom-left above 2.2; center below 1.6; left-edge above 1.6;
-#                             top-edge below 1.8; all turning 0; stiffness medium
-STUDY = "cleaning-user-study"  # top-left 0° 2 s; top-left 45° 1.5 s; top-right -45° 2 s; left-edge 45° 2 s;
-#                                right-edge 90° 2 s; all above; stiffness medium
-POUR = "pouring-correct"  # left rim 0° 2.5 s; right rim -45° 2 s; right rim -90° 2 s; left rim 0° 2.5 s; all above
-
-
-def _traj(tree: BehaviorTree):  # type: ignore[no-untyped-def]
-    return tree.trajectories()[0][1]
-
-
-def _labels(tree: BehaviorTree) -> list[SemanticLabel]:
-    return [w.target for w in _traj(tree).waypoints]  # type: ignore[misc]
-
-
-def _durations(tree: BehaviorTree) -> list[float]:
-    return [round(w.duration_s, 3) for w in _traj(tree).waypoints]
 
 
 def _ips(tree: BehaviorTree) -> list[str]:
-    return [label.ip for label in _labels(tree)]
-
-
-def _refine(plan: str, text: str) -> tuple[BehaviorTree, Interpretation]:
-    start = example(plan, CAT).sem
-    return start, BACKEND.refine(start, text, CAT)
-
-
-def _applied(plan: str, text: str) -> tuple[BehaviorTree, BehaviorTree]:
-    start, r = _refine(plan, text)
-    assert r.question is None and r.refusal is None and r.edits, (r.question, r.refusal, r.not_understood)
-    return start, r.tree
-
-
-def _asked(plan: str, text: str) -> Interpretation:
-    _, r = _refine(plan, text)
-    assert r.question is not None and not r.edits, (r.edits, r.refusal)
-    return r
+    return [label.ip for label in labels(tree)]
 
 
 # ----------------------------------------------------------------------------- "no actually" repairs a word
@@ -64,13 +25,13 @@ def _asked(plan: str, text: str) -> Interpretation:
     (STUDY, "go with high stiffness no actually low", "low"),
 ])
 def test_no_actually_and_no_make_it_repair_the_word_before(plan: str, text: str, level: str) -> None:
-    start, out = _applied(plan, text)
-    assert _traj(out).stiffness == level and _labels(out) == _labels(start)
+    start, out = applied(plan, text)
+    assert trajectory(out).stiffness == level and labels(out) == labels(start)
 
 
 def test_scratch_that_repairs_a_number() -> None:
-    start, out = _applied(STUDY, "step 2 should take 3 seconds scratch that 4 seconds")
-    assert _durations(out) == [2.0, 4.0, 2.0, 2.0, 2.0] and _durations(start)[1] == 1.5
+    start, out = applied(STUDY, "step 2 should take 3 seconds scratch that 4 seconds")
+    assert durations(out) == [2.0, 4.0, 2.0, 2.0, 2.0] and durations(start)[1] == 1.5
 
 
 # ----------------------------------------------------------------------------- a degree word under negation
@@ -84,9 +45,9 @@ def test_scratch_that_repairs_a_number() -> None:
     (VISION, "it should never be this floppy", "high"),
 ])
 def test_so_or_too_with_a_manner_word_under_negation_asks_for_less_of_it(plan: str, text: str, level: str) -> None:
-    start, out = _applied(plan, text)
-    assert _traj(start).stiffness == "medium" and _traj(out).stiffness == level
-    assert _labels(out) == _labels(start) and _durations(out) == _durations(start)
+    start, out = applied(plan, text)
+    assert trajectory(start).stiffness == "medium" and trajectory(out).stiffness == level
+    assert labels(out) == labels(start) and durations(out) == durations(start)
 
 
 # ----------------------------------------------------------------------------- a quantity named with no direction
@@ -101,7 +62,7 @@ def test_so_or_too_with_a_manner_word_under_negation_asks_for_less_of_it(plan: s
     (VISION, "could you alter the angle of step 2 a bit"),
 ])
 def test_a_quantity_to_change_with_no_direction_or_amount_is_asked(plan: str, text: str) -> None:
-    r = _asked(plan, text)
+    r = asked(plan, text)
     assert r.question is not None and "which way" in r.question.text
 
 
@@ -111,14 +72,14 @@ def test_a_quantity_to_change_with_no_direction_or_amount_is_asked(plan: str, te
     (STUDY, "tweak the stiffness slightly", "stiffer"),
 ])
 def test_the_question_s_first_alternative_applies_as_said(plan: str, text: str, expect: str) -> None:
-    r = _asked(plan, text)
-    start, out = _applied(plan, r.question.alternatives[0])  # type: ignore[union-attr]
+    r = asked(plan, text)
+    start, out = applied(plan, r.question.alternatives[0])  # type: ignore[union-attr]
     if expect == "faster":
-        assert all(a < b for a, b in zip(_durations(out), _durations(start), strict=True))
+        assert all(a < b for a, b in zip(durations(out), durations(start), strict=True))
     elif expect == "stiffer":
-        assert _traj(out).stiffness == "high"
+        assert trajectory(out).stiffness == "high"
     else:  # pour more: the jug tilts as deep and pours longer
-        assert sum(_durations(out)) > sum(_durations(start))
+        assert sum(durations(out)) > sum(durations(start))
 
 
 @pytest.mark.parametrize(("plan", "text"), [
@@ -127,7 +88,7 @@ def test_the_question_s_first_alternative_applies_as_said(plan: str, text: str, 
     (STUDY, "tweak the stiffness up to high"),
 ])
 def test_a_direction_or_a_value_makes_it_an_ordinary_request(plan: str, text: str) -> None:
-    _applied(plan, text)
+    applied(plan, text)
 
 
 # ----------------------------------------------------------------------------- a proportion of the durations
@@ -141,9 +102,9 @@ def test_a_direction_or_a_value_makes_it_an_ordinary_request(plan: str, text: st
     (POUR, "double the durations of all the moves", 2.0),
 ])
 def test_halving_or_doubling_the_durations_scales_time_and_nothing_else(plan: str, text: str, factor: float) -> None:
-    start, out = _applied(plan, text)
-    assert _durations(out) == [round(d * factor, 3) for d in _durations(start)]
-    assert _labels(out) == _labels(start)  # the tilt (the amount poured) stays as it was
+    start, out = applied(plan, text)
+    assert durations(out) == [round(d * factor, 3) for d in durations(start)]
+    assert labels(out) == labels(start)  # the tilt (the amount poured) stays as it was
 
 
 # ----------------------------------------------------------------------------- a change of the whole motion's time
@@ -155,16 +116,16 @@ def test_halving_or_doubling_the_durations_scales_time_and_nothing_else(plan: st
     (STUDY, "can the whole thing take 3 seconds more", 3.0),
 ])
 def test_seconds_more_or_less_for_the_whole_motion_change_its_total(plan: str, text: str, delta: float) -> None:
-    start, out = _applied(plan, text)
-    before, after = _durations(start), _durations(out)
+    start, out = applied(plan, text)
+    before, after = durations(start), durations(out)
     assert sum(after) == pytest.approx(sum(before) + delta, abs=0.05)
     ratios = [a / b for a, b in zip(after, before, strict=True)]
     assert max(ratios) - min(ratios) < 0.02  # every step in proportion, none cut to a fixed time
 
 
 def test_each_step_of_the_whole_motion_is_each_step_s_own_change() -> None:
-    start, out = _applied(VISION, "make every step of the whole motion 0.5 seconds shorter")
-    assert _durations(out) == [round(d - 0.5, 3) for d in _durations(start)]
+    start, out = applied(VISION, "make every step of the whole motion 0.5 seconds shorter")
+    assert durations(out) == [round(d - 0.5, 3) for d in durations(start)]
 
 
 # ----------------------------------------------------------------------------- 'it all' after a one-step change
@@ -181,9 +142,9 @@ def test_it_all_is_the_whole_motion_even_after_a_one_step_change(plan: str, text
     r = BACKEND.refine(start, text, CAT, focus=Focus(1, (2,)))
     assert r.question is None and r.refusal is None and r.edits, (r.question, r.not_understood)
     # the whole motion runs twice (a repeat of the trajectory or a copy of all its steps), not step 2 alone
-    traj_steps = len(_traj(r.tree).waypoints)
+    traj_steps = len(trajectory(r.tree).waypoints)
     repeated_node = any(getattr(e, "op", "") == "repeat_nodes" for e in r.edits)
-    assert repeated_node or traj_steps == 2 * len(_traj(start).waypoints), r.edits
+    assert repeated_node or traj_steps == 2 * len(trajectory(start).waypoints), r.edits
     assert not any(getattr(e, "start", None) == 2 and getattr(e, "end", None) == 2 for e in r.edits)
 
 
@@ -198,8 +159,8 @@ def test_it_all_is_the_whole_motion_even_after_a_one_step_change(plan: str, text
 ])
 def test_the_exception_to_what_is_kept_is_the_step_that_changes(
         plan: str, text: str, step: int, ip: str | None, vertical: str | None) -> None:
-    start, out = _applied(plan, text)
-    before, after = _labels(start), _labels(out)
+    start, out = applied(plan, text)
+    before, after = labels(start), labels(out)
     assert [k for k in range(len(before)) if before[k] != after[k]] == [step - 1]
     if ip is not None:
         assert after[step - 1].ip == ip
@@ -208,7 +169,7 @@ def test_the_exception_to_what_is_kept_is_the_step_that_changes(
 
 
 def test_an_exception_with_no_change_said_changes_nothing_silently() -> None:
-    _, r = _refine(STUDY, "keep everything except step 3")
+    _, r = interpret(STUDY, "keep everything except step 3")
     assert not r.edits
 
 
@@ -223,9 +184,9 @@ def test_an_exception_with_no_change_said_changes_nothing_silently() -> None:
 ])
 def test_the_time_of_the_move_from_one_point_to_the_next_is_that_step_s(
         plan: str, text: str, step: int, faster: bool) -> None:
-    start, out = _applied(plan, text)
-    before, after = _durations(start), _durations(out)
-    assert len(after) == len(before) and _labels(out) == _labels(start)  # no pose added
+    start, out = applied(plan, text)
+    before, after = durations(start), durations(out)
+    assert len(after) == len(before) and labels(out) == labels(start)  # no pose added
     assert [k + 1 for k in range(len(before)) if before[k] != after[k]] == [step]
     assert (after[step - 1] < before[step - 1]) is faster
 
@@ -240,15 +201,15 @@ def test_the_time_of_the_move_from_one_point_to_the_next_is_that_step_s(
 ])
 def test_an_amount_after_a_full_stop_is_the_amount_of_the_wish_before_it(
         plan: str, text: str, step: int, seconds: float) -> None:
-    start, out = _applied(plan, text)
-    before, after = _durations(start), _durations(out)
+    start, out = applied(plan, text)
+    before, after = durations(start), durations(out)
     assert after[step - 1] == seconds
     assert [d for k, d in enumerate(after) if k != step - 1] == [d for k, d in enumerate(before) if k != step - 1]
 
 
 def test_a_sentence_with_a_step_of_its_own_is_not_joined() -> None:
-    start, out = _applied(VISION, "make step 2 slower. step 4 should take 3 seconds")
-    assert _durations(out)[3] == 3.0 and _durations(out)[1] > _durations(start)[1]
+    start, out = applied(VISION, "make step 2 slower. step 4 should take 3 seconds")
+    assert durations(out)[3] == 3.0 and durations(out)[1] > durations(start)[1]
 
 
 # ----------------------------------------------------------------------------- 'two times' grading a comparative
@@ -261,9 +222,9 @@ def test_a_sentence_with_a_step_of_its_own_is_not_joined() -> None:
 ])
 def test_two_times_before_a_comparative_of_speed_is_its_factor_not_a_repetition(
         plan: str, text: str, step: int, factor: float) -> None:
-    start, out = _applied(plan, text)
-    assert _labels(out) == _labels(start)  # nothing repeated
-    before, after = _durations(start), _durations(out)
+    start, out = applied(plan, text)
+    assert labels(out) == labels(start)  # nothing repeated
+    before, after = durations(start), durations(out)
     assert after[step - 1] == pytest.approx(before[step - 1] * factor, abs=0.01)
     assert [d for k, d in enumerate(after) if k != step - 1] == [d for k, d in enumerate(before) if k != step - 1]
 
@@ -278,7 +239,7 @@ def test_two_times_before_a_comparative_of_speed_is_its_factor_not_a_repetition(
 ])
 def test_wiping_between_two_steps_with_a_count_repeats_those_two_steps(
         plan: str, text: str, first: int, last: int, runs: int) -> None:
-    start, out = _applied(plan, text)
+    start, out = applied(plan, text)
     before, after = _ips(start), _ips(out)
     stroke = before[first - 1:last]
     expected = before[:first - 1] + stroke * runs + before[last:]
@@ -295,20 +256,20 @@ def test_wiping_between_two_steps_with_a_count_repeats_those_two_steps(
 ])
 def test_what_is_left_after_a_deletion_is_the_remaining_steps_not_the_left_side(
         plan: str, text: str, deleted: int) -> None:
-    start, out = _applied(plan, text)
+    start, out = applied(plan, text)
     expected_ips = [ip for k, ip in enumerate(_ips(start)) if k != deleted - 1]
     assert _ips(out) == expected_ips  # no pose added, none moved to the left
-    assert all(label.vertical == "touching" for label in _labels(out))
+    assert all(label.vertical == "touching" for label in labels(out))
 
 
 def test_what_remains_after_a_deletion_is_sped_up_alone() -> None:
-    start, out = _applied(POUR, "delete step 2 and make what remains faster")
-    kept = [d for k, d in enumerate(_durations(start)) if k != 1]
-    assert len(_durations(out)) == 3 and all(a < b for a, b in zip(_durations(out), kept, strict=True))
+    start, out = applied(POUR, "delete step 2 and make what remains faster")
+    kept = [d for k, d in enumerate(durations(start)) if k != 1]
+    assert len(durations(out)) == 3 and all(a < b for a, b in zip(durations(out), kept, strict=True))
 
 
 def test_what_is_left_of_the_tray_is_not_read_as_steps() -> None:
-    _, r = _refine(VISION, "move step 2 to what is left of the tray")
+    _, r = interpret(VISION, "move step 2 to what is left of the tray")
     assert "remaining steps" not in " ".join(r.not_understood) + (r.question.text if r.question else "")
 
 
@@ -316,9 +277,9 @@ def test_what_is_left_of_the_tray_is_not_read_as_steps() -> None:
 
 
 def test_whatever_follows_a_point_is_the_step_after_it() -> None:
-    start, out = _applied(STUDY, "whatever follows the top right corner should touch the tray")
+    start, out = applied(STUDY, "whatever follows the top right corner should touch the tray")
     assert _ips(out) == _ips(start)  # no new visit of the corner
-    assert [label.vertical for label in _labels(out)] == ["above", "above", "above", "touching", "above"]
+    assert [label.vertical for label in labels(out)] == ["above", "above", "above", "touching", "above"]
 
 
 @pytest.mark.parametrize(("plan", "text", "step", "slower"), [
@@ -327,8 +288,8 @@ def test_whatever_follows_a_point_is_the_step_after_it() -> None:
     (STUDY, "whatever comes after step 2 should take longer", 3, True),
 ])
 def test_what_comes_after_or_precedes_a_step_is_its_neighbour(plan: str, text: str, step: int, slower: bool) -> None:
-    start, out = _applied(plan, text)
-    before, after = _durations(start), _durations(out)
+    start, out = applied(plan, text)
+    before, after = durations(start), durations(out)
     assert len(after) == len(before) and _ips(out) == _ips(start)
     assert [k + 1 for k in range(len(before)) if before[k] != after[k]] == [step]
     assert (after[step - 1] > before[step - 1]) is slower
@@ -344,9 +305,9 @@ def test_what_comes_after_or_precedes_a_step_is_its_neighbour(plan: str, text: s
 ])
 def test_a_full_or_good_before_a_time_is_an_intensifier_not_a_full_glass(
         plan: str, text: str, step: int, seconds: float) -> None:
-    start, out = _applied(plan, text)
-    before, after = _durations(start), _durations(out)
-    assert _labels(out) == _labels(start)  # nothing poured more
+    start, out = applied(plan, text)
+    before, after = durations(start), durations(out)
+    assert labels(out) == labels(start)  # nothing poured more
     assert after[step - 1] == seconds
     assert [d for k, d in enumerate(after) if k != step - 1] == [d for k, d in enumerate(before) if k != step - 1]
 
@@ -360,9 +321,9 @@ def test_a_full_or_good_before_a_time_is_an_intensifier_not_a_full_glass(
     "the robot empties everything out much too fast",
 ])
 def test_the_jug_pouring_too_fast_slows_the_move_into_the_deepest_tilt(text: str) -> None:
-    start, out = _applied(POUR, text)
-    before, after = _durations(start), _durations(out)
-    assert _labels(out) == _labels(start)
+    start, out = applied(POUR, text)
+    before, after = durations(start), durations(out)
+    assert labels(out) == labels(start)
     assert [k + 1 for k in range(len(before)) if before[k] != after[k]] == [3]  # -90°: where the water flows
     assert after[2] > before[2]
 
@@ -376,14 +337,14 @@ def test_the_jug_pouring_too_fast_slows_the_move_into_the_deepest_tilt(text: str
     (POUR, "that's not what i wanted, have another try"),
 ])
 def test_a_judgement_with_a_retry_and_nothing_named_is_asked(plan: str, text: str) -> None:
-    r = _asked(plan, text)
+    r = asked(plan, text)
     assert r.question is not None and "what is not right" in r.question.text
 
 
 def test_the_retry_question_offers_running_it_again_which_applies() -> None:
-    r = _asked(POUR, "that's not what i wanted, have another try")
-    start, out = _applied(POUR, r.question.alternatives[0])  # type: ignore[union-attr]
-    assert len(_traj(out).waypoints) == 2 * len(_traj(start).waypoints)
+    r = asked(POUR, "that's not what i wanted, have another try")
+    start, out = applied(POUR, r.question.alternatives[0])  # type: ignore[union-attr]
+    assert len(trajectory(out).waypoints) == 2 * len(trajectory(start).waypoints)
 
 
 # ----------------------------------------------------------------------------- the task again on a plan that does it
@@ -396,7 +357,7 @@ def test_the_task_again_on_a_plan_that_already_does_it_repeats_the_wiping(text: 
     assert r.question is None and r.edits, (r.question, r.not_understood)
     before, after = _ips(start), _ips(r.tree)
     assert after == before + before[1:]  # steps 2-5 (the contact) once more, the approach once
-    assert all(label.vertical == "touching" for label in _labels(r.tree)[1:])
+    assert all(label.vertical == "touching" for label in labels(r.tree)[1:])
 
 
 # ----------------------------------------------------------------------------- places to see to, nothing said of how
@@ -408,13 +369,13 @@ def test_the_task_again_on_a_plan_that_already_does_it_repeats_the_wiping(text: 
     (POUR, "those poses, please fix them"),
 ])
 def test_places_to_see_to_with_no_change_said_are_asked_about(plan: str, text: str) -> None:
-    r = _asked(plan, text)
+    r = asked(plan, text)
     assert r.question is not None and "what should change there" in r.question.text
 
 
 def test_places_with_the_change_said_are_applied() -> None:
-    start, out = _applied(VISION, "fix step 2 so it touches")
-    assert _labels(out)[1].vertical == "touching" and _ips(out) == _ips(start)
+    start, out = applied(VISION, "fix step 2 so it touches")
+    assert labels(out)[1].vertical == "touching" and _ips(out) == _ips(start)
 
 
 # ----------------------------------------------------------------------------- every excepted step
@@ -432,8 +393,8 @@ def test_all_steps_except_a_list_spares_every_step_of_the_list(said: str, spared
     start = example("cleaning-user-study", CAT).sem
     r = BACKEND.refine(start, said, CAT)
     assert r.question is None and r.refusal is None, (r.question, r.refusal)
-    before = [w.target.vertical for w in _traj(start).waypoints]  # type: ignore[union-attr]
-    after = [w.target.vertical for w in _traj(r.tree).waypoints]  # type: ignore[union-attr]
+    before = [w.target.vertical for w in trajectory(start).waypoints]  # type: ignore[union-attr]
+    after = [w.target.vertical for w in trajectory(r.tree).waypoints]  # type: ignore[union-attr]
     assert len(after) == len(before)
     for k, (b, a) in enumerate(zip(before, after, strict=True), start=1):
         assert a == (b if k in spared else "touching"), (k, b, a)

@@ -1,48 +1,18 @@
 """Session 7: complaints that name a symptom, polite hedges, removals of a setting, and requests
 about things the plan lacks. Every sentence is our own (never a paraphrase suite's sentence or a
 light rewording of one). Expectations come from the start plans' labels and durations (replan
-examples, listed below) and from what the sentence plainly asks, never from the interpreter."""
+examples, listed in interp_cases.py) and from what the sentence plainly asks, never from the interpreter."""
 
 from __future__ import annotations
 
 import pytest
 
-from replan.bt import BehaviorTree, SemanticLabel
-from replan.catalog import Catalog
-from replan.examples import example
+from interp_cases import BACKEND, CAT, POUR, POUR_VISION, STUDY, VISION, applied, interpret
+from interp_cases import durations as _durations
+from interp_cases import labels as _labels
+from replan.bt import BehaviorTree
 from replan.refine.edits import AddCondition
 from replan.refine.effects import Way, asked
-from replan.refine.interpreter import InterpreterBackend
-from replan.refine.interpreter.backend import Interpretation
-
-CAT = Catalog.builtin()
-BACKEND = InterpreterBackend()
-VISION = "cleaning-vision"  # right-edge above 2 s; bottom-left above 2.2; center below 1.6; left-edge above 1.6;
-#                             top-edge below 1.8; all turning 0; stiffness medium
-STUDY = "cleaning-user-study"  # top-left 0° 2 s; top-left 45° 1.5 s; top-right -45° 2 s; left-edge 45° 2 s;
-#                                right-edge 90° 2 s; all above; stiffness medium
-POUR = "pouring-correct"  # left rim 0° 2.5 s; right rim -45° 2 s; right rim -90° 2 s; left rim 0° 2.5 s; all above
-POUR_VISION = "pouring-vision"  # step 2 below the right rim (where the jug hits the glass); the others above
-
-
-def _labels(tree: BehaviorTree) -> list[SemanticLabel]:
-    return [w.target for w in tree.trajectories()[0][1].waypoints]  # type: ignore[misc]
-
-
-def _durations(tree: BehaviorTree) -> list[float]:
-    return [round(w.duration_s, 3) for w in tree.trajectories()[0][1].waypoints]
-
-
-def _refine(plan: str, text: str) -> tuple[BehaviorTree, Interpretation]:
-    sem = example(plan, CAT).sem
-    return sem, BACKEND.refine(sem, text, CAT)
-
-
-def _applied(plan: str, text: str) -> tuple[BehaviorTree, BehaviorTree]:
-    sem, r = _refine(plan, text)
-    assert r.question is None and r.refusal is None, (r.question, r.refusal)
-    assert r.edits, r.descriptions
-    return sem, r.tree
 
 
 def _others(durations: list[float], step: int) -> list[float]:
@@ -64,7 +34,7 @@ def _verticals(tree: BehaviorTree) -> list[str]:
     ("careful, it will crack the tray in the middle", {3}),
 ])
 def test_pressing_makes_the_steps_below_touch(text: str, touching: set[int]) -> None:
-    sem, after = _applied(VISION, text)
+    sem, after = applied(VISION, text)
     before = _verticals(sem)
     for k, v in enumerate(_verticals(after), start=1):
         assert v == ("touching" if k in touching else before[k - 1]), (k, v)
@@ -72,13 +42,13 @@ def test_pressing_makes_the_steps_below_touch(text: str, touching: set[int]) -> 
 
 
 def test_pressing_imperative_is_a_wish_not_a_complaint() -> None:
-    _, r = _refine(VISION, "shove the sponge into the tray at the center")
+    _, r = interpret(VISION, "shove the sponge into the tray at the center")
     assert not any(d.startswith("read 'shove") for d in r.descriptions)
     assert _verticals(r.tree)[2] == "below"
 
 
 def test_pressing_on_a_plan_that_never_goes_below_or_touches_is_not_rewritten() -> None:
-    _, r = _refine(STUDY, "it keeps stabbing into the tray")  # every step above: no fact fits the symptom
+    _, r = interpret(STUDY, "it keeps stabbing into the tray")  # every step above: no fact fits the symptom
     assert not r.edits
 
 
@@ -91,13 +61,13 @@ def test_pressing_on_a_plan_that_never_goes_below_or_touches_is_not_rewritten() 
     (STUDY, "it never reaches the tray at the top right corner", 3),
 ])
 def test_short_of_the_surface_at_a_place(plan: str, text: str, step: int) -> None:
-    sem, after = _applied(plan, text)
+    sem, after = applied(plan, text)
     before = _verticals(sem)
     assert _verticals(after) == [("touching" if k == step else v) for k, v in enumerate(before, start=1)]
 
 
 def test_short_of_the_surface_without_a_place_is_not_rewritten() -> None:
-    _, r = _refine(VISION, "it does not reach the tray")
+    _, r = interpret(VISION, "it does not reach the tray")
     assert not any(d.startswith("read 'it does not reach") for d in r.descriptions)
 
 
@@ -107,7 +77,7 @@ def test_short_of_the_surface_without_a_place_is_not_rewritten() -> None:
 @pytest.mark.parametrize("text", ["the jug keeps banging into the glass", "it knocks against the glass on the way down",
                                   "honestly the jug rattles on the glass"])
 def test_colliding_lifts_the_step_below(text: str) -> None:
-    sem, after = _applied(POUR_VISION, text)
+    sem, after = applied(POUR_VISION, text)
     before = _labels(sem)
     labels = _labels(after)
     assert labels[1].vertical == "above" and labels[1].ip == before[1].ip
@@ -115,7 +85,7 @@ def test_colliding_lifts_the_step_below(text: str) -> None:
 
 
 def test_colliding_where_nothing_is_below_changes_nothing() -> None:
-    _, r = _refine(POUR, "the jug bumps the glass")
+    _, r = interpret(POUR, "the jug bumps the glass")
     assert not r.edits
 
 
@@ -129,14 +99,14 @@ def test_colliding_where_nothing_is_below_changes_nothing() -> None:
     (POUR, "the tilt back at the end is really sudden", 4),
 ])
 def test_abrupt_phase_takes_longer(plan: str, text: str, step: int) -> None:
-    sem, after = _applied(plan, text)
+    sem, after = applied(plan, text)
     before, now = _durations(sem), _durations(after)
     assert now[step - 1] > before[step - 1]
     assert _others(now, step) == _others(before, step)
 
 
 def test_abrupt_without_a_phase_is_not_rewritten() -> None:
-    _, r = _refine(POUR, "it jerks around")
+    _, r = interpret(POUR, "it jerks around")
     assert not r.edits
 
 
@@ -144,24 +114,24 @@ def test_abrupt_without_a_phase_is_not_rewritten() -> None:
 
 
 def test_pointless_spinning_removes_every_rotation() -> None:
-    sem, after = _applied(STUDY, "why does it keep spinning the sponge around, pointless")
+    sem, after = applied(STUDY, "why does it keep spinning the sponge around, pointless")
     assert [label.angle_deg for label in _labels(after)] == [0, 0, 0, 0, 0]
     assert [label.ip for label in _labels(after)] == [label.ip for label in _labels(sem)]
 
 
 def test_useless_wiggle_at_a_place_removes_its_rotation_only() -> None:
-    _, after = _applied(STUDY, "the sponge wiggles back and forth at the top left corner for no reason, "
+    _, after = applied(STUDY, "the sponge wiggles back and forth at the top left corner for no reason, "
                                "that is useless")
     assert [label.angle_deg for label in _labels(after)] == [0, 0, -45, 45, 90]
 
 
 def test_a_wish_to_rotate_back_and_forth_is_no_complaint() -> None:
-    _, r = _refine(VISION, "keep rotating the sponge back and forth at the corners")
+    _, r = interpret(VISION, "keep rotating the sponge back and forth at the corners")
     assert not any("no rotation" in d for d in r.descriptions)
 
 
 def test_twisting_complaint_on_a_plan_without_rotation_changes_nothing() -> None:
-    _, r = _refine(VISION, "it keeps twisting the sponge back and forth")
+    _, r = interpret(VISION, "it keeps twisting the sponge back and forth")
     assert not r.edits
 
 
@@ -174,14 +144,14 @@ def test_twisting_complaint_on_a_plan_without_rotation_changes_nothing() -> None
     (VISION, "2.2 s on the move to the bottom left corner is a waste", 2),
 ])
 def test_overlong_step_gets_shorter(plan: str, text: str, step: int) -> None:
-    sem, after = _applied(plan, text)
+    sem, after = applied(plan, text)
     before, now = _durations(sem), _durations(after)
     assert now[step - 1] < before[step - 1]
     assert _others(now, step) == _others(before, step)
 
 
 def test_a_duration_other_than_the_steps_is_no_complaint_of_it() -> None:
-    _, r = _refine(VISION, "3 seconds for the first move is silly")  # step 1 takes 2 s: 3 s is no judgement of it
+    _, r = interpret(VISION, "3 seconds for the first move is silly")  # step 1 takes 2 s: 3 s is no judgement of it
     assert _durations(r.tree)[0] >= 2.0
 
 
@@ -191,14 +161,14 @@ def test_a_duration_other_than_the_steps_is_no_complaint_of_it() -> None:
 @pytest.mark.parametrize("text", ["the glass is only a third full, not enough",
                                   "it barely fills a quarter of the glass, I need more"])
 def test_too_little_poured_pours_more(text: str) -> None:
-    sem, r = _refine(POUR, text)
+    sem, r = interpret(POUR, text)
     assert r.question is None and r.refusal is None
     assert any(d.startswith("pour more") for d in r.descriptions), r.descriptions
     assert sum(_durations(r.tree)) > sum(_durations(sem))
 
 
 def test_a_satisfied_description_changes_nothing() -> None:
-    _, r = _refine(POUR, "the glass is half full, which is perfect")
+    _, r = interpret(POUR, "the glass is half full, which is perfect")
     assert not r.edits
 
 
@@ -210,17 +180,17 @@ def test_a_satisfied_description_changes_nothing() -> None:
     ("perhaps step 4 could turn to 0, but only if that's alright by you", 4, 0),
 ])
 def test_only_if_hedge_is_politeness(text: str, step: int, angle: int) -> None:
-    _, after = _applied(STUDY, text)
+    _, after = applied(STUDY, text)
     assert _labels(after)[step - 1].angle_deg == angle
 
 
 def test_only_if_fine_with_you_keeps_the_speed_change() -> None:
-    sem, after = _applied(STUDY, "make step 3 slower. only if that is fine with you.")
+    sem, after = applied(STUDY, "make step 3 slower. only if that is fine with you.")
     assert _durations(after)[2] > _durations(sem)[2]
 
 
 def test_only_if_with_a_real_condition_is_still_a_condition() -> None:
-    _, r = _refine(STUDY, "make step 2 touch only if the tray is there")
+    _, r = interpret(STUDY, "make step 2 touch only if the tray is there")
     assert any(isinstance(e, AddCondition) for e in r.edits)
 
 
@@ -234,7 +204,7 @@ def test_only_if_with_a_real_condition_is_still_a_condition() -> None:
     ("skip the turning on step 3, only if you don't mind", 3),
 ])
 def test_removing_a_rotation_keeps_the_step(text: str, step: int) -> None:
-    sem, after = _applied(STUDY, text)
+    sem, after = applied(STUDY, text)
     assert len(_labels(after)) == len(_labels(sem))
     angles = [label.angle_deg for label in _labels(sem)]
     angles[step - 1] = 0
@@ -242,7 +212,7 @@ def test_removing_a_rotation_keeps_the_step(text: str, step: int) -> None:
 
 
 def test_skipping_a_step_still_deletes_it() -> None:
-    sem, after = _applied(STUDY, "skip step 2")
+    sem, after = applied(STUDY, "skip step 2")
     assert len(_labels(after)) == len(_labels(sem)) - 1
 
 
@@ -266,7 +236,7 @@ def test_skipping_a_step_still_deletes_it() -> None:
     (POUR, "add 2 lemon slices to the glass", "lemon"),
 ])
 def test_things_the_plan_lacks_are_refused(plan: str, text: str, named: str) -> None:
-    _, r = _refine(plan, text)
+    _, r = interpret(plan, text)
     assert r.refusal is not None, (r.question, r.descriptions)
     assert named in r.refusal.out_of_scope
     assert not r.edits
@@ -279,7 +249,7 @@ def test_things_the_plan_lacks_are_refused(plan: str, text: str, named: str) -> 
     (VISION, "the duration is too long"),
 ])
 def test_harmless_real_words_are_not_refused(plan: str, text: str) -> None:
-    _, r = _refine(plan, text)
+    _, r = interpret(plan, text)
     assert r.refusal is None
 
 
@@ -289,7 +259,7 @@ def test_harmless_real_words_are_not_refused(plan: str, text: str) -> None:
     (POUR, "make it go faster"),
 ])
 def test_requests_of_the_plan_still_apply(plan: str, text: str) -> None:
-    _, r = _refine(plan, text)
+    _, r = interpret(plan, text)
     assert r.refusal is None and r.question is None and r.edits
 
 
@@ -299,7 +269,7 @@ def test_requests_of_the_plan_still_apply(plan: str, text: str) -> None:
     (STUDY, "do not touch step 1 at all, but step 2 should touch the tray"),  # a negated imperative, no symptom
 ])
 def test_complaints_with_two_symptoms_or_a_remedy_are_not_rewritten(plan: str, text: str) -> None:
-    _, r = _refine(plan, text)
+    _, r = interpret(plan, text)
     assert not any(d.startswith("read '") and "' as '" in d and d.endswith("tray'") for d in r.descriptions)
 
 
@@ -324,7 +294,7 @@ def test_the_effect_check_still_reads_a_wished_fill_level() -> None:
     (VISION, "it never goes near the bottom right corner", "bottom-right corner"),
 ])
 def test_a_place_never_visited_asks_where_to_add_it(plan: str, text: str, ip: str) -> None:
-    sem, r = _refine(plan, text)
+    sem, r = interpret(plan, text)
     assert r.question is not None and not r.edits and ip in r.question.text
     assert len(r.question.alternatives) == 2
     n = len(_labels(sem))
@@ -336,22 +306,23 @@ def test_a_place_never_visited_asks_where_to_add_it(plan: str, text: str, ip: st
 
 
 def test_a_place_the_plan_does_visit_said_as_never_visited_asks() -> None:
-    _, r = _refine(STUDY, "it never goes to the top left corner")  # steps 1 and 2 are there: the complaint contradicts
+    # steps 1 and 2 are there: the complaint contradicts
+    _, r = interpret(STUDY, "it never goes to the top left corner")
     assert r.question is not None and not r.edits and "steps 1 and 2" in r.question.text
 
 
 def test_never_go_there_as_a_wish_still_deletes() -> None:
-    _, after = _applied(STUDY, "never go to the top left corner")
+    _, after = applied(STUDY, "never go to the top left corner")
     assert "top-left corner" not in [label.ip for label in _labels(after)]
 
 
 def test_a_place_never_wiped_is_a_wish_to_wipe_there_not_a_question() -> None:
-    _, r = _refine(VISION, "the top right corner never gets cleaned")  # a passive of the task: wipe there
+    _, r = interpret(VISION, "the top right corner never gets cleaned")  # a passive of the task: wipe there
     assert r.question is None and r.edits
     assert "top-right corner" in [label.ip for label in _labels(r.tree)]
 
 
 def test_a_wish_that_it_never_goes_somewhere_is_no_complaint() -> None:
-    sem, after = _applied(STUDY, "I would rather it never goes to the top right corner")  # a wish: read as before
+    sem, after = applied(STUDY, "I would rather it never goes to the top right corner")  # a wish: read as before
     assert len(_labels(after)) == len(_labels(sem)) - 1
     assert "top-right corner" not in [label.ip for label in _labels(after)]

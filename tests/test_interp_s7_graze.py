@@ -10,15 +10,14 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from interp_cases import CAT
 from replan.bt import BehaviorTree, SemanticLabel, Waypoint
-from replan.catalog import Catalog
 from replan.examples import example
 from replan.geometry import pose_from_euler
 from replan.pipeline.plan_check import TwinCheck
 from replan.semantic import decode
 from replan.semantic.clearance import depth_over
 
-CAT = Catalog.builtin()
 POUR = example("pouring-correct", CAT)  # left rim 0° 2.5 s; right rim -45° 2 s; right rim -90° 2 s; left rim 0° 2.5 s
 JUG_HEIGHT = CAT.get("jug").body.size_m[2]  # type: ignore[union-attr]
 CLEARANCE = 0.03  # DecoderParams.clearance_m, as documented in docs/interpreter.md (Session 7); the source
@@ -101,7 +100,6 @@ def test_reasonable_upright_poses_over_the_glass_do_not_hit_it(labels):
 ], ids=["below-right-rim", "touching-centre", "below-left-rim"])
 def test_real_hits_still_hit(labels):
     assert any("the jug hits the glass" in h for h in _hits(labels))
-
 
 
 # --- cause 1b: the jug's base edge clipping the rim as it straightens up was called a collision ------

@@ -8,71 +8,19 @@ from __future__ import annotations
 
 import pytest
 
-from replan.bt import BehaviorTree, SemanticLabel
-from replan.catalog import Catalog
-from replan.examples import example
-from replan.refine.backend import InterpreterAdapter, OutcomeKind
-from replan.refine.interpreter import InterpreterBackend
-from replan.refine.interpreter.backend import Interpretation
-from replan.refine.refiner import Refiner
-
-CAT = Catalog.builtin()
-BACKEND = InterpreterBackend()
-VISION = "cleaning-vision"  # right-edge above 2 s; bottom-left above 2.2; center below 1.6; left-edge above 1.6;
-#                             top-edge below 1.8; all turning 0; stiffness medium
-STUDY = "cleaning-user-study"  # top-left 0° 2 s; top-left 45° 1.5 s; top-right -45° 2 s; left-edge 45° 2 s;
-#                                right-edge 90° 2 s; all above; stiffness medium
-POUR = "pouring-correct"  # left rim 0° 2.5 s; right rim -45° 2 s; right rim -90° 2 s; left rim 0° 2.5 s; all above
-
-
-def _traj(tree: BehaviorTree):  # type: ignore[no-untyped-def]
-    return tree.trajectories()[0][1]
-
-
-def _labels(tree: BehaviorTree) -> list[SemanticLabel]:
-    return [w.target for w in _traj(tree).waypoints]  # type: ignore[misc]
-
-
-def _durations(tree: BehaviorTree) -> list[float]:
-    return [round(w.duration_s, 3) for w in _traj(tree).waypoints]
-
-
-def _changed(start: BehaviorTree, out: BehaviorTree) -> set[int]:
-    """Steps (1-based) whose label or duration differ; both plans must have the same steps."""
-    a, b = list(zip(_labels(start), _durations(start), strict=True)), list(zip(_labels(out), _durations(out),
-                                                                               strict=True))
-    assert len(a) == len(b)
-    return {k for k, (x, y) in enumerate(zip(a, b, strict=True), start=1) if x != y}
-
-
-def _refine(plan: str, text: str) -> tuple[BehaviorTree, Interpretation]:
-    start = example(plan, CAT).sem
-    return start, BACKEND.refine(start, text, CAT)
-
-
-def _applied(plan: str, text: str) -> tuple[BehaviorTree, BehaviorTree]:
-    start, r = _refine(plan, text)
-    assert r.question is None and r.refusal is None and r.edits, (r.question, r.refusal, r.not_understood)
-    return start, r.tree
-
-
-def _asked(plan: str, text: str) -> Interpretation:
-    _, r = _refine(plan, text)
-    assert r.question is not None and not r.edits, (r.edits, r.refusal)
-    return r
-
-
-def _session(plan: str, *requests: str) -> tuple[BehaviorTree, BehaviorTree]:
-    """``requests`` in one refiner session; returns (start plan, plan after the last one)."""
-    start = example(plan, CAT).sem
-    r = Refiner(InterpreterAdapter(), CAT)
-    sem = start
-    for text in requests:
-        out = r.refine(sem, text)
-        assert out.kind is OutcomeKind.APPLIED, out.error
-        sem = out.tree
-    return start, sem
-
+from interp_cases import (
+    POUR,
+    STUDY,
+    VISION,
+    applied,
+    asked,
+    changed,
+    durations,
+    interpret,
+    labels,
+    session,
+    trajectory,
+)
 
 # ----------------------------------------------------------------------------- a number repaired in speech
 
@@ -84,8 +32,8 @@ def _session(plan: str, *requests: str) -> tuple[BehaviorTree, BehaviorTree]:
 ])
 def test_a_number_after_a_repair_marker_replaces_the_number_not_the_step(plan: str, text: str, step: int,
                                                                          seconds: float) -> None:
-    start, out = _applied(plan, text)
-    assert _changed(start, out) == {step} and _durations(out)[step - 1] == seconds
+    start, out = applied(plan, text)
+    assert changed(start, out) == {step} and durations(out)[step - 1] == seconds
 
 
 @pytest.mark.parametrize(("plan", "text", "step", "angle"), [
@@ -95,9 +43,9 @@ def test_a_number_after_a_repair_marker_replaces_the_number_not_the_step(plan: s
 ])
 def test_a_repair_after_instead_of_replaces_the_new_value_not_the_old_one(plan: str, text: str, step: int,
                                                                           angle: int) -> None:
-    start, out = _applied(plan, text)
-    assert _changed(start, out) == {step} and _labels(out)[step - 1].angle_deg == angle
-    assert _labels(out)[step - 1].ip == _labels(start)[step - 1].ip
+    start, out = applied(plan, text)
+    assert changed(start, out) == {step} and labels(out)[step - 1].angle_deg == angle
+    assert labels(out)[step - 1].ip == labels(start)[step - 1].ip
 
 
 # ----------------------------------------------------------------------------- a negated value and its replacement
@@ -110,12 +58,12 @@ def test_a_repair_after_instead_of_replaces_the_new_value_not_the_old_one(plan: 
 ])
 def test_a_negated_value_followed_by_a_value_of_its_kind_is_replaced(plan: str, text: str, step: int,
                                                                      angle: int | None, seconds: float | None) -> None:
-    start, out = _applied(plan, text)
-    assert _changed(start, out) == {step}
+    start, out = applied(plan, text)
+    assert changed(start, out) == {step}
     if angle is not None:
-        assert _labels(out)[step - 1].angle_deg == angle
+        assert labels(out)[step - 1].angle_deg == angle
     if seconds is not None:
-        assert _durations(out)[step - 1] == seconds
+        assert durations(out)[step - 1] == seconds
 
 
 @pytest.mark.parametrize(("plan", "text"), [
@@ -123,7 +71,7 @@ def test_a_negated_value_followed_by_a_value_of_its_kind_is_replaced(plan: str, 
     (POUR, "not -90 on step 3, and step 2 at -50"),  # the value after it belongs to another step
 ])
 def test_a_negated_value_without_a_replacement_of_its_kind_is_still_asked(plan: str, text: str) -> None:
-    _asked(plan, text)
+    asked(plan, text)
 
 
 # ----------------------------------------------------------------------------- a negated step, then the step meant
@@ -136,8 +84,8 @@ def test_a_negated_value_without_a_replacement_of_its_kind_is_still_asked(plan: 
 ])
 def test_a_dash_after_a_negated_step_is_the_contrast_and_only_the_step_meant_changes(plan: str, text: str,
                                                                                      step: int) -> None:
-    start, out = _applied(plan, text)
-    assert _changed(start, out) == {step}
+    start, out = applied(plan, text)
+    assert changed(start, out) == {step}
 
 
 # ----------------------------------------------------------------------------- a step that is not wanted
@@ -151,13 +99,13 @@ def test_a_dash_after_a_negated_step_is_the_contrast_and_only_the_step_meant_cha
     (STUDY, "step 5, i do not want it, is useless", 5),
 ])
 def test_a_step_not_wanted_is_deleted_and_the_reason_given_asks_nothing_more(plan: str, text: str, gone: int) -> None:
-    start, out = _applied(plan, text)
-    assert _labels(out) == [lab for k, lab in enumerate(_labels(start), start=1) if k != gone]
+    start, out = applied(plan, text)
+    assert labels(out) == [lab for k, lab in enumerate(labels(start), start=1) if k != gone]
 
 
 def test_a_step_not_wanted_to_do_something_is_no_deletion() -> None:
-    _, r = _refine(STUDY, "I don't want step 2 to turn")
-    assert len(_labels(r.tree)) == 5 and not any("deleted" in d for d in r.descriptions)
+    _, r = interpret(STUDY, "I don't want step 2 to turn")
+    assert len(labels(r.tree)) == 5 and not any("deleted" in d for d in r.descriptions)
 
 
 # ----------------------------------------------------------------------------- a wish denied
@@ -169,8 +117,8 @@ def test_a_step_not_wanted_to_do_something_is_no_deletion() -> None:
     (STUDY, "i did not want the sponge to turn at step 3", 3),
 ])
 def test_a_motion_never_asked_for_is_taken_away(plan: str, text: str, step: int) -> None:
-    start, out = _applied(plan, text)
-    assert _changed(start, out) == {step} and _labels(out)[step - 1].angle_deg == 0
+    start, out = applied(plan, text)
+    assert changed(start, out) == {step} and labels(out)[step - 1].angle_deg == 0
 
 
 # ----------------------------------------------------------------------------- a negated universal with an exception
@@ -182,14 +130,14 @@ def test_a_motion_never_asked_for_is_taken_away(plan: str, text: str, step: int)
     (STUDY, "other than the approach, no pose should stay above"),
 ])
 def test_no_step_but_the_first_in_the_air_is_every_other_step_touching(plan: str, text: str) -> None:
-    start, out = _applied(plan, text)
-    assert _labels(out)[0] == _labels(start)[0]
-    assert [lab.vertical for lab in _labels(out)[1:]] == ["touching"] * 4
-    assert [lab.ip for lab in _labels(out)] == [lab.ip for lab in _labels(start)]
+    start, out = applied(plan, text)
+    assert labels(out)[0] == labels(start)[0]
+    assert [lab.vertical for lab in labels(out)[1:]] == ["touching"] * 4
+    assert [lab.ip for lab in labels(out)] == [lab.ip for lab in labels(start)]
 
 
 def test_no_step_in_the_air_without_the_exception_still_asks_about_the_approach() -> None:
-    _asked(STUDY, "no step should stay up in the air")
+    asked(STUDY, "no step should stay up in the air")
 
 
 # ----------------------------------------------------------------------------- never let it go under
@@ -201,9 +149,9 @@ def test_no_step_in_the_air_without_the_exception_still_asks_about_the_approach(
     "never let the sponge sink under the surface of the tray",
 ])
 def test_never_letting_it_go_under_lifts_only_the_steps_below(text: str) -> None:
-    start, out = _applied(VISION, text)  # steps 3 and 5 are below the tray
-    assert _changed(start, out) == {3, 5}
-    assert _labels(out)[2].vertical != "below" and _labels(out)[4].vertical != "below"
+    start, out = applied(VISION, text)  # steps 3 and 5 are below the tray
+    assert changed(start, out) == {3, 5}
+    assert labels(out)[2].vertical != "below" and labels(out)[4].vertical != "below"
 
 
 # ----------------------------------------------------------------------------- a denied finish and the finish meant
@@ -215,8 +163,8 @@ def test_never_letting_it_go_under_lifts_only_the_steps_below(text: str) -> None
     (VISION, "never stop at the top edge, stop at the bottom edge", "bottom-edge mid point"),
 ])
 def test_a_denied_finish_moves_the_last_step_to_the_finish_meant(plan: str, text: str, ip: str) -> None:
-    start, out = _applied(plan, text)
-    assert _changed(start, out) == {len(_labels(start))} and _labels(out)[-1].ip == ip
+    start, out = applied(plan, text)
+    assert changed(start, out) == {len(labels(start))} and labels(out)[-1].ip == ip
 
 
 # ----------------------------------------------------------------------------- nothing except one setting
@@ -228,12 +176,12 @@ def test_a_denied_finish_moves_the_last_step_to_the_finish_meant(plan: str, text
     (STUDY, "please don't modify anything besides the stiffness, put it on high", "high"),
 ])
 def test_nothing_changed_except_a_setting_changes_that_setting_only(plan: str, text: str, level: str) -> None:
-    start, out = _applied(plan, text)
-    assert _traj(out).stiffness == level and _changed(start, out) == set()
+    start, out = applied(plan, text)
+    assert trajectory(out).stiffness == level and changed(start, out) == set()
 
 
 def test_nothing_changed_except_a_setting_with_no_value_still_asks() -> None:
-    _asked(STUDY, "don't change anything except the stiffness")
+    asked(STUDY, "don't change anything except the stiffness")
 
 
 # ----------------------------------------------------------------------------- keep-clauses in other shapes
@@ -247,8 +195,8 @@ def test_nothing_changed_except_a_setting_with_no_value_still_asks() -> None:
     (POUR, "never touch steps 1 and 4, just make step 2 slower", 2),
 ])
 def test_a_kept_step_is_not_changed_by_the_change_said_next_to_it(plan: str, text: str, step: int) -> None:
-    start, out = _applied(plan, text)
-    assert _changed(start, out) == {step}
+    start, out = applied(plan, text)
+    assert changed(start, out) == {step}
 
 
 @pytest.mark.parametrize(("plan", "text", "slower"), [
@@ -259,13 +207,13 @@ def test_a_kept_step_is_not_changed_by_the_change_said_next_to_it(plan: str, tex
 def test_a_step_judged_fine_then_changed_on_another_aspect_is_no_contradiction(plan: str, text: str,
                                                                               slower: bool) -> None:
     step = int(text.split()[1])
-    start, out = _applied(plan, text)
-    assert _changed(start, out) == {step} and _labels(out)[step - 1] == _labels(start)[step - 1]
-    assert (_durations(out)[step - 1] > _durations(start)[step - 1]) is slower
+    start, out = applied(plan, text)
+    assert changed(start, out) == {step} and labels(out)[step - 1] == labels(start)[step - 1]
+    assert (durations(out)[step - 1] > durations(start)[step - 1]) is slower
 
 
 def test_a_step_judged_fine_then_moved_is_still_asked() -> None:
-    _asked(STUDY, "step 2 is fine but move it to the center")
+    asked(STUDY, "step 2 is fine but move it to the center")
 
 
 # ----------------------------------------------------------------------------- the wrong step, after a change
@@ -279,13 +227,13 @@ def test_a_step_judged_fine_then_moved_is_still_asked() -> None:
 ])
 def test_a_wrong_step_named_moves_the_last_change_to_the_step_meant(plan: str, first: str, fix: str, meant: int,
                                                                     was: int) -> None:
-    start, once = _session(plan, first)
-    _, out = _session(plan, first, fix)
-    assert _changed(start, out) == {meant}
-    assert _labels(out)[was - 1] == _labels(start)[was - 1] and _durations(out)[was - 1] == _durations(start)[was - 1]
-    moved = _changed(start, once).pop()
-    assert (_labels(out)[meant - 1], _durations(out)[meant - 1]) != (_labels(start)[meant - 1],
-                                                                     _durations(start)[meant - 1])
+    start, once = session(plan, first)
+    _, out = session(plan, first, fix)
+    assert changed(start, out) == {meant}
+    assert labels(out)[was - 1] == labels(start)[was - 1] and durations(out)[was - 1] == durations(start)[was - 1]
+    moved = changed(start, once).pop()
+    assert (labels(out)[meant - 1], durations(out)[meant - 1]) != (labels(start)[meant - 1],
+                                                                     durations(start)[meant - 1])
     assert moved == was
 
 
@@ -299,12 +247,12 @@ def test_a_wrong_step_named_moves_the_last_change_to_the_step_meant(plan: str, f
 ])
 def test_a_wish_taken_back_with_a_keep_clause_leaves_only_what_follows(plan: str, text: str, step: int,
                                                                       level: str) -> None:
-    start, out = _applied(plan, text)
-    assert _changed(start, out) == {step} and _traj(out).stiffness == level
+    start, out = applied(plan, text)
+    assert changed(start, out) == {step} and trajectory(out).stiffness == level
 
 
 def test_a_wish_taken_back_with_nothing_after_it_changes_nothing() -> None:
-    _, r = _refine(POUR, "make step 3 slower actually no leave it")
+    _, r = interpret(POUR, "make step 3 slower actually no leave it")
     assert not r.edits
 
 
@@ -317,13 +265,13 @@ def test_a_wish_taken_back_with_nothing_after_it_changes_nothing() -> None:
     (STUDY, "only step 3 more quick please, other steps stay the same", 3),
 ])
 def test_more_quick_is_quicker(plan: str, text: str, step: int) -> None:
-    start, out = _applied(plan, text)
-    assert _changed(start, out) == {step} and _durations(out)[step - 1] < _durations(start)[step - 1]
+    start, out = applied(plan, text)
+    assert changed(start, out) == {step} and durations(out)[step - 1] < durations(start)[step - 1]
 
 
 def test_more_stiff_is_stiffer() -> None:
-    _, out = _applied(STUDY, "make the arm more stiff")
-    assert _traj(out).stiffness == "high"
+    _, out = applied(STUDY, "make the arm more stiff")
+    assert trajectory(out).stiffness == "high"
 
 
 # ----------------------------------------------------------------------------- a negated value, "but", a value
@@ -335,8 +283,8 @@ def test_more_stiff_is_stiffer() -> None:
     (VISION, "step 2, not 2.2 seconds but 3 seconds", 2, 3.0),
 ])
 def test_a_negated_value_said_of_a_step_then_but_and_a_value(plan: str, text: str, step: int, seconds: float) -> None:
-    start, out = _applied(plan, text)
-    assert _changed(start, out) == {step} and _durations(out)[step - 1] == seconds
+    start, out = applied(plan, text)
+    assert changed(start, out) == {step} and durations(out)[step - 1] == seconds
 
 
 # ----------------------------------------------------------------------------- a negated rotation at a step
@@ -348,13 +296,13 @@ def test_a_negated_value_said_of_a_step_then_but_and_a_value(plan: str, text: st
     (POUR, "the jug must not tilt at step 2", 2),
 ])
 def test_a_step_that_should_not_turn_turns_0(plan: str, text: str, step: int) -> None:
-    start, out = _applied(plan, text)
-    assert _changed(start, out) == {step} and _labels(out)[step - 1].angle_deg == 0
+    start, out = applied(plan, text)
+    assert changed(start, out) == {step} and labels(out)[step - 1].angle_deg == 0
 
 
 def test_a_step_that_should_not_turn_so_much_is_no_zero_rotation() -> None:
-    _, r = _refine(STUDY, "step 3 should not turn so much")
-    assert _labels(r.tree)[2].angle_deg != 0
+    _, r = interpret(STUDY, "step 3 should not turn so much")
+    assert labels(r.tree)[2].angle_deg != 0
 
 
 # ----------------------------------------------------------------------------- not so much tilt on a step
@@ -366,9 +314,9 @@ def test_a_step_that_should_not_turn_so_much_is_no_zero_rotation() -> None:
     ("not that much tilting on step 3 please", 3),
 ])
 def test_not_so_much_tilt_on_a_step_tilts_that_step_less(text: str, step: int) -> None:
-    start, out = _applied(POUR, text)
-    before, after = abs(_labels(start)[step - 1].angle_deg), abs(_labels(out)[step - 1].angle_deg)
-    assert _changed(start, out) == {step} and 0 < after < before
+    start, out = applied(POUR, text)
+    before, after = abs(labels(start)[step - 1].angle_deg), abs(labels(out)[step - 1].angle_deg)
+    assert changed(start, out) == {step} and 0 < after < before
 
 
 # ----------------------------------------------------------------------------- not one place but another
@@ -380,8 +328,8 @@ def test_not_so_much_tilt_on_a_step_tilts_that_step_less(text: str, step: int) -
     (POUR, "step 1 should be not the left rim but rather the right rim", 1, "right rim"),
 ])
 def test_not_one_place_but_another_is_the_second_place_instead(plan: str, text: str, step: int, ip: str) -> None:
-    start, out = _applied(plan, text)
-    assert _changed(start, out) == {step} and _labels(out)[step - 1].ip == ip
+    start, out = applied(plan, text)
+    assert changed(start, out) == {step} and labels(out)[step - 1].ip == ip
 
 
 # ----------------------------------------------------------------------------- a cleft naming the step
@@ -393,8 +341,8 @@ def test_not_one_place_but_another_is_the_second_place_instead(plan: str, text: 
     (STUDY, "it is step 1 not step 3 which has to be slower", 1),
 ])
 def test_a_cleft_with_a_negated_step_changes_only_the_step_it_names(plan: str, text: str, step: int) -> None:
-    start, out = _applied(plan, text)
-    assert _changed(start, out) == {step}
+    start, out = applied(plan, text)
+    assert changed(start, out) == {step}
 
 
 # ----------------------------------------------------------------------------- a part dismissed
@@ -407,9 +355,9 @@ def test_a_cleft_with_a_negated_step_changes_only_the_step_it_names(plan: str, t
     (STUDY, "forget about the stiffness, just make step 4 slower", 4),
 ])
 def test_what_is_dismissed_with_never_mind_asks_for_nothing(plan: str, text: str, step: int) -> None:
-    start, out = _applied(plan, text)
-    assert _changed(start, out) == {step}
-    assert _traj(out).stiffness == (_traj(start).stiffness if plan != VISION else "low")  # contact: compliant
+    start, out = applied(plan, text)
+    assert changed(start, out) == {step}
+    assert trajectory(out).stiffness == (trajectory(start).stiffness if plan != VISION else "low")  # contact: compliant
 
 
 # ----------------------------------------------------------------------------- not one comparative, the other
@@ -420,18 +368,18 @@ def test_what_is_dismissed_with_never_mind_asks_for_nothing(plan: str, text: str
     (STUDY, "not slower, quicker on step 4"),
 ])
 def test_not_one_comparative_then_the_other_is_never_the_negated_one(plan: str, text: str) -> None:
-    start, r = _refine(plan, text)
+    start, r = interpret(plan, text)
     if r.question is None:  # applied: only in the direction said last
         faster = "quicker" in text
-        assert all((a < b) if faster else (a > b) for a, b in zip(_durations(r.tree), _durations(start), strict=True)
+        assert all((a < b) if faster else (a > b) for a, b in zip(durations(r.tree), durations(start), strict=True)
                    if a != b)
     else:
         assert not r.edits
 
 
 def test_not_one_comparative_then_the_other_after_a_change_revises_it() -> None:
-    start, out = _session(POUR, "make step 2 faster", "not faster, slower")
-    assert _changed(start, out) == {2} and _durations(out)[1] > _durations(start)[1]
+    start, out = session(POUR, "make step 2 faster", "not faster, slower")
+    assert changed(start, out) == {2} and durations(out)[1] > durations(start)[1]
 
 
 # ----------------------------------------------------------------------------- a dash around a repair marker
@@ -443,12 +391,12 @@ def test_not_one_comparative_then_the_other_after_a_change_revises_it() -> None:
     (VISION, "step 5 should take 1 second - sorry - 2 seconds", 5, 2.0),
 ])
 def test_a_dash_around_a_repair_marker_is_its_comma(plan: str, text: str, step: int, check: object) -> None:
-    start, out = _applied(plan, text)
-    assert _changed(start, out) == {step}
+    start, out = applied(plan, text)
+    assert changed(start, out) == {step}
     if check == "slower":
-        assert _durations(out)[step - 1] > _durations(start)[step - 1]
+        assert durations(out)[step - 1] > durations(start)[step - 1]
     else:
-        assert _durations(out)[step - 1] == check
+        assert durations(out)[step - 1] == check
 
 
 # ----------------------------------------------------------------------------- no turning at all
@@ -460,9 +408,9 @@ def test_a_dash_around_a_repair_marker_is_its_comma(plan: str, text: str, step: 
     "please quit twisting it around",
 ])
 def test_stop_turning_or_no_step_turning_is_no_rotation_anywhere(text: str) -> None:
-    start, out = _applied(STUDY, text)
-    assert [lab.angle_deg for lab in _labels(out)] == [0] * 5
-    assert [lab.ip for lab in _labels(out)] == [lab.ip for lab in _labels(start)]
+    start, out = applied(STUDY, text)
+    assert [lab.angle_deg for lab in labels(out)] == [0] * 5
+    assert [lab.ip for lab in labels(out)] == [lab.ip for lab in labels(start)]
 
 
 # ----------------------------------------------------------------------------- a time not needed
@@ -475,10 +423,10 @@ def test_stop_turning_or_no_step_turning_is_no_rotation_anywhere(text: str) -> N
     (POUR, "step 4 does not need 2.5 seconds, 2 would be fine", 4, 2.0),
 ])
 def test_a_time_a_step_does_not_need_makes_it_quicker(plan: str, text: str, step: int, seconds: float | None) -> None:
-    start, out = _applied(plan, text)
-    assert _changed(start, out) == {step} and _durations(out)[step - 1] < _durations(start)[step - 1]
+    start, out = applied(plan, text)
+    assert changed(start, out) == {step} and durations(out)[step - 1] < durations(start)[step - 1]
     if seconds is not None:
-        assert _durations(out)[step - 1] == seconds
+        assert durations(out)[step - 1] == seconds
 
 
 # ----------------------------------------------------------------------------- not leaving the surface over a span
@@ -490,9 +438,9 @@ def test_a_time_a_step_does_not_need_makes_it_quicker(plan: str, text: str, step
     ("the sponge should never lift off the tray between step 1 and step 2", {1, 2}),
 ])
 def test_not_leaving_the_tray_over_a_span_keeps_those_steps_touching(text: str, steps: set[int]) -> None:
-    start, out = _applied(VISION, text)
-    assert {k for k, lab in enumerate(_labels(out), start=1) if lab.vertical == "touching"} == steps
-    assert [lab.ip for lab in _labels(out)] == [lab.ip for lab in _labels(start)]
+    start, out = applied(VISION, text)
+    assert {k for k, lab in enumerate(labels(out), start=1) if lab.vertical == "touching"} == steps
+    assert [lab.ip for lab in labels(out)] == [lab.ip for lab in labels(start)]
 
 
 # ----------------------------------------------------------------------------- a negated comparative, then the wish
@@ -504,9 +452,9 @@ def test_not_leaving_the_tray_over_a_span_keeps_those_steps_touching(text: str, 
     (VISION, "step 1 should not be quicker, step 1 should be slower", 1, True),
 ])
 def test_a_negated_comparative_then_the_comparative_wished(plan: str, text: str, step: int, slower: bool) -> None:
-    start, out = _applied(plan, text)
-    assert _changed(start, out) == {step}
-    assert (_durations(out)[step - 1] > _durations(start)[step - 1]) is slower
+    start, out = applied(plan, text)
+    assert changed(start, out) == {step}
+    assert (durations(out)[step - 1] > durations(start)[step - 1]) is slower
 
 
 # ----------------------------------------------------------------------------- a negated wish, then the same verb
@@ -518,8 +466,8 @@ def test_a_negated_comparative_then_the_comparative_wished(plan: str, text: str,
     (POUR, "never set step 1 to 3 seconds, just set step 4 to 3 seconds", 4),
 ])
 def test_a_negated_wish_before_the_same_verb_for_another_step_says_nothing(plan: str, text: str, step: int) -> None:
-    start, out = _applied(plan, text)
-    assert _changed(start, out) == {step}
+    start, out = applied(plan, text)
+    assert changed(start, out) == {step}
 
 
 # ----------------------------------------------------------------------------- a step excluded aside or after
@@ -531,8 +479,8 @@ def test_a_negated_wish_before_the_same_verb_for_another_step_says_nothing(plan:
     (STUDY, "make step 5 slower, not step 4", 5),
 ])
 def test_a_step_excluded_with_not_changes_nothing(plan: str, text: str, step: int) -> None:
-    start, out = _applied(plan, text)
-    assert _changed(start, out) == {step}
+    start, out = applied(plan, text)
+    assert changed(start, out) == {step}
 
 
 # ----------------------------------------------------------------------------- a negated verb and value, then a value
@@ -544,9 +492,9 @@ def test_a_step_excluded_with_not_changes_nothing(plan: str, text: str, step: in
     (POUR, "step 2 must not tilt to -45 but rather to -30", 2, -30),
 ])
 def test_a_negated_verb_with_a_value_then_but_a_value(plan: str, text: str, step: int, angle: int) -> None:
-    start, out = _applied(plan, text)
-    assert _changed(start, out) == {step} and _labels(out)[step - 1].angle_deg == angle
-    assert len(_labels(out)) == len(_labels(start))
+    start, out = applied(plan, text)
+    assert changed(start, out) == {step} and labels(out)[step - 1].angle_deg == angle
+    assert len(labels(out)) == len(labels(start))
 
 
 # ----------------------------------------------------------------------------- a clause repaired by a clause
@@ -559,9 +507,9 @@ def test_a_negated_verb_with_a_value_then_but_a_value(plan: str, text: str, step
     (STUDY, "step 4 take 2 seconds, uh, actually 3", 4, 3.0),
 ])
 def test_a_clause_repaired_by_a_clause_with_its_own_verb(plan: str, text: str, step: int, check: object) -> None:
-    start, out = _applied(plan, text)
-    assert _changed(start, out) == {step}
-    d0, d1 = _durations(start)[step - 1], _durations(out)[step - 1]
+    start, out = applied(plan, text)
+    assert changed(start, out) == {step}
+    d0, d1 = durations(start)[step - 1], durations(out)[step - 1]
     if check == "faster":
         assert d1 < d0
     elif check == "slower":
@@ -569,7 +517,7 @@ def test_a_clause_repaired_by_a_clause_with_its_own_verb(plan: str, text: str, s
     elif isinstance(check, float):
         assert d1 == check
     else:
-        assert _labels(out)[step - 1].ip == check
+        assert labels(out)[step - 1].ip == check
 
 
 # ----------------------------------------------------------------------------- not enough
@@ -581,15 +529,15 @@ def test_a_clause_repaired_by_a_clause_with_its_own_verb(plan: str, text: str, s
     ("step 3 isn't tipped enough", 3),
 ])
 def test_a_step_not_tilted_enough_tilts_more_never_less(text: str, step: int) -> None:
-    start, out = _applied(POUR, text)
-    assert _changed(start, out) == {step}
-    assert abs(_labels(out)[step - 1].angle_deg) > abs(_labels(start)[step - 1].angle_deg)
+    start, out = applied(POUR, text)
+    assert changed(start, out) == {step}
+    assert abs(labels(out)[step - 1].angle_deg) > abs(labels(start)[step - 1].angle_deg)
 
 
 def test_a_step_not_turned_enough_never_loses_its_rotation() -> None:
     # "not turned enough" is "turn step 4 more": the quantities reader turns it further (never back to 0)
-    start, r = _refine(STUDY, "step 4 is not turned enough")
-    before, after = _labels(start)[3].angle_deg, _labels(r.tree)[3].angle_deg
+    start, r = interpret(STUDY, "step 4 is not turned enough")
+    before, after = labels(start)[3].angle_deg, labels(r.tree)[3].angle_deg
     assert abs(after) >= abs(before) and after * before > 0
 
 
@@ -599,14 +547,14 @@ def test_a_step_not_turned_enough_never_loses_its_rotation() -> None:
     (STUDY, "step 1 was not quick enough", 1, True),
 ])
 def test_not_fast_enough_is_faster(plan: str, text: str, step: int, faster: bool) -> None:
-    start, out = _applied(plan, text)
-    assert _changed(start, out) == {step}
-    assert (_durations(out)[step - 1] < _durations(start)[step - 1]) is faster
+    start, out = applied(plan, text)
+    assert changed(start, out) == {step}
+    assert (durations(out)[step - 1] < durations(start)[step - 1]) is faster
 
 
 def test_not_stiff_enough_is_stiffer() -> None:
-    _, out = _applied(VISION, "the arm is not stiff enough")
-    assert _traj(out).stiffness == "high"
+    _, out = applied(VISION, "the arm is not stiff enough")
+    assert trajectory(out).stiffness == "high"
 
 
 @pytest.mark.parametrize(("plan", "text", "step"), [
@@ -615,9 +563,9 @@ def test_not_stiff_enough_is_stiffer() -> None:
     (STUDY, "step 5 but not step 1 has to be faster", 5),
 ])
 def test_a_step_and_not_another_changes_only_the_first(plan: str, text: str, step: int) -> None:
-    start, out = _applied(plan, text)
-    assert _changed(start, out) == {step}
+    start, out = applied(plan, text)
+    assert changed(start, out) == {step}
 
 
 def test_not_going_back_at_the_end_is_asked_not_a_new_visit() -> None:
-    _asked(POUR, "do not go back to the left rim at the end")
+    asked(POUR, "do not go back to the left rim at the end")

@@ -1,40 +1,22 @@
 """Session 7: path edits and repetition (replan.refine.interpreter.path_edits and the wiping count).
 
 Every sentence here is our own (not a paraphrase suite's sentence nor a light rewording of one).
-Expectations come from the start plans' labels and durations (replan examples, listed below) and
-from what each sentence plainly asks, never from the interpreter."""
+Expectations come from the start plans' labels and durations (replan examples, listed in
+interp_cases.py) and from what each sentence plainly asks, never from the interpreter."""
 
 from __future__ import annotations
 
-from replan.bt import BehaviorTree, SemanticLabel
-from replan.catalog import Catalog
+from interp_cases import BACKEND, CAT, POUR, STUDY, VISION, durations, repeated, start_plan, steps
+from interp_cases import asked as _asked
+from interp_cases import labels as _labels
+from replan.bt import BehaviorTree
 from replan.examples import example
-from replan.refine.interpreter import InterpreterBackend
 from replan.refine.interpreter.backend import Interpretation
 
-CAT = Catalog.builtin()
-BACKEND = InterpreterBackend()
-VISION = "cleaning-vision"  # 1 right-edge above 2 s; 2 bottom-left above 2.2; 3 center below 1.6;
-#                             4 left-edge above 1.6; 5 top-edge below 1.8; all turning 0; stiffness medium
-STUDY = "cleaning-user-study"  # 1 top-left 0° 2 s; 2 top-left 45° 1.5 s; 3 top-right -45° 2 s;
-#                                4 left-edge 45° 2 s; 5 right-edge 90° 2 s; all above
-POUR = "pouring-correct"  # 1 left rim 0° 2.5 s; 2 right rim -45° 2 s; 3 right rim -90° 2 s; 4 left rim 0° 2.5 s
 
-
-def _traj(tree: BehaviorTree):  # type: ignore[no-untyped-def]
-    return tree.trajectories()[0][1]
-
-
-def _labels(tree: BehaviorTree) -> list[SemanticLabel]:
-    return [w.target for w in _traj(tree).waypoints]  # type: ignore[misc]
-
-
-def _durations(tree: BehaviorTree) -> list[float]:
-    return [round(w.duration_s, 3) for w in _traj(tree).waypoints]
-
-
+# this file's own interpret/applied: they may start from a given plan (one edited before) instead of the example
 def _refine(plan: str, text: str, start: BehaviorTree | None = None) -> tuple[BehaviorTree, Interpretation]:
-    start = start if start is not None else example(plan, CAT).sem
+    start = start if start is not None else start_plan(plan)
     return start, BACKEND.refine(start, text, CAT)
 
 
@@ -42,26 +24,6 @@ def _applied(plan: str, text: str, start: BehaviorTree | None = None) -> tuple[B
     start, r = _refine(plan, text, start)
     assert r.question is None and r.refusal is None and r.edits, (r.question, r.refusal, r.not_understood)
     return start, r.tree
-
-
-def _asked(plan: str, text: str) -> Interpretation:
-    _, r = _refine(plan, text)
-    assert r.question is not None and not r.edits, (r.edits, r.refusal)
-    return r
-
-
-def _pairs(tree: BehaviorTree) -> list[tuple[SemanticLabel, float]]:
-    return list(zip(_labels(tree), _durations(tree), strict=True))
-
-
-def _repeated(start: BehaviorTree, lo: int, hi: int, more: int, at: int | None = None) -> list[tuple[SemanticLabel,
-                                                                                                     float]]:
-    """The start plan with steps lo..hi copied ``more`` times, the copies at position ``at``
-    (default: right after step hi)."""
-    steps = _pairs(start)
-    block = steps[lo - 1:hi] * more
-    at = hi + 1 if at is None else at
-    return steps[:at - 1] + block + steps[at - 1:]
 
 
 # ----------------------------------------------------------------------------- step lists in notation
@@ -76,7 +38,7 @@ def test_dotted_range_is_every_step_of_it() -> None:
 
 def test_slash_list_is_each_step() -> None:
     start, tree = _applied(VISION, "TP1/TP2 should go slower")
-    before, after = _durations(start), _durations(tree)
+    before, after = durations(start), durations(tree)
     assert after[0] > before[0] and after[1] > before[1] and after[2:] == before[2:]
 
 
@@ -85,11 +47,11 @@ def test_slash_list_is_each_step() -> None:
 
 def test_list_of_durations_goes_one_each_in_order() -> None:
     _, tree = _applied(VISION, "timings 1, 2, 3 s for steps 1 to 3")
-    assert _durations(tree) == [1.0, 2.0, 3.0, 1.6, 1.8]
+    assert durations(tree) == [1.0, 2.0, 3.0, 1.6, 1.8]
     _, tree = _applied(VISION, "make steps 4 and 5 take 3 and 1 seconds")
-    assert _durations(tree) == [2.0, 2.2, 1.6, 3.0, 1.0]
+    assert durations(tree) == [2.0, 2.2, 1.6, 3.0, 1.0]
     _, tree = _applied(POUR, "steps 2-3: 1 s, 3 s")
-    assert _durations(tree) == [2.5, 1.0, 3.0, 2.5]
+    assert durations(tree) == [2.5, 1.0, 3.0, 2.5]
 
 
 def test_list_of_angles_goes_one_each_in_order() -> None:
@@ -99,7 +61,7 @@ def test_list_of_angles_goes_one_each_in_order() -> None:
 
 def test_a_value_the_step_already_has_is_no_gap() -> None:
     _, tree = _applied(VISION, "durations -> 2, 3, 1, 1 s (TP1..TP4)")  # step 1 already takes 2 s
-    assert _durations(tree) == [2.0, 3.0, 1.0, 1.0, 1.8]
+    assert durations(tree) == [2.0, 3.0, 1.0, 1.0, 1.8]
 
 
 def test_fewer_values_than_steps_is_asked() -> None:
@@ -108,7 +70,7 @@ def test_fewer_values_than_steps_is_asked() -> None:
     assert len(r.question.alternatives) == 2  # type: ignore[union-attr]
     start = example(VISION, CAT).sem
     picked = BACKEND.refine(start, r.question.alternatives[0], CAT)  # type: ignore[union-attr]
-    assert picked.question is None and _durations(picked.tree) == [2.0, 3.0, 1.6, 1.6, 1.8]
+    assert picked.question is None and durations(picked.tree) == [2.0, 3.0, 1.6, 1.6, 1.8]
 
 
 # ----------------------------------------------------------------------------- a stretch named by its ends
@@ -116,23 +78,23 @@ def test_fewer_values_than_steps_is_asked() -> None:
 
 def test_stretch_between_two_points_with_a_count() -> None:
     start, tree = _applied(VISION, "do the bottom left to center stretch 2 more times")
-    assert _pairs(tree) == _repeated(start, 2, 3, 2)
+    assert steps(tree) == repeated(start, 2, 3, 2)
     start, tree = _applied(VISION, "the bit from the center to the top edge, three times")
-    assert _pairs(tree) == _repeated(start, 3, 5, 2)
+    assert steps(tree) == repeated(start, 3, 5, 2)
     start, tree = _applied(STUDY, "repeat the part from the top right corner to the right edge twice")
-    assert _pairs(tree) == _repeated(start, 3, 5, 1)
+    assert steps(tree) == repeated(start, 3, 5, 1)
 
 
 def test_stretch_through_three_points() -> None:
     start, tree = _applied(STUDY, "the top-left to top-right to left-edge part, two times")
-    assert _pairs(tree) == _repeated(start, 2, 4, 1)  # top-left is visited twice; the chain names steps 2-4
+    assert steps(tree) == repeated(start, 2, 4, 1)  # top-left is visited twice; the chain names steps 2-4
 
 
 def test_one_point_twice_in_a_row() -> None:
     start, tree = _applied(VISION, "do the center point twice in a row")
-    assert _pairs(tree) == _repeated(start, 3, 3, 1)
+    assert steps(tree) == repeated(start, 3, 3, 1)
     start, tree = _applied(STUDY, "the right edge, 3 times in a row")
-    assert _pairs(tree) == _repeated(start, 5, 5, 2)
+    assert steps(tree) == repeated(start, 5, 5, 2)
 
 
 def test_stretch_without_a_count_is_not_a_repetition() -> None:
@@ -150,9 +112,9 @@ def test_point_visited_twice_is_not_guessed() -> None:
 
 def test_start_over_is_the_whole_task_once_more() -> None:
     start, tree = _applied(VISION, "once it is finished, start again from the top")
-    assert _pairs(tree) == _pairs(start) * 2
+    assert steps(tree) == steps(start) * 2
     start, tree = _applied(POUR, "start over from the beginning 2 times")
-    assert _pairs(tree) == _pairs(start) * 3
+    assert steps(tree) == steps(start) * 3
 
 
 def test_a_numbered_round_of_the_task() -> None:
@@ -186,7 +148,7 @@ def test_one_more_step_with_its_fields() -> None:
     _start, tree = _applied(VISION, "after step 2 one more: center, touching, 1 s")
     labels = _labels(tree)
     assert len(labels) == 6 and (labels[2].ip, labels[2].vertical) == ("center", "touching")
-    assert _durations(tree)[2] == 1.0
+    assert durations(tree)[2] == 1.0
 
 
 def test_new_step_without_a_point_stays_where_the_arm_is() -> None:
@@ -233,10 +195,10 @@ def test_switch_of_two_steps_is_still_a_swap() -> None:
 
 def test_the_copy_goes_where_the_second_clause_puts_it() -> None:
     start, tree = _applied(VISION, "copy step 1 and put the copy at the end")
-    assert _pairs(tree) == _pairs(start) + [_pairs(start)[0]]
+    assert steps(tree) == steps(start) + [steps(start)[0]]
     start, tree = _applied(VISION, "duplicate step 3 and insert the duplicate before step 2")
-    p = _pairs(start)
-    assert _pairs(tree) == [p[0], p[2], p[1], p[2], p[3], p[4]]
+    p = steps(start)
+    assert steps(tree) == [p[0], p[2], p[1], p[2], p[3], p[4]]
 
 
 # ----------------------------------------------------------------------------- repetitions of the pour
@@ -267,9 +229,9 @@ def test_plain_pour_twice_is_unchanged() -> None:
 def test_wiping_n_more_times_on_a_plan_that_wipes() -> None:
     _start, contact = _applied(VISION, "make every step after the first touch the tray")
     _, tree = _applied(VISION, "scrub that three more times", contact)
-    assert _pairs(tree) == _repeated(contact, 2, 5, 3)
+    assert steps(tree) == repeated(contact, 2, 5, 3)
     _, tree = _applied(VISION, "wipe it once more", contact)
-    assert _pairs(tree) == _repeated(contact, 2, 5, 1)
+    assert steps(tree) == repeated(contact, 2, 5, 1)
 
 
 # ----------------------------------------------------------------------------- the approach said to run once
@@ -278,9 +240,9 @@ def test_wiping_n_more_times_on_a_plan_that_wipes() -> None:
 def test_count_with_the_approach_once_repeats_the_rest() -> None:
     start, contact = _applied(VISION, "make every step after the first touch the tray")
     _, tree = _applied(VISION, "three times through the scrubbing, the first step just once", contact)
-    assert _pairs(tree) == _repeated(contact, 2, 5, 2)
+    assert steps(tree) == repeated(contact, 2, 5, 2)
     start, tree = _applied(POUR, "pour 2 times but the approach only once")
-    assert _pairs(tree) == _repeated(start, 2, 4, 1)
+    assert steps(tree) == repeated(start, 2, 4, 1)
 
 
 def test_approach_once_without_a_count_is_not_a_repetition() -> None:
@@ -328,11 +290,11 @@ def test_effect_check_reads_ranges_and_slash_lists() -> None:
 
 def test_a_stretch_narrated_again_runs_once_more_right_after() -> None:
     start, tree = _applied(VISION, "steps 2 and 3 then those again, then continue with the rest")
-    assert _pairs(tree) == _repeated(start, 2, 3, 1)
+    assert steps(tree) == repeated(start, 2, 3, 1)
     start, tree = _applied(STUDY, "do step 4 then step 4 again")
-    assert _pairs(tree) == _repeated(start, 4, 4, 1)
+    assert steps(tree) == repeated(start, 4, 4, 1)
     start, tree = _applied(POUR, "run steps 2 to 3, then them once more, then finish as usual")
-    assert _pairs(tree) == _repeated(start, 2, 3, 1)
+    assert steps(tree) == repeated(start, 2, 3, 1)
 
 
 def test_a_different_stretch_after_is_no_repetition() -> None:
@@ -356,11 +318,11 @@ def test_a_copy_of_steps_is_said_exactly() -> None:
 
 def test_a_multiplicative_word_over_a_steps_time() -> None:
     _, tree = _applied(POUR, "triple the time of step 2")
-    assert _durations(tree) == [2.5, 6.0, 2.0, 2.5]
+    assert durations(tree) == [2.5, 6.0, 2.0, 2.5]
     _, tree = _applied(VISION, "give step 4 double its current duration")
-    assert _durations(tree) == [2.0, 2.2, 1.6, 3.2, 1.8]
+    assert durations(tree) == [2.0, 2.2, 1.6, 3.2, 1.8]
     _, tree = _applied(STUDY, "give steps 1 to 2 treble their time")
-    assert _durations(tree) == [6.0, 4.5, 2.0, 2.0, 2.0]
+    assert durations(tree) == [6.0, 4.5, 2.0, 2.0, 2.0]
 
 
 def test_doubling_the_water_is_no_time_factor() -> None:
@@ -379,16 +341,16 @@ def test_going_over_the_surface_is_no_start_over() -> None:
 
 def test_more_sentences_of_the_same_causes() -> None:
     start, tree = _applied(STUDY, "two times in all please, step 1 just once")  # the approach once
-    assert _pairs(tree) == _repeated(start, 2, 5, 1)
+    assert steps(tree) == repeated(start, 2, 5, 1)
     start, tree = _applied(STUDY, "between the last step and step 4, add a stop at the center")
     assert [lab.ip for lab in _labels(tree)][3:] == ["left-edge mid point", "center", "right-edge mid point"]
     start, tree = _applied(STUDY, "reorder the poses so that step 1 is after step 2")
     s = _labels(start)
     assert _labels(tree) == [s[1], s[0], s[2], s[3], s[4]]
     start, tree = _applied(STUDY, "clone step 5 and put the clone at the beginning")
-    assert _pairs(tree) == [_pairs(start)[4], *_pairs(start)]
+    assert steps(tree) == [steps(start)[4], *steps(start)]
     start, tree = _applied(STUDY, "add a sixth pose: center, touching, rotation 30 deg")
     assert (_labels(tree)[5].ip, _labels(tree)[5].vertical, _labels(tree)[5].angle_deg) == ("center", "touching", 30)
     _, contact = _applied(STUDY, "make steps 2 to 5 touch the tray")
     _, tree = _applied(STUDY, "wipe it 2 more times", contact)
-    assert _pairs(tree) == _repeated(contact, 2, 5, 2)
+    assert steps(tree) == repeated(contact, 2, 5, 2)

@@ -1,59 +1,39 @@
 """Session 7: quantities and two intents. Each general cause behind the rounds' misses, tested on
 sentences of our own (never the suites' sentences nor light rewordings of them). Expected values
-come from the start plans' durations and angles (``replan examples``, listed below) and plain
-arithmetic on what the sentence says, never from the interpreter."""
+come from the start plans' durations and angles (``replan examples``, listed in interp_cases.py)
+and plain arithmetic on what the sentence says, never from the interpreter."""
 
 from __future__ import annotations
 
 import pytest
 
+from interp_cases import CAT, POUR, STUDY, VISION, applied, interpret, trajectory
 from replan.bt import BehaviorTree
-from replan.catalog import Catalog
 from replan.examples import example
-from replan.refine.interpreter import InterpreterBackend
 from replan.refine.interpreter.backend import Interpretation
 
-CAT = Catalog.builtin()
-BACKEND = InterpreterBackend()
-VISION = "cleaning-vision"  # durations 2, 2.2, 1.6, 1.6, 1.8 s; all turning 0
-STUDY = "cleaning-user-study"  # durations 2, 1.5, 2, 2, 2 s; turning 0, 45, -45, 45, 90
-POUR = "pouring-correct"  # durations 2.5, 2, 2, 2.5 s; tilting 0, -45, -90, 0 (step 3 the deepest)
 
-
-def _traj(tree: BehaviorTree):  # type: ignore[no-untyped-def]
-    return tree.trajectories()[0][1]
-
-
-def _durations(tree: BehaviorTree) -> list[float]:
-    return [round(w.duration_s, 2) for w in _traj(tree).waypoints]
+def _durations(tree: BehaviorTree) -> list[float]:  # to 10 ms, not interp_cases.durations' 1 ms
+    return [round(w.duration_s, 2) for w in trajectory(tree).waypoints]
 
 
 def _angles(tree: BehaviorTree) -> list[int]:
-    return [w.target.angle_deg for w in _traj(tree).waypoints]
+    return [w.target.angle_deg for w in trajectory(tree).waypoints]
 
 
 def _points(tree: BehaviorTree) -> list[tuple[str, str]]:
-    return [(w.target.ip, w.target.vertical) for w in _traj(tree).waypoints]
-
-
-def _refine(plan: str, text: str) -> tuple[BehaviorTree, Interpretation]:
-    start = example(plan, CAT).sem
-    return start, BACKEND.refine(start, text, CAT)
-
-
-def _applied(plan: str, text: str) -> tuple[BehaviorTree, BehaviorTree]:
-    start, r = _refine(plan, text)
-    assert r.question is None and r.refusal is None and r.edits, (r.question, r.refusal, r.not_understood)
-    return start, r.tree
+    return [(w.target.ip, w.target.vertical) for w in trajectory(tree).waypoints]
 
 
 def _not_applied(plan: str, text: str) -> Interpretation:
-    _, r = _refine(plan, text)
+    """The reading of ``text``; fails if it edits (a question or a refusal alike: neither is asserted)."""
+    _, r = interpret(plan, text)
     assert not r.edits, (r.edits, r.descriptions)
     return r
 
 
 def _changed(before: list[float] | list[int], after: list[float] | list[int]) -> dict[int, object]:
+    """Step -> new value where ``after`` differs (interp_cases.changed compares whole plans)."""
     assert len(before) == len(after)
     return {k: a for k, (b, a) in enumerate(zip(before, after, strict=True), start=1) if b != a}
 
@@ -69,7 +49,7 @@ def _changed(before: list[float] | list[int], after: list[float] | list[int]) ->
     (VISION, "let step 5 take twice as long as it does now", 5, 3.6),
 ])
 def test_a_factor_of_a_steps_time_sets_that_step(plan: str, text: str, step: int, seconds: float) -> None:
-    start, out = _applied(plan, text)
+    start, out = applied(plan, text)
     assert _changed(_durations(start), _durations(out)) == {step: seconds}
     assert _points(out) == _points(start) and _angles(out) == _angles(start)
 
@@ -80,7 +60,7 @@ def test_a_factor_of_a_steps_time_sets_that_step(plan: str, text: str, step: int
     (STUDY, "step 3 ought to rotate only a third as much as it does now", 3, -15),
 ])
 def test_a_factor_of_a_steps_rotation_keeps_its_direction(plan: str, text: str, step: int, angle: int) -> None:
-    start, out = _applied(plan, text)
+    start, out = applied(plan, text)
     assert _changed(_angles(start), _angles(out)) == {step: angle}
     assert _durations(out) == _durations(start)
 
@@ -102,7 +82,7 @@ def test_a_factor_of_no_rotation_is_not_applied() -> None:
     (POUR, "slow step 1 down by 40 percent", 1, 3.5),
 ])
 def test_a_part_of_a_steps_time_changes_it_by_that_part(plan: str, text: str, step: int, seconds: float) -> None:
-    start, out = _applied(plan, text)
+    start, out = applied(plan, text)
     assert _changed(_durations(start), _durations(out)) == {step: seconds}
     assert len(_points(out)) == len(_points(start))
 
@@ -115,7 +95,7 @@ def test_a_part_of_a_steps_time_changes_it_by_that_part(plan: str, text: str, st
     (POUR, "tilt step 2 20 % further", 2, -54),
 ])
 def test_a_part_or_amount_of_a_rotation_changes_its_size(plan: str, text: str, step: int, angle: int) -> None:
-    start, out = _applied(plan, text)
+    start, out = applied(plan, text)
     assert _changed(_angles(start), _angles(out)) == {step: angle}
     assert _durations(out) == _durations(start)
 
@@ -134,7 +114,7 @@ def test_a_negated_multiple_is_not_applied_silently() -> None:
 
 def test_an_amount_next_to_another_wish_keeps_both_apart() -> None:
     # "and step 4 at the center" is a wish of its own, not a second step for the time
-    start, out = _applied(STUDY, "make step 2 twice as long and step 4 at the center")
+    start, out = applied(STUDY, "make step 2 twice as long and step 4 at the center")
     assert _changed(_durations(start), _durations(out)) == {2: 3.0}
     assert _points(out)[3][0] == "center" and _points(out)[1] == _points(start)[1]
 
@@ -148,7 +128,7 @@ def test_an_amount_next_to_another_wish_keeps_both_apart() -> None:
     ("could you rotate step 4 a bit more", 4, 60),
 ])
 def test_a_comparative_of_a_turn_changes_its_size(text: str, step: int, angle: int) -> None:
-    start, out = _applied(STUDY, text)
+    start, out = applied(STUDY, text)
     assert _changed(_angles(start), _angles(out)) == {step: angle}
 
 
@@ -164,12 +144,12 @@ def test_a_comparative_of_an_unturned_step_is_not_applied() -> None:
     (POUR, "step 3 should take 1 s longer than now", [2.5, 2.0, 3.0, 2.5]),
 ])
 def test_a_comparison_with_the_plan_as_it_is_adds_nothing(plan: str, text: str, durations: list[float]) -> None:
-    _, out = _applied(plan, text)
+    _, out = applied(plan, text)
     assert _durations(out) == durations
 
 
 def test_a_total_than_now_changes_the_whole_motion() -> None:
-    start, out = _applied(VISION, "i want the entire sequence 1 s longer than it is right now")
+    start, out = applied(VISION, "i want the entire sequence 1 s longer than it is right now")
     assert round(sum(_durations(out)), 1) == round(sum(_durations(start)) + 1, 1)
 
 
@@ -188,7 +168,7 @@ def test_a_comparison_with_another_step_still_asks() -> None:
     (VISION, "give the first step extra time and take a bit away from the last one", 1, 5),
 ])
 def test_opposite_time_wishes_on_two_steps(plan: str, text: str, slower: int, faster: int) -> None:
-    start, out = _applied(plan, text)
+    start, out = applied(plan, text)
     before, after = _durations(start), _durations(out)
     assert set(_changed(before, after)) == {slower, faster}
     assert after[slower - 1] > before[slower - 1] and after[faster - 1] < before[faster - 1]
@@ -201,7 +181,7 @@ def test_opposite_time_wishes_on_two_steps(plan: str, text: str, slower: int, fa
     (POUR, "tilt step 2 further and step 3 less", 2, 3),
 ])
 def test_opposite_rotation_wishes_on_two_steps(plan: str, text: str, more: int, less: int) -> None:
-    start, out = _applied(plan, text)
+    start, out = applied(plan, text)
     before, after = _angles(start), _angles(out)
     assert set(_changed(before, after)) == {more, less}
     assert abs(after[more - 1]) > abs(before[more - 1]) and abs(after[less - 1]) < abs(before[less - 1])
@@ -209,12 +189,12 @@ def test_opposite_rotation_wishes_on_two_steps(plan: str, text: str, more: int, 
 
 
 def test_the_same_comparative_for_two_steps_stays_a_list() -> None:
-    start, out = _applied(STUDY, "slower on step 2 and slower on step 3")
+    start, out = applied(STUDY, "slower on step 2 and slower on step 3")
     assert _changed(_durations(start), _durations(out)) == {2: 2.25, 3: 3.0}
 
 
 def test_a_negated_side_of_two_intents_is_not_applied_silently() -> None:
-    _, r = _refine(STUDY, "not slower on step 2 but faster on step 3")
+    _, r = interpret(STUDY, "not slower on step 2 but faster on step 3")
     assert r.question is not None
 
 
@@ -227,7 +207,7 @@ def test_a_negated_side_of_two_intents_is_not_applied_silently() -> None:
     (STUDY, "the first step can stay where it is, but step 5 needs to be at the center", 5, "center"),
 ])
 def test_a_step_that_can_stay_is_kept_and_the_other_changes(plan: str, text: str, step: int, point: str) -> None:
-    start, out = _applied(plan, text)
+    start, out = applied(plan, text)
     before, after = _points(start), _points(out)
     assert after[step - 1][0] == point
     assert [p for k, p in enumerate(after, start=1) if k != step] == \
@@ -235,13 +215,13 @@ def test_a_step_that_can_stay_is_kept_and_the_other_changes(plan: str, text: str
 
 
 def test_a_kept_step_with_a_time_for_another() -> None:
-    start, out = _applied(POUR, "step 3 can stay as it is, step 2 should take 4 seconds")
+    start, out = applied(POUR, "step 3 can stay as it is, step 2 should take 4 seconds")
     assert _changed(_durations(start), _durations(out)) == {2: 4.0}
 
 
 def test_stay_with_a_place_is_no_keep() -> None:
     # "should stay above the center" says where: not a wish to keep it as it is
-    _, r = _refine(STUDY, "step 2 should stay above the center")
+    _, r = interpret(STUDY, "step 2 should stay above the center")
     assert r.edits and _points(r.tree)[1] == ("center", "above")
 
 
@@ -261,17 +241,17 @@ def test_a_new_pose_with_no_point_asks_which_neighbour(plan: str, text: str, pos
     for alternative, point in zip(r.question.alternatives, points, strict=True):
         assert alternative.startswith(f'insert "{point}, ') and alternative.endswith(f"at step {position}")
         assert label_part in alternative
-        _, picked = _refine(plan, alternative)  # every alternative applies as said
+        _, picked = interpret(plan, alternative)  # every alternative applies as said
         assert picked.question is None and len(_points(picked.tree)) == len(_points(example(plan, CAT).sem)) + 1
 
 
 def test_a_new_pose_with_its_point_is_inserted() -> None:
-    start, out = _applied(STUDY, "add one more pose after step 2 at the center tilted 10")
+    start, out = applied(STUDY, "add one more pose after step 2 at the center tilted 10")
     assert len(_points(out)) == len(_points(start)) + 1 and _points(out)[2] == ("center", "above")
 
 
 def test_one_more_new_pose_at_the_end_is_one_pose() -> None:
-    start, out = _applied(VISION, "insert 1 extra step at the end above the center")
+    start, out = applied(VISION, "insert 1 extra step at the end above the center")
     assert _points(out) == [*_points(start), ("center", "above")]
 
 
@@ -284,7 +264,7 @@ def test_one_more_new_pose_at_the_end_is_one_pose() -> None:
     (POUR, "lift point 2 so that it is above", {}),  # already above: nothing else changes
 ])
 def test_a_point_by_its_number_is_that_step(plan: str, text: str, expected: dict[int, tuple[str, str]]) -> None:
-    start, r = _refine(plan, text)
+    start, r = interpret(plan, text)
     before, after = _points(start), _points(r.tree)
     assert len(after) == len(before)
     assert {k: p for k, p in enumerate(after, start=1) if p != before[k - 1]} == expected
@@ -292,7 +272,7 @@ def test_a_point_by_its_number_is_that_step(plan: str, text: str, expected: dict
 
 def test_a_point_name_before_a_number_stays_a_point() -> None:
     # "the top edge mid point 3 s": the point's name, then a time
-    _, out = _applied(VISION, "move step 1 to the top edge mid point, 3 seconds")
+    _, out = applied(VISION, "move step 1 to the top edge mid point, 3 seconds")
     assert _points(out)[0][0] == "top-edge mid point" and _durations(out)[0] == 3.0
 
 
@@ -302,7 +282,7 @@ def test_a_point_name_before_a_number_stays_a_point() -> None:
     (POUR, "make step 3 take 3 s, then finish up with the jug upright over the right rim", ("right rim", "above")),
 ])
 def test_finish_with_adds_the_last_pose(plan: str, text: str, point: tuple[str, str]) -> None:
-    start, out = _applied(plan, text)
+    start, out = applied(plan, text)
     assert _points(out) == [*_points(start), point]
 
 
@@ -318,16 +298,16 @@ def test_finish_with_adds_the_last_pose(plan: str, text: str, point: tuple[str, 
 ])
 def test_a_factor_of_another_steps_time_changes_only_the_first(plan: str, text: str, step: int,
                                                                  seconds: float) -> None:
-    start, out = _applied(plan, text)
+    start, out = applied(plan, text)
     assert _changed(_durations(start), _durations(out)) == {step: seconds}
 
 
 def test_a_factor_of_another_steps_rotation() -> None:
-    start, out = _applied(POUR, "tilt step 2 a third as far as the second tilt")  # a third of 90: 30
+    start, out = applied(POUR, "tilt step 2 a third as far as the second tilt")  # a third of 90: 30
     assert _changed(_angles(start), _angles(out)) == {2: -30}
 
 
 def test_a_factor_of_a_list_of_steps_is_each_steps_own() -> None:
     # "step 2 and step 4" is one list: each takes twice its own time (1.5 -> 3, 2 -> 4)
-    start, out = _applied(STUDY, "make step 2 and step 4 twice as long")
+    start, out = applied(STUDY, "make step 2 and step 4 twice as long")
     assert _changed(_durations(start), _durations(out)) == {2: 3.0, 4: 4.0}

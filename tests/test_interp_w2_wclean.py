@@ -1,50 +1,19 @@
 """Session 7, second wave: silent errors of the cleaning (and pouring) reader, fixed at their cause.
 Every sentence is our own (never a paraphrase suite's sentence or a light rewording of one).
-Expectations come from the start plans' labels and durations (replan examples, listed below) and
+Expectations come from the start plans' labels and durations (replan examples, listed in interp_cases.py) and
 from what the sentence plainly asks, never from the interpreter."""
 
 from __future__ import annotations
 
 import pytest
 
-from replan.bt import BehaviorTree, SemanticLabel
-from replan.catalog import Catalog
-from replan.examples import example
-from replan.refine.interpreter import InterpreterBackend
-from replan.refine.interpreter.backend import Interpretation
+from interp_cases import POUR, STUDY, VISION, applied, durations, interpret, labels, trajectory
+from replan.bt import BehaviorTree
 from replan.refine.interpreter.text import normalize
-
-CAT = Catalog.builtin()
-BACKEND = InterpreterBackend()
-VISION = "cleaning-vision"  # right-edge above 2 s; bottom-left above 2.2; center below 1.6; left-edge above 1.6;
-#                             top-edge below 1.8; all turning 0; stiffness medium
-STUDY = "cleaning-user-study"  # top-left 0° 2 s; top-left 45° 1.5 s; top-right -45° 2 s; left-edge 45° 2 s;
-#                                right-edge 90° 2 s; all above; stiffness medium
-POUR = "pouring-correct"  # left rim 0° 2.5 s; right rim -45° 2 s; right rim -90° 2 s; left rim 0° 2.5 s; all above
-
-
-def _labels(tree: BehaviorTree) -> list[SemanticLabel]:
-    return [w.target for w in tree.trajectories()[0][1].waypoints]  # type: ignore[misc]
-
-
-def _durations(tree: BehaviorTree) -> list[float]:
-    return [round(w.duration_s, 3) for w in tree.trajectories()[0][1].waypoints]
-
-
-def _refine(plan: str, text: str) -> tuple[BehaviorTree, Interpretation]:
-    sem = example(plan, CAT).sem
-    return sem, BACKEND.refine(sem, text, CAT)
-
-
-def _applied(plan: str, text: str) -> tuple[BehaviorTree, BehaviorTree]:
-    sem, r = _refine(plan, text)
-    assert r.question is None and r.refusal is None, (r.question, r.refusal)
-    assert r.edits, r.descriptions
-    return sem, r.tree
 
 
 def _stiffness(tree: BehaviorTree) -> str:
-    return tree.trajectories()[0][1].stiffness
+    return trajectory(tree).stiffness
 
 
 # --- stiffness named as the cause of damage: a softer arm, the steps where they are --------------------------------
@@ -56,20 +25,20 @@ def _stiffness(tree: BehaviorTree) -> str:
     "honestly the robot is far too stiff and it is going to break the tray",
 ])
 def test_stiffness_said_as_the_cause_of_damage_softens_the_arm(text: str) -> None:
-    sem, tree = _applied(VISION, text)
+    sem, tree = applied(VISION, text)
     assert _stiffness(tree) == "low"
-    assert _labels(tree) == _labels(sem)  # steps 3 and 5 stay below: no depth was complained about
-    assert _durations(tree) == _durations(sem)
+    assert labels(tree) == labels(sem)  # steps 3 and 5 stay below: no depth was complained about
+    assert durations(tree) == durations(sem)
 
 
 def test_damage_said_with_pressing_keeps_the_pressing_reading() -> None:
-    _, tree = _applied(VISION, "it presses so hard it will crack the tray")
-    assert [label.vertical for label in _labels(tree)] == ["above", "above", "touching", "above", "touching"]
+    _, tree = applied(VISION, "it presses so hard it will crack the tray")
+    assert [label.vertical for label in labels(tree)] == ["above", "above", "touching", "above", "touching"]
 
 
 def test_stiffness_said_with_a_word_of_depth_keeps_the_pressing_reading() -> None:
-    _, tree = _applied(VISION, "it is much too rigid and it keeps digging the sponge into the tray")
-    assert [label.vertical for label in _labels(tree)] == ["above", "above", "touching", "above", "touching"]
+    _, tree = applied(VISION, "it is much too rigid and it keeps digging the sponge into the tray")
+    assert [label.vertical for label in labels(tree)] == ["above", "above", "touching", "above", "touching"]
 
 
 # --- "by N instead of M" where M is the step's present angle: the angle it should have -----------------------------
@@ -83,8 +52,8 @@ def test_stiffness_said_with_a_word_of_depth_keeps_the_pressing_reading() -> Non
 ])
 def test_by_a_value_instead_of_the_present_angle_sets_the_angle(plan: str, text: str, step: int,
                                                                   angle: float) -> None:
-    sem, tree = _applied(plan, text)
-    before, after = _labels(sem), _labels(tree)
+    sem, tree = applied(plan, text)
+    before, after = labels(sem), labels(tree)
     assert after[step - 1].angle_deg == angle
     assert after[step - 1].ip == before[step - 1].ip
     assert [a for k, a in enumerate(after, start=1) if k != step] == \
@@ -92,8 +61,8 @@ def test_by_a_value_instead_of_the_present_angle_sets_the_angle(plan: str, text:
 
 
 def test_by_a_value_alone_still_turns_further() -> None:
-    _, tree = _applied(STUDY, "turn step 4 by 30 degrees")
-    assert _labels(tree)[3].angle_deg == 75.0  # 45 + 30: no old value said, the amount is added
+    _, tree = applied(STUDY, "turn step 4 by 30 degrees")
+    assert labels(tree)[3].angle_deg == 75.0  # 45 + 30: no old value said, the amount is added
 
 
 # --- a step said by an ordinal without its noun as the topic, or by a synonym of "first" ---------------------------
@@ -109,16 +78,16 @@ def test_by_a_value_alone_still_turns_further() -> None:
 ])
 def test_a_step_said_by_a_topic_ordinal_or_a_word_of_first_gets_the_time(text: str, step: int,
                                                                           seconds: float) -> None:
-    sem, tree = _applied(VISION, text)
-    before, after = _durations(sem), _durations(tree)
+    sem, tree = applied(VISION, text)
+    before, after = durations(sem), durations(tree)
     assert after[step - 1] == seconds
     assert [d for k, d in enumerate(after, start=1) if k != step] == \
         [d for k, d in enumerate(before, start=1) if k != step]
 
 
 def test_two_topic_ordinals_each_get_their_own_value() -> None:
-    sem, tree = _applied(VISION, "the second: 3 seconds, and the fifth: 1 second")
-    assert _durations(tree) == [_durations(sem)[0], 3.0, *_durations(sem)[2:4], 1.0]
+    sem, tree = applied(VISION, "the second: 3 seconds, and the fifth: 1 second")
+    assert durations(tree) == [durations(sem)[0], 3.0, *durations(sem)[2:4], 1.0]
 
 
 def test_the_starting_position_is_not_the_first_step() -> None:
@@ -135,24 +104,24 @@ def test_the_starting_position_is_not_the_first_step() -> None:
     ("I would like step 2 to go less fast", 2, True),
 ])
 def test_less_with_an_adjective_of_time_is_the_opposite_comparative(text: str, step: int, longer: bool) -> None:
-    sem, tree = _applied(STUDY, text)
-    before, after = _durations(sem), _durations(tree)
+    sem, tree = applied(STUDY, text)
+    before, after = durations(sem), durations(tree)
     assert (after[step - 1] > before[step - 1]) if longer else (after[step - 1] < before[step - 1])
     assert [d for k, d in enumerate(after, start=1) if k != step] == \
         [d for k, d in enumerate(before, start=1) if k != step]
 
 
 def test_two_steps_one_longer_one_less_long() -> None:
-    sem, tree = _applied(VISION, "step 2 needs more time but step 4 should be less long")
-    before, after = _durations(sem), _durations(tree)
+    sem, tree = applied(VISION, "step 2 needs more time but step 4 should be less long")
+    before, after = durations(sem), durations(tree)
     assert after[1] > before[1] and after[3] < before[3]
     assert [after[0], after[2], after[4]] == [before[0], before[2], before[4]]
 
 
 def test_less_stiff_softens_and_no_less_long_is_not_shorter() -> None:
-    assert _stiffness(_applied(VISION, "please make the arm less stiff")[1]) == "low"
-    sem, r = _refine(STUDY, "step 5 should take no less long than step 4")
-    assert r.question is not None or _durations(r.tree)[4] >= _durations(sem)[4]
+    assert _stiffness(applied(VISION, "please make the arm less stiff")[1]) == "low"
+    sem, r = interpret(STUDY, "step 5 should take no less long than step 4")
+    assert r.question is not None or durations(r.tree)[4] >= durations(sem)[4]
 
 
 # --- a check of the held object "before the wiping": the task named as a time, not a wish to wipe -----------------
@@ -165,10 +134,10 @@ def test_less_stiff_softens_and_no_less_long_is_not_shorter() -> None:
     (POUR, "before it starts pouring, make sure it is still holding the jug"),
 ])
 def test_a_held_check_before_the_task_adds_only_the_check(plan: str, text: str) -> None:
-    sem, r = _refine(plan, text)
+    sem, r = interpret(plan, text)
     assert r.question is None and r.refusal is None, r.question
     assert len(r.edits) == 1 and type(r.edits[0]).__name__ == "AddCondition", r.descriptions
-    assert _labels(r.tree) == _labels(sem) and _stiffness(r.tree) == _stiffness(sem)
+    assert labels(r.tree) == labels(sem) and _stiffness(r.tree) == _stiffness(sem)
     assert len(r.tree.root.children) == len(sem.root.children) + 1
 
 
@@ -177,7 +146,7 @@ def test_a_held_check_before_the_task_adds_only_the_check(plan: str, text: str) 
     "check that it holds the sponge before step 3",
 ])
 def test_a_held_check_at_another_time_asks(text: str) -> None:
-    _, r = _refine(VISION, text)
+    _, r = interpret(VISION, text)
     assert r.question is not None and not r.edits
 
 
@@ -192,8 +161,8 @@ def test_a_held_check_at_another_time_asks(text: str) -> None:
 ])
 def test_a_multiple_of_what_it_is_after_a_verb_of_time_scales_the_time(text: str, step: int,
                                                                         factor: float) -> None:
-    sem, tree = _applied(STUDY, text)
-    before, after = _durations(sem), _durations(tree)
+    sem, tree = applied(STUDY, text)
+    before, after = durations(sem), durations(tree)
     assert len(after) == len(before)  # nothing repeated
     assert after[step - 1] == pytest.approx(before[step - 1] * factor)
     assert [d for k, d in enumerate(after, start=1) if k != step] == \
@@ -201,5 +170,5 @@ def test_a_multiple_of_what_it_is_after_a_verb_of_time_scales_the_time(text: str
 
 
 def test_run_twice_is_still_a_repetition() -> None:
-    sem, tree = _applied(STUDY, "run step 1 twice")
-    assert len(_durations(tree)) == len(_durations(sem)) + 1
+    sem, tree = applied(STUDY, "run step 1 twice")
+    assert len(durations(tree)) == len(durations(sem)) + 1

@@ -7,64 +7,19 @@ from __future__ import annotations
 
 import pytest
 
-from replan.bt import BehaviorTree, SemanticLabel
-from replan.catalog import Catalog
-from replan.examples import example
-from replan.refine.backend import InterpreterAdapter, OutcomeKind
-from replan.refine.refiner import RefineOutcome, Refiner
-
-CAT = Catalog.builtin()
-VISION = "cleaning-vision"  # right-edge above 2 s; bottom-left above 2.2; center below 1.6; left-edge above 1.6;
-#                             top-edge below 1.8; all turning 0; stiffness medium
-STUDY = "cleaning-user-study"  # top-left 0° 2 s; top-left 45° 1.5 s; top-right -45° 2 s; left-edge 45° 2 s;
-#                                right-edge 90° 2 s; all above; stiffness medium
-POUR = "pouring-correct"  # left rim 0° 2.5 s; right rim -45° 2 s; right rim -90° 2 s; left rim 0° 2.5 s; all above
-
-
-def _traj(tree: BehaviorTree):  # type: ignore[no-untyped-def]
-    return tree.trajectories()[0][1]
-
-
-def _labels(tree: BehaviorTree) -> list[SemanticLabel]:
-    return [w.target for w in _traj(tree).waypoints]  # type: ignore[misc]
-
-
-def _durations(tree: BehaviorTree) -> list[float]:
-    return [round(w.duration_s, 3) for w in _traj(tree).waypoints]
-
-
-def _changed(start: BehaviorTree, out: BehaviorTree) -> set[int]:
-    """Steps (1-based) whose label or duration differ; both plans must have the same steps."""
-    a = list(zip(_labels(start), _durations(start), strict=True))
-    b = list(zip(_labels(out), _durations(out), strict=True))
-    assert len(a) == len(b)
-    return {k for k, (x, y) in enumerate(zip(a, b, strict=True), start=1) if x != y}
-
-
-def _session(plan: str, *requests: str) -> tuple[BehaviorTree, BehaviorTree, RefineOutcome]:
-    """The start plan, the plan before the last request, and the last request's outcome; every
-    request before the last must apply."""
-    start = example(plan, CAT).sem
-    refiner, tree, done = Refiner(InterpreterAdapter(), CAT), start, list[str]()
-    for text in requests[:-1]:
-        out = refiner.refine(tree, text, done)
-        assert out.kind is OutcomeKind.APPLIED, (text, out.error)
-        tree = out.tree
-        done.append(text)
-    return start, tree, refiner.refine(tree, requests[-1], done)
-
-
-def _applied(plan: str, *requests: str) -> tuple[BehaviorTree, BehaviorTree]:
-    start, _, out = _session(plan, *requests)
-    assert out.kind is OutcomeKind.APPLIED, (requests[-1], out.error)
-    return start, out.tree
-
-
-def _not_applied(plan: str, *requests: str) -> RefineOutcome:
-    _, before, out = _session(plan, *requests)
-    assert out.kind is not OutcomeKind.APPLIED and out.tree == before, (requests[-1], out.messages)
-    return out
-
+from interp_cases import (
+    POUR,
+    STUDY,
+    VISION,
+    applied_in_session,
+    changed,
+    durations,
+    labels,
+    not_applied_in_session,
+    session_outcome,
+    trajectory,
+)
+from replan.refine.backend import OutcomeKind
 
 # ----------------------------------------------------------------- a negated stiffness level and the level meant
 
@@ -76,13 +31,13 @@ def _not_applied(plan: str, *requests: str) -> RefineOutcome:
     (POUR, "the arm stiffness is not high, rather low", "low"),
 ])
 def test_a_negated_stiffness_level_sets_the_level_said_after_it(plan: str, text: str, level: str) -> None:
-    start, out = _applied(plan, text)
-    assert _traj(out).stiffness == level and _changed(start, out) == set()
+    start, out = applied_in_session(plan, text)
+    assert trajectory(out).stiffness == level and changed(start, out) == set()
 
 
 @pytest.mark.parametrize("text", ["not medium stiffness", "not medium, high"])
 def test_a_negated_level_without_a_replacement_or_without_the_stiffness_is_not_applied(text: str) -> None:
-    _not_applied(POUR, text)
+    not_applied_in_session(POUR, text)
 
 
 # ------------------------------------------------- a step beside an ordinal said without its noun
@@ -95,15 +50,15 @@ def test_a_negated_level_without_a_replacement_or_without_the_stiffness_is_not_a
     (STUDY, "the one following the fourth needs to be slower", 5),
 ])
 def test_a_step_beside_a_bare_ordinal_is_its_neighbour(plan: str, text: str, step: int) -> None:
-    start, out = _applied(plan, text)
-    assert _changed(start, out) == {step}
-    assert _durations(out)[step - 1] > _durations(start)[step - 1]
+    start, out = applied_in_session(plan, text)
+    assert changed(start, out) == {step}
+    assert durations(out)[step - 1] > durations(start)[step - 1]
 
 
 @pytest.mark.parametrize("text", ["the step before the first should be slower",
                                   "the step before step 1 should be slower"])
 def test_the_step_before_the_first_is_no_step_and_changes_nothing(text: str) -> None:
-    _not_applied(VISION, text)
+    not_applied_in_session(VISION, text)
 
 
 # ------------------------------------------------- the steps at a point, said as a subject
@@ -116,13 +71,13 @@ def test_the_step_before_the_first_is_no_step_and_changes_nothing(text: str) -> 
     (STUDY, "the two stops at the top-left corner, give them more time", {1, 2}),
 ])
 def test_the_steps_at_a_point_are_the_steps_the_plan_has_there(plan: str, text: str, steps: set[int]) -> None:
-    start, out = _applied(plan, text)
-    assert _changed(start, out) == steps
-    assert all(_durations(out)[k - 1] > _durations(start)[k - 1] for k in steps)
+    start, out = applied_in_session(plan, text)
+    assert changed(start, out) == steps
+    assert all(durations(out)[k - 1] > durations(start)[k - 1] for k in steps)
 
 
 def test_the_steps_at_a_point_with_a_count_the_plan_contradicts_are_asked() -> None:
-    out = _not_applied(POUR, "the three poses at the right rim should be slower")
+    out = not_applied_in_session(POUR, "the three poses at the right rim should be slower")
     assert out.question is not None and "2 steps at the right rim" in out.question.text
 
 
@@ -136,16 +91,16 @@ def test_the_steps_at_a_point_with_a_count_the_plan_contradicts_are_asked() -> N
     (POUR, "we don't need the left rim anymore", "left rim"),
 ])
 def test_a_point_not_wanted_deletes_the_steps_there(plan: str, text: str, gone: str) -> None:
-    start, out = _applied(plan, text)
-    kept = [label for label in _labels(start) if label.ip != gone]
-    assert _labels(out) == kept and len(kept) < len(_labels(start))
+    start, out = applied_in_session(plan, text)
+    kept = [label for label in labels(start) if label.ip != gone]
+    assert labels(out) == kept and len(kept) < len(labels(start))
 
 
 @pytest.mark.parametrize("text", ["I don't want the top right corner anymore",  # no step there
                                   "I don't want the corner anymore",  # which corner?
                                   "I don't want the bottom-left corner to be so slow"])
 def test_a_point_not_wanted_that_the_plan_does_not_settle_is_asked(text: str) -> None:
-    _not_applied(VISION, text)
+    not_applied_in_session(VISION, text)
 
 
 # ------------------------------------------------- things the plan lacks: an unlisted modifier, "do the X"
@@ -160,7 +115,7 @@ def test_a_point_not_wanted_that_the_plan_does_not_settle_is_asked(text: str) ->
     (VISION, "do the windowsill next", "windowsill"),
 ])
 def test_a_thing_the_plan_lacks_is_refused_naming_it(plan: str, text: str, thing: str) -> None:
-    _, before, out = _session(plan, text)
+    _, before, out = session_outcome(plan, text)
     assert out.kind is OutcomeKind.REFUSED and out.tree == before and thing in (out.error or ""), out.error
 
 
@@ -170,12 +125,12 @@ def test_a_thing_the_plan_lacks_is_refused_naming_it(plan: str, text: str, thing
     (VISION, "do the wiping twice"),
 ])
 def test_do_with_a_thing_of_the_plan_is_no_refusal(plan: str, text: str) -> None:
-    _applied(plan, text)
+    applied_in_session(plan, text)
 
 
 def test_do_the_same_after_a_change_is_no_refusal() -> None:
-    start, out = _applied(VISION, "make step 2 slower", "do the same for the last one")
-    assert _changed(start, out) == {2, 5}
+    start, out = applied_in_session(VISION, "make step 2 slower", "do the same for the last one")
+    assert changed(start, out) == {2, 5}
 
 
 # ------------------------------------------------- a step put down onto the surface
@@ -188,17 +143,17 @@ def test_do_the_same_after_a_change_is_no_refusal() -> None:
     (STUDY, ("make step 3 slower", "now put that one down onto the surface"), 3),
 ])
 def test_a_step_put_down_onto_the_surface_touches(plan: str, requests: tuple[str, ...], step: int) -> None:
-    start, out = _applied(plan, *requests)
-    assert _labels(out)[step - 1].vertical == "touching" and _labels(start)[step - 1].vertical != "touching"
-    assert {k for k, (a, b) in enumerate(zip(_labels(start), _labels(out), strict=True), 1) if a != b} == {step}
+    start, out = applied_in_session(plan, *requests)
+    assert labels(out)[step - 1].vertical == "touching" and labels(start)[step - 1].vertical != "touching"
+    assert {k for k, (a, b) in enumerate(zip(labels(start), labels(out), strict=True), 1) if a != b} == {step}
 
 
 def test_a_step_put_onto_the_surface_of_something_else_is_not_applied() -> None:
-    _not_applied(VISION, "put step 2 onto the surface of the table")
+    not_applied_in_session(VISION, "put step 2 onto the surface of the table")
 
 
 def test_the_sponge_put_down_onto_the_surface_is_no_step_edit() -> None:
-    _not_applied(VISION, "put the sponge down onto the surface")
+    not_applied_in_session(VISION, "put the sponge down onto the surface")
 
 
 # ------------------------------------------------- the last change as what other steps receive
@@ -211,16 +166,16 @@ def test_the_sponge_put_down_onto_the_surface_is_no_step_edit() -> None:
 ])
 def test_steps_that_get_that_too_repeat_the_last_change(plan: str, requests: tuple[str, ...],
                                                         steps: set[int]) -> None:
-    start, out = _applied(plan, *requests)
-    assert _changed(start, out) == steps
+    start, out = applied_in_session(plan, *requests)
+    assert changed(start, out) == steps
     first = min(steps)
-    assert all(_durations(out)[k - 1] / _durations(start)[k - 1] == pytest.approx(
-        _durations(out)[first - 1] / _durations(start)[first - 1], rel=0.02) or _durations(out)[k - 1] ==
-        _durations(out)[first - 1] for k in steps)
+    assert all(durations(out)[k - 1] / durations(start)[k - 1] == pytest.approx(
+        durations(out)[first - 1] / durations(start)[first - 1], rel=0.02) or durations(out)[k - 1] ==
+        durations(out)[first - 1] for k in steps)
 
 
 def test_steps_that_get_that_with_no_change_before_are_not_applied() -> None:
-    _not_applied(STUDY, "steps 4 and 5 get that too")
+    not_applied_in_session(STUDY, "steps 4 and 5 get that too")
 
 
 # ------------------------------------------------- the in-between tilt; a value after a verb of lowering
@@ -233,12 +188,12 @@ def test_steps_that_get_that_with_no_change_before_are_not_applied() -> None:
 ])
 def test_the_in_between_tilt_is_the_one_step_between_upright_and_the_deepest(plan: str, text: str,
                                                                              angle: int) -> None:
-    start, out = _applied(plan, text)
-    assert _changed(start, out) == {2} and _labels(out)[1].angle_deg == angle
+    start, out = applied_in_session(plan, text)
+    assert changed(start, out) == {2} and labels(out)[1].angle_deg == angle
 
 
 def test_the_in_between_tilt_with_no_such_step_is_asked() -> None:
-    out = _not_applied(POUR, "tilt step 3 to -45", "the intermediate tilt should be -30")
+    out = not_applied_in_session(POUR, "tilt step 3 to -45", "the intermediate tilt should be -30")
     assert out.question is not None and "between upright" in out.question.text
 
 
@@ -249,17 +204,17 @@ def test_the_in_between_tilt_with_no_such_step_is_asked() -> None:
 ])
 def test_a_value_after_a_verb_of_lowering_is_set_not_deleted(plan: str, text: str, step: int, angle: int | None,
                                                                seconds: float | None) -> None:
-    start, out = _applied(plan, text)
-    assert _changed(start, out) == {step}
+    start, out = applied_in_session(plan, text)
+    assert changed(start, out) == {step}
     if angle is not None:
-        assert _labels(out)[step - 1].angle_deg == angle
+        assert labels(out)[step - 1].angle_deg == angle
     if seconds is not None:
-        assert _durations(out)[step - 1] == seconds
+        assert durations(out)[step - 1] == seconds
 
 
 def test_drop_a_step_without_a_value_still_deletes_it() -> None:
-    start, out = _applied(VISION, "drop step 2")
-    assert len(_labels(out)) == len(_labels(start)) - 1
+    start, out = applied_in_session(VISION, "drop step 2")
+    assert len(labels(out)) == len(labels(start)) - 1
 
 
 # ------------------------------------------------- no stop at an angle on the way
@@ -271,8 +226,8 @@ def test_drop_a_step_without_a_value_still_deletes_it() -> None:
     (POUR, "please no halting at -45, move straight to step 3"),
 ])
 def test_no_stop_at_an_angle_deletes_the_step_at_that_angle(plan: str, text: str) -> None:
-    start, out = _applied(plan, text)
-    assert _labels(out) == [label for k, label in enumerate(_labels(start), 1) if k != 2]
+    start, out = applied_in_session(plan, text)
+    assert labels(out) == [label for k, label in enumerate(labels(start), 1) if k != 2]
 
 
 @pytest.mark.parametrize(("plan", "text"), [
@@ -280,14 +235,14 @@ def test_no_stop_at_an_angle_deletes_the_step_at_that_angle(plan: str, text: str
     (STUDY, "never pause at 45 in between"),  # two steps turn to 45
 ])
 def test_no_stop_at_an_angle_the_plan_does_not_settle_is_asked(plan: str, text: str) -> None:
-    _not_applied(plan, text)
+    not_applied_in_session(plan, text)
 
 
 @pytest.mark.parametrize("text", ["step 3 is too low, put it on the surface",
                                   "step 3 is too low, put it onto the surface"])
 def test_a_step_too_low_put_on_the_surface_touches(text: str) -> None:
-    start, out = _applied(VISION, text)
-    assert _changed(start, out) == {3} and _labels(out)[2].vertical == "touching"
+    start, out = applied_in_session(VISION, text)
+    assert changed(start, out) == {3} and labels(out)[2].vertical == "touching"
 
 
 # ------------------------------------------------- no more pushing through the tray at a point
@@ -299,8 +254,8 @@ def test_a_step_too_low_put_on_the_surface_touches(text: str) -> None:
     ("please no more pressing under the tray at the centre", 3),
 ])
 def test_no_more_pushing_through_the_tray_at_a_point_makes_the_step_below_there_touch(text: str, step: int) -> None:
-    start, out = _applied(VISION, text)
-    assert _changed(start, out) == {step} and _labels(out)[step - 1].vertical == "touching"
+    start, out = applied_in_session(VISION, text)
+    assert changed(start, out) == {step} and labels(out)[step - 1].vertical == "touching"
 
 
 @pytest.mark.parametrize(("plan", "text"), [
@@ -308,4 +263,4 @@ def test_no_more_pushing_through_the_tray_at_a_point_makes_the_step_below_there_
     (VISION, "no more pushing through the tray at the left edge"),  # the left edge step is above
 ])
 def test_no_more_pushing_where_no_step_is_below_is_asked(plan: str, text: str) -> None:
-    _not_applied(plan, text)
+    not_applied_in_session(plan, text)
