@@ -1,24 +1,19 @@
 """Split round 2 of the pouring paraphrase suite into its development and held-out halves.
 
 Reads ``all-pouring.yaml`` (the single source, next to this script) and writes
-``dev/pouring.yaml`` and ``heldout/pouring.yaml``: the cases of each category, in the order of
-:class:`replan.eval.paraphrase.Category`, are shuffled with one ``random.Random(SEED)`` and the
-first half of each goes to ``dev``. Both halves are checked with the suite's own loader.
-
-Run from the repository root::
+``dev/pouring.yaml`` and ``heldout/pouring.yaml``, as
+:func:`replan.eval.paraphrase_split.split_pouring` describes (both halves checked with the suite's
+own loader). Run from the repository root::
 
     PYTHONPATH=src python eval/paraphrase/round2/split_pouring.py
 """
 
 from __future__ import annotations
 
-from pathlib import Path
+from replan.eval.paraphrase_split import split_pouring
 
-from replan.eval.paraphrase_split import split_dump
-
-SEED = 20261217
 ROUND = 2
-SOURCE = Path(__file__).resolve().parent / "all-pouring.yaml"
+SEED = 20261217
 
 HEADER = """\
 # replan paraphrase suite, round 2: pouring from a jug into a glass ({half} half).
@@ -36,11 +31,8 @@ HEADER = """\
 #   pouring-vision   TP1 left rim, above, tilting 0 (2.5 s); TP2 right rim, BELOW, tilting -45 (2 s);
 #                    TP3 right rim, above, tilting -90 (2 s); the jug hits the glass
 """
-ROLES = {
-    "dev": "Development half: free to read and to tune the interpreter on.",
-    "heldout": "Held-out half: do not read it while building or tuning an interpreter; run it once, at the end.",
-}
-
+"""Round 2's own header: its start-plan lines differ from those of the later rounds
+(``POURING_HEADER``)."""
 
 if __name__ == "__main__":
-    split_dump(SOURCE, "pouring", SEED, ROUND, HEADER, ROLES)
+    split_pouring(__file__, ROUND, SEED, HEADER)

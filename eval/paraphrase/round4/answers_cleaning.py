@@ -2,11 +2,8 @@
 author: HELD-OUT CONTENT, like ``heldout/cleaning.yaml``; do not read it while building or tuning a
 reader.
 
-For every case whose expectation accepts an applied edit, the plan a careful person would write
-(built here node by node from the start plan's labels, not by any backend) must pass the case's
-checks, and the plan the request is applied to (the start after its ``before`` requests, also
-applied by hand here) must fail them. This checks the expectations themselves: a check that a
-right answer fails, or that no change at all passes, is a defect of the suite.
+What is checked, and how (a right answer must pass its case's checks, the plan the request is
+applied to must fail them): :mod:`replan.eval.hand_answers`.
 
     PYTHONPATH=src python eval/paraphrase/round4/answers_cleaning.py
 """
@@ -16,14 +13,19 @@ from __future__ import annotations
 from collections.abc import Callable
 from pathlib import Path
 
-from replan.bt import BehaviorTree
-from replan.bt.model import Holding
 from replan.eval import hand_answers
 from replan.eval.hand_answers import (
+    BE,
+    BL,
+    BR,
+    RE,
+    TL,
     TP,
+    TR,
     Answer,
+    C,
     T,
-    build_plan,
+    cleaning_plan,
     durations,
     ins,
     perm,
@@ -35,16 +37,6 @@ from replan.eval.hand_answers import (
 HERE = Path(__file__).resolve().parent
 PREFIX = "clean-r4-"
 SOURCE = HERE / "all-cleaning.yaml"
-TL, TR, BL, BR = "top-left corner", "top-right corner", "bottom-left corner", "bottom-right corner"
-BE, C = "bottom-edge mid point", "center"
-TE, LE, RE = "top-edge mid point", "left-edge mid point", "right-edge mid point"
-
-
-def build(tp: list[TP], stiff: str = "medium", rep: tuple[int, int, int] | None = None,
-          guard: bool = False) -> BehaviorTree:
-    """The plan: grasp, [Holding], the TPs (``rep`` = (from, to, n): that block under Repeat n), release."""
-    return build_plan(tp, held="sponge", reference="tray", axis="turning", stiff=stiff, rep=rep,
-                      conditions=(Holding("sponge"),) if guard else (), release=True)
 
 
 BEFORE: dict[str, Callable[[list[TP]], list[TP]]] = {
@@ -174,7 +166,7 @@ ANSWERS: dict[str, Callable[[list[TP]], Answer]] = {
 
 def problems() -> list[str]:
     """Every case whose reference answer fails its checks or whose start passes them."""
-    return hand_answers.problems(SOURCE, PREFIX, ANSWERS, BEFORE, build)
+    return hand_answers.problems(SOURCE, PREFIX, ANSWERS, BEFORE, cleaning_plan)
 
 
 if __name__ == "__main__":

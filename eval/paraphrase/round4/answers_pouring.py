@@ -2,12 +2,9 @@
 author: HELD-OUT CONTENT, like ``heldout/pouring.yaml``; do not read it while building or tuning a
 reader.
 
-For every case whose expectation accepts an applied edit, the plan a careful person would write
-(built here node by node from the start plan's labels, not by any backend) must pass the case's
-checks, and the plan the request is applied to (the start after its ``before`` requests, also
-applied by hand here) must fail them. The twin checks (poured / spilled ml, collisions) are judged
-in the digital twin, so this script needs ``replan.sim`` (MuJoCo). A check that a right answer
-fails, or that no change at all passes, is a defect of the suite.
+What is checked, and how (a right answer must pass its case's checks, the plan the request is
+applied to must fail them): :mod:`replan.eval.hand_answers`. The twin checks (poured / spilled ml,
+collisions) are judged in the digital twin, so this script needs ``replan.sim`` (MuJoCo).
 
     PYTHONPATH=src python eval/paraphrase/round4/answers_pouring.py
 """
@@ -17,24 +14,12 @@ from __future__ import annotations
 from collections.abc import Callable
 from pathlib import Path
 
-from replan.bt import BehaviorTree
-from replan.bt.model import Holding, ObjectPresent
 from replan.eval import hand_answers
-from replan.eval.hand_answers import TP, Answer, T, build_plan, durations, ins, rm, s
+from replan.eval.hand_answers import TP, Answer, C, L, R, T, durations, ins, pouring_plan, rm, s
 
 HERE = Path(__file__).resolve().parent
 SOURCE = HERE / "all-pouring.yaml"
 PREFIX = "pour-r4-"
-L, R, C = "left rim", "right rim", "center"
-
-
-def build(tp: list[TP], stiff: str = "medium", rep: tuple[int, int, int] | None = None,
-          guard: str | None = None) -> BehaviorTree:
-    """The plan: grasp the jug, [a condition: ``present`` (the glass) or ``holding`` (the jug)], the
-    TPs (``rep`` = (from, to, n): that block under Repeat n)."""
-    conditions = {"present": (ObjectPresent("glass"),), "holding": (Holding("jug"),)}.get(guard or "", ())
-    return build_plan(tp, held="jug", reference="glass", axis="tilting", stiff=stiff, rep=rep,
-                      conditions=conditions)
 
 
 BEFORE: dict[str, Callable[[list[TP]], list[TP]]] = {
@@ -163,7 +148,7 @@ ANSWERS: dict[str, Callable[[list[TP]], Answer]] = {
 
 def problems() -> list[str]:
     """Every case whose reference answer fails its checks or whose start passes them."""
-    return hand_answers.problems(SOURCE, PREFIX, ANSWERS, BEFORE, build, twin=True)
+    return hand_answers.problems(SOURCE, PREFIX, ANSWERS, BEFORE, pouring_plan, twin=True)
 
 
 if __name__ == "__main__":

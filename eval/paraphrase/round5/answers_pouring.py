@@ -2,12 +2,9 @@
 author: HELD-OUT CONTENT, like ``heldout/pouring.yaml``; do not read it while building or tuning a
 reader.
 
-For every case whose expectation accepts an applied edit, the plan a careful person would write
-(built here node by node from the start plan's labels, not by any backend) must pass the case's
-checks, and the plan the request is applied to (the start after its ``before`` requests, also
-applied by hand here) must fail them. The twin checks (poured / spilled ml, collisions) are judged
-in the digital twin, so this script needs ``replan.sim`` (MuJoCo). A check that a right answer
-fails, or that no change at all passes, is a defect of the suite.
+What is checked, and how (a right answer must pass its case's checks, the plan the request is
+applied to must fail them): :mod:`replan.eval.hand_answers`. The twin checks (poured / spilled ml,
+collisions) are judged in the digital twin, so this script needs ``replan.sim`` (MuJoCo).
 
     PYTHONPATH=src python eval/paraphrase/round5/answers_pouring.py
 """
@@ -17,25 +14,12 @@ from __future__ import annotations
 from collections.abc import Callable
 from pathlib import Path
 
-from replan.bt import BehaviorTree
 from replan.eval import hand_answers
-from replan.eval.hand_answers import TP, Answer, T, build_plan, durations, ins, rm, s
+from replan.eval.hand_answers import TP, Answer, C, L, R, T, copies, durations, ins, pouring_plan, rm, s
 
 HERE = Path(__file__).resolve().parent
 SOURCE = HERE / "all-pouring.yaml"
 PREFIX = "pour-r5-"
-L, R, C = "left rim", "right rim", "center"
-
-
-def build(tp: list[TP], stiff: str = "medium", rep: tuple[int, int, int] | None = None) -> BehaviorTree:
-    """The pouring plan: grasp the jug, then the TPs relative to the glass (``rep`` = (from, to, n):
-    that block under Repeat n)."""
-    return build_plan(tp, held="jug", reference="glass", axis="tilting", stiff=stiff, rep=rep)
-
-
-def twice(tp: list[TP], a: int, b: int, n: int = 2) -> list[TP]:
-    """TPs ``a``..``b`` (1-based) copied so that they run ``n`` times in a row."""
-    return tp[:a - 1] + [dict(t) for _ in range(n) for t in tp[a - 1:b]] + tp[b:]
 
 
 BEFORE: dict[str, Callable[[list[TP]], list[TP]]] = {
@@ -161,21 +145,21 @@ ANSWERS: dict[str, Callable[[list[TP]], Answer]] = {
     "path-edits-09": lambda t: s(t, 1, ip=C, d=2.0),
     "path-edits-10": lambda t: s(s(t, 2, ip=L), 3, ip=L),
     # repetition
-    "repetition-01": lambda t: twice(t, 2, 3),
+    "repetition-01": lambda t: copies(t, 2, 3),
     "repetition-02": lambda t: (t, {"rep": (1, 4, 3)}),
-    "repetition-03": lambda t: twice(t, 2, 3),
+    "repetition-03": lambda t: copies(t, 2, 3),
     "repetition-04": lambda t: (t, {"rep": (2, 4, 2)}),
-    "repetition-05": lambda t: twice(t, 1, 3),
-    "repetition-06": lambda t: twice(t, 2, 4),
-    "repetition-07": lambda t: twice(t, 2, 3, 3),
-    "repetition-08": lambda t: twice(t, 2, 4),
+    "repetition-05": lambda t: copies(t, 1, 3),
+    "repetition-06": lambda t: copies(t, 2, 4),
+    "repetition-07": lambda t: copies(t, 2, 3, 3),
+    "repetition-08": lambda t: copies(t, 2, 4),
     "repetition-09": lambda t: (t, {"rep": (2, 3, 3)}),
     "repetition-10": lambda t: (t, {"rep": (1, 4, 2), "stiff": "high"}),
 }
 
 
 def problems() -> list[str]:
-    return hand_answers.problems(SOURCE, PREFIX, ANSWERS, BEFORE, build, twin=True)
+    return hand_answers.problems(SOURCE, PREFIX, ANSWERS, BEFORE, pouring_plan, twin=True)
 
 
 if __name__ == "__main__":

@@ -2,11 +2,8 @@
 author: HELD-OUT CONTENT, like ``heldout/cleaning.yaml``; do not read it while building or tuning a
 reader.
 
-For every case whose expectation accepts an applied edit, the plan a careful person would write
-(built here node by node from the start plan's labels, not by any backend) must pass the case's
-checks, and the plan the request is applied to (the start after its ``before`` requests, also
-applied by hand here) must fail them. This checks the expectations themselves: a check that a
-right answer fails, or that no change at all passes, is a defect of the suite.
+What is checked, and how (a right answer must pass its case's checks, the plan the request is
+applied to must fail them): :mod:`replan.eval.hand_answers`.
 
     PYTHONPATH=src python eval/paraphrase/round6/answers_cleaning.py
 """
@@ -16,14 +13,19 @@ from __future__ import annotations
 from collections.abc import Callable
 from pathlib import Path
 
-from replan.bt import BehaviorTree
-from replan.bt.model import Holding
 from replan.eval import hand_answers
 from replan.eval.hand_answers import (
+    BE,
+    BL,
+    BR,
+    TL,
     TP,
+    TR,
     Answer,
+    C,
     T,
-    build_plan,
+    cleaning_plan,
+    copies,
     durations,
     ins,
     perm,
@@ -35,23 +37,6 @@ from replan.eval.hand_answers import (
 HERE = Path(__file__).resolve().parent
 PREFIX = "clean-r6-"
 SOURCE = HERE / "all-cleaning.yaml"
-TL, TR, BL, BR = "top-left corner", "top-right corner", "bottom-left corner", "bottom-right corner"
-BE, C = "bottom-edge mid point", "center"
-TE, LE, RE = "top-edge mid point", "left-edge mid point", "right-edge mid point"
-
-
-def build(tp: list[TP], stiff: str = "medium", rep: tuple[int, int, int] | None = None,
-          guard: bool = False) -> BehaviorTree:
-    """The plan: grasp, [a condition: holding the sponge, when ``guard``], the TPs (``rep`` =
-    (from, to, n): that block under Repeat n), release."""
-    return build_plan(tp, held="sponge", reference="tray", axis="turning", stiff=stiff, rep=rep,
-                      conditions=(Holding("sponge"),) if guard else (), release=True)
-
-
-def copies(tp: list[TP], a: int, b: int, n: int) -> list[TP]:
-    """``tp`` with TPs ``a``..``b`` run ``n`` times in all (copied in place, after the block)."""
-    block = [dict(x) for x in tp[a - 1:b]]
-    return [*tp[:b], *(dict(x) for _ in range(n - 1) for x in block), *tp[b:]]
 
 
 BEFORE: dict[str, Callable[[list[TP]], list[TP]]] = {
@@ -207,9 +192,7 @@ pass its case's checks too."""
 def problems() -> list[str]:
     """Every case whose reference answer (or alternative answer) fails its checks, or whose start
     passes them."""
-    found = hand_answers.problems(SOURCE, PREFIX, ANSWERS, BEFORE, build)
-    others = hand_answers.problems(SOURCE, PREFIX, ALTERNATIVES, BEFORE, build)
-    return found + [f"alternative answer: {p}" for p in others if "the reference answer fails" in p]
+    return hand_answers.all_problems(SOURCE, PREFIX, ANSWERS, ALTERNATIVES, BEFORE, cleaning_plan)
 
 
 if __name__ == "__main__":

@@ -2,14 +2,12 @@
 author: HELD-OUT CONTENT, like ``heldout/pouring.yaml``; do not read it while building or tuning a
 reader.
 
-For every case whose expectation accepts an applied edit, the plan a careful person would write
-(built here node by node from the start plan's labels, not by any backend) must pass the case's
-checks, and the plan the request is applied to (the start after its ``before`` requests, also
-applied by hand here) must fail them. The twin checks (poured / spilled ml, collisions) are judged
-in the digital twin, so this script needs ``replan.sim`` (MuJoCo). A check that a right answer
-fails, or that no change at all passes, is a defect of the suite. For 12 cases with two readings
-or several ways to do it (a longer TP3 or a held pose, a Repeat node or copied TPs, moving the last
-TP or adding one), ``ALTERNATIVES`` holds a second right answer, checked the same way.
+What is checked, and how (a right answer must pass its case's checks, the plan the request is
+applied to must fail them): :mod:`replan.eval.hand_answers`. The twin checks (poured / spilled ml,
+collisions) are judged in the digital twin, so this script needs ``replan.sim`` (MuJoCo). For 12
+cases with two readings or several ways to do it (a longer TP3 or a held pose, a Repeat node or
+copied TPs, moving the last TP or adding one), ``ALTERNATIVES`` holds a second right answer, checked
+the same way.
 
     PYTHONPATH=src python eval/paraphrase/round6/answers_pouring.py
 """
@@ -19,25 +17,12 @@ from __future__ import annotations
 from collections.abc import Callable
 from pathlib import Path
 
-from replan.bt import BehaviorTree
 from replan.eval import hand_answers
-from replan.eval.hand_answers import TP, Answer, T, build_plan, durations, ins, perm, rm, s
+from replan.eval.hand_answers import TP, Answer, C, L, R, T, copies, durations, ins, perm, pouring_plan, rm, s
 
 HERE = Path(__file__).resolve().parent
 SOURCE = HERE / "all-pouring.yaml"
 PREFIX = "pour-r6-"
-L, R, C = "left rim", "right rim", "center"
-
-
-def build(tp: list[TP], stiff: str = "medium", rep: tuple[int, int, int] | None = None) -> BehaviorTree:
-    """The pouring plan: grasp the jug, then the TPs relative to the glass (``rep`` = (from, to, n):
-    that block under Repeat n)."""
-    return build_plan(tp, held="jug", reference="glass", axis="tilting", stiff=stiff, rep=rep)
-
-
-def copies(tp: list[TP], a: int, b: int, n: int = 2) -> list[TP]:
-    """TPs ``a``..``b`` (1-based) copied so that they run ``n`` times in a row."""
-    return tp[:a - 1] + [dict(t) for _ in range(n) for t in tp[a - 1:b]] + tp[b:]
 
 
 BEFORE: dict[str, Callable[[list[TP]], list[TP]]] = {
@@ -196,9 +181,7 @@ ALTERNATIVES: dict[str, Callable[[list[TP]], Answer]] = {
 def problems() -> list[str]:
     """Every case whose reference answer (or alternative answer) fails its checks, or whose start
     passes them."""
-    found = hand_answers.problems(SOURCE, PREFIX, ANSWERS, BEFORE, build, twin=True)
-    others = hand_answers.problems(SOURCE, PREFIX, ALTERNATIVES, BEFORE, build, twin=True)
-    return found + [f"alternative answer: {p}" for p in others if "the reference answer fails" in p]
+    return hand_answers.all_problems(SOURCE, PREFIX, ANSWERS, ALTERNATIVES, BEFORE, pouring_plan, twin=True)
 
 
 if __name__ == "__main__":

@@ -1,46 +1,19 @@
 """Split round 6 of the pouring paraphrase suite into its development and held-out halves.
 
 Reads ``all-pouring.yaml`` (the single source, next to this script) and writes
-``dev/pouring.yaml`` and ``heldout/pouring.yaml``: the cases of each category, in the order of
-:class:`replan.eval.paraphrase.Category`, are shuffled with one ``random.Random(SEED)`` and the
-first half of each goes to ``dev``. Both halves are checked with the suite's own loader.
-
-Run from the repository root::
+``dev/pouring.yaml`` and ``heldout/pouring.yaml``, as
+:func:`replan.eval.paraphrase_split.split_pouring` describes (both halves checked with the suite's
+own loader). Run from the repository root::
 
     PYTHONPATH=src python eval/paraphrase/round6/split_pouring.py
 """
 
 from __future__ import annotations
 
-from pathlib import Path
+from replan.eval.paraphrase_split import split_pouring
 
-from replan.eval.paraphrase_split import split_dump
-
-SEED = 20261221
 ROUND = 6
-SOURCE = Path(__file__).resolve().parent / "all-pouring.yaml"
-
-HEADER = """\
-# replan paraphrase suite, round 6: pouring from a jug into a glass ({half} half).
-# Written by eval/paraphrase/round6/split_pouring.py from all-pouring.yaml: edit that file, not this one.
-# Requests written the way people talk to a robot, each with an objective expectation checked by
-# code (docs/evaluation.md, "Paraphrase suite"), by a helper session that had not read the
-# interpreter or run it on them.
-# {role}
-# Split: the cases of each category were shuffled with random.Random({seed}) (one generator,
-# categories in the order of replan.eval.paraphrase.Category) and the first half of each went to dev.
-# Start plans (replan examples); the jug holds 0.8 l, the glass 0.3 l; water flows from about 52 deg:
-#   pouring-correct  TP1 left rim, above, tilting 0 (2.5 s); TP2 right rim, above, tilting -45 (2 s);
-#                    TP3 right rim, above, tilting -90 (2 s); TP4 left rim, above, tilting 0 (2.5 s);
-#                    stiffness medium; 9 s in all; 175 ml land in the glass in the twin
-#   pouring-vision   TP1 left rim, above, tilting 0 (2.5 s); TP2 right rim, BELOW, tilting -45 (2 s);
-#                    TP3 right rim, above, tilting -90 (2 s); no tilt back; the jug hits the glass
-"""
-ROLES = {
-    "dev": "Development half: free to read and to tune the interpreter on.",
-    "heldout": "Held-out half: do not read it while building or tuning an interpreter; run it once, at the end.",
-}
-
+SEED = 20261221
 
 if __name__ == "__main__":
-    split_dump(SOURCE, "pouring", SEED, ROUND, HEADER, ROLES)
+    split_pouring(__file__, ROUND, SEED)

@@ -7,7 +7,8 @@ careful person would write, as a list of target poses edited with the small help
 case's checks and the plan the request is applied to (the start after its ``before`` requests,
 applied by hand too) must fail them. A check that a right answer fails, or that no change at all
 passes, is a defect of the suite. Each round's script keeps only its data (the answers and the
-``before`` edits) and calls :func:`main`.
+``before`` edits), builds with :func:`cleaning_plan` or :func:`pouring_plan`, judges with
+:func:`problems` (or :func:`all_problems`, with alternative answers) and calls :func:`main`.
 """
 
 from __future__ import annotations
@@ -15,12 +16,12 @@ from __future__ import annotations
 import sys
 from collections.abc import Callable, Mapping
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal
 
 import yaml
 
 from replan.bt import BehaviorTree, SemanticLabel
-from replan.bt.model import ExecTrajectory, Grasp, Node, Repeat, Sequence
+from replan.bt.model import ExecTrajectory, Grasp, Holding, Node, ObjectPresent, Repeat, Sequence
 from replan.bt.payload import Waypoint
 from replan.catalog import Catalog
 from replan.examples import example
@@ -34,6 +35,16 @@ TP = dict[str, Any]
 Answer = list[TP] | tuple[list[TP], dict[str, Any]]
 """A case's answer from the TPs it starts from: new TPs, or TPs and keyword arguments of the
 script's ``build`` (a stiffness, a Repeat, a condition)."""
+
+TL, TR, BL, BR = "top-left corner", "top-right corner", "bottom-left corner", "bottom-right corner"
+BE, C = "bottom-edge mid point", "center"
+TE, LE, RE = "top-edge mid point", "left-edge mid point", "right-edge mid point"
+"""Short names of the tray's interaction points (the catalog's names) for the cleaning answers."""
+L, R = "left rim", "right rim"
+"""Short names of the glass's rims for the pouring answers (its centre is ``C`` too)."""
+
+Guard = Literal["holding", "present"]
+"""A condition before the TPs: ``holding`` the held object, or the reference object ``present``."""
 
 
 def T(ip: str, v: str = "above", a: int = 0, d: float = 2.0) -> TP:
@@ -71,6 +82,11 @@ def durations(tp: list[TP], f: Callable[[float], float]) -> list[TP]:
     return [dict(t, d=f(t["d"])) for t in tp]
 
 
+def copies(tp: list[TP], a: int, b: int, n: int = 2) -> list[TP]:
+    """TPs ``a``..``b`` (1-based) copied in place so that they run ``n`` times in a row."""
+    return tp[:a - 1] + [dict(t) for _ in range(n) for t in tp[a - 1:b]] + tp[b:]
+
+
 def build_plan(tp: list[TP], *, held: str, reference: str, axis: str, stiff: str = "medium",
                rep: tuple[int, int, int] | None = None, conditions: tuple[Node, ...] = (),
                release: bool = False) -> BehaviorTree:
@@ -92,6 +108,30 @@ def build_plan(tp: list[TP], *, held: str, reference: str, axis: str, stiff: str
     if release:
         kids.append(Grasp(held, "open"))
     return BehaviorTree(Sequence(children=tuple(kids)))
+
+
+def _conditions(guard: bool | Guard | None, held: str, reference: str) -> tuple[Node, ...]:
+    """The condition nodes of ``guard`` (``True`` is ``holding``; ``None`` or ``False``: none)."""
+    if guard is None or guard is False:
+        return ()
+    return {"holding": (Holding(held),), "present": (ObjectPresent(reference),)}["holding" if guard is True else guard]
+
+
+def cleaning_plan(tp: list[TP], stiff: str = "medium", rep: tuple[int, int, int] | None = None,
+                  guard: bool | Guard | None = None) -> BehaviorTree:
+    """The cleaning plan: grasp the sponge, [a condition: ``guard`` holding the sponge or the tray
+    present], the TPs relative to the tray (``rep`` = (from, to, n): that block under Repeat n),
+    release the sponge."""
+    return build_plan(tp, held="sponge", reference="tray", axis="turning", stiff=stiff, rep=rep,
+                      conditions=_conditions(guard, "sponge", "tray"), release=True)
+
+
+def pouring_plan(tp: list[TP], stiff: str = "medium", rep: tuple[int, int, int] | None = None,
+                 guard: Guard | None = None) -> BehaviorTree:
+    """The pouring plan: grasp the jug, [a condition: ``guard`` the glass present or holding the
+    jug], the TPs relative to the glass (``rep`` = (from, to, n): that block under Repeat n)."""
+    return build_plan(tp, held="jug", reference="glass", axis="tilting", stiff=stiff, rep=rep,
+                      conditions=_conditions(guard, "jug", "glass"))
 
 
 def problems(source: Path, prefix: str, answers: Mapping[str, Callable[[list[TP]], Answer]],
@@ -139,10 +179,23 @@ def problems(source: Path, prefix: str, answers: Mapping[str, Callable[[list[TP]
     return out
 
 
+def all_problems(source: Path, prefix: str, answers: Mapping[str, Callable[[list[TP]], Answer]],
+                 alternatives: Mapping[str, Callable[[list[TP]], Answer]],
+                 before: Mapping[str, Callable[[list[TP]], list[TP]]],
+                 build: Callable[..., BehaviorTree], twin: bool = False) -> list[str]:
+    """:func:`problems` of the reference ``answers``, then each of the ``alternatives`` (a second
+    right answer of a case) that fails its case's checks, marked ``alternative answer:``."""
+    found = problems(source, prefix, answers, before, build, twin)
+    others = problems(source, prefix, alternatives, before, build, twin)
+    return found + [f"alternative answer: {p}" for p in others if "the reference answer fails" in p]
+
+
 def main(found: list[str], answers: Mapping[str, Callable[[list[TP]], Answer]]) -> None:
     """Print the problems (or that every answer passes) and exit 1 when there are any."""
     print("\n".join(found) or f"{len(answers)} reference answers pass their checks; no start plan does")
     sys.exit(1 if found else 0)
 
 
-__all__ = ["TP", "Answer", "T", "build_plan", "durations", "ins", "main", "perm", "problems", "rm", "s", "touch"]
+__all__ = ["BE", "BL", "BR", "LE", "RE", "TE", "TL", "TP", "TR", "Answer", "C", "Guard", "L", "R", "T", "all_problems",
+           "build_plan", "cleaning_plan", "copies", "durations", "ins", "main", "perm", "pouring_plan", "problems",
+           "rm", "s", "touch"]
