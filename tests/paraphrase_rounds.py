@@ -134,9 +134,9 @@ def earlier_halves(rounds: Iterable[int], tasks: Iterable[str] = tuple(TASKS)) -
     return [base / h / f"{task}.yaml" for base in bases for h in HALF_NAMES for task in tasks]
 
 
-def check_source_ids_in_order(rnd: Round) -> None:
-    """The source states its task, seed and round and holds ids ``<prefix>-r<N>-<category>-01`` to
-    ``-10`` for each category, in order."""
+def check_source_ids(rnd: Round) -> None:
+    """The source states its task, seed and round, holds ids ``<prefix>-r<N>-<category>-01`` to
+    ``-10`` for each category, in order, and no two of its requests are the same."""
     source = rnd.source
     assert (source.task, source.seed, source.round) == (rnd.task, rnd.seed, rnd.number)
     counts = Counter(c.category for c in source.cases)
@@ -144,46 +144,29 @@ def check_source_ids_in_order(rnd: Round) -> None:
     for cat in Category:
         ids = [c.id for c in source.cases if c.category is cat]
         assert ids == [f"{rnd.prefix}-r{rnd.number}-{cat.value.replace('_', '-')}-{k:02d}" for k in range(1, 11)]
-
-
-def check_source_ids(rnd: Round) -> None:
-    """The source states its task, seed and round, holds 10 cases per category with ids
-    ``<prefix>-r<N>-<category>-NN``, and no two of its requests are the same."""
-    source = rnd.source
-    assert (source.task, source.seed, source.round) == (rnd.task, rnd.seed, rnd.number)
-    counts = Counter(c.category for c in source.cases)
-    assert {cat: counts[cat] for cat in Category} == {cat: 10 for cat in Category}
-    for c in source.cases:
-        assert re.fullmatch(rf"{rnd.prefix}-r{rnd.number}-{c.category.value.replace('_', '-')}-\d\d", c.id), c.id
     assert len({normalised(c.text) for c in source.cases}) == len(source.cases)
 
 
-def check_no_repeat_of_other_files(rnd: Round, min_files: int, required: Iterable[Path], min_seen: int) -> None:
-    """No request of the source repeats one in any other half file of the suite (every round but
-    this one; at least ``min_files`` files, ``required`` among them, more than ``min_seen``
-    requests), nor another request of the source."""
-    earlier = [p for p in PARAPHRASE.rglob("*.yaml") if rnd.folder not in p.parents and "all-" not in p.name]
-    assert len(earlier) >= min_files
-    assert set(required) <= set(earlier)
-    seen = {normalised(c.text) for p in earlier for c in load_paraphrase(p).cases}
-    assert len(seen) > min_seen
-    texts = [normalised(c.text) for c in rnd.source.cases]
-    assert len(set(texts)) == len(texts)
-    assert not set(texts) & seen
-
-
-def check_no_repeat_of(rnd: Round, earlier: Iterable[Path], min_seen: int) -> None:
-    """No request of the source repeats a request or a ``before`` of the ``earlier`` files (more
-    than ``min_seen`` texts in all)."""
+def check_no_repeat(rnd: Round, min_seen: int) -> None:
+    """No request of the source repeats a request or a ``before`` of the earlier rounds (both tasks,
+    both halves: more than ``min_seen`` texts, so all were read), a request of any other half file of
+    the suite, or another request of the source."""
+    earlier = earlier_halves(range(1, rnd.number))
     seen = {normalised(text) for path in earlier for c in load_paraphrase(path).cases for text in (c.text, *c.before)}
     assert len(seen) > min_seen
+    others = [p for p in PARAPHRASE.rglob("*.yaml") if rnd.folder not in p.parents and "all-" not in p.name]
+    assert set(earlier) <= set(others)
+    seen |= {normalised(c.text) for p in others for c in load_paraphrase(p).cases}
+    texts = [normalised(c.text) for c in rnd.source.cases]
+    assert len(set(texts)) == len(texts)
     repeats = sorted(c.id for c in rnd.source.cases if normalised(c.text) in seen)
     assert not repeats
 
 
-def check_halves_in_split_order(rnd: Round) -> None:
-    """Each half, read as ``replan eval`` reads it, is the seeded split of the source in the
-    documented order, 5 cases per category, the source's cases unchanged."""
+def check_halves(rnd: Round) -> None:
+    """Each half, read as ``replan eval`` reads it, states its task, half, seed, round and name and
+    holds the seeded split of the source in the documented order, 5 cases per category, the source's
+    cases unchanged; no id is in both halves and together they hold all 130."""
     want = seeded_split(rnd.source.cases, rnd.seed)
     by_id = {c.id: c for c in rnd.source.cases}
     for half in HALF_NAMES:
@@ -194,22 +177,8 @@ def check_halves_in_split_order(rnd: Round) -> None:
         assert [c.id for c in suite.cases] == want[half]
         assert all(c == by_id[c.id] for c in suite.cases)
         assert Counter(c.category for c in suite.cases) == {cat: 5 for cat in Category}
-    assert set(want["dev"]).isdisjoint(want["heldout"])
-    assert len(want["dev"]) + len(want["heldout"]) == 130
-
-
-def check_halves_split(rnd: Round) -> None:
-    """Each half holds the ids the seeded split gives it, 5 cases per category, the source's cases
-    unchanged, and no id in both halves."""
-    want = {h: set(ids) for h, ids in seeded_split(rnd.source.cases, rnd.seed).items()}
-    by_id = {c.id: c for c in rnd.source.cases}
-    for half, suite in rnd.halves.items():
-        assert (suite.task, suite.half, suite.seed, suite.round) == (rnd.task, half, rnd.seed, rnd.number)
-        assert suite.name == f"{rnd.task}-r{rnd.number}-{half}"
-        assert {c.id for c in suite.cases} == want[half]
-        assert all(c == by_id[c.id] for c in suite.cases)
-        assert Counter(c.category for c in suite.cases) == {cat: 5 for cat in Category}
     assert not {c.id for c in rnd.halves["dev"].cases} & {c.id for c in rnd.halves["heldout"].cases}
+    assert len(want["dev"]) + len(want["heldout"]) == 130
 
 
 def check_eval_reads_halves(rnd: Round) -> None:

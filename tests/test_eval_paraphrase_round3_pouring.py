@@ -8,10 +8,9 @@ from paraphrase_rounds import (
     Round,
     check_eval_reads_halves,
     check_expectations,
-    check_halves_split,
-    check_no_repeat_of,
+    check_halves,
+    check_no_repeat,
     check_source_ids,
-    earlier_halves,
 )
 from replan.eval import Category
 
@@ -23,12 +22,11 @@ def test_source_has_ten_cases_per_category_with_round3_ids() -> None:
 
 
 def test_no_request_repeats_rounds_1_or_2() -> None:
-    # both earlier rounds were read
-    check_no_repeat_of(ROUND, earlier_halves((1, 2), ("pouring",)), min_seen=200)
+    check_no_repeat(ROUND, min_seen=400)
 
 
 def test_halves_are_the_seeded_split_of_the_source() -> None:
-    check_halves_split(ROUND)
+    check_halves(ROUND)
 
 
 def test_replan_eval_reads_both_halves_as_paraphrase_files() -> None:

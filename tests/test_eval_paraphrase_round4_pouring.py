@@ -9,11 +9,10 @@ from paraphrase_rounds import (
     Round,
     check_eval_reads_halves,
     check_expectations,
-    check_halves_split,
-    check_no_repeat_of,
+    check_halves,
+    check_no_repeat,
     check_reference_answers,
     check_source_ids,
-    earlier_halves,
 )
 
 ROUND = Round(4, "pouring", seed=20261219)  # the seed README.md states
@@ -24,12 +23,11 @@ def test_source_has_ten_cases_per_category_with_round4_ids() -> None:
 
 
 def test_no_request_repeats_rounds_1_2_or_3() -> None:
-    # all three earlier rounds were read
-    check_no_repeat_of(ROUND, earlier_halves((1, 2, 3), ("pouring",)), min_seen=300)
+    check_no_repeat(ROUND, min_seen=700)
 
 
 def test_halves_are_the_seeded_split_of_the_source() -> None:
-    check_halves_split(ROUND)
+    check_halves(ROUND)
 
 
 def test_replan_eval_reads_both_halves_as_paraphrase_files() -> None:

@@ -9,11 +9,10 @@ from paraphrase_rounds import (
     Round,
     check_eval_reads_halves,
     check_expectations,
-    check_halves_split,
-    check_no_repeat_of,
+    check_halves,
+    check_no_repeat,
     check_reference_answers,
     check_source_ids,
-    earlier_halves,
 )
 
 ROUND = Round(5, "pouring", seed=20261220)  # the seed README.md states
@@ -24,12 +23,11 @@ def test_source_has_ten_cases_per_category_with_round5_ids() -> None:
 
 
 def test_no_request_repeats_rounds_1_to_4() -> None:
-    # all four earlier rounds of both tasks were read (260 requests each)
-    check_no_repeat_of(ROUND, earlier_halves((1, 2, 3, 4)), min_seen=1000)
+    check_no_repeat(ROUND, min_seen=1000)
 
 
 def test_halves_are_the_seeded_split_of_the_source() -> None:
-    check_halves_split(ROUND)
+    check_halves(ROUND)
 
 
 def test_replan_eval_reads_both_halves_as_paraphrase_files() -> None:

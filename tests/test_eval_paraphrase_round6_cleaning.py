@@ -10,28 +10,26 @@ from pathlib import Path
 from paraphrase_rounds import (
     Round,
     check_expectations,
-    check_halves_in_split_order,
-    check_no_repeat_of_other_files,
+    check_halves,
+    check_no_repeat,
     check_reference_answers,
-    check_source_ids_in_order,
+    check_source_ids,
     check_split_script,
-    earlier_halves,
 )
 
 ROUND = Round(6, "cleaning", seed=20261221)  # the seed README.md states
 
 
 def test_source_has_ten_cases_per_category_with_round_6_ids() -> None:
-    check_source_ids_in_order(ROUND)
+    check_source_ids(ROUND)
 
 
 def test_no_request_repeats_an_earlier_round_or_another_case() -> None:
-    # rounds 1 to 5, both tasks, both halves
-    check_no_repeat_of_other_files(ROUND, min_files=20, required=earlier_halves((2, 3, 4, 5)), min_seen=1250)
+    check_no_repeat(ROUND, min_seen=1300)
 
 
 def test_halves_are_the_seeded_split_of_the_source() -> None:
-    check_halves_in_split_order(ROUND)
+    check_halves(ROUND)
 
 
 def test_split_script_reproduces_the_committed_halves(tmp_path: Path) -> None:

@@ -10,11 +10,10 @@ from paraphrase_rounds import (
     Round,
     check_eval_reads_halves,
     check_expectations,
-    check_halves_split,
-    check_no_repeat_of,
+    check_halves,
+    check_no_repeat,
     check_reference_answers,
     check_source_ids,
-    earlier_halves,
 )
 
 ROUND = Round(6, "pouring", seed=20261221)  # the seed README.md states
@@ -25,12 +24,11 @@ def test_source_has_ten_cases_per_category_with_round6_ids() -> None:
 
 
 def test_no_request_repeats_rounds_1_to_5() -> None:
-    # all five earlier rounds of both tasks were read (260 requests each)
-    check_no_repeat_of(ROUND, earlier_halves(range(1, 6)), min_seen=1300)
+    check_no_repeat(ROUND, min_seen=1300)
 
 
 def test_halves_are_the_seeded_split_of_the_source() -> None:
-    check_halves_split(ROUND)
+    check_halves(ROUND)
 
 
 def test_replan_eval_reads_both_halves_as_paraphrase_files() -> None:
