@@ -18,6 +18,7 @@ from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
 from types import ModuleType
+from typing import Literal
 
 import pytest
 import yaml
@@ -30,7 +31,8 @@ from replan.examples import example
 ROOT = Path(__file__).resolve().parents[1]
 PARAPHRASE = ROOT / "eval" / "paraphrase"
 HALF_NAMES = ("dev", "heldout")
-TASKS = {"cleaning": ("clean", "tray"), "pouring": ("pour", "glass")}
+Task = Literal["cleaning", "pouring"]
+TASKS: dict[Task, tuple[str, str]] = {"cleaning": ("clean", "tray"), "pouring": ("pour", "glass")}
 """task -> (id prefix, the reference object of its start plans)"""
 
 
@@ -103,7 +105,7 @@ class Round:
     its README states."""
 
     number: int
-    task: str
+    task: Task
     seed: int
 
     @property
