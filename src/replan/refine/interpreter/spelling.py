@@ -210,6 +210,14 @@ def correct_step_numbers(text: str) -> tuple[str, tuple[Correction, ...]]:
     "sicks": picks)."""
     fixes: list[Correction] = []
 
+    def glued(m: re.Match[str]) -> str:  # "stepthree", "setp2", "pose4": a step noun and its number as one word
+        noun = "steps" if m.group(1).lower().endswith("s") and m.group(1).lower() != "pos" else "step"
+        fixes.append(Correction(m.group(0), f"{noun} {m.group(2).lower()}"))
+        return f"{noun} {m.group(2)}"
+
+    text = re.sub(rf"\b(steps?|setps?|stpes?|stps?|poses?|pos)({'|'.join(_CARDINALS)}|\d+)\b", glued, text,
+                  flags=re.IGNORECASE)
+
     def number(m: re.Match[str]) -> str:
         said = m.group(2).lower()
         if said in NUMBER_WORDS:
