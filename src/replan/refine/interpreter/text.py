@@ -142,6 +142,8 @@ def _numbers(text: str) -> str:
     text = re.sub(r"(?<![\w.])\+(\d)", r"\1", text)
     text = re.sub(r"\b(\d+)(?:st|nd|rd|th)\b", r"\1nd", text)
     text = re.sub(r"\ba couple (?:of )?(?=(?:more |extra |other )?[a-z])", "2 ", text)  # "a couple more times"
+    text = re.sub(r"\bhalf (?:a )?dozen\b", "6", text)  # "half a dozen times"
+    text = re.sub(r"\b(?:a|one) dozen\b", "12", text)  # "a dozen times"
     text = re.sub(r"\b(\d+(?:\.\d+)?) (?:whole|full|entire|complete|long|solid|good) "
                   r"(?=(?:s|sec|secs|seconds?|minutes?|mins?)\b)", r"\1 ", text)  # "4 whole seconds": an intensifier
     text = re.sub(r"\b(?:to |in )?half (?:its|the|their|his|her|of (?:its|the|their)) "
