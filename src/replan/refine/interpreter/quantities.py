@@ -99,6 +99,10 @@ _BASE = re.compile(r"\bas (?:the \w+ (?:of|on|for|in) )?(?:(?:the )?step (?P<k>\
                    r"the (?P<end>first|last|final) (?:step|one|1|pose|move))(?: (?:please|now|thanks|thank you))?$")
 _POUR = re.compile(r"\bthe (?:pour|pouring(?: (?:tilt|step|pose|move|motion|part|angle))?)\b")
 """'the pour', 'the pouring tilt': the pouring plan's deepest pose, when it is one."""
+_WHOLE = re.compile(r"\b(?:every (?:single )?(?:step|pose|move|movement)|each (?:step|pose|move|movement)|"
+                    r"all (?:of )?(?:the )?(?:steps|poses|moves|movements)|all of (?:it|them)|everything|"
+                    r"the (?:whole|entire) (?:thing|motion|path|plan|trajectory|run|sequence)|it all)\b")
+"""The whole plan as the steps an amount modifies ("slow everything down by a third")."""
 _SEGMENT = re.compile(r"\s*(?:,|;|\.|\band\b|\bbut\b|\bwhile\b|\bwhereas\b|\bthen\b)\s*")
 
 
@@ -180,8 +184,16 @@ def _amount(seg: str, labels: list[SemanticLabel]) -> tuple[Amount, str] | None:
         return None
     else:
         aspect = Aspect.TIME if time else Aspect.ROTATION
+    compared = re.search(r"\b(?P<up>more|longer|further|farther|deeper|bigger|larger|slower)$|"
+                         r"\b(?:less|shorter|shallower|smaller|faster|quicker)$", said) or \
+        re.search(rf"(?<=\b{re.escape(said)} )(?:(?P<up>more|longer|further|farther|deeper|bigger|larger|slower)|"
+                  r"less|shorter|shallower|smaller|faster|quicker)\b", seg)
     if change is Change.FACTOR:
         sign = 1
+    elif compared is not None:  # "take a third longer": the comparative says which way ("take" is no cut)
+        sign = 1 if compared.group("up") else -1
+        if change is Change.PART and sign < 0 and value >= 1:
+            return None
     else:
         less, more = re.search(_LESS, seg), re.search(_MORE, seg)
         if bool(less) == bool(more):
@@ -194,6 +206,10 @@ def _amount(seg: str, labels: list[SemanticLabel]) -> tuple[Amount, str] | None:
     left = seg
     for mention in reversed(mentions):
         left = left[:mention.start] + " " + left[mention.end:]
+    whole = _WHOLE.search(left) if not steps else None
+    if whole is not None:  # "speed up every step by a quarter": each step's own time or rotation
+        steps = tuple(range(1, len(labels) + 1))
+        left = left[:whole.start()] + " " + left[whole.end():]
     if not steps:
         pour = _POUR.search(left)
         deepest = _deepest(labels)
