@@ -306,6 +306,36 @@ def turn_parts(normal: str) -> tuple[str, tuple[str, ...]]:
     return normal, tuple(read)
 
 
+_UNIT_PART = re.compile(r"(?<![\w.])(?:(?P<n>\d+) |an? |one )?(?P<part>halves|half|thirds?|quarters?|fifths?|tenths?)"
+                        r" of (?:a|an|1|one) (?P<unit>second|sec|degree|deg)\b")
+
+
+def unit_parts(normal: str) -> tuple[str, tuple[str, ...]]:
+    """A part of a unit said as a fraction: "3 quarters of a second" is 0.75 s, "a tenth of a
+    second" 0.1 s, "half of a degree" 0.5 deg, said as the value (the clause reader reads values);
+    a part of a step's own time ("a third of its time") is not this (``_construction``'s)."""
+    read: list[str] = []
+
+    def value(m: re.Match[str]) -> str:
+        v = _PARTS[m.group("part")] * (int(m.group("n")) if m.group("n") else 1)
+        unit = "s" if m.group("unit").startswith("sec") else "deg"
+        read.append(f"read '{m.group(0)}' as {round(v, 3):g} {unit}")
+        return f"{round(v, 3):g} {unit}"
+
+    def mixed(m: re.Match[str]) -> str:  # "1 and a quarter seconds": 1.25 s
+        v = int(m.group("whole")) + _PARTS[m.group("part")]
+        unit = "s" if m.group("unit").startswith("s") else "deg"
+        read.append(f"read '{m.group(0)}' as {round(v, 3):g} {unit}")
+        return f"{round(v, 3):g} {unit}"
+
+    normal = _MIXED.sub(mixed, normal)
+    return _UNIT_PART.sub(value, normal), tuple(read)
+
+
+_MIXED = re.compile(r"(?<![\w.])(?P<whole>\d+) and (?:a|an|one) (?P<part>half|third|quarter|fifth|tenth) "
+                    r"(?P<unit>seconds?|secs?|s|degrees?|deg)\b")
+
+
 _ADDED_ANGLE = re.compile(r"\b(?:please |just )?add (?:an? )?(?:extra |additional |further |another |more )?"
                           r"(?P<deg>\d+(?:\.\d+)?) deg(?: (?:more|extra))?(?: (?:of|more|extra) (?P<noun>turn|turning|"
                           r"rotation|twist|twisting|tilt|tilting|tipping|lean))? (?:to|on|onto) (?:the (?P<noun2>turn|"
@@ -370,6 +400,8 @@ def resolve(normal: str, labels: list[SemanticLabel], durations: list[float]) ->
     """``normal`` with each amount of a step's time or rotation said as the value it gives, and
     what was read (``"read 'X' as 'Y'"``)."""
     normal, parts = turn_parts(normal)  # "a quarter turn": 90 deg
+    normal, units = unit_parts(normal)  # "3 quarters of a second": 0.75 s
+    parts = (*parts, *units)
     normal, added = added_angle(normal)  # "add 45 deg of turn to step 4": 45 deg more
     read: list[str] = [*parts, *added]
     normal = _WHAT_IT_IS.sub(_its_time, normal)  # "stretch step 1 to twice what it is now": its time
