@@ -384,6 +384,8 @@ class InterpreterBackend:
             normal = heard.request
         unsaid = unspecified_change(normal, fam is pouring.FAMILY) or retry_after_judgement(normal) or \
             unspecified_place(normal)
+        unsaid = unsaid or quantities.value_range(normal)  # "between 2 and 3 s": which value?
+        unsaid = unsaid or quantities.task_time(normal, state.labels)  # "the pour should take 3 s": in all?
         if unsaid is not None:  # "adjust the speed a little": which way, and how much?
             return Interpretation((), sem, tuple(state.descriptions), (), (), question=unsaid)
         if which and focus is not None and node is None and len(which) == len(sem.trajectories()) and \

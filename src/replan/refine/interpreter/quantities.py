@@ -25,6 +25,7 @@ from enum import StrEnum
 
 from replan.bt import SemanticLabel
 
+from ..backend import Question
 from . import pouring
 from .stepnames import STEP_LIST, step_mentions
 
@@ -479,4 +480,77 @@ _NOW = re.compile(r"(?<=\w)\s+than (?:(?:it|they|this|that|the \w+) (?:is|are|do
 makes; no comparison with something else ("faster than step 3" is left as said)."""
 
 
-__all__ = ["Amount", "Aspect", "Change", "MULTIPLES", "added_angle", "resolve", "turn_parts"]
+_RANGE = re.compile(r"(?<![\w.-])(?<!step )(?<!steps )(?<!from )(?<!between step )"
+                    r"(?:(?P<between>between )|(?P<loose>(?:anywhere|somewhere) (?:from |between )?))?"
+                    r"(?P<lo>-?\d+(?:\.\d+)?)(?: ?(?P<u1>s|sec|secs|seconds?|deg|degrees?|%|percent))?"
+                    r" ?(?P<sep>and|to|through|or|-) ?(?P<hi>-?\d+(?:\.\d+)?) ?"
+                    r"(?P<unit>s|sec|secs|seconds?|deg|degrees?|%|percent|times)(?!\w)")
+"""A value said as a range or a choice of two: "between 2 and 3 s", "2-3 s", "2 or 3 seconds",
+"30 to 40 degrees", "2 to 3 times". "And" only after "between" ("durations 2 and 3 s" is a list
+of values); "from 2 to 3 s" is an old value and a new one, never a range."""
+_IN_STEP_LIST = re.compile(r"\bsteps? (?:\d+ ?(?:,|and|or|to|through|-|&) ?)+$")
+"""The number is the last of a list of steps ("the tilts of steps 2 and 3 to -30 ...")."""
+
+
+_VAGUE_COUNT = re.compile(r"\b(?:a few|several|a handful of|a number of|some) (?P<more>(?:more |extra |additional )?)"
+                          r"(?P<unit>seconds|secs|degrees|deg|times)(?!\w)")
+"""A count said without a number ("a few seconds longer", "several degrees more")."""
+
+
+_TASK_TIME = re.compile(r"^(?:(?:please|i want|i would like|could you|can you|make|let) )*(?:the )?(?:[a-z]+ )?(?P<task>pour|"
+                        r"pouring|wipe|wiping|cleaning|scrubbing)(?: (?:part|motion|task|move|movement))? (?:should |must |"
+                        r"needs to |has to |to |will |can )?(?:take|last|be|run for|go for) (?:about |around |roughly |"
+                        r"only |just )?(?P<v>\d+(?:\.\d+)?) ?(?:s|sec|secs|seconds?)(?: (?:long|in total|total|"
+                        r"overall|please))?(?: \.)?$")
+"""The task's time said of the task ("the pour should take 3 seconds"): the whole motion's time,
+or the pouring pose's, never each step's (as the clause reader took it)."""
+
+
+def task_time(normal: str, labels: list[SemanticLabel]) -> Question | None:
+    """The question to ask where ``normal`` gives a time to the task by its noun ("the pour should
+    take 3 seconds", "the wiping should last 8 s"): it is the whole motion's time (each step scaled,
+    as "the whole thing should take 6 s" is read), or, for a pour with one deepest pose, that pose's
+    time; setting every step to it (the reading before) was neither. None where not such a
+    request."""
+    m = _TASK_TIME.match(normal.strip())
+    if m is None:
+        return None
+    v = m.group("v")
+    options = [f"the whole thing should take {v} s"]
+    deepest = _deepest(labels) if m.group("task").startswith("pour") else None
+    if deepest is not None:
+        options.append(f"step {deepest} should take {v} s")
+    return Question(f"'{normal.strip()}': should the whole motion take {v} s"
+                    f"{'' if deepest is None else f', or the pour itself (step {deepest}, the deepest tilt)'}?",
+                    (), (normal.strip(),), tuple(options))
+
+
+def value_range(normal: str) -> Question | None:
+    """The question to ask where ``normal`` gives a value as a range ("step 2 should last between 2
+    and 3 seconds"): a range is no value, and taking either end (as the clause reader did: the upper
+    one) is a guess. The alternatives are the request with the middle, the lower and the upper value
+    (counts of repetition: the two ends only); None where no range is said."""
+    vague = _VAGUE_COUNT.search(normal)
+    if vague is not None:  # "make step 3 a few seconds longer": how many? (the reader dropped the count)
+        unit = {"secs": "seconds", "deg": "degrees"}.get(vague.group("unit"), vague.group("unit"))
+        options = tuple(re.sub(r"\s+", " ", f"{normal[:vague.start()]}{k} {vague.group('more')}{unit}{normal[vague.end():]}").strip()
+                        for k in ((5, 10) if unit == "degrees" else (2, 3)))
+        return Question(f"'{vague.group(0)}' says no number: how many {unit}? (e.g. "
+                        f"{' or '.join(repr(a) for a in options)})", (), (vague.group(0),), options)
+    m = next((m for m in _RANGE.finditer(normal) if not _IN_STEP_LIST.search(normal[:m.start()])), None)
+    if m is None or (m.group("sep") == "and" and not (m.group("between") or m.group("loose"))):
+        return None
+    lo, hi = float(m.group("lo")), float(m.group("hi"))
+    if lo == hi or (m.group("sep") == "-" and lo >= 0 > hi):  # "2 - -3": a list, not a range
+        return None
+    unit = m.group("unit")
+    values = (lo, hi) if unit == "times" else ((lo + hi) / 2, lo, hi)
+    said = m.group(0)
+    head = normal[:m.start()]
+    head = re.sub(r"\b(?:between|from|somewhere|anywhere|roughly|about|around)\s*$", "", head.rstrip()).rstrip()
+    alternatives = tuple(re.sub(r"\s+", " ", f"{head} {v:g} {unit}{normal[m.end():]}").strip() for v in values)
+    return Question(f"'{said}' is a range, not one value: which value do you mean? (e.g. "
+                    f"{' or '.join(repr(a) for a in alternatives)})", (), (said,), alternatives)
+
+
+__all__ = ["Amount", "Aspect", "Change", "MULTIPLES", "added_angle", "resolve", "task_time", "turn_parts", "unit_parts", "value_range"]
