@@ -499,6 +499,10 @@ class InterpreterBackend:
         mismatched = path_edits.mismatched_values(normal, state.n)  # "durations 2, 3 s for steps 1 to 3"
         if mismatched is not None:
             return Interpretation((), sem, tuple(state.descriptions), (), (), question=mismatched)
+        normal, started, start_question = path_edits.start_at(normal, state.labels, state.lex)  # "start at X instead"
+        if start_question is not None:
+            return Interpretation((), sem, tuple(state.descriptions), (), (), question=start_question)
+        state.descriptions.extend(started)
         normal, stretched = path_edits.rewrite(normal, state.labels, [w.duration_s for w in state.traj.waypoints],
                                                     state.lex)  # "the A to B part twice"
         state.descriptions.extend(stretched)
@@ -542,6 +546,9 @@ class InterpreterBackend:
             state.descriptions.append("the request only judges the plan: nothing to change")
         result = self._result(sem, state, catalog)
         gaps += _contrast_gap(normal, said_clauses, result)
+        dropped = path_edits.unread_count(normal, result.edits)  # "wipe the tray 3 times": no repetition read
+        if dropped is not None:
+            gaps.append(Coverage(normal, (dropped,), ()))
         if not result.edits and not result.descriptions and not _VAGUE.search(normal):
             refused = unknown_action(normal, state.lex, frozenset(
                 n for _, t in sem.trajectories() for n in (t.object, t.reference)))

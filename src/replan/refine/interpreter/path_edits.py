@@ -30,10 +30,12 @@ from typing import NamedTuple
 from replan.bt import SemanticLabel
 
 from ..backend import Question
+from ..edits import EditOp, RepeatNodes, RepeatRange
 from . import pouring
 from .lexicon import IPMention, Lexicon
 from .quantities import MULTIPLES
 from .references import Resolved, steps_text
+from .text import normalize
 
 _RANGE_DOTS = re.compile(r"\bsteps? (\d+) ?(?:\. ?){2,3}(?:steps? )?(\d+)\b")
 _SLASH_LIST = re.compile(r"\bsteps? (\d+)(?: ?/ ?(?:steps? )?(\d+))+\b")
@@ -597,11 +599,93 @@ def carry_on(normal: str) -> tuple[str, tuple[str, ...]]:
     return normal[:m.start()], (f"read '{tail}' as the rest of the plan as it is",)
 
 
+_START_PLACE = (r"(?:the )?(?:start(?:ing)?(?: (?:point|pose|position|spot|place))?|beginning|first (?:pose|point|"
+                r"position|step)|where (?:it|you|we|the robot|the arm|the \w+) (?:started|began|start|begin|starts|"
+                r"begins|set off)(?: (?:from|at|off))?|its start(?:ing)? (?:point|pose|position)|step 1)")
+_AT_END = (r"(?:at the (?:very )?end|in the end|finally|afterwards|after that|when (?:it is |it s |its |you are |you re |"
+           r"everything is )?(?:done|finished)|once (?:it is )?(?:done|finished)|when it finishes|to finish|"
+           r"to end|as the last (?:step|move))")
+_BACK_TO_START = re.compile(
+    rf"^(?:(?:please|then|and|also|just|could you|can you|i want it to|i want you to|it should|make it|have it) )*"
+    rf"(?:(?P<end>{_AT_END}) (?:,)?(?: ?then)? ?)?"
+    rf"(?:(?P<verb>go|come|get|head|move|return|travel)(?: back)?(?: to)?|(?P<stop>end|finish|stop|end up|wrap up|"
+    rf"finish up)(?: (?:back )?(?:at|in|on|over))?(?: back)?) {_START_PLACE}"
+    rf"(?: (?:,)? ?(?P<end2>{_AT_END}))?(?: please)?(?: \.)?$")
+
+
+def back_to_start(normal: str, labels: list[SemanticLabel]) -> tuple[str, tuple[str, ...]]:
+    """'End where you started', 'go back to the start at the end', 'return to the starting point
+    when done': one more step at the end, a copy of the first (its point, height, angle and time),
+    read as 'copy step 1 to the end'. A verb of going needs a word of ending ('at the end', 'when
+    done'; 'return' says it itself); a plan that already ends as it starts, or a request with more
+    words than this, is left as said (the reader asks)."""
+    m = _BACK_TO_START.match(normal.strip())
+    if m is None or not labels or labels[-1] == labels[0]:
+        return normal, ()
+    if m.group("verb") not in (None, "return") and not (m.group("end") or m.group("end2")):
+        return normal, ()  # "go back to the start": now, or at the end? the reader asks
+    return "copy step 1 to the end", (f"read '{normal.strip()}' as a copy of step 1 (the start) at the end",)
+
+
+_START_AT = re.compile(r"^(?:(?:please|just|could you|can you|i want it to|i want you to|it should|make it|have it|"
+                       r"let it) )*(?:start|begin)(?:s)?(?: (?:off|out|the (?:wiping|cleaning|pouring|path|motion)))?"
+                       r" (?:at|from|on|over|in|by) (?P<place>.+?)(?P<instead> instead| rather)?"
+                       r"(?: of (?:the |where it (?:does )?(?:now|is now|starts now))\w*(?: \w+)?)?(?: please)?"
+                       r"(?: \.)?$")
+
+
+def start_at(normal: str, labels: list[SemanticLabel], lex: Lexicon) -> tuple[str, tuple[str, ...],
+                                                                                Question | None]:
+    """'Start at the top right instead': the first step's point becomes that point (read as 'change
+    step 1 to the top-right corner'), when the request says only that, with one point named and a
+    word of replacing ('instead', 'rather'). Without one, 'start at the top right' could also be a
+    new first step there, so it is asked with both readings. Returns the text, what was read, and
+    the question (or None)."""
+    m = _START_AT.match(normal.strip())
+    if m is None or not labels:
+        return normal, (), None
+    place = m.group("place")
+    found = [x for x in _mentions(lex, place) if x.ip is not None]
+    if len(found) != 1 or re.sub(r"^the ", "", place[:found[0].start].strip() + " ").strip() or \
+            place[found[0].end:].strip(" .") not in ("", "corner", "point", "mid point", "midpoint", "rim"):
+        return normal, (), None
+    ip = found[0].ip
+    if labels[0].ip == ip:  # "start at the top left instead" where it starts: nothing to change
+        return normal, (), Question(f"'{normal.strip()}': the plan already starts at the {ip} (step 1). What "
+                                    "should change?", (), (normal.strip(),))
+    moved = f"change step 1 to the {normalize(ip)}"
+    if m.group("instead"):
+        return moved, (f"read '{normal.strip()}' as '{moved}'",), None
+    added = f"add a new step at the {normalize(ip)} at the beginning"
+    return normal, (), Question(
+        f"'{normal.strip()}': should step 1 go to the {ip} instead of the {labels[0].ip}, or should a new first "
+        f"step at the {ip} come before it? (say 'instead' to move step 1)", (), (normal.strip(),), (moved, added))
+
+
+_COUNT_SAID = re.compile(r"(?<![\w.])(?P<n>[2-9]|\d\d+) (?:more |extra |additional )?times\b"
+                         r"(?! (?:as|the|faster|slower|longer|shorter|quicker|more|less|further|deeper|bigger|"
+                         r"smaller|higher|lower|harder|softer|what)\b)")
+"""A count of runs ("3 times", "twice" is "2 times" in the normal form), not a factor ("2 times
+as long", "3 times faster")."""
+
+
+def unread_count(normal: str, edits: tuple[EditOp, ...]) -> str | None:
+    """The count of repetition said in ``normal`` when the reading's ``edits`` repeat nothing
+    ("wipe the tray 3 times" read as the contact wish alone): the count was dropped, so the
+    words are reported and the request asked, never applied without them. None where no count is
+    said or the edits repeat (a copy, a range repeated, a Repeat node)."""
+    m = _COUNT_SAID.search(normal)
+    if m is None or not edits or any(isinstance(e, RepeatRange | RepeatNodes) for e in edits):
+        return None
+    return m.group(0)
+
+
 def rewrite(normal: str, labels: list[SemanticLabel], durations: list[float],
             lex: Lexicon) -> tuple[str, tuple[str, ...]]:
     """Every rewrite of this module, in the order each needs (step lists first: the others read
     'steps N to M'); the descriptions say what was read."""
     out, carried = carry_on(normal)
+    out, back = back_to_start(out, labels)  # "end where you started": step 1 once more at the end
     out = step_lists(out)
     out, ordered = ordinal_place(out, len(labels))
     out, bare = bare_ranges(out, len(labels))
@@ -616,11 +700,11 @@ def rewrite(normal: str, labels: list[SemanticLabel], durations: list[float],
     out, again = narrated_again(out)
     out, cycles = pour_cycles(out, labels) if pouring.is_pouring(labels) else (out, ())
     out, found = stretches(out, labels, lex)
-    return out, (*carried, *ordered, *bare, *spread, *placed, *said, *again, *cycles, *(r.describe() for r in found))
+    return out, (*carried, *back, *ordered, *bare, *spread, *placed, *said, *again, *cycles, *(r.describe() for r in found))
 
 
-__all__ = ["ValueList", "approach_once", "bare_ranges", "between_named", "carry_on", "copy_placed", "distributed",
+__all__ = ["ValueList", "approach_once", "back_to_start", "bare_ranges", "between_named", "carry_on", "copy_placed", "distributed",
            "exact_copy", "mismatched_values", "multiplied", "narrated_again", "nothing_changes", "one_more",
            "order_state", "ordinal_place",
-           "pour_cycles", "rewrite", "start_over", "step_lists", "stretches", "switch_to", "unplaced_new_step",
+           "pour_cycles", "rewrite", "start_at", "start_over", "step_lists", "stretches", "switch_to", "unplaced_new_step", "unread_count",
            "value_list"]
