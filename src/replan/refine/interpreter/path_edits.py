@@ -602,7 +602,8 @@ def carry_on(normal: str) -> tuple[str, tuple[str, ...]]:
 _START_PLACE = (r"(?:the )?(?:start(?:ing)?(?: (?:point|pose|position|spot|place))?|beginning|first (?:pose|point|"
                 r"position|step)|where (?:it|you|we|the robot|the arm|the \w+) (?:started|began|start|begin|starts|"
                 r"begins|set off)(?: (?:from|at|off))?|its start(?:ing)? (?:point|pose|position)|step 1)")
-_AT_END = (r"(?:at the (?:very )?end|in the end|finally|afterwards|after that|when (?:it is |it s |its |you are |you re |"
+_AT_END = (r"(?:at the (?:very )?end|in the end|finally|afterwards|after that|"
+           r"when (?:it is |it s |its |you are |you re |"
            r"everything is )?(?:done|finished)|once (?:it is )?(?:done|finished)|when it finishes|to finish|"
            r"to end|as the last (?:step|move))")
 _BACK_TO_START = re.compile(
@@ -700,11 +701,14 @@ def rewrite(normal: str, labels: list[SemanticLabel], durations: list[float],
     out, again = narrated_again(out)
     out, cycles = pour_cycles(out, labels) if pouring.is_pouring(labels) else (out, ())
     out, found = stretches(out, labels, lex)
-    return out, (*carried, *back, *ordered, *bare, *spread, *placed, *said, *again, *cycles, *(r.describe() for r in found))
+    return out, (*carried, *back, *ordered, *bare, *spread, *placed, *said, *again, *cycles,
+                 *(r.describe() for r in found))
 
 
-__all__ = ["ValueList", "approach_once", "back_to_start", "bare_ranges", "between_named", "carry_on", "copy_placed", "distributed",
+__all__ = ["ValueList", "approach_once", "back_to_start", "bare_ranges", "between_named", "carry_on", "copy_placed",
+           "distributed",
            "exact_copy", "mismatched_values", "multiplied", "narrated_again", "nothing_changes", "one_more",
            "order_state", "ordinal_place",
-           "pour_cycles", "rewrite", "start_at", "start_over", "step_lists", "stretches", "switch_to", "unplaced_new_step", "unread_count",
+           "pour_cycles", "rewrite", "start_at", "start_over", "step_lists", "stretches", "switch_to",
+           "unplaced_new_step", "unread_count",
            "value_list"]

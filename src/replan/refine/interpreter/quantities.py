@@ -497,8 +497,9 @@ _VAGUE_COUNT = re.compile(r"\b(?:a few|several|a handful of|a number of|some) (?
 """A count said without a number ("a few seconds longer", "several degrees more")."""
 
 
-_TASK_TIME = re.compile(r"^(?:(?:please|i want|i would like|could you|can you|make|let) )*(?:the )?(?:[a-z]+ )?(?P<task>pour|"
-                        r"pouring|wipe|wiping|cleaning|scrubbing)(?: (?:part|motion|task|move|movement))? (?:should |must |"
+_TASK_TIME = re.compile(r"^(?:(?:please|i want|i would like|could you|can you|make|let) )*(?:the )?(?:[a-z]+ )?"
+                        r"(?P<task>pour|pouring|wipe|wiping|cleaning|scrubbing)"
+                        r"(?: (?:part|motion|task|move|movement))? (?:should |must |"
                         r"needs to |has to |to |will |can )?(?:take|last|be|run for|go for) (?:about |around |roughly |"
                         r"only |just )?(?P<v>\d+(?:\.\d+)?) ?(?:s|sec|secs|seconds?)(?: (?:long|in total|total|"
                         r"overall|please))?(?: \.)?$")
@@ -533,7 +534,8 @@ def value_range(normal: str) -> Question | None:
     vague = _VAGUE_COUNT.search(normal)
     if vague is not None:  # "make step 3 a few seconds longer": how many? (the reader dropped the count)
         unit = {"secs": "seconds", "deg": "degrees"}.get(vague.group("unit"), vague.group("unit"))
-        options = tuple(re.sub(r"\s+", " ", f"{normal[:vague.start()]}{k} {vague.group('more')}{unit}{normal[vague.end():]}").strip()
+        head, tail = normal[:vague.start()], normal[vague.end():]
+        options = tuple(re.sub(r"\s+", " ", f"{head}{k} {vague.group('more')}{unit}{tail}").strip()
                         for k in ((5, 10) if unit == "degrees" else (2, 3)))
         return Question(f"'{vague.group(0)}' says no number: how many {unit}? (e.g. "
                         f"{' or '.join(repr(a) for a in options)})", (), (vague.group(0),), options)
@@ -553,4 +555,15 @@ def value_range(normal: str) -> Question | None:
                     f"{' or '.join(repr(a) for a in alternatives)})", (), (said,), alternatives)
 
 
-__all__ = ["Amount", "Aspect", "Change", "MULTIPLES", "added_angle", "resolve", "task_time", "turn_parts", "unit_parts", "value_range"]
+__all__ = [
+    "MULTIPLES",
+    "Amount",
+    "Aspect",
+    "Change",
+    "added_angle",
+    "resolve",
+    "task_time",
+    "turn_parts",
+    "unit_parts",
+    "value_range",
+]
