@@ -313,6 +313,32 @@ def test_mixed_numbers_and_the_comparative_after_an_amount(plan: str, text: str,
     assert durations(tree)[step - 1] == pytest.approx(value, abs=0.01)
 
 
+# ----------------------------------------------------------------------------- the middle as a new step's point
+
+
+@pytest.mark.parametrize(("plan", "text", "at"), [
+    (VISION, "add a step over the middle between 1 and 2", 2),
+    (VISION, "put a stop above the middle of the tray between steps 3 and 4", 4),
+    (POUR, "add a pose above the middle of the glass after step 1", 2),
+])
+def test_the_middle_is_the_center_for_a_new_step(plan: str, text: str, at: int) -> None:
+    start, tree = applied(plan, text)
+    got = labels(tree)
+    assert len(got) == len(labels(start)) + 1 and got[at - 1].ip == "center"
+    assert got[:at - 1] + got[at:] == labels(start)
+
+
+def test_the_middle_of_an_edge_stays_that_edge() -> None:
+    _, tree = applied(VISION, "add a step at the middle of the top edge after step 1")
+    assert labels(tree)[1].ip == "top-edge mid point" and len(labels(tree)) == 6
+
+
+def test_the_middle_steps_are_still_steps() -> None:
+    start, tree = applied(VISION, "make the middle step slower")  # no new step: no point read
+    assert labels(tree) == labels(start)
+    assert durations(tree)[2] > 1.6 and durations(tree)[:2] == [2.0, 2.2]
+
+
 # ----------------------------------------------------------------------------- the probe set
 
 _PROBES = (Path(__file__).with_name("s8_pathnum_probe.tsv"), Path(__file__).with_name("s8_pathnum_probe2.tsv"))

@@ -681,12 +681,38 @@ def unread_count(normal: str, edits: tuple[EditOp, ...]) -> str | None:
     return m.group(0)
 
 
+_ADDING = re.compile(r"\b(?:add|adds|adding|insert\w*|put|place|include|append|stick)\b(?: \w+){0,3}? "
+                     r"(?:steps?|stops?|poses?|points?|waypoints?|positions?|visits?)\b")
+_THE_MIDDLE = re.compile(r"\b(?P<lead>(?:over|at|above|in|to|on|through|via|into) )the (?:very )?middle"
+                         r"(?: of (?:the |it )?(?:tray|glass|table|bowl|plate|board|object))?\b"
+                         r"(?! (?:edge|edges|mid|point|points|row|column|part|parts|strip|band|area|region|section|"
+                         r"half|third|steps?|poses?|ones?|2|3|of|top|bottom|left|right|side|rim)\b)")
+
+
+def middle_point(normal: str, ips: tuple[str, ...]) -> tuple[str, tuple[str, ...]]:
+    """'Add a step over the middle between 1 and 2': the place of a new step is a point, so 'the
+    middle' is the reference object's center (when it has one), not the middle region whose steps
+    the reader would edit instead (it set the middle steps above and added nothing). Only in a
+    request that adds a step; elsewhere 'the middle' keeps its region reading."""
+    if "center" not in ips or _ADDING.search(normal) is None:
+        return normal, ()
+    said: list[str] = []
+
+    def point(m: re.Match[str]) -> str:
+        said.append(m.group(0))
+        return f"{m.group('lead')}the center"
+
+    out = _THE_MIDDLE.sub(point, normal)
+    return out, tuple(f"read '{x}' as the center (the new step's point)" for x in said)
+
+
 def rewrite(normal: str, labels: list[SemanticLabel], durations: list[float],
             lex: Lexicon) -> tuple[str, tuple[str, ...]]:
     """Every rewrite of this module, in the order each needs (step lists first: the others read
     'steps N to M'); the descriptions say what was read."""
     out, carried = carry_on(normal)
     out, back = back_to_start(out, labels)  # "end where you started": step 1 once more at the end
+    out, middle = middle_point(out, tuple(lex.ips))  # "add a stop over the middle ...": the center
     out = step_lists(out)
     out, ordered = ordinal_place(out, len(labels))
     out, bare = bare_ranges(out, len(labels))
@@ -701,13 +727,14 @@ def rewrite(normal: str, labels: list[SemanticLabel], durations: list[float],
     out, again = narrated_again(out)
     out, cycles = pour_cycles(out, labels) if pouring.is_pouring(labels) else (out, ())
     out, found = stretches(out, labels, lex)
-    return out, (*carried, *back, *ordered, *bare, *spread, *placed, *said, *again, *cycles,
+    return out, (*carried, *back, *middle, *ordered, *bare, *spread, *placed, *said, *again, *cycles,
                  *(r.describe() for r in found))
 
 
 __all__ = ["ValueList", "approach_once", "back_to_start", "bare_ranges", "between_named", "carry_on", "copy_placed",
            "distributed",
-           "exact_copy", "mismatched_values", "multiplied", "narrated_again", "nothing_changes", "one_more",
+           "exact_copy", "middle_point", "mismatched_values", "multiplied", "narrated_again", "nothing_changes",
+           "one_more",
            "order_state", "ordinal_place",
            "pour_cycles", "rewrite", "start_at", "start_over", "step_lists", "stretches", "switch_to",
            "unplaced_new_step", "unread_count",
