@@ -313,6 +313,27 @@ def test_mixed_numbers_and_the_comparative_after_an_amount(plan: str, text: str,
     assert durations(tree)[step - 1] == pytest.approx(value, abs=0.01)
 
 
+# ----------------------------------------------------------------------------- a decimal point is no sentence end
+
+
+@pytest.mark.parametrize(("plan", "text", "step", "angle"), [
+    (POUR, "tilt step 3 one point five times as far", 3, -135),
+    (POUR, "tilt step 2 1.5 times as far", 2, -68),  # 67.5, rounded as every computed angle
+    (STUDY, "turn step 4 0.5 times as much", 4, 22),
+])
+def test_a_decimal_factor_of_a_rotation(plan: str, text: str, step: int, angle: float) -> None:
+    start, tree = applied(plan, text)
+    got = labels(tree)
+    assert got[step - 1].angle_deg == angle
+    assert [lab for k, lab in enumerate(got, 1) if k != step] == [
+        lab for k, lab in enumerate(labels(start), 1) if k != step]
+
+
+def test_a_decimal_value_beside_an_amount() -> None:
+    _, tree = applied(VISION, "step 1 should take 2.5 s and step 2 a quarter longer")
+    assert durations(tree)[:2] == [2.5, 2.75]
+
+
 # ----------------------------------------------------------------------------- the middle as a new step's point
 
 

@@ -104,7 +104,7 @@ _WHOLE = re.compile(r"\b(?:every (?:single )?(?:step|pose|move|movement)|each (?
                     r"all (?:of )?(?:the )?(?:steps|poses|moves|movements)|all of (?:it|them)|everything|"
                     r"the (?:whole|entire) (?:thing|motion|path|plan|trajectory|run|sequence)|it all)\b")
 """The whole plan as the steps an amount modifies ("slow everything down by a third")."""
-_SEGMENT = re.compile(r"\s*(?:,|;|\.|\band\b|\bbut\b|\bwhile\b|\bwhereas\b|\bthen\b)\s*")
+_SEGMENT = re.compile(r"\s*(?:,|;|\.(?!\d)|\band\b|\bbut\b|\bwhile\b|\bwhereas\b|\bthen\b)\s*")
 
 
 def _construction(seg: str) -> tuple[Change, float, int | None, str] | None:
