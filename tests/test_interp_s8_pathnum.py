@@ -360,6 +360,28 @@ def test_the_middle_steps_are_still_steps() -> None:
     assert durations(tree)[2] > 1.6 and durations(tree)[:2] == [2.0, 2.2]
 
 
+# ----------------------------------------------------------------------------- steps of a kind in the other order
+
+
+@pytest.mark.parametrize(("plan", "text", "order"), [
+    (STUDY, "do the corners in the other order", [3, 2, 1, 4, 5]),  # steps 1-3 are at corners
+    (STUDY, "could you visit the corners the opposite way round", [3, 2, 1, 4, 5]),
+    (STUDY, "do the edge steps in the other order", [1, 2, 3, 5, 4]),  # steps 4-5 at edge mid points
+    (VISION, "do steps 2 to 4 in the reverse order", [1, 4, 3, 2, 5]),
+])
+def test_steps_of_a_kind_in_the_other_order_are_reversed(plan: str, text: str, order: list[int]) -> None:
+    start, tree = applied(plan, text)
+    assert labels(tree) == [labels(start)[k - 1] for k in order]
+
+
+@pytest.mark.parametrize("text", [
+    "do the edges in the other order",  # steps 1, 4, 5: apart
+    "do the corners in reverse order",  # one corner step: nothing to reorder
+])
+def test_steps_of_a_kind_that_are_no_run_are_asked(text: str) -> None:
+    asked(VISION, text)
+
+
 # ----------------------------------------------------------------------------- the probe set
 
 _PROBES = (Path(__file__).with_name("s8_pathnum_probe.tsv"), Path(__file__).with_name("s8_pathnum_probe2.tsv"))

@@ -499,6 +499,10 @@ class InterpreterBackend:
         mismatched = path_edits.mismatched_values(normal, state.n)  # "durations 2, 3 s for steps 1 to 3"
         if mismatched is not None:
             return Interpretation((), sem, tuple(state.descriptions), (), (), question=mismatched)
+        normal, reordered, order_question = path_edits.kind_order(normal, state.labels)  # "the corners in reverse"
+        if order_question is not None:
+            return Interpretation((), sem, tuple(state.descriptions), (), (), question=order_question)
+        state.descriptions.extend(reordered)
         normal, started, start_question = path_edits.start_at(normal, state.labels, state.lex)  # "start at X instead"
         if start_question is not None:
             return Interpretation((), sem, tuple(state.descriptions), (), (), question=start_question)

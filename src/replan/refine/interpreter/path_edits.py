@@ -706,6 +706,45 @@ def middle_point(normal: str, ips: tuple[str, ...]) -> tuple[str, tuple[str, ...
     return out, tuple(f"read '{x}' as the center (the new step's point)" for x in said)
 
 
+_KIND_NOUNS = {"corners": "corner", "corner steps": "corner", "corner points": "corner", "edges": "edge",
+               "edge steps": "edge", "edge points": "edge", "mid points": "mid point", "midpoints": "mid point",
+               "rims": "rim", "rim steps": "rim", "rim poses": "rim", "corner poses": "corner", "edge poses": "edge"}
+_KIND_ORDER = re.compile(
+    r"^(?:(?:please|can you|could you|just|now|and|i want you to|i d like you to|i would like you to) )*"
+    rf"(?:(?:do|visit|wipe|clean|go to|go through|go over|run|take|touch|hit) )?(?:(?:all )?the (?P<kind>"
+    rf"{'|'.join(sorted(_KIND_NOUNS, key=len, reverse=True))})|steps (?P<a>\d+) (?P<sep>and|to|-|through) "
+    rf"(?:step )?(?P<b>\d+)) (?:the )?(?:in |the )?(?:the )?"
+    r"(?:other|opposite|reverse|reversed|backwards?|inverse) (?:order|way round|way around|direction|sequence)"
+    r"(?: please)?(?: \.)?$")
+
+
+def kind_order(normal: str, labels: list[SemanticLabel]) -> tuple[str, tuple[str, ...], Question | None]:
+    """'Do the corners in the other order', 'visit the rims the opposite way round': the steps at
+    points of that kind run in reverse order, read as 'reverse the order of steps K to M' when
+    they are one run of the plan. Steps of that kind apart from each other, or fewer than two, are
+    asked (which order?), never guessed. Returns the text, what was read, and the question."""
+    m = _KIND_ORDER.match(normal.strip())
+    if m is None:
+        return normal, (), None
+    if m.group("a"):  # "do steps 4 and 5 in the other order" ("the edge steps", resolved)
+        a, b = int(m.group("a")), int(m.group("b"))
+        if not (1 <= a < b <= len(labels)) or (m.group("sep") == "and" and b != a + 1):
+            return normal, (), None
+        read = f"reverse the order of steps {a} to {b}"
+        return read, (f"read '{normal.strip()}' as '{read}'",), None
+    kind = _KIND_NOUNS[m.group("kind")]
+    steps = [k for k, lab in enumerate(labels, start=1) if lab.ip.endswith(kind) or f"{kind} " in lab.ip
+             or f"-{kind}" in lab.ip]
+    if len(steps) >= 2 and steps == list(range(steps[0], steps[-1] + 1)):
+        read = f"reverse the order of steps {steps[0]} to {steps[-1]}"
+        return read, (f"read '{normal.strip()}' as '{read}' (the {m.group('kind')})",), None
+    where = ", ".join(map(str, steps)) or "none"
+    why = "they are not one run of the plan" if len(steps) >= 2 else "there is nothing to reorder"
+    return normal, (), Question(f"'{normal.strip()}': the steps at {'an' if kind[0] in 'aeiou' else 'a'} {kind} are "
+                                f"{where}; {why}: which steps should come in which order? (e.g. 'move step 3 before "
+                                "step 1')", (), (normal.strip(),))
+
+
 def rewrite(normal: str, labels: list[SemanticLabel], durations: list[float],
             lex: Lexicon) -> tuple[str, tuple[str, ...]]:
     """Every rewrite of this module, in the order each needs (step lists first: the others read
@@ -733,8 +772,8 @@ def rewrite(normal: str, labels: list[SemanticLabel], durations: list[float],
 
 __all__ = ["ValueList", "approach_once", "back_to_start", "bare_ranges", "between_named", "carry_on", "copy_placed",
            "distributed",
-           "exact_copy", "middle_point", "mismatched_values", "multiplied", "narrated_again", "nothing_changes",
-           "one_more",
+           "exact_copy", "kind_order", "middle_point", "mismatched_values", "multiplied", "narrated_again",
+           "nothing_changes", "one_more",
            "order_state", "ordinal_place",
            "pour_cycles", "rewrite", "start_at", "start_over", "step_lists", "stretches", "switch_to",
            "unplaced_new_step", "unread_count",
