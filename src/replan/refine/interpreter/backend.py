@@ -384,6 +384,8 @@ class InterpreterBackend:
             normal = heard.request
         unsaid = unspecified_change(normal, fam is pouring.FAMILY) or retry_after_judgement(normal) or \
             unspecified_place(normal)
+        unsaid = unsaid or quantities.value_range(normal)  # "between 2 and 3 s": which value?
+        unsaid = unsaid or quantities.task_time(normal, state.labels)  # "the pour should take 3 s": in all?
         if unsaid is not None:  # "adjust the speed a little": which way, and how much?
             return Interpretation((), sem, tuple(state.descriptions), (), (), question=unsaid)
         if which and focus is not None and node is None and len(which) == len(sem.trajectories()) and \
@@ -497,6 +499,14 @@ class InterpreterBackend:
         mismatched = path_edits.mismatched_values(normal, state.n)  # "durations 2, 3 s for steps 1 to 3"
         if mismatched is not None:
             return Interpretation((), sem, tuple(state.descriptions), (), (), question=mismatched)
+        normal, reordered, order_question = path_edits.kind_order(normal, state.labels)  # "the corners in reverse"
+        if order_question is not None:
+            return Interpretation((), sem, tuple(state.descriptions), (), (), question=order_question)
+        state.descriptions.extend(reordered)
+        normal, started, start_question = path_edits.start_at(normal, state.labels, state.lex)  # "start at X instead"
+        if start_question is not None:
+            return Interpretation((), sem, tuple(state.descriptions), (), (), question=start_question)
+        state.descriptions.extend(started)
         normal, stretched = path_edits.rewrite(normal, state.labels, [w.duration_s for w in state.traj.waypoints],
                                                     state.lex)  # "the A to B part twice"
         state.descriptions.extend(stretched)
@@ -540,6 +550,9 @@ class InterpreterBackend:
             state.descriptions.append("the request only judges the plan: nothing to change")
         result = self._result(sem, state, catalog)
         gaps += _contrast_gap(normal, said_clauses, result)
+        dropped = path_edits.unread_count(normal, result.edits)  # "wipe the tray 3 times": no repetition read
+        if dropped is not None:
+            gaps.append(Coverage(normal, (dropped,), ()))
         if not result.edits and not result.descriptions and not _VAGUE.search(normal):
             refused = unknown_action(normal, state.lex, frozenset(
                 n for _, t in sem.trajectories() for n in (t.object, t.reference)))

@@ -25,6 +25,7 @@ from enum import StrEnum
 
 from replan.bt import SemanticLabel
 
+from ..backend import Question
 from . import pouring
 from .stepnames import STEP_LIST, step_mentions
 
@@ -99,7 +100,11 @@ _BASE = re.compile(r"\bas (?:the \w+ (?:of|on|for|in) )?(?:(?:the )?step (?P<k>\
                    r"the (?P<end>first|last|final) (?:step|one|1|pose|move))(?: (?:please|now|thanks|thank you))?$")
 _POUR = re.compile(r"\bthe (?:pour|pouring(?: (?:tilt|step|pose|move|motion|part|angle))?)\b")
 """'the pour', 'the pouring tilt': the pouring plan's deepest pose, when it is one."""
-_SEGMENT = re.compile(r"\s*(?:,|;|\.|\band\b|\bbut\b|\bwhile\b|\bwhereas\b|\bthen\b)\s*")
+_WHOLE = re.compile(r"\b(?:every (?:single )?(?:step|pose|move|movement)|each (?:step|pose|move|movement)|"
+                    r"all (?:of )?(?:the )?(?:steps|poses|moves|movements)|all of (?:it|them)|everything|"
+                    r"the (?:whole|entire) (?:thing|motion|path|plan|trajectory|run|sequence)|it all)\b")
+"""The whole plan as the steps an amount modifies ("slow everything down by a third")."""
+_SEGMENT = re.compile(r"\s*(?:,|;|\.(?!\d)|\band\b|\bbut\b|\bwhile\b|\bwhereas\b|\bthen\b)\s*")
 
 
 def _construction(seg: str) -> tuple[Change, float, int | None, str] | None:
@@ -180,8 +185,16 @@ def _amount(seg: str, labels: list[SemanticLabel]) -> tuple[Amount, str] | None:
         return None
     else:
         aspect = Aspect.TIME if time else Aspect.ROTATION
+    compared = re.search(r"\b(?P<up>more|longer|further|farther|deeper|bigger|larger|slower)$|"
+                         r"\b(?:less|shorter|shallower|smaller|faster|quicker)$", said) or \
+        re.search(rf"(?<=\b{re.escape(said)} )(?:(?P<up>more|longer|further|farther|deeper|bigger|larger|slower)|"
+                  r"less|shorter|shallower|smaller|faster|quicker)\b", seg)
     if change is Change.FACTOR:
         sign = 1
+    elif compared is not None:  # "take a third longer": the comparative says which way ("take" is no cut)
+        sign = 1 if compared.group("up") else -1
+        if change is Change.PART and sign < 0 and value >= 1:
+            return None
     else:
         less, more = re.search(_LESS, seg), re.search(_MORE, seg)
         if bool(less) == bool(more):
@@ -194,6 +207,10 @@ def _amount(seg: str, labels: list[SemanticLabel]) -> tuple[Amount, str] | None:
     left = seg
     for mention in reversed(mentions):
         left = left[:mention.start] + " " + left[mention.end:]
+    whole = _WHOLE.search(left) if not steps else None
+    if whole is not None:  # "speed up every step by a quarter": each step's own time or rotation
+        steps = tuple(range(1, len(labels) + 1))
+        left = left[:whole.start()] + " " + left[whole.end():]
     if not steps:
         pour = _POUR.search(left)
         deepest = _deepest(labels)
@@ -290,6 +307,36 @@ def turn_parts(normal: str) -> tuple[str, tuple[str, ...]]:
     return normal, tuple(read)
 
 
+_UNIT_PART = re.compile(r"(?<![\w.])(?:(?P<n>\d+) |an? |one )?(?P<part>halves|half|thirds?|quarters?|fifths?|tenths?)"
+                        r" of (?:a|an|1|one) (?P<unit>second|sec|degree|deg)\b")
+
+
+def unit_parts(normal: str) -> tuple[str, tuple[str, ...]]:
+    """A part of a unit said as a fraction: "3 quarters of a second" is 0.75 s, "a tenth of a
+    second" 0.1 s, "half of a degree" 0.5 deg, said as the value (the clause reader reads values);
+    a part of a step's own time ("a third of its time") is not this (``_construction``'s)."""
+    read: list[str] = []
+
+    def value(m: re.Match[str]) -> str:
+        v = _PARTS[m.group("part")] * (int(m.group("n")) if m.group("n") else 1)
+        unit = "s" if m.group("unit").startswith("sec") else "deg"
+        read.append(f"read '{m.group(0)}' as {round(v, 3):g} {unit}")
+        return f"{round(v, 3):g} {unit}"
+
+    def mixed(m: re.Match[str]) -> str:  # "1 and a quarter seconds": 1.25 s
+        v = int(m.group("whole")) + _PARTS[m.group("part")]
+        unit = "s" if m.group("unit").startswith("s") else "deg"
+        read.append(f"read '{m.group(0)}' as {round(v, 3):g} {unit}")
+        return f"{round(v, 3):g} {unit}"
+
+    normal = _MIXED.sub(mixed, normal)
+    return _UNIT_PART.sub(value, normal), tuple(read)
+
+
+_MIXED = re.compile(r"(?<![\w.])(?P<whole>\d+) and (?:a|an|one) (?P<part>half|third|quarter|fifth|tenth) "
+                    r"(?P<unit>seconds?|secs?|s|degrees?|deg)\b")
+
+
 _ADDED_ANGLE = re.compile(r"\b(?:please |just )?add (?:an? )?(?:extra |additional |further |another |more )?"
                           r"(?P<deg>\d+(?:\.\d+)?) deg(?: (?:more|extra))?(?: (?:of|more|extra) (?P<noun>turn|turning|"
                           r"rotation|twist|twisting|tilt|tilting|tipping|lean))? (?:to|on|onto) (?:the (?P<noun2>turn|"
@@ -354,6 +401,8 @@ def resolve(normal: str, labels: list[SemanticLabel], durations: list[float]) ->
     """``normal`` with each amount of a step's time or rotation said as the value it gives, and
     what was read (``"read 'X' as 'Y'"``)."""
     normal, parts = turn_parts(normal)  # "a quarter turn": 90 deg
+    normal, units = unit_parts(normal)  # "3 quarters of a second": 0.75 s
+    parts = (*parts, *units)
     normal, added = added_angle(normal)  # "add 45 deg of turn to step 4": 45 deg more
     read: list[str] = [*parts, *added]
     normal = _WHAT_IT_IS.sub(_its_time, normal)  # "stretch step 1 to twice what it is now": its time
@@ -431,4 +480,90 @@ _NOW = re.compile(r"(?<=\w)\s+than (?:(?:it|they|this|that|the \w+) (?:is|are|do
 makes; no comparison with something else ("faster than step 3" is left as said)."""
 
 
-__all__ = ["Amount", "Aspect", "Change", "MULTIPLES", "added_angle", "resolve", "turn_parts"]
+_RANGE = re.compile(r"(?<![\w.-])(?<!step )(?<!steps )(?<!from )(?<!between step )"
+                    r"(?:(?P<between>between )|(?P<loose>(?:anywhere|somewhere) (?:from |between )?))?"
+                    r"(?P<lo>-?\d+(?:\.\d+)?)(?: ?(?P<u1>s|sec|secs|seconds?|deg|degrees?|%|percent))?"
+                    r" ?(?P<sep>and|to|through|or|-) ?(?P<hi>-?\d+(?:\.\d+)?) ?"
+                    r"(?P<unit>s|sec|secs|seconds?|deg|degrees?|%|percent|times)(?!\w)")
+"""A value said as a range or a choice of two: "between 2 and 3 s", "2-3 s", "2 or 3 seconds",
+"30 to 40 degrees", "2 to 3 times". "And" only after "between" ("durations 2 and 3 s" is a list
+of values); "from 2 to 3 s" is an old value and a new one, never a range."""
+_IN_STEP_LIST = re.compile(r"\bsteps? (?:\d+ ?(?:,|and|or|to|through|-|&) ?)+$")
+"""The number is the last of a list of steps ("the tilts of steps 2 and 3 to -30 ...")."""
+
+
+_VAGUE_COUNT = re.compile(r"\b(?:a few|several|a handful of|a number of|some) (?P<more>(?:more |extra |additional )?)"
+                          r"(?P<unit>seconds|secs|degrees|deg|times)(?!\w)")
+"""A count said without a number ("a few seconds longer", "several degrees more")."""
+
+
+_TASK_TIME = re.compile(r"^(?:(?:please|i want|i would like|could you|can you|make|let) )*(?:the )?(?:[a-z]+ )?"
+                        r"(?P<task>pour|pouring|wipe|wiping|cleaning|scrubbing)"
+                        r"(?: (?:part|motion|task|move|movement))? (?:should |must |"
+                        r"needs to |has to |to |will |can )?(?:take|last|be|run for|go for) (?:about |around |roughly |"
+                        r"only |just )?(?P<v>\d+(?:\.\d+)?) ?(?:s|sec|secs|seconds?)(?: (?:long|in total|total|"
+                        r"overall|please))?(?: \.)?$")
+"""The task's time said of the task ("the pour should take 3 seconds"): the whole motion's time,
+or the pouring pose's, never each step's (as the clause reader took it)."""
+
+
+def task_time(normal: str, labels: list[SemanticLabel]) -> Question | None:
+    """The question to ask where ``normal`` gives a time to the task by its noun ("the pour should
+    take 3 seconds", "the wiping should last 8 s"): it is the whole motion's time (each step scaled,
+    as "the whole thing should take 6 s" is read), or, for a pour with one deepest pose, that pose's
+    time; setting every step to it (the reading before) was neither. None where not such a
+    request."""
+    m = _TASK_TIME.match(normal.strip())
+    if m is None:
+        return None
+    v = m.group("v")
+    options = [f"the whole thing should take {v} s"]
+    deepest = _deepest(labels) if m.group("task").startswith("pour") else None
+    if deepest is not None:
+        options.append(f"step {deepest} should take {v} s")
+    return Question(f"'{normal.strip()}': should the whole motion take {v} s"
+                    f"{'' if deepest is None else f', or the pour itself (step {deepest}, the deepest tilt)'}?",
+                    (), (normal.strip(),), tuple(options))
+
+
+def value_range(normal: str) -> Question | None:
+    """The question to ask where ``normal`` gives a value as a range ("step 2 should last between 2
+    and 3 seconds"): a range is no value, and taking either end (as the clause reader did: the upper
+    one) is a guess. The alternatives are the request with the middle, the lower and the upper value
+    (counts of repetition: the two ends only); None where no range is said."""
+    vague = _VAGUE_COUNT.search(normal)
+    if vague is not None:  # "make step 3 a few seconds longer": how many? (the reader dropped the count)
+        unit = {"secs": "seconds", "deg": "degrees"}.get(vague.group("unit"), vague.group("unit"))
+        head, tail = normal[:vague.start()], normal[vague.end():]
+        options = tuple(re.sub(r"\s+", " ", f"{head}{k} {vague.group('more')}{unit}{tail}").strip()
+                        for k in ((5, 10) if unit == "degrees" else (2, 3)))
+        return Question(f"'{vague.group(0)}' says no number: how many {unit}? (e.g. "
+                        f"{' or '.join(repr(a) for a in options)})", (), (vague.group(0),), options)
+    m = next((m for m in _RANGE.finditer(normal) if not _IN_STEP_LIST.search(normal[:m.start()])), None)
+    if m is None or (m.group("sep") == "and" and not (m.group("between") or m.group("loose"))):
+        return None
+    lo, hi = float(m.group("lo")), float(m.group("hi"))
+    if lo == hi or (m.group("sep") == "-" and lo >= 0 > hi):  # "2 - -3": a list, not a range
+        return None
+    unit = m.group("unit")
+    values = (lo, hi) if unit == "times" else ((lo + hi) / 2, lo, hi)
+    said = m.group(0)
+    head = normal[:m.start()]
+    head = re.sub(r"\b(?:between|from|somewhere|anywhere|roughly|about|around)\s*$", "", head.rstrip()).rstrip()
+    alternatives = tuple(re.sub(r"\s+", " ", f"{head} {v:g} {unit}{normal[m.end():]}").strip() for v in values)
+    return Question(f"'{said}' is a range, not one value: which value do you mean? (e.g. "
+                    f"{' or '.join(repr(a) for a in alternatives)})", (), (said,), alternatives)
+
+
+__all__ = [
+    "MULTIPLES",
+    "Amount",
+    "Aspect",
+    "Change",
+    "added_angle",
+    "resolve",
+    "task_time",
+    "turn_parts",
+    "unit_parts",
+    "value_range",
+]
