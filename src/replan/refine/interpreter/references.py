@@ -28,6 +28,7 @@ names no step itself; otherwise "it" keeps its old reading (the whole motion).
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
 from dataclasses import dataclass
 from itertools import pairwise
 
@@ -44,6 +45,7 @@ _ORDINAL = {"first": 1, "1st": 1, "second": 2, "2nd": 2, "third": 3, "3rd": 3, "
 _POSITIVE = ("big", "deep", "steep", "large", "main", "max", "maximum")
 _POSITIVE_LEAST = ("small", "shallow", "slight", "little", "gentle", "min", "minimum")
 _SUPERLATIVE = ("deepest", "steepest", "biggest", "largest", "strongest", "greatest", "furthest", "farthest",
+                "highest", "sharpest", "fullest", "maximal",
                 *_POSITIVE)
 """A definite description with the positive degree and the tilt noun picks the extreme among the
 tilts as the superlative does ("the big tilt" of -45 and -90 is the -90 one); without the noun
@@ -203,13 +205,13 @@ def resolve_normal(normal: str, labels: list[SemanticLabel], points: list[str],
     found: list[Resolved] = []
     n = len(labels)
 
-    def shifted(m: re.Match[str], at: int) -> str:
+    def shifted(m: re.Match[str], at: int, said: str | None = None) -> str:
         k = at + (1 if m.group(1) == "after" else -1)
         if k == 0:  # "the step before step 1": no step of the plan, never step 1 itself
             return "step 0"
         if not 1 <= k <= n:
             return m.group(0)
-        found.append(Resolved(m.group(0), (k,)))
+        found.append(Resolved(said or m.group(0), (k,)))
         return f"step {k}"
 
     out = _ordinal_pair(_exceptive(_step_list(normal), n), n)
@@ -238,11 +240,14 @@ def resolve_normal(normal: str, labels: list[SemanticLabel], points: list[str],
     out = _on_the_way(out, labels, lexicon, found)
     out = re.sub(_NEIGHBOUR + r"(?:tilt of )?step (\d+)\b", lambda m: shifted(m, int(m.group(2))), out)
     out = re.sub(_NEIGHBOUR + r"(?:last|final) (?:step|1|pose)\b", lambda m: shifted(m, n), out)
+    out = re.sub(_NEIGHBOUR + r"(?:last|final)\b(?! (?:\d|step|1|pose|steps|poses|tilt|turn|time)\b)",
+                 lambda m: shifted(m, n), out)  # "the one before the last": its noun left out
     for ip in sorted(points, key=len, reverse=True):
         visits = [i for i, l in enumerate(labels, start=1) if normalize(l.ip) == ip]
         if len(visits) == 1:
             at = visits[0]
             out = re.sub(_NEIGHBOUR + re.escape(ip) + r"\b", lambda m: shifted(m, at), out)  # noqa: B023
+    out = _neighbour_of_named_point(out, labels, lexicon, shifted)
     if n >= 2 and labels[0].vertical == "above":
         obj = "(?:the )?(?:" + "|".join(re.escape(o) for o in sorted(objects)) + ")" if objects else "(?!)"
         def approach(m: re.Match[str]) -> str:
@@ -264,6 +269,27 @@ def resolve_normal(normal: str, labels: list[SemanticLabel], points: list[str],
         # "the step after the approach": the approach's neighbour
         out = re.sub(_NEIGHBOUR + r"step (1)\b(?! (?:and|to|-)\b)", lambda m: shifted(m, 1), out)
     return out, tuple(found)
+
+
+def _neighbour_of_named_point(normal: str, labels: list[SemanticLabel], lexicon: Lexicon | None,
+                              shifted: Callable[[re.Match[str], int, str], str]) -> str:
+    """'The step after the centre', 'the pose before the upper left corner': the point said in any
+    of its names (the lexicon's synonyms), not only in the plan's own spelling; the neighbour of the
+    one step that visits it. A point visited by no step or by several is left as said."""
+    if lexicon is None:
+        return normal
+    out = normal
+    for m in reversed(list(re.finditer(_NEIGHBOUR, out))):
+        said = [p for p in _mentions(out[m.end():], lexicon) if p.start == 0]
+        if not said:
+            continue
+        visits = _visits(labels, said[0].ip or "")
+        if len(visits) != 1:
+            continue
+        new = shifted(m, visits[0], m.group(0) + said[0].text)
+        if new != m.group(0):
+            out = out[:m.start()] + new + out[m.end() + said[0].end:]
+    return out
 
 
 _BARE_SUBJECT = re.compile(r"(?:^|(?<=, )|(?<=; ))([1-9])(?= (?:is the 1 (?:that|which)|"
@@ -333,8 +359,16 @@ def _step_list(normal: str) -> str:
 _UNIVERSAL_BUT = re.compile(
     r"\b((?:all(?: of)?(?: the)? (?:steps|poses|points|moves|1s|other steps)"
     r"|every (?:single )?(?:step|pose|point|move|1)|each (?:step|pose|1)|everything|all of them|all)) "
-    r"(?:but|except for|apart from|other than|besides|save for|except) (?:for )?"
+    r"(?:but not|but|except for|apart from|other than|besides|save for|except) (?:for )?"
     rf"(?:(?:the )?({STEP_LIST})|(\d+)\b|the (first|last|final)(?: (?:step|1|pose|move))?)")
+
+
+_LATE_EXCEPTION = re.compile(
+    r"^(?P<lead>(?:please )?(?:make|set|let|have|turn|get|move|put|give) )"
+    r"(?P<uni>all(?: of)?(?: the)? (?:steps|poses|moves)|every (?:single )?(?:step|pose|move)|each (?:step|pose|move)) "
+    r"(?P<pred>(?!except\b|but\b|apart\b|other\b)[^,;.]*?) (?:, )?"
+    rf"(?P<ex>(?:but not|but|except(?: for)?|apart from|other than|save for) (?:for |on )?(?:the )?{STEP_LIST})"
+    r"(?= *(?:please *)?$)")
 
 
 def _exceptive(normal: str, n: int) -> str:
@@ -343,13 +377,19 @@ def _exceptive(normal: str, n: int) -> str:
     contrast between two clauses; written as 'all steps except step N', which the clause grammar
     reads."""
     def sub(m: re.Match[str]) -> str:
-        said = step_mentions(m.group(2))[0] if m.group(2) else None
+        mentions = step_mentions(m.group(2)) if m.group(2) else []
+        said = mentions[0] if mentions else None
         if said is not None and len(said.steps) > 1:  # "all steps but steps 2 and 3": the steps as said
             return f"all steps except {said.span}"
+        if len(mentions) > 1:  # "every step except step 2 or step 3": each step said (not only the first)
+            return "all steps except " + steps_text(sorted({k for s in mentions for k in s.steps}))
         k = (said.steps[0] if said else int(m.group(3) or 0)) or (1 if m.group(4) == "first" else n)
         return f"all steps except step {k}"
 
-    out = _UNIVERSAL_BUT.sub(sub, normal)
+    # "make every step faster except steps 2 and 3", "... but not step 2 or step 3": the exception said
+    # after the predicate belongs to the universal; said next to it
+    out = _LATE_EXCEPTION.sub(lambda m: f"{m.group('lead')}{m.group('uni')} {m.group('ex')} {m.group('pred')}", normal)
+    out = _UNIVERSAL_BUT.sub(sub, out)
     # "keep everything on the tray except the first step": "everything" is the steps, not the surface
     return re.sub(r"\beverything\b(?=(?: (?!except|but|apart)\w+){1,6} (?:except(?: for)?|apart from|other than|"
                   r"besides|save for) (?:the )?steps? \d)", "all steps", out)

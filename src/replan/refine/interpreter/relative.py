@@ -334,6 +334,68 @@ _PARTIAL_TILT = re.compile(r"\b(?:the|that|this) (?:(?:little|small|short|quick|
 upright and the deepest tilt, in a plan that starts upright; with none or several, as said."""
 
 
+_PICKED_TILT = re.compile(r"\b(?:the|that|this) (?P<mod>[a-z]+est|(?:most|least) [a-z]+) (?:(?:tilt|tilts|tilting|tip|"
+                          r"pour|pouring|inclination)(?: (?:step|pose|move|1))?|1|step|pose|move)\b")
+"""'the lowest tilt', 'the most extreme tilt', 'the highest one': one tilt picked by a superlative; the ones with a
+reading (deepest, steepest, biggest, highest, smallest ...) are said as "the tilt of step N" before
+this is looked at (``references.resolve``)."""
+
+
+def unread_tilt_superlative(normal: str, tilts: list[int]) -> str | None:
+    """What to ask when a tilt is still picked by a superlative no reader knows ("the lowest tilt":
+    the smallest angle, or the jug's lowest spout?), in a plan that tilts (``tilts``: each step's
+    tilt); None when none is said. Before, the reading applied its change to every step."""
+    m = _PICKED_TILT.search(normal)
+    if m is None or not any(tilts):
+        return None
+    has = ", ".join(f"step {k} ({t}°)" for k, t in enumerate(tilts, start=1) if t)
+    return f"'{m.group(0)}': I do not know which tilt '{m.group('mod')}' picks; the tilting steps are {has}"
+
+
+_UNREAD_NEIGHBOUR = re.compile(
+    rf"\bthe {_ONE} (?:right |just |immediately |directly )?(?:after|before|following|preceding) (?:the |that |this )?"
+    r"(?:[a-z-]+ ){0,4}?(?:corner|edge|rim|center|centre|middle|midpoint|mid point|tray|glass|tilt|pour|turn)\b"
+    r"(?: of the (?:tray|glass|surface))?")
+
+
+def unread_neighbour(normal: str) -> str | None:
+    """What to ask when 'the step after / before' a place or a tilt is still said once the readers of
+    neighbours have looked at it ("the move just before the middle of the tray", "the step after the
+    top left corner" where two steps are there): the plan does not settle which step it is. Before,
+    the description was dropped and the change made on every step, silently."""
+    m = _UNREAD_NEIGHBOUR.search(normal)
+    return None if m is None else f"'{m.group(0)}': I cannot tell which step that is in the plan"
+
+
+_FOCUS_PLACE = re.compile(r"\b(?:that|this|the same) "
+                          r"(?P<noun>corner|edge|rim|point|place|spot|position|midpoint|mid point)"
+                          r"(?: (?:as before|again|as (?:the )?(?:last|previous) (?:1|step|time)|you just used|"
+                          r"(?:you|we) just (?:used|picked|chose|went to)))?\b(?! (?:step|pose|1)\b)")
+
+
+def focus_place(normal: str, focus: Focus | None, labels: list[SemanticLabel]) -> tuple[str, tuple[str, ...]]:
+    """'Put step 5 at that corner too', 'the same corner as before' (after a request that moved a step
+    to a corner): the point of the steps the last request changed (``focus``, numbered in ``labels``,
+    the plan now), said by name, when they are all at one point whose name has that noun ("place",
+    "spot", "point" and "position" fit any point) and the last request spoke of that point. With no
+    earlier change, changed steps at several points, or a change that did not name the point ("make
+    step 2 slower"), the words stay as said (the readers ask which one, as before)."""
+    m = _FOCUS_PLACE.search(normal)
+    if m is None or focus is None or not focus.steps or max(focus.steps) > len(labels):
+        return normal, ()
+    ips = {labels[k - 1].ip for k in focus.steps}
+    if len(ips) != 1:
+        return normal, ()
+    ip = next(iter(ips))
+    noun = m.group("noun")
+    if noun not in ("place", "spot", "point", "position") and noun.replace(" ", "-") not in ip.replace(" ", "-"):
+        return normal, ()
+    said_before = (focus.request or "").lower().replace("centre", "center")
+    if not any(w in said_before for w in re.split(r"[ -]", ip) if w not in ("mid", "point")):
+        return normal, ()  # the last request did not speak of that point ("make step 2 slower"): as said
+    return normal[:m.start()] + f"the {ip.replace('-', ' ')}" + normal[m.end():], (f"read '{m.group(0)}' as the {ip}",)
+
+
 _PICK = {"first": 0, "1st": 0, "earlier": 0, "former": 0, "earliest": 0, "second": 1, "2nd": 1, "third": 2, "3rd": 2,
          "later": -1, "latter": -1, "last": -1, "final": -1, "latest": -1}
 """Which of a set of steps an ordinal or a comparative of time picks ("the later one": the last)."""
@@ -440,6 +502,62 @@ def more_of_the_change(normal: str, focus: Focus | None, tree: BehaviorTree) -> 
     return " ".join(w for w in ("make", f"step {k}", degree, way) if w)
 
 
+_IN_THE_MIDDLE = re.compile(rf"\bthe {_ONE} (?:that is |which is )?in the middle\b(?! (?:of|between)\b)")
+_CENTER = "center"
+
+
+def middle_one(normal: str, at: list[str], ips: tuple[str, ...]) -> Rewrite:
+    """'The one in the middle', 'the step in the middle': the plan's middle step (as many steps
+    before it as after it; ``at``: each step's point, normalised). "In the middle" also names the
+    centre of the surface, so where a step at the centre is another step than the plan's middle one,
+    or the plan has no middle step (an even number of steps), it is asked, never guessed; a plan
+    whose middle step is at the centre (or that has no centre) settles it."""
+    m = _IN_THE_MIDDLE.search(normal)
+    if m is None:
+        return Rewrite(normal)
+    n = len(at)
+    at_center = [k for k, ip in enumerate(at, start=1) if ip == _CENTER]
+    if n < 3 or n % 2 == 0:
+        return Rewrite(normal, unsettled=(f"'{m.group(0)}': the plan has {n} steps, so no one step is in the "
+                                          "middle of it",))
+    k = (n + 1) // 2
+    if at_center and at_center != [k]:
+        centre = " and ".join(f"step {j}" for j in at_center)
+        return Rewrite(normal, unsettled=(f"'{m.group(0)}' could be step {k} (the middle of the plan) or {centre} "
+                                          "(at the center)",))
+    return Rewrite(normal[:m.start()] + f"step {k}" + normal[m.end():], (Resolved(m.group(0), (k,)),))
+
+
+_BOUND = r"(?:(?:the )?step (\d+)|(?:the )?(first|last|final|opening|closing)(?: {_ONE})?)".replace("{_ONE}", _ONE)
+_STEPS_BETWEEN = re.compile(rf"\bthe (?:(?P<plural>steps|ones|1s|poses|moves|movements|positions|points)|{_ONE}) "
+                            rf"(?:that (?:are|is|come|comes|lie|lies) )?"
+                            rf"(?:in )?between {_BOUND} and {_BOUND}")
+
+
+def steps_between(normal: str, at: list[str], ips: tuple[str, ...]) -> Rewrite:
+    """'The steps in between the first and the last', 'the ones between step 2 and step 5': the
+    steps strictly between the two (said as "steps 3 to 4"); bounds in either order; "the one
+    between step 2 and step 4" when one step lies there. Two bounds with no step between them, or
+    a singular with several, are asked about. ("Insert a step between 2 and 3" has no plural
+    definite subject and is left to the insertion reader.)"""
+    m = _STEPS_BETWEEN.search(normal)
+    if m is None:
+        return Rewrite(normal)
+    n = len(at)
+
+    def bound(number: str | None, word: str | None) -> int:
+        return int(number) if number else (1 if word in ("first", "opening") else n)
+
+    a, b = sorted((bound(m.group(2), m.group(3)), bound(m.group(4), m.group(5))))
+    if not 1 <= a < b <= n or b - a < 2:
+        return Rewrite(normal, unsettled=(f"'{m.group(0)}': no step of the plan lies between step {a} and step {b}",))
+    steps = tuple(range(a + 1, b))
+    if not m.group("plural") and len(steps) > 1:  # "the one between step 1 and step 5": one of three
+        return Rewrite(normal, unsettled=(f"'{m.group(0)}': steps {steps[0]} to {steps[-1]} lie between them",))
+    said = f"step {steps[0]}" if len(steps) == 1 else f"steps {steps[0]} to {steps[-1]}"
+    return Rewrite(normal[:m.start()] + said + normal[m.end():], (Resolved(m.group(0), steps),))
+
+
 def trajectory_steps(sem: BehaviorTree, focus: Focus | None) -> int:
     """The number of steps of the trajectory a positional reference counts in: the focus's, else
     the plan's only one (0 when neither is known: nothing is read by position)."""
@@ -449,5 +567,7 @@ def trajectory_steps(sem: BehaviorTree, focus: Focus | None) -> int:
     return len(trajs[0][1].waypoints) if len(trajs) == 1 else 0
 
 
-__all__ = ["Rewrite", "described_steps", "equatives", "generic_places", "more_of_the_change", "occurrences",
-           "positional", "trajectory_steps"]
+__all__ = ["Rewrite", "described_steps", "equatives", "focus_place", "generic_places", "middle_one",
+           "more_of_the_change",
+           "occurrences", "positional", "steps_between", "trajectory_steps", "unread_neighbour",
+           "unread_tilt_superlative"]
