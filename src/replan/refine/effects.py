@@ -243,7 +243,15 @@ def _hits(part: str, classes: Sequence[tuple[str, re.Pattern[str]]]) -> list[_Hi
     found = [(k, m.start(), m.end()) for k, rx in classes for m in rx.finditer(part)]
     kept = [h for h in found if not any(o[0] != h[0] and o[1] <= h[1] and h[2] <= o[2] and o[2] - o[1] > h[2] - h[1]
                                         for o in found)]
-    return [_Hit(k, s, e, _negated(part[:s])) for k, s, e in kept]
+    return [_Hit(k, s, e, _negated(part[:s]) or _negated_bound(part[:s], part[e:])) for k, s, e in kept]
+
+
+def _negated_bound(head: str, tail: str) -> bool:
+    """A comparative before "than" and a value, in a part with a negation anywhere before it ("none of
+    the steps should take longer than 1.5 seconds", "no step should be faster than 1 s"): a bound
+    denied, which asks for the other direction where it says anything; read as negated."""
+    return re.match(r"\s*than (?:a |an |one |-?\d)", tail) is not None and \
+        re.search(r"\b(?:not|never|no|none)\b", head) is not None
 
 
 def _negated(head: str) -> bool:

@@ -32,6 +32,7 @@ another in the next clause ("step 2 is in the right place but it is too slow").
 from __future__ import annotations
 
 import re
+from typing import NamedTuple
 
 _NUM = r"-?\d+(?:\.\d+)?"
 _UNIT = r"(?:seconds?|secs?|s|deg|ml|percent|%)"
@@ -146,7 +147,8 @@ def _negated_value(m: re.Match[str]) -> str:
 _STEP_REF = r"(?:the )?step \d+"
 _LESS_OF = re.compile(r"\b(?:not (?:so|that|as|too) much|less) (?:of (?:a |the )?)?"
                       r"(tilt|tilting|tip|tipping|rotation|turn|"
-                      r"turning|twist|twisting)(?: (?:on|at|for|in|of) ((?:the )?step \d+))"
+                      r"turning|twist|twisting)(?: (?:on|at|for|in|of) (?:the (?:tilt|turn|rotation) of )?"
+                      r"((?:the )?step \d+))"
                       r"(?= *(?:please *)?(?:[,;.]|$))")
 """'not so much tilt on step 3', 'less rotation at step 4': that step tilts / turns less."""
 _PLACE_NP = r"the (?:[a-z]+ ){0,3}?(?:corner|edge|rim|center|centre|middle|midpoint)"
@@ -170,8 +172,13 @@ _NEGATED_ROTATION = re.compile(
     r"\b(?:(?:the (?:sponge|jug|arm|robot)|it) )?(?:should|must|does|do|need|needs|will) not (?:need to |have to |be )?"
     r"(turn|rotate|twist|tilt|turned|rotated|twisted|tilted|turning|rotating|twisting|tilting)"
     r"(?: (?:at all|anymore))? (?:at|on|in|for|during) ((?:the )?step \d+)(?= *(?:[,;.]|$))")
+_ROTATION_SUBJECT = (r"(?:the )?step \d+|(?:the )?steps \d+(?: to \d+|(?: (?:,|and|, and) \d+)+)"
+                     r"|the (?:very )?(?:first|last|final|opening|closing|penultimate|(?:second|2nd) to last)"
+                     r"(?: (?:step|pose|move|1)| [2-9](?: (?:steps|poses|moves|1s))?)")
+"""The subject of a denied rotation: a step or steps by number, or by position ("the final step",
+"the last 2"), which the relative readers say as numbers later."""
 _STEP_NOT_ROTATE = re.compile(
-    r"^((?:the )?step \d+) (?:should|must|does|need|needs|will) not (?:need to |have to |be )?"
+    rf"^({_ROTATION_SUBJECT}) (?:should|must|does|do|need|needs|will) not (?:need to |have to |be )?"
     r"(?:turn|rotate|twist|tilt|turned|rotated|twisted|tilted|turning|rotating|twisting|tilting)"
     r"(?: (?:at all|anymore))?"
     r"(?= *(?:[,;.]|$))")
@@ -304,6 +311,25 @@ _NEGATED_IMPERATIVE = re.compile(r"^(?:please )?(?:do not|never) (?P<verb>make|s
                                  r"[^,;.]+? , (?:(?:just|but|instead|rather) )*(?=(?P=verb) )")
 """'do not make step 3 touch, make step 4 touch': the negated wish before the same wish for another
 step says nothing."""
+_NEGATED_THEN_INSTEAD = re.compile(
+    r"^(?:please )?(?:do not|never) (?:make|set|move|put|turn|tilt|send|give|speed up|slow down|change|raise|lower) "
+    r"[^,;.]+? , (?:(?:(?:just|but|instead|rather) )+(?=\w)|(?=[^,;.]+ instead *(?:please *)?$))")
+"""'don't make the tilts faster, slow down the return instead', 'never move step 2, just make it touch':
+the negated wish says what not to do; the wish after it (said with "instead", "just", "but", "rather")
+is the request (before: the negated wish was applied, silently)."""
+def _negated_then_instead(t: str) -> str:
+    """The wish after a negated one, read alone (:data:`_NEGATED_THEN_INSTEAD`); its "it" / "them" is
+    the step the negated wish named ("do not move step 2, make it touch instead": step 2 touches)."""
+    m = _NEGATED_THEN_INSTEAD.search(t)
+    if m is None:
+        return t
+    rest = t[m.end():]
+    named = re.search(r"\b(?:the )?(steps? \d+(?: (?:to|and|,|, and) \d+)*)", m.group(0))
+    if named is not None:
+        rest = re.sub(r"\b(?:it|them)\b", named.group(1), rest, count=1)
+    return rest
+
+
 _NOT_STEP_ASIDE = re.compile(r"\b(step \d+) , not (?:the )?step \d+ , ")
 _NOT_STEP_AFTER = re.compile(r"^(?P<clause>[^,;.]*\bstep \d+\b[^,;.]*?) , not (?:the )?step \d+(?= *(?:[.;]|$))")
 """'step 3, not step 2, should tilt to -80', 'step 1 should touch, not step 2': the step excluded
@@ -387,11 +413,100 @@ _NO_PUSHING = re.compile(
 """'no more pushing through the tray at the center , just resting on top is enough': the step at that point
 touches, said as "the step that is below the tray at the center" (no step below there, or several: asked)."""
 
+_PRESSING = r"(?:press|push|bear|scrub|rub|squeeze|grind|force|pressing|pushing|bearing|scrubbing|rubbing|squeezing)"
+_NOT_SO_HARD = re.compile(
+    rf"\b(?:(?:please )?(?:do not|never|stop|quit)|(?:there is )?no need to|(?:you|it|we|the (?:arm|robot)) "
+    rf"(?:do|does) not (?:need|have) to) {_PRESSING}(?: (?:it|the sponge))?(?: (?:down|in|into it))?"
+    r"(?: (?:on|into|onto|against) (?:the )?(?:tray|surface|it))? (?:so|that|this|too|as) "
+    r"(?:hard|firmly|strongly|forcefully|much|heavily)(?: (?:on|into|onto|against) (?:the )?(?:tray|surface|it))?\b")
+"""'don't push down so hard on the tray', 'no need to scrub that hard', 'stop pressing so firmly': a
+softer arm (the force of contact is the stiffness's), never a step moved down or up."""
+_NOT_SO_LIGHT = re.compile(_NOT_SO_HARD.pattern.replace("(?:hard|firmly|strongly|forcefully|much|heavily)",
+                                                         "(?:lightly|softly|gently|weakly|little|delicately)"))
+"""'don't press so lightly', 'stop rubbing that gently': a stiffer arm (before: a softer one, silently)."""
+
+_NOT_SO_LONG_AT = re.compile(
+    r"\b(?:(?:please )?(?:do not|never|stop|quit)|(?:there is )?no need to|(?:you|it|we|the (?:arm|robot|sponge|jug)) "
+    r"(?:do|does|should|must) not(?: (?:need|have) to)?) (?:stay|stop|wait|linger|hang around|hang|pause|sit|dwell|"
+    r"hover|spend|take|staying|stopping|waiting|lingering|hanging|pausing|sitting|dwelling|hovering|spending|taking)"
+    r"(?: (?:around|there))? (?:so|that|this|too) long (?:at|over|on|by|near|above) "
+    r"(?P<where>(?:the )?step \d+|the (?:[a-z-]+ ){0,3}?(?:corner|edge|rim|center|centre|middle|midpoint|mid point))"
+    r"(?= *(?:please *)?(?:[,;.]|$))")
+"""'no need to stay so long at the centre', 'don't linger that long over step 3': that step quicker
+(the step at the point, which the reader of described steps settles from the plan), never a new
+visit of the point."""
+
+
+def _not_so_long_at(m: re.Match[str]) -> str:
+    where = m.group("where")
+    return f"{where} should be quicker" if re.match(r"(?:the )?step \d", where) else \
+        f"the step at {where} should be quicker"
+
+_DENIED_DIGGING = re.compile(
+    r"\b(?:(?:the sponge|it|the robot|the arm) (?:should|must|may|shall) (?:not|never)(?: ever)?"
+    r"|(?:please )?(?:do not|never)"
+    r"|no more|no) (?:dig|digging|push|pushing|poke|poking|stab|stabbing|sink|sinking|gouge|gouging|cut|cutting|"
+    r"plunge|plunging)(?: itself)? (?:into|through|in) (?P<what>the tray|the surface)"
+    r"(?: (?:anywhere|at all|ever|anymore|any more|at any point|at any step))?(?: please)?(?= *(?:[,;.]|$))")
+"""'the sponge shouldn't dig into the tray anywhere', 'don't stab into the surface': the complaint said
+as a wish denied, read as the complaint ("the sponge digs into the tray": the steps below it touch)."""
+
+_NOT_SO_MUCH_VERB = re.compile(
+    r"\b(?:(?:please )?(?:do not|never)|no need to) (?P<verb>tilt|tip|turn|rotate|twist) "
+    r"(?P<what>(?:the (?:tilt|turn|rotation) of )?(?:the )?step \d+|it|the jug|the sponge)"
+    r"(?: (?:at|on|in) (?P<at>(?:the )?step \d+))?"
+    r" (?:so|that|as|too) (?:much|far)\b")
+"""'don't tilt the first tilt so much', 'never turn step 3 that far': that step tilts / turns less (before:
+"do not tilt step 2" was read, and step 2 set upright, silently)."""
+_NOT_FURTHER_THAN = re.compile(r"\b(never|not|do not) (tilt|tip|go|turn|rotate)((?: \w+){0,2}) (?:any )?"
+                               r"(?:further|farther|more|"
+                               r"beyond) than (?=-?\d+ deg\b)")
+"""'never go further than 70 degrees': the bound said with "past", which the grammar reads."""
+_NOT_UNDER_AT = re.compile(r"\b(the sponge|it) (?:must|should|may) (?:not|never)(?: ever)? "
+                           r"(?:go|dip|get|sink|drop|move) "
+                           r"(?:under|below|beneath|underneath) (?:the surface of )?(the tray|the surface)"
+                           r"(?= (?:at|on|over|near) the )")
+"""'the sponge must not go below the tray at the centre': it should never be under it there (before: a new
+visit of the centre was added, silently)."""
+
+
+def _not_so_much_verb(m: re.Match[str]) -> str:
+    what = m.group("at") or m.group("what")
+    what = re.sub(r"^the (?:tilt|turn|rotation) of ", "", what)
+    verb = "tilt" if m.group("verb") in ("tilt", "tip") else "turn"
+    return f"{verb} {what} less"
+
+_BASE_FORM = {"touching": "touch", "turning": "turn", "tilting": "tilt", "rotating": "rotate", "moving": "move",
+              "pressing": "press", "stopping": "stop", "pausing": "pause", "pouring": "pour", "wiping": "wipe"}
+_DOUBLE_NEGATIVE = re.compile(
+    r"\b(?:i|we) do not (?:want|like) (?P<s>(?:the )?step \d+|the sponge|the jug|it) (?:to )?not (?:to )?(?:be )?"
+    rf"(?P<v>{'|'.join(_BASE_FORM)}|{'|'.join(_BASE_FORM.values())})\b")
+"""'I don't want step 3 not touching the tray': two negations, the wish itself ("step 3 should touch")."""
+_NO_HOVER_THEN_TOUCH = re.compile(
+    r"^(?:(?:there is )?no need to|(?:please )?(?:do not|never)"
+    r"|(?:the sponge|it) (?:should|must|does) not(?: need to)?) "
+    r"(?:hover|float|stay|hang|be|wait)(?: up)? (?:over|above) (?P<where>the (?:[a-z-]+ ){0,3}?(?:corner|edge|center|"
+    r"centre|middle|midpoint|mid point)) , (?:(?:just|but|instead|rather) )*(?:the sponge|it) (?:should|must|has to|"
+    r"needs to|can|may) (?:just )?(?:touch|be on|rest on|sit on|be touching)"
+    r"(?: (?:it|the tray|the surface)(?: there)?)?"
+    r"(?: there)?(?= *(?:please *)?(?:[.]|$))")
+"""'there's no need to hover over the left edge, the sponge should touch it there': the step at that point
+touches (before: asked, the negated place read as the place it already goes to)."""
+
 
 def rewrite(t: str) -> str:
     """The rewrites of the module docstring, on a normalised request (numbers as digits)."""
     t = _NEGATED_VALUE.sub(_negated_value, t)
     t = _NEGATED_LEVEL.sub(_negated_level, t)
+    t = _NOT_SO_HARD.sub("press more softly", t)
+    t = _DOUBLE_NEGATIVE.sub(lambda m: f"{m.group('s')} should {_BASE_FORM.get(m.group('v'), m.group('v'))}", t)
+    t = _NO_HOVER_THEN_TOUCH.sub(lambda m: f"the step at {m.group('where')} should touch", t)
+    t = _NOT_SO_MUCH_VERB.sub(_not_so_much_verb, t)
+    t = _NOT_FURTHER_THAN.sub(r"\1 \2\3 past ", t)
+    t = _NOT_UNDER_AT.sub(r"\1 should never be under \2", t)
+    t = _NOT_SO_LIGHT.sub("press harder", t)
+    t = _NOT_SO_LONG_AT.sub(_not_so_long_at, t)
+    t = _DENIED_DIGGING.sub(lambda m: f"the sponge digs into {m.group('what')}", t)
     t = _NO_STOP_AT.sub(r"delete the \g<v> step", t)
     t = _NO_PUSHING.sub(lambda m: f"the step that is below the tray at {m.group('place').replace('centre', 'center')} "
                                   "should touch", t)
@@ -421,6 +536,7 @@ def rewrite(t: str) -> str:
     t = _NOT_THIS_THEN_THAT.sub(lambda m: f"{m.group('subj')} should be {m.group('y')}" if m.group("x") != m.group("y")
                                 else m.group(0), t)
     t = _NEGATED_IMPERATIVE.sub("", t)
+    t = _negated_then_instead(t)
     t = _NOT_STEP_ASIDE.sub(r"\1 ", t)
     t = _NOT_STEP_BARE.sub(r"\1 ", t)
     t = _NOT_ENOUGH_TURN.sub(lambda m: f"{'tilt' if m.group('verb').startswith(('tilt', 'tip')) else 'turn'} "
@@ -438,6 +554,71 @@ def rewrite(t: str) -> str:
     t = _ANALYTIC_COMPARATIVE.sub(lambda m: _ANALYTIC[m.group(1)], t)
     t = _LESS_ADJECTIVE.sub(lambda m: _OPPOSITE_OF[m.group(1)], t)
     return re.sub(r"\s+", " ", t).strip()
+
+
+class Bound(NamedTuple):
+    """A bound on the steps' durations read from a request (:func:`duration_bound`): the request
+    said with the steps that break it set to the bound (``text``; None when no step breaks it), what
+    was read (``said``), and, when no named step breaks it, what to ask (``question``)."""
+
+    text: str | None
+    said: str
+    question: str | None = None
+
+
+_SECONDS = r"(?P<n>\d+(?:\.\d+)?|a|an|one) (?:s|sec|secs|second|seconds)\b"
+_AT_MOST = r"(?:more|longer|slower) than|over|above|beyond"
+_AT_LEAST = r"(?:less|shorter|faster|quicker) than|under|below"
+_DURATION_BOUND = re.compile(
+    rf"\b(?:(?P<neg>not|never|no|none)\b(?:(?!\b(?:but|and|then)\b)[^,;.])*?\b(?:(?P<up>{_AT_MOST})|(?P<low>{_AT_LEAST}))"
+    rf"|(?P<most>at most|at the most|no more than|no longer than|a maximum of|at max|max)"
+    rf"|(?P<least>at least|at the least|no less than|no shorter than|a minimum of|at min|min)) {_SECONDS}")
+_BOUND_STEPS = re.compile(r"\bsteps? (\d+)(?: (?:to|-|through) (\d+))?((?: (?:,|and|, and) \d+)*)")
+_EVERY_STEP = re.compile(r"\b(?:none of the|no|every|each|all(?: of)? the|all|any(?: of the)?) (?:steps?|poses?|moves?|"
+                         r"movements?|points?|positions?|1s?)\b|\b(?:each|every) 1\b|^(?:nothing|none)\b")
+_BOUND_OTHER = re.compile(r"[,;]|\b(?:but|then|also|and (?!\d))\b")
+
+
+def duration_bound(normal: str, durations: list[float]) -> Bound | None:
+    """A bound on how long steps take, said with a negated comparative ("never let step 5 take more
+    than a second", "not less than 3 seconds for step 2", "none of the steps should take longer than
+    1.5 seconds", "no step should be faster than 1 s") or with "at most / at least / no more than":
+    only the steps that break it change, to the bound (``durations``: each step's now, [s]).
+
+    The steps are those said by number (the relative readers said "the last one" as a number before)
+    or all of them for "none of the steps", "no step", "every step"; a bound with no step ("it should
+    never take more than 6 seconds") may be the whole motion's and is left to the other readers, as
+    is a bound said beside another wish (a comma, "and", "but"). Where no named step breaks the
+    bound nothing would change: asked. Before, the comparison was read as "set every named step to
+    the bound" and asked about (or applied to steps that kept the bound already)."""
+    t = re.sub(r"^(?:please|ok|okay|so|and|also|now) (?:,\s*)?|\s*(?:,\s*)?(?:please|thanks|thank you)\s*$", "",
+               normal.strip())
+    m = _DURATION_BOUND.search(t)
+    if m is None or _BOUND_OTHER.search(t):
+        return None
+    n = len(durations)
+    steps: list[int] = []
+    for s in _BOUND_STEPS.finditer(t):
+        a = int(s.group(1))
+        b = int(s.group(2)) if s.group(2) else a
+        steps.extend(range(a, b + 1))
+        steps.extend(int(x) for x in re.findall(r"\d+", s.group(3)))
+    if not steps and _EVERY_STEP.search(t):
+        steps = list(range(1, n + 1))
+    steps = sorted(set(steps))
+    if not steps or not all(1 <= k <= n for k in steps):
+        return None
+    value = 1.0 if m.group("n") in ("a", "an", "one") else float(m.group("n"))
+    most = bool(m.group("up") or m.group("most"))
+    broken = [k for k in steps if (durations[k - 1] > value + 1e-9 if most else durations[k - 1] < value - 1e-9)]
+    how = "at most" if most else "at least"
+    said = f"read '{m.group(0)}' as: {how} {value:g} s for " + \
+        (f"step {steps[0]}" if len(steps) == 1 else "steps " + ", ".join(map(str, steps)))
+    if not broken:
+        named = f"step {steps[0]} takes" if len(steps) == 1 else "those steps take"
+        return Bound(None, said, f"{named} {how} {value:g} s already, so nothing would change: what should change?")
+    which = f"step {broken[0]}" if len(broken) == 1 else "steps " + " and ".join(map(str, broken))
+    return Bound(f"{which} should take {value:g} seconds", said)
 
 
 _KEEP_CLAUSE = re.compile(
