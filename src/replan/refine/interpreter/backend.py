@@ -59,11 +59,16 @@ from .planner import ClausePlanner
 from .relative import (
     described_steps,
     equatives,
+    focus_place,
     generic_places,
+    middle_one,
     more_of_the_change,
     occurrences,
     positional,
+    steps_between,
     trajectory_steps,
+    unread_neighbour,
+    unread_tilt_superlative,
     unsettled_partial_tilt,
 )
 from .removal import removed_setting
@@ -407,6 +412,8 @@ class InterpreterBackend:
             if again.then is None:
                 return self._result(sem, state, catalog)
             normal = again.then  # "not faster, I meant slower": the revision, read on the restored steps
+        normal, placed_as_before = focus_place(normal, on_focus, state.labels)  # "put step 5 at that corner too"
+        state.descriptions.extend(placed_as_before)
         focused = references.resolve_focus(normal, on_focus, state.n)
         if focused.question is not None:
             return Interpretation((), sem, (), (), (), question=focused.question)
@@ -419,7 +426,8 @@ class InterpreterBackend:
         normal, compared = equatives(normal, state.n)  # "as long as the step after it", "where step 1 is"
         state.descriptions.extend(r.describe() for r in compared)
         at_points, point_names = [normalize(label.ip) for label in state.labels], tuple(map(normalize, state.lex.ips))
-        for rewrite in (generic_places, occurrences):  # "instead of the corner"; "of the two ..., the later one"
+        for rewrite in (generic_places, occurrences, middle_one, steps_between):  # "instead of the corner"; "of the
+            # two ..., the later one"; "the one in the middle"; "the steps in between the first and the last"
             read_in_plan = rewrite(normal, at_points, point_names)
             if read_in_plan.unsettled:
                 return Interpretation((), sem, tuple(state.descriptions), read_in_plan.unsettled, (), question=Question(
@@ -435,6 +443,11 @@ class InterpreterBackend:
         if partial is not None:
             return Interpretation((), sem, tuple(state.descriptions), (partial,), (), question=Question(
                 f"{partial}: which step do you mean? (say its number)", (), (partial,)))
+        picked = unread_tilt_superlative(normal, [label.angle_deg if label.axis == "tilting" else 0
+                                                  for label in state.labels])  # "the lowest tilt": which?
+        if picked is not None:
+            return Interpretation((), sem, tuple(state.descriptions), (picked,), (), question=Question(
+                f"{picked}: which step do you mean? (say its number)", (), (picked,)))
         main = condition(normal)
         frame = conditions.read(normal, sem, conditional=main is not None)
         if frame is not None:
@@ -490,6 +503,17 @@ class InterpreterBackend:
         steps_before = [(w.target, w.duration_s) for w in state.traj.waypoints]
         normal, relative = references.resolve_normal(normal, state.labels, points, objects, state.lex)
         state.descriptions.extend(r.describe() for r in relative)
+        unread = unread_neighbour(normal)
+        if unread is not None:  # "the move just before the middle of the tray": which step?
+            return Interpretation((), sem, tuple(state.descriptions), (unread,), (), question=Question(
+                f"{unread}: which step do you mean? (say its number)", (), (unread,)))
+        bound = negation.duration_bound(normal, [w.duration_s for w in state.traj.waypoints])
+        if bound is not None and bound.question is not None:  # "step 2 should not take more than 3 s": it does not
+            return Interpretation((), sem, (*state.descriptions, bound.said), (), (), question=Question(
+                bound.question, (bound.said,), ()))
+        if bound is not None and bound.text is not None:  # "none of the steps should take longer than 1.5 s"
+            state.descriptions.append(bound.said)
+            normal = bound.text
         normal, there = two_intents.there_too(normal, points)  # "start over the right rim, finish there too"
         state.descriptions.extend(there)
         normal, phased = phases.resolve(normal, state.labels, normalize(state.traj.reference))  # "the way back"
