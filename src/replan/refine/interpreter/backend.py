@@ -443,11 +443,6 @@ class InterpreterBackend:
         if partial is not None:
             return Interpretation((), sem, tuple(state.descriptions), (partial,), (), question=Question(
                 f"{partial}: which step do you mean? (say its number)", (), (partial,)))
-        picked = unread_tilt_superlative(normal, [label.angle_deg if label.axis == "tilting" else 0
-                                                  for label in state.labels])  # "the lowest tilt": which?
-        if picked is not None:
-            return Interpretation((), sem, tuple(state.descriptions), (picked,), (), question=Question(
-                f"{picked}: which step do you mean? (say its number)", (), (picked,)))
         main = condition(normal)
         frame = conditions.read(normal, sem, conditional=main is not None)
         if frame is not None:
@@ -503,10 +498,6 @@ class InterpreterBackend:
         steps_before = [(w.target, w.duration_s) for w in state.traj.waypoints]
         normal, relative = references.resolve_normal(normal, state.labels, points, objects, state.lex)
         state.descriptions.extend(r.describe() for r in relative)
-        unread = unread_neighbour(normal)
-        if unread is not None:  # "the move just before the middle of the tray": which step?
-            return Interpretation((), sem, tuple(state.descriptions), (unread,), (), question=Question(
-                f"{unread}: which step do you mean? (say its number)", (), (unread,)))
         bound = negation.duration_bound(normal, [w.duration_s for w in state.traj.waypoints])
         if bound is not None and bound.question is not None:  # "step 2 should not take more than 3 s": it does not
             return Interpretation((), sem, (*state.descriptions, bound.said), (), (), question=Question(
@@ -527,6 +518,12 @@ class InterpreterBackend:
         normal, distributed = two_intents.distribute(normal)  # "tilt less on step 2 but more on step 3"
         normal, amounted = quantities.resolve(normal, state.labels, [w.duration_s for w in state.traj.waypoints])
         state.descriptions.extend((*distributed, *amounted))
+        picked = unread_tilt_superlative(normal, [label.angle_deg if label.axis == "tilting" else 0
+                                                  for label in state.labels])  # "the lowest tilt": which?
+        unread = picked or unread_neighbour(normal)  # "the move just before the middle of the tray": which step?
+        if unread is not None:
+            return Interpretation((), sem, tuple(state.descriptions), (unread,), (), question=Question(
+                f"{unread}: which step do you mean? (say its number)", (), (unread,)))
         point_words = frozenset(w for ip in points for w in re.findall(r"[a-z]+", ip)) - {"point", "mid"}
         unplaced_new = unplaced.ask(normal, state.labels, point_words | {"middle", "centre", "midpoint"})
         if unplaced_new is not None:  # "add a step between steps 1 and 2, tilted -15": at which point?
