@@ -712,3 +712,19 @@ def test_probe_set(plan: str, requests: tuple[str, ...], exp: object) -> None:
         return
     assert out.kind is OutcomeKind.APPLIED, out.error
     assert callable(exp) and exp(start, out.tree), ([str(x) for x in labels(out.tree)], durations(out.tree))
+
+
+@pytest.mark.parametrize(("text", "angle"), [
+    ("never tilt past 45", -45),  # before: both tilts set upright, silently
+    ("I don't want it to tilt past forty five", -45),  # before: asked
+    ("we never want the jug to tip beyond 60", -60),
+    ("do not tilt further than 70", -70),
+])
+def test_a_bare_number_after_past_is_an_angle_bound(text: str, angle: int) -> None:
+    start, out = applied(POUR, text)
+    assert changed(start, out) == {3}
+    assert labels(out)[2].angle_deg == angle and labels(out)[1].angle_deg == -45
+
+
+def test_a_bound_on_turning_with_no_step_is_asked() -> None:
+    asked(STUDY, "never turn past 45")  # which step? (the cleaning plan turns at several)

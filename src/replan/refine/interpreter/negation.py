@@ -460,8 +460,17 @@ _NOT_SO_MUCH_VERB = re.compile(
 "do not tilt step 2" was read, and step 2 set upright, silently)."""
 _NOT_FURTHER_THAN = re.compile(r"\b(never|not|do not) (tilt|tip|go|turn|rotate)((?: \w+){0,2}) (?:any )?"
                                r"(?:further|farther|more|"
-                               r"beyond) than (?=-?\d+ deg\b)")
+                               r"beyond) than (?=-?\d+(?: deg\b|\s*(?:[,;.]|$)))")
 """'never go further than 70 degrees': the bound said with "past", which the grammar reads."""
+_NOT_WANTED_PAST = re.compile(r"\b(?:i|we) (?:do not|never) want (?:it|the jug|the arm|the robot) to "
+                              r"(tilt|tip|go|turn) "
+                              r"(?:any )?(?:past|beyond|further than|farther than|more than|over) (?=-?\d+\b)")
+"""'I don't want it to tilt past 45': the bound, said as "never tilt past 45" (before: asked)."""
+_PAST_BARE_NUMBER = re.compile(r"\b((?:never|not) (?:tilt|tip|go|turn)(?: \w+){0,2}? past -?\d+)"
+                               r"(?! ?(?:deg|degrees|°|s|sec|secs|seconds|ml|%)\b)"
+                               r"(?=\s*(?:[,;.]|$| please| at| on| for))")
+"""'never tilt past 45': a bare number after "past" with a verb of rotation is an angle (before: "never
+tilt" was read and the tilts set upright, silently)."""
 _NOT_UNDER_AT = re.compile(r"\b(the sponge|it) (?:must|should|may) (?:not|never)(?: ever)? "
                            r"(?:go|dip|get|sink|drop|move) "
                            r"(?:under|below|beneath|underneath) (?:the surface of )?(the tray|the surface)"
@@ -502,7 +511,9 @@ def rewrite(t: str) -> str:
     t = _DOUBLE_NEGATIVE.sub(lambda m: f"{m.group('s')} should {_BASE_FORM.get(m.group('v'), m.group('v'))}", t)
     t = _NO_HOVER_THEN_TOUCH.sub(lambda m: f"the step at {m.group('where')} should touch", t)
     t = _NOT_SO_MUCH_VERB.sub(_not_so_much_verb, t)
+    t = _NOT_WANTED_PAST.sub(lambda m: f"never {'tilt' if m.group(1) == 'tip' else m.group(1)} past ", t)
     t = _NOT_FURTHER_THAN.sub(r"\1 \2\3 past ", t)
+    t = _PAST_BARE_NUMBER.sub(r"\1 deg", t)
     t = _NOT_UNDER_AT.sub(r"\1 should never be under \2", t)
     t = _NOT_SO_LIGHT.sub("press harder", t)
     t = _NOT_SO_LONG_AT.sub(_not_so_long_at, t)
