@@ -18,7 +18,8 @@ from . import spelling
 
 def spelled(request: str, names: tuple[str, ...] = ()) -> str:
     """``request`` with the speller's corrections; ``names``: the plan's objects and points."""
-    text, _ = join_split(request)
+    text, _ = transcript(request)
+    text, _ = join_split(text)
     text, _ = too_for_to(text)
     text, _ = spelling.correct_step_numbers(text)
     names = tuple(sorted(set(names)))
@@ -116,4 +117,256 @@ def till_for_tilt(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
     return _TILL.sub(fix, text), tuple(fixes)
 
 
-__all__ = ["join_split", "spelled", "till_for_tilt", "too_for_to"]
+
+
+# ---------------------------------------------------------------- what a recogniser makes of speech
+
+def transcript(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
+    """``text`` with what a speech recogniser wrote for the words meant, where the sentence's grammar
+    decides (each step below says how), and the corrections made; the raw request goes in, before
+    the speller and the normal form (whose hesitations, ``text._speech``, are dropped later).
+
+    - :func:`discourse_yeah`: "so yeah", "and yeah" are one discourse marker, not a confirmation that
+      ends a sentence ("it is too fast so yeah slow down the tilts": the complaint and its remedy
+      stay one sentence, so they are read as one wish, not applied twice);
+    - :func:`stutters`: a function word said twice ("the uh the rotation", "to to the center") once;
+    - :func:`hesitant_repairs`: "uh no" / "um no" before words that repeat the start of what came
+      just before ("make step two uh no step three slower") is a self-repair marker ("no wait");
+    - :func:`step_homophones`: "to", "too", "for" after a bare step noun where no preposition or
+      adverb can stand ("tilt step too more", "rotate step for to 45", "okay so step for should");
+    - :func:`misheard_step`: a word that sounds like "step" before a bare number ("stab three");
+    - :func:`unit_homophones`: "to", "too", "won", "tree" before a unit ("take too seconds");
+    - :func:`number_one`: "the forty five one" is the step at 45 degrees, not the number 46.
+    """
+    fixes: list[spelling.Correction] = []
+    for fix in (discourse_yeah, stutters, hesitant_repairs, step_homophones, misheard_step, unit_homophones,
+                number_one):
+        text, made = fix(text)
+        fixes.extend(made)
+    return text, tuple(fixes)
+
+
+_HESITATION = r"(?:um+|uh+|uhm+|erm*|hmm+|ah+)"
+"""Hesitation sounds (the same as ``text._FILLERS``, here on the raw request)."""
+
+_YEAH_AFTER = re.compile(r"\b(?P<marker>so|and|but|okay|ok|alright|then)(?P<comma>\s*,)?\s+(?:yeah|yep|yup)\b(?:\s*,)?",
+                         re.IGNORECASE)
+""""yeah" after a conjunction or an opening marker: the two are one discourse marker ("so yeah",
+"okay yeah"); alone, between two words, "yeah" confirms and ends a sentence (``text._speech``)."""
+
+
+_YEAH_END = re.compile(r"\s*,?\s*\b(?:so|and|okay|ok)\s*,?\s+(?:yeah|yep|yup)\s*[.!]*\s*$", re.IGNORECASE)
+
+
+def discourse_yeah(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
+    """``text`` with "yeah" dropped where it follows a conjunction or an opening marker (``_YEAH_AFTER``);
+    at the very end, "so yeah" says nothing at all."""
+    fixes: list[spelling.Correction] = []
+
+    def fix(m: re.Match[str]) -> str:
+        fixes.append(spelling.Correction(m.group(0).strip(" ,"), m.group("marker")))
+        return m.group("marker")
+
+    end = _YEAH_END.search(text)
+    if end is not None:  # "... make it faster so yeah": nothing more is said
+        text = text[:end.start()]
+    out = _YEAH_AFTER.sub(fix, text)
+    return out, tuple(fixes)
+
+
+_STUTTERED = ("the", "a", "an", "to", "on", "at", "in", "of", "for", "it", "its", "this", "step", "steps", "make",
+              "is", "i", "and", "so", "with", "from", "by", "be", "can", "you")
+_STUTTER = re.compile(rf"\b(?P<word>{'|'.join(_STUTTERED)})(?P<between>(?:\s*,?\s+{_HESITATION}\b)*\s*,?)\s+"
+                      rf"(?P=word)\b", re.IGNORECASE)
+"""A function word (or "make", "step") said twice in a row, with or
+without a hesitation between: a speaker's restart, never two words ("that that" is grammatical and
+is not in the list; numbers are never collapsed, "steps 2 2" is no restart)."""
+
+
+_RESTART = re.compile(rf"(?P<lead>(?:^|[,.;!?]|\b(?:like|so|okay|ok|and|then|well|now|{_HESITATION})\b)\s*)"
+                      rf"(?P<word>[a-z]+)(?:\s*,?\s+{_HESITATION}\b)*\s*,?\s+(?P=word)\b", re.IGNORECASE)
+"""Any word said twice where a clause starts (at the start, after punctuation, an opener or a
+hesitation: "like pour pour less", "so tilt tilt it more"): the speaker starting again. Inside a
+clause only the words of ``_STUTTER`` are: "the last tilt tilt it more" is a noun and a verb."""
+_NEVER_RESTART = frozenset({"no", "very", "really", "much", "so", "way", "bit", "more", "less", "again"})
+"""Words whose repetition says something ("no no": a repair; "much much more": a degree)."""
+
+
+def stutters(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
+    """``text`` with a restarted word said once (``_STUTTER``, ``_RESTART``); numbers never collapse."""
+    fixes: list[spelling.Correction] = []
+
+    def fix(m: re.Match[str]) -> str:
+        fixes.append(spelling.Correction(m.group(0).strip(), m.group("word")))
+        return m.group("word")
+
+    def restart(m: re.Match[str]) -> str:
+        word = m.group("word").lower()
+        if word in _NEVER_RESTART or word in spelling.NUMBER_WORDS:
+            return m.group(0)
+        fixes.append(spelling.Correction(m.group(0)[len(m.group("lead")):], m.group("word")))
+        return m.group("lead") + m.group("word")
+
+    for _ in range(2):  # "the the the"
+        text = _STUTTER.sub(fix, text)
+    text = _RESTART.sub(restart, text)
+    return text, tuple(fixes)
+
+
+_TENS = ("twenty", "thirty", "forty", "fifty", "sixty", "seventy", "eighty", "ninety")
+_TEENS = ("ten", "eleven", "twelve", "thirteen", "fourteen", "fifteen", "sixteen", "seventeen", "eighteen", "nineteen")
+_ONES = ("one", "two", "three", "four", "five", "six", "seven", "eight", "nine")
+_NUMBER_ONE = re.compile(
+    rf"\b(?P<det>the|that|this)\s+(?P<num>(?:minus\s+|negative\s+)?(?:(?:{'|'.join(_TENS)})(?:[\s-](?:{'|'.join(_ONES)}))?"
+    rf"|{'|'.join(_TEENS)}|\d{{2,3}}))\s+(?P<one>one)\b"
+    r"(?!\s+(?:degrees?|deg|seconds?|secs?|s|and|point|hundred)\b)", re.IGNORECASE)
+"""A determiner, a number of ten or more and the pronoun "one" ("the forty five one", "that minus
+ninety one", "the 45 one"): the step with that angle, not the number 46 or 91; the number words
+would otherwise run into one number (``text._numbers``). A unit after "one" makes it part of the
+number ("the ninety one degrees"); a one-digit number before "one" is left alone (a step's number
+and an angle are as likely there)."""
+
+
+def number_one(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
+    """``text`` with "degree" put between a number and the pronoun "one" after a determiner
+    (``_NUMBER_ONE``): "the forty five one" is "the forty five degree one", a reference the reader
+    resolves (and asks about where several steps have that angle)."""
+    fixes: list[spelling.Correction] = []
+
+    def fix(m: re.Match[str]) -> str:
+        read = f"{m.group('det')} {m.group('num')} degree {m.group('one')}"
+        fixes.append(spelling.Correction(m.group(0), read))
+        return read
+
+    return _NUMBER_ONE.sub(fix, text), tuple(fixes)
+
+
+_HESITANT_NO = re.compile(rf"(?<=[a-z0-9])(?P<marker>\s*,?\s+{_HESITATION}\s*,?\s+no)\s*,?\s+(?P<repair>[a-z0-9].*)$",
+                          re.IGNORECASE)
+_REPAIR_ONSET_FUNCTION = frozenset({"the", "a", "an", "at", "to", "on", "in", "into", "over", "above", "by", "for",
+                                    "from", "after", "before", "with", "and", "of", "it", "make", "be"})
+_NUMBER = re.compile(rf"-?\d+(?:\.\d+)?|{'|'.join(spelling.CARDINAL_WORDS)}")
+_CLASSES = tuple(frozenset(group.split()) for group in (
+    "stiffer softer firmer looser tighter gentler harder faster slower quicker longer shorter higher lower deeper "
+    "shallower further closer farther nearer steeper flatter more less",
+    "above below under over touching",
+    "high medium low stiff soft firm"))
+"""Word classes whose words repair one another ("faster uh no slower"); ``text._SWAPPABLE`` reads the
+repair itself once the marker is a repair marker."""
+
+
+def hesitant_repairs(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
+    """``text`` with a hesitation and "no" read as the repair marker "no wait" where the words after
+    it start again what the last words before it said: the same first word (two where it is a
+    function word) among the eight words before, a number after a number among the last four, or a
+    word of the class of one among the last three ("faster uh no slower"). A hesitant "no" before
+    anything else is a plain "no" ("there is uh no need to hurry") and stays."""
+    fixes: list[spelling.Correction] = []
+    for _ in range(2):
+        m = _HESITANT_NO.search(text)
+        if m is None:
+            break
+        before = re.findall(r"[a-z0-9.-]+", text[:m.start()].lower())
+        repair = re.findall(r"[a-z0-9.-]+", m.group("repair").lower())
+        first = repair[0]
+        onset = repair[:2] if first in _REPAIR_ONSET_FUNCTION and len(repair) > 1 else repair[:1]
+        n = len(onset)
+        restarts = any(before[k:k + n] == onset for k in range(max(0, len(before) - 8), len(before) - n + 1))
+        restarts = restarts or (_NUMBER.fullmatch(first) is not None and any(
+            _NUMBER.fullmatch(w) for w in before[-4:]))
+        restarts = restarts or any(first in group and group & set(before[-3:]) for group in _CLASSES)
+        if not restarts:
+            break
+        fixes.append(spelling.Correction(m.group("marker").strip(" ,"), "no wait"))
+        text = text[:m.start("marker")] + " no wait" + text[m.end("marker"):]
+    return text, tuple(fixes)
+
+
+_COMPARATIVES = ("more", "less", "further", "farther", "faster", "slower", "quicker", "deeper", "shallower", "steeper",
+                 "stiffer", "softer", "longer", "shorter", "closer", "gentler", "harder", "flatter")
+_PREPOSITIONS = ("to", "at", "by", "from", "into", "onto", "with", "under", "above", "below", "up", "down", "off", "on",
+                 "in")
+_STEP_HOMOPHONE = re.compile(r"\b(?P<noun>steps?)\s+(?P<said>to|too|tu|for|fore)\b(?=\s+(?P<next>[a-z]+)\b|\s*$)",
+                             re.IGNORECASE)
+_OPENERS = frozenset({"so", "okay", "ok", "alright", "well", "now", "then", "and", "yeah", "right", "oh"})
+"""Words that open a request or a clause in speech ("okay so step for ..."): before a step noun they
+modify nothing, so the step noun stands bare before its number."""
+
+
+def step_homophones(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
+    """``text`` with "to", "too", "for" after a bare step noun read as the number they sound like where
+    the next word rules out the function word: a comparative ("tilt step too more": no "too more", no
+    "to more" after a bare noun) or a preposition ("rotate step for to 45": a preposition has a noun
+    phrase after it, never another preposition). A step noun after an opener of speech ("okay so step
+    for should be ...") is bare like one at the start, in the contexts of ``spelling._NUMBER_FOLLOWS``
+    too. A step noun in a noun phrase ("a step to the center", "that step too") keeps its words."""
+    fixes: list[spelling.Correction] = []
+
+    def fix(m: re.Match[str]) -> str:
+        before = text[:m.start()]
+        words_before = re.findall(r"[a-z]+|[,.;!?]", before.lower())
+        opened = bool(words_before) and words_before[-1] in _OPENERS
+        if not opened and spelling._noun_phrase_step(before):
+            return m.group(0)
+        nxt = (m.group("next") or "").lower()
+        follows = nxt in _COMPARATIVES or nxt in _PREPOSITIONS
+        if not follows and not (opened and spelling._NUMBER_FOLLOWS.match(text, m.end())):
+            return m.group(0)
+        read = spelling.NUMBER_HOMOPHONES[m.group("said").lower()]
+        fixes.append(spelling.Correction(m.group("said"), read))
+        return f"{m.group('noun')} {read}"
+
+    return _STEP_HOMOPHONE.sub(fix, text), tuple(fixes)
+
+
+_CARDINAL_OR_DIGITS = rf"(?:\d+|{'|'.join(w for w in spelling.CARDINAL_WORDS if w != 'hundred')})"
+_LIKE_STEP = re.compile(rf"\b(?P<said>[a-z]{{3,5}})\s+(?={_CARDINAL_OR_DIGITS}\b"
+                        r"(?!\s+(?:s|sec|secs|seconds?|minutes?|mins?|times|deg|degrees?|ml|percent|%)\b))",
+                        re.IGNORECASE)
+
+
+def misheard_step(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
+    """``text`` with "step" for a word that sounds like it before a bare number (no unit after it):
+    one edit from "step" or "steps", or a four-letter "st" word two edits away ("stab three", "stem
+    4", "stub two"), that is no word of the reader's classes (``spelling.class_words``: "stay",
+    "steep" keep their meaning) and no number word. ``spelling.correct_step_numbers`` knows the
+    commonest of them ("stop three") already; this reads the rest of the class the same way."""
+    from rapidfuzz.distance import OSA
+
+    classes = spelling.class_words()
+    fixes: list[spelling.Correction] = []
+
+    def fix(m: re.Match[str]) -> str:
+        said = m.group("said").lower()
+        if said in ("step", "steps") or said in classes or said in spelling.NUMBER_WORDS:
+            return m.group(0)
+        near = min(OSA.distance(said, "step"), OSA.distance(said, "steps"))
+        if not (near == 1 or (near == 2 and len(said) == 4 and said.startswith("st"))):
+            return m.group(0)
+        fixes.append(spelling.Correction(m.group("said"), "step"))
+        return m.group(0).replace(m.group("said"), "step", 1)
+
+    return _LIKE_STEP.sub(fix, text), tuple(fixes)
+
+
+_UNIT_HOMOPHONE = re.compile(r"\b(?P<said>to|too|tu|won|tree|ate)\s+(?=(?:more\s+|extra\s+|whole\s+|full\s+)?"
+                             r"(?P<unit>seconds|secs|degrees|degrease|times)\b)", re.IGNORECASE)
+"""A homophone of a number before a plural unit ("take too seconds", "tilt it to more degrees",
+"repeat it tree times"): a unit in the plural needs a count before it, and no preposition or adverb
+of this reader stands there."""
+
+
+def unit_homophones(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
+    """``text`` with the number a homophone stands for before a plural unit (``_UNIT_HOMOPHONE``)."""
+    fixes: list[spelling.Correction] = []
+
+    def fix(m: re.Match[str]) -> str:
+        read = spelling.NUMBER_HOMOPHONES[m.group("said").lower()]
+        fixes.append(spelling.Correction(m.group("said"), read))
+        return read + " "
+
+    return _UNIT_HOMOPHONE.sub(fix, text), tuple(fixes)
+
+
+__all__ = ["discourse_yeah", "hesitant_repairs", "join_split", "misheard_step", "number_one", "spelled",
+           "step_homophones", "stutters", "till_for_tilt", "too_for_to", "transcript", "unit_homophones"]
