@@ -236,6 +236,31 @@ def test_a_number_with_one_in_it_stays_a_number(said):
     assert spoken.number_one(said) == (said, ())
 
 
+# --- cause 8: "so" joining a run-on to the verb "slow ... down" ----------------------------------
+
+
+def test_so_slow_it_down_after_a_complaint_is_slower():
+    start, out = applied(STUDY, "step three is way too fast so slow it down")
+    assert changed(start, out) == {3} and durations(out)[2] > durations(start)[2]
+
+
+def test_so_slow_the_tilts_down_is_slower_not_faster():
+    start, out = applied(POUR, "the tilting is a bit quick so slow the tilts down")
+    assert changed(start, out) == {2, 3}
+    assert all(durations(out)[k] > durations(start)[k] for k in (1, 2))  # it made them faster
+
+
+def test_so_slow_that_one_down():
+    start, out = applied(VISION, "step four rushes so slow that one down a bit")
+    assert changed(start, out) == {4} and durations(out)[3] > durations(start)[3]
+
+
+def test_so_slow_after_a_copula_is_still_a_complaint_of_slowness():
+    assert spoken.so_slow("it is so slow down there") == ("it is so slow down there", ())
+    start, out = applied(STUDY, "step two is so slow")
+    assert changed(start, out) == {2} and durations(out)[1] < durations(start)[1]
+
+
 # --- what stays a question -----------------------------------------------------------------------
 
 

@@ -136,11 +136,12 @@ def transcript(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
       adverb can stand ("tilt step too more", "rotate step for to 45", "okay so step for should");
     - :func:`misheard_step`: a word that sounds like "step" before a bare number ("stab three");
     - :func:`unit_homophones`: "to", "too", "won", "tree" before a unit ("take too seconds");
-    - :func:`number_one`: "the forty five one" is the step at 45 degrees, not the number 46.
+    - :func:`number_one`: "the forty five one" is the step at 45 degrees, not the number 46;
+    - :func:`so_slow`: "too fast so slow it down" is the conjunction and the verb, not "so slow".
     """
     fixes: list[spelling.Correction] = []
     for fix in (discourse_yeah, stutters, hesitant_repairs, step_homophones, misheard_step, unit_homophones,
-                number_one):
+                number_one, so_slow):
         text, made = fix(text)
         fixes.extend(made)
     return text, tuple(fixes)
@@ -368,5 +369,35 @@ def unit_homophones(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
     return _UNIT_HOMOPHONE.sub(fix, text), tuple(fixes)
 
 
-__all__ = ["discourse_yeah", "hesitant_repairs", "join_split", "misheard_step", "number_one", "spelled",
-           "step_homophones", "stutters", "till_for_tilt", "too_for_to", "transcript", "unit_homophones"]
+# ---------------------------------------------------------------- "so" joining a run-on to an imperative
+
+_SO_SLOW = re.compile(r"(?P<before>\b[a-z']+\s+)?\bso\s+(?=slow\s+(?:down\b|(?:[a-z0-9]+\s+){0,4}down\b))",
+                      re.IGNORECASE)
+_DESCRIBING = frozenset({"is", "are", "was", "were", "be", "been", "being", "feels", "feel", "felt", "seems", "seem",
+                         "looks", "look", "it's", "its", "that's", "thats", "goes", "go", "moves", "move", "runs",
+                         "just", "not", "way", "really", "and", "but", "or"})
+"""Words after which "so slow" is a degree and an adjective ("it is so slow", "it goes so slow"):
+there it complains of slowness; after a complete clause it is the conjunction "so" and the verb."""
+
+
+def so_slow(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
+    """``text`` with a comma after the conjunction "so" where the verb "slow ... down" follows it in a
+    run-on ("step three is way too fast so slow it down", "the tilts rush so slow them down"): read
+    as "so slow" (a degree and an adjective: a complaint of slowness) it asked for the opposite, a
+    faster move. "It is so slow", "it goes so slow down there" (a degree after a verb of being or of
+    the motion) keep their reading."""
+    fixes: list[spelling.Correction] = []
+
+    def fix(m: re.Match[str]) -> str:
+        before = (m.group("before") or "").strip().lower()
+        if before in _DESCRIBING:
+            return m.group(0)
+        fixes.append(spelling.Correction("so slow", "so, slow"))
+        return f"{m.group('before')}so, "
+
+    return _SO_SLOW.sub(fix, text), tuple(fixes)
+
+
+__all__ = ["discourse_yeah", "hesitant_repairs", "join_split", "misheard_step", "number_one",
+           "so_slow", "spelled", "step_homophones", "stutters", "till_for_tilt", "too_for_to", "transcript",
+           "unit_homophones"]
