@@ -261,6 +261,73 @@ def test_so_slow_after_a_copula_is_still_a_complaint_of_slowness():
     assert changed(start, out) == {2} and durations(out)[1] < durations(start)[1]
 
 
+# --- cause 9: a value contrasted with a spoken "minus N" shares its unit -------------------------
+
+
+def test_forty_five_not_minus_forty_five_is_forty_five():
+    start, out = applied(STUDY, "hmm the rotation on step three should be um forty five not minus forty five")
+    assert changed(start, out) == {3} and labels(out)[2].angle_deg == 45  # it kept -45
+
+
+def test_minus_forty_five_instead_of_forty_five():
+    start, out = applied(STUDY, "make step four minus forty five instead of forty five")
+    assert changed(start, out) == {4} and labels(out)[3].angle_deg == -45
+
+
+def test_a_tilt_of_sixty_not_minus_forty_five():
+    start, out = applied(POUR, "step two should tilt sixty not minus forty five")
+    assert changed(start, out) == {2} and labels(out)[1].angle_deg == -60
+
+
+def test_a_bare_step_number_before_not_is_no_angle():
+    asked(STUDY, "step three not minus forty five")  # no new value said: still a question
+
+
+# --- cause 10: "right so" opens a request, it names no side ---------------------------------------
+
+
+def test_right_so_is_no_right_rim():
+    start, out = applied(POUR, "right so the last step make it slower")
+    assert changed(start, out) == {4} and labels(out)[3].ip == "left rim"  # it moved to the right rim
+
+
+def test_right_okay_before_a_duration():
+    start, out = applied(POUR, "right okay the return to upright at the end takes too long make it one second")
+    assert changed(start, out) == {4} and labels(out)[3].ip == "left rim" and durations(out)[3] == 1.0
+
+
+def test_alright_um_before_a_contact_wish():
+    start, out = applied(STUDY, "alright um step two should touch")
+    assert changed(start, out) == {2} and labels(out)[1].vertical == "touching"
+
+
+@pytest.mark.parametrize("said", ["right side is still dirty", "the right corner so it touches", "right, step two"])
+def test_a_right_that_can_be_a_side_stays(said):
+    assert spoken.right_opener(said) == (said, ())
+
+
+# --- cause 11: "and then step N too" repeats the wish for step N ----------------------------------
+
+
+def test_and_then_um_step_four_too():
+    start, out = applied(VISION, "so uh make step two touch and then um step four too")
+    assert changed(start, out) == {2, 4} and {labels(out)[k].vertical for k in (1, 3)} == {"touching"}
+
+
+def test_and_then_step_three_as_well():
+    start, out = applied(VISION, "make step one slower and then step three as well")
+    assert changed(start, out) == {1, 3} and durations(out)[2] > durations(start)[2]
+
+
+def test_and_then_steps_four_and_five_too():
+    start, out = applied(STUDY, "give step one an extra second and then steps four and five too")
+    assert changed(start, out) == {1, 4, 5} and durations(out)[3] == durations(start)[3] + 1.0
+
+
+def test_and_then_step_too_without_a_step_before_still_asks():
+    asked(STUDY, "go to the center and then step four too")
+
+
 # --- what stays a question -----------------------------------------------------------------------
 
 

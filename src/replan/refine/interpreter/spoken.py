@@ -137,11 +137,13 @@ def transcript(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
     - :func:`misheard_step`: a word that sounds like "step" before a bare number ("stab three");
     - :func:`unit_homophones`: "to", "too", "won", "tree" before a unit ("take too seconds");
     - :func:`number_one`: "the forty five one" is the step at 45 degrees, not the number 46;
-    - :func:`so_slow`: "too fast so slow it down" is the conjunction and the verb, not "so slow".
+    - :func:`so_slow`: "too fast so slow it down" is the conjunction and the verb, not "so slow";
+    - :func:`right_opener`: "right so ..." opens the request, it names no side;
+    - :func:`then_too`: "... and then step four too" is the same wish for step four.
     """
     fixes: list[spelling.Correction] = []
     for fix in (discourse_yeah, stutters, hesitant_repairs, step_homophones, misheard_step, unit_homophones,
-                number_one, so_slow):
+                number_one, so_slow, right_opener, then_too):
         text, made = fix(text)
         fixes.extend(made)
     return text, tuple(fixes)
@@ -369,6 +371,45 @@ def unit_homophones(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
     return _UNIT_HOMOPHONE.sub(fix, text), tuple(fixes)
 
 
+# ---------------------------------------------------------------- "right so": an opener, not a side
+
+_RIGHT_OPENER = re.compile(r"(?:^|(?<=[.!?;])\s*)(?P<right>right|alright)\s*,?\s+(?=(?:so|okay|ok|then|and|now|well|"
+                           rf"{_HESITATION})\b)", re.IGNORECASE)
+"""'Right' opening a request before another opener ("right so the last step ...", "right okay um
+..."): a discourse marker of speech. Read as a side it made the step's point the right rim."""
+
+
+def right_opener(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
+    """``text`` without an opening "right" before another opener (``_RIGHT_OPENER``)."""
+    fixes: list[spelling.Correction] = []
+
+    def fix(m: re.Match[str]) -> str:
+        fixes.append(spelling.Correction(m.group(0).strip(), ""))
+        return ""
+
+    return _RIGHT_OPENER.sub(fix, text), tuple(fixes)
+
+
+_THEN_TOO = re.compile(rf"\band then(?:\s+{_HESITATION}\b)*\s*,?\s+(?P<steps>steps? [a-z0-9]+(?: and [a-z0-9]+)?) "
+                       r"(?P<too>too|as well|also)\b", re.IGNORECASE)
+"""'And then step four too' after a wish: the same wish for that step, not a next action ("make
+step two touch and then um step four too"); "then" only joins the run-on. Only where the words
+before name a step whose wish it repeats: "go to the center and then step four too" stays (asked)."""
+
+
+def then_too(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
+    """``text`` with "and then" read as "and" before a step and "too" (``_THEN_TOO``)."""
+    fixes: list[spelling.Correction] = []
+
+    def fix(m: re.Match[str]) -> str:
+        if not re.search(r"\b(?:steps?|poses?)\b", text[:m.start()], re.IGNORECASE):
+            return m.group(0)
+        fixes.append(spelling.Correction(m.group(0), f"and {m.group('steps')} {m.group('too')}"))
+        return f"and {m.group('steps')} {m.group('too')}"
+
+    return _THEN_TOO.sub(fix, text), tuple(fixes)
+
+
 # ---------------------------------------------------------------- "so" joining a run-on to an imperative
 
 _SO_SLOW = re.compile(r"(?P<before>\b[a-z']+\s+)?\bso\s+(?=slow\s+(?:down\b|(?:[a-z0-9]+\s+){0,4}down\b))",
@@ -398,6 +439,6 @@ def so_slow(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
     return _SO_SLOW.sub(fix, text), tuple(fixes)
 
 
-__all__ = ["discourse_yeah", "hesitant_repairs", "join_split", "misheard_step", "number_one",
-           "so_slow", "spelled", "step_homophones", "stutters", "till_for_tilt", "too_for_to", "transcript",
+__all__ = ["discourse_yeah", "hesitant_repairs", "join_split", "misheard_step", "number_one", "right_opener",
+           "so_slow", "spelled", "step_homophones", "stutters", "then_too", "till_for_tilt", "too_for_to", "transcript",
            "unit_homophones"]

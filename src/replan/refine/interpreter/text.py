@@ -130,6 +130,11 @@ def _numbers(text: str) -> str:
     # a value said with "minus" and no unit is an angle: durations, counts and steps are never negative
     text = re.sub(rf"\b(?:minus|negative)\s+(\d+(?:\.\d+)?)(?![\d.]){_NO_UNIT}", r"-\1 deg", text)
     text = re.sub(r"\b(?:minus|negative)\s+(\d)", r"-\1", text)
+    # "45 not minus 45", "minus 45 instead of 45": the contrasted value shares the said one's unit (spoken.py)
+    text = re.sub(r"(?<!step )(?<!steps )(?<![\d.-])(\d+(?:\.\d+)?)"
+                  r"(?= (?:not|instead of|rather than) -\d+(?:\.\d+)? deg\b)", r"\1 deg", text)
+    text = re.sub(r"(-\d+(?:\.\d+)? deg (?:not|instead of|rather than) )(\d+(?:\.\d+)?)(?![\d.])(?! ?(?:deg|s|sec|secs|"
+                  r"seconds?|ml|%|percent|times)\b)", r"\1\2 deg", text)
     text = re.sub(rf"\b(be|to|at|is|are|becomes?|=|(?:make|set|put) (?:step \d+|it|that|this))\s+-(\d+(?:\.\d+)?)"
                   rf"(?![\d.]){_NO_UNIT}", r"\1 -\2 deg", text)  # typed: "step 3 should be -80"
     text = re.sub(r"(?:(?<![\w.])\+ ?|\bplus\s+)(\d+(?:\.\d+)?) ?(s|sec|secs|seconds?)\b(?! more| longer| extra)",
