@@ -345,9 +345,9 @@ class InterpreterBackend:
         family, can_do, suggestions = fam.name, fam.can_do, fam.suggestions
         names = tuple(sorted({*catalog.names, *(ip for n in catalog.names for ip in catalog.ip_names(n))}))
         original = text.lower()
-        text, heard = spoken.transcript(text)  # "stab three", "take too seconds": what a recogniser wrote
+        text, transcribed = spoken.transcript(text)  # "stab three", "take too seconds": what a recogniser wrote
         text, joined = spoken.join_split(text)  # "the stiff ness": a word a transcript split
-        joined = (*heard, *joined)
+        joined = (*transcribed, *joined)
         text, toos = spoken.too_for_to(text)  # "goes to fast": too
         text, tills = spoken.till_for_tilt(text)  # "the till on step 3": tilt
         toos = (*toos, *tills)
