@@ -11,7 +11,10 @@ the same corrections the interpreter makes first.
 
 from __future__ import annotations
 
+import itertools
 import re
+
+from rapidfuzz.distance import OSA
 
 from . import spelling
 
@@ -158,6 +161,7 @@ _YEAH_AFTER = re.compile(r"\b(?P<marker>so|and|but|okay|ok|alright|then)(?P<comm
 "okay yeah"); alone, between two words, "yeah" confirms and ends a sentence (``text._speech``)."""
 
 
+_YEAH = re.compile(r"\by(?:eah|ep|up)\b", re.IGNORECASE)
 _YEAH_END = re.compile(r"\s*,?\s*\b(?:so|and|okay|ok)\s*,?\s+(?:yeah|yep|yup)\s*[.!]*\s*$", re.IGNORECASE)
 
 
@@ -165,6 +169,8 @@ def discourse_yeah(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
     """``text`` with "yeah" dropped where it follows a conjunction or an opening marker (``_YEAH_AFTER``);
     at the very end, "so yeah" says nothing at all."""
     fixes: list[spelling.Correction] = []
+    if not _YEAH.search(text):
+        return text, ()
 
     def fix(m: re.Match[str]) -> str:
         fixes.append(spelling.Correction(m.group(0).strip(" ,"), m.group("marker")))
@@ -191,6 +197,8 @@ _RESTART = re.compile(rf"(?P<lead>(?:^|[,.;!?]|\b(?:like|so|okay|ok|and|then|wel
 """Any word said twice where a clause starts (at the start, after punctuation, an opener or a
 hesitation: "like pour pour less", "so tilt tilt it more"): the speaker starting again. Inside a
 clause only the words of ``_STUTTER`` are: "the last tilt tilt it more" is a noun and a verb."""
+_WORDS = re.compile(r"[a-z']+")
+_HESITATION_WORD = re.compile(_HESITATION)
 _NEVER_RESTART = frozenset({"no", "very", "really", "much", "so", "way", "bit", "more", "less", "again"})
 """Words whose repetition says something ("no no": a repair; "much much more": a degree)."""
 
@@ -198,6 +206,9 @@ _NEVER_RESTART = frozenset({"no", "very", "really", "much", "so", "way", "bit", 
 def stutters(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
     """``text`` with a restarted word said once (``_STUTTER``, ``_RESTART``); numbers never collapse."""
     fixes: list[spelling.Correction] = []
+    said = [w for w in _WORDS.findall(text.lower()) if not _HESITATION_WORD.fullmatch(w)]
+    if all(a != b for a, b in itertools.pairwise(said)):
+        return text, ()  # no word said twice in a row: nothing to read (the regexes below are the costly part)
 
     def fix(m: re.Match[str]) -> str:
         fixes.append(spelling.Correction(m.group(0).strip(), m.group("word")))
@@ -334,8 +345,6 @@ def misheard_step(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
     4", "stub two"), that is no word of the reader's classes (``spelling.class_words``: "stay",
     "steep" keep their meaning) and no number word. ``spelling.correct_step_numbers`` knows the
     commonest of them ("stop three") already; this reads the rest of the class the same way."""
-    from rapidfuzz.distance import OSA
-
     classes = spelling.class_words()
     fixes: list[spelling.Correction] = []
 
@@ -428,6 +437,8 @@ def so_slow(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
     faster move. "It is so slow", "it goes so slow down there" (a degree after a verb of being or of
     the motion) keep their reading."""
     fixes: list[spelling.Correction] = []
+    if not re.search(r"\bso\s+slow\b", text, re.IGNORECASE):
+        return text, ()
 
     def fix(m: re.Match[str]) -> str:
         before = (m.group("before") or "").strip().lower()
