@@ -8,15 +8,19 @@ unit ("take too seconds"), and a function word said twice ("the uh the"). Every 
 our own (none is a paraphrase-suite sentence nor a rewording of one); expectations come from the
 start plans' labels and durations (``interp_cases``) and from what each sentence plainly asks.
 
-Probe (42 requests of our own in speech style over both tasks, written and judged before any
-change; right / asked where an edit was expected / refused / silently wrong; the 4 that must ask or
-refuse count as right when they do):
+Probe, batch 1 (42 requests of our own in speech style over both tasks, written and judged
+before any change; right / asked where an edit was expected / refused / silently wrong; the 4 that
+must ask or refuse count as right when they do):
 
 - before: 34 right / 6 asked / 0 refused / 2 silently wrong ("the pouring is too fast so yeah slow
   down the tilts" slowed every step and the tilts twice; "make stab three slower" slowed every step);
-- after: 40 right / 2 asked / 0 refused / 0 silently wrong (still asked: "make the uh the rotation on
-  step four like zero", a bare value for a rotation; "there is um no need to hurry ..." asks as it
-  does without the hesitation).
+- after: 41 right / 1 asked / 0 refused / 0 silently wrong (still asked: "make the uh the rotation on
+  step four like zero", a bare value for a rotation).
+
+Batch 2 (30 more, written after the fixes of batch 1, before causes 9-11, which it showed): before
+21 / 5 / 0 / 4, after 24 / 4 / 0 / 2 (still silently wrong, neither a speech construction: "um can
+you make it wipe the tray twice" is a contact edit without a repetition; "i said step three not step
+four make step three touch" makes step 3 above).
 """
 
 from __future__ import annotations
