@@ -63,6 +63,26 @@ def test_so_yeah_before_a_position_keeps_the_words_apart():
     assert [x.ip for x in labels(out)][2] == "center" and len(labels(out)) == len(labels(start)) + 1
 
 
+def test_a_topic_then_yeah_then_a_wish_about_it():
+    start, out = applied(STUDY, "the last one yeah make it slower")
+    assert changed(start, out) == {5}  # every step was slowed and the question asked about 'the last 1'
+
+
+def test_yep_before_a_pronoun_object():
+    start, out = applied(POUR, "the first tilt yep slow it down a bit")
+    assert changed(start, out) == {2} and durations(out)[1] > durations(start)[1]
+
+
+def test_a_step_at_a_point_yeah_press_it_down():
+    start, out = applied(VISION, "the step at the center yeah press it onto the tray")
+    assert changed(start, out) == {3} and labels(out)[2].vertical == "touching"
+
+
+def test_yeah_before_a_verb_and_a_pronoun_is_a_comma():
+    assert spoken.discourse_yeah("step three yeah move it to the center")[0] == "step three, move it to the center"
+    assert spoken.discourse_yeah("put it on low yeah low is good")[0] == "put it on low yeah low is good"
+
+
 def test_a_confirming_yeah_still_ends_its_sentence():
     assert spoken.discourse_yeah("put step two at the center yeah the center is good")[0] == \
         "put step two at the center yeah the center is good"

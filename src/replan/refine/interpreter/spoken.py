@@ -165,9 +165,17 @@ _YEAH = re.compile(r"\by(?:eah|ep|up)\b", re.IGNORECASE)
 _YEAH_END = re.compile(r"\s*,?\s*\b(?:so|and|okay|ok)\s*,?\s+(?:yeah|yep|yup)\s*[.!]*\s*$", re.IGNORECASE)
 
 
+_YEAH_TOPIC = re.compile(r"(?<=[a-z0-9])\s*,?\s+(?:yeah|yep|yup)\s*,?\s+"
+                         r"(?=[a-z]+\s+(?:it|that|them|this|those|these)\b)", re.IGNORECASE)
+""""yeah" before a verb whose object is a pronoun ("the last one yeah make it slower", "the tilting
+back yeah make that slower"): the pronoun stands for what was said before "yeah", so the two are
+one sentence (a topic and the wish about it), joined by a comma; split, the wish lost its step."""
+
+
 def discourse_yeah(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
-    """``text`` with "yeah" dropped where it follows a conjunction or an opening marker (``_YEAH_AFTER``);
-    at the very end, "so yeah" says nothing at all."""
+    """``text`` with "yeah" dropped where it follows a conjunction or an opening marker (``_YEAH_AFTER``),
+    read as a comma before a verb with a pronoun object (``_YEAH_TOPIC``); at the very end, "so yeah"
+    says nothing at all."""
     fixes: list[spelling.Correction] = []
     if not _YEAH.search(text):
         return text, ()
@@ -180,6 +188,12 @@ def discourse_yeah(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
     if end is not None:  # "... make it faster so yeah": nothing more is said
         text = text[:end.start()]
     out = _YEAH_AFTER.sub(fix, text)
+
+    def topic(m: re.Match[str]) -> str:
+        fixes.append(spelling.Correction(m.group(0).strip(" ,"), ","))
+        return ", "
+
+    out = _YEAH_TOPIC.sub(topic, out)
     return out, tuple(fixes)
 
 
