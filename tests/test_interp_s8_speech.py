@@ -352,6 +352,35 @@ def test_and_then_step_too_without_a_step_before_still_asks():
     asked(STUDY, "go to the center and then step four too")
 
 
+# --- cause 13: a rotation said as a topic, then a bare value said of it --------------------------
+
+
+def test_the_tilt_on_step_three_make_it_ninety_five():
+    start, out = applied(POUR, "the tilt on step three make it ninety five")
+    assert changed(start, out) == {3} and labels(out)[2].angle_deg == -95  # pouring tilts are negative
+
+
+def test_the_turning_on_step_four_make_it_fifteen():
+    start, out = applied(STUDY, "the turning on step four make it fifteen")
+    assert changed(start, out) == {4} and labels(out)[3].angle_deg == 15
+
+
+def test_make_the_rotation_on_step_four_like_zero():
+    start, out = applied(STUDY, "make the uh the rotation on step four like zero")
+    assert changed(start, out) == {4} and labels(out)[3].angle_deg == 0
+
+
+def test_the_rotation_of_step_two_can_you_set_it_to_ninety():
+    start, out = applied(STUDY, "the rotation of step two, can you set it to ninety")
+    assert changed(start, out) == {2} and labels(out)[1].angle_deg == 90
+
+
+@pytest.mark.parametrize("said", ["the tilt on step two make it two seconds", "the tilt on step two make it slower",
+                                  "the tilt on step two make it 50 ml"])
+def test_a_topic_with_a_time_an_amount_or_a_comparative_is_left_alone(said):
+    assert spoken.component_topic(said) == (said, ())
+
+
 # --- what stays a question -----------------------------------------------------------------------
 
 

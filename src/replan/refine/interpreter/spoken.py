@@ -142,11 +142,12 @@ def transcript(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
     - :func:`number_one`: "the forty five one" is the step at 45 degrees, not the number 46;
     - :func:`so_slow`: "too fast so slow it down" is the conjunction and the verb, not "so slow";
     - :func:`right_opener`: "right so ..." opens the request, it names no side;
-    - :func:`then_too`: "... and then step four too" is the same wish for step four.
+    - :func:`then_too`: "... and then step four too" is the same wish for step four;
+    - :func:`component_topic`: "the tilt on step three make it ninety five": that tilt is 95.
     """
     fixes: list[spelling.Correction] = []
     for fix in (discourse_yeah, stutters, hesitant_repairs, step_homophones, misheard_step, unit_homophones,
-                number_one, so_slow, right_opener, then_too):
+                number_one, so_slow, right_opener, then_too, component_topic):
         text, made = fix(text)
         fixes.extend(made)
     return text, tuple(fixes)
@@ -433,6 +434,37 @@ def then_too(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
     return _THEN_TOO.sub(fix, text), tuple(fixes)
 
 
+# ---------------------------------------------------------------- "the tilt on step 3 make it 95"
+
+_COMPONENT = r"(?:tilt|tilting|till|rotation|turning|turn|angle|twist)"
+_VALUE_AHEAD = (rf"(?=(?:minus\s+|negative\s+)?(?:\d|{'|'.join(spelling.CARDINAL_WORDS)})\b"
+                r"(?![^,.;]{0,30}\b(?:s|sec|secs|seconds?|minutes?|ml|percent|times)\b))")
+_TOPIC_VALUE = re.compile(
+    rf"\b(?P<np>(?:the|its|that) {_COMPONENT} (?:on|of|in|for|at) (?:step|pose) [a-z0-9]+)\s*,?\s+"
+    rf"(?:(?:can you|could you|please|just) )?(?:make|set|put|change) (?:it|that|this)(?: to)?\s+(?:like\s+)?"
+    rf"{_VALUE_AHEAD}"
+    rf"|\b(?:make|set) (?P<np2>the {_COMPONENT} (?:on|of|in|for|at) (?:step|pose) [a-z0-9]+)\s+(?:like\s+)?"
+    rf"{_VALUE_AHEAD}",
+    re.IGNORECASE)
+"""A rotation said as a topic and a bare value said of it ("the tilt on step three make it ninety five",
+"the turning on step four, set it to fifteen", "make the rotation on step four like zero"): the value
+is that component's, as in "the tilt on step three should be 95", which the reader reads. A value
+with a unit of time or amount after it is no angle and is left alone."""
+
+
+def component_topic(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
+    """``text`` with a rotation's topic and its bare value said as "the <component> on step N should be
+    <value>" (``_TOPIC_VALUE``)."""
+    fixes: list[spelling.Correction] = []
+
+    def fix(m: re.Match[str]) -> str:
+        np = m.group("np") or m.group("np2")
+        fixes.append(spelling.Correction(m.group(0).strip(), f"{np} should be"))
+        return f"{np} should be "
+
+    return _TOPIC_VALUE.sub(fix, text), tuple(fixes)
+
+
 # ---------------------------------------------------------------- "so" joining a run-on to an imperative
 
 _SO_SLOW = re.compile(r"(?P<before>\b[a-z']+\s+)?\bso\s+(?=slow\s+(?:down\b|(?:[a-z0-9]+\s+){0,4}down\b))",
@@ -464,6 +496,6 @@ def so_slow(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
     return _SO_SLOW.sub(fix, text), tuple(fixes)
 
 
-__all__ = ["discourse_yeah", "hesitant_repairs", "join_split", "misheard_step", "number_one", "right_opener",
-           "so_slow", "spelled", "step_homophones", "stutters", "then_too", "till_for_tilt", "too_for_to", "transcript",
-           "unit_homophones"]
+__all__ = ["component_topic", "discourse_yeah", "hesitant_repairs", "join_split", "misheard_step", "number_one",
+           "right_opener", "so_slow", "spelled", "step_homophones", "stutters", "then_too", "till_for_tilt",
+           "too_for_to", "transcript", "unit_homophones"]
