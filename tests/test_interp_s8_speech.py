@@ -144,8 +144,21 @@ def test_a_step_noun_after_an_opener_of_speech_is_bare():
     assert changed(start, out) == {4} and labels(out)[3].vertical == "touching"
 
 
+def test_to_before_a_degree_and_a_comparative_is_two():
+    start, out = applied(POUR, "uh tilt step to a bit further")
+    assert changed(start, out) == {2} and labels(out)[1].angle_deg < labels(start)[1].angle_deg
+
+
+def test_won_and_tree_after_an_opener():
+    start, out = applied(VISION, "uh okay so step won should be slower like a lot slower")
+    assert changed(start, out) == {1} and durations(out)[0] > durations(start)[0]
+    start, out = applied(STUDY, "so step tree should touch the tray")
+    assert changed(start, out) == {3} and labels(out)[2].vertical == "touching"
+
+
 @pytest.mark.parametrize("said", ["add a step to the center", "make that step too slower", "step to the left",
-                                  "the steps for the approach", "so the step to the center is fine"])
+                                  "the steps for the approach", "so the step to the center is fine",
+                                  "add a step to a point near the center", "go one step to a bit further"])
 def test_a_step_noun_in_a_noun_phrase_or_before_an_object_keeps_its_word(said):
     assert spoken.step_homophones(said) == (said, ())
 

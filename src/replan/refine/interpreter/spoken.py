@@ -315,8 +315,12 @@ _COMPARATIVES = ("more", "less", "further", "farther", "faster", "slower", "quic
                  "stiffer", "softer", "longer", "shorter", "closer", "gentler", "harder", "flatter")
 _PREPOSITIONS = ("to", "at", "by", "from", "into", "onto", "with", "under", "above", "below", "up", "down", "off", "on",
                  "in")
-_STEP_HOMOPHONE = re.compile(r"\b(?P<noun>steps?)\s+(?P<said>to|too|tu|for|fore)\b(?=\s+(?P<next>[a-z]+)\b|\s*$)",
-                             re.IGNORECASE)
+_STEP_HOMOPHONE = re.compile(r"\b(?P<noun>steps?)\s+(?P<said>to|too|tu|for|fore|won|tree|ate|sicks)\b"
+                             r"(?=\s+(?:(?:a bit|a little|a tad|a touch|slightly|much|way|even|a lot)\s+)?"
+                             r"(?P<next>[a-z]+)\b|\s*$)", re.IGNORECASE)
+_NOT_FUNCTION = frozenset({"won", "tree", "ate", "sicks"})
+"""Homophones that are no function word of a step phrase: after a bare step noun they are the number
+wherever they stand (``spelling.correct_step_numbers``), here also after an opener of speech."""
 _OPENERS = frozenset({"so", "okay", "ok", "alright", "well", "now", "then", "and", "yeah", "right", "oh"})
 """Words that open a request or a clause in speech ("okay so step for ..."): before a step noun they
 modify nothing, so the step noun stands bare before its number."""
@@ -324,11 +328,13 @@ modify nothing, so the step noun stands bare before its number."""
 
 def step_homophones(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
     """``text`` with "to", "too", "for" after a bare step noun read as the number they sound like where
-    the next word rules out the function word: a comparative ("tilt step too more": no "too more", no
-    "to more" after a bare noun) or a preposition ("rotate step for to 45": a preposition has a noun
-    phrase after it, never another preposition). A step noun after an opener of speech ("okay so step
-    for should be ...") is bare like one at the start, in the contexts of ``spelling._NUMBER_FOLLOWS``
-    too. A step noun in a noun phrase ("a step to the center", "that step too") keeps its words."""
+    the next word rules out the function word: a comparative, with or without a degree before it ("tilt
+    step too more", "tilt step to a bit further": no "too more", no "to more" after a bare noun) or a
+    preposition ("rotate step for to 45": a preposition has a noun phrase after it, never another
+    preposition). A step noun after an opener of speech ("okay so step for should be ...", "so step
+    won should be slower") is bare like one at the start, in the contexts of
+    ``spelling._NUMBER_FOLLOWS`` too, and "won", "tree" there are the number anywhere. A step noun in
+    a noun phrase ("a step to the center", "that step too") keeps its words."""
     fixes: list[spelling.Correction] = []
 
     def fix(m: re.Match[str]) -> str:
@@ -338,7 +344,7 @@ def step_homophones(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
         if not opened and spelling._noun_phrase_step(before):
             return m.group(0)
         nxt = (m.group("next") or "").lower()
-        follows = nxt in _COMPARATIVES or nxt in _PREPOSITIONS
+        follows = nxt in _COMPARATIVES or nxt in _PREPOSITIONS or (opened and m.group("said").lower() in _NOT_FUNCTION)
         if not follows and not (opened and spelling._NUMBER_FOLLOWS.match(text, m.end())):
             return m.group(0)
         read = spelling.NUMBER_HOMOPHONES[m.group("said").lower()]
