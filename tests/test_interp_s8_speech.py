@@ -14,13 +14,17 @@ must ask or refuse count as right when they do):
 
 - before: 34 right / 6 asked / 0 refused / 2 silently wrong ("the pouring is too fast so yeah slow
   down the tilts" slowed every step and the tilts twice; "make stab three slower" slowed every step);
-- after: 41 right / 1 asked / 0 refused / 0 silently wrong (still asked: "make the uh the rotation on
-  step four like zero", a bare value for a rotation).
+- after: 42 / 0 / 0 / 0.
 
 Batch 2 (30 more, written after the fixes of batch 1, before causes 9-11, which it showed): before
 21 / 5 / 0 / 4, after 24 / 4 / 0 / 2 (still silently wrong, neither a speech construction: "um can
 you make it wipe the tray twice" is a contact edit without a repetition; "i said step three not step
 four make step three touch" makes step 3 above).
+
+Batch 3 (30 more, written after causes 1-13 and measured before any change it led to): on the parent
+commit 21 / 7 / 1 / 1, with this work 26 / 3 / 0 / 1; after the two homophone extensions it showed
+28 / 1 / 0 / 1 (left: "the forty five one on step four make it ninety" asks; "make the last step
+touch the tray and the one before it too" touches step 5 only, a reference, not speech).
 """
 
 from __future__ import annotations
