@@ -398,6 +398,35 @@ def test_a_topic_with_a_time_an_amount_or_a_comparative_is_left_alone(said):
     assert spoken.component_topic(said) == (said, ())
 
 
+# --- cause 14: numbers said the way people say them ----------------------------------------------
+
+
+def test_point_five_seconds_is_half_a_second():
+    start, out = applied(STUDY, "step three should take point five seconds")
+    assert changed(start, out) == {3} and durations(out)[2] == 0.5  # it set 5 s
+
+
+def test_point_two_five_seconds():
+    start, out = applied(VISION, "make step one last point two five seconds")
+    assert changed(start, out) == {1} and durations(out)[0] == 0.25
+
+
+def test_three_quarters_of_a_second():
+    start, out = applied(STUDY, "step one take three quarters of a second")
+    assert changed(start, out) == {1} and durations(out)[0] == 0.75  # it set 0.5 s
+
+
+def test_a_hundred_and_ten_degrees():
+    start, out = applied(POUR, "tilt step three to a hundred and ten")
+    assert changed(start, out) == {3} and labels(out)[2].angle_deg == -110
+
+
+@pytest.mark.parametrize("said", ["go to the mid point five times", "the right edge mid point two seconds",
+                                  "one point five seconds", "that point two seconds later"])
+def test_point_as_a_noun_or_after_its_whole_number_stays(said):
+    assert spoken.spoken_numbers(said) == (said, ())
+
+
 # --- what stays a question -----------------------------------------------------------------------
 
 

@@ -143,11 +143,13 @@ def transcript(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
     - :func:`so_slow`: "too fast so slow it down" is the conjunction and the verb, not "so slow";
     - :func:`right_opener`: "right so ..." opens the request, it names no side;
     - :func:`then_too`: "... and then step four too" is the same wish for step four;
-    - :func:`component_topic`: "the tilt on step three make it ninety five": that tilt is 95.
+    - :func:`component_topic`: "the tilt on step three make it ninety five": that tilt is 95;
+    - :func:`spoken_numbers`: "point five seconds", "three quarters of a second", "a hundred and ten".
     """
     fixes: list[spelling.Correction] = []
     for fix in (discourse_yeah, stutters, hesitant_repairs, step_homophones, misheard_step, unit_homophones,
-                number_one, so_slow, right_opener, then_too, component_topic):
+                number_one, so_slow, right_opener, then_too, component_topic,
+                spoken_numbers):
         text, made = fix(text)
         fixes.extend(made)
     return text, tuple(fixes)
@@ -471,6 +473,44 @@ def component_topic(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
     return _TOPIC_VALUE.sub(fix, text), tuple(fixes)
 
 
+# ---------------------------------------------------------------- numbers said the way people say them
+
+_DIGIT_WORDS = ("zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine")
+_POINT = re.compile(rf"\b(?P<before>[a-z]+)\s+point\s+(?P<digits>(?:{'|'.join(_DIGIT_WORDS)})"
+                    rf"(?:\s+(?:{'|'.join(_DIGIT_WORDS)}))*)\b", re.IGNORECASE)
+_POINT_NOUN_BEFORE = frozenset({"the", "a", "an", "that", "this", "mid", "middle", "each", "every", "any", "which",
+                                "end", "start", "same", "other", "another", "interaction", "center", "centre", "one",
+                                "that's", "its", "zero", "oh"} | set(_DIGIT_WORDS[1:]))
+"""Words after which "point" is the noun ("the mid point five", "that point two") or already has its
+whole number ("one point two"): there it is no decimal point said without a zero."""
+_QUARTERS = re.compile(r"\b(?P<n>two|three) quarters? of an? (?P<unit>second|minute)\b", re.IGNORECASE)
+
+
+def spoken_numbers(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
+    """``text`` with numbers said as people say them written the way the number reader reads them:
+    a decimal said without its zero ("take point five seconds": 0.5, it read 5), "three quarters of
+    a second" (0.75; it read 0.5), "a hundred and ten" (one hundred and ten; it asked)."""
+    fixes: list[spelling.Correction] = []
+
+    def point(m: re.Match[str]) -> str:
+        if m.group("before").lower() in _POINT_NOUN_BEFORE:
+            return m.group(0)
+        fixes.append(spelling.Correction(f"point {m.group('digits')}", f"zero point {m.group('digits')}"))
+        return f"{m.group('before')} zero point {m.group('digits')}"
+
+    def quarters(m: re.Match[str]) -> str:
+        value = {"two": 0.5, "three": 0.75}[m.group("n").lower()]
+        fixes.append(spelling.Correction(m.group(0), f"{value:g} {m.group('unit')}s"))
+        return f"{value:g} {m.group('unit')}s"
+
+    text = _POINT.sub(point, text)
+    text = _QUARTERS.sub(quarters, text)
+    if re.search(r"\ba hundred\b", text, re.IGNORECASE):
+        fixes.append(spelling.Correction("a hundred", "one hundred"))
+        text = re.sub(r"\ba hundred\b", "one hundred", text, flags=re.IGNORECASE)
+    return text, tuple(fixes)
+
+
 # ---------------------------------------------------------------- "so" joining a run-on to an imperative
 
 _SO_SLOW = re.compile(r"(?P<before>\b[a-z']+\s+)?\bso\s+(?=slow\s+(?:down\b|(?:[a-z0-9]+\s+){0,4}down\b))",
@@ -503,5 +543,5 @@ def so_slow(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
 
 
 __all__ = ["component_topic", "discourse_yeah", "hesitant_repairs", "join_split", "misheard_step", "number_one",
-           "right_opener", "so_slow", "spelled", "step_homophones", "stutters", "then_too", "till_for_tilt",
-           "too_for_to", "transcript", "unit_homophones"]
+           "right_opener", "so_slow", "spelled", "spoken_numbers", "step_homophones", "stutters", "then_too",
+           "till_for_tilt", "too_for_to", "transcript", "unit_homophones"]
