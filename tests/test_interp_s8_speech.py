@@ -113,6 +113,11 @@ def test_a_comparative_repaired_after_uh_no():
     assert changed(start, out) == {1} and durations(out)[0] > durations(start)[0]
 
 
+def test_a_side_repaired_after_uh_no():
+    start, out = applied(VISION, "move step four to the top uh no bottom right corner")
+    assert changed(start, out) == {4} and labels(out)[3].ip == "bottom-right corner"
+
+
 def test_a_number_repaired_after_uh_no():
     start, out = applied(POUR, "step two should take three uh no four seconds")
     assert changed(start, out) == {2} and durations(out)[1] == 4.0

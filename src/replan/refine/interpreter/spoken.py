@@ -17,6 +17,7 @@ import re
 from rapidfuzz.distance import OSA
 
 from . import spelling
+from . import text as _text
 
 
 def spelled(request: str, names: tuple[str, ...] = ()) -> str:
@@ -155,8 +156,8 @@ def transcript(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
     return text, tuple(fixes)
 
 
-_HESITATION = r"(?:um+|uh+|uhm+|erm*|hmm+|ah+)"
-"""Hesitation sounds (the same as ``text._FILLERS``, here on the raw request)."""
+_HESITATION = _text._FILLERS
+"""Hesitation sounds (``text._FILLERS``, the one list; here on the raw request)."""
 
 _YEAH_AFTER = re.compile(r"\b(?P<marker>so|and|but|okay|ok|alright|then)(?P<comma>\s*,)?\s+(?:yeah|yep|yup)\b(?:\s*,)?",
                          re.IGNORECASE)
@@ -277,13 +278,9 @@ _HESITANT_NO = re.compile(rf"(?<=[a-z0-9])(?P<marker>\s*,?\s+{_HESITATION}\s*,?\
 _REPAIR_ONSET_FUNCTION = frozenset({"the", "a", "an", "at", "to", "on", "in", "into", "over", "above", "by", "for",
                                     "from", "after", "before", "with", "and", "of", "it", "make", "be"})
 _NUMBER = re.compile(rf"-?\d+(?:\.\d+)?|{'|'.join(spelling.CARDINAL_WORDS)}")
-_CLASSES = tuple(frozenset(group.split()) for group in (
-    "stiffer softer firmer looser tighter gentler harder faster slower quicker longer shorter higher lower deeper "
-    "shallower further closer farther nearer steeper flatter more less",
-    "above below under over touching",
-    "high medium low stiff soft firm"))
-"""Word classes whose words repair one another ("faster uh no slower"); ``text._SWAPPABLE`` reads the
-repair itself once the marker is a repair marker."""
+_CLASSES = _text._SWAPPABLE
+"""Word classes whose words repair one another ("faster uh no slower", "the top uh no bottom"), the
+classes ``text._self_repairs`` reads the repair with once the marker is a repair marker."""
 
 
 def hesitant_repairs(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
