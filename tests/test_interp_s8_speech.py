@@ -427,7 +427,8 @@ def test_a_hundred_and_ten_degrees():
 
 
 @pytest.mark.parametrize("said", ["go to the mid point five times", "the right edge mid point two seconds",
-                                  "one point five seconds", "that point two seconds later"])
+                                  "one point five seconds", "that point two seconds later",
+                                  "raise point two so it clears the rim", "make it point five"])
 def test_point_as_a_noun_or_after_its_whole_number_stays(said):
     assert spoken.spoken_numbers(said) == (said, ())
 

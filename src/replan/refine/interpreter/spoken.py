@@ -474,12 +474,15 @@ def component_topic(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
 
 _DIGIT_WORDS = ("zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine")
 _POINT = re.compile(rf"\b(?P<before>[a-z]+)\s+point\s+(?P<digits>(?:{'|'.join(_DIGIT_WORDS)})"
-                    rf"(?:\s+(?:{'|'.join(_DIGIT_WORDS)}))*)\b", re.IGNORECASE)
+                    rf"(?:\s+(?:{'|'.join(_DIGIT_WORDS)}))*)\b"
+                    r"(?=\s+(?:more\s+|extra\s+)?(?:s|secs?|seconds?|minutes?|mins?|deg|degrees?)\b)", re.IGNORECASE)
 _POINT_NOUN_BEFORE = frozenset({"the", "a", "an", "that", "this", "mid", "middle", "each", "every", "any", "which",
                                 "end", "start", "same", "other", "another", "interaction", "center", "centre", "one",
                                 "that's", "its", "zero", "oh"} | set(_DIGIT_WORDS[1:]))
 """Words after which "point" is the noun ("the mid point five", "that point two") or already has its
-whole number ("one point two"): there it is no decimal point said without a zero."""
+whole number ("one point two"): there it is no decimal point said without a zero. Without a unit
+after the digits "point" is a step's noun as well ("raise point two so it clears the rim"), so a
+unit must follow ("take point five seconds")."""
 _QUARTERS = re.compile(r"\b(?P<n>two|three) quarters? of an? (?P<unit>second|minute)\b", re.IGNORECASE)
 
 
