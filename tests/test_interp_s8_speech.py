@@ -25,6 +25,8 @@ Batch 3 (30 more, written after causes 1-13 and measured before any change it le
 commit 21 / 7 / 1 / 1, with this work 26 / 3 / 0 / 1; after the two homophone extensions it showed
 28 / 1 / 0 / 1 (left: "the forty five one on step four make it ninety" asks; "make the last step
 touch the tray and the one before it too" touches step 5 only, a reference, not speech).
+
+Batch 4 (14 filler-heavy requests written at the end, measured only after): 12 / 2 / 0 / 0.
 """
 
 from __future__ import annotations
