@@ -21,7 +21,7 @@ Batch 2 (30 more, written after the fixes of batch 1, before causes 9-11, which 
 you make it wipe the tray twice" is a contact edit without a repetition; "i said step three not step
 four make step three touch" makes step 3 above).
 
-Batch 3 (30 more, written after causes 1-13 and measured before any change it led to): on the parent
+Batch 3 (30 more, written after causes 1-12 and measured before any change it led to): on the parent
 commit 21 / 7 / 1 / 1, with this work 26 / 3 / 0 / 1; after the two homophone extensions it showed
 28 / 1 / 0 / 1 (left: "the forty five one on step four make it ninety" asks; "make the last step
 touch the tray and the one before it too" touches step 5 only, a reference, not speech).
@@ -376,7 +376,7 @@ def test_and_then_step_too_without_a_step_before_still_asks():
     asked(STUDY, "go to the center and then step four too")
 
 
-# --- cause 13: a rotation said as a topic, then a bare value said of it --------------------------
+# --- cause 12: a rotation said as a topic, then a bare value said of it --------------------------
 
 
 def test_the_tilt_on_step_three_make_it_ninety_five():
@@ -405,7 +405,7 @@ def test_a_topic_with_a_time_an_amount_or_a_comparative_is_left_alone(said):
     assert spoken.component_topic(said) == (said, ())
 
 
-# --- cause 14: numbers said the way people say them ----------------------------------------------
+# --- cause 13: numbers said the way people say them ----------------------------------------------
 
 
 def test_point_five_seconds_is_half_a_second():
