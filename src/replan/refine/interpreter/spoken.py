@@ -11,14 +11,19 @@ the same corrections the interpreter makes first.
 
 from __future__ import annotations
 
+import itertools
 import re
 
+from rapidfuzz.distance import OSA
+
 from . import spelling
+from . import text as _text
 
 
 def spelled(request: str, names: tuple[str, ...] = ()) -> str:
     """``request`` with the speller's corrections; ``names``: the plan's objects and points."""
-    text, _ = join_split(request)
+    text, _ = transcript(request)
+    text, _ = join_split(text)
     text, _ = too_for_to(text)
     text, _ = spelling.correct_step_numbers(text)
     names = tuple(sorted(set(names)))
@@ -116,4 +121,427 @@ def till_for_tilt(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
     return _TILL.sub(fix, text), tuple(fixes)
 
 
-__all__ = ["join_split", "spelled", "till_for_tilt", "too_for_to"]
+
+
+# ---------------------------------------------------------------- what a recogniser makes of speech
+
+def transcript(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
+    """``text`` with what a speech recogniser wrote for the words meant, where the sentence's grammar
+    decides (each step below says how), and the corrections made; the raw request goes in, before
+    the speller and the normal form (whose hesitations, ``text._speech``, are dropped later).
+
+    - :func:`discourse_yeah`: "so yeah", "and yeah" are one discourse marker, not a confirmation that
+      ends a sentence ("it is too fast so yeah slow down the tilts": the complaint and its remedy
+      stay one sentence, so they are read as one wish, not applied twice);
+    - :func:`stutters`: a function word said twice ("the uh the rotation", "to to the center") once;
+    - :func:`hesitant_repairs`: "uh no" / "um no" before words that repeat the start of what came
+      just before ("make step two uh no step three slower") is a self-repair marker ("no wait");
+    - :func:`step_homophones`: "to", "too", "for" after a bare step noun where no preposition or
+      adverb can stand ("tilt step too more", "rotate step for to 45", "okay so step for should");
+    - :func:`misheard_step`: a word that sounds like "step" before a bare number ("stab three");
+    - :func:`unit_homophones`: "to", "too", "won", "tree" before a unit ("take too seconds");
+    - :func:`number_one`: "the forty five one" is the step at 45 degrees, not the number 46;
+    - :func:`so_slow`: "too fast so slow it down" is the conjunction and the verb, not "so slow";
+    - :func:`right_opener`: "right so ..." opens the request, it names no side;
+    - :func:`then_too`: "... and then step four too" is the same wish for step four;
+    - :func:`component_topic`: "the tilt on step three make it ninety five": that tilt is 95;
+    - :func:`spoken_numbers`: "point five seconds", "three quarters of a second", "a hundred and ten".
+    """
+    fixes: list[spelling.Correction] = []
+    for fix in (discourse_yeah, stutters, hesitant_repairs, step_homophones, misheard_step, unit_homophones,
+                number_one, so_slow, right_opener, then_too, component_topic,
+                spoken_numbers):
+        text, made = fix(text)
+        fixes.extend(made)
+    return text, tuple(fixes)
+
+
+_HESITATION = _text._FILLERS
+"""Hesitation sounds (``text._FILLERS``, the one list; here on the raw request)."""
+
+_YEAH_AFTER = re.compile(r"\b(?P<marker>so|and|but|okay|ok|alright|then)(?P<comma>\s*,)?\s+(?:yeah|yep|yup)\b(?:\s*,)?",
+                         re.IGNORECASE)
+""""yeah" after a conjunction or an opening marker: the two are one discourse marker ("so yeah",
+"okay yeah"); alone, between two words, "yeah" confirms and ends a sentence (``text._speech``)."""
+
+
+_YEAH = re.compile(r"\by(?:eah|ep|up)\b", re.IGNORECASE)
+_YEAH_END = re.compile(r"\s*,?\s*\b(?:so|and|okay|ok)\s*,?\s+(?:yeah|yep|yup)\s*[.!]*\s*$", re.IGNORECASE)
+
+
+_YEAH_TOPIC = re.compile(r"(?<=[a-z0-9])\s*,?\s+(?:yeah|yep|yup)\s*,?\s+"
+                         r"(?=[a-z]+\s+(?:it|that|them|this|those|these)\b)", re.IGNORECASE)
+""""yeah" before a verb whose object is a pronoun ("the last one yeah make it slower", "the tilting
+back yeah make that slower"): the pronoun stands for what was said before "yeah", so the two are
+one sentence (a topic and the wish about it), joined by a comma; split, the wish lost its step."""
+
+
+def discourse_yeah(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
+    """``text`` with "yeah" dropped where it follows a conjunction or an opening marker (``_YEAH_AFTER``),
+    read as a comma before a verb with a pronoun object (``_YEAH_TOPIC``); at the very end, "so yeah"
+    says nothing at all."""
+    fixes: list[spelling.Correction] = []
+    if not _YEAH.search(text):
+        return text, ()
+
+    def fix(m: re.Match[str]) -> str:
+        fixes.append(spelling.Correction(m.group(0).strip(" ,"), m.group("marker")))
+        return m.group("marker")
+
+    end = _YEAH_END.search(text)
+    if end is not None:  # "... make it faster so yeah": nothing more is said
+        text = text[:end.start()]
+    out = _YEAH_AFTER.sub(fix, text)
+
+    def topic(m: re.Match[str]) -> str:
+        fixes.append(spelling.Correction(m.group(0).strip(" ,"), ","))
+        return ", "
+
+    out = _YEAH_TOPIC.sub(topic, out)
+    return out, tuple(fixes)
+
+
+_STUTTERED = ("the", "a", "an", "to", "on", "at", "in", "of", "for", "it", "its", "this", "step", "steps", "make",
+              "is", "i", "and", "so", "with", "from", "by", "be", "can", "you")
+_STUTTER = re.compile(rf"\b(?P<word>{'|'.join(_STUTTERED)})(?P<between>(?:\s*,?\s+{_HESITATION}\b)*\s*,?)\s+"
+                      rf"(?P=word)\b", re.IGNORECASE)
+"""A function word (or "make", "step") said twice in a row, with or
+without a hesitation between: a speaker's restart, never two words ("that that" is grammatical and
+is not in the list; numbers are never collapsed, "steps 2 2" is no restart)."""
+
+
+_RESTART = re.compile(rf"(?P<lead>(?:^|[,.;!?]|\b(?:like|so|okay|ok|and|then|well|now|{_HESITATION})\b)\s*)"
+                      rf"(?P<word>[a-z]+)(?:\s*,?\s+{_HESITATION}\b)*\s*,?\s+(?P=word)\b", re.IGNORECASE)
+"""Any word said twice where a clause starts (at the start, after punctuation, an opener or a
+hesitation: "like pour pour less", "so tilt tilt it more"): the speaker starting again. Inside a
+clause only the words of ``_STUTTER`` are: "the last tilt tilt it more" is a noun and a verb."""
+_WORDS = re.compile(r"[a-z']+")
+_HESITATION_WORD = re.compile(_HESITATION)
+_NEVER_RESTART = frozenset({"no", "very", "really", "much", "so", "way", "bit", "more", "less", "again"})
+"""Words whose repetition says something ("no no": a repair; "much much more": a degree)."""
+
+
+def stutters(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
+    """``text`` with a restarted word said once (``_STUTTER``, ``_RESTART``); numbers never collapse."""
+    fixes: list[spelling.Correction] = []
+    said = [w for w in _WORDS.findall(text.lower()) if not _HESITATION_WORD.fullmatch(w)]
+    if all(a != b for a, b in itertools.pairwise(said)):
+        return text, ()  # no word said twice in a row: nothing to read (the regexes below are the costly part)
+
+    def fix(m: re.Match[str]) -> str:
+        fixes.append(spelling.Correction(m.group(0).strip(), m.group("word")))
+        return m.group("word")
+
+    def restart(m: re.Match[str]) -> str:
+        word = m.group("word").lower()
+        if word in _NEVER_RESTART or word in spelling.NUMBER_WORDS:
+            return m.group(0)
+        fixes.append(spelling.Correction(m.group(0)[len(m.group("lead")):], m.group("word")))
+        return m.group("lead") + m.group("word")
+
+    for _ in range(2):  # "the the the"
+        text = _STUTTER.sub(fix, text)
+    text = _RESTART.sub(restart, text)
+    return text, tuple(fixes)
+
+
+_TENS = ("twenty", "thirty", "forty", "fifty", "sixty", "seventy", "eighty", "ninety")
+_TEENS = ("ten", "eleven", "twelve", "thirteen", "fourteen", "fifteen", "sixteen", "seventeen", "eighteen", "nineteen")
+_ONES = ("one", "two", "three", "four", "five", "six", "seven", "eight", "nine")
+_NUMBER_ONE = re.compile(
+    rf"\b(?P<det>the|that|this)\s+(?P<num>(?:minus\s+|negative\s+)?(?:(?:{'|'.join(_TENS)})(?:[\s-](?:{'|'.join(_ONES)}))?"
+    rf"|{'|'.join(_TEENS)}|\d{{2,3}}))\s+(?P<one>one)\b"
+    r"(?!\s+(?:degrees?|deg|seconds?|secs?|s|and|point|hundred)\b)", re.IGNORECASE)
+"""A determiner, a number of ten or more and the pronoun "one" ("the forty five one", "that minus
+ninety one", "the 45 one"): the step with that angle, not the number 46 or 91; the number words
+would otherwise run into one number (``text._numbers``). A unit after "one" makes it part of the
+number ("the ninety one degrees"); a one-digit number before "one" is left alone (a step's number
+and an angle are as likely there)."""
+
+
+def number_one(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
+    """``text`` with "degree" put between a number and the pronoun "one" after a determiner
+    (``_NUMBER_ONE``): "the forty five one" is "the forty five degree one", a reference the reader
+    resolves (and asks about where several steps have that angle)."""
+    fixes: list[spelling.Correction] = []
+
+    def fix(m: re.Match[str]) -> str:
+        read = f"{m.group('det')} {m.group('num')} degree {m.group('one')}"
+        fixes.append(spelling.Correction(m.group(0), read))
+        return read
+
+    return _NUMBER_ONE.sub(fix, text), tuple(fixes)
+
+
+_HESITANT_NO = re.compile(rf"(?<=[a-z0-9])(?P<marker>\s*,?\s+{_HESITATION}\s*,?\s+no)\s*,?\s+(?P<repair>[a-z0-9].*)$",
+                          re.IGNORECASE)
+_REPAIR_ONSET_FUNCTION = frozenset({"the", "a", "an", "at", "to", "on", "in", "into", "over", "above", "by", "for",
+                                    "from", "after", "before", "with", "and", "of", "it", "make", "be"})
+_NUMBER = re.compile(rf"-?\d+(?:\.\d+)?|{'|'.join(spelling.CARDINAL_WORDS)}")
+_CLASSES = _text._SWAPPABLE
+"""Word classes whose words repair one another ("faster uh no slower", "the top uh no bottom"), the
+classes ``text._self_repairs`` reads the repair with once the marker is a repair marker."""
+
+
+def hesitant_repairs(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
+    """``text`` with a hesitation and "no" read as the repair marker "no wait" where the words after
+    it start again what the last words before it said: the same first word (two where it is a
+    function word) among the eight words before, a number after a number among the last four, or a
+    word of the class of one among the last three ("faster uh no slower"). A hesitant "no" before
+    anything else is a plain "no" ("there is uh no need to hurry") and stays."""
+    fixes: list[spelling.Correction] = []
+    for _ in range(2):
+        m = _HESITANT_NO.search(text)
+        if m is None:
+            break
+        before = re.findall(r"[a-z0-9.-]+", text[:m.start()].lower())
+        repair = re.findall(r"[a-z0-9.-]+", m.group("repair").lower())
+        first = repair[0]
+        onset = repair[:2] if first in _REPAIR_ONSET_FUNCTION and len(repair) > 1 else repair[:1]
+        n = len(onset)
+        restarts = any(before[k:k + n] == onset for k in range(max(0, len(before) - 8), len(before) - n + 1))
+        restarts = restarts or (_NUMBER.fullmatch(first) is not None and any(
+            _NUMBER.fullmatch(w) for w in before[-4:]))
+        restarts = restarts or any(first in group and group & set(before[-3:]) for group in _CLASSES)
+        if not restarts:
+            break
+        fixes.append(spelling.Correction(m.group("marker").strip(" ,"), "no wait"))
+        text = text[:m.start("marker")] + " no wait" + text[m.end("marker"):]
+    return text, tuple(fixes)
+
+
+_COMPARATIVES = ("more", "less", "further", "farther", "faster", "slower", "quicker", "deeper", "shallower", "steeper",
+                 "stiffer", "softer", "longer", "shorter", "closer", "gentler", "harder", "flatter")
+_PREPOSITIONS = ("to", "at", "by", "from", "into", "onto", "with", "under", "above", "below", "up", "down", "off", "on",
+                 "in")
+_STEP_HOMOPHONE = re.compile(r"\b(?P<noun>steps?)\s+(?P<said>to|too|tu|for|fore|won|tree|ate|sicks)\b"
+                             r"(?=\s+(?:(?:a bit|a little|a tad|a touch|slightly|much|way|even|a lot)\s+)?"
+                             r"(?P<next>[a-z]+)\b|\s*$)", re.IGNORECASE)
+_NOT_FUNCTION = frozenset({"won", "tree", "ate", "sicks"})
+"""Homophones that are no function word of a step phrase: after a bare step noun they are the number
+wherever they stand (``spelling.correct_step_numbers``), here also after an opener of speech."""
+_OPENERS = frozenset({"so", "okay", "ok", "alright", "well", "now", "then", "and", "yeah", "right", "oh"})
+"""Words that open a request or a clause in speech ("okay so step for ..."): before a step noun they
+modify nothing, so the step noun stands bare before its number."""
+
+
+def step_homophones(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
+    """``text`` with "to", "too", "for" after a bare step noun read as the number they sound like where
+    the next word rules out the function word: a comparative, with or without a degree before it ("tilt
+    step too more", "tilt step to a bit further": no "too more", no "to more" after a bare noun) or a
+    preposition ("rotate step for to 45": a preposition has a noun phrase after it, never another
+    preposition). A step noun after an opener of speech ("okay so step for should be ...", "so step
+    won should be slower") is bare like one at the start, in the contexts of
+    ``spelling._NUMBER_FOLLOWS`` too, and "won", "tree" there are the number anywhere. A step noun in
+    a noun phrase ("a step to the center", "that step too") keeps its words."""
+    fixes: list[spelling.Correction] = []
+
+    def fix(m: re.Match[str]) -> str:
+        before = text[:m.start()]
+        words_before = re.findall(r"[a-z]+|[,.;!?]", before.lower())
+        opened = bool(words_before) and words_before[-1] in _OPENERS
+        if not opened and spelling._noun_phrase_step(before):
+            return m.group(0)
+        nxt = (m.group("next") or "").lower()
+        follows = nxt in _COMPARATIVES or nxt in _PREPOSITIONS or (opened and m.group("said").lower() in _NOT_FUNCTION)
+        if not follows and not (opened and spelling._NUMBER_FOLLOWS.match(text, m.end())):
+            return m.group(0)
+        read = spelling.NUMBER_HOMOPHONES[m.group("said").lower()]
+        fixes.append(spelling.Correction(m.group("said"), read))
+        return f"{m.group('noun')} {read}"
+
+    return _STEP_HOMOPHONE.sub(fix, text), tuple(fixes)
+
+
+_CARDINAL_OR_DIGITS = rf"(?:\d+|{'|'.join(w for w in spelling.CARDINAL_WORDS if w != 'hundred')})"
+_LIKE_STEP = re.compile(rf"\b(?P<said>[a-z]{{3,5}})\s+(?={_CARDINAL_OR_DIGITS}\b"
+                        r"(?!\s+(?:s|sec|secs|seconds?|minutes?|mins?|times|deg|degrees?|ml|percent|%)\b))",
+                        re.IGNORECASE)
+
+
+def misheard_step(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
+    """``text`` with "step" for a word that sounds like it before a bare number (no unit after it):
+    one edit from "step" or "steps", or a four-letter "st" word two edits away ("stab three", "stem
+    4", "stub two"), that is no word of the reader's classes (``spelling.class_words``: "stay",
+    "steep" keep their meaning) and no number word. ``spelling.correct_step_numbers`` knows the
+    commonest of them ("stop three") already; this reads the rest of the class the same way."""
+    classes = spelling.class_words()
+    fixes: list[spelling.Correction] = []
+
+    def fix(m: re.Match[str]) -> str:
+        said = m.group("said").lower()
+        if said in ("step", "steps") or said in classes or said in spelling.NUMBER_WORDS:
+            return m.group(0)
+        near = min(OSA.distance(said, "step"), OSA.distance(said, "steps"))
+        if not (near == 1 or (near == 2 and len(said) == 4 and said.startswith("st"))):
+            return m.group(0)
+        fixes.append(spelling.Correction(m.group("said"), "step"))
+        return m.group(0).replace(m.group("said"), "step", 1)
+
+    return _LIKE_STEP.sub(fix, text), tuple(fixes)
+
+
+_UNIT_HOMOPHONE = re.compile(r"\b(?P<said>to|too|tu|won|tree|ate)\s+(?=(?:more\s+|extra\s+|whole\s+|full\s+)?"
+                             r"(?P<unit>seconds|secs|degrees|degrease|times)\b)", re.IGNORECASE)
+"""A homophone of a number before a plural unit ("take too seconds", "tilt it to more degrees",
+"repeat it tree times"): a unit in the plural needs a count before it, and no preposition or adverb
+of this reader stands there."""
+
+
+def unit_homophones(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
+    """``text`` with the number a homophone stands for before a plural unit (``_UNIT_HOMOPHONE``)."""
+    fixes: list[spelling.Correction] = []
+
+    def fix(m: re.Match[str]) -> str:
+        read = spelling.NUMBER_HOMOPHONES[m.group("said").lower()]
+        fixes.append(spelling.Correction(m.group("said"), read))
+        return read + " "
+
+    return _UNIT_HOMOPHONE.sub(fix, text), tuple(fixes)
+
+
+# ---------------------------------------------------------------- "right so": an opener, not a side
+
+_RIGHT_OPENER = re.compile(r"(?:^|(?<=[.!?;])\s*)(?P<right>right|alright)\s*,?\s+(?=(?:so|okay|ok|then|and|now|well|"
+                           rf"{_HESITATION})\b)", re.IGNORECASE)
+"""'Right' opening a request before another opener ("right so the last step ...", "right okay um
+..."): a discourse marker of speech. Read as a side it made the step's point the right rim."""
+
+
+def right_opener(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
+    """``text`` without an opening "right" before another opener (``_RIGHT_OPENER``)."""
+    fixes: list[spelling.Correction] = []
+
+    def fix(m: re.Match[str]) -> str:
+        fixes.append(spelling.Correction(m.group(0).strip(), ""))
+        return ""
+
+    return _RIGHT_OPENER.sub(fix, text), tuple(fixes)
+
+
+_THEN_TOO = re.compile(rf"\band then(?:\s+{_HESITATION}\b)*\s*,?\s+(?P<steps>steps? [a-z0-9]+(?: and [a-z0-9]+)?) "
+                       r"(?P<too>too|as well|also)\b", re.IGNORECASE)
+"""'And then step four too' after a wish: the same wish for that step, not a next action ("make
+step two touch and then um step four too"); "then" only joins the run-on. Only where the words
+before name a step whose wish it repeats: "go to the center and then step four too" stays (asked)."""
+
+
+def then_too(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
+    """``text`` with "and then" read as "and" before a step and "too" (``_THEN_TOO``)."""
+    fixes: list[spelling.Correction] = []
+
+    def fix(m: re.Match[str]) -> str:
+        if not re.search(r"\b(?:steps?|poses?)\b", text[:m.start()], re.IGNORECASE):
+            return m.group(0)
+        fixes.append(spelling.Correction(m.group(0), f"and {m.group('steps')} {m.group('too')}"))
+        return f"and {m.group('steps')} {m.group('too')}"
+
+    return _THEN_TOO.sub(fix, text), tuple(fixes)
+
+
+# ---------------------------------------------------------------- "the tilt on step 3 make it 95"
+
+_COMPONENT = r"(?:tilt|tilting|till|rotation|turning|turn|angle|twist)"
+_VALUE_AHEAD = (rf"(?=(?:minus\s+|negative\s+)?(?:\d|{'|'.join(spelling.CARDINAL_WORDS)})\b"
+                r"(?![^,.;]{0,30}\b(?:s|sec|secs|seconds?|minutes?|ml|percent|times)\b))")
+_TOPIC_VALUE = re.compile(
+    rf"\b(?P<np>(?:the|its|that) {_COMPONENT} (?:on|of|in|for|at) (?:step|pose) [a-z0-9]+)\s*,?\s+"
+    rf"(?:(?:can you|could you|please|just) )?(?:make|set|put|change) (?:it|that|this)(?: to)?\s+(?:like\s+)?"
+    rf"{_VALUE_AHEAD}"
+    rf"|\b(?:make|set) (?P<np2>the {_COMPONENT} (?:on|of|in|for|at) (?:step|pose) [a-z0-9]+)\s+(?:like\s+)?"
+    rf"{_VALUE_AHEAD}",
+    re.IGNORECASE)
+"""A rotation said as a topic and a bare value said of it ("the tilt on step three make it ninety five",
+"the turning on step four, set it to fifteen", "make the rotation on step four like zero"): the value
+is that component's, as in "the tilt on step three should be 95", which the reader reads. A value
+with a unit of time or amount after it is no angle and is left alone."""
+
+
+def component_topic(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
+    """``text`` with a rotation's topic and its bare value said as "the <component> on step N should be
+    <value>" (``_TOPIC_VALUE``)."""
+    fixes: list[spelling.Correction] = []
+
+    def fix(m: re.Match[str]) -> str:
+        np = m.group("np") or m.group("np2")
+        fixes.append(spelling.Correction(m.group(0).strip(), f"{np} should be"))
+        return f"{np} should be "
+
+    return _TOPIC_VALUE.sub(fix, text), tuple(fixes)
+
+
+# ---------------------------------------------------------------- numbers said the way people say them
+
+_DIGIT_WORDS = ("zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine")
+_POINT = re.compile(rf"\b(?P<before>[a-z]+)\s+point\s+(?P<digits>(?:{'|'.join(_DIGIT_WORDS)})"
+                    rf"(?:\s+(?:{'|'.join(_DIGIT_WORDS)}))*)\b"
+                    r"(?=\s+(?:more\s+|extra\s+)?(?:s|secs?|seconds?|minutes?|mins?|deg|degrees?)\b)", re.IGNORECASE)
+_POINT_NOUN_BEFORE = frozenset({"the", "a", "an", "that", "this", "mid", "middle", "each", "every", "any", "which",
+                                "end", "start", "same", "other", "another", "interaction", "center", "centre", "one",
+                                "that's", "its", "zero", "oh"} | set(_DIGIT_WORDS[1:]))
+"""Words after which "point" is the noun ("the mid point five", "that point two") or already has its
+whole number ("one point two"): there it is no decimal point said without a zero. Without a unit
+after the digits "point" is a step's noun as well ("raise point two so it clears the rim"), so a
+unit must follow ("take point five seconds")."""
+_QUARTERS = re.compile(r"\b(?P<n>two|three) quarters? of an? (?P<unit>second|minute)\b", re.IGNORECASE)
+
+
+def spoken_numbers(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
+    """``text`` with numbers said as people say them written the way the number reader reads them:
+    a decimal said without its zero ("take point five seconds": 0.5, it read 5), "three quarters of
+    a second" (0.75; it read 0.5), "a hundred and ten" (one hundred and ten; it asked)."""
+    fixes: list[spelling.Correction] = []
+
+    def point(m: re.Match[str]) -> str:
+        if m.group("before").lower() in _POINT_NOUN_BEFORE:
+            return m.group(0)
+        fixes.append(spelling.Correction(f"point {m.group('digits')}", f"zero point {m.group('digits')}"))
+        return f"{m.group('before')} zero point {m.group('digits')}"
+
+    def quarters(m: re.Match[str]) -> str:
+        value = {"two": 0.5, "three": 0.75}[m.group("n").lower()]
+        fixes.append(spelling.Correction(m.group(0), f"{value:g} {m.group('unit')}s"))
+        return f"{value:g} {m.group('unit')}s"
+
+    text = _POINT.sub(point, text)
+    text = _QUARTERS.sub(quarters, text)
+    if re.search(r"\ba hundred\b", text, re.IGNORECASE):
+        fixes.append(spelling.Correction("a hundred", "one hundred"))
+        text = re.sub(r"\ba hundred\b", "one hundred", text, flags=re.IGNORECASE)
+    return text, tuple(fixes)
+
+
+# ---------------------------------------------------------------- "so" joining a run-on to an imperative
+
+_SO_SLOW = re.compile(r"(?P<before>\b[a-z']+\s+)?\bso\s+(?=slow\s+(?:down\b|(?:[a-z0-9]+\s+){0,4}down\b))",
+                      re.IGNORECASE)
+_DESCRIBING = frozenset({"is", "are", "was", "were", "be", "been", "being", "feels", "feel", "felt", "seems", "seem",
+                         "looks", "look", "it's", "its", "that's", "thats", "goes", "go", "moves", "move", "runs",
+                         "just", "not", "way", "really", "and", "but", "or"})
+"""Words after which "so slow" is a degree and an adjective ("it is so slow", "it goes so slow"):
+there it complains of slowness; after a complete clause it is the conjunction "so" and the verb."""
+
+
+def so_slow(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
+    """``text`` with a comma after the conjunction "so" where the verb "slow ... down" follows it in a
+    run-on ("step three is way too fast so slow it down", "the tilts rush so slow them down"): read
+    as "so slow" (a degree and an adjective: a complaint of slowness) it asked for the opposite, a
+    faster move. "It is so slow", "it goes so slow down there" (a degree after a verb of being or of
+    the motion) keep their reading."""
+    fixes: list[spelling.Correction] = []
+    if not re.search(r"\bso\s+slow\b", text, re.IGNORECASE):
+        return text, ()
+
+    def fix(m: re.Match[str]) -> str:
+        before = (m.group("before") or "").strip().lower()
+        if before in _DESCRIBING:
+            return m.group(0)
+        fixes.append(spelling.Correction("so slow", "so, slow"))
+        return f"{m.group('before')}so, "
+
+    return _SO_SLOW.sub(fix, text), tuple(fixes)
+
+
+__all__ = ["component_topic", "discourse_yeah", "hesitant_repairs", "join_split", "misheard_step", "number_one",
+           "right_opener", "so_slow", "spelled", "spoken_numbers", "step_homophones", "stutters", "then_too",
+           "till_for_tilt", "too_for_to", "transcript", "unit_homophones"]
