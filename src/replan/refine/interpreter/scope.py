@@ -104,8 +104,9 @@ def _unknown(word: str, lex: Lexicon, plan_words: set[str]) -> bool:
 
 
 _WISH_IF = re.compile(r"\b(?:appreciate it|love it|like it|prefer it|be (?:lovely|great|nice|good|better|ideal|"
-                      r"helpful|wonderful|perfect|best)|happy|glad|grateful) if\b")
-"""'I would appreciate it if ...', 'it would be lovely if ...': a wish, not a condition."""
+                      r"helpful|wonderful|perfect|best)|happy|glad|grateful) if\b"
+                      r"|\bwonder(?:ing)? (?:if|whether) (?:it|you|the \w+|we) (?:could|can|might|would)\b")
+"""'I would appreciate it if ...', 'it would be lovely if ...', 'I wonder if it could ...': a wish, not a condition."""
 
 
 def unknown_action(normal: str, lex: Lexicon, plan: frozenset[str]) -> Refusal | None:
