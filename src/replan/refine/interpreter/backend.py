@@ -24,7 +24,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
 from replan.bt import BehaviorTree
-from replan.catalog import Catalog
+from replan.catalog import Catalog, pour_onset_deg
 from replan.semantic import validate_tree
 
 from ..backend import Focus, Question, Refusal, Revision
@@ -376,7 +376,8 @@ class InterpreterBackend:
             state.descriptions.append(f"read '{normal.strip()}' as '{unrotated.strip()}'")
             normal = unrotated
         heard = complaints.read(normal, state.labels, [w.duration_s for w in state.traj.waypoints], state.lex,
-                                normalize(state.traj.reference), fam is pouring.FAMILY)
+                                normalize(state.traj.reference), fam is pouring.FAMILY,
+                                pour_onset_deg(catalog.get(state.traj.object)) if fam is pouring.FAMILY else None)
         if heard is not None and heard.question is not None:  # "it never goes near the center": add it where?
             return Interpretation((), sem, tuple(state.descriptions), (), (), question=heard.question)
         if heard is not None:  # "it keeps stabbing into the tray": the steps below it should touch it

@@ -16,6 +16,7 @@ slower") that the ordinary reader then applies, and the rewrite is reported ("re
 
 from __future__ import annotations
 
+import math
 import re
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -26,6 +27,7 @@ from replan.bt.payload import Vertical
 
 from ..backend import Question
 from .lexicon import IPMention, Lexicon, RegionMention
+from .pouring import FLOW_TOO_FAST, pour_sign
 
 
 class Symptom(Enum):
@@ -46,8 +48,25 @@ class Symptom(Enum):
     """A step's own duration said with a judgement that it is too much: that step takes less."""
     SHORT_POUR = "too little poured"
     """The amount poured now, judged not enough: pour more (the amount said is the present one)."""
+    UNWIPED = "a place left unwiped"
+    """"The left edge never gets wiped" in a plan that wipes elsewhere: the steps at that place that
+    stay above the surface touch it (the rest of the plan keeps its contact as it is)."""
     UNVISITED = "a place never visited"
     """A place of the surface that no step visits: where to add the visit is the person's choice (asked)."""
+    FORCE = "too much force on the surface"
+    """Wiping, pressing or pushing too hard: the steps below the surface touch it; with none below but
+    some touching, a softer arm; with no step in contact the complaint contradicts the plan (asked)."""
+    PACE_AT = "too fast or too slow at a place"
+    """A speed judged at a place ("it rushes through the corners", "it crawls along the top edge"):
+    the steps at that place, slower or faster; a place no step visits is asked about."""
+    TOO_LONG = "the whole motion takes too long"
+    """"It takes so long", "it takes forever": every step faster (the poses stay)."""
+    SPILLING = "liquid beside the container"
+    """Water on the table or splashing about, with no amount said: too much, too fast, or not over
+    the container; the plan does not say which, so the reader asks with the fixes that fit."""
+    TILT_SMALL = "too little tilt"
+    """"It barely tilts the jug": tilting just past the pour onset where the deepest tilt is short of
+    it; where the jug already pours, the pouring reader's "pour more" stays."""
 
 
 _PRESSING = re.compile(
@@ -88,9 +107,11 @@ _WISH = re.compile(r"\b(?:make|makes|should|must|has to|have to|need to|needs to
 _ABRUPT = re.compile(r"\b(?:snap|snaps|snapping|snapped|jerk\w*|abrupt\w*|jolt\w*|yank\w*|lurch\w*|sudden\w*)\b")
 _TWISTING = re.compile(r"\b(?:twist\w*|wiggl\w*|swivel\w*|rotat\w*|turn|turns|turning|spin|spins|spinning)\b")
 _TWIST_COMPLAINT = re.compile(
-    r"\b(?:it|the \w+|that) keeps\b|\b(?:useless|pointless|unnecessary|senseless|annoying|no point|no need|not needed|"
-    r"a waste|does nothing|achieves nothing|for nothing|why does it)\b")
-_KEEPS = re.compile(r"\b(?:keeps|useless|pointless|unnecessary|no need)\b")
+    r"\b(?:it|the \w+|that) keeps\b|\b(?:does|did) (?:it|the \w+) keep\b"
+    r"|\b(?:useless|pointless|unnecessary|senseless|annoying|no point|no need|not needed|"
+    r"a waste|does nothing|achieves nothing|for nothing|for no reason|why does it)\b")
+_KEEPS = re.compile(r"\b(?:keeps|(?:does|did) (?:it|the \w+) keep|useless|pointless|unnecessary|no need|"
+                   r"for no reason|for nothing)\b")
 _BACK_AND_FORTH = re.compile(r"\b(?:back and forth|to and fro|from side to side|around|all over the place)\b")
 _SECONDS_FOR = re.compile(r"\b(?P<s>\d+(?:\.\d+)?) (?:full |whole |entire |long )?(?:s|sec|secs|seconds?) "
                           r"(?:for|on|to do|just for) (?P<what>(?:the |that |this )?[a-z0-9 ]+?)"
@@ -112,6 +133,79 @@ _STEP_NUMBER = re.compile(r"\bstep (\d+)\b")
 _SUBJECT = re.compile(r"\b(?:it|this|that|he|she|they|the \w+|robot|arm|step \d+)\b")
 
 
+_DEGREE = r"(?:so|too|way too|much too|far too|really|very|overly|a bit too|a little too|rather|super)"
+_FORCE = re.compile(
+    rf"\b(?:{_DEGREE} (?:hard|firmly|forcefully|forceful|roughly|rough|heavily|heavy-handed|aggressively|aggressive)"
+    rf"|(?:{_DEGREE} much|a lot of|a ton of|loads of|way more) (?:pressure|force)"
+    r"|(?:squash\w*|squish\w*|flatten\w*|crush(?:es|ing)? the sponge))\b")
+"""Force judged too much ("it scrubs way too hard", "too much pressure", "the sponge gets squashed")."""
+_THERE = re.compile(r"\bthere (?:is|s|was)\b")
+"""An existential subject ("there is way too much pressure"): the complaint is said of the motion."""
+_NEGATED = re.compile(r"\b(?:not|never|no|without|less|don t|do not|does not)\b(?: \w+){0,3}\s*$")
+_PACE = (rf"(?P<fast>{_DEGREE} (?:fast|quick|quickly|hasty|hastily|hurried)|rush(?:es|ing|ed)?|races?|racing|zooms?|"
+         r"zooming|speeds?|speeding|whizz\w*|hurry|hurries|hurrying)"
+         rf"|(?P<slow>{_DEGREE} (?:slow|slowly|sluggish)|crawl|crawls|crawling|dawdle|dawdles|dawdling|"
+         r"drags|dragging|creep|creeps|creeping)")
+_PACE_AT = re.compile(rf"\b(?:{_PACE}) (?:\w+ ){{0,2}}?(?:over|at|on|along|across|around|near|through|by|past|in) ")
+"""A speed judged with a place after it ("it goes too fast over the top edge", "it rushes through the corners")."""
+_FROM_TO = re.compile(r"\b(?:from|between|to)\b")
+_TOO_LONG = re.compile(r"(?:^|, |\b(?:and|but|because|so|why does|why is) )(?:it|this|that|everything|the (?:robot|arm|"
+                       r"whole \w+|motion|movement|pour|pouring|wiping|cleaning|task|thing|plan)) "
+                       r"(?:just |really |always |still |simply )?(?:takes?|is taking|took|take) "
+                       r"(?:(?:so|too|way too|far too|much too|such a) long(?: time)?|ages|forever|an age|an eternity)"
+                       r"(?! (?:to|for|at|on|over|when|before|after|until|while|in)\b)")
+"""The whole motion said to take too long ("it takes forever"); a part of it named ("reaching the glass
+takes ages", "it takes ages to reach the glass") is not the whole and keeps its reading."""
+_NEGATED_WISH = re.compile(
+    r"\b(?:i would rather|i would prefer (?:it )?if|i would prefer|i wish|i would like it if|i would love it if|"
+    r"(?:it )?would be (?:nice|better|great|good|lovely|ideal|preferable) if|i would be happier if|if only|i hope)"
+    r" (?P<subject>it|the \w+|the robot|the arm|you) (?:did not|would not|does not|could not|wouldn t|didn t) "
+    r"(?P<verb>[a-z]+)\b")
+"""A wish that something did not happen ("I would rather it did not press so hard", "I wish it did
+not take so long"): it says the same as the complaint that it happens ("it presses so hard")."""
+_SPILL = re.compile(r"\b(?:spill(?:s|ed|ing|t)?(?! over)|splash(?:es|ed|ing)|dribbles|dribbled|dribbling"
+                    r"|drips? (?:down|everywhere|on)"
+                    r"|(?:on|onto|all over|over) the table"
+                    r"|(?:goes|went|go|going|ends up|ended up|end up|lands?|landed) (?:all )?(?:everywhere|all over)"
+                    r"|misses the (?:glass|cup))\b")
+"""Water beside the container ("beside the glass" alone is a place a pose can go, not spilling).
+Only words the reader knew before are written here: the module's words count as the reader's
+vocabulary (``spelling.grammar_words``), and a thing the plan lacks must stay unknown, so that a
+request about it is refused."""
+_AMOUNT_SAID = re.compile(r"\b(?:too much|so much|too full|overflow\w*|over the (?:top|brim|rim)|spills? over|"
+                          r"too little|not enough|more|less|fewer|half full)\b")
+_TILT_SMALL = re.compile(r"\b(?:barely|hardly|scarcely|only just|only slightly|does not|do not|never) "
+                         r"(?:tips?|tilts?|leans?|inclines?)(?: (?:the \w+|it))?"
+                         r"(?: (?:at all|enough|far enough|much))?\b"
+                         r"|\b(?:tilts?|tips?) (?:the \w+ |it )?(?:so|too|way too|far too) little\b"
+                         r"|\b(?:not tilted|not tipped|not tilting|not tipping) (?:enough|far enough)\b")
+
+
+_UNWIPED = re.compile(r"\b(?:(?:does|do|did) not|never|not|hardly ever|barely) (?:even |ever |really )?"
+                      r"(?:gets?|getting|get|being|been) (?:wiped|cleaned|scrubbed|touched|done)\b"
+                      r"|\b(?:is|are|stays?|remains?) (?:still |always )?(?:dirty|filthy|grimy|unwiped|untouched|"
+                      r"not (?:wiped|cleaned))\b|\bstill (?:dirty|filthy|grimy)\b"
+                      r"|\b(?:dirty|unwiped|untouched) (?:streak|strip|spot|band|line)\b")
+"""A place of the surface said to stay unwiped ("the left edge never gets wiped", "there is a dirty
+streak along the left edge"; a word the reader did not know is not added, see ``_SPILL``)."""
+
+
+_ZIGZAG = re.compile(r"\b(?:zig ?zag|scrub|sweep|back and forth)\b")
+
+
+def _wished_away(normal: str) -> str | None:
+    """The complaint a wish that something did not happen says ("i would rather it did not press so
+    hard" -> "it presses so hard"), else None."""
+    m = _NEGATED_WISH.search(normal)
+    if m is None:
+        return None
+    verb = m.group("verb")
+    from lemminflect import getInflection  # (loads its dictionary on first use)
+    said = (getInflection(verb, "VBZ") or (verb,))[0] if verb not in {"be", "have"} else \
+        {"be": "is", "have": "has"}[verb]
+    return f"{normal[:m.start()]}{m.group('subject')} {said}{normal[m.end():]}"
+
+
 def _said(symptom: re.Pattern[str], normal: str) -> bool:
     """The symptom said of the motion, with a subject before it ("it shoves the sponge into the tray"),
     not an imperative ("shove the sponge into the tray" asks for it)."""
@@ -129,10 +223,12 @@ class Complaint:
     question: Question | None = None
 
 
-def _steps(numbers: Sequence[int]) -> str:
+def _steps(numbers: Sequence[int], comma: str = " , ") -> str:
+    """The steps as a request says them, in the normal form ("steps 1 , 2 and 3"); ``comma=", "`` for
+    a question's text."""
     if len(numbers) == 1:
         return f"step {numbers[0]}"
-    return "steps " + ", ".join(str(k) for k in numbers[:-1]) + f" and {numbers[-1]}"
+    return "steps " + comma.join(str(k) for k in numbers[:-1]) + f" and {numbers[-1]}"
 
 
 def _named_ips(normal: str, lex: Lexicon) -> set[str] | None:
@@ -162,11 +258,24 @@ def _unvisited(normal: str, ip: str, labels: Sequence[SemanticLabel]) -> Complai
         f"after the approach? Or say where.", (), (normal.strip(),), alternatives))
 
 
+def _asked(symptom: Symptom, normal: str, text: str, alternatives: tuple[str, ...] = ()) -> Complaint:
+    """A complaint whose fix the plan's facts leave open (or that contradicts them): a question."""
+    return Complaint(symptom, normal, Question(f"'{normal.strip()}': {text}", (), (normal.strip(),), alternatives))
+
+
+def _in_contact(labels: Sequence[SemanticLabel]) -> bool:
+    return any(label.vertical != "above" for label in labels)
+
+
 def read(normal: str, labels: Sequence[SemanticLabel], durations: Sequence[float], lex: Lexicon, reference: str,
-         pouring: bool) -> Complaint | None:
+         pouring: bool, onset_deg: float | None = None) -> Complaint | None:
     """The complaint in the normalised request ``normal`` with the request that removes it, from the
-    plan's ``labels`` and ``durations``; None where ``normal`` says no symptom of the lexicon or no
-    fact of the plan fits it."""
+    plan's ``labels`` and ``durations`` (and, for a pouring plan, the jug's pour onset
+    ``onset_deg``); None where ``normal`` says no symptom of the lexicon or no fact of the plan fits it."""
+    wished = _wished_away(normal)
+    if wished is not None:  # "i would rather it did not press so hard": the complaint "it presses so hard"
+        heard = read(wished, labels, durations, lex, reference, pouring, onset_deg)
+        return heard if heard is not None and heard.symptom in _WISHED_AWAY else None
     seconds = _SECONDS_FOR.search(normal)
     if seconds is not None and _TOO_MUCH.search(normal[seconds.end():] + " " + normal[:seconds.start()]):
         said = float(seconds.group("s"))  # "2 seconds for the first move is silly": its own duration, too long
@@ -175,6 +284,9 @@ def read(normal: str, labels: Sequence[SemanticLabel], durations: Sequence[float
         return None
     if _WISH.search(normal):
         return None  # "they go too deep, just make them touch": the remedy is said; the ordinary reading takes it
+    heard = _more(normal, labels, lex, reference, pouring, onset_deg)
+    if heard is not None:
+        return heard
     n = len(labels)
     numbers = [int(k) for k in _STEP_NUMBER.findall(normal) if 1 <= int(k) <= n]
     if (_STEP_NUMBER.search(normal) and not numbers) or re.search(r"\bsteps \d", normal):
@@ -200,7 +312,16 @@ def read(normal: str, labels: Sequence[SemanticLabel], durations: Sequence[float
         return Complaint(Symptom.COLLIDING, f"{_steps(below)} should be above") if below else None
     if surface and named is not None and _SHORT.search(normal):
         above = [k for k in where if labels[k - 1].vertical == "above"]
-        return Complaint(Symptom.SHORT, f"make {_steps(above)} touch the {reference}") if above else None
+        if above:
+            return Complaint(Symptom.SHORT, f"make {_steps(above)} touch the {reference}")
+        missing = sorted(ip for ip in named if all(label.ip != ip for label in labels))
+        if len(named) == 1 and missing and _said(_SHORT, normal):  # "it misses the bottom right corner": no step there
+            return _unvisited(normal, missing[0], labels)
+        if where and not numbers and _said(_SHORT, normal):  # the steps there already touch or go below it
+            return _asked(Symptom.SHORT, normal, f"{_steps(where, ', ')} at the {'/'.join(sorted(named))} already "
+                          f"{'touch' if len(where) > 1 else 'touches'} or goes below the {reference}. What should "
+                          f"change there?")
+        return None
     if surface and named is not None and not numbers and _said(_NEVER_THERE, normal):
         missing = sorted(ip for ip in named if all(label.ip != ip for label in labels))
         if len(missing) == 1 and len(named) == 1:
@@ -209,8 +330,8 @@ def read(normal: str, labels: Sequence[SemanticLabel], durations: Sequence[float
             (ip,) = named
             at = [k for k in range(1, n + 1) if labels[k - 1].ip == ip]
             return Complaint(Symptom.UNVISITED, normal, Question(
-                f"'{normal.strip()}': the plan does go to the {ip} ({_steps(at)}). What should change there? "
-                f"(say e.g. 'make {_steps(at)} touch the {reference}', or 'delete {_steps(at)}')",
+                f"'{normal.strip()}': the plan does go to the {ip} ({_steps(at, ', ')}). What should change there? "
+                f"(say e.g. 'make {_steps(at, ', ')} touch the {reference}', or 'delete {_steps(at, ', ')}')",
                 (), (normal.strip(),), ()))
     if _ABRUPT.search(normal):
         last, first = bool(_LAST.search(normal)), bool(_FIRST.search(normal))
@@ -228,6 +349,73 @@ def read(normal: str, labels: Sequence[SemanticLabel], durations: Sequence[float
         return None
     if pouring and _POURED_NOW.search(normal) and _NOT_ENOUGH.search(normal):
         return Complaint(Symptom.SHORT_POUR, "pour more")
+    return None
+
+
+_WISHED_AWAY = frozenset({Symptom.FORCE, Symptom.PRESSING, Symptom.PACE_AT, Symptom.TOO_LONG, Symptom.ABRUPT,
+                          Symptom.TWISTING, Symptom.COLLIDING, Symptom.SPILLING})
+"""The symptoms a wish that it did not happen can name ("i wish it did not take so long")."""
+
+
+def _more(normal: str, labels: Sequence[SemanticLabel], lex: Lexicon, reference: str, pouring: bool,
+          onset_deg: float | None) -> Complaint | None:
+    """The session-8 symptoms: force, a pace at a place, the whole motion too long, spilling, too
+    little tilt (each said of the motion, not wished: ``read`` has dropped requests with a remedy)."""
+    n = len(labels)
+    if _STEP_NUMBER.search(normal):
+        return None  # a step said: the ordinary reading takes it
+    named = _named_ips(normal, lex)
+    where = [k for k in range(1, n + 1) if named is not None and labels[k - 1].ip in named]
+    force = _FORCE.search(normal)
+    if not pouring and lex.is_surface and force is not None and (_SUBJECT.search(normal[:force.start()]) or
+                                                                  _THERE.search(normal[:force.start()])) \
+            and not _NEGATED.search(normal[:force.start()]) and not _FLOATING.search(normal):
+        scope = where if named is not None else list(range(1, n + 1))
+        below = [k for k in scope if labels[k - 1].vertical == "below"]
+        if below:  # "it scrubs way too hard": the steps that go into the surface touch it instead
+            return Complaint(Symptom.FORCE, f"make {_steps(below)} touch the {reference}")
+        if any(labels[k - 1].vertical == "touching" for k in scope):
+            return Complaint(Symptom.FORCE, "make the arm softer")
+        if named is None or not _in_contact(labels):
+            return _asked(Symptom.FORCE, normal, f"no step touches the {reference}: every step stays above it, "
+                          f"so it cannot press on it. What should change?", ("make the arm softer",))
+        return None
+    unwiped = _UNWIPED.search(normal)
+    if not pouring and lex.is_surface and unwiped is not None and named is not None and where and \
+            _in_contact(labels):
+        above = [k for k in where if labels[k - 1].vertical == "above"]
+        if above and len(above) == len(where):  # the plan wipes elsewhere; here it stays above: touch here
+            return Complaint(Symptom.UNWIPED, f"make {_steps(above)} touch the {reference}")
+        if not above and not _ZIGZAG.search(normal):  # the steps there already touch or press: the plan says otherwise
+            return _asked(Symptom.UNWIPED, normal, f"{_steps(where, ', ')} at the {'/'.join(sorted(named))} already "
+                          f"{'touch' if len(where) > 1 else 'touches'} or goes below the {reference}. What should "
+                          f"change there?")
+    pace = _PACE_AT.search(normal)
+    if pace is not None and named is not None and _SUBJECT.search(normal[:pace.start()]) \
+            and not _NEGATED.search(normal[:pace.start()]) and not _FROM_TO.search(normal):
+        way = "slower" if pace.group("fast") is not None else "faster"
+        if where:  # "it rushes through the corners": the steps at the corners take longer
+            return Complaint(Symptom.PACE_AT, f"make {_steps(where)} {way}")
+        return _asked(Symptom.PACE_AT, normal, f"no step goes to the {'/'.join(sorted(named))}. Which steps should "
+                      f"be {way}?", (f"make every step {way}",))
+    long = _TOO_LONG.search(normal)
+    if long is not None and named is None and not _NEGATED.search(normal[:long.start()]):
+        return Complaint(Symptom.TOO_LONG, "make every step faster")  # "it takes forever": the time of the whole
+    spill = _SPILL.search(normal)
+    if pouring and spill is not None and not _AMOUNT_SAID.search(normal) and _SUBJECT.search(normal[:spill.start()]) \
+            and not _NEGATED.search(normal[:spill.start()]) and not _COLLIDING.search(normal) \
+            and not FLOW_TOO_FAST.search(normal):  # "the water gushes out": the stream, which the pouring reader reads
+        return _asked(Symptom.SPILLING, normal, "water beside the glass can come from pouring too much, pouring too "
+                      "fast, or not pouring over the glass. Which should change?",
+                      ("pour less water", "pour more slowly"))
+    small = _TILT_SMALL.search(normal)
+    if pouring and small is not None and onset_deg is not None and _SUBJECT.search(normal[:small.start()]):
+        deepest = max(range(1, n + 1), key=lambda k: abs(labels[k - 1].angle_deg))
+        tilt = abs(labels[deepest - 1].angle_deg)
+        if tilt >= onset_deg:  # "it never tilts far enough" when it already pours: more water (the pouring reader)
+            return None
+        angle = pour_sign(list(labels)) * math.ceil(onset_deg + 2.5)  # just past the onset, as pouring.angle_words
+        return Complaint(Symptom.TILT_SMALL, f"tilt step {deepest} to {angle} deg")
     return None
 
 
