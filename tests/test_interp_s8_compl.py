@@ -3,10 +3,12 @@
 sentence or a light rewording of one). Expectations come from the start plans' labels, durations
 and stiffness (``interp_cases``: VISION, STUDY, POUR) and from what each sentence plainly says.
 
-Probe set (40 requests of our own over both tasks, written and scored before any change, kept in
-docs/interpreter.md "Session 8: complaints"): before 29 right / 3 asked / 0 refused / 8 silently
-wrong; after 39 / 0 / 0 / 1 (the one left: "I wonder if it could wipe the bottom left corner as
-well" on the vision plan puts every step in contact, the cleaning reader's reading of "wipe X").
+Probe set (``tests/probe_s8_compl.py``: 40 requests of our own over both tasks, written and given
+their results before any change; run it with ``PYTHONPATH=src python tests/probe_s8_compl.py``):
+BEFORE 22 right + 8 right by asking (a question where one was acceptable) / 3 asked / 0 refused / 7
+silently wrong; after 33 + 6 / 0 / 0 / 1 (the one left: "I wonder if it could wipe the bottom left
+corner as well" on the vision plan puts every step in contact, the cleaning reader's reading of
+"wipe X"). Its 12 later requests: before 3 + 5 / 0 / 0 / 4, after 10 + 2 / 0 / 0 / 0.
 """
 
 from __future__ import annotations
@@ -253,3 +255,25 @@ def test_too_little_tilt_below_the_onset_tilts_past_it() -> None:
     assert r.question is None and r.edits
     deepest = max(abs(w.target.angle_deg) for w in r.tree.trajectories()[0][1].waypoints)  # type: ignore[union-attr]
     assert onset < deepest < onset + 10
+
+
+# --- never down on the surface, no place said: the steps after the approach touch (if nothing touches) -----------
+
+
+@pytest.mark.parametrize("text", ["it is just floating in the air the whole time",
+                                  "the sponge never even gets to the tray", "honestly it only waves around in the air"])
+def test_hovering_on_a_plan_that_touches_nowhere_puts_the_steps_after_the_approach_down(text: str) -> None:
+    before, after = _verticals(STUDY, text)  # STUDY: every step above
+    assert after == ["above"] + ["touching"] * 4, (before, after)
+
+
+def test_hovering_on_a_plan_that_already_presses_somewhere_asks() -> None:
+    r = asked(VISION, "it just floats in the air")  # steps 3 and 5 below; 2 and 4 above
+    assert r.question.alternatives == ("make steps 2 and 4 touch the tray",)
+
+
+@pytest.mark.parametrize("text", ["hover over the tray", "keep it in the air, not on the tray"])
+def test_hover_as_a_wish_is_not_this_complaint(text: str) -> None:
+    _, r = interpret(STUDY, text)
+    assert not any("touch the tray'" in d for d in r.descriptions)
+    assert all(label.vertical == "above" for label in labels(r.tree))

@@ -48,6 +48,9 @@ class Symptom(Enum):
     """A step's own duration said with a judgement that it is too much: that step takes less."""
     SHORT_POUR = "too little poured"
     """The amount poured now, judged not enough: pour more (the amount said is the present one)."""
+    HOVERING = "never down on the surface"
+    """"It just floats in the air", "the sponge never even gets to the tray", with no place said, in a
+    plan where no step touches or goes below the surface: the steps after the approach touch it."""
     UNWIPED = "a place left unwiped"
     """"The left edge never gets wiped" in a plan that wipes elsewhere: the steps at that place that
     stay above the surface touch it (the rest of the plan keeps its contact as it is)."""
@@ -190,6 +193,14 @@ _UNWIPED = re.compile(r"\b(?:(?:does|do|did) not|never|not|hardly ever|barely) (
 streak along the left edge"; a word the reader did not know is not added, see ``_SPILL``)."""
 
 
+_HOVER = re.compile(r"\b(?:float|floats|floating|hover|hovers|hovering|in the air|in mid air|waves? around"
+                    r"|waving around|never (?:even |actually |really )?(?:gets|comes|goes) (?:down )?(?:to|onto|on) "
+                    r"the \w+)\b")
+"""Staying above the surface, said of the motion without a place ("it just hovers the whole time")."""
+_REJECTED = re.compile(r"\b(?:rather than|instead of|than|not|never|no|without|stop|quit)\b(?: \w+){0,2}\s*$")
+"""The hovering said as the alternative rejected ("keep it on the tray rather than hovering")."""
+_IMPERATIVE = re.compile(r"^(?:please |just |now )?(?:keep|have|get|bring|put|go|stay|let|hold)\b")
+"""A request that opens with a verb says what to do; its hovering word is not a complaint."""
 _ZIGZAG = re.compile(r"\b(?:zig ?zag|scrub|sweep|back and forth)\b")
 
 
@@ -390,6 +401,19 @@ def _more(normal: str, labels: Sequence[SemanticLabel], lex: Lexicon, reference:
             return _asked(Symptom.UNWIPED, normal, f"{_steps(where, ', ')} at the {'/'.join(sorted(named))} already "
                           f"{'touch' if len(where) > 1 else 'touches'} or goes below the {reference}. What should "
                           f"change there?")
+    hover = _HOVER.search(normal)
+    if not pouring and lex.is_surface and named is None and n > 1 and _said(_HOVER, normal) and hover is not None \
+            and not _REJECTED.search(normal[:hover.start()]) and not _IMPERATIVE.match(normal) \
+            and not _PRESSING.search(normal) and force is None:
+        if not _in_contact(labels):  # nothing touches: the steps after the approach go down onto the surface
+            return Complaint(Symptom.HOVERING, f"make {_steps(range(2, n + 1))} touch the {reference}")
+        hovering = [k for k in range(2, n + 1) if labels[k - 1].vertical == "above"]
+        pressing = [k for k in range(1, n + 1) if labels[k - 1].vertical != "above"]
+        if hovering:  # some steps are on the surface already: which ones the person saw float is theirs to say
+            return _asked(Symptom.HOVERING, normal, f"{_steps(pressing, ', ')} already "
+                          f"{'touch' if len(pressing) > 1 else 'touches'} or {'go' if len(pressing) > 1 else 'goes'} "
+                          f"below the {reference}; {_steps(hovering, ', ')} stay above it. Should those touch it?",
+                          (f"make {_steps(hovering, ', ')} touch the {reference}",))
     pace = _PACE_AT.search(normal)
     if pace is not None and named is not None and _SUBJECT.search(normal[:pace.start()]) \
             and not _NEGATED.search(normal[:pace.start()]) and not _FROM_TO.search(normal):
