@@ -277,3 +277,17 @@ def test_hover_as_a_wish_is_not_this_complaint(text: str) -> None:
     _, r = interpret(STUDY, text)
     assert not any("touch the tray'" in d for d in r.descriptions)
     assert all(label.vertical == "above" for label in labels(r.tree))
+
+
+@pytest.mark.parametrize(("plan", "text", "slower"), [(VISION, "it goes too fast over the tray", True),
+                                                      (STUDY, "it crawls across the tray", False),
+                                                      (POUR, "it goes way too fast over the glass", True)])
+def test_pace_over_the_whole_surface_is_the_whole_motion(plan: str, text: str, slower: bool) -> None:
+    start, out = applied(plan, text)  # before, "over the tray" on the vision plan lifted the pressing steps
+    assert labels(out) == labels(start)
+    assert all((a > b) == slower for a, b in zip(durations(out), durations(start), strict=True))
+
+
+def test_wish_that_it_did_not_just_hover() -> None:
+    _, after = _verticals(STUDY, "I wish it didn't just hover above the tray")
+    assert after == ["above"] + ["touching"] * 4

@@ -138,7 +138,8 @@ _SUBJECT = re.compile(r"\b(?:it|this|that|he|she|they|the \w+|robot|arm|step \d+
 
 _DEGREE = r"(?:so|too|way too|much too|far too|really|very|overly|a bit too|a little too|rather|super)"
 _FORCE = re.compile(
-    rf"\b(?:{_DEGREE} (?:hard|firmly|forcefully|forceful|roughly|rough|heavily|heavy-handed|aggressively|aggressive)"
+    rf"\b(?:{_DEGREE} (?:hard(?! to\b)|firmly|forcefully|forceful|roughly|rough|heavily|heavy-handed|aggressively"
+    r"|aggressive)"
     rf"|(?:{_DEGREE} much|a lot of|a ton of|loads of|way more) (?:pressure|force)"
     r"|(?:squash\w*|squish\w*|flatten\w*|crush(?:es|ing)? the sponge))\b")
 """Force judged too much ("it scrubs way too hard", "too much pressure", "the sponge gets squashed")."""
@@ -163,7 +164,7 @@ _NEGATED_WISH = re.compile(
     r"\b(?:i would rather|i would prefer (?:it )?if|i would prefer|i wish|i would like it if|i would love it if|"
     r"(?:it )?would be (?:nice|better|great|good|lovely|ideal|preferable) if|i would be happier if|if only|i hope)"
     r" (?P<subject>it|the \w+|the robot|the arm|you) (?:did not|would not|does not|could not|wouldn t|didn t) "
-    r"(?P<verb>[a-z]+)\b")
+    r"(?P<adverbs>(?:just |really |always |even |ever |actually |constantly |so )*)(?P<verb>[a-z]+)\b")
 """A wish that something did not happen ("I would rather it did not press so hard", "I wish it did
 not take so long"): it says the same as the complaint that it happens ("it presses so hard")."""
 _SPILL = re.compile(r"\b(?:spill(?:s|ed|ing|t)?(?! over)|splash(?:es|ed|ing)|dribbles|dribbled|dribbling"
@@ -214,7 +215,7 @@ def _wished_away(normal: str) -> str | None:
     from lemminflect import getInflection  # (loads its dictionary on first use)
     said = (getInflection(verb, "VBZ") or (verb,))[0] if verb not in {"be", "have"} else \
         {"be": "is", "have": "has"}[verb]
-    return f"{normal[:m.start()]}{m.group('subject')} {said}{normal[m.end():]}"
+    return f"{normal[:m.start()]}{m.group('subject')} {m.group('adverbs')}{said}{normal[m.end():]}"
 
 
 def _said(symptom: re.Pattern[str], normal: str) -> bool:
@@ -364,7 +365,7 @@ def read(normal: str, labels: Sequence[SemanticLabel], durations: Sequence[float
 
 
 _WISHED_AWAY = frozenset({Symptom.FORCE, Symptom.PRESSING, Symptom.PACE_AT, Symptom.TOO_LONG, Symptom.ABRUPT,
-                          Symptom.TWISTING, Symptom.COLLIDING, Symptom.SPILLING})
+                          Symptom.TWISTING, Symptom.COLLIDING, Symptom.SPILLING, Symptom.HOVERING})
 """The symptoms a wish that it did not happen can name ("i wish it did not take so long")."""
 
 
@@ -415,6 +416,10 @@ def _more(normal: str, labels: Sequence[SemanticLabel], lex: Lexicon, reference:
                           f"below the {reference}; {_steps(hovering, ', ')} stay above it. Should those touch it?",
                           (f"make {_steps(hovering, ', ')} touch the {reference}",))
     pace = _PACE_AT.search(normal)
+    if pace is not None and named is None and normal[pace.end():].startswith(f"the {reference}") and \
+            _SUBJECT.search(normal[:pace.start()]) and not _NEGATED.search(normal[:pace.start()]):
+        # "it goes too fast over the tray": the place is the whole surface, so the whole motion
+        return Complaint(Symptom.PACE_AT, f"make every step {'slower' if pace.group('fast') is not None else 'faster'}")
     if pace is not None and named is not None and _SUBJECT.search(normal[:pace.start()]) \
             and not _NEGATED.search(normal[:pace.start()]) and not _FROM_TO.search(normal):
         way = "slower" if pace.group("fast") is not None else "faster"
