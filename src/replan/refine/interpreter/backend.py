@@ -492,6 +492,8 @@ class InterpreterBackend:
         state.descriptions.extend(r.describe() for r in relative)
         normal, there = two_intents.there_too(normal, points)  # "start over the right rim, finish there too"
         state.descriptions.extend(there)
+        normal, ellipsis = two_intents.elliptic(normal)  # "make 2 slower and 4 too"
+        state.descriptions.extend(ellipsis)
         normal, phased = phases.resolve(normal, state.labels, normalize(state.traj.reference))  # "the way back"
         state.descriptions.extend(r.describe() for r in phased)
         mismatched = path_edits.mismatched_values(normal, state.n)  # "durations 2, 3 s for steps 1 to 3"

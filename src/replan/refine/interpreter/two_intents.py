@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import re
 
+from . import words
 from .stepnames import STEP_LIST
 
 _NEGATION = re.compile(r"\b(?:not|never|no|nor|without|instead|rather|except|than)\b")
@@ -75,6 +76,72 @@ def _split(sentence: str, read: list[str]) -> str:
     return said
 
 
+_MANNER_VERB = (r"(?:make|speed up|slow down|speed|slow|quicken|hurry up|hurry|raise|lift|lower|soften|stiffen|"
+                r"shorten|lengthen)")
+"""Verbs whose object is a step when a bare number follows them ("make 2 slower", "speed up 1 and 3")."""
+_NO_UNIT = r"(?! ?(?:s|ms|sec|secs|seconds?|min|mins|minutes?|deg|degrees?|times|x|%|percent|mm|cm|more|less|" \
+           r"passes|steps|poses|points|ones|of)\b)(?! ?(?:-|to|through|thru|\.\d)\b)"
+_BARE_NUM = rf"(?<![\w.-])([1-9]){_NO_UNIT}"
+_BARE_STEPS = re.compile(rf"\b(?P<verb>{_MANNER_VERB}) (?P<nums>{_BARE_NUM}(?:(?: ,)? (?:and|&|or)(?: also)? "
+                         rf"{_BARE_NUM}| , (?:also )?{_BARE_NUM})*)(?P<down> (?:down|up))?"
+                         rf"(?= (?:{words.SLOWER}|{words.FASTER}|stiffer|softer|harder|gentler|higher|lower|touch|"
+                         rf"touching|go|and|too|as well|also|down|up|please|a bit|a little|slightly|much)\b| ?[,;.]|$)")
+"""'make 2 slower', 'speed up 1 and 3', 'slow 2 down': bare numbers as the steps a verb of manner
+changes (a unit, a range, "by" or a noun after the number makes it a value or a count)."""
+_TOO = re.compile(rf"(?P<lead>(?: ,)? (?:and|&)(?: also)? | , (?:also )?| also )(?P<num>{_BARE_NUM})"
+                  r"(?P<tail> (?:too|as well|also)\b)")
+"""'make step 2 slower and 4 too': a bare number with "too" after a clause that named a step."""
+_ALSO_STEP = re.compile(rf"(?P<lead> and also | , and also | also ,? )(?P<ref>{STEP_LIST}|the (?:last|first|final) "
+                        r"(?:step|pose|move|one))(?= ?[,;.]|$)")
+"""'speed up step 2 and also step 4': the step of an elliptic clause (nothing said after it)."""
+_SAME_FOR = re.compile(rf"(?P<lead>(?: ,)? (?:and )?|, )(?:then )?(?:(?:please )?(?:do|does|doing) )?(?:exactly )?"
+                       rf"(?:the same|likewise|the same thing|that too|that as well) (?:for|with|to|on) "
+                       rf"(?P<ref>{STEP_LIST}|the (?:last|first|final) (?:step|pose|move|one))(?= ?[,;.]|$)")
+"""'make step 2 touch and do the same with step 4': the same predicate for another step."""
+
+
+def elliptic(normal: str) -> tuple[str, tuple[str, ...]]:
+    """Steps said without their noun or predicate, as people say a second wish that repeats the
+    first: bare numbers as the objects of a verb of manner ("make 2 slower and 4 too", "speed up 1
+    and 3": steps 2 and 4, steps 1 and 3, not the whole plan), a bare number or a step with "too" /
+    "also" / "do the same for" after a clause that named a step ("and 4 too", "and also step 4",
+    "do the same with step 4": that step gets the same change, written "and step 4 too", which the
+    structure reads as a list). A number of a step the plan lacks is read as that step too, so that the
+reader says there is no such step instead of changing the whole plan."""
+    read: list[str] = []
+    out = normal
+
+    def steps(m: re.Match[str]) -> str:
+        nums = [int(x) for x in re.findall(r"\d+", m.group("nums"))]  # a step the plan lacks is asked about
+        said = f"step {nums[0]}" if len(nums) == 1 else \
+            "steps " + " , ".join(map(str, nums[:-1])) + f" and {nums[-1]}"
+        read.append(f"read '{m.group('nums')}' as {said}")
+        return f"{m.group('verb')}{m.group('down') or ''} {said}" if m.group("verb") in ("slow", "speed") \
+            else f"{m.group('verb')} {said}"
+
+    out = _BARE_STEPS.sub(steps, out)
+    if not re.search(r"\b(?:steps?|poses?) \d|\bthe (?:last|first|final) (?:step|pose|move|one)\b", out):
+        return out, tuple(read)
+
+    def too(m: re.Match[str]) -> str:
+        k = int(m.group("num"))
+        if not re.search(r"\b(?:steps?|poses?) \d", out[:m.start()]):
+            return m.group(0)
+        read.append(f"read '{m.group('num')}' as step {k}")
+        return f" and step {k}{m.group('tail')}"
+
+    out = _TOO.sub(too, out)
+
+    def also(m: re.Match[str]) -> str:
+        if not re.search(r"\b(?:steps?|poses?) \d|\bthe (?:last|first|final)\b", out[:m.start()]):
+            return m.group(0)
+        read.append(f"read '{m.group(0).strip()}' as the same change for {m.group('ref')}")
+        return f" and {m.group('ref')} too"
+
+    out = _SAME_FOR.sub(also, _ALSO_STEP.sub(also, out))
+    return out, tuple(read)
+
+
 _THERE_TOO = re.compile(r"(?P<sep>\s*,?\s*(?:and |then |but )?(?:also )?)"
                         r"(?P<verb>end|ends|finish|finishes|end up|ends up|"
                         r"wind up) (?P<there>there)\b")
@@ -100,4 +167,4 @@ def there_too(normal: str, places: list[str]) -> tuple[str, tuple[str, ...]]:
     return said, (f"read 'there' as {prep} the {at.group('place')}",)
 
 
-__all__ = ["distribute", "there_too"]
+__all__ = ["distribute", "elliptic", "there_too"]

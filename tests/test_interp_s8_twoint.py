@@ -1,0 +1,115 @@
+"""Session 8: two intents in one request (``interpreter/two_intents.py``, ``structure.py``).
+
+Every sentence here is our own (none is a paraphrase-suite sentence nor a light rewording of one).
+Expectations come from the start plans' labels and durations (``interp_cases``: VISION 2, 2.2, 1.6,
+1.6, 1.8 s; POUR 2.5, 2, 2, 2.5 s, tilting 0, -45, -90, 0) and from what the sentence plainly asks,
+never from the interpreter. A "slower" step takes x1.5 its time, a "faster" one x2/3 (the clause
+grammar's factor of a bare comparative), so the tests check only which steps got longer or shorter.
+
+Probe (written before any change, 59 requests over both tasks: cleaning on the vision and user-study
+plans, pouring on the correct plan; two or three wishes, same or different steps and aspects, with
+ellipsis, gapping, contrast and fast typing):
+
+- before: 46 right, 6 asked (that should have applied), 0 refused, 7 silently wrong;
+- after:  58 right, 1 asked ("tilt further and hold it longer" on the pour, whose deepest tilt is
+  already -90), 0 refused, 0 silently wrong.
+
+The silent errors came from two causes: a bare number as the step a verb of manner changes ("make 2
+slower and 4 too", "speed up 1 and 3": every step changed, the number unread), and a judgement of a
+step coordinated with a wish by a comma or no word at all ("step 2 fine, step 4 slower": both
+changed). The questions came from a step said with "and also" / "do the same with" and nothing after
+it, from gapping with a value after the step's number ("give step 1 3 s and step 5 1 s"), and from a
+final "though" ("step 1 is ok, step 5 should be quicker though")."""
+
+from __future__ import annotations
+
+import pytest
+
+from interp_cases import POUR, VISION, applied, asked, durations, interpret, labels
+
+
+def _longer(start: list[float], out: list[float]) -> set[int]:
+    return {k for k, (a, b) in enumerate(zip(start, out, strict=True), start=1) if b > a}
+
+
+def _shorter(start: list[float], out: list[float]) -> set[int]:
+    return {k for k, (a, b) in enumerate(zip(start, out, strict=True), start=1) if b < a}
+
+
+def _timed(plan: str, text: str) -> tuple[set[int], set[int]]:
+    """(steps made longer, steps made shorter) by ``text``; labels must stay as they were."""
+    start, out = applied(plan, text)
+    assert labels(out) == labels(start)
+    return _longer(durations(start), durations(out)), _shorter(durations(start), durations(out))
+
+
+# ------------------------------------------------------------- bare numbers as the steps of a verb
+
+
+@pytest.mark.parametrize(("text", "slower", "faster"), [
+    ("make 3 quicker", set(), {3}),
+    ("slow 1 and 4 down", {1, 4}, set()),
+    ("speed up 2, 3 and 5", set(), {2, 3, 5}),
+    ("could you make 4 a bit slower", {4}, set()),
+    ("make 1 faster and 5 too", set(), {1, 5}),
+    ("slow down 2 and also 3", {2, 3}, set()),
+])
+def test_bare_numbers_after_a_verb_of_manner_are_steps(text: str, slower: set[int], faster: set[int]) -> None:
+    """Before, each of these changed every step of the plan (the number unread, nothing asked)."""
+    assert _timed(VISION, text) == (slower, faster)
+
+
+def test_bare_number_on_the_pour() -> None:
+    assert _timed(POUR, "speed up 1 and 4") == (set(), {1, 4})
+
+
+@pytest.mark.parametrize("text", ["make 8 faster", "slow down 2 and 7"])
+def test_a_bare_number_the_plan_has_no_step_for_asks(text: str) -> None:
+    r = asked(VISION, text)
+    assert "no step" in r.question.text
+
+
+@pytest.mark.parametrize("text", ["slow everything down by 2 s", "make it 2 times slower"])
+def test_a_number_with_a_unit_is_no_step(text: str) -> None:
+    _, r = interpret(VISION, text)
+    assert not any("as step" in d for d in r.descriptions)
+
+
+# ------------------------------------------------- a step said with "too", "also", "do the same"
+
+
+def test_bare_number_with_too_after_a_step() -> None:
+    start, out = applied(POUR, "tilt step 2 to -30 and 3 too")
+    assert [lab.angle_deg for lab in labels(out)] == [0, -30, -30, 0]
+    assert durations(out) == durations(start)
+
+
+@pytest.mark.parametrize(("text", "expected"), [
+    ("raise step 3 and also step 5", {3: "above", 5: "above"}),
+    ("make the last step touch and do the same for step 2", {2: "touching", 5: "touching"}),
+    ("make step 2 touch and do the same with step 4", {2: "touching", 4: "touching"}),
+    ("put step 1 in contact with the tray, likewise for step 4", {1: "touching", 4: "touching"}),
+])
+def test_the_same_change_for_another_step(text: str, expected: dict[int, str]) -> None:
+    start, out = applied(VISION, text)
+    before, after = labels(start), labels(out)
+    changed = {k: b.vertical for k, (a, b) in enumerate(zip(before, after, strict=True), start=1) if a != b}
+    assert changed == expected
+    assert all(a.ip == b.ip for a, b in zip(before, after, strict=True))
+
+
+def test_speed_for_another_step_with_and_also() -> None:
+    assert _timed(VISION, "speed up step 2 and also step 4") == (set(), {2, 4})
+
+
+def test_also_step_with_its_own_predicate_stays_a_clause() -> None:
+    """'and also step 4 should go to the centre' says its own change: not step 2's touch."""
+    _, out = applied(VISION, "make step 2 touch and also step 4 should go to the centre")
+    after = labels(out)
+    assert after[1].vertical == "touching"
+    assert (after[3].ip, after[3].vertical) == ("center", "above")
+
+
+def test_a_bare_number_with_too_the_plan_lacks_asks() -> None:
+    r = asked(VISION, "make step 2 slower and 8 too")
+    assert "no step 8" in r.question.text
