@@ -113,3 +113,24 @@ def test_also_step_with_its_own_predicate_stays_a_clause() -> None:
 def test_a_bare_number_with_too_the_plan_lacks_asks() -> None:
     r = asked(VISION, "make step 2 slower and 8 too")
     assert "no step 8" in r.question.text
+
+
+# ------------------------------------------------------------ gapping with a value after the step
+
+
+@pytest.mark.parametrize(("plan", "text", "expected"), [
+    (VISION, "give step 2 4 s and step 3 1 s", {2: 4.0, 3: 1.0}),
+    (VISION, "step 2 should last 3 s, step 4 1 s", {2: 3.0, 4: 1.0}),
+    (POUR, "step 1 should take 3 seconds, and step 4 2 seconds", {1: 3.0, 4: 2.0}),
+    (POUR, "allow step 2 3 seconds and step 3 1.5 seconds", {2: 3.0, 3: 1.5}),
+])
+def test_each_step_gets_its_own_duration(plan: str, text: str, expected: dict[int, float]) -> None:
+    start, out = applied(plan, text)
+    got = {k: b for k, (a, b) in enumerate(zip(durations(start), durations(out), strict=True), start=1) if a != b}
+    assert got == expected
+
+
+def test_one_value_and_too_is_shared() -> None:
+    start, out = applied(VISION, "give step 2 4 s and step 3 too")
+    assert durations(out)[1:3] == [4.0, 4.0]
+    assert durations(out)[3:] == durations(start)[3:]

@@ -186,15 +186,20 @@ def _judges_only(toks: list[_Tok]) -> bool:
     return _has(toks, Tag.EVAL) and not _valued(toks) and not verb and not _CHANGE.search(text)
 
 
+_UNITS = frozenset({"s", "ms", "sec", "secs", "second", "seconds", "deg", "degree", "degrees", "%", "percent"})
+
+
 def _valued(toks: list[_Tok]) -> bool:
     """A conjunct that says a value of its own: a number, or a modifier other than a rotation verb."""
     in_ref, plural, prev = False, False, ""  # the numbers of a step reference ("step 2", "steps 2 to 5")
-    for t in toks:
+    for k, t in enumerate(toks):
         if t.tag is Tag.STEP:
             in_ref, plural = True, t.word == "steps"
         elif t.tag is Tag.VALUE:
             ranged = prev in ("to", "through", "-")
-            if not in_ref or t.word.startswith("-") or (ranged and not plural):
+            united = _VALUE.match(prev) and k + 1 < len(toks) and toks[k + 1].word in _UNITS
+            if not in_ref or t.word.startswith("-") or (ranged and not plural) or united:
+                # "give step 1 3 s and step 5 1 s": a number with a unit right after the step's number
                 return True  # "step 2 to -30": a value; "steps 2 to 5": a range
         elif t.tag is Tag.MOD and not _VERB_MOD.match(t.word):
             return True
