@@ -100,9 +100,18 @@ def test_unmet_copies_and_moves_touch_their_steps() -> None:
 
 
 def test_a_kept_step_that_an_edit_changes_is_asked_about() -> None:
-    r = _read(STUDY, "slow down step 3, step 1 is fine")
+    r = _read(STUDY, "slow down steps 1 to 3, step 1 is fine")
     assert r.question is not None and "step 1" in r.question.text
     assert _durations(r.tree) == _durations(STUDY)
+
+
+def test_a_judged_step_after_a_comma_is_no_part_of_the_edit() -> None:
+    """'slow down step 3, step 1 is fine': the judgement is a conjunct of its own (session 8), so
+    step 1 is never in the edit and nothing needs asking."""
+    r = _read(STUDY, "slow down step 3, step 1 is fine")
+    assert r.question is None
+    d0, d1 = _durations(STUDY), _durations(r.tree)
+    assert d1[2] > d0[2] and d1[:2] == d0[:2] and d1[3:] == d0[3:]
 
 
 def test_a_take_back_is_not_applied_to_the_step_taken_back() -> None:

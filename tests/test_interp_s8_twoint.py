@@ -134,3 +134,35 @@ def test_one_value_and_too_is_shared() -> None:
     start, out = applied(VISION, "give step 2 4 s and step 3 too")
     assert durations(out)[1:3] == [4.0, 4.0]
     assert durations(out)[3:] == durations(start)[3:]
+
+
+# ---------------------------------------------------- a judgement of a step next to a wish
+
+
+@pytest.mark.parametrize(("text", "slower", "faster"), [
+    ("step 3 fine, step 5 slower please", {5}, set()),
+    ("step 1 good step 2 faster", set(), {2}),
+    ("make step 4 faster, step 5 is perfect", set(), {4}),
+    ("step 1 is ok, step 5 should be quicker though", set(), {5}),
+    ("step 2 is fine and step 4 slower", {4}, set()),
+])
+def test_the_judged_step_is_left_as_it_is(text: str, slower: set[int], faster: set[int]) -> None:
+    """Before, the first three changed the judged step too (silently) or asked."""
+    assert _timed(VISION, text) == (slower, faster)
+
+
+def test_judged_step_next_to_a_contact_wish() -> None:
+    start, out = applied(VISION, "step 5 has to touch, step 2 is good as is")
+    before, after = labels(start), labels(out)
+    assert after[4].vertical == "touching"
+    assert after[1] == before[1] and after[:4] == before[:4]
+
+
+def test_judging_steps_only_changes_nothing() -> None:
+    _, r = interpret(VISION, "step 2 fine, step 4 fine")
+    assert not r.edits and r.question is None
+
+
+@pytest.mark.parametrize("text", ["step 3 is fine, step 3 slower", "step 3 is fine and step 3 slower"])
+def test_a_step_judged_and_changed_asks(text: str) -> None:
+    asked(VISION, text)

@@ -537,6 +537,11 @@ _COUNTED = re.compile(r"\b(?:(?:last|first|final|middle|next) )?(\d+|two|three|f
 _COUNT_WORDS = {"two": 2, "three": 3, "four": 4, "both": 2}
 
 
+_JUDGED_AND = re.compile(r"(?:(?<=\bfine)|(?<=\bgood)|(?<=\bokay)|(?<=\bok)|(?<=\bperfect)|(?<=\balone))"
+                         r" and (?=(?:the )?steps? \d)")
+"""'and' after a judgement of steps, before another step ("step 2 is fine and step 4 slower")."""
+
+
 @dataclass(frozen=True)
 class Unmet:
     """What a request said explicitly that its edits leave out (:func:`unmet`)."""
@@ -573,7 +578,8 @@ def kept_steps(text: str) -> tuple[int, ...]:
     """The step numbers a normalised request names in a part that keeps them (``_KEEP``); in "step 4
     no wait step 3" only the steps before the take-back."""
     out: list[int] = []
-    for part in (p for big in _PARTS.split(text) for p in re.split(r" \band (?!(?:steps? )?\d)", big)):
+    for part in (q for big in _PARTS.split(text) for p in re.split(r" \band (?!(?:steps? )?\d)", big)
+                 for q in re.split(_JUDGED_AND, p)):  # "step 2 is fine and step 4 slower": two parts
         if not (_KEEP.search(part) or negation.keeps(part)) or re.search(r"\b(?:except|but|only|just|instead)\b", part):
             continue
         back = re.search(r"\bno wait\b", part)

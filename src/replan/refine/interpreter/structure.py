@@ -104,14 +104,18 @@ def _tag(words_: list[str]) -> list[_Tok]:
     out: list[_Tok] = []
     for k, w in enumerate(words_):
         prev = words_[k - 1] if k else ""
-        if w in _CONTRAST and k > 0:
+        if w in _CONTRAST and 0 < k < len(words_) - 1:  # "..., step 5 should be quicker though": no side after
             out.append(_Tok(w, Tag.BUT))
+        elif out and out[-1].tag is Tag.EVAL and w in ("step", "steps"):
+            out += [_Tok(",", Tag.AND), _Tok(w, Tag.STEP)]  # "step 2 fine step 4 slower" (said without a comma)
         elif w == "and" or (w == "," and _step_next(words_, k)):
             out.append(_Tok(w, Tag.AND))  # "step 1 faster, step 4 slower": a comma coordinates too
         elif w in ("step", "steps") or (w in ("last", "final", "first") and prev == "the"):
             out.append(_Tok(w, Tag.STEP))
         elif w in _EVAL and (prev in _COPULA or (prev in _DEGREE and k > 1 and words_[k - 2] in _COPULA)
-                             or (w == "right" and prev == "all")):
+                             or (w == "right" and prev == "all")
+                             or (w != "right" and _VALUE.match(prev) and k > 1 and words_[k - 2] in ("step", "steps"))):
+            # "step 2 fine, step 4 slower": a judgement said of a step without a copula
             out.append(_Tok(w, Tag.EVAL))
         elif _MOD.match(w):
             out.append(_Tok(w, Tag.MOD))
@@ -313,8 +317,9 @@ def clauses_of(normal: str, points: list[str] | None = None,
             flat = [t for c in part for t in c]
             if _judges_only(flat):
                 continue
-            kept = [c for c in part if _KEEP.search(_text(c).strip(" ,")) or negation.keeps(_text(c))] \
-                if len(part) > 1 else []
+            kept = [c for c in part if _KEEP.search(_text(c).strip(" ,")) or negation.keeps(_text(c))
+                    or (_judges_only(c) and _has(c, Tag.STEP))] if len(part) > 1 else []
+            # "step 2 needs to touch, step 3 is good as is": a conjunct that only judges a step changes none
             if kept:  # "leave the corners alone and send step 4 to X": the kept conjunct asks for no change
                 said += [_text(c) for c in kept]
                 part = [c for c in part if c not in kept]
