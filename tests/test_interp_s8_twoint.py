@@ -166,3 +166,61 @@ def test_judging_steps_only_changes_nothing() -> None:
 @pytest.mark.parametrize("text", ["step 3 is fine, step 3 slower", "step 3 is fine and step 3 slower"])
 def test_a_step_judged_and_changed_asks(text: str) -> None:
     asked(VISION, text)
+
+
+# --------------------------------------------- a second predicate that shares the step as subject
+
+
+@pytest.mark.parametrize(("plan", "text", "step", "vertical", "slower"), [
+    (VISION, "step 5 needs to touch and be slower", 5, "touching", True),
+    (VISION, "step 3 should be faster and touch the tray", 3, "touching", False),
+    (VISION, "the last step should be slower and touch", 5, "touching", True),
+    (VISION, "make step 2 touch and be slower", 2, "touching", True),
+])
+def test_the_second_predicate_changes_the_same_step(plan: str, text: str, step: int, vertical: str,
+                                                   slower: bool) -> None:
+    """Before, the second predicate (a clause with no step) changed every step (silently)."""
+    start, out = applied(plan, text)
+    before, after = labels(start), labels(out)
+    assert after[step - 1].vertical == vertical
+    assert [lab for k, lab in enumerate(after, start=1) if k != step] == \
+        [lab for k, lab in enumerate(before, start=1) if k != step]
+    assert _longer(durations(start), durations(out)) == ({step} if slower else set())
+    assert _shorter(durations(start), durations(out)) == (set() if slower else {step})
+
+
+@pytest.mark.parametrize(("plan", "text", "step", "seconds"), [
+    (VISION, "step 4 has to go to the centre and take 3 seconds", 4, 3.0),
+    (POUR, "step 2 should tilt to -30 and take 3 seconds", 2, 3.0),
+    (POUR, "make step 2 tilt to -30 and last 1.5 seconds", 2, 1.5),
+    (VISION, "make step 3 go to the top left corner and take 2 seconds", 3, 2.0),
+])
+def test_a_duration_said_after_another_change_of_the_step(plan: str, text: str, step: int,
+                                                          seconds: float) -> None:
+    start, out = applied(plan, text)
+    d0, d1 = durations(start), durations(out)
+    assert d1[step - 1] == seconds
+    assert d1[:step - 1] + d1[step:] == d0[:step - 1] + d0[step:]
+    assert labels(out)[step - 1] != labels(start)[step - 1]
+
+
+def test_the_second_predicate_takes_its_value_from_another_step() -> None:
+    start, out = applied(VISION, "step 4 should touch and take as long as step 2")
+    assert durations(out)[3] == durations(start)[1]
+    assert labels(out)[3].vertical == "touching"
+    assert durations(out)[:3] == durations(start)[:3]
+
+
+def test_then_after_the_step_is_a_motion_of_its_own() -> None:
+    """'should touch and then go to the centre' goes on after the step: not the step moved."""
+    start, out = applied(VISION, "step 4 should touch and then go to the centre")
+    assert labels(out)[3].ip == labels(start)[3].ip == "left-edge mid point"
+    assert labels(out)[3].vertical == "touching"
+
+
+def test_go_after_a_made_step_is_not_read_as_that_step() -> None:
+    """'make step 2 touch and go to the centre': "go" may be a new pose; step 2 stays at its point."""
+    start, r = interpret(VISION, "make step 2 touch and go to the centre")
+    assert not any("as 'make step 2 touch ; make step 2 go" in d for d in r.descriptions)
+    if r.question is None:
+        assert labels(r.tree)[1].ip == labels(start)[1].ip

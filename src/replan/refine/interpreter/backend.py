@@ -494,6 +494,8 @@ class InterpreterBackend:
         state.descriptions.extend(there)
         normal, ellipsis = two_intents.elliptic(normal)  # "make 2 slower and 4 too"
         state.descriptions.extend(ellipsis)
+        normal, subject = two_intents.shared_subject(normal)  # "step 4 should touch and take 3 s"
+        state.descriptions.extend(subject)
         normal, phased = phases.resolve(normal, state.labels, normalize(state.traj.reference))  # "the way back"
         state.descriptions.extend(r.describe() for r in phased)
         mismatched = path_edits.mismatched_values(normal, state.n)  # "durations 2, 3 s for steps 1 to 3"

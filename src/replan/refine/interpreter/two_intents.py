@@ -142,6 +142,51 @@ reader says there is no such step instead of changing the whole plan."""
     return out, tuple(read)
 
 
+_STEP_SUBJECT = rf"(?:the )?(?:{STEP_LIST}|the (?:last|first|final|second|third|fourth) (?:step|pose|move|one))"
+_MODAL = (r"(?:should|must|needs to|need to|has to|have to|is to|will|can|could|ought to|is going to|"
+          r"is supposed to|would need to)(?: also| really| just| now)?")
+_SECOND_VERB = (r"(?:take|takes|touch|go|move|be|get|turn|rotate|tilt|tip|end|stay|press|last|finish|come|"
+                r"hold|wait|pause|rise|lift|lower|sit|hover|slow down|speed up|slow|speed)")
+_SHARED_SUBJECT = re.compile(rf"(?:^|(?<=, )|(?<=; )|(?<=^so )|(?<=^and )|(?<=^also ))"
+                             rf"(?P<subj>{_STEP_SUBJECT} {_MODAL}) (?P<vp>(?:(?!\b(?:steps?|poses?) \d|\bthen\b)"
+                             rf"[^,;.])+?)(?P<conj>(?: ,)? and (?:also )?)(?P<verb>{_SECOND_VERB})\b(?P<rest>[^;.]*)")
+"""'step 4 has to go to the centre and take 3 seconds': the second predicate shares the subject."""
+_SAFE_VERB = r"(?:take|takes|last|be|touch|press|stay|hover|tilt|turn|rotate|end|finish)"
+_CAUSED = re.compile(rf"\b(?P<subj>(?:make|let|have) {_STEP_SUBJECT}) (?P<vp>(?:(?!\b(?:steps?|poses?) \d|\bthen\b)"
+                     rf"[^,;.])+?)(?P<conj>(?: ,)? and (?:also )?)(?P<verb>{_SAFE_VERB})\b(?P<rest>[^;.]*)")
+"""'make step 3 touch and take 2 seconds': the step made to do the first is made to do the second
+(verbs that no motion of the robot as a whole is said with; "and go to the centre" may be a new pose,
+so it stays as said)."""
+_SOURCE = re.compile(r"\b(?:as|than|like|of|with) (?:the )?(?:steps?|poses?) \d")
+"""A step named as the source of a value ("as long as step 2"), not as the one to change."""
+
+
+def shared_subject(normal: str) -> tuple[str, tuple[str, ...]]:
+    """'Step 4 has to go to the centre and take 3 seconds', 'step 5 needs to touch and be slower':
+    a step said as the subject of a modal ("should", "has to", "needs to") is the subject of a
+    second predicate joined by "and" that has none of its own, so that predicate changes the same
+    step ("...; step 4 has to take 3 seconds", two clauses); before, the second predicate was a clause with no
+    step and changed every step. A second predicate that names a step of its own ("and take as long
+    as step 2"), one said with "then" (a motion after the step: "should touch and then go to the
+    centre") and a first predicate over a comma stay as said. A step made to do something ("make
+    step 3 touch and take 2 seconds") is made to do the second too, for verbs of a step's own manner
+    (take, last, be, touch, tilt, ...), not for "go" / "move" (which may say a new pose)."""
+    read: list[str] = []
+
+    def sub(m: re.Match[str]) -> str:
+        rest = _SOURCE.sub("", m.group("rest"))
+        if re.search(r"\b(?:steps?|poses?) \d|\bthe (?:last|first|final) (?:step|pose|one)\b", rest):
+            return m.group(0)
+        verb = "" if m.group("verb") == "be" and m.group("subj").startswith(("make", "let", "have")) \
+            else f" {m.group('verb')}"  # "make step 2 touch and be slower": make step 2 slower
+        said = f"{m.group('subj')} {m.group('vp')} ; {m.group('subj')}{verb}{m.group('rest')}"  # two clauses
+        read.append(f"read '{m.group(0)}' as '{said}'")
+        return said
+
+    out = _CAUSED.sub(sub, _SHARED_SUBJECT.sub(sub, normal))
+    return out, tuple(read)
+
+
 _THERE_TOO = re.compile(r"(?P<sep>\s*,?\s*(?:and |then |but )?(?:also )?)"
                         r"(?P<verb>end|ends|finish|finishes|end up|ends up|"
                         r"wind up) (?P<there>there)\b")
@@ -167,4 +212,4 @@ def there_too(normal: str, places: list[str]) -> tuple[str, tuple[str, ...]]:
     return said, (f"read 'there' as {prep} the {at.group('place')}",)
 
 
-__all__ = ["distribute", "elliptic", "there_too"]
+__all__ = ["distribute", "elliptic", "shared_subject", "there_too"]
