@@ -224,3 +224,43 @@ def test_go_after_a_made_step_is_not_read_as_that_step() -> None:
     assert not any("as 'make step 2 touch ; make step 2 go" in d for d in r.descriptions)
     if r.question is None:
         assert labels(r.tree)[1].ip == labels(start)[1].ip
+
+
+# ------------------------------------------------- speech: particles, "same for 4", no commas
+
+
+@pytest.mark.parametrize(("plan", "text", "slower", "faster"), [
+    (VISION, "slow step 1 down a bit and speed step 5 up a lot", {1}, {5}),
+    (VISION, "speed the last step up", set(), {5}),
+    (POUR, "speed step 2 up and slow step 4 down", {4}, {2}),
+])
+def test_a_verb_with_its_particle_after_the_step(plan: str, text: str, slower: set[int], faster: set[int]) -> None:
+    """Before, 'speed step 5 up' was an unknown use of 'speed' (asked)."""
+    assert _timed(plan, text) == (slower, faster)
+
+
+@pytest.mark.parametrize(("text", "slower"), [
+    ("make step 3 slower; same for 4", {3, 4}),
+    ("make step 3 slower. same goes for step 5", {3, 5}),
+    ("step 1 should be slower, the same with 2", {1, 2}),
+])
+def test_same_for_another_step_in_the_next_sentence(text: str, slower: set[int]) -> None:
+    assert _timed(VISION, text) == (slower, set())
+
+
+@pytest.mark.parametrize(("plan", "text", "slower", "faster"), [
+    (VISION, "step two slower step four faster", {2}, {4}),
+    (POUR, "step 1 quicker step 4 slower please", {4}, {1}),
+    (VISION, "step 5 faster step 1 slower step 3 faster", {1}, {3, 5}),
+])
+def test_conjuncts_said_without_a_comma(plan: str, text: str, slower: set[int], faster: set[int]) -> None:
+    """Speech transcripts drop the commas: each step its own modifier (before: asked)."""
+    assert _timed(plan, text) == (slower, faster)
+
+
+def test_a_vertical_before_a_step_is_no_end_of_a_conjunct() -> None:
+    """'touch step 3 and step 4': the modifier before the step is the verb of both."""
+    start, out = applied(VISION, "touch step 3 and step 4")
+    after = labels(out)
+    assert [lab.vertical for lab in after] == ["above", "above", "touching", "touching", "below"]
+    assert durations(out) == durations(start)

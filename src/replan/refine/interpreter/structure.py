@@ -100,13 +100,30 @@ def _step_next(words_: list[str], k: int) -> bool:
                           or _noun_of_step(words_[k + 1:k + 5]))
 
 
+_RELATIONS = frozenset({"above", "below", "over", "under", "beneath", "higher", "lower", "on", "onto"})
+"""Modifiers that may relate a step to another ("above step 3"): no end of a conjunct."""
+
+
+def _stepped(toks: list[_Tok]) -> bool:
+    """The conjunct being tagged (the tokens since the last AND) names a step before its end."""
+    for t in reversed(toks):
+        if t.tag is Tag.AND:
+            return False
+        if t.tag is Tag.STEP:
+            return True
+    return False
+
+
 def _tag(words_: list[str]) -> list[_Tok]:
     out: list[_Tok] = []
     for k, w in enumerate(words_):
         prev = words_[k - 1] if k else ""
         if w in _CONTRAST and 0 < k < len(words_) - 1:  # "..., step 5 should be quicker though": no side after
             out.append(_Tok(w, Tag.BUT))
-        elif out and out[-1].tag is Tag.EVAL and w in ("step", "steps"):
+        elif out and (out[-1].tag is Tag.EVAL or (out[-1].tag is Tag.MOD and not _VERB_MOD.match(out[-1].word)
+                                                  and out[-1].word not in _RELATIONS and _stepped(out))) \
+                and w in ("step", "steps"):
+            # "step 2 slower step 4 faster": a step after its own modifier starts the next conjunct
             out += [_Tok(",", Tag.AND), _Tok(w, Tag.STEP)]  # "step 2 fine step 4 slower" (said without a comma)
         elif w == "and" or (w == "," and _step_next(words_, k)):
             out.append(_Tok(w, Tag.AND))  # "step 1 faster, step 4 slower": a comma coordinates too

@@ -8,6 +8,11 @@ which the structure reads as two sentences), and a conjunct with a bare degree w
 and step 3 slower") stays a list; a negation or a comparison ("than") anywhere leaves the sentence
 as said. "Take some away from step 3" (time, or "some" after a wish about time) is less time for
 step 3.
+
+Session 8 (``elliptic``, ``shared_subject``): the second wish said with less than a clause: bare
+step numbers ("make 2 slower and 4 too"), a step with "too" / "also" / "do the same for", and a
+second predicate that shares the first one's step as its subject ("step 4 has to go to the centre
+and take 3 seconds").
 """
 
 from __future__ import annotations
@@ -94,10 +99,16 @@ _TOO = re.compile(rf"(?P<lead>(?: ,)? (?:and|&)(?: also)? | , (?:also )?| also )
 _ALSO_STEP = re.compile(rf"(?P<lead> and also | , and also | also ,? )(?P<ref>{STEP_LIST}|the (?:last|first|final) "
                         r"(?:step|pose|move|one))(?= ?[,;.]|$)")
 """'speed up step 2 and also step 4': the step of an elliptic clause (nothing said after it)."""
-_SAME_FOR = re.compile(rf"(?P<lead>(?: ,)? (?:and )?|, )(?:then )?(?:(?:please )?(?:do|does|doing) )?(?:exactly )?"
-                       rf"(?:the same|likewise|the same thing|that too|that as well) (?:for|with|to|on) "
-                       rf"(?P<ref>{STEP_LIST}|the (?:last|first|final) (?:step|pose|move|one))(?= ?[,;.]|$)")
+_SAME_FOR = re.compile(rf"(?P<lead>(?: ,)? (?:and )?|, | [;.] )(?:then )?(?:(?:please )?(?:do|does|doing) )?"
+                       rf"(?:exactly )?(?:the same|same|likewise|the same thing|that too|that as well) (?:goes )?"
+                       rf"(?:for|with|to|on) (?P<ref>{STEP_LIST}|the (?:last|first|final) (?:step|pose|move|one)|"
+                       rf"{_BARE_NUM})(?= ?[,;.]|$)")
 """'make step 2 touch and do the same with step 4': the same predicate for another step."""
+
+
+_PARTICLE = re.compile(rf"\b(speed|slow) ((?:the )?{STEP_LIST}|the (?:last|first|final) (?:step|pose|move|one)) "
+                       r"(up|down)\b")
+"""'speed step 5 up', 'slow the last step down': a verb with its particle after the object."""
 
 
 def elliptic(normal: str) -> tuple[str, tuple[str, ...]]:
@@ -107,9 +118,10 @@ def elliptic(normal: str) -> tuple[str, tuple[str, ...]]:
     "also" / "do the same for" after a clause that named a step ("and 4 too", "and also step 4",
     "do the same with step 4": that step gets the same change, written "and step 4 too", which the
     structure reads as a list). A number of a step the plan lacks is read as that step too, so that the
-reader says there is no such step instead of changing the whole plan."""
+    reader says there is no such step instead of changing the whole plan. "Speed step 5 up" is "speed
+    up step 5"; "same for 4" in the next sentence is the same change for step 4."""
     read: list[str] = []
-    out = normal
+    out = _PARTICLE.sub(r"\1 \3 \2", normal)  # "speed step 5 up": speed up step 5
 
     def steps(m: re.Match[str]) -> str:
         nums = [int(x) for x in re.findall(r"\d+", m.group("nums"))]  # a step the plan lacks is asked about
@@ -135,8 +147,9 @@ reader says there is no such step instead of changing the whole plan."""
     def also(m: re.Match[str]) -> str:
         if not re.search(r"\b(?:steps?|poses?) \d|\bthe (?:last|first|final)\b", out[:m.start()]):
             return m.group(0)
-        read.append(f"read '{m.group(0).strip()}' as the same change for {m.group('ref')}")
-        return f" and {m.group('ref')} too"
+        ref = f"step {m.group('ref')}" if m.group("ref").isdigit() else m.group("ref")  # "same for 4"
+        read.append(f"read '{m.group(0).strip(' ;.')}' as the same change for {ref}")
+        return f" and {ref} too"
 
     out = _SAME_FOR.sub(also, _ALSO_STEP.sub(also, out))
     return out, tuple(read)
