@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import pytest
 
-from interp_cases import POUR, VISION, applied, asked, durations, interpret, labels
+from interp_cases import POUR, STUDY, VISION, applied, asked, durations, interpret, labels
 
 
 def _longer(start: list[float], out: list[float]) -> set[int]:
@@ -264,3 +264,37 @@ def test_a_vertical_before_a_step_is_no_end_of_a_conjunct() -> None:
     after = labels(out)
     assert [lab.vertical for lab in after] == ["above", "above", "touching", "touching", "below"]
     assert durations(out) == durations(start)
+
+
+# ------------------------------------------ gapping after a subject-first conjunct, and a place
+
+
+@pytest.mark.parametrize(("text", "angles"), [
+    ("step 2 rotate to 0 and step 3 to 90", [0, 0, 90, 45, 90]),
+    ("step 4 should turn to 0 and step 5 to -45", [0, 45, -45, 0, -45]),
+])
+def test_the_second_step_takes_the_verb_of_the_first(text: str, angles: list[int]) -> None:
+    """Before, 'step 3 to 90' (no verb) was asked about."""
+    start, out = applied(STUDY, text)
+    assert [lab.angle_deg for lab in labels(out)] == angles
+    assert durations(out) == durations(start)
+
+
+@pytest.mark.parametrize(("plan", "text", "moved"), [
+    (VISION, "make step 2 touch and step 4 to the centre", {4: "center"}),
+    (POUR, "step 1 should go to the right rim and step 4 to the centre", {1: "right rim", 4: "center"}),
+    (VISION, "make step 3 slower and step 4 over the top left corner", {4: "top-left corner"}),
+])
+def test_a_place_of_the_second_step_is_its_own(plan: str, text: str, moved: dict[int, str]) -> None:
+    start, out = applied(plan, text)
+    got = {k: b.ip for k, (a, b) in enumerate(zip(labels(start), labels(out), strict=True), start=1) if a.ip != b.ip}
+    assert got == moved
+
+
+def test_a_place_after_a_touch_is_not_the_touched_steps() -> None:
+    """'step 2 needs to touch and step 3 to the centre': before, step 2 went to the centre too and
+    step 3 touched (silently)."""
+    start, out = applied(VISION, "step 2 needs to touch and step 3 to the centre")
+    before, after = labels(start), labels(out)
+    assert (after[1].ip, after[1].vertical) == (before[1].ip, "touching")
+    assert after[2] == before[2]  # step 3 already is at the centre

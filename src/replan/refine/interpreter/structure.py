@@ -213,9 +213,10 @@ _UNITS = frozenset({"s", "ms", "sec", "secs", "second", "seconds", "deg", "degre
 def _valued(toks: list[_Tok]) -> bool:
     """A conjunct that says a value of its own: a number, or a modifier other than a rotation verb."""
     in_ref, plural, prev = False, False, ""  # the numbers of a step reference ("step 2", "steps 2 to 5")
+    seen = False  # a step reference was said
     for k, t in enumerate(toks):
         if t.tag is Tag.STEP:
-            in_ref, plural = True, t.word == "steps"
+            in_ref, plural, seen = True, t.word == "steps", True
         elif t.tag is Tag.VALUE:
             ranged = prev in ("to", "through", "-")
             united = _VALUE.match(prev) and k + 1 < len(toks) and toks[k + 1].word in _UNITS
@@ -224,10 +225,36 @@ def _valued(toks: list[_Tok]) -> bool:
                 return True  # "step 2 to -30": a value; "steps 2 to 5": a range
         elif t.tag is Tag.MOD and not _VERB_MOD.match(t.word):
             return True
+        elif t.word in ("to", "at", "over") and seen and k + 1 < len(toks) and toks[k + 1].word == "the":
+            return True  # "and step 3 to the centre": a place of its own
         elif t.word not in ("to", "through", "-", ",", "or", "and"):
             in_ref = False
         prev = t.word
     return False
+
+
+_GAPPED = frozenset({"rotate", "turn", "tilt", "twist", "take", "last", "go", "move", "be", "set", "get"})
+"""Verbs a subject-first conjunct says between its step and its value ("step 2 rotate to 0")."""
+
+
+def _after_reference(toks: list[_Tok]) -> int | None:
+    """Where the words after a conjunct's leading step reference ("step 2", "steps 2") start."""
+    return next((i for i, t in enumerate(toks) if t.tag is not Tag.STEP and not (
+        t.tag is Tag.VALUE and i > 0 and toks[i - 1].tag is Tag.STEP)), None)
+
+
+def _gapped_verb(first: list[_Tok], conj: list[_Tok]) -> list[_Tok]:
+    """'step 2 rotate to 0 and step 3 to 90': a conjunct that says only a step and a value after a
+    conjunct that said its step, a verb and a value takes that verb ("step 3 rotate to 90"); any
+    other conjunct is as said."""
+    k, m = _after_reference(conj), _after_reference(first)
+    if k is None or m is None or not (conj[k].word == "to" or conj[k].tag is Tag.VALUE):
+        return conj
+    end = next((i for i in range(m, len(first)) if first[i].word == "to" or first[i].tag is Tag.VALUE), None)
+    verb = first[m:end] if end is not None else []
+    if not verb or verb[-1].word not in _GAPPED or any(t.tag in (Tag.STEP, Tag.EVAL) for t in verb):
+        return conj
+    return conj[:k] + verb + conj[k:]
 
 
 def _resolve(conjuncts: list[list[_Tok]]) -> list[str]:
@@ -256,7 +283,7 @@ def _resolve(conjuncts: list[list[_Tok]]) -> list[str]:
             head = first[:k]
             if head and head[-1].word == "the" and conj[0].word == "the":
                 head = head[:-1]
-            clauses.append(head + conj)  # "make step 3 slower and step 4 faster"
+            clauses.append(head + _gapped_verb(first[k:], conj))  # "make step 3 slower and step 4 faster"
         else:
             clauses[-1] = first + [_Tok("and", Tag.AND)] + conj  # a list ("steps 2, 3 and 4" reads alike)
     return [_text(c).strip(" ,") for c in clauses]
