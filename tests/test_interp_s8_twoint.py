@@ -298,3 +298,22 @@ def test_a_place_after_a_touch_is_not_the_touched_steps() -> None:
     before, after = labels(start), labels(out)
     assert (after[1].ip, after[1].vertical) == (before[1].ip, "touching")
     assert after[2] == before[2]  # step 3 already is at the centre
+
+
+# ------------------------------------------------ the parts of a pour said by their verbs
+
+
+@pytest.mark.parametrize(("text", "slower", "faster"), [
+    ("approach faster and return slower", {4}, {1}),
+    ("please approach more slowly but come back quickly", {1}, {4}),
+    ("come back a bit slower", {4}, set()),
+])
+def test_approach_and_return_said_as_verbs(text: str, slower: set[int], faster: set[int]) -> None:
+    """The pouring plan: step 1 is the approach, step 4 the tilt back. Before, the manner went to
+    every step (silently)."""
+    assert _timed(POUR, text) == (slower, faster)
+
+
+def test_return_with_a_place_is_no_manner_of_the_return() -> None:
+    _, r = interpret(POUR, "return to the left rim slower")
+    assert not any("as the return" in d for d in r.descriptions)

@@ -356,6 +356,9 @@ class InterpreterBackend:
         fixes = tuple(sorted((*fixes, *more_fixes, *step_fixes), key=lambda f: _where_said(f.said, original)))
         state.descriptions.extend(f"read '{f.said}' as '{f.read}'" for f in fixes)
         unresolved = normalize(text)
+        if fam is pouring.FAMILY:  # "approach faster and return slower": the parts of a pour
+            text, verbs = two_intents.phase_verbs(text.lower())
+            state.descriptions.extend(verbs)
         text, resolved = references.resolve(text.lower(), state.labels)
         state.descriptions.extend(r.describe() for r in resolved)
         normal = normalize(text)

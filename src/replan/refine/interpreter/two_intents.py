@@ -111,6 +111,25 @@ _PARTICLE = re.compile(rf"\b(speed|slow) ((?:the )?{STEP_LIST}|the (?:last|first
 """'speed step 5 up', 'slow the last step down': a verb with its particle after the object."""
 
 
+_PHASE_NOUN = {"approach": "approach", "return": "return", "come back": "return", "go back": "return",
+               "head back": "return", "move back": "return", "tilt back": "return"}
+_PHASE_VERB = re.compile(r"(?:^|(?<=, )|(?<=; )|(?<=\band )|(?<=\bbut )|(?<=\bthen ))"
+                         r"(?:please )?(?P<verb>approach|return|come back|go back|head back|move back|tilt back) "
+                         rf"(?P<how>(?:(?:a bit|a little|slightly|much|a lot|way) )?(?:{words.SLOWER}|{words.FASTER}))")
+"""'approach faster and return slower': a motion's verb with a manner and nothing else (no place)."""
+
+
+def phase_verbs(normal: str) -> tuple[str, tuple[str, ...]]:
+    """'Approach faster and return slower', 'come back a bit slower': a verb of a part of the motion
+    said with only a manner is that part ("make the approach faster", "make the return slower"),
+    which ``phases`` / ``references`` resolve to its steps (a plan without such a part asks); before,
+    the manner went to every step. Run on the request before those readers (lower case)."""
+    read = tuple(f"read '{m.group('verb')}' as the {_PHASE_NOUN[m.group('verb')]}"
+                 for m in _PHASE_VERB.finditer(normal))
+    out = _PHASE_VERB.sub(lambda m: f"make the {_PHASE_NOUN[m.group('verb')]} {m.group('how')}", normal)
+    return out, read
+
+
 def elliptic(normal: str) -> tuple[str, tuple[str, ...]]:
     """Steps said without their noun or predicate, as people say a second wish that repeats the
     first: bare numbers as the objects of a verb of manner ("make 2 slower and 4 too", "speed up 1
@@ -225,4 +244,4 @@ def there_too(normal: str, places: list[str]) -> tuple[str, tuple[str, ...]]:
     return said, (f"read 'there' as {prep} the {at.group('place')}",)
 
 
-__all__ = ["distribute", "elliptic", "shared_subject", "there_too"]
+__all__ = ["distribute", "elliptic", "phase_verbs", "shared_subject", "there_too"]
