@@ -317,3 +317,45 @@ def test_approach_and_return_said_as_verbs(text: str, slower: set[int], faster: 
 def test_return_with_a_place_is_no_manner_of_the_return() -> None:
     _, r = interpret(POUR, "return to the left rim slower")
     assert not any("as the return" in d for d in r.descriptions)
+
+
+# ------------------------------------------------------ a unit said once for two values
+
+
+@pytest.mark.parametrize(("plan", "text", "expected"), [
+    (VISION, "4 seconds for step 2 and 1 for step 5", {2: 4.0, 5: 1.0}),
+    (POUR, "3 s for step 2, 1.5 for step 3", {2: 3.0, 3: 1.5}),
+    (VISION, "make step 1 3 seconds and step 2 4", {1: 3.0, 2: 4.0}),
+    (VISION, "step 2 3 seconds, step 3 4, step 5 1.5", {2: 3.0, 3: 4.0, 5: 1.5}),
+    (VISION, "i'd like step 2 to take 4 seconds and step 5 to take 1", {2: 4.0, 5: 1.0}),
+])
+def test_the_second_value_has_the_unit_of_the_first(plan: str, text: str, expected: dict[int, float]) -> None:
+    """Before: '1 for step 5' read step 1 and 5 as a list, so steps 1, 2 and 5 took 4 s (silently);
+    'step 2 4' was a list of steps; 'to take 1' asked."""
+    start, out = applied(plan, text)
+    got = {k: b for k, (a, b) in enumerate(zip(durations(start), durations(out), strict=True), start=1) if a != b}
+    assert got == expected
+
+
+def test_a_range_after_a_value_stays_a_range() -> None:
+    start, out = applied(VISION, "3 seconds for steps 2 to 4")
+    assert durations(out) == [durations(start)[0], 3.0, 3.0, 3.0, durations(start)[4]]
+
+
+def test_a_count_is_no_duration() -> None:
+    """'repeat step 4 2 times': 'times' is the unit of the count, not seconds."""
+    start, out = applied(VISION, "make step 2 take 3 s and repeat step 4 2 times")
+    assert durations(out)[1] == 3.0
+    assert len(labels(out)) == len(labels(start)) + 1
+
+
+def test_a_wait_said_with_a_second_value_is_not_read_as_a_duration() -> None:
+    """'wait 2 seconds at step 2 and 3 at step 4': before, step 2 took 2 s (silently)."""
+    asked(VISION, "wait 2 seconds at step 2 and 3 at step 4")
+
+
+def test_a_value_before_its_step_in_a_complaint_stays_a_complaint() -> None:
+    """'2.2 seconds for step 2 is much too slow' judges the step's time: step 2 faster, not 2.2 s."""
+    start, out = applied(VISION, "2.2 seconds for step 2 is much too slow")
+    assert durations(out)[1] < durations(start)[1]
+    assert durations(out)[2:] == durations(start)[2:]

@@ -362,6 +362,8 @@ class InterpreterBackend:
         text, resolved = references.resolve(text.lower(), state.labels)
         state.descriptions.extend(r.describe() for r in resolved)
         normal = normalize(text)
+        normal, units = two_intents.elided_units(normal)  # "2 s for step 1 and 3 for step 4"
+        state.descriptions.extend(units)
         if fam is pouring.FAMILY:  # "leave the angles alone, just pour less": the amount by time only
             normal, state.keep_angles = pouring.angles_kept(normal, unresolved)
             if state.keep_angles:

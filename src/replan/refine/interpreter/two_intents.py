@@ -130,6 +130,48 @@ def phase_verbs(normal: str) -> tuple[str, tuple[str, ...]]:
     return out, read
 
 
+_UNIT_SAID = re.compile(r"(?<![\w.])-?\d+(?:\.\d+)? ?(?P<unit>s|sec|secs|seconds?|deg|degrees?)\b")
+_UNIT_KIND = {"s": "s", "sec": "s", "secs": "s", "second": "s", "seconds": "s", "deg": "deg", "degree": "deg",
+              "degrees": "deg"}
+_VALUE_END = r"(?= ?(?:[,;]|\.(?!\d)|$|\band\b|\bplease\b))"
+_NUM = r"-?\d+(?:\.\d+)?(?![\d.])"
+_UNIT_GAPS = (
+    re.compile(rf"(?P<pre>\band |, )(?P<num>{_NUM})(?P<post> (?:for|on|at) (?:the )?(?:step|pose) \d)"),
+    re.compile(rf"(?P<pre>\b(?:step|pose) \d+ )(?P<num>{_NUM})(?P<post>){_VALUE_END}"),
+    re.compile(rf"(?P<pre>\b(?:take|takes|last|lasts|get|gets|given|give it) )(?P<num>{_NUM})(?P<post>)"
+               rf"{_VALUE_END}"),
+)
+_VALUE_FIRST = re.compile(rf"(?:^|(?<=, )|(?<=\band ))({_NUM} (?:s|seconds?|deg|degrees?)) for (?:the )?"
+                          rf"((?:step|pose) \d+)\b(?! ?(?:to|through|-) ?\d){_VALUE_END}")
+"""'2 s for step 1 and 3 s for step 4': a value said before its step, as "step 1 2 s" says it."""
+"""Where a second value is said without its unit: "2 s for step 1 and 3 for step 4", "make step 1 3
+seconds and step 2 4", "step 1 should take 3 s and step 2 should take 4"."""
+
+
+def elided_units(normal: str) -> tuple[str, tuple[str, ...]]:
+    """A unit said once for coordinated values ("2 seconds for step 1 and 3 for step 4"): a number in
+    the place of the value of a later conjunct, with no unit, has the one unit the request uses
+    (seconds or degrees, never both); before, "and 3 for step 4" read "3" as a step (steps 1 and 3)
+    and "step 2 4" as a list of steps, so every one got the first value (silently)."""
+    units = {_UNIT_KIND[m.group("unit")] for m in _UNIT_SAID.finditer(normal)}
+    if len(units) != 1 or (" and " not in normal and " , " not in normal):
+        return normal, ()
+    unit = units.pop()
+    first = _UNIT_SAID.search(normal)
+    assert first is not None
+    head, tail = normal[:first.end()], normal[first.end():]
+    read: list[str] = []
+
+    def add(m: re.Match[str]) -> str:
+        read.append(f"read '{m.group('num')}' as {m.group('num')} {unit}")
+        return f"{m.group('pre')}{m.group('num')} {unit}{m.group('post')}"
+
+    for gap in _UNIT_GAPS:
+        tail = gap.sub(add, tail)
+    out = _VALUE_FIRST.sub(r"\2 \1", head + tail)  # "2 s for step 1": step 1 2 s
+    return out, tuple(read)
+
+
 def elliptic(normal: str) -> tuple[str, tuple[str, ...]]:
     """Steps said without their noun or predicate, as people say a second wish that repeats the
     first: bare numbers as the objects of a verb of manner ("make 2 slower and 4 too", "speed up 1
@@ -244,4 +286,4 @@ def there_too(normal: str, places: list[str]) -> tuple[str, tuple[str, ...]]:
     return said, (f"read 'there' as {prep} the {at.group('place')}",)
 
 
-__all__ = ["distribute", "elliptic", "phase_verbs", "shared_subject", "there_too"]
+__all__ = ["distribute", "elided_units", "elliptic", "phase_verbs", "shared_subject", "there_too"]
