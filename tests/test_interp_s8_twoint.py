@@ -354,6 +354,29 @@ def test_a_wait_said_with_a_second_value_is_not_read_as_a_duration() -> None:
     asked(VISION, "wait 2 seconds at step 2 and 3 at step 4")
 
 
+# ------------------------------------------- 'it' as the subject of the second wish
+
+
+@pytest.mark.parametrize(("plan", "text", "step"), [
+    (VISION, "make step 2 slower and it should also touch", 2),
+    (VISION, "speed up step 4, and it needs to touch the tray", 4),
+    (VISION, "step 1 slower please, also it has to press on the tray", 1),
+])
+def test_it_after_a_named_step_is_that_step(plan: str, text: str, step: int) -> None:
+    """Before, 'it should also touch' made every step from step 2 on touch (silently)."""
+    start, out = applied(plan, text)
+    before, after = labels(start), labels(out)
+    assert after[step - 1].vertical == "touching"
+    assert [lab for k, lab in enumerate(after, start=1) if k != step] == \
+        [lab for k, lab in enumerate(before, start=1) if k != step]
+
+
+def test_it_with_a_place_after_then_is_a_new_pose() -> None:
+    """'and then it should go to the centre' goes on after the plan: step 2 stays where it is."""
+    start, out = applied(VISION, "make step 2 slower and then it should go to the centre")
+    assert labels(out)[1] == labels(start)[1]
+
+
 def test_a_value_before_its_step_in_a_complaint_stays_a_complaint() -> None:
     """'2.2 seconds for step 2 is much too slow' judges the step's time: step 2 faster, not 2.2 s."""
     start, out = applied(VISION, "2.2 seconds for step 2 is much too slow")

@@ -520,6 +520,9 @@ class InterpreterBackend:
         said_clauses = clauses_of(normal, points, lambda said: self._complement(said, state, n0))
         for clause_text in said_clauses:
             clause = parse_clause(clause_text, state.lex)
+            if named and not clause.steps and not clause.targets and two_intents.IT_SUBJECT.search(clause_text):
+                clause_text = two_intents.IT_SUBJECT.sub(rf"\1{_steps_said(named)}", clause_text)
+                clause = parse_clause(clause_text, state.lex)  # "make step 2 slower and it should also touch"
             if named and not clause.steps and not clause.targets and _IT_OBJECT.search(clause_text):
                 clause_text = _IT_OBJECT.sub(rf"\1 {_steps_said(named)}", clause_text)
                 clause = parse_clause(clause_text, state.lex)  # "tilt step 3 further and make it quicker"

@@ -172,6 +172,14 @@ def elided_units(normal: str) -> tuple[str, tuple[str, ...]]:
     return out, tuple(read)
 
 
+IT_SUBJECT = re.compile(r"^((?:and |also |then |but |so )*)(?:it|that 1|this 1|that step|this step)"
+                        r"(?= (?:should|must|needs to|has to|is to|will|can|could|ought to|is supposed to)\b)"
+                        r"(?!.*\b(?:whole|always|everywhere|throughout|all the time|every|each|all)\b)")
+"""'it' as the subject of a modal in a clause after one that named a step ("make step 2 slower and it
+should also touch"): that step (the clause reader substitutes the steps named before); "it should
+touch the whole time" speaks of the whole motion and is left as said."""
+
+
 def elliptic(normal: str) -> tuple[str, tuple[str, ...]]:
     """Steps said without their noun or predicate, as people say a second wish that repeats the
     first: bare numbers as the objects of a verb of manner ("make 2 slower and 4 too", "speed up 1
@@ -286,4 +294,4 @@ def there_too(normal: str, places: list[str]) -> tuple[str, tuple[str, ...]]:
     return said, (f"read 'there' as {prep} the {at.group('place')}",)
 
 
-__all__ = ["distribute", "elided_units", "elliptic", "phase_verbs", "shared_subject", "there_too"]
+__all__ = ["IT_SUBJECT", "distribute", "elided_units", "elliptic", "phase_verbs", "shared_subject", "there_too"]
