@@ -382,3 +382,14 @@ def test_a_value_before_its_step_in_a_complaint_stays_a_complaint() -> None:
     start, out = applied(VISION, "2.2 seconds for step 2 is much too slow")
     assert durations(out)[1] < durations(start)[1]
     assert durations(out)[2:] == durations(start)[2:]
+
+
+def test_a_second_amount_off_a_step_is_never_the_first_amount() -> None:
+    """'take 0.5 s off step 1 and 1 off step 4': before, both steps lost 0.5 s (silently); the unit
+    is now given to the second amount, and the sentence is asked about rather than misread."""
+    _, r = interpret(POUR, "take 0.5 s off step 1 and 1 off step 4")
+    if r.question is None:
+        start, out = applied(POUR, "take 0.5 s off step 1 and 1 off step 4")
+        assert durations(out) == [durations(start)[0] - 0.5, *durations(start)[1:3], durations(start)[3] - 1.0]
+    else:
+        assert not r.edits

@@ -136,7 +136,7 @@ _UNIT_KIND = {"s": "s", "sec": "s", "secs": "s", "second": "s", "seconds": "s", 
 _VALUE_END = r"(?= ?(?:[,;]|\.(?!\d)|$|\band\b|\bplease\b))"
 _NUM = r"-?\d+(?:\.\d+)?(?![\d.])"
 _UNIT_GAPS = (
-    re.compile(rf"(?P<pre>\band |, )(?P<num>{_NUM})(?P<post> (?:for|on|at) (?:the )?(?:step|pose) \d)"),
+    re.compile(rf"(?P<pre>\band |, )(?P<num>{_NUM})(?P<post> (?:for|on|at|to|off|from) (?:the )?(?:step|pose) \d)"),
     re.compile(rf"(?P<pre>\b(?:step|pose) \d+ )(?P<num>{_NUM})(?P<post>){_VALUE_END}"),
     re.compile(rf"(?P<pre>\b(?:take|takes|last|lasts|get|gets|given|give it) )(?P<num>{_NUM})(?P<post>)"
                rf"{_VALUE_END}"),
