@@ -363,9 +363,14 @@ class InterpreterBackend:
         fixes = tuple(sorted((*fixes, *more_fixes, *step_fixes), key=lambda f: _where_said(f.said, original)))
         state.descriptions.extend(f"read '{f.said}' as '{f.read}'" for f in fixes)
         unresolved = normalize(text)
+        if fam is pouring.FAMILY:  # "approach faster and return slower": the parts of a pour
+            text, verbs = two_intents.phase_verbs(text.lower())
+            state.descriptions.extend(verbs)
         text, resolved = references.resolve(text.lower(), state.labels)
         state.descriptions.extend(r.describe() for r in resolved)
         normal = normalize(text)
+        normal, units = two_intents.elided_units(normal)  # "2 s for step 1 and 3 for step 4"
+        state.descriptions.extend(units)
         if fam is pouring.FAMILY:  # "leave the angles alone, just pour less": the amount by time only
             normal, state.keep_angles = pouring.angles_kept(normal, unresolved)
             if state.keep_angles:
@@ -512,6 +517,10 @@ class InterpreterBackend:
             normal = bound.text
         normal, there = two_intents.there_too(normal, points)  # "start over the right rim, finish there too"
         state.descriptions.extend(there)
+        normal, ellipsis = two_intents.elliptic(normal)  # "make 2 slower and 4 too"
+        state.descriptions.extend(ellipsis)
+        normal, subject = two_intents.shared_subject(normal)  # "step 4 should touch and take 3 s"
+        state.descriptions.extend(subject)
         normal, phased = phases.resolve(normal, state.labels, normalize(state.traj.reference))  # "the way back"
         state.descriptions.extend(r.describe() for r in phased)
         mismatched = path_edits.mismatched_values(normal, state.n)  # "durations 2, 3 s for steps 1 to 3"
@@ -545,6 +554,9 @@ class InterpreterBackend:
         said_clauses = clauses_of(normal, points, lambda said: self._complement(said, state, n0))
         for clause_text in said_clauses:
             clause = parse_clause(clause_text, state.lex)
+            if named and not clause.steps and not clause.targets and two_intents.IT_SUBJECT.search(clause_text):
+                clause_text = two_intents.IT_SUBJECT.sub(rf"\1{_steps_said(named)}", clause_text)
+                clause = parse_clause(clause_text, state.lex)  # "make step 2 slower and it should also touch"
             if named and not clause.steps and not clause.targets and _IT_OBJECT.search(clause_text):
                 clause_text = _IT_OBJECT.sub(rf"\1 {_steps_said(named)}", clause_text)
                 clause = parse_clause(clause_text, state.lex)  # "tilt step 3 further and make it quicker"

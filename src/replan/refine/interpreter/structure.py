@@ -100,18 +100,39 @@ def _step_next(words_: list[str], k: int) -> bool:
                           or _noun_of_step(words_[k + 1:k + 5]))
 
 
+_RELATIONS = frozenset({"above", "below", "over", "under", "beneath", "higher", "lower", "on", "onto"})
+"""Modifiers that may relate a step to another ("above step 3"): no end of a conjunct."""
+
+
+def _stepped(toks: list[_Tok]) -> bool:
+    """The conjunct being tagged (the tokens since the last AND) names a step before its end."""
+    for t in reversed(toks):
+        if t.tag is Tag.AND:
+            return False
+        if t.tag is Tag.STEP:
+            return True
+    return False
+
+
 def _tag(words_: list[str]) -> list[_Tok]:
     out: list[_Tok] = []
     for k, w in enumerate(words_):
         prev = words_[k - 1] if k else ""
-        if w in _CONTRAST and k > 0:
+        if w in _CONTRAST and 0 < k < len(words_) - 1:  # "..., step 5 should be quicker though": no side after
             out.append(_Tok(w, Tag.BUT))
+        elif out and (out[-1].tag is Tag.EVAL or (out[-1].tag is Tag.MOD and not _VERB_MOD.match(out[-1].word)
+                                                  and out[-1].word not in _RELATIONS and _stepped(out))) \
+                and w in ("step", "steps"):
+            # "step 2 slower step 4 faster": a step after its own modifier starts the next conjunct
+            out += [_Tok(",", Tag.AND), _Tok(w, Tag.STEP)]  # "step 2 fine step 4 slower" (said without a comma)
         elif w == "and" or (w == "," and _step_next(words_, k)):
             out.append(_Tok(w, Tag.AND))  # "step 1 faster, step 4 slower": a comma coordinates too
         elif w in ("step", "steps") or (w in ("last", "final", "first") and prev == "the"):
             out.append(_Tok(w, Tag.STEP))
         elif w in _EVAL and (prev in _COPULA or (prev in _DEGREE and k > 1 and words_[k - 2] in _COPULA)
-                             or (w == "right" and prev == "all")):
+                             or (w == "right" and prev == "all")
+                             or (w != "right" and _VALUE.match(prev) and k > 1 and words_[k - 2] in ("step", "steps"))):
+            # "step 2 fine, step 4 slower": a judgement said of a step without a copula
             out.append(_Tok(w, Tag.EVAL))
         elif _MOD.match(w):
             out.append(_Tok(w, Tag.MOD))
@@ -186,22 +207,54 @@ def _judges_only(toks: list[_Tok]) -> bool:
     return _has(toks, Tag.EVAL) and not _valued(toks) and not verb and not _CHANGE.search(text)
 
 
+_UNITS = frozenset({"s", "ms", "sec", "secs", "second", "seconds", "deg", "degree", "degrees", "%", "percent"})
+
+
 def _valued(toks: list[_Tok]) -> bool:
     """A conjunct that says a value of its own: a number, or a modifier other than a rotation verb."""
     in_ref, plural, prev = False, False, ""  # the numbers of a step reference ("step 2", "steps 2 to 5")
-    for t in toks:
+    seen = False  # a step reference was said
+    for k, t in enumerate(toks):
         if t.tag is Tag.STEP:
-            in_ref, plural = True, t.word == "steps"
+            in_ref, plural, seen = True, t.word == "steps", True
         elif t.tag is Tag.VALUE:
             ranged = prev in ("to", "through", "-")
-            if not in_ref or t.word.startswith("-") or (ranged and not plural):
+            united = _VALUE.match(prev) and k + 1 < len(toks) and toks[k + 1].word in _UNITS
+            if not in_ref or t.word.startswith("-") or (ranged and not plural) or united:
+                # "give step 1 3 s and step 5 1 s": a number with a unit right after the step's number
                 return True  # "step 2 to -30": a value; "steps 2 to 5": a range
         elif t.tag is Tag.MOD and not _VERB_MOD.match(t.word):
             return True
+        elif t.word in ("to", "at", "over") and seen and k + 1 < len(toks) and toks[k + 1].word == "the":
+            return True  # "and step 3 to the centre": a place of its own
         elif t.word not in ("to", "through", "-", ",", "or", "and"):
             in_ref = False
         prev = t.word
     return False
+
+
+_GAPPED = frozenset({"rotate", "turn", "tilt", "twist", "take", "last", "go", "move", "be", "set", "get"})
+"""Verbs a subject-first conjunct says between its step and its value ("step 2 rotate to 0")."""
+
+
+def _after_reference(toks: list[_Tok]) -> int | None:
+    """Where the words after a conjunct's leading step reference ("step 2", "steps 2") start."""
+    return next((i for i, t in enumerate(toks) if t.tag is not Tag.STEP and not (
+        t.tag is Tag.VALUE and i > 0 and toks[i - 1].tag is Tag.STEP)), None)
+
+
+def _gapped_verb(first: list[_Tok], conj: list[_Tok]) -> list[_Tok]:
+    """'step 2 rotate to 0 and step 3 to 90': a conjunct that says only a step and a value after a
+    conjunct that said its step, a verb and a value takes that verb ("step 3 rotate to 90"); any
+    other conjunct is as said."""
+    k, m = _after_reference(conj), _after_reference(first)
+    if k is None or m is None or not (conj[k].word == "to" or conj[k].tag is Tag.VALUE):
+        return conj
+    end = next((i for i in range(m, len(first)) if first[i].word == "to" or first[i].tag is Tag.VALUE), None)
+    verb = first[m:end] if end is not None else []
+    if not verb or verb[-1].word not in _GAPPED or any(t.tag in (Tag.STEP, Tag.EVAL) for t in verb):
+        return conj
+    return conj[:k] + verb + conj[k:]
 
 
 def _resolve(conjuncts: list[list[_Tok]]) -> list[str]:
@@ -230,7 +283,7 @@ def _resolve(conjuncts: list[list[_Tok]]) -> list[str]:
             head = first[:k]
             if head and head[-1].word == "the" and conj[0].word == "the":
                 head = head[:-1]
-            clauses.append(head + conj)  # "make step 3 slower and step 4 faster"
+            clauses.append(head + _gapped_verb(first[k:], conj))  # "make step 3 slower and step 4 faster"
         else:
             clauses[-1] = first + [_Tok("and", Tag.AND)] + conj  # a list ("steps 2, 3 and 4" reads alike)
     return [_text(c).strip(" ,") for c in clauses]
@@ -308,8 +361,9 @@ def clauses_of(normal: str, points: list[str] | None = None,
             flat = [t for c in part for t in c]
             if _judges_only(flat):
                 continue
-            kept = [c for c in part if _KEEP.search(_text(c).strip(" ,")) or negation.keeps(_text(c))] \
-                if len(part) > 1 else []
+            kept = [c for c in part if _KEEP.search(_text(c).strip(" ,")) or negation.keeps(_text(c))
+                    or (_judges_only(c) and _has(c, Tag.STEP))] if len(part) > 1 else []
+            # "step 2 needs to touch, step 3 is good as is": a conjunct that only judges a step changes none
             if kept:  # "leave the corners alone and send step 4 to X": the kept conjunct asks for no change
                 said += [_text(c) for c in kept]
                 part = [c for c in part if c not in kept]
