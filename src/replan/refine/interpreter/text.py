@@ -74,6 +74,37 @@ _STEP_VERB = (r"\b(?:swap|switch|exchange|interchange|remove|delete|drop|skip|om
 """Verbs whose object is a step (the context of an ordinal said without its noun)."""
 
 
+_ORD_ITEM = rf"(?:the )?(?:{'|'.join(ORDINALS)}|\d+(?:st|nd|rd|th))"
+_LIST_SEP = r"\s*(?:,\s*(?:(?:and|or|&)\s+)?|(?:and|or|&)\s+)"
+_LIST_END = (r"(?:\s+(?P<noun>" + STEP_NOUNS + r")\b|(?=\s*(?:[,.;:!?]|$|(?:should|must|need|needs|have|has|ought|"
+             r"are|is|can|could|will|would|too|as well|also|please)\b)))")
+_ORDINAL_LIST = re.compile(rf"(?<!\ba )(?<!\ban )(?<![\d.] )\b(?P<list>{_ORD_ITEM}(?:{_LIST_SEP}{_ORD_ITEM})+)"
+                           + _LIST_END)
+"""An enumeration of ordinals ("the first, the second and the third", "the 2nd, 3rd and 5th steps"):
+a plan counts nothing but its steps, so the list names steps, when a step noun follows it or when
+nothing follows that could be its noun (a verb, a punctuation mark, the end)."""
+_CARDINAL_ITEM = r"(?:one|two|three|four|five|six|seven|eight|nine|ten|\d+)"
+_CARDINAL_LIST = re.compile(rf"^(?P<lead>(?:(?:and|now|ok|okay|so|then|also) )*)(?P<list>{_CARDINAL_ITEM}"
+                            rf"(?:{_LIST_SEP}{_CARDINAL_ITEM})+)(?=\s+(?:should|must|need to|needs to|have to|has to|"
+                            r"ought to|are to|can|could|will|would)\b)")
+"""An enumeration of bare numbers said as the subject of a wish ("one, two and four should touch
+the tray"): only steps are numbered that way; said elsewhere a list of numbers may be values."""
+
+
+def _said_as_steps(items: str) -> str:
+    """The items of an enumeration ("the first , the 3rd and five") as a step list ("steps 1 , 3 and 5")."""
+    numbers = [str(ORDINALS.get(w) or (int(w.rstrip("stndrh")) if w[0].isdigit() else _CARDINAL_WORDS.index(w) + 1))
+               for w in re.findall(rf"{'|'.join(ORDINALS)}|\d+(?:st|nd|rd|th)?|"
+                                   rf"\b(?:{'|'.join(_CARDINAL_WORDS)})\b", items)]
+    return "steps " + " , ".join(numbers[:-1]) + " and " + numbers[-1]
+
+
+def _ordinal_lists(text: str) -> str:
+    """Enumerations of steps said by ordinals or, as a wish's subject, by bare numbers, as a step list."""
+    text = _CARDINAL_LIST.sub(lambda m: m.group("lead") + _said_as_steps(m.group("list")), text)
+    return _ORDINAL_LIST.sub(lambda m: _said_as_steps(m.group("list")), text)
+
+
 def _numbers(text: str) -> str:
     ords = "|".join(ORDINALS)
     # "add a sixth step": an indefinite ordinal is a new step at that position, not the step there now
@@ -89,6 +120,7 @@ def _numbers(text: str) -> str:
                   lambda m: f"step {ORDINALS[m.group(1)]}", text)
     text = re.sub(rf"(?:(?<=\band )|(?<=, )|(?<=; ))(?:the )?({ords})(?=\s*:)",  # "..., and the third: 1 s"
                   lambda m: f"step {ORDINALS[m.group(1)]}", text)
+    text = _ordinal_lists(text)
     # "the second and the third step": the noun belongs to both ordinals
     text = re.sub(rf"\b({ords})\s+(and|or|&)\s+(?:the\s+)?({ords})\s+({STEP_NOUNS})\b",
                   r"\1 \4 \2 \3 \4", text)
