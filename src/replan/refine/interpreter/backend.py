@@ -371,6 +371,14 @@ class InterpreterBackend:
         if excepted is not None:  # "keep everything except step 2, which should ...": step 2 should ...
             state.descriptions.append(f"read '{normal}' as '{excepted}'")
             normal = excepted
+        aside = negation.set_aside(normal)
+        if aside is not None and not aside.sure:  # "ignore step 2, make step 3 slower": not touched, or dropped?
+            return Interpretation((), sem, tuple(state.descriptions), (), (), question=Question(
+                f"Should {aside.steps} stay as it is (you set it aside), or be deleted? Did you mean: "
+                f"{aside.text}? (to delete it, say 'delete {aside.steps}')", (), (normal,), (aside.text,)))
+        if aside is not None:  # "forget about step 2, make step 3 touch": step 2 stays as it is
+            state.descriptions.append(f"read '{normal}' as '{aside.text}'")
+            normal = aside.text
         unrotated = removed_setting(normal)
         if unrotated is not None:  # "skip the rotation on step 2": the rotation goes, not the step
             state.descriptions.append(f"read '{normal.strip()}' as '{unrotated.strip()}'")

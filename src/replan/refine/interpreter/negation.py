@@ -32,6 +32,9 @@ another in the next clause ("step 2 is in the right place but it is too slow").
 from __future__ import annotations
 
 import re
+from typing import NamedTuple
+
+from .stepnames import named_numbers
 
 _NUM = r"-?\d+(?:\.\d+)?"
 _UNIT = r"(?:seconds?|secs?|s|deg|ml|percent|%)"
@@ -467,3 +470,45 @@ def aspect_kept(text: str) -> frozenset[int]:
     place but it is too slow"): the judgement keeps the other aspects, not the step. A change of place
     after it ("step 2 is fine but move it to the center") keeps the guard's question."""
     return frozenset(int(m.group(1)) for m in _JUDGED_BUT.finditer(text) if not _PLACE_CHANGE.search(m.group("rest")))
+
+
+_SET_ASIDE = re.compile(
+    r"^(?P<lead>(?:(?:oh|ok|okay|well|and|so|actually|please) (?:, )?)*)"
+    r"(?P<verb>forget(?: about)?|ignore|disregard|do not (?:bother|worry) (?:with|about)|do not care about|"
+    r"never mind(?: about)?|nevermind|skip over)"
+    r"(?: the)? (?P<what>steps? \d+(?: ?(?:,|and|, and|&) ?(?:step )?\d+)*)(?: for now| for the moment)?"
+    r" (?:,|;|and|-) (?P<rest>(?:(?:just|only|but|and|then|instead|now) )*)(?P<wish>\S.*)$")
+_SURE_ASIDE = re.compile(r"^(?:forget about|do not|never ?mind)")
+
+
+class SetAside(NamedTuple):
+    """A step dismissed before a wish about other steps ("forget about step 2, make step 3 touch")."""
+
+    text: str
+    """The request with the dismissal said as a keep-clause ("leave step 2 alone , make step 3 touch")."""
+    sure: bool
+    """Whether the dismissing words cannot mean "drop that step" ("forget about", "never mind", "do not
+    bother with", or a wish marked "just"/"only"); "ignore step 2 , ..." and "forget step 2 , ..."
+    could, and are asked."""
+    steps: str
+    """The steps set aside, as said ("step 2")."""
+
+
+def set_aside(t: str) -> SetAside | None:
+    """A dismissal of steps followed by a wish about other steps: the steps dismissed stay as they
+    are, the wish is the request. Only where the wish names steps of its own and none of the ones
+    dismissed ("forget step 2 , make it slower" is left to the other readers)."""
+    m = _SET_ASIDE.match(t.strip())
+    if m is None:
+        return None
+    dismissed = set(re.findall(r"\d+", m.group("what")))
+    wished = {str(k) for k in named_numbers(m.group("wish"))}
+    ends = re.search(r"\bthe (?:last|final|first) (?:step|one|move|pose)\b", m.group("wish"))
+    if (not wished and ends is None) or wished & dismissed:
+        return None
+    steps = sorted(map(int, dismissed))
+    kept = " , ".join(f"leave step {k} alone" for k in steps)  # one keep-clause a step: a list splits at "and"
+    text = f"{m.group('lead')}{kept} , {m.group('rest')}{m.group('wish')}"
+    sure = _SURE_ASIDE.match(m.group("verb")) is not None or bool(re.search(r"\b(?:just|only)\b", m.group("rest")))
+    said = f"step {steps[0]}" if len(steps) == 1 else "steps " + " , ".join(map(str, steps[:-1])) + f" and {steps[-1]}"
+    return SetAside(" ".join(text.split()), sure, said)

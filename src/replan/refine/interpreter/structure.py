@@ -72,6 +72,8 @@ _CHANGE = re.compile(r"\b(?:change|move|make|set|should|must|needs?|has to|have 
                      r"remove|add|if you could|could you|can you|get (?:it|the \w+))\b")
 """Words that ask for a change: a side with one of them is no judgement ("if you could fill it up,
 that would be great" asks to fill it)."""
+_KEPT_END = {"alone", "unchanged", "untouched"}
+"""The last word of a keep-clause: a comma after it coordinates ("leave step 5 alone, have step 4 touch")."""
 _PLACE_VERB = re.compile(r"^(?:touch|touches|touching|press|go|goes|come|reach|visit|stay|wipe|clean|lower|"
                          r"rise|lift|hover)\b")
 
@@ -100,13 +102,23 @@ def _step_next(words_: list[str], k: int) -> bool:
                           or _noun_of_step(words_[k + 1:k + 5]))
 
 
+def _kept_then_other(words_: list[str], k: int) -> bool:
+    """The comma at ``k`` ends a keep-clause and a clause about other steps follows it ("leave step 5
+    alone, have step 4 touch the tray"); not one that says more of the kept step ("leave the first
+    step alone, do not touch it") nor one that "and" or "but" opens."""
+    after = words_[k + 1:]
+    upto = after.index(",") if "," in after else len(after)
+    return bool(k) and words_[k - 1] in _KEPT_END and bool(after) and after[0] != "and" and \
+        after[0] not in _CONTRAST and any(w in ("step", "steps") for w in after[:upto])
+
+
 def _tag(words_: list[str]) -> list[_Tok]:
     out: list[_Tok] = []
     for k, w in enumerate(words_):
         prev = words_[k - 1] if k else ""
         if w in _CONTRAST and k > 0:
             out.append(_Tok(w, Tag.BUT))
-        elif w == "and" or (w == "," and _step_next(words_, k)):
+        elif w == "and" or (w == "," and (_step_next(words_, k) or _kept_then_other(words_, k))):
             out.append(_Tok(w, Tag.AND))  # "step 1 faster, step 4 slower": a comma coordinates too
         elif w in ("step", "steps") or (w in ("last", "final", "first") and prev == "the"):
             out.append(_Tok(w, Tag.STEP))
