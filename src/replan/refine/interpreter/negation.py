@@ -155,6 +155,18 @@ _LESS_OF = re.compile(r"\b(?:not (?:so|that|as|too) much|less) (?:of (?:a |the )
 _PLACE_NP = r"the (?:[a-z]+ ){0,3}?(?:corner|edge|rim|center|centre|middle|midpoint)"
 _NOT_BUT_PLACE = re.compile(rf"\bnot ({_PLACE_NP}) (?:,? )?but (?:rather )?({_PLACE_NP})\b")
 """'not the top left corner but the top right corner for step 1': the second place instead of the first."""
+_VERTICAL_WORD = r"(?:on|onto|touching|against|above|over|under|below|beneath|underneath|into|in contact with)"
+_SAID_THEN_DENIED = re.compile(
+    rf"\b(?P<pos>(?:on|onto|touch|touches|touching|against|above|over|under|below|beneath|underneath|in contact with)"
+    rf" (?:it|the \w+)) ?, (?:and )?(?:but )?not (?P<neg>{_VERTICAL_WORD} (?:it|the \w+))"
+    r"(?= *(?:[,;.]|$|for\b|at\b|on\b))")
+"""'step 3 should be on the tray, not under it': a relation said, then its opposite denied; the one said
+is the wish (the denial only confirms it), as "on the tray instead of under it" says it."""
+_DENIED_THEN_SAID = re.compile(
+    rf"\bnot (?P<neg>(?:{_VERTICAL_WORD}|pressing|pressed|hovering|floating)(?: (?:it|the (?P<obj>\w+)))?)(?: ,)? but "
+    rf"(?:rather |just |instead |simply )?(?P<pos>{_VERTICAL_WORD}|touch|pressing|hovering)"
+    r"(?: (?P<it>it)| the (?P<obj2>\w+))?\b")
+"""'not under the tray but on it', 'not below but just touching': the relation after "but" is the wish."""
 _COMPARATIVE = (r"(?:faster|slower|quicker|longer|shorter|stiffer|softer|firmer|looser|higher|lower|deeper|shallower|"
                 r"further|farther|steeper|gentler|more|less)")
 _NOT_THIS_BUT_THAT = re.compile(rf"^((?:the )?step \d+ (?:, )?)?not ({_COMPARATIVE}) , (?=({_COMPARATIVE})\b)")
@@ -391,6 +403,14 @@ _NO_PUSHING = re.compile(
 touches, said as "the step that is below the tray at the center" (no step below there, or several: asked)."""
 
 
+def _denied_then_said(m: re.Match[str]) -> str:
+    """'not under the tray but on it' -> 'on the tray instead of under the tray'."""
+    obj = m.group("obj") or m.group("obj2")
+    if m.group("obj") and m.group("obj2") and m.group("obj") != m.group("obj2"):
+        return m.group(0)  # two objects: not one relation replaced by another
+    return f"{m.group('pos')}{f' the {obj}' if obj else ' it' if m.group('it') else ''} instead of {m.group('neg')}"
+
+
 def rewrite(t: str) -> str:
     """The rewrites of the module docstring, on a normalised request (numbers as digits)."""
     t = _NEGATED_VALUE.sub(_negated_value, t)
@@ -401,6 +421,8 @@ def rewrite(t: str) -> str:
     t = _NEGATED_STEP_DASH.sub(r"not \1 , ", t)
     t = _LESS_OF.sub(lambda m: f"{'tilt' if m.group(1).startswith(('tilt', 'tip')) else 'turn'} {m.group(2)} less", t)
     t = _NOT_BUT_PLACE.sub(r"\2 instead of \1", t)
+    t = _SAID_THEN_DENIED.sub(r"\g<pos> instead of \g<neg>", t)
+    t = _DENIED_THEN_SAID.sub(_denied_then_said, t)
     t = _CLEFT.sub(r"\1 ", t)
     # "not faster , slower": said as "not faster , but slower", the revision of a change (changes._REVISED)
     t = _NOT_THIS_BUT_THAT.sub(lambda m: f"{m.group(1) or ''}not {m.group(2)} , but " if m.group(2) != m.group(3)
