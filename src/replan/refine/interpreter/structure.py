@@ -216,6 +216,13 @@ def _valued(toks: list[_Tok]) -> bool:
     return False
 
 
+def _numbered_value(conj: list[_Tok]) -> bool:
+    """'step 3 3 s' (after "make step 2 take 1 s and"): a number right after the one step's number
+    is its value, not more of a list."""
+    words_ = [t.word for t in conj if t.word not in ("the", ",")]
+    return len(words_) >= 3 and words_[0] == "step" and all(_VALUE.match(w) for w in words_[1:3])
+
+
 def _resolve(conjuncts: list[list[_Tok]]) -> list[str]:
     """Conjuncts -> clauses: elliptical predicates become clauses sharing the first verb.
 
@@ -237,7 +244,8 @@ def _resolve(conjuncts: list[list[_Tok]]) -> list[str]:
         if _noun_of_step([t.word for t in conj[:4]]):
             lead = conj[3]  # "the tilt of step 3 to -95": a step reference with its noun
         first = clauses[-1]
-        if lead is not None and lead.tag is Tag.STEP and _valued(conj) and _valued(first):
+        if lead is not None and lead.tag is Tag.STEP and (_valued(conj) or _numbered_value(conj)) and \
+                (_valued(first) or _numbered_value([t for k, t in enumerate(first) if _has(first[:k + 1], Tag.STEP)])):
             k = next(i for i, t in enumerate(first) if t.tag is Tag.STEP) if _has(first, Tag.STEP) else 0
             head = first[:k]
             if head and head[-1].word == "the" and conj[0].word == "the":
