@@ -359,6 +359,11 @@ class InterpreterBackend:
         text, resolved = references.resolve(text.lower(), state.labels)
         state.descriptions.extend(r.describe() for r in resolved)
         normal = normalize(text)
+        pointed = quantities.directed(normal, state.labels, normalize(state.traj.reference))  # "tilt it down by 10"
+        if pointed.question is not None:
+            return Interpretation((), sem, tuple(state.descriptions), (), (), question=pointed.question)
+        normal = pointed.text
+        state.descriptions.extend(pointed.read)
         if fam is pouring.FAMILY:  # "leave the angles alone, just pour less": the amount by time only
             normal, state.keep_angles = pouring.angles_kept(normal, unresolved)
             if state.keep_angles:
@@ -503,6 +508,9 @@ class InterpreterBackend:
         normal, phased = phases.resolve(normal, state.labels, normalize(state.traj.reference))  # "the way back"
         state.descriptions.extend(r.describe() for r in phased)
         mismatched = path_edits.mismatched_values(normal, state.n)  # "durations 2, 3 s for steps 1 to 3"
+        ranged = quantities.value_range(normal)  # "repeat it 2 to 3 times": which end?
+        if ranged is not None:
+            return Interpretation((), sem, tuple(state.descriptions), (), (), question=ranged)
         if mismatched is not None:
             return Interpretation((), sem, tuple(state.descriptions), (), (), question=mismatched)
         normal, stretched = path_edits.rewrite(normal, state.labels, [w.duration_s for w in state.traj.waypoints],

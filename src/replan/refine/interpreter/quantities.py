@@ -22,9 +22,11 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 from enum import StrEnum
+from typing import NamedTuple
 
 from replan.bt import SemanticLabel
 
+from ..backend import Question
 from . import pouring
 from .stepnames import STEP_LIST, step_mentions
 
@@ -431,4 +433,116 @@ _NOW = re.compile(r"(?<=\w)\s+than (?:(?:it|they|this|that|the \w+) (?:is|are|do
 makes; no comparison with something else ("faster than step 3" is left as said)."""
 
 
-__all__ = ["Amount", "Aspect", "Change", "MULTIPLES", "added_angle", "resolve", "turn_parts"]
+_RANGE_UNIT = r"(?:s|sec|secs|seconds?|min|mins|minutes?|deg|degrees?|°|times|%|percent|ml|cl|mm|cm)"
+_VALUE = r"\d+(?:\.\d+)?"
+_VALUE_RANGE = re.compile(
+    rf"(?<![\w.-])(?<!\bsteps )(?<!\bstep )(?<!\bposes )(?<!\bpose )(?<!\bfrom )(?<!\bbetween )"
+    rf"(?P<a>{_VALUE})(?: ?(?P<ua>{_RANGE_UNIT}))? ?(?P<to>to|or|-) ?(?P<b>{_VALUE}) ?(?P<more>more |extra |"
+    rf"additional |fewer |less )?(?P<u>{_RANGE_UNIT})(?!\w)"
+    rf"|\bbetween (?P<a2>{_VALUE})(?: ?(?P<ua2>{_RANGE_UNIT}))? and (?P<b2>{_VALUE}) ?(?P<more2>more |extra |"
+    rf"additional )?(?P<u2>{_RANGE_UNIT})(?!\w)")
+"""Two values said for one quantity ("2 to 3 times", "3 or 4 s", "between 80 and 85 deg", "40 - 50
+deg"): not two steps ("steps 2 to 5": the step noun before it), not a change from one value to
+another ("from 2 to 3 s")."""
+
+
+def value_range(normal: str) -> Question | None:
+    """A range of values said for one count, time or angle ("repeat it 2 to 3 times", "make step 2
+    take 3 or 4 seconds"): the plan needs one value, and either end may be the one meant, so it is
+    asked, naming both ends, each end offered as the request with that value."""
+    spans = [(s.start, s.end) for s in step_mentions(normal)]
+    m = next((r for r in _VALUE_RANGE.finditer(normal) if not any(a <= r.start() < b for a, b in spans)), None)
+    if m is None:
+        return None  # "from step 2 to 5 to 0 deg": the first number ends a step range
+    ranged = m.group("a") is not None
+    a, b = (m.group("a"), m.group("b")) if ranged else (m.group("a2"), m.group("b2"))
+    first_unit = m.group("ua") if ranged else m.group("ua2")
+    unit, more = (m.group("u"), m.group("more")) if ranged else (m.group("u2"), m.group("more2"))
+    if first_unit is not None and (first_unit.rstrip("s") != unit.rstrip("s") or m.group("to") == "to"):
+        return None  # "2 s or 30 deg": two quantities; "2 s to 3 s": from one value to the other
+    if a == b:
+        return None
+    ends = tuple(normal[:m.start()] + f"{v} {more or ''}{unit}" + normal[m.end():] for v in (a, b))
+    return Question(f"'{m.group(0)}' gives two values ({a} and {b} {unit}) where the plan needs one: which one?",
+                    (), (m.group(0),), tuple(" ".join(e.split()) for e in ends))
+
+
+_TOWARDS = r"(?:towards|toward|into|to) (?:the (?P<to>\w+)|it)"
+_DIR_MORE = rf"(?:down|downwards|downward|forward|forwards|{_TOWARDS})"
+_DIR_LESS = r"(?:up|upwards|upward|back|backwards|backward|away(?: from (?:the (?P<away>\w+)|it))?)"
+_DIRECTION = rf"(?P<more>{_DIR_MORE})|(?P<less>{_DIR_LESS})"
+_DIRECTED = re.compile(
+    rf"\b(?P<verb>tilt|tip|rotate|turn|twist|lean)(?P<who> (?:{STEP_LIST}|it|them|the jug|the sponge))?"
+    rf"(?P<pre> (?:{_DIRECTION.replace('?P<', '?P<pre_')}))?(?: by)? (?P<deg>\d+(?:\.\d+)?) deg"
+    rf"(?P<post> (?:{_DIRECTION.replace('?P<', '?P<post_')}))?(?!\w)(?! (?:more|less|further)\b)")
+
+
+_TILTED_TOWARD = re.compile(
+    rf"\b(?P<verb>tilt|tip|lean)(?P<who> (?:{STEP_LIST}|it|them|the jug))? "
+    r"(?:(?P<more>down|downwards|forward|forwards|(?:towards|toward|into) the (?P<to>\w+))|"
+    r"(?P<less>up|upwards|away from the (?P<away>\w+)))(?= *(?:[,;.]|$|and\b|but\b|please\b|a bit\b|a little\b))")
+"""A tilt with a direction and no amount ("tip step 2 towards the glass", "tilt it up a bit")."""
+
+
+class Directed(NamedTuple):
+    """A rotation by an amount with a direction word ("tilt step 2 down by 10 deg")."""
+
+    text: str
+    read: tuple[str, ...]
+    question: Question | None = None
+
+
+def directed(normal: str, labels: list[SemanticLabel], reference: str) -> Directed:
+    """A rotation by an amount said with a direction ("tilt step 2 down by 10 deg", "tip it 15 deg
+    back", "10 deg towards the glass"): the direction gives the sign from the plan's frame facts.
+    A pouring tilt has one sense, towards the container: down, forward and towards it tilt further
+    (the amount more), up, back and away tilt back (the amount less). A turn about the vertical has
+    no up, down, forward or towards, only "back" (towards no turn): those are asked, offering both
+    senses. Said as the comparative the clause reader reads ("tilt step 2 10 deg more")."""
+    m = _DIRECTED.search(normal)
+    if m is None:
+        return _tilted_toward(normal, labels, reference)
+    if (m.group("pre") is None) == (m.group("post") is None):
+        return Directed(normal, ())
+    side = "pre" if m.group("pre") is not None else "post"
+    said = m.group(side).strip()
+    target = m.group(f"{side}_to") or m.group(f"{side}_away")
+    if target is not None and target not in reference.split():
+        return Directed(normal, ())  # "towards the left": a place, not the container's side
+    who = m.group("who") or ""
+    steps = [k for men in step_mentions(who) for k in men.steps if 1 <= k <= len(labels)] or \
+        list(range(1, len(labels) + 1))
+    axes = {labels[k - 1].axis for k in steps}
+    more = m.group(f"{side}_more") is not None
+    deg = m.group("deg")
+    if axes == {"tilting"}:
+        value = f"{m.group('verb')}{who} {deg} deg {'more' if more else 'less'}"
+    elif said in ("back", "backwards", "backward"):
+        value = f"{m.group('verb')}{who} {deg} deg less"  # back towards no turn
+    else:
+        base = f"{m.group('verb')}{who}"
+        return Directed(normal, (), Question(
+            f"'{m.group(0)}': '{said}' gives no sense to a turn about the vertical (the plan turns, not tilts "
+            f"there): turn {deg} deg more, or {deg} deg less?", (), (said,),
+            (f"{base} {deg} deg more", f"{base} {deg} deg less")))
+    return Directed(normal[:m.start()] + value + normal[m.end():], (f"read '{m.group(0)}' as '{value}'",))
+
+
+def _tilted_toward(normal: str, labels: list[SemanticLabel], reference: str) -> Directed:
+    """A pouring tilt towards or away from the container with no amount: further or less far (the
+    comparative the reader reads, by its own step)."""
+    m = _TILTED_TOWARD.search(normal)
+    target = m.group("to") or m.group("away") if m is not None else None
+    if m is None or (target is not None and target not in reference.split()):
+        return Directed(normal, ())
+    who = m.group("who") or ""
+    steps = [k for men in step_mentions(who) for k in men.steps if 1 <= k <= len(labels)] or \
+        list(range(1, len(labels) + 1))
+    if {labels[k - 1].axis for k in steps} != {"tilting"}:
+        return Directed(normal, ())
+    value = f"{m.group('verb')}{who} {'more' if m.group('more') else 'less'}"
+    return Directed(normal[:m.start()] + value + normal[m.end():], (f"read '{m.group(0)}' as '{value}'",))
+
+
+__all__ = ["MULTIPLES", "Amount", "Aspect", "Change", "Directed", "added_angle", "directed", "resolve", "turn_parts",
+           "value_range"]
