@@ -32,7 +32,6 @@ from replan.bt import SemanticLabel
 from ..backend import Question
 from . import pouring
 from .lexicon import IPMention, Lexicon
-from .quantities import MULTIPLES
 from .references import Resolved, steps_text
 
 _RANGE_DOTS = re.compile(r"\bsteps? (\d+) ?(?:\. ?){2,3}(?:steps? )?(\d+)\b")
@@ -508,18 +507,20 @@ _FACTOR_OF = re.compile(rf"\b(double|triple|treble|quadruple) (?:the )?(?:curren
 
 
 def multiplied(normal: str) -> tuple[str, tuple[str, ...]]:
-    """A multiplicative number word over a step's time: 'give step 2 triple its current time',
-    'double the duration of step 3' -> 'make step 2 take 3 times as long' (read before the
-    refusal of unknown verbs: 'triple' is no action)."""
+    """A multiplicative number word over a step's time ('give step 2 triple its current time',
+    'double the duration of step 3', 'set steps 1 to 2 treble their time'), said in the one shape
+    the reader of amounts reads (``quantities.resolve``, the source of the factor and of the steps
+    it applies to): 'give step 3 double its time'. Read before the refusal of unknown verbs
+    ('triple' is no action); the value is computed there, from the plan's durations."""
     said: list[str] = []
 
     def give(m: re.Match[str]) -> str:
         said.append(m.group(0))
-        return f"make {m.group(1)} take {MULTIPLES[m.group(2)]:g} times as long"
+        return f"give {m.group(1)} {m.group(2)} its time"
 
     def of(m: re.Match[str]) -> str:
         said.append(m.group(0))
-        return f"make {m.group(2)} take {MULTIPLES[m.group(1)]:g} times as long"
+        return f"give {m.group(2)} {m.group(1)} its time"
     out = _FACTOR_OF.sub(of, _GIVE_FACTOR.sub(give, normal))
     return out, tuple(f"read '{x}' as a factor of the time" for x in said)
 
