@@ -10,10 +10,7 @@ silently wrong; "asked" and "refused" count here only where the expectation want
 
 - before (the code at the start of session 8, commit b910c46): 23 right, 0 asked, 1 refused, 16 silently
   wrong;
-- after: 39 right, 0 asked, 1 refused, 0 silently wrong.
-
-Left: "forget about step 2" alone is refused ('forget' is no action) where a question would be
-better; nothing is changed either way.
+- after: 40 right, 0 asked, 0 refused, 0 silently wrong.
 """
 
 from __future__ import annotations
@@ -144,11 +141,7 @@ def score() -> dict[Outcome, int]:
     return out
 
 
-_LEFT = {"forget about step 2"}
-"""Probes still answered otherwise than they should (no edit either way: see the docstring)."""
-
-
-@pytest.mark.parametrize(("plan", "text", "want"), [p for p in PROBES if p[1] not in _LEFT])
+@pytest.mark.parametrize(("plan", "text", "want"), PROBES)
 def test_probe(plan: str, text: str, want: Want) -> None:
     assert outcome(plan, text, want) == "right"
 
@@ -189,6 +182,16 @@ def test_a_dismissal_that_may_mean_drop_asks_with_the_keep_reading(plan: str, te
     assert len(r.question.alternatives) == 1 and "alone" in r.question.alternatives[0]
     start, out = applied(plan, r.question.alternatives[0])  # the alternative applies without asking
     assert _changes(start, out) and dismissed not in _changes(start, out)
+
+
+@pytest.mark.parametrize(("plan", "text", "steps"), [
+    (VISION, "ignore step 4", "step 4"),
+    (POUR, "ok never mind steps 1 and 2", "steps 1 and 2"),
+    (STUDY, "don't worry about step 5 for now", "step 5"),
+])
+def test_a_dismissal_alone_asks_whether_to_delete(plan: str, text: str, steps: str) -> None:
+    r = asked(plan, text)
+    assert r.question is not None and r.question.alternatives == (f"delete {steps}",)
 
 
 def test_a_keep_clause_then_a_comma_keeps_its_step() -> None:

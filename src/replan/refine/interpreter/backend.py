@@ -376,6 +376,12 @@ class InterpreterBackend:
         if excepted is not None:  # "keep everything except step 2, which should ...": step 2 should ...
             state.descriptions.append(f"read '{normal}' as '{excepted}'")
             normal = excepted
+        alone = negation.only_set_aside(normal)
+        if alone is not None:  # "forget about step 2": no change, or delete it?
+            return Interpretation((), sem, tuple(state.descriptions), (), (), question=Question(
+                f"'{request.strip()[:120]}' asks for no change to {alone}: should "
+                f"{'they' if alone.startswith('steps') else 'it'} be deleted, or what should change?", (), (normal,),
+                (f"delete {alone}",)))
         aside = negation.set_aside(normal)
         if aside is not None and not aside.sure:  # "ignore step 2, make step 3 slower": not touched, or dropped?
             return Interpretation((), sem, tuple(state.descriptions), (), (), question=Question(

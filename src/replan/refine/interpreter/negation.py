@@ -534,3 +534,16 @@ def set_aside(t: str) -> SetAside | None:
     sure = _SURE_ASIDE.match(m.group("verb")) is not None or bool(re.search(r"\b(?:just|only)\b", m.group("rest")))
     said = f"step {steps[0]}" if len(steps) == 1 else "steps " + " , ".join(map(str, steps[:-1])) + f" and {steps[-1]}"
     return SetAside(" ".join(text.split()), sure, said)
+
+
+_ONLY_SET_ASIDE = re.compile(
+    r"^(?:(?:oh|ok|okay|well|and|so|actually|please) (?:, )?)*(?:forget(?: about)?|ignore|disregard|"
+    r"do not (?:bother|worry) (?:with|about)|never mind(?: about)?)(?: the)? "
+    r"(?P<what>steps? \d+(?: ?(?:,|and|, and|&) ?(?:step )?\d+)*)(?: for now| for the moment| then| please)?$")
+
+
+def only_set_aside(t: str) -> str | None:
+    """The steps a request only dismisses ("forget about step 2", "ignore step 3"), as said, else None:
+    it asks for no change, or for the step to go; either way it is asked, never refused."""
+    m = _ONLY_SET_ASIDE.match(t.strip(" ,."))
+    return m.group("what") if m is not None else None
