@@ -318,3 +318,30 @@ def test_a_value_after_each_steps_number_is_that_steps(text: str) -> None:
 def test_a_list_of_steps_then_one_value_is_still_a_list() -> None:
     start, out = applied(POUR, "steps 2 and 3 should take 3 s")
     assert _changes(start, out) == {2: {"duration": 3.0}, 3: {"duration": 3.0}}
+
+
+# ----------------------------------------------------------------------------- a deletion, then another step's wish
+
+
+def _kept(tree: BehaviorTree) -> list[tuple[str, int, float]]:
+    return [(w.target.ip, w.target.angle_deg, round(w.duration_s, 2)) for w in trajectory(tree).waypoints]
+
+
+@pytest.mark.parametrize(("plan", "text", "left"), [
+    (POUR, "delete step 2 , make step 3 take 3 seconds",
+     [("left rim", 0, 2.5), ("right rim", -90, 3.0), ("left rim", 0, 2.5)]),
+    (POUR, "remove step 1, step 3 should take 3 s",
+     [("right rim", -45, 2.0), ("right rim", -90, 3.0), ("left rim", 0, 2.5)]),
+    (STUDY, "drop steps 2 and 3, make step 5 slower",
+     [("top-left corner", 0, 2.0), ("left-edge mid point", 45, 2.0), ("right-edge mid point", 90, 3.0)]),
+])
+def test_a_deletion_then_a_comma_ends_the_deletion(plan: str, text: str, left: list[tuple[str, int, float]]) -> None:
+    """'delete step 2, make step 3 ...': the comma after a complete deletion ends it; step 3 (named
+    in the plan as it was) gets the wish, it is not deleted too."""
+    _, out = applied(plan, text)
+    assert _kept(out) == left
+
+
+def test_a_deletion_of_a_list_is_still_one_deletion() -> None:
+    _, out = applied(VISION, "delete step 2, 3 and 4")
+    assert [ip for ip, _, _ in _kept(out)] == ["right-edge mid point", "top-edge mid point"]

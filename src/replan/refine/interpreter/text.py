@@ -616,12 +616,17 @@ _SPLIT = re.compile(
     r"|\band\s+(?=(?:have|let|get)\s+(?:step\s+\d|the\s+(?:last|first|final)\b))"  # "and have step 5 turn"
     r"|,\s*and\s+(?=step\s+\d+\s+(?:should|must|needs?\s+to|has\s+to|is\s+to|will|can|could)\b))\s*"
 )
-_COMPLETE_COMMA = re.compile(r"(?<=\S) , (?=(?:please |just |only |now )?(?:" + _IMPERATIVE[3:] + r"\b)")
+_COMPLETE_COMMA = re.compile(r"(?<=\S) , (?=(?:please |just |only |now )?(?:" + _IMPERATIVE[3:] + r"\b"
+                             r"|step \d+ (?:should|must|needs? to|has to|is to|will|can|could)\b)")
 _COMPLETE_END = re.compile(r"\b(?:as (?:it is|they are)|alone|fine|good|ok|okay|unchanged|untouched|the same|"
                            r"right|perfect|correct)$")
+_DELETED_END = re.compile(r"^(?:please |just |and |now )*(?:delete|remove|drop|skip|omit|get rid of) (?:the )?"
+                          r"steps? \d+(?: (?:,|and|, and) \d+)*$")
 """A comma after a clause that is complete ("keep steps 2 and 3 as they are, make step 4 touch",
-"leave step 2 alone, ...", "step 3 is fine, rotate step 4") before an imperative verb: two wishes,
-two scopes."""
+"leave step 2 alone, ...", "step 3 is fine, rotate step 4") before an imperative verb or another
+step's wish: two wishes, two scopes. A deletion is complete too (``_DELETED_END``) where what follows
+names a step of its own ("delete step 2, make step 3 take 3 s", "remove step 1, step 3 should ...";
+not "delete step 4, drop it")."""
 
 
 def split_clauses(normal: str) -> list[str]:
@@ -631,7 +636,9 @@ def split_clauses(normal: str) -> list[str]:
     for piece in _SPLIT.split(normal):
         start = 0
         for m in _COMPLETE_COMMA.finditer(piece):
-            if _COMPLETE_END.search(piece[start:m.start()].strip()):
+            before = piece[start:m.start()].strip()
+            if _COMPLETE_END.search(before) or (
+                    _DELETED_END.search(before) and re.match(r"[^,]*\bsteps? \d", piece[m.end():])):
                 parts.append(piece[start:m.start()])
                 start = m.end()
         parts.append(piece[start:])
