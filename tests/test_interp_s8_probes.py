@@ -345,3 +345,33 @@ def test_a_deletion_then_a_comma_ends_the_deletion(plan: str, text: str, left: l
 def test_a_deletion_of_a_list_is_still_one_deletion() -> None:
     _, out = applied(VISION, "delete step 2, 3 and 4")
     assert [ip for ip, _, _ in _kept(out)] == ["right-edge mid point", "top-edge mid point"]
+
+
+# ----------------------------------------------------------------------------- found by a second probe round
+
+
+@pytest.mark.parametrize(("plan", "text", "steps"), [
+    (POUR, "the first and the last should take 3 seconds", {1, 4}),
+    (STUDY, "the second and the last should touch the tray", {2, 5}),
+    (VISION, "the third & last need to be slower", {3, 5}),
+])
+def test_an_ordinal_and_the_last_name_those_two_steps(plan: str, text: str, steps: set[int]) -> None:
+    start, out = applied(plan, text)
+    assert set(_changes(start, out)) == steps
+
+
+@pytest.mark.parametrize(("plan", "text", "step", "vertical"), [
+    (VISION, "step 2 should be on the tray rather than floating above it", 2, "touching"),
+    (VISION, "step 5 should sit on the tray instead of digging into it", 5, "touching"),
+    (STUDY, "step 1 should touch rather than hovering over the tray", 1, "touching"),
+])
+def test_the_relation_replaced_said_with_a_verb_of_manner(plan: str, text: str, step: int, vertical: str) -> None:
+    start, out = applied(plan, text)
+    assert _changes(start, out) == {step: {"vertical": vertical}}
+
+
+def test_every_step_dismissed_before_a_wish_reads_the_wish() -> None:
+    """'forget about steps 4 and 5, step 1 ...': a piece of keep-clauses only reads as nothing (it
+    used to end in an IndexError)."""
+    start, out = applied(VISION, "forget about steps 4 and 5, step 1 should be slower")
+    assert _changes(start, out) == {1: {"duration": 3.0}}

@@ -167,6 +167,11 @@ _DENIED_THEN_SAID = re.compile(
     rf"(?:rather |just |instead |simply )?(?P<pos>{_VERTICAL_WORD}|touch|pressing|hovering)"
     r"(?: (?P<it>it)| the (?P<obj2>\w+))?\b")
 """'not under the tray but on it', 'not below but just touching': the relation after "but" is the wish."""
+_REPLACED_MANNER = re.compile(
+    r"\b(rather than|instead of) (?:floating|float|hovering|hover|going|go|being|be|staying|stay|sitting|sit|"
+    r"pressing|press|digging|dig|pushing|push|sinking|sink) (above|over|under|below|beneath|underneath|into)\b")
+"""'on the tray rather than floating above it': the old relation said with a verb of manner; the
+relation is what is replaced ("rather than above it"; "into" the surface is below it)."""
 _COMPARATIVE = (r"(?:faster|slower|quicker|longer|shorter|stiffer|softer|firmer|looser|higher|lower|deeper|shallower|"
                 r"further|farther|steeper|gentler|more|less)")
 _NOT_THIS_BUT_THAT = re.compile(rf"^((?:the )?step \d+ (?:, )?)?not ({_COMPARATIVE}) , (?=({_COMPARATIVE})\b)")
@@ -421,6 +426,7 @@ def rewrite(t: str) -> str:
     t = _NEGATED_STEP_DASH.sub(r"not \1 , ", t)
     t = _LESS_OF.sub(lambda m: f"{'tilt' if m.group(1).startswith(('tilt', 'tip')) else 'turn'} {m.group(2)} less", t)
     t = _NOT_BUT_PLACE.sub(r"\2 instead of \1", t)
+    t = _REPLACED_MANNER.sub(lambda m: f"{m.group(1)} {'below' if m.group(2) == 'into' else m.group(2)}", t)
     t = _SAID_THEN_DENIED.sub(r"\g<pos> instead of \g<neg>", t)
     t = _DENIED_THEN_SAID.sub(_denied_then_said, t)
     t = _CLEFT.sub(r"\1 ", t)

@@ -333,6 +333,8 @@ def clauses_of(normal: str, points: list[str] | None = None,
             if kept:  # "leave the corners alone and send step 4 to X": the kept conjunct asks for no change
                 said += [_text(c) for c in kept]
                 part = [c for c in part if c not in kept]
+            if not part:  # "leave step 4 alone, leave step 5 alone": every conjunct keeps, nothing to read
+                continue
             for clause in _resolve(part):
                 clause = re.sub(r"^(?:,|so|then|also|please)\s+", "", clause).strip()
                 if len(named) == 1 and not re.search(r"\bsteps?\b", clause):  # "keep step 4 where it is, but turn

@@ -99,8 +99,13 @@ def _said_as_steps(items: str) -> str:
     return "steps " + " , ".join(numbers[:-1]) + " and " + numbers[-1]
 
 
+_FIRST_AND_LAST = re.compile(rf"\bthe ({'|'.join(ORDINALS)}) (?:and|&) (?:the )?(?:last|final)" + _LIST_END)
+"""'the first and the last should take 3 s': an ordinal and the last, the noun left out."""
+
+
 def _ordinal_lists(text: str) -> str:
     """Enumerations of steps said by ordinals or, as a wish's subject, by bare numbers, as a step list."""
+    text = _FIRST_AND_LAST.sub(lambda m: f"step {ORDINALS[m.group(1)]} and the last step", text)
     text = _CARDINAL_LIST.sub(lambda m: m.group("lead") + _said_as_steps(m.group("list")), text)
     return _ORDINAL_LIST.sub(lambda m: _said_as_steps(m.group("list")), text)
 
