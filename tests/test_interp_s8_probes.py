@@ -349,6 +349,35 @@ def test_a_deletion_of_a_list_is_still_one_deletion() -> None:
 
 # ----------------------------------------------------------------------------- found by a second probe round
 
+PROBES_2: list[tuple[str, str, Want]] = [
+    (POUR, "uh tilt the third one down a further 5 degrees", _edit(s3={"angle": -95})),
+    (POUR, "tip step 2 back up by 10", _edit(s2={"angle": -35})),
+    (STUDY, "rotate step 4 back 45 degrees", _edit(s4={"angle": 0})),
+    (STUDY, "never mind the first step, the fourth one should be on the tray", _edit(s4={"vertical": "touching"})),
+    (VISION, "forget about steps 4 and 5, step 1 should be slower", _edit(s1={"duration": 3.0})),
+    (POUR, "the first and the last should take 3 seconds", _edit(s1={"duration": 3.0}, s4={"duration": 3.0})),
+    (VISION, "steps two, three & five should touch",
+     _edit(s2={"vertical": "touching"}, s3={"vertical": "touching"}, s5={"vertical": "touching"})),
+    (STUDY, "step 5 on the tray not over it", _edit(s5={"vertical": "touching"})),
+    (VISION, "step 2 should be resting on the tray rather than floating above it", _edit(s2={"vertical": "touching"})),
+    (POUR, "pour for 3 or 4 seconds on step 3", ASK),
+    (STUDY, "do the whole thing 2-3 times", ASK),
+    (VISION, "make step 1 about 2 to 2.5 seconds", ASK),
+    (STUDY, "the 1st, 2nd and 4th should be quicker",
+     _edit(s1={"duration": 1.333}, s2={"duration": 1.0}, s4={"duration": 1.333})),
+    (VISION, "ignore step 2 for now", ASK),
+]
+"""A second round of own requests, written after the first fixes to see whether they carry over
+(14 of its 16 sentences; "tilt step 3 forwards" and "steps 2,3 and 4 a bit slower please" have no
+independent exact value and are tested by direction and list above). At the start of the session:
+5 right, 0 asked, 9 silently wrong of these 14."""
+
+
+@pytest.mark.parametrize(("plan", "text", "want"), PROBES_2)
+def test_second_probe(plan: str, text: str, want: Want) -> None:
+    assert outcome(plan, text, want) == "right"
+
+
 
 @pytest.mark.parametrize(("plan", "text", "steps"), [
     (POUR, "the first and the last should take 3 seconds", {1, 4}),
