@@ -371,6 +371,11 @@ class InterpreterBackend:
         normal = normalize(text)
         normal, units = two_intents.elided_units(normal)  # "2 s for step 1 and 3 for step 4"
         state.descriptions.extend(units)
+        pointed = quantities.directed(normal, state.labels, normalize(state.traj.reference))  # "tilt it down by 10"
+        if pointed.question is not None:
+            return Interpretation((), sem, tuple(state.descriptions), (), (), question=pointed.question)
+        normal = pointed.text
+        state.descriptions.extend(pointed.read)
         if fam is pouring.FAMILY:  # "leave the angles alone, just pour less": the amount by time only
             normal, state.keep_angles = pouring.angles_kept(normal, unresolved)
             if state.keep_angles:
@@ -383,6 +388,20 @@ class InterpreterBackend:
         if excepted is not None:  # "keep everything except step 2, which should ...": step 2 should ...
             state.descriptions.append(f"read '{normal}' as '{excepted}'")
             normal = excepted
+        alone = negation.only_set_aside(normal)
+        if alone is not None:  # "forget about step 2": no change, or delete it?
+            return Interpretation((), sem, tuple(state.descriptions), (), (), question=Question(
+                f"'{request.strip()[:120]}' asks for no change to {alone}: should "
+                f"{'they' if alone.startswith('steps') else 'it'} be deleted, or what should change?", (), (normal,),
+                (f"delete {alone}",)))
+        aside = negation.set_aside(normal)
+        if aside is not None and not aside.sure:  # "ignore step 2, make step 3 slower": not touched, or dropped?
+            return Interpretation((), sem, tuple(state.descriptions), (), (), question=Question(
+                f"Should {aside.steps} stay as it is (you set it aside), or be deleted? Did you mean: "
+                f"{aside.text}? (to delete it, say 'delete {aside.steps}')", (), (normal,), (aside.text,)))
+        if aside is not None:  # "forget about step 2, make step 3 touch": step 2 stays as it is
+            state.descriptions.append(f"read '{normal}' as '{aside.text}'")
+            normal = aside.text
         unrotated = removed_setting(normal)
         if unrotated is not None:  # "skip the rotation on step 2": the rotation goes, not the step
             state.descriptions.append(f"read '{normal.strip()}' as '{unrotated.strip()}'")

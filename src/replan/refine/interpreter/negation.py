@@ -34,6 +34,8 @@ from __future__ import annotations
 import re
 from typing import NamedTuple
 
+from .stepnames import named_numbers
+
 _NUM = r"-?\d+(?:\.\d+)?"
 _UNIT = r"(?:seconds?|secs?|s|deg|ml|percent|%)"
 _MARKER = (r"(?:actually|no,? sorry|no,? wait|wait,? no|sorry|i mean|i meant|or rather|oops|no,? actually|actually no|"
@@ -154,6 +156,23 @@ _LESS_OF = re.compile(r"\b(?:not (?:so|that|as|too) much|less) (?:of (?:a |the )
 _PLACE_NP = r"the (?:[a-z]+ ){0,3}?(?:corner|edge|rim|center|centre|middle|midpoint)"
 _NOT_BUT_PLACE = re.compile(rf"\bnot ({_PLACE_NP}) (?:,? )?but (?:rather )?({_PLACE_NP})\b")
 """'not the top left corner but the top right corner for step 1': the second place instead of the first."""
+_VERTICAL_WORD = r"(?:on|onto|touching|against|above|over|under|below|beneath|underneath|into|in contact with)"
+_SAID_THEN_DENIED = re.compile(
+    rf"\b(?P<pos>(?:on|onto|touch|touches|touching|against|above|over|under|below|beneath|underneath|in contact with)"
+    rf" (?:it|the \w+)) ?, (?:and )?(?:but )?not (?P<neg>{_VERTICAL_WORD} (?:it|the \w+))"
+    r"(?= *(?:[,;.]|$|for\b|at\b|on\b))")
+"""'step 3 should be on the tray, not under it': a relation said, then its opposite denied; the one said
+is the wish (the denial only confirms it), as "on the tray instead of under it" says it."""
+_DENIED_THEN_SAID = re.compile(
+    rf"\bnot (?P<neg>(?:{_VERTICAL_WORD}|pressing|pressed|hovering|floating)(?: (?:it|the (?P<obj>\w+)))?)(?: ,)? but "
+    rf"(?:rather |just |instead |simply )?(?P<pos>{_VERTICAL_WORD}|touch|pressing|hovering)"
+    r"(?: (?P<it>it)| the (?P<obj2>\w+))?\b")
+"""'not under the tray but on it', 'not below but just touching': the relation after "but" is the wish."""
+_REPLACED_MANNER = re.compile(
+    r"\b(rather than|instead of) (?:floating|float|hovering|hover|going|go|being|be|staying|stay|sitting|sit|"
+    r"pressing|press|digging|dig|pushing|push|sinking|sink) (above|over|under|below|beneath|underneath|into)\b")
+"""'on the tray rather than floating above it': the old relation said with a verb of manner; the
+relation is what is replaced ("rather than above it"; "into" the surface is below it)."""
 _COMPARATIVE = (r"(?:faster|slower|quicker|longer|shorter|stiffer|softer|firmer|looser|higher|lower|deeper|shallower|"
                 r"further|farther|steeper|gentler|more|less)")
 _NOT_THIS_BUT_THAT = re.compile(rf"^((?:the )?step \d+ (?:, )?)?not ({_COMPARATIVE}) , (?=({_COMPARATIVE})\b)")
@@ -503,6 +522,14 @@ _NO_HOVER_THEN_TOUCH = re.compile(
 touches (before: asked, the negated place read as the place it already goes to)."""
 
 
+def _denied_then_said(m: re.Match[str]) -> str:
+    """'not under the tray but on it' -> 'on the tray instead of under the tray'."""
+    obj = m.group("obj") or m.group("obj2")
+    if m.group("obj") and m.group("obj2") and m.group("obj") != m.group("obj2"):
+        return m.group(0)  # two objects: not one relation replaced by another
+    return f"{m.group('pos')}{f' the {obj}' if obj else ' it' if m.group('it') else ''} instead of {m.group('neg')}"
+
+
 def rewrite(t: str) -> str:
     """The rewrites of the module docstring, on a normalised request (numbers as digits)."""
     t = _NEGATED_VALUE.sub(_negated_value, t)
@@ -524,6 +551,9 @@ def rewrite(t: str) -> str:
     t = _NEGATED_STEP_DASH.sub(r"not \1 , ", t)
     t = _LESS_OF.sub(lambda m: f"{'tilt' if m.group(1).startswith(('tilt', 'tip')) else 'turn'} {m.group(2)} less", t)
     t = _NOT_BUT_PLACE.sub(r"\2 instead of \1", t)
+    t = _REPLACED_MANNER.sub(lambda m: f"{m.group(1)} {'below' if m.group(2) == 'into' else m.group(2)}", t)
+    t = _SAID_THEN_DENIED.sub(r"\g<pos> instead of \g<neg>", t)
+    t = _DENIED_THEN_SAID.sub(_denied_then_said, t)
     t = _CLEFT.sub(r"\1 ", t)
     # "not faster , slower": said as "not faster , but slower", the revision of a change (changes._REVISED)
     t = _NOT_THIS_BUT_THAT.sub(lambda m: f"{m.group(1) or ''}not {m.group(2)} , but " if m.group(2) != m.group(3)
@@ -659,3 +689,58 @@ def aspect_kept(text: str) -> frozenset[int]:
     place but it is too slow"): the judgement keeps the other aspects, not the step. A change of place
     after it ("step 2 is fine but move it to the center") keeps the guard's question."""
     return frozenset(int(m.group(1)) for m in _JUDGED_BUT.finditer(text) if not _PLACE_CHANGE.search(m.group("rest")))
+
+
+_SET_ASIDE = re.compile(
+    r"^(?P<lead>(?:(?:oh|ok|okay|well|and|so|actually|please) (?:, )?)*)"
+    r"(?P<verb>forget(?: about)?|ignore|disregard|do not (?:bother|worry) (?:with|about)|do not care about|"
+    r"never mind(?: about)?|nevermind|skip over)"
+    r"(?: the)? (?P<what>steps? \d+(?: ?(?:,|and|, and|&) ?(?:step )?\d+)*)(?: for now| for the moment)?"
+    r" (?:,|;|and|-) (?P<rest>(?:(?:just|only|but|and|then|instead|now) )*)(?P<wish>\S.*)$")
+_SURE_ASIDE = re.compile(r"^(?:forget about|do not|never ?mind)")
+
+
+class SetAside(NamedTuple):
+    """A step dismissed before a wish about other steps ("forget about step 2, make step 3 touch")."""
+
+    text: str
+    """The request with the dismissal said as a keep-clause ("leave step 2 alone , make step 3 touch")."""
+    sure: bool
+    """Whether the dismissing words cannot mean "drop that step" ("forget about", "never mind", "do not
+    bother with", or a wish marked "just"/"only"); "ignore step 2 , ..." and "forget step 2 , ..."
+    could, and are asked."""
+    steps: str
+    """The steps set aside, as said ("step 2")."""
+
+
+def set_aside(t: str) -> SetAside | None:
+    """A dismissal of steps followed by a wish about other steps: the steps dismissed stay as they
+    are, the wish is the request. Only where the wish names steps of its own and none of the ones
+    dismissed ("forget step 2 , make it slower" is left to the other readers)."""
+    m = _SET_ASIDE.match(t.strip())
+    if m is None:
+        return None
+    dismissed = set(re.findall(r"\d+", m.group("what")))
+    wished = {str(k) for k in named_numbers(m.group("wish"))}
+    ends = re.search(r"\bthe (?:last|final|first) (?:step|one|move|pose)\b", m.group("wish"))
+    if (not wished and ends is None) or wished & dismissed:
+        return None
+    steps = sorted(map(int, dismissed))
+    kept = " , ".join(f"leave step {k} alone" for k in steps)  # one keep-clause a step: a list splits at "and"
+    text = f"{m.group('lead')}{kept} , {m.group('rest')}{m.group('wish')}"
+    sure = _SURE_ASIDE.match(m.group("verb")) is not None or bool(re.search(r"\b(?:just|only)\b", m.group("rest")))
+    said = f"step {steps[0]}" if len(steps) == 1 else "steps " + " , ".join(map(str, steps[:-1])) + f" and {steps[-1]}"
+    return SetAside(" ".join(text.split()), sure, said)
+
+
+_ONLY_SET_ASIDE = re.compile(
+    r"^(?:(?:oh|ok|okay|well|and|so|actually|please) (?:, )?)*(?:forget(?: about)?|ignore|disregard|"
+    r"do not (?:bother|worry) (?:with|about)|never mind(?: about)?)(?: the)? "
+    r"(?P<what>steps? \d+(?: ?(?:,|and|, and|&) ?(?:step )?\d+)*)(?: for now| for the moment| then| please)?$")
+
+
+def only_set_aside(t: str) -> str | None:
+    """The steps a request only dismisses ("forget about step 2", "ignore step 3"), as said, else None:
+    it asks for no change, or for the step to go; either way it is asked, never refused."""
+    m = _ONLY_SET_ASIDE.match(t.strip(" ,."))
+    return m.group("what") if m is not None else None

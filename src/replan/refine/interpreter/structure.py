@@ -72,6 +72,8 @@ _CHANGE = re.compile(r"\b(?:change|move|make|set|should|must|needs?|has to|have 
                      r"remove|add|if you could|could you|can you|get (?:it|the \w+))\b")
 """Words that ask for a change: a side with one of them is no judgement ("if you could fill it up,
 that would be great" asks to fill it)."""
+_KEPT_END = {"alone", "unchanged", "untouched"}
+"""The last word of a keep-clause: a comma after it coordinates ("leave step 5 alone, have step 4 touch")."""
 _PLACE_VERB = re.compile(r"^(?:touch|touches|touching|press|go|goes|come|reach|visit|stay|wipe|clean|lower|"
                          r"rise|lift|hover)\b")
 
@@ -114,6 +116,16 @@ def _stepped(toks: list[_Tok]) -> bool:
     return False
 
 
+def _kept_then_other(words_: list[str], k: int) -> bool:
+    """The comma at ``k`` ends a keep-clause and a clause about other steps follows it ("leave step 5
+    alone, have step 4 touch the tray"); not one that says more of the kept step ("leave the first
+    step alone, do not touch it") nor one that "and" or "but" opens."""
+    after = words_[k + 1:]
+    upto = after.index(",") if "," in after else len(after)
+    return bool(k) and words_[k - 1] in _KEPT_END and bool(after) and after[0] != "and" and \
+        after[0] not in _CONTRAST and any(w in ("step", "steps") for w in after[:upto])
+
+
 def _tag(words_: list[str]) -> list[_Tok]:
     out: list[_Tok] = []
     for k, w in enumerate(words_):
@@ -125,7 +137,7 @@ def _tag(words_: list[str]) -> list[_Tok]:
                 and w in ("step", "steps"):
             # "step 2 slower step 4 faster": a step after its own modifier starts the next conjunct
             out += [_Tok(",", Tag.AND), _Tok(w, Tag.STEP)]  # "step 2 fine step 4 slower" (said without a comma)
-        elif w == "and" or (w == "," and _step_next(words_, k)):
+        elif w == "and" or (w == "," and (_step_next(words_, k) or _kept_then_other(words_, k))):
             out.append(_Tok(w, Tag.AND))  # "step 1 faster, step 4 slower": a comma coordinates too
         elif w in ("step", "steps") or (w in ("last", "final", "first") and prev == "the"):
             out.append(_Tok(w, Tag.STEP))
@@ -257,6 +269,13 @@ def _gapped_verb(first: list[_Tok], conj: list[_Tok]) -> list[_Tok]:
     return conj[:k] + verb + conj[k:]
 
 
+def _numbered_value(conj: list[_Tok]) -> bool:
+    """'step 3 3 s' (after "make step 2 take 1 s and"): a number right after the one step's number
+    is its value, not more of a list."""
+    words_ = [t.word for t in conj if t.word not in ("the", ",")]
+    return len(words_) >= 3 and words_[0] == "step" and all(_VALUE.match(w) for w in words_[1:3])
+
+
 def _resolve(conjuncts: list[list[_Tok]]) -> list[str]:
     """Conjuncts -> clauses: elliptical predicates become clauses sharing the first verb.
 
@@ -278,7 +297,8 @@ def _resolve(conjuncts: list[list[_Tok]]) -> list[str]:
         if _noun_of_step([t.word for t in conj[:4]]):
             lead = conj[3]  # "the tilt of step 3 to -95": a step reference with its noun
         first = clauses[-1]
-        if lead is not None and lead.tag is Tag.STEP and _valued(conj) and _valued(first):
+        if lead is not None and lead.tag is Tag.STEP and (_valued(conj) or _numbered_value(conj)) and \
+                (_valued(first) or _numbered_value([t for k, t in enumerate(first) if _has(first[:k + 1], Tag.STEP)])):
             k = next(i for i, t in enumerate(first) if t.tag is Tag.STEP) if _has(first, Tag.STEP) else 0
             head = first[:k]
             if head and head[-1].word == "the" and conj[0].word == "the":
@@ -367,6 +387,8 @@ def clauses_of(normal: str, points: list[str] | None = None,
             if kept:  # "leave the corners alone and send step 4 to X": the kept conjunct asks for no change
                 said += [_text(c) for c in kept]
                 part = [c for c in part if c not in kept]
+            if not part:  # "leave step 4 alone, leave step 5 alone": every conjunct keeps, nothing to read
+                continue
             for clause in _resolve(part):
                 clause = re.sub(r"^(?:,|so|then|also|please)\s+", "", clause).strip()
                 if len(named) == 1 and not re.search(r"\bsteps?\b", clause):  # "keep step 4 where it is, but turn

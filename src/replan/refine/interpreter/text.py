@@ -74,6 +74,44 @@ _STEP_VERB = (r"\b(?:swap|switch|exchange|interchange|remove|delete|drop|skip|om
 """Verbs whose object is a step (the context of an ordinal said without its noun)."""
 
 
+_ORD_ITEM = rf"(?:the )?(?:{'|'.join(ORDINALS)}|\d+(?:st|nd|rd|th))"
+_LIST_SEP = r"\s*(?:,\s*(?:(?:and|or|&)\s+)?|(?:and|or|&)\s+)"
+_LIST_END = (r"(?:\s+(?P<noun>" + STEP_NOUNS + r")\b|(?=\s*(?:[,.;:!?]|$|(?:should|must|need|needs|have|has|ought|"
+             r"are|is|can|could|will|would|too|as well|also|please)\b)))")
+_ORDINAL_LIST = re.compile(rf"(?<!\ba )(?<!\ban )(?<![\d.] )\b(?P<list>{_ORD_ITEM}(?:{_LIST_SEP}{_ORD_ITEM})+)"
+                           + _LIST_END)
+"""An enumeration of ordinals ("the first, the second and the third", "the 2nd, 3rd and 5th steps"):
+a plan counts nothing but its steps, so the list names steps, when a step noun follows it or when
+nothing follows that could be its noun (a verb, a punctuation mark, the end)."""
+_CARDINAL_ITEM = r"(?:one|two|three|four|five|six|seven|eight|nine|ten|\d+)"
+_CARDINAL_LIST = re.compile(rf"^(?P<lead>(?:(?:and|now|ok|okay|so|then|also) )*)(?P<list>{_CARDINAL_ITEM}"
+                            rf"(?:{_LIST_SEP}{_CARDINAL_ITEM})+)(?=\s+(?:should|must|need to|needs to|have to|has to|"
+                            r"ought to|are to|can|could|will|would)\b)")
+"""An enumeration of bare numbers said as the subject of a wish ("one, two and four should touch
+the tray"): only steps are numbered that way; said elsewhere a list of numbers may be values."""
+
+
+def _said_as_steps(items: str) -> str:
+    """The items of an enumeration ("the first , the 3rd and five") as a step list ("steps 1 , 3 and 5")."""
+    numbers = [str(ORDINALS.get(w) or (int(w.rstrip("stndrh")) if w[0].isdigit() else _CARDINAL_WORDS.index(w) + 1))
+               for w in re.findall(rf"{'|'.join(ORDINALS)}|\d+(?:st|nd|rd|th)?|"
+                                   rf"\b(?:{'|'.join(_CARDINAL_WORDS)})\b", items)]
+    return "steps " + " , ".join(numbers[:-1]) + " and " + numbers[-1]
+
+
+_FIRST_AND_LAST = re.compile(rf"\bthe ({'|'.join(ORDINALS)}) (?:and|&) (?:the )?(?:last|final)"
+                             + r"(?!\s+(?:" + STEP_NOUNS + r")\b)" + _LIST_END)
+"""'the first and the last should take 3 s': an ordinal and the last, the noun left out (with the
+noun, "the first and last steps" is the reference reader's)."""
+
+
+def _ordinal_lists(text: str) -> str:
+    """Enumerations of steps said by ordinals or, as a wish's subject, by bare numbers, as a step list."""
+    text = _FIRST_AND_LAST.sub(lambda m: f"step {ORDINALS[m.group(1)]} and the last step", text)
+    text = _CARDINAL_LIST.sub(lambda m: m.group("lead") + _said_as_steps(m.group("list")), text)
+    return _ORDINAL_LIST.sub(lambda m: _said_as_steps(m.group("list")), text)
+
+
 def _numbers(text: str) -> str:
     ords = "|".join(ORDINALS)
     # "add a sixth step": an indefinite ordinal is a new step at that position, not the step there now
@@ -89,6 +127,7 @@ def _numbers(text: str) -> str:
                   lambda m: f"step {ORDINALS[m.group(1)]}", text)
     text = re.sub(rf"(?:(?<=\band )|(?<=, )|(?<=; ))(?:the )?({ords})(?=\s*:)",  # "..., and the third: 1 s"
                   lambda m: f"step {ORDINALS[m.group(1)]}", text)
+    text = _ordinal_lists(text)
     # "the second and the third step": the noun belongs to both ordinals
     text = re.sub(rf"\b({ords})\s+(and|or|&)\s+(?:the\s+)?({ords})\s+({STEP_NOUNS})\b",
                   r"\1 \4 \2 \3 \4", text)
@@ -591,12 +630,17 @@ _SPLIT = re.compile(
     r"|\band\s+(?=(?:have|let|get)\s+(?:step\s+\d|the\s+(?:last|first|final)\b))"  # "and have step 5 turn"
     r"|,\s*and\s+(?=step\s+\d+\s+(?:should|must|needs?\s+to|has\s+to|is\s+to|will|can|could)\b))\s*"
 )
-_COMPLETE_COMMA = re.compile(r"(?<=\S) , (?=(?:please |just |only |now )?(?:" + _IMPERATIVE[3:] + r"\b)")
+_COMPLETE_COMMA = re.compile(r"(?<=\S) , (?=(?:please |just |only |now )?(?:" + _IMPERATIVE[3:] + r"\b"
+                             r"|step \d+ (?:should|must|needs? to|has to|is to|will|can|could)\b)")
 _COMPLETE_END = re.compile(r"\b(?:as (?:it is|they are)|alone|fine|good|ok|okay|unchanged|untouched|the same|"
                            r"right|perfect|correct)$")
+_DELETED_END = re.compile(r"^(?:please |just |and |now )*(?:delete|remove|drop|skip|omit|get rid of) (?:the )?"
+                          r"steps? \d+(?: (?:,|and|, and) \d+)*$")
 """A comma after a clause that is complete ("keep steps 2 and 3 as they are, make step 4 touch",
-"leave step 2 alone, ...", "step 3 is fine, rotate step 4") before an imperative verb: two wishes,
-two scopes."""
+"leave step 2 alone, ...", "step 3 is fine, rotate step 4") before an imperative verb or another
+step's wish: two wishes, two scopes. A deletion is complete too (``_DELETED_END``) where what follows
+names a step of its own ("delete step 2, make step 3 take 3 s", "remove step 1, step 3 should ...";
+not "delete step 4, drop it")."""
 
 
 def split_clauses(normal: str) -> list[str]:
@@ -606,7 +650,9 @@ def split_clauses(normal: str) -> list[str]:
     for piece in _SPLIT.split(normal):
         start = 0
         for m in _COMPLETE_COMMA.finditer(piece):
-            if _COMPLETE_END.search(piece[start:m.start()].strip()):
+            before = piece[start:m.start()].strip()
+            if _COMPLETE_END.search(before) or (
+                    _DELETED_END.search(before) and re.match(r"[^,]*\bsteps? \d", piece[m.end():])):
                 parts.append(piece[start:m.start()])
                 start = m.end()
         parts.append(piece[start:])
