@@ -106,6 +106,12 @@ _SAME_FOR = re.compile(rf"(?P<lead>(?: ,)? (?:and )?|, | [;.] )(?:then )?(?:(?:p
 """'make step 2 touch and do the same with step 4': the same predicate for another step."""
 
 
+_BESIDE_TOO = re.compile(r"(?P<lead>(?: ,)? (?:and|&)(?: also)? | , (?:also )?| also )the (?:1|step|pose|move) "
+                         r"(?:right |just |immediately |directly )?(?P<side>before|after) (?:it|that|that 1|this 1)"
+                         r"(?P<tail> (?:too|as well|also)\b)")
+"""'make step 5 touch and the one before it too': the step beside the one the first conjunct named."""
+
+
 _PARTICLE = re.compile(rf"\b(speed|slow) ((?:the )?{STEP_LIST}|the (?:last|first|final) (?:step|pose|move|one)) "
                        r"(up|down)\b")
 """'speed step 5 up', 'slow the last step down': a verb with its particle after the object."""
@@ -212,6 +218,16 @@ def elliptic(normal: str) -> tuple[str, tuple[str, ...]]:
         return f" and step {k}{m.group('tail')}"
 
     out = _TOO.sub(too, out)
+
+    def beside(m: re.Match[str]) -> str:
+        named = [re.findall(r"\d+", x) for x in re.findall(STEP_LIST, out[:m.start()])]
+        if len(named) != 1 or len(named[0]) != 1:  # "steps 2 and 4 touch and the one before it too": which?
+            return m.group(0)
+        k = int(named[0][0]) + (1 if m.group("side") == "after" else -1)
+        read.append(f"read '{m.group(0).strip()}' as step {k}")
+        return f"{m.group('lead')}step {k}{m.group('tail')}"
+
+    out = _BESIDE_TOO.sub(beside, out)
 
     def also(m: re.Match[str]) -> str:
         if not re.search(r"\b(?:steps?|poses?) \d|\bthe (?:last|first|final)\b", out[:m.start()]):
