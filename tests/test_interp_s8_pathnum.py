@@ -277,8 +277,8 @@ def test_a_time_given_to_a_step_is_still_that_steps() -> None:
 
 
 @pytest.mark.parametrize(("plan", "text", "count"), [
-    (VISION, "wipe the tray 3 times", "3 times"),
-    (VISION, "clean the whole tray twice", "2 times"),
+    (VISION, "touch the tray at every step 2 times", "2 times"),  # "wipe the tray 3 times": 3 runs (s8b_rep)
+    (STUDY, "every step touching, 3 times", "3 times"),
     (VISION, "scrub the sponge across the tray a dozen times", "12 times"),
 ])
 def test_a_count_of_runs_the_reading_does_not_repeat_is_asked(plan: str, text: str, count: str) -> None:

@@ -45,6 +45,7 @@ from . import (
     pouring,
     quantities,
     references,
+    repetition,
     spelling,
     spoken,
     two_intents,
@@ -452,6 +453,10 @@ class InterpreterBackend:
         state.descriptions.extend(once)  # "twice through the wiping, the approach only once": no condition
         normal, factor = path_edits.multiplied(normal)  # "give step 2 triple its time": no unknown verb
         state.descriptions.extend(factor)
+        normal, speed = repetition.speed_factor(normal)  # "speed it up 1.5 times": a factor, not 2 runs
+        state.descriptions.extend(speed)
+        normal, runs = repetition.more_runs(normal)  # "give it another pass", "one more go": the task once more
+        state.descriptions.extend(runs)
         normal, compared = equatives(normal, state.n)  # "as long as the step after it", "where step 1 is"
         state.descriptions.extend(r.describe() for r in compared)
         at_points, point_names = [normalize(label.ip) for label in state.labels], tuple(map(normalize, state.lex.ips))
@@ -579,6 +584,9 @@ class InterpreterBackend:
             if named and not clause.steps and not clause.targets and _IT_OBJECT.search(clause_text):
                 clause_text = _IT_OBJECT.sub(rf"\1 {_steps_said(named)}", clause_text)
                 clause = parse_clause(clause_text, state.lex)  # "tilt step 3 further and make it quicker"
+            if named and not clause.steps and not clause.targets and repetition.REPEATED_THEM.search(clause_text):
+                clause_text = repetition.REPEATED_THEM.sub(rf"\1 {_steps_said(named)}", clause_text)
+                clause = parse_clause(clause_text, state.lex)  # "make steps 2 and 3 slower and repeat them twice"
             named = tuple(r for r in clause.steps if r.kind in ("index", "range")) or named
             before = len(state.edits)
             clause = planner.clause(clause)

@@ -87,7 +87,8 @@ class ExplicitEdits:
                                   "the task once more' or what should change")
         explicit = re.search(r"\b(?:repeat\w*|redo)\b", c.text) is not None
         again = _POSE_AGAIN.search(c.text) is not None and c.times is None  # "deep again": a pose, not a repeat
-        if explicit or (not c.targets and not again and (c.has("repeat") or c.extra_times or c.times)):
+        if explicit or (not c.targets and not again and not repetition.changes_too(c) and (
+                c.has("repeat") or c.extra_times or c.times)):
             return self._repeat(c, steps)  # "again" next to a point ("go to X again") is no repetition
         return False
 
@@ -142,6 +143,9 @@ class ExplicitEdits:
         copies = c.extra_times or (c.times - 1 if c.times and c.times > 1 else 1)
         if steps:
             lo, hi = min(steps), max(steps)
+            fix = [i for i in steps if c.vertical is not None and s.labels[i - 1].vertical != c.vertical]
+            if fix and c.angle is None:  # "steps 4 and 5 should touch, and loop them 3 times": the change, then
+                s.apply(SetLabel(node=s.node, steps=fix, vertical=c.vertical))  # the copies (it was dropped)
         else:
             lo, hi = s.after_approach()[0], s.n
         pos = s.position(c.position) if c.position else None

@@ -153,6 +153,12 @@ class ClausePlanner(ExplicitEdits):
         if repetition.repeats_the_task(c) and not c.steps and not c.targets:
             self._repeat(c, [])  # "repeat the whole wiping twice": the task's steps, not a contact edit
             return
+        wipes = all(s.labels[i - 1].vertical == "touching" for i in s.after_approach()) if s.n else False
+        if repetition.counted_task(c) and not (wipes and c.extra_times):  # "wipe the tray 3 times": the wiping
+            # (contact where said), 3 runs; "scrub that 2 more times" on a plan that wipes: its wiping, below
+            self._task_contact(replace(c, times=None, extra_times=None))
+            self._repeat(c, [])
+            return
         if self._task_contact(c):
             return
         if self._structural(c):
