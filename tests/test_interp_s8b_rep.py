@@ -195,3 +195,12 @@ def test_the_step_after_in_an_elliptic_conjunct_with_a_value() -> None:
     _, tree = applied(POUR, "tilt step 2 to -60 and the one after it too")
     assert [lab.angle_deg for lab in labels(tree)] == [0, -60, -60, 0]
 
+
+
+@pytest.mark.parametrize(("text", "lo", "hi", "more"), [
+    ("loop over steps 3 to 5 once more", 3, 5, 1),
+    ("repeat steps 3 and 4 over the tray twice more", 3, 4, 2),
+])
+def test_over_in_a_repetition_of_steps_is_no_height(text: str, lo: int, hi: int, more: int) -> None:
+    start, tree = applied(VISION, text)  # steps 3 and 5 stay below the tray, as they are
+    assert steps(tree) == repeated(start, lo, hi, more)

@@ -143,9 +143,10 @@ class ExplicitEdits:
         copies = c.extra_times or (c.times - 1 if c.times and c.times > 1 else 1)
         if steps:
             lo, hi = min(steps), max(steps)
-            fix = [i for i in steps if c.vertical is not None and s.labels[i - 1].vertical != c.vertical]
-            if fix and c.angle is None:  # "steps 4 and 5 should touch, and loop them 3 times": the change, then
-                s.apply(SetLabel(node=s.node, steps=fix, vertical=c.vertical))  # the copies (it was dropped)
+            fix = [i for i in steps if c.vertical == "touching" and s.labels[i - 1].vertical != "touching"]
+            if fix and c.angle is None:  # "steps 4 and 5 should touch, and loop them 3 times": the contact, then
+                s.apply(SetLabel(node=s.node, steps=fix, vertical="touching"))  # the copies (it was dropped); never
+                # "above" ("loop over steps 2 to 4 a second time": "over" is no height there)
         else:
             lo, hi = s.after_approach()[0], s.n
         pos = s.position(c.position) if c.position else None
