@@ -207,6 +207,12 @@ _STEP_DESC = rf"(?:{_STEP_REF}|(?:the|that|this) (?:[a-z0-9-]+ ){{1,3}}?(?:step|
 _NEGATED_STEP_DASH = re.compile(rf"\bnot ({_STEP_REF}) - (?=(?:the )?step \d+\b)")
 """'not step 3 - step 2 should be slower': the dash of the contrast."""
 
+_REJECTED_STEP_FIRST = re.compile(
+    r"^(?:(?:no|nope|oh|oops|sorry|wait|hmm|ah|ok|okay) (?:, )?)*not (?:the )?(?:steps? \d+(?: (?:and|,|or) \d+)*) "
+    r"(?:, )?(?:(?:but|rather|instead|i mean|i meant) (?:, )?)*(?=[^,;.]*\bsteps? \d+\b)")
+"""'not step 4, make step 3 touch', 'no, not step 2 - step 3 should touch': a step rejected before the
+wish for another step changes nothing (before: the wish was read over both steps, or negated)."""
+
 _UNWANTED_STEP = (
     # "no need for step 2", "there is no need for step 2 anymore"
     (re.compile(rf"\b(?:there is |we have |i have )?no (?:need|use) for ({_STEP_DESC})(?: (?:anymore|any more|at all))?"
@@ -549,6 +555,7 @@ def rewrite(t: str) -> str:
     t = _NO_PUSHING.sub(lambda m: f"the step that is below the tray at {m.group('place').replace('centre', 'center')} "
                                   "should touch", t)
     t = _NEGATED_STEP_DASH.sub(r"not \1 , ", t)
+    t = _REJECTED_STEP_FIRST.sub("", t)
     t = _LESS_OF.sub(lambda m: f"{'tilt' if m.group(1).startswith(('tilt', 'tip')) else 'turn'} {m.group(2)} less", t)
     t = _NOT_BUT_PLACE.sub(r"\2 instead of \1", t)
     t = _REPLACED_MANNER.sub(lambda m: f"{m.group(1)} {'below' if m.group(2) == 'into' else m.group(2)}", t)
