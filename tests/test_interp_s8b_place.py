@@ -53,3 +53,24 @@ def test_a_rejected_step_before_a_duration_wish() -> None:
 def test_a_plain_negated_wish_is_still_negated() -> None:
     _, out = applied(VISION, "step 3 should not go below the tray")  # step 3 below -> not below
     assert labels(out)[2].vertical != "below"
+
+
+# --- a step as the subject of a verb of wiping at one point: that step goes there, touching -------------------------
+
+
+@pytest.mark.parametrize(("text", "step", "ip"), [("step 4 should wipe the centre", 4, "center"),
+                                                  ("step 1 needs to scrub the bottom right corner", 1,
+                                                   "bottom-right corner"),
+                                                  ("ok step 2 has to clean the top left corner", 2, "top-left corner"),
+                                                  ("step 3 is supposed to rub the top right corner", 3, "top-right corner")])
+def test_a_step_that_should_wipe_a_point_moves_there(text: str, step: int, ip: str) -> None:
+    start, out = applied(VISION, text)
+    assert len(labels(out)) == len(labels(start))  # no step added
+    assert changed(start, out) == {step}
+    assert labels(out)[step - 1].ip == ip and labels(out)[step - 1].vertical == "touching"
+
+
+def test_a_step_that_should_also_wipe_a_point_keeps_its_own() -> None:
+    start, out = applied(VISION, "step 5 should also wipe the centre")  # step 5: the top edge, kept
+    assert labels(out)[4].ip == labels(start)[4].ip
+    assert len(labels(out)) == len(labels(start)) + 1 and labels(out)[5].ip == "center"

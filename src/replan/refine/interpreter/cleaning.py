@@ -11,6 +11,7 @@ IPs holding those cells, each stroke starting at the end nearer to where the spo
 from __future__ import annotations
 
 import itertools
+import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
@@ -123,7 +124,15 @@ def _distance(lex: Lexicon, line: list[str], here: np.ndarray | None, k: int) ->
     return min(float(np.linalg.norm(lex.positions[ip][:2] - here)) for ip in (line[0], line[-1]))
 
 
-__all__ = ["CAN_DO", "FAMILY", "SUGGESTIONS", "Region", "covered_cells", "grid_shape", "region_of", "zigzag"]
+STEP_AT_PLACE = re.compile(
+    r"^(?:(?:and|so|then|also|please|ok|okay) (?:, )?)*(?:the )?step \d+ (?:(?:should|must|could|can|will|shall|"
+    r"would|ought to|needs? to|has to|have to|is to|is supposed to|is meant to|really|really should|instead|"
+    r"actually) )*(?:wipe|wipes|clean|cleans|scrub|scrubs|rub|rubs|polish|polishes|mop|mops)\b")
+"""'step 4 should wipe the centre', 'step 1 needs to scrub the bottom right corner': a step said as the
+subject of a verb of wiping at one point is that step moved there, touching (before: the step
+touched where it was and a new step was added at the point)."""
+
+__all__ = ["CAN_DO", "FAMILY", "SUGGESTIONS", "STEP_AT_PLACE", "Region", "covered_cells", "grid_shape", "region_of", "zigzag"]
 
 CAN_DO = ("wipe a region (the bottom part, the right half, ...) or the whole surface",
           "touch or lift the sponge at given steps", "press more softly or more firmly (stiffness)",

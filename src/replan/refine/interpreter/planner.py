@@ -253,6 +253,12 @@ class ClausePlanner(ExplicitEdits):
             if lift:  # "only the top third needs wiping": no contact outside it
                 s.apply(SetLabel(node=s.node, steps=lift, vertical="above"))
             steps = inside
+        moved = [r.ip for r in c.targets if r.ip]
+        if c.steps and len(steps) == 1 and len(moved) == 1 and len(c.targets) == 1 and c.position is None \
+                and cleaning.STEP_AT_PLACE.search(c.text) and not re.search(ADD_VERB, c.text):
+            s.apply(SetLabel(node=s.node, steps=steps, ip=moved[0], vertical="touching"))  # "step 4 should wipe X"
+            s.cursor = steps[0]
+            return True
         fix = [i for i in steps if s.labels[i - 1].vertical != "touching"]
         if fix:
             s.apply(SetLabel(node=s.node, steps=fix, vertical="touching"))
