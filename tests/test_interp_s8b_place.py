@@ -74,3 +74,35 @@ def test_a_step_that_should_also_wipe_a_point_keeps_its_own() -> None:
     start, out = applied(VISION, "step 5 should also wipe the centre")  # step 5: the top edge, kept
     assert labels(out)[4].ip == labels(start)[4].ip
     assert len(labels(out)) == len(labels(start)) + 1 and labels(out)[5].ip == "center"
+
+
+# --- "wipe X (too)" on a plan that goes to X: the steps at X touch, the others stay; no step at X: one added -------
+
+
+@pytest.mark.parametrize(("text", "at"), [("I wonder if it could wipe the bottom left corner as well", {2}),
+                                          ("could it also scrub the right edge", {1}),
+                                          ("wipe the left edge too please", {2, 4}),  # the edge's column: its corner
+                                          ("clean the bottom left corner", {2})])
+def test_wiping_a_point_the_plan_hovers_over_makes_those_steps_touch(text: str, at: set[int]) -> None:
+    start, out = applied(VISION, text)  # VISION: 1 right edge, 2 bottom-left, 4 left edge above; 3, 5 below
+    expected = [label.vertical for label in labels(start)]
+    for step in at:
+        expected[step - 1] = "touching"
+    assert [label.vertical for label in labels(out)] == expected
+    assert [label.ip for label in labels(out)] == [label.ip for label in labels(start)]
+
+
+def test_wiping_a_point_no_step_visits_adds_one_there_only() -> None:
+    start, out = applied(STUDY, "please also clean the bottom right corner")  # STUDY: every step above
+    assert labels(out)[:5] == labels(start)
+    assert len(labels(out)) == 6 and labels(out)[5].ip == "bottom-right corner"
+    assert labels(out)[5].vertical == "touching"
+
+
+def test_wiping_a_point_that_is_pressed_already_changes_nothing() -> None:
+    asked(VISION, "wipe the top edge too")  # step 5, the top edge, goes below already
+
+
+def test_wiping_the_whole_tray_still_wipes_everything() -> None:
+    _, out = applied(VISION, "clean the whole tray")
+    assert all(label.vertical == "touching" for label in labels(out)[1:])

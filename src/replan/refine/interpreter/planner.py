@@ -254,6 +254,22 @@ class ClausePlanner(ExplicitEdits):
                 s.apply(SetLabel(node=s.node, steps=lift, vertical="above"))
             steps = inside
         moved = [r.ip for r in c.targets if r.ip]
+        visited = [i for i in range(1, s.n + 1) if s.labels[i - 1].ip in moved] if moved else [
+            i for i in range(1, s.n + 1) if region is not None and self._in_region(s.labels[i - 1].ip, region)
+            and cleaning.ALSO.search(c.text)]
+        if not c.steps and visited and len(moved) == len(c.targets) and c.position is None and lex.is_surface \
+                and not c.whole and not (moved and c.regions) and not re.search(ADD_VERB, c.text):
+            # "wipe the bottom left corner (as well)" on a plan that goes there: those steps touch, the others stay
+            fix = [i for i in visited if s.labels[i - 1].vertical == "above"]  # one below presses already
+            if fix:
+                s.apply(SetLabel(node=s.node, steps=fix, vertical="touching"))
+            else:
+                s.descriptions.append("the steps there already press on the surface")
+            s.cursor = max(visited)
+            return True
+        if not c.steps and moved and not visited and len(moved) == len(c.targets) and c.position is None \
+                and lex.is_surface and not c.whole and not c.regions and not re.search(ADD_VERB, c.text):
+            return self._insert(c)  # "also clean the bottom right corner": a new step there, the others as they are
         if c.steps and len(steps) == 1 and len(moved) == 1 and len(c.targets) == 1 and c.position is None \
                 and cleaning.STEP_AT_PLACE.search(c.text) and not re.search(ADD_VERB, c.text):
             s.apply(SetLabel(node=s.node, steps=steps, ip=moved[0], vertical="touching"))  # "step 4 should wipe X"
