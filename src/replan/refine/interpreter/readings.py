@@ -164,6 +164,29 @@ def _tilting(c: Clause, s: PlanState) -> bool:
         c.angle.axis == "tilting" or c.axis in (None, "tilting"))
 
 
+_SIGNED = re.compile(r"\b(?:back|backwards?|less|more|further|farther|steeper|deeper|flatter|shallower|lower|higher|"
+                     r"up|down|upright|clockwise|counterclockwise|counter|anti|anticlockwise|leftwards?|rightwards?|"
+                     r"to the (?:left|right)|towards?|away|negative|minus|positive|plus|reduce\w*|decrease\w*|"
+                     r"increase\w*|straighten\w*|level|other way|opposite)\b|(?<![\w.])-\d")
+"""Words that give a turn by an amount its direction (or a sign before the number)."""
+
+
+def _by_further(c: Clause, s: PlanState) -> Clause:
+    """'tilt step 2 by 10 degrees', 'rotate step 3 by 20', no direction said: further the way the steps
+    already turn (a tilt of a pour: the pouring direction), on both tasks; a step at 0 of a turn other
+    than the pour's keeps the positive sense; steps turned opposite ways are asked."""
+    assert c.angle is not None
+    if _tilting(c, s):
+        sign = pouring.pour_sign(s.labels)
+    else:
+        signs = {(s.labels[i - 1].angle_deg > 0) - (s.labels[i - 1].angle_deg < 0) for i in s.steps(c.steps)}
+        if len(signs - {0}) > 1:
+            raise UnresolvedError(f"by {c.angle.value_deg} degrees which way? the steps turn opposite ways; say "
+                                  "'more' or 'less' (e.g. 'rotate step 3 10 degrees more')")
+        sign = (signs - {0}).pop() if signs - {0} else 1
+    return replace(c, angle=Angle(c.angle.value_deg * sign, True, c.angle.axis))
+
+
 def _difference(c: Clause, s: PlanState) -> Clause:
     """'45 degrees steeper', 'another 45 degrees', 'take 30 degrees off': a change of the
     magnitude of the rotation, away from or towards 0, in the direction the steps already have."""
@@ -179,6 +202,9 @@ def _difference(c: Clause, s: PlanState) -> Clause:
         more = False
         if m is not None:  # "remove 15 degrees from step 5": the degrees go, not the step
             c = replace(c, actions=c.actions - {"delete"})
+    if m is None and c.angle is not None and c.angle.relative and c.angle.value_deg > 0 and c.steps \
+            and not _SIGNED.search(text):
+        return _by_further(c, s)
     if m is None or c.angle is None:
         return c
     value = round(float(m.group(1)))
