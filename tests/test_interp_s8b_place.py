@@ -136,3 +136,28 @@ def test_a_turn_by_an_amount_with_a_direction_word_keeps_it() -> None:
 
 def test_a_turn_by_an_amount_over_steps_turned_opposite_ways_is_asked() -> None:
     asked(STUDY, "rotate steps 2 and 3 by 10")  # 45 and -45: no common "further"
+
+
+# --- the way back said with its place and a timing: the plan's return step, else asked -----------------------------
+
+
+@pytest.mark.parametrize(("text", "expected"), [("return to the left rim slower", 3.75),  # POUR step 4: 2.5 s
+                                                ("go back to the left rim more slowly", 3.75),
+                                                ("returning to the left rim should take 3 seconds", 3.0),
+                                                ("could it head back to the left rim a bit faster", 2.0)])
+def test_the_way_back_to_a_place_times_the_return_step(text: str, expected: float) -> None:
+    start, out = applied(POUR, text)
+    assert durations(out) == durations(start)[:3] + [expected]
+    assert labels(out) == labels(start)
+
+
+@pytest.mark.parametrize(("plan", "text"), [(POUR, "go back to the right rim more slowly"),  # the return: left rim
+                                            (STUDY, "return to the top left corner slower"),  # no return at all
+                                            (STUDY, "come back to the top left corner faster")])
+def test_the_way_back_to_a_place_the_plan_does_not_return_to_is_asked(plan: str, text: str) -> None:
+    asked(plan, text)
+
+
+def test_the_way_back_moved_to_another_place_without_a_timing_still_moves() -> None:
+    _, out = applied(POUR, "bring it back over the centre")
+    assert labels(out)[3].ip == "center"

@@ -37,6 +37,10 @@ _NEGATED = r"\b(?:not|never|no|without|nor)\b(?: \w+){0,2}\s*$"
 _PRONOUN = r"\b(?:it|that 1|this 1|the same (?:step|1|pose|point)|this step|that step|there)\b"
 
 
+_RETURN = re.compile(r"\b(?:(?:go|goes|going|come|comes|coming|head|heads|get|gets|move|moves|travel|travels|"
+                     r"swing|swings) back|return|returns|returning)\b")
+"""Verbs of going back ("return to the left rim slower"): with the place the plan returns to, its way back."""
+
 class ClausePlanner(ExplicitEdits):
     """Turns clauses into edits on a :class:`PlanState`."""
 
@@ -140,6 +144,22 @@ class ClausePlanner(ExplicitEdits):
             return
         back = references.return_step(labels) if c.has("tilt_back") and len(c.targets) == 1 and not c.steps \
             and c.position is None and pouring.is_pouring(labels) else None
+        again = references.return_step(labels) if (c.has("tilt_back") or _RETURN.search(c.text)) \
+            and len(c.targets) == 1 and not c.steps and c.position is None else None
+        if again is not None and c.targets[0].ip == labels[again - 1].ip and (c.scale or c.duration_s) \
+                and c.angle is None and c.vertical is None and not re.search(ADD_VERB, c.text):
+            self._timing_used = True  # "go back to the left rim more slowly": the way back the plan has
+            s.apply(SetDuration(node=s.node, steps=[again], duration_s=c.duration_s, scale=c.scale)
+                    if not (c.scale and c.duration_s) else SetDuration(node=s.node, steps=[again], scale=c.scale))
+            s.cursor = again
+            return
+        if (c.has("tilt_back") or _RETURN.search(c.text)) and len(c.targets) == 1 and c.targets[0].ip \
+                and not c.steps and c.position is None and (c.scale or c.duration_s) and c.angle is None \
+                and not re.search(ADD_VERB, c.text) and c.targets[0].ip in s.labels_ips() \
+                and (again is None or labels[again - 1].ip != c.targets[0].ip):
+            raise UnresolvedError(f"the plan does not end by going back to the {c.targets[0].ip}: add a return "
+                                  f"there at the end, or change the timing of the steps at the {c.targets[0].ip} "
+                                  "(say which step)")
         if back is not None and c.targets[0].ip and c.targets[0].ip != labels[back - 1].ip:
             s.apply(SetLabel(node=s.node, steps=[back], ip=c.targets[0].ip))  # "bring it back over the center":
             s.cursor = back  # the return goes there (no second return)
