@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import pytest
 
-from interp_cases import POUR, STUDY, VISION, applied, asked, changed, durations, interpret, labels
+from interp_cases import POUR, POUR_VISION, STUDY, VISION, applied, asked, changed, durations, interpret, labels
 
 # --- "hard to <verb>" is a difficulty, not a stiffness -------------------------------------------------------------
 
@@ -161,3 +161,26 @@ def test_the_way_back_to_a_place_the_plan_does_not_return_to_is_asked(plan: str,
 def test_the_way_back_moved_to_another_place_without_a_timing_still_moves() -> None:
     _, out = applied(POUR, "bring it back over the centre")
     assert labels(out)[3].ip == "center"
+
+
+# --- "tilt (the jug) further" with no step: the pour's deepest tilt, further --------------------------------------
+
+
+@pytest.mark.parametrize("text", ["tilt the jug a little further", "tip it further", "could you tilt it a bit farther",
+                                  "tilt further please"])
+def test_tilting_further_with_no_step_deepens_the_pour(text: str) -> None:
+    start, out = applied(POUR, text)  # POUR: step 3 is the deepest tilt, -90
+    want = [label.angle_deg for label in labels(start)]
+    assert [label.angle_deg for label in labels(out)][:2] + [label.angle_deg for label in labels(out)][3:] == \
+        want[:2] + want[3:]
+    assert labels(out)[2].angle_deg < -90 and len(labels(out)) == len(labels(start))
+
+
+def test_tilting_further_back_is_not_the_pour() -> None:
+    _, r = interpret(POUR, "tilt it further back")
+    assert not r.edits or all(getattr(e, "angle_deg", None) is None or e.angle_deg > -90 for e in r.edits)
+
+
+def test_tilting_further_on_the_vision_pour_deepens_its_deepest_step() -> None:
+    start, out = applied(POUR_VISION, "tip the jug a little further")  # step 3 at -90, step 2 at -45
+    assert labels(out)[1] == labels(start)[1] and labels(out)[2].angle_deg < -90

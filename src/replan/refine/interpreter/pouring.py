@@ -403,6 +403,24 @@ def deeper_tilt(c: Clause, labels: list[SemanticLabel]) -> Clause:
 # ----------------------------------------------------------------------------- plan
 
 
+FURTHER_ALONE = re.compile(
+    r"^(?:(?:please|can you|could you|could it|can it|just|maybe|and|so|then|ok|okay) )*(?:tilt|tip|lean|incline)\w* "
+    r"(?:(?:the jug|the pitcher|the jar|it|the thing) )?(?:(?:a little bit|a little|a bit|a tad|slightly|somewhat|"
+    r"just a bit|a lot|much|way|a fair bit|quite a bit|a good bit) )?(?:further|farther|deeper|steeper)"
+    r"(?: (?:please|now|than that|than before))*$")
+"""'tilt the jug a little further', 'tip it further' with no step: the pour's deepest tilt, further
+(before: not understood, asked). "Tilt more" is the amount reader's (more water)."""
+
+
+def deepest(labels: list[SemanticLabel]) -> list[int]:
+    """The pouring poses (1-based) with the largest tilt: the pour itself."""
+    tilts = [i for phase in phases(labels) for i in phase]
+    if not tilts:
+        return []
+    most = max(abs(labels[i - 1].angle_deg) for i in tilts)
+    return [i for i in tilts if abs(labels[i - 1].angle_deg) == most]
+
+
 def pour_sign(labels: list[SemanticLabel]) -> int:
     tilts = [l.angle_deg for l in labels if l.axis == "tilting" and abs(l.angle_deg) >= MIN_POUR_DEG]
     return -1 if sum(tilts) < 0 else 1

@@ -83,6 +83,9 @@ def adjust(c: Clause, s: PlanState) -> Clause:
     c = _goal_vertical(c)
     c = pouring.deeper_tilt(c, s.labels)  # "the first tilt a bit deeper": the tilt's depth (pouring.py)
     c = _difference(c, s)
+    if not c.steps and not c.targets and c.angle is None and pouring.is_pouring(s.labels) \
+            and pouring.FURTHER_ALONE.search(c.text) and pouring.deepest(s.labels):
+        c = replace(c, steps=tuple(StepRef("index", i) for i in pouring.deepest(s.labels)))  # "tilt it further"
     c = _deeper(c, s)
     c = _pour_direction(c, s)
     c = _gentle_motion(c)
