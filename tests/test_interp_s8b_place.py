@@ -62,7 +62,8 @@ def test_a_plain_negated_wish_is_still_negated() -> None:
                                                   ("step 1 needs to scrub the bottom right corner", 1,
                                                    "bottom-right corner"),
                                                   ("ok step 2 has to clean the top left corner", 2, "top-left corner"),
-                                                  ("step 3 is supposed to rub the top right corner", 3, "top-right corner")])
+                                                  ("step 3 is supposed to rub the top right corner", 3,
+                                                   "top-right corner")])
 def test_a_step_that_should_wipe_a_point_moves_there(text: str, step: int, ip: str) -> None:
     start, out = applied(VISION, text)
     assert len(labels(out)) == len(labels(start))  # no step added

@@ -10,8 +10,8 @@ import os
 from pathlib import Path
 
 import pytest
-from conftest import axe_violations
 
+from conftest import axe_violations
 from mi_dots import dot_centres
 from replan import bt
 from replan.examples import example

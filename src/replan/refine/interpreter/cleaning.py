@@ -135,7 +135,8 @@ touched where it was and a new step was added at the point)."""
 ALSO = re.compile(r"\b(?:also|too|as well|in addition|additionally|besides)\b")
 """'wipe the right edge too': one more place to wipe, said beside what the plan wipes already."""
 
-__all__ = ["CAN_DO", "FAMILY", "ALSO", "SUGGESTIONS", "STEP_AT_PLACE", "Region", "covered_cells", "grid_shape", "region_of", "zigzag"]
+__all__ = ["ALSO", "CAN_DO", "FAMILY", "STEP_AT_PLACE", "SUGGESTIONS", "Region", "covered_cells", "grid_shape",
+           "region_of", "zigzag"]
 
 CAN_DO = ("wipe a region (the bottom part, the right half, ...) or the whole surface",
           "touch or lift the sponge at given steps", "press more softly or more firmly (stiffness)",

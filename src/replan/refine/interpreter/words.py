@@ -164,7 +164,8 @@ _RAISE = r"(?:crank|cranks|turn|turns|bump|bumps|ramp|ramps|dial|dials|jack|pump
 SOFTER = (rf"\b(?:(?:decrease|decreasing|reduce|reducing|lower|lowering|lessen|drop|cut) (?:the )?(?:arm |robot )?"
           rf"{_STIFF_NOUN}|{_RAISE} down (?:the )?{_STIFF_NOUN}|{_RAISE} (?:the )?{_STIFF_NOUN} down|"
           r"softer|more compliant|less stiff|less rigid|gentler|more gently|more softly|more gentle|lighter|"
-          r"less force|less pressure|not so hard(?! to\b)|too hard(?! to\b)|too stiff|too rigid|too much (?:force|pressure)|"
+          r"less force|less pressure|not so hard(?! to\b)|too hard(?! to\b)|too stiff|too rigid|"
+          r"too much (?:force|pressure)|"
           r"press(?:ing)? (?:less|more lightly|more softly)|"
           r"(?:so|that|this|too|overly) (?:rigid|rigidly|stiff|stiffly|firm|firmly|tight|tightly|forcefully|rough|"
           r"roughly))\b")
