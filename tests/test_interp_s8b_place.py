@@ -4,9 +4,9 @@ plans' labels, durations and stiffness (``interp_cases``: VISION, STUDY, POUR) a
 sentence plainly says.
 
 Probe set (18 requests of our own over both tasks, written and given their results before any
-change): BEFORE 6 right / 1 asked / 0 refused / 11 silently wrong; AFTER: see docs/interpreter.md,
-"Session 8, second wave: places and directions".
-"""
+change; a required question counted right): BEFORE 6 right / 1 asked / 0 refused / 11 silently
+wrong; AFTER 14 right / 1 asked / 0 refused / 3 silently wrong (docs/interpreter.md, "Session 8,
+second wave: places and directions", names the three left)."""
 
 from __future__ import annotations
 
@@ -81,8 +81,8 @@ def test_a_step_that_should_also_wipe_a_point_keeps_its_own() -> None:
 
 
 @pytest.mark.parametrize(("text", "at"), [("I wonder if it could wipe the bottom left corner as well", {2}),
-                                          ("could it also scrub the right edge", {1}),
-                                          ("wipe the left edge too please", {2, 4}),  # the edge's column: its corner
+                                          ("could it also scrub the middle of the right edge", {1}),
+                                          ("scrub the bottom left corner too please", {2}),
                                           ("clean the bottom left corner", {2})])
 def test_wiping_a_point_the_plan_hovers_over_makes_those_steps_touch(text: str, at: set[int]) -> None:
     start, out = applied(VISION, text)  # VISION: 1 right edge, 2 bottom-left, 4 left edge above; 3, 5 below
@@ -101,7 +101,7 @@ def test_wiping_a_point_no_step_visits_adds_one_there_only() -> None:
 
 
 def test_wiping_a_point_that_is_pressed_already_changes_nothing() -> None:
-    asked(VISION, "wipe the top edge too")  # step 5, the top edge, goes below already
+    asked(VISION, "wipe the centre")  # step 3, the centre, goes below already
 
 
 def test_wiping_the_whole_tray_still_wipes_everything() -> None:

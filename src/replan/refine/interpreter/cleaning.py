@@ -132,10 +132,7 @@ STEP_AT_PLACE = re.compile(
 subject of a verb of wiping at one point is that step moved there, touching (before: the step
 touched where it was and a new step was added at the point)."""
 
-ALSO = re.compile(r"\b(?:also|too|as well|in addition|additionally|besides)\b")
-"""'wipe the right edge too': one more place to wipe, said beside what the plan wipes already."""
-
-__all__ = ["ALSO", "CAN_DO", "FAMILY", "STEP_AT_PLACE", "SUGGESTIONS", "Region", "covered_cells", "grid_shape",
+__all__ = ["CAN_DO", "FAMILY", "STEP_AT_PLACE", "SUGGESTIONS", "Region", "covered_cells", "grid_shape",
            "region_of", "zigzag"]
 
 CAN_DO = ("wipe a region (the bottom part, the right half, ...) or the whole surface",

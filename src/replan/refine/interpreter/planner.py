@@ -274,10 +274,7 @@ class ClausePlanner(ExplicitEdits):
                 s.apply(SetLabel(node=s.node, steps=lift, vertical="above"))
             steps = inside
         moved = [r.ip for r in c.targets if r.ip]
-        visited = [i for i in range(1, s.n + 1) if s.labels[i - 1].ip in moved] if moved else [
-            i for i in range(1, s.n + 1) if region is not None and self._in_region(s.labels[i - 1].ip, region)
-            and cleaning.ALSO.search(c.text) and named and all(re.fullmatch(r"(?:the )?(?:\w+ )?(?:edge|side)", r.text)
-                                                               for r in named)]
+        visited = [i for i in range(1, s.n + 1) if s.labels[i - 1].ip in moved]  # a region is covered (zig-zag)
         if not c.steps and visited and len(moved) == len(c.targets) and c.position is None and lex.is_surface \
                 and not c.whole and not (moved and c.regions) and not re.search(ADD_VERB, c.text):
             # "wipe the bottom left corner (as well)" on a plan that goes there: those steps touch, the others stay
