@@ -185,3 +185,12 @@ def test_tilting_further_back_is_not_the_pour() -> None:
 def test_tilting_further_on_the_vision_pour_deepens_its_deepest_step() -> None:
     start, out = applied(POUR_VISION, "tip the jug a little further")  # step 3 at -90, step 2 at -45
     assert labels(out)[1] == labels(start)[1] and labels(out)[2].angle_deg < -90
+
+
+@pytest.mark.parametrize(("text", "kept"), [("wipe the top edge too", [1, 2, 3, 4]),  # VISION: 5 is the top edge
+                                            ("could it also scrub the right edge", [1, 2, 3, 4, 5]),  # 1: approach
+                                            ("wipe the left side as well", [1, 3])])  # 2, 4: the left column
+def test_wiping_an_edge_too_covers_it_and_leaves_the_other_steps(text: str, kept: list[int]) -> None:
+    start, out = applied(VISION, text)
+    assert len(labels(out)) > len(labels(start))  # a stroke along the edge
+    assert all(labels(out)[i - 1] == labels(start)[i - 1] for i in kept)

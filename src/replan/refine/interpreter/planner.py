@@ -37,6 +37,9 @@ _NEGATED = r"\b(?:not|never|no|without|nor)\b(?: \w+){0,2}\s*$"
 _PRONOUN = r"\b(?:it|that 1|this 1|the same (?:step|1|pose|point)|this step|that step|there)\b"
 
 
+_TOO = re.compile(r"\b(?:also|too|as well|in addition|additionally|besides)\b")
+"""'wipe the top edge too': one more place beside what the plan does (the other steps keep their height)."""
+
 _RETURN = re.compile(r"\b(?:(?:go|goes|going|come|comes|coming|head|heads|get|gets|move|moves|travel|travels|"
                      r"swing|swings) back|return|returns|returning)\b")
 """Verbs of going back ("return to the left rim slower"): with the place the plan returns to, its way back."""
@@ -293,7 +296,10 @@ class ClausePlanner(ExplicitEdits):
             s.apply(SetLabel(node=s.node, steps=steps, ip=moved[0], vertical="touching"))  # "step 4 should wipe X"
             s.cursor = steps[0]
             return True
-        fix = [i for i in steps if s.labels[i - 1].vertical != "touching"]
+        if region is not None and not c.steps and _TOO.search(c.text) and named and all(
+                re.fullmatch(r"(?:the )?(?:\w+ )?(?:edge|side)", r.text) for r in named):
+            steps = [i for i in steps if self._in_region(s.labels[i - 1].ip, region)]  # "wipe the top edge too":
+        fix = [i for i in steps if s.labels[i - 1].vertical != "touching"]  # the steps there, then its cover
         if fix:
             s.apply(SetLabel(node=s.node, steps=fix, vertical="touching"))
         if c.steps:
