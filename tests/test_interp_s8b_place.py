@@ -109,7 +109,7 @@ def test_wiping_the_whole_tray_still_wipes_everything() -> None:
     assert all(label.vertical == "touching" for label in labels(out)[1:])
 
 
-# --- a turn by an amount with no direction word: further the way the step turns, on both tasks ---------------------
+# --- a tilt of a pour by an amount with no direction word: further, in the pouring direction ------------------------
 
 
 def _angles(tree) -> list[int]:  # type: ignore[no-untyped-def]
@@ -119,24 +119,23 @@ def _angles(tree) -> list[int]:  # type: ignore[no-untyped-def]
 @pytest.mark.parametrize(("plan", "text", "step", "expected"), [
     (POUR, "tilt step 3 by 15 degrees", 3, -105),  # POUR: step 3 at -90, pouring towards negative angles
     (POUR, "could you tip step 2 by 10 deg", 2, -55),
-    (STUDY, "rotate step 3 by 20", 3, -65),  # STUDY: step 3 turned -45
-    (STUDY, "turn step 4 by 15 degrees", 4, 60),  # step 4 turned 45
-    (STUDY, "rotate step 1 by 30", 1, 30),  # at 0 a turn keeps the positive sense
+    (POUR, "tilt step 1 by 20 degrees", 1, -20),  # upright: the pouring direction
+    (STUDY, "rotate step 3 by 20", 3, -25),  # the sponge's turn has no "further": signed, as before
+    (STUDY, "rotate step 1 by 30", 1, 30),
 ])
-def test_a_turn_by_an_amount_goes_further(plan: str, text: str, step: int, expected: int) -> None:
+def test_a_tilt_by_an_amount_goes_further(plan: str, text: str, step: int, expected: int) -> None:
     start, out = applied(plan, text)
     want = _angles(start)
     want[step - 1] = expected
     assert _angles(out) == want
 
 
-def test_a_turn_by_an_amount_with_a_direction_word_keeps_it() -> None:
-    _, out = applied(POUR, "tilt step 2 back by 10 degrees")
-    assert _angles(out)[1] == -35
-
-
-def test_a_turn_by_an_amount_over_steps_turned_opposite_ways_is_asked() -> None:
-    asked(STUDY, "rotate steps 2 and 3 by 10")  # 45 and -45: no common "further"
+@pytest.mark.parametrize(("text", "expected"), [("tilt step 2 back by 10 degrees", -35),
+                                                ("raise step 2 by 10 degrees", -35),
+                                                ("tp2 tilt += 15", -30)])
+def test_a_tilt_by_an_amount_with_a_direction_keeps_it(text: str, expected: int) -> None:
+    _, out = applied(POUR, text)
+    assert _angles(out)[1] == expected
 
 
 # --- the way back said with its place and a timing: the plan's return step, else asked -----------------------------

@@ -170,24 +170,21 @@ def _tilting(c: Clause, s: PlanState) -> bool:
 _SIGNED = re.compile(r"\b(?:back|backwards?|less|more|further|farther|steeper|deeper|flatter|shallower|lower|higher|"
                      r"up|down|upright|clockwise|counterclockwise|counter|anti|anticlockwise|leftwards?|rightwards?|"
                      r"to the (?:left|right)|towards?|away|negative|minus|positive|plus|reduce\w*|decrease\w*|"
-                     r"increase\w*|straighten\w*|level|other way|opposite)\b|(?<![\w.])-\d")
+                     r"increase\w*|straighten\w*|level|other way|opposite|raise\w*|lift\w*)\b|(?<![\w.])-\d|\+")
 """Words that give a turn by an amount its direction (or a sign before the number)."""
+_TILT_STEP_BY = re.compile(r"\b(?:tilt|tilts|tip|tips|lean|leans|incline)(?: the jug| it)?(?: at| on)? "
+                           r"(?:the )?steps? \d+(?: (?:and|,|, and|to) \d+)* by \d")
+"""'tilt step 3 by 15': the verb of tilting with the step and the amount (not 'step 2 tilt by 15 deg',
+the attribute said as a programmer's '+=', a signed change)."""
 
 
 def _by_further(c: Clause, s: PlanState) -> Clause:
-    """'tilt step 2 by 10 degrees', 'rotate step 3 by 20', no direction said: further the way the steps
-    already turn (a tilt of a pour: the pouring direction), on both tasks; a step at 0 of a turn other
-    than the pour's keeps the positive sense; steps turned opposite ways are asked."""
+    """'tilt step 2 by 10 degrees' on a pour, no direction said: further in the pouring direction (the
+    sense a person means by tilting a jug; before: +10, which is 10 degrees less tilt on a pour that
+    tilts to negative angles). A turn by an amount on other plans stays signed ("rotate step 3 by
+    20": +20), as the sponge's turn has no "further"."""
     assert c.angle is not None
-    if _tilting(c, s):
-        sign = pouring.pour_sign(s.labels)
-    else:
-        signs = {(s.labels[i - 1].angle_deg > 0) - (s.labels[i - 1].angle_deg < 0) for i in s.steps(c.steps)}
-        if len(signs - {0}) > 1:
-            raise UnresolvedError(f"by {c.angle.value_deg} degrees which way? the steps turn opposite ways; say "
-                                  "'more' or 'less' (e.g. 'rotate step 3 10 degrees more')")
-        sign = (signs - {0}).pop() if signs - {0} else 1
-    return replace(c, angle=Angle(c.angle.value_deg * sign, True, c.angle.axis))
+    return replace(c, angle=Angle(c.angle.value_deg * pouring.pour_sign(s.labels), True, c.angle.axis))
 
 
 def _difference(c: Clause, s: PlanState) -> Clause:
@@ -206,7 +203,7 @@ def _difference(c: Clause, s: PlanState) -> Clause:
         if m is not None:  # "remove 15 degrees from step 5": the degrees go, not the step
             c = replace(c, actions=c.actions - {"delete"})
     if m is None and c.angle is not None and c.angle.relative and c.angle.value_deg > 0 and c.steps \
-            and not _SIGNED.search(text):
+            and _tilting(c, s) and _TILT_STEP_BY.search(text) and not _SIGNED.search(text):
         return _by_further(c, s)
     if m is None or c.angle is None:
         return c
