@@ -5,7 +5,7 @@ sentence plainly says.
 
 Probe set (18 requests of our own over both tasks, written and given their results before any
 change; a required question counted right): BEFORE 6 right / 1 asked / 0 refused / 11 silently
-wrong; AFTER 14 right / 1 asked / 0 refused / 3 silently wrong (docs/interpreter.md, "Session 8,
+wrong; AFTER 15 right / 0 asked / 0 refused / 3 silently wrong (docs/interpreter.md, "Session 8,
 second wave: places and directions", names the three left)."""
 
 from __future__ import annotations
