@@ -37,6 +37,13 @@ _NEGATED = r"\b(?:not|never|no|without|nor)\b(?: \w+){0,2}\s*$"
 _PRONOUN = r"\b(?:it|that 1|this 1|the same (?:step|1|pose|point)|this step|that step|there)\b"
 
 
+_TOO = re.compile(r"\b(?:also|too|as well|in addition|additionally|besides)\b")
+"""'wipe the top edge too': one more place beside what the plan does (the other steps keep their height)."""
+
+_RETURN = re.compile(r"\b(?:(?:go|goes|going|come|comes|coming|head|heads|get|gets|move|moves|travel|travels|"
+                     r"swing|swings) back|return|returns|returning)\b")
+"""Verbs of going back ("return to the left rim slower"): with the place the plan returns to, its way back."""
+
 class ClausePlanner(ExplicitEdits):
     """Turns clauses into edits on a :class:`PlanState`."""
 
@@ -140,6 +147,22 @@ class ClausePlanner(ExplicitEdits):
             return
         back = references.return_step(labels) if c.has("tilt_back") and len(c.targets) == 1 and not c.steps \
             and c.position is None and pouring.is_pouring(labels) else None
+        again = references.return_step(labels) if (c.has("tilt_back") or _RETURN.search(c.text)) \
+            and len(c.targets) == 1 and not c.steps and c.position is None else None
+        if again is not None and c.targets[0].ip == labels[again - 1].ip and (c.scale or c.duration_s) \
+                and c.angle is None and c.vertical is None and not re.search(ADD_VERB, c.text):
+            self._timing_used = True  # "go back to the left rim more slowly": the way back the plan has
+            s.apply(SetDuration(node=s.node, steps=[again], duration_s=c.duration_s, scale=c.scale)
+                    if not (c.scale and c.duration_s) else SetDuration(node=s.node, steps=[again], scale=c.scale))
+            s.cursor = again
+            return
+        if (c.has("tilt_back") or _RETURN.search(c.text)) and len(c.targets) == 1 and c.targets[0].ip \
+                and not c.steps and c.position is None and (c.scale or c.duration_s) and c.angle is None \
+                and not re.search(ADD_VERB, c.text) and c.targets[0].ip in s.labels_ips() \
+                and (again is None or labels[again - 1].ip != c.targets[0].ip):
+            raise UnresolvedError(f"the plan does not end by going back to the {c.targets[0].ip}: add a return "
+                                  f"there at the end, or change the timing of the steps at the {c.targets[0].ip} "
+                                  "(say which step)")
         if back is not None and c.targets[0].ip and c.targets[0].ip != labels[back - 1].ip:
             s.apply(SetLabel(node=s.node, steps=[back], ip=c.targets[0].ip))  # "bring it back over the center":
             s.cursor = back  # the return goes there (no second return)
@@ -259,7 +282,30 @@ class ClausePlanner(ExplicitEdits):
             if lift:  # "only the top third needs wiping": no contact outside it
                 s.apply(SetLabel(node=s.node, steps=lift, vertical="above"))
             steps = inside
-        fix = [i for i in steps if s.labels[i - 1].vertical != "touching"]
+        moved = [r.ip for r in c.targets if r.ip]
+        visited = [i for i in range(1, s.n + 1) if s.labels[i - 1].ip in moved]  # a region is covered (zig-zag)
+        if not c.steps and visited and len(moved) == len(c.targets) and c.position is None and lex.is_surface \
+                and not c.whole and not (moved and c.regions) and not re.search(ADD_VERB, c.text):
+            # "wipe the bottom left corner (as well)" on a plan that goes there: those steps touch, the others stay
+            fix = [i for i in visited if s.labels[i - 1].vertical == "above"]  # one below presses already
+            if fix:
+                s.apply(SetLabel(node=s.node, steps=fix, vertical="touching"))
+            else:
+                s.descriptions.append("the steps there already press on the surface")
+            s.cursor = max(visited)
+            return True
+        if not c.steps and moved and not visited and len(moved) == len(c.targets) and c.position is None \
+                and lex.is_surface and not c.whole and not c.regions and not re.search(ADD_VERB, c.text):
+            return self._insert(c)  # "also clean the bottom right corner": a new step there, the others as they are
+        if c.steps and len(steps) == 1 and len(moved) == 1 and len(c.targets) == 1 and c.position is None \
+                and cleaning.STEP_AT_PLACE.search(c.text) and not re.search(ADD_VERB, c.text):
+            s.apply(SetLabel(node=s.node, steps=steps, ip=moved[0], vertical="touching"))  # "step 4 should wipe X"
+            s.cursor = steps[0]
+            return True
+        if region is not None and not c.steps and _TOO.search(c.text) and named and all(
+                re.fullmatch(r"(?:the )?(?:\w+ )?(?:edge|side)", r.text) for r in named):
+            steps = [i for i in steps if self._in_region(s.labels[i - 1].ip, region)]  # "wipe the top edge too":
+        fix = [i for i in steps if s.labels[i - 1].vertical != "touching"]  # the steps there, then its cover
         if fix:
             s.apply(SetLabel(node=s.node, steps=fix, vertical="touching"))
         if c.steps:

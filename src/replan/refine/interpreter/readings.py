@@ -83,6 +83,9 @@ def adjust(c: Clause, s: PlanState) -> Clause:
     c = _goal_vertical(c)
     c = pouring.deeper_tilt(c, s.labels)  # "the first tilt a bit deeper": the tilt's depth (pouring.py)
     c = _difference(c, s)
+    if not c.steps and not c.targets and c.angle is None and pouring.is_pouring(s.labels) \
+            and pouring.FURTHER_ALONE.search(c.text) and pouring.deepest(s.labels):
+        c = replace(c, steps=tuple(StepRef("index", i) for i in pouring.deepest(s.labels)))  # "tilt it further"
     c = _deeper(c, s)
     c = _pour_direction(c, s)
     c = _gentle_motion(c)
@@ -164,6 +167,26 @@ def _tilting(c: Clause, s: PlanState) -> bool:
         c.angle.axis == "tilting" or c.axis in (None, "tilting"))
 
 
+_SIGNED = re.compile(r"\b(?:back|backwards?|less|more|further|farther|steeper|deeper|flatter|shallower|lower|higher|"
+                     r"up|down|upright|clockwise|counterclockwise|counter|anti|anticlockwise|leftwards?|rightwards?|"
+                     r"to the (?:left|right)|towards?|away|negative|minus|positive|plus|reduce\w*|decrease\w*|"
+                     r"increase\w*|straighten\w*|level|other way|opposite|raise\w*|lift\w*)\b|(?<![\w.])-\d|\+")
+"""Words that give a turn by an amount its direction (or a sign before the number)."""
+_TILT_STEP_BY = re.compile(r"\b(?:tilt|tilts|tip|tips|lean|leans|incline)(?: the jug| it)?(?: at| on)? "
+                           r"(?:the )?steps? \d+(?: (?:and|,|, and|to) \d+)* by \d")
+"""'tilt step 3 by 15': the verb of tilting with the step and the amount (not 'step 2 tilt by 15 deg',
+the attribute said as a programmer's '+=', a signed change)."""
+
+
+def _by_further(c: Clause, s: PlanState) -> Clause:
+    """'tilt step 2 by 10 degrees' on a pour, no direction said: further in the pouring direction (the
+    sense a person means by tilting a jug; before: +10, which is 10 degrees less tilt on a pour that
+    tilts to negative angles). A turn by an amount on other plans stays signed ("rotate step 3 by
+    20": +20), as the sponge's turn has no "further"."""
+    assert c.angle is not None
+    return replace(c, angle=Angle(c.angle.value_deg * pouring.pour_sign(s.labels), True, c.angle.axis))
+
+
 def _difference(c: Clause, s: PlanState) -> Clause:
     """'45 degrees steeper', 'another 45 degrees', 'take 30 degrees off': a change of the
     magnitude of the rotation, away from or towards 0, in the direction the steps already have."""
@@ -179,6 +202,9 @@ def _difference(c: Clause, s: PlanState) -> Clause:
         more = False
         if m is not None:  # "remove 15 degrees from step 5": the degrees go, not the step
             c = replace(c, actions=c.actions - {"delete"})
+    if m is None and c.angle is not None and c.angle.relative and c.angle.value_deg > 0 and c.steps \
+            and _tilting(c, s) and _TILT_STEP_BY.search(text) and not _SIGNED.search(text):
+        return _by_further(c, s)
     if m is None or c.angle is None:
         return c
     value = round(float(m.group(1)))
