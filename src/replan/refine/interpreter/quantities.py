@@ -334,6 +334,55 @@ def unit_parts(normal: str) -> tuple[str, tuple[str, ...]]:
     return _UNIT_PART.sub(value, normal), tuple(read)
 
 
+_A_SECOND = re.compile(r"\b(?P<pre>by|down|up|take|takes|taking|shave|cut|knock|trim|add|adds|adding|"
+                       r"give \w+(?: \d+)?|(?:down|up) steps? \d+)"
+                       r" (?:a|one|an extra|another|1) (?:second|sec)(?= *(?:$|[,;.]|to\b|off\b|from\b|onto\b|on\b|"
+                       r"for\b|more\b|less\b|longer\b|shorter\b|slower\b|faster\b|quicker\b|please\b|and\b|but\b))")
+"""'A second' as one second where a change says it ("quicker by a second", "slow it down a second",
+"take a second off step 2"); 'a second' before a noun ("add a second pose") is an ordinal."""
+_NO_BY = re.compile(r"\b(?P<head>(?:slow\w*|speed\w*)(?: (?!by\b|to\b|for\b|at\b|in\b)[a-z0-9']+){1,5}?) "
+                    r"(?P<v>\d+(?:\.\d+)?) ?(?:s|sec|secs|seconds?)\b")
+"""A change of time by an amount said without "by" ("slow it down 2 seconds", "speed step 3 up 0.5 s"):
+the amount is the change, not the value (the clause reader set the time to it)."""
+_ADD_WHOLE = re.compile(r"\b(?P<verb>add|adds|adding|put|take|takes|taking|cut|shave|knock|trim|remove)"
+                        r" (?:an? extra |another |an additional )?(?P<v>\d+(?:\.\d+)?) ?(?:s|sec|secs|seconds?)"
+                        r"(?: (?:more|extra|off|away))? (?:(?:to|onto|on|off|from|of) "
+                        r"(?:the (?:whole|entire|total) "
+                        r"(?:thing|motion|path|plan|trajectory|run|sequence|time|duration)"
+                        r"|the total(?: time)?)|in total|overall|altogether)\b")
+"""Seconds added to or taken from the whole motion ("add 2 seconds to the whole thing"): its total
+time changes by them, said as the clause reader reads a total ("make the whole thing 2 s longer")."""
+
+
+def change_by(normal: str) -> tuple[str, tuple[str, ...]]:
+    """A change of a time by an amount said without "by", and 'a second' as one second in a change;
+    each rewrite reported."""
+    read: list[str] = []
+
+    def one(m: re.Match[str]) -> str:
+        read.append(f"read '{m.group(0)}' as '{m.group('pre')} 1 s'")
+        return f"{m.group('pre')} 1 s"
+
+    def by(m: re.Match[str]) -> str:
+        if not re.search(r" (?:down|up)\b", m.group("head")):
+            return m.group(0)
+        out = f"{m.group('head')} by {m.group('v')} s"
+        read.append(f"read '{m.group(0)}' as '{out}'")
+        return out
+
+    def whole(m: re.Match[str]) -> str:
+        less = m.group("verb") in ("take", "takes", "taking", "cut", "shave", "knock", "trim", "remove")
+        if m.group("verb").startswith("tak") and not re.search(r"\b(?:off|from|away)\b", m.group(0)):
+            return m.group(0)  # "take 20 s in total": the time it should take
+        out = f"make the whole thing {m.group('v')} s {'shorter' if less else 'longer'}"
+        read.append(f"read '{m.group(0)}' as '{out}'")
+        return out
+
+    normal = _A_SECOND.sub(one, normal)
+    normal = _NO_BY.sub(by, normal)
+    return _ADD_WHOLE.sub(whole, normal), tuple(read)
+
+
 _MIXED = re.compile(r"(?<![\w.])(?P<whole>\d+) and (?:a|an|one) (?P<part>half|third|quarter|fifth|tenth) "
                     r"(?P<unit>seconds?|secs?|s|degrees?|deg)\b")
 
@@ -403,7 +452,8 @@ def resolve(normal: str, labels: list[SemanticLabel], durations: list[float]) ->
     what was read (``"read 'X' as 'Y'"``)."""
     normal, parts = turn_parts(normal)  # "a quarter turn": 90 deg
     normal, units = unit_parts(normal)  # "3 quarters of a second": 0.75 s
-    parts = (*parts, *units)
+    normal, unsaid = change_by(normal)  # "slow it down 2 seconds": by 2 s
+    parts = (*parts, *units, *unsaid)
     normal, added = added_angle(normal)  # "add 45 deg of turn to step 4": 45 deg more
     read: list[str] = [*parts, *added]
     normal = _WHAT_IT_IS.sub(_its_time, normal)  # "stretch step 1 to twice what it is now": its time
@@ -499,7 +549,7 @@ _VAGUE_COUNT = re.compile(r"\b(?:a few|several|a handful of|a number of|some) (?
 
 
 _TASK_TIME = re.compile(r"^(?:(?:please|i want|i would like|could you|can you|make|let) )*(?:the )?(?:[a-z]+ )?"
-                        r"(?P<task>pour|pouring|wipe|wiping|cleaning|scrubbing)"
+                        r"(?P<task>pour|pouring|wipe|wiping|cleaning|scrubbing|tilt|tilting|tipping)"
                         r"(?: (?:part|motion|task|move|movement))? (?:should |must |"
                         r"needs to |has to |to |will |can )?(?:take|last|be|run for|go for) (?:about |around |roughly |"
                         r"only |just )?(?P<v>\d+(?:\.\d+)?) ?(?:s|sec|secs|seconds?)(?: (?:long|in total|total|"
@@ -518,10 +568,16 @@ def task_time(normal: str, labels: list[SemanticLabel]) -> Question | None:
     if m is None:
         return None
     v = m.group("v")
+    tilt = m.group("task").startswith(("tilt", "tip"))
+    if tilt and (_deepest(labels) is None or re.search(r"\w+est (?:tilt|tip)", normal)):
+        return None  # a tilt of a plan that does not tilt, or "the deepest tilt" (one step, read as said)
     options = [f"the whole thing should take {v} s"]
-    deepest = _deepest(labels) if m.group("task").startswith("pour") else None
+    deepest = _deepest(labels) if m.group("task").startswith(("pour", "tilt", "tip")) else None
     if deepest is not None:
         options.append(f"step {deepest} should take {v} s")
+    if tilt and deepest is not None:  # "the tilt should last 3 s": the tilt's own time, first
+        return Question(f"'{normal.strip()}': should the deepest tilt (step {deepest}) take {v} s, or the whole "
+                        f"motion?", (), (normal.strip(),), tuple(reversed(options)))
     return Question(f"'{normal.strip()}': should the whole motion take {v} s"
                     f"{'' if deepest is None else f', or the pour itself (step {deepest}, the deepest tilt)'}?",
                     (), (normal.strip(),), tuple(options))
