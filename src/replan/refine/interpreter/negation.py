@@ -34,6 +34,7 @@ from __future__ import annotations
 import re
 from typing import NamedTuple
 
+from ..backend import Question
 from .stepnames import named_numbers
 
 _NUM = r"-?\d+(?:\.\d+)?"
@@ -744,3 +745,47 @@ def only_set_aside(t: str) -> str | None:
     it asks for no change, or for the step to go; either way it is asked, never refused."""
     m = _ONLY_SET_ASIDE.match(t.strip(" ,."))
     return m.group("what") if m is not None else None
+
+
+_NEVER = r"(?:never|not|do not|does not|should not|must not|should never|must never|no need to)"
+_ROTATION_PAST_TIME = re.compile(
+    rf"\b{_NEVER} (?:ever )?(?P<verb>tilt|tip|turn|rotate|twist|bend)\w*(?: \w+){{0,3}}? "
+    r"(?:past|beyond|more than|further than|farther than|over) (?P<v>\d+(?:\.\d+)?) ?(?P<unit>s|sec|secs|seconds?)\b")
+"""'never tilt past 3 seconds': a bound on a rotation said in a unit of time."""
+_PATH_PAST_STEP = re.compile(
+    rf"^(?:(?:please|and|but|just|also) )*(?:(?:it|the arm|the robot|the sponge|the jug|you) )?{_NEVER} (?:ever )?"
+    r"(?:go|move|continue|carry on|keep going|get|run)(?: on)? (?:any )?(?:past|beyond|further than|farther than|"
+    r"after) (?:the )?step (?P<k>\d+)(?: please)?(?: \.)?$")
+"""'do not go past step 3': a bound on the path, not step 3 denied."""
+
+
+def unit_mismatch(normal: str) -> Question | None:
+    """The question where a bound on a rotation is said in seconds ("never tilt past 3 seconds"):
+    a turn or a tilt is measured in degrees, a time is a step's duration; which was meant is not for
+    the reader to guess (before: the tilts set upright and every step to 3 s, silently)."""
+    m = _ROTATION_PAST_TIME.search(normal)
+    if m is None:
+        return None
+    verb, v = m.group("verb"), m.group("v")
+    noun = {"tilt": "tilt", "tip": "tilt"}.get(verb, "turn")
+    return Question(f"'{m.group(0)}': a {noun} is measured in degrees, not seconds. Did you mean no {noun} past "
+                    f"{v} degrees, or no step longer than {v} s?", (), (m.group(0),),
+                    (f"never {noun} past {v} deg", f"no step should take more than {v} s"))
+
+
+def path_bound(normal: str, n: int) -> Question | None:
+    """The question where the path is bounded at a step ("do not go past step 3"): the steps after
+    it are removed (offered as the alternative); the step itself stays (before: it was deleted,
+    silently). None where not such a request."""
+    m = _PATH_PAST_STEP.match(normal.strip())
+    if m is None:
+        return None
+    k = int(m.group("k"))
+    if not 1 <= k <= n:
+        return None
+    said = normal.strip()
+    if k == n:
+        return Question(f"'{said}': step {k} is already the last step; nothing comes after it.", (), (said,), ())
+    rest = f"step {n}" if k + 1 == n else f"steps {k + 1} to {n}"
+    return Question(f"'{said}': should the motion end at step {k} ({rest} removed)?", (), (said,),
+                    (f"delete {rest}",))
