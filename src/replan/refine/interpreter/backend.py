@@ -418,6 +418,8 @@ class InterpreterBackend:
             unspecified_place(normal)
         unsaid = unsaid or quantities.value_range(normal)  # "between 2 and 3 s": which value?
         unsaid = unsaid or quantities.task_time(normal, state.labels)  # "the pour should take 3 s": in all?
+        unsaid = unsaid or negation.unit_mismatch(normal)  # "never tilt past 3 seconds": degrees or time?
+        unsaid = unsaid or negation.path_bound(normal, state.n)  # "do not go past step 3": end there?
         if unsaid is not None:  # "adjust the speed a little": which way, and how much?
             return Interpretation((), sem, tuple(state.descriptions), (), (), question=unsaid)
         if which and focus is not None and node is None and len(which) == len(sem.trajectories()) and \
@@ -536,6 +538,8 @@ class InterpreterBackend:
             normal = bound.text
         normal, there = two_intents.there_too(normal, points)  # "start over the right rim, finish there too"
         state.descriptions.extend(there)
+        normal, whole_time = two_intents.whole_time_clause(normal)  # "slow step 2, it should touch the whole time"
+        state.descriptions.extend(whole_time)
         normal, ellipsis = two_intents.elliptic(normal)  # "make 2 slower and 4 too"
         state.descriptions.extend(ellipsis)
         normal, subject = two_intents.shared_subject(normal)  # "step 4 should touch and take 3 s"

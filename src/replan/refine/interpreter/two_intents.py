@@ -295,3 +295,18 @@ def there_too(normal: str, places: list[str]) -> tuple[str, tuple[str, ...]]:
 
 
 __all__ = ["IT_SUBJECT", "distribute", "elided_units", "elliptic", "phase_verbs", "shared_subject", "there_too"]
+
+
+_WHOLE_TIME_CLAUSE = re.compile(
+    r" , (?:and |but |also )*(?P<subj>it|the sponge|the jug|the arm|the robot)"
+    r"(?= (?:should|must|needs to|has to|is to|ought to|is supposed to|has got to) (?!.*\bsteps? \d)"
+    rf"(?=.*(?:{words.ALWAYS})))")
+"""'slow down step 2, it should touch the tray the whole time': the clause after the comma speaks of
+the whole motion ("the whole time"), so it is a wish of its own, not one more of step 2's (before: only
+step 2 touched)."""
+
+
+def whole_time_clause(normal: str) -> tuple[str, tuple[str, ...]]:
+    """A clause with a modifier of the whole motion after a comma, said as a sentence of its own."""
+    out = _WHOLE_TIME_CLAUSE.sub(lambda m: f" ; {m.group('subj')}", normal, count=1)
+    return out, (() if out == normal else (f"read '{normal}' as '{out}'",))
