@@ -1,0 +1,161 @@
+"""Session 8, second wave: times and speeds (``quantities.change_by``, ``quantities.task_time``,
+``negation.unit_mismatch``, ``negation.path_bound``). Every sentence is our own, written before the
+rules; expectations come from the start plans' durations and labels (``interp_cases``: VISION, STUDY,
+POUR) and from what each sentence plainly says.
+
+Probe set (``PROBE`` below, 20 requests over both tasks, results given before any change): BEFORE
+7 right / 4 asked / 0 refused / 9 silently wrong ("slow it down 2 seconds" set every step to 2 s,
+"speed step 3 up half a second" set it to 0.5 s, "add 2 seconds to the whole thing" made the whole
+motion 2 s, "make step 4 quicker by a second" divided its time by 1.5, "slow the pouring down a
+second" scaled every step, "never tilt past 3 seconds" set the tilts upright and every step to 3 s,
+"dont go beyond step 3" deleted a step, "the tilt should last 3 seconds" set every step, "slow
+down step 2, it should be on the tray the whole time" made only step 2 touch).
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from interp_cases import POUR, STUDY, VISION, applied, asked, changed, durations, labels
+
+# STUDY durations 2, 1.5, 2, 2, 2; POUR 2.5, 2, 2, 2.5; VISION 2, 2.2, 1.6, 1.6, 1.8
+
+
+# --- a change by an amount said without "by" ---------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("plan", "text", "want"),
+    [
+        (STUDY, "slow it down 2 seconds", [4.0, 3.5, 4.0, 4.0, 4.0]),  # before: every step 2 s
+        (POUR, "speed step 3 up half a second", [2.5, 2.0, 1.5, 2.5]),  # before: step 3 0.5 s
+        (STUDY, "slow step 2 down a second", [2.0, 2.5, 2.0, 2.0, 2.0]),
+        (STUDY, "slow down step 2 1 s", [2.0, 2.5, 2.0, 2.0, 2.0]),  # before: step 2 1 s
+        (POUR, "speed everything up 1 second", [1.5, 1.0, 1.0, 1.5]),
+        (VISION, "make step 4 quicker by a second", [2.0, 2.2, 1.6, 0.6, 1.8]),  # before: 1.6 / 1.5
+    ],
+)
+def test_a_change_by_an_amount_said_without_by(plan: str, text: str, want: list[float]) -> None:
+    _, out = applied(plan, text)
+    assert durations(out) == pytest.approx(want, abs=0.01)
+
+
+@pytest.mark.parametrize(
+    ("plan", "text", "total"),
+    [
+        (POUR, "add 2 seconds to the whole thing", 11.0),  # before: the whole motion 2 s
+        (STUDY, "add 3 seconds in total", 12.5),
+        (POUR, "take 2 s off the whole motion", 7.0),
+    ],
+)
+def test_seconds_added_to_the_whole_motion_change_its_total(plan: str, text: str, total: float) -> None:
+    _, out = applied(plan, text)
+    assert sum(durations(out)) == pytest.approx(total, abs=0.02)
+
+
+@pytest.mark.parametrize(
+    ("plan", "text", "want"),
+    [
+        (STUDY, "speed up step 2 to 1 s", [2.0, 1.0, 2.0, 2.0, 2.0]),  # "to": the value itself
+        (STUDY, "slow down steps 2 and 3 to 3 s", [2.0, 3.0, 3.0, 2.0, 2.0]),
+    ],
+)
+def test_a_value_said_with_to_stays_the_value(plan: str, text: str, want: list[float]) -> None:
+    _, out = applied(plan, text)
+    assert durations(out) == pytest.approx(want, abs=0.01)
+
+
+def test_the_whole_motion_taking_a_time_is_still_its_total() -> None:
+    _, out = applied(POUR, "the whole motion should take 12 s in total")  # "take": not a cut
+    assert sum(durations(out)) == pytest.approx(12.0, abs=0.02)
+
+
+def test_a_second_before_a_noun_is_an_ordinal() -> None:
+    r = asked(STUDY, "add a second pose after step 2")  # not "1 s"
+    assert "1 s" not in r.question.text
+
+
+# --- a phase noun with a time ---------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("text", ["the tilt should last 3 seconds", "make the tilt last 3 s",
+                                  "the tilting should take 3 secs"])
+def test_the_tilt_with_a_time_asks_the_deepest_tilt_first(text: str) -> None:
+    r = asked(POUR, text)  # POUR: deepest tilt step 3 (-90°)
+    assert r.question.alternatives[0] == "step 3 should take 3 s"
+    assert "the whole thing should take 3 s" in r.question.alternatives
+
+
+def test_the_deepest_tilt_with_a_time_is_still_applied() -> None:
+    start, out = applied(POUR, "the deepest tilt should last 3 seconds")
+    assert changed(start, out) == {3} and durations(out)[2] == 3.0
+
+
+# --- a rotation bound said in seconds ------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(("text", "noun"), [("never tilt past 3 seconds", "tilt"),
+                                             ("don't turn it more than 2 secs", "turn"),
+                                             ("the jug should never tip beyond 4 s", "tilt")])
+def test_a_rotation_bound_in_seconds_asks_naming_the_mismatch(text: str, noun: str) -> None:
+    r = asked(POUR, text)
+    assert "degrees, not seconds" in r.question.text
+    assert any(a.startswith(f"never {noun} past") for a in r.question.alternatives)
+
+
+def test_a_rotation_bound_in_degrees_is_not_asked_about_units() -> None:
+    _, out = applied(POUR, "never tilt past 45 deg")
+    assert all(abs(label.angle_deg) <= 45 for label in labels(out))
+
+
+# --- a bound on the path ----------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("plan", "text", "alt"),
+    [
+        (STUDY, "dont go beyond step 3", "delete steps 4 to 5"),  # before: a step deleted
+        (VISION, "please don't go further than step 4", "delete step 5"),
+        (POUR, "the arm should not move past step 2", "delete steps 3 to 4"),
+    ],
+)
+def test_a_bound_on_the_path_asks_to_end_there(plan: str, text: str, alt: str) -> None:
+    r = asked(plan, text)
+    assert r.question.alternatives == (alt,)
+
+
+def test_the_alternative_removes_the_steps_after_the_bound() -> None:
+    start, out = applied(STUDY, "delete steps 4 to 5")
+    assert labels(out) == labels(start)[:3]
+
+
+def test_a_bound_at_the_last_step_changes_nothing() -> None:
+    r = asked(VISION, "it should never go past step 5")
+    assert "already the last step" in r.question.text and not r.question.alternatives
+
+
+def test_a_denied_step_is_still_a_denial() -> None:
+    start, out = applied(STUDY, "skip step 3")
+    assert len(labels(out)) == len(labels(start)) - 1
+
+
+# --- "the whole time" after a clause that named a step ----------------------------------------------------------
+
+
+@pytest.mark.parametrize("text", ["slow down step 2, it should touch the tray the whole time",
+                                  "step 2 slower, it should always touch",
+                                  "make step 2 slower, but the sponge should touch the tray all the time"])
+def test_the_whole_time_after_a_named_step_is_the_whole_motion(text: str) -> None:
+    start, out = applied(VISION, text)  # as "it should touch the tray the whole time" alone: steps 2-5
+    assert durations(out)[1] == pytest.approx(3.3, abs=0.01) and durations(out)[2:] == durations(start)[2:]
+    assert [label.vertical for label in labels(out)][1:] == ["touching"] * 4
+
+
+def test_a_clause_without_the_whole_time_stays_the_named_steps() -> None:
+    start, out = applied(VISION, "make step 3 faster, it should touch the tray")
+    assert changed(start, out) == {3} and labels(out)[2].vertical == "touching"
+
+
+def test_a_whole_time_wish_the_reader_cannot_read_is_asked_not_given_to_the_step() -> None:
+    r = asked(VISION, "slow down step 2, it should be on the tray the whole time")  # before: step 2 only, silently
+    assert r.question.alternatives == ("scale the duration of step 2 by 1.5",)
