@@ -383,6 +383,39 @@ def change_by(normal: str) -> tuple[str, tuple[str, ...]]:
     return _ADD_WHOLE.sub(whole, normal), tuple(read)
 
 
+_FASTER = r"\b(?:faster|quicker|speed(?:s|ing)?(?: \w+){0,2}? up|shorter|hurry|quicken\w*)\b"
+_SLOWER = r"\b(?:slower|slow(?:s|ing)?(?: \w+){0,2}? down|longer|lengthen\w*)\b"
+_PACE_WORDS = frozenset(("make", "please", "go", "move", "should", "be", "can", "you", "could", "i", "want", "it",
+                         "all", "speed", "up", "slow", "down", "faster", "quicker", "slower", "the", "run", "do"))
+_WHOLE_THEN_STEP = re.compile(r"^(?P<first>.*?)(?P<sep> , (?:and |but |while )?| and | but | while | ; )"
+                              r"(?P<second>(?!only |just ).*)$")
+
+
+def opposite_exception(normal: str) -> tuple[str, tuple[str, ...]]:
+    """A change of the whole plan's pace with named steps changed the other way ("make every step
+    faster and step 2 slower", "speed everything up but slow down step 3"): the named steps are the
+    exception to the first change, said with "except" (before: both changes were applied to them
+    and cancelled out, silently). Unchanged where the clauses do not have that shape."""
+    m = _WHOLE_THEN_STEP.match(normal)
+    if m is None or "except" in normal:
+        return normal, ()
+    first, second = m.group("first"), m.group("second")
+    whole = _WHOLE.search(first)
+    mentions = step_mentions(second)
+    if whole is None or step_mentions(first) or not mentions:
+        return normal, ()
+    fast1, slow1 = re.search(_FASTER, first), re.search(_SLOWER, first)
+    fast2, slow2 = re.search(_FASTER, second), re.search(_SLOWER, second)
+    if not ((fast1 and not slow1 and slow2 and not fast2) or (slow1 and not fast1 and fast2 and not slow2)):
+        return normal, ()
+    rest = _WHOLE.sub(" ", first)
+    if any(w not in _PACE_WORDS for w in re.findall(r"[a-z']+|\d+", rest)):
+        return normal, ()  # another word in the first wish ("a bit", a place): left as said
+    said = " and ".join(second[mention.start:mention.end].strip() for mention in mentions)
+    out = f"make every step except {said} {'faster' if fast1 else 'slower'} ; {second}"
+    return out, (f"read '{normal}' as '{out}'",)
+
+
 _MIXED = re.compile(r"(?<![\w.])(?P<whole>\d+) and (?:a|an|one) (?P<part>half|third|quarter|fifth|tenth) "
                     r"(?P<unit>seconds?|secs?|s|degrees?|deg)\b")
 
@@ -453,6 +486,8 @@ def resolve(normal: str, labels: list[SemanticLabel], durations: list[float]) ->
     normal, parts = turn_parts(normal)  # "a quarter turn": 90 deg
     normal, units = unit_parts(normal)  # "3 quarters of a second": 0.75 s
     normal, unsaid = change_by(normal)  # "slow it down 2 seconds": by 2 s
+    normal, excepted = opposite_exception(normal)  # "every step faster and step 2 slower": not step 2 faster
+    unsaid = (*unsaid, *excepted)
     parts = (*parts, *units, *unsaid)
     normal, added = added_angle(normal)  # "add 45 deg of turn to step 4": 45 deg more
     read: list[str] = [*parts, *added]
