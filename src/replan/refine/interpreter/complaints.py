@@ -119,6 +119,11 @@ _BACK_AND_FORTH = re.compile(r"\b(?:back and forth|to and fro|from side to side|
 _SECONDS_FOR = re.compile(r"\b(?P<s>\d+(?:\.\d+)?) (?:full |whole |entire |long )?(?:s|sec|secs|seconds?) "
                           r"(?:for|on|to do|just for) (?P<what>(?:the |that |this )?[a-z0-9 ]+?)"
                           r"(?= \?| ,| \.| is\b| seems\b| feels\b| that\b| are\b|$)")
+_ELLIPTIC_SECOND = re.compile(
+    r"(?: ,| ;)?(?: and| but)?(?: also| the same (?:with|for)| same (?:with|for))? (?:(?P<s2>\d+(?:\.\d+)?)"
+    r"(?: (?:s|sec|secs|seconds?))? (?:for|on) )?(?P<what2>(?:the )?step \d+|the (?:first|second|third|fourth|"
+    r"fifth|last|next) (?:step|move|pose)) (?:as well|too|also)\b")
+"""A second step with the same complaint, elliptic ("..., and 3 for step 3 as well", "step 4 too")."""
 _TOO_MUCH = re.compile(r"\b(?:silly|too long|too slow|sluggish|ages|forever|waste\w*|excessive|overkill|ridiculous|"
                        r"absurd|crazy|pointless|unnecessary|way too much|too much|a lot|a drag|painful)\b")
 _POURED_NOW = re.compile(r"\b(?:only|just|barely|hardly|merely) (?:\w+ ){0,3}?"
@@ -292,7 +297,14 @@ def read(normal: str, labels: Sequence[SemanticLabel], durations: Sequence[float
     if seconds is not None and _TOO_MUCH.search(normal[seconds.end():] + " " + normal[:seconds.start()]):
         said = float(seconds.group("s"))  # "2 seconds for the first move is silly": its own duration, too long
         if any(abs(d - said) < 0.05 for d in durations):
-            return Complaint(Symptom.OVERLONG, f"make {seconds.group('what').strip()} faster")
+            what = seconds.group("what").strip()
+            also = _ELLIPTIC_SECOND.search(normal, seconds.end())  # ", and 3 for step 3 as well": that one too
+            if also is not None:
+                value = also.group("s2")
+                if value is not None and not any(abs(d - float(value)) < 0.05 for d in durations):
+                    return None  # a second value no step has: the ordinary reading (it asks)
+                what = f"{what} and {also.group('what2')}"
+            return Complaint(Symptom.OVERLONG, f"make {what} faster")
         return None
     if _WISH.search(normal):
         return None  # "they go too deep, just make them touch": the remedy is said; the ordinary reading takes it
