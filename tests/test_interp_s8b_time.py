@@ -159,3 +159,47 @@ def test_a_clause_without_the_whole_time_stays_the_named_steps() -> None:
 def test_a_whole_time_wish_the_reader_cannot_read_is_asked_not_given_to_the_step() -> None:
     r = asked(VISION, "slow down step 2, it should be on the tray the whole time")  # before: step 2 only, silently
     assert r.question.alternatives == ("scale the duration of step 2 by 1.5",)
+
+
+# --- a change of the whole pace with an exception of the opposite sense ---------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("plan", "text", "want"),
+    [
+        (STUDY, "make every step faster and step 2 slower", [1.334, 2.25, 1.334, 1.334, 1.334]),  # before: 1.5
+        (POUR, "speed everything up but slow down step 3", [1.667, 1.334, 3.0, 1.667]),
+        (STUDY, "make all steps faster but step 2 should be slower", [1.334, 2.25, 1.334, 1.334, 1.334]),
+        (VISION, "slow it all down, and speed step 5 up", [3.0, 3.3, 2.4, 2.4, 1.2]),
+    ],
+)
+def test_the_named_step_gets_the_opposite_change(plan: str, text: str, want: list[float]) -> None:
+    _, out = applied(plan, text)
+    assert durations(out) == pytest.approx(want, abs=0.01)
+
+
+def test_the_same_sense_twice_still_compounds() -> None:
+    _, out = applied(STUDY, "make every step faster and step 2 faster still")  # the ordinary reading: both
+    assert durations(out)[1] < 1.0 and durations(out)[0] == pytest.approx(1.334, abs=0.01)
+
+
+# --- a complaint about a value with an elliptic second step ------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("text", "steps"),
+    [
+        ("2 seconds for the first step is too long, and 2 for step 3 as well", {1, 3}),  # before: step 3 dropped
+        ("2 s on step 1 is too long and 2 s on step 3 too", {1, 3}),
+        ("2 seconds for step 1 is way too much, step 4 too", {1, 4}),
+    ],
+)
+def test_a_value_complaint_with_an_elliptic_second_step_speeds_both(text: str, steps: set[int]) -> None:
+    start, out = applied(STUDY, text)  # STUDY: steps 1, 3, 4, 5 take 2 s
+    assert changed(start, out) == steps
+    assert all(durations(out)[k - 1] < durations(start)[k - 1] for k in steps)
+
+
+def test_a_second_value_no_step_has_is_not_read_as_the_complaint() -> None:
+    r = asked(STUDY, "2 seconds for step 1 is too long, and 7 for step 3 as well")
+    assert r.question is not None
