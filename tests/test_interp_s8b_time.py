@@ -3,13 +3,15 @@
 rules; expectations come from the start plans' durations and labels (``interp_cases``: VISION, STUDY,
 POUR) and from what each sentence plainly says.
 
-Probe set (``PROBE`` below, 20 requests over both tasks, results given before any change): BEFORE
+Probe set (``PROBE`` at the end of this file, 20 requests over both tasks, results given before any change): BEFORE
 7 right / 4 asked / 0 refused / 9 silently wrong ("slow it down 2 seconds" set every step to 2 s,
 "speed step 3 up half a second" set it to 0.5 s, "add 2 seconds to the whole thing" made the whole
 motion 2 s, "make step 4 quicker by a second" divided its time by 1.5, "slow the pouring down a
 second" scaled every step, "never tilt past 3 seconds" set the tilts upright and every step to 3 s,
 "dont go beyond step 3" deleted a step, "the tilt should last 3 seconds" set every step, "slow
-down step 2, it should be on the tray the whole time" made only step 2 touch).
+down step 2, it should be on the tray the whole time" made only step 2 touch). AFTER 14 right (3
+of them the right question) / 5 asked / 0 refused / 1 open ("slow the pouring down a second": 1 s more
+on every step; it could mean 1 s in all).
 """
 
 from __future__ import annotations
@@ -203,3 +205,27 @@ def test_a_value_complaint_with_an_elliptic_second_step_speeds_both(text: str, s
 def test_a_second_value_no_step_has_is_not_read_as_the_complaint() -> None:
     r = asked(STUDY, "2 seconds for step 1 is too long, and 7 for step 3 as well")
     assert r.question is not None
+
+
+PROBE = (  # (plan, request, what it must do): the own probe set, as written before the rules
+    (STUDY, "slow it down 2 seconds", "every step 2 s longer"),
+    (POUR, "speed step 3 up half a second", "step 3 1.5 s"),
+    (STUDY, "take a second off step 2", "step 2 0.5 s"),
+    (POUR, "add 2 seconds to the whole thing", "total 11 s"),
+    (VISION, "make step 4 quicker by a second", "step 4 0.6 s"),
+    (STUDY, "every step a bit faster but step 2 slower", "step 2 slower, the others faster"),
+    (POUR, "make all the steps slower except step 1, which should be faster", "that, or ask"),
+    (STUDY, "1.5 seconds for step 2 is too short, and 2 for step 3 too", "steps 2, 3 slower, or ask"),
+    (VISION, "slow down step 2, it should be on the tray the whole time", "step 2 slower, all touch, or ask"),
+    (POUR, "never tilt past 3 seconds", "ask: seconds for a tilt"),
+    (STUDY, "dont go beyond step 3", "steps 4-5 removed, or ask"),
+    (POUR, "the tilt should last 3 seconds", "step 3 3 s, or ask"),
+    (POUR, "the pour should take 4 seconds", "ask: step 3 or the whole"),
+    (STUDY, "cut half a second from every step", "every step 0.5 s shorter"),
+    (POUR, "slow the pouring down a second", "1 s more (which steps: open)"),
+    (VISION, "step 5 needs another second", "step 5 2.8 s, or ask"),
+    (STUDY, "stop after step 4", "step 5 removed, or ask"),
+    (POUR, "the tilting part should last longer, like 3 seconds", "steps 2, 3 3 s"),
+    (VISION, "shave a second off the centre step", "step 3 0.6 s"),
+    (STUDY, "give step 1 two extra seconds", "step 1 4 s"),
+)
