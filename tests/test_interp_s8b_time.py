@@ -229,3 +229,26 @@ PROBE = (  # (plan, request, what it must do): the own probe set, as written bef
     (VISION, "shave a second off the centre step", "step 3 0.6 s"),
     (STUDY, "give step 1 two extra seconds", "step 1 4 s"),
 )
+
+
+# --- "another second" and a stop after a step ----------------------------------------------------------------
+
+
+@pytest.mark.parametrize(("text", "want"), [("step 5 needs another second", 2.8),
+                                            ("give step 5 another second", 2.8),
+                                            ("step 5 should get an extra second", 2.8)])
+def test_another_second_is_one_second_more(text: str, want: float) -> None:
+    start, out = applied(VISION, text)  # VISION step 5: 1.8 s
+    assert changed(start, out) == {5} and durations(out)[4] == pytest.approx(want, abs=0.01)
+
+
+def test_another_second_before_a_noun_is_not_a_time() -> None:
+    r = asked(STUDY, "add another second pose")
+    assert "1 s" not in r.question.text
+
+
+@pytest.mark.parametrize(("plan", "text", "alt"), [(VISION, "stop after step 4", "delete step 5"),
+                                                   (POUR, "the arm should end right after step 2",
+                                                    "delete steps 3 to 4")])
+def test_a_stop_after_a_step_asks_to_end_there(plan: str, text: str, alt: str) -> None:
+    assert asked(plan, text).question.alternatives == (alt,)

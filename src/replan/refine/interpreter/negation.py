@@ -755,7 +755,10 @@ _ROTATION_PAST_TIME = re.compile(
 _PATH_PAST_STEP = re.compile(
     rf"^(?:(?:please|and|but|just|also) )*(?:(?:it|the arm|the robot|the sponge|the jug|you) )?{_NEVER} (?:ever )?"
     r"(?:go|move|continue|carry on|keep going|get|run)(?: on)? (?:any )?(?:past|beyond|further than|farther than|"
-    r"after) (?:the )?step (?P<k>\d+)(?: please)?(?: \.)?$")
+    r"after) (?:the )?step (?P<k>\d+)(?: please)?(?: \.)?$"
+    r"|^(?:(?:please|just|and|but) )*(?:(?:it|the arm|the robot|the motion) )?(?:should |must |can )?"
+    r"(?:stop|end|finish)(?: the motion| it| everything)? (?:right )?after (?:the )?step (?P<k2>\d+)"
+    r"(?: please)?(?: \.)?$")
 """'do not go past step 3': a bound on the path, not step 3 denied."""
 
 
@@ -780,7 +783,7 @@ def path_bound(normal: str, n: int) -> Question | None:
     m = _PATH_PAST_STEP.match(normal.strip())
     if m is None:
         return None
-    k = int(m.group("k"))
+    k = int(m.group("k") or m.group("k2"))
     if not 1 <= k <= n:
         return None
     said = normal.strip()

@@ -335,11 +335,14 @@ def unit_parts(normal: str) -> tuple[str, tuple[str, ...]]:
 
 
 _A_SECOND = re.compile(r"\b(?P<pre>by|down|up|take|takes|taking|shave|cut|knock|trim|add|adds|adding|"
-                       r"give \w+(?: \d+)?|(?:down|up) steps? \d+)"
-                       r" (?:a|one|an extra|another|1) (?:second|sec)(?= *(?:$|[,;.]|to\b|off\b|from\b|onto\b|on\b|"
+                       r"(?:down|up) steps? \d+)"
+                       r" (?:a|one|1) (?:second|sec)(?= *(?:$|[,;.]|to\b|off\b|from\b|onto\b|on\b|"
                        r"for\b|more\b|less\b|longer\b|shorter\b|slower\b|faster\b|quicker\b|please\b|and\b|but\b))")
 """'A second' as one second where a change says it ("quicker by a second", "slow it down a second",
 "take a second off step 2"); 'a second' before a noun ("add a second pose") is an ordinal."""
+_ANOTHER_SECOND = re.compile(r"\b(?:another|one more|an extra|an additional|1 more|1 extra) (?:second|sec)\b"
+                             r"(?= *(?:$|[,;.]|to\b|on\b|for\b|please\b|and\b|but\b|or so\b))")
+"""'Another second', 'an extra second': one second more ("step 5 needs another second")."""
 _NO_BY = re.compile(r"\b(?P<head>(?:slow\w*|speed\w*)(?: (?!by\b|to\b|for\b|at\b|in\b)[a-z0-9']+){1,5}?) "
                     r"(?P<v>\d+(?:\.\d+)?) ?(?:s|sec|secs|seconds?)\b")
 """A change of time by an amount said without "by" ("slow it down 2 seconds", "speed step 3 up 0.5 s"):
@@ -378,6 +381,11 @@ def change_by(normal: str) -> tuple[str, tuple[str, ...]]:
         read.append(f"read '{m.group(0)}' as '{out}'")
         return out
 
+    def more(m: re.Match[str]) -> str:
+        read.append(f"read '{m.group(0)}' as '1 s more'")
+        return "1 s more"
+
+    normal = _ANOTHER_SECOND.sub(more, normal)  # "step 5 needs another second": 1 s more
     normal = _A_SECOND.sub(one, normal)
     normal = _NO_BY.sub(by, normal)
     return _ADD_WHOLE.sub(whole, normal), tuple(read)
