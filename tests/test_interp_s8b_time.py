@@ -9,8 +9,8 @@ Probe set (``PROBE`` at the end of this file, 20 requests over both tasks, resul
 motion 2 s, "make step 4 quicker by a second" divided its time by 1.5, "slow the pouring down a
 second" scaled every step, "never tilt past 3 seconds" set the tilts upright and every step to 3 s,
 "dont go beyond step 3" deleted a step, "the tilt should last 3 seconds" set every step, "slow
-down step 2, it should be on the tray the whole time" made only step 2 touch). AFTER 14 right (3
-of them the right question) / 5 asked / 0 refused / 1 open ("slow the pouring down a second": 1 s more
+down step 2, it should be on the tray the whole time" made only step 2 touch). AFTER 16 right (5
+of them the right question) / 3 asked / 0 refused / 1 open ("slow the pouring down a second": 1 s more
 on every step; it could mean 1 s in all).
 """
 
