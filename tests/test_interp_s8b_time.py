@@ -9,8 +9,8 @@ Probe set (``PROBE`` at the end of this file, 20 requests over both tasks, resul
 motion 2 s, "make step 4 quicker by a second" divided its time by 1.5, "slow the pouring down a
 second" scaled every step, "never tilt past 3 seconds" set the tilts upright and every step to 3 s,
 "dont go beyond step 3" deleted a step, "the tilt should last 3 seconds" set every step, "slow
-down step 2, it should be on the tray the whole time" made only step 2 touch). AFTER 16 right (5
-of them the right question) / 3 asked / 0 refused / 1 open ("slow the pouring down a second": 1 s more
+down step 2, it should be on the tray the whole time" made only step 2 touch). AFTER 17 right (5
+of them the right question) / 2 asked / 0 refused / 1 open ("slow the pouring down a second": 1 s more
 on every step; it could mean 1 s in all).
 """
 
@@ -252,3 +252,17 @@ def test_another_second_before_a_noun_is_not_a_time() -> None:
                                                     "delete steps 3 to 4")])
 def test_a_stop_after_a_step_asks_to_end_there(plan: str, text: str, alt: str) -> None:
     assert asked(plan, text).question.alternatives == (alt,)
+
+
+@pytest.mark.parametrize(
+    ("plan", "text", "steps"),
+    [
+        (STUDY, "1.5 seconds for step 2 is too short, and 2 for step 3 too", {2, 3}),
+        (STUDY, "1.5 s for step 2 is way too fast", {2}),
+        (POUR, "2 seconds on step 2 feels rushed", {2}),
+    ],
+)
+def test_a_value_said_to_be_too_short_makes_the_step_slower(plan: str, text: str, steps: set[int]) -> None:
+    start, out = applied(plan, text)
+    assert changed(start, out) == steps
+    assert all(durations(out)[k - 1] > durations(start)[k - 1] for k in steps)

@@ -124,6 +124,8 @@ _ELLIPTIC_SECOND = re.compile(
     r"(?: (?:s|sec|secs|seconds?))? (?:for|on) )?(?P<what2>(?:the )?step \d+|the (?:first|second|third|fourth|"
     r"fifth|last|next) (?:step|move|pose)) (?:as well|too|also)\b")
 """A second step with the same complaint, elliptic ("..., and 3 for step 3 as well", "step 4 too")."""
+_TOO_LITTLE = re.compile(r"\b(?:too short|too quick|too fast|too brief|too little|not enough|rushed|hasty)\b")
+"""A time said to be too short ("1.5 seconds for step 2 is too short"): the step slower."""
 _TOO_MUCH = re.compile(r"\b(?:silly|too long|too slow|sluggish|ages|forever|waste\w*|excessive|overkill|ridiculous|"
                        r"absurd|crazy|pointless|unnecessary|way too much|too much|a lot|a drag|painful)\b")
 _POURED_NOW = re.compile(r"\b(?:only|just|barely|hardly|merely) (?:\w+ ){0,3}?"
@@ -294,7 +296,9 @@ def read(normal: str, labels: Sequence[SemanticLabel], durations: Sequence[float
         heard = read(wished, labels, durations, lex, reference, pouring, onset_deg)
         return heard if heard is not None and heard.symptom in _WISHED_AWAY else None
     seconds = _SECONDS_FOR.search(normal)
-    if seconds is not None and _TOO_MUCH.search(normal[seconds.end():] + " " + normal[:seconds.start()]):
+    around = "" if seconds is None else normal[seconds.end():] + " " + normal[:seconds.start()]
+    short = seconds is not None and _TOO_LITTLE.search(around) is not None and not _TOO_MUCH.search(around)
+    if seconds is not None and (short or _TOO_MUCH.search(around)):
         said = float(seconds.group("s"))  # "2 seconds for the first move is silly": its own duration, too long
         if any(abs(d - said) < 0.05 for d in durations):
             what = seconds.group("what").strip()
@@ -304,7 +308,7 @@ def read(normal: str, labels: Sequence[SemanticLabel], durations: Sequence[float
                 if value is not None and not any(abs(d - float(value)) < 0.05 for d in durations):
                     return None  # a second value no step has: the ordinary reading (it asks)
                 what = f"{what} and {also.group('what2')}"
-            return Complaint(Symptom.OVERLONG, f"make {what} faster")
+            return Complaint(Symptom.OVERLONG, f"make {what} {'slower' if short else 'faster'}")
         return None
     if _WISH.search(normal):
         return None  # "they go too deep, just make them touch": the remedy is said; the ordinary reading takes it
