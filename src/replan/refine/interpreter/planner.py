@@ -8,7 +8,10 @@ import dataclasses
 import re
 from dataclasses import replace
 
+from pydantic import ValidationError
+
 from replan.bt import STIFFNESS_LEVELS, SemanticLabel
+from replan.numbers import ANGLE_LIMIT_DEG
 
 from ..edits import (
     Delete,
@@ -76,6 +79,8 @@ class ClausePlanner(ExplicitEdits):
             self._modifiers(c)
         except UnresolvedError as exc:
             s.not_understood.append(f"'{c.text}': {exc}")
+        except ValidationError as exc:  # "rotate step 2 to 999 deg": a value the edit schema refuses
+            s.not_understood.append(f"'{c.text}': {_out_of_range(exc)}")
         after = (len(s.edits), len(s.descriptions), len(s.not_understood), len(self.coverage))
         if after == before and not self._idle(c):
             s.not_understood.append(f"'{c.text}'")
@@ -409,5 +414,15 @@ class ClausePlanner(ExplicitEdits):
             ops.append(SetDuration(node=s.node, steps=scope, scale=c.scale))
         s.apply(*ops)
 
+
+
+def _out_of_range(exc: ValidationError) -> str:
+    """One line for a value of a clause that the edit schema refuses (an angle beyond its limit)."""
+    err = exc.errors()[0]
+    field = str(err["loc"][-1]) if err["loc"] else "value"
+    if field == "angle_deg":
+        return (f"an angle of {err['input']} degrees is beyond the limit: say an angle from "
+                f"-{ANGLE_LIMIT_DEG:g} to {ANGLE_LIMIT_DEG:g} degrees")
+    return f"{field.replace('_', ' ')} {err['input']} is not possible: {err['msg'].lower()}"
 
 __all__ = ["ClausePlanner"]

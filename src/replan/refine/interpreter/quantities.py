@@ -28,6 +28,7 @@ from replan.bt import SemanticLabel
 
 from ..backend import Question
 from . import pouring
+from .state import UnresolvedError
 from .stepnames import STEP_LIST, step_mentions
 
 
@@ -123,7 +124,11 @@ def _construction(seg: str) -> tuple[Change, float, int | None, str] | None:
                       seg)
     if m is not None:  # "twice as fast": half the time
         fast = m.groupdict().get("adj") in ("fast", "quick", "quickly")
-        return Change.FACTOR, 1 / _factor(m) if fast else _factor(m), None, m.group(0)
+        factor = _factor(m)
+        if factor <= 0:  # "0 times as fast": no time or no motion is no plan
+            raise UnresolvedError(f"'{m.group(0)}': a factor must be more than 0 (e.g. 'twice as fast', "
+                                  "'half as long')")
+        return Change.FACTOR, 1 / factor if fast else factor, None, m.group(0)
     m = re.search(rf"\bby (?:about |around |roughly |another )?(?:{_PERCENT}|{_FRACTION}|{_UNIT})", seg)
     if m is None:  # "add 50 % to ...", "take a third off ...", "50 % longer"
         m = re.search(rf"\b(?:add|adds|adding|take|takes|taking|cut|cuts|shave|remove|subtract)"

@@ -240,13 +240,13 @@ def _multiplier(c: Clause) -> Clause:
         return replace(c, scale=2.0, duration_s=None, times=None, actions=c.actions - {"repeat"})
     m = _TIMES_NOW.search(c.text)
     if m is not None:  # "last 3 times what it does now": a ratio to the step's own duration
-        k = 0.5 if m.group(1) == "half" else float(m.group(1))
+        k = _positive(0.5 if m.group(1) == "half" else float(m.group(1)), m.group(0))
         return replace(c, scale=round(k, 3), times=None, extra_times=None, duration_s=None,
                        actions=c.actions - {"repeat"})
     m = _TIMES_AS.search(c.text)
     if m is not None:
         said = m.group(1) or m.group(3)
-        k = 0.5 if said == "half" else float(said)
+        k = _positive(0.5 if said == "half" else float(said), m.group(0))
         word = m.group(2) or m.group(4)
         longer = word in ("long", "slow", "slowly", "much time", "longer", "slower")
         factor = k if longer else 1 / k
@@ -256,8 +256,17 @@ def _multiplier(c: Clause) -> Clause:
     if m is not None:
         p = float(m.group(1)) / 100
         longer = m.group(2) in ("longer", "slower", "more time", "more slowly")
-        return replace(c, scale=round(1 + p if longer else 1 - p, 3), duration_s=None)
+        return replace(c, scale=round(_positive(1 + p if longer else 1 - p, m.group(0)), 3), duration_s=None)
     return c
+
+
+def _positive(factor: float, said: str) -> float:
+    """``factor`` where it is more than 0; a time scaled to nothing or less ("0 times as long",
+    "100 % faster" read as no time left) is refused with what was said."""
+    if factor <= 0:
+        raise UnresolvedError(f"'{said}' leaves no time for the motion: the time must stay above 0 "
+                              "(e.g. 'twice as fast', '50 % faster')")
+    return factor
 
 
 _NEGATED_SPEED = re.compile(r"\b(?:do not|does not|never|no need to|not)(?: need to| have to| want to)?(?: \w+)? "
