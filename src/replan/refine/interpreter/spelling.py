@@ -217,6 +217,12 @@ def correct_step_numbers(text: str) -> tuple[str, tuple[Correction, ...]]:
 
     text = re.sub(rf"\b(steps?|setps?|stpes?|stps?|poses?|pos)({'|'.join(_CARDINALS)}|\d+)\b", glued, text,
                   flags=re.IGNORECASE)
+    # "s3 -> 1s", "st2 slower": a typist's abbreviation of a step noun, before digits only ("stone" is no step)
+    def abbreviated(m: re.Match[str]) -> str:
+        fixes.append(Correction(m.group(0), f"step {m.group(2)}"))
+        return f"step {m.group(2)}"
+
+    text = re.sub(r"(?<![\w.])(s|st|stp)(\d+)\b(?!\.\d)", abbreviated, text, flags=re.IGNORECASE)
 
     def number(m: re.Match[str]) -> str:
         said = m.group(2).lower()
@@ -343,6 +349,11 @@ def _fix(word: str, vocab: frozenset[str], choices: list[str], nouns: list[str],
         if len(dropped) == 1:  # typed without its vowel ("cn u", "get rd of"): the one word it can be
             fixes.append(Correction(word, dropped[0]))
             return dropped[0]
+    if len(low) >= 3 and low.isalpha() and not re.search(r"[aeiouy]", low) and low not in english():
+        skeleton = [c for c in choices if len(c) > len(low) and c[0] == low[0] and re.sub(r"[aeiouy]", "", c) == low]
+        if len(skeleton) == 1:  # typed without its vowels ("slwr", "fstr", "dbl"): the one word it can be
+            fixes.append(Correction(word, skeleton[0]))
+            return skeleton[0]
     if "'" in low or "’" in low or len(low) < 3:
         return word
     count = english().get(low, 0)
