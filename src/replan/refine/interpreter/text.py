@@ -178,6 +178,17 @@ def _numbers(text: str) -> str:
                   rf"(?![\d.]){_NO_UNIT}", r"\1 -\2 deg", text)  # typed: "step 3 should be -80"
     text = re.sub(r"(?:(?<![\w.])\+ ?|\bplus\s+)(\d+(?:\.\d+)?) ?(s|sec|secs|seconds?)\b(?! more| longer| extra)",
                   r"\1 \2 more", text)  # a signed duration ("+0.5 s apiece") is an increment
+    text = re.sub(r"(?<![\w.-])-(\d+(?:\.\d+)?) ?(s|sec|secs|seconds?)\b(?! (?:less|shorter|fewer)\b)",
+                  r"\1 \2 less", text)  # so is a negative one a decrement ("s3 -0.5s"): no duration is below 0
+    # a factor typed as a product: "x1.5 slower", "*2 faster" as "1.5 times", "time x2" / "speed x2" as a ratio; a
+    # bare "x2" (twice as long, or twice over?) is left unread
+    text = re.sub(r"(?<![\w.])[x×*] ?(\d+(?:\.\d+)?)(?![\d.])(?= (?:slower|faster|quicker|longer|shorter|as)\b)",
+                  r"\1 times", text)
+    if re.search(r"\b(?:slower|faster|quicker|longer|shorter)\b", text):  # "slower pls, all steps x2": not dropped
+        text = re.sub(r"(?<![\w.])[x×*] ?(\d+(?:\.\d+)?)(?![\d.])(?! ?(?:s|sec|secs|seconds?|deg|%|percent|times|"
+                      r"slower|faster|quicker|longer|shorter|as)\b)", r"\1 times", text)
+    text = re.sub(r"\b(?:(time|times|duration|durations|dur)|(speed|pace)) ?[x×*] ?(\d+(?:\.\d+)?)(?![\d.])(?! ?\w)",
+                  lambda m: f"{m.group(3)} times as {'long' if m.group(1) else 'fast'}", text)
     text = re.sub(r"\b(\d+(?:\.\d+)?) ?(?:ms|msec|millisec(?:ond)?s?)\b", lambda m: f"{float(m.group(1)) / 1000:g} s",
                   text)  # "750 ms": a duration in seconds
     text = re.sub(r"\b(take|takes|taking|last|lasts|lasting) (?:a|1) (second|minute)\b(?! time)", r"\1 1 \2", text)
