@@ -406,10 +406,12 @@ def deeper_tilt(c: Clause, labels: list[SemanticLabel]) -> Clause:
 FURTHER_ALONE = re.compile(
     r"^(?:(?:please|can you|could you|could it|can it|just|maybe|and|so|then|ok|okay) )*(?:tilt|tip|lean|incline)\w* "
     r"(?:(?:the jug|the pitcher|the jar|it|the thing) )?(?:(?:a little bit|a little|a bit|a tad|slightly|somewhat|"
-    r"just a bit|a lot|much|way|a fair bit|quite a bit|a good bit) )?(?:further|farther|deeper|steeper)"
+    r"just a bit|a lot|much|way|a fair bit|quite a bit|a good bit) )?(?:further|farther|deeper|steeper|more)"
     r"(?: (?:please|now|than that|than before))*$")
-"""'tilt the jug a little further', 'tip it further' with no step: the pour's deepest tilt, further
-(before: not understood, asked). "Tilt more" is the amount reader's (more water)."""
+"""'tilt the jug a little further', 'tip it further', 'tip the jug a bit more' with no step and nothing else said:
+the pour's deepest tilt, further (before: not understood, asked; "a bit more" held the tilt longer, "more"
+inserted a deeper pose after it). "Tilt more" inside a wish about water ("the glass is not full, tilt more") is
+the amount reader's (more water)."""
 
 
 def deepest(labels: list[SemanticLabel]) -> list[int]:
