@@ -56,6 +56,17 @@ _STEP_PRONOUN = re.compile(r"\b(?:that 1|this 1|the same (?:step|1)|that step|th
 _UNSPECIFIED = re.compile(r"\b(?:tweak|improve|enhance|tune|refine|optimi[sz]e|fix|adjust|better)\w* (?:the |my |this |"
                           r"your )?(?:wiping|cleaning|scrubbing|pouring|pour|motion|movement|task|plan|path|thing)\b")
 
+_TASK = r"(?:wip\w*|clean\w*|scrub\w*|pour\w*|task|job|motion|movement)"
+_JUDGED_TASK = re.compile(rf"\b(?:do|does|make|makes|get)\b(?: a)? (?:better|properly|right|well|correctly|nicer)"
+                          rf"(?: please)?(?: (?:the|my|this|your|with the))? {_TASK}"
+                          rf"|\b{_TASK}(?: (?:it|this|that|the \w+))?"
+                          rf"(?: (?:a lot|much|a bit|way|far))? (?:better|properly|correctly|right|well|nicer)\b"
+                          rf"|\b{_TASK} (?:should|must|could|has to|needs to) be (?:\w+ )?"
+                          r"(?:better|nicer|done right)\b")
+"""A judgement of the task as a whole with no change said ("clean it better", "do the cleaning properly", "do
+better please the wiping", "the pour should be better"): the wish to wipe or pour is the plan's own, so the
+words ask for no edit, and the reader asks what should change (before: the contact wish was applied)."""
+
 
 _HOLD_CHECK = re.compile(r"\b(?:make sure|ensure|check|verify|confirm)(?: that| whether| if)? (?:you are|you have|"
                          r"the robot (?:is|has)|it (?:is|has)|the (?:gripper|hand|arm) (?:is|has))(?: still| really)? "
@@ -72,6 +83,10 @@ def adjust(c: Clause, s: PlanState) -> Clause:
     if m is not None and not (c.steps or c.targets or c.scale or c.vertical or c.angle or c.stiffness
                               or c.stiffness_delta or c.duration_s or c.delta_s):
         raise UnresolvedError(f"'{m.group(0)}' says what to change but not how")  # the task named, not wished
+    m = _JUDGED_TASK.search(c.text)
+    if m is not None and not (c.steps or c.targets or c.scale or c.angle or c.stiffness or c.stiffness_delta
+                              or c.duration_s or c.delta_s or c.regions or c.ips):
+        raise UnresolvedError(f"'{m.group(0)}' says that the task should go better, but not what should change")
     c = path_readings.adjust(c, s)  # path edits, negation scope, complaints (path_readings.py)
     c = _increment(c)
     c = _equative(c)

@@ -331,7 +331,14 @@ def _stranger(word: str, lex: Lexicon, plan_words: frozenset[str]) -> bool:
     return _named_nothing(word, lex, plan_words)
 
 
+_JUDGEMENTS = frozenset({"better", "worse", "nicer", "best", "properly", "correctly", "well", "right", "good"})
+"""Words of a judgement of the result ("make the cleaning better", "clean better"): a vague wish the reader
+asks about, never a thing the plan lacks (``lemminflect`` also lists them as nouns)."""
+
+
 def _named_nothing(word: str, lex: Lexicon, plan_words: frozenset[str]) -> bool:
+    if word in _JUDGEMENTS:
+        return False
     if word in plan_words or word in FUNCTION_WORDS or word in CONTEXT_WORDS or word in REGION_NOUNS \
             or word in _POSITION_NOUNS or word in lex.vocab or word in lex.object_words or len(word) < 3:
         return False
