@@ -339,11 +339,17 @@ def _goal_vertical(c: Clause) -> Clause:
     return replace(c, vertical=words.vertical_of(m.group(1)))
 
 
+_SAID_FACTOR = re.compile(r"\d+(?:\.\d+)? ?(?:%|percent|times)|\b(?:half|third|quarter|twice|double|triple)\b")
 _EQUATIVE = re.compile(r"\bas (long|slow|slowly|fast|quick|quickly|much|far) as (?:the )?step (\d+)\b")
 
 
 def _equative(c: Clause) -> Clause:
     """'take as long as step 2', 'tilt as much as step 3': the component of that step, copied."""
+    if c.same_as is not None and c.same_as[0] == "duration" and c.scale is not None and (
+            c.speed_complaint or not _SAID_FACTOR.search(c.text)):
+        # "step 2 is too quick, it should take as long as step 1": the time is said; the complaint or bare
+        # comparative is its reason, not a second change on top of it (before: 2 s, then x1.5)
+        return replace(c, scale=None, speed_complaint=False)
     m = _EQUATIVE.search(c.text)
     if m is None or c.same_as is not None:
         return c
@@ -376,7 +382,8 @@ def _intensified_complaint(c: Clause) -> Clause:
     and asks for the other way (faster), like 'too slow' (where no duration is said for the steps
     named: "step 5 is quite slow, make it 1.2 s" sets 1.2 s)."""
     m = _INTENSIFIED.search(c.text)
-    if m is None or (c.duration_s is not None and c.steps) or re.search(
+    if m is None or (c.duration_s is not None and c.steps) or (c.same_as is not None and c.same_as[0] == "duration") \
+            or re.search(
             r"\b(?:make|go|move|do|should|be|more|less)\b[^,]*$", c.text[:m.start()]):
         return c
     return replace(c, scale=round(1 / 1.5, 3) if m.group(1) == "slow" else 1.5, speed_complaint=True)
