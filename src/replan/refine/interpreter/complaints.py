@@ -309,7 +309,12 @@ def read(normal: str, labels: Sequence[SemanticLabel], durations: Sequence[float
                     return None  # a second value no step has: the ordinary reading (it asks)
                 what = f"{what} and {also.group('what2')}"
             return Complaint(Symptom.OVERLONG, f"make {what} {'slower' if short else 'faster'}")
-        return None
+        # "3 seconds for step 2 is too short" where no step takes 3 s: the time the step has now, or the time
+        # said as too short (or long) for it? Asked, with both (before: the step was set to the time complained of)
+        what = seconds.group("what").strip()
+        return _asked(Symptom.OVERLONG, normal, f"no step takes {said:g} s now; should {what} be "
+                      f"{'slower' if short else 'faster'} than it is, or take {said:g} s?",
+                      (f"make {what} {'slower' if short else 'faster'}", f"{what} should take {said:g} s"))
     if _WISH.search(normal):
         return None  # "they go too deep, just make them touch": the remedy is said; the ordinary reading takes it
     heard = _more(normal, labels, lex, reference, pouring, onset_deg)

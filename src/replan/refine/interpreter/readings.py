@@ -318,6 +318,8 @@ def _increment(c: Clause) -> Clause:
     if g is not None and c.delta_s is None:
         return replace(c, delta_s=float(g.group(1) or 1), duration_s=None)
     m = _ADD_TIME.search(c.text)
+    if m is not None and re.match(r"giv\w* (?!.*\b(?:more|extra|another)\b).*\bfor$", m.group(0)):
+        m = None  # "give 3 seconds for step 2": the time it is given (before: 3 s more)
     if m is not None and c.duration_s is not None:
         return replace(c, delta_s=c.duration_s, duration_s=None)
     m = _TAKE_TIME.search(c.text)
