@@ -644,7 +644,9 @@ def value_range(normal: str) -> Question | None:
                         for k in ((5, 10) if unit == "degrees" else (2, 3)))
         return Question(f"'{vague.group(0)}' says no number: how many {unit}? (e.g. "
                         f"{' or '.join(repr(a) for a in options)})", (), (vague.group(0),), options)
-    m = next((m for m in _RANGE.finditer(normal) if not _IN_STEP_LIST.search(normal[:m.start()])), None)
+    # "turn step 1 to 20 or 30 deg": a "to" after one step starts the value (a choice of two), not a range of steps
+    m = next((m for m in _RANGE.finditer(normal) if not _IN_STEP_LIST.search(normal[:m.start()]) or (
+        re.search(r"\bsteps? \d+ (?:to|at) $", normal[:m.start()]) and m.group("sep") in ("or", "-"))), None)
     if m is None or (m.group("sep") == "and" and not (m.group("between") or m.group("loose"))):
         return None
     lo, hi = float(m.group("lo")), float(m.group("hi"))
