@@ -420,6 +420,7 @@ class InterpreterBackend:
         unsaid = unsaid or quantities.value_range(normal)  # "between 2 and 3 s": which value?
         unsaid = unsaid or quantities.task_time(normal, state.labels)  # "the pour should take 3 s": in all?
         unsaid = unsaid or negation.unit_mismatch(normal)  # "never tilt past 3 seconds": degrees or time?
+        unsaid = unsaid or quantities.pause(normal, state.labels, [w.duration_s for w in state.traj.waypoints])
         unsaid = unsaid or negation.path_bound(normal, state.n)  # "do not go past step 3": end there?
         if unsaid is not None:  # "adjust the speed a little": which way, and how much?
             return Interpretation((), sem, tuple(state.descriptions), (), (), question=unsaid)
