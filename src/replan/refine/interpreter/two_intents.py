@@ -321,8 +321,16 @@ _WHOLE_TIME_CLAUSE = re.compile(
 the whole motion ("the whole time"), so it is a wish of its own, not one more of step 2's (before: only
 step 2 touched)."""
 
+_EVERY_STEP_CLAUSE = re.compile(
+    r"(?P<rest>\bsteps? \d+(?: [a-z0-9]+){0,5}?) (?:,|and|but) (?:and |but |also |plus )*(?=(?:every|each|all)\b)"
+    r"(?P<subj>(?:every|each) (?:step|pose|move|point)|all (?:the |of the )?(?:steps|poses|moves|points))"
+    r"(?= (?:should|must|needs to|has to|have to|need to|ought to|is to|are to)\b)")
+"""'slow down step 2, every step should touch the tray': a clause whose subject is every step, after a
+clause about one step, is a wish of its own (before: the first clause's change went to every step)."""
+
 
 def whole_time_clause(normal: str) -> tuple[str, tuple[str, ...]]:
     """A clause with a modifier of the whole motion after a comma, said as a sentence of its own."""
     out = _WHOLE_TIME_CLAUSE.sub(lambda m: f" ; {m.group('subj')}", normal, count=1)
+    out = _EVERY_STEP_CLAUSE.sub(lambda m: f"{m.group('rest')} ; {m.group('subj')}", out, count=1)
     return out, (() if out == normal else (f"read '{normal}' as '{out}'",))
