@@ -662,8 +662,8 @@ def value_range(normal: str) -> Question | None:
                     f"{' or '.join(repr(a) for a in alternatives)})", (), (said,), alternatives)
 
 
-_PAUSE_VERB = (r"(?:stop|stops|pause|pauses|wait|waits|stay|stays|linger|lingers|rest|rests|dwell|dwells|halt|halts|"
-               r"hold)")
+_PAUSE_VERB = r"(?:stop|stops|pause|pauses|wait|waits|stay|stays|linger|lingers|rest|rests|dwell|dwells|halt|halts)"
+"""Verbs of a pause ("hold step 2 for 3 s" is the step's time, as the round-4 suite has it: not here)."""
 _PAUSE_SECS = r"(?:for )?(?:about |around |like |roughly |maybe )?(?P<s>\d+(?:\.\d+)?) ?(?:s|sec|secs|seconds?)\b"
 _PAUSE_AT = r"(?P<rel>after|at|on|over|once it reaches|when it reaches|when it gets to) step (?P<k>\d+)"
 _PAUSE = re.compile(
@@ -672,10 +672,9 @@ _PAUSE = re.compile(
     rf"|\b{_PAUSE_VERB}(?: there| still)? {_PAUSE_AT.replace('(?P<rel>', '(?P<rel2>').replace('(?P<k>', '(?P<k2>')}"
     rf"(?: ,)? {_PAUSE_SECS.replace('(?P<s>', '(?P<s2>')}"
     rf"|\b{_PAUSE_AT.replace('(?P<rel>', '(?P<rel3>').replace('(?P<k>', '(?P<k3>')}(?: ,)? (?:then |just |please )?"
-    rf"{_PAUSE_VERB}(?: there| still| it)? {_PAUSE_SECS.replace('(?P<s>', '(?P<s3>')}"
-    rf"|\bhold step (?P<k4>\d+)(?: there| still)? {_PAUSE_SECS.replace('(?P<s>', '(?P<s4>')}")
+    rf"{_PAUSE_VERB}(?: there| still| it)? {_PAUSE_SECS.replace('(?P<s>', '(?P<s3>')}")
 """A pause at a step: "pause for 2 s after step 4", "stop after step 4 for 2 s", "wait at step 4 for 2 seconds",
-"after step 4, stop for 2 s", "hold step 4 for 2 seconds"."""
+"after step 4, stop for 2 s"."""
 
 
 def pause(normal: str, labels: list[SemanticLabel], durations: list[float]) -> Question | None:
@@ -690,8 +689,8 @@ def pause(normal: str, labels: list[SemanticLabel], durations: list[float]) -> Q
     if re.search(r"\b(?:not|never|no|without)\b", normal[:m.start()]):  # "do not stop after step 4 for 2 s"
         return Question(f"'{normal.strip()}' asks for no pause, and the plan has none (a step's time is how long its "
                         "move takes): what should change?", (), (m.group(0),), ())
-    k = int(next(g for g in (m.group("k1"), m.group("k2"), m.group("k3"), m.group("k4")) if g is not None))
-    secs = float(next(g for g in (m.group("s1"), m.group("s2"), m.group("s3"), m.group("s4")) if g is not None))
+    k = int(next(g for g in (m.group("k1"), m.group("k2"), m.group("k3")) if g is not None))
+    secs = float(next(g for g in (m.group("s1"), m.group("s2"), m.group("s3")) if g is not None))
     if not 1 <= k <= len(labels) or secs <= 0:
         return None
     said = m.group(0)

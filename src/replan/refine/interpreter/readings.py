@@ -59,7 +59,7 @@ _UNSPECIFIED = re.compile(r"\b(?:tweak|improve|enhance|tune|refine|optimi[sz]e|f
 _TASK = r"(?:wip\w*|clean\w*|scrub\w*|pour\w*|task|job|motion|movement)"
 _JUDGED_TASK = re.compile(rf"\b(?:do|does|make|makes|get)\b(?: a)? (?:better|properly|right|well|correctly|nicer)"
                           rf"(?: please)?(?: (?:the|my|this|your|with the))? {_TASK}"
-                          rf"|\b{_TASK}(?: (?:it|this|that|the \w+))?"
+                          rf"|(?<!\bto )(?<!\benough )\b{_TASK}(?: (?:it|this|that|the \w+))?"
                           rf"(?: (?:a lot|much|a bit|way|far))? (?:better|properly|correctly|right|well|nicer)\b"
                           rf"|\b{_TASK} (?:should|must|could|has to|needs to) be (?:\w+ )?"
                           r"(?:better|nicer|done right)\b")

@@ -162,6 +162,8 @@ _CARDINALS = tuple(sorted(w for w in CARDINAL_WORDS if w != "hundred"))
 _FUNCTION_HOMOPHONES = frozenset({"to", "too", "for", "tu"})
 _NUMBER_FOLLOWS = re.compile(r"\s*(?:$|[,.;!?]|(?:and|or|then|but|please|now|thanks|thank|should|must|will|would|can|"
                              r"could|needs?|has|have|is|was|shall|may|might|ought|over)\b"
+                             r"|(?:a (?:bit|little|tad|touch|lot)(?! of)|slightly|much|way|more|less|faster|slower|"
+                             r"quicker|further|farther|deeper|higher|lower|longer|shorter)\b"  # "step to a bit less"
                              r"|(?<=too)\s+(?:its|it's|it\s+is|thats|that's|because|since)\b)", re.IGNORECASE)
 """What may follow a function word read as a number ("delete step to", "step too should be at 0",
 "put step for over the rim", "fix step too its under the rim": after "too", which is neither a
