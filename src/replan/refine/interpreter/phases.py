@@ -158,7 +158,9 @@ def resolve(normal: str, labels: list[SemanticLabel], reference: str) -> tuple[s
                          r"point|1|move)\b", named(deepest), out)
         tilts = [i for p in pouring.phases(labels) for i in p]
         out = re.sub(r"\bthe (?:tilting|tipping) (?:part|phase|bit|motion|movement|section)\b|"
-                     r"\bthe (?:tilting|tipping)\b(?! (?:steps?|poses?|back|of|\d))", named(tilts), out)
+                     r"\bthe (?:tilting|tipping)\b(?! (?:steps?|poses?|back|of|\d))"
+                     r"(?! (?:in|on|at|for|during|of) (?:the )?(?:steps?|poses?|moves?) \d)",  # "the tilting in step 3"
+                     named(tilts), out)
         # "both pouring tilts", "the two tilts", "all the pouring tilts": every pouring pose, when the count
         # said is theirs ("both" of three pouring poses is left as said)
         def all_tilts(m: re.Match[str]) -> str:
