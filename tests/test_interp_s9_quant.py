@@ -391,3 +391,29 @@ def test_a_homophone_of_a_number_before_a_degree_word_is_the_step(text: str, ste
 def test_a_preposition_before_its_object_is_still_a_preposition() -> None:
     _, out = applied(STUDY, "add a step to the center")
     assert labels(out)[-1].ip == "center"
+
+
+# --- a range of abbreviated steps and a phase narrowed by its step -------------------------------------------
+
+
+@pytest.mark.parametrize(("text", "want"), [("s1..s3 1.5s", [1.5, 1.5, 1.5, 2.0, 2.0]),  # before: every step
+                                            ("steps 2...4 slower", [2.0, 2.25, 3.0, 3.0, 2.0]),
+                                            ("s2-s4 faster", [2.0, 1.0, 1.333, 1.333, 2.0])])
+def test_a_range_of_steps_typed_with_dots_or_a_dash(text: str, want: list[float]) -> None:
+    _, out = applied(STUDY, text)
+    assert durations(out) == pytest.approx(want, abs=0.01)
+
+
+@pytest.mark.parametrize(("text", "step", "angle"), [
+    ("make the tilting in step three less much, 20 degree less", 3, -70),  # before: steps 2 and 3
+    ("the tilting on step 2 should be 10 deg deeper", 2, -55),
+    ("reduce the tilting at step 3 by 15 deg", 3, -75),
+])
+def test_the_tilting_of_a_named_step_is_that_step(text: str, step: int, angle: int) -> None:
+    start, out = applied(POUR, text)
+    assert changed(start, out) == {step} and labels(out)[step - 1].angle_deg == angle
+
+
+def test_the_tilting_alone_is_still_every_pouring_pose() -> None:
+    start, out = applied(POUR, "the tilting should be slower")
+    assert changed(start, out) == {2, 3}

@@ -224,7 +224,7 @@ def correct_step_numbers(text: str) -> tuple[str, tuple[Correction, ...]]:
         fixes.append(Correction(m.group(0), f"step {m.group(2)}"))
         return f"step {m.group(2)}"
 
-    text = re.sub(r"(?<![\w.])(s|st|stp)(\d+)\b(?!\.\d)", abbreviated, text, flags=re.IGNORECASE)
+    text = re.sub(r"(?<!\w)(s|st|stp)(\d+)\b(?!\.\d)", abbreviated, text, flags=re.IGNORECASE)
 
     def number(m: re.Match[str]) -> str:
         said = m.group(2).lower()

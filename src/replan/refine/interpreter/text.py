@@ -184,6 +184,7 @@ def _numbers(text: str) -> str:
     # bare "x2" (twice as long, or twice over?) is left unread
     text = re.sub(r"(?<![\w.])[x×*] ?(\d+(?:\.\d+)?)(?![\d.])(?= (?:slower|faster|quicker|longer|shorter|as)\b)",
                   r"\1 times", text)
+    text = re.sub(r"\bsteps? (\d+) ?\.{2,3} ?(?:steps? )?(\d+)\b", r"steps \1 to \2", text)  # "s1..s3": a range
     if re.search(r"\b(?:slower|faster|quicker|longer|shorter)\b", text):  # "slower pls, all steps x2": not dropped
         text = re.sub(r"(?<![\w.])[x×*] ?(\d+(?:\.\d+)?)(?![\d.])(?! ?(?:s|sec|secs|seconds?|deg|%|percent|times|"
                       r"slower|faster|quicker|longer|shorter|as)\b)", r"\1 times", text)
