@@ -14,7 +14,8 @@ studied or tuned on. Figures, right / asked / refused / silently wrong:
 | probe (30) | (c) chatty | 4 / 0 / 0 / 3 | 5 / 0 / 0 / 2 |
 | probe (30) | (d) transcript | 6 / 1 / 0 / 0 | 6 / 1 / 0 / 0 |
 | probe (30) | all | 20 / 2 / 0 / 8 | 27 / 1 / 0 / 2 |
-| set aside (10) | all | 4 / 3 / 1 / 2 | see docs/interpreter.md, "Session 9: quantities ..." |
+| set aside (10) | all | 4 / 3 / 1 / 2 | 5 / 3 / 0 / 2 |
+| second probe (12, ``PROBE2``, written after the first fixes) | all | 10 / 1 / 0 / 1 (first run) | 12 / 0 / 0 / 0 |
 
 Silent errors before: "s3 -> 1s" set every step to 1 s, "s2 tilt -> -60" tilted step 3, "s3 20% faster" and
 "s4,s5 +0.5s" changed every step ("s3" was no step), "do better please the cleaning" set contact, "doesn't tip
@@ -350,6 +351,22 @@ ASIDE = (  # never studied: run before and after only
     ("d", STUDY, "every step should take um one second each", "every step 1 s"),
 )
 
+PROBE2 = (  # written after the first fixes; its first run is the figure for sentences nobody had tuned on
+    ("a", STUDY, "the step five please more fast, it is take too long", "step 5 faster"),
+    ("a", POUR, "make the tilting in step three less much, 20 degree less", "step 3 -70"),
+    ("a", VISION, "all the steps is need one second more each", "every step 1 s longer"),
+    ("b", STUDY, "s1..s3 1.5s", "steps 1-3 1.5 s"),
+    ("b", POUR, "s2 -> -30deg, s3 -> -80deg", "step 2 -30, step 3 -80"),
+    ("b", VISION, "total dur -> 10s", "the whole motion 10 s, scaled"),
+    ("c", STUDY, "it's kind of a lot slower than I'd like at the start, maybe speed up the first bit a tad?",
+     "step 1 faster, or ask"),
+    ("c", POUR, "hmm I guess it's fine but the pouring could be sort of, I don't know, nicer?", "ask"),
+    ("c", VISION, "my feeling is that step 3 drags on, halve it maybe?", "step 3 0.8 s, or ask"),
+    ("d", STUDY, "okay so uh make step two um three seconds no sorry two seconds", "step 2 2 s"),
+    ("d", POUR, "can you uh tilt it a little less at step three like ten degrees less", "step 3 -80"),
+    ("d", VISION, "make everything uh a bit faster except uh the second one", "every step but 2 faster"),
+)
+
 
 @pytest.mark.parametrize(("plan", "text", "want"), [
     (STUDY, "s3 -> 1s", [2.0, 1.5, 1.0, 2.0, 2.0]),
@@ -417,3 +434,17 @@ def test_the_tilting_of_a_named_step_is_that_step(text: str, step: int, angle: i
 def test_the_tilting_alone_is_still_every_pouring_pose() -> None:
     start, out = applied(POUR, "the tilting should be slower")
     assert changed(start, out) == {2, 3}
+
+
+# --- places judged, with no change said -------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("text", ["the corners need work", "make the corners nicer", "the edges could be better",
+                                  "um the corners still need some attention please"])
+def test_places_judged_with_no_change_said_ask(text: str) -> None:
+    asked(STUDY, text)  # before: "the corners need work" / "make the corners nicer" inserted the missing corners
+
+
+def test_a_place_with_a_change_said_is_not_a_judgement() -> None:
+    _, out = applied(STUDY, "make the corner steps slower")
+    assert durations(out)[:3] == [3.0, 2.25, 3.0]

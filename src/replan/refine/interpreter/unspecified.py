@@ -109,7 +109,14 @@ _FILL = (r"(?:(?:please|pls|could you|can you|would you|will you|maybe|perhaps|j
          r"i (?:would like|want|need) you to) )*")
 _PLACE_REQUEST = re.compile(
     rf"^(?:{_PLACES}\s*,?\s*{_FILL}(?:{_SEE_TO.format(o='(?:them|those|these|it|that|this)')})"
-    rf"|{_FILL}(?:{_SEE_TO.format(o=_PLACES)}))(?: (?:please|for me|a bit|a little))*[ ?.!]*$")
+    rf"|{_FILL}(?:{_SEE_TO.format(o=_PLACES)})"
+    # "the corners need work", "make the edges nicer", "the corners could be better": judged, not changed
+    rf"|{_FILL}{_PLACES} (?:still )?(?:need|needs|want|wants|could use|require|requires) "
+    r"(?:some |more |a bit of |a little )?"
+    r"(?:work|fixing|attention|improvement|improving|love|a look|help)"
+    rf"|{_FILL}(?:make|get) {_PLACES} (?:look )?(?:better|nicer|right|good)"
+    rf"|{_FILL}{_PLACES} (?:could|should|must|need to|needs to) (?:be|look) (?:a bit |a lot |much )?(?:better|nicer))"
+    r"(?: (?:please|for me|a bit|a little))*[ ?.!]*$")
 """Places named with a verb of seeing to them and nothing else ("those corners, could you sort them
 out?", "could you fix the edges"): what should change there is not said."""
 
