@@ -155,6 +155,13 @@ def test_a_judgement_of_the_task_asks(plan: str, text: str) -> None:
     assert r.question.alternatives  # the task's suggestions
 
 
+@pytest.mark.parametrize(("plan", "text"), [(STUDY, "can you sort out the cleaning"),  # before: contact set
+                                            (STUDY, "work on the wiping a bit"),
+                                            (POUR, "do something about the pouring")])
+def test_seeing_to_the_task_asks(plan: str, text: str) -> None:
+    assert asked(plan, text).question.alternatives
+
+
 def test_the_task_as_a_purpose_is_no_judgement() -> None:
     start, out = applied(POUR, "it never tilts far enough to pour properly")  # a complaint: more water
     assert len(labels(out)) == len(labels(start)) + 1

@@ -53,7 +53,9 @@ _STEP_PRONOUN = re.compile(r"\b(?:that 1|this 1|the same (?:step|1)|that step|th
                            r"(?:that|it|this))\b")
 
 
-_UNSPECIFIED = re.compile(r"\b(?:tweak|improve|enhance|tune|refine|optimi[sz]e|fix|adjust|better)\w* (?:the |my |this |"
+_UNSPECIFIED = re.compile(r"\b(?:(?:tweak|improve|enhance|tune|refine|optimi[sz]e|fix|adjust|better)\w*|"
+                          r"(?:sort|sorts|work|works|fix|fixes) (?:out|on|up)|deal with|do something about|"
+                          r"take care of) (?:the |my |this |"
                           r"your )?(?:wiping|cleaning|scrubbing|pouring|pour|motion|movement|task|plan|path|thing)\b")
 
 _TASK = r"(?:wip\w*|clean\w*|scrub\w*|pour\w*|task|job|motion|movement)"
