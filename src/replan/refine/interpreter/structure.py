@@ -276,6 +276,79 @@ def _numbered_value(conj: list[_Tok]) -> bool:
     return len(words_) >= 3 and words_[0] == "step" and all(_VALUE.match(w) for w in words_[1:3])
 
 
+_SAME_TAIL = re.compile(r"^(?:(?:should|must|can|could|will|needs? to|has to|have to) )?(?:(?:do|does) )?"
+                        r"(?:(?:too|also|as well|please|the same|same|likewise|that too|that as well|both|"
+                        r"as well please|too please)\b ?)*$")
+"""What may follow the step of a list's member ("and step 4 too", "and step 4 should do the same")."""
+
+
+def _said_before_step(head: list[_Tok]) -> bool:
+    """The words before a conjunct's first step say a value ("make more slow the step 2"), not only a
+    verb ("slow down step 2", "lower step 3": a modifier said first is the verb)."""
+    head = [t for t in head if t.word not in (",", "and", "also", "then", "please", "so")]
+    if head and head[0].tag is Tag.MOD:
+        head = head[1:]
+    return any(t.tag in (Tag.VALUE, Tag.EVAL) or (t.tag is Tag.MOD and not _VERB_MOD.match(t.word))
+               for t in head if t.word not in ("down", "up"))
+
+
+def _both(conj: list[_Tok]) -> list[_Tok]:
+    """The tokens of a final ", both touching" (a modifier of both conjuncts), else none."""
+    k = len(conj) - 2
+    if k >= 1 and conj[k].word == "both" and conj[-1].tag is Tag.MOD and not _VERB_MOD.match(conj[-1].word):
+        return conj[k - 1:] if conj[k - 1].word == "," else conj[k:]
+    return []
+
+
+def _verb_of(first: list[_Tok], conj: list[_Tok]) -> list[_Tok] | None:
+    """The second conjunct as a clause of its own: as said, or, where it says its value first and no
+    verb ("take 0.5 s off step 1 and 1 s off step 4"), with the verb the first conjunct said before its
+    own value ("take 1 s off step 4"); None where the first conjunct does not say its value first too
+    (it was said another way: "make step 2 1 s longer and 0.5 s to step 4" is no parallel)."""
+    lead = next((t for t in conj if t.word not in ("the", ",", "and", "also")), None)
+    if lead is None or lead.tag is not Tag.VALUE:
+        return conj
+    k = next((i for i, t in enumerate(first) if t.tag is not Tag.WORD), len(first))
+    if k == len(first) or first[k].tag is not Tag.VALUE:
+        return None
+    verb = [t for t in first[:k] if t.word not in (",", "and", "also", "then", "so")]
+    return verb + conj
+
+
+def _predicated(conj: list[_Tok]) -> bool:
+    """A conjunct that names one step reference and says something of it after the reference, or a value
+    before it ("step 5 is more slow", "i would love it if step 4 touched the tray", "make more slow the
+    step 2"): a wish of its own. One that ends with its step ("make step 2", "and step 4 too") is a
+    member of a list ("make step 2 and step 4 slower")."""
+    at = [i for i, t in enumerate(conj) if t.tag is Tag.STEP]
+    if not at:
+        return False
+    end = at[0] + 1
+    while end < len(conj) and (conj[end].tag in (Tag.VALUE, Tag.STEP) or (
+            conj[end].word in ("to", "through", "-", "and", "or") and end + 1 < len(conj)
+            and conj[end + 1].tag is Tag.VALUE)):
+        end += 1  # the rest of the reference ("step 2", "steps 2 to 4", "the last step")
+    tail = " ".join(t.word for t in conj[end:] if t.word != ",")
+    return (bool(tail) and _SAME_TAIL.match(tail) is None) or _said_before_step(conj[:at[0]])
+
+
+_LIST_HEAD = frozenset({"the", "also", "and", "then", "please", "maybe", "perhaps", "just", "plus", "even", "so",
+                        "or", "too", ",", "for", "on", "with", "of", "at", "to", "in"})
+
+
+_DETERMINERS = frozenset({"the", "a", "this", "that", "these", "those", "all", "both", "every", "each", "other",
+                          "remaining", "rest", "following", "next", "previous", "last", "first", "final", "my"})
+
+
+def _own_verb(conj: list[_Tok]) -> bool:
+    """A conjunct whose first word (past "also", "then", ...) is a word of its own before its step ("and
+    frobnicate step 3", "and delete step 3"): a verb, so a wish of its own, not one more member of the
+    first conjunct's list ("and the remaining steps too" starts with a determiner)."""
+    at = next((i for i, t in enumerate(conj) if t.tag is Tag.STEP), None)
+    lead = next((t for t in conj[:at] if t.word not in _LIST_HEAD), None) if at is not None else None
+    return lead is not None and lead.tag is Tag.WORD and lead.word not in _DETERMINERS
+
+
 def _resolve(conjuncts: list[list[_Tok]]) -> list[str]:
     """Conjuncts -> clauses: elliptical predicates become clauses sharing the first verb.
 
@@ -303,7 +376,16 @@ def _resolve(conjuncts: list[list[_Tok]]) -> list[str]:
             head = first[:k]
             if head and head[-1].word == "the" and conj[0].word == "the":
                 head = head[:-1]
+            if _said_before_step(head):  # "make more slow the step 2 and step 4 must touch": no verb to share
+                head = []
             clauses.append(head + _gapped_verb(first[k:], conj))  # "make step 3 slower and step 4 faster"
+        elif _predicated(first) and (_predicated(conj) or _own_verb(conj)) and _verb_of(first, conj) is not None:
+            both = _both(conj)  # "..., both touching": a modifier of each of the two
+            if both:
+                conj = conj[:-len(both)]
+                clauses[-1] = first + both[-1:]
+            clauses.append((_verb_of(first, conj) or conj) + both[-1:])  # "step 1 must go to center and step 5
+            # is more slow": two wishes, two clauses
         else:
             clauses[-1] = first + [_Tok("and", Tag.AND)] + conj  # a list ("steps 2, 3 and 4" reads alike)
     return [_text(c).strip(" ,") for c in clauses]
