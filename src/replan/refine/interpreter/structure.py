@@ -137,7 +137,8 @@ def _tag(words_: list[str]) -> list[_Tok]:
                 and w in ("step", "steps"):
             # "step 2 slower step 4 faster": a step after its own modifier starts the next conjunct
             out += [_Tok(",", Tag.AND), _Tok(w, Tag.STEP)]  # "step 2 fine step 4 slower" (said without a comma)
-        elif w == "and" or (w == "," and (_step_next(words_, k) or _kept_then_other(words_, k))):
+        elif w == "and" or (w == "," and (_step_next(words_, k) or _kept_then_other(words_, k))) or (
+                w == "plus" and 0 < k < len(words_) - 1 and not _VALUE.match(words_[k + 1])):  # "A plus B"
             out.append(_Tok(w, Tag.AND))  # "step 1 faster, step 4 slower": a comma coordinates too
         elif w in ("step", "steps") or (w in ("last", "final", "first") and prev == "the"):
             out.append(_Tok(w, Tag.STEP))
@@ -349,6 +350,23 @@ def _own_verb(conj: list[_Tok]) -> bool:
     return lead is not None and lead.tag is Tag.WORD and lead.word not in _DETERMINERS
 
 
+_MANNER_FILL = frozenset({"and", "a", "bit", "little", "lot", "slightly", "much", "even", "please", "too", "as",
+                          "well", "also", "then", ",", "way", "far", "maybe", "overall", "so", "just", "all"})
+_PLACE_PREPS = frozenset({"to", "at", "over", "above", "on", "onto", "near", "by", "from", "into", "towards"})
+_POLITE_TAIL = re.compile(r"\s*\b(?:if (?:that is|it is|this is) (?:ok|okay|alright|fine|possible)|if possible|"
+                          r"if you can|if you could|if you do not mind|if you would)\b.*$")
+_SPEED = re.compile(rf"^(?:{words.SLOWER}|{words.FASTER})$".replace(r"\b", ""))
+
+
+def _bare_manner(conj: list[_Tok]) -> bool:
+    """A conjunct that says only a speed ("and faster", ", and a bit slower please"): after a wish that
+    names no step nor place ("do it twice", "pour more") it is a wish of its own about the whole motion,
+    not a word of the first wish (which then lost its own: "do it twice and faster" asked about '2 times')."""
+    text = _POLITE_TAIL.sub("", _text(conj))
+    said = [t for t in conj[:len(text.split())] if t.word not in _MANNER_FILL]
+    return bool(said) and all(t.tag is Tag.MOD and _SPEED.match(t.word) for t in said)
+
+
 def _resolve(conjuncts: list[list[_Tok]]) -> list[str]:
     """Conjuncts -> clauses: elliptical predicates become clauses sharing the first verb.
 
@@ -386,6 +404,10 @@ def _resolve(conjuncts: list[list[_Tok]]) -> list[str]:
                 clauses[-1] = first + both[-1:]
             clauses.append((_verb_of(first, conj) or conj) + both[-1:])  # "step 1 must go to center and step 5
             # is more slow": two wishes, two clauses
+        elif _bare_manner(conj) and not _has(first, Tag.STEP) and not _said_before_step(
+                [t for t in first if t.tag is not Tag.VALUE]) and \
+                not any(t.word in _PLACE_PREPS for t in first):
+            clauses.append(conj)  # "do it twice and faster", "pour more and a bit slower": a wish of its own
         else:
             clauses[-1] = first + [_Tok("and", Tag.AND)] + conj  # a list ("steps 2, 3 and 4" reads alike)
     return [_text(c).strip(" ,") for c in clauses]
