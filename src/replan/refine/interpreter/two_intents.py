@@ -125,6 +125,14 @@ _PHASE_VERB = re.compile(r"(?:^|(?<=, )|(?<=; )|(?<=\band )|(?<=\bbut )|(?<=\bth
 """'approach faster and return slower': a motion's verb with a manner and nothing else (no place)."""
 
 
+_PHASE_ADJECTIVE = re.compile(r"(?:^|(?<=, )|(?<=; )|(?<=\band )|(?<=\bplus )|(?<=& ))(?:an? )?"
+                              r"(?P<how>(?:(?:a bit|a little|slightly|much|a lot|way) )?(?:slower|faster|quicker|"
+                              r"gentler|smoother|calmer)) (?P<noun>return|approach|way back|way in)\b"
+                              r"(?= *(?:[,;.&]|$|\band\b|\bplease\b|\btoo\b|\bas well\b))")
+"""'pour more and a slower return': a part of the pour said as a noun with only a manner before it."""
+_PHASE_OF_NOUN = {"return": "return", "way back": "return", "approach": "approach", "way in": "approach"}
+
+
 def phase_verbs(normal: str) -> tuple[str, tuple[str, ...]]:
     """'Approach faster and return slower', 'come back a bit slower': a verb of a part of the motion
     said with only a manner is that part ("make the approach faster", "make the return slower"),
@@ -133,7 +141,10 @@ def phase_verbs(normal: str) -> tuple[str, tuple[str, ...]]:
     read = tuple(f"read '{m.group('verb')}' as the {_PHASE_NOUN[m.group('verb')]}"
                  for m in _PHASE_VERB.finditer(normal))
     out = _PHASE_VERB.sub(lambda m: f"make the {_PHASE_NOUN[m.group('verb')]} {m.group('how')}", normal)
-    return out, read
+    nouns = tuple(f"read '{m.group(0)}' as making the {_PHASE_OF_NOUN[m.group('noun')]} {m.group('how')}"
+                  for m in _PHASE_ADJECTIVE.finditer(out))
+    out = _PHASE_ADJECTIVE.sub(lambda m: f"make the {_PHASE_OF_NOUN[m.group('noun')]} {m.group('how')}", out)
+    return out, (*read, *nouns)
 
 
 _UNIT_SAID = re.compile(r"(?<![\w.])-?\d+(?:\.\d+)? ?(?P<unit>s|sec|secs|seconds?|deg|degrees?)\b")
