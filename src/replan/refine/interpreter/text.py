@@ -428,6 +428,11 @@ def normalize(text: str) -> str:
                r"(?= (?:at|on|by|over|above|right at|just at|between|after|before|in the|,)\b)", r"\1 step", t)
     # "a touch less": a degree, no contact; "a second faster": 1 second
     t = re.sub(r"\ba (?:touch|tad|hair) (?=(?:less|more|[a-z]{2,}er|[a-z]{2,}ly)\b)", "a bit ", t)
+    # "please to tilt little bit less" (a learner drops the article): the degree "a little (bit)"
+    t = re.sub(r"(?<!\ba )(?<!\bvery )(?<!\bso )(?<!\btoo )(?<!\bthis )(?<!\bthat )(?<!\bthe )(?<!\bhow )"
+               r"\blittle (bit )?(?=(?:less|more|slower|faster|quicker|longer|shorter|further|farther|deeper|higher|"
+               r"lower|harder|softer|stiffer|gentler|slowly|quickly|gently)\b)",
+               lambda m: "a bit " if m.group(1) else "a little ", t)
     t = re.sub(r"(?<!half )(?<!quarter )(?<! of )\ba second (?=(?:faster|slower|quicker|longer|shorter|sooner|later|"
                r"less|more|off)\b)", "1 second ", t)
     t = _self_repairs(negation.before_repairs(_numbers(t)))
