@@ -331,9 +331,13 @@ def _stranger(word: str, lex: Lexicon, plan_words: frozenset[str]) -> bool:
     return _named_nothing(word, lex, plan_words)
 
 
+_REFLEXIVES = frozenset({"itself", "themselves", "yourself", "yourselves", "myself", "ourselves", "himself", "herself"})
+
+
 def _named_nothing(word: str, lex: Lexicon, plan_words: frozenset[str]) -> bool:
     if word in plan_words or word in FUNCTION_WORDS or word in CONTEXT_WORDS or word in REGION_NOUNS \
-            or word in _POSITION_NOUNS or word in lex.vocab or word in lex.object_words or len(word) < 3:
+            or word in _POSITION_NOUNS or word in lex.vocab or word in lex.object_words or len(word) < 3 \
+            or word in _REFLEXIVES:  # "the pour itself is lovely": a pronoun, no thing
         return False
     return word_class(word, lex, plan_words, everything=False) is WordClass.UNKNOWN
 
