@@ -637,7 +637,9 @@ _SPLIT = re.compile(
     rf"|\band\s+(?=after\s+{_SUBJECT}{_MODAL}(?:go|move|add|continue|reach|pass|visit)\b)"
     rf"|\band\s+(?={_SUBJECT}{_MODAL}{_VERB_AFTER_AND}\b)"
     r"|\band\s+(?=(?:have|let|get)\s+(?:step\s+\d|the\s+(?:last|first|final)\b))"  # "and have step 5 turn"
-    r"|,\s*and\s+(?=step\s+\d+\s+(?:should|must|needs?\s+to|has\s+to|is\s+to|will|can|could)\b))\s*"
+    r"|,\s*and\s+(?=step\s+\d+\s+(?:should|must|needs?\s+to|has\s+to|is\s+to|will|can|could)\b)"
+    # ", and i would rather it tilted less", ", and could you ...": a new wish said with its speaker
+    r"|,\s*and\s+(?=(?:(?:i|we)\s+(?:would\s+)?(?:rather|like|love|prefer|want)|(?:could|can|would)\s+you)\b))\s*"
 )
 _COMPLETE_COMMA = re.compile(r"(?<=\S) , (?=(?:please |just |only |now )?(?:" + _IMPERATIVE[3:] + r"\b"
                              r"|step \d+ (?:should|must|needs? to|has to|is to|will|can|could)\b)")
