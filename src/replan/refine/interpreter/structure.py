@@ -316,6 +316,11 @@ def _verb_of(first: list[_Tok], conj: list[_Tok]) -> list[_Tok] | None:
     return verb + conj
 
 
+_REF_WORDS = frozenset({",", "except", "but", "apart", "from", "other", "than", "besides", "and", "or", "the", "to",
+                        "through", "-", "all", "every"})
+"""Words of a step reference's list or exception ("all steps except step 1 and step 4")."""
+
+
 def _predicated(conj: list[_Tok]) -> bool:
     """A conjunct that names one step reference and says something of it after the reference, or a value
     before it ("step 5 is more slow", "i would love it if step 4 touched the tray", "make more slow the
@@ -329,7 +334,7 @@ def _predicated(conj: list[_Tok]) -> bool:
             conj[end].word in ("to", "through", "-", "and", "or") and end + 1 < len(conj)
             and conj[end + 1].tag is Tag.VALUE)):
         end += 1  # the rest of the reference ("step 2", "steps 2 to 4", "the last step")
-    tail = " ".join(t.word for t in conj[end:] if t.word != ",")
+    tail = " ".join(t.word for t in conj[end:] if t.tag not in (Tag.STEP, Tag.VALUE) and t.word not in _REF_WORDS)
     return (bool(tail) and _SAME_TAIL.match(tail) is None) or _said_before_step(conj[:at[0]])
 
 
