@@ -440,6 +440,11 @@ def normalize(text: str) -> str:
                r"(?= (?:at|on|by|over|above|right at|just at|between|after|before|in the|,)\b)", r"\1 step", t)
     # "a touch less": a degree, no contact; "a second faster": 1 second
     t = re.sub(r"\ba (?:touch|tad|hair) (?=(?:less|more|[a-z]{2,}er|[a-z]{2,}ly)\b)", "a bit ", t)
+    # "please to tilt little bit less" (a learner drops the article): the degree "a little (bit)"
+    t = re.sub(r"(?<!\ba )(?<!\bvery )(?<!\bso )(?<!\btoo )(?<!\bthis )(?<!\bthat )(?<!\bthe )(?<!\bhow )"
+               r"\blittle (bit )?(?=(?:less|more|slower|faster|quicker|longer|shorter|further|farther|deeper|higher|"
+               r"lower|harder|softer|stiffer|gentler|slowly|quickly|gently)\b)",
+               lambda m: "a bit " if m.group(1) else "a little ", t)
     t = re.sub(r"(?<!half )(?<!quarter )(?<! of )\ba second (?=(?:faster|slower|quicker|longer|shorter|sooner|later|"
                r"less|more|off)\b)", "1 second ", t)
     t = _self_repairs(negation.before_repairs(_numbers(t)))
@@ -466,6 +471,10 @@ def normalize(text: str) -> str:
     if re.search(rf"\b{_ROTATION}", t):  # "turn it less, 45 is enough": the bare value of a rotation is its angle
         t = re.sub(r"(?<![\w.-])(?<!step )(?<!steps )(-?\d+(?:\.\d+)?)(?= (?:is|would be|will be|should be|"
                    r"would do|will do|should do) (?:enough|plenty|fine|sufficient|ok|okay)\b)", r"\1 deg", t)
+    # a researcher's shorthand: "s3 -> 2s" (s3 is step 3, "->" sets it), "s2 slower + s4 touch" ("+" joins wishes)
+    t = re.sub(r"(?<![\w.-])s(\d{1,2})(?![\w.])", r"step \1", t)
+    t = re.sub(r"\s*(?:->|=>|→)\s*", " -> ", t)
+    t = re.sub(r"(?<=[a-z\d]) \+ (?=[a-z])", " and ", t)
     t = re.sub(r"\b(?:target\s*pose|tp|waypoint|way\s+point|pose|keypose|key\s+pose)\s*"
                r"(?:number\s*|#\s*|no\.?\s*)?(\d+)\b", r"step \1", t)
     t = re.sub(r"\b(?:target\s*poses|tps|waypoints|poses)\s+(\d+)", r"steps \1", t)
@@ -640,7 +649,9 @@ _SPLIT = re.compile(
     rf"|\band\s+(?=after\s+{_SUBJECT}{_MODAL}(?:go|move|add|continue|reach|pass|visit)\b)"
     rf"|\band\s+(?={_SUBJECT}{_MODAL}{_VERB_AFTER_AND}\b)"
     r"|\band\s+(?=(?:have|let|get)\s+(?:step\s+\d|the\s+(?:last|first|final)\b))"  # "and have step 5 turn"
-    r"|,\s*and\s+(?=step\s+\d+\s+(?:should|must|needs?\s+to|has\s+to|is\s+to|will|can|could)\b))\s*"
+    r"|,\s*and\s+(?=step\s+\d+\s+(?:should|must|needs?\s+to|has\s+to|is\s+to|will|can|could)\b)"
+    # ", and i would rather it tilted less", ", and could you ...": a new wish said with its speaker
+    r"|,\s*and\s+(?=(?:(?:i|we)\s+(?:would\s+)?(?:rather|like|love|prefer|want)|(?:could|can|would)\s+you)\b))\s*"
 )
 _COMPLETE_COMMA = re.compile(r"(?<=\S) , (?=(?:please |just |only |now )?(?:" + _IMPERATIVE[3:] + r"\b"
                              r"|step \d+ (?:should|must|needs? to|has to|is to|will|can|could)\b)")
