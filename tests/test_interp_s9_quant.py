@@ -285,8 +285,10 @@ def test_every_step_alone_is_read_as_before() -> None:
 )
 def test_a_pause_at_a_step_asks_to_dwell_there(text: str, secs: float) -> None:
     r = asked(VISION, text)
-    assert r.question.alternatives == (
-        f'insert "left-edge mid point, above, turning 0°" at step 5; set the duration of step 5 to {secs:g} s',)
+    assert r.question.alternatives[0] == (
+        f'insert "left-edge mid point, above, turning 0°" at step 5; set the duration of step 5 to {secs:g} s')
+    moved = 4 if text.startswith("stay at") else 5  # the other reading: the move into step 4, or out of it
+    assert r.question.alternatives[1:] == (f"set the duration of step {moved} to {secs:g} s",)
 
 
 def test_the_pause_alternative_applies() -> None:

@@ -463,18 +463,18 @@ def test_could_you_after_a_comma_is_a_clause() -> None:
 # ------------------------------------------------------------------------ a pause at a step asks
 
 
-@pytest.mark.parametrize(("text", "step", "seconds"), [
-    ("wait 2 seconds at step 2", 2, 2.0),
-    ("pause at step 3 for 1.5 s", 3, 1.5),
-    ("make step 1 faster and rest 1 s after step 4", 4, 1.0),
+@pytest.mark.parametrize(("text", "step", "moved", "seconds"), [
+    ("wait 2 seconds at step 2", 2, 2, 2.0),
+    ("pause at step 3 for 1.5 s", 3, 3, 1.5),
+    ("make step 1 faster and rest 1 s after step 4", 4, 5, 1.0),  # after it: the move out of step 4
 ])
-def test_a_pause_at_a_step_asks(text: str, step: int, seconds: float) -> None:
+def test_a_pause_at_a_step_asks(text: str, step: int, moved: int, seconds: float) -> None:
     """A step's time is its move's time: before, "wait 2 seconds at step 2" set the move to 2 s."""
     r = asked(VISION, text)
     stay, move = r.question.alternatives
     start, out = applied(VISION, stay)  # the alternative applies: a copy of the step's pose, held that long
     assert labels(out)[step] == labels(start)[step - 1] and durations(out)[step] == seconds
-    assert move == f"set the duration of step {step} to {seconds:g} s"
+    assert move == f"set the duration of step {moved} to {seconds:g} s"
 
 
 def test_a_time_for_a_step_is_no_pause() -> None:

@@ -422,7 +422,6 @@ class InterpreterBackend:
         unsaid = unsaid or negation.unit_mismatch(normal)  # "never tilt past 3 seconds": degrees or time?
         unsaid = unsaid or quantities.pause(normal, state.labels, [w.duration_s for w in state.traj.waypoints])
         unsaid = unsaid or negation.path_bound(normal, state.n)  # "do not go past step 3": end there?
-        unsaid = unsaid or two_intents.pause(normal, state.labels)  # "wait 2 s at step 2": no pause in a plan
         if unsaid is not None:  # "adjust the speed a little": which way, and how much?
             return Interpretation((), sem, tuple(state.descriptions), (), (), question=unsaid)
         if which and focus is not None and node is None and len(which) == len(sem.trajectories()) and \

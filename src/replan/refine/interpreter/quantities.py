@@ -694,10 +694,14 @@ def pause(normal: str, labels: list[SemanticLabel], durations: list[float]) -> Q
     if not 1 <= k <= len(labels) or secs <= 0:
         return None
     said = m.group(0)
-    alternative = (f'insert "{labels[k - 1].to_text()}" at step {k + 1}; set the duration of step {k + 1} to '
-                   f"{secs:g} s")
+    stay = (f'insert "{labels[k - 1].to_text()}" at step {k + 1}; set the duration of step {k + 1} to '
+            f"{secs:g} s")
+    rel = next(g for g in (m.group("rel1"), m.group("rel2"), m.group("rel3")) if g is not None)
+    moved = k + 1 if rel == "after" else k  # "wait 2 s after step 4": the move out of it; "at step 4": into it
+    alternatives = (stay, f"set the duration of step {moved} to {secs:g} s") if moved <= len(labels) else (stay,)
     return Question(f"'{said}': the plan has no pauses, and a step's time is how long its move takes. Stay at "
-                    f"step {k}'s pose {secs:g} s by adding it again as step {k + 1}?", (), (said,), (alternative,))
+                    f"step {k}'s pose {secs:g} s by adding it again as step {k + 1}, or make the move "
+                    f"{'out of' if rel == 'after' else 'to'} step {k} take {secs:g} s?", (), (said,), alternatives)
 
 
 

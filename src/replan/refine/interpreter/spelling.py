@@ -35,8 +35,7 @@ NUMBER_WORDS = frozenset({*CARDINAL_WORDS, *ORDINAL_WORDS, "minus", "plus", "hal
 _SHORT = {"pls": "please", "plz": "please", "plees": "please", "thx": "thanks", "thnx": "thanks", "u": "you",
           "ur": "your", "r": "are", "b4": "before", "w/": "with", "w/o": "without", "abt": "about",
           "nd": "and", "n": "and", "an'": "and", "bc": "because", "cuz": "because", "tho": "though",
-          "del": "delete", "rpt": "repeat", "rot": "rotate", "slwr": "slower", "fstr": "faster",
-          "qckr": "quicker", "dur": "duration"}
+          "del": "delete", "rpt": "repeat", "rot": "rotate", "dur": "duration"}
 """Shorthand of typed chat ("rasie it pls"): read as the word it stands for."""
 _SPLITS = {"aswell": "as well", "alot": "a lot", "abit": "a bit", "infront": "in front", "ontop": "on top"}
 NUMBER_HOMOPHONES = {"won": "one", "to": "two", "too": "two", "tu": "two", "tree": "three", "for": "four",

@@ -471,8 +471,8 @@ def normalize(text: str) -> str:
     if re.search(rf"\b{_ROTATION}", t):  # "turn it less, 45 is enough": the bare value of a rotation is its angle
         t = re.sub(r"(?<![\w.-])(?<!step )(?<!steps )(-?\d+(?:\.\d+)?)(?= (?:is|would be|will be|should be|"
                    r"would do|will do|should do) (?:enough|plenty|fine|sufficient|ok|okay)\b)", r"\1 deg", t)
-    # a researcher's shorthand: "s3 -> 2s" (s3 is step 3, "->" sets it), "s2 slower + s4 touch" ("+" joins wishes)
-    t = re.sub(r"(?<![\w.-])s(\d{1,2})(?![\w.])", r"step \1", t)
+    # a researcher's shorthand: "s3 -> 2s" ("s3" is step 3: spelling.correct_step_numbers), "->" sets it,
+    # "s2 slower + s4 touch" ("+" joins wishes)
     t = re.sub(r"\s*(?:->|=>|→)\s*", " -> ", t)
     t = re.sub(r"(?<=[a-z\d]) \+ (?=[a-z])", " and ", t)
     t = re.sub(r"\b(?:target\s*pose|tp|waypoint|way\s+point|pose|keypose|key\s+pose)\s*"

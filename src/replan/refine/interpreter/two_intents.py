@@ -324,7 +324,7 @@ def there_too(normal: str, places: list[str]) -> tuple[str, tuple[str, ...]]:
     return said, (f"read 'there' as {prep} the {at.group('place')}",)
 
 
-__all__ = ["IT_SUBJECT", "distribute", "elided_units", "elliptic", "pause", "phase_verbs", "shared_subject",
+__all__ = ["IT_SUBJECT", "distribute", "elided_units", "elliptic", "phase_verbs", "shared_subject",
            "there_too"]
 
 
@@ -351,27 +351,3 @@ def whole_time_clause(normal: str) -> tuple[str, tuple[str, ...]]:
     return out, (() if out == normal else (f"read '{normal}' as '{out}'",))
 
 
-_SECONDS = r"(?P<n>\d+(?:\.\d+)?) ?(?:s|sec|secs|seconds?)\b"
-_PAUSE = re.compile(rf"\b(?:wait|waits|pause|pauses|rest|linger|stay still|sit still|stop|stops)(?: for)? {_SECONDS} "
-                    rf"(?:at|on|after) (?:the )?step (?P<k>\d+)\b"
-                    rf"|\b(?:wait|waits|pause|pauses|rest|linger|stay still|sit still|stop|stops) (?:at|on|after) "
-                    rf"(?:the )?step (?P<k2>\d+) for {_SECONDS.replace('?P<n>', '?P<n2>')}")
-"""'wait 2 seconds at step 2', 'pause at step 3 for 1 s': a pause, which no step's time says."""
-
-
-def pause(normal: str, labels: list[SemanticLabel]) -> Question | None:
-    """A pause at a step ("wait 2 seconds at step 2"): a step's time is how long the move to its pose
-    takes, so no time of the plan is a pause; asked, with staying at the step's pose for that long (a
-    copy of the pose) and that move's time as the alternatives. Before, the move to step 2 was set
-    to 2 s (silently), alone or next to a second wish."""
-    m = _PAUSE.search(normal)
-    if m is None:
-        return None
-    k, n = int(m.group("k") or m.group("k2")), float(m.group("n") or m.group("n2"))
-    if not 1 <= k <= len(labels):
-        return None  # the reader says there is no such step
-    said = m.group(0)
-    return Question(f"'{said}': the plan has no pauses (a step's time is how long the move to its pose takes). "
-                    f"Stay at step {k} for {n:g} s (a copy of its pose), or make the move to step {k} take {n:g} s?",
-                    (), (said,), (f'insert "{labels[k - 1]}" for {n:g} s at step {k + 1}',
-                                  f"set the duration of step {k} to {n:g} s"))
