@@ -19,9 +19,6 @@ from __future__ import annotations
 
 import re
 
-from replan.bt import SemanticLabel
-
-from ..backend import Question
 from . import words
 from .stepnames import STEP_LIST
 
