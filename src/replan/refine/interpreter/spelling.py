@@ -33,7 +33,8 @@ ORDINAL_WORDS = tuple(text.ORDINALS)
 NUMBER_WORDS = frozenset({*CARDINAL_WORDS, *ORDINAL_WORDS, "minus", "plus", "half", "quarter", "twice", "thrice",
                           "once"})
 _SHORT = {"pls": "please", "plz": "please", "plees": "please", "thx": "thanks", "thnx": "thanks", "u": "you",
-          "ur": "your", "r": "are", "b4": "before", "w/": "with", "w/o": "without", "abt": "about",
+          "ur": "your", "r": "are", "rot": "rotate", "del": "delete",
+          "dur": "duration", "b4": "before", "w/": "with", "w/o": "without", "abt": "about",
           "nd": "and", "n": "and", "an'": "and", "bc": "because", "cuz": "because", "tho": "though"}
 """Shorthand of typed chat ("rasie it pls"): read as the word it stands for."""
 _SPLITS = {"aswell": "as well", "alot": "a lot", "abit": "a bit", "infront": "in front", "ontop": "on top"}
@@ -345,6 +346,11 @@ def _fix(word: str, vocab: frozenset[str], choices: list[str], nouns: list[str],
             return dropped[0]
     if "'" in low or "’" in low or len(low) < 3:
         return word
+    if low.isalpha() and not re.search(r"[aeiou]", low) and english().get(low, 0) < COMMON_COUNT:
+        dropped = [c for c in choices if len(c) > len(low) and c[0] == low[0] and _skeleton(c) == low]
+        if len(dropped) == 1:  # typed without its vowels ("slwr", "tchng"): the one word of the reader it can be
+            fixes.append(Correction(word, dropped[0]))
+            return dropped[0]
     count = english().get(low, 0)
     if count >= COMMON_COUNT:
         context: list[str] = []
@@ -358,6 +364,13 @@ def _fix(word: str, vocab: frozenset[str], choices: list[str], nouns: list[str],
             fixes.append(Correction(word, context[0]))
             return context[0]
         return word
+    if count == 0 and len(low) >= 5:  # "thecenter", "tothe": a function word run into the next word
+        splits = [(low[:i], low[i:]) for i in range(1, len(low) - 2)
+                  if low[:i] in _RUN_INTO and low[i:] in vocab and len(low[i:]) >= 3]
+        if len(splits) == 1:
+            read = " ".join(splits[0])
+            fixes.append(Correction(word, read))
+            return read
     limit = 1 if len(low) <= 5 or low in english() else 2
     hits = process.extract(low, choices, scorer=OSA.distance, score_cutoff=limit, limit=5)
     if not hits:
@@ -379,6 +392,17 @@ def _fix(word: str, vocab: frozenset[str], choices: list[str], nouns: list[str],
         top = [scored[0][2]]  # the same letters: the commoner word ("teh": the), as a noisy channel would
     fixes.append(Correction(word, top[0]))
     return top[0]
+
+
+_RUN_INTO = frozenset({"the", "a", "an", "to", "at", "on", "in", "of", "by", "and", "it", "its", "this", "that", "each",
+                       "every", "all", "more", "less", "too", "very", "so"})
+"""Short words a fast typist runs into the word after them ("thecenter", "tothe left", "moreslowly")."""
+
+
+def _skeleton(word: str) -> str:
+    """``word`` as a fast typist abbreviates it: its first letter, then its consonants ("slower":
+    slwr, "touching": tchng; "y" counts as a consonant, "slowly": slwly)."""
+    return word[0] + re.sub(r"[aeiou]", "", word[1:])
 
 
 def slipped(low: str, count: int, as_noun: bool) -> list[str]:

@@ -136,6 +136,7 @@ def transcript(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
     - :func:`stutters`: a function word said twice ("the uh the rotation", "to to the center") once;
     - :func:`hesitant_repairs`: "uh no" / "um no" before words that repeat the start of what came
       just before ("make step two uh no step three slower") is a self-repair marker ("no wait");
+    - :func:`step_number_repairs`: "step three no four" is step four;
     - :func:`step_homophones`: "to", "too", "for" after a bare step noun where no preposition or
       adverb can stand ("tilt step too more", "rotate step for to 45", "okay so step for should");
     - :func:`misheard_step`: a word that sounds like "step" before a bare number ("stab three");
@@ -145,12 +146,16 @@ def transcript(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
     - :func:`right_opener`: "right so ..." opens the request, it names no side;
     - :func:`then_too`: "... and then step four too" is the same wish for step four;
     - :func:`component_topic`: "the tilt on step three make it ninety five": that tilt is 95;
-    - :func:`spoken_numbers`: "point five seconds", "three quarters of a second", "a hundred and ten".
+    - :func:`spoken_numbers`: "point five seconds", "three quarters of a second", "a hundred and ten",
+      "a sec and a half", "a quarter second", "thirty odd degrees";
+    - :func:`typed_shorthand`: a typist's "s3" for step 3 and "2&3";
+    - :func:`learner_comparatives`: "more long" is longer, "too much fast" too fast.
     """
     fixes: list[spelling.Correction] = []
-    for fix in (discourse_yeah, stutters, hesitant_repairs, step_homophones, misheard_step, unit_homophones,
+    for fix in (discourse_yeah, stutters, hesitant_repairs, step_number_repairs, step_homophones, misheard_step,
+                unit_homophones,
                 number_one, so_slow, right_opener, then_too, component_topic,
-                spoken_numbers):
+                spoken_numbers, typed_shorthand, learner_comparatives):
         text, made = fix(text)
         fixes.extend(made)
     return text, tuple(fixes)
@@ -278,9 +283,43 @@ _HESITANT_NO = re.compile(rf"(?<=[a-z0-9])(?P<marker>\s*,?\s+{_HESITATION}\s*,?\
 _REPAIR_ONSET_FUNCTION = frozenset({"the", "a", "an", "at", "to", "on", "in", "into", "over", "above", "by", "for",
                                     "from", "after", "before", "with", "and", "of", "it", "make", "be"})
 _NUMBER = re.compile(rf"-?\d+(?:\.\d+)?|{'|'.join(spelling.CARDINAL_WORDS)}")
+_CARDINAL_WORDS = "|".join(w for w in spelling.CARDINAL_WORDS if w not in ("zero", "hundred"))
 _CLASSES = _text._SWAPPABLE
 """Word classes whose words repair one another ("faster uh no slower", "the top uh no bottom"), the
 classes ``text._self_repairs`` reads the repair with once the marker is a repair marker."""
+
+
+_STEP_NUMBER_NO = re.compile(
+    rf"\b(?P<noun>steps?|poses?)\s+(?P<old>\d+|{_CARDINAL_WORDS})\s*,?\s+no\s*,?\s+(?P<new>\d+|{_CARDINAL_WORDS})\b"
+    r"(?!\s*(?:s|secs?|seconds?|mins?|minutes?|deg|degrees?|times|%|percent|more|less|point|and a half)\b|\.\d|°)",
+    re.IGNORECASE)
+
+
+_NUMBER_WORDS_SAID = rf"(?:-?\d+(?:\.\d+)?|(?:minus\s+)?(?:{_CARDINAL_WORDS})(?:\s+(?:{_CARDINAL_WORDS}))?)"
+_VALUE_NO = re.compile(
+    rf"\b(?P<lead>to|by|at|take|takes|be|of|for)\s+(?P<old>{_NUMBER_WORDS_SAID})(?P<unit>\s+(?:s|secs?|seconds?|deg|degrees?))?"
+    rf"\s*,?\s+no\s*,?\s+(?P<new>{_NUMBER_WORDS_SAID})\b(?!\s+(?:more|less|further|longer|shorter)\b)", re.IGNORECASE)
+
+
+def step_number_repairs(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
+    """``text`` with a step number repaired by a bare "no" and another number ("set step three no four
+    to sixty", "make step 2 no 3 slower") read as the number said last: after a step's number, "no"
+    cannot be the determiner of what follows (no noun follows), so it is the repair marker. A number
+    with a unit after it ("step three no four seconds") may be the value said instead, and stays.
+    The same for a value after its preposition or verb ("rotate it to forty five no fifty degrees",
+    "take 2 no 3 seconds": it asked about the first), unless a comparative follows ("by 2 no more")."""
+    fixes: list[spelling.Correction] = []
+
+    def fix(m: re.Match[str]) -> str:
+        fixes.append(spelling.Correction(m.group(0), f"{m.group('noun')} {m.group('new')}"))
+        return f"{m.group('noun')} {m.group('new')}"
+
+    def value(m: re.Match[str]) -> str:  # "to forty five no fifty degrees": the value said last
+        fixes.append(spelling.Correction(m.group(0), f"{m.group('lead')} {m.group('new')}"))
+        return f"{m.group('lead')} {m.group('new')}"
+
+    text = _STEP_NUMBER_NO.sub(fix, text)
+    return _VALUE_NO.sub(value, text), tuple(fixes)
 
 
 def hesitant_repairs(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
@@ -315,7 +354,8 @@ _COMPARATIVES = ("more", "less", "further", "farther", "faster", "slower", "quic
 _PREPOSITIONS = ("to", "at", "by", "from", "into", "onto", "with", "under", "above", "below", "up", "down", "off", "on",
                  "in")
 _STEP_HOMOPHONE = re.compile(r"\b(?P<noun>steps?)\s+(?P<said>to|too|tu|for|fore|won|tree|ate|sicks)\b"
-                             r"(?=\s+(?:(?:a bit|a little|a tad|a touch|slightly|much|way|even|a lot)\s+)?"
+                             rf"(?=(?:\s*,?\s+(?:{_HESITATION}|like)\b)*\s*,?"  # "step to uh slower"
+                             r"\s+(?:(?:a bit|a little|a tad|a touch|slightly|much|way|even|a lot)\s+)?"
                              r"(?P<next>[a-z]+)\b|\s*$)", re.IGNORECASE)
 _NOT_FUNCTION = frozenset({"won", "tree", "ate", "sicks"})
 """Homophones that are no function word of a step phrase: after a bare step noun they are the number
@@ -413,7 +453,7 @@ def right_opener(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
     fixes: list[spelling.Correction] = []
 
     def fix(m: re.Match[str]) -> str:
-        fixes.append(spelling.Correction(m.group(0).strip(), ""))
+        fixes.append(spelling.Correction(f"{m.group(0).strip()} {m.group('new')}", m.group("new")))
         return ""
 
     return _RIGHT_OPENER.sub(fix, text), tuple(fixes)
@@ -484,6 +524,32 @@ whole number ("one point two"): there it is no decimal point said without a zero
 after the digits "point" is a step's noun as well ("raise point two so it clears the rim"), so a
 unit must follow ("take point five seconds")."""
 _QUARTERS = re.compile(r"\b(?P<n>two|three) quarters? of an? (?P<unit>second|minute)\b", re.IGNORECASE)
+_NUMBER_SAID = rf"(?:\d+|{'|'.join(w for w in spelling.CARDINAL_WORDS if w != 'hundred')})"
+_HALF_UNIT = r"(?:sec|secs|second|seconds|min|mins|minute|minutes)"
+_HALVES = re.compile(rf"\b(?:(?P<whole>an?|another|one more|1 more)\s+(?P<more>(?:extra|more|additional)\s+)?"
+                     rf"(?P<unit>{_HALF_UNIT})\s+and\s+(?:a\s+half|half(?!\s+(?:the|a|an|of|its|their|that|this|as)\b))"
+                     rf"|(?P<whole2>{_NUMBER_SAID})\s+and\s+half(?=\s+{_HALF_UNIT}\b))\b", re.IGNORECASE)
+"""A whole and a half of a time said the short way: "a sec and a half" (it read "a sec" as 1 s and
+dropped the half: silently 1 s), "a min and a half", "an extra second and a half" (read as one second
+more: silently 1 s), "two and
+half seconds" (the article dropped, as a learner or a recogniser writes it: it asked). Read as "1.5
+seconds", "an extra 1.5 seconds", "two and a half"."""
+
+
+_ROUGHLY = re.compile(rf"\b(?P<n>\d+|{_NUMBER_SAID})(?:\s+odd(?=\s+(?:{_HALF_UNIT}|deg|degrees?|°)\b)|\s*-?\s*ish\b)",
+                      re.IGNORECASE)
+"""A number said as a round figure: "thirty odd degrees" (before a unit: "odd" between the number and
+its unit hid the value, and it asked), "forty-ish", "fortyish" (it read "ish" as "wish"): about
+that number, which the reader reads as the number ("the odd steps", "one odd thing" keep "odd")."""
+
+
+_PART_UNIT = re.compile(rf"(?<!\band )(?<!\band a )\b(?:(?:a|one)\s+)?(?P<part>half|quarter)(?:\s+|\s*-\s*)"
+                        rf"(?P<unit>{_HALF_UNIT})\b(?!\s+of\b)",
+                        re.IGNORECASE)
+"""A fraction said as the adjective of its unit: "a half second faster", "a quarter second" (read as
+a change of speed: x0.667, or as a quarter less of the step's time: 1.35 s; both silently wrong),
+"a half-second": 0.5 and 0.25 of the unit. "half a second", "a quarter of a second" and "one and a
+half seconds" the normal form reads already."""
 
 
 def spoken_numbers(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
@@ -503,12 +569,104 @@ def spoken_numbers(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
         fixes.append(spelling.Correction(m.group(0), f"{value:g} {m.group('unit')}s"))
         return f"{value:g} {m.group('unit')}s"
 
+    def halves(m: re.Match[str]) -> str:
+        if m.group("whole2"):
+            read = f"{m.group('whole2')} and a half"
+        else:  # "an extra second and a half": 1.5 seconds more ("an extra second" was read, the half dropped)
+            unit = "minutes" if m.group("unit").lower().startswith("m") else "seconds"
+            if m.group("whole").lower() in ("another", "one more", "1 more"):
+                read = f"1.5 more {unit}"
+            else:
+                read = f"an {m.group('more')}1.5 {unit}" if m.group("more") else f"1.5 {unit}"
+        fixes.append(spelling.Correction(m.group(0), read))
+        return read
+
     text = _POINT.sub(point, text)
     text = _QUARTERS.sub(quarters, text)
+    text = _HALVES.sub(halves, text)
+
+    def about(m: re.Match[str]) -> str:
+        fixes.append(spelling.Correction(m.group(0), f"about {m.group('n')}"))
+        return f"about {m.group('n')}"
+
+    text = _ROUGHLY.sub(about, text)
+
+    def part(m: re.Match[str]) -> str:
+        value = {"half": 0.5, "quarter": 0.25}[m.group("part").lower()]
+        read = f"{value:g} {m.group('unit')}"
+        fixes.append(spelling.Correction(m.group(0), read))
+        return read
+
+    text = _PART_UNIT.sub(part, text)
     if re.search(r"\ba hundred\b", text, re.IGNORECASE):
         fixes.append(spelling.Correction("a hundred", "one hundred"))
         text = re.sub(r"\ba hundred\b", "one hundred", text, flags=re.IGNORECASE)
     return text, tuple(fixes)
+
+
+# ---------------------------------------------------------------- comparatives a learner of English says
+
+_COMPARATIVE_OF = {"long": "longer", "short": "shorter", "fast": "faster", "slow": "slower", "quick": "quicker",
+                   "deep": "deeper", "high": "higher", "low": "lower", "soft": "softer", "stiff": "stiffer",
+                   "hard": "harder", "firm": "firmer", "steep": "steeper", "far": "further", "gentle": "gentler"}
+_MORE_ADJECTIVE = re.compile(rf"\b(?P<said>(?:more|too much|much too)\s+(?P<adj>{'|'.join(_COMPARATIVE_OF)}))\b"
+                             r"(?!\s+(?:than|as)\b)", re.IGNORECASE)
+
+
+def learner_comparatives(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
+    """``text`` with the comparatives a learner of English builds word by word: "more long" is
+    "longer" (it asked: "more" before an adjective of one syllable was read only for "slow" and
+    "fast"), and "too much fast" is "too fast" (the degree "too" said with "much": it asked).
+    "more" before a noun ("more force") and "too much" before one ("too much pressure") keep
+    their words."""
+    fixes: list[spelling.Correction] = []
+
+    def fix(m: re.Match[str]) -> str:
+        adj = m.group("adj").lower()
+        read = _COMPARATIVE_OF[adj] if m.group("said").lower().startswith("more") else f"too {adj}"
+        fixes.append(spelling.Correction(m.group("said"), read))
+        return read
+
+    return _MORE_ADJECTIVE.sub(fix, text), tuple(fixes)
+
+
+# ---------------------------------------------------------------- a fast typist's shorthand
+
+_STEP_S = re.compile(r"(?<![\w.'-])(?P<said>[sS](?P<n>\d{1,2}))(?![\w.%°-])")
+_AMPERSAND = re.compile(r"(?<=[\w)])\s*&\s*(?=[\w(])")
+_EQUALS = re.compile(r"(?<=[a-z])\s*=\s*(?=-?\d)", re.IGNORECASE)
+_ATTRIBUTE = r"(?:rot|rotate|rotation|angle|tilt|tilting|turn|turning|dur|duration|time|timing|secs?|seconds?|deg|°)"
+_ARROW = re.compile(r"(?P<old>-?\d+(?:\.\d+)?)\s*(?:deg|°|s|secs?)?\s*(?:->|=>|→)\s*(?=(?P<new>-?\d+(?:\.\d+)?)\b)",
+                    re.IGNORECASE)
+
+
+def typed_shorthand(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
+    """``text`` with a researcher's shorthand written out: "s3" (a letter s glued before a step
+    number, as "TP3" or "step3" are) is step 3 ("s3 -> 2.5s" set every step to 2.5 s: silently
+    wrong; "rot s5 to 0" asked), "&" glued between two words or numbers is "and" ("swap 2&3"
+    asked), "=" glued after a word is its value ("dur=2.5" asked), and an old value "->" the new one
+    after an attribute ("rot 45->90") is the new value (it asked about 90). "3s" (seconds), "s"
+    alone and an arrow after no attribute ("move 2 -> 4") keep their reading."""
+    fixes: list[spelling.Correction] = []
+
+    def step(m: re.Match[str]) -> str:
+        fixes.append(spelling.Correction(m.group("said"), f"step {m.group('n')}"))
+        return f"step {m.group('n')}"
+
+    def ampersand(m: re.Match[str]) -> str:
+        fixes.append(spelling.Correction("&", "and"))
+        return " and "
+
+    def arrow(m: re.Match[str]) -> str:
+        if not re.search(rf"\b{_ATTRIBUTE}\W*$", text[:m.start()], re.IGNORECASE):
+            return m.group(0)  # "move 2 -> 4": no value of an attribute, the arrow may be a move
+        fixes.append(spelling.Correction(f"{m.group(0).strip()} {m.group('new')}", m.group("new")))
+        return ""
+
+    text = _STEP_S.sub(step, text)
+    text = _EQUALS.sub(" ", text)  # "dur=2.5": the value of what it names, as "stiffness=high" is
+    text = _ARROW.sub(arrow, text)
+    return _AMPERSAND.sub(ampersand, text), tuple(fixes)
 
 
 # ---------------------------------------------------------------- "so" joining a run-on to an imperative
@@ -542,6 +700,7 @@ def so_slow(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
     return _SO_SLOW.sub(fix, text), tuple(fixes)
 
 
-__all__ = ["component_topic", "discourse_yeah", "hesitant_repairs", "join_split", "misheard_step", "number_one",
-           "right_opener", "so_slow", "spelled", "spoken_numbers", "step_homophones", "stutters", "then_too",
-           "till_for_tilt", "too_for_to", "transcript", "unit_homophones"]
+__all__ = ["component_topic", "discourse_yeah", "hesitant_repairs", "join_split", "learner_comparatives",
+           "misheard_step", "number_one", "right_opener", "so_slow", "spelled", "spoken_numbers", "step_homophones",
+           "step_number_repairs", "stutters", "then_too", "till_for_tilt", "too_for_to", "transcript",
+           "typed_shorthand", "unit_homophones"]
