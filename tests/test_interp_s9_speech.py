@@ -17,14 +17,16 @@ refused / silently wrong, a "must ask" or "must refuse" probe counts as right wh
   (left: "tilt -60 on 3" asks what "3" changes).
 
 Set aside (10 more, written with the others, run before and after only, never studied): before
-7 / 3 / 0 / 0 (per voice a 1/1/0/0, b 3/0/0/0, c 1/2/0/0, d 2/0/0/0), after: see the end of this
-docstring.
+7 / 3 / 0 / 0 (per voice a 1/1/0/0, b 3/0/0/0, c 1/2/0/0, d 2/0/0/0), after 7 / 3 / 0 / 0, the
+same per voice: the fixes did not reach them.
 
 Batch 2 (25 more, written after the fixes of the probe set, on constructions it did not try;
 measured on the parent commit and before the changes it led to): parent 18 / 4 / 1 / 2 (silently
-wrong: "2x slower on s4" slowed every step, "s9 slower" slowed every step), with causes 1-7 20 / 4 /
-1 / 0, after causes 8-9 24 / 0 / 1 / 0 (left: "could the last one take a dozen seconds? I want to
-watch it closely" is refused for "watch", a scope question outside this topic).
+wrong: "2x slower on s4" slowed every step, "s9 slower" slowed every step), with the first version
+of causes 1-7 20 / 4 / 1 / 0, after the additions it showed ("=" and "->" in cause 2, "del" / "dur"
+in cause 3, the repaired value in cause 4) 24 / 0 / 1 / 0 (left: "could the last one take a dozen
+seconds? I want to watch it closely" is refused for "watch", a scope question outside this topic).
+Causes 8-11 came from about 60 sentences tried by hand while fixing (docs/interpreter.md).
 """
 
 from __future__ import annotations
@@ -246,7 +248,7 @@ def test_more_before_a_comparison_and_too_much_before_a_noun_keep_their_words():
     assert spoken.learner_comparatives("too much pressure on step 3")[1] == ()
 
 
-# --- cause 10: a fraction said as the adjective of its unit: "a quarter second" --------------------
+# --- cause 9: a fraction said as the adjective of its unit: "a quarter second" --------------------
 
 
 def test_a_half_second_faster():
@@ -268,10 +270,10 @@ def test_one_and_a_half_seconds_and_a_quarter_of_a_second_keep_their_reading():
     assert spoken.spoken_numbers("step 2 one and a half seconds")[1] == ()
     assert spoken.spoken_numbers("give step one a quarter of a second more")[1] == ()
     start, out = applied(VISION, "step 2 one and a half seconds")
-    assert durations(out)[1] == 1.5
+    assert changed(start, out) == {2} and durations(out)[1] == 1.5
 
 
-# --- cause 11: a short function word run into the next word: "thecenter" --------------------------
+# --- cause 10: a short function word run into the next word: "thecenter" --------------------------
 
 
 def test_the_run_into_a_point():
@@ -293,3 +295,56 @@ def test_an_english_word_that_splits_stays():
     vocab = spelling.vocabulary(())
     assert spelling.correct("put it atop the tray", vocab)[1] == ()  # "a top"
     assert spelling.correct("go onto the tray", vocab)[1] == ()  # "on to"
+
+
+# --- cause 8: wishes about two steps said in one breath -------------------------------------------
+
+
+def test_two_durations_run_on():
+    start, out = applied(STUDY, "step 2 three seconds step 3 four seconds")
+    assert changed(start, out) == {2, 3} and durations(out)[1:3] == [3.0, 4.0]  # it asked
+
+
+def test_two_angles_run_on_in_words():
+    start, out = applied(STUDY, "step two sixty degrees step three thirty degrees")
+    assert changed(start, out) == {2, 3} and [x.angle_deg for x in labels(out)[1:3]] == [60, 30]
+
+
+def test_a_run_on_with_hesitations():
+    start, out = applied(STUDY, "um step two like three seconds uh step three four seconds")
+    assert changed(start, out) == {2, 3} and durations(out)[1:3] == [3.0, 4.0]
+
+
+def test_a_comparative_then_a_height_run_on():
+    start, out = applied(VISION, "step two slower uh step four touching")
+    assert durations(out)[1] > durations(start)[1] and labels(out)[3].vertical == "touching"
+
+
+def test_a_step_after_a_preposition_or_with_nothing_said_keeps_its_words():
+    assert spoken.run_on_steps("move step 2 after step 3")[1] == ()
+    assert spoken.run_on_steps("step 2 three seconds step 3 too")[1] == ()
+    assert spoken.run_on_steps("slow down by 2 seconds steps 3 and 4")[1] == ()
+    assert spoken.run_on_steps("make step 2 three seconds longer than step 3")[1] == ()
+
+
+# --- cause 11: "sec and" between a determiner and a step noun is "second" ---------------------------
+
+
+def test_the_sec_and_one():
+    start, out = applied(STUDY, "make the sec and one faster")
+    assert changed(start, out) == {2}  # every step was made faster
+
+
+def test_the_sec_and_step():
+    start, out = applied(STUDY, "make the sec and step slower")
+    assert changed(start, out) == {2} and durations(out)[1] > durations(start)[1]
+
+
+def test_the_sec_and_tilt():
+    start, out = applied(POUR, "so the sec and tilt should tilt further")
+    assert changed(start, out) == {3} and labels(out)[2].angle_deg < labels(start)[2].angle_deg
+
+
+def test_a_sec_and_a_step_keep_their_words():
+    assert spoken.sec_and_second("step 2 should take a sec and step 3 two secs")[1] == ()
+    assert spoken.sec_and_second("give it a sec and then step 3")[1] == ()

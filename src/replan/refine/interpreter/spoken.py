@@ -149,13 +149,15 @@ def transcript(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
     - :func:`spoken_numbers`: "point five seconds", "three quarters of a second", "a hundred and ten",
       "a sec and a half", "a quarter second", "thirty odd degrees";
     - :func:`typed_shorthand`: a typist's "s3" for step 3 and "2&3";
-    - :func:`learner_comparatives`: "more long" is longer, "too much fast" too fast.
+    - :func:`learner_comparatives`: "more long" is longer, "too much fast" too fast;
+    - :func:`run_on_steps`: "step 2 three seconds step 3 four seconds" is two wishes;
+    - :func:`sec_and_second`: "the sec and one" is the second one.
     """
     fixes: list[spelling.Correction] = []
     for fix in (discourse_yeah, stutters, hesitant_repairs, step_number_repairs, step_homophones, misheard_step,
                 unit_homophones,
                 number_one, so_slow, right_opener, then_too, component_topic,
-                spoken_numbers, typed_shorthand, learner_comparatives):
+                spoken_numbers, typed_shorthand, learner_comparatives, run_on_steps, sec_and_second):
         text, made = fix(text)
         fixes.extend(made)
     return text, tuple(fixes)
@@ -453,7 +455,7 @@ def right_opener(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
     fixes: list[spelling.Correction] = []
 
     def fix(m: re.Match[str]) -> str:
-        fixes.append(spelling.Correction(f"{m.group(0).strip()} {m.group('new')}", m.group("new")))
+        fixes.append(spelling.Correction(m.group(0).strip(), ""))
         return ""
 
     return _RIGHT_OPENER.sub(fix, text), tuple(fixes)
@@ -630,6 +632,66 @@ def learner_comparatives(text: str) -> tuple[str, tuple[spelling.Correction, ...
     return _MORE_ADJECTIVE.sub(fix, text), tuple(fixes)
 
 
+# ---------------------------------------------------------------- "the sec and step": the second step
+
+_SEC_AND = re.compile(r"\b(?P<det>the|that|this|your)\s+(?P<said>sec\s+and|seck\s+and|sec\s+end)"
+                      r"(?=\s+(?:step|one|tilt|pose|move|movement|motion|position|point|stop|waypoint)\b)",
+                      re.IGNORECASE)
+
+
+def sec_and_second(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
+    """``text`` with "sec and" between a determiner and a step noun read as "second", the word a
+    recogniser split ("make the sec and one faster" made every step faster: silently wrong; "the sec
+    and step" asked). "Sec" is no noun a determiner takes before "and" and a step noun; "take a sec
+    and step 3 ..." keeps its words."""
+    fixes: list[spelling.Correction] = []
+
+    def fix(m: re.Match[str]) -> str:
+        fixes.append(spelling.Correction(m.group("said"), "second"))
+        return f"{m.group('det')} second"
+
+    return _SEC_AND.sub(fix, text), tuple(fixes)
+
+
+# ---------------------------------------------------------------- a run-on of wishes about steps
+
+_RUN_ON_TOKEN = re.compile(r"[a-z0-9.'-]+|[,.;:!?]", re.IGNORECASE)
+_STEP_NUMBER = re.compile(rf"\d+|{_CARDINAL_WORDS}", re.IGNORECASE)
+_VALUE_END = frozenset({"s", "sec", "secs", "second", "seconds", "deg", "degree", "degrees", "touching", "touch",
+                        "above", "below", *(c for c in _COMPARATIVES if c not in ("more", "less"))})
+"""Words that end what a wish says of its step: a unit after its number, a comparative, a height."""
+
+
+def run_on_steps(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
+    """``text`` with "and" put between two wishes about steps said in one breath without a
+    conjunction ("step 2 three seconds step 3 four seconds" asked; "step two to sixty step three to
+    thirty" read "step three to thirty" as a range): where a step reference follows right after the
+    value or the comparative that ends a wish about an earlier step ("... three seconds", "... to
+    sixty", "... slower"), and its own words hold a value too. A step after a preposition ("move step
+    2 after step 3", "slower than step 3"), after a value with no step before it ("slow down by 2
+    seconds steps 3 and 4") or with nothing said of it ("... step 3 too") keeps the words as said."""
+    tokens = list(_RUN_ON_TOKEN.finditer(text))
+    words = [t.group(0).lower() for t in tokens]
+    refs = [k for k in range(len(words) - 1) if words[k] in ("step", "steps") and _STEP_NUMBER.fullmatch(words[k + 1])]
+    fixes: list[spelling.Correction] = []
+    cut: list[int] = []
+    for i, j in itertools.pairwise(refs):
+        between = [w for w in words[i + 2:j] if w != "like" and not _HESITATION_WORD.fullmatch(w)]
+        before = between[-1] if between else ""
+        if not between or any(w in ",.;:!?" or w in ("and", "then", "or", "but") for w in between):
+            continue
+        said_value = before in _VALUE_END or (_NUMBER.fullmatch(before) is not None and before not in ("one",))
+        end = next((r for r in refs if r > j), len(words))
+        after = words[j + 2:end]
+        if said_value and any(w in _VALUE_END or _NUMBER.fullmatch(w) for w in after):
+            cut.append(tokens[j].start())
+            ref = f"{words[j]} {words[j + 1]}"
+            fixes.append(spelling.Correction(f"{before} {ref}", f"{before} and {ref}"))
+    for at in reversed(cut):
+        text = text[:at] + "and " + text[at:]
+    return text, tuple(fixes)
+
+
 # ---------------------------------------------------------------- a fast typist's shorthand
 
 _STEP_S = re.compile(r"(?<![\w.'-])(?P<said>[sS](?P<n>\d{1,2}))(?![\w.%°-])")
@@ -701,6 +763,6 @@ def so_slow(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
 
 
 __all__ = ["component_topic", "discourse_yeah", "hesitant_repairs", "join_split", "learner_comparatives",
-           "misheard_step", "number_one", "right_opener", "so_slow", "spelled", "spoken_numbers", "step_homophones",
-           "step_number_repairs", "stutters", "then_too", "till_for_tilt", "too_for_to", "transcript",
-           "typed_shorthand", "unit_homophones"]
+           "misheard_step", "number_one", "right_opener", "run_on_steps", "sec_and_second", "so_slow", "spelled",
+           "spoken_numbers", "step_homophones", "step_number_repairs", "stutters", "then_too", "till_for_tilt",
+           "too_for_to", "transcript", "typed_shorthand", "unit_homophones"]
