@@ -26,7 +26,7 @@ wrong: "2x slower on s4" slowed every step, "s9 slower" slowed every step), with
 of causes 1-7 20 / 4 / 1 / 0, after the additions it showed ("=" and "->" in cause 2, "del" / "dur"
 in cause 3, the repaired value in cause 4) 24 / 0 / 1 / 0 (left: "could the last one take a dozen
 seconds? I want to watch it closely" is refused for "watch", a scope question outside this topic).
-Causes 8-11 came from about 60 sentences tried by hand while fixing (docs/interpreter.md).
+Causes 8-13 came from about 85 sentences tried by hand while fixing (docs/interpreter.md).
 """
 
 from __future__ import annotations
@@ -348,3 +348,57 @@ def test_the_sec_and_tilt():
 def test_a_sec_and_a_step_keep_their_words():
     assert spoken.sec_and_second("step 2 should take a sec and step 3 two secs")[1] == ()
     assert spoken.sec_and_second("give it a sec and then step 3")[1] == ()
+
+
+# --- cause 12: "half again as long": 1.5 times ----------------------------------------------------
+
+
+def test_half_again_as_long():
+    start, out = applied(STUDY, "step three half again as long")
+    assert changed(start, out) == {3} and durations(out)[2] == 3.0  # a repetition of step 3
+
+
+def test_half_as_long_again():
+    start, out = applied(STUDY, "make step 4 half as long again")
+    assert changed(start, out) == {4} and durations(out)[3] == 3.0
+
+
+def test_half_again_as_slow_on_a_step():
+    start, out = applied(VISION, "can step one be half again as slow")
+    assert changed(start, out) == {1} and durations(out)[0] == 3.0
+
+
+def test_half_as_long_is_half():
+    assert spoken.spoken_numbers("step 2 half as long")[1] == ()
+    start, out = applied(STUDY, "step 2 half as long")
+    assert durations(out)[1] == 0.75
+
+
+# --- cause 13: a decimal written with a comma before its unit -------------------------------------
+
+
+def test_a_decimal_comma_in_seconds():
+    start, out = applied(STUDY, "step 2 2,5 seconds")
+    assert changed(start, out) == {2} and durations(out)[1] == 2.5  # 5 s
+
+
+def test_a_decimal_comma_glued_to_its_unit():
+    start, out = applied(POUR, "stp3 1,5s pls")
+    assert changed(start, out) == {3} and durations(out)[2] == 1.5
+
+
+def test_a_decimal_comma_in_a_sentence():
+    start, out = applied(VISION, "the last step should take 3,5 sec")
+    assert changed(start, out) == {5} and durations(out)[4] == 3.5
+
+
+def test_a_comma_after_a_step_noun_lists_steps():
+    assert spoken.spoken_numbers("steps 2,5 slower")[1] == ()
+    start, out = applied(STUDY, "steps 2,5 slower")
+    assert changed(start, out) == {2, 5}
+    assert spoken.spoken_numbers("step 2,5 s")[1] == ()
+
+
+def test_nr_is_number():
+    start, out = applied(STUDY, "step nr 3 slower")
+    assert changed(start, out) == {3}

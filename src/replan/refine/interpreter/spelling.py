@@ -33,7 +33,7 @@ ORDINAL_WORDS = tuple(text.ORDINALS)
 NUMBER_WORDS = frozenset({*CARDINAL_WORDS, *ORDINAL_WORDS, "minus", "plus", "half", "quarter", "twice", "thrice",
                           "once"})
 _SHORT = {"pls": "please", "plz": "please", "plees": "please", "thx": "thanks", "thnx": "thanks", "u": "you",
-          "ur": "your", "r": "are", "rot": "rotate", "del": "delete",
+          "ur": "your", "r": "are", "rot": "rotate", "del": "delete", "nr": "number",
           "dur": "duration", "b4": "before", "w/": "with", "w/o": "without", "abt": "about",
           "nd": "and", "n": "and", "an'": "and", "bc": "because", "cuz": "because", "tho": "though"}
 """Shorthand of typed chat ("rasie it pls"): read as the word it stands for."""

@@ -554,6 +554,17 @@ a change of speed: x0.667, or as a quarter less of the step's time: 1.35 s; both
 half seconds" the normal form reads already."""
 
 
+_HALF_AGAIN = re.compile(r"\bhalf\s+again\s+as\s+(?P<adj>long|slow)\b|\bhalf\s+as\s+(?P<adj2>long|slow)\s+again\b",
+                         re.IGNORECASE)
+""""Half again as long" (or "half as long again"): 1.5 times as long; it was read as a repetition of
+the step ("again") and a slower step (silently wrong). "half as long" (0.5 times) keeps its words."""
+_DECIMAL_COMMA = re.compile(r"(?<!step )(?<!steps )(?<!pose )(?<!poses )(?<![\d,])(?P<whole>\d+),(?P<part>\d{1,2})"
+                            r"(?=\s*(?:s|secs?|seconds?|deg|degrees?|°)(?![a-z]))", re.IGNORECASE)
+"""A decimal written with a comma, as much of the world writes it, before a unit ("step 2 2,5 seconds"
+set 5 s: silently wrong): the decimal point. After a step noun ("steps 2,5 ...") the comma lists
+steps and stays."""
+
+
 def spoken_numbers(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
     """``text`` with numbers said as people say them written the way the number reader reads them:
     a decimal said without its zero ("take point five seconds": 0.5, it read 5), "three quarters of
@@ -600,6 +611,20 @@ def spoken_numbers(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
         return read
 
     text = _PART_UNIT.sub(part, text)
+
+    def again(m: re.Match[str]) -> str:
+        read = f"1.5 times as {m.group('adj') or m.group('adj2')}"
+        fixes.append(spelling.Correction(m.group(0), read))
+        return read
+
+    text = _HALF_AGAIN.sub(again, text)
+
+    def comma(m: re.Match[str]) -> str:
+        read = f"{m.group('whole')}.{m.group('part')}"
+        fixes.append(spelling.Correction(m.group(0), read))
+        return read
+
+    text = _DECIMAL_COMMA.sub(comma, text)
     if re.search(r"\ba hundred\b", text, re.IGNORECASE):
         fixes.append(spelling.Correction("a hundred", "one hundred"))
         text = re.sub(r"\ba hundred\b", "one hundred", text, flags=re.IGNORECASE)
