@@ -26,12 +26,13 @@ wrong: "2x slower on s4" slowed every step, "s9 slower" slowed every step), with
 of causes 1-7 20 / 4 / 1 / 0, after the additions it showed ("=" and "->" in cause 2, "del" / "dur"
 in cause 3, the repaired value in cause 4) 24 / 0 / 1 / 0 (left: "could the last one take a dozen
 seconds? I want to watch it closely" is refused for "watch", a scope question outside this topic).
-Causes 8-13 came from about 85 sentences tried by hand while fixing (docs/interpreter.md).
+Causes 8-14 came from about 105 sentences tried by hand while fixing (docs/interpreter.md).
 """
 
 from __future__ import annotations
 
 from interp_cases import POUR, STUDY, VISION, applied, asked, changed, durations, labels, trajectory
+from replan.bt import BehaviorTree, Repeat
 from replan.refine.interpreter import spelling, spoken
 
 # --- cause 1: a whole and a half said the short way ---------------------------------------------
@@ -371,7 +372,7 @@ def test_half_again_as_slow_on_a_step():
 def test_half_as_long_is_half():
     assert spoken.spoken_numbers("step 2 half as long")[1] == ()
     start, out = applied(STUDY, "step 2 half as long")
-    assert durations(out)[1] == 0.75
+    assert changed(start, out) == {2} and durations(out)[1] == 0.75
 
 
 # --- cause 13: a decimal written with a comma before its unit -------------------------------------
@@ -402,3 +403,46 @@ def test_a_comma_after_a_step_noun_lists_steps():
 def test_nr_is_number():
     start, out = applied(STUDY, "step nr 3 slower")
     assert changed(start, out) == {3}
+
+
+# --- cause 14: a count's homophone before "times" or between "the last" and a plural step noun ------
+
+
+def _cycles(tree: BehaviorTree) -> int:
+    """The runs of the plan's Repeat nodes (1 without one)."""
+    out = 1
+    for _, node in tree.walk():
+        if isinstance(node, Repeat):
+            out *= node.num_cycles
+    return out
+
+
+def test_for_times_is_four_times():
+    start, out = applied(VISION, "do the whole wipe for times")
+    assert _cycles(start) == 1 and _cycles(out) == 4  # a contact edit with no repetition
+
+
+def test_repeat_it_for_times():
+    _, out = applied(POUR, "um repeat it for times")
+    assert _cycles(out) == 4
+
+
+def test_the_last_to_steps():
+    start, out = applied(POUR, "the last to steps slower")
+    assert changed(start, out) == {3, 4}  # it asked
+
+
+def test_the_first_too_steps():
+    start, out = applied(STUDY, "um the first too steps a bit faster")
+    assert changed(start, out) == {1, 2}
+    assert all(a < b for a, b in zip(durations(out)[:2], durations(start)[:2], strict=True))
+
+
+def test_the_last_for_steps():
+    start, out = applied(STUDY, "so the last for steps should go faster")
+    assert changed(start, out) == {2, 3, 4, 5}
+
+
+def test_for_the_times_and_the_last_step_to_keep_their_words():
+    assert spoken.unit_homophones("thanks for the times you helped")[1] == ()
+    assert spoken.unit_homophones("the last step to the center")[1] == ()

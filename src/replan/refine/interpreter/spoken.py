@@ -428,10 +428,21 @@ _UNIT_HOMOPHONE = re.compile(r"\b(?P<said>to|too|tu|won|tree|ate)\s+(?=(?:more\s
 """A homophone of a number before a plural unit ("take too seconds", "tilt it to more degrees",
 "repeat it tree times"): a unit in the plural needs a count before it, and no preposition or adverb
 of this reader stands there."""
+_FOR_TIMES = re.compile(r"\b(?P<said>for|fore)\s+(?=(?:more\s+|extra\s+|whole\s+|full\s+)?times\b)",
+                        re.IGNORECASE)
+""""for times": four ("do the whole wipe for times" was a contact edit with no repetition: silently
+wrong); "for" has a determiner after it before a plural noun ("for the times"), never a bare "times"."""
+_COUNTED_STEPS = re.compile(r"\b(?P<det>the|those|these|your)\s+"
+                            r"(?P<which>first|last|next|final|other|previous|middle)\s+"
+                            r"(?P<said>to|too|tu|for|fore|tree|won)\s+(?=(?:steps|poses|ones|points|moves|tilts|"
+                            r"positions|waypoints)\b)", re.IGNORECASE)
+"""A count's homophone between "the last" / "the first" and a plural step noun ("the last to steps",
+"the first for ones" asked): a preposition cannot stand between an adjective and its noun."""
 
 
 def unit_homophones(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
-    """``text`` with the number a homophone stands for before a plural unit (``_UNIT_HOMOPHONE``)."""
+    """``text`` with the number a homophone stands for before a plural unit (``_UNIT_HOMOPHONE``,
+    ``_FOR_TIMES``) and between "the last" and a plural step noun (``_COUNTED_STEPS``)."""
     fixes: list[spelling.Correction] = []
 
     def fix(m: re.Match[str]) -> str:
@@ -439,7 +450,14 @@ def unit_homophones(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
         fixes.append(spelling.Correction(m.group("said"), read))
         return read + " "
 
-    return _UNIT_HOMOPHONE.sub(fix, text), tuple(fixes)
+    def counted(m: re.Match[str]) -> str:
+        read = spelling.NUMBER_HOMOPHONES[m.group("said").lower()]
+        fixes.append(spelling.Correction(m.group("said"), read))
+        return f"{m.group('det')} {m.group('which')} {read} "
+
+    text = _UNIT_HOMOPHONE.sub(fix, text)
+    text = _FOR_TIMES.sub(fix, text)
+    return _COUNTED_STEPS.sub(counted, text), tuple(fixes)
 
 
 # ---------------------------------------------------------------- "right so": an opener, not a side
