@@ -187,6 +187,33 @@ PROBES2: list[tuple[str, str, bool, str, str, Check | str]] = [
     ("e25", "d", False, STUDY, "make step for a bit", ASK),
 ]
 
+# batch 3: written at the end, after every fix, and measured once (not tuned on)
+PROBES3: list[tuple[str, str, bool, str, str, Check | str]] = [
+    ("f1", "a", False, VISION, "step three please the sponge not go under, only touch",
+     only(s3={"vertical": "touching"})),
+    ("f2", "a", False, POUR, "the tilt of step two i want minus fifty, no more", only(s2={"angle": -50})),
+    ("f3", "a", False, STUDY, "for the step five you make it two second and half", only(s5={"dur": 2.5})),
+    ("f4", "a", False, VISION, "make the first step more long one second", only(s1={"dur": 3.0})),
+    ("f5", "b", False, POUR, "s2 tilt -> -55", only(s2={"angle": -55})),
+    ("f6", "b", False, STUDY, "s4,s5 fstr", only(s4={"dur": faster}, s5={"dur": faster})),
+    ("f7", "b", False, VISION, "stpe 1 -> cntre pls", only(s1={"ip": "center"})),
+    ("f8", "b", False, STUDY, "rot s3 +15", only(s3={"angle": -30})),
+    ("f9", "c", False, POUR,
+     "I feel like the very last move back is a touch rushed, maybe give it an extra half second?",
+     only(s4={"dur": 3.0})),
+    ("f10", "c", False, STUDY, "would it be awful if step one took, like, a second and a half instead?",
+     only(s1={"dur": 1.5})),
+    ("f11", "c", False, VISION, "my only gripe: step four floats above the tray, it really ought to be touching it",
+     only(s4={"vertical": "touching"})),
+    ("f12", "c", False, POUR, "the second tilt goes a bit too far for my taste, maybe stop at seventy or so?",
+     only(s3={"angle": -70})),
+    ("f13", "d", False, STUDY, "okay um so the the third step uh should take like four seconds", only(s3={"dur": 4.0})),
+    ("f14", "d", False, POUR, "tilt step too uh to minus fifty five no sixty", only(s2={"angle": -60})),
+    ("f15", "d", False, VISION, "step for should uh be at the centre no the right edge",
+     only(s4={"ip": "right-edge mid point"})),
+    ("f16", "d", False, STUDY, "so yeah make step five um a bit slower yeah", only(s5={"dur": slower})),
+]
+
 
 def outcome(plan: str, text: str, expect: Check | str) -> tuple[str, str]:
     """(kind, note): kind is right / asked / refused / wrong."""
@@ -209,7 +236,8 @@ def main() -> None:
     show_aside = "--aside" in sys.argv
     verbose = "-v" in sys.argv
     table: dict[tuple[str, bool], collections.Counter[str]] = collections.defaultdict(collections.Counter)
-    for pid, voice, aside, plan, text, expect in (PROBES2 if "--batch2" in sys.argv else PROBES):
+    batch = PROBES3 if "--batch3" in sys.argv else PROBES2 if "--batch2" in sys.argv else PROBES
+    for pid, voice, aside, plan, text, expect in batch:
         kind, note = outcome(plan, text, expect)
         table[(voice, aside)][kind] += 1
         if verbose and (not aside or show_aside) and kind != "right":

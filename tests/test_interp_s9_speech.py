@@ -446,3 +446,68 @@ def test_the_last_for_steps():
 def test_for_the_times_and_the_last_step_to_keep_their_words():
     assert spoken.unit_homophones("thanks for the times you helped")[1] == ()
     assert spoken.unit_homophones("the last step to the center")[1] == ()
+
+
+# --- found by batch 3 (measured once, then its silently wrong cases studied) ----------------------
+
+
+def test_a_plus_sign_is_a_change_by_it():
+    start, out = applied(STUDY, "rot s3 +15")
+    assert changed(start, out) == {3} and labels(out)[2].angle_deg == -30  # set to 15°
+
+
+def test_a_plus_sign_on_a_duration():
+    start, out = applied(STUDY, "step 3 +2s")
+    assert changed(start, out) == {3} and durations(out)[2] == 4.0
+
+
+def test_a_plus_sign_on_an_angle_in_degrees():
+    start, out = applied(STUDY, "turn step 4 +10 deg please")
+    assert changed(start, out) == {4} and labels(out)[3].angle_deg == 55
+
+
+def test_by_plus_keeps_its_words():
+    assert spoken.typed_shorthand("rotate step 3 by +15")[1] == ()
+
+
+def test_a_touch_after_a_verb_of_being_is_a_degree():
+    start, out = applied(POUR, "the last move is a touch rushed")
+    assert changed(start, out) == {4} and labels(out) == labels(start)  # it touched the glass
+
+
+def test_a_touch_after_feels_and_looks():
+    start, out = applied(STUDY, "step two feels a touch hurried")
+    assert changed(start, out) == {2} and labels(out) == labels(start)
+    start, out = applied(VISION, "honestly step 5 looks a touch slow")
+    assert changed(start, out) == {5} and durations(out)[4] < durations(start)[4]
+
+
+def test_a_touch_as_a_contact_keeps_its_reading():
+    start, out = applied(VISION, "step 4 should be a touch")
+    assert labels(out)[3].vertical == "touching" and labels(start)[3].vertical == "above"
+
+
+def test_a_comparative_then_its_amount():
+    start, out = applied(STUDY, "make the first step more long one second")
+    assert changed(start, out) == {1} and durations(out)[0] == 3.0  # set 1 s
+
+
+def test_slower_then_seconds():
+    start, out = applied(STUDY, "step 1 slower 2 seconds")
+    assert changed(start, out) == {1} and durations(out)[0] == 4.0
+
+
+def test_shorter_then_a_sec_and_a_half():
+    start, out = applied(STUDY, "step 3 shorter a second and a half")
+    assert changed(start, out) == {3} and durations(out)[2] == 0.5
+
+
+def test_a_comparative_then_than_or_a_comma_keeps_its_words():
+    assert spoken.learner_comparatives("step 1 faster than 2 seconds")[1] == ()
+    assert spoken.learner_comparatives("make step 2 faster, 1 second")[1] == ()
+
+
+def test_a_unit_and_half():
+    start, out = applied(STUDY, "for the step five you make it two second and half")
+    assert changed(start, out) == {5} and durations(out)[4] == 2.5  # 2 s
+    assert spoken.spoken_numbers("step 5 two seconds and half the speed")[1] == ()

@@ -548,10 +548,12 @@ _NUMBER_SAID = rf"(?:\d+|{'|'.join(w for w in spelling.CARDINAL_WORDS if w != 'h
 _HALF_UNIT = r"(?:sec|secs|second|seconds|min|mins|minute|minutes)"
 _HALVES = re.compile(rf"\b(?:(?P<whole>an?|another|one more|1 more)\s+(?P<more>(?:extra|more|additional)\s+)?"
                      rf"(?P<unit>{_HALF_UNIT})\s+and\s+(?:a\s+half|half(?!\s+(?:the|a|an|of|its|their|that|this|as)\b))"
-                     rf"|(?P<whole2>{_NUMBER_SAID})\s+and\s+half(?=\s+{_HALF_UNIT}\b))\b", re.IGNORECASE)
+                     rf"|(?P<whole2>{_NUMBER_SAID})\s+and\s+half(?=\s+{_HALF_UNIT}\b)"
+                     rf"|(?P<whole3>{_NUMBER_SAID})\s+(?P<unit3>{_HALF_UNIT})\s+and\s+half"
+                     r"(?!\s+(?:the|a|an|of|its|their|that|this|as)\b))\b", re.IGNORECASE)
 """A whole and a half of a time said the short way: "a sec and a half" (it read "a sec" as 1 s and
 dropped the half: silently 1 s), "a min and a half", "an extra second and a half" (read as one second
-more: silently 1 s), "two and
+more: silently 1 s), "two second and half" (silently 2 s), "two and
 half seconds" (the article dropped, as a learner or a recogniser writes it: it asked). Read as "1.5
 seconds", "an extra 1.5 seconds", "two and a half"."""
 
@@ -603,6 +605,8 @@ def spoken_numbers(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
     def halves(m: re.Match[str]) -> str:
         if m.group("whole2"):
             read = f"{m.group('whole2')} and a half"
+        elif m.group("whole3"):  # "two second and half": the article dropped after the unit
+            read = f"{m.group('whole3')} {m.group('unit3')} and a half"
         else:  # "an extra second and a half": 1.5 seconds more ("an extra second" was read, the half dropped)
             unit = "minutes" if m.group("unit").lower().startswith("m") else "seconds"
             if m.group("whole").lower() in ("another", "one more", "1 more"):
@@ -658,6 +662,14 @@ _MORE_ADJECTIVE = re.compile(rf"\b(?P<said>(?:more|too much|much too)\s+(?P<adj>
                              r"(?!\s+(?:than|as)\b)", re.IGNORECASE)
 
 
+_COMPARATIVE_AMOUNT = re.compile(
+    rf"\b(?P<comparative>longer|shorter|slower|faster|quicker)\s+(?P<amount>(?:a|an|one|{_NUMBER_SAID}|\d+\.\d+)"
+    rf"(?:\s+and\s+a\s+half)?\s+(?:{_HALF_UNIT}|s)\b)(?!\s+(?:than|in total|total|overall)\b)", re.IGNORECASE)
+"""A comparative with its amount after it, in a learner's word order ("make step 1 longer one second",
+"step 1 slower 2 seconds" set the step to that time: silently wrong): the change is by the amount, as
+"one second longer" is read."""
+
+
 def learner_comparatives(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
     """``text`` with the comparatives a learner of English builds word by word: "more long" is
     "longer" (it asked: "more" before an adjective of one syllable was read only for "slow" and
@@ -672,7 +684,13 @@ def learner_comparatives(text: str) -> tuple[str, tuple[spelling.Correction, ...
         fixes.append(spelling.Correction(m.group("said"), read))
         return read
 
-    return _MORE_ADJECTIVE.sub(fix, text), tuple(fixes)
+    def amount(m: re.Match[str]) -> str:
+        read = f"{m.group('comparative')} by {m.group('amount')}"
+        fixes.append(spelling.Correction(m.group(0), read))
+        return read
+
+    text = _MORE_ADJECTIVE.sub(fix, text)
+    return _COMPARATIVE_AMOUNT.sub(amount, text), tuple(fixes)
 
 
 # ---------------------------------------------------------------- "the sec and step": the second step
@@ -739,6 +757,9 @@ def run_on_steps(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
 
 _STEP_S = re.compile(r"(?<![\w.'-])(?P<said>[sS](?P<n>\d{1,2}))(?![\w.%°-])")
 _AMPERSAND = re.compile(r"(?<=[\w)])\s*&\s*(?=[\w(])")
+_PLUS = re.compile(r"(?<![\w.+])(?<!\bby)(?<!\bby )(?P<space>\s*)(?<!\bby )\+(?=\d)", re.IGNORECASE)
+"""A signed value with its plus sign ("rot s3 +15", "step 3 +2s"): a change by that much, as "by
++15" is read (the value was set: step 3 turned to 15°, silently wrong); "by +15" keeps its words."""
 _EQUALS = re.compile(r"(?<=[a-z])\s*=\s*(?=-?\d)", re.IGNORECASE)
 _ATTRIBUTE = r"(?:rot|rotate|rotation|angle|tilt|tilting|turn|turning|dur|duration|time|timing|secs?|seconds?|deg|°)"
 _ARROW = re.compile(r"(?P<old>-?\d+(?:\.\d+)?)\s*(?:deg|°|s|secs?)?\s*(?:->|=>|→)\s*(?=(?P<new>-?\d+(?:\.\d+)?)\b)",
@@ -749,9 +770,10 @@ def typed_shorthand(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
     """``text`` with a researcher's shorthand written out: "s3" (a letter s glued before a step
     number, as "TP3" or "step3" are) is step 3 ("s3 -> 2.5s" set every step to 2.5 s: silently
     wrong; "rot s5 to 0" asked), "&" glued between two words or numbers is "and" ("swap 2&3"
-    asked), "=" glued after a word is its value ("dur=2.5" asked), and an old value "->" the new one
-    after an attribute ("rot 45->90") is the new value (it asked about 90). "3s" (seconds), "s"
-    alone and an arrow after no attribute ("move 2 -> 4") keep their reading."""
+    asked), a value signed with "+" is a change by it ("rot s3 +15" set 15°: silently wrong), "="
+    glued after a word is its value ("dur=2.5" asked), and an old value "->" the new one after an
+    attribute ("rot 45->90") is the new value (it asked about 90). "3s" (seconds), "s" alone and an
+    arrow after no attribute ("move 2 -> 4") keep their reading."""
     fixes: list[spelling.Correction] = []
 
     def step(m: re.Match[str]) -> str:
@@ -768,7 +790,12 @@ def typed_shorthand(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
         fixes.append(spelling.Correction(f"{m.group(0).strip()} {m.group('new')}", m.group("new")))
         return ""
 
+    def plus(m: re.Match[str]) -> str:
+        fixes.append(spelling.Correction(m.group(0).strip(), f"by {m.group(0).strip()}"))
+        return f"{m.group('space')}by +"
+
     text = _STEP_S.sub(step, text)
+    text = _PLUS.sub(plus, text)
     text = _EQUALS.sub(" ", text)  # "dur=2.5": the value of what it names, as "stiffness=high" is
     text = _ARROW.sub(arrow, text)
     return _AMPERSAND.sub(ampersand, text), tuple(fixes)

@@ -413,6 +413,9 @@ def normalize(text: str) -> str:
     t = re.sub(r"\b(?:is|are|was|were|am|be) (not |never )?(?:really |actually |even )?(?:supposed|meant|intended|"
                r"expected|designed) to\b", lambda m: "should " + (m.group(1) or ""), t)
     t = re.sub(r"\b(?:every single|each and every|every last|each single)\b", "every", t)
+    # "it is a touch rushed": "a touch" after a verb of being or seeming is a degree, no contact
+    t = re.sub(r"\b((?:is|are|was|were|feels?|felt|seems?|looks?|gets?|got|goes|went|sounds?) )a touch "
+               r"(?!of\b)(?=[a-z])", r"\1a bit ", t)
     t = _shorthand(_manner(t))
     t = _speech(t)
     t = re.sub(r"\b((?:[a-z]+ ){1,3})\1", r"\1", t)  # speech repetitions: "to to low", "can we can we"
