@@ -27,7 +27,10 @@ of causes 1-7 20 / 4 / 1 / 0, after the additions it showed ("=" and "->" in cau
 in cause 3, the repaired value in cause 4) 24 / 0 / 1 / 0 (left: "could the last one take a dozen
 seconds? I want to watch it closely" is refused for "watch", a scope question outside this topic).
 Causes 8-14 came from about 105 sentences tried by hand while fixing (docs/interpreter.md).
-"""
+
+Batch 3 (16 more, 4 a voice, written after causes 1-14, measured once): parent 7 / 6 / 0 / 3, with
+causes 1-14 10 / 2 / 0 / 4; its silently wrong cases were then studied and gave the last tests
+("+15", "a touch rushed", "longer one second", "two second and half"): 14 / 2 / 0 / 0."""
 
 from __future__ import annotations
 
