@@ -425,6 +425,9 @@ def normalize(text: str) -> str:
     t = re.sub(r"\b(?:is|are|was|were|am|be) (not |never )?(?:really |actually |even )?(?:supposed|meant|intended|"
                r"expected|designed) to\b", lambda m: "should " + (m.group(1) or ""), t)
     t = re.sub(r"\b(?:every single|each and every|every last|each single)\b", "every", t)
+    # "it is a touch rushed": "a touch" after a verb of being or seeming is a degree, no contact
+    t = re.sub(r"\b((?:is|are|was|were|feels?|felt|seems?|looks?|gets?|got|goes|went|sounds?) )a touch "
+               r"(?!of\b)(?=[a-z])", r"\1a bit ", t)
     t = _shorthand(_manner(t))
     t = _speech(t)
     t = re.sub(r"\b((?:[a-z]+ ){1,3})\1", r"\1", t)  # speech repetitions: "to to low", "can we can we"
@@ -471,7 +474,7 @@ def normalize(text: str) -> str:
     if re.search(rf"\b{_ROTATION}", t):  # "turn it less, 45 is enough": the bare value of a rotation is its angle
         t = re.sub(r"(?<![\w.-])(?<!step )(?<!steps )(-?\d+(?:\.\d+)?)(?= (?:is|would be|will be|should be|"
                    r"would do|will do|should do) (?:enough|plenty|fine|sufficient|ok|okay)\b)", r"\1 deg", t)
-    # a researcher's shorthand: "s3 -> 2s" ("s3" is step 3: spelling.correct_step_numbers), "->" sets it,
+    # a researcher's shorthand: "s3 -> 2s" ("s3" is step 3: spoken.typed_shorthand), "->" sets it,
     # "s2 slower + s4 touch" ("+" joins wishes)
     t = re.sub(r"\s*(?:->|=>|→)\s*", " -> ", t)
     t = re.sub(r"(?<=[a-z\d]) \+ (?=[a-z])", " and ", t)
