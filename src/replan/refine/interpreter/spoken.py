@@ -755,8 +755,8 @@ def run_on_steps(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
 
 # ---------------------------------------------------------------- a fast typist's shorthand
 
-_STEP_S = re.compile(r"(?<![\w'])(?<!\d\.)(?<![a-z]-)(?P<said>(?:s|st|stp)(?P<n>\d{1,2}))(?![\w%°])(?!\.\d)(?!-(?!>|st?p?\d))",
-                     re.IGNORECASE)
+_STEP_S = re.compile(r"(?<![\w'])(?<!\d\.)(?<![a-z]-)(?P<said>(?:s|st|stp)(?P<n>\d{1,2}))"
+                     r"(?![\w%°])(?!\.\d)(?!-(?!>|st?p?\d))", re.IGNORECASE)
 """'s3', 'st2', 'stp4': a typist's step noun cut short before its number ("stone" is no step); an arrow
 ("s1->3s") or a range ("s2-s4") may follow it."""
 _AMPERSAND = re.compile(r"(?<=[\w)])\s*&\s*(?=[\w(])")
