@@ -52,6 +52,7 @@ from . import (
     unplaced,
 )
 from .coverage import Coverage, Operator, coverage, dropped_operators, unmet
+from .directions import contradicted, contradiction_question
 from .exception import exception_changed
 from .families import Route, TaskFamily, family_of, route
 from .fragments import join_amount
@@ -532,6 +533,7 @@ class InterpreterBackend:
         n0 = state.n
         node0 = state.node
         steps_before = [(w.target, w.duration_s) for w in state.traj.waypoints]
+        stiffness_before = state.traj.stiffness
         normal, relative = references.resolve_normal(normal, state.labels, points, objects, state.lex)
         state.descriptions.extend(r.describe() for r in relative)
         bound = negation.duration_bound(normal, [w.duration_s for w in state.traj.waypoints])
@@ -613,6 +615,11 @@ class InterpreterBackend:
             left = unmet(normal, steps_before, after, state.origin[node0], whole, addressed)
             if left.missed:
                 gaps.append(Coverage(normal, left.missed, ()))
+            crossed = contradicted(unresolved, steps_before, after, state.origin[node0],
+                                   (stiffness_before, state.traj.stiffness), fam is pouring.FAMILY)
+            if crossed:  # the second guard: the edits go against the direction the words ask for
+                return Interpretation((), sem, tuple(state.descriptions), (), (), question=contradiction_question(
+                    request, crossed, state.descriptions, canonical.render(list(state.edits)), state.traj.reference))
         if not state.edits and only_judges(normal):
             state.descriptions.append("the request only judges the plan: nothing to change")
         result = self._result(sem, state, catalog)
