@@ -115,6 +115,9 @@ def test_a_contact_with_the_words_or_unclear_words_passes(text: str, after: list
     ("make it softer", ("medium", "low"), set()),
     ("reduce the stiffness", ("medium", "low"), set()),  # a noun says no direction
     ("it is not stiff enough", ("medium", "high"), set()),
+    ("could it be less gentle", ("medium", "high"), set()),  # less + a direction: the other way
+    ("wipe a bit less gently", ("medium", "low"), {(Aspect.STIFFNESS, 1)}),
+    ("it should be less loose", ("medium", "low"), {(Aspect.STIFFNESS, 1)}),
 ])
 def test_stiffness_against_the_words(text: str, stiffness: tuple[str, str], found: set[tuple[Aspect, int]]) -> None:
     assert _check(text, _PLAN, stiffness) == found
@@ -183,6 +186,14 @@ def test_a_reading_against_the_direction_asks_with_the_direction_as_alternative(
 def test_near_sentences_with_the_direction_still_apply(plan: str, text: str, step: int, vertical: str) -> None:
     _, out = applied(plan, text)
     assert labels(out)[step - 1].vertical == vertical
+
+
+@pytest.mark.parametrize(("plan", "text"), [(VISION, "could it be less gentle"), (POUR, "pour less gently"),
+                                            (VISION, "a little less gentle with the tray please")])
+def test_less_before_a_direction_word_is_the_other_way(plan: str, text: str) -> None:
+    """Before "less" was read as a degree, the check asked about these right readings (stiffer)."""
+    _, out = applied(plan, text)
+    assert trajectory(out).stiffness == "high"
 
 
 @pytest.mark.parametrize(("plan", "text", "slower"), [

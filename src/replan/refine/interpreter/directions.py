@@ -90,10 +90,10 @@ _REPAIR_WORDS = re.compile(r"\b(?:no wait|wait no|wait|i mean|i meant|or rather|
 """A self-repair: what follows replaces what was said before it, in the aspects it says again."""
 _NEGATION = re.compile(r"\b(?:not|never|no|no longer|without|instead of|rather than|stop|stops|avoid|avoiding|"
                        r"quit|no more|do not want|nor)\b")
-_DEGREE = re.compile(r"\b(?:too|so|(?:not|quite|be|is|are|was|were) that|overly|half as|not as)"
+_DEGREE = re.compile(r"\b(?:too|so|(?:not|quite|be|is|are|was|were) that|overly|half as|not as|less)"
                      r"(?: (?:much|very|really|quite|a bit|a little|way|far))? $")
-"""A degree right before a direction word ("too fast", "so stiff", "not that far", "half as fast"):
-the wish is the other way."""
+"""A degree right before a direction word ("too fast", "so stiff", "not that far", "half as fast",
+"less gentle"): the wish is the other way."""
 _COPULA = re.compile(r"\b(?:is|are|was|were|seems?|looks?|feels?|goes|moves|runs|gets|comes|sounds?)"
                      r"(?: \w+){0,2} $")
 """A direction word said of the plan as it is ("it is slow", "step 2 feels rushed"): a complaint."""
