@@ -41,21 +41,23 @@ from .stepnames import STEP_LIST, step_mentions
 from .text import normalize
 
 _ORDINAL = {"first": 1, "1st": 1, "second": 2, "2nd": 2, "third": 3, "3rd": 3, "fourth": 4, "4th": 4,
-            "last": -1, "final": -1}
+            "last": -1, "final": -1, "penultimate": -2}
 _POSITIVE = ("big", "deep", "steep", "large", "main", "max", "maximum")
 _POSITIVE_LEAST = ("small", "shallow", "slight", "little", "gentle", "min", "minimum")
 _SUPERLATIVE = ("deepest", "steepest", "biggest", "largest", "strongest", "greatest", "furthest", "farthest",
-                "highest", "sharpest", "fullest", "maximal",
+                "highest", "sharpest", "fullest", "maximal", "maximum", "max",
                 *_POSITIVE)
 """A definite description with the positive degree and the tilt noun picks the extreme among the
 tilts as the superlative does ("the big tilt" of -45 and -90 is the -90 one); without the noun
 ("go straight to the big one") it is not read as a tilt (see ``_ELLIPSIS``)."""
 _LEAST = ("smallest", "shallowest", "slightest", "gentlest", *_POSITIVE_LEAST)
 _RANK = "|".join([*_ORDINAL, *_SUPERLATIVE, *_LEAST])
-_ELLIPTIC_RANK = "|".join(r for r in [*_ORDINAL, *_SUPERLATIVE, *_LEAST] if r not in (*_POSITIVE, *_POSITIVE_LEAST))
+_ELLIPTIC_RANK = "|".join(r for r in [*_ORDINAL, *_SUPERLATIVE, *_LEAST]
+                          if r not in (*_POSITIVE, *_POSITIVE_LEAST, "penultimate"))
 _DET = r"(?:the|that|this|your|its)"
 _TILT_NOUN = r"(?:tilts?|tilting|tilted|pours?|pouring|inclinations?)"
-_DESCRIPTION = re.compile(rf"(?:\b{_DET} |^)({_RANK}) {_TILT_NOUN}(?: (?:steps?|poses?|moves?|movements?|ones?|"
+_DESCRIPTION = re.compile(rf"(?:\b{_DET} |^|(?<=\bof )|(?<=\bbefore )|(?<=\bafter ))"
+                          rf"({_RANK}) {_TILT_NOUN}(?: (?:steps?|poses?|moves?|movements?|ones?|"
                           rf"positions?))?\b(?! back)")
 _ELLIPSIS = re.compile(rf"(?:\b{_DET} |(?<=, )|(?<=\band ))({_ELLIPTIC_RANK})(?: (?:one|1))?\b"
                        r"(?! (?:step|pose|time)s?\b)")
@@ -102,8 +104,8 @@ def _pick(rank: str, tilts: list[int], labels: list[SemanticLabel]) -> int | Non
     if rank in _LEAST:
         return min(tilts, key=lambda i: (abs(labels[i - 1].angle_deg), i)) if len(tilts) > 1 else None
     k = _ORDINAL[rank]
-    if k == -1:
-        return tilts[-1] if tilts else None
+    if k < 0:  # "the last tilt", "the second to last tilt" (said "the penultimate tilt")
+        return tilts[k] if len(tilts) >= -k else None
     return tilts[k - 1] if 1 <= k <= len(tilts) else None
 
 
@@ -157,6 +159,7 @@ def resolve(text: str, labels: list[SemanticLabel]) -> tuple[str, tuple[Resolved
         # "the big tilt, the second one": an apposition counts tilts, like "the second tilt"
         out = re.sub(rf"\b{_DET} (?:[a-z]+ )?{_TILT_NOUN}(?:,? (?:uh|um|er|i mean|like))*,? (?:the|that) ({_RANK}) "
                      r"(?:one|1)\b", r"the \1 tilt", out)
+        out = re.sub(rf"\b(?:second|2nd|next)[ -]to[ -]last(?= {_TILT_NOUN}\b)", "penultimate", out)
         out = _DESCRIPTION.sub(one, out)
         if head_seen:  # "the second one" after "the first tilt": the same head noun
             out = _ELLIPSIS.sub(one, out)
@@ -188,7 +191,8 @@ def resolve(text: str, labels: list[SemanticLabel]) -> tuple[str, tuple[Resolved
     return out, tuple(found)
 
 
-_NEIGHBOUR = (r"\bthe (?:step|1|pose|move|movement) (?:right |just |immediately |directly )?(after|before) "
+_NEIGHBOUR = (r"(?:\bthe |^|(?<=[,;:.] ))(?:step|1|pose|move|movement) "
+              r"(?:right |just |immediately |directly )?(after|before) "
               r"(?:of )?(?:the )?")
 _APPROACHING = (r"\b(?:(?:when|while|as)(?: it is| you are)? approaching|during the approach)"
                 r"(?: (?:to |of )?{obj})?\b")
@@ -216,7 +220,8 @@ def resolve_normal(normal: str, labels: list[SemanticLabel], points: list[str],
 
     out = _ordinal_pair(_exceptive(_step_list(normal), n), n)
     out = _bare_step_numbers(out, n)
-    out = re.sub(r"\bthe (first|last|final) ([2-9])\b(?! (?:steps|ones|1s|poses|moves|movements|points|positions|s|sec|"
+    out = re.sub(r"(?:\bthe |^|(?<=[,;:.] )|(?<=\band ))(first|last|final) ([2-9])\b"
+                 r"(?! (?:steps|ones|1s|poses|moves|movements|points|positions|s|sec|"
                  r"secs|seconds?|deg|degrees|times|of)\b)", lambda m: f"the {m.group(1)} {m.group(2)} steps", out)
     def and_next(m: re.Match[str]) -> str:  # "step 2 and the next one": its neighbour in the same request
         k = int(m.group(1))
@@ -228,6 +233,13 @@ def resolve_normal(normal: str, labels: list[SemanticLabel], points: list[str],
                  r"(?:it|that))\b", and_next, out)
     if n >= 2:  # "the last but one step": the one before the last
         out = re.sub(r"\bthe (?:last|final) but (?:1|one)(?: (?:step|1|pose|move))?\b", f"step {n - 1}", out)
+    # "the next one after step 2", "the previous step of the biggest tilt", "the step previous to the centre":
+    # a neighbour said with its direction twice is the neighbour, never a range ("everything after step 2")
+    out = re.sub(r"\b(?:the )?(?:next|following|subsequent) (1|step|pose|move|movement) ((?:right |just |immediately |"
+                 r"directly )?)after\b", r"the \1 \2after", out)
+    out = re.sub(r"\b(?:the )?(?:previous|preceding|prior) (1|step|pose|move|movement) ((?:right |just |immediately |"
+                 r"directly )?)(?:before|of|to)\b|\bthe (1|step|pose|move|movement) (?:previous|prior) to\b",
+                 lambda m: f"the {m.group(1) or m.group(3)} {m.group(2) or ''}before", out)
     out = _ellipsis_point(out, lexicon)
     out = _described_step(out, labels, lexicon, found)
     out = _located_complaint(out, labels, lexicon, found)

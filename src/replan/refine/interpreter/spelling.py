@@ -34,7 +34,9 @@ NUMBER_WORDS = frozenset({*CARDINAL_WORDS, *ORDINAL_WORDS, "minus", "plus", "hal
                           "once"})
 _SHORT = {"pls": "please", "plz": "please", "plees": "please", "thx": "thanks", "thnx": "thanks", "u": "you",
           "ur": "your", "r": "are", "b4": "before", "w/": "with", "w/o": "without", "abt": "about",
-          "nd": "and", "n": "and", "an'": "and", "bc": "because", "cuz": "because", "tho": "though"}
+          "nd": "and", "n": "and", "an'": "and", "bc": "because", "cuz": "because", "tho": "though",
+          "rm": "delete", "del": "delete", "mv": "move", "ins": "insert", "repl": "replace", "prev": "previous",
+          "nxt": "next", "slwr": "slower", "fstr": "faster"}
 """Shorthand of typed chat ("rasie it pls"): read as the word it stands for."""
 _SPLITS = {"aswell": "as well", "alot": "a lot", "abit": "a bit", "infront": "in front", "ontop": "on top"}
 NUMBER_HOMOPHONES = {"won": "one", "to": "two", "too": "two", "tu": "two", "tree": "three", "for": "four",

@@ -291,6 +291,17 @@ def _shorthand(t: str) -> str:
     return t
 
 
+def _typed(t: str) -> str:
+    """Step notation of a researcher typing fast: "s2" / "st2" is step 2; "s2..s4" steps 2 to 4;
+    "3<->4" (with or without "swap") steps 3 and 4 swapped (its abbreviated words: ``spelling._SHORT``)."""
+    t = re.sub(r"\b(?:s|st|stp|steps? ?)(\d+) ?\.{2,3} ?(?:s|st|stp|steps? ?)?(\d+)\b", r"steps \1 to \2", t)
+    t = re.sub(r"(?<![\w.'-])(?:s|st|stp)(\d{1,2})\b(?!\.\d)", r"step \1", t)
+    def swap(m: re.Match[str]) -> str:
+        said = f"steps {m.group(1)} and {m.group(2)}"
+        return said if re.search(r"\b(?:swap|switch|exchange|trade|flip)\b", t) else f"swap {said}"
+    return re.sub(r"(?:\bsteps? )?(?<![\w.])(\d+) ?(?:<->|<>|↔) ?(?:steps? )?(\d+)\b", swap, t)
+
+
 def _speech(t: str) -> str:
     """What a speech transcript adds and says nothing: hesitations ("um", "uh"), the filler "like"
     after a discourse marker or a hesitation ("so like that last one", "um like steps 2 3") or
@@ -396,6 +407,7 @@ def normalize(text: str) -> str:
     t = re.sub(r"\s*(?:°|º|˚)\s*", " deg ", t)
     t = re.sub(r"\b(\d+(?:\.\d+)?)\s*(?:degrees?|degs?)\b", r"\1 deg", t)
     t = re.sub(r"\bdegrees?\b", "deg", t)
+    t = _typed(t)
     t = _operators(t)
     for pattern, repl in _CONTRACTIONS:
         t = re.sub(pattern, repl, t)
@@ -417,6 +429,10 @@ def normalize(text: str) -> str:
     t = _speech(t)
     t = re.sub(r"\b((?:[a-z]+ ){1,3})\1", r"\1", t)  # speech repetitions: "to to low", "can we can we"
     t = re.sub(r"\bthe (two|three|four|five|\d+) middle(?: ones\b)?", r"the middle \1 steps", t)  # "the 2 middle ones"
+    # "the second to last should touch", "2nd-to-last: touch": the step before the last, its noun left out
+    t = re.sub(r"(?:\bthe |^|(?<=[,;:.] ))(?:second|2nd|next) to last\b(?! (?:\w+ )?(?:tilts?|turns?|corners?|edges?|"
+               r"rims?|steps?|ones?|1s?|poses?|moves?|points?|times?|of|but|before|after|seconds?|s|deg)\b)",
+               "the penultimate step", t)
     # "it is way to slow": the typed "to" of a degree before an adjective is "too" (not "to slow it down")
     t = re.sub(r"\b((?:is|are|was|were|it's|its|wa+y|far|much|a bit|a little|just|all|seems?|looks?|feels?|so) )"
                r"to (?=(?:slow|fast|quick|jerky|long|short|steep|deep|shallow|far|high|low|much|little|stiff|soft|"

@@ -1,0 +1,320 @@
+"""Session 9: relative references and path edits, said in other voices. Each cause is tested on
+sentences of our own (never the paraphrase suites' sentences nor light rewordings of them), with near
+sentences that must still ask. Expectations come from the start plans' labels, durations and stiffness
+(see interp_cases) and from what each sentence plainly asks, never from the interpreter.
+
+Probe set (the ``PROBE`` table at the end of this file, both tasks), written before any change, in four
+voices: (a) a non-native speaker, (b) a researcher typing fast, (c) a chatty non-expert, (d) a voice
+transcript. ``ASIDE`` (marked in the table) were run before the work and then not studied nor tuned on.
+FIGURES
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import pytest
+
+from interp_cases import (
+    CAT,
+    POUR,
+    STUDY,
+    VISION,
+    applied,
+    asked,
+    changed,
+    durations,
+    interpret,
+    labels,
+    start_plan,
+    trajectory,
+)
+from replan.bt import BehaviorTree
+from replan.refine.backend import InterpreterAdapter, OutcomeKind
+from replan.refine.refiner import RefineOutcome, Refiner
+
+Check = Callable[[BehaviorTree, BehaviorTree], bool]
+
+
+def _last(plan: str, *requests: str) -> tuple[BehaviorTree, RefineOutcome]:
+    """The start plan and the outcome of the last of ``requests``, said in one session."""
+    start = start_plan(plan)
+    refiner, tree, done = Refiner(InterpreterAdapter(), CAT), start, list[str]()
+    for text in requests[:-1]:
+        out = refiner.refine(tree, text, done)
+        assert out.kind is OutcomeKind.APPLIED, (text, out.error)
+        tree, _ = out.tree, done.append(text)
+    return start, refiner.refine(tree, requests[-1], done)
+
+
+def _st(t: BehaviorTree) -> str:
+    return trajectory(t).stiffness
+
+
+def _only(s: BehaviorTree, o: BehaviorTree, steps: set[int]) -> bool:
+    """Same steps, nothing outside ``steps`` changed (a step newly touching may lower the stiffness)."""
+    if len(labels(s)) != len(labels(o)):
+        return False
+    touch = any(a.vertical != "touching" and b.vertical == "touching"
+                for a, b in zip(labels(s), labels(o), strict=True))
+    return changed(s, o) <= steps and (_st(s) == _st(o) or (touch and _st(o) == "low"))
+
+
+def _vert(o: BehaviorTree, k: int) -> str:
+    return labels(o)[k - 1].vertical
+
+
+def _ang(o: BehaviorTree, k: int) -> int:
+    return labels(o)[k - 1].angle_deg
+
+
+def _ips(o: BehaviorTree) -> list[str]:
+    return [x.ip for x in labels(o)]
+
+
+def _order(s: BehaviorTree, o: BehaviorTree, order: list[int]) -> bool:
+    """The plan after is the start's steps (label and duration) in ``order`` (1-based)."""
+    a = list(zip(labels(s), durations(s), strict=True))
+    b = list(zip(labels(o), durations(o), strict=True))
+    return b == [a[k - 1] for k in order]
+
+
+def _touch(*ks: int) -> Check:
+    return lambda s, o: _only(s, o, set(ks)) and all(_vert(o, k) == "touching" for k in ks)
+
+
+def _slower(*ks: int) -> Check:
+    return lambda s, o: _only(s, o, set(ks)) and all(durations(o)[k - 1] > durations(s)[k - 1] for k in ks)
+
+
+def _faster(*ks: int) -> Check:
+    return lambda s, o: _only(s, o, set(ks)) and all(durations(o)[k - 1] < durations(s)[k - 1] for k in ks)
+
+
+def _lasts(k: int, d: float) -> Check:
+    return lambda s, o: _only(s, o, {k}) and durations(o)[k - 1] == d
+
+
+def _moved(*order: int) -> Check:
+    return lambda s, o: _order(s, o, list(order))
+
+
+def _inserted(at: int, ip: str, vertical: str | None = None) -> Check:
+    """A new step at ``ip`` is step ``at``; the start's steps keep their order around it."""
+    def check(s: BehaviorTree, o: BehaviorTree) -> bool:
+        a, b = labels(s), labels(o)
+        return (len(b) == len(a) + 1 and b[:at - 1] == a[:at - 1] and b[at:] == a[at - 1:]
+                and b[at - 1].ip == ip and (vertical is None or b[at - 1].vertical == vertical))
+    return check
+
+
+# --------------------------------------------------------------- a researcher's step notation
+
+
+@pytest.mark.parametrize(
+    ("plan", "text", "order"),
+    [
+        (STUDY, "rm s2", [1, 3, 4, 5]),  # before: asked
+        (STUDY, "del st4 pls", [1, 2, 3, 5]),
+        (STUDY, "swap 3<->4", [1, 2, 4, 3, 5]),  # before: asked
+        (VISION, "s1 <-> s5", [5, 2, 3, 4, 1]),
+        (STUDY, "mv s5 before s1", [5, 1, 2, 3, 4]),  # before: 'mv' read as 'mov', asked
+    ],
+)
+def test_typed_step_notation_reorders(plan: str, text: str, order: list[int]) -> None:
+    start, out = applied(plan, text)
+    assert [(str(x), d) for x, d in zip(labels(out), durations(out), strict=True)] == [
+        (str(labels(start)[k - 1]), durations(start)[k - 1]) for k in order]
+
+
+@pytest.mark.parametrize(
+    ("plan", "text", "step", "value"),
+    [
+        (POUR, "s3 -> 2.5s", 3, 2.5),  # before: every step set to 2.5 s, silently
+        (STUDY, "s4: 3s", 4, 3.0),
+        (VISION, "st2 -> 1s", 2, 1.0),
+    ],
+)
+def test_typed_step_takes_a_time(plan: str, text: str, step: int, value: float) -> None:
+    start, out = applied(plan, text)
+    assert changed(start, out) == {step} and durations(out)[step - 1] == value
+
+
+@pytest.mark.parametrize(("plan", "text", "steps"), [
+    (STUDY, "s2..s4 slwr", {2, 3, 4}),  # before: asked
+    (VISION, "s1..3 slower", {1, 2, 3}),
+    (POUR, "step 2...3 slwr pls", {2, 3}),
+])
+def test_typed_range_of_steps(plan: str, text: str, steps: set[int]) -> None:
+    start, out = applied(plan, text)
+    assert changed(start, out) == steps
+    assert all(durations(out)[k - 1] > durations(start)[k - 1] for k in steps)
+
+
+@pytest.mark.parametrize(("plan", "text"), [
+    (STUDY, "swap 3<->9"),  # no step 9
+    (STUDY, "mv s5"),  # moved where?
+    (POUR, "its 2 s too slow"),  # a time, no step
+])
+def test_typed_notation_near_sentences_still_ask(plan: str, text: str) -> None:
+    _, r = interpret(plan, text)
+    assert r.question is not None or r.refusal is not None or not r.edits
+
+
+# --------------------------------------------------------------- positions said tersely
+
+
+@pytest.mark.parametrize(("plan", "text", "steps"), [
+    (STUDY, "last 2 -> touching", {4, 5}),  # before: steps 2-5, silently
+    (VISION, "last two should touch", {4, 5}),
+    (STUDY, "first 2: touching", {1, 2}),
+    (STUDY, "ok and last 3 should touch", {3, 4, 5}),
+])
+def test_first_or_last_n_without_article(plan: str, text: str, steps: set[int]) -> None:
+    start, out = applied(plan, text)
+    assert changed(start, out) == steps and all(labels(out)[k - 1].vertical == "touching" for k in steps)
+
+
+@pytest.mark.parametrize(("plan", "text", "step"), [
+    (VISION, "2nd-to-last: touch", 4),  # before: steps 2-5, silently
+    (VISION, "the second to last should touch", 4),  # before: steps 2-5, silently
+    (STUDY, "make the next to last slower", 4),
+    (POUR, "second to last should take longer", 3),
+])
+def test_second_to_last_without_noun(plan: str, text: str, step: int) -> None:
+    start, out = applied(plan, text)
+    assert changed(start, out) == {step}
+
+
+@pytest.mark.parametrize(("text", "step"), [
+    ("the second to last tilt should be slower", 2),  # before: every step, silently
+    ("2nd-to-last tilt: 3s", 2),
+    ("the next to last pour should go slower", 2),
+])
+def test_second_to_last_tilt(text: str, step: int) -> None:
+    start, out = applied(POUR, text)
+    assert changed(start, out) == {step}
+
+
+def test_second_to_last_corner_still_asks() -> None:
+    asked(VISION, "the second to last corner should touch")
+
+
+@pytest.mark.parametrize(("plan", "text", "step"), [
+    (STUDY, "the next one after step 2 should be slower", 3),  # before: steps 3-5, silently
+    (STUDY, "the following step after step 3 should touch", 4),
+    (POUR, "the previous step of the biggest tilt: 3 s", 2),  # before: step 3, silently
+    (POUR, "prev step of max tilt -> 3s", 2),  # before: asked
+    (POUR, "step before biggest tilt -> 3s", 2),  # before: step 3, silently
+    (VISION, "the step previous to the centre should touch", 2),
+])
+def test_neighbour_said_with_its_direction_twice(plan: str, text: str, step: int) -> None:
+    start, out = applied(plan, text)
+    assert changed(start, out) == {step}
+
+
+@pytest.mark.parametrize(("plan", "text"), [
+    (STUDY, "the next one should be slower"),  # after what?
+    (STUDY, "the previous one should touch"),
+])
+def test_neighbour_of_nothing_still_asks(plan: str, text: str) -> None:
+    asked(plan, text)
+
+
+def test_a_new_step_before_a_step_is_no_neighbour() -> None:
+    _, out = applied(STUDY, "add a step before step 3 at the centre")
+    assert len(labels(out)) == 6 and labels(out)[2].ip == "center"
+
+
+# ----------------------------------------------------------------------------------------- probes
+
+PROBE: list[tuple[str, str, tuple[str, ...], object, bool]] = []
+"""(voice, plan, requests said in one session, expectation: a check of (start, after), "ask" or
+"refuse", or a tuple of acceptable ones; set aside?)"""
+
+
+def add(voice: str, plan: str, text: str, exp: object, *, aside: bool = False, before: tuple[str, ...] = ()) -> None:
+    PROBE.append((voice, plan, (*before, text), exp, aside))
+
+
+# (a) a non-native speaker
+add("a", STUDY, "make more slow the last one please", _slower(5))
+add("a", STUDY, "the step before last one must touch on tray", _touch(4))
+add("a", VISION, "please to remove the step in corner from the path", _moved(1, 3, 4, 5))
+add("a", VISION, "sponge must go to centre before it go to the corner", _moved(1, 3, 2, 4, 5))
+add("a", STUDY, "add one pass on centre before the last corner", _inserted(3, "center"))
+add("a", POUR, "the tilt just before it go back, make it more slow", _slower(3))
+add("a", STUDY, "swap please the two middle step", "ask")  # five steps: no two middle ones
+add("a", VISION, "go first to the left edge, after do the rest", _moved(4, 1, 2, 3, 5))
+add("a", POUR, "the step after the biggest tilt, make it more fast", _faster(4), aside=True)
+add("a", STUDY, "the first two must to touch the tray", _touch(1, 2), aside=True)
+# (b) a researcher typing fast
+add("b", STUDY, "rm s2", _moved(1, 3, 4, 5))
+add("b", STUDY, "swap 3<->4", _moved(1, 2, 4, 3, 5))
+add("b", STUDY, "last 2 -> touching", _touch(4, 5))
+add("b", POUR, "prev step of max tilt: 3s", _lasts(2, 3.0))
+add("b", VISION, "visit ctr twice", (_inserted(4, "center"), "ask"))
+add("b", STUDY, "mv s5 before s1", _moved(5, 1, 2, 3, 4))
+add("b", STUDY, "s2..s4 slwr", _slower(2, 3, 4))
+add("b", VISION, "2nd-to-last: touch", _touch(4))
+add("b", POUR, "final tilt -> -80", lambda s, o: _only(s, o, {3}) and _ang(o, 3) == -80, aside=True)
+add("b", VISION, "repl s4 w/ centre", lambda s, o: _only(s, o, {4}) and _ips(o)[3] == "center", aside=True)
+# (c) a chatty non-expert
+add("c", STUDY, "honestly the very end feels rushed, could the final move maybe take its time a bit more?",
+    _slower(5))
+add("c", VISION, "I'd love it if it went over the middle once more right at the end, if that's ok",
+    _inserted(6, "center"))
+add("c", STUDY, "the one right after the second corner, I think that one should actually press on the tray",
+    "ask")  # the second corner: step 2 (a corner again) or the top right (the second corner visited)?
+add("c", STUDY, "you know the bit where it goes to the left edge? I'd rather it skipped that entirely",
+    _moved(1, 2, 3, 5))
+add("c", POUR, "it's a shame it tips so far on the biggest tilt, maybe not quite that much?",
+    lambda s, o: _only(s, o, {3}) and -90 < _ang(o, 3) < -45)
+add("c", VISION, "could it maybe do the left edge before the corner? feels more natural to me",
+    _moved(1, 4, 2, 3, 5))
+add("c", STUDY, "I was wondering if the steps in between the first and the last could all go a touch slower",
+    _slower(2, 3, 4))
+add("c", STUDY, "I think it'd be nicer if it popped over to the centre right after the top right corner",
+    _inserted(4, "center"))
+add("c", POUR, "the tipping back at the end is kind of slow, can the last one hurry up a little?", _faster(4),
+    aside=True)
+add("c", VISION, "if it's not too much trouble, could the second to last one go a little slower?", _slower(4),
+    aside=True)
+# (d) a voice transcript
+add("d", STUDY, "um so the the last step should uh like touch the tray", _touch(5))
+add("d", VISION, "okay so step for should uh go a bit slower", _slower(4))
+add("d", STUDY, "delete step to no wait step three", _moved(1, 2, 4, 5))
+add("d", STUDY, "uh after step two wipe the centre", (_inserted(3, "center", "touching"), "ask"))
+add("d", POUR, "the one before the the last one make it um slower", _slower(3))
+add("d", STUDY, "swap the first and and the last steps", _moved(5, 2, 3, 4, 1))
+add("d", STUDY, "so the next one after step too should be slower", _slower(3))
+add("d", VISION, "and then like go back the way you came at the end",
+    (_moved(1, 2, 3, 4, 5, 4, 3, 2, 1), "ask"))
+add("d", POUR, "uh the second tilt i mean the the biggest one should last three seconds", _lasts(3, 3.0),
+    aside=True)
+add("d", VISION, "skip the the centre", _moved(1, 2, 4, 5), aside=True)
+
+
+def outcome(voice_plan_req_exp: tuple[str, str, tuple[str, ...], object, bool]) -> str:
+    """right / asked / refused / wrong for one probe."""
+    _, plan, requests, exp, _ = voice_plan_req_exp
+    start, out = _last(plan, *requests)
+    accept = exp if isinstance(exp, tuple) else (exp,)
+    if out.kind is OutcomeKind.QUESTION:
+        return "right" if "ask" in accept else "asked"
+    if out.kind is OutcomeKind.REFUSED:
+        return "right" if "refuse" in accept else "refused"
+    if out.kind is not OutcomeKind.APPLIED:
+        return "asked"
+    ok = any(callable(e) and e(start, out.tree) for e in accept)
+    return "right" if ok else "wrong"
+
+
+MISSED: set[str] = set()
+"""Probe requests still not read (asked, which is safe)."""
+
+
+@pytest.mark.parametrize("probe", [p for p in PROBE if not p[4]], ids=[p[2][-1][:40] for p in PROBE if not p[4]])
+def test_probe_set(probe: tuple[str, str, tuple[str, ...], object, bool]) -> None:
+    got = outcome(probe)
+    assert got == "right" or (probe[2][-1] in MISSED and got == "asked"), got
