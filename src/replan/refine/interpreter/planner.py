@@ -302,6 +302,9 @@ class ClausePlanner(ExplicitEdits):
         if not c.steps and moved and not visited and len(moved) == len(c.targets) and c.position is None \
                 and lex.is_surface and not c.whole and not c.regions and not re.search(ADD_VERB, c.text):
             return self._insert(c)  # "also clean the bottom right corner": a new step there, the others as they are
+        if not c.steps and moved and len(moved) == len(c.targets) and c.position is not None and lex.is_surface \
+                and not c.whole and not c.regions:
+            return self._insert(c)  # "after step 2, wipe the centre": a new step there that touches, the others stay
         if c.steps and len(steps) == 1 and len(moved) == 1 and len(c.targets) == 1 and c.position is None \
                 and cleaning.STEP_AT_PLACE.search(c.text) and not re.search(ADD_VERB, c.text):
             s.apply(SetLabel(node=s.node, steps=steps, ip=moved[0], vertical="touching"))  # "step 4 should wipe X"
