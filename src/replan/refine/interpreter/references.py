@@ -254,6 +254,10 @@ def resolve_normal(normal: str, labels: list[SemanticLabel], points: list[str],
     out = re.sub(_NEIGHBOUR + r"(?:last|final) (?:step|1|pose)\b", lambda m: shifted(m, n), out)
     out = re.sub(_NEIGHBOUR + r"(?:last|final)\b(?! (?:\d|step|1|pose|steps|poses|tilt|turn|time)\b)",
                  lambda m: shifted(m, n), out)  # "the one before the last": its noun left out
+    # "before the last step, clean the corner": a place in the path said by the step's position (the
+    # neighbours, "the step before the last step", are read above)
+    out = re.sub(r"\b(before|after|following) the (?:very )?(first|last|final) (?:step|1|pose|move)\b",
+                 lambda m: f"{m.group(1)} step {1 if m.group(2) == 'first' else n}", out)
     for ip in sorted(points, key=len, reverse=True):
         visits = [i for i, l in enumerate(labels, start=1) if normalize(l.ip) == ip]
         if len(visits) == 1:
