@@ -226,6 +226,99 @@ def test_a_new_step_before_a_step_is_no_neighbour() -> None:
     assert len(labels(out)) == 6 and labels(out)[2].ip == "center"
 
 
+# --------------------------------------------------------------- a wipe at a place in the path
+
+
+def _added_only(start: BehaviorTree, out: BehaviorTree, at: int, ip: str) -> bool:
+    """One step added as step ``at`` at ``ip``, touching; the start's steps as they were around it."""
+    a, b = labels(start), labels(out)
+    return (len(b) == len(a) + 1 and b[:at - 1] == a[:at - 1] and b[at:] == a[at - 1:] and b[at - 1].ip == ip
+            and b[at - 1].vertical == "touching")
+
+
+@pytest.mark.parametrize(("plan", "text", "at", "ip"), [
+    (STUDY, "after step 2, wipe the centre", 3, "center"),  # before: steps 2-5 touched too, silently
+    (STUDY, "scrub the bottom right corner after step 4", 5, "bottom-right corner"),
+    (VISION, "after step 2 wipe the top right corner", 3, "top-right corner"),  # before: steps 2-5 touched too
+    (VISION, "after step 4, the sponge should clean the centre", 5, "center"),  # a point visited already
+    (STUDY, "at the end wipe the centre", 6, "center"),
+])
+def test_a_wipe_at_a_place_in_the_path_is_one_new_step(plan: str, text: str, at: int, ip: str) -> None:
+    start, out = applied(plan, text)
+    assert _added_only(start, out, at, ip)
+
+
+@pytest.mark.parametrize(("plan", "text"), [
+    (STUDY, "after step 2 wipe the whole tray"),  # a region: the contact path, not one step
+    (STUDY, "wipe the bottom half after step 2"),
+])
+def test_a_wipe_of_a_region_at_a_place_still_covers_it(plan: str, text: str) -> None:
+    start, out = applied(plan, text)
+    assert len(labels(out)) > len(labels(start)) + 1 or all(x.vertical == "touching" for x in labels(out)[1:])
+
+
+# --------------------------------------------------------------- before / after the first or last step
+
+
+@pytest.mark.parametrize(("plan", "text", "at", "ip"), [
+    (STUDY, "before the last step clean the bottom right corner", 5, "bottom-right corner"),  # before: step 5 moved
+    (STUDY, "clean the bottom right corner before the last step", 5, "bottom-right corner"),  # before: as step 6
+    (STUDY, "before the final pose go to the centre", 5, "center"),  # before: step 5 moved there, silently
+    (VISION, "add the top right corner after the first step", 2, "top-right corner"),
+])
+def test_before_or_after_the_first_or_last_step_is_a_place(plan: str, text: str, at: int, ip: str) -> None:
+    start, out = applied(plan, text)
+    a, b = labels(start), labels(out)
+    assert len(b) == len(a) + 1 and b[at - 1].ip == ip and b[:at - 1] == a[:at - 1]
+    assert [x.ip for x in b[at:]] == [x.ip for x in a[at - 1:]]
+
+
+@pytest.mark.parametrize(("plan", "text", "step"), [
+    (STUDY, "the step before the last step should touch", 4),  # the neighbour, still
+    (STUDY, "make the one after the first step slower", 2),
+])
+def test_the_neighbour_of_the_first_or_last_step_is_still_a_step(plan: str, text: str, step: int) -> None:
+    start, out = applied(plan, text)
+    assert changed(start, out) == {step}
+
+
+# --------------------------------------------------------------- the order of the visits
+
+
+@pytest.mark.parametrize(("plan", "text", "order"), [
+    (VISION, "go to the left edge first", [4, 1, 2, 3, 5]),  # before: a new step at the end, silently
+    (VISION, "start with the left edge", [4, 1, 2, 3, 5]),  # before: the path replaced, silently
+    (VISION, "the sponge should visit the top edge first, then the rest", [5, 1, 2, 3, 4]),
+    (VISION, "do the centre last", [1, 2, 4, 5, 3]),  # before: asked
+    (VISION, "do the left edge before the corner", [1, 4, 2, 3, 5]),  # the one corner of the plan
+    (STUDY, "go to the top right after the left edge", [1, 2, 4, 3, 5]),
+    (POUR, "do the left rim first", None),  # two steps there: asked
+])
+def test_the_order_of_the_visits(plan: str, text: str, order: list[int] | None) -> None:
+    if order is None:
+        asked(plan, text)
+        return
+    start, out = applied(plan, text)
+    assert [(str(x), d) for x, d in zip(labels(out), durations(out), strict=True)] == [
+        (str(labels(start)[k - 1]), durations(start)[k - 1]) for k in order]
+
+
+@pytest.mark.parametrize(("plan", "text"), [
+    (STUDY, "go to the centre first"),  # no step there: a new one at the start?
+    (STUDY, "go to the top left first"),  # two steps there, one of them first already
+    (VISION, "go to the right edge first"),  # already first
+    (VISION, "do the centre before the left edge"),  # already so
+    (STUDY, "do the corner first"),  # which corner?
+])
+def test_an_order_the_plan_does_not_settle_is_asked(plan: str, text: str) -> None:
+    asked(plan, text)
+
+
+def test_a_visit_at_a_step_is_still_an_insertion() -> None:
+    _, out = applied(VISION, "go to the centre after step 4")
+    assert len(labels(out)) == 6 and labels(out)[4].ip == "center"
+
+
 # ----------------------------------------------------------------------------------------- probes
 
 PROBE: list[tuple[str, str, tuple[str, ...], object, bool]] = []

@@ -562,6 +562,10 @@ class InterpreterBackend:
         if start_question is not None:
             return Interpretation((), sem, tuple(state.descriptions), (), (), question=start_question)
         state.descriptions.extend(started)
+        normal, ordered, visit_question = path_edits.visit_order(normal, state.labels, state.lex)  # "X first"
+        if visit_question is not None:
+            return Interpretation((), sem, tuple(state.descriptions), (), (), question=visit_question)
+        state.descriptions.extend(ordered)
         normal, stretched = path_edits.rewrite(normal, state.labels, [w.duration_s for w in state.traj.waypoints],
                                                     state.lex)  # "the A to B part twice"
         state.descriptions.extend(stretched)

@@ -664,6 +664,82 @@ def start_at(normal: str, labels: list[SemanticLabel], lex: Lexicon) -> tuple[st
         f"step at the {ip} come before it? (say 'instead' to move step 1)", (), (normal.strip(),), (moved, added))
 
 
+_LEAD = (r"^(?:(?:please|just|could you|can you|could it|can it|i want it to|i want you to|it should|make it|have it|"
+         r"let it|maybe|so|and|ok|okay|then|i would like it to|i'd like it to|(?:the )?(?:sponge|jug|robot|arm|it) "
+         r"(?:must|should|has to|needs to|ought to|could|can|will)(?: (?:rather|really|always))?) )*")
+_VISIT = (r"(?:go|goes|head|move|travel|get|do|does|visit|visits|wipe|clean|hit|touch|pass)(?: (?:over|through))?"
+          r"(?: to| over to| by)?")
+_FIRST_VISIT = re.compile(
+    rf"{_LEAD}(?:{_VISIT} first(?: to)? (?P<a>.+?)|{_VISIT} (?P<b>.+?) first|(?:start|begin)(?:s)? (?:with|by doing) "
+    rf"(?P<c>.+?))(?: ,)?(?: (?:and )?(?:then|after|afterwards|after that)(?: (?:do|go through|go to|visit))?"
+    rf" (?:the rest|everything else|the others|the other (?:ones|1s|points|steps)))?(?: please)?(?: \.)?$")
+_LAST_VISIT = re.compile(rf"{_LEAD}(?:{_VISIT} (?P<a>.+?) (?:last|at the very end)|(?:end|finish)(?:s)? "
+                         rf"(?:with|by doing) (?P<b>.+?))(?: please)?(?: \.)?$")
+_BEFORE_VISIT = re.compile(rf"{_LEAD}{_VISIT} (?P<a>.+?) (?P<side>before|after) (?:it (?:goes|go|gets|get) to |"
+                           rf"(?:going|getting) to |doing |visiting |wiping )?(?P<b>.+?)(?: please)?(?: \.)?$")
+
+
+def _one_point(lex: Lexicon, place: str, labels: list[SemanticLabel]) -> str | None:
+    """The IP ``place`` names, when it is one point said alone ("the left edge", "the top right"),
+    or a generic place noun ("the corner") where the plan visits one point of that kind."""
+    generic = re.fullmatch(r"(?:the )?(corner|edge|rim)", place.strip())
+    if generic is not None:
+        kinds = {x.ip for x in labels if re.search(rf"\b{generic.group(1)}\b", x.ip)}
+        return kinds.pop() if len(kinds) == 1 else None
+    found = [x for x in _mentions(lex, place) if x.ip is not None]
+    if len(found) != 1 or re.sub(r"^the ", "", place[:found[0].start].strip() + " ").strip() or \
+            place[found[0].end:].strip(" .") not in ("", "corner", "point", "mid point", "midpoint", "rim", "one"):
+        return None
+    return found[0].ip
+
+
+def visit_order(normal: str, labels: list[SemanticLabel], lex: Lexicon) -> tuple[str, tuple[str, ...],
+                                                                                   Question | None]:
+    """'Go to the left edge first', 'start with the left edge', 'do the centre last', 'do the left
+    edge before the corner': the order of the visits, not a new visit. The step that visits the
+    point (the one step there) moves to the start, to the end, or before / after the step at the
+    other point (read as 'move step 4 to the start'). A point no step visits, or several do, is
+    asked (a new step there, or which visit?), never added at the end. Returns the text, what was
+    read, and the question (or None)."""
+    said = normal.strip()
+    first, last, rel = _FIRST_VISIT.match(said), _LAST_VISIT.match(said), _BEFORE_VISIT.match(said)
+    m = first or last or rel
+    if m is None or not labels:
+        return normal, (), None
+    place = next(g for g in (m.groupdict().get(k) for k in ("a", "b", "c")) if g)
+    ip = _one_point(lex, place, labels)
+    if ip is None:
+        return normal, (), None
+    other = _one_point(lex, m.group("b"), labels) if m is rel else None
+    if m is rel and other is None:
+        return normal, (), None
+    visits = [i for i, x in enumerate(labels, start=1) if x.ip == ip]
+    where = "at the start" if m is first else "at the end" if m is last else f"{m.group('side')} the {other}"
+    if len(visits) != 1:
+        alternatives = tuple(f"move step {k} {where}" for k in visits) or (f"add a step at the {normalize(ip)} "
+                                                                           f"{where}",)
+        return normal, (), Question(
+            f"'{said}': " + (f"no step goes to the {ip} now: add one {where}?" if not visits else
+                             f"steps {', '.join(map(str, visits))} go to the {ip}: which one goes {where}?"),
+            (), (said,), alternatives)
+    k = visits[0]
+    if m is rel:
+        others = [i for i, x in enumerate(labels, start=1) if x.ip == other]
+        if len(others) != 1 or others[0] == k:
+            return normal, (), None
+        moved = f"move step {k} {m.group('side')} step {others[0]}"
+        if (m.group("side") == "before" and k == others[0] - 1) or (m.group("side") == "after" and k == others[0] + 1):
+            return normal, (), Question(f"'{said}': step {k} at the {ip} already comes {m.group('side')} step "
+                                        f"{others[0]} at the {other}. What should change?", (), (said,))
+    else:
+        end = 1 if m is first else len(labels)
+        if k == end:
+            return normal, (), Question(f"'{said}': step {k} at the {ip} already comes {where}. What should "
+                                        "change?", (), (said,))
+        moved = f"move step {k} to the {'start' if m is first else 'end'}"
+    return moved, (f"read '{said}' as '{moved}'",), None
+
+
 _COUNT_SAID = re.compile(r"(?<![\w.])(?P<n>[2-9]|\d\d+) (?:more |extra |additional )?times\b"
                          r"(?! (?:as|the|faster|slower|longer|shorter|quicker|more|less|further|deeper|bigger|"
                          r"smaller|higher|lower|harder|softer|what)\b)")
