@@ -760,6 +760,10 @@ def unread_count(normal: str, edits: tuple[EditOp, ...]) -> str | None:
 
 _ADDING = re.compile(r"\b(?:add|adds|adding|insert\w*|put|place|include|append|stick)\b(?: \w+){0,3}? "
                      r"(?:steps?|stops?|poses?|points?|waypoints?|positions?|visits?)\b")
+_AGAIN_OVER = re.compile(r"\b(?:go|goes|went|going|visit|visits|visited|pass|passes|passed|come|comes|came)"
+                         r"(?: \w+){0,2}? (?:over|through|by|to|past|across) the (?:very )?middle\b(?: \w+){0,3}? "
+                         r"(?:1 more time|again|another time)\b")
+"""'It went over the middle once more at the end': one more visit of the middle, a point as for a new step."""
 _THE_MIDDLE = re.compile(r"\b(?P<lead>(?:over|at|above|in|to|on|through|via|into) )the (?:very )?middle"
                          r"(?: of (?:the |it )?(?:tray|glass|table|bowl|plate|board|object))?\b"
                          r"(?! (?:edge|edges|mid|point|points|row|column|part|parts|strip|band|area|region|section|"
@@ -771,7 +775,7 @@ def middle_point(normal: str, ips: tuple[str, ...]) -> tuple[str, tuple[str, ...
     middle' is the reference object's center (when it has one), not the middle region whose steps
     the reader would edit instead (it set the middle steps above and added nothing). Only in a
     request that adds a step; elsewhere 'the middle' keeps its region reading."""
-    if "center" not in ips or _ADDING.search(normal) is None:
+    if "center" not in ips or (_ADDING.search(normal) is None and _AGAIN_OVER.search(normal) is None):
         return normal, ()
     said: list[str] = []
 
