@@ -134,8 +134,10 @@ def resolve(normal: str, labels: list[SemanticLabel], reference: str) -> tuple[s
         if back:
             out = re.sub(rf"\bthe (?:last |final )?{_BACK_NOUN} back{_START}\b", named(back), out)
             # "the pose just before the jug comes back upright": the last pose before the way back
-            out = re.sub(r"\bthe (?:pose|step|1|position|move|point) (?:just |right |immediately |directly )?before "
-                         r"(?:the \w+|it|you) (?:comes?|goes?|tilts?|swings?|is brought|gets?|turns?|bring it|tilt it)"
+            out = re.sub(r"\bthe (?:pose|step|1|position|move|point|tilt) "
+                         r"(?:just |right |immediately |directly )?before "
+                         r"(?:the \w+|it|you) "
+                         r"(?:comes?|go(?:es)?|tilts?|swings?|is brought|gets?|turns?|bring it|tilt it)"
                          r" back(?: (?:upright|up|to upright|level|straight|to the start))?\b",
                          named([back[0] - 1]), out)
         if back:
