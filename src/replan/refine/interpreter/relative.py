@@ -234,6 +234,23 @@ def generic_places(normal: str, at: list[str], ips: tuple[str, ...]) -> Rewrite:
 
         out = rejected.sub(own, out)
         out = described.sub(own, out)
+    # "the step in the corner" (one step at a corner), "the last corner" (the last step at a corner): a
+    # step described by the kind of its place, when the plan settles which step
+    kind_step = re.compile(rf"\b(?:the (?:step|1|pose|move|movement|bit|part) (?:at|in|on|over|by) (?:the )?|"
+                           rf"the (?:very )?(?P<rank>first|last|final) )(?P<noun>{nouns})\b"
+                           rf"(?! (?:steps?|poses?|1s?|ones?|midpoint|point|mid|edge|of)\b)")
+
+    def one_of_kind(m: re.Match[str]) -> str:
+        steps = [k for k in range(1, len(at) + 1) if kind_of(k, m.group("noun"))]
+        if not steps or (m.group("rank") is None and len(steps) != 1):
+            return m.group(0)
+        if m.group("rank") and all(at.count(at[k - 1]) > 1 for k in steps):
+            return m.group(0)  # "the last rim" where each rim is visited twice: a point, or a visit of it?
+        k = steps[0] if m.group("rank") == "first" else steps[-1]
+        found.append(Resolved(m.group(0), (k,)))
+        return f"step {k}"
+
+    out = kind_step.sub(one_of_kind, out)
     ends = re.compile(rf"\bthe (?P<noun>{nouns}) (?:that |where |which )?(?:you|it|we|i|the robot|the arm) "
                       rf"(?:(?P<start>started|start|starts|began|begin|begins|set off|came from)|"
                       rf"(?:ended|end|ends|finished|finish|finishes|stopped|stop))(?: (?:at|from|in|on|with))?\b")
