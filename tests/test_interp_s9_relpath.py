@@ -319,6 +319,82 @@ def test_a_visit_at_a_step_is_still_an_insertion() -> None:
     assert len(labels(out)) == 6 and labels(out)[4].ip == "center"
 
 
+# --------------------------------------------------------------- once more over a point
+
+
+@pytest.mark.parametrize(("plan", "text", "at"), [
+    (VISION, "go over the centre once more at the end", 6),  # before: step 3 raised and slowed, silently
+    (VISION, "visit the centre one more time at the end", 6),  # before: step 3 slowed, silently
+    (STUDY, "it went over the middle once more right at the end", 6),  # before: steps 2-5 repeated, silently
+    (STUDY, "pass through the middle again after step 3", 4),
+])
+def test_once_more_over_a_point_is_one_more_visit(plan: str, text: str, at: int) -> None:
+    start, out = applied(plan, text)
+    a, b = labels(start), labels(out)
+    assert len(b) == len(a) + 1 and b[at - 1].ip == "center"
+    assert [x.ip for x in b[:at - 1] + b[at:]] == [x.ip for x in a]
+
+
+@pytest.mark.parametrize(("plan", "text", "step"), [
+    (VISION, "the centre one should touch", 3),  # "the centre one" is still the step there
+    (STUDY, "the middle one should touch", 3),
+])
+def test_the_one_at_a_point_is_still_that_step(plan: str, text: str, step: int) -> None:
+    start, out = applied(plan, text)
+    assert changed(start, out) == {step}
+
+
+def test_repeating_the_whole_thing_once_more_still_repeats() -> None:
+    start, out = applied(STUDY, "repeat the whole thing once more")
+    assert len(labels(out)) == 2 * len(labels(start))
+
+
+# --------------------------------------------------------------- the tilt before it goes back
+
+
+@pytest.mark.parametrize(("text", "step"), [
+    ("the tilt just before it goes back should be slower", 3),  # before: step 4, silently
+    ("the tilt just before it go back, make it more slow", 3),  # before: step 4, silently
+    ("the tilt right before the return should be slower", 3),  # before: every step, silently
+    ("the tilt after step 2 should be slower", 3),
+])
+def test_the_tilt_beside_a_step_is_that_neighbour(text: str, step: int) -> None:
+    start, out = applied(POUR, text)
+    assert changed(start, out) == {step} and durations(out)[step - 1] > durations(start)[step - 1]
+
+
+# --------------------------------------------------------------- a step described by the kind of its place
+
+
+@pytest.mark.parametrize(("plan", "text", "step"), [
+    (VISION, "please to remove the step in corner from the path", None),  # the one corner step: deleted
+    (STUDY, "the last corner should touch", 3),  # before: asked
+    (STUDY, "the first corner should be slower", 1),
+    (VISION, "the step at the corner should take 3 seconds", 2),
+])
+def test_a_step_by_the_kind_of_its_place(plan: str, text: str, step: int | None) -> None:
+    start, out = applied(plan, text)
+    if step is None:
+        assert [x.ip for x in labels(out)] == [x.ip for k, x in enumerate(labels(start), start=1) if k != 2]
+        return
+    assert changed(start, out) == {step}
+
+
+def test_a_new_step_before_the_last_corner() -> None:
+    start, out = applied(STUDY, "add a pass over the centre before the last corner")
+    assert [x.ip for x in labels(out)] == [x.ip for x in labels(start)[:2]] + ["center"] + [
+        x.ip for x in labels(start)[2:]]
+
+
+@pytest.mark.parametrize(("plan", "text"), [
+    (STUDY, "remove the step at the corner"),  # three corner steps
+    (POUR, "the last rim should be slower"),  # each rim visited twice
+    (STUDY, "the step at the edge should touch"),  # two edge steps
+])
+def test_a_kind_the_plan_does_not_settle_is_asked(plan: str, text: str) -> None:
+    asked(plan, text)
+
+
 # ----------------------------------------------------------------------------------------- probes
 
 PROBE: list[tuple[str, str, tuple[str, ...], object, bool]] = []

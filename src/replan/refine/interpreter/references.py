@@ -119,7 +119,7 @@ def steps_text(steps: list[int]) -> str:
 
 _COUNT = {"2": 2, "two": 2, "3": 3, "three": 3, "4": 4, "four": 4}
 _MIDDLE = re.compile(r"\bthe (?:middle|central|centre|center|inner) (?:(2|two|3|three|4|four) )?"
-                     r"(steps?|ones?|poses?|moves?|movements?)\b")
+                     r"(steps?|ones?|poses?|moves?|movements?)\b(?! (?:more|extra|additional|again)\b| time\b)")
 
 
 def _middle(text: str, n: int, found: list[Resolved]) -> str:
@@ -191,7 +191,7 @@ def resolve(text: str, labels: list[SemanticLabel]) -> tuple[str, tuple[Resolved
     return out, tuple(found)
 
 
-_NEIGHBOUR = (r"(?:\bthe |^|(?<=[,;:.] ))(?:step|1|pose|move|movement) "
+_NEIGHBOUR = (r"(?:\bthe |^|(?<=[,;:.] ))(?:step|1|pose|move|movement|tilt) "
               r"(?:right |just |immediately |directly )?(after|before) "
               r"(?:of )?(?:the )?")
 _APPROACHING = (r"\b(?:(?:when|while|as)(?: it is| you are)? approaching|during the approach)"
@@ -513,7 +513,8 @@ def _described_step(normal: str, labels: list[SemanticLabel], lexicon: Lexicon |
             found.append(Resolved(out[lead.start():r.end], (at,)))
             out = before[:lead.start()] + f"step {at}" + after
             continue
-        tail = re.match(r" (?:step|1|pose)\b", after)
+        # "the centre one", never "the centre once more" ("the centre 1 more time")
+        tail = re.match(r" (?:step|1|pose)\b(?! (?:more|extra|additional|other|again)\b| time\b)", after)
         head = re.search(r"\b(?:the|that|this) $", before)
         bare = re.search(r"(?:^|[:;,] )$", before)  # telegraphic, no article: "reorder: center pose after ..."
         inside = re.search(r"(?:^|\s)the \S", out[r.start:r.end])  # a mention may start with a vocabulary
