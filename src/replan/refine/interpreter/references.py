@@ -256,8 +256,10 @@ def resolve_normal(normal: str, labels: list[SemanticLabel], points: list[str],
                  lambda m: shifted(m, n), out)  # "the one before the last": its noun left out
     # "before the last step, clean the corner": a place in the path said by the step's position (the
     # neighbours, "the step before the last step", are read above)
-    out = re.sub(r"\b(before|after|following) the (?:very )?(first|last|final) (?:step|1|pose|move)\b",
-                 lambda m: f"{m.group(1)} step {1 if m.group(2) == 'first' else n}", out)
+    # ("after the last step" is the end of the path, read as such by the readers)
+    out = re.sub(r"\b(?:(before|after|following) the (?:very )?first|(before) the (?:very )?(?:last|final)) "
+                 r"(?:step|1|pose|move)\b",
+                 lambda m: f"{m.group(1)} step 1" if m.group(1) else f"{m.group(2)} step {n}", out)
     for ip in sorted(points, key=len, reverse=True):
         visits = [i for i, l in enumerate(labels, start=1) if normalize(l.ip) == ip]
         if len(visits) == 1:
