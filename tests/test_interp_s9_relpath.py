@@ -314,6 +314,11 @@ def test_an_order_the_plan_does_not_settle_is_asked(plan: str, text: str) -> Non
     asked(plan, text)
 
 
+@pytest.mark.parametrize("text", ["touch the left edge first", "wipe the left edge first", "scrub the top edge first"])
+def test_an_order_said_with_a_verb_of_contact_on_a_step_that_hovers_is_asked(text: str) -> None:
+    asked(VISION, text)  # the order, and contact too? (before: only moved, the contact dropped, silently)
+
+
 def test_a_visit_at_a_step_is_still_an_insertion() -> None:
     _, out = applied(VISION, "go to the centre after step 4")
     assert len(labels(out)) == 6 and labels(out)[4].ip == "center"

@@ -667,7 +667,8 @@ def start_at(normal: str, labels: list[SemanticLabel], lex: Lexicon) -> tuple[st
 _LEAD = (r"^(?:(?:please|just|could you|can you|could it|can it|i want it to|i want you to|it should|make it|have it|"
          r"let it|maybe|so|and|ok|okay|then|i would like it to|i'd like it to|(?:the )?(?:sponge|jug|robot|arm|it) "
          r"(?:must|should|has to|needs to|ought to|could|can|will)(?: (?:rather|really|always))?) )*")
-_VISIT = (r"(?:go|goes|head|move|travel|get|do|does|visit|visits|wipe|clean|hit|touch|pass)(?: (?:over|through))?"
+_VISIT = (r"(?:go|goes|head|move|travel|get|do|does|visit|visits|wipe|clean|scrub|rub|mop|hit|touch|pass)"
+          r"(?: (?:over|through))?"
           r"(?: to| over to| by)?")
 _FIRST_VISIT = re.compile(
     rf"{_LEAD}(?:{_VISIT} first(?: to)? (?P<a>.+?)|{_VISIT} (?P<b>.+?) first|(?:start|begin)(?:s)? (?:with|by doing) "
@@ -737,6 +738,11 @@ def visit_order(normal: str, labels: list[SemanticLabel], lex: Lexicon) -> tuple
             return normal, (), Question(f"'{said}': step {k} at the {ip} already comes {where}. What should "
                                         "change?", (), (said,))
         moved = f"move step {k} to the {'start' if m is first else 'end'}"
+    if re.search(r"\b(?:touch|touches|hit|wipe|wipes|clean|cleans|scrub|scrubs|rub|mop)\b", said) and \
+            labels[k - 1].vertical != "touching":  # "wipe the left edge first" where step 4 hovers: contact too?
+        return normal, (), Question(f"'{said}': step {k} at the {ip} is {labels[k - 1].vertical} the surface now; "
+                                    f"should it only {moved[:4]} there ('{moved}'), or also touch?", (), (said,),
+                                    (moved,))
     return moved, (f"read '{said}' as '{moved}'",), None
 
 
