@@ -288,6 +288,7 @@ def test_the_neighbour_of_the_first_or_last_step_is_still_a_step(plan: str, text
 @pytest.mark.parametrize(("plan", "text", "order"), [
     (VISION, "go to the left edge first", [4, 1, 2, 3, 5]),  # before: a new step at the end, silently
     (VISION, "start with the left edge", [4, 1, 2, 3, 5]),  # before: the path replaced, silently
+    (VISION, "start with the left edge please, then do the rest", [4, 1, 2, 3, 5]),  # before: the path replaced
     (VISION, "the sponge should visit the top edge first, then the rest", [5, 1, 2, 3, 4]),
     (VISION, "do the centre last", [1, 2, 4, 5, 3]),  # before: asked
     (VISION, "do the left edge before the corner", [1, 4, 2, 3, 5]),  # the one corner of the plan
