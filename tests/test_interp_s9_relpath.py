@@ -6,7 +6,20 @@ sentences that must still ask. Expectations come from the start plans' labels, d
 Probe set (the ``PROBE`` table at the end of this file, both tasks), written before any change, in four
 voices: (a) a non-native speaker, (b) a researcher typing fast, (c) a chatty non-expert, (d) a voice
 transcript. ``ASIDE`` (marked in the table) were run before the work and then not studied nor tuned on.
-FIGURES
+
+Probe set, 32 requests (8 per voice) tuned on, before -> after (right / asked / refused / silently wrong):
+
+    (a) non-native   3/3/0/2 -> 8/0/0/0
+    (b) typing fast  0/5/1/2 -> 7/0/1/0
+    (c) chatty       3/3/1/1 -> 4/3/1/0
+    (d) transcript   6/1/0/1 -> 7/1/0/0
+    all             12/12/2/6 -> 26/4/2/0
+
+Set aside, 8 requests (2 per voice), run before and after only: 7/1/0/0 -> 8/0/0/0 (too easy to say
+much: 7 were right before). ``FRESH``, 12 requests (3 per voice) written after the fixes and run once,
+not tuned on: 6 right, 4 asked, 0 refused, 2 silently wrong ("del s4, s5 -> touching" deleted both;
+"so start with um the left edge yeah" replaced the path by the left edge): the honest measure of how
+far the fixes carry over.
 """
 
 from __future__ import annotations
@@ -470,6 +483,40 @@ add("d", POUR, "uh the second tilt i mean the the biggest one should last three 
 add("d", VISION, "skip the the centre", _moved(1, 2, 4, 5), aside=True)
 
 
+# FRESH: written after the fixes, run once, not tuned on (the measure of how far the fixes carry over)
+FRESH: list[tuple[str, str, tuple[str, ...], object, bool]] = []
+
+
+def fresh(voice: str, plan: str, text: str, exp: object) -> None:
+    FRESH.append((voice, plan, (text,), exp, True))
+
+
+fresh("a", VISION, "please the sponge go at first to the top edge, then others", _moved(5, 1, 2, 3, 4))
+fresh("a", STUDY, "the step after of the second one must be more quick", _faster(3))
+fresh("a", POUR, "make the tilt before it come back more long", _slower(3))
+fresh("b", STUDY, "s1<->s2", _moved(2, 1, 3, 4, 5))
+fresh("b", VISION, "last 3: 2s each", lambda s, o: _only(s, o, {3, 4, 5}) and durations(o)[2:] == [2.0, 2.0, 2.0])
+fresh("b", STUDY, "del s4, s5 -> touching", lambda s, o: len(labels(o)) == 4 and labels(o)[3].vertical == "touching")
+fresh("c", VISION, "honestly I'd prefer if it did the centre at the very end, after everything else",
+      _moved(1, 2, 4, 5, 3))
+fresh("c", STUDY, "the one just before the final move feels a bit quick to me, could it slow down?", _slower(4))
+fresh("c", VISION, "could it have a little go at the middle once more after step 4?", _inserted(5, "center"))
+fresh("d", STUDY, "okay um the the second to last one should uh touch", _touch(4))
+fresh("d", VISION, "so start with um the left edge yeah", _moved(4, 1, 2, 3, 5))
+fresh("d", POUR, "uh the step after the the big tilt should be faster", _faster(4))
+
+
+FRESH_MISSED = {
+    "please the sponge go at first to the top edge, then others": "asked",
+    "make the tilt before it come back more long": "asked",
+    "del s4, s5 -> touching": "silently wrong: both deleted",
+    "honestly I'd prefer if it did the centre at the very end, after everything else": "asked",
+    "could it have a little go at the middle once more after step 4?": "asked",
+    "so start with um the left edge yeah": "silently wrong: the path replaced by the left edge",
+}
+"""The fresh requests not read, as they came out of their one run (left for the next session)."""
+
+
 def outcome(voice_plan_req_exp: tuple[str, str, tuple[str, ...], object, bool]) -> str:
     """right / asked / refused / wrong for one probe."""
     _, plan, requests, exp, _ = voice_plan_req_exp
@@ -504,4 +551,10 @@ def test_probe_set(probe: tuple[str, str, tuple[str, ...], object, bool]) -> Non
 
 @pytest.mark.parametrize("probe", [p for p in PROBE if p[4]], ids=[p[2][-1][:40] for p in PROBE if p[4]])
 def test_set_aside_probes(probe: tuple[str, str, tuple[str, ...], object, bool]) -> None:
+    assert outcome(probe) == "right"
+
+
+@pytest.mark.parametrize("probe", [p for p in FRESH if p[2][-1] not in FRESH_MISSED],
+                         ids=[p[2][-1][:40] for p in FRESH if p[2][-1] not in FRESH_MISSED])
+def test_fresh_probes_read(probe: tuple[str, str, tuple[str, ...], object, bool]) -> None:
     assert outcome(probe) == "right"

@@ -672,7 +672,8 @@ _VISIT = (r"(?:go|goes|head|move|travel|get|do|does|visit|visits|wipe|clean|scru
           r"(?: to| over to| by)?")
 _FIRST_VISIT = re.compile(
     rf"{_LEAD}(?:{_VISIT} first(?: to)? (?P<a>.+?)|{_VISIT} (?P<b>.+?) first|(?:start|begin)(?:s)? (?:with|by doing) "
-    rf"(?P<c>.+?))(?: please)?(?: ,)?(?: (?:and )?(?:then|after|afterwards|after that)(?: (?:do|go through|go to|visit))?"
+    rf"(?P<c>.+?))(?: please)?(?: ,)?(?: (?:and )?(?:then|after|afterwards|after that)"
+    rf"(?: (?:do|go through|go to|visit))?"
     rf" (?:the rest|everything else|the others|the other (?:ones|1s|points|steps)))?(?: please)?(?: \.)?$")
 _LAST_VISIT = re.compile(rf"{_LEAD}(?:{_VISIT} (?P<a>.+?) (?:last|at the very end)|(?:end|finish)(?:s)? "
                          rf"(?:with|by doing) (?P<b>.+?))(?: please)?(?: \.)?$")
