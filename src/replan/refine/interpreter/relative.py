@@ -375,13 +375,22 @@ _UNREAD_NEIGHBOUR = re.compile(
     r"(?: of the (?:tray|glass|surface))?")
 
 
+_NEIGHBOUR_OF_SEVERAL = re.compile(
+    rf"\b(?P<steps>steps \d+(?:(?: ,| and| or| to| -|-) ?(?:step )?\d+)+)\b.*?"
+    rf"(?P<ref>\bthe {_ONE} (?:right |just |immediately |directly )?(?:after|before|following|preceding) "
+    r"(?P<it>it|that|this|that 1|this 1|them)\b)")
+
+
 def unread_neighbour(normal: str) -> str | None:
     """What to ask when 'the step after / before' a place or a tilt is still said once the readers of
     neighbours have looked at it ("the move just before the middle of the tray", "the step after the
     top left corner" where two steps are there): the plan does not settle which step it is. Before,
     the description was dropped and the change made on every step, silently."""
     m = _UNREAD_NEIGHBOUR.search(normal)
-    return None if m is None else f"'{m.group(0)}': I cannot tell which step that is in the plan"
+    if m is None:  # "steps 2 and 4 touch and the one before it too": "it" is one of several steps
+        m = _NEIGHBOUR_OF_SEVERAL.search(normal)
+        return None if m is None else f"'{m.group('ref')}': '{m.group('it')}' could be any of {m.group('steps')}"
+    return f"'{m.group(0)}': I cannot tell which step that is in the plan"
 
 
 _FOCUS_PLACE = re.compile(r"\b(?:that|this|the same) "
