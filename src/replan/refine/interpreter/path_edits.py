@@ -32,6 +32,7 @@ from replan.bt import SemanticLabel
 from ..backend import Question
 from ..edits import EditOp, RepeatNodes, RepeatRange
 from . import pouring
+from .cleaning import STEP_AT_PLACE
 from .lexicon import IPMention, Lexicon
 from .references import Resolved, steps_text
 from .text import normalize
@@ -771,10 +772,11 @@ _AGAIN_OVER = re.compile(r"\b(?:go|goes|went|going|visit|visits|visited|pass|pas
                          r"(?: \w+){0,2}? (?:over|through|by|to|past|across) the (?:very )?middle\b(?: \w+){0,3}? "
                          r"(?:1 more time|again|another time)\b")
 """'It went over the middle once more at the end': one more visit of the middle, a point as for a new step."""
-_THE_MIDDLE = re.compile(r"\b(?P<lead>(?:over|at|above|in|to|on|through|via|into) )the (?:very )?middle"
+_MIDDLE_TAIL = (r"the (?:very )?middle"
                          r"(?: of (?:the |it )?(?:tray|glass|table|bowl|plate|board|object))?\b"
                          r"(?! (?:edge|edges|mid|point|points|row|column|part|parts|strip|band|area|region|section|"
                          r"half|third|steps?|poses?|ones?|2|3|of|top|bottom|left|right|side|rim)\b)")
+_THE_MIDDLE = re.compile(r"\b(?P<lead>(?:over|at|above|in|to|on|through|via|into) )" + _MIDDLE_TAIL)
 
 
 def middle_point(normal: str, ips: tuple[str, ...]) -> tuple[str, tuple[str, ...]]:
@@ -782,6 +784,12 @@ def middle_point(normal: str, ips: tuple[str, ...]) -> tuple[str, tuple[str, ...
     middle' is the reference object's center (when it has one), not the middle region whose steps
     the reader would edit instead (it set the middle steps above and added nothing). Only in a
     request that adds a step; elsewhere 'the middle' keeps its region reading."""
+    if "center" in ips and STEP_AT_PLACE.search(normal):  # "step 2 ought to clean the middle": one step, a point
+        m = re.search(r"\b(?P<lead>(?:wipe|wipes|clean|cleans|scrub|scrubs|rub|rubs|polish|polishes|mop|mops) )"
+                      + _MIDDLE_TAIL, normal)
+        if m is not None:
+            return normal[:m.start()] + f"{m.group('lead')}the center" + normal[m.end():], (
+                f"read '{m.group(0)[len(m.group('lead')):]}' as the center (the step's point)",)
     if "center" not in ips or (_ADDING.search(normal) is None and _AGAIN_OVER.search(normal) is None):
         return normal, ()
     said: list[str] = []
