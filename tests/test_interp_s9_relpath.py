@@ -414,6 +414,39 @@ def test_a_kind_the_plan_does_not_settle_is_asked(plan: str, text: str) -> None:
     asked(plan, text)
 
 
+# --------------------------------------------------------------- last session's known silent errors
+
+
+@pytest.mark.parametrize(("plan", "text", "step"), [
+    (STUDY, "step 2 ought to clean the middle", 2),  # before: step 2 touched and a zig-zag added, silently
+    (VISION, "step 4 should wipe the middle of the tray", 4),
+    (STUDY, "step 3 needs to scrub the very middle", 3),
+])
+def test_a_step_that_wipes_the_middle_goes_to_the_centre(plan: str, text: str, step: int) -> None:
+    start, out = applied(plan, text)
+    assert changed(start, out) == {step}
+    assert labels(out)[step - 1].ip == "center" and labels(out)[step - 1].vertical == "touching"
+
+
+def test_wiping_the_middle_without_a_step_is_still_the_region() -> None:
+    start, out = applied(STUDY, "clean the middle")
+    assert all(x.ip != "center" for x in labels(out)) or len(labels(out)) > len(labels(start))
+
+
+@pytest.mark.parametrize("text", [
+    "steps 2 and 4 touch and the one before it too",  # before: steps 2 and 4 only, 'the one before it' dropped
+    "steps 2 and 4 should touch, and also the step after it",
+    "steps 2 to 3 slower and the one after it as well",
+])
+def test_a_neighbour_of_it_where_it_is_several_steps_is_asked(text: str) -> None:
+    asked(STUDY, text)
+
+
+def test_a_neighbour_of_it_where_it_is_one_step_is_read() -> None:
+    start, out = applied(STUDY, "step 2 should touch and the one before it too")
+    assert changed(start, out) == {1, 2}
+
+
 # ----------------------------------------------------------------------------------------- probes
 
 PROBE: list[tuple[str, str, tuple[str, ...], object, bool]] = []
