@@ -32,6 +32,7 @@ from replan.bt import SemanticLabel
 from ..backend import Question
 from ..edits import EditOp, RepeatNodes, RepeatRange
 from . import pouring
+from .cleaning import STEP_AT_PLACE
 from .lexicon import IPMention, Lexicon
 from .references import Resolved, steps_text
 from .text import normalize
@@ -664,6 +665,89 @@ def start_at(normal: str, labels: list[SemanticLabel], lex: Lexicon) -> tuple[st
         f"step at the {ip} come before it? (say 'instead' to move step 1)", (), (normal.strip(),), (moved, added))
 
 
+_LEAD = (r"^(?:(?:please|just|could you|can you|could it|can it|i want it to|i want you to|it should|make it|have it|"
+         r"let it|maybe|so|and|ok|okay|then|i would like it to|i'd like it to|(?:the )?(?:sponge|jug|robot|arm|it) "
+         r"(?:must|should|has to|needs to|ought to|could|can|will)(?: (?:rather|really|always))?) )*")
+_VISIT = (r"(?:go|goes|head|move|travel|get|do|does|visit|visits|wipe|clean|scrub|rub|mop|hit|touch|pass)"
+          r"(?: (?:over|through))?"
+          r"(?: to| over to| by)?")
+_FIRST_VISIT = re.compile(
+    rf"{_LEAD}(?:{_VISIT} first(?: to)? (?P<a>.+?)|{_VISIT} (?P<b>.+?) first|(?:start|begin)(?:s)? (?:with|by doing) "
+    rf"(?P<c>.+?))(?: please)?(?: ,)?(?: (?:and )?(?:then|after|afterwards|after that)"
+    rf"(?: (?:do|go through|go to|visit))?"
+    rf" (?:the rest|everything else|the others|the other (?:ones|1s|points|steps)))?(?: please)?(?: \.)?$")
+_LAST_VISIT = re.compile(rf"{_LEAD}(?:{_VISIT} (?P<a>.+?) (?:last|at the very end)|(?:end|finish)(?:s)? "
+                         rf"(?:with|by doing) (?P<b>.+?))(?: please)?(?: \.)?$")
+_BEFORE_VISIT = re.compile(rf"{_LEAD}{_VISIT} (?P<a>.+?) (?P<side>before|after) (?:it (?:goes|go|gets|get) to |"
+                           rf"(?:going|getting) to |doing |visiting |wiping )?(?P<b>.+?)(?: please)?(?: \.)?$")
+
+
+def _one_point(lex: Lexicon, place: str, labels: list[SemanticLabel]) -> str | None:
+    """The IP ``place`` names, when it is one point said alone ("the left edge", "the top right"),
+    or a generic place noun ("the corner") where the plan visits one point of that kind."""
+    generic = re.fullmatch(r"(?:the )?(corner|edge|rim)", place.strip())
+    if generic is not None:
+        kinds = {x.ip for x in labels if re.search(rf"\b{generic.group(1)}\b", x.ip)}
+        return kinds.pop() if len(kinds) == 1 else None
+    found = [x for x in _mentions(lex, place) if x.ip is not None]
+    if len(found) != 1 or re.sub(r"^the ", "", place[:found[0].start].strip() + " ").strip() or \
+            place[found[0].end:].strip(" .") not in ("", "corner", "point", "mid point", "midpoint", "rim", "one"):
+        return None
+    return found[0].ip
+
+
+def visit_order(normal: str, labels: list[SemanticLabel], lex: Lexicon) -> tuple[str, tuple[str, ...],
+                                                                                   Question | None]:
+    """'Go to the left edge first', 'start with the left edge', 'do the centre last', 'do the left
+    edge before the corner': the order of the visits, not a new visit. The step that visits the
+    point (the one step there) moves to the start, to the end, or before / after the step at the
+    other point (read as 'move step 4 to the start'). A point no step visits, or several do, is
+    asked (a new step there, or which visit?), never added at the end. Returns the text, what was
+    read, and the question (or None)."""
+    said = normal.strip()
+    first, last, rel = _FIRST_VISIT.match(said), _LAST_VISIT.match(said), _BEFORE_VISIT.match(said)
+    m = first or last or rel
+    if m is None or not labels:
+        return normal, (), None
+    place = next(g for g in (m.groupdict().get(k) for k in ("a", "b", "c")) if g)
+    ip = _one_point(lex, place, labels)
+    if ip is None:
+        return normal, (), None
+    other = _one_point(lex, m.group("b"), labels) if m is rel else None
+    if m is rel and other is None:
+        return normal, (), None
+    visits = [i for i, x in enumerate(labels, start=1) if x.ip == ip]
+    where = "at the start" if m is first else "at the end" if m is last else f"{m.group('side')} the {other}"
+    if len(visits) != 1:
+        alternatives = tuple(f"move step {k} {where}" for k in visits) or (f"add a step at the {normalize(ip)} "
+                                                                           f"{where}",)
+        return normal, (), Question(
+            f"'{said}': " + (f"no step goes to the {ip} now: add one {where}?" if not visits else
+                             f"steps {', '.join(map(str, visits))} go to the {ip}: which one goes {where}?"),
+            (), (said,), alternatives)
+    k = visits[0]
+    if m is rel:
+        others = [i for i, x in enumerate(labels, start=1) if x.ip == other]
+        if len(others) != 1 or others[0] == k:
+            return normal, (), None
+        moved = f"move step {k} {m.group('side')} step {others[0]}"
+        if (m.group("side") == "before" and k == others[0] - 1) or (m.group("side") == "after" and k == others[0] + 1):
+            return normal, (), Question(f"'{said}': step {k} at the {ip} already comes {m.group('side')} step "
+                                        f"{others[0]} at the {other}. What should change?", (), (said,))
+    else:
+        end = 1 if m is first else len(labels)
+        if k == end:
+            return normal, (), Question(f"'{said}': step {k} at the {ip} already comes {where}. What should "
+                                        "change?", (), (said,))
+        moved = f"move step {k} to the {'start' if m is first else 'end'}"
+    if re.search(r"\b(?:touch|touches|hit|wipe|wipes|clean|cleans|scrub|scrubs|rub|mop)\b", said) and \
+            labels[k - 1].vertical != "touching":  # "wipe the left edge first" where step 4 hovers: contact too?
+        return normal, (), Question(f"'{said}': step {k} at the {ip} is {labels[k - 1].vertical} the surface now; "
+                                    f"should it only {moved[:4]} there ('{moved}'), or also touch?", (), (said,),
+                                    (moved,))
+    return moved, (f"read '{said}' as '{moved}'",), None
+
+
 _COUNT_SAID = re.compile(r"(?<![\w.])(?P<n>[2-9]|\d\d+) (?:more |extra |additional )?times\b"
                          r"(?! (?:as|the|faster|slower|longer|shorter|quicker|more|less|further|deeper|bigger|"
                          r"smaller|higher|lower|harder|softer|what)\b)")
@@ -684,10 +768,15 @@ def unread_count(normal: str, edits: tuple[EditOp, ...]) -> str | None:
 
 _ADDING = re.compile(r"\b(?:add|adds|adding|insert\w*|put|place|include|append|stick)\b(?: \w+){0,3}? "
                      r"(?:steps?|stops?|poses?|points?|waypoints?|positions?|visits?)\b")
-_THE_MIDDLE = re.compile(r"\b(?P<lead>(?:over|at|above|in|to|on|through|via|into) )the (?:very )?middle"
+_AGAIN_OVER = re.compile(r"\b(?:go|goes|went|going|visit|visits|visited|pass|passes|passed|come|comes|came)"
+                         r"(?: \w+){0,2}? (?:over|through|by|to|past|across) the (?:very )?middle\b(?: \w+){0,3}? "
+                         r"(?:1 more time|again|another time)\b")
+"""'It went over the middle once more at the end': one more visit of the middle, a point as for a new step."""
+_MIDDLE_TAIL = (r"the (?:very )?middle"
                          r"(?: of (?:the |it )?(?:tray|glass|table|bowl|plate|board|object))?\b"
                          r"(?! (?:edge|edges|mid|point|points|row|column|part|parts|strip|band|area|region|section|"
                          r"half|third|steps?|poses?|ones?|2|3|of|top|bottom|left|right|side|rim)\b)")
+_THE_MIDDLE = re.compile(r"\b(?P<lead>(?:over|at|above|in|to|on|through|via|into) )" + _MIDDLE_TAIL)
 
 
 def middle_point(normal: str, ips: tuple[str, ...]) -> tuple[str, tuple[str, ...]]:
@@ -695,7 +784,13 @@ def middle_point(normal: str, ips: tuple[str, ...]) -> tuple[str, tuple[str, ...
     middle' is the reference object's center (when it has one), not the middle region whose steps
     the reader would edit instead (it set the middle steps above and added nothing). Only in a
     request that adds a step; elsewhere 'the middle' keeps its region reading."""
-    if "center" not in ips or _ADDING.search(normal) is None:
+    if "center" in ips and STEP_AT_PLACE.search(normal):  # "step 2 ought to clean the middle": one step, a point
+        m = re.search(r"\b(?P<lead>(?:wipe|wipes|clean|cleans|scrub|scrubs|rub|rubs|polish|polishes|mop|mops) )"
+                      + _MIDDLE_TAIL, normal)
+        if m is not None:
+            return normal[:m.start()] + f"{m.group('lead')}the center" + normal[m.end():], (
+                f"read '{m.group(0)[len(m.group('lead')):]}' as the center (the step's point)",)
+    if "center" not in ips or (_ADDING.search(normal) is None and _AGAIN_OVER.search(normal) is None):
         return normal, ()
     said: list[str] = []
 

@@ -234,6 +234,23 @@ def generic_places(normal: str, at: list[str], ips: tuple[str, ...]) -> Rewrite:
 
         out = rejected.sub(own, out)
         out = described.sub(own, out)
+    # "the step in the corner" (one step at a corner), "the last corner" (the last step at a corner): a
+    # step described by the kind of its place, when the plan settles which step
+    kind_step = re.compile(rf"\b(?:the (?:step|1|pose|move|movement|bit|part) (?:at|in|on|over|by) (?:the )?|"
+                           rf"the (?:very )?(?P<rank>first|last|final) )(?P<noun>{nouns})\b"
+                           rf"(?! (?:steps?|poses?|1s?|ones?|midpoint|point|mid|edge|of)\b)")
+
+    def one_of_kind(m: re.Match[str]) -> str:
+        steps = [k for k in range(1, len(at) + 1) if kind_of(k, m.group("noun"))]
+        if not steps or (m.group("rank") is None and len(steps) != 1):
+            return m.group(0)
+        if m.group("rank") and all(at.count(at[k - 1]) > 1 for k in steps):
+            return m.group(0)  # "the last rim" where each rim is visited twice: a point, or a visit of it?
+        k = steps[0] if m.group("rank") == "first" else steps[-1]
+        found.append(Resolved(m.group(0), (k,)))
+        return f"step {k}"
+
+    out = kind_step.sub(one_of_kind, out)
     ends = re.compile(rf"\bthe (?P<noun>{nouns}) (?:that |where |which )?(?:you|it|we|i|the robot|the arm) "
                       rf"(?:(?P<start>started|start|starts|began|begin|begins|set off|came from)|"
                       rf"(?:ended|end|ends|finished|finish|finishes|stopped|stop))(?: (?:at|from|in|on|with))?\b")
@@ -358,13 +375,22 @@ _UNREAD_NEIGHBOUR = re.compile(
     r"(?: of the (?:tray|glass|surface))?")
 
 
+_NEIGHBOUR_OF_SEVERAL = re.compile(
+    rf"\b(?P<steps>steps \d+(?:(?: ,| and| or| to| -|-) ?(?:step )?\d+)+)\b.*?"
+    rf"(?P<ref>\bthe {_ONE} (?:right |just |immediately |directly )?(?:after|before|following|preceding) "
+    r"(?P<it>it|that|this|that 1|this 1|them)\b)")
+
+
 def unread_neighbour(normal: str) -> str | None:
     """What to ask when 'the step after / before' a place or a tilt is still said once the readers of
     neighbours have looked at it ("the move just before the middle of the tray", "the step after the
     top left corner" where two steps are there): the plan does not settle which step it is. Before,
     the description was dropped and the change made on every step, silently."""
     m = _UNREAD_NEIGHBOUR.search(normal)
-    return None if m is None else f"'{m.group(0)}': I cannot tell which step that is in the plan"
+    if m is None:  # "steps 2 and 4 touch and the one before it too": "it" is one of several steps
+        m = _NEIGHBOUR_OF_SEVERAL.search(normal)
+        return None if m is None else f"'{m.group('ref')}': '{m.group('it')}' could be any of {m.group('steps')}"
+    return f"'{m.group(0)}': I cannot tell which step that is in the plan"
 
 
 _FOCUS_PLACE = re.compile(r"\b(?:that|this|the same) "

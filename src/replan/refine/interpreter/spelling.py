@@ -35,7 +35,8 @@ NUMBER_WORDS = frozenset({*CARDINAL_WORDS, *ORDINAL_WORDS, "minus", "plus", "hal
 _SHORT = {"pls": "please", "plz": "please", "plees": "please", "thx": "thanks", "thnx": "thanks", "u": "you",
           "ur": "your", "r": "are", "rot": "rotate", "del": "delete", "rpt": "repeat", "nr": "number",
           "dur": "duration", "b4": "before", "w/": "with", "w/o": "without", "abt": "about",
-          "nd": "and", "n": "and", "an'": "and", "bc": "because", "cuz": "because", "tho": "though"}
+          "nd": "and", "n": "and", "an'": "and", "bc": "because", "cuz": "because", "tho": "though",
+          "rm": "delete", "mv": "move", "ins": "insert", "repl": "replace", "prev": "previous", "nxt": "next"}
 """Shorthand of typed chat ("rasie it pls"): read as the word it stands for."""
 _SPLITS = {"aswell": "as well", "alot": "a lot", "abit": "a bit", "infront": "in front", "ontop": "on top"}
 NUMBER_HOMOPHONES = {"won": "one", "to": "two", "too": "two", "tu": "two", "tree": "three", "for": "four",
