@@ -364,8 +364,9 @@ _UNIVERSAL_BUT = re.compile(
 
 
 _LATE_EXCEPTION = re.compile(
-    r"^(?P<lead>(?:please )?(?:make|set|let|have|turn|get|move|put|give) )"
-    r"(?P<uni>all(?: of)?(?: the)? (?:steps|poses|moves)|every (?:single )?(?:step|pose|move)|each (?:step|pose|move)) "
+    r"^(?P<lead>(?:(?:please )?(?:make|set|let|have|turn|get|move|put|give|do) )?)"
+    r"(?P<uni>all(?: of)?(?: the)? (?:steps|poses|moves)|every (?:single )?(?:step|pose|move)|each (?:step|pose|move)"
+    r"|all of them|all(?= (?:\w+ )?(?:faster|slower|quicker|longer|shorter)\b)) "
     r"(?P<pred>(?!except\b|but\b|apart\b|other\b)[^,;.]*?) (?:, )?"
     rf"(?P<ex>(?:but not|but|except(?: for)?|apart from|other than|save for) (?:for |on )?(?:the )?{STEP_LIST})"
     r"(?= *(?:please *)?$)")
