@@ -421,6 +421,7 @@ class InterpreterBackend:
         unsaid = unsaid or quantities.task_time(normal, state.labels)  # "the pour should take 3 s": in all?
         unsaid = unsaid or negation.unit_mismatch(normal)  # "never tilt past 3 seconds": degrees or time?
         unsaid = unsaid or negation.path_bound(normal, state.n)  # "do not go past step 3": end there?
+        unsaid = unsaid or negation.denied_step_pronoun(normal)  # "not step 1, make it touch": which step?
         if unsaid is not None:  # "adjust the speed a little": which way, and how much?
             return Interpretation((), sem, tuple(state.descriptions), (), (), question=unsaid)
         if which and focus is not None and node is None and len(which) == len(sem.trajectories()) and \

@@ -123,7 +123,9 @@ def negated_all(t: str) -> str:
     said again."""
     for pattern, rep in _NEGATED_ALL:
         t = pattern.sub(rep, t)
-    return t
+    # "leave step 1 alone and make the other ones slower": the steps not kept (said before the number
+    # words, which write "ones" as "1" and so lose the plural that makes it "the rest")
+    return re.sub(r"\b(the (?:other|remaining)) ones\b", r"\1 steps", t)
 
 
 _NEGATED_VALUE = re.compile(
@@ -183,6 +185,9 @@ _CLEFT = re.compile(r"\bit is (step \d+) (?:, )?(?:and )?not (?:step \d+) (?:, )
                     r"(?=should|must|needs?|has to|"
                     r"ought to|is to)")
 """'it is step 3 not step 2 that should be slower': the cleft names the step the change is for."""
+_FOCUS_CLEFT = re.compile(r"(?:^|(?<=[,;.] ))it is (?P<y>(?:the )?step \d+|the (?:last|first|final|next|previous) "
+                          r"(?:1|step|pose|move)) (?:that|which) (?=\w)")
+"""'it is the last one that feels too slow': a cleft with no step denied; the focus is the subject."""
 _DISMISSED = re.compile(r"^(?:(?:oh|ok|okay|well|and) (?:, )?)*(?:(?:never mind|nevermind|do not worry about) "
                         r"(?:the \w+(?: thing| part| bit)?|step \d+|that|it)|(?:forget about|forget what i said about) "
                         r"(?:the (?!step\b)\w+(?: thing| part| bit)?|that|it)) , (?:(?:just|but|and) )*")
@@ -210,7 +215,8 @@ _NEGATED_STEP_DASH = re.compile(rf"\bnot ({_STEP_REF}) - (?=(?:the )?step \d+\b)
 
 _REJECTED_STEP_FIRST = re.compile(
     r"^(?:(?:no|nope|oh|oops|sorry|wait|hmm|ah|ok|okay) (?:, )?)*not (?:the )?(?:steps? \d+(?: (?:and|,|or) \d+)*) "
-    r"(?:, )?(?:(?:but|rather|instead|i mean|i meant) (?:, )?)*(?=[^,;.]*\bsteps? \d+\b)")
+    r"(?:, )?(?:(?:but|rather|instead|i mean|i meant) (?:, )?)*(?=[^,;.]*(?:\bsteps? \d+\b|"
+    r"\bthe (?:very )?(?:last|first|final) (?:1|step|pose|move)\b))")
 """'not step 4, make step 3 touch', 'no, not step 2 - step 3 should touch': a step rejected before the
 wish for another step changes nothing (before: the wish was read over both steps, or negated)."""
 
@@ -265,6 +271,11 @@ touches (without the exception the reader asks whether the approach touches too)
 _UNTOUCHED_STEPS = re.compile(r"\b(?:do not|never|please do not) (?:touch|change|modify|alter) (?:the )?"
                               r"(steps \d+(?: (?:,|and|, and) \d+)+)(?= *(?:[,;.]|and|but|$))")
 """'do not touch steps 1 and 4': the steps left alone, as "leave steps 1 and 4 alone" says it."""
+_WOULD_NOT_TOUCH = re.compile(r"\b(?:i )?(?:would not|would never|would not even) "
+                              r"(?:touch|change|modify|alter|mess with) (?:the )?(steps? \d+(?: (?:,|and|, and) \d+)*)"
+                              r"(?: at all)?(?= *(?:[,;.]|and|but|$))")
+"""'I wouldn't touch the first step at all': advice to leave it alone (a step is never touched by the
+sponge; the tray is)."""
 
 _KEPT_AND_KEPT = re.compile(r"\b(alone|as it is|as they are|unchanged|untouched|the same) and "
                             r"(?=(?:leave|keep|do not touch|do not change|never touch)\b)")
@@ -274,6 +285,17 @@ _NEVER_LET = re.compile(r"\b(?:never|do not|please do not) (?:let|allow) (the \w
                         r"(?:go|dip|get|move|sink|drop) (under|below|beneath|underneath)"
                         r"(?: the surface of)?(?= the \w+)")
 """'never let the sponge go under the tray': it should never be under it."""
+_NEVER_LET_PAST = re.compile(r"\b(never|do not|please do not) (?:let|allow) (?:it|the jug|the sponge|the arm) (?:to )?"
+                             r"(go|tilt|tip|turn|rotate) (?=(?:any )?(?:past|beyond|further than|farther than|over) )")
+"""'never let it go past 50 deg': the bound said of the motion, as 'never go past 50 deg'."""
+_EMPHASIS_BEFORE_DENIAL = re.compile(
+    r"(?:^|(?<=[,;.] ))(?:(?:and|but|oh|so) )*(?:whatever (?:you do|happens)|no matter what|at all costs|in any case)"
+    r" (?:, )?(?=(?:please )?(?:never|do not|not)\b)")
+"""'whatever you do, never ...', 'no matter what, do not ...': emphasis on the prohibition after it,
+no instruction of its own."""
+_NOT_NEEDED_SO_MUCH = re.compile(
+    r"\b(?:(?:there|it) )?(?:is not need(?:ed)?|is no need|no need)(?: (?:for|of))? (?=(?:so|that|as|too) much\b)")
+"""'is not need so much tilt for step 3', 'no need for that much tilt on step 2': not so much of it."""
 
 _DENIED_FINISH = re.compile(
     r"\b(?:do not|never|should not|must not) (?:finish|end|stop) (?:at|on|over|above|by) (?P<old>the [a-z ]+?) ?[;,] "
@@ -300,7 +322,8 @@ NEIGHBOUR_OF_CHANGE = re.compile(r"(?:the )?(?:(?:1|one|step|pose|move) (?:after
 the last change touched, which only the refiner's focus knows."""
 
 _ANALYTIC = {"quick": "quicker", "fast": "faster", "rapid": "faster", "swift": "faster", "speedy": "faster",
-             "stiff": "stiffer", "firm": "firmer", "deep": "deeper", "steep": "steeper", "gentle": "gentler"}
+             "stiff": "stiffer", "firm": "firmer", "deep": "deeper", "steep": "steeper", "gentle": "gentler",
+             "slow": "slower", "long": "longer", "short": "shorter", "soft": "softer"}
 _ANALYTIC_COMPARATIVE = re.compile(rf"\bmore ({'|'.join(_ANALYTIC)})\b(?! (?:than|as)\b)")
 """'more quick', 'more stiff': the comparative said with "more" (as learners say it) is the word's own."""
 _OPPOSITE_OF = {"long": "shorter", "lengthy": "shorter", "short": "longer", "slow": "faster", "slowly": "faster",
@@ -334,12 +357,15 @@ _NOT_THIS_THEN_THAT = re.compile(
     rf"(?:should|must|needs? to|has to) be (?P<y>{_COMPARATIVE})\b")
 """'step 2 should not be slower, it should be faster': the wish is the one said after the negated one."""
 _NEGATED_IMPERATIVE = re.compile(r"^(?:please )?(?:do not|never) (?P<verb>make|set|move|put|turn|tilt|send|give) "
-                                 r"[^,;.]+? , (?:(?:just|but|instead|rather) )*(?=(?P=verb) )")
+                                 r"[^,;.]+? , (?:(?:just|but|instead|rather) )*(?=(?P=verb) (?!(?:it|them)\b))")
 """'do not make step 3 touch, make step 4 touch': the negated wish before the same wish for another
 step says nothing."""
 _NEGATED_THEN_INSTEAD = re.compile(
-    r"^(?:please )?(?:do not|never) (?:make|set|move|put|turn|tilt|send|give|speed up|slow down|change|raise|lower) "
-    r"[^,;.]+? , (?:(?:(?:just|but|instead|rather) )+(?=\w)|(?=[^,;.]+ instead *(?:please *)?$))")
+    r"^(?:please )?(?:do not|never|not) "
+    r"(?:make|set|move|put|turn|tilt|send|give|speed up|slow down|change|raise|lower) "
+    r"[^,;.]+? (?:, (?:(?:(?:just|but|instead|rather) )+(?=\w)|(?=[^,;.]+ instead *(?:please *)?$))"
+    r"|(?:just|instead|rather) (?=(?:make|set|move|put|turn|tilt|send|give|speed|slow|raise|lower|let|have) )"
+    r"|, (?=make (?:it |them )?(?:a (?:bit|little|lot) |much |more |less )?" + _COMPARATIVE + r"\b))")
 """'don't make the tilts faster, slow down the return instead', 'never move step 2, just make it touch':
 the negated wish says what not to do; the wish after it (said with "instead", "just", "but", "rather")
 is the request (before: the negated wish was applied, silently)."""
@@ -351,13 +377,18 @@ def _negated_then_instead(t: str) -> str:
         return t
     rest = t[m.end():]
     named = re.search(r"\b(?:the )?(steps? \d+(?: (?:to|and|,|, and) \d+)*)", m.group(0))
-    if named is not None:
+    if named is not None and re.search(r"\b(?:it|them)\b", rest):
         rest = re.sub(r"\b(?:it|them)\b", named.group(1), rest, count=1)
+    elif named is not None and not re.search(r"\b(?:steps?|the|all|every|each)\b", rest):
+        # "please not make step 2 faster , make more slow": the wish said with no object is about that step
+        rest = re.sub(rf"^((?:please )?(?:make|let|have|get) )(?=(?:a (?:bit|little|lot) |much |more |less |"
+                      rf"{_COMPARATIVE}\b))", rf"\1{named.group(1)} ", rest)
     return rest
 
 
 _NOT_STEP_ASIDE = re.compile(r"\b(step \d+) , not (?:the )?step \d+ , ")
-_NOT_STEP_AFTER = re.compile(r"^(?P<clause>[^,;.]*\bstep \d+\b[^,;.]*?) , not (?:the )?step \d+(?= *(?:[.;]|$))")
+_NOT_STEP_AFTER = re.compile(r"^(?P<clause>[^,;.]*\bstep \d+\b[^,;.]*?) (?:, )?(?:but |and )?not (?:the )?step \d+"
+                             r"(?= *(?:[.;]|$))")
 """'step 3, not step 2, should tilt to -80', 'step 1 should touch, not step 2': the step excluded
 changes nothing."""
 _NEGATED_VERB_VALUE = re.compile(
@@ -479,9 +510,10 @@ as a wish denied, read as the complaint ("the sponge digs into the tray": the st
 
 _NOT_SO_MUCH_VERB = re.compile(
     r"\b(?:(?:please )?(?:do not|never)|no need to) (?P<verb>tilt|tip|turn|rotate|twist) "
-    r"(?P<what>(?:the (?:tilt|turn|rotation) of )?(?:the )?step \d+|it|the jug|the sponge)"
-    r"(?: (?:at|on|in) (?P<at>(?:the )?step \d+))?"
-    r" (?:so|that|as|too) (?:much|far)\b")
+    r"(?:(?P<what>(?:the (?:tilt|turn|rotation) of )?(?:the )?step \d+|it|the jug|the sponge)"
+    r"(?: (?:at|on|in) (?P<at>(?:the )?step \d+))? )?"
+    r"(?:so|that|as|too) (?:much|far)\b"
+    r"(?: (?:at|on|in|for|during) (?P<at2>(?:the )?step \d+))?")
 """'don't tilt the first tilt so much', 'never turn step 3 that far': that step tilts / turns less (before:
 "do not tilt step 2" was read, and step 2 set upright, silently)."""
 _NOT_FURTHER_THAN = re.compile(r"\b(never|not|do not) (tilt|tip|go|turn|rotate)((?: \w+){0,2}) (?:any )?"
@@ -506,7 +538,9 @@ visit of the centre was added, silently)."""
 
 
 def _not_so_much_verb(m: re.Match[str]) -> str:
-    what = m.group("at") or m.group("what")
+    what = m.group("at2") or m.group("at") or m.group("what")
+    if what is None:  # "do not tilt so much": no step said, left to the other readers
+        return m.group(0)
     what = re.sub(r"^the (?:tilt|turn|rotation) of ", "", what)
     verb = "tilt" if m.group("verb") in ("tilt", "tip") else "turn"
     return f"{verb} {what} less"
@@ -537,8 +571,62 @@ def _denied_then_said(m: re.Match[str]) -> str:
     return f"{m.group('pos')}{f' the {obj}' if obj else ' it' if m.group('it') else ''} instead of {m.group('neg')}"
 
 
+_KEPT_SUBJECT_FIRST = re.compile(
+    r"\b(?<!leave )(?<!keep )(?P<s>(?:the )?steps? \d+(?: (?:,|and|, and) (?:step )?\d+)*) (?:, )?(?:please )?"
+    r"(?:let|leave|keep) (?:it |them )?(?:please )?(?:like it is|as it is|as is|like they are|as they are|like that|"
+    r"alone|like before|as before|unchanged|the same|how it is)\b")
+"""'step 4 please let like it is', 'step 2 leave it as it is': the step first, then the keep-clause
+(the order of a speaker of another language, or a topic said first): 'leave step 4 alone'."""
+
+
+_IT_IS = r"(?:it is|its|it s|that is|the problem is|the issue is)"
+_NOT_THAT_BUT = re.compile(
+    rf"(?:^|(?<=[,;.] ))(?:(?:honestly|well|so|and|but|i mean|look) (?:, )?)*{_IT_IS} not (?:that|like|because|as if) "
+    r"(?P<x>[^,;.]+?) (?:[,;.] |- )(?:(?:but|and|no) (?:, )?)?"
+    rf"(?:{_IT_IS} (?:(?:just|only|simply|more|rather|really) )*(?:that |because )?|(?:(?:just|only|rather) )+"
+    r"(?:that |because )?)(?P<y>\S)")
+"""'it's not that the sponge isn't touching, it's just that it presses too hard': the first part is
+said only to be set aside (its negations say nothing to do); the wish is the second part."""
+_STEP_OR_THING = r"(?:the )?step \d+|the (?:[a-z]+ ){0,3}?(?:corner|edge|rim|center|centre|middle|midpoint|tilt|return)"
+_NEGATED_CLEFT = re.compile(
+    rf"\b{_IT_IS} not (?P<x>{_STEP_OR_THING}) (?:[,;] |- )?(?:but )?{_IT_IS} (?P<y>{_STEP_OR_THING}) "
+    r"(?:that|which|who) (?=should|must|needs?|has to|ought to|is to|wants? to|could|can)")
+"""'it's not step 2, it's step 3 that should be slower', 'its not the center its the left edge that
+should touch': the cleft names what the change is for; the other is only denied."""
+
+
+_NOT_BE_THEN_BE = re.compile(
+    rf"\b(?P<modal>should|must|shall|may|can|needs? to|has to) not be (?P<neg>{_VERTICAL_WORD})"
+    r"(?: (?P<nobj>it|the \w+))? "
+    r"(?:, |; |- )(?:(?:but|and) )?(?:(?:rather|just|instead|simply|more) )*(?:be )?"
+    r"(?P<prep>on|onto|touching|against|above|over|in contact with)(?: (?P<pobj>it|the \w+|(?!instead\b)\w+))?"
+    r"(?: instead)?(?= *(?:[,;.]|$))")
+"""'step 3 should not be below, on the surface instead': the relation said after the denied one is
+the wish, as 'on the surface instead of below' says it (before: the denial alone was read, and
+'not below' lifted the step above the tray, silently)."""
+
+
+def _not_be_then_be(m: re.Match[str]) -> str:
+    """'should not be below the tray, but on it' -> 'should be on the tray instead of below'."""
+    obj, nobj = m.group("pobj"), m.group("nobj")
+    if obj == "it" and nobj and nobj != "it":
+        obj = nobj  # "on it": the thing the denied relation named
+    elif obj and obj != "it" and not obj.startswith("the "):
+        obj = f"the {obj}"  # "on surface": the article a speaker of another language may leave out
+    elif obj is None and m.group("prep") in ("on", "onto", "against"):
+        obj = nobj or "it"
+    return f"{m.group('modal')} be {m.group('prep')}{f' {obj}' if obj else ''} instead of {m.group('neg')}"
+
+
 def rewrite(t: str) -> str:
     """The rewrites of the module docstring, on a normalised request (numbers as digits)."""
+    t = _EMPHASIS_BEFORE_DENIAL.sub("", t)
+    t = _NEVER_LET_PAST.sub(lambda m: f"{m.group(1)} {'tilt' if m.group(2) == 'tip' else m.group(2)} ", t)
+    t = _NOT_NEEDED_SO_MUCH.sub("not ", t)
+    t = _NOT_BE_THEN_BE.sub(_not_be_then_be, t)
+    t = _NOT_THAT_BUT.sub(r"\g<y>", t)
+    t = _NEGATED_CLEFT.sub(r"\g<y> ", t)
+    t = _KEPT_SUBJECT_FIRST.sub(r"leave \g<s> alone", t)
     t = _NEGATED_VALUE.sub(_negated_value, t)
     t = _NEGATED_LEVEL.sub(_negated_level, t)
     t = _NOT_SO_HARD.sub("press more softly", t)
@@ -563,6 +651,7 @@ def rewrite(t: str) -> str:
     t = _SAID_THEN_DENIED.sub(r"\g<pos> instead of \g<neg>", t)
     t = _DENIED_THEN_SAID.sub(_denied_then_said, t)
     t = _CLEFT.sub(r"\1 ", t)
+    t = _FOCUS_CLEFT.sub(r"\g<y> ", t)
     # "not faster , slower": said as "not faster , but slower", the revision of a change (changes._REVISED)
     t = _NOT_THIS_BUT_THAT.sub(lambda m: f"{m.group(1) or ''}not {m.group(2)} , but " if m.group(2) != m.group(3)
                                else m.group(0), t)
@@ -574,6 +663,7 @@ def rewrite(t: str) -> str:
     t = _REASON_AFTER_DELETE.sub(r"\1", t)
     t = _SECOND_CLAUSE_REASON.sub(r"\1", t)
     t = _DENIED_WISH.sub("do not ", t)
+    t = _WOULD_NOT_TOUCH.sub(r"leave \1 alone", t)
     t = _UNTOUCHED_STEPS.sub(r"leave \1 alone", t)
     t = _KEPT_AND_KEPT.sub(r"\1 ; ", t)
     t = _NEVER_LET.sub(lambda m: f"{m.group(1)} should never be {m.group(2)}", t)
@@ -676,7 +766,10 @@ _KEEP_CLAUSE = re.compile(
     r"(?:as it is|as is|as they are|the same|where it is|where they are|unchanged|untouched|alone|like it is|"
     r"like that|like this|how it is)|(?:do not|never) (?:touch|change|modify|alter) (?:the )?steps \d+"
     r"(?: (?:,|and|, and) \d+)+|(?:the )?step \d+ is (?:in|at) (?:the|a) (?:right|correct|good) (?:place|spot|position)"
-    r"|(?:the )?step \d+ is (?:exactly )?where it should be)$")
+    r"|(?:the )?step \d+ is (?:exactly )?where it should be"
+    # a list of any length kept ("leave step 1 and step 2 alone", "keep steps 1, 2 and 4 as they are")
+    r"|(?:please )?(?:leave|keep|let) (?:the )?steps? \d+(?: (?:,|and|, and|&) (?:the )?(?:step )?\d+)+ (?:alone|"
+    r"as (?:it is|they are|is)|unchanged|untouched|the same|like (?:it is|they are|that|this)|where they are))$")
 """Keep-clauses of the structure reader's kind ("leave step 2 as it is") in other shapes."""
 
 
@@ -799,3 +892,32 @@ def path_bound(normal: str, n: int) -> Question | None:
     rest = f"step {n}" if k + 1 == n else f"steps {k + 1} to {n}"
     return Question(f"'{said}': should the motion end at step {k} ({rest} removed)?", (), (said,),
                     (f"delete {rest}",))
+
+
+_DENIED_STEP_PRONOUN = re.compile(
+    r"^(?:(?:no|oh|well|so|and|but|please) (?:, )?)*not (?:on |for |at )?(?:the )?"
+    r"(?P<k>steps? \d+(?: (?:and|or|,) \d+)*)"
+    r" (?:, |- |; )?(?:(?:but|just|instead|rather) )*(?P<wish>[^,;.]*\b(?:it|that 1|this 1|them)\b[^,;.]*?)"
+    r"(?: please)?(?: \.)?$")
+
+
+_ONLY_NOT_THAT = re.compile(rf"^(?:(?:honestly|well|so|and|but|i mean|look|ok|okay) (?:, )?)*{_IT_IS} not "
+                            r"(?:that|like|as if) (?P<x>[^,;.]+?)(?: please)?(?: \.)?$")
+"""'it is not that step 2 is too slow' said alone: what is not the problem, and no wish."""
+
+
+def denied_step_pronoun(normal: str) -> Question | None:
+    """The question where a step is denied and the wish after it names no step but a pronoun ("not
+    step 1, make it touch", "no, not step 3 - it should be slower"): the pronoun cannot be the step just
+    denied, and nothing else in the request says which step is meant (before: the denied step itself
+    was read as "it" and left unchanged, applied). None where not such a request."""
+    only = _ONLY_NOT_THAT.match(normal.strip())
+    if only is not None:  # before: the complaint set aside was read as one ("step 2 is too slow": faster)
+        return Question(f"'{normal.strip()}' says what is not the problem ('{only.group('x')}'), but not what "
+                        "should change: what should?", (), (normal.strip(),), ())
+    m = _DENIED_STEP_PRONOUN.match(normal.strip())
+    if m is None or re.search(r"\bsteps? \d+|\bthe (?:first|last|final|next|previous)\b", m.group("wish")):
+        return None
+    said = normal.strip()
+    return Question(f"'{said}': not {m.group('k')}, so which step should '{m.group('wish')}' change?", (),
+                    (said,), ())

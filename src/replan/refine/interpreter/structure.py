@@ -375,6 +375,8 @@ def clauses_of(normal: str, points: list[str] | None = None,
             continue
         parts = [p for p in _parse(toks) if p and p[0]]
         judged = [_text([t for c in p for t in c]) for p in parts if _judges_only([t for c in p for t in c])]
+        if len(parts) == 1 and judged and negation.keeps(piece):
+            judged = [piece]  # "leave steps 1 and 2 alone": the list as said (the conjuncts drop the "and")
         said += judged
         named = {m for j in judged for m in re.findall(r"\bstep \d+\b", j)}
         for part in parts:
@@ -383,6 +385,9 @@ def clauses_of(normal: str, points: list[str] | None = None,
                 continue
             kept = [c for c in part if _KEEP.search(_text(c).strip(" ,")) or negation.keeps(_text(c))
                     or (_judges_only(c) and _has(c, Tag.STEP))] if len(part) > 1 else []
+            if len(part) > 1 and len(parts) == 1 and negation.keeps(piece):  # "leave steps 1 and 2 alone": a list
+                said.append(piece)  # kept as a whole
+                continue
             # "step 2 needs to touch, step 3 is good as is": a conjunct that only judges a step changes none
             if kept:  # "leave the corners alone and send step 4 to X": the kept conjunct asks for no change
                 said += [_text(c) for c in kept]
@@ -400,6 +405,12 @@ def clauses_of(normal: str, points: list[str] | None = None,
                     if rest is None and step_mentions(clause[:found.start()]) and re.search(
                             r"^\s*(?:too|as well|also)\b", clause[found.end():]):
                         rest = complement([clause[:found.start()]])  # "step 3 faster and the other steps too"
+                head = clause[:found.start()].strip(" ,") if complement and found and rest is None else ""
+                if complement and found and head and (_KEEP.search(head) or negation.keeps(head)):
+                    rest = complement([head])  # "leave step 1 alone , the rest should touch": the steps not
+                    if rest is not None:  # kept (before: the clause was read whole, and the kept step
+                        said.append(head)  # touched, silently)
+                        clause = clause[found.start():]
                 if rest is not None:
                     clause = _REST.sub(rest, clause)
                 spared = {n for j in said if _KEEP.search(j.strip(" ,")) or negation.keeps(j) for n in named_numbers(j)}
