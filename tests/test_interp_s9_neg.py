@@ -400,11 +400,14 @@ def test_more_than_is_no_comparative_form() -> None:
 # ------------------------------------------------- a bound said of the motion, emphasis, "no need so much"
 
 
-@pytest.mark.parametrize(("text", "angle"), [
-    ("oh and whatever you do, please never let it go past fifty degrees", -50),  # before: asked
-    ("no matter what, do not let the jug tilt beyond 70 deg", -70),
-    ("never let it tip further than 60", -60),
-])
+@pytest.mark.parametrize(
+    ("text", "angle"),
+    [
+        ("oh and whatever you do, please never let it go past fifty degrees", -50),  # before: asked
+        ("no matter what, do not let the jug tilt beyond 70 deg", -70),
+        ("never let it tip further than 60", -60),
+    ],
+)
 def test_a_bound_said_of_what_it_may_do(text: str, angle: int) -> None:
     start, out = applied(POUR, text)
     assert changed(start, out) == {3} and labels(out)[2].angle_deg == angle
@@ -415,15 +418,91 @@ def test_emphasis_before_a_wish_that_is_no_denial_keeps_its_reading() -> None:
     assert min(label.angle_deg for label in labels(out)) < -90
 
 
-@pytest.mark.parametrize(("text", "step"), [
-    ("is not need so much tilt for the step three", 3),  # before: asked
-    ("there is no need for so much tilt on step 3", 3),  # before: asked
-    ("no need for that much tilt at step 2", 2),
-])
+@pytest.mark.parametrize(
+    ("text", "step"),
+    [
+        ("is not need so much tilt for the step three", 3),  # before: asked
+        ("there is no need for so much tilt on step 3", 3),  # before: asked
+        ("no need for that much tilt at step 2", 2),
+    ],
+)
 def test_no_need_for_so_much_tilt(text: str, step: int) -> None:
     start, out = applied(POUR, text)
     assert changed(start, out) == {step}
     assert labels(start)[step - 1].angle_deg < labels(out)[step - 1].angle_deg < 0
+
+
+# --------------------------------------------------------------- second batch (after probe set 2)
+
+
+@pytest.mark.parametrize(
+    ("text", "steps"),
+    [
+        ("don't change steps 1 or 2, make the others faster", {3, 4, 5}),  # before: steps 1 and 2, asked
+        ("do not touch step 2 or step 4 and make the rest faster", {1, 3, 5}),
+        ("never change step 1, 2 or 3, make the others faster", {4, 5}),
+    ],
+)
+def test_a_negation_over_a_disjunction_keeps_each_step(text: str, steps: set[int]) -> None:
+    start, out = applied(STUDY, text)
+    assert changed(start, out) == steps and all(durations(out)[k - 1] < durations(start)[k - 1] for k in steps)
+
+
+def test_a_negated_disjunction_of_changes_is_still_asked() -> None:
+    asked(STUDY, "don't make step 2 or 3 faster")  # nothing to do: the plan is as wished
+
+
+@pytest.mark.parametrize(
+    ("text", "steps"),
+    [
+        ("all the steps make them touch, only the first not", {2, 3, 4, 5}),  # before: every step, silently
+        ("make every step touch, just step 2 not", {1, 3, 4, 5}),
+        ("all of them should touch but the last one not", {1, 2, 3, 4}),
+    ],
+)
+def test_a_step_named_before_a_final_not_is_the_exception(text: str, steps: set[int]) -> None:
+    start, out = applied(STUDY, text)
+    assert changed(start, out) == steps and all(labels(out)[k - 1].vertical == "touching" for k in steps)
+
+
+@pytest.mark.parametrize(
+    ("plan", "text", "step", "value"),
+    [
+        (POUR, "so the second tilt not minus ninety more like minus eighty five", 3, -85),  # before: unchanged
+        (POUR, "step 3 not -90 more like -80", 3, -80),
+        (STUDY, "not 2 seconds on step 3, more like 3", 3, 3.0),  # before: set to 2 s, silently
+    ],
+)
+def test_a_negated_value_then_more_like_the_value(plan: str, text: str, step: int, value: float) -> None:
+    start, out = applied(plan, text)
+    assert changed(start, out) == {step}
+    said = labels(out)[step - 1].angle_deg if value < 0 else durations(out)[step - 1]
+    assert said == value
+
+
+@pytest.mark.parametrize(
+    ("text", "step"),
+    [
+        ("the step five no more turning please", 5),  # before: asked
+        ("no more twisting on step 2", 2),
+        ("step 4, no rotation", 4),
+    ],
+)
+def test_no_more_turning_at_a_step(text: str, step: int) -> None:
+    start, out = applied(STUDY, text)
+    assert changed(start, out) == {step} and labels(out)[step - 1].angle_deg == 0
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "oh no, I didn't mean all of them, just step 2 should go slower",  # before: every step slower, silently
+        "sorry i did not mean every step, only step 4",
+        "we did not mean all the steps, just the last one",
+    ],
+)
+def test_a_scope_taken_back_is_asked(text: str) -> None:
+    asked(STUDY, text)
 
 
 # --------------------------------------------------------------- the probe set
@@ -668,10 +747,89 @@ add(
 )
 
 
+# PROBE_2: 16 more, written after the first batch of fixes and run once before the second.
+PROBE_2: list[tuple[str, str, str, Check | str, bool]] = []
+
+
+def add2(voice: str, plan: str, text: str, exp: Check | str) -> None:
+    PROBE_2.append((voice, plan, text, exp, False))
+
+
+# (a) non-native
+add2(
+    "a", STUDY, "for step 3 is not good the touching, it must be in air", "ask"
+)  # step 3 already above: nothing to change
+add2(
+    "a",
+    STUDY,
+    "all the steps make them touch, only the first not",
+    lambda s, o: _only(s, o, {2, 3, 4, 5}) and all(_v(o, k) == "touching" for k in (2, 3, 4, 5)),
+)
+add2("a", POUR, "not so fast the step two please, more slow", lambda s, o: _only(s, o, {2}) and slower(s, o, [2]))
+add2("a", STUDY, "the step five no more turning please", lambda s, o: _only(s, o, {5}) and _a(o, 5) == 0)
+# (b) researcher
+add2("b", STUDY, "s1 & s4: no change. s2 -> touching", lambda s, o: _only(s, o, {2}) and _v(o, 2) == "touching")
+add2("b", POUR, "tilt s3 -80 not -90", lambda s, o: _only(s, o, {3}) and _a(o, 3) == -80)
+add2("b", STUDY, "dur >= 2s everywhere", lambda s, o: _only(s, o, {2}) and _d(o, 2) == 2.0)
+add2("b", VISION, "s3,s5 touching not below", lambda s, o: _only(s, o, {3, 5}) and _v(o, 3) == _v(o, 5) == "touching")
+# (c) chatty
+add2(
+    "c",
+    STUDY,
+    "I hate to be picky but the fourth step really shouldn't be hovering, it ought to be on the tray like the others "
+    "should be",
+    lambda s, o: 4 in changed(s, o) and _v(o, 4) == "touching",
+)
+add2(
+    "c",
+    POUR,
+    "the tipping back at the end is fine, I wouldn't change that, but the big tilt could be gentler",
+    lambda s, o: _only(s, o, {3}) and less_tilt(s, o, 3),
+)
+add2(
+    "c",
+    STUDY,
+    "oh no, I didn't mean all of them, just step 2 should go slower",
+    lambda s, o: _only(s, o, {2}) and slower(s, o, [2]),
+)
+add2(
+    "c",
+    VISION,
+    "none of the steps should be digging into the tray, honestly",
+    lambda s, o: _only(s, o, {3, 5}) and _v(o, 3) != "below" and _v(o, 5) != "below",
+)
+# (d) transcript
+add2(
+    "d",
+    STUDY,
+    "um dont change step one or two just make three four and five uh faster",
+    lambda s, o: _only(s, o, {3, 4, 5}) and faster(s, o, [3, 4, 5]),
+)
+add2(
+    "d",
+    POUR,
+    "so the second tilt not minus ninety more like minus eighty five",
+    lambda s, o: _only(s, o, {3}) and _a(o, 3) == -85,
+)
+add2(
+    "d",
+    STUDY,
+    "no no not step two i said step three should touch",
+    lambda s, o: _only(s, o, {3}) and _v(o, 3) == "touching",
+)
+add2(
+    "d",
+    VISION,
+    "the centre one it should not go under the tray it should uh just touch",
+    lambda s, o: _only(s, o, {3}) and _v(o, 3) == "touching",
+)
+
+
 class Verdict(StrEnum):
     RIGHT = "right"
     ASKED = "asked"
     REFUSED = "refused"
+    NOT_APPLIED = "not applied"  # the refiner said that the request changed nothing
     WRONG = "silently wrong"
 
 
@@ -683,11 +841,15 @@ def judge(plan: str, text: str, exp: Check | str) -> Verdict:
         return Verdict.RIGHT if exp == "ask" else Verdict.ASKED
     if out.kind is OutcomeKind.REFUSED:
         return Verdict.REFUSED
+    if out.kind is OutcomeKind.FAILED:
+        return Verdict.NOT_APPLIED
     ok = out.kind is OutcomeKind.APPLIED and exp != "ask" and callable(exp) and exp(start, out.tree)
     return Verdict.RIGHT if ok else Verdict.WRONG
 
 
-@pytest.mark.parametrize(("voice", "plan", "text", "exp", "aside"), PROBE, ids=[p[2][:40] for p in PROBE])
+@pytest.mark.parametrize(
+    ("voice", "plan", "text", "exp", "aside"), PROBE + PROBE_2, ids=[p[2][:40] for p in PROBE + PROBE_2]
+)
 def test_probe_set(voice: str, plan: str, text: str, exp: Check | str, aside: bool) -> None:
     """Every probe is right or asks, as measured after this work (AFTER); none is silently wrong
     except the set-aside ones listed in SET_ASIDE_WRONG, which were not tuned on."""
@@ -706,6 +868,15 @@ AFTER: dict[str, Verdict] = {
     "uh dont tilt so much on step three no i mean step two": Verdict.ASKED,
     "step three should not take less than two seconds uh and step two neither": Verdict.ASKED,
     "dont make it any faster just uh make the tilt on step three a bit smaller": Verdict.ASKED,
+    # probe set 2
+    "for step 3 is not good the touching, it must be in air": Verdict.NOT_APPLIED,  # it is in the air already
+    "s1 & s4: no change. s2 -> touching": Verdict.ASKED,
+    "I hate to be picky but the fourth step really shouldn't be hovering, it ought to be on the tray like the others "
+    "should be": Verdict.ASKED,
+    "the tipping back at the end is fine, I wouldn't change that, but the big tilt could be gentler": Verdict.ASKED,
+    "oh no, I didn't mean all of them, just step 2 should go slower": Verdict.ASKED,
+    "none of the steps should be digging into the tray, honestly": Verdict.ASKED,
+    "um dont change step one or two just make three four and five uh faster": Verdict.ASKED,
     # set aside (not looked at, not tuned on)
     "no more than 60 degree tilt please": Verdict.ASKED,
     "tilt not minus 90 in step three, but minus 80": Verdict.ASKED,
@@ -714,10 +885,12 @@ AFTER: dict[str, Verdict] = {
     "no more than forty degrees on the the second one": Verdict.ASKED,
     "dont change nothing else but step two should take three seconds": Verdict.ASKED,
 }
-SET_ASIDE_WRONG = frozenset((
-    "dont chg s1/s4, s2 -> 3s",
-    "I'd rather it didn't rush the pour so much, but please leave the going back part as it is",
-    "could you make all of them a touch quicker, well, apart from the very first one, that one's fine",
-))
+SET_ASIDE_WRONG = frozenset(
+    (
+        "dont chg s1/s4, s2 -> 3s",
+        "I'd rather it didn't rush the pour so much, but please leave the going back part as it is",
+        "could you make all of them a touch quicker, well, apart from the very first one, that one's fine",
+    )
+)
 """Set-aside probes still silently wrong at the end (not looked at: they measure how far the fixes
 carry over, and are reported, not tuned on)."""

@@ -129,10 +129,14 @@ def negated_all(t: str) -> str:
 
 
 _NEGATED_VALUE = re.compile(
-    rf"(?:^|(?<=[,;.] ))(?P<pre>(?:for |on |at )?(?:the )?step \d+ (?:, )?)?(?:it is |that is |it should not be |)not "
+    rf"(?:^|(?<=[,;.] ))(?P<pre>(?:(?:so|and|ok|okay|well) )?(?:for |on |at )?(?:the )?(?:step \d+|"
+    r"(?:tilt|turn|rotation|angle) of (?:the )?step \d+|(?:first|second|third|last|final|deepest|big|biggest|full) "
+    r"(?:tilt|turn|rotation)) (?:, )?)?(?:it is |that is |it should not be |)not "
     rf"(?P<old>{_NUM})(?P<unit> {_UNIT})?"
-    rf"(?P<mid>(?: (?!not\b)[a-z0-9-]+){{0,6}}?)(?: [,;-](?: but| rather)?| but| rather) (?:(?:but|rather|it is|"
-    rf"it should be|make it|i want|just|instead) )*(?P<new>{_NUM})(?P<unit2> {_UNIT})?(?P<end> (?:instead|please))?"
+    rf"(?P<mid>(?: (?!not\b)[a-z0-9-]+){{0,6}}?)"
+    r"(?: [,;-](?: but| rather)?| but| rather|(?= more (?:like )?-?\d| closer to )) "
+    rf"(?:(?:but|rather|it is|it should be|make it|i want|just|instead|more like|more|closer to|something like) )*"
+    rf"(?P<new>{_NUM})(?P<unit2> {_UNIT})?(?P<end> (?:instead|please))?"
     r"(?= *(?:[,;.]|$))")
 """'not -90 on step 3 , -95', 'it is not -90 i want on step 3 , it is -80': the negated value and
 its replacement of the same kind, in one request."""
@@ -271,6 +275,22 @@ touches (without the exception the reader asks whether the approach touches too)
 _UNTOUCHED_STEPS = re.compile(r"\b(?:do not|never|please do not) (?:touch|change|modify|alter) (?:the )?"
                               r"(steps \d+(?: (?:,|and|, and) \d+)+)(?= *(?:[,;.]|and|but|$))")
 """'do not touch steps 1 and 4': the steps left alone, as "leave steps 1 and 4 alone" says it."""
+_UNTOUCHED_OR = re.compile(r"\b(?:do not|never|please do not) (?:touch|change|modify|alter) (?:the )?"
+                           r"steps? (\d+(?: (?:,|and|, and|or|nor|, or) (?:step )?\d+)+)(?: ,)?"
+                           r"(?= *(?:[,;.]|and\b|but\b|just\b|only\b|$))")
+"""'don't change step 1 or 2', 'do not touch steps 1, 2 or 4': a negation over a disjunction keeps each
+step ("not 1 and not 2"), said as the list kept: "leave steps 1 and 2 alone"."""
+_NO_MORE_TURNING = re.compile(
+    r"\b(?:(?P<s>(?:the )?step \d+) (?:, )?(?:no more|no|without) (?:turning|rotating|twisting|rotation|turn)"
+    r"|(?:no more|no) (?:turning|rotating|twisting|rotation) (?:at|on|in|for) (?P<s2>(?:the )?step \d+))"
+    r"(?: (?:anymore|at all))?(?= *(?:please *)?(?:[,;.]|$))")
+"""'the step five no more turning please', 'no more twisting on step 2': no rotation at that step."""
+_LATE_NOT = re.compile(
+    r"(?P<head>\b(?:all|every|each|everything)\b[^,;.]*?) (?:, )?(?:only|just|but|except|apart from) "
+    r"(?P<x>(?:the )?(?:first|last|final|second|third|fourth|fifth)(?: 1| step| one| pose)?|(?:the )?steps? \d+"
+    r"(?: (?:and|or|,) \d+)*) not(?= *(?:please *)?(?:[,;.]|$))")
+"""'all the steps make them touch, only the first not', 'every step slower, just step 2 not': the step
+named before a final "not" is the exception to the universal ("... except the first")."""
 _WOULD_NOT_TOUCH = re.compile(r"\b(?:i )?(?:would not|would never|would not even) "
                               r"(?:touch|change|modify|alter|mess with) (?:the )?(steps? \d+(?: (?:,|and|, and) \d+)*)"
                               r"(?: at all)?(?= *(?:[,;.]|and|but|$))")
@@ -664,6 +684,10 @@ def rewrite(t: str) -> str:
     t = _SECOND_CLAUSE_REASON.sub(r"\1", t)
     t = _DENIED_WISH.sub("do not ", t)
     t = _WOULD_NOT_TOUCH.sub(r"leave \1 alone", t)
+    t = _UNTOUCHED_OR.sub(lambda m: "leave steps " + " and ".join(re.findall(r"\d+", m.group(1))) + " alone"
+                          + ("" if t[m.end():].lstrip().startswith((",", ";", ".")) or m.end() == len(t) else " ,"), t)
+    t = _LATE_NOT.sub(r"\g<head> except \g<x>", t)
+    t = _NO_MORE_TURNING.sub(lambda m: f"no rotation on {(m.group('s') or m.group('s2')).removeprefix('the ')}", t)
     t = _UNTOUCHED_STEPS.sub(r"leave \1 alone", t)
     t = _KEPT_AND_KEPT.sub(r"\1 ; ", t)
     t = _NEVER_LET.sub(lambda m: f"{m.group(1)} should never be {m.group(2)}", t)
@@ -906,11 +930,24 @@ _ONLY_NOT_THAT = re.compile(rf"^(?:(?:honestly|well|so|and|but|i mean|look|ok|ok
 """'it is not that step 2 is too slow' said alone: what is not the problem, and no wish."""
 
 
+_NOT_MEANT_ALL = re.compile(
+    r"^(?:(?:oh|no|sorry|wait|hmm|ah|actually) (?:, )?)*(?:i|we) did not mean (?:all of them|all the steps|all steps|"
+    r"every step|everything|the whole thing|all|them all)(?: of them)? (?:, )?(?:(?:just|only|i meant|i mean|but) )+"
+    r"(?P<wish>\S.*)$")
+"""'oh no, I didn't mean all of them, just step 2 should go slower': a change taken back from all but
+the steps named; which change (the last one, or the one said now) only the speaker knows."""
+
+
 def denied_step_pronoun(normal: str) -> Question | None:
     """The question where a step is denied and the wish after it names no step but a pronoun ("not
     step 1, make it touch", "no, not step 3 - it should be slower"): the pronoun cannot be the step just
     denied, and nothing else in the request says which step is meant (before: the denied step itself
     was read as "it" and left unchanged, applied). None where not such a request."""
+    scope = _NOT_MEANT_ALL.match(normal.strip())
+    if scope is not None:  # before: the wish was applied to every step, silently
+        return Question(f"'{normal.strip()}': should only '{scope.group('wish')}' be done (the other steps as "
+                        "they are now), or should an earlier change to all the steps be taken back first?", (),
+                        (normal.strip(),), ())
     only = _ONLY_NOT_THAT.match(normal.strip())
     if only is not None:  # before: the complaint set aside was read as one ("step 2 is too slow": faster)
         return Question(f"'{normal.strip()}' says what is not the problem ('{only.group('x')}'), but not what "
