@@ -18,6 +18,8 @@ looked at, not tuned on, run again at the end. Figures: right / asked / refused 
 | 9 set aside (2-3 a voice) | 0 / 0 | 6 / 6 | 0 / 0 | 3 / 3 |
 
 The set-aside figure did not move: the causes fixed here were not the ones those nine needed.
+PROBE_2 (16, written after the first batch, run once before the second): before its batch 6 right,
+5 asked, 2 not applied, 3 silently wrong; after 9 right, 6 asked, 1 not applied, 0 silently wrong.
 
 One expectation was widened after the first run, before any fix: "it's not that the sponge isn't
 touching, it's just that it's pressing way too hard" on the vision plan, whose steps 3 and 5 are below
