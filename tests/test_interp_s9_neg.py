@@ -507,6 +507,44 @@ def test_a_scope_taken_back_is_asked(text: str) -> None:
     asked(STUDY, text)
 
 
+# --------------------------------------------------------------- an exception with a change of its own
+
+
+@pytest.mark.parametrize(
+    ("plan", "text", "steps", "check"),
+    [
+        (
+            STUDY,
+            "make all the steps slower except step 1, which should be faster",
+            {1, 2, 3, 4, 5},  # before: asked
+            lambda s, o: (
+                durations(o)[0] < durations(s)[0] and all(durations(o)[k] > durations(s)[k] for k in (1, 2, 3, 4))
+            ),
+        ),
+        (
+            STUDY,
+            "set all steps to 2 seconds apart from step 4 which should take 3 seconds",
+            {2, 4},
+            lambda s, o: durations(o) == [2.0, 2.0, 2.0, 3.0, 2.0],
+        ),
+        (
+            POUR,
+            "make every step faster except step 3, which should be slower",
+            {1, 2, 3, 4},
+            lambda s, o: durations(o)[2] > durations(s)[2] and durations(o)[0] < durations(s)[0],
+        ),
+    ],
+)
+def test_an_exception_with_a_change_of_its_own(plan: str, text: str, steps: set[int], check: object) -> None:
+    start, out = applied(plan, text)
+    assert changed(start, out) == steps and callable(check) and check(start, out)
+
+
+def test_an_exception_to_what_is_kept_keeps_its_reading() -> None:
+    start, out = applied(STUDY, "keep everything except step 2, which should go to the center")
+    assert changed(start, out) == {2} and labels(out)[1].ip == "center"
+
+
 # --------------------------------------------------------------- the probe set
 
 

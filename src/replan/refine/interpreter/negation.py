@@ -285,6 +285,12 @@ _NO_MORE_TURNING = re.compile(
     r"|(?:no more|no) (?:turning|rotating|twisting|rotation) (?:at|on|in|for) (?P<s2>(?:the )?step \d+))"
     r"(?: (?:anymore|at all))?(?= *(?:please *)?(?:[,;.]|$))")
 """'the step five no more turning please', 'no more twisting on step 2': no rotation at that step."""
+_EXCEPTION_THEN_ITS_CHANGE = re.compile(
+    r"^(?P<head>(?:please )?(?:make|set|turn|tilt|have|get|move|put|speed up|slow down) (?:all|every|each|everything)\b"
+    r"[^,;.]*? (?:except(?: for)?|apart from|but not|other than) (?P<x>(?:the )?steps? \d+(?: (?:and|,) \d+)*)) "
+    r"(?:, )?(?:which|that 1|this 1|that step|it) (?P<how>(?:should|must|needs? to|has to|ought to|can|could) \S.*)$")
+"""'make all the steps slower except step 1, which should be faster': the exception with a change of
+its own, said as a clause of its own ("...; step 1 should be faster")."""
 _LATE_NOT = re.compile(
     r"(?P<head>\b(?:all|every|each|everything)\b[^,;.]*?) (?:, )?(?:only|just|but|except|apart from) "
     r"(?P<x>(?:the )?(?:first|last|final|second|third|fourth|fifth)(?: 1| step| one| pose)?|(?:the )?steps? \d+"
@@ -687,6 +693,7 @@ def rewrite(t: str) -> str:
     t = _UNTOUCHED_OR.sub(lambda m: "leave steps " + " and ".join(re.findall(r"\d+", m.group(1))) + " alone"
                           + ("" if t[m.end():].lstrip().startswith((",", ";", ".")) or m.end() == len(t) else " ,"), t)
     t = _LATE_NOT.sub(r"\g<head> except \g<x>", t)
+    t = _EXCEPTION_THEN_ITS_CHANGE.sub(r"\g<head> ; \g<x> \g<how>", t)
     t = _NO_MORE_TURNING.sub(lambda m: f"no rotation on {(m.group('s') or m.group('s2')).removeprefix('the ')}", t)
     t = _UNTOUCHED_STEPS.sub(r"leave \1 alone", t)
     t = _KEPT_AND_KEPT.sub(r"\1 ; ", t)
