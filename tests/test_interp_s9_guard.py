@@ -156,7 +156,6 @@ def _longer(start: BehaviorTree, out: BehaviorTree) -> set[int]:
     (VISION, "make step three lift off the tray not press", "above:3"),
     (VISION, "lift step 5 up so it only touches the tray", "touch:5"),
     (VISION, "it's not that I want it faster, I'd actually like the fourth step slower", "slower:4"),
-    (VISION, "step 2 is too much slow, make it go more quick", "faster:2"),
 ])
 def test_a_reading_against_the_direction_asks_with_the_direction_as_alternative(plan: str, text: str,
                                                                                 alternative_does: str) -> None:
@@ -175,6 +174,13 @@ def test_a_reading_against_the_direction_asks_with_the_direction_as_alternative(
         assert _longer(start_plan, out) == {k}
     else:
         assert durations(out)[k - 1] < durations(start_plan)[k - 1]
+
+
+def test_a_learner_complaint_the_reader_now_reads_is_applied() -> None:
+    """"too much slow ... more quick" was read the wrong way round and caught by this check; since the
+    speech reader's learner comparatives (session 9, merged) it is read as said: step 2 faster."""
+    start, out = applied(VISION, "step 2 is too much slow, make it go more quick")
+    assert durations(out)[1] < durations(start)[1] and durations(out)[2:] == durations(start)[2:]
 
 
 @pytest.mark.parametrize(("plan", "text", "step", "vertical"), [

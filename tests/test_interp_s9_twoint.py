@@ -385,7 +385,6 @@ def test_a_plus_before_a_number_is_no_conjunction() -> None:
 @pytest.mark.parametrize(("text", "step", "factor"), [
     ("pour more and a quicker return", 5, 0.67),
     ("a slower approach please", 1, 1.5),
-    ("tilt a bit less, plus a much faster return", 4, None),
 ])
 def test_a_manner_before_a_part_of_the_pour(text: str, step: int, factor: float | None) -> None:
     """Before, "a slower return" slowed every step, and after "pour more" the hold pose it inserted."""
@@ -396,6 +395,12 @@ def test_a_manner_before_a_part_of_the_pour(text: str, step: int, factor: float 
     else:  # the hold pose is step 4: the return is step 5, 2.5 s x2/3
         assert durations(out)[step - 1] == pytest.approx(2.5 * factor, abs=0.01)
         assert durations(out)[:3] == durations(start)[:3]
+
+
+def test_a_tilt_said_with_a_manner_of_the_return_asks_where_it_went_the_wrong_way() -> None:
+    """"tilt a bit less" shares the clause of "the return" (step 4, at 0 deg): the return turned to 15 deg, more
+    tilt, so the direction check asks (merged session 9: the return's time alone was tested before)."""
+    asked(POUR, "tilt a bit less, plus a much faster return")
 
 
 def test_a_return_to_a_place_is_not_rewritten() -> None:

@@ -97,6 +97,10 @@ _DEGREE = re.compile(r"\b(?:too|so|(?:not|quite|be|is|are|was|were) that|overly|
 _COPULA = re.compile(r"\b(?:is|are|was|were|seems?|looks?|feels?|goes|moves|runs|gets|comes|sounds?)"
                      r"(?: \w+){0,2} $")
 """A direction word said of the plan as it is ("it is slow", "step 2 feels rushed"): a complaint."""
+_MODAL = re.compile(r"\b(?:should|must|has to|have to|needs? to|ought to)\b")
+_COMPARED = re.compile(r"^(?:more|less) |(?:er|ier)$|^(?:further|farther)$")
+"""A comparative said after a copula ("step 1 is more quick", "it goes faster"): a learner's wish as often
+as a description of the plan, so no clear direction (a plain adjective, "it is slow", is a complaint)."""
 _WISHED = re.compile(r"\b(?:should|must|could|can|would|will|want|wish|like|need\w*|make|has to|have to|"
                      r"had better|please|pls|until|till|so that|to be|be|if|when|let|try|prefer)\b")
 _UNCLEAR_AFTER = re.compile(r"^ ?(?:(?:enough|as)\b|than (?!(?:now|before|currently|it is|it was|that|this|"
@@ -170,7 +174,9 @@ def _cues(text: str, tilted: bool, pouring: bool) -> list[DirectionCue]:
                     continue  # "lower it onto the tray"; "it does not touch the tray"
                 earlier = [c.end() for c in _CUE.finditer(head) if _kind(c)[1] != direction]  # "never lift it off"
                 scope = head[earlier[-1]:] if earlier else head  # a negation before another cue is that cue's
-                negated = _NEGATION.search(scope) is not None
+                denial = list(_NEGATION.finditer(scope))
+                negated = bool(denial) and not _MODAL.search(scope[denial[-1].end():])  # "... not go under it, it
+                # should just touch": a new modal after the negation starts a wish of its own (a transcript's comma)
                 if enough:
                     found.append(DirectionCue(aspect, direction, False, steps, m.group(0)))
                 elif _DEGREE.search(head) and not m.group(0).startswith(("more", "less")):  # "too fast": the other way
@@ -180,6 +186,8 @@ def _cues(text: str, tilted: bool, pouring: bool) -> list[DirectionCue]:
                 elif negated:
                     found.append(DirectionCue(aspect, direction, True, steps, m.group(0)))
                 elif _COPULA.search(head) and not _WISHED.search(head) and not _PURPOSE.search(head):  # "it is slow"
+                    if _COMPARED.search(m.group(0)) or aspect in (Aspect.CONTACT, Aspect.HEIGHT):
+                        continue  # "step 1 is more quick", "step 4 is touching the tray": a wish as often as not
                     found.append(DirectionCue(aspect, -direction, False, steps, m.group(0)))
                 else:
                     found.append(DirectionCue(aspect, direction, False, steps, m.group(0)))

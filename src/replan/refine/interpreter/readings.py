@@ -395,11 +395,14 @@ def _intensified_complaint(c: Clause) -> Clause:
 
 _DEEPER = re.compile(r"\b(?:tilt\w*|tip\w*|lean\w*|incline\w*|go|goes|pour\w*)(?: \w+){0,4}? (?:further|farther|more|"
                      r"deeper|steeper|not (?:far|deep|steep) enough|too (?:shallow|little))\b|"
-                     r"\b(?:further|farther|deeper|steeper|more) (?:tilt\w*|inclin\w*)\b")
+                     r"\b(?:further|farther|deeper|steeper|more) (?:tilt\w*|inclin\w*)\b|"
+                     r"\b(?:a (?:bit|little|lot) |much |slightly )?(?:deeper|steeper)\b(?! than)")
 
 
 _SHALLOWER = re.compile(r"\b(?:tilt\w*|tip\w*|lean\w*|incline\w*)(?: \w+){0,4}? (?:less|not as (?:far|much)|"
-                        r"shallower|(?:too|so) (?:steep|steeply|far|hard|much|deep|deeply))\b(?! water| liquid)")
+                        r"shallower|(?:too|so) (?:steep|steeply|far|hard|much|deep|deeply))\b(?! water| liquid)|"
+                        r"\b(?:less (?:steep|deep)|shallower|flatter)\b(?! than)")
+"""A tilt said less deep; a named pouring step "less steep", "shallower" or "flatter" said alone is too."""
 
 
 def _deeper(c: Clause, s: PlanState) -> Clause:

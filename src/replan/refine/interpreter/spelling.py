@@ -36,7 +36,8 @@ _SHORT = {"pls": "please", "plz": "please", "plees": "please", "thx": "thanks", 
           "ur": "your", "r": "are", "rot": "rotate", "del": "delete", "rpt": "repeat", "nr": "number",
           "dur": "duration", "b4": "before", "w/": "with", "w/o": "without", "abt": "about",
           "nd": "and", "n": "and", "an'": "and", "bc": "because", "cuz": "because", "tho": "though",
-          "rm": "delete", "mv": "move", "ins": "insert", "repl": "replace", "prev": "previous", "nxt": "next"}
+          "rm": "delete", "mv": "move", "ins": "insert", "repl": "replace", "prev": "previous", "nxt": "next",
+          "stp": "step", "stps": "steps"}
 """Shorthand of typed chat ("rasie it pls"): read as the word it stands for."""
 _SPLITS = {"aswell": "as well", "alot": "a lot", "abit": "a bit", "infront": "in front", "ontop": "on top"}
 NUMBER_HOMOPHONES = {"won": "one", "to": "two", "too": "two", "tu": "two", "tree": "three", "for": "four",

@@ -497,7 +497,6 @@ def normalize(text: str) -> str:
     t = re.sub(r"\b(?:target\s*pose|tp|waypoint|way\s+point|pose|keypose|key\s+pose)\s*"
                r"(?:number\s*|#\s*|no\.?\s*)?(\d+)\b", r"step \1", t)
     t = re.sub(r"\b(?:target\s*poses|tps|waypoints|poses)\s+(\d+)", r"steps \1", t)
-    t = re.sub(r"(?<![\w.-])s(\d{1,2})\b(?!\.\d)", r"step \1", t)  # "s3 slower", "s2,s3": a researcher's step
     # "raise point 2": a point by its number is a step (never a point's name and a number after it: "the
     # mid point 2 s", "the center point 90 deg")
     t = re.sub(r"(?<!mid )(?<!middle )(?<!center )(?<!centre )(?<!end )\bpoint (\d+)\b(?! ?(?:s|sec|secs|seconds?|"
