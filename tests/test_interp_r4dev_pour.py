@@ -115,8 +115,6 @@ def test_a_volume_with_a_change_verb_changes_the_amount_by_it(text, change_ml):
 
 
 @pytest.mark.parametrize("text", [
-    # two tilt directions in one clause
-    pytest.param("make the first tilt flatter and the last tilt steeper", id="flatter-and-steeper"),
     # "a bit" grading the last word of a clause is no amount
     pytest.param("the pacing is a little off, tweak it", id="pacing-a-little-off"),
     pytest.param("the speed feels a bit weird", id="speed-a-bit-weird"),
@@ -138,6 +136,16 @@ def test_two_tilt_directions_on_two_steps_apply_each(text):
     assert out.success and out.question is None
     tilts = _tilts(out.tree)
     assert abs(tilts[1]) > abs(START_TILTS[1]) and abs(tilts[2]) < abs(START_TILTS[2])
+    assert (tilts[0], tilts[3]) == (START_TILTS[0], START_TILTS[3])
+
+
+def test_two_tilt_directions_on_two_named_tilts_apply_each():
+    """It asked while the two conjuncts were one clause; session 9 reads each conjunct that names its own
+    step as a wish of its own ("the first tilt" is step 2, "the last tilt" step 3)."""
+    out = _refine("make the first tilt flatter and the last tilt steeper")
+    assert out.success and out.question is None
+    tilts = _tilts(out.tree)
+    assert abs(tilts[1]) < abs(START_TILTS[1]) and abs(tilts[2]) > abs(START_TILTS[2])
     assert (tilts[0], tilts[3]) == (START_TILTS[0], START_TILTS[3])
 
 
