@@ -62,6 +62,9 @@ class Symptom(Enum):
     PACE_AT = "too fast or too slow at a place"
     """A speed judged at a place ("it rushes through the corners", "it crawls along the top edge"):
     the steps at that place, slower or faster; a place no step visits is asked about."""
+    PACE_PHASE = "too fast or too slow at the start or the end"
+    """A speed judged of the first or the last move ("the last bit is rushed", "end retract too fast",
+    "it dawdles at the start"): that step slower or faster."""
     TOO_LONG = "the whole motion takes too long"
     """"It takes so long", "it takes forever": every step faster (the poses stay)."""
     SPILLING = "liquid beside the container"
@@ -160,7 +163,29 @@ _PACE = (rf"(?P<fast>{_DEGREE} (?:fast|quick|quickly|hasty|hastily|hurried)|rush
 _PACE_AT = re.compile(rf"\b(?:{_PACE}) (?:\w+ ){{0,2}}?(?:over|at|on|along|across|around|near|through|by|past|in) ")
 """A speed judged with a place after it ("it goes too fast over the top edge", "it rushes through the corners")."""
 _FROM_TO = re.compile(r"\b(?:from|between|to)\b")
-_TOO_LONG = re.compile(r"(?:^|, |\b(?:and|but|because|so|why does|why is) )(?:it|this|that|everything|the (?:robot|arm|"
+_ARRIVAL = re.compile(r"\b(?:when|once|as soon as|whenever|as) (?:it|the \w+) "
+                      r"(?:gets|comes|goes|moves|arrives|is|reaches)"
+                      r"(?: (?:to|at|near|over|onto|by))?(?= the\b)")
+"""A place said as the moment it gets there ("it is in a big hurry when it gets to the right edge"):
+the speed is judged at that place, as "over the right edge" (``_PACE_AT``)."""
+_PLACE_PACE = re.compile(rf"^(?: (?:is|are|was|were|feels?|felt|seems?|looks?|gets?|got|always|just|really|kind of|"
+                         rf"sort of|a bit|quite|still|somehow|all|way|too|much))* (?:{_PACE})\b")
+_PACE_WORD = re.compile(rf"\b(?:{_PACE})\b")
+"""A speed judged of a place said as its subject ("the corners feel rushed", "corners rushed", "the left
+edge is way too slow"): the words after the place, up to the speed word, are copulas and adverbs."""
+_PHASE_LAST = re.compile(r"\b(?:at the end|in the end|towards? the end|by the end|the (?:very )?end(?! of| up)|"
+                         r"^end\b(?! of| up)|the (?:last|final) (?:move|step|bit|part|stretch|section|one|motion)|"
+                         r"(?:the )?(?:retract\w*|return|way back)|"
+                         r"(?:coming|going|tilting|tipping|moving|swinging) back|"
+                         r"back upright|when it finishes|at the finish)\b")
+_PHASE_FIRST = re.compile(r"\b(?:at the (?:very )?(?:start|beginning)|(?<!to )the (?:very )?(?:start|beginning)(?! of)|"
+                          r"^(?:start|beginning)\b(?! of)|"
+                          r"the (?:first|1st|opening|initial) (?:move|step|bit|part|stretch|"
+                          r"section|one|motion)|to start with|when it (?:starts|begins) moving)\b")
+"""The first or last move said as a phase of the motion ("the last bit is rushed", "end retract too
+fast", "it dawdles at the start"): with a speed judgement and no step or place, that step is meant."""
+_TOO_LONG = re.compile(r"(?:^|, |\b(?:and|but|because|so|why does|why is) )"
+                       r"(?:it|this|that|everything|the (?:robot|arm|"
                        r"whole \w+|motion|movement|pour|pouring|wiping|cleaning|task|thing|plan)) "
                        r"(?:just |really |always |still |simply )?(?:takes?|is taking|took|take) "
                        r"(?:(?:so|too|way too|far too|much too|such a) long(?: time)?|ages|forever|an age|an eternity)"
@@ -380,8 +405,24 @@ def read(normal: str, labels: Sequence[SemanticLabel], durations: Sequence[float
     return None
 
 
-_WISHED_AWAY = frozenset({Symptom.FORCE, Symptom.PRESSING, Symptom.PACE_AT, Symptom.TOO_LONG, Symptom.ABRUPT,
-                          Symptom.TWISTING, Symptom.COLLIDING, Symptom.SPILLING, Symptom.HOVERING})
+def _pace_phase(normal: str, n: int) -> Complaint | None:
+    """A speed judged of the first or the last move ("the last bit is rushed", "it dawdles at the
+    start"): that step slower (faster); None unless exactly one of the two phases is said."""
+    pace = _PACE_WORD.search(normal)
+    if pace is None or n < 2 or _NEGATED.search(normal[:pace.start()]) or re.search(r"\b(?:from|between)\b", normal):
+        return None
+    before = normal[:pace.start()]
+    if not (_SUBJECT.search(before) or _PHASE_LAST.search(before) or _PHASE_FIRST.search(before)):
+        return None  # "speed the last step up", "hurry up at the end": a request, not a judgement
+    last, first = bool(_PHASE_LAST.search(normal)), bool(_PHASE_FIRST.search(normal))
+    if last == first:
+        return None
+    way = "slower" if pace.group("fast") is not None else "faster"
+    return Complaint(Symptom.PACE_PHASE, f"make step {n if last else 1} {way}")
+
+
+_WISHED_AWAY = frozenset({Symptom.FORCE, Symptom.PRESSING, Symptom.PACE_AT, Symptom.PACE_PHASE, Symptom.TOO_LONG,
+                          Symptom.ABRUPT, Symptom.TWISTING, Symptom.COLLIDING, Symptom.SPILLING, Symptom.HOVERING})
 """The symptoms a wish that it did not happen can name ("i wish it did not take so long")."""
 
 
@@ -431,13 +472,24 @@ def _more(normal: str, labels: Sequence[SemanticLabel], lex: Lexicon, reference:
                           f"{'touch' if len(pressing) > 1 else 'touches'} or {'go' if len(pressing) > 1 else 'goes'} "
                           f"below the {reference}; {_steps(hovering, ', ')} stay above it. Should those touch it?",
                           (f"make {_steps(hovering, ', ')} touch the {reference}",))
-    pace = _PACE_AT.search(normal)
-    if pace is not None and named is None and normal[pace.end():].startswith(f"the {reference}") and \
-            _SUBJECT.search(normal[:pace.start()]) and not _NEGATED.search(normal[:pace.start()]):
+    said = _ARRIVAL.sub("at", normal)  # "when it gets to the right edge": at the right edge
+    pace = _PACE_AT.search(said)
+    subject = pace is not None and _SUBJECT.search(said[:pace.start()]) is not None
+    if pace is None and named is not None:  # "the corners feel rushed": the place is the subject of the pace
+        for m in lex.find(said):
+            if _PLACE_PACE.match(said[m.end:]) is not None:
+                pace, subject = _PACE_WORD.search(said, m.end), True
+                break
+    if named is None and (pace is None or not said[pace.end():].startswith(f"the {reference}")):
+        phased = _pace_phase(said, n)
+        if phased is not None:
+            return phased
+    if pace is not None and named is None and said[pace.end():].startswith(f"the {reference}") and \
+            _SUBJECT.search(said[:pace.start()]) and not _NEGATED.search(said[:pace.start()]):
         # "it goes too fast over the tray": the place is the whole surface, so the whole motion
         return Complaint(Symptom.PACE_AT, f"make every step {'slower' if pace.group('fast') is not None else 'faster'}")
-    if pace is not None and named is not None and _SUBJECT.search(normal[:pace.start()]) \
-            and not _NEGATED.search(normal[:pace.start()]) and not _FROM_TO.search(normal):
+    if pace is not None and named is not None and subject \
+            and not _NEGATED.search(said[:pace.start()]) and not _FROM_TO.search(said):
         way = "slower" if pace.group("fast") is not None else "faster"
         if where:  # "it rushes through the corners": the steps at the corners take longer
             return Complaint(Symptom.PACE_AT, f"make {_steps(where)} {way}")
