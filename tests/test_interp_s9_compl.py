@@ -90,3 +90,30 @@ def test_a_place_no_step_visits_said_as_rushed_is_asked() -> None:
 
 def test_hurrying_between_two_places_is_not_the_steps_at_both() -> None:
     asked(STUDY, "it hurries when it goes from the left edge to the right edge")
+
+
+# --- spilling: said of the water (existential), or as a degree of spilling -----------------------------------------
+
+@pytest.mark.parametrize("text", ["theres water all over the table after", "there's water on the table every time",
+                                  "it would be lovely if it didn't splash so much", "it spills so much"])
+def test_spilling_with_no_amount_is_asked(text: str) -> None:
+    r = asked(POUR, text)
+    assert "pour less water" in r.question.alternatives
+
+
+def test_spilling_an_amount_of_water_keeps_pouring_less() -> None:
+    start, out = applied(POUR, "it spills too much water")
+    assert _deepest(out)[0] < _deepest(start)[0]
+
+
+# --- a restrictive focus on the filling: the amount now, too little -------------------------------------------------
+
+@pytest.mark.parametrize("text", ["it only fills the glass like half way", "the robot just gives me a bit of water",
+                                  "it barely fills a third of the glass"])
+def test_only_filling_part_of_the_glass_pours_more(text: str) -> None:
+    assert _poured_more(text)
+
+
+def test_an_imperative_to_fill_part_of_the_glass_pours_less() -> None:
+    start, out = applied(POUR, "just fill the glass half way")
+    assert _deepest(out)[0] < _deepest(start)[0]

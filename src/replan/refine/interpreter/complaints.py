@@ -133,6 +133,12 @@ _TOO_MUCH = re.compile(r"\b(?:silly|too long|too slow|sluggish|ages|forever|wast
                        r"absurd|crazy|pointless|unnecessary|way too much|too much|a lot|a drag|painful)\b")
 _POURED_NOW = re.compile(r"\b(?:only|just|barely|hardly|merely) (?:\w+ ){0,3}?"
                          r"(?:half|quarter|third|\d+ ?(?:ml|percent)|full|filled|a bit|a little|some)\b")
+_FILLS_ONLY = re.compile(r"\b(?:only|just|barely|hardly|merely|not even) (?:ever |really |actually )?(?:fills?|filled|"
+                         r"gets?|gives?|pours?|poured|puts?|brings?) (?:\w+ ){0,4}?(?:half|halfway|a third|a quarter|"
+                         r"partly|partially|part way|a bit|a little|some)\b")
+"""A restrictive focus on the filling said with a partial amount ("it only fills the glass like half
+way", "it just gives me a third of a glass"): the amount now, judged too little; said with a
+subject (an imperative, "just fill it half way", asks for that amount)."""
 _NOT_ENOUGH = re.compile(r"\b(?:not enough|too little|not (?:nearly )?(?:full|filled) enough|not much|want more|"
                          r"need more|could be more|should be more)\b")
 _LAST = re.compile(r"\b(?:at the end|in the end|back upright|(?:goes|comes|snaps|tilts|tips|swings|moves) back|"
@@ -210,6 +216,9 @@ vocabulary (``spelling.grammar_words``), and a thing the plan lacks must stay un
 request about it is refused."""
 _AMOUNT_SAID = re.compile(r"\b(?:too much|so much|too full|overflow\w*|over the (?:top|brim|rim)|spills? over|"
                           r"too little|not enough|more|less|fewer|half full)\b")
+_SPILL_DEGREE = re.compile(r"^ (?:so|too|way too|far too|that|very) much\b(?! (?:water|liquid|of)\b)")
+"""How much it spills, right after the spilling ("it splashes so much"): the degree of the spilling,
+not an amount poured (the cause stays open, so the reader asks)."""
 _TILT_SMALL = re.compile(r"\b(?:barely|hardly|scarcely|only just|only slightly|does not|do not|never) "
                          r"(?:tips?|tilts?|leans?|inclines?)(?: (?:the \w+|it))?"
                          r"(?: (?:at all|enough|far enough|much))?\b"
@@ -400,7 +409,7 @@ def read(normal: str, labels: Sequence[SemanticLabel], durations: Sequence[float
             on = "any step" if named is None else _steps(turning)
             return Complaint(Symptom.TWISTING, f"no rotation on {on}")
         return None
-    if pouring and _POURED_NOW.search(normal) and _NOT_ENOUGH.search(normal):
+    if pouring and ((_POURED_NOW.search(normal) and _NOT_ENOUGH.search(normal)) or _said(_FILLS_ONLY, normal)):
         return Complaint(Symptom.SHORT_POUR, "pour more")
     return None
 
@@ -499,7 +508,10 @@ def _more(normal: str, labels: Sequence[SemanticLabel], lex: Lexicon, reference:
     if long is not None and named is None and not _NEGATED.search(normal[:long.start()]):
         return Complaint(Symptom.TOO_LONG, "make every step faster")  # "it takes forever": the time of the whole
     spill = _SPILL.search(normal)
-    if pouring and spill is not None and not _AMOUNT_SAID.search(normal) and _SUBJECT.search(normal[:spill.start()]) \
+    amount = None if spill is None else _AMOUNT_SAID.search(normal[:spill.end()] +
+                                                           _SPILL_DEGREE.sub("", normal[spill.end():], count=1))
+    if pouring and spill is not None and amount is None and (_SUBJECT.search(normal[:spill.start()]) or
+                                                             _THERE.search(normal[:spill.start()])) \
             and not _NEGATED.search(normal[:spill.start()]) and not _COLLIDING.search(normal) \
             and not FLOW_TOO_FAST.search(normal):  # "the water gushes out": the stream, which the pouring reader reads
         return _asked(Symptom.SPILLING, normal, "water beside the glass can come from pouring too much, pouring too "
