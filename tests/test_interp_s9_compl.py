@@ -117,3 +117,35 @@ def test_only_filling_part_of_the_glass_pours_more(text: str) -> None:
 def test_an_imperative_to_fill_part_of_the_glass_pours_less() -> None:
     start, out = applied(POUR, "just fill the glass half way")
     assert _deepest(out)[0] < _deepest(start)[0]
+
+
+# --- dropped articles and subjects, progressive states ---------------------------------------------------------------
+
+def test_flying_over_it_with_no_contact_is_hovering() -> None:
+    start, out = applied(STUDY, "sponge is not touching tray never, only flying over it")
+    assert [label.vertical for label in labels(out)][1:] == ["touching"] * 4
+    assert labels(out)[0] == labels(start)[0]
+
+
+def test_flying_over_the_tray_alone_is_not_read_as_hovering() -> None:
+    _, r = interpret(STUDY, "it's flying over the tray")
+    assert r.question is not None or all(label.vertical == "above" for label in labels(r.tree))
+
+
+@pytest.mark.parametrize("text", ["is taking too much long time, whole thing", "takes way too long"])
+def test_the_whole_taking_too_long_with_no_subject(text: str) -> None:
+    start, out = applied(STUDY, text)
+    assert labels(out) == labels(start)
+    assert all(b < a for a, b in zip(durations(start), durations(out), strict=True))
+
+
+def test_a_part_taking_too_long_with_no_subject_is_not_the_whole() -> None:
+    _, r = interpret(STUDY, "takes forever to get to the corner")
+    assert r.question is not None
+
+
+@pytest.mark.parametrize(("text", "step"), [("the left edge is staying dirty after cleaning", 4),
+                                            ("the bottom left corner is remaining dirty", 2)])
+def test_a_place_staying_dirty_touches_there(text: str, step: int) -> None:
+    start, out = applied(VISION, text)  # VISION: steps 3 and 5 below, 1, 2 and 4 above
+    assert changed(start, out) == {step} and labels(out)[step - 1].vertical == "touching"

@@ -149,7 +149,7 @@ _FIRST = re.compile(r"\b(?:at the (?:start|beginning)|the (?:first|1st) (?:move|
 _MIDDLE = frozenset({"middle", "mid", "midpoint", "centre", "center", "central"})
 _CENTER = "center"
 _STEP_NUMBER = re.compile(r"\bstep (\d+)\b")
-_SUBJECT = re.compile(r"\b(?:it|this|that|he|she|they|the \w+|robot|arm|step \d+)\b")
+_SUBJECT = re.compile(r"\b(?:it|this|that|he|she|they|the \w+|robot|arm|sponge|jug|step \d+)\b")
 
 
 _DEGREE = r"(?:so|too|way too|much too|far too|really|very|overly|a bit too|a little too|rather|super)"
@@ -190,11 +190,13 @@ _PHASE_FIRST = re.compile(r"\b(?:at the (?:very )?(?:start|beginning)|(?<!to )th
                           r"section|one|motion)|to start with|when it (?:starts|begins) moving)\b")
 """The first or last move said as a phase of the motion ("the last bit is rushed", "end retract too
 fast", "it dawdles at the start"): with a speed judgement and no step or place, that step is meant."""
-_TOO_LONG = re.compile(r"(?:^|, |\b(?:and|but|because|so|why does|why is) )"
+_TOO_LONG = re.compile(r"(?:(?:^|, |\b(?:and|but|because|so|why does|why is) )"
                        r"(?:it|this|that|everything|the (?:robot|arm|"
                        r"whole \w+|motion|movement|pour|pouring|wiping|cleaning|task|thing|plan)) "
                        r"(?:just |really |always |still |simply )?(?:takes?|is taking|took|take) "
-                       r"(?:(?:so|too|way too|far too|much too|such a) long(?: time)?|ages|forever|an age|an eternity)"
+                       r"|^(?:is taking|takes|took) )"
+                       r"(?:(?:so|too|way too|far too|much too|too much|such a) long(?: time)?|ages|forever|an age|"
+                       r"an eternity)"
                        r"(?! (?:to|for|at|on|over|when|before|after|until|while|in)\b)")
 """The whole motion said to take too long ("it takes forever"); a part of it named ("reaching the glass
 takes ages", "it takes ages to reach the glass") is not the whole and keeps its reading."""
@@ -228,7 +230,8 @@ _TILT_SMALL = re.compile(r"\b(?:barely|hardly|scarcely|only just|only slightly|d
 
 _UNWIPED = re.compile(r"\b(?:(?:does|do|did) not|never|not|hardly ever|barely) (?:even |ever |really )?"
                       r"(?:gets?|getting|get|being|been) (?:wiped|cleaned|scrubbed|touched|done)\b"
-                      r"|\b(?:is|are|stays?|remains?) (?:still |always )?(?:dirty|filthy|grimy|unwiped|untouched|"
+                      r"|\b(?:is|are|stays?|remains?|staying|remaining) (?:still |always )?"
+                      r"(?:dirty|filthy|grimy|unwiped|untouched|"
                       r"not (?:wiped|cleaned))\b|\bstill (?:dirty|filthy|grimy)\b"
                       r"|\b(?:dirty|unwiped|untouched) (?:streak|strip|spot|band|line)\b")
 """A place of the surface said to stay unwiped ("the left edge never gets wiped", "there is a dirty
@@ -239,6 +242,10 @@ _HOVER = re.compile(r"\b(?:float|floats|floating|hover|hovers|hovering|in the ai
                     r"|waving around|never (?:even |actually |really )?(?:gets|comes|goes) (?:down )?(?:to|onto|on) "
                     r"the \w+)\b")
 """Staying above the surface, said of the motion without a place ("it just hovers the whole time")."""
+_FLYING = re.compile(r"\b(?:flying|flies|fly) (?:over|above)\b")
+_NO_CONTACT = re.compile(r"\b(?:not|never) (?:\w+ ){0,2}?(?:touch|touches|touching|contact|contacts)\b")
+"""Flying over it said with no contact ("sponge is not touching tray never, only flying over it") is
+hovering; alone ("it is flying over the tray") it may be speed, and keeps its reading."""
 _REJECTED = re.compile(r"\b(?:rather than|instead of|than|not|never|no|without|stop|quit)\b(?: \w+){0,2}\s*$")
 """The hovering said as the alternative rejected ("keep it on the tray rather than hovering")."""
 _IMPERATIVE = re.compile(r"^(?:please |just |now )?(?:keep|have|get|bring|put|go|stay|let|hold)\b")
@@ -468,8 +475,9 @@ def _more(normal: str, labels: Sequence[SemanticLabel], lex: Lexicon, reference:
             return _asked(Symptom.UNWIPED, normal, f"{_steps(where, ', ')} at the {'/'.join(sorted(named))} already "
                           f"{'touch' if len(where) > 1 else 'touches'} or goes below the {reference}. What should "
                           f"change there?")
-    hover = _HOVER.search(normal)
-    if not pouring and lex.is_surface and named is None and n > 1 and _said(_HOVER, normal) and hover is not None \
+    hover = _HOVER.search(normal) or (_FLYING.search(normal) if _NO_CONTACT.search(normal) else None)
+    if not pouring and lex.is_surface and named is None and n > 1 and hover is not None \
+            and _SUBJECT.search(normal[:hover.start()]) \
             and not _REJECTED.search(normal[:hover.start()]) and not _IMPERATIVE.match(normal) \
             and not _PRESSING.search(normal) and force is None:
         if not _in_contact(labels):  # nothing touches: the steps after the approach go down onto the surface
