@@ -11,8 +11,11 @@ silently wrong, BEFORE: (a) non-native 6 / 2 / 0 / 0, (b) fast typist 5 / 1 / 0 
 6 / 0 / 0 / 2, (d) transcript 6 / 0 / 0 / 2; all 23 / 3 / 0 / 6. AFTER: (a) 8 / 0 / 0 / 0, (b)
 7 / 1 / 0 / 0, (c) 8 / 0 / 0 / 0, (d) 8 / 0 / 0 / 0; all 31 / 1 / 0 / 0 (left: "s4 hovers, never
 contacts tray", "s4" for step 4 is not read). These sentences found the causes, so the after figure
-is not blind. Set aside (8 more, two a voice, run before and after only): before 8 / 0 / 0 / 0
-(two of them right by asking), after: see docs/interpreter.md, "Session 9: complaints in other voices".
+is not blind. A second wave (16, ``PROBE2``, written after those fixes and scored before looking at
+its answers): before 10 / 1 / 1 / 4, after 14 / 0 / 1 / 1 (per voice in docs/interpreter.md,
+"Session 9: complaints in other voices"). Set aside (8 more, two a voice, run before and after
+only): before 8 / 0 / 0 / 0 (two of them right by asking), after the same. A third wave (12,
+``PROBE3``, after the second wave's fixes): before 11 / 0 / 0 / 1, after 12 / 0 / 0 / 0.
 """
 
 from __future__ import annotations
@@ -149,3 +152,107 @@ def test_a_part_taking_too_long_with_no_subject_is_not_the_whole() -> None:
 def test_a_place_staying_dirty_touches_there(text: str, step: int) -> None:
     start, out = applied(VISION, text)  # VISION: steps 3 and 5 below, 1, 2 and 4 above
     assert changed(start, out) == {step} and labels(out)[step - 1].vertical == "touching"
+
+
+# --- second wave: care judged too much, a wish asked as a negative question, the start of the pour -------------------
+
+@pytest.mark.parametrize(("plan", "text"), [(STUDY, "way too careful"), (POUR, "honestly it's overly cautious"),
+                                            (VISION, "robot is too much careful, very slow everywhere")])
+def test_too_careful_is_too_slow(plan: str, text: str) -> None:
+    start, out = applied(plan, text)
+    assert labels(out) == labels(start)
+    assert all(b < a for a, b in zip(durations(start), durations(out), strict=True))
+
+
+def test_too_careful_at_a_place_is_those_steps() -> None:
+    assert _slower(STUDY, "it's overly cautious around the corners") == ({1, 2, 3}, False)
+
+
+def test_a_gentle_wipe_is_not_too_careful() -> None:
+    start, r = interpret(VISION, "the wiping is too gentle, the dirt just stays there")
+    assert durations(r.tree) == durations(start)  # force (session 8: stiffer, or asked), not speed
+
+
+@pytest.mark.parametrize(("plan", "text"), [(POUR, "wouldn't it be better if it went a bit slower"),
+                                            (STUDY, "couldn't it go a bit slower"),
+                                            (POUR, "so shouldn't it be better to go slower")])
+def test_a_wish_asked_as_a_negative_question(plan: str, text: str) -> None:
+    start, out = applied(plan, text)
+    assert labels(out) == labels(start)
+    assert all(b > a for a, b in zip(durations(start), durations(out), strict=True))
+
+
+def test_a_negative_statement_keeps_its_negation() -> None:
+    _, r = interpret(POUR, "it would not be better if it went slower")
+    assert r.question is not None or durations(r.tree) == durations(interpret(POUR, "hello")[0])
+
+
+@pytest.mark.parametrize("text", ["uh it kinda jerks when it um starts pouring", "jerk @ pour start",
+                                  "it lurches the moment it begins to tilt"])
+def test_abrupt_when_the_pour_starts_asks_which_tilting_move(text: str) -> None:
+    r = asked(POUR, text)  # POUR: steps 2 (-45°) and 3 (-90°) tilt the jug; the flow starts past 52°, in step 3
+    assert "make step 2 slower" in r.question.alternatives and "make step 3 slower" in r.question.alternatives
+
+
+def test_abrupt_at_the_start_is_still_the_first_move() -> None:
+    assert _slower(POUR, "it jerks at the very start") == ({1}, True)
+
+
+@pytest.mark.parametrize("text", ["glass is never enough full for me", "the cup is never filled enough",
+                                  "my glass is not ever full"])
+def test_the_glass_never_full_pours_more(text: str) -> None:
+    assert _poured_more(text)
+
+
+def test_an_imperative_never_to_fill_it_full_pours_less() -> None:
+    start, out = applied(POUR, "never fill the glass full")
+    assert _deepest(out)[0] < _deepest(start)[0]
+
+
+@pytest.mark.parametrize(("text", "step"), [
+    ("nothing happens at the left edge", 4),  # VISION: step 4 at the left edge, above
+    ("nothing really happens on the bottom left corner, it just wipes the centre", 2),
+    ("the left edge never gets wiped, only the centre does", 4),
+])
+def test_nothing_happening_at_a_place_touches_there_not_at_the_contrast(text: str, step: int) -> None:
+    start, out = applied(VISION, text)
+    assert changed(start, out) == {step} and labels(out)[step - 1].vertical == "touching"
+
+
+def test_nothing_happening_where_the_plan_presses_is_asked() -> None:
+    asked(VISION, "in the middle nothing is happening, only on edges")  # step 3 at the center goes below
+
+
+# --- third wave: "too much" as a degree, strong as force, slamming as abrupt ---------------------------------------
+
+@pytest.mark.parametrize(("plan", "text", "steps", "slower"), [
+    (STUDY, "it goes too much fast on the left edge", {4}, True),
+    (POUR, "the end is too much slow", {4}, False),
+    (STUDY, "is too much slow, whole thing", {1, 2, 3, 4, 5}, False),
+])
+def test_too_much_before_an_adjective_is_its_degree(plan: str, text: str, steps: set[int], slower: bool) -> None:
+    assert _slower(plan, text) == (steps, slower)
+
+
+def test_too_much_before_a_noun_is_still_an_amount() -> None:
+    start, out = applied(POUR, "it pours too much water")
+    assert _deepest(out)[0] < _deepest(start)[0]
+
+
+@pytest.mark.parametrize(("text", "steps"), [("the sponge is pushing too strong on top edge", [5]),
+                                             ("it presses too much strong", [3, 5]),
+                                             ("honestly it scrubs way too strongly in the centre", [3])])
+def test_too_strong_is_force(text: str, steps: list[int]) -> None:
+    start, out = applied(VISION, text)  # VISION: steps 3 and 5 below
+    assert changed(start, out) == set(steps) and all(labels(out)[k - 1].vertical == "touching" for k in steps)
+
+
+def test_not_strong_enough_is_not_too_much_force() -> None:
+    _, r = interpret(VISION, "the sponge is not strong enough")
+    assert r.question is not None or all(label.vertical != "touching" for label in labels(r.tree))
+
+
+@pytest.mark.parametrize("text", ["and then it like slams back down at the end", "it whips the jug back at the end",
+                                  "it slams back upright"])
+def test_slamming_back_at_the_end_is_the_last_move_slower(text: str) -> None:
+    assert _slower(POUR, text) == ({4}, True)

@@ -65,6 +65,15 @@ class Symptom(Enum):
     PACE_PHASE = "too fast or too slow at the start or the end"
     """A speed judged of the first or the last move ("the last bit is rushed", "end retract too fast",
     "it dawdles at the start"): that step slower or faster."""
+    DEGREE = "a degree said as too much"
+    """"Too much fast", "too much strong": "too fast", "too strong" (then read as any complaint)."""
+    CAUTIOUS = "too careful"
+    """"It is way too careful", "overly cautious": too slow (where, or when, as said)."""
+    ASKED_NEGATIVELY = "a wish asked as a negative question"
+    """"Wouldn't it be better if it went slower", "couldn't it go slower": the wish, not its negation."""
+    POUR_START = "abrupt when the pour starts"
+    """"It jerks when it starts pouring": the moves that tilt the jug up to its deepest tilt; which of
+    them starts the flow the plan does not say, so with more than one the reader asks."""
     TOO_LONG = "the whole motion takes too long"
     """"It takes so long", "it takes forever": every step faster (the poses stay)."""
     SPILLING = "liquid beside the container"
@@ -110,7 +119,8 @@ _WISH = re.compile(r"\b(?:make|makes|should|must|has to|have to|need to|needs to
                    r"would you|try|i want|i would like|i would prefer|i would rather|i prefer|i wish|let it|"
                    r"let them)\b")
 """A remedy said in the request itself: the complaint is its reason, and the ordinary reading reads the remedy."""
-_ABRUPT = re.compile(r"\b(?:snap|snaps|snapping|snapped|jerk\w*|abrupt\w*|jolt\w*|yank\w*|lurch\w*|sudden\w*)\b")
+_ABRUPT = re.compile(r"\b(?:snap|snaps|snapping|snapped|slam|slams|slamming|slammed|whips?|whipping|jerk\w*|"
+                     r"abrupt\w*|jolt\w*|yank\w*|lurch\w*|sudden\w*)\b")
 _TWISTING = re.compile(r"\b(?:twist\w*|wiggl\w*|swivel\w*|rotat\w*|turn|turns|turning|spin|spins|spinning)\b")
 _TWIST_COMPLAINT = re.compile(
     r"\b(?:it|the \w+|that) keeps\b|\b(?:does|did) (?:it|the \w+) keep\b"
@@ -139,6 +149,26 @@ _FILLS_ONLY = re.compile(r"\b(?:only|just|barely|hardly|merely|not even) (?:ever
 """A restrictive focus on the filling said with a partial amount ("it only fills the glass like half
 way", "it just gives me a third of a glass"): the amount now, judged too little; said with a
 subject (an imperative, "just fill it half way", asks for that amount)."""
+_NEVER_FULL = re.compile(r"\b(?:never|not|hardly ever|rarely|seldom|is not|isn t) (?:(?!too |so |over)\w+ ){0,2}?"
+                         r"(?:enough (?:full|filled)|"
+                         r"(?:full|filled)(?: enough)?)\b(?! (?:to|with)\b)")
+"""The glass said never to be full ("glass is never enough full for me", "the cup is not ever filled
+enough"): too little poured, whatever the word order of "full enough"."""
+_TOO_MUCH_ADJ = re.compile(r"\btoo much (?=(?:fast|quick|quickly|slow|slowly|strong|strongly|hard|long|careful|"
+                           r"cautious|deep|high|low|far|sudden|rough|firm|soft|stiff|early|late)\b)")
+""""Too much" as the degree of an adjective ("too much fast", "too much careful", a learner's "too"):
+"too" (before a noun, "too much water", it is an amount and stays)."""
+_CAUTIOUS = re.compile(r"\b(?P<degree>too|way too|far too|much too|overly|so|too much|super) "
+                       r"(?:careful|cautious|timid|hesitant|tentative|hesitating|overcautious)\b")
+"""Care judged too much of a motion ("it's way too careful"): it is too slow ("gentle" is of force)."""
+_ASKED_NEGATIVELY = re.compile(
+    r"^(?:(?:but|so|and|hmm|honestly) )?(?P<modal>would|could|should)(?: not|n t) "
+    r"(?P<subject>it|that|you) (?P<rest>(?:be (?:better|nicer|good|great|smarter|wiser|easier|safer|best) (?:if|to)\b|"
+    r"(?:go|be|move|pour|wipe|take|do|make|tilt|just)\b))")
+"""A wish asked as a negative question ("wouldn't it be better if it went slower", "couldn't it go a
+bit slower"): the negation is the question's form, not a part of the wish."""
+_START_POUR = re.compile(r"\b(?:when|as|once|the moment) (?:it|the jug) (?:starts|begins|start|begin) "
+                         r"(?:pouring|to pour|tilting|to tilt|tipping|to tip)\b|\b(?:pour|pouring) (?:start|starts)\b")
 _NOT_ENOUGH = re.compile(r"\b(?:not enough|too little|not (?:nearly )?(?:full|filled) enough|not much|want more|"
                          r"need more|could be more|should be more)\b")
 _LAST = re.compile(r"\b(?:at the end|in the end|back upright|(?:goes|comes|snaps|tilts|tips|swings|moves) back|"
@@ -149,12 +179,13 @@ _FIRST = re.compile(r"\b(?:at the (?:start|beginning)|the (?:first|1st) (?:move|
 _MIDDLE = frozenset({"middle", "mid", "midpoint", "centre", "center", "central"})
 _CENTER = "center"
 _STEP_NUMBER = re.compile(r"\bstep (\d+)\b")
-_SUBJECT = re.compile(r"\b(?:it|this|that|he|she|they|the \w+|robot|arm|sponge|jug|step \d+)\b")
+_SUBJECT = re.compile(r"\b(?:it|this|that|he|she|they|the \w+|robot|arm|sponge|jug|glass|cup|step \d+)\b")
 
 
 _DEGREE = r"(?:so|too|way too|much too|far too|really|very|overly|a bit too|a little too|rather|super)"
 _FORCE = re.compile(
-    rf"\b(?:{_DEGREE} (?:hard(?! to\b)|firmly|forcefully|forceful|roughly|rough|heavily|heavy-handed|aggressively"
+    rf"\b(?:{_DEGREE} (?:hard(?! to\b)|strong|strongly|firmly|forcefully|forceful|roughly|rough|heavily|heavy-handed"
+    r"|aggressively"
     r"|aggressive)"
     rf"|(?:{_DEGREE} much|a lot of|a ton of|loads of|way more) (?:pressure|force)"
     r"|(?:squash\w*|squish\w*|flatten\w*|crush(?:es|ing)? the sponge))\b")
@@ -165,7 +196,8 @@ _NEGATED = re.compile(r"\b(?:not|never|no|without|less|don t|do not|does not)\b(
 _PACE = (rf"(?P<fast>{_DEGREE} (?:fast|quick|quickly|hasty|hastily|hurried)|rush(?:es|ing|ed)?|races?|racing|zooms?|"
          r"zooming|speeds?|speeding|whizz\w*|hurry|hurries|hurrying)"
          rf"|(?P<slow>{_DEGREE} (?:slow|slowly|sluggish)|crawl|crawls|crawling|dawdle|dawdles|dawdling|"
-         r"drags|dragging|creep|creeps|creeping)")
+         r"drags|dragging|creep|creeps|creeping|(?:wastes?|wasting|wasted|loses?|losing|lost) "
+         r"(?:so |too |way too |a lot of |lots of |much |some )?time)")
 _PACE_AT = re.compile(rf"\b(?:{_PACE}) (?:\w+ ){{0,2}}?(?:over|at|on|along|across|around|near|through|by|past|in) ")
 """A speed judged with a place after it ("it goes too fast over the top edge", "it rushes through the corners")."""
 _FROM_TO = re.compile(r"\b(?:from|between|to)\b")
@@ -179,12 +211,13 @@ _PLACE_PACE = re.compile(rf"^(?: (?:is|are|was|were|feels?|felt|seems?|looks?|ge
 _PACE_WORD = re.compile(rf"\b(?:{_PACE})\b")
 """A speed judged of a place said as its subject ("the corners feel rushed", "corners rushed", "the left
 edge is way too slow"): the words after the place, up to the speed word, are copulas and adverbs."""
-_PHASE_LAST = re.compile(r"\b(?:at the end|in the end|towards? the end|by the end|the (?:very )?end(?! of| up)|"
+_PHASE_LAST = re.compile(r"\b(?:(?:at|in|towards?|by|near) (?:the )?end(?! of| up)|the (?:very )?end(?! of| up)|"
                          r"^end\b(?! of| up)|the (?:last|final) (?:move|step|bit|part|stretch|section|one|motion)|"
                          r"(?:the )?(?:retract\w*|return|way back)|"
                          r"(?:coming|going|tilting|tipping|moving|swinging) back|"
                          r"back upright|when it finishes|at the finish)\b")
-_PHASE_FIRST = re.compile(r"\b(?:at the (?:very )?(?:start|beginning)|(?<!to )the (?:very )?(?:start|beginning)(?! of)|"
+_PHASE_FIRST = re.compile(r"\b(?:(?:at|in) (?:the )?(?:very )?(?:start|beginning)(?! of)|"
+                          r"(?<!to )the (?:very )?(?:start|beginning)(?! of)|"
                           r"^(?:start|beginning)\b(?! of)|"
                           r"the (?:first|1st|opening|initial) (?:move|step|bit|part|stretch|"
                           r"section|one|motion)|to start with|when it (?:starts|begins) moving)\b")
@@ -233,7 +266,9 @@ _UNWIPED = re.compile(r"\b(?:(?:does|do|did) not|never|not|hardly ever|barely) (
                       r"|\b(?:is|are|stays?|remains?|staying|remaining) (?:still |always )?"
                       r"(?:dirty|filthy|grimy|unwiped|untouched|"
                       r"not (?:wiped|cleaned))\b|\bstill (?:dirty|filthy|grimy)\b"
-                      r"|\b(?:dirty|unwiped|untouched) (?:streak|strip|spot|band|line)\b")
+                      r"|\b(?:dirty|unwiped|untouched) (?:streak|strip|spot|band|line)\b"
+                      r"|\bnothing (?:really |much |at all )?(?:happens|is happening|happening|gets done|is done|"
+                      r"gets cleaned|gets wiped)\b")
 """A place of the surface said to stay unwiped ("the left edge never gets wiped", "there is a dirty
 streak along the left edge"; a word the reader did not know is not added, see ``_SPILL``)."""
 
@@ -250,6 +285,10 @@ _REJECTED = re.compile(r"\b(?:rather than|instead of|than|not|never|no|without|s
 """The hovering said as the alternative rejected ("keep it on the tray rather than hovering")."""
 _IMPERATIVE = re.compile(r"^(?:please |just |now )?(?:keep|have|get|bring|put|go|stay|let|hold)\b")
 """A request that opens with a verb says what to do; its hovering word is not a complaint."""
+_ONLY_ELSEWHERE = re.compile(r"(?: ,| ;| but)? (?:it |the sponge )?(?:only|just) (?:\w+ )?"
+                             r"(?:on|at|in|along|near|around|over|the)\b.*$")
+"""The places said as the contrast of an unwiped one ("in the middle nothing happens, only on edges"):
+not the place complained of."""
 _ZIGZAG = re.compile(r"\b(?:zig ?zag|scrub|sweep|back and forth)\b")
 
 
@@ -332,6 +371,20 @@ def read(normal: str, labels: Sequence[SemanticLabel], durations: Sequence[float
     """The complaint in the normalised request ``normal`` with the request that removes it, from the
     plan's ``labels`` and ``durations`` (and, for a pouring plan, the jug's pour onset
     ``onset_deg``); None where ``normal`` says no symptom of the lexicon or no fact of the plan fits it."""
+    negative = _ASKED_NEGATIVELY.match(normal)
+    if negative is not None:  # "would not it be better if it went slower": "it would be better if it went slower"
+        asked_as = f"{negative.group('subject')} {negative.group('modal')} {normal[negative.start('rest'):]}"
+        heard = read(asked_as, labels, durations, lex, reference, pouring, onset_deg)
+        return heard if heard is not None else Complaint(Symptom.ASKED_NEGATIVELY, asked_as)
+    plain = _TOO_MUCH_ADJ.sub("too ", normal)
+    if plain != normal:  # "it goes too much fast": "it goes too fast"
+        heard = read(plain, labels, durations, lex, reference, pouring, onset_deg)
+        return heard if heard is not None else Complaint(Symptom.DEGREE, plain)
+    careful = _CAUTIOUS.sub(lambda m: f"{m.group('degree') if m.group('degree').endswith(' too') else 'too'} slow",
+                            normal)
+    if careful != normal:  # "it is way too careful": "it is way too slow"
+        heard = read(careful, labels, durations, lex, reference, pouring, onset_deg)
+        return heard if heard is not None else Complaint(Symptom.CAUTIOUS, careful)
     wished = _wished_away(normal)
     if wished is not None:  # "i would rather it did not press so hard": the complaint "it presses so hard"
         heard = read(wished, labels, durations, lex, reference, pouring, onset_deg)
@@ -402,8 +455,18 @@ def read(normal: str, labels: Sequence[SemanticLabel], durations: Sequence[float
                 f"'{normal.strip()}': the plan does go to the {ip} ({_steps(at, ', ')}). What should change there? "
                 f"(say e.g. 'make {_steps(at, ', ')} touch the {reference}', or 'delete {_steps(at, ', ')}')",
                 (), (normal.strip(),), ()))
+    if _ABRUPT.search(normal) and pouring and _START_POUR.search(normal) and not numbers:
+        deepest = max(range(1, n + 1), key=lambda k: abs(labels[k - 1].angle_deg))
+        tilting = [k for k in range(1, deepest + 1) if labels[k - 1].angle_deg != 0]
+        if len(tilting) == 1:
+            return Complaint(Symptom.POUR_START, f"make step {tilting[0]} slower")
+        if tilting:  # "it jerks when it starts pouring": the tilting moves; which one starts the flow is open
+            return _asked(Symptom.POUR_START, normal, f"{_steps(tilting, ', ')} tilt the jug; the water starts to "
+                          f"flow during one of them. Which should be slower?",
+                          tuple(f"make step {k} slower" for k in tilting) + (f"make {_steps(tilting)} slower",))
     if _ABRUPT.search(normal):
-        last, first = bool(_LAST.search(normal)), bool(_FIRST.search(normal))
+        last = bool(_LAST.search(normal) or _PHASE_LAST.search(normal))
+        first = bool(_FIRST.search(normal) or _PHASE_FIRST.search(normal))
         if numbers:
             return Complaint(Symptom.ABRUPT, f"make {_steps(numbers)} slower")
         if last != first:
@@ -416,7 +479,8 @@ def read(normal: str, labels: Sequence[SemanticLabel], durations: Sequence[float
             on = "any step" if named is None else _steps(turning)
             return Complaint(Symptom.TWISTING, f"no rotation on {on}")
         return None
-    if pouring and ((_POURED_NOW.search(normal) and _NOT_ENOUGH.search(normal)) or _said(_FILLS_ONLY, normal)):
+    if pouring and ((_POURED_NOW.search(normal) and _NOT_ENOUGH.search(normal)) or _said(_FILLS_ONLY, normal)
+                    or _said(_NEVER_FULL, normal)):
         return Complaint(Symptom.SHORT_POUR, "pour more")
     return None
 
@@ -466,6 +530,9 @@ def _more(normal: str, labels: Sequence[SemanticLabel], lex: Lexicon, reference:
                           f"so it cannot press on it. What should change?", ("make the arm softer",))
         return None
     unwiped = _UNWIPED.search(normal)
+    if unwiped is not None and _ONLY_ELSEWHERE.search(normal[unwiped.end():]):  # "..., only on edges": not there
+        named = _named_ips(normal[:unwiped.end()] + _ONLY_ELSEWHERE.sub("", normal[unwiped.end():]), lex)
+        where = [k for k in range(1, n + 1) if named is not None and labels[k - 1].ip in named]
     if not pouring and lex.is_surface and unwiped is not None and named is not None and where and \
             _in_contact(labels):
         above = [k for k in where if labels[k - 1].vertical == "above"]
