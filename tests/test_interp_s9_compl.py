@@ -256,3 +256,27 @@ def test_not_strong_enough_is_not_too_much_force() -> None:
                                   "it slams back upright"])
 def test_slamming_back_at_the_end_is_the_last_move_slower(text: str) -> None:
     assert _slower(POUR, text) == ({4}, True)
+
+
+# --- care asked for at a place: slower there, or a softer arm (asked; no pose added) -------------------------------
+
+@pytest.mark.parametrize(("text", "steps"), [("be careful at the corners", "steps 1 , 2 and 3"),
+                                             ("go carefully around the corners", "steps 1 , 2 and 3"),
+                                             ("please be extra careful on the left edge", "step 4")])
+def test_care_at_a_place_asks_slower_or_softer(text: str, steps: str) -> None:
+    r = asked(STUDY, text)  # before: "be careful at the corners" inserted the two corners the plan lacks
+    assert f"make {steps} slower" in r.question.alternatives and "make the arm softer" in r.question.alternatives
+
+
+def test_care_at_a_place_no_step_visits_is_asked() -> None:
+    asked(STUDY, "please be extra careful near the bottom right corner")
+
+
+def test_care_at_the_rim_of_the_glass_asks_slower() -> None:
+    r = asked(POUR, "be careful at the right rim")  # POUR: steps 2 and 3 at the right rim
+    assert "make steps 2 and 3 slower" in r.question.alternatives
+
+
+def test_gentle_at_a_place_keeps_its_reading() -> None:
+    start, out = applied(STUDY, "please be gentle on the left edge")
+    assert labels(out) == labels(start)

@@ -65,6 +65,8 @@ class Symptom(Enum):
     PACE_PHASE = "too fast or too slow at the start or the end"
     """A speed judged of the first or the last move ("the last bit is rushed", "end retract too fast",
     "it dawdles at the start"): that step slower or faster."""
+    CARE = "care asked for at a place"
+    """"Be careful at the corners": slower there or a softer arm (asked)."""
     DEGREE = "a degree said as too much"
     """"Too much fast", "too much strong": "too fast", "too strong" (then read as any complaint)."""
     CAUTIOUS = "too careful"
@@ -154,6 +156,10 @@ _NEVER_FULL = re.compile(r"\b(?:never|not|hardly ever|rarely|seldom|is not|isn t
                          r"(?:full|filled)(?: enough)?)\b(?! (?:to|with)\b)")
 """The glass said never to be full ("glass is never enough full for me", "the cup is not ever filled
 enough"): too little poured, whatever the word order of "full enough"."""
+_CARE_WISH = re.compile(r"\b(?:be|go|move|wipe|work|take it)(?: (?:more|extra|a bit more|a little more|very|really|"
+                        r"super|especially))? (?:careful|carefully|cautious|cautiously)\b")
+"""Care asked for at a place ("be careful at the corners", "go carefully around the corners"): slower
+there, or a softer arm; the request does not say which, so the reader asks (it does not add a pose)."""
 _TOO_MUCH_ADJ = re.compile(r"\btoo much (?=(?:fast|quick|quickly|slow|slowly|strong|strongly|hard|long|careful|"
                            r"cautious|deep|high|low|far|sudden|rough|firm|soft|stiff|early|late)\b)")
 """"Too much" as the degree of an adjective ("too much fast", "too much careful", a learner's "too"):
@@ -376,6 +382,18 @@ def read(normal: str, labels: Sequence[SemanticLabel], durations: Sequence[float
         asked_as = f"{negative.group('subject')} {negative.group('modal')} {normal[negative.start('rest'):]}"
         heard = read(asked_as, labels, durations, lex, reference, pouring, onset_deg)
         return heard if heard is not None else Complaint(Symptom.ASKED_NEGATIVELY, asked_as)
+    care = _CARE_WISH.search(normal)
+    named = _named_ips(normal, lex) if care is not None and not _STEP_NUMBER.search(normal) else None
+    if named is not None:  # "be careful at the corners": slower there, or softer?
+        where = [k for k in range(1, len(labels) + 1) if labels[k - 1].ip in named]
+        place = "/".join(sorted({labels[k - 1].ip for k in where} or named))
+        if not where:
+            return _asked(Symptom.CARE, normal, f"no step goes to the {place}. Which steps should be slower?",
+                          ("make every step slower",))
+        softer = () if pouring else ("make the arm softer",)
+        return _asked(Symptom.CARE, normal, f"{_steps(where, ', ')} {'go' if len(where) > 1 else 'goes'} to the "
+                      f"{place}: should {'they' if len(where) > 1 else 'it'} be slower"
+                      f"{'' if pouring else ', or the arm softer'}?", (f"make {_steps(where)} slower", *softer))
     plain = _TOO_MUCH_ADJ.sub("too ", normal)
     if plain != normal:  # "it goes too much fast": "it goes too fast"
         heard = read(plain, labels, durations, lex, reference, pouring, onset_deg)
