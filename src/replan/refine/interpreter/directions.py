@@ -122,7 +122,13 @@ _PURPOSE = re.compile(r"\b(?:so|so that|until|till|such that)(?: it| the \w+| st
 _TARGETED = re.compile(r"^(?: \w+){0,4}? (?:onto|on to|into|until|till|so|down to|to touch|to the)\b")
 """A move said with where it ends ("lower all that is left onto the tray", "raise it so it touches"): the
 state it ends in decides, not the way it moves."""
-_STATE_DENIED = re.compile(r"\b(?:it|you|this|that|he|she|they|the (?:\w+ )?(?:sponge|jug|robot|arm|gripper|tool)|"
+_NEGATIVE_QUESTION = re.compile(r"\b(would|could|should|can|will|does|do|is|are) not (it|you|we|the \w+)\b")
+"""A wish asked as a negative question ("would not it be better if it went slower", "could not it go
+slower"): the 'not' asks, it refuses nothing."""
+_VERY = re.compile(r"\b(?:very|really|super|quite|extremely|pretty|rather|kind of|sort of|terribly|awfully) $")
+"""A plain adjective after an intensifier with no wish ("..., very slow everywhere"): a complaint said
+without its verb, whose remedy the words leave open to this check."""
+_STATE_DENIED = re.compile(r"\b(?:it|you|this|that|he|she|they|(?:the (?:\w+ )?)?(?:sponge|jug|robot|arm|gripper|tool)|"
                            r"step \d+)(?: (?:just|only|still|really|even))? (?:does not|do not|did not|is not|are not|"
                            r"was not|never|is never|will not|can not)\b")
 """A subject and a negated verb ("it does not touch", "the sponge is not touching", "you never touch"):
@@ -173,6 +179,9 @@ def _cues(text: str, tilted: bool, pouring: bool) -> list[DirectionCue]:
                 if (aspect is Aspect.HEIGHT and _TARGETED.match(tail)) or (
                         _STATE_DENIED.search(head) and not _WISHED.search(head)):
                     continue  # "lower it onto the tray"; "it does not touch the tray"
+                if _VERY.search(head) and not _WISHED.search(head) and not _COPULA.search(head) and \
+                        not _COMPARED.search(m.group(0)):
+                    continue  # "..., very slow everywhere": a complaint without its verb
                 earlier = [c.end() for c in _CUE.finditer(head) if _kind(c)[1] != direction]  # "never lift it off"
                 scope = head[earlier[-1]:] if earlier else head  # a negation before another cue is that cue's
                 denial = list(_NEGATION.finditer(scope))
@@ -257,7 +266,7 @@ def contradicted(text: str, before: Sequence[tuple[Target, float]], after: Seque
     after. Says nothing where the words are unclear: a direction both asked and refused, or two
     directions said in one aspect that cannot each be given to the steps they name."""
     tilted = any(isinstance(t, SemanticLabel) and t.axis == "tilting" and t.angle_deg for t, _ in before)
-    cues = _cues(text, tilted, pouring)
+    cues = _cues(_NEGATIVE_QUESTION.sub(r"\1 \2", text), tilted, pouring)
     if not cues:
         return ()
     changes = _changes(before, after, origin, stiffness)
