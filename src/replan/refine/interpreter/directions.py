@@ -97,7 +97,8 @@ _DEGREE = re.compile(r"\b(?:too|so|(?:not|quite|be|is|are|was|were) that|overly|
 _COPULA = re.compile(r"\b(?:is|are|was|were|seems?|looks?|feels?|goes|moves|runs|gets|comes|sounds?)"
                      r"(?: \w+){0,2} $")
 """A direction word said of the plan as it is ("it is slow", "step 2 feels rushed"): a complaint."""
-_MODAL = re.compile(r"\b(?:it|they|you|this|that|step \d+) (?:\w+ )?(?:should|must|has to|have to|needs? to|ought to)\b")
+_MODAL = re.compile(r"\b(?:it|they|you|this|that|step \d+) (?:\w+ )?"
+                    r"(?:should|must|has to|have to|needs? to|ought to)\b")
 """A new subject and modal ("... it should just touch"): a wish of its own, out of an earlier negation's scope."""
 _COMPARED = re.compile(r"^(?:more|less) |(?:er|ier)$|^(?:further|farther)$")
 """A comparative said after a copula ("step 1 is more quick", "it goes faster"): a learner's wish as often
