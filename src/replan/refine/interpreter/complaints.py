@@ -160,10 +160,6 @@ _CARE_WISH = re.compile(r"\b(?:be|go|move|wipe|work|take it)(?: (?:more|extra|a 
                         r"super|especially))? (?:careful|carefully|cautious|cautiously)\b")
 """Care asked for at a place ("be careful at the corners", "go carefully around the corners"): slower
 there, or a softer arm; the request does not say which, so the reader asks (it does not add a pose)."""
-_TOO_MUCH_ADJ = re.compile(r"\btoo much (?=(?:fast|quick|quickly|slow|slowly|strong|strongly|hard|long|careful|"
-                           r"cautious|deep|high|low|far|sudden|rough|firm|soft|stiff|early|late)\b)")
-""""Too much" as the degree of an adjective ("too much fast", "too much careful", a learner's "too"):
-"too" (before a noun, "too much water", it is an amount and stays)."""
 _CAUTIOUS = re.compile(r"\b(?P<degree>too|way too|far too|much too|overly|so|too much|super) "
                        r"(?:careful|cautious|timid|hesitant|tentative|hesitating|overcautious)\b")
 """Care judged too much of a motion ("it's way too careful"): it is too slow ("gentle" is of force)."""
@@ -394,10 +390,6 @@ def read(normal: str, labels: Sequence[SemanticLabel], durations: Sequence[float
         return _asked(Symptom.CARE, normal, f"{_steps(where, ', ')} {'go' if len(where) > 1 else 'goes'} to the "
                       f"{place}: should {'they' if len(where) > 1 else 'it'} be slower"
                       f"{'' if pouring else ', or the arm softer'}?", (f"make {_steps(where)} slower", *softer))
-    plain = _TOO_MUCH_ADJ.sub("too ", normal)
-    if plain != normal:  # "it goes too much fast": "it goes too fast"
-        heard = read(plain, labels, durations, lex, reference, pouring, onset_deg)
-        return heard if heard is not None else Complaint(Symptom.DEGREE, plain)
     careful = _CAUTIOUS.sub(lambda m: f"{m.group('degree') if m.group('degree').endswith(' too') else 'too'} slow",
                             normal)
     if careful != normal:  # "it is way too careful": "it is way too slow"

@@ -347,11 +347,13 @@ NEIGHBOUR_OF_CHANGE = re.compile(r"(?:the )?(?:(?:1|one|step|pose|move) (?:after
 """'the step after it', 'the next one' said as the step a change was meant for: counted from the steps
 the last change touched, which only the refiner's focus knows."""
 
-_ANALYTIC = {"quick": "quicker", "fast": "faster", "rapid": "faster", "swift": "faster", "speedy": "faster",
-             "stiff": "stiffer", "firm": "firmer", "deep": "deeper", "steep": "steeper", "gentle": "gentler",
-             "slow": "slower", "long": "longer", "short": "shorter", "soft": "softer"}
-_ANALYTIC_COMPARATIVE = re.compile(rf"\bmore ({'|'.join(_ANALYTIC)})\b(?! (?:than|as)\b)")
-"""'more quick', 'more stiff': the comparative said with "more" (as learners say it) is the word's own."""
+ANALYTIC_COMPARATIVES = {"quick": "quicker", "fast": "faster", "rapid": "faster", "swift": "faster",
+                         "speedy": "faster", "stiff": "stiffer", "firm": "firmer", "deep": "deeper", "steep": "steeper",
+                         "gentle": "gentler", "slow": "slower", "long": "longer", "short": "shorter", "soft": "softer",
+                         "high": "higher", "low": "lower", "hard": "harder", "far": "further"}
+"""'more quick', 'more stiff': the comparative a learner builds with "more" is the word's own (one table, also
+``spoken.learner_comparatives``)."""
+_ANALYTIC_COMPARATIVE = re.compile(rf"\bmore ({'|'.join(ANALYTIC_COMPARATIVES)})\b(?! (?:than|as)\b)")
 _OPPOSITE_OF = {"long": "shorter", "lengthy": "shorter", "short": "longer", "slow": "faster", "slowly": "faster",
             "sluggish": "faster", "fast": "slower", "quick": "slower", "quickly": "slower", "rapid": "slower",
             "stiff": "softer", "rigid": "softer", "firm": "softer", "soft": "stiffer", "compliant": "stiffer"}
@@ -721,7 +723,7 @@ def rewrite(t: str) -> str:
     if _STAY_ON.search(t):
         t = _STAY_ON.sub(r"keep the sponge on the \1", t)
         t = re.sub(r"\bbetween (step \d+) and (step \d+)\b", r"from \1 to \2", t)
-    t = _ANALYTIC_COMPARATIVE.sub(lambda m: _ANALYTIC[m.group(1)], t)
+    t = _ANALYTIC_COMPARATIVE.sub(lambda m: ANALYTIC_COMPARATIVES[m.group(1)], t)
     t = _LESS_ADJECTIVE.sub(lambda m: _OPPOSITE_OF[m.group(1)], t)
     return re.sub(r"\s+", " ", t).strip()
 

@@ -16,7 +16,7 @@ import re
 
 from rapidfuzz.distance import OSA
 
-from . import spelling
+from . import negation, spelling
 from . import text as _text
 
 
@@ -655,11 +655,12 @@ def spoken_numbers(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
 
 # ---------------------------------------------------------------- comparatives a learner of English says
 
-_COMPARATIVE_OF = {"long": "longer", "short": "shorter", "fast": "faster", "slow": "slower", "quick": "quicker",
-                   "deep": "deeper", "high": "higher", "low": "lower", "soft": "softer", "stiff": "stiffer",
-                   "hard": "harder", "firm": "firmer", "steep": "steeper", "far": "further", "gentle": "gentler"}
-_MORE_ADJECTIVE = re.compile(rf"\b(?P<said>(?:more|too much|much too)\s+(?P<adj>{'|'.join(_COMPARATIVE_OF)}))\b"
-                             r"(?!\s+(?:than|as)\b)", re.IGNORECASE)
+_TOO_MUCH_OF = ("careful", "cautious", "strong", "strongly", "quickly", "slowly", "sudden", "rough", "early", "late")
+"""Adjectives with no comparative of the reader's that a learner grades with "too much" ("too much careful"),
+besides the ones of :data:`negation.ANALYTIC_COMPARATIVES`."""
+_MORE_ADJECTIVE = re.compile(
+    rf"\b(?P<said>(?:more\s+(?P<adj>{'|'.join(negation.ANALYTIC_COMPARATIVES)})|(?:too much|much too)\s+"
+    rf"(?P<graded>{'|'.join((*negation.ANALYTIC_COMPARATIVES, *_TOO_MUCH_OF))})))\b(?!\s+(?:than|as)\b)", re.IGNORECASE)
 
 
 _COMPARATIVE_AMOUNT = re.compile(
@@ -679,8 +680,8 @@ def learner_comparatives(text: str) -> tuple[str, tuple[spelling.Correction, ...
     fixes: list[spelling.Correction] = []
 
     def fix(m: re.Match[str]) -> str:
-        adj = m.group("adj").lower()
-        read = _COMPARATIVE_OF[adj] if m.group("said").lower().startswith("more") else f"too {adj}"
+        adj = m.group("adj")
+        read = negation.ANALYTIC_COMPARATIVES[adj.lower()] if adj else f"too {m.group('graded').lower()}"
         fixes.append(spelling.Correction(m.group("said"), read))
         return read
 
