@@ -22,6 +22,7 @@ from ..backend import Focus, Question
 from ..edits import EditOp, SetDuration, SetLabel, SetStiffness
 from .references import steps_text
 from .text import normalize
+from .units import SECONDS
 
 _FILL = r"(?:(?:ok|okay|now|and|also|then|please|actually|oh|oops|no|wait|yes|yeah|so|um|uh|great|good|nice|" \
         r"thanks|cool|hmm|sorry|,|(?:that|this|it) (?:was|is) (?:wrong|not right|not what i wanted|a mistake|bad))\s+)*"
@@ -172,7 +173,7 @@ def read_change(normal: str, focus: Focus | None, tree: BehaviorTree) -> ChangeR
             f"'{said}': the last change did different things to {steps_text(changed)}; say what "
             f"{steps_text(targets)} should be", (), (said,)))
     delta = deltas.pop()
-    valued = focus.request is not None and re.search(r"\d ?(?:s|sec|secs|seconds?)\b", normalize(focus.request))
+    valued = focus.request is not None and re.search(rf"\d ?{SECONDS}\b", normalize(focus.request))
     if valued and any(k == "duration" for k, _ in delta):  # "take 3 seconds": the value said, not a ratio
         seconds = cur[changed[0] - 1].duration_s
         delta = tuple(("seconds", seconds) if k == "duration" else (k, v) for k, v in delta)

@@ -28,6 +28,7 @@ from replan.bt.payload import Vertical
 from ..backend import Question
 from .lexicon import IPMention, Lexicon, RegionMention
 from .pouring import FLOW_TOO_FAST, pour_sign
+from .units import SECONDS
 
 
 class Symptom(Enum):
@@ -131,12 +132,12 @@ _TWIST_COMPLAINT = re.compile(
 _KEEPS = re.compile(r"\b(?:keeps|(?:does|did) (?:it|the \w+) keep|useless|pointless|unnecessary|no need|"
                    r"for no reason|for nothing)\b")
 _BACK_AND_FORTH = re.compile(r"\b(?:back and forth|to and fro|from side to side|around|all over the place)\b")
-_SECONDS_FOR = re.compile(r"\b(?P<s>\d+(?:\.\d+)?) (?:full |whole |entire |long )?(?:s|sec|secs|seconds?) "
+_SECONDS_FOR = re.compile(rf"\b(?P<s>\d+(?:\.\d+)?) (?:full |whole |entire |long )?{SECONDS} "
                           r"(?:for|on|to do|just for) (?P<what>(?:the |that |this )?[a-z0-9 ]+?)"
                           r"(?= \?| ,| \.| is\b| seems\b| feels\b| that\b| are\b|$)")
 _ELLIPTIC_SECOND = re.compile(
     r"(?: ,| ;)?(?: and| but)?(?: also| the same (?:with|for)| same (?:with|for))? (?:(?P<s2>\d+(?:\.\d+)?)"
-    r"(?: (?:s|sec|secs|seconds?))? (?:for|on) )?(?P<what2>(?:the )?step \d+|the (?:first|second|third|fourth|"
+    rf"(?: {SECONDS})? (?:for|on) )?(?P<what2>(?:the )?step \d+|the (?:first|second|third|fourth|"
     r"fifth|last|next) (?:step|move|pose)) (?:as well|too|also)\b")
 """A second step with the same complaint, elliptic ("..., and 3 for step 3 as well", "step 4 too")."""
 _TOO_LITTLE = re.compile(r"\b(?:too short|too quick|too fast|too brief|too little|not enough|rushed|hasty)\b")

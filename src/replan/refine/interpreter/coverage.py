@@ -23,6 +23,7 @@ from . import negation, words
 from .grammar import Clause
 from .lexicon import DIRECTIONS, Lexicon
 from .stepnames import STEP_HEADS, named_numbers, step_mentions
+from .units import SECOND_WORDS
 
 Target = SemanticLabel | NumericPose
 """A step's target, as a trajectory holds it."""
@@ -73,7 +74,7 @@ water"), not a change to it. How much water is said by other words (more, less, 
 
 _NUMBER = re.compile(r"^-?\d+(?:\.\d+)?$")
 _STEP = re.compile(r"^(?:steps?|poses?|points?|waypoints?|positions?|stages?)$")
-_SPEED = re.compile(rf"^(?:{words.SLOWER}|{words.FASTER}|s|sec|secs|seconds?|minutes?|mins?|speed|duration|"
+_SPEED = re.compile(rf"^(?:{words.SLOWER}|{words.FASTER}|{SECOND_WORDS}|minutes?|mins?|speed|duration|"
                     r"quick|quickly|slow|slowly|fast|faster|slower)$".replace(r"\b", ""))
 _ROTATION = re.compile(rf"^(?:{words.ROTATION_WORD}|deg|degrees?|rotations?|angles?)$")
 _STIFF = re.compile(r"^(?:stiff\w*|soft\w*|complian\w*|rigid\w*|firm\w*|gentl\w*|impedance|force|pressure|"
@@ -184,7 +185,7 @@ def _without_step_numbers(text: str) -> str:
 _OLD_VALUE = re.compile(r"(?:\bnot|\binstead of|\brather than|\bfrom|\bno longer|\bnot at|\bnot to)\s*$")
 """Before a value: the value said is the old one ("90 deg on step 2, not 45"), which the new one
 replaces; it competes with nothing."""
-_NOT_ANGLE = re.compile(r"^ ?(?:s|sec|secs|seconds?|min|mins|minutes?|times|ml|cl|l|%|percent)\b")
+_NOT_ANGLE = re.compile(rf"^ ?(?:{SECOND_WORDS}|min|mins|minutes?|times|ml|cl|l|%|percent)\b")
 
 
 def competing(c: Clause) -> tuple[str, ...]:
@@ -530,7 +531,7 @@ _KEEP = re.compile(r"\b(?:alone|(?:is|are|seems?|looks?) (?:fine|good|ok|okay|pe
 4 where it is" keeps a place, not the step, and "not so fast on step 2" asks for a change: neither
 counts.)"""
 _PARTS = re.compile(r"[,;!?]|\.(?!\d)| \b(?:but|and then|then|while|whereas)\b ")
-_UNIT_VALUE = re.compile(r"(?<![\w.])(-?\d+(?:\.\d+)?) ?(s|sec|secs|seconds?|deg|ml)\b")
+_UNIT_VALUE = re.compile(rf"(?<![\w.])(-?\d+(?:\.\d+)?) ?({SECOND_WORDS}|deg|ml)\b")
 _EACH = re.compile(r"\b(?:each|apiece|a piece|per step|every one)\b")
 _COUNTED = re.compile(r"\b(?:(?:last|first|final|middle|next) )?(\d+|two|three|four|both) (?:(?:last|first|final|"
                       r"middle|other|remaining) )?(?:steps|poses|moves|ones|tilts|turns|points)\b")

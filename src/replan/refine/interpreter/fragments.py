@@ -11,10 +11,12 @@ from __future__ import annotations
 
 import re
 
+from .units import SECOND_WORDS
+
 _HEDGE = (r"(?:say|maybe|perhaps|like|about|around|roughly|approximately|approx|ideally|something like|"
           r"i would say|i guess|i think|probably|so|um|uh|er|hmm|just|only|exactly|more like|closer to|"
           r"let us say|lets say|let's say|how about|what about)")
-_QUANTITY = (r"(?:-?\d+(?:\.\d+)? ?(?:s|sec|secs|seconds?|min|mins|minutes?|deg|percent|%)|"
+_QUANTITY = (rf"(?:-?\d+(?:\.\d+)? ?(?:{SECOND_WORDS}|min|mins|minutes?|deg|percent|%)|"
              r"half a (?:second|minute)|a (?:second|minute))")
 _TAIL = (r"(?:or so|each|apiece|tops|at most|max|maximum|at least|please|then|total|in total|"
          r"would be (?:good|nice|great|fine|ideal|perfect|lovely|wonderful|brilliant|fantastic|awesome|excellent)|"

@@ -52,6 +52,7 @@ from replan.bt.payload import Axis, Vertical
 
 from . import words
 from .lexicon import IPMention, Lexicon, RegionMention
+from .units import SECOND_WORDS, SECONDS
 
 IPRole = Literal["target", "old", "after", "before", "when", "between", "relation"]
 
@@ -251,7 +252,7 @@ class Rot:
 
 
 _NUM = r"-?\d+(?:\.\d+)?"
-_SEC = r"(?:s|sec|secs|seconds?|min|mins|minutes?)"
+_SEC = rf"(?:{SECOND_WORDS}|min|mins|minutes?)"
 _VERB_REPLACE = r"(?:replace|substitute|change|swap|switch|exchange|convert|modify|correct)\w*"
 _IP_AHEAD = r"(?= (?:the )?ip\d)"
 _STEP_NOUNS = r"(?:the )?(?:target poses?|poses?|points?|ones?|positions?|moves?|movements?|motions?)"
@@ -259,15 +260,15 @@ _STEP_NOUNS = r"(?:the )?(?:target poses?|poses?|points?|ones?|positions?|moves?
 
 def _duration(m: re.Match[str]) -> float:
     num, rest = re.match(r"(\d+(?:\.\d+)?) ?(.*)", m.group(0)).groups()  # type: ignore[union-attr]
-    unit = re.search(r"(?:^|\s)(s|sec|secs|seconds?|min|mins|minutes?)\b", rest)
+    unit = re.search(rf"(?:^|\s)({SECOND_WORDS}|min|mins|minutes?)\b", rest)
     return float(num) * (60.0 if unit is not None and unit.group(1).startswith("m") else 1.0)
 
 
 def _delta(m: re.Match[str]) -> float:
     value = _duration(m)
-    word = m.group(0).split()[-1] if not re.search(r"(?:fewer|less) (?:s|sec|secs|seconds?)$", m.group(0)) \
+    word = m.group(0).split()[-1] if not re.search(rf"(?:fewer|less) {SECONDS}$", m.group(0)) \
         else "less"
-    if re.search(r"\d ?(?:more|extra|additional) (?:s|sec|secs|seconds?)$", m.group(0)):
+    if re.search(rf"\d ?(?:more|extra|additional) {SECONDS}$", m.group(0)):
         word = "more"
     return -value if word in ("shorter", "less", "faster", "quicker", "fewer") else value
 
@@ -343,7 +344,7 @@ def _classes(reference: str) -> tuple[tuple[Kind, re.Pattern[str], object], ...]
         (Kind.COLLISION, words.COLLISION, None),
         (Kind.DELTA, rf"\b\d+(?:\.\d+)? ?(?:more |extra |additional )?{_SEC} (?:longer|more|extra|slower|shorter|"
                      r"less|faster|quicker)\b|\b\d+(?:\.\d+)? ?(?:more|extra|additional|fewer|less) "
-                     r"(?:s|sec|secs|seconds?)\b", _delta),
+                     rf"{SECONDS}\b", _delta),
         (Kind.DUR, rf"(?<![\w.-])\d+(?:\.\d+)? ?(?:more |extra |additional )?{_SEC}\b", _duration),
         (Kind.DEG, rf"(?<![\w.]){_NUM} deg\b", lambda m: float(m.group(0).split()[0])),
         (Kind.EXTRA, r"\b(\d+) (?:more|extra|additional) times\b|\b(\d+) times more\b",
@@ -934,7 +935,7 @@ def parse_clause(text: str, lexicon: Lexicon) -> Clause:
             speed.factor ** {"strong": 1.71, "slight": 0.55, "normal": 1.0}[strength]
     speed_complaint = "speed_complaint" in by_name
     if duration_s is not None and scale is not None and (not speed_complaint or steps) and not re.search(
-            r"\bby (?:about |around |roughly )?\d+(?:\.\d+)? ?(?:s|sec|secs|seconds?)\b", text):
+            rf"\bby (?:about |around |roughly )?\d+(?:\.\d+)? ?{SECONDS}\b", text):
         # "slow the final tilt to 3 seconds", "they take too long, make them 1 s each": the duration said
         # is the target, not a further factor (a time said with "by" is a change, below)
         scale = None
@@ -942,7 +943,7 @@ def parse_clause(text: str, lexicon: Lexicon) -> Clause:
     said_s = duration_s if duration_s is not None else total_s
     total_change = False
     if said_s is not None and delta_s is None and not speed_complaint and re.search(
-            r"\bby (?:about |around |roughly |another |an extra |a further )?\d+(?:\.\d+)? ?(?:s|sec|secs|seconds?)\b",
+            rf"\bby (?:about |around |roughly |another |an extra |a further )?\d+(?:\.\d+)? ?{SECONDS}\b",
             text):
         # "cut the total time by 2 s", "slow step 3 down by 1 second": a time said after "by" is the
         # change, its sign the verb's (a change whose sign nothing gives is left unread: asked)

@@ -36,6 +36,7 @@ from typing import NamedTuple
 
 from ..backend import Question
 from .stepnames import named_numbers
+from .units import SECOND_WORDS
 
 _NUM = r"-?\d+(?:\.\d+)?"
 _UNIT = r"(?:seconds?|secs?|s|deg|ml|percent|%)"
@@ -883,7 +884,7 @@ def only_set_aside(t: str) -> str | None:
 _NEVER = r"(?:never|not|do not|does not|should not|must not|should never|must never|no need to)"
 _ROTATION_PAST_TIME = re.compile(
     rf"\b{_NEVER} (?:ever )?(?P<verb>tilt|tip|turn|rotate|twist|bend)\w*(?: \w+){{0,3}}? "
-    r"(?:past|beyond|more than|further than|farther than|over) (?P<v>\d+(?:\.\d+)?) ?(?P<unit>s|sec|secs|seconds?)\b")
+    rf"(?:past|beyond|more than|further than|farther than|over) (?P<v>\d+(?:\.\d+)?) ?(?P<unit>{SECOND_WORDS})\b")
 """'never tilt past 3 seconds': a bound on a rotation said in a unit of time."""
 _PATH_PAST_STEP = re.compile(
     rf"^(?:(?:please|and|but|just|also) )*(?:(?:it|the arm|the robot|the sponge|the jug|you) )?{_NEVER} (?:ever )?"

@@ -36,6 +36,7 @@ from .cleaning import STEP_AT_PLACE
 from .lexicon import IPMention, Lexicon
 from .references import Resolved, steps_text
 from .text import normalize
+from .units import SECOND_WORDS
 
 _RANGE_DOTS = re.compile(r"\bsteps? (\d+) ?(?:\. ?){2,3}(?:steps? )?(\d+)\b")
 _SLASH_LIST = re.compile(r"\bsteps? (\d+)(?: ?/ ?(?:steps? )?(\d+))+\b")
@@ -364,7 +365,7 @@ def pour_cycles(normal: str, labels: list[SemanticLabel]) -> tuple[str, tuple[st
 
 
 _NUM = r"-?\d+(?:\.\d+)?"
-_UNIT = r"(?:s|sec|secs|seconds?|deg|degrees?)"
+_UNIT = rf"(?:{SECOND_WORDS}|deg|degrees?)"
 _VALUES = re.compile(rf"(?<![\w.])({_NUM})(?: {_UNIT})?((?: ?(?:,|and|, and|then|/) ?{_NUM}(?: {_UNIT})?)+)(?![\w.])")
 _STEP_SPEC = re.compile(r"\bsteps (\d+) (?:to|-|through|thru) (\d+)\b|\bsteps (\d+(?: , \d+)*(?: ,)? and \d+)\b")
 _ATTR = re.compile(r"\b(?:(durations?|times?|timings?|seconds|take|takes|last|lasts)|(tilts?|tilting|tilted|angles?|"

@@ -40,6 +40,7 @@ from ..edits import Delete, EditOp, Insert, RepeatNodes, SetDuration, SetLabel
 from . import repetition, words
 from .families import TaskFamily
 from .stepnames import STEP_LIST
+from .units import SECONDS
 
 if TYPE_CHECKING:
     from .grammar import Clause
@@ -154,7 +155,7 @@ _REPEAT = (r"\b(?:again|1 more time|another|a 2nd|a second|twice|2 times|repeat\
 _TILT_MORE = (r"\b(?:tilt\w*|incline\w*|inclination|tip\w*|angle)(?: \w+){0,3} (?:more|further|deeper|lower|"
               r"steeper|higher)\b|\b(?:more|further|deeper|steeper|bigger|larger) (?:tilt\w*|inclin\w*|angle)\b")
 _HOLD = (r"\b(?:hold|holding|keep (?:it |the \w+ )?(?:tilted|there|pouring there)|stay (?:tilted|there)|"
-         r"pause|linger)\b(?: \w+){0,4}? \d+(?:\.\d+)? ?(?:s|sec|secs|seconds?)\b")
+         rf"pause|linger)\b(?: \w+){{0,4}}? \d+(?:\.\d+)? ?{SECONDS}\b")
 """A hold said with its time: the deepest tilt is held that long."""
 _GOAL_FULL = (r"\buntil (?:\w+ ){0,4}?(?:(?:nearly|almost|just about|close to|about to|just before) )?"
               r"(?:full|fuller|overflow\w*|brim\w*|the top|the brim|spill\w*|flood\w*)\b"

@@ -30,6 +30,7 @@ from ..backend import Question
 from . import pouring
 from .state import UnresolvedError
 from .stepnames import STEP_LIST, step_mentions
+from .units import SECOND_WORDS, SECONDS
 
 
 class Aspect(StrEnum):
@@ -72,7 +73,7 @@ _FRACTION = (r"(?:(?<!step )(?<!steps )(?P<fn>\d+) (?=(?:halves|thirds|quarters|
              r"(?P<part>half|halves|thirds?|quarters?|fifths?|tenths?|3rds|4ths|5ths|10ths)\b")
 _MULTIPLE = (rf"(?P<mult>double|twice|triple|thrice|treble|quadruple|halve)\b"
              rf"|(?P<times>{_NUMBER})(?P<andhalf> and a half)? times\b")
-_UNIT = rf"(?P<abs>{_NUMBER}) ?(?P<unit>deg|s|sec|secs|seconds?)\b"
+_UNIT = rf"(?P<abs>{_NUMBER}) ?(?P<unit>deg|{SECOND_WORDS})\b"
 
 _TIME_WORD = (r"\b(?:time|duration|durations|length|timing|long|longer|shorter|lengthen\w*|shorten\w*|stretch\w*|"
               r"slower|faster|quicker|take|takes|taking|last|lasts|seconds?|speed|speeds|speeding|pace|slow|slows|"
@@ -183,7 +184,7 @@ def _amount(seg: str, labels: list[SemanticLabel]) -> tuple[Amount, str] | None:
     if re.search(r"\bas (?:slow|slowly|fast|quick|quickly)\b", said):
         time = time or re.search(r"\w+", said)  # a speed is the time of the step
     if change is Change.ABSOLUTE:
-        unit = re.search(r"\b(deg|s|sec|secs|seconds?)\b", said)
+        unit = re.search(rf"\b(deg|{SECOND_WORDS})\b", said)
         aspect = Aspect.ROTATION if unit is not None and unit.group(1) == "deg" else Aspect.TIME
         if (aspect is Aspect.ROTATION and not rot) or (aspect is Aspect.TIME):
             return None  # a time said with "by" is the grammar's own ("slow step 3 down by 1 s")
@@ -349,11 +350,11 @@ _ANOTHER_SECOND = re.compile(r"\b(?:another|one more|an extra|an additional|1 mo
                              r"(?= *(?:$|[,;.]|to\b|on\b|for\b|please\b|and\b|but\b|or so\b))")
 """'Another second', 'an extra second': one second more ("step 5 needs another second")."""
 _NO_BY = re.compile(r"\b(?P<head>(?:slow\w*|speed\w*)(?: (?!by\b|to\b|for\b|at\b|in\b)[a-z0-9']+){1,5}?) "
-                    r"(?P<v>\d+(?:\.\d+)?) ?(?:s|sec|secs|seconds?)\b")
+                    rf"(?P<v>\d+(?:\.\d+)?) ?{SECONDS}\b")
 """A change of time by an amount said without "by" ("slow it down 2 seconds", "speed step 3 up 0.5 s"):
 the amount is the change, not the value (the clause reader set the time to it)."""
 _ADD_WHOLE = re.compile(r"\b(?P<verb>add|adds|adding|put|take|takes|taking|cut|shave|knock|trim|remove)"
-                        r" (?:an? extra |another |an additional )?(?P<v>\d+(?:\.\d+)?) ?(?:s|sec|secs|seconds?)"
+                        rf" (?:an? extra |another |an additional )?(?P<v>\d+(?:\.\d+)?) ?{SECONDS}"
                         r"(?: (?:more|extra|off|away))? (?:(?:to|onto|on|off|from|of) "
                         r"(?:the (?:whole|entire|total) "
                         r"(?:thing|motion|path|plan|trajectory|run|sequence|time|duration)"
@@ -581,9 +582,9 @@ makes; no comparison with something else ("faster than step 3" is left as said).
 
 _RANGE = re.compile(r"(?<![\w.-])(?<!step )(?<!steps )(?<!from )(?<!between step )"
                     r"(?:(?P<between>between )|(?P<loose>(?:anywhere|somewhere) (?:from |between )?))?"
-                    r"(?P<lo>-?\d+(?:\.\d+)?)(?: ?(?P<u1>s|sec|secs|seconds?|deg|degrees?|%|percent))?"
+                    rf"(?P<lo>-?\d+(?:\.\d+)?)(?: ?(?P<u1>{SECOND_WORDS}|deg|degrees?|%|percent))?"
                     r" ?(?P<sep>and|to|through|or|-) ?(?P<hi>-?\d+(?:\.\d+)?) ?"
-                    r"(?P<unit>s|sec|secs|seconds?|deg|degrees?|%|percent|times)(?!\w)")
+                    rf"(?P<unit>{SECOND_WORDS}|deg|degrees?|%|percent|times)(?!\w)")
 """A value said as a range or a choice of two: "between 2 and 3 s", "2-3 s", "2 or 3 seconds",
 "30 to 40 degrees", "2 to 3 times". "And" only after "between" ("durations 2 and 3 s" is a list
 of values); "from 2 to 3 s" is an old value and a new one, never a range."""
@@ -600,7 +601,7 @@ _TASK_TIME = re.compile(r"^(?:(?:please|i want|i would like|could you|can you|ma
                         r"(?P<task>pour|pouring|wipe|wiping|cleaning|scrubbing|tilt|tilting|tipping)"
                         r"(?: (?:part|motion|task|move|movement))? (?:should |must |"
                         r"needs to |has to |to |will |can )?(?:take|last|be|run for|go for) (?:about |around |roughly |"
-                        r"only |just )?(?P<v>\d+(?:\.\d+)?) ?(?:s|sec|secs|seconds?)(?: (?:long|in total|total|"
+                        rf"only |just )?(?P<v>\d+(?:\.\d+)?) ?{SECONDS}(?: (?:long|in total|total|"
                         r"overall|please))?(?: \.)?$")
 """The task's time said of the task ("the pour should take 3 seconds"): the whole motion's time,
 or the pouring pose's, never each step's (as the clause reader took it)."""
@@ -664,7 +665,7 @@ def value_range(normal: str) -> Question | None:
 
 _PAUSE_VERB = r"(?:stop|stops|pause|pauses|wait|waits|stay|stays|linger|lingers|rest|rests|dwell|dwells|halt|halts)"
 """Verbs of a pause ("hold step 2 for 3 s" is the step's time, as the round-4 suite has it: not here)."""
-_PAUSE_SECS = r"(?:for )?(?:about |around |like |roughly |maybe )?(?P<s>\d+(?:\.\d+)?) ?(?:s|sec|secs|seconds?)\b"
+_PAUSE_SECS = rf"(?:for )?(?:about |around |like |roughly |maybe )?(?P<s>\d+(?:\.\d+)?) ?{SECONDS}\b"
 _PAUSE_AT = r"(?P<rel>after|at|on|over|once it reaches|when it reaches|when it gets to) step (?P<k>\d+)"
 _PAUSE = re.compile(
     rf"\b{_PAUSE_VERB}(?: (?:there|still|it|a bit|for a bit|briefly))? {_PAUSE_SECS.replace('(?P<s>', '(?P<s1>')}"

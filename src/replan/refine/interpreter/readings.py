@@ -39,6 +39,7 @@ from . import cleaning, path_readings, pouring, words
 from .explicit import ADD_VERB
 from .grammar import Angle, Clause, StepRef
 from .state import PlanState, UnresolvedError
+from .units import SECONDS
 
 _DIFFERENCE = re.compile(r"(?<![\w.-])(\d+(?:\.\d+)?) deg (?:(more|further|farther|steeper|deeper|extra|lower)|"
                          r"(less|flatter|shallower|higher))\b")
@@ -303,14 +304,14 @@ def _negated_speed(c: Clause) -> Clause:
     return replace(c, scale=None, speed_complaint=False)
 
 
-_ADD_TIME = re.compile(r"\b(?:add|adding|put|give|giving)\b(?: \w+){0,3}? (\d+(?:\.\d+)?) ?(?:s|sec|secs|seconds?)\b"
+_ADD_TIME = re.compile(rf"\b(?:add|adding|put|give|giving)\b(?: \w+){{0,3}}? (\d+(?:\.\d+)?) ?{SECONDS}\b"
                        r"(?: more| extra)? (?:to|onto|on|for)\b")
-_TAKE_TIME = re.compile(r"\b(?:take|taking|remove|cut|shave)\b (\d+(?:\.\d+)?) ?(?:s|sec|secs|seconds?)\b "
+_TAKE_TIME = re.compile(rf"\b(?:take|taking|remove|cut|shave)\b (\d+(?:\.\d+)?) ?{SECONDS}\b "
                         r"(?:off|away|from)\b")
 
 
 _GIVE_EXTRA = re.compile(r"\b(?:give|gives|giving|allow|allowing)\b(?: \w+){1,3}? (?:an?|(\d+(?:\.\d+)?)) "
-                         r"(?:extra|more|additional) (?:s|sec|secs|seconds?)\b")
+                         rf"(?:extra|more|additional) {SECONDS}\b")
 
 
 def _increment(c: Clause) -> Clause:

@@ -39,6 +39,7 @@ from . import pouring, words
 from .lexicon import IPMention, Lexicon
 from .stepnames import STEP_LIST, step_mentions
 from .text import normalize
+from .units import SECOND_WORDS
 
 _ORDINAL = {"first": 1, "1st": 1, "second": 2, "2nd": 2, "third": 3, "3rd": 3, "fourth": 4, "4th": 4,
             "last": -1, "final": -1, "penultimate": -2}
@@ -350,7 +351,7 @@ def _bare_step_numbers(normal: str, n: int) -> str:
 
 _BARE_OBJECTS = re.compile(r"\b(swap|switch|exchange|interchange|trade|delete|remove|skip|drop|omit|lose|duplicate)"
                            r" ([1-9])(?:( and | & | with | , | or )([1-9]))?\b"
-                           r"(?! ?(?:s|sec|secs|seconds?|deg|degrees|times|more|x|steps|poses|points|ones|%|percent)\b)"
+                           rf"(?! ?(?:{SECOND_WORDS}|deg|degrees|times|more|x|steps|poses|points|ones|%|percent)\b)"
                            r"(?! ?(?:-|to|through)\b)")
 """Bare numbers as the objects of a verb whose objects are steps ("swap 3 and 4", "delete 2")."""
 
@@ -360,7 +361,7 @@ _BARE_RANGE = re.compile(r"(?:^|(?<=, )|(?<=; ))([1-9]) (?:to|-|through|thru) ([
 
 
 _BARE_LIST = re.compile(r"\bsteps (\d+)((?: \d+)+)\b"
-                        r"(?! (?:s|sec|secs|seconds?|deg|degrees|times|mm|cm|m)\b)")
+                        rf"(?! (?:{SECOND_WORDS}|deg|degrees|times|mm|cm|m)\b)")
 
 
 def _step_list(normal: str) -> str:

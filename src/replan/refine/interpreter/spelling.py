@@ -22,6 +22,7 @@ from rapidfuzz import fuzz, process
 from rapidfuzz.distance import OSA
 
 from . import cleaning, coverage, explicit, grammar, lexicon, pouring, readings, references, structure, text, words
+from .units import SECOND_WORDS
 
 CARDINAL_WORDS = tuple("""
 zero one two three four five six seven eight nine ten eleven twelve thirteen fourteen fifteen sixteen
@@ -192,7 +193,7 @@ def _noun_phrase_step(before: str) -> bool:
 
 _STEP_NOUN_AFTER = r"(?:step|pose|one|move|movement|point|position|waypoint|motion|stop)\b"
 """Singular step nouns: "the forth step", "the fith one" ("the eight steps" is a count, not an ordinal)."""
-_UNIT_AFTER = r"(?!\s+(?:s|sec|secs|seconds?|minutes?|mins?|times|deg|degrees?)\b)"
+_UNIT_AFTER = rf"(?!\s+(?:{SECOND_WORDS}|minutes?|mins?|times|deg|degrees?)\b)"
 
 
 def _one_within(said: str, words: tuple[str, ...]) -> str | None:

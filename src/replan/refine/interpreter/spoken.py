@@ -18,6 +18,7 @@ from rapidfuzz.distance import OSA
 
 from . import negation, spelling
 from . import text as _text
+from .units import SECOND_WORDS
 
 
 def spelled(request: str, names: tuple[str, ...] = ()) -> str:
@@ -397,7 +398,7 @@ def step_homophones(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
 
 _CARDINAL_OR_DIGITS = rf"(?:\d+|{'|'.join(w for w in spelling.CARDINAL_WORDS if w != 'hundred')})"
 _LIKE_STEP = re.compile(rf"\b(?P<said>[a-z]{{3,5}})\s+(?={_CARDINAL_OR_DIGITS}\b"
-                        r"(?!\s+(?:s|sec|secs|seconds?|minutes?|mins?|times|deg|degrees?|ml|percent|%)\b))",
+                        rf"(?!\s+(?:{SECOND_WORDS}|minutes?|mins?|times|deg|degrees?|ml|percent|%)\b))",
                         re.IGNORECASE)
 
 
@@ -503,7 +504,7 @@ def then_too(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
 
 _COMPONENT = r"(?:tilt|tilting|till|rotation|turning|turn|angle|twist)"
 _VALUE_AHEAD = (rf"(?=(?:minus\s+|negative\s+)?(?:\d|{'|'.join(spelling.CARDINAL_WORDS)})\b"
-                r"(?![^,.;]{0,30}\b(?:s|sec|secs|seconds?|minutes?|ml|percent|times)\b))")
+                rf"(?![^,.;]{{0,30}}\b(?:{SECOND_WORDS}|minutes?|ml|percent|times)\b))")
 _TOPIC_VALUE = re.compile(
     rf"\b(?P<np>(?:the|its|that) {_COMPONENT} (?:on|of|in|for|at) (?:step|pose) [a-z0-9]+)\s*,?\s+"
     rf"(?:(?:can you|could you|please|just) )?(?:make|set|put|change) (?:it|that|this)(?: to)?\s+(?:like\s+)?"

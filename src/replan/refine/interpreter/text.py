@@ -19,6 +19,7 @@ from text_to_num import alpha2digit
 
 from . import negation
 from .stepnames import STEP_LIST, step_mentions
+from .units import SECOND_WORDS, SECONDS
 from .words import MANNER_TOO_FAST, MANNER_TOO_SLOW
 
 ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6,
@@ -50,7 +51,7 @@ def _fractions(text: str) -> str:
 
 _ROTATION = r"(?:rotat|turn|tilt|twist|angle|tip|incline)"
 """The stems of the rotation words (``words.ROTATION_WORD``), for a bare value said about a rotation."""
-_NO_UNIT = r"(?!\s*(?:deg|degrees?|s|sec|secs|seconds?|min|mins|minutes?|%|percent|ml|cl|l|times)\b)"
+_NO_UNIT = rf"(?!\s*(?:deg|degrees?|{SECOND_WORDS}|min|mins|minutes?|%|percent|ml|cl|l|times)\b)"
 _ORDINAL_WORD = re.compile(rf"\b({'|'.join(ORDINALS)})\b")
 
 
@@ -176,16 +177,16 @@ def _numbers(text: str) -> str:
                   r"seconds?|ml|%|percent|times)\b)", r"\1\2 deg", text)
     text = re.sub(rf"\b(be|to|at|is|are|becomes?|=|(?:make|set|put) (?:step \d+|it|that|this))\s+-(\d+(?:\.\d+)?)"
                   rf"(?![\d.]){_NO_UNIT}", r"\1 -\2 deg", text)  # typed: "step 3 should be -80"
-    text = re.sub(r"(?:(?<![\w.])\+ ?|\bplus\s+)(\d+(?:\.\d+)?) ?(s|sec|secs|seconds?)\b(?! more| longer| extra)",
+    text = re.sub(rf"(?:(?<![\w.])\+ ?|\bplus\s+)(\d+(?:\.\d+)?) ?({SECOND_WORDS})\b(?! more| longer| extra)",
                   r"\1 \2 more", text)  # a signed duration ("+0.5 s apiece") is an increment
-    text = re.sub(r"(?<![\w.-])-(\d+(?:\.\d+)?) ?(s|sec|secs|seconds?)\b(?! (?:less|shorter|fewer)\b)",
+    text = re.sub(rf"(?<![\w.-])-(\d+(?:\.\d+)?) ?({SECOND_WORDS})\b(?! (?:less|shorter|fewer)\b)",
                   r"\1 \2 less", text)  # so is a negative one a decrement ("s3 -0.5s"): no duration is below 0
     # a factor typed as a product: "x1.5 slower", "*2 faster" as "1.5 times", "time x2" / "speed x2" as a ratio; a
     # bare "x2" (twice as long, or twice over?) is left unread
     text = re.sub(r"(?<![\w.])[x×*] ?(\d+(?:\.\d+)?)(?![\d.])(?= (?:slower|faster|quicker|longer|shorter|as)\b)",
                   r"\1 times", text)
     if re.search(r"\b(?:slower|faster|quicker|longer|shorter)\b", text):  # "slower pls, all steps x2": not dropped
-        text = re.sub(r"(?<![\w.])[x×*] ?(\d+(?:\.\d+)?)(?![\d.])(?! ?(?:s|sec|secs|seconds?|deg|%|percent|times|"
+        text = re.sub(rf"(?<![\w.])[x×*] ?(\d+(?:\.\d+)?)(?![\d.])(?! ?(?:{SECOND_WORDS}|deg|%|percent|times|"
                       r"slower|faster|quicker|longer|shorter|as)\b)", r"\1 times", text)
     text = re.sub(r"\b(?:(time|times|duration|durations|dur)|(speed|pace)) ?[x×*] ?(\d+(?:\.\d+)?)(?![\d.])(?! ?\w)",
                   lambda m: f"{m.group(3)} times as {'long' if m.group(1) else 'fast'}", text)
@@ -200,7 +201,7 @@ def _numbers(text: str) -> str:
     text = re.sub(r"\bhalf (?:a )?dozen\b", "6", text)  # "half a dozen times"
     text = re.sub(r"\b(?:a|one) dozen\b", "12", text)  # "a dozen times"
     text = re.sub(r"\b(\d+(?:\.\d+)?) (?:whole|full|entire|complete|long|solid|good) "
-                  r"(?=(?:s|sec|secs|seconds?|minutes?|mins?)\b)", r"\1 ", text)  # "4 whole seconds": an intensifier
+                  rf"(?=(?:{SECOND_WORDS}|minutes?|mins?)\b)", r"\1 ", text)  # "4 whole seconds": an intensifier
     text = re.sub(r"\b(?:to |in )?half (?:its|the|their|his|her|of (?:its|the|their)) "
                   r"(?:time|duration|durations|times)\b", "2 times as fast", text)  # "cut every step to half its time"
     text = re.sub(r"\b(?:to |in )?(?:double|twice) (?:its|the|their) (?:time|duration|durations)\b",
@@ -261,7 +262,7 @@ def _operators(t: str) -> str:
         if time:
             return f"{head} {value} s {'more' if sign == '+' else 'less'}"
         return f"{head} by {'-' if sign == '-' else ''}{value} deg"
-    return re.sub(r"((?:^|(?<=[,;.]))[^,;=]*?)\s*([+-])=\s*(\d+(?:\.\d+)?)\s*(deg|s|sec|secs|seconds?)?\b",
+    return re.sub(rf"((?:^|(?<=[,;.]))[^,;=]*?)\s*([+-])=\s*(\d+(?:\.\d+)?)\s*(deg|{SECOND_WORDS})?\b",
                   said, t)
 
 
@@ -484,7 +485,7 @@ def normalize(text: str) -> str:
     t = re.sub(r"\b(?:put|place|send|bring|take) (step \d+) (?:to |over to )?(?:wherever|where) (step \d+) "
                r"(?:is|was|goes|sits|is now|currently is)\b", r"put \1 at the same place as \2", t)
     # "step 1 is 0.6 s too long": the time said is the error, a change against it ("0.6 s shorter")
-    t = re.sub(r"\b(\d+(?:\.\d+)?) ?(?:s|sec|secs|seconds?) too (long|slow|short|quick|fast)\b",
+    t = re.sub(rf"\b(\d+(?:\.\d+)?) ?{SECONDS} too (long|slow|short|quick|fast)\b",
                lambda m: f"{m.group(1)} s {'shorter' if m.group(2) in ('long', 'slow') else 'longer'}", t)
     t = re.sub(r"\blike (?=-?\d)", "", t)  # the hedge "like" before a number ("to like -85") says nothing
     if re.search(rf"\b{_ROTATION}", t):  # "turn it less, 45 is enough": the bare value of a rotation is its angle
@@ -499,7 +500,7 @@ def normalize(text: str) -> str:
     t = re.sub(r"\b(?:target\s*poses|tps|waypoints|poses)\s+(\d+)", r"steps \1", t)
     # "raise point 2": a point by its number is a step (never a point's name and a number after it: "the
     # mid point 2 s", "the center point 90 deg")
-    t = re.sub(r"(?<!mid )(?<!middle )(?<!center )(?<!centre )(?<!end )\bpoint (\d+)\b(?! ?(?:s|sec|secs|seconds?|"
+    t = re.sub(rf"(?<!mid )(?<!middle )(?<!center )(?<!centre )(?<!end )\bpoint (\d+)\b(?! ?(?:{SECOND_WORDS}|"
                r"min|minutes?|deg|degrees?|%|percent|times?|mm|cm|m)\b)(?!\.\d)", r"step \1", t)
     t = re.sub(r"\bstep\s*(?:number\s*|#\s*|no\.?\s*)(\d+)", r"step \1", t)
     # "everything after step 1": a quantifier restricted by a step position ranges over steps, not the surface
@@ -514,16 +515,16 @@ def normalize(text: str) -> str:
     # time given to a step: "give step 4 an extra second", "add 2 s to step 3" -> "make step 4 1 s longer"
     # ("give step 1 3 seconds", without extra / more, sets the time)
     t = re.sub(r"\b(?:give|add) (step \d+) (?:(?:an? |another )?(?:extra |more |additional )(?:(\d+(?:\.\d+)?) ?)?|"
-               r"(\d+(?:\.\d+)?) (?:extra |more |additional ))(?:s|sec|secs|seconds?)\b",
+               rf"(\d+(?:\.\d+)?) (?:extra |more |additional )){SECONDS}\b",
                lambda m: f"make {m.group(1)} {m.group(2) or m.group(3) or 1} s longer", t)
-    t = re.sub(r"\badd (?:an? |(\d+(?:\.\d+)?) ?)?(?:extra |more )?(?:s|sec|secs|seconds?) (?:to|onto|on) (step \d+)\b",
+    t = re.sub(rf"\badd (?:an? |(\d+(?:\.\d+)?) ?)?(?:extra |more )?{SECONDS} (?:to|onto|on) (step \d+)\b",
                lambda m: f"make {m.group(2)} {m.group(1) or 1} s longer", t)
     # "step 3 needs an extra 0.75 s", "another 2 seconds on step 1", "2 extra seconds": an increment
     # of a time, said as an amount added ("N s more"), not the time it becomes
-    t = re.sub(r"\b(?:an? |another )(?:extra |additional |more )?(\d+(?:\.\d+)?) ?(?:s|sec|secs|seconds?)\b"
+    t = re.sub(rf"\b(?:an? |another )(?:extra |additional |more )?(\d+(?:\.\d+)?) ?{SECONDS}\b"
                r"(?! (?:more|longer|less|shorter|extra)\b)"
-               r"|\b(?:an? |another )(?:extra |additional )(?:s|sec|secs|seconds?)\b"
-               r"|\b(\d+(?:\.\d+)?) ?(?:extra|additional) (?:s|sec|secs|seconds?)\b",
+               rf"|\b(?:an? |another )(?:extra |additional ){SECONDS}\b"
+               rf"|\b(\d+(?:\.\d+)?) ?(?:extra|additional) {SECONDS}\b",
                lambda m: f"{m.group(1) or m.group(2) or 1} s more", t)
     # "it keeps going to the top right corner but the mess is at the bottom right": a place visited,
     # contrasted with where the dirt is, is that place replaced ("go to Y instead of X")
@@ -536,7 +537,7 @@ def normalize(text: str) -> str:
                lambda m: f"go to the {m.group('y')} instead of the {m.group('x')}", t)
     # "I want the whole wipe done in 8 seconds", "make the entire pour quicker": the task said as a
     # noun with a time or a speed is the whole motion (its total), not a wish to wipe or to pour
-    if re.search(r"\b\d+(?:\.\d+)? ?(?:s|sec|secs|seconds?|minutes?|mins?)\b|\b(?:faster|slower|quicker|longer|"
+    if re.search(rf"\b\d+(?:\.\d+)? ?(?:{SECOND_WORDS}|minutes?|mins?)\b|\b(?:faster|slower|quicker|longer|"
                  r"shorter|quickly|slowly|speed|time)\b", t):
         t = re.sub(r"\bthe (?:whole|entire|full|complete) (?:wipe|wiping|clean|cleaning|scrub|scrubbing|pour|pouring|"
                    r"run|cycle|routine|sequence|job|task|operation)\b(?! (?:of|the|a|it)\b)", "the whole motion", t)
@@ -546,15 +547,15 @@ def normalize(text: str) -> str:
         t = re.sub(r"\b((?:do|does|done|doing|finish|finishes|finished|complete|completes|completed|run|runs|get|"
                    r"gets|got) (?:(?:it|this|that|everything|all|it all|the whole motion|the whole thing) )?"
                    r"|the whole motion (?:done |finished |completed )?)((?:with)?in|under) (\d+(?:\.\d+)?) ?"
-                   r"(s|sec|secs|seconds?|minutes?|mins?)\b(?! (?:in total|total|overall|altogether)\b)"
+                   rf"({SECOND_WORDS}|minutes?|mins?)\b(?! (?:in total|total|overall|altogether)\b)"
                    r"(?: flat| tops| max| or less)?", r"\1\2 \3 \4 in total", t)
     # "TP3: angle -80, duration 2.5": a bare number after a word of time is seconds (after an
     # attribute of time nothing else can be meant); "let the last one run 3 s": a time a step runs
     # is its duration, not a count of runs
     t = re.sub(r"\b(duration|time|timing|length)(\s*(?::|=|of|to|at|is|should be|->)?\s*)(\d+(?:\.\d+)?)\b"
-               r"(?!\s*(?:s|sec|secs|seconds?|ms|minutes?|mins?|deg|degrees?|%|percent|times|x)\b)(?!\.\d)",
+               rf"(?!\s*(?:{SECOND_WORDS}|ms|minutes?|mins?|deg|degrees?|%|percent|times|x)\b)(?!\.\d)",
                r"\1\2\3 s", t)
-    t = re.sub(r"\b(run|runs|running|last|lasts|go|goes|going) (?:for )?(\d+(?:\.\d+)?) ?(s|sec|secs|seconds?)\b",
+    t = re.sub(rf"\b(run|runs|running|last|lasts|go|goes|going) (?:for )?(\d+(?:\.\d+)?) ?({SECOND_WORDS})\b",
                r"take \2 \3", t)
     # "i only want the first 3 steps", "keep just the first 2": a wish to keep a head of the plan is the
     # rest of it deleted
@@ -609,7 +610,7 @@ def normalize(text: str) -> str:
                r"(?=[^.;?!]*?\b(?:\d+ times|twice|thrice|over and over|again and again|repeatedly)\b)",
                r"repeat \1", t)
     # "a full 3 seconds", "a good 2 s", "a whole second": the intensifier of a quantity says no more than it
-    t = re.sub(r"\b(?:a |an )?(?:full|whole|good|solid|entire) (?=\d+(?:\.\d+)? ?(?:s|sec|secs|seconds?|min|mins|"
+    t = re.sub(rf"\b(?:a |an )?(?:full|whole|good|solid|entire) (?=\d+(?:\.\d+)? ?(?:{SECOND_WORDS}|min|mins|"
                r"minutes?)\b)", "", t)
     t = re.sub(r"\ba (?:full|whole|good|solid|entire) (second|minute)\b", r"1 \1", t)
     # "whatever comes right after the center", "what follows step 2", "the one that precedes the last step":
@@ -624,7 +625,7 @@ def normalize(text: str) -> str:
     # never a deletion ("drop step 2") nor the held object put down ("drop it")
     t = re.sub(r"\b(?:drop|lower|reduce|decrease|bring down|take down|dial back|cut)( (?:it|that|this|that 1|this 1|"
                r"step \d+|the (?:tilt|angle|rotation|duration|time) (?:of|on|at|for) step \d+))(?: down| back)? to "
-               r"(?=-?\d+(?:\.\d+)?(?: ?(?:deg|degrees?|°|s|sec|secs|seconds?))?(?: *(?:[,;.]|$|and\b|please\b)))",
+               rf"(?=-?\d+(?:\.\d+)?(?: ?(?:deg|degrees?|°|{SECOND_WORDS}))?(?: *(?:[,;.]|$|and\b|please\b)))",
                r"set\1 to ", t)
     # "everything that is left", "whatever remains", "the ones that are left": the steps that remain (after
     # a deletion said before), never the left side nor the whole surface
@@ -636,7 +637,7 @@ def normalize(text: str) -> str:
     t = re.sub(r"\b((?:move|moving|shift|put|bring|place|relocate) (?:the )?step \d+) to the (very )?end\b",
                r"\1 at the \2end", t)
     # a list said without commas, as a transcript writes it: "steps 2 3 4 5" -> "steps 2 , 3 , 4 , 5"
-    t = re.sub(r"\b(steps (?:\d+ ){1,10}\d+)\b(?! ?(?:s|sec|secs|seconds?|deg|times)\b)",
+    t = re.sub(rf"\b(steps (?:\d+ ){{1,10}}\d+)\b(?! ?(?:{SECOND_WORDS}|deg|times)\b)",
                lambda m: re.sub(r"(?<=\d) (?=\d)", " , ", m.group(1)), t)
     t = re.sub(r"(\d)(?:-\s*|\s+-\s+)(\d)", r"\1 - \2", t)  # a range; "step 3 -80" is a sign, said "minus 80"
     t = re.sub(r"\b(step \d+)\s*-\s*(?=step \d)", r"\1 - ", t)  # "tp2-tp5": a range

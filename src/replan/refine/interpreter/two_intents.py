@@ -21,6 +21,7 @@ import re
 
 from . import words
 from .stepnames import STEP_LIST
+from .units import SECOND_WORDS
 
 _NEGATION = re.compile(r"\b(?:not|never|no|nor|without|instead|rather|except|than)\b")
 
@@ -147,7 +148,7 @@ def phase_verbs(normal: str) -> tuple[str, tuple[str, ...]]:
     return out, (*read, *nouns)
 
 
-_UNIT_SAID = re.compile(r"(?<![\w.])-?\d+(?:\.\d+)? ?(?P<unit>s|sec|secs|seconds?|deg|degrees?)\b")
+_UNIT_SAID = re.compile(rf"(?<![\w.])-?\d+(?:\.\d+)? ?(?P<unit>{SECOND_WORDS}|deg|degrees?)\b")
 _UNIT_KIND = {"s": "s", "sec": "s", "secs": "s", "second": "s", "seconds": "s", "deg": "deg", "degree": "deg",
               "degrees": "deg"}
 _VALUE_END = r"(?= ?(?:[,;]|\.(?!\d)|$|\band\b|\bplease\b))"
