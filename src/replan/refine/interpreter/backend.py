@@ -48,6 +48,7 @@ from . import (
     repetition,
     spelling,
     spoken,
+    step_scope,
     two_intents,
     unplaced,
 )
@@ -626,6 +627,13 @@ class InterpreterBackend:
             if crossed:  # the second guard: the edits go against the direction the words ask for
                 return Interpretation((), sem, tuple(state.descriptions), (), (), question=contradiction_question(
                     request, crossed, state.descriptions, canonical.render(list(state.edits)), state.traj.reference))
+            scoped = step_scope.widened(unresolved, steps_before, after, state.origin[node0], point_words,
+                                        request)
+            if scoped is not None:  # the third guard: the edits change steps the words do not name
+                return Interpretation((), sem, tuple(state.descriptions), (), (), question=step_scope.scope_question(
+                    request, scoped, state.descriptions, canonical.render(list(state.edits)), step_scope.restricted(
+                        scoped, steps_before, after, state.origin[node0], node0,
+                        (stiffness_before, state.traj.stiffness))))
         if not state.edits and only_judges(normal):
             state.descriptions.append("the request only judges the plan: nothing to change")
         result = self._result(sem, state, catalog)
