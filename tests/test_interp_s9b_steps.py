@@ -21,8 +21,8 @@ Expectations come from the start plans (``interp_cases``) and what each sentence
 from __future__ import annotations
 
 import pytest
-from interp_cases import BACKEND, CAT, POUR, STUDY, VISION, applied, changed, durations, interpret, labels
 
+from interp_cases import BACKEND, CAT, POUR, STUDY, VISION, applied, changed, durations, interpret, labels
 from replan.bt import SemanticLabel
 from replan.refine.interpreter.step_scope import StepScope, limited_steps, restricted, widened
 from replan.refine.interpreter.text import normalize
@@ -48,6 +48,10 @@ def _scaled(steps: set[int], by: float = 1.5) -> list[tuple[SemanticLabel, float
     ("step 5 slower and step 1 too", (5, 1)),
     ("slower on 2 and 4", (2, 4)),
     ("um so 1 and 3 uh faster", (1, 3)),
+    ("#3 slower", (3,)),
+    ("nr 4 faster", (4,)),
+    ("( 2 ) slower please", (2,)),
+    ("steps #2 and #4 faster", (2, 4)),
 ])
 def test_words_limited_to_numbered_steps(text: str, steps: tuple[int, ...]) -> None:
     assert limited_steps(normalize(text), count=5) == steps
@@ -68,6 +72,8 @@ def test_words_limited_to_numbered_steps(text: str, steps: tuple[int, ...]) -> N
     "make it 2 and 3 seconds",  # numbers with a unit: not steps
     "slower on 2 and 9",  # 9 is no step of a five-step plan
     "the second tilt slower",
+    "1/2 speed please",  # a fraction, not a list of steps
+    "#3 is fine, the others slower",
 ])
 def test_words_that_widen_or_move_the_scope_keep_the_check_out(text: str) -> None:
     assert limited_steps(normalize(text), count=5) == ()
@@ -118,6 +124,9 @@ def test_a_label_change_counts_and_stiffness_alone_does_not() -> None:
     ("could 3 and 5 maybe go a bit slower?", {3, 5}, True),
     ("so um 1 and 3 uh faster", {1, 3}, False),
     ("please make more fast the 3 and 5", {3, 5}, False),
+    ("#3 slower", {3}, True),
+    ("s 3 faster pls", {3}, False),
+    ("(4) slower", {4}, True),
 ])
 def test_bare_numbered_steps_are_never_applied_to_every_step(text: str, steps: set[int], slower: bool) -> None:
     start, r = interpret(VISION, text)

@@ -51,9 +51,11 @@ _TOO_ADDED = re.compile(r"\btoo\b(?= *(?:[,.;!?]|$|\band\b|\bplease\b|\bpls\b))"
 _STEP_TOO = re.compile(r"\b(?:steps? \d+(?: \w+)? (?:too|also|as well)|(?:also|too) (?:(?:for|on|in|to) )?"
                        r"(?:the )?steps? \d+)\b")
 """"too"/"also" said with a step ("and step 1 too", "also step 4"): an addition the mention names."""
-_BARE_LIST = re.compile(r"(?<![\w.])(?=\d+(?: ?, ?| (?:and|&) |, and )\d+\b)")
-"""A bare list of numbers ("slower on 2 and 4", "2 and 4 slower", "the 3 and 5"): steps, when they are
-all the numbers said, none has a unit and each is a step of the plan."""
+_MARKED = re.compile(r"(?:#|\bnr\.? ?|\bnumber |\bs |\bstep-|\bsteps? #)(\d+)\b|\( (\d+) \)")
+"""A number marked as a step some other way than "step N" ("#3", "nr 3", "s 3", "step-3", "(3)")."""
+_BARE_LIST = re.compile(r"(?<![\w.])(?=\d+(?: ?, ?| (?:and|&|\+) |, and )\d+\b)")
+"""A bare list of numbers ("slower on 2 and 4", "2 and 4 slower", "the 3 and 5", "2 + 4"): steps, when
+they are all the numbers said, none has a unit and each is a step of the plan (a "1/2" is a fraction)."""
 _NUMBER = re.compile(r"\d+(?:\.\d+)?")
 
 
@@ -88,7 +90,7 @@ def limited_steps(text: str, points: Iterable[str] = (), count: int = 0, request
     steps = named_numbers(text)
     if steps:
         return steps
-    bare = _BARE_LIST.sub("steps ", text)
+    bare = _BARE_LIST.sub("steps ", _MARKED.sub(lambda m: f"step {m.group(1) or m.group(2)}", text))
     steps = named_numbers(bare)
     if not steps or re.search(rf"\d+{UNIT_AFTER}", text):
         return ()
