@@ -160,3 +160,67 @@ def test_the_question_names_the_steps_and_offers_both_readings() -> None:
     assert r.question is not None
     assert "name only steps 1, 3" in r.question.text and "2, 4, 5" in r.question.text
     assert len(r.question.alternatives) == 2  # restricted, and the reading as it was
+
+
+# --- the probes: where the words are limited, nothing outside them is changed silently -----------
+
+V, S, P = VISION, STUDY, POUR
+PROBES = [
+    ("a", 0, V, "make more slow the step two", {2: "slower"}),
+    ("a", 0, V, "step 3 and step 5 please to do more fast", {3: "faster", 5: "faster"}),
+    ("a", 0, P, "please in step 2 tilt the jug more", {2: "tilt+"}),
+    ("a", 1, V, "the step 4 must have 3 second", {4: 3.0}),
+    ("a", 0, V, "for step one and step two give 1 second more each", {1: 3.0, 2: 3.2}),
+    ("a", 0, V, "make step 2 more slow and also all other steps more fast",
+     {2: "slower", 1: "faster", 3: "faster", 4: "faster", 5: "faster"}),
+    ("a", 0, V, "step 5 is too much quick, please slow only this one", {5: "slower"}),
+    ("a", 1, P, "in step 1 and in step 4 more slow please, not other", {1: "slower", 4: "slower"}),
+    ("b", 0, V, "s3 -> 2s", {3: 2.0}),
+    ("b", 0, V, "s4,s5 +0.5s", {4: 2.1, 5: 2.3}),
+    ("b", 0, P, "tilt +5 on s2", {2: "tilt+"}),
+    ("b", 1, V, "s2 dur 3s, rest unchanged", {2: 3.0}),
+    ("b", 0, S, "st3 slwr pls", {3: "slower"}),
+    ("b", 0, V, "steps 1-3 -> 1.5s each", {1: 1.5, 2: 1.5, 3: 1.5}),
+    ("b", 0, P, "s2 & s3: 2x slower", {2: 4.0, 3: 4.0}),
+    ("b", 1, V, "s1 faster, s2-s5 slower", {1: "faster", 2: "slower", 3: "slower", 4: "slower", 5: "slower"}),
+    ("c", 0, V, "honestly step 2 feels like it drags on forever, could it maybe be a little quicker?", {2: "faster"}),
+    ("c", 0, V, "i think step 4 could take its time a bit more, the rest looks fine to me", {4: "slower"}),
+    ("c", 0, P, "my worry is step 3, it is such a big tilt, could we tone that one down a touch?", {3: "tilt-"}),
+    ("c", 1, S, "so step 5 kind of rushes, maybe give it another second or so?", {5: 3.0}),
+    ("c", 0, V, "if you don't mind, steps 2 and 3 should each take about two seconds", {2: 2.0, 3: 2.0}),
+    ("c", 1, P, "i would love it if step 1 went a tad slower, nothing else needs to change", {1: "slower"}),
+    ("c", 0, V, "it would be lovely if step 1 and step 5 were both slightly slower", {1: "slower", 5: "slower"}),
+    ("c", 0, V, "step 3 is fine but honestly everything else feels sluggish",
+     {1: "faster", 2: "faster", 4: "faster", 5: "faster"}),
+    ("d", 0, V, "um so step for should uh like take three seconds", {4: 3.0}),
+    ("d", 0, V, "step two no wait step three should be slower", {3: "slower"}),
+    ("d", 1, V, "so yeah steps one and two um faster please", {1: "faster", 2: "faster"}),
+    ("d", 0, S, "okay step three uh set it to like one second", {3: 1.0}),
+    ("d", 0, V, "step five uh slower and um step one too", {5: "slower", 1: "slower"}),
+    ("d", 1, P, "step three should take um four seconds not two", {3: 4.0}),
+]
+"""The first batch (voice, set aside, plan, request, the steps it asks to change and how)."""
+LATER = [
+    ("a", 0, V, "please make more fast the 3 and 5", {3: "faster", 5: "faster"}),
+    ("c", 0, V, "could 2 and 4 maybe go a bit slower?", {2: "slower", 4: "slower"}),
+    ("d", 0, V, "um slower on uh 2 and 4", {2: "slower", 4: "slower"}),
+    ("b", 0, V, "faster on 1, 3", {1: "faster", 3: "faster"}),
+    ("b", 0, V, "2 and 4 slower pls", {2: "slower", 4: "slower"}),
+    ("a", 0, V, "slow down on 3 and 5 please", {3: "slower", 5: "slower"}),
+    ("b", 0, V, "make 1 and 2 take 3 s", {1: 3.0, 2: 3.0}),
+    ("c", 0, V, "i feel like 2 and 3 are a bit rushed", {2: "slower", 3: "slower"}),
+    ("d", 0, V, "in 4 and 5 it should go slower", {4: "slower", 5: "slower"}),
+    ("d", 0, V, "so um 1 and 3 uh faster", {1: "faster", 3: "faster"}),
+]
+"""The second batch, written after the bare-list class was seen."""
+
+
+@pytest.mark.parametrize(("voice", "aside", "plan", "text", "expected"), PROBES + LATER)
+def test_no_probe_limited_to_its_steps_changes_others_silently(voice: str, aside: int, plan: str, text: str,
+                                                            expected: dict[int, object]) -> None:
+    start, r = interpret(plan, text)
+    if r.question is not None or r.refusal is not None or not r.edits:
+        return
+    count = len(labels(start))
+    if limited_steps(normalize(text), count=count, request=text) and len(labels(r.tree)) == count:
+        assert changed(start, r.tree) <= set(expected), r.descriptions
