@@ -445,6 +445,9 @@ def normalize(text: str) -> str:
     t = _speech(t)
     t = re.sub(r"\b((?:[a-z]+ ){1,3})\1", r"\1", t)  # speech repetitions: "to to low", "can we can we"
     t = re.sub(r"\bthe (two|three|four|five|\d+) middle(?: ones\b)?", r"the middle \1 steps", t)  # "the 2 middle ones"
+    # "the second last step", "2nd-last step", "the one just before the end": the step before the last
+    t = re.sub(r"\b(second|2nd)[ -]last\b", r"\1 to last", t)
+    t = re.sub(r"\bthe (?:1|one|step) (?:right |just |immediately |directly )?before the end\b", "the penultimate step", t)
     # "the second to last should touch", "2nd-to-last: touch": the step before the last, its noun left out
     t = re.sub(r"(?:\bthe |^|(?<=[,;:.] ))(?:second|2nd|next) to last\b(?! (?:\w+ )?(?:tilts?|turns?|corners?|edges?|"
                r"rims?|steps?|ones?|1s?|poses?|moves?|points?|times?|of|but|before|after|seconds?|s|deg)\b)",
