@@ -370,6 +370,9 @@ class InterpreterBackend:
             state.descriptions.extend(verbs)
         text, resolved = references.resolve(text.lower(), state.labels)
         state.descriptions.extend(r.describe() for r in resolved)
+        unpicked = references.unpicked_tilt(text, state.labels)  # "the second to last tilt" of no tilts
+        if unpicked is not None:
+            return Interpretation((), sem, tuple(state.descriptions), (), (), question=unpicked)
         normal = normalize(text)
         normal, units = two_intents.elided_units(normal)  # "2 s for step 1 and 3 for step 4"
         state.descriptions.extend(units)

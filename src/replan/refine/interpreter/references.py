@@ -110,6 +110,23 @@ def _pick(rank: str, tilts: list[int], labels: list[SemanticLabel]) -> int | Non
     return tilts[k - 1] if 1 <= k <= len(tilts) else None
 
 
+_UNPICKED = re.compile(rf"\b(?:{_DET} )?(?:first|1st|second|2nd|third|3rd|fourth|4th|fifth|5th|last|final|penultimate|"
+                       rf"(?:second|2nd|next)[ -]to[ -]last|{'|'.join(_SUPERLATIVE)}) {_TILT_NOUN}\b(?! back)")
+
+
+def unpicked_tilt(text: str, labels: list[SemanticLabel]) -> Question | None:
+    """A question when ``text`` (after :func:`resolve`) still counts tilts the plan does not have:
+    "the second to last tilt" of a cleaning plan (no tilts) or "the fourth tilt" of two. Left as said,
+    the rest of the clause would read as a wish for every step."""
+    m = _UNPICKED.search(text)
+    if m is None:
+        return None
+    tilts = _tilts(labels)
+    has = (f"this plan's tilts are {steps_text(tilts)}" if tilts else "this plan has no tilting steps")
+    return Question(f"'{m.group(0).strip()}': {has}. Which step do you mean?", (), (m.group(0).strip(),),
+                    tuple(f"step {k}" for k in (tilts or range(1, len(labels) + 1))))
+
+
 def steps_text(steps: list[int]) -> str:
     if len(steps) == 1:
         return f"step {steps[0]}"
