@@ -401,6 +401,8 @@ _FASTER = r"\b(?:faster|quicker|speed(?:s|ing)?(?: \w+){0,2}? up|shorter|hurry|q
 _SLOWER = r"\b(?:slower|slow(?:s|ing)?(?: \w+){0,2}? down|longer|lengthen\w*)\b"
 _PACE_WORDS = frozenset(("make", "please", "go", "move", "should", "be", "can", "you", "could", "i", "want", "it",
                          "all", "speed", "up", "slow", "down", "faster", "quicker", "slower", "the", "run", "do"))
+_BARE_ALL = re.compile(r"^(?:(?:please|just|make|go|can you|could you) )*all\b(?! (?:the|of|those|these)\b)")
+"""A bare "all" opening a wish of pace ("all slower", "make all faster"): the whole plan."""
 _WHOLE_THEN_STEP = re.compile(r"^(?P<first>.*?)(?P<sep> , (?:and |but |while )?| and | but | while | ; )"
                               r"(?P<second>(?!only |just ).*)$")
 
@@ -414,7 +416,7 @@ def opposite_exception(normal: str) -> tuple[str, tuple[str, ...]]:
     if m is None or "except" in normal:
         return normal, ()
     first, second = m.group("first"), m.group("second")
-    whole = _WHOLE.search(first)
+    whole = _WHOLE.search(first) or _BARE_ALL.search(first)  # "all slower but step 2 faster"
     mentions = step_mentions(second)
     if whole is None or step_mentions(first) or not mentions:
         return normal, ()
