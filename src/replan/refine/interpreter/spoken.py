@@ -765,6 +765,14 @@ _AMPERSAND = re.compile(r"(?<=[\w)])\s*&\s*(?=[\w(])")
 _PLUS = re.compile(r"(?<![\w.+])(?<!\bby)(?<!\bby )(?P<space>\s*)(?<!\bby )\+(?=\d)", re.IGNORECASE)
 """A signed value with its plus sign ("rot s3 +15", "step 3 +2s"): a change by that much, as "by
 +15" is read (the value was set: step 3 turned to 15°, silently wrong); "by +15" keeps its words."""
+_PLUS_WORD = re.compile(r"(?<![\w.])(?<!\bby )(?<!\bto )(?<!\bat )(?<!\d )plus (?P<n>\d+(?:\.\d+)?|one|two|three|four|"
+                        r"five|six|seven|eight|nine|ten|eleven|twelve|fifteen|twenty|thirty|forty|fifty)\b"
+                        r"(?P<unit> (?:degrees?|degs?|°))?", re.IGNORECASE)
+"""The word "plus" before an angle, not adding two numbers, in a request about tilting ("tilt plus 5
+on step 2", "step three plus ten degree"): that many degrees more, further in the pour's direction
+(it set the value: step 2 tilted to -5°, silently wrong); "to plus 5" (a value), "2 plus 3" and a
+turn ("turn step 2 plus 20", a signed value) keep their words."""
+_TILT_WORD = re.compile(r"\b(?:tilt\w*|tip|tips|tipping|tipped|lean|leans|incline\w*)\b", re.IGNORECASE)
 _EQUALS = re.compile(r"(?<=[a-z])\s*=\s*(?=-?\d)", re.IGNORECASE)
 _ATTRIBUTE = r"(?:rot|rotate|rotation|angle|tilt|tilting|turn|turning|dur|duration|time|timing|secs?|seconds?|deg|°)"
 _ARROW = re.compile(r"(?P<old>-?\d+(?:\.\d+)?)\s*(?:deg|°|s|secs?)?\s*(?:->|=>|→)\s*(?=(?P<new>-?\d+(?:\.\d+)?)\b)",
@@ -795,12 +803,20 @@ def typed_shorthand(text: str) -> tuple[str, tuple[spelling.Correction, ...]]:
         fixes.append(spelling.Correction(f"{m.group(0).strip()} {m.group('new')}", m.group("new")))
         return ""
 
+    def plus_word(m: re.Match[str]) -> str:
+        if not _TILT_WORD.search(text):
+            return m.group(0)
+        more = f"{m.group('n')}{m.group('unit') or ' deg'} more"
+        fixes.append(spelling.Correction(m.group(0).strip(), more))
+        return more
+
     def plus(m: re.Match[str]) -> str:
         fixes.append(spelling.Correction(m.group(0).strip(), f"by {m.group(0).strip()}"))
         return f"{m.group('space')}by +"
 
     text = _STEP_S.sub(step, text)
     text = _PLUS.sub(plus, text)
+    text = _PLUS_WORD.sub(plus_word, text)
     text = _EQUALS.sub(" ", text)  # "dur=2.5": the value of what it names, as "stiffness=high" is
     text = _ARROW.sub(arrow, text)
     return _AMPERSAND.sub(ampersand, text), tuple(fixes)
