@@ -70,6 +70,14 @@ _PARTIAL = r"(?:half|a third|a quarter|2 thirds|3 quarters|partly|partially|part
 _STATE = (rf"\b(?:is|are|was|were|looks|seems|ends up|gets|comes out|remains|stays)(?: \w+)? {_PARTIAL} "
           r"(?:full|filled)\b")
 """A copular description of the poured result with a partial amount ("the glass is half full")."""
+_DENIED_COMPLAINT = (r"\b(?:is|are|was|were|'s|s|its|looks|seems|gets)(?: really| just| actually)? (?:not|never) "
+                     r"(?:\w+ ){0,2}?(?:too (?:full|much)|overflowing|spilling)\b|\b(?:isn't|aren't|wasn't) "
+                     r"(?:\w+ ){0,2}?too (?:full|much)\b")
+"""A complaint of too much said as denied ("it is not too full", "it's really not too much water at all"):
+a description that the amount is fine, not a wish for less; with a wish ("make sure it is not too
+full", "it should not be too full") the negated complaint is a bound, read as less."""
+_WISH = (r"\b(?:should|must|make sure|ensure|want|wanted|need|needs|has to|have to|careful|let|keep|do not|"
+         r"never|please|could|would|can)\b")
 _FOCUS = rf"\b(?:only|just|barely|merely|hardly|not even) {_PARTIAL} (?:full|filled)\b"
 """A restrictive focus particle on a partial amount makes a description a complaint that it is too
 little ("the glass is only half full": pour more)."""
@@ -128,7 +136,7 @@ _FIXED: list[tuple[str, int]] = [
     (r"\b(?:fill\w*|full|water|level) (?:\w+ ){0,2}?too high\b|\b(?:no|not (?:any|enough)) (?:more )?"
      r"(?:room|space|headroom|gap|margin)\b", -1),
     (r"\b(?:never|not|does not|do not|did not) (?:\w+ ){0,3}?(?:far|deep|long|much|full|high) enough\b"
-     r"|\b(?:still|some|lots of|a lot of|too much) water (?:is )?(?:left|remaining|in the \w+)\b", +1),
+     r"|\b(?:still|some|lots of|a lot of|too much) water (?:is )?(?:left|remaining|in the (?!glass|cup|mug|tumbler)\w+)\b", +1),
 ]
 _SMALL = (r"(?<!down )(?<!up )(?<!back )(?<!off )"
           r"\b(?:a little|a bit|a splash|a drop|a sip|a small amount|just a little|only a little|a dash|a mouthful|"
@@ -316,6 +324,8 @@ def read_amount(text: str, manipulated: str) -> AmountRequest | None:
         return AmountRequest("more", "strong", "angle")  # "until it is nearly overflowing": a goal, not a limit
     if re.search(_STATE, s) and not re.search(_FOCUS, s):
         return None  # "the glass is half full": a description of the result, neither wish nor complaint
+    if re.search(_DENIED_COMPLAINT, s) and not re.search(_WISH, s):
+        return None  # "it is not too full": a complaint denied, no wish for less (nor for more)
     s = re.sub(r"\bany ?more(?= *(?:[,.;!?]|$))", " ", s)  # "no room any more": a time adverb, not more water
     negations = [m.start() for m in re.finditer(_NEGATOR, s)]
     contrasts = [m.start() for m in re.finditer(_CONTRAST, s)]
