@@ -448,6 +448,20 @@ _NOT_ENOUGH = {"fast": "faster", "quick": "quicker", "slow": "slower", "stiff": 
 """(A tilt "not steep / deep enough" is the complaint reader's, ``pouring.py``.)"""
 _NOT_ADJ_ENOUGH = re.compile(rf"\b(?:is|are|was|were|be) not ({'|'.join(_NOT_ENOUGH)}) enough\b")
 """'step 2 is not fast enough': it should be faster."""
+_ADV_MORE = {"hard": "harder", "firmly": "harder", "firm": "harder", "strongly": "harder", "strong": "harder",
+             "fast": "faster", "quickly": "faster", "quick": "faster", "slow": "slower", "slowly": "slower",
+             "gently": "more gently", "softly": "more gently", "lightly": "more gently"}
+_VERB_BASE = {"presses": "press", "pressing": "press", "pushes": "push", "pushing": "push", "wipes": "wipe",
+              "wiping": "wipe", "scrubs": "scrub", "scrubbing": "scrub", "rubs": "rub", "rubbing": "rub",
+              "moves": "move", "moving": "move", "goes": "go", "going": "go"}
+_NOT_VERB_ENOUGH = re.compile(
+    r"(?:\b(?P<subj>(?:the )?step \d+ ))?\b(?:(?:it|the sponge|the arm|the robot|step \d+) )?(?:does|do|did|is|are|was|were) "
+    r"not (?:really |quite |even |actually )?(?P<verb>press|presses|pressing|push|pushes|pushing|wipe|wipes|wiping|"
+    r"scrub|scrubs|scrubbing|rub|rubs|rubbing|move|moves|moving|go|goes|going)(?: (?:down|on it|on the \w+|into "
+    r"the \w+))? (?P<adv>hard|firmly|firm|strongly|strong|fast|quickly|quick|slow|slowly|gently|softly|lightly) "
+    r"enough\b")
+"""'it does not press hard enough', 'step 2 is not moving fast enough': the verb with its adverb one
+degree up ("press harder", before: "press hard" negated, read as softer: silently wrong)."""
 _NO_RETURN_AT_END = re.compile(r"\b(?:do not|never) (?:go back|return|come back) to (the [a-z ]+?) at the end"
                                r"(?= *(?:[.!]|$))")
 """'do not go back to the left rim at the end', said alone: a denied finish with no finish said, asked
@@ -715,6 +729,8 @@ def rewrite(t: str) -> str:
     t = _NOT_ENOUGH_TURN.sub(lambda m: f"{'tilt' if m.group('verb').startswith(('tilt', 'tip')) else 'turn'} "
                                        f"{m.group('s1') or m.group('s2') or 'it'} more", t)
     t = _NOT_ADJ_ENOUGH.sub(lambda m: f"should be {_NOT_ENOUGH[m.group(1)]}", t)
+    t = _NOT_VERB_ENOUGH.sub(lambda m: f"{m.group('subj') or ''}should {_VERB_BASE.get(m.group('verb'), m.group('verb'))} "
+                                       f"{_ADV_MORE[m.group('adv')]}", t)
     t = _NO_RETURN_AT_END.sub(r"do not finish at \1", t)
     t = _NOT_STEP_AFTER.sub(r"\g<clause>", t)
     t = _NEGATED_VERB_VALUE.sub(_negated_verb_value, t)
