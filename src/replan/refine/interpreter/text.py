@@ -444,7 +444,7 @@ def normalize(text: str) -> str:
     # "at step 4 it just hovers over the tray, make it touch": the surface after a present-tense verb of
     # hovering is the state seen, not a wish for "above" (the wish that follows reads; before: step 4 kept above)
     t = re.sub(r"\b((?:hovers|floats|is hovering|is floating|keeps hovering|keeps floating|stays hovering)(?: \w+)?) "
-               r"(?:over|above) (?:the |its )?(?:tray|table|surface|plate|board|it)\b", r"\1", t)
+               r"(?:over|above) (?:the |its )?(?:tray|surface|it)\b", r"\1", t)
     t = _shorthand(_manner(t))
     t = _speech(t)
     t = re.sub(r"\b((?:[a-z]+ ){1,3})\1", r"\1", t)  # speech repetitions: "to to low", "can we can we"
