@@ -524,6 +524,11 @@ def normalize(text: str) -> str:
     t = re.sub(r"\b(?:give|add) (step \d+) (?:(?:an? |another )?(?:extra |more |additional )(?:(\d+(?:\.\d+)?) ?)?|"
                rf"(\d+(?:\.\d+)?) (?:extra |more |additional )){SECONDS}\b",
                lambda m: f"make {m.group(1)} {m.group(2) or m.group(3) or 1} s longer", t)
+    # (a step said by its place in the plan, "give the last step an extra second": the same, said as "add")
+    t = re.sub(r"\bgive (the (?:very )?(?:last|final|penultimate|first|second|third|next|previous) (?:step|pose|move|1)) "
+               r"(?:(?:an? |another )?(?:extra |more |additional )(?:(\d+(?:\.\d+)?) ?)?|"
+               rf"(\d+(?:\.\d+)?) (?:extra |more |additional )){SECONDS}\b",
+               lambda m: f"add {m.group(2) or m.group(3) or 1} s to {m.group(1)}", t)
     t = re.sub(rf"\badd (?:an? |(\d+(?:\.\d+)?) ?)?(?:extra |more )?{SECONDS} (?:to|onto|on) (step \d+)\b",
                lambda m: f"make {m.group(2)} {m.group(1) or 1} s longer", t)
     # "step 3 needs an extra 0.75 s", "another 2 seconds on step 1", "2 extra seconds": an increment
