@@ -269,13 +269,23 @@ def _multiplier(c: Clause) -> Clause:
         longer = word in ("long", "slow", "slowly", "much time", "longer", "slower")
         factor = k if longer else 1 / k
         return replace(c, scale=round(factor, 3), times=None, extra_times=None, duration_s=None,
-                       actions=c.actions - {"repeat"})
+                       actions=c.actions - {"repeat"}, angle=_factor_not_angle(c, k))
     m = _PERCENT.search(c.text)
     if m is not None:
         p = float(m.group(1)) / 100
         longer = m.group(2) in ("longer", "slower", "more time", "more slowly")
         return replace(c, scale=round(_positive(1 + p if longer else 1 - p, m.group(0)), 3), duration_s=None)
     return c
+
+
+def _factor_not_angle(c: Clause, factor: float) -> Angle | None:
+    """The clause's angle, unless it is the factor's own number read as a tilt ("make the first tilt
+    1.5 times as slow": the tilt noun before "1.5" made it an angle, step 2 tilted to -2°: silently
+    wrong); an angle said in degrees stays."""
+    if c.angle is None or c.angle.relative or c.angle.none or abs(c.angle.value_deg) != round(factor) or \
+            re.search(r"\d deg\b", c.text):
+        return c.angle
+    return None
 
 
 def _positive(factor: float, said: str) -> float:
