@@ -333,6 +333,56 @@ def _steps(numbers: Sequence[int], comma: str = " , ") -> str:
     return "steps " + comma.join(str(k) for k in numbers[:-1]) + f" and {numbers[-1]}"
 
 
+_PACE_WISH = re.compile(
+    r"\b(?:(?P<slow>slower|more slowly|slow (?:it |things |everything )?down|take (?:a bit |a little |much |way )?"
+    r"longer|take (?:a bit |a little |much )?more time|(?:do )?not rush(?: so much| as much)?|rush less|less rushed|"
+    r"less hurried|take (?:its|your) time)|(?P<fast>faster|quicker|more quickly|speed (?:it |things )?up|"
+    r"take (?:a bit |a little |much )?less time|hurry up))\b")
+"""A wish for another pace ("make the corners slower", "slow down at the corners", "could it not rush so
+much around the corner")."""
+_PATH_VERB = re.compile(r"\b(?:add|insert|include|visit|go to|goes to|move to|then|first|before|after|also|touch\w*|"
+                        r"clean\w*|wipe\w*|press\w*|skip|delete|remove|drop|instead|replace|swap|repeat|again|"
+                        r"start|end|finish|stop|not|never|no|do not|don t|than|between|from|only)\b")
+"""Words that make a place the object of a change of the path or contact, or turn the pace around:
+the pace-at-a-place reading is left to the ordinary reader."""
+
+
+def _pace_wish_at(normal: str, labels: Sequence[SemanticLabel], lex: Lexicon) -> Complaint | None:
+    """A pace wished at a place with no step said ("make the corners slower", "the corners should take
+    longer", "slow down at the corners"): the steps at those places (before: the corners the plan
+    lacked were inserted and slowed, or every step was slowed); asked when no step goes there, or when
+    one place of several ("the corner") is visited by steps at different places."""
+    wish = _PACE_WISH.search(normal)
+    if wish is None or _STEP_NUMBER.search(normal) or re.search(r"\bsteps? \d", normal):
+        return None
+    rest = normal[:wish.start()] + " " + normal[wish.end():]
+    if _PATH_VERB.search(rest):
+        return None
+    mentions = [m for m in lex.find(normal) if isinstance(m, (IPMention, RegionMention))]
+    named = _named_ips(normal, lex)
+    if named is None or not mentions:
+        return None
+    way = "slower" if wish.group("slow") is not None else "faster"
+    n = len(labels)
+    where = [k for k in range(1, n + 1) if labels[k - 1].ip in named]
+    place = "/".join(sorted(named))
+    if not where:
+        return _asked(Symptom.PACE_AT, normal, f"no step goes to the {place}. Which steps should be {way}?",
+                      (f"make every step {way}",))
+    visited = sorted({labels[k - 1].ip for k in where})
+    ambiguous = any(isinstance(m, IPMention) and m.ip is None and not re.match(r" (?:steps|ones|poses|moves)\b",
+                                                                                 normal[m.end:]) for m in mentions)
+    if ambiguous and len(visited) > 1:  # "the corner" where steps go to two corners: which one?
+        return _asked(Symptom.PACE_AT, normal, f"the steps go to the {' and the '.join(visited)}: "
+                      f"which should be {way}?",
+                      tuple(f"make {_steps([k for k in where if labels[k - 1].ip == ip])} {way}" for ip in visited))
+    plural = any(m.text.endswith("s") or re.match(r" (?:steps|ones|poses|moves)\b", normal[m.end:]) for m in mentions)
+    if len(where) > len(visited) and not plural:  # "at the right rim", where steps 2 and 3 both are: which?
+        return _asked(Symptom.PACE_AT, normal, f"{_steps(where, ', ')} go to the {place}: which should be {way}?",
+                      (f"make {_steps(where)} {way}", *(f"make step {k} {way}" for k in where)))
+    return Complaint(Symptom.PACE_AT, f"make {_steps(where)} {way}")
+
+
 def _named_ips(normal: str, lex: Lexicon) -> set[str] | None:
     """The IPs of the places the request names, or None when it names none."""
     found: set[str] = set()
@@ -391,6 +441,9 @@ def read(normal: str, labels: Sequence[SemanticLabel], durations: Sequence[float
         return _asked(Symptom.CARE, normal, f"{_steps(where, ', ')} {'go' if len(where) > 1 else 'goes'} to the "
                       f"{place}: should {'they' if len(where) > 1 else 'it'} be slower"
                       f"{'' if pouring else ', or the arm softer'}?", (f"make {_steps(where)} slower", *softer))
+    paced = _pace_wish_at(normal, labels, lex)
+    if paced is not None:  # "make the corners slower": the steps at the corners, not new corner poses
+        return paced
     careful = _CAUTIOUS.sub(lambda m: f"{m.group('degree') if m.group('degree').endswith(' too') else 'too'} slow",
                             normal)
     if careful != normal:  # "it is way too careful": "it is way too slow"
