@@ -17,6 +17,7 @@ tuned on), right / asked / refused / silently wrong:
 from __future__ import annotations
 
 import pytest
+
 from interp_cases import POUR, STUDY, VISION, applied, asked, durations, interpret, labels
 
 # ---------------------------------------------------------------- "the second last step"
@@ -56,7 +57,7 @@ def test_a_tilt_the_plan_lacks_is_asked(plan: str, text: str) -> None:
 
 
 def test_a_tilt_the_pour_has_keeps_its_reading() -> None:
-    start, out = applied(POUR, "the second to last tilt should be slower")
+    _, out = applied(POUR, "the second to last tilt should be slower")
     assert durations(out) == [2.5, 3.0, 2.0, 2.5]
 
 
@@ -216,7 +217,7 @@ def test_a_pace_at_a_place_no_step_or_several_visit_is_asked(plan: str, text: st
 
 def test_going_to_a_place_slower_keeps_its_reading() -> None:
     """'go to the centre slower' names a pose to go to: not read as the pace of the steps there."""
-    start, r = interpret(VISION, "go to the centre slower")
+    _, r = interpret(VISION, "go to the centre slower")
     assert r.edits and any(getattr(e, "op", "") == "insert" for e in r.edits)
 
 

@@ -342,7 +342,9 @@ _PACE_WISH = re.compile(
 much around the corner")."""
 _PATH_VERB = re.compile(r"\b(?:add|insert|include|visit|go to|goes to|move to|then|first|before|after|also|touch\w*|"
                         r"clean\w*|wipe\w*|press\w*|skip|delete|remove|drop|instead|replace|swap|repeat|again|"
-                        r"start|end|finish|stop|not|never|no|do not|don t|than|between|from|only)\b")
+                        r"start|end|finish|stop|not|never|no|do not|don t|than|between|from|only|return\w*|back|way|"
+                        r"approach\w*|arriv\w*|reach\w*|leav\w*|head\w*|get to|gets to|come to|comes to|when|while|"
+                        r"once|until|both|all|each|every|everything|those|these)\b")
 """Words that make a place the object of a change of the path or contact, or turn the pace around:
 the pace-at-a-place reading is left to the ordinary reader."""
 
@@ -356,8 +358,8 @@ def _pace_wish_at(normal: str, labels: Sequence[SemanticLabel], lex: Lexicon) ->
     if wish is None or _STEP_NUMBER.search(normal) or re.search(r"\bsteps? \d", normal):
         return None
     rest = normal[:wish.start()] + " " + normal[wish.end():]
-    if _PATH_VERB.search(rest):
-        return None
+    if _PATH_VERB.search(rest) or re.search(r"\d|\b(?:two|three|four|five)\b", rest):
+        return None  # a count or a value ("the 3 poses at the right rim"): the ordinary reader
     mentions = [m for m in lex.find(normal) if isinstance(m, (IPMention, RegionMention))]
     named = _named_ips(normal, lex)
     if named is None or not mentions:

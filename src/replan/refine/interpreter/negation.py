@@ -455,11 +455,11 @@ _VERB_BASE = {"presses": "press", "pressing": "press", "pushes": "push", "pushin
               "wiping": "wipe", "scrubs": "scrub", "scrubbing": "scrub", "rubs": "rub", "rubbing": "rub",
               "moves": "move", "moving": "move", "goes": "go", "going": "go"}
 _NOT_VERB_ENOUGH = re.compile(
-    r"(?:\b(?P<subj>(?:the )?step \d+ ))?\b(?:(?:it|the sponge|the arm|the robot|step \d+) )?(?:does|do|did|is|are|was|were) "
-    r"not (?:really |quite |even |actually )?(?P<verb>press|presses|pressing|push|pushes|pushing|wipe|wipes|wiping|"
-    r"scrub|scrubs|scrubbing|rub|rubs|rubbing|move|moves|moving|go|goes|going)(?: (?:down|on it|on the \w+|into "
-    r"the \w+))? (?P<adv>hard|firmly|firm|strongly|strong|fast|quickly|quick|slow|slowly|gently|softly|lightly) "
-    r"enough\b")
+    r"(?:\b(?P<subj>(?:the )?step \d+ ))?\b(?:(?:it|the sponge|the arm|the robot|step \d+) )?"
+    r"(?:does|do|did|is|are|was|were) not (?:really |quite |even |actually )?"
+    r"(?P<verb>press|presses|pressing|push|pushes|pushing|wipe|wipes|wiping|scrub|scrubs|scrubbing|rub|rubs|"
+    r"rubbing|move|moves|moving|go|goes|going)(?: (?:down|on it|on the \w+|into the \w+))? "
+    r"(?P<adv>hard|firmly|firm|strongly|strong|fast|quickly|quick|slow|slowly|gently|softly|lightly) enough\b")
 """'it does not press hard enough', 'step 2 is not moving fast enough': the verb with its adverb one
 degree up ("press harder", before: "press hard" negated, read as softer: silently wrong)."""
 _NO_RETURN_AT_END = re.compile(r"\b(?:do not|never) (?:go back|return|come back) to (the [a-z ]+?) at the end"
@@ -729,7 +729,8 @@ def rewrite(t: str) -> str:
     t = _NOT_ENOUGH_TURN.sub(lambda m: f"{'tilt' if m.group('verb').startswith(('tilt', 'tip')) else 'turn'} "
                                        f"{m.group('s1') or m.group('s2') or 'it'} more", t)
     t = _NOT_ADJ_ENOUGH.sub(lambda m: f"should be {_NOT_ENOUGH[m.group(1)]}", t)
-    t = _NOT_VERB_ENOUGH.sub(lambda m: f"{m.group('subj') or ''}should {_VERB_BASE.get(m.group('verb'), m.group('verb'))} "
+    t = _NOT_VERB_ENOUGH.sub(lambda m: f"{m.group('subj') or ''}should "
+                                       f"{_VERB_BASE.get(m.group('verb'), m.group('verb'))} "
                                        f"{_ADV_MORE[m.group('adv')]}", t)
     t = _NO_RETURN_AT_END.sub(r"do not finish at \1", t)
     t = _NOT_STEP_AFTER.sub(r"\g<clause>", t)

@@ -136,7 +136,8 @@ _FIXED: list[tuple[str, int]] = [
     (r"\b(?:fill\w*|full|water|level) (?:\w+ ){0,2}?too high\b|\b(?:no|not (?:any|enough)) (?:more )?"
      r"(?:room|space|headroom|gap|margin)\b", -1),
     (r"\b(?:never|not|does not|do not|did not) (?:\w+ ){0,3}?(?:far|deep|long|much|full|high) enough\b"
-     r"|\b(?:still|some|lots of|a lot of|too much) water (?:is )?(?:left|remaining|in the (?!glass|cup|mug|tumbler)\w+)\b", +1),
+     r"|\b(?:still|some|lots of|a lot of|too much) water (?:is )?(?:left|remaining|"
+     r"in the (?!glass|cup|mug|tumbler)\w+)\b", +1),
 ]
 _SMALL = (r"(?<!down )(?<!up )(?<!back )(?<!off )"
           r"\b(?:a little|a bit|a splash|a drop|a sip|a small amount|just a little|only a little|a dash|a mouthful|"

@@ -451,7 +451,8 @@ def normalize(text: str) -> str:
     t = re.sub(r"\bthe (two|three|four|five|\d+) middle(?: ones\b)?", r"the middle \1 steps", t)  # "the 2 middle ones"
     # "the second last step", "2nd-last step", "the one just before the end": the step before the last
     t = re.sub(r"\b(second|2nd)[ -]last\b", r"\1 to last", t)
-    t = re.sub(r"\bthe (?:1|one|step) (?:right |just |immediately |directly )?before the end\b", "the penultimate step", t)
+    t = re.sub(r"\bthe (?:1|one|step) (?:right |just |immediately |directly )?before the end\b", "the penultimate step",
+               t)
     # "the second to last should touch", "2nd-to-last: touch": the step before the last, its noun left out
     t = re.sub(r"(?:\bthe |^|(?<=[,;:.] ))(?:second|2nd|next) to last\b(?! (?:\w+ )?(?:tilts?|turns?|corners?|edges?|"
                r"rims?|steps?|ones?|1s?|poses?|moves?|points?|times?|of|but|before|after|seconds?|s|deg)\b)",
@@ -525,7 +526,8 @@ def normalize(text: str) -> str:
                rf"(\d+(?:\.\d+)?) (?:extra |more |additional )){SECONDS}\b",
                lambda m: f"make {m.group(1)} {m.group(2) or m.group(3) or 1} s longer", t)
     # (a step said by its place in the plan, "give the last step an extra second": the same, said as "add")
-    t = re.sub(r"\bgive (the (?:very )?(?:last|final|penultimate|first|second|third|next|previous) (?:step|pose|move|1)) "
+    t = re.sub(r"\bgive (the (?:very )?(?:last|final|penultimate|first|second|third|next|previous) "
+               r"(?:step|pose|move|1)) "
                r"(?:(?:an? |another )?(?:extra |more |additional )(?:(\d+(?:\.\d+)?) ?)?|"
                rf"(\d+(?:\.\d+)?) (?:extra |more |additional )){SECONDS}\b",
                lambda m: f"add {m.group(2) or m.group(3) or 1} s to {m.group(1)}", t)
