@@ -8,10 +8,13 @@ Expectations come from the example plans' steps (tests/interp_cases.py: VISION 1
 sentence plainly asks, never from the interpreter.
 
 Own probe set (16 new requests in four voices, written before any fix; 5 of them set aside and not
-tuned on), right / asked / refused / silently wrong:
+tuned on), right / asked / refused / silently wrong (a correct question counts as right):
   BEFORE  (a) learner 2/0/0/1   (b) typist 2/0/0/1   (c) chatty 0/0/0/2   (d) transcript 2/0/0/1
           set aside 1/0/0/4
-  AFTER   see the end of this docstring's section in docs/interpreter.md (filled in at the end).
+  AFTER   (a) learner 3/0/0/0   (b) typist 2/0/0/1   (c) chatty 2/0/0/0   (d) transcript 3/0/0/0
+          set aside 5/0/0/0   (the one left: "s2 tilt +10", the signed '+' kept, see the docs)
+A second set of 15 new requests of the same kinds, written after the fixes and run once:
+  (a) 3/1/0/0   (b) 4/0/0/0   (c) 2/1/0/1   (d) 3/0/0/0
 """
 
 from __future__ import annotations
