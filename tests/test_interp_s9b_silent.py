@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import pytest
 
-from interp_cases import POUR, STUDY, VISION, applied, asked, durations, interpret, labels
+from interp_cases import POUR, STUDY, VISION, applied, asked, durations, interpret, labels, refused
 
 # ---------------------------------------------------------------- "the second last step"
 
@@ -268,3 +268,14 @@ def test_extra_time_given_to_a_step_said_by_its_place(text: str, want: list[floa
 def test_extra_time_given_to_a_numbered_step_keeps_its_reading() -> None:
     _, out = applied(VISION, "give step 5 an extra second")
     assert durations(out) == [2.0, 2.2, 1.6, 1.6, 2.8]
+
+
+# ---------------------------------------------------------------- the refusal's words for a pour
+
+
+@pytest.mark.parametrize("text", ["tidy up the pour a bit", "wipe the glass", "could you wash the jug"])
+def test_the_refusal_of_wiping_says_the_pour_the_right_way_round(text: str) -> None:
+    """The refusal names the pour as the plan does it, from the jug into the glass (before: the two
+    objects in alphabetical order, 'from the glass into the jug')."""
+    r = refused(POUR, text)
+    assert "from the jug into the glass" in r.refusal.text  # type: ignore[union-attr]

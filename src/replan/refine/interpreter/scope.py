@@ -82,13 +82,16 @@ class Scope:
     family: str
     """The task family of the plan: wiping, pouring or path."""
     can_do: tuple[str, ...]
+    moves: tuple[str, str] | None = None
+    """The first trajectory's (object moved, object it moves over): the jug and the glass of a pour."""
 
 
 def scope_of(tree: BehaviorTree, catalog: Catalog, family: str, can_do: tuple[str, ...]) -> Scope:
     names: set[str] = set()
     for _, t in tree.trajectories():
         names |= {t.object, t.reference}
-    return Scope(frozenset(names), family, can_do)
+    first = tree.trajectories()[0][1] if tree.trajectories() else None
+    return Scope(frozenset(names), family, can_do, (first.object, first.reference) if first is not None else None)
 
 
 def _words(name: str) -> set[str]:
@@ -367,8 +370,9 @@ def refusal(normal: str, scope: Scope, catalog: Catalog, lex: Lexicon) -> Refusa
                        "nothing was changed", tuple(foreign), can)
     if scope.family == "pouring" and re.search(words.ACTIONS["clean"], normal) and not re.search(
             words.ACTIONS["pour"], normal.replace("pour", "")):
-        return Refusal("wiping or washing is not part of this pouring plan (it pours from the "
-                       f"{' into the '.join(sorted(scope.objects))}); nothing was changed", ("wiping",), can)
+        poured = " into the ".join(scope.moves) if scope.moves is not None else " into the ".join(sorted(scope.objects))
+        return Refusal(f"wiping or washing is not part of this pouring plan (it pours from the {poured}); nothing "
+                       "was changed", ("wiping",), can)
     temperature = re.search(_TEMPERATURE, normal)
     if temperature:
         return Refusal(f"'{temperature.group(0)}': the temperature of what is poured is not something this plan "
