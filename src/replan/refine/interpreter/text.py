@@ -441,10 +441,18 @@ def normalize(text: str) -> str:
     # "it is a touch rushed": "a touch" after a verb of being or seeming is a degree, no contact
     t = re.sub(r"\b((?:is|are|was|were|feels?|felt|seems?|looks?|gets?|got|goes|went|sounds?) )a touch "
                r"(?!of\b)(?=[a-z])", r"\1a bit ", t)
+    # "at step 4 it just hovers over the tray, make it touch": the surface after a present-tense verb of
+    # hovering is the state seen, not a wish for "above" (the wish that follows reads; before: step 4 kept above)
+    t = re.sub(r"\b((?:hovers|floats|is hovering|is floating|keeps hovering|keeps floating|stays hovering)(?: \w+)?) "
+               r"(?:over|above) (?:the |its )?(?:tray|surface|it)\b", r"\1", t)
     t = _shorthand(_manner(t))
     t = _speech(t)
     t = re.sub(r"\b((?:[a-z]+ ){1,3})\1", r"\1", t)  # speech repetitions: "to to low", "can we can we"
     t = re.sub(r"\bthe (two|three|four|five|\d+) middle(?: ones\b)?", r"the middle \1 steps", t)  # "the 2 middle ones"
+    # "the second last step", "2nd-last step", "the one just before the end": the step before the last
+    t = re.sub(r"\b(second|2nd)[ -]last\b", r"\1 to last", t)
+    t = re.sub(r"\bthe (?:1|one|step) (?:right |just |immediately |directly )?before the end\b", "the penultimate step",
+               t)
     # "the second to last should touch", "2nd-to-last: touch": the step before the last, its noun left out
     t = re.sub(r"(?:\bthe |^|(?<=[,;:.] ))(?:second|2nd|next) to last\b(?! (?:\w+ )?(?:tilts?|turns?|corners?|edges?|"
                r"rims?|steps?|ones?|1s?|poses?|moves?|points?|times?|of|but|before|after|seconds?|s|deg)\b)",
@@ -517,6 +525,12 @@ def normalize(text: str) -> str:
     t = re.sub(r"\b(?:give|add) (step \d+) (?:(?:an? |another )?(?:extra |more |additional )(?:(\d+(?:\.\d+)?) ?)?|"
                rf"(\d+(?:\.\d+)?) (?:extra |more |additional )){SECONDS}\b",
                lambda m: f"make {m.group(1)} {m.group(2) or m.group(3) or 1} s longer", t)
+    # (a step said by its place in the plan, "give the last step an extra second": the same, said as "add")
+    t = re.sub(r"\bgive (the (?:very )?(?:last|final|penultimate|first|second|third|next|previous) "
+               r"(?:step|pose|move|1)) "
+               r"(?:(?:an? |another )?(?:extra |more |additional )(?:(\d+(?:\.\d+)?) ?)?|"
+               rf"(\d+(?:\.\d+)?) (?:extra |more |additional )){SECONDS}\b",
+               lambda m: f"add {m.group(2) or m.group(3) or 1} s to {m.group(1)}", t)
     t = re.sub(rf"\badd (?:an? |(\d+(?:\.\d+)?) ?)?(?:extra |more )?{SECONDS} (?:to|onto|on) (step \d+)\b",
                lambda m: f"make {m.group(2)} {m.group(1) or 1} s longer", t)
     # "step 3 needs an extra 0.75 s", "another 2 seconds on step 1", "2 extra seconds": an increment
