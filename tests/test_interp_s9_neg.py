@@ -887,15 +887,30 @@ def judge(plan: str, text: str, exp: Check | str) -> Verdict:
     return Verdict.RIGHT if ok else Verdict.WRONG
 
 
-@pytest.mark.parametrize(
-    ("voice", "plan", "text", "exp", "aside"), PROBE + PROBE_2, ids=[p[2][:40] for p in PROBE + PROBE_2]
+SET_ASIDE_WRONG = frozenset(
+    (
+        "dont chg s1/s4, s2 -> 3s",
+        "I'd rather it didn't rush the pour so much, but please leave the going back part as it is",
+        "could you make all of them a touch quicker, well, apart from the very first one, that one's fine",
+    )
 )
+"""Set-aside probes still silently wrong at the end (not looked at: they measure how far the fixes
+carry over, and are reported, not tuned on)."""
+
+
+def _probe_params() -> list[object]:
+    """The probes; the set-aside ones still silently wrong are strict expected failures: the day one is
+    read right, its test passes and (strict) fails the suite, so it is moved out of SET_ASIDE_WRONG."""
+    return [pytest.param(*p, id=p[2][:40], marks=pytest.mark.xfail(
+        strict=True, reason="set aside, not tuned on: still silently wrong")) if p[2] in SET_ASIDE_WRONG
+        else pytest.param(*p, id=p[2][:40]) for p in PROBE + PROBE_2]
+
+
+@pytest.mark.parametrize(("voice", "plan", "text", "exp", "aside"), _probe_params())
 def test_probe_set(voice: str, plan: str, text: str, exp: Check | str, aside: bool) -> None:
     """Every probe is right or asks, as measured after this work (AFTER); none is silently wrong
     except the set-aside ones listed in SET_ASIDE_WRONG, which were not tuned on."""
     got = judge(plan, text, exp)
-    if text in SET_ASIDE_WRONG:
-        pytest.xfail(f"set aside, not tuned on: {got}")
     assert got is AFTER.get(text, Verdict.RIGHT), got
 
 
@@ -925,12 +940,4 @@ AFTER: dict[str, Verdict] = {
     "no more than forty degrees on the the second one": Verdict.ASKED,
     "dont change nothing else but step two should take three seconds": Verdict.ASKED,
 }
-SET_ASIDE_WRONG = frozenset(
-    (
-        "dont chg s1/s4, s2 -> 3s",
-        "I'd rather it didn't rush the pour so much, but please leave the going back part as it is",
-        "could you make all of them a touch quicker, well, apart from the very first one, that one's fine",
-    )
-)
-"""Set-aside probes still silently wrong at the end (not looked at: they measure how far the fixes
-carry over, and are reported, not tuned on)."""
+
