@@ -156,7 +156,8 @@ def test_readings_within_their_words_are_applied(plan: str, text: str, steps: se
 
 
 def test_the_question_names_the_steps_and_offers_both_readings() -> None:
-    _, r = interpret(VISION, "faster on 1, 3")
+    _, r = interpret(VISION, "faster #1 and #3")  # ("faster on 1, 3" is read as steps 1 and 3 since session 9's
+    # bare-list reader, two_intents._TRAILING_BARE)
     assert r.question is not None
     assert "name only steps 1, 3" in r.question.text and "2, 4, 5" in r.question.text
     assert len(r.question.alternatives) == 2  # restricted, and the reading as it was

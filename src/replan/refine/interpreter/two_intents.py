@@ -94,6 +94,18 @@ _BARE_STEPS = re.compile(rf"\b(?P<verb>{_MANNER_VERB}) (?P<nums>{_BARE_NUM}(?:(?
                          rf"touching|go|and|too|as well|also|down|up|please|a bit|a little|slightly|much)\b| ?[,;.]|$)")
 """'make 2 slower', 'speed up 1 and 3', 'slow 2 down': bare numbers as the steps a verb of manner
 changes (a unit, a range, "by" or a noun after the number makes it a value or a count)."""
+_BARE_MORE = rf"(?:(?: ,)? (?:and|&)(?: also)? {_BARE_NUM}| , {_BARE_NUM})"
+"""One more bare number of a list ("... and 4", "..., 4")."""
+_CHANGE_WORD = rf"(?:{words.SLOWER}|{words.FASTER}|stiffer|softer|gentler|higher|lower|touch|touching)"
+_LEADING_BARE = re.compile(rf"(?P<lead>^|[,;.] |\b(?:could|can|please|pls|and) )(?P<nums>{_BARE_NUM}{_BARE_MORE}+)"
+                           rf"(?= (?:(?:maybe|please|pls|should|must|could|can|would|will|go|be|a bit|a little|"
+                           rf"slightly|much|really|both|each) )*{_CHANGE_WORD}\b)")
+"""'2 and 4 slower', 'could 2 and 4 maybe go a bit slower': a list of bare numbers as the subject of a
+change (two or more, so a lone number stays whatever it was)."""
+_TRAILING_BARE = re.compile(rf"(?P<change>\b{_CHANGE_WORD}) (?P<prep>on|for|at|in) (?P<nums>{_BARE_NUM}{_BARE_MORE}*)"
+                            r"(?= *(?:[,;.]|please\b|pls\b|$))")
+"""'slower on 2 and 4', 'faster for 3': bare numbers after a change and its preposition, at the end of a
+clause, as the steps it is for."""
 _TOO = re.compile(rf"(?P<lead>(?: ,)? (?:and|&)(?: also)? | , (?:also )?| also )(?P<num>{_BARE_NUM})"
                   r"(?P<tail> (?:too|as well|also)\b)")
 """'make step 2 slower and 4 too': a bare number with "too" after a clause that named a step."""
@@ -219,6 +231,16 @@ def elliptic(normal: str) -> tuple[str, tuple[str, ...]]:
             else f"{m.group('verb')} {said}"
 
     out = _BARE_STEPS.sub(steps, out)
+
+    def listed(m: re.Match[str]) -> str:
+        nums = [int(x) for x in re.findall(r"\d+", m.group("nums"))]
+        said = f"step {nums[0]}" if len(nums) == 1 else \
+            "steps " + " , ".join(map(str, nums[:-1])) + f" and {nums[-1]}"
+        read.append(f"read '{m.group('nums')}' as {said}")
+        return m.group(0).replace(m.group("nums"), said)
+
+    out = _LEADING_BARE.sub(listed, out)
+    out = _TRAILING_BARE.sub(listed, out)
     if not re.search(r"\b(?:steps?|poses?) \d|\bthe (?:last|first|final) (?:step|pose|move|one)\b", out):
         return out, tuple(read)
 
