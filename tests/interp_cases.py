@@ -59,6 +59,16 @@ def changed(start: BehaviorTree, out: BehaviorTree) -> set[int]:
     return {k for k, (x, y) in enumerate(zip(a, b, strict=True), start=1) if x != y}
 
 
+def only_changed(start: BehaviorTree, out: BehaviorTree, steps: set[int]) -> bool:
+    """Nothing outside ``steps`` changed (a step newly touching may lower the stiffness: the contact
+    task's compliant arm)."""
+    touch = any(a.vertical != "touching" and b.vertical == "touching"
+                for a, b in zip(labels(start), labels(out), strict=False))
+    stiff_before, stiff_after = trajectory(start).stiffness, trajectory(out).stiffness
+    return (len(labels(start)) == len(labels(out)) and changed(start, out) <= set(steps)
+            and (stiff_before == stiff_after or (touch and stiff_after == "low")))
+
+
 def interpret(plan: str, text: str) -> tuple[BehaviorTree, Interpretation]:
     """The start plan and the interpreter's reading of ``text`` on it."""
     start = start_plan(plan)

@@ -15,7 +15,20 @@ from __future__ import annotations
 
 import pytest
 
-from interp_cases import CAT, POUR, STUDY, VISION, applied, asked, changed, durations, labels, start_plan, trajectory
+from interp_cases import (
+    CAT,
+    POUR,
+    STUDY,
+    VISION,
+    applied,
+    asked,
+    changed,
+    durations,
+    labels,
+    only_changed,
+    start_plan,
+    trajectory,
+)
 from replan.bt import BehaviorTree
 from replan.refine.backend import InterpreterAdapter, OutcomeKind
 from replan.refine.refiner import RefineOutcome, Refiner
@@ -483,17 +496,7 @@ def _st(t: BehaviorTree) -> str:
     return trajectory(t).stiffness
 
 
-def _only(s: BehaviorTree, o: BehaviorTree, steps: set[int]) -> bool:
-    """Nothing outside ``steps`` changed (a step newly touching may lower the stiffness: the contact
-    task's compliant arm)."""
-    touch = any(
-        a.vertical != "touching" and b.vertical == "touching" for a, b in zip(labels(s), labels(o), strict=False)
-    )
-    return (
-        len(labels(s)) == len(labels(o))
-        and changed(s, o) <= set(steps)
-        and (_st(s) == _st(o) or (touch and _st(o) == "low"))
-    )
+_only = only_changed
 
 
 def _vert(o: BehaviorTree, k: int) -> str:

@@ -46,6 +46,7 @@ from interp_cases import (
     durations,
     interpret,
     labels,
+    only_changed,
     start_plan,
     trajectory,
 )
@@ -552,17 +553,7 @@ def _st(t: BehaviorTree) -> str:
     return trajectory(t).stiffness
 
 
-def _only(s: BehaviorTree, o: BehaviorTree, steps: set[int]) -> bool:
-    """Nothing outside ``steps`` changed (a step newly touching may lower the stiffness: the contact
-    task's compliant arm)."""
-    touch = any(
-        a.vertical != "touching" and b.vertical == "touching" for a, b in zip(labels(s), labels(o), strict=False)
-    )
-    return (
-        len(labels(s)) == len(labels(o))
-        and changed(s, o) <= set(steps)
-        and (_st(s) == _st(o) or (touch and _st(o) == "low"))
-    )
+_only = only_changed
 
 
 def _v(o: BehaviorTree, k: int) -> str:

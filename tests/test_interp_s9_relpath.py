@@ -39,8 +39,8 @@ from interp_cases import (
     durations,
     interpret,
     labels,
+    only_changed,
     start_plan,
-    trajectory,
 )
 from replan.bt import BehaviorTree
 from replan.refine.backend import InterpreterAdapter, OutcomeKind
@@ -60,17 +60,7 @@ def _last(plan: str, *requests: str) -> tuple[BehaviorTree, RefineOutcome]:
     return start, refiner.refine(tree, requests[-1], done)
 
 
-def _st(t: BehaviorTree) -> str:
-    return trajectory(t).stiffness
-
-
-def _only(s: BehaviorTree, o: BehaviorTree, steps: set[int]) -> bool:
-    """Same steps, nothing outside ``steps`` changed (a step newly touching may lower the stiffness)."""
-    if len(labels(s)) != len(labels(o)):
-        return False
-    touch = any(a.vertical != "touching" and b.vertical == "touching"
-                for a, b in zip(labels(s), labels(o), strict=True))
-    return changed(s, o) <= steps and (_st(s) == _st(o) or (touch and _st(o) == "low"))
+_only = only_changed
 
 
 def _vert(o: BehaviorTree, k: int) -> str:
